@@ -1,0 +1,28 @@
+"""Language -> which object(s): the ADCG factor-graph grounder and the INGRESS neural grounder.
+
+`GROUNDERS` maps a name to a zero-argument factory; factories import lazily so that
+using ADCG never loads torch. Knows nothing of dialog; imports only `world`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from grounders.base import Grounder, GrounderError, Grounding, PhraseGrounding
+
+
+def _adcg() -> Grounder:
+    from grounders.adcg import AdcgGrounder
+
+    return AdcgGrounder.load()
+
+
+def _neural() -> Grounder:
+    from grounders.neural import NeuralGrounder
+
+    return NeuralGrounder.load()
+
+
+GROUNDERS: dict[str, Callable[[], Grounder]] = {"adcg": _adcg, "neural": _neural}
+
+__all__ = ["GROUNDERS", "Grounder", "GrounderError", "Grounding", "PhraseGrounding"]

@@ -1,0 +1,108 @@
+"""The grounder contract: `Grounding` (what a grounder returns) and the `Grounder` protocol.
+
+A grounder maps an utterance and the robot's view of a scene to which object(s) it
+means. It knows nothing of dialog or screens; `chatbot` decides what to do with it.
+
+Errors:
+    GrounderError         a grounder that cannot run at all (missing weights, ...);
+                          the message says what to do next. Bad *input* never raises:
+                          it comes back as a Grounding with `reason` set.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from typing import Any, Protocol, runtime_checkable
+
+from world.scene import Scene, SceneObject
+
+ACTIONS = ("pick", "place", "point", None)
+
+
+class GrounderError(RuntimeError):
+    """A grounder that cannot run (e.g. missing weights); the message names the fix."""
+
+
+@dataclass(frozen=True)
+class PhraseGrounding:
+    """One phrase of the parse with what it grounded to (for --explain and tests)."""
+
+    label: str  # phrase category, e.g. NP, PP
+    text: str  # the words it spans
+    span: tuple[int, int]  # token span, end exclusive
+    grounding: str  # human-readable grounding, e.g. "object 3", "row(4,5,6)", "region:left"
+    probability: float
+    children: tuple[PhraseGrounding, ...] = ()
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"label": self.label, "text": self.text, "span": list(self.span), "grounding": self.grounding,
+                "probability": round(self.probability, 4), "children": [c.to_dict() for c in self.children]}
+
+
+@dataclass(frozen=True)
+class Grounding:
+    """What a grounder made of one utterance.
+
+    `probabilities` is a distribution over object ids for the referent (sums to <= 1);
+    `referents` the chosen id(s): one for "the red cup", several for a plural ("the two
+    blocks on the left"), empty when nothing fits (then `reason` says why). `ambiguous`
+    means the dialog should ask. `destination` is None, {"object": id} or
+    {"position": [x, y, z]} for a place, with `relation` ("on", "next to", "left of", ...).
+    """
+
+    text: str
+    grounder: str
+    referents: tuple[int, ...] = ()
+    probabilities: dict[int, float] = field(default_factory=dict)
+    action: str | None = None
+    destination: dict[str, Any] | None = None
+    relation: str | None = None
+    ambiguous: bool = False
+    reason: str | None = None
+    confidence: float = 0.0  # calibrated probability that `referents` is right, for routing
+    seconds: float = 0.0
+    phrases: PhraseGrounding | None = None
+    notes: tuple[str, ...] = ()  # e.g. "parser fell back to a flat noun phrase"
+
+    def to_dict(self) -> dict[str, Any]:
+        """The public `robochat ground --json` object (see DESIGN.md)."""
+        out: dict[str, Any] = {
+            "text": self.text, "grounder": self.grounder, "action": self.action,
+            "referents": list(self.referents),
+            "probabilities": {str(k): round(v, 4) for k, v in sorted(self.probabilities.items(), key=lambda kv: -kv[1])},
+            "destination": self.destination, "ambiguous": self.ambiguous, "seconds": round(self.seconds, 4),
+        }
+        if self.relation is not None:
+            out["relation"] = self.relation
+        if self.reason is not None:
+            out["reason"] = self.reason
+        if self.notes:
+            out["notes"] = list(self.notes)
+        return out
+
+    def to_json(self) -> str:
+        return json.dumps(self.to_dict())
+
+    def ranked(self) -> list[tuple[int, float]]:
+        """(id, probability) best first."""
+        return sorted(self.probabilities.items(), key=lambda kv: (-kv[1], kv[0]))
+
+
+@runtime_checkable
+class Grounder(Protocol):
+    """`ground(text, scene) -> Grounding`; `describe` and `describe_relation` for questions.
+
+    `scene.user` says where the person stands; directions without "your"/"my" are theirs.
+    """
+
+    name: str
+
+    def ground(self, text: str, scene: Scene) -> Grounding: ...
+
+    def describe(self, obj: SceneObject, scene: Scene) -> str: ...
+
+    def describe_relation(self, obj: SceneObject, other: SceneObject | None, scene: Scene) -> str: ...
+
+
+__all__ = ["ACTIONS", "GrounderError", "PhraseGrounding", "Grounding", "Grounder"]

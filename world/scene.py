@@ -1,0 +1,266 @@
+"""Scene model: `SceneObject`, `Scene`, and the scene JSON v1 format (load, save, validate).
+
+Frame (robot frame): robot base at the origin, x forward (metres), y to the robot's left,
+z up, table top at z = 0. `position` is the object's centre.
+
+Errors:
+    SceneError            any scene that cannot be used; the message names the file,
+                          the object and the field.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+KINDS = ("block", "mug", "can", "bottle", "bowl", "ball", "duck", "teddy", "lego")
+COLORS = ("red", "green", "blue", "yellow", "orange", "purple", "white", "black", "brown", "pink")
+SIZES = ("small", "medium", "large")
+USER_POSITIONS = ("front", "behind", "left", "right")
+
+# RGBA for rendering; kept here so the sim, the camera and the map agree.
+COLOR_RGBA = {
+    "red": (0.85, 0.1, 0.1, 1.0),
+    "green": (0.1, 0.7, 0.2, 1.0),
+    "blue": (0.1, 0.25, 0.9, 1.0),
+    "yellow": (0.95, 0.85, 0.1, 1.0),
+    "orange": (1.0, 0.5, 0.05, 1.0),
+    "purple": (0.55, 0.15, 0.75, 1.0),
+    "white": (0.95, 0.95, 0.95, 1.0),
+    "black": (0.08, 0.08, 0.08, 1.0),
+    "brown": (0.5, 0.3, 0.1, 1.0),
+    "pink": (1.0, 0.5, 0.75, 1.0),
+}
+
+# Footprint radius and height (metres) of a medium object of each kind; small and large
+# scale these. A small block is a 0.04 m cube, medium 0.05, large 0.06 (the design).
+KIND_DIMENSIONS = {
+    "block": (0.025, 0.05),
+    "mug": (0.045, 0.09),
+    "can": (0.033, 0.11),
+    "bottle": (0.032, 0.20),
+    "bowl": (0.07, 0.06),
+    "ball": (0.04, 0.08),
+    "duck": (0.045, 0.07),
+    "teddy": (0.06, 0.12),
+    "lego": (0.025, 0.03),
+}
+SIZE_SCALE = {"small": 0.8, "medium": 1.0, "large": 1.2}
+
+TABLE_X = (0.2, 0.9)  # extent of the table top in the robot frame
+TABLE_Y = (-0.5, 0.5)
+REACH_X = (0.3, 0.75)  # where the arm picks and places reliably
+REACH_Y = (-0.35, 0.35)
+MIN_GAP = 0.005  # objects closer than this (surface to surface) count as overlapping
+
+
+class SceneError(ValueError):
+    """A scene file or object that cannot be used, with a message naming what and where."""
+
+
+@dataclass(frozen=True)
+class SceneObject:
+    """One object on the table. `position` is its centre in the robot frame (metres)."""
+
+    id: int
+    kind: str
+    color: str
+    position: tuple[float, float, float]
+    size: str = "medium"
+    yaw: float = 0.0
+    label: str | None = None
+
+    @property
+    def radius(self) -> float:
+        return KIND_DIMENSIONS[self.kind][0] * SIZE_SCALE[self.size]
+
+    @property
+    def height(self) -> float:
+        return KIND_DIMENSIONS[self.kind][1] * SIZE_SCALE[self.size]
+
+    def describe(self) -> str:
+        """'small red block': the words a person would use."""
+        return f"{self.size} {self.color} {self.kind}"
+
+    def moved(self, position: tuple[float, float, float], yaw: float | None = None) -> SceneObject:
+        return replace(self, position=tuple(float(v) for v in position), yaw=self.yaw if yaw is None else yaw)
+
+
+@dataclass(frozen=True)
+class Scene:
+    """A table of objects, where the user stands, and the structures a generator built.
+
+    `structures` maps a structure type (row, column, tower, group) to lists of ids in
+    order (a row left to right as the user sees it, a column near to far, a tower bottom
+    to top). Hand-written scenes may leave it empty.
+    """
+
+    objects: tuple[SceneObject, ...]
+    user: str = "front"
+    structures: dict[str, list[list[int]]] = field(default_factory=dict)
+    name: str = ""
+
+    def by_id(self, object_id: int) -> SceneObject:
+        for obj in self.objects:
+            if obj.id == object_id:
+                return obj
+        raise KeyError(f"no object {object_id} in the scene")
+
+    @property
+    def ids(self) -> list[int]:
+        return [o.id for o in self.objects]
+
+    def with_user(self, user: str) -> Scene:
+        if user not in USER_POSITIONS:
+            raise SceneError(f"unknown user position {user!r}; choose one of {', '.join(USER_POSITIONS)}")
+        return replace(self, user=user)
+
+    def with_objects(self, objects: list[SceneObject] | tuple[SceneObject, ...]) -> Scene:
+        return replace(self, objects=tuple(objects))
+
+    def to_dict(self) -> dict[str, Any]:
+        objs = []
+        for o in self.objects:
+            d = {"id": o.id, "kind": o.kind, "color": o.color, "size": o.size,
+                 "position": [round(v, 4) for v in o.position]}
+            if o.yaw:
+                d["yaw"] = round(o.yaw, 4)
+            if o.label is not None:
+                d["label"] = o.label
+            objs.append(d)
+        out: dict[str, Any] = {"version": 1, "user": self.user, "objects": objs}
+        if self.structures:
+            out["structures"] = self.structures
+        return out
+
+    def to_json(self) -> str:
+        return json.dumps(self.to_dict(), indent=1)
+
+    def save(self, path: str | Path) -> None:
+        Path(path).write_text(self.to_json() + "\n")
+
+
+_OBJECT_KEYS = {"id", "kind", "color", "size", "position", "yaw", "label"}
+_SCENE_KEYS = {"version", "user", "objects", "structures", "name"}
+
+
+def _finite_number(value: Any) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+
+
+def _parse_object(raw: Any, where: str, index: int) -> SceneObject:
+    if not isinstance(raw, dict):
+        raise SceneError(f"{where}: objects[{index}] must be an object, got {type(raw).__name__}")
+    ident = raw.get("id", f"#{index}")
+    here = f"{where}: object {ident}"
+    unknown = sorted(set(raw) - _OBJECT_KEYS)
+    if unknown:
+        raise SceneError(f"{here}: unknown field(s) {', '.join(map(repr, unknown))}; known: {', '.join(sorted(_OBJECT_KEYS))}")
+    for key in ("id", "kind", "color", "position"):
+        if key not in raw:
+            raise SceneError(f"{here}: missing field {key!r}")
+    if not isinstance(raw["id"], int) or isinstance(raw["id"], bool) or not 0 <= raw["id"] < 10**6:
+        raise SceneError(f"{here}: field 'id' must be a whole number 0..999999, got {raw['id']!r}")
+    if raw["kind"] not in KINDS:
+        raise SceneError(f"{here}: unknown kind {raw['kind']!r} in field 'kind'; known kinds: {', '.join(KINDS)}")
+    if raw["color"] not in COLORS:
+        raise SceneError(f"{here}: unknown colour {raw['color']!r} in field 'color'; known colours: {', '.join(COLORS)}")
+    size = raw.get("size", "medium")
+    if size not in SIZES:
+        raise SceneError(f"{here}: unknown size {size!r} in field 'size'; known sizes: {', '.join(SIZES)}")
+    pos = raw["position"]
+    if not (isinstance(pos, list) and len(pos) == 3 and all(_finite_number(v) for v in pos)):
+        raise SceneError(f"{here}: field 'position' must be three finite numbers [x, y, z] in metres, got {pos!r}")
+    yaw = raw.get("yaw", 0.0)
+    if not _finite_number(yaw) or abs(yaw) > 100:
+        raise SceneError(f"{here}: field 'yaw' must be a finite angle in radians, got {yaw!r}")
+    label = raw.get("label")
+    if label is not None and (not isinstance(label, str) or len(label) > 40):
+        raise SceneError(f"{here}: field 'label' must be text of at most 40 characters, got {label!r}")
+    return SceneObject(id=raw["id"], kind=raw["kind"], color=raw["color"], size=size,
+                       position=tuple(float(v) for v in pos), yaw=float(yaw), label=label)
+
+
+def check_layout(objects: tuple[SceneObject, ...], where: str) -> None:
+    """Raise SceneError for an object off the table, floating, or overlapping another.
+
+    Objects resting on another (a tower) may share a footprint when their heights stack.
+    """
+    for o in objects:
+        x, y, z = o.position
+        if not (TABLE_X[0] <= x <= TABLE_X[1] and TABLE_Y[0] <= y <= TABLE_Y[1]):
+            raise SceneError(f"{where}: object {o.id}: field 'position' {list(o.position)} is off the table "
+                             f"(x {TABLE_X[0]}..{TABLE_X[1]}, y {TABLE_Y[0]}..{TABLE_Y[1]})")
+        if not -0.01 <= z <= 1.0:
+            raise SceneError(f"{where}: object {o.id}: field 'position' has z {z}; the table top is z = 0")
+    for i, a in enumerate(objects):
+        for b in objects[i + 1:]:
+            d = math.dist(a.position[:2], b.position[:2])
+            if d >= a.radius + b.radius + MIN_GAP:
+                continue
+            lo, hi = sorted((a, b), key=lambda o: o.position[2])
+            stacked = hi.position[2] - lo.position[2] >= 0.5 * (lo.height + hi.height) - 0.01
+            if not stacked:
+                raise SceneError(f"{where}: object {a.id} overlaps object {b.id} (centres {d:.3f} m apart, "
+                                 f"need {a.radius + b.radius + MIN_GAP:.3f}); field 'position'")
+
+
+def scene_from_dict(data: Any, where: str = "<scene>") -> Scene:
+    """Build and validate a Scene from parsed JSON. Raises SceneError naming `where`."""
+    if not isinstance(data, dict):
+        raise SceneError(f"{where}: a scene must be a JSON object with 'version' and 'objects', got {type(data).__name__}")
+    unknown = sorted(set(data) - _SCENE_KEYS)
+    if unknown:
+        raise SceneError(f"{where}: unknown field(s) {', '.join(map(repr, unknown))}; known: {', '.join(sorted(_SCENE_KEYS))}")
+    if data.get("version", 1) != 1:
+        raise SceneError(f"{where}: field 'version' is {data.get('version')!r}; this robochat reads version 1")
+    user = data.get("user", "front")
+    if user not in USER_POSITIONS:
+        raise SceneError(f"{where}: field 'user' is {user!r}; choose one of {', '.join(USER_POSITIONS)}")
+    raw_objects = data.get("objects")
+    if not isinstance(raw_objects, list):
+        raise SceneError(f"{where}: field 'objects' must be a list of objects")
+    if len(raw_objects) > 200:
+        raise SceneError(f"{where}: field 'objects' has {len(raw_objects)} objects; at most 200 fit a table")
+    objects = tuple(_parse_object(raw, where, i) for i, raw in enumerate(raw_objects))
+    seen: set[int] = set()
+    for o in objects:
+        if o.id in seen:
+            raise SceneError(f"{where}: duplicate id {o.id} in field 'id'; every object needs its own id")
+        seen.add(o.id)
+    check_layout(objects, where)
+    structures = data.get("structures", {})
+    if not isinstance(structures, dict) or not all(
+        isinstance(v, list) and all(isinstance(g, list) and all(i in seen for i in g) for g in v)
+        for v in structures.values()
+    ):
+        raise SceneError(f"{where}: field 'structures' must map a type to lists of existing object ids")
+    name = data.get("name", "")
+    if not isinstance(name, str):
+        raise SceneError(f"{where}: field 'name' must be text")
+    return Scene(objects=objects, user=user, structures=structures, name=name)
+
+
+def load_scene(path: str | Path) -> Scene:
+    """Read and validate a scene JSON file. Raises SceneError (never a traceback) for a bad file."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise SceneError(f"{path}: no such scene file") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise SceneError(f"{path}: cannot read the scene file: {exc}") from None
+    try:
+        data = json.loads(text, parse_constant=lambda c: float("nan"))
+    except (json.JSONDecodeError, RecursionError) as exc:
+        raise SceneError(f"{path}: bad JSON: {getattr(exc, 'msg', exc)} (line {getattr(exc, 'lineno', '?')})") from None
+    scene = scene_from_dict(data, str(path))
+    return replace(scene, name=scene.name or path.stem)
+
+
+__all__ = ["KINDS", "COLORS", "SIZES", "USER_POSITIONS", "COLOR_RGBA", "KIND_DIMENSIONS", "SIZE_SCALE",
+           "REACH_X", "REACH_Y", "TABLE_X", "TABLE_Y", "SceneError", "SceneObject", "Scene", "scene_from_dict",
+           "load_scene", "check_layout"]
