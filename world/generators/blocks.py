@@ -1,0 +1,198 @@
+"""Block arrangements: rows (left to right as the user sees them), columns (near to far),
+towers (bottom to top), loose groups, scatter, and mixed scenes holding several at once.
+
+Offsets come from the user's frame (`world.frames.user_to_robot`), so a row for a user in
+front runs along the robot's y axis and a row for a user at the side runs along x.
+"""
+
+from __future__ import annotations
+
+import math
+import random
+
+from world.frames import user_to_robot
+from world.generators.placer import bounding_radius, object_height
+from world.generators.units import STRUCTURE_TYPES, Member, Unit, generate_with_retries, pick_palette
+from world.scene import KIND_DIMENSIONS, SIZE_SCALE, SIZES, SceneError
+
+# Surface-to-surface spacing inside rows, columns and groups: 1..3 cm, 1 cm the most common.
+BLOCK_GAPS = (0.01, 0.01, 0.015, 0.02, 0.025, 0.03)
+LENGTHS = {"row": (3, 7), "column": (3, 6), "tower": (2, 5), "group": (3, 6)}
+# Clearance between separate units, loosened when a crowded scene does not fit.
+UNIT_GAPS = (0.05, 0.04, 0.03, 0.025, 0.02)
+SCATTER_GAPS = (0.05, 0.04, 0.03, 0.025, 0.02)
+MAX_BLOCKS = 40
+
+
+def _half(size: str) -> float:
+    return KIND_DIMENSIONS["block"][0] * SIZE_SCALE[size]
+
+
+def _sizes(rng: random.Random, count: int, level: int) -> list[str]:
+    """Block sizes for one unit: usually all alike; smaller ones once a scene proves crowded."""
+    choices = SIZES[: max(1, len(SIZES) - level)]
+    if rng.random() < 0.75:
+        return [rng.choice(choices)] * count
+    return [rng.choice(choices) for _ in range(count)]
+
+
+def _colors(rng: random.Random, palette: tuple[str, ...], count: int) -> list[str]:
+    if rng.random() < 0.4:
+        return [rng.choice(palette)] * count
+    return [rng.choice(palette) for _ in range(count)]
+
+
+def line_unit(structure: str, rng: random.Random, palette, count: int, user: str, level: int) -> Unit:
+    """A row (first member leftmost as the user sees it) or a column (first member nearest)."""
+    sizes, colors = _sizes(rng, count, level), _colors(rng, palette, count)
+    gap = rng.choice(BLOCK_GAPS)
+    along, members = 0.0, []
+    for i, (size, color) in enumerate(zip(sizes, colors)):
+        if i:
+            along += _half(sizes[i - 1]) + _half(size) + gap
+        # Left and near both count positive in the user's frame, so walking the negative way
+        # goes left -> right along a row and near -> far along a column.
+        dx, dy = user_to_robot(-along, 0.0, user) if structure == "row" else user_to_robot(0.0, -along, user)
+        members.append(Member(dx, dy, _half(size), "block", size, color))
+    return Unit(structure, tuple(members))
+
+
+def tower_unit(rng: random.Random, palette, count: int, level: int) -> Unit:
+    """Blocks stacked bottom to top, each resting on the one below; never wider than below."""
+    sizes = sorted(_sizes(rng, count, level), key=SIZES.index, reverse=True)
+    colors = _colors(rng, palette, count)
+    z, members = 0.0, []
+    for size, color in zip(sizes, colors):
+        height = object_height("block", size)
+        members.append(Member(0.0, 0.0, z + height / 2, "block", size, color))
+        z += height
+    return Unit("tower", tuple(members))
+
+
+def group_unit(rng: random.Random, palette, count: int, level: int) -> Unit:
+    """A loose cluster: each block set 1..3 cm from one already there, at any yaw.
+
+    Of a few candidate spots the one nearest the cluster's centre wins, so clusters come out
+    round rather than as chains (which would read as rows); crowded scenes space them closer.
+    """
+    sizes, colors = _sizes(rng, count, level), _colors(rng, palette, count)
+    widest_gap = max(0.01, 0.03 - 0.01 * level)
+    members: list[Member] = []
+    while len(members) < count:
+        size = sizes[len(members)]
+        spot = (0.0, 0.0) if not members else _group_spot(rng, members, size, widest_gap, 8 + 12 * level)
+        if spot is not None:
+            members.append(Member(spot[0], spot[1], _half(size), "block", size, colors[len(members)],
+                                  round(rng.uniform(0.0, math.pi / 2), 3)))
+    return Unit("group", tuple(members))
+
+
+def _group_spot(rng: random.Random, members: list[Member], size: str, widest_gap: float, tries: int):
+    radius = bounding_radius("block", size)
+    cx = sum(m.dx for m in members) / len(members)
+    cy = sum(m.dy for m in members) / len(members)
+    best = None
+    for _ in range(tries):
+        near = rng.choice(members)
+        angle = rng.uniform(0.0, 2 * math.pi)
+        dist = bounding_radius("block", near.size) + radius + rng.uniform(0.01, widest_gap)
+        dx, dy = near.dx + dist * math.cos(angle), near.dy + dist * math.sin(angle)
+        clear = all(math.hypot(dx - m.dx, dy - m.dy) >= bounding_radius("block", m.size) + radius + 0.01
+                    for m in members)
+        if clear and (best is None or math.hypot(dx - cx, dy - cy) < math.hypot(best[0] - cx, best[1] - cy)):
+            best = (dx, dy)
+    return best
+
+
+def stray_unit(rng: random.Random, palette, level: int) -> Unit:
+    size = _sizes(rng, 1, level)[0]
+    return Unit(None, (Member(0.0, 0.0, _half(size), "block", size, rng.choice(palette),
+                              round(rng.uniform(0.0, math.pi / 2), 3)),))
+
+
+def structure_unit(kind: str, rng, palette, count: int, user: str, level: int) -> Unit:
+    if kind in ("row", "column"):
+        return line_unit(kind, rng, palette, count, user, level)
+    if kind == "tower":
+        return tower_unit(rng, palette, count, level)
+    return group_unit(rng, palette, count, level)
+
+
+def plan(rng: random.Random, n: int, kinds: tuple[str, ...], level: int = 0) -> list[tuple[str, int]]:
+    """Split n blocks into structures of the given kinds (cycled) plus a few strays.
+
+    Crowded scenes (a higher `level`) get bigger groups: fewer clearances between clusters.
+    """
+    strays = rng.randint(0, min(3, n // 5)) if n >= 5 else 0
+    remaining, pieces, order = n - strays, [], []
+    while remaining >= 2:
+        if not order:
+            order = list(kinds)
+            rng.shuffle(order)
+        kind = order.pop()
+        lo, hi = LENGTHS[kind]
+        hi += level if kind == "group" else 0
+        count = rng.randint(min(lo, remaining), min(hi, remaining))
+        if remaining - count == 1 and count > 2 and rng.random() < 0.5:
+            count -= 1  # give the odd block to the next structure, not always a stray
+        pieces.append((kind, count))
+        remaining -= count
+    return pieces + [("stray", 1)] * (strays + remaining)
+
+
+def _check_count(label: str, n: int) -> None:
+    if not isinstance(n, int) or isinstance(n, bool) or not 2 <= n <= MAX_BLOCKS:
+        raise SceneError(f"generator {label!r} makes 2..{MAX_BLOCKS} blocks; got n_objects={n!r}")
+
+
+def arrangement(label: str, kinds: tuple[str, ...], seed: int, n_objects: int, user: str):
+    """A scene of blocks built from structures of `kinds` (empty: scatter only)."""
+    _check_count(label, n_objects)
+
+    def make_units(rng: random.Random, level: int) -> list[Unit]:
+        palette = pick_palette(rng)
+        pieces = plan(rng, n_objects, kinds, level) if kinds else [("stray", 1)] * n_objects
+        return [stray_unit(rng, palette, level) if kind == "stray"
+                else structure_unit(kind, rng, palette, count, user, level) for kind, count in pieces]
+
+    return generate_with_retries(label, seed, user, n_objects, make_units, UNIT_GAPS if kinds else SCATTER_GAPS)
+
+
+def row(seed: int = 0, n_objects: int = 8, user: str = "front"):
+    """Rows of 3..7 blocks running left to right as the user sees them, plus a few strays."""
+    return arrangement("row", ("row",), seed, n_objects, user)
+
+
+def column(seed: int = 0, n_objects: int = 8, user: str = "front"):
+    """Columns of 3..6 blocks running near to far from the user, plus a few strays."""
+    return arrangement("column", ("column",), seed, n_objects, user)
+
+
+def tower(seed: int = 0, n_objects: int = 8, user: str = "front"):
+    """Towers 2..5 blocks high, plus a few strays."""
+    return arrangement("tower", ("tower",), seed, n_objects, user)
+
+
+def group(seed: int = 0, n_objects: int = 8, user: str = "front"):
+    """Loose clusters of 3..6 blocks, plus a few strays."""
+    return arrangement("group", ("group",), seed, n_objects, user)
+
+
+def scatter(seed: int = 0, n_objects: int = 8, user: str = "front"):
+    """Blocks standing apart, in no structure."""
+    return arrangement("scatter", (), seed, n_objects, user)
+
+
+def mixed(seed: int = 0, n_objects: int = 8, user: str = "front"):
+    """Rows, columns, towers and groups at once, plus strays."""
+    return arrangement("mixed", STRUCTURE_TYPES, seed, n_objects, user)
+
+
+ARRANGEMENTS = {"row": row, "column": column, "tower": tower, "group": group, "scatter": scatter, "mixed": mixed}
+
+
+def blocks(seed: int = 0, n_objects: int = 8, user: str = "front"):
+    """One arrangement drawn by the seed (row, column, tower, group, scatter or mixed)."""
+    _check_count("blocks", n_objects)
+    name = random.Random(f"blocks:{seed}").choice(sorted(ARRANGEMENTS))
+    return ARRANGEMENTS[name](seed=seed, n_objects=n_objects, user=user)
