@@ -1,0 +1,69 @@
+"""`robochat --no-tui`: the conversation over standard input and output, so it can be piped and
+scripted. Each line (an instruction or a slash command) is echoed after `you>`, the reply follows
+after `robot>`, and the map is printed whenever it changed. Progress goes to stderr; the exit
+status is 0 at the end of input or on /quit.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from typing import TextIO
+
+from chatbot.commands import Outcome, Session, printable
+from chatbot.startup import StartConfig, scene_map, start_session
+
+
+def _print_outcome(outcome: Outcome, out: TextIO, last_map: str) -> str:
+    """Print one outcome; returns the map now on screen (printed only when it changed)."""
+    for turn in outcome.turns:
+        out.write(f"you> {printable(turn.user)}\n")
+        out.write(_indent("robot> ", turn.reply.text) + "\n")
+        if not turn.ok:
+            out.write(f"  !! {turn.problem}\n")
+    out.write(_indent("robot> ", outcome.text) + "\n")
+    reply = outcome.reply or (outcome.turns[-1].reply if outcome.turns else None)
+    if reply is not None and reply.scene_ascii and reply.scene_ascii != last_map:
+        out.write(reply.scene_ascii.rstrip("\n") + "\n")
+        return reply.scene_ascii
+    return last_map
+
+
+def _indent(prefix: str, text: str) -> str:
+    pad = " " * len(prefix)
+    lines = text.splitlines() or [""]
+    return "\n".join([prefix + lines[0]] + [pad + line for line in lines[1:]])
+
+
+def converse(session: Session, lines: TextIO, out: TextIO, first_map: str = "") -> int:
+    """Feed every line of `lines` through `session`, printing each exchange. Returns 0."""
+    last_map = first_map
+    for raw in lines:
+        line = raw.rstrip("\r\n")
+        out.write(f"you> {printable(line)}\n")
+        outcome = session.run(line)
+        last_map = _print_outcome(outcome, out, last_map)
+        out.flush()
+        if outcome.quit:
+            break
+    return 0
+
+
+def _progress(fraction: float, message: str) -> None:
+    print(f"robochat: {message} ({fraction:.0%})", file=sys.stderr, flush=True)
+
+
+def run_console(args: argparse.Namespace) -> int:
+    """Entry point for `robochat --no-tui`. A bad --scene raises SceneError (cli.py reports it, exit 2)."""
+    session = start_session(StartConfig.from_args(args), progress=_progress)
+    dialog = session.dialog
+    first_map = scene_map(dialog.scene)
+    sys.stdout.write(first_map.rstrip("\n") + "\n")
+    status = dialog.state if isinstance(dialog.state, dict) else {}
+    print(f"robochat: scene {status.get('scene', '?')}, grounder {status.get('grounder', '?')}, "
+          f"policy {status.get('policy', '?')}, user {status.get('user', '?')}; "
+          f"transcript {dialog.transcript_path}", file=sys.stderr, flush=True)
+    return converse(session, sys.stdin, sys.stdout, first_map)
+
+
+__all__ = ["run_console", "converse"]

@@ -1,0 +1,26 @@
+"""The Textual app over the dialog core: `run_app(args) -> int` (what `robochat` opens).
+
+The only package that imports Textual. Layout after Textual's examples and elia: `app.py`
+(the app, its bindings and command-palette entries), `screens/chat.py` (+ `chat.tcss`),
+`widgets/` (conversation log, scene panel, belief panel, status line, input with history),
+`messages.py` (what the workers post back).
+"""
+
+from __future__ import annotations
+
+import argparse
+
+
+def run_app(args: argparse.Namespace) -> int:
+    """Open the TUI. A bad --scene file raises SceneError before the screen opens (exit 2 in cli)."""
+    from chatbot.startup import StartConfig, build_scene
+    from chatbot.tui.app import RobochatApp
+
+    config = StartConfig.from_args(args)
+    scene = build_scene(config) if config.scene_file else None  # fail fast, with the file's own error
+    app = RobochatApp(config, scene=scene)
+    app.run()
+    return app.return_code or 0
+
+
+__all__ = ["run_app"]

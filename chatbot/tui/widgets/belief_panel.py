@@ -1,0 +1,35 @@
+"""The belief panel: while the robot is clarifying, each candidate with its probability as a bar."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from rich.progress_bar import ProgressBar
+from rich.table import Table
+from rich.text import Text
+from textual.widgets import Static
+
+
+class BeliefPanel(Static):
+    """Hidden while idle; `show(belief, labels)` lists candidates best first."""
+
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__(markup=False, **kwargs)
+        self.belief: dict[int, float] = {}
+        self.display = False
+
+    def show(self, belief: dict[Any, float], labels: dict[int, str] | None = None, clarifying: bool = True) -> None:
+        self.belief = {int(k): float(v) for k, v in (belief or {}).items()}
+        self.display = bool(clarifying and self.belief)
+        if not self.display:
+            self.update("")
+            return
+        table = Table.grid(padding=(0, 1))
+        table.add_column(justify="right")
+        table.add_column()
+        table.add_column(width=16)
+        table.add_column(justify="right")
+        for obj, p in sorted(self.belief.items(), key=lambda kv: (-kv[1], kv[0])):
+            name = (labels or {}).get(obj, "")
+            table.add_row(str(obj), Text(name), ProgressBar(total=1.0, completed=p, width=16), f"{p:.2f}")
+        self.update(table)

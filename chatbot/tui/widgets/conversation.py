@@ -1,0 +1,48 @@
+"""The conversation log: one `Turn` per line typed or said, user and robot styled apart, kept
+scrolled to the bottom as replies arrive, oldest turns dropped past `MAX_TURNS` (flat memory)."""
+
+from __future__ import annotations
+
+from rich.text import Text
+from textual.containers import VerticalScroll
+from textual.widgets import Static
+
+from chatbot.commands import printable
+
+SPEAKERS = {"user": "you", "robot": "robot", "note": "", "error": "robot"}
+
+
+class Turn(Static):
+    """One entry of the log. `speaker` is user, robot, note (the app's own remarks) or error."""
+
+    def __init__(self, speaker: str, text: str) -> None:
+        super().__init__(classes=f"turn {speaker}", markup=False)
+        self.speaker = speaker
+        self.text = text
+        label = SPEAKERS[speaker]
+        # Text, not markup: a typed '[bold]' or '[/]' must show as typed, never restyle the log.
+        self.update(Text.assemble((f"{label}> " if label else "", "bold"), text))
+
+
+class ConversationLog(VerticalScroll, can_focus=True):
+    """Scrolling log of turns; `say` appends one and keeps the view at the bottom."""
+
+    MAX_TURNS = 500
+
+    def on_mount(self) -> None:
+        self.anchor()  # stay at the bottom while new turns arrive, unless the user scrolls up
+
+    def say(self, speaker: str, text: str) -> Turn:
+        """Append a turn (the user's own line is echoed printable and shortened)."""
+        shown = printable(text) if speaker == "user" else text
+        turn = Turn(speaker, shown)
+        self.mount(turn)
+        extra = len(self.children) - self.MAX_TURNS
+        if extra > 0:
+            for old in list(self.children)[:extra]:
+                old.remove()
+        return turn
+
+    def turns(self, speaker: str | None = None) -> list[Turn]:
+        """The turns shown, oldest first (only one speaker's when given)."""
+        return [t for t in self.query(Turn) if speaker is None or t.speaker == speaker]

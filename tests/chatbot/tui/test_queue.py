@@ -1,0 +1,25 @@
+"""Lines typed while a turn runs are queued in order and none is lost (a gated test fake holds
+the turn open; everything else in this folder drives the real DialogManager)."""
+
+from __future__ import annotations
+
+from chatbot.tui.app import RobochatApp
+from world.generate import generate
+
+
+async def test_lines_typed_while_busy_queue_and_all_run(config, gated, settle, monkeypatch):
+    monkeypatch.setattr("chatbot.tui.screens.chat.scene_map", lambda scene: "fake map")
+    app = RobochatApp(config, scene=generate("blocks", seed=1, n_objects=4), factory=gated)
+    async with app.run_test(size=(120, 40)) as pilot:
+        for line in ("first", "second", "third"):
+            await pilot.press(*line, "enter")
+        await pilot.pause(0.1)
+        log = app.chat.query_one("#log")
+        notes = [t.text for t in log.turns("note")]
+        assert any("Queued" in n for n in notes)
+        gated.gate.set()
+        await settle(pilot)
+        robot = [t.text for t in log.turns("robot")]
+        assert robot[-3:] == ["did first", "did second", "did third"]
+        assert app.chat.session.dialog.handled == ["first", "second", "third"]
+        assert "map after 3" in app.chat.query_one("#scene").map_text
