@@ -15,6 +15,8 @@ HAND_FULL = "already holding an object"
 NO_SUCH_OBJECT = "no such object"
 OFF_TABLE = "off the table"
 NOTHING_TO_UNDO = "nothing to undo"
+NOT_STACKABLE = "cannot stack on that object"  # its top is not flat (ball, duck, teddy, bottle) or too small
+BAD_TARGET = "bad target"  # a place position that is not (x, y) or (x, y, z) numbers, or onto itself
 
 
 @dataclass(frozen=True)
@@ -39,4 +41,4 @@ class ActionResult:
 
 
 __all__ = ["ActionResult", "OUT_OF_REACH", "TARGET_OCCUPIED", "TOO_CLOSE", "GRASP_SLIPPED", "NOT_GRASPABLE",
-           "NOT_HELD", "HAND_FULL", "NO_SUCH_OBJECT", "OFF_TABLE", "NOTHING_TO_UNDO"]
+           "NOT_HELD", "HAND_FULL", "NO_SUCH_OBJECT", "OFF_TABLE", "NOTHING_TO_UNDO", "NOT_STACKABLE", "BAD_TARGET"]
