@@ -215,7 +215,8 @@ def scene_from_dict(data: Any, where: str = "<scene>") -> Scene:
     unknown = sorted(set(data) - _SCENE_KEYS)
     if unknown:
         raise SceneError(f"{where}: unknown field(s) {', '.join(map(repr, unknown))}; known: {', '.join(sorted(_SCENE_KEYS))}")
-    if data.get("version", 1) != 1:
+    version = data.get("version", 1)
+    if isinstance(version, bool) or version != 1:  # True == 1 in Python; a YAML-ish `true` is no version
         raise SceneError(f"{where}: field 'version' is {data.get('version')!r}; this robochat reads version 1")
     user = data.get("user", "front")
     if user not in USER_POSITIONS:
@@ -234,7 +235,8 @@ def scene_from_dict(data: Any, where: str = "<scene>") -> Scene:
     check_layout(objects, where)
     structures = data.get("structures", {})
     if not isinstance(structures, dict) or not all(
-        isinstance(v, list) and all(isinstance(g, list) and all(i in seen for i in g) for g in v)
+        isinstance(v, list) and all(isinstance(g, list) and all(
+            isinstance(i, int) and not isinstance(i, bool) and i in seen for i in g) for g in v)
         for v in structures.values()
     ):
         raise SceneError(f"{where}: field 'structures' must map a type to lists of existing object ids")
