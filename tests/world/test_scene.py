@@ -1,0 +1,177 @@
+"""Scene JSON v1: round trips, the convention scenes as valid inputs, and every validation
+error with a message that names the file, the object and the field."""
+
+import copy
+import json
+from pathlib import Path
+
+import pytest
+
+from world.scene import Scene, SceneError, SceneObject, load_scene, scene_from_dict
+
+GOOD = {"version": 1, "user": "front", "objects": [
+    {"id": 1, "kind": "block", "color": "red", "size": "small", "position": [0.55, 0.10, 0.02]},
+    {"id": 2, "kind": "mug", "color": "blue", "position": [0.60, -0.15, 0.045], "yaw": 1.57},
+    {"id": 3, "kind": "can", "color": "white", "size": "large", "position": [0.40, 0.0, 0.066], "label": "7"}]}
+
+
+def write(tmp_path: Path, data, name="scene.json") -> Path:
+    path = tmp_path / name
+    path.write_text(data if isinstance(data, str) else json.dumps(data))
+    return path
+
+
+def broken(change) -> dict:
+    data = copy.deepcopy(GOOD)
+    change(data)
+    return data
+
+
+def set_obj(index, key, value):
+    def change(data):
+        data["objects"][index][key] = value
+    return change
+
+
+def drop_obj(index, key):
+    def change(data):
+        del data["objects"][index][key]
+    return change
+
+
+def test_convention_scenes_load(data_dir):
+    paths = sorted((data_dir / "scenes").glob("*.json"))
+    assert len(paths) >= 5
+    for path in paths:
+        scene = load_scene(path)
+        assert scene.name == path.stem and scene.objects
+        assert scene_from_dict(scene.to_dict()).to_dict() == scene.to_dict()
+
+
+def test_save_load_round_trip(tmp_path):
+    scene = scene_from_dict(GOOD)
+    scene = Scene(objects=scene.objects, user="left", structures={"row": [[1, 3]]}, name="")
+    path = tmp_path / "round.json"
+    scene.save(path)
+    again = load_scene(path)
+    assert again.objects == scene.objects
+    assert (again.user, again.structures, again.name) == ("left", {"row": [[1, 3]]}, "round")
+    assert again.by_id(3).label == "7" and again.by_id(2).yaw == pytest.approx(1.57)
+    assert again.by_id(2).size == "medium", "size defaults to medium"
+
+
+def test_scene_object_helpers():
+    block = SceneObject(1, "block", "red", (0.5, 0.0, 0.02), "small")
+    assert block.radius == pytest.approx(0.02) and block.height == pytest.approx(0.04)
+    assert block.describe() == "small red block"
+    assert block.moved((0.6, 0.1, 0.02)).position == (0.6, 0.1, 0.02)
+    with pytest.raises(SceneError, match="unknown user position 'up'"):
+        scene_from_dict(GOOD).with_user("up")
+
+
+OBJECT_ERRORS = [
+    (set_obj(0, "kind", "blok"), ["object 1", "field 'kind'", "unknown kind 'blok'", "known kinds: block"]),
+    (set_obj(1, "color", "mauve"), ["object 2", "field 'color'", "unknown colour 'mauve'", "red"]),
+    (set_obj(0, "size", "huge"), ["object 1", "field 'size'", "unknown size 'huge'", "small, medium, large"]),
+    (drop_obj(2, "position"), ["object 3", "missing field 'position'"]),
+    (drop_obj(0, "kind"), ["object 1", "missing field 'kind'"]),
+    (set_obj(0, "position", [0.5, float("nan"), 0.02]), ["object 1", "field 'position'", "three finite numbers"]),
+    (set_obj(0, "position", ["0.5", "0.1", "0.02"]), ["object 1", "field 'position'", "'0.5'"]),
+    (set_obj(0, "position", [0.5, 0.1]), ["object 1", "field 'position'", "[0.5, 0.1]"]),
+    (set_obj(0, "position", "0.5, 0.1, 0.02"), ["object 1", "field 'position'"]),
+    (set_obj(1, "id", 1), ["duplicate id 1", "field 'id'"]),
+    (set_obj(1, "id", "two"), ["object two", "field 'id'", "whole number"]),
+    (set_obj(0, "position", [1.5, 0.1, 0.02]), ["object 1", "field 'position'", "off the table"]),
+    (set_obj(0, "position", [0.55, 0.1, -0.5]), ["object 1", "field 'position'", "z -0.5"]),
+    (set_obj(0, "position", [0.60, -0.13, 0.02]), ["object 1 overlaps object 2", "field 'position'"]),
+    (set_obj(0, "colour", "red"), ["object 1", "unknown field(s) 'colour'", "known: color"]),
+    (set_obj(1, "yaw", "north"), ["object 2", "field 'yaw'"]),
+    (set_obj(2, "label", 7), ["object 3", "field 'label'", "text"]),
+]
+
+
+@pytest.mark.parametrize("change,expected", OBJECT_ERRORS, ids=[e[1][-1] for e in OBJECT_ERRORS])
+def test_object_errors_name_file_object_and_field(tmp_path, change, expected):
+    path = write(tmp_path, broken(change), "bad_scene.json")
+    with pytest.raises(SceneError) as err:
+        load_scene(path)
+    message = str(err.value)
+    assert message.startswith(f"{path}:"), message
+    for part in expected:
+        assert part in message, message
+
+
+SCENE_ERRORS = [
+    ('{"version": 1, "objects": [', ["bad JSON", "line 1"]),
+    ("[1, 2, 3]", ["a scene must be a JSON object", "got list"]),
+    ('"scene"', ["a scene must be a JSON object", "got str"]),
+    (broken(lambda d: d.update(version=2)), ["field 'version' is 2", "version 1"]),
+    (broken(lambda d: d.update(version="1")), ["field 'version' is '1'"]),
+    (broken(lambda d: d.update(robot="panda")), ["unknown field(s) 'robot'", "known:"]),
+    (broken(lambda d: d.update(user="above")), ["field 'user' is 'above'", "front, behind, left, right"]),
+    (broken(lambda d: d.update(objects={"1": {}})), ["field 'objects' must be a list"]),
+    (broken(lambda d: d["objects"].append("block")), ["objects[3] must be an object", "got str"]),
+    (broken(lambda d: d.update(structures={"row": [[1, 9]]})), ["field 'structures'", "existing object ids"]),
+    (broken(lambda d: d.update(structures={"row": [[[1]]]})), ["field 'structures'"]),
+    (broken(lambda d: d.update(name=3)), ["field 'name' must be text"]),
+]
+
+
+@pytest.mark.parametrize("data,expected", SCENE_ERRORS, ids=[e[1][0] for e in SCENE_ERRORS])
+def test_scene_errors_name_file_and_field(tmp_path, data, expected):
+    path = write(tmp_path, data, "whole.json")
+    with pytest.raises(SceneError) as err:
+        load_scene(path)
+    assert str(err.value).startswith(f"{path}:")
+    for part in expected:
+        assert part in str(err.value), str(err.value)
+
+
+YAML_BOOLEANS = [
+    (broken(lambda d: d.update(version=True)), "field 'version' is True"),
+    (broken(lambda d: d.update(user=False)), "field 'user' is False"),
+    (broken(set_obj(0, "kind", True)), "unknown kind True"),
+    (broken(set_obj(0, "color", "yes")), "unknown colour 'yes'"),
+    (broken(set_obj(0, "size", "on")), "unknown size 'on'"),
+    (broken(set_obj(0, "id", True)), "field 'id' must be a whole number"),
+    (broken(set_obj(0, "position", [True, 0.1, 0.02])), "field 'position'"),
+    (broken(set_obj(0, "label", False)), "field 'label' must be text"),
+    (broken(lambda d: d.update(structures={"row": [[True, 2]]})), "field 'structures'"),
+]
+
+
+@pytest.mark.parametrize("data,expected", YAML_BOOLEANS, ids=[e[1] for e in YAML_BOOLEANS])
+def test_yaml_ish_booleans_are_not_values(tmp_path, data, expected):
+    path = write(tmp_path, data, "yamlish.json")
+    with pytest.raises(SceneError, match=expected.replace("(", r"\(").replace(")", r"\)")):
+        load_scene(path)
+
+
+def test_json_nan_and_infinity_literals_are_rejected(tmp_path):
+    text = json.dumps(GOOD).replace("0.55", "NaN", 1)
+    with pytest.raises(SceneError, match="object 1: field 'position' must be three finite numbers"):
+        load_scene(write(tmp_path, text))
+    text = json.dumps(GOOD).replace("0.55", "Infinity", 1)
+    with pytest.raises(SceneError, match="object 1: field 'position'"):
+        load_scene(write(tmp_path, text))
+
+
+def test_unreadable_files_are_clear_errors(tmp_path):
+    with pytest.raises(SceneError, match="no such scene file"):
+        load_scene(tmp_path / "missing.json")
+    binary = tmp_path / "binary.json"
+    binary.write_bytes(b"\xff\xfe\x00garbage")
+    with pytest.raises(SceneError, match="binary.json: cannot read the scene file"):
+        load_scene(binary)
+    with pytest.raises(SceneError, match="bad JSON"):
+        load_scene(write(tmp_path, "[" * 100000, "deep.json"))
+
+
+def test_stacked_objects_are_not_overlapping():
+    data = broken(lambda d: d["objects"].append(
+        {"id": 4, "kind": "block", "color": "green", "size": "small", "position": [0.55, 0.10, 0.06]}))
+    assert len(scene_from_dict(data).objects) == 4
+    sunk = broken(lambda d: d["objects"].append(
+        {"id": 4, "kind": "block", "color": "green", "size": "small", "position": [0.55, 0.10, 0.03]}))
+    with pytest.raises(SceneError, match="object 1 overlaps object 4"):
+        scene_from_dict(sunk, "inline")
