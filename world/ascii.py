@@ -45,7 +45,7 @@ def render_map(scene: Scene, *, held: int | None = None, highlight: int | None =
         text.append(f"last: {' '.join(summary.split())}")
     present = [k for k in KIND_LETTERS if any(o.kind == k for o in scene.objects)]
     letters = ", ".join(f"{KIND_LETTERS[k]} {k}" for k in present)
-    text.append(f"legend ({letters}; at = robot-frame x, y in metres):")
+    text.append(f"legend ({letters}; at = robot-frame x, y in metres):" if present else "legend: no objects")
     text += [_legend_line(scene, o, held, highlight) for o in sorted(scene.objects, key=lambda o: o.id)]
     lines = view.draw(held, highlight)
     for line in text:  # long lines wrap under their own indent rather than run past the panel

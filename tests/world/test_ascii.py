@@ -145,3 +145,9 @@ def test_structures_are_named_in_the_legend():
     text = render_map(scene)
     line = next(x for x in text.splitlines() if x.strip().startswith(f"b{first_row[0]} "))
     assert f"row 1 (1/{len(first_row)})" in line
+
+
+def test_empty_table_and_unknown_ids_still_draw():
+    text = render_map(Scene(objects=()), held=3, highlight=9, width=40)
+    assert "legend: no objects" in text and "holding 3" in text
+    assert max(len(line) for line in text.splitlines()) <= 40

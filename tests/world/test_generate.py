@@ -2,6 +2,9 @@
 that really are rows (left to right for the user), columns (near to far) and towers."""
 
 import math
+import os
+import subprocess
+import sys
 from functools import cache
 
 import pytest
@@ -181,3 +184,11 @@ def test_unknown_generator_and_user_are_clear_errors():
         generate("pyramid")
     with pytest.raises(SceneError, match="unknown user position 'above'"):
         generate("row", user="above")
+
+
+def test_scenes_repeat_across_processes():
+    """No hash-seeded or global randomness: another interpreter builds the very same scene."""
+    code = "from world.generate import generate; print(generate('mixed', seed=7, n_objects=15, user='left').to_json())"
+    env = dict(os.environ, PYTHONHASHSEED="123")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, check=True).stdout
+    assert out.strip() == generate("mixed", seed=7, n_objects=15, user="left").to_json()
