@@ -1,0 +1,103 @@
+"""Carry out what the dialog decided on the `world.sim` arm, and say what happened.
+
+Each function takes the sim and returns a `Done`: the sentence for the user, the events
+for the Reply and the transcript, how many undoable sim actions it made (so that one
+"undo" takes back one whole instruction), and whether it worked. A refused or failed
+action says why, and the sim has already left the world as it was.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from chatbot import placement
+from world.outcome import ActionResult
+from world.scene import Scene, SceneObject
+
+
+@dataclass(frozen=True)
+class Done:
+    """What an action did: `text` for the user, `events`, `n_actions` undoable sim steps, `ok`."""
+
+    text: str
+    events: tuple[dict[str, Any], ...] = ()
+    n_actions: int = 0
+    ok: bool = True
+    highlight: int | None = None
+    summary: str = ""
+
+
+def name(obj: SceneObject) -> str:
+    """'the small red block (3)': how replies name an object, with the id the map shows."""
+    label = f" labelled '{obj.label}'" if obj.label else ""
+    return f"the {obj.describe()}{label} ({obj.id})"
+
+
+def _failed(what: str, obj: SceneObject, result: ActionResult) -> Done:
+    """`what` is the whole attempted act: 'pick up the red block (3)'."""
+    why = (result.message or result.reason or "the simulator gave no reason").rstrip(".")
+    return Done(f"I couldn't {what}: {why}. Nothing changed.",
+                ({"type": "failed", "action": result.action, "object": obj.id, "reason": result.reason or why},),
+                ok=False, highlight=obj.id, summary=result.summary)
+
+
+def pick(sim: Any, scene: Scene, obj_id: int, prefix: str = "") -> Done:
+    obj = scene.by_id(obj_id)
+    result = sim.pick(obj_id)
+    if not result.ok:
+        return _failed(f"pick up {name(obj)}", obj, result)
+    return Done(f"{prefix}I picked up {name(obj)}.", ({"type": "picked", "object": obj_id},), 1,
+                highlight=obj_id, summary=result.summary)
+
+
+def place_on(sim: Any, scene: Scene, obj_id: int, landmark_id: int) -> Done:
+    obj, landmark = scene.by_id(obj_id), scene.by_id(landmark_id)
+    result = sim.place_on(obj_id, landmark_id)
+    if not result.ok:
+        return _failed(f"put {name(obj)} on {name(landmark)}", obj, result)
+    return Done(f"I put {name(obj)} on {name(landmark)}.",
+                ({"type": "placed", "object": obj_id, "onto": landmark_id, "position": _pos(result)},), 1,
+                highlight=obj_id, summary=result.summary)
+
+
+def place_at(sim: Any, scene: Scene, obj_id: int, xy: tuple[float, float], where: str) -> Done:
+    obj = scene.by_id(obj_id)
+    result = sim.place(obj_id, (float(xy[0]), float(xy[1])))
+    if not result.ok:
+        return _failed(f"put {name(obj)} {where}", obj, result)
+    return Done(f"I put {name(obj)} {where}.",
+                ({"type": "placed", "object": obj_id, "position": _pos(result)},), 1,
+                highlight=obj_id, summary=result.summary)
+
+
+def place_by(sim: Any, scene: Scene, obj_id: int, relation: str, landmark_id: int, user: str,
+             frame: str | None) -> Done:
+    """Place the held object `relation` ("left of", "next to", ...) the landmark, on a free spot."""
+    obj, landmark = scene.by_id(obj_id), scene.by_id(landmark_id)
+    xy = placement.beside(scene, obj, landmark, relation, user, frame)
+    words = {"next to": "next to", "left of": "to the left of", "right of": "to the right of",
+             "in front of": "in front of", "behind": "behind"}.get(relation, relation)
+    if frame == "robot" and relation in ("left of", "right of"):
+        words = words.replace("the ", "your ")
+    if xy is None:
+        return Done(f"There's no free spot {words} {name(landmark)} that I can reach for {name(obj)}. "
+                    "Try another place.", ({"type": "refused", "reason": "no room"},), ok=False)
+    return place_at(sim, scene, obj_id, xy, f"down {words} {name(landmark)}")
+
+
+def point(sim: Any, scene: Scene, obj_id: int, text: str | None = None) -> Done:
+    obj = scene.by_id(obj_id)
+    result = sim.point(obj_id)
+    if not result.ok:
+        return _failed(f"point at {name(obj)}", obj, result)
+    return Done(text or f"That's {name(obj)}: I'm pointing at it.", ({"type": "pointed", "object": obj_id},), 0,
+                highlight=obj_id, summary=result.summary)
+
+
+def _pos(result: ActionResult) -> list[float] | None:
+    pos = result.final_position or result.target
+    return [round(float(v), 4) for v in pos] if pos is not None else None
+
+
+__all__ = ["Done", "name", "pick", "place_on", "place_at", "place_by", "point"]

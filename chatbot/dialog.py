@@ -1,0 +1,391 @@
+"""DialogManager: one utterance in, one Reply out; owns the dialog state, the sim and the transcript.
+
+    handle(text)
+      clean the input (control characters, length)      -> refuse with a reason
+      perspective.resolve: "my left", "I'm behind you"   -> grounder frame, user position
+      clarifying?  a new command drops the question; else the answer updates the belief
+      otherwise    intent.parse_command -> pick / place / point / undo / reset / look / help
+                   router -> grounder -> Grounding -> clarify policy -> world.sim action
+      every turn is appended to the transcript file before the Reply goes back
+
+No Textual here: the TUI (chatbot/tui/) and the console are thin skins over this class.
+`handle` never raises: an internal fault comes back as a sentence and the state stays.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import shutil
+import threading
+import time
+from collections.abc import Callable, Mapping
+from pathlib import Path
+from typing import Any
+
+from chatbot.handlers import CommandHandlers
+from chatbot.intent import clean_input, parse_command
+from chatbot.perspective import resolve
+from chatbot.reply import Reply
+from chatbot.router import MODES, Router
+from chatbot.state import DialogState, belief_of
+from chatbot.transcript import POLICY_NAMES, TranscriptWriter, header_text, turn_text
+from grounders.base import Grounder
+from world.scene import USER_POSITIONS, Scene
+
+log = logging.getLogger(__name__)
+
+WHERE_WORDS = {"front": "in front of me, across the table", "behind": "behind me, sharing my view",
+               "left": "at my left side", "right": "at my right side"}
+_SHARED: dict[str, Grounder] = {}  # grounders built once per process: loading weights is the slow part
+_SHARED_LOCK = threading.Lock()
+
+
+def shared_grounder(name: str) -> Grounder:
+    """The process-wide instance of grounder `name` (built on first use, thread-safe)."""
+    with _SHARED_LOCK:
+        if name not in _SHARED:
+            from grounders import GROUNDERS
+
+            _SHARED[name] = GROUNDERS[name]()
+        return _SHARED[name]
+
+
+def default_transcript_path() -> Path:
+    """A new timestamped file under $ROBOCHAT_HOME/transcripts (default ~/.robochat/transcripts)."""
+    home = Path(os.environ.get("ROBOCHAT_HOME") or Path.home() / ".robochat").expanduser()
+    stamp = time.strftime("%Y%m%d-%H%M%S")
+    base = home / "transcripts" / f"{stamp}-{os.getpid()}"
+    path, n = base.with_suffix(".yaml"), 1
+    while path.exists():
+        n += 1
+        path = base.with_name(f"{base.name}-{n}.yaml")
+    return path
+
+
+def _check(name: str, value: str, allowed: tuple[str, ...]) -> None:
+    if value not in allowed:
+        raise ValueError(f"unknown {name} {value!r}; choose one of {', '.join(allowed)}")
+
+
+class DialogManager(CommandHandlers):
+    """The conversation with the robot (see the module docstring).
+
+    Args:
+        scene: the table to start on.
+        grounder: "auto" (route per utterance), "adcg" or "neural" (forced).
+        policy: clarification policy: "pomdp", "heuristic" or "generic".
+        user: where the user stands (front, behind, left, right); None keeps the scene's.
+        transcript: where to autosave; None for a timestamped file under $ROBOCHAT_HOME,
+            False for no autosave (the turns are then kept in memory for save_transcript).
+        grounders: name -> Grounder (or factory) to use instead of the process-wide ones.
+        sim_config: a world.sim.SimConfig; None for the defaults.
+
+    Raises:
+        ValueError: an unknown grounder, policy or user position.
+        FileExistsError: `transcript` names a file that already exists.
+    """
+
+    def __init__(self, scene: Scene, *, grounder: str = "auto", policy: str = "pomdp", user: str | None = None,
+                 transcript: str | Path | None | bool = None, grounders: Mapping[str, Any] | None = None,
+                 sim_config: Any = None):
+        _check("grounder", grounder, MODES)
+        _check("policy", policy, POLICY_NAMES)
+        if user is not None:
+            _check("user position", user, USER_POSITIONS)
+            scene = scene.with_user(user)
+        self._initial = scene
+        self._scene_cache = scene
+        self._user = scene.user
+        self._frame: str | None = None
+        self._policy = policy
+        sources = dict(grounders) if grounders is not None else {n: (lambda n=n: shared_grounder(n)) for n in ("adcg", "neural")}
+        self._router = Router(grounder, sources)
+        self._sim: Any = None
+        self._sim_config = sim_config
+        self._lock = threading.RLock()
+        self._st = DialogState()
+        self._events: list[dict[str, Any]] = []
+        self._ready = False
+        self._memory: list[str] | None = None
+        self._writer: TranscriptWriter | None = None
+        if transcript is False:
+            self._transcript_path: Path | None = None
+            self._memory = []
+        else:
+            self._transcript_path = Path(transcript).expanduser() if transcript else default_transcript_path()
+            if transcript and self._transcript_path.exists():
+                raise FileExistsError(f"{self._transcript_path} already exists; choose another transcript file "
+                                      "(robochat never overwrites one)")
+        self._header_text = self._header()
+
+    # ----- public API --------------------------------------------------------------------------------
+
+    @property
+    def models_ready(self) -> bool:
+        return self._ready
+
+    @property
+    def transcript_path(self) -> Path | None:
+        return self._transcript_path
+
+    @property
+    def scene(self) -> Scene:
+        """The table as it is now (from the sim once it runs), seen from where the user stands."""
+        if self._sim is not None:
+            self._scene_cache = self._sim.scene()
+        if self._scene_cache.user != self._user:
+            self._scene_cache = self._scene_cache.with_user(self._user)
+        return self._scene_cache
+
+    @property
+    def state(self) -> dict[str, Any]:
+        return self._snapshot()
+
+    @property
+    def policy(self) -> str:
+        return self._policy
+
+    def load_models(self, progress: Callable[[str], None] | None = None) -> None:
+        """Load the grounders this conversation may use and start the simulator (slow, idempotent)."""
+        say = progress or (lambda _msg: None)
+        with self._lock:
+            if self._ready:
+                return
+            for name in self._router.needed():
+                say(f"loading the {name} grounder")
+                if self._router.get(name) is None:
+                    say(self._router.unavailable.get(name, f"{name} grounder unavailable"))
+            if self._sim is None:
+                say("starting the simulator")
+                self._start_sim(self._initial)
+            self._ready = True
+            say("ready")
+
+    def handle(self, text: str) -> Reply:
+        """Answer one utterance. Never raises; the turn is in the transcript before this returns."""
+        with self._lock:
+            self._events = []
+            try:
+                self.load_models()
+                reply = self._handle(text)
+            except Exception as exc:  # noqa: BLE001 - the promise is: no traceback reaches the user
+                log.exception("dialog fault on %r", text)
+                reply = self._reply(f"Something went wrong inside me ({type(exc).__name__}: {exc}). The "
+                                    "conversation and its transcript are intact; try again, or say 'reset'.",
+                                    {"type": "error", "error": type(exc).__name__})
+            self._record({"user": text if isinstance(text, str) else repr(text)}, reply)
+            return reply
+
+    def set_policy(self, name: str) -> Reply:
+        with self._lock:
+            if name not in POLICY_NAMES:
+                return self._reply(f"There's no policy {name!r}; choose one of {', '.join(POLICY_NAMES)}.",
+                                   {"type": "refused", "reason": "unknown policy"})
+            self._policy = name
+            return self._setting("policy", name, f"Clarification policy is now {name}.")
+
+    def set_grounder(self, name: str) -> Reply:
+        with self._lock:
+            if name not in MODES:
+                return self._reply(f"There's no grounder {name!r}; choose one of {', '.join(MODES)}.",
+                                   {"type": "refused", "reason": "unknown grounder"})
+            self._router.mode = name
+            self._ready = False  # a newly allowed grounder loads on the next turn
+            what = "chosen per instruction" if name == "auto" else f"{name} for every instruction"
+            return self._setting("grounder", name, f"Grounder is now {what}.")
+
+    def set_user(self, position: str) -> Reply:
+        with self._lock:
+            if position not in USER_POSITIONS:
+                return self._reply(f"There's no position {position!r}; choose one of {', '.join(USER_POSITIONS)}.",
+                                   {"type": "refused", "reason": "unknown position"})
+            self._move_user(position)
+            return self._setting("user", position, f"OK: you're standing {WHERE_WORDS[position]}.")
+
+    def new_scene(self, scene: Scene) -> Reply:
+        """Start over on another table; the transcript continues in a new file (one scene per file)."""
+        with self._lock:
+            self._events = []
+            self._initial = scene
+            self._user = scene.user
+            self._st.forget_scene()
+            if self._sim is None:
+                self._start_sim(scene)
+            else:
+                self._sim.reset(scene)
+            self._rotate_transcript()
+            self._header_text = self._header()
+            return self._reply(f"New table with {len(scene.objects)} objects. What should I do?",
+                               {"type": "new_scene", "objects": len(scene.objects)})
+
+    def reset(self) -> Reply:
+        return self.handle("reset")
+
+    def undo(self) -> Reply:
+        return self.handle("undo")
+
+    def save_transcript(self, path: str | Path, overwrite: bool = False) -> Path:
+        """Write the transcript so far to exactly `path`.
+
+        Raises:
+            FileExistsError: `path` exists and `overwrite` is False (the message names it).
+        """
+        path = Path(path).expanduser()
+        with self._lock:
+            if path.exists() and not overwrite:
+                raise FileExistsError(f"{path} already exists; nothing written. Choose another name, or "
+                                      "ask to overwrite it explicitly.")
+            if path.exists() and path.is_dir():
+                raise IsADirectoryError(f"{path} is a directory; name a file such as {path / 'dialog.yaml'}")
+            if self._writer is not None and self._transcript_path is not None:
+                if path.resolve() == self._transcript_path.resolve():
+                    return path  # it is already there, turn by turn
+                shutil.copyfile(self._transcript_path, path)
+            else:
+                path.write_text(self._header_text + "".join(self._memory or []), encoding="utf-8")
+            return path
+
+    def close(self) -> None:
+        with self._lock:
+            if self._writer is not None:
+                self._writer.close()
+            if self._sim is not None and hasattr(self._sim, "close"):
+                self._sim.close()
+                self._sim = None
+            self._ready = False
+
+    # ----- turn machinery ----------------------------------------------------------------------------
+
+    def _handle(self, text: str) -> Reply:
+        clean, problem = clean_input(text)
+        if problem:
+            return self._reply(problem, {"type": "refused", "reason": "bad input"})
+        view = resolve(clean)
+        prefix = ""
+        if view.user and view.user != self.scene.user:
+            self._move_user(view.user)
+            self._events.append({"type": "user_moved", "user": view.user})
+            prefix = f"OK: you're standing {WHERE_WORDS[view.user]}. "
+        elif view.user:
+            prefix = f"Yes, you're standing {WHERE_WORDS[view.user]}. "
+        if not view.text:
+            return self._reply(prefix.strip() or "OK.")
+        self._frame = view.frame
+        command = parse_command(view.text)
+        if self._st.mode == "clarifying":
+            reply = self._while_clarifying(command, view.text, prefix)
+            if reply is not None:
+                return reply
+            prefix += "OK, forget my question. "
+            self._st.clear_question()
+        return self._dispatch(command, prefix)
+
+    def _start_sim(self, scene: Scene) -> None:
+        from world.sim import Sim, SimConfig
+
+        self._sim = Sim(scene, self._sim_config if self._sim_config is not None else SimConfig())
+        self._scene_cache = self._sim.scene()
+
+    def _move_user(self, position: str) -> None:
+        """The person walked round the table: the same objects, another viewpoint."""
+        self._user = position
+
+    def _reply(self, text: str, *events: dict[str, Any], highlight: int | None = None, summary: str = "") -> Reply:
+        self._events.extend(events)
+        return Reply(text=text, scene_ascii=self._map(highlight, summary), events=tuple(self._events),
+                     state=self._snapshot())
+
+    def _map(self, highlight: int | None, summary: str) -> str:
+        try:
+            from world.ascii import render_map
+
+            return render_map(self.scene, held=self._held(), highlight=highlight, summary=summary or None)
+        except ImportError:
+            return ""
+
+    def _held(self) -> int | None:
+        return getattr(self._sim, "held", None) if self._sim is not None else None
+
+    def _snapshot(self) -> dict[str, Any]:
+        st = self._st
+        belief = belief_of(st.session) if st.session is not None else {}
+        return {"mode": st.mode, "grounder": st.grounder or self._router.mode, "grounder_setting": self._router.mode,
+                "route_reason": st.route_reason, "policy": self._policy, "user": self.scene.user,
+                "scene": self._initial.name or f"{len(self._initial.objects)} objects", "held": self._held(),
+                "belief": belief, "question": st.question, "turn": st.turn, "models_ready": self._ready,
+                "transcript": str(self._transcript_path) if self._transcript_path else None}
+
+    # ----- transcript --------------------------------------------------------------------------------
+
+    def _header(self) -> str:
+        """The transcript's top as things stand now (taken when a transcript file starts)."""
+        return header_text(self._initial.with_user(self._user), self._router.mode, self._policy, None,
+                           time.strftime("%Y-%m-%dT%H:%M:%S%z"))
+
+    def _setting(self, key: str, value: str, text: str) -> Reply:
+        self._events = [{"type": "setting", key: value}]
+        reply = self._reply(text)
+        self._record({"set": {key: value}}, reply)
+        return reply
+
+    def _record(self, turn: dict[str, Any], reply: Reply) -> None:
+        """Append one turn (what was said, the reply, what it did, the world digest) to the transcript."""
+        self._st.turn += 1
+        entry = dict(turn)
+        expect = expect_from(reply)
+        if expect and "user" in entry:
+            entry["expect"] = expect
+        entry["robot"] = reply.text
+        if self._sim is not None and hasattr(self._sim, "state_digest"):
+            entry["digest"] = self._sim.state_digest()
+        try:
+            if self._memory is not None:
+                self._memory.append(turn_text(entry))
+                return
+            if self._writer is None:
+                self._writer = TranscriptWriter(self._transcript_path, self._header_text)
+            self._writer.append(entry)
+        except OSError as exc:
+            # Keep talking: the turns stay in memory and the status says the file failed.
+            log.warning("transcript %s not written: %s", self._transcript_path, exc)
+            self._memory = (self._memory or []) + [turn_text(entry)]
+            self._writer, self._transcript_path = None, None
+
+    def _rotate_transcript(self) -> None:
+        if self._writer is not None:
+            self._writer.close()
+            self._writer = None
+            old = self._transcript_path
+            n = 2
+            while True:
+                path = old.with_name(f"{old.stem.rsplit('~', 1)[0]}~{n}{old.suffix}")
+                if not path.exists():
+                    break
+                n += 1
+            self._transcript_path = path
+        elif self._memory is not None:
+            self._memory = []
+
+
+def expect_from(reply: Reply) -> dict[str, Any]:
+    """The `expect` block a recorded turn gets, so that a recording replays as a test."""
+    out: dict[str, Any] = {}
+    for e in reply.events:
+        kind = e.get("type")
+        if kind == "grounded":
+            out["grounder"] = e["grounder"]
+        elif kind == "asked":
+            out["asks"] = True
+        elif kind == "picked":
+            out["picks"] = e["object"]
+        elif kind == "placed" and "onto" in e:
+            out["places"] = {"object": e["object"], "onto": e["onto"]}
+        elif kind == "placed" and e.get("position"):
+            out["places"] = {"object": e["object"], "near": e["position"]}
+        elif kind == "refused":
+            out["refuses"] = True
+    return out
+
+
+__all__ = ["DialogManager", "default_transcript_path", "expect_from", "shared_grounder"]

@@ -1,0 +1,412 @@
+"""What the dialog does for each kind of command, and how it finds the object a phrase means.
+
+`CommandHandlers` is the half of `DialogManager` that acts: it resolves "the red cup",
+"it" and "the other one" to an object (grounding through the router, asking through a
+`chatbot.clarify` session when the grounding is ambiguous), then picks, places or points
+with the sim (chatbot/actions.py). DialogManager supplies `_sim`, `_st`, `_router`,
+`_policy`, `_frame`, `scene`, `_reply` and `_held`.
+"""
+
+from __future__ import annotations
+
+import difflib
+import re
+from typing import Any
+
+from chatbot import actions, placement
+from chatbot.intent import Command
+from chatbot.reply import Reply
+from chatbot.router import COUNT_WORDS, ORDINAL_WORDS, STRUCTURE_WORDS, SYMBOLIC_WORDS, Route, words_of
+from chatbot.state import Pending, belief_of
+
+MAX_CANDIDATES = 6  # INGRESS keeps at most 5 relevant regions; one more leaves room for a tie
+LANDMARK_RELATIONS = ("on", "in", "next to", "left of", "right of", "in front of", "behind")
+HELP = ("I can pick up, put down and point at the objects on the table. Try:\n"
+        "  pick up the red block / grab the blue mug / give me the duck\n"
+        "  put it on the green block / move the cup next to the bowl / put it to the left of the can\n"
+        "  put it down / put it back / point at the teddy bear / what do you see\n"
+        "  undo / reset / 'I'm standing behind you' / 'the block on my left' / 'on your right'\n"
+        "When I ask 'do you mean ...?', answer yes, no, 'no, the red one', 'the other one', 'neither' or 'cancel'.")
+_NO = re.compile(r"^(?:no|nope|nah|wrong(?:\s+one)?|not\s+(?:that|this)(?:\s+one)?|that'?s\s+(?:wrong|not\s+it)|"
+                 r"not\s+it)\b[\s,.!]*(?:(?:i\s+meant?|i\s+said|pick\s+up|take|get)\s+)?(?P<rest>.*)$", re.I)
+_ANSWER_WORDS = re.compile(r"^(?:yes|yeah|yep|no|nope|neither|none|cancel|never\s*mind|sure|ok|okay)\b", re.I)
+_PLURAL = ("them", "those", "these", "both", "all")
+
+
+class CommandHandlers:
+    """Mixin: command handling for DialogManager (see the module docstring)."""
+
+    _sim: Any
+    _st: Any
+    _router: Any
+    _policy: str
+    _frame: str | None
+
+    # ----- dispatch ----------------------------------------------------------------------------------
+
+    def _dispatch(self, cmd: Command, prefix: str) -> Reply:
+        if cmd.kind == "help":
+            return self._reply(prefix + HELP)
+        if cmd.kind == "look":
+            return self._reply(prefix + self._look())
+        if cmd.kind == "undo":
+            return self._do_undo(prefix)
+        if cmd.kind == "reset":
+            return self._do_reset(prefix)
+        if cmd.kind in ("put_down", "put_back"):
+            return self._put_down(prefix, back=cmd.kind == "put_back")
+        if cmd.kind in ("pick", "point", "place"):
+            return self._proceed(Pending(cmd, frame=self._frame), prefix)
+        return self._unknown(cmd, prefix)
+
+    def _while_clarifying(self, cmd: Command, text: str, prefix: str) -> Reply | None:
+        """Answer the open question, or None when `cmd` is a new command that replaces it."""
+        if cmd.kind == "help":
+            return self._reply(f"{prefix}{HELP}\n{self._st.question}")
+        if cmd.kind == "look":
+            return self._reply(f"{prefix}{self._look()}\n{self._st.question}")
+        if cmd.kind != "unknown":
+            return None
+        return self._answer(text, prefix)
+
+    def _unknown(self, cmd: Command, prefix: str) -> Reply:
+        correction = _NO.match(cmd.text)
+        if correction and self._st.last_pick_turn == self._st.turn and self._held() == self._st.last_referent:
+            return self._correct(correction.group("rest").strip(), prefix)
+        if _ANSWER_WORDS.match(cmd.text):
+            return self._reply(f"{prefix}I haven't asked anything just now. Tell me what to do, e.g. "
+                               "'pick up the red block'.", {"type": "refused", "reason": "no question open"})
+        if cmd.target or cmd.pronoun:
+            np = cmd.target or cmd.pronoun
+            return self._reply(f"{prefix}What should I do with {np}? Say 'pick up {np}', 'point at {np}' or "
+                               f"'put {np} on ...'.", {"type": "refused", "reason": "no verb"})
+        shown = cmd.text if len(cmd.text) <= 60 else cmd.text[:57] + "..."
+        return self._reply(f"{prefix}I didn't understand '{shown}'. Try 'pick up the red block', 'put it on the "
+                           "blue mug', 'point at the duck', 'what do you see' or 'help'.",
+                           {"type": "refused", "reason": "not understood"})
+
+    # ----- finding the object ------------------------------------------------------------------------
+
+    def _proceed(self, p: Pending, prefix: str) -> Reply:
+        """Resolve what `p` still lacks (target, landmark), asking where needed, then act."""
+        cmd, held = p.command, self._held()
+        if cmd.kind == "pick" and held is not None and p.target is None:
+            early = self._holding_refusal(cmd, held, prefix)
+            if early is not None:
+                return early
+        if p.target is None:
+            found = self._find(cmd.target, cmd.pronoun, p, "target", prefix)
+            if isinstance(found, Reply):
+                return found
+            p.target = found
+        self._st.last_referent = p.target
+        if cmd.kind == "pick":
+            return self._do_pick(p.target, prefix)
+        if cmd.kind == "point":
+            return self._do_point(p.target, prefix)
+        if held is not None and held != p.target:
+            return self._reply(f"{prefix}I'm holding {actions.name(self.scene.by_id(held))}; I'll need to put it "
+                               "down before I can move another object. Say 'put it down' or where to put it.",
+                               {"type": "refused", "reason": "hand full"})
+        if cmd.relation is None:
+            return self._reply(f"{prefix}Where should I put {actions.name(self.scene.by_id(p.target))}? Say e.g. "
+                               "'put it on the blue block' or 'put it down'.", {"type": "refused", "reason": "no destination"})
+        if cmd.relation in LANDMARK_RELATIONS and p.landmark is None:
+            found = self._find(cmd.destination, None, p, "destination", prefix)
+            if isinstance(found, Reply):
+                return found
+            p.landmark = found
+        return self._do_place(p, prefix)
+
+    def _holding_refusal(self, cmd: Command, held: int, prefix: str) -> Reply | None:
+        if cmd.pronoun in ("it", "that", "this", "that one", "this one") and self._st.last_referent == held:
+            return self._reply(f"{prefix}I'm already holding {actions.name(self.scene.by_id(held))}.",
+                               {"type": "refused", "reason": "already held"})
+        return self._reply(f"{prefix}I'm already holding {actions.name(self.scene.by_id(held))} and can hold one "
+                           "thing at a time. Say 'put it down', 'put it back', or where to put it first.",
+                           {"type": "refused", "reason": "hand full"})
+
+    def _find(self, phrase: str | None, pronoun: str | None, p: Pending, role: str, prefix: str) -> int | Reply:
+        """The object `phrase` (or `pronoun`) names, or a Reply: a question, or a refusal with the reason."""
+        if pronoun is not None:
+            return self._pronoun(pronoun, p, role, prefix)
+        if not phrase:
+            held = self._held()
+            if held is not None and p.command.kind == "place":
+                return held
+            return self._reply(f"{prefix}Which object? Say e.g. 'pick up the red block'.",
+                               {"type": "refused", "reason": "no object named"})
+        unknown = self._unknown_words(phrase)
+        if unknown:
+            return self._reply(prefix + self._unknown_text(unknown, phrase), {"type": "refused", "reason": "unknown words"})
+        route = self._router.route(phrase, self.scene)
+        if route is None:
+            why = "; ".join(self._router.unavailable.values()) or "no grounder is set up"
+            return self._reply(f"{prefix}I can't ground anything right now: {why}.", {"type": "refused", "reason": "no grounder"})
+        return self._use_route(route, phrase, p, role, prefix)
+
+    def _use_route(self, route: Route, phrase: str, p: Pending, role: str, prefix: str) -> int | Reply:
+        g = route.grounding
+        self._st.grounder, self._st.route_reason = route.grounder, route.reason
+        ids = set(self.scene.ids)
+        exclude = {p.target} if role == "destination" else set()
+        probs = {i: float(v) for i, v in g.probabilities.items() if i in ids and i not in exclude and v > 0}
+        referents = [i for i in g.referents if i in ids and i not in exclude]
+        self._events.append({"type": "grounded", "role": role, "grounder": route.grounder, "reason": route.reason,
+                             "referents": referents, "ambiguous": bool(g.ambiguous)})
+        if not referents and not (g.ambiguous and probs):
+            why = f" ({g.reason})" if g.reason else ""
+            return self._reply(f"{prefix}I can't find {phrase} here{why}. {self._inventory()}",
+                               {"type": "refused", "reason": "nothing fits"})
+        if len(referents) > 1 and not g.ambiguous:
+            names = ", ".join(actions.name(self.scene.by_id(i)) for i in referents)
+            return self._reply(f"{prefix}'{phrase}' means {len(referents)} objects ({names}); I can handle one at a "
+                               "time. Which one?", {"type": "refused", "reason": "plural"})
+        if g.ambiguous or len(referents) != 1:
+            return self._clarify(route, probs or {i: 1.0 / len(referents) for i in referents}, p, role, prefix)
+        return referents[0]
+
+    def _pronoun(self, pronoun: str, p: Pending, role: str, prefix: str) -> int | Reply:
+        st, held = self._st, self._held()
+        if pronoun in _PLURAL:
+            return self._reply(f"{prefix}I can handle one object at a time; which one?", {"type": "refused", "reason": "plural"})
+        if "other" in pronoun:
+            others = [i for i in st.last_candidates if i != st.last_referent and i != held and i in self.scene.ids]
+            if not others:
+                return self._reply(f"{prefix}I don't know which 'other one' you mean; name it, e.g. 'the blue mug'.",
+                                   {"type": "refused", "reason": "no other"})
+            return max(others, key=lambda i: (st.last_belief.get(i, 0.0), -i))
+        if p.command.kind == "place" and held is not None:
+            return held
+        if st.last_referent is None or st.last_referent not in self.scene.ids:
+            return self._reply(f"{prefix}I don't know what '{pronoun}' is yet; name the object, e.g. 'the red block'.",
+                               {"type": "refused", "reason": "unknown pronoun"})
+        return st.last_referent
+
+    def _unknown_words(self, phrase: str) -> list[str]:
+        """Content words no grounder and no description can use ("unicorn"), matched as whole words."""
+        known = set(SYMBOLIC_WORDS) | STRUCTURE_WORDS | COUNT_WORDS | ORDINAL_WORDS | _extra_vocabulary(self._router)
+        known |= {o.label.lower() for o in self.scene.objects if o.label}
+        return [w for w in words_of(phrase) if w not in known and not w.isdigit() and len(w) > 1]
+
+    def _unknown_text(self, unknown: list[str], phrase: str) -> str:
+        vocab = sorted(set(SYMBOLIC_WORDS) | _extra_vocabulary(self._router))
+        hints = [m for w in unknown for m in difflib.get_close_matches(w, vocab, n=1, cutoff=0.75)]
+        said = ", ".join(f"'{w}'" for w in unknown[:3])
+        hint = f" Did you mean {', '.join(repr(h) for h in hints)}?" if hints else ""
+        return f"I don't know the word{'s' if len(unknown) > 1 else ''} {said}, so I can't find {phrase}.{hint} {self._inventory()}"
+
+    # ----- clarification -----------------------------------------------------------------------------
+
+    def _clarify(self, route: Route, probs: dict[int, float], p: Pending, role: str, prefix: str) -> int | Reply:
+        from chatbot.clarify import Clarifier
+
+        ranked = sorted(probs.items(), key=lambda kv: (-kv[1], kv[0]))
+        top = ranked[0][1]
+        cands = dict((i, v) for i, v in ranked[:MAX_CANDIDATES] if v >= 0.1 * top)
+        if len(cands) == 1:
+            return next(iter(cands))
+        p.role, p.grounder, p.candidates = role, route.grounder, tuple(cands)
+        st = self._st
+        st.session = Clarifier(self._policy).start(cands, self.scene, self._router.get(route.grounder), self._reground)
+        st.pending, st.mode = p, "clarifying"
+        return self._next_step(prefix)
+
+    def _next_step(self, prefix: str) -> Reply:
+        st = self._st
+        step = st.session.next()
+        kind = type(step).__name__
+        if kind == "Ask":
+            events: list[dict[str, Any]] = []
+            highlight = None
+            if getattr(step, "pointing", False):
+                done = actions.point(self._sim, self.scene, step.object_id, text="")
+                events.extend(done.events)
+                highlight = step.object_id
+            st.question = step.text
+            return self._reply(prefix + step.text, *events, {"type": "asked", "object": step.object_id,
+                                                             "kind": getattr(step, "kind", ""), "question": step.text},
+                               highlight=highlight)
+        p = st.pending
+        if kind == "Choose":
+            st.last_candidates, st.last_belief = p.candidates, belief_of(st.session)
+            st.clear_question()
+            if p.role == "destination":
+                p.landmark = step.object_id
+            else:
+                p.target = step.object_id
+            return self._proceed(p, prefix)
+        reason = getattr(step, "reason", "")
+        st.last_candidates = p.candidates
+        st.clear_question()
+        return self._reply(f"{prefix}OK, I'll stop asking: {reason or 'I still cannot tell which one you mean'}. "
+                           "Nothing moved.", {"type": "refused", "reason": "gave up"})
+
+    def _answer(self, text: str, prefix: str) -> Reply:
+        st = self._st
+        answer = st.session.answer(text, self._reground)
+        kind = getattr(answer, "kind", "unknown")
+        if kind == "cancel":
+            st.clear_question()
+            return self._reply(f"{prefix}OK, never mind. Nothing moved.", {"type": "cancelled"})
+        if kind == "unknown":
+            return self._reply(f"{prefix}Sorry, I didn't get that. {st.question} (yes, no, describe it, or 'cancel')",
+                               {"type": "unclear_answer"})
+        note = getattr(answer, "note", "")
+        return self._next_step(prefix + (f"{note} " if note else ""))
+
+    def _reground(self, text: str) -> dict[int, float]:
+        """A corrective description ("the red one") grounded by the grounder that asked."""
+        p = self._st.pending
+        name = p.grounder if p is not None and p.grounder else "adcg"
+        kinds = {self.scene.by_id(i).kind for i in (p.candidates if p else ()) if i in self.scene.ids}
+        if len(kinds) == 1 and re.search(r"\bones?\b", text):
+            text = re.sub(r"\bone\b", next(iter(kinds)), text)
+        grounding = self._router.ground_with(name, text, self.scene)
+        return dict(grounding.probabilities) if grounding is not None else {}
+
+    # ----- acting ------------------------------------------------------------------------------------
+
+    def _finish(self, done: actions.Done, prefix: str) -> Reply:
+        if done.ok and done.n_actions:
+            self._st.groups.append(done.n_actions)
+        return self._reply(prefix + done.text, *done.events, highlight=done.highlight, summary=done.summary)
+
+    def _do_pick(self, obj_id: int, prefix: str) -> Reply:
+        scene = self.scene
+        done = actions.pick(self._sim, scene, obj_id)
+        if done.ok:
+            self._st.picked_from[obj_id] = scene.by_id(obj_id).position
+            self._st.last_pick_turn = self._st.turn + 1
+        return self._finish(done, prefix)
+
+    def _do_point(self, obj_id: int, prefix: str) -> Reply:
+        return self._finish(actions.point(self._sim, self.scene, obj_id), prefix)
+
+    def _do_place(self, p: Pending, prefix: str) -> Reply:
+        cmd, scene = p.command, self.scene
+        n_before = 0
+        if self._held() != p.target:
+            got = actions.pick(self._sim, scene, p.target)
+            if not got.ok:
+                return self._finish(got, prefix)
+            self._st.picked_from[p.target] = scene.by_id(p.target).position
+            self._events.extend(got.events)
+            n_before, scene = 1, self.scene
+        if cmd.relation in ("on", "in"):
+            done = actions.place_on(self._sim, scene, p.target, p.landmark)
+        elif cmd.relation in LANDMARK_RELATIONS:
+            done = actions.place_by(self._sim, scene, p.target, cmd.relation, p.landmark, scene.user, p.frame)
+        else:
+            frame = "robot" if cmd.region_frame == "your" else "user" if cmd.region_frame == "my" else p.frame
+            region = cmd.region or "middle"
+            xy = placement.region_spot(scene, scene.by_id(p.target), region, scene.user, frame)
+            if cmd.relation == "table" or xy is None:
+                return self._put_down(prefix, back=False, n_before=n_before)
+            where = "down in the middle" if region in ("middle", "centre", "center") else f"down on the {region}"
+            done = actions.place_at(self._sim, scene, p.target, xy, where)
+        if not done.ok and n_before:
+            self._sim.undo()  # the place failed: put back what this turn picked, so nothing changed
+            self._events.append({"type": "undone", "actions": 1})
+            return self._reply(prefix + done.text, *done.events, highlight=done.highlight)
+        return self._finish(_plus(done, n_before), prefix)
+
+    def _put_down(self, prefix: str, back: bool, n_before: int = 0) -> Reply:
+        held, scene = self._held(), self.scene
+        if held is None:
+            return self._reply(f"{prefix}I'm not holding anything.", {"type": "refused", "reason": "not holding"})
+        obj = scene.by_id(held)
+        origin = self._st.picked_from.get(held, obj.position)
+        xy = placement.nearest_free(scene, obj, origin[:2])
+        if xy is None:
+            return self._reply(f"{prefix}There's no free spot near where {actions.name(obj)} was; tell me where to put "
+                               "it.", {"type": "refused", "reason": "no room"})
+        exact = abs(xy[0] - origin[0]) + abs(xy[1] - origin[1]) < 1e-6
+        where = "back where it was" if back and exact else "down" + ("" if exact else " near where it was")
+        if back and not exact:
+            where = "down near where it was (its old spot is taken)"
+        done = actions.place_at(self._sim, scene, held, xy, where)
+        return self._finish(_plus(done, n_before), prefix)
+
+    def _do_undo(self, prefix: str) -> Reply:
+        st = self._st
+        st.clear_question()
+        if not st.groups:
+            return self._reply(f"{prefix}There's nothing to undo.", {"type": "refused", "reason": "nothing to undo"})
+        n, said = st.groups.pop(), []
+        for _ in range(n):
+            result = self._sim.undo()
+            if not result.ok:
+                return self._reply(f"{prefix}I couldn't undo that: {result.message or result.reason}.",
+                                   {"type": "failed", "action": "undo", "reason": result.reason})
+            said.append(result.summary or result.message)
+        st.last_pick_turn = None
+        text = "; ".join(s for s in said if s) or "the last action"
+        return self._reply(f"{prefix}Undone: {text}.", {"type": "undone", "actions": n})
+
+    def _do_reset(self, prefix: str) -> Reply:
+        self._sim.reset()
+        self._st.forget_scene()
+        return self._reply(f"{prefix}The table is back as it was at the start.", {"type": "reset"})
+
+    def _correct(self, rest: str, prefix: str) -> Reply:
+        """'no, the other one' right after a pick: put the wrong one back, then take the right one."""
+        st = self._st
+        wrong = st.last_referent
+        n = st.groups.pop() if st.groups else 1
+        for _ in range(n):
+            self._sim.undo()
+        self._events.append({"type": "undone", "actions": n})
+        st.last_pick_turn = None
+        prefix += f"Sorry, I put {actions.name(self.scene.by_id(wrong))} back. "
+        if not rest or re.search(r"\bother\b", rest):
+            return self._proceed(Pending(Command("pick", "pick up the other one", pronoun="the other one")), prefix)
+        kind = self.scene.by_id(wrong).kind
+        target = re.sub(r"\bone\b", kind, rest) if not any(k in rest for k in (kind,)) else rest
+        return self._proceed(Pending(Command("pick", f"pick up {target}", target=target), frame=self._frame), prefix)
+
+    # ----- words ---------------------------------------------------------------------------------------
+
+    def _inventory(self) -> str:
+        objs = self.scene.objects
+        if not objs:
+            return "The table is empty."
+        shown = ", ".join(actions.name(o) for o in objs[:12])
+        more = f" and {len(objs) - 12} more" if len(objs) > 12 else ""
+        return f"I can see {shown}{more}."
+
+    def _look(self) -> str:
+        held = self._held()
+        holding = f" I'm holding {actions.name(self.scene.by_id(held))}." if held is not None else ""
+        return f"{self._inventory()}{holding} You're standing {_where(self.scene.user)}."
+
+
+def _plus(done: actions.Done, n_before: int) -> actions.Done:
+    if not n_before:
+        return done
+    return actions.Done(done.text, done.events, done.n_actions + n_before if done.ok else n_before, done.ok,
+                        done.highlight, done.summary)
+
+
+def _where(user: str) -> str:
+    return {"front": "in front of me", "behind": "behind me", "left": "at my left", "right": "at my right"}[user]
+
+
+def _extra_vocabulary(router: Any) -> set[str]:
+    """Words the loaded grounders say they know (a `vocabulary` attribute), plus answer description words."""
+    words: set[str] = set()
+    for name in ("adcg", "neural"):
+        grounder = router._built.get(name)
+        vocab = getattr(grounder, "vocabulary", None)
+        if vocab:
+            words |= {str(w).lower() for w in vocab}
+    try:
+        from chatbot.clarify.answers import DESCRIPTION_WORDS
+
+        words |= set(DESCRIPTION_WORDS)
+    except ImportError:
+        pass
+    return words
+
+
+__all__ = ["CommandHandlers", "HELP", "MAX_CANDIDATES"]

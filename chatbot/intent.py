@@ -1,0 +1,181 @@
+"""Plain-English commands: what the user wants done, and which phrases name what.
+
+`parse_command(text)` splits an utterance into a `Command`: its kind (pick, place,
+put_down, put_back, point, undo, reset, look, help, unknown), the phrase that names
+the object ("the red cup"), a pronoun when the object is "it" / "that one" / "the other
+one", and for a place the relation ("on", "next to", "left of", ...) and the phrase
+that names the landmark or table region. Grounding those phrases is the grounders' job;
+this module only reads the verbs and the relation words, matched as whole words.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+KINDS = ("pick", "place", "put_down", "put_back", "point", "undo", "reset", "look", "help", "unknown")
+
+_POLITE = re.compile(
+    r"^(?:(?:ok(?:ay)?|hey|hi|hello|robot|so|now|then|and|also|next|alright|right|well|um+|uh+|"
+    r"please|pls|plz|kindly|just|go\s+ahead\s+and|i\s+want\s+you\s+to|i'?d\s+like\s+you\s+to|"
+    r"(?:could|can|would|will)\s+you(?:\s+please)?|would\s+you\s+mind)\b[\s,]*)+",
+    re.I,
+)
+_TRAILING = re.compile(r"[\s,]*\b(?:please|pls|plz|thanks|thank\s+you|now|for\s+me)\s*[.!?]*$|[\s.!?]+$", re.I)
+
+_PATTERNS: list[tuple[str, re.Pattern]] = [
+    ("help", re.compile(r"^(?:help|\?+|what\s+can\s+you\s+do|how\s+does\s+this\s+work|commands?|what\s+do\s+i\s+say)\b", re.I)),
+    ("undo", re.compile(r"^(?:undo(?:\s+(?:that|it|the\s+last(?:\s+\w+)?))?|take\s+that\s+back|revert(?:\s+that)?)$", re.I)),
+    ("reset", re.compile(r"^(?:reset(?:\s+the\s+(?:table|scene|world))?|start\s+(?:over|again)|restore\s+the\s+table)$", re.I)),
+    ("look", re.compile(r"^(?:what\s+(?:do\s+you\s+see|can\s+you\s+see|is\s+on\s+the\s+table|'?s\s+on\s+the\s+table|is\s+there)"
+                        r"|describe\s+the\s+(?:scene|table)|look(?:\s+around)?|list\s+(?:the\s+)?objects)\b", re.I)),
+    ("put_back", re.compile(r"^(?:put|place|set)\s+(?P<obj>.*?)\s*\bback(?:\s+where\s+it\s+was)?$|^return\s+(?P<obj2>.+)$", re.I)),
+    ("put_down", re.compile(r"^(?:(?:put|place|set|lay)\s+(?P<obj>.*?)\s*\bdown|drop\s+(?P<obj2>.+)|let\s+(?:it\s+)?go|release(?:\s+it)?)$",
+                            re.I)),
+    ("point", re.compile(r"^(?:point\s+(?:at|to|towards?)|show\s+me|indicate|which\s+(?:one\s+)?is|where\s+is)\s+(?P<obj>.+)$", re.I)),
+    ("place", re.compile(r"^(?:put|place|move|set|stack|lay|drop|stick)\s+(?P<obj>.+)$", re.I)),
+    ("pick", re.compile(r"^(?:pick\s+up|pick|grab|take|get|lift|fetch|hold|give\s+me|hand\s+me|bring\s+me|pass\s+me|"
+                        r"i\s+(?:want|need)|can\s+i\s+have|i'?d\s+like)\s+(?P<obj>.+?)(?:\s+up)?$", re.I)),
+]
+
+# Relation words for a place, longest first, so that "to the left of" wins over "left of".
+RELATIONS = [
+    ("left of", r"(?:to\s+the\s+|on\s+the\s+)?left\s+(?:side\s+)?of"),
+    ("right of", r"(?:to\s+the\s+|on\s+the\s+)?right\s+(?:side\s+)?of"),
+    ("in front of", r"in\s+front\s+of"),
+    ("on", r"on\s+top\s+of|onto|on\s+to|on|atop|upon"),
+    ("next to", r"next\s+to|beside|besides|alongside|by|near|close\s+to"),
+    ("behind", r"behind|in\s+back\s+of|at\s+the\s+back\s+of"),
+    ("in", r"in|into|inside"),
+]
+_RELATION = re.compile(r"\b(?:" + "|".join(f"(?P<r{i}>{p})" for i, (_, p) in enumerate(RELATIONS)) + r")\s+", re.I)
+# A place's destination can be a table region: "put it on the left", "move it to the middle".
+REGION_WORDS = ("left", "right", "front", "back", "middle", "centre", "center", "near side", "far side")
+_REGION = re.compile(r"^(?:on|to|at|in|towards?)\s+(?:the\s+)?(?:(your|my)\s+)?"
+                     r"(left|right|front|back|middle|centre|center|near\s+side|far\s+side)(?:\s+(?:side|edge|end))?"
+                     r"(?:\s+of\s+the\s+table)?$", re.I)
+_TABLE = re.compile(r"^(?:on|onto)\s+the\s+table$", re.I)
+PRONOUNS = ("it", "that", "this", "that one", "this one", "the other one", "the other", "other one", "them",
+            "the same one", "the last one", "one")
+
+
+@dataclass(frozen=True)
+class Command:
+    """One parsed instruction.
+
+    `target` is the phrase naming the object ("the red cup"), None when the object is a
+    pronoun (then `pronoun` holds it) or unspoken ("put it down"). `relation` and
+    `destination` describe a place: the landmark phrase, or `region` for a table area
+    ("left", "middle", with `region_frame` "your"/"my" when said).
+    """
+
+    kind: str
+    text: str
+    target: str | None = None
+    pronoun: str | None = None
+    relation: str | None = None
+    destination: str | None = None
+    region: str | None = None
+    region_frame: str | None = None
+
+
+def normalise(text: str) -> str:
+    """Lower-case, drop politeness and trailing punctuation, squeeze spaces."""
+    text = re.sub(r"\s+", " ", text.strip().lower())
+    text = text.replace("\u2019", "'")
+    text = _POLITE.sub("", text)
+    text = _TRAILING.sub("", text)
+    return text.strip(" ,")
+
+
+def _object(phrase: str | None) -> tuple[str | None, str | None]:
+    """('the red cup', None) or (None, 'it') for a pronoun, (None, None) for nothing."""
+    if phrase is None:
+        return None, None
+    phrase = phrase.strip(" ,")
+    if not phrase:
+        return None, None
+    if phrase in PRONOUNS:
+        return None, phrase
+    if phrase.startswith(("up ", "it up")):
+        return _object(phrase[3:] if phrase.startswith("up ") else "it")
+    return phrase, None
+
+
+def _split_place(rest: str) -> tuple[str, str | None, str | None, str | None, str | None]:
+    """'the red block on the green block' -> ('the red block', 'on', 'the green block', None, None).
+
+    The split is at the last relation word whose object is not a bare table region, so
+    that "the cup on the left on the plate" keeps "on the left" in the object phrase.
+    """
+    matches = list(_RELATION.finditer(" " + rest + " "))
+    for m in reversed(matches):
+        start = m.start() - 1
+        obj, tail = rest[:max(start, 0)].strip(), rest[max(start, 0):].strip()
+        region = _REGION.match(tail)
+        if region and (obj in PRONOUNS or not obj or not _RELATION.search(" " + obj + " ")):
+            return obj, "region", None, re.sub(r"\s+", " ", region.group(2)), region.group(1)
+        if _TABLE.match(tail):
+            return obj, "table", None, None, None
+        if region:
+            continue
+        name = next(RELATIONS[i][0] for i in range(len(RELATIONS)) if m.group(f"r{i}"))
+        dest = rest[m.end() - 1:].strip()
+        if not obj or not dest:
+            continue
+        return obj, name, dest, None, None
+    return rest, None, None, None, None
+
+
+def parse_command(text: str) -> Command:
+    """Read what the user wants done. Never raises; unknown text comes back as kind 'unknown'."""
+    norm = normalise(text)
+    for kind, pattern in _PATTERNS:
+        m = pattern.match(norm)
+        if not m:
+            continue
+        groups = m.groupdict()
+        obj = groups.get("obj") or groups.get("obj2")
+        if kind == "place":
+            phrase, relation, dest, region, region_frame = _split_place(obj or "")
+            if relation is None:
+                if kind == "place" and norm.startswith(("move", "put", "place", "set")):
+                    target, pronoun = _object(phrase)
+                    return Command("place", norm, target, pronoun)
+                continue
+            target, pronoun = _object(phrase)
+            return Command("place", norm, target, pronoun, relation, dest, region, region_frame)
+        target, pronoun = _object(obj)
+        return Command(kind, norm, target, pronoun)
+    if norm in PRONOUNS or re.match(r"^(?:the|a|an)\s+\w", norm):
+        return Command("unknown", norm, *_object(norm))
+    return Command("unknown", norm)
+
+
+
+
+MAX_CHARS = 500  # one instruction; a longer paste is refused whole rather than grounded in part
+
+
+def clean_input(text: object) -> tuple[str, str | None]:
+    """(cleaned text, None) or ("", reason) for input the dialog cannot take.
+
+    Control characters become spaces (a pasted tab or escape code must not reach the
+    grounders or the terminal), runs of spaces collapse, and over-long text is refused.
+    """
+    if not isinstance(text, str):
+        return "", f"I can only read text, not {type(text).__name__}. Nothing changed."
+    cleaned = "".join(ch if ch.isprintable() else " " for ch in text)
+    cleaned = re.sub(r"\s+", " ", cleaned).strip()
+    if not cleaned:
+        if text.strip():
+            return "", "That was only control characters; I read plain words. Nothing changed."
+        return "", "Say something like 'pick up the red block', or 'help' for what I can do."
+    if len(cleaned) > MAX_CHARS:
+        return "", (f"That's {len(cleaned)} characters; I take one instruction of at most {MAX_CHARS} "
+                    "characters at a time. Nothing changed; please type a single instruction.")
+    return cleaned, None
+
+
+__all__ = ["KINDS", "RELATIONS", "REGION_WORDS", "PRONOUNS", "MAX_CHARS", "Command", "normalise", "parse_command",
+           "clean_input"]

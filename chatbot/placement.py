@@ -1,0 +1,84 @@
+"""Where "next to the cup", "left of the block" or "on the left" puts an object: a free spot.
+
+Directions follow world/frames.py: the user's frame unless the words said "your" (the
+robot's). A spot is free when it is inside the arm's reach and clear of every other
+object by a margin; the sim still verifies the place physically.
+"""
+
+from __future__ import annotations
+
+import math
+
+from world.frames import LEFT, NEAR, ROBOT_LEFT, ROBOT_NEAR
+from world.scene import REACH_X, REACH_Y, Scene, SceneObject
+
+CLEARANCE = 0.02  # metres between footprints: room for the open gripper fingers
+DIRECTION_OF = {"left of": (1, 0), "right of": (-1, 0), "in front of": (0, 1), "behind": (0, -1)}
+REGION_OF = {"left": (1, 0), "right": (-1, 0), "front": (0, 1), "near side": (0, 1), "back": (0, -1),
+             "far side": (0, -1), "middle": (0, 0), "centre": (0, 0), "center": (0, 0)}
+
+
+def frame_axes(user: str, frame: str | None) -> tuple[tuple[float, float], tuple[float, float]]:
+    """(left, near) unit vectors in the robot frame for the user's or the robot's frame."""
+    if frame == "robot":
+        return ROBOT_LEFT, ROBOT_NEAR
+    return LEFT[user], NEAR[user]
+
+
+def offset(user: str, frame: str | None, leftness: float, nearness: float) -> tuple[float, float]:
+    (lx, ly), (nx, ny) = frame_axes(user, frame)
+    return leftness * lx + nearness * nx, leftness * ly + nearness * ny
+
+
+def is_free(scene: Scene, obj: SceneObject, xy: tuple[float, float]) -> bool:
+    """Inside the reach and clear of every object except `obj` itself."""
+    x, y = xy
+    if not (REACH_X[0] <= x <= REACH_X[1] and REACH_Y[0] <= y <= REACH_Y[1]):
+        return False
+    for other in scene.objects:
+        if other.id == obj.id:
+            continue
+        if math.dist(xy, other.position[:2]) < obj.radius + other.radius + CLEARANCE:
+            return False
+    return True
+
+
+def beside(scene: Scene, obj: SceneObject, landmark: SceneObject, relation: str, user: str,
+           frame: str | None) -> tuple[float, float] | None:
+    """A free spot `relation` ("left of", "next to", ...) `landmark`, or None when there is no room."""
+    dirs = [DIRECTION_OF[relation]] if relation in DIRECTION_OF else [(1, 0), (-1, 0), (0, 1), (0, -1)]
+    gap = obj.radius + landmark.radius + CLEARANCE + 0.01
+    for scale in (1.0, 1.4, 1.8):
+        for dl, dn in dirs:
+            dx, dy = offset(user, frame, dl * gap * scale, dn * gap * scale)
+            xy = (landmark.position[0] + dx, landmark.position[1] + dy)
+            if is_free(scene, obj, xy):
+                return xy
+    return None
+
+
+def nearest_free(scene: Scene, obj: SceneObject, xy: tuple[float, float], max_radius: float = 0.25) -> tuple[float, float] | None:
+    """The free spot nearest `xy` on rings of growing radius (deterministic order), or None."""
+    if is_free(scene, obj, xy):
+        return xy
+    step = 0.02
+    for ring in range(1, int(max_radius / step) + 1):
+        r = ring * step
+        n = 8 * ring
+        for k in range(n):
+            a = 2 * math.pi * k / n
+            cand = (xy[0] + r * math.cos(a), xy[1] + r * math.sin(a))
+            if is_free(scene, obj, cand):
+                return cand
+    return None
+
+
+def region_spot(scene: Scene, obj: SceneObject, region: str, user: str, frame: str | None) -> tuple[float, float] | None:
+    """A free spot in a table region ("left", "middle", "back", ...) of the arm's reach."""
+    cx, cy = (REACH_X[0] + REACH_X[1]) / 2, (REACH_Y[0] + REACH_Y[1]) / 2
+    dl, dn = REGION_OF.get(region, (0, 0))
+    dx, dy = offset(user, frame, dl * 0.22, dn * 0.15)
+    return nearest_free(scene, obj, (cx + dx, cy + dy), max_radius=0.15)
+
+
+__all__ = ["CLEARANCE", "DIRECTION_OF", "REGION_OF", "frame_axes", "is_free", "beside", "nearest_free", "region_spot"]

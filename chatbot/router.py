@@ -1,0 +1,186 @@
+"""Which grounder takes an utterance, and why.
+
+`Router(mode, grounders)`: mode "adcg" or "neural" forces one grounder for the whole
+conversation; "auto" decides per utterance and records the reason:
+
+1. words for structures (row, column, tower, group, ...), counts ("two", "3") or
+   ordinals ("second", "last", "middle ... of") -> ADCG, the grounder with abstract
+   symbols for containers, numbers and indices (ADCG paper section 4);
+2. a scene of blocks only -> ADCG (blocks differ only in colour, size and place:
+   symbolic features say everything);
+3. open-vocabulary words (ones outside the symbolic lexicon: "cup", "teddy bear",
+   "shiny", a printed label) -> the neural grounder, which scores any caption;
+4. otherwise both are asked and the higher calibrated confidence decides.
+
+A grounder that finds nothing while the other was not asked yields to the other, and
+a grounder that cannot load (missing weights) is skipped with the reason said.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+
+from grounders.base import Grounder, GrounderError, Grounding
+from world.scene import COLORS, KINDS, SIZES, Scene
+
+MODES = ("auto", "adcg", "neural")
+
+STRUCTURE_WORDS = frozenset(
+    "row rows line lines column columns col tower towers stack stacks pile piles group groups cluster clusters "
+    "bunch bunches heap heaps set sets pair pairs".split())
+COUNT_WORDS = frozenset("two three four five six seven eight nine ten eleven twelve both couple".split())
+ORDINAL_WORDS = frozenset(
+    "first second third fourth fifth sixth seventh eighth ninth tenth eleventh twelfth last middle "
+    "1st 2nd 3rd 4th 5th 6th 7th 8th 9th 10th 11th 12th".split())
+# The words a symbolic world model can ground without a learned caption model: kinds,
+# colours, sizes, directions, and the function words of a command.
+SYMBOLIC_WORDS = frozenset(
+    set(KINDS) | set(COLORS) | set(SIZES) | {k + "s" for k in KINDS}
+    | set("cube cubes box boxes object objects thing things one ones item items piece pieces".split())
+    | set("small little tiny big large huge medium sized size smaller larger bigger biggest smallest largest".split())
+    | set("left right front back behind near far middle centre center top bottom side edge end corner "
+          "leftmost rightmost nearest farthest furthest closest close closer next beside between near "
+          "above below under over on onto in into of from to at by with the a an this that these those "
+          "it its me my you your robot table other another same which who is are and or not any "
+          "pick up put place move set get grab take give hand show point lift drop stack".split())
+)
+
+
+def words_of(text: str) -> list[str]:
+    """Lower-case words, matched as whole words (never substrings: 'me' is not in 'metal')."""
+    return re.findall(r"[a-z0-9']+", text.lower())
+
+
+@dataclass(frozen=True)
+class Route:
+    """The grounding that answered, which grounder gave it, and why that one.
+
+    `considered` holds the calibrated confidence of every grounder that was asked.
+    """
+
+    grounder: str
+    reason: str
+    grounding: Grounding
+    considered: dict[str, float] = field(default_factory=dict)
+
+
+def rule_for(text: str, scene: Scene) -> tuple[str | None, str]:
+    """(grounder or None, reason) from the words and the scene alone; None means ask both."""
+    words = words_of(text)
+    hits = [w for w in words if w in STRUCTURE_WORDS]
+    if hits:
+        return "adcg", f"structure word '{hits[0]}'"
+    counts = [w for w in words if w in COUNT_WORDS or w.isdigit()]
+    if counts:
+        return "adcg", f"count word '{counts[0]}'"
+    ordinals = [w for w in words if w in ORDINAL_WORDS]
+    if ordinals:
+        return "adcg", f"ordinal word '{ordinals[0]}'"
+    if scene.objects and all(o.kind == "block" for o in scene.objects):
+        return "adcg", "a scene of blocks only"
+    labels = {o.label.lower() for o in scene.objects if o.label}
+    open_words = [w for w in words if w not in SYMBOLIC_WORDS and w not in labels]
+    open_words += [w for w in words if w in labels]
+    if open_words:
+        return "neural", "open-vocabulary word" + ("s " if len(open_words) > 1 else " ") + ", ".join(
+            f"'{w}'" for w in open_words[:3])
+    return None, "no rule applies"
+
+
+class Router:
+    """Send each utterance to a grounder and say why (see the module docstring for the rules).
+
+    Args:
+        mode: "auto", "adcg" or "neural".
+        grounders: name -> Grounder, or name -> zero-argument factory that builds one.
+    """
+
+    def __init__(self, mode: str, grounders: Mapping[str, Grounder | Callable[[], Grounder]]):
+        if mode not in MODES:
+            raise ValueError(f"unknown grounder {mode!r}; choose one of {', '.join(MODES)}")
+        self.mode = mode
+        self._sources = dict(grounders)
+        self._built: dict[str, Grounder] = {}
+        self.unavailable: dict[str, str] = {}
+
+    def needed(self) -> list[str]:
+        """The grounders this mode can use."""
+        return [n for n in ("adcg", "neural") if n in self._sources and (self.mode == "auto" or self.mode == n)]
+
+    def get(self, name: str) -> Grounder | None:
+        """The grounder `name`, built on first use; None (with the reason kept) if it cannot load."""
+        if name in self._built:
+            return self._built[name]
+        if name in self.unavailable or name not in self._sources:
+            return None
+        source = self._sources[name]
+        try:
+            grounder = source if isinstance(source, Grounder) else source()
+        except (GrounderError, ImportError, OSError, RuntimeError, ValueError) as exc:
+            self.unavailable[name] = f"{name} grounder unavailable: {exc}"
+            return None
+        self._built[name] = grounder
+        return grounder
+
+    def available(self) -> list[str]:
+        return [n for n in self.needed() if self.get(n) is not None]
+
+    def route(self, text: str, scene: Scene) -> Route | None:
+        """Ground `text` with the right grounder. None when no grounder can run at all."""
+        names = self.available()
+        if not names:
+            return None
+        if self.mode != "auto":
+            if self.mode not in names:
+                return None
+            return self._ask(self.mode, text, scene, f"{self.mode} chosen for this conversation")
+        choice, reason = rule_for(text, scene)
+        if len(names) == 1:
+            lone = names[0]
+            why = reason if choice == lone else self.unavailable.get("neural" if lone == "adcg" else "adcg", reason)
+            return self._ask(lone, text, scene, f"only {lone} is available ({why})" if choice != lone else why)
+        if choice is not None:
+            first = self._ask(choice, text, scene, reason)
+            if first.grounding.referents:
+                return first
+            other = "neural" if choice == "adcg" else "adcg"
+            second = self._ask(other, text, scene, f"{choice} found nothing ({reason}), so {other} was asked")
+            return second if second.grounding.referents else first
+        return self._both(text, scene)
+
+    def ground_with(self, name: str, text: str, scene: Scene) -> Grounding | None:
+        """Ground `text` with grounder `name` (falling back to any available one); None if none can run."""
+        grounder = self.get(name)
+        if grounder is None:
+            names = self.available()
+            if not names:
+                return None
+            grounder = self.get(names[0])
+        return grounder.ground(text, scene)
+
+    def _ask(self, name: str, text: str, scene: Scene, reason: str) -> Route:
+        grounding = self._build_or_fail(name).ground(text, scene)
+        return Route(name, reason, grounding, {name: round(float(grounding.confidence), 4)})
+
+    def _build_or_fail(self, name: str) -> Grounder:
+        grounder = self.get(name)
+        if grounder is None:
+            raise GrounderError(self.unavailable.get(name, f"no grounder named {name!r}"))
+        return grounder
+
+    def _both(self, text: str, scene: Scene) -> Route:
+        got = {name: self._build_or_fail(name).ground(text, scene) for name in ("adcg", "neural")}
+        conf = {name: round(float(g.confidence), 4) for name, g in got.items()}
+        found = [n for n, g in got.items() if g.referents]
+        # Finding something beats finding nothing; then the calibrated confidence; ties go to ADCG,
+        # the cheaper and more literal of the two.
+        best = max(("adcg", "neural"), key=lambda n: (n in found, conf[n], n == "adcg"))
+        other = "neural" if best == "adcg" else "adcg"
+        reason = f"both asked: {best} {conf[best]:.2f} vs {other} {conf[other]:.2f}"
+        return Route(best, reason, got[best], conf)
+
+
+__all__ = ["MODES", "STRUCTURE_WORDS", "COUNT_WORDS", "ORDINAL_WORDS", "SYMBOLIC_WORDS", "Route", "Router",
+           "rule_for", "words_of"]

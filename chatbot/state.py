@@ -1,0 +1,72 @@
+"""The dialog's memory between turns: what is pending, what "it" and "the other one" mean.
+
+`DialogState` is owned and mutated by `DialogManager` alone; everything that leaves the
+dialog (Reply.state, the transcript) is a plain dict built from it by `snapshot`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from chatbot.intent import Command
+
+
+@dataclass
+class Pending:
+    """An action waiting for its object (role "target") or its landmark (role "destination").
+
+    `target` is the object once known; `grounder` and `frame` say how the phrase was read,
+    so that the destination and corrective answers are grounded the same way.
+    """
+
+    command: Command
+    role: str = "target"
+    target: int | None = None
+    landmark: int | None = None
+    grounder: str | None = None
+    frame: str | None = None
+    candidates: tuple[int, ...] = ()
+
+
+@dataclass
+class DialogState:
+    """Mutable conversation state (see the module docstring)."""
+
+    mode: str = "idle"  # "idle" | "clarifying"
+    session: Any = None  # a chatbot.clarify session while clarifying
+    pending: Pending | None = None
+    question: str = ""  # the last question asked, to repeat after an unclear answer
+    last_referent: int | None = None  # "it", "that one"
+    last_candidates: tuple[int, ...] = ()  # what "the other one" chooses from
+    last_belief: dict[int, float] = field(default_factory=dict)
+    last_pick_turn: int | None = None  # the turn whose pick a "no, the other one" corrects
+    picked_from: dict[int, tuple[float, float, float]] = field(default_factory=dict)  # "put it back"
+    groups: list[int] = field(default_factory=list)  # sim actions per undoable turn, newest last
+    grounder: str | None = None  # who grounded the last phrase
+    route_reason: str = ""
+    turn: int = 0
+
+    def clear_question(self) -> None:
+        self.mode, self.session, self.pending, self.question = "idle", None, None, ""
+
+    def forget_scene(self) -> None:
+        """After a reset or a new scene nothing said before refers to anything."""
+        self.clear_question()
+        self.last_referent, self.last_candidates, self.last_belief = None, (), {}
+        self.last_pick_turn = None
+        self.picked_from.clear()
+        self.groups.clear()
+
+
+def belief_of(session: Any) -> dict[int, float]:
+    """The clarification session's belief as {id: probability}, rounded for display."""
+    belief = getattr(session, "belief", None) or {}
+    if hasattr(belief, "items"):
+        items = belief.items()
+    else:
+        items = getattr(belief, "probabilities", {}).items()
+    return {int(k): round(float(v), 4) for k, v in items}
+
+
+__all__ = ["Pending", "DialogState", "belief_of"]

@@ -1,0 +1,347 @@
+"""Transcript YAML v1: the schema, loading with line-numbered errors, autosave, and `replay_main`.
+
+Format (DESIGN.md), with three optional recorded keys per turn (`robot`, the reply text,
+compared exactly when present; `digest`, the world's state digest after the turn;
+`events`, kept for reading, not compared) and one more turn form, `set`, for settings
+changed outside the words of the conversation (the TUI's /policy, /grounder, /user):
+
+    version: 1
+    scene: {generator: tabletop, seed: 7, objects: 8}   # or {file: x.json} or inline {objects: [...]}
+    user_position: front      # optional, else the scene's
+    grounder: auto            # auto | adcg | neural
+    policy: pomdp             # pomdp | heuristic | generic
+    description: what this transcript shows     # optional
+    turns:
+      - user: pick up the cup
+        expect: {asks: true, says: "blue cup"}
+      - set: {policy: heuristic}
+      - user: no, the red one
+        expect: {picks: 3}
+
+Errors:
+    TranscriptError       a file that cannot be used; the message names the file, the
+                          line and the key, and says what is allowed.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from world.scene import USER_POSITIONS, Scene, SceneError, load_scene, scene_from_dict
+
+GROUNDER_NAMES = ("auto", "adcg", "neural")
+POLICY_NAMES = ("pomdp", "heuristic", "generic")
+EXPECT_KEYS = ("asks", "says", "picks", "places", "refuses", "grounder")
+MAX_BYTES = 2_000_000  # a transcript is a conversation, not a data set
+
+
+class TranscriptError(ValueError):
+    """A transcript file that cannot be used, with the file, the line and the problem."""
+
+
+@dataclass(frozen=True)
+class Expect:
+    """What a turn must do (all optional): see DESIGN.md for each key."""
+
+    asks: bool | None = None
+    says: tuple[str, ...] = ()
+    picks: int | None = None
+    places: dict[str, Any] | None = None
+    refuses: bool | None = None
+    grounder: str | None = None
+
+
+@dataclass(frozen=True)
+class Turn:
+    """One turn: a user utterance (or a `set` of settings), what to expect, what was recorded."""
+
+    user: str | None
+    line: int
+    expect: Expect = field(default_factory=Expect)
+    robot: str | None = None
+    digest: str | None = None
+    settings: dict[str, str] | None = None
+
+
+@dataclass(frozen=True)
+class Transcript:
+    """A loaded, validated transcript. `scene` is already built; `path` may be None for text."""
+
+    scene: Scene
+    turns: tuple[Turn, ...]
+    grounder: str = "auto"
+    policy: str = "pomdp"
+    user_position: str | None = None
+    description: str = ""
+    path: Path | None = None
+
+
+class _Checker:
+    """Walks the composed YAML node tree so that every error can name its line."""
+
+    def __init__(self, where: str, loader: yaml.SafeLoader):
+        self.where = where
+        self.loader = loader
+        self.seen: set[int] = set()
+
+    def fail(self, node: yaml.Node | None, message: str) -> TranscriptError:
+        line = f" line {node.start_mark.line + 1}" if node is not None else ""
+        return TranscriptError(f"{self.where}:{line}: {message}")
+
+    def value(self, node: yaml.Node) -> Any:
+        return self.loader.construct_object(node, deep=True)
+
+    def mapping(self, node: yaml.Node, what: str, allowed: Iterable[str]) -> dict[str, yaml.Node]:
+        if id(node) in self.seen:
+            raise self.fail(node, f"{what} reuses a YAML anchor; write the value out instead of an alias")
+        self.seen.add(id(node))
+        if not isinstance(node, yaml.MappingNode):
+            raise self.fail(node, f"{what} must be a mapping of keys to values, got {self._kind(node)}")
+        out: dict[str, yaml.Node] = {}
+        allowed = tuple(allowed)
+        for key, val in node.value:
+            if not isinstance(key, yaml.ScalarNode) or key.tag != "tag:yaml.org,2002:str":
+                hint = " (YAML reads bare on/off/yes/no as booleans: quote it)" if key.tag.endswith("bool") else ""
+                raise self.fail(key, f"{what} has a key {key.value!r} that is not text{hint}")
+            if key.value not in allowed:
+                raise self.fail(key, f"unknown key {key.value!r} in {what}; allowed: {', '.join(allowed)}")
+            if key.value in out:
+                raise self.fail(key, f"key {key.value!r} appears twice in {what}")
+            out[key.value] = val
+        return out
+
+    def text(self, node: yaml.Node, what: str, choices: tuple[str, ...] | None = None) -> str:
+        if not isinstance(node, yaml.ScalarNode) or node.tag != "tag:yaml.org,2002:str":
+            got = self._kind(node)
+            hint = "; YAML reads bare yes/no/on/off/true/false as booleans: quote the text" if "boolean" in got else ""
+            raise self.fail(node, f"{what} must be text, got {got}{hint}")
+        if choices is not None and node.value not in choices:
+            raise self.fail(node, f"{what} is {node.value!r}; choose one of {', '.join(choices)}")
+        return node.value
+
+    def integer(self, node: yaml.Node, what: str) -> int:
+        if not isinstance(node, yaml.ScalarNode) or node.tag != "tag:yaml.org,2002:int":
+            raise self.fail(node, f"{what} must be a whole number (an object id), got {self._kind(node)}")
+        number = self.value(node)
+        if not 0 <= number < 10**6:
+            raise self.fail(node, f"{what} is {number}; object ids are 0..999999")
+        return number
+
+    def boolean(self, node: yaml.Node, what: str) -> bool:
+        if not isinstance(node, yaml.ScalarNode) or node.tag != "tag:yaml.org,2002:bool":
+            raise self.fail(node, f"{what} must be true or false, got {self._kind(node)}")
+        return bool(self.value(node))
+
+    def point(self, node: yaml.Node, what: str) -> list[float]:
+        ok = isinstance(node, yaml.SequenceNode) and len(node.value) in (2, 3) and all(
+            isinstance(v, yaml.ScalarNode) and v.tag in ("tag:yaml.org,2002:int", "tag:yaml.org,2002:float")
+            for v in node.value)
+        values = [float(self.value(v)) for v in node.value] if ok else []
+        if not ok or not all(abs(v) < 10 for v in values):
+            raise self.fail(node, f"{what} must be [x, y] or [x, y, z] in metres, got {self._kind(node)}")
+        return values
+
+    @staticmethod
+    def _kind(node: yaml.Node) -> str:
+        if isinstance(node, yaml.MappingNode):
+            return "a mapping"
+        if isinstance(node, yaml.SequenceNode):
+            return "a list"
+        names = {"bool": "a boolean", "int": "a number", "float": "a number", "null": "nothing (null)", "str": "text"}
+        kind = names.get(node.tag.rsplit(":", 1)[-1], node.tag)
+        return f"{kind} {node.value!r}"
+
+
+def _expect(c: _Checker, node: yaml.Node, what: str) -> Expect:
+    keys = c.mapping(node, what, EXPECT_KEYS)
+    says: tuple[str, ...] = ()
+    if "says" in keys:
+        n = keys["says"]
+        if isinstance(n, yaml.SequenceNode):
+            says = tuple(c.text(v, f"{what} 'says' item") for v in n.value)
+        else:
+            says = (c.text(n, f"{what} 'says'"),)
+    places = None
+    if "places" in keys:
+        p = c.mapping(keys["places"], f"{what} 'places'", ("object", "onto", "near"))
+        if "object" not in p or ("onto" in p) == ("near" in p):
+            raise c.fail(keys["places"], f"{what} 'places' needs 'object' and exactly one of 'onto' or 'near'")
+        places = {"object": c.integer(p["object"], "'places' object")}
+        if "onto" in p:
+            places["onto"] = c.integer(p["onto"], "'places' onto")
+        else:
+            places["near"] = c.point(p["near"], "'places' near")
+    return Expect(
+        asks=c.boolean(keys["asks"], f"{what} 'asks'") if "asks" in keys else None,
+        says=says,
+        picks=c.integer(keys["picks"], f"{what} 'picks'") if "picks" in keys else None,
+        places=places,
+        refuses=c.boolean(keys["refuses"], f"{what} 'refuses'") if "refuses" in keys else None,
+        grounder=c.text(keys["grounder"], f"{what} 'grounder'", ("adcg", "neural")) if "grounder" in keys else None,
+    )
+
+
+def _turn(c: _Checker, node: yaml.Node, index: int) -> Turn:
+    what = f"turn {index + 1}"
+    keys = c.mapping(node, what, ("user", "expect", "robot", "digest", "events", "set"))
+    line = node.start_mark.line + 1
+    if ("user" in keys) == ("set" in keys):
+        raise c.fail(node, f"{what} needs exactly one of 'user' (what the person typed) or 'set' (a settings change)")
+    settings = None
+    if "set" in keys:
+        s = c.mapping(keys["set"], f"{what} 'set'", ("policy", "grounder", "user"))
+        choices = {"policy": POLICY_NAMES, "grounder": GROUNDER_NAMES, "user": USER_POSITIONS}
+        settings = {k: c.text(v, f"{what} 'set' {k}", choices[k]) for k, v in s.items()}
+    user = c.text(keys["user"], f"{what} 'user'") if "user" in keys else None
+    if user is not None and len(user) > 20_000:
+        raise c.fail(keys["user"], f"{what} 'user' is {len(user)} characters; at most 20000")
+    return Turn(
+        user=user, line=line, settings=settings,
+        expect=_expect(c, keys["expect"], f"{what} 'expect'") if "expect" in keys else Expect(),
+        robot=c.text(keys["robot"], f"{what} 'robot'") if "robot" in keys else None,
+        digest=c.text(keys["digest"], f"{what} 'digest'") if "digest" in keys else None,
+    )
+
+
+def _scene(c: _Checker, node: yaml.Node, base: Path | None) -> Scene:
+    keys = c.mapping(node, "'scene'", ("generator", "seed", "objects", "file", "user", "version", "structures", "name"))
+    try:
+        if "file" in keys:
+            if len(keys) > 1:
+                raise c.fail(node, "'scene' with 'file' takes no other keys")
+            name = c.text(keys["file"], "'scene' file")
+            return load_scene((base or Path.cwd()) / name)
+        if "generator" in keys:
+            from world.generate import generate
+
+            n_objects = c.integer(keys["objects"], "'scene' objects") if "objects" in keys else 8
+            seed = c.integer(keys["seed"], "'scene' seed") if "seed" in keys else 0
+            return generate(c.text(keys["generator"], "'scene' generator"), seed=seed, n_objects=n_objects)
+        if "objects" not in keys:
+            raise c.fail(node, "'scene' needs 'generator' (with seed, objects), 'file', or inline 'objects'")
+        return scene_from_dict(c.value(node), f"{c.where}: line {node.start_mark.line + 1}: scene")
+    except SceneError as exc:
+        raise c.fail(node, f"the scene cannot be used: {exc}") from None
+    except (ValueError, KeyError) as exc:
+        raise c.fail(node, f"the scene cannot be generated: {exc}") from None
+
+
+def parse_transcript(text: str, where: str = "<transcript>", base: Path | None = None) -> Transcript:
+    """Validate transcript YAML text and build its scene. Raises TranscriptError naming the line."""
+    loader = yaml.SafeLoader(text)
+    try:
+        root = loader.get_single_node()
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        line = f" line {mark.line + 1}" if mark else ""
+        raise TranscriptError(f"{where}:{line}: bad YAML: {exc.problem or exc.context}") from None
+    except (yaml.YAMLError, RecursionError) as exc:
+        raise TranscriptError(f"{where}: bad YAML: {exc}") from None
+    finally:
+        loader.dispose()
+    c = _Checker(where, loader)
+    if root is None:
+        raise TranscriptError(f"{where}: the file is empty; a transcript needs 'version', 'scene' and 'turns'")
+    keys = c.mapping(root, "the transcript", ("version", "scene", "user_position", "grounder", "policy",
+                                              "description", "recorded", "turns"))
+    for required in ("version", "scene", "turns"):
+        if required not in keys:
+            raise c.fail(root, f"missing key {required!r}; a transcript needs 'version', 'scene' and 'turns'")
+    if c.integer(keys["version"], "'version'") != 1:
+        raise c.fail(keys["version"], "'version' must be 1; this robochat reads transcript version 1")
+    turns_node = keys["turns"]
+    if isinstance(turns_node, yaml.ScalarNode) and turns_node.tag.endswith("null"):
+        turn_nodes: list[yaml.Node] = []  # a recording with no turns yet
+    elif isinstance(turns_node, yaml.SequenceNode):
+        turn_nodes = turns_node.value
+    else:
+        raise c.fail(turns_node, f"'turns' must be a list of turns, got {c._kind(turns_node)}")
+    turns = tuple(_turn(c, n, i) for i, n in enumerate(turn_nodes))
+    scene = _scene(c, keys["scene"], base)
+    return Transcript(
+        scene=scene, turns=turns, path=None,
+        grounder=c.text(keys["grounder"], "'grounder'", GROUNDER_NAMES) if "grounder" in keys else "auto",
+        policy=c.text(keys["policy"], "'policy'", POLICY_NAMES) if "policy" in keys else "pomdp",
+        user_position=c.text(keys["user_position"], "'user_position'", USER_POSITIONS) if "user_position" in keys else None,
+        description=c.text(keys["description"], "'description'") if "description" in keys else "",
+    )
+
+
+def load_transcript(path: str | Path) -> Transcript:
+    """Read and validate a transcript file. Raises TranscriptError (never a traceback) for a bad file."""
+    path = Path(path)
+    try:
+        if path.stat().st_size > MAX_BYTES:
+            raise TranscriptError(f"{path}: the file is {path.stat().st_size} bytes; a transcript is at most {MAX_BYTES}")
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise TranscriptError(f"{path}: no such transcript file") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise TranscriptError(f"{path}: cannot read the transcript: {exc}") from None
+    t = parse_transcript(text, str(path), base=path.parent)
+    return Transcript(t.scene, t.turns, t.grounder, t.policy, t.user_position, t.description, path)
+
+
+def _dump(data: Any) -> str:
+    return yaml.safe_dump(data, sort_keys=False, allow_unicode=True, width=1000, default_flow_style=None)
+
+
+def header_text(scene: Scene, grounder: str, policy: str, user: str | None, recorded: str) -> str:
+    """The top of a recorded transcript, ending with 'turns:' so that turns can be appended."""
+    head = {"version": 1, "recorded": recorded, "scene": scene.to_dict(), "grounder": grounder, "policy": policy}
+    if user is not None:
+        head["user_position"] = user
+    return _dump(head) + "turns:\n"
+
+
+def turn_text(turn: dict[str, Any]) -> str:
+    """One turn as a YAML list item, at the indentation the header's 'turns:' takes."""
+    return _dump([turn])
+
+
+class TranscriptWriter:
+    """Appends each turn to the file as it happens (flushed and synced: a crash loses no turn).
+
+    Refuses to replace an existing file: the FileExistsError names it.
+    """
+
+    def __init__(self, path: str | Path, header: str):
+        self.path = Path(path).expanduser()
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        try:
+            self._file = open(self.path, "x", encoding="utf-8")  # noqa: SIM115 - held open for the conversation
+        except FileExistsError:
+            raise FileExistsError(f"{self.path} already exists; choose another transcript file name") from None
+        self._write(header)
+
+    def _write(self, text: str) -> None:
+        self._file.write(text)
+        self._file.flush()
+        try:
+            os.fsync(self._file.fileno())
+        except OSError:
+            pass  # some file systems (pipes, /dev/null) cannot sync; the flush already happened
+
+    def append(self, turn: dict[str, Any]) -> None:
+        self._write(turn_text(turn))
+
+    def close(self) -> None:
+        if not self._file.closed:
+            self._file.close()
+
+
+def replay_main(files: list[str], verbose: bool = False) -> int:
+    """`robochat replay FILE...`: replay each transcript; 0 if all match, 1 on any mismatch or bad file."""
+    from chatbot.replay import replay_files
+
+    return replay_files(files, verbose=verbose)
+
+
+__all__ = ["GROUNDER_NAMES", "POLICY_NAMES", "EXPECT_KEYS", "TranscriptError", "Expect", "Turn", "Transcript",
+           "parse_transcript", "load_transcript", "header_text", "turn_text", "TranscriptWriter", "replay_main"]
