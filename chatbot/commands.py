@@ -20,7 +20,7 @@ from world.scene import USER_POSITIONS, SceneError, load_scene
 
 POLICIES = ("pomdp", "heuristic", "generic")
 GROUNDER_NAMES = ("auto", "adcg", "neural")
-DEFAULT_GENERATOR = "mixed"  # blocks in rows and towers (ADCG) beside household objects (neural)
+DEFAULT_GENERATOR = "tabletop"  # blocks beside household objects: words for both grounders, and duplicates to ask about
 DEFAULT_SEED = 3
 DEFAULT_N_OBJECTS = 10
 MAX_ECHO = 300  # characters of a long line shown back in the log; the dialog still gets all of it

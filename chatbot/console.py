@@ -11,7 +11,8 @@ import sys
 from typing import TextIO
 
 from chatbot.commands import Outcome, Session, printable
-from chatbot.startup import StartConfig, scene_map, start_session
+from chatbot.startup import StartConfig, StartError, check_start, scene_map, start_session
+from world.scene import SceneError
 
 
 def _print_outcome(outcome: Outcome, out: TextIO, last_map: str) -> str:
@@ -49,13 +50,26 @@ def converse(session: Session, lines: TextIO, out: TextIO, first_map: str = "") 
     return 0
 
 
-def _progress(fraction: float, message: str) -> None:
-    print(f"robochat: {message} ({fraction:.0%})", file=sys.stderr, flush=True)
+def _progress(fraction: float | None, message: str) -> None:
+    done = "" if fraction is None else f" ({fraction:.0%})"
+    print(f"robochat: {message}{done}", file=sys.stderr, flush=True)
 
 
 def run_console(args: argparse.Namespace) -> int:
     """Entry point for `robochat --no-tui`. A bad --scene raises SceneError (cli.py reports it, exit 2)."""
-    session = start_session(StartConfig.from_args(args), progress=_progress)
+    config = StartConfig.from_args(args)
+    try:
+        check_start(config)
+        session = start_session(config, progress=_progress)
+    except (StartError, FileExistsError) as exc:
+        print(f"robochat: {exc}", file=sys.stderr)
+        return 2
+    except SceneError:
+        raise  # cli.py names the file and exits 2
+    except Exception as exc:  # noqa: BLE001 - a start-up fault is a sentence, not a traceback
+        print(f"robochat: could not start the dialog ({type(exc).__name__}: {exc}); "
+              "`make setup` reinstalls the dependencies", file=sys.stderr)
+        return 1
     dialog = session.dialog
     first_map = scene_map(dialog.scene)
     sys.stdout.write(first_map.rstrip("\n") + "\n")
@@ -63,7 +77,12 @@ def run_console(args: argparse.Namespace) -> int:
     print(f"robochat: scene {status.get('scene', '?')}, grounder {status.get('grounder', '?')}, "
           f"policy {status.get('policy', '?')}, user {status.get('user', '?')}; "
           f"transcript {dialog.transcript_path}", file=sys.stderr, flush=True)
-    return converse(session, sys.stdin, sys.stdout, first_map)
+    try:
+        return converse(session, sys.stdin, sys.stdout, first_map)
+    finally:
+        close = getattr(dialog, "close", None)
+        if close is not None:
+            close()  # the transcript is already on disk turn by turn; this releases the file and the sim
 
 
 __all__ = ["run_console", "converse"]

@@ -14,7 +14,12 @@ from typing import Any
 from chatbot.commands import DEFAULT_GENERATOR, DEFAULT_N_OBJECTS, DEFAULT_SEED, Session, default_scene
 from world.scene import Scene, load_scene
 
-Progress = Callable[[float, str], None]
+
+class StartError(ValueError):
+    """A start that cannot go ahead; the message names the option and what to do."""
+
+
+Progress = Callable[[float | None, str], None]  # (fraction done or None when unknown, what is happening)
 
 
 @dataclass(frozen=True)
@@ -37,6 +42,13 @@ class StartConfig:
         return cls(scene_file=getattr(args, "scene", None), grounder=getattr(args, "grounder", None) or "auto",
                    policy=getattr(args, "policy", None) or "pomdp", user=getattr(args, "user", None),
                    transcript=getattr(args, "transcript", None))
+
+
+def check_start(config: StartConfig) -> None:
+    """Refuse, before anything opens, a start that would fail later. Raises StartError."""
+    if config.transcript and Path(config.transcript).expanduser().exists():
+        raise StartError(f"--transcript {config.transcript} already exists; robochat never overwrites a "
+                         "transcript: name a new file, or leave --transcript out for a fresh timestamped one")
 
 
 def build_scene(config: StartConfig) -> Scene:
@@ -62,14 +74,14 @@ def build_session(config: StartConfig, scene: Scene, progress: Progress | None =
 
 
 def _adapt(progress: Progress | None) -> Callable[..., None] | None:
-    """Accept the dialog's progress calls as (fraction, message), (message,) or (message, fraction)."""
+    """Accept the dialog's progress calls as (message,), (fraction, message) or (message, fraction)."""
     if progress is None:
         return None
 
     def report(*args: Any, **_: Any) -> None:
-        fraction = next((float(a) for a in args if isinstance(a, (int, float))), 0.0)
+        fraction = next((float(a) for a in args if isinstance(a, (int, float))), None)
         message = next((str(a) for a in args if isinstance(a, str)), "loading models")
-        progress(min(max(fraction, 0.0), 1.0), message)
+        progress(None if fraction is None else min(max(fraction, 0.0), 1.0), message)
 
     return report
 
@@ -86,4 +98,4 @@ def scene_map(scene: Scene) -> str:
     return render_map(scene)
 
 
-__all__ = ["StartConfig", "Progress", "build_scene", "build_session", "start_session", "scene_map"]
+__all__ = ["StartConfig", "StartError", "Progress", "check_start", "build_scene", "build_session", "start_session", "scene_map"]

@@ -13,13 +13,23 @@ import argparse
 
 def run_app(args: argparse.Namespace) -> int:
     """Open the TUI. A bad --scene file raises SceneError before the screen opens (exit 2 in cli)."""
-    from chatbot.startup import StartConfig, build_scene
+    import sys
+
+    from chatbot.startup import StartConfig, StartError, build_scene, check_start
     from chatbot.tui.app import RobochatApp
 
     config = StartConfig.from_args(args)
+    try:
+        check_start(config)
+    except StartError as exc:
+        print(f"robochat: {exc}", file=sys.stderr)
+        return 2
     scene = build_scene(config) if config.scene_file else None  # fail fast, with the file's own error
     app = RobochatApp(config, scene=scene)
-    app.run()
+    try:
+        app.run()
+    finally:
+        app.close_dialog()
     return app.return_code or 0
 
 

@@ -52,6 +52,13 @@ class RobochatApp(App[int]):
             if self.observer is not None:
                 self.observer(event, self.events[event])
 
+    def close_dialog(self) -> None:
+        """Release the transcript file and the simulator (every turn is already on disk)."""
+        session = self.chat.session
+        close = getattr(session.dialog, "close", None) if session is not None else None
+        if close is not None:
+            close()
+
     def action_line(self, line: str) -> None:
         """Run `line` as if typed (bindings and palette entries come here)."""
         self.chat.query_one("#prompt").remember(line)

@@ -19,9 +19,9 @@ class SceneShown(Message):
 
 
 class ModelsProgress(Message):
-    """The dialog's models are loading: `fraction` done (0..1), `text` what is happening."""
+    """The dialog's models are loading: `fraction` done (0..1, None when unknown), `text` what is happening."""
 
-    def __init__(self, fraction: float, text: str) -> None:
+    def __init__(self, fraction: float | None, text: str) -> None:
         super().__init__()
         self.fraction = fraction
         self.text = text

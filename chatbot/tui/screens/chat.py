@@ -15,7 +15,7 @@ from typing import Any
 
 from textual import on, work
 from textual.app import ComposeResult
-from textual.containers import Horizontal, Vertical
+from textual.containers import Horizontal, VerticalScroll
 from textual.screen import Screen
 from textual.widgets import Footer, Input, ProgressBar
 
@@ -55,10 +55,10 @@ class ChatScreen(Screen):
     def compose(self) -> ComposeResult:
         with Horizontal(id="main"):
             yield ConversationLog(id="log")
-            with Vertical(id="side"):
-                yield ScenePanel(id="scene")
+            with VerticalScroll(id="side"):
                 yield BeliefPanel(id="belief")
-        yield ProgressBar(id="loading", total=1.0, show_eta=False)
+                yield ScenePanel(id="scene")
+        yield ProgressBar(id="loading", total=None, show_eta=False)
         yield StatusLine(id="status")
         yield HistoryInput(id="prompt", placeholder="Say what to do, e.g. 'pick up the red block' (/help lists commands)")
         yield Footer()
@@ -68,7 +68,12 @@ class ChatScreen(Screen):
         self.query_one(StatusLine).show(activity="loading models")
         self.query_one(ScenePanel).show("(building the scene...)")
         self.query_one(HistoryInput).focus()
-        self.call_after_refresh(self.app.report, "paint")
+        self.call_after_refresh(self._painted)
+
+    def _painted(self) -> None:
+        # The slow imports (torch, pybullet) start only now: a worker thread importing them would
+        # hold the GIL and push the first paint back.
+        self.app.report("paint")
         self._start()
 
     @property
@@ -91,15 +96,21 @@ class ChatScreen(Screen):
             return
         self.post_message(SessionReady(session, time.perf_counter() - started))
 
-    def _progress(self, fraction: float, text: str) -> None:
+    def _progress(self, fraction: float | None, text: str) -> None:
         self.post_message(ModelsProgress(fraction, text))
 
     def on_scene_shown(self, message: SceneShown) -> None:
         self.query_one(ScenePanel).show(message.map_text)
 
     def on_models_progress(self, message: ModelsProgress) -> None:
-        self.query_one(ProgressBar).update(progress=message.fraction)
-        self.query_one(StatusLine).show(activity=f"loading models {message.fraction:.0%}: {message.text}")
+        bar = self.query_one(ProgressBar)
+        if message.fraction is None:
+            bar.update(total=None)  # the dialog says what it loads, not how far along: a pulsing bar
+            done = ""
+        else:
+            bar.update(total=1.0, progress=message.fraction)
+            done = f" {message.fraction:.0%}"
+        self.query_one(StatusLine).show(activity=f"loading models{done}: {message.text}")
 
     def on_session_ready(self, message: SessionReady) -> None:
         self.session = message.session

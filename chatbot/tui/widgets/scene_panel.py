@@ -31,7 +31,9 @@ def held_ids(state: dict[str, Any]) -> list[int]:
 
 
 class ScenePanel(Static):
-    """Shows `map_text`; `target` (an object id) is drawn reversed wherever its number stands."""
+    """Shows `map_text` (world/ascii.py's map, which stars the last target `*b3*` and marks it
+    `<- last target` in the legend); those marks are drawn reversed, and a held object the map
+    does not name gets a `held:` line."""
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__(markup=False, **kwargs)
@@ -41,10 +43,11 @@ class ScenePanel(Static):
     def show(self, map_text: str, target: int | None = None, held: list[int] | None = None,
              labels: dict[int, str] | None = None) -> None:
         text = Text(map_text.rstrip("\n"))
-        if target is not None:
-            text.highlight_regex(rf"(?<![0-9]){target}(?![0-9])", TARGET_STYLE)
-        for obj in held or []:
-            if not re.search(rf"held\D{{0,12}}{obj}\b|\b{obj}\D{{0,20}}held", map_text):
+        # The map stars the last target itself; the panel only makes that mark stand out.
+        text.highlight_regex(r"\*[a-z]\d+\*|[^\n]*<- last target[^\n]*", TARGET_STYLE)
+        text.highlight_regex(r"\bheld\b|holding [a-z]\d+", "bold")
+        if not re.search(r"\bheld\b|holding", map_text):
+            for obj in held or []:
                 name = (labels or {}).get(obj, "")
                 text.append(f"\nheld: {obj}" + (f" ({name})" if name else ""), style="bold")
         self.map_text, self.target = map_text, target

@@ -11,8 +11,8 @@ from textual.widgets import Static
 
 def describe_state(state: dict[str, Any]) -> str:
     """One line from a Reply's `state`: 'grounder auto -> adcg (counts) | policy pomdp | ...'."""
-    grounder = str(state.get("grounder", "?"))
-    routed = state.get("routed") or state.get("last_grounder")
+    grounder = str(state.get("grounder_setting") or state.get("grounder", "?"))
+    routed = state.get("grounder")  # who grounded the last phrase (the setting when nobody has yet)
     reason = state.get("route_reason")
     part = f"grounder {grounder}" + (f" -> {routed}" if routed and routed != grounder else "")
     if reason:

@@ -31,8 +31,10 @@ def settle():
 
 
 @pytest.fixture
-def config(tmp_path) -> StartConfig:
-    return StartConfig(scene_file=None, grounder="adcg", policy="pomdp", transcript=str(tmp_path / "t.yaml"))
+def config(tmp_path, data_dir) -> StartConfig:
+    """Four small blocks (red, blue, green, yellow), the user in front; ADCG so no torch loads."""
+    return StartConfig(scene_file=str(data_dir / "scenes" / "four_front.json"), grounder="adcg", policy="pomdp",
+                       transcript=str(tmp_path / "t.yaml"))
 
 
 class GatedDialog:
