@@ -1,0 +1,161 @@
+"""Answers to a clarifying question: yes / no / "no, the red one" / "the other one" / "neither" / "cancel".
+
+`parse_answer(text) -> Answer` matches WORDS and word sequences after tokenising, never
+substrings: INGRESS matched substrings, so "me" fired inside "metal" and "our" inside
+"four"; here "snow" is not "no", "eyes" is not "yes" and "know" is not "no".
+
+Kinds:
+    yes        "yes", "yeah", "that's it" (a description after it is kept: "yes, the red one")
+    no         "no", "nope", "not that one"
+    correct    a no with a description: "no, the red one", "nope the one on the left"
+    describe   a description alone: "the red one", "the left one", "the one on the right"
+    other      "the other one", "no, the other one"
+    none       "neither", "none of them"
+    cancel     "cancel", "never mind", "stop"
+    unknown    anything else; the dialog says it did not understand and asks again
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from nltk.tokenize import wordpunct_tokenize
+
+from world.scene import COLORS, KINDS, SIZES
+
+KINDS_OF_ANSWER = ("yes", "no", "correct", "describe", "other", "none", "cancel", "unknown")
+
+YES_WORDS = frozenset({"yes", "yeah", "yep", "yup", "yea", "ya", "sure", "correct", "exactly", "affirmative",
+                       "ok", "okay", "indeed", "absolutely", "definitely", "certainly", "aye"})
+NO_WORDS = frozenset({"no", "nope", "nah", "not", "wrong", "negative", "nay", "incorrect"})
+# Word sequences, matched as whole-token runs.
+YES_PHRASES = (("that", "'", "s", "it"), ("thats", "it"), ("that", "is", "it"), ("that", "'", "s", "right"),
+               ("thats", "right"), ("that", "is", "right"), ("uh", "huh"), ("i", "do"), ("you", "got", "it"))
+CANCEL_PHRASES = (("cancel",), ("stop",), ("abort",), ("quit",), ("never", "mind"), ("nevermind",),
+                  ("forget", "it"), ("forget", "about", "it"))
+NONE_PHRASES = (("neither",), ("none",), ("nothing",), ("not", "any"))
+OTHER_WORDS = frozenset({"other", "another"})
+# Words that carry no description: "no, I mean the one" has nothing to re-ground.
+FILLER = frozenset({"the", "a", "an", "one", "ones", "i", "mean", "meant", "it", "its", "is", "was", "that", "this",
+                    "please", "um", "uh", "erm", "oh", "well", "actually", "sorry", "like", "want", "wanted",
+                    "thing", "object", "item", "just", "rather", "instead", "but", "you", "of", "them", "those",
+                    "s", "'", "m", "do", "did", "thanks", "thank"})
+DIRECTION_WORDS = frozenset({"left", "right", "front", "back", "behind", "near", "nearest", "closest", "closer",
+                             "far", "farthest", "furthest", "further", "middle", "center", "centre", "between",
+                             "next", "beside", "top", "bottom", "rear", "leftmost", "rightmost", "robot", "above",
+                             "below", "under"})
+SIZE_WORDS = frozenset(SIZES) | {"big", "bigger", "biggest", "little", "tiny", "smaller", "smallest", "larger",
+                                 "largest", "tall", "taller", "short", "shorter", "huge"}
+KIND_SYNONYMS = {"cup": "mug", "mugs": "mug", "cups": "mug", "cube": "block", "blocks": "block", "brick": "lego",
+                 "tin": "can", "cans": "can", "bottles": "bottle", "bowls": "bowl", "balls": "ball",
+                 "bear": "teddy", "teddies": "teddy", "ducks": "duck", "rubber": "duck", "legos": "lego"}
+MATERIAL_WORDS = frozenset({"metal", "plastic", "wooden", "glass", "shiny", "round", "square", "striped",
+                            "plain", "dark", "light", "bright", "pale", "four", "number", "label", "labelled",
+                            "labeled", "with", "written", "grey", "gray", "silver", "gold", "cyan"})
+DESCRIPTION_WORDS = (frozenset(COLORS) | frozenset(KINDS) | frozenset(KIND_SYNONYMS) | DIRECTION_WORDS
+                     | SIZE_WORDS | MATERIAL_WORDS)
+
+
+@dataclass(frozen=True)
+class Answer:
+    """One parsed answer. `description` is the words to re-ground ("the red one"), or "".
+
+    `note` says why an answer was not used as given (e.g. the generic policy takes only
+    yes or no), for the dialog to pass on.
+    """
+
+    kind: str
+    description: str = ""
+    note: str = ""
+
+    @property
+    def says_yes(self) -> bool:
+        return self.kind == "yes"
+
+    @property
+    def says_no(self) -> bool:
+        return self.kind in ("no", "correct", "other")
+
+
+def tokens(text: str) -> list[str]:
+    """Lower-case word tokens (nltk's regexp `wordpunct_tokenize`: needs no downloaded data)."""
+    return [t for t in wordpunct_tokenize(text.lower()) if re.fullmatch(r"[a-z0-9']+", t)]
+
+
+def _find(seq: list[str], phrase: tuple[str, ...]) -> int:
+    """Index where `phrase` starts as a whole-token run in `seq`, or -1."""
+    n = len(phrase)
+    for i in range(len(seq) - n + 1):
+        if tuple(seq[i:i + n]) == phrase:
+            return i
+    return -1
+
+
+def _has_any(seq: list[str], phrases) -> bool:
+    return any(_find(seq, p) >= 0 for p in phrases)
+
+
+def _without(seq: list[str], phrases) -> list[str]:
+    """`seq` with every whole-token run of `phrases` removed ("yes, that's right" -> ["yes"])."""
+    out = list(seq)
+    for phrase in phrases:
+        while (i := _find(out, phrase)) >= 0:
+            del out[i:i + len(phrase)]
+    return out
+
+
+def _description_after(words: list[str], start: int, extra: frozenset[str]) -> str:
+    """The words after the response word, if any of them describes something."""
+    rest = [w for w in words[start:] if w not in YES_WORDS and w not in NO_WORDS]
+    content = [w for w in rest if w not in FILLER]
+    if not any(w in DESCRIPTION_WORDS or w in extra or w.isdigit() for w in content):
+        return ""
+    return " ".join(rest).replace(" ' s", "'s").strip()
+
+
+def parse_answer(text: str, extra_words: frozenset[str] | set[str] = frozenset()) -> Answer:
+    """Classify a reply to "Do you mean ...?" by its words.
+
+    Args:
+        text: what the user typed; anything (empty, a long paste, control characters).
+        extra_words: more words that count as describing (the scene's labels, a
+            grounder's vocabulary), lower case.
+
+    Returns:
+        An `Answer`; `kind` is one of `KINDS_OF_ANSWER`, never raises.
+    """
+    if not isinstance(text, str):
+        return Answer("unknown", note=f"an answer must be text, got {type(text).__name__}")
+    words = tokens(text[:2000])
+    extra = frozenset(w.lower() for w in extra_words)
+    if not words:
+        return Answer("unknown", note="an empty answer; say yes, no, or describe the object")
+    if _has_any(words, CANCEL_PHRASES):
+        return Answer("cancel")
+    if _has_any(words, NONE_PHRASES):
+        return Answer("none")
+    first_yes = next((i for i, w in enumerate(words) if w in YES_WORDS), -1)
+    first_no = next((i for i, w in enumerate(words) if w in NO_WORDS), -1)
+    if first_yes < 0 and first_no < 0 and (_has_any(words, YES_PHRASES) or words == ["right"]):
+        first_yes = 0
+    has_other = any(w in OTHER_WORDS for w in words)
+    if first_yes >= 0 and first_no >= 0:
+        return Answer("unknown", note=f"{text.strip()[:60]!r} says both yes and no; which is it?")
+    if has_other:
+        description = _description_after([w for w in words if w not in OTHER_WORDS], 0, extra)
+        return Answer("correct" if description else "other", description)
+    if first_yes >= 0:
+        rest = _without(words[first_yes:], YES_PHRASES)
+        return Answer("yes", _description_after(rest, 0, extra))
+    if first_no >= 0:
+        description = _description_after(words, first_no + 1, extra)
+        return Answer("correct", description) if description else Answer("no")
+    description = _description_after(words, 0, extra)
+    if description:
+        return Answer("describe", description)
+    return Answer("unknown", note=f"I did not understand {text.strip()[:60]!r}; say yes, no, or describe it")
+
+
+__all__ = ["Answer", "KINDS_OF_ANSWER", "parse_answer", "tokens", "DESCRIPTION_WORDS", "KIND_SYNONYMS",
+           "SIZE_WORDS", "DIRECTION_WORDS"]

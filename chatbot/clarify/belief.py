@@ -1,0 +1,93 @@
+"""The belief over the referred object and its update (INGRESS equation 3 and 5).
+
+    b'(s) = p(z_r | s, a) * p(z_d | s) * b(s) / Z
+
+`z_r` is the yes / no part of the answer, `z_d` its description ("the red one"):
+p(yes | s, q) = 0.01 + 0.98 * fit[q, s] (truthful 99%, section 5.2.1); p(z_d | s) is the
+grounder's probability of s for the description, re-grounded among the candidates and
+smoothed by `epsilon` so that one grounding error cannot rule the target out for good.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from chatbot.clarify.answers import tokens
+from chatbot.clarify.claims import kind_of
+from chatbot.clarify.facts import POSITION_PHRASES, POSITION_SYNONYMS
+
+
+@dataclass(frozen=True)
+class BeliefConfig:
+    """How candidates are chosen and answers weighed."""
+
+    max_candidates: int = 8  # the planner's lattice at 8 candidates (32 answer pairs) is 52k leaves
+    min_ratio: float = 0.05  # a candidate needs 5% of the best one's probability
+    truthful: float = 0.99  # section 5.2.1's p(yes | x = x_q)
+    epsilon: float = 0.02  # share of p(z_d | s) spread evenly: a wrong re-grounding is not fatal
+
+
+def select_candidates(candidates: dict[int, float], valid_ids: set[int], config: BeliefConfig) -> dict[int, float]:
+    """The plausible referents, renormalised: ids in the scene with a finite positive probability."""
+    clean = {}
+    for k, v in (candidates or {}).items():
+        try:
+            p = float(v)
+        except (TypeError, ValueError):
+            continue
+        if k in valid_ids and np.isfinite(p) and p > 0:
+            clean[k] = p
+    if not clean:
+        return {}
+    best = max(clean.values())
+    kept = sorted((kv for kv in clean.items() if kv[1] >= config.min_ratio * best), key=lambda kv: (-kv[1], kv[0]))
+    kept = kept[: config.max_candidates]
+    total = sum(p for _, p in kept)
+    return {k: p / total for k, p in kept}
+
+
+def response_likelihood(fit_row: np.ndarray, says_yes: bool, truthful: float) -> np.ndarray:
+    """p(z_r | s, q) for every state s, from how well question q fits s (equation 3's first factor)."""
+    lie = 1.0 - truthful
+    p_yes = lie + (truthful - lie) * np.asarray(fit_row, dtype=float)
+    return p_yes if says_yes else 1.0 - p_yes
+
+
+def description_likelihood(probs: np.ndarray, epsilon: float) -> np.ndarray:
+    """p(z_d | s): the re-grounding among the candidates, smoothed (equation 3's second factor)."""
+    return (1.0 - epsilon) * probs + epsilon / probs.size
+
+
+def update(belief: np.ndarray, *likelihoods: np.ndarray) -> np.ndarray:
+    """Multiply and renormalise (equation 5); an impossible answer leaves the belief as it was."""
+    post = np.asarray(belief, dtype=float).copy()
+    for lik in likelihoods:
+        post = post * lik
+    total = post.sum()
+    return post / total if total > 0 and np.isfinite(total) else np.asarray(belief, dtype=float)
+
+
+def with_kind(description: str, kind: str | None) -> str:
+    """'the red one' -> 'the red mug', 'left' -> 'the mug on the left': re-ground among the right kind."""
+    if not kind:
+        return description
+    words = description.split()
+    low = tokens(description)
+    if any(kind_of(w) for w in low):
+        return description
+    if len(low) == 1 and low[0] in POSITION_SYNONYMS:
+        return f"the {kind} {POSITION_PHRASES.get(POSITION_SYNONYMS[low[0]], low[0])}"
+    for i, w in enumerate(words):
+        if w.lower().strip(",.!?") in ("one", "ones"):
+            words[i] = kind
+            return " ".join(words)
+    if low and low[0] in ("on", "in", "at", "to", "next", "near", "behind", "beside", "by", "closest", "nearest",
+                          "farthest", "furthest", "left", "right", "close"):
+        return f"the {kind} {description}"
+    return f"{description} {kind}"
+
+
+__all__ = ["BeliefConfig", "select_candidates", "response_likelihood", "description_likelihood", "update",
+           "with_kind"]

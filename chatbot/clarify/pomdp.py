@@ -1,0 +1,61 @@
+"""INGRESS-POMDP (section 5.2): plan questions over a belief, update it with the full answer.
+
+Model: states = candidates; actions AskSelf(x), AskRel(x), Pick(x); p(yes | s, q) =
+0.01 + 0.98 * fit[q, s] (questions.py: a question is true of every candidate its
+description fits); rewards +10 / -10 / -1. Planning: exact belief-tree search to depth 4
+with the yes/no observations of equation 4 (planner.py). Belief update: the full model
+of equation 3, the yes/no part times the re-grounded description, so "no, the red one"
+both rules out the asked object and favours the red one (belief.py).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from chatbot.clarify.answers import Answer
+from chatbot.clarify.belief import response_likelihood, update
+from chatbot.clarify.planner import Plan, plan
+from chatbot.clarify.session import Ask, Choose, Session, Step
+
+
+class PomdpSession(Session):
+    """Section 5.2's POMDP disambiguation."""
+
+    policy = "pomdp"
+
+    def p_yes(self) -> np.ndarray:
+        """(2N, N) planning observation model: rows are questions, columns states."""
+        return np.vstack([response_likelihood(row, True, self.config.belief.truthful) for row in self.bank.fit])
+
+    def plan(self) -> Plan:
+        return plan(self.b, self.p_yes(), self.config.depth, self.config.rewards)
+
+    def _decide(self) -> Step:
+        result = self.plan()
+        if result.action == "pick":
+            return Choose(self.ids[result.index])
+        question = self.bank.questions[result.index]
+        return Ask(question.text, question.object_id, question.kind, question.other_id)
+
+    def _update(self, answer: Answer, reground) -> Answer:
+        factors = []
+        asked = self.pending
+        if asked is not None and answer.kind != "describe":
+            q = self._question_index(asked)
+            factors.append(response_likelihood(self.bank.fit[q], answer.says_yes, self.config.belief.truthful))
+        lik = self.description_likelihood(answer.description, reground)
+        if lik is not None:
+            factors.append(lik)
+        elif answer.kind == "describe":
+            return Answer("unknown", answer.description, note="that description fits none of the candidates")
+        self.b = update(self.b, *factors)
+        return answer
+
+    def _question_index(self, asked: Ask) -> int:
+        for q, question in enumerate(self.bank.questions):
+            if question.object_id == asked.object_id and question.kind == asked.kind:
+                return q
+        raise KeyError(f"question {asked.text!r} is not in this session's bank")
+
+
+__all__ = ["PomdpSession"]

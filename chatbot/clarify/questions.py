@@ -1,0 +1,156 @@
+"""Questions about candidates: their descriptions, their texts, and what a yes would mean.
+
+For every candidate x the bank holds a self-referential question ("Do you mean the blue
+mug?", the grounder's `describe`) and a relational one ("Do you mean the blue mug on the
+left?", `describe_relation`). `fit[q, s]` is how well question q's description fits
+candidate s, read back through the real grounder (`reground`): a user whose target is s
+says yes to q when the description fits s (INGRESS section 5.2.2: two identical blue cups
+make "the blue cup?" useless, "the left cup?" useful). Without `reground`, identical
+descriptions count as fitting, others as not. `informativeness` is section 5.1's
+average METEOR of a candidate's description to the other candidates' (< 0.5 informative).
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Protocol, runtime_checkable
+
+import numpy as np
+
+from chatbot.clarify.similarity import meteor
+from world.scene import Scene, SceneObject
+
+log = logging.getLogger(__name__)
+INFORMATIVE_METEOR = 0.5  # section 5.1's threshold
+MIN_SHARE = 0.05
+
+
+@runtime_checkable
+class Describer(Protocol):
+    """What the grounders offer for questions (grounders/base.py `Grounder` has both)."""
+
+    def describe(self, obj: SceneObject, scene: Scene) -> str: ...
+
+    def describe_relation(self, obj: SceneObject, other: SceneObject | None, scene: Scene) -> str: ...
+
+
+@dataclass(frozen=True)
+class Question:
+    """One possible question: about `object_id`, of `kind` 'self' or 'relational'."""
+
+    object_id: int
+    kind: str
+    description: str
+    other_id: int | None = None
+
+    @property
+    def text(self) -> str:
+        return question_text(self.description)
+
+
+def noun_phrase(description: str) -> str:
+    """'blue mug' -> 'the blue mug'; keeps a leading article or demonstrative."""
+    d = " ".join(description.strip().rstrip("?.!").split())
+    if not d:
+        return "this one"
+    first = d.split()[0].lower()
+    return d if first in ("the", "a", "an", "this", "that") else f"the {d}"
+
+
+def question_text(description: str) -> str:
+    return f"Do you mean {noun_phrase(description)}?"
+
+
+def _safe(call: Callable[[], str], fallback: str) -> str:
+    """A describer that fails or says nothing must not end the dialog: fall back to attributes."""
+    try:
+        text = call()
+    except Exception as exc:  # a grounder's own bug must not lose the dialog
+        log.warning("describer failed (%s); using the attribute description", exc)
+        return fallback
+    return text if isinstance(text, str) and text.strip() else fallback
+
+
+class QuestionBank:
+    """Self and relational questions for each candidate, with the fit matrix (module docstring).
+
+    Args:
+        ids: the candidate ids, in state order.
+        scene: the scene they are in.
+        describer: any object with `describe` and `describe_relation`.
+        reground: text -> {id: probability} through the real grounder, or None.
+    """
+
+    def __init__(self, ids: list[int], scene: Scene, describer: Describer,
+                 reground: Callable[[str], dict[int, float]] | None = None):
+        self.ids = list(ids)
+        self.scene = scene
+        objs = [scene.by_id(i) for i in self.ids]
+        self.questions: list[Question] = []
+        for o in objs:
+            self.questions.append(Question(o.id, "self", _safe(lambda o=o: describer.describe(o, scene), o.describe())))
+        for o in objs:
+            text = _safe(lambda o=o: describer.describe_relation(o, None, scene), o.describe())
+            self.questions.append(Question(o.id, "relational", text))
+        self.fit = self._fit_matrix(reground)
+        self._meteor: dict[int, float] = {}
+
+    def self_question(self, object_id: int) -> Question:
+        return self.questions[self.ids.index(object_id)]
+
+    def relational_question(self, object_id: int) -> Question:
+        return self.questions[len(self.ids) + self.ids.index(object_id)]
+
+    def _fit_matrix(self, reground) -> np.ndarray:
+        n = len(self.ids)
+        fit = np.zeros((len(self.questions), n))
+        for q, question in enumerate(self.questions):
+            probs = restrict_probabilities(reground, question.description, self.ids) if reground else None
+            if probs is None:
+                same = [noun_phrase(question.description).lower() == noun_phrase(o.description).lower()
+                        for o in self.questions if o.kind == question.kind]
+                fit[q] = np.array(same, dtype=float)
+                fit[q, self.ids.index(question.object_id)] = 1.0
+            else:
+                fit[q] = probs / probs.max()
+        return fit
+
+    def informativeness(self, object_id: int) -> float:
+        """Average METEOR of the self description to the other candidates' (section 5.1; low = informative)."""
+        if object_id not in self._meteor:
+            mine = self.self_question(object_id).description
+            others = [self.self_question(i).description for i in self.ids if i != object_id]
+            self._meteor[object_id] = float(np.mean([meteor(o, mine) for o in others])) if others else 0.0
+        return self._meteor[object_id]
+
+    def informative(self, object_id: int) -> bool:
+        return self.informativeness(object_id) < INFORMATIVE_METEOR
+
+
+def restrict_probabilities(reground, text: str, ids: list[int]) -> np.ndarray | None:
+    """reground(text) over `ids` as an array summing to 1, or None when it fails or fits none.
+
+    "Fits none": the candidates hold under `MIN_SHARE` of the grounder's mass (the words
+    describe some other object).
+    """
+    try:
+        probs = reground(text)
+    except Exception as exc:  # the grounder's failure is reported, the dialog goes on without it
+        log.warning("re-grounding %r failed: %s", text, exc)
+        return None
+    if not isinstance(probs, dict):
+        return None
+    try:
+        arr = np.array([max(float(probs.get(i, 0.0)), 0.0) for i in ids])
+        everything = sum(max(float(v), 0.0) for v in probs.values())
+    except (TypeError, ValueError):
+        return None
+    total = arr.sum()
+    if not np.isfinite(total) or total <= 0 or total < MIN_SHARE * everything:
+        return None
+    return arr / total
+
+
+__all__ = ["Describer", "Question", "QuestionBank", "noun_phrase", "question_text", "INFORMATIVE_METEOR", "restrict_probabilities"]

@@ -1,0 +1,187 @@
+"""One clarification: the steps it takes (Ask / Choose / GiveUp) and the shared bookkeeping.
+
+    session = Clarifier("pomdp").start(candidates, scene, describer, reground)
+    step = session.next()           # Ask | Choose | GiveUp; asking again repeats the pending question
+    session.answer("no, the red one", reground)   # parse + belief update, returns the Answer
+
+A policy subclass decides (`_decide`) and updates (`_update`); this class keeps the
+belief, the pending question, the counts and the history, and turns every bad input
+(unknown answer, failing grounder, empty candidates) into an Answer or a GiveUp.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from chatbot.clarify.answers import Answer, parse_answer, tokens
+from chatbot.clarify.belief import BeliefConfig, description_likelihood, select_candidates, with_kind
+from chatbot.clarify.planner import Rewards
+from chatbot.clarify.questions import Describer, QuestionBank, restrict_probabilities
+from world.scene import Scene
+
+Reground = Callable[[str], dict[int, float]]
+
+
+@dataclass(frozen=True)
+class Ask:
+    """Ask `text` about `object_id`; `kind` is 'self', 'relational' or 'generic'.
+
+    `pointing`: the robot points at the object while asking (generic and heuristic, as in
+    the paper); the POMDP's questions are purely verbal.
+    """
+
+    text: str
+    object_id: int
+    kind: str
+    other_id: int | None = None
+    pointing: bool = False
+
+
+@dataclass(frozen=True)
+class Choose:
+    """The clarification settled on `object_id`."""
+
+    object_id: int
+
+
+@dataclass(frozen=True)
+class GiveUp:
+    """The clarification ended without an object; `reason` says why, for the user."""
+
+    reason: str
+
+
+Step = Ask | Choose | GiveUp
+
+
+@dataclass(frozen=True)
+class ClarifyConfig:
+    """Knobs shared by the policies."""
+
+    belief: BeliefConfig = field(default_factory=BeliefConfig)
+    rewards: Rewards = field(default_factory=Rewards)
+    depth: int = 4  # section 5.2.2: a belief tree of depth at most 4
+    max_questions: int = 6  # then pick the most likely rather than annoy the user further
+    confident: float = 0.9  # the heuristic picks without asking above this probability
+
+
+class Session:
+    """Bookkeeping common to the three policies; subclasses implement `_decide` and `_update`."""
+
+    policy = "base"
+
+    def __init__(self, candidates: dict[int, float], scene: Scene, describer: Describer,
+                 reground: Reground | None = None, config: ClarifyConfig | None = None):
+        self.config = config or ClarifyConfig()
+        self.scene = scene
+        self.describer = describer
+        self.reground = reground
+        chosen = select_candidates(candidates, set(scene.ids), self.config.belief)
+        self.ids = list(chosen)
+        self.b = np.array([chosen[i] for i in self.ids], dtype=float)
+        self.n_questions = 0
+        self.cancelled = False
+        self.history: list[tuple[Ask | None, Answer]] = []
+        self.pending: Ask | None = None
+        self.final: Choose | GiveUp | None = None
+        self.plan_seconds: list[float] = []
+        self.model_seconds = 0.0
+        self._bank: QuestionBank | None = None
+        kinds = {scene.by_id(i).kind for i in self.ids}
+        self.kind = kinds.pop() if len(kinds) == 1 else None
+        self.extra_words = frozenset(w for o in scene.objects if o.label for w in tokens(o.label))
+        if not self.ids:
+            self.final = GiveUp("I have no candidate objects to ask about; please describe the object again")
+        elif len(self.ids) == 1:
+            self.final = Choose(self.ids[0])
+
+    @property
+    def belief(self) -> dict[int, float]:
+        return {i: float(p) for i, p in zip(self.ids, self.b)}
+
+    @property
+    def done(self) -> bool:
+        return self.final is not None
+
+    @property
+    def bank(self) -> QuestionBank:
+        if self._bank is None:
+            start = time.perf_counter()
+            self._bank = QuestionBank(self.ids, self.scene, self.describer, self.reground)
+            self.model_seconds += time.perf_counter() - start
+        return self._bank
+
+    def next(self) -> Step:
+        """The next step; repeats the pending question until it is answered."""
+        if self.final is not None:
+            return self.final
+        if self.pending is not None:
+            return self.pending
+        if self.n_questions >= self.config.max_questions:
+            self.final = Choose(self.ids[int(np.argmax(self.b))])
+            return self.final
+        self.bank  # noqa: B018 -- build the questions outside the timed decision
+        start = time.perf_counter()
+        step = self._decide()
+        self.plan_seconds.append(time.perf_counter() - start)
+        if isinstance(step, Ask):
+            self.pending = step
+            self.n_questions += 1
+        else:
+            self.final = step
+        return step
+
+    def answer(self, text: str, reground: Reground | None = None) -> Answer:
+        """Parse `text` as the answer to the pending question and update the belief.
+
+        Args:
+            text: the user's words.
+            reground: re-grounds a corrective description with the real grounder; defaults
+                to the one given to `start`.
+
+        Returns:
+            The `Answer`; kind 'unknown' leaves everything unchanged (ask again).
+        """
+        if self.final is not None:
+            return Answer("unknown", note="this question is already settled")
+        answer = parse_answer(text, self.extra_words)
+        if answer.kind == "unknown":
+            return answer
+        if answer.kind == "cancel":
+            self.cancelled = True
+            self.final = GiveUp("cancelled")
+        elif answer.kind == "none":
+            self.final = GiveUp("you said it is none of these; please describe the object again")
+        else:
+            answer = self._update(answer, reground or self.reground)
+            if answer.kind == "unknown":
+                return answer
+        self.history.append((self.pending, answer))
+        self.pending = None
+        return answer
+
+    def description_probabilities(self, description: str, reground: Reground | None) -> np.ndarray | None:
+        """The re-grounded description over the candidates (kind filled in), or None if unusable."""
+        if not description or reground is None:
+            return None
+        return restrict_probabilities(reground, with_kind(description, self.kind), self.ids)
+
+    def description_likelihood(self, description: str, reground: Reground | None) -> np.ndarray | None:
+        probs = self.description_probabilities(description, reground)
+        return None if probs is None else description_likelihood(probs, self.config.belief.epsilon)
+
+    def index(self, object_id: int) -> int:
+        return self.ids.index(object_id)
+
+    def _decide(self) -> Step:
+        raise NotImplementedError
+
+    def _update(self, answer: Answer, reground: Reground | None) -> Answer:
+        raise NotImplementedError
+
+
+__all__ = ["Ask", "Choose", "GiveUp", "Step", "ClarifyConfig", "Session", "Reground"]

@@ -1,0 +1,62 @@
+"""Answer parsing: words, never substrings (INGRESS matched "me" in "metal", "our" in "four")."""
+
+import pytest
+
+from chatbot.clarify import parse_answer
+
+
+@pytest.mark.parametrize("text, kind, description", [
+    ("yes", "yes", ""),
+    ("Yeah!", "yes", ""),
+    ("yep, that's it", "yes", ""),
+    ("that's right", "yes", ""),
+    ("yes, the red one", "yes", "the red one"),
+    ("no", "no", ""),
+    ("Nope.", "no", ""),
+    ("not that one", "no", ""),
+    ("no, the red one", "correct", "the red one"),
+    ("no the cup on the left", "correct", "the cup on the left"),
+    ("the red one", "describe", "the red one"),
+    ("the left one", "describe", "the left one"),
+    ("the one on the right", "describe", "the one on the right"),
+    ("the other one", "other", ""),
+    ("no, the other one", "other", ""),
+    ("the other red one", "correct", "the red one"),
+    ("neither", "none", ""),
+    ("none of them", "none", ""),
+    ("cancel", "cancel", ""),
+    ("never mind", "cancel", ""),
+    ("stop", "cancel", ""),
+])
+def test_answer_kinds(text, kind, description):
+    answer = parse_answer(text)
+    assert (answer.kind, answer.description) == (kind, description)
+
+
+@pytest.mark.parametrize("text, kind", [
+    ("the metal one", "describe"),  # "me" inside "metal" is not a word
+    ("the four one", "describe"),  # nor "our" inside "four"
+    ("the one by the snowman", "unknown"),  # "no" inside "snowman": not a no
+    ("I don't know", "unknown"),  # "no" inside "know"
+    ("my eyes hurt", "unknown"),  # "yes" inside "eyes"
+    ("yesterday's mug", "describe"),  # "yes" inside "yesterday": a description, not a yes
+    ("nonetheless the blue one", "describe"),  # "none" inside "nonetheless"
+    ("stopwatch", "unknown"),  # "stop" inside "stopwatch": not a cancel
+])
+def test_words_not_substrings(text, kind):
+    assert parse_answer(text).kind == kind
+
+
+@pytest.mark.parametrize("text", ["", "   ", "asdf qwer", "\x00\x1b[2J", "x" * 10_000, "yes no"])
+def test_bad_input_is_unknown_with_a_note(text):
+    answer = parse_answer(text)
+    assert answer.kind == "unknown" and answer.note
+
+
+def test_non_text_is_unknown():
+    assert parse_answer(None).kind == "unknown"  # type: ignore[arg-type]
+
+
+def test_scene_labels_count_as_description_words():
+    assert parse_answer("the adidas one").kind == "unknown"
+    assert parse_answer("the adidas one", {"adidas"}).kind == "describe"

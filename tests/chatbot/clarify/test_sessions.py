@@ -1,0 +1,139 @@
+"""Sessions: each policy's first question on a fixed scene, belief updates, and the odd answers."""
+
+import pytest
+
+from chatbot.clarify import Ask, Choose, Clarifier, GiveUp
+
+
+def start(policy, mugs, template, reground, candidates):
+    return Clarifier(policy).start(candidates, mugs, template, reground)
+
+
+def test_generic_points_and_asks_this_one(mugs, template, reground, uniform):
+    step = start("generic", mugs, template, reground, uniform).next()
+    assert step == Ask("Do you mean this one?", 1, "generic", pointing=True)
+
+
+def test_heuristic_asks_relational_when_self_description_is_not_informative(mugs, template, reground, uniform):
+    # "the blue mug" vs "the blue mug" and "the red mug": mean METEOR 0.66 >= 0.5 -> relational
+    step = start("heuristic", mugs, template, reground, uniform).next()
+    assert step == Ask("Do you mean the blue mug on the right?", 1, "relational", pointing=True)
+
+
+def test_heuristic_asks_self_when_informative(mugs, template, reground):
+    step = start("heuristic", mugs, template, reground, {3: 0.5, 1: 0.25, 2: 0.25}).next()
+    assert step == Ask("Do you mean the red mug?", 3, "self", pointing=True)
+
+
+def test_pomdp_asks_a_question_that_splits_the_two_blue_mugs(mugs, template, reground, uniform):
+    session = start("pomdp", mugs, template, reground, uniform)
+    step = session.next()
+    assert isinstance(step, Ask) and not step.pointing
+    assert step.kind == "relational" or step.object_id == 3  # never the useless "the blue mug?"
+
+
+def test_pomdp_picks_when_confident(mugs, template, reground):
+    assert start("pomdp", mugs, template, reground, {1: 0.98, 2: 0.01, 3: 0.01}).next() == Choose(1)
+
+
+@pytest.mark.parametrize("policy", ["heuristic", "pomdp"])
+def test_yes_picks_the_asked_object(policy, mugs, template, reground, uniform):
+    session = start(policy, mugs, template, reground, uniform)
+    asked = session.next()
+    assert session.answer("yes").kind == "yes"
+    assert session.next() == Choose(asked.object_id)
+    assert session.done and session.n_questions == 1
+
+
+def test_pomdp_no_lowers_the_asked_object(mugs, template, reground, uniform):
+    session = start("pomdp", mugs, template, reground, uniform)
+    asked = session.next()
+    session.answer("no")
+    assert session.belief[asked.object_id] < 0.05
+    assert sum(session.belief.values()) == pytest.approx(1.0)
+
+
+@pytest.mark.parametrize("policy", ["heuristic", "pomdp"])
+def test_correction_regrounds_the_description(policy, mugs, template, reground, uniform):
+    session = start(policy, mugs, template, reground, uniform)
+    session.next()
+    assert session.answer("no, the red one").kind == "correct"
+    assert max(session.belief, key=session.belief.get) == 3
+    assert session.next() == Choose(3)
+
+
+def test_pomdp_keeps_history_the_heuristic_forgets(mugs, template, reground):
+    # ask about blue mug 1, "no, the blue one": only the POMDP remembers that 1 was ruled out
+    candidates = {1: 0.4, 2: 0.3, 3: 0.3}
+    pomdp = start("pomdp", mugs, template, reground, candidates)
+    first = pomdp.next()
+    pomdp.answer("no, the blue one")
+    if first.object_id == 1:
+        assert max(pomdp.belief, key=pomdp.belief.get) == 2 and pomdp.belief[1] < 0.05
+    heuristic = start("heuristic", mugs, template, reground, candidates)
+    assert heuristic.next().object_id == 1
+    heuristic.answer("no, the blue one")
+    assert heuristic.next() == Choose(2)  # this turn's "no" still counts
+
+
+def test_other_one_with_two_left(mugs, template, reground):
+    session = start("pomdp", mugs, template, reground, {1: 0.5, 2: 0.5})
+    asked = session.next()
+    assert session.answer("the other one").kind == "other"
+    assert session.next() == Choose(2 if asked.object_id == 1 else 1)
+
+
+@pytest.mark.parametrize("policy", ["generic", "heuristic", "pomdp"])
+def test_neither_and_cancel_end_without_an_object(policy, mugs, template, reground, uniform):
+    session = start(policy, mugs, template, reground, uniform)
+    session.next()
+    session.answer("neither")
+    assert isinstance(session.next(), GiveUp) and not session.cancelled
+    session = start(policy, mugs, template, reground, uniform)
+    session.next()
+    session.answer("never mind")
+    assert session.next() == GiveUp("cancelled") and session.cancelled
+
+
+@pytest.mark.parametrize("policy", ["generic", "heuristic", "pomdp"])
+def test_unknown_answer_changes_nothing_and_repeats_the_question(policy, mugs, template, reground, uniform):
+    session = start(policy, mugs, template, reground, uniform)
+    asked = session.next()
+    before = session.belief
+    assert session.answer("banana republic").kind == "unknown"
+    assert session.belief == before
+    assert session.next() == asked and session.n_questions == 1
+
+
+def test_generic_ignores_descriptions(mugs, template, reground, uniform):
+    session = start("generic", mugs, template, reground, uniform)
+    session.next()
+    answer = session.answer("no, the red one")
+    assert answer.note and session.next() == Ask("Do you mean this one?", 2, "generic", pointing=True)
+    assert session.answer("the red one").kind == "unknown"
+
+
+def test_generic_picks_the_last_candidate_without_asking(mugs, template, reground, uniform):
+    session = start("generic", mugs, template, reground, uniform)
+    for _ in range(2):
+        session.next()
+        session.answer("no")
+    assert session.next() == Choose(3) and session.n_questions == 2
+
+
+def test_bad_candidates_and_failing_grounder(mugs, template):
+    assert isinstance(Clarifier("pomdp").start({}, mugs, template).next(), GiveUp)
+    assert Clarifier("pomdp").start({99: 1.0, 2: float("nan"), 3: 0.4}, mugs, template).next() == Choose(3)
+
+    def broken(text):
+        raise RuntimeError("grounder down")
+
+    session = Clarifier("pomdp").start({1: 0.5, 2: 0.5}, mugs, template, broken)
+    assert isinstance(session.next(), Ask)
+    assert session.answer("no, the red one", broken).kind == "correct"  # the no still counts
+    assert isinstance(session.next(), Choose)
+
+
+def test_unknown_policy_names_the_choices():
+    with pytest.raises(ValueError, match="pomdp, heuristic|generic"):
+        Clarifier("magic")
