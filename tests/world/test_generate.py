@@ -7,8 +7,10 @@ import subprocess
 import sys
 from functools import cache
 
+import pybullet
 import pytest
 
+from world.bodies import load_scene_bodies, load_table
 from world.frames import user_coords
 from world.generate import GENERATORS, generate, strays, structure_kinds, structures_of
 from world.generators.placer import REACH_MARGIN, bounding_radius
@@ -192,3 +194,37 @@ def test_scenes_repeat_across_processes():
     env = dict(os.environ, PYTHONHASHSEED="123")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, check=True).stdout
     assert out.strip() == generate("mixed", seed=7, n_objects=15, user="left").to_json()
+
+
+def settle(scene, steps=480):
+    """Largest drift (m) and tilt (degrees) of any object after `steps` physics steps (2 s)."""
+    cid = pybullet.connect(pybullet.DIRECT)
+    try:
+        pybullet.setGravity(0, 0, -9.81, physicsClientId=cid)
+        load_table(cid)
+        bodies = load_scene_bodies(cid, scene)
+        for _ in range(steps):
+            pybullet.stepSimulation(physicsClientId=cid)
+        drift = tilt = 0.0
+        for o in scene.objects:
+            p, q = pybullet.getBasePositionAndOrientation(bodies[o.id], physicsClientId=cid)
+            drift = max(drift, math.dist(p, o.position))
+            tilt = max(tilt, math.degrees(math.acos(max(-1.0, min(1.0, 1 - 2 * (q[0] ** 2 + q[1] ** 2))))))
+        return drift, tilt
+    finally:
+        pybullet.disconnect(cid)
+
+
+@pytest.mark.parametrize("generator", list(GENERATORS))
+def test_generated_scenes_stand_still_in_physics(generator):
+    """Real pybullet: towers rest, nothing interpenetrates, nothing tips (centres at the right z)."""
+    drift, tilt = settle(generate(generator, seed=1, n_objects=10))
+    assert drift < 0.005 and tilt < 3.0
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("user", USER_POSITIONS)
+@pytest.mark.parametrize("generator", list(GENERATORS))
+def test_crowded_scenes_stand_still_in_physics(generator, user):
+    drift, tilt = settle(generate(generator, seed=2, n_objects=20 if generator == "tabletop" else 40, user=user))
+    assert drift < 0.005 and tilt < 3.0
