@@ -1,0 +1,186 @@
+"""The Panda arm under position control: null-space IK, straight-line hand motion, the gripper.
+
+The hand always points down; its pose is (x, y, z, yaw) of the grasp target (the point between
+the finger pads, link `panda_grasptarget`). `yaw` is the angle of the fingers' closing axis in the
+table plane. Every motion steps the physics through `Arm.step`, so whatever the hand or a held
+object touches is pushed for real.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import pybullet
+
+ARM_JOINTS = (0, 1, 2, 3, 4, 5, 6)
+FINGER_JOINTS = (9, 10)
+EE_LINK = 11  # panda_grasptarget: between the finger pads, 0.105 m below the hand flange
+FINGER_LINKS = (9, 10)
+# The nine movable joints (seven arm joints, two fingers): IK's null-space lists have one entry each.
+LOWER = (-2.9671, -1.8326, -2.9671, -3.0718, -2.9671, -0.0175, -2.9671, 0.0, 0.0)
+UPPER = (2.9671, 1.8326, 2.9671, -0.0698, 2.9671, 3.7525, 2.9671, 0.04, 0.04)
+RANGES = tuple(u - lo for lo, u in zip(LOWER, UPPER))
+HOME = (0.0, -0.6, 0.0, -2.4, 0.0, 1.8, math.pi / 4, 0.04, 0.04)  # hand over the table, out of the way
+ARM_FORCES = (87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0)  # the Panda's joint torque limits (N m)
+FINGER_OPEN = 0.04  # per finger: the gripper opens 8 cm
+FINGER_REACH = 0.007  # the fingertips reach this far below the grasp target
+
+
+@dataclass(frozen=True)
+class ArmConfig:
+    """How the arm moves. The defaults trade a little smoothness for speed (a pick in ~0.2 s sim)."""
+
+    position_gain: float = 0.3  # stiff tracking: the hand follows the interpolated targets closely
+    speed: float = 0.9  # m/s along a straight hand path
+    steps_per_waypoint: int = 4  # physics steps between IK waypoints
+    settle_steps: int = 60  # at most this many extra steps to converge on a final pose
+    tolerance: float = 0.003  # m: a final pose counts as reached within this distance
+    grip_force: float = 40.0  # N per finger: holds 0.2 kg by friction with a wide margin
+    ik_iterations: int = 60
+    finger_friction: float = 1.5  # the pads' lateral friction (the object's is 1.0; Bullet multiplies them)
+
+
+def hand_orientation(yaw: float):
+    """Quaternion of a downward hand whose fingers close along the table direction `yaw`."""
+    # Rz(psi) Rx(pi) sends the hand's y (finger) axis to (sin psi, -cos psi): psi = yaw + pi/2.
+    return pybullet.getQuaternionFromEuler((math.pi, 0.0, wrap_yaw(yaw) + math.pi / 2))
+
+
+def wrap_yaw(yaw: float) -> float:
+    """The equivalent closing axis in (-pi/2, pi/2]: the two fingers are symmetric."""
+    yaw = math.fmod(yaw, math.pi)
+    if yaw > math.pi / 2:
+        yaw -= math.pi
+    elif yaw <= -math.pi / 2:
+        yaw += math.pi
+    return yaw
+
+
+class Arm:
+    """A Panda body in client `cid`; `step(n)` advances the whole simulation n steps."""
+
+    def __init__(self, cid: int, body: int, step, config: ArmConfig | None = None):
+        self.cid, self.body, self.step = cid, body, step
+        self.config = config or ArmConfig()
+        self.yaw = 0.0
+        self.finger_target = FINGER_OPEN
+        for link in FINGER_LINKS:
+            pybullet.changeDynamics(body, link, lateralFriction=self.config.finger_friction, spinningFriction=0.05,
+                                    frictionAnchor=True, physicsClientId=cid)
+        # A gear keeps the fingers symmetric: two independent saturated motors let the pair drift sideways.
+        gear = pybullet.createConstraint(body, FINGER_JOINTS[0], body, FINGER_JOINTS[1], pybullet.JOINT_GEAR,
+                                         [1, 0, 0], [0, 0, 0], [0, 0, 0], physicsClientId=cid)
+        pybullet.changeConstraint(gear, gearRatio=-1, erp=0.1, maxForce=50, physicsClientId=cid)
+        # The arm never sleeps: it must wake whatever it touches.
+        pybullet.changeDynamics(body, -1, activationState=pybullet.ACTIVATION_STATE_DISABLE_SLEEPING,
+                                physicsClientId=cid)
+        self.reset_joints(HOME)
+
+    # -- state -------------------------------------------------------------------------------
+    def joints(self) -> list[float]:
+        states = pybullet.getJointStates(self.body, ARM_JOINTS + FINGER_JOINTS, physicsClientId=self.cid)
+        return [s[0] for s in states]
+
+    def reset_joints(self, q) -> None:
+        """Put the joints at `q` (nine values) at rest and hold them there."""
+        for j, v in zip(ARM_JOINTS + FINGER_JOINTS, q):
+            pybullet.resetJointState(self.body, j, v, 0.0, physicsClientId=self.cid)
+        self.finger_target = q[7]
+        self._command(q[:7])
+        self._command_fingers()
+
+    def ee_position(self) -> tuple[float, float, float]:
+        state = pybullet.getLinkState(self.body, EE_LINK, computeForwardKinematics=True, physicsClientId=self.cid)
+        return tuple(state[4])
+
+    def finger_opening(self) -> float:
+        """Distance between the two finger pads' joint positions (m); 0.08 fully open."""
+        q = self.joints()
+        return q[7] + q[8]
+
+    def hold(self) -> None:
+        """Hold the joints where they are now (after a state restore the motors' old targets are stale)."""
+        self._command(self.joints()[:7])
+        self._command_fingers()
+
+    # -- control ---------------------------------------------------------------------------
+    def _command(self, q7) -> None:
+        pybullet.setJointMotorControlArray(
+            self.body, ARM_JOINTS, pybullet.POSITION_CONTROL, targetPositions=list(q7),
+            forces=ARM_FORCES, positionGains=[self.config.position_gain] * 7, physicsClientId=self.cid)
+
+    def _command_fingers(self) -> None:
+        pybullet.setJointMotorControlArray(
+            self.body, FINGER_JOINTS, pybullet.POSITION_CONTROL, targetPositions=[self.finger_target] * 2,
+            forces=[self.config.grip_force] * 2, physicsClientId=self.cid)
+
+    def ik(self, position, yaw: float) -> list[float]:
+        """Null-space IK for the hand at `position` pointing down with closing axis `yaw` (7 arm joints)."""
+        rest = list(HOME)
+        rest[6] = HOME[6] + wrap_yaw(yaw)  # pull the wrist toward the wanted yaw, away from its limits
+        q = pybullet.calculateInverseKinematics(
+            self.body, EE_LINK, list(position), hand_orientation(yaw), lowerLimits=LOWER, upperLimits=UPPER,
+            jointRanges=RANGES, restPoses=rest, maxNumIterations=self.config.ik_iterations,
+            residualThreshold=1e-5, physicsClientId=self.cid)
+        return list(q[:7])
+
+    def move_to(self, position, yaw: float | None = None, speed: float | None = None) -> float:
+        """Move the hand along a straight line to `position` (and closing axis `yaw`).
+
+        Returns:
+            The remaining distance (m) between the hand and `position` when the motion ends.
+        """
+        yaw = self.yaw if yaw is None else wrap_yaw(yaw)
+        start = self.ee_position()
+        dist = math.dist(start, position)
+        dyaw = yaw - self.yaw
+        # Enough waypoints that neither the line nor the wrist turn jumps between them.
+        step_len = (speed or self.config.speed) * self.config.steps_per_waypoint / 240.0
+        n = max(2, math.ceil(dist / step_len), math.ceil(abs(dyaw) / 0.25))
+        for i in range(1, n + 1):
+            s = i / n
+            s = s * s * (3 - 2 * s)  # smoothstep: start and stop without a jolt (a held object stays put)
+            point = [a + (b - a) * s for a, b in zip(start, position)]
+            self._command(self.ik(point, self.yaw + dyaw * s))
+            self.step(self.config.steps_per_waypoint)
+        self.yaw = yaw
+        return self._converge(position)
+
+    def _converge(self, position) -> float:
+        err = math.dist(self.ee_position(), position)
+        for _ in range(0, self.config.settle_steps, 4):
+            if err <= self.config.tolerance:
+                break
+            self._command(self.ik(position, self.yaw))
+            self.step(4)
+            err = math.dist(self.ee_position(), position)
+        return err
+
+    def move_joints(self, q, n_steps: int = 90) -> None:
+        """Joint-space move to the seven arm joints `q` (e.g. HOME) over `n_steps`."""
+        start = self.joints()[:7]
+        n = max(1, n_steps // 3)
+        for i in range(1, n + 1):
+            s = i / n
+            s = s * s * (3 - 2 * s)
+            self._command([a + (b - a) * s for a, b in zip(start, q)])
+            self.step(3)
+
+    def grip(self, opening: float, n_steps: int = 30) -> None:
+        """Drive the fingers toward a total `opening` (m) and wait `n_steps`; 0 squeezes whatever is between."""
+        self.finger_target = max(0.0, min(FINGER_OPEN, opening / 2))
+        self._command_fingers()
+        self.step(n_steps)
+
+    def contacts(self, body: int) -> set[int]:
+        """Which finger links (9, 10) touch `body` now."""
+        points = pybullet.getContactPoints(self.body, body, physicsClientId=self.cid)
+        return {p[3] for p in points if p[3] in FINGER_LINKS}
+
+    def touching(self, body: int) -> bool:
+        """Whether any arm link touches `body`."""
+        return bool(pybullet.getContactPoints(self.body, body, physicsClientId=self.cid))
+
+
+__all__ = ["Arm", "ArmConfig", "HOME", "EE_LINK", "FINGER_OPEN", "FINGER_REACH", "hand_orientation", "wrap_yaw"]

@@ -1,0 +1,88 @@
+"""Physical checks the sim runs after each operation: poses, stillness, displacement, reach, support."""
+
+from __future__ import annotations
+
+import math
+
+import pybullet
+
+from world.grasp import footprint_radius
+from world.outcome import OFF_TABLE, OUT_OF_REACH
+from world.scene import REACH_X, REACH_Y, TABLE_X, TABLE_Y, SceneObject
+
+STILL_LINEAR = 0.01  # m/s: slower than this counts as at rest
+STILL_ANGULAR = 0.1  # rad/s
+MOVED = 0.001  # displacements below a millimetre are not reported
+
+
+def pose(cid: int, body: int) -> tuple[tuple[float, float, float], float, float]:
+    """(position, yaw, tilt) of a body; tilt is the angle between its up axis and the vertical."""
+    pos, orn = pybullet.getBasePositionAndOrientation(body, physicsClientId=cid)
+    m = pybullet.getMatrixFromQuaternion(orn)
+    yaw = math.atan2(m[3], m[0])  # heading of the body's x axis in the table plane
+    tilt = math.acos(max(-1.0, min(1.0, m[8])))
+    return tuple(float(v) for v in pos), yaw, tilt
+
+
+def is_still(cid: int, body: int) -> bool:
+    lin, ang = pybullet.getBaseVelocity(body, physicsClientId=cid)
+    return math.hypot(*lin) < STILL_LINEAR and math.hypot(*ang) < STILL_ANGULAR
+
+
+def offset(a, b) -> tuple[float, float, float]:
+    """b - a."""
+    return tuple(y - x for x, y in zip(a, b))
+
+
+def displaced(before: dict, after: dict, exclude=()) -> dict[int, float]:
+    """Objects that moved more than a millimetre between two position maps, with the distance (m)."""
+    out = {}
+    for oid, p in before.items():
+        if oid in exclude:
+            continue
+        d = math.dist(p, after[oid])
+        if d > MOVED:
+            out[oid] = round(d, 4)
+    return out
+
+
+def reach_problem(position, table_only: bool = False) -> tuple[str, str] | None:
+    """(reason, text) when `position` is off the table, fallen, or (unless table_only) out of reach."""
+    x, y, z = position[0], position[1], position[2] if len(position) > 2 else 0.0
+    if not (TABLE_X[0] <= x <= TABLE_X[1] and TABLE_Y[0] <= y <= TABLE_Y[1]) or z < -0.02:
+        return OFF_TABLE, (f"that is off the table (x {TABLE_X[0]}..{TABLE_X[1]}, y {TABLE_Y[0]}..{TABLE_Y[1]})")
+    if not table_only and not (REACH_X[0] <= x <= REACH_X[1] and REACH_Y[0] <= y <= REACH_Y[1]):
+        return OUT_OF_REACH, (f"out of reach (I reach x {REACH_X[0]}..{REACH_X[1]}, "
+                              f"y {REACH_Y[0]}..{REACH_Y[1]})")
+    return None
+
+
+def resting_on(objects: list[tuple[SceneObject, tuple]], support_id: int) -> list[int]:
+    """Ids of objects standing on (or in) `support_id`: above it, within its footprint, touching its top."""
+    support = next((o, p) for o, p in objects if o.id == support_id)
+    s_obj, s_pos = support
+    top = s_pos[2] + s_obj.height / 2
+    out = []
+    for obj, pos in objects:
+        if obj.id == support_id:
+            continue
+        bottom = pos[2] - obj.height / 2
+        inside = math.dist(pos[:2], s_pos[:2]) < footprint_radius(s_obj)
+        if inside and s_pos[2] < pos[2] and bottom < top + 0.01:
+            out.append(obj.id)
+    return sorted(out)
+
+
+def weld(cid: int, arm_body: int, body: int, link: int = 11) -> int:
+    """A fixed constraint holding `body` where it is now relative to the arm's link (the grasp point)."""
+    ls = pybullet.getLinkState(arm_body, link, computeForwardKinematics=True, physicsClientId=cid)
+    pos, orn = pybullet.getBasePositionAndOrientation(body, physicsClientId=cid)
+    inv_pos, inv_orn = pybullet.invertTransform(ls[0], ls[1])  # the link's inertial frame, as createConstraint wants
+    rel_pos, rel_orn = pybullet.multiplyTransforms(inv_pos, inv_orn, pos, orn)
+    c = pybullet.createConstraint(arm_body, link, body, -1, pybullet.JOINT_FIXED, [0, 0, 0], rel_pos, [0, 0, 0],
+                                  parentFrameOrientation=rel_orn, physicsClientId=cid)
+    pybullet.changeConstraint(c, maxForce=200, physicsClientId=cid)
+    return c
+
+
+__all__ = ["pose", "is_still", "offset", "displaced", "reach_problem", "resting_on", "weld"]

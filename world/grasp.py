@@ -1,0 +1,198 @@
+"""Grasp planning: where the fingers go, along which axis they close, and how wide they open.
+
+Pure geometry over the current scene, no physics. For each object kind a few candidate grasps
+(closing axis, centre, height, needed opening) are scored by how far the fingers and the hand
+stay from the neighbours; the best one with room to spare wins. A block in a row 1 cm apart gets
+the fingers closing across the row; a tower's top block is taken high enough that the fingertips
+stay above the block below.
+
+Panda hand geometry (measured from panda.urdf at yaw 0): the finger pads open to 8 cm; each
+finger is 2.4 cm wide across the closing axis and its outside lies 2.7 cm beyond its pad; the
+fingertips reach 0.8 cm below the grasp point and the hand's palm starts 3.8 cm above it,
+spanning 21 x 7 cm.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from world.bodies import BOTTLE_PARTS, BOWL_WALL, DATA, MESHES, mesh_fit
+from world.scene import SceneObject
+
+MAX_OPENING = 0.08
+FINGER_DEPTH = 0.027  # finger outside beyond the pad face, along the closing axis
+FINGER_HALF_WIDTH = 0.012
+FINGER_REACH = 0.008  # fingertips below the grasp point
+PALM_ABOVE = 0.038  # palm bottom above the grasp point
+PALM_HALF = (0.106, 0.035)  # along, across the closing axis
+OPEN_MARGIN = 0.01  # per side: the fingers pass the object with this much air
+MIN_MARGIN = 0.003  # the least air per side that still counts as graspable
+CLEARANCE = 0.002  # fingers and palm must miss neighbours by at least this
+TOP_BELOW_PALM = 0.03  # grasp this far below the top so the palm never lands on the object
+
+
+@dataclass(frozen=True)
+class Grasp:
+    """A planned grasp in the robot frame: the fingers close along `yaw` around `point` at height `z`."""
+
+    point: tuple[float, float]
+    z: float
+    yaw: float
+    width: float  # object's extent between the pads
+    opening: float  # how far the fingers open on the way down
+    clearance: float  # least distance from fingers or palm to a neighbour (m)
+
+
+@dataclass(frozen=True)
+class NoGrasp:
+    """Why no grasp fits: `too_wide` (the object) or `blocked` (by the neighbours in `by`)."""
+
+    why: str
+    width: float
+    by: tuple[int, ...] = ()
+
+
+def footprint_radius(obj: SceneObject) -> float:
+    """Radius of a circle around the centre that holds the whole footprint (a block's corners too)."""
+    return obj.radius * math.sqrt(2) if obj.kind == "block" else obj.radius
+
+
+def grasp_height(obj: SceneObject) -> float:
+    """Grasp point above the object's bottom: mid-height, but high enough that the palm clears the top."""
+    if obj.kind == "bowl":
+        return obj.height - 0.015  # by the rim
+    return max(0.5 * obj.height, obj.height - TOP_BELOW_PALM)
+
+
+@functools.cache
+def _mesh_parts(kind: str, radius: float, height: float) -> tuple[np.ndarray, ...]:
+    """Convex parts of `kind`'s collision mesh as vertex arrays in the object frame (metres)."""
+    spec = MESHES[kind]
+    scale, frame_pos, quat, half = mesh_fit(kind, radius, height)
+    if spec.collision is None:  # a box
+        hx, hy, hz = half
+        return (np.array([[sx * hx, sy * hy, sz * hz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]),)
+    parts, current = [], []
+    with open(DATA / spec.collision) as f:
+        for line in f:
+            if line.startswith("o ") and current:
+                parts.append(current)
+                current = []
+            elif line.startswith("v "):
+                current.append([float(v) for v in line.split()[1:4]])
+    parts.append(current)
+    rot = np.array(_matrix(quat))
+    return tuple((np.array(p) * scale) @ rot.T + np.array(frame_pos) for p in parts if p)
+
+
+def _matrix(quat) -> list[list[float]]:
+    x, y, z, w = quat
+    return [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
+
+
+def mesh_extent(obj: SceneObject, axis: float, z_from: float) -> tuple[float, float]:
+    """(lo, hi) of a mesh object along object-frame direction `axis`, over the parts reaching above `z_from`
+    (object frame, centre at 0): what must pass between the fingers as they come down."""
+    d = np.array([math.cos(axis), math.sin(axis), 0.0])
+    lo, hi = math.inf, -math.inf
+    for part in _mesh_parts(obj.kind, obj.radius, obj.height):
+        if part[:, 2].max() > z_from:
+            proj = part @ d
+            lo, hi = min(lo, proj.min()), max(hi, proj.max())
+    return lo, hi
+
+
+def candidates(obj: SceneObject, position, yaw: float) -> list[tuple[tuple[float, float], float, float]]:
+    """(centre xy, closing yaw, object width) for each grasp worth trying on `obj` at `position`, `yaw`."""
+    x, y = position[0], position[1]
+    r = obj.radius
+    if obj.kind == "block":
+        return [((x, y), yaw + a, 2 * r) for a in (0.0, math.pi / 2)]
+    if obj.kind in ("can", "ball", "bottle"):
+        width = 2 * r * (BOTTLE_PARTS[-1][0] if obj.kind == "bottle" else 1.0)  # a bottle by its neck
+        return [((x, y), yaw + k * math.pi / 8, width) for k in range(8)]
+    if obj.kind == "bowl":
+        rim = r * math.cos(math.pi / 12) - BOWL_WALL / 2
+        return [((x + rim * math.cos(yaw + a), y + rim * math.sin(yaw + a)), yaw + a, BOWL_WALL + 0.004)
+                for a in (k * math.pi / 4 for k in range(8))]
+    out = []
+    z_from = grasp_height(obj) - obj.height / 2 - FINGER_REACH
+    for a in (0.0, math.pi / 2):
+        lo, hi = mesh_extent(obj, a, z_from)
+        c = (lo + hi) / 2
+        out.append(((x + c * math.cos(yaw + a), y + c * math.sin(yaw + a)), yaw + a, hi - lo))
+    return out
+
+
+def _rect_distance(px: float, py: float, cx: float, cy: float, yaw: float, x0: float, x1: float,
+                   half_w: float) -> float:
+    """Distance from point p to the rectangle [x0, x1] x [-half_w, half_w] in the frame at c turned by yaw."""
+    dx, dy = px - cx, py - cy
+    u = dx * math.cos(yaw) + dy * math.sin(yaw)
+    v = -dx * math.sin(yaw) + dy * math.cos(yaw)
+    du = max(x0 - u, 0.0, u - x1)
+    dv = max(abs(v) - half_w, 0.0)
+    return math.hypot(du, dv)
+
+
+def clearance(point, z: float, yaw: float, opening: float, neighbours) -> tuple[float, tuple[int, ...]]:
+    """Least gap between fingers/palm and the neighbours' footprints; and who is closer than CLEARANCE.
+
+    `neighbours` are (SceneObject, position) pairs; only those tall enough to meet the fingers
+    (or the palm) on their way down count.
+    """
+    least, blocking = math.inf, []
+    half = opening / 2
+    for other, pos in neighbours:
+        top = pos[2] + other.height / 2
+        gaps = []
+        if top > z - FINGER_REACH - 0.002:
+            for x0, x1 in ((half, half + FINGER_DEPTH), (-half - FINGER_DEPTH, -half)):
+                gaps.append(_rect_distance(pos[0], pos[1], point[0], point[1], yaw, x0, x1, FINGER_HALF_WIDTH))
+        if top > z + PALM_ABOVE - 0.002:
+            gaps.append(_rect_distance(pos[0], pos[1], point[0], point[1], yaw, -PALM_HALF[0], PALM_HALF[0],
+                                       PALM_HALF[1]))
+        if gaps:
+            gap = min(gaps) - footprint_radius(other)
+            least = min(least, gap)
+            if gap < CLEARANCE:
+                blocking.append(other.id)
+    return least, tuple(blocking)
+
+
+def plan_grasp(obj: SceneObject, position, yaw: float, neighbours) -> Grasp | NoGrasp:
+    """The grasp of `obj` (now at `position`, turned `yaw`) that keeps farthest from `neighbours`.
+
+    Returns:
+        A Grasp, or NoGrasp('too_wide') when the object is wider than the open gripper along every
+        axis, or NoGrasp('blocked') when every axis that fits would hit a neighbour.
+    """
+    z = position[2] - obj.height / 2 + grasp_height(obj)
+    best, narrowest, blockers = None, math.inf, set()
+    for point, cyaw, width in candidates(obj, position, yaw):
+        narrowest = min(narrowest, width)
+        if width + 2 * MIN_MARGIN > MAX_OPENING:
+            continue
+        opening = min(MAX_OPENING, width + 2 * OPEN_MARGIN)
+        gap, by = clearance(point, z, cyaw, opening, neighbours)
+        blockers.update(by)
+        if by:
+            continue
+        score = (round(min(gap, 0.03), 3), -width)  # past 3 cm of air, prefer the narrower axis
+        if best is None or score > best[0]:
+            best = (score, Grasp((float(point[0]), float(point[1])), float(z), float(cyaw), float(width),
+                                 float(opening), float(gap)))
+    if best is not None:
+        return best[1]
+    if narrowest + 2 * MIN_MARGIN > MAX_OPENING:
+        return NoGrasp("too_wide", narrowest)
+    return NoGrasp("blocked", narrowest, tuple(sorted(blockers)))
+
+
+__all__ = ["Grasp", "NoGrasp", "plan_grasp", "grasp_height", "footprint_radius", "clearance", "MAX_OPENING"]
