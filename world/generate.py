@@ -20,6 +20,12 @@ from world.generators.tabletop import tabletop
 from world.generators.units import STRUCTURE_TYPES
 from world.scene import USER_POSITIONS, Scene, SceneError
 
+# Inside a row or column neighbouring blocks stand this far apart, face to face (metres) ...
+STRUCTURE_GAP = (0.01, 0.03)
+# ... and blocks of different units (structures, strays) at least this far: geometry alone
+# tells where a row ends. Tabletop objects keep at least 2 cm between bounding circles.
+UNIT_SEPARATION = 0.035
+
 GENERATORS: dict[str, Callable[..., Scene]] = {
     "tabletop": tabletop,
     "blocks": _blocks,
@@ -77,4 +83,4 @@ def strays(scene: Scene) -> list[int]:
     return [o.id for o in scene.objects if o.id not in members]
 
 
-__all__ = ["GENERATORS", "generate", "structure_kinds", "structures_of", "strays"]
+__all__ = ["GENERATORS", "STRUCTURE_GAP", "UNIT_SEPARATION", "generate", "structure_kinds", "structures_of", "strays"]

@@ -12,7 +12,7 @@ import pytest
 
 from world.bodies import load_scene_bodies, load_table
 from world.frames import user_coords
-from world.generate import GENERATORS, generate, strays, structure_kinds, structures_of
+from world.generate import GENERATORS, UNIT_SEPARATION, generate, strays, structure_kinds, structures_of
 from world.generators.placer import REACH_MARGIN, bounding_radius
 from world.scene import REACH_X, REACH_Y, USER_POSITIONS, SceneError, scene_from_dict
 
@@ -228,3 +228,19 @@ def test_generated_scenes_stand_still_in_physics(generator):
 def test_crowded_scenes_stand_still_in_physics(generator, user):
     drift, tilt = settle(generate(generator, seed=2, n_objects=20 if generator == "tabletop" else 40, user=user))
     assert drift < 0.005 and tilt < 3.0
+
+
+@pytest.mark.parametrize("generator", ["mixed", "row", "column", "scatter"])
+def test_separate_units_stand_apart_from_rows_and_columns(generator):
+    """Blocks of different units are >= 3.5 cm apart (face to face along the centre line), blocks
+    next to each other in a row or column 1..3 cm: geometry alone tells where a row ends."""
+    for n, seed in cases(generator) + [(20, 14)]:
+        s = scene(generator, seed, n, "front")
+        unit_of = {}
+        for kind, groups in s.structures.items():
+            for k, ids in enumerate(groups):
+                unit_of.update({i: (kind, k) for i in ids})
+        for i, a in enumerate(s.objects):
+            for b in s.objects[i + 1:]:
+                if unit_of.get(a.id, a.id) != unit_of.get(b.id, b.id):
+                    assert surface_gap(a, b) >= UNIT_SEPARATION - 1e-4, (a, b)
