@@ -45,7 +45,7 @@ def render_map(scene: Scene, *, held: int | None = None, highlight: int | None =
         text.append(f"last: {' '.join(summary.split())}")
     present = [k for k in KIND_LETTERS if any(o.kind == k for o in scene.objects)]
     letters = ", ".join(f"{KIND_LETTERS[k]} {k}" for k in present)
-    text.append(f"legend ({letters}; at = robot-frame x, y in metres):" if present else "legend: no objects")
+    text.append(f"legend ({letters}; at = robot x, y in m):" if present else "legend: no objects")
     text += [_legend_line(scene, o, held, highlight) for o in sorted(scene.objects, key=lambda o: o.id)]
     lines = view.draw(held, highlight)
     for line in text:  # long lines wrap under their own indent rather than run past the panel
@@ -169,14 +169,15 @@ def _robot_lines(scene: Scene, view: _View, held: int | None) -> list[str]:
     where = {"top": "across the table", "bottom": "in front of you",
              "left": "on your left", "right": "on your right"}[edge]
     (lx, ly), (nx, ny) = LEFT[scene.user], NEAR[scene.user]
-    holding = "gripper empty"
+    holding = "empty"
     if held is not None:
         try:
-            holding = f"holding {glyph(scene.by_id(held))}"
+            obj = scene.by_id(held)
+            holding = f"holding {glyph(obj)} ({obj.color} {obj.kind})"
         except KeyError:
             holding = f"holding {held}"
-    return [f"you: bottom edge (user {scene.user}). R robot: {edge} edge, {where}; {holding}.",
-            f"robot frame on this map: +x points {_axis_word(-lx, nx)}, +y points {_axis_word(-ly, ny)}."]
+    return [f"you (user {scene.user}): bottom edge.  R robot: {edge} edge, {where}.",
+            f"gripper: {holding}.  robot frame on the map: +x {_axis_word(-lx, nx)}, +y {_axis_word(-ly, ny)}."]
 
 
 def _axis_word(right: float, down: float) -> str:

@@ -32,12 +32,12 @@ EXPECTED = """\
 |                                                          |
 +----------------------------------------------------------+
                             ^ you
-you: bottom edge (user front). R robot: top edge, across the
-      table; holding c5.
-robot frame on this map: +x points down, +y points right.
+you (user front): bottom edge.  R robot: top edge, across
+      the table.
+gripper: holding c5 (white can).  robot frame on the map: +x
+      down, +y right.
 last: picked 5 (white can) from 0.35, 0.25
-legend (b block, m mug, c can; at = robot-frame x, y in
-      metres):
+legend (b block, m mug, c can; at = robot x, y in m):
    b1 red    small  block  at 0.45, -0.10  <- last target
    m2 blue   medium mug    at 0.60, +0.15
    b3 green  small  block  at 0.62, -0.22  stack (1/2)
