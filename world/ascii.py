@@ -49,6 +49,7 @@ def render_map(scene: Scene, *, held: int | None = None, highlight: int | None =
     text += [_legend_line(scene, o, held, highlight) for o in sorted(scene.objects, key=lambda o: o.id)]
     lines = view.draw(held, highlight)
     for line in text:  # long lines wrap under their own indent rather than run past the panel
+        line = line.encode("ascii", "replace").decode("ascii")  # a label or summary may not be ASCII
         indent = " " * min(len(line) - len(line.lstrip()) + 6, 20)
         lines += textwrap.wrap(line, width, subsequent_indent=indent, drop_whitespace=True) or [""]
     return "\n".join(line.rstrip() for line in lines)

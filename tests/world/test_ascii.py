@@ -151,3 +151,9 @@ def test_empty_table_and_unknown_ids_still_draw():
     text = render_map(Scene(objects=()), held=3, highlight=9, width=40)
     assert "legend: no objects" in text and "holding 3" in text
     assert max(len(line) for line in text.splitlines()) <= 40
+
+
+def test_text_from_outside_is_kept_ascii():
+    scene = Scene(objects=(SceneObject(1, "can", "red", (0.5, 0.0, 0.055), label="caf\u00e9"),))
+    text = render_map(scene, summary="picked 1 (red can \u2014 caf\u00e9)")
+    assert text.isascii() and "label 'caf?'" in text and "last: picked 1 (red can ? caf?)" in text
