@@ -26,6 +26,7 @@ class Done:
     ok: bool = True
     highlight: int | None = None
     summary: str = ""
+    pointing: bool = False  # the sim keeps points on its undo stack; "undo" skips them
 
 
 def name(obj: SceneObject) -> str:
@@ -91,8 +92,8 @@ def point(sim: Any, scene: Scene, obj_id: int, text: str | None = None) -> Done:
     result = sim.point(obj_id)
     if not result.ok:
         return _failed(f"point at {name(obj)}", obj, result)
-    return Done(text or f"That's {name(obj)}: I'm pointing at it.", ({"type": "pointed", "object": obj_id},), 0,
-                highlight=obj_id, summary=result.summary)
+    return Done(text or f"That's {name(obj)}: I'm pointing at it.", ({"type": "pointed", "object": obj_id},), 1,
+                highlight=obj_id, summary=result.summary, pointing=True)
 
 
 def _pos(result: ActionResult) -> list[float] | None:

@@ -19,6 +19,7 @@ from chatbot.reply import Reply
 from chatbot.router import COUNT_WORDS, ORDINAL_WORDS, STRUCTURE_WORDS, SYMBOLIC_WORDS, Route, words_of
 from chatbot.state import Pending, belief_of
 
+MAX_UNDO = 30  # the sim keeps 32 undo steps; an instruction takes at most two
 MAX_CANDIDATES = 6  # INGRESS keeps at most 5 relevant regions; one more leaves room for a tie
 LANDMARK_RELATIONS = ("on", "in", "next to", "left of", "right of", "in front of", "behind")
 HELP = ("I can pick up, put down and point at the objects on the table. Try:\n"
@@ -221,6 +222,7 @@ class CommandHandlers:
             highlight = None
             if getattr(step, "pointing", False):
                 done = actions.point(self._sim, self.scene, step.object_id, text="")
+                self._remember(done)
                 events.extend(done.events)
                 highlight = step.object_id
             st.question = step.text
@@ -268,9 +270,28 @@ class CommandHandlers:
     # ----- acting ------------------------------------------------------------------------------------
 
     def _finish(self, done: actions.Done, prefix: str) -> Reply:
-        if done.ok and done.n_actions:
-            self._st.groups.append(done.n_actions)
+        self._remember(done)
         return self._reply(prefix + done.text, *done.events, highlight=done.highlight, summary=done.summary)
+
+    def _remember(self, done: actions.Done) -> None:
+        """Keep how many sim steps `done` took, so that one 'undo' takes back one instruction."""
+        if done.ok and done.n_actions:
+            self._st.groups.append((done.n_actions, done.pointing))
+            del self._st.groups[:-MAX_UNDO]
+
+    def _undo_last_change(self) -> list[Any] | None:
+        """Undo the newest instruction that moved something (and any points after it); None if none."""
+        groups = self._st.groups
+        if not any(not pointing for _, pointing in groups):
+            return None
+        results = []
+        while groups:
+            n, pointing = groups.pop()
+            for _ in range(n):
+                results.append(self._sim.undo())
+            if not pointing:
+                break
+        return results
 
     def _do_pick(self, obj_id: int, prefix: str) -> Reply:
         scene = self.scene
@@ -331,18 +352,17 @@ class CommandHandlers:
     def _do_undo(self, prefix: str) -> Reply:
         st = self._st
         st.clear_question()
-        if not st.groups:
+        results = self._undo_last_change()
+        if results is None:
             return self._reply(f"{prefix}There's nothing to undo.", {"type": "refused", "reason": "nothing to undo"})
-        n, said = st.groups.pop(), []
-        for _ in range(n):
-            result = self._sim.undo()
-            if not result.ok:
-                return self._reply(f"{prefix}I couldn't undo that: {result.message or result.reason}.",
-                                   {"type": "failed", "action": "undo", "reason": result.reason})
-            said.append(result.summary or result.message)
         st.last_pick_turn = None
-        text = "; ".join(s for s in said if s) or "the last action"
-        return self._reply(f"{prefix}Undone: {text}.", {"type": "undone", "actions": n})
+        bad = [r for r in results if not r.ok]
+        if bad:
+            return self._reply(f"{prefix}I couldn't undo that: {bad[0].message or bad[0].reason}.",
+                               {"type": "failed", "action": "undo", "reason": bad[0].reason})
+        said = [r.summary for r in results if r.summary and "pointing" not in r.summary]
+        text = "; ".join(said) or "the last action"
+        return self._reply(f"{prefix}Undone: {text}.", {"type": "undone", "actions": len(results)})
 
     def _do_reset(self, prefix: str) -> Reply:
         self._sim.reset()
@@ -353,10 +373,8 @@ class CommandHandlers:
         """'no, the other one' right after a pick: put the wrong one back, then take the right one."""
         st = self._st
         wrong = st.last_referent
-        n = st.groups.pop() if st.groups else 1
-        for _ in range(n):
-            self._sim.undo()
-        self._events.append({"type": "undone", "actions": n})
+        results = self._undo_last_change() or []
+        self._events.append({"type": "undone", "actions": len(results)})
         st.last_pick_turn = None
         prefix += f"Sorry, I put {actions.name(self.scene.by_id(wrong))} back. "
         if not rest or re.search(r"\bother\b", rest):

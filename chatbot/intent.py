@@ -154,6 +154,7 @@ def parse_command(text: str) -> Command:
 
 
 
+_ESCAPES = re.compile(r"\x1b\[[0-9;?]*[ -/]*[@-~]|\x1b\][^\x07\x1b]*(?:\x07|\x1b\\)?|\x1b[@-_]")
 MAX_CHARS = 500  # one instruction; a longer paste is refused whole rather than grounded in part
 
 
@@ -165,7 +166,8 @@ def clean_input(text: object) -> tuple[str, str | None]:
     """
     if not isinstance(text, str):
         return "", f"I can only read text, not {type(text).__name__}. Nothing changed."
-    cleaned = "".join(ch if ch.isprintable() else " " for ch in text)
+    cleaned = _ESCAPES.sub(" ", text)  # terminal escape sequences, whole, not just their ESC byte
+    cleaned = "".join(ch if ch.isprintable() else " " for ch in cleaned)
     cleaned = re.sub(r"\s+", " ", cleaned).strip()
     if not cleaned:
         if text.strip():

@@ -42,7 +42,7 @@ class DialogState:
     last_belief: dict[int, float] = field(default_factory=dict)
     last_pick_turn: int | None = None  # the turn whose pick a "no, the other one" corrects
     picked_from: dict[int, tuple[float, float, float]] = field(default_factory=dict)  # "put it back"
-    groups: list[int] = field(default_factory=list)  # sim actions per undoable turn, newest last
+    groups: list[tuple[int, bool]] = field(default_factory=list)  # (sim steps, only pointing) per instruction
     grounder: str | None = None  # who grounded the last phrase
     route_reason: str = ""
     turn: int = 0

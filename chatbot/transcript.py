@@ -308,32 +308,35 @@ def turn_text(turn: dict[str, Any]) -> str:
 class TranscriptWriter:
     """Appends each turn to the file as it happens (flushed and synced: a crash loses no turn).
 
-    Refuses to replace an existing file: the FileExistsError names it.
+    The file is opened for each write and closed again, so that an abandoned conversation
+    leaves no open handle behind. Refuses to replace an existing file: the
+    FileExistsError names it.
     """
 
     def __init__(self, path: str | Path, header: str):
         self.path = Path(path).expanduser()
         self.path.parent.mkdir(parents=True, exist_ok=True)
         try:
-            self._file = open(self.path, "x", encoding="utf-8")  # noqa: SIM115 - held open for the conversation
+            with open(self.path, "x", encoding="utf-8") as f:
+                _write(f, header)
         except FileExistsError:
             raise FileExistsError(f"{self.path} already exists; choose another transcript file name") from None
-        self._write(header)
-
-    def _write(self, text: str) -> None:
-        self._file.write(text)
-        self._file.flush()
-        try:
-            os.fsync(self._file.fileno())
-        except OSError:
-            pass  # some file systems (pipes, /dev/null) cannot sync; the flush already happened
 
     def append(self, turn: dict[str, Any]) -> None:
-        self._write(turn_text(turn))
+        with open(self.path, "a", encoding="utf-8") as f:
+            _write(f, turn_text(turn))
 
     def close(self) -> None:
-        if not self._file.closed:
-            self._file.close()
+        """Nothing stays open between turns; kept so that callers can say they are done."""
+
+
+def _write(f, text: str) -> None:
+    f.write(text)
+    f.flush()
+    try:
+        os.fsync(f.fileno())
+    except OSError:
+        pass  # some file systems cannot sync; the flush already handed the bytes to the OS
 
 
 def replay_main(files: list[str], verbose: bool = False) -> int:

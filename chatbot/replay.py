@@ -1,0 +1,166 @@
+"""Replay transcripts through the dialog core and compare what happened with what they expect.
+
+`replay(transcript, grounders)` runs every turn through a fresh DialogManager on the
+transcript's scene and checks each turn's `expect` (asks, says, picks, places, refuses,
+grounder), its recorded `robot` reply (exactly) and `digest` (the world's state).
+`replay_files(paths)` is `robochat replay`: a report per file, expected vs got per
+mismatching turn, exit status 1 on any mismatch or unreadable file.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from chatbot.reply import Reply
+from chatbot.transcript import Expect, Transcript, TranscriptError, Turn, load_transcript
+
+NEAR_M = 0.03  # `places: {near: [x, y, z]}` holds within 3 cm (DESIGN.md)
+
+
+@dataclass(frozen=True)
+class TurnResult:
+    """One replayed turn: what was said, what came back, and each mismatch as a sentence."""
+
+    index: int
+    line: int
+    user: str
+    reply: str
+    problems: tuple[str, ...] = ()
+    digest: str | None = None
+    events: tuple[dict[str, Any], ...] = ()
+
+
+@dataclass(frozen=True)
+class ReplayResult:
+    """A whole transcript's replay. `ok` when no turn had a problem."""
+
+    path: str
+    turns: tuple[TurnResult, ...]
+    digest: str | None = None
+    problems: tuple[str, ...] = field(default_factory=tuple)
+
+    @property
+    def ok(self) -> bool:
+        return not self.problems and all(not t.problems for t in self.turns)
+
+
+def _of(reply: Reply, kind: str) -> list[dict[str, Any]]:
+    return [e for e in reply.events if e.get("type") == kind]
+
+
+def check_turn(expect: Expect, reply: Reply) -> list[str]:
+    """Every way `reply` differs from `expect`, as 'expected ..., got ...' sentences."""
+    problems = []
+    asked = bool(_of(reply, "asked"))
+    if expect.asks is not None and expect.asks != asked:
+        problems.append(f"expected {'a question' if expect.asks else 'no question'}, got "
+                        f"{'a question' if asked else 'no question'}")
+    for text in expect.says:
+        if text.lower() not in reply.text.lower():
+            problems.append(f"expected the reply to say {text!r}")
+    picked = [e["object"] for e in _of(reply, "picked")]
+    if expect.picks is not None and expect.picks not in picked:
+        problems.append(f"expected a pick of object {expect.picks}, got {_ids(picked, 'picked')}")
+    if expect.places is not None:
+        problems.extend(_check_places(expect.places, _of(reply, "placed")))
+    refused = bool(_of(reply, "refused") or _of(reply, "failed"))
+    if expect.refuses is not None and expect.refuses != refused:
+        problems.append(f"expected {'a refusal' if expect.refuses else 'no refusal'}, got "
+                        f"{'a refusal' if refused else 'no refusal'}")
+    if expect.refuses and (picked or _of(reply, "placed")):
+        problems.append("expected a refusal with nothing moved, but something moved")
+    grounded = [e["grounder"] for e in _of(reply, "grounded")]
+    if expect.grounder is not None and expect.grounder not in grounded:
+        problems.append(f"expected grounder {expect.grounder}, got {', '.join(grounded) or 'no grounding'}")
+    return problems
+
+
+def _ids(ids: list[int], verb: str) -> str:
+    return f"{verb} {', '.join(map(str, ids))}" if ids else f"{verb} nothing"
+
+
+def _check_places(want: dict[str, Any], placed: list[dict[str, Any]]) -> list[str]:
+    mine = [e for e in placed if e.get("object") == want["object"]]
+    if not mine:
+        return [f"expected object {want['object']} placed, got {_ids([e['object'] for e in placed], 'placed')}"]
+    e = mine[-1]
+    if "onto" in want and e.get("onto") != want["onto"]:
+        return [f"expected object {want['object']} placed onto {want['onto']}, got onto {e.get('onto', 'the table')}"]
+    if "near" in want:
+        pos = e.get("position")
+        if pos is None:
+            return [f"expected object {want['object']} near {want['near']}, got no position"]
+        d = math.dist(pos[: len(want["near"])], want["near"])
+        if d > NEAR_M:
+            return [f"expected object {want['object']} within {NEAR_M} m of {want['near']}, got {pos} ({d:.3f} m away)"]
+    return []
+
+
+def _run_turn(dm: Any, turn: Turn) -> Reply:
+    if turn.settings is None:
+        return dm.handle(turn.user)
+    reply = None
+    for key, value in turn.settings.items():
+        reply = {"policy": dm.set_policy, "grounder": dm.set_grounder, "user": dm.set_user}[key](value)
+    return reply
+
+
+def replay(transcript: Transcript, grounders: Mapping[str, Any] | None = None, sim_config: Any = None) -> ReplayResult:
+    """Run `transcript` through a fresh DialogManager (no autosave) and check every turn."""
+    from chatbot.dialog import DialogManager
+
+    dm = DialogManager(transcript.scene, grounder=transcript.grounder, policy=transcript.policy,
+                       user=transcript.user_position, transcript=False, grounders=grounders, sim_config=sim_config)
+    results = []
+    try:
+        for i, turn in enumerate(transcript.turns):
+            reply = _run_turn(dm, turn)
+            problems = check_turn(turn.expect, reply)
+            if turn.robot is not None and turn.robot != reply.text:
+                problems.append(f"expected the reply {turn.robot!r}")
+            digest = dm._sim.state_digest() if dm._sim is not None else None
+            if turn.digest is not None and digest is not None and turn.digest != digest:
+                problems.append(f"expected world digest {turn.digest}, got {digest}")
+            results.append(TurnResult(i + 1, turn.line, turn.user or f"set {turn.settings}", reply.text,
+                                      tuple(problems), digest, reply.events))
+        final = dm._sim.state_digest() if dm._sim is not None else None
+    finally:
+        dm.close()
+    return ReplayResult(str(transcript.path or "<transcript>"), tuple(results), final)
+
+
+def report(result: ReplayResult, verbose: bool = False) -> str:
+    """The text `robochat replay` prints for one transcript."""
+    lines = [f"{'PASS' if result.ok else 'FAIL'} {result.path} ({len(result.turns)} turns)"]
+    for t in result.turns:
+        if t.problems or verbose:
+            lines.append(f"  turn {t.index} (line {t.line}): {t.user!r}")
+            lines.append(f"    got: {t.reply!r}")
+            lines.extend(f"    {p}" for p in t.problems)
+    lines.extend(f"  {p}" for p in result.problems)
+    return "\n".join(lines)
+
+
+def replay_files(files: list[str], verbose: bool = False, grounders: Mapping[str, Any] | None = None) -> int:
+    """Replay each file and print a report; 0 when every turn of every file matched, else 1."""
+    failed = 0
+    for name in files:
+        try:
+            transcript = load_transcript(Path(name))
+        except TranscriptError as exc:
+            print(f"FAIL {exc}", flush=True)
+            failed += 1
+            continue
+        result = replay(transcript, grounders)
+        print(report(result, verbose), flush=True)
+        failed += not result.ok
+    print(f"{len(files) - failed} of {len(files)} transcripts replayed as expected", file=sys.stderr)
+    return 1 if failed else 0
+
+
+__all__ = ["NEAR_M", "TurnResult", "ReplayResult", "check_turn", "replay", "report", "replay_files"]

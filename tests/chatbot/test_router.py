@@ -1,0 +1,68 @@
+"""Router: the auto rules, forced grounders, confidence when both are asked, unavailable grounders."""
+
+import pytest
+from dialog_support import SCENE, ScriptedGrounder
+
+from chatbot.router import Router, rule_for
+from grounders.base import GrounderError
+from world.scene import Scene, SceneObject
+
+BLOCKS = Scene((SceneObject(1, "block", "red", (0.5, 0.1, 0.025)), SceneObject(2, "block", "blue", (0.5, -0.1, 0.025))))
+
+
+@pytest.mark.parametrize("text, scene, want, why", [
+    ("the middle block in the row", SCENE, "adcg", "structure word 'row'"),
+    ("the two blocks on the left", SCENE, "adcg", "count word 'two'"),
+    ("the 3 blocks", SCENE, "adcg", "count word '3'"),
+    ("the second mug from the left", SCENE, "adcg", "ordinal word 'second'"),
+    ("the red one", BLOCKS, "adcg", "a scene of blocks only"),
+    ("the teddy bear", SCENE, "neural", "open-vocabulary word 'bear'"),
+    ("the shiny cup", SCENE, "neural", "open-vocabulary words 'shiny', 'cup'"),
+    ("the green mug", SCENE, None, "no rule applies"),
+])
+def test_auto_rules(text, scene, want, why):
+    assert rule_for(text, scene) == (want, why)
+
+
+def test_rules_match_words_not_substrings():
+    # "rowing" holds "row", "metal" holds "me": neither is a structure word here.
+    assert rule_for("the rowing duck", SCENE)[0] == "neural"
+
+
+def test_forced_grounder_is_used_for_everything():
+    adcg, neural = ScriptedGrounder("adcg"), ScriptedGrounder("neural")
+    route = Router("neural", {"adcg": adcg, "neural": neural}).route("the middle block in the row", SCENE)
+    assert route.grounder == "neural" and "chosen for this conversation" in route.reason and not adcg.calls
+
+
+def test_both_asked_confidence_decides():
+    router = Router("auto", {"adcg": ScriptedGrounder("adcg", 0.6), "neural": ScriptedGrounder("neural", 0.8)})
+    route = router.route("the green mug", SCENE)
+    assert route.grounder == "neural" and route.reason == "both asked: neural 0.80 vs adcg 0.60"
+    assert route.considered == {"adcg": 0.6, "neural": 0.8}
+
+
+def test_a_grounder_that_finds_nothing_yields_to_the_other():
+    class Blind(ScriptedGrounder):
+        def ground(self, text, scene):
+            return super().ground("nothing", scene)
+
+    router = Router("auto", {"adcg": ScriptedGrounder("adcg"), "neural": Blind("neural")})
+    route = router.route("the green cup mug", SCENE)
+    assert route.grounder == "adcg" and "neural found nothing" in route.reason
+
+
+def test_unavailable_grounder_is_skipped_with_the_reason():
+    def missing():
+        raise GrounderError("weights missing; run python -m grounders.neural.train")
+
+    router = Router("auto", {"adcg": ScriptedGrounder("adcg"), "neural": missing})
+    route = router.route("the teddy bear duck", SCENE)
+    assert route.grounder == "adcg" and "weights missing" in route.reason
+    assert "neural" in router.unavailable
+    assert Router("neural", {"neural": missing}).route("the duck", SCENE) is None
+
+
+def test_unknown_mode_is_refused():
+    with pytest.raises(ValueError, match="choose one of auto, adcg, neural"):
+        Router("magic", {})
