@@ -35,7 +35,7 @@ class ArmConfig:
     speed: float = 0.9  # m/s along a straight hand path
     steps_per_waypoint: int = 4  # physics steps between IK waypoints
     settle_steps: int = 60  # at most this many extra steps to converge on a final pose
-    tolerance: float = 0.003  # m: a final pose counts as reached within this distance
+    tolerance: float = 0.0015  # m: a final pose counts as reached within this distance
     grip_force: float = 40.0  # N per finger: holds 0.2 kg by friction with a wide margin
     ik_iterations: int = 60
     finger_friction: float = 1.5  # the pads' lateral friction (the object's is 1.0; Bullet multiplies them)
@@ -148,13 +148,22 @@ class Arm:
         return self._converge(position)
 
     def _converge(self, position) -> float:
-        err = math.dist(self.ee_position(), position)
+        """Hold the final pose until the hand is within tolerance, aiming past the error that gravity
+        and the motors' finite gain leave (an integral correction), for at most settle_steps."""
+        aim = list(position)
+        ee = self.ee_position()
+        err = math.dist(ee, position)
         for _ in range(0, self.config.settle_steps, 4):
             if err <= self.config.tolerance:
                 break
-            self._command(self.ik(position, self.yaw))
+            aim = [a + 0.5 * (p - e) for a, p, e in zip(aim, position, ee)]
+            push = math.dist(aim, position)
+            if push > 0.01:  # past reach the error never closes: never aim more than 1 cm off
+                aim = [p + (a - p) * 0.01 / push for a, p in zip(aim, position)]
+            self._command(self.ik(aim, self.yaw))
             self.step(4)
-            err = math.dist(self.ee_position(), position)
+            ee = self.ee_position()
+            err = math.dist(ee, position)
         return err
 
     def move_joints(self, q, n_steps: int = 90) -> None:

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from world.bodies import BOTTLE_PARTS, BOWL_WALL, DATA, MESHES, mesh_fit
-from world.scene import SceneObject
+from world.scene import REACH_RADIUS, SceneObject
 
 MAX_OPENING = 0.08
 FINGER_DEPTH = 0.027  # finger outside beyond the pad face, along the closing axis
@@ -177,14 +177,15 @@ def plan_grasp(obj: SceneObject, position, yaw: float, neighbours) -> Grasp | No
     best, narrowest, blockers = None, math.inf, set()
     for point, cyaw, width in candidates(obj, position, yaw):
         narrowest = min(narrowest, width)
-        if width + 2 * MIN_MARGIN > MAX_OPENING:
+        if width + 2 * MIN_MARGIN > MAX_OPENING or math.hypot(*point) > REACH_RADIUS:
             continue
         opening = min(MAX_OPENING, width + 2 * OPEN_MARGIN)
         gap, by = clearance(point, z, cyaw, opening, neighbours)
         blockers.update(by)
         if by:
             continue
-        score = (round(min(gap, 0.03), 3), -width)  # past 3 cm of air, prefer the narrower axis
+        # Past 3 cm of air prefer the narrower axis, then the point nearer the base (a bowl's rim).
+        score = (round(min(gap, 0.03), 3), -round(width, 3), -math.hypot(*point))
         if best is None or score > best[0]:
             best = (score, Grasp((float(point[0]), float(point[1])), float(z), float(cyaw), float(width),
                                  float(opening), float(gap)))

@@ -15,7 +15,15 @@ from typing import TYPE_CHECKING
 from world import checks
 from world.arm import wrap_yaw
 from world.bodies import BOWL_WALL
-from world.grasp import MAX_OPENING, OPEN_MARGIN, clearance, footprint_radius
+from world.grasp import (
+    FINGER_DEPTH,
+    FINGER_REACH,
+    MAX_OPENING,
+    OPEN_MARGIN,
+    PALM_ABOVE,
+    clearance,
+    footprint_radius,
+)
 from world.outcome import (
     BAD_TARGET,
     GRASP_SLIPPED,
@@ -160,6 +168,20 @@ def _release_pose(sim: Sim, obj: SceneObject, xy, surface: float, support):
     return None, best, hang, opening
 
 
+def _release_height(sim: Sim, support, hand, release_z: float, opening: float) -> float:
+    """Over a bowl, let go higher when the palm would hit its rim or the opening fingers its wall."""
+    if support is None or sim._objects[support].kind != "bowl":
+        return release_z
+    bowl = sim._objects[support]
+    pos = sim.pose(support)[0]
+    rim = pos[2] + bowl.height / 2
+    release_z = max(release_z, rim - PALM_ABOVE + 0.005)
+    reach_out = math.dist(hand, pos[:2]) + opening / 2 + FINGER_DEPTH
+    if reach_out > bowl.radius - BOWL_WALL - 0.003:
+        release_z = max(release_z, rim + FINGER_REACH + 0.005)  # drop it in from above the rim
+    return release_z
+
+
 def _do_put(obj: SceneObject, sim: Sim, xy, surface: float, support, summary: str) -> ActionResult:
     action = "place" if support is None else "place_on"
     cfg, arm = sim.config, sim._arm
@@ -176,7 +198,7 @@ def _do_put(obj: SceneObject, sim: Sim, xy, surface: float, support, summary: st
     travel = sim._travel_z(hang=hang)
     sim._rise(travel)
     arm.move_to((*hand, travel), yaw)
-    release_z = surface + cfg.drop_gap + hang
+    release_z = _release_height(sim, support, hand, surface + cfg.drop_gap + hang, opening)
     arm.move_to((*hand, release_z), yaw, speed=cfg.approach_speed)
     sim._detach()
     arm.grip(opening, cfg.release_steps)
@@ -198,9 +220,16 @@ def _verify(sim: Sim, obj: SceneObject, xy, surface: float, support, before, sum
     if checks.reach_problem(pos, table_only=True) is not None:
         return sim._fail(action, obj.id, OFF_TABLE, f"{_name(obj)} fell off the table; I put it back "
                          "in my hand", **extra)
-    if abs(pos[2] - target[2]) > 0.015 or tilt > cfg.tilt_tolerance:
+    if obj.kind == "ball":
+        tilt = 0.0  # a sphere has no upright
+    if tilt > cfg.tilt_tolerance:
         return sim._fail(action, obj.id, reason, f"{_name(obj)} did not stay upright where I set it down "
                          f"(tilted {math.degrees(tilt):.0f} degrees); it is back in my hand", **extra)
+    if abs(pos[2] - target[2]) > 0.015:
+        where = "on" if support is None else ("in" if sim._objects[support].kind == "bowl" else "on")
+        what = "the table" if support is None else _name(sim._objects[support])
+        return sim._fail(action, obj.id, reason, f"{_name(obj)} did not come to rest {where} {what} (it ended "
+                         f"{(pos[2] - target[2]) * 100:+.1f} cm from there); it is back in my hand", **extra)
     if err > cfg.place_tolerance:
         return sim._fail(action, obj.id, GRASP_SLIPPED, f"{_name(obj)} landed {err * 100:.1f} cm from the "
                          "target; it is back in my hand", **extra)

@@ -54,6 +54,7 @@ TABLE_X = (0.2, 0.9)  # extent of the table top in the robot frame
 TABLE_Y = (-0.5, 0.5)
 REACH_X = (0.3, 0.75)  # where the arm picks and places reliably
 REACH_Y = (-0.35, 0.35)
+REACH_RADIUS = 0.78  # and within this distance of the base axis: the box's far corners are past the Panda's reach
 MIN_GAP = 0.005  # objects closer than this (surface to surface) count as overlapping
 
 
@@ -264,5 +265,5 @@ def load_scene(path: str | Path) -> Scene:
 
 
 __all__ = ["KINDS", "COLORS", "SIZES", "USER_POSITIONS", "COLOR_RGBA", "KIND_DIMENSIONS", "SIZE_SCALE",
-           "REACH_X", "REACH_Y", "TABLE_X", "TABLE_Y", "SceneError", "SceneObject", "Scene", "scene_from_dict",
+           "REACH_X", "REACH_Y", "REACH_RADIUS", "TABLE_X", "TABLE_Y", "SceneError", "SceneObject", "Scene", "scene_from_dict",
            "load_scene", "check_layout"]

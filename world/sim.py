@@ -161,9 +161,7 @@ class Sim:
         structures = {}
         for kind, groups in self._scene0.structures.items():
             left = [[i for i in g if i in kept] for g in groups]
-            left = [g for g in left if len(g) >= 2]
-            if left:
-                structures[kind] = left
+            structures[kind] = [g for g in left if len(g) >= 2]
         return replace(self._scene0, objects=tuple(objects), structures=structures)
 
     def state_digest(self) -> str:

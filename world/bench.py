@@ -1,0 +1,188 @@
+"""World benchmark: real picks and places on generated scenes of every kind.
+
+    python -m world.bench --json [--episodes N] [--grasp friction|constraint]
+
+Episode i uses generator GENERATORS[i % 7] with seed i. Each episode picks several objects
+and sets each down at a random free spot on the table or onto another object (place_on).
+A pick whose object finds no spot is undone. A request the sim refuses before moving (out of reach, too wide, something on top, no room)
+is counted under `refused` by reason and not as an attempt; every attempt that ran physics
+counts, success or failure. Progress goes to stderr; one JSON line to stdout.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import random
+import statistics
+import sys
+import time
+from collections import Counter, defaultdict
+
+from world.checks import resting_on
+from world.generate import generate
+from world.placing import STACK_ONTO
+from world.scene import REACH_RADIUS, REACH_X, REACH_Y, Scene
+from world.sim import Sim, SimConfig
+
+GENERATORS = ("tabletop", "row", "column", "tower", "group", "scatter", "mixed")
+N_OBJECTS = {"tabletop": (6, 12), "row": (5, 10), "column": (4, 8), "tower": (4, 10), "group": (5, 12),
+             "scatter": (5, 14), "mixed": (8, 16)}
+OPS_PER_EPISODE = {"tabletop": 8}  # household scenes try more objects, so that every kind gets picked
+DEFAULT_OPS = 4
+STACK_SHARE = 0.35  # this share of the places go onto another object
+
+
+class Tally:
+    """Counts attempts and outcomes per kind and per generator."""
+
+    def __init__(self):
+        self.picks = self.picked = self.places = self.placed = 0
+        self.errors: list[float] = []
+        self.pick_seconds = 0.0
+        self.refused: Counter = Counter()
+        self.failures: Counter = Counter()
+        self.by_kind = defaultdict(lambda: [0, 0, 0, 0])  # picks, picked, places, placed
+        self.by_generator = defaultdict(lambda: [0, 0, 0, 0])
+
+    def add(self, keys, col: int, ok: bool) -> None:
+        for table, key in zip((self.by_kind, self.by_generator), keys):
+            table[key][col] += 1
+            table[key][col + 1] += int(ok)
+
+
+def _free_spot(sim: Sim, oid: int, rng: random.Random) -> tuple[float, float] | None:
+    """A random reachable table spot with 2 cm of air around the object."""
+    scene = sim.scene()
+    obj = scene.by_id(oid)
+    for _ in range(60):
+        x, y = rng.uniform(REACH_X[0] + 0.03, REACH_X[1] - 0.03), rng.uniform(REACH_Y[0] + 0.03, REACH_Y[1] - 0.03)
+        if math.hypot(x, y) < REACH_RADIUS - 0.03 and all(math.dist((x, y), o.position[:2]) >= obj.radius * 1.42 + o.radius * 1.42 + 0.02
+               for o in scene.objects if o.id != oid):
+            return x, y
+    return None
+
+
+def _support(sim: Sim, oid: int, rng: random.Random) -> int | None:
+    """A random object with a free flat top that `oid` could stand on (None if there is none)."""
+    scene = sim.scene()
+    obj = scene.by_id(oid)
+    poses = [(o, o.position) for o in scene.objects]
+    options = [o.id for o in scene.objects if o.id != oid and o.kind in STACK_ONTO and o.radius * 1.6 >= obj.radius
+               and not [i for i in resting_on(poses, o.id) if i != oid] and o.position[2] + o.height < 0.3]
+    return rng.choice(options) if options else None
+
+
+def _choose(sim: Sim, rng: random.Random, tally: Tally) -> list[int]:
+    """Candidate ids to pick, rarest kind first (so every kind gets tried), random within a kind."""
+    scene = sim.scene()
+    ids = [o.id for o in scene.objects]
+    rng.shuffle(ids)
+    return sorted(ids, key=lambda i: tally.by_kind[scene.by_id(i).kind][0])
+
+
+def episode(index: int, tally: Tally, config: SimConfig) -> None:
+    """One scene, OPS_PER_EPISODE pick-and-place attempts."""
+    gen = GENERATORS[index % len(GENERATORS)]
+    rng = random.Random(index)
+    scene: Scene = generate(gen, seed=index, n_objects=rng.randint(*N_OBJECTS[gen]))
+    with Sim(scene, config) as sim:
+        done = 0
+        for oid in _choose(sim, rng, tally):
+            if done >= OPS_PER_EPISODE.get(gen, DEFAULT_OPS):
+                break
+            kind = sim.scene().by_id(oid).kind
+            steps, start = sim.n_steps, time.perf_counter()
+            r = sim.pick(oid)
+            if sim.n_steps == steps:  # refused before moving
+                tally.refused[r.reason] += 1
+                print(f"  episode {index} ({gen}) pick {oid} refused: {r.message}", file=sys.stderr)
+                continue
+            done += 1
+            tally.picks += 1
+            tally.pick_seconds += time.perf_counter() - start
+            tally.picked += int(r.ok)
+            tally.add((kind, gen), 0, r.ok)
+            if not r.ok:
+                tally.failures[f"pick: {r.reason}"] += 1
+                print(f"  episode {index} ({gen}) pick {oid} failed: {r.message}", file=sys.stderr)
+                continue
+            if not _place(sim, oid, kind, gen, rng, tally) or sim.held == oid:
+                sim.undo()  # not set down (no spot, or a failed place kept it in hand): put it back
+
+
+def _place(sim: Sim, oid: int, kind: str, gen: str, rng: random.Random, tally: Tally) -> bool:
+    """Set the held `oid` down somewhere; False when every spot tried was refused before moving."""
+    support = _support(sim, oid, rng) if rng.random() < STACK_SHARE else None
+    for attempt in range(3):
+        steps = sim.n_steps
+        if support is not None and attempt == 0:
+            r, what = sim.place_on(oid, support), f"place_on {support}"
+        else:
+            spot = _free_spot(sim, oid, rng)
+            if spot is None:
+                return False
+            r, what = sim.place(oid, spot), f"place at {spot[0]:.2f}, {spot[1]:.2f}"
+        if sim.n_steps == steps:  # refused before moving: try another spot
+            tally.refused[r.reason] += 1
+            print(f"  {gen} {what} of {oid} refused: {r.message}", file=sys.stderr)
+            continue
+        tally.places += 1
+        tally.placed += int(r.ok)
+        if r.error_m is not None:
+            tally.errors.append(r.error_m)
+        tally.add((kind, gen), 2, r.ok)
+        if not r.ok:
+            tally.failures[f"place: {r.reason}"] += 1
+            print(f"  {gen} {what} of {oid} failed: {r.message}", file=sys.stderr)
+        return True
+    return False
+
+
+def _rates(table) -> dict:
+    return {k: {"picks": v[0], "pick_success": round(v[1] / v[0], 3) if v[0] else None,
+                "places": v[2], "place_success": round(v[3] / v[2], 3) if v[2] else None}
+            for k, v in sorted(table.items())}
+
+
+def run_bench(episodes: int = 40, grasp: str = "friction") -> dict:
+    """Run the benchmark; returns the result dict that --json prints."""
+    tally, config = Tally(), SimConfig(grasp=grasp)
+    start = time.perf_counter()
+    for i in range(episodes):
+        episode(i, tally, config)
+        print(f"episode {i + 1}/{episodes}: {tally.picked}/{tally.picks} picks, {tally.placed}/{tally.places} "
+              f"places ok", file=sys.stderr)
+    return {
+        "episodes": episodes,
+        "picks": tally.picks,
+        "pick_success": round(tally.picked / tally.picks, 4) if tally.picks else None,
+        "place_success": round(tally.placed / tally.places, 4) if tally.places else None,
+        "median_place_error_m": round(statistics.median(tally.errors), 4) if tally.errors else None,
+        "seconds_per_pick": round(tally.pick_seconds / tally.picks, 4) if tally.picks else None,
+        "places": tally.places,
+        "grasp": grasp,
+        "refused": dict(sorted(tally.refused.items())),
+        "failures": dict(sorted(tally.failures.items())),
+        "per_kind": _rates(tally.by_kind),
+        "per_generator": _rates(tally.by_generator),
+        "seconds": round(time.perf_counter() - start, 1),
+    }
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m world.bench", description=__doc__.splitlines()[0])
+    parser.add_argument("--episodes", type=int, default=40, help="scenes to run (default 40, 4 picks each)")
+    parser.add_argument("--grasp", choices=("friction", "constraint"), default="friction",
+                        help="how the gripper holds objects (default friction)")
+    parser.add_argument("--json", action="store_true", help="print the result as one JSON line (the default)")
+    args = parser.parse_args(argv)
+    if args.episodes < 1:
+        parser.error(f"--episodes must be at least 1, got {args.episodes}")
+    print(json.dumps(run_bench(args.episodes, args.grasp)))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
