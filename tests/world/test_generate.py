@@ -13,7 +13,7 @@ import pytest
 from world.bodies import load_scene_bodies, load_table
 from world.frames import user_coords
 from world.generate import GENERATORS, UNIT_SEPARATION, generate, strays, structure_kinds, structures_of
-from world.generators.placer import REACH_MARGIN, bounding_radius
+from world.generators.placer import RADIAL_MAX, REACH_MARGIN, bounding_radius
 from world.scene import REACH_X, REACH_Y, USER_POSITIONS, SceneError, scene_from_dict
 
 BLOCK_GENERATORS = [g for g in GENERATORS if g != "tabletop"]
@@ -55,6 +55,7 @@ def test_counts_reach_no_overlap_round_trip(generator, user):
             x, y, _ = o.position
             assert REACH_X[0] + REACH_MARGIN - 1e-6 <= x <= REACH_X[1] - REACH_MARGIN + 1e-6, o
             assert REACH_Y[0] + REACH_MARGIN - 1e-6 <= y <= REACH_Y[1] - REACH_MARGIN + 1e-6, o
+            assert math.hypot(x, y) <= RADIAL_MAX + 1e-6, o
         for i, a in enumerate(s.objects):
             for b in s.objects[i + 1:]:
                 if math.dist(a.position[:2], b.position[:2]) < 1e-6:

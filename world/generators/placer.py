@@ -19,8 +19,9 @@ from world.scene import KIND_DIMENSIONS, REACH_X, REACH_Y, SIZE_SCALE
 
 # Centres stay this far inside REACH_X / REACH_Y so a grasp never works at the edge of reach.
 REACH_MARGIN = 0.02
-# The Panda's comfortable top-down radius from its base; the far corners of the reach box lie past it.
-RADIAL_MAX = 0.8
+# The Panda's comfortable top-down radius from its base (world.scene.REACH_RADIUS, 0.78, in the
+# sim's work): the far corners of the reach box lie past it.
+RADIAL_MAX = 0.78
 GRID_STEP = 0.01
 # Boxy kinds may be turned by any yaw, so their clearance uses the circumscribed circle.
 BOXY_KINDS = ("block", "lego")
