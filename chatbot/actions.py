@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from chatbot import placement
-from world.outcome import ActionResult
+from world.outcome import TARGET_OCCUPIED, TOO_CLOSE, ActionResult
 from world.scene import Scene, SceneObject
 
 
@@ -62,9 +62,20 @@ def place_on(sim: Any, scene: Scene, obj_id: int, landmark_id: int) -> Done:
                 highlight=obj_id, summary=result.summary)
 
 
-def place_at(sim: Any, scene: Scene, obj_id: int, xy: tuple[float, float], where: str) -> Done:
+def place_at(sim: Any, scene: Scene, obj_id: int, spots: list[tuple[float, float]], where: str) -> Done:
+    """Put the object down at the first of `spots` the sim accepts (a failed try leaves the world as it was).
+
+    `where` completes "I put the red block (3) ...": "down next to the blue mug (2)".
+    """
     obj = scene.by_id(obj_id)
-    result = sim.place(obj_id, (float(xy[0]), float(xy[1])))
+    if not spots:
+        return Done(f"There's no free spot {where.removeprefix('down ')} that I can reach for {name(obj)}. "
+                    "Try another place.", ({"type": "refused", "reason": "no room"},), ok=False)
+    result = None
+    for xy in spots:
+        result = sim.place(obj_id, (float(xy[0]), float(xy[1])))
+        if result.ok or result.reason not in (TOO_CLOSE, TARGET_OCCUPIED):
+            break
     if not result.ok:
         return _failed(f"put {name(obj)} {where}", obj, result)
     return Done(f"I put {name(obj)} {where}.",
@@ -74,17 +85,14 @@ def place_at(sim: Any, scene: Scene, obj_id: int, xy: tuple[float, float], where
 
 def place_by(sim: Any, scene: Scene, obj_id: int, relation: str, landmark_id: int, user: str,
              frame: str | None) -> Done:
-    """Place the held object `relation` ("left of", "next to", ...) the landmark, on a free spot."""
+    """Place the object `relation` ("left of", "next to", ...) the landmark, on a free spot."""
     obj, landmark = scene.by_id(obj_id), scene.by_id(landmark_id)
-    xy = placement.beside(scene, obj, landmark, relation, user, frame)
+    spots = placement.beside(scene, obj, landmark, relation, user, frame)
     words = {"next to": "next to", "left of": "to the left of", "right of": "to the right of",
              "in front of": "in front of", "behind": "behind"}.get(relation, relation)
     if frame == "robot" and relation in ("left of", "right of"):
         words = words.replace("the ", "your ")
-    if xy is None:
-        return Done(f"There's no free spot {words} {name(landmark)} that I can reach for {name(obj)}. "
-                    "Try another place.", ({"type": "refused", "reason": "no room"},), ok=False)
-    return place_at(sim, scene, obj_id, xy, f"down {words} {name(landmark)}")
+    return place_at(sim, scene, obj_id, spots, f"down {words} {name(landmark)}")
 
 
 def point(sim: Any, scene: Scene, obj_id: int, text: str | None = None) -> Done:

@@ -10,7 +10,9 @@ with the sim (chatbot/actions.py). DialogManager supplies `_sim`, `_st`, `_route
 from __future__ import annotations
 
 import difflib
+import math
 import re
+from dataclasses import replace
 from typing import Any
 
 from chatbot import actions, placement
@@ -321,11 +323,11 @@ class CommandHandlers:
         else:
             frame = "robot" if cmd.region_frame == "your" else "user" if cmd.region_frame == "my" else p.frame
             region = cmd.region or "middle"
-            xy = placement.region_spot(scene, scene.by_id(p.target), region, scene.user, frame)
-            if cmd.relation == "table" or xy is None:
+            spots = placement.region(scene, scene.by_id(p.target), region, scene.user, frame)
+            if cmd.relation == "table":
                 return self._put_down(prefix, back=False, n_before=n_before)
             where = "down in the middle" if region in ("middle", "centre", "center") else f"down on the {region}"
-            done = actions.place_at(self._sim, scene, p.target, xy, where)
+            done = actions.place_at(self._sim, scene, p.target, spots, where)
         if not done.ok and n_before:
             self._sim.undo()  # the place failed: put back what this turn picked, so nothing changed
             self._events.append({"type": "undone", "actions": 1})
@@ -338,15 +340,17 @@ class CommandHandlers:
             return self._reply(f"{prefix}I'm not holding anything.", {"type": "refused", "reason": "not holding"})
         obj = scene.by_id(held)
         origin = self._st.picked_from.get(held, obj.position)
-        xy = placement.nearest_free(scene, obj, origin[:2])
-        if xy is None:
-            return self._reply(f"{prefix}There's no free spot near where {actions.name(obj)} was; tell me where to put "
-                               "it.", {"type": "refused", "reason": "no room"})
-        exact = abs(xy[0] - origin[0]) + abs(xy[1] - origin[1]) < 1e-6
-        where = "back where it was" if back and exact else "down" + ("" if exact else " near where it was")
-        if back and not exact:
-            where = "down near where it was (its old spot is taken)"
-        done = actions.place_at(self._sim, scene, held, xy, where)
+        spots = placement.near(scene, obj, origin[:2], exact_first=True)
+        done = actions.place_at(self._sim, scene, held, spots, "back where it was" if back else "down")
+        if done.ok:
+            pos = next(e["position"] for e in done.events if e["type"] == "placed")
+            if pos and math.dist(pos[:2], origin[:2]) > 0.02:
+                done = replace(done, text=done.text.replace("back where it was", "down near where it was")
+                               .replace(" down.", " down near where it was (its old spot is taken)."))
+        elif n_before:
+            self._sim.undo()  # this turn's pick: nothing changed after all
+            self._events.append({"type": "undone", "actions": 1})
+            return self._reply(prefix + done.text, *done.events)
         return self._finish(_plus(done, n_before), prefix)
 
     def _do_undo(self, prefix: str) -> Reply:

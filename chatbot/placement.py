@@ -12,7 +12,8 @@ import math
 from world.frames import LEFT, NEAR, ROBOT_LEFT, ROBOT_NEAR
 from world.scene import REACH_X, REACH_Y, Scene, SceneObject
 
-CLEARANCE = 0.02  # metres between footprints: room for the open gripper fingers
+CLEARANCE = 0.03  # metres between footprints: room for the open gripper fingers either side
+MAX_TRIES = 6  # spots offered to the sim, nearest first; it checks the fingers' room itself
 DIRECTION_OF = {"left of": (1, 0), "right of": (-1, 0), "in front of": (0, 1), "behind": (0, -1)}
 REGION_OF = {"left": (1, 0), "right": (-1, 0), "front": (0, 1), "near side": (0, 1), "back": (0, -1),
              "far side": (0, -1), "middle": (0, 0), "centre": (0, 0), "center": (0, 0)}
@@ -44,23 +45,28 @@ def is_free(scene: Scene, obj: SceneObject, xy: tuple[float, float]) -> bool:
 
 
 def beside(scene: Scene, obj: SceneObject, landmark: SceneObject, relation: str, user: str,
-           frame: str | None) -> tuple[float, float] | None:
-    """A free spot `relation` ("left of", "next to", ...) `landmark`, or None when there is no room."""
+           frame: str | None) -> list[tuple[float, float]]:
+    """Free spots `relation` ("left of", "next to", ...) `landmark`, nearest first (maybe none)."""
     dirs = [DIRECTION_OF[relation]] if relation in DIRECTION_OF else [(1, 0), (-1, 0), (0, 1), (0, -1)]
-    gap = obj.radius + landmark.radius + CLEARANCE + 0.01
-    for scale in (1.0, 1.4, 1.8):
+    gap = obj.radius + landmark.radius + CLEARANCE
+    spots = []
+    for scale in (1.0, 1.25, 1.5, 1.8):
         for dl, dn in dirs:
             dx, dy = offset(user, frame, dl * gap * scale, dn * gap * scale)
             xy = (landmark.position[0] + dx, landmark.position[1] + dy)
             if is_free(scene, obj, xy):
-                return xy
-    return None
+                spots.append(xy)
+    return spots[:MAX_TRIES]
 
 
-def nearest_free(scene: Scene, obj: SceneObject, xy: tuple[float, float], max_radius: float = 0.25) -> tuple[float, float] | None:
-    """The free spot nearest `xy` on rings of growing radius (deterministic order), or None."""
-    if is_free(scene, obj, xy):
-        return xy
+def near(scene: Scene, obj: SceneObject, xy: tuple[float, float], max_radius: float = 0.25,
+         exact_first: bool = False) -> list[tuple[float, float]]:
+    """Free spots nearest `xy` on rings of growing radius (a deterministic order).
+
+    `exact_first` offers `xy` itself even when it looks tight ("put it back" where it stood
+    in a row 1 cm from its neighbours: the sim judges the fingers' room).
+    """
+    spots = [xy] if exact_first or is_free(scene, obj, xy) else []
     step = 0.02
     for ring in range(1, int(max_radius / step) + 1):
         r = ring * step
@@ -69,16 +75,18 @@ def nearest_free(scene: Scene, obj: SceneObject, xy: tuple[float, float], max_ra
             a = 2 * math.pi * k / n
             cand = (xy[0] + r * math.cos(a), xy[1] + r * math.sin(a))
             if is_free(scene, obj, cand):
-                return cand
-    return None
+                spots.append(cand)
+                if len(spots) >= MAX_TRIES:
+                    return spots
+    return spots
 
 
-def region_spot(scene: Scene, obj: SceneObject, region: str, user: str, frame: str | None) -> tuple[float, float] | None:
-    """A free spot in a table region ("left", "middle", "back", ...) of the arm's reach."""
+def region(scene: Scene, obj: SceneObject, region: str, user: str, frame: str | None) -> list[tuple[float, float]]:
+    """Free spots in a table region ("left", "middle", "back", ...) of the arm's reach."""
     cx, cy = (REACH_X[0] + REACH_X[1]) / 2, (REACH_Y[0] + REACH_Y[1]) / 2
     dl, dn = REGION_OF.get(region, (0, 0))
     dx, dy = offset(user, frame, dl * 0.22, dn * 0.15)
-    return nearest_free(scene, obj, (cx + dx, cy + dy), max_radius=0.15)
+    return near(scene, obj, (cx + dx, cy + dy), max_radius=0.15)
 
 
-__all__ = ["CLEARANCE", "DIRECTION_OF", "REGION_OF", "frame_axes", "is_free", "beside", "nearest_free", "region_spot"]
+__all__ = ["CLEARANCE", "MAX_TRIES", "DIRECTION_OF", "REGION_OF", "frame_axes", "is_free", "beside", "near", "region"]
