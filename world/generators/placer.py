@@ -15,13 +15,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from world.scene import KIND_DIMENSIONS, REACH_X, REACH_Y, SIZE_SCALE
+from world.scene import KIND_DIMENSIONS, REACH_RADIUS, REACH_X, REACH_Y, SIZE_SCALE
 
 # Centres stay this far inside REACH_X / REACH_Y so a grasp never works at the edge of reach.
 REACH_MARGIN = 0.02
-# The Panda's comfortable top-down radius from its base (world.scene.REACH_RADIUS, 0.78, in the
-# sim's work): the far corners of the reach box lie past it.
-RADIAL_MAX = 0.78
+# Centres also stay within the Panda's reach radius from its base: the box's far corners lie past it.
+RADIAL_MAX = REACH_RADIUS
 GRID_STEP = 0.01
 # Boxy kinds may be turned by any yaw, so their clearance uses the circumscribed circle.
 BOXY_KINDS = ("block", "lego")
