@@ -17,8 +17,10 @@ from __future__ import annotations
 import logging
 import os
 import shutil
+import tempfile
 import threading
 import time
+import weakref
 from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
@@ -107,11 +109,12 @@ class DialogManager(CommandHandlers):
         self._st = DialogState()
         self._events: list[dict[str, Any]] = []
         self._ready = False
-        self._memory: list[str] | None = None
+        self._memory: list[str] | None = None  # only when the file cannot be written
         self._writer: TranscriptWriter | None = None
         if transcript is False:
+            # No autosave for the user, but the turns still go to a private temporary file, not
+            # to memory: a 1,000-turn conversation (or a stress run of pastes) keeps memory flat.
             self._transcript_path: Path | None = None
-            self._memory = []
         else:
             self._transcript_path = Path(transcript).expanduser() if transcript else default_transcript_path()
             if transcript and self._transcript_path.exists():
@@ -238,10 +241,10 @@ class DialogManager(CommandHandlers):
                                       "ask to overwrite it explicitly.")
             if path.exists() and path.is_dir():
                 raise IsADirectoryError(f"{path} is a directory; name a file such as {path / 'dialog.yaml'}")
-            if self._writer is not None and self._transcript_path is not None:
-                if path.resolve() == self._transcript_path.resolve():
+            if self._writer is not None:
+                if path.resolve() == self._writer.path.resolve():
                     return path  # it is already there, turn by turn
-                shutil.copyfile(self._transcript_path, path)
+                shutil.copyfile(self._writer.path, path)
             else:
                 path.write_text(self._header_text + "".join(self._memory or []), encoding="utf-8")
             return path
@@ -344,7 +347,7 @@ class DialogManager(CommandHandlers):
                 self._memory.append(turn_text(entry))
                 return
             if self._writer is None:
-                self._writer = TranscriptWriter(self._transcript_path, self._header_text)
+                self._writer = self._open_writer()
             self._writer.append(entry)
         except OSError as exc:
             # Keep talking: the turns stay in memory and the status says the file failed.
@@ -352,8 +355,21 @@ class DialogManager(CommandHandlers):
             self._memory = (self._memory or []) + [turn_text(entry)]
             self._writer, self._transcript_path = None, None
 
+    def _open_writer(self) -> TranscriptWriter:
+        if self._transcript_path is not None:
+            return TranscriptWriter(self._transcript_path, self._header_text)
+        fd, name = tempfile.mkstemp(prefix="robochat-turns-", suffix=".yaml")
+        os.close(fd)
+        os.unlink(name)  # the writer creates it afresh, exclusively
+        writer = TranscriptWriter(name, self._header_text, sync=False)
+        weakref.finalize(self, _unlink, name)
+        return writer
+
     def _rotate_transcript(self) -> None:
-        if self._writer is not None:
+        if self._writer is not None and self._transcript_path is None:
+            _unlink(str(self._writer.path))
+            self._writer = None
+        elif self._writer is not None:
             self._writer.close()
             self._writer = None
             old = self._transcript_path
@@ -366,6 +382,13 @@ class DialogManager(CommandHandlers):
             self._transcript_path = path
         elif self._memory is not None:
             self._memory = []
+
+
+def _unlink(name: str) -> None:
+    try:
+        os.unlink(name)
+    except OSError:
+        pass
 
 
 def expect_from(reply: Reply) -> dict[str, Any]:

@@ -313,26 +313,29 @@ class TranscriptWriter:
     FileExistsError names it.
     """
 
-    def __init__(self, path: str | Path, header: str):
+    def __init__(self, path: str | Path, header: str, sync: bool = True):
         self.path = Path(path).expanduser()
+        self.sync = sync  # False for a private scratch copy: no fsync per turn
         self.path.parent.mkdir(parents=True, exist_ok=True)
         try:
             with open(self.path, "x", encoding="utf-8") as f:
-                _write(f, header)
+                _write(f, header, sync)
         except FileExistsError:
             raise FileExistsError(f"{self.path} already exists; choose another transcript file name") from None
 
     def append(self, turn: dict[str, Any]) -> None:
         with open(self.path, "a", encoding="utf-8") as f:
-            _write(f, turn_text(turn))
+            _write(f, turn_text(turn), self.sync)
 
     def close(self) -> None:
         """Nothing stays open between turns; kept so that callers can say they are done."""
 
 
-def _write(f, text: str) -> None:
+def _write(f, text: str, sync: bool = True) -> None:
     f.write(text)
     f.flush()
+    if not sync:
+        return
     try:
         os.fsync(f.fileno())
     except OSError:
