@@ -52,19 +52,24 @@ def extreme_margin(obj: SceneObject, peers: Iterable[SceneObject], word: str, sc
 
 
 def middle_margin(obj: SceneObject, peers: Iterable[SceneObject], scene: Scene, frame: str = "user") -> float:
-    """For 3+ peers: how clearly `obj` lies between the others on the axis where they spread most."""
+    """For 3+ peers: how much closer `obj` is to the centre of their spread than any other peer.
+
+    Measured on the axis (left-right or near-far) where the peers spread most; negative
+    when another peer is closer to the centre or `obj` is an extreme.
+    """
     peers = list(peers)
     if len(peers) < 3:
         return -math.inf
-    best = -math.inf
+    spreads = []
     for word in ("left", "front"):
-        values = sorted(_axis_value(p, word, scene, frame) for p in peers)
-        mine = _axis_value(obj, word, scene, frame)
-        spread = values[-1] - values[0]
-        if spread < 2 * MARGIN:
-            continue
-        best = max(best, min(mine - values[0], values[-1] - mine) - 0.25 * spread)
-    return best
+        values = [_axis_value(p, word, scene, frame) for p in peers]
+        spreads.append((max(values) - min(values), word))
+    _, word = max(spreads)
+    values = {p.id: _axis_value(p, word, scene, frame) for p in peers}
+    centre = 0.5 * (max(values.values()) + min(values.values()))
+    mine = abs(_axis_value(obj, word, scene, frame) - centre)
+    others = [abs(v - centre) for i, v in values.items() if i != obj.id]
+    return min(others) - mine
 
 
 def position_word(obj: SceneObject, peers: Iterable[SceneObject], scene: Scene, margin: float = MARGIN,
@@ -83,8 +88,9 @@ def position_true(obj: SceneObject, peers: Iterable[SceneObject], word: str, sce
                   frame: str = "user") -> bool:
     """Whether a person would agree that `obj` is the one `word` ('left', ...) among `peers`."""
     peers = list(peers)
-    if word == "middle":
-        return middle_margin(obj, peers, scene, frame) >= 0.0
+    if word == "middle":  # not an extreme on the main axis: "the middle one" of three or four
+        return middle_margin(obj, peers, scene, frame) >= -TRUE_MARGIN or all(
+            extreme_margin(obj, peers, w, scene, frame) < -TRUE_MARGIN for w in ("left", "right", "front", "back"))
     return extreme_margin(obj, peers, word, scene, frame) >= -TRUE_MARGIN
 
 

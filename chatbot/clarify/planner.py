@@ -86,10 +86,13 @@ def _merge_questions(p_yes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return p_yes[np.sort(first)], rank[inverse.reshape(-1)]
 
 
-def plan(belief, p_yes, depth: int = 4, rewards: Rewards = Rewards()) -> Plan:
+def plan(belief, p_yes, depth: int = 4, rewards: Rewards = Rewards(), corrections: float = 0.0) -> Plan:
     """The best first action for `belief` (N,) with questions `p_yes` (Q, N), exact to `depth`.
 
-    Ties go to picking (fewer questions), then to the lower index.
+    `corrections` (rho, default 0 = equation 4 exactly) is an optional third observation
+    group for the ablation in the README: a "no" comes with a description that settles the
+    target with probability rho, a leaf worth `CORRECTION_VALUE` per unit of mass. Ties go
+    to picking (fewer questions), then to the lower index.
     """
     b = np.asarray(belief, dtype=float)
     b = b / b.sum()
@@ -108,11 +111,18 @@ def plan(belief, p_yes, depth: int = 4, rewards: Rewards = Rewards()) -> Plan:
     w = _pick_values(u[depth], rewards).max(axis=1)  # (n_depth,)
     for d in range(depth - 1, -1, -1):
         ch = children[d]
-        ask = rewards.ask * u[d].sum(axis=1)[:, None] + w[ch[:, 0::2]] + w[ch[:, 1::2]]  # (n_d, Q)
+        ask = rewards.ask * u[d].sum(axis=1)[:, None] + w[ch[:, 0::2]] + (1.0 - corrections) * w[ch[:, 1::2]]
+        if corrections:
+            ask += corrections * _settled(rewards) * (u[d] @ (1.0 - unique).T)  # (n_d, Q)
         if d == 0:
             ask_root = ask[0]
         w = np.maximum(_pick_values(u[d], rewards).max(axis=1), ask.max(axis=1))
     return _choose(pick_root, ask_root[row_of])
+
+
+def _settled(r: Rewards) -> float:
+    """Value per unit of mass of a belief a corrective description settled (98% right)."""
+    return 0.98 * r.correct + 0.02 * r.wrong
 
 
 def _choose(pick_values: np.ndarray, ask_values: np.ndarray) -> Plan:
@@ -125,7 +135,7 @@ def _choose(pick_values: np.ndarray, ask_values: np.ndarray) -> Plan:
     return Plan("ask", q, asks[q], picks, asks)
 
 
-def plan_naive(belief, p_yes, depth: int = 4, rewards: Rewards = Rewards()) -> Plan:
+def plan_naive(belief, p_yes, depth: int = 4, rewards: Rewards = Rewards(), corrections: float = 0.0) -> Plan:
     """The same search as `plan`, as the textbook recursion over ordered paths (for tests)."""
     b = np.asarray(belief, dtype=float)
     b = b / b.sum()
@@ -142,10 +152,10 @@ def plan_naive(belief, p_yes, depth: int = 4, rewards: Rewards = Rewards()) -> P
 
     def ask(bel, q, d):
         total = rewards.ask
-        for lik in (p_yes[q], 1.0 - p_yes[q]):
+        for lik, keep in ((p_yes[q], 1.0), (1.0 - p_yes[q], 1.0 - corrections)):
             p_z = float(lik @ bel)
             if p_z > 0:
-                total += p_z * value(lik * bel / p_z, d - 1)
+                total += keep * p_z * value(lik * bel / p_z, d - 1) + (1.0 - keep) * p_z * _settled(rewards)
         return total
 
     ask_values = np.array([ask(b, q, depth) for q in range(p_yes.shape[0])]) if depth > 0 else np.array([])

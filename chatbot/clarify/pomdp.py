@@ -28,7 +28,7 @@ class PomdpSession(Session):
         return np.vstack([response_likelihood(row, True, self.config.belief.truthful) for row in self.bank.fit])
 
     def plan(self) -> Plan:
-        return plan(self.b, self.p_yes(), self.config.depth, self.config.rewards)
+        return plan(self.b, self.p_yes(), self.config.depth, self.config.rewards, self.config.plan_corrections)
 
     def _decide(self) -> Step:
         result = self.plan()

@@ -67,6 +67,7 @@ class ClarifyConfig:
     depth: int = 4  # section 5.2.2: a belief tree of depth at most 4
     max_questions: int = 6  # then pick the most likely rather than annoy the user further
     confident: float = 0.9  # the heuristic picks without asking above this probability
+    plan_corrections: float = 0.0  # rho: 0 plans with equation 4's yes/no only (the paper); see planner.py
 
 
 class Session:

@@ -9,7 +9,7 @@ uses the real ones. It knows only the words in `claims.py`.
 
 Scoring (soft, so a near tie stays uncertain):
     score(o) = kind(o) * colour(o) * size(o) * position(o) * relation(o)
-    a stated attribute that does not match multiplies by 0.01 (kind), 0.02 (colour), 0.1 (size);
+    a stated attribute that does not match multiplies by 0.005 (kind, colour) or 0.01 (size);
     "left": exp((leftness(o) - max leftness of the phrase's peers) / SIGMA), likewise the others;
     "next to L": exp(-(d(o, L) - min over peers d(p, L)) / 0.03), L weighted by the landmark phrase.
 """
@@ -26,7 +26,7 @@ from grounders.base import Grounding
 from world.scene import Scene, SceneObject
 
 SIGMA = 0.015  # metres: a 5 cm lead in "leftness" makes the leftmost ~30x more likely
-MISMATCH = {"kind": 0.01, "color": 0.02, "size": 0.1}
+MISMATCH = {"kind": 0.005, "color": 0.005, "size": 0.01}  # stated attributes are rarely wrong
 PICK_VERBS = frozenset({"pick", "grab", "take", "get", "give", "lift", "fetch", "hand"})
 PLACE_VERBS = frozenset({"put", "place", "move", "set", "drop"})
 POINT_VERBS = frozenset({"point", "show"})

@@ -25,6 +25,17 @@ def test_parity_with_naive_tree(n, depth):
         assert np.allclose(fast.ask_values, slow.ask_values)
 
 
+@pytest.mark.parametrize("rho", [0.3, 0.8])
+def test_parity_with_corrections_in_the_plan(rho):
+    rng = np.random.default_rng(7)
+    for n, depth in [(2, 3), (3, 3)]:
+        b = rng.dirichlet(np.ones(n))
+        p_yes = _questions(rng, n)
+        fast, slow = plan(b, p_yes, depth, corrections=rho), plan_naive(b, p_yes, depth, corrections=rho)
+        assert (fast.action, fast.index) == (slow.action, slow.index)
+        assert np.allclose(fast.ask_values, slow.ask_values)
+
+
 def test_identical_questions_are_merged_without_changing_values():
     rng = np.random.default_rng(3)
     b = rng.dirichlet(np.ones(3))

@@ -1,0 +1,162 @@
+"""Evaluate the clarification policies against the simulated user: `python -m chatbot.evaluate --json`.
+
+Each scenario is a seeded tabletop scene (`world.generate`, 6..12 objects) with 2..4
+objects of one kind, sometimes two of them alike in colour, a target among them, and the
+instruction "pick up the <kind>". The grounder grounds it; every policy then clarifies
+the SAME scenario against a `SimUser` with the same seed, until it picks or gives up.
+Reported per policy: mean questions asked, success (picked the target), mean seconds per
+decision (`plan_seconds`, question building excluded: `model_seconds`). For the POMDP,
+`plan_seconds_6` is the mean time of one depth-4 plan with 6 candidates (`planning_speed`).
+Progress goes to stderr; the last stdout line is one JSON object.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import random
+import sys
+import time
+from dataclasses import replace
+from statistics import mean
+
+import numpy as np
+
+from chatbot.clarify import POLICIES, Ask, Choose, Clarifier
+from chatbot.clarify.planner import plan
+from chatbot.clarify.pomdp import PomdpSession
+from chatbot.simuser import SimUser
+from world.generate import generate
+from world.scene import Scene
+
+MAX_TURNS = 12  # a session that neither picks nor gives up by then counts as a failure
+
+
+def load_grounder(name: str):
+    """The grounder named on the command line; 'template' is the attribute/geometry stand-in."""
+    if name == "template":
+        from chatbot.clarify.template_describer import TemplateGrounder
+
+        return TemplateGrounder()
+    from grounders import GROUNDERS
+
+    return GROUNDERS[name]()
+
+
+def scenario(index: int, base_seed: int = 0) -> tuple[Scene, str, int]:
+    """(scene, kind, target id) for scenario `index`: 2..4 objects of `kind` among 6..12."""
+    rng = random.Random(f"clarify-scenario-{base_seed}-{index}")
+    k = 2 + index % 3  # as many scenarios with 2, 3 and 4 alike
+    for attempt in range(200):
+        n = rng.randint(6, 12)
+        user = rng.choice(("front", "behind", "left", "right"))
+        scene = generate("tabletop", seed=base_seed * 100_003 + index * 1009 + attempt, n_objects=n, user=user)
+        kinds = sorted({o.kind for o in scene.objects if sum(p.kind == o.kind for p in scene.objects) == k})
+        if kinds:
+            break
+    else:
+        raise RuntimeError(f"scenario {index}: no tabletop scene with {k} objects of a kind in 200 tries")
+    kind = rng.choice(kinds)
+    same = [o for o in scene.objects if o.kind == kind]
+    if rng.random() < 0.35:  # two alike in colour: self-referential questions stop being informative
+        a, b = rng.sample(same, 2)
+        scene = scene.with_objects([replace(o, color=a.color) if o.id == b.id else o for o in scene.objects])
+    return scene, kind, rng.choice(same).id
+
+
+def run_session(policy: str, scene: Scene, target: int, candidates: dict[int, float], grounder, reground,
+                user_seed: int) -> dict:
+    """One clarification dialog; returns questions, success and timings."""
+    session = Clarifier(policy).start(candidates, scene, grounder, reground)
+    user = SimUser(scene, target, seed=user_seed)
+    step = session.next()
+    for _ in range(MAX_TURNS):
+        if not isinstance(step, Ask):
+            break
+        session.answer(user.answer(step))
+        step = session.next()
+    return {"questions": session.n_questions, "success": isinstance(step, Choose) and step.object_id == target,
+            "plan_seconds": session.plan_seconds, "model_seconds": session.model_seconds,
+            "n_candidates": len(session.ids), "unclear": user.n_unclear}
+
+
+def planning_speed(grounder, n_candidates: int = 6, n_plans: int = 50, seed: int = 0) -> float:
+    """Mean seconds of one depth-4 plan over `n_candidates` candidates (6 mugs), after one warm-up."""
+    scene = generate("tabletop", seed=seed, n_objects=12)
+    ids = [o.id for o in scene.objects[:n_candidates]]
+    scene = scene.with_objects([replace(o, kind="mug") if o.id in ids else o for o in scene.objects])
+    try:
+        from world.scene import check_layout
+
+        check_layout(scene.objects, "planning_speed")
+    except ValueError:
+        scene = scene.with_objects([o for o in scene.objects if o.id in ids])
+    session = PomdpSession({i: 1.0 for i in ids}, scene, grounder, lambda t: grounder.ground(t, scene).probabilities)
+    p_yes = session.p_yes()
+    rng = np.random.default_rng(seed)
+    plan(np.full(len(ids), 1.0 / len(ids)), p_yes, session.config.depth)  # builds the cached lattice
+    beliefs = rng.dirichlet(np.ones(len(ids)), size=n_plans)
+    start = time.perf_counter()
+    for b in beliefs:
+        plan(b, p_yes, session.config.depth)
+    return (time.perf_counter() - start) / n_plans
+
+
+def evaluate(n_scenarios: int, grounder_name: str, base_seed: int = 0, policies=POLICIES) -> dict:
+    """Run every policy on the same scenarios; returns the summary dict printed as JSON."""
+    grounder = load_grounder(grounder_name)
+    results: dict[str, list[dict]] = {p: [] for p in policies}
+    for i in range(n_scenarios):
+        scene, kind, target = scenario(i, base_seed)
+        cache: dict[str, dict[int, float]] = {}
+
+        def reground(text, scene=scene, cache=cache):
+            if text not in cache:
+                cache[text] = dict(grounder.ground(text, scene).probabilities)
+            return cache[text]
+
+        candidates = reground(f"pick up the {kind}")
+        for policy in policies:
+            results[policy].append(run_session(policy, scene, target, candidates, grounder, reground, 7919 * i + 1))
+        if (i + 1) % 25 == 0 or i + 1 == n_scenarios:
+            done = ", ".join(f"{p} {mean(r['questions'] for r in results[p]):.2f}q "
+                             f"{mean(r['success'] for r in results[p]):.3f}" for p in policies)
+            print(f"[evaluate] {i + 1}/{n_scenarios} scenarios: {done}", file=sys.stderr, flush=True)
+    summary: dict = {"scenarios": n_scenarios, "grounder": grounder_name}
+    for policy in policies:
+        rows = results[policy]
+        times = [t for r in rows for t in r["plan_seconds"]]
+        summary[policy] = {"questions": round(mean(r["questions"] for r in rows), 3),
+                           "success": round(mean(r["success"] for r in rows), 3),
+                           "plan_seconds": round(mean(times), 6) if times else 0.0,
+                           "model_seconds": round(mean(r["model_seconds"] for r in rows), 6)}
+    if "pomdp" in summary:
+        summary["pomdp"]["plan_seconds_6"] = round(planning_speed(grounder), 6)
+    return summary
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m chatbot.evaluate", description=__doc__.splitlines()[0])
+    parser.add_argument("--json", action="store_true", help="print the summary as one JSON line (always the last line)")
+    parser.add_argument("--scenarios", type=int, default=200, help="how many ambiguous scenarios (default 200)")
+    parser.add_argument("--grounder", default="template", choices=("template", "adcg", "neural"),
+                        help="who grounds, describes and re-grounds: the real ADCG or neural grounder, or the "
+                             "attribute/geometry template stand-in (default template)")
+    parser.add_argument("--seed", type=int, default=0, help="base seed of the scenarios (default 0)")
+    args = parser.parse_args(argv)
+    if args.scenarios < 1:
+        parser.error(f"--scenarios must be at least 1, got {args.scenarios}")
+    try:
+        summary = evaluate(args.scenarios, args.grounder, args.seed)
+    except ImportError as exc:
+        print(f"cannot load the {args.grounder} grounder ({exc}); try --grounder template", file=sys.stderr)
+        return 2
+    if not args.json:
+        for policy in POLICIES:
+            print(f"{policy:10s} {summary[policy]}", file=sys.stderr)
+    print(json.dumps(summary))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

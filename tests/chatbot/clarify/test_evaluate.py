@@ -1,0 +1,36 @@
+"""A tiny evaluation run: the JSON contract, the scenarios' shape, the same scenarios for every policy."""
+
+import json
+
+import pytest
+
+from chatbot import evaluate
+
+
+def test_scenarios_are_ambiguous_and_repeatable():
+    for i in range(6):
+        scene, kind, target = evaluate.scenario(i)
+        same = [o for o in scene.objects if o.kind == kind]
+        assert 6 <= len(scene.objects) <= 12 and 2 <= len(same) <= 4 and len(same) == 2 + i % 3
+        assert target in [o.id for o in same]
+        again = evaluate.scenario(i)
+        assert again[0].to_dict() == scene.to_dict() and again[1:] == (kind, target)
+
+
+def test_tiny_run_prints_the_summary_line(capsys):
+    assert evaluate.main(["--json", "--scenarios", "4"]) == 0
+    out = capsys.readouterr()
+    summary = json.loads(out.out.strip().splitlines()[-1])
+    assert summary["scenarios"] == 4 and summary["grounder"] == "template"
+    for policy in ("generic", "heuristic", "pomdp"):
+        assert set(summary[policy]) >= {"questions", "success", "plan_seconds"}
+        assert summary[policy]["questions"] >= 1.0 and 0.0 <= summary[policy]["success"] <= 1.0
+    assert 0 < summary["pomdp"]["plan_seconds_6"] < 1.0
+    assert "[evaluate] 4/4" in out.err
+
+
+def test_bad_scenario_count_is_refused(capsys):
+    with pytest.raises(SystemExit) as exc:
+        evaluate.main(["--scenarios", "0"])
+    assert exc.value.code == 2
+    assert "--scenarios must be at least 1" in capsys.readouterr().err
