@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 from typing import TYPE_CHECKING
 
-from world import checks
+from world import checks, picking
 from world.arm import wrap_yaw
 from world.bodies import BOWL_WALL
 from world.grasp import (
@@ -43,8 +43,7 @@ STACK_ONTO = ("block", "lego", "can", "mug", "bowl")  # flat (or, for the bowl, 
 BOWL_BASE = 0.006  # the bowl's floor thickness (world/bodies.py)
 
 
-def _name(obj: SceneObject) -> str:
-    return f"{obj.id} ({obj.color} {obj.kind})"
+_name = picking.name
 
 
 def _parse_xy(position) -> tuple[float, float] | None:
@@ -64,7 +63,7 @@ def _hand_problem(sim: Sim, action: str, obj: SceneObject) -> ActionResult | Non
     if sim.held is not None:
         return sim._fail(action, obj.id, HAND_FULL, f"I am holding {_name(sim._objects[sim.held])}, "
                          f"not {_name(obj)}; place it first")
-    refusal = sim._pick_refusal(obj)
+    refusal = picking.refusal(sim, obj)
     return None if refusal is None else ActionResult(**{**refusal.__dict__, "action": action})
 
 
@@ -186,7 +185,7 @@ def _do_put(obj: SceneObject, sim: Sim, xy, surface: float, support, summary: st
     action = "place" if support is None else "place_on"
     cfg, arm = sim.config, sim._arm
     if sim.held != obj.id:
-        picked = sim._do_pick(obj, sim.pose(obj.id)[0])
+        picked = picking.do_pick(obj, sim, sim.pose(obj.id)[0])
         if not picked.ok:
             return ActionResult(**{**picked.__dict__, "action": action})
     before = sim.positions()
@@ -233,7 +232,7 @@ def _verify(sim: Sim, obj: SceneObject, xy, surface: float, support, before, sum
     if err > cfg.place_tolerance:
         return sim._fail(action, obj.id, GRASP_SLIPPED, f"{_name(obj)} landed {err * 100:.1f} cm from the "
                          "target; it is back in my hand", **extra)
-    problem = sim._disturbance(action, obj, moved)
+    problem = sim._disturbance(action, obj, moved, before)
     if problem is not None:
         return ActionResult(**{**problem.__dict__, **extra, "moved": moved})
     return ActionResult(ok=True, action=action, object_id=obj.id, summary=summary, **extra)

@@ -21,15 +21,13 @@ from dataclasses import dataclass, field, replace
 
 import pybullet
 
-from world import checks, placing
+from world import checks, picking, placing
 from world.arm import HOME, Arm, ArmConfig
 from world.bodies import load_arm, load_scene_bodies, load_table
-from world.grasp import FINGER_REACH, NoGrasp, plan_grasp
+from world.grasp import FINGER_REACH
 from world.outcome import (
     GRASP_SLIPPED,
-    HAND_FULL,
     NO_SUCH_OBJECT,
-    NOT_GRASPABLE,
     NOTHING_TO_UNDO,
     OFF_TABLE,
     TOO_CLOSE,
@@ -221,14 +219,16 @@ class Sim:
         return self._fail(action, object_id, NO_SUCH_OBJECT,
                           f"there is no object {object_id!r} on the table; the ids are {ids}")
 
-    def _run(self, action: str, obj: SceneObject, label: str, body, *args) -> ActionResult:
+    def _run(self, action: str, obj: SceneObject | None, label: str, body, *args) -> ActionResult:
         """Save, run `body(obj, *args)` (an ActionResult), restore on failure, remember on success."""
         saved = self._save(label)
-        self.last_target = obj.id
+        if obj is not None:
+            self.last_target = obj.id
         try:
             result = body(obj, *args)
         except pybullet.error as exc:  # a physics call refused: leave the world as it was
-            result = self._fail(action, obj.id, GRASP_SLIPPED, f"the simulator refused the motion ({exc})")
+            result = self._fail(action, obj.id if obj else None, GRASP_SLIPPED,
+                                f"the simulator refused the motion ({exc}); nothing moved")
         if result.ok:
             self._commit(saved)
         else:
@@ -243,70 +243,10 @@ class Sim:
         obj = self._lookup("pick", object_id)
         if isinstance(obj, ActionResult):
             return obj
-        refusal = self._pick_refusal(obj)
+        refusal = picking.refusal(self, obj)
         if refusal is not None:
             return refusal
-        pos = self.pose(obj.id)[0]
-        return self._run("pick", obj, f"pick of {name(obj)}", self._do_pick, pos)
-
-    def _pick_refusal(self, obj: SceneObject) -> ActionResult | None:
-        if self.held == obj.id:
-            return self._fail("pick", obj.id, HAND_FULL, f"I am already holding {name(obj)}")
-        if self.held is not None:
-            return self._fail("pick", obj.id, HAND_FULL, f"I am holding {name(self._objects[self.held])}; "
-                              f"place it before picking {name(obj)}")
-        pos, yaw, tilt = self.pose(obj.id)
-        where = checks.reach_problem(pos)
-        if where is not None:
-            reason, text = where
-            return self._fail("pick", obj.id, reason, f"cannot pick {name(obj)} at {pos[0]:.2f}, {pos[1]:.2f}: {text}")
-        above = checks.resting_on(self._scene_now(), obj.id)
-        if above:
-            return self._fail("pick", obj.id, NOT_GRASPABLE, f"{name(obj)} has {name(self._objects[above[0]])} "
-                              "on top of it; move that first")
-        if tilt > self.config.tilt_tolerance and obj.kind != "ball":
-            return self._fail("pick", obj.id, NOT_GRASPABLE, f"{name(obj)} is lying tilted by "
-                              f"{math.degrees(tilt):.0f} degrees; I can only grasp upright objects")
-        plan = plan_grasp(obj, pos, yaw, self._neighbours(obj.id))
-        if isinstance(plan, NoGrasp):
-            if plan.why == "too_wide":
-                return self._fail("pick", obj.id, NOT_GRASPABLE, f"{name(obj)} is {plan.width * 100:.1f} cm "
-                                  "across at its narrowest, too wide for my 8 cm gripper")
-            who = ", ".join(name(self._objects[i]) for i in plan.by)
-            return self._fail("pick", obj.id, TOO_CLOSE, f"no room for my fingers beside {name(obj)}: "
-                              f"{who} {'is' if len(plan.by) == 1 else 'are'} too close on every side")
-        return None
-
-    def _do_pick(self, obj: SceneObject, pos) -> ActionResult:
-        cfg, arm = self.config, self._arm
-        plan = plan_grasp(obj, pos, self.pose(obj.id)[1], self._neighbours(obj.id))
-        before = self.positions()
-        travel = self._travel_z(hang=FINGER_REACH)
-        self._rise(travel)
-        arm.grip(plan.opening, 0)  # opens on the way over
-        arm.move_to((*plan.point, max(travel, plan.z + 0.05)), plan.yaw)
-        arm.move_to((*plan.point, plan.z), plan.yaw, speed=cfg.approach_speed)
-        arm.grip(0.0, cfg.grip_steps)
-        self.held = obj.id
-        self._attach(obj.id)
-        grip_offset = checks.offset(arm.ee_position(), self.pose(obj.id)[0])
-        hang = arm.ee_position()[2] - (self.pose(obj.id)[0][2] - obj.height / 2)
-        lift_to = max(self._travel_z(hang=hang), plan.z + cfg.lift)
-        arm.move_to((*plan.point, lift_to), plan.yaw, speed=cfg.approach_speed * 1.5)
-        now = self.pose(obj.id)[0]
-        slipped = math.dist(checks.offset(arm.ee_position(), now), grip_offset) > 0.01
-        if now[2] - pos[2] < 0.5 * (lift_to - plan.z) or slipped or not self._gripping(obj.id):
-            self.held = None
-            return self._fail("pick", obj.id, GRASP_SLIPPED, f"{name(obj)} slipped out of my fingers while "
-                              "lifting; it is back where it was")
-        moved = checks.displaced(before, self.positions(), exclude={obj.id})
-        problem = self._disturbance("pick", obj, moved)
-        if problem is not None:
-            self.held = None
-            return problem
-        return ActionResult(ok=True, action="pick", object_id=obj.id, moved=moved,
-                            final_position=tuple(now),
-                            summary=f"picked {name(obj)} from {pos[0]:.2f}, {pos[1]:.2f}")
+        return self._run("pick", obj, f"pick of {name(obj)}", picking.do_pick, self, self.pose(obj.id)[0])
 
     def _gripping(self, object_id: int) -> bool:
         """Both fingers touch the object (constraint setting: the weld holds it)."""
@@ -314,16 +254,23 @@ class Sim:
             return True
         return self._arm.contacts(self._bodies[object_id]) == {9, 10} and self._arm.finger_opening() > 0.002
 
-    def _disturbance(self, action: str, obj: SceneObject, moved: dict[int, float]) -> ActionResult | None:
-        """A failure when another object was knocked off the table or pushed too far, else None."""
+    def _disturbance(self, action: str, obj: SceneObject | None, moved: dict[int, float],
+                     before: dict | None = None) -> ActionResult | None:
+        """A failure when another object was knocked off the table or pushed too far, else None.
+
+        Objects already off the table in `before` (fallen earlier) are not blamed on this action.
+        """
+        oid_ = obj.id if obj else self.held
+        mover = f"moving {name(obj)}" if obj else "moving my arm"
         for oid in moved:
-            if checks.reach_problem(self.pose(oid)[0], table_only=True) is not None:
-                return self._fail(action, obj.id, OFF_TABLE, f"moving {name(obj)} knocked "
-                                  f"{name(self._objects[oid])} off the table; I put everything back", moved=moved)
+            was_on = before is None or checks.reach_problem(before[oid], table_only=True) is None
+            if was_on and checks.reach_problem(self.pose(oid)[0], table_only=True) is not None:
+                return self._fail(action, oid_, OFF_TABLE, f"{mover} knocked {name(self._objects[oid])} off the "
+                                  "table; I put everything back", moved=moved)
         far = {oid: d for oid, d in moved.items() if d > self.config.disturb_tolerance}
         if far:
             oid = max(far, key=far.get)
-            return self._fail(action, obj.id, TOO_CLOSE, f"moving {name(obj)} pushed {name(self._objects[oid])} "
+            return self._fail(action, oid_, TOO_CLOSE, f"{mover} pushed {name(self._objects[oid])} "
                               f"{far[oid] * 100:.1f} cm; I put everything back", moved=moved)
         return None
 
@@ -349,32 +296,24 @@ class Sim:
 
     def home(self) -> ActionResult:
         """Raise the hand clear of everything and fold the arm to its home pose (a held object stays held)."""
-        obj = self._objects.get(self.held) if self.held is not None else None
-        label = SceneObject(id=-1, kind="block", color="red", position=(0, 0, 0)) if obj is None else obj
-        saved = self._save("move home")
+        return self._run("home", None, "move home", self._do_home)
+
+    def _do_home(self, _obj) -> ActionResult:
         before = self.positions()
         self._rise(self._travel_z(hang=self._hang()))
         self._arm.move_joints(HOME[:7])
-        result = self._motion_result("home", label, before, "moved home")
-        result = replace(result, object_id=self.held)
-        if result.ok:
-            self._commit(saved)
-        else:
-            self._restore(saved)
-            self._drop(saved)
-        self._sleep_resting()
-        return result
+        return self._motion_result("home", None, before, "moved home")
 
-    def _motion_result(self, action: str, obj: SceneObject, before, summary: str) -> ActionResult:
+    def _motion_result(self, action: str, obj: SceneObject | None, before, summary: str) -> ActionResult:
         """Check a motion that should touch nothing: the held object is still held, nothing was pushed."""
         if self.held is not None and self.held_lost():
             return self._fail(action, self.held, GRASP_SLIPPED, f"{name(self._objects[self.held])} slipped out "
                               "of my fingers on the way; it is back in my hand")
         moved = checks.displaced(before, self.positions(), exclude={self.held})
-        problem = self._disturbance(action, obj, moved)
+        problem = self._disturbance(action, obj, moved, before)
         if problem is not None:
             return problem
-        return ActionResult(ok=True, action=action, object_id=obj.id if obj.id >= 0 else None, moved=moved,
+        return ActionResult(ok=True, action=action, object_id=obj.id if obj else self.held, moved=moved,
                             summary=summary)
 
     def held_lost(self) -> bool:

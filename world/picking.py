@@ -1,0 +1,90 @@
+"""Picking: refuse what cannot be picked (without moving), else grasp, lift and verify.
+
+The grasp comes from world/grasp.py (closing axis and height chosen to clear the neighbours).
+After the lift the object must have risen with the hand, still sit where the fingers took it,
+and touch both fingers (friction setting); nobody else may have been pushed more than
+`disturb_tolerance` or off the table. The caller (Sim._run) restores the world on failure.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING
+
+from world import checks
+from world.grasp import FINGER_REACH, NoGrasp, plan_grasp
+from world.outcome import GRASP_SLIPPED, HAND_FULL, NOT_GRASPABLE, TOO_CLOSE, ActionResult
+from world.scene import SceneObject
+
+if TYPE_CHECKING:
+    from world.sim import Sim
+
+
+def name(obj: SceneObject) -> str:
+    """'3 (red block)': how results name an object."""
+    return f"{obj.id} ({obj.color} {obj.kind})"
+
+
+def refusal(sim: Sim, obj: SceneObject) -> ActionResult | None:
+    """Why `obj` cannot be picked now without trying (hand full, reach, on top, tilt, no grasp); None if it can."""
+    if sim.held == obj.id:
+        return sim._fail("pick", obj.id, HAND_FULL, f"I am already holding {name(obj)}")
+    if sim.held is not None:
+        return sim._fail("pick", obj.id, HAND_FULL, f"I am holding {name(sim._objects[sim.held])}; "
+                          f"place it before picking {name(obj)}")
+    pos, yaw, tilt = sim.pose(obj.id)
+    where = checks.reach_problem(pos)
+    if where is not None:
+        reason, text = where
+        return sim._fail("pick", obj.id, reason, f"cannot pick {name(obj)} at {pos[0]:.2f}, {pos[1]:.2f}: {text}")
+    above = checks.resting_on(sim._scene_now(), obj.id)
+    if above:
+        return sim._fail("pick", obj.id, NOT_GRASPABLE, f"{name(obj)} has {name(sim._objects[above[0]])} "
+                          "on top of it; move that first")
+    if tilt > sim.config.tilt_tolerance and obj.kind != "ball":
+        return sim._fail("pick", obj.id, NOT_GRASPABLE, f"{name(obj)} is lying tilted by "
+                          f"{math.degrees(tilt):.0f} degrees; I can only grasp upright objects")
+    plan = plan_grasp(obj, pos, yaw, sim._neighbours(obj.id))
+    if isinstance(plan, NoGrasp):
+        if plan.why == "too_wide":
+            return sim._fail("pick", obj.id, NOT_GRASPABLE, f"{name(obj)} is {plan.width * 100:.1f} cm "
+                              "across at its narrowest, too wide for my 8 cm gripper")
+        who = ", ".join(name(sim._objects[i]) for i in plan.by)
+        return sim._fail("pick", obj.id, TOO_CLOSE, f"no room for my fingers beside {name(obj)}: "
+                          f"{who} {'is' if len(plan.by) == 1 else 'are'} too close on every side")
+    return None
+
+def do_pick(obj: SceneObject, sim: Sim, pos) -> ActionResult:
+    """Grasp `obj` (resting at `pos`) and lift it; verify it is off the table and moves with the hand."""
+    cfg, arm = sim.config, sim._arm
+    plan = plan_grasp(obj, pos, sim.pose(obj.id)[1], sim._neighbours(obj.id))
+    before = sim.positions()
+    travel = sim._travel_z(hang=FINGER_REACH)
+    sim._rise(travel)
+    arm.grip(plan.opening, 0)  # opens on the way over
+    arm.move_to((*plan.point, max(travel, plan.z + 0.05)), plan.yaw)
+    arm.move_to((*plan.point, plan.z), plan.yaw, speed=cfg.approach_speed)
+    arm.grip(0.0, cfg.grip_steps)
+    sim.held = obj.id
+    sim._attach(obj.id)
+    grip_offset = checks.offset(arm.ee_position(), sim.pose(obj.id)[0])
+    hang = arm.ee_position()[2] - (sim.pose(obj.id)[0][2] - obj.height / 2)
+    lift_to = max(sim._travel_z(hang=hang), plan.z + cfg.lift)
+    arm.move_to((*plan.point, lift_to), plan.yaw, speed=cfg.approach_speed * 1.5)
+    now = sim.pose(obj.id)[0]
+    slipped = math.dist(checks.offset(arm.ee_position(), now), grip_offset) > 0.01
+    if now[2] - pos[2] < 0.5 * (lift_to - plan.z) or slipped or not sim._gripping(obj.id):
+        sim.held = None
+        return sim._fail("pick", obj.id, GRASP_SLIPPED, f"{name(obj)} slipped out of my fingers while "
+                          "lifting; it is back where it was")
+    moved = checks.displaced(before, sim.positions(), exclude={obj.id})
+    problem = sim._disturbance("pick", obj, moved, before)
+    if problem is not None:
+        sim.held = None
+        return problem
+    return ActionResult(ok=True, action="pick", object_id=obj.id, moved=moved,
+                        final_position=tuple(now),
+                        summary=f"picked {name(obj)} from {pos[0]:.2f}, {pos[1]:.2f}")
+
+
+__all__ = ["refusal", "do_pick", "name"]
