@@ -18,7 +18,7 @@ from typing import Any
 from chatbot import actions, placement
 from chatbot.intent import Command
 from chatbot.reply import Reply
-from chatbot.router import COUNT_WORDS, ORDINAL_WORDS, STRUCTURE_WORDS, SYMBOLIC_WORDS, Route, words_of
+from chatbot.router import COUNT_WORDS, ORDINAL_WORDS, STRUCTURE_WORDS, Route, symbolic_words, words_of
 from chatbot.state import Pending, belief_of
 
 MAX_UNDO = 30  # the sim keeps 32 undo steps; an instruction takes at most two
@@ -188,12 +188,12 @@ class CommandHandlers:
 
     def _unknown_words(self, phrase: str) -> list[str]:
         """Content words no grounder and no description can use ("unicorn"), matched as whole words."""
-        known = set(SYMBOLIC_WORDS) | STRUCTURE_WORDS | COUNT_WORDS | ORDINAL_WORDS | _extra_vocabulary(self._router)
+        known = set(symbolic_words()) | STRUCTURE_WORDS | COUNT_WORDS | ORDINAL_WORDS | _extra_vocabulary(self._router)
         known |= {o.label.lower() for o in self.scene.objects if o.label}
         return [w for w in words_of(phrase) if w not in known and not w.isdigit() and len(w) > 1]
 
     def _unknown_text(self, unknown: list[str], phrase: str) -> str:
-        vocab = sorted(set(SYMBOLIC_WORDS) | _extra_vocabulary(self._router))
+        vocab = sorted(set(symbolic_words()) | _extra_vocabulary(self._router))
         hints = [m for w in unknown for m in difflib.get_close_matches(w, vocab, n=1, cutoff=0.75)]
         said = ", ".join(f"'{w}'" for w in unknown[:3])
         hint = f" Did you mean {', '.join(repr(h) for h in hints)}?" if hints else ""
@@ -419,9 +419,10 @@ def _extra_vocabulary(router: Any) -> set[str]:
     words: set[str] = set()
     for name in ("adcg", "neural"):
         grounder = router._built.get(name)
-        vocab = getattr(grounder, "vocabulary", None)
+        vocab = getattr(grounder, "vocabulary", None) or getattr(getattr(getattr(grounder, "model", None), "vocab", None),
+                                                               "words", None)
         if vocab:
-            words |= {str(w).lower() for w in vocab}
+            words |= {str(w).lower() for w in vocab if not str(w).startswith("<")}
     try:
         from chatbot.clarify.answers import DESCRIPTION_WORDS
 

@@ -8,8 +8,8 @@ conversation; "auto" decides per utterance and records the reason:
    symbols for containers, numbers and indices (ADCG paper section 4);
 2. a scene of blocks only -> ADCG (blocks differ only in colour, size and place:
    symbolic features say everything);
-3. open-vocabulary words (ones outside the symbolic lexicon: "cup", "teddy bear",
-   "shiny", a printed label) -> the neural grounder, which scores any caption;
+3. open-vocabulary words (ones outside ADCG's lexicon: "rubber", "shiny", "striped",
+   a printed label) -> the neural grounder, which scores any caption;
 4. otherwise both are asked and the higher calibrated confidence decides.
 
 A grounder that finds nothing while the other was not asked yields to the other, and
@@ -48,6 +48,31 @@ SYMBOLIC_WORDS = frozenset(
 )
 
 
+_LEXICON_TABLES = ("KIND_WORDS", "GENERIC_NOUNS", "CONTAINER_WORDS", "COLOR_WORDS", "SIZE_WORDS", "SIZE_SUPERLATIVES",
+                   "DIRECTION_WORDS", "SUPERLATIVE_DIRECTIONS", "NUMBER_WORDS", "ORDINAL_WORDS", "ACTION_WORDS",
+                   "ME_WORDS", "YOU_WORDS", "RELATION_WORDS", "CLOSED_TAGS")
+_symbolic_cache: frozenset[str] | None = None
+
+
+def symbolic_words() -> frozenset[str]:
+    """The words ADCG's symbols cover: its lexicon when it is installed, else SYMBOLIC_WORDS alone.
+
+    A word outside this set is one only a learned caption model can score: open vocabulary.
+    """
+    global _symbolic_cache
+    if _symbolic_cache is None:
+        words = set(SYMBOLIC_WORDS)
+        try:
+            from grounders.adcg import lexicon
+        except ImportError:
+            lexicon = None
+        for table in _LEXICON_TABLES:
+            for word in getattr(lexicon, table, ()) or ():
+                words.update(str(word).lower().split("_"))
+        _symbolic_cache = frozenset(words)
+    return _symbolic_cache
+
+
 def words_of(text: str) -> list[str]:
     """Lower-case words, matched as whole words (never substrings: 'me' is not in 'metal')."""
     return re.findall(r"[a-z0-9']+", text.lower())
@@ -81,7 +106,8 @@ def rule_for(text: str, scene: Scene) -> tuple[str | None, str]:
     if scene.objects and all(o.kind == "block" for o in scene.objects):
         return "adcg", "a scene of blocks only"
     labels = {o.label.lower() for o in scene.objects if o.label}
-    open_words = [w for w in words if w not in SYMBOLIC_WORDS and w not in labels]
+    known = symbolic_words()
+    open_words = [w for w in words if w not in known and w not in labels]
     open_words += [w for w in words if w in labels]
     if open_words:
         return "neural", "open-vocabulary word" + ("s " if len(open_words) > 1 else " ") + ", ".join(
@@ -183,4 +209,4 @@ class Router:
 
 
 __all__ = ["MODES", "STRUCTURE_WORDS", "COUNT_WORDS", "ORDINAL_WORDS", "SYMBOLIC_WORDS", "Route", "Router",
-           "rule_for", "words_of"]
+           "rule_for", "symbolic_words", "words_of"]

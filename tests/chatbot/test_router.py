@@ -16,8 +16,8 @@ BLOCKS = Scene((SceneObject(1, "block", "red", (0.5, 0.1, 0.025)), SceneObject(2
     ("the 3 blocks", SCENE, "adcg", "count word '3'"),
     ("the second mug from the left", SCENE, "adcg", "ordinal word 'second'"),
     ("the red one", BLOCKS, "adcg", "a scene of blocks only"),
-    ("the teddy bear", SCENE, "neural", "open-vocabulary word 'bear'"),
-    ("the shiny cup", SCENE, "neural", "open-vocabulary words 'shiny', 'cup'"),
+    ("the rubber duck", SCENE, "neural", "open-vocabulary word 'rubber'"),
+    ("the shiny striped duck", SCENE, "neural", "open-vocabulary words 'shiny', 'striped'"),
     ("the green mug", SCENE, None, "no rule applies"),
 ])
 def test_auto_rules(text, scene, want, why):
@@ -48,7 +48,7 @@ def test_a_grounder_that_finds_nothing_yields_to_the_other():
             return super().ground("nothing", scene)
 
     router = Router("auto", {"adcg": ScriptedGrounder("adcg"), "neural": Blind("neural")})
-    route = router.route("the green cup mug", SCENE)
+    route = router.route("the green shiny mug", SCENE)
     assert route.grounder == "adcg" and "neural found nothing" in route.reason
 
 
@@ -57,7 +57,7 @@ def test_unavailable_grounder_is_skipped_with_the_reason():
         raise GrounderError("weights missing; run python -m grounders.neural.train")
 
     router = Router("auto", {"adcg": ScriptedGrounder("adcg"), "neural": missing})
-    route = router.route("the teddy bear duck", SCENE)
+    route = router.route("the rubber duck", SCENE)
     assert route.grounder == "adcg" and "weights missing" in route.reason
     assert "neural" in router.unavailable
     assert Router("neural", {"neural": missing}).route("the duck", SCENE) is None
