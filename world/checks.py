@@ -49,8 +49,10 @@ def displaced(before: dict, after: dict, exclude=()) -> dict[int, float]:
 def reach_problem(position, table_only: bool = False) -> tuple[str, str] | None:
     """(reason, text) when `position` is off the table, fallen, or (unless table_only) out of reach."""
     x, y, z = position[0], position[1], position[2] if len(position) > 2 else 0.0
-    if not (TABLE_X[0] <= x <= TABLE_X[1] and TABLE_Y[0] <= y <= TABLE_Y[1]) or z < -0.02:
-        return OFF_TABLE, (f"that is off the table (x {TABLE_X[0]}..{TABLE_X[1]}, y {TABLE_Y[0]}..{TABLE_Y[1]})")
+    if z < -0.02:
+        return OFF_TABLE, "it has fallen off the table"
+    if not (TABLE_X[0] <= x <= TABLE_X[1] and TABLE_Y[0] <= y <= TABLE_Y[1]):
+        return OFF_TABLE, f"that is off the table (x {TABLE_X[0]}..{TABLE_X[1]}, y {TABLE_Y[0]}..{TABLE_Y[1]})"
     in_box = REACH_X[0] <= x <= REACH_X[1] and REACH_Y[0] <= y <= REACH_Y[1]
     if not table_only and not (in_box and math.hypot(x, y) <= REACH_RADIUS):
         return OUT_OF_REACH, (f"out of reach (I reach x {REACH_X[0]}..{REACH_X[1]}, y {REACH_Y[0]}..{REACH_Y[1]}, "

@@ -108,6 +108,7 @@ class Sim:
         self._history: list[_Saved] = []
         self.last_target: int | None = None
         self._step(cfg.load_settle_steps)
+        self._settle(list(self._bodies))  # whatever was set down badly falls now, not during the first action
         self._sleep_resting()
 
     def close(self) -> None:
@@ -267,7 +268,8 @@ class Sim:
             if was_on and checks.reach_problem(self.pose(oid)[0], table_only=True) is not None:
                 return self._fail(action, oid_, OFF_TABLE, f"{mover} knocked {name(self._objects[oid])} off the "
                                   "table; I put everything back", moved=moved)
-        far = {oid: d for oid, d in moved.items() if d > self.config.disturb_tolerance}
+        far = {oid: d for oid, d in moved.items() if d > self.config.disturb_tolerance
+               and (before is None or checks.reach_problem(before[oid], table_only=True) is None)}
         if far:
             oid = max(far, key=far.get)
             return self._fail(action, oid_, TOO_CLOSE, f"{mover} pushed {name(self._objects[oid])} "

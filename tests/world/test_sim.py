@@ -4,9 +4,11 @@ from __future__ import annotations
 
 import math
 
+import pybullet
 import pytest
 
 from world import outcome
+from world.arm import ArmConfig
 from world.scene import KINDS, Scene, SceneObject, load_scene
 from world.sim import Sim, SimConfig
 
@@ -58,6 +60,49 @@ def test_held_object_moves_with_the_gripper(blocks_sim, grasp):
         assert math.dist(pos[:2], (0.62, 0.0)) < 0.03 and abs(pos[2] - z0) < 0.15
         assert sim.held == 1
         assert sim.place(1, (0.4, -0.25)).ok
+
+
+@pytest.mark.parametrize("kind", ["block", "bottle", "bowl", "teddy"])
+def test_constraint_grasp_picks_and_places(kind):
+    with Sim(two_objects(kind), SimConfig(grasp="constraint")) as sim:
+        assert sim.pick(1).ok
+        placed = sim.place(1, (0.58, -0.05))
+        assert placed.ok, placed.message
+        assert placed.error_m <= 0.015
+
+
+def test_weak_grip_slips_and_the_world_is_restored():
+    scene = two_objects("can")
+    with Sim(scene, SimConfig(arm=ArmConfig(grip_force=0.05))) as sim:
+        start = sim.state_digest()
+        r = sim.pick(1)
+        assert not r.ok and r.reason == outcome.GRASP_SLIPPED and "slipped" in r.message
+        assert sim.held is None and sim.state_digest() == start
+
+
+def test_fallen_object_is_reported_off_the_table():
+    scene = Scene((on_table(1, "block", 0.95, 0.0), on_table(2, "block", 0.45, -0.2)))
+    with Sim(scene) as sim:
+        assert sim.pose(1)[0][2] < -0.1  # it fell off the table edge when the world was built
+        r = sim.pick(1)
+        assert r.reason == outcome.OFF_TABLE and "fallen" in r.message
+        assert sim.place(2, (0.5, 0.1)).ok  # the fallen block is not blamed on this place
+
+
+def test_knocking_an_object_off_the_table_fails_and_restores(blocks_sim, monkeypatch):
+    start = blocks_sim.state_digest()
+    arm, real_grip = blocks_sim._arm, blocks_sim._arm.grip
+
+    def grip_and_knock(opening, n_steps=30):  # the closing fingers "knock" block 2 over the table edge
+        if opening == 0.0:
+            pybullet.resetBasePositionAndOrientation(blocks_sim._bodies[2], (0.92, -0.1, 0.03), (0, 0, 0, 1),
+                                                     physicsClientId=blocks_sim._cid)
+        real_grip(opening, n_steps)
+
+    monkeypatch.setattr(arm, "grip", grip_and_knock)
+    r = blocks_sim.pick(1)
+    assert r.reason == outcome.OFF_TABLE and "2 (blue block)" in r.message
+    assert blocks_sim.state_digest() == start and blocks_sim.held is None
 
 
 def test_out_of_reach():
@@ -155,6 +200,8 @@ def test_scene_reads_poses_and_digest_is_deterministic(blocks_sim):
     def run(sim):
         sim.pick(1)
         sim.place(1, (0.4, 0.25))
+        sim.place_on(2, 3)
+        sim.undo()
         sim.place_on(2, 3)
         sim.home()
         return sim.state_digest()
