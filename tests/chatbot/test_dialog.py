@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import pytest
-from dialog_support import SCENE, ScriptedGrounder
+from tests.chatbot.dialog_support import SCENE, ScriptedGrounder
 
 from chatbot.dialog import DialogManager
 from chatbot.reply import Reply

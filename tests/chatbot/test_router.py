@@ -1,7 +1,7 @@
 """Router: the auto rules, forced grounders, confidence when both are asked, unavailable grounders."""
 
 import pytest
-from dialog_support import SCENE, ScriptedGrounder
+from tests.chatbot.dialog_support import SCENE, ScriptedGrounder
 
 from chatbot.router import Router, rule_for
 from grounders.base import GrounderError

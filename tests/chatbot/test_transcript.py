@@ -3,7 +3,7 @@
 import json
 
 import pytest
-from dialog_support import SCENE, ScriptedGrounder
+from tests.chatbot.dialog_support import SCENE, ScriptedGrounder
 
 from chatbot.dialog import DialogManager
 from chatbot.replay import check_turn, replay, replay_files
