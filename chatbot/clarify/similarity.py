@@ -1,8 +1,12 @@
-"""METEOR between two descriptions (section 5.1's informativeness), with or without WordNet.
+"""METEOR between two descriptions (section 5.1's informativeness): nltk, exact and stem matches.
 
-nltk's `meteor_score` matches exact words, stems and WordNet synonyms. WordNet is a
-separate nltk download; when it is missing we pass a reader with no synsets, so METEOR
-still runs on exact and Porter-stem matches instead of failing.
+nltk's `meteor_score` also matches WordNet synonyms. We pass it a reader with no
+synonyms instead of WordNet, on purpose: the descriptions compared here all come from
+one describer, which names kinds, colours and sizes by the scene's own words, and
+WordNet joins none of those (over 5,151 pairs of "the <colour> <kind>" / "the <size>
+<colour> mug" the scores are identical; only "block" / "cube", a word no describer
+mixes in, would differ), while loading Debian's WordNet as `grounders/neural/meteor.py`
+does costs about 6 s per process, paid by every dialog that uses the heuristic.
 """
 
 from __future__ import annotations
@@ -21,15 +25,7 @@ class _NoSynonyms:
         return []
 
 
-@lru_cache(maxsize=1)
-def _wordnet():
-    try:
-        from nltk.corpus import wordnet
-
-        wordnet.synsets("cup")
-        return wordnet
-    except LookupError:
-        return _NoSynonyms()
+_NO_SYNONYMS = _NoSynonyms()
 
 
 @lru_cache(maxsize=4096)
@@ -38,7 +34,7 @@ def meteor(reference: str, hypothesis: str) -> float:
     ref, hyp = tokens(reference), tokens(hypothesis)
     if not ref or not hyp:
         return 0.0
-    return float(meteor_score([ref], hyp, wordnet=_wordnet()))
+    return float(meteor_score([ref], hyp, wordnet=_NO_SYNONYMS))
 
 
 __all__ = ["meteor"]
