@@ -1,0 +1,54 @@
+"""Log-linear factors (paper eq. 3): p(phi = 1 | gamma, lambda, children, world) = sigmoid(w . f).
+
+One weight per feature name, shared by every factor (the names carry the factor's prefix).
+Weights load from and save to readable JSON: `{"weights": {"o:color_match": 3.1, ...}, ...}`.
+Inference is plain Python over sparse feature dicts, so grounding never imports torch.
+
+Errors:
+    GrounderError   a weights file that is missing or unreadable; the message names the
+                    file and the command that rebuilds it.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+from grounders.base import GrounderError
+
+TRAIN_COMMAND = "python -m grounders.adcg.train"
+
+
+class Factors:
+    """Scores feature dicts with one weight vector."""
+
+    def __init__(self, weights: dict[str, float]) -> None:
+        self.weights = dict(weights)
+
+    def logit(self, features: dict[str, float]) -> float:
+        w = self.weights
+        return sum(w.get(k, 0.0) * v for k, v in features.items())
+
+    def prob(self, features: dict[str, float]) -> float:
+        """p(phi = 1 | features), the correspondence probability."""
+        z = self.logit(features)
+        if z >= 0:
+            return 1.0 / (1.0 + math.exp(-z))
+        e = math.exp(z)
+        return e / (1.0 + e)
+
+    @classmethod
+    def load(cls, path: str | Path) -> Factors:
+        path = Path(path)
+        try:
+            data = json.loads(path.read_text())
+            weights = {str(k): float(v) for k, v in data["weights"].items()}
+        except FileNotFoundError:
+            raise GrounderError(f"ADCG weights {path} are missing; rebuild them with `{TRAIN_COMMAND}`") from None
+        except (OSError, ValueError, KeyError, TypeError, AttributeError) as exc:
+            raise GrounderError(f"ADCG weights {path} are unreadable ({exc}); rebuild them with `{TRAIN_COMMAND}`") from None
+        return cls(weights)
+
+
+__all__ = ["Factors", "TRAIN_COMMAND"]

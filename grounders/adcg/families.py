@@ -1,0 +1,311 @@
+"""Template families of the corpus: each turns a scene into one referring noun phrase with gold
+groundings. Families are grouped into clusters (what concept they exercise); the corpus
+holds whole families out for the test split, some from every cluster.
+
+Each family is `f(rz) -> (np_tree, referents) | None`; `rz` is a `realize.Realizer`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from nltk import Tree
+
+from grounders.adcg.realize import SUPERLATIVE, Realizer, leaf, node
+
+Family = Callable[[Realizer], "tuple[Tree, tuple[int, ...]] | None"]
+
+
+def _pick_kind(rz: Realizer, minimum: int = 1, blocks_first: bool = False) -> str | None:
+    kinds = sorted({o.kind for o in rz.scene.objects})
+    kinds = [k for k in kinds if len(rz.kind_set(k)) >= minimum]
+    if blocks_first and "block" in kinds and rz.rng.random() < 0.7:
+        return "block"
+    return rz.rng.choice(kinds) if kinds else None
+
+
+def attr_plain(rz: Realizer):
+    target = rz.rng.choice(rz.geo.ids)
+    tree = rz.np_object(target)
+    return (tree, (target,)) if tree is not None else None
+
+
+def attr_bare(rz: Realizer):
+    target = rz.rng.choice(rz.geo.ids)
+    attrs = rz.unique_attrs(target)
+    if attrs is None or attrs == (None, None):
+        return None
+    return node("NP", *rz.attr_leaves(*attrs), *rz.noun(rz.geo.obj[target].kind), gold=f"obj:{target}"), (target,)
+
+
+def attr_one(rz: Realizer):
+    target = rz.rng.choice(rz.geo.ids)
+    o = rz.geo.obj[target]
+    same = [i for i in rz.geo.ids if rz.geo.obj[i].color == o.color]
+    if same != [target]:
+        return None
+    return node("NP", leaf("DT", "the"), leaf("JJ", o.color), leaf("NN", "one"), gold=f"obj:{target}"), (target,)
+
+
+def _extreme_setup(rz: Realizer, directions=("left", "right", "front", "back"), robot_ok: bool = True):
+    kind = _pick_kind(rz, 2, blocks_first=True)
+    if kind is None:
+        return None
+    color = None
+    if rz.rng.random() < 0.3:
+        colors = [c for c in {rz.geo.obj[i].color for i in rz.kind_set(kind)} if len(rz.kind_set(kind, c)) >= 2]
+        color = rz.rng.choice(sorted(colors)) if colors else None
+    direction = rz.rng.choice(directions)
+    frame = "robot" if robot_ok and direction in ("left", "right") and rz.rng.random() < 0.3 else "user"
+    target = rz.extreme(rz.kind_set(kind, color), direction, frame)
+    if target is None:
+        return None
+    return kind, color, direction, frame, target
+
+
+def dir_superlative(rz: Realizer):
+    setup = _extreme_setup(rz, robot_ok=False)
+    if setup is None:
+        return None
+    kind, color, direction, _, target = setup
+    head = [leaf("DT", "the"), leaf("JJS", SUPERLATIVE[direction]), *rz.attr_leaves(None, color), *rz.noun(kind)]
+    return node("NP", *head, gold=f"obj:{target}"), (target,)
+
+
+def dir_region(rz: Realizer):
+    setup = _extreme_setup(rz)
+    if setup is None:
+        return None
+    kind, color, direction, frame, target = setup
+    head = node("NP", *rz.det(), *rz.attr_leaves(None, color), *rz.noun(kind))
+    return node("NP", head, rz.pp_region(direction, frame), gold=f"obj:{target}"), (target,)
+
+
+def _closest_adjp(rz: Realizer, who: str, far: bool) -> tuple[Tree, str, str]:
+    word = rz.rng.choice(["farthest", "furthest"]) if far else rz.rng.choice(["closest", "nearest"])
+    prep = leaf("IN", "from") if far else leaf("TO", "to")
+    pp = node("PP", prep, rz.np_person(who), gold="rel:from" if far else "rel:to")
+    direction = "back" if far else "front"
+    return node("ADJP", leaf("JJS", word), pp), direction, ("user" if who == "user" else "robot")
+
+
+def dir_closest(rz: Realizer):
+    kind = _pick_kind(rz, 2, blocks_first=True)
+    if kind is None:
+        return None
+    who, far = rz.rng.choice(["user", "robot"]), rz.rng.random() < 0.25
+    adjp, direction, frame = _closest_adjp(rz, who, far)
+    target = rz.extreme(rz.kind_set(kind), direction, frame)
+    if target is None:
+        return None
+    return node("NP", node("NP", *rz.det(), *rz.noun(kind)), adjp, gold=f"obj:{target}"), (target,)
+
+
+def _index_words(rz: Realizer, c) -> tuple[list[Tree], int, Tree | None] | None:
+    """Head words naming a position in container c ('middle', 'top', 'last', ...), the target,
+    and an optional trailing ADJP ('closest to me')."""
+    m, n = c.members, len(c.members)
+    options = []
+    if n >= 3 and n % 2 == 1:
+        options.append(([leaf("JJ", rz.rng.choice(["middle", "centre", "center"]))], m[n // 2], None))
+    if c.type == "row":
+        options += [([leaf("JJS", "leftmost")], m[0], None), ([leaf("JJS", "rightmost")], m[-1], None),
+                    ([leaf("JJ", "first")], m[0], None), ([leaf("JJ", "last")], m[-1], None)]
+    if c.type == "column":
+        adjp, _, _ = _closest_adjp(rz, "user", False)
+        options += [([leaf("JJS", "nearest")], m[0], None), ([leaf("JJS", "farthest")], m[-1], None),
+                    ([], m[0], adjp)]
+    if c.type == "tower":
+        options += [([leaf("JJ", "top")], m[-1], None), ([leaf("JJ", "bottom")], m[0], None),
+                    ([leaf("JJS", "highest")], m[-1], None)]
+    return rz.rng.choice(options) if options else None
+
+
+def _in_container(rz: Realizer, bare: bool):
+    cands = [c for c in rz.containers if c.type != "group" and len(c.members) >= 2]
+    if not cands:
+        return None
+    c = rz.rng.choice(cands)
+    cont = rz.np_container(c, allow_bare=bare)
+    if cont is None or (bare and len(rz.container_candidates(c.type)) != 1):
+        return None
+    picked = _index_words(rz, c)
+    if picked is None:
+        return None
+    words, target, adjp = picked
+    prep = rz.rng.choice(["in", "of"] if c.type != "tower" else ["of", "in", "on"])
+    head = node("NP", *rz.det(0.0), *words, *rz.noun("block"))
+    parts = [head, rz.pp(prep, cont, "in")] + ([adjp] if adjp is not None else [])
+    return node("NP", *parts, gold=f"obj:{target}"), (target,)
+
+
+def idx_in(rz: Realizer):
+    return _in_container(rz, bare=True)
+
+
+def idx_of_n(rz: Realizer):
+    return _in_container(rz, bare=False)
+
+
+def _from_end(rz: Realizer, ids: list[int], directions) -> tuple[int, int, str] | None:
+    direction = rz.rng.choice(directions)
+    k = rz.rng.randint(2, 3)
+    target = rz.extreme(ids, direction, "user", rank=k - 1)
+    return (target, k, direction) if target is not None else None
+
+
+def idx_from(rz: Realizer):
+    kind = _pick_kind(rz, 3, blocks_first=True)
+    if kind is None:
+        return None
+    found = _from_end(rz, rz.kind_set(kind), ("left", "right", "front", "back"))
+    if found is None:
+        return None
+    target, k, direction = found
+    head = node("NP", leaf("DT", "the"), rz.ordinal(k), *rz.noun(kind))
+    from_pp = rz.pp("from", rz.np_direction(direction), "from")
+    return node("NP", head, from_pp, gold=f"obj:{target}"), (target,)
+
+
+def nest_from(rz: Realizer):
+    cands = [c for c in rz.containers if c.type in ("row", "column", "tower") and len(c.members) >= 3]
+    if not cands:
+        return None
+    c = rz.rng.choice(cands)
+    dirs = {"row": ("left", "right"), "column": ("front", "back"), "tower": ("top", "bottom")}[c.type]
+    direction = rz.rng.choice(dirs)
+    k = rz.rng.randint(2, min(3, len(c.members)))
+    order = c.members if direction in ("left", "front", "bottom") else c.members[::-1]
+    target = order[k - 1]
+    cont = rz.np_container(c, allow_bare=True)
+    if cont is None:
+        return None
+    head = node("NP", leaf("DT", "the"), rz.ordinal(k), *rz.noun("block"))
+    from_pp = rz.pp("from", rz.np_direction(direction), "from")
+    return node("NP", head, from_pp, rz.pp(rz.rng.choice(["in", "of"]), cont, "in"), gold=f"obj:{target}"), (target,)
+
+
+def cont_ref(rz: Realizer):
+    if not rz.containers:
+        return None
+    c = rz.rng.choice(rz.containers)
+    tree = rz.np_container(c, allow_bare=True)
+    return (tree, tuple(c.members)) if tree is not None else None
+
+
+def cont_members(rz: Realizer):
+    if not rz.containers:
+        return None
+    c = rz.rng.choice(rz.containers)
+    cont = rz.np_container(c, allow_bare=True)
+    if cont is None:
+        return None
+    n = len(c.members)
+    head = [leaf("DT", "the")] + ([rz.number(n)] if rz.rng.random() < 0.4 else []) + rz.noun("block", plural=True)
+    gold = f"objs:{','.join(map(str, sorted(c.members)))}"
+    return node("NP", node("NP", *head), rz.pp("in", cont, "in"), gold=gold), tuple(sorted(c.members))
+
+
+def _plural(rz: Realizer):
+    kind = _pick_kind(rz, 3, blocks_first=True)
+    if kind is None:
+        return None
+    ids = rz.kind_set(kind)
+    n = rz.rng.randint(2, min(3, len(ids) - 1))
+    direction = rz.rng.choice(["left", "right", "front", "back"])
+    order = sorted(ids, key=lambda i: -rz.geo.coord(i, direction))
+    gap = rz.geo.coord(order[n - 1], direction) - rz.geo.coord(order[n], direction)
+    if gap < 0.03:
+        return None
+    return kind, n, direction, tuple(sorted(order[:n]))
+
+
+def plural_region(rz: Realizer):
+    got = _plural(rz)
+    if got is None:
+        return None
+    kind, n, direction, members = got
+    head = node("NP", leaf("DT", "the"), rz.number(n), *rz.noun(kind, plural=True))
+    gold = f"objs:{','.join(map(str, members))}"
+    return node("NP", head, rz.pp_region(direction), gold=gold), members
+
+
+def plural_superlative(rz: Realizer):
+    got = _plural(rz)
+    if got is None:
+        return None
+    kind, n, direction, members = got
+    words = [leaf("DT", "the"), rz.number(n), leaf("JJS", SUPERLATIVE[direction]), *rz.noun(kind, plural=True)]
+    return node("NP", *words, gold=f"objs:{','.join(map(str, members))}"), members
+
+
+def _landmark(rz: Realizer, exclude: int | None = None) -> tuple[int, Tree] | None:
+    ids = [i for i in rz.geo.ids if i != exclude]
+    if not ids:
+        return None
+    lm = rz.rng.choice(ids)
+    tree = rz.np_object(lm)
+    return (lm, tree) if tree is not None else None
+
+
+REL_PREPS = {"next_to": ["next_to", "beside", "near", "next_to"], "left_of": ["left_of", "to_the_left_of"],
+             "right_of": ["right_of", "to_the_right_of"], "front_of": ["in_front_of"], "behind": ["behind"]}
+
+
+def related(rz: Realizer, relation: str, landmark: int, kind: str) -> int | None:
+    """The object of `kind` that stands in `relation` to the landmark (nearest such), if clear."""
+    g = rz.geo
+    cands = [i for i in rz.kind_set(kind) if i != landmark and not g.stacked(i, landmark)]
+    if relation != "next_to":
+        d = {"left_of": "left", "right_of": "right", "front_of": "front", "behind": "back"}[relation]
+        cands = [i for i in cands if g.coord(i, d) - g.coord(landmark, d) > 0.03]
+    dist = sorted((g.gap(i, landmark), i) for i in cands)
+    if not dist or (len(dist) > 1 and dist[1][0] - dist[0][0] < 0.04):
+        return None
+    return dist[0][1]
+
+
+def rel_next(rz: Realizer, relations=("next_to",)):
+    lm = _landmark(rz)
+    kind = _pick_kind(rz, 1)
+    if lm is None or kind is None:
+        return None
+    relation = rz.rng.choice(relations)
+    target = related(rz, relation, lm[0], kind)
+    if target is None:
+        return None
+    prep = rz.rng.choice(REL_PREPS[relation])
+    head = node("NP", *rz.det(), *rz.noun(kind))
+    return node("NP", head, rz.pp(prep, lm[1], relation), gold=f"obj:{target}"), (target,)
+
+
+def rel_dir(rz: Realizer):
+    return rel_next(rz, ("left_of", "right_of", "front_of", "behind"))
+
+
+def rel_on(rz: Realizer):
+    towers = [c for c in rz.containers if c.type == "tower"]
+    if not towers:
+        return None
+    t = rz.rng.choice(towers)
+    k = rz.rng.randrange(len(t.members) - 1)
+    lm, target = t.members[k], t.members[k + 1]
+    lm_tree = rz.np_object(lm)
+    if lm_tree is None:
+        return None
+    head = node("NP", *rz.det(), *rz.noun("block"))
+    return node("NP", head, rz.pp(rz.rng.choice(["on", "on_top_of", "on"]), lm_tree, "on"), gold=f"obj:{target}"), (target,)
+
+
+FAMILIES: dict[str, tuple[str, Family]] = {
+    "attr_plain": ("attribute", attr_plain), "attr_bare": ("attribute", attr_bare), "attr_one": ("attribute", attr_one),
+    "dir_superlative": ("direction", dir_superlative), "dir_region": ("direction", dir_region),
+    "dir_closest": ("direction", dir_closest),
+    "idx_in": ("index", idx_in), "idx_from": ("index", idx_from),
+    "idx_of_n": ("nested", idx_of_n), "nest_from": ("nested", nest_from),
+    "cont_ref": ("container", cont_ref), "cont_members": ("container", cont_members),
+    "plural_region": ("plural", plural_region), "plural_superlative": ("plural", plural_superlative),
+    "rel_next": ("relation", rel_next), "rel_dir": ("relation", rel_dir), "rel_on": ("relation", rel_on),
+}
+
+__all__ = ["FAMILIES", "Family", "related"]

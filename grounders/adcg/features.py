@@ -1,0 +1,288 @@
+"""Feature functions of the log-linear factors (eq. 3): words x grounding, attributes, user-frame
+geometry, container shape, cardinality, index along a container, and the child groundings.
+
+Every function returns `{feature name: value}`; names carry the factor's prefix
+(o: object, d: direction/person, c: container, r: relation, a: action) so one weight
+vector holds every factor. `Context` is what the child phrases grounded to: for each
+child PP its relation, its landmark grounding and the landmark phrase's words.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from grounders.adcg import lexicon as lx
+from grounders.adcg.groundings import Description, G
+from grounders.adcg.symbols import LINE_TOLERANCE, Container, Geometry, regular
+
+SIDE_DIRECTION = {"left_of": "left", "right_of": "right", "front_of": "front", "behind": "back"}
+
+
+@dataclass(frozen=True)
+class Child:
+    """One child PP's grounding as its parent NP sees it."""
+
+    relation: str
+    landmark: G | None
+    desc: Description | None
+
+
+@dataclass
+class View:
+    """What an NP's object features read: the comparison set, directions and landmarks."""
+
+    pool: list[int]  # objects consistent with the words (and inside the named container)
+    directions: list[tuple[str, str]]
+    count_dir: tuple[str, str] | None
+    container: Container | None
+    landmarks: list[tuple[str, G]]
+    number: int | None
+
+
+def consistent(geo: Geometry, oid: int, desc: Description) -> bool:
+    o = geo.obj[oid]
+    return ((not desc.kinds or o.kind in desc.kinds) and (not desc.colors or o.color in desc.colors)
+            and (not desc.sizes or o.size in desc.sizes))
+
+
+def make_view(desc: Description, children: list[Child], geo: Geometry) -> View:
+    directions = list(desc.directions)
+    count_dir, container, landmarks = None, None, []
+    for ch in children:
+        lm = ch.landmark
+        if lm is None:
+            continue
+        if lm.kind == "person" and ch.relation in ("to", "from", "next_to"):
+            frame = "robot" if lm.value == "robot" else "user"
+            directions = [(d, frame) for d, _ in directions] or [("front" if ch.relation != "from" else "back", frame)]
+        elif lm.kind == "dir" and ch.relation == "from":
+            count_dir = lm.value
+        elif lm.kind == "dir":
+            directions.append(lm.value)
+        elif lm.kind == "container" and ch.relation in ("in", "of", "on", "at"):
+            container = lm.value
+        elif lm.kind in ("obj", "objs"):
+            landmarks.append((ch.relation, lm))
+    pool = [i for i in geo.ids if consistent(geo, i, desc)]
+    if container is not None:
+        pool = [i for i in container.members if i in pool] or list(container.members)
+    lm_ids = {i for _, g in landmarks for i in g.objects()}
+    pool = [i for i in pool if i not in lm_ids] or pool or list(geo.ids)
+    return View(pool, directions, count_dir, container, landmarks, desc.number)
+
+
+def _ranked(geo: Geometry, pool: list[int], direction: str, frame: str, container: Container | None) -> list[int]:
+    if direction == "middle":
+        order = list(container.members) if container is not None else sorted(pool, key=lambda i: -geo.user[i][0])
+        return order
+    return sorted(pool, key=lambda i: -geo.coord(i, direction, frame))
+
+
+def object_features(desc: Description, view: View, geo: Geometry) -> dict[int, dict[str, float]]:
+    """Features of every object for one NP under one assignment of its children's groundings."""
+    out = {i: _attribute_features(desc, geo.obj[i]) for i in geo.ids}
+    pool = set(view.pool)
+    for i in view.pool:
+        out[i]["o:in_pool"] = 1.0
+    n = view.number or 1
+    for direction, frame in view.directions:
+        order = _ranked(geo, view.pool, direction, frame, view.container)
+        if direction == "middle":
+            if len(order) % 2 == 1:
+                out[order[len(order) // 2]]["o:dir_middle"] = 1.0
+            continue
+        for rank, i in enumerate(order):
+            f = out[i]
+            f["o:dir_rank"] = f.get("o:dir_rank", 0.0) + (1.0 - rank / max(1, len(order) - 1))
+            if rank < n:
+                f["o:dir_top_n"] = f.get("o:dir_top_n", 0.0) + 1.0
+    if desc.ordinal is not None:
+        if view.count_dir is not None:
+            seq = sorted(view.pool, key=lambda i: -geo.coord(i, view.count_dir[0], view.count_dir[1]))
+        elif view.container is not None:
+            seq = [i for i in view.container.members if i in pool]
+        else:
+            seq = sorted(view.pool, key=lambda i: -geo.user[i][0])
+        k = desc.ordinal
+        if seq and (k == -1 or k <= len(seq)):
+            out[seq[-1] if k == -1 else seq[k - 1]]["o:ord_match"] = 1.0
+    if view.container is not None:
+        for i in view.container.members:
+            out[i]["o:in_container"] = 1.0
+    for relation, lm in view.landmarks:
+        _landmark_features(out, relation, lm, view, geo)
+    if desc.size_superlative:
+        sizes = {"small": 0, "medium": 1, "large": 2}
+        sign = 1 if desc.size_superlative == "large" else -1
+        best = max(view.pool, key=lambda i: sign * sizes[geo.obj[i].size])
+        out[best]["o:size_sup"] = 1.0
+    return out
+
+
+def _attribute_features(desc: Description, o) -> dict[str, float]:
+    f = {"o:bias": 1.0}
+    if desc.kinds:
+        f["o:kind_match" if o.kind in desc.kinds else "o:kind_mismatch"] = 1.0
+    else:
+        f["o:kind_none"] = 1.0
+    if desc.colors:
+        f["o:color_match" if o.color in desc.colors else "o:color_mismatch"] = 1.0
+    if desc.sizes:
+        f["o:size_match" if o.size in desc.sizes else "o:size_mismatch"] = 1.0
+    if desc.container:
+        f["o:cont_word"] = 1.0
+        f["o:cont_word&kind_ok"] = float(not desc.kinds or o.kind in desc.kinds)
+    if desc.directions and not desc.has_noun:
+        f["o:dir_np"] = 1.0
+    if desc.person or desc.pronoun:
+        f["o:person_np"] = 1.0
+    if desc.plural:
+        f["o:plural"] = 1.0
+    return f
+
+
+def _landmark_features(out, relation: str, lm: G, view: View, geo: Geometry) -> None:
+    lm_ids = lm.objects()
+    for L in lm_ids:
+        if L in out:
+            out[L]["o:is_landmark"] = 1.0
+    if relation in ("in", "of", "at") and lm.kind == "objs":
+        for i in lm_ids:
+            out[i]["o:in_set"] = 1.0
+        return
+    if lm.kind != "obj":
+        return
+    L = lm.value
+    if relation == "on":
+        above = [i for i in geo.ids if i != L and geo.stacked(i, L) and geo.z[i] > geo.z[L]]
+        if above:
+            out[min(above, key=lambda i: geo.z[i])]["o:on_landmark"] = 1.0
+        return
+    cands = [i for i in view.pool if i != L and not geo.stacked(i, L)]
+    if relation in SIDE_DIRECTION:
+        d = SIDE_DIRECTION[relation]
+        cands = [i for i in cands if geo.coord(i, d) - geo.coord(L, d) > 0.03]
+        for i in cands:
+            out[i]["o:side_ok"] = 1.0
+    if relation in SIDE_DIRECTION or relation in ("next_to", "to", "at"):
+        ranked = sorted(cands, key=lambda i: geo.gap(i, L))
+        for rank, i in enumerate(ranked):
+            out[i]["o:near_rank"] = 1.0 - rank / max(1, len(ranked) - 1)
+            out[i]["o:near_close"] = math.exp(-max(0.0, geo.gap(i, L)) / 0.05)
+        if ranked:
+            out[ranked[0]]["o:nearest_lm"] = 1.0
+
+
+def direction_features(desc: Description, sym: G) -> dict[str, float]:
+    """Features of a direction symbol (left@user, ...) or a person (user / robot) for one NP."""
+    f = {"d:bias": 1.0}
+    if desc.has_noun:
+        f["d:has_noun"] = 1.0
+    if sym.kind == "person":
+        f["d:person"] = 1.0
+        if desc.person == sym.value:
+            f["d:person_match"] = 1.0
+        elif desc.person:
+            f["d:person_mismatch"] = 1.0
+        return f
+    direction, frame = sym.value
+    f["d:dir"] = 1.0
+    if (direction, frame) in desc.directions:
+        f["d:match"] = 1.0
+    elif any(d == direction for d, _ in desc.directions):
+        f["d:frame_mismatch"] = 1.0
+    elif desc.directions:
+        f["d:mismatch"] = 1.0
+    if desc.person:
+        f["d:person_words"] = 1.0
+    return f
+
+
+def container_geometry(c: Container, geo: Geometry) -> dict[str, float]:
+    """Shape features of a container, per type: phrase-independent, so cached per scene."""
+    t, m = c.type, c.members
+    f = {f"c:{t}:bias": 1.0}
+    if len(m) == 2:
+        f[f"c:{t}:pair"] = 1.0
+    lefts = [geo.user[i][0] for i in m]
+    nears = [geo.user[i][1] for i in m]
+    zs = [geo.z[i] for i in m]
+    stacked_all = all(geo.stacked(a, b) for a, b in zip(m, m[1:]))
+    ground = max(zs) < 0.045
+    if t == "tower":
+        f["c:tower:stacked"] = float(stacked_all)
+        f["c:tower:from_table"] = float(min(zs) < 0.045)
+        f["c:tower:extendable"] = float(geo.extendable("tower", m))
+        return f
+    f[f"c:{t}:ground"] = float(ground)
+    if t == "row":
+        f["c:row:aligned"] = float(max(nears) - min(nears) <= LINE_TOLERANCE)
+    elif t == "column":
+        f["c:column:aligned"] = float(max(lefts) - min(lefts) <= LINE_TOLERANCE)
+    if t in ("row", "column"):
+        f[f"c:{t}:regular"] = float(regular(geo, m))
+    f[f"c:{t}:connected"] = float(geo.connected(t, m))
+    f[f"c:{t}:extendable"] = float(geo.extendable(t, m))
+    if t == "group":
+        f["c:group:linear"] = float(max(nears) - min(nears) <= LINE_TOLERANCE
+                                    or max(lefts) - min(lefts) <= LINE_TOLERANCE)
+    return f
+
+
+def container_features(desc: Description, children: list[Child], c: Container, geo: Geometry,
+                       shape: dict[str, float]) -> dict[str, float]:
+    """Features of one container for one NP: its shape, the words, size and place."""
+    f = dict(shape)
+    t = c.type
+    if desc.container == t:
+        f["c:lex_match"] = 1.0
+    elif desc.container:
+        f["c:lex_mismatch"] = 1.0
+    else:
+        f["c:no_word"] = 1.0
+    member_desc = [desc] + [ch.desc for ch in children if ch.relation == "of" and ch.desc is not None]
+    kinds = [k for d in member_desc for k in d.kinds]
+    colors = [k for d in member_desc for k in d.colors]
+    numbers = [d.number for d in member_desc if d.number]
+    if kinds:
+        f["c:kind_frac"] = sum(geo.obj[i].kind in kinds for i in c.members) / len(c.members)
+    if colors:
+        f["c:color_frac"] = sum(geo.obj[i].color in colors for i in c.members) / len(c.members)
+    if numbers:
+        f["c:card_match" if len(c.members) == numbers[0] else "c:card_mismatch"] = 1.0
+    directions = list(desc.directions) + [ch.landmark.value for ch in children
+                                          if ch.landmark is not None and ch.landmark.kind == "dir"]
+    for direction, frame in directions:
+        if direction in ("left", "right", "front", "back"):
+            centre = sum(geo.coord(i, direction, frame) for i in c.members) / len(c.members)
+            mean = sum(geo.coord(i, direction, frame) for i in geo.ids) / len(geo.ids)
+            f["c:dir_score"] = f.get("c:dir_score", 0.0) + max(-1.0, min(1.0, (centre - mean) / 0.1))
+    return f
+
+
+def relation_features(words: tuple[str, ...], relation: str, landmark: G | None) -> dict[str, float]:
+    """Features of a relation symbol for a PP with preposition `words` and a landmark grounding."""
+    lex = {lx.RELATION_WORDS.get(w) for w in words}
+    kind = landmark.kind if landmark is not None else "none"
+    f = {"r:bias": 1.0, f"r:{relation}|lm:{kind}": 1.0}
+    if relation in lex:
+        f["r:lex"] = 1.0
+    for w in words:
+        f[f"r:w:{w}|{relation}"] = 1.0
+    return f
+
+
+def action_features(words: tuple[str, ...], action: str, has_destination: bool, pronoun: bool) -> dict[str, float]:
+    f = {"a:bias": 1.0, f"a:{action}|dest:{int(has_destination)}": 1.0}
+    if any(lx.ACTION_WORDS.get(w) == action for w in words):
+        f["a:lex"] = 1.0
+    if pronoun:
+        f[f"a:{action}|it"] = 1.0
+    for w in words:
+        f[f"a:w:{lx.stem(w)}|{action}"] = 1.0
+    return f
+
+
+__all__ = ["Child", "View", "make_view", "consistent", "object_features", "direction_features",
+           "container_geometry", "container_features", "relation_features", "action_features"]

@@ -1,0 +1,168 @@
+"""Probabilistic grammar over Penn tags: NLTK `PCFG` induced from the corpus trees, parsed by
+NLTK's `ViterbiParser` (CKY), with a chunking fallback so a parse always comes back.
+
+The grammar's terminals are the tags themselves (the tagger has already chosen each word's
+tag), which keeps it compact and makes a parse a function of the tag sequence alone, so
+parses are cached by tag sequence. `parse(words, tags)` puts the words back under the tags.
+When CKY finds no tree, an `nltk.RegexpParser` chunker builds a flat noun phrase with its
+prepositional attachments, and the result says it fell back.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from functools import lru_cache
+
+from nltk import PCFG, Nonterminal, Tree, ViterbiParser, induce_pcfg
+from nltk.chunk import RegexpParser
+
+from grounders.adcg.lexicon import CONTAINER_WORDS, DIRECTION_WORDS
+
+START = Nonterminal("S")
+# Chunk grammar for the fallback: noun groups, then a preposition with its noun group.
+_CHUNKS = RegexpParser(r"""
+    NP: {<DT|PRP\$>?<JJ|JJS|CD>*<NN|NNS>+}
+        {<DT|PRP\$>?<JJ|JJS|CD>+}
+        {<PRP>}
+    PP: {<IN|TO><NP>}
+""")
+
+
+@dataclass(frozen=True)
+class Parse:
+    """A parse tree over the words (preterminals are Penn tags) and how it was obtained."""
+
+    tree: Tree
+    fallback: bool = False
+    log_prob: float = 0.0
+
+
+def refine(word: str, tag: str) -> str:
+    """The grammar terminal for a tagged word: the Penn tag, split where attachment depends on it.
+
+    Direction nouns ("the left"), container nouns ("the row") and the prepositions "of" and
+    "from" get their own terminals, so the grammar learns that a PP rarely hangs off "the
+    left" and that "of five blocks" closes a container phrase (Klein & Manning-style splits).
+    """
+    if tag in ("NN", "NNS", "JJ") and word in DIRECTION_WORDS and tag != "JJ":
+        return tag + "-D"
+    if tag in ("NN", "NNS") and word in CONTAINER_WORDS:
+        return tag + "-C"
+    if tag == "IN" and word in ("of", "from"):
+        return f"IN-{word}"
+    return tag
+
+
+def _head_class(tree: Tree) -> str:
+    leaves = [t for t in tree if isinstance(t, str)]
+    if leaves and leaves[0] == "CD":
+        return "-N"  # "five blocks": the complement of "row of"; it takes no modifiers
+    nouns = [t for t in leaves if t.startswith("NN")]
+    if nouns:
+        return nouns[-1][len(nouns[-1].split("-")[0]):]
+    first = tree[0] if len(tree) and not isinstance(tree[0], str) else None
+    return _head_class(first) if first is not None and first.label().startswith("NP") else ""
+
+
+def tag_tree(tree: Tree) -> Tree:
+    """The corpus tree with each (TAG word) preterminal replaced by its refined terminal, and
+    NP / PP labels split by head class (NP-D, NP-C, PP-of, PP-from)."""
+    if isinstance(tree[0], str):
+        return refine(tree[0], tree.label())
+    out = Tree(tree.label(), [tag_tree(child) for child in tree])
+    if out.label() == "NP":
+        out.set_label("NP" + _head_class(out))
+    elif out.label() == "PP" and isinstance(out[0], str) and out[0].startswith("IN-"):
+        out.set_label("PP-" + out[0][3:])
+    return out
+
+
+def induce(trees: Iterable[Tree]) -> PCFG:
+    """Maximum-likelihood rule probabilities from the corpus trees (relative frequencies)."""
+    productions = []
+    for tree in trees:
+        productions.extend(tag_tree(tree).productions())
+    return induce_pcfg(START, productions)
+
+
+def grammar_text(grammar: PCFG) -> str:
+    """One rule per line, start rules first, readable by `PCFG.fromstring`."""
+    rules = sorted(grammar.productions(), key=lambda p: (p.lhs() != START, str(p.lhs()), -p.prob()))
+    return "\n".join(f"{p.lhs()} -> {' '.join(_sym(s) for s in p.rhs())} [{p.prob():.10g}]" for p in rules) + "\n"
+
+
+def _sym(symbol) -> str:
+    return str(symbol) if isinstance(symbol, Nonterminal) else f"'{symbol}'"
+
+
+class Parser:
+    """Viterbi (CKY) parsing over tags with an LRU cache and a chunking fallback."""
+
+    def __init__(self, grammar: PCFG, cache_size: int = 4096) -> None:
+        self.grammar = grammar
+        self._viterbi = ViterbiParser(grammar)
+        self._terminals = {s for p in grammar.productions() for s in p.rhs() if isinstance(s, str)}
+        self._cached = lru_cache(maxsize=cache_size)(self._parse_tags)
+
+    @classmethod
+    def from_text(cls, text: str) -> Parser:
+        return cls(PCFG.fromstring(text))
+
+    def _parse_tags(self, tags: tuple[str, ...]) -> tuple[str, float] | None:
+        if not tags or any(t not in self._terminals for t in tags):
+            return None
+        best = next(iter(self._viterbi.parse(list(tags))), None)
+        if best is None:
+            return None
+        return Tree.convert(best).pformat(margin=10**6), best.logprob()
+
+    def parse(self, words: Sequence[str], tags: Sequence[str]) -> Parse:
+        """The most probable tree for the tagged words, or the fallback chunk tree.
+
+        Never raises; an empty input gives an empty S with `fallback=True`.
+        """
+        found = self._cached(tuple(refine(w, t) for w, t in zip(words, tags)))
+        if found is None:
+            return Parse(fallback_tree(words, tags), fallback=True)
+        skeleton = Tree.fromstring(found[0])
+        return Parse(_fill(skeleton, iter(words)), log_prob=found[1])
+
+
+def _fill(skeleton: Tree, words) -> Tree:
+    """Put the words back under the tag leaves of a tag-level tree."""
+    children = []
+    for child in skeleton:
+        children.append(Tree(child.split("-")[0], [next(words)]) if isinstance(child, str) else _fill(child, words))
+    return Tree(skeleton.label(), children)
+
+
+def fallback_tree(words: Sequence[str], tags: Sequence[str]) -> Tree:
+    """A flat parse: the verb (if any), then noun groups, each PP attached to the NP before it."""
+    if not words:
+        return Tree("S", [])
+    chunks = _CHUNKS.parse(list(zip(words, tags)))
+    verb, parts = [], []
+    for piece in chunks:
+        if isinstance(piece, Tree):
+            parts.append(_chunk_tree(piece))
+        elif piece[1] in ("VB", "RP") and not parts:
+            verb.append(Tree(piece[1], [piece[0]]))
+    nps: list[Tree] = []
+    for part in parts:
+        if part.label() == "PP" and nps:
+            nps[-1] = Tree("NP", [nps[-1], part]) if nps[-1].label() == "NP" else nps[-1]
+        elif part.label() == "NP":
+            nps.append(part)
+    body = nps[:1] if nps else []
+    if verb and body:
+        return Tree("S", [Tree("VP", verb + body)])
+    return Tree("S", body or [Tree("NP", [Tree(t, [w]) for w, t in zip(words, tags)])])
+
+
+def _chunk_tree(chunk: Tree) -> Tree:
+    children = [(_chunk_tree(c) if isinstance(c, Tree) else Tree(c[1], [c[0]])) for c in chunk]
+    return Tree(chunk.label(), children)
+
+
+__all__ = ["Parse", "Parser", "induce", "grammar_text", "tag_tree", "fallback_tree", "START"]

@@ -1,0 +1,198 @@
+"""`AdcgGrounder`: the ADCG model behind the project's `Grounder` protocol.
+
+ground(text, scene): tokens -> tags -> CKY parse -> phrases -> ADCG search -> `Grounding`
+(referents, action, destination, probabilities, ambiguity, the phrase tree). Bad input
+never raises: it comes back with `reason` set.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from pathlib import Path
+
+from grounders.adcg.describe import describe, describe_relation
+from grounders.adcg.lexicon import (
+    ACTION_WORDS,
+    COLOR_WORDS,
+    CONTAINER_WORDS,
+    DIRECTION_WORDS,
+    KIND_WORDS,
+    NUMBER_WORDS,
+    ORDINAL_WORDS,
+    RELATION_WORDS,
+)
+from grounders.adcg.model import Model
+from grounders.adcg.scoring import answer_of
+from grounders.adcg.search import Hyp, SearchConfig
+from grounders.adcg.tagger import lexicon_tags
+from grounders.base import Grounding, PhraseGrounding
+from world.frames import user_to_robot
+from world.scene import REACH_X, REACH_Y, Scene, SceneObject
+
+RELATION_TEXT = {"on": "on", "next_to": "next to", "left_of": "left of", "right_of": "right of",
+                 "front_of": "in front of", "behind": "behind", "at": "at", "in": "in", "to": "next to",
+                 "of": "at", "from": "away from"}
+SIDE_OFFSETS = {"left_of": (1.0, 0.0), "right_of": (-1.0, 0.0), "front_of": (0.0, 1.0), "behind": (0.0, -1.0)}
+AMBIGUITY_RATIO = 0.5  # a runner-up at least half as probable as the best makes the dialog ask
+CONTENT = set(KIND_WORDS) | set(COLOR_WORDS) | set(CONTAINER_WORDS) | set(DIRECTION_WORDS) | set(ACTION_WORDS) \
+    | set(NUMBER_WORDS) | set(ORDINAL_WORDS) | set(RELATION_WORDS) | {"me", "you", "it", "one", "robot"}
+
+
+class AdcgGrounder:
+    """Grounds instructions with the trained ADCG factor graph (see grounders/adcg/search.py)."""
+
+    name = "adcg"
+
+    def __init__(self, model: Model, config: SearchConfig | None = None) -> None:
+        self.model, self.config = model, config or SearchConfig()
+        self._known = set(model.tagger.unigram) | set(lexicon_tags())
+
+    @classmethod
+    def load(cls, path: str | Path | None = None, config: SearchConfig | None = None) -> AdcgGrounder:
+        """The shipped weights (or those in `path`); GrounderError naming the training command."""
+        return cls(Model.load(path), config)
+
+    def ground(self, text: str, scene: Scene) -> Grounding:
+        start = time.perf_counter()
+        try:
+            return self._ground(text, scene, start)
+        except Exception as exc:  # a bug must not take the dialog down; say what happened
+            return Grounding(text=str(text)[:200], grounder=self.name, reason=f"the ADCG grounder failed: {exc!r}",
+                             seconds=time.perf_counter() - start)
+
+    def _ground(self, text: str, scene: Scene, start: float) -> Grounding:
+        text = text if isinstance(text, str) else ("" if text is None else str(text))
+        an = self.model.analyze(text)
+        notes = list(an.notes)
+        unknown = [w for w in an.words if w not in self._known]
+        if unknown:
+            notes.append("unknown words " + ", ".join(repr(w) for w in unknown[:5]))
+
+        def empty(reason: str, **kw) -> Grounding:
+            return Grounding(text=text[:400], grounder=self.name, reason=reason, notes=tuple(notes),
+                             seconds=time.perf_counter() - start, **kw)
+
+        if an.root is None:
+            return empty("no words I could read; try e.g. 'pick up the red block'")
+        if not scene.objects:
+            return empty("the table is empty: there is nothing to pick or point at")
+        if not any(w in CONTENT for w in an.words):
+            return empty(f"I don't know the words {', '.join(repr(w) for w in an.words[:5])}; "
+                         "name an object, a colour or a place", ambiguous=True)
+        result = self.model.search(an.root, scene, self.config)
+        if not result.finished:
+            notes.append("search did not finish within its time cap")
+        notes.append(f"{self.config.mode} searched {result.n_symbols} symbols")
+        best = result.best
+        answer = answer_of(best)
+        patient = _patient(best)
+        probs = _probabilities(patient)
+        referents = tuple(answer.referents)
+        ambiguous, confidence = _ambiguity(patient, probs, referents)
+        destination, relation = _destination(best, scene)
+        reason = None
+        if not referents and not (patient is not None and patient.g.kind == "it"):
+            reason = "I could not tell which object you mean; name it, e.g. 'the red block'"
+            ambiguous = True
+        return Grounding(text=text[:400], grounder=self.name, referents=referents, probabilities=probs,
+                         action=answer.action, destination=destination, relation=relation, ambiguous=ambiguous,
+                         reason=reason, confidence=confidence, seconds=time.perf_counter() - start,
+                         phrases=_phrase_tree(best) if best is not None else None, notes=tuple(notes))
+
+    def describe(self, obj: SceneObject, scene: Scene) -> str:
+        return describe(obj, scene)
+
+    def describe_relation(self, obj: SceneObject, other: SceneObject | None, scene: Scene) -> str:
+        return describe_relation(obj, other, scene)
+
+
+def _patient(best: Hyp | None) -> Hyp | None:
+    if best is None:
+        return None
+    if best.phrase.label != "VP":
+        return best if best.phrase.label == "NP" else None
+    return next((h for h in best.children if h.phrase.label == "NP"), None)
+
+
+def _probabilities(patient: Hyp | None) -> dict[int, float]:
+    if patient is None or not patient.object_probs:
+        return {}
+    total = sum(patient.object_probs.values())
+    if total <= 0:
+        return {}
+    return {i: p / total for i, p in patient.object_probs.items() if p / total >= 0.005}
+
+
+def _ambiguity(patient: Hyp | None, probs: dict[int, float], referents: tuple[int, ...]) -> tuple[bool, float]:
+    """(ambiguous, confidence): close runner-ups make it ambiguous; confidence is the chosen
+    grounding's own factor probability times its share of the distribution."""
+    if patient is None or not referents:
+        return False, 0.0
+    if patient.g.kind == "obj":
+        ranked = sorted(probs.values(), reverse=True)
+        share = ranked[0] if ranked else 0.0
+        runner = ranked[1] if len(ranked) > 1 else 0.0
+        return runner >= AMBIGUITY_RATIO * share or patient.p < 0.5, round(share * patient.p, 4)
+    return patient.p < 0.5, round(patient.p, 4)
+
+
+def _destination(best: Hyp | None, scene: Scene) -> tuple[dict | None, str | None]:
+    if best is None or best.phrase.label != "VP":
+        return None, None
+    pp = next((h for h in best.children if h.phrase.label == "PP"), None)
+    if pp is None or not pp.children:
+        return None, None
+    rel, lm = pp.g.value, pp.children[0].g
+    text = RELATION_TEXT.get(rel, rel)
+    if lm.kind == "obj" and rel == "on":
+        return {"object": lm.value}, text
+    if lm.kind == "container":
+        members = lm.value.members
+        top = max(members, key=lambda i: scene.by_id(i).position[2])
+        return ({"object": top}, "on") if rel == "on" else ({"position": _beside(scene, top, rel)}, text)
+    if lm.kind == "obj":
+        return {"position": _beside(scene, lm.value, rel)}, text
+    if lm.kind == "dir":
+        return {"position": _region_point(scene, lm.value[0], lm.value[1])}, f"{text} the {lm.value[0]}"
+    return None, None
+
+
+def _clamp(x: float, y: float) -> list[float]:
+    return [round(min(max(x, REACH_X[0] + 0.03), REACH_X[1] - 0.03), 3),
+            round(min(max(y, REACH_Y[0] + 0.03), REACH_Y[1] - 0.03), 3), 0.0]
+
+
+def _region_point(scene: Scene, direction: str, frame: str) -> list[float]:
+    cx, cy = (REACH_X[0] + REACH_X[1]) / 2, (REACH_Y[0] + REACH_Y[1]) / 2
+    dl, dn = {"left": (1, 0), "right": (-1, 0), "front": (0, 1), "back": (0, -1)}.get(direction, (0, 0))
+    if frame == "robot":
+        dx, dy = -dn * 0.15, dl * 0.25
+    else:
+        dx, dy = user_to_robot(dl * 0.25, dn * 0.15, scene.user)
+    return _clamp(cx + dx, cy + dy)
+
+
+def _beside(scene: Scene, landmark: int, relation: str) -> list[float]:
+    """A spot 9 cm from the landmark: on the named side, or on the freest side for 'next to'."""
+    lm = scene.by_id(landmark)
+    if relation in SIDE_OFFSETS:
+        sides = [SIDE_OFFSETS[relation]]
+    else:
+        sides = list(SIDE_OFFSETS.values())
+    best, best_clear = None, -1.0
+    for dl, dn in sides:
+        dx, dy = user_to_robot(dl * 0.09, dn * 0.09, scene.user)
+        spot = _clamp(lm.position[0] + dx, lm.position[1] + dy)
+        clear = min((math.dist(spot[:2], o.position[:2]) for o in scene.objects if o.id != landmark), default=1.0)
+        if clear > best_clear:
+            best, best_clear = spot, clear
+    return best
+
+
+def _phrase_tree(h: Hyp) -> PhraseGrounding:
+    return PhraseGrounding(label=h.phrase.label, text=h.phrase.text(), span=h.phrase.span, grounding=str(h.g),
+                           probability=float(h.p), children=tuple(_phrase_tree(c) for c in h.children))
+
+
+__all__ = ["AdcgGrounder"]

@@ -1,0 +1,215 @@
+"""Parse tree -> the phrases the factor graph grounds (one factor group per phrase, paper sec. 3.2).
+
+A `Phrase` is a VP (the command), an NP (what is referred to) or a PP (a relation and
+its landmark). An NP's head noun phrase and its adjectival modifiers ("closest to me")
+merge into it, so "the block in the row closest to me" is one NP with the head words
+"the block closest" and two PP children. Spans are token spans, end exclusive.
+
+`repair_attachment` applies the one lexical decision a tag-level grammar cannot make:
+a place verb ("put the block next to the cup") takes its last PP as the destination, any
+other verb ("grab the block next to the cup") leaves it on the noun phrase.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+from nltk import Tree
+
+from grounders.adcg.lexicon import ACTION_WORDS, CONTAINER_WORDS, DIRECTION_WORDS
+
+PHRASE_LABELS = ("VP", "NP", "PP")
+
+
+@dataclass(frozen=True)
+class Token:
+    index: int
+    word: str
+    tag: str
+
+
+@dataclass(frozen=True)
+class Phrase:
+    """One groundable phrase: its own words (not its children's) and its child phrases."""
+
+    label: str
+    tokens: tuple[Token, ...]
+    children: tuple[Phrase, ...] = ()
+
+    @property
+    def words(self) -> tuple[str, ...]:
+        return tuple(t.word for t in self.tokens)
+
+    @property
+    def tags(self) -> tuple[str, ...]:
+        return tuple(t.tag for t in self.tokens)
+
+    @property
+    def span(self) -> tuple[int, int]:
+        idx = [t.index for t in self.all_tokens()]
+        return (min(idx), max(idx) + 1) if idx else (0, 0)
+
+    def all_tokens(self) -> list[Token]:
+        out = list(self.tokens)
+        for child in self.children:
+            out.extend(child.all_tokens())
+        return sorted(out, key=lambda t: t.index)
+
+    def text(self) -> str:
+        return " ".join(t.word for t in self.all_tokens())
+
+    def walk(self):
+        """Every phrase, children before parents (the bottom-up order of the search)."""
+        for child in self.children:
+            yield from child.walk()
+        yield self
+
+    def key(self) -> tuple[str, tuple[int, int]]:
+        return (self.label, self.span)
+
+
+def _index_leaves(tree: Tree, counter: list[int]) -> Tree | Token:
+    if isinstance(tree[0], str):
+        tok = Token(counter[0], tree[0], tree.label())
+        counter[0] += 1
+        return tok
+    return Tree(tree.label(), [_index_leaves(c, counter) for c in tree])
+
+
+def _base(label: str) -> str:
+    return label.split("-")[0]
+
+
+def _collect(node: Tree, label: str) -> tuple[list[Token], list[Phrase]]:
+    """Own tokens and child phrases of a node, merging head NPs and ADJPs into an NP."""
+    tokens: list[Token] = []
+    children: list[Phrase] = []
+    for i, child in enumerate(node):
+        if isinstance(child, Token):
+            tokens.append(child)
+            continue
+        cl = _base(child.label())
+        merge = (label == "NP" and (cl == "ADJP" or (cl == "NP" and i == 0))) or (label == cl == "VP")
+        if merge:
+            t, c = _collect(child, label)
+            tokens += t
+            children += c
+        elif cl in PHRASE_LABELS:
+            children.append(_phrase(child))
+        else:
+            t, c = _collect(child, label)
+            tokens += t
+            children += c
+    return tokens, children
+
+
+def _phrase(node: Tree) -> Phrase:
+    label = _base(node.label())
+    tokens, children = _collect(node, label)
+    return Phrase(label, tuple(tokens), tuple(children))
+
+
+def from_tree(tree: Tree) -> Phrase | None:
+    """The root phrase of a parse (its VP, or a bare NP), or None for an empty parse."""
+    if not len(tree):
+        return None
+    indexed = _index_leaves(tree, [0])
+    if isinstance(indexed, Token):
+        return Phrase("NP", (indexed,))
+    node = indexed
+    while _base(node.label()) not in PHRASE_LABELS and len(node) >= 1 and not isinstance(node[0], Token):
+        inner = [c for c in node if not isinstance(c, Token) and _base(c.label()) in PHRASE_LABELS]
+        node = inner[0] if inner else node[0]
+    if _base(node.label()) not in PHRASE_LABELS:
+        return Phrase("NP", tuple(_flat_tokens(node)))
+    return _phrase(node)
+
+
+def _flat_tokens(node) -> list[Token]:
+    if isinstance(node, Token):
+        return [node]
+    out: list[Token] = []
+    for child in node:
+        out += _flat_tokens(child)
+    return out
+
+
+def _is_container(phrase: Phrase) -> bool:
+    return phrase.label == "NP" and any(w in CONTAINER_WORDS for w in phrase.words)
+
+
+def _is_region(phrase: Phrase) -> bool:
+    kids = [c for c in phrase.children if c.label == "NP"]
+    return (phrase.label == "PP" and len(kids) == 1 and not kids[0].children
+            and any(w in DIRECTION_WORDS for w in kids[0].words) and "from" not in phrase.words)
+
+
+def attach_regions(phrase: Phrase) -> Phrase:
+    """A region PP right after a container PP modifies the container ("the block in the row
+    on the left": the row is on the left), as the corpus annotates it."""
+    kids = []
+    for c in (attach_regions(c) for c in phrase.children):
+        kids += _hoist(c) if phrase.label == "NP" else [c]
+    out: list[Phrase] = []
+    for kid in kids:
+        prev = out[-1] if out else None
+        inner = [c for c in prev.children if _is_container(c)] if prev is not None and prev.label == "PP" else []
+        if phrase.label == "NP" and _is_region(kid) and inner:
+            cont = inner[0]
+            new_cont = replace(cont, children=cont.children + (kid,))
+            out[-1] = replace(prev, children=tuple(new_cont if c is cont else c for c in prev.children))
+            continue
+        out.append(kid)
+    return replace(phrase, children=tuple(out))
+
+
+def _hoist(pp: Phrase) -> list[Phrase]:
+    """'from the top of the tower': the container belongs to the noun phrase, not to 'the top'."""
+    if pp.label != "PP" or len(pp.children) != 1 or not _is_direction(pp.children[0]):
+        return [pp]
+    inner = pp.children[0]
+    moving = [c for c in inner.children if c.label == "PP" and any(_is_container(n) for n in c.children)]
+    if not moving:
+        return [pp]
+    kept = replace(inner, children=tuple(c for c in inner.children if c not in moving))
+    return [replace(pp, children=(kept,)), *moving]
+
+
+def _is_direction(np_: Phrase) -> bool:
+    return np_.label == "NP" and any(w in DIRECTION_WORDS for w in np_.words) and not any(
+        w in CONTAINER_WORDS for w in np_.words)
+
+
+def verb_action(phrase: Phrase) -> str | None:
+    for word in phrase.words:
+        if word in ACTION_WORDS:
+            return ACTION_WORDS[word]
+    return None
+
+
+def repair_attachment(root: Phrase) -> tuple[Phrase, str | None]:
+    """Move a destination PP between the VP and its object NP by the verb's class.
+
+    Returns:
+        The (maybe) repaired root and a note saying what moved, or None.
+    """
+    if root.label != "VP":
+        return root, None
+    nps = [c for c in root.children if c.label == "NP"]
+    pps = [c for c in root.children if c.label == "PP"]
+    place = verb_action(root) == "place"
+    if place and not pps and nps and nps[0].children and nps[0].children[-1].label == "PP":
+        np_ = nps[0]
+        moved = np_.children[-1]
+        new_np = replace(np_, children=np_.children[:-1])
+        kids = tuple(new_np if c is np_ else c for c in root.children) + (moved,)
+        return replace(root, children=kids), f"attached '{moved.text()}' to the verb as the destination"
+    if not place and pps and nps:
+        np_ = nps[0]
+        new_np = replace(np_, children=np_.children + tuple(pps))
+        kids = tuple(new_np if c is np_ else c for c in root.children if c.label != "PP")
+        return replace(root, children=kids), f"attached '{pps[0].text()}' to the noun phrase"
+    return root, None
+
+
+__all__ = ["Token", "Phrase", "PHRASE_LABELS", "from_tree", "repair_attachment", "verb_action"]

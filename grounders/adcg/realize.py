@@ -1,0 +1,206 @@
+"""Words and gold trees for the corpus: noun phrases that refer to objects, containers and
+directions, each node annotated with its true grounding.
+
+A `Realizer` holds one scene and a seeded random source. Each `np_*` method either
+returns `(tree, referents)` for a true, unambiguous description of its target or None
+when the scene offers no such description (the corpus then tries another). Ambiguity is
+checked with margins (3 cm along a direction), so the gold answers are ones a person
+would agree with. Gold keys: `obj:3`, `objs:1,2`, `row:1,2,3`, `dir:left@user`, `user`,
+`robot`, `it`, `rel:next_to`, and an action name for a VP.
+"""
+
+from __future__ import annotations
+
+import random
+
+from nltk import Tree
+
+from grounders.adcg.symbols import Container, Geometry, recorded_containers
+
+MARGIN = 0.03
+KIND_SYNONYMS = {"block": [("block",), ("block",), ("cube",), ("box",)], "mug": [("mug",), ("cup",)],
+                 "can": [("can",), ("tin",)], "bottle": [("bottle",)], "bowl": [("bowl",)], "ball": [("ball",)],
+                 "duck": [("duck",)], "teddy": [("teddy", "bear"), ("teddy",), ("bear",)],
+                 "lego": [("lego",), ("brick",)]}
+PLURALS = {"block": "blocks", "cube": "cubes", "box": "boxes", "mug": "mugs", "cup": "cups", "can": "cans",
+           "tin": "tins", "bottle": "bottles", "bowl": "bowls", "ball": "balls", "duck": "ducks", "teddy": "teddies",
+           "bear": "bears", "lego": "legos", "brick": "bricks"}
+CONTAINER_SYNONYMS = {"row": ["row", "row", "line"], "column": ["column"], "tower": ["tower", "tower", "stack", "pile"],
+                      "group": ["group", "cluster", "bunch"]}
+NUMBERS = ["zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven", "twelve"]
+ORDINALS = ["", "first", "second", "third", "fourth", "fifth", "sixth", "seventh"]
+ORDINAL_DIGITS = ["", "1st", "2nd", "3rd", "4th", "5th", "6th", "7th"]
+SUPERLATIVE = {"left": "leftmost", "right": "rightmost", "front": "nearest", "back": "farthest",
+               "top": "top", "bottom": "bottom"}
+REGION_WORDS = {"left": [("on", "left"), ("at", "left")], "right": [("on", "right"), ("at", "right")],
+                "front": [("at", "front"), ("in", "front")], "back": [("at", "back"), ("in", "back")]}
+
+
+def leaf(tag: str, word: str) -> Tree:
+    return Tree(tag, [word])
+
+
+def node(label: str, *children: Tree, gold: str | None = None) -> Tree:
+    tree = Tree(label, list(children))
+    tree.gold = gold  # read by `gold_of`; a plain attribute on the nltk Tree
+    return tree
+
+
+def gold_of(tree: Tree) -> dict[str, str]:
+    """`{"NP:0:3": "obj:4", ...}` for every annotated node of a gold tree."""
+    out: dict[str, str] = {}
+
+    def walk(t: Tree, start: int) -> int:
+        if isinstance(t[0], str):
+            return start + 1
+        end = start
+        for child in t:
+            end = walk(child, end)
+        if getattr(t, "gold", None):
+            out[f"{t.label()}:{start}:{end}"] = t.gold
+        return end
+
+    walk(tree, 0)
+    return out
+
+
+class Realizer:
+    """Describes objects, containers and directions of one scene, with gold annotations."""
+
+    def __init__(self, scene, rng: random.Random) -> None:
+        self.scene, self.rng, self.geo = scene, rng, Geometry(scene)
+        self.containers = recorded_containers(scene)
+
+    # ---- small word helpers ---------------------------------------------------------------
+    def det(self, p_drop: float = 0.08) -> list[Tree]:
+        return [] if self.rng.random() < p_drop else [leaf("DT", "the")]
+
+    def noun(self, kind: str, plural: bool = False) -> list[Tree]:
+        words = self.rng.choice(KIND_SYNONYMS[kind])
+        if plural:
+            words = words[:-1] + (PLURALS[words[-1]],)
+        return [leaf("NNS" if plural and i == len(words) - 1 else "NN", w) for i, w in enumerate(words)]
+
+    def number(self, n: int) -> Tree:
+        return leaf("CD", str(n) if self.rng.random() < 0.3 else NUMBERS[n])
+
+    def ordinal(self, k: int) -> Tree:
+        return leaf("JJ", ORDINAL_DIGITS[k] if self.rng.random() < 0.3 else ORDINALS[k])
+
+    def kind_set(self, kind: str, color: str | None = None) -> list[int]:
+        return [i for i in self.geo.ids if self.geo.obj[i].kind == kind and (color is None or self.geo.obj[i].color == color)]
+
+    # ---- geometry oracles -----------------------------------------------------------------
+    def extreme(self, ids: list[int], direction: str, frame: str = "user", rank: int = 0) -> int | None:
+        """The rank-th object toward `direction`, if separated from its neighbours by MARGIN."""
+        if len(ids) < rank + 1:
+            return None
+        order = sorted(ids, key=lambda i: -self.geo.coord(i, direction, frame))
+        vals = [self.geo.coord(i, direction, frame) for i in order]
+        margin = 0.02 if direction in ("top", "bottom") else MARGIN
+        if rank + 1 < len(vals) and vals[rank] - vals[rank + 1] < margin:
+            return None
+        if rank > 0 and vals[rank - 1] - vals[rank] < margin:
+            return None
+        return order[rank]
+
+    def unique_attrs(self, target: int, pool: list[int] | None = None) -> tuple[str | None, str | None] | None:
+        """(size, colour) words (either may be None) that single out `target` in `pool`."""
+        o = self.geo.obj[target]
+        pool = [i for i in (pool or self.geo.ids) if self.geo.obj[i].kind == o.kind]
+        options = [(None, o.color), (o.size, o.color), (o.size, None)] if len(pool) > 1 else [(None, None)]
+        self.rng.shuffle(options)
+        for size, color in options + [(o.size, o.color)]:
+            same = [i for i in pool if (size is None or self.geo.obj[i].size == size)
+                    and (color is None or self.geo.obj[i].color == color)]
+            if same == [target]:
+                return size, color
+        return None
+
+    def attr_leaves(self, size: str | None, color: str | None) -> list[Tree]:
+        size_word = {"small": self.rng.choice(["small", "small", "little"]), "large": self.rng.choice(["large", "big"]),
+                     "medium": "medium"}.get(size or "")
+        return ([leaf("JJ", size_word)] if size_word else []) + ([leaf("JJ", color)] if color else [])
+
+    # ---- noun phrases ---------------------------------------------------------------------
+    def np_object(self, target: int, pool: list[int] | None = None) -> Tree | None:
+        """'the small red block' (or 'the red one'): attributes that single out the target."""
+        attrs = self.unique_attrs(target, pool)
+        if attrs is None:
+            return None
+        o = self.geo.obj[target]
+        head = self.noun(o.kind) if not (attrs[1] and self.rng.random() < 0.1) else [leaf("NN", "one")]
+        return node("NP", *self.det(), *self.attr_leaves(*attrs), *head, gold=f"obj:{target}")
+
+    def np_direction(self, direction: str, frame: str = "user", words: tuple[str, ...] | None = None) -> Tree:
+        """'the left', 'your left', 'my right', 'the back' as a direction symbol."""
+        word = words[-1] if words else direction
+        if frame == "robot":
+            head = [leaf("PRP$", "your")]
+        elif self.rng.random() < 0.15 and direction in ("left", "right"):
+            head = [leaf("PRP$", "my")]
+        else:
+            head = [leaf("DT", "the")]
+        return node("NP", *head, leaf("NN", word), gold=f"dir:{direction}@{frame}")
+
+    def np_person(self, who: str) -> Tree:
+        if who == "user":
+            return node("NP", leaf("PRP", "me"), gold="user")
+        if self.rng.random() < 0.5:
+            return node("NP", leaf("PRP", "you"), gold="robot")
+        return node("NP", leaf("DT", "the"), leaf("NN", "robot"), gold="robot")
+
+    def pp(self, prep: str, child: Tree, relation: str, tag: str = "IN") -> Tree:
+        return node("PP", leaf(tag, prep), child, gold=f"rel:{relation}")
+
+    def pp_region(self, direction: str, frame: str = "user") -> Tree:
+        prep, word = self.rng.choice(REGION_WORDS[direction])
+        return self.pp(prep, self.np_direction(direction, frame, (word,)), "at")
+
+    def container_candidates(self, ctype: str) -> list[Container]:
+        return [c for c in self.containers if c.type == ctype]
+
+    def np_container(self, c: Container, allow_bare: bool = True) -> Tree | None:
+        """'the row', 'the row of five blocks', 'the row on the right', 'the right row of 5 blocks'."""
+        same = self.container_candidates(c.type)
+        word = leaf("NN", self.rng.choice(CONTAINER_SYNONYMS[c.type]))
+        gold = c.key()
+        n = len(c.members)
+        options = []
+        if allow_bare and len(same) == 1:
+            options.append("bare")
+        if sum(len(x.members) == n for x in same) == 1:
+            options.append("of_n")
+        kind = self.geo.obj[c.members[0]].kind
+        direction = self._container_direction(c, same)
+        if direction:
+            options += ["region", "adj"]
+        if not options:
+            return None
+        choice = self.rng.choice(options)
+        of_n = node("PP", leaf("IN", "of"), node("NP", self.number(n), *self.noun(kind, plural=True)), gold="rel:of")
+        if choice == "bare":
+            return node("NP", *self.det(0.0), word, gold=gold)
+        if choice == "of_n":
+            return node("NP", node("NP", *self.det(0.0), word), of_n, gold=gold)
+        with_n = sum(len(x.members) == n for x in same) >= 1 and self.rng.random() < 0.5
+        if choice == "region":
+            inner = node("NP", *self.det(0.0), word)
+            parts = [inner] + ([of_n] if with_n else []) + [self.pp_region(direction)]
+            return node("NP", *parts, gold=gold)
+        head = node("NP", *self.det(0.0), leaf("JJ", direction), word)
+        return node("NP", head, of_n, gold=gold) if with_n else node("NP", *head, gold=gold)
+
+    def _container_direction(self, c: Container, same: list[Container]) -> str | None:
+        if len(same) < 2:
+            return None
+        for direction in self.rng.sample(["left", "right", "front", "back"], 4):
+            def centre(x: Container, d=direction) -> float:
+                return sum(self.geo.coord(i, d) for i in x.members) / len(x.members)
+            ranked = sorted(same, key=lambda x: -centre(x))
+            if ranked[0] == c and centre(ranked[0]) - centre(ranked[1]) > 0.05:
+                return direction
+        return None
+
+
+__all__ = ["Realizer", "leaf", "node", "gold_of", "MARGIN", "SUPERLATIVE", "ORDINALS", "NUMBERS"]

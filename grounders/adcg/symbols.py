@@ -1,0 +1,217 @@
+"""The grounding symbols (paper sec. 3.1): concrete (objects, directions, relations, actions)
+and abstract containers (row, column, group, tower) with their members in order.
+
+Geometry is read in the user's frame (`world.frames`): `leftness` grows to the user's
+left, `nearness` toward the user. A row's members run left to right as the user sees
+it, a column's near to far, a tower's bottom to top, a group's left to right.
+
+The two abstract spaces:
+    dcg_containers(ids)             every subset of >= 2 objects x every container type
+                                    (the DCG baseline; O(4 * 2^N))
+    adcg_containers(seed, geo)      only containers built from the objects the concrete
+                                    factors expressed (paper eq. 4-5): for each type, the
+                                    linked runs among the seed objects, plus, when the
+                                    phrase states a number n, every run of n inside them
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass
+
+from world.frames import frame_coords
+from world.scene import Scene
+
+CONTAINER_TYPES = ("row", "column", "tower", "group")
+DIRECTIONS = ("left", "right", "front", "back", "middle", "top", "bottom")
+FRAMES = ("user", "robot")
+ACTIONS = ("pick", "place", "point")
+# Linking distances for building containers from seed objects (metres). Rows, columns and
+# groups of the generators keep 1..3 cm between faces; separate units at least 2.5 cm
+# between bounding circles, so a 3.2 cm bounding gap links members but rarely strangers.
+LINE_TOLERANCE = 0.02
+LINK_GAP = 0.032
+LINE_LINK_GAP = 0.07  # rows and columns must also line up, so they may link across a wider gap
+STACK_TOLERANCE = 0.015
+
+
+@dataclass(frozen=True)
+class Container:
+    """An abstract symbol: a container type and its member ids in the type's order."""
+
+    type: str
+    members: tuple[int, ...]
+
+    def key(self) -> str:
+        return f"{self.type}:{','.join(map(str, sorted(self.members)))}"
+
+    def __str__(self) -> str:
+        return f"{self.type}({','.join(map(str, self.members))})"
+
+
+class Geometry:
+    """Per-scene coordinates every feature and proposal reads, computed once per scene."""
+
+    def __init__(self, scene: Scene) -> None:
+        self.scene = scene
+        self.ids = [o.id for o in scene.objects]
+        self.obj = {o.id: o for o in scene.objects}
+        self.user = {o.id: frame_coords(o.position, "user", scene.user) for o in scene.objects}
+        self.robot = {o.id: frame_coords(o.position, "robot", scene.user) for o in scene.objects}
+        self.z = {o.id: o.position[2] for o in scene.objects}
+        self.radius = {o.id: o.radius * (math.sqrt(2.0) if o.kind in ("block", "lego") else 1.0)
+                       for o in scene.objects}
+        self.bit = {oid: 1 << k for k, oid in enumerate(self.ids)}
+        self.ground_mask = sum(self.bit[i] for i in self.ids if self.z[i] < 0.045)
+        # Neighbour bitmasks per container type: who could stand next to whom in one container.
+        self.links = {t: {i: sum(self.bit[j] for j in self.ids if j != i and _linked(self, t, i, j))
+                          for i in self.ids} for t in CONTAINER_TYPES}
+
+    def mask(self, ids) -> int:
+        return sum(self.bit[i] for i in ids)
+
+    def connected(self, ctype: str, ids: Sequence[int]) -> bool:
+        """True when the members form one chain under the type's linking (no holes)."""
+        members = self.mask(ids)
+        seen = frontier = self.bit[ids[0]]
+        while frontier:
+            grow = 0
+            for i in ids:
+                if frontier & self.bit[i]:
+                    grow |= self.links[ctype][i]
+            frontier = grow & members & ~seen
+            seen |= frontier
+        return seen == members
+
+    def extendable(self, ctype: str, ids: Sequence[int]) -> bool:
+        """True when an object outside the container would link to it (it is not maximal)."""
+        members = self.mask(ids)
+        reach = 0
+        for i in ids:
+            reach |= self.links[ctype][i]
+        pool = reach & ~members
+        return bool(pool & self.ground_mask) if ctype != "tower" else bool(pool)
+
+    def coord(self, oid: int, direction: str, frame: str = "user") -> float:
+        """How far object `oid` lies toward `direction` (larger = more so)."""
+        left, near = (self.robot if frame == "robot" else self.user)[oid]
+        if direction == "left":
+            return left
+        if direction == "right":
+            return -left
+        if direction == "front":
+            return near
+        if direction == "back":
+            return -near
+        if direction == "top":
+            return self.z[oid]
+        if direction == "bottom":
+            return -self.z[oid]
+        return 0.0
+
+    def gap(self, a: int, b: int) -> float:
+        """Distance between the two bounding circles on the table (negative when stacked)."""
+        pa, pb = self.obj[a].position, self.obj[b].position
+        return math.hypot(pa[0] - pb[0], pa[1] - pb[1]) - self.radius[a] - self.radius[b]
+
+    def stacked(self, a: int, b: int) -> bool:
+        pa, pb = self.obj[a].position, self.obj[b].position
+        return math.hypot(pa[0] - pb[0], pa[1] - pb[1]) < STACK_TOLERANCE
+
+    def order(self, ctype: str, ids: Sequence[int]) -> tuple[int, ...]:
+        """Members in the container type's own order."""
+        if ctype == "column":
+            return tuple(sorted(ids, key=lambda i: -self.user[i][1]))
+        if ctype == "tower":
+            return tuple(sorted(ids, key=lambda i: self.z[i]))
+        return tuple(sorted(ids, key=lambda i: -self.user[i][0]))
+
+
+def _linked(geo: Geometry, ctype: str, a: int, b: int) -> bool:
+    if ctype == "tower":
+        return geo.stacked(a, b)
+    if geo.stacked(a, b):
+        return False
+    (la, na), (lb, nb) = geo.user[a], geo.user[b]
+    if ctype == "row" and abs(na - nb) > LINE_TOLERANCE:
+        return False
+    if ctype == "column" and abs(la - lb) > LINE_TOLERANCE:
+        return False
+    return geo.gap(a, b) <= (LINK_GAP if ctype == "group" else LINE_LINK_GAP)
+
+
+def _components(geo: Geometry, ctype: str, ids: Sequence[int]) -> list[list[int]]:
+    parent = {i: i for i in ids}
+
+    def find(i: int) -> int:
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    for a, b in itertools.combinations(ids, 2):
+        if _linked(geo, ctype, a, b):
+            parent[find(a)] = find(b)
+    groups: dict[int, list[int]] = {}
+    for i in ids:
+        groups.setdefault(find(i), []).append(i)
+    return [g for g in groups.values() if len(g) >= 2]
+
+
+def adcg_containers(seed: Sequence[int], geo: Geometry, number: int | None = None) -> list[Container]:
+    """The reduced abstract space of eq. 5: containers built only from the seed objects."""
+    out: dict[str, Container] = {}
+    ground_level = [i for i in seed if not any(geo.stacked(i, j) and geo.z[j] < geo.z[i] for j in seed)]
+    for ctype in CONTAINER_TYPES:
+        pool = list(seed) if ctype == "tower" else ground_level
+        for comp in _components(geo, ctype, pool):
+            members = geo.order(ctype, comp)
+            runs = [members] + (_split_at_wide_gap(geo, members) if ctype in ("row", "column") else [])
+            if number and 2 <= number < len(members) and ctype != "group":
+                runs += [members[i:i + number] for i in range(len(members) - number + 1)]
+            for run in runs:
+                c = Container(ctype, run)
+                out.setdefault(c.key(), c)
+    return list(out.values())
+
+
+def _split_at_wide_gap(geo: Geometry, members: tuple[int, ...]) -> list[tuple[int, ...]]:
+    """The two runs either side of a gap much wider than the rest (a stray that lined up)."""
+    if len(members) < 3:
+        return []
+    gaps = [geo.gap(a, b) for a, b in zip(members, members[1:])]
+    k = max(range(len(gaps)), key=gaps.__getitem__)
+    rest = sorted(gaps[:k] + gaps[k + 1:])
+    if gaps[k] < 0.02 + 1.5 * rest[len(rest) // 2]:
+        return []
+    return [run for run in (members[:k + 1], members[k + 1:]) if len(run) >= 2]
+
+
+def regular(geo: Geometry, members: tuple[int, ...]) -> bool:
+    """No gap along the line much wider than the typical one."""
+    gaps = sorted(geo.gap(a, b) for a, b in zip(members, members[1:]))
+    return len(gaps) < 2 or gaps[-1] < 0.02 + 1.5 * gaps[len(gaps) // 2 - (len(gaps) % 2 == 0)]
+
+
+def dcg_subsets(ids: Sequence[int]) -> Iterator[tuple[int, ...]]:
+    """Every subset of two or more ids, smallest first (the DCG baseline's space)."""
+    for size in range(2, len(ids) + 1):
+        yield from itertools.combinations(ids, size)
+
+
+def dcg_space_size(n_objects: int) -> int:
+    """|containers| in the DCG space: 4 types x (2^N - N - 1) subsets."""
+    return len(CONTAINER_TYPES) * (2 ** n_objects - n_objects - 1)
+
+
+def recorded_containers(scene: Scene) -> list[Container]:
+    """The generator's true structures as containers (for the corpus and tests)."""
+    geo = Geometry(scene)
+    return [Container(t, geo.order(t, ids)) for t, groups in scene.structures.items() for ids in groups
+            if len(ids) >= 2]
+
+
+__all__ = ["regular", "CONTAINER_TYPES", "DIRECTIONS", "FRAMES", "ACTIONS", "Container", "Geometry", "adcg_containers",
+           "dcg_subsets", "dcg_space_size", "recorded_containers"]

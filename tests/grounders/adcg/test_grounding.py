@@ -1,0 +1,71 @@
+"""Grounding on fixed scenes with known answers (shipped weights)."""
+
+from world.scene import Scene
+
+
+def test_middle_of_a_row(grounder, row_of_five):
+    g = grounder.ground("pick up the middle block in the row", row_of_five)
+    assert g.action == "pick" and g.referents == (3,) and not g.ambiguous
+
+
+def test_second_from_the_left_in_the_row(grounder, row_of_five):
+    assert grounder.ground("the second block from the left in the row", row_of_five).referents == (2,)
+    assert grounder.ground("the 2nd block from the right in the line", row_of_five).referents == (4,)
+
+
+def test_top_of_a_tower(grounder, structures):
+    g = grounder.ground("grab the top block of the tower", structures)
+    assert g.referents == (9,)
+    tree = g.phrases.to_dict()
+    assert "tower(7,8,9)" in str(tree)
+
+
+def test_plural_grounds_to_a_set(grounder, row_of_five):
+    g = grounder.ground("pick up the two blocks on the left", row_of_five)
+    assert sorted(g.referents) == [1, 2]
+
+
+def test_place_destinations(grounder, row_of_five):
+    g = grounder.ground("put it on the green block", row_of_five)
+    assert g.action == "place" and g.destination == {"object": 6} and g.relation == "on"
+    g = grounder.ground("put the yellow block next to the mug", row_of_five)
+    assert g.action == "place" and g.referents == (3,) and "position" in g.destination
+    assert g.relation == "next to"
+    x, y, _ = g.destination["position"]
+    assert abs(x - 0.65) + abs(y + 0.2) < 0.2
+    g = grounder.ground("place it left of the mug", row_of_five)
+    assert g.relation == "left of" and g.destination["position"][1] < -0.2  # user front: their left is -y
+
+
+def test_your_left_is_the_robots(grounder, four_front):
+    assert grounder.ground("the block on your left", four_front).referents == (1,)
+    assert grounder.ground("the block on my left", four_front).referents == (2,)
+
+
+def test_bare_corrective_noun_phrases(grounder, row_of_five):
+    g = grounder.ground("the yellow one", row_of_five)
+    assert g.action is None and g.referents == (3,)
+
+
+def test_ambiguous_when_two_fit(grounder, row_of_five):
+    g = grounder.ground("the red block", row_of_five)
+    assert g.ambiguous and set(g.referents) <= {1, 4}
+    assert g.probabilities[1] > 0.3 and g.probabilities[4] > 0.3
+
+
+def test_tabletop_words(grounder):
+    from world.scene import SceneObject
+    objs = (SceneObject(1, "mug", "red", (0.5, 0.1, 0.045)), SceneObject(2, "teddy", "brown", (0.6, -0.2, 0.06)),
+            SceneObject(3, "mug", "blue", (0.45, -0.2, 0.045)), SceneObject(4, "bottle", "green", (0.7, 0.2, 0.1)))
+    scene = Scene(objects=objs, user="front")
+    assert grounder.ground("give me the cup next to the teddy bear", scene).referents == (3,)
+    assert grounder.ground("the green bottle", scene).referents == (4,)
+
+
+def test_describe_names_what_sets_an_object_apart(grounder, row_of_five, structures):
+    assert grounder.describe(row_of_five.by_id(3), row_of_five) == "the yellow block"
+    assert grounder.describe(row_of_five.by_id(1), row_of_five) == "the red block on the left"
+    text = grounder.describe_relation(row_of_five.by_id(6), row_of_five.by_id(7), row_of_five)
+    assert text == "the green block to the right of the mug"
+    assert "table" in grounder.describe_relation(row_of_five.by_id(6), None, row_of_five)
+    assert grounder.describe_relation(structures.by_id(8), structures.by_id(7), structures).startswith("the green block on")
