@@ -6,7 +6,8 @@ Runs the real path (DialogManager.handle: cleaning, perspective, command parsing
 routing, grounding, the pybullet pick with its physical checks, the ASCII map) on
 generated tabletop and block scenes. Each instruction names one object by a
 description no other object shares ("pick up the blue mug"), so no question is asked;
-after each pick an untimed undo puts the object back. Models load and warm up first
+after each pick an untimed undo puts the object back. The median is over the
+instructions that ended in the right pick (`picked_right` of `instructions`). Models load and warm up first
 (not timed; reported as `load_seconds`). Progress goes to stderr; the last line on
 stdout is one JSON object with `median_seconds_to_pick` (target <= 1 s).
 """
@@ -73,7 +74,7 @@ def run(n: int, grounder: str) -> dict:
     dm.load_models(progress=lambda msg: print(f"bench: {msg}", file=sys.stderr, flush=True))
     dm.handle("what do you see")  # warm-up: first parses, first render
     load_s = time.perf_counter() - start
-    times, picked, failures, grounders_used = [], 0, [], {}
+    times, picked, failures, grounders_used = [], [], [], {}
     current = None
     for i, (scene, obj_id, text) in enumerate(cases):
         if scene is not current:
@@ -87,7 +88,7 @@ def run(n: int, grounder: str) -> dict:
             if e["type"] == "grounded":
                 grounders_used[e["grounder"]] = grounders_used.get(e["grounder"], 0) + 1
         if got == [obj_id]:
-            picked += 1
+            picked.append(times[-1])
         else:
             failures.append({"text": text, "want": obj_id, "reply": reply.text[:120]})
         if dm.state["held"] is not None or got:
@@ -96,11 +97,15 @@ def run(n: int, grounder: str) -> dict:
             dm.handle("cancel")
         print(f"bench: {i + 1}/{len(cases)} {times[-1]:.3f}s {text!r}", file=sys.stderr, flush=True)
     dm.close()
-    times.sort()
+    # The median is over the instructions that ended in the right pick: a refusal ("too wide for
+    # my gripper") is fast and would flatter the number.
+    picked.sort()
+    timed = picked or sorted(times)
     return {"bench": "dialog_pick", "instructions": len(times), "grounder": grounder,
-            "median_seconds_to_pick": round(statistics.median(times), 4),
-            "p90_seconds": round(times[int(0.9 * (len(times) - 1))], 4), "max_seconds": round(times[-1], 4),
-            "picked_right": picked, "grounders_used": grounders_used, "load_seconds": round(load_s, 2),
+            "median_seconds_to_pick": round(statistics.median(timed), 4),
+            "p90_seconds": round(timed[int(0.9 * (len(timed) - 1))], 4), "max_seconds": round(timed[-1], 4),
+            "median_seconds_all_replies": round(statistics.median(times), 4),
+            "picked_right": len(picked), "grounders_used": grounders_used, "load_seconds": round(load_s, 2),
             "failures": failures[:5], "cpu": platform.processor() or platform.machine(), "commit": _commit()}
 
 
