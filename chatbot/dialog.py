@@ -165,6 +165,21 @@ class DialogManager(CommandHandlers):
             self._ready = True
             say("ready")
 
+    def attach_sim(self, sim: Any) -> None:
+        """Use an existing `world.sim.Sim`, reset onto this conversation's scene (replays share one)."""
+        with self._lock:
+            if self._sim is not None and self._sim is not sim:
+                self._sim.close()
+            sim.reset(self._initial)
+            self._sim = sim
+            self._scene_cache = sim.scene()
+
+    def detach_sim(self) -> Any:
+        """Hand the sim back (the caller closes it); this conversation then has none until the next turn."""
+        with self._lock:
+            sim, self._sim, self._ready = self._sim, None, False
+            return sim
+
     def handle(self, text: str) -> Reply:
         """Answer one utterance. Never raises; the turn is in the transcript before this returns."""
         with self._lock:
@@ -317,6 +332,7 @@ class DialogManager(CommandHandlers):
                 "route_reason": st.route_reason, "policy": self._policy, "user": self.scene.user,
                 "scene": self._initial.name or f"{len(self._initial.objects)} objects", "held": self._held(),
                 "belief": belief, "question": st.question, "turn": st.turn, "models_ready": self._ready,
+                "unavailable": dict(self._router.unavailable),
                 "transcript": str(self._transcript_path) if self._transcript_path else None}
 
     # ----- transcript --------------------------------------------------------------------------------

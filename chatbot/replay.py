@@ -110,12 +110,18 @@ def _run_turn(dm: Any, turn: Turn) -> Reply:
     return reply
 
 
-def replay(transcript: Transcript, grounders: Mapping[str, Any] | None = None, sim_config: Any = None) -> ReplayResult:
-    """Run `transcript` through a fresh DialogManager (no autosave) and check every turn."""
+def replay(transcript: Transcript, grounders: Mapping[str, Any] | None = None, sim: Any = None) -> ReplayResult:
+    """Run `transcript` through a fresh DialogManager (no autosave) and check every turn.
+
+    `sim`: a world.sim.Sim to reuse (reset onto the transcript's scene, left open);
+    by default the replay builds its own and closes it.
+    """
     from chatbot.dialog import DialogManager
 
     dm = DialogManager(transcript.scene, grounder=transcript.grounder, policy=transcript.policy,
-                       user=transcript.user_position, transcript=False, grounders=grounders, sim_config=sim_config)
+                       user=transcript.user_position, transcript=False, grounders=grounders)
+    if sim is not None:
+        dm.attach_sim(sim)
     results = []
     try:
         for i, turn in enumerate(transcript.turns):
@@ -130,6 +136,8 @@ def replay(transcript: Transcript, grounders: Mapping[str, Any] | None = None, s
                                       tuple(problems), digest, reply.events))
         final = dm._sim.state_digest() if dm._sim is not None else None
     finally:
+        if sim is not None:
+            dm.detach_sim()
         dm.close()
     return ReplayResult(str(transcript.path or "<transcript>"), tuple(results), final)
 
@@ -148,7 +156,9 @@ def report(result: ReplayResult, verbose: bool = False) -> str:
 
 def replay_files(files: list[str], verbose: bool = False, grounders: Mapping[str, Any] | None = None) -> int:
     """Replay each file and print a report; 0 when every turn of every file matched, else 1."""
-    failed = 0
+    from world.sim import Sim
+
+    failed, sim = 0, None
     for name in files:
         try:
             transcript = load_transcript(Path(name))
@@ -156,9 +166,12 @@ def replay_files(files: list[str], verbose: bool = False, grounders: Mapping[str
             print(f"FAIL {exc}", flush=True)
             failed += 1
             continue
-        result = replay(transcript, grounders)
+        sim = sim or Sim(transcript.scene)  # one physics client for every file: a reset is cheaper
+        result = replay(transcript, grounders, sim)
         print(report(result, verbose), flush=True)
         failed += not result.ok
+    if sim is not None:
+        sim.close()
     print(f"{len(files) - failed} of {len(files)} transcripts replayed as expected", file=sys.stderr)
     return 1 if failed else 0
 
