@@ -33,11 +33,11 @@ class ArmConfig:
 
     position_gain: float = 0.3  # stiff tracking: the hand follows the interpolated targets closely
     speed: float = 0.9  # m/s along a straight hand path
-    steps_per_waypoint: int = 4  # physics steps between IK waypoints
+    steps_per_waypoint: int = 5  # physics steps between IK waypoints
     settle_steps: int = 60  # at most this many extra steps to converge on a final pose
     tolerance: float = 0.0015  # m: a final pose counts as reached within this distance
     grip_force: float = 40.0  # N per finger: holds 0.2 kg by friction with a wide margin
-    ik_iterations: int = 60
+    ik_iterations: int = 20  # seeded from the current pose a few mm away; _converge fixes the rest
     finger_friction: float = 1.5  # the pads' lateral friction (the object's is 1.0; Bullet multiplies them)
 
 

@@ -74,12 +74,11 @@ def _support(sim: Sim, oid: int, rng: random.Random) -> int | None:
     return rng.choice(options) if options else None
 
 
-def _choose(sim: Sim, rng: random.Random, tally: Tally) -> list[int]:
-    """Candidate ids to pick, rarest kind first (so every kind gets tried), random within a kind."""
-    scene = sim.scene()
-    ids = [o.id for o in scene.objects]
+def _choose(sim: Sim, rng: random.Random) -> list[int]:
+    """Candidate ids to pick in a random order (seeded by the episode, so an episode reruns alone)."""
+    ids = sim.scene().ids
     rng.shuffle(ids)
-    return sorted(ids, key=lambda i: tally.by_kind[scene.by_id(i).kind][0])
+    return ids
 
 
 def episode(index: int, tally: Tally, config: SimConfig) -> None:
@@ -89,7 +88,7 @@ def episode(index: int, tally: Tally, config: SimConfig) -> None:
     scene: Scene = generate(gen, seed=index, n_objects=rng.randint(*N_OBJECTS[gen]))
     with Sim(scene, config) as sim:
         done = 0
-        for oid in _choose(sim, rng, tally):
+        for oid in _choose(sim, rng):
             if done >= OPS_PER_EPISODE.get(gen, DEFAULT_OPS):
                 break
             kind = sim.scene().by_id(oid).kind

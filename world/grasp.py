@@ -6,10 +6,11 @@ stay from the neighbours; the best one with room to spare wins. A block in a row
 the fingers closing across the row; a tower's top block is taken high enough that the fingertips
 stay above the block below.
 
-Panda hand geometry (measured from panda.urdf at yaw 0): the finger pads open to 8 cm; each
+Panda hand geometry (measured from panda.urdf link AABBs): the finger pads open to 8 cm; each
 finger is 2.4 cm wide across the closing axis and its outside lies 2.7 cm beyond its pad; the
 fingertips reach 0.8 cm below the grasp point and the hand's palm starts 3.8 cm above it,
-spanning 21 x 7 cm.
+spanning 21 x 7 cm; the wrist sweeps an 11 cm circle from 10 cm up, and the forearm runs back
+toward the base from 13 cm up. Tall neighbours (bottles, towers) meet those parts first.
 """
 
 from __future__ import annotations
@@ -29,6 +30,8 @@ FINGER_HALF_WIDTH = 0.012
 FINGER_REACH = 0.008  # fingertips below the grasp point
 PALM_ABOVE = 0.038  # palm bottom above the grasp point
 PALM_HALF = (0.106, 0.035)  # along, across the closing axis
+WRIST_ABOVE, WRIST_RADIUS = 0.10, 0.11  # the wrist (link 6) swings this wide above the grasp point
+FOREARM_ABOVE, FOREARM_HALF, FOREARM_LENGTH = 0.13, 0.08, 0.3  # links 4-5 run from the wrist toward the base
 OPEN_MARGIN = 0.01  # per side: the fingers pass the object with this much air
 MIN_MARGIN = 0.003  # the least air per side that still counts as graspable
 CLEARANCE = 0.002  # fingers and palm must miss neighbours by at least this
@@ -158,6 +161,12 @@ def clearance(point, z: float, yaw: float, opening: float, neighbours) -> tuple[
         if top > z + PALM_ABOVE - 0.002:
             gaps.append(_rect_distance(pos[0], pos[1], point[0], point[1], yaw, -PALM_HALF[0], PALM_HALF[0],
                                        PALM_HALF[1]))
+        if top > z + WRIST_ABOVE:
+            gaps.append(math.dist(pos[:2], point) - WRIST_RADIUS)
+        if top > z + FOREARM_ABOVE:
+            to_base = math.atan2(-point[1], -point[0])
+            gaps.append(_rect_distance(pos[0], pos[1], point[0], point[1], to_base, 0.0, FOREARM_LENGTH,
+                                       FOREARM_HALF))
         if gaps:
             gap = min(gaps) - footprint_radius(other)
             least = min(least, gap)

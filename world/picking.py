@@ -50,7 +50,7 @@ def refusal(sim: Sim, obj: SceneObject) -> ActionResult | None:
             return sim._fail("pick", obj.id, NOT_GRASPABLE, f"{name(obj)} is {plan.width * 100:.1f} cm "
                               "across at its narrowest, too wide for my 8 cm gripper")
         who = ", ".join(name(sim._objects[i]) for i in plan.by)
-        return sim._fail("pick", obj.id, TOO_CLOSE, f"no room for my fingers beside {name(obj)}: "
+        return sim._fail("pick", obj.id, TOO_CLOSE, f"no room for my hand beside {name(obj)}: "
                           f"{who} {'is' if len(plan.by) == 1 else 'are'} too close on every side")
     return None
 

@@ -21,8 +21,10 @@ from world.grasp import (
     MAX_OPENING,
     OPEN_MARGIN,
     PALM_ABOVE,
+    NoGrasp,
     clearance,
     footprint_radius,
+    plan_grasp,
 )
 from world.outcome import (
     BAD_TARGET,
@@ -80,7 +82,8 @@ def place(sim: Sim, object_id: int, position) -> ActionResult:
     if where is not None:
         return sim._fail("place", obj.id, where[0], f"cannot place {_name(obj)} at {xy[0]:.2f}, {xy[1]:.2f}: "
                          f"{where[1]}")
-    problem = _hand_problem(sim, "place", obj) or _spot_problem(sim, obj, xy)
+    problem = (_hand_problem(sim, "place", obj) or _spot_problem(sim, obj, xy)
+               or _room_problem(sim, "place", obj, xy, 0.0, None))
     if problem is not None:
         return problem
     summary = f"placed {_name(obj)} at {xy[0]:.2f}, {xy[1]:.2f}"
@@ -123,9 +126,24 @@ def place_on(sim: Sim, object_id: int, other_id: int) -> ActionResult:
         surface, word = pos[2] - other.height / 2 + BOWL_BASE, "in"
     else:
         surface, word = pos[2] + other.height / 2, "on"
+    problem = (_beside_problem(sim, obj, other, pos, surface)
+               or _room_problem(sim, "place_on", obj, pos[:2], surface, other.id))
+    if problem is not None:
+        return problem
     summary = f"placed {_name(obj)} {word} {_name(other)}"
     return sim._run("place_on", obj, f"place of {_name(obj)} {word} {_name(other)}", _do_put, sim,
                     (pos[0], pos[1]), surface, other.id, summary)
+
+
+def _beside_problem(sim: Sim, obj: SceneObject, other: SceneObject, pos, surface: float) -> ActionResult | None:
+    """A refusal when something beside the support rises above its top, too close for `obj` to sit there."""
+    for o, p in sim._scene_now():
+        if o.id in (obj.id, other.id) or p[2] + o.height / 2 <= surface + 0.002:
+            continue
+        if math.dist(p[:2], pos[:2]) < obj.radius + o.radius + MIN_GAP:
+            return sim._fail("place_on", obj.id, TOO_CLOSE, f"cannot put {_name(obj)} on {_name(other)}: "
+                             f"{_name(o)} stands too close beside it")
+    return None
 
 
 def _support_problem(sim: Sim, obj: SceneObject, other: SceneObject, tilt: float) -> ActionResult | None:
@@ -148,23 +166,49 @@ def _support_problem(sim: Sim, obj: SceneObject, other: SceneObject, tilt: float
     return None
 
 
+def _hold(sim: Sim, obj: SceneObject):
+    """(hand - object xy offset, hang below the hand, release opening, yaw) of the grasp on `obj`:
+    the one in the hand now, or the one a pick would plan (to check the release before picking)."""
+    if sim.held == obj.id:
+        ee, opos = sim._arm.ee_position(), sim.pose(obj.id)[0]
+        width, yaw = sim._arm.finger_opening(), sim._arm.yaw
+        return (ee[0] - opos[0], ee[1] - opos[1]), ee[2] - (opos[2] - obj.height / 2), width, yaw
+    pos, yaw, _ = sim.pose(obj.id)
+    plan = plan_grasp(obj, pos, yaw, sim._neighbours(obj.id))
+    if isinstance(plan, NoGrasp):
+        return None
+    off = (plan.point[0] - pos[0], plan.point[1] - pos[1])
+    return off, plan.z - (pos[2] - obj.height / 2), plan.width, plan.yaw
+
+
 def _release_pose(sim: Sim, obj: SceneObject, xy, surface: float, support):
-    """(hand xy, yaw) to let go of `obj` over `xy`, turning the hand a quarter if the fingers need room."""
-    arm = sim._arm
-    ee, opos = arm.ee_position(), sim.pose(obj.id)[0]
-    off = (ee[0] - opos[0], ee[1] - opos[1])
-    hang = ee[2] - (opos[2] - obj.height / 2)
-    opening = min(MAX_OPENING, arm.finger_opening() + 2 * OPEN_MARGIN)
+    """(hand xy, yaw, hang, opening) to let go of `obj` over `xy`, turning the hand a quarter if the
+    fingers need room; hand None and yaw the blocking ids when no turn has room."""
+    hold = _hold(sim, obj)
+    if hold is None:
+        return None, (), 0.0, 0.0
+    off, hang, width, yaw0 = hold
+    opening = min(MAX_OPENING, width + 2 * OPEN_MARGIN)
     others = [(o, p) for o, p in sim._scene_now() if o.id not in (obj.id, support)]
     best = None
     for turn in (0.0, math.pi / 2, -math.pi / 2):
         c, s = math.cos(turn), math.sin(turn)
         hand = (xy[0] + c * off[0] - s * off[1], xy[1] + s * off[0] + c * off[1])
-        gap, by = clearance(hand, surface + sim.config.drop_gap + hang, arm.yaw + turn, opening, others)
+        gap, by = clearance(hand, surface + sim.config.drop_gap + hang, yaw0 + turn, opening, others)
         if not by:
-            return hand, wrap_yaw(arm.yaw + turn), hang, opening
+            return hand, wrap_yaw(yaw0 + turn), hang, opening
         best = best or by
     return None, best, hang, opening
+
+
+def _room_problem(sim: Sim, action: str, obj: SceneObject, xy, surface: float, support) -> ActionResult | None:
+    """A refusal (before anything moves) when the hand has no room to let go of `obj` over `xy`."""
+    hand, blockers, _, _ = _release_pose(sim, obj, xy, surface, support)
+    if hand is not None:
+        return None
+    who = ", ".join(_name(sim._objects[i]) for i in blockers) or "its neighbours"
+    return sim._fail(action, obj.id, TOO_CLOSE, f"no room for my hand to let go of {_name(obj)} there: "
+                     f"{who} too close")
 
 
 def _release_height(sim: Sim, support, hand, release_z: float, opening: float) -> float:
@@ -189,11 +233,10 @@ def _do_put(obj: SceneObject, sim: Sim, xy, surface: float, support, summary: st
         if not picked.ok:
             return ActionResult(**{**picked.__dict__, "action": action})
     before = sim.positions()
+    problem = _room_problem(sim, action, obj, xy, surface, support)
+    if problem is not None:
+        return problem
     hand, yaw, hang, opening = _release_pose(sim, obj, xy, surface, support)
-    if hand is None:
-        who = ", ".join(_name(sim._objects[i]) for i in yaw)
-        return sim._fail(action, obj.id, TOO_CLOSE, f"no room for my fingers to let go of {_name(obj)} there: "
-                         f"{who} too close")
     travel = sim._travel_z(hang=hang)
     sim._rise(travel)
     arm.move_to((*hand, travel), yaw)
