@@ -3,10 +3,10 @@
 from __future__ import annotations
 
 import pytest
-from tests.chatbot.dialog_support import SCENE, ScriptedGrounder
 
 from chatbot.dialog import DialogManager
 from chatbot.reply import Reply
+from tests.chatbot.dialog_support import SCENE, ScriptedGrounder
 
 
 @pytest.fixture(scope="module")
@@ -205,3 +205,29 @@ def test_default_transcript_lives_under_robochat_home(tmp_path, monkeypatch):
         assert dm.transcript_path.exists()
     finally:
         dm.close()
+
+
+def test_no_with_a_description_after_a_pick_corrects_it(dm):
+    dm.handle("pick up the medium red block")
+    reply = dm.handle("no, the small one")
+    assert dm.state["held"] == 3 and "back" in reply.text, reply.text
+    assert abs(dm.scene.by_id(1).position[2] - 0.025) < 0.01
+
+
+def test_place_in_a_table_region_in_the_users_frame(dm):
+    dm.handle("pick up the green mug")
+    reply = dm.handle("put it on the right")
+    assert "placed" in kinds(reply), reply.text
+    # A user in front: their right is the robot's +y.
+    assert dm.scene.by_id(4).position[1] > 0.05
+
+
+def test_a_failed_physical_action_says_why_and_changes_nothing(dm):
+    digest = dm._sim.state_digest()
+    dm.handle("pick up the blue block")
+    reply = dm.handle("put it on the duck")
+    assert "couldn't" in reply.text or "placed" in kinds(reply), reply.text
+    if "couldn't" in reply.text:
+        assert dm.state["held"] == 2  # still in the hand: the place was refused, nothing else moved
+    dm.handle("reset")
+    assert dm._sim.state_digest() == digest

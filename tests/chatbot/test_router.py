@@ -1,10 +1,10 @@
 """Router: the auto rules, forced grounders, confidence when both are asked, unavailable grounders."""
 
 import pytest
-from tests.chatbot.dialog_support import SCENE, ScriptedGrounder
 
 from chatbot.router import Router, rule_for
 from grounders.base import GrounderError
+from tests.chatbot.dialog_support import SCENE, ScriptedGrounder
 from world.scene import Scene, SceneObject
 
 BLOCKS = Scene((SceneObject(1, "block", "red", (0.5, 0.1, 0.025)), SceneObject(2, "block", "blue", (0.5, -0.1, 0.025))))

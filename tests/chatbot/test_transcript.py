@@ -3,12 +3,12 @@
 import json
 
 import pytest
-from tests.chatbot.dialog_support import SCENE, ScriptedGrounder
 
 from chatbot.dialog import DialogManager
 from chatbot.replay import check_turn, replay, replay_files
 from chatbot.reply import Reply
 from chatbot.transcript import Expect, TranscriptError, load_transcript, parse_transcript
+from tests.chatbot.dialog_support import SCENE, ScriptedGrounder
 
 SCENE_LINE = "scene: " + json.dumps(SCENE.to_dict())
 
