@@ -73,6 +73,8 @@ class SimUser:
         described = [o for o in self.scene.objects if _matches(head, o)] or [obj]
         if any(not facts.position_true(obj, described, w, self.scene, head.frame) for w in head.positions):
             return False
+        if any(facts.region_margin(obj, w, self.scene, head.frame) < -facts.TRUE_MARGIN for w in head.regions):
+            return False
         if claims.relation is None or claims.landmark is None:
             return True
         landmarks = [o for o in self.scene.objects if o.id != obj.id and _matches(claims.landmark, o)]

@@ -23,7 +23,7 @@ RELATION_PHRASES = ((("in", "front", "of"), "in front of"), (("to", "the", "left
                     (("on", "the", "right", "of"), "right of"), (("left", "of"), "left of"),
                     (("right", "of"), "right of"), (("next", "to"), "next to"), (("close", "to"), "next to"),
                     (("near",), "next to"), (("beside",), "next to"), (("by",), "next to"),
-                    (("behind",), "behind"))
+                    (("behind",), "behind"), (("on", "top", "of"), "on"), (("on",), "on"), (("under",), "under"))
 
 
 @dataclass(frozen=True)
@@ -33,13 +33,14 @@ class NounPhrase:
     kinds: frozenset[str] = frozenset()
     colors: frozenset[str] = frozenset()
     sizes: frozenset[str] = frozenset()
-    positions: tuple[str, ...] = ()
+    positions: tuple[str, ...] = ()  # among the objects the phrase describes: "the mug on the left"
     frame: str = "user"  # "robot" when the words say "your" / "the robot's"
     words: tuple[str, ...] = ()
+    regions: tuple[str, ...] = ()  # of the table: "the mug at the back left of the table"
 
     @property
     def empty(self) -> bool:
-        return not (self.kinds or self.colors or self.sizes or self.positions)
+        return not (self.kinds or self.colors or self.sizes or self.positions or self.regions)
 
 
 @dataclass(frozen=True)
@@ -71,7 +72,10 @@ def read_phrase(words: list[str]) -> NounPhrase:
     sizes = {SIZE_SYNONYMS[w] for w in words if w in SIZE_SYNONYMS}
     positions = tuple(dict.fromkeys(POSITION_SYNONYMS[w] for w in words if w in POSITION_SYNONYMS))
     frame = "robot" if ("your" in words or "robot" in words or "robots" in words) else "user"
-    return NounPhrase(frozenset(kinds), frozenset(colors), frozenset(sizes), positions, frame, tuple(words))
+    regions: tuple[str, ...] = ()
+    if "table" in words:  # "at the back left of the table": places on the table, not among the objects
+        regions, positions = positions, ()
+    return NounPhrase(frozenset(kinds), frozenset(colors), frozenset(sizes), positions, frame, tuple(words), regions)
 
 
 def _relation_at(words: list[str]) -> tuple[int, int, str] | None:

@@ -94,6 +94,23 @@ def position_true(obj: SceneObject, peers: Iterable[SceneObject], word: str, sce
     return extreme_margin(obj, peers, word, scene, frame) >= -TRUE_MARGIN
 
 
+TABLE_CENTRE = (0.525, 0.0)  # the middle of the reachable area, robot frame
+
+
+def region_margin(obj: SceneObject, word: str, scene: Scene, frame: str = "user") -> float:
+    """How far (metres) `obj` is into the table region `word` (left / right / front / back / middle).
+
+    Left means left of the table's centre line as the user sees it; middle, within 8 cm
+    of the centre both ways. Negative when outside.
+    """
+    left, near = coords(obj, scene, frame)
+    c_left, c_near = frame_coords((*TABLE_CENTRE, 0.0), frame, scene.user)
+    d_left, d_near = left - c_left, near - c_near
+    if word == "middle":
+        return 0.08 - max(abs(d_left), abs(d_near))
+    return {"left": d_left, "right": -d_left, "front": d_near, "back": -d_near}[word]
+
+
 def relation_word(obj: SceneObject, other: SceneObject, scene: Scene) -> str:
     """'left of', 'right of', 'in front of', 'behind' or 'next to' (user frame)."""
     ol, on = coords(obj, scene)
@@ -113,6 +130,9 @@ def relation_true(obj: SceneObject, other: SceneObject, relation: str, scene: Sc
     dist = math.hypot(ol - tl, on - tn)
     if relation in ("next to", "near", "beside", "by"):
         return dist < 0.2
+    if relation in ("on", "under"):
+        above = obj.position[2] > other.position[2]
+        return dist < 0.03 and above == (relation == "on")
     d = {"left of": ol - tl, "right of": tl - ol, "in front of": on - tn, "behind": tn - on}.get(relation)
     return d is not None and d > 0.0
 
@@ -121,6 +141,7 @@ def distance(a: SceneObject, b: SceneObject) -> float:
     return math.dist(a.position[:2], b.position[:2])
 
 
-__all__ = ["POSITION_WORDS", "POSITION_PHRASES", "POSITION_SYNONYMS", "RELATION_WORDS", "coords",
+__all__ = ["POSITION_WORDS", "POSITION_PHRASES", "POSITION_SYNONYMS", "RELATION_WORDS", "TABLE_CENTRE",
+           "region_margin", "coords",
            "extreme_margin", "middle_margin", "position_word", "position_true", "relation_word",
            "relation_true", "distance"]

@@ -24,8 +24,16 @@ class PomdpSession(Session):
     policy = "pomdp"
 
     def p_yes(self) -> np.ndarray:
-        """(2N, N) planning observation model: rows are questions, columns states."""
-        return np.vstack([response_likelihood(row, True, self.config.belief.truthful) for row in self.bank.fit])
+        """(2N, N) planning observation model: rows are questions, columns states.
+
+        A question already answered gets a flat row: the same user would answer it the same
+        way again (the model's independent answers would make repeating look informative).
+        """
+        p = np.vstack([response_likelihood(row, True, self.config.belief.truthful) for row in self.bank.fit])
+        for asked, _ in self.history:
+            if asked is not None:
+                p[self._question_index(asked)] = 0.5
+        return p
 
     def plan(self) -> Plan:
         return plan(self.b, self.p_yes(), self.config.depth, self.config.rewards, self.config.plan_corrections)

@@ -57,6 +57,9 @@ def _position_score(o: SceneObject, peers: list[SceneObject], word: str, phrase:
 def phrase_scores(phrase: NounPhrase, scene: Scene) -> dict[int, float]:
     """Unnormalised fit of every object to one noun phrase (attributes, then position words)."""
     scores = _attribute_scores(phrase, scene.objects)
+    for o in scene.objects:
+        for word in phrase.regions:
+            scores[o.id] *= math.exp(min(0.0, facts.region_margin(o, word, scene, phrase.frame)) / SIGMA)
     if phrase.positions and scores:
         top = max(scores.values())
         peers = [o for o in scene.objects if scores[o.id] >= 0.5 * top]
