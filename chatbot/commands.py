@@ -266,9 +266,39 @@ class Session:
         return self._from_reply(setter(value))
 
     def _cmd_replay(self, path: str) -> Outcome:
-        from chatbot.replaying import replay_into
+        """Play a transcript's turns into this conversation (its scene and settings first), checking
+        each turn's `expect` and recorded reply; `robochat replay` also checks world digests."""
+        from chatbot.replay import check_turn
+        from chatbot.transcript import TranscriptError, load_transcript
 
-        return replay_into(self, Path(path).expanduser())
+        try:
+            transcript = load_transcript(Path(path).expanduser())
+        except TranscriptError as exc:
+            return Outcome(f"Could not replay that transcript: {exc}. Nothing changed.", ok=False)
+        dialog = self.dialog
+        dialog.new_scene(transcript.scene)
+        dialog.set_grounder(transcript.grounder)
+        dialog.set_policy(transcript.policy)
+        if transcript.user_position:
+            dialog.set_user(transcript.user_position)
+        turns = []
+        for turn in transcript.turns:
+            if turn.settings is not None:
+                reply = None
+                for key, value in turn.settings.items():
+                    reply = {"policy": dialog.set_policy, "grounder": dialog.set_grounder,
+                             "user": dialog.set_user}[key](value)
+                said = " ".join(f"/{key} {value}" for key, value in turn.settings.items())
+            else:
+                reply, said = dialog.handle(turn.user), turn.user
+            problems = check_turn(turn.expect, reply)
+            if turn.robot is not None and turn.robot != reply.text:
+                problems.append(f"expected the reply {turn.robot!r}")
+            turns.append(ReplayedTurn(said, reply, not problems, "; ".join(problems)))
+        bad = [i + 1 for i, t in enumerate(turns) if not t.ok]
+        verdict = (f"all {len(turns)} turns as expected" if not bad
+                   else f"{len(bad)} of {len(turns)} turns differ (turn {', '.join(map(str, bad))})")
+        return Outcome(f"Replayed {path}: {verdict}. You can carry on from here.", ok=not bad, turns=tuple(turns))
 
 
 __all__ = ["COMMANDS", "SPECS", "INSTANT", "POLICIES", "GROUNDER_NAMES", "Command", "CommandSpec", "Outcome",

@@ -1,0 +1,99 @@
+"""The TUI driven with real keys through `App.run_test()`, on the real DialogManager and the real
+pybullet arm: first paint, an instruction, a clarification round trip, history, the palette."""
+
+from __future__ import annotations
+
+from chatbot.tui.app import RobochatApp
+from chatbot.tui.screens.chat import LOADING_NOTE
+
+SIZE = (130, 42)
+
+
+def robot_says(app) -> list[str]:
+    return [t.text for t in app.chat.query_one("#log").turns() if t.speaker in ("robot", "error")]
+
+
+async def type_line(pilot, line: str) -> None:
+    await pilot.press(*line, "enter")
+
+
+async def test_first_paint_comes_before_the_models_and_says_so(config, settle):
+    app = RobochatApp(config)
+    async with app.run_test(size=SIZE) as pilot:
+        notes = [t.text for t in app.chat.query_one("#log").turns("note")]
+        assert notes[0] == LOADING_NOTE
+        await settle(pilot)
+        assert app.events["paint"] < app.events["ready"]
+        status = app.chat.query_one("#status").text
+        assert "policy pomdp" in status and "user front" in status
+        assert config.transcript in status
+
+
+async def test_an_instruction_picks_and_the_map_changes(config, settle):
+    app = RobochatApp(config)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        before = app.chat.query_one("#scene").map_text
+        await type_line(pilot, "pick up the red block")
+        await settle(pilot)
+        assert "red block" in robot_says(app)[-1]
+        panel = app.chat.query_one("#scene")
+        assert panel.map_text != before
+        assert panel.target == 1
+        assert app.chat.session.dialog.state["held"] in (1, [1])
+
+
+async def test_a_clarification_round_trip(config, settle):
+    app = RobochatApp(config)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        await type_line(pilot, "pick up the block")
+        await settle(pilot)
+        assert robot_says(app)[-1].rstrip().endswith("?")
+        belief = app.chat.query_one("#belief")
+        assert belief.display and len(belief.belief) >= 2
+        await type_line(pilot, "no, the blue one")
+        await settle(pilot)
+        assert app.chat.session.dialog.state["held"] in (2, [2]), robot_says(app)[-2:]
+        assert not belief.display
+
+
+async def test_up_and_down_walk_the_input_history(config, settle):
+    app = RobochatApp(config)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        await type_line(pilot, "/help")
+        await type_line(pilot, "what do you see")
+        await settle(pilot)
+        prompt = app.chat.query_one("#prompt")
+        await pilot.press("d", "r", "a", "f", "t", "up")
+        assert prompt.value == "what do you see"
+        await pilot.press("up")
+        assert prompt.value == "/help"
+        await pilot.press("down", "down")
+        assert prompt.value == "draft"
+
+
+async def test_the_command_palette_and_keys_run_commands(config, settle):
+    app = RobochatApp(config)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        await pilot.press("ctrl+p")
+        await pilot.press(*"policy: generic")
+        await pilot.pause(0.3)
+        await pilot.press("enter")
+        await settle(pilot)
+        assert "policy generic" in app.chat.query_one("#status").text
+        await pilot.press("f1")
+        await settle(pilot)
+        assert "/replay FILE" in robot_says(app)[-1]
+
+
+async def test_an_svg_capture_shows_the_conversation_and_the_map(config, settle):
+    app = RobochatApp(config)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        await type_line(pilot, "pick up the green block")
+        await settle(pilot)
+        svg = app.export_screenshot(title="robochat")
+    assert svg.startswith("<svg") and "pick&#160;up&#160;the&#160;green&#160;block" in svg
