@@ -33,6 +33,7 @@ from world.outcome import (
     TOO_CLOSE,
     ActionResult,
 )
+from world.picking import name
 from world.scene import Scene, SceneObject
 
 GRASP_MODES = ("friction", "constraint")
@@ -70,27 +71,29 @@ class _Saved:
     label: str
 
 
-def name(obj: SceneObject) -> str:
-    """'3 (red block)': how results name an object."""
-    return f"{obj.id} ({obj.color} {obj.kind})"
-
-
 class Sim:
     """A pybullet DIRECT world built from a Scene. See the module docstring for the contract."""
 
     def __init__(self, scene: Scene, config: SimConfig | None = None):
+        """Build the world. Raises ValueError for a scene that is not a Scene or an unknown grasp mode."""
         self.config = config or SimConfig()
         if self.config.grasp not in GRASP_MODES:
             raise ValueError(f"unknown grasp mode {self.config.grasp!r}; choose one of {', '.join(GRASP_MODES)}")
+        if not isinstance(scene, Scene):
+            raise ValueError(f"Sim needs a world.scene.Scene, got {type(scene).__name__}; load one with load_scene")
         self._cid = pybullet.connect(pybullet.DIRECT)
         self.n_steps = 0
+        self._history: list[_Saved] = []
+        self._scene0 = scene
         self.reset(scene)
 
     # -- world lifecycle ---------------------------------------------------------------------
     def reset(self, scene: Scene | None = None) -> None:
         """Rebuild the world from `scene` (default: the scene this Sim last started from)."""
-        scene = scene or self._scene0
+        scene = scene if isinstance(scene, Scene) else self._scene0
         cid, cfg = self._cid, self.config
+        for saved in self._history:
+            self._drop(saved)
         pybullet.resetSimulation(physicsClientId=cid)
         pybullet.setGravity(0, 0, -9.81, physicsClientId=cid)
         pybullet.setPhysicsEngineParameter(fixedTimeStep=cfg.time_step, numSolverIterations=cfg.solver_iterations,
