@@ -54,6 +54,9 @@ REGION_WORDS = ("left", "right", "front", "back", "middle", "centre", "center", 
 _REGION = re.compile(r"^(?:on|to|at|in|towards?)\s+(?:the\s+)?(?:(your|my)\s+)?"
                      r"(left|right|front|back|middle|centre|center|near\s+side|far\s+side)(?:\s+(?:side|edge|end))?"
                      r"(?:\s+of\s+the\s+table)?$", re.I)
+_TRAILING_REGION = re.compile(r"^(?P<obj>.*?)\s+(?P<tail>(?:on|to|at|in|towards?)\s+(?:the\s+)?(?:(?:your|my)\s+)?"
+                              r"(?:left|right|front|back|middle|centre|center|near\s+side|far\s+side)"
+                              r"(?:\s+(?:side|edge|end))?(?:\s+of\s+the\s+table)?)$", re.I)
 _TABLE = re.compile(r"^(?:on|onto)\s+the\s+table$", re.I)
 PRONOUNS = ("it", "that", "this", "that one", "this one", "the other one", "the other", "other one", "them",
             "the same one", "the last one", "one")
@@ -108,6 +111,10 @@ def _split_place(rest: str) -> tuple[str, str | None, str | None, str | None, st
     The split is at the last relation word whose object is not a bare table region, so
     that "the cup on the left on the plate" keeps "on the left" in the object phrase.
     """
+    tail = _TRAILING_REGION.match(rest)
+    if tail and tail.group("obj").strip():
+        region = _REGION.match(tail.group("tail"))
+        return tail.group("obj").strip(), "region", None, re.sub(r"\s+", " ", region.group(2)), region.group(1)
     matches = list(_RELATION.finditer(" " + rest + " "))
     for m in reversed(matches):
         start = m.start() - 1

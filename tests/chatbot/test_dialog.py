@@ -231,3 +231,28 @@ def test_a_failed_physical_action_says_why_and_changes_nothing(dm):
         assert dm.state["held"] == 2  # still in the hand: the place was refused, nothing else moved
     dm.handle("reset")
     assert dm._sim.state_digest() == digest
+
+
+@pytest.mark.parametrize("text, kind, target, relation, dest", [
+    ("Could you please grab the blue mug?", "pick", "the blue mug", None, None),
+    ("give me the teddy bear", "pick", "the teddy bear", None, None),
+    ("pick it up", "pick", None, None, None),
+    ("put the red block on the green block", "place", "the red block", "on", "the green block"),
+    ("move the cup on the left next to the bear", "place", "the cup on the left", "next to", "the bear"),
+    ("put the cup on the left side of the mug", "place", "the cup", "left of", "the mug"),
+    ("stack it on top of the yellow block", "place", None, "on", "the yellow block"),
+    ("move the red block to the middle", "place", "the red block", "region", None),
+    ("put it on the table", "place", None, "table", None),
+    ("put it down", "put_down", None, None, None),
+    ("put it back", "put_back", None, None, None),
+    ("show me the duck", "point", "the duck", None, None),
+    ("take the second block from the left in the row", "pick", "the second block from the left in the row", None, None),
+    ("undo", "undo", None, None, None),
+    ("what do you see", "look", None, None, None),
+    ("the red one", "unknown", "the red one", None, None),
+])
+def test_command_parsing(text, kind, target, relation, dest):
+    from chatbot.intent import parse_command
+
+    cmd = parse_command(text)
+    assert (cmd.kind, cmd.target, cmd.relation, cmd.destination) == (kind, target, relation, dest)
