@@ -19,3 +19,5 @@ turns:
     expect: {picks: 6}
   - user: put it back
     expect: {places: {object: 6, near: [0.4, -0.26]}}
+  - user: move the small red block to the right side of the table
+    expect: {picks: 3, says: "down on the right"}

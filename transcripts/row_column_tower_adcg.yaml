@@ -14,3 +14,5 @@ turns:
     expect: {picks: 8, grounder: adcg}
   - user: put it on the orange block
     expect: {places: {object: 8, onto: 3}}
+  - user: pick up the second block in the column
+    expect: {picks: 1, grounder: adcg}
