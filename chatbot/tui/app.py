@@ -42,8 +42,9 @@ class RobochatApp(App[int]):
         self.observer = observer
         self.events: dict[str, float] = {}
 
-    def get_default_screen(self) -> Screen:
-        return self.chat
+    def on_mount(self) -> None:
+        # Pushed, not returned from get_default_screen: only a pushed screen loads its CSS_PATH.
+        self.push_screen(self.chat)
 
     def report(self, event: str) -> None:
         """Record when `event` happened (first time only) and tell the observer."""

@@ -64,6 +64,9 @@ class ChatScreen(Screen):
         yield Footer()
 
     def on_mount(self) -> None:
+        self.query_one(ConversationLog).border_title = "conversation"
+        self.query_one(ScenePanel).border_title = "table (as you see it)"
+        self.query_one(BeliefPanel).border_title = "which one do you mean? (belief)"
         self.query_one(ConversationLog).say("note", LOADING_NOTE)
         self.query_one(StatusLine).show(activity="loading models")
         self.query_one(ScenePanel).show("(building the scene...)")

@@ -42,7 +42,7 @@ class ScenePanel(Static):
 
     def show(self, map_text: str, target: int | None = None, held: list[int] | None = None,
              labels: dict[int, str] | None = None) -> None:
-        text = Text(map_text.rstrip("\n"))
+        text = Text(map_text.rstrip("\n"), no_wrap=True, overflow="crop")  # a wrapped map is unreadable
         # The map stars the last target itself; the panel only makes that mark stand out.
         text.highlight_regex(r"\*[a-z]\d+\*|[^\n]*<- last target[^\n]*", TARGET_STYLE)
         text.highlight_regex(r"\bheld\b|holding [a-z]\d+", "bold")

@@ -4,6 +4,7 @@ pybullet arm: first paint, an instruction, a clarification round trip, history, 
 from __future__ import annotations
 
 from chatbot.tui.app import RobochatApp
+from chatbot.tui.capture import screen_text
 from chatbot.tui.screens.chat import LOADING_NOTE
 
 SIZE = (130, 42)
@@ -89,11 +90,20 @@ async def test_the_command_palette_and_keys_run_commands(config, settle):
         assert "/replay FILE" in robot_says(app)[-1]
 
 
-async def test_an_svg_capture_shows_the_conversation_and_the_map(config, settle):
+async def test_text_and_svg_captures_show_log_map_belief_and_keys(config, settle):
+    """Our own snapshot test (pytest-textual-snapshot pins pytest < 9): the screen as text, checked
+    for the parts a person must see, and the SVG export of the same screen."""
     app = RobochatApp(config)
     async with app.run_test(size=SIZE) as pilot:
         await settle(pilot)
-        await type_line(pilot, "pick up the green block")
+        await type_line(pilot, "pick up the block")
         await settle(pilot)
+        text = screen_text(app)
         svg = app.export_screenshot(title="robochat")
-    assert svg.startswith("<svg") and "pick&#160;up&#160;the&#160;green&#160;block" in svg
+    assert "you> pick up the block" in text and "robot> Do you mean" in text
+    assert "which one do you mean? (belief)" in text and "━" in text  # bars
+    assert "+----------------------------------R---" in text  # the map's top edge, unwrapped
+    assert "policy pomdp" in text
+    for key in ("^q Quit", "f1 Help", "^n New scene", "^z Undo", "^r Reset", "^p palette"):
+        assert key in text
+    assert svg.startswith("<svg") and "pick&#160;up&#160;the&#160;block" in svg
