@@ -256,3 +256,15 @@ def test_command_parsing(text, kind, target, relation, dest):
 
     cmd = parse_command(text)
     assert (cmd.kind, cmd.target, cmd.relation, cmd.destination) == (kind, target, relation, dest)
+
+
+@pytest.mark.slow
+def test_bench_smoke(capsys):
+    """`python -m chatbot.bench --json` runs the real path and ends with one JSON line."""
+    import json
+
+    from chatbot.bench import main
+
+    assert main(["--json", "--instructions", "4"]) == 0
+    record = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert record["instructions"] == 4 and record["median_seconds_to_pick"] > 0
