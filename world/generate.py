@@ -8,6 +8,10 @@ a tower bottom to top), so corpora, tests and benchmarks can use the truth.
 
 Generators: tabletop (2..20 household objects), blocks (2..40 blocks in one arrangement
 drawn by the seed), row, column, tower, group, scatter and mixed (2..40 blocks each).
+
+Every centre lies inside the arm's reach (2 cm inside REACH_X / REACH_Y, within REACH_RADIUS);
+nothing overlaps; and, unless the table is crowded, the gripper (world/grasp.py's planner)
+can take every object that has nothing on top. The parts live in `world/generators/`.
 """
 
 from __future__ import annotations

@@ -13,6 +13,7 @@ import pytest
 from world.bodies import load_scene_bodies, load_table
 from world.frames import user_coords
 from world.generate import GENERATORS, UNIT_SEPARATION, generate, strays, structure_kinds, structures_of
+from world.generators.pickable import blocked, covered
 from world.generators.placer import RADIAL_MAX, REACH_MARGIN, bounding_radius
 from world.scene import REACH_X, REACH_Y, USER_POSITIONS, SceneError, scene_from_dict
 
@@ -245,3 +246,37 @@ def test_separate_units_stand_apart_from_rows_and_columns(generator):
             for b in s.objects[i + 1:]:
                 if unit_of.get(a.id, a.id) != unit_of.get(b.id, b.id):
                     assert surface_gap(a, b) >= UNIT_SEPARATION - 1e-4, (a, b)
+
+
+@pytest.mark.parametrize("user", ["front", "left"])
+@pytest.mark.parametrize("generator", list(GENERATORS))
+def test_every_free_object_has_a_clear_grasp(generator, user):
+    """Uncrowded scenes leave room for the fingers and palm (world/grasp.py's planner) around every
+    object with nothing on top: a block in a row 1 cm apart, a group's blocks, a tower's top."""
+    for n, seed in [(6, 21), (12, 22)]:
+        s = scene(generator, seed, n, user)
+        assert blocked(s.objects) == [], s.to_json()
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("generator", list(GENERATORS))
+def test_layouts_never_box_an_object_in_for_the_real_arm(generator):
+    """The real arm in pybullet tries each object with nothing on top (and undoes the pick): the
+    layout's part is that none is refused for want of room, or reach. Slips are the sim's to
+    count (python -m world.bench), and objects wider than the open gripper no layout can help."""
+    from world.outcome import OUT_OF_REACH, TOO_CLOSE
+    from world.sim import Sim
+
+    s = generate(generator, seed=31, n_objects=10)
+    picked = tried = 0
+    with Sim(s) as sim:
+        for o in s.objects:
+            if covered(o, s.objects):
+                continue
+            tried += 1
+            result = sim.pick(o.id)
+            assert result.reason not in (TOO_CLOSE, OUT_OF_REACH), (o, result)
+            if result.ok:
+                picked += 1
+                sim.undo()
+    assert picked >= 0.75 * tried > 0

@@ -11,8 +11,10 @@ import math
 import random
 
 from world.frames import user_to_robot
-from world.generators.placer import bounding_radius, object_height
-from world.generators.units import STRUCTURE_TYPES, Member, Unit, generate_with_retries, pick_palette
+from world.generators.cluster import group_unit
+from world.generators.layout import generate_with_retries
+from world.generators.placer import object_height
+from world.generators.units import STRUCTURE_TYPES, Member, Unit, pick_palette
 from world.scene import KIND_DIMENSIONS, SIZE_SCALE, SIZES, SceneError
 
 # Surface-to-surface spacing inside rows, columns and groups: 1..3 cm, 1 cm the most common.
@@ -69,41 +71,6 @@ def tower_unit(rng: random.Random, palette, count: int, level: int) -> Unit:
     return Unit("tower", tuple(members))
 
 
-def group_unit(rng: random.Random, palette, count: int, level: int) -> Unit:
-    """A loose cluster: each block set 1..3 cm from one already there, at any yaw.
-
-    Of a few candidate spots the one nearest the cluster's centre wins, so clusters come out
-    round rather than as chains (which would read as rows); crowded scenes space them closer.
-    """
-    sizes, colors = _sizes(rng, count, level), _colors(rng, palette, count)
-    widest_gap = max(0.01, 0.03 - 0.01 * level)
-    members: list[Member] = []
-    while len(members) < count:
-        size = sizes[len(members)]
-        spot = (0.0, 0.0) if not members else _group_spot(rng, members, size, widest_gap, 8 + 12 * level)
-        if spot is not None:
-            members.append(Member(spot[0], spot[1], _half(size), "block", size, colors[len(members)],
-                                  round(rng.uniform(0.0, math.pi / 2), 3)))
-    return Unit("group", tuple(members))
-
-
-def _group_spot(rng: random.Random, members: list[Member], size: str, widest_gap: float, tries: int):
-    radius = bounding_radius("block", size)
-    cx = sum(m.dx for m in members) / len(members)
-    cy = sum(m.dy for m in members) / len(members)
-    best = None
-    for _ in range(tries):
-        near = rng.choice(members)
-        angle = rng.uniform(0.0, 2 * math.pi)
-        dist = bounding_radius("block", near.size) + radius + rng.uniform(0.01, widest_gap)
-        dx, dy = near.dx + dist * math.cos(angle), near.dy + dist * math.sin(angle)
-        clear = all(math.hypot(dx - m.dx, dy - m.dy) >= bounding_radius("block", m.size) + radius + 0.01
-                    for m in members)
-        if clear and (best is None or math.hypot(dx - cx, dy - cy) < math.hypot(best[0] - cx, best[1] - cy)):
-            best = (dx, dy)
-    return best
-
-
 def stray_unit(rng: random.Random, palette, level: int) -> Unit:
     size = _sizes(rng, 1, level)[0]
     return Unit(None, (Member(0.0, 0.0, _half(size), "block", size, rng.choice(palette),
@@ -115,7 +82,7 @@ def structure_unit(kind: str, rng, palette, count: int, user: str, level: int) -
         return line_unit(kind, rng, palette, count, user, level)
     if kind == "tower":
         return tower_unit(rng, palette, count, level)
-    return group_unit(rng, palette, count, level)
+    return group_unit(rng, _sizes(rng, count, level), _colors(rng, palette, count), level)
 
 
 def plan(rng: random.Random, n: int, kinds: tuple[str, ...], level: int = 0) -> list[tuple[str, int]]:

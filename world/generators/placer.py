@@ -85,28 +85,34 @@ class Placer:
         offsets = np.array([(f.dx, f.dy) for f in footprints])  # (L, 2)
         radii = np.array([f.radius for f in footprints])  # (L,)
         centres = _GRID[:, None, :] + offsets[None, :, :]  # (K, L, 2)
-        ok = self._reach_mask(centres)
-        slack = np.zeros(len(_GRID))
-        if len(self._placed) and ok.any():
-            cand = centres[ok]  # (K', L, 2)
-            diff = cand[:, :, None, :] - self._placed[None, None, :, :2]  # (K', L, M, 2)
-            dist = np.sqrt((diff ** 2).sum(-1))  # (K', L, M)
-            need = radii[None, :, None] + self._placed[None, None, :, 2] + gap
-            index = np.flatnonzero(ok)
-            slack[index] = (dist - need).min(axis=(1, 2))
-            ok[index] = slack[index] >= 0
-        valid = np.flatnonzero(ok)
+        valid = np.flatnonzero(self._reach_mask(centres))
+        slack = np.full(len(valid), np.inf)
+        # One placed footprint at a time, dropping the anchors it rules out: the survivors
+        # shrink fast on a full table, so this beats one (K, L, M) array by far.
+        for px, py, pr in self._placed:
+            cand = centres[valid]  # (K', L, 2)
+            dist = np.hypot(cand[..., 0] - px, cand[..., 1] - py)  # (K', L)
+            s = (dist - radii[None, :] - pr - gap).min(axis=1)  # (K',)
+            keep = s >= 0
+            valid, slack = valid[keep], np.minimum(slack[keep], s[keep])
+            if not len(valid):
+                return None
         if not len(valid):
             return None
         if tight and len(self._placed):
             jitter = np.array([self.rng.random() for _ in range(len(valid))]) * 0.005
-            choice = valid[int(np.argmin(slack[valid] + jitter))]
+            choice = valid[int(np.argmin(slack + jitter))]
         else:
             choice = valid[self.rng.randrange(len(valid))]
         ax, ay = _GRID[choice]
         rows = np.column_stack([offsets[:, 0] + ax, offsets[:, 1] + ay, radii])
         self._placed = np.vstack([self._placed, rows])
         return float(ax), float(ay)
+
+    def occupy(self, footprints: list[Footprint], anchor: tuple[float, float]) -> None:
+        """Record a unit already standing at `anchor`."""
+        rows = np.array([(anchor[0] + f.dx, anchor[1] + f.dy, f.radius) for f in footprints])
+        self._placed = np.vstack([self._placed, rows])
 
     @staticmethod
     def _reach_mask(centres: np.ndarray) -> np.ndarray:

@@ -7,8 +7,9 @@ from __future__ import annotations
 import math
 import random
 
+from world.generators.layout import generate_with_retries
 from world.generators.placer import object_height
-from world.generators.units import Member, Unit, generate_with_retries, pick_palette
+from world.generators.units import Member, Unit, pick_palette
 from world.scene import COLORS, KINDS, SIZES, SceneError
 
 MAX_OBJECTS = 20

@@ -72,11 +72,15 @@ def place_units(units: list[Unit], rng: random.Random, gap: float,
     return [(units[i], *placed[i]) for i in range(len(units))]
 
 
-def assemble(placed: list[tuple[Unit, float, float]], rng: random.Random, user: str, name: str) -> Scene:
-    """Objects with shuffled ids 1..n, the structures in order, validated like a loaded file."""
-    n = sum(len(u.members) for u, _, _ in placed)
+def shuffled_ids(n: int, rng: random.Random) -> list[int]:
+    """Ids 1..n in a random order, handed out unit by unit: an id carries no hint of its structure."""
     ids = list(range(1, n + 1))
-    rng.shuffle(ids)  # ids carry no hint of which structure an object belongs to
+    rng.shuffle(ids)
+    return ids
+
+
+def assemble(placed: list[tuple[Unit, float, float]], ids: list[int], user: str, name: str) -> Scene:
+    """Objects (ids handed out in unit order), the structures in order, validated like a loaded file."""
     objects: list[SceneObject] = []
     structures: dict[str, list[list[int]]] = {t: [] for t in STRUCTURE_TYPES}
     next_id = iter(ids)
@@ -93,28 +97,3 @@ def assemble(placed: list[tuple[Unit, float, float]], rng: random.Random, user: 
     scene = Scene(objects=tuple(objects), user=user, structures=structures, name=name)
     # The same checks a hand-written file gets: a generator bug fails here, loudly.
     return scene_from_dict(scene.to_dict() | {"name": name}, f"<generated {name}>")
-
-
-def generate_with_retries(label: str, seed: int, user: str, n_objects: int, make_units, gaps) -> Scene:
-    """Build units and pack them, loosening the clearance after a few failed tries.
-
-    Args:
-        label: the generator's name; with `seed` it seeds every try, so results repeat exactly.
-        make_units: `(rng, level) -> list[Unit]`; `level` counts the loosenings so far, and a
-            generator may pick smaller objects as it grows.
-        gaps: clearances between units to try, loosest layout last (metres).
-
-    Raises:
-        SceneError: nothing fitted even with the last clearance.
-    """
-    for level, gap in enumerate(gaps):
-        for attempt in range(3):
-            rng = random.Random(f"{label}:{seed}:{n_objects}:{user}:{level}:{attempt}")
-            units = make_units(rng, level)
-            try:
-                placed = place_units(units, rng, gap, tight=level >= 2)
-            except PackingError:
-                continue
-            return assemble(placed, rng, user, f"{label}-s{seed}-n{n_objects}")
-    raise SceneError(f"generator {label!r}: could not fit {n_objects} objects inside the arm's reach "
-                     f"(seed {seed}); try fewer objects")
