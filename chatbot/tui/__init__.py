@@ -16,23 +16,34 @@ from collections.abc import Iterator
 
 
 @contextlib.contextmanager
-def quiet_stdout() -> Iterator[None]:
-    """Point file descriptor 1 at /dev/null while the app runs. Textual draws on stderr; pybullet's
-    C code prints banners and warnings straight to fd 1, which would scribble over the screen."""
-    try:
-        saved = os.dup(1)
-    except OSError:  # no stdout at all: nothing to protect
+def private_terminal() -> Iterator[None]:
+    """Give Textual the terminal on a private descriptor and point fds 1 and 2 at /dev/null.
+
+    Textual draws on `sys.__stderr__`; pybullet's C code prints its banner and warnings straight
+    to fd 2 (and fd 1), which would scribble over the screen. The app must be created inside
+    this block (it notes `sys.__stderr__` when constructed). Outside a terminal: no change.
+    """
+    real, python_stderr = sys.__stderr__, sys.stderr
+    if real is None or not real.isatty():
         yield
         return
-    sys.stdout.flush()
+    for stream in (sys.stdout, sys.stderr):
+        stream.flush()
+    saved = (os.dup(1), os.dup(2))
+    screen = os.fdopen(os.dup(real.fileno()), "w", encoding=real.encoding, errors="replace")
     devnull = os.open(os.devnull, os.O_WRONLY)
+    sys.__stderr__ = sys.stderr = screen  # Python-level errors (a crash report) still reach the terminal
     os.dup2(devnull, 1)
+    os.dup2(devnull, 2)
     try:
         yield
     finally:
-        os.dup2(saved, 1)
-        os.close(saved)
-        os.close(devnull)
+        os.dup2(saved[0], 1)
+        os.dup2(saved[1], 2)
+        sys.__stderr__, sys.stderr = real, python_stderr
+        screen.close()
+        for fd in (*saved, devnull):
+            os.close(fd)
 
 
 def run_app(args: argparse.Namespace) -> int:
@@ -47,13 +58,13 @@ def run_app(args: argparse.Namespace) -> int:
         print(f"robochat: {exc}", file=sys.stderr)
         return 2
     scene = build_scene(config) if config.scene_file else None  # fail fast, with the file's own error
-    app = RobochatApp(config, scene=scene)
-    try:
-        with quiet_stdout():
+    with private_terminal():
+        app = RobochatApp(config, scene=scene)
+        try:
             app.run()
-    finally:
-        app.close_dialog()
+        finally:
+            app.close_dialog()
     return app.return_code or 0
 
 
-__all__ = ["run_app", "quiet_stdout"]
+__all__ = ["run_app", "private_terminal"]

@@ -23,3 +23,19 @@ async def test_lines_typed_while_busy_queue_and_all_run(config, gated, settle, m
         assert robot[-3:] == ["did first", "did second", "did third"]
         assert app.chat.session.dialog.handled == ["first", "second", "third"]
         assert "map after 3" in app.chat.query_one("#scene").map_text
+
+
+async def test_the_log_keeps_at_most_max_turns(config, gated, settle, monkeypatch):
+    """A long conversation keeps the screen's memory flat: the oldest turns leave the log."""
+    monkeypatch.setattr("chatbot.tui.screens.chat.scene_map", lambda scene: "fake map")
+    monkeypatch.setattr("chatbot.tui.widgets.conversation.ConversationLog.MAX_TURNS", 6)
+    gated.gate.set()
+    app = RobochatApp(config, scene=generate("blocks", seed=1, n_objects=4), factory=gated)
+    async with app.run_test(size=(120, 40)) as pilot:
+        await settle(pilot)
+        for i in range(5):
+            app.chat.submit(f"line {i}")
+            await settle(pilot)
+        turns = app.chat.query_one("#log").turns()
+        assert len(turns) == 6
+        assert turns[-1].text == "did line 4"
