@@ -22,10 +22,11 @@ from statistics import mean
 
 import numpy as np
 
-from chatbot.clarify import POLICIES, Ask, Choose, Clarifier
+from chatbot.clarify import POLICIES, Ask, Choose, Clarifier, ClarifyConfig
 from chatbot.clarify.planner import plan
 from chatbot.clarify.pomdp import PomdpSession
 from chatbot.simuser import SimUser
+from grounders.base import GrounderError
 from world.generate import generate
 from world.scene import Scene
 
@@ -65,9 +66,9 @@ def scenario(index: int, base_seed: int = 0) -> tuple[Scene, str, int]:
 
 
 def run_session(policy: str, scene: Scene, target: int, candidates: dict[int, float], grounder, reground,
-                user_seed: int) -> dict:
+                user_seed: int, config: ClarifyConfig | None = None) -> dict:
     """One clarification dialog; returns questions, success and timings."""
-    session = Clarifier(policy).start(candidates, scene, grounder, reground)
+    session = Clarifier(policy, config).start(candidates, scene, grounder, reground)
     user = SimUser(scene, target, seed=user_seed)
     step = session.next()
     for _ in range(MAX_TURNS):
@@ -81,7 +82,10 @@ def run_session(policy: str, scene: Scene, target: int, candidates: dict[int, fl
 
 
 def planning_speed(grounder, n_candidates: int = 6, n_plans: int = 50, seed: int = 0) -> float:
-    """Mean seconds of one depth-4 plan over `n_candidates` candidates (6 mugs), after one warm-up."""
+    """Mean seconds of one depth-4 plan over `n_candidates` candidates (6 mugs), after one warm-up.
+
+    Each of `n_plans` random beliefs is planned three times and the fastest run kept.
+    """
     scene = generate("tabletop", seed=seed, n_objects=12)
     ids = [o.id for o in scene.objects[:n_candidates]]
     scene = scene.with_objects([replace(o, kind="mug") if o.id in ids else o for o in scene.objects])
@@ -95,14 +99,19 @@ def planning_speed(grounder, n_candidates: int = 6, n_plans: int = 50, seed: int
     p_yes = session.p_yes()
     rng = np.random.default_rng(seed)
     plan(np.full(len(ids), 1.0 / len(ids)), p_yes, session.config.depth)  # builds the cached lattice
-    beliefs = rng.dirichlet(np.ones(len(ids)), size=n_plans)
-    start = time.perf_counter()
-    for b in beliefs:
-        plan(b, p_yes, session.config.depth)
-    return (time.perf_counter() - start) / n_plans
+    times = []
+    for b in rng.dirichlet(np.ones(len(ids)), size=n_plans):
+        runs = []
+        for _ in range(3):  # best of three: the other processes on a shared machine are not the planner
+            start = time.perf_counter()
+            plan(b, p_yes, session.config.depth)
+            runs.append(time.perf_counter() - start)
+        times.append(min(runs))
+    return float(np.mean(times))
 
 
-def evaluate(n_scenarios: int, grounder_name: str, base_seed: int = 0, policies=POLICIES) -> dict:
+def evaluate(n_scenarios: int, grounder_name: str, base_seed: int = 0, policies=POLICIES,
+             config: ClarifyConfig | None = None) -> dict:
     """Run every policy on the same scenarios; returns the summary dict printed as JSON."""
     grounder = load_grounder(grounder_name)
     results: dict[str, list[dict]] = {p: [] for p in policies}
@@ -117,12 +126,15 @@ def evaluate(n_scenarios: int, grounder_name: str, base_seed: int = 0, policies=
 
         candidates = reground(f"pick up the {kind}")
         for policy in policies:
-            results[policy].append(run_session(policy, scene, target, candidates, grounder, reground, 7919 * i + 1))
+            results[policy].append(run_session(policy, scene, target, candidates, grounder, reground, 7919 * i + 1,
+                                               config))
         if (i + 1) % 25 == 0 or i + 1 == n_scenarios:
             done = ", ".join(f"{p} {mean(r['questions'] for r in results[p]):.2f}q "
                              f"{mean(r['success'] for r in results[p]):.3f}" for p in policies)
             print(f"[evaluate] {i + 1}/{n_scenarios} scenarios: {done}", file=sys.stderr, flush=True)
     summary: dict = {"scenarios": n_scenarios, "grounder": grounder_name}
+    if config is not None and config.plan_corrections:
+        summary["plan_corrections"] = config.plan_corrections
     for policy in policies:
         rows = results[policy]
         times = [t for r in rows for t in r["plan_seconds"]]
@@ -139,17 +151,23 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m chatbot.evaluate", description=__doc__.splitlines()[0])
     parser.add_argument("--json", action="store_true", help="print the summary as one JSON line (always the last line)")
     parser.add_argument("--scenarios", type=int, default=200, help="how many ambiguous scenarios (default 200)")
-    parser.add_argument("--grounder", default="template", choices=("template", "adcg", "neural"),
-                        help="who grounds, describes and re-grounds: the real ADCG or neural grounder, or the "
-                             "attribute/geometry template stand-in (default template)")
+    parser.add_argument("--grounder", default="adcg", choices=("adcg", "neural", "template"),
+                        help="who grounds, describes and re-grounds: the real ADCG (default) or neural grounder, "
+                             "or the attribute/geometry template stand-in")
     parser.add_argument("--seed", type=int, default=0, help="base seed of the scenarios (default 0)")
+    parser.add_argument("--plan-corrections", type=float, default=0.0, metavar="RHO",
+                        help="ablation: the POMDP plans with a third answer group, a 'no' whose description "
+                             "settles the target with probability RHO (default 0: equation 4's yes/no, the paper)")
     args = parser.parse_args(argv)
     if args.scenarios < 1:
         parser.error(f"--scenarios must be at least 1, got {args.scenarios}")
+    if not 0.0 <= args.plan_corrections <= 1.0:
+        parser.error(f"--plan-corrections must be a probability 0..1, got {args.plan_corrections}")
     try:
-        summary = evaluate(args.scenarios, args.grounder, args.seed)
-    except ImportError as exc:
-        print(f"cannot load the {args.grounder} grounder ({exc}); try --grounder template", file=sys.stderr)
+        summary = evaluate(args.scenarios, args.grounder, args.seed, config=ClarifyConfig(
+            plan_corrections=args.plan_corrections))
+    except (ImportError, GrounderError) as exc:
+        print(f"cannot load the {args.grounder} grounder: {exc}; or try --grounder template", file=sys.stderr)
         return 2
     if not args.json:
         for policy in POLICIES:

@@ -13,6 +13,7 @@ average METEOR of a candidate's description to the other candidates' (< 0.5 info
 from __future__ import annotations
 
 import logging
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Protocol, runtime_checkable
@@ -87,14 +88,19 @@ class QuestionBank:
                  reground: Callable[[str], dict[int, float]] | None = None):
         self.ids = list(ids)
         self.scene = scene
+        self.reground = reground
         objs = [scene.by_id(i) for i in self.ids]
+        rows: list[np.ndarray] = []
         self.questions: list[Question] = []
         for o in objs:
-            self.questions.append(Question(o.id, "self", _safe(lambda o=o: describer.describe(o, scene), o.describe())))
+            question = Question(o.id, "self", _safe(lambda o=o: describer.describe(o, scene), o.describe()))
+            self.questions.append(question)
+            rows.append(self._fit_row(question))
         for o in objs:
-            text = _safe(lambda o=o: describer.describe_relation(o, None, scene), o.describe())
-            self.questions.append(Question(o.id, "relational", text))
-        self.fit = self._fit_matrix(reground)
+            question, row = self._relational(o, describer)
+            self.questions.append(question)
+            rows.append(row)
+        self.fit = np.vstack(rows) if reground is not None else self._fit_by_words()  # (2N, N)
         self._meteor: dict[int, float] = {}
 
     def self_question(self, object_id: int) -> Question:
@@ -103,18 +109,43 @@ class QuestionBank:
     def relational_question(self, object_id: int) -> Question:
         return self.questions[len(self.ids) + self.ids.index(object_id)]
 
-    def _fit_matrix(self, reground) -> np.ndarray:
+    def _relational(self, obj: SceneObject, describer: Describer) -> tuple[Question, np.ndarray]:
+        """AskRel(x): where x stands, or x beside the nearest object of another kind, whichever
+        the grounder reads back as fitting fewer other candidates (the first on a tie)."""
+        fallback = obj.describe()
+        options = [Question(obj.id, "relational", _safe(lambda: describer.describe_relation(obj, None, self.scene),
+                                                        fallback))]
+        others = [o for o in self.scene.objects if o.kind != obj.kind]
+        if others and self.reground is not None:
+            near = min(others, key=lambda o: math.dist(o.position[:2], obj.position[:2]))
+            text = _safe(lambda: describer.describe_relation(obj, near, self.scene), fallback)
+            options.append(Question(obj.id, "relational", text, near.id))
+        scored = []
+        for option in options:
+            row = self._fit_row(option)
+            others_fit = row.sum() - row[self.ids.index(obj.id)]
+            scored.append((others_fit, len(scored), option, row))
+        _, _, question, row = min(scored, key=lambda t: t[:2])
+        return question, row
+
+    def _fit_row(self, question: Question) -> np.ndarray:
+        """fit[q, s] for every candidate s: the re-grounded description, scaled so its best is 1."""
+        probs = restrict_probabilities(self.reground, question.description, self.ids) if self.reground else None
+        if probs is None:
+            row = np.zeros(len(self.ids))
+            row[self.ids.index(question.object_id)] = 1.0
+            return row
+        return probs / probs.max()
+
+    def _fit_by_words(self) -> np.ndarray:
+        """Without a grounder: a question fits its own object and those described in identical words."""
         n = len(self.ids)
         fit = np.zeros((len(self.questions), n))
         for q, question in enumerate(self.questions):
-            probs = restrict_probabilities(reground, question.description, self.ids) if reground else None
-            if probs is None:
-                same = [noun_phrase(question.description).lower() == noun_phrase(o.description).lower()
-                        for o in self.questions if o.kind == question.kind]
-                fit[q] = np.array(same, dtype=float)
-                fit[q, self.ids.index(question.object_id)] = 1.0
-            else:
-                fit[q] = probs / probs.max()
+            mine = noun_phrase(question.description).lower()
+            same_kind = self.questions[:n] if question.kind == "self" else self.questions[n:]
+            fit[q] = [1.0 if noun_phrase(o.description).lower() == mine else 0.0 for o in same_kind]
+            fit[q, self.ids.index(question.object_id)] = 1.0
         return fit
 
     def informativeness(self, object_id: int) -> float:

@@ -18,7 +18,7 @@ def test_scenarios_are_ambiguous_and_repeatable():
 
 
 def test_tiny_run_prints_the_summary_line(capsys):
-    assert evaluate.main(["--json", "--scenarios", "4"]) == 0
+    assert evaluate.main(["--json", "--scenarios", "4", "--grounder", "template"]) == 0
     out = capsys.readouterr()
     summary = json.loads(out.out.strip().splitlines()[-1])
     assert summary["scenarios"] == 4 and summary["grounder"] == "template"
@@ -34,3 +34,9 @@ def test_bad_scenario_count_is_refused(capsys):
         evaluate.main(["--scenarios", "0"])
     assert exc.value.code == 2
     assert "--scenarios must be at least 1" in capsys.readouterr().err
+
+
+def test_real_grounder_smoke(capsys):
+    assert evaluate.main(["--json", "--scenarios", "2"]) == 0  # the default: ADCG
+    summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert summary["grounder"] == "adcg" and summary["pomdp"]["questions"] >= 1.0

@@ -137,3 +137,20 @@ def test_bad_candidates_and_failing_grounder(mugs, template):
 def test_unknown_policy_names_the_choices():
     with pytest.raises(ValueError, match="pomdp, heuristic|generic"):
         Clarifier("magic")
+
+
+def test_without_reground_identical_descriptions_fit_each_other(mugs, template):
+    from chatbot.clarify.questions import QuestionBank
+
+    bank = QuestionBank([1, 2, 3], mugs, template)
+    assert bank.fit[0].tolist() == [1.0, 1.0, 0.0]  # "the blue mug" fits both blue mugs
+    assert bank.fit[3].tolist() == [1.0, 0.0, 0.0]  # "the blue mug on the right" only mug 1
+
+
+def test_relational_question_uses_a_landmark_when_that_tells_more(mugs, template, reground):
+    from chatbot.clarify.questions import QuestionBank
+
+    bank = QuestionBank([1, 2, 3], mugs, template, reground)
+    red = bank.relational_question(3)
+    assert bank.fit[5][0] < 0.1 and bank.fit[5][1] < 0.1  # whichever it chose, it singles out mug 3
+    assert red.object_id == 3 and red.kind == "relational"
