@@ -10,7 +10,8 @@ paths (`plan_naive`); and, when pomdp-py is installed (it is not a dependency:
 `value` on small cases (timed, and checked equal to ours; extrapolated to 6 / depth 4 by
 its branching factor) and its POUCT Monte Carlo planner, with the exact value its root
 action loses (`mean_regret`). pomdp-py's finite horizon may end on a question where ours
-must pick, so values can differ at depth 1 (never seen at depth >= 2); actions agree.
+must pick, so values can differ at depth 1 (never seen at depth >= 2); its chosen action
+is checked to be one of our optimal ones (ties are common: equal candidates).
 Progress on stderr; one JSON line.
 """
 
@@ -179,7 +180,7 @@ def bench_pomdp_py(p_yes6: np.ndarray, beliefs: np.ndarray, depth: int) -> dict:
         action, index, value, seconds = pomdp_py_exact(sub, b, d)
         ours = plan(b, sub, d)
         exact[f"n{n}_d{d}"] = {"ms": round(1000 * seconds, 2), "same_value": abs(value - ours.value) < 1e-6,
-                               "same_action": (action, index) == (ours.action, ours.index)}
+                               "action_optimal_for_us": _regret(sub, b, d, action, index) < 1e-9}
         print(f"[bench] pomdp-py exact n={n} depth={d}: {exact[f'n{n}_d{d}']}", file=sys.stderr)
     out["pomdp_py_exact"] = exact
     growth = exact["n6_d2"]["ms"] / max(exact["n6_d1"]["ms"], 1e-9)  # per extra level at 6 candidates
