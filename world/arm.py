@@ -153,10 +153,11 @@ class Arm:
         aim = list(position)
         ee = self.ee_position()
         err = math.dist(ee, position)
-        for _ in range(0, self.config.settle_steps, 4):
+        for i in range(0, self.config.settle_steps, 4):
             if err <= self.config.tolerance:
                 break
-            aim = [a + 0.5 * (p - e) for a, p, e in zip(aim, position, ee)]
+            if i >= 12:  # integrate only once the hand has caught up: earlier it winds up and overshoots
+                aim = [a + 0.3 * (p - e) for a, p, e in zip(aim, position, ee)]
             push = math.dist(aim, position)
             if push > 0.01:  # past reach the error never closes: never aim more than 1 cm off
                 aim = [p + (a - p) * 0.01 / push for a, p in zip(aim, position)]

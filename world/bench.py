@@ -107,25 +107,29 @@ def episode(index: int, tally: Tally, config: SimConfig) -> None:
                 tally.failures[f"pick: {r.reason}"] += 1
                 print(f"  episode {index} ({gen}) pick {oid} failed: {r.message}", file=sys.stderr)
                 continue
-            if not _place(sim, oid, kind, gen, rng, tally) or sim.held == oid:
+            if not _place(sim, oid, (kind, gen, f"episode {index} ({gen})"), rng, tally) or sim.held == oid:
                 sim.undo()  # not set down (no spot, or a failed place kept it in hand): put it back
 
 
-def _place(sim: Sim, oid: int, kind: str, gen: str, rng: random.Random, tally: Tally) -> bool:
-    """Set the held `oid` down somewhere; False when every spot tried was refused before moving."""
+def _place(sim: Sim, oid: int, keys, rng: random.Random, tally: Tally) -> bool:
+    """Set the held `oid` down somewhere; False when every spot tried was refused before moving.
+
+    `keys` is (kind, generator, tag for messages).
+    """
+    kind, gen, tag = keys
     support = _support(sim, oid, rng) if rng.random() < STACK_SHARE else None
     for attempt in range(3):
         steps = sim.n_steps
         if support is not None and attempt == 0:
-            r, what = sim.place_on(oid, support), f"place_on {support}"
+            r, what = sim.place_on(oid, support), f"place {oid} on {support}"
         else:
             spot = _free_spot(sim, oid, rng)
             if spot is None:
                 return False
-            r, what = sim.place(oid, spot), f"place at {spot[0]:.2f}, {spot[1]:.2f}"
+            r, what = sim.place(oid, spot), f"place {oid} at {spot[0]:.2f}, {spot[1]:.2f}"
         if sim.n_steps == steps:  # refused before moving: try another spot
             tally.refused[r.reason] += 1
-            print(f"  {gen} {what} of {oid} refused: {r.message}", file=sys.stderr)
+            print(f"  {tag}: {what} refused: {r.message}", file=sys.stderr)
             continue
         tally.places += 1
         tally.placed += int(r.ok)
@@ -134,7 +138,7 @@ def _place(sim: Sim, oid: int, kind: str, gen: str, rng: random.Random, tally: T
         tally.add((kind, gen), 2, r.ok)
         if not r.ok:
             tally.failures[f"place: {r.reason}"] += 1
-            print(f"  {gen} {what} of {oid} failed: {r.message}", file=sys.stderr)
+            print(f"  {tag}: {what} failed: {r.message}", file=sys.stderr)
         return True
     return False
 

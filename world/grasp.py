@@ -68,7 +68,8 @@ def grasp_height(obj: SceneObject) -> float:
     """Grasp point above the object's bottom: mid-height, but high enough that the palm clears the top."""
     if obj.kind == "bowl":
         return obj.height - 0.015  # by the rim
-    return max(0.5 * obj.height, obj.height - TOP_BELOW_PALM)
+    # ...and never so low that the fingertips scrape the surface the object stands on
+    return max(0.5 * obj.height, obj.height - TOP_BELOW_PALM, FINGER_REACH + 0.006)
 
 
 @functools.cache

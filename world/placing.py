@@ -178,7 +178,7 @@ def _hold(sim: Sim, obj: SceneObject):
     if isinstance(plan, NoGrasp):
         return None
     off = (plan.point[0] - pos[0], plan.point[1] - pos[1])
-    return off, plan.z - (pos[2] - obj.height / 2), plan.width, plan.yaw
+    return off, plan.z - (pos[2] - obj.height / 2), plan.width, wrap_yaw(plan.yaw)  # the yaw the wrist takes
 
 
 def _release_pose(sim: Sim, obj: SceneObject, xy, surface: float, support):
@@ -192,11 +192,13 @@ def _release_pose(sim: Sim, obj: SceneObject, xy, surface: float, support):
     others = [(o, p) for o, p in sim._scene_now() if o.id not in (obj.id, support)]
     best = None
     for turn in (0.0, math.pi / 2, -math.pi / 2):
-        c, s = math.cos(turn), math.sin(turn)
+        yaw = wrap_yaw(yaw0 + turn)
+        # The object turns with the hand by what the wrist really turns (the wrap may add half a turn).
+        c, s = math.cos(yaw - yaw0), math.sin(yaw - yaw0)
         hand = (xy[0] + c * off[0] - s * off[1], xy[1] + s * off[0] + c * off[1])
-        gap, by = clearance(hand, surface + sim.config.drop_gap + hang, yaw0 + turn, opening, others)
+        gap, by = clearance(hand, surface + sim.config.drop_gap + hang, yaw, opening, others)
         if not by:
-            return hand, wrap_yaw(yaw0 + turn), hang, opening
+            return hand, yaw, hang, opening
         best = best or by
     return None, best, hang, opening
 

@@ -53,7 +53,7 @@ class SimConfig:
     settle_steps: int = 150  # at most; settling ends as soon as everything is still
     lift: float = 0.1  # lift at least this far above the pick height
     travel_clearance: float = 0.04  # carried things pass this far above the tallest object
-    drop_gap: float = 0.004  # release with the object's bottom this far above its support
+    drop_gap: float = 0.006  # release with the object's bottom this far above its support (a few mm fall)
     approach_speed: float = 0.45  # m/s for the last straight part down to a grasp or a release
     place_tolerance: float = 0.015  # the 1.5 cm
     disturb_tolerance: float = 0.01  # the 1 cm
