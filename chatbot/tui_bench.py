@@ -2,6 +2,8 @@
 its models being ready, median of 5 fresh processes (each a headless `App.run`, so import time
 counts). Progress on stderr; the last stdout line is
 `{"first_paint_s", "models_ready_s", "starts": 5, ...}`. Target: first paint <= 1.5 s.
+`ui_stall_ms` is the median over starts of the longest gap between 20 ms UI ticks while one
+instruction ran in its worker (grounding and a real pick): how long the screen froze.
 """
 
 from __future__ import annotations
@@ -18,34 +20,55 @@ import time
 from pathlib import Path
 
 CHILD_TIMEOUT_S = 300
+TICK_S = 0.02  # the UI ticker while a turn runs: a gap much longer than this is a frozen screen
+DEFAULT_TURN = "pick up the yellow duck"  # one object of the default scene: a real grounding and pick
 
 
-def _child(transcript: str, grounder: str) -> int:
-    """One headless start: print 'paint' and 'ready' (or 'failed') as they happen, then quit."""
+def _child(transcript: str, grounder: str, turn: str) -> int:
+    """One headless start: print 'paint' and 'ready' (or 'failed') as they happen; then type
+    `turn` and print the longest gap between 20 ms UI ticks while it ran ('stall'), and quit."""
     from chatbot.startup import StartConfig
     from chatbot.tui.app import RobochatApp
 
+    ticks = {"last": 0.0, "max": 0.0}
+
+    def tick() -> None:
+        now = time.perf_counter()
+        ticks["max"] = max(ticks["max"], now - ticks["last"])
+        ticks["last"] = now
+
     def observe(event: str, seconds: float) -> None:
         print(f"{event} {seconds:.4f}", flush=True)
-        if event in ("ready", "failed"):
+        if event == "failed" or (event == "ready" and not turn):
             app.exit(0 if event == "ready" else 1)
+        elif event == "ready":
+            ticks["last"] = time.perf_counter()
+            app.set_interval(TICK_S, tick)
+            app.chat.submit(turn)
+        elif event == "turn":
+            print(f"stall {ticks['max'] * 1000:.1f}", flush=True)
+            app.exit(0)
 
     app = RobochatApp(StartConfig(grounder=grounder, transcript=transcript), observer=observe)
     app.run(headless=True, size=(120, 40))
     return app.return_code or 0
 
 
-def _one_start(transcript: Path, grounder: str) -> dict[str, float]:
-    """Launch a child and time (from just before the launch) when each of its events arrives."""
+def _one_start(transcript: Path, grounder: str, turn: str) -> dict[str, float]:
+    """Launch a child and time (from just before the launch) when each of its events arrives;
+    'stall' is the child's own measure (seconds)."""
     started = time.perf_counter()
     cmd = [sys.executable, "-m", "chatbot.tui_bench", "--child", "--transcript", str(transcript),
-           "--grounder", grounder]
+           "--grounder", grounder, "--turn", turn]
     times: dict[str, float] = {}
     with subprocess.Popen(cmd, stdout=subprocess.PIPE, text=True, env=os.environ.copy()) as child:
         assert child.stdout is not None
         for line in child.stdout:
-            event, _, _inside = line.strip().partition(" ")
-            times.setdefault(event, time.perf_counter() - started)
+            event, _, value = line.strip().partition(" ")
+            if event == "stall":
+                times["stall"] = float(value) / 1000
+            else:
+                times.setdefault(event, time.perf_counter() - started)
         child.wait(timeout=CHILD_TIMEOUT_S)
     if "failed" in times or "ready" not in times:
         raise SystemExit(f"tui_bench: a start did not get ready (events {times}); run robochat to see why")
@@ -67,22 +90,27 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--starts", type=int, default=5, help="fresh processes to time (default 5)")
     parser.add_argument("--grounder", default="auto", choices=("auto", "adcg", "neural"),
                         help="grounder setting of the timed app (default auto: both models load)")
+    parser.add_argument("--turn", default=DEFAULT_TURN,
+                        help=f"instruction typed once ready, to time UI stalls ('' for none; default {DEFAULT_TURN!r})")
     parser.add_argument("--child", action="store_true", help=argparse.SUPPRESS)
     parser.add_argument("--transcript", help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
     if args.child:
-        return _child(args.transcript, args.grounder)
-    paints, readies = [], []
+        return _child(args.transcript, args.grounder, args.turn)
+    paints, readies, stalls = [], [], []
     with tempfile.TemporaryDirectory(prefix="tui_bench_") as tmp:
         for i in range(args.starts):
-            times = _one_start(Path(tmp) / f"start{i}.yaml", args.grounder)
+            times = _one_start(Path(tmp) / f"start{i}.yaml", args.grounder, args.turn)
             paints.append(times["paint"])
             readies.append(times["ready"])
+            stalls.extend([times["stall"]] if "stall" in times else [])
             print(f"tui_bench: start {i + 1}/{args.starts}: first paint {times['paint']:.3f} s, "
-                  f"models ready {times['ready']:.3f} s", file=sys.stderr, flush=True)
+                  f"models ready {times['ready']:.3f} s, longest UI stall during {args.turn!r} "
+                  f"{times.get('stall', float('nan')) * 1000:.0f} ms", file=sys.stderr, flush=True)
     result = {"bench": "tui", "first_paint_s": round(statistics.median(paints), 3),
               "models_ready_s": round(statistics.median(readies), 3), "starts": args.starts,
               "grounder": args.grounder, "paint_all_s": [round(p, 3) for p in paints],
+              "turn": args.turn, "ui_stall_ms": round(statistics.median(stalls) * 1000, 1) if stalls else None,
               "cpu": platform.processor() or platform.machine(), "commit": _commit()}
     print(json.dumps(result))
     return 0

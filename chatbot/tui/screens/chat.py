@@ -177,6 +177,7 @@ class ChatScreen(Screen):
         self.labels = message.labels
         self._show(message.outcome)
         self.query_one(StatusLine).show(activity="ready")
+        self.app.report("turn")
         self._next()
 
     def _next(self) -> None:
