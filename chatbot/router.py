@@ -12,20 +12,22 @@ conversation; "auto" decides per utterance and records the reason:
    a printed label) -> the neural grounder, which scores any caption;
 4. otherwise both are asked and the higher calibrated confidence decides.
 
-A grounder that finds nothing while the other was not asked yields to the other, and
-a grounder that cannot load (missing weights) is skipped with the reason said.
+A rule's grounder that finds nothing, or is unsure (confidence below LOW_CONFIDENCE),
+is checked against the other, and the higher confidence wins; a grounder that cannot
+load (missing weights) is skipped with the reason said.
 """
 
 from __future__ import annotations
 
 import re
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from grounders.base import Grounder, GrounderError, Grounding
 from world.scene import COLORS, KINDS, SIZES, Scene
 
 MODES = ("auto", "adcg", "neural")
+LOW_CONFIDENCE = 0.5  # below this a rule's choice is checked against the other grounder
 
 STRUCTURE_WORDS = frozenset(
     "row rows line lines column columns col tower towers stack stacks pile piles group groups cluster clusters "
@@ -169,11 +171,21 @@ class Router:
             return self._ask(lone, text, scene, f"only {lone} is available ({why})" if choice != lone else why)
         if choice is not None:
             first = self._ask(choice, text, scene, reason)
-            if first.grounding.referents:
+            if first.grounding.referents and first.grounding.confidence >= LOW_CONFIDENCE:
                 return first
             other = "neural" if choice == "adcg" else "adcg"
-            second = self._ask(other, text, scene, f"{choice} found nothing ({reason}), so {other} was asked")
-            return second if second.grounding.referents else first
+            second = self._ask(other, text, scene, "")
+            if not first.grounding.referents:
+                why = f"{choice} found nothing ({reason}), so {other} was asked"
+                return replace(second, reason=why) if second.grounding.referents else first
+            # The rule's grounder was unsure: the other's calibrated confidence may overrule it.
+            conf = {choice: first.grounding.confidence, other: second.grounding.confidence}
+            considered = {k: round(float(v), 4) for k, v in conf.items()}
+            if second.grounding.referents and conf[other] > conf[choice]:
+                why = f"{reason} chose {choice}, but it was unsure ({conf[choice]:.2f}): {other} {conf[other]:.2f} decided"
+                return Route(other, why, second.grounding, considered)
+            return Route(choice, f"{reason} ({choice} {conf[choice]:.2f} vs {other} {conf[other]:.2f})",
+                         first.grounding, considered)
         return self._both(text, scene)
 
     def ground_with(self, name: str, text: str, scene: Scene) -> Grounding | None:

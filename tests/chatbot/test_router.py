@@ -66,3 +66,11 @@ def test_unavailable_grounder_is_skipped_with_the_reason():
 def test_unknown_mode_is_refused():
     with pytest.raises(ValueError, match="choose one of auto, adcg, neural"):
         Router("magic", {})
+
+
+def test_an_unsure_rule_choice_is_checked_against_the_other():
+    router = Router("auto", {"adcg": ScriptedGrounder("adcg", 0.9), "neural": ScriptedGrounder("neural", 0.3)})
+    route = router.route("the rubber duck", SCENE)
+    assert route.grounder == "adcg" and "unsure (0.30): adcg 0.90 decided" in route.reason
+    sure = Router("auto", {"adcg": ScriptedGrounder("adcg", 0.4), "neural": ScriptedGrounder("neural", 0.8)})
+    assert sure.route("the rubber duck", SCENE).grounder == "neural"
