@@ -1,6 +1,7 @@
 """Generator invariants: determinism, exact counts, no overlap, reach, and recorded structures
 that really are rows (left to right for the user), columns (near to far) and towers."""
 
+import json
 import math
 import os
 import subprocess
@@ -280,3 +281,14 @@ def test_layouts_never_box_an_object_in_for_the_real_arm(generator):
                 picked += 1
                 sim.undo()
     assert picked >= 0.75 * tried > 0
+
+
+@pytest.mark.slow
+def test_generator_bench_prints_one_json_line(capsys):
+    from world.generators.bench import main
+
+    assert main(["--json", "--seeds", "1"]) == 0
+    line = capsys.readouterr().out.strip()
+    result = json.loads(line)
+    assert "\n" not in line and result["scenes"] == len(GENERATORS) * 3 * len(USER_POSITIONS)
+    assert result["boxed_in_share_8"] <= 0.01
