@@ -17,7 +17,7 @@ from world.generators.placer import object_height
 from world.generators.units import STRUCTURE_TYPES, Member, Unit, pick_palette
 from world.scene import KIND_DIMENSIONS, SIZE_SCALE, SIZES, SceneError
 
-# Surface-to-surface spacing inside rows, columns and groups: 1..3 cm, 1 cm the most common.
+# Face-to-face spacing inside rows and columns: 1..3 cm, 1 cm the most common (groups: cluster.py).
 BLOCK_GAPS = (0.01, 0.01, 0.015, 0.02, 0.025, 0.03)
 LENGTHS = {"row": (3, 7), "column": (3, 6), "tower": (2, 5), "group": (3, 6)}
 # Clearance between separate units, loosened when a crowded scene does not fit.
