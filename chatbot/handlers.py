@@ -260,14 +260,10 @@ class CommandHandlers:
         return self._next_step(prefix + (f"{note} " if note else ""))
 
     def _reground(self, text: str) -> dict[int, float]:
-        """A corrective description ("the red one") grounded by the grounder that asked."""
-        p = self._st.pending
-        name = p.grounder if p is not None and p.grounder else "adcg"
-        kinds = {self.scene.by_id(i).kind for i in (p.candidates if p else ()) if i in self.scene.ids}
-        if len(kinds) == 1 and re.search(r"\bones?\b", text):
-            text = re.sub(r"\bone\b", next(iter(kinds)), text)
-        grounding = self._router.ground_with(name, text, self.scene)
-        return dict(grounding.probabilities) if grounding is not None else {}
+        """A corrective description ("the red one", kind filled in by the session) grounded as any
+        utterance is: through the router, so that the grounder best at these words reads them."""
+        route = self._router.route(text, self.scene)
+        return dict(route.grounding.probabilities) if route is not None else {}
 
     # ----- acting ------------------------------------------------------------------------------------
 

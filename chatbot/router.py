@@ -188,16 +188,6 @@ class Router:
                          first.grounding, considered)
         return self._both(text, scene)
 
-    def ground_with(self, name: str, text: str, scene: Scene) -> Grounding | None:
-        """Ground `text` with grounder `name` (falling back to any available one); None if none can run."""
-        grounder = self.get(name)
-        if grounder is None:
-            names = self.available()
-            if not names:
-                return None
-            grounder = self.get(names[0])
-        return grounder.ground(text, scene)
-
     def _ask(self, name: str, text: str, scene: Scene, reason: str) -> Route:
         grounding = self._build_or_fail(name).ground(text, scene)
         return Route(name, reason, grounding, {name: round(float(grounding.confidence), 4)})
