@@ -41,6 +41,7 @@ class Tally:
         self.picks = self.picked = self.places = self.placed = 0
         self.errors: list[float] = []
         self.pick_seconds = 0.0
+        self.pick_cpu_seconds = 0.0  # process CPU time: what a pick costs when other work shares the cores
         self.refused: Counter = Counter()
         self.failures: Counter = Counter()
         self.by_kind = defaultdict(lambda: [0, 0, 0, 0])  # picks, picked, places, placed
@@ -92,7 +93,7 @@ def episode(index: int, tally: Tally, config: SimConfig) -> None:
             if done >= OPS_PER_EPISODE.get(gen, DEFAULT_OPS):
                 break
             kind = sim.scene().by_id(oid).kind
-            steps, start = sim.n_steps, time.perf_counter()
+            steps, start, cpu = sim.n_steps, time.perf_counter(), time.process_time()
             r = sim.pick(oid)
             if sim.n_steps == steps:  # refused before moving
                 tally.refused[r.reason] += 1
@@ -101,6 +102,7 @@ def episode(index: int, tally: Tally, config: SimConfig) -> None:
             done += 1
             tally.picks += 1
             tally.pick_seconds += time.perf_counter() - start
+            tally.pick_cpu_seconds += time.process_time() - cpu
             tally.picked += int(r.ok)
             tally.add((kind, gen), 0, r.ok)
             if not r.ok:
@@ -164,6 +166,7 @@ def run_bench(episodes: int = 40, grasp: str = "friction") -> dict:
         "place_success": round(tally.placed / tally.places, 4) if tally.places else None,
         "median_place_error_m": round(statistics.median(tally.errors), 4) if tally.errors else None,
         "seconds_per_pick": round(tally.pick_seconds / tally.picks, 4) if tally.picks else None,
+        "cpu_seconds_per_pick": round(tally.pick_cpu_seconds / tally.picks, 4) if tally.picks else None,
         "places": tally.places,
         "grasp": grasp,
         "refused": dict(sorted(tally.refused.items())),

@@ -116,11 +116,17 @@ class Sim:
 
     def close(self) -> None:
         """Disconnect the physics client; the Sim is unusable afterwards."""
-        if self._cid >= 0:
+        if getattr(self, "_cid", -1) >= 0:
             for saved in self._history:
                 pybullet.removeState(saved.state, physicsClientId=self._cid)
             pybullet.disconnect(physicsClientId=self._cid)
             self._cid = -1
+
+    def __del__(self):  # a Sim dropped without close() must not keep its physics client alive
+        try:
+            self.close()
+        except Exception:  # noqa: BLE001 - interpreter shutdown may have torn pybullet down already
+            pass
 
     def __enter__(self) -> Sim:
         return self
