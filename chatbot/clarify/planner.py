@@ -100,7 +100,7 @@ def plan(belief, p_yes, depth: int = 4, rewards: Rewards = Rewards(), correction
     p_yes = np.asarray(p_yes, dtype=float).reshape(-1, b.size)
     if depth <= 0 or p_yes.shape[0] == 0:
         x = int(np.argmax(pick_root))
-        return Plan("pick", x, float(pick_root[x]), tuple(pick_root), ())
+        return Plan("pick", x, float(pick_root[x]), tuple(float(v) for v in pick_root), ())
     unique, row_of = _merge_questions(p_yes)
     likelihood = np.empty((2 * len(unique), b.size))
     likelihood[0::2], likelihood[1::2] = unique, 1.0 - unique  # pair 2q: yes to q, 2q+1: no
@@ -117,7 +117,7 @@ def plan(belief, p_yes, depth: int = 4, rewards: Rewards = Rewards(), correction
         if d == 0:
             ask_root = ask[0]
         w = np.maximum(_pick_values(u[d], rewards).max(axis=1), ask.max(axis=1))
-    return _choose(pick_root, ask_root[row_of])
+    return _choose(pick_root, ask_root[row_of], b, p_yes)
 
 
 def _settled(r: Rewards) -> float:
@@ -125,10 +125,16 @@ def _settled(r: Rewards) -> float:
     return 0.98 * r.correct + 0.02 * r.wrong
 
 
-def _choose(pick_values: np.ndarray, ask_values: np.ndarray) -> Plan:
-    # first index within 1e-9 of the best: float noise must not decide between equal actions
+def _choose(pick_values: np.ndarray, ask_values: np.ndarray, belief: np.ndarray, p_yes: np.ndarray) -> Plan:
+    """The best action; equal values (within 1e-9, so float noise decides nothing) go to picking,
+    then to the most specific question (fewest candidates it fits), then to the likeliest yes."""
     x = int(np.flatnonzero(pick_values >= pick_values.max() - 1e-9)[0])
-    q = int(np.flatnonzero(ask_values >= ask_values.max() - 1e-9)[0])
+    tied = np.flatnonzero(ask_values >= ask_values.max() - 1e-9)
+    if len(tied) > 1 and p_yes.size:
+        n_fits = (p_yes[tied] > 0.5).sum(axis=1)
+        p_said_yes = p_yes[tied] @ belief
+        tied = tied[np.lexsort((-p_said_yes, n_fits))]
+    q = int(tied[0])
     picks, asks = tuple(float(v) for v in pick_values), tuple(float(v) for v in ask_values)
     if pick_values[x] >= ask_values[q] - 1e-9:
         return Plan("pick", x, picks[x], picks, asks)
@@ -159,7 +165,7 @@ def plan_naive(belief, p_yes, depth: int = 4, rewards: Rewards = Rewards(), corr
         return total
 
     ask_values = np.array([ask(b, q, depth) for q in range(p_yes.shape[0])]) if depth > 0 else np.array([])
-    return _choose(picks(b), ask_values if ask_values.size else np.array([-np.inf]))
+    return _choose(picks(b), ask_values if ask_values.size else np.array([-np.inf]), b, p_yes)
 
 
 __all__ = ["Rewards", "Plan", "plan", "plan_naive"]

@@ -2,11 +2,13 @@
 
 For every candidate x the bank holds a self-referential question ("Do you mean the blue
 mug?", the grounder's `describe`) and a relational one ("Do you mean the blue mug on the
-left?", `describe_relation`). `fit[q, s]` is how well question q's description fits
-candidate s, read back through the real grounder (`reground`): a user whose target is s
-says yes to q when the description fits s (INGRESS section 5.2.2: two identical blue cups
-make "the blue cup?" useless, "the left cup?" useful). Without `reground`, identical
-descriptions count as fitting, others as not. `informativeness` is section 5.1's
+left?", `describe_relation`, or x beside a landmark when that tells more). `fit[q, s]` is
+1 when question q's description fits candidate s, else 0: a user whose target is s says
+yes to q when it fits (INGRESS section 5.2.2: two identical blue cups make "the blue
+cup?" useless, "the left cup?" useful). A description fits its own object, and any
+candidate the real grounder (`reground`) rates at least `FIT_RATIO` of the best; without
+`reground`, any candidate described in identical words. With fit = identity this is the
+paper's table p(yes | x, a) = 0.99 if x = x_q else 0.01. `informativeness` is section 5.1's
 average METEOR of a candidate's description to the other candidates' (< 0.5 informative).
 """
 
@@ -25,6 +27,10 @@ from world.scene import Scene, SceneObject
 
 log = logging.getLogger(__name__)
 INFORMATIVE_METEOR = 0.5  # section 5.1's threshold
+# A description fits another candidate too when the grounder rates that one at least this
+# close to the best: "the blue cup" with two blue cups (1.0), not "the cup on the right"
+# read softly as 0.6 / 0.4 (0.67). Below it the paper's table holds: yes only for x_q.
+FIT_RATIO = 0.8
 MIN_SHARE = 0.05
 
 
@@ -130,12 +136,12 @@ class QuestionBank:
 
     def _fit_row(self, question: Question) -> np.ndarray:
         """fit[q, s] for every candidate s: the re-grounded description, scaled so its best is 1."""
+        row = np.zeros(len(self.ids))
+        row[self.ids.index(question.object_id)] = 1.0
         probs = restrict_probabilities(self.reground, question.description, self.ids) if self.reground else None
-        if probs is None:
-            row = np.zeros(len(self.ids))
-            row[self.ids.index(question.object_id)] = 1.0
-            return row
-        return probs / probs.max()
+        if probs is not None:
+            row = np.maximum(row, (probs >= FIT_RATIO * probs.max()).astype(float))
+        return row
 
     def _fit_by_words(self) -> np.ndarray:
         """Without a grounder: a question fits its own object and those described in identical words."""

@@ -63,3 +63,12 @@ def test_informative_question_is_preferred_to_a_useless_one():
     left = np.array([0.99, 0.01])  # "the blue cup on the left?"
     result = plan([0.5, 0.5], np.vstack([useless, useless, left, 1 - left + 0.0]))
     assert result.action == "ask" and result.index >= 2
+
+
+def test_equal_questions_go_to_the_most_specific():
+    # two blue cups and a red one: "the blue cup?" and "the red cup?" are worth the same under
+    # yes/no planning; the one that fits a single candidate is asked
+    blue, red = 0.01 + 0.98 * np.array([1.0, 1.0, 0.0]), 0.01 + 0.98 * np.array([0.0, 0.0, 1.0])
+    result = plan([1 / 3] * 3, np.vstack([blue, red]))
+    assert result.action == "ask" and result.index == 1
+    assert result.ask_values[0] == pytest.approx(result.ask_values[1])

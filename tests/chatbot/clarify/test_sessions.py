@@ -56,10 +56,10 @@ def test_pomdp_no_lowers_the_asked_object(mugs, template, reground, uniform):
 @pytest.mark.parametrize("policy", ["heuristic", "pomdp"])
 def test_correction_regrounds_the_description(policy, mugs, template, reground, uniform):
     session = start(policy, mugs, template, reground, uniform)
-    session.next()
-    assert session.answer("no, the red one").kind == "correct"
-    assert max(session.belief, key=session.belief.get) == 3
-    assert session.next() == Choose(3)
+    assert session.next().object_id != 2
+    assert session.answer("no, the blue one on the left").kind == "correct"
+    assert max(session.belief, key=session.belief.get) == 2
+    assert session.next() == Choose(2)
 
 
 def test_pomdp_keeps_history_the_heuristic_forgets(mugs, template, reground):
