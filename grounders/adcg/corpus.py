@@ -4,9 +4,9 @@
 objects, every user position), a family (`families.py`), and a command form (pick /
 point / place / a bare noun phrase, with politeness and filler now and then), and keeps
 the example only if the tokenizer reads the text back to exactly the tree's words.
-`split(examples, holdout, seed)` holds whole families out for the test set, some from
-every cluster (so the test measures phrasings the model never saw, while every concept
-still has a family in training).
+`split(examples, holdout, seed)` holds whole families out for the test set while every
+cluster keeps a family in training (the test measures phrasings the model never saw of
+meanings it did).
 """
 
 from __future__ import annotations
@@ -198,18 +198,23 @@ def build_corpus(n: int = 3000, seed: int = 0) -> list[Example]:
 
 
 def split(examples: list[Example], holdout: float, seed: int) -> tuple[list[Example], list[Example], list[str]]:
-    """(train, test, held-out families): `holdout` of each cluster's families go to test.
+    """(train, test, held-out families): about `holdout` of all families go to the test set.
 
-    Every cluster keeps at least one family in training and gives at least one to the test.
+    Families are drawn in a seeded order; one is held out only while its cluster keeps at
+    least one family in training (so every meaning has some phrasing to learn from), so
+    high fractions hold out fewer than asked. At least one family is always held out.
     """
     rng = random.Random(seed)
-    clusters: dict[str, list[str]] = {}
-    for fam, cl in sorted(all_families().items()):
-        clusters.setdefault(cl, []).append(fam)
+    families = all_families()
+    names = sorted(families)
+    rng.shuffle(names)
+    left = {c: sum(1 for f in families if families[f] == c) for c in set(families.values())}
+    want = max(1, round(holdout * len(names)))
     held: list[str] = []
-    for _, fams in sorted(clusters.items()):
-        k = min(len(fams) - 1, max(1, round(holdout * len(fams))))
-        held += rng.sample(fams, k)
+    for fam in names:
+        if len(held) < want and left[families[fam]] > 1:
+            held.append(fam)
+            left[families[fam]] -= 1
     test = [e for e in examples if e.family in held]
     train = [e for e in examples if e.family not in held]
     return train, test, sorted(held)

@@ -206,6 +206,37 @@ def cont_members(rz: Realizer):
     return node("NP", node("NP", *head), rz.pp("in", cont, "in"), gold=gold), tuple(sorted(c.members))
 
 
+def cont_whole(rz: Realizer):
+    """'the whole row', 'the entire stack of three blocks': a container named as a whole."""
+    if not rz.containers:
+        return None
+    c = rz.rng.choice(rz.containers)
+    tree = rz.np_container(c, allow_bare=True)
+    if tree is None:
+        return None
+    head = tree[0] if isinstance(tree[0], Tree) and tree[0].label() == "NP" else tree
+    head.insert(1 if head[0].label() == "DT" else 0, leaf("JJ", rz.rng.choice(["whole", "entire"])))
+    return tree, tuple(c.members)
+
+
+def cont_all(rz: Realizer):
+    """'all the blocks in the row', 'every block of the tower', 'each cube in the column'."""
+    if not rz.containers:
+        return None
+    c = rz.rng.choice(rz.containers)
+    cont = rz.np_container(c, allow_bare=True)
+    if cont is None:
+        return None
+    form = rz.rng.choice(["all", "every", "each"])
+    if form == "all":
+        head = [leaf("DT", "all")] + ([leaf("DT", "the")] if rz.rng.random() < 0.6 else []) + rz.noun("block", True)
+    else:
+        head = [leaf("DT", form)] + rz.noun("block")
+    gold = f"objs:{','.join(map(str, sorted(c.members)))}"
+    prep = rz.rng.choice(["in", "of"])
+    return node("NP", node("NP", *head), rz.pp(prep, cont, "in"), gold=gold), tuple(sorted(c.members))
+
+
 def _plural(rz: Realizer):
     kind = _pick_kind(rz, 3, blocks_first=True)
     if kind is None:
@@ -283,7 +314,7 @@ def rel_dir(rz: Realizer):
     return rel_next(rz, ("left_of", "right_of", "front_of", "behind"))
 
 
-def rel_on(rz: Realizer):
+def rel_on(rz: Realizer, preps=("on", "on", "onto")):
     towers = [c for c in rz.containers if c.type == "tower"]
     if not towers:
         return None
@@ -294,18 +325,26 @@ def rel_on(rz: Realizer):
     if lm_tree is None:
         return None
     head = node("NP", *rz.det(), *rz.noun("block"))
-    return node("NP", head, rz.pp(rz.rng.choice(["on", "on_top_of", "on"]), lm_tree, "on"), gold=f"obj:{target}"), (target,)
+    return node("NP", head, rz.pp(rz.rng.choice(preps), lm_tree, "on"), gold=f"obj:{target}"), (target,)
 
 
+def rel_on_top(rz: Realizer):
+    return rel_on(rz, ("on_top_of", "above", "over"))
+
+
+# family -> (cluster, builder). A cluster is one meaning; its families are different
+# phrasings of it, so holding a family out tests unseen language for a known meaning.
 FAMILIES: dict[str, tuple[str, Family]] = {
     "attr_plain": ("attribute", attr_plain), "attr_bare": ("attribute", attr_bare), "attr_one": ("attribute", attr_one),
-    "dir_superlative": ("direction", dir_superlative), "dir_region": ("direction", dir_region),
-    "dir_closest": ("direction", dir_closest),
-    "idx_in": ("index", idx_in), "idx_from": ("index", idx_from),
-    "idx_of_n": ("nested", idx_of_n), "nest_from": ("nested", nest_from),
-    "cont_ref": ("container", cont_ref), "cont_members": ("container", cont_members),
+    "dir_superlative": ("extreme", dir_superlative), "dir_region": ("extreme", dir_region),
+    "dir_closest": ("extreme", dir_closest),
+    "idx_in": ("container_index", idx_in), "idx_of_n": ("container_index", idx_of_n),
+    "idx_from": ("counting", idx_from), "nest_from": ("counting", nest_from),
+    "cont_ref": ("container", cont_ref), "cont_whole": ("container", cont_whole),
+    "cont_members": ("members", cont_members), "cont_all": ("members", cont_all),
     "plural_region": ("plural", plural_region), "plural_superlative": ("plural", plural_superlative),
-    "rel_next": ("relation", rel_next), "rel_dir": ("relation", rel_dir), "rel_on": ("relation", rel_on),
+    "rel_next": ("relation", rel_next), "rel_dir": ("relation", rel_dir),
+    "rel_on": ("stack", rel_on), "rel_on_top": ("stack", rel_on_top),
 }
 
 __all__ = ["FAMILIES", "Family", "related"]

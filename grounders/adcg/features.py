@@ -153,25 +153,28 @@ def _landmark_features(out, relation: str, lm: G, view: View, geo: Geometry) -> 
         return
     if lm.kind != "obj":
         return
+    # One predicate per relation, but shared feature names: what "satisfies" the relation
+    # and which object satisfies it best, so a relation seen in one phrasing teaches another.
     L = lm.value
     if relation == "on":
         above = [i for i in geo.ids if i != L and geo.stacked(i, L) and geo.z[i] > geo.z[L]]
+        for i in above:
+            out[i]["o:lm_sat"] = 1.0
         if above:
-            out[min(above, key=lambda i: geo.z[i])]["o:on_landmark"] = 1.0
+            out[min(above, key=lambda i: geo.z[i])]["o:lm_best"] = 1.0
         return
     cands = [i for i in view.pool if i != L and not geo.stacked(i, L)]
     if relation in SIDE_DIRECTION:
         d = SIDE_DIRECTION[relation]
         cands = [i for i in cands if geo.coord(i, d) - geo.coord(L, d) > 0.03]
-        for i in cands:
-            out[i]["o:side_ok"] = 1.0
     if relation in SIDE_DIRECTION or relation in ("next_to", "to", "at"):
         ranked = sorted(cands, key=lambda i: geo.gap(i, L))
         for rank, i in enumerate(ranked):
+            out[i]["o:lm_sat"] = 1.0
             out[i]["o:near_rank"] = 1.0 - rank / max(1, len(ranked) - 1)
             out[i]["o:near_close"] = math.exp(-max(0.0, geo.gap(i, L)) / 0.05)
         if ranked:
-            out[ranked[0]]["o:nearest_lm"] = 1.0
+            out[ranked[0]]["o:lm_best"] = 1.0
 
 
 def direction_features(desc: Description, sym: G) -> dict[str, float]:
@@ -183,6 +186,7 @@ def direction_features(desc: Description, sym: G) -> dict[str, float]:
         f["d:person"] = 1.0
         if desc.person == sym.value:
             f["d:person_match"] = 1.0
+            f["d:lex_match"] = 1.0  # shared with directions: the words name this very symbol
         elif desc.person:
             f["d:person_mismatch"] = 1.0
         return f
@@ -190,6 +194,7 @@ def direction_features(desc: Description, sym: G) -> dict[str, float]:
     f["d:dir"] = 1.0
     if (direction, frame) in desc.directions:
         f["d:match"] = 1.0
+        f["d:lex_match"] = 1.0
     elif any(d == direction for d, _ in desc.directions):
         f["d:frame_mismatch"] = 1.0
     elif desc.directions:

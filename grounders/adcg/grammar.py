@@ -22,10 +22,11 @@ from grounders.adcg.lexicon import CONTAINER_WORDS, DIRECTION_WORDS
 START = Nonterminal("S")
 # Chunk grammar for the fallback: noun groups, then a preposition with its noun group.
 _CHUNKS = RegexpParser(r"""
-    NP: {<DT|PRP\$>?<JJ|JJS|CD>*<NN|NNS>+}
-        {<DT|PRP\$>?<JJ|JJS|CD>+}
+    NP: {<DT|PRP\$>*<JJ|JJS|CD>*<NN|NNS>+}
+        {<DT|PRP\$>+<JJ|JJS|CD>+}
         {<PRP>}
     PP: {<IN|TO><NP>}
+    ADJP: {<JJS><PP>}
 """)
 
 
@@ -79,7 +80,11 @@ def tag_tree(tree: Tree) -> Tree:
 
 
 def induce(trees: Iterable[Tree]) -> PCFG:
-    """Maximum-likelihood rule probabilities from the corpus trees (relative frequencies)."""
+    """Maximum-likelihood rule probabilities from the corpus trees (relative frequencies).
+
+    The grammar stays flat (no binarization or smoothing rules): NLTK's Viterbi parser
+    slows down with every rule, and the chunking fallback covers what the grammar lacks.
+    """
     productions = []
     for tree in trees:
         productions.extend(tag_tree(tree).productions())
@@ -150,11 +155,12 @@ def fallback_tree(words: Sequence[str], tags: Sequence[str]) -> Tree:
             verb.append(Tree(piece[1], [piece[0]]))
     nps: list[Tree] = []
     for part in parts:
-        if part.label() == "PP" and nps:
-            nps[-1] = Tree("NP", [nps[-1], part]) if nps[-1].label() == "NP" else nps[-1]
+        if part.label() in ("PP", "ADJP") and nps:
+            nps[-1] = Tree("NP", [nps[-1], part])
         elif part.label() == "NP":
             nps.append(part)
-    body = nps[:1] if nps else []
+    # Later bare noun groups join the first as modifiers, so no word is silently lost.
+    body = [Tree("NP", [nps[0], *[Tree("PP", [n]) for n in nps[1:]]])] if len(nps) > 1 else nps
     if verb and body:
         return Tree("S", [Tree("VP", verb + body)])
     return Tree("S", body or [Tree("NP", [Tree(t, [w]) for w, t in zip(words, tags)])])

@@ -128,7 +128,7 @@ def describe_words(words: tuple[str, ...], tags: tuple[str, ...]) -> Description
             d["ordinal"] = lx.ordinal_of(word)
         if lx.number_of(word) is not None and tag == "CD":
             d["number"] = lx.number_of(word)
-        if tag == "NNS" or word in lx.PLURAL_NOUNS:
+        if tag == "NNS" or word in lx.PLURAL_NOUNS or word in ("all", "every", "each"):
             d["plural"] = True
         if word in lx.ME_WORDS:
             d["person"] = "user"

@@ -84,7 +84,7 @@ RELATION_WORDS = {
     "left_of": "left_of", "to_the_left_of": "left_of", "on_the_left_of": "left_of",
     "right_of": "right_of", "to_the_right_of": "right_of", "on_the_right_of": "right_of",
     "in_front_of": "front_of", "behind": "behind", "in_back_of": "behind", "away_from": "from",
-    "among": "in", "along": "in", "off": "from",
+    "among": "in", "along": "in", "off": "from", "above": "on", "over": "on",
 }
 RELATIONS = ("on", "in", "of", "from", "at", "to", "next_to", "left_of", "right_of", "front_of", "behind")
 FILLER_PHRASES = [
@@ -100,7 +100,7 @@ CLOSED_TAGS = {
     "every": "DT", "each": "DT", "any": "DT",
     "it": "PRP", "them": "PRP", "me": "PRP", "you": "PRP", "i": "PRP", "myself": "PRP",
     "my": "PRP$", "your": "PRP$", "its": "PRP$", "up": "RP", "down": "RP",
-    "to": "TO", "and": "CC",
+    "to": "TO", "and": "CC", "whole": "JJ", "entire": "JJ", "other": "JJ", "same": "JJ",
 }
 TAGSET = ("DT", "JJ", "JJS", "NN", "NNS", "CD", "IN", "TO", "VB", "RP", "PRP", "PRP$", "CC")
 

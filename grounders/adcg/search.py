@@ -160,13 +160,17 @@ class _Run:
         def hyp(g: G, p: float) -> Hyp:
             return Hyp(ph, g, base + math.log(max(p, FLOOR)), p, combo, p_obj)
 
-        if best_c > 0.5 and best_c >= best_d[0]:
+        # The abstract factor decides, but a container noun ("the pile") lowers the bar: the
+        # factor's probabilities are calibrated against near-miss containers, not objects.
+        if scored and (best_c > 0.5 or (desc.container and best_c >= 0.05)) and best_c >= min(best_d[0], 0.5):
             return [hyp(G("container", c), p) for p, c in scored[: self.cfg.beam]]
         if best_d[0] > 0.5 and best_d[0] > best_o:
             return [hyp(s, p) for p, s in sorted(p_dir, key=lambda t: -t[0])[: self.cfg.beam]]
         ranked = sorted(p_obj.items(), key=lambda kv: (-kv[1], kv[0]))
         if desc.plural:
-            n = desc.number or max(1, sum(p > 0.5 for _, p in ranked))
+            # No number stated: every object about as probable as the best one.
+            top = ranked[0][1] if ranked else 0.0
+            n = desc.number or max(1, sum(p > 0.5 or p >= 0.5 * top for _, p in ranked))
             chosen = ranked[:n]
             p = math.exp(sum(math.log(max(q, FLOOR)) for _, q in chosen) / len(chosen))
             return [hyp(G("objs", tuple(sorted(i for i, _ in chosen))), p)]

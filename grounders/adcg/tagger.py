@@ -64,7 +64,8 @@ class Tagger:
     def __init__(self, unigram: dict[str, str], bigram: dict[tuple[str, str], str]) -> None:
         self.unigram, self.bigram = unigram, bigram
         shape = RegexpTagger(SHAPE_RULES)
-        lexical = UnigramTagger(model=lexicon_tags(), backoff=shape)
+        self._lexicon = lexicon_tags()
+        lexical = UnigramTagger(model=self._lexicon, backoff=shape)
         learned = UnigramTagger(model=unigram, backoff=lexical)
         self._tagger = BigramTagger(model={((p,), w): t for (p, w), t in bigram.items()}, backoff=learned)
 
@@ -92,6 +93,9 @@ class Tagger:
             nxt = tags[i + 1] if i + 1 < len(words) else None
             if word in lx.DIRECTION_WORDS and tags[i] in ("NN", "JJ") and word not in lx.SUPERLATIVE_DIRECTIONS:
                 tags[i] = "JJ" if nxt in ("NN", "NNS", "JJ") else "NN"
+            elif (tags[i] == "NN" and nxt in ("NN", "NNS", "JJ") and word not in self.unigram
+                  and word not in self._lexicon):
+                tags[i] = "JJ"  # an unknown word before a noun modifies it ("the glorpy block")
         if words[0] in lx.ACTION_WORDS and len(words) > 1 and tags[1] in ("DT", "PRP", "RP", "PRP$", "CD", "JJ"):
             tags[0] = "VB"
         return tags

@@ -142,28 +142,33 @@ def example_rows(ex: Example, rng: random.Random) -> list[Row]:
 
 
 def fit(rows: list[Row], l2: float = 1.0, max_iter: int = 500) -> dict[str, float]:
-    """Maximum-likelihood weights with an L2 penalty: torch LBFGS on the logistic loss."""
+    """Maximum-likelihood weights with an L2 penalty: torch LBFGS on the logistic loss.
+
+    Identical rows (same features, same label) are merged and weighted by their count,
+    which leaves the likelihood unchanged and shrinks the problem several-fold.
+    """
     import torch
 
-    names = sorted({k for f, _ in rows for k in f})
+    counts: dict[tuple, float] = {}
+    for f, label in rows:
+        key = (tuple(sorted(f.items())), label)
+        counts[key] = counts.get(key, 0.0) + 1.0
+    names = sorted({k for (items, _) in counts for k, _ in items})
     index = {k: j for j, k in enumerate(names)}
-    r_idx, c_idx, vals = [], [], []
-    for r, (f, _) in enumerate(rows):
-        for k, v in f.items():
-            r_idx.append(r)
-            c_idx.append(index[k])
-            vals.append(v)
-    X = torch.sparse_coo_tensor(torch.tensor([r_idx, c_idx]), torch.tensor(vals, dtype=torch.float64),
-                                (len(rows), len(names)), check_invariants=True).coalesce()  # (R, F)
-    y = torch.tensor([lab for _, lab in rows], dtype=torch.float64)  # (R,)
+    X = torch.zeros(len(counts), len(names), dtype=torch.float64)  # (U, F) unique rows
+    for r, (items, _) in enumerate(counts):
+        for k, v in items:
+            X[r, index[k]] = v
+    y = torch.tensor([label for (_, label) in counts], dtype=torch.float64)  # (U,)
+    n = torch.tensor(list(counts.values()), dtype=torch.float64)  # (U,) how many rows each stands for
     w = torch.zeros(len(names), dtype=torch.float64, requires_grad=True)  # (F,)
     opt = torch.optim.LBFGS([w], lr=1.0, max_iter=max_iter, line_search_fn="strong_wolfe",
                             tolerance_grad=1e-5, tolerance_change=1e-10)
 
     def closure():
         opt.zero_grad()
-        z = torch.sparse.mm(X, w.unsqueeze(1)).squeeze(1)  # (R,)
-        loss = torch.nn.functional.binary_cross_entropy_with_logits(z, y, reduction="sum")
+        z = X @ w  # (U,)
+        loss = (n * torch.nn.functional.binary_cross_entropy_with_logits(z, y, reduction="none")).sum()
         loss = loss + l2 * (w * w).sum()
         loss.backward()
         return loss

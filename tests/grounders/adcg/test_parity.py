@@ -8,7 +8,8 @@ from grounders.adcg.search import SearchConfig
 
 def test_adcg_matches_dcg_on_small_worlds():
     model = Model.load()
-    examples = [e for e in build_corpus(300, 7) if e.scene_spec[2] <= 6 and e.cluster in ("container", "index", "nested")]
+    clusters = ("container", "container_index", "counting", "members")
+    examples = [e for e in build_corpus(400, 7) if e.scene_spec[2] <= 6 and e.cluster in clusters]
     assert len(examples) >= 8
     agree, fewer = 0, 0
     for ex in examples[:12]:
