@@ -149,7 +149,12 @@ _SCENE_KEYS = {"version", "user", "objects", "structures", "name"}
 
 
 def _finite_number(value: Any) -> bool:
-    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+    if not isinstance(value, (int, float)) or isinstance(value, bool):
+        return False
+    try:
+        return math.isfinite(value)
+    except OverflowError:  # an int past float's range (1e309 written out as digits) is no position
+        return False
 
 
 def _parse_object(raw: Any, where: str, index: int) -> SceneObject:
@@ -260,6 +265,9 @@ def load_scene(path: str | Path) -> Scene:
         data = json.loads(text, parse_constant=lambda c: float("nan"))
     except (json.JSONDecodeError, RecursionError) as exc:
         raise SceneError(f"{path}: bad JSON: {getattr(exc, 'msg', exc)} (line {getattr(exc, 'lineno', '?')})") from None
+    except ValueError as exc:  # Python refuses to read an integer of more than 4300 digits
+        raise SceneError(f"{path}: bad JSON: {str(exc).split(':')[0].lower()}; a number has at most "
+                         "4300 digits (positions are metres, ids 0..999999)") from None
     scene = scene_from_dict(data, str(path))
     return replace(scene, name=scene.name or path.stem)
 
