@@ -36,12 +36,21 @@ def _indent(prefix: str, text: str) -> str:
     return "\n".join([prefix + lines[0]] + [pad + line for line in lines[1:]])
 
 
-def converse(session: Session, lines: TextIO, out: TextIO, first_map: str = "") -> int:
-    """Feed every line of `lines` through `session`, printing each exchange. Returns 0."""
+def converse(session: Session, lines: TextIO, out: TextIO, first_map: str = "", interactive: bool = False) -> int:
+    """Feed every line of `lines` through `session`, printing each exchange. Returns 0 at the end
+    of input or after /quit. `interactive` (a person at a terminal) prompts instead of echoing."""
     last_map = first_map
-    for raw in lines:
+    while True:
+        if interactive:
+            out.write("you> ")
+            out.flush()
+        raw = lines.readline()
+        if not raw:
+            out.write("\n" if interactive else "")
+            break
         line = raw.rstrip("\r\n")
-        out.write(f"you> {printable(line)}\n")
+        if not interactive:
+            out.write(f"you> {printable(line)}\n")
         outcome = session.run(line)
         last_map = _print_outcome(outcome, out, last_map)
         out.flush()
@@ -58,6 +67,8 @@ def _progress(fraction: float | None, message: str) -> None:
 def run_console(args: argparse.Namespace) -> int:
     """Entry point for `robochat --no-tui`. A bad --scene raises SceneError (cli.py reports it, exit 2)."""
     config = StartConfig.from_args(args)
+    if hasattr(sys.stdin, "reconfigure"):
+        sys.stdin.reconfigure(errors="replace")  # a stray byte that is not UTF-8 is a character, not a crash
     try:
         check_start(config)
         session = start_session(config, progress=_progress)
@@ -78,7 +89,7 @@ def run_console(args: argparse.Namespace) -> int:
           f"policy {status.get('policy', '?')}, user {status.get('user', '?')}; "
           f"transcript {dialog.transcript_path}", file=sys.stderr, flush=True)
     try:
-        return converse(session, sys.stdin, sys.stdout, first_map)
+        return converse(session, sys.stdin, sys.stdout, first_map, interactive=sys.stdin.isatty())
     finally:
         close = getattr(dialog, "close", None)
         if close is not None:

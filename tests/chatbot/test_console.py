@@ -33,11 +33,14 @@ def test_no_tui_reads_stdin_and_exits_zero_at_eof(data_dir, tmp_path):
     proc = subprocess.run(
         [sys.executable, "-m", "chatbot.cli", "--no-tui", "--scene", str(scene), "--grounder", "adcg",
          "--transcript", str(tmp_path / "t.yaml")],
-        input="what do you see\n/help\n", capture_output=True, text=True, timeout=120, cwd=ROOT)
-    assert proc.returncode == 0, proc.stderr
-    assert "you> what do you see" in proc.stdout
-    assert "/replay FILE" in proc.stdout
-    assert "transcript" in proc.stderr
+        input="what do you see\n/help\npick up the \xff red block\n".encode("latin-1"), capture_output=True,
+        timeout=120, cwd=ROOT)
+    stdout, stderr = proc.stdout.decode(), proc.stderr.decode()
+    assert proc.returncode == 0, stderr
+    assert "you> what do you see" in stdout
+    assert "/replay FILE" in stdout
+    assert "you> pick up the \ufffd red block" in stdout  # a byte that is not UTF-8 is no crash
+    assert "transcript" in stderr
 
 
 def test_no_tui_with_a_bad_scene_file_says_so_and_exits_2(tmp_path):
