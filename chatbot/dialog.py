@@ -15,12 +15,8 @@ No Textual here: the TUI (chatbot/tui/) and the console are thin skins over this
 from __future__ import annotations
 
 import logging
-import os
-import shutil
-import tempfile
 import threading
 import time
-import weakref
 from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
@@ -28,10 +24,11 @@ from typing import Any
 from chatbot.handlers import CommandHandlers
 from chatbot.intent import clean_input, parse_command
 from chatbot.perspective import resolve
+from chatbot.recorder import Recorder
 from chatbot.reply import Reply
 from chatbot.router import MODES, Router
 from chatbot.state import DialogState, belief_of
-from chatbot.transcript import POLICY_NAMES, TranscriptWriter, header_text, turn_text
+from chatbot.transcript import POLICY_NAMES, header_text
 from grounders.base import Grounder
 from world.scene import USER_POSITIONS, Scene
 
@@ -51,18 +48,6 @@ def shared_grounder(name: str) -> Grounder:
 
             _SHARED[name] = GROUNDERS[name]()
         return _SHARED[name]
-
-
-def default_transcript_path() -> Path:
-    """A new timestamped file under $ROBOCHAT_HOME/transcripts (default ~/.robochat/transcripts)."""
-    home = Path(os.environ.get("ROBOCHAT_HOME") or Path.home() / ".robochat").expanduser()
-    stamp = time.strftime("%Y%m%d-%H%M%S")
-    base = home / "transcripts" / f"{stamp}-{os.getpid()}"
-    path, n = base.with_suffix(".yaml"), 1
-    while path.exists():
-        n += 1
-        path = base.with_name(f"{base.name}-{n}.yaml")
-    return path
 
 
 def _check(name: str, value: str, allowed: tuple[str, ...]) -> None:
@@ -109,18 +94,7 @@ class DialogManager(CommandHandlers):
         self._st = DialogState()
         self._events: list[dict[str, Any]] = []
         self._ready = False
-        self._memory: list[str] | None = None  # only when the file cannot be written
-        self._writer: TranscriptWriter | None = None
-        if transcript is False:
-            # No autosave for the user, but the turns still go to a private temporary file, not
-            # to memory: a 1,000-turn conversation (or a stress run of pastes) keeps memory flat.
-            self._transcript_path: Path | None = None
-        else:
-            self._transcript_path = Path(transcript).expanduser() if transcript else default_transcript_path()
-            if transcript and self._transcript_path.exists():
-                raise FileExistsError(f"{self._transcript_path} already exists; choose another transcript file "
-                                      "(robochat never overwrites one)")
-        self._header_text = self._header()
+        self._recorder = Recorder(transcript, self._header())
 
     # ----- public API --------------------------------------------------------------------------------
 
@@ -130,7 +104,7 @@ class DialogManager(CommandHandlers):
 
     @property
     def transcript_path(self) -> Path | None:
-        return self._transcript_path
+        return self._recorder.path
 
     @property
     def scene(self) -> Scene:
@@ -232,8 +206,7 @@ class DialogManager(CommandHandlers):
                 self._start_sim(scene)
             else:
                 self._sim.reset(scene)
-            self._rotate_transcript()
-            self._header_text = self._header()
+            self._recorder.rotate(self._header())
             return self._reply(f"New table with {len(scene.objects)} objects. What should I do?",
                                {"type": "new_scene", "objects": len(scene.objects)})
 
@@ -256,18 +229,11 @@ class DialogManager(CommandHandlers):
                                       "ask to overwrite it explicitly.")
             if path.exists() and path.is_dir():
                 raise IsADirectoryError(f"{path} is a directory; name a file such as {path / 'dialog.yaml'}")
-            if self._writer is not None:
-                if path.resolve() == self._writer.path.resolve():
-                    return path  # it is already there, turn by turn
-                shutil.copyfile(self._writer.path, path)
-            else:
-                path.write_text(self._header_text + "".join(self._memory or []), encoding="utf-8")
-            return path
+            return self._recorder.save(path)
 
     def close(self) -> None:
         with self._lock:
-            if self._writer is not None:
-                self._writer.close()
+            self._recorder.close()
             if self._sim is not None and hasattr(self._sim, "close"):
                 self._sim.close()
                 self._sim = None
@@ -333,7 +299,7 @@ class DialogManager(CommandHandlers):
                 "scene": self._initial.name or f"{len(self._initial.objects)} objects", "held": self._held(),
                 "belief": belief, "question": st.question, "turn": st.turn, "models_ready": self._ready,
                 "unavailable": dict(self._router.unavailable),
-                "transcript": str(self._transcript_path) if self._transcript_path else None}
+                "transcript": str(self._recorder.path) if self._recorder.path else None}
 
     # ----- transcript --------------------------------------------------------------------------------
 
@@ -349,82 +315,9 @@ class DialogManager(CommandHandlers):
         return reply
 
     def _record(self, turn: dict[str, Any], reply: Reply) -> None:
-        """Append one turn (what was said, the reply, what it did, the world digest) to the transcript."""
         self._st.turn += 1
-        entry = dict(turn)
-        expect = expect_from(reply)
-        if expect and "user" in entry:
-            entry["expect"] = expect
-        entry["robot"] = reply.text
-        if self._sim is not None and hasattr(self._sim, "state_digest"):
-            entry["digest"] = self._sim.state_digest()
-        try:
-            if self._memory is not None:
-                self._memory.append(turn_text(entry))
-                return
-            if self._writer is None:
-                self._writer = self._open_writer()
-            self._writer.append(entry)
-        except OSError as exc:
-            # Keep talking: the turns stay in memory and the status says the file failed.
-            log.warning("transcript %s not written: %s", self._transcript_path, exc)
-            self._memory = (self._memory or []) + [turn_text(entry)]
-            self._writer, self._transcript_path = None, None
-
-    def _open_writer(self) -> TranscriptWriter:
-        if self._transcript_path is not None:
-            return TranscriptWriter(self._transcript_path, self._header_text)
-        fd, name = tempfile.mkstemp(prefix="robochat-turns-", suffix=".yaml")
-        os.close(fd)
-        os.unlink(name)  # the writer creates it afresh, exclusively
-        writer = TranscriptWriter(name, self._header_text, sync=False)
-        weakref.finalize(self, _unlink, name)
-        return writer
-
-    def _rotate_transcript(self) -> None:
-        if self._writer is not None and self._transcript_path is None:
-            _unlink(str(self._writer.path))
-            self._writer = None
-        elif self._writer is not None:
-            self._writer.close()
-            self._writer = None
-            old = self._transcript_path
-            n = 2
-            while True:
-                path = old.with_name(f"{old.stem.rsplit('~', 1)[0]}~{n}{old.suffix}")
-                if not path.exists():
-                    break
-                n += 1
-            self._transcript_path = path
-        elif self._memory is not None:
-            self._memory = []
+        digest = self._sim.state_digest() if self._sim is not None else None
+        self._recorder.record(turn, reply, digest)
 
 
-def _unlink(name: str) -> None:
-    try:
-        os.unlink(name)
-    except OSError:
-        pass
-
-
-def expect_from(reply: Reply) -> dict[str, Any]:
-    """The `expect` block a recorded turn gets, so that a recording replays as a test."""
-    out: dict[str, Any] = {}
-    for e in reply.events:
-        kind = e.get("type")
-        if kind == "grounded":
-            out["grounder"] = e["grounder"]
-        elif kind == "asked":
-            out["asks"] = True
-        elif kind == "picked":
-            out["picks"] = e["object"]
-        elif kind == "placed" and "onto" in e:
-            out["places"] = {"object": e["object"], "onto": e["onto"]}
-        elif kind == "placed" and e.get("position"):
-            out["places"] = {"object": e["object"], "near": e["position"]}
-        elif kind == "refused":
-            out["refuses"] = True
-    return out
-
-
-__all__ = ["DialogManager", "default_transcript_path", "expect_from", "shared_grounder"]
+__all__ = ["DialogManager", "shared_grounder"]

@@ -2,7 +2,7 @@
 
 `CommandHandlers` is the half of `DialogManager` that acts: it resolves "the red cup",
 "it" and "the other one" to an object (grounding through the router, asking through a
-`chatbot.clarify` session when the grounding is ambiguous), then picks, places or points
+`chatbot.clarify` session when the grounding is ambiguous: chatbot/asking.py), then picks, places or points
 with the sim (chatbot/actions.py). DialogManager supplies `_sim`, `_st`, `_router`,
 `_policy`, `_frame`, `scene`, `_reply` and `_held`.
 """
@@ -16,27 +16,21 @@ from dataclasses import replace
 from typing import Any
 
 from chatbot import actions, placement
+from chatbot.asking import HELP, Clarifying
 from chatbot.intent import Command
 from chatbot.reply import Reply
 from chatbot.router import COUNT_WORDS, ORDINAL_WORDS, STRUCTURE_WORDS, Route, symbolic_words, words_of
-from chatbot.state import Pending, belief_of
+from chatbot.state import Pending
 
 MAX_UNDO = 30  # the sim keeps 32 undo steps; an instruction takes at most two
-MAX_CANDIDATES = 6  # INGRESS keeps at most 5 relevant regions; one more leaves room for a tie
 LANDMARK_RELATIONS = ("on", "in", "next to", "left of", "right of", "in front of", "behind")
-HELP = ("I can pick up, put down and point at the objects on the table. Try:\n"
-        "  pick up the red block / grab the blue mug / give me the duck\n"
-        "  put it on the green block / move the cup next to the bowl / put it to the left of the can\n"
-        "  put it down / put it back / point at the teddy bear / what do you see\n"
-        "  undo / reset / 'I'm standing behind you' / 'the block on my left' / 'on your right'\n"
-        "When I ask 'do you mean ...?', answer yes, no, 'no, the red one', 'the other one', 'neither' or 'cancel'.")
 _NO = re.compile(r"^(?:no|nope|nah|wrong(?:\s+one)?|not\s+(?:that|this)(?:\s+one)?|that'?s\s+(?:wrong|not\s+it)|"
                  r"not\s+it)\b[\s,.!]*(?:(?:i\s+meant?|i\s+said|pick\s+up|take|get)\s+)?(?P<rest>.*)$", re.I)
 _ANSWER_WORDS = re.compile(r"^(?:yes|yeah|yep|no|nope|neither|none|cancel|never\s*mind|sure|ok|okay)\b", re.I)
 _PLURAL = ("them", "those", "these", "both", "all")
 
 
-class CommandHandlers:
+class CommandHandlers(Clarifying):
     """Mixin: command handling for DialogManager (see the module docstring)."""
 
     _sim: Any
@@ -61,16 +55,6 @@ class CommandHandlers:
         if cmd.kind in ("pick", "point", "place"):
             return self._proceed(Pending(cmd, frame=self._frame), prefix)
         return self._unknown(cmd, prefix)
-
-    def _while_clarifying(self, cmd: Command, text: str, prefix: str) -> Reply | None:
-        """Answer the open question, or None when `cmd` is a new command that replaces it."""
-        if cmd.kind == "help":
-            return self._reply(f"{prefix}{HELP}\n{self._st.question}")
-        if cmd.kind == "look":
-            return self._reply(f"{prefix}{self._look()}\n{self._st.question}")
-        if cmd.kind != "unknown":
-            return None
-        return self._answer(text, prefix)
 
     def _unknown(self, cmd: Command, prefix: str) -> Reply:
         correction = _NO.match(cmd.text)
@@ -198,72 +182,6 @@ class CommandHandlers:
         said = ", ".join(f"'{w}'" for w in unknown[:3])
         hint = f" Did you mean {', '.join(repr(h) for h in hints)}?" if hints else ""
         return f"I don't know the word{'s' if len(unknown) > 1 else ''} {said}, so I can't find {phrase}.{hint} {self._inventory()}"
-
-    # ----- clarification -----------------------------------------------------------------------------
-
-    def _clarify(self, route: Route, probs: dict[int, float], p: Pending, role: str, prefix: str) -> int | Reply:
-        from chatbot.clarify import Clarifier
-
-        ranked = sorted(probs.items(), key=lambda kv: (-kv[1], kv[0]))
-        top = ranked[0][1]
-        cands = dict((i, v) for i, v in ranked[:MAX_CANDIDATES] if v >= 0.1 * top)
-        if len(cands) == 1:
-            return next(iter(cands))
-        p.role, p.grounder, p.candidates = role, route.grounder, tuple(cands)
-        st = self._st
-        st.session = Clarifier(self._policy).start(cands, self.scene, self._router.get(route.grounder), self._reground)
-        st.pending, st.mode = p, "clarifying"
-        return self._next_step(prefix)
-
-    def _next_step(self, prefix: str) -> Reply:
-        st = self._st
-        step = st.session.next()
-        kind = type(step).__name__
-        if kind == "Ask":
-            events: list[dict[str, Any]] = []
-            highlight = None
-            if getattr(step, "pointing", False):
-                done = actions.point(self._sim, self.scene, step.object_id, text="")
-                self._remember(done)
-                events.extend(done.events)
-                highlight = step.object_id
-            st.question = step.text
-            return self._reply(prefix + step.text, *events, {"type": "asked", "object": step.object_id,
-                                                             "kind": getattr(step, "kind", ""), "question": step.text},
-                               highlight=highlight)
-        p = st.pending
-        if kind == "Choose":
-            st.last_candidates, st.last_belief = p.candidates, belief_of(st.session)
-            st.clear_question()
-            if p.role == "destination":
-                p.landmark = step.object_id
-            else:
-                p.target = step.object_id
-            return self._proceed(p, prefix)
-        reason = getattr(step, "reason", "")
-        st.last_candidates = p.candidates
-        st.clear_question()
-        return self._reply(f"{prefix}OK, I'll stop asking: {reason or 'I still cannot tell which one you mean'}. "
-                           "Nothing moved.", {"type": "refused", "reason": "gave up"})
-
-    def _answer(self, text: str, prefix: str) -> Reply:
-        st = self._st
-        answer = st.session.answer(text, self._reground)
-        kind = getattr(answer, "kind", "unknown")
-        if kind == "cancel":
-            st.clear_question()
-            return self._reply(f"{prefix}OK, never mind. Nothing moved.", {"type": "cancelled"})
-        if kind == "unknown":
-            return self._reply(f"{prefix}Sorry, I didn't get that. {st.question} (yes, no, describe it, or 'cancel')",
-                               {"type": "unclear_answer"})
-        note = getattr(answer, "note", "")
-        return self._next_step(prefix + (f"{note} " if note else ""))
-
-    def _reground(self, text: str) -> dict[int, float]:
-        """A corrective description ("the red one", kind filled in by the session) grounded as any
-        utterance is: through the router, so that the grounder best at these words reads them."""
-        route = self._router.route(text, self.scene)
-        return dict(route.grounding.probabilities) if route is not None else {}
 
     # ----- acting ------------------------------------------------------------------------------------
 
@@ -428,4 +346,4 @@ def _extra_vocabulary(router: Any) -> set[str]:
     return words
 
 
-__all__ = ["CommandHandlers", "HELP", "MAX_CANDIDATES"]
+__all__ = ["CommandHandlers"]
