@@ -15,13 +15,15 @@ def _scene_from_args(args: argparse.Namespace) -> Scene:
 
     if getattr(args, "file", None):
         return load_scene(args.file)
-    return generate(args.generator, seed=args.seed, n_objects=args.objects)
+    return generate(args.generator, seed=args.seed, n_objects=args.objects, user=getattr(args, "user", None) or "front")
 
 
 def cmd_scene(args: argparse.Namespace) -> int:
     from world.ascii import render_map
 
     scene = _scene_from_args(args)
+    if args.user:
+        scene = scene.with_user(args.user)
     print(scene.to_json() if args.json else render_map(scene))
     return 0
 
@@ -93,6 +95,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("scene", help="print the ASCII map (or JSON) of a generated or loaded scene")
     scene_args(p)
+    p.add_argument("--user", choices=USER_POSITIONS, help="where the person stands (default front)")
     p.add_argument("--json", action="store_true", help="print the scene JSON instead of the map")
     p.set_defaults(func=cmd_scene)
 
@@ -123,6 +126,9 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     except KeyboardInterrupt:
         return 130
+    except BrokenPipeError:  # `robochat scene | head`: the reader left; say nothing more
+        sys.stderr.close()
+        return 0
 
 
 if __name__ == "__main__":

@@ -190,6 +190,13 @@ def _parse_object(raw: Any, where: str, index: int) -> SceneObject:
                        position=tuple(float(v) for v in pos), yaw=float(yaw), label=label)
 
 
+def _supports(below: SceneObject, above: SceneObject) -> bool:
+    """True when `above` rests on `below`: footprints overlap and the bottom meets the top (2 cm slack)."""
+    touching = math.dist(below.position[:2], above.position[:2]) < below.radius + above.radius
+    gap = (above.position[2] - above.height / 2) - (below.position[2] + below.height / 2)
+    return touching and abs(gap) <= 0.02
+
+
 def check_layout(objects: tuple[SceneObject, ...], where: str) -> None:
     """Raise SceneError for an object off the table, floating, or overlapping another.
 
@@ -202,6 +209,10 @@ def check_layout(objects: tuple[SceneObject, ...], where: str) -> None:
                              f"(x {TABLE_X[0]}..{TABLE_X[1]}, y {TABLE_Y[0]}..{TABLE_Y[1]})")
         if not -0.01 <= z <= 1.0:
             raise SceneError(f"{where}: object {o.id}: field 'position' has z {z}; the table top is z = 0")
+    for o in objects:
+        if o.position[2] > o.height / 2 + 0.02 and not any(_supports(s, o) for s in objects if s is not o):
+            raise SceneError(f"{where}: object {o.id}: field 'position' has z {o.position[2]}, floating in the air "
+                             f"(it rests on the table at z {o.height / 2:.3f}, or on an object below it)")
     for i, a in enumerate(objects):
         for b in objects[i + 1:]:
             d = math.dist(a.position[:2], b.position[:2])

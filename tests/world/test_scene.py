@@ -175,3 +175,10 @@ def test_stacked_objects_are_not_overlapping():
         {"id": 4, "kind": "block", "color": "green", "size": "small", "position": [0.55, 0.10, 0.03]}))
     with pytest.raises(SceneError, match="object 1 overlaps object 4"):
         scene_from_dict(sunk, "inline")
+
+
+def test_floating_objects_are_refused():
+    floating = broken(lambda d: d["objects"].append(
+        {"id": 4, "kind": "block", "color": "green", "size": "small", "position": [0.40, -0.30, 0.5]}))
+    with pytest.raises(SceneError, match="object 4: field 'position' has z 0.5, floating"):
+        scene_from_dict(floating, "inline")
