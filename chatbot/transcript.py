@@ -95,7 +95,10 @@ class _Checker:
         return TranscriptError(f"{self.where}:{line}: {message}")
 
     def value(self, node: yaml.Node) -> Any:
-        return self.loader.construct_object(node, deep=True)
+        try:
+            return self.loader.construct_object(node, deep=True)
+        except (ValueError, OverflowError, yaml.YAMLError) as exc:  # a 5000-digit number, a bad timestamp
+            raise self.fail(node, f"a value YAML cannot read: {str(exc)[:120]}") from None
 
     def mapping(self, node: yaml.Node, what: str, allowed: Iterable[str]) -> dict[str, yaml.Node]:
         if id(node) in self.seen:
@@ -125,12 +128,16 @@ class _Checker:
             raise self.fail(node, f"{what} is {node.value!r}; choose one of {', '.join(choices)}")
         return node.value
 
-    def integer(self, node: yaml.Node, what: str) -> int:
+    def integer(self, node: yaml.Node, what: str, meaning: str = "object ids", top: int = 10**6) -> int:
         if not isinstance(node, yaml.ScalarNode) or node.tag != "tag:yaml.org,2002:int":
-            raise self.fail(node, f"{what} must be a whole number (an object id), got {self._kind(node)}")
-        number = self.value(node)
-        if not 0 <= number < 10**6:
-            raise self.fail(node, f"{what} is {number}; object ids are 0..999999")
+            raise self.fail(node, f"{what} must be a whole number ({meaning} are 0..{top - 1}), got {self._kind(node)}")
+        try:
+            number = self.value(node)
+        except ValueError:  # more than 4300 digits: Python refuses to read it
+            number = None
+        if number is None or not 0 <= number < top:
+            shown = node.value if len(node.value) <= 20 else f"a {len(node.value)}-character number"
+            raise self.fail(node, f"{what} is {shown}; {meaning} are 0..{top - 1}")
         return number
 
     def boolean(self, node: yaml.Node, what: str) -> bool:
@@ -198,6 +205,8 @@ def _turn(c: _Checker, node: yaml.Node, index: int) -> Turn:
         s = c.mapping(keys["set"], f"{what} 'set'", ("policy", "grounder", "user"))
         choices = {"policy": POLICY_NAMES, "grounder": GROUNDER_NAMES, "user": USER_POSITIONS}
         settings = {k: c.text(v, f"{what} 'set' {k}", choices[k]) for k, v in s.items()}
+        if not settings:
+            raise c.fail(keys["set"], f"{what} 'set' is empty; give at least one of policy, grounder or user")
     user = c.text(keys["user"], f"{what} 'user'") if "user" in keys else None
     if user is not None and len(user) > 20_000:
         raise c.fail(keys["user"], f"{what} 'user' is {len(user)} characters; at most 20000")
@@ -220,16 +229,44 @@ def _scene(c: _Checker, node: yaml.Node, base: Path | None) -> Scene:
         if "generator" in keys:
             from world.generate import generate
 
-            n_objects = c.integer(keys["objects"], "'scene' objects") if "objects" in keys else 8
-            seed = c.integer(keys["seed"], "'scene' seed") if "seed" in keys else 0
+            extra = sorted(set(keys) - {"generator", "seed", "objects"})
+            if extra:
+                raise c.fail(node, f"'scene' with 'generator' takes only 'seed' and 'objects', not "
+                                   f"{', '.join(map(repr, extra))} (those belong to an inline scene)")
+            n_objects = c.integer(keys["objects"], "'scene' objects", "object counts", 201) if "objects" in keys else 8
+            seed = c.integer(keys["seed"], "'scene' seed", "seeds", 2**32) if "seed" in keys else 0
             return generate(c.text(keys["generator"], "'scene' generator"), seed=seed, n_objects=n_objects)
         if "objects" not in keys:
             raise c.fail(node, "'scene' needs 'generator' (with seed, objects), 'file', or inline 'objects'")
         return scene_from_dict(c.value(node), f"{c.where}: line {node.start_mark.line + 1}: scene")
+    except TranscriptError:
+        raise
     except SceneError as exc:
         raise c.fail(node, f"the scene cannot be used: {exc}") from None
     except (ValueError, KeyError) as exc:
         raise c.fail(node, f"the scene cannot be generated: {exc}") from None
+
+
+SAFE_TAGS = {f"tag:yaml.org,2002:{t}" for t in ("str", "int", "float", "bool", "null", "map", "seq", "timestamp")}
+
+
+def _refuse_tags(c: _Checker, root: yaml.Node | None) -> None:
+    """Refuse any explicit tag beyond YAML's plain types (!!python/..., !custom, !!binary, !!set)
+    before anything is built, naming its line: nothing in a transcript is ever constructed as an object."""
+    stack, seen = [root] if root is not None else [], set()
+    while stack:
+        node = stack.pop()
+        if id(node) in seen:
+            continue
+        seen.add(id(node))
+        if node.tag not in SAFE_TAGS:
+            tag = node.tag.replace("tag:yaml.org,2002:", "!!")
+            raise c.fail(node, f"the YAML tag {tag} is not allowed; a transcript holds only plain text, numbers, "
+                               "true/false, lists and mappings (robochat never builds objects from a file)")
+        if isinstance(node, yaml.MappingNode):
+            stack.extend(v for pair in node.value for v in pair)
+        elif isinstance(node, yaml.SequenceNode):
+            stack.extend(node.value)
 
 
 def parse_transcript(text: str, where: str = "<transcript>", base: Path | None = None) -> Transcript:
@@ -246,6 +283,7 @@ def parse_transcript(text: str, where: str = "<transcript>", base: Path | None =
     finally:
         loader.dispose()
     c = _Checker(where, loader)
+    _refuse_tags(c, root)
     if root is None:
         raise TranscriptError(f"{where}: the file is empty; a transcript needs 'version', 'scene' and 'turns'")
     keys = c.mapping(root, "the transcript", ("version", "scene", "user_position", "grounder", "policy",
@@ -253,7 +291,7 @@ def parse_transcript(text: str, where: str = "<transcript>", base: Path | None =
     for required in ("version", "scene", "turns"):
         if required not in keys:
             raise c.fail(root, f"missing key {required!r}; a transcript needs 'version', 'scene' and 'turns'")
-    if c.integer(keys["version"], "'version'") != 1:
+    if c.integer(keys["version"], "'version'", "versions") != 1:
         raise c.fail(keys["version"], "'version' must be 1; this robochat reads transcript version 1")
     turns_node = keys["turns"]
     if isinstance(turns_node, yaml.ScalarNode) and turns_node.tag.endswith("null"):
