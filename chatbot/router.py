@@ -147,7 +147,10 @@ class Router:
         try:
             grounder = source if isinstance(source, Grounder) else source()
         except (GrounderError, ImportError, OSError, RuntimeError, ValueError) as exc:
-            self.unavailable[name] = f"{name} grounder unavailable: {exc}"
+            text = " ".join(str(exc).split())
+            if len(text) > 240:  # a state-dict mismatch lists every key: keep the head and the fix at the end
+                text = f"{text[:160]} ... {text[-70:]}"
+            self.unavailable[name] = f"{name} grounder unavailable: {text}"
             return None
         self._built[name] = grounder
         return grounder
