@@ -79,6 +79,7 @@ class Arm:
 
     # -- state -------------------------------------------------------------------------------
     def joints(self) -> list[float]:
+        """The nine joint positions (seven arm joints, two fingers)."""
         states = pybullet.getJointStates(self.body, ARM_JOINTS + FINGER_JOINTS, physicsClientId=self.cid)
         return [s[0] for s in states]
 
@@ -91,6 +92,7 @@ class Arm:
         self._command_fingers()
 
     def ee_position(self) -> tuple[float, float, float]:
+        """Where the grasp point (between the finger pads) is now."""
         state = pybullet.getLinkState(self.body, EE_LINK, computeForwardKinematics=True, physicsClientId=self.cid)
         return tuple(state[4])
 

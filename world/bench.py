@@ -48,6 +48,7 @@ class Tally:
         self.by_generator = defaultdict(lambda: [0, 0, 0, 0])
 
     def add(self, keys, col: int, ok: bool) -> None:
+        """Count one attempt (col 0: pick, 2: place) and whether it worked, under (kind, generator)."""
         for table, key in zip((self.by_kind, self.by_generator), keys):
             table[key][col] += 1
             table[key][col + 1] += int(ok)
@@ -178,6 +179,7 @@ def run_bench(episodes: int = 40, grasp: str = "friction") -> dict:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Command line: parse flags, run, print one JSON line; returns the exit status."""
     parser = argparse.ArgumentParser(prog="python -m world.bench", description=__doc__.splitlines()[0])
     parser.add_argument("--episodes", type=int, default=40, help="scenes to run (default 40, 4 picks each)")
     parser.add_argument("--grasp", choices=("friction", "constraint"), default="friction",

@@ -25,6 +25,7 @@ def pose(cid: int, body: int) -> tuple[tuple[float, float, float], float, float]
 
 
 def is_still(cid: int, body: int) -> bool:
+    """Whether the body moves slower than STILL_LINEAR and turns slower than STILL_ANGULAR."""
     lin, ang = pybullet.getBaseVelocity(body, physicsClientId=cid)
     return math.hypot(*lin) < STILL_LINEAR and math.hypot(*ang) < STILL_ANGULAR
 

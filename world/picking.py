@@ -31,7 +31,7 @@ def refusal(sim: Sim, obj: SceneObject) -> ActionResult | None:
         return sim._fail("pick", obj.id, HAND_FULL, f"I am already holding {name(obj)}")
     if sim.held is not None:
         return sim._fail("pick", obj.id, HAND_FULL, f"I am holding {name(sim._objects[sim.held])}; "
-                          f"place it before picking {name(obj)}")
+                         f"place it before picking {name(obj)}")
     pos, yaw, tilt = sim.pose(obj.id)
     where = checks.reach_problem(pos)
     if where is not None:
@@ -40,19 +40,20 @@ def refusal(sim: Sim, obj: SceneObject) -> ActionResult | None:
     above = checks.resting_on(sim._scene_now(), obj.id)
     if above:
         return sim._fail("pick", obj.id, NOT_GRASPABLE, f"{name(obj)} has {name(sim._objects[above[0]])} "
-                          "on top of it; move that first")
+                         "on top of it; move that first")
     if tilt > sim.config.tilt_tolerance and obj.kind != "ball":
         return sim._fail("pick", obj.id, NOT_GRASPABLE, f"{name(obj)} is lying tilted by "
-                          f"{math.degrees(tilt):.0f} degrees; I can only grasp upright objects")
+                         f"{math.degrees(tilt):.0f} degrees; I can only grasp upright objects")
     plan = plan_grasp(obj, pos, yaw, sim._neighbours(obj.id))
     if isinstance(plan, NoGrasp):
         if plan.why == "too_wide":
             return sim._fail("pick", obj.id, NOT_GRASPABLE, f"{name(obj)} is {plan.width * 100:.1f} cm "
-                              "across at its narrowest, too wide for my 8 cm gripper")
+                             "across at its narrowest, too wide for my 8 cm gripper")
         who = ", ".join(name(sim._objects[i]) for i in plan.by)
         return sim._fail("pick", obj.id, TOO_CLOSE, f"no room for my hand beside {name(obj)}: "
-                          f"{who} {'is' if len(plan.by) == 1 else 'are'} too close on every side")
+                         f"{who} {'is' if len(plan.by) == 1 else 'are'} too close on every side")
     return None
+
 
 def do_pick(obj: SceneObject, sim: Sim, pos) -> ActionResult:
     """Grasp `obj` (resting at `pos`) and lift it; verify it is off the table and moves with the hand."""
@@ -76,7 +77,7 @@ def do_pick(obj: SceneObject, sim: Sim, pos) -> ActionResult:
     if now[2] - pos[2] < 0.5 * (lift_to - plan.z) or slipped or not sim._gripping(obj.id):
         sim.held = None
         return sim._fail("pick", obj.id, GRASP_SLIPPED, f"{name(obj)} slipped out of my fingers while "
-                          "lifting; it is back where it was")
+                         "lifting; it is back where it was")
     moved = checks.displaced(before, sim.positions(), exclude={obj.id})
     problem = sim._disturbance("pick", obj, moved, before)
     if problem is not None:

@@ -152,6 +152,7 @@ class Sim:
         return checks.pose(self._cid, self._bodies[object_id])
 
     def positions(self) -> dict[int, tuple[float, float, float]]:
+        """Every object's position now, by id."""
         return {oid: self.pose(oid)[0] for oid in self._bodies}
 
     def scene(self) -> Scene:
