@@ -31,11 +31,13 @@ YES_WORDS = frozenset({"yes", "yeah", "yep", "yup", "yea", "ya", "sure", "correc
 NO_WORDS = frozenset({"no", "nope", "nah", "not", "wrong", "negative", "nay", "incorrect"})
 # Word sequences, matched as whole-token runs.
 YES_PHRASES = (("that", "'", "s", "it"), ("thats", "it"), ("that", "is", "it"), ("that", "'", "s", "right"),
-               ("thats", "right"), ("that", "is", "right"), ("uh", "huh"), ("i", "do"), ("you", "got", "it"))
+               ("thats", "right"), ("that", "is", "right"), ("uh", "huh"), ("i", "do"), ("you", "got", "it"),
+               ("that", "'", "s", "the", "one"), ("thats", "the", "one"), ("that", "is", "the", "one"))
 CANCEL_PHRASES = (("cancel",), ("stop",), ("abort",), ("quit",), ("never", "mind"), ("nevermind",),
                   ("forget", "it"), ("forget", "about", "it"))
 NONE_PHRASES = (("neither",), ("none",), ("nothing",), ("not", "any"))
 OTHER_WORDS = frozenset({"other", "another"})
+ARTICLES = frozenset({"the", "a", "an"})
 # Words that carry no description: "no, I mean the one" has nothing to re-ground.
 FILLER = frozenset({"the", "a", "an", "one", "ones", "i", "mean", "meant", "it", "its", "is", "was", "that", "this",
                     "please", "um", "uh", "erm", "oh", "well", "actually", "sorry", "like", "want", "wanted",
@@ -50,11 +52,12 @@ SIZE_WORDS = frozenset(SIZES) | {"big", "bigger", "biggest", "little", "tiny", "
 KIND_SYNONYMS = {"cup": "mug", "mugs": "mug", "cups": "mug", "cube": "block", "blocks": "block", "brick": "lego",
                  "tin": "can", "cans": "can", "bottles": "bottle", "bowls": "bowl", "balls": "ball",
                  "bear": "teddy", "teddies": "teddy", "ducks": "duck", "rubber": "duck", "legos": "lego"}
+ORDINAL_WORDS = frozenset({"first", "second", "third", "fourth", "last", "1st", "2nd", "3rd"})
 MATERIAL_WORDS = frozenset({"metal", "plastic", "wooden", "glass", "shiny", "round", "square", "striped",
                             "plain", "dark", "light", "bright", "pale", "four", "number", "label", "labelled",
                             "labeled", "with", "written", "grey", "gray", "silver", "gold", "cyan"})
 DESCRIPTION_WORDS = (frozenset(COLORS) | frozenset(KINDS) | frozenset(KIND_SYNONYMS) | DIRECTION_WORDS
-                     | SIZE_WORDS | MATERIAL_WORDS)
+                     | SIZE_WORDS | MATERIAL_WORDS | ORDINAL_WORDS)
 
 
 @dataclass(frozen=True)
@@ -111,7 +114,31 @@ def _description_after(words: list[str], start: int, extra: frozenset[str]) -> s
     content = [w for w in rest if w not in FILLER]
     if not any(w in DESCRIPTION_WORDS or w in extra or w.isdigit() for w in content):
         return ""
-    return " ".join(rest).replace(" ' s", "'s").strip()
+    c = next(i for i, w in enumerate(rest) if w not in FILLER)  # drop "I meant", "that one", ...
+    if c >= 1 and rest[c - 1] in ARTICLES:
+        c -= 1
+    elif c >= 2 and rest[c - 2] in ARTICLES and rest[c - 1] in ("one", "ones"):
+        c -= 2
+    return " ".join(rest[c:]).replace(" ' s", "'s").strip()
+
+
+def _drop_negated_clauses(text: str, extra: frozenset[str]) -> tuple[str, bool]:
+    """'not the blue one, the red one' -> ('the red one', True): a clause that starts with
+    "not" and describes something is a rejection, not the description to re-ground."""
+    clauses = [c.strip() for c in re.split(r"[,;.!?]|\bbut\b", text) if c.strip()]
+    if len(clauses) < 2:
+        return text, False
+    kept, dropped = [], False
+    for clause in clauses:
+        words = tokens(clause)
+        describes = any(w in DESCRIPTION_WORDS or w in extra for w in words)
+        if words and words[0] in ("not", "isn't", "isnt") and describes:
+            dropped = True
+        else:
+            kept.append(clause)
+    if not dropped or not any(tokens(c) for c in kept):
+        return text, False
+    return ", ".join(kept), True
 
 
 def parse_answer(text: str, extra_words: frozenset[str] | set[str] = frozenset()) -> Answer:
@@ -127,8 +154,12 @@ def parse_answer(text: str, extra_words: frozenset[str] | set[str] = frozenset()
     """
     if not isinstance(text, str):
         return Answer("unknown", note=f"an answer must be text, got {type(text).__name__}")
-    words = tokens(text[:2000])
     extra = frozenset(w.lower() for w in extra_words)
+    text = text[:2000]
+    text, rejected = _drop_negated_clauses(text, extra)
+    words = tokens(text)
+    if rejected and not any(w in NO_WORDS for w in words):
+        words = ["no", *words]
     if not words:
         return Answer("unknown", note="an empty answer; say yes, no, or describe the object")
     if _has_any(words, CANCEL_PHRASES):
