@@ -32,7 +32,9 @@ VERBS = ("pick up", "grab", "take", "please pick up", "could you get")
 def unique_descriptions(scene: Scene) -> list[tuple[SceneObject, str]]:
     """Objects that a colour and kind (or size, colour and kind) name alone, with those words."""
     out = []
-    for obj in scene.objects:
+    # A block with another on top cannot be picked at all: leave it out, the bench times picks.
+    covered = {i for tower in scene.structures.get("tower", []) for i in tower[:-1]}
+    for obj in (o for o in scene.objects if o.id not in covered):
         same = [o for o in scene.objects if o.kind == obj.kind and o.color == obj.color]
         if len(same) == 1:
             out.append((obj, f"the {obj.color} {obj.kind}"))
