@@ -64,7 +64,8 @@ class DialogManager(CommandHandlers):
         policy: clarification policy: "pomdp", "heuristic" or "generic".
         user: where the user stands (front, behind, left, right); None keeps the scene's.
         transcript: where to autosave; None for a timestamped file under $ROBOCHAT_HOME,
-            False for no autosave (the turns are then kept in memory for save_transcript).
+            False for no autosave (the turns then go to a private temporary file, so that
+            save_transcript still works and memory stays flat).
         grounders: name -> Grounder (or factory) to use instead of the process-wide ones.
         sim_config: a world.sim.SimConfig; None for the defaults.
 
@@ -202,10 +203,15 @@ class DialogManager(CommandHandlers):
             self._initial = scene
             self._user = scene.user
             self._st.forget_scene()
-            if self._sim is None:
-                self._start_sim(scene)
-            else:
-                self._sim.reset(scene)
+            try:
+                if self._sim is None:
+                    self._start_sim(scene)
+                else:
+                    self._sim.reset(scene)
+            except Exception as exc:  # noqa: BLE001 - a scene the physics refuses is a reply, not a crash
+                log.exception("new scene refused")
+                return self._reply(f"I couldn't set up that table ({type(exc).__name__}: {exc}); try another scene.",
+                                   {"type": "error", "error": type(exc).__name__})
             self._recorder.rotate(self._header())
             return self._reply(f"New table with {len(scene.objects)} objects. What should I do?",
                                {"type": "new_scene", "objects": len(scene.objects)})
@@ -254,7 +260,8 @@ class DialogManager(CommandHandlers):
         elif view.user:
             prefix = f"Yes, you're standing {WHERE_WORDS[view.user]}. "
         if not view.text:
-            return self._reply(prefix.strip() or "OK.")
+            again = f" {self._st.question}" if self._st.mode == "clarifying" else ""
+            return self._reply((prefix.strip() or "OK.") + again)
         self._frame = view.frame
         command = parse_command(view.text)
         if self._st.mode == "clarifying":
