@@ -200,9 +200,6 @@ class DialogManager(CommandHandlers):
         """Start over on another table; the transcript continues in a new file (one scene per file)."""
         with self._lock:
             self._events = []
-            self._initial = scene
-            self._user = scene.user
-            self._st.forget_scene()
             try:
                 if self._sim is None:
                     self._start_sim(scene)
@@ -210,8 +207,13 @@ class DialogManager(CommandHandlers):
                     self._sim.reset(scene)
             except Exception as exc:  # noqa: BLE001 - a scene the physics refuses is a reply, not a crash
                 log.exception("new scene refused")
-                return self._reply(f"I couldn't set up that table ({type(exc).__name__}: {exc}); try another scene.",
-                                   {"type": "error", "error": type(exc).__name__})
+                if self._sim is not None:
+                    self._sim.reset(self._initial)  # back to the table we had
+                return self._reply(f"I couldn't set up that table ({type(exc).__name__}: {exc}); the old one "
+                                   "is still here.", {"type": "error", "error": type(exc).__name__})
+            self._initial = scene
+            self._user = scene.user
+            self._st.forget_scene()
             self._recorder.rotate(self._header())
             return self._reply(f"New table with {len(scene.objects)} objects. What should I do?",
                                {"type": "new_scene", "objects": len(scene.objects)})
