@@ -1,11 +1,12 @@
 """INGRESS-POMDP (section 5.2): plan questions over a belief, update it with the full answer.
 
 Model: states = candidates; actions AskSelf(x), AskRel(x), Pick(x); p(yes | s, q) =
-0.01 + 0.98 * fit[q, s] (questions.py: a question is true of every candidate its
-description fits); rewards +10 / -10 / -1. Planning: exact belief-tree search to depth 4
-with the yes/no observations of equation 4 (planner.py). Belief update: the full model
-of equation 3, the yes/no part times the re-grounded description, so "no, the red one"
-both rules out the asked object and favours the red one (belief.py).
+0.01 + 0.98 * fit[q, s], fit 1 where q's description fits s (questions.py; the paper's
+table when it fits only x_q); rewards +10 / -10 / -1. Planning: exact belief-tree search
+to depth 4 with the yes/no observations of equation 4 (planner.py); a question already
+answered is not planned again. Belief update: the full model of equation 3, the yes/no
+part times the re-grounded description, so "no, the red one" both rules out the asked
+object and favours the red one (belief.py). Questions are verbal: nothing is pointed at.
 """
 
 from __future__ import annotations
