@@ -195,10 +195,11 @@ class ChatScreen(Screen):
         reply = outcome.reply or (outcome.turns[-1].reply if outcome.turns else None)
         if reply is not None:
             state = reply.state or {}
+            target = last_target(reply)
             if reply.scene_ascii:
-                self.query_one(ScenePanel).show(reply.scene_ascii, last_target(reply), held_ids(state), self.labels)
+                self.query_one(ScenePanel).show(reply.scene_ascii, target, held_ids(state), self.labels)
             self.query_one(BeliefPanel).show(state.get("belief") or {}, self.labels,
-                                             clarifying=state.get("mode") == "clarifying")
+                                             clarifying=state.get("mode") == "clarifying", asking=target)
             self.query_one(StatusLine).show(state)
         if outcome.quit:
             self.app.exit(0)

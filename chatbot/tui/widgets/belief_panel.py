@@ -4,21 +4,23 @@ from __future__ import annotations
 
 from typing import Any
 
-from rich.progress_bar import ProgressBar
+from rich.bar import Bar
 from rich.table import Table
 from rich.text import Text
 from textual.widgets import Static
 
 
 class BeliefPanel(Static):
-    """Hidden while idle; `show(belief, labels)` lists candidates best first."""
+    """Hidden while idle; while clarifying, one row per candidate: id, name, bar, probability."""
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__(markup=False, **kwargs)
         self.belief: dict[int, float] = {}
         self.display = False
 
-    def show(self, belief: dict[Any, float], labels: dict[int, str] | None = None, clarifying: bool = True) -> None:
+    def show(self, belief: dict[Any, float], labels: dict[int, str] | None = None, clarifying: bool = True,
+             asking: int | None = None) -> None:
+        """List `belief` best first; `asking` (the object the question is about) is marked."""
         self.belief = {int(k): float(v) for k, v in (belief or {}).items()}
         self.display = bool(clarifying and self.belief)
         if not self.display:
@@ -29,7 +31,9 @@ class BeliefPanel(Static):
         table.add_column()
         table.add_column(width=16)
         table.add_column(justify="right")
+        table.add_column()
         for obj, p in sorted(self.belief.items(), key=lambda kv: (-kv[1], kv[0])):
             name = (labels or {}).get(obj, "")
-            table.add_row(str(obj), Text(name), ProgressBar(total=1.0, completed=p, width=16), f"{p:.2f}")
+            mark = Text("<- asking", style="bold") if obj == asking else Text("")
+            table.add_row(str(obj), Text(name), Bar(1.0, 0.0, p, width=16, color="green", bgcolor="grey23"), f"{p:.2f}", mark)
         self.update(table)

@@ -43,8 +43,12 @@ class ScenePanel(Static):
     def show(self, map_text: str, target: int | None = None, held: list[int] | None = None,
              labels: dict[int, str] | None = None) -> None:
         text = Text(map_text.rstrip("\n"), no_wrap=True, overflow="crop")  # a wrapped map is unreadable
-        # The map stars the last target itself; the panel only makes that mark stand out.
-        text.highlight_regex(r"\*[a-z]\d+\*|[^\n]*<- last target[^\n]*", TARGET_STYLE)
+        # The map stars the last target itself; the panel only makes that mark stand out. A reply
+        # that starred nothing (a question) still has a target: the object asked about.
+        if re.search(r"\*[a-z]\d+\*", map_text):
+            text.highlight_regex(r"\*[a-z]\d+\*|[^\n]*<- last target[^\n]*", TARGET_STYLE)
+        elif target is not None:
+            text.highlight_regex(rf"(?<![A-Za-z0-9])[a-z]{target}(?![0-9])", TARGET_STYLE)
         text.highlight_regex(r"\bheld\b|holding [a-z]\d+", "bold")
         if not re.search(r"\bheld\b|holding", map_text):
             for obj in held or []:

@@ -101,7 +101,7 @@ async def test_text_and_svg_captures_show_log_map_belief_and_keys(config, settle
         text = screen_text(app)
         svg = app.export_screenshot(title="robochat")
     assert "you> pick up the block" in text and "robot> Do you mean" in text
-    assert "which one do you mean? (belief)" in text and "━" in text  # bars
+    assert "which one do you mean? (belief)" in text and "█" in text and "<- asking" in text
     assert "+----------------------------------R---" in text  # the map's top edge, unwrapped
     assert "policy pomdp" in text
     for key in ("^q Quit", "f1 Help", "^n New scene", "^z Undo", "^r Reset", "^p palette"):
