@@ -5,7 +5,8 @@ objects of one kind, sometimes two of them alike in colour, a target among them,
 instruction "pick up the <kind>". The grounder grounds it; every policy then clarifies
 the SAME scenario against a `SimUser` with the same seed, until it picks or gives up.
 Reported per policy: mean questions asked, success (picked the target), mean seconds per
-decision (`plan_seconds`, question building excluded: `model_seconds`). For the POMDP,
+decision (`plan_seconds`, question building excluded: `model_seconds`), and the mean
+questions for 2, 3 and 4 objects alike (`questions_by_alike`). For the POMDP,
 `plan_seconds_6` is the mean time of one depth-4 plan with 6 candidates (`planning_speed`).
 Progress goes to stderr; the last stdout line is one JSON object.
 """
@@ -125,9 +126,10 @@ def evaluate(n_scenarios: int, grounder_name: str, base_seed: int = 0, policies=
             return cache[text]
 
         candidates = reground(f"pick up the {kind}")
+        n_alike = sum(o.kind == kind for o in scene.objects)
         for policy in policies:
-            results[policy].append(run_session(policy, scene, target, candidates, grounder, reground, 7919 * i + 1,
-                                               config))
+            row = run_session(policy, scene, target, candidates, grounder, reground, 7919 * i + 1, config)
+            results[policy].append({**row, "n_alike": n_alike})
         if (i + 1) % 25 == 0 or i + 1 == n_scenarios:
             done = ", ".join(f"{p} {mean(r['questions'] for r in results[p]):.2f}q "
                              f"{mean(r['success'] for r in results[p]):.3f}" for p in policies)
@@ -141,7 +143,9 @@ def evaluate(n_scenarios: int, grounder_name: str, base_seed: int = 0, policies=
         summary[policy] = {"questions": round(mean(r["questions"] for r in rows), 3),
                            "success": round(mean(r["success"] for r in rows), 3),
                            "plan_seconds": round(mean(times), 6) if times else 0.0,
-                           "model_seconds": round(mean(r["model_seconds"] for r in rows), 6)}
+                           "model_seconds": round(mean(r["model_seconds"] for r in rows), 6),
+                           "questions_by_alike": {str(k): round(mean(r["questions"] for r in rows if r["n_alike"] == k), 3)
+                                                  for k in sorted({r["n_alike"] for r in rows})}}
     if "pomdp" in summary:
         summary["pomdp"]["plan_seconds_6"] = round(planning_speed(grounder), 6)
     return summary
