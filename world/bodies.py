@@ -141,13 +141,13 @@ def _bowl(cid: int, obj: SceneObject, rgba):
     seg_len = 2 * r * math.tan(math.pi / n) + 0.002  # a little overlap closes the corners
     base = 0.006
     types = [pybullet.GEOM_CYLINDER] + [pybullet.GEOM_BOX] * n
-    half = [[0, 0, 0]] + [[BOWL_WALL / 2, seg_len / 2, h / 2]] * n
+    half = [[0, 0, 0]] + [[BOWL_WALL / 2, seg_len / 2, h / 2 - 0.001]] * n
     frames = [[0, 0, -h / 2 + base / 2]]
     quats = [[0, 0, 0, 1]]
     for i in range(n):
         a = 2 * math.pi * i / n
         rc = r * math.cos(math.pi / n) - BOWL_WALL / 2  # keep the box corners inside the footprint
-        frames.append([rc * math.cos(a), rc * math.sin(a), 0])
+        frames.append([rc * math.cos(a), rc * math.sin(a), 0.001])  # walls clear the table: the base alone touches it
         quats.append(pybullet.getQuaternionFromEuler((0, 0, a)))
     kw = dict(shapeTypes=types, halfExtents=half, radii=[r * 0.8] + [0] * n, lengths=[base] + [0] * n,
               physicsClientId=cid)

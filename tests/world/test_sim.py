@@ -192,7 +192,7 @@ def test_top_of_a_tower_and_stacking(data_dir):
 @pytest.mark.parametrize("yaw", [0.0, 1.2])
 def test_place_turns_the_hand_for_room_and_the_held_offset_with_it(yaw):
     # A bowl is held by its rim, off-centre; the bottle leaves no room for the hand's first yaw.
-    scene = Scene((on_table(1, "bowl", 0.45, -0.22), on_table(2, "bottle", 0.52, -0.11, color="green")))
+    scene = Scene((on_table(1, "bowl", 0.45, -0.22), on_table(2, "bottle", 0.52, -0.12, color="green")))
     scene = scene.with_objects([scene.objects[0].moved(scene.objects[0].position, yaw=yaw), scene.objects[1]])
     with Sim(scene) as sim:
         r = sim.place(1, (0.6, 0.0))
