@@ -99,7 +99,7 @@ class Clarifying:
             st.clear_question()
             return self._reply(f"{prefix}OK, never mind. Nothing moved.", {"type": "cancelled"})
         if kind == "unknown":
-            return self._reply(f"{prefix}Sorry, I didn't get that. {st.question} (yes, no, describe it, or 'cancel')",
+            return self._reply(f"{prefix}Sorry, I didn't get that. {st.question} Say yes or no, describe it, or say 'cancel'.",
                                {"type": "unclear_answer"})
         note = getattr(answer, "note", "")
         return self._next_step(prefix + (f"{note} " if note else ""))
