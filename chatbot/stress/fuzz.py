@@ -1,0 +1,128 @@
+"""Fuzzing the conversation: generated utterances through `DialogManager.handle` on several scenes.
+
+For every utterance it checks the promises of the dialog core:
+- nothing raises out of `handle` (`escaped`), and no reply is the catch-all internal-fault
+  sentence (`internal_faults`, an "error" event: an exception that `handle` had to swallow);
+- every reply is a sentence: non-empty text ending in '.', '?' or '!' (`not_sentences`);
+- a turn that only refuses or fails leaves the world exactly as it was (`refusal_changed_state`,
+  compared by the sim's state digest).
+
+`crashes` is escaped + internal_faults. Each scene gets its own conversation (real sim, no
+autosave), the policy rotates between scenes, and the grounder is ADCG for most scenes (cheap)
+and a smaller slice goes through "auto" (the router, and the neural grounder when its weights
+exist) on AUTO_SCENES.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+from chatbot.stress.utterances import utterances
+
+SCENES = (("tabletop", 3, 10), ("blocks", 5, 8), ("row", 2, 9), ("tower", 4, 8), ("tabletop", 11, 14))
+AUTO_SCENES = (("tabletop", 7, 7),)  # few objects: the neural grounder captions every pair for a question
+POLICIES = ("pomdp", "heuristic", "generic")
+NON_TEXT = (None, b"pick up the red block", 42, ["pick"], 3.5)  # callers that break the type contract
+QUIET = ("refused", "failed")
+MOVES = ("picked", "placed", "undone", "reset", "new_scene")
+
+
+@dataclass
+class FuzzResult:
+    """Counts from one fuzz run, plus up to a few examples of each kind of failure."""
+
+    utterances: int = 0
+    escaped: int = 0
+    internal_faults: int = 0
+    not_sentences: int = 0
+    refusal_changed_state: int = 0
+    reached_physics: int = 0
+    examples: dict[str, list[str]] = field(default_factory=dict)
+
+    @property
+    def crashes(self) -> int:
+        return self.escaped + self.internal_faults
+
+    def add(self, other: FuzzResult) -> None:
+        """Fold another run's counts (and examples, up to five of each) into this one."""
+        for key in ("utterances", "escaped", "internal_faults", "not_sentences", "refusal_changed_state",
+                    "reached_physics"):
+            setattr(self, key, getattr(self, key) + getattr(other, key))
+        for what, shown in other.examples.items():
+            self.examples.setdefault(what, []).extend(shown[: 5 - len(self.examples.get(what, []))])
+
+    def note(self, what: str, text: Any, detail: str) -> None:
+        shown = repr(text)
+        shown = shown if len(shown) <= 120 else shown[:117] + "..."
+        self.examples.setdefault(what, [])
+        if len(self.examples[what]) < 5:
+            self.examples[what].append(f"{shown} -> {detail}")
+
+
+def is_sentence(text: Any) -> bool:
+    """Non-empty text whose last visible character ends a sentence."""
+    return isinstance(text, str) and text.strip() != "" and text.rstrip()[-1] in ".?!"
+
+
+def _digest(dm: Any) -> str | None:
+    sim = getattr(dm, "_sim", None)
+    return sim.state_digest() if sim is not None else None
+
+
+def check_turn(dm: Any, text: Any, result: FuzzResult) -> None:
+    """Run one utterance through `dm` and count every broken promise into `result`."""
+    result.utterances += 1
+    before = _digest(dm)
+    try:
+        reply = dm.handle(text)
+    except Exception as exc:  # noqa: BLE001 - counting escapes is the point
+        result.escaped += 1
+        result.note("escaped", text, f"{type(exc).__name__}: {exc}")
+        return
+    kinds = [e.get("type") for e in reply.events]
+    if "error" in kinds:
+        result.internal_faults += 1
+        result.note("internal_faults", text, reply.text)
+    if not is_sentence(reply.text):
+        result.not_sentences += 1
+        result.note("not_sentences", text, repr(reply.text[-80:]))
+    if any(k in MOVES for k in kinds) or "pointed" in kinds:
+        result.reached_physics += 1
+    elif any(k in QUIET for k in kinds) and before is not None and _digest(dm) != before:
+        result.refusal_changed_state += 1
+        result.note("refusal_changed_state", text, reply.text)
+
+
+def run_fuzz(n: int, seed: int = 0, scenes: tuple = SCENES, progress: Callable[[str], None] | None = None,
+             grounder: str = "adcg", grounders: dict[str, Any] | None = None) -> FuzzResult:
+    """`n` generated utterances spread over `scenes` (one conversation each, all with `grounder`);
+    the first conversation also gets a few values that are not text at all."""
+    from chatbot.dialog import DialogManager
+    from world.generate import generate
+
+    say = progress or (lambda _m: None)
+    result = FuzzResult()
+    per_scene = -(-n // len(scenes))
+    stream = utterances(seed, n)
+    start = time.perf_counter()
+    for index, (generator, scene_seed, n_objects) in enumerate(scenes):
+        dm = DialogManager(generate(generator, seed=scene_seed, n_objects=n_objects), grounder=grounder,
+                           policy=POLICIES[index % len(POLICIES)], transcript=False, grounders=grounders)
+        try:
+            if index == 0 and grounder == "adcg":
+                for odd in NON_TEXT:
+                    check_turn(dm, odd, result)
+            for i, (_kind, text) in zip(range(per_scene), stream):
+                check_turn(dm, text, result)
+                if (i + 1) % 500 == 0:
+                    say(f"fuzz: {result.utterances}/{n} utterances, {result.crashes} crashes, "
+                        f"{time.perf_counter() - start:.0f} s")
+        finally:
+            dm.close()
+    return result
+
+
+__all__ = ["FuzzResult", "run_fuzz", "check_turn", "is_sentence", "SCENES", "AUTO_SCENES"]
