@@ -55,6 +55,9 @@ def make_view(desc: Description, children: list[Child], geo: Geometry) -> View:
             continue
         if lm.kind == "person" and ch.relation in ("to", "from", "next_to"):
             frame = "robot" if lm.value == "robot" else "user"
+            if desc.ordinal is not None and ch.relation == "from":
+                count_dir = ("front", frame)  # "the second block from me": counted from my side
+                continue
             directions = [(d, frame) for d, _ in directions] or [("front" if ch.relation != "from" else "back", frame)]
         elif lm.kind == "dir" and ch.relation == "from":
             count_dir = lm.value
@@ -235,34 +238,47 @@ def container_geometry(c: Container, geo: Geometry) -> dict[str, float]:
     return f
 
 
-def container_features(desc: Description, children: list[Child], c: Container, geo: Geometry,
-                       shape: dict[str, float]) -> dict[str, float]:
+@dataclass(frozen=True)
+class Wording:
+    """What a noun phrase says about the container it names, read once per phrase."""
+
+    container: str | None
+    kinds: tuple[str, ...]
+    colors: tuple[str, ...]
+    number: int | None
+    directions: tuple[tuple[str, str, float], ...]  # direction, frame, scene-wide mean coordinate
+
+
+def container_wording(desc: Description, children: list[Child], geo: Geometry) -> Wording:
+    member_desc = [desc] + [ch.desc for ch in children if ch.relation == "of" and ch.desc is not None]
+    numbers = [d.number for d in member_desc if d.number]
+    dirs = list(desc.directions) + [ch.landmark.value for ch in children
+                                    if ch.landmark is not None and ch.landmark.kind == "dir"]
+    placed = tuple((d, fr, sum(geo.coord(i, d, fr) for i in geo.ids) / len(geo.ids)) for d, fr in dirs
+                   if d in ("left", "right", "front", "back"))
+    return Wording(desc.container, tuple(k for d in member_desc for k in d.kinds),
+                   tuple(k for d in member_desc for k in d.colors), numbers[0] if numbers else None, placed)
+
+
+def container_features(w: Wording, c: Container, geo: Geometry, shape: dict[str, float]) -> dict[str, float]:
     """Features of one container for one NP: its shape, the words, size and place."""
     f = dict(shape)
-    t = c.type
-    if desc.container == t:
+    if w.container == c.type:
         f["c:lex_match"] = 1.0
-    elif desc.container:
+    elif w.container:
         f["c:lex_mismatch"] = 1.0
     else:
         f["c:no_word"] = 1.0
-    member_desc = [desc] + [ch.desc for ch in children if ch.relation == "of" and ch.desc is not None]
-    kinds = [k for d in member_desc for k in d.kinds]
-    colors = [k for d in member_desc for k in d.colors]
-    numbers = [d.number for d in member_desc if d.number]
-    if kinds:
-        f["c:kind_frac"] = sum(geo.obj[i].kind in kinds for i in c.members) / len(c.members)
-    if colors:
-        f["c:color_frac"] = sum(geo.obj[i].color in colors for i in c.members) / len(c.members)
-    if numbers:
-        f["c:card_match" if len(c.members) == numbers[0] else "c:card_mismatch"] = 1.0
-    directions = list(desc.directions) + [ch.landmark.value for ch in children
-                                          if ch.landmark is not None and ch.landmark.kind == "dir"]
-    for direction, frame in directions:
-        if direction in ("left", "right", "front", "back"):
-            centre = sum(geo.coord(i, direction, frame) for i in c.members) / len(c.members)
-            mean = sum(geo.coord(i, direction, frame) for i in geo.ids) / len(geo.ids)
-            f["c:dir_score"] = f.get("c:dir_score", 0.0) + max(-1.0, min(1.0, (centre - mean) / 0.1))
+    n = len(c.members)
+    if w.kinds:
+        f["c:kind_frac"] = sum(geo.obj[i].kind in w.kinds for i in c.members) / n
+    if w.colors:
+        f["c:color_frac"] = sum(geo.obj[i].color in w.colors for i in c.members) / n
+    if w.number:
+        f["c:card_match" if n == w.number else "c:card_mismatch"] = 1.0
+    for direction, frame, mean in w.directions:
+        centre = sum(geo.coord(i, direction, frame) for i in c.members) / n
+        f["c:dir_score"] = f.get("c:dir_score", 0.0) + max(-1.0, min(1.0, (centre - mean) / 0.1))
     return f
 
 
@@ -290,4 +306,4 @@ def action_features(words: tuple[str, ...], action: str, has_destination: bool, 
 
 
 __all__ = ["Child", "View", "make_view", "consistent", "object_features", "direction_features",
-           "container_geometry", "container_features", "relation_features", "action_features"]
+           "container_geometry", "container_features", "container_wording", "Wording", "relation_features", "action_features"]

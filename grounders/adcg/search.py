@@ -27,6 +27,7 @@ from grounders.adcg.features import (
     action_features,
     container_features,
     container_geometry,
+    container_wording,
     direction_features,
     make_view,
     object_features,
@@ -184,6 +185,7 @@ class _Run:
             if number and len(seed) < number:
                 seed = [i for i, _ in sorted(p_obj.items(), key=lambda kv: -kv[1])[:number]]
             space = iter(adcg_containers(seed, self.geo, number))
+        wording = container_wording(desc, children, self.geo)
         scored = []
         for k, c in enumerate(space):
             if k % 512 == 0 and time.perf_counter() > self.deadline:
@@ -192,7 +194,7 @@ class _Run:
             shape = self.shapes.get((c.type, c.members))
             if shape is None:
                 shape = self.shapes[(c.type, c.members)] = container_geometry(c, self.geo)
-            scored.append((self.f.prob(container_features(desc, children, c, self.geo, shape)), c))
+            scored.append((self.f.prob(container_features(wording, c, self.geo, shape)), c))
         self.n_symbols += len(scored)
         scored.sort(key=lambda t: -t[0])
         return scored

@@ -21,6 +21,8 @@ import math
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
+import numpy as np
+
 from world.frames import frame_coords
 from world.scene import Scene
 
@@ -66,8 +68,7 @@ class Geometry:
         self.bit = {oid: 1 << k for k, oid in enumerate(self.ids)}
         self.ground_mask = sum(self.bit[i] for i in self.ids if self.z[i] < 0.045)
         # Neighbour bitmasks per container type: who could stand next to whom in one container.
-        self.links = {t: {i: sum(self.bit[j] for j in self.ids if j != i and _linked(self, t, i, j))
-                          for i in self.ids} for t in CONTAINER_TYPES}
+        self.links = _link_masks(self)
 
     def mask(self, ids) -> int:
         return sum(self.bit[i] for i in ids)
@@ -129,41 +130,65 @@ class Geometry:
         return tuple(sorted(ids, key=lambda i: -self.user[i][0]))
 
 
-def _linked(geo: Geometry, ctype: str, a: int, b: int) -> bool:
-    if ctype == "tower":
-        return geo.stacked(a, b)
-    if geo.stacked(a, b):
-        return False
-    (la, na), (lb, nb) = geo.user[a], geo.user[b]
-    if ctype == "row" and abs(na - nb) > LINE_TOLERANCE:
-        return False
-    if ctype == "column" and abs(la - lb) > LINE_TOLERANCE:
-        return False
-    return geo.gap(a, b) <= (LINK_GAP if ctype == "group" else LINE_LINK_GAP)
+def _link_masks(geo: Geometry) -> dict[str, dict[int, int]]:
+    """`_linked` for every pair at once (numpy), as one neighbour bitmask per object and type."""
+    n = len(geo.ids)
+    if n == 0:
+        return {t: {} for t in CONTAINER_TYPES}
+    xy = np.array([geo.obj[i].position[:2] for i in geo.ids])  # (N, 2)
+    uv = np.array([geo.user[i] for i in geo.ids])  # (N, 2) leftness, nearness
+    r = np.array([geo.radius[i] for i in geo.ids])  # (N,)
+    dist = np.linalg.norm(xy[:, None, :] - xy[None, :, :], axis=-1)  # (N, N)
+    gap = dist - r[:, None] - r[None, :]
+    stacked = dist < STACK_TOLERANCE
+    off_diag = ~np.eye(n, dtype=bool)
+    d_left = np.abs(uv[:, None, 0] - uv[None, :, 0])
+    d_near = np.abs(uv[:, None, 1] - uv[None, :, 1])
+    table = {
+        "tower": stacked & off_diag,
+        "row": ~stacked & (d_near <= LINE_TOLERANCE) & (gap <= LINE_LINK_GAP),
+        "column": ~stacked & (d_left <= LINE_TOLERANCE) & (gap <= LINE_LINK_GAP),
+        "group": ~stacked & (gap <= LINK_GAP),
+    }
+    # Row a of a boolean matrix as an int whose bit b is set when a links to b (geo.bit order).
+    return {t: {geo.ids[a]: int.from_bytes(np.packbits(m[a], bitorder="little").tobytes(), "little")
+                for a in range(n)} for t, m in table.items()}
+
+
+def _members(geo: Geometry, mask: int) -> list[int]:
+    return [i for i in geo.ids if geo.bit[i] & mask] if mask else []
 
 
 def _components(geo: Geometry, ctype: str, ids: Sequence[int]) -> list[list[int]]:
-    parent = {i: i for i in ids}
-
-    def find(i: int) -> int:
-        while parent[i] != i:
-            parent[i] = parent[parent[i]]
-            i = parent[i]
-        return i
-
-    for a, b in itertools.combinations(ids, 2):
-        if _linked(geo, ctype, a, b):
-            parent[find(a)] = find(b)
-    groups: dict[int, list[int]] = {}
-    for i in ids:
-        groups.setdefault(find(i), []).append(i)
-    return [g for g in groups.values() if len(g) >= 2]
+    """Connected components of `ids` under the type's linking (bitmask flood fill)."""
+    pool = geo.mask(ids)
+    links = geo.links[ctype]
+    by_bit = {geo.bit[i]: i for i in ids}
+    out, left = [], pool
+    while left:
+        start = left & -left
+        seen = frontier = start
+        while frontier:
+            grow = 0
+            f = frontier
+            while f:
+                low = f & -f
+                grow |= links[by_bit[low]]
+                f ^= low
+            frontier = grow & pool & ~seen
+            seen |= frontier
+        left &= ~seen
+        members = [i for i in ids if geo.bit[i] & seen]
+        if len(members) >= 2:
+            out.append(members)
+    return out
 
 
 def adcg_containers(seed: Sequence[int], geo: Geometry, number: int | None = None) -> list[Container]:
     """The reduced abstract space of eq. 5: containers built only from the seed objects."""
-    out: dict[str, Container] = {}
-    ground_level = [i for i in seed if not any(geo.stacked(i, j) and geo.z[j] < geo.z[i] for j in seed)]
+    out: dict[tuple, Container] = {}
+    seed_mask = geo.mask(seed)
+    ground_level = [i for i in seed if not any(geo.z[j] < geo.z[i] for j in _members(geo, geo.links["tower"][i] & seed_mask))]
     for ctype in CONTAINER_TYPES:
         pool = list(seed) if ctype == "tower" else ground_level
         for comp in _components(geo, ctype, pool):
@@ -173,7 +198,7 @@ def adcg_containers(seed: Sequence[int], geo: Geometry, number: int | None = Non
                 runs += [members[i:i + number] for i in range(len(members) - number + 1)]
             for run in runs:
                 c = Container(ctype, run)
-                out.setdefault(c.key(), c)
+                out.setdefault((ctype, frozenset(run)), c)
     return list(out.values())
 
 

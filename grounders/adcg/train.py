@@ -29,6 +29,7 @@ from grounders.adcg.features import (
     action_features,
     container_features,
     container_geometry,
+    container_wording,
     direction_features,
     make_view,
     object_features,
@@ -112,9 +113,10 @@ def _np_rows(ph: Phrase, gold: dict, g: G, geo: Geometry, rng: random.Random, sh
     rows = [(f, float(i in positive)) for i, f in feats.items()]
     rows += [(direction_features(desc, s), float(s.key() == g.key())) for s in DIRECTION_SYMBOLS]
     numbers = [d.number for d in [desc] + [c.desc for c in children if c.desc] if d.number]
+    wording = container_wording(desc, children, geo)
     for c in _container_sample(geo, g, numbers[0] if numbers else None, rng):
         shape = shapes.get((c.type, c.members)) or shapes.setdefault((c.type, c.members), container_geometry(c, geo))
-        rows.append((container_features(desc, children, c, geo, shape), float(g.kind == "container" and c.key() == g.key())))
+        rows.append((container_features(wording, c, geo, shape), float(g.kind == "container" and c.key() == g.key())))
     return rows
 
 
