@@ -21,6 +21,7 @@ from chatbot.intent import Command
 from chatbot.reply import Reply
 from chatbot.router import COUNT_WORDS, ORDINAL_WORDS, STRUCTURE_WORDS, Route, symbolic_words, words_of
 from chatbot.state import Pending
+from world.checks import reach_problem
 
 MAX_UNDO = 30  # the sim keeps 32 undo steps; an instruction takes at most two
 LANDMARK_RELATIONS = ("on", "in", "next to", "left of", "right of", "in front of", "behind")
@@ -307,9 +308,18 @@ class CommandHandlers(Clarifying):
         objs = self.scene.objects
         if not objs:
             return "The table is empty."
-        shown = ", ".join(actions.name(o) for o in objs[:12])
-        more = f" and {len(objs) - 12} more" if len(objs) > 12 else ""
-        return f"I can see {shown}{more}."
+        held = self._held()
+        # A knocked-off object is still in the scene (on the floor): say so rather than list it as on the table.
+        fallen = [o for o in objs if o.id != held and reach_problem(o.position, table_only=True) is not None]
+        on = [o for o in objs if o not in fallen]
+        shown = ", ".join(actions.name(o) for o in on[:12])
+        more = f" and {len(on) - 12} more" if len(on) > 12 else ""
+        text = f"I can see {shown}{more}." if on else "Nothing is left on the table."
+        if fallen:
+            names = ", ".join(actions.name(o) for o in fallen)
+            text += (f" {names[0].upper()}{names[1:]} {'has' if len(fallen) == 1 else 'have'} fallen off the table, out of my reach; "
+                     "'reset' puts everything back.")
+        return text
 
     def _look(self) -> str:
         held = self._held()
