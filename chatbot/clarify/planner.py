@@ -12,7 +12,7 @@ Work is shared, the tree is not shrunk: `u` is the *unnormalised* belief b * pro
 answers' likelihoods, W is homogeneous in u (W(c u) = c W(u)), and the product does not
 depend on the order of the answers. So every ordered path of (question, answer) pairs
 with the same multiset of pairs has the same u, and one node per multiset
-(`combinations_with_replacement`) stands for all of them: at 6 candidates (12 questions,
+(ranked in the combinatorial number system) stands for all of them: at 6 candidates (12 questions,
 24 pairs) depth 4 has 17,550 leaves instead of 331,776, evaluated level by level in
 numpy. Identical questions (equal rows of p_yes) are merged first (symmetry). The lattice
 of multisets depends only on (pairs, depth) and is cached. `plan_naive` is the plain
@@ -21,10 +21,8 @@ recursive tree over ordered paths, kept for the parity test.
 
 from __future__ import annotations
 
-import bisect
 from dataclasses import dataclass
 from functools import lru_cache
-from itertools import combinations_with_replacement
 
 import numpy as np
 
@@ -49,33 +47,41 @@ class Plan:
     ask_values: tuple[float, ...]
 
 
+@lru_cache(maxsize=8)
+def _binomials(n_max: int, k_max: int) -> np.ndarray:
+    """C(n, k) for n < n_max, k <= k_max, as int64 (the combinatorial number system's table)."""
+    table = np.zeros((n_max, k_max + 1), dtype=np.int64)
+    table[:, 0] = 1
+    for n in range(1, n_max):
+        table[n, 1:] = table[n - 1, 1:] + table[n - 1, :-1]
+    return table
+
+
+def _ranks(nodes: np.ndarray, binom: np.ndarray) -> np.ndarray:
+    """Colex rank of each sorted multiset row: sum_i C(a_i + i, i + 1) (a bijection onto 0..count-1)."""
+    k = nodes.shape[1]
+    if k == 0:
+        return np.zeros(len(nodes), dtype=np.intp)
+    return binom[nodes + np.arange(k), np.arange(1, k + 1)].sum(axis=1).astype(np.intp)
+
+
 @lru_cache(maxsize=16)
 def _lattice(m: int, depth: int) -> tuple[list[np.ndarray], list[np.ndarray], list[np.ndarray]]:
-    """Multiset nodes per level: parent index and added pair per node, and child index per (node, pair)."""
-    levels = [[()]]
-    for _ in range(depth):
-        levels.append(list(combinations_with_replacement(range(m), len(levels))))
-    index = [{c: i for i, c in enumerate(level)} for level in levels]
-    parents = [np.zeros(1, dtype=np.intp)]
-    lasts = [np.zeros(1, dtype=np.intp)]
-    children = []
-    for d in range(1, depth + 1):
-        parents.append(np.array([index[d - 1][c[:-1]] for c in levels[d]], dtype=np.intp))
-        lasts.append(np.array([c[-1] for c in levels[d]], dtype=np.intp))
+    """Multiset nodes per level, indexed by colex rank: each node's parent (its multiset less its
+    largest pair) and that pair, and the child index for every (node, pair)."""
+    binom = _binomials(m + depth + 1, depth + 1)
+    nodes = np.zeros((1, 0), dtype=np.intp)
+    parents, lasts, children = [np.zeros(1, dtype=np.intp)], [np.zeros(1, dtype=np.intp)], []
     for d in range(depth):
-        table = np.empty((len(levels[d]), m), dtype=np.intp)
-        for i, c in enumerate(levels[d]):
-            for e in range(m):
-                k = bisect.bisect_right(c, e)
-                table[i, e] = index[d + 1][c[:k] + (e,) + c[k:]]
-        children.append(table)
+        grown = np.concatenate([np.repeat(nodes, m, axis=0), np.tile(np.arange(m), len(nodes))[:, None]], axis=1)
+        grown.sort(axis=1)  # (n_d * m, d + 1)
+        rank = _ranks(grown, binom)
+        children.append(rank.reshape(len(nodes), m))
+        nodes = np.empty((int(binom[m + d, d + 1]), d + 1), dtype=np.intp)
+        nodes[rank] = grown
+        parents.append(_ranks(nodes[:, :-1], binom))
+        lasts.append(nodes[:, -1].copy())
     return parents, lasts, children
-
-
-def _pick_values(u: np.ndarray, r: Rewards) -> np.ndarray:
-    """(n, N) unnormalised beliefs -> (n, N) expected pick rewards, scaled by the node's mass."""
-    mass = u.sum(axis=1, keepdims=True)
-    return r.correct * u + r.wrong * (mass - u)
 
 
 def _merge_questions(p_yes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -86,37 +92,41 @@ def _merge_questions(p_yes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return p_yes[np.sort(first)], rank[inverse.reshape(-1)]
 
 
+def _best_pick(u: np.ndarray, mass: np.ndarray, r: Rewards) -> np.ndarray:
+    """max_x R_pick(u, x) for (N, n) unnormalised beliefs: correct * u_max + wrong * (|u| - u_max)."""
+    top = u.max(axis=0)
+    return r.correct * top + r.wrong * (mass - top)
+
+
 def plan(belief, p_yes, depth: int = 4, rewards: Rewards = Rewards(), corrections: float = 0.0) -> Plan:
     """The best first action for `belief` (N,) with questions `p_yes` (Q, N), exact to `depth`.
 
     `corrections` (rho, default 0 = equation 4 exactly) is an optional third observation
     group for the ablation in the README: a "no" comes with a description that settles the
-    target with probability rho, a leaf worth `CORRECTION_VALUE` per unit of mass. Ties go
-    to picking (fewer questions), then to the lower index.
+    target with probability rho, a leaf worth `_settled` per unit of mass. Ties: `_choose`.
     """
     b = np.asarray(belief, dtype=float)
     b = b / b.sum()
-    pick_root = _pick_values(b[None, :], rewards)[0]
+    pick_root = rewards.correct * b + rewards.wrong * (1.0 - b)
     p_yes = np.asarray(p_yes, dtype=float).reshape(-1, b.size)
     if depth <= 0 or p_yes.shape[0] == 0:
-        x = int(np.argmax(pick_root))
-        return Plan("pick", x, float(pick_root[x]), tuple(float(v) for v in pick_root), ())
+        return _choose(pick_root, np.array([-np.inf]), b, np.zeros((1, b.size)))
     unique, row_of = _merge_questions(p_yes)
-    likelihood = np.empty((2 * len(unique), b.size))
-    likelihood[0::2], likelihood[1::2] = unique, 1.0 - unique  # pair 2q: yes to q, 2q+1: no
-    parents, lasts, children = _lattice(likelihood.shape[0], depth)
-    u = [b[None, :]]
+    likelihood = np.empty((b.size, 2 * len(unique)))  # (N, pairs): pair 2q is yes to q, 2q+1 no
+    likelihood[:, 0::2], likelihood[:, 1::2] = unique.T, 1.0 - unique.T
+    parents, lasts, children = _lattice(likelihood.shape[1], depth)
+    u = [b[:, None]]  # states on axis 0, so each reduction runs over a few long rows
     for d in range(1, depth + 1):
-        u.append(u[d - 1][parents[d]] * likelihood[lasts[d]])  # (n_d, N)
-    w = _pick_values(u[depth], rewards).max(axis=1)  # (n_depth,)
+        u.append(u[d - 1][:, parents[d]] * likelihood[:, lasts[d]])  # (N, n_d)
+    w = _best_pick(u[depth], u[depth].sum(axis=0), rewards)  # (n_depth,)
     for d in range(depth - 1, -1, -1):
-        ch = children[d]
-        ask = rewards.ask * u[d].sum(axis=1)[:, None] + w[ch[:, 0::2]] + (1.0 - corrections) * w[ch[:, 1::2]]
+        ch, mass = children[d], u[d].sum(axis=0)
+        ask = rewards.ask * mass[:, None] + w[ch[:, 0::2]] + (1.0 - corrections) * w[ch[:, 1::2]]  # (n_d, Q)
         if corrections:
-            ask += corrections * _settled(rewards) * (u[d] @ (1.0 - unique).T)  # (n_d, Q)
+            ask += corrections * _settled(rewards) * ((1.0 - unique) @ u[d]).T
         if d == 0:
             ask_root = ask[0]
-        w = np.maximum(_pick_values(u[d], rewards).max(axis=1), ask.max(axis=1))
+        w = np.maximum(_best_pick(u[d], mass, rewards), ask.max(axis=1))
     return _choose(pick_root, ask_root[row_of], b, p_yes)
 
 
