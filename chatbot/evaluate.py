@@ -7,7 +7,8 @@ the SAME scenario against a `SimUser` with the same seed, until it picks or give
 Reported per policy: mean questions asked, success (picked the target), mean seconds per
 decision (`plan_seconds`, question building excluded: `model_seconds`), and the mean
 questions for 2, 3 and 4 objects alike (`questions_by_alike`). For the POMDP,
-`plan_seconds_6` is the mean time of one depth-4 plan with 6 candidates (`planning_speed`).
+`plan_seconds_6` is the mean time of one depth-4 plan with 6 candidates (`planning_speed`),
+and `plan_seconds_6_distinct` the same when no two of its 12 questions are alike.
 Progress goes to stderr; the last stdout line is one JSON object.
 """
 
@@ -82,10 +83,24 @@ def run_session(policy: str, scene: Scene, target: int, candidates: dict[int, fl
             "n_candidates": len(session.ids), "unclear": user.n_unclear}
 
 
-def planning_speed(grounder, n_candidates: int = 6, n_plans: int = 50, seed: int = 0) -> float:
+def _mean_best_of_three(p_yes: np.ndarray, beliefs: np.ndarray, depth: int) -> float:
+    plan(beliefs[0], p_yes, depth)  # builds the cached lattice
+    times = []
+    for b in beliefs:
+        runs = []
+        for _ in range(3):  # best of three: the other processes on a shared machine are not the planner
+            start = time.perf_counter()
+            plan(b, p_yes, depth)
+            runs.append(time.perf_counter() - start)
+        times.append(min(runs))
+    return float(np.mean(times))
+
+
+def planning_speed(grounder, n_candidates: int = 6, n_plans: int = 50, seed: int = 0) -> tuple[float, float]:
     """Mean seconds of one depth-4 plan over `n_candidates` candidates (6 mugs), after one warm-up.
 
-    Each of `n_plans` random beliefs is planned three times and the fastest run kept.
+    Each of `n_plans` random beliefs is planned three times and the fastest run kept. Returns
+    (the scene's own questions, the same made pairwise distinct so that none merge).
     """
     scene = generate("tabletop", seed=seed, n_objects=12)
     ids = [o.id for o in scene.objects[:n_candidates]]
@@ -99,16 +114,11 @@ def planning_speed(grounder, n_candidates: int = 6, n_plans: int = 50, seed: int
     session = PomdpSession({i: 1.0 for i in ids}, scene, grounder, lambda t: grounder.ground(t, scene).probabilities)
     p_yes = session.p_yes()
     rng = np.random.default_rng(seed)
-    plan(np.full(len(ids), 1.0 / len(ids)), p_yes, session.config.depth)  # builds the cached lattice
-    times = []
-    for b in rng.dirichlet(np.ones(len(ids)), size=n_plans):
-        runs = []
-        for _ in range(3):  # best of three: the other processes on a shared machine are not the planner
-            start = time.perf_counter()
-            plan(b, p_yes, session.config.depth)
-            runs.append(time.perf_counter() - start)
-        times.append(min(runs))
-    return float(np.mean(times))
+    beliefs = rng.dirichlet(np.ones(len(ids)), size=n_plans)
+    # worst case: no two of the 2N questions alike, so none can be merged
+    distinct = np.clip(p_yes + rng.uniform(0.0, 0.01, p_yes.shape), 0.0, 1.0)
+    depth = session.config.depth
+    return _mean_best_of_three(p_yes, beliefs, depth), _mean_best_of_three(distinct, beliefs, depth)
 
 
 def evaluate(n_scenarios: int, grounder_name: str, base_seed: int = 0, policies=POLICIES,
@@ -147,7 +157,9 @@ def evaluate(n_scenarios: int, grounder_name: str, base_seed: int = 0, policies=
                            "questions_by_alike": {str(k): round(mean(r["questions"] for r in rows if r["n_alike"] == k), 3)
                                                   for k in sorted({r["n_alike"] for r in rows})}}
     if "pomdp" in summary:
-        summary["pomdp"]["plan_seconds_6"] = round(planning_speed(grounder), 6)
+        own, distinct = planning_speed(grounder)
+        summary["pomdp"]["plan_seconds_6"] = round(own, 6)
+        summary["pomdp"]["plan_seconds_6_distinct"] = round(distinct, 6)
     return summary
 
 
