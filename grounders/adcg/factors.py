@@ -23,8 +23,9 @@ TRAIN_COMMAND = "python -m grounders.adcg.train"
 class Factors:
     """Scores feature dicts with one weight vector."""
 
-    def __init__(self, weights: dict[str, float]) -> None:
+    def __init__(self, weights: dict[str, float], calibration: tuple[float, float] | None = None) -> None:
         self.weights = dict(weights)
+        self.calibration = calibration  # Platt (a, b) for Grounding.confidence; see calibrate.py
 
     def logit(self, features: dict[str, float]) -> float:
         w = self.weights
@@ -44,11 +45,13 @@ class Factors:
         try:
             data = json.loads(path.read_text())
             weights = {str(k): float(v) for k, v in data["weights"].items()}
+            cal = data.get("calibration")
+            calibration = (float(cal[0]), float(cal[1])) if cal else None
         except FileNotFoundError:
             raise GrounderError(f"ADCG weights {path} are missing; rebuild them with `{TRAIN_COMMAND}`") from None
         except (OSError, ValueError, KeyError, TypeError, AttributeError) as exc:
             raise GrounderError(f"ADCG weights {path} are unreadable ({exc}); rebuild them with `{TRAIN_COMMAND}`") from None
-        return cls(weights)
+        return cls(weights, calibration)
 
 
 __all__ = ["Factors", "TRAIN_COMMAND"]

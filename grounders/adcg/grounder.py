@@ -11,6 +11,7 @@ import math
 import time
 from pathlib import Path
 
+from grounders.adcg import calibrate
 from grounders.adcg.describe import describe, describe_relation
 from grounders.adcg.lexicon import (
     ACTION_WORDS,
@@ -44,8 +45,9 @@ class AdcgGrounder:
 
     name = "adcg"
 
-    def __init__(self, model: Model, config: SearchConfig | None = None) -> None:
+    def __init__(self, model: Model, config: SearchConfig | None = None, calibrated: bool = True) -> None:
         self.model, self.config = model, config or SearchConfig()
+        self._calibration = model.factors.calibration if calibrated else None
         self._known = set(model.tagger.unigram) | set(lexicon_tags())
 
     @classmethod
@@ -90,6 +92,7 @@ class AdcgGrounder:
         probs = _probabilities(patient)
         referents = tuple(answer.referents)
         ambiguous, confidence = _ambiguity(patient, probs, referents)
+        confidence = round(calibrate.apply(confidence, self._calibration), 4) if referents else 0.0
         destination, relation = _destination(best, scene)
         reason = None
         if not referents and not (patient is not None and patient.g.kind == "it"):

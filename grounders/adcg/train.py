@@ -194,6 +194,22 @@ def build_rows(examples: list[Example], seed: int = 0, progress: bool = False) -
     return out
 
 
+def _calibrate(out: Path, weights: dict[str, float], l2: float) -> dict:
+    """Fit the Platt scaling of Grounding.confidence on fresh data and store it with the weights."""
+    from grounders.adcg import calibrate
+    from grounders.adcg.grounder import AdcgGrounder
+    from grounders.adcg.model import Model
+
+    raw, target = calibrate.samples(AdcgGrounder(Model.load(out), calibrated=False))
+    ab = calibrate.fit_platt(raw, target)
+    (out / "factors.json").write_text(json.dumps({"weights": weights, "l2": l2, "calibration": [round(ab[0], 5),
+                                      round(ab[1], 5)]}, indent=0, sort_keys=True) + "\n")
+    cal = [calibrate.apply(r, ab) for r in raw]
+    return {"a": round(ab[0], 4), "b": round(ab[1], 4), "n": len(raw),
+            "ece_raw": calibrate.expected_calibration_error(raw, target),
+            "ece_calibrated": calibrate.expected_calibration_error(cal, target)}
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description="Train the ADCG tagger, grammar and factor weights.")
     ap.add_argument("--examples", type=int, default=3000, help="corpus size (default 3000)")
@@ -221,6 +237,7 @@ def main(argv: list[str] | None = None) -> int:
         from grounders.adcg.evaluate import accuracy
         from grounders.adcg.model import Model
 
+        result["calibration"] = _calibrate(out, weights, args.l2)
         fresh = build_corpus(400, args.seed + 1000)
         result["accuracy_fresh_400"] = accuracy(Model.load(out), fresh, mode="adcg")
     result["seconds"] = round(time.time() - start, 1)

@@ -69,3 +69,9 @@ def test_describe_names_what_sets_an_object_apart(grounder, row_of_five, structu
     assert text == "the green block to the right of the mug"
     assert "table" in grounder.describe_relation(row_of_five.by_id(6), None, row_of_five)
     assert grounder.describe_relation(structures.by_id(8), structures.by_id(7), structures).startswith("the green block on")
+
+
+def test_confidence_is_lower_when_two_fit(grounder, row_of_five):
+    sure = grounder.ground("the yellow block", row_of_five)
+    unsure = grounder.ground("the red block", row_of_five)
+    assert 0.0 <= unsure.confidence < 0.75 < sure.confidence <= 1.0
