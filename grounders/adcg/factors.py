@@ -23,9 +23,9 @@ TRAIN_COMMAND = "python -m grounders.adcg.train"
 class Factors:
     """Scores feature dicts with one weight vector."""
 
-    def __init__(self, weights: dict[str, float], calibration: tuple[float, float] | None = None) -> None:
+    def __init__(self, weights: dict[str, float], calibration: tuple[float, ...] | None = None) -> None:
         self.weights = dict(weights)
-        self.calibration = calibration  # Platt (a, b) for Grounding.confidence; see calibrate.py
+        self.calibration = calibration  # Platt (a1, a2, b) for Grounding.confidence; see calibrate.py
 
     def logit(self, features: dict[str, float]) -> float:
         w = self.weights
@@ -46,7 +46,7 @@ class Factors:
             data = json.loads(path.read_text())
             weights = {str(k): float(v) for k, v in data["weights"].items()}
             cal = data.get("calibration")
-            calibration = (float(cal[0]), float(cal[1])) if cal else None
+            calibration = tuple(float(v) for v in cal) if cal else None
         except FileNotFoundError:
             raise GrounderError(f"ADCG weights {path} are missing; rebuild them with `{TRAIN_COMMAND}`") from None
         except (OSError, ValueError, KeyError, TypeError, AttributeError) as exc:

@@ -48,6 +48,7 @@ class AdcgGrounder:
     def __init__(self, model: Model, config: SearchConfig | None = None, calibrated: bool = True) -> None:
         self.model, self.config = model, config or SearchConfig()
         self._calibration = model.factors.calibration if calibrated else None
+        self.last_confidence_inputs: tuple[float, float] = (0.0, 0.0)
         self._known = set(model.tagger.unigram) | set(lexicon_tags())
 
     @classmethod
@@ -91,8 +92,9 @@ class AdcgGrounder:
         patient = _patient(best)
         probs = _probabilities(patient)
         referents = tuple(answer.referents)
-        ambiguous, confidence = _ambiguity(patient, probs, referents)
-        confidence = round(calibrate.apply(confidence, self._calibration), 4) if referents else 0.0
+        ambiguous, share, fit = _ambiguity(patient, probs, referents)
+        self.last_confidence_inputs = (share, fit)  # for calibrate.py
+        confidence = round(calibrate.apply((share, fit), self._calibration), 4) if referents else 0.0
         destination, relation = _destination(best, scene)
         reason = None
         if not referents and not (patient is not None and patient.g.kind == "it"):
@@ -127,17 +129,18 @@ def _probabilities(patient: Hyp | None) -> dict[int, float]:
     return {i: p / total for i, p in patient.object_probs.items() if p / total >= 0.005}
 
 
-def _ambiguity(patient: Hyp | None, probs: dict[int, float], referents: tuple[int, ...]) -> tuple[bool, float]:
-    """(ambiguous, confidence): close runner-ups make it ambiguous; confidence is the chosen
-    grounding's own factor probability times its share of the distribution."""
+def _ambiguity(patient: Hyp | None, probs: dict[int, float], referents: tuple[int, ...]) -> tuple[bool, float, float]:
+    """(ambiguous, share, fit): close runner-ups make it ambiguous; `share` is the chosen
+    object's part of the distribution (1 for a set), `fit` its own factor probability.
+    The calibrated confidence is a function of the two (calibrate.py)."""
     if patient is None or not referents:
-        return False, 0.0
+        return False, 0.0, 0.0
     if patient.g.kind == "obj":
         ranked = sorted(probs.values(), reverse=True)
         share = ranked[0] if ranked else 0.0
         runner = ranked[1] if len(ranked) > 1 else 0.0
-        return runner >= AMBIGUITY_RATIO * share or patient.p < 0.5, round(share * patient.p, 4)
-    return patient.p < 0.5, round(patient.p, 4)
+        return runner >= AMBIGUITY_RATIO * share or patient.p < 0.5, share, patient.p
+    return patient.p < 0.5, 1.0, patient.p
 
 
 def _destination(best: Hyp | None, scene: Scene) -> tuple[dict | None, str | None]:

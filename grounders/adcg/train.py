@@ -201,12 +201,12 @@ def _calibrate(out: Path, weights: dict[str, float], l2: float) -> dict:
     from grounders.adcg.model import Model
 
     raw, target = calibrate.samples(AdcgGrounder(Model.load(out), calibrated=False))
-    ab = calibrate.fit_platt(raw, target)
-    (out / "factors.json").write_text(json.dumps({"weights": weights, "l2": l2, "calibration": [round(ab[0], 5),
-                                      round(ab[1], 5)]}, indent=0, sort_keys=True) + "\n")
-    cal = [calibrate.apply(r, ab) for r in raw]
-    return {"a": round(ab[0], 4), "b": round(ab[1], 4), "n": len(raw),
-            "ece_raw": calibrate.expected_calibration_error(raw, target),
+    theta = calibrate.fit_platt(raw, target)
+    (out / "factors.json").write_text(json.dumps({"weights": weights, "l2": l2, "calibration": [round(v, 5) for v in theta]},
+                                                 indent=0, sort_keys=True) + "\n")
+    cal = [calibrate.apply(r, theta) for r in raw]
+    return {"theta": [round(v, 4) for v in theta], "n": len(raw),
+            "ece_raw": calibrate.expected_calibration_error([a * b for a, b in raw], target),
             "ece_calibrated": calibrate.expected_calibration_error(cal, target)}
 
 
