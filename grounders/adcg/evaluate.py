@@ -8,7 +8,8 @@ PCFG and the factor weights are trained on the rest, and both searches ground th
 instructions through the parser's own trees. ADCG grounds every test instruction; the
 exhaustive DCG, which needs seconds per instruction at 12 objects, grounds a seeded sample
 of `--dcg-sample` of them under a time cap (a run past the cap counts as wrong and is
-reported in `dcg_dnf`); ADCG's accuracy on that same sample is reported beside it.
+reported in `dcg_dnf`; `dcg_finished` is its accuracy over the runs that finished); ADCG's
+accuracy on that same sample is reported beside it.
 Progress goes to stderr; one JSON line per fraction, then the summary line
 `{"dcg": {"root", "complete"}, "adcg": {"root", "complete"}, ...}` (the means at 0.5).
 """
@@ -49,8 +50,11 @@ def accuracy(model: Model, examples: list[Example], mode: str = "adcg", cfg: Sea
     cfg = cfg or SearchConfig(mode=mode)
     got = [score(model, ex, cfg) for ex in examples]
     n = max(1, len(got))
+    done = [g for g in got if g[2]]
     return {"root": round(sum(g[0] for g in got) / n, 4), "complete": round(sum(g[1] for g in got) / n, 4),
-            "n": len(got), "dnf": sum(not g[2] for g in got)}
+            "n": len(got), "dnf": len(got) - len(done),
+            "root_finished": round(sum(g[0] for g in done) / max(1, len(done)), 4),
+            "complete_finished": round(sum(g[1] for g in done) / max(1, len(done)), 4)}
 
 
 def train_split(train: list[Example], rows: dict[int, list]) -> Model:
@@ -80,6 +84,7 @@ def _summary(runs: list[dict]) -> dict:
     for key in ("adcg", "adcg_on_dcg_sample", "dcg"):
         out[key] = {m: stat(key, m) for m in ("root", "complete")}
     out["dcg_dnf"] = sum(r["dcg"]["dnf"] for r in runs)
+    out["dcg_finished"] = {m: stat("dcg", f"{m}_finished") for m in ("root", "complete")}
     return out
 
 
@@ -114,7 +119,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--examples", type=int, default=1500, help="corpus size (default 1500)")
     ap.add_argument("--seed", type=int, default=1, help="corpus seed (default 1, not the shipped model's 0)")
     ap.add_argument("--dcg-sample", type=int, default=40, help="test instructions the DCG grounds per run (default 40)")
-    ap.add_argument("--dcg-cap", type=float, default=10.0, help="DCG seconds per instruction before 'did not finish'")
+    ap.add_argument("--dcg-cap", type=float, default=30.0, help="DCG seconds per instruction before 'did not finish'")
     ap.add_argument("--plot", metavar="FILE.png", help="draw figure 4 to this file")
     args = ap.parse_args(argv)
     runs = args.runs or (3 if args.quick else 9)
@@ -138,7 +143,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.plot:
         plot(per_fraction, args.plot)
     mid = next(p for p in per_fraction if p["holdout"] == 0.5)
-    final = {key: {m: mid[key][m]["mean"] for m in ("root", "complete")} for key in ("dcg", "adcg", "adcg_on_dcg_sample")}
+    final = {key: {m: mid[key][m]["mean"] for m in ("root", "complete")}
+             for key in ("dcg", "adcg", "adcg_on_dcg_sample", "dcg_finished")}
     final.update({"holdout": 0.5, "runs": runs, "examples": len(examples), "dcg_sample": args.dcg_sample,
                   "dcg_dnf": mid["dcg_dnf"], "fractions": len(fractions), "seconds": round(time.time() - start, 1)})
     print(json.dumps(final))
