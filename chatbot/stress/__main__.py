@@ -2,8 +2,9 @@
 
 Progress goes to stderr; the last line on stdout is one JSON object:
 {"utterances", "crashes", "malformed_files", "unclear_errors", "replays", "replays_identical",
- "memory_growth_mb", ...} with a few extra counts (not_sentences, refusal_changed_state,
- conversation_turns, seconds) and, under "examples", what went wrong when something did.
+ "memory_growth_mb", ...} with a few extra counts (not_sentences, refusal_changed_state, slash_lines,
+ recordings_replay, conversation_turns, rss_mb, seconds, ...) and, under "examples", what went wrong
+ when something did.
 The exit status is 0 when every promise held, 1 otherwise.
 """
 
@@ -28,6 +29,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--subprocess", type=int, default=4, help="of those, how many also run as a real process (default 4)")
     p.add_argument("--replays", type=int, default=108, help="transcript replays (default 108: 6 of each of 18)")
     p.add_argument("--turns", type=int, default=1000, help="turns of the long conversation (default 1000)")
+    p.add_argument("--lines", type=int, default=500,
+                   help="typed lines with slash commands through the screens' Session, recorded and replayed (default 500)")
     p.add_argument("--seed", type=int, default=0, help="seed of the generators (default 0)")
     p.add_argument("--json", action="store_true", help="print the summary as one JSON line (always the last line)")
     return p
@@ -42,7 +45,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"stress: {message}", file=sys.stderr, flush=True)
 
     summary = run_stress(utterances=args.utterances, auto=args.auto, files=args.files, n_subprocess=args.subprocess,
-                         replays=args.replays, turns=args.turns, seed=args.seed, progress=say)
+                         replays=args.replays, turns=args.turns, lines=args.lines, seed=args.seed, progress=say)
     summary["seconds"] = round(time.perf_counter() - start, 1)
     if not args.json:
         for key, value in summary.items():
