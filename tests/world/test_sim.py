@@ -218,7 +218,10 @@ def test_scene_reads_poses_and_digest_is_deterministic(blocks_sim):
         return sim.state_digest()
 
     with Sim(blocks_sim.scene()) as other:
-        assert run(blocks_sim) == run(other)
+        first = run(blocks_sim)
+        assert first == run(other)
+        other.reset()  # a rebuilt world replays the same way
+        assert run(other) == first
     moved = blocks_sim.scene()
     assert moved.ids == [1, 2, 3]
     assert math.dist(moved.by_id(1).position[:2], (0.4, 0.25)) < 0.015
