@@ -46,6 +46,14 @@ def consistent(geo: Geometry, oid: int, desc: Description) -> bool:
             and (not desc.sizes or o.size in desc.sizes))
 
 
+PERSON_SIDES = {"front_of": "front", "behind": "back", "next_to": "front", "at": "front"}
+
+
+def _person_side(ch: Child) -> tuple[str, str]:
+    """'in front of the robot' / 'behind me': the side toward (or away from) that person."""
+    return PERSON_SIDES[ch.relation], "robot" if ch.landmark.value == "robot" else "user"
+
+
 def make_view(desc: Description, children: list[Child], geo: Geometry) -> View:
     directions = list(desc.directions)
     count_dir, container, landmarks = None, None, []
@@ -59,6 +67,8 @@ def make_view(desc: Description, children: list[Child], geo: Geometry) -> View:
                 count_dir = ("front", frame)  # "the second block from me": counted from my side
                 continue
             directions = [(d, frame) for d, _ in directions] or [("front" if ch.relation != "from" else "back", frame)]
+        elif lm.kind == "person" and ch.relation in PERSON_SIDES:
+            directions.append(_person_side(ch))
         elif lm.kind == "dir" and ch.relation == "from":
             count_dir = lm.value
         elif lm.kind == "dir":
@@ -254,6 +264,8 @@ def container_wording(desc: Description, children: list[Child], geo: Geometry) -
     numbers = [d.number for d in member_desc if d.number]
     dirs = list(desc.directions) + [ch.landmark.value for ch in children
                                     if ch.landmark is not None and ch.landmark.kind == "dir"]
+    dirs += [_person_side(ch) for ch in children if ch.landmark is not None and ch.landmark.kind == "person"
+             and ch.relation in PERSON_SIDES]
     placed = tuple((d, fr, sum(geo.coord(i, d, fr) for i in geo.ids) / len(geo.ids)) for d, fr in dirs
                    if d in ("left", "right", "front", "back"))
     return Wording(desc.container, tuple(k for d in member_desc for k in d.kinds),

@@ -97,6 +97,9 @@ class AdcgGrounder:
         confidence = round(calibrate.apply((share, fit), self._calibration), 4) if referents else 0.0
         destination, relation = _destination(best, scene)
         reason = None
+        weak = _weak_destination(best)
+        if weak:
+            reason, ambiguous = f"nothing fits '{weak}' well as the place to put it", True
         if not referents and not (patient is not None and patient.g.kind == "it"):
             reason = "I could not tell which object you mean; name it, e.g. 'the red block'"
             ambiguous = True
@@ -141,6 +144,16 @@ def _ambiguity(patient: Hyp | None, probs: dict[int, float], referents: tuple[in
         runner = ranked[1] if len(ranked) > 1 else 0.0
         return runner >= AMBIGUITY_RATIO * share or patient.p < 0.5, share, patient.p
     return patient.p < 0.5, 1.0, patient.p
+
+
+def _weak_destination(best: Hyp | None) -> str | None:
+    """The destination phrase's words when its landmark grounding is improbable, else None."""
+    if best is None or best.phrase.label != "VP":
+        return None
+    pp = next((h for h in best.children if h.phrase.label == "PP"), None)
+    if pp is None or not pp.children or pp.children[0].p >= 0.3:
+        return None
+    return pp.children[0].phrase.text()
 
 
 def _destination(best: Hyp | None, scene: Scene) -> tuple[dict | None, str | None]:

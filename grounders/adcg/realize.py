@@ -186,10 +186,28 @@ class Realizer:
         with_n = sum(len(x.members) == n for x in same) >= 1 and self.rng.random() < 0.5
         if choice == "region":
             inner = node("NP", *self.det(0.0), word)
-            parts = [inner] + ([of_n] if with_n else []) + [self.pp_region(direction)]
+            if not with_n and self.rng.random() < 0.4:
+                of_n = node("PP", leaf("IN", "of"), node("NP", *self.noun(kind, plural=True)), gold="rel:of")
+                with_n = True
+            region = self._person_pp(c, same) if self.rng.random() < 0.4 else None
+            parts = [inner] + ([of_n] if with_n else []) + [region or self.pp_region(direction)]
             return node("NP", *parts, gold=gold)
         head = node("NP", *self.det(0.0), leaf("JJ", direction), word)
         return node("NP", head, of_n, gold=gold) if with_n else node("NP", *head, gold=gold)
+
+    def _person_pp(self, c: Container, same: list[Container]) -> Tree | None:
+        """'in front of the robot', 'behind me': a side of a person the container is nearest to."""
+        options = [("robot", "front_of"), ("user", "front_of"), ("robot", "behind"), ("user", "behind")]
+        for who, relation in self.rng.sample(options, 4):
+            d, frame = ("front" if relation == "front_of" else "back"), ("robot" if who == "robot" else "user")
+
+            def centre(x: Container, d: str = d, frame: str = frame) -> float:
+                return sum(self.geo.coord(i, d, frame) for i in x.members) / len(x.members)
+            ranked = sorted(same, key=lambda x: -centre(x))
+            if ranked[0] == c and centre(ranked[0]) - centre(ranked[1]) > 0.05:
+                prep = "in_front_of" if relation == "front_of" else "behind"
+                return self.pp(prep, self.np_person(who), relation)
+        return None
 
     def _container_direction(self, c: Container, same: list[Container]) -> str | None:
         if len(same) < 2:
