@@ -241,3 +241,28 @@ def test_bench_smoke():
     result = run_bench(episodes=4)
     assert result["picks"] >= 8
     assert result["pick_success"] >= 0.9 and result["place_success"] >= 0.9
+
+
+@pytest.fixture(scope="module")
+def untouched_sim():
+    """One world for the bad-input tests: nothing they do may move it."""
+    sim = Sim(Scene((on_table(1, "block", 0.5, 0.1), on_table(2, "block", 0.5, -0.1, color="blue"))))
+    yield sim
+    sim.close()
+
+
+@pytest.mark.parametrize("bad", ["3", None, 3.0, -1, 10**9, True, [1], float("nan")])
+def test_bad_ids_come_back_as_results(untouched_sim, bad):
+    blocks_sim = untouched_sim
+    for result in (blocks_sim.pick(bad), blocks_sim.point(bad), blocks_sim.place(bad, (0.5, 0.1)),
+                   blocks_sim.place_on(bad, 1), blocks_sim.place_on(1, bad)):
+        assert not result.ok and result.reason == outcome.NO_SUCH_OBJECT and repr(bad) in result.message
+
+
+@pytest.mark.parametrize("bad", ["abc", None, (float("nan"), 0), (1e308, 0), (0.5,), (0.5, 0.1, 0.2, 0.3),
+                                 [0.5, "x"], (float("inf"), 0)])
+def test_bad_positions_come_back_as_results(untouched_sim, bad):
+    start = untouched_sim.state_digest()
+    result = untouched_sim.place(1, bad)
+    assert not result.ok and result.reason in (outcome.BAD_TARGET, outcome.OFF_TABLE) and result.message
+    assert untouched_sim.state_digest() == start
