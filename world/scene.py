@@ -55,6 +55,7 @@ TABLE_Y = (-0.5, 0.5)
 REACH_X = (0.3, 0.75)  # where the arm picks and places reliably
 REACH_Y = (-0.35, 0.35)
 REACH_RADIUS = 0.78  # and within this distance of the base axis: the box's far corners are past the Panda's reach
+MAX_SCENE_BYTES = 5_000_000  # 200 objects take about 30 kB; anything far larger is not a scene
 MIN_GAP = 0.005  # objects closer than this (surface to surface) count as overlapping
 
 
@@ -263,15 +264,30 @@ def scene_from_dict(data: Any, where: str = "<scene>") -> Scene:
     return Scene(objects=objects, user=user, structures=structures, name=name)
 
 
+def read_limited(path: Path, limit: int, what: str) -> str:
+    """The UTF-8 text of a regular file of at most `limit` bytes. A directory, a device (/dev/zero)
+    or a pipe would block or never end: ValueError naming the path, before anything is read."""
+    if path.exists() and not path.is_file():
+        kind = "a directory" if path.is_dir() else "not a regular file (a device or a pipe)"
+        raise ValueError(f"{path}: is {kind}; name a {what}")
+    with path.open("rb") as f:
+        data = f.read(limit + 1)
+    if len(data) > limit:
+        raise ValueError(f"{path}: the file is over {limit} bytes; a {what} is at most {limit}")
+    return data.decode("utf-8")
+
+
 def load_scene(path: str | Path) -> Scene:
     """Read and validate a scene JSON file. Raises SceneError (never a traceback) for a bad file."""
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
+        text = read_limited(path, MAX_SCENE_BYTES, "scene file")
     except FileNotFoundError:
         raise SceneError(f"{path}: no such scene file") from None
     except (OSError, UnicodeDecodeError) as exc:
         raise SceneError(f"{path}: cannot read the scene file: {exc}") from None
+    except ValueError as exc:
+        raise SceneError(str(exc)) from None
     try:
         data = json.loads(text, parse_constant=lambda c: float("nan"))
     except (json.JSONDecodeError, RecursionError) as exc:
@@ -285,4 +301,4 @@ def load_scene(path: str | Path) -> Scene:
 
 __all__ = ["KINDS", "COLORS", "SIZES", "USER_POSITIONS", "COLOR_RGBA", "KIND_DIMENSIONS", "SIZE_SCALE",
            "REACH_X", "REACH_Y", "REACH_RADIUS", "TABLE_X", "TABLE_Y", "SceneError", "SceneObject", "Scene", "scene_from_dict",
-           "load_scene", "check_layout"]
+           "load_scene", "check_layout", "read_limited", "MAX_SCENE_BYTES"]
