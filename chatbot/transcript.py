@@ -33,7 +33,7 @@ from typing import Any
 
 import yaml
 
-from world.scene import USER_POSITIONS, Scene, SceneError, load_scene, scene_from_dict
+from world.scene import USER_POSITIONS, Scene, SceneError, load_scene, read_limited, scene_from_dict
 
 GROUNDER_NAMES = ("auto", "adcg", "neural")
 POLICY_NAMES = ("pomdp", "heuristic", "generic")
@@ -315,13 +315,13 @@ def load_transcript(path: str | Path) -> Transcript:
     """Read and validate a transcript file. Raises TranscriptError (never a traceback) for a bad file."""
     path = Path(path)
     try:
-        if path.stat().st_size > MAX_BYTES:
-            raise TranscriptError(f"{path}: the file is {path.stat().st_size} bytes; a transcript is at most {MAX_BYTES}")
-        text = path.read_text(encoding="utf-8")
+        text = read_limited(path, MAX_BYTES, "transcript")  # refuses /dev/zero, pipes and directories unread
     except FileNotFoundError:
         raise TranscriptError(f"{path}: no such transcript file") from None
     except (OSError, UnicodeDecodeError) as exc:
         raise TranscriptError(f"{path}: cannot read the transcript: {exc}") from None
+    except ValueError as exc:
+        raise TranscriptError(str(exc)) from None
     t = parse_transcript(text, str(path), base=path.parent)
     return Transcript(t.scene, t.turns, t.grounder, t.policy, t.user_position, t.description, path)
 
