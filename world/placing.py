@@ -29,7 +29,7 @@ from world.grasp import (
 from world.outcome import (
     BAD_TARGET,
     GRASP_SLIPPED,
-    HAND_FULL,
+    NOT_HELD,
     NOT_STACKABLE,
     OFF_TABLE,
     TARGET_OCCUPIED,
@@ -63,7 +63,7 @@ def _hand_problem(sim: Sim, action: str, obj: SceneObject) -> ActionResult | Non
     if sim.held == obj.id:
         return None
     if sim.held is not None:
-        return sim._fail(action, obj.id, HAND_FULL, f"I am holding {_name(sim._objects[sim.held])}, "
+        return sim._fail(action, obj.id, NOT_HELD, f"I am holding {_name(sim._objects[sim.held])}, "
                          f"not {_name(obj)}; place it first")
     refusal = picking.refusal(sim, obj)
     return None if refusal is None else ActionResult(**{**refusal.__dict__, "action": action})

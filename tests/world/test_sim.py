@@ -143,7 +143,8 @@ def test_hand_full_and_not_held(blocks_sim):
     r = blocks_sim.pick(2)
     assert r.reason == outcome.HAND_FULL and "1 (red block)" in r.message
     r = blocks_sim.place(2, (0.4, 0.25))
-    assert r.reason == outcome.HAND_FULL
+    assert r.reason == outcome.NOT_HELD and "not 2 (blue block)" in r.message
+    assert blocks_sim.place_on(2, 3).reason == outcome.NOT_HELD
     assert blocks_sim.pick(99).reason == outcome.NO_SUCH_OBJECT
 
 
