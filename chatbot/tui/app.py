@@ -22,7 +22,8 @@ Observer = Callable[[str, float], None]
 
 class RobochatApp(App[int]):
     """The robochat TUI. `observer(event, seconds)` hears "paint", "ready" and "failed", timed from
-    the app's creation (the benchmark listens); `factory` replaces the DialogManager class."""
+    the app's creation (the benchmark listens). `factory` builds the dialog (DialogManager's
+    arguments); by default a `chatbot.dialog_process.DialogProcess`."""
 
     TITLE = "robochat"
     BINDINGS = [
@@ -38,6 +39,8 @@ class RobochatApp(App[int]):
         super().__init__()
         self.created = time.perf_counter()
         self.config = config or StartConfig()
+        if factory is None:  # the dialog in its own process: its GIL-holding renders never freeze the screen
+            from chatbot.dialog_process import DialogProcess as factory
         self.chat = ChatScreen(self.config, scene, factory)
         self.observer = observer
         self.events: dict[str, float] = {}

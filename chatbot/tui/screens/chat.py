@@ -79,6 +79,9 @@ class ChatScreen(Screen):
         self.app.report("paint")
         self._start()
 
+    def on_unmount(self) -> None:
+        self.app.close_dialog()  # the transcript file, the simulator, and the dialog's process if it has one
+
     @property
     def idle(self) -> bool:
         """Nothing running and nothing waiting (tests and the bench wait for this)."""

@@ -1,8 +1,12 @@
 """The TUI driven with real keys through `App.run_test()`, on the real DialogManager and the real
-pybullet arm: first paint, an instruction, a clarification round trip, history, the palette."""
+pybullet arm: first paint, an instruction, a clarification round trip, history, the palette.
+
+The first two tests run the app as shipped (the dialog in its own process); the rest put the
+same DialogManager in a thread of the test process, which saves a process start each."""
 
 from __future__ import annotations
 
+from chatbot.dialog import DialogManager
 from chatbot.tui.app import RobochatApp
 from chatbot.tui.capture import screen_text
 from chatbot.tui.screens.chat import LOADING_NOTE
@@ -19,7 +23,7 @@ async def type_line(pilot, line: str) -> None:
 
 
 async def test_first_paint_comes_before_the_models_and_says_so(config, settle):
-    app = RobochatApp(config)
+    app = RobochatApp(config)  # as shipped: the dialog in its own process
     async with app.run_test(size=SIZE) as pilot:
         notes = [t.text for t in app.chat.query_one("#log").turns("note")]
         assert notes[0] == LOADING_NOTE
@@ -31,7 +35,7 @@ async def test_first_paint_comes_before_the_models_and_says_so(config, settle):
 
 
 async def test_an_instruction_picks_and_the_map_changes(config, settle):
-    app = RobochatApp(config)
+    app = RobochatApp(config)  # as shipped: the dialog in its own process
     async with app.run_test(size=SIZE) as pilot:
         await settle(pilot)
         before = app.chat.query_one("#scene").map_text
@@ -45,7 +49,7 @@ async def test_an_instruction_picks_and_the_map_changes(config, settle):
 
 
 async def test_a_clarification_round_trip(config, settle):
-    app = RobochatApp(config)
+    app = RobochatApp(config, factory=DialogManager)
     async with app.run_test(size=SIZE) as pilot:
         await settle(pilot)
         await type_line(pilot, "pick up the block")
@@ -60,7 +64,7 @@ async def test_a_clarification_round_trip(config, settle):
 
 
 async def test_up_and_down_walk_the_input_history(config, settle):
-    app = RobochatApp(config)
+    app = RobochatApp(config, factory=DialogManager)
     async with app.run_test(size=SIZE) as pilot:
         await settle(pilot)
         await type_line(pilot, "/help")
@@ -76,7 +80,7 @@ async def test_up_and_down_walk_the_input_history(config, settle):
 
 
 async def test_the_command_palette_and_keys_run_commands(config, settle):
-    app = RobochatApp(config)
+    app = RobochatApp(config, factory=DialogManager)
     async with app.run_test(size=SIZE) as pilot:
         await settle(pilot)
         await pilot.press("ctrl+p")
@@ -93,7 +97,7 @@ async def test_the_command_palette_and_keys_run_commands(config, settle):
 async def test_text_and_svg_captures_show_log_map_belief_and_keys(config, settle):
     """Our own snapshot test (pytest-textual-snapshot pins pytest < 9): the screen as text, checked
     for the parts a person must see, and the SVG export of the same screen."""
-    app = RobochatApp(config)
+    app = RobochatApp(config, factory=DialogManager)
     async with app.run_test(size=SIZE) as pilot:
         await settle(pilot)
         await type_line(pilot, "pick up the block")

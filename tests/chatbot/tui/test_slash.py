@@ -7,6 +7,7 @@ from pathlib import Path
 
 from textual import events
 
+from chatbot.dialog import DialogManager
 from chatbot.tui.app import RobochatApp
 
 SIZE = (130, 42)
@@ -32,7 +33,7 @@ async def test_scene_load_save_reset_undo(config, settle, tmp_path, data_dir, mo
     monkeypatch.chdir(tmp_path)  # short relative paths: the pilot types every character
     shutil.copy(data_dir / "scenes" / "four_front.json", "four.json")
     Path("bad.json").write_text("{not json")
-    app = RobochatApp(config)
+    app = RobochatApp(config, factory=DialogManager)
     async with app.run_test(size=SIZE) as pilot:
         await settle(pilot)
         dialog = app.chat.session.dialog
@@ -59,7 +60,7 @@ async def test_scene_load_save_reset_undo(config, settle, tmp_path, data_dir, mo
 
 
 async def test_policy_grounder_user(config, settle):
-    app = RobochatApp(config)
+    app = RobochatApp(config, factory=DialogManager)
     async with app.run_test(size=SIZE) as pilot:
         await settle(pilot)
         status = app.chat.query_one("#status")
@@ -73,7 +74,7 @@ async def test_policy_grounder_user(config, settle):
 
 
 async def test_bad_input_gets_a_clear_reply_and_nothing_is_lost(config, settle):
-    app = RobochatApp(config)
+    app = RobochatApp(config, factory=DialogManager)
     async with app.run_test(size=SIZE) as pilot:
         await settle(pilot)
         assert "Nothing typed" in await say(pilot, "", settle)
@@ -96,7 +97,7 @@ async def test_bad_input_gets_a_clear_reply_and_nothing_is_lost(config, settle):
 
 
 async def test_quit_leaves_the_transcript_on_disk(config, settle):
-    app = RobochatApp(config)
+    app = RobochatApp(config, factory=DialogManager)
     async with app.run_test(size=SIZE) as pilot:
         await settle(pilot)
         await say(pilot, "what do you see", settle)
@@ -127,7 +128,7 @@ async def test_replay_plays_turns_into_the_log_and_reports_mismatches(config, se
     shutil.copy(data_dir / "scenes" / "four_front.json", "four.json")
     Path("script.yaml").write_text(TRANSCRIPT)
     Path("evil.yaml").write_text("version: 1\nscene: !!python/object/apply:os.system ['touch pwned']\nturns: []\n")
-    app = RobochatApp(config)
+    app = RobochatApp(config, factory=DialogManager)
     async with app.run_test(size=SIZE) as pilot:
         await settle(pilot)
         verdict = await say(pilot, "/replay script.yaml", settle)
