@@ -24,6 +24,7 @@ class Case:
     content: bytes
     problem_words: tuple[str, ...]
     side_files: tuple[tuple[str, bytes], ...] = ()  # (name, bytes) written beside it first
+    special: str = ""  # "fifo", "devzero" (a link to /dev/zero) or "dir": made instead of a file
 
 
 def valid_scene(rng: random.Random) -> dict:
@@ -198,6 +199,10 @@ def _deep(rng: random.Random) -> tuple[bytes, tuple[str, ...]]:
     return ('{"version": 1, "objects": [' + inner + "]}").encode(), ("json", "object", "nest", "deep", "recursion")
 
 
+SPECIALS = ("fifo", "devzero", "dir")
+SPECIAL_WORDS = ("regular file", "directory")
+
+
 SCENE_FAMILIES: dict[str, Callable[[random.Random], tuple[bytes, tuple[str, ...]]]] = {
     "missing field": _missing, "wrong type": _wrong_type, "unknown value": _unknown_value, "huge number": _huge,
     "nan": _nan, "overlap": _overlap, "off table": _off_table, "unknown key": _unknown_key,
@@ -208,11 +213,14 @@ SCENE_FAMILIES: dict[str, Callable[[random.Random], tuple[bytes, tuple[str, ...]
 
 def scene_cases(rng: random.Random, n: int) -> Iterator[Case]:
     """`n` malformed scene files, cycling through every family so that each is represented."""
-    families = list(SCENE_FAMILIES.items())
+    families = list(SCENE_FAMILIES.items()) + [("special file", None)]
     for i in range(n):
         family, make = families[i % len(families)]
+        if make is None:  # a file that never ends or blocks: must be refused before it is read
+            yield Case(family, ".json", b"", SPECIAL_WORDS, special=rng.choice(SPECIALS))
+            continue
         content, words = make(rng)
         yield Case(family, ".json", content, words)
 
 
-__all__ = ["Case", "SCENE_FAMILIES", "scene_cases", "valid_scene"]
+__all__ = ["Case", "SCENE_FAMILIES", "SPECIALS", "SPECIAL_WORDS", "scene_cases", "valid_scene"]

@@ -16,7 +16,7 @@ from collections.abc import Callable, Iterator
 
 import yaml
 
-from chatbot.stress.bad_scenes import Case, valid_scene
+from chatbot.stress.bad_scenes import SPECIAL_WORDS, SPECIALS, Case, valid_scene
 
 Made = tuple[bytes, tuple[str, ...]] | tuple[bytes, tuple[str, ...], tuple[tuple[str, bytes], ...]]
 
@@ -277,9 +277,12 @@ TRANSCRIPT_FAMILIES: dict[str, Callable[[random.Random], Made]] = {
 
 def transcript_cases(rng: random.Random, n: int) -> Iterator[Case]:
     """`n` malformed transcript files, cycling through every family."""
-    families = list(TRANSCRIPT_FAMILIES.items())
+    families = list(TRANSCRIPT_FAMILIES.items()) + [("special file", None)]
     for i in range(n):
         family, make = families[i % len(families)]
+        if make is None:
+            yield Case(family, ".yaml", b"", SPECIAL_WORDS, special=rng.choice(SPECIALS))
+            continue
         made = make(rng)
         yield Case(family, ".yaml", made[0], made[1], made[2] if len(made) > 2 else ())
 

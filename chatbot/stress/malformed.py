@@ -112,8 +112,11 @@ def _cli(path: Path, case: Case) -> str:
 
 def _subprocess(path: Path, case: Case) -> str:
     argv = ["--scene", str(path), "--no-tui"] if case.suffix == ".json" else ["replay", str(path)]
-    proc = subprocess.run([sys.executable, "-m", "chatbot.cli", *argv], stdin=subprocess.DEVNULL,
-                          capture_output=True, text=True, timeout=120, env=dict(os.environ, PYTHONWARNINGS="ignore"))
+    try:
+        proc = subprocess.run([sys.executable, "-m", "chatbot.cli", *argv], stdin=subprocess.DEVNULL, capture_output=True,
+                              text=True, timeout=120, env=dict(os.environ, PYTHONWARNINGS="ignore"))
+    except subprocess.TimeoutExpired:
+        return "Traceback: robochat did not finish within 120 s (a loader that blocks?)"
     want = 2 if case.suffix == ".json" else 1
     if proc.returncode != want:
         return f"Traceback: exit {proc.returncode}, not {want}: {proc.stderr[-500:]}"
@@ -138,7 +141,14 @@ def _write(folder: Path, index: int, case: Case) -> Path:
     for name, content in case.side_files:
         (sub / name).write_bytes(content)
     path = sub / f"bad-{index:04d}-{case.family.replace(' ', '-')}{case.suffix}"
-    path.write_bytes(case.content)
+    if case.special == "fifo":
+        os.mkfifo(path)  # opening it to read would wait for a writer forever
+    elif case.special == "devzero":
+        path.symlink_to("/dev/zero")  # reading it never ends
+    elif case.special == "dir":
+        path.mkdir()
+    else:
+        path.write_bytes(case.content)
     return path
 
 

@@ -46,17 +46,17 @@ def test_utterances_are_deterministic_and_varied():
 
 
 def test_every_file_family_is_drawn_and_invalid():
-    drawn = list(cases(seed=3, n=2 * (len(SCENE_FAMILIES) + len(TRANSCRIPT_FAMILIES))))
-    assert {c.family for c in drawn if c.suffix == ".json"} == set(SCENE_FAMILIES)
-    assert {c.family for c in drawn if c.suffix == ".yaml"} == set(TRANSCRIPT_FAMILIES)
+    drawn = list(cases(seed=3, n=2 * (len(SCENE_FAMILIES) + len(TRANSCRIPT_FAMILIES) + 2)))
+    assert {c.family for c in drawn if c.suffix == ".json"} == set(SCENE_FAMILIES) | {"special file"}
+    assert {c.family for c in drawn if c.suffix == ".yaml"} == set(TRANSCRIPT_FAMILIES) | {"special file"}
     assert [c.content for c in cases(3, 40)] == [c.content for c in cases(3, 40)]
     assert all(c.problem_words for c in drawn)
 
 
 def test_scene_and_transcript_cases_cycle_families():
     rng = random.Random(1)
-    assert len({c.family for c in scene_cases(rng, len(SCENE_FAMILIES))}) == len(SCENE_FAMILIES)
-    assert len({c.family for c in transcript_cases(rng, len(TRANSCRIPT_FAMILIES))}) == len(TRANSCRIPT_FAMILIES)
+    assert len({c.family for c in scene_cases(rng, len(SCENE_FAMILIES) + 1)}) == len(SCENE_FAMILIES) + 1
+    assert len({c.family for c in transcript_cases(rng, len(TRANSCRIPT_FAMILIES) + 1)}) == len(TRANSCRIPT_FAMILIES) + 1
 
 
 @pytest.mark.parametrize("message,lacks", [
