@@ -256,7 +256,7 @@ class Wording:
     kinds: tuple[str, ...]
     colors: tuple[str, ...]
     number: int | None
-    directions: tuple[tuple[str, str, float], ...]  # direction, frame, scene-wide mean coordinate
+    directions: tuple[tuple[str, str, float, float], ...]  # direction, frame, scene mean and half-spread
 
 
 def container_wording(desc: Description, children: list[Child], geo: Geometry) -> Wording:
@@ -266,10 +266,13 @@ def container_wording(desc: Description, children: list[Child], geo: Geometry) -
                                     if ch.landmark is not None and ch.landmark.kind == "dir"]
     dirs += [_person_side(ch) for ch in children if ch.landmark is not None and ch.landmark.kind == "person"
              and ch.relation in PERSON_SIDES]
-    placed = tuple((d, fr, sum(geo.coord(i, d, fr) for i in geo.ids) / len(geo.ids)) for d, fr in dirs
-                   if d in ("left", "right", "front", "back"))
+    placed = []
+    for d, fr in dirs:
+        if d in ("left", "right", "front", "back"):
+            vals = [geo.coord(i, d, fr) for i in geo.ids]
+            placed.append((d, fr, sum(vals) / len(vals), max(0.05, (max(vals) - min(vals)) / 2)))
     return Wording(desc.container, tuple(k for d in member_desc for k in d.kinds),
-                   tuple(k for d in member_desc for k in d.colors), numbers[0] if numbers else None, placed)
+                   tuple(k for d in member_desc for k in d.colors), numbers[0] if numbers else None, tuple(placed))
 
 
 def container_features(w: Wording, c: Container, geo: Geometry, shape: dict[str, float]) -> dict[str, float]:
@@ -288,9 +291,10 @@ def container_features(w: Wording, c: Container, geo: Geometry, shape: dict[str,
         f["c:color_frac"] = sum(geo.obj[i].color in w.colors for i in c.members) / n
     if w.number:
         f["c:card_match" if n == w.number else "c:card_mismatch"] = 1.0
-    for direction, frame, mean in w.directions:
+    for direction, frame, mean, half in w.directions:
+        # -1..1 across the scene's own extent, so the more extreme of two right-hand rows wins.
         centre = sum(geo.coord(i, direction, frame) for i in c.members) / n
-        f["c:dir_score"] = f.get("c:dir_score", 0.0) + max(-1.0, min(1.0, (centre - mean) / 0.1))
+        f["c:dir_score"] = f.get("c:dir_score", 0.0) + max(-1.0, min(1.0, (centre - mean) / half))
     return f
 
 

@@ -139,9 +139,16 @@ def _is_container(phrase: Phrase) -> bool:
 
 
 def _is_region(phrase: Phrase) -> bool:
+    """A PP that places something on the table: 'on the left', 'in front of the robot'."""
     kids = [c for c in phrase.children if c.label == "NP"]
-    return (phrase.label == "PP" and len(kids) == 1 and not kids[0].children
-            and any(w in DIRECTION_WORDS for w in kids[0].words) and "from" not in phrase.words)
+    if phrase.label != "PP" or len(kids) != 1 or kids[0].children or {"from", "to"} & set(phrase.words):
+        return False
+    words = set(kids[0].words)
+    return bool(words & set(DIRECTION_WORDS)) or (bool(words & PERSON_WORDS) and bool(set(phrase.words) & SIDE_PREPS))
+
+
+PERSON_WORDS = {"me", "you", "robot"}
+SIDE_PREPS = {"in_front_of", "behind", "in_back_of", "near", "next_to", "close_to", "beside"}
 
 
 def attach_regions(phrase: Phrase) -> Phrase:
