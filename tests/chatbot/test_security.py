@@ -173,3 +173,24 @@ def test_dialog_refuses_to_autosave_over_an_existing_file(tmp_path):
     with pytest.raises(FileExistsError, match="t.yaml"):
         DialogManager(SCENE, grounders={"adcg": ScriptedGrounder("adcg")}, transcript=existing)
     assert existing.read_text() == "mine\n"
+
+
+class _Evil:
+    def __init__(self, marker: Path):
+        self.marker = marker
+
+    def __reduce__(self):
+        return (Path.touch, (self.marker,))
+
+
+def test_weights_that_would_run_code_are_refused(tmp_path):
+    torch = pytest.importorskip("torch")
+    neural = pytest.importorskip("grounders.neural.grounder")
+    from grounders.base import GrounderError
+
+    marker = tmp_path / "PWNED"
+    evil = tmp_path / "neural.pt"
+    torch.save({"vocab": ["a"], "slstm": _Evil(marker)}, evil)
+    with pytest.raises(GrounderError, match="neural.pt"):
+        neural.load_two_stage(evil)
+    assert not marker.exists()
