@@ -27,6 +27,14 @@ class ModelsProgress(Message):
         self.text = text
 
 
+class Note(Message):
+    """A remark for the log from a worker (e.g. a fallback it took)."""
+
+    def __init__(self, text: str) -> None:
+        super().__init__()
+        self.text = text
+
+
 class SessionReady(Message):
     """The DialogManager and its models are ready; queued lines may run now."""
 

@@ -21,7 +21,7 @@ from textual.widgets import Footer, Input, ProgressBar
 
 from chatbot.commands import INSTANT, Outcome, Session, command_name, printable
 from chatbot.startup import StartConfig, build_scene, build_session, scene_map
-from chatbot.tui.messages import ModelsProgress, SceneShown, SessionReady, StartupFailed, TurnDone
+from chatbot.tui.messages import ModelsProgress, Note, SceneShown, SessionReady, StartupFailed, TurnDone
 from chatbot.tui.widgets import (
     BeliefPanel,
     ConversationLog,
@@ -95,15 +95,32 @@ class ChatScreen(Screen):
             scene = self.start_scene or build_scene(self.config)
             self.post_message(SceneShown(scene_map(scene), scene.name))
             started = time.perf_counter()
-            session = build_session(self.config, scene, progress=self._progress, factory=self.factory)
+            session = self._build(scene)
         except Exception as exc:  # noqa: BLE001 - shown in the log; the app stays up for /help and /quit
             self.post_message(StartupFailed(f"Could not start the dialog ({type(exc).__name__}: {exc}). "
                                             "Check the message, then restart robochat (/quit leaves)."))
             return
         self.post_message(SessionReady(session, time.perf_counter() - started))
 
+    def _build(self, scene: Any) -> Session:
+        """The session on `scene`; when the dialog's own process cannot start (no process support,
+        a sandbox), the same dialog in a thread of this process, with a note saying so."""
+        from chatbot.dialog_process import DialogProcess, DialogProcessError
+
+        try:
+            return build_session(self.config, scene, progress=self._progress, factory=self.factory)
+        except (DialogProcessError, OSError) as exc:
+            if self.factory is not DialogProcess or isinstance(exc, FileExistsError):
+                raise
+            self.post_message(Note(f"The dialog's own process did not start ({exc}); running it in this one, "
+                                   "so the screen may pause while the robot renders its view."))
+            return build_session(self.config, scene, progress=self._progress)
+
     def _progress(self, fraction: float | None, text: str) -> None:
         self.post_message(ModelsProgress(fraction, text))
+
+    def on_note(self, message: Note) -> None:
+        self.query_one(ConversationLog).say("note", message.text)
 
     def on_scene_shown(self, message: SceneShown) -> None:
         self.query_one(ScenePanel).show(message.map_text)

@@ -111,3 +111,21 @@ async def test_text_and_svg_captures_show_log_map_belief_and_keys(config, settle
     for key in ("^q Quit", "f1 Help", "^n New scene", "^z Undo", "^r Reset", "^p palette"):
         assert key in text
     assert svg.startswith("<svg") and "pick&#160;up&#160;the&#160;block" in svg
+
+
+async def test_without_a_dialog_process_the_dialog_runs_in_a_thread_and_says_so(config, settle, monkeypatch):
+    from chatbot.dialog_process import DialogProcess, DialogProcessError
+
+    def refuse(self, *args, **kwargs):
+        raise DialogProcessError("no processes in this sandbox")
+
+    monkeypatch.setattr(DialogProcess, "__init__", refuse)
+    app = RobochatApp(config)
+    async with app.run_test(size=SIZE) as pilot:
+        await settle(pilot)
+        notes = [t.text for t in app.chat.query_one("#log").turns("note")]
+        assert any("no processes in this sandbox" in n for n in notes)
+        await type_line(pilot, "pick up the red block")
+        await settle(pilot)
+        assert "red block" in robot_says(app)[-1]
+        assert isinstance(app.chat.session.dialog, DialogManager)
