@@ -29,6 +29,14 @@ from grounders.adcg.search import SearchConfig
 
 BOTH = (4, 5, 7, 10, 12)
 ADCG_ONLY = (16, 20, 40)
+LONG = (  # 15+ words each after cleaning, for the tag + parse target
+    "pick up the second block from the left in the row of five blocks on the right",
+    "take the third cube from the top in the stack of four cubes at the back",
+    "put the small red block on the big blue block in the row of three blocks on the left",
+    "point to the second box from the right in the line of six boxes on my left",
+    "pick up the two blocks on the right in the column of five blocks closest to me",
+    "pick up the 2nd block from the front in the column of three blocks at my right",
+)
 FAMILIES = ("idx_in", "idx_of_n", "nest_from", "cont_ref", "cont_members", "cont_all", "cont_whole",
             "dir_region", "attr_plain", "plural_region")
 
@@ -116,7 +124,8 @@ def main(argv: list[str] | None = None) -> int:
         rows.append(bench_size(model, n, args.instructions, args.seed, n in BOTH, args.dcg_cap))
         print(json.dumps(rows[-1]))
         texts += [ex.text for ex in instructions(n, args.instructions, args.seed)]
-    parse_s, parse_15 = parse_times(model, texts)
+    parse_s, _ = parse_times(model, texts)
+    _, parse_15 = parse_times(model, list(LONG))
     by_n = {r["n_objects"]: r for r in rows}
     out = {"bench": "adcg", "rows": rows, "ratio_at_12": by_n[12]["ratio"],
            "ratio_at_12_is_lower_bound": by_n[12]["dcg_dnf"] > 0,

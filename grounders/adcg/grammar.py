@@ -101,12 +101,43 @@ def _sym(symbol) -> str:
     return str(symbol) if isinstance(symbol, Nonterminal) else f"'{symbol}'"
 
 
+class _SpanViterbi(ViterbiParser):
+    """NLTK's Viterbi parser, trying only the rules that can cover a span at all.
+
+    A rule of k right-hand symbols needs at least k tokens, an all-terminal rule
+    (NP -> DT JJ NN) exactly k, and a rule starting with a tag needs the span to start
+    with it; skipping the others leaves every parse and probability unchanged and saves
+    most of the rule matching on long instructions.
+    """
+
+    def __init__(self, grammar: PCFG) -> None:
+        super().__init__(grammar)
+        self._lexical: dict[int, list] = {}
+        self._phrasal = []
+        for prod in grammar.productions():
+            if all(isinstance(sym, str) for sym in prod.rhs()):
+                self._lexical.setdefault(len(prod.rhs()), []).append(prod)
+            else:
+                self._phrasal.append(prod)
+
+    def _find_instantiations(self, span, constituents):
+        width = span[1] - span[0]
+        out = []
+        for production in self._lexical.get(width, []) + [p for p in self._phrasal if len(p.rhs()) <= width]:
+            first = production.rhs()[0]
+            if isinstance(first, str) and (span[0], span[0] + 1, first) not in constituents:
+                continue  # the rule starts with a tag the span does not start with
+            for childlist in self._match_rhs(production.rhs(), span, constituents):
+                out.append((production, childlist))
+        return out
+
+
 class Parser:
     """Viterbi (CKY) parsing over tags with an LRU cache and a chunking fallback."""
 
     def __init__(self, grammar: PCFG, cache_size: int = 4096) -> None:
         self.grammar = grammar
-        self._viterbi = ViterbiParser(grammar)
+        self._viterbi = _SpanViterbi(grammar)
         self._terminals = {s for p in grammar.productions() for s in p.rhs() if isinstance(s, str)}
         self._cached = lru_cache(maxsize=cache_size)(self._parse_tags)
 

@@ -55,3 +55,19 @@ def test_place_verb_takes_the_destination():
     assert [c.label for c in root.children] == ["NP", "PP"]
     root = Model.load().analyze("grab the red block next to the cup").root
     assert [c.label for c in root.children] == ["NP"] and root.children[0].children[0].label == "PP"
+
+
+def test_span_filter_keeps_nltk_viterbi_results():
+    from nltk import ViterbiParser
+
+    from grounders.adcg.grammar import refine
+
+    model = Model.load()
+    plain = ViterbiParser(model.parser.grammar)
+    for text in ("pick up the second block from the left in the row of five blocks on the right",
+                 "put it on the green block", "the blocks in the tower closest to me"):
+        words = text.split()
+        terms = [refine(w, t) for w, t in zip(words, model.tagger.tag(words))]
+        ours = next(iter(model.parser._viterbi.parse(terms)))
+        theirs = next(iter(plain.parse(terms)))
+        assert str(ours) == str(theirs) and abs(ours.logprob() - theirs.logprob()) < 1e-9
