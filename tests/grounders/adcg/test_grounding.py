@@ -75,3 +75,16 @@ def test_confidence_is_lower_when_two_fit(grounder, row_of_five):
     sure = grounder.ground("the yellow block", row_of_five)
     unsure = grounder.ground("the red block", row_of_five)
     assert 0.0 <= unsure.confidence < 0.75 < sure.confidence <= 1.0
+
+
+def test_word_orders_of_a_container_phrase(grounder):
+    from world.scene import SceneObject
+    # The user in front faces the robot: their right is the robot's left (+y).
+    right = [SceneObject(i + 1, "block", "red", (0.42, 0.30 - 0.06 * i, 0.025)) for i in range(5)]
+    left = [SceneObject(i + 6, "block", "blue", (0.62, -0.06 - 0.06 * i, 0.025)) for i in range(5)]
+    scene = Scene(objects=tuple(right + left), user="front")
+    want = {1, 2, 3, 4, 5}
+    for text in ("the row of five blocks on the right", "the right row of five blocks", "the line of 5 cubes on the right"):
+        assert set(grounder.ground(text, scene).referents) == want, text
+    assert grounder.ground("the middle block in the row of five blocks on the right", scene).referents == (3,)
+    assert grounder.ground("the middle block in the row of five blocks on the right", scene.with_user("behind")).referents == (8,)
