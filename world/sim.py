@@ -46,7 +46,7 @@ class SimConfig:
     grasp: str = "friction"  # or "constraint": a fixed joint holds the object once the fingers close
     seed: int = 0  # recorded for replays; the physics itself has no randomness
     time_step: float = 1 / 240  # pybullet's default: stable contacts for 3 cm objects
-    solver_iterations: int = 50
+    solver_iterations: int = 50  # while anything is awake Bullet solves every resting contact: cost scales with this
     load_settle_steps: int = 24  # let a loaded scene come to rest before it sleeps
     grip_steps: int = 30  # the fingers need ~0.1 s to close and build up force
     release_steps: int = 15
