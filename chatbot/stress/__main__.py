@@ -27,7 +27,7 @@ def build_parser() -> argparse.ArgumentParser:
                         "default 1%%: its questions are slow)")
     p.add_argument("--files", type=int, default=500, help="malformed scene and transcript files (default 500)")
     p.add_argument("--subprocess", type=int, default=4, help="of those, how many also run as a real process (default 4)")
-    p.add_argument("--replays", type=int, default=108, help="transcript replays (default 108: 6 of each of 18)")
+    p.add_argument("--replays", type=int, default=108, help="transcript replays in this process (default 108: 6 of each of 18); one more of each runs in another process")
     p.add_argument("--turns", type=int, default=1000, help="turns of the long conversation (default 1000)")
     p.add_argument("--lines", type=int, default=500,
                    help="typed lines with slash commands through the screens' Session, recorded and replayed (default 500)")

@@ -22,7 +22,7 @@ from typing import Any
 
 from chatbot.stress.utterances import utterances
 
-SCENES = (("tabletop", 3, 10), ("blocks", 5, 8), ("row", 2, 9), ("tower", 4, 8), ("tabletop", 11, 14))
+SCENES = (("tabletop", 3, 10), ("blocks", 5, 8), ("row", 2, 9), ("tower", 4, 8), ("tabletop", 11, 14), ("mixed", 1, 30))
 AUTO_SCENES = (("tabletop", 7, 7),)  # few objects: the neural grounder captions every pair for a question
 POLICIES = ("pomdp", "heuristic", "generic")
 NON_TEXT = (None, b"pick up the red block", 42, ["pick"], 3.5)  # callers that break the type contract
