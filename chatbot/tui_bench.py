@@ -23,7 +23,7 @@ from pathlib import Path
 
 CHILD_TIMEOUT_S = 300
 TICK_S = 0.02  # the UI ticker while a turn runs: a gap much longer than this is a frozen screen
-DEFAULT_TURN = "pick up the yellow duck"  # one object of the default scene: a real grounding and pick
+DEFAULT_TURN = "pick up the pink bowl"  # the default scene's one bowl: the neural grounder renders its view
 
 
 def _child(transcript: str, grounder: str, turn: str, dialog: str) -> int:
