@@ -14,6 +14,7 @@ Parts (each its own module, each usable alone):
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
 from typing import Any
 
@@ -41,6 +42,14 @@ def run_stress(utterances: int = 10_000, auto: int | None = None, files: int = 5
     from chatbot.stress.slash import run_slash
 
     say = progress or (lambda _m: None)
+    clock = [time.perf_counter()]
+    stages: dict[str, float] = {}
+
+    def lap(name: str) -> None:
+        now = time.perf_counter()
+        stages[name] = round(now - clock[0], 1)
+        clock[0] = now
+
     n_auto = max(0, min(utterances, utterances // 100 if auto is None else auto))
     fuzz = FuzzResult()
     if utterances - n_auto:
@@ -48,12 +57,17 @@ def run_stress(utterances: int = 10_000, auto: int | None = None, files: int = 5
     if n_auto:
         fuzz.add(run_fuzz(n_auto, seed=seed + 1, scenes=AUTO_SCENES, grounder="auto", progress=say))
     say(f"fuzz done: {fuzz.utterances} utterances, {fuzz.crashes} crashes, {fuzz.not_sentences} not sentences")
+    lap("fuzz")
     slash = run_slash(lines, seed=seed, progress=say) if lines else None
+    lap("slash")
     bad = run_malformed(files, seed=seed, n_subprocess=n_subprocess, progress=say) if files else None
     say(f"malformed done: {bad.files if bad else 0} files, {bad.unclear_files if bad else 0} unclear")
+    lap("malformed")
     rep = run_replays(replays, progress=say) if replays else None
     say(f"replays done: {rep.identical if rep else 0} of {rep.replays if rep else 0} identical")
+    lap("replays")
     mem = run_long_conversation(turns, progress=say) if turns else None
+    lap("conversation")
     summary: dict[str, Any] = {
         "utterances": fuzz.utterances, "crashes": fuzz.crashes + (slash.crashes if slash else 0),
         "malformed_files": bad.files if bad else 0, "unclear_errors": bad.unclear_files if bad else 0,
@@ -68,6 +82,7 @@ def run_stress(utterances: int = 10_000, auto: int | None = None, files: int = 5
         "replays_as_expected": rep.as_expected if rep else 0, "transcripts": rep.transcripts if rep else 0,
         "conversation_turns": mem.turns if mem else 0, "conversation_faults": mem.faults if mem else 0,
         "rss_mb": [round(mem.baseline_mb, 1), *mem.samples_mb] if mem else [],
+        "stage_seconds": stages,
     }
     examples = {f"fuzz {k}": v for k, v in fuzz.examples.items()}
     if slash:
