@@ -68,6 +68,9 @@ class CommandHandlers(Clarifying):
             np = cmd.target or cmd.pronoun
             return self._reply(f"{prefix}What should I do with {np}? Say 'pick up {np}', 'point at {np}' or "
                                f"'put {np} on ...'.", {"type": "refused", "reason": "no verb"})
+        if not cmd.text.strip():  # only greetings and courtesies ("hello", "thanks", "ok please")
+            return self._reply(f"{prefix}I'm listening: tell me what to do, e.g. 'pick up the red block', 'what do you see' "
+                               "or 'help'.", {"type": "refused", "reason": "no instruction"})
         shown = cmd.text if len(cmd.text) <= 60 else cmd.text[:57] + "..."
         return self._reply(f"{prefix}I didn't understand '{shown}'. Try 'pick up the red block', 'put it on the "
                            "blue mug', 'point at the duck', 'what do you see' or 'help'.",
