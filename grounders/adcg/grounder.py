@@ -81,7 +81,9 @@ class AdcgGrounder:
         if not scene.objects:
             return empty("the table is empty: there is nothing to pick or point at")
         if not any(w in CONTENT for w in an.words):
-            return empty(f"I don't know the words {', '.join(repr(w) for w in an.words[:5])}; "
+            if not unknown:  # only function words ("the", "it on the"): none is unknown, none names a thing
+                return empty("there's no word for an object, a colour or a place in it", ambiguous=True)
+            return empty(f"I don't know the word{'s' * (len(unknown) > 1)} {', '.join(repr(w) for w in unknown[:5])}; "
                          "name an object, a colour or a place", ambiguous=True)
         result = self.model.search(an.root, scene, self.config)
         if not result.finished:
