@@ -74,7 +74,7 @@ def run_stress(utterances: int = 10_000, auto: int | None = None, files: int = 5
         "replays": rep.replays if rep else 0, "replays_identical": rep.identical if rep else 0,
         "memory_growth_mb": mem.growth_mb if mem else 0.0,
         "not_sentences": fuzz.not_sentences + (slash.not_sentences if slash else 0),
-        "refusal_changed_state": fuzz.refusal_changed_state,
+        "unclear_replies": fuzz.unclear_replies, "refusal_changed_state": fuzz.refusal_changed_state,
         "slash_lines": slash.lines if slash else 0, "slash_crashes": slash.crashes if slash else 0,
         "recorded_turns_replayed": slash.recording_turns if slash else 0,
         "recordings_replay": slash.recording_replays if slash else True,
@@ -92,6 +92,7 @@ def run_stress(utterances: int = 10_000, auto: int | None = None, files: int = 5
     if rep and (rep.differences or rep.load_errors):
         examples["replay differences"] = rep.differences + rep.load_errors
     summary["ok"] = (summary["crashes"] == 0 and summary["not_sentences"] == 0 and fuzz.refusal_changed_state == 0
+                     and fuzz.unclear_replies == 0
                      and summary["recordings_replay"]
                      and summary["unclear_errors"] == 0 and summary["replays_identical"] == summary["replays"]
                      and not (rep and rep.load_errors) and summary["memory_growth_mb"] <= MEMORY_LIMIT_MB

@@ -3,7 +3,8 @@
 For every utterance it checks the promises of the dialog core:
 - nothing raises out of `handle` (`escaped`), and no reply is the catch-all internal-fault
   sentence (`internal_faults`, an "error" event: an exception that `handle` had to swallow);
-- every reply is a sentence: non-empty text ending in '.', '?' or '!' (`not_sentences`);
+- every reply is a sentence: non-empty text ending in '.', '?' or '!' (`not_sentences`), and
+  none quotes an empty string back ("I didn't understand ''."; `unclear_replies`);
 - a turn that only refuses or fails leaves the world exactly as it was (`refusal_changed_state`,
   compared by the sim's state digest).
 
@@ -15,6 +16,7 @@ exist) on AUTO_SCENES.
 
 from __future__ import annotations
 
+import re
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -38,6 +40,7 @@ class FuzzResult:
     escaped: int = 0
     internal_faults: int = 0
     not_sentences: int = 0
+    unclear_replies: int = 0
     refusal_changed_state: int = 0
     reached_physics: int = 0
     examples: dict[str, list[str]] = field(default_factory=dict)
@@ -48,8 +51,8 @@ class FuzzResult:
 
     def add(self, other: FuzzResult) -> None:
         """Fold another run's counts (and examples, up to five of each) into this one."""
-        for key in ("utterances", "escaped", "internal_faults", "not_sentences", "refusal_changed_state",
-                    "reached_physics"):
+        for key in ("utterances", "escaped", "internal_faults", "not_sentences", "unclear_replies",
+                    "refusal_changed_state", "reached_physics"):
             setattr(self, key, getattr(self, key) + getattr(other, key))
         for what, shown in other.examples.items():
             self.examples.setdefault(what, []).extend(shown[: 5 - len(self.examples.get(what, []))])
@@ -65,6 +68,14 @@ class FuzzResult:
 def is_sentence(text: Any) -> bool:
     """Non-empty text whose last visible character ends a sentence."""
     return isinstance(text, str) and text.strip() != "" and text.rstrip()[-1] in ".?!"
+
+
+_EMPTY_QUOTE = re.compile(r"(?<![\w'])''(?![\w'])")
+
+
+def unclear(text: str) -> bool:
+    """A reply that quotes an empty string back: it names nothing the user can act on."""
+    return bool(_EMPTY_QUOTE.search(text))
 
 
 def _digest(dm: Any) -> str | None:
@@ -89,6 +100,9 @@ def check_turn(dm: Any, text: Any, result: FuzzResult) -> None:
     if not is_sentence(reply.text):
         result.not_sentences += 1
         result.note("not_sentences", text, repr(reply.text[-80:]))
+    elif unclear(reply.text):
+        result.unclear_replies += 1
+        result.note("unclear_replies", text, reply.text[:120])
     if any(k in MOVES for k in kinds) or "pointed" in kinds:
         result.reached_physics += 1
     elif any(k in QUIET for k in kinds) and before is not None and _digest(dm) != before:
@@ -125,4 +139,4 @@ def run_fuzz(n: int, seed: int = 0, scenes: tuple = SCENES, progress: Callable[[
     return result
 
 
-__all__ = ["FuzzResult", "run_fuzz", "check_turn", "is_sentence", "SCENES", "AUTO_SCENES"]
+__all__ = ["FuzzResult", "run_fuzz", "check_turn", "is_sentence", "unclear", "SCENES", "AUTO_SCENES"]
