@@ -30,7 +30,7 @@ def test_courtesies_alone_get_a_prompt_not_an_empty_quote(dm, text):
     assert "tell me what to do" in reply.text and "pick up the red block" in reply.text
 
 
-@pytest.mark.parametrize("phrase", ["the", "on the", "the 🐍"])
+@pytest.mark.parametrize("phrase", ["the", "a", "the 🐍"])
 def test_function_words_alone_are_not_called_unknown(phrase):
     g = AdcgGrounder.load().ground(phrase, SCENE)
     assert not g.referents and "don't know" not in g.reason
