@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import difflib
 import shlex
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -87,7 +87,6 @@ class Outcome:
     ok: bool = True
     quit: bool = False
     turns: tuple[ReplayedTurn, ...] = ()
-    meta: dict[str, Any] = field(default_factory=dict)
 
 
 def printable(text: str, limit: int = MAX_ECHO) -> str:
@@ -281,24 +280,25 @@ class Session:
         dialog.set_policy(transcript.policy)
         if transcript.user_position:
             dialog.set_user(transcript.user_position)
-        turns = []
-        for turn in transcript.turns:
-            if turn.settings is not None:
-                reply = None
-                for key, value in turn.settings.items():
-                    reply = {"policy": dialog.set_policy, "grounder": dialog.set_grounder,
-                             "user": dialog.set_user}[key](value)
-                said = " ".join(f"/{key} {value}" for key, value in turn.settings.items())
-            else:
-                reply, said = dialog.handle(turn.user), turn.user
-            problems = check_turn(turn.expect, reply)
-            if turn.robot is not None and turn.robot != reply.text:
-                problems.append(f"expected the reply {turn.robot!r}")
-            turns.append(ReplayedTurn(said, reply, not problems, "; ".join(problems)))
+        turns = [self._replay_turn(turn, check_turn) for turn in transcript.turns]
         bad = [i + 1 for i, t in enumerate(turns) if not t.ok]
         verdict = (f"all {len(turns)} turns as expected" if not bad
                    else f"{len(bad)} of {len(turns)} turns differ (turn {', '.join(map(str, bad))})")
         return Outcome(f"Replayed {path}: {verdict}. You can carry on from here.", ok=not bad, turns=tuple(turns))
+
+    def _replay_turn(self, turn: Any, check_turn: Any) -> ReplayedTurn:
+        """One transcript turn (words, or a `set` of settings shown as the slash commands it stands for)."""
+        dialog = self.dialog
+        if turn.settings is not None:
+            setters = {"policy": dialog.set_policy, "grounder": dialog.set_grounder, "user": dialog.set_user}
+            replies = [setters[key](value) for key, value in turn.settings.items()]
+            reply, said = replies[-1], " ".join(f"/{key} {value}" for key, value in turn.settings.items())
+        else:
+            reply, said = dialog.handle(turn.user), turn.user
+        problems = check_turn(turn.expect, reply)
+        if turn.robot is not None and turn.robot != reply.text:
+            problems.append(f"expected the reply {turn.robot!r}")
+        return ReplayedTurn(said, reply, not problems, "; ".join(problems))
 
 
 __all__ = ["COMMANDS", "SPECS", "INSTANT", "POLICIES", "GROUNDER_NAMES", "Command", "CommandSpec", "Outcome",

@@ -80,3 +80,26 @@ def test_save_refuses_links_directories_and_missing_folders(tmp_path, scene, cas
         save_scene(scene, target)
     assert victim.read_text() == "precious"
     assert not (tmp_path / "nowhere").exists()
+
+
+def test_session_commands_on_the_real_dialog(data_dir, tmp_path):
+    from chatbot.startup import StartConfig, start_session
+
+    session = start_session(StartConfig(scene_file=str(data_dir / "scenes" / "four_front.json"), grounder="adcg",
+                                        transcript=str(tmp_path / "t.yaml")))
+    try:
+        assert "unknown generator 'volcano'" in session.run("/scene volcano").text
+        assert "whole numbers" in session.run("/scene blocks seven").text
+        assert "2 to 40 objects, not 99" in session.run("/scene blocks 1 99").text
+        assert sorted(session.dialog.scene.ids) == [1, 2, 3, 4]  # refused /scene lines changed nothing
+        outcome = session.run("/scene blocks 4 5")
+        assert outcome.ok and len(session.dialog.scene.objects) == 5 and outcome.reply.scene_ascii
+        assert session.run("/scene").ok and session.seed == 5  # the next seed of the same generator
+        assert "only one flag, --overwrite" not in session.run(f"/save {tmp_path / 's.json'}").text
+        assert "knows one flag" in session.run(f"/save {tmp_path / 's.json'} --force").text
+        assert "already exists" in session.run(f"/save {tmp_path / 's.json'}").text
+        assert session.run(f"/save {tmp_path / 's.json'} --overwrite").ok
+        quit_ = session.run("/quit")
+        assert quit_.quit and str(tmp_path) in quit_.text
+    finally:
+        session.dialog.close()
