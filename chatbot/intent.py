@@ -162,20 +162,25 @@ def parse_command(text: str) -> Command:
 
 
 _ESCAPES = re.compile(r"\x1b\[[0-9;?]*[ -/]*[@-~]|\x1b\][^\x07\x1b]*(?:\x07|\x1b\\)?|\x1b[@-_]")
+_AROUND = re.compile(r"^[\"'`.,;:!?*~\u2026\u2013\u2014\u201c\u201d\u2018-]+(?=\w)|(?<=\w)[\"'`,;:*~\u2026\u2013\u2014\u201c\u201d-]+$")
 MAX_CHARS = 500  # one instruction; a longer paste is refused whole rather than grounded in part
 
 
 def clean_input(text: object) -> tuple[str, str | None]:
     """(cleaned text, None) or ("", reason) for input the dialog cannot take.
 
-    Control characters become spaces (a pasted tab or escape code must not reach the
-    grounders or the terminal), runs of spaces collapse, and over-long text is refused.
+    Terminal escape sequences and whitespace (tabs, newlines, line separators) become spaces;
+    other control and format characters (a stray NUL, a zero-width space, a lone surrogate) are
+    dropped, so "pi\\x00ck" still reads "pick" (a pasted escape code must not reach the grounders
+    or the terminal). Quotes and punctuation around the words go ('"...give me the duck'), runs of
+    spaces collapse, and over-long text is refused.
     """
     if not isinstance(text, str):
         return "", f"I can only read text, not {type(text).__name__}. Nothing changed."
     cleaned = _ESCAPES.sub(" ", text)  # terminal escape sequences, whole, not just their ESC byte
-    cleaned = "".join(ch if ch.isprintable() else " " for ch in cleaned)
+    cleaned = "".join(ch if ch.isprintable() else " " if ch.isspace() else "" for ch in cleaned)
     cleaned = re.sub(r"\s+", " ", cleaned).strip()
+    cleaned = _AROUND.sub("", cleaned)
     if not cleaned:
         if text.strip():
             return "", "That was only control characters; I read plain words. Nothing changed."
