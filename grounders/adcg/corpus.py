@@ -198,11 +198,12 @@ def build_corpus(n: int = 3000, seed: int = 0) -> list[Example]:
 
 
 def split(examples: list[Example], holdout: float, seed: int) -> tuple[list[Example], list[Example], list[str]]:
-    """(train, test, held-out families): about `holdout` of all families go to the test set.
+    """(train, test, held-out families): round(holdout x families) families go to the test set.
 
-    Families are drawn in a seeded order; one is held out only while its cluster keeps at
-    least one family in training (so every meaning has some phrasing to learn from), so
-    high fractions hold out fewer than asked. At least one family is always held out.
+    Families are drawn in a seeded order. First a family is held out only while its
+    cluster keeps another in training (every meaning keeps a phrasing to learn from: up to
+    half the families); past that, the rest are taken in the same order, so at high
+    fractions whole clusters (meanings never seen in training) reach the test set.
     """
     rng = random.Random(seed)
     families = all_families()
@@ -215,6 +216,7 @@ def split(examples: list[Example], holdout: float, seed: int) -> tuple[list[Exam
         if len(held) < want and left[families[fam]] > 1:
             held.append(fam)
             left[families[fam]] -= 1
+    held += [fam for fam in names if fam not in held][: max(0, want - len(held))]
     test = [e for e in examples if e.family in held]
     train = [e for e in examples if e.family not in held]
     return train, test, sorted(held)
