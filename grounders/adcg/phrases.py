@@ -8,6 +8,9 @@ merge into it, so "the block in the row closest to me" is one NP with the head w
 `repair_attachment` applies the one lexical decision a tag-level grammar cannot make:
 a place verb ("put the block next to the cup") takes its last PP as the destination, any
 other verb ("grab the block next to the cup") leaves it on the noun phrase.
+`attach_regions` follows the corpus convention for the rest: a place PP right after a
+container ("the block in the row on the left") modifies the container, and a container
+named inside a direction ("from the top of the tower") belongs to the outer phrase.
 """
 
 from __future__ import annotations

@@ -10,8 +10,9 @@ The two abstract spaces:
                                     (the DCG baseline; O(4 * 2^N))
     adcg_containers(seed, geo)      only containers built from the objects the concrete
                                     factors expressed (paper eq. 4-5): for each type, the
-                                    linked runs among the seed objects, plus, when the
-                                    phrase states a number n, every run of n inside them
+                                    linked runs among the seed objects (split at a gap
+                                    much wider than the rest), plus, when the phrase
+                                    states a number n, every run of n inside them
 """
 
 from __future__ import annotations
