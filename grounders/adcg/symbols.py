@@ -6,7 +6,7 @@ left, `nearness` toward the user. A row's members run left to right as the user 
 it, a column's near to far, a tower's bottom to top, a group's left to right.
 
 The two abstract spaces:
-    dcg_containers(ids)             every subset of >= 2 objects x every container type
+    dcg_subsets(ids) x types        every subset of >= 2 objects x every container type
                                     (the DCG baseline; O(4 * 2^N))
     adcg_containers(seed, geo)      only containers built from the objects the concrete
                                     factors expressed (paper eq. 4-5): for each type, the
