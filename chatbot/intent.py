@@ -49,6 +49,7 @@ RELATIONS = [
     ("in", r"in|into|inside"),
 ]
 _RELATION = re.compile(r"\b(?:" + "|".join(f"(?P<r{i}>{p})" for i, (_, p) in enumerate(RELATIONS)) + r")\s+", re.I)
+_DANGLING = re.compile(r"(?:^|\s+)(?:" + "|".join(p for _, p in RELATIONS) + r")(?:\s+the)?$", re.I)
 # A place's destination can be a table region: "put it on the left", "move it to the middle".
 REGION_WORDS = ("left", "right", "front", "back", "middle", "centre", "center", "near side", "far side")
 _REGION = re.compile(r"^(?:on|to|at|in|towards?)\s+(?:the\s+)?(?:(your|my)\s+)?"
@@ -128,7 +129,7 @@ def _split_place(rest: str) -> tuple[str, str | None, str | None, str | None, st
             continue
         name = next(RELATIONS[i][0] for i in range(len(RELATIONS)) if m.group(f"r{i}"))
         dest = rest[m.end() - 1:].strip()
-        if not obj or not dest:
+        if not obj or not dest or dest in ("the", "a", "an"):  # "put it on the": no destination yet
             continue
         return obj, name, dest, None, None
     return rest, None, None, None, None
@@ -147,7 +148,8 @@ def parse_command(text: str) -> Command:
             phrase, relation, dest, region, region_frame = _split_place(obj or "")
             if relation is None:
                 if kind == "place" and norm.startswith(("move", "put", "place", "set")):
-                    target, pronoun = _object(phrase)
+                    # "put the red block on", "move it to the left of": the destination is still to come
+                    target, pronoun = _object(_DANGLING.sub("", phrase))
                     return Command("place", norm, target, pronoun)
                 continue
             target, pronoun = _object(phrase)
