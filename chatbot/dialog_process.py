@@ -27,6 +27,7 @@ ATTRIBUTES = ("scene", "state", "transcript_path", "models_ready", "policy")  # 
 METHODS = ("handle", "set_policy", "set_grounder", "set_user", "new_scene", "reset", "undo",
            "save_transcript", "load_models", "close")
 START_TIMEOUT_S = 120  # a cold interpreter importing the dialog on a busy machine
+CLOSE_TIMEOUT_S = 15  # how long quitting waits for a turn in flight before it kills the child
 
 
 class DialogProcessError(RuntimeError):
@@ -140,17 +141,24 @@ class DialogProcess:
         finally:
             self._progress = None
 
-    def close(self) -> None:
-        """Close the dialog (its transcript file and simulator) and let the child exit."""
-        if self._process.is_alive():
+    def close(self, timeout: float = CLOSE_TIMEOUT_S) -> None:
+        """Close the dialog (its transcript file and simulator) and let the child exit. A turn still
+        running gets `timeout` seconds to finish (its turn then reaches the transcript); after that
+        the child is killed: every earlier turn is already on disk."""
+        if self._process.is_alive() and self._lock.acquire(timeout=timeout):
             try:
-                self._call("close")
-            except DialogProcessError:
+                self._conn.send(("close", (), {}))
+                if self._conn.poll(timeout):
+                    self._conn.recv()
+            except (OSError, EOFError, ValueError):
                 pass  # already gone: nothing left to close
+            finally:
+                self._lock.release()
         self._conn.close()
-        self._process.join(timeout=10)
+        self._process.join(timeout=timeout)
         if self._process.is_alive():
             self._process.kill()
+            self._process.join(timeout=5)
 
 
 __all__ = ["DialogProcess", "DialogProcessError"]

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import time
 from collections import deque
+from dataclasses import replace
 from typing import Any
 
 from textual import on, work
@@ -166,7 +167,13 @@ class ChatScreen(Screen):
         log = self.query_one(ConversationLog)
         log.say("user", line)
         if not line.strip() or command_name(line) in INSTANT:
-            self._show(Session(self.session.dialog if self.session else None).run(line))
+            # Without the dialog: it may be busy in a worker (and in another process), and these
+            # lines must answer at once.
+            outcome = Session(None).run(line)
+            where = self.query_one(StatusLine).state.get("transcript")
+            if outcome.quit and where:
+                outcome = replace(outcome, text=f"{outcome.text} The transcript is in {where}.")
+            self._show(outcome)
             return
         if self.failed:
             log.say("error", "The dialog did not start, so I cannot do that; see the message above.")

@@ -17,6 +17,9 @@ async def test_lines_typed_while_busy_queue_and_all_run(config, gated, settle, m
         log = app.chat.query_one("#log")
         notes = [t.text for t in log.turns("note")]
         assert any("Queued" in n for n in notes)
+        await pilot.press(*"/help", "enter")  # answered at once, though the dialog is busy
+        await pilot.pause(0.1)
+        assert "/replay FILE" in log.turns("robot")[-1].text and app.chat.busy
         gated.gate.set()
         await settle(pilot)
         robot = [t.text for t in log.turns("robot")]
