@@ -112,7 +112,9 @@ def _description_after(words: list[str], start: int, extra: frozenset[str]) -> s
     """The words after the response word, if any of them describes something."""
     rest = [w for w in words[start:] if w not in YES_WORDS and w not in NO_WORDS]
     content = [w for w in rest if w not in FILLER]
-    if not any(w in DESCRIPTION_WORDS or w in extra or w.isdigit() for w in content):
+    known = [w for w in content if w in DESCRIPTION_WORDS or w in extra or w.isdigit()]
+    # Half the words at least must describe: a line of noise with one digit in it is no description.
+    if not known or 2 * len(known) < len(content):
         return ""
     c = next(i for i, w in enumerate(rest) if w not in FILLER)  # drop "I meant", "that one", ...
     if c >= 1 and rest[c - 1] in ARTICLES:
