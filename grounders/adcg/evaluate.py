@@ -98,10 +98,12 @@ def plot(per_fraction: list[dict], path: str) -> None:
     xs = [p["holdout"] for p in per_fraction]
     fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
     for ax, metric in zip(axes, ("root", "complete")):
-        for key, label in (("dcg", "DCG (sample)"), ("adcg_on_dcg_sample", "ADCG (same sample)"), ("adcg", "ADCG (all)")):
+        styles = (("dcg", "DCG (sample)", "s", "--", -0.006), ("adcg_on_dcg_sample", "ADCG (same sample)", "o", "-", 0.0),
+                  ("adcg", "ADCG (all test)", "^", ":", 0.006))
+        for key, label, marker, line, shift in styles:  # shifted a little so equal curves stay visible
             mean = [p[key][metric]["mean"] for p in per_fraction]
             sd = [p[key][metric]["sd"] for p in per_fraction]
-            ax.errorbar(xs, mean, yerr=sd, marker="o", capsize=3, label=label)
+            ax.errorbar([x + shift for x in xs], mean, yerr=sd, marker=marker, linestyle=line, capsize=3, label=label)
         ax.set_title(f"{metric}-{'phrase' if metric == 'root' else 'tree'} accuracy")
         ax.set_xlabel("holdout fraction (families)")
         ax.grid(alpha=0.3)
