@@ -101,6 +101,8 @@ def _object(phrase: str | None) -> tuple[str | None, str | None]:
         return None, None
     if phrase in PRONOUNS:
         return None, phrase
+    if phrase == "up":  # "pick up" with nothing after it
+        return None, None
     if phrase.startswith(("up ", "it up")):
         return _object(phrase[3:] if phrase.startswith("up ") else "it")
     return phrase, None
@@ -164,7 +166,8 @@ def parse_command(text: str) -> Command:
 
 
 _ESCAPES = re.compile(r"\x1b\[[0-9;?]*[ -/]*[@-~]|\x1b\][^\x07\x1b]*(?:\x07|\x1b\\)?|\x1b[@-_]")
-_AROUND = re.compile(r"^[\"'`.,;:!?*~\u2026\u2013\u2014\u201c\u201d\u2018-]+(?=\w)|(?<=\w)[\"'`,;:*~\u2026\u2013\u2014\u201c\u201d-]+$")
+_AROUND = re.compile(r"^[\s\"'`.,;:!?*~\u2026\u2013\u2014\u201c\u201d\u2018-]+(?=\w)"
+                     r"|(?<=\w)[\s\"'`,;:*~\u2026\u2013\u2014\u201c\u201d-]*[\"'`,;:*~\u2026\u2013\u2014\u201c\u201d-]$")
 MAX_CHARS = 500  # one instruction; a longer paste is refused whole rather than grounded in part
 
 

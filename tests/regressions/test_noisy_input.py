@@ -1,7 +1,8 @@
 """Noise around and inside words (found by `python -m chatbot.stress`): a stray control character
 inside a word became a space ("put it ba\\x9bck" -> "I don't know the words 'ba', 'ck'"), and quotes or
 punctuation before the words hid the command ("...give me the duck", '"take the cup', "?!from where
-I stand, the left block" were not understood). chatbot/intent.py `clean_input`.
+I stand, the left block --" were not understood), and "pick up" looked for an object called "up".
+chatbot/intent.py `clean_input` and `_object`.
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ from chatbot.intent import clean_input, parse_command
     ("?!from where I stand, the left block", "from where I stand, the left block"),
     ("pick up the red block';", "pick up the red block"),
     ("\ud800pick up the block", "pick up the block"),
+    ("?!from where I stand, the left block -- ", "from where I stand, the left block"),
 ])
 def test_noise_goes_words_stay(noisy, clean):
     assert clean_input(noisy) == (clean, None)
@@ -29,6 +31,11 @@ def test_noise_goes_words_stay(noisy, clean):
                                        ('"point at the mug"', "point")])
 def test_noisy_commands_parse(text, kind):
     assert parse_command(clean_input(text)[0]).kind == kind
+
+
+def test_pick_up_alone_names_no_object():
+    cmd = parse_command("pick up")
+    assert (cmd.kind, cmd.target, cmd.pronoun) == ("pick", None, None)  # the dialog asks "Which object?"
 
 
 def test_only_controls_is_still_refused():
