@@ -25,6 +25,7 @@ HOME = (0.0, -0.6, 0.0, -2.4, 0.0, 1.8, math.pi / 4, 0.04, 0.04)  # hand over th
 ARM_FORCES = (87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0)  # the Panda's joint torque limits (N m)
 FINGER_OPEN = 0.04  # per finger: the gripper opens 8 cm
 FINGER_REACH = 0.007  # the fingertips reach this far below the grasp target
+WRIST_MARGIN = 0.3  # rad: a grasp that leaves joint 7 less room than this is taken half a turn round
 
 
 @dataclass(frozen=True)
@@ -44,7 +45,7 @@ class ArmConfig:
 def hand_orientation(yaw: float):
     """Quaternion of a downward hand whose fingers close along the table direction `yaw`."""
     # Rz(psi) Rx(pi) sends the hand's y (finger) axis to (sin psi, -cos psi): psi = yaw + pi/2.
-    return pybullet.getQuaternionFromEuler((math.pi, 0.0, wrap_yaw(yaw) + math.pi / 2))
+    return pybullet.getQuaternionFromEuler((math.pi, 0.0, yaw + math.pi / 2))
 
 
 def wrap_yaw(yaw: float) -> float:
@@ -90,11 +91,22 @@ class Arm:
         self.finger_target = q[7]
         self._command(q[:7])
         self._command_fingers()
+        self.yaw = self.measured_yaw()
 
     def ee_position(self) -> tuple[float, float, float]:
         """Where the grasp point (between the finger pads) is now."""
         state = pybullet.getLinkState(self.body, EE_LINK, computeForwardKinematics=True, physicsClientId=self.cid)
         return tuple(state[4])
+
+    def measured_yaw(self) -> float:
+        """The closing axis of the hand as it is now (inverse of hand_orientation), in (-pi/2, pi/2]."""
+        orn = pybullet.getLinkState(self.body, EE_LINK, computeForwardKinematics=True, physicsClientId=self.cid)[5]
+        return wrap_yaw(pybullet.getEulerFromQuaternion(orn)[2] - math.pi / 2)
+
+    def wrist_room(self, position, yaw: float) -> float:
+        """How far joint 7 stays from its limits in the IK solution for (position, yaw), seeded from now."""
+        q7 = self.ik(position, yaw, iterations=100)[6]  # from afar: iterate to a real solution
+        return min(q7 - LOWER[6], UPPER[6] - q7)
 
     def finger_opening(self) -> float:
         """Distance between the two finger pads' joint positions (m); 0.08 fully open."""
@@ -117,13 +129,13 @@ class Arm:
             self.body, FINGER_JOINTS, pybullet.POSITION_CONTROL, targetPositions=[self.finger_target] * 2,
             forces=[self.config.grip_force] * 2, physicsClientId=self.cid)
 
-    def ik(self, position, yaw: float) -> list[float]:
+    def ik(self, position, yaw: float, iterations: int | None = None) -> list[float]:
         """Null-space IK for the hand at `position` pointing down with closing axis `yaw` (7 arm joints)."""
         rest = list(HOME)
-        rest[6] = HOME[6] + wrap_yaw(yaw)  # pull the wrist toward the wanted yaw, away from its limits
+        rest[6] = HOME[6] + yaw  # pull the wrist toward the wanted yaw
         q = pybullet.calculateInverseKinematics(
             self.body, EE_LINK, list(position), hand_orientation(yaw), lowerLimits=LOWER, upperLimits=UPPER,
-            jointRanges=RANGES, restPoses=rest, maxNumIterations=self.config.ik_iterations,
+            jointRanges=RANGES, restPoses=rest, maxNumIterations=iterations or self.config.ik_iterations,
             residualThreshold=1e-5, physicsClientId=self.cid)
         return list(q[:7])
 
@@ -133,21 +145,29 @@ class Arm:
         Returns:
             The remaining distance (m) between the hand and `position` when the motion ends.
         """
-        yaw = self.yaw if yaw is None else wrap_yaw(yaw)
+        yaw = self.yaw if yaw is None else yaw
         start = self.ee_position()
-        dist = math.dist(start, position)
-        dyaw = yaw - self.yaw
-        # Enough waypoints that neither the line nor the wrist turn jumps between them.
+        turn = abs(yaw - self.yaw)
         step_len = (speed or self.config.speed) * self.config.steps_per_waypoint / 240.0
-        n = max(2, math.ceil(dist / step_len), math.ceil(abs(dyaw) / 0.25))
+        n = max(2, math.ceil(math.dist(start, position) / step_len))
+        if self.finger_target > 0.0:
+            if turn > 0.3:  # empty hand: turn the wrist first, then travel (IK tracks one big change at a time)
+                self._line(start, start, yaw, math.ceil(turn / 0.2))
+        else:  # holding something: turn on the way, slowly enough that the object stays in the fingers
+            n = max(n, math.ceil(turn / 0.08))
+        self._line(start, position, yaw, n)
+        return self._converge(position)
+
+    def _line(self, start, end, yaw: float, n: int) -> None:
+        """n IK waypoints from start to end while the yaw goes from self.yaw to `yaw`, on a smoothstep
+        timing (start and stop without a jolt, so a held object stays put)."""
+        yaw0 = self.yaw
         for i in range(1, n + 1):
             s = i / n
-            s = s * s * (3 - 2 * s)  # smoothstep: start and stop without a jolt (a held object stays put)
-            point = [a + (b - a) * s for a, b in zip(start, position)]
-            self._command(self.ik(point, self.yaw + dyaw * s))
+            s = s * s * (3 - 2 * s)
+            self._command(self.ik([a + (b - a) * s for a, b in zip(start, end)], yaw0 + (yaw - yaw0) * s))
             self.step(self.config.steps_per_waypoint)
         self.yaw = yaw
-        return self._converge(position)
 
     def _converge(self, position) -> float:
         """Hold the final pose until the hand is within tolerance, aiming past the error that gravity
@@ -178,6 +198,7 @@ class Arm:
             s = s * s * (3 - 2 * s)
             self._command([a + (b - a) * s for a, b in zip(start, q)])
             self.step(3)
+        self.yaw = self.measured_yaw()
 
     def grip(self, opening: float, n_steps: int = 30) -> None:
         """Drive the fingers toward a total `opening` (m) and wait `n_steps`; 0 squeezes whatever is between."""

@@ -12,6 +12,7 @@ import math
 from typing import TYPE_CHECKING
 
 from world import checks
+from world.arm import WRIST_MARGIN, wrap_yaw
 from world.grasp import FINGER_REACH, NoGrasp, plan_grasp
 from world.outcome import GRASP_SLIPPED, HAND_FULL, NOT_GRASPABLE, TOO_CLOSE, ActionResult
 from world.scene import SceneObject
@@ -55,6 +56,11 @@ def refusal(sim: Sim, obj: SceneObject) -> ActionResult | None:
     return None
 
 
+def _twin(yaw: float) -> float:
+    """The same closing axis with the wrist half a turn round."""
+    return yaw + math.pi if yaw <= 0 else yaw - math.pi
+
+
 def do_pick(obj: SceneObject, sim: Sim, pos) -> ActionResult:
     """Grasp `obj` (resting at `pos`) and lift it; verify it is off the table and moves with the hand."""
     cfg, arm = sim.config, sim._arm
@@ -63,15 +69,23 @@ def do_pick(obj: SceneObject, sim: Sim, pos) -> ActionResult:
     travel = sim._travel_z(hang=FINGER_REACH)
     sim._rise(travel)
     arm.grip(plan.opening, 0)  # opens on the way over
-    arm.move_to((*plan.point, max(travel, plan.z + 0.05)), plan.yaw)
-    arm.move_to((*plan.point, plan.z), plan.yaw, speed=cfg.approach_speed)
+    above, grasp = (*plan.point, max(travel, plan.z + 0.05)), (*plan.point, plan.z)
+    yaw = wrap_yaw(plan.yaw)
+    if min(arm.wrist_room(above, yaw), arm.wrist_room(grasp, yaw)) < WRIST_MARGIN:
+        yaw = _twin(yaw)  # folded near the base the wrist runs out of turn: the same grasp half a turn round
+    arm.move_to(above, yaw)
+    if arm.move_to(grasp, yaw, speed=cfg.approach_speed) > 0.01:  # cannot get down: back up, other wrist turn
+        arm.move_to(above, yaw)
+        yaw = _twin(yaw)
+        arm.move_to(above, yaw)
+        arm.move_to(grasp, yaw, speed=cfg.approach_speed)
     arm.grip(0.0, cfg.grip_steps)
     sim.held = obj.id
     sim._attach(obj.id)
     grip_offset = checks.offset(arm.ee_position(), sim.pose(obj.id)[0])
     hang = arm.ee_position()[2] - (sim.pose(obj.id)[0][2] - obj.height / 2)
     lift_to = max(sim._travel_z(hang=hang), plan.z + cfg.lift)
-    arm.move_to((*plan.point, lift_to), plan.yaw, speed=cfg.approach_speed * 1.5)
+    arm.move_to((*plan.point, lift_to), yaw, speed=cfg.approach_speed * 1.5)
     now = sim.pose(obj.id)[0]
     slipped = math.dist(checks.offset(arm.ee_position(), now), grip_offset) > 0.01
     if now[2] - pos[2] < 0.5 * (lift_to - plan.z) or slipped or not sim._gripping(obj.id):
