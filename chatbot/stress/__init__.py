@@ -29,26 +29,24 @@ def run_stress(utterances: int = 10_000, auto: int | None = None, files: int = 5
     Args:
         utterances: fuzzed utterances in all; `auto` of them (default 1%) go through grounder "auto".
         files: malformed files, half scenes and half transcripts; `n_subprocess` also run as processes.
-        replays: transcript replays, round-robin over transcripts/.
+        replays: transcript replays, round-robin over transcripts/ (plus one pass in another process).
         turns: length of the long conversation whose memory is measured.
         lines: typed lines (slash commands and words) through Session.run, recorded and replayed.
         seed: seed of the utterance and file generators.
         progress: called with a line of progress now and then.
     """
     from chatbot.stress.fuzz import AUTO_SCENES, FuzzResult, run_fuzz
-    from chatbot.stress.malformed import run_malformed
-    from chatbot.stress.memory import run_long_conversation
-    from chatbot.stress.replays import run_replays
-    from chatbot.stress.slash import run_slash
+    from chatbot.stress.malformed import MalformedResult, run_malformed
+    from chatbot.stress.memory import MemoryResult, run_long_conversation
+    from chatbot.stress.replays import ReplayStats, run_replays
+    from chatbot.stress.slash import SlashResult, run_slash
 
     say = progress or (lambda _m: None)
-    clock = [time.perf_counter()]
     stages: dict[str, float] = {}
+    start = time.perf_counter()
 
     def lap(name: str) -> None:
-        now = time.perf_counter()
-        stages[name] = round(now - clock[0], 1)
-        clock[0] = now
+        stages[name] = round(time.perf_counter() - start - sum(stages.values()), 1)
 
     n_auto = max(0, min(utterances, utterances // 100 if auto is None else auto))
     fuzz = FuzzResult()
@@ -58,47 +56,51 @@ def run_stress(utterances: int = 10_000, auto: int | None = None, files: int = 5
         fuzz.add(run_fuzz(n_auto, seed=seed + 1, scenes=AUTO_SCENES, grounder="auto", progress=say))
     say(f"fuzz done: {fuzz.utterances} utterances, {fuzz.crashes} crashes, {fuzz.not_sentences} not sentences")
     lap("fuzz")
-    slash = run_slash(lines, seed=seed, progress=say) if lines else None
+    slash = run_slash(lines, seed=seed, progress=say) if lines else SlashResult(recording_replays=True)
     lap("slash")
-    bad = run_malformed(files, seed=seed, n_subprocess=n_subprocess, progress=say) if files else None
-    say(f"malformed done: {bad.files if bad else 0} files, {bad.unclear_files if bad else 0} unclear")
+    bad = run_malformed(files, seed=seed, n_subprocess=n_subprocess, progress=say) if files else MalformedResult()
+    say(f"malformed done: {bad.files} files, {bad.unclear_files} unclear")
     lap("malformed")
-    rep = run_replays(replays, progress=say) if replays else None
-    say(f"replays done: {rep.identical if rep else 0} of {rep.replays if rep else 0} identical")
+    rep = run_replays(replays, progress=say) if replays else ReplayStats()
+    say(f"replays done: {rep.identical} of {rep.replays} identical")
     lap("replays")
-    mem = run_long_conversation(turns, progress=say) if turns else None
+    mem = run_long_conversation(turns, progress=say) if turns else MemoryResult()
     lap("conversation")
-    summary: dict[str, Any] = {
-        "utterances": fuzz.utterances, "crashes": fuzz.crashes + (slash.crashes if slash else 0),
-        "malformed_files": bad.files if bad else 0, "unclear_errors": bad.unclear_files if bad else 0,
-        "replays": rep.replays if rep else 0, "replays_identical": rep.identical if rep else 0,
-        "memory_growth_mb": mem.growth_mb if mem else 0.0,
-        "not_sentences": fuzz.not_sentences + (slash.not_sentences if slash else 0),
-        "unclear_replies": fuzz.unclear_replies, "refusal_changed_state": fuzz.refusal_changed_state,
-        "slash_lines": slash.lines if slash else 0, "slash_crashes": slash.crashes if slash else 0,
-        "recorded_turns_replayed": slash.recording_turns if slash else 0,
-        "recordings_replay": slash.recording_replays if slash else True,
-        "reached_physics": fuzz.reached_physics, "malformed_checks": bad.checks if bad else 0,
-        "replays_as_expected": rep.as_expected if rep else 0, "transcripts": rep.transcripts if rep else 0,
-        "conversation_turns": mem.turns if mem else 0, "conversation_faults": mem.faults if mem else 0,
-        "rss_mb": [round(mem.baseline_mb, 1), *mem.samples_mb] if mem else [],
-        "stage_seconds": stages,
-    }
-    examples = {f"fuzz {k}": v for k, v in fuzz.examples.items()}
-    if slash:
-        examples.update({f"slash {k}": v for k, v in slash.examples.items()})
-    if bad:
-        examples.update({f"file {k}": v for k, v in bad.examples.items()})
-    if rep and (rep.differences or rep.load_errors):
-        examples["replay differences"] = rep.differences + rep.load_errors
-    summary["ok"] = (summary["crashes"] == 0 and summary["not_sentences"] == 0 and fuzz.refusal_changed_state == 0
-                     and fuzz.unclear_replies == 0
-                     and summary["recordings_replay"]
-                     and summary["unclear_errors"] == 0 and summary["replays_identical"] == summary["replays"]
-                     and not (rep and rep.load_errors) and summary["memory_growth_mb"] <= MEMORY_LIMIT_MB
-                     and summary["conversation_faults"] == 0)
-    summary["examples"] = examples
+    summary = _summary(fuzz, slash, bad, rep, mem)
+    summary["stage_seconds"] = stages
+    summary["examples"] = _examples(fuzz, slash, bad, rep)
     return summary
+
+
+def _summary(fuzz: Any, slash: Any, bad: Any, rep: Any, mem: Any) -> dict[str, Any]:
+    """The issue's seven keys, then the extra counts, then `ok`: every promise held."""
+    out: dict[str, Any] = {
+        "utterances": fuzz.utterances, "crashes": fuzz.crashes + slash.crashes,
+        "malformed_files": bad.files, "unclear_errors": bad.unclear_files,
+        "replays": rep.replays, "replays_identical": rep.identical, "memory_growth_mb": mem.growth_mb,
+        "not_sentences": fuzz.not_sentences + slash.not_sentences, "unclear_replies": fuzz.unclear_replies,
+        "refusal_changed_state": fuzz.refusal_changed_state, "reached_physics": fuzz.reached_physics,
+        "slash_lines": slash.lines, "slash_crashes": slash.crashes, "recorded_turns_replayed": slash.recording_turns,
+        "recordings_replay": slash.recording_replays, "malformed_checks": bad.checks,
+        "replays_as_expected": rep.as_expected, "transcripts": rep.transcripts,
+        "conversation_turns": mem.turns, "conversation_faults": mem.faults,
+        "rss_mb": [round(mem.baseline_mb, 1), *mem.samples_mb] if mem.turns else [],
+    }
+    out["ok"] = (out["crashes"] == 0 and out["not_sentences"] == 0 and out["unclear_replies"] == 0
+                 and out["refusal_changed_state"] == 0 and out["recordings_replay"] and out["unclear_errors"] == 0
+                 and out["replays_identical"] == out["replays"] and not rep.load_errors
+                 and out["memory_growth_mb"] <= MEMORY_LIMIT_MB and out["conversation_faults"] == 0)
+    return out
+
+
+def _examples(fuzz: Any, slash: Any, bad: Any, rep: Any) -> dict[str, list[str]]:
+    """Up to five examples of each kind of failure, by part."""
+    out = {f"fuzz {k}": v for k, v in fuzz.examples.items()}
+    out.update({f"slash {k}": v for k, v in slash.examples.items()})
+    out.update({f"file {k}": v for k, v in bad.examples.items()})
+    if rep.differences or rep.load_errors:
+        out["replay differences"] = rep.differences + rep.load_errors
+    return out
 
 
 __all__ = ["run_stress", "MEMORY_LIMIT_MB"]
