@@ -167,6 +167,16 @@ def test_undo_restores_the_world(blocks_sim):
     assert blocks_sim.pick(2).ok  # the world still works after restores
 
 
+@pytest.mark.parametrize("x, y, yaw", [(0.32, 0.0, 1.2), (0.32, -0.15, 0.8), (0.36, -0.14, 0.7), (0.6, -0.33, 1.2)])
+def test_turned_blocks_near_the_reach_limits(x, y, yaw):
+    # Near the base (or the far corner) the wrist has no turn left for one of a grasp's two wrist angles.
+    block = on_table(1, "block", x, y)
+    with Sim(Scene((block.moved(block.position, yaw=yaw),))) as sim:
+        r = sim.pick(1)
+        assert r.ok, r.message
+        assert sim.place(1, (0.5, 0.1)).ok
+
+
 def test_middle_of_a_row_one_cm_apart():
     row = Scene(tuple(on_table(i, "block", 0.5, -0.1 + 0.05 * i, size="small") for i in range(5)))
     with Sim(row) as sim:
