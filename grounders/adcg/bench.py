@@ -29,13 +29,13 @@ from grounders.adcg.search import SearchConfig
 
 BOTH = (4, 5, 7, 10, 12)
 ADCG_ONLY = (16, 20, 40)
-LONG = (  # 15+ words each after cleaning, for the tag + parse target
+LONG = (  # 16-17 words each after cleaning: at least the tag + parse target's 15
     "pick up the second block from the left in the row of five blocks on the right",
-    "take the third cube from the top in the stack of four cubes at the back",
-    "put the small red block on the big blue block in the row of three blocks on the left",
-    "point to the second box from the right in the line of six boxes on my left",
-    "pick up the two blocks on the right in the column of five blocks closest to me",
-    "pick up the 2nd block from the front in the column of three blocks at my right",
+    "take the third cube from the top in the stack of four cubes on the left",
+    "put the small red block on the big blue block in the row on the left",
+    "point to the second box from the right in the line of six boxes at the back",
+    "pick up the two blocks on the right in the column of five blocks at the front",
+    "pick up the 2nd block from the front in the column of three blocks on my right",
 )
 FAMILIES = ("idx_in", "idx_of_n", "nest_from", "cont_ref", "cont_members", "cont_all", "cont_whole",
             "dir_region", "attr_plain", "plural_region")
@@ -91,6 +91,7 @@ def bench_size(model: Model, n: int, count: int, seed: int, dcg: bool, cap: floa
 
 def parse_times(model: Model, texts: list[str]) -> tuple[float, float | None]:
     """Mean cold-cache tag + parse seconds per instruction, and over those of >= 15 words."""
+    model.analyze("pick up the red block")  # warm up the code path, not the cache
     times, long_times = [], []
     for text in texts:
         model.parser._cached.cache_clear()

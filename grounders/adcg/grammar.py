@@ -119,14 +119,23 @@ class _SpanViterbi(ViterbiParser):
                 self._lexical.setdefault(len(prod.rhs()), []).append(prod)
             else:
                 self._phrasal.append(prod)
+        self._tokens: list[str] = []
+        self._candidates: dict[tuple[int, str], list] = {}
+
+    def parse(self, tokens):
+        self._tokens = list(tokens)
+        return super().parse(tokens)
+
+    def _rules_for(self, width: int, first: str) -> list:
+        key = (width, first)
+        if key not in self._candidates:
+            rules = self._lexical.get(width, []) + [p for p in self._phrasal if len(p.rhs()) <= width]
+            self._candidates[key] = [p for p in rules if not isinstance(p.rhs()[0], str) or p.rhs()[0] == first]
+        return self._candidates[key]
 
     def _find_instantiations(self, span, constituents):
-        width = span[1] - span[0]
         out = []
-        for production in self._lexical.get(width, []) + [p for p in self._phrasal if len(p.rhs()) <= width]:
-            first = production.rhs()[0]
-            if isinstance(first, str) and (span[0], span[0] + 1, first) not in constituents:
-                continue  # the rule starts with a tag the span does not start with
+        for production in self._rules_for(span[1] - span[0], self._tokens[span[0]]):
             for childlist in self._match_rhs(production.rhs(), span, constituents):
                 out.append((production, childlist))
         return out
