@@ -70,7 +70,7 @@ def is_sentence(text: Any) -> bool:
     return isinstance(text, str) and text.strip() != "" and text.rstrip()[-1] in ".?!"
 
 
-_EMPTY_QUOTE = re.compile(r"(?<![\w'])''(?![\w'])")
+_EMPTY_QUOTE = re.compile(r"(?:^|(?<=[\s(]))''(?=[\s.,;:!?)]|$)")  # "I didn't understand ''." (not "'';x'")
 
 
 def unclear(text: str) -> bool:
