@@ -110,8 +110,8 @@ class _SpanViterbi(ViterbiParser):
     most of the rule matching on long instructions.
     """
 
-    def __init__(self, grammar: PCFG) -> None:
-        super().__init__(grammar)
+    def __init__(self, grammar: PCFG, max_time: float = 1.0) -> None:
+        super().__init__(grammar, max_time=max_time)
         self._lexical: dict[int, list] = {}
         self._phrasal = []
         for prod in grammar.productions():
@@ -157,7 +157,10 @@ class Parser:
     def _parse_tags(self, tags: tuple[str, ...]) -> tuple[str, float] | None:
         if not tags or any(t not in self._terminals for t in tags):
             return None
-        best = next(iter(self._viterbi.parse(list(tags))), None)
+        try:
+            best = next(iter(self._viterbi.parse(list(tags))), None)
+        except TimeoutError:  # NLTK's own bound on pathological inputs: fall back to chunks
+            return None
         if best is None:
             return None
         return Tree.convert(best).pformat(margin=10**6), best.logprob()
