@@ -15,7 +15,7 @@ from world import checks
 from world.arm import WRIST_MARGIN, wrap_yaw
 from world.grasp import FINGER_REACH, NoGrasp, plan_grasp
 from world.outcome import GRASP_SLIPPED, HAND_FULL, NOT_GRASPABLE, TOO_CLOSE, ActionResult
-from world.scene import SceneObject
+from world.scene import REACH_RADIUS, SceneObject
 
 if TYPE_CHECKING:
     from world.sim import Sim
@@ -56,6 +56,11 @@ def refusal(sim: Sim, obj: SceneObject) -> ActionResult | None:
     return None
 
 
+def descent_speed(speed: float, point) -> float:
+    """Slower straight descents toward the edge of reach, where the stretched arm lags its targets."""
+    return speed * min(1.0, max(0.35, (REACH_RADIUS + 0.02 - math.hypot(*point)) / 0.1))
+
+
 def _twin(yaw: float) -> float:
     """The same closing axis with the wrist half a turn round."""
     return yaw + math.pi if yaw <= 0 else yaw - math.pi
@@ -74,11 +79,13 @@ def do_pick(obj: SceneObject, sim: Sim, pos) -> ActionResult:
     if min(arm.wrist_room(above, yaw), arm.wrist_room(grasp, yaw)) < WRIST_MARGIN:
         yaw = _twin(yaw)  # folded near the base the wrist runs out of turn: the same grasp half a turn round
     arm.move_to(above, yaw)
-    if arm.move_to(grasp, yaw, speed=cfg.approach_speed) > 0.01:  # cannot get down: back up, other wrist turn
+    speed = descent_speed(cfg.approach_speed, plan.point)
+    missed = arm.move_to(grasp, yaw, speed=speed) > 0.01
+    if missed and not arm.touching(sim._bodies[obj.id]):  # could not get down: back up, other wrist turn
         arm.move_to(above, yaw)
         yaw = _twin(yaw)
         arm.move_to(above, yaw)
-        arm.move_to(grasp, yaw, speed=cfg.approach_speed)
+        arm.move_to(grasp, yaw, speed=speed)
     arm.grip(0.0, cfg.grip_steps)
     sim.held = obj.id
     sim._attach(obj.id)

@@ -13,7 +13,7 @@ import math
 from typing import TYPE_CHECKING
 
 from world import checks, picking
-from world.arm import wrap_yaw
+from world.arm import WRIST_MARGIN, wrap_yaw
 from world.bodies import BOWL_WALL
 from world.grasp import (
     FINGER_DEPTH,
@@ -191,16 +191,25 @@ def _release_pose(sim: Sim, obj: SceneObject, xy, surface: float, support):
     opening = min(MAX_OPENING, width + 2 * OPEN_MARGIN)
     others = [(o, p) for o, p in sim._scene_now() if o.id not in (obj.id, support)]
     best = None
+    release_z = surface + sim.config.drop_gap + hang
     for turn in (0.0, math.pi / 2, -math.pi / 2):
-        yaw = wrap_yaw(yaw0 + turn)
+        yaw = _release_yaw(sim, (*xy, release_z), yaw0 + turn)
         # The object turns with the hand by what the wrist really turns (the wrap may add half a turn).
         c, s = math.cos(yaw - yaw0), math.sin(yaw - yaw0)
         hand = (xy[0] + c * off[0] - s * off[1], xy[1] + s * off[0] + c * off[1])
-        gap, by = clearance(hand, surface + sim.config.drop_gap + hang, yaw, opening, others)
+        gap, by = clearance(hand, release_z, yaw, opening, others)
         if not by:
             return hand, yaw, hang, opening
         best = best or by
     return None, best, hang, opening
+
+
+def _release_yaw(sim: Sim, pose, yaw: float) -> float:
+    """`yaw` itself when the wrist has room for it at `pose` (no needless half turn with the object in
+    hand), else its twin in (-pi/2, pi/2]."""
+    if abs(yaw) <= math.pi and sim._arm.wrist_room(pose, yaw) >= WRIST_MARGIN:
+        return yaw
+    return wrap_yaw(yaw)
 
 
 def _room_problem(sim: Sim, action: str, obj: SceneObject, xy, surface: float, support) -> ActionResult | None:
@@ -243,7 +252,11 @@ def _do_put(obj: SceneObject, sim: Sim, xy, surface: float, support, summary: st
     sim._rise(travel)
     arm.move_to((*hand, travel), yaw)
     release_z = _release_height(sim, support, hand, surface + cfg.drop_gap + hang, opening)
-    arm.move_to((*hand, release_z), yaw, speed=cfg.approach_speed)
+    speed = picking.descent_speed(cfg.approach_speed, hand)
+    if travel > release_z + 0.03:
+        arm.move_to((*hand, release_z + 0.02), yaw, speed=speed)
+    # The last 2 cm slowly: a fast stop overshoots by millimetres and presses the object onto its support.
+    arm.move_to((*hand, release_z), yaw, speed=min(speed, 0.2))
     sim._detach()
     arm.grip(opening, cfg.release_steps)
     sim.held = None
