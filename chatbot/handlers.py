@@ -29,6 +29,10 @@ _NO = re.compile(r"^(?:no|nope|nah|wrong(?:\s+one)?|not\s+(?:that|this)(?:\s+one
                  r"not\s+it)\b[\s,.!]*(?:(?:i\s+meant?|i\s+said|pick\s+up|take|get)\s+)?(?P<rest>.*)$", re.I)
 _ANSWER_WORDS = re.compile(r"^(?:yes|yeah|yep|no|nope|neither|none|cancel|never\s*mind|sure|ok|okay)\b", re.I)
 _PLURAL = ("them", "those", "these", "both", "all")
+# Where a noun phrase's head ends: "the cup [next to the bear]", "the block [on the left]".
+_PHRASE_BREAKS = frozenset("of on in at by to from with near next beside behind left right front between under "
+                           "over above below closest nearest farthest that which".split())
+_FUNCTION_WORDS = frozenset("the a an this that these those my your its one ones up".split())
 
 
 class CommandHandlers(Clarifying):
@@ -175,10 +179,21 @@ class CommandHandlers(Clarifying):
         return st.last_referent
 
     def _unknown_words(self, phrase: str) -> list[str]:
-        """Content words no grounder and no description can use ("unicorn"), matched as whole words."""
+        """Words no grounder knows, when they leave the phrase without a known head noun.
+
+        "the unicorn" and "the red unicorn" are refused ('unicorn' is the head); "the blue
+        coffee cup" is not: the head 'cup' is known, and the neural grounder reads the rest
+        as an unknown token. Words are matched whole, never as substrings.
+        """
         known = set(symbolic_words()) | STRUCTURE_WORDS | COUNT_WORDS | ORDINAL_WORDS | _extra_vocabulary(self._router)
-        known |= {o.label.lower() for o in self.scene.objects if o.label}
-        return [w for w in words_of(phrase) if w not in known and not w.isdigit() and len(w) > 1]
+        known |= {w for o in self.scene.objects if o.label for w in words_of(o.label)}
+        words = words_of(phrase)
+        unknown = [w for w in words if w not in known and not w.isdigit() and len(w) > 1]
+        if not unknown:
+            return []
+        cut = next((i for i, w in enumerate(words) if i and w in _PHRASE_BREAKS), len(words))
+        head = words[cut - 1] if cut else ""
+        return unknown if head in unknown or all(w in unknown or w in _FUNCTION_WORDS for w in words) else []
 
     def _unknown_text(self, unknown: list[str], phrase: str) -> str:
         vocab = sorted(set(symbolic_words()) | _extra_vocabulary(self._router))

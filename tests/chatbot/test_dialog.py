@@ -82,9 +82,9 @@ def test_undo_takes_back_a_whole_instruction_and_reset_restores(dm):
 
 
 def test_pronouns_follow_the_conversation(dm):
-    dm.handle("point at the green mug")
+    dm.handle("point at the duck")
     reply = dm.handle("pick it up")
-    assert dm.state["held"] == 4, reply.text
+    assert dm.state["held"] == 5, reply.text
     assert "refused" in kinds(dm.handle("pick up them"))
 
 
