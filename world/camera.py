@@ -50,6 +50,8 @@ CAMERAS = {
 # RGB proposals: how unlike the table a pixel must be (Lab distance), and region size limits.
 COLOUR_THRESHOLD = 18.0
 MIN_AREA_PX = 20
+DEPTH_STEP_M = 0.006  # a jump this large between neighbouring pixels separates two surfaces
+SPLIT_SOLIDITY = 0.7  # pieces of a region cut at depth steps must be this convex to be kept apart
 MIN_OVERLAP = 0.3  # share of a proposal's pixels that must lie on one object to name it
 
 
@@ -209,6 +211,35 @@ def _foreground(r: Render) -> np.ndarray:
     return mask.astype(bool)
 
 
+def _depth_steps(depth: np.ndarray) -> np.ndarray:
+    """Pixels where depth jumps between neighbours: the outline of a nearer surface over a farther one."""
+    d = depth.astype(np.float32)
+    jump = np.zeros(d.shape, bool)
+    jump[1:, :] |= np.abs(np.diff(d, axis=0)) > DEPTH_STEP_M
+    jump[:, 1:] |= np.abs(np.diff(d, axis=1)) > DEPTH_STEP_M
+    return jump
+
+
+def _solidity(piece: np.ndarray) -> float:
+    contours, _ = cv2.findContours(piece.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_SIMPLE)
+    hull = cv2.convexHull(np.concatenate(contours))
+    return float(piece.sum()) / max(1.0, cv2.contourArea(hull) + 0.5 * cv2.arcLength(hull, True))
+
+
+def _split_at_steps(part: np.ndarray, steps: np.ndarray) -> list[np.ndarray]:
+    """One same-coloured region, or its pieces where it crosses depth steps if every piece is box-like.
+
+    A row or column of same-coloured blocks parts into convex pieces; a teddy's limbs or a
+    bowl's rim would part into ragged ones, so those regions stay whole.
+    """
+    n, comp = cv2.connectedComponents((part & ~steps).astype(np.uint8))
+    pieces = [comp == c for c in range(1, n)]
+    pieces = [p for p in pieces if p.sum() >= MIN_AREA_PX]
+    if len(pieces) < 2 or min(_solidity(p) for p in pieces) < SPLIT_SOLIDITY:
+        return [part]
+    return pieces
+
+
 def _split_by_colour(r: Render, mask: np.ndarray) -> np.ndarray:
     """Label image: connected regions of similar hue, so two touching objects of two colours part."""
     hsv = cv2.cvtColor(r.rgb, cv2.COLOR_RGB2HSV)
@@ -217,14 +248,16 @@ def _split_by_colour(r: Render, mask: np.ndarray) -> np.ndarray:
     value_bin = np.where(hsv[:, :, 2] < 90, 0, 1)
     key = np.where(grey, 100 + value_bin, hue_bin)
     labels = np.zeros(mask.shape, np.int32)
+    steps = _depth_steps(r.depth)
     next_label = 1
     for k in np.unique(key[mask]):
         part = (mask & (key == k)).astype(np.uint8)
         part = cv2.morphologyEx(part, cv2.MORPH_CLOSE, np.ones((3, 3), np.uint8))
         n, comp = cv2.connectedComponents(part & mask.astype(np.uint8))
         for c in range(1, n):
-            labels[(comp == c) & (labels == 0)] = next_label
-            next_label += 1
+            for piece in _split_at_steps(comp == c, steps):
+                labels[piece & (labels == 0)] = next_label
+                next_label += 1
     return labels
 
 

@@ -1,0 +1,162 @@
+"""`NeuralGrounder`: the INGRESS two-stage grounder behind the `Grounder` contract.
+
+ground(text, scene): parse the instruction, rewrite its directions into the camera frame
+(perspective.py), render the head view (cached by scene content), take proposals
+(segmentation by default, RGB OpenCV ones as a setting), and run both stages
+(scoring.py). Bad input comes back as a Grounding with `reason`, never an exception.
+"""
+
+from __future__ import annotations
+
+import time
+from collections import OrderedDict
+from dataclasses import dataclass
+from pathlib import Path
+
+import torch
+
+from grounders.base import GrounderError, Grounding
+from grounders.neural.encoder import ModelConfig
+from grounders.neural.language import MAX_CHARS, PRONOUNS, parse_instruction
+from grounders.neural.perspective import to_speaker
+from grounders.neural.resolve import ground_expression
+from grounders.neural.rlstm import RLSTM
+from grounders.neural.scoring import EncodedView, TwoStage
+from grounders.neural.slstm import SLSTM
+from grounders.neural.vocab import Vocab
+from world.scene import Scene, SceneObject
+
+WEIGHTS = Path(__file__).parent / "weights" / "neural.pt"
+REBUILD = "python -m grounders.neural.train"
+CACHE_SIZE = 8  # views kept: the dialog grounds the same scene many times between actions
+
+
+@dataclass(frozen=True)
+class NeuralConfig:
+    """Settings of the grounder."""
+
+    proposals: str = "seg"  # "seg" (ground-truth proposals) or "rgb" (found in the image with OpenCV)
+    view: str = "head"
+    width: int = 320
+    height: int = 240
+
+
+def load_two_stage(path: Path | str | None = None) -> TwoStage:
+    """The networks from a weights file; a missing or unreadable one is a GrounderError naming the fix."""
+    path = Path(path) if path else WEIGHTS
+    if not path.is_file():
+        raise GrounderError(f"no neural grounder weights at {path}; build them with `{REBUILD}` (about 15 minutes)")
+    try:
+        state = torch.load(path, map_location="cpu", weights_only=True)
+        vocab = Vocab(tuple(state["vocab"]))
+        config = ModelConfig(**state["model_config"])
+        s_model = SLSTM(config)
+        r_model = RLSTM(config, encoder=s_model.encoder)  # one region encoder, as INGRESS shares its features
+        s_model.load_state_dict(state["slstm"])
+        r_model.load_state_dict(state["rlstm"])
+        temperature = float(state.get("temperature", 1.0))
+    except Exception as exc:  # any unpickling or shape error means the file is not ours or is damaged
+        detail = (str(exc).strip().splitlines() or [""])[0][:120]
+        raise GrounderError(f"the neural grounder weights at {path} are damaged or from another version "
+                            f"({type(exc).__name__}: {detail}); rebuild them with `{REBUILD}`") from None
+    return TwoStage(s_model, r_model, vocab, temperature)
+
+
+class NeuralGrounder:
+    """INGRESS: S-LSTM then R-LSTM, grounding by generation (see scoring.py for the algorithm)."""
+
+    name = "neural"
+
+    def __init__(self, model: TwoStage, config: NeuralConfig | None = None) -> None:
+        self.model = model
+        self.config = config or NeuralConfig()
+        self._views: OrderedDict[tuple, tuple] = OrderedDict()
+
+    @classmethod
+    def load(cls, path: Path | str | None = None, config: NeuralConfig | None = None) -> NeuralGrounder:
+        """The grounder with the shipped weights (or `path`). Raises GrounderError if they are missing."""
+        return cls(load_two_stage(path), config)
+
+    def view(self, scene: Scene):
+        """(render, proposals, encoded view) of `scene`, cached by scene content."""
+        from world.camera import proposals_rgb, proposals_seg, render
+
+        key = (scene.to_json(), self.config)
+        if key in self._views:
+            self._views.move_to_end(key)
+            return self._views[key]
+        r = render(scene, view=self.config.view, width=self.config.width, height=self.config.height)
+        props = proposals_rgb(r) if self.config.proposals == "rgb" else proposals_seg(r)
+        encoded = self.model.encode(r.rgb, [p.box for p in props])
+        self._views[key] = (r, props, encoded)
+        if len(self._views) > CACHE_SIZE:
+            self._views.popitem(last=False)
+        return self._views[key]
+
+    def ground(self, text: str, scene: Scene) -> Grounding:
+        """Which object `text` means in `scene`; never raises on bad input (see `reason`)."""
+        start = time.perf_counter()
+        if not isinstance(text, str) or not text.strip():
+            return Grounding(text=str(text or ""), grounder=self.name, reason="empty text; say which object, "
+                             "e.g. 'the blue cup'")
+        if len(text) > MAX_CHARS:
+            return Grounding(text=text[:80] + "...", grounder=self.name,
+                             reason=f"text of {len(text)} characters is too long; at most {MAX_CHARS}")
+        inst = parse_instruction(text)
+        _, props, encoded = self.view(scene)
+        ids = [p.object_id for p in props]
+        if inst.expression in PRONOUNS or not inst.expression:
+            pronoun = inst.expression in PRONOUNS
+            reason = None if pronoun and inst.destination else (
+                f"'{inst.expression or text.strip()}' names no object; say which one, e.g. 'the red block'")
+            result = {"referents": (), "probabilities": {}, "ambiguous": False, "confidence": 0.0, "reason": reason,
+                      "notes": (f"'{inst.expression}' is the dialog's to resolve",) if pronoun else ()}
+        else:
+            result = ground_expression(self.model, encoded, ids, inst.expression, scene.user)
+        destination = None
+        if inst.destination:
+            dest = ground_expression(self.model, encoded, ids, inst.destination, scene.user)
+            if dest["referents"]:
+                destination = {"object": dest["referents"][0]}
+        return Grounding(text=text, grounder=self.name, action=inst.action, relation=inst.relation,
+                         destination=destination, seconds=time.perf_counter() - start, **result)
+
+    def describe(self, obj: SceneObject, scene: Scene) -> str:
+        """S-LSTM's greedy caption of `obj`'s region, e.g. 'the blue cup'."""
+        _, props, encoded = self.view(scene)
+        i = _index_of(props, obj.id)
+        if i is None:
+            return f"the {obj.color} {obj.kind}"
+        words = encoded.s_captions[i]
+        return " ".join(words) if words else f"the {obj.color} {obj.kind}"
+
+    def describe_relation(self, obj: SceneObject, other: SceneObject | None, scene: Scene) -> str:
+        """R-LSTM's caption of `obj` against `other` (None: the whole image), in the user's frame."""
+        _, props, encoded = self.view(scene)
+        i = _index_of(props, obj.id)
+        j = _index_of(props, other.id) if other is not None else -1
+        if i is None or j is None:
+            return self.describe(obj, scene)
+        return to_speaker(_relation_caption(self.model, encoded, i, j), scene.user)
+
+    def save_image(self, scene: Scene, grounding: Grounding, path: str | Path) -> None:
+        """The rendered view with the chosen box in red and the other candidates dashed in blue."""
+        from grounders.neural.image import draw_grounding
+
+        r, props, _ = self.view(scene)
+        draw_grounding(r.rgb, props, grounding, path)
+
+
+def _index_of(props, object_id: int) -> int | None:
+    return next((i for i, p in enumerate(props) if p.object_id == object_id), None)
+
+
+@torch.no_grad()
+def _relation_caption(model: TwoStage, encoded: EncodedView, i: int, j: int) -> str:
+    f = encoded.r_feats[i:i + 1]
+    fc = encoded.r_image if j < 0 else encoded.r_feats[j:j + 1]
+    row = model.r_model.caption(model.r_model.pair(f, fc), banned=model.banned)[0]
+    return model.vocab.decode(row.tolist())
+
+
+__all__ = ["NeuralGrounder", "NeuralConfig", "load_two_stage", "WEIGHTS", "REBUILD"]

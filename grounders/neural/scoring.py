@@ -1,0 +1,135 @@
+"""Grounding by generation: both INGRESS stages over one encoded view, every region in one batch.
+
+    stage 1 (section 4.1-4.2), on the self-referential part E_s of the expression:
+        CEL_i    = mean cross-entropy of E_s under S-LSTM(R_i)        (teacher forcing)
+        METEOR_i = METEOR(greedy S-LSTM caption of R_i, E_s)
+        R'       = relevancy cluster of (CEL, METEOR), at most 5, never empty
+    stage 2 (section 4.3), only when E says more than the object itself:
+        for c in R', ctx in (every other region) + (the whole image):
+            p(E | c, ctx) = exp(-sum cross-entropy of E under R-LSTM(c, ctx))
+        P(c) = 1 - prod_ctx (1 - p(E | c, ctx))                       (noisy-OR)
+        cluster the pairs again on (CEL, METEOR); the referred regions of the top
+        cluster are the answer: one is unique, several are ambiguous.
+    posterior over the final candidates: P(c)^(1/T) normalised (T fitted on validation).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+
+from grounders.neural.encoder import WHOLE_IMAGE_BOX, crop_region, normalised_box, to_tensor, whole_image
+from grounders.neural.meteor import meteor
+from grounders.neural.relevancy import relevant
+from grounders.neural.rlstm import RLSTM
+from grounders.neural.slstm import SLSTM
+from grounders.neural.vocab import Vocab
+
+KEEP_RATIO = 0.1  # a candidate under a tenth of the best one's posterior is not worth asking about
+
+
+@dataclass(frozen=True)
+class EncodedView:
+    """A view's regions encoded once: S and R features, the whole image, S captions."""
+
+    boxes: tuple[tuple[int, int, int, int], ...]
+    s_feats: torch.Tensor  # (N, D)
+    r_feats: torch.Tensor  # (N, D)
+    r_image: torch.Tensor  # (1, D) the whole image through R-LSTM's encoder
+    s_captions: tuple[tuple[str, ...], ...]  # greedy S-LSTM caption words per region
+
+
+@dataclass(frozen=True)
+class Scores:
+    """What both stages made of one expression on one view (indices are region indices)."""
+
+    stage1: tuple[int, ...]  # relevant regions after stage 1, best first
+    s_nll: np.ndarray  # (N,) summed cross-entropy of E_s per region
+    candidates: tuple[int, ...]  # the final candidate regions, best first
+    posterior: dict[int, float]  # region -> probability over the candidates
+    stage1_posterior: dict[int, float]  # region -> probability from stage 1 alone
+    used_stage2: bool
+
+
+class TwoStage:
+    """The networks and the vocabulary, with the temperature that calibrates the posterior."""
+
+    def __init__(self, s_model: SLSTM, r_model: RLSTM, vocab: Vocab, temperature: float = 1.0) -> None:
+        self.s_model, self.r_model, self.vocab, self.temperature = s_model.eval(), r_model.eval(), vocab, temperature
+        vague = [vocab.words.index(w) for w in ("one",) if w in vocab]
+        self.banned = (vocab.pad, vocab.bos, vocab.unk, *vague)  # captions name the object
+
+    @torch.no_grad()
+    def encode(self, rgb: np.ndarray, boxes: list[tuple[int, int, int, int]]) -> EncodedView:
+        """Crop, encode and caption every region of an image in one pass."""
+        h, w = rgb.shape[:2]
+        crops = to_tensor(np.stack([crop_region(rgb, b) for b in boxes])) if boxes else torch.zeros(0, 3, 32, 32)
+        nb = torch.tensor([normalised_box(b, w, h) for b in boxes], dtype=torch.float32).reshape(-1, 5)
+        s_feats = self.s_model.features(crops, nb)
+        shared = self.r_model.encoder is self.s_model.encoder
+        r_feats = s_feats if shared else self.r_model.features(crops, nb)
+        r_image = self.r_model.features(to_tensor(whole_image(rgb)[None]), torch.tensor([WHOLE_IMAGE_BOX]))
+        captions = self.s_model.caption(s_feats, banned=self.banned) if boxes else torch.zeros(0, 1, dtype=torch.long)
+        words = tuple(tuple(self.vocab.decode(row.tolist()).split()) for row in captions)
+        return EncodedView(tuple(boxes), s_feats, r_feats, r_image, words)
+
+    def _tokens(self, text: str, rows: int) -> torch.Tensor:
+        return torch.tensor(self.vocab.encode(text), dtype=torch.long).unsqueeze(0).expand(rows, -1)  # (rows, T)
+
+    def _posterior(self, log_scores: dict[int, float]) -> dict[int, float]:
+        keys = list(log_scores)
+        z = np.array([log_scores[k] for k in keys]) / self.temperature
+        p = np.exp(z - z.max())
+        p /= p.sum()
+        return {k: float(v) for k, v in zip(keys, p)}
+
+    @torch.no_grad()
+    def stage1(self, view: EncodedView, self_text: str) -> tuple[list[int], np.ndarray, np.ndarray]:
+        """Relevant regions for the self-referential text, with per-region summed and mean CE."""
+        n = len(view.boxes)
+        total, mean = self.s_model.nll(view.s_feats, self._tokens(self_text, n))
+        words = self_text.split()
+        met = np.array([meteor(words, list(c)) for c in view.s_captions])
+        return relevant(mean.numpy(), met), total.numpy(), mean.numpy()
+
+    @torch.no_grad()
+    def stage2(self, view: EncodedView, text: str, candidates: list[int]) -> tuple[list[int], dict[int, float]]:
+        """Noisy-OR over contexts for each candidate, and the candidates the pair clustering keeps."""
+        n = len(view.boxes)
+        pairs = [(c, ctx) for c in candidates for ctx in [*range(n), -1] if ctx != c]
+        f = view.r_feats[[c for c, _ in pairs]]  # (P, D)
+        fc = torch.cat([view.r_feats, view.r_image])[[ctx for _, ctx in pairs]]  # (P, D); -1 is the image
+        vec = self.r_model.pair(f, fc)
+        total, mean = self.r_model.nll(vec, self._tokens(text, len(pairs)))
+        p_pair = torch.exp(-total).numpy()
+        noisy_or = {c: 1.0 - float(np.prod([1.0 - p for (cc, _), p in zip(pairs, p_pair) if cc == c]))
+                    for c in candidates}
+        captions = self.r_model.caption(vec, banned=self.banned)
+        words = text.split()
+        met = np.array([meteor(words, self.vocab.decode(row.tolist()).split()) for row in captions])
+        top = relevant(mean.numpy(), met, cap=len(pairs))
+        kept = list(dict.fromkeys(pairs[i][0] for i in top))
+        return kept, noisy_or
+
+    def ground(self, view: EncodedView, text: str, self_text: str, relational: bool) -> Scores:
+        """Both stages; stage 2 only for a relational expression with more than one candidate."""
+        stage1, s_total, _ = self.stage1(view, self_text)
+        s_post = self._posterior({i: -float(s_total[i]) for i in range(len(view.boxes))})
+        if relational and len(stage1) > 1:
+            kept, noisy_or = self.stage2(view, text, stage1)
+            log_scores = {c: float(np.log(max(noisy_or[c], 1e-30))) for c in stage1}
+            posterior = self._posterior(log_scores)
+            best = max(stage1, key=posterior.__getitem__)  # the answer even if its pairs clustered low
+            candidates = sorted(set(kept) | {best}, key=lambda c: -posterior[c])
+            used = True
+        else:
+            posterior = self._posterior({i: -float(s_total[i]) for i in stage1})
+            candidates, used = sorted(stage1, key=lambda c: -posterior[c]), False
+        best = posterior[candidates[0]]
+        candidates = [c for c in candidates if posterior[c] >= KEEP_RATIO * best]
+        return Scores(tuple(stage1), s_total, tuple(candidates), posterior, s_post, used)
+
+
+__all__ = ["EncodedView", "Scores", "TwoStage", "KEEP_RATIO"]

@@ -1,0 +1,294 @@
+"""Train S-LSTM and R-LSTM on the rendered dataset, on the CPU, and write the shipped weights.
+
+`python -m grounders.neural.train` renders the data if it is missing
+(grounders/neural/dataset.py), trains both networks by teacher forcing with a
+negative-bag margin (UMD RefExp's idea, which INGRESS used for R-LSTM: the expression
+must be likelier for its own region than for a look-alike in the same scene), fits the
+grounding temperature on validation scenes, and writes `weights/neural.pt` with
+`weights/manifest.json` (command, seeds, data sizes, accuracies, sha256).
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import math
+import random
+import sys
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from grounders.neural import dataset
+from grounders.neural.encoder import N_COLORS, N_KINDS, N_SIZES, WHOLE_IMAGE_BOX, ModelConfig, to_tensor
+from grounders.neural.rlstm import RLSTM
+from grounders.neural.slstm import SLSTM
+from grounders.neural.vocab import Vocab
+from world.scene import COLORS, KINDS, SIZES
+
+WEIGHTS_DIR = Path(__file__).parent / "weights"
+WEIGHTS_FILE = "neural.pt"
+MANIFEST_FILE = "manifest.json"
+REBUILD = "python -m grounders.neural.train"
+CALIBRATION_RESERVE_S = 150  # time kept back from training for calibration and saving
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """Optimiser settings; the defaults train both networks in about ten minutes on two cores."""
+
+    epochs: int = 12
+    scenes_per_batch: int = 16  # every region of these scenes is encoded once per step
+    pairs_per_scene: int = 12  # R-LSTM items drawn per scene per step
+    lr: float = 3e-3
+    margin: float = 2.0  # nats by which the true region must beat a look-alike (negative-bag margin)
+    margin_weight: float = 0.5
+    attribute_weight: float = 0.5  # the encoders' auxiliary colour / kind / size heads
+    seed: int = 0
+    threads: int = 2  # the machine is shared; more threads only fight the other jobs
+    max_minutes: float = 14.0  # stop early (and say so) rather than run past the 15-minute budget
+
+
+def pad_tokens(vocab: Vocab, texts: list[str]) -> torch.Tensor:
+    """(N, T) word indices ending in <eos>, right-padded with <pad>."""
+    encoded = [vocab.encode(t) for t in texts]
+    out = torch.zeros(len(encoded), max(map(len, encoded)), dtype=torch.long)
+    for i, e in enumerate(encoded):
+        out[i, : len(e)] = torch.tensor(e)
+    return out
+
+
+class Tensors:
+    """One split as tensors, indexed by scene: regions, whole images, S items and R items."""
+
+    def __init__(self, arrays: dict[str, np.ndarray], meta: dict, vocab: Vocab) -> None:
+        self.crops = to_tensor(arrays["crops"])  # (R, 3, 32, 32)
+        self.boxes = torch.from_numpy(arrays["boxes"])  # (R, 5)
+        self.images = to_tensor(arrays["images"])  # (S, 3, 32, 32)
+        self.region_scene = arrays["region_scene"].astype(np.int64)
+        self.kinds = meta["region_kind"]
+        sizes = meta.get("region_size") or ["medium"] * len(self.kinds)
+        self.attributes = torch.tensor([[COLORS.index(c), KINDS.index(k), SIZES.index(z)]
+                                        for c, k, z in zip(meta["region_color"], self.kinds, sizes)])  # (R, 3)
+        self.s_tokens = pad_tokens(vocab, [t for _, t in meta["self"]])
+        self.r_tokens = pad_tokens(vocab, [t for _, _, t in meta["pairs"]])
+        self.r_items = [(r, c) for r, c, _ in meta["pairs"]]
+        n_scenes = len(self.images)
+        self.scene_regions: list[list[int]] = [[] for _ in range(n_scenes)]
+        for i, sc in enumerate(self.region_scene.tolist()):
+            self.scene_regions[sc].append(i)
+        self.self_by_region: list[list[int]] = [[] for _ in range(len(self.crops))]
+        for k, (r, _) in enumerate(meta["self"]):
+            self.self_by_region[r].append(k)
+        self.scene_pairs: list[list[int]] = [[] for _ in range(n_scenes)]
+        for k, (r, _, _) in enumerate(meta["pairs"]):
+            self.scene_pairs[int(self.region_scene[r])].append(k)
+
+    def look_alike(self, region: int, exclude: set[int], rng: random.Random) -> int:
+        """Another region of the same scene, of the same kind where there is one; `region` if none."""
+        others = [i for i in self.scene_regions[int(self.region_scene[region])] if i != region and i not in exclude]
+        alike = [i for i in others if self.kinds[i] == self.kinds[region]]
+        pool = alike if alike and rng.random() < 0.7 else others
+        return rng.choice(pool) if pool else region
+
+
+@dataclass
+class Batch:
+    """One step's scenes: their regions (encoded once) and the S and R rows drawn from them."""
+
+    regions: torch.Tensor  # (U,) region indices
+    scenes: torch.Tensor  # (S,) scene indices
+    s_rows: torch.Tensor  # (U,) positions in `regions` (every region once)
+    s_neg: torch.Tensor  # (U,) positions of a look-alike
+    s_tokens: torch.Tensor  # (U, T)
+    r_pos: torch.Tensor  # (P,) positions of referred regions
+    r_ctx: torch.Tensor  # (P,) positions in regions + scenes (>= U: a whole image)
+    r_neg: torch.Tensor  # (P,)
+    r_tokens: torch.Tensor  # (P, T)
+
+
+def make_batch(data: Tensors, scenes: list[int], cfg: TrainConfig, rng: random.Random) -> Batch:
+    regions = [r for sc in scenes for r in data.scene_regions[sc]]
+    pos = {r: k for k, r in enumerate(regions)}
+    scene_pos = {sc: len(regions) + k for k, sc in enumerate(scenes)}
+    s_items = [rng.choice(data.self_by_region[r]) for r in regions]
+    s_neg = [pos[data.look_alike(r, set(), rng)] for r in regions]
+    picked = [k for sc in scenes for k in rng.sample(data.scene_pairs[sc], min(cfg.pairs_per_scene,
+                                                                               len(data.scene_pairs[sc])))]
+    r_pos, r_ctx, r_neg = [], [], []
+    for k in picked:
+        r, c = data.r_items[k]
+        r_pos.append(pos[r])
+        r_ctx.append(scene_pos[int(data.region_scene[r])] if c < 0 else pos[c])
+        r_neg.append(pos[data.look_alike(r, {c}, rng)])
+
+    def t(x):
+        return torch.tensor(x, dtype=torch.long)
+
+    return Batch(t(regions), t(scenes), t(list(range(len(regions)))), t(s_neg), data.s_tokens[t(s_items)],
+                 t(r_pos), t(r_ctx), t(r_neg), data.r_tokens[t(picked)] if picked else data.r_tokens[:0])
+
+
+def _margin_loss(total: torch.Tensor, mean: torch.Tensor, same: torch.Tensor, cfg: TrainConfig) -> torch.Tensor:
+    """Mean NLL of the true rows plus the hinge against their look-alikes (rows [b:])."""
+    b = len(same)
+    hinge = torch.relu(cfg.margin - (total[b:] - total[:b]))[~same]
+    return mean[:b].mean() + cfg.margin_weight * (hinge.mean() if len(hinge) else 0.0)
+
+
+def attribute_loss(logits: torch.Tensor, targets: torch.Tensor) -> torch.Tensor:
+    """Cross-entropy of colour, kind and size from the encoder's auxiliary heads."""
+    parts = torch.split(logits, [N_COLORS, N_KINDS, N_SIZES], dim=1)
+    return sum(torch.nn.functional.cross_entropy(p, targets[:, i]) for i, p in enumerate(parts))
+
+
+def s_loss(model: SLSTM, f: torch.Tensor, batch: Batch, cfg: TrainConfig) -> torch.Tensor:
+    """S-LSTM: the expressions of every region, with the margin against a look-alike."""
+    rows = torch.cat([batch.s_rows, batch.s_neg])
+    total, mean = model.nll(f[rows], torch.cat([batch.s_tokens, batch.s_tokens]))
+    return _margin_loss(total, mean, batch.s_neg == batch.s_rows, cfg)
+
+
+def r_loss(model: RLSTM, every: torch.Tensor, batch: Batch, cfg: TrainConfig) -> torch.Tensor:
+    """R-LSTM: (region, context) pairs; `every` holds the regions' then the whole images' features."""
+    if len(batch.r_pos) == 0:
+        return every.sum() * 0.0
+    fc = every[batch.r_ctx]
+    vec = model.pair(torch.cat([every[batch.r_pos], every[batch.r_neg]]), torch.cat([fc, fc]))
+    total, mean = model.nll(vec, torch.cat([batch.r_tokens, batch.r_tokens]))
+    return _margin_loss(total, mean, batch.r_neg == batch.r_pos, cfg)
+
+
+def joint_loss(s_model: SLSTM, r_model: RLSTM, data: Tensors, batch: Batch,
+               cfg: TrainConfig) -> tuple[torch.Tensor, float, float]:
+    """One pass of the shared encoder over the step's regions and whole images, then both losses."""
+    n = len(batch.regions)
+    crops = torch.cat([data.crops[batch.regions], data.images[batch.scenes]])
+    boxes = torch.cat([data.boxes[batch.regions], torch.tensor(WHOLE_IMAGE_BOX).expand(len(batch.scenes), -1)])
+    every, logits = s_model.encoder.with_attributes(crops, boxes)  # (U + S, D)
+    s = s_loss(s_model, every[:n], batch, cfg)
+    r = r_loss(r_model, every, batch, cfg)
+    aux = attribute_loss(logits[:n], data.attributes[batch.regions])
+    return s + r + cfg.attribute_weight * aux, s.item(), r.item()
+
+
+def learning_rate(peak: float, progress: float) -> float:
+    """Linear warm-up over the first 5 % of training, then cosine down to zero."""
+    if progress < 0.05:
+        return peak * max(0.05, progress / 0.05)
+    return peak * 0.5 * (1 + math.cos(math.pi * min(1.0, (progress - 0.05) / 0.95)))
+
+
+def fit(s_model: SLSTM, r_model: RLSTM, data: Tensors, cfg: TrainConfig, deadline: float) -> dict:
+    """Both networks over shuffled scene batches for `cfg.epochs` or until `deadline`."""
+    rng = random.Random(cfg.seed)
+    params = list({id(p): p for m in (s_model, r_model) for p in m.parameters()}.values())  # shared encoder once
+    opt = torch.optim.Adam(params, lr=cfg.lr)
+    total_steps = cfg.epochs * -(-len(data.images) // cfg.scenes_per_batch)
+    began = time.perf_counter()
+    history: dict[str, list[float]] = {"slstm": [], "rlstm": []}
+    stopped, n_steps = False, 0
+    for epoch in range(cfg.epochs):
+        s_model.train(), r_model.train()
+        order = np.random.default_rng(cfg.seed + epoch).permutation(len(data.images)).tolist()
+        losses: dict[str, list[float]] = {"slstm": [], "rlstm": []}
+        for start in range(0, len(order), cfg.scenes_per_batch):
+            if time.perf_counter() > deadline:
+                stopped = True
+                break
+            batch = make_batch(data, order[start:start + cfg.scenes_per_batch], cfg, rng)
+            # Progress is steps done or time used, whichever is further: on a busy machine the
+            # learning rate still anneals to zero by the deadline.
+            progress = max(n_steps / total_steps, (time.perf_counter() - began) / max(1.0, deadline - began))
+            for group in opt.param_groups:
+                group["lr"] = learning_rate(cfg.lr, progress)
+            loss, s_value, r_value = joint_loss(s_model, r_model, data, batch, cfg)
+            opt.zero_grad()
+            loss.backward()
+            torch.nn.utils.clip_grad_norm_(params, 5.0)
+            opt.step()
+            losses["slstm"].append(s_value)
+            losses["rlstm"].append(r_value)
+            n_steps += 1
+        if losses["slstm"]:
+            for name in history:
+                history[name].append(round(float(np.mean(losses[name])), 4))
+            print(f"epoch {epoch + 1}/{cfg.epochs} ({len(losses['slstm'])} steps): S-LSTM loss "
+                  f"{history['slstm'][-1]:.3f}, R-LSTM loss {history['rlstm'][-1]:.3f}", file=sys.stderr)
+        if stopped:
+            print(f"time budget reached in epoch {epoch + 1}", file=sys.stderr)
+            break
+    s_model.eval(), r_model.eval()
+    return {"loss": history, "epochs": len(history["slstm"]), "steps": n_steps, "stopped_early": stopped}
+
+
+def sha256(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog=REBUILD, description=__doc__.split("\n")[0])
+    parser.add_argument("--data", type=Path, default=dataset.DEFAULT_DIR, help="dataset folder (rendered if missing)")
+    parser.add_argument("--out", type=Path, default=WEIGHTS_DIR, help="where neural.pt and manifest.json go")
+    parser.add_argument("--train-scenes", type=int, default=1200, help="scenes to render when the data is missing")
+    parser.add_argument("--val-scenes", type=int, default=150, help="validation scenes when the data is missing")
+    parser.add_argument("--epochs", type=int, default=TrainConfig.epochs, help="passes over the training scenes")
+    parser.add_argument("--seed", type=int, default=0, help="torch, numpy and sampler seed")
+    parser.add_argument("--max-minutes", type=float, default=TrainConfig.max_minutes, help="wall-clock budget")
+    parser.add_argument("--calibration-scenes", type=int, default=30, help="validation scenes to fit the temperature")
+    args = parser.parse_args(argv)
+    cfg = TrainConfig(epochs=args.epochs, seed=args.seed, max_minutes=args.max_minutes)
+    return run(cfg, args)
+
+
+def run(cfg: TrainConfig, args) -> int:
+    start = time.perf_counter()
+    torch.set_num_threads(cfg.threads)
+    torch.manual_seed(cfg.seed)
+    if not (args.data / "train.npz").exists():
+        print(f"no dataset in {args.data}; rendering it", file=sys.stderr)
+        dataset.main(["--out", str(args.data), "--train-scenes", str(args.train_scenes),
+                      "--val-scenes", str(args.val_scenes), "--seed", str(cfg.seed)])
+    arrays, meta = dataset.load(args.data, "train")
+    vocab = Vocab.build([t for _, t in meta["self"]] + [t for _, _, t in meta["pairs"]])
+    data = Tensors(arrays, meta, vocab)
+    mcfg = ModelConfig(n_vocab=len(vocab))
+    deadline = start + 60 * cfg.max_minutes - CALIBRATION_RESERVE_S
+    s_model = SLSTM(mcfg)
+    r_model = RLSTM(mcfg, encoder=s_model.encoder)
+    hist = fit(s_model, r_model, data, cfg, deadline)
+    args.out.mkdir(parents=True, exist_ok=True)
+    weights = args.out / WEIGHTS_FILE
+    state = {"vocab": list(vocab.words), "model_config": asdict(mcfg), "temperature": 1.0,
+             "slstm": s_model.state_dict(), "rlstm": r_model.state_dict()}
+    torch.save(state, weights)
+    from grounders.neural.evaluate import calibrate
+
+    calibration = calibrate(weights, n_scenes=args.calibration_scenes)
+    state["temperature"] = calibration["temperature"]
+    torch.save(state, weights)
+    seconds = time.perf_counter() - start
+    manifest = {
+        "command": " ".join([REBUILD] + (sys.argv[1:] if args is not None else [])),
+        "seeds": {"torch": cfg.seed, "dataset": cfg.seed, "scene_seeds": dataset.SPLIT_SEEDS},
+        "train_config": asdict(cfg), "model_config": asdict(mcfg),
+        "data": {"train_regions": len(data.crops), "train_self": len(data.s_tokens),
+                 "train_pairs": len(data.r_tokens), "train_scenes": len(data.images), "vocab": len(vocab)},
+        "history": hist,
+        "validation": calibration, "wall_seconds": round(seconds, 1), "threads": cfg.threads,
+        "files": {WEIGHTS_FILE: {"sha256": sha256(weights), "bytes": weights.stat().st_size}},
+    }
+    (args.out / MANIFEST_FILE).write_text(json.dumps(manifest, indent=1) + "\n")
+    print(json.dumps({"train": "neural", "wall_seconds": round(seconds, 1), "vocab": len(vocab),
+                      "epochs": hist["epochs"], "slstm_loss": hist["loss"]["slstm"][-1],
+                      "rlstm_loss": hist["loss"]["rlstm"][-1],
+                      "weights_bytes": weights.stat().st_size, **{k: v for k, v in calibration.items()}}))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
