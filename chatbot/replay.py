@@ -124,16 +124,21 @@ def replay(transcript: Transcript, grounders: Mapping[str, Any] | None = None, s
         dm.attach_sim(sim)
     results = []
     try:
+        dm.load_models()
+        before = dm._sim.state_digest() if dm._sim is not None else None
         for i, turn in enumerate(transcript.turns):
             reply = _run_turn(dm, turn)
             problems = check_turn(turn.expect, reply)
+            after = dm._sim.state_digest() if dm._sim is not None else None
+            if turn.expect.refuses and before is not None and after != before:
+                problems.append("expected a refusal with nothing moved, but the world changed")
             if turn.robot is not None and turn.robot != reply.text:
                 problems.append(f"expected the reply {turn.robot!r}")
-            digest = dm._sim.state_digest() if dm._sim is not None else None
-            if turn.digest is not None and digest is not None and turn.digest != digest:
-                problems.append(f"expected world digest {turn.digest}, got {digest}")
+            if turn.digest is not None and after is not None and turn.digest != after:
+                problems.append(f"expected world digest {turn.digest}, got {after}")
             results.append(TurnResult(i + 1, turn.line, turn.user or f"set {turn.settings}", reply.text,
-                                      tuple(problems), digest, reply.events))
+                                      tuple(problems), after, reply.events))
+            before = after
         final = dm._sim.state_digest() if dm._sim is not None else None
     finally:
         if sim is not None:
