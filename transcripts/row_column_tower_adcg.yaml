@@ -16,3 +16,6 @@ turns:
     expect: {places: {object: 8, onto: 3}}
   - user: pick up the second block in the column
     expect: {picks: 1, grounder: adcg}
+  - user: put it back
+  - user: pick up the last block in the row of five
+    expect: {picks: 6, grounder: adcg}
