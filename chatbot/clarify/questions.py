@@ -5,10 +5,11 @@ mug?", the grounder's `describe`) and a relational one ("Do you mean the blue mu
 left?", `describe_relation`, or x beside a landmark when that tells more). `fit[q, s]` is
 1 when question q's description fits candidate s, else 0: a user whose target is s says
 yes to q when it fits (INGRESS section 5.2.2: two identical blue cups make "the blue
-cup?" useless, "the left cup?" useful). A description fits its own object, and any
-candidate the real grounder (`reground`) rates at least `FIT_RATIO` of the best; without
-`reground`, any candidate described in identical words. With fit = identity this is the
-paper's table p(yes | x, a) = 0.99 if x = x_q else 0.01. `informativeness` is section 5.1's
+cup?" useless, "the left cup?" useful). A description fits every candidate the real
+grounder (`reground`) rates at least `FIT_RATIO` of the best, which need not include the
+object it was generated for when a describer errs ("the yellow mug" said of a yellow
+lego); without `reground`, its own object and any candidate described in identical
+words. With fit = identity this is the paper's table p(yes | x, a) = 0.99 if x = x_q. `informativeness` is section 5.1's
 average METEOR of a candidate's description to the other candidates' (< 0.5 informative).
 """
 
@@ -136,11 +137,11 @@ class QuestionBank:
 
     def _fit_row(self, question: Question) -> np.ndarray:
         """fit[q, s] for every candidate s: the re-grounded description, scaled so its best is 1."""
+        probs = restrict_probabilities(self.reground, question.description, self.ids) if self.reground else None
+        if probs is not None:  # the grounder's reading decides, even against the describer's intent
+            return (probs >= FIT_RATIO * probs.max()).astype(float)
         row = np.zeros(len(self.ids))
         row[self.ids.index(question.object_id)] = 1.0
-        probs = restrict_probabilities(self.reground, question.description, self.ids) if self.reground else None
-        if probs is not None:
-            row = np.maximum(row, (probs >= FIT_RATIO * probs.max()).astype(float))
         return row
 
     def _fit_by_words(self) -> np.ndarray:
