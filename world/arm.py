@@ -67,7 +67,7 @@ class Arm:
         self.yaw = 0.0
         self.finger_target = FINGER_OPEN
         for link in FINGER_LINKS:
-            pybullet.changeDynamics(body, link, lateralFriction=self.config.finger_friction, spinningFriction=0.05,
+            pybullet.changeDynamics(body, link, lateralFriction=self.config.finger_friction, spinningFriction=0.5,
                                     frictionAnchor=True, physicsClientId=cid)
         # A gear keeps the fingers symmetric: two independent saturated motors let the pair drift sideways.
         gear = pybullet.createConstraint(body, FINGER_JOINTS[0], body, FINGER_JOINTS[1], pybullet.JOINT_GEAR,

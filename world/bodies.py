@@ -194,7 +194,9 @@ def load_object(client, obj: SceneObject) -> int:
                                     physicsClientId=cid)
     # -1 drops a mesh's own texture (the duck's) so the scene colour shows in renders.
     pybullet.changeVisualShape(body, -1, textureUniqueId=-1, rgbaColor=COLOR_RGBA[obj.color], physicsClientId=cid)
-    pybullet.changeDynamics(body, -1, lateralFriction=FRICTION, spinningFriction=0.002, rollingFriction=0.0005,
+    # Bullet multiplies two bodies' spinning frictions: with the pads' 0.5 this holds a bottle by its
+    # neck without it swinging round the fingers' axis.
+    pybullet.changeDynamics(body, -1, lateralFriction=FRICTION, spinningFriction=0.05, rollingFriction=0.0005,
                             physicsClientId=cid)
     return body
 

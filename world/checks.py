@@ -24,6 +24,13 @@ def pose(cid: int, body: int) -> tuple[tuple[float, float, float], float, float]
     return tuple(float(v) for v in pos), yaw, tilt
 
 
+def bottom_centre(cid: int, body: int, height: float) -> tuple[float, float, float]:
+    """The centre of an object's base: its centre moved half its height down its own up axis."""
+    pos, orn = pybullet.getBasePositionAndOrientation(body, physicsClientId=cid)
+    m = pybullet.getMatrixFromQuaternion(orn)
+    return pos[0] - m[2] * height / 2, pos[1] - m[5] * height / 2, pos[2] - m[8] * height / 2
+
+
 def is_still(cid: int, body: int) -> bool:
     """Whether the body moves slower than STILL_LINEAR and turns slower than STILL_ANGULAR."""
     lin, ang = pybullet.getBaseVelocity(body, physicsClientId=cid)
@@ -89,4 +96,4 @@ def weld(cid: int, arm_body: int, body: int, link: int = 11) -> int:
     return c
 
 
-__all__ = ["pose", "is_still", "offset", "displaced", "reach_problem", "resting_on", "weld"]
+__all__ = ["pose", "bottom_centre", "is_still", "offset", "displaced", "reach_problem", "resting_on", "weld"]

@@ -170,9 +170,11 @@ def _hold(sim: Sim, obj: SceneObject):
     """(hand - object xy offset, hang below the hand, release opening, yaw) of the grasp on `obj`:
     the one in the hand now, or the one a pick would plan (to check the release before picking)."""
     if sim.held == obj.id:
-        ee, opos = sim._arm.ee_position(), sim.pose(obj.id)[0]
+        ee, bottom = sim._arm.ee_position(), checks.bottom_centre(sim._cid, sim._bodies[obj.id], obj.height)
         width, yaw = sim._arm.finger_opening(), sim._arm.yaw
-        return (ee[0] - opos[0], ee[1] - opos[1]), ee[2] - (opos[2] - obj.height / 2), width, yaw
+        # Aim the bottom, not the middle: an object hanging a little tilted (a bottle by its neck)
+        # stands up about the edge it lands on.
+        return (ee[0] - bottom[0], ee[1] - bottom[1]), ee[2] - bottom[2], width, yaw
     pos, yaw, _ = sim.pose(obj.id)
     plan = plan_grasp(obj, pos, yaw, sim._neighbours(obj.id))
     if isinstance(plan, NoGrasp):
