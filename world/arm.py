@@ -2,8 +2,9 @@
 
 The hand always points down; its pose is (x, y, z, yaw) of the grasp target (the point between
 the finger pads, link `panda_grasptarget`). `yaw` is the angle of the fingers' closing axis in the
-table plane. Every motion steps the physics through `Arm.step`, so whatever the hand or a held
-object touches is pushed for real.
+table plane; yaw and yaw + pi are the same grasp, and the wrist takes whichever joint 7 has room
+for (near the base the folded arm needs the other half turn). Every motion steps the physics
+through `Arm.step`, so whatever the hand or a held object touches is pushed for real.
 """
 
 from __future__ import annotations

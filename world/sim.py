@@ -10,6 +10,10 @@ before the call and comes back as an ActionResult with a reason and a sentence.
 Speed: resting objects are put to sleep (Bullet skips them until touched), the hand moves
 along IK waypoints a few physics steps apart, and settling stops as soon as everything is still,
 so a pick costs a few hundred steps of 1/240 s.
+
+Parts: world/bodies.py builds the bodies, world/grasp.py plans a grasp (closing axis, height,
+opening) clear of the neighbours, world/arm.py moves the Panda, world/picking.py and
+world/placing.py run and verify the operations, world/checks.py holds the physical checks.
 """
 
 from __future__ import annotations
