@@ -1,8 +1,8 @@
 version: 1
 description: >
   Heuristic policy over three mugs: "the left one" (the user's left) answers a question by
-  description; after two candidates are ruled down to two, "the other one" means the one
-  not asked about.
+  description; once a "no" leaves two candidates, "the other one" means the one not
+  asked about.
 scene: {file: scenes/mugs.json}
 grounder: adcg
 policy: heuristic
