@@ -12,7 +12,7 @@ import math
 from world.frames import LEFT, NEAR, ROBOT_LEFT, ROBOT_NEAR
 from world.scene import REACH_X, REACH_Y, Scene, SceneObject
 
-CLEARANCE = 0.03  # metres between footprints: room for the open gripper fingers either side
+CLEARANCE = 0.045  # metres between footprints: room for the fingers to let go now and to grasp it again later
 MAX_TRIES = 6  # spots offered to the sim, nearest first; it checks the fingers' room itself
 DIRECTION_OF = {"left of": (1, 0), "right of": (-1, 0), "in front of": (0, 1), "behind": (0, -1)}
 REGION_OF = {"left": (1, 0), "right": (-1, 0), "front": (0, 1), "near side": (0, 1), "back": (0, -1),
