@@ -124,8 +124,10 @@ class DialogManager(CommandHandlers):
     def policy(self) -> str:
         return self._policy
 
-    def load_models(self, progress: Callable[[str], None] | None = None) -> None:
-        """Load the grounders this conversation may use and start the simulator (slow, idempotent)."""
+    def load_models(self, progress: Callable[[str], None] | None = None, warm: bool = True) -> None:
+        """Load the grounders this conversation may use and start the simulator (slow, idempotent).
+
+        `warm` also runs one throwaway grounding per grounder (handle() loads lazily without it)."""
         say = progress or (lambda _msg: None)
         with self._lock:
             if self._ready:
@@ -137,8 +139,20 @@ class DialogManager(CommandHandlers):
             if self._sim is None:
                 say("starting the simulator")
                 self._start_sim(self._initial)
+            if warm:
+                self._warm_up(say)
             self._ready = True
             say("ready")
+
+    def _warm_up(self, say: Callable[[str], None]) -> None:
+        """One throwaway grounding per loaded grounder: the first pays for torch's first call
+        and the first render of the table, so the user's first instruction does not."""
+        for name in self._router.available():
+            say(f"warming up the {name} grounder")
+            try:
+                self._router.get(name).ground("the object", self.scene)
+            except Exception as exc:  # noqa: BLE001 - a failed warm-up only costs speed later
+                log.warning("warm-up of %s failed: %s", name, exc)
 
     def attach_sim(self, sim: Any) -> None:
         """Use an existing `world.sim.Sim`, reset onto this conversation's scene (replays share one)."""
@@ -160,7 +174,7 @@ class DialogManager(CommandHandlers):
         with self._lock:
             self._events = []
             try:
-                self.load_models()
+                self.load_models(warm=False)
                 reply = self._handle(text)
             except Exception as exc:  # noqa: BLE001 - the promise is: no traceback reaches the user
                 log.exception("dialog fault on %r", text)

@@ -124,7 +124,7 @@ def replay(transcript: Transcript, grounders: Mapping[str, Any] | None = None, s
         dm.attach_sim(sim)
     results = []
     try:
-        dm.load_models()
+        dm.load_models(warm=False)
         before = dm._sim.state_digest() if dm._sim is not None else None
         for i, turn in enumerate(transcript.turns):
             reply = _run_turn(dm, turn)
