@@ -14,11 +14,27 @@ Parts (each its own module, each usable alone):
 
 from __future__ import annotations
 
+import hashlib
 import time
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any
 
 MEMORY_LIMIT_MB = 50.0
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def tree_state(root: Path = ROOT) -> str:
+    """A hash of the name, size and time of every source, transcript and weights file: when it differs
+    between the start and the end of a run, someone edited the tree meanwhile, and a replay
+    difference may be theirs rather than nondeterminism (the report says so)."""
+    rows = []
+    for top in ("chatbot", "grounders", "world", "transcripts"):
+        for path in sorted((root / top).rglob("*")):
+            if path.is_file() and path.suffix in (".py", ".yaml", ".json", ".pt", ".pcfg"):
+                st = path.stat()
+                rows.append(f"{path.relative_to(root)} {st.st_size} {st.st_mtime_ns}")
+    return hashlib.sha256("\n".join(rows).encode()).hexdigest()
 
 
 def run_stress(utterances: int = 10_000, auto: int | None = None, files: int = 500, n_subprocess: int = 4,
@@ -42,6 +58,7 @@ def run_stress(utterances: int = 10_000, auto: int | None = None, files: int = 5
     from chatbot.stress.slash import SlashResult, run_slash
 
     say = progress or (lambda _m: None)
+    tree_before = tree_state()
     stages: dict[str, float] = {}
     start = time.perf_counter()
 
@@ -67,6 +84,7 @@ def run_stress(utterances: int = 10_000, auto: int | None = None, files: int = 5
     mem = run_long_conversation(turns, progress=say) if turns else MemoryResult()
     lap("conversation")
     summary = _summary(fuzz, slash, bad, rep, mem)
+    summary["source_changed_during_run"] = tree_state() != tree_before
     summary["stage_seconds"] = stages
     summary["examples"] = _examples(fuzz, slash, bad, rep)
     return summary
@@ -103,4 +121,4 @@ def _examples(fuzz: Any, slash: Any, bad: Any, rep: Any) -> dict[str, list[str]]
     return out
 
 
-__all__ = ["run_stress", "MEMORY_LIMIT_MB"]
+__all__ = ["run_stress", "tree_state", "MEMORY_LIMIT_MB"]

@@ -70,25 +70,17 @@ def fingerprints_main(folder: Path = TRANSCRIPTS, names: list[str] | None = None
     return out
 
 
-def _other_process(folder: Path, names: list[str], hash_seed: str) -> dict[str, str]:
+def _start_other_process(folder: Path, names: list[str], hash_seed: str = "12345") -> subprocess.Popen:
+    """`python -m chatbot.stress.replays` on `names`, started now so that it reads the same files as this
+    process does (others may be editing the tree) and runs alongside the replays here."""
     env = dict(os.environ, PYTHONHASHSEED=hash_seed, PYTHONWARNINGS="ignore")
-    proc = subprocess.run([sys.executable, "-m", "chatbot.stress.replays", str(folder), *names], capture_output=True,
-                          text=True, timeout=900, env=env)
-    if proc.returncode != 0:
-        raise RuntimeError(f"the replay process failed (exit {proc.returncode}): {proc.stderr[-500:]}")
-    return json.loads(proc.stdout.strip().splitlines()[-1])
+    return subprocess.Popen([sys.executable, "-m", "chatbot.stress.replays", str(folder), *names],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
 
 
-def run_replays(n: int, folder: Path = TRANSCRIPTS, progress: Callable[[str], None] | None = None,
-                other_process: bool = True) -> ReplayStats:
-    """`n` replays, round-robin over the transcripts in `folder`, each compared with its first replay;
-    then (`other_process`) one replay of each in another process, compared the same way."""
-    from chatbot.replay import replay
+def _load(folder: Path, stats: ReplayStats) -> list:
     from chatbot.transcript import TranscriptError, load_transcript
-    from world.sim import Sim
 
-    say = progress or (lambda _m: None)
-    stats = ReplayStats()
     loaded = []
     for path in sorted(folder.glob("*.yaml")):
         try:
@@ -96,8 +88,37 @@ def run_replays(n: int, folder: Path = TRANSCRIPTS, progress: Callable[[str], No
         except TranscriptError as exc:
             stats.load_errors.append(str(exc))
     stats.transcripts = len(loaded)
-    if not loaded:
+    return loaded
+
+
+def run_replays(n: int, folder: Path = TRANSCRIPTS, progress: Callable[[str], None] | None = None,
+                other_process: bool = True) -> ReplayStats:
+    """`n` replays, round-robin over the transcripts in `folder`, each compared with its first replay;
+    and (`other_process`) one replay of each in another process, compared the same way."""
+    say = progress or (lambda _m: None)
+    stats = ReplayStats()
+    loaded = _load(folder, stats)
+    if not loaded or n <= 0:
         return stats
+    names = [t.path.name for t in loaded[:n]]
+    child = _start_other_process(folder, names) if other_process else None
+    try:
+        first = _rounds(n, loaded, stats, say)
+    except BaseException:
+        if child is not None:
+            child.kill()
+            child.communicate()
+        raise
+    if child is not None:
+        _compare_other_process(stats, child, {name: first[k] for k, name in enumerate(names)}, say)
+    return stats
+
+
+def _rounds(n: int, loaded: list, stats: ReplayStats, say: Callable[[str], None]) -> dict[int, str]:
+    """Replay round-robin; each transcript's first replay on a fresh sim, the rest on one shared sim."""
+    from chatbot.replay import replay
+    from world.sim import Sim
+
     first: dict[int, tuple[str, object]] = {}
     shared = None
     start = time.perf_counter()
@@ -113,27 +134,29 @@ def run_replays(n: int, folder: Path = TRANSCRIPTS, progress: Callable[[str], No
             stats.as_expected += result.ok
             if k not in first:
                 first[k] = (mark, result)
-                stats.identical += 1
-            elif mark == first[k][0]:
-                stats.identical += 1
-            elif len(stats.differences) < 10:
+            elif mark != first[k][0] and len(stats.differences) < 10:
                 stats.differences.append(f"{transcript.path.name}: {_first_difference(first[k][1], result)}")
+            stats.identical += mark == first[k][0]
             if (i + 1) % 20 == 0:
                 say(f"replays: {i + 1}/{n}, {stats.identical} identical, {time.perf_counter() - start:.0f} s")
     finally:
         if shared is not None:
             shared.close()
-    if other_process:
-        _compare_other_process(stats, folder, {loaded[k].path.name: mark for k, (mark, _) in first.items()}, say)
-    return stats
+    return {k: mark for k, (mark, _) in first.items()}
 
 
-def _compare_other_process(stats: ReplayStats, folder: Path, marks: dict[str, str], say: Callable[[str], None]) -> None:
-    say("replays: one more pass in another process (another PYTHONHASHSEED)")
+def _compare_other_process(stats: ReplayStats, child: subprocess.Popen, marks: dict[str, str],
+                           say: Callable[[str], None]) -> None:
+    say("replays: waiting for the pass in another process (another PYTHONHASHSEED)")
     try:
-        theirs = _other_process(folder, sorted(marks), hash_seed="12345")
-    except (RuntimeError, subprocess.TimeoutExpired, ValueError) as exc:
-        stats.load_errors.append(str(exc))
+        out, err = child.communicate(timeout=900)
+        if child.returncode != 0:
+            raise RuntimeError(f"the replay process failed (exit {child.returncode}): {err[-500:]}")
+        theirs = json.loads(out.strip().splitlines()[-1])
+    except (RuntimeError, subprocess.TimeoutExpired, ValueError, IndexError) as exc:
+        child.kill()
+        child.communicate()
+        stats.load_errors.append(f"another process: {exc}")
         return
     for name, mark in marks.items():
         stats.replays += 1
