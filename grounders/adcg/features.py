@@ -78,6 +78,10 @@ def make_view(desc: Description, children: list[Child], geo: Geometry) -> View:
         elif lm.kind in ("obj", "objs"):
             landmarks.append((ch.relation, lm))
     pool = [i for i in geo.ids if consistent(geo, i, desc)]
+    if not pool and desc.kinds:
+        # Nothing fits every word ("the small lego" when the only lego is large): the noun
+        # outranks the adjectives, so compare among objects of that kind.
+        pool = [i for i in geo.ids if geo.obj[i].kind in desc.kinds]
     if container is not None:
         pool = [i for i in container.members if i in pool] or list(container.members)
     lm_ids = {i for _, g in landmarks for i in g.objects()}
@@ -98,6 +102,8 @@ def object_features(desc: Description, view: View, geo: Geometry) -> dict[int, d
     pool = set(view.pool)
     for i in view.pool:
         out[i]["o:in_pool"] = 1.0
+    if len(view.pool) == 1 and view.pool[0] in out:
+        out[view.pool[0]]["o:only_fit"] = 1.0  # the words single it out: "the cup" with one cup
     n = view.number or 1
     for direction, frame in view.directions:
         order = _ranked(geo, view.pool, direction, frame, view.container)
