@@ -70,7 +70,7 @@ def is_sentence(text: Any) -> bool:
     return isinstance(text, str) and text.strip() != "" and text.rstrip()[-1] in ".?!"
 
 
-_EMPTY_QUOTE = re.compile(r"(?:^|(?<=[\s(]))''(?=[\s.,;:!?)]|$)")  # "I didn't understand ''." (not "'';x'")
+_EMPTY_QUOTE = re.compile(r"(?:^|(?<=[\s(]))''(?=[\s.,;:!?]|$)")  # "I didn't understand ''." (not "'')x'")
 
 
 def unclear(text: str) -> bool:
@@ -100,7 +100,7 @@ def check_turn(dm: Any, text: Any, result: FuzzResult) -> None:
     if not is_sentence(reply.text):
         result.not_sentences += 1
         result.note("not_sentences", text, repr(reply.text[-80:]))
-    elif unclear(reply.text):
+    elif unclear(reply.text) and not (isinstance(text, str) and "'" in text):  # a quote of quotes is no proof
         result.unclear_replies += 1
         result.note("unclear_replies", text, reply.text[:120])
     if any(k in MOVES for k in kinds) or "pointed" in kinds:

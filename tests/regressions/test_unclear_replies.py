@@ -44,6 +44,7 @@ def test_really_unknown_words_are_named():
 
 @pytest.mark.parametrize("text,bad", [("I didn't understand ''.", True), ("It's the 'red' one.", False),
                                       ("Say 'yes'.", False), ("Quote: '' then", True),
-                                      ("I didn't understand ''[juw'.", False), ("understand 'x-=''. Try", False)])
+                                      ("I didn't understand ''[juw'.", False), ("understand 'x-=''. Try", False),
+                                      ("I didn't understand '')s7'.", False)])
 def test_unclear_detector(text, bad):
     assert unclear(text) is bad
