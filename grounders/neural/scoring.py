@@ -22,12 +22,13 @@ import torch
 
 from grounders.neural.encoder import WHOLE_IMAGE_BOX, crop_region, normalised_box, to_tensor, whole_image
 from grounders.neural.meteor import meteor
-from grounders.neural.relevancy import relevant
+from grounders.neural.relevancy import CAP, relevant
 from grounders.neural.rlstm import RLSTM
 from grounders.neural.slstm import SLSTM
 from grounders.neural.vocab import Vocab
 
 KEEP_RATIO = 0.1  # a candidate under a tenth of the best one's posterior is not worth asking about
+METEOR_WEIGHT = 4.0  # nats per unit of METEOR added to the log-likelihood in stage 1
 
 
 @dataclass(frozen=True)
@@ -46,7 +47,7 @@ class Scores:
     """What both stages made of one expression on one view (indices are region indices)."""
 
     stage1: tuple[int, ...]  # relevant regions after stage 1, best first
-    s_nll: np.ndarray  # (N,) summed cross-entropy of E_s per region
+    s_score: np.ndarray  # (N,) stage-1 log-score per region: -CE sum + METEOR_WEIGHT * METEOR
     candidates: tuple[int, ...]  # the final candidate regions, best first
     posterior: dict[int, float]  # region -> probability over the candidates
     stage1_posterior: dict[int, float]  # region -> probability from stage 1 alone
@@ -86,13 +87,23 @@ class TwoStage:
         return {k: float(v) for k, v in zip(keys, p)}
 
     @torch.no_grad()
-    def stage1(self, view: EncodedView, self_text: str) -> tuple[list[int], np.ndarray, np.ndarray]:
-        """Relevant regions for the self-referential text, with per-region summed and mean CE."""
+    def stage1(self, view: EncodedView, self_text: str) -> tuple[list[int], np.ndarray]:
+        """Relevant regions for the self-referential text, and each region's log-score.
+
+        The log-score adds METEOR (weighted, in nats) to the log-likelihood, so a paraphrase
+        the LSTM never saw ("the duck that is green") still counts its matching words. Regions
+        whose caption is word for word a relevant region's caption stay with it: stage 1 cannot
+        tell them apart, so stage 2 must.
+        """
         n = len(view.boxes)
         total, mean = self.s_model.nll(view.s_feats, self._tokens(self_text, n))
         words = self_text.split()
         met = np.array([meteor(words, list(c)) for c in view.s_captions])
-        return relevant(mean.numpy(), met), total.numpy(), mean.numpy()
+        kept = relevant(mean.numpy(), met, cap=len(view.boxes))
+        captions = {view.s_captions[i] for i in kept}
+        score = -total.numpy() + METEOR_WEIGHT * met
+        twins = [i for i in range(n) if i not in kept and view.s_captions[i] in captions]
+        return sorted(kept + twins, key=lambda i: -score[i])[:CAP], score
 
     @torch.no_grad()
     def stage2(self, view: EncodedView, text: str, candidates: list[int]) -> tuple[list[int], dict[int, float]]:
@@ -115,8 +126,8 @@ class TwoStage:
 
     def ground(self, view: EncodedView, text: str, self_text: str, relational: bool) -> Scores:
         """Both stages; stage 2 only for a relational expression with more than one candidate."""
-        stage1, s_total, _ = self.stage1(view, self_text)
-        s_post = self._posterior({i: -float(s_total[i]) for i in range(len(view.boxes))})
+        stage1, s_score = self.stage1(view, self_text)
+        s_post = self._posterior({i: float(s_score[i]) for i in stage1})
         if relational and len(stage1) > 1:
             kept, noisy_or = self.stage2(view, text, stage1)
             log_scores = {c: float(np.log(max(noisy_or[c], 1e-30))) for c in stage1}
@@ -125,11 +136,11 @@ class TwoStage:
             candidates = sorted(set(kept) | {best}, key=lambda c: -posterior[c])
             used = True
         else:
-            posterior = self._posterior({i: -float(s_total[i]) for i in stage1})
+            posterior = s_post
             candidates, used = sorted(stage1, key=lambda c: -posterior[c]), False
         best = posterior[candidates[0]]
         candidates = [c for c in candidates if posterior[c] >= KEEP_RATIO * best]
-        return Scores(tuple(stage1), s_total, tuple(candidates), posterior, s_post, used)
+        return Scores(tuple(stage1), s_score, tuple(candidates), posterior, s_post, used)
 
 
 __all__ = ["EncodedView", "Scores", "TwoStage", "KEEP_RATIO"]
