@@ -112,30 +112,38 @@ def check_turn(dm: Any, text: Any, result: FuzzResult) -> None:
 
 def run_fuzz(n: int, seed: int = 0, scenes: tuple = SCENES, progress: Callable[[str], None] | None = None,
              grounder: str = "adcg", grounders: dict[str, Any] | None = None) -> FuzzResult:
-    """`n` generated utterances spread over `scenes` (one conversation each, all with `grounder`);
-    the first conversation also gets a few values that are not text at all."""
+    """`n` generated utterances spread over `scenes` (one conversation each, all with `grounder`, one
+    simulator reset from table to table); the first conversation also gets values that are not text."""
     from chatbot.dialog import DialogManager
     from world.generate import generate
+    from world.sim import Sim
 
     say = progress or (lambda _m: None)
     result = FuzzResult()
     per_scene = -(-n // len(scenes))
     stream = utterances(seed, n)
     start = time.perf_counter()
-    for index, (generator, scene_seed, n_objects) in enumerate(scenes):
-        dm = DialogManager(generate(generator, seed=scene_seed, n_objects=n_objects), grounder=grounder,
-                           policy=POLICIES[index % len(POLICIES)], transcript=False, grounders=grounders)
-        try:
-            if index == 0 and grounder == "adcg":
-                for odd in NON_TEXT:
-                    check_turn(dm, odd, result)
-            for i, (_kind, text) in zip(range(per_scene), stream):
-                check_turn(dm, text, result)
-                if (i + 1) % 500 == 0:
-                    say(f"fuzz: {result.utterances}/{n} utterances, {result.crashes} crashes, "
-                        f"{time.perf_counter() - start:.0f} s")
-        finally:
-            dm.close()
+    tables = [generate(g, seed=s, n_objects=k) for g, s, k in scenes]
+    sim = Sim(tables[0])
+    try:
+        for index, table in enumerate(tables):
+            dm = DialogManager(table, grounder=grounder, policy=POLICIES[index % len(POLICIES)], transcript=False,
+                               grounders=grounders)
+            dm.attach_sim(sim)
+            try:
+                if index == 0 and grounder == "adcg":
+                    for odd in NON_TEXT:
+                        check_turn(dm, odd, result)
+                for i, (_kind, text) in zip(range(per_scene), stream):
+                    check_turn(dm, text, result)
+                    if (i + 1) % 500 == 0:
+                        say(f"fuzz: {result.utterances}/{n} utterances, {result.crashes} crashes, "
+                            f"{time.perf_counter() - start:.0f} s")
+            finally:
+                dm.detach_sim()
+                dm.close()
+    finally:
+        sim.close()
     return result
 
 
