@@ -29,8 +29,30 @@ class BeliefConfig:
     epsilon: float = 0.02  # share of p(z_d | s) spread evenly: a wrong re-grounding is not fatal
 
 
+def relevant_count(probs: list[float], gap: float = 2.0) -> int:
+    """How many of `probs` (sorted, largest first) form the relevant cluster.
+
+    INGRESS keeps the relevant cluster of a K-means (K = 2) split of the grounding scores
+    before it disambiguates; in one dimension the best split is found exactly by trying
+    each cut. The split is kept only when it is clear (the cluster's smallest is `gap`
+    times the rest's largest) and leaves either several objects or one holding 90% of the
+    mass, so that a single 0.6 never ends the question unasked.
+    """
+    n = len(probs)
+    if n < 3:
+        return n
+    values = np.asarray(probs, dtype=float)
+    sse = [values[:k].var() * k + values[k:].var() * (n - k) for k in range(1, n)]
+    k = 1 + int(np.argmin(sse))
+    clear = values[k - 1] >= gap * values[k]
+    enough = k >= 2 or values[0] >= 0.9 * values.sum()
+    return k if clear and enough else n
+
+
 def select_candidates(candidates: dict[int, float], valid_ids: set[int], config: BeliefConfig) -> dict[int, float]:
-    """The plausible referents, renormalised: ids in the scene with a finite positive probability."""
+    """The plausible referents, renormalised: ids in the scene with a finite positive probability,
+    at least `min_ratio` of the best, in the relevant cluster (`relevant_count`), at most
+    `max_candidates`."""
     clean = {}
     for k, v in (candidates or {}).items():
         try:
@@ -43,7 +65,7 @@ def select_candidates(candidates: dict[int, float], valid_ids: set[int], config:
         return {}
     best = max(clean.values())
     kept = sorted((kv for kv in clean.items() if kv[1] >= config.min_ratio * best), key=lambda kv: (-kv[1], kv[0]))
-    kept = kept[: config.max_candidates]
+    kept = kept[: relevant_count([p for _, p in kept])][: config.max_candidates]
     total = sum(p for _, p in kept)
     return {k: p / total for k, p in kept}
 
@@ -89,5 +111,5 @@ def with_kind(description: str, kind: str | None) -> str:
     return f"{description} {kind}"
 
 
-__all__ = ["BeliefConfig", "select_candidates", "response_likelihood", "description_likelihood", "update",
+__all__ = ["BeliefConfig", "relevant_count", "select_candidates", "response_likelihood", "description_likelihood", "update",
            "with_kind"]

@@ -92,13 +92,20 @@ class Session:
         self.plan_seconds: list[float] = []
         self.model_seconds = 0.0
         self._bank: QuestionBank | None = None
-        kinds = {scene.by_id(i).kind for i in self.ids}
-        self.kind = kinds.pop() if len(kinds) == 1 else None
+        self.kind = self._main_kind()
         self.extra_words = frozenset(w for o in scene.objects if o.label for w in tokens(o.label))
         if not self.ids:
             self.final = GiveUp("I have no candidate objects to ask about; please describe the object again")
         elif len(self.ids) == 1:
             self.final = Choose(self.ids[0])
+
+    def _main_kind(self) -> str | None:
+        """The kind holding most of the belief: "the red one" is re-grounded as "the red mug"."""
+        mass: dict[str, float] = {}
+        for i, p in zip(self.ids, self.b):
+            kind = self.scene.by_id(i).kind
+            mass[kind] = mass.get(kind, 0.0) + float(p)
+        return max(mass, key=mass.get) if mass else None
 
     @property
     def belief(self) -> dict[int, float]:

@@ -154,3 +154,16 @@ def test_relational_question_uses_a_landmark_when_that_tells_more(mugs, template
     red = bank.relational_question(3)
     assert bank.fit[5][0] < 0.1 and bank.fit[5][1] < 0.1  # whichever it chose, it singles out mug 3
     assert red.object_id == 3 and red.kind == "relational"
+
+
+@pytest.mark.parametrize("probs, kept", [
+    ([0.244, 0.244] + [0.057] * 9, 2),  # two legos clearly above the rest: the relevant cluster
+    ([0.34, 0.33, 0.33], 3),  # no clear split
+    ([0.6, 0.3, 0.1], 3),  # a lone 0.6 is not sure enough to end the question unasked
+    ([0.95, 0.03, 0.02], 1),
+    ([0.3, 0.3, 0.3, 0.05, 0.05], 3),
+])
+def test_relevant_cluster(probs, kept):
+    from chatbot.clarify.belief import relevant_count
+
+    assert relevant_count(probs) == kept
