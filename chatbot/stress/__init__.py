@@ -38,14 +38,15 @@ def tree_state(root: Path = ROOT) -> str:
 
 
 def run_stress(utterances: int = 10_000, auto: int | None = None, files: int = 500, n_subprocess: int = 4,
-               replays: int = 108, turns: int = 1000, lines: int = 500, seed: int = 0,
+               replays: int = 108, other_process: bool = True, turns: int = 1000, lines: int = 500, seed: int = 0,
                progress: Callable[[str], None] | None = None) -> dict[str, Any]:
     """Run every part and return the summary (the issue's keys first, then extra counts and examples).
 
     Args:
         utterances: fuzzed utterances in all; `auto` of them (default 1%) go through grounder "auto".
         files: malformed files, half scenes and half transcripts; `n_subprocess` also run as processes.
-        replays: transcript replays, round-robin over transcripts/ (plus one pass in another process).
+        replays: transcript replays, round-robin over transcripts/; `other_process` adds one pass of
+            each in another process.
         turns: length of the long conversation whose memory is measured.
         lines: typed lines (slash commands and words) through Session.run, recorded and replayed.
         seed: seed of the utterance and file generators.
@@ -78,7 +79,7 @@ def run_stress(utterances: int = 10_000, auto: int | None = None, files: int = 5
     bad = run_malformed(files, seed=seed, n_subprocess=n_subprocess, progress=say) if files else MalformedResult()
     say(f"malformed done: {bad.files} files, {bad.unclear_files} unclear")
     lap("malformed")
-    rep = run_replays(replays, progress=say) if replays else ReplayStats()
+    rep = run_replays(replays, progress=say, other_process=other_process) if replays else ReplayStats()
     say(f"replays done: {rep.identical} of {rep.replays} identical")
     lap("replays")
     mem = run_long_conversation(turns, progress=say) if turns else MemoryResult()

@@ -28,6 +28,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--files", type=int, default=500, help="malformed scene and transcript files (default 500)")
     p.add_argument("--subprocess", type=int, default=4, help="of those, how many also run as a real process (default 4)")
     p.add_argument("--replays", type=int, default=108, help="transcript replays in this process (default 108: 6 of each of 18); one more of each runs in another process")
+    p.add_argument("--no-other-process", action="store_true",
+                   help="skip the replay pass in another process (the fast test tier does)")
     p.add_argument("--turns", type=int, default=1000, help="turns of the long conversation (default 1000)")
     p.add_argument("--lines", type=int, default=500,
                    help="typed lines with slash commands through the screens' Session, recorded and replayed (default 500)")
@@ -45,7 +47,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"stress: {message}", file=sys.stderr, flush=True)
 
     summary = run_stress(utterances=args.utterances, auto=args.auto, files=args.files, n_subprocess=args.subprocess,
-                         replays=args.replays, turns=args.turns, lines=args.lines, seed=args.seed, progress=say)
+                         replays=args.replays, other_process=not args.no_other_process, turns=args.turns, lines=args.lines, seed=args.seed, progress=say)
     summary["seconds"] = round(time.perf_counter() - start, 1)
     if not args.json:
         for key, value in summary.items():

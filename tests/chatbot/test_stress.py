@@ -24,15 +24,15 @@ def _last_json(capsys) -> dict:
 
 
 def test_small_stress_run_finds_nothing(capsys):
-    code = main(["--json", "--utterances", "300", "--files", "60", "--replays", "2", "--turns", "50", "--lines", "60",
-                 "--subprocess", "0"])
+    code = main(["--json", "--utterances", "300", "--files", "60", "--replays", "3", "--turns", "50", "--lines", "60",
+                 "--subprocess", "0", "--no-other-process"])
     summary = _last_json(capsys)
     assert list(summary)[: len(KEYS)] == KEYS
-    assert summary["utterances"] >= 300 and summary["malformed_files"] == 60 and summary["replays"] == 4
+    assert summary["utterances"] >= 300 and summary["malformed_files"] == 60 and summary["replays"] == 3
     assert summary["crashes"] == 0 and summary["unclear_errors"] == 0, summary["examples"]
     assert summary["not_sentences"] == 0 and summary["refusal_changed_state"] == 0, summary["examples"]
     assert summary["unclear_replies"] == 0, summary["examples"]
-    assert summary["replays_identical"] == 4 and summary["conversation_turns"] == 50
+    assert summary["replays_identical"] == 3 and summary["conversation_turns"] == 50
     assert summary["slash_lines"] == 60 and summary["recordings_replay"] is True
     assert summary["memory_growth_mb"] <= 50 and code == 0
 
