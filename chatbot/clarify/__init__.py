@@ -5,7 +5,7 @@
     step = session.next()                          # Ask | Choose | GiveUp
     session.answer("no, the red one", reground)    # -> Answer; updates session.belief
 
-Policies (INGRESS, ../papers section 5): `generic` points and asks "this one?" (the
+Policies (INGRESS, Shridhar et al. 2020, section 5): `generic` points and asks "this one?" (the
 baseline), `heuristic` asks self-referential or relational questions by METEOR
 informativeness (5.1), `pomdp` plans questions by exact belief-tree search (5.2).
 Answers are parsed by words (answers.py). Bad input comes back as an Answer of kind
