@@ -159,6 +159,11 @@ class CommandHandlers(Clarifying):
                                "time. Which one?", {"type": "refused", "reason": "plural"})
         if g.ambiguous or len(referents) != 1:
             return self._clarify(route, probs or {i: 1.0 / len(referents) for i in referents}, p, role, prefix)
+        if role != "destination":  # "the other one" later means another of this kind, not of an older question
+            kind = self.scene.by_id(referents[0]).kind
+            alike = [o.id for o in self.scene.objects if o.kind == kind]
+            self._st.last_candidates = tuple(sorted(alike, key=lambda i: (-probs.get(i, 0.0), i)))
+            self._st.last_belief = probs
         return referents[0]
 
     def _pronoun(self, pronoun: str, p: Pending, role: str, prefix: str) -> int | Reply:
