@@ -12,11 +12,13 @@ from __future__ import annotations
 from typing import Any
 
 from chatbot import actions
+from chatbot.describer import CheckedDescriber
 from chatbot.intent import Command
 from chatbot.reply import Reply
 from chatbot.router import Route
 from chatbot.state import Pending, belief_of
 
+WORLD_MODEL_GROUNDER = "adcg"  # reads question wording against true attributes (chatbot/describer.py)
 MAX_CANDIDATES = 6  # INGRESS keeps at most 5 relevant regions; one more leaves room for a tie
 HELP = ("I can pick up, put down and point at the objects on the table. Try:\n"
         "  pick up the red block / grab the blue mug / give me the duck\n"
@@ -56,7 +58,8 @@ class Clarifying:
             return next(iter(cands))
         p.role, p.grounder, p.candidates = role, route.grounder, tuple(cands)
         st = self._st
-        st.session = Clarifier(self._policy).start(cands, self.scene, self._router.get(route.grounder), self._reground)
+        describer = CheckedDescriber(self._router.get(route.grounder), self._router.get(WORLD_MODEL_GROUNDER))
+        st.session = Clarifier(self._policy).start(cands, self.scene, describer, self._reground)
         st.pending, st.mode = p, "clarifying"
         return self._next_step(prefix)
 
