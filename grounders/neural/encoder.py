@@ -81,12 +81,12 @@ class RegionEncoder(nn.Module):
         self.d_out = d_cnn + BOX_DIM
         # Auxiliary attribute heads (training only): a direct signal that makes the features
         # tell colours, kinds and sizes apart within a few hundred steps on a busy CPU.
-        self.attributes = nn.Linear(d_cnn, N_COLORS + N_KINDS + N_SIZES)
+        self.attributes = nn.Linear(d_cnn + BOX_DIM, N_COLORS + N_KINDS + N_SIZES)  # size needs the box
 
     def with_attributes(self, crops: torch.Tensor, boxes: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """f (B, d_cnn + 5) and the attribute logits (B, colours + kinds + sizes) from one CNN pass."""
-        h = self.cnn(crops)
-        return torch.cat([h, boxes], dim=1), self.attributes(h)
+        f = torch.cat([self.cnn(crops), boxes], dim=1)
+        return f, self.attributes(f)
 
     def forward(self, crops: torch.Tensor, boxes: torch.Tensor) -> torch.Tensor:
         return torch.cat([self.cnn(crops), boxes], dim=1)  # (B, d_cnn + 5)

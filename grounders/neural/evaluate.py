@@ -211,7 +211,7 @@ def main(argv: list[str] | None = None) -> int:
     from grounders.base import GrounderError
     from grounders.neural.grounder import load_two_stage
 
-    torch.set_num_threads(2)
+    torch.set_num_threads(1)  # see grounder.load_two_stage: small batches, shared CPU
     try:
         model = load_two_stage(args.weights)
     except GrounderError as exc:

@@ -44,6 +44,9 @@ class NeuralConfig:
 def load_two_stage(path: Path | str | None = None) -> TwoStage:
     """The networks from a weights file; a missing or unreadable one is a GrounderError naming the fix."""
     path = Path(path) if path else WEIGHTS
+    # A grounding is a few small batches: one thread does it in ~20 ms, while two threads on a
+    # busy CPU spin waiting for each other and take ten times as long.
+    torch.set_num_threads(1)
     if not path.is_file():
         raise GrounderError(f"no neural grounder weights at {path}; build them with `{REBUILD}` (about 15 minutes)")
     try:
@@ -75,7 +78,11 @@ class NeuralGrounder:
     @classmethod
     def load(cls, path: Path | str | None = None, config: NeuralConfig | None = None) -> NeuralGrounder:
         """The grounder with the shipped weights (or `path`). Raises GrounderError if they are missing."""
-        return cls(load_two_stage(path), config)
+        from grounders.neural.meteor import has_wordnet
+
+        grounder = cls(load_two_stage(path), config)
+        has_wordnet()  # read WordNet now (about a second), not during the first grounding
+        return grounder
 
     def view(self, scene: Scene):
         """(render, proposals, encoded view) of `scene`, cached by scene content."""

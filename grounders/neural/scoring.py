@@ -29,6 +29,8 @@ from grounders.neural.vocab import Vocab
 
 KEEP_RATIO = 0.1  # a candidate under a tenth of the best one's posterior is not worth asking about
 METEOR_WEIGHT = 4.0  # nats per unit of METEOR added to the log-likelihood in stage 1
+CE_TOLERANCE = 0.5  # nats per word: closer to the best region than this is no real difference
+METEOR_TOLERANCE = 0.15
 
 
 @dataclass(frozen=True)
@@ -99,11 +101,16 @@ class TwoStage:
         total, mean = self.s_model.nll(view.s_feats, self._tokens(self_text, n))
         words = self_text.split()
         met = np.array([meteor(words, list(c)) for c in view.s_captions])
-        kept = relevant(mean.numpy(), met, cap=len(view.boxes))
+        ce = mean.numpy()
+        kept = relevant(ce, met, cap=len(view.boxes))
         captions = {view.s_captions[i] for i in kept}
         score = -total.numpy() + METEOR_WEIGHT * met
-        twins = [i for i in range(n) if i not in kept and view.s_captions[i] in captions]
-        return sorted(kept + twins, key=lambda i: -score[i])[:CAP], score
+        best = kept[0]
+        # K-means splits min-max-normalised points even when they differ by noise ("the block"
+        # among four blocks); regions within the tolerance of the best are as relevant as it.
+        close = [i for i in range(n) if ce[i] <= ce[best] + CE_TOLERANCE and met[i] >= met[best] - METEOR_TOLERANCE]
+        twins = [i for i in range(n) if view.s_captions[i] in captions]
+        return sorted(set(kept) | set(twins) | set(close), key=lambda i: -score[i])[:CAP], score
 
     @torch.no_grad()
     def stage2(self, view: EncodedView, text: str, candidates: list[int]) -> tuple[list[int], dict[int, float]]:

@@ -14,6 +14,7 @@ import argparse
 import hashlib
 import json
 import math
+import os
 import random
 import sys
 import time
@@ -41,7 +42,7 @@ CALIBRATION_RESERVE_S = 150  # time kept back from training for calibration and 
 class TrainConfig:
     """Optimiser settings; the defaults train both networks in about ten minutes on two cores."""
 
-    epochs: int = 12
+    epochs: int = 40
     scenes_per_batch: int = 16  # every region of these scenes is encoded once per step
     pairs_per_scene: int = 12  # R-LSTM items drawn per scene per step
     lr: float = 3e-3
@@ -49,7 +50,7 @@ class TrainConfig:
     margin_weight: float = 0.5
     attribute_weight: float = 0.5  # the encoders' auxiliary colour / kind / size heads
     seed: int = 0
-    threads: int = 2  # the machine is shared; more threads only fight the other jobs
+    threads: int = 1  # on a shared CPU, OpenMP threads spin waiting for each other: one is 5x faster
     max_minutes: float = 14.0  # stop early (and say so) rather than run past the 15-minute budget
 
 
@@ -88,9 +89,15 @@ class Tensors:
         for k, (r, _, _) in enumerate(meta["pairs"]):
             self.scene_pairs[int(self.region_scene[r])].append(k)
 
-    def look_alike(self, region: int, exclude: set[int], rng: random.Random) -> int:
-        """Another region of the same scene, of the same kind where there is one; `region` if none."""
+    def look_alike(self, region: int, exclude: set[int], rng: random.Random, differ: bool = False) -> int:
+        """Another region of the same scene, of the same kind where there is one; `region` if none.
+
+        With `differ`, never an exact twin (same colour, kind and size): S-LSTM cannot and must not
+        tell twins apart (that is stage 2's job), so a twin is no negative for it.
+        """
         others = [i for i in self.scene_regions[int(self.region_scene[region])] if i != region and i not in exclude]
+        if differ:
+            others = [i for i in others if not bool((self.attributes[i] == self.attributes[region]).all())]
         alike = [i for i in others if self.kinds[i] == self.kinds[region]]
         pool = alike if alike and rng.random() < 0.7 else others
         return rng.choice(pool) if pool else region
@@ -116,7 +123,7 @@ def make_batch(data: Tensors, scenes: list[int], cfg: TrainConfig, rng: random.R
     pos = {r: k for k, r in enumerate(regions)}
     scene_pos = {sc: len(regions) + k for k, sc in enumerate(scenes)}
     s_items = [rng.choice(data.self_by_region[r]) for r in regions]
-    s_neg = [pos[data.look_alike(r, set(), rng)] for r in regions]
+    s_neg = [pos[data.look_alike(r, set(), rng, differ=True)] for r in regions]
     picked = [k for sc in scenes for k in rng.sample(data.scene_pairs[sc], min(cfg.pairs_per_scene,
                                                                                len(data.scene_pairs[sc])))]
     r_pos, r_ctx, r_neg = [], [], []
@@ -246,7 +253,7 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def run(cfg: TrainConfig, args) -> int:
-    start = time.perf_counter()
+    start, cpu_start, load_start = time.perf_counter(), time.process_time(), os.getloadavg()[0]
     torch.set_num_threads(cfg.threads)
     torch.manual_seed(cfg.seed)
     if not (args.data / "train.npz").exists():
@@ -280,11 +287,14 @@ def run(cfg: TrainConfig, args) -> int:
                  "train_pairs": len(data.r_tokens), "train_scenes": len(data.images), "vocab": len(vocab)},
         "history": hist,
         "validation": calibration, "wall_seconds": round(seconds, 1), "threads": cfg.threads,
+        # How much of the machine this run had: the step count depends on it (the CPU is shared).
+        "process_cpu_seconds": round(time.process_time() - cpu_start, 1),
+        "load_average": [round(load_start, 2), round(os.getloadavg()[0], 2)],
         "files": {WEIGHTS_FILE: {"sha256": sha256(weights), "bytes": weights.stat().st_size}},
     }
     (args.out / MANIFEST_FILE).write_text(json.dumps(manifest, indent=1) + "\n")
     print(json.dumps({"train": "neural", "wall_seconds": round(seconds, 1), "vocab": len(vocab),
-                      "epochs": hist["epochs"], "slstm_loss": hist["loss"]["slstm"][-1],
+                      "epochs": hist["epochs"], "steps": hist["steps"], "slstm_loss": hist["loss"]["slstm"][-1],
                       "rlstm_loss": hist["loss"]["rlstm"][-1],
                       "weights_bytes": weights.stat().st_size, **{k: v for k, v in calibration.items()}}))
     return 0
