@@ -210,7 +210,21 @@ class Router:
         best = max(("adcg", "neural"), key=lambda n: (n in found, conf[n], n == "adcg"))
         other = "neural" if best == "adcg" else "adcg"
         reason = f"both asked: {best} {conf[best]:.2f} vs {other} {conf[other]:.2f}"
+        alike = _alike(got["adcg"])
+        if best == "neural" and len(alike) > 1 and set(got["neural"].referents) <= alike:
+            # The world model knows every object's attributes: when several fit the words equally,
+            # a pixel grounder's certainty about one of them is not evidence, so ask instead.
+            reason = f"both asked: neural {conf['neural']:.2f}, but adcg sees {len(alike)} objects that fit alike"
+            return Route("adcg", reason, got["adcg"], conf)
         return Route(best, reason, got[best], conf)
+
+
+def _alike(grounding: Grounding, share: float = 0.9) -> set[int]:
+    """Ids an ambiguous grounding rates within `share` of its best (the objects the words fit equally)."""
+    if not grounding.ambiguous or not grounding.probabilities:
+        return set()
+    top = max(grounding.probabilities.values())
+    return {i for i, v in grounding.probabilities.items() if v >= share * top}
 
 
 __all__ = ["MODES", "STRUCTURE_WORDS", "COUNT_WORDS", "ORDINAL_WORDS", "SYMBOLIC_WORDS", "Route", "Router",

@@ -74,3 +74,31 @@ def test_an_unsure_rule_choice_is_checked_against_the_other():
     assert route.grounder == "adcg" and "unsure (0.30): adcg 0.90 decided" in route.reason
     sure = Router("auto", {"adcg": ScriptedGrounder("adcg", 0.4), "neural": ScriptedGrounder("neural", 0.8)})
     assert sure.route("the rubber duck", SCENE).grounder == "neural"
+
+
+class Certain:
+    """A pixel grounder that is sure of the first object of the kind, whatever the words."""
+
+    name = "neural"
+
+    def ground(self, text, scene):
+        from grounders.base import Grounding
+
+        mug = min(o.id for o in scene.objects if o.kind == "mug")
+        return Grounding(text, "neural", referents=(mug,), probabilities={mug: 1.0}, confidence=1.0)
+
+    def describe(self, obj, scene):
+        return "the mug"
+
+    def describe_relation(self, obj, other, scene):
+        return "the mug on the table"
+
+
+def test_certainty_about_one_of_several_alike_objects_yields_to_asking():
+    scene = Scene(objects=(SceneObject(1, "mug", "red", (0.45, 0.2, 0.045)),
+                           SceneObject(2, "mug", "blue", (0.45, -0.2, 0.045)),
+                           SceneObject(3, "duck", "yellow", (0.6, 0.0, 0.035))))
+    router = Router("auto", {"adcg": ScriptedGrounder("adcg", 0.2), "neural": Certain()})
+    route = router.route("the mug", scene)
+    assert route.grounder == "adcg" and route.grounding.ambiguous
+    assert "2 objects that fit alike" in route.reason
