@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from world.bodies import BOTTLE_PARTS, BOWL_WALL, DATA, MESHES, mesh_fit
-from world.scene import REACH_RADIUS, SceneObject
+from world.scene import REACH_RADIUS, REACH_SLACK, SceneObject
 
 MAX_OPENING = 0.08
 FINGER_DEPTH = 0.027  # finger outside beyond the pad face, along the closing axis
@@ -187,7 +187,7 @@ def plan_grasp(obj: SceneObject, position, yaw: float, neighbours) -> Grasp | No
     best, narrowest, blockers = None, math.inf, set()
     for point, cyaw, width in candidates(obj, position, yaw):
         narrowest = min(narrowest, width)
-        if width + 2 * MIN_MARGIN > MAX_OPENING or math.hypot(*point) > REACH_RADIUS:
+        if width + 2 * MIN_MARGIN > MAX_OPENING or math.hypot(*point) > REACH_RADIUS + REACH_SLACK:
             continue
         opening = min(MAX_OPENING, width + 2 * OPEN_MARGIN)
         gap, by = clearance(point, z, cyaw, opening, neighbours)

@@ -55,6 +55,9 @@ TABLE_Y = (-0.5, 0.5)
 REACH_X = (0.3, 0.75)  # where the arm picks and places reliably
 REACH_Y = (-0.35, 0.35)
 REACH_RADIUS = 0.78  # and within this distance of the base axis: the box's far corners are past the Panda's reach
+# How far past the reach limits the sim still works: a valid scene may put an object exactly on
+# a limit, and after settling in physics it sits a fraction of a millimetre past it.
+REACH_SLACK = 0.002
 MAX_SCENE_BYTES = 5_000_000  # 200 objects take about 30 kB; anything far larger is not a scene
 MIN_GAP = 0.005  # objects closer than this (surface to surface) count as overlapping
 
@@ -300,5 +303,5 @@ def load_scene(path: str | Path) -> Scene:
 
 
 __all__ = ["KINDS", "COLORS", "SIZES", "USER_POSITIONS", "COLOR_RGBA", "KIND_DIMENSIONS", "SIZE_SCALE",
-           "REACH_X", "REACH_Y", "REACH_RADIUS", "TABLE_X", "TABLE_Y", "SceneError", "SceneObject", "Scene", "scene_from_dict",
+           "REACH_X", "REACH_Y", "REACH_RADIUS", "REACH_SLACK", "TABLE_X", "TABLE_Y", "SceneError", "SceneObject", "Scene", "scene_from_dict",
            "load_scene", "check_layout", "read_limited", "MAX_SCENE_BYTES"]
