@@ -9,9 +9,12 @@ baseline), passes each answer on with a re-grounding callback for corrective des
 
 from __future__ import annotations
 
+import re
+from dataclasses import replace
 from typing import Any
 
 from chatbot import actions
+from chatbot.clarify.claims import read_claims
 from chatbot.describer import CheckedDescriber
 from chatbot.intent import Command
 from chatbot.reply import Reply
@@ -19,6 +22,7 @@ from chatbot.router import Route
 from chatbot.state import Pending, belief_of
 
 WORLD_MODEL_GROUNDER = "adcg"  # reads question wording against true attributes (chatbot/describer.py)
+_LEADING_NO = re.compile(r"^(?:no|nope|nah)\b[\s,.!]*(?:i\s+meant?\s+|i\s+want\s+)?", re.I)
 MAX_CANDIDATES = 6  # INGRESS keeps at most 5 relevant regions; one more leaves room for a tie
 HELP = ("I can pick up, put down and point at the objects on the table. Try:\n"
         "  pick up the red block / grab the blue mug / give me the duck\n"
@@ -42,9 +46,9 @@ class Clarifying:
             return self._reply(f"{prefix}{HELP}\n{self._st.question}")
         if cmd.kind == "look":
             return self._reply(f"{prefix}{self._look()}\n{self._st.question}")
-        if cmd.kind != "unknown":
+        if cmd.kind != "unknown" and (cmd.target or cmd.pronoun or cmd.kind not in ("pick", "point")):
             return None
-        return self._answer(text, prefix)
+        return self._answer(text, prefix)  # a bare "grab" is no new instruction: the question stays
 
     # ----- clarification -----------------------------------------------------------------------------
 
@@ -96,6 +100,10 @@ class Clarifying:
 
     def _answer(self, text: str, prefix: str) -> Reply:
         st = self._st
+        replaced = self._new_request(text)
+        if replaced is not None:
+            st.clear_question()
+            return self._proceed(replaced, f"{prefix}OK, leaving that question. ")
         answer = st.session.answer(text, self._reground)
         kind = getattr(answer, "kind", "unknown")
         if kind == "cancel":
@@ -106,6 +114,19 @@ class Clarifying:
                                {"type": "unclear_answer"})
         note = getattr(answer, "note", "")
         return self._next_step(prefix + (f"{note} " if note else ""))
+
+    def _new_request(self, text: str) -> Pending | None:
+        """The pending action redone for another object when the answer names a kind none of the
+        candidates is but the table has ("the second can from my left" asked about mugs), else None."""
+        p = self._st.pending
+        phrase = _LEADING_NO.sub("", text).strip()
+        kinds = read_claims(phrase).head.kinds
+        asked = {self.scene.by_id(i).kind for i in p.candidates if i in self.scene.ids}
+        if not kinds or kinds & asked or not any(o.kind in kinds for o in self.scene.objects):
+            return None
+        changed = {"destination": phrase} if p.role == "destination" else {"target": phrase, "pronoun": None}
+        return Pending(replace(p.command, **changed), target=p.target if p.role == "destination" else None,
+                       frame=p.frame)
 
     def _reground(self, text: str) -> dict[int, float]:
         """A corrective description ("the red one", kind filled in by the session) grounded as any

@@ -17,6 +17,7 @@ from typing import Any
 
 from chatbot import actions, placement
 from chatbot.asking import HELP, Clarifying
+from chatbot.clarify.claims import kind_of, read_claims
 from chatbot.intent import Command
 from chatbot.reply import Reply
 from chatbot.router import COUNT_WORDS, ORDINAL_WORDS, STRUCTURE_WORDS, Route, symbolic_words, words_of
@@ -68,8 +69,11 @@ class CommandHandlers(Clarifying):
         if _ANSWER_WORDS.match(cmd.text):
             return self._reply(f"{prefix}I haven't asked anything just now. Tell me what to do, e.g. "
                                "'pick up the red block'.", {"type": "refused", "reason": "no question open"})
-        if cmd.target or cmd.pronoun:
-            np = cmd.target or cmd.pronoun
+        phrase = cmd.target or self._bare_noun_phrase(cmd.text)
+        if phrase:  # "the bottle next to the teddy bear", "yellow mug": an instruction to pick it up
+            return self._proceed(Pending(Command("pick", cmd.text, target=phrase), frame=self._frame), prefix)
+        if cmd.pronoun:
+            np = cmd.pronoun
             return self._reply(f"{prefix}What should I do with {np}? Say 'pick up {np}', 'point at {np}' or "
                                f"'put {np} on ...'.", {"type": "refused", "reason": "no verb"})
         if not cmd.text.strip():  # only greetings and courtesies ("hello", "thanks", "ok please")
@@ -134,6 +138,10 @@ class CommandHandlers(Clarifying):
         unknown = self._unknown_words(phrase)
         if unknown:
             return self._reply(prefix + self._unknown_text(unknown, phrase), {"type": "refused", "reason": "unknown words"})
+        absent = self._absent_kind(phrase)
+        if absent:
+            return self._reply(f"{prefix}I don't see {_article(absent)} {absent} on the table, so I can't find {phrase}. "
+                               f"{self._inventory()}", {"type": "refused", "reason": "kind not on the table"})
         route = self._router.route(phrase, self.scene)
         if route is None:
             why = "; ".join(self._router.unavailable.values()) or "no grounder is set up"
@@ -147,17 +155,29 @@ class CommandHandlers(Clarifying):
         exclude = {p.target} if role == "destination" else set()
         probs = {i: float(v) for i, v in g.probabilities.items() if i in ids and i not in exclude and v > 0}
         referents = [i for i in g.referents if i in ids and i not in exclude]
+        ambiguous = bool(g.ambiguous)
+        kinds = read_claims(phrase).head.kinds
+        if kinds:  # the words name the kind: a grounder's guess of another kind is no answer
+            mismatch = self._no_such_colour(route, phrase, kinds, exclude, p, role, prefix)
+            if mismatch is not None:
+                return mismatch
+            kept = {i: v for i, v in probs.items() if self.scene.by_id(i).kind in kinds}
+            kept_referents = [i for i in referents if self.scene.by_id(i).kind in kinds]
+            if (referents and not kept_referents) or not kept:  # its answer was of another kind: ask among this one
+                ambiguous = True
+                kept = kept or {o.id: 1.0 for o in self.scene.objects if o.kind in kinds and o.id not in exclude}
+            probs, referents = kept, kept_referents
         self._events.append({"type": "grounded", "role": role, "grounder": route.grounder, "reason": route.reason,
-                             "referents": referents, "ambiguous": bool(g.ambiguous)})
-        if not referents and not (g.ambiguous and probs):
+                             "referents": referents, "ambiguous": ambiguous})
+        if not referents and not (ambiguous and probs):
             why = f" ({g.reason})" if g.reason else ""
             return self._reply(f"{prefix}I can't find {phrase} here{why}. {self._inventory()}",
                                {"type": "refused", "reason": "nothing fits"})
-        if len(referents) > 1 and not g.ambiguous:
+        if len(referents) > 1 and not ambiguous:
             names = ", ".join(actions.name(self.scene.by_id(i)) for i in referents)
             return self._reply(f"{prefix}'{phrase}' means {len(referents)} objects ({names}); I can handle one at a "
                                "time. Which one?", {"type": "refused", "reason": "plural"})
-        if g.ambiguous or len(referents) != 1:
+        if ambiguous or len(referents) != 1:
             return self._clarify(route, probs or {i: 1.0 / len(referents) for i in referents}, p, role, prefix)
         if role != "destination":  # "the other one" later means another of this kind, not of an older question
             kind = self.scene.by_id(referents[0]).kind
@@ -199,6 +219,44 @@ class CommandHandlers(Clarifying):
         cut = next((i for i, w in enumerate(words) if i and w in _PHRASE_BREAKS), len(words))
         head = words[cut - 1] if cut else ""
         return unknown if head in unknown or all(w in unknown or w in _FUNCTION_WORDS for w in words) else []
+
+    def _absent_kind(self, phrase: str) -> str | None:
+        """The word for a kind the phrase's object or landmark must be when nothing on the table is
+        of that kind ('bottle' in "the bottle next to the teddy"), else None. Labels count as kinds."""
+        claims = read_claims(phrase)
+        present = {o.kind for o in self.scene.objects}
+        labels = {w for o in self.scene.objects if o.label for w in words_of(o.label)}
+        for np in (claims.head, claims.landmark):
+            if np is None or not np.kinds or np.kinds & present:
+                continue
+            named = [w for w in np.words if kind_of(w) in np.kinds]
+            if named and not labels.intersection(named):
+                return named[-1]
+        return None
+
+    def _no_such_colour(self, route: Route, phrase: str, kinds: frozenset[str], exclude: set[int], p: Pending,
+                        role: str, prefix: str) -> int | Reply | None:
+        """When no object of the asked kind has the asked colour ("the yellow mug" among a red and a
+        blue mug): say so and ask which of them is meant (or name the only one); else None."""
+        head = read_claims(phrase).head
+        of_kind = [o for o in self.scene.objects if o.kind in kinds and o.id not in exclude]
+        if not of_kind or not head.colors or any(o.color in head.colors for o in of_kind):
+            return None
+        colour, kind = " or ".join(sorted(head.colors)), next(w for w in head.words if kind_of(w) in kinds)
+        said = f"I don't see {_article(colour)} {colour} {kind} on the table"
+        if len(of_kind) == 1:
+            only = of_kind[0]
+            return self._reply(f"{prefix}{said}; the only {kind} is {actions.name(only)}. Say 'the {only.color} "
+                               f"{kind}' if you mean it.", {"type": "refused", "reason": "nothing fits"})
+        return self._clarify(route, {o.id: 1.0 for o in of_kind}, p, role, f"{prefix}{said}. ")
+
+    def _bare_noun_phrase(self, text: str) -> str | None:
+        """`text` when it is only a description of an object ("yellow mug", "red block on the left"):
+        it names a kind and every word is one the grounders know."""
+        if not read_claims(text).head.kinds or self._unknown_words(text):
+            return None
+        known = set(symbolic_words()) | _extra_vocabulary(self._router)
+        return text if all(w in known for w in words_of(text)) else None
 
     def _unknown_text(self, unknown: list[str], phrase: str) -> str:
         vocab = sorted(set(symbolic_words()) | _extra_vocabulary(self._router))
@@ -355,6 +413,10 @@ def _plus(done: actions.Done, n_before: int) -> actions.Done:
         return done
     return actions.Done(done.text, done.events, done.n_actions + n_before if done.ok else n_before, done.ok,
                         done.highlight, done.summary)
+
+
+def _article(word: str) -> str:
+    return "an" if word[:1] in "aeiou" else "a"
 
 
 def _where(user: str) -> str:

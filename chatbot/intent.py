@@ -35,7 +35,7 @@ _PATTERNS: list[tuple[str, re.Pattern]] = [
     ("point", re.compile(r"^(?:point\s+(?:at|to|towards?)|show\s+me|indicate|which\s+(?:one\s+)?is|where\s+is)\s+(?P<obj>.+)$", re.I)),
     ("place", re.compile(r"^(?:put|place|move|set|stack|lay|drop|stick)\s+(?P<obj>.+)$", re.I)),
     ("pick", re.compile(r"^(?:pick\s+up|pick|grab|take|get|lift|fetch|hold|give\s+me|hand\s+me|bring\s+me|pass\s+me|"
-                        r"i\s+(?:want|need)|can\s+i\s+have|i'?d\s+like)\s+(?P<obj>.+?)(?:\s+up)?$", re.I)),
+                        r"i\s+(?:want|need)|can\s+i\s+have|i'?d\s+like)(?:\s+(?P<obj>.+?))?(?:\s+up)?$", re.I)),
 ]
 
 # Relation words for a place, longest first, so that "to the left of" wins over "left of".
