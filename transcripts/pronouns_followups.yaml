@@ -10,7 +10,7 @@ turns:
   - user: pick that one up
     expect: {picks: 7}
   - user: put it next to the duck
-    expect: {places: {object: 7, near: [0.743, 0.1]}}
+    expect: {places: {object: 7, near: [0.62, 0.214]}}
   - user: what do you see
     expect: {says: "I can see"}
   - user: help

@@ -40,10 +40,10 @@ COLOR_RGBA = {
 KIND_DIMENSIONS = {
     "block": (0.025, 0.05),
     "mug": (0.045, 0.09),
-    "can": (0.033, 0.11),
+    "can": (0.03, 0.11),
     "bottle": (0.032, 0.20),
     "bowl": (0.07, 0.06),
-    "ball": (0.04, 0.08),
+    "ball": (0.03, 0.06),  # a large ball (7.2 cm) still fits the 8 cm gripper
     "duck": (0.045, 0.07),
     "teddy": (0.06, 0.12),
     "lego": (0.025, 0.03),

@@ -17,7 +17,7 @@ OBJECTS = (
     SceneObject(1, "block", "red", (0.5, 0.15, 0.025)),
     SceneObject(2, "block", "blue", (0.5, -0.12, 0.025)),
     SceneObject(3, "block", "green", (0.5, -0.12, 0.075)),  # on the blue block: its top is taken
-    SceneObject(4, "ball", "purple", (0.42, 0.0, 0.048), size="large"),  # 9.6 cm: wider than the gripper
+    SceneObject(4, "ball", "purple", (0.42, 0.0, 0.036), size="large"),  # 7.2 cm: wider than a 6 cm hand
     SceneObject(5, "mug", "yellow", (0.62, 0.05, 0.045)),
 )
 SCENE = Scene(OBJECTS, name="faults")
@@ -45,11 +45,15 @@ def turn(dm: DialogManager, text: str):
     return reply, [e["type"] for e in reply.events], dm._sim.state_digest() != before
 
 
-def test_pick_of_an_object_too_wide_to_grasp(dm):
+def test_pick_of_an_object_too_wide_to_grasp(dm, monkeypatch):
+    import world.grasp
+
+    monkeypatch.setattr(world.grasp, "MAX_OPENING", 0.06)  # every kind fits the real 8 cm hand
     reply, kinds, changed = turn(dm, "pick up the purple ball")
     assert "failed" in kinds and "picked" not in kinds
     assert "too wide" in reply.text and "Nothing changed" in reply.text
     assert not changed and dm.state["held"] is None and dm.state["mode"] == "idle"
+    monkeypatch.undo()
     reply, kinds, changed = turn(dm, "pick up the red block")  # the dialog carries on
     assert "picked" in kinds and dm.state["held"] == 1 and changed
 

@@ -7,19 +7,17 @@ from __future__ import annotations
 
 import math
 
-from chatbot.commands import default_scene
-from world.scene import REACH_RADIUS
+from world.scene import REACH_RADIUS, Scene, SceneObject
 from world.sim import Sim
 
 
 def test_object_on_the_reach_limit_is_picked():
-    scene = default_scene()
-    on_limit = [o for o in scene.objects if abs(math.hypot(*o.position[:2]) - REACH_RADIUS) < 1e-6]
-    assert on_limit, "the default scene no longer has an object on the reach limit; pick another scene"
-    sim = Sim(scene)
+    block = SceneObject(5, "block", "red", (0.72, 0.30, 0.02), size="small")
+    assert math.hypot(*block.position[:2]) == REACH_RADIUS
+    sim = Sim(Scene((block, SceneObject(1, "mug", "blue", (0.45, -0.2, 0.045)))))
     try:
-        result = sim.pick(on_limit[0].id)
+        result = sim.pick(5)
         assert result.ok, result.message
-        assert result.final_position[2] > on_limit[0].position[2] + 0.08  # it left the table
+        assert result.final_position[2] > block.position[2] + 0.08  # it left the table
     finally:
         sim.close()

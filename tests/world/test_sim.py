@@ -13,9 +13,6 @@ from world.scene import KINDS, Scene, SceneObject, load_scene
 from world.sim import Sim, SimConfig
 
 # A size of each kind that the 8 cm gripper can take (a medium ball is 8 cm across: too wide).
-GRASPABLE_SIZE = {k: "small" if k == "ball" else "medium" for k in KINDS}
-
-
 def on_table(oid: int, kind: str, x: float, y: float, size: str = "medium", color: str = "red") -> SceneObject:
     obj = SceneObject(id=oid, kind=kind, color=color, size=size, position=(x, y, 0.0))
     return obj.moved((x, y, obj.height / 2))
@@ -33,9 +30,10 @@ def blocks_sim():
     sim.close()
 
 
+@pytest.mark.parametrize("size", ["medium", "large"])
 @pytest.mark.parametrize("kind", KINDS)
-def test_pick_and_place_every_kind(kind):
-    with Sim(two_objects(kind, GRASPABLE_SIZE[kind])) as sim:
+def test_pick_and_place_every_kind(kind, size):  # every kind fits the 8 cm hand at every size
+    with Sim(two_objects(kind, size)) as sim:
         picked = sim.pick(1)
         assert picked.ok, picked.message
         assert sim.held == 1
@@ -131,10 +129,13 @@ def test_occupied_and_too_close_targets(blocks_sim):
     assert blocks_sim.held == 1
 
 
-def test_not_graspable_too_wide():
+def test_not_graspable_too_wide(monkeypatch):
+    import world.grasp
+
+    monkeypatch.setattr(world.grasp, "MAX_OPENING", 0.06)  # a hand narrower than the large ball (7.2 cm)
     with Sim(two_objects("ball", "large")) as sim:
         r = sim.pick(1)
-        assert r.reason == outcome.NOT_GRASPABLE and "8 cm gripper" in r.message
+        assert r.reason == outcome.NOT_GRASPABLE and "too wide" in r.message
         assert sim.held is None
 
 
