@@ -15,6 +15,16 @@ STILL_ANGULAR = 0.1  # rad/s
 MOVED = 0.001  # displacements below a millimetre are not reported
 
 
+def upright_tilt(kind: str, tilt: float) -> float:
+    """How far an object of `kind` is from resting upright: a sphere always is, a cube upside down
+    is as good as upright (its faces are alike and its sides stay vertical), anything else by `tilt`."""
+    if kind == "ball":
+        return 0.0
+    if kind == "block":
+        return min(tilt, math.pi - tilt)
+    return tilt
+
+
 def pose(cid: int, body: int) -> tuple[tuple[float, float, float], float, float]:
     """(position, yaw, tilt) of a body; tilt is the angle between its up axis and the vertical."""
     pos, orn = pybullet.getBasePositionAndOrientation(body, physicsClientId=cid)

@@ -42,7 +42,7 @@ def refusal(sim: Sim, obj: SceneObject) -> ActionResult | None:
     if above:
         return sim._fail("pick", obj.id, NOT_GRASPABLE, f"{name(obj)} has {name(sim._objects[above[0]])} "
                          "on top of it; move that first")
-    if tilt > sim.config.tilt_tolerance and obj.kind != "ball":
+    if checks.upright_tilt(obj.kind, tilt) > sim.config.tilt_tolerance:
         return sim._fail("pick", obj.id, NOT_GRASPABLE, f"{name(obj)} is lying tilted by "
                          f"{math.degrees(tilt):.0f} degrees; I can only grasp upright objects")
     plan = plan_grasp(obj, pos, yaw, sim._neighbours(obj.id))

@@ -152,7 +152,7 @@ def _support_problem(sim: Sim, obj: SceneObject, other: SceneObject, tilt: float
 
     if other.kind not in STACK_ONTO:
         return refuse(NOT_STACKABLE, f"a {other.kind} has no flat top; try a block, a can, a mug or a bowl")
-    if tilt > sim.config.tilt_tolerance:
+    if checks.upright_tilt(other.kind, tilt) > sim.config.tilt_tolerance:
         return refuse(NOT_STACKABLE, f"it is tilted by {math.degrees(tilt):.0f} degrees")
     if sim.held == other.id:
         return refuse(BAD_TARGET, "I am holding it")
@@ -279,8 +279,7 @@ def _verify(sim: Sim, obj: SceneObject, xy, surface: float, support, before, sum
     if checks.reach_problem(pos, table_only=True) is not None:
         return sim._fail(action, obj.id, OFF_TABLE, f"{_name(obj)} fell off the table; I put it back "
                          "in my hand", **extra)
-    if obj.kind == "ball":
-        tilt = 0.0  # a sphere has no upright
+    tilt = checks.upright_tilt(obj.kind, tilt)
     if tilt > cfg.tilt_tolerance:
         return sim._fail(action, obj.id, reason, f"{_name(obj)} did not stay upright where I set it down "
                          f"(tilted {math.degrees(tilt):.0f} degrees); it is back in my hand", **extra)

@@ -12,7 +12,7 @@ from world.arm import ArmConfig
 from world.scene import KINDS, Scene, SceneObject, load_scene
 from world.sim import Sim, SimConfig
 
-# A size of each kind that the 8 cm gripper can take (a medium ball is 8 cm across: too wide).
+
 def on_table(oid: int, kind: str, x: float, y: float, size: str = "medium", color: str = "red") -> SceneObject:
     obj = SceneObject(id=oid, kind=kind, color=color, size=size, position=(x, y, 0.0))
     return obj.moved((x, y, obj.height / 2))
@@ -278,3 +278,11 @@ def test_bad_positions_come_back_as_results(untouched_sim, bad):
     result = untouched_sim.place(1, bad)
     assert not result.ok and result.reason in (outcome.BAD_TARGET, outcome.OFF_TABLE) and result.message
     assert untouched_sim.state_digest() == start
+
+
+def test_a_cube_upside_down_counts_as_upright():
+    from world.checks import upright_tilt
+
+    assert upright_tilt("block", math.pi) == pytest.approx(0.0)  # found by world.bench, 100 episodes
+    assert upright_tilt("block", math.pi / 2) == pytest.approx(math.pi / 2)  # on its side its yaw is lost
+    assert upright_tilt("mug", math.pi) == math.pi and upright_tilt("ball", 1.0) == 0.0
