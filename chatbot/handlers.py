@@ -17,7 +17,7 @@ from typing import Any
 
 from chatbot import actions, placement
 from chatbot.asking import HELP, Clarifying
-from chatbot.clarify.claims import kind_of, read_claims
+from chatbot.clarify.claims import NounPhrase, kind_of, read_claims
 from chatbot.intent import Command
 from chatbot.reply import Reply
 from chatbot.router import COUNT_WORDS, ORDINAL_WORDS, STRUCTURE_WORDS, Route, symbolic_words, words_of
@@ -156,9 +156,10 @@ class CommandHandlers(Clarifying):
         probs = {i: float(v) for i, v in g.probabilities.items() if i in ids and i not in exclude and v > 0}
         referents = [i for i in g.referents if i in ids and i not in exclude]
         ambiguous = bool(g.ambiguous)
-        kinds = read_claims(phrase).head.kinds
+        head = read_claims(phrase).head
+        kinds = head.kinds
         if kinds:  # the words name the kind: a grounder's guess of another kind is no answer
-            mismatch = self._no_such_colour(route, phrase, kinds, exclude, p, role, prefix)
+            mismatch = self._no_such_colour(route, head, exclude, p, role, prefix)
             if mismatch is not None:
                 return mismatch
             kept = {i: v for i, v in probs.items() if self.scene.by_id(i).kind in kinds}
@@ -210,8 +211,7 @@ class CommandHandlers(Clarifying):
         coffee cup" is not: the head 'cup' is known, and the neural grounder reads the rest
         as an unknown token. Words are matched whole, never as substrings.
         """
-        known = set(symbolic_words()) | STRUCTURE_WORDS | COUNT_WORDS | ORDINAL_WORDS | _extra_vocabulary(self._router)
-        known |= {w for o in self.scene.objects if o.label for w in words_of(o.label)}
+        known = self._known_words()
         words = words_of(phrase)
         unknown = [w for w in words if w not in known and not w.isdigit() and len(w) > 1]
         if not unknown:
@@ -234,11 +234,11 @@ class CommandHandlers(Clarifying):
                 return named[-1]
         return None
 
-    def _no_such_colour(self, route: Route, phrase: str, kinds: frozenset[str], exclude: set[int], p: Pending,
-                        role: str, prefix: str) -> int | Reply | None:
+    def _no_such_colour(self, route: Route, head: NounPhrase, exclude: set[int], p: Pending, role: str,
+                        prefix: str) -> int | Reply | None:
         """When no object of the asked kind has the asked colour ("the yellow mug" among a red and a
         blue mug): say so and ask which of them is meant (or name the only one); else None."""
-        head = read_claims(phrase).head
+        kinds = head.kinds
         of_kind = [o for o in self.scene.objects if o.kind in kinds and o.id not in exclude]
         if not of_kind or not head.colors or any(o.color in head.colors for o in of_kind):
             return None
@@ -253,10 +253,15 @@ class CommandHandlers(Clarifying):
     def _bare_noun_phrase(self, text: str) -> str | None:
         """`text` when it is only a description of an object ("yellow mug", "red block on the left"):
         it names a kind and every word is one the grounders know."""
-        if not read_claims(text).head.kinds or self._unknown_words(text):
+        if not read_claims(text).head.kinds:
             return None
-        known = set(symbolic_words()) | _extra_vocabulary(self._router)
-        return text if all(w in known for w in words_of(text)) else None
+        known = self._known_words()
+        return text if all(w in known or w.isdigit() for w in words_of(text)) else None
+
+    def _known_words(self) -> set[str]:
+        """Every word some grounder reads, and the words printed on this table's objects."""
+        known = set(symbolic_words()) | STRUCTURE_WORDS | COUNT_WORDS | ORDINAL_WORDS | _extra_vocabulary(self._router)
+        return known | {w for o in self.scene.objects if o.label for w in words_of(o.label)}
 
     def _unknown_text(self, unknown: list[str], phrase: str) -> str:
         vocab = sorted(set(symbolic_words()) | _extra_vocabulary(self._router))
