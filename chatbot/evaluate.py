@@ -27,7 +27,7 @@ import numpy as np
 from chatbot.clarify import POLICIES, Ask, Choose, Clarifier, ClarifyConfig
 from chatbot.clarify.planner import plan
 from chatbot.clarify.pomdp import PomdpSession
-from chatbot.simuser import SimUser
+from chatbot.simuser import SimUser, SimUserConfig
 from grounders.base import GrounderError
 from world.generate import generate
 from world.scene import Scene
@@ -68,10 +68,10 @@ def scenario(index: int, base_seed: int = 0) -> tuple[Scene, str, int]:
 
 
 def run_session(policy: str, scene: Scene, target: int, candidates: dict[int, float], grounder, reground,
-                user_seed: int, config: ClarifyConfig | None = None) -> dict:
+                user_seed: int, config: ClarifyConfig | None = None, user: SimUserConfig | None = None) -> dict:
     """One clarification dialog; returns questions, success and timings."""
     session = Clarifier(policy, config).start(candidates, scene, grounder, reground)
-    user = SimUser(scene, target, seed=user_seed)
+    user = SimUser(scene, target, seed=user_seed, config=user)
     step = session.next()
     for _ in range(MAX_TURNS):
         if not isinstance(step, Ask):
@@ -122,8 +122,12 @@ def planning_speed(grounder, n_candidates: int = 6, n_plans: int = 50, seed: int
 
 
 def evaluate(n_scenarios: int, grounder_name: str, base_seed: int = 0, policies=POLICIES,
-             config: ClarifyConfig | None = None) -> dict:
-    """Run every policy on the same scenarios; returns the summary dict printed as JSON."""
+             config: ClarifyConfig | None = None, user: SimUserConfig | None = None) -> dict:
+    """Run every policy on the same scenarios; returns the summary dict printed as JSON.
+
+    `user` changes how the simulated user answers (SimUserConfig; default: as the paper's
+    observation model, corrections with 80% of its truthful answers)."""
+    user = user or SimUserConfig()
     grounder = load_grounder(grounder_name)
     results: dict[str, list[dict]] = {p: [] for p in policies}
     for i in range(n_scenarios):
@@ -138,13 +142,13 @@ def evaluate(n_scenarios: int, grounder_name: str, base_seed: int = 0, policies=
         candidates = reground(f"pick up the {kind}")
         n_alike = sum(o.kind == kind for o in scene.objects)
         for policy in policies:
-            row = run_session(policy, scene, target, candidates, grounder, reground, 7919 * i + 1, config)
+            row = run_session(policy, scene, target, candidates, grounder, reground, 7919 * i + 1, config, user)
             results[policy].append({**row, "n_alike": n_alike})
         if (i + 1) % 25 == 0 or i + 1 == n_scenarios:
             done = ", ".join(f"{p} {mean(r['questions'] for r in results[p]):.2f}q "
                              f"{mean(r['success'] for r in results[p]):.3f}" for p in policies)
             print(f"[evaluate] {i + 1}/{n_scenarios} scenarios: {done}", file=sys.stderr, flush=True)
-    summary: dict = {"scenarios": n_scenarios, "grounder": grounder_name}
+    summary: dict = {"scenarios": n_scenarios, "grounder": grounder_name, "p_describe": user.p_describe}
     if config is not None and config.plan_corrections:
         summary["plan_corrections"] = config.plan_corrections
     for policy in policies:
@@ -174,14 +178,19 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--plan-corrections", type=float, default=0.0, metavar="RHO",
                         help="ablation: the POMDP plans with a third answer group, a 'no' whose description "
                              "settles the target with probability RHO (default 0: equation 4's yes/no, the paper)")
+    parser.add_argument("--p-describe", type=float, default=SimUserConfig.p_describe, metavar="P",
+                        help="how often the simulated user adds a description to a truthful answer "
+                             f"(default {SimUserConfig.p_describe}); 0 answers yes / no only")
     args = parser.parse_args(argv)
     if args.scenarios < 1:
         parser.error(f"--scenarios must be at least 1, got {args.scenarios}")
     if not 0.0 <= args.plan_corrections <= 1.0:
         parser.error(f"--plan-corrections must be a probability 0..1, got {args.plan_corrections}")
+    if not 0.0 <= args.p_describe <= 1.0:
+        parser.error(f"--p-describe must be a probability 0..1, got {args.p_describe}")
     try:
         summary = evaluate(args.scenarios, args.grounder, args.seed, config=ClarifyConfig(
-            plan_corrections=args.plan_corrections))
+            plan_corrections=args.plan_corrections), user=replace(SimUserConfig(), p_describe=args.p_describe))
     except (ImportError, GrounderError) as exc:
         print(f"cannot load the {args.grounder} grounder: {exc}; or try --grounder template", file=sys.stderr)
         return 2

@@ -4,7 +4,7 @@
         E = describe(x)                       # self-referential (S-LSTM)
         if mean METEOR(E, describe(y) for other y) >= 0.5: E = describe_relation(x)  # R-LSTM
         ask "Do you mean E?" while pointing at x
-        yes -> pick x;  no -> next x;  "no, <description>" -> re-ground the description
+        yes -> pick x;  no -> next x;  "no, <description>" or "<description>" -> re-ground it, x is out
 
 Each question-answer pair is treated on its own: a correction re-grounds from scratch,
 keeping only this turn's "no" (so earlier rejections are forgotten, as in the paper,
@@ -62,8 +62,8 @@ class HeuristicSession(Session):
             self.asked = set()
         elif answer.kind == "describe":
             return Answer("unknown", answer.description, note="that description fits none of the candidates")
-        if asked is not None and answer.says_no:
-            self._reject(asked.object_id)
+        if asked is not None and (answer.says_no or answer.kind == "describe"):
+            self._reject(asked.object_id)  # a bare correction answers "this one?" with a no too
         return answer
 
 

@@ -1,12 +1,15 @@
 """INGRESS-POMDP (section 5.2): plan questions over a belief, update it with the full answer.
 
-Model: states = candidates; actions AskSelf(x), AskRel(x), Pick(x); p(yes | s, q) =
+Model: states = candidates; actions AskSelf(x) (the describer's words, or one attribute
+that fits a group: "the red mug?"), AskRel(x), Pick(x); p(yes | s, q) =
 0.01 + 0.98 * fit[q, s], fit 1 where q's description fits s (questions.py; the paper's
 table when it fits only x_q); rewards +10 / -10 / -1. Planning: exact belief-tree search
 to depth 4 with the yes/no observations of equation 4 (planner.py); a question already
 answered is not planned again. Belief update: the full model of equation 3, the yes/no
 part times the re-grounded description, so "no, the red one" both rules out the asked
-object and favours the red one (belief.py). Questions are verbal: nothing is pointed at.
+object and favours the red one (belief.py). The paper splits responses into affirmatives
+(yes words) and non-affirmatives, so a bare description ("the red one") is a "no" to the
+question as well. Questions are verbal: nothing is pointed at.
 """
 
 from __future__ import annotations
@@ -23,17 +26,20 @@ class PomdpSession(Session):
     """Section 5.2's POMDP disambiguation."""
 
     policy = "pomdp"
+    attribute_questions = True
 
     def p_yes(self) -> np.ndarray:
-        """(2N, N) planning observation model: rows are questions, columns states.
+        """(Q, N) planning observation model: rows are questions, columns states.
 
-        A question already answered gets a flat row: the same user would answer it the same
-        way again (the model's independent answers would make repeating look informative).
+        A question already answered gets a flat row, and so does every question that fits the
+        same candidates: the same user would answer it the same way again (the model's
+        independent answers would make repeating look informative).
         """
-        p = np.vstack([response_likelihood(row, True, self.config.belief.truthful) for row in self.bank.fit])
+        fit = self.bank.fit
+        p = np.vstack([response_likelihood(row, True, self.config.belief.truthful) for row in fit])
         for asked, _ in self.history:
             if asked is not None:
-                p[self._question_index(asked)] = 0.5
+                p[(fit == fit[self._question_index(asked)]).all(axis=1)] = 0.5
         return p
 
     def plan(self) -> Plan:
@@ -49,7 +55,7 @@ class PomdpSession(Session):
     def _update(self, answer: Answer, reground) -> Answer:
         factors = []
         asked = self.pending
-        if asked is not None and answer.kind != "describe":
+        if asked is not None:  # a bare description is non-affirmative (no yes word): a "no" (module docstring)
             q = self._question_index(asked)
             factors.append(response_likelihood(self.bank.fit[q], answer.says_yes, self.config.belief.truthful))
         lik = self.description_likelihood(answer.description, reground)
@@ -62,7 +68,7 @@ class PomdpSession(Session):
 
     def _question_index(self, asked: Ask) -> int:
         for q, question in enumerate(self.bank.questions):
-            if question.object_id == asked.object_id and question.kind == asked.kind:
+            if question.object_id == asked.object_id and question.kind == asked.kind and question.text == asked.text:
                 return q
         raise KeyError(f"question {asked.text!r} is not in this session's bank")
 

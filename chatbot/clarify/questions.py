@@ -11,6 +11,8 @@ object it was generated for when a describer errs ("the yellow mug" said of a ye
 lego); without `reground`, its own object and any candidate described in identical
 words. With fit = identity this is the paper's table p(yes | x, a) = 0.99 if x = x_q. `informativeness` is section 5.1's
 average METEOR of a candidate's description to the other candidates' (< 0.5 informative).
+With `attributes`, the bank also holds one-attribute questions that fit a group of
+candidates ("the red mug?" among two red and two blue), for the POMDP to weigh.
 """
 
 from __future__ import annotations
@@ -92,7 +94,7 @@ class QuestionBank:
     """
 
     def __init__(self, ids: list[int], scene: Scene, describer: Describer,
-                 reground: Callable[[str], dict[int, float]] | None = None):
+                 reground: Callable[[str], dict[int, float]] | None = None, attributes: bool = False):
         self.ids = list(ids)
         self.scene = scene
         self.reground = reground
@@ -107,7 +109,9 @@ class QuestionBank:
             question, row = self._relational(o, describer)
             self.questions.append(question)
             rows.append(row)
-        self.fit = np.vstack(rows) if reground is not None else self._fit_by_words()  # (2N, N)
+        if attributes and reground is not None:
+            rows += self._attribute_questions(objs, rows)
+        self.fit = np.vstack(rows) if reground is not None else self._fit_by_words()  # (Q, N), Q >= 2N
         self._meteor: dict[int, float] = {}
 
     def self_question(self, object_id: int) -> Question:
@@ -134,6 +138,24 @@ class QuestionBank:
             scored.append((others_fit, len(scored), option, row))
         _, _, question, row = min(scored, key=lambda t: t[:2])
         return question, row
+
+    def _attribute_questions(self, objs: list[SceneObject], rows: list[np.ndarray]) -> list[np.ndarray]:
+        """AskSelf(x) on one attribute ("the red mug", "the small mug"), after the 2N questions:
+        kept when the grounder reads it as fitting x and some, not all, other candidates, and
+        no earlier question fits the same set. One answer to it tells groups apart rather than
+        one object from the rest (two red mugs and two blue: "the red mug?")."""
+        seen = {tuple(r) for r in rows}
+        added = []
+        for o in objs:
+            for words in (f"{o.color} {o.kind}", f"{o.size} {o.kind}"):
+                question = Question(o.id, "self", f"the {words}")
+                row = self._fit_row(question)
+                fits = int(row.sum())
+                if row[self.ids.index(o.id)] and 2 <= fits < len(self.ids) and tuple(row) not in seen:
+                    seen.add(tuple(row))
+                    self.questions.append(question)
+                    added.append(row)
+        return added
 
     def _fit_row(self, question: Question) -> np.ndarray:
         """fit[q, s] for every candidate s: the re-grounded description, scaled so its best is 1."""

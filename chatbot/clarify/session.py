@@ -74,6 +74,7 @@ class Session:
     """Bookkeeping common to the three policies; subclasses implement `_decide` and `_update`."""
 
     policy = "base"
+    attribute_questions = False  # the bank's one-attribute group questions (questions.py); the POMDP's
 
     def __init__(self, candidates: dict[int, float], scene: Scene, describer: Describer,
                  reground: Reground | None = None, config: ClarifyConfig | None = None):
@@ -119,7 +120,7 @@ class Session:
     def bank(self) -> QuestionBank:
         if self._bank is None:
             start = time.perf_counter()
-            self._bank = QuestionBank(self.ids, self.scene, self.describer, self.reground)
+            self._bank = QuestionBank(self.ids, self.scene, self.describer, self.reground, self.attribute_questions)
             self.model_seconds += time.perf_counter() - start
         return self._bank
 

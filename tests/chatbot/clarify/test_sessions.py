@@ -62,6 +62,18 @@ def test_correction_regrounds_the_description(policy, mugs, template, reground, 
     assert session.next() == Choose(2)
 
 
+@pytest.mark.parametrize("policy", ["heuristic", "pomdp"])
+def test_a_bare_description_is_a_no_to_the_question(policy, mugs, template, reground):
+    # "Do you mean the blue mug on the right?" -> "the blue one": not a yes (INGRESS's
+    # non-affirmative), so the asked mug is out and the other blue one is meant
+    session = start(policy, mugs, template, reground, {1: 0.5, 2: 0.5})
+    asked = session.next()
+    assert session.answer("the blue one").kind == "describe"
+    other = 2 if asked.object_id == 1 else 1
+    assert session.belief[asked.object_id] < 0.05
+    assert session.next() == Choose(other) and session.n_questions == 1
+
+
 def test_pomdp_keeps_history_the_heuristic_forgets(mugs, template, reground):
     # ask about blue mug 1, "no, the blue one": only the POMDP remembers that 1 was ruled out
     candidates = {1: 0.4, 2: 0.3, 3: 0.3}
