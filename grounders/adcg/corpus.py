@@ -20,6 +20,7 @@ from typing import Any
 from nltk import Tree
 
 from grounders.adcg.families import FAMILIES
+from grounders.adcg.families_between import place_between
 from grounders.adcg.realize import CONTAINER_SYNONYMS, Realizer, gold_of, leaf, node
 from grounders.adcg.tokens import tokenize
 from world.generate import generate
@@ -32,7 +33,7 @@ PICK_VERBS = [("VB", "pick", "up"), ("VB", "pick", "up"), ("VB", "grab", None), 
 POINT_VERBS = ["point_at", "point_to", "show_me", "touch"]
 PLACE_VERBS = ["put", "put", "place", "set", "move"]
 PREFIXES = ["could you please", "please", "pls", "can you", "i want you to", "could you", "now", "robot ,"]
-PLACE_FAMILIES = {"place_on": "place", "place_rel": "place"}
+PLACE_FAMILIES = {"place_on": "place", "place_rel": "place", "place_between": "place"}
 
 
 @dataclass(frozen=True)
@@ -87,6 +88,9 @@ def _place(rz: Realizer, family: str) -> tuple[Tree, tuple[int, ...], dict[str, 
         if tree is not None:
             patient, referents = tree, (target,)
     exclude = referents[0] if referents else None
+    if family == "place_between":
+        got = place_between(rz, patient, exclude)
+        return (got[0], referents, got[1]) if got is not None else None
     if family == "place_on":
         towers = [c for c in rz.containers if c.type == "tower"]
         if towers and rz.rng.random() < 0.3 and exclude not in towers[0].members:
@@ -164,7 +168,7 @@ def make_example(rng: random.Random, family: str, scene_spec) -> Example | None:
 
 def all_families() -> dict[str, str]:
     """family -> cluster."""
-    return {**{f: c for f, (c, _) in FAMILIES.items()}, "place_on": "place", "place_rel": "place"}
+    return {**{f: c for f, (c, _) in FAMILIES.items()}, **PLACE_FAMILIES}
 
 
 def _scene_spec(rng: random.Random) -> tuple[str, int, int, str]:

@@ -11,6 +11,7 @@ from collections.abc import Callable
 
 from nltk import Tree
 
+from grounders.adcg.families_between import btw_and, btw_in, btw_pair
 from grounders.adcg.realize import SUPERLATIVE, Realizer, leaf, node
 
 Family = Callable[[Realizer], "tuple[Tree, tuple[int, ...]] | None"]
@@ -345,6 +346,7 @@ FAMILIES: dict[str, tuple[str, Family]] = {
     "plural_region": ("plural", plural_region), "plural_superlative": ("plural", plural_superlative),
     "rel_next": ("relation", rel_next), "rel_dir": ("relation", rel_dir),
     "rel_on": ("stack", rel_on), "rel_on_top": ("stack", rel_on_top),
+    "btw_and": ("between", btw_and), "btw_in": ("between", btw_in), "btw_pair": ("between", btw_pair),
 }
 
 __all__ = ["FAMILIES", "Family", "related"]

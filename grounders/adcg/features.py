@@ -73,10 +73,15 @@ def make_view(desc: Description, children: list[Child], geo: Geometry) -> View:
             count_dir = lm.value
         elif lm.kind == "dir":
             directions.append(lm.value)
+        elif ch.relation == "between" and lm.kind in ("container", "objs"):
+            landmarks.append(("between", lm))
         elif lm.kind == "container" and ch.relation in ("in", "of", "on", "at"):
             container = lm.value
         elif lm.kind in ("obj", "objs"):
             landmarks.append((ch.relation, lm))
+    if any(rel == "between" for rel, _ in landmarks):
+        # "the middle block between the two mugs": the middle is the one between them.
+        directions = [d for d in directions if d[0] != "middle"]
     pool = [i for i in geo.ids if consistent(geo, i, desc)]
     if not pool and desc.kinds:
         # Nothing fits every word ("the small lego" when the only lego is large): the noun
@@ -98,6 +103,8 @@ def _ranked(geo: Geometry, pool: list[int], direction: str, frame: str, containe
 
 def object_features(desc: Description, view: View, geo: Geometry) -> dict[int, dict[str, float]]:
     """Features of every object for one NP under one assignment of its children's groundings."""
+    if desc.conjunction:
+        return _conjunct_features(view, geo)
     out = {i: _attribute_features(desc, geo.obj[i]) for i in geo.ids}
     pool = set(view.pool)
     for i in view.pool:
@@ -161,8 +168,71 @@ def _attribute_features(desc: Description, o) -> dict[str, float]:
     return f
 
 
+def _conjunct_features(view: View, geo: Geometry) -> dict[int, dict[str, float]]:
+    """A conjunction's concrete correspondences: the objects its conjuncts grounded to (eq. 4's
+    seed for the pair it names), whatever their words were."""
+    members = {i for rel, g in view.landmarks if not rel for i in g.objects()}
+    return {i: {"o:bias": 1.0, "o:conj": 1.0, ("o:conj_member" if i in members else "o:conj_other"): 1.0}
+            for i in geo.ids}
+
+
+BETWEEN_INSIDE = (0.1, 0.9)  # the projection on the segment, as a fraction of its length
+BETWEEN_SCALE = 0.25  # distance to the segment, in units of the pair's spacing, where closeness falls to 1/e
+BETWEEN_TIE = 0.01  # metres: candidates this close to the best one's distance are as good (ambiguous)
+
+
+def _pair_ends(geo: Geometry, ids: tuple[int, ...]) -> tuple[int, int] | None:
+    """The two members farthest apart: a pair's own two, a row's ends."""
+    if len(ids) < 2:
+        return None
+    pairs = [(a, b) for k, a in enumerate(ids) for b in ids[k + 1:]]
+    return max(pairs, key=lambda ab: math.dist(geo.obj[ab[0]].position[:2], geo.obj[ab[1]].position[:2]))
+
+
+def between_geometry(geo: Geometry, oid: int, a: int, b: int) -> tuple[float, float]:
+    """(t, r) of object `oid` against the segment from `a` to `b` on the table: t its
+    projection (0 at a, 1 at b), r its distance to the segment over the segment's length."""
+    (ax, ay), (bx, by) = geo.obj[a].position[:2], geo.obj[b].position[:2]
+    px, py = geo.obj[oid].position[:2]
+    dx, dy = bx - ax, by - ay
+    length2 = max(dx * dx + dy * dy, 1e-9)
+    t = ((px - ax) * dx + (py - ay) * dy) / length2
+    tc = min(1.0, max(0.0, t))
+    return t, math.hypot(px - ax - tc * dx, py - ay - tc * dy) / math.sqrt(length2)
+
+
+def _between_features(out, lm: G, view: View, geo: Geometry) -> None:
+    """'between A and B': the object lies near the segment joining the pair, its projection
+    inside it; the nearest such objects (to within a centimetre) are the best."""
+    ends = _pair_ends(geo, lm.objects())
+    if ends is None:
+        return
+    length = math.dist(geo.obj[ends[0]].position[:2], geo.obj[ends[1]].position[:2])
+    inside = []
+    for i in view.pool:
+        if i in lm.objects() or i not in out:
+            continue
+        t, r = between_geometry(geo, i, *ends)
+        out[i]["o:btw_close"] = math.exp(-r / BETWEEN_SCALE)
+        if BETWEEN_INSIDE[0] <= t <= BETWEEN_INSIDE[1]:
+            out[i]["o:btw_inside"] = 1.0
+            inside.append((r, i))
+    inside.sort()
+    for r, i in inside:
+        if r < 0.5:
+            out[i]["o:lm_sat"] = 1.0
+        if r <= inside[0][0] + BETWEEN_TIE / max(length, 1e-6):
+            out[i]["o:btw_best"] = 1.0
+
+
 def _landmark_features(out, relation: str, lm: G, view: View, geo: Geometry) -> None:
     lm_ids = lm.objects()
+    if relation == "between":  # the pair's own flag: a pair's members are not a landmark's
+        for L in lm_ids:
+            if L in out:
+                out[L]["o:btw_member"] = 1.0
+        _between_features(out, lm, view, geo)
+        return
     for L in lm_ids:
         if L in out:
             out[L]["o:is_landmark"] = 1.0
@@ -263,6 +333,7 @@ class Wording:
     colors: tuple[str, ...]
     number: int | None
     directions: tuple[tuple[str, str, float, float], ...]  # direction, frame, scene mean and half-spread
+    conjuncts: frozenset[int] | None = None  # a conjunction's: the objects its conjuncts grounded to
 
 
 def container_wording(desc: Description, children: list[Child], geo: Geometry) -> Wording:
@@ -277,12 +348,22 @@ def container_wording(desc: Description, children: list[Child], geo: Geometry) -
         if d in ("left", "right", "front", "back"):
             vals = [geo.coord(i, d, fr) for i in geo.ids]
             placed.append((d, fr, sum(vals) / len(vals), max(0.05, (max(vals) - min(vals)) / 2)))
+    conjuncts = frozenset(i for ch in children if not ch.relation and ch.landmark is not None
+                          for i in ch.landmark.objects()) if desc.conjunction else None
     return Wording(desc.container, tuple(k for d in member_desc for k in d.kinds),
-                   tuple(k for d in member_desc for k in d.colors), numbers[0] if numbers else None, tuple(placed))
+                   tuple(k for d in member_desc for k in d.colors), numbers[0] if numbers else None, tuple(placed),
+                   conjuncts)
 
 
 def container_features(w: Wording, c: Container, geo: Geometry, shape: dict[str, float]) -> dict[str, float]:
-    """Features of one container for one NP: its shape, the words, size and place."""
+    """Features of one container for one NP: its shape, the words, size and place.
+
+    A conjunction names a pair by its parts, not by a shape: its own factor reads only the
+    container type and whether the members are exactly the conjuncts' groundings.
+    """
+    if w.conjuncts is not None:
+        same = frozenset(c.members) == w.conjuncts
+        return {"c:conj:bias": 1.0, f"c:conj:{c.type}": 1.0, ("c:conj:members" if same else "c:conj:other"): 1.0}
     f = dict(shape)
     if w.container == c.type:
         f["c:lex_match"] = 1.0
@@ -328,4 +409,5 @@ def action_features(words: tuple[str, ...], action: str, has_destination: bool, 
 
 
 __all__ = ["Child", "View", "make_view", "consistent", "object_features", "direction_features",
-           "container_geometry", "container_features", "container_wording", "Wording", "relation_features", "action_features"]
+           "container_geometry", "container_features", "container_wording", "Wording", "relation_features", "action_features",
+           "between_geometry"]

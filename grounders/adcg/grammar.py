@@ -17,7 +17,7 @@ from functools import lru_cache
 from nltk import PCFG, Nonterminal, Tree, ViterbiParser, induce_pcfg
 from nltk.chunk import RegexpParser
 
-from grounders.adcg.lexicon import CONTAINER_WORDS, DIRECTION_WORDS
+from grounders.adcg.lexicon import CONTAINER_WORDS, DIRECTION_WORDS, RELATION_WORDS
 
 START = Nonterminal("S")
 # Chunk grammar for the fallback: noun groups, then a preposition with its noun group.
@@ -42,8 +42,8 @@ class Parse:
 def refine(word: str, tag: str) -> str:
     """The grammar terminal for a tagged word: the Penn tag, split where attachment depends on it.
 
-    Direction nouns ("the left"), container nouns ("the row") and the prepositions "of" and
-    "from" get their own terminals, so the grammar learns that a PP rarely hangs off "the
+    Direction nouns ("the left"), container nouns ("the row") and the prepositions "of",
+    "from" and "between" get their own terminals, so the grammar learns that a PP rarely hangs off "the
     left" and that "of five blocks" closes a container phrase (Klein & Manning-style splits).
     """
     if tag in ("NN", "NNS", "JJ") and word in DIRECTION_WORDS and tag != "JJ":
@@ -52,11 +52,15 @@ def refine(word: str, tag: str) -> str:
         return tag + "-C"
     if tag == "IN" and word in ("of", "from"):
         return f"IN-{word}"
+    if tag == "IN" and RELATION_WORDS.get(word) == "between":
+        return "IN-between"  # its landmark is a pair: "between [the red block and the blue block]"
     return tag
 
 
 def _head_class(tree: Tree) -> str:
     leaves = [t for t in tree if isinstance(t, str)]
+    if "CC" in leaves:
+        return "-J"  # a conjunction of noun phrases: only "between" takes one as its landmark
     if leaves and leaves[0] == "CD":
         return "-N"  # "five blocks": the complement of "row of"; it takes no modifiers
     nouns = [t for t in leaves if t.startswith("NN")]
@@ -68,7 +72,8 @@ def _head_class(tree: Tree) -> str:
 
 def tag_tree(tree: Tree) -> Tree:
     """The corpus tree with each (TAG word) preterminal replaced by its refined terminal, and
-    NP / PP labels split by head class (NP-D, NP-C, PP-of, PP-from)."""
+    NP / PP labels split by head class (NP-D, NP-C, NP-J for a conjunction, PP-of, PP-from,
+    PP-between)."""
     if isinstance(tree[0], str):
         return refine(tree[0], tree.label())
     out = Tree(tree.label(), [tag_tree(child) for child in tree])

@@ -33,7 +33,7 @@ from world.scene import REACH_X, REACH_Y, Scene, SceneObject
 
 RELATION_TEXT = {"on": "on", "next_to": "next to", "left_of": "left of", "right_of": "right of",
                  "front_of": "in front of", "behind": "behind", "at": "at", "in": "in", "to": "next to",
-                 "of": "at", "from": "away from"}
+                 "of": "at", "from": "away from", "between": "between"}
 SIDE_OFFSETS = {"left_of": (1.0, 0.0), "right_of": (-1.0, 0.0), "front_of": (0.0, 1.0), "behind": (0.0, -1.0)}
 AMBIGUITY_RATIO = 0.5  # a runner-up at least half as probable as the best makes the dialog ask
 CONTENT = set(KIND_WORDS) | set(COLOR_WORDS) | set(CONTAINER_WORDS) | set(DIRECTION_WORDS) | set(ACTION_WORDS) \
@@ -166,6 +166,9 @@ def _destination(best: Hyp | None, scene: Scene) -> tuple[dict | None, str | Non
         return None, None
     rel, lm = pp.g.value, pp.children[0].g
     text = RELATION_TEXT.get(rel, rel)
+    if rel == "between":
+        point = _between_point(scene, lm.objects())
+        return ({"position": point}, text) if point is not None else (None, None)
     if lm.kind == "obj" and rel == "on":
         return {"object": lm.value}, text
     if lm.kind == "container":
@@ -192,6 +195,15 @@ def _region_point(scene: Scene, direction: str, frame: str) -> list[float]:
     else:
         dx, dy = user_to_robot(dl * 0.25, dn * 0.15, scene.user)
     return _clamp(cx + dx, cy + dy)
+
+
+def _between_point(scene: Scene, ids: tuple[int, ...]) -> list[float] | None:
+    """The midpoint of the pair (a plural's two farthest apart); None for fewer than two objects."""
+    points = [scene.by_id(i).position[:2] for i in ids]
+    if len(points) < 2:
+        return None
+    a, b = max(((p, q) for k, p in enumerate(points) for q in points[k + 1:]), key=lambda pq: math.dist(*pq))
+    return _clamp((a[0] + b[0]) / 2, (a[1] + b[1]) / 2)
 
 
 def _beside(scene: Scene, landmark: int, relation: str) -> list[float]:

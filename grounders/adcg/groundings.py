@@ -93,6 +93,7 @@ class Description:
     person: str | None = None
     pronoun: bool = False
     stems: tuple[str, ...] = field(default=())
+    conjunction: bool = False  # "the red block and the blue block": the phrase names its conjuncts together
 
     @property
     def has_noun(self) -> bool:
@@ -140,7 +141,8 @@ def describe_words(words: tuple[str, ...], tags: tuple[str, ...]) -> Description
         d["plural"] = True
     return Description(tuple(kinds), tuple(colors), tuple(sizes), d["size_superlative"], tuple(dirs), d["ordinal"],
                        d["number"], d["container"], d["generic"], d["plural"], d["person"], d["pronoun"],
-                       tuple(lx.stem(w) for w in words))
+                       tuple(lx.stem(w) for w in words),
+                       any(w in lx.CONJUNCTIONS and t == "CC" for w, t in zip(words, tags)))
 
 
 __all__ = ["G", "parse_key", "Description", "describe_words"]

@@ -75,7 +75,7 @@ MWES = [
     ("to", "the", "left", "of"), ("to", "the", "right", "of"), ("in", "front", "of"), ("on", "top", "of"),
     ("next", "to"), ("left", "of"), ("right", "of"), ("close", "to"), ("on", "the", "left", "of"),
     ("on", "the", "right", "of"), ("point", "at"), ("point", "to"), ("show", "me"), ("in", "back", "of"),
-    ("away", "from"), ("give", "me"), ("hand", "me"), ("bring", "me"), ("pass", "me"),
+    ("away", "from"), ("give", "me"), ("hand", "me"), ("bring", "me"), ("pass", "me"), ("in", "between"),
 ]
 RELATION_WORDS = {
     "on": "on", "onto": "on", "upon": "on", "on_top_of": "on", "atop": "on",
@@ -85,8 +85,11 @@ RELATION_WORDS = {
     "right_of": "right_of", "to_the_right_of": "right_of", "on_the_right_of": "right_of",
     "in_front_of": "front_of", "behind": "behind", "in_back_of": "behind", "away_from": "from",
     "among": "in", "along": "in", "off": "from", "above": "on", "over": "on",
+    "between": "between", "in_between": "between", "betwixt": "between",
 }
-RELATIONS = ("on", "in", "of", "from", "at", "to", "next_to", "left_of", "right_of", "front_of", "behind")
+# "between" relates an object to a pair (a conjunction or a plural: an abstract symbol).
+RELATIONS = ("on", "in", "of", "from", "at", "to", "next_to", "left_of", "right_of", "front_of", "behind", "between")
+CONJUNCTIONS = {"and"}
 FILLER_PHRASES = [
     ("could", "you", "please"), ("can", "you", "please"), ("would", "you", "please"), ("could", "you"),
     ("can", "you"), ("would", "you"), ("will", "you"), ("i", "want", "you", "to"), ("i", "would", "like", "you", "to"),
@@ -129,4 +132,4 @@ def ordinal_of(word: str) -> int | None:
 __all__ = ["KIND_WORDS", "GENERIC_NOUNS", "PLURAL_NOUNS", "CONTAINER_WORDS", "COLOR_WORDS", "SIZE_WORDS",
            "SIZE_SUPERLATIVES", "DIRECTION_WORDS", "SUPERLATIVE_DIRECTIONS", "OPPOSITE", "NUMBER_WORDS",
            "ORDINAL_WORDS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "RELATION_WORDS", "RELATIONS",
-           "FILLER_PHRASES", "CLOSED_TAGS", "TAGSET", "stem", "number_of", "ordinal_of"]
+           "FILLER_PHRASES", "CLOSED_TAGS", "CONJUNCTIONS", "TAGSET", "stem", "number_of", "ordinal_of"]

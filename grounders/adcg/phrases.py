@@ -8,6 +8,8 @@ merge into it, so "the block in the row closest to me" is one NP with the head w
 `repair_attachment` applies the one lexical decision a tag-level grammar cannot make:
 a place verb ("put the block next to the cup") takes its last PP as the destination, any
 other verb ("grab the block next to the cup") leaves it on the noun phrase.
+A conjunction NP ("the red block and the blue block") keeps only "and" as its own word
+and each conjunct as a child NP: it grounds to the pair as one abstract symbol.
 `attach_regions` follows the corpus convention for the rest: a place PP right after a
 container ("the block in the row on the left") modifies the container, and a container
 named inside a direction ("from the top of the tower") belongs to the outer phrase.
@@ -87,12 +89,14 @@ def _collect(node: Tree, label: str) -> tuple[list[Token], list[Phrase]]:
     """Own tokens and child phrases of a node, merging head NPs and ADJPs into an NP."""
     tokens: list[Token] = []
     children: list[Phrase] = []
+    # "the red block and the blue block": each conjunct is a phrase of its own, none is the head.
+    conjunction = label == "NP" and any(isinstance(c, Token) and c.tag == "CC" for c in node)
     for i, child in enumerate(node):
         if isinstance(child, Token):
             tokens.append(child)
             continue
         cl = _base(child.label())
-        merge = (label == "NP" and (cl == "ADJP" or (cl == "NP" and i == 0))) or (label == cl == "VP")
+        merge = (label == "NP" and (cl == "ADJP" or (cl == "NP" and i == 0 and not conjunction))) or (label == cl == "VP")
         if merge:
             t, c = _collect(child, label)
             tokens += t

@@ -184,7 +184,7 @@ class _Run:
             seed = [i for i, p in p_obj.items() if p >= self.cfg.threshold]
             if number and len(seed) < number:
                 seed = [i for i, _ in sorted(p_obj.items(), key=lambda kv: -kv[1])[:number]]
-            space = iter(adcg_containers(seed, self.geo, number))
+            space = iter(adcg_containers(seed, self.geo, number, whole=desc.conjunction))
         wording = container_wording(desc, children, self.geo)
         scored = []
         for k, c in enumerate(space):

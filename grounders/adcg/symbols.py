@@ -12,7 +12,8 @@ The two abstract spaces:
                                     factors expressed (paper eq. 4-5): for each type, the
                                     linked runs among the seed objects (split at a gap
                                     much wider than the rest), plus, when the phrase
-                                    states a number n, every run of n inside them
+                                    states a number n, every run of n inside them, and
+                                    for a conjunction the group of its conjuncts' objects
 """
 
 from __future__ import annotations
@@ -185,9 +186,16 @@ def _components(geo: Geometry, ctype: str, ids: Sequence[int]) -> list[list[int]
     return out
 
 
-def adcg_containers(seed: Sequence[int], geo: Geometry, number: int | None = None) -> list[Container]:
-    """The reduced abstract space of eq. 5: containers built only from the seed objects."""
+def adcg_containers(seed: Sequence[int], geo: Geometry, number: int | None = None,
+                    whole: bool = False) -> list[Container]:
+    """The reduced abstract space of eq. 5: containers built only from the seed objects.
+
+    `whole` adds the group of exactly the seed objects, linked or not: what a conjunction
+    ("the red block and the blue block") names.
+    """
     out: dict[tuple, Container] = {}
+    if whole and len(seed) >= 2:
+        out[("group", frozenset(seed))] = Container("group", geo.order("group", seed))
     seed_mask = geo.mask(seed)
     ground_level = [i for i in seed if not any(geo.z[j] < geo.z[i] for j in _members(geo, geo.links["tower"][i] & seed_mask))]
     for ctype in CONTAINER_TYPES:

@@ -100,8 +100,8 @@ def _np_rows(ph: Phrase, gold: dict, g: G, geo: Geometry, rng: random.Random, sh
         return []
     children = _children(ph, gold)
     feats = object_features(desc, make_view(desc, children, geo), geo)
-    if g.kind in ("obj", "objs"):
-        positive = set(g.objects())
+    if g.kind in ("obj", "objs") or desc.conjunction:
+        positive = set(g.objects())  # a conjunction's concrete correspondences: its conjuncts' objects
     elif g.kind == "container":
         kinds = [k for c in children if c.relation == "of" and c.desc for k in c.desc.kinds] + list(desc.kinds)
         # A container phrase's concrete correspondences are the objects its words describe
