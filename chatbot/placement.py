@@ -1,4 +1,5 @@
-"""Where "next to the cup", "left of the block" or "on the left" puts an object: a free spot.
+"""Where "next to the cup", "left of the block", "between the two mugs" or "on the left" puts an
+object: a free spot.
 
 Directions follow world/frames.py: the user's frame unless the words said "your" (the
 robot's). A spot is free when it is inside the arm's reach and clear of every other
@@ -81,6 +82,14 @@ def near(scene: Scene, obj: SceneObject, xy: tuple[float, float], max_radius: fl
     return spots
 
 
+def between(scene: Scene, obj: SceneObject, first: SceneObject, second: SceneObject) -> list[tuple[float, float]]:
+    """Free spots between two objects: their midpoint first, then the nearest free spots around
+    it, no farther from it than a third of their spacing (beyond that it is no longer between)."""
+    mid = ((first.position[0] + second.position[0]) / 2, (first.position[1] + second.position[1]) / 2)
+    spacing = math.dist(first.position[:2], second.position[:2])
+    return near(scene, obj, mid, max_radius=max(0.02, spacing / 3))
+
+
 def region(scene: Scene, obj: SceneObject, region: str, user: str, frame: str | None) -> list[tuple[float, float]]:
     """Free spots in a table region ("left", "middle", "back", ...) of the arm's reach."""
     cx, cy = (REACH_X[0] + REACH_X[1]) / 2, (REACH_Y[0] + REACH_Y[1]) / 2
@@ -89,4 +98,5 @@ def region(scene: Scene, obj: SceneObject, region: str, user: str, frame: str | 
     return near(scene, obj, (cx + dx, cy + dy), max_radius=0.15)
 
 
-__all__ = ["CLEARANCE", "MAX_TRIES", "DIRECTION_OF", "REGION_OF", "frame_axes", "is_free", "beside", "near", "region"]
+__all__ = ["CLEARANCE", "MAX_TRIES", "DIRECTION_OF", "REGION_OF", "frame_axes", "is_free", "beside", "near", "between",
+           "region"]

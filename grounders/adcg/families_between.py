@@ -19,7 +19,7 @@ import math
 
 from nltk import Tree
 
-from grounders.adcg.features import BETWEEN_INSIDE, between_geometry
+from grounders.adcg.pairs import BETWEEN_INSIDE, between_geometry
 from grounders.adcg.realize import Realizer, leaf, node
 from grounders.adcg.symbols import Container
 

@@ -4,7 +4,8 @@ geometry, container shape, cardinality, index along a container, and the child g
 Every function returns `{feature name: value}`; names carry the factor's prefix
 (o: object, d: direction/person, c: container, r: relation, a: action) so one weight
 vector holds every factor. `Context` is what the child phrases grounded to: for each
-child PP its relation, its landmark grounding and the landmark phrase's words.
+child PP its relation, its landmark grounding and the landmark phrase's words. The
+features of a conjunction and of "between" (a relation to a pair) are in `pairs.py`.
 """
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ from dataclasses import dataclass
 
 from grounders.adcg import lexicon as lx
 from grounders.adcg.groundings import Description, G
+from grounders.adcg.pairs import between_features, conjunct_features
 from grounders.adcg.symbols import LINE_TOLERANCE, Container, Geometry, regular
 
 SIDE_DIRECTION = {"left_of": "left", "right_of": "right", "front_of": "front", "behind": "back"}
@@ -104,7 +106,7 @@ def _ranked(geo: Geometry, pool: list[int], direction: str, frame: str, containe
 def object_features(desc: Description, view: View, geo: Geometry) -> dict[int, dict[str, float]]:
     """Features of every object for one NP under one assignment of its children's groundings."""
     if desc.conjunction:
-        return _conjunct_features(view, geo)
+        return conjunct_features([i for rel, g in view.landmarks if not rel for i in g.objects()], geo)
     out = {i: _attribute_features(desc, geo.obj[i]) for i in geo.ids}
     pool = set(view.pool)
     for i in view.pool:
@@ -168,70 +170,13 @@ def _attribute_features(desc: Description, o) -> dict[str, float]:
     return f
 
 
-def _conjunct_features(view: View, geo: Geometry) -> dict[int, dict[str, float]]:
-    """A conjunction's concrete correspondences: the objects its conjuncts grounded to (eq. 4's
-    seed for the pair it names), whatever their words were."""
-    members = {i for rel, g in view.landmarks if not rel for i in g.objects()}
-    return {i: {"o:bias": 1.0, "o:conj": 1.0, ("o:conj_member" if i in members else "o:conj_other"): 1.0}
-            for i in geo.ids}
-
-
-BETWEEN_INSIDE = (0.1, 0.9)  # the projection on the segment, as a fraction of its length
-BETWEEN_SCALE = 0.25  # distance to the segment, in units of the pair's spacing, where closeness falls to 1/e
-BETWEEN_TIE = 0.01  # metres: candidates this close to the best one's distance are as good (ambiguous)
-
-
-def _pair_ends(geo: Geometry, ids: tuple[int, ...]) -> tuple[int, int] | None:
-    """The two members farthest apart: a pair's own two, a row's ends."""
-    if len(ids) < 2:
-        return None
-    pairs = [(a, b) for k, a in enumerate(ids) for b in ids[k + 1:]]
-    return max(pairs, key=lambda ab: math.dist(geo.obj[ab[0]].position[:2], geo.obj[ab[1]].position[:2]))
-
-
-def between_geometry(geo: Geometry, oid: int, a: int, b: int) -> tuple[float, float]:
-    """(t, r) of object `oid` against the segment from `a` to `b` on the table: t its
-    projection (0 at a, 1 at b), r its distance to the segment over the segment's length."""
-    (ax, ay), (bx, by) = geo.obj[a].position[:2], geo.obj[b].position[:2]
-    px, py = geo.obj[oid].position[:2]
-    dx, dy = bx - ax, by - ay
-    length2 = max(dx * dx + dy * dy, 1e-9)
-    t = ((px - ax) * dx + (py - ay) * dy) / length2
-    tc = min(1.0, max(0.0, t))
-    return t, math.hypot(px - ax - tc * dx, py - ay - tc * dy) / math.sqrt(length2)
-
-
-def _between_features(out, lm: G, view: View, geo: Geometry) -> None:
-    """'between A and B': the object lies near the segment joining the pair, its projection
-    inside it; the nearest such objects (to within a centimetre) are the best."""
-    ends = _pair_ends(geo, lm.objects())
-    if ends is None:
-        return
-    length = math.dist(geo.obj[ends[0]].position[:2], geo.obj[ends[1]].position[:2])
-    inside = []
-    for i in view.pool:
-        if i in lm.objects() or i not in out:
-            continue
-        t, r = between_geometry(geo, i, *ends)
-        out[i]["o:btw_close"] = math.exp(-r / BETWEEN_SCALE)
-        if BETWEEN_INSIDE[0] <= t <= BETWEEN_INSIDE[1]:
-            out[i]["o:btw_inside"] = 1.0
-            inside.append((r, i))
-    inside.sort()
-    for r, i in inside:
-        if r < 0.5:
-            out[i]["o:lm_sat"] = 1.0
-        if r <= inside[0][0] + BETWEEN_TIE / max(length, 1e-6):
-            out[i]["o:btw_best"] = 1.0
-
-
 def _landmark_features(out, relation: str, lm: G, view: View, geo: Geometry) -> None:
     lm_ids = lm.objects()
     if relation == "between":  # the pair's own flag: a pair's members are not a landmark's
         for L in lm_ids:
             if L in out:
                 out[L]["o:btw_member"] = 1.0
-        _between_features(out, lm, view, geo)
+        between_features(out, lm.objects(), view.pool, geo)
         return
     for L in lm_ids:
         if L in out:
@@ -409,5 +354,4 @@ def action_features(words: tuple[str, ...], action: str, has_destination: bool, 
 
 
 __all__ = ["Child", "View", "make_view", "consistent", "object_features", "direction_features",
-           "container_geometry", "container_features", "container_wording", "Wording", "relation_features", "action_features",
-           "between_geometry"]
+           "container_geometry", "container_features", "container_wording", "Wording", "relation_features", "action_features"]

@@ -99,9 +99,11 @@ class AdcgGrounder:
         confidence = round(calibrate.apply((share, fit), self._calibration), 4) if referents else 0.0
         destination, relation = _destination(best, scene)
         reason = None
-        weak = _weak_destination(best)
+        weak, unclear = _weak_destination(best), _unclear_conjunct(best)
         if weak:
             reason, ambiguous = f"nothing fits '{weak}' well as the place to put it", True
+        elif unclear:
+            reason, ambiguous = f"'{unclear}' fits more than one object; say which one to put it beside", True
         if not referents and not (patient is not None and patient.g.kind == "it"):
             reason = "I could not tell which object you mean; name it, e.g. 'the red block'"
             ambiguous = True
@@ -156,6 +158,20 @@ def _weak_destination(best: Hyp | None) -> str | None:
     if pp is None or not pp.children or pp.children[0].p >= 0.3:
         return None
     return pp.children[0].phrase.text()
+
+
+def _unclear_conjunct(best: Hyp | None) -> str | None:
+    """For a place between two objects: the words of a conjunct that fits two objects about
+    equally ("the red block" with two red blocks), else None. (For a pick the joint search
+    settles it: only one reading may have something between.)"""
+    pp = next((h for h in best.children if h.phrase.label == "PP"), None) if best and best.phrase.label == "VP" else None
+    if pp is None or pp.g.value != "between" or not pp.children:
+        return None
+    for conjunct in pp.children[0].children:
+        ranked = sorted((conjunct.object_probs or {}).values(), reverse=True)
+        if conjunct.g.kind == "obj" and len(ranked) > 1 and ranked[1] >= AMBIGUITY_RATIO * ranked[0]:
+            return conjunct.phrase.text()
+    return None
 
 
 def _destination(best: Hyp | None, scene: Scene) -> tuple[dict | None, str | None]:

@@ -7,8 +7,8 @@ from pathlib import Path
 import pytest
 
 from grounders.adcg.corpus import all_families, build_corpus
-from grounders.adcg.features import between_geometry
 from grounders.adcg.model import Model
+from grounders.adcg.pairs import between_geometry
 from grounders.adcg.scoring import root_correct
 from grounders.adcg.symbols import Geometry, adcg_containers
 from grounders.adcg.tokens import tokenize
@@ -49,9 +49,12 @@ def test_in_between_and_a_plural_pair(grounder, blocks_six):
 
 
 def test_place_between_puts_it_at_the_midpoint(grounder, blocks_six):
-    g = grounder.ground("put the yellow block between the red block and the blue block", blocks_six)
-    assert g.action == "place" and g.referents == (5,) and g.relation == "between"
+    g = grounder.ground("put the yellow block between the large red block and the blue block", blocks_six)
+    assert g.action == "place" and g.referents == (5,) and g.relation == "between" and not g.ambiguous
     assert g.destination == {"position": [0.5, 0.0, 0.0]}
+    # Two red blocks: for a place nothing settles which one, so the grounding says so.
+    g = grounder.ground("put the yellow block between the red block and the blue block", blocks_six)
+    assert g.ambiguous and "'the red block' fits more than one object" in g.reason
     g = grounder.ground("put it in between the small green block and the small red block", blocks_six)
     assert g.relation == "between" and g.destination["position"][:2] == pytest.approx([0.51, -0.13], abs=0.005)
 
