@@ -99,8 +99,11 @@ class AdcgGrounder:
         confidence = round(calibrate.apply((share, fit), self._calibration), 4) if referents else 0.0
         destination, relation = _destination(best, scene)
         reason = None
-        weak, unclear = _weak_destination(best), _unclear_conjunct(best)
-        if weak:
+        weak, unclear, unpaired = _weak_destination(best), _unclear_conjunct(best), _unpaired(best)
+        if unpaired:
+            reason, ambiguous = f"'{unpaired}' needs two objects to be between; name both, e.g. 'the red block and " \
+                                "the blue block'", True
+        elif weak:
             reason, ambiguous = f"nothing fits '{weak}' well as the place to put it", True
         elif unclear:
             reason, ambiguous = f"'{unclear}' fits more than one object; say which one to put it beside", True
@@ -158,6 +161,16 @@ def _weak_destination(best: Hyp | None) -> str | None:
     if pp is None or not pp.children or pp.children[0].p >= 0.3:
         return None
     return pp.children[0].phrase.text()
+
+
+def _unpaired(best: Hyp | None) -> str | None:
+    """The words of a 'between' phrase whose landmark is not two objects ("between it and the
+    blue block": 'it' is no object here), else None."""
+    for h in best.walk() if best is not None else ():
+        said = h.g.value == "between" or any(RELATION_WORDS.get(w) == "between" for w in h.phrase.words)
+        if h.phrase.label == "PP" and said and h.children and len(h.children[0].g.objects()) < 2:
+            return h.phrase.text()
+    return None
 
 
 def _unclear_conjunct(best: Hyp | None) -> str | None:

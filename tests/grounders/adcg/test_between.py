@@ -89,3 +89,17 @@ def test_every_family_still_grounds_with_the_shipped_weights():
     assert set(per) == set(all_families())
     worst = {f: sum(v) / len(v) for f, v in per.items() if sum(v) / len(v) < 0.9}
     assert not worst, worst
+
+
+def test_dcg_agrees_on_the_pick(blocks_six):
+    from grounders.adcg import AdcgGrounder, SearchConfig
+
+    dcg = AdcgGrounder.load(config=SearchConfig(mode="dcg"))
+    g = dcg.ground("pick up the block between the red block and the blue block", blocks_six)
+    assert g.ambiguous and g.probabilities[3] == pytest.approx(g.probabilities[4])
+
+
+def test_between_one_object_says_it_needs_two(grounder, blocks_six):
+    for text in ("pick the block between it and the blue block", "put it between the red block"):
+        g = grounder.ground(text, blocks_six)
+        assert g.ambiguous and "needs two objects" in g.reason
