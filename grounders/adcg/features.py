@@ -330,13 +330,17 @@ def container_features(w: Wording, c: Container, geo: Geometry, shape: dict[str,
     return f
 
 
-def relation_features(words: tuple[str, ...], relation: str, landmark: G | None) -> dict[str, float]:
-    """Features of a relation symbol for a PP with preposition `words` and a landmark grounding."""
+def relation_features(words: tuple[str, ...], relation: str, landmark: G | None, pair: bool = False) -> dict[str, float]:
+    """Features of a relation symbol for a PP with preposition `words` and a landmark grounding.
+
+    `pair`: the landmark phrase is a conjunction; its container is then a kind of its own, so
+    that "between [A and B]" teaches nothing about "in [the row]".
+    """
     lex = {lx.RELATION_WORDS.get(w) for w in words}
-    kind = landmark.kind if landmark is not None else "none"
+    kind = "pair" if pair else landmark.kind if landmark is not None else "none"
     f = {"r:bias": 1.0, f"r:{relation}|lm:{kind}": 1.0}
     if relation in lex:
-        f["r:lex"] = 1.0
+        f["r:lex_pair" if pair else "r:lex"] = 1.0
     for w in words:
         f[f"r:w:{w}|{relation}"] = 1.0
     return f

@@ -194,6 +194,11 @@ def _is_direction(np_: Phrase) -> bool:
         w in CONTAINER_WORDS for w in np_.words)
 
 
+def is_conjunction(phrase: Phrase | None) -> bool:
+    """True for 'the red block and the blue block' (an NP whose own word is a conjunction)."""
+    return phrase is not None and phrase.label == "NP" and any(t.tag == "CC" for t in phrase.tokens)
+
+
 def verb_action(phrase: Phrase) -> str | None:
     for word in phrase.words:
         if word in ACTION_WORDS:
@@ -226,4 +231,4 @@ def repair_attachment(root: Phrase) -> tuple[Phrase, str | None]:
     return root, None
 
 
-__all__ = ["Token", "Phrase", "PHRASE_LABELS", "from_tree", "repair_attachment", "verb_action"]
+__all__ = ["Token", "Phrase", "PHRASE_LABELS", "from_tree", "repair_attachment", "verb_action", "is_conjunction"]

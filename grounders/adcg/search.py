@@ -35,7 +35,7 @@ from grounders.adcg.features import (
 )
 from grounders.adcg.groundings import G, describe_words
 from grounders.adcg.lexicon import RELATIONS
-from grounders.adcg.phrases import Phrase
+from grounders.adcg.phrases import Phrase, is_conjunction
 from grounders.adcg.symbols import (
     ACTIONS,
     CONTAINER_TYPES,
@@ -117,8 +117,9 @@ class _Run:
         for combo in self._combos(kids) if kids else [()]:
             landmark = combo[0] if combo else None
             base = sum(h.logp for h in combo)
+            pair = landmark is not None and is_conjunction(landmark.phrase)
             for rel in RELATIONS:
-                p = self.f.prob(relation_features(ph.words, rel, landmark.g if landmark else None))
+                p = self.f.prob(relation_features(ph.words, rel, landmark.g if landmark else None, pair))
                 self.n_symbols += 1
                 out.append(Hyp(ph, G("rel", rel), base + math.log(max(p, FLOOR)), p, combo))
         return self._top(out)

@@ -38,7 +38,7 @@ from grounders.adcg.features import (
 from grounders.adcg.grammar import grammar_text, induce
 from grounders.adcg.groundings import G, describe_words, parse_key
 from grounders.adcg.lexicon import RELATIONS
-from grounders.adcg.phrases import Phrase, attach_regions, from_tree, repair_attachment
+from grounders.adcg.phrases import Phrase, attach_regions, from_tree, is_conjunction, repair_attachment
 from grounders.adcg.search import DIRECTION_SYMBOLS
 from grounders.adcg.symbols import ACTIONS, CONTAINER_TYPES, Container, Geometry, adcg_containers
 from grounders.adcg.tagger import Tagger
@@ -135,7 +135,8 @@ def example_rows(ex: Example, rng: random.Random) -> list[Row]:
             rows += _np_rows(ph, gold, g, geo, rng, shapes)
         elif ph.label == "PP":
             lm = gold.get(ph.children[0].key()) if ph.children else None
-            rows += [(relation_features(ph.words, r, lm), float(g.value == r)) for r in RELATIONS]
+            pair = bool(ph.children) and is_conjunction(ph.children[0])
+            rows += [(relation_features(ph.words, r, lm, pair), float(g.value == r)) for r in RELATIONS]
         elif ph.label == "VP":
             has_dest = any(c.label == "PP" for c in ph.children)
             pronoun = any(gold.get(c.key()) is not None and gold[c.key()].kind == "it" for c in ph.children)
