@@ -8,7 +8,8 @@ Reported per policy: mean questions asked, success (picked the target), mean sec
 decision (`plan_seconds`, question building excluded: `model_seconds`), and the mean
 questions for 2, 3 and 4 objects alike (`questions_by_alike`). For the POMDP,
 `plan_seconds_6` is the mean time of one depth-4 plan with 6 candidates (`planning_speed`),
-and `plan_seconds_6_distinct` the same when no two of its 12 questions are alike.
+and `plan_seconds_6_distinct` the same when no two of its questions (12 to 16) are alike.
+`--p-describe` sets how often the simulated user adds a description to an answer.
 Progress goes to stderr; the last stdout line is one JSON object.
 """
 

@@ -35,6 +35,10 @@ INFORMATIVE_METEOR = 0.5  # section 5.1's threshold
 # read softly as 0.6 / 0.4 (0.67). Below it the paper's table holds: yes only for x_q.
 FIT_RATIO = 0.8
 MIN_SHARE = 0.05
+# One-attribute questions are added only while the bank stays within this many questions:
+# the planner's depth-4 lattice at 16 distinct questions (32 answer pairs) is 52k leaves,
+# about 10 ms; at 18 it passes 20 ms (python -m chatbot.evaluate: plan_seconds_6_distinct).
+MAX_QUESTIONS = 16
 
 
 @runtime_checkable
@@ -148,6 +152,8 @@ class QuestionBank:
         added = []
         for o in objs:
             for words in (f"{o.color} {o.kind}", f"{o.size} {o.kind}"):
+                if len(rows) + len(added) >= MAX_QUESTIONS:
+                    return added
                 question = Question(o.id, "self", f"the {words}")
                 row = self._fit_row(question)
                 fits = int(row.sum())
@@ -213,4 +219,5 @@ def restrict_probabilities(reground, text: str, ids: list[int]) -> np.ndarray | 
     return arr / total
 
 
-__all__ = ["Describer", "Question", "QuestionBank", "noun_phrase", "question_text", "INFORMATIVE_METEOR", "restrict_probabilities"]
+__all__ = ["Describer", "Question", "QuestionBank", "noun_phrase", "question_text", "INFORMATIVE_METEOR", "MAX_QUESTIONS",
+           "restrict_probabilities"]

@@ -40,3 +40,24 @@ def test_real_grounder_smoke(capsys):
     assert evaluate.main(["--json", "--scenarios", "2"]) == 0  # the default: ADCG
     summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     assert summary["grounder"] == "adcg" and summary["pomdp"]["questions"] >= 1.0
+
+
+def test_p_describe_sets_the_simulated_users_descriptions(capsys):
+    assert evaluate.main(["--json", "--scenarios", "3", "--grounder", "template", "--p-describe", "0"]) == 0
+    summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert summary["p_describe"] == 0.0
+    with pytest.raises(SystemExit) as exc:
+        evaluate.main(["--p-describe", "1.5"])
+    assert exc.value.code == 2
+    assert "--p-describe must be a probability 0..1, got 1.5" in capsys.readouterr().err
+
+
+def test_yes_no_users_answer_without_descriptions():
+    from chatbot.clarify import Ask
+    from chatbot.simuser import SimUser, SimUserConfig
+
+    scene, kind, target = evaluate.scenario(1)
+    user = SimUser(scene, target, seed=3, config=SimUserConfig(p_describe=0.0))
+    others = [o.id for o in scene.objects if o.kind == kind and o.id != target]
+    answers = {user.answer(Ask(f"Do you mean the {kind}?", i, "self")) for i in others * 20}
+    assert answers <= {"yes", "yeah", "yep", "that's it", "no", "nope", "no, not that one"}

@@ -3,6 +3,7 @@
 import pytest
 
 from chatbot.clarify import Ask, Choose, Clarifier, GiveUp
+from world.scene import Scene, SceneObject
 
 
 def start(policy, mugs, template, reground, candidates):
@@ -179,3 +180,44 @@ def test_relevant_cluster(probs, kept):
     from chatbot.clarify.belief import relevant_count
 
     assert relevant_count(probs) == kept
+
+
+@pytest.fixture
+def four_mugs() -> Scene:
+    """Two red mugs and two blue, one small and one large of each (user in front)."""
+    objects = (SceneObject(1, "mug", "red", (0.45, 0.2, 0.045), size="small"),
+               SceneObject(2, "mug", "red", (0.45, -0.2, 0.045), size="large"),
+               SceneObject(3, "mug", "blue", (0.6, 0.2, 0.045), size="small"),
+               SceneObject(4, "mug", "blue", (0.6, -0.2, 0.045), size="large"))
+    return Scene(objects, user="front")
+
+
+def test_pomdp_weighs_questions_that_fit_a_group(four_mugs, template):
+    # four mugs, no descriptions in the plan (equation 4): "the red mug?" halves the belief and
+    # settles it in two questions, where asking about one mug at a time needs 2.25 on average
+    reground = lambda text: template.ground(text, four_mugs).probabilities  # noqa: E731
+    session = Clarifier("pomdp").start({i: 0.25 for i in range(1, 5)}, four_mugs, template, reground)
+    texts = [q.text for q in session.bank.questions]
+    assert "Do you mean the red mug?" in texts and "Do you mean the small mug?" in texts
+    asked = session.next()
+    assert asked.kind == "self" and not asked.pointing
+    fits = session.bank.fit[[q.text for q in session.bank.questions].index(asked.text)]
+    assert fits.sum() == 2
+    session.answer("yes")
+    assert sum(p > 0.4 for p in session.belief.values()) == 2
+    follow = session.next()
+    assert isinstance(follow, Ask) and follow.text != asked.text
+    # the heuristic's bank has only the paper's two questions per candidate
+    heuristic = Clarifier("heuristic").start({i: 0.25 for i in range(1, 5)}, four_mugs, template, reground)
+    assert len(heuristic.bank.questions) == 8
+
+
+def test_an_answered_question_is_not_planned_again_in_other_words(mugs, template, reground, uniform):
+    # "the red mug?" answered: "the red mug in the middle?" fits the same mug and would get the same answer
+    session = start("pomdp", mugs, template, reground, uniform)
+    asked = session.next()
+    session.answer("no")
+    p_yes, fit = session.p_yes(), session.bank.fit
+    same = (fit == fit[[q.text for q in session.bank.questions].index(asked.text)]).all(axis=1)
+    assert same.sum() >= 2 and (p_yes[same] == 0.5).all()
+    assert (p_yes[~same] != 0.5).all()
