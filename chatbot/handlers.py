@@ -110,12 +110,44 @@ class CommandHandlers(Clarifying):
         if cmd.relation is None:
             return self._reply(f"{prefix}Where should I put {actions.name(self.scene.by_id(p.target))}? Say e.g. "
                                "'put it on the blue block' or 'put it down'.", {"type": "refused", "reason": "no destination"})
+        if cmd.relation == "between" and len(p.pair) < 2:
+            found = self._find_pair(p, prefix)
+            if isinstance(found, Reply):
+                return found
         if cmd.relation in LANDMARK_RELATIONS and p.landmark is None:
             found = self._find(cmd.destination, None, p, "destination", prefix)
             if isinstance(found, Reply):
                 return found
             p.landmark = found
         return self._do_place(p, prefix)
+
+    def _find_pair(self, p: Pending, prefix: str) -> None | Reply:
+        """Fill `p.pair` with the two objects of "between A and B" (or of a plural that names
+        exactly two, "between the two mugs"), asking about each where it is unclear."""
+        phrase = p.command.destination or ""
+        parts = [s for s in re.split(r"\s+and\s+", phrase, maxsplit=1) if s.strip()]
+        if len(parts) == 1:
+            route = self._router.route(phrase, self.scene)
+            both = [i for i in (route.grounding.referents if route else ()) if i != p.target]
+            if len(both) == 2:
+                p.pair = tuple(both)
+                return None
+        if len(parts) != 2:
+            return self._reply(f"{prefix}Between which two objects? Say e.g. 'put it between the red block and the "
+                               "blue block'.", {"type": "refused", "reason": "no pair"})
+        while len(p.pair) < 2:
+            if p.landmark is not None:  # a question just settled the next one
+                p.pair, p.landmark = p.pair + (p.landmark,), None
+                continue
+            found = self._find(parts[len(p.pair)], None, p, "destination", prefix)
+            if isinstance(found, Reply):
+                return found
+            p.pair += (found,)
+        if p.pair[0] == p.pair[1]:
+            p.pair = ()
+            return self._reply(f"{prefix}'{parts[0]}' and '{parts[1]}' are the same object; between which two?",
+                               {"type": "refused", "reason": "no pair"})
+        return None
 
     def _holding_refusal(self, cmd: Command, held: int, prefix: str) -> Reply | None:
         if cmd.pronoun in ("it", "that", "this", "that one", "this one") and self._st.last_referent == held:
@@ -319,6 +351,10 @@ class CommandHandlers(Clarifying):
             n_before, scene = 1, self.scene
         if cmd.relation in ("on", "in"):
             done = actions.place_on(self._sim, scene, p.target, p.landmark)
+        elif cmd.relation == "between":
+            a, b = (scene.by_id(i) for i in p.pair)
+            spots = placement.between(scene, scene.by_id(p.target), a, b)
+            done = actions.place_at(self._sim, scene, p.target, spots, f"down between {actions.name(a)} and {actions.name(b)}")
         elif cmd.relation in LANDMARK_RELATIONS:
             done = actions.place_by(self._sim, scene, p.target, cmd.relation, p.landmark, scene.user, p.frame)
         else:

@@ -46,6 +46,7 @@ RELATIONS = [
     ("on", r"on\s+top\s+of|onto|on\s+to|on|atop|upon"),
     ("next to", r"next\s+to|beside|besides|alongside|by|near|close\s+to"),
     ("behind", r"behind|in\s+back\s+of|at\s+the\s+back\s+of"),
+    ("between", r"in\s+between|between"),
     ("in", r"in|into|inside"),
 ]
 _RELATION = re.compile(r"\b(?:" + "|".join(f"(?P<r{i}>{p})" for i, (_, p) in enumerate(RELATIONS)) + r")\s+", re.I)

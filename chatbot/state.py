@@ -27,6 +27,7 @@ class Pending:
     grounder: str | None = None
     frame: str | None = None
     candidates: tuple[int, ...] = ()
+    pair: tuple[int, ...] = ()  # "between A and B": the landmarks found so far, in the words' order
 
 
 @dataclass
