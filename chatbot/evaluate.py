@@ -9,7 +9,8 @@ decision (`plan_seconds`, question building excluded: `model_seconds`), and the 
 questions for 2, 3 and 4 objects alike (`questions_by_alike`). For the POMDP,
 `plan_seconds_6` is the mean time of one depth-4 plan with 6 candidates (`planning_speed`),
 and `plan_seconds_6_distinct` the same when no two of its questions (12 to 16) are alike.
-`--p-describe` sets how often the simulated user adds a description to an answer.
+`--p-describe` sets how often the simulated user adds a description to an answer;
+`--dialogs FILE` writes every dialog, for reading where the policies differ.
 Progress goes to stderr; the last stdout line is one JSON object.
 """
 
@@ -74,14 +75,19 @@ def run_session(policy: str, scene: Scene, target: int, candidates: dict[int, fl
     session = Clarifier(policy, config).start(candidates, scene, grounder, reground)
     user = SimUser(scene, target, seed=user_seed, config=user)
     step = session.next()
+    turns = []
     for _ in range(MAX_TURNS):
         if not isinstance(step, Ask):
             break
-        session.answer(user.answer(step))
+        said = user.answer(step)
+        answer = session.answer(said)
+        turns.append({"asked": step.text, "about": step.object_id, "kind": step.kind, "answer": said,
+                      "read_as": answer.kind, "belief": {i: round(p, 3) for i, p in session.belief.items()}})
         step = session.next()
     return {"questions": session.n_questions, "success": isinstance(step, Choose) and step.object_id == target,
             "plan_seconds": session.plan_seconds, "model_seconds": session.model_seconds,
-            "n_candidates": len(session.ids), "unclear": user.n_unclear}
+            "n_candidates": len(session.ids), "unclear": user.n_unclear, "turns": turns,
+            "chose": step.object_id if isinstance(step, Choose) else None}
 
 
 def _mean_best_of_three(p_yes: np.ndarray, beliefs: np.ndarray, depth: int) -> float:
@@ -123,11 +129,12 @@ def planning_speed(grounder, n_candidates: int = 6, n_plans: int = 50, seed: int
 
 
 def evaluate(n_scenarios: int, grounder_name: str, base_seed: int = 0, policies=POLICIES,
-             config: ClarifyConfig | None = None, user: SimUserConfig | None = None) -> dict:
+             config: ClarifyConfig | None = None, user: SimUserConfig | None = None, dialogs=None) -> dict:
     """Run every policy on the same scenarios; returns the summary dict printed as JSON.
 
     `user` changes how the simulated user answers (SimUserConfig; default: as the paper's
-    observation model, corrections with 80% of its truthful answers)."""
+    observation model, corrections with 80% of its truthful answers). `dialogs`, a text
+    file, gets one JSON line per scenario: every policy's questions, answers and outcome."""
     user = user or SimUserConfig()
     grounder = load_grounder(grounder_name)
     results: dict[str, list[dict]] = {p: [] for p in policies}
@@ -142,9 +149,14 @@ def evaluate(n_scenarios: int, grounder_name: str, base_seed: int = 0, policies=
 
         candidates = reground(f"pick up the {kind}")
         n_alike = sum(o.kind == kind for o in scene.objects)
-        for policy in policies:
-            row = run_session(policy, scene, target, candidates, grounder, reground, 7919 * i + 1, config, user)
+        rows = {policy: run_session(policy, scene, target, candidates, grounder, reground, 7919 * i + 1, config, user)
+                for policy in policies}
+        for policy, row in rows.items():
             results[policy].append({**row, "n_alike": n_alike})
+        if dialogs is not None:
+            dialogs.write(json.dumps({"scenario": i, "kind": kind, "n_alike": n_alike, "target": target,
+                                      **{p: {k: r[k] for k in ("questions", "success", "chose", "turns")}
+                                         for p, r in rows.items()}}) + "\n")
         if (i + 1) % 25 == 0 or i + 1 == n_scenarios:
             done = ", ".join(f"{p} {mean(r['questions'] for r in results[p]):.2f}q "
                              f"{mean(r['success'] for r in results[p]):.3f}" for p in policies)
@@ -182,6 +194,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--p-describe", type=float, default=SimUserConfig.p_describe, metavar="P",
                         help="how often the simulated user adds a description to a truthful answer "
                              f"(default {SimUserConfig.p_describe}); 0 answers yes / no only")
+    parser.add_argument("--dialogs", type=argparse.FileType("w"), metavar="FILE",
+                        help="also write every scenario's dialogs (questions, answers, outcome per policy) "
+                             "to FILE, one JSON line per scenario")
     args = parser.parse_args(argv)
     if args.scenarios < 1:
         parser.error(f"--scenarios must be at least 1, got {args.scenarios}")
@@ -191,10 +206,14 @@ def main(argv: list[str] | None = None) -> int:
         parser.error(f"--p-describe must be a probability 0..1, got {args.p_describe}")
     try:
         summary = evaluate(args.scenarios, args.grounder, args.seed, config=ClarifyConfig(
-            plan_corrections=args.plan_corrections), user=replace(SimUserConfig(), p_describe=args.p_describe))
+            plan_corrections=args.plan_corrections), user=replace(SimUserConfig(), p_describe=args.p_describe),
+            dialogs=args.dialogs)
     except (ImportError, GrounderError) as exc:
         print(f"cannot load the {args.grounder} grounder: {exc}; or try --grounder template", file=sys.stderr)
         return 2
+    finally:
+        if args.dialogs is not None:
+            args.dialogs.close()
     if not args.json:
         for policy in POLICIES:
             print(f"{policy:10s} {summary[policy]}", file=sys.stderr)

@@ -61,3 +61,15 @@ def test_yes_no_users_answer_without_descriptions():
     others = [o.id for o in scene.objects if o.kind == kind and o.id != target]
     answers = {user.answer(Ask(f"Do you mean the {kind}?", i, "self")) for i in others * 20}
     assert answers <= {"yes", "yeah", "yep", "that's it", "no", "nope", "no, not that one"}
+
+
+def test_dialogs_file_holds_every_policys_turns(tmp_path, capsys):
+    path = tmp_path / "dialogs.jsonl"
+    assert evaluate.main(["--json", "--scenarios", "2", "--grounder", "template", "--dialogs", str(path)]) == 0
+    summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    lines = [json.loads(line) for line in path.read_text().splitlines()]
+    assert [d["scenario"] for d in lines] == [0, 1]
+    for policy in ("generic", "heuristic", "pomdp"):
+        assert sum(len(d[policy]["turns"]) for d in lines) == 2 * summary[policy]["questions"]
+        turn = lines[0][policy]["turns"][0]
+        assert turn["asked"].startswith("Do you mean") and turn["answer"] and turn["read_as"]
