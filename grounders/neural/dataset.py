@@ -2,11 +2,14 @@
 
 `python -m grounders.neural.dataset` renders `world.generate` scenes (tabletop and
 blocks) with the head camera, takes the segmentation proposals as regions, and writes per
-split (`train`, `val`) one `.npz` of crops and boxes and one `.json` of expressions:
+split (`train`, `val`) one `.npz` of crops, boxes and depth geometry (geometry.py) and
+one `.json` of expressions:
 
     self:  [region, text]                   "the blue cup"          (S-LSTM)
     pairs: [region, context, text]          "the cup left of the bowl"; context -1 = the
                                             whole image, "the leftmost cup" (R-LSTM)
+    pair_peers: [region, ...] per pair      the look-alikes a whole-image relation was
+                                            judged against (empty for region contexts)
 
 Training scenes have the held-out colour x kind pairs recoloured away, so the test
 scenes of `evaluate` hold colours the networks never saw on those kinds.
@@ -29,11 +32,12 @@ from grounders.neural.expressions import (
     HELD_OUT_COMBOS,
     RegionFact,
     image_expression,
-    image_relations,
+    image_relations_with_peers,
     relational_expression,
     relations,
     self_expression,
 )
+from grounders.neural.geometry import GEOM_DIM, region_geometry
 from world.scene import COLORS, USER_POSITIONS, Scene
 
 DEFAULT_DIR = Path("data/neural")
@@ -41,6 +45,7 @@ SPLIT_SEEDS = {"train": 0, "val": 100_000, "test": 200_000}  # disjoint scene se
 SELF_PER_REGION = 3
 PAIRS_PER_SCENE = 24
 IMAGE_PER_REGION = 2
+FORMAT = 2  # bumped when the files change shape; `python -m grounders.neural.train` re-renders older ones
 
 
 @dataclass
@@ -49,6 +54,7 @@ class SplitData:
 
     crops: list[np.ndarray] = field(default_factory=list)
     boxes: list[tuple[float, ...]] = field(default_factory=list)
+    geometry: list[np.ndarray] = field(default_factory=list)
     region_scene: list[int] = field(default_factory=list)
     region_kind: list[str] = field(default_factory=list)
     region_color: list[str] = field(default_factory=list)
@@ -56,6 +62,7 @@ class SplitData:
     images: list[np.ndarray] = field(default_factory=list)
     self_items: list[list] = field(default_factory=list)
     pair_items: list[list] = field(default_factory=list)
+    pair_peers: list[list[int]] = field(default_factory=list)
 
 
 def scene_for(split: str, index: int) -> Scene:
@@ -100,9 +107,11 @@ def add_scene(data: SplitData, scene: Scene, scene_index: int, rng: random.Rando
     props = [p for p in proposals_seg(r) if p.object_id is not None and p.centroid is not None]
     facts = region_facts(scene, props)
     base = len(data.crops)
-    for p, fact in zip(props, facts):
+    geometry = region_geometry(r, props)
+    for p, fact, geo in zip(props, facts, geometry):
         data.crops.append(crop_region(r.rgb, p.box))
         data.boxes.append(normalised_box(p.box, r.width, r.height))
+        data.geometry.append(geo)
         data.region_scene.append(scene_index)
         data.region_kind.append(fact.kind)
         data.region_color.append(fact.color)
@@ -112,11 +121,14 @@ def add_scene(data: SplitData, scene: Scene, scene_index: int, rng: random.Rando
         for _ in range(SELF_PER_REGION):
             data.self_items.append([base + i, self_expression(fact, rng)])
         others = [f for f in facts if f.object_id != fact.object_id]
-        for rel in image_relations(fact, others)[:1]:
+        rels, peers = image_relations_with_peers(fact, others)
+        peer_rows = [base + facts.index(o) for o in peers]
+        for rel in rels[:1]:
             twin = any(o.kind == fact.kind and o.color == fact.color for o in others)
             for _ in range(IMAGE_PER_REGION):
                 text = image_expression(fact, rel, rng, with_color=twin or rng.random() < 0.5)
                 data.pair_items.append([base + i, -1, text])
+                data.pair_peers.append(peer_rows)
     pairs = [(i, j) for i in range(len(facts)) for j in range(len(facts)) if i != j]
     rng.shuffle(pairs)
     for i, j in pairs[:PAIRS_PER_SCENE]:
@@ -124,15 +136,25 @@ def add_scene(data: SplitData, scene: Scene, scene_index: int, rng: random.Rando
         if rels:
             rel = rels[0] if rng.random() < 0.6 else rng.choice(rels)
             data.pair_items.append([base + i, base + j, relational_expression(facts[i], facts[j], rel, rng)])
+            data.pair_peers.append([])
 
 
 def save(data: SplitData, out_dir: Path, split: str) -> None:
     out_dir.mkdir(parents=True, exist_ok=True)
     np.savez_compressed(out_dir / f"{split}.npz", crops=np.stack(data.crops), boxes=np.asarray(data.boxes, np.float32),
+                        geometry=np.asarray(data.geometry, np.float32).reshape(-1, GEOM_DIM),
                         region_scene=np.asarray(data.region_scene, np.int32), images=np.stack(data.images))
-    meta = {"self": data.self_items, "pairs": data.pair_items, "region_kind": data.region_kind,
-            "region_color": data.region_color, "region_size": data.region_size}
+    meta = {"format": FORMAT, "self": data.self_items, "pairs": data.pair_items, "pair_peers": data.pair_peers,
+            "region_kind": data.region_kind, "region_color": data.region_color, "region_size": data.region_size}
     (out_dir / f"{split}.json").write_text(json.dumps(meta))
+
+
+def is_current(out_dir: Path, split: str = "train") -> bool:
+    """Whether `out_dir` holds a split written by this version of `save`."""
+    try:
+        return json.loads((out_dir / f"{split}.json").read_text()).get("format") == FORMAT
+    except (OSError, ValueError):
+        return False
 
 
 def load(out_dir: Path, split: str) -> tuple[dict[str, np.ndarray], dict]:
@@ -156,7 +178,7 @@ def build(split: str, n_scenes: int, seed: int = 0, progress: bool = True) -> Sp
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m grounders.neural.dataset", description=__doc__.split("\n")[0])
     parser.add_argument("--out", type=Path, default=DEFAULT_DIR, help="folder for train/val .npz and .json")
-    parser.add_argument("--train-scenes", type=int, default=1200, help="training scenes to render")
+    parser.add_argument("--train-scenes", type=int, default=2000, help="training scenes to render")
     parser.add_argument("--val-scenes", type=int, default=150, help="validation scenes (calibration, early checks)")
     parser.add_argument("--seed", type=int, default=0, help="seed of the expression sampler")
     args = parser.parse_args(argv)

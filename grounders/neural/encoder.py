@@ -2,7 +2,9 @@
 
 INGRESS feeds each region's 4096-d DenseCap feature to an LSTM; at our scale a three-layer
 CNN over a 32x32 crop does the job, concatenated with the box as the paper encodes it,
-`[x1/W, y1/H, x2/W, y2/H, wh/WH]` (section 4.3). The captioner is shared by S-LSTM and
+`[x1/W, y1/H, x2/W, y2/H, wh/WH]` (section 4.3), and with the region's size and place in
+metres from the depth image (grounders/neural/geometry.py): the crop is resized, so
+without them "the small block" and "the medium block" look alike. The captioner is shared by S-LSTM and
 R-LSTM: the conditioning vector is fed at every step beside the word embedding, which a
 small LSTM learns far faster than a vector given only at the first step.
 """
@@ -15,10 +17,12 @@ import numpy as np
 import torch
 from torch import nn
 
+from grounders.neural.geometry import GEOM_DIM
 from world.scene import COLORS, KINDS, SIZES
 
 CROP = 32  # crop side in pixels
 BOX_DIM = 5
+LAYOUT_DIM = BOX_DIM + GEOM_DIM  # the box, then the depth geometry
 WHOLE_IMAGE_BOX = (0.0, 0.0, 1.0, 1.0, 1.0)  # the "whole image" context region (Mao et al. 2016)
 N_COLORS, N_KINDS, N_SIZES = len(COLORS), len(KINDS), len(SIZES)
 
@@ -32,6 +36,7 @@ class ModelConfig:
     d_embed: int = 64
     d_hidden: int = 96
     max_len: int = 14  # longest generated caption, words
+    d_layout: int = LAYOUT_DIM  # box and depth geometry appended to the CNN feature
 
 
 def normalised_box(box: tuple[int, int, int, int], width: int, height: int) -> tuple[float, ...]:
@@ -68,9 +73,12 @@ def to_tensor(crops: np.ndarray) -> torch.Tensor:
 
 
 class RegionEncoder(nn.Module):
-    """crop (B, 3, 32, 32), box (B, 5) -> f (B, d_cnn + 5)."""
+    """crop (B, 3, 32, 32), layout (B, d_layout) -> f (B, d_cnn + d_layout).
 
-    def __init__(self, d_cnn: int) -> None:
+    The layout is the normalised box followed by the depth geometry (geometry.py).
+    """
+
+    def __init__(self, d_cnn: int, d_layout: int = LAYOUT_DIM) -> None:
         super().__init__()
         self.cnn = nn.Sequential(
             nn.Conv2d(3, 16, 3, padding=1), nn.BatchNorm2d(16), nn.ReLU(), nn.MaxPool2d(2),  # (B, 16, 16, 16)
@@ -78,18 +86,20 @@ class RegionEncoder(nn.Module):
             nn.Conv2d(32, 64, 3, padding=1), nn.BatchNorm2d(64), nn.ReLU(), nn.AdaptiveAvgPool2d(2),  # (B, 64, 2, 2)
             nn.Flatten(), nn.Linear(256, d_cnn), nn.ReLU(),
         )
-        self.d_out = d_cnn + BOX_DIM
+        self.d_cnn, self.d_layout = d_cnn, d_layout
+        self.d_out = d_cnn + d_layout
         # Auxiliary attribute heads (training only): a direct signal that makes the features
         # tell colours, kinds and sizes apart within a few hundred steps on a busy CPU.
-        self.attributes = nn.Linear(d_cnn + BOX_DIM, N_COLORS + N_KINDS + N_SIZES)  # size needs the box
+        self.attributes = nn.Sequential(nn.Linear(self.d_out, 64), nn.ReLU(),
+                                        nn.Linear(64, N_COLORS + N_KINDS + N_SIZES))  # size needs the geometry
 
-    def with_attributes(self, crops: torch.Tensor, boxes: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """f (B, d_cnn + 5) and the attribute logits (B, colours + kinds + sizes) from one CNN pass."""
-        f = torch.cat([self.cnn(crops), boxes], dim=1)
+    def with_attributes(self, crops: torch.Tensor, layout: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """f (B, d_out) and the attribute logits (B, colours + kinds + sizes) from one CNN pass."""
+        f = torch.cat([self.cnn(crops), layout], dim=1)
         return f, self.attributes(f)
 
-    def forward(self, crops: torch.Tensor, boxes: torch.Tensor) -> torch.Tensor:
-        return torch.cat([self.cnn(crops), boxes], dim=1)  # (B, d_cnn + 5)
+    def forward(self, crops: torch.Tensor, layout: torch.Tensor) -> torch.Tensor:
+        return torch.cat([self.cnn(crops), layout], dim=1)  # (B, d_cnn + d_layout)
 
 
 class Captioner(nn.Module):
@@ -156,5 +166,5 @@ def sequence_nll(logits: torch.Tensor, targets: torch.Tensor, pad: int = 0) -> t
     return total, total / mask.sum(dim=1).clamp(min=1.0)
 
 
-__all__ = ["CROP", "BOX_DIM", "WHOLE_IMAGE_BOX", "ModelConfig", "normalised_box", "crop_region", "whole_image",
+__all__ = ["CROP", "BOX_DIM", "LAYOUT_DIM", "WHOLE_IMAGE_BOX", "ModelConfig", "normalised_box", "crop_region", "whole_image",
            "to_tensor", "RegionEncoder", "Captioner", "shift_right", "sequence_nll"]

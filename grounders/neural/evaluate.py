@@ -99,9 +99,9 @@ def run_scene(model, scene, rng: random.Random, with_rgb: bool) -> list[dict]:
     seg = [p for p in proposals_seg(r) if p.centroid is not None]
     facts = region_facts(scene, seg)
     truth = object_boxes(r)
-    views = {"seg": model.encode(r.rgb, [p.box for p in seg])}
+    views = {"seg": model.encode_render(r, seg)}
     if with_rgb:
-        views["rgb"] = model.encode(r.rgb, [p.box for p in proposals_rgb(r)])
+        views["rgb"] = model.encode_render(r, proposals_rgb(r))
     out = []
     for item in make_items(facts, scene.user, rng):
         camera, _ = prepare(model, item.text, scene.user)
@@ -117,27 +117,60 @@ def run_scene(model, scene, rng: random.Random, with_rgb: bool) -> list[dict]:
                 row["stage1"] = _correct(s_best, view.boxes, truth.get(item.target))
                 true = [i for i in scores.posterior if _correct(i, view.boxes, truth.get(item.target))]
                 row["log_posterior"] = {i: float(np.log(max(p, 1e-30))) for i, p in scores.posterior.items()}
+                row["stage2"] = scores.used_stage2
                 row["true_region"] = true[0] if true else None
         out.append(row)
     return out
 
 
 def fit_temperature(rows: list[dict]) -> float:
-    """The T that minimises the negative log-likelihood of the true region over the candidates."""
-    usable = [r for r in rows if r.get("true_region") is not None]
+    """The T that minimises the negative log-likelihood of the true region over the candidates.
+
+    A row whose true region is not among the candidates counts as the candidates' uniform
+    share of a miss (its mass should have been spread): without it, a model that is sure
+    and wrong would never be cooled.
+    """
+    usable = [r for r in rows if r.get("log_posterior")]
     if not usable:
         return 1.0
     best_t, best_nll = 1.0, float("inf")
-    for t in np.exp(np.linspace(np.log(0.1), np.log(20.0), 60)):
-        nll = 0.0
-        for r in usable:
-            z = np.array(list(r["log_posterior"].values())) / t
-            keys = list(r["log_posterior"])
-            z -= z.max()
-            nll -= z[keys.index(r["true_region"])] - np.log(np.exp(z).sum())
+    # Never sharper than the model's own likelihoods (T < 1): a validation set it gets all
+    # right would always ask for that, and held-out words and colours are not so easy.
+    for t in np.exp(np.linspace(0.0, np.log(100.0), 60)):
+        nll = sum(_row_nll(r, t) for r in usable)
         if nll < best_nll:
             best_t, best_nll = float(t), nll
     return best_t
+
+
+def _tempered(row: dict, t: float) -> tuple[list[int], np.ndarray]:
+    keys = list(row["log_posterior"])
+    z = np.array([row["log_posterior"][k] for k in keys]) / t
+    p = np.exp(z - z.max())
+    return keys, p / p.sum()
+
+
+def _row_nll(row: dict, t: float) -> float:
+    keys, p = _tempered(row, t)
+    if row.get("true_region") in keys:
+        return -float(np.log(max(p[keys.index(row["true_region"])], 1e-12)))
+    return -float(np.log(max(1.0 - p.max(), 1e-12)))  # sure of a wrong region: pay for the confidence
+
+
+def calibration_error(rows: list[dict], t: float, bins: int = 10) -> float:
+    """Expected calibration error of the top candidate's probability at temperature `t`."""
+    usable = [r for r in rows if r.get("log_posterior")]
+    if not usable:
+        return 0.0
+    conf, hit = [], []
+    for r in usable:
+        keys, p = _tempered(r, t)
+        conf.append(float(p.max()))
+        hit.append(float(keys[int(np.argmax(p))] == r.get("true_region")))
+    conf_a, hit_a = np.array(conf), np.array(hit)
+    edges = np.minimum((conf_a * bins).astype(int), bins - 1)
+    return float(sum(abs(conf_a[edges == b].mean() - hit_a[edges == b].mean()) * (edges == b).sum()
+                     for b in range(bins) if (edges == b).any()) / len(conf_a))
 
 
 def accuracy(rows: list[dict], kind: str | None, key: str) -> float:
@@ -150,10 +183,16 @@ def calibrate(weights: Path, n_scenes: int = 60, seed: int = 0) -> dict:
     from grounders.neural.grounder import load_two_stage
 
     model = load_two_stage(weights)
-    model.temperature = 1.0
+    model.temperature = model.temperature_relational = 1.0
     rng = random.Random(seed)
     rows = [row for k in range(n_scenes) for row in run_scene(model, scene_for("val", k), rng, with_rgb=False)]
-    return {"temperature": round(fit_temperature(rows), 4), "val_items": len(rows),
+    one = [r for r in rows if not r.get("stage2")]
+    two = [r for r in rows if r.get("stage2")]
+    t1, t2 = fit_temperature(one), fit_temperature(two)
+    return {"temperature": round(t1, 4), "temperature_relational": round(t2, 4), "val_items": len(rows),
+            "val_calibration_error": round((calibration_error(one, t1) * len(one) + calibration_error(two, t2)
+                                            * len(two)) / max(1, len(rows)), 4),
+            "val_calibration_error_untempered": round(calibration_error(rows, 1.0), 4),
             "val_self_accuracy": accuracy(rows, "self", "seg"),
             "val_relational_accuracy": accuracy(rows, "relational", "seg"),
             "val_s_only_relational_accuracy": accuracy(rows, "relational", "stage1")}
@@ -176,7 +215,7 @@ def timing(model, n_objects: int, n_scenes: int = 8) -> float:
         text = f"the {kind_word(a.kind, rng)} left of the {b.color} {kind_word(b.kind, rng)}"
         for rep in range(4):
             start = time.perf_counter()
-            view = model.encode(r.rgb, [p.box for p in seg])
+            view = model.encode_render(r, seg)
             camera, _ = prepare(model, text, scene.user)
             score_expression(model, view, camera)
             if rep:  # the first call of each scene warms the caches

@@ -24,8 +24,11 @@ KIND_WORDS = {
 SIZE_WORDS = {"small": ("small", "little"), "medium": ("medium",), "large": ("large", "big")}
 
 SELF_TEMPLATES = {
+    # Post-nominal colours ("the cup which is blue", "the cup in blue") so that the held-out
+    # "the cup that is blue" is a new wording of a known order, not a new order.
     "train": ("the {c} {k}", "the {c} {k}", "{c} {k}", "the {k}", "the {s} {c} {k}", "a {c} {k}",
-              "the {c} one", "the {s} {k}"),
+              "the {c} one", "the {s} {k}", "the {k} which is {c}", "the {k} in {c}", "the {c} coloured {k}",
+              "the {s} {k} which is {c}", "the {c} {k} which is {s}"),
     "test": ("that {c} {k}", "the {k} that is {c}", "the {s} {c} {k}"),
 }
 # Colour x kind pairs that never appear in training scenes (they are recoloured there).
@@ -110,9 +113,14 @@ def image_relations(a: RegionFact, others: list[RegionFact]) -> list[str]:
 
     'leftmost' / 'on the left' need at least one look-alike; the offsets must be clear.
     """
-    out = []
+    return image_relations_with_peers(a, others)[0]
+
+
+def image_relations_with_peers(a: RegionFact, others: list[RegionFact]) -> tuple[list[str], list[RegionFact]]:
+    """`image_relations` and the look-alikes they were judged against (empty when none hold)."""
     for peers in ([o for o in others if o.kind == a.kind and o.color == a.color],
                   [o for o in others if o.kind == a.kind]):
+        out = []
         if not peers:
             continue
         lefts = [a.centroid[1] - o.centroid[1] for o in peers]
@@ -126,8 +134,8 @@ def image_relations(a: RegionFact, others: list[RegionFact]) -> list[str]:
         if max(fars) < -AXIS_M:
             out.append("closest")
         if out:
-            return out
-    return out
+            return out, peers
+    return [], []
 
 
 IMAGE_PHRASES = {"leftmost": ("the leftmost {k}", "the {k} on the left", "the left {k}"),
@@ -156,4 +164,4 @@ def unique_self_expression(a: RegionFact, facts: list[RegionFact], rng: random.R
 
 __all__ = ["KIND_WORDS", "SIZE_WORDS", "SELF_TEMPLATES", "HELD_OUT_COMBOS", "RELATION_PHRASES", "IMAGE_PHRASES",
            "RegionFact", "self_expression", "describe_plain", "relations", "relational_expression",
-           "image_relations", "image_expression", "unique_self_expression", "kind_word"]
+           "image_relations", "image_relations_with_peers", "image_expression", "unique_self_expression", "kind_word"]

@@ -58,11 +58,12 @@ def load_two_stage(path: Path | str | None = None) -> TwoStage:
         s_model.load_state_dict(state["slstm"])
         r_model.load_state_dict(state["rlstm"])
         temperature = float(state.get("temperature", 1.0))
+        temperature_relational = float(state.get("temperature_relational", temperature))
     except Exception as exc:  # any unpickling or shape error means the file is not ours or is damaged
         detail = (str(exc).strip().splitlines() or [""])[0][:120]
         raise GrounderError(f"the neural grounder weights at {path} are damaged or from another version "
                             f"({type(exc).__name__}: {detail}); rebuild them with `{REBUILD}`") from None
-    return TwoStage(s_model, r_model, vocab, temperature)
+    return TwoStage(s_model, r_model, vocab, temperature, temperature_relational)
 
 
 class NeuralGrounder:
@@ -94,7 +95,7 @@ class NeuralGrounder:
             return self._views[key]
         r = render(scene, view=self.config.view, width=self.config.width, height=self.config.height)
         props = proposals_rgb(r) if self.config.proposals == "rgb" else proposals_seg(r)
-        encoded = self.model.encode(r.rgb, [p.box for p in props])
+        encoded = self.model.encode_render(r, props)
         self._views[key] = (r, props, encoded)
         if len(self._views) > CACHE_SIZE:
             self._views.popitem(last=False)
@@ -161,7 +162,9 @@ def _index_of(props, object_id: int) -> int | None:
 @torch.no_grad()
 def _relation_caption(model: TwoStage, encoded: EncodedView, i: int, j: int) -> str:
     f = encoded.r_feats[i:i + 1]
-    fc = encoded.r_image if j < 0 else encoded.r_feats[j:j + 1]
+    # Against the whole image, the look-alikes are the regions S-LSTM captions alike.
+    peers = [k for k, words in enumerate(encoded.s_captions) if words == encoded.s_captions[i]]
+    fc = encoded.image_context(i, peers) if j < 0 else encoded.r_feats[j:j + 1]
     row = model.r_model.caption(model.r_model.pair(f, fc), banned=model.banned)[0]
     return model.vocab.decode(row.tolist())
 

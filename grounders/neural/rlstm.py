@@ -20,7 +20,7 @@ class RLSTM(nn.Module):
         super().__init__()
         self.config = config
         # INGRESS feeds both LSTMs the same region features; pass S-LSTM's encoder to share it.
-        self.encoder = encoder if encoder is not None else RegionEncoder(config.d_cnn)
+        self.encoder = encoder if encoder is not None else RegionEncoder(config.d_cnn, config.d_layout)
         self.captioner = Captioner(config.n_vocab, 2 * self.encoder.d_out, config.d_embed, config.d_hidden)
 
     def features(self, crops: torch.Tensor, boxes: torch.Tensor) -> torch.Tensor:

@@ -11,6 +11,7 @@ import torch
 from torch import nn
 
 from grounders.neural.encoder import Captioner, ModelConfig, RegionEncoder, sequence_nll, shift_right
+from grounders.neural.geometry import CENTROID_DIM
 
 
 class SLSTM(nn.Module):
@@ -19,12 +20,22 @@ class SLSTM(nn.Module):
     def __init__(self, config: ModelConfig) -> None:
         super().__init__()
         self.config = config
-        self.encoder = RegionEncoder(config.d_cnn)
+        self.encoder = RegionEncoder(config.d_cnn, config.d_layout)
         self.captioner = Captioner(config.n_vocab, self.encoder.d_out, config.d_embed, config.d_hidden)
 
     def features(self, crops: torch.Tensor, boxes: torch.Tensor) -> torch.Tensor:
-        """crops (B, 3, 32, 32), boxes (B, 5) -> f (B, d_cnn + 5)."""
-        return self.encoder(crops, boxes)
+        """crops (B, 3, 32, 32), layouts (B, d_layout) -> f (B, d_cnn + d_layout), centroid zeroed."""
+        return self.self_view(self.encoder(crops, boxes))
+
+    @staticmethod
+    def self_view(f: torch.Tensor) -> torch.Tensor:
+        """The shared features without the region's place (the last CENTROID_DIM slots, geometry.py).
+
+        A self-referential expression says what the object is, not where it stands: with the
+        centroid, S-LSTM learns where objects tend to be, and two identical mugs stop being
+        equally likely for "the red mug", so the dialog would not ask which one.
+        """
+        return torch.cat([f[:, :-CENTROID_DIM], torch.zeros_like(f[:, -CENTROID_DIM:])], dim=1)
 
     def nll(self, f: torch.Tensor, tokens: torch.Tensor, bos: int = 1) -> tuple[torch.Tensor, torch.Tensor]:
         """Per-row (sum, mean) cross-entropy of `tokens` (B, T, ending with <eos>) given f (B, D)."""

@@ -3,9 +3,11 @@
 `python -m grounders.neural.train` renders the data if it is missing
 (grounders/neural/dataset.py), trains both networks by teacher forcing with a
 negative-bag margin (UMD RefExp's idea, which INGRESS used for R-LSTM: the expression
-must be likelier for its own region than for a look-alike in the same scene), fits the
-grounding temperature on validation scenes, and writes `weights/neural.pt` with
-`weights/manifest.json` (command, seeds, data sizes, accuracies, sha256).
+must be likelier for its own region than for a look-alike in the same scene) and word
+dropout (a tenth of the words become <unk>, as unseen words do at grounding), fits the
+grounding temperatures on validation scenes, and writes `weights/neural.pt` with
+`weights/manifest.json` (command, seeds, data sizes, accuracies, sha256). A dataset
+missing or of an older format (dataset.FORMAT) is rendered first, within the time budget.
 """
 
 from __future__ import annotations
@@ -26,6 +28,7 @@ import torch
 
 from grounders.neural import dataset
 from grounders.neural.encoder import N_COLORS, N_KINDS, N_SIZES, WHOLE_IMAGE_BOX, ModelConfig, to_tensor
+from grounders.neural.geometry import GEOM_DIM, centroids, peer_layout
 from grounders.neural.rlstm import RLSTM
 from grounders.neural.slstm import SLSTM
 from grounders.neural.vocab import Vocab
@@ -35,6 +38,7 @@ WEIGHTS_DIR = Path(__file__).parent / "weights"
 WEIGHTS_FILE = "neural.pt"
 MANIFEST_FILE = "manifest.json"
 REBUILD = "python -m grounders.neural.train"
+UNK_INDEX = 3  # Vocab.unk
 CALIBRATION_RESERVE_S = 150  # time kept back from training for calibration and saving
 
 
@@ -49,6 +53,7 @@ class TrainConfig:
     margin: float = 2.0  # nats by which the true region must beat a look-alike (negative-bag margin)
     margin_weight: float = 0.5
     attribute_weight: float = 0.5  # the encoders' auxiliary colour / kind / size heads
+    word_dropout: float = 0.1  # share of words replaced by <unk>, so an unseen word does not derail the LSTM
     seed: int = 0
     threads: int = 1  # on a shared CPU, OpenMP threads spin waiting for each other: one is 5x faster
     max_minutes: float = 14.0  # stop early (and say so) rather than run past the 15-minute budget
@@ -68,7 +73,9 @@ class Tensors:
 
     def __init__(self, arrays: dict[str, np.ndarray], meta: dict, vocab: Vocab) -> None:
         self.crops = to_tensor(arrays["crops"])  # (R, 3, 32, 32)
-        self.boxes = torch.from_numpy(arrays["boxes"])  # (R, 5)
+        geometry = arrays["geometry"].astype(np.float32)  # (R, GEOM_DIM)
+        self.layouts = torch.cat([torch.from_numpy(arrays["boxes"]), torch.from_numpy(geometry)], dim=1)  # (R, 11)
+        self.centroids = centroids(geometry)  # (R, 3) metres
         self.images = to_tensor(arrays["images"])  # (S, 3, 32, 32)
         self.region_scene = arrays["region_scene"].astype(np.int64)
         self.kinds = meta["region_kind"]
@@ -78,6 +85,7 @@ class Tensors:
         self.s_tokens = pad_tokens(vocab, [t for _, t in meta["self"]])
         self.r_tokens = pad_tokens(vocab, [t for _, _, t in meta["pairs"]])
         self.r_items = [(r, c) for r, c, _ in meta["pairs"]]
+        self.r_peers: list[list[int]] = meta["pair_peers"]
         n_scenes = len(self.images)
         self.scene_regions: list[list[int]] = [[] for _ in range(n_scenes)]
         for i, sc in enumerate(self.region_scene.tolist()):
@@ -116,9 +124,29 @@ class Batch:
     r_ctx: torch.Tensor  # (P,) positions in regions + scenes (>= U: a whole image)
     r_neg: torch.Tensor  # (P,)
     r_tokens: torch.Tensor  # (P, T)
+    r_image: torch.Tensor  # (P,) bool: the context is the whole image
+    r_pos_peers: torch.Tensor  # (P, GEOM_DIM) the referred region's place among its look-alikes
+    r_neg_peers: torch.Tensor  # (P, GEOM_DIM) the look-alike's place among the others
 
 
-def make_batch(data: Tensors, scenes: list[int], cfg: TrainConfig, rng: random.Random) -> Batch:
+def drop_words(tokens: torch.Tensor, rate: float, unk: int, generator: torch.Generator) -> torch.Tensor:
+    """`tokens` (B, T) with a `rate` share of the words (not <eos>, not padding) replaced by <unk>.
+
+    At grounding an unseen word is scored as <unk> and fed back in; a model that met <unk>
+    in training keeps its place in the sentence instead of losing the words after it.
+    """
+    if rate <= 0 or tokens.numel() == 0:
+        return tokens
+    hit = (torch.rand(tokens.shape, generator=generator) < rate) & (tokens > unk)
+    return torch.where(hit, torch.full_like(tokens, unk), tokens)
+
+
+def _peer_rows(data: Tensors, region: int, peers: list[int]) -> np.ndarray:
+    return peer_layout(data.centroids[region], data.centroids[[p for p in peers if p != region]])
+
+
+def make_batch(data: Tensors, scenes: list[int], cfg: TrainConfig, rng: random.Random,
+               generator: torch.Generator | None = None) -> Batch:
     regions = [r for sc in scenes for r in data.scene_regions[sc]]
     pos = {r: k for k, r in enumerate(regions)}
     scene_pos = {sc: len(regions) + k for k, sc in enumerate(scenes)}
@@ -126,18 +154,29 @@ def make_batch(data: Tensors, scenes: list[int], cfg: TrainConfig, rng: random.R
     s_neg = [pos[data.look_alike(r, set(), rng, differ=True)] for r in regions]
     picked = [k for sc in scenes for k in rng.sample(data.scene_pairs[sc], min(cfg.pairs_per_scene,
                                                                                len(data.scene_pairs[sc])))]
-    r_pos, r_ctx, r_neg = [], [], []
+    r_pos, r_ctx, r_neg, pos_peers, neg_peers = [], [], [], [], []
     for k in picked:
         r, c = data.r_items[k]
+        n = data.look_alike(r, {c}, rng)
         r_pos.append(pos[r])
         r_ctx.append(scene_pos[int(data.region_scene[r])] if c < 0 else pos[c])
-        r_neg.append(pos[data.look_alike(r, {c}, rng)])
+        r_neg.append(pos[n])
+        peers = data.r_peers[k]
+        pos_peers.append(_peer_rows(data, r, peers))
+        neg_peers.append(_peer_rows(data, n, [*peers, r]))  # the look-alike judged against the same group
 
     def t(x):
         return torch.tensor(x, dtype=torch.long)
 
-    return Batch(t(regions), t(scenes), t(list(range(len(regions)))), t(s_neg), data.s_tokens[t(s_items)],
-                 t(r_pos), t(r_ctx), t(r_neg), data.r_tokens[t(picked)] if picked else data.r_tokens[:0])
+    generator = generator or torch.Generator().manual_seed(cfg.seed)
+    s_tokens = drop_words(data.s_tokens[t(s_items)], cfg.word_dropout, UNK_INDEX, generator)
+    r_tokens = drop_words(data.r_tokens[t(picked)] if picked else data.r_tokens[:0], cfg.word_dropout,
+                          UNK_INDEX, generator)
+    is_image = torch.tensor([data.r_items[k][1] < 0 for k in picked], dtype=torch.bool)
+    return Batch(t(regions), t(scenes), t(list(range(len(regions)))), t(s_neg), s_tokens,
+                 t(r_pos), t(r_ctx), t(r_neg), r_tokens, is_image,
+                 torch.from_numpy(np.asarray(pos_peers, np.float32).reshape(-1, GEOM_DIM)),
+                 torch.from_numpy(np.asarray(neg_peers, np.float32).reshape(-1, GEOM_DIM)))
 
 
 def _margin_loss(total: torch.Tensor, mean: torch.Tensor, same: torch.Tensor, cfg: TrainConfig) -> torch.Tensor:
@@ -165,7 +204,11 @@ def r_loss(model: RLSTM, every: torch.Tensor, batch: Batch, cfg: TrainConfig) ->
     if len(batch.r_pos) == 0:
         return every.sum() * 0.0
     fc = every[batch.r_ctx]
-    vec = model.pair(torch.cat([every[batch.r_pos], every[batch.r_neg]]), torch.cat([fc, fc]))
+    image = batch.r_image.unsqueeze(1)
+    # A whole-image context carries the referred region's place among its look-alikes (geometry.py).
+    fc_pos = torch.cat([fc[:, :-GEOM_DIM], torch.where(image, batch.r_pos_peers, fc[:, -GEOM_DIM:])], dim=1)
+    fc_neg = torch.cat([fc[:, :-GEOM_DIM], torch.where(image, batch.r_neg_peers, fc[:, -GEOM_DIM:])], dim=1)
+    vec = model.pair(torch.cat([every[batch.r_pos], every[batch.r_neg]]), torch.cat([fc_pos, fc_neg]))
     total, mean = model.nll(vec, torch.cat([batch.r_tokens, batch.r_tokens]))
     return _margin_loss(total, mean, batch.r_neg == batch.r_pos, cfg)
 
@@ -175,9 +218,10 @@ def joint_loss(s_model: SLSTM, r_model: RLSTM, data: Tensors, batch: Batch,
     """One pass of the shared encoder over the step's regions and whole images, then both losses."""
     n = len(batch.regions)
     crops = torch.cat([data.crops[batch.regions], data.images[batch.scenes]])
-    boxes = torch.cat([data.boxes[batch.regions], torch.tensor(WHOLE_IMAGE_BOX).expand(len(batch.scenes), -1)])
-    every, logits = s_model.encoder.with_attributes(crops, boxes)  # (U + S, D)
-    s = s_loss(s_model, every[:n], batch, cfg)
+    image_layout = torch.tensor(WHOLE_IMAGE_BOX + (0.0,) * GEOM_DIM)
+    layouts = torch.cat([data.layouts[batch.regions], image_layout.expand(len(batch.scenes), -1)])
+    every, logits = s_model.encoder.with_attributes(crops, layouts)  # (U + S, D)
+    s = s_loss(s_model, s_model.self_view(every[:n]), batch, cfg)
     r = r_loss(r_model, every, batch, cfg)
     aux = attribute_loss(logits[:n], data.attributes[batch.regions])
     return s + r + cfg.attribute_weight * aux, s.item(), r.item()
@@ -193,6 +237,7 @@ def learning_rate(peak: float, progress: float) -> float:
 def fit(s_model: SLSTM, r_model: RLSTM, data: Tensors, cfg: TrainConfig, deadline: float) -> dict:
     """Both networks over shuffled scene batches for `cfg.epochs` or until `deadline`."""
     rng = random.Random(cfg.seed)
+    generator = torch.Generator().manual_seed(cfg.seed)  # word dropout
     params = list({id(p): p for m in (s_model, r_model) for p in m.parameters()}.values())  # shared encoder once
     opt = torch.optim.Adam(params, lr=cfg.lr)
     total_steps = cfg.epochs * -(-len(data.images) // cfg.scenes_per_batch)
@@ -207,7 +252,7 @@ def fit(s_model: SLSTM, r_model: RLSTM, data: Tensors, cfg: TrainConfig, deadlin
             if time.perf_counter() > deadline:
                 stopped = True
                 break
-            batch = make_batch(data, order[start:start + cfg.scenes_per_batch], cfg, rng)
+            batch = make_batch(data, order[start:start + cfg.scenes_per_batch], cfg, rng, generator)
             # Progress is steps done or time used, whichever is further: on a busy machine the
             # learning rate still anneals to zero by the deadline.
             progress = max(n_steps / total_steps, (time.perf_counter() - began) / max(1.0, deadline - began))
@@ -241,12 +286,12 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog=REBUILD, description=__doc__.split("\n")[0])
     parser.add_argument("--data", type=Path, default=dataset.DEFAULT_DIR, help="dataset folder (rendered if missing)")
     parser.add_argument("--out", type=Path, default=WEIGHTS_DIR, help="where neural.pt and manifest.json go")
-    parser.add_argument("--train-scenes", type=int, default=1200, help="scenes to render when the data is missing")
+    parser.add_argument("--train-scenes", type=int, default=2000, help="scenes to render when the data is missing")
     parser.add_argument("--val-scenes", type=int, default=150, help="validation scenes when the data is missing")
     parser.add_argument("--epochs", type=int, default=TrainConfig.epochs, help="passes over the training scenes")
     parser.add_argument("--seed", type=int, default=0, help="torch, numpy and sampler seed")
     parser.add_argument("--max-minutes", type=float, default=TrainConfig.max_minutes, help="wall-clock budget")
-    parser.add_argument("--calibration-scenes", type=int, default=30, help="validation scenes to fit the temperature")
+    parser.add_argument("--calibration-scenes", type=int, default=80, help="validation scenes to fit the temperature")
     args = parser.parse_args(argv)
     cfg = TrainConfig(epochs=args.epochs, seed=args.seed, max_minutes=args.max_minutes)
     return run(cfg, args)
@@ -256,8 +301,8 @@ def run(cfg: TrainConfig, args) -> int:
     start, cpu_start, load_start = time.perf_counter(), time.process_time(), os.getloadavg()[0]
     torch.set_num_threads(cfg.threads)
     torch.manual_seed(cfg.seed)
-    if not (args.data / "train.npz").exists():
-        print(f"no dataset in {args.data}; rendering it", file=sys.stderr)
+    if not (args.data / "train.npz").exists() or not dataset.is_current(args.data):
+        print(f"no dataset of format {dataset.FORMAT} in {args.data}; rendering it", file=sys.stderr)
         dataset.main(["--out", str(args.data), "--train-scenes", str(args.train_scenes),
                       "--val-scenes", str(args.val_scenes), "--seed", str(cfg.seed)])
     arrays, meta = dataset.load(args.data, "train")
@@ -277,6 +322,7 @@ def run(cfg: TrainConfig, args) -> int:
 
     calibration = calibrate(weights, n_scenes=args.calibration_scenes)
     state["temperature"] = calibration["temperature"]
+    state["temperature_relational"] = calibration["temperature_relational"]
     torch.save(state, weights)
     seconds = time.perf_counter() - start
     manifest = {

@@ -108,10 +108,13 @@ def test_shipped_manifest_matches_the_weights():
 
 
 def test_conventions_direction_cases(grounder, data_dir):
-    """The left/right cases of the conventions file, users in front and behind (the others: evaluate)."""
+    """Every direction case of the conventions file (c01-c14): the user in front, behind and at either side.
+
+    c15-c19 name rows, columns and towers, which are ADCG's (the router sends them there).
+    """
     cases = [json.loads(line) for line in (data_dir / "conventions.jsonl").read_text().splitlines()]
     for case in cases:
-        if case["id"] not in {"c01", "c02", "c03", "c07", "c09"}:
+        if case["id"] not in {f"c{i:02d}" for i in range(1, 15)}:
             continue
         scene = load_scene(data_dir / case["scene"])
         assert list(grounder.ground(case["text"], scene).referents) == case["gold_referents"], case

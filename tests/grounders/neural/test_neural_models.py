@@ -6,7 +6,7 @@ import numpy as np
 import torch
 
 from grounders.neural import dataset
-from grounders.neural.encoder import CROP, ModelConfig, crop_region, normalised_box
+from grounders.neural.encoder import CROP, LAYOUT_DIM, ModelConfig, crop_region, normalised_box
 from grounders.neural.expressions import HELD_OUT_COMBOS
 from grounders.neural.rlstm import RLSTM
 from grounders.neural.slstm import SLSTM
@@ -18,16 +18,16 @@ def test_shapes_of_both_networks():
     torch.manual_seed(0)
     config = ModelConfig(n_vocab=30, max_len=6)
     s, r = SLSTM(config), RLSTM(config)
-    crops, boxes = torch.rand(4, 3, CROP, CROP), torch.rand(4, 5)
+    crops, boxes = torch.rand(4, 3, CROP, CROP), torch.rand(4, LAYOUT_DIM)
     f = s.features(crops, boxes)
-    assert f.shape == (4, config.d_cnn + 5)
+    assert f.shape == (4, config.d_cnn + LAYOUT_DIM)
     tokens = torch.randint(4, 30, (4, 7))
     total, mean = s.nll(f, tokens)
     assert total.shape == mean.shape == (4,) and bool((total >= mean).all())
     assert s.caption(f).shape == (4, 6)
     g = r.features(crops, boxes)
     pairs = r.pair(g, g.flip(0))
-    assert pairs.shape == (4, 2 * (config.d_cnn + 5))
+    assert pairs.shape == (4, 2 * (config.d_cnn + LAYOUT_DIM))
     assert r.nll(pairs, tokens)[0].shape == (4,) and r.caption(pairs).shape == (4, 6)
 
 
