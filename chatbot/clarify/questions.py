@@ -39,6 +39,7 @@ MIN_SHARE = 0.05
 # the planner's depth-4 lattice at 16 distinct questions (32 answer pairs) is 52k leaves,
 # about 10 ms; at 18 it passes 20 ms (python -m chatbot.evaluate: plan_seconds_6_distinct).
 MAX_QUESTIONS = 16
+NOUNS = {"teddy": "teddy bear"}  # what people (and the describers) call a kind
 
 
 @runtime_checkable
@@ -151,7 +152,8 @@ class QuestionBank:
         seen = {tuple(r) for r in rows}
         added = []
         for o in objs:
-            for words in (f"{o.color} {o.kind}", f"{o.size} {o.kind}"):
+            noun = NOUNS.get(o.kind, o.kind)
+            for words in (f"{o.color} {noun}", f"{o.size} {noun}"):
                 if len(rows) + len(added) >= MAX_QUESTIONS:
                     return added
                 question = Question(o.id, "self", f"the {words}")
