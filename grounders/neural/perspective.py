@@ -49,6 +49,9 @@ _PATTERNS: list[tuple[re.Pattern[str], str, str | None]] = [
     (re.compile(r"\b(?:closest|nearest|frontmost)\b(?! to)"), "super", "F"),
     (re.compile(r"\b(?:farthest|furthest|backmost)\b(?! from)"), "super", "B"),
     (re.compile(r"\bthe (?P<o>my |your )?(?P<d>left|right)\b(?= \w)"), "adj", None),
+    # "the front block" is the block nearest the speaker, as "the block in front" is ("the back of ...": a noun).
+    (re.compile(r"\bthe (?P<o>my |your )?front\b(?= (?!of\b)\w)"), "adj", "F"),
+    (re.compile(r"\bthe (?P<o>my |your )?back\b(?= (?!of\b)\w)"), "adj", "B"),
 ]
 _PROXIMITY = re.compile(r"\b(?:closest|nearest) to\b(?! (?:me|you)\b)")  # "closest to the bowl": a relation, not a direction
 

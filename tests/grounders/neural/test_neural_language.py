@@ -33,6 +33,9 @@ def test_vocab_has_specials_and_unknowns():
     ("the cup to the left of the bowl", "front", "the cup right of the bowl"),
     ("the cup in front of the teddy", "front", "the cup behind the teddy"),
     ("the cup closest to the bowl", "front", "the cup near the bowl"),
+    ("the front block", "left", "the left block"),  # nearest a user at +y: the robot's left
+    ("the back cup", "front", "the front cup"),  # farthest from a user across the table: nearest the robot
+    ("the front block", "behind", "the front block"),
 ])
 def test_directions_are_rewritten_into_the_camera_frame(text, user, camera):
     assert to_camera(text, user) == camera
@@ -40,7 +43,8 @@ def test_directions_are_rewritten_into_the_camera_frame(text, user, camera):
 
 @pytest.mark.parametrize("user", ["front", "behind", "left", "right"])
 def test_speaker_and_camera_frames_are_inverse(user):
-    for text in ["the cup on the left", "the leftmost block", "the cup behind the bowl", "the closest duck"]:
+    for text in ["the cup on the left", "the leftmost block", "the cup behind the bowl", "the closest duck",
+                 "the front block", "the back red cup", "the left cup"]:
         assert to_camera(to_speaker(text, user), user) == text
 
 

@@ -1,5 +1,6 @@
 """Model shapes, one training step, and the dataset on a small seed."""
 
+import json
 import random
 
 import numpy as np
@@ -48,7 +49,13 @@ def test_dataset_on_a_small_seed_and_one_training_step(tmp_path):
     assert all((c, kind) not in HELD_OUT_COMBOS for kind, c in zip(data.region_kind, data.region_color))
     dataset.save(data, tmp_path, "train")
     arrays, meta = dataset.load(tmp_path, "train")
-    assert arrays["crops"].shape[0] == len(meta["region_kind"])
+    assert arrays["crops"].shape[0] == len(meta["region_kind"]) == len(arrays["geometry"])
+    assert len(meta["pair_peers"]) == len(meta["pairs"])
+    assert all(peers == [] for (_, c, _), peers in zip(meta["pairs"], meta["pair_peers"]) if c >= 0)
+    assert dataset.is_current(tmp_path)
+    (tmp_path / "train.json").write_text(json.dumps({**meta, "format": 1}))  # an older dataset is re-rendered
+    assert not dataset.is_current(tmp_path) and not dataset.is_current(tmp_path / "missing")
+    (tmp_path / "train.json").write_text(json.dumps(meta))
 
     vocab = Vocab.build([t for _, t in meta["self"]] + [t for _, _, t in meta["pairs"]])
     tensors = Tensors(arrays, meta, vocab)
