@@ -6,7 +6,8 @@ instruction "pick up the <kind>". The grounder grounds it; every policy then cla
 the SAME scenario against a `SimUser` with the same seed, until it picks or gives up.
 Reported per policy: mean questions asked, success (picked the target), mean seconds per
 decision (`plan_seconds`, question building excluded: `model_seconds`), and the mean
-questions for 2, 3 and 4 objects alike (`questions_by_alike`). For the POMDP,
+questions for 2, 3 and 4 objects alike (`questions_by_alike`); `differences` gives the
+paired per-scenario difference in questions between policies, with its standard error. For the POMDP,
 `plan_seconds_6` is the mean time of one depth-4 plan with 6 candidates (`planning_speed`),
 and `plan_seconds_6_distinct` the same when no two of its questions (12 to 16) are alike.
 `--p-describe` sets how often the simulated user adds a description to an answer;
@@ -173,11 +174,25 @@ def evaluate(n_scenarios: int, grounder_name: str, base_seed: int = 0, policies=
                            "model_seconds": round(mean(r["model_seconds"] for r in rows), 6),
                            "questions_by_alike": {str(k): round(mean(r["questions"] for r in rows if r["n_alike"] == k), 3)
                                                   for k in sorted({r["n_alike"] for r in rows})}}
+    summary["differences"] = paired_differences(results)
     if "pomdp" in summary:
         own, distinct = planning_speed(grounder)
         summary["pomdp"]["plan_seconds_6"] = round(own, 6)
         summary["pomdp"]["plan_seconds_6_distinct"] = round(distinct, 6)
     return summary
+
+
+def paired_differences(results: dict[str, list[dict]]) -> dict[str, dict[str, float]]:
+    """Mean per-scenario difference in questions, with its standard error, for each neighbouring
+    pair of policies ('pomdp-heuristic', 'heuristic-generic'): the same scenarios, so the
+    comparison is paired, and a difference within about two errors is no difference."""
+    out = {}
+    for a, b in (("pomdp", "heuristic"), ("heuristic", "generic")):
+        if a in results and b in results and len(results[a]) > 1:
+            d = np.array([ra["questions"] - rb["questions"] for ra, rb in zip(results[a], results[b])], dtype=float)
+            out[f"{a}-{b}"] = {"questions": round(float(d.mean()), 3),
+                               "se": round(float(d.std(ddof=1) / np.sqrt(d.size)), 3)}
+    return out
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -73,3 +73,12 @@ def test_dialogs_file_holds_every_policys_turns(tmp_path, capsys):
         assert sum(len(d[policy]["turns"]) for d in lines) == 2 * summary[policy]["questions"]
         turn = lines[0][policy]["turns"][0]
         assert turn["asked"].startswith("Do you mean") and turn["answer"] and turn["read_as"]
+
+
+def test_paired_differences_are_per_scenario():
+    results = {"pomdp": [{"questions": 1}, {"questions": 2}, {"questions": 1}],
+               "heuristic": [{"questions": 1}, {"questions": 3}, {"questions": 2}],
+               "generic": [{"questions": 2}, {"questions": 3}, {"questions": 2}]}
+    d = evaluate.paired_differences(results)
+    assert d["pomdp-heuristic"] == {"questions": pytest.approx(-2 / 3, abs=1e-3), "se": pytest.approx(0.333, abs=1e-3)}
+    assert d["heuristic-generic"]["questions"] == pytest.approx(-1 / 3, abs=1e-3)
