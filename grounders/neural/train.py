@@ -13,6 +13,7 @@ missing or of an older format (dataset.FORMAT) is rendered first, within the tim
 from __future__ import annotations
 
 import argparse
+import contextlib
 import hashlib
 import json
 import math
@@ -303,8 +304,9 @@ def run(cfg: TrainConfig, args) -> int:
     torch.manual_seed(cfg.seed)
     if not (args.data / "train.npz").exists() or not dataset.is_current(args.data):
         print(f"no dataset of format {dataset.FORMAT} in {args.data}; rendering it", file=sys.stderr)
-        dataset.main(["--out", str(args.data), "--train-scenes", str(args.train_scenes),
-                      "--val-scenes", str(args.val_scenes), "--seed", str(cfg.seed)])
+        with contextlib.redirect_stdout(sys.stderr):  # its summary is progress here: one JSON line ends this command
+            dataset.main(["--out", str(args.data), "--train-scenes", str(args.train_scenes),
+                          "--val-scenes", str(args.val_scenes), "--seed", str(cfg.seed)])
     arrays, meta = dataset.load(args.data, "train")
     vocab = Vocab.build([t for _, t in meta["self"]] + [t for _, _, t in meta["pairs"]])
     data = Tensors(arrays, meta, vocab)
