@@ -7,9 +7,10 @@ table when it fits only x_q); rewards +10 / -10 / -1. Planning: exact belief-tre
 to depth 4 with the yes/no observations of equation 4 (planner.py); a question already
 answered is not planned again. Belief update: the full model of equation 3, the yes/no
 part times the re-grounded description, so "no, the red one" both rules out the asked
-object and favours the red one (belief.py). The paper splits responses into affirmatives
-(yes words) and non-affirmatives, so a bare description ("the red one") is a "no" to the
-question as well. Questions are verbal: nothing is pointed at.
+object and favours the red one (belief.py). A bare description ("the large one") answers a
+question about one object with a no, as "no, the large one" would; after a question that
+fits several ("the red mug?") it may as well mean "yes, the large one", so the
+description alone decides. Questions are verbal: nothing is pointed at.
 """
 
 from __future__ import annotations
@@ -55,9 +56,10 @@ class PomdpSession(Session):
     def _update(self, answer: Answer, reground) -> Answer:
         factors = []
         asked = self.pending
-        if asked is not None:  # a bare description is non-affirmative (no yes word): a "no" (module docstring)
-            q = self._question_index(asked)
-            factors.append(response_likelihood(self.bank.fit[q], answer.says_yes, self.config.belief.truthful))
+        if asked is not None:
+            fit = self.bank.fit[self._question_index(asked)]
+            if answer.kind != "describe" or fit.sum() <= 1:  # a bare description: see the module docstring
+                factors.append(response_likelihood(fit, answer.says_yes, self.config.belief.truthful))
         lik = self.description_likelihood(answer.description, reground)
         if lik is not None:
             factors.append(lik)

@@ -221,3 +221,15 @@ def test_an_answered_question_is_not_planned_again_in_other_words(mugs, template
     same = (fit == fit[[q.text for q in session.bank.questions].index(asked.text)]).all(axis=1)
     assert same.sum() >= 2 and (p_yes[same] == 0.5).all()
     assert (p_yes[~same] != 0.5).all()
+
+
+def test_a_bare_description_after_a_group_question_says_neither_yes_nor_no(four_mugs, template):
+    # "the red mug?" -> "the large one": the large red mug ("yes, the large one") or the large
+    # blue one ("no, the large one"); both stay, and the next question tells them apart
+    reground = lambda text: template.ground(text, four_mugs).probabilities  # noqa: E731
+    session = Clarifier("pomdp").start({i: 0.25 for i in range(1, 5)}, four_mugs, template, reground)
+    assert session.next().text == "Do you mean the red mug?"
+    session.answer("the large one")
+    assert session.belief[2] == pytest.approx(session.belief[4]) and session.belief[2] > 0.45
+    follow = session.next()
+    assert isinstance(follow, Ask) and follow.object_id in (2, 4)
