@@ -4,7 +4,9 @@
         E = describe(x)                       # self-referential (S-LSTM)
         if mean METEOR(E, describe(y) for other y) >= 0.5: E = describe_relation(x)  # R-LSTM
         ask "Do you mean E?" while pointing at x
-        yes -> pick x;  no -> next x;  "no, <description>" or "<description>" -> re-ground it, x is out
+        yes -> pick x;  no -> next x;  "no, <description>" -> re-ground it, x is out
+        "<description>" alone -> a yes when it clearly means x, else as "no, <description>"
+                                 (x stays in when the description cannot tell it from the rest)
 
 Each question-answer pair is treated on its own: a correction re-grounds from scratch,
 keeping only this turn's "no" (so earlier rejections are forgotten, as in the paper,
@@ -57,13 +59,17 @@ class HeuristicSession(Session):
             self.final = Choose(asked.object_id)
             return answer
         probs = self.description_probabilities(answer.description, reground)
+        verdict = self.verdict(probs, asked) if answer.kind == "describe" else None
+        if verdict:  # "the large one" to "the large red block?": a yes in other words
+            self.final = Choose(asked.object_id)
+            return answer
         if answer.kind in ("correct", "describe") and probs is not None:
             self.b = probs  # a fresh grounding: earlier answers are not remembered
             self.asked = set()
         elif answer.kind == "describe":
             return Answer("unknown", answer.description, note="that description fits none of the candidates")
-        if asked is not None and (answer.says_no or answer.kind == "describe"):
-            self._reject(asked.object_id)  # a bare correction answers "this one?" with a no too
+        if asked is not None and (answer.says_no or verdict is False):
+            self._reject(asked.object_id)  # a bare correction that means another object is a no too
         return answer
 
 

@@ -8,9 +8,9 @@ to depth 4 with the yes/no observations of equation 4 (planner.py); a question a
 answered is not planned again. Belief update: the full model of equation 3, the yes/no
 part times the re-grounded description, so "no, the red one" both rules out the asked
 object and favours the red one (belief.py). A bare description ("the large one") answers a
-question about one object with a no, as "no, the large one" would; after a question that
-fits several ("the red mug?") it may as well mean "yes, the large one", so the
-description alone decides. Questions are verbal: nothing is pointed at.
+question about one object with a yes when it clearly means that object, with a no when it
+clearly means another (as "no, the large one" would), and with neither when it cannot tell;
+after a question that fits several ("the red mug?") the description alone decides. Questions are verbal: nothing is pointed at.
 """
 
 from __future__ import annotations
@@ -58,8 +58,11 @@ class PomdpSession(Session):
         asked = self.pending
         if asked is not None:
             fit = self.bank.fit[self._question_index(asked)]
-            if answer.kind != "describe" or fit.sum() <= 1:  # a bare description: see the module docstring
-                factors.append(response_likelihood(fit, answer.says_yes, self.config.belief.truthful))
+            said_yes = answer.says_yes
+            if answer.kind == "describe":  # a bare description: see the module docstring
+                said_yes = self.verdict(self.description_probabilities(answer.description, reground), asked)
+            if said_yes is not None and (answer.kind != "describe" or fit.sum() <= 1):
+                factors.append(response_likelihood(fit, said_yes, self.config.belief.truthful))
         lik = self.description_likelihood(answer.description, reground)
         if lik is not None:
             factors.append(lik)

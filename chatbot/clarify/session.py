@@ -24,6 +24,7 @@ from chatbot.clarify.questions import Describer, QuestionBank, restrict_probabil
 from world.scene import Scene
 
 Reground = Callable[[str], dict[int, float]]
+CLEAR_MARGIN = 2.0  # a description means one object over another when it is this many times likelier
 
 
 @dataclass(frozen=True)
@@ -179,6 +180,20 @@ class Session:
             return None
         return restrict_probabilities(reground, with_kind(description, self.kind), self.ids)
 
+    def verdict(self, probs: np.ndarray | None, asked: Ask | None) -> bool | None:
+        """What a bare description ("the large one") says of the object just asked about: True when it
+        clearly means that object (twice as likely as any other), False when it clearly means
+        another, None when it cannot tell them apart or there is nothing to tell."""
+        if probs is None or asked is None or len(self.ids) < 2:
+            return None
+        i = self.index(asked.object_id)
+        mine, rest = float(probs[i]), float(np.delete(probs, i).max())
+        if mine >= CLEAR_MARGIN * rest:
+            return True
+        if rest >= CLEAR_MARGIN * mine:
+            return False
+        return None
+
     def description_likelihood(self, description: str, reground: Reground | None) -> np.ndarray | None:
         probs = self.description_probabilities(description, reground)
         return None if probs is None else description_likelihood(probs, self.config.belief.epsilon)
@@ -193,4 +208,4 @@ class Session:
         raise NotImplementedError
 
 
-__all__ = ["Ask", "Choose", "GiveUp", "Step", "ClarifyConfig", "Session", "Reground"]
+__all__ = ["Ask", "Choose", "GiveUp", "Step", "ClarifyConfig", "Session", "Reground", "CLEAR_MARGIN"]

@@ -64,15 +64,25 @@ def test_correction_regrounds_the_description(policy, mugs, template, reground, 
 
 
 @pytest.mark.parametrize("policy", ["heuristic", "pomdp"])
-def test_a_bare_description_is_a_no_to_the_question(policy, mugs, template, reground):
-    # "Do you mean the blue mug on the right?" -> "the blue one": not a yes (INGRESS's
-    # non-affirmative), so the asked mug is out and the other blue one is meant
+def test_a_bare_description_answers_by_what_it_means(policy, mugs, template, reground):
+    # "Do you mean the red mug?" -> "the red one" is a yes; "Do you mean the blue mug?" -> "the red
+    # one" a no: either way the red mug, after one question
+    session = start(policy, mugs, template, reground, {1: 0.5, 3: 0.5})
+    session.next()
+    assert session.answer("the red one").kind == "describe"
+    assert session.belief[1] < 0.05
+    assert session.next() == Choose(3) and session.n_questions == 1
+
+
+@pytest.mark.parametrize("policy", ["heuristic", "pomdp"])
+def test_a_bare_description_that_fits_both_is_neither_yes_nor_no(policy, mugs, template, reground):
+    # "Do you mean the blue mug on the right?" -> "the blue one" (both are blue): no evidence
+    # either way, so the asked mug stays in and the robot asks again
     session = start(policy, mugs, template, reground, {1: 0.5, 2: 0.5})
     asked = session.next()
     assert session.answer("the blue one").kind == "describe"
-    other = 2 if asked.object_id == 1 else 1
-    assert session.belief[asked.object_id] < 0.05
-    assert session.next() == Choose(other) and session.n_questions == 1
+    assert session.belief[asked.object_id] == pytest.approx(0.5, abs=0.05)
+    assert isinstance(session.next(), Ask) and session.n_questions == 2
 
 
 def test_pomdp_keeps_history_the_heuristic_forgets(mugs, template, reground):
