@@ -6,7 +6,8 @@ instruction "pick up the <kind>". The grounder grounds it; every policy then cla
 the SAME scenario against a `SimUser` with the same seed, until it picks or gives up.
 Reported per policy: mean questions asked, success (picked the target), mean seconds per
 decision (`plan_seconds`, question building excluded: `model_seconds`), and the mean
-questions for 2, 3 and 4 objects alike (`questions_by_alike`); `differences` gives the
+questions for 2, 3 and 4 objects alike (`questions_by_alike`), and the mean `reward` under the
+paper's reward table (+10 right, -10 wrong, -1 per question); `differences` gives the
 paired per-scenario difference in questions between policies, with its standard error. For the POMDP,
 `plan_seconds_6` is the mean time of one depth-4 plan with 6 candidates (`planning_speed`),
 and `plan_seconds_6_distinct` the same when no two of its questions (12 to 16) are alike.
@@ -28,7 +29,7 @@ from statistics import mean
 import numpy as np
 
 from chatbot.clarify import POLICIES, Ask, Choose, Clarifier, ClarifyConfig
-from chatbot.clarify.planner import plan
+from chatbot.clarify.planner import Rewards, plan
 from chatbot.clarify.pomdp import PomdpSession
 from chatbot.simuser import SimUser, SimUserConfig
 from grounders.base import GrounderError
@@ -170,6 +171,7 @@ def evaluate(n_scenarios: int, grounder_name: str, base_seed: int = 0, policies=
         times = [t for r in rows for t in r["plan_seconds"]]
         summary[policy] = {"questions": round(mean(r["questions"] for r in rows), 3),
                            "success": round(mean(r["success"] for r in rows), 3),
+                           "reward": round(mean(dialog_reward(r) for r in rows), 3),
                            "plan_seconds": round(mean(times), 6) if times else 0.0,
                            "model_seconds": round(mean(r["model_seconds"] for r in rows), 6),
                            "questions_by_alike": {str(k): round(mean(r["questions"] for r in rows if r["n_alike"] == k), 3)
@@ -180,6 +182,13 @@ def evaluate(n_scenarios: int, grounder_name: str, base_seed: int = 0, policies=
         summary["pomdp"]["plan_seconds_6"] = round(own, 6)
         summary["pomdp"]["plan_seconds_6_distinct"] = round(distinct, 6)
     return summary
+
+
+def dialog_reward(row: dict, rewards: Rewards | None = None) -> float:
+    """The dialog's return under INGRESS's reward table (what the POMDP maximises): +10 for the
+    right object, -10 for a wrong one or none, -1 per question."""
+    r = rewards or Rewards()
+    return (r.correct if row["success"] else r.wrong) + r.ask * row["questions"]
 
 
 def paired_differences(results: dict[str, list[dict]]) -> dict[str, dict[str, float]]:

@@ -82,3 +82,10 @@ def test_paired_differences_are_per_scenario():
     d = evaluate.paired_differences(results)
     assert d["pomdp-heuristic"] == {"questions": pytest.approx(-2 / 3, abs=1e-3), "se": pytest.approx(0.333, abs=1e-3)}
     assert d["heuristic-generic"]["questions"] == pytest.approx(-1 / 3, abs=1e-3)
+
+
+def test_dialog_reward_is_the_papers_return():
+    from chatbot.evaluate import dialog_reward
+
+    assert dialog_reward({"success": True, "questions": 2}) == 8.0
+    assert dialog_reward({"success": False, "questions": 1}) == -11.0
