@@ -18,21 +18,6 @@ class WrongKindGrounder(ScriptedGrounder):
         return Grounding(text, self.name, referents=(5,), probabilities={5: 0.9, 1: 0.1}, confidence=0.95)
 
 
-@pytest.fixture(scope="module")
-def shared_dm():
-    dm = DialogManager(SCENE, grounders={"adcg": ScriptedGrounder("adcg")}, grounder="adcg", transcript=False)
-    dm.load_models()
-    yield dm
-    dm.close()
-
-
-@pytest.fixture
-def dm(shared_dm):
-    shared_dm.new_scene(SCENE)
-    shared_dm.set_policy("pomdp")
-    return shared_dm
-
-
 def events(reply, kind):
     return [e for e in reply.events if e["type"] == kind]
 
