@@ -16,6 +16,9 @@ from world.scene import REACH_X, REACH_Y, Scene, SceneObject
 CLEARANCE = 0.045  # metres between footprints: room for the fingers to let go now and to grasp it again later
 MAX_TRIES = 6  # spots offered to the sim, nearest first; it checks the fingers' room itself
 DIRECTION_OF = {"left of": (1, 0), "right of": (-1, 0), "in front of": (0, 1), "behind": (0, -1)}
+# "next to": the four sides first, then the four corners (at the same distance) when the sides are taken.
+NEXT_TO_DIRECTIONS = [(1, 0), (-1, 0), (0, 1), (0, -1)] + [(a * math.sqrt(0.5), b * math.sqrt(0.5))
+                                                          for a in (1, -1) for b in (1, -1)]
 REGION_OF = {"left": (1, 0), "right": (-1, 0), "front": (0, 1), "near side": (0, 1), "back": (0, -1),
              "far side": (0, -1), "middle": (0, 0), "centre": (0, 0), "center": (0, 0)}
 
@@ -48,7 +51,7 @@ def is_free(scene: Scene, obj: SceneObject, xy: tuple[float, float]) -> bool:
 def beside(scene: Scene, obj: SceneObject, landmark: SceneObject, relation: str, user: str,
            frame: str | None) -> list[tuple[float, float]]:
     """Free spots `relation` ("left of", "next to", ...) `landmark`, nearest first (maybe none)."""
-    dirs = [DIRECTION_OF[relation]] if relation in DIRECTION_OF else [(1, 0), (-1, 0), (0, 1), (0, -1)]
+    dirs = [DIRECTION_OF[relation]] if relation in DIRECTION_OF else NEXT_TO_DIRECTIONS
     gap = obj.radius + landmark.radius + CLEARANCE
     spots = []
     for scale in (1.0, 1.25, 1.5, 1.8):
