@@ -69,11 +69,11 @@ class CommandHandlers(Clarifying):
         if _ANSWER_WORDS.match(cmd.text):
             return self._reply(f"{prefix}I haven't asked anything just now. Tell me what to do, e.g. "
                                "'pick up the red block'.", {"type": "refused", "reason": "no question open"})
-        phrase = cmd.target or self._bare_noun_phrase(cmd.text)
+        phrase = self._bare_noun_phrase(cmd.target or cmd.text)
         if phrase:  # "the bottle next to the teddy bear", "yellow mug": an instruction to pick it up
             return self._proceed(Pending(Command("pick", cmd.text, target=phrase), frame=self._frame), prefix)
-        if cmd.pronoun:
-            np = cmd.pronoun
+        if cmd.target or cmd.pronoun:  # "the red one", "the robot": no object kind, no verb
+            np = cmd.target or cmd.pronoun
             return self._reply(f"{prefix}What should I do with {np}? Say 'pick up {np}', 'point at {np}' or "
                                f"'put {np} on ...'.", {"type": "refused", "reason": "no verb"})
         if not cmd.text.strip():  # only greetings and courtesies ("hello", "thanks", "ok please")

@@ -51,7 +51,9 @@ SIZE_WORDS = frozenset(SIZES) | {"big", "bigger", "biggest", "little", "tiny", "
                                  "largest", "tall", "taller", "short", "shorter", "huge"}
 KIND_SYNONYMS = {"cup": "mug", "mugs": "mug", "cups": "mug", "cube": "block", "blocks": "block", "brick": "lego",
                  "tin": "can", "cans": "can", "bottles": "bottle", "bowls": "bowl", "balls": "ball",
-                 "bear": "teddy", "teddies": "teddy", "ducks": "duck", "rubber": "duck", "legos": "lego"}
+                 "bear": "teddy", "teddies": "teddy", "ducks": "duck", "rubber": "duck", "legos": "lego",
+                 "sphere": "ball", "spheres": "ball", "stuffed": "teddy", "bears": "teddy", "cubes": "block",
+                 "tins": "can", "bricks": "lego"}
 ORDINAL_WORDS = frozenset({"first", "second", "third", "fourth", "last", "1st", "2nd", "3rd"})
 MATERIAL_WORDS = frozenset({"metal", "plastic", "wooden", "glass", "shiny", "round", "square", "striped",
                             "plain", "dark", "light", "bright", "pale", "four", "number", "label", "labelled",

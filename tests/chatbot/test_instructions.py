@@ -66,3 +66,16 @@ def test_a_new_request_during_a_question_replaces_it(dm):
     assert dm.state["mode"] == "clarifying" and "Do you mean" in reply.text
     reply = dm.handle("no, the duck")
     assert reply.text.startswith("OK, leaving that question.") and dm.state["held"] == 5
+
+
+@pytest.mark.parametrize("text", ["the red one", "the robot", "the left"])
+def test_a_phrase_that_names_no_kind_asks_what_to_do(dm, text):
+    reply = dm.handle(text)
+    assert events(reply, "refused")[0]["reason"] == "no verb" and dm.state["held"] is None
+
+
+def test_kind_synonyms_the_grounders_know_name_the_kind():
+    from chatbot.clarify.claims import read_claims
+
+    assert read_claims("the orange sphere").head.kinds == {"ball"}
+    assert read_claims("the brown stuffed animal").head.kinds == {"teddy"}
