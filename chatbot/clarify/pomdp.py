@@ -10,7 +10,8 @@ part times the re-grounded description, so "no, the red one" both rules out the 
 object and favours the red one (belief.py). A bare description ("the large one") answers a
 question about one object with a yes when it clearly means that object, with a no when it
 clearly means another (as "no, the large one" would), and with neither when it cannot tell;
-after a question that fits several ("the red mug?") the description alone decides. Questions are verbal: nothing is pointed at.
+after a question that fits several ("the red mug?") the description alone decides.
+Questions are verbal: nothing is pointed at.
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ from __future__ import annotations
 import numpy as np
 
 from chatbot.clarify.answers import Answer
-from chatbot.clarify.belief import response_likelihood, update
+from chatbot.clarify.belief import description_likelihood, response_likelihood, update
 from chatbot.clarify.planner import Plan, plan
 from chatbot.clarify.session import Ask, Choose, Session, Step
 
@@ -56,17 +57,17 @@ class PomdpSession(Session):
     def _update(self, answer: Answer, reground) -> Answer:
         factors = []
         asked = self.pending
+        probs = self.description_probabilities(answer.description, reground)  # grounded once per answer
         if asked is not None:
             fit = self.bank.fit[self._question_index(asked)]
             said_yes = answer.says_yes
             if answer.kind == "describe":  # a bare description: see the module docstring
-                said_yes = self.verdict(self.description_probabilities(answer.description, reground), asked)
+                said_yes = self.verdict(probs, asked)
             if said_yes is not None and (answer.kind != "describe" or fit.sum() <= 1):
                 factors.append(response_likelihood(fit, said_yes, self.config.belief.truthful))
-        lik = self.description_likelihood(answer.description, reground)
-        if lik is not None:
-            factors.append(lik)
-        elif answer.kind == "describe":
+        if probs is not None:
+            factors.append(description_likelihood(probs, self.config.belief.epsilon))
+        if probs is None and answer.kind == "describe":
             return Answer("unknown", answer.description, note="that description fits none of the candidates")
         self.b = update(self.b, *factors)
         return answer

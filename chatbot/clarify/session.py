@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from chatbot.clarify.answers import Answer, parse_answer, tokens
-from chatbot.clarify.belief import BeliefConfig, description_likelihood, select_candidates, with_kind
+from chatbot.clarify.belief import BeliefConfig, select_candidates, with_kind
 from chatbot.clarify.planner import Rewards
 from chatbot.clarify.questions import Describer, QuestionBank, restrict_probabilities
 from world.scene import Scene
@@ -193,10 +193,6 @@ class Session:
         if rest >= CLEAR_MARGIN * mine:
             return False
         return None
-
-    def description_likelihood(self, description: str, reground: Reground | None) -> np.ndarray | None:
-        probs = self.description_probabilities(description, reground)
-        return None if probs is None else description_likelihood(probs, self.config.belief.epsilon)
 
     def index(self, object_id: int) -> int:
         return self.ids.index(object_id)
