@@ -91,23 +91,35 @@ def update(belief: np.ndarray, *likelihoods: np.ndarray) -> np.ndarray:
     return post / total if total > 0 and np.isfinite(total) else np.asarray(belief, dtype=float)
 
 
+RELATION_STARTS = ("on", "in", "at", "to", "next", "near", "behind", "beside", "by", "closest", "nearest", "farthest",
+                   "furthest", "left", "right", "close", "of", "between", "from", "under", "below", "above", "that",
+                   "which", "with")  # words that end a description's head noun phrase
+
+
 def with_kind(description: str, kind: str | None) -> str:
-    """'the red one' -> 'the red mug', 'left' -> 'the mug on the left': re-ground among the right kind."""
+    """'the red one' -> 'the red mug', 'left' -> 'the mug on the left': re-ground among the right kind.
+
+    Only the head (the words before a relation) is checked for a kind: in "the one next to the
+    yellow can" the can is the landmark, and the one is still a mug.
+    """
     if not kind:
         return description
     words = description.split()
     low = tokens(description)
-    if any(kind_of(w) for w in low):
-        return description
     if len(low) == 1 and low[0] in POSITION_SYNONYMS:
         return f"the {kind} {POSITION_PHRASES.get(POSITION_SYNONYMS[low[0]], low[0])}"
+    if low and low[0] in RELATION_STARTS:
+        return f"the {kind} {description}"
+    head = low[: next((i for i, w in enumerate(low) if i > 0 and w in RELATION_STARTS and w not in ("left", "right")),
+                      len(low))]
+    if any(kind_of(w) for w in head):
+        return description
     for i, w in enumerate(words):
         if w.lower().strip(",.!?") in ("one", "ones"):
             words[i] = kind
             return " ".join(words)
-    if low and low[0] in ("on", "in", "at", "to", "next", "near", "behind", "beside", "by", "closest", "nearest",
-                          "farthest", "furthest", "left", "right", "close"):
-        return f"the {kind} {description}"
+    if len(head) < len(low):
+        return description  # "the thing by the can": no head word to replace, leave it as said
     return f"{description} {kind}"
 
 

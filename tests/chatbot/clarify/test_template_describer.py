@@ -52,6 +52,8 @@ def test_ambiguous_and_empty(mugs):
 @pytest.mark.parametrize("description, out", [
     ("the red one", "the red mug"), ("left", "the mug on the left"), ("the left one", "the left mug"),
     ("on the right", "the mug on the right"), ("red", "red mug"), ("the red cup", "the red cup"),
+    ("the one next to the yellow can", "the mug next to the yellow can"), ("next to the can", "the mug next to the can"),
+    ("the cup next to the red block", "the cup next to the red block"),
 ])
 def test_with_kind(description, out):
     assert with_kind(description, "mug") == out
