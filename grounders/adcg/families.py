@@ -102,6 +102,20 @@ def dir_closest(rz: Realizer):
     return node("NP", node("NP", *rz.det(), *rz.noun(kind)), adjp, gold=f"obj:{target}"), (target,)
 
 
+def dir_middle(rz: Realizer):
+    """'the middle mug', 'the cup in the centre': the one nearest the middle of its kind's spread."""
+    kind = _pick_kind(rz, 3, blocks_first=True)
+    target = rz.middle(rz.kind_set(kind)) if kind is not None else None
+    if target is None:
+        return None
+    word = rz.rng.choice(["middle", "middle", "centre", "center"])
+    if rz.rng.random() < 0.5:
+        return node("NP", *rz.det(), leaf("JJ", word), *rz.noun(kind), gold=f"obj:{target}"), (target,)
+    head = node("NP", *rz.det(), *rz.noun(kind))
+    pp = rz.pp("in", node("NP", leaf("DT", "the"), leaf("NN", word), gold="dir:middle@user"), "at")
+    return node("NP", head, pp, gold=f"obj:{target}"), (target,)
+
+
 def _index_words(rz: Realizer, c) -> tuple[list[Tree], int, Tree | None] | None:
     """Head words naming a position in container c ('middle', 'top', 'last', ...), the target,
     and an optional trailing ADJP ('closest to me')."""
@@ -338,7 +352,7 @@ def rel_on_top(rz: Realizer):
 FAMILIES: dict[str, tuple[str, Family]] = {
     "attr_plain": ("attribute", attr_plain), "attr_bare": ("attribute", attr_bare), "attr_one": ("attribute", attr_one),
     "dir_superlative": ("extreme", dir_superlative), "dir_region": ("extreme", dir_region),
-    "dir_closest": ("extreme", dir_closest),
+    "dir_closest": ("extreme", dir_closest), "dir_middle": ("extreme", dir_middle),
     "idx_in": ("container_index", idx_in), "idx_of_n": ("container_index", idx_of_n),
     "idx_from": ("counting", idx_from), "nest_from": ("counting", nest_from),
     "cont_ref": ("container", cont_ref), "cont_whole": ("container", cont_whole),

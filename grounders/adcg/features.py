@@ -96,11 +96,27 @@ def make_view(desc: Description, children: list[Child], geo: Geometry) -> View:
     return View(pool, directions, count_dir, container, landmarks, desc.number)
 
 
-def _ranked(geo: Geometry, pool: list[int], direction: str, frame: str, container: Container | None) -> list[int]:
-    if direction == "middle":
-        order = list(container.members) if container is not None else sorted(pool, key=lambda i: -geo.user[i][0])
-        return order
+def _ranked(geo: Geometry, pool: list[int], direction: str, frame: str) -> list[int]:
     return sorted(pool, key=lambda i: -geo.coord(i, direction, frame))
+
+
+MIDDLE_TIE = 0.02  # metres: two objects this close to the centre are both "the middle one"
+
+
+def _middle(geo: Geometry, pool: list[int], container: Container | None) -> list[int]:
+    """The object(s) "in the middle": a container's middle member (odd counts), else, among 3+
+    scattered objects, the one nearest the centre of their spread along the axis (user's
+    left-right or near-far) where they spread most; two about as near are both returned."""
+    if container is not None:
+        members = list(container.members)
+        return [members[len(members) // 2]] if len(members) % 2 == 1 else []
+    if len(pool) < 3:
+        return []
+    axis = max((0, 1), key=lambda a: max(geo.user[i][a] for i in pool) - min(geo.user[i][a] for i in pool))
+    values = {i: geo.user[i][axis] for i in pool}
+    centre = 0.5 * (max(values.values()) + min(values.values()))
+    off = sorted((abs(v - centre), i) for i, v in values.items())
+    return [i for d, i in off[:2] if d <= off[0][0] + MIDDLE_TIE]
 
 
 def object_features(desc: Description, view: View, geo: Geometry) -> dict[int, dict[str, float]]:
@@ -115,11 +131,11 @@ def object_features(desc: Description, view: View, geo: Geometry) -> dict[int, d
         out[view.pool[0]]["o:only_fit"] = 1.0  # the words single it out: "the cup" with one cup
     n = view.number or 1
     for direction, frame in view.directions:
-        order = _ranked(geo, view.pool, direction, frame, view.container)
         if direction == "middle":
-            if len(order) % 2 == 1:
-                out[order[len(order) // 2]]["o:dir_middle"] = 1.0
+            for i in _middle(geo, view.pool, view.container):
+                out[i]["o:dir_middle"] = 1.0
             continue
+        order = _ranked(geo, view.pool, direction, frame)
         for rank, i in enumerate(order):
             f = out[i]
             f["o:dir_rank"] = f.get("o:dir_rank", 0.0) + (1.0 - rank / max(1, len(order) - 1))

@@ -104,6 +104,17 @@ class Realizer:
             return None
         return order[rank]
 
+    def middle(self, ids: list[int]) -> int | None:
+        """Among 3+ scattered objects, the one nearest the centre of their spread on the axis
+        where they spread most, if nearer than any other by MARGIN ("the mug in the middle")."""
+        if len(ids) < 3:
+            return None
+        axis = max((0, 1), key=lambda a: max(self.geo.user[i][a] for i in ids) - min(self.geo.user[i][a] for i in ids))
+        values = [self.geo.user[i][axis] for i in ids]
+        centre = 0.5 * (max(values) + min(values))
+        (d0, first), (d1, _) = sorted((abs(v - centre), i) for v, i in zip(values, ids))[:2]
+        return first if d1 - d0 >= MARGIN else None
+
     def unique_attrs(self, target: int, pool: list[int] | None = None) -> tuple[str | None, str | None] | None:
         """(size, colour) words (either may be None) that single out `target` in `pool`."""
         o = self.geo.obj[target]

@@ -1,6 +1,6 @@
 """Grounding on fixed scenes with known answers (shipped weights)."""
 
-from world.scene import Scene
+from world.scene import Scene, SceneObject
 
 
 def test_middle_of_a_row(grounder, row_of_five):
@@ -88,3 +88,18 @@ def test_word_orders_of_a_container_phrase(grounder):
         assert set(grounder.ground(text, scene).referents) == want, text
     assert grounder.ground("the middle block in the row of five blocks on the right", scene).referents == (3,)
     assert grounder.ground("the middle block in the row of five blocks on the right", scene.with_user("behind")).referents == (8,)
+
+
+def test_middle_of_scattered_objects(grounder):
+    """Among four scattered cans, "the can in the middle" is the one nearest the centre of their
+    spread (along the user's left-right, where they spread most); two as near are both meant."""
+    def can(i, x, y):
+        return SceneObject(id=i, kind="can", color="red", position=(x, y, 0.06))
+
+    cans = [can(1, 0.45, -0.30), can(2, 0.60, -0.02), can(3, 0.40, 0.15), can(4, 0.55, 0.30)]
+    scene = Scene(objects=tuple(cans), user="front")
+    g = grounder.ground("the can in the middle", scene)
+    assert g.referents == (2,) and not g.ambiguous
+    tied = Scene(objects=(cans[0], can(2, 0.60, -0.05), can(3, 0.40, 0.05), cans[3]), user="front")
+    probs = grounder.ground("the middle can", tied).probabilities
+    assert abs(probs[2] - probs[3]) < 0.05 and min(probs[2], probs[3]) > 3 * max(probs.get(1, 0), probs.get(4, 0))
