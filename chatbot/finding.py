@@ -27,6 +27,11 @@ _PLURAL = ("them", "those", "these", "both", "all")
 _PHRASE_BREAKS = frozenset("of on in at by to from with near next beside behind left right front between under "
                            "over above below closest nearest farthest that which".split())
 _FUNCTION_WORDS = frozenset("the a an this that these those my your its one ones up".split())
+# Things a phrase can name that are not objects on the table: what the robot says when asked to move them.
+_NOT_OBJECTS = {"table": "The table isn't an object I can handle; name one of the objects on it.",
+                **dict.fromkeys(("robot", "arm", "gripper", "yourself", "you"),
+                                "That's me, the robot; name an object on the table."),
+                **dict.fromkeys(("me", "myself"), "That's you; name an object on the table.")}
 
 
 class ObjectFinding(Clarifying):
@@ -73,6 +78,9 @@ class ObjectFinding(Clarifying):
                 return held
             return self._reply(f"{prefix}Which object? Say e.g. 'pick up the red block'.",
                                {"type": "refused", "reason": "no object named"})
+        head = _head_word(words_of(phrase))
+        if role != "destination" and head in _NOT_OBJECTS:
+            return self._reply(f"{prefix}{_NOT_OBJECTS[head]} {self._inventory()}", {"type": "refused", "reason": "not an object"})
         unknown = self._unknown_words(phrase)
         if unknown:
             return self._reply(prefix + self._unknown_text(unknown, phrase), {"type": "refused", "reason": "unknown words"})
@@ -154,8 +162,7 @@ class ObjectFinding(Clarifying):
         unknown = [w for w in words if w not in known and not w.isdigit() and len(w) > 1]
         if not unknown:
             return []
-        cut = next((i for i, w in enumerate(words) if i and w in _PHRASE_BREAKS), len(words))
-        head = words[cut - 1] if cut else ""
+        head = _head_word(words)
         return unknown if head in unknown or all(w in unknown or w in _FUNCTION_WORDS for w in words) else []
 
     def _absent_kind(self, phrase: str) -> str | None:
@@ -207,6 +214,12 @@ class ObjectFinding(Clarifying):
         said = ", ".join(f"'{w}'" for w in unknown[:3])
         hint = f" Did you mean {', '.join(repr(h) for h in hints)}?" if hints else ""
         return f"I don't know the word{'s' if len(unknown) > 1 else ''} {said}, so I can't find {phrase}.{hint} {self._inventory()}"
+
+
+def _head_word(words: list[str]) -> str:
+    """The noun phrase's head: its last word before a relation ("cup" in "the cup next to the bear")."""
+    cut = next((i for i, w in enumerate(words) if i and w in _PHRASE_BREAKS), len(words))
+    return words[cut - 1] if cut else ""
 
 
 def _article(word: str) -> str:

@@ -125,6 +125,9 @@ def test_new_command_replaces_an_open_question(dm):
     ("pick up the unicorn", "unicorn"),
     ("yes", "haven't asked"),
     ("put it back", "not holding"),
+    ("pick up the table", "The table isn't an object"),
+    ("grab yourself", "That's me, the robot"),
+    ("give me the arm", "That's me, the robot"),
 ])
 def test_bad_input_gets_a_clear_reply_and_changes_nothing(dm, text, says):
     digest = dm._sim.state_digest()
@@ -251,3 +254,9 @@ def test_bench_smoke(capsys):
     assert main(["--json", "--instructions", "4"]) == 0
     record = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     assert record["instructions"] == 4 and record["median_seconds_to_pick"] > 0
+
+
+def test_the_table_is_a_place_not_an_object(dm):
+    dm.handle("pick up the blue block")
+    reply = dm.handle("put it on the table")
+    assert "placed" in kinds(reply) and dm.state["held"] is None, reply.text
