@@ -60,6 +60,8 @@ _TRAILING_REGION = re.compile(r"^(?P<obj>.*?)\s+(?P<tail>(?:on|to|at|in|towards?
                               r"(?:left|right|front|back|middle|centre|center|near\s+side|far\s+side)"
                               r"(?:\s+(?:side|edge|end))?(?:\s+of\s+the\s+table)?)$", re.I)
 _TABLE = re.compile(r"^(?:on|onto)\s+the\s+table$", re.I)
+# "the mug on the table", "the cup off the table": every object is on the table, so this says nothing.
+_ON_THE_TABLE = re.compile(r"\s+(?:(?:that|which)(?:\s+is|'s)\s+)?(?:on|from|off)(?:\s+of)?\s+the\s+table$", re.I)
 PRONOUNS = ("it", "that", "this", "that one", "this one", "the other one", "the other", "other one", "them",
             "the same one", "the last one", "one")
 
@@ -106,6 +108,8 @@ def _object(phrase: str | None) -> tuple[str | None, str | None]:
         return None, None
     if phrase.startswith(("up ", "it up")):
         return _object(phrase[3:] if phrase.startswith("up ") else "it")
+    if _ON_THE_TABLE.search(phrase) and _ON_THE_TABLE.sub("", phrase).strip():
+        return _object(_ON_THE_TABLE.sub("", phrase))
     return phrase, None
 
 

@@ -229,6 +229,10 @@ def test_a_failed_physical_action_says_why_and_changes_nothing(dm):
     ("stack it on top of the yellow block", "place", None, "on", "the yellow block"),
     ("move the red block to the middle", "place", "the red block", "region", None),
     ("put it on the table", "place", None, "table", None),
+    ("pick up the mug on the table", "pick", "the mug", None, None),  # every object is on the table
+    ("grab the cup that's on the table", "pick", "the cup", None, None),
+    ("pick it up off the table", "pick", None, None, None),
+    ("take the cup on the left of the table", "pick", "the cup on the left of the table", None, None),
     ("put it down", "put_down", None, None, None),
     ("put it back", "put_back", None, None, None),
     ("show me the duck", "point", "the duck", None, None),
@@ -257,6 +261,9 @@ def test_bench_smoke(capsys):
 
 
 def test_the_table_is_a_place_not_an_object(dm):
+    reply = dm.handle("pick up the red block on the table")  # two red blocks: still ambiguous
+    assert dm.state["mode"] == "clarifying", reply.text
+    dm.handle("cancel")
     dm.handle("pick up the blue block")
     reply = dm.handle("put it on the table")
     assert "placed" in kinds(reply) and dm.state["held"] is None, reply.text
