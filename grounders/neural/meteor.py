@@ -6,7 +6,9 @@ NLTK 3.10 refuses data paths it was not told about; Debian's `wordnet-base`
 first. So `load_wordnet()` authorises that folder on `nltk.data.path`, and builds the
 reader directly, serving `lexnames` (the 45 standard lexicographer files, generated
 here) from memory. Where no WordNet can be had, METEOR falls back to exact and stem
-matching (a reader with no synsets), and says so once on stderr.
+matching plus the dataset's own one-word synonyms (cup = mug, tin = can, big = large:
+`expressions.py`), so a region captioned "the medium cup" still matches "the mug", and
+says so once on stderr.
 """
 
 from __future__ import annotations
@@ -40,11 +42,54 @@ def lexnames_text() -> str:
     return "".join(f"{i:02d}\t{name}\t{_POS_NUMBER[name.split('.')[0]]}\n" for i, name in enumerate(_LEXNAMES))
 
 
+_STEMMER = PorterStemmer()
+
+
 class _NoWordNet:
     """Stands in for WordNet when none is installed: no synsets, so METEOR matches exact words and stems."""
 
     def synsets(self, *args, **kwargs) -> list:
         return []
+
+
+class _Lemma:
+    def __init__(self, word: str) -> None:
+        self._word = word
+
+    def name(self) -> str:
+        return self._word
+
+
+class _Synset:
+    def __init__(self, words: tuple[str, ...]) -> None:
+        self._lemmas = [_Lemma(w) for w in words]
+
+    def lemmas(self) -> list[_Lemma]:
+        return self._lemmas
+
+
+class SynonymTable:
+    """The part of WordNet's interface NLTK's METEOR uses (`synsets(word)` -> lemmas' names), over word groups."""
+
+    def __init__(self, groups: list[tuple[str, ...]]) -> None:
+        self._synsets: dict[str, list[_Synset]] = {}
+        for group in groups:
+            # NLTK's METEOR looks synonyms up after its stem stage, on stemmed words ("larg"): know both forms.
+            forms = tuple(dict.fromkeys((*group, *(_STEMMER.stem(w) for w in group))))
+            synset = _Synset(forms)
+            for word in forms:
+                self._synsets.setdefault(word, []).append(synset)
+
+    def synsets(self, word: str, *args, **kwargs) -> list[_Synset]:
+        return self._synsets.get(word, [])
+
+
+def dataset_synonyms() -> SynonymTable:
+    """The one-word kind and size synonyms the expressions are generated with."""
+    from grounders.neural.expressions import KIND_WORDS, SIZE_WORDS
+
+    groups = [tuple(w for w in words if " " not in w) for words in (*KIND_WORDS.values(), *SIZE_WORDS.values())]
+    return SynonymTable([g for g in groups if len(g) > 1])
 
 
 def _reader_class():
@@ -90,12 +135,10 @@ def _wordnet_or_fallback():
     wn = load_wordnet()
     if wn is None:
         print("robochat: WordNet not found (install Debian's wordnet-base, or set ROBOCHAT_WORDNET); "
-              "METEOR matches exact words and stems only", file=sys.stderr)
-        return _NoWordNet()
+              "METEOR matches exact words, stems and the dataset's kind and size synonyms", file=sys.stderr)
+        return dataset_synonyms()
     return wn
 
-
-_STEMMER = PorterStemmer()
 
 
 def meteor(reference: list[str], hypothesis: list[str], wordnet=None) -> float:
@@ -114,9 +157,9 @@ def meteor(reference: list[str], hypothesis: list[str], wordnet=None) -> float:
 
 def has_wordnet() -> bool:
     """Whether METEOR is using real WordNet synonyms here."""
-    return not isinstance(_wordnet_or_fallback(), _NoWordNet)
+    return not isinstance(_wordnet_or_fallback(), SynonymTable)
 
 
 NO_WORDNET = _NoWordNet()
 
-__all__ = ["meteor", "load_wordnet", "has_wordnet", "lexnames_text", "NO_WORDNET"]
+__all__ = ["meteor", "load_wordnet", "has_wordnet", "lexnames_text", "NO_WORDNET", "SynonymTable", "dataset_synonyms"]

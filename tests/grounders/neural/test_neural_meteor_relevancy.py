@@ -5,7 +5,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from grounders.neural.meteor import NO_WORDNET, lexnames_text, load_wordnet, meteor
+from grounders.neural.meteor import NO_WORDNET, dataset_synonyms, lexnames_text, load_wordnet, meteor
 from grounders.neural.relevancy import CAP, relevant
 
 HAS_DEBIAN_WORDNET = Path("/usr/share/wordnet/data.noun").is_file()
@@ -16,6 +16,14 @@ def test_meteor_without_wordnet_matches_exact_words_and_stems():
     assert meteor("the red cans".split(), "the red can".split(), wordnet=NO_WORDNET) > 0.9  # stems
     assert meteor("the red can".split(), "the red tin".split(), wordnet=NO_WORDNET) < 0.7
     assert meteor([], "the red can".split(), wordnet=NO_WORDNET) == 0.0
+
+
+def test_the_fallback_knows_the_datasets_synonyms():
+    table = dataset_synonyms()
+    assert meteor("the mug".split(), "the medium cup".split(), wordnet=table) == pytest.approx(
+        meteor("the mug".split(), "the medium mug".split(), wordnet=NO_WORDNET), abs=0.05)
+    assert meteor("the big can".split(), "the large tin".split(), wordnet=table) > 0.9
+    assert meteor("the red can".split(), "the red bowl".split(), wordnet=table) < 0.7
 
 
 @pytest.mark.skipif(not HAS_DEBIAN_WORDNET, reason="Debian's wordnet-base is not installed")
