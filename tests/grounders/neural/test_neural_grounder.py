@@ -41,6 +41,16 @@ def test_a_bare_kind_with_twins_is_ambiguous(grounder, table):
     assert g.referents[0] in (1, 2)
 
 
+def test_a_bare_kind_keeps_a_mug_captioned_as_a_cup():
+    """kitchen.json's blue mug is a colour x kind pair held out of training: S-LSTM calls it "the medium
+    cup". METEOR must count cup as mug (WordNet or the dataset's synonyms) or "the mug" means the red one."""
+    from pathlib import Path
+
+    scene = load_scene(Path(__file__).parents[3] / "transcripts" / "scenes" / "kitchen.json")
+    g = NeuralGrounder.load().ground("the mug", scene)
+    assert g.ambiguous and set(g.probabilities) >= {1, 2}, g.to_dict()
+
+
 def test_a_direction_tells_the_twins_apart_in_the_users_frame(grounder, table):
     # The user stands behind the robot: their left is the robot's left, +y: object 1.
     assert grounder.ground("the red mug on the left", table).referents == (1,)
