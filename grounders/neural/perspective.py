@@ -42,7 +42,9 @@ _PATTERNS: list[tuple[re.Pattern[str], str, str | None]] = [
     (re.compile(r"\b(?:behind|in back of)\b"), "rel", "B"),
     (re.compile(r"\b(?:closest|nearest) to (?P<o>me|you)\b"), "super", "F"),
     (re.compile(r"\b(?:farthest|furthest) from (?P<o>me|you)\b"), "super", "B"),
-    (re.compile(r"\b(?:on|to|at) (?:the |(?P<o>my|your) )(?P<d>left|right)(?: side)?\b"), "region", None),
+    # "on the far right" is the networks' "on the right": the side's extreme is the best of that side.
+    (re.compile(r"\b(?:on|to|at) (?:the |(?P<o>my|your) )(?:(?:far|very|extreme) )?(?P<d>left|right)"
+                r"(?: (?:side|end|edge))?\b"), "region", None),
     (re.compile(r"\b(?:at|in) (?:the )?front\b"), "region", "F"),
     (re.compile(r"\b(?:at|in) the back\b"), "region", "B"),
     (re.compile(r"\b(?P<o>my |your )?(?P<d>left|right)most\b"), "super", None),

@@ -1,8 +1,9 @@
 """One referring expression on one encoded view: checks, perspective, both stages, object ids.
 
 The expression is rewritten into the camera frame first (perspective.py), words the
-networks never saw are reported, and the regions' scores are mapped to object ids (a
-region no object covers, possible with RGB proposals, is never an answer).
+networks never saw are reported (and lower the routing confidence by the share of content
+words they are), and the regions' scores are mapped to object ids (a region no object
+covers, possible with RGB proposals, is never an answer).
 """
 
 from __future__ import annotations
@@ -49,8 +50,12 @@ def ground_expression(model: TwoStage, encoded: EncodedView, ids: list[int | Non
         return {**empty, "probabilities": probabilities, "notes": tuple(notes),
                 "reason": "the best matching region covers no known object"}
     best = candidates[0]
+    # The posterior is over what the networks read; words they skipped may say something else
+    # ("the thing on the far right": "thing" and "far" unread), so the routing confidence counts
+    # only the share of the content words that were read.
+    read = len(known) / (len(known) + len(unknown))
     return {"referents": (best,), "probabilities": probabilities, "ambiguous": len(candidates) > 1,
-            "confidence": probabilities.get(best, 0.0), "reason": None, "notes": tuple(notes)}
+            "confidence": probabilities.get(best, 0.0) * read, "reason": None, "notes": tuple(notes)}
 
 
 __all__ = ["prepare", "score_expression", "ground_expression", "IGNORED"]

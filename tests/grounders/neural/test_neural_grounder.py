@@ -51,6 +51,14 @@ def test_a_bare_kind_keeps_a_mug_captioned_as_a_cup():
     assert g.ambiguous and set(g.probabilities) >= {1, 2}, g.to_dict()
 
 
+def test_unread_words_lower_the_routing_confidence(grounder, table):
+    """A posterior over what the networks read says nothing about the words they skipped."""
+    plain, padded = grounder.ground("the blue block", table), grounder.ground("the shiny blue block", table)
+    assert plain.referents == padded.referents == (4,)
+    assert "shiny" in " ".join(padded.notes)
+    assert padded.confidence == pytest.approx(plain.confidence * 2 / 3, rel=0.05)
+
+
 def test_a_direction_tells_the_twins_apart_in_the_users_frame(grounder, table):
     # The user stands behind the robot: their left is the robot's left, +y: object 1.
     assert grounder.ground("the red mug on the left", table).referents == (1,)

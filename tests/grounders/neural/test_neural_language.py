@@ -23,6 +23,8 @@ def test_vocab_has_specials_and_unknowns():
     ("the block on the left", "front", "the block on the right"),  # a front user's left is the robot's right
     ("the block on your left", "front", "the block on the left"),  # "your" is the robot's
     ("the block on my right", "front", "the block on the left"),
+    ("the thing on the far right", "front", "the thing on the left"),
+    ("the cup on your far left side", "front", "the cup on the left"),
     ("the block on the left", "behind", "the block on the left"),  # behind shares the robot's view
     ("the block on the left", "left", "the block at the back"),  # user at +y facing -y: their left is +x
     ("the block on the left", "right", "the block in front"),
