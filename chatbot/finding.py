@@ -110,7 +110,7 @@ class ObjectFinding(Clarifying):
                 return mismatch
             kept = {i: v for i, v in probs.items() if self.scene.by_id(i).kind in kinds}
             kept_referents = [i for i in referents if self.scene.by_id(i).kind in kinds]
-            if (referents and not kept_referents) or not kept:  # its answer was of another kind: ask among this one
+            if (referents and not kept_referents) or (probs and not kept):  # its answer was of another kind: ask among this one
                 ambiguous = True
                 kept = kept or {o.id: 1.0 for o in self.scene.objects if o.kind in kinds and o.id not in exclude}
             probs, referents = kept, kept_referents

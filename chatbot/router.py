@@ -13,8 +13,10 @@ conversation; "auto" decides per utterance and records the reason:
 4. otherwise both are asked and the higher calibrated confidence decides.
 
 A rule's grounder that finds nothing, or is unsure (confidence below LOW_CONFIDENCE),
-is checked against the other, and the higher confidence wins; a grounder that cannot
-load (missing weights) is skipped with the reason said.
+is checked against the other, and the higher confidence wins, except that ADCG's reasoned
+"nothing" under rule 1 stands ("I don't see a row of five here": the neural grounder has no
+rows, counts or ordinals to know better); a grounder that cannot load (missing weights) is
+skipped with the reason said.
 """
 
 from __future__ import annotations
@@ -28,6 +30,7 @@ from world.scene import COLORS, KINDS, SIZES, Scene
 
 MODES = ("auto", "adcg", "neural")
 LOW_CONFIDENCE = 0.5  # below this a rule's choice is checked against the other grounder
+_ADCG_ONLY_RULES = ("structure word", "count word", "ordinal word")  # rule 1: what only ADCG's symbols express
 
 STRUCTURE_WORDS = frozenset(
     "row rows line lines column columns col tower towers stack stacks pile piles group groups cluster clusters "
@@ -176,6 +179,8 @@ class Router:
             first = self._ask(choice, text, scene, reason)
             if first.grounding.referents and first.grounding.confidence >= LOW_CONFIDENCE:
                 return first
+            if not first.grounding.referents and first.grounding.reason and reason.startswith(_ADCG_ONLY_RULES):
+                return first  # "no row of five here" is the answer: the neural grounder has no rows or counts
             other = "neural" if choice == "adcg" else "adcg"
             second = self._ask(other, text, scene, "")
             if not first.grounding.referents:

@@ -48,6 +48,51 @@ def attr_one(rz: Realizer):
     return node("NP", leaf("DT", "the"), leaf("JJ", o.color), leaf("NN", "one"), gold=f"obj:{target}"), (target,)
 
 
+def _size_extreme(rz: Realizer, pool: list[int]) -> tuple[str, int] | None:
+    """(superlative word, the one object of `pool` of the extreme size), or None on a tie."""
+    large = rz.rng.random() < 0.5
+    rank = {"small": 0, "medium": 1, "large": 2}
+    score = {i: rank[rz.geo.obj[i].size] * (1 if large else -1) for i in pool}
+    winners = [i for i in pool if score[i] == max(score.values())]
+    if len(pool) < 2 or len(winners) != 1:
+        return None
+    return rz.rng.choice(("biggest", "largest") if large else ("smallest",)), winners[0]
+
+
+def _some_colour(rz: Realizer, ids: list[int]) -> str | None:
+    """Sometimes a colour that at least two of `ids` share ('the smallest red mug')."""
+    if rz.rng.random() >= 0.3:
+        return None
+    colors = sorted(c for c in {rz.geo.obj[i].color for i in ids} if sum(rz.geo.obj[i].color == c for i in ids) >= 2)
+    return rz.rng.choice(colors) if colors else None
+
+
+def size_kind(rz: Realizer):
+    """'the biggest block', 'the smallest red mug': the one of its kind (and colour) of the extreme size."""
+    kind = _pick_kind(rz, 2)
+    if kind is None:
+        return None
+    color = _some_colour(rz, rz.kind_set(kind))
+    found = _size_extreme(rz, rz.kind_set(kind, color))
+    if found is None:
+        return None
+    word, target = found
+    head = [leaf("DT", "the"), leaf("JJS", word), *rz.attr_leaves(None, color), *rz.noun(kind)]
+    return node("NP", *head, gold=f"obj:{target}"), (target,)
+
+
+def size_generic(rz: Realizer):
+    """'the biggest one', 'the smallest red thing': the same among every object (of the colour)."""
+    color = _some_colour(rz, list(rz.geo.ids))
+    found = _size_extreme(rz, [i for i in rz.geo.ids if color is None or rz.geo.obj[i].color == color])
+    if found is None:
+        return None
+    word, target = found
+    noun = rz.rng.choice(("one", "thing", "object"))
+    head = [leaf("DT", "the"), leaf("JJS", word), *rz.attr_leaves(None, color), leaf("NN", noun)]
+    return node("NP", *head, gold=f"obj:{target}"), (target,)
+
+
 def _extreme_setup(rz: Realizer, directions=("left", "right", "front", "back"), robot_ok: bool = True):
     kind = _pick_kind(rz, 2, blocks_first=True)
     if kind is None:
@@ -351,6 +396,7 @@ def rel_on_top(rz: Realizer):
 # phrasings of it, so holding a family out tests unseen language for a known meaning.
 FAMILIES: dict[str, tuple[str, Family]] = {
     "attr_plain": ("attribute", attr_plain), "attr_bare": ("attribute", attr_bare), "attr_one": ("attribute", attr_one),
+    "size_kind": ("size", size_kind), "size_generic": ("size", size_generic),
     "dir_superlative": ("extreme", dir_superlative), "dir_region": ("extreme", dir_region),
     "dir_closest": ("extreme", dir_closest), "dir_middle": ("extreme", dir_middle),
     "idx_in": ("container_index", idx_in), "idx_of_n": ("container_index", idx_of_n),

@@ -159,8 +159,10 @@ def object_features(desc: Description, view: View, geo: Geometry) -> dict[int, d
     if desc.size_superlative:
         sizes = {"small": 0, "medium": 1, "large": 2}
         sign = 1 if desc.size_superlative == "large" else -1
-        best = max(view.pool, key=lambda i: sign * sizes[geo.obj[i].size])
-        out[best]["o:size_sup"] = 1.0
+        best = max(sign * sizes[geo.obj[i].size] for i in view.pool)
+        for i in view.pool:  # every object of the extreme size: two large ones leave "the biggest" ambiguous
+            if sign * sizes[geo.obj[i].size] == best:
+                out[i]["o:size_sup"] = 1.0
     return out
 
 

@@ -24,6 +24,7 @@ START = Nonterminal("S")
 _CHUNKS = RegexpParser(r"""
     NP: {<DT|PRP\$>*<JJ|JJS|CD>*<NN|NNS>+}
         {<DT|PRP\$>+<JJ|JJS|CD>+}
+        {<CD>}
         {<PRP>}
     PP: {<IN|TO><NP>}
     ADJP: {<JJS><PP>}

@@ -18,10 +18,15 @@ from grounders.adcg.lexicon import (
     COLOR_WORDS,
     CONTAINER_WORDS,
     DIRECTION_WORDS,
+    GENERIC_NOUNS,
     KIND_WORDS,
     NUMBER_WORDS,
     ORDINAL_WORDS,
+    PLURAL_NOUNS,
     RELATION_WORDS,
+    SIZE_SUPERLATIVES,
+    SIZE_WORDS,
+    number_of,
 )
 from grounders.adcg.model import Model
 from grounders.adcg.scoring import answer_of
@@ -36,8 +41,9 @@ RELATION_TEXT = {"on": "on", "next_to": "next to", "left_of": "left of", "right_
                  "of": "at", "from": "away from", "between": "between"}
 SIDE_OFFSETS = {"left_of": (1.0, 0.0), "right_of": (-1.0, 0.0), "front_of": (0.0, 1.0), "behind": (0.0, -1.0)}
 AMBIGUITY_RATIO = 0.5  # a runner-up at least half as probable as the best makes the dialog ask
-CONTENT = set(KIND_WORDS) | set(COLOR_WORDS) | set(CONTAINER_WORDS) | set(DIRECTION_WORDS) | set(ACTION_WORDS) \
-    | set(NUMBER_WORDS) | set(ORDINAL_WORDS) | set(RELATION_WORDS) | {"me", "you", "it", "one", "robot"}
+CONTENT = set(KIND_WORDS) | set(COLOR_WORDS) | set(SIZE_WORDS) | set(SIZE_SUPERLATIVES) | set(GENERIC_NOUNS) \
+    | set(CONTAINER_WORDS) | set(DIRECTION_WORDS) | set(ACTION_WORDS) | set(NUMBER_WORDS) | set(ORDINAL_WORDS) \
+    | set(RELATION_WORDS) | {"me", "you", "it", "robot"}
 
 
 class AdcgGrounder:
@@ -100,6 +106,10 @@ class AdcgGrounder:
         destination, relation = _destination(best, scene)
         reason = None
         weak, unclear, unpaired = _weak_destination(best), _unclear_conjunct(best), _unpaired(best)
+        missing = _missing_structure(best)
+        if missing:  # "the row of five" where no five blocks stand in a row: no object of it is meant
+            return empty(f"nothing on the table forms {_indefinite(missing)}", action=answer.action,
+                         phrases=_phrase_tree(best))
         if unpaired:
             reason, ambiguous = f"'{unpaired}' needs two objects to be between; name both, e.g. 'the red block and " \
                                 "the blue block'", True
@@ -171,6 +181,33 @@ def _unpaired(best: Hyp | None) -> str | None:
         if h.phrase.label == "PP" and said and h.children and len(h.children[0].g.objects()) < 2:
             return h.phrase.text()
     return None
+
+
+def _missing_structure(best: Hyp | None) -> str | None:
+    """The words of a phrase naming a row, column, group or tower the scene does not have, else None.
+
+    ADCG's search always returns its best symbol; for "the row of five blocks" among four blocks
+    that is no row of five, so the phrase's grounding is checked: a container of the named type
+    and, when a number is stated ("of five", "the three blocks"), of that many members.
+    """
+    for h in best.walk() if best is not None else ():
+        named = [CONTAINER_WORDS[w] for w in h.phrase.words if w in CONTAINER_WORDS and w not in PLURAL_NOUNS]
+        if h.phrase.label != "NP" or not named:
+            continue
+        if h.g.kind != "container" or h.g.value.type != named[-1]:
+            return h.phrase.text()
+        stated = [n for c in h.walk() if c.phrase.label == "NP" for n in map(number_of, c.phrase.words) if n]
+        if stated and len(h.g.value.members) != stated[-1]:
+            return h.phrase.text()
+    return None
+
+
+def _indefinite(phrase: str) -> str:
+    """'the row of five blocks' -> 'a row of five blocks'."""
+    words = phrase.split()
+    if words and words[0] in ("the", "that", "this"):
+        words[0] = "an" if len(words) > 1 and words[1][:1] in "aeiou" else "a"
+    return " ".join(words)
 
 
 def _unclear_conjunct(best: Hyp | None) -> str | None:

@@ -172,7 +172,7 @@ class Realizer:
         return [c for c in self.containers if c.type == ctype]
 
     def np_container(self, c: Container, allow_bare: bool = True) -> Tree | None:
-        """'the row', 'the row of five blocks', 'the row on the right', 'the right row of 5 blocks'."""
+        """'the row', 'the row of five blocks', 'the row of five', 'the row on the right', 'the right row of 5 blocks'."""
         same = self.container_candidates(c.type)
         word = leaf("NN", self.rng.choice(CONTAINER_SYNONYMS[c.type]))
         gold = c.key()
@@ -189,7 +189,8 @@ class Realizer:
         if not options:
             return None
         choice = self.rng.choice(options)
-        of_n = node("PP", leaf("IN", "of"), node("NP", self.number(n), *self.noun(kind, plural=True)), gold="rel:of")
+        counted = [] if self.rng.random() < 0.25 else self.noun(kind, plural=True)  # "the row of five (blocks)"
+        of_n = node("PP", leaf("IN", "of"), node("NP", self.number(n), *counted), gold="rel:of")
         if choice == "bare":
             return node("NP", *self.det(0.0), word, gold=gold)
         if choice == "of_n":

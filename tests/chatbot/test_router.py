@@ -3,7 +3,7 @@
 import pytest
 
 from chatbot.router import Router, rule_for
-from grounders.base import GrounderError
+from grounders.base import GrounderError, Grounding
 from tests.chatbot.dialog_support import SCENE, ScriptedGrounder
 from world.scene import Scene, SceneObject
 
@@ -102,3 +102,17 @@ def test_certainty_about_one_of_several_alike_objects_yields_to_asking():
     route = router.route("the mug", scene)
     assert route.grounder == "adcg" and route.grounding.ambiguous
     assert "2 objects that fit alike" in route.reason
+
+
+def test_adcgs_reasoned_nothing_for_a_structure_stands():
+    """"the row of five" with no such row: ADCG's "nothing forms a row of five" is the answer, not the
+    neural grounder's best guess (it has no rows or counts)."""
+    class NoRow(ScriptedGrounder):
+        def ground(self, text, scene):
+            return Grounding(text, self.name, reason="nothing on the table forms a row of five")
+
+    router = Router("auto", {"adcg": NoRow("adcg"), "neural": ScriptedGrounder("neural")})
+    route = router.route("the duck in the row of five", SCENE)
+    assert route.grounder == "adcg" and not route.grounding.referents and "row of five" in route.grounding.reason
+    route = router.route("the green mug", SCENE)  # outside rule 1 the other grounder's answer counts
+    assert route.grounder == "neural" and route.grounding.referents

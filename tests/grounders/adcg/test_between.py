@@ -79,10 +79,11 @@ def test_adcg_space_holds_the_pair_a_conjunction_names(blocks_six):
 
 def test_every_family_still_grounds_with_the_shipped_weights():
     """Fresh instructions (a seed training never used), by family: 'between' joined the
-    corpus without costing any other family its accuracy."""
+    corpus without costing any other family its accuracy. About 40 per family: at 20, one miss
+    moves a family by 5 points."""
     model = Model.load()
     per: dict[str, list[bool]] = defaultdict(list)
-    for ex in build_corpus(520, seed=4242):
+    for ex in build_corpus(1040, seed=4242):
         an = model.analyze(ex.text)
         res = model.search(an.root, ex.scene()) if an.root is not None else None
         per[ex.family].append(res is not None and root_correct(res.best, ex.action, ex.referents, ex.destination))

@@ -103,3 +103,27 @@ def test_middle_of_scattered_objects(grounder):
     tied = Scene(objects=(cans[0], can(2, 0.60, -0.05), can(3, 0.40, 0.05), cans[3]), user="front")
     probs = grounder.ground("the middle can", tied).probabilities
     assert abs(probs[2] - probs[3]) < 0.05 and min(probs[2], probs[3]) > 3 * max(probs.get(1, 0), probs.get(4, 0))
+
+
+def test_a_counted_row_must_have_that_many(grounder, row_of_five):
+    """"the row of five" is the row of five; with no row of that many (or no tower), nothing is meant."""
+    for text in ("the middle block in the row of five", "the middle block in the row of five blocks"):
+        g = grounder.ground(text, row_of_five)
+        assert g.referents == (3,), (text, g.to_dict())
+    for text, said in [("the middle block in the row of four", "a row of four"),
+                       ("the top block of the tower", "a tower")]:
+        g = grounder.ground(text, row_of_five)
+        assert not g.referents and said in g.reason, (text, g.to_dict())
+
+
+def test_size_superlatives(grounder):
+    """"the biggest X" is the one of the extreme size; two of that size leave it ambiguous."""
+    objs = (SceneObject(1, "mug", "red", (0.5, 0.15, 0.045), size="large"),
+            SceneObject(2, "mug", "blue", (0.5, -0.15, 0.045), size="small"),
+            SceneObject(3, "mug", "green", (0.6, 0.0, 0.045)),
+            SceneObject(4, "ball", "red", (0.4, 0.0, 0.03), size="large"))
+    scene = Scene(objects=objs, user="front")
+    assert grounder.ground("the biggest mug", scene).referents == (1,)
+    assert grounder.ground("pick up the smallest mug", scene).referents == (2,)
+    g = grounder.ground("the largest thing", scene)
+    assert g.ambiguous and set(g.ranked()[i][0] for i in range(2)) == {1, 4}, g.to_dict()
