@@ -78,6 +78,9 @@ class ObjectFinding(Clarifying):
                 return held
             return self._reply(f"{prefix}Which object? Say e.g. 'pick up the red block'.",
                                {"type": "refused", "reason": "no object named"})
+        if all(w in _FUNCTION_WORDS for w in words_of(phrase)):  # "pick up the": the noun is still to come
+            return self._reply(f"{prefix}Which object? Say e.g. 'pick up the red block'.",
+                               {"type": "refused", "reason": "no object named"})
         head = _head_word(words_of(phrase))
         if role != "destination" and head in _NOT_OBJECTS:
             return self._reply(f"{prefix}{_NOT_OBJECTS[head]} {self._inventory()}", {"type": "refused", "reason": "not an object"})

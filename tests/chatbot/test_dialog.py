@@ -126,6 +126,8 @@ def test_new_command_replaces_an_open_question(dm):
     ("yes", "haven't asked"),
     ("put it back", "not holding"),
     ("pick up the table", "The table isn't an object"),
+    ("pick up the", "Which object?"),
+    ("point at the one on the table", "Which object?"),
     ("grab yourself", "That's me, the robot"),
     ("give me the arm", "That's me, the robot"),
 ])
