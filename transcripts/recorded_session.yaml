@@ -54,10 +54,13 @@ turns:
     places: {object: 3, onto: 5}
   robot: I put the small red block (3) on the medium yellow block (5).
 - {user: I'm standing behind you, robot: 'OK: you''re standing behind me, sharing my view.'}
+# Turns 5-6 re-recorded on 2026-12-16: the red block now stands on the yellow one, level with it
+# on the user's left, so ADCG ranks them alike and the robot asks (it had pointed at the yellow
+# block, which the settled positions put a few millimetres further left).
 - user: point at the block on my left
-  expect: {grounder: adcg}
-  robot: 'That''s the medium yellow block (5): I''m pointing at it.'
-- {user: undo, robot: 'Undone: undid the place of 3 (red block) on 5 (yellow block).'}
+  expect: {grounder: adcg, asks: true}
+  robot: Do you mean the small red block?
+- {user: undo, robot: 'OK, forget my question. Undone: undid the place of 3 (red block) on 5 (yellow block).'}
 - user: grab the blue block
   expect: {refuses: true}
   robot: I'm already holding the small red block (3) and can hold one thing at a time. Say 'put it down', 'put it back', or where to put it first.

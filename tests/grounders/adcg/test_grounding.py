@@ -127,3 +127,14 @@ def test_size_superlatives(grounder):
     assert grounder.ground("pick up the smallest mug", scene).referents == (2,)
     g = grounder.ground("the largest thing", scene)
     assert g.ambiguous and set(g.ranked()[i][0] for i in range(2)) == {1, 4}, g.to_dict()
+
+
+def test_a_direction_does_not_split_a_tie(grounder):
+    """Two mugs level along the asked direction (here 0.03 mm apart, as the sim leaves them) are both
+    "the mug on my left": the grounder must not pick one by rounding noise."""
+    objs = (SceneObject(1, "mug", "red", (0.450014, 0.2, 0.045)), SceneObject(2, "mug", "blue", (0.449983, -0.2, 0.045)),
+            SceneObject(3, "duck", "yellow", (0.62, 0.1, 0.035)))
+    g = grounder.ground("the mug on my left", Scene(objects=objs, user="right"))
+    assert g.ambiguous and abs(g.probabilities[1] - g.probabilities[2]) < 0.05, g.to_dict()
+    g = grounder.ground("the mug on my left", Scene(objects=objs, user="front"))  # now they differ by 40 cm
+    assert g.referents == (2,) and not g.ambiguous
