@@ -16,6 +16,7 @@ from world.scene import REACH_X, REACH_Y, Scene, SceneObject
 CLEARANCE = 0.045  # metres between footprints: room for the fingers to let go now and to grasp it again later
 MAX_TRIES = 6  # spots offered to the sim, nearest first; it checks the fingers' room itself
 DIRECTION_OF = {"left of": (1, 0), "right of": (-1, 0), "in front of": (0, 1), "behind": (0, -1)}
+FAN_DEGREES = 30.0  # "left of" may also be a little in front or behind when straight left is taken
 # "next to": the four sides first, then the four corners (at the same distance) when the sides are taken.
 NEXT_TO_DIRECTIONS = [(1, 0), (-1, 0), (0, 1), (0, -1)] + [(a * math.sqrt(0.5), b * math.sqrt(0.5))
                                                           for a in (1, -1) for b in (1, -1)]
@@ -51,7 +52,7 @@ def is_free(scene: Scene, obj: SceneObject, xy: tuple[float, float]) -> bool:
 def beside(scene: Scene, obj: SceneObject, landmark: SceneObject, relation: str, user: str,
            frame: str | None) -> list[tuple[float, float]]:
     """Free spots `relation` ("left of", "next to", ...) `landmark`, nearest first (maybe none)."""
-    dirs = [DIRECTION_OF[relation]] if relation in DIRECTION_OF else NEXT_TO_DIRECTIONS
+    dirs = _fanned(DIRECTION_OF[relation]) if relation in DIRECTION_OF else NEXT_TO_DIRECTIONS
     gap = obj.radius + landmark.radius + CLEARANCE
     spots = []
     for scale in (1.0, 1.25, 1.5, 1.8):
@@ -61,6 +62,16 @@ def beside(scene: Scene, obj: SceneObject, landmark: SceneObject, relation: str,
             if is_free(scene, obj, xy):
                 spots.append(xy)
     return spots[:MAX_TRIES]
+
+
+def _fanned(direction: tuple[float, float], degrees: float = FAN_DEGREES) -> list[tuple[float, float]]:
+    """`direction`, then turned either way by `degrees`: still plainly on that side of the landmark."""
+    out = [direction]
+    for sign in (1, -1):
+        a = math.radians(sign * degrees)
+        out.append((direction[0] * math.cos(a) - direction[1] * math.sin(a),
+                    direction[0] * math.sin(a) + direction[1] * math.cos(a)))
+    return out
 
 
 def near(scene: Scene, obj: SceneObject, xy: tuple[float, float], max_radius: float = 0.25,

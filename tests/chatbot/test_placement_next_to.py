@@ -1,4 +1,4 @@
-"""placement.beside for "next to": the four sides of the landmark first, then its corners."""
+"""placement.beside: "next to" tries the four sides of the landmark first, then its corners; "left of" fans out 30 degrees."""
 
 import math
 
@@ -27,3 +27,16 @@ def test_next_to_prefers_a_side():
     scene = Scene((duck, mug), user="front")
     x, y = placement.beside(scene, mug, duck, "next to", "front", None)[0]
     assert abs(x - 0.55) < 1e-9 or abs(y) < 1e-9
+
+
+def test_left_of_turns_a_little_when_straight_left_is_taken():
+    """kitchen.json's "put the can to the left of the duck": the teddy bear stands where straight left
+    is; a spot 30 degrees toward the front or back is still plainly left of the duck."""
+    duck = SceneObject(1, "duck", "yellow", (0.55, 0.1, 0.035))
+    can = SceneObject(9, "can", "green", (0.35, -0.3, 0.044), size="small")
+    teddy = SceneObject(2, "teddy", "brown", (0.62, -0.07, 0.06))  # left of the duck (front: -y), a little nearer the user
+    scene = Scene((duck, can, teddy), user="front")
+    spots = placement.beside(scene, can, duck, "left of", "front", None)
+    assert spots, "no spot left of the duck"
+    dx, dy = spots[0][0] - 0.55, spots[0][1] - 0.1
+    assert dy < 0 and abs(dx) <= math.tan(math.radians(placement.FAN_DEGREES)) * -dy + 1e-9  # left, within 30 degrees
