@@ -61,7 +61,8 @@ class Phrase:
         return sorted(out, key=lambda t: t.index)
 
     def text(self) -> str:
-        return " ".join(t.word for t in self.all_tokens())
+        """The words as said: multi-word tokens ("next_to") are split again for messages and trees."""
+        return " ".join(t.word.replace("_", " ") for t in self.all_tokens())
 
     def walk(self):
         """Every phrase, children before parents (the bottom-up order of the search)."""

@@ -71,3 +71,15 @@ def test_span_filter_keeps_nltk_viterbi_results():
         ours = next(iter(model.parser._viterbi.parse(terms)))
         theirs = next(iter(plain.parse(terms)))
         assert str(ours) == str(theirs) and abs(ours.logprob() - theirs.logprob()) < 1e-9
+
+
+def test_phrase_text_splits_multi_word_tokens_again(grounder, row_of_five):
+    """Trees and messages quote the words as said: 'next to', not the tokenizer's 'next_to'."""
+    g = grounder.ground("put the red block next to the green block", row_of_five)
+    texts = []
+    stack = [g.phrases]
+    while stack:
+        node = stack.pop()
+        texts.append(node.text)
+        stack.extend(node.children)
+    assert "put the red block next to the green block" in texts and not any("_" in t for t in texts)
