@@ -72,13 +72,10 @@ class ObjectFinding(Clarifying):
         """The object `phrase` (or `pronoun`) names, or a Reply: a question, or a refusal with the reason."""
         if pronoun is not None:
             return self._pronoun(pronoun, p, role, prefix)
-        if not phrase:
+        if not phrase or all(w in _FUNCTION_WORDS for w in words_of(phrase)):  # "pick up the": no noun yet
             held = self._held()
-            if held is not None and p.command.kind == "place":
+            if not phrase and held is not None and p.command.kind == "place":
                 return held
-            return self._reply(f"{prefix}Which object? Say e.g. 'pick up the red block'.",
-                               {"type": "refused", "reason": "no object named"})
-        if all(w in _FUNCTION_WORDS for w in words_of(phrase)):  # "pick up the": the noun is still to come
             return self._reply(f"{prefix}Which object? Say e.g. 'pick up the red block'.",
                                {"type": "refused", "reason": "no object named"})
         head = _head_word(words_of(phrase))

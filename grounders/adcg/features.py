@@ -96,19 +96,15 @@ def make_view(desc: Description, children: list[Child], geo: Geometry) -> View:
     return View(pool, directions, count_dir, container, landmarks, desc.number)
 
 
-def _ranked(geo: Geometry, pool: list[int], direction: str, frame: str) -> list[int]:
-    return sorted(pool, key=lambda i: -geo.coord(i, direction, frame))
-
-
 MIDDLE_TIE = 0.02  # metres: two objects this close to the centre are both "the middle one"
 DIR_TIE = 0.01  # metres: objects this close along a direction rank alike (the corpus asks only past 2-3 cm)
 
 
-def _tied_ranks(geo: Geometry, order: list[int], direction: str, frame: str) -> dict[int, int]:
+def _tied_ranks(geo: Geometry, pool: list[int], direction: str, frame: str) -> dict[int, int]:
     """Each object's rank toward `direction`: how many are ahead of it by more than DIR_TIE, so two
     mugs side by side across the user's view are both "the one on the left" and the dialog asks."""
-    coord = {i: geo.coord(i, direction, frame) for i in order}
-    return {i: sum(coord[j] > coord[i] + DIR_TIE for j in order) for i in order}
+    coord = {i: geo.coord(i, direction, frame) for i in pool}
+    return {i: sum(coord[j] > coord[i] + DIR_TIE for j in pool) for i in pool}
 
 
 def _middle(geo: Geometry, pool: list[int], container: Container | None) -> list[int]:
@@ -143,10 +139,9 @@ def object_features(desc: Description, view: View, geo: Geometry) -> dict[int, d
             for i in _middle(geo, view.pool, view.container):
                 out[i]["o:dir_middle"] = 1.0
             continue
-        order = _ranked(geo, view.pool, direction, frame)
-        for i, rank in _tied_ranks(geo, order, direction, frame).items():
+        for i, rank in _tied_ranks(geo, view.pool, direction, frame).items():
             f = out[i]
-            f["o:dir_rank"] = f.get("o:dir_rank", 0.0) + (1.0 - rank / max(1, len(order) - 1))
+            f["o:dir_rank"] = f.get("o:dir_rank", 0.0) + (1.0 - rank / max(1, len(view.pool) - 1))
             if rank < n:
                 f["o:dir_top_n"] = f.get("o:dir_top_n", 0.0) + 1.0
     if desc.ordinal is not None:

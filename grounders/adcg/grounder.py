@@ -188,7 +188,8 @@ def _missing_structure(best: Hyp | None) -> str | None:
 
     ADCG's search always returns its best symbol; for "the row of five blocks" among four blocks
     that is no row of five, so the phrase's grounding is checked: a container of the named type
-    and, when a number is stated ("of five", "the three blocks"), of that many members.
+    and, when the phrase states a number ("the row of five", "the tower of three blocks"), of that
+    many members.
     """
     for h in best.walk() if best is not None else ():
         named = [CONTAINER_WORDS[w] for w in h.phrase.words if w in CONTAINER_WORDS and w not in PLURAL_NOUNS]

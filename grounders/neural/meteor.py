@@ -140,7 +140,6 @@ def _wordnet_or_fallback():
     return wn
 
 
-
 def meteor(reference: list[str], hypothesis: list[str], wordnet=None) -> float:
     """NLTK METEOR of `hypothesis` (generated caption words) against `reference` (the expression's).
 
