@@ -95,7 +95,14 @@ class Geometry:
         for i in ids:
             reach |= self.links[ctype][i]
         pool = reach & ~members
-        return bool(pool & self.ground_mask) if ctype != "tower" else bool(pool)
+        outside = pool & self.ground_mask if ctype != "tower" else pool
+        if not outside or ctype not in ("row", "column") or len(ids) < 2:
+            return bool(outside)
+        # A row's neighbour across a gap much wider than the row's own spacing starts another row:
+        # two rows of five end to end are two rows, each complete.
+        ordered = self.order(ctype, ids)
+        typical = _median_gap(self, ordered)
+        return any(not _wide(min(self.gap(j, i) for i in ids), typical) for j in _members(self, outside))
 
     def coord(self, oid: int, direction: str, frame: str = "user") -> float:
         """How far object `oid` lies toward `direction` (larger = more so)."""
@@ -211,6 +218,17 @@ def adcg_containers(seed: Sequence[int], geo: Geometry, number: int | None = Non
     return list(out.values())
 
 
+def _wide(gap: float, typical: float) -> bool:
+    """Whether `gap` is much wider than a line's `typical` gap: a break between two lines."""
+    return gap >= 0.02 + 1.5 * typical
+
+
+def _median_gap(geo: Geometry, members: Sequence[int]) -> float:
+    """The lower median of the gaps between consecutive members."""
+    gaps = sorted(geo.gap(a, b) for a, b in zip(members, members[1:]))
+    return gaps[len(gaps) // 2 - (len(gaps) % 2 == 0)]
+
+
 def _split_at_wide_gap(geo: Geometry, members: tuple[int, ...]) -> list[tuple[int, ...]]:
     """The two runs either side of a gap much wider than the rest (a stray that lined up)."""
     if len(members) < 3:
@@ -218,7 +236,7 @@ def _split_at_wide_gap(geo: Geometry, members: tuple[int, ...]) -> list[tuple[in
     gaps = [geo.gap(a, b) for a, b in zip(members, members[1:])]
     k = max(range(len(gaps)), key=gaps.__getitem__)
     rest = sorted(gaps[:k] + gaps[k + 1:])
-    if gaps[k] < 0.02 + 1.5 * rest[len(rest) // 2]:
+    if not _wide(gaps[k], rest[len(rest) // 2]):
         return []
     return [run for run in (members[:k + 1], members[k + 1:]) if len(run) >= 2]
 
@@ -226,7 +244,7 @@ def _split_at_wide_gap(geo: Geometry, members: tuple[int, ...]) -> list[tuple[in
 def regular(geo: Geometry, members: tuple[int, ...]) -> bool:
     """No gap along the line much wider than the typical one."""
     gaps = sorted(geo.gap(a, b) for a, b in zip(members, members[1:]))
-    return len(gaps) < 2 or gaps[-1] < 0.02 + 1.5 * gaps[len(gaps) // 2 - (len(gaps) % 2 == 0)]
+    return len(gaps) < 2 or not _wide(gaps[-1], _median_gap(geo, members))
 
 
 def dcg_subsets(ids: Sequence[int]) -> Iterator[tuple[int, ...]]:

@@ -138,3 +138,13 @@ def test_a_direction_does_not_split_a_tie(grounder):
     assert g.ambiguous and abs(g.probabilities[1] - g.probabilities[2]) < 0.05, g.to_dict()
     g = grounder.ground("the mug on my left", Scene(objects=objs, user="front"))  # now they differ by 40 cm
     assert g.referents == (2,) and not g.ambiguous
+
+
+def test_two_rows_end_to_end_are_two_rows(grounder):
+    """Two rows of five on one line, 5 cm apart (faces 1.5 cm apart within a row): the one on the left
+    is a complete row of five, not the left half of a row of ten."""
+    ys = [-0.33 + 0.065 * k + 0.055 * (k >= 5) for k in range(10)]  # 6.5 cm apart, 12 cm across the break
+    objs = tuple(SceneObject(k + 1, "block", "red" if k % 2 else "blue", (0.55, y, 0.025)) for k, y in enumerate(ys))
+    scene = Scene(objects=objs, user="front")  # the user's left is -y: blocks 1-5
+    assert grounder.ground("the last block in the row on the left", scene).referents == (5,)
+    assert grounder.ground("the middle block in the row of five on the right", scene).referents == (8,)
