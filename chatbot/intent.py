@@ -119,6 +119,9 @@ def _split_place(rest: str) -> tuple[str, str | None, str | None, str | None, st
     The split is at the last relation word whose object is not a bare table region, so
     that "the cup on the left on the plate" keeps "on the left" in the object phrase.
     """
+    pronoun = _pronoun_place(rest)
+    if pronoun is not None:
+        return pronoun
     tail = _TRAILING_REGION.match(rest)
     if tail and tail.group("obj").strip():
         region = _REGION.match(tail.group("tail"))
@@ -140,6 +143,27 @@ def _split_place(rest: str) -> tuple[str, str | None, str | None, str | None, st
             continue
         return obj, name, dest, None, None
     return rest, None, None, None, None
+
+
+def _pronoun_place(rest: str) -> tuple[str, str | None, str | None, str | None, str | None] | None:
+    """'it on top of the block in the row' -> ('it', 'on', 'the block in the row', None, None): a pronoun
+    takes no modifiers, so everything after its relation is the destination. None when `rest` does not
+    start with a pronoun and a relation."""
+    for pronoun in sorted(PRONOUNS, key=len, reverse=True):
+        if not rest.startswith(pronoun + " "):
+            continue
+        tail = rest[len(pronoun) + 1:].strip()
+        region = _REGION.match(tail)
+        if region:
+            return pronoun, "region", None, re.sub(r"\s+", " ", region.group(2)), region.group(1)
+        if _TABLE.match(tail):
+            return pronoun, "table", None, None, None
+        m = _RELATION.match(tail + " ")
+        dest = tail[m.end():].strip() if m else ""
+        if m and dest and dest not in ("the", "a", "an"):
+            return pronoun, next(RELATIONS[i][0] for i in range(len(RELATIONS)) if m.group(f"r{i}")), dest, None, None
+        return None
+    return None
 
 
 def parse_command(text: str) -> Command:

@@ -234,6 +234,9 @@ def test_a_failed_physical_action_says_why_and_changes_nothing(dm):
     ("pick up the mug on the table", "pick", "the mug", None, None),  # every object is on the table
     ("grab the cup that's on the table", "pick", "the cup", None, None),
     ("pick it up off the table", "pick", None, None, None),
+    # a pronoun takes no modifiers: all after its relation is the destination
+    ("put it on top of the rightmost block in the row", "place", None, "on", "the rightmost block in the row"),
+    ("put it next to the mug on the left", "place", None, "next to", "the mug on the left"),
     ("take the cup on the left of the table", "pick", "the cup on the left of the table", None, None),
     ("put it down", "put_down", None, None, None),
     ("put it back", "put_back", None, None, None),
