@@ -120,7 +120,7 @@ class ObjectFinding(Clarifying):
             why = f" ({g.reason})" if g.reason else ""
             return self._reply(f"{prefix}I can't find {phrase} here{why}. {self._inventory()}",
                                {"type": "refused", "reason": "nothing fits"})
-        if len(referents) > 1 and not ambiguous:
+        if len(referents) > 1:  # a plural or a structure ("the group"), however sure the grounder is of which
             names = ", ".join(actions.name(self.scene.by_id(i)) for i in referents)
             return self._reply(f"{prefix}'{phrase}' means {len(referents)} objects ({names}); I can handle one at a "
                                "time. Which one?", {"type": "refused", "reason": "plural"})

@@ -79,3 +79,20 @@ def test_kind_synonyms_the_grounders_know_name_the_kind():
 
     assert read_claims("the orange sphere").head.kinds == {"ball"}
     assert read_claims("the brown stuffed animal").head.kinds == {"teddy"}
+
+
+class StructureGrounder(ScriptedGrounder):
+    """Grounds anything to a group of three blocks, unsure which group (as ADCG does for "the group")."""
+
+    def ground(self, text, scene):
+        return Grounding(text, self.name, referents=(1, 2, 3), probabilities={1: 0.3, 2: 0.3, 3: 0.3},
+                         ambiguous=True, confidence=0.4)
+
+
+def test_a_structure_is_several_objects_even_when_the_grounder_is_unsure():
+    dm = DialogManager(SCENE, grounders={"adcg": StructureGrounder()}, grounder="adcg", transcript=False)
+    try:
+        reply = dm.handle("pick up the group")
+        assert "means 3 objects" in reply.text and dm.state["mode"] == "idle", reply.text
+    finally:
+        dm.close()
