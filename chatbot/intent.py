@@ -44,7 +44,9 @@ RELATIONS = [
     ("right of", r"(?:to\s+the\s+|on\s+the\s+)?right\s+(?:side\s+)?of"),
     ("in front of", r"in\s+front\s+of"),
     ("on", r"on\s+top\s+of|onto|on\s+to|on|atop|upon"),
-    ("next to", r"next\s+to|beside|besides|alongside|by|near|close\s+to"),
+    # "move the red block to the blue block": "to" an object puts it beside it (never "closest to me")
+    ("next to", r"next\s+to|beside|besides|alongside|by|near|close\s+to|closer\s+to|"
+                r"(?<!closest\s)(?<!nearest\s)(?:over\s+)?to(?:wards?)?(?=\s+(?:the|a|an|that|this)\s)"),
     ("behind", r"behind|in\s+back\s+of|at\s+the\s+back\s+of"),
     ("between", r"in\s+between|between"),
     ("in", r"in|into|inside"),
@@ -62,6 +64,9 @@ _TRAILING_REGION = re.compile(r"^(?P<obj>.*?)\s+(?P<tail>(?:on|to|at|in|towards?
 _TABLE = re.compile(r"^(?:on|onto)\s+the\s+table$", re.I)
 # "the mug on the table", "the cup off the table": every object is on the table, so this says nothing.
 _ON_THE_TABLE = re.compile(r"\s+(?:(?:that|which)(?:\s+is|'s)\s+)?(?:on|from|off)(?:\s+of)?\s+the\s+table$", re.I)
+# A particle between a place's object and its destination ("put it down on the left", "move the mug over
+# to the left"); after "the" it is a noun ("the block at the back").
+_PARTICLE = re.compile(r"(?<!\bthe)\s+(?:down|over|back)$", re.I)
 PRONOUNS = ("it", "that", "this", "that one", "this one", "the other one", "the other", "other one", "them",
             "the same one", "the last one", "one")
 
@@ -175,8 +180,11 @@ def parse_command(text: str) -> Command:
             continue
         groups = m.groupdict()
         obj = groups.get("obj") or groups.get("obj2")
+        if kind == "put_down" and obj and _split_place(obj)[1] is not None:
+            kind = "place"  # "drop it next to the duck": a place, not a put-down where it is
         if kind == "place":
             phrase, relation, dest, region, region_frame = _split_place(obj or "")
+            phrase = _PARTICLE.sub("", phrase)  # "put the red block down next to the mug"
             if relation is None:
                 if kind == "place" and norm.startswith(("move", "put", "place", "set")):
                     # "put the red block on", "move it to the left of": the destination is still to come

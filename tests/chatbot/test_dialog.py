@@ -237,6 +237,12 @@ def test_a_failed_physical_action_says_why_and_changes_nothing(dm):
     # a pronoun takes no modifiers: all after its relation is the destination
     ("put it on top of the rightmost block in the row", "place", None, "on", "the rightmost block in the row"),
     ("put it next to the mug on the left", "place", None, "next to", "the mug on the left"),
+    ("move the red block to the blue block", "place", "the red block", "next to", "the blue block"),
+    ("move the block closest to the bowl to the mug", "place", "the block closest to the bowl", "next to", "the mug"),
+    ("put the red block down next to the mug", "place", "the red block", "next to", "the mug"),
+    ("drop it next to the duck", "place", None, "next to", "the duck"),
+    ("drop the red block", "put_down", "the red block", None, None),
+    ("put the block at the back on the mug", "place", "the block at the back", "on", "the mug"),
     ("take the cup on the left of the table", "pick", "the cup on the left of the table", None, None),
     ("put it down", "put_down", None, None, None),
     ("put it back", "put_back", None, None, None),
