@@ -22,6 +22,7 @@ from dataclasses import dataclass
 
 from nltk.tokenize import wordpunct_tokenize
 
+from chatbot.router import STRUCTURE_WORDS
 from world.scene import COLORS, KINDS, SIZES
 
 KINDS_OF_ANSWER = ("yes", "no", "correct", "describe", "other", "none", "cancel", "unknown")
@@ -59,7 +60,7 @@ MATERIAL_WORDS = frozenset({"metal", "plastic", "wooden", "glass", "shiny", "rou
                             "plain", "dark", "light", "bright", "pale", "four", "number", "label", "labelled",
                             "labeled", "with", "written", "grey", "gray", "silver", "gold", "cyan"})
 DESCRIPTION_WORDS = (frozenset(COLORS) | frozenset(KINDS) | frozenset(KIND_SYNONYMS) | DIRECTION_WORDS
-                     | SIZE_WORDS | MATERIAL_WORDS | ORDINAL_WORDS)
+                     | SIZE_WORDS | MATERIAL_WORDS | ORDINAL_WORDS | STRUCTURE_WORDS)  # "the one in the right row"
 
 
 @dataclass(frozen=True)

@@ -28,6 +28,8 @@ from chatbot.clarify import parse_answer
     ("no, not that one, the one on the left", "correct", "the one on the left"),
     ("nope, the big one on the left", "correct", "the big one on the left"),
     ("no I meant the second one", "correct", "the second one"),
+    ("the one in the right row", "describe", "the one in the right row"),  # structures describe too
+    ("no, the top one of the stack", "correct", "the top one of the stack"),
     ("that's the one", "yes", ""),
     ("yes please", "yes", ""),
     ("cancel", "cancel", ""),
