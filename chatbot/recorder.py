@@ -55,6 +55,9 @@ def expect_from(reply: Reply) -> dict[str, Any]:
             out["places"] = {"object": e["object"], "near": e["position"]}
         elif kind == "refused":
             out["refuses"] = True
+        elif kind == "undone":  # what this turn picked so far was put back ("move X next to Y": no room)
+            out.pop("picks", None)
+            out.pop("places", None)
     return out
 
 

@@ -72,7 +72,7 @@ def check_turn(expect: Expect, reply: Reply) -> list[str]:
     if expect.refuses is not None and expect.refuses != refused:
         problems.append(f"expected {'a refusal' if expect.refuses else 'no refusal'}, got "
                         f"{'a refusal' if refused else 'no refusal'}")
-    if expect.refuses and (picked or _of(reply, "placed")):
+    if expect.refuses and (picked or _of(reply, "placed")) and not _of(reply, "undone"):
         problems.append("expected a refusal with nothing moved, but something moved")
     grounded = [e["grounder"] for e in _of(reply, "grounded")]
     if expect.grounder is not None and expect.grounder not in grounded:

@@ -76,6 +76,18 @@ def test_check_turn_reports_expected_and_got():
     assert "expected a refusal, got no refusal" in problems
 
 
+def test_a_place_that_failed_after_its_pick_records_and_replays_as_a_refusal():
+    """"move the lego behind the duck" with no room: the turn picked, put back and refused (found by
+    `python -m chatbot.stress`: the recording expected the pick, and its replay then saw a move)."""
+    from chatbot.recorder import expect_from
+
+    reply = Reply("There's no free spot behind the duck.", events=(
+        {"type": "grounded", "grounder": "adcg"}, {"type": "picked", "object": 4}, {"type": "undone", "actions": 1},
+        {"type": "refused", "reason": "no room"}))
+    assert expect_from(reply) == {"grounder": "adcg", "refuses": True}
+    assert check_turn(Expect(grounder="adcg", refuses=True), reply) == []
+
+
 @pytest.fixture
 def grounders():
     return {"adcg": ScriptedGrounder("adcg"), "neural": ScriptedGrounder("neural", 0.5)}
