@@ -118,7 +118,18 @@ def _object(phrase: str | None) -> tuple[str | None, str | None]:
     return phrase, None
 
 
-def _split_place(rest: str) -> tuple[str, str | None, str | None, str | None, str | None]:
+Place = tuple[str, str | None, str | None, str | None, str | None]  # (object, relation, destination, region, frame)
+
+
+def _region_place(obj: str, region: re.Match) -> Place:
+    return obj, "region", None, re.sub(r"\s+", " ", region.group(2)), region.group(1)
+
+
+def _relation_name(m: re.Match) -> str:
+    return next(RELATIONS[i][0] for i in range(len(RELATIONS)) if m.group(f"r{i}"))
+
+
+def _split_place(rest: str) -> Place:
     """'the red block on the green block' -> ('the red block', 'on', 'the green block', None, None).
 
     The split is at the last relation word whose object is not a bare table region, so
@@ -129,28 +140,26 @@ def _split_place(rest: str) -> tuple[str, str | None, str | None, str | None, st
         return pronoun
     tail = _TRAILING_REGION.match(rest)
     if tail and tail.group("obj").strip():
-        region = _REGION.match(tail.group("tail"))
-        return tail.group("obj").strip(), "region", None, re.sub(r"\s+", " ", region.group(2)), region.group(1)
+        return _region_place(tail.group("obj").strip(), _REGION.match(tail.group("tail")))
     matches = list(_RELATION.finditer(" " + rest + " "))
     for m in reversed(matches):
         start = m.start() - 1
         obj, tail = rest[:max(start, 0)].strip(), rest[max(start, 0):].strip()
         region = _REGION.match(tail)
         if region and (obj in PRONOUNS or not obj or not _RELATION.search(" " + obj + " ")):
-            return obj, "region", None, re.sub(r"\s+", " ", region.group(2)), region.group(1)
+            return _region_place(obj, region)
         if _TABLE.match(tail):
             return obj, "table", None, None, None
         if region:
             continue
-        name = next(RELATIONS[i][0] for i in range(len(RELATIONS)) if m.group(f"r{i}"))
         dest = rest[m.end() - 1:].strip()
         if not obj or not dest or dest in ("the", "a", "an"):  # "put it on the": no destination yet
             continue
-        return obj, name, dest, None, None
+        return obj, _relation_name(m), dest, None, None
     return rest, None, None, None, None
 
 
-def _pronoun_place(rest: str) -> tuple[str, str | None, str | None, str | None, str | None] | None:
+def _pronoun_place(rest: str) -> Place | None:
     """'it on top of the block in the row' -> ('it', 'on', 'the block in the row', None, None): a pronoun
     takes no modifiers, so everything after its relation is the destination. None when `rest` does not
     start with a pronoun and a relation."""
@@ -160,13 +169,13 @@ def _pronoun_place(rest: str) -> tuple[str, str | None, str | None, str | None, 
         tail = rest[len(pronoun) + 1:].strip()
         region = _REGION.match(tail)
         if region:
-            return pronoun, "region", None, re.sub(r"\s+", " ", region.group(2)), region.group(1)
+            return _region_place(pronoun, region)
         if _TABLE.match(tail):
             return pronoun, "table", None, None, None
         m = _RELATION.match(tail + " ")
         dest = tail[m.end():].strip() if m else ""
         if m and dest and dest not in ("the", "a", "an"):
-            return pronoun, next(RELATIONS[i][0] for i in range(len(RELATIONS)) if m.group(f"r{i}")), dest, None, None
+            return pronoun, _relation_name(m), dest, None, None
         return None
     return None
 
