@@ -13,7 +13,7 @@ import re
 from dataclasses import replace
 from typing import Any
 
-from chatbot import actions
+from chatbot import actions, scene_questions
 from chatbot.clarify.claims import read_claims
 from chatbot.describer import CheckedDescriber
 from chatbot.intent import Command
@@ -28,6 +28,7 @@ HELP = ("I can pick up, put down and point at the objects on the table. Try:\n"
         "  pick up the red block / grab the blue mug / give me the duck\n"
         "  put it on the green block / move the cup next to the bowl / put it to the left of the can\n"
         "  put it down / put it back / point at the teddy bear / what do you see\n"
+        "  how many red blocks are there? / is there a mug? / what are you holding?\n"
         "  undo / reset / 'I'm standing behind you' / 'the block on my left' / 'on your right'\n"
         "When I ask 'do you mean ...?', answer yes, no, 'no, the red one', 'the other one', 'neither' or 'cancel'.")
 
@@ -46,6 +47,8 @@ class Clarifying:
             return self._reply(f"{prefix}{HELP}\n{self._st.question}")
         if cmd.kind == "look":
             return self._reply(f"{prefix}{self._look()}\n{self._st.question}")
+        if cmd.kind in scene_questions.KINDS:
+            return self._reply(f"{prefix}{scene_questions.answer(cmd, self.scene, self._held())}\n{self._st.question}")
         if cmd.kind != "unknown" and (cmd.target or cmd.pronoun or cmd.kind not in ("pick", "point")):
             return None
         return self._answer(text, prefix)  # a bare "grab" is no new instruction: the question stays

@@ -14,7 +14,7 @@ import re
 from dataclasses import replace
 from typing import Any
 
-from chatbot import actions, placement
+from chatbot import actions, placement, scene_questions
 from chatbot.asking import HELP
 from chatbot.finding import ObjectFinding
 from chatbot.intent import Command
@@ -45,6 +45,8 @@ class CommandHandlers(ObjectFinding):
             return self._reply(prefix + HELP)
         if cmd.kind == "look":
             return self._reply(prefix + self._look())
+        if cmd.kind in scene_questions.KINDS:
+            return self._reply(prefix + scene_questions.answer(cmd, self.scene, self._held()))
         if cmd.kind == "undo":
             return self._do_undo(prefix)
         if cmd.kind == "reset":

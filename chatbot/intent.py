@@ -27,6 +27,14 @@ _PATTERNS: list[tuple[str, re.Pattern]] = [
     ("help", re.compile(r"^(?:help|\?+|what\s+can\s+you\s+do|how\s+does\s+this\s+work|commands?|what\s+do\s+i\s+say)\b", re.I)),
     ("undo", re.compile(r"^(?:undo(?:\s+(?:that|it|the\s+last(?:\s+\w+)?))?|take\s+that\s+back|revert(?:\s+that)?)$", re.I)),
     ("reset", re.compile(r"^(?:reset(?:\s+the\s+(?:table|scene|world))?|start\s+(?:over|again)|restore\s+the\s+table)$", re.I)),
+    # questions about the table (chatbot/scene_questions.py)
+    ("count", re.compile(r"^how\s+many\s+(?P<obj>.+?)(?:\s+(?:are|is)\s+there|\s+(?:do|can)\s+you\s+see|"
+                         r"\s+(?:are|is)\s+(?:there\s+)?on\s+the\s+table)?$", re.I)),
+    ("exists", re.compile(r"^(?:is|are)\s+there\s+(?:a|an|any|some)\s+(?P<obj>.+?)(?:\s+here)?$"
+                          r"|^(?:do|can)\s+you\s+see\s+(?:a|an|any|some)\s+(?P<obj2>.+)$", re.I)),
+    ("holding", re.compile(r"^(?:what(?:'s|\s+is|\s+are)\s+(?:you\s+holding|in\s+your\s+(?:hand|gripper))"
+                           r"|are\s+you\s+holding\s+(?:anything|something)|what\s+do\s+you\s+have(?:\s+in\s+your\s+hand)?)$",
+                           re.I)),
     ("look", re.compile(r"^(?:what\s+(?:do\s+you\s+see|can\s+you\s+see|is\s+on\s+the\s+table|'?s\s+on\s+the\s+table|is\s+there)"
                         r"|describe\s+the\s+(?:scene|table)|look(?:\s+around)?|list\s+(?:the\s+)?objects)\b", re.I)),
     ("put_back", re.compile(r"^(?:put|place|set)\s+(?P<obj>.*?)\s*\bback(?:\s+where\s+it\s+was)?$|^return\s+(?P<obj2>.+)$", re.I)),

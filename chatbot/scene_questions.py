@@ -1,0 +1,52 @@
+"""Questions about the table that move nothing: "how many ducks are there?", "is there a red
+block?", "what are you holding?".
+
+`answer(cmd, scene, held)` reads the object words with the clarifier's claim reader (kinds,
+colours, sizes; words, never substrings) and counts the objects that have them. Places and
+relations are not read here: "how many blocks are on the left?" counts the blocks.
+"""
+
+from __future__ import annotations
+
+from chatbot import actions
+from chatbot.clarify.claims import read_claims
+from chatbot.intent import Command
+from world.scene import Scene, SceneObject
+
+KINDS = ("count", "exists", "holding")
+_GENERIC = frozenset("thing things object objects item items".split())
+_NUMBERS = ("no", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven", "twelve")
+
+
+def matching(scene: Scene, phrase: str) -> list[SceneObject] | None:
+    """The objects with every kind, colour and size `phrase` names (all of them for "things"); None when
+    it names none of those."""
+    np = read_claims(phrase).head
+    if not (np.kinds or np.colors or np.sizes):
+        return list(scene.objects) if _GENERIC.intersection(np.words) else None
+    return [o for o in scene.objects if (not np.kinds or o.kind in np.kinds) and (not np.colors or o.color in np.colors)
+            and (not np.sizes or o.size in np.sizes)]
+
+
+def answer(cmd: Command, scene: Scene, held: int | None) -> str:
+    """The reply to a question about the table (`cmd.kind` in KINDS)."""
+    if cmd.kind == "holding":
+        return f"I'm holding {actions.name(scene.by_id(held))}." if held is not None else "Nothing: my gripper is empty."
+    phrase = cmd.target or ""
+    found = matching(scene, phrase)
+    if found is None:
+        return (f"I can tell you about objects by kind, colour and size, e.g. 'how many red blocks are there?'; "
+                f"'{phrase}' names none of those.")
+    names = _listed(found)
+    if cmd.kind == "count":
+        count = _NUMBERS[len(found)] if len(found) < len(_NUMBERS) else str(len(found))
+        return f"{count.capitalize()}: {names}." if found else f"None: I don't see any {phrase} on the table."
+    return f"Yes: {names}." if found else f"No, I don't see any {phrase} on the table."
+
+
+def _listed(objects: list[SceneObject]) -> str:
+    names = [actions.name(o) for o in objects]
+    return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1] if names else ""
+
+
+__all__ = ["KINDS", "answer", "matching"]
