@@ -45,8 +45,11 @@ def answer(cmd: Command, scene: Scene, held: int | None) -> str:
 
 
 def _listed(objects: list[SceneObject]) -> str:
+    """'the red block (1), the blue block (2) and the duck (5)'."""
     names = [actions.name(o) for o in objects]
-    return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1] if names else ""
+    if len(names) < 2:
+        return "".join(names)
+    return ", ".join(names[:-1]) + " and " + names[-1]
 
 
 __all__ = ["KINDS", "answer", "matching"]
