@@ -60,3 +60,11 @@ class ScriptedGrounder:
     def describe_relation(self, obj: SceneObject, other: SceneObject | None, scene: Scene) -> str:
         side = "left" if user_coords(obj.position, scene.user)[0] > 0 else "right"
         return f"the {obj.color} {obj.kind} on the {side}"
+
+
+def reply_changing_nothing(dm, text: str):
+    """`dm.handle(text)`, checking that the world did not move and no question was left open."""
+    digest = dm._sim.state_digest()
+    reply = dm.handle(text)
+    assert dm._sim.state_digest() == digest and dm.state["mode"] == "idle", reply.text
+    return reply

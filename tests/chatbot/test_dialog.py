@@ -6,7 +6,7 @@ import pytest
 
 from chatbot.dialog import DialogManager
 from chatbot.reply import Reply
-from tests.chatbot.dialog_support import SCENE, ScriptedGrounder
+from tests.chatbot.dialog_support import SCENE, ScriptedGrounder, reply_changing_nothing
 
 
 def kinds(reply: Reply) -> list[str]:
@@ -132,10 +132,8 @@ def test_new_command_replaces_an_open_question(dm):
     ("give me the arm", "That's me, the robot"),
 ])
 def test_bad_input_gets_a_clear_reply_and_changes_nothing(dm, text, says):
-    digest = dm._sim.state_digest()
-    reply = dm.handle(text)
+    reply = reply_changing_nothing(dm, text)
     assert says in reply.text and reply.text.endswith((".", "?", "!")), reply.text
-    assert dm._sim.state_digest() == digest and dm.state["mode"] == "idle"
 
 
 def test_grounder_failure_never_raises(dm):

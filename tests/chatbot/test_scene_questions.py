@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import pytest
 
+from tests.chatbot.dialog_support import reply_changing_nothing
+
 
 @pytest.mark.parametrize("text, says", [
     ("how many red blocks are there?", "Two: the medium red block (1) and the small red block (3)."),
@@ -19,10 +21,7 @@ import pytest
     ("what are you holding?", "Nothing: my gripper is empty."),
 ])
 def test_questions_about_the_table_move_nothing(dm, text, says):
-    digest = dm._sim.state_digest()
-    reply = dm.handle(text)
-    assert says in reply.text, reply.text
-    assert dm._sim.state_digest() == digest and dm.state["mode"] == "idle"
+    assert says in reply_changing_nothing(dm, text).text
 
 
 def test_holding_names_what_is_in_the_hand(dm):
