@@ -121,8 +121,9 @@ def _object(phrase: str | None) -> tuple[str | None, str | None]:
         return None, None
     if phrase.startswith(("up ", "it up")):
         return _object(phrase[3:] if phrase.startswith("up ") else "it")
-    if _ON_THE_TABLE.search(phrase) and _ON_THE_TABLE.sub("", phrase).strip():
-        return _object(_ON_THE_TABLE.sub("", phrase))
+    without = _ON_THE_TABLE.sub("", phrase).strip()
+    if without and without != phrase:
+        return _object(without)
     return phrase, None
 
 

@@ -30,7 +30,9 @@ from world.scene import COLORS, KINDS, SIZES, Scene
 
 MODES = ("auto", "adcg", "neural")
 LOW_CONFIDENCE = 0.5  # below this a rule's choice is checked against the other grounder
-_ADCG_ONLY_RULES = ("structure word", "count word", "ordinal word")  # rule 1: what only ADCG's symbols express
+# Rule 1's reasons: what only ADCG's symbols express. A rule-1 "nothing" from ADCG stands (Router.route).
+_STRUCTURE, _COUNT, _ORDINAL = "structure word", "count word", "ordinal word"
+_ADCG_ONLY_RULES = (_STRUCTURE, _COUNT, _ORDINAL)
 
 STRUCTURE_WORDS = frozenset(
     "row rows line lines column columns col tower towers stack stacks pile piles group groups cluster clusters "
@@ -101,13 +103,13 @@ def rule_for(text: str, scene: Scene) -> tuple[str | None, str]:
     words = words_of(text)
     hits = [w for w in words if w in STRUCTURE_WORDS]
     if hits:
-        return "adcg", f"structure word '{hits[0]}'"
+        return "adcg", f"{_STRUCTURE} '{hits[0]}'"
     counts = [w for w in words if w in COUNT_WORDS or w.isdigit()]
     if counts:
-        return "adcg", f"count word '{counts[0]}'"
+        return "adcg", f"{_COUNT} '{counts[0]}'"
     ordinals = [w for w in words if w in ORDINAL_WORDS]
     if ordinals:
-        return "adcg", f"ordinal word '{ordinals[0]}'"
+        return "adcg", f"{_ORDINAL} '{ordinals[0]}'"
     if scene.objects and all(o.kind == "block" for o in scene.objects):
         return "adcg", "a scene of blocks only"
     labels = {o.label.lower() for o in scene.objects if o.label}

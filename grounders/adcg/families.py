@@ -13,6 +13,7 @@ from nltk import Tree
 
 from grounders.adcg.families_between import btw_and, btw_in, btw_pair
 from grounders.adcg.realize import SUPERLATIVE, Realizer, leaf, node
+from world.scene import SIZES
 
 Family = Callable[[Realizer], "tuple[Tree, tuple[int, ...]] | None"]
 
@@ -51,8 +52,7 @@ def attr_one(rz: Realizer):
 def _size_extreme(rz: Realizer, pool: list[int]) -> tuple[str, int] | None:
     """(superlative word, the one object of `pool` of the extreme size), or None on a tie."""
     large = rz.rng.random() < 0.5
-    rank = {"small": 0, "medium": 1, "large": 2}
-    score = {i: rank[rz.geo.obj[i].size] * (1 if large else -1) for i in pool}
+    score = {i: SIZES.index(rz.geo.obj[i].size) * (1 if large else -1) for i in pool}
     winners = [i for i in pool if score[i] == max(score.values())]
     if len(pool) < 2 or len(winners) != 1:
         return None
