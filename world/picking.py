@@ -3,56 +3,49 @@
 The grasp comes from world/grasp.py (closing axis and height chosen to clear the neighbours).
 After the lift the object must have risen with the hand, still sit where the fingers took it,
 and touch both fingers (friction setting); nobody else may have been pushed more than
-`disturb_tolerance` or off the table. The caller (Sim._run) restores the world on failure.
+`disturb_tolerance` or off the table. Both functions work through `Handles` only; the Sim
+restores the world on failure and, on success, records that the hand holds the object.
 """
 
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING
 
 from world import checks
 from world.arm import WRIST_MARGIN, wrap_yaw
 from world.grasp import FINGER_REACH, NoGrasp, plan_grasp
-from world.outcome import GRASP_SLIPPED, HAND_FULL, NOT_GRASPABLE, TOO_CLOSE, ActionResult
+from world.handles import Handles, disturbance, neighbours, rise, travel_z
+from world.outcome import ActionResult, Reason, fail, name
 from world.scene import REACH_RADIUS, SceneObject
 
-if TYPE_CHECKING:
-    from world.sim import Sim
 
-
-def name(obj: SceneObject) -> str:
-    """'3 (red block)': how results name an object."""
-    return f"{obj.id} ({obj.color} {obj.kind})"
-
-
-def refusal(sim: Sim, obj: SceneObject) -> ActionResult | None:
+def refusal(h: Handles, obj: SceneObject) -> ActionResult | None:
     """Why `obj` cannot be picked now without trying (hand full, reach, on top, tilt, no grasp); None if it can."""
-    if sim.held == obj.id:
-        return sim._fail("pick", obj.id, HAND_FULL, f"I am already holding {name(obj)}")
-    if sim.held is not None:
-        return sim._fail("pick", obj.id, HAND_FULL, f"I am holding {name(sim._objects[sim.held])}; "
-                         f"place it before picking {name(obj)}")
-    pos, yaw, tilt = sim.pose(obj.id)
+    if h.held == obj.id:
+        return fail("pick", obj.id, Reason.HAND_FULL, f"I am already holding {name(obj)}")
+    if h.held is not None:
+        return fail("pick", obj.id, Reason.HAND_FULL, f"I am holding {name(h.objects[h.held])}; "
+                    f"place it before picking {name(obj)}")
+    pos, yaw, tilt = h.pose(obj.id)
     where = checks.reach_problem(pos)
     if where is not None:
         reason, text = where
-        return sim._fail("pick", obj.id, reason, f"cannot pick {name(obj)} at {pos[0]:.2f}, {pos[1]:.2f}: {text}")
-    above = checks.resting_on(sim._scene_now(), obj.id)
+        return fail("pick", obj.id, reason, f"cannot pick {name(obj)} at {pos[0]:.2f}, {pos[1]:.2f}: {text}")
+    above = checks.resting_on(h.scene_now(), obj.id)
     if above:
-        return sim._fail("pick", obj.id, NOT_GRASPABLE, f"{name(obj)} has {name(sim._objects[above[0]])} "
-                         "on top of it; move that first")
-    if checks.upright_tilt(obj.kind, tilt) > sim.config.tilt_tolerance:
-        return sim._fail("pick", obj.id, NOT_GRASPABLE, f"{name(obj)} is lying tilted by "
-                         f"{math.degrees(tilt):.0f} degrees; I can only grasp upright objects")
-    plan = plan_grasp(obj, pos, yaw, sim._neighbours(obj.id))
+        return fail("pick", obj.id, Reason.NOT_GRASPABLE, f"{name(obj)} has {name(h.objects[above[0]])} "
+                    "on top of it; move that first")
+    if checks.upright_tilt(obj.kind, tilt) > h.config.tilt_tolerance:
+        return fail("pick", obj.id, Reason.NOT_GRASPABLE, f"{name(obj)} is lying tilted by "
+                    f"{math.degrees(tilt):.0f} degrees; I can only grasp upright objects")
+    plan = plan_grasp(obj, pos, yaw, neighbours(h, obj.id, h.held))
     if isinstance(plan, NoGrasp):
         if plan.why == "too_wide":
-            return sim._fail("pick", obj.id, NOT_GRASPABLE, f"{name(obj)} is {plan.width * 100:.1f} cm "
-                             "across at its narrowest, too wide for my 8 cm gripper")
-        who = ", ".join(name(sim._objects[i]) for i in plan.by)
-        return sim._fail("pick", obj.id, TOO_CLOSE, f"no room for my hand beside {name(obj)}: "
-                         f"{who} {'is' if len(plan.by) == 1 else 'are'} too close on every side")
+            return fail("pick", obj.id, Reason.NOT_GRASPABLE, f"{name(obj)} is {plan.width * 100:.1f} cm "
+                        "across at its narrowest, too wide for my 8 cm gripper")
+        who = ", ".join(name(h.objects[i]) for i in plan.by)
+        return fail("pick", obj.id, Reason.TOO_CLOSE, f"no room for my hand beside {name(obj)}: "
+                    f"{who} {'is' if len(plan.by) == 1 else 'are'} too close on every side")
     return None
 
 
@@ -66,13 +59,15 @@ def _twin(yaw: float) -> float:
     return yaw + math.pi if yaw <= 0 else yaw - math.pi
 
 
-def do_pick(obj: SceneObject, sim: Sim, pos) -> ActionResult:
-    """Grasp `obj` (resting at `pos`) and lift it; verify it is off the table and moves with the hand."""
-    cfg, arm = sim.config, sim._arm
-    plan = plan_grasp(obj, pos, sim.pose(obj.id)[1], sim._neighbours(obj.id))
-    before = sim.positions()
-    travel = sim._travel_z(hang=FINGER_REACH)
-    sim._rise(travel)
+def do_pick(h: Handles, obj: SceneObject, pos) -> ActionResult:
+    """Grasp `obj` (resting at `pos`, the hand empty) and lift it; verify it is off the table and
+    moves with the hand. On success the hand holds `obj` (the caller records it); on failure the
+    world is as physics left it and the caller restores it."""
+    cfg, arm = h.config, h.arm
+    plan = plan_grasp(obj, pos, h.pose(obj.id)[1], neighbours(h, obj.id, h.held))
+    before = h.positions()
+    travel = travel_z(h, FINGER_REACH, h.held)
+    rise(arm, travel)
     arm.grip(plan.opening, 0)  # opens on the way over
     above, grasp = (*plan.point, max(travel, plan.z + 0.05)), (*plan.point, plan.z)
     yaw = wrap_yaw(plan.yaw)
@@ -81,32 +76,29 @@ def do_pick(obj: SceneObject, sim: Sim, pos) -> ActionResult:
     arm.move_to(above, yaw)
     speed = descent_speed(cfg.approach_speed, plan.point)
     missed = arm.move_to(grasp, yaw, speed=speed) > 0.01
-    if missed and not arm.touching(sim._bodies[obj.id]):  # could not get down: back up, other wrist turn
+    if missed and not h.touching(obj.id):  # could not get down: back up, other wrist turn
         arm.move_to(above, yaw)
         yaw = _twin(yaw)
         arm.move_to(above, yaw)
         arm.move_to(grasp, yaw, speed=speed)
     arm.grip(0.0, cfg.grip_steps)
-    sim.held = obj.id
-    sim._attach(obj.id)
-    grip_offset = checks.offset(arm.ee_position(), sim.pose(obj.id)[0])
-    hang = arm.ee_position()[2] - (sim.pose(obj.id)[0][2] - obj.height / 2)
-    lift_to = max(sim._travel_z(hang=hang), plan.z + cfg.lift)
+    h.attach(obj.id)
+    grip_offset = checks.offset(arm.ee_position(), h.pose(obj.id)[0])
+    hang = arm.ee_position()[2] - (h.pose(obj.id)[0][2] - obj.height / 2)
+    lift_to = max(travel_z(h, hang, obj.id), plan.z + cfg.lift)
     arm.move_to((*plan.point, lift_to), yaw, speed=cfg.approach_speed * 1.5)
-    now = sim.pose(obj.id)[0]
+    now = h.pose(obj.id)[0]
     slipped = math.dist(checks.offset(arm.ee_position(), now), grip_offset) > 0.01
-    if now[2] - pos[2] < 0.5 * (lift_to - plan.z) or slipped or not sim._gripping(obj.id):
-        sim.held = None
-        return sim._fail("pick", obj.id, GRASP_SLIPPED, f"{name(obj)} slipped out of my fingers while "
-                         "lifting; it is back where it was")
-    moved = checks.displaced(before, sim.positions(), exclude={obj.id})
-    problem = sim._disturbance("pick", obj, moved, before)
+    if now[2] - pos[2] < 0.5 * (lift_to - plan.z) or slipped or not h.gripping(obj.id):
+        return fail("pick", obj.id, Reason.GRASP_SLIPPED, f"{name(obj)} slipped out of my fingers while "
+                    "lifting; it is back where it was")
+    moved = checks.displaced(before, h.positions(), exclude={obj.id})
+    problem = disturbance(h, "pick", obj, moved, before, obj.id)
     if problem is not None:
-        sim.held = None
         return problem
     return ActionResult(ok=True, action="pick", object_id=obj.id, moved=moved,
                         final_position=tuple(now),
                         summary=f"picked {name(obj)} from {pos[0]:.2f}, {pos[1]:.2f}")
 
 
-__all__ = ["refusal", "do_pick", "name"]
+__all__ = ["refusal", "do_pick", "descent_speed"]
