@@ -7,8 +7,7 @@ object lies within that distance of the centre) and `SceneObject.height`. The me
 pybullet_data carry unit inertias and odd masses (a 10 kg soccer ball), so the meshes they point
 to are loaded here with `createMultiBody`, scaled per axis, with real masses.
 
-`client` is a pybullet physics client id (`pybullet.connect(pybullet.DIRECT)`) or a
-`pybullet_utils.bullet_client.BulletClient`.
+`client` is a pybullet physics client id (`pybullet.connect(pybullet.DIRECT)`).
 """
 
 from __future__ import annotations
@@ -57,8 +56,16 @@ BOWL_SEGMENTS = 12  # createVisualShapeArray crashes past ~16 parts
 
 
 def client_id(client) -> int:
-    """The physics client id of an int or a BulletClient."""
-    return client if isinstance(client, int) else client._client
+    """`client` itself, checked to be a physics client id.
+
+    Raises:
+        TypeError: `client` is not an int (a BulletClient keeps its id private: pass the id
+            from `pybullet.connect` instead).
+    """
+    if isinstance(client, bool) or not isinstance(client, int):
+        raise TypeError(f"a pybullet physics client id (int) is needed, got {type(client).__name__}; "
+                        "pass the id pybullet.connect returned")
+    return client
 
 
 @functools.cache

@@ -124,6 +124,17 @@ class Sim:
                 pybullet.changeDynamics(body, -1, activationState=pybullet.ACTIVATION_STATE_SLEEP,
                                         physicsClientId=self._cid)
 
+    @property
+    def arm(self) -> Arm:
+        """The Panda this world moves (its motions step the physics but bypass save, restore and undo)."""
+        return self._arm
+
+    def teleport(self, object_id: int, position, orientation=(0.0, 0.0, 0.0, 1.0)) -> None:
+        """Set `object_id` at `position` (and quaternion `orientation`) at once, with no physics in
+        between: what an outside hand (an elbow, a test) does to the table. Undo does not see it."""
+        pybullet.resetBasePositionAndOrientation(self._bodies[object_id], position, orientation,
+                                                 physicsClientId=self._cid)
+
     # -- reading the world -------------------------------------------------------------------
     def pose(self, object_id: int) -> tuple[tuple[float, float, float], float, float]:
         """(position, yaw, tilt) of an object now; tilt is the angle of its up axis from vertical."""

@@ -5,7 +5,6 @@ in words, leaves the world as it was (the sim's state digest), and the conversat
 
 from __future__ import annotations
 
-import pybullet
 import pytest
 
 from chatbot.dialog import DialogManager
@@ -72,10 +71,9 @@ def test_place_onto_a_taken_spot(dm):
 def _knock_off(dm: DialogManager, object_id: int) -> None:
     """Someone's elbow: the object lands on the floor beside the table, between two turns."""
     sim = dm._sim
-    pybullet.resetBasePositionAndOrientation(sim._bodies[object_id], [0.6, 0.75, 0.3], [0, 0, 0, 1],
-                                             physicsClientId=sim._cid)
+    sim.teleport(object_id, [0.6, 0.75, 0.3])
     for _ in range(4):
-        sim._step(240)
+        sim.step(240)
 
 
 def test_object_knocked_off_the_table(dm):

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import math
 
-import pybullet
 import pytest
 
 from world import outcome
@@ -89,12 +88,11 @@ def test_fallen_object_is_reported_off_the_table():
 
 def test_knocking_an_object_off_the_table_fails_and_restores(blocks_sim, monkeypatch):
     start = blocks_sim.state_digest()
-    arm, real_grip = blocks_sim._arm, blocks_sim._arm.grip
+    arm, real_grip = blocks_sim.arm, blocks_sim.arm.grip
 
     def grip_and_knock(opening, n_steps=30):  # the closing fingers "knock" block 2 over the table edge
         if opening == 0.0:
-            pybullet.resetBasePositionAndOrientation(blocks_sim._bodies[2], (0.92, -0.1, 0.03), (0, 0, 0, 1),
-                                                     physicsClientId=blocks_sim._cid)
+            blocks_sim.teleport(2, (0.92, -0.1, 0.03))
         real_grip(opening, n_steps)
 
     monkeypatch.setattr(arm, "grip", grip_and_knock)
