@@ -7,7 +7,7 @@ import math
 import pybullet
 
 from world.grasp import footprint_radius
-from world.outcome import OFF_TABLE, OUT_OF_REACH
+from world.outcome import Reason
 from world.scene import REACH_RADIUS, REACH_SLACK, REACH_X, REACH_Y, TABLE_X, TABLE_Y, SceneObject
 
 STILL_LINEAR = 0.01  # m/s: slower than this counts as at rest
@@ -65,16 +65,16 @@ def displaced(before: dict, after: dict, exclude=()) -> dict[int, float]:
 
 
 def reach_problem(position, table_only: bool = False) -> tuple[str, str] | None:
-    """(reason, text) when `position` is off the table, fallen, or (unless table_only) out of reach."""
+    """(Reason, text) when `position` is off the table, fallen, or (unless table_only) out of reach."""
     x, y, z = position[0], position[1], position[2] if len(position) > 2 else 0.0
     if z < -0.02:
-        return OFF_TABLE, "it has fallen off the table"
+        return Reason.OFF_TABLE, "it has fallen off the table"
     if not (TABLE_X[0] <= x <= TABLE_X[1] and TABLE_Y[0] <= y <= TABLE_Y[1]):
-        return OFF_TABLE, f"that is off the table (x {TABLE_X[0]}..{TABLE_X[1]}, y {TABLE_Y[0]}..{TABLE_Y[1]})"
+        return Reason.OFF_TABLE, f"that is off the table (x {TABLE_X[0]}..{TABLE_X[1]}, y {TABLE_Y[0]}..{TABLE_Y[1]})"
     e = REACH_SLACK
     in_box = REACH_X[0] - e <= x <= REACH_X[1] + e and REACH_Y[0] - e <= y <= REACH_Y[1] + e
     if not table_only and not (in_box and math.hypot(x, y) <= REACH_RADIUS + e):
-        return OUT_OF_REACH, (f"out of reach (I reach x {REACH_X[0]}..{REACH_X[1]}, y {REACH_Y[0]}..{REACH_Y[1]}, "
+        return Reason.OUT_OF_REACH, (f"out of reach (I reach x {REACH_X[0]}..{REACH_X[1]}, y {REACH_Y[0]}..{REACH_Y[1]}, "
                               f"at most {REACH_RADIUS} m from my base)")
     return None
 

@@ -26,6 +26,7 @@ import json
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, replace
+from types import MappingProxyType
 
 import pybullet
 
@@ -213,10 +214,10 @@ class Sim:
         Motions made through it bypass save, restore and undo: `pick`, `place` and the other
         operations wrap them; tests may call a primitive on it directly.
         """
-        return Handles(config=self.config, arm=self._arm, objects=self._objects, held=self.held, pose=self.pose,
-                       positions=self.positions, scene_now=self._scene_now, bottom_centre=self._bottom_centre,
-                       touching=self._touching, gripping=self._gripping, attach=self._attach,
-                       detach=self._detach, settle=self._settle)
+        return Handles(config=self.config, arm=self._arm, objects=MappingProxyType(self._objects),
+                       held=self.held, pose=self.pose, positions=self.positions, scene_now=self._scene_now,
+                       bottom_centre=self._bottom_centre, touching=self._touching, gripping=self._gripping,
+                       attach=self._attach, detach=self._detach, settle=self._settle)
 
     def _run(self, action: str, obj: SceneObject | None, label: str, operation: Callable[[Handles], ActionResult],
              held_after: int | None) -> ActionResult:
