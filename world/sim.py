@@ -12,11 +12,11 @@ along IK waypoints a few physics steps apart, and settling stops as soon as ever
 so a pick costs a few hundred steps of 1/240 s.
 
 Parts: world/bodies.py builds the bodies, world/grasp.py plans a grasp (closing axis, height,
-opening) clear of the neighbours, world/arm.py moves the Panda, world/picking.py and
-world/placing.py check, run and verify the operations through the narrow `Handles` of
-world/handles.py, world/checks.py holds the physical checks. The Sim owns the state (what the
-hand holds, the undo history): it runs each operation between a save and a restore and applies
-its result.
+opening) clear of the neighbours, world/arm.py moves the Panda, world/picking.py,
+world/placing.py and world/motions.py (point, home) check, run and verify the operations through
+the narrow `Handles` of world/handles.py, world/outcome.py words their results and
+world/checks.py holds the physical checks. The Sim owns the state (what the hand holds, the undo
+history): it runs each operation between a save and a restore and applies its result.
 """
 
 from __future__ import annotations
