@@ -59,7 +59,11 @@ REACH_RADIUS = 0.78  # and within this distance of the base axis: the box's far 
 # a limit, and after settling in physics it sits a fraction of a millimetre past it.
 REACH_SLACK = 0.002
 MAX_SCENE_BYTES = 5_000_000  # 200 objects take about 30 kB; anything far larger is not a scene
-MIN_GAP = 0.005  # objects closer than this (surface to surface) count as overlapping
+MIN_GAP = 0.005  # the air the arm leaves between an object it places and its neighbours
+# Scenes people write: surfaces may meet (a row of touching cubes), and footprints may cut into
+# each other by this much (hand-measured positions) before the loader calls it interpenetration.
+TOUCH_TOLERANCE = 0.002
+SETTLE_REPORT = 0.005  # the loader reports an object it moved further than this while settling it
 
 
 class SceneError(ValueError):
@@ -107,6 +111,9 @@ class Scene:
     user: str = "front"
     structures: dict[str, list[list[int]]] = field(default_factory=dict)
     name: str = ""
+    # What the loader noticed and fixed or could not fix (settled heights, out of reach): said to
+    # the person at load, never written to the file.
+    notes: tuple[str, ...] = field(default=(), compare=False)
 
     def by_id(self, object_id: int) -> SceneObject:
         for obj in self.objects:
@@ -182,51 +189,98 @@ def _parse_object(raw: Any, where: str, index: int) -> SceneObject:
     if size not in SIZES:
         raise SceneError(f"{here}: unknown size {size!r} in field 'size'; known sizes: {', '.join(SIZES)}")
     pos = raw["position"]
-    if not (isinstance(pos, list) and len(pos) == 3 and all(_finite_number(v) for v in pos)):
-        raise SceneError(f"{here}: field 'position' must be three finite numbers [x, y, z] in metres, got {pos!r}")
+    if not (isinstance(pos, list) and len(pos) in (2, 3) and all(_finite_number(v) for v in pos)):
+        raise SceneError(f"{here}: field 'position' must be [x, y] or [x, y, z], finite numbers in metres, "
+                         f"got {pos!r}")
     yaw = raw.get("yaw", 0.0)
     if not _finite_number(yaw) or abs(yaw) > 100:
         raise SceneError(f"{here}: field 'yaw' must be a finite angle in radians, got {yaw!r}")
     label = raw.get("label")
     if label is not None and (not isinstance(label, str) or len(label) > 40):
         raise SceneError(f"{here}: field 'label' must be text of at most 40 characters, got {label!r}")
+    if len(pos) == 3 and not -0.01 <= pos[2] <= 1.0:
+        raise SceneError(f"{here}: field 'position' has z {pos[2]}; the table top is z = 0 (or leave z out: "
+                         "the object is put on the table or on what is below it)")
+    # A missing z is NaN until settle_heights puts the object on whatever is below it.
+    xyz = (float(pos[0]), float(pos[1]), float(pos[2]) if len(pos) == 3 else math.nan)
     return SceneObject(id=raw["id"], kind=raw["kind"], color=raw["color"], size=size,
-                       position=tuple(float(v) for v in pos), yaw=float(yaw), label=label)
+                       position=xyz, yaw=float(yaw), label=label)
 
 
-def _supports(below: SceneObject, above: SceneObject) -> bool:
-    """True when `above` rests on `below`: footprints overlap and the bottom meets the top (2 cm slack)."""
-    touching = math.dist(below.position[:2], above.position[:2]) < below.radius + above.radius
-    gap = (above.position[2] - above.height / 2) - (below.position[2] + below.height / 2)
-    return touching and abs(gap) <= 0.02
+def footprints_cut(a: SceneObject, b: SceneObject) -> bool:
+    """True when the footprints of `a` and `b` interpenetrate by more than TOUCH_TOLERANCE.
+
+    Touching (surfaces that meet) is fine; so is a hand-measured position a millimetre or two in.
+    """
+    return math.dist(a.position[:2], b.position[:2]) < a.radius + b.radius - TOUCH_TOLERANCE
+
+
+def settle_heights(objects: tuple[SceneObject, ...], where: str) -> tuple[tuple[SceneObject, ...], list[str]]:
+    """Put each object at rest on the table or on the objects below it, as people expect a loader to.
+
+    Objects are settled lowest first (by the z they were given; a missing z counts as the table,
+    and ties keep the file's order, so `[x, y]` blocks listed bottom to top make a tower). An
+    object whose footprint cuts into one settled before it rests on the highest such one when it
+    was given no z or its bottom was given above the other's middle; otherwise both stay where
+    they are and check_layout refuses the interpenetration. A z within
+    0.1 mm of its resting height is kept as written (recorded scenes stay bit-identical).
+
+    Returns:
+        The settled objects in the file's order, and one note per object moved by more than
+        SETTLE_REPORT from the z it was given.
+    """
+    order = sorted(range(len(objects)), key=lambda i: (0.0 if math.isnan(objects[i].position[2])
+                                                       else objects[i].position[2], i))
+    settled: dict[int, SceneObject] = {}
+    notes = []
+    for i in order:
+        o = objects[i]
+        given = o.position[2]
+        below = [s for s in settled.values() if footprints_cut(s, o)
+                 and (math.isnan(given) or given - o.height / 2 > s.position[2])]
+        rest = max((s.position[2] + s.height / 2 for s in below), default=0.0) + o.height / 2
+        z = given if not math.isnan(given) and abs(given - rest) <= 1e-4 else rest
+        if not math.isnan(given) and abs(given - rest) > SETTLE_REPORT + 1e-9:
+            on = f"on object {max(below, key=lambda s: s.position[2]).id}" if below else "on the table"
+            notes.append(f"{where}: object {o.id}: z {given:g} moved to {rest:.3f} to rest {on}")
+        settled[i] = replace(o, position=(o.position[0], o.position[1], z))
+    return tuple(settled[i] for i in range(len(objects))), notes
 
 
 def check_layout(objects: tuple[SceneObject, ...], where: str) -> None:
-    """Raise SceneError for an object off the table, floating, or overlapping another.
+    """Raise SceneError for an object off the table or interpenetrating another.
 
-    Objects resting on another (a tower) may share a footprint when their heights stack.
+    Objects resting on another (a tower) share a footprint when their heights stack; touching
+    objects are legal (see footprints_cut).
     """
     for o in objects:
         x, y, z = o.position
         if not (TABLE_X[0] <= x <= TABLE_X[1] and TABLE_Y[0] <= y <= TABLE_Y[1]):
             raise SceneError(f"{where}: object {o.id}: field 'position' {list(o.position)} is off the table "
                              f"(x {TABLE_X[0]}..{TABLE_X[1]}, y {TABLE_Y[0]}..{TABLE_Y[1]})")
-        if not -0.01 <= z <= 1.0:
-            raise SceneError(f"{where}: object {o.id}: field 'position' has z {z}; the table top is z = 0")
-    for o in objects:
-        if o.position[2] > o.height / 2 + 0.02 and not any(_supports(s, o) for s in objects if s is not o):
-            raise SceneError(f"{where}: object {o.id}: field 'position' has z {o.position[2]}, floating in the air "
-                             f"(it rests on the table at z {o.height / 2:.3f}, or on an object below it)")
     for i, a in enumerate(objects):
         for b in objects[i + 1:]:
-            d = math.dist(a.position[:2], b.position[:2])
-            if d >= a.radius + b.radius + MIN_GAP:
+            if not footprints_cut(a, b):
                 continue
             lo, hi = sorted((a, b), key=lambda o: o.position[2])
             stacked = hi.position[2] - lo.position[2] >= 0.5 * (lo.height + hi.height) - 0.01
             if not stacked:
+                d = math.dist(a.position[:2], b.position[:2])
                 raise SceneError(f"{where}: object {a.id} overlaps object {b.id} (centres {d:.3f} m apart, "
-                                 f"need {a.radius + b.radius + MIN_GAP:.3f}); field 'position'")
+                                 f"need {a.radius + b.radius - TOUCH_TOLERANCE:.3f}); field 'position'")
+
+
+def reach_notes(objects: tuple[SceneObject, ...], where: str) -> list[str]:
+    """One note per object the arm cannot reach (it stays on the table, but picks of it will be refused)."""
+    notes = []
+    for o in objects:
+        x, y, _ = o.position
+        inside = (REACH_X[0] <= x <= REACH_X[1] and REACH_Y[0] <= y <= REACH_Y[1]
+                  and math.hypot(x, y) <= REACH_RADIUS)
+        if not inside:
+            notes.append(f"{where}: object {o.id} ({o.describe()}) at [{x:g}, {y:g}] is out of the arm's reach "
+                         f"(x {REACH_X[0]}..{REACH_X[1]}, y {REACH_Y[0]}..{REACH_Y[1]}); it cannot be picked")
+    return notes
 
 
 def scene_from_dict(data: Any, where: str = "<scene>") -> Scene:
@@ -253,7 +307,9 @@ def scene_from_dict(data: Any, where: str = "<scene>") -> Scene:
         if o.id in seen:
             raise SceneError(f"{where}: duplicate id {o.id} in field 'id'; every object needs its own id")
         seen.add(o.id)
+    objects, notes = settle_heights(objects, where)
     check_layout(objects, where)
+    notes += reach_notes(objects, where)
     structures = data.get("structures", {})
     if not isinstance(structures, dict) or not all(
         isinstance(v, list) and all(isinstance(g, list) and all(
@@ -264,7 +320,7 @@ def scene_from_dict(data: Any, where: str = "<scene>") -> Scene:
     name = data.get("name", "")
     if not isinstance(name, str):
         raise SceneError(f"{where}: field 'name' must be text")
-    return Scene(objects=objects, user=user, structures=structures, name=name)
+    return Scene(objects=objects, user=user, structures=structures, name=name, notes=tuple(notes))
 
 
 def read_limited(path: Path, limit: int, what: str) -> str:
@@ -304,4 +360,4 @@ def load_scene(path: str | Path) -> Scene:
 
 __all__ = ["KINDS", "COLORS", "SIZES", "USER_POSITIONS", "COLOR_RGBA", "KIND_DIMENSIONS", "SIZE_SCALE",
            "REACH_X", "REACH_Y", "REACH_RADIUS", "REACH_SLACK", "TABLE_X", "TABLE_Y", "SceneError", "SceneObject", "Scene", "scene_from_dict",
-           "load_scene", "check_layout", "read_limited", "MAX_SCENE_BYTES"]
+           "load_scene", "check_layout", "settle_heights", "footprints_cut", "reach_notes", "TOUCH_TOLERANCE", "read_limited", "MAX_SCENE_BYTES"]

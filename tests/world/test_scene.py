@@ -75,9 +75,9 @@ OBJECT_ERRORS = [
     (set_obj(0, "size", "huge"), ["object 1", "field 'size'", "unknown size 'huge'", "small, medium, large"]),
     (drop_obj(2, "position"), ["object 3", "missing field 'position'"]),
     (drop_obj(0, "kind"), ["object 1", "missing field 'kind'"]),
-    (set_obj(0, "position", [0.5, float("nan"), 0.02]), ["object 1", "field 'position'", "three finite numbers"]),
+    (set_obj(0, "position", [0.5, float("nan"), 0.02]), ["object 1", "field 'position'", "finite numbers"]),
     (set_obj(0, "position", ["0.5", "0.1", "0.02"]), ["object 1", "field 'position'", "'0.5'"]),
-    (set_obj(0, "position", [0.5, 0.1]), ["object 1", "field 'position'", "[0.5, 0.1]"]),
+    (set_obj(0, "position", [0.5, 0.1, 0.02, 1.0]), ["object 1", "field 'position'", "[0.5, 0.1, 0.02, 1.0]"]),
     (set_obj(0, "position", "0.5, 0.1, 0.02"), ["object 1", "field 'position'"]),
     (set_obj(1, "id", 1), ["duplicate id 1", "field 'id'"]),
     (set_obj(1, "id", "two"), ["object two", "field 'id'", "whole number"]),
@@ -149,7 +149,7 @@ def test_yaml_ish_booleans_are_not_values(tmp_path, data, expected):
 
 def test_json_nan_and_infinity_literals_are_rejected(tmp_path):
     text = json.dumps(GOOD).replace("0.55", "NaN", 1)
-    with pytest.raises(SceneError, match="object 1: field 'position' must be three finite numbers"):
+    with pytest.raises(SceneError, match="object 1: field 'position' must be \\[x, y\\] or \\[x, y, z\\], finite numbers"):
         load_scene(write(tmp_path, text))
     text = json.dumps(GOOD).replace("0.55", "Infinity", 1)
     with pytest.raises(SceneError, match="object 1: field 'position'"):
@@ -171,14 +171,55 @@ def test_stacked_objects_are_not_overlapping():
     data = broken(lambda d: d["objects"].append(
         {"id": 4, "kind": "block", "color": "green", "size": "small", "position": [0.55, 0.10, 0.06]}))
     assert len(scene_from_dict(data).objects) == 4
-    sunk = broken(lambda d: d["objects"].append(
-        {"id": 4, "kind": "block", "color": "green", "size": "small", "position": [0.55, 0.10, 0.03]}))
-    with pytest.raises(SceneError, match="object 1 overlaps object 4"):
-        scene_from_dict(sunk, "inline")
+    for z in (0.02, 0.03):  # beside it, or sunk into it: no bottom above the middle of block 1
+        sunk = broken(lambda d, z=z: d["objects"].append(
+            {"id": 4, "kind": "block", "color": "green", "size": "small", "position": [0.555, 0.10, z]}))
+        with pytest.raises(SceneError, match="object 1 overlaps object 4"):
+            scene_from_dict(sunk, "inline")
 
 
-def test_floating_objects_are_refused():
+def test_a_rough_z_settles_on_what_is_below_and_is_reported():
+    rough = broken(lambda d: d["objects"].append(
+        {"id": 4, "kind": "block", "color": "green", "size": "small", "position": [0.55, 0.10, 0.05]}))
+    scene = scene_from_dict(rough, "inline")
+    assert scene.by_id(4).position[2] == pytest.approx(0.06)
+    assert scene.notes == ("inline: object 4: z 0.05 moved to 0.060 to rest on object 1",)
     floating = broken(lambda d: d["objects"].append(
         {"id": 4, "kind": "block", "color": "green", "size": "small", "position": [0.40, -0.30, 0.5]}))
-    with pytest.raises(SceneError, match="object 4: field 'position' has z 0.5, floating"):
-        scene_from_dict(floating, "inline")
+    scene = scene_from_dict(floating, "inline")
+    assert scene.by_id(4).position[2] == pytest.approx(0.02)
+    assert scene.notes == ("inline: object 4: z 0.5 moved to 0.020 to rest on the table",)
+
+
+def test_exact_heights_are_kept_and_not_reported():
+    scene = scene_from_dict(GOOD, "inline")
+    assert [o.position for o in scene.objects] == [tuple(o["position"]) for o in GOOD["objects"]]
+    assert scene.notes == ()
+
+
+def test_touching_blocks_and_two_d_positions_make_a_row_and_a_tower():
+    row = [{"id": i, "kind": "block", "color": "red", "size": "small", "position": [0.5, -0.1 + 0.04 * i]}
+           for i in range(1, 6)]  # faces meet: 4 cm cubes 4 cm apart
+    tower = [{"id": 10 + i, "kind": "block", "color": "blue", "size": "medium", "position": [0.62, 0.1]}
+             for i in range(3)]  # listed bottom to top, no z given
+    scene = scene_from_dict({"version": 1, "objects": row + tower}, "hand.json")
+    assert all(scene.by_id(i).position[2] == pytest.approx(0.02) for i in range(1, 6))
+    assert [round(scene.by_id(10 + i).position[2], 3) for i in range(3)] == [0.025, 0.075, 0.125]
+    assert scene.notes == ()  # nothing was given a z, so nothing was moved
+
+
+def test_interpenetration_beyond_two_millimetres_is_refused():
+    def pair(gap):
+        return {"version": 1, "objects": [
+            {"id": 1, "kind": "block", "color": "red", "size": "small", "position": [0.5, 0.0, 0.02]},
+            {"id": 2, "kind": "block", "color": "red", "size": "small", "position": [0.5, 0.04 + gap, 0.02]}]}
+    assert len(scene_from_dict(pair(-0.0015)).objects) == 2
+    with pytest.raises(SceneError, match="object 1 overlaps object 2"):
+        scene_from_dict(pair(-0.003))
+
+
+def test_objects_out_of_reach_load_with_a_note():
+    far = broken(lambda d: d["objects"].append(
+        {"id": 4, "kind": "block", "color": "green", "size": "small", "position": [0.85, 0.40, 0.02]}))
+    scene = scene_from_dict(far, "inline")
+    assert any("object 4" in n and "out of the arm's reach" in n for n in scene.notes)
