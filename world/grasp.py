@@ -30,7 +30,12 @@ FINGER_HALF_WIDTH = 0.012
 FINGER_REACH = 0.008  # fingertips below the grasp point
 PALM_ABOVE = 0.038  # palm bottom above the grasp point
 PALM_HALF = (0.106, 0.035)  # along, across the closing axis
-WRIST_ABOVE, WRIST_RADIUS = 0.10, 0.11  # the wrist (link 6) swings this wide above the grasp point
+# The wrist housing (link 6), measured from its AABB at grasps all over the reach: from 10 cm up,
+# a disc of 9.5 cm about a point 2.7 cm out along the closing axis (it turns with the hand).
+WRIST_ABOVE, WRIST_RADIUS, WRIST_OFFSET = 0.10, 0.095, 0.027
+# Mesh kinds (mug, duck, teddy, lego) are tried along their two main axes first; only when both
+# are blocked or too wide does the planner try the hand turned this many more ways.
+EXTRA_YAWS = 12
 FOREARM_ABOVE, FOREARM_HALF, FOREARM_LENGTH = 0.13, 0.08, 0.3  # links 4-5 run from the wrist toward the base
 OPEN_MARGIN = 0.01  # per side: the fingers pass the object with this much air
 MIN_MARGIN = 0.003  # the least air per side that still counts as graspable
@@ -112,8 +117,12 @@ def mesh_extent(obj: SceneObject, axis: float, z_from: float) -> tuple[float, fl
     return lo, hi
 
 
-def candidates(obj: SceneObject, position, yaw: float) -> list[tuple[tuple[float, float], float, float]]:
-    """(centre xy, closing yaw, object width) for each grasp worth trying on `obj` at `position`, `yaw`."""
+def candidates(obj: SceneObject, position, yaw: float,
+               turns: tuple[float, ...] = (0.0, math.pi / 2)) -> list[tuple[tuple[float, float], float, float]]:
+    """(centre xy, closing yaw, object width) for each grasp worth trying on `obj` at `position`, `yaw`.
+
+    `turns` are the hand's angles to the object's own axes for a mesh kind (mug, duck, teddy, lego).
+    """
     x, y = position[0], position[1]
     r = obj.radius
     if obj.kind == "block":
@@ -127,7 +136,7 @@ def candidates(obj: SceneObject, position, yaw: float) -> list[tuple[tuple[float
                 for a in (k * math.pi / 4 for k in range(8))]
     out = []
     z_from = grasp_height(obj) - obj.height / 2 - FINGER_REACH
-    for a in (0.0, math.pi / 2):
+    for a in turns:
         lo, hi = mesh_extent(obj, a, z_from)
         c = (lo + hi) / 2
         out.append(((x + c * math.cos(yaw + a), y + c * math.sin(yaw + a)), yaw + a, hi - lo))
@@ -163,7 +172,8 @@ def clearance(point, z: float, yaw: float, opening: float, neighbours) -> tuple[
             gaps.append(_rect_distance(pos[0], pos[1], point[0], point[1], yaw, -PALM_HALF[0], PALM_HALF[0],
                                        PALM_HALF[1]))
         if top > z + WRIST_ABOVE:
-            gaps.append(math.dist(pos[:2], point) - WRIST_RADIUS)
+            wrist = (point[0] + WRIST_OFFSET * math.cos(yaw), point[1] + WRIST_OFFSET * math.sin(yaw))
+            gaps.append(math.dist(pos[:2], wrist) - WRIST_RADIUS)
         if top > z + FOREARM_ABOVE:
             to_base = math.atan2(-point[1], -point[0])
             gaps.append(_rect_distance(pos[0], pos[1], point[0], point[1], to_base, 0.0, FOREARM_LENGTH,
@@ -184,8 +194,18 @@ def plan_grasp(obj: SceneObject, position, yaw: float, neighbours) -> Grasp | No
         axis, or NoGrasp('blocked') when every axis that fits would hit a neighbour.
     """
     z = position[2] - obj.height / 2 + grasp_height(obj)
+    found = _best_grasp(obj, candidates(obj, position, yaw), z, neighbours)
+    if isinstance(found, NoGrasp) and obj.kind in ("mug", "duck", "teddy", "lego"):
+        turns = tuple(k * math.pi / EXTRA_YAWS for k in range(EXTRA_YAWS) if k * 2 % EXTRA_YAWS)
+        more = _best_grasp(obj, candidates(obj, position, yaw, turns), z, neighbours)
+        if isinstance(more, Grasp):
+            return more
+    return found
+
+
+def _best_grasp(obj: SceneObject, options, z: float, neighbours) -> Grasp | NoGrasp:
     best, narrowest, blockers = None, math.inf, set()
-    for point, cyaw, width in candidates(obj, position, yaw):
+    for point, cyaw, width in options:
         narrowest = min(narrowest, width)
         if width + 2 * MIN_MARGIN > MAX_OPENING or math.hypot(*point) > REACH_RADIUS + REACH_SLACK:
             continue
