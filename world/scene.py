@@ -137,9 +137,9 @@ class Scene:
         objs = []
         for o in self.objects:
             d = {"id": o.id, "kind": o.kind, "color": o.color, "size": o.size,
-                 "position": [round(v, 4) for v in o.position]}
+                 "position": list(o.position)}  # full precision: a recorded scene replays exactly
             if o.yaw:
-                d["yaw"] = round(o.yaw, 4)
+                d["yaw"] = o.yaw
             if o.label is not None:
                 d["label"] = o.label
             objs.append(d)

@@ -223,3 +223,11 @@ def test_objects_out_of_reach_load_with_a_note():
         {"id": 4, "kind": "block", "color": "green", "size": "small", "position": [0.85, 0.40, 0.02]}))
     scene = scene_from_dict(far, "inline")
     assert any("object 4" in n and "out of the arm's reach" in n for n in scene.notes)
+
+
+def test_positions_round_trip_at_full_precision():
+    data = broken(lambda d: d["objects"][0].update(position=[0.500501, 0.150007, 0.02], yaw=0.123456789))
+    scene = scene_from_dict(data)
+    again = scene_from_dict(json.loads(scene.to_json()))
+    assert again.by_id(1).position == (0.500501, 0.150007, 0.02)
+    assert again.by_id(1).yaw == 0.123456789

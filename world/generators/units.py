@@ -89,7 +89,7 @@ def assemble(placed: list[tuple[Unit, float, float]], ids: list[int], user: str,
         for m in unit.members:
             oid = next(next_id)
             group_ids.append(oid)
-            objects.append(SceneObject(id=oid, kind=m.kind, color=m.color, size=m.size, yaw=m.yaw,
+            objects.append(SceneObject(id=oid, kind=m.kind, color=m.color, size=m.size, yaw=round(m.yaw, 4),
                                        position=(round(ax + m.dx, 4), round(ay + m.dy, 4), round(m.z, 4))))
         if unit.structure is not None:
             structures[unit.structure].append(group_ids)
