@@ -255,9 +255,14 @@ def check_layout(objects: tuple[SceneObject, ...], where: str) -> None:
     """
     for o in objects:
         x, y, z = o.position
+        r = o.radius
         if not (TABLE_X[0] <= x <= TABLE_X[1] and TABLE_Y[0] <= y <= TABLE_Y[1]):
             raise SceneError(f"{where}: object {o.id}: field 'position' {list(o.position)} is off the table "
                              f"(x {TABLE_X[0]}..{TABLE_X[1]}, y {TABLE_Y[0]}..{TABLE_Y[1]})")
+        if not (TABLE_X[0] + r <= x <= TABLE_X[1] - r and TABLE_Y[0] + r <= y <= TABLE_Y[1] - r):
+            raise SceneError(f"{where}: object {o.id}: field 'position' {list(o.position)} hangs over the table's "
+                             f"edge (its footprint is {r:.3f} m round; the table is x {TABLE_X[0]}..{TABLE_X[1]}, "
+                             f"y {TABLE_Y[0]}..{TABLE_Y[1]})")
     for i, a in enumerate(objects):
         for b in objects[i + 1:]:
             if not footprints_cut(a, b):
@@ -348,7 +353,7 @@ def load_scene(path: str | Path) -> Scene:
     except ValueError as exc:
         raise SceneError(str(exc)) from None
     try:
-        data = json.loads(text, parse_constant=lambda c: float("nan"))
+        data = json.loads(text, parse_constant=float)  # NaN, Infinity: refused by name as non-finite
     except (json.JSONDecodeError, RecursionError) as exc:
         raise SceneError(f"{path}: bad JSON: {getattr(exc, 'msg', exc)} (line {getattr(exc, 'lineno', '?')})") from None
     except ValueError as exc:  # Python refuses to read an integer of more than 4300 digits

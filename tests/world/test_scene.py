@@ -231,3 +231,11 @@ def test_positions_round_trip_at_full_precision():
     again = scene_from_dict(json.loads(scene.to_json()))
     assert again.by_id(1).position == (0.500501, 0.150007, 0.02)
     assert again.by_id(1).yaw == 0.123456789
+
+
+def test_an_object_hanging_over_a_corner_is_refused_and_infinity_is_named():
+    corner = broken(lambda d: d["objects"][0].update(position=[0.2, 0.5, 0.02]))
+    with pytest.raises(SceneError, match="hangs over the table's edge"):
+        scene_from_dict(corner, "inline")
+    with pytest.raises(SceneError, match="inf"):
+        scene_from_dict(json.loads(json.dumps(GOOD).replace("0.55", "Infinity", 1), parse_constant=float))
