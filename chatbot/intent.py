@@ -13,6 +13,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from grounders.lexicon import REGION_WORDS, RELATION_PATTERNS
+
 KINDS = ("pick", "place", "put_down", "put_back", "point", "undo", "reset", "look", "help", "unknown")
 
 _POLITE = re.compile(
@@ -46,23 +48,10 @@ _PATTERNS: list[tuple[str, re.Pattern]] = [
                         r"i\s+(?:want|need)|can\s+i\s+have|i'?d\s+like)(?:\s+(?P<obj>.+?))?(?:\s+up)?$", re.I)),
 ]
 
-# Relation words for a place, longest first, so that "to the left of" wins over "left of".
-RELATIONS = [
-    ("left of", r"(?:to\s+the\s+|on\s+the\s+)?left\s+(?:side\s+)?of"),
-    ("right of", r"(?:to\s+the\s+|on\s+the\s+)?right\s+(?:side\s+)?of"),
-    ("in front of", r"in\s+front\s+of"),
-    ("on", r"on\s+top\s+of|onto|on\s+to|on|atop|upon"),
-    # "move the red block to the blue block": "to" an object puts it beside it (never "closest to me")
-    ("next to", r"next\s+to|beside|besides|alongside|by|near|close\s+to|closer\s+to|"
-                r"(?<!closest\s)(?<!nearest\s)(?:over\s+)?to(?:wards?)?(?=\s+(?:the|a|an|that|this)\s)"),
-    ("behind", r"behind|in\s+back\s+of|at\s+the\s+back\s+of"),
-    ("between", r"in\s+between|between"),
-    ("in", r"in|into|inside"),
-]
+RELATIONS = RELATION_PATTERNS  # (name, regular expression), longest first: grounders/lexicon.py
 _RELATION = re.compile(r"\b(?:" + "|".join(f"(?P<r{i}>{p})" for i, (_, p) in enumerate(RELATIONS)) + r")\s+", re.I)
 _DANGLING = re.compile(r"(?:^|\s+)(?:" + "|".join(p for _, p in RELATIONS) + r")(?:\s+the)?$", re.I)
 # A place's destination can be a table region: "put it on the left", "move it to the middle".
-REGION_WORDS = ("left", "right", "front", "back", "middle", "centre", "center", "near side", "far side")
 _REGION = re.compile(r"^(?:on|to|at|in|towards?)\s+(?:the\s+)?(?:(your|my)\s+)?"
                      r"(left|right|front|back|middle|centre|center|near\s+side|far\s+side)(?:\s+(?:side|edge|end))?"
                      r"(?:\s+of\s+the\s+table)?$", re.I)

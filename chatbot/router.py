@@ -70,7 +70,7 @@ def symbolic_words() -> frozenset[str]:
     if _symbolic_cache is None:
         words = set(SYMBOLIC_WORDS)
         try:
-            from grounders.adcg import lexicon
+            from grounders import lexicon
         except ImportError:
             lexicon = None
         for table in _LEXICON_TABLES:

@@ -15,6 +15,7 @@ description with either answer). The generic baseline only gets yes or no. Every
 
 from __future__ import annotations
 
+import math
 import random
 import re
 from dataclasses import dataclass
@@ -22,6 +23,7 @@ from dataclasses import dataclass
 from chatbot.clarify import facts
 from chatbot.clarify.claims import Claims, NounPhrase, read_claims
 from chatbot.clarify.session import Ask
+from world import space
 from world.scene import Scene, SceneObject
 
 
@@ -81,7 +83,7 @@ class SimUser:
         for lm in landmarks:
             if not facts.relation_true(obj, lm, claims.relation, self.scene):
                 continue
-            closest = min(described, key=lambda o: facts.distance(o, lm) if o.id != lm.id else 9.0)
+            closest = min(described, key=lambda o: facts.distance(o, lm) if o.id != lm.id else math.inf)
             if claims.relation != "next to" or closest.id == obj.id:
                 return True
         return False
@@ -165,9 +167,9 @@ class SimUser:
             if sum(o.kind == lm.kind and o.color == lm.color for o in others) != 1:
                 continue
             d_t = facts.distance(t, lm)
-            if d_t > 0.15:
+            if d_t > space.LANDMARK_MAX:
                 return None
-            if all(facts.distance(p, lm) > d_t + 0.05 for p in self.peers if p.id != t.id):
+            if all(facts.distance(p, lm) > d_t + space.LANDMARK_LEAD for p in self.peers if p.id != t.id):
                 return lm
         return None
 

@@ -23,6 +23,7 @@ from dataclasses import dataclass
 from nltk.tokenize import wordpunct_tokenize
 
 from chatbot.router import STRUCTURE_WORDS
+from grounders.lexicon import KIND_SYNONYMS
 from world.scene import COLORS, KINDS, SIZES
 
 KINDS_OF_ANSWER = ("yes", "no", "correct", "describe", "other", "none", "cancel", "unknown")
@@ -50,11 +51,6 @@ DIRECTION_WORDS = frozenset({"left", "right", "front", "back", "behind", "near",
                              "below", "under"})
 SIZE_WORDS = frozenset(SIZES) | {"big", "bigger", "biggest", "little", "tiny", "smaller", "smallest", "larger",
                                  "largest", "tall", "taller", "short", "shorter", "huge"}
-KIND_SYNONYMS = {"cup": "mug", "mugs": "mug", "cups": "mug", "cube": "block", "blocks": "block", "brick": "lego",
-                 "tin": "can", "cans": "can", "bottles": "bottle", "bowls": "bowl", "balls": "ball",
-                 "bear": "teddy", "teddies": "teddy", "ducks": "duck", "rubber": "duck", "legos": "lego",
-                 "sphere": "ball", "spheres": "ball", "stuffed": "teddy", "bears": "teddy", "cubes": "block",
-                 "tins": "can", "bricks": "lego"}
 ORDINAL_WORDS = frozenset({"first", "second", "third", "fourth", "last", "1st", "2nd", "3rd"})
 MATERIAL_WORDS = frozenset({"metal", "plastic", "wooden", "glass", "shiny", "round", "square", "striped",
                             "plain", "dark", "light", "bright", "pale", "four", "number", "label", "labelled",

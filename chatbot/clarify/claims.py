@@ -10,20 +10,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from chatbot.clarify.answers import KIND_SYNONYMS, tokens
-from chatbot.clarify.facts import POSITION_SYNONYMS
+from chatbot.clarify.answers import tokens
+from grounders.lexicon import KIND_SYNONYMS, POSITION_SYNONYMS, RELATION_PHRASES, SIZE_SYNONYMS
 from world.scene import COLORS, KINDS
-
-SIZE_SYNONYMS = {"small": "small", "little": "small", "tiny": "small", "smaller": "small", "smallest": "small",
-                 "medium": "medium", "large": "large", "big": "large", "bigger": "large", "biggest": "large",
-                 "larger": "large", "largest": "large", "huge": "large"}
-# Relation phrases as token runs, longest first so "in front of" wins over "front".
-RELATION_PHRASES = ((("in", "front", "of"), "in front of"), (("to", "the", "left", "of"), "left of"),
-                    (("to", "the", "right", "of"), "right of"), (("on", "the", "left", "of"), "left of"),
-                    (("on", "the", "right", "of"), "right of"), (("left", "of"), "left of"),
-                    (("right", "of"), "right of"), (("next", "to"), "next to"), (("close", "to"), "next to"),
-                    (("near",), "next to"), (("beside",), "next to"), (("by",), "next to"),
-                    (("behind",), "behind"), (("on", "top", "of"), "on"), (("on",), "on"), (("under",), "under"))
 
 
 @dataclass(frozen=True)

@@ -12,32 +12,30 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable
 
-from world.frames import frame_coords
+from grounders.lexicon import (
+    DESCRIBED_RELATIONS,
+    NEXT_TO_SYNONYMS,
+    POSITION_PHRASES,
+    POSITION_SYNONYMS,
+    POSITION_WORDS,
+)
+from world import space
 from world.scene import Scene, SceneObject
+from world.space import EXTREME_SAY, EXTREME_TIE, TABLE_CENTRE
 
-POSITION_WORDS = ("left", "right", "front", "back", "middle")
-POSITION_PHRASES = {"left": "on the left", "right": "on the right", "front": "in front",
-                    "back": "at the back", "middle": "in the middle"}
-# Word -> position word, for reading descriptions back.
-POSITION_SYNONYMS = {"left": "left", "leftmost": "left", "right": "right", "rightmost": "right",
-                     "front": "front", "near": "front", "nearest": "front", "closest": "front", "closer": "front",
-                     "back": "back", "rear": "back", "far": "back", "farthest": "back", "furthest": "back",
-                     "further": "back", "behind": "back", "middle": "middle", "center": "middle",
-                     "centre": "middle", "between": "middle"}
-RELATION_WORDS = ("next to", "left of", "right of", "in front of", "behind")
-MARGIN = 0.04  # metres: a describer only calls an object "leftmost" when it is clearly so
-TRUE_MARGIN = 0.015  # metres: the user accepts "on the left" for a near tie
+MARGIN = EXTREME_SAY  # metres: a describer only calls an object "leftmost" when it is clearly so
+TRUE_MARGIN = EXTREME_TIE  # metres: the user accepts "on the left" for a near tie
+RELATION_WORDS = DESCRIBED_RELATIONS
 
 
 def coords(obj: SceneObject, scene: Scene, frame: str = "user") -> tuple[float, float]:
     """(leftness, nearness) of `obj` in the user's (or the robot's) frame."""
-    return frame_coords(obj.position, frame, scene.user)
+    return space.coords(obj, scene.user, frame)
 
 
 def _axis_value(obj: SceneObject, word: str, scene: Scene, frame: str) -> float:
     """Bigger means more `word`: more left, more right, nearer (front), farther (back)."""
-    left, near = coords(obj, scene, frame)
-    return {"left": left, "right": -left, "front": near, "back": -near}[word]
+    return space.axis_value(obj, word, scene.user, frame)
 
 
 def extreme_margin(obj: SceneObject, peers: Iterable[SceneObject], word: str, scene: Scene,
@@ -94,51 +92,25 @@ def position_true(obj: SceneObject, peers: Iterable[SceneObject], word: str, sce
     return extreme_margin(obj, peers, word, scene, frame) >= -TRUE_MARGIN
 
 
-TABLE_CENTRE = (0.525, 0.0)  # the middle of the reachable area, robot frame
-
-
 def region_margin(obj: SceneObject, word: str, scene: Scene, frame: str = "user") -> float:
-    """How far (metres) `obj` is into the table region `word` (left / right / front / back / middle).
-
-    Left means left of the table's centre line as the user sees it; middle, within 8 cm
-    of the centre both ways. Negative when outside.
-    """
-    left, near = coords(obj, scene, frame)
-    c_left, c_near = frame_coords((*TABLE_CENTRE, 0.0), frame, scene.user)
-    d_left, d_near = left - c_left, near - c_near
-    if word == "middle":
-        return 0.08 - max(abs(d_left), abs(d_near))
-    return {"left": d_left, "right": -d_left, "front": d_near, "back": -d_near}[word]
+    """How far (metres) `obj` is into the table region `word` (left / right / front / back / middle);
+    negative when outside (world/space.py's `region_margin`)."""
+    return space.region_margin(obj, word, scene.user, frame)
 
 
 def relation_word(obj: SceneObject, other: SceneObject, scene: Scene) -> str:
     """'left of', 'right of', 'in front of', 'behind' or 'next to' (user frame)."""
-    ol, on = coords(obj, scene)
-    tl, tn = coords(other, scene)
-    d_left, d_near = ol - tl, on - tn
-    if math.hypot(d_left, d_near) < 0.12:
-        return "next to"
-    if abs(d_left) >= abs(d_near):
-        return "left of" if d_left > 0 else "right of"
-    return "in front of" if d_near > 0 else "behind"
+    return space.plain_relation(obj, other, scene.user)
 
 
 def relation_true(obj: SceneObject, other: SceneObject, relation: str, scene: Scene) -> bool:
-    """Whether `obj` stands in `relation` to `other` as a person would say it."""
-    ol, on = coords(obj, scene)
-    tl, tn = coords(other, scene)
-    dist = math.hypot(ol - tl, on - tn)
-    if relation in ("next to", "near", "beside", "by"):
-        return dist < 0.2
-    if relation in ("on", "under"):
-        above = obj.position[2] > other.position[2]
-        return dist < 0.03 and above == (relation == "on")
-    d = {"left of": ol - tl, "right of": tl - ol, "in front of": on - tn, "behind": tn - on}.get(relation)
-    return d is not None and d > 0.0
+    """Whether `obj` stands in `relation` to `other` as a person would say it (world/space.py)."""
+    relation = space.NEXT_TO if relation in NEXT_TO_SYNONYMS else relation
+    return relation in space.RELATIONS and space.relation_holds(relation, obj, other, scene.user)
 
 
 def distance(a: SceneObject, b: SceneObject) -> float:
-    return math.dist(a.position[:2], b.position[:2])
+    return space.distance(a, b)
 
 
 __all__ = ["POSITION_WORDS", "POSITION_PHRASES", "POSITION_SYNONYMS", "RELATION_WORDS", "TABLE_CENTRE",

@@ -23,9 +23,10 @@ from chatbot.clarify import facts
 from chatbot.clarify.answers import tokens
 from chatbot.clarify.claims import NounPhrase, read_claims
 from grounders.base import Grounding
+from world import space
 from world.scene import Scene, SceneObject
 
-SIGMA = 0.015  # metres: a 5 cm lead in "leftness" makes the leftmost ~30x more likely
+SIGMA = space.EXTREME_TIE  # metres: a 5 cm lead in "leftness" makes the leftmost ~30x more likely
 MISMATCH = {"kind": 0.005, "color": 0.005, "size": 0.01}  # stated attributes are rarely wrong
 PICK_VERBS = frozenset({"pick", "grab", "take", "get", "give", "lift", "fetch", "hand"})
 PLACE_VERBS = frozenset({"put", "place", "move", "set", "drop"})
@@ -83,7 +84,7 @@ def _relation_scores(head: dict[int, float], relation: str, landmark: dict[int, 
         for o in scene.objects:
             if o.id == lm.id:
                 continue
-            closeness = math.exp(-(facts.distance(o, lm) - d_min) / (0.03 if relation == "next to" else 0.1))
+            closeness = math.exp(-(facts.distance(o, lm) - d_min) / (space.PEER_DECAY if relation == "next to" else space.SIDE_PEER_DECAY))
             side = 1.0 if relation == "next to" else (1.0 if facts.relation_true(o, lm, relation, scene) else 0.02)
             out[o.id] = max(out[o.id], w * closeness * side)
     return {i: head[i] * out[i] for i in head}

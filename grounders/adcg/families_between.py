@@ -19,14 +19,15 @@ import math
 
 from nltk import Tree
 
-from grounders.adcg.pairs import BETWEEN_INSIDE, between_geometry
+from grounders.adcg.pairs import between_geometry
 from grounders.adcg.realize import Realizer, leaf, node
 from grounders.adcg.symbols import Container
+from world.space import BETWEEN_INSIDE
+from world.space import BETWEEN_MAX_RATIO as MAX_RATIO
+from world.space import BETWEEN_MIN_SPACING as MIN_SPACING
+from world.space import BETWEEN_PLACE_SPACING as PLACE_SPACING
 
-MAX_RATIO = 0.35  # the target's distance to the segment over the pair's spacing, at most
-MIN_LEAD = 0.2  # how much farther (same units) the next candidate of that description must be
-MIN_SPACING = 0.07  # metres between the pair's centres: room for something between them
-PLACE_SPACING = 0.12  # for a place: room for the object itself
+MIN_LEAD = 0.2  # how much farther (in units of the pair's spacing) the next candidate of that description must be
 
 
 def _spacing(rz: Realizer, a: int, b: int) -> float:

@@ -13,10 +13,12 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from grounders.adcg import lexicon as lx
+from grounders import lexicon as lx
 from grounders.adcg.groundings import Description, G
 from grounders.adcg.pairs import between_features, conjunct_features
-from grounders.adcg.symbols import LINE_TOLERANCE, Container, Geometry, regular
+from grounders.adcg.symbols import Container, Geometry, regular
+from world import space
+from world.space import DIR_TIE, LINE_TOLERANCE, MIDDLE_TIE
 
 SIDE_DIRECTION = {"left_of": "left", "right_of": "right", "front_of": "front", "behind": "back"}
 
@@ -96,8 +98,6 @@ def make_view(desc: Description, children: list[Child], geo: Geometry) -> View:
     return View(pool, directions, count_dir, container, landmarks, desc.number)
 
 
-MIDDLE_TIE = 0.02  # metres: two objects this close to the centre are both "the middle one"
-DIR_TIE = 0.01  # metres: objects this close along a direction rank alike (the corpus asks only past 2-3 cm)
 
 
 def _tied_ranks(geo: Geometry, pool: list[int], direction: str, frame: str) -> dict[int, int]:
@@ -221,13 +221,13 @@ def _landmark_features(out, relation: str, lm: G, view: View, geo: Geometry) -> 
     cands = [i for i in view.pool if i != L and not geo.stacked(i, L)]
     if relation in SIDE_DIRECTION:
         d = SIDE_DIRECTION[relation]
-        cands = [i for i in cands if geo.coord(i, d) - geo.coord(L, d) > 0.03]
+        cands = [i for i in cands if geo.coord(i, d) - geo.coord(L, d) > space.SIDE_MIN_LEAD]
     if relation in SIDE_DIRECTION or relation in ("next_to", "to", "at"):
         ranked = sorted(cands, key=lambda i: geo.gap(i, L))
         for rank, i in enumerate(ranked):
             out[i]["o:lm_sat"] = 1.0
             out[i]["o:near_rank"] = 1.0 - rank / max(1, len(ranked) - 1)
-            out[i]["o:near_close"] = math.exp(-max(0.0, geo.gap(i, L)) / 0.05)
+            out[i]["o:near_close"] = space.closeness(geo.gap(i, L), space.GAP_DECAY)
         if ranked:
             out[ranked[0]]["o:lm_best"] = 1.0
 
@@ -269,10 +269,10 @@ def container_geometry(c: Container, geo: Geometry) -> dict[str, float]:
     nears = [geo.user[i][1] for i in m]
     zs = [geo.z[i] for i in m]
     stacked_all = all(geo.stacked(a, b) for a, b in zip(m, m[1:]))
-    ground = max(zs) < 0.045
+    ground = max(zs) < space.ON_TABLE_Z
     if t == "tower":
         f["c:tower:stacked"] = float(stacked_all)
-        f["c:tower:from_table"] = float(min(zs) < 0.045)
+        f["c:tower:from_table"] = float(min(zs) < space.ON_TABLE_Z)
         f["c:tower:extendable"] = float(geo.extendable("tower", m))
         return f
     f[f"c:{t}:ground"] = float(ground)
@@ -313,7 +313,7 @@ def container_wording(desc: Description, children: list[Child], geo: Geometry) -
     for d, fr in dirs:
         if d in ("left", "right", "front", "back"):
             vals = [geo.coord(i, d, fr) for i in geo.ids]
-            placed.append((d, fr, sum(vals) / len(vals), max(0.05, (max(vals) - min(vals)) / 2)))
+            placed.append((d, fr, sum(vals) / len(vals), max(space.SPREAD_FLOOR, (max(vals) - min(vals)) / 2)))
     conjuncts = frozenset(i for ch in children if not ch.relation and ch.landmark is not None
                           for i in ch.landmark.objects()) if desc.conjunction else None
     return Wording(desc.container, tuple(k for d in member_desc for k in d.kinds),

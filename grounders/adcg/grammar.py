@@ -17,7 +17,7 @@ from functools import lru_cache
 from nltk import PCFG, Nonterminal, Tree, ViterbiParser, induce_pcfg
 from nltk.chunk import RegexpParser
 
-from grounders.adcg.lexicon import CONTAINER_WORDS, DIRECTION_WORDS, RELATION_WORDS
+from grounders.lexicon import CONTAINER_WORDS, DIRECTION_WORDS, RELATION_WORDS
 
 START = Nonterminal("S")
 # Chunk grammar for the fallback: noun groups, then a preposition with its noun group.

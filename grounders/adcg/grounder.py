@@ -13,7 +13,7 @@ from pathlib import Path
 
 from grounders.adcg import calibrate
 from grounders.adcg.describe import describe, describe_relation
-from grounders.adcg.lexicon import (
+from grounders.lexicon import (
     ACTION_WORDS,
     COLOR_WORDS,
     CONTAINER_WORDS,
@@ -25,7 +25,9 @@ from grounders.adcg.lexicon import (
     PLURAL_NOUNS,
     RELATION_WORDS,
     SIZE_SUPERLATIVES,
+    SIDE_SYMBOLS,
     SIZE_WORDS,
+    SYMBOL_RELATIONS,
     number_of,
 )
 from grounders.adcg.model import Model
@@ -33,13 +35,9 @@ from grounders.adcg.scoring import answer_of
 from grounders.adcg.search import Hyp, SearchConfig
 from grounders.adcg.tagger import lexicon_tags
 from grounders.base import Grounding, PhraseGrounding
-from world.frames import user_to_robot
-from world.scene import REACH_X, REACH_Y, Scene, SceneObject
+from world import space
+from world.scene import Scene, SceneObject
 
-RELATION_TEXT = {"on": "on", "next_to": "next to", "left_of": "left of", "right_of": "right of",
-                 "front_of": "in front of", "behind": "behind", "at": "at", "in": "in", "to": "next to",
-                 "of": "at", "from": "away from", "between": "between"}
-SIDE_OFFSETS = {"left_of": (1.0, 0.0), "right_of": (-1.0, 0.0), "front_of": (0.0, 1.0), "behind": (0.0, -1.0)}
 AMBIGUITY_RATIO = 0.5  # a runner-up at least half as probable as the best makes the dialog ask
 CONTENT = set(KIND_WORDS) | set(COLOR_WORDS) | set(SIZE_WORDS) | set(SIZE_SUPERLATIVES) | set(GENERIC_NOUNS) \
     | set(CONTAINER_WORDS) | set(DIRECTION_WORDS) | set(ACTION_WORDS) | set(NUMBER_WORDS) | set(ORDINAL_WORDS) \
@@ -232,7 +230,7 @@ def _destination(best: Hyp | None, scene: Scene) -> tuple[dict | None, str | Non
     if pp is None or not pp.children:
         return None, None
     rel, lm = pp.g.value, pp.children[0].g
-    text = RELATION_TEXT.get(rel, rel)
+    text = SYMBOL_RELATIONS.get(rel, rel)
     if rel == "between":
         point = _between_point(scene, lm.objects())
         return ({"position": point}, text) if point is not None else (None, None)
@@ -249,41 +247,22 @@ def _destination(best: Hyp | None, scene: Scene) -> tuple[dict | None, str | Non
     return None, None
 
 
-def _clamp(x: float, y: float) -> list[float]:
-    return [round(min(max(x, REACH_X[0] + 0.03), REACH_X[1] - 0.03), 3),
-            round(min(max(y, REACH_Y[0] + 0.03), REACH_Y[1] - 0.03), 3), 0.0]
-
-
 def _region_point(scene: Scene, direction: str, frame: str) -> list[float]:
-    cx, cy = (REACH_X[0] + REACH_X[1]) / 2, (REACH_Y[0] + REACH_Y[1]) / 2
-    dl, dn = {"left": (1, 0), "right": (-1, 0), "front": (0, 1), "back": (0, -1)}.get(direction, (0, 0))
-    if frame == "robot":
-        dx, dy = -dn * 0.15, dl * 0.25
-    else:
-        dx, dy = user_to_robot(dl * 0.25, dn * 0.15, scene.user)
-    return _clamp(cx + dx, cy + dy)
+    return space.clamp_to_reach(*space.region_point(direction, scene.user, frame))
 
 
 def _between_point(scene: Scene, ids: tuple[int, ...]) -> list[float] | None:
     """The midpoint of the pair (a plural's two farthest apart); None for fewer than two objects."""
-    points = [scene.by_id(i).position[:2] for i in ids]
-    if len(points) < 2:
-        return None
-    a, b = max(((p, q) for k, p in enumerate(points) for q in points[k + 1:]), key=lambda pq: math.dist(*pq))
-    return _clamp((a[0] + b[0]) / 2, (a[1] + b[1]) / 2)
+    mid = space.midpoint([scene.by_id(i).position[:2] for i in ids])
+    return space.clamp_to_reach(*mid) if mid is not None else None
 
 
 def _beside(scene: Scene, landmark: int, relation: str) -> list[float]:
-    """A spot 9 cm from the landmark: on the named side, or on the freest side for 'next to'."""
+    """A spot space.BESIDE_OFFSET from the landmark: on the named side, or on the freest side for 'next to'."""
     lm = scene.by_id(landmark)
-    if relation in SIDE_OFFSETS:
-        sides = [SIDE_OFFSETS[relation]]
-    else:
-        sides = list(SIDE_OFFSETS.values())
     best, best_clear = None, -1.0
-    for dl, dn in sides:
-        dx, dy = user_to_robot(dl * 0.09, dn * 0.09, scene.user)
-        spot = _clamp(lm.position[0] + dx, lm.position[1] + dy)
+    for x, y in space.beside_points(lm, SIDE_SYMBOLS.get(relation, space.NEXT_TO), scene.user):
+        spot = space.clamp_to_reach(x, y)
         clear = min((math.dist(spot[:2], o.position[:2]) for o in scene.objects if o.id != landmark), default=1.0)
         if clear > best_clear:
             best, best_clear = spot, clear

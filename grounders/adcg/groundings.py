@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from grounders.adcg import lexicon as lx
+from grounders import lexicon as lx
 from grounders.adcg.symbols import Container, Geometry
 
 

@@ -16,11 +16,8 @@ import math
 from collections.abc import Sequence
 
 from grounders.adcg.symbols import Geometry
+from world.space import BETWEEN_INSIDE, BETWEEN_NEAR, BETWEEN_SCALE, BETWEEN_TIE
 
-BETWEEN_INSIDE = (0.1, 0.9)  # the projection on the segment, as a fraction of its length
-BETWEEN_SCALE = 0.25  # distance to the segment, in units of the pair's spacing, where closeness falls to 1/e
-BETWEEN_TIE = 0.01  # metres: candidates this close to the best one's distance are as good (ambiguous)
-BETWEEN_NEAR = 0.5  # distance over spacing below which an inside object satisfies the relation
 
 
 def conjunct_features(members: Sequence[int], geo: Geometry) -> dict[int, dict[str, float]]:

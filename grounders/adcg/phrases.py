@@ -21,7 +21,7 @@ from dataclasses import dataclass, replace
 
 from nltk import Tree
 
-from grounders.adcg.lexicon import ACTION_WORDS, CONTAINER_WORDS, DIRECTION_WORDS
+from grounders.lexicon import ACTION_WORDS, CONTAINER_WORDS, DIRECTION_WORDS
 
 PHRASE_LABELS = ("VP", "NP", "PP")
 

@@ -34,7 +34,7 @@ from grounders.adcg.features import (
     relation_features,
 )
 from grounders.adcg.groundings import G, describe_words
-from grounders.adcg.lexicon import RELATIONS
+from grounders.lexicon import RELATIONS
 from grounders.adcg.phrases import Phrase, is_conjunction
 from grounders.adcg.symbols import (
     ACTIONS,

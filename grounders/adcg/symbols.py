@@ -27,18 +27,16 @@ import numpy as np
 
 from world.frames import frame_coords
 from world.scene import Scene
+from world.space import LINE_LINK_GAP, LINE_TOLERANCE, LINK_GAP, ON_TABLE_Z, STACK_XY, WIDE_GAP_SLACK
 
 CONTAINER_TYPES = ("row", "column", "tower", "group")
 DIRECTIONS = ("left", "right", "front", "back", "middle", "top", "bottom")
 FRAMES = ("user", "robot")
 ACTIONS = ("pick", "place", "point")
-# Linking distances for building containers from seed objects (metres). Rows, columns and
+# Linking distances for building containers (world/space.py, metres). Rows, columns and
 # groups of the generators keep 1..3 cm between faces; separate units at least 2.5 cm
 # between bounding circles, so a 3.2 cm bounding gap links members but rarely strangers.
-LINE_TOLERANCE = 0.02
-LINK_GAP = 0.032
-LINE_LINK_GAP = 0.07  # rows and columns must also line up, so they may link across a wider gap
-STACK_TOLERANCE = 0.015
+STACK_TOLERANCE = STACK_XY
 
 
 @dataclass(frozen=True)
@@ -68,7 +66,7 @@ class Geometry:
         self.radius = {o.id: o.radius * (math.sqrt(2.0) if o.kind in ("block", "lego") else 1.0)
                        for o in scene.objects}
         self.bit = {oid: 1 << k for k, oid in enumerate(self.ids)}
-        self.ground_mask = sum(self.bit[i] for i in self.ids if self.z[i] < 0.045)
+        self.ground_mask = sum(self.bit[i] for i in self.ids if self.z[i] < ON_TABLE_Z)
         # Neighbour bitmasks per container type: who could stand next to whom in one container.
         self.links = _link_masks(self)
 
@@ -220,7 +218,7 @@ def adcg_containers(seed: Sequence[int], geo: Geometry, number: int | None = Non
 
 def _wide(gap: float, typical: float) -> bool:
     """Whether `gap` is much wider than a line's `typical` gap: a break between two lines."""
-    return gap >= 0.02 + 1.5 * typical
+    return gap >= WIDE_GAP_SLACK + 1.5 * typical
 
 
 def _median_gap(geo: Geometry, members: Sequence[int]) -> float:

@@ -12,7 +12,7 @@ from collections.abc import Iterable, Sequence
 
 from nltk.tag import BigramTagger, RegexpTagger, UnigramTagger
 
-from grounders.adcg import lexicon as lx
+from grounders import lexicon as lx
 
 # Shape and suffix backoff for words neither the corpus nor the lexicon knows.
 SHAPE_RULES = [

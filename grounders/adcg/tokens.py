@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 from nltk.tokenize import MWETokenizer, TreebankWordTokenizer
 
-from grounders.adcg.lexicon import FILLER_PHRASES, MWES
+from grounders.lexicon import FILLER_PHRASES, MWES
 
 MAX_CHARS = 400  # a spoken instruction; longer text is cut (and the cut is reported)
 MAX_TOKENS = 30  # keeps CKY (cubic in length) within its time budget

@@ -37,7 +37,7 @@ from grounders.adcg.features import (
 )
 from grounders.adcg.grammar import grammar_text, induce
 from grounders.adcg.groundings import G, describe_words, parse_key
-from grounders.adcg.lexicon import RELATIONS
+from grounders.lexicon import RELATIONS
 from grounders.adcg.phrases import Phrase, attach_regions, from_tree, is_conjunction, repair_attachment
 from grounders.adcg.search import DIRECTION_SYMBOLS
 from grounders.adcg.symbols import ACTIONS, CONTAINER_TYPES, Container, Geometry, adcg_containers

@@ -16,6 +16,8 @@ import math
 import random
 from dataclasses import dataclass
 
+from world.space import AXIS_MIN, NEXT_TO_CLOSE, STACK_XY_CAMERA
+
 KIND_WORDS = {
     "block": ("block", "cube"), "mug": ("mug", "cup"), "can": ("can", "tin"), "bottle": ("bottle",),
     "bowl": ("bowl",), "ball": ("ball", "sphere"), "duck": ("duck", "rubber duck"),
@@ -45,8 +47,8 @@ RELATION_PHRASES = {  # camera-frame relation -> phrases (the test split adds ph
     "on top of": {"train": ("on top of", "on", "above"), "test": ("on top of",)},
     "under": {"train": ("under", "below"), "test": ("under",)},
 }
-NEXT_TO_M = 0.12  # centroids closer than this are "next to" / "near" each other
-AXIS_M = 0.03  # a left/right or front/behind offset below this is too small to name
+NEXT_TO_M = NEXT_TO_CLOSE  # centroids closer than this are "next to" / "near" each other
+AXIS_M = AXIS_MIN  # a left/right or front/behind offset below this is too small to name
 
 
 @dataclass(frozen=True)
@@ -83,9 +85,9 @@ def relations(a: RegionFact, b: RegionFact) -> list[str]:
     bx, by, bz = b.centroid
     horizontal = math.hypot(ax - bx, ay - by)
     out = []
-    if horizontal < 0.035 and az > bz + 0.5 * min(a.height, b.height):
+    if horizontal < STACK_XY_CAMERA and az > bz + 0.5 * min(a.height, b.height):
         out.append("on top of")
-    if horizontal < 0.035 and bz > az + 0.5 * min(a.height, b.height):
+    if horizontal < STACK_XY_CAMERA and bz > az + 0.5 * min(a.height, b.height):
         out.append("under")
     if out:
         return out

@@ -15,6 +15,8 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from grounders.lexicon import DESTINATION_PHRASES, NEURAL_DIRECTION_WORDS, ON_PHRASES, RELATION_MARKS
+
 ACTION_PATTERNS = (
     (re.compile(r"^(?:pick up|pick|grab|take|get|lift|hand me|give me|bring me|fetch)\b"), "pick"),
     (re.compile(r"^(?:point (?:at|to)|point|show me|where is|find)\b"), "point"),
@@ -24,12 +26,10 @@ ACTION_PATTERNS = (
 FILLERS = {"no", "nope", "not", "yes", "yeah", "ok", "okay", "please", "can", "could", "would", "you", "i",
            "want", "mean", "meant", "actually", "oh", "um", "uh", "now", "then", "and", "so", "well", "robot",
            "instead", "rather", "sorry"}
-# Where a place instruction's destination starts, longest first.
-DESTINATION = re.compile(r"\s(on top of|onto|on|into|in|next to|beside|near|left of|right of|in front of|behind)"
-                         r"\s(?!the (?:left|right)\b|your\b|my\b)")
-RELATION_MARK = re.compile(r"\s(?:left of|right of|in front of|behind|next to|beside|near|close to|on top of|on|"
-                           r"above|under|below|in front|at the back|in the middle)\b")
-DIRECTION_WORDS = {"leftmost", "rightmost", "closest", "farthest", "left", "right", "front", "back", "middle"}
+# Where a place instruction's destination starts, longest first (grounders/lexicon.py).
+DESTINATION = re.compile(r"\s(" + "|".join(DESTINATION_PHRASES) + r")\s(?!the (?:left|right)\b|your\b|my\b)")
+RELATION_MARK = re.compile(r"\s(?:" + "|".join(RELATION_MARKS) + r")\b")
+DIRECTION_WORDS = NEURAL_DIRECTION_WORDS
 MAX_CHARS = 1000
 
 
@@ -62,7 +62,7 @@ def parse_instruction(text: str) -> Instruction:
             m = marks[-1]
             expression = (" " + rest)[: m.start()].strip()
             destination = (" " + rest + " ")[m.end():].strip()
-            relation = "on" if m.group(1) in ("on top of", "onto", "on", "into", "in") else m.group(1)
+            relation = "on" if m.group(1) in ON_PHRASES else m.group(1)
             return Instruction(action, expression, relation, destination)
     return Instruction(action, rest)
 

@@ -1,0 +1,230 @@
+"""The one lexicon: words for kinds, colours, sizes, directions, relations and actions, and
+their synonyms, for every reader of language in the project.
+
+Sections, by reader (a reader's table may differ from another's on purpose: the ADCG
+tables decide which words ADCG claims to know, so the router sends the rest to the neural
+grounder, and widening them would change routing):
+    ADCG            what each content word *names* (so that "cube" and "box" share the
+                    block concept, "2nd" and "second" the ordinal 2) and the Penn tag of
+                    closed-class words the tagger has never seen;
+    describers      the phrases the question writers say (POSITION_PHRASES, ...);
+    answer reading  the claims a short description makes (chatbot/clarify);
+    commands        the relation and region phrases of a place (chatbot/intent.py);
+    neural          the relation marks that split an INGRESS expression.
+Relation names ("next to", "left of", ...) are world/space.py's identifiers; geometry is there.
+Everything here is data, no logic beyond small look-ups.
+"""
+
+from __future__ import annotations
+
+from world.scene import COLORS
+
+KIND_WORDS = {
+    "block": "block", "blocks": "block", "cube": "block", "cubes": "block", "box": "block", "boxes": "block",
+    "mug": "mug", "mugs": "mug", "cup": "mug", "cups": "mug",
+    "can": "can", "cans": "can", "tin": "can", "tins": "can",
+    "bottle": "bottle", "bottles": "bottle",
+    "bowl": "bowl", "bowls": "bowl", "dish": "bowl",
+    "ball": "ball", "balls": "ball",
+    "duck": "duck", "ducks": "duck", "duckie": "duck",
+    "teddy": "teddy", "bear": "teddy", "teddies": "teddy", "bears": "teddy",
+    "lego": "lego", "legos": "lego", "brick": "lego", "bricks": "lego",
+}
+GENERIC_NOUNS = {"one", "ones", "thing", "things", "object", "objects", "item", "items", "piece", "pieces"}
+PLURAL_NOUNS = {w for w in KIND_WORDS if w.endswith("s") and w not in {"box"}} | {
+    "ones", "things", "objects", "items", "pieces", "rows", "lines", "columns", "groups", "towers", "stacks"}
+CONTAINER_WORDS = {
+    "row": "row", "line": "row", "rows": "row", "lines": "row",
+    "column": "column", "columns": "column", "file": "column",
+    "group": "group", "cluster": "group", "bunch": "group", "heap": "group", "groups": "group", "clusters": "group",
+    "tower": "tower", "stack": "tower", "pile": "tower", "towers": "tower", "stacks": "tower", "piles": "tower",
+}
+COLOR_WORDS = {c: c for c in COLORS} | {"grey": "black", "violet": "purple", "gold": "yellow"}
+SIZE_WORDS = {"small": "small", "little": "small", "tiny": "small", "medium": "medium",
+              "large": "large", "big": "large", "huge": "large"}
+SIZE_SUPERLATIVES = {"smallest": "small", "largest": "large", "biggest": "large"}
+
+# Direction words -> direction symbol. front = toward the person, back = away from them.
+DIRECTION_WORDS = {
+    "left": "left", "leftmost": "left", "right": "right", "rightmost": "right",
+    "front": "front", "nearest": "front", "closest": "front", "near": "front", "close": "front",
+    "back": "back", "rear": "back", "far": "back", "farthest": "back", "furthest": "back", "behind": "back",
+    "middle": "middle", "center": "middle", "centre": "middle", "central": "middle",
+    "top": "top", "topmost": "top", "highest": "top", "upper": "top",
+    "bottom": "bottom", "lowest": "bottom", "bottommost": "bottom", "lower": "bottom",
+}
+SUPERLATIVE_DIRECTIONS = {"leftmost", "rightmost", "nearest", "closest", "farthest", "furthest", "topmost",
+                          "highest", "bottommost", "lowest"}
+OPPOSITE = {"left": "right", "right": "left", "front": "back", "back": "front", "top": "bottom", "bottom": "top",
+            "middle": "middle"}
+
+NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8,
+                "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "both": 2, "pair": 2}
+ORDINAL_WORDS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7,
+                 "eighth": 8, "ninth": 9, "tenth": 10, "eleventh": 11, "twelfth": 12, "last": -1,
+                 "1st": 1, "2nd": 2, "3rd": 3, "4th": 4, "5th": 5, "6th": 6, "7th": 7, "8th": 8, "9th": 9,
+                 "10th": 10, "11th": 11, "12th": 12}
+
+# Verbs -> action. Multi-word verbs are joined by the tokenizer ("point_at").
+ACTION_WORDS = {
+    "pick": "pick", "grab": "pick", "take": "pick", "lift": "pick", "get": "pick", "fetch": "pick",
+    "grasp": "pick", "hand": "pick", "give": "pick", "bring": "pick", "raise": "pick",
+    "put": "place", "place": "place", "set": "place", "move": "place", "drop": "place", "stack": "place",
+    "lay": "place", "leave": "place", "position": "place",
+    "point": "point", "point_at": "point", "point_to": "point", "show": "point", "show_me": "point",
+    "indicate": "point", "touch": "point", "tap": "point",
+    "give_me": "pick", "hand_me": "pick", "bring_me": "pick", "pass_me": "pick",
+}
+ME_WORDS = {"me", "i", "myself", "user"}
+YOU_WORDS = {"you", "robot", "yourself", "base"}
+
+# Multi-word expressions the tokenizer joins (NLTK MWETokenizer) so that the grammar sees
+# one preposition or verb, tagged IN or VB.
+MWES = [
+    ("to", "the", "left", "of"), ("to", "the", "right", "of"), ("in", "front", "of"), ("on", "top", "of"),
+    ("next", "to"), ("left", "of"), ("right", "of"), ("close", "to"), ("on", "the", "left", "of"),
+    ("on", "the", "right", "of"), ("point", "at"), ("point", "to"), ("show", "me"), ("in", "back", "of"),
+    ("away", "from"), ("give", "me"), ("hand", "me"), ("bring", "me"), ("pass", "me"), ("in", "between"),
+]
+RELATION_WORDS = {
+    "on": "on", "onto": "on", "upon": "on", "on_top_of": "on", "atop": "on",
+    "in": "in", "inside": "in", "within": "in", "of": "of", "from": "from", "at": "at", "to": "to",
+    "next_to": "next_to", "beside": "next_to", "by": "next_to", "near": "next_to", "close_to": "next_to",
+    "left_of": "left_of", "to_the_left_of": "left_of", "on_the_left_of": "left_of",
+    "right_of": "right_of", "to_the_right_of": "right_of", "on_the_right_of": "right_of",
+    "in_front_of": "front_of", "behind": "behind", "in_back_of": "behind", "away_from": "from",
+    "among": "in", "along": "in", "off": "from", "above": "on", "over": "on",
+    "between": "between", "in_between": "between", "betwixt": "between",
+}
+# "between" relates an object to a pair (a conjunction or a plural: an abstract symbol).
+RELATIONS = ("on", "in", "of", "from", "at", "to", "next_to", "left_of", "right_of", "front_of", "behind", "between")
+CONJUNCTIONS = {"and"}
+FILLER_PHRASES = [
+    ("could", "you", "please"), ("can", "you", "please"), ("would", "you", "please"), ("could", "you"),
+    ("can", "you"), ("would", "you"), ("will", "you"), ("i", "want", "you", "to"), ("i", "would", "like", "you", "to"),
+    ("i'd", "like", "you", "to"), ("go", "ahead", "and"), ("now",), ("please",), ("pls",), ("plz",), ("kindly",),
+    ("robot",), ("ok",), ("okay",), ("hey",), ("just",), ("thanks",), ("thank", "you"),
+]
+
+# Penn tags for closed-class words the tagger may not have seen in training.
+CLOSED_TAGS = {
+    "the": "DT", "a": "DT", "an": "DT", "this": "DT", "that": "DT", "these": "DT", "those": "DT", "all": "DT",
+    "every": "DT", "each": "DT", "any": "DT",
+    "it": "PRP", "them": "PRP", "me": "PRP", "you": "PRP", "i": "PRP", "myself": "PRP",
+    "my": "PRP$", "your": "PRP$", "its": "PRP$", "up": "RP", "down": "RP",
+    "to": "TO", "and": "CC", "whole": "JJ", "entire": "JJ", "other": "JJ", "same": "JJ",
+}
+TAGSET = ("DT", "JJ", "JJS", "NN", "NNS", "CD", "IN", "TO", "VB", "RP", "PRP", "PRP$", "CC")
+
+
+# --- ADCG's vocabulary, as the router and the Grounder protocol read it -------------------------
+VOCABULARY_TABLES = (KIND_WORDS, GENERIC_NOUNS, CONTAINER_WORDS, COLOR_WORDS, SIZE_WORDS, SIZE_SUPERLATIVES,
+                     DIRECTION_WORDS, SUPERLATIVE_DIRECTIONS, NUMBER_WORDS, ORDINAL_WORDS, ACTION_WORDS, ME_WORDS,
+                     YOU_WORDS, RELATION_WORDS, CLOSED_TAGS)
+
+
+def symbol_vocabulary() -> frozenset[str]:
+    """Every word the ADCG tables name, multi-word entries split ("point_at" -> point, at)."""
+    return frozenset(part for table in VOCABULARY_TABLES for word in table for part in str(word).lower().split("_"))
+
+
+# --- ADCG symbols -> the phrase a reply or the ground --json "relation" says ----------------------
+SYMBOL_RELATIONS = {"on": "on", "next_to": "next to", "left_of": "left of", "right_of": "right of",
+                    "front_of": "in front of", "behind": "behind", "at": "at", "in": "in", "to": "next to",
+                    "of": "at", "from": "away from", "between": "between"}
+SIDE_SYMBOLS = {"left_of": "left of", "right_of": "right of", "front_of": "in front of", "behind": "behind"}
+
+# --- describers: what the question writers say ----------------------------------------------------
+POSITION_WORDS = ("left", "right", "front", "back", "middle")
+POSITION_PHRASES = {"left": "on the left", "right": "on the right", "front": "in front",
+                    "back": "at the back", "middle": "in the middle"}
+DESCRIBED_RELATIONS = ("next to", "left of", "right of", "in front of", "behind")
+NEXT_TO_SYNONYMS = ("next to", "near", "beside", "by")  # all mean world.space.NEXT_TO
+SIDE_WORDING = {"left of": "to the left of", "right of": "to the right of", "in front of": "in front of",
+                "behind": "behind"}  # ADCG's describer: "the red block to the left of the blue mug"
+EXTREME_PHRASES = (("on the left", "left"), ("on the right", "right"), ("at the front", "front"),
+                   ("at the back", "back"))  # ADCG's describer, most telling first
+
+# --- answer reading (chatbot/clarify): a short description's claims -------------------------------
+# Word -> position word, for reading descriptions back.
+POSITION_SYNONYMS = {"left": "left", "leftmost": "left", "right": "right", "rightmost": "right",
+                     "front": "front", "near": "front", "nearest": "front", "closest": "front", "closer": "front",
+                     "back": "back", "rear": "back", "far": "back", "farthest": "back", "furthest": "back",
+                     "further": "back", "behind": "back", "middle": "middle", "center": "middle",
+                     "centre": "middle", "between": "middle"}
+KIND_SYNONYMS = {"cup": "mug", "mugs": "mug", "cups": "mug", "cube": "block", "blocks": "block", "brick": "lego",
+                 "tin": "can", "cans": "can", "bottles": "bottle", "bowls": "bowl", "balls": "ball",
+                 "bear": "teddy", "teddies": "teddy", "ducks": "duck", "rubber": "duck", "legos": "lego",
+                 "sphere": "ball", "spheres": "ball", "stuffed": "teddy", "bears": "teddy", "cubes": "block",
+                 "tins": "can", "bricks": "lego"}
+SIZE_SYNONYMS = {"small": "small", "little": "small", "tiny": "small", "smaller": "small", "smallest": "small",
+                 "medium": "medium", "large": "large", "big": "large", "bigger": "large", "biggest": "large",
+                 "larger": "large", "largest": "large", "huge": "large"}
+# Relation phrases as token runs, longest first so "in front of" wins over "front".
+RELATION_PHRASES = ((("in", "front", "of"), "in front of"), (("to", "the", "left", "of"), "left of"),
+                    (("to", "the", "right", "of"), "right of"), (("on", "the", "left", "of"), "left of"),
+                    (("on", "the", "right", "of"), "right of"), (("left", "of"), "left of"),
+                    (("right", "of"), "right of"), (("next", "to"), "next to"), (("close", "to"), "next to"),
+                    (("near",), "next to"), (("beside",), "next to"), (("by",), "next to"),
+                    (("behind",), "behind"), (("on", "top", "of"), "on"), (("on",), "on"), (("under",), "under"))
+
+# --- commands (chatbot/intent.py): a place's relation and region ----------------------------------
+# Relation words for a place as regular expressions, longest first, so that "to the left of" wins over "left of".
+RELATION_PATTERNS = [
+    ("left of", r"(?:to\s+the\s+|on\s+the\s+)?left\s+(?:side\s+)?of"),
+    ("right of", r"(?:to\s+the\s+|on\s+the\s+)?right\s+(?:side\s+)?of"),
+    ("in front of", r"in\s+front\s+of"),
+    ("on", r"on\s+top\s+of|onto|on\s+to|on|atop|upon"),
+    # "move the red block to the blue block": "to" an object puts it beside it (never "closest to me")
+    ("next to", r"next\s+to|beside|besides|alongside|by|near|close\s+to|closer\s+to|"
+                r"(?<!closest\s)(?<!nearest\s)(?:over\s+)?to(?:wards?)?(?=\s+(?:the|a|an|that|this)\s)"),
+    ("behind", r"behind|in\s+back\s+of|at\s+the\s+back\s+of"),
+    ("between", r"in\s+between|between"),
+    ("in", r"in|into|inside"),
+]
+SIDE_RELATIONS = ("left of", "right of", "in front of", "behind")  # the relations that name a side
+# A place's destination can be a table region: "put it on the left"; each word -> its region.
+REGION_WORDS = ("left", "right", "front", "back", "middle", "centre", "center", "near side", "far side")
+PLACE_REGIONS = {"left": "left", "right": "right", "front": "front", "near side": "front", "back": "back",
+                 "far side": "back", "middle": "middle", "centre": "middle", "center": "middle"}
+
+# --- the neural grounder's instruction splitting (grounders/neural/language.py) -------------------
+NEURAL_DIRECTION_WORDS = {"leftmost", "rightmost", "closest", "farthest", "left", "right", "front", "back", "middle"}
+# Where a place instruction's destination starts, longest first; those in ON_PHRASES mean "on".
+DESTINATION_PHRASES = ("on top of", "onto", "on", "into", "in", "next to", "beside", "near", "left of", "right of",
+                       "in front of", "behind")
+ON_PHRASES = ("on top of", "onto", "on", "into", "in")
+RELATION_MARKS = ("left of", "right of", "in front of", "behind", "next to", "beside", "near", "close to",
+                  "on top of", "on", "above", "under", "below", "in front", "at the back", "in the middle")
+
+
+def stem(word: str) -> str:
+    """A crude lemma for feature names: the concept a word names, else the word itself."""
+    for table in (KIND_WORDS, CONTAINER_WORDS, COLOR_WORDS, SIZE_WORDS, DIRECTION_WORDS, ACTION_WORDS,
+                  RELATION_WORDS):
+        if word in table:
+            return table[word]
+    return word
+
+
+def number_of(word: str) -> int | None:
+    """1..12 for 'three' or '3', else None."""
+    if word.isdigit() and 0 < int(word) <= 40:
+        return int(word)
+    return NUMBER_WORDS.get(word) if word not in {"one", "pair"} else None
+
+
+def ordinal_of(word: str) -> int | None:
+    """1..12 for 'second' or '2nd', -1 for 'last', else None."""
+    return ORDINAL_WORDS.get(word)
+
+
+__all__ = ["KIND_WORDS", "GENERIC_NOUNS", "PLURAL_NOUNS", "CONTAINER_WORDS", "COLOR_WORDS", "SIZE_WORDS",
+           "SIZE_SUPERLATIVES", "DIRECTION_WORDS", "SUPERLATIVE_DIRECTIONS", "OPPOSITE", "NUMBER_WORDS",
+           "ORDINAL_WORDS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "RELATION_WORDS", "RELATIONS",
+           "FILLER_PHRASES", "CLOSED_TAGS", "CONJUNCTIONS", "TAGSET", "stem", "number_of", "ordinal_of",
+           "VOCABULARY_TABLES", "symbol_vocabulary", "SYMBOL_RELATIONS", "SIDE_SYMBOLS", "POSITION_WORDS",
+           "POSITION_PHRASES", "DESCRIBED_RELATIONS", "NEXT_TO_SYNONYMS", "SIDE_WORDING", "EXTREME_PHRASES", "POSITION_SYNONYMS",
+           "KIND_SYNONYMS", "SIZE_SYNONYMS", "RELATION_PHRASES", "RELATION_PATTERNS", "SIDE_RELATIONS",
+           "REGION_WORDS", "PLACE_REGIONS", "NEURAL_DIRECTION_WORDS", "DESTINATION_PHRASES", "ON_PHRASES",
+           "RELATION_MARKS"]
