@@ -227,14 +227,10 @@ def _article(word: str) -> str:
 
 
 def _extra_vocabulary(router: Any) -> set[str]:
-    """Words the loaded grounders say they know (a `vocabulary` attribute), plus answer description words."""
+    """Words the loaded grounders say they know (`Grounder.vocabulary()`), plus answer description words."""
     words: set[str] = set()
-    for name in ("adcg", "neural"):
-        grounder = router._built.get(name)
-        vocab = getattr(grounder, "vocabulary", None) or getattr(getattr(getattr(grounder, "model", None), "vocab", None),
-                                                               "words", None)
-        if vocab:
-            words |= {str(w).lower() for w in vocab if not str(w).startswith("<")}
+    for grounder in router.loaded():
+        words |= grounder.vocabulary()
     try:
         from chatbot.clarify.answers import DESCRIPTION_WORDS
 

@@ -20,6 +20,7 @@ from chatbot.finding import ObjectFinding
 from chatbot.intent import Command
 from chatbot.reply import Reply
 from chatbot.state import Pending
+from world import space
 from world.checks import reach_problem
 
 MAX_UNDO = 30  # the sim keeps 32 undo steps; an instruction takes at most two
@@ -203,7 +204,7 @@ class CommandHandlers(ObjectFinding):
         done = actions.place_at(self._sim, scene, held, spots, "back where it was" if back else "down")
         if done.ok:
             pos = next(e["position"] for e in done.events if e["type"] == "placed")
-            if pos and math.dist(pos[:2], origin[:2]) > 0.02:
+            if pos and math.dist(pos[:2], origin[:2]) > space.MOVED_TOLERANCE:
                 done = replace(done, text=done.text.replace("back where it was", "down near where it was")
                                .replace(" down.", " down near where it was (its old spot is taken)."))
         elif n_before:

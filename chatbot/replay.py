@@ -18,8 +18,9 @@ from typing import Any
 
 from chatbot.reply import Reply
 from chatbot.transcript import Expect, Transcript, TranscriptError, Turn, load_transcript
+from world import space
 
-NEAR_M = 0.03  # `places: {near: [x, y, z]}` holds within 3 cm (DESIGN.md)
+NEAR_M = space.PLACE_CHECK_TOLERANCE  # `places: {near: [x, y, z]}` holds within 3 cm (DESIGN.md)
 
 
 @dataclass(frozen=True)

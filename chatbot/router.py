@@ -25,6 +25,7 @@ import re
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
 
+from grounders import lexicon
 from grounders.base import Grounder, GrounderError, Grounding
 from world.scene import COLORS, KINDS, SIZES, Scene
 
@@ -55,27 +56,17 @@ SYMBOLIC_WORDS = frozenset(
 )
 
 
-_LEXICON_TABLES = ("KIND_WORDS", "GENERIC_NOUNS", "CONTAINER_WORDS", "COLOR_WORDS", "SIZE_WORDS", "SIZE_SUPERLATIVES",
-                   "DIRECTION_WORDS", "SUPERLATIVE_DIRECTIONS", "NUMBER_WORDS", "ORDINAL_WORDS", "ACTION_WORDS",
-                   "ME_WORDS", "YOU_WORDS", "RELATION_WORDS", "CLOSED_TAGS")
 _symbolic_cache: frozenset[str] | None = None
 
 
 def symbolic_words() -> frozenset[str]:
-    """The words ADCG's symbols cover: its lexicon when it is installed, else SYMBOLIC_WORDS alone.
+    """The words ADCG's symbols cover: its lexicon (grounders/lexicon.py) and SYMBOLIC_WORDS.
 
     A word outside this set is one only a learned caption model can score: open vocabulary.
     """
     global _symbolic_cache
     if _symbolic_cache is None:
-        words = set(SYMBOLIC_WORDS)
-        try:
-            from grounders import lexicon
-        except ImportError:
-            lexicon = None
-        for table in _LEXICON_TABLES:
-            for word in getattr(lexicon, table, ()) or ():
-                words.update(str(word).lower().split("_"))
+        words = set(SYMBOLIC_WORDS) | lexicon.symbol_vocabulary()
         _symbolic_cache = frozenset(words)
     return _symbolic_cache
 
@@ -150,7 +141,7 @@ class Router:
             return None
         source = self._sources[name]
         try:
-            grounder = source if isinstance(source, Grounder) else source()
+            grounder = source if hasattr(source, "ground") else source()  # a factory has no ground()
         except (GrounderError, ImportError, OSError, RuntimeError, ValueError) as exc:
             text = " ".join(str(exc).split())
             if len(text) > 240:  # a state-dict mismatch lists every key: keep the head and the fix at the end
@@ -159,6 +150,10 @@ class Router:
             return None
         self._built[name] = grounder
         return grounder
+
+    def loaded(self) -> tuple[Grounder, ...]:
+        """The grounders built so far (none is built by asking)."""
+        return tuple(self._built.values())
 
     def available(self) -> list[str]:
         return [n for n in self.needed() if self.get(n) is not None]

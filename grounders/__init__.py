@@ -1,14 +1,17 @@
 """Language -> which object(s): the ADCG factor-graph grounder and the INGRESS neural grounder.
 
-`GROUNDERS` maps a name to a zero-argument factory; factories import lazily so that
-using ADCG never loads torch. Knows nothing of dialog; imports only `world`.
+`GROUNDERS` maps a name (`ADCG`, `NEURAL`) to a zero-argument factory; factories import
+lazily so that using ADCG never loads torch. Knows nothing of dialog; imports only `world`.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
 
-from grounders.base import Grounder, GrounderError, Grounding, PhraseGrounding
+from grounders.base import Grounder, GrounderError, Grounding, GroundingFailed, PhraseGrounding
+
+ADCG = "adcg"  # the registry's names: every other module imports these
+NEURAL = "neural"
 
 
 def _adcg() -> Grounder:
@@ -23,6 +26,6 @@ def _neural() -> Grounder:
     return NeuralGrounder.load()
 
 
-GROUNDERS: dict[str, Callable[[], Grounder]] = {"adcg": _adcg, "neural": _neural}
+GROUNDERS: dict[str, Callable[[], Grounder]] = {ADCG: _adcg, NEURAL: _neural}
 
-__all__ = ["GROUNDERS", "Grounder", "GrounderError", "Grounding", "PhraseGrounding"]
+__all__ = ["GROUNDERS", "ADCG", "NEURAL", "Grounder", "GrounderError", "GroundingFailed", "Grounding", "PhraseGrounding"]

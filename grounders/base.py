@@ -5,13 +5,17 @@ means. It knows nothing of dialog or screens; `chatbot` decides what to do with 
 
 Errors:
     GrounderError         a grounder that cannot run at all (missing weights, ...);
-                          the message says what to do next. Bad *input* never raises:
-                          it comes back as a Grounding with `reason` set.
+    |                     the message says what to do next. Bad *input* never raises:
+    |                     it comes back as a Grounding with `reason` set.
+    +-- GroundingFailed   a grounder that broke on one utterance (a bug, not "nothing
+                          found"): logged with its traceback by the grounder, then raised
+                          with the grounder's name and the text. Callers catch it.
 """
 
 from __future__ import annotations
 
 import json
+import logging
 from dataclasses import dataclass, field
 from typing import Any, Protocol, runtime_checkable
 
@@ -22,6 +26,26 @@ ACTIONS = ("pick", "place", "point", None)
 
 class GrounderError(RuntimeError):
     """A grounder that cannot run (e.g. missing weights); the message names the fix."""
+
+
+class GroundingFailed(GrounderError):
+    """A grounder raised while grounding `text`: a fault in the grounder, never an answer.
+
+    Attributes:
+        grounder: the grounder's name ("adcg", "neural").
+        text: the utterance it was grounding (at most 200 characters).
+    """
+
+    def __init__(self, grounder: str, text: str, cause: BaseException) -> None:
+        self.grounder, self.text = grounder, str(text)[:200]
+        super().__init__(f"the {grounder} grounder failed on {self.text!r} ({type(cause).__name__}: {cause}); "
+                         "this is a bug in the grounder, logged with its traceback")
+
+
+def failed(grounder: str, text: object, cause: BaseException) -> GroundingFailed:
+    """Log `cause` with its traceback (logger `grounders.<grounder>`) and return the error to raise."""
+    logging.getLogger(f"grounders.{grounder}").error("grounding %r failed", str(text)[:200], exc_info=cause)
+    return GroundingFailed(grounder, str(text), cause)
 
 
 @dataclass(frozen=True)
@@ -91,18 +115,25 @@ class Grounding:
 
 @runtime_checkable
 class Grounder(Protocol):
-    """`ground(text, scene) -> Grounding`; `describe` and `describe_relation` for questions.
+    """`ground(text, scene) -> Grounding`; `describe` and `describe_relation` for questions;
+    `vocabulary()` for the words it reads.
 
     `scene.user` says where the person stands; directions without "your"/"my" are theirs.
+    `ground` raises GroundingFailed (logged) when the grounder itself breaks; bad input is a
+    Grounding with `reason`.
     """
 
     name: str
 
     def ground(self, text: str, scene: Scene) -> Grounding: ...
 
+    def vocabulary(self) -> frozenset[str]:
+        """The lower-case words this grounder reads as known (no markers such as '<unk>')."""
+        ...
+
     def describe(self, obj: SceneObject, scene: Scene) -> str: ...
 
     def describe_relation(self, obj: SceneObject, other: SceneObject | None, scene: Scene) -> str: ...
 
 
-__all__ = ["ACTIONS", "GrounderError", "PhraseGrounding", "Grounding", "Grounder"]
+__all__ = ["ACTIONS", "GrounderError", "GroundingFailed", "failed", "PhraseGrounding", "Grounding", "Grounder"]

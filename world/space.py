@@ -61,6 +61,11 @@ EXTREME_SAY = 0.04  # metres: a describer calls an object "the one on the left" 
 EXTREME_SAY_ADCG = 0.03  # metres: ADCG's own describer, tuned with its corpus (which asks past 2-3 cm)
 EXTREME_TIE = 0.015  # metres: a person still accepts "on the left" for a near tie; also the graded softness
 DIR_TIE = 0.01  # metres: ADCG ranks objects this close along a direction alike
+# What the ADCG corpus asks for before it names an object by its place (metres): clear cases only.
+CORPUS_LEAD = 0.03  # "the leftmost", "the two on the left": this far clear of the next one
+CORPUS_HEIGHT_LEAD = 0.02  # "the top one": this much higher than the next
+CORPUS_NEAREST_LEAD = 0.04  # "the mug next to the ball": this much nearer than the next such mug
+CORPUS_CONTAINER_LEAD = 0.05  # "the row on the left": its centre this far clear of the next row's
 MIDDLE_TIE = 0.02  # metres: two objects this close to the centre of a spread are both "the middle one"
 
 # --- containers (rows, columns, groups, towers) -----------------------------------------------
@@ -88,6 +93,7 @@ FAN_DEGREES = 30.0  # "left of" may also be a little in front or behind when str
 NEAR_MAX_RADIUS = 0.25  # metres: how far round a point placement looks for a free spot
 RING_STEP = 0.02  # metres between the rings it tries
 MOVED_TOLERANCE = 0.02  # metres: an object put back within this of where it stood is back where it was
+PLACE_CHECK_TOLERANCE = 0.03  # metres: a transcript's `places: {near: [x, y, z]}` holds within this (DESIGN.md)
 
 
 def coords(obj: SceneObject, user: str, frame: str = "user") -> tuple[float, float]:
@@ -333,11 +339,12 @@ __all__ = [
     "NEXT_TO", "LEFT_OF", "RIGHT_OF", "IN_FRONT_OF", "BEHIND", "ON", "UNDER", "BETWEEN", "RELATIONS", "SIDE_OF",
     "HOLD_SCORE", "NEXT_TO_MAX", "NEXT_TO_DECAY", "NEXT_TO_CLOSE", "SIDE_DECAY", "SIDE_MIN_LEAD", "AXIS_MIN",
     "ON_XY_MAX", "STACK_XY", "STACK_XY_CAMERA", "BESIDE_OFFSET", "GAP_DECAY", "PEER_DECAY", "SIDE_PEER_DECAY", "LANDMARK_MAX", "LANDMARK_LEAD",
-    "EXTREME_SAY", "EXTREME_SAY_ADCG", "EXTREME_TIE", "DIR_TIE", "MIDDLE_TIE",
+    "EXTREME_SAY", "EXTREME_SAY_ADCG", "EXTREME_TIE", "DIR_TIE", "MIDDLE_TIE", "CORPUS_LEAD",
+    "CORPUS_HEIGHT_LEAD", "CORPUS_NEAREST_LEAD", "CORPUS_CONTAINER_LEAD",
     "LINE_TOLERANCE", "LINK_GAP", "LINE_LINK_GAP", "WIDE_GAP_SLACK", "SPREAD_FLOOR",
     "BETWEEN_INSIDE", "BETWEEN_SCALE", "BETWEEN_TIE", "BETWEEN_NEAR", "BETWEEN_MAX_RATIO", "BETWEEN_MIN_SPACING",
     "BETWEEN_PLACE_SPACING", "BETWEEN_RADIUS_DIVISOR", "BETWEEN_MIN_RADIUS",
-    "CLEARANCE", "BESIDE_SCALES", "FAN_DEGREES", "NEAR_MAX_RADIUS", "RING_STEP", "MOVED_TOLERANCE",
+    "CLEARANCE", "BESIDE_SCALES", "FAN_DEGREES", "NEAR_MAX_RADIUS", "RING_STEP", "MOVED_TOLERANCE", "PLACE_CHECK_TOLERANCE", "PLACE_CHECK_TOLERANCE",
     "coords", "axis_value", "table_centre", "offset", "distance", "closeness", "side_lead", "on_top", "relation_score",
     "relation_holds", "plain_relation", "region_margin", "in_region", "table_place", "clamp_to_reach",
     "region_point", "beside_points", "midpoint", "is_free", "NEXT_TO_DIRECTIONS", "spots_beside", "spots_near",

@@ -11,7 +11,7 @@ Scoring (soft, so a near tie stays uncertain):
     score(o) = kind(o) * colour(o) * size(o) * position(o) * relation(o)
     a stated attribute that does not match multiplies by 0.005 (kind, colour) or 0.01 (size);
     "left": exp((leftness(o) - max leftness of the phrase's peers) / SIGMA), likewise the others;
-    "next to L": exp(-(d(o, L) - min over peers d(p, L)) / 0.03), L weighted by the landmark phrase.
+    "next to L": exp(-(d(o, L) - min over peers d(p, L)) / space.PEER_DECAY), L weighted by the landmark phrase.
 """
 
 from __future__ import annotations

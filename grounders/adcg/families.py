@@ -13,6 +13,7 @@ from nltk import Tree
 
 from grounders.adcg.families_between import btw_and, btw_in, btw_pair
 from grounders.adcg.realize import SUPERLATIVE, Realizer, leaf, node
+from world import space
 from world.scene import SIZES
 
 Family = Callable[[Realizer], "tuple[Tree, tuple[int, ...]] | None"]
@@ -306,7 +307,7 @@ def _plural(rz: Realizer):
     direction = rz.rng.choice(["left", "right", "front", "back"])
     order = sorted(ids, key=lambda i: -rz.geo.coord(i, direction))
     gap = rz.geo.coord(order[n - 1], direction) - rz.geo.coord(order[n], direction)
-    if gap < 0.03:
+    if gap < space.CORPUS_LEAD:
         return None
     return kind, n, direction, tuple(sorted(order[:n]))
 
@@ -349,9 +350,9 @@ def related(rz: Realizer, relation: str, landmark: int, kind: str) -> int | None
     cands = [i for i in rz.kind_set(kind) if i != landmark and not g.stacked(i, landmark)]
     if relation != "next_to":
         d = {"left_of": "left", "right_of": "right", "front_of": "front", "behind": "back"}[relation]
-        cands = [i for i in cands if g.coord(i, d) - g.coord(landmark, d) > 0.03]
+        cands = [i for i in cands if g.coord(i, d) - g.coord(landmark, d) > space.SIDE_MIN_LEAD]
     dist = sorted((g.gap(i, landmark), i) for i in cands)
-    if not dist or (len(dist) > 1 and dist[1][0] - dist[0][0] < 0.04):
+    if not dist or (len(dist) > 1 and dist[1][0] - dist[0][0] < space.CORPUS_NEAREST_LEAD):
         return None
     return dist[0][1]
 

@@ -29,12 +29,14 @@ from grounders.lexicon import (
     SIZE_WORDS,
     SYMBOL_RELATIONS,
     number_of,
+    symbol_vocabulary,
 )
 from grounders.adcg.model import Model
 from grounders.adcg.scoring import answer_of
 from grounders.adcg.search import Hyp, SearchConfig
 from grounders.adcg.tagger import lexicon_tags
-from grounders.base import Grounding, PhraseGrounding
+from grounders import ADCG
+from grounders.base import Grounding, PhraseGrounding, failed
 from world import space
 from world.scene import Scene, SceneObject
 
@@ -47,7 +49,7 @@ CONTENT = set(KIND_WORDS) | set(COLOR_WORDS) | set(SIZE_WORDS) | set(SIZE_SUPERL
 class AdcgGrounder:
     """Grounds instructions with the trained ADCG factor graph (see grounders/adcg/search.py)."""
 
-    name = "adcg"
+    name = ADCG
 
     def __init__(self, model: Model, config: SearchConfig | None = None, calibrated: bool = True) -> None:
         self.model, self.config = model, config or SearchConfig()
@@ -61,12 +63,21 @@ class AdcgGrounder:
         return cls(Model.load(path), config)
 
     def ground(self, text: str, scene: Scene) -> Grounding:
+        """Which object(s) `text` means; bad input comes back with `reason`.
+
+        Raises:
+            GroundingFailed: the grounder itself broke (logged with the traceback); never
+                reported as "nothing found", so a bug does not become a routing decision.
+        """
         start = time.perf_counter()
         try:
             return self._ground(text, scene, start)
-        except Exception as exc:  # a bug must not take the dialog down; say what happened
-            return Grounding(text=str(text)[:200], grounder=self.name, reason=f"the ADCG grounder failed: {exc!r}",
-                             seconds=time.perf_counter() - start)
+        except Exception as exc:
+            raise failed(self.name, text, exc) from exc
+
+    def vocabulary(self) -> frozenset[str]:
+        """The words ADCG's lexicon names (grounders/lexicon.py)."""
+        return symbol_vocabulary()
 
     def _ground(self, text: str, scene: Scene, start: float) -> Grounding:
         text = text if isinstance(text, str) else ("" if text is None else str(text))

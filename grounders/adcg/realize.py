@@ -16,8 +16,9 @@ import random
 from nltk import Tree
 
 from grounders.adcg.symbols import Container, Geometry, recorded_containers
+from world import space
 
-MARGIN = 0.03
+MARGIN = space.CORPUS_LEAD
 KIND_SYNONYMS = {"block": [("block",), ("block",), ("cube",), ("box",)], "mug": [("mug",), ("cup",)],
                  "can": [("can",), ("tin",)], "bottle": [("bottle",)], "bowl": [("bowl",)], "ball": [("ball",)],
                  "duck": [("duck",)], "teddy": [("teddy", "bear"), ("teddy",), ("bear",)],
@@ -97,7 +98,7 @@ class Realizer:
             return None
         order = sorted(ids, key=lambda i: -self.geo.coord(i, direction, frame))
         vals = [self.geo.coord(i, direction, frame) for i in order]
-        margin = 0.02 if direction in ("top", "bottom") else MARGIN
+        margin = space.CORPUS_HEIGHT_LEAD if direction in ("top", "bottom") else MARGIN
         if rank + 1 < len(vals) and vals[rank] - vals[rank + 1] < margin:
             return None
         if rank > 0 and vals[rank - 1] - vals[rank] < margin:
@@ -216,7 +217,7 @@ class Realizer:
             def centre(x: Container, d: str = d, frame: str = frame) -> float:
                 return sum(self.geo.coord(i, d, frame) for i in x.members) / len(x.members)
             ranked = sorted(same, key=lambda x: -centre(x))
-            if ranked[0] == c and centre(ranked[0]) - centre(ranked[1]) > 0.05:
+            if ranked[0] == c and centre(ranked[0]) - centre(ranked[1]) > space.CORPUS_CONTAINER_LEAD:
                 prep = "in_front_of" if relation == "front_of" else "behind"
                 return self.pp(prep, self.np_person(who), relation)
         return None
@@ -228,7 +229,7 @@ class Realizer:
             def centre(x: Container, d=direction) -> float:
                 return sum(self.geo.coord(i, d) for i in x.members) / len(x.members)
             ranked = sorted(same, key=lambda x: -centre(x))
-            if ranked[0] == c and centre(ranked[0]) - centre(ranked[1]) > 0.05:
+            if ranked[0] == c and centre(ranked[0]) - centre(ranked[1]) > space.CORPUS_CONTAINER_LEAD:
                 return direction
         return None
 

@@ -15,7 +15,8 @@ from pathlib import Path
 
 import torch
 
-from grounders.base import GrounderError, Grounding
+from grounders import NEURAL
+from grounders.base import GrounderError, Grounding, failed
 from grounders.neural.encoder import ModelConfig
 from grounders.neural.language import MAX_CHARS, PRONOUNS, parse_instruction
 from grounders.neural.perspective import to_speaker
@@ -69,7 +70,7 @@ def load_two_stage(path: Path | str | None = None) -> TwoStage:
 class NeuralGrounder:
     """INGRESS: S-LSTM then R-LSTM, grounding by generation (see scoring.py for the algorithm)."""
 
-    name = "neural"
+    name = NEURAL
 
     def __init__(self, model: TwoStage, config: NeuralConfig | None = None) -> None:
         self.model = model
@@ -102,7 +103,21 @@ class NeuralGrounder:
         return self._views[key]
 
     def ground(self, text: str, scene: Scene) -> Grounding:
-        """Which object `text` means in `scene`; never raises on bad input (see `reason`)."""
+        """Which object `text` means in `scene`; never raises on bad input (see `reason`).
+
+        Raises:
+            GroundingFailed: the grounder itself broke (logged with the traceback).
+        """
+        try:
+            return self._ground(text, scene)
+        except Exception as exc:
+            raise failed(self.name, text, exc) from exc
+
+    def vocabulary(self) -> frozenset[str]:
+        """The words of the networks' vocabulary, without the markers ('<unk>', ...)."""
+        return frozenset(w.lower() for w in self.model.vocab.words if not w.startswith("<"))
+
+    def _ground(self, text: str, scene: Scene) -> Grounding:
         start = time.perf_counter()
         if not isinstance(text, str) or not text.strip():
             return Grounding(text=str(text or ""), grounder=self.name, reason="empty text; say which object, "

@@ -54,6 +54,9 @@ class ScriptedGrounder:
         return Grounding(text, self.name, referents=() if ambiguous else (fits[0].id,), probabilities=probs,
                          ambiguous=ambiguous, confidence=self.confidence if not ambiguous else 0.4)
 
+    def vocabulary(self) -> frozenset[str]:
+        return frozenset()  # no words beyond the router's symbolic ones
+
     def describe(self, obj: SceneObject, scene: Scene) -> str:
         return f"the {obj.size} {obj.color} {obj.kind}"
 

@@ -87,6 +87,9 @@ class Certain:
         mug = min(o.id for o in scene.objects if o.kind == "mug")
         return Grounding(text, "neural", referents=(mug,), probabilities={mug: 1.0}, confidence=1.0)
 
+    def vocabulary(self):
+        return frozenset()
+
     def describe(self, obj, scene):
         return "the mug"
 
