@@ -8,10 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from grounders.base import Grounder, GrounderError, Grounding, GroundingFailed, PhraseGrounding
-
-ADCG = "adcg"  # the registry's names: every other module imports these
-NEURAL = "neural"
+from grounders.base import ADCG, NEURAL, Grounder, GrounderError, Grounding, GroundingFailed, PhraseGrounding
 
 
 def _adcg() -> Grounder:

@@ -22,6 +22,10 @@ from typing import Any, Protocol, runtime_checkable
 from world.scene import Scene, SceneObject
 
 ACTIONS = ("pick", "place", "point", None)
+# The grounder names, the keys of grounders.GROUNDERS. Defined here, not in the package
+# __init__, so that a grounder module can name itself without importing its own registry.
+ADCG = "adcg"
+NEURAL = "neural"
 
 
 class GrounderError(RuntimeError):
@@ -136,4 +140,4 @@ class Grounder(Protocol):
     def describe_relation(self, obj: SceneObject, other: SceneObject | None, scene: Scene) -> str: ...
 
 
-__all__ = ["ACTIONS", "GrounderError", "GroundingFailed", "failed", "PhraseGrounding", "Grounding", "Grounder"]
+__all__ = ["ACTIONS", "ADCG", "NEURAL", "GrounderError", "GroundingFailed", "failed", "PhraseGrounding", "Grounding", "Grounder"]

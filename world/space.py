@@ -5,7 +5,7 @@ the words that name them live in grounders/lexicon.py.
 
 Frames follow world/frames.py: (leftness, nearness) in the user's frame unless `frame` is
 "robot". Each relation has one yes/no test (`relation_holds`) and one graded score
-(`relation_score`, in [0, 1]) that agree: the relation holds exactly when its score reaches
+(`relation_score`, in [0, 1]) that agree: the relation holds exactly when its score is above
 `HOLD_SCORE`. Where a use needs a stricter or looser cut than "a person agrees" (the
 describer says "next to" only when it is plain, the ADCG feature decays on the gap between
 footprints), that is a separate named constant below, with the reason beside it.
@@ -36,7 +36,7 @@ NEXT_TO, LEFT_OF, RIGHT_OF, IN_FRONT_OF, BEHIND, ON, UNDER, BETWEEN = (
     "next to", "left of", "right of", "in front of", "behind", "on", "under", "between")
 RELATIONS = (NEXT_TO, LEFT_OF, RIGHT_OF, IN_FRONT_OF, BEHIND, ON, UNDER)
 SIDE_OF = {LEFT_OF: (1, 0), RIGHT_OF: (-1, 0), IN_FRONT_OF: (0, 1), BEHIND: (0, -1)}  # (left, near) direction
-HOLD_SCORE = 0.5  # every relation_score is >= this exactly when relation_holds
+HOLD_SCORE = 0.5  # every relation_score is above this exactly when relation_holds
 
 NEXT_TO_MAX = 0.2  # metres between centres: a person agrees two objects are "next to" each other
 NEXT_TO_DECAY = NEXT_TO_MAX / math.log(1 / HOLD_SCORE)  # graded "next to" falls to HOLD_SCORE at NEXT_TO_MAX
@@ -142,7 +142,7 @@ def on_top(a: SceneObject, b: SceneObject, xy_max: float = STACK_XY) -> bool:
 
 
 def relation_score(relation: str, a: SceneObject, b: SceneObject, user: str, frame: str = "user") -> float:
-    """How well `a` stands in `relation` to landmark `b`, in [0, 1]; >= HOLD_SCORE iff it holds.
+    """How well `a` stands in `relation` to landmark `b`, in [0, 1]; above HOLD_SCORE iff it holds.
 
     next to: closeness of the centres, HOLD_SCORE at NEXT_TO_MAX. Sides: a logistic in the
     lead toward that side (0.5 at level). on / under: closeness across the table, zero when

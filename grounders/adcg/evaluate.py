@@ -27,34 +27,10 @@ from grounders.adcg.corpus import Example, build_corpus, split
 from grounders.adcg.factors import Factors
 from grounders.adcg.grammar import Parser
 from grounders.adcg.model import Model
-from grounders.adcg.scoring import complete_correct, root_correct
+from grounders.adcg.scoring import accuracy
 from grounders.adcg.search import SearchConfig
 
 FRACTIONS = [round(0.2 + 0.05 * k, 2) for k in range(13)]
-
-
-def score(model: Model, ex: Example, cfg: SearchConfig) -> tuple[bool, bool, bool]:
-    """(root correct, complete tree correct, search finished) for one instruction."""
-    an = model.analyze(ex.text)
-    if an.root is None:
-        return False, False, True
-    res = model.search(an.root, ex.scene(), cfg)
-    if not res.finished:
-        return False, False, False
-    root = root_correct(res.best, ex.action, ex.referents, ex.destination)
-    return root, root and complete_correct(res.best, ex.gold), True
-
-
-def accuracy(model: Model, examples: list[Example], mode: str = "adcg", cfg: SearchConfig | None = None) -> dict:
-    """Root-phrase and complete-tree accuracy (and unfinished searches) over `examples`."""
-    cfg = cfg or SearchConfig(mode=mode)
-    got = [score(model, ex, cfg) for ex in examples]
-    n = max(1, len(got))
-    done = [g for g in got if g[2]]
-    return {"root": round(sum(g[0] for g in got) / n, 4), "complete": round(sum(g[1] for g in got) / n, 4),
-            "n": len(got), "dnf": len(got) - len(done),
-            "root_finished": round(sum(g[0] for g in done) / max(1, len(done)), 4),
-            "complete_finished": round(sum(g[1] for g in done) / max(1, len(done)), 4)}
 
 
 def train_split(train: list[Example], rows: dict[int, list]) -> Model:

@@ -35,8 +35,7 @@ from grounders.adcg.model import Model
 from grounders.adcg.scoring import answer_of
 from grounders.adcg.search import Hyp, SearchConfig
 from grounders.adcg.tagger import lexicon_tags
-from grounders import ADCG
-from grounders.base import Grounding, PhraseGrounding, failed
+from grounders.base import ADCG, Grounding, PhraseGrounding, failed
 from world import space
 from world.scene import Scene, SceneObject
 

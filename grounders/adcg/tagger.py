@@ -8,9 +8,11 @@ and load from plain JSON.
 
 from __future__ import annotations
 
+import ast
 from collections.abc import Iterable, Sequence
 
 from nltk.tag import BigramTagger, RegexpTagger, UnigramTagger
+from nltk.tag.sequential import ContextTagger
 
 from grounders import lexicon as lx
 
@@ -75,8 +77,8 @@ class Tagger:
         sents = [list(s) for s in sentences]
         uni = UnigramTagger(sents, cutoff=0)
         bi = BigramTagger(sents, cutoff=cutoff)
-        unigram = dict(uni._context_to_tag)
-        bigram = {(ctx[0][0] if ctx[0] else "", ctx[1]): tag for ctx, tag in bi._context_to_tag.items()}
+        unigram = _table(uni)
+        bigram = {(ctx[0][0] if ctx[0] else "", ctx[1]): tag for ctx, tag in _table(bi).items()}
         return cls(unigram, bigram)
 
     def tag(self, words: Sequence[str]) -> list[str]:
@@ -107,5 +109,11 @@ class Tagger:
     def from_dict(cls, data: dict) -> Tagger:
         return cls(dict(data["unigram"]), {(p, w): t for p, w, t in data["bigram"]})
 
+
+def _table(tagger: ContextTagger) -> dict:
+    """A trained NLTK context tagger's context -> tag table, through its public JSON encoding
+    (whose keys are the contexts' reprs)."""
+    table = tagger.encode_json_obj()[0]
+    return {ast.literal_eval(context): tag for context, tag in table.items()}
 
 __all__ = ["Tagger", "lexicon_tags", "SHAPE_RULES"]

@@ -235,7 +235,7 @@ def main(argv: list[str] | None = None) -> int:
               "seed": args.seed, "examples": len(examples), "rows": len(rows), "features": len(weights),
               "grammar_rules": grammar.count("\n")}
     if not args.no_eval:
-        from grounders.adcg.evaluate import accuracy
+        from grounders.adcg.scoring import accuracy
         from grounders.adcg.model import Model
 
         result["calibration"] = _calibrate(out, weights, args.l2)

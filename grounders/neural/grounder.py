@@ -15,8 +15,7 @@ from pathlib import Path
 
 import torch
 
-from grounders import NEURAL
-from grounders.base import GrounderError, Grounding, failed
+from grounders.base import NEURAL, GrounderError, Grounding, failed
 from grounders.neural.encoder import ModelConfig
 from grounders.neural.language import MAX_CHARS, PRONOUNS, parse_instruction
 from grounders.neural.perspective import to_speaker
