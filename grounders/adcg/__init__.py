@@ -2,7 +2,8 @@
 concrete symbols first, then only the abstract containers (rows, columns, groups, towers)
 built from them; the DCG baseline searches every subset.
 
-Modules: tokens, tagger, grammar (language in); phrases, groundings (what a phrase means);
+Modules: tokens, tagger, grammar (language in; the words are grounders/lexicon.py's); phrases,
+groundings (what a phrase means; the geometry is world/space.py's);
 symbols, features, factors, search (the factor graph); corpus, realize, families (data);
 train, evaluate, bench (commands); model, grounder, describe (the public face).
 """

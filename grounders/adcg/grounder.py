@@ -2,7 +2,8 @@
 
 ground(text, scene): tokens -> tags -> CKY parse -> phrases -> ADCG search -> `Grounding`
 (referents, action, destination, probabilities, ambiguity, the phrase tree). Bad input
-never raises: it comes back with `reason` set.
+never raises: it comes back with `reason` set; a fault inside the grounder is logged and
+raised as GroundingFailed (grounders/base.py), never reported as "nothing found".
 """
 
 from __future__ import annotations

@@ -3,7 +3,8 @@
 ground(text, scene): parse the instruction, rewrite its directions into the camera frame
 (perspective.py), render the head view (cached by scene content), take proposals
 (segmentation by default, RGB OpenCV ones as a setting), and run both stages
-(scoring.py). Bad input comes back as a Grounding with `reason`, never an exception.
+(scoring.py). Bad input comes back as a Grounding with `reason`; a fault inside the grounder
+is logged and raised as GroundingFailed.
 """
 
 from __future__ import annotations
