@@ -10,7 +10,6 @@ features of a conjunction and of "between" (a relation to a pair) are in `pairs.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 from grounders import lexicon as lx

@@ -14,6 +14,11 @@ from pathlib import Path
 
 from grounders.adcg import calibrate
 from grounders.adcg.describe import describe, describe_relation
+from grounders.adcg.model import Model
+from grounders.adcg.scoring import answer_of
+from grounders.adcg.search import Hyp, SearchConfig
+from grounders.adcg.tagger import lexicon_tags
+from grounders.base import ADCG, Grounding, PhraseGrounding, failed
 from grounders.lexicon import (
     ACTION_WORDS,
     COLOR_WORDS,
@@ -25,18 +30,13 @@ from grounders.lexicon import (
     ORDINAL_WORDS,
     PLURAL_NOUNS,
     RELATION_WORDS,
-    SIZE_SUPERLATIVES,
     SIDE_SYMBOLS,
+    SIZE_SUPERLATIVES,
     SIZE_WORDS,
     SYMBOL_RELATIONS,
     number_of,
     symbol_vocabulary,
 )
-from grounders.adcg.model import Model
-from grounders.adcg.scoring import answer_of
-from grounders.adcg.search import Hyp, SearchConfig
-from grounders.adcg.tagger import lexicon_tags
-from grounders.base import ADCG, Grounding, PhraseGrounding, failed
 from world import space
 from world.scene import Scene, SceneObject
 

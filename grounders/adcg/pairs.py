@@ -19,7 +19,6 @@ from grounders.adcg.symbols import Geometry
 from world.space import BETWEEN_INSIDE, BETWEEN_NEAR, BETWEEN_SCALE, BETWEEN_TIE
 
 
-
 def conjunct_features(members: Sequence[int], geo: Geometry) -> dict[int, dict[str, float]]:
     """A conjunction's concrete correspondences: the objects its conjuncts grounded to (the
     seed of the pair it names), whatever their words were."""

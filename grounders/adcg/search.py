@@ -34,7 +34,6 @@ from grounders.adcg.features import (
     relation_features,
 )
 from grounders.adcg.groundings import G, describe_words
-from grounders.lexicon import RELATIONS
 from grounders.adcg.phrases import Phrase, is_conjunction
 from grounders.adcg.symbols import (
     ACTIONS,
@@ -46,6 +45,7 @@ from grounders.adcg.symbols import (
     adcg_containers,
     dcg_subsets,
 )
+from grounders.lexicon import RELATIONS
 
 DIRECTION_SYMBOLS = [G("dir", (d, f)) for d in DIRECTIONS for f in FRAMES] + [G("person", "user"), G("person", "robot")]
 FLOOR = 1e-6

@@ -37,11 +37,11 @@ from grounders.adcg.features import (
 )
 from grounders.adcg.grammar import grammar_text, induce
 from grounders.adcg.groundings import G, describe_words, parse_key
-from grounders.lexicon import RELATIONS
 from grounders.adcg.phrases import Phrase, attach_regions, from_tree, is_conjunction, repair_attachment
 from grounders.adcg.search import DIRECTION_SYMBOLS
 from grounders.adcg.symbols import ACTIONS, CONTAINER_TYPES, Container, Geometry, adcg_containers
 from grounders.adcg.tagger import Tagger
+from grounders.lexicon import RELATIONS
 
 Row = tuple[dict[str, float], float]
 
@@ -235,8 +235,8 @@ def main(argv: list[str] | None = None) -> int:
               "seed": args.seed, "examples": len(examples), "rows": len(rows), "features": len(weights),
               "grammar_rules": grammar.count("\n")}
     if not args.no_eval:
-        from grounders.adcg.scoring import accuracy
         from grounders.adcg.model import Model
+        from grounders.adcg.scoring import accuracy
 
         result["calibration"] = _calibrate(out, weights, args.l2)
         fresh = build_corpus(400, args.seed + 1000)
