@@ -1,12 +1,15 @@
 """World benchmark: real picks and places on generated scenes of every kind.
 
-    python -m world.bench --json [--episodes N] [--grasp friction|constraint]
+    python -m world.bench --json [--episodes N] [--grasp friction|constraint] [--crowded]
 
 Episode i uses generator GENERATORS[i % 7] with seed i. Each episode picks several objects
 and sets each down at a random free spot on the table or onto another object (place_on).
 A pick whose object finds no spot is undone. A request the sim refuses before moving (out of reach, too wide, something on top, no room)
 is counted under `refused` by reason and not as an attempt; every attempt that ran physics
-counts, success or failure. Progress goes to stderr; one JSON line to stdout.
+counts, success or failure. `refusals_removed` counts the picks that ran where the hand model
+before the turning hand (`world.grasp.DISC_HAND`) would have refused for want of room.
+`--crowded` sets crowded household tables (tabletop, 14..20 objects) instead of the mix.
+Progress goes to stderr; one JSON line to stdout.
 """
 
 from __future__ import annotations
@@ -21,6 +24,7 @@ import time
 from collections import Counter, defaultdict
 
 from world.checks import resting_on
+from world.grasp import DISC_HAND, NoGrasp, plan_grasp
 from world.generate import generate
 from world.placing import STACK_ONTO
 from world.scene import REACH_RADIUS, REACH_X, REACH_Y, Scene
@@ -29,6 +33,7 @@ from world.sim import Sim, SimConfig
 GENERATORS = ("tabletop", "row", "column", "tower", "group", "scatter", "mixed")
 N_OBJECTS = {"tabletop": (6, 12), "row": (5, 10), "column": (4, 8), "tower": (4, 10), "group": (5, 12),
              "scatter": (5, 14), "mixed": (8, 16)}
+CROWDED_OBJECTS = (14, 20)
 OPS_PER_EPISODE = {"tabletop": 8}  # household scenes try more objects, so that every kind gets picked
 DEFAULT_OPS = 4
 STACK_SHARE = 0.35  # this share of the places go onto another object
@@ -43,6 +48,7 @@ class Tally:
         self.pick_seconds = 0.0
         self.pick_cpu_seconds = 0.0  # process CPU time: what a pick costs when other work shares the cores
         self.refused: Counter = Counter()
+        self.refusals_removed = 0
         self.failures: Counter = Counter()
         self.by_kind = defaultdict(lambda: [0, 0, 0, 0])  # picks, picked, places, placed
         self.by_generator = defaultdict(lambda: [0, 0, 0, 0])
@@ -83,17 +89,27 @@ def _choose(sim: Sim, rng: random.Random) -> list[int]:
     return ids
 
 
-def episode(index: int, tally: Tally, config: SimConfig) -> None:
+def _disc_hand_refuses(sim: Sim, oid: int) -> bool:
+    """Whether the fixed-disc hand model would have found no room to pick `oid` as it stands now."""
+    scene = sim.scene()
+    obj = scene.by_id(oid)
+    others = [(o, o.position) for o in scene.objects if o.id != oid]
+    plan = plan_grasp(obj, obj.position, obj.yaw, others, DISC_HAND)
+    return isinstance(plan, NoGrasp) and plan.why == "blocked"
+
+
+def episode(index: int, tally: Tally, config: SimConfig, crowded: bool = False) -> None:
     """One scene, OPS_PER_EPISODE pick-and-place attempts."""
-    gen = GENERATORS[index % len(GENERATORS)]
+    gen = "tabletop" if crowded else GENERATORS[index % len(GENERATORS)]
     rng = random.Random(index)
-    scene: Scene = generate(gen, seed=index, n_objects=rng.randint(*N_OBJECTS[gen]))
+    scene: Scene = generate(gen, seed=index, n_objects=rng.randint(*(CROWDED_OBJECTS if crowded else N_OBJECTS[gen])))
     with Sim(scene, config) as sim:
         done = 0
         for oid in _choose(sim, rng):
             if done >= OPS_PER_EPISODE.get(gen, DEFAULT_OPS):
                 break
             kind = sim.scene().by_id(oid).kind
+            disc_refuses = _disc_hand_refuses(sim, oid)
             steps, start, cpu = sim.n_steps, time.perf_counter(), time.process_time()
             r = sim.pick(oid)
             if sim.n_steps == steps:  # refused before moving
@@ -101,6 +117,7 @@ def episode(index: int, tally: Tally, config: SimConfig) -> None:
                 print(f"  episode {index} ({gen}) pick {oid} refused: {r.message}", file=sys.stderr)
                 continue
             done += 1
+            tally.refusals_removed += int(disc_refuses)
             tally.picks += 1
             tally.pick_seconds += time.perf_counter() - start
             tally.pick_cpu_seconds += time.process_time() - cpu
@@ -152,12 +169,12 @@ def _rates(table) -> dict:
             for k, v in sorted(table.items())}
 
 
-def run_bench(episodes: int = 40, grasp: str = "friction") -> dict:
+def run_bench(episodes: int = 40, grasp: str = "friction", crowded: bool = False) -> dict:
     """Run the benchmark; returns the result dict that --json prints."""
     tally, config = Tally(), SimConfig(grasp=grasp)
     start = time.perf_counter()
     for i in range(episodes):
-        episode(i, tally, config)
+        episode(i, tally, config, crowded)
         print(f"episode {i + 1}/{episodes}: {tally.picked}/{tally.picks} picks, {tally.placed}/{tally.places} "
               f"places ok", file=sys.stderr)
     return {
@@ -171,6 +188,8 @@ def run_bench(episodes: int = 40, grasp: str = "friction") -> dict:
         "places": tally.places,
         "grasp": grasp,
         "refused": dict(sorted(tally.refused.items())),
+        "refusals_removed": tally.refusals_removed,
+        "crowded": crowded,
         "failures": dict(sorted(tally.failures.items())),
         "per_kind": _rates(tally.by_kind),
         "per_generator": _rates(tally.by_generator),
@@ -184,11 +203,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--episodes", type=int, default=40, help="scenes to run (default 40, 4 picks each)")
     parser.add_argument("--grasp", choices=("friction", "constraint"), default="friction",
                         help="how the gripper holds objects (default friction)")
+    parser.add_argument("--crowded", action="store_true",
+                        help=f"crowded household tables ({CROWDED_OBJECTS[0]}..{CROWDED_OBJECTS[1]} objects) only")
     parser.add_argument("--json", action="store_true", help="print the result as one JSON line (the default)")
     args = parser.parse_args(argv)
     if args.episodes < 1:
         parser.error(f"--episodes must be at least 1, got {args.episodes}")
-    print(json.dumps(run_bench(args.episodes, args.grasp)))
+    print(json.dumps(run_bench(args.episodes, args.grasp, args.crowded)))
     return 0
 
 

@@ -9,7 +9,8 @@ stay above the block below.
 Panda hand geometry (measured from panda.urdf link AABBs): the finger pads open to 8 cm; each
 finger is 2.4 cm wide across the closing axis and its outside lies 2.7 cm beyond its pad; the
 fingertips reach 0.8 cm below the grasp point and the hand's palm starts 3.8 cm above it,
-spanning 21 x 7 cm; the wrist sweeps an 11 cm circle from 10 cm up, and the forearm runs back
+spanning 21 x 7 cm; from 10 cm up the wrist housing is a 9.5 cm disc 2.7 cm out along the closing
+axis (`HandModel`), and the forearm runs back
 toward the base from 13 cm up. Tall neighbours (bottles, towers) meet those parts first.
 """
 
@@ -30,12 +31,28 @@ FINGER_HALF_WIDTH = 0.012
 FINGER_REACH = 0.008  # fingertips below the grasp point
 PALM_ABOVE = 0.038  # palm bottom above the grasp point
 PALM_HALF = (0.106, 0.035)  # along, across the closing axis
-# The wrist housing (link 6), measured from its AABB at grasps all over the reach: from 10 cm up,
-# a disc of 9.5 cm about a point 2.7 cm out along the closing axis (it turns with the hand).
-WRIST_ABOVE, WRIST_RADIUS, WRIST_OFFSET = 0.10, 0.095, 0.027
-# Mesh kinds (mug, duck, teddy, lego) are tried along their two main axes first; only when both
-# are blocked or too wide does the planner try the hand turned this many more ways.
-EXTRA_YAWS = 12
+WRIST_ABOVE = 0.10  # the wrist housing (link 6) starts this far above the grasp point
+
+
+@dataclass(frozen=True)
+class HandModel:
+    """The parts of the hand model that decide crowded grasps.
+
+    The wrist housing is a disc of `wrist_radius` about a point `wrist_offset` out along the
+    closing axis (it turns with the hand). Mesh kinds (mug, duck, teddy, lego) are tried along
+    their two main axes first; only when both are blocked or too wide are `extra_yaws` more hand
+    angles tried.
+    """
+
+    wrist_radius: float = 0.095  # measured: link 6's AABB at grasps all over the reach
+    wrist_offset: float = 0.027
+    extra_yaws: int = 12
+
+
+HAND = HandModel()
+# The model before hands turned with their yaw: a fixed 11 cm wrist disc and two axes only.
+# Kept so that world.bench can count, in one run, the refusals the turning hand removed.
+DISC_HAND = HandModel(wrist_radius=0.11, wrist_offset=0.0, extra_yaws=0)
 FOREARM_ABOVE, FOREARM_HALF, FOREARM_LENGTH = 0.13, 0.08, 0.3  # links 4-5 run from the wrist toward the base
 OPEN_MARGIN = 0.01  # per side: the fingers pass the object with this much air
 MIN_MARGIN = 0.003  # the least air per side that still counts as graspable
@@ -154,7 +171,8 @@ def _rect_distance(px: float, py: float, cx: float, cy: float, yaw: float, x0: f
     return math.hypot(du, dv)
 
 
-def clearance(point, z: float, yaw: float, opening: float, neighbours) -> tuple[float, tuple[int, ...]]:
+def clearance(point, z: float, yaw: float, opening: float, neighbours,
+              hand: HandModel = HAND) -> tuple[float, tuple[int, ...]]:
     """Least gap between fingers/palm and the neighbours' footprints; and who is closer than CLEARANCE.
 
     `neighbours` are (SceneObject, position) pairs; only those tall enough to meet the fingers
@@ -172,8 +190,8 @@ def clearance(point, z: float, yaw: float, opening: float, neighbours) -> tuple[
             gaps.append(_rect_distance(pos[0], pos[1], point[0], point[1], yaw, -PALM_HALF[0], PALM_HALF[0],
                                        PALM_HALF[1]))
         if top > z + WRIST_ABOVE:
-            wrist = (point[0] + WRIST_OFFSET * math.cos(yaw), point[1] + WRIST_OFFSET * math.sin(yaw))
-            gaps.append(math.dist(pos[:2], wrist) - WRIST_RADIUS)
+            wrist = (point[0] + hand.wrist_offset * math.cos(yaw), point[1] + hand.wrist_offset * math.sin(yaw))
+            gaps.append(math.dist(pos[:2], wrist) - hand.wrist_radius)
         if top > z + FOREARM_ABOVE:
             to_base = math.atan2(-point[1], -point[0])
             gaps.append(_rect_distance(pos[0], pos[1], point[0], point[1], to_base, 0.0, FOREARM_LENGTH,
@@ -186,7 +204,7 @@ def clearance(point, z: float, yaw: float, opening: float, neighbours) -> tuple[
     return least, tuple(blocking)
 
 
-def plan_grasp(obj: SceneObject, position, yaw: float, neighbours) -> Grasp | NoGrasp:
+def plan_grasp(obj: SceneObject, position, yaw: float, neighbours, hand: HandModel = HAND) -> Grasp | NoGrasp:
     """The grasp of `obj` (now at `position`, turned `yaw`) that keeps farthest from `neighbours`.
 
     Returns:
@@ -194,23 +212,24 @@ def plan_grasp(obj: SceneObject, position, yaw: float, neighbours) -> Grasp | No
         axis, or NoGrasp('blocked') when every axis that fits would hit a neighbour.
     """
     z = position[2] - obj.height / 2 + grasp_height(obj)
-    found = _best_grasp(obj, candidates(obj, position, yaw), z, neighbours)
-    if isinstance(found, NoGrasp) and obj.kind in ("mug", "duck", "teddy", "lego"):
-        turns = tuple(k * math.pi / EXTRA_YAWS for k in range(EXTRA_YAWS) if k * 2 % EXTRA_YAWS)
-        more = _best_grasp(obj, candidates(obj, position, yaw, turns), z, neighbours)
+    found = _best_grasp(obj, candidates(obj, position, yaw), z, neighbours, hand)
+    if isinstance(found, NoGrasp) and hand.extra_yaws and obj.kind in ("mug", "duck", "teddy", "lego"):
+        n = hand.extra_yaws
+        turns = tuple(k * math.pi / n for k in range(n) if k * 2 % n)
+        more = _best_grasp(obj, candidates(obj, position, yaw, turns), z, neighbours, hand)
         if isinstance(more, Grasp):
             return more
     return found
 
 
-def _best_grasp(obj: SceneObject, options, z: float, neighbours) -> Grasp | NoGrasp:
+def _best_grasp(obj: SceneObject, options, z: float, neighbours, hand: HandModel) -> Grasp | NoGrasp:
     best, narrowest, blockers = None, math.inf, set()
     for point, cyaw, width in options:
         narrowest = min(narrowest, width)
         if width + 2 * MIN_MARGIN > MAX_OPENING or math.hypot(*point) > REACH_RADIUS + REACH_SLACK:
             continue
         opening = min(MAX_OPENING, width + 2 * OPEN_MARGIN)
-        gap, by = clearance(point, z, cyaw, opening, neighbours)
+        gap, by = clearance(point, z, cyaw, opening, neighbours, hand)
         blockers.update(by)
         if by:
             continue
@@ -226,4 +245,4 @@ def _best_grasp(obj: SceneObject, options, z: float, neighbours) -> Grasp | NoGr
     return NoGrasp("blocked", narrowest, tuple(sorted(blockers)))
 
 
-__all__ = ["Grasp", "NoGrasp", "plan_grasp", "grasp_height", "footprint_radius", "clearance", "MAX_OPENING"]
+__all__ = ["HandModel", "HAND", "DISC_HAND", "Grasp", "NoGrasp", "plan_grasp", "grasp_height", "footprint_radius", "clearance", "MAX_OPENING"]

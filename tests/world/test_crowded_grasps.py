@@ -54,3 +54,13 @@ def test_the_middle_of_a_row_of_touching_cubes_and_a_tower_without_z():
         assert sim.place(12, (0.4, 0.25, 0.0)).ok
     finally:
         sim.close()
+
+
+def test_the_bench_counts_what_the_fixed_disc_hand_refused():
+    from world.grasp import DISC_HAND, HAND
+
+    scene = mug_beside_teddy(0.0, 0.0)
+    mug, teddy = scene.by_id(3), scene.by_id(5)
+    others = [(teddy, teddy.position)]
+    assert type(plan_grasp(mug, mug.position, mug.yaw, others, DISC_HAND)).__name__ == "NoGrasp"
+    assert type(plan_grasp(mug, mug.position, mug.yaw, others, HAND)).__name__ == "Grasp"
