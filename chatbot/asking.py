@@ -18,7 +18,7 @@ from chatbot.clarify.claims import read_claims
 from chatbot.describer import CheckedDescriber
 from chatbot.intent import Command
 from chatbot.reply import Reply
-from chatbot.router import Route
+from grounders.router import Route
 from chatbot.state import Pending, belief_of
 
 WORLD_MODEL_GROUNDER = "adcg"  # reads question wording against true attributes (chatbot/describer.py)

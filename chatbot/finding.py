@@ -19,7 +19,7 @@ from chatbot import actions
 from chatbot.asking import Clarifying
 from chatbot.clarify.claims import NounPhrase, kind_of, read_claims
 from chatbot.reply import Reply
-from chatbot.router import COUNT_WORDS, ORDINAL_WORDS, STRUCTURE_WORDS, Route, symbolic_words, words_of
+from grounders.router import COUNT_WORDS, ORDINAL_WORDS, STRUCTURE_WORDS, Route, symbolic_words, words_of
 from chatbot.state import Pending
 
 _PLURAL = ("them", "those", "these", "both", "all")

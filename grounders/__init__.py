@@ -1,7 +1,7 @@
 """Language -> which object(s): the ADCG factor-graph grounder and the INGRESS neural grounder.
 
 `GROUNDERS` maps a name to a zero-argument factory; factories import lazily so that
-using ADCG never loads torch. Knows nothing of dialog; imports only `world`.
+using ADCG never loads torch. `Router` ("auto") picks a grounder per utterance and says why. Knows nothing of dialog; imports only `world`.
 """
 
 from __future__ import annotations
@@ -9,6 +9,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from grounders.base import Grounder, GrounderError, Grounding, PhraseGrounding
+from grounders.router import MODES, Route, Router
 
 
 def _adcg() -> Grounder:
@@ -25,4 +26,4 @@ def _neural() -> Grounder:
 
 GROUNDERS: dict[str, Callable[[], Grounder]] = {"adcg": _adcg, "neural": _neural}
 
-__all__ = ["GROUNDERS", "Grounder", "GrounderError", "Grounding", "PhraseGrounding"]
+__all__ = ["GROUNDERS", "MODES", "Grounder", "GrounderError", "Grounding", "PhraseGrounding", "Route", "Router"]

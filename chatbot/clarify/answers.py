@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 from nltk.tokenize import wordpunct_tokenize
 
-from chatbot.router import STRUCTURE_WORDS
+from grounders.router import STRUCTURE_WORDS
 from world.scene import COLORS, KINDS, SIZES
 
 KINDS_OF_ANSWER = ("yes", "no", "correct", "describe", "other", "none", "cancel", "unknown")

@@ -2,7 +2,7 @@
 
 import pytest
 
-from chatbot.router import Router, rule_for
+from grounders.router import Router, rule_for
 from grounders.base import GrounderError, Grounding
 from tests.chatbot.dialog_support import SCENE, ScriptedGrounder
 from world.scene import Scene, SceneObject
