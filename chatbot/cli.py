@@ -29,13 +29,24 @@ def cmd_scene(args: argparse.Namespace) -> int:
 
 
 def cmd_ground(args: argparse.Namespace) -> int:
-    from grounders import GROUNDERS
+    from grounders import GrounderError
+    from grounders.batch import Batch, run_batch
 
+    if args.batch:
+        return run_batch(args.batch, args.grounder)
+    if args.text is None:
+        print("robochat ground: give --text (one utterance) or --batch FILE.jsonl", file=sys.stderr)
+        return 2
     scene = _scene_from_args(args)
     if args.user:
         scene = scene.with_user(args.user)
-    grounder = GROUNDERS[args.grounder]()
-    grounding = grounder.ground(args.text, scene)
+    batch = Batch()
+    try:
+        grounding = batch.ground(args.text, scene, args.grounder)
+    except GrounderError as exc:
+        print(f"robochat: {exc}", file=sys.stderr)
+        return 2
+    grounder = batch.router(args.grounder).get(grounding.grounder)
     if args.json:
         print(grounding.to_json())
     else:
@@ -46,7 +57,7 @@ def cmd_ground(args: argparse.Namespace) -> int:
         _print_phrases(grounding.phrases.to_dict(), 0)
     if args.image:
         if not hasattr(grounder, "save_image"):
-            print(f"--image needs the neural grounder; {args.grounder} has no image", file=sys.stderr)
+            print(f"--image needs the neural grounder; {grounding.grounder} has no image", file=sys.stderr)
             return 2
         grounder.save_image(scene, grounding, args.image)
         print(f"saved {args.image}", file=sys.stderr)
@@ -102,8 +113,12 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("ground", help="ground one utterance in a scene")
     scene_args(p)
     p.add_argument("--scene", dest="file", metavar="FILE", help="scene JSON file (same as --file)")
-    p.add_argument("--text", required=True, help="the utterance")
-    p.add_argument("--grounder", choices=("adcg", "neural"), default="adcg", help="which grounder (default adcg)")
+    p.add_argument("--text", help="the utterance (or use --batch)")
+    p.add_argument("--batch", metavar="FILE.jsonl",
+                   help="ground every line of FILE ({'scene', 'text', optional 'grounder', 'id'}; scene paths relative "
+                        "to FILE); print one JSON object a line, an error object for a bad line")
+    p.add_argument("--grounder", choices=("auto", "adcg", "neural"), default="adcg",
+                   help="which grounder (default adcg; auto: the router picks per utterance)")
     p.add_argument("--user", choices=USER_POSITIONS, help="where the person stands (default: the scene's)")
     p.add_argument("--json", action="store_true", help="print the design's JSON object")
     p.add_argument("--explain", action="store_true", help="print the phrase tree with each phrase's grounding")
