@@ -4,7 +4,7 @@
 
 Writes generated scenes (blocks, rows, columns, towers, groups, tabletop; 6-14 objects)
 and a batch file of fixed instructions over them to a temporary folder, loads the
-models, grounds a warm-up pass, then times the whole file through the same path as the
+models, grounds a warm-up pass, then times (wall clock and this process's CPU time) the whole file through the same path as the
 CLI (`Batch.run_file`: each scene loaded once, every line JSON-encoded). Progress goes
 to stderr; the last line is `{"bench": "ground_batch", "instructions": n, "per_second": ...}`.
 `--profile FILE` also writes the cProfile statistics of the timed pass, top 30 by
@@ -64,13 +64,13 @@ def measure(path: Path, grounder: str, profile: str | None) -> dict:
     for text in TEXTS:
         batch.ground(text, warm_scene, grounder)
     profiler = cProfile.Profile() if profile else None
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), time.process_time()
     if profiler:
         profiler.enable()
     results = [json.dumps(r) for r in batch.run_file(path, grounder)]
     if profiler:
         profiler.disable()
-    seconds = time.perf_counter() - start
+    seconds, cpu_seconds = time.perf_counter() - start, time.process_time() - cpu_start
     if profiler:
         text = io.StringIO()
         pstats.Stats(profiler, stream=text).sort_stats("cumulative").print_stats(30)
@@ -79,6 +79,8 @@ def measure(path: Path, grounder: str, profile: str | None) -> dict:
     errors = sum('"error"' in r for r in results)
     return {"bench": "ground_batch", "grounder": grounder, "instructions": len(results),
             "per_second": round(len(results) / seconds, 1), "seconds": round(seconds, 3),
+            # this process's CPU time: the rate on an idle core, whatever else shares the machine
+            "per_cpu_second": round(len(results) / max(cpu_seconds, 1e-9), 1),
             "load_seconds": round(load_s, 3), "errors": errors, "scenes": len(set(json.loads(r)["id"].split("-")[0]
                                                                                 for r in results)),
             "cpu": platform.processor() or platform.machine(), "commit": _commit()}

@@ -69,3 +69,13 @@ def test_good_and_bad_lines(tmp_path, counted_loads):
 def test_an_unreadable_batch_file_exits_2(tmp_path, capsys):
     assert run_batch(tmp_path / "nope.jsonl", batch=Batch({})) == 2
     assert "nope.jsonl" in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_batch_bench_prints_its_json_line(capsys):
+    from grounders.batch_bench import TEXTS, main
+
+    assert main(["--scenes", "1", "--json"]) == 0
+    got = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert got["bench"] == "ground_batch" and got["instructions"] == len(TEXTS) and got["errors"] == 0
+    assert got["per_second"] > 0
