@@ -18,8 +18,8 @@ from chatbot.clarify.claims import read_claims
 from chatbot.describer import CheckedDescriber
 from chatbot.intent import Command
 from chatbot.reply import Reply
-from grounders.router import Route
 from chatbot.state import Pending, belief_of
+from grounders.router import Route
 
 WORLD_MODEL_GROUNDER = "adcg"  # reads question wording against true attributes (chatbot/describer.py)
 _LEADING_NO = re.compile(r"^(?:no|nope|nah)\b[\s,.!]*(?:i\s+meant?\s+|i\s+want\s+)?", re.I)

@@ -26,10 +26,10 @@ from chatbot.intent import clean_input, parse_command
 from chatbot.perspective import resolve
 from chatbot.recorder import Recorder
 from chatbot.reply import Reply
-from grounders.router import MODES, Router
 from chatbot.state import DialogState, belief_of
 from chatbot.transcript import POLICY_NAMES, header_text
 from grounders.base import Grounder
+from grounders.router import MODES, Router
 from world.scene import USER_POSITIONS, Scene
 
 log = logging.getLogger(__name__)

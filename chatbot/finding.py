@@ -19,8 +19,8 @@ from chatbot import actions
 from chatbot.asking import Clarifying
 from chatbot.clarify.claims import NounPhrase, kind_of, read_claims
 from chatbot.reply import Reply
-from grounders.router import COUNT_WORDS, ORDINAL_WORDS, STRUCTURE_WORDS, Route, symbolic_words, words_of
 from chatbot.state import Pending
+from grounders.router import COUNT_WORDS, ORDINAL_WORDS, STRUCTURE_WORDS, Route, symbolic_words, words_of
 
 _PLURAL = ("them", "those", "these", "both", "all")
 # Where a noun phrase's head ends: "the cup [next to the bear]", "the block [on the left]".

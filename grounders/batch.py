@@ -16,7 +16,6 @@ from __future__ import annotations
 import json
 import sys
 from collections.abc import Callable, Iterator
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TextIO
 
@@ -57,13 +56,13 @@ class _Remembered:
     def __init__(self, grounder: Grounder):
         self.inner = grounder
         self.name = grounder.name
-        self._answers: dict[tuple[str, int], Grounding] = {}
+        self._answers: dict[tuple[str, int], tuple[Scene, Grounding]] = {}
 
     def ground(self, text: str, scene: Scene) -> Grounding:
-        key = (text, id(scene))  # SceneFiles keeps every scene alive, so ids are not reused
+        key = (text, id(scene))  # the scene is kept with its answer, so its id cannot be reused meanwhile
         if key not in self._answers:
-            self._answers[key] = self.inner.ground(text, scene)
-        return self._answers[key]
+            self._answers[key] = (scene, self.inner.ground(text, scene))
+        return self._answers[key][1]
 
     def describe(self, obj: Any, scene: Scene) -> str:
         return self.inner.describe(obj, scene)

@@ -2,8 +2,8 @@
 
 import pytest
 
-from grounders.router import Router, rule_for
 from grounders.base import GrounderError, Grounding
+from grounders.router import Router, rule_for
 from tests.chatbot.dialog_support import SCENE, ScriptedGrounder
 from world.scene import Scene, SceneObject
 
