@@ -17,16 +17,15 @@ import argparse
 import cProfile
 import io
 import json
-import platform
 import pstats
 import sys
 import tempfile
 import time
 from pathlib import Path
 
-from grounders.adcg.bench import _commit
 from grounders.batch import Batch
 from world.generate import generate
+from world.provenance import cpu_name, git_commit
 
 SCENES = (("row", 6), ("blocks", 10), ("tower", 8), ("column", 7), ("group", 9), ("mixed", 12),
           ("tabletop", 8), ("scatter", 10), ("mixed", 14), ("tabletop", 12))
@@ -83,7 +82,7 @@ def measure(path: Path, grounder: str, profile: str | None) -> dict:
             "per_cpu_second": round(len(results) / max(cpu_seconds, 1e-9), 1),
             "load_seconds": round(load_s, 3), "errors": errors, "scenes": len(set(json.loads(r)["id"].split("-")[0]
                                                                                 for r in results)),
-            "cpu": platform.processor() or platform.machine(), "commit": _commit()}
+            "cpu": cpu_name(), "commit": git_commit()}
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -15,17 +15,15 @@ from __future__ import annotations
 
 import argparse
 import json
-import platform
 import random
 import statistics
-import subprocess
 import sys
 import time
-from pathlib import Path
 
 from grounders.adcg.corpus import make_example
 from grounders.adcg.model import Model
 from grounders.adcg.search import SearchConfig
+from world.provenance import cpu_name, git_commit
 
 BOTH = (4, 5, 7, 10, 12)
 ADCG_ONLY = (16, 20, 40)
@@ -104,13 +102,6 @@ def parse_times(model: Model, texts: list[str]) -> tuple[float, float | None]:
     return statistics.fmean(times), (statistics.fmean(long_times) if long_times else None)
 
 
-def _commit() -> str:
-    try:
-        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True, timeout=5,
-                              cwd=Path(__file__).parent).stdout.strip()
-    except (OSError, subprocess.SubprocessError):
-        return ""
-
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description="DCG vs ADCG inference time and symbols searched (table 1).")
@@ -133,7 +124,7 @@ def main(argv: list[str] | None = None) -> int:
            "adcg_s_at_20": by_n[20]["adcg_s"], "adcg_s_at_40": by_n[40]["adcg_s"],
            "parse_s": round(parse_s, 6), "parse_s_15_words": round(parse_15, 6) if parse_15 else None,
            "instructions_per_size": args.instructions, "dcg_cap_s": args.dcg_cap, "seed": args.seed,
-           "cpu": platform.processor() or platform.machine(), "commit": _commit()}
+           "cpu": cpu_name(), "commit": git_commit()}
     print(json.dumps(out))
     return 0
 
