@@ -29,7 +29,7 @@ DEFAULT_TURN = "pick up the pink bowl"  # the default scene's one bowl: the neur
 def _child(transcript: str, grounder: str, turn: str, dialog: str) -> int:
     """One headless start: print 'paint' and 'ready' (or 'failed') as they happen; then type
     `turn` and print the longest gap between 20 ms UI ticks while it ran ('stall'), and quit."""
-    from chatbot.startup import StartConfig
+    from chatbot.app.startup import StartConfig
     from chatbot.tui.app import RobochatApp
 
     ticks = {"last": 0.0, "max": 0.0}

@@ -60,14 +60,14 @@ def _print_phrases(node: dict, depth: int) -> None:
 
 
 def cmd_replay(args: argparse.Namespace) -> int:
-    from chatbot.transcript import replay_main
+    from chatbot.transcripts.replay import replay_files
 
-    return replay_main(args.files, verbose=args.verbose)
+    return replay_files(args.files, verbose=args.verbose)
 
 
 def cmd_tui(args: argparse.Namespace) -> int:
     if args.no_tui:
-        from chatbot.console import run_console
+        from chatbot.app.console import run_console
 
         return run_console(args)
     from chatbot.tui import run_app

@@ -3,7 +3,7 @@ line goes through, `Session.run(line) -> Outcome`; shared by the TUI and the con
 
 No Textual import here: the TUI and `robochat --no-tui` are thin skins over this and over
 `chatbot.dialog.DialogManager`. Nothing here executes file content: scenes are JSON read by
-`world.scene.load_scene`, transcripts YAML read by `chatbot.transcript` (safe loaders).
+`world.scene.load_scene`, transcripts YAML read by `chatbot.transcripts.format` (safe loaders).
 """
 
 from __future__ import annotations
@@ -14,8 +14,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from chatbot.reply import Reply
-from chatbot.saving import SaveRefused, save_scene, save_transcript
+from chatbot.dialog.reply import Reply
+from chatbot.transcripts.saving import SaveRefused, save_scene, save_transcript
 from world.scene import USER_POSITIONS, SceneError, load_scene
 
 POLICIES = ("pomdp", "heuristic", "generic")
@@ -267,8 +267,8 @@ class Session:
     def _cmd_replay(self, path: str) -> Outcome:
         """Play a transcript's turns into this conversation (its scene and settings first), checking
         each turn's `expect` and recorded reply; `robochat replay` also checks world digests."""
-        from chatbot.replay import check_turn
-        from chatbot.transcript import TranscriptError, load_transcript
+        from chatbot.transcripts.replay import check_turn
+        from chatbot.transcripts.format import TranscriptError, load_transcript
 
         try:
             transcript = load_transcript(Path(path).expanduser())

@@ -10,8 +10,8 @@ import argparse
 import sys
 from typing import TextIO
 
-from chatbot.commands import Outcome, Session, printable
-from chatbot.startup import StartConfig, StartError, check_start, scene_map, start_session
+from chatbot.app.commands import Outcome, Session, printable
+from chatbot.app.startup import StartConfig, StartError, check_start, scene_map, start_session
 from world.scene import SceneError
 
 

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from chatbot.commands import DEFAULT_GENERATOR, DEFAULT_N_OBJECTS, DEFAULT_SEED, Session, default_scene
+from chatbot.app.commands import DEFAULT_GENERATOR, DEFAULT_N_OBJECTS, DEFAULT_SEED, Session, default_scene
 from world.scene import Scene, load_scene
 
 

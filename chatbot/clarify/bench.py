@@ -33,7 +33,7 @@ def questions_6(seed: int = 0) -> np.ndarray:
     from dataclasses import replace
 
     from chatbot.clarify.pomdp import PomdpSession
-    from chatbot.evaluate import load_grounder
+    from chatbot.evaluation.evaluate import load_grounder
     from world.generate import generate
 
     scene = generate("tabletop", seed=seed, n_objects=6)

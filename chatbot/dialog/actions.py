@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-from chatbot import placement
+from chatbot.dialog import placement
 from world.outcome import TARGET_OCCUPIED, TOO_CLOSE, ActionResult
 from world.scene import Scene, SceneObject
 

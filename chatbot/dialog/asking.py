@@ -13,13 +13,13 @@ import re
 from dataclasses import replace
 from typing import Any
 
-from chatbot import actions, scene_questions
+from chatbot.dialog import actions, scene_questions
 from chatbot.clarify.claims import read_claims
-from chatbot.describer import CheckedDescriber
-from chatbot.intent import Command
-from chatbot.reply import Reply
+from chatbot.clarify.checked_describer import CheckedDescriber
+from chatbot.dialog.intent import Command
+from chatbot.dialog.reply import Reply
 from chatbot.router import Route
-from chatbot.state import Pending, belief_of
+from chatbot.dialog.state import Pending, belief_of
 
 WORLD_MODEL_GROUNDER = "adcg"  # reads question wording against true attributes (chatbot/describer.py)
 _LEADING_NO = re.compile(r"^(?:no|nope|nah)\b[\s,.!]*(?:i\s+meant?\s+|i\s+want\s+)?", re.I)

@@ -15,12 +15,12 @@ import difflib
 import re
 from typing import Any
 
-from chatbot import actions
-from chatbot.asking import Clarifying
+from chatbot.dialog import actions
+from chatbot.dialog.asking import Clarifying
 from chatbot.clarify.claims import NounPhrase, kind_of, read_claims
-from chatbot.reply import Reply
+from chatbot.dialog.reply import Reply
 from chatbot.router import COUNT_WORDS, ORDINAL_WORDS, STRUCTURE_WORDS, Route, symbolic_words, words_of
-from chatbot.state import Pending
+from chatbot.dialog.state import Pending
 
 _PLURAL = ("them", "those", "these", "both", "all")
 # Where a noun phrase's head ends: "the cup [next to the bear]", "the block [on the left]".

@@ -14,12 +14,12 @@ import re
 from dataclasses import replace
 from typing import Any
 
-from chatbot import actions, placement, scene_questions
-from chatbot.asking import HELP
-from chatbot.finding import ObjectFinding
-from chatbot.intent import Command
-from chatbot.reply import Reply
-from chatbot.state import Pending
+from chatbot.dialog import actions, placement, scene_questions
+from chatbot.dialog.asking import HELP
+from chatbot.dialog.finding import ObjectFinding
+from chatbot.dialog.intent import Command
+from chatbot.dialog.reply import Reply
+from chatbot.dialog.state import Pending
 from world.checks import reach_problem
 
 MAX_UNDO = 30  # the sim keeps 32 undo steps; an instruction takes at most two

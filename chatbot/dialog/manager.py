@@ -21,14 +21,14 @@ from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
-from chatbot.handlers import CommandHandlers
-from chatbot.intent import clean_input, parse_command
-from chatbot.perspective import resolve
-from chatbot.recorder import Recorder
-from chatbot.reply import Reply
+from chatbot.dialog.handlers import CommandHandlers
+from chatbot.dialog.intent import clean_input, parse_command
+from chatbot.dialog.perspective import resolve
+from chatbot.transcripts.recorder import Recorder
+from chatbot.dialog.reply import Reply
 from chatbot.router import MODES, Router
-from chatbot.state import DialogState, belief_of
-from chatbot.transcript import POLICY_NAMES, header_text
+from chatbot.dialog.state import DialogState, belief_of
+from chatbot.transcripts.format import POLICY_NAMES, header_text
 from grounders.base import Grounder
 from world.scene import USER_POSITIONS, Scene
 

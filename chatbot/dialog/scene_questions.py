@@ -8,9 +8,9 @@ relations are not read here: "how many blocks are on the left?" counts the block
 
 from __future__ import annotations
 
-from chatbot import actions
+from chatbot.dialog import actions
 from chatbot.clarify.claims import read_claims
-from chatbot.intent import Command
+from chatbot.dialog.intent import Command
 from world.scene import Scene, SceneObject
 
 KINDS = ("count", "exists", "holding")

@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-from chatbot.intent import Command
+from chatbot.dialog.intent import Command
 
 
 @dataclass

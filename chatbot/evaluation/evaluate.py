@@ -31,7 +31,7 @@ import numpy as np
 from chatbot.clarify import POLICIES, Ask, Choose, Clarifier, ClarifyConfig
 from chatbot.clarify.planner import Rewards, plan
 from chatbot.clarify.pomdp import PomdpSession
-from chatbot.simuser import SimUser, SimUserConfig
+from chatbot.evaluation.simuser import SimUser, SimUserConfig
 from grounders.base import GrounderError
 from world.generate import generate
 from world.scene import Scene

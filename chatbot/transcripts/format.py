@@ -1,4 +1,4 @@
-"""Transcript YAML v1: the schema, loading with line-numbered errors, autosave, and `replay_main`.
+"""Transcript YAML v1: the schema, loading with line-numbered errors, and autosave.
 
 Format (DESIGN.md), with three optional recorded keys per turn (`robot`, the reply text,
 compared exactly when present; `digest`, the world's state digest after the turn;
@@ -380,12 +380,5 @@ def _write(f, text: str, sync: bool = True) -> None:
         pass  # some file systems cannot sync; the flush already handed the bytes to the OS
 
 
-def replay_main(files: list[str], verbose: bool = False) -> int:
-    """`robochat replay FILE...`: replay each transcript; 0 if all match, 1 on any mismatch or bad file."""
-    from chatbot.replay import replay_files
-
-    return replay_files(files, verbose=verbose)
-
-
 __all__ = ["GROUNDER_NAMES", "POLICY_NAMES", "EXPECT_KEYS", "TranscriptError", "Expect", "Turn", "Transcript",
-           "parse_transcript", "load_transcript", "header_text", "turn_text", "TranscriptWriter", "replay_main"]
+           "parse_transcript", "load_transcript", "header_text", "turn_text", "TranscriptWriter"]

@@ -20,8 +20,8 @@ import weakref
 from pathlib import Path
 from typing import Any
 
-from chatbot.reply import Reply
-from chatbot.transcript import TranscriptWriter, turn_text
+from chatbot.dialog.reply import Reply
+from chatbot.transcripts.format import TranscriptWriter, turn_text
 
 log = logging.getLogger(__name__)
 

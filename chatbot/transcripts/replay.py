@@ -16,8 +16,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from chatbot.reply import Reply
-from chatbot.transcript import Expect, Transcript, TranscriptError, Turn, load_transcript
+from chatbot.dialog.reply import Reply
+from chatbot.transcripts.format import Expect, Transcript, TranscriptError, Turn, load_transcript
 
 NEAR_M = 0.03  # `places: {near: [x, y, z]}` holds within 3 cm (DESIGN.md)
 

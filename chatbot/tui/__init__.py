@@ -48,7 +48,7 @@ def private_terminal() -> Iterator[None]:
 
 def run_app(args: argparse.Namespace) -> int:
     """Open the TUI. A bad --scene file raises SceneError before the screen opens (exit 2 in cli)."""
-    from chatbot.startup import StartConfig, StartError, build_scene, check_start
+    from chatbot.app.startup import StartConfig, StartError, build_scene, check_start
     from chatbot.tui.app import RobochatApp
 
     config = StartConfig.from_args(args)

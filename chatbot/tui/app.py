@@ -12,8 +12,8 @@ from textual.app import App, SystemCommand
 from textual.binding import Binding
 from textual.screen import Screen
 
-from chatbot.commands import GROUNDER_NAMES, POLICIES, SPECS
-from chatbot.startup import StartConfig
+from chatbot.app.commands import GROUNDER_NAMES, POLICIES, SPECS
+from chatbot.app.startup import StartConfig
 from chatbot.tui.screens import ChatScreen
 from world.scene import USER_POSITIONS
 
@@ -40,7 +40,7 @@ class RobochatApp(App[int]):
         self.created = time.perf_counter()
         self.config = config or StartConfig()
         if factory is None:  # the dialog in its own process: its GIL-holding renders never freeze the screen
-            from chatbot.dialog_process import DialogProcess as factory
+            from chatbot.app.dialog_process import DialogProcess as factory
         self.chat = ChatScreen(self.config, scene, factory)
         self.observer = observer
         self.events: dict[str, float] = {}

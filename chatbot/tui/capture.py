@@ -17,7 +17,7 @@ from pathlib import Path
 
 from rich.console import Console
 
-from chatbot.startup import StartConfig
+from chatbot.app.startup import StartConfig
 from chatbot.tui.app import RobochatApp
 
 

@@ -6,7 +6,7 @@ from typing import Any
 
 from textual.message import Message
 
-from chatbot.commands import Outcome, Session
+from chatbot.app.commands import Outcome, Session
 
 
 class SceneShown(Message):

@@ -9,7 +9,7 @@ from __future__ import annotations
 import pytest
 
 from chatbot.dialog import DialogManager
-from chatbot.intent import parse_command
+from chatbot.dialog.intent import parse_command
 from tests.chatbot.dialog_support import SCENE, ScriptedGrounder
 
 

@@ -11,7 +11,7 @@ import json
 
 import pytest
 
-from chatbot.transcript import TranscriptError, load_transcript
+from chatbot.transcripts.format import TranscriptError, load_transcript
 from world.scene import SceneError, load_scene
 
 BASE = {"version": 1, "objects": [{"id": 1, "kind": "block", "color": "red", "position": [0.5, 0.0, 0.02]}]}

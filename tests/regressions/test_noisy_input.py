@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import pytest
 
-from chatbot.intent import clean_input, parse_command
+from chatbot.dialog.intent import clean_input, parse_command
 
 
 @pytest.mark.parametrize("noisy,clean", [

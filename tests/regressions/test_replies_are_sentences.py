@@ -8,8 +8,8 @@ from __future__ import annotations
 import pytest
 
 from chatbot.dialog import DialogManager
-from chatbot.stress.fuzz import is_sentence
-from chatbot.stress.utterances import utterances
+from chatbot.evaluation.stress.fuzz import is_sentence
+from chatbot.evaluation.stress.utterances import utterances
 from tests.chatbot.dialog_support import SCENE, ScriptedGrounder
 
 

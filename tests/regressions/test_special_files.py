@@ -9,8 +9,8 @@ import os
 
 import pytest
 
-from chatbot.commands import Session
-from chatbot.transcript import MAX_BYTES, TranscriptError, load_transcript
+from chatbot.app.commands import Session
+from chatbot.transcripts.format import MAX_BYTES, TranscriptError, load_transcript
 from world.scene import SceneError, load_scene
 
 

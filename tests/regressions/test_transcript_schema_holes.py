@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import pytest
 
-from chatbot.transcript import TranscriptError, load_transcript, parse_transcript
+from chatbot.transcripts.format import TranscriptError, load_transcript, parse_transcript
 
 HEAD = "version: 1\nscene: {generator: tabletop, seed: 1, objects: 6}\n"
 

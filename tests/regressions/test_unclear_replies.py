@@ -11,7 +11,7 @@ from __future__ import annotations
 import pytest
 
 from chatbot.dialog import DialogManager
-from chatbot.stress.fuzz import unclear
+from chatbot.evaluation.stress.fuzz import unclear
 from grounders.adcg import AdcgGrounder
 from tests.chatbot.dialog_support import SCENE, ScriptedGrounder
 

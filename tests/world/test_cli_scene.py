@@ -2,7 +2,7 @@
 
 import json
 
-from chatbot.cli import main
+from chatbot.app.cli import main
 from world.scene import scene_from_dict
 
 

@@ -21,7 +21,7 @@ from pathlib import Path
 from typing import Any
 
 MEMORY_LIMIT_MB = 50.0
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[3]
 
 
 def tree_state(root: Path = ROOT) -> str:
@@ -52,11 +52,11 @@ def run_stress(utterances: int = 10_000, auto: int | None = None, files: int = 5
         seed: seed of the utterance and file generators.
         progress: called with a line of progress now and then.
     """
-    from chatbot.stress.fuzz import AUTO_SCENES, FuzzResult, run_fuzz
-    from chatbot.stress.malformed import MalformedResult, run_malformed
-    from chatbot.stress.memory import MemoryResult, run_long_conversation
-    from chatbot.stress.replays import ReplayStats, run_replays
-    from chatbot.stress.slash import SlashResult, run_slash
+    from chatbot.evaluation.stress.fuzz import AUTO_SCENES, FuzzResult, run_fuzz
+    from chatbot.evaluation.stress.malformed import MalformedResult, run_malformed
+    from chatbot.evaluation.stress.memory import MemoryResult, run_long_conversation
+    from chatbot.evaluation.stress.replays import ReplayStats, run_replays
+    from chatbot.evaluation.stress.slash import SlashResult, run_slash
 
     say = progress or (lambda _m: None)
     tree_before = tree_state()

@@ -16,7 +16,7 @@ import logging
 import sys
 import time
 
-from chatbot.stress import run_stress
+from chatbot.evaluation.stress import run_stress
 
 
 def build_parser() -> argparse.ArgumentParser:

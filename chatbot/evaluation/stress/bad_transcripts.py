@@ -16,7 +16,7 @@ from collections.abc import Callable, Iterator
 
 import yaml
 
-from chatbot.stress.bad_scenes import SPECIAL_WORDS, SPECIALS, Case, valid_scene
+from chatbot.evaluation.stress.bad_scenes import SPECIAL_WORDS, SPECIALS, Case, valid_scene
 
 Made = tuple[bytes, tuple[str, ...]] | tuple[bytes, tuple[str, ...], tuple[tuple[str, bytes], ...]]
 

@@ -2,9 +2,9 @@
 
 Each case from `bad_scenes` / `bad_transcripts` is written to its own file in a temporary
 folder and loaded through every public way in:
-- the library loaders, `world.scene.load_scene` and `chatbot.transcript.load_transcript`
+- the library loaders, `world.scene.load_scene` and `chatbot.transcripts.format.load_transcript`
   (only SceneError / TranscriptError may come out);
-- the slash commands `/load FILE` and `/replay FILE` (`chatbot.commands.Session`);
+- the slash commands `/load FILE` and `/replay FILE` (`chatbot.app.commands.Session`);
 - the command line, `robochat --scene FILE --no-tui` and `robochat replay FILE`, run in process
   through `chatbot.cli.main` (exit status 2 / 1, no traceback), and for a few files as a real
   subprocess.
@@ -27,8 +27,8 @@ from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from chatbot.stress.bad_scenes import Case, scene_cases
-from chatbot.stress.bad_transcripts import transcript_cases
+from chatbot.evaluation.stress.bad_scenes import Case, scene_cases
+from chatbot.evaluation.stress.bad_transcripts import transcript_cases
 
 
 @dataclass
@@ -62,7 +62,7 @@ def clear(message: str, path: Path, case: Case) -> str | None:
 
 def _library(path: Path, case: Case) -> str:
     """The loader's refusal, or a description of what went wrong instead."""
-    from chatbot.transcript import TranscriptError, load_transcript
+    from chatbot.transcripts.format import TranscriptError, load_transcript
     from world.scene import SceneError, load_scene
 
     expected = SceneError if case.suffix == ".json" else TranscriptError
@@ -76,7 +76,7 @@ def _library(path: Path, case: Case) -> str:
 
 
 def _slash(path: Path, case: Case) -> str:
-    from chatbot.commands import Session
+    from chatbot.app.commands import Session
 
     command = "/load" if case.suffix == ".json" else "/replay"
     outcome = Session(None).run(f"{command} {path}")  # no dialog: a refused file never reaches one
@@ -88,7 +88,7 @@ def _slash(path: Path, case: Case) -> str:
 
 
 def _cli(path: Path, case: Case) -> str:
-    from chatbot.cli import main
+    from chatbot.app.cli import main
 
     argv = ["--scene", str(path), "--no-tui"] if case.suffix == ".json" else ["replay", str(path)]
     want = 2 if case.suffix == ".json" else 1

@@ -21,7 +21,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
-TRANSCRIPTS = Path(__file__).resolve().parents[2] / "transcripts"
+TRANSCRIPTS = Path(__file__).resolve().parents[3] / "transcripts"
 
 
 @dataclass
@@ -52,8 +52,8 @@ def _first_difference(a, b) -> str:
 
 def fingerprints_main(folder: Path = TRANSCRIPTS, names: list[str] | None = None) -> dict[str, str]:
     """Replay each transcript in `folder` (or only `names` there) once, on one shared sim: {name: fingerprint}."""
-    from chatbot.replay import replay
-    from chatbot.transcript import load_transcript
+    from chatbot.transcripts.replay import replay
+    from chatbot.transcripts.format import load_transcript
     from world.sim import Sim
 
     out, sim = {}, None
@@ -79,7 +79,7 @@ def _start_other_process(folder: Path, names: list[str], hash_seed: str = "12345
 
 
 def _load(folder: Path, stats: ReplayStats) -> list:
-    from chatbot.transcript import TranscriptError, load_transcript
+    from chatbot.transcripts.format import TranscriptError, load_transcript
 
     loaded = []
     for path in sorted(folder.glob("*.yaml")):
@@ -116,7 +116,7 @@ def run_replays(n: int, folder: Path = TRANSCRIPTS, progress: Callable[[str], No
 
 def _rounds(n: int, loaded: list, stats: ReplayStats, say: Callable[[str], None]) -> dict[int, str]:
     """Replay round-robin; each transcript's first replay on a fresh sim, the rest on one shared sim."""
-    from chatbot.replay import replay
+    from chatbot.transcripts.replay import replay
     from world.sim import Sim
 
     first: dict[int, tuple[str, object]] = {}

@@ -1,4 +1,4 @@
-"""Fuzzing the typed-line entry point the screens share, `chatbot.commands.Session.run`, with slash
+"""Fuzzing the typed-line entry point the screens share, `chatbot.app.commands.Session.run`, with slash
 commands (known, misspelt, with odd arguments, quotes, flags) mixed with instructions, and recording
 the conversation to check that its own transcript loads and replays (a recording is a test).
 
@@ -16,8 +16,8 @@ from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from chatbot.stress.fuzz import is_sentence
-from chatbot.stress.utterances import utterances
+from chatbot.evaluation.stress.fuzz import is_sentence
+from chatbot.evaluation.stress.utterances import utterances
 
 NAMES = ("help", "scene", "load", "save", "reset", "undo", "policy", "grounder", "user", "replay", "hepl", "sav",
          "SCENE", "Undo", "quit", "", "scene!", "lo ad")
@@ -62,10 +62,10 @@ def slash_lines(seed: int, n: int) -> Iterator[str]:
 
 def run_slash(n: int, seed: int = 0, progress: Callable[[str], None] | None = None) -> SlashResult:
     """`n` lines through Session.run on a recording DialogManager, then replay the recording."""
-    from chatbot.commands import Session
+    from chatbot.app.commands import Session
     from chatbot.dialog import DialogManager
-    from chatbot.replay import replay
-    from chatbot.transcript import TranscriptError, load_transcript
+    from chatbot.transcripts.replay import replay
+    from chatbot.transcripts.format import TranscriptError, load_transcript
     from world.generate import generate
 
     say = progress or (lambda _m: None)

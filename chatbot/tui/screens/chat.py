@@ -20,8 +20,8 @@ from textual.containers import Horizontal, VerticalScroll
 from textual.screen import Screen
 from textual.widgets import Footer, Input, ProgressBar
 
-from chatbot.commands import INSTANT, Outcome, Session, command_name, printable
-from chatbot.startup import StartConfig, build_scene, build_session, scene_map
+from chatbot.app.commands import INSTANT, Outcome, Session, command_name, printable
+from chatbot.app.startup import StartConfig, build_scene, build_session, scene_map
 from chatbot.tui.messages import ModelsProgress, Note, SceneShown, SessionReady, StartupFailed, TurnDone
 from chatbot.tui.widgets import (
     BeliefPanel,
@@ -106,7 +106,7 @@ class ChatScreen(Screen):
     def _build(self, scene: Any) -> Session:
         """The session on `scene`; when the dialog's own process cannot start (no process support,
         a sandbox), the same dialog in a thread of this process, with a note saying so."""
-        from chatbot.dialog_process import DialogProcess, DialogProcessError
+        from chatbot.app.dialog_process import DialogProcess, DialogProcessError
 
         try:
             return build_session(self.config, scene, progress=self._progress, factory=self.factory)

@@ -7,7 +7,7 @@ from rich.text import Text
 from textual.containers import VerticalScroll
 from textual.widgets import Static
 
-from chatbot.commands import printable
+from chatbot.app.commands import printable
 
 SPEAKERS = {"user": "you", "robot": "robot", "note": "", "error": "robot"}
 

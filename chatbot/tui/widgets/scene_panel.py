@@ -9,7 +9,7 @@ from typing import Any
 from rich.text import Text
 from textual.widgets import Static
 
-from chatbot.reply import Reply
+from chatbot.dialog.reply import Reply
 
 TARGET_STYLE = "bold reverse"
 

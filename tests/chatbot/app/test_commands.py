@@ -1,4 +1,4 @@
-"""Slash-command parsing and execution (`chatbot.commands`), on the real DialogManager."""
+"""Slash-command parsing and execution (`chatbot.app.commands`), on the real DialogManager."""
 
 from __future__ import annotations
 
@@ -7,8 +7,8 @@ import os
 
 import pytest
 
-from chatbot.commands import COMMANDS, help_text, parse_command, printable
-from chatbot.saving import SaveRefused, save_scene
+from chatbot.app.commands import COMMANDS, help_text, parse_command, printable
+from chatbot.transcripts.saving import SaveRefused, save_scene
 from world.scene import load_scene
 
 
@@ -83,7 +83,7 @@ def test_save_refuses_links_directories_and_missing_folders(tmp_path, scene, cas
 
 
 def test_session_commands_on_the_real_dialog(data_dir, tmp_path):
-    from chatbot.startup import StartConfig, start_session
+    from chatbot.app.startup import StartConfig, start_session
 
     session = start_session(StartConfig(scene_file=str(data_dir / "scenes" / "four_front.json"), grounder="adcg",
                                         transcript=str(tmp_path / "t.yaml")))

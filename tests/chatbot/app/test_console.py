@@ -7,10 +7,10 @@ import subprocess
 import sys
 from pathlib import Path
 
-from chatbot.console import converse
-from chatbot.startup import StartConfig, start_session
+from chatbot.app.console import converse
+from chatbot.app.startup import StartConfig, start_session
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[3]
 
 
 def test_converse_prints_replies_and_the_changed_map(data_dir, tmp_path):

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
-from chatbot.commands import Session
-from chatbot.dialog_process import DialogProcess, DialogProcessError
+from chatbot.app.commands import Session
+from chatbot.app.dialog_process import DialogProcess, DialogProcessError
 from world.scene import Scene, load_scene
 
 

@@ -13,12 +13,12 @@ from pathlib import Path
 
 import pytest
 
-from chatbot.cli import main
-from chatbot.commands import Session
+from chatbot.app.cli import main
+from chatbot.app.commands import Session
 from chatbot.dialog import DialogManager
 from tests.chatbot.dialog_support import SCENE, ScriptedGrounder
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = Path(__file__).resolve().parents[3]
 PACKAGES = ("chatbot", "grounders", "world")
 UNSAFE_YAML = {"load", "load_all", "unsafe_load", "unsafe_load_all", "full_load", "full_load_all"}
 UNSAFE_NAMES = {"Loader", "UnsafeLoader", "FullLoader", "CLoader", "CUnsafeLoader", "CFullLoader"}

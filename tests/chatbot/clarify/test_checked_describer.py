@@ -1,6 +1,6 @@
 """Questions name the object truly: a wrong caption is read back by ADCG and replaced."""
 
-from chatbot.describer import CheckedDescriber
+from chatbot.clarify.checked_describer import CheckedDescriber
 from grounders import GROUNDERS
 from world.scene import Scene, SceneObject
 

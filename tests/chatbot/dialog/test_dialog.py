@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from chatbot.dialog import DialogManager
-from chatbot.reply import Reply
+from chatbot.dialog.reply import Reply
 from tests.chatbot.dialog_support import SCENE, ScriptedGrounder, reply_changing_nothing
 
 
@@ -251,7 +251,7 @@ def test_a_failed_physical_action_says_why_and_changes_nothing(dm):
     ("the red one", "unknown", "the red one", None, None),
 ])
 def test_command_parsing(text, kind, target, relation, dest):
-    from chatbot.intent import parse_command
+    from chatbot.dialog.intent import parse_command
 
     cmd = parse_command(text)
     assert (cmd.kind, cmd.target, cmd.relation, cmd.destination) == (kind, target, relation, dest)
@@ -262,7 +262,7 @@ def test_bench_smoke(capsys):
     """`python -m chatbot.bench --json` runs the real path and ends with one JSON line."""
     import json
 
-    from chatbot.bench import main
+    from chatbot.evaluation.bench import main
 
     assert main(["--json", "--instructions", "4"]) == 0
     record = json.loads(capsys.readouterr().out.strip().splitlines()[-1])

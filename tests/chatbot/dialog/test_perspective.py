@@ -2,7 +2,7 @@
 
 import pytest
 
-from chatbot.perspective import resolve
+from chatbot.dialog.perspective import resolve
 
 
 @pytest.mark.parametrize("text, want, frame", [

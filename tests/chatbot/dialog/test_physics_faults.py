@@ -9,7 +9,7 @@ import pybullet
 import pytest
 
 from chatbot.dialog import DialogManager
-from chatbot.stress.fuzz import is_sentence
+from chatbot.evaluation.stress.fuzz import is_sentence
 from tests.chatbot.dialog_support import ScriptedGrounder
 from world.scene import Scene, SceneObject
 

@@ -2,7 +2,7 @@
 
 import math
 
-from chatbot import placement
+from chatbot.dialog import placement
 from world.scene import Scene, SceneObject
 
 

@@ -4,7 +4,7 @@ import json
 
 import pytest
 
-from chatbot import evaluate
+from chatbot.evaluation import evaluate
 
 
 def test_scenarios_are_ambiguous_and_repeatable():
@@ -54,7 +54,7 @@ def test_p_describe_sets_the_simulated_users_descriptions(capsys):
 
 def test_yes_no_users_answer_without_descriptions():
     from chatbot.clarify import Ask
-    from chatbot.simuser import SimUser, SimUserConfig
+    from chatbot.evaluation.simuser import SimUser, SimUserConfig
 
     scene, kind, target = evaluate.scenario(1)
     user = SimUser(scene, target, seed=3, config=SimUserConfig(p_describe=0.0))
@@ -85,7 +85,7 @@ def test_paired_differences_are_per_scenario():
 
 
 def test_dialog_reward_is_the_papers_return():
-    from chatbot.evaluate import dialog_reward
+    from chatbot.evaluation.evaluate import dialog_reward
 
     assert dialog_reward({"success": True, "questions": 2}) == 8.0
     assert dialog_reward({"success": False, "questions": 1}) == -11.0

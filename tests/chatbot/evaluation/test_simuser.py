@@ -1,7 +1,7 @@
 """The simulated user: truthful answers from the scene, corrections that single out the target, seeded."""
 
 from chatbot.clarify import Ask
-from chatbot.simuser import SimUser, SimUserConfig
+from chatbot.evaluation.simuser import SimUser, SimUserConfig
 from world.scene import Scene, SceneObject
 
 HONEST = SimUserConfig(truthful=1.0, p_describe=1.0, p_bare=0.0)

@@ -8,11 +8,11 @@ import random
 
 import pytest
 
-from chatbot.stress.__main__ import main
-from chatbot.stress.bad_scenes import SCENE_FAMILIES, Case, scene_cases
-from chatbot.stress.bad_transcripts import TRANSCRIPT_FAMILIES, transcript_cases
-from chatbot.stress.malformed import cases, clear
-from chatbot.stress.utterances import KIND_WEIGHTS, utterances
+from chatbot.evaluation.stress.__main__ import main
+from chatbot.evaluation.stress.bad_scenes import SCENE_FAMILIES, Case, scene_cases
+from chatbot.evaluation.stress.bad_transcripts import TRANSCRIPT_FAMILIES, transcript_cases
+from chatbot.evaluation.stress.malformed import cases, clear
+from chatbot.evaluation.stress.utterances import KIND_WEIGHTS, utterances
 
 KEYS = ["utterances", "crashes", "malformed_files", "unclear_errors", "replays", "replays_identical",
         "memory_growth_mb"]

@@ -5,9 +5,9 @@ import json
 import pytest
 
 from chatbot.dialog import DialogManager
-from chatbot.replay import check_turn, replay, replay_files
-from chatbot.reply import Reply
-from chatbot.transcript import Expect, TranscriptError, load_transcript, parse_transcript
+from chatbot.transcripts.replay import check_turn, replay, replay_files
+from chatbot.dialog.reply import Reply
+from chatbot.transcripts.format import Expect, TranscriptError, load_transcript, parse_transcript
 from tests.chatbot.dialog_support import SCENE, ScriptedGrounder
 
 SCENE_LINE = "scene: " + json.dumps(SCENE.to_dict())
@@ -79,7 +79,7 @@ def test_check_turn_reports_expected_and_got():
 def test_a_place_that_failed_after_its_pick_records_and_replays_as_a_refusal():
     """"move the lego behind the duck" with no room: the turn picked, put back and refused (found by
     `python -m chatbot.stress`: the recording expected the pick, and its replay then saw a move)."""
-    from chatbot.recorder import expect_from
+    from chatbot.transcripts.recorder import expect_from
 
     reply = Reply("There's no free spot behind the duck.", events=(
         {"type": "grounded", "grounder": "adcg"}, {"type": "picked", "object": 4}, {"type": "undone", "actions": 1},

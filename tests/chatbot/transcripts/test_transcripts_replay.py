@@ -5,10 +5,10 @@ from pathlib import Path
 import pytest
 
 from chatbot.dialog import shared_grounder
-from chatbot.replay import replay, report
-from chatbot.transcript import load_transcript
+from chatbot.transcripts.replay import replay, report
+from chatbot.transcripts.format import load_transcript
 
-TRANSCRIPTS = sorted((Path(__file__).parents[2] / "transcripts").glob("*.yaml"))
+TRANSCRIPTS = sorted((Path(__file__).parents[3] / "transcripts").glob("*.yaml"))
 
 
 @pytest.fixture(scope="session")

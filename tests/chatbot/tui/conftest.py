@@ -8,8 +8,8 @@ import time
 
 import pytest
 
-from chatbot.reply import Reply
-from chatbot.startup import StartConfig
+from chatbot.dialog.reply import Reply
+from chatbot.app.startup import StartConfig
 
 
 async def _settle(pilot, timeout: float = 60.0) -> None:

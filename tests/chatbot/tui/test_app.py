@@ -114,7 +114,7 @@ async def test_text_and_svg_captures_show_log_map_belief_and_keys(config, settle
 
 
 async def test_without_a_dialog_process_the_dialog_runs_in_a_thread_and_says_so(config, settle, monkeypatch):
-    from chatbot.dialog_process import DialogProcess, DialogProcessError
+    from chatbot.app.dialog_process import DialogProcess, DialogProcessError
 
     def refuse(self, *args, **kwargs):
         raise DialogProcessError("no processes in this sandbox")

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from chatbot.cli import main
+from chatbot.app.cli import main
 
 ROOT = Path(__file__).resolve().parents[3]
 
