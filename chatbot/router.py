@@ -160,6 +160,10 @@ class Router:
         self._built[name] = grounder
         return grounder
 
+    def loaded(self) -> dict[str, Grounder]:
+        """The grounders built so far, by name (nothing is loaded by asking)."""
+        return dict(self._built)
+
     def available(self) -> list[str]:
         return [n for n in self.needed() if self.get(n) is not None]
 

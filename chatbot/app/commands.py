@@ -267,8 +267,8 @@ class Session:
     def _cmd_replay(self, path: str) -> Outcome:
         """Play a transcript's turns into this conversation (its scene and settings first), checking
         each turn's `expect` and recorded reply; `robochat replay` also checks world digests."""
-        from chatbot.transcripts.replay import check_turn
         from chatbot.transcripts.format import TranscriptError, load_transcript
+        from chatbot.transcripts.replay import check_turn
 
         try:
             transcript = load_transcript(Path(path).expanduser())

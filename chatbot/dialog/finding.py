@@ -1,12 +1,11 @@
-"""How the dialog finds the object a phrase means: grounding, kinds, pronouns, and unknown words.
+"""The find stage: the object a phrase or pronoun names, as an id, or a Reply that asks or refuses.
 
-`ObjectFinding` is the part of DialogManager that turns "the red cup", "it", "the other one"
-or "between the red block and the blue block" into object ids: it grounds the phrase
-through the router, drops a grounder's answer of another kind than the words name, says so
-when the kind or colour is not on the table, and asks through a `chatbot.clarify` session
-when the grounding is ambiguous (chatbot/asking.py). A Reply comes back instead of an id
-when it must ask or refuse. DialogManager supplies `_st`, `_router`, `scene`, `_reply`,
-`_held` and `_inventory`.
+`find` turns "the red cup", "it" or "the other one" into an object id: it grounds the
+phrase through the router, drops a grounder's answer of another kind than the words name,
+says so when the kind or colour is not on the table, and hands an ambiguous grounding to
+the ask stage (chatbot/dialog/asking.py). `find_pair` does the same for "between A and B".
+Reads: ctx.scene, ctx.held, ctx.router, ctx.st (last referent and candidates); writes the
+grounder and route reason it used into ctx.st, and a 'grounded' event.
 """
 
 from __future__ import annotations
@@ -15,12 +14,14 @@ import difflib
 import re
 from typing import Any
 
-from chatbot.dialog import actions
-from chatbot.dialog.asking import Clarifying
 from chatbot.clarify.claims import NounPhrase, kind_of, read_claims
+from chatbot.dialog import actions
+from chatbot.dialog.asking import clarify
+from chatbot.dialog.context import TurnContext
 from chatbot.dialog.reply import Reply
-from chatbot.router import COUNT_WORDS, ORDINAL_WORDS, STRUCTURE_WORDS, Route, symbolic_words, words_of
+from chatbot.dialog.scene_questions import inventory
 from chatbot.dialog.state import Pending
+from chatbot.router import COUNT_WORDS, ORDINAL_WORDS, STRUCTURE_WORDS, Route, symbolic_words, words_of
 
 _PLURAL = ("them", "those", "these", "both", "all")
 # Where a noun phrase's head ends: "the cup [next to the bear]", "the block [on the left]".
@@ -34,186 +35,180 @@ _NOT_OBJECTS = {"table": "The table isn't an object I can handle; name one of th
                 **dict.fromkeys(("me", "myself"), "That's you; name an object on the table.")}
 
 
-class ObjectFinding(Clarifying):
-    """Mixin: from words to object ids for DialogManager (see the module docstring)."""
+def find_pair(ctx: TurnContext, p: Pending, prefix: str) -> None | Reply:
+    """Fill `p.pair` with the two objects of "between A and B" (or of a plural that names
+    exactly two, "between the two mugs"), asking about each where it is unclear."""
+    phrase = p.command.destination or ""
+    parts = [s for s in re.split(r"\s+and\s+", phrase, maxsplit=1) if s.strip()]
+    if len(parts) == 1:
+        route = ctx.router.route(phrase, ctx.scene)
+        both = [i for i in (route.grounding.referents if route else ()) if i != p.target]
+        if len(both) == 2:
+            p.pair = tuple(both)
+            return None
+    if len(parts) != 2:
+        return ctx.reply(f"{prefix}Between which two objects? Say e.g. 'put it between the red block and the "
+                           "blue block'.", {"type": "refused", "reason": "no pair"})
+    while len(p.pair) < 2:
+        if p.landmark is not None:  # a question just settled the next one
+            p.pair, p.landmark = p.pair + (p.landmark,), None
+            continue
+        found = find(ctx, parts[len(p.pair)], None, p, "destination", prefix)
+        if isinstance(found, Reply):
+            return found
+        p.pair += (found,)
+    if p.pair[0] == p.pair[1]:
+        p.pair = ()
+        return ctx.reply(f"{prefix}'{parts[0]}' and '{parts[1]}' are the same object; between which two?",
+                           {"type": "refused", "reason": "no pair"})
+    return None
 
-    _st: Any
-    _router: Any
-
-    def _find_pair(self, p: Pending, prefix: str) -> None | Reply:
-        """Fill `p.pair` with the two objects of "between A and B" (or of a plural that names
-        exactly two, "between the two mugs"), asking about each where it is unclear."""
-        phrase = p.command.destination or ""
-        parts = [s for s in re.split(r"\s+and\s+", phrase, maxsplit=1) if s.strip()]
-        if len(parts) == 1:
-            route = self._router.route(phrase, self.scene)
-            both = [i for i in (route.grounding.referents if route else ()) if i != p.target]
-            if len(both) == 2:
-                p.pair = tuple(both)
-                return None
-        if len(parts) != 2:
-            return self._reply(f"{prefix}Between which two objects? Say e.g. 'put it between the red block and the "
-                               "blue block'.", {"type": "refused", "reason": "no pair"})
-        while len(p.pair) < 2:
-            if p.landmark is not None:  # a question just settled the next one
-                p.pair, p.landmark = p.pair + (p.landmark,), None
-                continue
-            found = self._find(parts[len(p.pair)], None, p, "destination", prefix)
-            if isinstance(found, Reply):
-                return found
-            p.pair += (found,)
-        if p.pair[0] == p.pair[1]:
-            p.pair = ()
-            return self._reply(f"{prefix}'{parts[0]}' and '{parts[1]}' are the same object; between which two?",
-                               {"type": "refused", "reason": "no pair"})
-        return None
-
-    def _find(self, phrase: str | None, pronoun: str | None, p: Pending, role: str, prefix: str) -> int | Reply:
-        """The object `phrase` (or `pronoun`) names, or a Reply: a question, or a refusal with the reason."""
-        if pronoun is not None:
-            return self._pronoun(pronoun, p, role, prefix)
-        if not phrase or all(w in _FUNCTION_WORDS for w in words_of(phrase)):  # "pick up the": no noun yet
-            held = self._held()
-            if not phrase and held is not None and p.command.kind == "place":
-                return held
-            return self._reply(f"{prefix}Which object? Say e.g. 'pick up the red block'.",
-                               {"type": "refused", "reason": "no object named"})
-        head = _head_word(words_of(phrase))
-        if role != "destination" and head in _NOT_OBJECTS:
-            return self._reply(f"{prefix}{_NOT_OBJECTS[head]} {self._inventory()}", {"type": "refused", "reason": "not an object"})
-        unknown = self._unknown_words(phrase)
-        if unknown:
-            return self._reply(prefix + self._unknown_text(unknown, phrase), {"type": "refused", "reason": "unknown words"})
-        absent = self._absent_kind(phrase)
-        if absent:
-            return self._reply(f"{prefix}I don't see {_article(absent)} {absent} on the table, so I can't find {phrase}. "
-                               f"{self._inventory()}", {"type": "refused", "reason": "kind not on the table"})
-        route = self._router.route(phrase, self.scene)
-        if route is None:
-            why = "; ".join(self._router.unavailable.values()) or "no grounder is set up"
-            return self._reply(f"{prefix}I can't ground anything right now: {why}.", {"type": "refused", "reason": "no grounder"})
-        return self._use_route(route, phrase, p, role, prefix)
-
-    def _use_route(self, route: Route, phrase: str, p: Pending, role: str, prefix: str) -> int | Reply:
-        g = route.grounding
-        self._st.grounder, self._st.route_reason = route.grounder, route.reason
-        ids = set(self.scene.ids)
-        exclude = {p.target} if role == "destination" else set()
-        probs = {i: float(v) for i, v in g.probabilities.items() if i in ids and i not in exclude and v > 0}
-        referents = [i for i in g.referents if i in ids and i not in exclude]
-        ambiguous = bool(g.ambiguous)
-        head = read_claims(phrase).head
-        kinds = head.kinds
-        if kinds:  # the words name the kind: a grounder's guess of another kind is no answer
-            mismatch = self._no_such_colour(route, head, exclude, p, role, prefix)
-            if mismatch is not None:
-                return mismatch
-            kept = {i: v for i, v in probs.items() if self.scene.by_id(i).kind in kinds}
-            kept_referents = [i for i in referents if self.scene.by_id(i).kind in kinds]
-            if (referents and not kept_referents) or (probs and not kept):  # its answer was of another kind: ask among this one
-                ambiguous = True
-                kept = kept or {o.id: 1.0 for o in self.scene.objects if o.kind in kinds and o.id not in exclude}
-            probs, referents = kept, kept_referents
-        self._events.append({"type": "grounded", "role": role, "grounder": route.grounder, "reason": route.reason,
-                             "referents": referents, "ambiguous": ambiguous})
-        if not referents and not (ambiguous and probs):
-            why = f" ({g.reason})" if g.reason else ""
-            return self._reply(f"{prefix}I can't find {phrase} here{why}. {self._inventory()}",
-                               {"type": "refused", "reason": "nothing fits"})
-        if len(referents) > 1:  # a plural or a structure ("the group"), however sure the grounder is of which
-            names = ", ".join(actions.name(self.scene.by_id(i)) for i in referents)
-            return self._reply(f"{prefix}'{phrase}' means {len(referents)} objects ({names}); I can handle one at a "
-                               "time. Which one?", {"type": "refused", "reason": "plural"})
-        if ambiguous or len(referents) != 1:
-            return self._clarify(route, probs or {i: 1.0 / len(referents) for i in referents}, p, role, prefix)
-        if role != "destination":  # "the other one" later means another of this kind, not of an older question
-            kind = self.scene.by_id(referents[0]).kind
-            alike = [o.id for o in self.scene.objects if o.kind == kind]
-            self._st.last_candidates = tuple(sorted(alike, key=lambda i: (-probs.get(i, 0.0), i)))
-            self._st.last_belief = probs
-        return referents[0]
-
-    def _pronoun(self, pronoun: str, p: Pending, role: str, prefix: str) -> int | Reply:
-        st, held = self._st, self._held()
-        if pronoun in _PLURAL:
-            return self._reply(f"{prefix}I can handle one object at a time; which one?", {"type": "refused", "reason": "plural"})
-        if "other" in pronoun:
-            others = [i for i in st.last_candidates if i != st.last_referent and i != held and i in self.scene.ids]
-            if not others:
-                return self._reply(f"{prefix}I don't know which 'other one' you mean; name it, e.g. 'the blue mug'.",
-                                   {"type": "refused", "reason": "no other"})
-            return max(others, key=lambda i: (st.last_belief.get(i, 0.0), -i))
-        if p.command.kind == "place" and held is not None:
+def find(ctx: TurnContext, phrase: str | None, pronoun: str | None, p: Pending, role: str, prefix: str) -> int | Reply:
+    """The object `phrase` (or `pronoun`) names, or a Reply: a question, or a refusal with the reason."""
+    if pronoun is not None:
+        return _pronoun(ctx, pronoun, p, role, prefix)
+    if not phrase or all(w in _FUNCTION_WORDS for w in words_of(phrase)):  # "pick up the": no noun yet
+        held = ctx.held
+        if not phrase and held is not None and p.command.kind == "place":
             return held
-        if st.last_referent is None or st.last_referent not in self.scene.ids:
-            return self._reply(f"{prefix}I don't know what '{pronoun}' is yet; name the object, e.g. 'the red block'.",
-                               {"type": "refused", "reason": "unknown pronoun"})
-        return st.last_referent
+        return ctx.reply(f"{prefix}Which object? Say e.g. 'pick up the red block'.",
+                           {"type": "refused", "reason": "no object named"})
+    head = _head_word(words_of(phrase))
+    if role != "destination" and head in _NOT_OBJECTS:
+        return ctx.reply(f"{prefix}{_NOT_OBJECTS[head]} {inventory(ctx.scene, ctx.held)}", {"type": "refused", "reason": "not an object"})
+    unknown = _unknown_words(ctx, phrase)
+    if unknown:
+        return ctx.reply(prefix + _unknown_text(ctx, unknown, phrase), {"type": "refused", "reason": "unknown words"})
+    absent = _absent_kind(ctx, phrase)
+    if absent:
+        return ctx.reply(f"{prefix}I don't see {_article(absent)} {absent} on the table, so I can't find {phrase}. "
+                           f"{inventory(ctx.scene, ctx.held)}", {"type": "refused", "reason": "kind not on the table"})
+    route = ctx.router.route(phrase, ctx.scene)
+    if route is None:
+        why = "; ".join(ctx.router.unavailable.values()) or "no grounder is set up"
+        return ctx.reply(f"{prefix}I can't ground anything right now: {why}.", {"type": "refused", "reason": "no grounder"})
+    return _use_route(ctx, route, phrase, p, role, prefix)
 
-    def _unknown_words(self, phrase: str) -> list[str]:
-        """Words no grounder knows, when they leave the phrase without a known head noun.
+def _use_route(ctx: TurnContext, route: Route, phrase: str, p: Pending, role: str, prefix: str) -> int | Reply:
+    g = route.grounding
+    ctx.st.grounder, ctx.st.route_reason = route.grounder, route.reason
+    ids = set(ctx.scene.ids)
+    exclude = {p.target} if role == "destination" else set()
+    probs = {i: float(v) for i, v in g.probabilities.items() if i in ids and i not in exclude and v > 0}
+    referents = [i for i in g.referents if i in ids and i not in exclude]
+    ambiguous = bool(g.ambiguous)
+    head = read_claims(phrase).head
+    kinds = head.kinds
+    if kinds:  # the words name the kind: a grounder's guess of another kind is no answer
+        mismatch = _no_such_colour(ctx, route, head, exclude, p, role, prefix)
+        if mismatch is not None:
+            return mismatch
+        kept = {i: v for i, v in probs.items() if ctx.scene.by_id(i).kind in kinds}
+        kept_referents = [i for i in referents if ctx.scene.by_id(i).kind in kinds]
+        if (referents and not kept_referents) or (probs and not kept):  # its answer was of another kind: ask among this one
+            ambiguous = True
+            kept = kept or {o.id: 1.0 for o in ctx.scene.objects if o.kind in kinds and o.id not in exclude}
+        probs, referents = kept, kept_referents
+    ctx.events.append({"type": "grounded", "role": role, "grounder": route.grounder, "reason": route.reason,
+                         "referents": referents, "ambiguous": ambiguous})
+    if not referents and not (ambiguous and probs):
+        why = f" ({g.reason})" if g.reason else ""
+        return ctx.reply(f"{prefix}I can't find {phrase} here{why}. {inventory(ctx.scene, ctx.held)}",
+                           {"type": "refused", "reason": "nothing fits"})
+    if len(referents) > 1:  # a plural or a structure ("the group"), however sure the grounder is of which
+        names = ", ".join(actions.name(ctx.scene.by_id(i)) for i in referents)
+        return ctx.reply(f"{prefix}'{phrase}' means {len(referents)} objects ({names}); I can handle one at a "
+                           "time. Which one?", {"type": "refused", "reason": "plural"})
+    if ambiguous or len(referents) != 1:
+        return clarify(ctx, route, probs or {i: 1.0 / len(referents) for i in referents}, p, role, prefix)
+    if role != "destination":  # "the other one" later means another of this kind, not of an older question
+        kind = ctx.scene.by_id(referents[0]).kind
+        alike = [o.id for o in ctx.scene.objects if o.kind == kind]
+        ctx.st.last_candidates = tuple(sorted(alike, key=lambda i: (-probs.get(i, 0.0), i)))
+        ctx.st.last_belief = probs
+    return referents[0]
 
-        "the unicorn" and "the red unicorn" are refused ('unicorn' is the head); "the blue
-        coffee cup" is not: the head 'cup' is known, and the neural grounder reads the rest
-        as an unknown token. Words are matched whole, never as substrings.
-        """
-        known = self._known_words()
-        words = words_of(phrase)
-        unknown = [w for w in words if w not in known and not w.isdigit() and len(w) > 1]
-        if not unknown:
-            return []
-        head = _head_word(words)
-        return unknown if head in unknown or all(w in unknown or w in _FUNCTION_WORDS for w in words) else []
+def _pronoun(ctx: TurnContext, pronoun: str, p: Pending, role: str, prefix: str) -> int | Reply:
+    st, held = ctx.st, ctx.held
+    if pronoun in _PLURAL:
+        return ctx.reply(f"{prefix}I can handle one object at a time; which one?", {"type": "refused", "reason": "plural"})
+    if "other" in pronoun:
+        others = [i for i in st.last_candidates if i != st.last_referent and i != held and i in ctx.scene.ids]
+        if not others:
+            return ctx.reply(f"{prefix}I don't know which 'other one' you mean; name it, e.g. 'the blue mug'.",
+                               {"type": "refused", "reason": "no other"})
+        return max(others, key=lambda i: (st.last_belief.get(i, 0.0), -i))
+    if p.command.kind == "place" and held is not None:
+        return held
+    if st.last_referent is None or st.last_referent not in ctx.scene.ids:
+        return ctx.reply(f"{prefix}I don't know what '{pronoun}' is yet; name the object, e.g. 'the red block'.",
+                           {"type": "refused", "reason": "unknown pronoun"})
+    return st.last_referent
 
-    def _absent_kind(self, phrase: str) -> str | None:
-        """The word for a kind the phrase's object or landmark must be when nothing on the table is
-        of that kind ('bottle' in "the bottle next to the teddy"), else None. Labels count as kinds."""
-        claims = read_claims(phrase)
-        present = {o.kind for o in self.scene.objects}
-        labels = {w for o in self.scene.objects if o.label for w in words_of(o.label)}
-        for np in (claims.head, claims.landmark):
-            if np is None or not np.kinds or np.kinds & present:
-                continue
-            named = [w for w in np.words if kind_of(w) in np.kinds]
-            if named and not labels.intersection(named):
-                return named[-1]
+def _unknown_words(ctx: TurnContext, phrase: str) -> list[str]:
+    """Words no grounder knows, when they leave the phrase without a known head noun.
+
+    "the unicorn" and "the red unicorn" are refused ('unicorn' is the head); "the blue
+    coffee cup" is not: the head 'cup' is known, and the neural grounder reads the rest
+    as an unknown token. Words are matched whole, never as substrings.
+    """
+    known = _known_words(ctx)
+    words = words_of(phrase)
+    unknown = [w for w in words if w not in known and not w.isdigit() and len(w) > 1]
+    if not unknown:
+        return []
+    head = _head_word(words)
+    return unknown if head in unknown or all(w in unknown or w in _FUNCTION_WORDS for w in words) else []
+
+def _absent_kind(ctx: TurnContext, phrase: str) -> str | None:
+    """The word for a kind the phrase's object or landmark must be when nothing on the table is
+    of that kind ('bottle' in "the bottle next to the teddy"), else None. Labels count as kinds."""
+    claims = read_claims(phrase)
+    present = {o.kind for o in ctx.scene.objects}
+    labels = {w for o in ctx.scene.objects if o.label for w in words_of(o.label)}
+    for np in (claims.head, claims.landmark):
+        if np is None or not np.kinds or np.kinds & present:
+            continue
+        named = [w for w in np.words if kind_of(w) in np.kinds]
+        if named and not labels.intersection(named):
+            return named[-1]
+    return None
+
+def _no_such_colour(ctx: TurnContext, route: Route, head: NounPhrase, exclude: set[int], p: Pending, role: str,
+                    prefix: str) -> int | Reply | None:
+    """When no object of the asked kind has the asked colour ("the yellow mug" among a red and a
+    blue mug): say so and ask which of them is meant (or name the only one); else None."""
+    kinds = head.kinds
+    of_kind = [o for o in ctx.scene.objects if o.kind in kinds and o.id not in exclude]
+    if not of_kind or not head.colors or any(o.color in head.colors for o in of_kind):
         return None
+    colour, kind = " or ".join(sorted(head.colors)), next(w for w in head.words if kind_of(w) in kinds)
+    said = f"I don't see {_article(colour)} {colour} {kind} on the table"
+    if len(of_kind) == 1:
+        only = of_kind[0]
+        return ctx.reply(f"{prefix}{said}; the only {kind} is {actions.name(only)}. Say 'the {only.color} "
+                           f"{kind}' if you mean it.", {"type": "refused", "reason": "nothing fits"})
+    return clarify(ctx, route, {o.id: 1.0 for o in of_kind}, p, role, f"{prefix}{said}. ")
 
-    def _no_such_colour(self, route: Route, head: NounPhrase, exclude: set[int], p: Pending, role: str,
-                        prefix: str) -> int | Reply | None:
-        """When no object of the asked kind has the asked colour ("the yellow mug" among a red and a
-        blue mug): say so and ask which of them is meant (or name the only one); else None."""
-        kinds = head.kinds
-        of_kind = [o for o in self.scene.objects if o.kind in kinds and o.id not in exclude]
-        if not of_kind or not head.colors or any(o.color in head.colors for o in of_kind):
-            return None
-        colour, kind = " or ".join(sorted(head.colors)), next(w for w in head.words if kind_of(w) in kinds)
-        said = f"I don't see {_article(colour)} {colour} {kind} on the table"
-        if len(of_kind) == 1:
-            only = of_kind[0]
-            return self._reply(f"{prefix}{said}; the only {kind} is {actions.name(only)}. Say 'the {only.color} "
-                               f"{kind}' if you mean it.", {"type": "refused", "reason": "nothing fits"})
-        return self._clarify(route, {o.id: 1.0 for o in of_kind}, p, role, f"{prefix}{said}. ")
+def bare_noun_phrase(ctx: TurnContext, text: str) -> str | None:
+    """`text` when it is only a description of an object ("yellow mug", "red block on the left"):
+    it names a kind and every word is one the grounders know."""
+    if not read_claims(text).head.kinds:
+        return None
+    known = _known_words(ctx)
+    return text if all(w in known or w.isdigit() for w in words_of(text)) else None
 
-    def _bare_noun_phrase(self, text: str) -> str | None:
-        """`text` when it is only a description of an object ("yellow mug", "red block on the left"):
-        it names a kind and every word is one the grounders know."""
-        if not read_claims(text).head.kinds:
-            return None
-        known = self._known_words()
-        return text if all(w in known or w.isdigit() for w in words_of(text)) else None
+def _known_words(ctx: TurnContext) -> set[str]:
+    """Every word some grounder reads, and the words printed on this table's objects."""
+    known = set(symbolic_words()) | STRUCTURE_WORDS | COUNT_WORDS | ORDINAL_WORDS | _extra_vocabulary(ctx.router)
+    return known | {w for o in ctx.scene.objects if o.label for w in words_of(o.label)}
 
-    def _known_words(self) -> set[str]:
-        """Every word some grounder reads, and the words printed on this table's objects."""
-        known = set(symbolic_words()) | STRUCTURE_WORDS | COUNT_WORDS | ORDINAL_WORDS | _extra_vocabulary(self._router)
-        return known | {w for o in self.scene.objects if o.label for w in words_of(o.label)}
-
-    def _unknown_text(self, unknown: list[str], phrase: str) -> str:
-        vocab = sorted(set(symbolic_words()) | _extra_vocabulary(self._router))
-        hints = [m for w in unknown for m in difflib.get_close_matches(w, vocab, n=1, cutoff=0.75)]
-        said = ", ".join(f"'{w}'" for w in unknown[:3])
-        hint = f" Did you mean {', '.join(repr(h) for h in hints)}?" if hints else ""
-        return f"I don't know the word{'s' if len(unknown) > 1 else ''} {said}, so I can't find {phrase}.{hint} {self._inventory()}"
+def _unknown_text(ctx: TurnContext, unknown: list[str], phrase: str) -> str:
+    vocab = sorted(set(symbolic_words()) | _extra_vocabulary(ctx.router))
+    hints = [m for w in unknown for m in difflib.get_close_matches(w, vocab, n=1, cutoff=0.75)]
+    said = ", ".join(f"'{w}'" for w in unknown[:3])
+    hint = f" Did you mean {', '.join(repr(h) for h in hints)}?" if hints else ""
+    return f"I don't know the word{'s' if len(unknown) > 1 else ''} {said}, so I can't find {phrase}.{hint} {inventory(ctx.scene, ctx.held)}"
 
 
 def _head_word(words: list[str]) -> str:
@@ -230,7 +225,7 @@ def _extra_vocabulary(router: Any) -> set[str]:
     """Words the loaded grounders say they know (a `vocabulary` attribute), plus answer description words."""
     words: set[str] = set()
     for name in ("adcg", "neural"):
-        grounder = router._built.get(name)
+        grounder = router.loaded().get(name)
         vocab = getattr(grounder, "vocabulary", None) or getattr(getattr(getattr(grounder, "model", None), "vocab", None),
                                                                "words", None)
         if vocab:
@@ -244,4 +239,4 @@ def _extra_vocabulary(router: Any) -> set[str]:
     return words
 
 
-__all__ = ["ObjectFinding"]
+__all__ = ["bare_noun_phrase", "find", "find_pair"]

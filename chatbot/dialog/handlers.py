@@ -1,274 +1,279 @@
-"""What the dialog does for each kind of command.
+"""The act stage: one `{kind: handler}` table for every turn, idle or with a question open.
 
-`CommandHandlers` is the half of `DialogManager` that acts: it has the objects a command
-names found (chatbot/finding.py: grounding, kinds, pronouns; asking through a
-`chatbot.clarify` session when the grounding is ambiguous: chatbot/asking.py), then picks,
-places or points with the sim (chatbot/actions.py). DialogManager supplies `_sim`, `_st`, `_router`,
-`_policy`, `_frame`, `scene`, `_reply` and `_held`.
+`HANDLERS` maps a command kind to a `Handler`. A handler that only says something
+(help, look, questions about the table) keeps an open question open: its answer is
+followed by the question again. Any other handler replaces an open question when the
+command names something new ("pick up the duck" while asked about mugs); otherwise the
+words are the answer (chatbot/dialog/asking.py). `proceed` has what a pick, point or place
+still lacks found (chatbot/dialog/finding.py) and then acts with the sim
+(chatbot/dialog/actions.py), telling the context each time the world changed.
 """
 
 from __future__ import annotations
 
 import math
 import re
-from dataclasses import replace
+from collections.abc import Callable
+from dataclasses import dataclass, replace
 from typing import Any
 
-from chatbot.dialog import actions, placement, scene_questions
-from chatbot.dialog.asking import HELP
-from chatbot.dialog.finding import ObjectFinding
+from chatbot.dialog import actions, asking, placement, scene_questions
+from chatbot.dialog.asking import HELP, Resume
+from chatbot.dialog.context import TurnContext
+from chatbot.dialog.finding import bare_noun_phrase, find, find_pair
 from chatbot.dialog.intent import Command
 from chatbot.dialog.reply import Reply
 from chatbot.dialog.state import Pending
-from world.checks import reach_problem
 
-MAX_UNDO = 30  # the sim keeps 32 undo steps; an instruction takes at most two
 LANDMARK_RELATIONS = ("on", "in", "next to", "left of", "right of", "in front of", "behind")
 _NO = re.compile(r"^(?:no|nope|nah|wrong(?:\s+one)?|not\s+(?:that|this)(?:\s+one)?|that'?s\s+(?:wrong|not\s+it)|"
                  r"not\s+it)\b[\s,.!]*(?:(?:i\s+meant?|i\s+said|pick\s+up|take|get)\s+)?(?P<rest>.*)$", re.I)
 _ANSWER_WORDS = re.compile(r"^(?:yes|yeah|yep|no|nope|neither|none|cancel|never\s*mind|sure|ok|okay)\b", re.I)
 
 
-class CommandHandlers(ObjectFinding):
-    """Mixin: command handling for DialogManager (see the module docstring)."""
+@dataclass(frozen=True)
+class Handler:
+    """What a command kind does. `says` handlers return text and move nothing (a question stays open);
+    the others return the turn's Reply."""
 
-    _sim: Any
-    _st: Any
-    _router: Any
-    _policy: str
-    _frame: str | None
+    run: Callable[[TurnContext, Command, str], Any]
+    says: bool = False
 
-    # ----- dispatch ----------------------------------------------------------------------------------
 
-    def _dispatch(self, cmd: Command, prefix: str) -> Reply:
-        if cmd.kind == "help":
-            return self._reply(prefix + HELP)
-        if cmd.kind == "look":
-            return self._reply(prefix + self._look())
-        if cmd.kind in scene_questions.KINDS:
-            return self._reply(prefix + scene_questions.answer(cmd, self.scene, self._held()))
-        if cmd.kind == "undo":
-            return self._do_undo(prefix)
-        if cmd.kind == "reset":
-            return self._do_reset(prefix)
-        if cmd.kind in ("put_down", "put_back"):
-            return self._put_down(prefix, back=cmd.kind == "put_back")
-        if cmd.kind in ("pick", "point", "place"):
-            return self._proceed(Pending(cmd, frame=self._frame), prefix)
-        return self._unknown(cmd, prefix)
-
-    def _unknown(self, cmd: Command, prefix: str) -> Reply:
-        correction = _NO.match(cmd.text)
-        if correction and self._st.last_pick_turn == self._st.turn and self._held() == self._st.last_referent:
-            return self._correct(correction.group("rest").strip(), prefix)
-        if _ANSWER_WORDS.match(cmd.text):
-            return self._reply(f"{prefix}I haven't asked anything just now. Tell me what to do, e.g. "
-                               "'pick up the red block'.", {"type": "refused", "reason": "no question open"})
-        phrase = self._bare_noun_phrase(cmd.target or cmd.text)
-        if phrase:  # "the bottle next to the teddy bear", "yellow mug": an instruction to pick it up
-            return self._proceed(Pending(Command("pick", cmd.text, target=phrase), frame=self._frame), prefix)
-        if cmd.target or cmd.pronoun:  # "the red one", "the robot": no object kind, no verb
-            np = cmd.target or cmd.pronoun
-            return self._reply(f"{prefix}What should I do with {np}? Say 'pick up {np}', 'point at {np}' or "
-                               f"'put {np} on ...'.", {"type": "refused", "reason": "no verb"})
-        if not cmd.text.strip():  # only greetings and courtesies ("hello", "thanks", "ok please")
-            return self._reply(f"{prefix}I'm listening: tell me what to do, e.g. 'pick up the red block', 'what do you see' "
-                               "or 'help'.", {"type": "refused", "reason": "no instruction"})
-        shown = cmd.text if len(cmd.text) <= 60 else cmd.text[:57] + "..."
-        return self._reply(f"{prefix}I didn't understand '{shown}'. Try 'pick up the red block', 'put it on the "
-                           "blue mug', 'point at the duck', 'what do you see' or 'help'.",
-                           {"type": "refused", "reason": "not understood"})
-
-    # ----- a command, once its objects are found --------------------------------------------------
-
-    def _proceed(self, p: Pending, prefix: str) -> Reply:
-        """Resolve what `p` still lacks (target, landmark), asking where needed, then act."""
-        cmd, held = p.command, self._held()
-        if cmd.kind == "pick" and held is not None and p.target is None:
-            early = self._holding_refusal(cmd, held, prefix)
-            if early is not None:
-                return early
-        if p.target is None:
-            found = self._find(cmd.target, cmd.pronoun, p, "target", prefix)
-            if isinstance(found, Reply):
-                return found
-            p.target = found
-        self._st.last_referent = p.target
-        if cmd.kind == "pick":
-            return self._do_pick(p.target, prefix)
-        if cmd.kind == "point":
-            return self._do_point(p.target, prefix)
-        if held is not None and held != p.target:
-            return self._reply(f"{prefix}I'm holding {actions.name(self.scene.by_id(held))}; I'll need to put it "
-                               "down before I can move another object. Say 'put it down' or where to put it.",
-                               {"type": "refused", "reason": "hand full"})
-        if cmd.relation is None:
-            return self._reply(f"{prefix}Where should I put {actions.name(self.scene.by_id(p.target))}? Say e.g. "
-                               "'put it on the blue block' or 'put it down'.", {"type": "refused", "reason": "no destination"})
-        if cmd.relation == "between" and len(p.pair) < 2:
-            found = self._find_pair(p, prefix)
-            if isinstance(found, Reply):
-                return found
-        if cmd.relation in LANDMARK_RELATIONS and p.landmark is None:
-            found = self._find(cmd.destination, None, p, "destination", prefix)
-            if isinstance(found, Reply):
-                return found
-            p.landmark = found
-        return self._do_place(p, prefix)
-
-    def _holding_refusal(self, cmd: Command, held: int, prefix: str) -> Reply | None:
-        if cmd.pronoun in ("it", "that", "this", "that one", "this one") and self._st.last_referent == held:
-            return self._reply(f"{prefix}I'm already holding {actions.name(self.scene.by_id(held))}.",
-                               {"type": "refused", "reason": "already held"})
-        return self._reply(f"{prefix}I'm already holding {actions.name(self.scene.by_id(held))} and can hold one "
-                           "thing at a time. Say 'put it down', 'put it back', or where to put it first.",
-                           {"type": "refused", "reason": "hand full"})
-
-    # ----- acting ------------------------------------------------------------------------------------
-
-    def _finish(self, done: actions.Done, prefix: str) -> Reply:
-        self._remember(done)
-        return self._reply(prefix + done.text, *done.events, highlight=done.highlight, summary=done.summary)
-
-    def _remember(self, done: actions.Done) -> None:
-        """Keep how many sim steps `done` took, so that one 'undo' takes back one instruction."""
-        if done.ok and done.n_actions:
-            self._st.groups.append((done.n_actions, done.pointing))
-            del self._st.groups[:-MAX_UNDO]
-
-    def _undo_last_change(self) -> list[Any] | None:
-        """Undo the newest instruction that moved something (and any points after it); None if none."""
-        groups = self._st.groups
-        if not any(not pointing for _, pointing in groups):
-            return None
-        results = []
-        while groups:
-            n, pointing = groups.pop()
-            for _ in range(n):
-                results.append(self._sim.undo())
-            if not pointing:
-                break
-        return results
-
-    def _do_pick(self, obj_id: int, prefix: str) -> Reply:
-        scene = self.scene
-        done = actions.pick(self._sim, scene, obj_id)
-        if done.ok:
-            self._st.picked_from[obj_id] = scene.by_id(obj_id).position
-            self._st.last_pick_turn = self._st.turn + 1
-        return self._finish(done, prefix)
-
-    def _do_point(self, obj_id: int, prefix: str) -> Reply:
-        return self._finish(actions.point(self._sim, self.scene, obj_id), prefix)
-
-    def _do_place(self, p: Pending, prefix: str) -> Reply:
-        cmd, scene = p.command, self.scene
-        n_before = 0
-        if self._held() != p.target:
-            got = actions.pick(self._sim, scene, p.target)
-            if not got.ok:
-                return self._finish(got, prefix)
-            self._st.picked_from[p.target] = scene.by_id(p.target).position
-            self._events.extend(got.events)
-            n_before, scene = 1, self.scene
-        if cmd.relation in ("on", "in"):
-            done = actions.place_on(self._sim, scene, p.target, p.landmark)
-        elif cmd.relation == "between":
-            a, b = (scene.by_id(i) for i in p.pair)
-            spots = placement.between(scene, scene.by_id(p.target), a, b)
-            done = actions.place_at(self._sim, scene, p.target, spots, f"down between {actions.name(a)} and {actions.name(b)}")
-        elif cmd.relation in LANDMARK_RELATIONS:
-            done = actions.place_by(self._sim, scene, p.target, cmd.relation, p.landmark, scene.user, p.frame)
-        else:
-            frame = "robot" if cmd.region_frame == "your" else "user" if cmd.region_frame == "my" else p.frame
-            region = cmd.region or "middle"
-            spots = placement.region(scene, scene.by_id(p.target), region, scene.user, frame)
-            if cmd.relation == "table":
-                return self._put_down(prefix, back=False, n_before=n_before)
-            where = "down in the middle" if region in ("middle", "centre", "center") else f"down on the {region}"
-            done = actions.place_at(self._sim, scene, p.target, spots, where)
-        if not done.ok and n_before:
-            self._sim.undo()  # the place failed: put back what this turn picked, so nothing changed
-            self._events.append({"type": "undone", "actions": 1})
-            return self._reply(prefix + done.text, *done.events, highlight=done.highlight)
-        return self._finish(_plus(done, n_before), prefix)
-
-    def _put_down(self, prefix: str, back: bool, n_before: int = 0) -> Reply:
-        held, scene = self._held(), self.scene
-        if held is None:
-            return self._reply(f"{prefix}I'm not holding anything.", {"type": "refused", "reason": "not holding"})
-        obj = scene.by_id(held)
-        origin = self._st.picked_from.get(held, obj.position)
-        spots = placement.near(scene, obj, origin[:2], exact_first=True)
-        done = actions.place_at(self._sim, scene, held, spots, "back where it was" if back else "down")
-        if done.ok:
-            pos = next(e["position"] for e in done.events if e["type"] == "placed")
-            if pos and math.dist(pos[:2], origin[:2]) > 0.02:
-                done = replace(done, text=done.text.replace("back where it was", "down near where it was")
-                               .replace(" down.", " down near where it was (its old spot is taken)."))
-        elif n_before:
-            self._sim.undo()  # this turn's pick: nothing changed after all
-            self._events.append({"type": "undone", "actions": 1})
-            return self._reply(prefix + done.text, *done.events)
-        return self._finish(_plus(done, n_before), prefix)
-
-    def _do_undo(self, prefix: str) -> Reply:
-        st = self._st
+def dispatch(ctx: TurnContext, cmd: Command, text: str, prefix: str) -> Reply:
+    """Run the handler for `cmd` (the words `text`), or read them as the answer to the open question."""
+    st = ctx.st
+    handler = HANDLERS.get(cmd.kind, HANDLERS["unknown"])
+    if st.mode == "clarifying":
+        if handler.says:
+            return ctx.reply(f"{prefix}{handler.run(ctx, cmd, prefix)}\n{st.question}")
+        if not _replaces_question(cmd):  # a bare "grab" is no new instruction: the question stays
+            return _resume(ctx, asking.answer(ctx, text, prefix))
+        prefix += "OK, forget my question. "
         st.clear_question()
-        results = self._undo_last_change()
-        if results is None:
-            return self._reply(f"{prefix}There's nothing to undo.", {"type": "refused", "reason": "nothing to undo"})
-        st.last_pick_turn = None
-        bad = [r for r in results if not r.ok]
-        if bad:
-            return self._reply(f"{prefix}I couldn't undo that: {bad[0].message or bad[0].reason}.",
-                               {"type": "failed", "action": "undo", "reason": bad[0].reason})
-        said = [r.summary for r in results if r.summary and "pointing" not in r.summary]
-        text = "; ".join(said) or "the last action"
-        return self._reply(f"{prefix}Undone: {text}.", {"type": "undone", "actions": len(results)})
+    if handler.says:
+        return ctx.reply(prefix + handler.run(ctx, cmd, prefix))
+    return handler.run(ctx, cmd, prefix)
 
-    def _do_reset(self, prefix: str) -> Reply:
-        self._sim.reset()
-        self._st.forget_scene()
-        return self._reply(f"{prefix}The table is back as it was at the start.", {"type": "reset"})
 
-    def _correct(self, rest: str, prefix: str) -> Reply:
-        """'no, the other one' right after a pick: put the wrong one back, then take the right one."""
-        st = self._st
-        wrong = st.last_referent
-        results = self._undo_last_change() or []
-        self._events.append({"type": "undone", "actions": len(results)})
-        st.last_pick_turn = None
-        prefix += f"Sorry, I put {actions.name(self.scene.by_id(wrong))} back. "
-        if not rest or re.search(r"\bother\b", rest):
-            return self._proceed(Pending(Command("pick", "pick up the other one", pronoun="the other one")), prefix)
-        kind = self.scene.by_id(wrong).kind
-        target = re.sub(r"\bone\b", kind, rest) if not any(k in rest for k in (kind,)) else rest
-        return self._proceed(Pending(Command("pick", f"pick up {target}", target=target), frame=self._frame), prefix)
+def _replaces_question(cmd: Command) -> bool:
+    return cmd.kind != "unknown" and bool(cmd.target or cmd.pronoun or cmd.kind not in ("pick", "point"))
 
-    # ----- words ---------------------------------------------------------------------------------------
 
-    def _inventory(self) -> str:
-        objs = self.scene.objects
-        if not objs:
-            return "The table is empty."
-        held = self._held()
-        # A knocked-off object is still in the scene (on the floor): say so rather than list it as on the table.
-        fallen = [o for o in objs if o.id != held and reach_problem(o.position, table_only=True) is not None]
-        on = [o for o in objs if o not in fallen]
-        shown = ", ".join(actions.name(o) for o in on[:12])
-        more = f" and {len(on) - 12} more" if len(on) > 12 else ""
-        text = f"I can see {shown}{more}." if on else "Nothing is left on the table."
-        if fallen:
-            names = ", ".join(actions.name(o) for o in fallen)
-            text += (f" {names[0].upper()}{names[1:]} {'has' if len(fallen) == 1 else 'have'} fallen off the table, out of my reach; "
-                     "'reset' puts everything back.")
-        return text
+def _resume(ctx: TurnContext, got: Reply | Resume) -> Reply:
+    return proceed(ctx, got.pending, got.prefix) if isinstance(got, Resume) else got
 
-    def _look(self) -> str:
-        held = self._held()
-        holding = f" I'm holding {actions.name(self.scene.by_id(held))}." if held is not None else ""
-        return f"{self._inventory()}{holding} You're standing {_where(self.scene.user)}."
+
+def _act(ctx: TurnContext, cmd: Command, prefix: str) -> Reply:
+    return proceed(ctx, Pending(cmd, frame=ctx.frame), prefix)
+
+
+def _unknown(ctx: TurnContext, cmd: Command, prefix: str) -> Reply:
+    correction = _NO.match(cmd.text)
+    if correction and ctx.st.last_pick_turn == ctx.st.turn and ctx.held == ctx.st.last_referent:
+        return _correct(ctx, correction.group("rest").strip(), prefix)
+    if _ANSWER_WORDS.match(cmd.text):
+        return ctx.reply(f"{prefix}I haven't asked anything just now. Tell me what to do, e.g. "
+                           "'pick up the red block'.", {"type": "refused", "reason": "no question open"})
+    phrase = bare_noun_phrase(ctx, cmd.target or cmd.text)
+    if phrase:  # "the bottle next to the teddy bear", "yellow mug": an instruction to pick it up
+        return proceed(ctx, Pending(Command("pick", cmd.text, target=phrase), frame=ctx.frame), prefix)
+    if cmd.target or cmd.pronoun:  # "the red one", "the robot": no object kind, no verb
+        np = cmd.target or cmd.pronoun
+        return ctx.reply(f"{prefix}What should I do with {np}? Say 'pick up {np}', 'point at {np}' or "
+                           f"'put {np} on ...'.", {"type": "refused", "reason": "no verb"})
+    if not cmd.text.strip():  # only greetings and courtesies ("hello", "thanks", "ok please")
+        return ctx.reply(f"{prefix}I'm listening: tell me what to do, e.g. 'pick up the red block', 'what do you see' "
+                           "or 'help'.", {"type": "refused", "reason": "no instruction"})
+    shown = cmd.text if len(cmd.text) <= 60 else cmd.text[:57] + "..."
+    return ctx.reply(f"{prefix}I didn't understand '{shown}'. Try 'pick up the red block', 'put it on the "
+                       "blue mug', 'point at the duck', 'what do you see' or 'help'.",
+                       {"type": "refused", "reason": "not understood"})
+
+
+# ----- a command, once its objects are found --------------------------------------------------
+
+
+def proceed(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
+    """Resolve what `p` still lacks (target, landmark), asking where needed, then act."""
+    cmd, held = p.command, ctx.held
+    if cmd.kind == "pick" and held is not None and p.target is None:
+        early = _holding_refusal(ctx, cmd, held, prefix)
+        if early is not None:
+            return early
+    if p.target is None:
+        found = find(ctx, cmd.target, cmd.pronoun, p, "target", prefix)
+        if isinstance(found, Reply):
+            return found
+        p.target = found
+    ctx.st.last_referent = p.target
+    if cmd.kind == "pick":
+        return _do_pick(ctx, p.target, prefix)
+    if cmd.kind == "point":
+        return _do_point(ctx, p.target, prefix)
+    if held is not None and held != p.target:
+        return ctx.reply(f"{prefix}I'm holding {actions.name(ctx.scene.by_id(held))}; I'll need to put it "
+                           "down before I can move another object. Say 'put it down' or where to put it.",
+                           {"type": "refused", "reason": "hand full"})
+    if cmd.relation is None:
+        return ctx.reply(f"{prefix}Where should I put {actions.name(ctx.scene.by_id(p.target))}? Say e.g. "
+                           "'put it on the blue block' or 'put it down'.", {"type": "refused", "reason": "no destination"})
+    if cmd.relation == "between" and len(p.pair) < 2:
+        found = find_pair(ctx, p, prefix)
+        if isinstance(found, Reply):
+            return found
+    if cmd.relation in LANDMARK_RELATIONS and p.landmark is None:
+        found = find(ctx, cmd.destination, None, p, "destination", prefix)
+        if isinstance(found, Reply):
+            return found
+        p.landmark = found
+    return _do_place(ctx, p, prefix)
+
+
+def _holding_refusal(ctx: TurnContext, cmd: Command, held: int, prefix: str) -> Reply | None:
+    if cmd.pronoun in ("it", "that", "this", "that one", "this one") and ctx.st.last_referent == held:
+        return ctx.reply(f"{prefix}I'm already holding {actions.name(ctx.scene.by_id(held))}.",
+                           {"type": "refused", "reason": "already held"})
+    return ctx.reply(f"{prefix}I'm already holding {actions.name(ctx.scene.by_id(held))} and can hold one "
+                       "thing at a time. Say 'put it down', 'put it back', or where to put it first.",
+                       {"type": "refused", "reason": "hand full"})
+
+
+# ----- acting ------------------------------------------------------------------------------------
+
+
+def _finish(ctx: TurnContext, done: actions.Done, prefix: str) -> Reply:
+    if done.ok:  # one 'undo' takes back the whole instruction
+        ctx.st.remember(done.n_actions, done.pointing)
+    return ctx.reply(prefix + done.text, *done.events, highlight=done.highlight, summary=done.summary)
+
+
+def _undo_last_change(ctx: TurnContext) -> list[Any] | None:
+    """Undo the newest instruction that moved something (and any points after it); None if none."""
+    groups = ctx.st.groups
+    if not any(not pointing for _, pointing in groups):
+        return None
+    results = []
+    while groups:
+        n, pointing = groups.pop()
+        for _ in range(n):
+            results.append(ctx.sim.undo())
+        ctx.changed()
+        if not pointing:
+            break
+    return results
+
+
+def _do_pick(ctx: TurnContext, obj_id: int, prefix: str) -> Reply:
+    scene = ctx.scene
+    done = actions.pick(ctx.sim, scene, obj_id)
+    ctx.changed()
+    if done.ok:
+        ctx.st.picked_from[obj_id] = scene.by_id(obj_id).position
+        ctx.st.last_pick_turn = ctx.st.turn + 1
+    return _finish(ctx, done, prefix)
+
+
+def _do_point(ctx: TurnContext, obj_id: int, prefix: str) -> Reply:
+    done = actions.point(ctx.sim, ctx.scene, obj_id)
+    ctx.changed()
+    return _finish(ctx, done, prefix)
+
+
+def _do_place(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
+    cmd, scene = p.command, ctx.scene
+    n_before = 0
+    if ctx.held != p.target:
+        got = actions.pick(ctx.sim, scene, p.target)
+        ctx.changed()
+        if not got.ok:
+            return _finish(ctx, got, prefix)
+        ctx.st.picked_from[p.target] = scene.by_id(p.target).position
+        ctx.events.extend(got.events)
+        n_before, scene = 1, ctx.scene
+    if cmd.relation in ("on", "in"):
+        done = actions.place_on(ctx.sim, scene, p.target, p.landmark)
+    elif cmd.relation == "between":
+        a, b = (scene.by_id(i) for i in p.pair)
+        spots = placement.between(scene, scene.by_id(p.target), a, b)
+        done = actions.place_at(ctx.sim, scene, p.target, spots, f"down between {actions.name(a)} and {actions.name(b)}")
+    elif cmd.relation in LANDMARK_RELATIONS:
+        done = actions.place_by(ctx.sim, scene, p.target, cmd.relation, p.landmark, scene.user, p.frame)
+    else:
+        frame = "robot" if cmd.region_frame == "your" else "user" if cmd.region_frame == "my" else p.frame
+        region = cmd.region or "middle"
+        spots = placement.region(scene, scene.by_id(p.target), region, scene.user, frame)
+        if cmd.relation == "table":
+            return _put_down(ctx, prefix, back=False, n_before=n_before)
+        where = "down in the middle" if region in ("middle", "centre", "center") else f"down on the {region}"
+        done = actions.place_at(ctx.sim, scene, p.target, spots, where)
+    ctx.changed()
+    if not done.ok and n_before:
+        ctx.sim.undo()  # the place failed: put back what this turn picked, so nothing changed
+        ctx.changed()
+        ctx.events.append({"type": "undone", "actions": 1})
+        return ctx.reply(prefix + done.text, *done.events, highlight=done.highlight)
+    return _finish(ctx, _plus(done, n_before), prefix)
+
+
+def _put_down(ctx: TurnContext, prefix: str, back: bool, n_before: int = 0) -> Reply:
+    held, scene = ctx.held, ctx.scene
+    if held is None:
+        return ctx.reply(f"{prefix}I'm not holding anything.", {"type": "refused", "reason": "not holding"})
+    obj = scene.by_id(held)
+    origin = ctx.st.picked_from.get(held, obj.position)
+    spots = placement.near(scene, obj, origin[:2], exact_first=True)
+    done = actions.place_at(ctx.sim, scene, held, spots, "back where it was" if back else "down")
+    ctx.changed()
+    if done.ok:
+        pos = next(e["position"] for e in done.events if e["type"] == "placed")
+        if pos and math.dist(pos[:2], origin[:2]) > 0.02:
+            done = replace(done, text=done.text.replace("back where it was", "down near where it was")
+                           .replace(" down.", " down near where it was (its old spot is taken)."))
+    elif n_before:
+        ctx.sim.undo()  # this turn's pick: nothing changed after all
+        ctx.changed()
+        ctx.events.append({"type": "undone", "actions": 1})
+        return ctx.reply(prefix + done.text, *done.events)
+    return _finish(ctx, _plus(done, n_before), prefix)
+
+
+def _do_undo(ctx: TurnContext, prefix: str) -> Reply:
+    st = ctx.st
+    st.clear_question()
+    results = _undo_last_change(ctx)
+    if results is None:
+        return ctx.reply(f"{prefix}There's nothing to undo.", {"type": "refused", "reason": "nothing to undo"})
+    st.last_pick_turn = None
+    bad = [r for r in results if not r.ok]
+    if bad:
+        return ctx.reply(f"{prefix}I couldn't undo that: {bad[0].message or bad[0].reason}.",
+                           {"type": "failed", "action": "undo", "reason": bad[0].reason})
+    said = [r.summary for r in results if r.summary and "pointing" not in r.summary]
+    text = "; ".join(said) or "the last action"
+    return ctx.reply(f"{prefix}Undone: {text}.", {"type": "undone", "actions": len(results)})
+
+
+def _do_reset(ctx: TurnContext, prefix: str) -> Reply:
+    ctx.sim.reset()
+    ctx.changed()
+    ctx.st.forget_scene()
+    return ctx.reply(f"{prefix}The table is back as it was at the start.", {"type": "reset"})
+
+
+def _correct(ctx: TurnContext, rest: str, prefix: str) -> Reply:
+    """'no, the other one' right after a pick: put the wrong one back, then take the right one."""
+    st = ctx.st
+    wrong = st.last_referent
+    results = _undo_last_change(ctx) or []
+    ctx.events.append({"type": "undone", "actions": len(results)})
+    st.last_pick_turn = None
+    prefix += f"Sorry, I put {actions.name(ctx.scene.by_id(wrong))} back. "
+    if not rest or re.search(r"\bother\b", rest):
+        return proceed(ctx, Pending(Command("pick", "pick up the other one", pronoun="the other one")), prefix)
+    kind = ctx.scene.by_id(wrong).kind
+    target = re.sub(r"\bone\b", kind, rest) if not any(k in rest for k in (kind,)) else rest
+    return proceed(ctx, Pending(Command("pick", f"pick up {target}", target=target), frame=ctx.frame), prefix)
 
 
 def _plus(done: actions.Done, n_before: int) -> actions.Done:
@@ -278,8 +283,31 @@ def _plus(done: actions.Done, n_before: int) -> actions.Done:
                         done.highlight, done.summary)
 
 
-def _where(user: str) -> str:
-    return {"front": "in front of me", "behind": "behind me", "left": "at my left", "right": "at my right"}[user]
+def _say_help(ctx: TurnContext, cmd: Command, prefix: str) -> str:
+    return HELP
 
 
-__all__ = ["CommandHandlers"]
+def _say_look(ctx: TurnContext, cmd: Command, prefix: str) -> str:
+    return scene_questions.look(ctx.scene, ctx.held)
+
+
+def _say_scene_answer(ctx: TurnContext, cmd: Command, prefix: str) -> str:
+    return scene_questions.answer(cmd, ctx.scene, ctx.held)
+
+
+HANDLERS: dict[str, Handler] = {
+    "help": Handler(_say_help, says=True),
+    "look": Handler(_say_look, says=True),
+    **{kind: Handler(_say_scene_answer, says=True) for kind in scene_questions.KINDS},
+    "undo": Handler(lambda ctx, cmd, prefix: _do_undo(ctx, prefix)),
+    "reset": Handler(lambda ctx, cmd, prefix: _do_reset(ctx, prefix)),
+    "put_down": Handler(lambda ctx, cmd, prefix: _put_down(ctx, prefix, back=False)),
+    "put_back": Handler(lambda ctx, cmd, prefix: _put_down(ctx, prefix, back=True)),
+    "pick": Handler(_act),
+    "point": Handler(_act),
+    "place": Handler(_act),
+    "unknown": Handler(_unknown),
+}
+
+
+__all__ = ["HANDLERS", "LANDMARK_RELATIONS", "Handler", "dispatch", "proceed"]

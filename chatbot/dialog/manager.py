@@ -1,11 +1,14 @@
 """DialogManager: one utterance in, one Reply out; owns the dialog state, the sim and the transcript.
 
-    handle(text)
-      clean the input (control characters, length)      -> refuse with a reason
-      perspective.resolve: "my left", "I'm behind you"   -> grounder frame, user position
-      clarifying?  a new command drops the question; else the answer updates the belief
-      otherwise    intent.parse_command -> pick / place / point / undo / reset / look / help
-                   router -> grounder -> Grounding -> clarify policy -> world.sim action
+    handle(text): a TurnContext (context.py) goes through the stages
+      read     reading.read: clean the input, resolve "my left" / "I'm behind you",
+               parse a Command                                  -> or a refusal / "OK"
+      act      handlers.dispatch: HANDLERS[command.kind], the one table for idle and
+               clarifying turns (an open question takes the words as its answer unless
+               they are a new command)
+        find   finding.find: phrase or pronoun -> object id, through the router
+        ask    asking.clarify / asking.answer: an ambiguous grounding -> a question
+      reply    TurnContext.reply: the text, every event of the turn, the map, the state
       every turn is appended to the transcript file before the Reply goes back
 
 No Textual here: the TUI (chatbot/tui/) and the console are thin skins over this class.
@@ -21,21 +24,19 @@ from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
-from chatbot.dialog.handlers import CommandHandlers
-from chatbot.dialog.intent import clean_input, parse_command
-from chatbot.dialog.perspective import resolve
-from chatbot.transcripts.recorder import Recorder
+from chatbot.dialog.context import TurnContext
+from chatbot.dialog.handlers import dispatch
+from chatbot.dialog.reading import WHERE_WORDS, read
 from chatbot.dialog.reply import Reply
-from chatbot.router import MODES, Router
 from chatbot.dialog.state import DialogState, belief_of
+from chatbot.router import MODES, Router
 from chatbot.transcripts.format import POLICY_NAMES, header_text
+from chatbot.transcripts.recorder import Recorder
 from grounders.base import Grounder
 from world.scene import USER_POSITIONS, Scene
 
 log = logging.getLogger(__name__)
 
-WHERE_WORDS = {"front": "in front of me, across the table", "behind": "behind me, sharing my view",
-               "left": "at my left side", "right": "at my right side"}
 _SHARED: dict[str, Grounder] = {}  # grounders built once per process: loading weights is the slow part
 _SHARED_LOCK = threading.Lock()
 
@@ -55,7 +56,7 @@ def _check(name: str, value: str, allowed: tuple[str, ...]) -> None:
         raise ValueError(f"unknown {name} {value!r}; choose one of {', '.join(allowed)}")
 
 
-class DialogManager(CommandHandlers):
+class DialogManager:
     """The conversation with the robot (see the module docstring).
 
     Args:
@@ -85,7 +86,6 @@ class DialogManager(CommandHandlers):
         self._initial = scene
         self._scene_cache = scene
         self._user = scene.user
-        self._frame: str | None = None
         self._policy = policy
         sources = dict(grounders) if grounders is not None else {n: (lambda n=n: shared_grounder(n)) for n in ("adcg", "neural")}
         self._router = Router(grounder, sources)
@@ -93,7 +93,7 @@ class DialogManager(CommandHandlers):
         self._sim_config = sim_config
         self._lock = threading.RLock()
         self._st = DialogState()
-        self._events: list[dict[str, Any]] = []
+        self._turn: TurnContext | None = None  # the turn in progress (its events go into a fault's reply)
         self._ready = False
         self._recorder = Recorder(transcript, self._header())
 
@@ -118,7 +118,7 @@ class DialogManager(CommandHandlers):
 
     @property
     def state(self) -> dict[str, Any]:
-        return self._snapshot()
+        return self._snapshot(self._user)
 
     @property
     def policy(self) -> str:
@@ -172,13 +172,16 @@ class DialogManager(CommandHandlers):
     def handle(self, text: str) -> Reply:
         """Answer one utterance. Never raises; the turn is in the transcript before this returns."""
         with self._lock:
-            self._events = []
+            self._turn = None
             try:
                 self.load_models(warm=False)
                 reply = self._handle(text)
             except Exception as exc:  # noqa: BLE001 - the promise is: no traceback reaches the user
                 log.exception("dialog fault on %r", text)
-                reply = self._reply(f"Something went wrong inside me ({type(exc).__name__}: {exc}). The "
+                ctx = self._turn or self._context()
+                ctx.changed()
+                self._user = ctx.user
+                reply = ctx.reply(f"Something went wrong inside me ({type(exc).__name__}: {exc}). The "
                                     "conversation and its transcript are intact; try again, or say 'reset'.",
                                     {"type": "error", "error": type(exc).__name__})
             self._record({"user": text if isinstance(text, str) else repr(text)}, reply)
@@ -187,7 +190,7 @@ class DialogManager(CommandHandlers):
     def set_policy(self, name: str) -> Reply:
         with self._lock:
             if name not in POLICY_NAMES:
-                return self._reply(f"There's no policy {name!r}; choose one of {', '.join(POLICY_NAMES)}.",
+                return self._context().reply(f"There's no policy {name!r}; choose one of {', '.join(POLICY_NAMES)}.",
                                    {"type": "refused", "reason": "unknown policy"})
             self._policy = name
             return self._setting("policy", name, f"Clarification policy is now {name}.")
@@ -195,7 +198,7 @@ class DialogManager(CommandHandlers):
     def set_grounder(self, name: str) -> Reply:
         with self._lock:
             if name not in MODES:
-                return self._reply(f"There's no grounder {name!r}; choose one of {', '.join(MODES)}.",
+                return self._context().reply(f"There's no grounder {name!r}; choose one of {', '.join(MODES)}.",
                                    {"type": "refused", "reason": "unknown grounder"})
             self._router.mode = name
             self._ready = False  # a newly allowed grounder loads on the next turn
@@ -205,7 +208,7 @@ class DialogManager(CommandHandlers):
     def set_user(self, position: str) -> Reply:
         with self._lock:
             if position not in USER_POSITIONS:
-                return self._reply(f"There's no position {position!r}; choose one of {', '.join(USER_POSITIONS)}.",
+                return self._context().reply(f"There's no position {position!r}; choose one of {', '.join(USER_POSITIONS)}.",
                                    {"type": "refused", "reason": "unknown position"})
             self._move_user(position)
             return self._setting("user", position, f"OK: you're standing {WHERE_WORDS[position]}.")
@@ -213,7 +216,6 @@ class DialogManager(CommandHandlers):
     def new_scene(self, scene: Scene) -> Reply:
         """Start over on another table; the transcript continues in a new file (one scene per file)."""
         with self._lock:
-            self._events = []
             try:
                 if self._sim is None:
                     self._start_sim(scene)
@@ -223,13 +225,13 @@ class DialogManager(CommandHandlers):
                 log.exception("new scene refused")
                 if self._sim is not None:
                     self._sim.reset(self._initial)  # back to the table we had
-                return self._reply(f"I couldn't set up that table ({type(exc).__name__}: {exc}); the old one "
+                return self._context().reply(f"I couldn't set up that table ({type(exc).__name__}: {exc}); the old one "
                                    "is still here.", {"type": "error", "error": type(exc).__name__})
             self._initial = scene
             self._user = scene.user
             self._st.forget_scene()
             self._recorder.rotate(self._header())
-            return self._reply(f"New table with {len(scene.objects)} objects. What should I do?",
+            return self._context().reply(f"New table with {len(scene.objects)} objects. What should I do?",
                                {"type": "new_scene", "objects": len(scene.objects)})
 
     def reset(self) -> Reply:
@@ -264,29 +266,19 @@ class DialogManager(CommandHandlers):
     # ----- turn machinery ----------------------------------------------------------------------------
 
     def _handle(self, text: str) -> Reply:
-        clean, problem = clean_input(text)
-        if problem:
-            return self._reply(problem, {"type": "refused", "reason": "bad input"})
-        view = resolve(clean)
-        prefix = ""
-        if view.user and view.user != self.scene.user:
-            self._move_user(view.user)
-            self._events.append({"type": "user_moved", "user": view.user})
-            prefix = f"OK: you're standing {WHERE_WORDS[view.user]}. "
-        elif view.user:
-            prefix = f"Yes, you're standing {WHERE_WORDS[view.user]}. "
-        if not view.text:
-            again = f" {self._st.question}" if self._st.mode == "clarifying" else ""
-            return self._reply((prefix.strip() or "OK.") + again)
-        self._frame = view.frame
-        command = parse_command(view.text)
-        if self._st.mode == "clarifying":
-            reply = self._while_clarifying(command, view.text, prefix)
-            if reply is not None:
-                return reply
-            prefix += "OK, forget my question. "
-            self._st.clear_question()
-        return self._dispatch(command, prefix)
+        ctx = self._turn = self._context()
+        got = read(ctx, text)
+        if isinstance(got, Reply):
+            reply = got
+        else:
+            reply = dispatch(ctx, got.command, got.text, got.prefix)
+        self._user = ctx.user
+        return reply
+
+    def _context(self) -> TurnContext:
+        """A fresh context for one turn (or for the reply to a setting)."""
+        return TurnContext(sim=self._sim, base=self._scene_cache, user=self._user, st=self._st, router=self._router,
+                           policy=self._policy, status=lambda ctx: self._snapshot(ctx.user))
 
     def _start_sim(self, scene: Scene) -> None:
         from world.sim import Sim, SimConfig
@@ -298,27 +290,14 @@ class DialogManager(CommandHandlers):
         """The person walked round the table: the same objects, another viewpoint."""
         self._user = position
 
-    def _reply(self, text: str, *events: dict[str, Any], highlight: int | None = None, summary: str = "") -> Reply:
-        self._events.extend(events)
-        return Reply(text=text, scene_ascii=self._map(highlight, summary), events=tuple(self._events),
-                     state=self._snapshot())
-
-    def _map(self, highlight: int | None, summary: str) -> str:
-        try:
-            from world.ascii import render_map
-
-            return render_map(self.scene, held=self._held(), highlight=highlight, summary=summary or None)
-        except ImportError:
-            return ""
-
     def _held(self) -> int | None:
         return getattr(self._sim, "held", None) if self._sim is not None else None
 
-    def _snapshot(self) -> dict[str, Any]:
+    def _snapshot(self, user: str) -> dict[str, Any]:
         st = self._st
         belief = belief_of(st.session) if st.session is not None else {}
         return {"mode": st.mode, "grounder": st.grounder or self._router.mode, "grounder_setting": self._router.mode,
-                "route_reason": st.route_reason, "policy": self._policy, "user": self.scene.user,
+                "route_reason": st.route_reason, "policy": self._policy, "user": user,
                 "scene": self._initial.name or f"{len(self._initial.objects)} objects", "held": self._held(),
                 "belief": belief, "question": st.question, "turn": st.turn, "models_ready": self._ready,
                 "unavailable": dict(self._router.unavailable),
@@ -332,8 +311,7 @@ class DialogManager(CommandHandlers):
                            time.strftime("%Y-%m-%dT%H:%M:%S%z"))
 
     def _setting(self, key: str, value: str, text: str) -> Reply:
-        self._events = [{"type": "setting", key: value}]
-        reply = self._reply(text)
+        reply = self._context().reply(text, {"type": "setting", key: value})
         self._record({"set": {key: value}}, reply)
         return reply
 

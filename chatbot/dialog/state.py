@@ -11,6 +11,8 @@ from typing import Any
 
 from chatbot.dialog.intent import Command
 
+MAX_UNDO = 30  # the sim keeps 32 undo steps; an instruction takes at most two
+
 
 @dataclass
 class Pending:
@@ -48,6 +50,12 @@ class DialogState:
     route_reason: str = ""
     turn: int = 0
 
+    def remember(self, n_actions: int, pointing: bool) -> None:
+        """One instruction took `n_actions` sim steps: one 'undo' takes them all back."""
+        if n_actions:
+            self.groups.append((n_actions, pointing))
+            del self.groups[:-MAX_UNDO]
+
     def clear_question(self) -> None:
         self.mode, self.session, self.pending, self.question = "idle", None, None, ""
 
@@ -70,4 +78,4 @@ def belief_of(session: Any) -> dict[int, float]:
     return {int(k): round(float(v), 4) for k, v in items}
 
 
-__all__ = ["Pending", "DialogState", "belief_of"]
+__all__ = ["MAX_UNDO", "Pending", "DialogState", "belief_of"]

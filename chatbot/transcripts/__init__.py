@@ -6,7 +6,14 @@
     saving.py    /save: writing scenes and transcripts where the user asks, safely
 """
 
-from chatbot.transcripts.format import Expect, Transcript, TranscriptError, Turn, load_transcript, parse_transcript
+from chatbot.transcripts.format import (
+    Expect,
+    Transcript,
+    TranscriptError,
+    Turn,
+    load_transcript,
+    parse_transcript,
+)
 
 # Only the format here: recorder and replay import the dialog, which records through this package.
 __all__ = ["Expect", "Transcript", "TranscriptError", "Turn", "load_transcript", "parse_transcript"]

@@ -6,8 +6,8 @@ out without a word (chatbot/handlers.py `_inventory`). Now the reply says it has
 from __future__ import annotations
 
 from chatbot.dialog import DialogManager
-from tests.chatbot.dialog_support import SCENE, ScriptedGrounder
 from tests.chatbot.dialog.test_physics_faults import _knock_off
+from tests.chatbot.dialog_support import SCENE, ScriptedGrounder
 
 
 def test_fallen_object_is_reported_not_listed():

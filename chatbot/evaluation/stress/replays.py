@@ -52,8 +52,8 @@ def _first_difference(a, b) -> str:
 
 def fingerprints_main(folder: Path = TRANSCRIPTS, names: list[str] | None = None) -> dict[str, str]:
     """Replay each transcript in `folder` (or only `names` there) once, on one shared sim: {name: fingerprint}."""
-    from chatbot.transcripts.replay import replay
     from chatbot.transcripts.format import load_transcript
+    from chatbot.transcripts.replay import replay
     from world.sim import Sim
 
     out, sim = {}, None

@@ -64,8 +64,8 @@ def run_slash(n: int, seed: int = 0, progress: Callable[[str], None] | None = No
     """`n` lines through Session.run on a recording DialogManager, then replay the recording."""
     from chatbot.app.commands import Session
     from chatbot.dialog import DialogManager
-    from chatbot.transcripts.replay import replay
     from chatbot.transcripts.format import TranscriptError, load_transcript
+    from chatbot.transcripts.replay import replay
     from world.generate import generate
 
     say = progress or (lambda _m: None)

@@ -5,9 +5,9 @@ import json
 import pytest
 
 from chatbot.dialog import DialogManager
-from chatbot.transcripts.replay import check_turn, replay, replay_files
 from chatbot.dialog.reply import Reply
 from chatbot.transcripts.format import Expect, TranscriptError, load_transcript, parse_transcript
+from chatbot.transcripts.replay import check_turn, replay, replay_files
 from tests.chatbot.dialog_support import SCENE, ScriptedGrounder
 
 SCENE_LINE = "scene: " + json.dumps(SCENE.to_dict())

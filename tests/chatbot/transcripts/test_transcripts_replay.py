@@ -5,8 +5,8 @@ from pathlib import Path
 import pytest
 
 from chatbot.dialog import shared_grounder
-from chatbot.transcripts.replay import replay, report
 from chatbot.transcripts.format import load_transcript
+from chatbot.transcripts.replay import replay, report
 
 TRANSCRIPTS = sorted((Path(__file__).parents[3] / "transcripts").glob("*.yaml"))
 

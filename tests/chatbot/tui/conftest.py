@@ -8,8 +8,8 @@ import time
 
 import pytest
 
-from chatbot.dialog.reply import Reply
 from chatbot.app.startup import StartConfig
+from chatbot.dialog.reply import Reply
 
 
 async def _settle(pilot, timeout: float = 60.0) -> None:
