@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from chatbot.dialog import placement
+from chatbot.dialog.events import Event, Failed, Picked, Placed, Pointed, Refused
 from world.outcome import TARGET_OCCUPIED, TOO_CLOSE, ActionResult
 from world.scene import Scene, SceneObject
 
@@ -21,7 +22,7 @@ class Done:
     """What an action did: `text` for the user, `events`, `n_actions` undoable sim steps, `ok`."""
 
     text: str
-    events: tuple[dict[str, Any], ...] = ()
+    events: tuple[Event, ...] = ()
     n_actions: int = 0
     ok: bool = True
     highlight: int | None = None
@@ -39,7 +40,7 @@ def _failed(what: str, obj: SceneObject, result: ActionResult) -> Done:
     """`what` is the whole attempted act: 'pick up the red block (3)'."""
     why = (result.message or result.reason or "the simulator gave no reason").rstrip(".")
     return Done(f"I couldn't {what}: {why}. Nothing changed.",
-                ({"type": "failed", "action": result.action, "object": obj.id, "reason": result.reason or why},),
+                (Failed(result.action, obj.id, result.reason or why),),
                 ok=False, highlight=obj.id, summary=result.summary)
 
 
@@ -48,7 +49,7 @@ def pick(sim: Any, scene: Scene, obj_id: int, prefix: str = "") -> Done:
     result = sim.pick(obj_id)
     if not result.ok:
         return _failed(f"pick up {name(obj)}", obj, result)
-    return Done(f"{prefix}I picked up {name(obj)}.", ({"type": "picked", "object": obj_id},), 1,
+    return Done(f"{prefix}I picked up {name(obj)}.", (Picked(obj_id),), 1,
                 highlight=obj_id, summary=result.summary)
 
 
@@ -58,7 +59,7 @@ def place_on(sim: Any, scene: Scene, obj_id: int, landmark_id: int) -> Done:
     if not result.ok:
         return _failed(f"put {name(obj)} on {name(landmark)}", obj, result)
     return Done(f"I put {name(obj)} on {name(landmark)}.",
-                ({"type": "placed", "object": obj_id, "onto": landmark_id, "position": _pos(result)},), 1,
+                (Placed(obj_id, landmark_id, _pos(result)),), 1,
                 highlight=obj_id, summary=result.summary)
 
 
@@ -70,7 +71,7 @@ def place_at(sim: Any, scene: Scene, obj_id: int, spots: list[tuple[float, float
     obj = scene.by_id(obj_id)
     if not spots:
         return Done(f"There's no free spot {where.removeprefix('down ')} that I can reach for {name(obj)}. "
-                    "Try another place.", ({"type": "refused", "reason": "no room"},), ok=False)
+                    "Try another place.", (Refused("no room"),), ok=False)
     result = None
     for xy in spots:
         result = sim.place(obj_id, (float(xy[0]), float(xy[1])))
@@ -79,7 +80,7 @@ def place_at(sim: Any, scene: Scene, obj_id: int, spots: list[tuple[float, float
     if not result.ok:
         return _failed(f"put {name(obj)} {where}", obj, result)
     return Done(f"I put {name(obj)} {where}.",
-                ({"type": "placed", "object": obj_id, "position": _pos(result)},), 1,
+                (Placed(obj_id, None, _pos(result)),), 1,
                 highlight=obj_id, summary=result.summary)
 
 
@@ -100,13 +101,13 @@ def point(sim: Any, scene: Scene, obj_id: int, text: str | None = None) -> Done:
     result = sim.point(obj_id)
     if not result.ok:
         return _failed(f"point at {name(obj)}", obj, result)
-    return Done(text or f"That's {name(obj)}: I'm pointing at it.", ({"type": "pointed", "object": obj_id},), 1,
+    return Done(text or f"That's {name(obj)}: I'm pointing at it.", (Pointed(obj_id),), 1,
                 highlight=obj_id, summary=result.summary, pointing=True)
 
 
-def _pos(result: ActionResult) -> list[float] | None:
+def _pos(result: ActionResult) -> tuple[float, ...] | None:
     pos = result.final_position or result.target
-    return [round(float(v), 4) for v in pos] if pos is not None else None
+    return tuple(round(float(v), 4) for v in pos) if pos is not None else None
 
 
 __all__ = ["Done", "name", "pick", "place_on", "place_at", "place_by", "point"]

@@ -13,12 +13,12 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, replace
-from typing import Any
 
 from chatbot.clarify.checked_describer import CheckedDescriber
 from chatbot.clarify.claims import read_claims
 from chatbot.dialog import actions
 from chatbot.dialog.context import TurnContext
+from chatbot.dialog.events import Asked, Cancelled, Event, Refused, UnclearAnswer
 from chatbot.dialog.reply import Reply
 from chatbot.dialog.state import Pending, belief_of
 from chatbot.router import Route
@@ -67,7 +67,7 @@ def next_step(ctx: TurnContext, prefix: str) -> int | Reply:
     step = st.session.next()
     kind = type(step).__name__
     if kind == "Ask":
-        events: list[dict[str, Any]] = []
+        events: list[Event] = []
         highlight = None
         if getattr(step, "pointing", False):
             done = actions.point(ctx.sim, ctx.scene, step.object_id, text="")
@@ -77,8 +77,7 @@ def next_step(ctx: TurnContext, prefix: str) -> int | Reply:
             events.extend(done.events)
             highlight = step.object_id
         st.question = step.text
-        return ctx.reply(prefix + step.text, *events, {"type": "asked", "object": step.object_id,
-                                                       "kind": getattr(step, "kind", ""), "question": step.text},
+        return ctx.reply(prefix + step.text, *events, Asked(step.object_id, getattr(step, "kind", ""), step.text),
                          highlight=highlight)
     p = st.pending
     if kind == "Choose":
@@ -89,7 +88,7 @@ def next_step(ctx: TurnContext, prefix: str) -> int | Reply:
     st.last_candidates = p.candidates
     st.clear_question()
     return ctx.reply(f"{prefix}OK, I'll stop asking: {reason or 'I still cannot tell which one you mean'}. "
-                     "Nothing moved.", {"type": "refused", "reason": "gave up"})
+                     "Nothing moved.", Refused("gave up"))
 
 
 def answer(ctx: TurnContext, text: str, prefix: str) -> Reply | Resume:
@@ -104,10 +103,10 @@ def answer(ctx: TurnContext, text: str, prefix: str) -> Reply | Resume:
     kind = getattr(got, "kind", "unknown")
     if kind == "cancel":
         st.clear_question()
-        return ctx.reply(f"{prefix}OK, never mind. Nothing moved.", {"type": "cancelled"})
+        return ctx.reply(f"{prefix}OK, never mind. Nothing moved.", Cancelled())
     if kind == "unknown":
         return ctx.reply(f"{prefix}Sorry, I didn't get that. {st.question} Say yes or no, describe it, or say 'cancel'.",
-                         {"type": "unclear_answer"})
+                         UnclearAnswer())
     note = getattr(got, "note", "")
     prefix += f"{note} " if note else ""
     step = next_step(ctx, prefix)

@@ -18,6 +18,7 @@ from chatbot.clarify.claims import NounPhrase, kind_of, read_claims
 from chatbot.dialog import actions
 from chatbot.dialog.asking import clarify
 from chatbot.dialog.context import TurnContext
+from chatbot.dialog.events import Grounded, Refused
 from chatbot.dialog.reply import Reply
 from chatbot.dialog.scene_questions import inventory
 from chatbot.dialog.state import Pending
@@ -48,7 +49,7 @@ def find_pair(ctx: TurnContext, p: Pending, prefix: str) -> None | Reply:
             return None
     if len(parts) != 2:
         return ctx.reply(f"{prefix}Between which two objects? Say e.g. 'put it between the red block and the "
-                           "blue block'.", {"type": "refused", "reason": "no pair"})
+                           "blue block'.", Refused("no pair"))
     while len(p.pair) < 2:
         if p.landmark is not None:  # a question just settled the next one
             p.pair, p.landmark = p.pair + (p.landmark,), None
@@ -60,7 +61,7 @@ def find_pair(ctx: TurnContext, p: Pending, prefix: str) -> None | Reply:
     if p.pair[0] == p.pair[1]:
         p.pair = ()
         return ctx.reply(f"{prefix}'{parts[0]}' and '{parts[1]}' are the same object; between which two?",
-                           {"type": "refused", "reason": "no pair"})
+                           Refused("no pair"))
     return None
 
 def find(ctx: TurnContext, phrase: str | None, pronoun: str | None, p: Pending, role: str, prefix: str) -> int | Reply:
@@ -72,21 +73,21 @@ def find(ctx: TurnContext, phrase: str | None, pronoun: str | None, p: Pending, 
         if not phrase and held is not None and p.command.kind == "place":
             return held
         return ctx.reply(f"{prefix}Which object? Say e.g. 'pick up the red block'.",
-                           {"type": "refused", "reason": "no object named"})
+                           Refused("no object named"))
     head = _head_word(words_of(phrase))
     if role != "destination" and head in _NOT_OBJECTS:
-        return ctx.reply(f"{prefix}{_NOT_OBJECTS[head]} {inventory(ctx.scene, ctx.held)}", {"type": "refused", "reason": "not an object"})
+        return ctx.reply(f"{prefix}{_NOT_OBJECTS[head]} {inventory(ctx.scene, ctx.held)}", Refused("not an object"))
     unknown = _unknown_words(ctx, phrase)
     if unknown:
-        return ctx.reply(prefix + _unknown_text(ctx, unknown, phrase), {"type": "refused", "reason": "unknown words"})
+        return ctx.reply(prefix + _unknown_text(ctx, unknown, phrase), Refused("unknown words"))
     absent = _absent_kind(ctx, phrase)
     if absent:
         return ctx.reply(f"{prefix}I don't see {_article(absent)} {absent} on the table, so I can't find {phrase}. "
-                           f"{inventory(ctx.scene, ctx.held)}", {"type": "refused", "reason": "kind not on the table"})
+                           f"{inventory(ctx.scene, ctx.held)}", Refused("kind not on the table"))
     route = ctx.router.route(phrase, ctx.scene)
     if route is None:
         why = "; ".join(ctx.router.unavailable.values()) or "no grounder is set up"
-        return ctx.reply(f"{prefix}I can't ground anything right now: {why}.", {"type": "refused", "reason": "no grounder"})
+        return ctx.reply(f"{prefix}I can't ground anything right now: {why}.", Refused("no grounder"))
     return _use_route(ctx, route, phrase, p, role, prefix)
 
 def _use_route(ctx: TurnContext, route: Route, phrase: str, p: Pending, role: str, prefix: str) -> int | Reply:
@@ -109,16 +110,15 @@ def _use_route(ctx: TurnContext, route: Route, phrase: str, p: Pending, role: st
             ambiguous = True
             kept = kept or {o.id: 1.0 for o in ctx.scene.objects if o.kind in kinds and o.id not in exclude}
         probs, referents = kept, kept_referents
-    ctx.events.append({"type": "grounded", "role": role, "grounder": route.grounder, "reason": route.reason,
-                         "referents": referents, "ambiguous": ambiguous})
+    ctx.events.append(Grounded(role, route.grounder, route.reason, tuple(referents), ambiguous))
     if not referents and not (ambiguous and probs):
         why = f" ({g.reason})" if g.reason else ""
         return ctx.reply(f"{prefix}I can't find {phrase} here{why}. {inventory(ctx.scene, ctx.held)}",
-                           {"type": "refused", "reason": "nothing fits"})
+                           Refused("nothing fits"))
     if len(referents) > 1:  # a plural or a structure ("the group"), however sure the grounder is of which
         names = ", ".join(actions.name(ctx.scene.by_id(i)) for i in referents)
         return ctx.reply(f"{prefix}'{phrase}' means {len(referents)} objects ({names}); I can handle one at a "
-                           "time. Which one?", {"type": "refused", "reason": "plural"})
+                           "time. Which one?", Refused("plural"))
     if ambiguous or len(referents) != 1:
         return clarify(ctx, route, probs or {i: 1.0 / len(referents) for i in referents}, p, role, prefix)
     if role != "destination":  # "the other one" later means another of this kind, not of an older question
@@ -131,18 +131,18 @@ def _use_route(ctx: TurnContext, route: Route, phrase: str, p: Pending, role: st
 def _pronoun(ctx: TurnContext, pronoun: str, p: Pending, role: str, prefix: str) -> int | Reply:
     st, held = ctx.st, ctx.held
     if pronoun in _PLURAL:
-        return ctx.reply(f"{prefix}I can handle one object at a time; which one?", {"type": "refused", "reason": "plural"})
+        return ctx.reply(f"{prefix}I can handle one object at a time; which one?", Refused("plural"))
     if "other" in pronoun:
         others = [i for i in st.last_candidates if i != st.last_referent and i != held and i in ctx.scene.ids]
         if not others:
             return ctx.reply(f"{prefix}I don't know which 'other one' you mean; name it, e.g. 'the blue mug'.",
-                               {"type": "refused", "reason": "no other"})
+                               Refused("no other"))
         return max(others, key=lambda i: (st.last_belief.get(i, 0.0), -i))
     if p.command.kind == "place" and held is not None:
         return held
     if st.last_referent is None or st.last_referent not in ctx.scene.ids:
         return ctx.reply(f"{prefix}I don't know what '{pronoun}' is yet; name the object, e.g. 'the red block'.",
-                           {"type": "refused", "reason": "unknown pronoun"})
+                           Refused("unknown pronoun"))
     return st.last_referent
 
 def _unknown_words(ctx: TurnContext, phrase: str) -> list[str]:
@@ -187,7 +187,7 @@ def _no_such_colour(ctx: TurnContext, route: Route, head: NounPhrase, exclude: s
     if len(of_kind) == 1:
         only = of_kind[0]
         return ctx.reply(f"{prefix}{said}; the only {kind} is {actions.name(only)}. Say 'the {only.color} "
-                           f"{kind}' if you mean it.", {"type": "refused", "reason": "nothing fits"})
+                           f"{kind}' if you mean it.", Refused("nothing fits"))
     return clarify(ctx, route, {o.id: 1.0 for o in of_kind}, p, role, f"{prefix}{said}. ")
 
 def bare_noun_phrase(ctx: TurnContext, text: str) -> str | None:

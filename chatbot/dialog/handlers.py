@@ -20,6 +20,7 @@ from typing import Any
 from chatbot.dialog import actions, asking, placement, scene_questions
 from chatbot.dialog.asking import HELP, Resume
 from chatbot.dialog.context import TurnContext
+from chatbot.dialog.events import Failed, Placed, Refused, Reset, Undone
 from chatbot.dialog.finding import bare_noun_phrase, find, find_pair
 from chatbot.dialog.intent import Command
 from chatbot.dialog.reply import Reply
@@ -74,21 +75,21 @@ def _unknown(ctx: TurnContext, cmd: Command, prefix: str) -> Reply:
         return _correct(ctx, correction.group("rest").strip(), prefix)
     if _ANSWER_WORDS.match(cmd.text):
         return ctx.reply(f"{prefix}I haven't asked anything just now. Tell me what to do, e.g. "
-                           "'pick up the red block'.", {"type": "refused", "reason": "no question open"})
+                           "'pick up the red block'.", Refused("no question open"))
     phrase = bare_noun_phrase(ctx, cmd.target or cmd.text)
     if phrase:  # "the bottle next to the teddy bear", "yellow mug": an instruction to pick it up
         return proceed(ctx, Pending(Command("pick", cmd.text, target=phrase), frame=ctx.frame), prefix)
     if cmd.target or cmd.pronoun:  # "the red one", "the robot": no object kind, no verb
         np = cmd.target or cmd.pronoun
         return ctx.reply(f"{prefix}What should I do with {np}? Say 'pick up {np}', 'point at {np}' or "
-                           f"'put {np} on ...'.", {"type": "refused", "reason": "no verb"})
+                           f"'put {np} on ...'.", Refused("no verb"))
     if not cmd.text.strip():  # only greetings and courtesies ("hello", "thanks", "ok please")
         return ctx.reply(f"{prefix}I'm listening: tell me what to do, e.g. 'pick up the red block', 'what do you see' "
-                           "or 'help'.", {"type": "refused", "reason": "no instruction"})
+                           "or 'help'.", Refused("no instruction"))
     shown = cmd.text if len(cmd.text) <= 60 else cmd.text[:57] + "..."
     return ctx.reply(f"{prefix}I didn't understand '{shown}'. Try 'pick up the red block', 'put it on the "
                        "blue mug', 'point at the duck', 'what do you see' or 'help'.",
-                       {"type": "refused", "reason": "not understood"})
+                       Refused("not understood"))
 
 
 # ----- a command, once its objects are found --------------------------------------------------
@@ -114,10 +115,10 @@ def proceed(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
     if held is not None and held != p.target:
         return ctx.reply(f"{prefix}I'm holding {actions.name(ctx.scene.by_id(held))}; I'll need to put it "
                            "down before I can move another object. Say 'put it down' or where to put it.",
-                           {"type": "refused", "reason": "hand full"})
+                           Refused("hand full"))
     if cmd.relation is None:
         return ctx.reply(f"{prefix}Where should I put {actions.name(ctx.scene.by_id(p.target))}? Say e.g. "
-                           "'put it on the blue block' or 'put it down'.", {"type": "refused", "reason": "no destination"})
+                           "'put it on the blue block' or 'put it down'.", Refused("no destination"))
     if cmd.relation == "between" and len(p.pair) < 2:
         found = find_pair(ctx, p, prefix)
         if isinstance(found, Reply):
@@ -133,10 +134,10 @@ def proceed(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
 def _holding_refusal(ctx: TurnContext, cmd: Command, held: int, prefix: str) -> Reply | None:
     if cmd.pronoun in ("it", "that", "this", "that one", "this one") and ctx.st.last_referent == held:
         return ctx.reply(f"{prefix}I'm already holding {actions.name(ctx.scene.by_id(held))}.",
-                           {"type": "refused", "reason": "already held"})
+                           Refused("already held"))
     return ctx.reply(f"{prefix}I'm already holding {actions.name(ctx.scene.by_id(held))} and can hold one "
                        "thing at a time. Say 'put it down', 'put it back', or where to put it first.",
-                       {"type": "refused", "reason": "hand full"})
+                       Refused("hand full"))
 
 
 # ----- acting ------------------------------------------------------------------------------------
@@ -211,7 +212,7 @@ def _do_place(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
     if not done.ok and n_before:
         ctx.sim.undo()  # the place failed: put back what this turn picked, so nothing changed
         ctx.changed()
-        ctx.events.append({"type": "undone", "actions": 1})
+        ctx.events.append(Undone(1))
         return ctx.reply(prefix + done.text, *done.events, highlight=done.highlight)
     return _finish(ctx, _plus(done, n_before), prefix)
 
@@ -219,21 +220,21 @@ def _do_place(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
 def _put_down(ctx: TurnContext, prefix: str, back: bool, n_before: int = 0) -> Reply:
     held, scene = ctx.held, ctx.scene
     if held is None:
-        return ctx.reply(f"{prefix}I'm not holding anything.", {"type": "refused", "reason": "not holding"})
+        return ctx.reply(f"{prefix}I'm not holding anything.", Refused("not holding"))
     obj = scene.by_id(held)
     origin = ctx.st.picked_from.get(held, obj.position)
     spots = placement.near(scene, obj, origin[:2], exact_first=True)
     done = actions.place_at(ctx.sim, scene, held, spots, "back where it was" if back else "down")
     ctx.changed()
     if done.ok:
-        pos = next(e["position"] for e in done.events if e["type"] == "placed")
+        pos = next(e.position for e in done.events if isinstance(e, Placed))
         if pos and math.dist(pos[:2], origin[:2]) > 0.02:
             done = replace(done, text=done.text.replace("back where it was", "down near where it was")
                            .replace(" down.", " down near where it was (its old spot is taken)."))
     elif n_before:
         ctx.sim.undo()  # this turn's pick: nothing changed after all
         ctx.changed()
-        ctx.events.append({"type": "undone", "actions": 1})
+        ctx.events.append(Undone(1))
         return ctx.reply(prefix + done.text, *done.events)
     return _finish(ctx, _plus(done, n_before), prefix)
 
@@ -243,22 +244,22 @@ def _do_undo(ctx: TurnContext, prefix: str) -> Reply:
     st.clear_question()
     results = _undo_last_change(ctx)
     if results is None:
-        return ctx.reply(f"{prefix}There's nothing to undo.", {"type": "refused", "reason": "nothing to undo"})
+        return ctx.reply(f"{prefix}There's nothing to undo.", Refused("nothing to undo"))
     st.last_pick_turn = None
     bad = [r for r in results if not r.ok]
     if bad:
         return ctx.reply(f"{prefix}I couldn't undo that: {bad[0].message or bad[0].reason}.",
-                           {"type": "failed", "action": "undo", "reason": bad[0].reason})
+                           Failed("undo", None, bad[0].reason))
     said = [r.summary for r in results if r.summary and "pointing" not in r.summary]
     text = "; ".join(said) or "the last action"
-    return ctx.reply(f"{prefix}Undone: {text}.", {"type": "undone", "actions": len(results)})
+    return ctx.reply(f"{prefix}Undone: {text}.", Undone(len(results)))
 
 
 def _do_reset(ctx: TurnContext, prefix: str) -> Reply:
     ctx.sim.reset()
     ctx.changed()
     ctx.st.forget_scene()
-    return ctx.reply(f"{prefix}The table is back as it was at the start.", {"type": "reset"})
+    return ctx.reply(f"{prefix}The table is back as it was at the start.", Reset())
 
 
 def _correct(ctx: TurnContext, rest: str, prefix: str) -> Reply:
@@ -266,7 +267,7 @@ def _correct(ctx: TurnContext, rest: str, prefix: str) -> Reply:
     st = ctx.st
     wrong = st.last_referent
     results = _undo_last_change(ctx) or []
-    ctx.events.append({"type": "undone", "actions": len(results)})
+    ctx.events.append(Undone(len(results)))
     st.last_pick_turn = None
     prefix += f"Sorry, I put {actions.name(ctx.scene.by_id(wrong))} back. "
     if not rest or re.search(r"\bother\b", rest):

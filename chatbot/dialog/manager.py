@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import Any
 
 from chatbot.dialog.context import TurnContext
+from chatbot.dialog.events import Error, NewScene, Refused, Setting
 from chatbot.dialog.handlers import dispatch
 from chatbot.dialog.reading import WHERE_WORDS, read
 from chatbot.dialog.reply import Reply
@@ -183,7 +184,7 @@ class DialogManager:
                 self._user = ctx.user
                 reply = ctx.reply(f"Something went wrong inside me ({type(exc).__name__}: {exc}). The "
                                     "conversation and its transcript are intact; try again, or say 'reset'.",
-                                    {"type": "error", "error": type(exc).__name__})
+                                    Error(type(exc).__name__))
             self._record({"user": text if isinstance(text, str) else repr(text)}, reply)
             return reply
 
@@ -191,7 +192,7 @@ class DialogManager:
         with self._lock:
             if name not in POLICY_NAMES:
                 return self._context().reply(f"There's no policy {name!r}; choose one of {', '.join(POLICY_NAMES)}.",
-                                   {"type": "refused", "reason": "unknown policy"})
+                                   Refused("unknown policy"))
             self._policy = name
             return self._setting("policy", name, f"Clarification policy is now {name}.")
 
@@ -199,7 +200,7 @@ class DialogManager:
         with self._lock:
             if name not in MODES:
                 return self._context().reply(f"There's no grounder {name!r}; choose one of {', '.join(MODES)}.",
-                                   {"type": "refused", "reason": "unknown grounder"})
+                                   Refused("unknown grounder"))
             self._router.mode = name
             self._ready = False  # a newly allowed grounder loads on the next turn
             what = "chosen per instruction" if name == "auto" else f"{name} for every instruction"
@@ -209,7 +210,7 @@ class DialogManager:
         with self._lock:
             if position not in USER_POSITIONS:
                 return self._context().reply(f"There's no position {position!r}; choose one of {', '.join(USER_POSITIONS)}.",
-                                   {"type": "refused", "reason": "unknown position"})
+                                   Refused("unknown position"))
             self._move_user(position)
             return self._setting("user", position, f"OK: you're standing {WHERE_WORDS[position]}.")
 
@@ -226,13 +227,13 @@ class DialogManager:
                 if self._sim is not None:
                     self._sim.reset(self._initial)  # back to the table we had
                 return self._context().reply(f"I couldn't set up that table ({type(exc).__name__}: {exc}); the old one "
-                                   "is still here.", {"type": "error", "error": type(exc).__name__})
+                                   "is still here.", Error(type(exc).__name__))
             self._initial = scene
             self._user = scene.user
             self._st.forget_scene()
             self._recorder.rotate(self._header())
             return self._context().reply(f"New table with {len(scene.objects)} objects. What should I do?",
-                               {"type": "new_scene", "objects": len(scene.objects)})
+                               NewScene(len(scene.objects)))
 
     def reset(self) -> Reply:
         return self.handle("reset")
@@ -311,7 +312,7 @@ class DialogManager:
                            time.strftime("%Y-%m-%dT%H:%M:%S%z"))
 
     def _setting(self, key: str, value: str, text: str) -> Reply:
-        reply = self._context().reply(text, {"type": "setting", key: value})
+        reply = self._context().reply(text, Setting(key, value))
         self._record({"set": {key: value}}, reply)
         return reply
 

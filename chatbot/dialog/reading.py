@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from chatbot.dialog.context import TurnContext
+from chatbot.dialog.events import Refused, UserMoved
 from chatbot.dialog.intent import Command, clean_input, parse_command
 from chatbot.dialog.perspective import resolve
 from chatbot.dialog.reply import Reply
@@ -33,12 +34,12 @@ def read(ctx: TurnContext, text: str) -> Reading | Reply:
     """Read `text`; sets ctx.frame and moves ctx.user when the words say so. A Reply when nothing is left to do."""
     clean, problem = clean_input(text)
     if problem:
-        return ctx.reply(problem, {"type": "refused", "reason": "bad input"})
+        return ctx.reply(problem, Refused("bad input"))
     view = resolve(clean)
     prefix = ""
     if view.user and view.user != ctx.user:
         ctx.move_user(view.user)
-        ctx.events.append({"type": "user_moved", "user": view.user})
+        ctx.events.append(UserMoved(view.user))
         prefix = f"OK: you're standing {WHERE_WORDS[view.user]}. "
     elif view.user:
         prefix = f"Yes, you're standing {WHERE_WORDS[view.user]}. "

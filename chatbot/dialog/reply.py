@@ -5,18 +5,22 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+from chatbot.dialog.events import Event
+
 
 @dataclass(frozen=True)
 class Reply:
     """`text` is the robot's sentence; `scene_ascii` the map after the turn; `events` what
-    happened (e.g. {"type": "picked", "object": 3}); `state` a small dict the TUI shows:
+    happened, in order (chatbot/dialog/events.py: Picked(3), Asked(...), ...); `held` the
+    object in the gripper after the turn, or None; `state` a small dict the TUI shows:
     {"mode": "idle"|"clarifying", "grounder", "route_reason", "policy", "user", "scene",
      "held", "belief": {id: p}, "transcript": path}."""
 
     text: str
     scene_ascii: str = ""
-    events: tuple[dict[str, Any], ...] = ()
+    events: tuple[Event, ...] = ()
     state: dict[str, Any] = field(default_factory=dict)
+    held: int | None = None
 
 
 __all__ = ["Reply"]

@@ -69,6 +69,7 @@ def _commit() -> str:
 def run(n: int, grounder: str) -> dict:
     """Time `n` instructions; returns the JSON record."""
     from chatbot.dialog import DialogManager
+    from chatbot.dialog.events import Grounded, Picked
 
     cases = instructions(n)
     start = time.perf_counter()
@@ -85,10 +86,10 @@ def run(n: int, grounder: str) -> dict:
         t0 = time.perf_counter()
         reply = dm.handle(text)
         times.append(time.perf_counter() - t0)
-        got = [e["object"] for e in reply.events if e["type"] == "picked"]
+        got = [e.object for e in reply.events if isinstance(e, Picked)]
         for e in reply.events:
-            if e["type"] == "grounded":
-                grounders_used[e["grounder"]] = grounders_used.get(e["grounder"], 0) + 1
+            if isinstance(e, Grounded):
+                grounders_used[e.grounder] = grounders_used.get(e.grounder, 0) + 1
         if got == [obj_id]:
             picked.append(times[-1])
         else:

@@ -20,6 +20,7 @@ import weakref
 from pathlib import Path
 from typing import Any
 
+from chatbot.dialog.events import Asked, Grounded, Picked, Placed, Refused, Undone
 from chatbot.dialog.reply import Reply
 from chatbot.transcripts.format import TranscriptWriter, turn_text
 
@@ -42,20 +43,19 @@ def expect_from(reply: Reply) -> dict[str, Any]:
     """The `expect` block a recorded turn gets, so that a recording replays as a test."""
     out: dict[str, Any] = {}
     for e in reply.events:
-        kind = e.get("type")
-        if kind == "grounded":
-            out["grounder"] = e["grounder"]
-        elif kind == "asked":
+        if isinstance(e, Grounded):
+            out["grounder"] = e.grounder
+        elif isinstance(e, Asked):
             out["asks"] = True
-        elif kind == "picked":
-            out["picks"] = e["object"]
-        elif kind == "placed" and "onto" in e:
-            out["places"] = {"object": e["object"], "onto": e["onto"]}
-        elif kind == "placed" and e.get("position"):
-            out["places"] = {"object": e["object"], "near": e["position"]}
-        elif kind == "refused":
+        elif isinstance(e, Picked):
+            out["picks"] = e.object
+        elif isinstance(e, Placed) and e.onto is not None:
+            out["places"] = {"object": e.object, "onto": e.onto}
+        elif isinstance(e, Placed) and e.position:
+            out["places"] = {"object": e.object, "near": list(e.position)}
+        elif isinstance(e, Refused):
             out["refuses"] = True
-        elif kind == "undone":  # what this turn picked so far was put back ("move X next to Y": no room)
+        elif isinstance(e, Undone):  # what this turn picked so far was put back ("move X next to Y": no room)
             out.pop("picks", None)
             out.pop("places", None)
     return out

@@ -14,12 +14,16 @@ import sys
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
+from chatbot.dialog.events import Asked, Event, Failed, Grounded, Picked, Placed, Refused, Undone
 from chatbot.dialog.reply import Reply
 from chatbot.transcripts.format import Expect, Transcript, TranscriptError, Turn, load_transcript
 
 NEAR_M = 0.03  # `places: {near: [x, y, z]}` holds within 3 cm (DESIGN.md)
+
+
+E = TypeVar("E", bound=Event)
 
 
 @dataclass(frozen=True)
@@ -32,7 +36,7 @@ class TurnResult:
     reply: str
     problems: tuple[str, ...] = ()
     digest: str | None = None
-    events: tuple[dict[str, Any], ...] = ()
+    events: tuple[Event, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -49,32 +53,32 @@ class ReplayResult:
         return not self.problems and all(not t.problems for t in self.turns)
 
 
-def _of(reply: Reply, kind: str) -> list[dict[str, Any]]:
-    return [e for e in reply.events if e.get("type") == kind]
+def _of(reply: Reply, kind: type[E]) -> list[E]:
+    return [e for e in reply.events if isinstance(e, kind)]
 
 
 def check_turn(expect: Expect, reply: Reply) -> list[str]:
     """Every way `reply` differs from `expect`, as 'expected ..., got ...' sentences."""
     problems = []
-    asked = bool(_of(reply, "asked"))
+    asked = bool(_of(reply, Asked))
     if expect.asks is not None and expect.asks != asked:
         problems.append(f"expected {'a question' if expect.asks else 'no question'}, got "
                         f"{'a question' if asked else 'no question'}")
     for text in expect.says:
         if text.lower() not in reply.text.lower():
             problems.append(f"expected the reply to say {text!r}")
-    picked = [e["object"] for e in _of(reply, "picked")]
+    picked = [e.object for e in _of(reply, Picked)]
     if expect.picks is not None and expect.picks not in picked:
         problems.append(f"expected a pick of object {expect.picks}, got {_ids(picked, 'picked')}")
     if expect.places is not None:
-        problems.extend(_check_places(expect.places, _of(reply, "placed")))
-    refused = bool(_of(reply, "refused") or _of(reply, "failed"))
+        problems.extend(_check_places(expect.places, _of(reply, Placed)))
+    refused = bool(_of(reply, Refused) or _of(reply, Failed))
     if expect.refuses is not None and expect.refuses != refused:
         problems.append(f"expected {'a refusal' if expect.refuses else 'no refusal'}, got "
                         f"{'a refusal' if refused else 'no refusal'}")
-    if expect.refuses and (picked or _of(reply, "placed")) and not _of(reply, "undone"):
+    if expect.refuses and (picked or _of(reply, Placed)) and not _of(reply, Undone):
         problems.append("expected a refusal with nothing moved, but something moved")
-    grounded = [e["grounder"] for e in _of(reply, "grounded")]
+    grounded = [e.grounder for e in _of(reply, Grounded)]
     if expect.grounder is not None and expect.grounder not in grounded:
         problems.append(f"expected grounder {expect.grounder}, got {', '.join(grounded) or 'no grounding'}")
     return problems
@@ -84,15 +88,16 @@ def _ids(ids: list[int], verb: str) -> str:
     return f"{verb} {', '.join(map(str, ids))}" if ids else f"{verb} nothing"
 
 
-def _check_places(want: dict[str, Any], placed: list[dict[str, Any]]) -> list[str]:
-    mine = [e for e in placed if e.get("object") == want["object"]]
+def _check_places(want: dict[str, Any], placed: list[Placed]) -> list[str]:
+    mine = [e for e in placed if e.object == want["object"]]
     if not mine:
-        return [f"expected object {want['object']} placed, got {_ids([e['object'] for e in placed], 'placed')}"]
+        return [f"expected object {want['object']} placed, got {_ids([e.object for e in placed], 'placed')}"]
     e = mine[-1]
-    if "onto" in want and e.get("onto") != want["onto"]:
-        return [f"expected object {want['object']} placed onto {want['onto']}, got onto {e.get('onto', 'the table')}"]
+    if "onto" in want and e.onto != want["onto"]:
+        onto = "the table" if e.onto is None else e.onto
+        return [f"expected object {want['object']} placed onto {want['onto']}, got onto {onto}"]
     if "near" in want:
-        pos = e.get("position")
+        pos = list(e.position) if e.position is not None else None
         if pos is None:
             return [f"expected object {want['object']} near {want['near']}, got no position"]
         d = math.dist(pos[: len(want["near"])], want["near"])

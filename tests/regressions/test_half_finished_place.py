@@ -30,7 +30,7 @@ def test_whole_place_commands_still_parse():
 def test_dialog_asks_where():
     dm = DialogManager(SCENE, grounders={"adcg": ScriptedGrounder("adcg")}, grounder="adcg", transcript=False)
     try:
-        assert "picked" in [e["type"] for e in dm.handle("pick up the blue block").events]
+        assert "picked" in [e.TYPE for e in dm.handle("pick up the blue block").events]
         for text in ("move it to the left of", "put it on the"):
             reply = dm.handle(text)
             assert reply.text.startswith("Where should I put the medium blue block (2)?"), reply.text

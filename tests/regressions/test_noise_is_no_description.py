@@ -33,9 +33,9 @@ def test_real_descriptions_still_count(text, kind, description):
 def test_noise_while_asking_moves_nothing():
     dm = DialogManager(SCENE, grounders={"adcg": ScriptedGrounder("adcg")}, grounder="adcg", transcript=False)
     try:
-        assert any(e["type"] == "asked" for e in dm.handle("point at the red block").events)
+        assert any(e.TYPE == "asked" for e in dm.handle("point at the red block").events)
         reply = dm.handle(NOISE)
-        kinds = [e["type"] for e in reply.events]
+        kinds = [e.TYPE for e in reply.events]
         assert "unclear_answer" in kinds and "pointed" not in kinds and dm.state["mode"] == "clarifying"
     finally:
         dm.close()

@@ -23,9 +23,9 @@ def dm():
 def test_unreadable_answer_gets_a_sentence(dm):
     dm.new_scene(SCENE)
     question = dm.handle("pick up the red block")  # two red blocks: a question
-    assert any(e["type"] == "asked" for e in question.events)
+    assert any(e.TYPE == "asked" for e in question.events)
     reply = dm.handle("blorp zzzt")
-    assert any(e["type"] == "unclear_answer" for e in reply.events)
+    assert any(e.TYPE == "unclear_answer" for e in reply.events)
     assert is_sentence(reply.text), reply.text
     assert "cancel" in reply.text and dm.state["mode"] == "clarifying"
 

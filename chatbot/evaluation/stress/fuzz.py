@@ -22,14 +22,15 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
+from chatbot.dialog.events import Error, Failed, NewScene, Picked, Placed, Pointed, Refused, Reset, Undone
 from chatbot.evaluation.stress.utterances import utterances
 
 SCENES = (("tabletop", 3, 10), ("blocks", 5, 8), ("row", 2, 9), ("tower", 4, 8), ("tabletop", 11, 14), ("mixed", 1, 30))
 AUTO_SCENES = (("tabletop", 7, 7),)  # few objects: the neural grounder captions every pair for a question
 POLICIES = ("pomdp", "heuristic", "generic")
 NON_TEXT = (None, b"pick up the red block", 42, ["pick"], 3.5)  # callers that break the type contract
-QUIET = ("refused", "failed")
-MOVES = ("picked", "placed", "undone", "reset", "new_scene")
+QUIET = (Refused, Failed)
+MOVES = (Picked, Placed, Undone, Reset, NewScene, Pointed)
 
 
 @dataclass
@@ -93,8 +94,7 @@ def check_turn(dm: Any, text: Any, result: FuzzResult) -> None:
         result.escaped += 1
         result.note("escaped", text, f"{type(exc).__name__}: {exc}")
         return
-    kinds = [e.get("type") for e in reply.events]
-    if "error" in kinds:
+    if any(isinstance(e, Error) for e in reply.events):
         result.internal_faults += 1
         result.note("internal_faults", text, reply.text)
     if not is_sentence(reply.text):
@@ -103,9 +103,9 @@ def check_turn(dm: Any, text: Any, result: FuzzResult) -> None:
     elif unclear(reply.text) and not (isinstance(text, str) and "'" in text):  # a quote of quotes is no proof
         result.unclear_replies += 1
         result.note("unclear_replies", text, reply.text[:120])
-    if any(k in MOVES for k in kinds) or "pointed" in kinds:
+    if any(isinstance(e, MOVES) for e in reply.events):
         result.reached_physics += 1
-    elif any(k in QUIET for k in kinds) and before is not None and _digest(dm) != before:
+    elif any(isinstance(e, QUIET) for e in reply.events) and before is not None and _digest(dm) != before:
         result.refusal_changed_state += 1
         result.note("refusal_changed_state", text, reply.text)
 

@@ -68,6 +68,7 @@ def run_long_conversation(turns: int = 1000, progress: Callable[[str], None] | N
                           grounder: str = "adcg") -> MemoryResult:
     """Talk for `turns` turns on a generated table and measure memory growth after the warm-up."""
     from chatbot.dialog import DialogManager
+    from chatbot.dialog.events import Error
     from world.generate import generate
 
     say = progress or (lambda _m: None)
@@ -80,7 +81,7 @@ def run_long_conversation(turns: int = 1000, progress: Callable[[str], None] | N
         for i, text in zip(range(turns), script(scene)):
             reply = dm.handle(text)
             result.turns += 1
-            result.faults += any(e.get("type") == "error" for e in reply.events)
+            result.faults += any(isinstance(e, Error) for e in reply.events)
             if i + 1 == warmup:
                 result.baseline_mb = _rss_mb()
             if (i + 1) % 100 == 0:

@@ -38,7 +38,7 @@ class ReplayStats:
 
 def fingerprint(result) -> str:
     """sha256 over every turn's reply, events and digest, and the final digest: equal means byte-identical."""
-    rows = [[t.reply, json.dumps(list(t.events), sort_keys=True, default=repr), t.digest] for t in result.turns]
+    rows = [[t.reply, json.dumps([e.to_dict() for e in t.events], sort_keys=True), t.digest] for t in result.turns]
     rows.append(["final", result.digest])
     return hashlib.sha256(json.dumps(rows).encode()).hexdigest()
 

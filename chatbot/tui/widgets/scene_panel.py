@@ -9,6 +9,7 @@ from typing import Any
 from rich.text import Text
 from textual.widgets import Static
 
+from chatbot.dialog.events import about
 from chatbot.dialog.reply import Reply
 
 TARGET_STYLE = "bold reverse"
@@ -17,8 +18,8 @@ TARGET_STYLE = "bold reverse"
 def last_target(reply: Reply) -> int | None:
     """The object the last event of `reply` was about (picked, placed, pointed at, asked about)."""
     for event in reversed(reply.events):
-        obj = event.get("object")
-        if isinstance(obj, int) and not isinstance(obj, bool):
+        obj = about(event)
+        if obj is not None:
             return obj
     return None
 

@@ -6,6 +6,7 @@ import pytest
 
 from chatbot.app.commands import Session
 from chatbot.app.dialog_process import DialogProcess, DialogProcessError
+from chatbot.dialog.events import Picked
 from world.scene import Scene, load_scene
 
 
@@ -17,7 +18,7 @@ def test_the_dialog_in_a_child_process_answers_like_the_real_one(data_dir, tmp_p
         dialog.load_models(progress=steps.append)
         assert steps and dialog.models_ready
         reply = dialog.handle("pick up the red block")
-        assert {"type": "picked", "object": 1} in reply.events
+        assert Picked(1) in reply.events
         assert dialog.state["held"] == 1 and isinstance(dialog.scene, Scene)
         assert dialog.transcript_path == tmp_path / "t.yaml"
         existing = tmp_path / "taken.yaml"

@@ -10,7 +10,7 @@ from tests.chatbot.dialog_support import SCENE, ScriptedGrounder, reply_changing
 
 
 def kinds(reply: Reply) -> list[str]:
-    return [e["type"] for e in reply.events]
+    return [e.TYPE for e in reply.events]
 
 
 def test_pick_moves_the_object_and_shows_the_map(dm):
@@ -32,7 +32,7 @@ def test_command_while_holding_is_refused_and_nothing_moves(dm):
 
 def test_place_on_next_to_and_put_back(dm):
     reply = dm.handle("put the blue block on the green block")
-    assert [e for e in reply.events if e["type"] == "placed"][0]["onto"] == 6
+    assert [e for e in reply.events if e.TYPE == "placed"][0].onto == 6
     z_green = dm.scene.by_id(6).position[2]
     assert dm.scene.by_id(2).position[2] > z_green + 0.03
     dm.handle("undo")
@@ -75,7 +75,7 @@ def test_ambiguous_pick_asks_then_yes_picks(dm):
     reply = dm.handle("pick up the red block")
     assert "asked" in kinds(reply) and reply.state["mode"] == "clarifying"
     assert set(reply.state["belief"]) == {1, 3}
-    asked = [e for e in reply.events if e["type"] == "asked"][0]["object"]
+    asked = [e for e in reply.events if e.TYPE == "asked"][0].object
     reply = dm.handle("yes")
     assert dm.state["held"] == asked and reply.state["mode"] == "idle"
 
@@ -87,7 +87,7 @@ def test_each_policy_reaches_the_right_object(dm, policy):
     for _ in range(4):
         if "asked" not in kinds(reply):
             break
-        asked = [e for e in reply.events if e["type"] == "asked"][-1]["object"]
+        asked = [e for e in reply.events if e.TYPE == "asked"][-1].object
         reply = dm.handle("yes" if asked == 3 else "no")
     assert dm.state["held"] == 3, reply.text
 

@@ -19,7 +19,7 @@ class WrongKindGrounder(ScriptedGrounder):
 
 
 def events(reply, kind):
-    return [e for e in reply.events if e["type"] == kind]
+    return [e for e in reply.events if e.TYPE == kind]
 
 
 @pytest.mark.parametrize("text", ["the yellow duck", "yellow duck", "the duck please"])
@@ -30,12 +30,12 @@ def test_a_bare_description_is_picked(dm, text):
 
 def test_a_bare_verb_asks_which_object(dm):
     reply = dm.handle("grab")
-    assert events(reply, "refused")[0]["reason"] == "no object named" and "Which object?" in reply.text
+    assert events(reply, "refused")[0].reason == "no object named" and "Which object?" in reply.text
 
 
 def test_a_kind_not_on_the_table_is_named_not_swapped(dm):
     reply = dm.handle("pick up the bottle next to the duck")
-    assert events(reply, "refused")[0]["reason"] == "kind not on the table"
+    assert events(reply, "refused")[0].reason == "kind not on the table"
     assert "I don't see a bottle" in reply.text and dm.state["held"] is None
     reply = dm.handle("put the duck next to the bottle")  # the landmark's kind counts too
     assert "I don't see a bottle" in reply.text and dm.state["held"] is None
@@ -45,7 +45,7 @@ def test_a_colour_no_object_of_that_kind_has_is_said_and_asked(dm):
     reply = dm.handle("pick up the purple block")
     asked = events(reply, "asked")
     assert reply.text.startswith("I don't see a purple block on the table.") and asked
-    assert dm.scene.by_id(asked[0]["object"]).kind == "block" and dm.state["mode"] == "clarifying"
+    assert dm.scene.by_id(asked[0].object).kind == "block" and dm.state["mode"] == "clarifying"
     reply = dm.handle("pick up the red mug")  # only one mug: named, not picked
     assert "the only mug is the medium green mug (4)" in reply.text and dm.state["held"] is None
 
@@ -71,7 +71,7 @@ def test_a_new_request_during_a_question_replaces_it(dm):
 @pytest.mark.parametrize("text", ["the red one", "the robot", "the left"])
 def test_a_phrase_that_names_no_kind_asks_what_to_do(dm, text):
     reply = dm.handle(text)
-    assert events(reply, "refused")[0]["reason"] == "no verb" and dm.state["held"] is None
+    assert events(reply, "refused")[0].reason == "no verb" and dm.state["held"] is None
 
 
 def test_kind_synonyms_the_grounders_know_name_the_kind():

@@ -42,7 +42,7 @@ def turn(dm: DialogManager, text: str):
     before = dm._sim.state_digest()
     reply = dm.handle(text)
     assert is_sentence(reply.text), reply.text
-    return reply, [e["type"] for e in reply.events], dm._sim.state_digest() != before
+    return reply, [e.TYPE for e in reply.events], dm._sim.state_digest() != before
 
 
 def test_pick_of_an_object_too_wide_to_grasp(dm, monkeypatch):
@@ -65,7 +65,7 @@ def test_place_onto_a_taken_spot(dm):
     assert "green block" in reply.text and "already on it" in reply.text
     assert not changed and dm.state["held"] == 1  # still in the hand, nothing moved
     reply, kinds, _ = turn(dm, "put it on the green block")  # the top of the stack is free
-    assert [e for e in reply.events if e["type"] == "placed"][-1]["onto"] == 3
+    assert [e for e in reply.events if e.TYPE == "placed"][-1].onto == 3
     assert dm.state["held"] is None
 
 

@@ -5,6 +5,7 @@ import json
 import pytest
 
 from chatbot.dialog import DialogManager
+from chatbot.dialog.events import Grounded, Picked, Refused, Undone
 from chatbot.dialog.reply import Reply
 from chatbot.transcripts.format import Expect, TranscriptError, load_transcript, parse_transcript
 from chatbot.transcripts.replay import check_turn, replay, replay_files
@@ -65,9 +66,11 @@ def test_scene_file_is_relative_to_the_transcript(tmp_path):
     assert load_transcript(tmp_path / "t.yaml").scene.ids == SCENE.ids
 
 
+GROUNDED_BY_ADCG = Grounded("target", "adcg", "a scene of blocks only", (1,), False)
+
+
 def test_check_turn_reports_expected_and_got():
-    reply = Reply("I picked up the red block (1).", events=({"type": "grounded", "grounder": "adcg"},
-                                                             {"type": "picked", "object": 1}))
+    reply = Reply("I picked up the red block (1).", events=(GROUNDED_BY_ADCG, Picked(1)))
     assert check_turn(Expect(picks=1, grounder="adcg", says=("red block",)), reply) == []
     problems = check_turn(Expect(picks=2, asks=True, grounder="neural", refuses=True), reply)
     assert "expected a pick of object 2, got picked 1" in problems
@@ -82,8 +85,7 @@ def test_a_place_that_failed_after_its_pick_records_and_replays_as_a_refusal():
     from chatbot.transcripts.recorder import expect_from
 
     reply = Reply("There's no free spot behind the duck.", events=(
-        {"type": "grounded", "grounder": "adcg"}, {"type": "picked", "object": 4}, {"type": "undone", "actions": 1},
-        {"type": "refused", "reason": "no room"}))
+        GROUNDED_BY_ADCG, Picked(4), Undone(1), Refused("no room")))
     assert expect_from(reply) == {"grounder": "adcg", "refuses": True}
     assert check_turn(Expect(grounder="adcg", refuses=True), reply) == []
 
