@@ -25,10 +25,16 @@ import re
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
 
+from grounders import GROUNDERS
 from grounders.base import Grounder, GrounderError, Grounding
 from world.scene import COLORS, KINDS, SIZES, Scene
 
-MODES = ("auto", "adcg", "neural")
+# The grounder modes: every name in grounders.GROUNDERS forces that grounder; AUTO routes per utterance.
+ADCG, NEURAL = "adcg", "neural"  # the keys of grounders.GROUNDERS that the rules below name
+AUTO = "auto"
+GROUNDER_NAMES = tuple(GROUNDERS)
+MODES = (AUTO, *GROUNDER_NAMES)
+DEFAULT_MODE = AUTO
 LOW_CONFIDENCE = 0.5  # below this a rule's choice is checked against the other grounder
 # Rule 1's reasons: what only ADCG's symbols express. A rule-1 "nothing" from ADCG stands (Router.route).
 _STRUCTURE, _COUNT, _ORDINAL = "structure word", "count word", "ordinal word"
@@ -103,21 +109,21 @@ def rule_for(text: str, scene: Scene) -> tuple[str | None, str]:
     words = words_of(text)
     hits = [w for w in words if w in STRUCTURE_WORDS]
     if hits:
-        return "adcg", f"{_STRUCTURE} '{hits[0]}'"
+        return ADCG, f"{_STRUCTURE} '{hits[0]}'"
     counts = [w for w in words if w in COUNT_WORDS or w.isdigit()]
     if counts:
-        return "adcg", f"{_COUNT} '{counts[0]}'"
+        return ADCG, f"{_COUNT} '{counts[0]}'"
     ordinals = [w for w in words if w in ORDINAL_WORDS]
     if ordinals:
-        return "adcg", f"{_ORDINAL} '{ordinals[0]}'"
+        return ADCG, f"{_ORDINAL} '{ordinals[0]}'"
     if scene.objects and all(o.kind == "block" for o in scene.objects):
-        return "adcg", "a scene of blocks only"
+        return ADCG, "a scene of blocks only"
     labels = {o.label.lower() for o in scene.objects if o.label}
     known = symbolic_words()
     open_words = [w for w in words if w not in known and w not in labels]
     open_words += [w for w in words if w in labels]
     if open_words:
-        return "neural", "open-vocabulary word" + ("s " if len(open_words) > 1 else " ") + ", ".join(
+        return NEURAL, "open-vocabulary word" + ("s " if len(open_words) > 1 else " ") + ", ".join(
             f"'{w}'" for w in open_words[:3])
     return None, "no rule applies"
 
@@ -126,7 +132,7 @@ class Router:
     """Send each utterance to a grounder and say why (see the module docstring for the rules).
 
     Args:
-        mode: "auto", "adcg" or "neural".
+        mode: one of MODES ("auto", or a grounder's name to force it).
         grounders: name -> Grounder, or name -> zero-argument factory that builds one.
     """
 
@@ -140,7 +146,7 @@ class Router:
 
     def needed(self) -> list[str]:
         """The grounders this mode can use."""
-        return [n for n in ("adcg", "neural") if n in self._sources and (self.mode == "auto" or self.mode == n)]
+        return [n for n in (ADCG, NEURAL) if n in self._sources and (self.mode == AUTO or self.mode == n)]
 
     def get(self, name: str) -> Grounder | None:
         """The grounder `name`, built on first use; None (with the reason kept) if it cannot load."""
@@ -172,14 +178,14 @@ class Router:
         names = self.available()
         if not names:
             return None
-        if self.mode != "auto":
+        if self.mode != AUTO:
             if self.mode not in names:
                 return None
             return self._ask(self.mode, text, scene, f"{self.mode} chosen for this conversation")
         choice, reason = rule_for(text, scene)
         if len(names) == 1:
             lone = names[0]
-            why = reason if choice == lone else self.unavailable.get("neural" if lone == "adcg" else "adcg", reason)
+            why = reason if choice == lone else self.unavailable.get(NEURAL if lone == ADCG else ADCG, reason)
             return self._ask(lone, text, scene, f"only {lone} is available ({why})" if choice != lone else why)
         if choice is not None:
             first = self._ask(choice, text, scene, reason)
@@ -187,7 +193,7 @@ class Router:
                 return first
             if not first.grounding.referents and first.grounding.reason and reason.startswith(_ADCG_ONLY_RULES):
                 return first  # "no row of five here" is the answer: the neural grounder has no rows or counts
-            other = "neural" if choice == "adcg" else "adcg"
+            other = NEURAL if choice == ADCG else ADCG
             second = self._ask(other, text, scene, "")
             if not first.grounding.referents:
                 why = f"{choice} found nothing ({reason}), so {other} was asked"
@@ -213,20 +219,20 @@ class Router:
         return grounder
 
     def _both(self, text: str, scene: Scene) -> Route:
-        got = {name: self._build_or_fail(name).ground(text, scene) for name in ("adcg", "neural")}
+        got = {name: self._build_or_fail(name).ground(text, scene) for name in (ADCG, NEURAL)}
         conf = {name: round(float(g.confidence), 4) for name, g in got.items()}
         found = [n for n, g in got.items() if g.referents]
         # Finding something beats finding nothing; then the calibrated confidence; ties go to ADCG,
         # the cheaper and more literal of the two.
-        best = max(("adcg", "neural"), key=lambda n: (n in found, conf[n], n == "adcg"))
-        other = "neural" if best == "adcg" else "adcg"
+        best = max((ADCG, NEURAL), key=lambda n: (n in found, conf[n], n == ADCG))
+        other = NEURAL if best == ADCG else ADCG
         reason = f"both asked: {best} {conf[best]:.2f} vs {other} {conf[other]:.2f}"
-        alike = _alike(got["adcg"])
-        if best == "neural" and len(alike) > 1 and set(got["neural"].referents) <= alike:
+        alike = _alike(got[ADCG])
+        if best == NEURAL and len(alike) > 1 and set(got[NEURAL].referents) <= alike:
             # The world model knows every object's attributes: when several fit the words equally,
             # a pixel grounder's certainty about one of them is not evidence, so ask instead.
-            reason = f"both asked: neural {conf['neural']:.2f}, but adcg sees {len(alike)} objects that fit alike"
-            return Route("adcg", reason, got["adcg"], conf)
+            reason = f"both asked: neural {conf[NEURAL]:.2f}, but adcg sees {len(alike)} objects that fit alike"
+            return Route(ADCG, reason, got[ADCG], conf)
         return Route(best, reason, got[best], conf)
 
 
@@ -238,5 +244,6 @@ def _alike(grounding: Grounding, share: float = 0.9) -> set[int]:
     return {i for i, v in grounding.probabilities.items() if v >= share * top}
 
 
-__all__ = ["MODES", "STRUCTURE_WORDS", "COUNT_WORDS", "ORDINAL_WORDS", "SYMBOLIC_WORDS", "Route", "Router",
+__all__ = ["ADCG", "NEURAL", "AUTO", "GROUNDER_NAMES", "MODES", "DEFAULT_MODE", "STRUCTURE_WORDS", "COUNT_WORDS",
+           "ORDINAL_WORDS", "SYMBOLIC_WORDS", "Route", "Router",
            "rule_for", "symbolic_words", "words_of"]

@@ -21,6 +21,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from chatbot.router import DEFAULT_MODE, MODES
+
 CHILD_TIMEOUT_S = 300
 TICK_S = 0.02  # the UI ticker while a turn runs: a gap much longer than this is a frozen screen
 DEFAULT_TURN = "pick up the pink bowl"  # the default scene's one bowl: the neural grounder renders its view
@@ -109,7 +111,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--json", action="store_true", help="print the result as one JSON line (always the last line)")
     parser.add_argument("--starts", type=int, default=5, help="fresh processes to time per variant (default 5)")
-    parser.add_argument("--grounder", default="auto", choices=("auto", "adcg", "neural"),
+    parser.add_argument("--grounder", default=DEFAULT_MODE, choices=MODES,
                         help="grounder setting of the timed app (default auto: both models load)")
     parser.add_argument("--turn", default=DEFAULT_TURN,
                         help=f"instruction typed once ready, to time UI stalls ('' for none; default {DEFAULT_TURN!r})")

@@ -9,6 +9,17 @@
 The TUI (chatbot/tui/) is the other skin over the same Session.
 """
 
-from chatbot.app.cli import main
+from __future__ import annotations
+
+from typing import Any
 
 __all__ = ["main"]
+
+
+def __getattr__(name: str) -> Any:
+    """`main` loads on first use (PEP 562): the TUI imports chatbot.app.startup without the CLI."""
+    if name != "main":
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    from chatbot.app.cli import main
+
+    return main

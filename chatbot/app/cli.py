@@ -5,10 +5,23 @@ from __future__ import annotations
 import argparse
 import sys
 
+from chatbot.app.defaults import DEFAULT_GENERATOR
+from chatbot.clarify.policies import DEFAULT_POLICY, POLICIES
+from chatbot.router import ADCG, DEFAULT_MODE, GROUNDER_NAMES, MODES
 from world.scene import USER_POSITIONS, Scene, SceneError, load_scene
 
-GENERATORS = ("tabletop", "blocks", "row", "column", "tower", "group", "scatter", "mixed")
 
+class GeneratorNames:
+    """The names in world.generate.GENERATORS, read only when argparse needs them (loading the
+    generators loads numpy, which a plain `robochat --help` should not wait for)."""
+
+    def __iter__(self):
+        from world.generate import GENERATORS
+
+        return iter(GENERATORS)
+
+    def __contains__(self, name: object) -> bool:
+        return name in list(self)
 
 def _scene_from_args(args: argparse.Namespace) -> Scene:
     from world.generate import generate
@@ -79,16 +92,17 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="robochat", description="Talk to a simulated robot arm in plain English.")
     parser.add_argument("--scene", metavar="FILE", help="start on this scene JSON file instead of the default scene")
     parser.add_argument("--no-tui", action="store_true", help="read lines from standard input, print replies and maps")
-    parser.add_argument("--grounder", choices=("auto", "adcg", "neural"), default="auto", help="who grounds (default auto)")
-    parser.add_argument("--policy", choices=("pomdp", "heuristic", "generic"), default="pomdp",
-                        help="clarification policy (default pomdp)")
+    parser.add_argument("--grounder", choices=MODES, default=DEFAULT_MODE, help=f"who grounds (default {DEFAULT_MODE})")
+    parser.add_argument("--policy", choices=POLICIES, default=DEFAULT_POLICY,
+                        help=f"clarification policy (default {DEFAULT_POLICY})")
     parser.add_argument("--user", choices=USER_POSITIONS, help="where the person stands (default: the scene's)")
     parser.add_argument("--transcript", metavar="FILE", help="autosave the conversation here (default: transcripts dir under ~/.robochat)")
     parser.set_defaults(func=cmd_tui)
     sub = parser.add_subparsers(dest="command")
 
     def scene_args(p: argparse.ArgumentParser) -> None:
-        p.add_argument("--generator", choices=GENERATORS, default="tabletop", help="scene generator (default tabletop)")
+        p.add_argument("--generator", choices=GeneratorNames(), default=DEFAULT_GENERATOR,
+                       help=f"scene generator (default {DEFAULT_GENERATOR})")
         p.add_argument("--seed", type=int, default=0, help="generator seed (default 0)")
         p.add_argument("--objects", type=int, default=8, help="number of objects (default 8)")
         p.add_argument("--file", metavar="FILE", help="load this scene JSON instead of generating one")
@@ -103,7 +117,7 @@ def build_parser() -> argparse.ArgumentParser:
     scene_args(p)
     p.add_argument("--scene", dest="file", metavar="FILE", help="scene JSON file (same as --file)")
     p.add_argument("--text", required=True, help="the utterance")
-    p.add_argument("--grounder", choices=("adcg", "neural"), default="adcg", help="which grounder (default adcg)")
+    p.add_argument("--grounder", choices=GROUNDER_NAMES, default=ADCG, help=f"which grounder (default {ADCG})")
     p.add_argument("--user", choices=USER_POSITIONS, help="where the person stands (default: the scene's)")
     p.add_argument("--json", action="store_true", help="print the design's JSON object")
     p.add_argument("--explain", action="store_true", help="print the phrase tree with each phrase's grounding")

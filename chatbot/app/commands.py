@@ -14,15 +14,13 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from chatbot.app.defaults import DEFAULT_GENERATOR, DEFAULT_N_OBJECTS, DEFAULT_SEED
+from chatbot.clarify.policies import POLICIES
 from chatbot.dialog.reply import Reply
+from chatbot.router import MODES
 from chatbot.transcripts.saving import SaveRefused, save_scene, save_transcript
 from world.scene import USER_POSITIONS, SceneError, load_scene
 
-POLICIES = ("pomdp", "heuristic", "generic")
-GROUNDER_NAMES = ("auto", "adcg", "neural")
-DEFAULT_GENERATOR = "tabletop"  # blocks beside household objects: words for both grounders, and duplicates to ask about
-DEFAULT_SEED = 3
-DEFAULT_N_OBJECTS = 10
 MAX_ECHO = 300  # characters of a long line shown back in the log; the dialog still gets all of it
 
 
@@ -46,7 +44,7 @@ SPECS = (
     CommandSpec("reset", "/reset", "put every object back where the scene started"),
     CommandSpec("undo", "/undo", "take back the last pick or place"),
     CommandSpec("policy", "/policy NAME", f"clarification policy: {', '.join(POLICIES)}", 1, 1),
-    CommandSpec("grounder", "/grounder NAME", f"who grounds: {', '.join(GROUNDER_NAMES)}", 1, 1),
+    CommandSpec("grounder", "/grounder NAME", f"who grounds: {', '.join(MODES)}", 1, 1),
     CommandSpec("user", "/user POSITION", f"where you stand: {', '.join(USER_POSITIONS)}", 1, 1),
     CommandSpec("replay", "/replay FILE", "replay a transcript's turns here and check what it expects", 1, 1),
     CommandSpec("quit", "/quit", "leave (the transcript is already on disk)"),
@@ -254,7 +252,7 @@ class Session:
         return self._choice("policy", name.lower(), POLICIES, self.dialog.set_policy)
 
     def _cmd_grounder(self, name: str) -> Outcome:
-        return self._choice("grounder", name.lower(), GROUNDER_NAMES, self.dialog.set_grounder)
+        return self._choice("grounder", name.lower(), MODES, self.dialog.set_grounder)
 
     def _cmd_user(self, position: str) -> Outcome:
         return self._choice("user position", position.lower(), USER_POSITIONS, self.dialog.set_user)
@@ -301,6 +299,6 @@ class Session:
         return ReplayedTurn(said, reply, not problems, "; ".join(problems))
 
 
-__all__ = ["COMMANDS", "SPECS", "INSTANT", "POLICIES", "GROUNDER_NAMES", "Command", "CommandSpec", "Outcome",
+__all__ = ["COMMANDS", "SPECS", "INSTANT", "Command", "CommandSpec", "Outcome",
            "ReplayedTurn", "Session", "parse_command", "is_command", "command_name", "help_text", "printable",
            "default_scene"]

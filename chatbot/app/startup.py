@@ -11,7 +11,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from chatbot.app.commands import DEFAULT_GENERATOR, DEFAULT_N_OBJECTS, DEFAULT_SEED, Session, default_scene
+from chatbot.app.commands import Session, default_scene
+from chatbot.app.defaults import DEFAULT_GENERATOR, DEFAULT_N_OBJECTS, DEFAULT_SEED
+from chatbot.clarify.policies import DEFAULT_POLICY
+from chatbot.router import DEFAULT_MODE
 from world.scene import Scene, load_scene
 
 
@@ -28,8 +31,8 @@ class StartConfig:
     DialogManager's default autosave path; `user` None means the scene's own."""
 
     scene_file: str | None = None
-    grounder: str = "auto"
-    policy: str = "pomdp"
+    grounder: str = DEFAULT_MODE
+    policy: str = DEFAULT_POLICY
     user: str | None = None
     transcript: str | None = None
     generator: str = DEFAULT_GENERATOR
@@ -39,8 +42,8 @@ class StartConfig:
     @classmethod
     def from_args(cls, args: argparse.Namespace) -> StartConfig:
         """From `robochat`'s parsed arguments (missing attributes take the defaults)."""
-        return cls(scene_file=getattr(args, "scene", None), grounder=getattr(args, "grounder", None) or "auto",
-                   policy=getattr(args, "policy", None) or "pomdp", user=getattr(args, "user", None),
+        return cls(scene_file=getattr(args, "scene", None), grounder=getattr(args, "grounder", None) or DEFAULT_MODE,
+                   policy=getattr(args, "policy", None) or DEFAULT_POLICY, user=getattr(args, "user", None),
                    transcript=getattr(args, "transcript", None))
 
 

@@ -16,48 +16,32 @@ Answers are parsed by words (answers.py). Bad input comes back as an Answer of k
 
 from __future__ import annotations
 
-from chatbot.clarify.answers import Answer, parse_answer
-from chatbot.clarify.belief import BeliefConfig
-from chatbot.clarify.generic import GenericSession
-from chatbot.clarify.heuristic import HeuristicSession
-from chatbot.clarify.planner import Rewards, plan
-from chatbot.clarify.pomdp import PomdpSession
-from chatbot.clarify.questions import Describer
-from chatbot.clarify.session import Ask, Choose, ClarifyConfig, GiveUp, Reground, Session, Step
-from world.scene import Scene
+import importlib
+from typing import TYPE_CHECKING, Any
 
-SESSIONS: dict[str, type[Session]] = {"generic": GenericSession, "heuristic": HeuristicSession,
-                                      "pomdp": PomdpSession}
-POLICIES = tuple(SESSIONS)
+# Names load on first use (PEP 562): the policy names (policies.py) are needed by the command
+# line before anything else, and answers.py pulls in nltk.
+_HOMES = {
+    "Clarifier": "clarifier", "SESSIONS": "clarifier",
+    "Session": "session", "Ask": "session", "Choose": "session", "GiveUp": "session", "Step": "session",
+    "ClarifyConfig": "session", "Answer": "answers", "parse_answer": "answers", "Describer": "questions",
+    "BeliefConfig": "belief", "Rewards": "planner", "plan": "planner",
+    "POLICIES": "policies", "DEFAULT_POLICY": "policies",
+}
+__all__ = ["Clarifier", "SESSIONS", "Session", "Ask", "Choose", "GiveUp", "Step", "ClarifyConfig", "Answer",
+           "parse_answer", "Describer", "BeliefConfig", "Rewards", "plan", "POLICIES", "DEFAULT_POLICY"]
 
-
-class Clarifier:
-    """Starts clarification sessions with one policy.
-
-    Args:
-        policy: 'pomdp', 'heuristic' or 'generic'.
-        config: the shared knobs (ClarifyConfig).
-
-    Raises:
-        ValueError: for an unknown policy, naming the choices.
-    """
-
-    def __init__(self, policy: str = "pomdp", config: ClarifyConfig | None = None):
-        if policy not in SESSIONS:
-            raise ValueError(f"unknown clarification policy {policy!r}; choose one of {', '.join(POLICIES)}")
-        self.policy = policy
-        self.config = config or ClarifyConfig()
-
-    def start(self, candidates: dict[int, float], scene: Scene, describer: Describer,
-              reground: Reground | None = None) -> Session:
-        """A new session over `candidates` ({id: probability} from the grounder).
-
-        `reground(text) -> {id: probability}` lets the POMDP judge what each question's
-        description fits before any answer; without it identical descriptions count as
-        fitting each other and nothing else.
-        """
-        return SESSIONS[self.policy](candidates, scene, describer, reground, self.config)
+if TYPE_CHECKING:
+    from chatbot.clarify.answers import Answer, parse_answer
+    from chatbot.clarify.belief import BeliefConfig
+    from chatbot.clarify.clarifier import SESSIONS, Clarifier
+    from chatbot.clarify.planner import Rewards, plan
+    from chatbot.clarify.policies import DEFAULT_POLICY, POLICIES
+    from chatbot.clarify.questions import Describer
+    from chatbot.clarify.session import Ask, Choose, ClarifyConfig, GiveUp, Session, Step
 
 
-__all__ = ["Clarifier", "Session", "Ask", "Choose", "GiveUp", "Step", "Answer", "parse_answer", "Describer",
-           "ClarifyConfig", "BeliefConfig", "Rewards", "POLICIES", "plan"]
+def __getattr__(name: str) -> Any:
+    if name not in _HOMES:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    return getattr(importlib.import_module(f"{__name__}.{_HOMES[name]}"), name)

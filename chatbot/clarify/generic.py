@@ -11,6 +11,7 @@ import numpy as np
 
 from chatbot.clarify.answers import Answer
 from chatbot.clarify.belief import response_likelihood, update
+from chatbot.clarify.policies import GENERIC
 from chatbot.clarify.session import Ask, Choose, GiveUp, Session, Step
 
 ONLY_YES_NO = "this baseline takes only yes or no"
@@ -19,7 +20,7 @@ ONLY_YES_NO = "this baseline takes only yes or no"
 class GenericSession(Session):
     """Baseline: exhaustive pointing with yes/no answers."""
 
-    policy = "generic"
+    policy = GENERIC
 
     def __init__(self, *args, **kwargs):
         super().__init__(*args, **kwargs)
@@ -31,7 +32,7 @@ class GenericSession(Session):
             return GiveUp("you said no to every candidate; please describe the object again")
         if len(left) == 1:
             return Choose(left[0])
-        return Ask("Do you mean this one?", left[0], "generic", pointing=True)
+        return Ask("Do you mean this one?", left[0], GENERIC, pointing=True)
 
     def _update(self, answer: Answer, reground) -> Answer:
         asked = self.pending

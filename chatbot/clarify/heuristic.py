@@ -19,13 +19,14 @@ from __future__ import annotations
 import numpy as np
 
 from chatbot.clarify.answers import Answer
+from chatbot.clarify.policies import HEURISTIC
 from chatbot.clarify.session import Ask, Choose, GiveUp, Session, Step
 
 
 class HeuristicSession(Session):
     """Section 5.1's heuristic disambiguation."""
 
-    policy = "heuristic"
+    policy = HEURISTIC
 
     def __init__(self, *args, **kwargs):
         super().__init__(*args, **kwargs)

@@ -21,13 +21,14 @@ import numpy as np
 from chatbot.clarify.answers import Answer
 from chatbot.clarify.belief import description_likelihood, response_likelihood, update
 from chatbot.clarify.planner import Plan, plan
+from chatbot.clarify.policies import POMDP
 from chatbot.clarify.session import Ask, Choose, Session, Step
 
 
 class PomdpSession(Session):
     """Section 5.2's POMDP disambiguation."""
 
-    policy = "pomdp"
+    policy = POMDP
     attribute_questions = True
 
     def p_yes(self) -> np.ndarray:

@@ -21,9 +21,9 @@ from chatbot.dialog.context import TurnContext
 from chatbot.dialog.events import Asked, Cancelled, Event, Refused, UnclearAnswer
 from chatbot.dialog.reply import Reply
 from chatbot.dialog.state import Pending, belief_of
-from chatbot.router import Route
+from chatbot.router import ADCG, Route
 
-WORLD_MODEL_GROUNDER = "adcg"  # reads question wording against true attributes (chatbot/describer.py)
+WORLD_MODEL_GROUNDER = ADCG  # reads question wording against true attributes (chatbot/clarify/checked_describer.py)
 _LEADING_NO = re.compile(r"^(?:no|nope|nah)\b[\s,.!]*(?:i\s+meant?\s+|i\s+want\s+)?", re.I)
 MAX_CANDIDATES = 6  # INGRESS keeps at most 5 relevant regions; one more leaves room for a tie
 HELP = ("I can pick up, put down and point at the objects on the table. Try:\n"

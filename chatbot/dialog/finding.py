@@ -22,7 +22,15 @@ from chatbot.dialog.events import Grounded, Refused
 from chatbot.dialog.reply import Reply
 from chatbot.dialog.scene_questions import inventory
 from chatbot.dialog.state import Pending
-from chatbot.router import COUNT_WORDS, ORDINAL_WORDS, STRUCTURE_WORDS, Route, symbolic_words, words_of
+from chatbot.router import (
+    COUNT_WORDS,
+    GROUNDER_NAMES,
+    ORDINAL_WORDS,
+    STRUCTURE_WORDS,
+    Route,
+    symbolic_words,
+    words_of,
+)
 
 _PLURAL = ("them", "those", "these", "both", "all")
 # Where a noun phrase's head ends: "the cup [next to the bear]", "the block [on the left]".
@@ -224,7 +232,7 @@ def _article(word: str) -> str:
 def _extra_vocabulary(router: Any) -> set[str]:
     """Words the loaded grounders say they know (a `vocabulary` attribute), plus answer description words."""
     words: set[str] = set()
-    for name in ("adcg", "neural"):
+    for name in GROUNDER_NAMES:
         grounder = router.loaded().get(name)
         vocab = getattr(grounder, "vocabulary", None) or getattr(getattr(getattr(grounder, "model", None), "vocab", None),
                                                                "words", None)

@@ -24,14 +24,15 @@ from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
+from chatbot.clarify.policies import DEFAULT_POLICY, POLICIES
 from chatbot.dialog.context import TurnContext
 from chatbot.dialog.events import Error, NewScene, Refused, Setting
 from chatbot.dialog.handlers import dispatch
 from chatbot.dialog.reading import WHERE_WORDS, read
 from chatbot.dialog.reply import Reply
 from chatbot.dialog.state import DialogState, belief_of
-from chatbot.router import MODES, Router
-from chatbot.transcripts.format import POLICY_NAMES, header_text
+from chatbot.router import AUTO, DEFAULT_MODE, GROUNDER_NAMES, MODES, Router
+from chatbot.transcripts.format import header_text
 from chatbot.transcripts.recorder import Recorder
 from grounders.base import Grounder
 from world.scene import USER_POSITIONS, Scene
@@ -62,8 +63,8 @@ class DialogManager:
 
     Args:
         scene: the table to start on.
-        grounder: "auto" (route per utterance), "adcg" or "neural" (forced).
-        policy: clarification policy: "pomdp", "heuristic" or "generic".
+        grounder: one of chatbot.router.MODES: "auto" (route per utterance) or a grounder's name (forced).
+        policy: clarification policy, one of chatbot.clarify.policies.POLICIES.
         user: where the user stands (front, behind, left, right); None keeps the scene's.
         transcript: where to autosave; None for a timestamped file under $ROBOCHAT_HOME,
             False for no autosave (the turns then go to a private temporary file, so that
@@ -76,11 +77,11 @@ class DialogManager:
         FileExistsError: `transcript` names a file that already exists.
     """
 
-    def __init__(self, scene: Scene, *, grounder: str = "auto", policy: str = "pomdp", user: str | None = None,
+    def __init__(self, scene: Scene, *, grounder: str = DEFAULT_MODE, policy: str = DEFAULT_POLICY, user: str | None = None,
                  transcript: str | Path | None | bool = None, grounders: Mapping[str, Any] | None = None,
                  sim_config: Any = None):
         _check("grounder", grounder, MODES)
-        _check("policy", policy, POLICY_NAMES)
+        _check("policy", policy, POLICIES)
         if user is not None:
             _check("user position", user, USER_POSITIONS)
             scene = scene.with_user(user)
@@ -88,7 +89,7 @@ class DialogManager:
         self._scene_cache = scene
         self._user = scene.user
         self._policy = policy
-        sources = dict(grounders) if grounders is not None else {n: (lambda n=n: shared_grounder(n)) for n in ("adcg", "neural")}
+        sources = dict(grounders) if grounders is not None else {n: (lambda n=n: shared_grounder(n)) for n in GROUNDER_NAMES}
         self._router = Router(grounder, sources)
         self._sim: Any = None
         self._sim_config = sim_config
@@ -190,8 +191,8 @@ class DialogManager:
 
     def set_policy(self, name: str) -> Reply:
         with self._lock:
-            if name not in POLICY_NAMES:
-                return self._context().reply(f"There's no policy {name!r}; choose one of {', '.join(POLICY_NAMES)}.",
+            if name not in POLICIES:
+                return self._context().reply(f"There's no policy {name!r}; choose one of {', '.join(POLICIES)}.",
                                    Refused("unknown policy"))
             self._policy = name
             return self._setting("policy", name, f"Clarification policy is now {name}.")
@@ -203,7 +204,7 @@ class DialogManager:
                                    Refused("unknown grounder"))
             self._router.mode = name
             self._ready = False  # a newly allowed grounder loads on the next turn
-            what = "chosen per instruction" if name == "auto" else f"{name} for every instruction"
+            what = "chosen per instruction" if name == AUTO else f"{name} for every instruction"
             return self._setting("grounder", name, f"Grounder is now {what}.")
 
     def set_user(self, position: str) -> Reply:

@@ -23,6 +23,7 @@ import sys
 import time
 from pathlib import Path
 
+from chatbot.router import DEFAULT_MODE, MODES
 from world.scene import Scene, SceneObject
 
 SCENES = (("tabletop", 8), ("tabletop", 12), ("row", 6), ("mixed", 10), ("scatter", 8))
@@ -116,7 +117,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m chatbot.bench", description=__doc__.splitlines()[0])
     parser.add_argument("--json", action="store_true", help="print only the JSON line on stdout (the default output)")
     parser.add_argument("--instructions", type=int, default=50, help="how many instructions to time (default 50)")
-    parser.add_argument("--grounder", choices=("auto", "adcg", "neural"), default="auto", help="routing (default auto)")
+    parser.add_argument("--grounder", choices=MODES, default=DEFAULT_MODE, help="routing (default auto)")
     args = parser.parse_args(argv)
     if args.instructions < 1:
         parser.error(f"--instructions must be at least 1, got {args.instructions}")

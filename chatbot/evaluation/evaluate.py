@@ -28,15 +28,19 @@ from statistics import mean
 
 import numpy as np
 
-from chatbot.clarify import POLICIES, Ask, Choose, Clarifier, ClarifyConfig
+from chatbot.clarify import Ask, Choose, Clarifier, ClarifyConfig
 from chatbot.clarify.planner import Rewards, plan
+from chatbot.clarify.policies import POLICIES, POMDP
 from chatbot.clarify.pomdp import PomdpSession
 from chatbot.evaluation.simuser import SimUser, SimUserConfig
+from chatbot.router import ADCG, GROUNDER_NAMES
 from grounders.base import GrounderError
 from world.generate import generate
 from world.scene import Scene
 
 MAX_TURNS = 12  # a session that neither picks nor gives up by then counts as a failure
+
+BASELINE_FIRST = tuple(reversed(POLICIES))  # the JSON line lists generic, heuristic, pomdp
 
 
 def load_grounder(name: str):
@@ -130,7 +134,7 @@ def planning_speed(grounder, n_candidates: int = 6, n_plans: int = 50, seed: int
     return _mean_best_of_three(p_yes, beliefs, depth), _mean_best_of_three(distinct, beliefs, depth)
 
 
-def evaluate(n_scenarios: int, grounder_name: str, base_seed: int = 0, policies=POLICIES,
+def evaluate(n_scenarios: int, grounder_name: str, base_seed: int = 0, policies=BASELINE_FIRST,
              config: ClarifyConfig | None = None, user: SimUserConfig | None = None, dialogs=None) -> dict:
     """Run every policy on the same scenarios; returns the summary dict printed as JSON.
 
@@ -177,10 +181,10 @@ def evaluate(n_scenarios: int, grounder_name: str, base_seed: int = 0, policies=
                            "questions_by_alike": {str(k): round(mean(r["questions"] for r in rows if r["n_alike"] == k), 3)
                                                   for k in sorted({r["n_alike"] for r in rows})}}
     summary["differences"] = paired_differences(results)
-    if "pomdp" in summary:
+    if POMDP in summary:
         own, distinct = planning_speed(grounder)
-        summary["pomdp"]["plan_seconds_6"] = round(own, 6)
-        summary["pomdp"]["plan_seconds_6_distinct"] = round(distinct, 6)
+        summary[POMDP]["plan_seconds_6"] = round(own, 6)
+        summary[POMDP]["plan_seconds_6_distinct"] = round(distinct, 6)
     return summary
 
 
@@ -196,7 +200,7 @@ def paired_differences(results: dict[str, list[dict]]) -> dict[str, dict[str, fl
     pair of policies ('pomdp-heuristic', 'heuristic-generic'): the same scenarios, so the
     comparison is paired, and a difference within about two errors is no difference."""
     out = {}
-    for a, b in (("pomdp", "heuristic"), ("heuristic", "generic")):
+    for a, b in zip(POLICIES, POLICIES[1:]):
         if a in results and b in results and len(results[a]) > 1:
             d = np.array([ra["questions"] - rb["questions"] for ra, rb in zip(results[a], results[b])], dtype=float)
             out[f"{a}-{b}"] = {"questions": round(float(d.mean()), 3),
@@ -208,7 +212,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m chatbot.evaluate", description=__doc__.splitlines()[0])
     parser.add_argument("--json", action="store_true", help="print the summary as one JSON line (always the last line)")
     parser.add_argument("--scenarios", type=int, default=200, help="how many ambiguous scenarios (default 200)")
-    parser.add_argument("--grounder", default="adcg", choices=("adcg", "neural", "template"),
+    parser.add_argument("--grounder", default=ADCG, choices=(*GROUNDER_NAMES, "template"),
                         help="who grounds, describes and re-grounds: the real ADCG (default) or neural grounder, "
                              "or the attribute/geometry template stand-in")
     parser.add_argument("--seed", type=int, default=0, help="base seed of the scenarios (default 0)")
@@ -239,7 +243,7 @@ def main(argv: list[str] | None = None) -> int:
         if args.dialogs is not None:
             args.dialogs.close()
     if not args.json:
-        for policy in POLICIES:
+        for policy in BASELINE_FIRST:
             print(f"{policy:10s} {summary[policy]}", file=sys.stderr)
     print(json.dumps(summary))
     return 0

@@ -21,6 +21,7 @@ from dataclasses import dataclass
 
 from chatbot.clarify import facts
 from chatbot.clarify.claims import Claims, NounPhrase, read_claims
+from chatbot.clarify.policies import GENERIC
 from chatbot.clarify.session import Ask
 from world.scene import Scene, SceneObject
 
@@ -104,7 +105,7 @@ class SimUser:
         if says_yes:
             return self._yes(ask, honest)
         self._remember_no(ask)
-        if not honest or ask.kind == "generic" or self.rng.random() >= self.config.p_describe:
+        if not honest or ask.kind == GENERIC or self.rng.random() >= self.config.p_describe:
             return self.rng.choice(("no", "nope", "no, not that one"))
         options = self.corrections()
         if not options:

@@ -33,10 +33,10 @@ from typing import Any
 
 import yaml
 
+from chatbot.clarify.policies import DEFAULT_POLICY, POLICIES
+from chatbot.router import DEFAULT_MODE, GROUNDER_NAMES, MODES
 from world.scene import USER_POSITIONS, Scene, SceneError, load_scene, read_limited, scene_from_dict
 
-GROUNDER_NAMES = ("auto", "adcg", "neural")
-POLICY_NAMES = ("pomdp", "heuristic", "generic")
 EXPECT_KEYS = ("asks", "says", "picks", "places", "refuses", "grounder")
 MAX_BYTES = 2_000_000  # a transcript is a conversation, not a data set
 
@@ -75,8 +75,8 @@ class Transcript:
 
     scene: Scene
     turns: tuple[Turn, ...]
-    grounder: str = "auto"
-    policy: str = "pomdp"
+    grounder: str = DEFAULT_MODE
+    policy: str = DEFAULT_POLICY
     user_position: str | None = None
     description: str = ""
     path: Path | None = None
@@ -190,7 +190,7 @@ def _expect(c: _Checker, node: yaml.Node, what: str) -> Expect:
         picks=c.integer(keys["picks"], f"{what} 'picks'") if "picks" in keys else None,
         places=places,
         refuses=c.boolean(keys["refuses"], f"{what} 'refuses'") if "refuses" in keys else None,
-        grounder=c.text(keys["grounder"], f"{what} 'grounder'", ("adcg", "neural")) if "grounder" in keys else None,
+        grounder=c.text(keys["grounder"], f"{what} 'grounder'", GROUNDER_NAMES) if "grounder" in keys else None,
     )
 
 
@@ -203,7 +203,7 @@ def _turn(c: _Checker, node: yaml.Node, index: int) -> Turn:
     settings = None
     if "set" in keys:
         s = c.mapping(keys["set"], f"{what} 'set'", ("policy", "grounder", "user"))
-        choices = {"policy": POLICY_NAMES, "grounder": GROUNDER_NAMES, "user": USER_POSITIONS}
+        choices = {"policy": POLICIES, "grounder": MODES, "user": USER_POSITIONS}
         settings = {k: c.text(v, f"{what} 'set' {k}", choices[k]) for k, v in s.items()}
         if not settings:
             raise c.fail(keys["set"], f"{what} 'set' is empty; give at least one of policy, grounder or user")
@@ -304,8 +304,8 @@ def parse_transcript(text: str, where: str = "<transcript>", base: Path | None =
     scene = _scene(c, keys["scene"], base)
     return Transcript(
         scene=scene, turns=turns, path=None,
-        grounder=c.text(keys["grounder"], "'grounder'", GROUNDER_NAMES) if "grounder" in keys else "auto",
-        policy=c.text(keys["policy"], "'policy'", POLICY_NAMES) if "policy" in keys else "pomdp",
+        grounder=c.text(keys["grounder"], "'grounder'", MODES) if "grounder" in keys else DEFAULT_MODE,
+        policy=c.text(keys["policy"], "'policy'", POLICIES) if "policy" in keys else DEFAULT_POLICY,
         user_position=c.text(keys["user_position"], "'user_position'", USER_POSITIONS) if "user_position" in keys else None,
         description=c.text(keys["description"], "'description'") if "description" in keys else "",
     )
@@ -380,5 +380,5 @@ def _write(f, text: str, sync: bool = True) -> None:
         pass  # some file systems cannot sync; the flush already handed the bytes to the OS
 
 
-__all__ = ["GROUNDER_NAMES", "POLICY_NAMES", "EXPECT_KEYS", "TranscriptError", "Expect", "Turn", "Transcript",
+__all__ = ["EXPECT_KEYS", "TranscriptError", "Expect", "Turn", "Transcript",
            "parse_transcript", "load_transcript", "header_text", "turn_text", "TranscriptWriter"]

@@ -12,8 +12,10 @@ from textual.app import App, SystemCommand
 from textual.binding import Binding
 from textual.screen import Screen
 
-from chatbot.app.commands import GROUNDER_NAMES, POLICIES, SPECS
+from chatbot.app.commands import SPECS
 from chatbot.app.startup import StartConfig
+from chatbot.clarify.policies import POLICIES
+from chatbot.router import MODES
 from chatbot.tui.screens import ChatScreen
 from world.scene import USER_POSITIONS
 
@@ -84,7 +86,7 @@ class RobochatApp(App[int]):
             elif spec.name not in ("policy", "grounder", "user"):
                 yield SystemCommand(f"{spec.name.capitalize()} a file...", f"{spec.usage}: {spec.help}",
                                     partial(self.action_prefill, f"/{spec.name} "))
-        for what, names in (("policy", POLICIES), ("grounder", GROUNDER_NAMES), ("user", USER_POSITIONS)):
+        for what, names in (("policy", POLICIES), ("grounder", MODES), ("user", USER_POSITIONS)):
             for name in names:
                 yield SystemCommand(f"{what.capitalize()}: {name}", f"/{what} {name}",
                                     partial(self.action_line, f"/{what} {name}"), discover=False)

@@ -18,6 +18,8 @@ from pathlib import Path
 from rich.console import Console
 
 from chatbot.app.startup import StartConfig
+from chatbot.clarify.policies import DEFAULT_POLICY, POLICIES
+from chatbot.router import DEFAULT_MODE, MODES
 from chatbot.tui.app import RobochatApp
 
 
@@ -57,8 +59,8 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description="Capture the TUI after a scripted conversation.")
     parser.add_argument("lines", nargs="*", help="lines to type, in order")
     parser.add_argument("--scene", help="scene JSON file (default: robochat's default scene)")
-    parser.add_argument("--grounder", default="auto", choices=("auto", "adcg", "neural"))
-    parser.add_argument("--policy", default="pomdp", choices=("pomdp", "heuristic", "generic"))
+    parser.add_argument("--grounder", default=DEFAULT_MODE, choices=MODES)
+    parser.add_argument("--policy", default=DEFAULT_POLICY, choices=POLICIES)
     parser.add_argument("--transcript", help="autosave the conversation here (default: the dialog's own path)")
     parser.add_argument("--svg", help="also write the SVG screenshot to this new file")
     parser.add_argument("--size", default="140x46", help="terminal COLUMNSxROWS (default 140x46)")

@@ -57,6 +57,7 @@ def run_stress(utterances: int = 10_000, auto: int | None = None, files: int = 5
     from chatbot.evaluation.stress.memory import MemoryResult, run_long_conversation
     from chatbot.evaluation.stress.replays import ReplayStats, run_replays
     from chatbot.evaluation.stress.slash import SlashResult, run_slash
+    from chatbot.router import AUTO
 
     say = progress or (lambda _m: None)
     tree_before = tree_state()
@@ -71,7 +72,7 @@ def run_stress(utterances: int = 10_000, auto: int | None = None, files: int = 5
     if utterances - n_auto:
         fuzz.add(run_fuzz(utterances - n_auto, seed=seed, progress=say))
     if n_auto:
-        fuzz.add(run_fuzz(n_auto, seed=seed + 1, scenes=AUTO_SCENES, grounder="auto", progress=say))
+        fuzz.add(run_fuzz(n_auto, seed=seed + 1, scenes=AUTO_SCENES, grounder=AUTO, progress=say))
     say(f"fuzz done: {fuzz.utterances} utterances, {fuzz.crashes} crashes, {fuzz.not_sentences} not sentences")
     lap("fuzz")
     slash = run_slash(lines, seed=seed, progress=say) if lines else SlashResult(recording_replays=True)

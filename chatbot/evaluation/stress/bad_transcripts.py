@@ -16,7 +16,9 @@ from collections.abc import Callable, Iterator
 
 import yaml
 
+from chatbot.clarify.policies import POLICIES
 from chatbot.evaluation.stress.bad_scenes import SPECIAL_WORDS, SPECIALS, Case, valid_scene
+from chatbot.router import ADCG
 
 Made = tuple[bytes, tuple[str, ...]] | tuple[bytes, tuple[str, ...], tuple[tuple[str, bytes], ...]]
 
@@ -25,7 +27,7 @@ def valid_transcript(rng: random.Random) -> dict:
     """A small valid transcript on a generated scene (so loading it builds a real scene)."""
     return {"version": 1, "scene": {"generator": rng.choice(("tabletop", "blocks", "row")), "seed": rng.randrange(50),
                                     "objects": rng.randint(4, 9)},
-            "policy": rng.choice(("pomdp", "heuristic", "generic")), "grounder": "adcg",
+            "policy": rng.choice(POLICIES), "grounder": ADCG,
             "turns": [{"user": "pick up the red block", "expect": {"asks": False}},
                       {"user": "put it down", "expect": {"places": {"object": 1, "near": [0.5, 0.0, 0.02]}}}]}
 

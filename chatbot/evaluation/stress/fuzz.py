@@ -22,12 +22,13 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
+from chatbot.clarify.policies import POLICIES
 from chatbot.dialog.events import Error, Failed, NewScene, Picked, Placed, Pointed, Refused, Reset, Undone
 from chatbot.evaluation.stress.utterances import utterances
+from chatbot.router import ADCG
 
 SCENES = (("tabletop", 3, 10), ("blocks", 5, 8), ("row", 2, 9), ("tower", 4, 8), ("tabletop", 11, 14), ("mixed", 1, 30))
 AUTO_SCENES = (("tabletop", 7, 7),)  # few objects: the neural grounder captions every pair for a question
-POLICIES = ("pomdp", "heuristic", "generic")
 NON_TEXT = (None, b"pick up the red block", 42, ["pick"], 3.5)  # callers that break the type contract
 QUIET = (Refused, Failed)
 MOVES = (Picked, Placed, Undone, Reset, NewScene, Pointed)
@@ -111,7 +112,7 @@ def check_turn(dm: Any, text: Any, result: FuzzResult) -> None:
 
 
 def run_fuzz(n: int, seed: int = 0, scenes: tuple = SCENES, progress: Callable[[str], None] | None = None,
-             grounder: str = "adcg", grounders: dict[str, Any] | None = None) -> FuzzResult:
+             grounder: str = ADCG, grounders: dict[str, Any] | None = None) -> FuzzResult:
     """`n` generated utterances spread over `scenes` (one conversation each, all with `grounder`, one
     simulator reset from table to table); the first conversation also gets values that are not text."""
     from chatbot.dialog import DialogManager
@@ -131,7 +132,7 @@ def run_fuzz(n: int, seed: int = 0, scenes: tuple = SCENES, progress: Callable[[
                                grounders=grounders)
             dm.attach_sim(sim)
             try:
-                if index == 0 and grounder == "adcg":
+                if index == 0 and grounder == ADCG:
                     for odd in NON_TEXT:
                         check_turn(dm, odd, result)
                 for i, (_kind, text) in zip(range(per_scene), stream):

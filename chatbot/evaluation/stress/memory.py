@@ -18,6 +18,9 @@ from typing import Any
 
 import psutil
 
+from chatbot.clarify.policies import DEFAULT_POLICY
+from chatbot.router import ADCG
+
 
 @dataclass
 class MemoryResult:
@@ -65,7 +68,7 @@ def script(scene: Any) -> Iterator[str]:
 
 
 def run_long_conversation(turns: int = 1000, progress: Callable[[str], None] | None = None,
-                          grounder: str = "adcg") -> MemoryResult:
+                          grounder: str = ADCG) -> MemoryResult:
     """Talk for `turns` turns on a generated table and measure memory growth after the warm-up."""
     from chatbot.dialog import DialogManager
     from chatbot.dialog.events import Error
@@ -75,7 +78,7 @@ def run_long_conversation(turns: int = 1000, progress: Callable[[str], None] | N
     scene = generate("tabletop", seed=3, n_objects=10)
     result = MemoryResult()
     warmup = max(20, turns // 10)
-    dm = DialogManager(scene, grounder=grounder, policy="pomdp", transcript=False)
+    dm = DialogManager(scene, grounder=grounder, policy=DEFAULT_POLICY, transcript=False)
     start = time.perf_counter()
     try:
         for i, text in zip(range(turns), script(scene)):

@@ -18,6 +18,7 @@ from pathlib import Path
 
 from chatbot.evaluation.stress.fuzz import is_sentence
 from chatbot.evaluation.stress.utterances import utterances
+from chatbot.router import ADCG
 
 NAMES = ("help", "scene", "load", "save", "reset", "undo", "policy", "grounder", "user", "replay", "hepl", "sav",
          "SCENE", "Undo", "quit", "", "scene!", "lo ad")
@@ -76,7 +77,7 @@ def run_slash(n: int, seed: int = 0, progress: Callable[[str], None] | None = No
         os.environ["ROBOCHAT_HOME"] = str(Path(tmp) / "home")
         (Path(tmp) / "dir").mkdir()
         generate("row", seed=1, n_objects=6).save(Path(tmp) / "scene.json")
-        dm = DialogManager(generate("tabletop", seed=5, n_objects=8), grounder="adcg", transcript=Path(tmp) / "rec.yaml")
+        dm = DialogManager(generate("tabletop", seed=5, n_objects=8), grounder=ADCG, transcript=Path(tmp) / "rec.yaml")
         session = Session(dm)
         try:
             for i, line in enumerate(slash_lines(seed, n)):
