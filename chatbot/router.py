@@ -17,10 +17,18 @@ is checked against the other, and the higher confidence wins, except that ADCG's
 "nothing" under rule 1 stands ("I don't see a row of five here": the neural grounder has no
 rows, counts or ordinals to know better); a grounder that cannot load (missing weights) is
 skipped with the reason said.
+
+A grounder that raises `GrounderError` while grounding has failed: the router logs it and
+raises `GroundingFailed` (naming the grounder) rather than take the failure for "found
+nothing" and ask the other grounder; the dialog says that the grounder failed.
+
+Errors:
+    GroundingFailed(GrounderError)   a grounder raised while grounding `text`
 """
 
 from __future__ import annotations
 
+import logging
 import re
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
@@ -35,6 +43,7 @@ AUTO = "auto"
 GROUNDER_NAMES = tuple(GROUNDERS)
 MODES = (AUTO, *GROUNDER_NAMES)
 DEFAULT_MODE = AUTO
+log = logging.getLogger(__name__)
 LOW_CONFIDENCE = 0.5  # below this a rule's choice is checked against the other grounder
 # Rule 1's reasons: what only ADCG's symbols express. A rule-1 "nothing" from ADCG stands (Router.route).
 _STRUCTURE, _COUNT, _ORDINAL = "structure word", "count word", "ordinal word"
@@ -89,6 +98,14 @@ def symbolic_words() -> frozenset[str]:
 def words_of(text: str) -> list[str]:
     """Lower-case words, matched as whole words (never substrings: 'me' is not in 'metal')."""
     return re.findall(r"[a-z0-9']+", text.lower())
+
+
+class GroundingFailed(GrounderError):
+    """Grounder `grounder` raised while grounding `text`; `cause` is its message."""
+
+    def __init__(self, grounder: str, text: str, cause: str):
+        super().__init__(f"the {grounder} grounder failed on {text!r}: {cause}")
+        self.grounder, self.text, self.cause = grounder, text, cause
 
 
 @dataclass(frozen=True)
@@ -209,8 +226,16 @@ class Router:
         return self._both(text, scene)
 
     def _ask(self, name: str, text: str, scene: Scene, reason: str) -> Route:
-        grounding = self._build_or_fail(name).ground(text, scene)
+        grounding = self._ground(name, text, scene)
         return Route(name, reason, grounding, {name: round(float(grounding.confidence), 4)})
+
+    def _ground(self, name: str, text: str, scene: Scene) -> Grounding:
+        grounder = self._build_or_fail(name)
+        try:
+            return grounder.ground(text, scene)
+        except GrounderError as exc:
+            log.warning("the %s grounder failed on %r: %s", name, text, exc)
+            raise GroundingFailed(name, text, " ".join(str(exc).split()) or type(exc).__name__) from exc
 
     def _build_or_fail(self, name: str) -> Grounder:
         grounder = self.get(name)
@@ -219,7 +244,7 @@ class Router:
         return grounder
 
     def _both(self, text: str, scene: Scene) -> Route:
-        got = {name: self._build_or_fail(name).ground(text, scene) for name in (ADCG, NEURAL)}
+        got = {name: self._ground(name, text, scene) for name in (ADCG, NEURAL)}
         conf = {name: round(float(g.confidence), 4) for name, g in got.items()}
         found = [n for n, g in got.items() if g.referents]
         # Finding something beats finding nothing; then the calibrated confidence; ties go to ADCG,
@@ -244,6 +269,6 @@ def _alike(grounding: Grounding, share: float = 0.9) -> set[int]:
     return {i for i, v in grounding.probabilities.items() if v >= share * top}
 
 
-__all__ = ["ADCG", "NEURAL", "AUTO", "GROUNDER_NAMES", "MODES", "DEFAULT_MODE", "STRUCTURE_WORDS", "COUNT_WORDS",
+__all__ = ["ADCG", "NEURAL", "AUTO", "GROUNDER_NAMES", "MODES", "DEFAULT_MODE", "GroundingFailed", "STRUCTURE_WORDS", "COUNT_WORDS",
            "ORDINAL_WORDS", "SYMBOLIC_WORDS", "Route", "Router",
            "rule_for", "symbolic_words", "words_of"]

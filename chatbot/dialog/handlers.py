@@ -25,6 +25,7 @@ from chatbot.dialog.finding import bare_noun_phrase, find, find_pair
 from chatbot.dialog.intent import Command
 from chatbot.dialog.reply import Reply
 from chatbot.dialog.state import Pending
+from chatbot.router import GroundingFailed
 
 LANDMARK_RELATIONS = ("on", "in", "next to", "left of", "right of", "in front of", "behind")
 _NO = re.compile(r"^(?:no|nope|nah|wrong(?:\s+one)?|not\s+(?:that|this)(?:\s+one)?|that'?s\s+(?:wrong|not\s+it)|"
@@ -42,7 +43,20 @@ class Handler:
 
 
 def dispatch(ctx: TurnContext, cmd: Command, text: str, prefix: str) -> Reply:
-    """Run the handler for `cmd` (the words `text`), or read them as the answer to the open question."""
+    """Run the handler for `cmd` (the words `text`), or read them as the answer to the open question.
+
+    A grounder that fails on the way (GroundingFailed) is said as such: nothing found is not
+    what happened, and the state stays as it was (an open question stays open)."""
+    try:
+        return _dispatch(ctx, cmd, text, prefix)
+    except GroundingFailed as exc:
+        ctx.changed()
+        return ctx.reply(f"{prefix}The {exc.grounder} grounder failed on '{exc.text}' ({exc.cause}), so I can't "
+                         "tell what you mean. Try again, or say it another way.",
+                         Failed("ground", None, "grounder failed"))
+
+
+def _dispatch(ctx: TurnContext, cmd: Command, text: str, prefix: str) -> Reply:
     st = ctx.st
     handler = HANDLERS.get(cmd.kind, HANDLERS["unknown"])
     if st.mode == "clarifying":

@@ -116,3 +116,38 @@ def test_adcgs_reasoned_nothing_for_a_structure_stands():
     assert route.grounder == "adcg" and not route.grounding.referents and "row of five" in route.grounding.reason
     route = router.route("the green mug", SCENE)  # outside rule 1 the other grounder's answer counts
     assert route.grounder == "neural" and route.grounding.referents
+
+
+class _Raising(ScriptedGrounder):
+    """A grounder that fails the way grounders report a fault: GrounderError, after logging."""
+
+    def ground(self, text, scene):
+        self.calls.append(text)
+        raise GrounderError("factor graph exploded")
+
+
+def test_a_grounder_that_raises_is_a_failure_not_nothing_found(caplog):
+    from chatbot.router import GroundingFailed
+
+    broken, other = _Raising(), ScriptedGrounder("neural")
+    router = Router("auto", {"adcg": broken, "neural": other})
+    with pytest.raises(GroundingFailed) as info:
+        router.route("the middle block in the row", SCENE)  # rule 1: adcg, which raises
+    assert info.value.grounder == "adcg" and "factor graph exploded" in str(info.value)
+    assert len(broken.calls) == 1 and other.calls == []  # the failure was not passed to the other grounder
+    assert "adcg grounder failed" in caplog.text
+
+
+def test_the_dialog_says_the_grounder_failed_and_moves_nothing():
+    from chatbot.dialog import DialogManager
+    from chatbot.dialog.events import Failed
+
+    dm = DialogManager(SCENE, grounders={"adcg": _Raising()}, grounder="adcg", transcript=False)
+    try:
+        before = dm.state
+        reply = dm.handle("pick up the blue block")
+        assert "adcg grounder failed" in reply.text and "factor graph exploded" in reply.text
+        assert Failed("ground", None, "grounder failed") in reply.events and reply.held is None
+        assert dm.state["mode"] == before["mode"] == "idle"
+    finally:
+        dm.close()
