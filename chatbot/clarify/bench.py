@@ -58,7 +58,7 @@ def bench_direct(p_yes: np.ndarray, beliefs: np.ndarray, depth: int) -> dict:
     lattice_start = time.perf_counter()
     from chatbot.clarify import planner
 
-    planner._lattice.cache_clear()
+    planner.clear_cache()
     plan(beliefs[0], p_yes, depth)
     first_ms = 1000 * (time.perf_counter() - lattice_start)
     per = [_median_ms(lambda b=b: plan(b, p_yes, depth), 3) for b in beliefs]

@@ -84,6 +84,11 @@ def _lattice(m: int, depth: int) -> tuple[list[np.ndarray], list[np.ndarray], li
     return parents, lasts, children
 
 
+def clear_cache() -> None:
+    """Forget the cached question lattices (a benchmark times the first, uncached call)."""
+    _lattice.cache_clear()
+
+
 def _merge_questions(p_yes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Unique rows of p_yes (in first-seen order) and, per original question, its unique row."""
     _, first, inverse = np.unique(np.round(p_yes, 12), axis=0, return_index=True, return_inverse=True)
@@ -178,4 +183,4 @@ def plan_naive(belief, p_yes, depth: int = 4, rewards: Rewards = Rewards(), corr
     return _choose(picks(b), ask_values if ask_values.size else np.array([-np.inf]), b, p_yes)
 
 
-__all__ = ["Rewards", "Plan", "plan", "plan_naive"]
+__all__ = ["clear_cache", "Rewards", "Plan", "plan", "plan_naive"]

@@ -126,6 +126,10 @@ class DialogManager:
     def policy(self) -> str:
         return self._policy
 
+    def state_digest(self) -> str | None:
+        """The world's state digest now (world.sim.Sim.state_digest); None while no sim runs."""
+        return self._sim.state_digest() if self._sim is not None else None
+
     def load_models(self, progress: Callable[[str], None] | None = None, warm: bool = True) -> None:
         """Load the grounders this conversation may use and start the simulator (slow, idempotent).
 

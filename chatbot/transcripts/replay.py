@@ -130,11 +130,11 @@ def replay(transcript: Transcript, grounders: Mapping[str, Any] | None = None, s
     results = []
     try:
         dm.load_models(warm=False)
-        before = dm._sim.state_digest() if dm._sim is not None else None
+        before = dm.state_digest()
         for i, turn in enumerate(transcript.turns):
             reply = _run_turn(dm, turn)
             problems = check_turn(turn.expect, reply)
-            after = dm._sim.state_digest() if dm._sim is not None else None
+            after = dm.state_digest()
             if turn.expect.refuses and before is not None and after != before:
                 problems.append("expected a refusal with nothing moved, but the world changed")
             if turn.robot is not None and turn.robot != reply.text:
@@ -144,7 +144,7 @@ def replay(transcript: Transcript, grounders: Mapping[str, Any] | None = None, s
             results.append(TurnResult(i + 1, turn.line, turn.user or f"set {turn.settings}", reply.text,
                                       tuple(problems), after, reply.events))
             before = after
-        final = dm._sim.state_digest() if dm._sim is not None else None
+        final = dm.state_digest()
     finally:
         if sim is not None:
             dm.detach_sim()

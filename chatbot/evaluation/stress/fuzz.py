@@ -81,8 +81,7 @@ def unclear(text: str) -> bool:
 
 
 def _digest(dm: Any) -> str | None:
-    sim = getattr(dm, "_sim", None)
-    return sim.state_digest() if sim is not None else None
+    return dm.state_digest()
 
 
 def check_turn(dm: Any, text: Any, result: FuzzResult) -> None:
