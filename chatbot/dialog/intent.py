@@ -27,7 +27,7 @@ _PATTERNS: list[tuple[str, re.Pattern]] = [
     ("help", re.compile(r"^(?:help|\?+|what\s+can\s+you\s+do|how\s+does\s+this\s+work|commands?|what\s+do\s+i\s+say)\b", re.I)),
     ("undo", re.compile(r"^(?:undo(?:\s+(?:that|it|the\s+last(?:\s+\w+)?))?|take\s+that\s+back|revert(?:\s+that)?)$", re.I)),
     ("reset", re.compile(r"^(?:reset(?:\s+the\s+(?:table|scene|world))?|start\s+(?:over|again)|restore\s+the\s+table)$", re.I)),
-    # questions about the table (chatbot/scene_questions.py)
+    # questions about the table (chatbot/dialog/scene_questions.py)
     ("count", re.compile(r"^how\s+many\s+(?P<obj>.+?)(?:\s+(?:are|is)\s+there|\s+(?:do|can)\s+you\s+see|"
                          r"\s+(?:are|is)\s+(?:there\s+)?on\s+the\s+table)?$", re.I)),
     ("exists", re.compile(r"^(?:is|are)\s+there\s+(?:a|an|any|some)\s+(?P<obj>.+?)(?:\s+here)?$"

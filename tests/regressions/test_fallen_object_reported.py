@@ -1,6 +1,6 @@
 """A knocked-off object was listed as on the table (found by the stress work on physics faults):
 "what do you see" named the mug on the floor among the objects on the table, and the map left it
-out without a word (chatbot/handlers.py `_inventory`). Now the reply says it has fallen.
+out without a word (chatbot/dialog/scene_questions.py `inventory`). Now the reply says it has fallen.
 """
 
 from __future__ import annotations

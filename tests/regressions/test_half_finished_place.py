@@ -1,7 +1,7 @@
 """Half-finished place commands (found by `python -m chatbot.stress`): "move it to the left of" was
 grounded as the object phrase "it to the left of" ("I can't find it to the left of here"), and "put it
 on the" grounded "the" as a landmark. Now the destination counts as not said yet, and the dialog asks
-where to put the object (chatbot/intent.py).
+where to put the object (chatbot/dialog/intent.py).
 """
 
 from __future__ import annotations

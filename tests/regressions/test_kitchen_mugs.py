@@ -1,7 +1,7 @@
 """Found by hand on transcripts/scenes/kitchen.json (a red and a blue mug), with the real grounders:
 
 - "pick up the mug on the table" picked the red mug without asking: "on the table" went to the
-  grounders as a landmark neither knows (chatbot/intent.py now drops it: everything is on the table);
+  grounders as a landmark neither knows (chatbot/dialog/intent.py now drops it: everything is on the table);
 - with the neural grounder, "pick up the mug" picked the red mug without asking: the blue mug is
   captioned "the medium cup", and METEOR without WordNet did not know cup = mug
   (grounders/neural/meteor.py);

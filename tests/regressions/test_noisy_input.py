@@ -2,7 +2,7 @@
 inside a word became a space ("put it ba\\x9bck" -> "I don't know the words 'ba', 'ck'"), and quotes or
 punctuation before the words hid the command ("...give me the duck", '"take the cup', "?!from where
 I stand, the left block --" were not understood), and "pick up" looked for an object called "up".
-chatbot/intent.py `clean_input` and `_object`.
+chatbot/dialog/intent.py `clean_input` and `_object`.
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """Every reply is a sentence (found by `python -m chatbot.stress`): the reply to an answer the dialog
 could not read ended with a bare parenthesis, "Do you mean the brown ball? (yes, no, describe it,
-or 'cancel')", in about one turn in ten of the fuzz while a question was open (chatbot/asking.py).
+or 'cancel')", in about one turn in ten of the fuzz while a question was open (chatbot/dialog/asking.py).
 """
 
 from __future__ import annotations

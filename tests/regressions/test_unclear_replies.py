@@ -1,7 +1,7 @@
 """Replies that quoted nothing or blamed the wrong word (found by `python -m chatbot.stress`):
 
 - "hello", "please", "thanks", "ok": the courtesy words are stripped, and the reply was
-  "I didn't understand ''." (chatbot/handlers.py);
+  "I didn't understand ''." (chatbot/dialog/handlers.py);
 - "pick up the", "point at the", "pick up the 🐍": ADCG said "I don't know the words 'the'",
   though 'the' is a word it knows; the phrase just names nothing (grounders/adcg/grounder.py).
 """
