@@ -38,10 +38,12 @@ class GroundingFailed(GrounderError):
     Attributes:
         grounder: the grounder's name ("adcg", "neural").
         text: the utterance it was grounding (at most 200 characters).
+        cause: what went wrong, in one line ("KeyError: 'x'").
     """
 
     def __init__(self, grounder: str, text: str, cause: BaseException) -> None:
         self.grounder, self.text = grounder, str(text)[:200]
+        self.cause = " ".join(f"{type(cause).__name__}: {cause}".split())
         super().__init__(f"the {grounder} grounder failed on {self.text!r} ({type(cause).__name__}: {cause}); "
                          "this is a bug in the grounder, logged with its traceback")
 

@@ -33,7 +33,7 @@ def questions_6(seed: int = 0) -> np.ndarray:
     from dataclasses import replace
 
     from chatbot.clarify.pomdp import PomdpSession
-    from chatbot.evaluate import load_grounder
+    from chatbot.evaluation.evaluate import load_grounder
     from world.generate import generate
 
     scene = generate("tabletop", seed=seed, n_objects=6)
@@ -58,7 +58,7 @@ def bench_direct(p_yes: np.ndarray, beliefs: np.ndarray, depth: int) -> dict:
     lattice_start = time.perf_counter()
     from chatbot.clarify import planner
 
-    planner._lattice.cache_clear()
+    planner.clear_cache()
     plan(beliefs[0], p_yes, depth)
     first_ms = 1000 * (time.perf_counter() - lattice_start)
     per = [_median_ms(lambda b=b: plan(b, p_yes, depth), 3) for b in beliefs]

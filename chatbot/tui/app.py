@@ -12,9 +12,11 @@ from textual.app import App, SystemCommand
 from textual.binding import Binding
 from textual.screen import Screen
 
-from chatbot.commands import GROUNDER_NAMES, POLICIES, SPECS
-from chatbot.startup import StartConfig
+from chatbot.app.commands import SPECS
+from chatbot.app.startup import StartConfig
+from chatbot.clarify.policies import POLICIES
 from chatbot.tui.screens import ChatScreen
+from grounders.router import MODES
 from world.scene import USER_POSITIONS
 
 Observer = Callable[[str, float], None]
@@ -40,7 +42,7 @@ class RobochatApp(App[int]):
         self.created = time.perf_counter()
         self.config = config or StartConfig()
         if factory is None:  # the dialog in its own process: its GIL-holding renders never freeze the screen
-            from chatbot.dialog_process import DialogProcess as factory
+            from chatbot.app.dialog_process import DialogProcess as factory
         self.chat = ChatScreen(self.config, scene, factory)
         self.observer = observer
         self.events: dict[str, float] = {}
@@ -84,7 +86,7 @@ class RobochatApp(App[int]):
             elif spec.name not in ("policy", "grounder", "user"):
                 yield SystemCommand(f"{spec.name.capitalize()} a file...", f"{spec.usage}: {spec.help}",
                                     partial(self.action_prefill, f"/{spec.name} "))
-        for what, names in (("policy", POLICIES), ("grounder", GROUNDER_NAMES), ("user", USER_POSITIONS)):
+        for what, names in (("policy", POLICIES), ("grounder", MODES), ("user", USER_POSITIONS)):
             for name in names:
                 yield SystemCommand(f"{what.capitalize()}: {name}", f"/{what} {name}",
                                     partial(self.action_line, f"/{what} {name}"), discover=False)

@@ -1,13 +1,13 @@
 """A knocked-off object was listed as on the table (found by the stress work on physics faults):
 "what do you see" named the mug on the floor among the objects on the table, and the map left it
-out without a word (chatbot/handlers.py `_inventory`). Now the reply says it has fallen.
+out without a word (chatbot/dialog/scene_questions.py `inventory`). Now the reply says it has fallen.
 """
 
 from __future__ import annotations
 
 from chatbot.dialog import DialogManager
+from tests.chatbot.dialog.test_physics_faults import _knock_off
 from tests.chatbot.dialog_support import SCENE, ScriptedGrounder
-from tests.chatbot.test_physics_faults import _knock_off
 
 
 def test_fallen_object_is_reported_not_listed():

@@ -1,0 +1,245 @@
+"""The find stage: the object a phrase or pronoun names, as an id, or a Reply that asks or refuses.
+
+`find` turns "the red cup", "it" or "the other one" into an object id: it grounds the
+phrase through the router, drops a grounder's answer of another kind than the words name,
+says so when the kind or colour is not on the table, and hands an ambiguous grounding to
+the ask stage (chatbot/dialog/asking.py). `find_pair` does the same for "between A and B".
+Reads: ctx.scene, ctx.held, ctx.router, ctx.st (last referent and candidates); writes the
+grounder and route reason it used into ctx.st, and a 'grounded' event.
+"""
+
+from __future__ import annotations
+
+import difflib
+import re
+from typing import Any
+
+from chatbot.clarify.claims import NounPhrase, kind_of, read_claims
+from chatbot.dialog import actions
+from chatbot.dialog.asking import clarify
+from chatbot.dialog.context import TurnContext
+from chatbot.dialog.events import Grounded, Refused
+from chatbot.dialog.reply import Reply
+from chatbot.dialog.scene_questions import inventory
+from chatbot.dialog.state import Pending
+from grounders.router import (
+    COUNT_WORDS,
+    ORDINAL_WORDS,
+    STRUCTURE_WORDS,
+    Route,
+    symbolic_words,
+    words_of,
+)
+
+_PLURAL = ("them", "those", "these", "both", "all")
+# Where a noun phrase's head ends: "the cup [next to the bear]", "the block [on the left]".
+_PHRASE_BREAKS = frozenset("of on in at by to from with near next beside behind left right front between under "
+                           "over above below closest nearest farthest that which".split())
+_FUNCTION_WORDS = frozenset("the a an this that these those my your its one ones up".split())
+# Things a phrase can name that are not objects on the table: what the robot says when asked to move them.
+_NOT_OBJECTS = {"table": "The table isn't an object I can handle; name one of the objects on it.",
+                **dict.fromkeys(("robot", "arm", "gripper", "yourself", "you"),
+                                "That's me, the robot; name an object on the table."),
+                **dict.fromkeys(("me", "myself"), "That's you; name an object on the table.")}
+
+
+def find_pair(ctx: TurnContext, p: Pending, prefix: str) -> None | Reply:
+    """Fill `p.pair` with the two objects of "between A and B" (or of a plural that names
+    exactly two, "between the two mugs"), asking about each where it is unclear."""
+    phrase = p.command.destination or ""
+    parts = [s for s in re.split(r"\s+and\s+", phrase, maxsplit=1) if s.strip()]
+    if len(parts) == 1:
+        route = ctx.router.route(phrase, ctx.scene)
+        both = [i for i in (route.grounding.referents if route else ()) if i != p.target]
+        if len(both) == 2:
+            p.pair = tuple(both)
+            return None
+    if len(parts) != 2:
+        return ctx.reply(f"{prefix}Between which two objects? Say e.g. 'put it between the red block and the "
+                           "blue block'.", Refused("no pair"))
+    while len(p.pair) < 2:
+        if p.landmark is not None:  # a question just settled the next one
+            p.pair, p.landmark = p.pair + (p.landmark,), None
+            continue
+        found = find(ctx, parts[len(p.pair)], None, p, "destination", prefix)
+        if isinstance(found, Reply):
+            return found
+        p.pair += (found,)
+    if p.pair[0] == p.pair[1]:
+        p.pair = ()
+        return ctx.reply(f"{prefix}'{parts[0]}' and '{parts[1]}' are the same object; between which two?",
+                           Refused("no pair"))
+    return None
+
+def find(ctx: TurnContext, phrase: str | None, pronoun: str | None, p: Pending, role: str, prefix: str) -> int | Reply:
+    """The object `phrase` (or `pronoun`) names, or a Reply: a question, or a refusal with the reason."""
+    if pronoun is not None:
+        return _pronoun(ctx, pronoun, p, role, prefix)
+    if not phrase or all(w in _FUNCTION_WORDS for w in words_of(phrase)):  # "pick up the": no noun yet
+        held = ctx.held
+        if not phrase and held is not None and p.command.kind == "place":
+            return held
+        return ctx.reply(f"{prefix}Which object? Say e.g. 'pick up the red block'.",
+                           Refused("no object named"))
+    head = _head_word(words_of(phrase))
+    if role != "destination" and head in _NOT_OBJECTS:
+        return ctx.reply(f"{prefix}{_NOT_OBJECTS[head]} {inventory(ctx.scene, ctx.held)}", Refused("not an object"))
+    unknown = _unknown_words(ctx, phrase)
+    if unknown:
+        return ctx.reply(prefix + _unknown_text(ctx, unknown, phrase), Refused("unknown words"))
+    absent = _absent_kind(ctx, phrase)
+    if absent:
+        return ctx.reply(f"{prefix}I don't see {_article(absent)} {absent} on the table, so I can't find {phrase}. "
+                           f"{inventory(ctx.scene, ctx.held)}", Refused("kind not on the table"))
+    route = ctx.router.route(phrase, ctx.scene)
+    if route is None:
+        why = "; ".join(ctx.router.unavailable.values()) or "no grounder is set up"
+        return ctx.reply(f"{prefix}I can't ground anything right now: {why}.", Refused("no grounder"))
+    return _use_route(ctx, route, phrase, p, role, prefix)
+
+def _use_route(ctx: TurnContext, route: Route, phrase: str, p: Pending, role: str, prefix: str) -> int | Reply:
+    g = route.grounding
+    ctx.st.grounder, ctx.st.route_reason = route.grounder, route.reason
+    ids = set(ctx.scene.ids)
+    exclude = {p.target} if role == "destination" else set()
+    probs = {i: float(v) for i, v in g.probabilities.items() if i in ids and i not in exclude and v > 0}
+    referents = [i for i in g.referents if i in ids and i not in exclude]
+    ambiguous = bool(g.ambiguous)
+    head = read_claims(phrase).head
+    kinds = head.kinds
+    if kinds:  # the words name the kind: a grounder's guess of another kind is no answer
+        mismatch = _no_such_colour(ctx, route, head, exclude, p, role, prefix)
+        if mismatch is not None:
+            return mismatch
+        kept = {i: v for i, v in probs.items() if ctx.scene.by_id(i).kind in kinds}
+        kept_referents = [i for i in referents if ctx.scene.by_id(i).kind in kinds]
+        if (referents and not kept_referents) or (probs and not kept):  # its answer was of another kind: ask among this one
+            ambiguous = True
+            kept = kept or {o.id: 1.0 for o in ctx.scene.objects if o.kind in kinds and o.id not in exclude}
+        probs, referents = kept, kept_referents
+    ctx.events.append(Grounded(role, route.grounder, route.reason, tuple(referents), ambiguous))
+    if not referents and not (ambiguous and probs):
+        why = f" ({g.reason})" if g.reason else ""
+        return ctx.reply(f"{prefix}I can't find {phrase} here{why}. {inventory(ctx.scene, ctx.held)}",
+                           Refused("nothing fits"))
+    if len(referents) > 1:  # a plural or a structure ("the group"), however sure the grounder is of which
+        names = ", ".join(actions.name(ctx.scene.by_id(i)) for i in referents)
+        return ctx.reply(f"{prefix}'{phrase}' means {len(referents)} objects ({names}); I can handle one at a "
+                           "time. Which one?", Refused("plural"))
+    if ambiguous or len(referents) != 1:
+        return clarify(ctx, route, probs or {i: 1.0 / len(referents) for i in referents}, p, role, prefix)
+    if role != "destination":  # "the other one" later means another of this kind, not of an older question
+        kind = ctx.scene.by_id(referents[0]).kind
+        alike = [o.id for o in ctx.scene.objects if o.kind == kind]
+        ctx.st.last_candidates = tuple(sorted(alike, key=lambda i: (-probs.get(i, 0.0), i)))
+        ctx.st.last_belief = probs
+    return referents[0]
+
+def _pronoun(ctx: TurnContext, pronoun: str, p: Pending, role: str, prefix: str) -> int | Reply:
+    st, held = ctx.st, ctx.held
+    if pronoun in _PLURAL:
+        return ctx.reply(f"{prefix}I can handle one object at a time; which one?", Refused("plural"))
+    if "other" in pronoun:
+        others = [i for i in st.last_candidates if i != st.last_referent and i != held and i in ctx.scene.ids]
+        if not others:
+            return ctx.reply(f"{prefix}I don't know which 'other one' you mean; name it, e.g. 'the blue mug'.",
+                               Refused("no other"))
+        return max(others, key=lambda i: (st.last_belief.get(i, 0.0), -i))
+    if p.command.kind == "place" and held is not None:
+        return held
+    if st.last_referent is None or st.last_referent not in ctx.scene.ids:
+        return ctx.reply(f"{prefix}I don't know what '{pronoun}' is yet; name the object, e.g. 'the red block'.",
+                           Refused("unknown pronoun"))
+    return st.last_referent
+
+def _unknown_words(ctx: TurnContext, phrase: str) -> list[str]:
+    """Words no grounder knows, when they leave the phrase without a known head noun.
+
+    "the unicorn" and "the red unicorn" are refused ('unicorn' is the head); "the blue
+    coffee cup" is not: the head 'cup' is known, and the neural grounder reads the rest
+    as an unknown token. Words are matched whole, never as substrings.
+    """
+    known = _known_words(ctx)
+    words = words_of(phrase)
+    unknown = [w for w in words if w not in known and not w.isdigit() and len(w) > 1]
+    if not unknown:
+        return []
+    head = _head_word(words)
+    return unknown if head in unknown or all(w in unknown or w in _FUNCTION_WORDS for w in words) else []
+
+def _absent_kind(ctx: TurnContext, phrase: str) -> str | None:
+    """The word for a kind the phrase's object or landmark must be when nothing on the table is
+    of that kind ('bottle' in "the bottle next to the teddy"), else None. Labels count as kinds."""
+    claims = read_claims(phrase)
+    present = {o.kind for o in ctx.scene.objects}
+    labels = {w for o in ctx.scene.objects if o.label for w in words_of(o.label)}
+    for np in (claims.head, claims.landmark):
+        if np is None or not np.kinds or np.kinds & present:
+            continue
+        named = [w for w in np.words if kind_of(w) in np.kinds]
+        if named and not labels.intersection(named):
+            return named[-1]
+    return None
+
+def _no_such_colour(ctx: TurnContext, route: Route, head: NounPhrase, exclude: set[int], p: Pending, role: str,
+                    prefix: str) -> int | Reply | None:
+    """When no object of the asked kind has the asked colour ("the yellow mug" among a red and a
+    blue mug): say so and ask which of them is meant (or name the only one); else None."""
+    kinds = head.kinds
+    of_kind = [o for o in ctx.scene.objects if o.kind in kinds and o.id not in exclude]
+    if not of_kind or not head.colors or any(o.color in head.colors for o in of_kind):
+        return None
+    colour, kind = " or ".join(sorted(head.colors)), next(w for w in head.words if kind_of(w) in kinds)
+    said = f"I don't see {_article(colour)} {colour} {kind} on the table"
+    if len(of_kind) == 1:
+        only = of_kind[0]
+        return ctx.reply(f"{prefix}{said}; the only {kind} is {actions.name(only)}. Say 'the {only.color} "
+                           f"{kind}' if you mean it.", Refused("nothing fits"))
+    return clarify(ctx, route, {o.id: 1.0 for o in of_kind}, p, role, f"{prefix}{said}. ")
+
+def bare_noun_phrase(ctx: TurnContext, text: str) -> str | None:
+    """`text` when it is only a description of an object ("yellow mug", "red block on the left"):
+    it names a kind and every word is one the grounders know."""
+    if not read_claims(text).head.kinds:
+        return None
+    known = _known_words(ctx)
+    return text if all(w in known or w.isdigit() for w in words_of(text)) else None
+
+def _known_words(ctx: TurnContext) -> set[str]:
+    """Every word some grounder reads, and the words printed on this table's objects."""
+    known = set(symbolic_words()) | STRUCTURE_WORDS | COUNT_WORDS | ORDINAL_WORDS | _extra_vocabulary(ctx.router)
+    return known | {w for o in ctx.scene.objects if o.label for w in words_of(o.label)}
+
+def _unknown_text(ctx: TurnContext, unknown: list[str], phrase: str) -> str:
+    vocab = sorted(set(symbolic_words()) | _extra_vocabulary(ctx.router))
+    hints = [m for w in unknown for m in difflib.get_close_matches(w, vocab, n=1, cutoff=0.75)]
+    said = ", ".join(f"'{w}'" for w in unknown[:3])
+    hint = f" Did you mean {', '.join(repr(h) for h in hints)}?" if hints else ""
+    return f"I don't know the word{'s' if len(unknown) > 1 else ''} {said}, so I can't find {phrase}.{hint} {inventory(ctx.scene, ctx.held)}"
+
+
+def _head_word(words: list[str]) -> str:
+    """The noun phrase's head: its last word before a relation ("cup" in "the cup next to the bear")."""
+    cut = next((i for i, w in enumerate(words) if i and w in _PHRASE_BREAKS), len(words))
+    return words[cut - 1] if cut else ""
+
+
+def _article(word: str) -> str:
+    return "an" if word[:1] in "aeiou" else "a"
+
+
+def _extra_vocabulary(router: Any) -> set[str]:
+    """Words the loaded grounders say they know (`Grounder.vocabulary()`), plus answer description words."""
+    words: set[str] = set()
+    for grounder in router.loaded():
+        words |= grounder.vocabulary()
+    try:
+        from chatbot.clarify.answers import DESCRIPTION_WORDS
+
+        words |= set(DESCRIPTION_WORDS)
+    except ImportError:
+        pass
+    return words
+
+
+__all__ = ["bare_noun_phrase", "find", "find_pair"]
