@@ -14,8 +14,6 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 PACKAGES = ("world", "grounders", "chatbot")
-# Private names of the standard library and of namedtuples that are public API by convention.
-LIBRARY_PRIVATES = {"_replace", "_asdict", "_fields", "_make", "_exit", "_getframe", "_field_defaults"}
 
 
 def module_name(path: Path) -> str:
@@ -155,20 +153,32 @@ def own_private_names(module: ast.Module) -> set[str]:
             names.add(node.arg)
         elif isinstance(node, ast.alias):
             names.add(node.asname or node.name.split(".")[-1])
+        elif (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute | ast.Name) and len(node.args) >= 2
+              and getattr(node.func, "attr", getattr(node.func, "id", "")) in ("setattr", "__setattr__")
+              and isinstance(node.args[1], ast.Constant) and isinstance(node.args[1].value, str)):
+            names.add(node.args[1].value)  # object.__setattr__(self, "_index", ...) in a frozen dataclass
     return {n for n in names if n.startswith("_") and not n.startswith("__")}
 
 
+@cache
+def project_private_names() -> dict[str, set[str]]:
+    """Each file's own underscore names, for telling a project private from a library's."""
+    return {m: own_private_names(tree(m)) for m in modules()}
+
+
 def private_reads(name: str) -> list[str]:
-    """`from x import _y` of a project module, and `obj._y` where this file never defines `_y`."""
+    """`from x import _y` of a project module, and `obj._y` where this file never defines `_y` but
+    another project file does (a library's privates, such as Textual's, are that library's business)."""
     module, bad = tree(name), []
     for node in import_nodes(name):
         if isinstance(node, ast.ImportFrom) and resolve_from(name, node).split(".")[0] in PACKAGES:
             bad += [f"{name}:{node.lineno} imports {a.name}" for a in node.names
                     if a.name.startswith("_") and not a.name.startswith("__")]
-    own = own_private_names(module)
+    own = project_private_names()[name]
+    elsewhere = set().union(*(v for m, v in project_private_names().items() if m != name))
     for node in ast.walk(module):
         if (isinstance(node, ast.Attribute) and node.attr.startswith("_") and not node.attr.startswith("__")
-                and node.attr not in own and node.attr not in LIBRARY_PRIVATES):
+                and node.attr not in own and node.attr in elsewhere):
             bad.append(f"{name}:{node.lineno} reads .{node.attr}")
     return bad
 
@@ -178,21 +188,64 @@ def test_no_file_reads_another_files_private_names():
     assert bad == []
 
 
+def bound_names(module: ast.Module) -> set[str]:
+    """Names a module binds at its top level (defs, classes, assignments, imports, and inside if/try)."""
+    names, stack = set(), list(module.body)
+    while stack:
+        node = stack.pop()
+        if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef | ast.ClassDef):
+            names.add(node.name)
+        elif isinstance(node, ast.Assign | ast.AnnAssign | ast.AugAssign):
+            targets = node.targets if isinstance(node, ast.Assign) else [node.target]
+            for t in targets:
+                names |= {n.id for n in ast.walk(t) if isinstance(n, ast.Name)}
+        elif isinstance(node, ast.Import | ast.ImportFrom):
+            names |= {a.asname or a.name.split(".")[0] for a in node.names}
+        elif isinstance(node, ast.If | ast.Try):
+            stack += node.body + node.orelse + getattr(node, "finalbody", []) + [
+                n for h in getattr(node, "handlers", []) for n in h.body]
+    return names
+
+
+def declared_all(module: ast.Module) -> list[str] | None:
+    for node in module.body:
+        if isinstance(node, ast.Assign) and any(isinstance(t, ast.Name) and t.id == "__all__" for t in node.targets):
+            return [e.value for e in node.value.elts] if isinstance(node.value, ast.List | ast.Tuple) else None
+    return None
+
+
+@pytest.mark.parametrize("name", sorted(modules()))
+def test_every_modules_all_names_what_it_binds(name):
+    """Statically, without importing: a lazily exporting package (module `__getattr__`) may name its
+    submodules' names instead."""
+    module = tree(name)
+    exported = declared_all(module)
+    if exported is None:
+        return
+    if "__getattr__" in bound_names(module):
+        return  # checked by importing, in test_package_exports_are_true
+    missing = sorted(set(exported) - bound_names(module))
+    assert missing == [], f"{name}.__all__ names what the module does not bind"
+
+
 def packages() -> list[str]:
     return [m for m, p in modules().items() if p.name == "__init__.py"]
 
 
 @pytest.mark.parametrize("package", packages())
 def test_package_exports_are_true(package):
-    """`__all__` lists exactly the public names the package binds, and each one exists."""
+    """`__all__` lists exactly the public names the package binds, and each one exists (a package
+    that binds nothing, only holding modules, needs none)."""
     mod = importlib.import_module(package)
+    submodules = {info.name for info in pkgutil.iter_modules(mod.__path__)}
+    bound = {n for n, v in vars(mod).items()
+             if not n.startswith("_") and n not in submodules and n != "TYPE_CHECKING"
+             and not isinstance(v, type(importlib)) and getattr(v, "__module__", package).split(".")[0] in PACKAGES}
     exported = getattr(mod, "__all__", None)
-    assert exported is not None, f"{package}/__init__.py has no __all__"
+    if exported is None:
+        assert bound == set(), f"{package}/__init__.py binds public names but has no __all__"
+        return
     assert len(set(exported)) == len(exported), f"{package}.__all__ repeats a name"
     missing = [n for n in exported if not hasattr(mod, n)]
     assert missing == [], f"{package}.__all__ names what it does not bind"
-    submodules = {info.name for info in pkgutil.iter_modules(mod.__path__)}
-    bound = {n for n, v in vars(mod).items()
-             if not n.startswith("_") and n not in submodules and not isinstance(v, type(importlib))
-             and getattr(v, "__module__", package).split(".")[0] in PACKAGES}
     assert bound - set(exported) == set(), f"{package} binds public names it does not export"

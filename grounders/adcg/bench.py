@@ -92,7 +92,7 @@ def parse_times(model: Model, texts: list[str]) -> tuple[float, float | None]:
     model.analyze("pick up the red block")  # warm up the code path, not the cache
     times, long_times = [], []
     for text in texts:
-        model.parser._cached.cache_clear()
+        model.parser.clear_cache()
         start = time.perf_counter()
         an = model.analyze(text)
         t = time.perf_counter() - start

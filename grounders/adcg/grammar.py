@@ -182,6 +182,10 @@ class Parser:
         skeleton = Tree.fromstring(found[0])
         return Parse(_fill(skeleton, iter(words)), log_prob=found[1])
 
+    def clear_cache(self) -> None:
+        """Forget cached parses (the benchmark times cold parses)."""
+        self._cached.cache_clear()
+
 
 def _fill(skeleton: Tree, words) -> Tree:
     """Put the words back under the tag leaves of a tag-level tree."""
