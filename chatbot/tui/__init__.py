@@ -3,47 +3,16 @@
 The only package that imports Textual. Layout after Textual's examples and elia: `app.py`
 (the app, its bindings and command-palette entries), `screens/chat.py` (+ `chat.tcss`),
 `widgets/` (conversation log, scene panel, belief panel, status line, input with history),
-`messages.py` (what the workers post back).
+`messages.py` (what the workers post back), `terminal.py` (the real terminal: private screen
+descriptor, its size, the signals that end the app cleanly).
 """
 
 from __future__ import annotations
 
 import argparse
-import contextlib
-import os
 import sys
-from collections.abc import Iterator
 
-
-@contextlib.contextmanager
-def private_terminal() -> Iterator[None]:
-    """Give Textual the terminal on a private descriptor and point fds 1 and 2 at /dev/null.
-
-    Textual draws on `sys.__stderr__`; pybullet's C code prints its banner and warnings straight
-    to fd 2 (and fd 1), which would scribble over the screen. The app must be created inside
-    this block (it notes `sys.__stderr__` when constructed). Outside a terminal: no change.
-    """
-    real, python_stderr = sys.__stderr__, sys.stderr
-    if real is None or not real.isatty():
-        yield
-        return
-    for stream in (sys.stdout, sys.stderr):
-        stream.flush()
-    saved = (os.dup(1), os.dup(2))
-    screen = os.fdopen(os.dup(real.fileno()), "w", encoding=real.encoding, errors="replace")
-    devnull = os.open(os.devnull, os.O_WRONLY)
-    sys.__stderr__ = sys.stderr = screen  # Python-level errors (a crash report) still reach the terminal
-    os.dup2(devnull, 1)
-    os.dup2(devnull, 2)
-    try:
-        yield
-    finally:
-        os.dup2(saved[0], 1)
-        os.dup2(saved[1], 2)
-        sys.__stderr__, sys.stderr = real, python_stderr
-        screen.close()
-        for fd in (*saved, devnull):
-            os.close(fd)
+from chatbot.tui.terminal import private_terminal
 
 
 def run_app(args: argparse.Namespace) -> int:
@@ -64,6 +33,8 @@ def run_app(args: argparse.Namespace) -> int:
             app.run()
         finally:
             app.close_dialog()
+    if app.transcript_path:
+        print(f"robochat: the transcript is in {app.transcript_path}", file=sys.stderr)
     return app.return_code or 0
 
 

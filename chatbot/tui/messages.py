@@ -12,10 +12,11 @@ from chatbot.commands import Outcome, Session
 class SceneShown(Message):
     """The starting scene exists: its map can be painted before the models are ready."""
 
-    def __init__(self, map_text: str, name: str) -> None:
+    def __init__(self, map_text: str, name: str, scene: Any = None) -> None:
         super().__init__()
         self.map_text = map_text
         self.name = name
+        self.scene = scene
 
 
 class ModelsProgress(Message):
@@ -55,8 +56,9 @@ class StartupFailed(Message):
 class TurnDone(Message):
     """One typed line finished in a worker: what was typed and what it did."""
 
-    def __init__(self, line: str, outcome: Outcome, labels: dict[int, Any]) -> None:
+    def __init__(self, line: str, outcome: Outcome, labels: dict[int, Any], scene: Any = None) -> None:
         super().__init__()
         self.line = line
         self.outcome = outcome
         self.labels = labels  # id -> "red block", read in the worker while the dialog is quiet
+        self.scene = scene  # the scene after the turn, for the map panel to redraw at its size

@@ -4,7 +4,9 @@ DialogManager) in thread workers and shows what comes back; it decides nothing i
 Startup paints first, then a worker builds the scene, the DialogManager and its models
 (torch, weights, the pybullet arm) behind a progress bar. Every turn runs in a thread worker,
 one at a time; lines typed meanwhile wait in `pending` (at most `MAX_PENDING`, beyond which
-they are refused with a message, never dropped silently). `/help` and `/quit` run at once.
+they are refused with a message, never dropped silently). `/help` (the help screen) and `/quit`
+run at once. The layout follows the terminal (chat.tcss): the map column takes about half the
+width, and a short terminal gets a one-row input.
 """
 
 from __future__ import annotations
@@ -16,7 +18,7 @@ from typing import Any
 
 from textual import on, work
 from textual.app import ComposeResult
-from textual.containers import Horizontal, VerticalScroll
+from textual.containers import Horizontal, Vertical
 from textual.screen import Screen
 from textual.widgets import Footer, Input, ProgressBar
 
@@ -41,6 +43,7 @@ class ChatScreen(Screen):
 
     CSS_PATH = "chat.tcss"
     MAX_PENDING = 20
+    VERTICAL_BREAKPOINTS = [(0, "-short"), (32, "-tall")]  # below 32 rows the input loses its border
 
     def __init__(self, config: StartConfig, scene: Any = None, factory: Any = None) -> None:
         super().__init__()
@@ -52,11 +55,13 @@ class ChatScreen(Screen):
         self.failed = False
         self.pending: deque[str] = deque()
         self.labels: dict[int, str] = {}
+        self.scene: Any = None  # the dialog's scene after the last turn (the map panel redraws it)
+        self.transcript: str | None = None
 
     def compose(self) -> ComposeResult:
         with Horizontal(id="main"):
             yield ConversationLog(id="log")
-            with VerticalScroll(id="side"):
+            with Vertical(id="side"):
                 yield BeliefPanel(id="belief")
                 yield ScenePanel(id="scene")
         yield ProgressBar(id="loading", total=None, show_eta=False)
@@ -94,7 +99,7 @@ class ChatScreen(Screen):
     def _start(self) -> None:
         try:
             scene = self.start_scene or build_scene(self.config)
-            self.post_message(SceneShown(scene_map(scene), scene.name))
+            self.post_message(SceneShown(scene_map(scene), scene.name, scene))
             started = time.perf_counter()
             session = self._build(scene)
         except Exception as exc:  # noqa: BLE001 - shown in the log; the app stays up for /help and /quit
@@ -124,7 +129,8 @@ class ChatScreen(Screen):
         self.query_one(ConversationLog).say("note", message.text)
 
     def on_scene_shown(self, message: SceneShown) -> None:
-        self.query_one(ScenePanel).show(message.map_text)
+        self.scene = message.scene
+        self.query_one(ScenePanel).show(message.map_text, scene=message.scene)
 
     def on_models_progress(self, message: ModelsProgress) -> None:
         bar = self.query_one(ProgressBar)
@@ -138,9 +144,12 @@ class ChatScreen(Screen):
 
     def on_session_ready(self, message: SessionReady) -> None:
         self.session = message.session
-        self.labels = _labels(self.session)
+        self.scene = _scene(self.session) or self.scene
+        self.labels = _labels(self.scene)
         self.query_one(ProgressBar).display = False
-        self.query_one(StatusLine).show(self.session.dialog.state, "ready")
+        state = self.session.dialog.state
+        self.transcript = state.get("transcript") or self.transcript
+        self.query_one(StatusLine).show(state, "ready")
         self.query_one(ConversationLog).say("note", f"Ready (models loaded in {message.seconds:.1f} s). "
                                                     "Say what to do, or /help.")
         self.app.report("ready")
@@ -157,22 +166,21 @@ class ChatScreen(Screen):
 
     @on(Input.Submitted, "#prompt")
     def _submitted(self, event: Input.Submitted) -> None:
-        prompt = self.query_one(HistoryInput)
-        prompt.remember(event.value)
-        prompt.value = ""
-        self.submit(event.value)
+        self.submit(event.value)  # the input has already cleared itself and remembered the line
 
     def submit(self, line: str) -> None:
         """Take one line as if typed: run it now, queue it, or refuse it with a reason."""
         log = self.query_one(ConversationLog)
         log.say("user", line)
+        if command_name(line) == "help":
+            self.app.action_help()
+            return
         if not line.strip() or command_name(line) in INSTANT:
             # Without the dialog: it may be busy in a worker (and in another process), and these
             # lines must answer at once.
             outcome = Session(None).run(line)
-            where = self.query_one(StatusLine).state.get("transcript")
-            if outcome.quit and where:
-                outcome = replace(outcome, text=f"{outcome.text} The transcript is in {where}.")
+            if outcome.quit and self.transcript:
+                outcome = replace(outcome, text=f"{outcome.text} The transcript is in {self.transcript}.")
             self._show(outcome)
             return
         if self.failed:
@@ -197,11 +205,13 @@ class ChatScreen(Screen):
     def _turn(self, line: str) -> None:
         assert self.session is not None
         outcome = self.session.run(line)  # never raises
-        self.post_message(TurnDone(line, outcome, _labels(self.session)))
+        scene = _scene(self.session)
+        self.post_message(TurnDone(line, outcome, _labels(scene), scene))
 
     def on_turn_done(self, message: TurnDone) -> None:
         self.busy = False
         self.labels = message.labels
+        self.scene = message.scene if message.scene is not None else self.scene
         self._show(message.outcome)
         self.query_one(StatusLine).show(activity="ready")
         self.app.report("turn")
@@ -224,18 +234,27 @@ class ChatScreen(Screen):
             state = reply.state or {}
             target = last_target(reply)
             if reply.scene_ascii:
-                self.query_one(ScenePanel).show(reply.scene_ascii, target, held_ids(state), self.labels)
+                self.query_one(ScenePanel).show(reply.scene_ascii, target, held_ids(state), self.labels, self.scene)
             self.query_one(BeliefPanel).show(state.get("belief") or {}, self.labels,
                                              clarifying=state.get("mode") == "clarifying", asking=target)
             self.query_one(StatusLine).show(state)
+            self.transcript = state.get("transcript") or self.transcript
         if outcome.quit:
             self.app.exit(0)
 
 
-def _labels(session: Session) -> dict[int, str]:
-    """id -> 'small red block' for the panels (read in the worker, where the dialog is quiet)."""
+def _scene(session: Session) -> Any:
+    """The dialog's scene now (read in the worker, where the dialog is quiet); None if it cannot say."""
     try:
-        return {o.id: o.describe() for o in session.dialog.scene.objects}
+        return session.dialog.scene
+    except Exception:  # noqa: BLE001 - the map panel then shows the dialog's own map as it came
+        return None
+
+
+def _labels(scene: Any) -> dict[int, str]:
+    """id -> 'small red block' for the panels."""
+    try:
+        return {o.id: o.describe() for o in scene.objects}
     except Exception:  # noqa: BLE001 - labels are decoration; the panels show bare ids without them
         return {}
 

@@ -1,11 +1,18 @@
-"""The input line with history: up and down walk through what was typed; a multi-line paste is
-kept whole (joined with spaces) rather than cut at its first line."""
+"""The input line with history: up and down walk through what was typed. Every line becomes
+exactly one `Input.Submitted`, in order, however fast the keys come: the value is taken and
+cleared inside the key's own handler, before the next key can add to it. A pasted text with
+newlines is split: each finished line is submitted as if typed, and a last line without a newline
+waits in the input."""
 
 from __future__ import annotations
+
+import re
 
 from textual import events
 from textual.binding import Binding
 from textual.widgets import Input
+
+NEWLINE = re.compile(r"\r\n|\r|\n")  # terminals send pasted line ends as CR; files carry LF
 
 
 class HistoryInput(Input):
@@ -38,11 +45,28 @@ class HistoryInput(Input):
         self.value = self._draft if self._index == len(self.history) else self.history[self._index]
         self.cursor_position = len(self.value)
 
+    async def action_submit(self) -> None:
+        self._submit_line(self.value)
+        self.value = ""
+
+    def _submit_line(self, line: str) -> None:
+        # Textual's Input posts the value and leaves it in place; whoever clears it later (the
+        # screen, on the message) would wipe or merge the keys that came in between.
+        self.remember(line)
+        self.post_message(self.Submitted(self, line))
+
     def _on_paste(self, event: events.Paste) -> None:
-        if event.text:
-            joined = " ".join(part for part in event.text.splitlines() if part.strip())
-            if self.selection.is_empty:
-                self.insert_text_at_cursor(joined)
-            else:
-                self.replace(joined, *self.selection)
+        # Input's own _on_paste keeps the first line only and would run after this one.
+        event.prevent_default()
         event.stop()
+        if not event.text:
+            return
+        if not self.selection.is_empty:
+            self.delete_selection()
+        before, after = self.value[: self.cursor_position], self.value[self.cursor_position:]
+        *finished, rest = NEWLINE.split(before + event.text)
+        for line in finished:
+            if line.strip():  # blank lines between pasted commands are spacing, not turns
+                self._submit_line(line)
+        self.value = rest + after
+        self.cursor_position = len(rest)

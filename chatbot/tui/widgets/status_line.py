@@ -1,16 +1,29 @@
 """The status line: grounder (and why it was routed), policy, user position, scene, transcript
-path, and whether the models are still loading or a turn is running."""
+path, and whether the models are still loading or a turn is running. Always one line: the
+transcript path is shortened (~ for the home folder, then only its file name) and whatever
+still does not fit ends in an ellipsis."""
 
 from __future__ import annotations
 
+import os
+from pathlib import Path
 from typing import Any
 
 from rich.text import Text
 from textual.widgets import Static
 
 
-def describe_state(state: dict[str, Any]) -> str:
-    """One line from a Reply's `state`: 'grounder auto -> adcg (counts) | policy pomdp | ...'."""
+def short_path(path: str) -> str:
+    """`path` with the home folder written `~` (what a person would type)."""
+    home = str(Path.home())
+    if home not in ("", os.sep) and (path == home or path.startswith(home + os.sep)):
+        return "~" + path[len(home):]
+    return path
+
+
+def describe_state(state: dict[str, Any], transcript: str | None = None) -> str:
+    """One line from a Reply's `state`: 'grounder auto -> adcg (counts) | policy pomdp | ...'.
+    `transcript` replaces the state's transcript path (a shortened form of it)."""
     grounder = str(state.get("grounder_setting") or state.get("grounder", "?"))
     routed = state.get("grounder")  # who grounded the last phrase (the setting when nobody has yet)
     reason = state.get("route_reason")
@@ -20,7 +33,7 @@ def describe_state(state: dict[str, Any]) -> str:
     parts = [part, f"policy {state.get('policy', '?')}", f"user {state.get('user', '?')}",
              f"scene {state.get('scene', '?')}"]
     if state.get("transcript"):
-        parts.append(f"transcript {state['transcript']}")
+        parts.append(f"transcript {transcript or state['transcript']}")
     return " | ".join(parts)
 
 
@@ -37,10 +50,24 @@ class StatusLine(Static):
             self.state = dict(state)
         if activity is not None:
             self.activity = activity
-        line = Text(f"[{self.activity}] " if self.activity else "", style="bold")
-        line.append(describe_state(self.state) if self.state else "starting")
-        self.update(line)
+        self.update(self._line(self.size.width or 10_000))
+
+    def on_resize(self) -> None:
+        self.show()
+
+    def _line(self, width: int) -> Text:
+        lead = f"[{self.activity}] " if self.activity else ""
+        body = describe_state(self.state) if self.state else "starting"
+        where = str(self.state.get("transcript") or "")
+        for shorter in (short_path(where), Path(where).name):
+            if len(lead) + len(body) <= width - 2 or not where:  # the padding takes 2
+                break
+            body = describe_state(self.state, shorter)
+        line = Text(lead, style="bold", no_wrap=True, overflow="ellipsis", end="")
+        line.append(body)
+        return line
 
     @property
     def text(self) -> str:
+        """The whole line, transcript path in full (what the tests read)."""
         return (f"[{self.activity}] " if self.activity else "") + describe_state(self.state)

@@ -6,9 +6,12 @@ same DialogManager in a thread of the test process, which saves a process start 
 
 from __future__ import annotations
 
+import re
+
 from chatbot.dialog import DialogManager
 from chatbot.tui.app import RobochatApp
 from chatbot.tui.capture import screen_text
+from chatbot.tui.screens import HelpScreen
 from chatbot.tui.screens.chat import LOADING_NOTE
 
 SIZE = (130, 42)
@@ -68,6 +71,8 @@ async def test_up_and_down_walk_the_input_history(config, settle):
     async with app.run_test(size=SIZE) as pilot:
         await settle(pilot)
         await type_line(pilot, "/help")
+        assert isinstance(app.screen, HelpScreen)
+        await pilot.press("escape")
         await type_line(pilot, "what do you see")
         await settle(pilot)
         prompt = app.chat.query_one("#prompt")
@@ -90,8 +95,26 @@ async def test_the_command_palette_and_keys_run_commands(config, settle):
         await settle(pilot)
         assert "policy generic" in app.chat.query_one("#status").text
         await pilot.press("f1")
-        await settle(pilot)
-        assert "/replay FILE" in robot_says(app)[-1]
+        await pilot.pause()
+        assert isinstance(app.screen, HelpScreen)
+        help_text = screen_text(app)
+        assert "/replay FILE" in help_text and "ctrl+p" in help_text
+        await pilot.press("f1")
+        await pilot.pause()
+        assert app.screen is app.chat
+
+
+async def test_the_palette_lists_each_command_once(config, settle):
+    from textual.command import CommandPalette
+
+    app = RobochatApp(config, factory=DialogManager)
+    async with app.run_test(size=SIZE) as pilot:
+        titles = [c.title for c in app.get_system_commands(app.chat)]
+        assert len(titles) == len(set(titles)), sorted(t for t in titles if titles.count(t) > 1)
+        assert "Quit" in titles and "Help" in titles
+        await pilot.press("ctrl+p")
+        await pilot.pause()
+        assert isinstance(app.screen, CommandPalette)
 
 
 async def test_text_and_svg_captures_show_log_map_belief_and_keys(config, settle):
@@ -106,7 +129,7 @@ async def test_text_and_svg_captures_show_log_map_belief_and_keys(config, settle
         svg = app.export_screenshot(title="robochat")
     assert "you> pick up the block" in text and "robot> Do you mean" in text
     assert "which one do you mean? (belief)" in text and "█" in text and "<- asking" in text
-    assert "+----------------------------------R---" in text  # the map's top edge, unwrapped
+    assert re.search(r"\+-{20,}R-{20,}\+", text)  # the map's top edge, unwrapped
     assert "policy pomdp" in text
     for key in ("^q Quit", "f1 Help", "^n New scene", "^z Undo", "^r Reset", "^p palette"):
         assert key in text

@@ -4,6 +4,7 @@ the turn open; everything else in this folder drives the real DialogManager)."""
 from __future__ import annotations
 
 from chatbot.tui.app import RobochatApp
+from chatbot.tui.screens import HelpScreen
 from world.generate import generate
 
 
@@ -19,7 +20,8 @@ async def test_lines_typed_while_busy_queue_and_all_run(config, gated, settle, m
         assert any("Queued" in n for n in notes)
         await pilot.press(*"/help", "enter")  # answered at once, though the dialog is busy
         await pilot.pause(0.1)
-        assert "/replay FILE" in log.turns("robot")[-1].text and app.chat.busy
+        assert isinstance(app.screen, HelpScreen) and app.chat.busy
+        await pilot.press("escape")
         gated.gate.set()
         await settle(pilot)
         robot = [t.text for t in log.turns("robot")]

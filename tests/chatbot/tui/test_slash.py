@@ -87,9 +87,8 @@ async def test_bad_input_gets_a_clear_reply_and_nothing_is_lost(config, settle):
         assert "\\x1b" in last(app, "user") and last(app)
         prompt.post_message(events.Paste("pick up the " + "very " * 2000 + "red block\nsecond line"))
         await pilot.pause()
-        assert len(prompt.value) > 10_000 and "second line" in prompt.value
-        await pilot.press("enter")
-        await settle(pilot)
+        await settle(pilot)  # the finished first line ran as a turn; the unfinished one waits
+        assert prompt.value == "second line"
         assert "more characters" in last(app, "user")
         assert last(app) and app.chat.session is not None
         await say(pilot, "/undo", settle)
