@@ -72,7 +72,7 @@ class RobochatApp(App[int]):
     def _exit_on_signal(self, sig: signal.Signals) -> None:
         """SIGTERM, SIGHUP, SIGINT: leave as /quit does (the shell's convention: exit 128 + n)."""
         self.signalled = sig
-        self.exit(128 + int(sig))
+        self.exit(return_code=128 + int(sig))
 
     @property
     def transcript_path(self) -> str | None:

@@ -1,6 +1,7 @@
 """The input line with history: up and down walk through what was typed. Every line becomes
-exactly one `Input.Submitted`, in order, however fast the keys come: the value is taken and
-cleared inside the key's own handler, before the next key can add to it. A pasted text with
+exactly one `Input.Submitted`, in order, however fast the keys come: enter and the other editing
+keys act inside the input's own key handler, in the order typed, and the value is taken and
+cleared there, before the next key can add to it. A pasted text with
 newlines is split: each finished line is submitted as if typed, and a last line without a newline
 waits in the input."""
 
@@ -44,6 +45,19 @@ class HistoryInput(Input):
         self._index = min(max(self._index + step, 0), len(self.history))
         self.value = self._draft if self._index == len(self.history) else self.history[self._index]
         self.cursor_position = len(self.value)
+
+    async def _on_key(self, event: events.Key) -> None:
+        # Textual runs a widget's own bindings (enter, backspace, left, ...) only once the key has
+        # bubbled up to the app, while printable keys typed after it are inserted here first:
+        # fast typing would submit "put it backwhat are you holding?". So the input's bindings
+        # run here, in key order. (Priority bindings, ctrl+q and the like, ran before this.)
+        if event.is_printable:
+            return  # Input's own _on_key inserts it
+        for binding in self._bindings.key_to_bindings.get(event.key, ()):
+            if not binding.priority and await self.app.run_action(binding.action, self):
+                event.stop()
+                event.prevent_default()
+                return
 
     async def action_submit(self) -> None:
         self._submit_line(self.value)

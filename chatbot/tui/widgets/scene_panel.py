@@ -61,8 +61,16 @@ def split_map(map_text: str) -> tuple[list[str], list[str]]:
 def order_notes(notes: list[str]) -> list[str]:
     """The notes with the orientation line ('you (user front): bottom edge...') moved last: the
     picture's edges already say it, and the legend matters more in a short panel."""
-    head = [n for n in notes if n.startswith("you (user")]
-    return [n for n in notes if n not in head] + head
+    split: list[str] = []
+    for note in notes:  # 'gripper: empty.  robot frame on the map: ...' is two notes
+        gripper, cut, frame = note.partition("  robot frame")
+        split += [gripper, "robot frame" + frame] if note.startswith("gripper:") and cut else [note]
+    entry = re.compile(r"^ +[a-z]\d+ ")  # legend lines: '   b1 red    small  block  at ...'
+    indents = [len(n) - len(n.lstrip()) for n in split if entry.match(n)]
+    cut = max(0, min(indents, default=1) - 1)  # two columns back: a 40-column panel holds a line
+    split = [n[cut:] if entry.match(n) else n for n in split]
+    head = [n for n in split if n.startswith(("you (user", "robot frame"))]
+    return [n for n in split if n not in head] + head
 
 
 class ScenePanel(VerticalScroll, can_focus=True):

@@ -1,7 +1,7 @@
 """The status line: grounder (and why it was routed), policy, user position, scene, transcript
 path, and whether the models are still loading or a turn is running. Always one line: the
-transcript path is shortened (~ for the home folder, then only its file name) and whatever
-still does not fit ends in an ellipsis."""
+transcript path is shortened (~ for the home folder, then only its file name), then the field
+names go, and whatever still does not fit ends in an ellipsis."""
 
 from __future__ import annotations
 
@@ -21,19 +21,21 @@ def short_path(path: str) -> str:
     return path
 
 
-def describe_state(state: dict[str, Any], transcript: str | None = None) -> str:
+def describe_state(state: dict[str, Any], transcript: str | None = None, compact: bool = False) -> str:
     """One line from a Reply's `state`: 'grounder auto -> adcg (counts) | policy pomdp | ...'.
-    `transcript` replaces the state's transcript path (a shortened form of it)."""
+    `transcript` replaces the state's transcript path (a shortened form of it); `compact` drops
+    the routing reason and the field names ('auto -> adcg | pomdp | user front | ...')."""
     grounder = str(state.get("grounder_setting") or state.get("grounder", "?"))
     routed = state.get("grounder")  # who grounded the last phrase (the setting when nobody has yet)
     reason = state.get("route_reason")
-    part = f"grounder {grounder}" + (f" -> {routed}" if routed and routed != grounder else "")
-    if reason:
+    part = ("" if compact else "grounder ") + grounder + (f" -> {routed}" if routed and routed != grounder else "")
+    if reason and not compact:
         part += f" ({reason})"
-    parts = [part, f"policy {state.get('policy', '?')}", f"user {state.get('user', '?')}",
-             f"scene {state.get('scene', '?')}"]
+    name = (lambda label: "") if compact else (lambda label: label + " ")
+    parts = [part, f"{name('policy')}{state.get('policy', '?')}", f"user {state.get('user', '?')}",
+             f"{name('scene')}{state.get('scene', '?')}"]
     if state.get("transcript"):
-        parts.append(f"transcript {transcript or state['transcript']}")
+        parts.append(f"{name('transcript')}{transcript or state['transcript']}")
     return " | ".join(parts)
 
 
@@ -59,10 +61,11 @@ class StatusLine(Static):
         lead = f"[{self.activity}] " if self.activity else ""
         body = describe_state(self.state) if self.state else "starting"
         where = str(self.state.get("transcript") or "")
-        for shorter in (short_path(where), Path(where).name):
-            if len(lead) + len(body) <= width - 2 or not where:  # the padding takes 2
+        shorter = [(short_path(where), False), (Path(where).name, False), (Path(where).name, True)]
+        for path, compact in shorter if self.state else ():
+            if len(lead) + len(body) <= width - 2:  # the padding takes 2
                 break
-            body = describe_state(self.state, shorter)
+            body = describe_state(self.state, path or None, compact)
         line = Text(lead, style="bold", no_wrap=True, overflow="ellipsis", end="")
         line.append(body)
         return line
