@@ -24,7 +24,9 @@ def private_terminal() -> Iterator[None]:
     to fd 2 (and fd 1), which would scribble over the screen. The app must be created inside
     this block (it notes `sys.__stderr__` when constructed). Outside a terminal: no change.
     With fd 1 on /dev/null, `shutil.get_terminal_size()` falls back to 80x24, so the app must
-    ask the private descriptor for the size: `driver_class()` gives the driver that does.
+    ask the private descriptor for the size: `driver_class()` gives the driver that does. For the
+    same reason $COLUMNS and $LINES are hidden inside the block: Rich (under Textual) would take
+    them as the screen's size, fixed at whatever the shell last exported.
     """
     real, python_stderr = sys.__stderr__, sys.stderr
     if real is None or not real.isatty():
@@ -38,9 +40,11 @@ def private_terminal() -> Iterator[None]:
     sys.__stderr__ = sys.stderr = screen  # Python-level errors (a crash report) still reach the terminal
     os.dup2(devnull, 1)
     os.dup2(devnull, 2)
+    sizes = {name: os.environ.pop(name) for name in ("COLUMNS", "LINES") if name in os.environ}
     try:
         yield
     finally:
+        os.environ.update(sizes)
         os.dup2(saved[0], 1)
         os.dup2(saved[1], 2)
         sys.__stderr__, sys.stderr = real, python_stderr

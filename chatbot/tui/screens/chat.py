@@ -3,8 +3,9 @@ DialogManager) in thread workers and shows what comes back; it decides nothing i
 
 Startup paints first, then a worker builds the scene, the DialogManager and its models
 (torch, weights, the pybullet arm) behind a progress bar. Every turn runs in a thread worker,
-one at a time; lines typed meanwhile wait in `pending` (at most `MAX_PENDING`, beyond which
-they are refused with a message, never dropped silently). `/help` (the help screen) and `/quit`
+one at a time; lines typed meanwhile wait in `pending`, marked `(queued)` in the log (at most
+`MAX_PENDING`, beyond which they are refused with a message, never dropped silently); each
+reply goes under its own line. `/help` (the help screen) and `/quit`
 run at once. The layout follows the terminal (chat.tcss): the map column takes about half the
 width, and a short terminal gets a one-row input.
 """
@@ -31,6 +32,7 @@ from chatbot.tui.widgets import (
     HistoryInput,
     ScenePanel,
     StatusLine,
+    Turn,
     held_ids,
     last_target,
 )
@@ -53,7 +55,8 @@ class ChatScreen(Screen):
         self.session: Session | None = None
         self.busy = False
         self.failed = False
-        self.pending: deque[str] = deque()
+        self.pending: deque[tuple[str, Turn]] = deque()  # (line, its echo in the log)
+        self.replying_to: Turn | None = None  # the echo of the line now running: replies go under it
         self.labels: dict[int, str] = {}
         self.scene: Any = None  # the dialog's scene after the last turn (the map panel redraws it)
         self.transcript: str | None = None
@@ -171,7 +174,7 @@ class ChatScreen(Screen):
     def submit(self, line: str) -> None:
         """Take one line as if typed: run it now, queue it, or refuse it with a reason."""
         log = self.query_one(ConversationLog)
-        log.say("user", line)
+        echo = log.say("user", line)
         if command_name(line) == "help":
             self.app.action_help()
             return
@@ -190,13 +193,14 @@ class ChatScreen(Screen):
                 log.say("note", f"{len(self.pending)} lines are already waiting, so I did not take "
                                 f"{printable(line, 60)!r}; press up to get it back once I catch up.")
                 return
-            self.pending.append(line)
-            log.say("note", "Queued until the models are ready." if self.session is None
-                    else "Queued: I will do this as soon as the current turn finishes.")
+            self.pending.append((line, echo))
+            echo.set_queued(True)
         else:
-            self._begin(line)
+            self._begin(line, echo)
 
-    def _begin(self, line: str) -> None:
+    def _begin(self, line: str, echo: Turn) -> None:
+        echo.set_queued(False)
+        self.replying_to = echo
         self.busy = True
         self.query_one(StatusLine).show(activity=f"working on {printable(line, 40)!r}")
         self._turn(line)
@@ -212,23 +216,26 @@ class ChatScreen(Screen):
         self.busy = False
         self.labels = message.labels
         self.scene = message.scene if message.scene is not None else self.scene
-        self._show(message.outcome)
+        self._show(message.outcome, under=self.replying_to)
+        self.replying_to = None
         self.query_one(StatusLine).show(activity="ready")
         self.app.report("turn")
         self._next()
 
     def _next(self) -> None:
         if self.pending and not self.busy and self.session is not None:
-            self._begin(self.pending.popleft())
+            self._begin(*self.pending.popleft())
 
-    def _show(self, outcome: Outcome) -> None:
+    def _show(self, outcome: Outcome, under: Turn | None = None) -> None:
+        """Show what a line did: its replies go under `under` (its echo), or at the end."""
         log = self.query_one(ConversationLog)
+        last = under
         for turn in outcome.turns:
-            log.say("user", turn.user)
-            log.say("robot", turn.reply.text)
+            last = log.say("user", turn.user, after=last)
+            last = log.say("robot", turn.reply.text, after=last)
             if not turn.ok:
-                log.say("error", turn.problem)
-        log.say("robot" if outcome.ok else "error", outcome.text)
+                last = log.say("error", turn.problem, after=last)
+        log.say("robot" if outcome.ok else "error", outcome.text, after=last)
         reply = outcome.reply or (outcome.turns[-1].reply if outcome.turns else None)
         if reply is not None:
             state = reply.state or {}

@@ -1,5 +1,7 @@
 """The conversation log: one `Turn` per line typed or said, user and robot styled apart, kept
-scrolled to the bottom as replies arrive, oldest turns dropped past `MAX_TURNS` (flat memory)."""
+scrolled to the bottom as replies arrive, oldest turns dropped past `MAX_TURNS` (flat memory).
+A line typed while the robot is busy shows `(queued)` until it runs, and its reply goes right
+under it, so the log always reads line, reply, line, reply."""
 
 from __future__ import annotations
 
@@ -19,9 +21,20 @@ class Turn(Static):
         super().__init__(classes=f"turn {speaker}", markup=False)
         self.speaker = speaker
         self.text = text
-        label = SPEAKERS[speaker]
+        self.queued = False
+        self._paint()
+
+    def set_queued(self, queued: bool) -> None:
+        """Mark (or unmark) a user line as waiting for the robot."""
+        self.queued = queued
+        self.set_class(queued, "queued")
+        self._paint()
+
+    def _paint(self) -> None:
+        label = SPEAKERS[self.speaker]
         # Text, not markup: a typed '[bold]' or '[/]' must show as typed, never restyle the log.
-        self.update(Text.assemble((f"{label}> " if label else "", "bold"), text))
+        self.update(Text.assemble((f"{label}> " if label else "", "bold"), self.text,
+                                  ("  (queued)" if self.queued else "", "italic")))
 
 
 class ConversationLog(VerticalScroll, can_focus=True):
@@ -32,11 +45,15 @@ class ConversationLog(VerticalScroll, can_focus=True):
     def on_mount(self) -> None:
         self.anchor()  # stay at the bottom while new turns arrive, unless the user scrolls up
 
-    def say(self, speaker: str, text: str) -> Turn:
-        """Append a turn (the user's own line is echoed printable and shortened)."""
+    def say(self, speaker: str, text: str, after: Turn | None = None) -> Turn:
+        """Append a turn, or put it right under `after` when that is still in the log (the user's
+        own line is echoed printable and shortened)."""
         shown = printable(text) if speaker == "user" else text
         turn = Turn(speaker, shown)
-        self.mount(turn)
+        if after is not None and after.parent is self:
+            self.mount(turn, after=after)
+        else:
+            self.mount(turn)
         extra = len(self.children) - self.MAX_TURNS
         if extra > 0:
             for old in list(self.children)[:extra]:

@@ -59,8 +59,9 @@ def split_map(map_text: str) -> tuple[list[str], list[str]]:
 
 
 def order_notes(notes: list[str]) -> list[str]:
-    """The notes with the orientation line ('you (user front): bottom edge...') moved last: the
-    picture's edges already say it, and the legend matters more in a short panel."""
+    """The notes with the gripper and the legend first, then the last action and the orientation
+    ('you (user front): bottom edge...'): the log and the picture's edges already say those,
+    and the legend matters more in a short panel."""
     split: list[str] = []
     for note in notes:  # 'gripper: empty.  robot frame on the map: ...' is two notes
         gripper, cut, frame = note.partition("  robot frame")
@@ -69,8 +70,8 @@ def order_notes(notes: list[str]) -> list[str]:
     indents = [len(n) - len(n.lstrip()) for n in split if entry.match(n)]
     cut = max(0, min(indents, default=1) - 1)  # two columns back: a 40-column panel holds a line
     split = [n[cut:] if entry.match(n) else n for n in split]
-    head = [n for n in split if n.startswith(("you (user", "robot frame"))]
-    return [n for n in split if n not in head] + head
+    later = [n for n in split if n.startswith(("last:", "you (user", "robot frame"))]  # the log says 'last' too
+    return [n for n in split if n not in later] + later
 
 
 class ScenePanel(VerticalScroll, can_focus=True):

@@ -16,8 +16,7 @@ async def test_lines_typed_while_busy_queue_and_all_run(config, gated, settle, m
             await pilot.press(*line, "enter")
         await pilot.pause(0.1)
         log = app.chat.query_one("#log")
-        notes = [t.text for t in log.turns("note")]
-        assert any("Queued" in n for n in notes)
+        assert [t.queued for t in log.turns("user")] == [False, True, True]
         await pilot.press(*"/help", "enter")  # answered at once, though the dialog is busy
         await pilot.pause(0.1)
         assert isinstance(app.screen, HelpScreen) and app.chat.busy
@@ -26,6 +25,9 @@ async def test_lines_typed_while_busy_queue_and_all_run(config, gated, settle, m
         await settle(pilot)
         robot = [t.text for t in log.turns("robot")]
         assert robot[-3:] == ["did first", "did second", "did third"]
+        said = [t.text for t in log.turns() if t.speaker in ("user", "robot")]
+        assert said[-7:] == ["first", "did first", "second", "did second", "third", "did third", "/help"]
+        assert not any(t.queued for t in log.turns("user"))
         assert app.chat.session.dialog.handled == ["first", "second", "third"]
         assert "map after 3" in app.chat.query_one("#scene").map_text
 
