@@ -11,6 +11,9 @@ $(STAMP): pyproject.toml
 	@test -x $(PY) || python3.11 -m venv .venv
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -e '.[dev]'
+	@command -v tmux >/dev/null 2>&1 || { [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1 \
+	    && apt-get update -qq >/dev/null && apt-get install -y -qq tmux >/dev/null; } \
+	    || echo "setup: tmux is missing (the real-terminal TUI tests skip without it): apt-get install tmux"
 	@touch $(STAMP)
 
 run: setup

@@ -38,7 +38,7 @@ class BeliefPanel(Static):
         table.add_column(no_wrap=True)
         for obj, p in sorted(self.belief.items(), key=lambda kv: (-kv[1], kv[0])):
             name = (labels or {}).get(obj, "")
-            mark = Text("<- asking", style="bold") if obj == asking else Text("")
+            mark = Text("<- asking" if bar == 16 else "<-", style="bold") if obj == asking else Text("")
             table.add_row(str(obj), Text(name), Bar(1.0, 0.0, p, width=bar, color="green", bgcolor="grey23"), f"{p:.2f}", mark)
         self.update(table)
 

@@ -21,7 +21,7 @@ from chatbot.reply import Reply
 
 TARGET_STYLE = "bold reverse"
 MIN_MAP_WIDTH, MAX_MAP_WIDTH = 40, 100  # world/ascii.py clamps to this range
-NOTES_IN_VIEW = 6  # note lines the picture leaves room for (gripper, legend heading, entries)
+NOTES_IN_VIEW = 12  # note lines the picture shrinks to leave in view (gripper, legend heading, ten entries)
 STARRED = re.compile(r"\*[a-z]\d+(\^\d+)?\*")
 
 

@@ -66,7 +66,10 @@ class StatusLine(Static):
             if len(lead) + len(body) <= width - 2:  # the padding takes 2
                 break
             body = describe_state(self.state, path or None, compact)
-        line = Text(lead, style="bold", no_wrap=True, overflow="ellipsis", end="")
+        room = max(1, width - 2 - len(lead))
+        if len(body) > room:
+            body = body[: room - 1] + "…"
+        line = Text(lead, style="bold", no_wrap=True, end="")
         line.append(body)
         return line
 
