@@ -70,8 +70,9 @@ def order_notes(notes: list[str]) -> list[str]:
     indents = [len(n) - len(n.lstrip()) for n in split if entry.match(n)]
     cut = max(0, min(indents, default=1) - 1)  # two columns back: a 40-column panel holds a line
     split = [n[cut:] if entry.match(n) else n for n in split]
-    later = [n for n in split if n.startswith(("last:", "you (user", "robot frame"))]  # the log says 'last' too
-    return [n for n in split if n not in later] + later
+    later = ("last:", "you (user", "robot frame")  # the log says what happened last too
+    return ([n for n in split if not n.startswith(later)]
+            + [n for start in later for n in split if n.startswith(start)])
 
 
 class ScenePanel(VerticalScroll, can_focus=True):

@@ -63,10 +63,10 @@ class StatusLine(Static):
         where = str(self.state.get("transcript") or "")
         shorter = [(short_path(where), False), (Path(where).name, False), (Path(where).name, True)]
         for path, compact in shorter if self.state else ():
-            if len(lead) + len(body) <= width - 2:  # the padding takes 2
+            if len(lead) + len(body) <= width:
                 break
             body = describe_state(self.state, path or None, compact)
-        room = max(1, width - 2 - len(lead))
+        room = max(1, width - len(lead))
         if len(body) > room:
             body = body[: room - 1] + "…"
         line = Text(lead, style="bold", no_wrap=True, end="")
