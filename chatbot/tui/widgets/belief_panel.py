@@ -29,7 +29,7 @@ class BeliefPanel(Static):
         if not self.display:
             self.update("")
             return
-        bar = 16 if self.size.width == 0 or self.size.width >= 60 else 6
+        bar = 16 if self.size.width == 0 or self.size.width >= 50 else 6
         table = Table.grid(padding=(0, 1))
         table.add_column(justify="right", no_wrap=True)
         table.add_column(no_wrap=True, overflow="ellipsis")
