@@ -40,7 +40,8 @@ class RobochatApp(App[int]):
         Binding("ctrl+q", "line('/quit')", "Quit", priority=True),
         # Textual's own ctrl+c only says "press ctrl+q"; here it quits the same way (selected text
         # in the input is copied instead, as Input does).
-        Binding("ctrl+c", "interrupt", "Quit", show=False, priority=True),
+        Binding("ctrl+c", "interrupt", "Quit (with text selected in the input: copy it)", show=False,
+                priority=True),
     ]
     SYSTEM_TITLES_REPLACED = ("Quit",)  # Textual's palette entry would exit without /quit's goodbye
 
@@ -115,13 +116,14 @@ class RobochatApp(App[int]):
         self.action_line("/quit")
 
     def _key_rows(self) -> list[tuple[str, str]]:
-        """(key, what it does) for the help screen: the app's bindings, then the input's."""
+        """(key, what it does) for the help screen: the app's bindings, then the input's and Textual's."""
         rows = [(self.get_key_display(b), b.description) for b in self.BINDINGS if isinstance(b, Binding)]
-        rows[-1] = (rows[-1][0], "quit too (with text selected in the input: copy it)")
-        return rows + [("ctrl+p", "command palette: every command, policy, grounder and user position"),
-                 ("up / down", "walk through the lines typed before"),
-                 ("tab / shift+tab", "move between the input, the conversation and the map (arrows scroll)"),
-                 ("paste", "one turn per pasted line; a last line without a newline waits in the input")]
+        return rows + [
+            ("ctrl+p", "command palette: every command, policy, grounder and user position"),
+            ("up / down", "walk through the lines typed before"),
+            ("tab / shift+tab", "move between the input, the conversation and the map (arrows scroll)"),
+            ("paste", "one turn per pasted line; a last line without a newline waits in the input"),
+        ]
 
     def action_prefill(self, text: str) -> None:
         """Put `text` in the input for the user to finish (commands that need a file name)."""

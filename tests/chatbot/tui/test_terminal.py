@@ -67,12 +67,13 @@ class Terminal:
     def resize(self, columns: int, rows: int) -> None:
         self.tmux("resize-window", "-t", "robochat", "-x", str(columns), "-y", str(rows))
 
-    def paste(self, text: str) -> None:
-        """Paste `text` as a terminal does when the app asked for bracketed paste (`-p`)."""
+    def paste(self, text: str, bracketed: bool = True) -> None:
+        """Paste `text` as a terminal does: bracketed (`-p`, the app asked for it), or as bare
+        keys, each newline an enter, as from a terminal that knows no bracketed paste."""
         buffer = self.tmp_path / "paste.txt"
         buffer.write_text(text)
         self.tmux("load-buffer", "-b", "lines", str(buffer))
-        self.tmux("paste-buffer", "-p", "-b", "lines", "-t", "robochat")
+        self.tmux("paste-buffer", *(["-p"] if bracketed else []), "-b", "lines", "-t", "robochat")
 
     def type(self, line: str) -> None:
         self.tmux("send-keys", "-t", "robochat", "-l", line)
@@ -146,27 +147,31 @@ def test_it_fills_a_140x45_terminal_follows_a_resize_and_takes_pastes_and_fast_t
     terminal.type("pick up the blue block")
     time.sleep(0.02)
     terminal.type("what are you holding?")
+    terminal.paste("put it down\npick up the green block\n", bracketed=False)
     replies = ["I picked up the small red block (1).", "I put the small red block (1) down.",
                "Nothing: my gripper is empty.", "I picked up the small blue block (2).",
-               "holding the small blue block (2)"]
+               "holding the small blue block (2)", "I put the small blue block (2) down.",
+               "I picked up the small green block (3)."]
 
     def all_answered(s: list[str]) -> bool:
         return ready(s) and "(queued)" not in robot_lines(s) and replies[-1] in robot_lines(s)
 
-    lines = terminal.wait_for("all five lines answered", all_answered, TURN_S * 5)
+    lines = terminal.wait_for("all seven lines answered", all_answered, TURN_S * 7)
     log = robot_lines(lines)
     said = ["you> pick up the red block", replies[0], "you> put it down", replies[1], "you> what are you holding?",
-            replies[2], "you> pick up the blue block", replies[3], "you> what are you holding?", replies[4]]
+            replies[2], "you> pick up the blue block", replies[3], "you> what are you holding?", replies[4],
+            "you> put it down", replies[5], "you> pick up the green block", replies[6]]
     assert in_order(log, said), log  # each line once, answered right under it
-    assert log.count("you> ") == 5 and "Nothing typed" not in log, log
+    assert log.count("you> ") == 7 and "Nothing typed" not in log, log
 
     terminal.resize(80, 24)
     lines = terminal.wait_for("the app and its map redrawn at 80x24", settled(80, 24), TURN_S)
-    assert "holding the small blue block (2)" in robot_lines(lines)  # the log still shows its last turn
+    assert replies[-1] in robot_lines(lines)  # the log still shows its last turn
     check_layout(lines, 80)
     transcript = terminal.transcript.read_text()
     recorded = re.findall(r"- user: (.*)", transcript)  # questions about the table move nothing and are not turns
-    assert recorded == ["pick up the red block", "put it down", "pick up the blue block"], transcript
+    assert recorded == ["pick up the red block", "put it down", "pick up the blue block", "put it down",
+                        "pick up the green block"], transcript
 
 
 def test_at_80x24_everything_shows_and_a_paste_is_three_turns_in_order(terminal, data_dir):
