@@ -12,6 +12,7 @@ from collections.abc import Callable, Iterable
 from functools import partial
 from typing import Any
 
+from textual import events
 from textual.app import App, SystemCommand
 from textual.binding import Binding
 from textual.driver import Driver
@@ -57,6 +58,9 @@ class RobochatApp(App[int]):
         self.events: dict[str, float] = {}
         self.signalled: signal.Signals | None = None
         self._caught: list[signal.Signals] = []
+        # Keys and pastes that come before the chat screen's input has focus (typed while Python
+        # was still starting) wait here; otherwise Textual would hand them to a screen that drops them.
+        self._early_input: list[events.Event] | None = []
 
     def get_driver_class(self) -> type[Driver]:
         return driver_class(super().get_driver_class())
@@ -69,6 +73,19 @@ class RobochatApp(App[int]):
 
     def on_unmount(self) -> None:
         release_exit_signals(asyncio.get_running_loop(), self._caught)
+
+    async def on_event(self, event: events.Event) -> None:
+        if self._early_input is not None and isinstance(event, (events.Key, events.Paste)):
+            self._early_input.append(event)
+            return
+        await super().on_event(event)
+
+    async def release_early_input(self) -> None:
+        """The input has focus: handle the keys and pastes that waited, in the order they came
+        (this runs as one app callback, so later keys queue behind them)."""
+        waiting, self._early_input = self._early_input or [], None
+        for event in waiting:
+            await super().on_event(event)
 
     def _exit_on_signal(self, sig: signal.Signals) -> None:
         """SIGTERM, SIGHUP, SIGINT: leave as /quit does (the shell's convention: exit 128 + n)."""

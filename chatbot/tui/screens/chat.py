@@ -5,9 +5,9 @@ Startup paints first, then a worker builds the scene, the DialogManager and its 
 (torch, weights, the pybullet arm) behind a progress bar. Every turn runs in a thread worker,
 one at a time; lines typed meanwhile wait in `pending`, marked `(queued)` in the log (at most
 `MAX_PENDING`, beyond which they are refused with a message, never dropped silently); each
-reply goes under its own line. `/help` (the help screen) and `/quit`
-run at once. The layout follows the terminal (chat.tcss): the map column takes about half the
-width, and a short terminal gets a one-row input.
+reply goes under its own line. `/help` (the help screen) and `/quit` run at once. The layout
+follows the terminal (chat.tcss): the map column takes about half the width, a short terminal
+gets a one-row input, and one narrower than 80 columns a map that scrolls sideways.
 """
 
 from __future__ import annotations
@@ -46,6 +46,7 @@ class ChatScreen(Screen):
     CSS_PATH = "chat.tcss"
     MAX_PENDING = 20
     VERTICAL_BREAKPOINTS = [(0, "-short"), (32, "-tall")]  # below 32 rows the input loses its border
+    HORIZONTAL_BREAKPOINTS = [(0, "-narrow"), (80, "-normal")]  # below 80 columns the map scrolls sideways
 
     def __init__(self, config: StartConfig, scene: Any = None, factory: Any = None) -> None:
         super().__init__()
@@ -86,6 +87,7 @@ class ChatScreen(Screen):
         # The slow imports (torch, pybullet) start only now: a worker thread importing them would
         # hold the GIL and push the first paint back.
         self.app.report("paint")
+        self.app.call_later(self.app.release_early_input)  # the input has focus now
         self._start()
 
     def on_unmount(self) -> None:
@@ -153,8 +155,9 @@ class ChatScreen(Screen):
         state = self.session.dialog.state
         self.transcript = state.get("transcript") or self.transcript
         self.query_one(StatusLine).show(state, "ready")
+        first_waiting = self.pending[0][1] if self.pending else None  # the note goes above the lines it frees
         self.query_one(ConversationLog).say("note", f"Ready (models loaded in {message.seconds:.1f} s). "
-                                                    "Say what to do, or /help.")
+                                                    "Say what to do, or /help.", before=first_waiting)
         self.app.report("ready")
         self._next()
 

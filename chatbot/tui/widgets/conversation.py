@@ -45,13 +45,15 @@ class ConversationLog(VerticalScroll, can_focus=True):
     def on_mount(self) -> None:
         self.anchor()  # stay at the bottom while new turns arrive, unless the user scrolls up
 
-    def say(self, speaker: str, text: str, after: Turn | None = None) -> Turn:
-        """Append a turn, or put it right under `after` when that is still in the log (the user's
-        own line is echoed printable and shortened)."""
+    def say(self, speaker: str, text: str, after: Turn | None = None, before: Turn | None = None) -> Turn:
+        """Append a turn, or put it right under `after` (or above `before`) when that is still in
+        the log (the user's own line is echoed printable and shortened)."""
         shown = printable(text) if speaker == "user" else text
         turn = Turn(speaker, shown)
         if after is not None and after.parent is self:
             self.mount(turn, after=after)
+        elif before is not None and before.parent is self:
+            self.mount(turn, before=before)
         else:
             self.mount(turn)
         extra = len(self.children) - self.MAX_TURNS

@@ -23,6 +23,8 @@ class HistoryInput(Input):
     BINDINGS = [
         Binding("up", "history(-1)", "Previous line", show=False),
         Binding("down", "history(1)", "Next line", show=False),
+        # A line typed before the app took the terminal out of cooked mode ends in LF, not CR.
+        Binding("ctrl+j", "submit", "Submit", show=False),
     ]
 
     def __init__(self, **kwargs) -> None:

@@ -176,7 +176,11 @@ def test_it_fills_a_140x45_terminal_follows_a_resize_and_takes_pastes_and_fast_t
 
 def test_at_80x24_everything_shows_and_a_paste_is_three_turns_in_order(terminal, data_dir):
     terminal.start(80, 24, data_dir / "scenes" / "four_front.json")
-    lines = terminal.wait_for("robochat ready at 80x24", lambda s: ready(s) and settled(80, 24)(s), READY_S)
+    terminal.type("what are you holding?")  # typed at once: before Python is up, or while the models load
+    lines = terminal.wait_for("robochat ready at 80x24 and the typed-ahead line answered",
+                              lambda s: ready(s) and settled(80, 24)(s) and "gripper is empty" in robot_lines(s),
+                              READY_S)
+    assert in_order(robot_lines(lines), ["you> what are you holding?", "robot> Nothing: my gripper is empty."])
     check_layout(lines, 80)
     conversation = next(i for i, ch in enumerate(lines[0]) if ch == "╮") + 1
     assert conversation >= 36, lines[0]  # the conversation column keeps a readable width (28 before)
@@ -192,7 +196,7 @@ def test_at_80x24_everything_shows_and_a_paste_is_three_turns_in_order(terminal,
     lines = terminal.wait_for("the three pasted lines answered", answered, TURN_S * 3)
     log = robot_lines(lines)
     assert in_order(log, answers), log
-    assert log.count("you> ") == 3, log
+    assert log.count("you> ") == 4, log  # the typed-ahead line and the three pasted, each once
     assert "gripper: holding b4" in "\n".join(lines)  # the map panel's gripper line, in view
 
 
