@@ -38,6 +38,10 @@ def cmd_scene(args: argparse.Namespace) -> int:
     if args.user:
         scene = scene.with_user(args.user)
     print(scene.to_json() if args.json else render_map(scene))
+    from world.load_notes import load_notes
+
+    for note in load_notes(scene):
+        print(f"robochat: scene: {note}", file=sys.stderr)
     return 0
 
 

@@ -12,6 +12,7 @@ from typing import TextIO
 
 from chatbot.app.commands import Outcome, Session, printable
 from chatbot.app.startup import StartConfig, StartError, check_start, scene_map, start_session
+from world.load_notes import load_notes
 from world.scene import SceneError
 
 
@@ -84,6 +85,8 @@ def run_console(args: argparse.Namespace) -> int:
     dialog = session.dialog
     first_map = scene_map(dialog.scene)
     sys.stdout.write(first_map.rstrip("\n") + "\n")
+    for note in load_notes(dialog.scene):
+        print(f"robochat: scene: {note}", file=sys.stderr, flush=True)
     status = dialog.state if isinstance(dialog.state, dict) else {}
     print(f"robochat: scene {status.get('scene', '?')}, grounder {status.get('grounder', '?')}, "
           f"policy {status.get('policy', '?')}, user {status.get('user', '?')}; "

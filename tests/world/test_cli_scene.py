@@ -41,3 +41,17 @@ def test_impossible_object_count_is_a_clear_error(capsys):
     assert main(["scene", "--generator", "tabletop", "--objects", "50"]) == 2
     err = capsys.readouterr().err
     assert "2..20" in err and "n_objects=50" in err
+
+
+def test_scene_command_says_what_the_loader_settled(tmp_path):
+    import json
+    import subprocess
+    import sys
+
+    path = tmp_path / "rough.json"
+    path.write_text(json.dumps({"version": 1, "objects": [
+        {"id": 4, "kind": "mug", "color": "white", "position": [0.62, 0.15, 0.06]}]}))
+    out = subprocess.run([sys.executable, "-m", "chatbot.cli", "scene", "--file", str(path)],
+                         capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert "object 4: z 0.06 moved to 0.045 to rest on the table" in out.stderr

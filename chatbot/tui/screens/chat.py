@@ -36,6 +36,7 @@ from chatbot.tui.widgets import (
     held_ids,
     last_target,
 )
+from world.load_notes import load_notes
 
 LOADING_NOTE = "Loading the grounders and the simulated arm... type away: your lines wait until it is ready."
 
@@ -136,6 +137,9 @@ class ChatScreen(Screen):
     def on_scene_shown(self, message: SceneShown) -> None:
         self.scene = message.scene
         self.query_one(ScenePanel).show(message.map_text, scene=message.scene)
+        if message.scene is not None:
+            for note in load_notes(message.scene):
+                self.query_one(ConversationLog).say("note", f"Scene: {note}.")
 
     def on_models_progress(self, message: ModelsProgress) -> None:
         bar = self.query_one(ProgressBar)
