@@ -42,7 +42,10 @@ GENERATORS: dict[str, Callable[..., Scene]] = {
 }
 
 
-def generate(generator: str, seed: int = 0, n_objects: int = 8, user: str = "front") -> Scene:
+HAND_GENERATORS = ("blocks", "row", "column", "tower", "group", "scatter", "mixed")  # those with a by-hand mode
+
+
+def generate(generator: str, seed: int = 0, n_objects: int = 8, user: str = "front", by_hand: bool = False) -> Scene:
     """Build a generated scene.
 
     Args:
@@ -50,6 +53,9 @@ def generate(generator: str, seed: int = 0, n_objects: int = 8, user: str = "fro
         seed: any integer; the same arguments always give the same scene.
         n_objects: exactly how many objects the scene holds (tabletop 2..20, blocks 2..40).
         user: where the person stands (front, behind, left, right); rows and columns follow it.
+        by_hand: lay the block structures out as a person does (world/generators/hand.py: uneven
+            spacing, skew and bend, blocks off the line, touching, off-centre towers); block
+            generators only. False (the default) gives exactly the scenes it always gave.
 
     Returns:
         A validated `Scene` with `structures` recorded.
@@ -63,6 +69,10 @@ def generate(generator: str, seed: int = 0, n_objects: int = 8, user: str = "fro
         raise SceneError(f"unknown user position {user!r}; choose one of {', '.join(USER_POSITIONS)}")
     if not isinstance(seed, int) or isinstance(seed, bool):
         raise SceneError(f"seed must be a whole number, got {seed!r}")
+    if by_hand:
+        if generator not in HAND_GENERATORS:
+            raise SceneError(f"generator {generator!r} has no by-hand mode; choose one of {', '.join(HAND_GENERATORS)}")
+        return GENERATORS[generator](seed=seed, n_objects=n_objects, user=user, by_hand=True)
     return GENERATORS[generator](seed=seed, n_objects=n_objects, user=user)
 
 

@@ -72,7 +72,20 @@ MIDDLE_TIE = 0.02  # metres: two objects this close to the centre of a spread ar
 LINE_TOLERANCE = 0.02  # metres: a row's members line up across it within this
 LINK_GAP = 0.032  # metres between bounding circles that links members of one container
 LINE_LINK_GAP = 0.07  # rows and columns must also line up, so they may link across a wider gap
-WIDE_GAP_SLACK = 0.02  # metres: a break wider than this plus 1.5x a line's typical gap starts another line
+WIDE_GAP_SLACK = 0.025  # metres: a face-to-face gap wider than this plus WIDE_GAP_FACTOR x a line's typical
+WIDE_GAP_FACTOR = 1.75  # one starts another line. Face gaps, not bounding-circle ones: a touching row's typical
+#   gap is 0. A hand varies 1..3 cm gaps up to 2x (and touching rows by a few cm) and it stays one line, while
+#   two generated rows 5+ cm apart end to end stay two.
+# Lines laid by hand (issue 13): skewed or bent up to 25 degrees, blocks off the line by up to a quarter of
+# their spacing. Rows and columns link chain neighbours (each object's nearest on either side, mutually)
+# whose offset points within LINE_LINK_ANGLE of the line's axis in the person's view, so a row and a
+# column never share a link; the chain is then fitted with a line (PCA) and tested in the person's frame.
+LINE_LINK_ANGLE = 38.0  # degrees off the axis a neighbour may lie: 25 of skew or bend plus some of a quarter-spacing jitter
+LINE_MAX_SKEW = 32.0  # degrees: a fitted line this far off across (row) or toward-away (column) is still that line
+LINE_RESIDUAL = 0.35  # a member's distance off the fitted line, over the typical spacing: a quarter plus a bend
+# Towers stacked by hand: a block may sit off the one below by up to a third of a block.
+TOWER_OFFSET = 0.4  # centres closer than this many footprint widths (the narrower object's) are one stack
+BOARD_FLAT_Z = 0.02  # metres: candidates whose heights differ less than this lie flat, so "top" means far
 SPREAD_FLOOR = 0.05  # metres: the least half-spread a scene's direction scores are divided by
 
 # --- "between" --------------------------------------------------------------------------------
@@ -341,7 +354,8 @@ __all__ = [
     "ON_XY_MAX", "STACK_XY", "STACK_XY_CAMERA", "BESIDE_OFFSET", "GAP_DECAY", "PEER_DECAY", "SIDE_PEER_DECAY", "LANDMARK_MAX", "LANDMARK_LEAD",
     "EXTREME_SAY", "EXTREME_SAY_ADCG", "EXTREME_TIE", "DIR_TIE", "MIDDLE_TIE", "CORPUS_LEAD",
     "CORPUS_HEIGHT_LEAD", "CORPUS_NEAREST_LEAD", "CORPUS_CONTAINER_LEAD",
-    "LINE_TOLERANCE", "LINK_GAP", "LINE_LINK_GAP", "WIDE_GAP_SLACK", "SPREAD_FLOOR",
+    "LINE_TOLERANCE", "LINK_GAP", "LINE_LINK_GAP", "WIDE_GAP_SLACK", "WIDE_GAP_FACTOR", "LINE_LINK_ANGLE", "LINE_MAX_SKEW",
+    "LINE_RESIDUAL", "TOWER_OFFSET", "BOARD_FLAT_Z", "SPREAD_FLOOR",
     "BETWEEN_INSIDE", "BETWEEN_SCALE", "BETWEEN_TIE", "BETWEEN_NEAR", "BETWEEN_MAX_RATIO", "BETWEEN_MIN_SPACING",
     "BETWEEN_PLACE_SPACING", "BETWEEN_RADIUS_DIVISOR", "BETWEEN_MIN_RADIUS",
     "CLEARANCE", "BESIDE_SCALES", "FAN_DEGREES", "NEAR_MAX_RADIUS", "RING_STEP", "MOVED_TOLERANCE", "PLACE_CHECK_TOLERANCE", "PLACE_CHECK_TOLERANCE",

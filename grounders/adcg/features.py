@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from grounders import lexicon as lx
 from grounders.adcg.groundings import Description, G
 from grounders.adcg.pairs import between_features, conjunct_features
-from grounders.adcg.symbols import Container, Geometry, regular
+from grounders.adcg.symbols import Container, Geometry, line_fit, regular
 from world import space
 from world.space import DIR_TIE, LINE_TOLERANCE, MIDDLE_TIE
 
@@ -275,11 +275,8 @@ def container_geometry(c: Container, geo: Geometry) -> dict[str, float]:
         f["c:tower:extendable"] = float(geo.extendable("tower", m))
         return f
     f[f"c:{t}:ground"] = float(ground)
-    if t == "row":
-        f["c:row:aligned"] = float(max(nears) - min(nears) <= LINE_TOLERANCE)
-    elif t == "column":
-        f["c:column:aligned"] = float(max(lefts) - min(lefts) <= LINE_TOLERANCE)
     if t in ("row", "column"):
+        f[f"c:{t}:aligned"] = float(line_fit(geo, t, m))
         f[f"c:{t}:regular"] = float(regular(geo, m))
     f[f"c:{t}:connected"] = float(geo.connected(t, m))
     f[f"c:{t}:extendable"] = float(geo.extendable(t, m))

@@ -27,7 +27,19 @@ import numpy as np
 
 from world.frames import frame_coords
 from world.scene import Scene
-from world.space import LINE_LINK_GAP, LINE_TOLERANCE, LINK_GAP, ON_TABLE_Z, STACK_XY, WIDE_GAP_SLACK
+from world.space import (
+    LINE_LINK_ANGLE,
+    LINE_LINK_GAP,
+    LINE_MAX_SKEW,
+    LINE_RESIDUAL,
+    LINE_TOLERANCE,
+    LINK_GAP,
+    ON_TABLE_Z,
+    STACK_XY,
+    TOWER_OFFSET,
+    WIDE_GAP_FACTOR,
+    WIDE_GAP_SLACK,
+)
 
 CONTAINER_TYPES = ("row", "column", "tower", "group")
 DIRECTIONS = ("left", "right", "front", "back", "middle", "top", "bottom")
@@ -36,6 +48,8 @@ ACTIONS = ("pick", "place", "point")
 # Linking distances for building containers (world/space.py, metres). Rows, columns and
 # groups of the generators keep 1..3 cm between faces; separate units at least 2.5 cm
 # between bounding circles, so a 3.2 cm bounding gap links members but rarely strangers.
+# Rows and columns link chain neighbours in the person's view (see `_line_links`); towers
+# link centres within TOWER_OFFSET footprint widths (a hand-stacked block sits off by a third).
 STACK_TOLERANCE = STACK_XY
 
 
@@ -65,6 +79,7 @@ class Geometry:
         self.z = {o.id: o.position[2] for o in scene.objects}
         self.radius = {o.id: o.radius * (math.sqrt(2.0) if o.kind in ("block", "lego") else 1.0)
                        for o in scene.objects}
+        self.half = {o.id: o.radius for o in scene.objects}  # half the footprint's width (a block's half side)
         self.bit = {oid: 1 << k for k, oid in enumerate(self.ids)}
         self.ground_mask = sum(self.bit[i] for i in self.ids if self.z[i] < ON_TABLE_Z)
         # Neighbour bitmasks per container type: who could stand next to whom in one container.
@@ -100,7 +115,7 @@ class Geometry:
         # two rows of five end to end are two rows, each complete.
         ordered = self.order(ctype, ids)
         typical = _median_gap(self, ordered)
-        return any(not _wide(min(self.gap(j, i) for i in ids), typical) for j in _members(self, outside))
+        return any(not _wide(min(self.face_gap(j, i) for i in ids), typical) for j in _members(self, outside))
 
     def coord(self, oid: int, direction: str, frame: str = "user") -> float:
         """How far object `oid` lies toward `direction` (larger = more so)."""
@@ -124,9 +139,15 @@ class Geometry:
         pa, pb = self.obj[a].position, self.obj[b].position
         return math.hypot(pa[0] - pb[0], pa[1] - pb[1]) - self.radius[a] - self.radius[b]
 
-    def stacked(self, a: int, b: int) -> bool:
+    def face_gap(self, a: int, b: int) -> float:
+        """Distance between the two footprints' faces along the line joining them (0 when touching)."""
         pa, pb = self.obj[a].position, self.obj[b].position
-        return math.hypot(pa[0] - pb[0], pa[1] - pb[1]) < STACK_TOLERANCE
+        return math.hypot(pa[0] - pb[0], pa[1] - pb[1]) - self.half[a] - self.half[b]
+
+    def stacked(self, a: int, b: int) -> bool:
+        """One on the other: centres within TOWER_OFFSET of the narrower footprint's width (or STACK_XY)."""
+        pa, pb = self.obj[a].position, self.obj[b].position
+        return math.hypot(pa[0] - pb[0], pa[1] - pb[1]) < _stack_limit(self.half[a], self.half[b])
 
     def order(self, ctype: str, ids: Sequence[int]) -> tuple[int, ...]:
         """Members in the container type's own order."""
@@ -137,24 +158,52 @@ class Geometry:
         return tuple(sorted(ids, key=lambda i: -self.user[i][0]))
 
 
+def _stack_limit(half_a: float, half_b: float) -> float:
+    return max(STACK_TOLERANCE, TOWER_OFFSET * 2.0 * min(half_a, half_b))
+
+
+def _line_links(uv: np.ndarray, dist: np.ndarray, candidate: np.ndarray, axis: int) -> np.ndarray:
+    """Chain neighbours along `axis` (0: across the person's view, a row; 1: toward them, a column).
+
+    Each object's candidate neighbours lie within LINE_LINK_ANGLE of the axis; of those, its
+    nearest on either side. Two objects link when each is the other's nearest on its side, so a
+    line is a chain (a wavy line stays one line, and a stray beside it joins no member).
+    """
+    n = len(uv)
+    d = uv[None, :, :] - uv[:, None, :]  # (N, N, 2) from a to b
+    along, across = d[..., axis], np.abs(d[..., 1 - axis])
+    cone = candidate & (across < np.abs(along) * math.tan(math.radians(LINE_LINK_ANGLE)))
+    links = np.zeros((n, n), dtype=bool)
+    for sign in (1.0, -1.0):
+        side = cone & (sign * along > 0)
+        masked = np.where(side, dist, np.inf)  # (N, N)
+        nearest = masked.argmin(axis=1)
+        has = np.isfinite(masked.min(axis=1))
+        for a in np.flatnonzero(has):
+            links[a, nearest[a]] = True
+    return links & links.T
+
+
 def _link_masks(geo: Geometry) -> dict[str, dict[int, int]]:
-    """`_linked` for every pair at once (numpy), as one neighbour bitmask per object and type."""
+    """Every pair's link at once (numpy), as one neighbour bitmask per object and type."""
     n = len(geo.ids)
     if n == 0:
         return {t: {} for t in CONTAINER_TYPES}
     xy = np.array([geo.obj[i].position[:2] for i in geo.ids])  # (N, 2)
     uv = np.array([geo.user[i] for i in geo.ids])  # (N, 2) leftness, nearness
     r = np.array([geo.radius[i] for i in geo.ids])  # (N,)
+    half = np.array([geo.half[i] for i in geo.ids])  # (N,)
+    on_table = np.array([geo.z[i] < ON_TABLE_Z for i in geo.ids])  # (N,)
     dist = np.linalg.norm(xy[:, None, :] - xy[None, :, :], axis=-1)  # (N, N)
     gap = dist - r[:, None] - r[None, :]
-    stacked = dist < STACK_TOLERANCE
+    limit = np.maximum(STACK_TOLERANCE, TOWER_OFFSET * 2.0 * np.minimum(half[:, None], half[None, :]))
+    stacked = dist < limit
     off_diag = ~np.eye(n, dtype=bool)
-    d_left = np.abs(uv[:, None, 0] - uv[None, :, 0])
-    d_near = np.abs(uv[:, None, 1] - uv[None, :, 1])
+    line_pool = ~stacked & off_diag & (gap <= LINE_LINK_GAP) & on_table[:, None] & on_table[None, :]
     table = {
         "tower": stacked & off_diag,
-        "row": ~stacked & (d_near <= LINE_TOLERANCE) & (gap <= LINE_LINK_GAP),
-        "column": ~stacked & (d_left <= LINE_TOLERANCE) & (gap <= LINE_LINK_GAP),
+        "row": _line_links(uv, dist, line_pool, 0),
+        "column": _line_links(uv, dist, line_pool, 1),
         "group": ~stacked & (gap <= LINK_GAP),
     }
     # Row a of a boolean matrix as an int whose bit b is set when a links to b (geo.bit order).
@@ -217,13 +266,13 @@ def adcg_containers(seed: Sequence[int], geo: Geometry, number: int | None = Non
 
 
 def _wide(gap: float, typical: float) -> bool:
-    """Whether `gap` is much wider than a line's `typical` gap: a break between two lines."""
-    return gap >= WIDE_GAP_SLACK + 1.5 * typical
+    """Whether face gap `gap` is much wider than a line's `typical` one: a break between two lines."""
+    return gap >= WIDE_GAP_SLACK + WIDE_GAP_FACTOR * max(0.0, typical)
 
 
 def _median_gap(geo: Geometry, members: Sequence[int]) -> float:
-    """The lower median of the gaps between consecutive members."""
-    gaps = sorted(geo.gap(a, b) for a, b in zip(members, members[1:]))
+    """The lower median of the face gaps between consecutive members."""
+    gaps = sorted(geo.face_gap(a, b) for a, b in zip(members, members[1:]))
     return gaps[len(gaps) // 2 - (len(gaps) % 2 == 0)]
 
 
@@ -231,7 +280,7 @@ def _split_at_wide_gap(geo: Geometry, members: tuple[int, ...]) -> list[tuple[in
     """The two runs either side of a gap much wider than the rest (a stray that lined up)."""
     if len(members) < 3:
         return []
-    gaps = [geo.gap(a, b) for a, b in zip(members, members[1:])]
+    gaps = [geo.face_gap(a, b) for a, b in zip(members, members[1:])]
     k = max(range(len(gaps)), key=gaps.__getitem__)
     rest = sorted(gaps[:k] + gaps[k + 1:])
     if not _wide(gaps[k], rest[len(rest) // 2]):
@@ -241,8 +290,31 @@ def _split_at_wide_gap(geo: Geometry, members: tuple[int, ...]) -> list[tuple[in
 
 def regular(geo: Geometry, members: tuple[int, ...]) -> bool:
     """No gap along the line much wider than the typical one."""
-    gaps = sorted(geo.gap(a, b) for a, b in zip(members, members[1:]))
+    gaps = sorted(geo.face_gap(a, b) for a, b in zip(members, members[1:]))
     return len(gaps) < 2 or not _wide(gaps[-1], _median_gap(geo, members))
+
+
+def line_fit(geo: Geometry, ctype: str, members: Sequence[int]) -> bool:
+    """Whether the members lie along one line of the type's direction in the person's view.
+
+    Fits a line through the (leftness, nearness) centres (PCA: the principal axis of their
+    scatter) and asks that it run within LINE_MAX_SKEW of across the view (a row) or of
+    toward-and-away (a column), with every centre within LINE_TOLERANCE plus LINE_RESIDUAL
+    typical spacings of it: a skewed, bent or wavy hand-laid line passes, a blob does not.
+    """
+    pts = np.array([geo.user[i] for i in members])  # (M, 2)
+    centred = pts - pts.mean(axis=0)
+    _, _, vt = np.linalg.svd(centred, full_matrices=False)
+    direction = vt[0]  # (2,) unit principal axis
+    axis = np.array([1.0, 0.0]) if ctype == "row" else np.array([0.0, 1.0])
+    if abs(float(direction @ axis)) < math.cos(math.radians(LINE_MAX_SKEW)):
+        return False
+    if len(members) < 3:
+        return True
+    ordered = pts[np.argsort(centred @ direction)]
+    spacing = float(np.median(np.linalg.norm(np.diff(ordered, axis=0), axis=1)))
+    residual = np.abs(centred @ np.array([-direction[1], direction[0]]))  # (M,)
+    return float(residual.max()) <= LINE_TOLERANCE + LINE_RESIDUAL * spacing
 
 
 def dcg_subsets(ids: Sequence[int]) -> Iterator[tuple[int, ...]]:
@@ -263,5 +335,5 @@ def recorded_containers(scene: Scene) -> list[Container]:
             if len(ids) >= 2]
 
 
-__all__ = ["regular", "CONTAINER_TYPES", "DIRECTIONS", "FRAMES", "ACTIONS", "Container", "Geometry", "adcg_containers",
+__all__ = ["regular", "line_fit", "CONTAINER_TYPES", "DIRECTIONS", "FRAMES", "ACTIONS", "Container", "Geometry", "adcg_containers",
            "dcg_subsets", "dcg_space_size", "recorded_containers"]

@@ -3,6 +3,10 @@ towers (bottom to top), loose groups, scatter, and mixed scenes holding several 
 
 Offsets come from the user's frame (`world.frames.user_to_robot`), so a row for a user in
 front runs along the robot's y axis and a row for a user at the side runs along x.
+
+`by_hand=True` lays the structures out as a person does (issue 13; `hand.py`): uneven
+spacing, a skew or bend, blocks off the line, touching rows, towers stacked off-centre.
+The default draws nothing extra, so default scenes stay byte-identical.
 """
 
 from __future__ import annotations
@@ -12,6 +16,7 @@ import random
 
 from world.frames import user_to_robot
 from world.generators.cluster import group_unit
+from world.generators.hand import hand_line, hand_tower_offsets
 from world.generators.layout import generate_with_retries
 from world.generators.placer import object_height
 from world.generators.units import STRUCTURE_TYPES, Member, Unit, pick_palette
@@ -44,10 +49,16 @@ def _colors(rng: random.Random, palette: tuple[str, ...], count: int) -> list[st
     return [rng.choice(palette) for _ in range(count)]
 
 
-def line_unit(structure: str, rng: random.Random, palette, count: int, user: str, level: int) -> Unit:
+def line_unit(structure: str, rng: random.Random, palette, count: int, user: str, level: int,
+              by_hand: bool = False) -> Unit:
     """A row (first member leftmost as the user sees it) or a column (first member nearest)."""
     sizes, colors = _sizes(rng, count, level), _colors(rng, palette, count)
     gap = rng.choice(BLOCK_GAPS)
+    if by_hand:
+        halves = [_half(size) for size in sizes]
+        placed = hand_line(rng, structure, halves, gap, user)
+        return Unit(structure, tuple(Member(dx, dy, h, "block", size, color, yaw)
+                                     for (dx, dy, yaw), h, size, color in zip(placed, halves, sizes, colors)))
     along, members = 0.0, []
     for i, (size, color) in enumerate(zip(sizes, colors)):
         if i:
@@ -59,14 +70,15 @@ def line_unit(structure: str, rng: random.Random, palette, count: int, user: str
     return Unit(structure, tuple(members))
 
 
-def tower_unit(rng: random.Random, palette, count: int, level: int) -> Unit:
+def tower_unit(rng: random.Random, palette, count: int, level: int, by_hand: bool = False) -> Unit:
     """Blocks stacked bottom to top, each resting on the one below; never wider than below."""
     sizes = sorted(_sizes(rng, count, level), key=SIZES.index, reverse=True)
     colors = _colors(rng, palette, count)
+    offsets = hand_tower_offsets(rng, [_half(s) for s in sizes]) if by_hand else [(0.0, 0.0, 0.0)] * count
     z, members = 0.0, []
-    for size, color in zip(sizes, colors):
+    for size, color, (dx, dy, yaw) in zip(sizes, colors, offsets):
         height = object_height("block", size)
-        members.append(Member(0.0, 0.0, z + height / 2, "block", size, color))
+        members.append(Member(dx, dy, z + height / 2, "block", size, color, yaw))
         z += height
     return Unit("tower", tuple(members))
 
@@ -77,11 +89,11 @@ def stray_unit(rng: random.Random, palette, level: int) -> Unit:
                               round(rng.uniform(0.0, math.pi / 2), 3)),))
 
 
-def structure_unit(kind: str, rng, palette, count: int, user: str, level: int) -> Unit:
+def structure_unit(kind: str, rng, palette, count: int, user: str, level: int, by_hand: bool = False) -> Unit:
     if kind in ("row", "column"):
-        return line_unit(kind, rng, palette, count, user, level)
+        return line_unit(kind, rng, palette, count, user, level, by_hand)
     if kind == "tower":
-        return tower_unit(rng, palette, count, level)
+        return tower_unit(rng, palette, count, level, by_hand)
     return group_unit(rng, _sizes(rng, count, level), _colors(rng, palette, count), level)
 
 
@@ -112,54 +124,55 @@ def _check_count(label: str, n: int) -> None:
         raise SceneError(f"generator {label!r} makes 2..{MAX_BLOCKS} blocks; got n_objects={n!r}")
 
 
-def arrangement(label: str, kinds: tuple[str, ...], seed: int, n_objects: int, user: str):
-    """A scene of blocks built from structures of `kinds` (empty: scatter only)."""
+def arrangement(label: str, kinds: tuple[str, ...], seed: int, n_objects: int, user: str, by_hand: bool = False):
+    """A scene of blocks built from structures of `kinds` (empty: scatter only); `by_hand`: laid as a person does."""
     _check_count(label, n_objects)
 
     def make_units(rng: random.Random, level: int) -> list[Unit]:
         palette = pick_palette(rng)
         pieces = plan(rng, n_objects, kinds, level) if kinds else [("stray", 1)] * n_objects
         return [stray_unit(rng, palette, level) if kind == "stray"
-                else structure_unit(kind, rng, palette, count, user, level) for kind, count in pieces]
+                else structure_unit(kind, rng, palette, count, user, level, by_hand) for kind, count in pieces]
 
-    return generate_with_retries(label, seed, user, n_objects, make_units, UNIT_GAPS if kinds else SCATTER_GAPS)
+    name = f"hand_{label}" if by_hand else label
+    return generate_with_retries(name, seed, user, n_objects, make_units, UNIT_GAPS if kinds else SCATTER_GAPS)
 
 
-def row(seed: int = 0, n_objects: int = 8, user: str = "front"):
+def row(seed: int = 0, n_objects: int = 8, user: str = "front", by_hand: bool = False):
     """Rows of 3..7 blocks running left to right as the user sees them, plus a few strays."""
-    return arrangement("row", ("row",), seed, n_objects, user)
+    return arrangement("row", ("row",), seed, n_objects, user, by_hand)
 
 
-def column(seed: int = 0, n_objects: int = 8, user: str = "front"):
+def column(seed: int = 0, n_objects: int = 8, user: str = "front", by_hand: bool = False):
     """Columns of 3..6 blocks running near to far from the user, plus a few strays."""
-    return arrangement("column", ("column",), seed, n_objects, user)
+    return arrangement("column", ("column",), seed, n_objects, user, by_hand)
 
 
-def tower(seed: int = 0, n_objects: int = 8, user: str = "front"):
+def tower(seed: int = 0, n_objects: int = 8, user: str = "front", by_hand: bool = False):
     """Towers 2..5 blocks high, plus a few strays."""
-    return arrangement("tower", ("tower",), seed, n_objects, user)
+    return arrangement("tower", ("tower",), seed, n_objects, user, by_hand)
 
 
-def group(seed: int = 0, n_objects: int = 8, user: str = "front"):
+def group(seed: int = 0, n_objects: int = 8, user: str = "front", by_hand: bool = False):
     """Loose clusters of 3..6 blocks, plus a few strays."""
-    return arrangement("group", ("group",), seed, n_objects, user)
+    return arrangement("group", ("group",), seed, n_objects, user, by_hand)
 
 
-def scatter(seed: int = 0, n_objects: int = 8, user: str = "front"):
+def scatter(seed: int = 0, n_objects: int = 8, user: str = "front", by_hand: bool = False):
     """Blocks standing apart, in no structure."""
-    return arrangement("scatter", (), seed, n_objects, user)
+    return arrangement("scatter", (), seed, n_objects, user, by_hand)
 
 
-def mixed(seed: int = 0, n_objects: int = 8, user: str = "front"):
+def mixed(seed: int = 0, n_objects: int = 8, user: str = "front", by_hand: bool = False):
     """Rows, columns, towers and groups at once, plus strays."""
-    return arrangement("mixed", STRUCTURE_TYPES, seed, n_objects, user)
+    return arrangement("mixed", STRUCTURE_TYPES, seed, n_objects, user, by_hand)
 
 
 ARRANGEMENTS = {"row": row, "column": column, "tower": tower, "group": group, "scatter": scatter, "mixed": mixed}
 
 
-def blocks(seed: int = 0, n_objects: int = 8, user: str = "front"):
+def blocks(seed: int = 0, n_objects: int = 8, user: str = "front", by_hand: bool = False):
     """One arrangement drawn by the seed (row, column, tower, group, scatter or mixed)."""
     _check_count("blocks", n_objects)
     name = random.Random(f"blocks:{seed}").choice(sorted(ARRANGEMENTS))
-    return ARRANGEMENTS[name](seed=seed, n_objects=n_objects, user=user)
+    return ARRANGEMENTS[name](seed=seed, n_objects=n_objects, user=user, by_hand=by_hand)
