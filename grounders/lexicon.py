@@ -63,7 +63,26 @@ NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, 
 ORDINAL_WORDS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7,
                  "eighth": 8, "ninth": 9, "tenth": 10, "eleventh": 11, "twelfth": 12, "last": -1,
                  "1st": 1, "2nd": 2, "3rd": 3, "4th": 4, "5th": 5, "6th": 6, "7th": 7, "8th": 8, "9th": 9,
-                 "10th": 10, "11th": 11, "12th": 12}
+                 "10th": 10, "11th": 11, "12th": 12,
+                 # counted from the far end: -2 is the one before the last
+                 "penultimate": -2, "next_to_last": -2, "second_to_last": -2, "last_but_one": -2,
+                 "third_to_last": -3}
+# "the nearest-but-one block of the column": the second counted from that side (not in DIRECTION_WORDS,
+# so the word adds no pull toward the extreme itself).
+BUT_ONE_WORDS = {"nearest_but_one": "front", "closest_but_one": "front", "farthest_but_one": "back",
+                 "furthest_but_one": "back", "leftmost_but_one": "left", "rightmost_but_one": "right",
+                 "top_but_one": "top", "highest_but_one": "top", "lowest_but_one": "bottom"}
+# Words that name a container's orientation in the person's view: a row runs across it.
+ORIENTATION_WORDS = {"horizontal": "row", "vertical": "column"}
+# A structure's size, read only on a container noun ("the long line", "the short tower", "the
+# biggest group"): long = most members, short = fewest. On an object they stay sizes.
+EXTENT_WORDS = {"long": "long", "longest": "long", "longer": "long", "tall": "long", "tallest": "long",
+                "taller": "long", "high": "long", "big": "long", "biggest": "long", "bigger": "long",
+                "large": "long", "largest": "long", "huge": "long",
+                "short": "short", "shortest": "short", "shorter": "short", "low": "short", "little": "short",
+                "small": "short", "smallest": "short", "smaller": "short", "tiny": "short"}
+# Nouns for a part of a structure or of the table that name a place, not an object ("the right end").
+PLACE_NOUNS = {"end", "ends", "corner", "corners", "side", "edge"}
 
 # Verbs -> action. Multi-word verbs are joined by the tokenizer ("point_at").
 ACTION_WORDS = {
@@ -85,6 +104,8 @@ MWES = [
     ("next", "to"), ("left", "of"), ("right", "of"), ("close", "to"), ("on", "the", "left", "of"),
     ("on", "the", "right", "of"), ("point", "at"), ("point", "to"), ("show", "me"), ("in", "back", "of"),
     ("away", "from"), ("give", "me"), ("hand", "me"), ("bring", "me"), ("pass", "me"), ("in", "between"),
+    ("next", "to", "last"), ("second", "to", "last"), ("third", "to", "last"), ("last", "but", "one"),
+    *((w.split("_")[0], "but", "one") for w in BUT_ONE_WORDS),
 ]
 RELATION_WORDS = {
     "on": "on", "onto": "on", "upon": "on", "on_top_of": "on", "atop": "on",
@@ -113,12 +134,16 @@ CLOSED_TAGS = {
     "it": "PRP", "them": "PRP", "me": "PRP", "you": "PRP", "i": "PRP", "myself": "PRP",
     "my": "PRP$", "your": "PRP$", "its": "PRP$", "up": "RP", "down": "RP",
     "to": "TO", "and": "CC", "whole": "JJ", "entire": "JJ", "other": "JJ", "same": "JJ",
+    "penultimate": "JJ", "next_to_last": "JJ", "second_to_last": "JJ", "third_to_last": "JJ", "last_but_one": "JJ",
+    "horizontal": "JJ", "vertical": "JJ", "end": "NN", "corner": "NN",
+    **{w: "JJS" for w in BUT_ONE_WORDS},
 }
 TAGSET = ("DT", "JJ", "JJS", "NN", "NNS", "CD", "IN", "TO", "VB", "RP", "PRP", "PRP$", "CC")
 
 
 # --- ADCG's vocabulary, as the router and the Grounder protocol read it -------------------------
 VOCABULARY_TABLES = (KIND_WORDS, GENERIC_NOUNS, CONTAINER_WORDS, COLOR_WORDS, SIZE_WORDS, SIZE_SUPERLATIVES,
+                     BUT_ONE_WORDS, ORIENTATION_WORDS, EXTENT_WORDS, PLACE_NOUNS,
                      DIRECTION_WORDS, SUPERLATIVE_DIRECTIONS, NUMBER_WORDS, ORDINAL_WORDS, ACTION_WORDS, ME_WORDS,
                      YOU_WORDS, RELATION_WORDS, CLOSED_TAGS)
 
@@ -221,7 +246,7 @@ def ordinal_of(word: str) -> int | None:
 
 __all__ = ["KIND_WORDS", "GENERIC_NOUNS", "PLURAL_NOUNS", "CONTAINER_WORDS", "COLOR_WORDS", "SIZE_WORDS",
            "SIZE_SUPERLATIVES", "DIRECTION_WORDS", "SUPERLATIVE_DIRECTIONS", "OPPOSITE", "NUMBER_WORDS",
-           "ORDINAL_WORDS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "RELATION_WORDS", "RELATIONS",
+           "ORDINAL_WORDS", "BUT_ONE_WORDS", "ORIENTATION_WORDS", "EXTENT_WORDS", "PLACE_NOUNS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "RELATION_WORDS", "RELATIONS",
            "FILLER_PHRASES", "CLOSED_TAGS", "CONJUNCTIONS", "TAGSET", "stem", "number_of", "ordinal_of",
            "VOCABULARY_TABLES", "symbol_vocabulary", "SYMBOL_RELATIONS", "SIDE_SYMBOLS", "POSITION_WORDS",
            "POSITION_PHRASES", "DESCRIBED_RELATIONS", "NEXT_TO_SYNONYMS", "SIDE_WORDING", "EXTREME_PHRASES", "POSITION_SYNONYMS",

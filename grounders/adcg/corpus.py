@@ -23,10 +23,14 @@ from grounders.adcg.families import FAMILIES
 from grounders.adcg.families_between import place_between
 from grounders.adcg.realize import CONTAINER_SYNONYMS, Realizer, gold_of, leaf, node
 from grounders.adcg.tokens import tokenize
+from grounders.lexicon import BUT_ONE_WORDS
 from world.generate import generate
 from world.scene import Scene
 
-GENERATORS = (("mixed", 5), ("row", 2), ("column", 2), ("tower", 2), ("group", 1), ("scatter", 1), ("tabletop", 3))
+# "hand_*": the same arrangement laid by hand (world/generators/hand.py): skewed, bent, touching, off-centre.
+GENERATORS = (("mixed", 5), ("row", 2), ("column", 2), ("tower", 2), ("group", 1), ("scatter", 1), ("tabletop", 3),
+              ("hand_mixed", 3), ("hand_row", 1), ("hand_column", 1), ("hand_tower", 1))
+HYPHENATED = {"next_to_last", "second_to_last", "last_but_one"} | {w for w in BUT_ONE_WORDS}
 USERS = (("front", 4), ("behind", 2), ("left", 1), ("right", 1))
 PICK_VERBS = [("VB", "pick", "up"), ("VB", "pick", "up"), ("VB", "grab", None), ("VB", "take", None),
               ("VB", "lift", None), ("VB", "get", None), ("VB", "pick", "up_after")]
@@ -127,7 +131,7 @@ def _place_vp(rz: Realizer, patient: Tree, dest: Tree) -> Tree:
 
 
 def _text(rz: Realizer, words: list[str], command: bool) -> str:
-    body = " ".join(w.replace("_", " ") for w in words)
+    body = " ".join(w.replace("_", "-" if w in HYPHENATED and rz.rng.random() < 0.4 else " ") for w in words)
     if command and rz.rng.random() < 0.25:
         body = f"{rz.rng.choice(PREFIXES)} {body}"
     if rz.rng.random() < 0.08:
@@ -137,7 +141,8 @@ def _text(rz: Realizer, words: list[str], command: bool) -> str:
 
 @lru_cache(maxsize=1024)
 def cached_scene(scene_spec: tuple[str, int, int, str]) -> Scene:
-    return generate(scene_spec[0], scene_spec[1], scene_spec[2], user=scene_spec[3])
+    name, by_hand = (scene_spec[0][5:], True) if scene_spec[0].startswith("hand_") else (scene_spec[0], False)
+    return generate(name, scene_spec[1], scene_spec[2], user=scene_spec[3], by_hand=by_hand)
 
 
 def make_example(rng: random.Random, family: str, scene_spec) -> Example | None:

@@ -162,6 +162,24 @@ def dir_middle(rz: Realizer):
     return node("NP", head, pp, gold=f"obj:{target}"), (target,)
 
 
+def dir_corner(rz: Realizer):
+    """'the top left block', 'the lower right cube': the one farthest into that corner of a flat table."""
+    kind = _pick_kind(rz, 3, blocks_first=True)
+    if kind is None:
+        return None
+    ids = [i for i in rz.kind_set(kind) if rz.geo.z[i] < space.ON_TABLE_Z]
+    if len(ids) < 3 or len(ids) != len(rz.kind_set(kind)):
+        return None
+    depth, side = rz.rng.choice(["front", "back"]), rz.rng.choice(["left", "right"])
+    # Both its own: first toward the side and first toward the depth, each by the corpus's margin.
+    target = rz.extreme(ids, side)
+    if target is None or rz.extreme(ids, depth) != target:
+        return None
+    word = rz.rng.choice({"back": ["top", "upper", "far", "back"], "front": ["bottom", "lower", "near", "front"]}[depth])
+    head = [leaf("DT", "the"), leaf("JJ", word), leaf("JJ", side), *rz.noun(kind)]
+    return node("NP", *head, gold=f"obj:{target}"), (target,)
+
+
 def _index_words(rz: Realizer, c) -> tuple[list[Tree], int, Tree | None] | None:
     """Head words naming a position in container c ('middle', 'top', 'last', ...), the target,
     and an optional trailing ADJP ('closest to me')."""
@@ -169,6 +187,12 @@ def _index_words(rz: Realizer, c) -> tuple[list[Tree], int, Tree | None] | None:
     options = []
     if n >= 3 and n % 2 == 1:
         options.append(([leaf("JJ", rz.rng.choice(["middle", "centre", "center"]))], m[n // 2], None))
+    if n >= 3:  # "the next-to-last block of the row", "the nearest-but-one block of the column"
+        last = m[::-1] if c.type != "row" or rz.rng.random() < 0.5 else m
+        options += [([leaf("JJ", rz.rng.choice(PENULTIMATE))], last[-2] if last is m else m[-2], None)]
+        first, far = {"row": ("leftmost", "rightmost"), "column": ("nearest", "farthest"),
+                      "tower": ("lowest", "top")}[c.type]
+        options += [([leaf("JJS", f"{first}_but_one")], m[1], None), ([leaf("JJS", f"{far}_but_one")], m[-2], None)]
     if c.type == "row":
         options += [([leaf("JJS", "leftmost")], m[0], None), ([leaf("JJS", "rightmost")], m[-1], None),
                     ([leaf("JJ", "first")], m[0], None), ([leaf("JJ", "last")], m[-1], None)]
@@ -180,6 +204,9 @@ def _index_words(rz: Realizer, c) -> tuple[list[Tree], int, Tree | None] | None:
         options += [([leaf("JJ", "top")], m[-1], None), ([leaf("JJ", "bottom")], m[0], None),
                     ([leaf("JJS", "highest")], m[-1], None)]
     return rz.rng.choice(options) if options else None
+
+
+PENULTIMATE = ["next_to_last", "next_to_last", "second_to_last", "penultimate", "last_but_one"]
 
 
 def _in_container(rz: Realizer, bare: bool):
@@ -242,7 +269,14 @@ def nest_from(rz: Realizer):
     if cont is None:
         return None
     head = node("NP", leaf("DT", "the"), rz.ordinal(k), *rz.noun("block"))
-    from_pp = rz.pp("from", rz.np_direction(direction), "from")
+    if c.type != "tower" and rz.rng.random() < 0.5:
+        # "from the right end", "from the far end" (of a column), "from the near end"
+        word = rz.rng.choice({"left": ["left"], "right": ["right"], "front": ["near", "front"],
+                              "back": ["far", "back"]}[direction])
+        end = node("NP", leaf("DT", "the"), leaf("JJ", word), leaf("NN", "end"), gold=f"dir:{direction}@user")
+        from_pp = rz.pp("from", end, "from")
+    else:
+        from_pp = rz.pp("from", rz.np_direction(direction), "from")
     return node("NP", head, from_pp, rz.pp(rz.rng.choice(["in", "of"]), cont, "in"), gold=f"obj:{target}"), (target,)
 
 
@@ -400,6 +434,7 @@ FAMILIES: dict[str, tuple[str, Family]] = {
     "size_kind": ("size", size_kind), "size_generic": ("size", size_generic),
     "dir_superlative": ("extreme", dir_superlative), "dir_region": ("extreme", dir_region),
     "dir_closest": ("extreme", dir_closest), "dir_middle": ("extreme", dir_middle),
+    "dir_corner": ("extreme", dir_corner),
     "idx_in": ("container_index", idx_in), "idx_of_n": ("container_index", idx_of_n),
     "idx_from": ("counting", idx_from), "nest_from": ("counting", nest_from),
     "cont_ref": ("container", cont_ref), "cont_whole": ("container", cont_whole),

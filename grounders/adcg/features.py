@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from grounders import lexicon as lx
 from grounders.adcg.groundings import Description, G
 from grounders.adcg.pairs import between_features, conjunct_features
-from grounders.adcg.symbols import Container, Geometry, line_fit, regular
+from grounders.adcg.symbols import Container, Geometry, adcg_containers, line_fit, regular
 from world import space
 from world.space import DIR_TIE, LINE_TOLERANCE, MIDDLE_TIE
 
@@ -75,13 +75,17 @@ def make_view(desc: Description, children: list[Child], geo: Geometry) -> View:
         elif lm.kind == "dir" and ch.relation == "from":
             count_dir = lm.value
         elif lm.kind == "dir":
-            directions.append(lm.value)
+            # "in the upper left corner": every direction its words name, not only the one symbol
+            named = [dv for dv in (ch.desc.directions if ch.desc is not None else ()) if dv[0] != "middle"]
+            directions.extend(named if len(named) > 1 else [lm.value])
         elif ch.relation == "between" and lm.kind in ("container", "objs"):
             landmarks.append(("between", lm))
         elif lm.kind == "container" and ch.relation in ("in", "of", "on", "at"):
             container = lm.value
         elif lm.kind in ("obj", "objs"):
             landmarks.append((ch.relation, lm))
+    if count_dir is None and desc.count_from is not None:
+        count_dir = (desc.count_from, directions[0][1] if directions else "user")
     if any(rel == "between" for rel, _ in landmarks):
         # "the middle block between the two mugs": the middle is the one between them.
         directions = [d for d in directions if d[0] != "middle"]
@@ -97,6 +101,20 @@ def make_view(desc: Description, children: list[Child], geo: Geometry) -> View:
     return View(pool, directions, count_dir, container, landmarks, desc.number)
 
 
+
+
+BOARD = {"top": "back", "bottom": "front"}
+
+
+def board_directions(directions, pool: list[int], geo: Geometry) -> list[tuple[str, str]]:
+    """Top / bottom in the board sense when the candidates lie flat (heights within BOARD_FLAT_Z):
+    for a person facing the table "the top row" and "the upper left block" are the far ones."""
+    if not any(d in BOARD for d, _ in directions) or not pool:
+        return list(directions)
+    zs = [geo.z[i] for i in pool]
+    if max(zs) - min(zs) >= space.BOARD_FLAT_Z:
+        return list(directions)
+    return [(BOARD.get(d, d), f) for d, f in directions]
 
 
 def _tied_ranks(geo: Geometry, pool: list[int], direction: str, frame: str) -> dict[int, int]:
@@ -133,7 +151,7 @@ def object_features(desc: Description, view: View, geo: Geometry) -> dict[int, d
     if len(view.pool) == 1 and view.pool[0] in out:
         out[view.pool[0]]["o:only_fit"] = 1.0  # the words single it out: "the cup" with one cup
     n = view.number or 1
-    for direction, frame in view.directions:
+    for direction, frame in board_directions(view.directions, view.pool, geo):
         if direction == "middle":
             for i in _middle(geo, view.pool, view.container):
                 out[i]["o:dir_middle"] = 1.0
@@ -145,14 +163,15 @@ def object_features(desc: Description, view: View, geo: Geometry) -> dict[int, d
                 f["o:dir_top_n"] = f.get("o:dir_top_n", 0.0) + 1.0
     if desc.ordinal is not None:
         if view.count_dir is not None:
-            seq = sorted(view.pool, key=lambda i: -geo.coord(i, view.count_dir[0], view.count_dir[1]))
+            (d0, f0), = board_directions([view.count_dir], view.pool, geo)
+            seq = sorted(view.pool, key=lambda i: -geo.coord(i, d0, f0))
         elif view.container is not None:
             seq = [i for i in view.container.members if i in pool]
         else:
             seq = sorted(view.pool, key=lambda i: -geo.user[i][0])
-        k = desc.ordinal
-        if seq and (k == -1 or k <= len(seq)):
-            out[seq[-1] if k == -1 else seq[k - 1]]["o:ord_match"] = 1.0
+        k = desc.ordinal  # negative: counted from the last ("the next-to-last": -2)
+        if seq and (-len(seq) <= k < 0 or 0 < k <= len(seq)):
+            out[seq[k] if k < 0 else seq[k - 1]]["o:ord_match"] = 1.0
     if view.container is not None:
         for i in view.container.members:
             out[i]["o:in_container"] = 1.0
@@ -296,6 +315,7 @@ class Wording:
     number: int | None
     directions: tuple[tuple[str, str, float, float], ...]  # direction, frame, scene mean and half-spread
     conjuncts: frozenset[int] | None = None  # a conjunction's: the objects its conjuncts grounded to
+    extent: str | None = None  # "long" / "short": the container with the most / fewest members
 
 
 def container_wording(desc: Description, children: list[Child], geo: Geometry) -> Wording:
@@ -306,6 +326,7 @@ def container_wording(desc: Description, children: list[Child], geo: Geometry) -
     dirs += [_person_side(ch) for ch in children if ch.landmark is not None and ch.landmark.kind == "person"
              and ch.relation in PERSON_SIDES]
     placed = []
+    dirs = [(BOARD.get(d, d), fr) for d, fr in dirs]  # rows, columns and groups lie flat: "the top row" is the far one
     for d, fr in dirs:
         if d in ("left", "right", "front", "back"):
             vals = [geo.coord(i, d, fr) for i in geo.ids]
@@ -314,7 +335,7 @@ def container_wording(desc: Description, children: list[Child], geo: Geometry) -
                           for i in ch.landmark.objects()) if desc.conjunction else None
     return Wording(desc.container, tuple(k for d in member_desc for k in d.kinds),
                    tuple(k for d in member_desc for k in d.colors), numbers[0] if numbers else None, tuple(placed),
-                   conjuncts)
+                   conjuncts, desc.extent)
 
 
 def container_features(w: Wording, c: Container, geo: Geometry, shape: dict[str, float]) -> dict[str, float]:
@@ -340,11 +361,27 @@ def container_features(w: Wording, c: Container, geo: Geometry, shape: dict[str,
         f["c:color_frac"] = sum(geo.obj[i].color in w.colors for i in c.members) / n
     if w.number:
         f["c:card_match" if n == w.number else "c:card_mismatch"] = 1.0
+    if w.extent:
+        sizes = scene_sizes(geo).get(c.type, [n])
+        best = max(sizes) if w.extent == "long" else min(sizes)
+        f["c:extent_best" if n == best else "c:extent_other"] = 1.0
     for direction, frame, mean, half in w.directions:
         # -1..1 across the scene's own extent, so the more extreme of two right-hand rows wins.
         centre = sum(geo.coord(i, direction, frame) for i in c.members) / n
         f["c:dir_score"] = f.get("c:dir_score", 0.0) + max(-1.0, min(1.0, (centre - mean) / half))
     return f
+
+
+def scene_sizes(geo: Geometry) -> dict[str, list[int]]:
+    """Member counts of every container the scene's objects form, per type (cached on the scene's
+    geometry): what "the long row" and "the short tower" compare against."""
+    cached = getattr(geo, "_container_sizes", None)
+    if cached is None:
+        cached = {}
+        for c in adcg_containers(geo.ids, geo):
+            cached.setdefault(c.type, []).append(len(c.members))
+        geo._container_sizes = cached
+    return cached
 
 
 def relation_features(words: tuple[str, ...], relation: str, landmark: G | None, pair: bool = False) -> dict[str, float]:

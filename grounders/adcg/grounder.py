@@ -28,6 +28,7 @@ from grounders.lexicon import (
     KIND_WORDS,
     NUMBER_WORDS,
     ORDINAL_WORDS,
+    ORIENTATION_WORDS,
     PLURAL_NOUNS,
     RELATION_WORDS,
     SIDE_SYMBOLS,
@@ -204,6 +205,9 @@ def _missing_structure(best: Hyp | None) -> str | None:
         named = [CONTAINER_WORDS[w] for w in h.phrase.words if w in CONTAINER_WORDS and w not in PLURAL_NOUNS]
         if h.phrase.label != "NP" or not named:
             continue
+        turned = [ORIENTATION_WORDS[w] for w in h.phrase.words if w in ORIENTATION_WORDS]
+        if turned and named[-1] in ("row", "column"):
+            named[-1] = turned[-1]  # "the vertical line" names a column
         if h.g.kind != "container" or h.g.value.type != named[-1]:
             return h.phrase.text()
         stated = [n for c in h.walk() if c.phrase.label == "NP" for n in map(number_of, c.phrase.words) if n]

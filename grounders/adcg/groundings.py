@@ -94,6 +94,8 @@ class Description:
     pronoun: bool = False
     stems: tuple[str, ...] = field(default=())
     conjunction: bool = False  # "the red block and the blue block": the phrase names its conjuncts together
+    extent: str | None = None  # "long" / "short": a container's size word ("the short tower")
+    count_from: str | None = None  # "the nearest-but-one": counted (ordinal 2) from this side
 
     @property
     def has_noun(self) -> bool:
@@ -106,6 +108,8 @@ def describe_words(words: tuple[str, ...], tags: tuple[str, ...]) -> Description
     d = {"ordinal": None, "number": None, "container": None, "generic": False, "plural": False,
          "person": None, "pronoun": False, "size_superlative": None}
     frame = "user"
+    on_container = any(w in lx.CONTAINER_WORDS and t.startswith("NN") for w, t in zip(words, tags))
+    extent = count_from = None
     for word, tag in zip(words, tags):
         if word == "your":
             frame = "robot"
@@ -119,6 +123,11 @@ def describe_words(words: tuple[str, ...], tags: tuple[str, ...]) -> Description
             d["generic"] = True
         if word in lx.COLOR_WORDS:
             colors.append(lx.COLOR_WORDS[word])
+        if on_container and word in lx.EXTENT_WORDS:
+            extent = lx.EXTENT_WORDS[word]  # a size word on "tower" sizes the tower, not its blocks
+            continue
+        if word in lx.BUT_ONE_WORDS:
+            count_from, d["ordinal"] = lx.BUT_ONE_WORDS[word], 2
         if word in lx.SIZE_WORDS:
             sizes.append(lx.SIZE_WORDS[word])
         if word in lx.SIZE_SUPERLATIVES:
@@ -139,10 +148,13 @@ def describe_words(words: tuple[str, ...], tags: tuple[str, ...]) -> Description
             d["pronoun"] = True
     if d["number"] and d["number"] >= 2:
         d["plural"] = True
+    orientation = [lx.ORIENTATION_WORDS[w] for w in words if w in lx.ORIENTATION_WORDS]
+    if orientation and d["container"] in ("row", "column"):
+        d["container"] = orientation[-1]  # "the vertical line": a column
     return Description(tuple(kinds), tuple(colors), tuple(sizes), d["size_superlative"], tuple(dirs), d["ordinal"],
                        d["number"], d["container"], d["generic"], d["plural"], d["person"], d["pronoun"],
                        tuple(lx.stem(w) for w in words),
-                       any(w in lx.CONJUNCTIONS and t == "CC" for w, t in zip(words, tags)))
+                       any(w in lx.CONJUNCTIONS and t == "CC" for w, t in zip(words, tags)), extent, count_from)
 
 
 __all__ = ["G", "parse_key", "Description", "describe_words"]

@@ -33,6 +33,14 @@ ORDINALS = ["", "first", "second", "third", "fourth", "fifth", "sixth", "seventh
 ORDINAL_DIGITS = ["", "1st", "2nd", "3rd", "4th", "5th", "6th", "7th"]
 SUPERLATIVE = {"left": "leftmost", "right": "rightmost", "front": "nearest", "back": "farthest",
                "top": "top", "bottom": "bottom"}
+# Board words for a person facing the table: the far side is "top" / "upper" / "back" / "far".
+BOARD_WORDS = {"left": ["left"], "right": ["right"], "front": ["front", "near", "bottom", "lower"],
+               "back": ["back", "far", "top", "upper"]}
+EXTENT_SAY = {"long": {"row": ["long", "longest", "long"], "column": ["long", "longest"],
+                       "tower": ["tall", "tallest", "high", "biggest"], "group": ["big", "biggest", "large"]},
+              "short": {"row": ["short", "shortest"], "column": ["short", "shortest"],
+                        "tower": ["short", "shortest", "small", "low"], "group": ["little", "small", "smallest"]}}
+ORIENTATION_SAY = {"row": "horizontal", "column": "vertical"}
 REGION_WORDS = {"left": [("on", "left"), ("at", "left")], "right": [("on", "right"), ("at", "right")],
                 "front": [("at", "front"), ("in", "front")], "back": [("at", "back"), ("in", "back")]}
 
@@ -187,9 +195,20 @@ class Realizer:
         direction = self._container_direction(c, same)
         if direction:
             options += ["region", "adj"]
+        extent = self._container_extent(c, same)
+        if extent:
+            options += ["extent", "extent"]
+        if c.type in ORIENTATION_SAY and not any(x.type == ("column" if c.type == "row" else "row")
+                                                 for x in self.containers) and len(same) == 1:
+            options.append("orient")
         if not options:
             return None
         choice = self.rng.choice(options)
+        if choice == "extent":  # "the long row", "the short tower", "the biggest group"
+            return node("NP", *self.det(0.0), leaf("JJ", self.rng.choice(EXTENT_SAY[extent][c.type])), word, gold=gold)
+        if choice == "orient":  # "the vertical line"
+            noun = leaf("NN", self.rng.choice(["line", "line", CONTAINER_SYNONYMS[c.type][0]]))
+            return node("NP", *self.det(0.0), leaf("JJ", ORIENTATION_SAY[c.type]), noun, gold=gold)
         counted = [] if self.rng.random() < 0.25 else self.noun(kind, plural=True)  # "the row of five (blocks)"
         of_n = node("PP", leaf("IN", "of"), node("NP", self.number(n), *counted), gold="rel:of")
         if choice == "bare":
@@ -205,8 +224,20 @@ class Realizer:
             region = self._person_pp(c, same) if self.rng.random() < 0.4 else None
             parts = [inner] + ([of_n] if with_n else []) + [region or self.pp_region(direction)]
             return node("NP", *parts, gold=gold)
-        head = node("NP", *self.det(0.0), leaf("JJ", direction), word)
+        head = node("NP", *self.det(0.0), leaf("JJ", self.rng.choice(BOARD_WORDS[direction])), word)
         return node("NP", head, of_n, gold=gold) if with_n else node("NP", *head, gold=gold)
+
+    def _container_extent(self, c: Container, same: list[Container]) -> str | None:
+        """'long' / 'short' when `c` alone has the most / fewest members of its type (2+ of them)."""
+        if len(same) < 2:
+            return None
+        sizes = sorted(len(x.members) for x in same)
+        n = len(c.members)
+        if n == sizes[-1] and sizes.count(n) == 1:
+            return "long"
+        if n == sizes[0] and sizes.count(n) == 1:
+            return "short"
+        return None
 
     def _person_pp(self, c: Container, same: list[Container]) -> Tree | None:
         """'in front of the robot', 'behind me': a side of a person the container is nearest to."""

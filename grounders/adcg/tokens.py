@@ -74,6 +74,8 @@ def tokenize(text: str) -> Tokens:
     clean, notes = _clean(text)
     words = [w for w in _TREEBANK.tokenize(clean) if _WORDLIKE.match(w)]
     words = [w.strip("'") or w for w in words]
+    # "next-to-last", "upper-left", "nearest-but-one": the parts, which the MWE joins re-join where known.
+    words = [part for w in words for part in (w.split("-") if "-" in w.strip("-") else [w]) if part]
     words = _MWE.tokenize(_drop_fillers(words))
     if len(words) > MAX_TOKENS:
         notes.append(f"only the first {MAX_TOKENS} of {len(words)} words were read")

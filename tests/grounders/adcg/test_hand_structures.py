@@ -1,0 +1,100 @@
+"""Structures laid by hand (issue 13) and the words people use for them, on the real ADCG grounder:
+a skewed wavy row of seven, a touching bent column, an off-centre tower of four and a short tower."""
+
+import math
+
+import pytest
+
+from grounders import GROUNDERS
+from grounders.adcg.symbols import Geometry, adcg_containers
+from world.scene import scene_from_dict
+
+
+def _block(i, x, y, z=0.025, color="red", yaw=0.0):
+    return {"id": i, "kind": "block", "color": color, "size": "medium", "position": [x, y, z], "yaw": yaw}
+
+
+def _scene():
+    objs = []
+    # Row of 7 for a user in front (across their view = along robot y), skewed 15 degrees, face gaps
+    # 1.5..3 cm (2x), blocks 0..1.2 cm off the line.
+    jitter = [0.0, 0.012, -0.01, 0.008, -0.012, 0.01, 0.0]
+    gaps = [0.065, 0.08, 0.07, 0.075, 0.065, 0.08]
+    skew = math.radians(15)
+    x, y = 0.40, 0.27
+    for k in range(7):
+        objs.append(_block(k + 1, round(x + jitter[k], 4), round(y, 4), color="yellow" if k != 3 else "purple",
+                           yaw=skew))
+        if k < 6:
+            x, y = x + gaps[k] * math.sin(skew), y - gaps[k] * math.cos(skew)
+    # Column of 4 touching blocks (toward the user = +x), bending by 10 degrees, at the robot's right.
+    cx, cy, heading = 0.42, -0.30, 0.0
+    for k in range(4):
+        objs.append(_block(8 + k, round(cx, 4), round(cy, 4), color="blue", yaw=heading))
+        heading += math.radians(4)
+        cx, cy = cx + 0.0505 * math.cos(heading), cy + 0.0505 * math.sin(heading)
+    # A tower of four, each block off the one below by up to a third of a block; a tower of two.
+    offsets = [(0.0, 0.0), (0.012, 0.004), (0.004, -0.01), (0.014, -0.002)]
+    for k, (dx, dy) in enumerate(offsets):
+        objs.append(_block(12 + k, 0.66 + dx, 0.2 + dy, 0.025 + 0.05 * k, color="green"))
+    objs += [_block(16, 0.66, -0.02, 0.025, color="green"), _block(17, 0.667, -0.02, 0.075, color="green")]
+    return scene_from_dict({"version": 1, "user": "front", "objects": objs})
+
+
+@pytest.fixture(scope="module")
+def hand_scene():
+    return _scene()
+
+
+@pytest.fixture(scope="module")
+def adcg():
+    return GROUNDERS["adcg"]()
+
+
+def test_hand_laid_structures_are_recognised_whole(hand_scene):
+    geo = Geometry(hand_scene)
+    found = {str(c) for c in adcg_containers(geo.ids, geo)}
+    assert "row(7,6,5,4,3,2,1)" in found  # one row of seven (7 is at the user's left), not four plus strays
+    assert "column(11,10,9,8)" in found  # near to far: 11 stands nearest the user
+    assert "tower(12,13,14,15)" in found and "tower(16,17)" in found
+
+
+CASES = [
+    # counting from a named end
+    ("pick up the next-to-last cube of that line", 2),
+    ("pick up the next to last block in the row", 2),
+    ("grab the second block from the right end of the row", 2),
+    ("grab the second block from the left end of the row", 6),
+    ("take the penultimate block of the row", 2),
+    # superlatives inside a structure
+    ("pick up the nearest-but-one block of the column", 10),
+    ("pick up the farthest but one block of the column", 9),
+    ("grab the leftmost but one block in the row", 6),
+    # board words and orientation
+    ("pick up the middle block in the horizontal line", 4),
+    ("pick up the nearest block of the vertical line", 11),
+    ("grab the farthest block in the vertical line", 8),
+    # structure size words
+    ("pick up the top block of the short tower", 17),
+    ("pick up the top block of the tall tower", 15),
+    ("grab the top block of the tallest stack", 15),
+    ("pick up the bottom block of the short tower", 16),
+    ("pick up the purple block in the middle of the long line", 4),
+    ("the middle block in the row of blocks", 4),
+]
+
+
+@pytest.mark.parametrize("text,gold", CASES)
+def test_structure_words_on_a_hand_laid_table(adcg, hand_scene, text, gold):
+    g = adcg.ground(text, hand_scene)
+    assert g.referents == (gold,), (text, g.referents, g.reason)
+
+
+def test_top_row_is_the_far_row_for_a_person_facing_the_table(adcg):
+    objs = [_block(i + 1, 0.42, 0.1 - 0.065 * i) for i in range(3)] + \
+           [_block(i + 4, 0.62, 0.1 - 0.065 * i, color="blue") for i in range(3)]
+    scene = scene_from_dict({"version": 1, "user": "front", "objects": objs})
+    far = set(adcg.ground("point at the top row", scene).referents)
+    near = set(adcg.ground("point at the bottom row", scene).referents)
+    assert far == {1, 2, 3} and near == {4, 5, 6}  # x grows toward a user in front
+    assert adcg.ground("pick up the upper left block", scene).referents == (3,)
