@@ -111,6 +111,8 @@ def _extreme_setup(rz: Realizer, directions=("left", "right", "front", "back"), 
 
 
 def dir_superlative(rz: Realizer):
+    if rz.rng.random() < 0.25:  # "the top left block": a corner, in board words (same meaning: an extreme)
+        return dir_corner(rz)
     setup = _extreme_setup(rz, robot_ok=False)
     if setup is None:
         return None
@@ -434,7 +436,6 @@ FAMILIES: dict[str, tuple[str, Family]] = {
     "size_kind": ("size", size_kind), "size_generic": ("size", size_generic),
     "dir_superlative": ("extreme", dir_superlative), "dir_region": ("extreme", dir_region),
     "dir_closest": ("extreme", dir_closest), "dir_middle": ("extreme", dir_middle),
-    "dir_corner": ("extreme", dir_corner),
     "idx_in": ("container_index", idx_in), "idx_of_n": ("container_index", idx_of_n),
     "idx_from": ("counting", idx_from), "nest_from": ("counting", nest_from),
     "cont_ref": ("container", cont_ref), "cont_whole": ("container", cont_whole),
