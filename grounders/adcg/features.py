@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from grounders import lexicon as lx
 from grounders.adcg.groundings import Description, G
 from grounders.adcg.pairs import between_features, conjunct_features
-from grounders.adcg.symbols import Container, Geometry, adcg_containers, line_fit, regular
+from grounders.adcg.symbols import Container, Geometry, line_fit, regular
 from world import space
 from world.space import DIR_TIE, LINE_TOLERANCE, MIDDLE_TIE
 
@@ -362,7 +362,7 @@ def container_features(w: Wording, c: Container, geo: Geometry, shape: dict[str,
     if w.number:
         f["c:card_match" if n == w.number else "c:card_mismatch"] = 1.0
     if w.extent:
-        sizes = scene_sizes(geo).get(c.type, [n])
+        sizes = geo.container_sizes().get(c.type, [n])
         best = max(sizes) if w.extent == "long" else min(sizes)
         f["c:extent_best" if n == best else "c:extent_other"] = 1.0
     for direction, frame, mean, half in w.directions:
@@ -370,18 +370,6 @@ def container_features(w: Wording, c: Container, geo: Geometry, shape: dict[str,
         centre = sum(geo.coord(i, direction, frame) for i in c.members) / n
         f["c:dir_score"] = f.get("c:dir_score", 0.0) + max(-1.0, min(1.0, (centre - mean) / half))
     return f
-
-
-def scene_sizes(geo: Geometry) -> dict[str, list[int]]:
-    """Member counts of every container the scene's objects form, per type (cached on the scene's
-    geometry): what "the long row" and "the short tower" compare against."""
-    cached = getattr(geo, "_container_sizes", None)
-    if cached is None:
-        cached = {}
-        for c in adcg_containers(geo.ids, geo):
-            cached.setdefault(c.type, []).append(len(c.members))
-        geo._container_sizes = cached
-    return cached
 
 
 def relation_features(words: tuple[str, ...], relation: str, landmark: G | None, pair: bool = False) -> dict[str, float]:

@@ -84,6 +84,16 @@ class Geometry:
         self.ground_mask = sum(self.bit[i] for i in self.ids if self.z[i] < ON_TABLE_Z)
         # Neighbour bitmasks per container type: who could stand next to whom in one container.
         self.links = _link_masks(self)
+        self._sizes: dict[str, list[int]] | None = None
+
+    def container_sizes(self) -> dict[str, list[int]]:
+        """Member counts of every container the scene's objects form, per type (computed once):
+        what "the long row" and "the short tower" compare against."""
+        if self._sizes is None:
+            self._sizes = {}
+            for c in adcg_containers(self.ids, self):
+                self._sizes.setdefault(c.type, []).append(len(c.members))
+        return self._sizes
 
     def mask(self, ids) -> int:
         return sum(self.bit[i] for i in ids)
