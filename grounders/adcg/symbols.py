@@ -189,8 +189,8 @@ def _line_links(uv: np.ndarray, dist: np.ndarray, candidate: np.ndarray, axis: i
         masked = np.where(side, dist, np.inf)  # (N, N)
         nearest = masked.argmin(axis=1)
         has = np.isfinite(masked.min(axis=1))
-        for a in np.flatnonzero(has):
-            links[a, nearest[a]] = True
+        rows = np.flatnonzero(has)
+        links[rows, nearest[rows]] = True
     return links & links.T
 
 
