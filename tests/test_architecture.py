@@ -222,6 +222,7 @@ def test_every_modules_all_names_what_it_binds(name):
     exported = declared_all(module)
     if exported is None:
         return
+    assert len(set(exported)) == len(exported), f"{name}.__all__ repeats a name"
     if "__getattr__" in bound_names(module):
         return  # checked by importing, in test_package_exports_are_true
     missing = sorted(set(exported) - bound_names(module))
