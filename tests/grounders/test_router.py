@@ -138,7 +138,8 @@ def test_a_grounder_that_raises_is_a_failure_not_nothing_found(caplog):
         router.route("the middle block in the row", SCENE)  # rule 1: adcg, which raises
     assert info.value.grounder == "adcg" and "factor graph exploded" in str(info.value)
     assert len(broken.calls) == 1 and other.calls == []  # the failure was not passed to the other grounder
-    assert "adcg grounder failed" in caplog.text
+    logged = [r for r in caplog.records if r.name == "grounders.adcg"]
+    assert logged and logged[0].exc_info is not None  # logged with its traceback, by the grounder's name
 
 
 def test_the_dialog_says_the_grounder_failed_and_moves_nothing():
