@@ -70,7 +70,8 @@ ACTION_WORDS = {
     "pick": "pick", "grab": "pick", "take": "pick", "lift": "pick", "get": "pick", "fetch": "pick",
     "grasp": "pick", "hand": "pick", "give": "pick", "bring": "pick", "raise": "pick",
     "put": "place", "place": "place", "set": "place", "move": "place", "drop": "place", "stack": "place",
-    "lay": "place", "leave": "place", "position": "place",
+    "lay": "place", "leave": "place", "position": "place", "slide": "place", "shift": "place", "push": "place",
+    "nudge": "place", "drag": "place",
     "point": "point", "point_at": "point", "point_to": "point", "show": "point", "show_me": "point",
     "indicate": "point", "touch": "point", "tap": "point",
     "give_me": "pick", "hand_me": "pick", "bring_me": "pick", "pass_me": "pick",
@@ -104,7 +105,47 @@ FILLER_PHRASES = [
     ("can", "you"), ("would", "you"), ("will", "you"), ("i", "want", "you", "to"), ("i", "would", "like", "you", "to"),
     ("i'd", "like", "you", "to"), ("go", "ahead", "and"), ("now",), ("please",), ("pls",), ("plz",), ("kindly",),
     ("robot",), ("ok",), ("okay",), ("hey",), ("just",), ("thanks",), ("thank", "you"),
+    # people's informal phrasing (issue 13): greetings, hedges, thanks
+    ("could", "you", "maybe"), ("can", "you", "maybe"), ("would", "you", "mind"), ("if", "you", "can"),
+    ("for", "me", "please"), ("real", "quick"), ("pretty", "please"), ("maybe",), ("yo",), ("hi",), ("hello",),
+    ("thx",), ("ty",), ("cheers",), ("pleas",), ("thank", "u"), ("kthx",),
 ]
+# Informal spellings and contractions people type -> what the grammar reads (grounders/normalize.py).
+INFORMAL_WORDS = {"gimme": "give me", "lemme": "let me", "u": "you", "ur": "your", "da": "the", "teh": "the",
+                  "isnt": "is not", "isn't": "is not", "aint": "is not", "arent": "are not", "aren't": "are not",
+                  "dont": "do not", "don't": "do not", "thats": "that is", "that's": "that is",
+                  "whats": "what is", "wanna": "want to", "gotta": "have to", "pls": "please", "plz": "please"}
+# Common English words that are not typos of a lexicon word one edit away ("bit" is not "big",
+# "let" not "left"): the typo corrector leaves them alone.
+NOT_TYPOS = frozenset(
+    "bit let sit sits lit lot so is as if or be by we us no yes do does did done go goes went sat set put "
+    "bin lid cap tip top hit hat cat dog man men way ways end ends see saw look looks like make made keep "
+    "kept then than them they there their these those thin thing long tall short wide high low lowest "
+    "bar bag bet bed bat pan pen pot pin pit red rod rid ran run rub rug mud mum mag map mat mop bug bud "
+    "got get gets what which who whom whose where when why how can cant won't wont will would should "
+    "could shall may might must ever even every very much many more most less least few lots some "
+    "one ones done gone none bone cone tone zone lone line lime fine five fire hire wire lift gift "
+    "sort sorts part parts side sides edge edges corner corners spot spots space spaces step steps "
+    "mind kind find bind wind slide slides shift push pull nudge drag same else also both".split())
+# Negation cues: what follows names the objects NOT meant (grounders/adcg/negation.py).
+NEGATION_WORDS = ("not", "but", "except", "excluding", "besides", "other than", "apart from", "isn't", "is not",
+                  "aren't", "are not", "that's not", "that is not", "which isn't", "which is not")
+# A label is named by these words ("box 6", "block number twelve", "the block labelled A").
+LABEL_NOUNS = ("box", "block", "cube", "number", "no", "num", "#", "tag", "label", "sticker")
+LABEL_CUES = ("labelled", "labeled", "marked", "saying", "that says", "with the label", "with label",
+              "with the number", "with number", "printed", "with the", "with a", "with")
+LABEL_LOGO = ("logo", "sticker", "label", "print", "sign", "writing", "text", "brand", "on it")
+# Distances in a move ("two spaces right of X", "one block toward me"): units and directions.
+DISTANCE_UNITS = {"space": 1.0, "spaces": 1.0, "block": 1.0, "blocks": 1.0, "block length": 1.0,
+                  "block lengths": 1.0, "spot": 1.0, "spots": 1.0, "step": 1.0, "steps": 1.0,
+                  "cube": 1.0, "cubes": 1.0, "square": 1.0, "squares": 1.0}
+DISTANCE_DIRECTIONS = {"left": "left", "right": "right", "to the left": "left", "to the right": "right",
+                       "toward me": "front", "towards me": "front", "closer to me": "front", "forward": "back",
+                       "forwards": "back", "away from me": "back", "away": "back", "back": "back",
+                       "backward": "back", "backwards": "back", "further away": "back", "farther away": "back",
+                       "in front": "front", "toward you": "back", "towards you": "back", "behind": "back",
+                       "in front of": "front", "left of": "left", "right of": "right", "to the left of": "left",
+                       "to the right of": "right", "closer": "front", "nearer": "front"}
 
 # Penn tags for closed-class words the tagger may not have seen in training.
 CLOSED_TAGS = {
@@ -227,4 +268,5 @@ __all__ = ["KIND_WORDS", "GENERIC_NOUNS", "PLURAL_NOUNS", "CONTAINER_WORDS", "CO
            "POSITION_PHRASES", "DESCRIBED_RELATIONS", "NEXT_TO_SYNONYMS", "SIDE_WORDING", "EXTREME_PHRASES", "POSITION_SYNONYMS",
            "KIND_SYNONYMS", "SIZE_SYNONYMS", "RELATION_PHRASES", "RELATION_PATTERNS", "SIDE_RELATIONS",
            "REGION_WORDS", "PLACE_REGIONS", "NEURAL_DIRECTION_WORDS", "DESTINATION_PHRASES", "ON_PHRASES",
-           "RELATION_MARKS"]
+           "RELATION_MARKS", "INFORMAL_WORDS", "NOT_TYPOS", "NEGATION_WORDS", "LABEL_NOUNS", "LABEL_CUES",
+           "LABEL_LOGO", "DISTANCE_UNITS", "DISTANCE_DIRECTIONS"]

@@ -244,6 +244,17 @@ def beside_points(landmark: SceneObject, relation: str, user: str,
     return out
 
 
+MOVE_STEP = 0.06  # metres: one "space" or "block" of a move's distance: a block's length plus a finger's gap
+
+
+def stepped_point(origin: Sequence[float], direction: str, steps: float, user: str,
+                  frame: str = "user") -> tuple[float, float]:
+    """Robot-frame (x, y) `steps` MOVE_STEPs from `origin` toward `direction` (left/right/front/back)."""
+    dl, dn = REGION_DIRECTIONS.get(direction, (0, 0))
+    dx, dy = offset(user, frame, dl * steps * MOVE_STEP, dn * steps * MOVE_STEP)
+    return origin[0] + dx, origin[1] + dy
+
+
 def midpoint(points: Sequence[Sequence[float]]) -> tuple[float, float] | None:
     """The midpoint of the two points farthest apart; None for fewer than two."""
     if len(points) < 2:
@@ -345,6 +356,7 @@ __all__ = [
     "BETWEEN_INSIDE", "BETWEEN_SCALE", "BETWEEN_TIE", "BETWEEN_NEAR", "BETWEEN_MAX_RATIO", "BETWEEN_MIN_SPACING",
     "BETWEEN_PLACE_SPACING", "BETWEEN_RADIUS_DIVISOR", "BETWEEN_MIN_RADIUS",
     "CLEARANCE", "BESIDE_SCALES", "FAN_DEGREES", "NEAR_MAX_RADIUS", "RING_STEP", "MOVED_TOLERANCE", "PLACE_CHECK_TOLERANCE", "PLACE_CHECK_TOLERANCE",
+    "MOVE_STEP", "stepped_point",
     "coords", "axis_value", "table_centre", "offset", "distance", "closeness", "side_lead", "on_top", "relation_score",
     "relation_holds", "plain_relation", "region_margin", "in_region", "table_place", "clamp_to_reach",
     "region_point", "beside_points", "midpoint", "is_free", "NEXT_TO_DIRECTIONS", "spots_beside", "spots_near",

@@ -10,15 +10,18 @@ from __future__ import annotations
 
 import math
 import time
+from dataclasses import replace
 from pathlib import Path
 
-from grounders.adcg import calibrate
+from grounders.adcg import calibrate, checks, moves, negation
 from grounders.adcg.describe import describe, describe_relation
 from grounders.adcg.model import Model
 from grounders.adcg.scoring import answer_of
 from grounders.adcg.search import Hyp, SearchConfig
 from grounders.adcg.tagger import lexicon_tags
 from grounders.base import ADCG, Grounding, PhraseGrounding, failed
+from grounders.labels import TOKEN as LABEL_TOKEN
+from grounders.labels import mark_labels
 from grounders.lexicon import (
     ACTION_WORDS,
     COLOR_WORDS,
@@ -37,6 +40,7 @@ from grounders.lexicon import (
     number_of,
     symbol_vocabulary,
 )
+from grounders.normalize import normalize
 from world import space
 from world.scene import Scene, SceneObject
 
@@ -80,10 +84,88 @@ class AdcgGrounder:
         return symbol_vocabulary()
 
     def _ground(self, text: str, scene: Scene, start: float) -> Grounding:
+        """Normalize (typos, informal words), then read it; a typo whose corrections tie and
+        ground differently makes the grounding ask, naming the word and its candidates."""
         text = text if isinstance(text, str) else ("" if text is None else str(text))
+        norm = normalize(text, self._known, [o.label for o in scene.objects if o.label])
+        g = self._read(norm.text, scene, start, list(norm.notes))
+        if norm.unsure:
+            word, candidates = norm.unsure[0]
+            readings = [self._read(_swap(norm.text, word, c), scene, start, list(norm.notes)) for c in candidates]
+            if len({r.referents for r in readings}) == 1 and readings[0].referents and not readings[0].ambiguous:
+                g = replace(readings[0], notes=readings[0].notes + (
+                    f"'{word}' read as {' or '.join(repr(c) for c in candidates)} means the same object",))
+            else:
+                g = replace(readings[0], ambiguous=True, reason=norm.reason(), confidence=0.0)
+        return replace(g, text=text[:400], seconds=time.perf_counter() - start)
+
+    def _read(self, text: str, scene: Scene, start: float, notes: list[str]) -> Grounding:
+        """Labels, then negation, then a move by a distance, else one plain parse and search."""
+        marked = mark_labels(text, scene)
+        text, notes = marked.text, notes + list(marked.notes)
+        if negation.in_destination(text):
+            g = self._core(text, scene, start, notes)
+            return replace(g, ambiguous=True, confidence=0.0,
+                           reason="I can't read 'not' in the place to put it yet; name that place another way")
+        neg = negation.split(text)
+        if neg is not None:
+            return self._negated(neg, scene, start, notes)
+        step = moves.split(text)
+        if step is not None:
+            return self._stepped(step, scene, start, notes)
+        return self._core(text, scene, start, notes)
+
+    def _negated(self, neg: negation.Negated, scene: Scene, start: float, notes: list[str]) -> Grounding:
+        """What the positive part means, less what the excluded phrase names."""
+        kept = self._core(neg.positive, scene, start, notes + [f"read the negation: not {neg.excluded!r}"])
+        gone = self._core(neg.excluded, scene, start, [])
+        excluded = set(gone.referents) | _alike(gone.probabilities)
+        if not gone.referents:
+            return replace(kept, notes=kept.notes + (f"nothing fits {neg.excluded!r}, so nothing was excluded",))
+        plural = len(kept.referents) > 1
+        probs = {i: p for i, p in kept.probabilities.items() if i not in excluded}
+        total = sum(probs.values())
+        notes = list(kept.notes) + [f"excluded {', '.join(map(str, sorted(excluded)))} ({neg.excluded})"]
+        if not probs or total <= 0:
+            return replace(kept, referents=(), probabilities={}, ambiguous=True, confidence=0.0, notes=tuple(notes),
+                           reason=f"everything that fits {neg.positive!r} is {neg.excluded!r}")
+        probs = {i: p / total for i, p in probs.items()}
+        ranked = sorted(probs.items(), key=lambda kv: (-kv[1], kv[0]))
+        if plural:
+            referents = tuple(i for i in kept.referents if i not in excluded)
+            return replace(kept, referents=referents, probabilities=probs, notes=tuple(notes))
+        best, share = ranked[0]
+        runner = ranked[1][1] if len(ranked) > 1 else 0.0
+        ambiguous = runner >= AMBIGUITY_RATIO * share and not neg.any_
+        if neg.any_ and runner >= AMBIGUITY_RATIO * share:
+            notes.append(f"'any': chose {best} of the {sum(p >= AMBIGUITY_RATIO * share for _, p in ranked)} that fit")
+        reason = kept.reason if kept.reason and "know the word" in kept.reason else None
+        return replace(kept, referents=(best,), probabilities=probs, ambiguous=ambiguous or bool(reason),
+                       reason=reason, confidence=round(share if not ambiguous else share / 2, 4), notes=tuple(notes))
+
+    def _stepped(self, step: moves.Stepped, scene: Scene, start: float, notes: list[str]) -> Grounding:
+        """A move by a distance: the object from the instruction, the spot `steps` from the landmark."""
+        head = self._core(step.head, scene, start, notes + [f"read the distance '{step.phrase}'"])
+        relation = SYMBOL_RELATIONS[_SIDE_OF_DIRECTION[step.direction]]
+        if step.landmark is not None:
+            lm = self._core(step.landmark, scene, start, [])
+            if len(lm.referents) != 1 or lm.ambiguous:
+                return replace(head, action="place", destination=None, relation=relation, ambiguous=True,
+                               confidence=0.0, reason=f"'{step.landmark}' fits more than one object; say which one")
+            origin = scene.by_id(lm.referents[0]).position
+        elif len(head.referents) == 1:
+            origin = scene.by_id(head.referents[0]).position
+        else:  # "slide it one block toward me": 'it' is the dialog's, so the spot is too
+            return replace(head, action="place", destination=None, relation=relation, notes=head.notes + (
+                f"the spot is {step.phrase} from the object the dialog resolves 'it' to",))
+        point = space.clamp_to_reach(*space.stepped_point(origin, step.direction, step.steps, scene.user))
+        return replace(head, action="place", destination={"position": point}, relation=relation)
+
+    def _core(self, text: str, scene: Scene, start: float, notes: list[str]) -> Grounding:
+        """Parse and search one normalized instruction, then check what it said against the answer."""
         an = self.model.analyze(text)
-        notes = list(an.notes)
-        unknown = [w for w in an.words if w not in self._known]
+        notes = list(notes) + list(an.notes)
+        unknown = [w for w in an.words if w not in self._known and not LABEL_TOKEN.match(w)]
         if unknown:
             notes.append("unknown words " + ", ".join(repr(w) for w in unknown[:5]))
 
@@ -95,7 +177,7 @@ class AdcgGrounder:
             return empty("no words I could read; try e.g. 'pick up the red block'")
         if not scene.objects:
             return empty("the table is empty: there is nothing to pick or point at")
-        if not any(w in CONTENT for w in an.words):
+        if not any(w in CONTENT or LABEL_TOKEN.match(w) for w in an.words):
             if not unknown:  # only function words ("the", "it on the"): none is unknown, none names a thing
                 return empty("there's no word for an object, a colour or a place in it", ambiguous=True)
             return empty(f"I don't know the word{'s' * (len(unknown) > 1)} {', '.join(repr(w) for w in unknown[:5])}; "
@@ -129,6 +211,10 @@ class AdcgGrounder:
         if not referents and not (patient is not None and patient.g.kind == "it"):
             reason = "I could not tell which object you mean; name it, e.g. 'the red block'"
             ambiguous = True
+        if best is not None:
+            said = checks.unread_words(best, unknown, notes) or checks.overridden(best, scene)
+            if said and not reason:
+                reason, ambiguous, confidence = said, True, min(confidence, checks.UNSURE_CONFIDENCE)
         return Grounding(text=text[:400], grounder=self.name, referents=referents, probabilities=probs,
                          action=answer.action, destination=destination, relation=relation, ambiguous=ambiguous,
                          reason=reason, confidence=confidence, seconds=time.perf_counter() - start,
@@ -139,6 +225,19 @@ class AdcgGrounder:
 
     def describe_relation(self, obj: SceneObject, other: SceneObject | None, scene: Scene) -> str:
         return describe_relation(obj, other, scene)
+
+
+_SIDE_OF_DIRECTION = {"left": "left_of", "right": "right_of", "front": "front_of", "back": "behind"}
+
+
+def _swap(text: str, word: str, replacement: str) -> str:
+    return " ".join(replacement if w == word else w for w in text.split())
+
+
+def _alike(probs: dict[int, float]) -> set[int]:
+    """The ids about as probable as the best (the objects an excluded phrase fits alike)."""
+    top = max(probs.values(), default=0.0)
+    return {i for i, p in probs.items() if p >= AMBIGUITY_RATIO * top} if top > 0 else set()
 
 
 def _patient(best: Hyp | None) -> Hyp | None:

@@ -45,10 +45,12 @@ from grounders.adcg.symbols import (
     adcg_containers,
     dcg_subsets,
 )
+from grounders.labels import named_ids
 from grounders.lexicon import RELATIONS
 
 DIRECTION_SYMBOLS = [G("dir", (d, f)) for d in DIRECTIONS for f in FRAMES] + [G("person", "user"), G("person", "robot")]
 FLOOR = 1e-6
+LABEL_HIT, LABEL_MISS = 0.99, 0.01  # an NP that names a label: its object, and at most this for the rest
 
 
 @dataclass(frozen=True)
@@ -151,6 +153,9 @@ class _Run:
         view = make_view(desc, children, self.geo)
         feats = object_features(desc, view, self.geo)
         p_obj = {i: self.f.prob(f) for i, f in feats.items()}
+        named = named_ids(ph.words)
+        if named:  # a label is a name (grounders/labels.py): it picks its object whatever else is said
+            p_obj = {i: LABEL_HIT if i in named else min(p, LABEL_MISS) for i, p in p_obj.items()}
         p_dir = [(self.f.prob(direction_features(desc, s)), s) for s in DIRECTION_SYMBOLS]
         self.n_symbols += len(p_obj) + len(p_dir)
         numbers = [d.number for d in [desc] + [c.desc for c in children if c.desc] if d.number]

@@ -1,0 +1,79 @@
+"""Never act on a word you ignored; never override a stated colour, kind or size.
+
+After the search, `unread_words` looks at every word ADCG does not know: one inside a noun
+phrase (the referent's or a landmark's: "the striped block", "left of the shiny mug") could
+change which object is meant, so the grounding asks ("I don't know the word 'striped'");
+one elsewhere ("carefully") changes nothing, and a note says so. `overridden` checks each
+noun phrase grounded to objects against the colour, kind and size its own words state, so
+a structure or a direction can never turn "the purple block" into a yellow one.
+"""
+
+from __future__ import annotations
+
+from grounders import lexicon as lx
+from grounders.adcg.search import Hyp
+from world.scene import Scene
+
+UNSURE_CONFIDENCE = 0.2  # the calibrated confidence of a grounding that must ask about a word
+_CONTENT_TAGS = ("JJ", "JJS", "NN", "NNS", "CD", "VB")
+
+
+def unread_words(best: Hyp, unknown: list[str], notes: list[str]) -> str | None:
+    """The question for an unknown word inside a noun phrase, else None (noting harmless ones)."""
+    if not unknown:
+        return None
+    in_np: list[str] = []
+    elsewhere: list[str] = []
+    placed = set()
+    for h in best.walk():
+        for tok in h.phrase.tokens:
+            if tok.word not in unknown:
+                continue
+            placed.add(tok.word)
+            # a manner word ("carefully", "gently") says how, not which
+            if h.phrase.label == "NP" and tok.tag in _CONTENT_TAGS and not tok.word.endswith("ly"):
+                in_np.append(tok.word)
+            else:
+                elsewhere.append(tok.word)
+    elsewhere += [w for w in unknown if w not in placed]  # words the parse left out of every phrase
+    if elsewhere:
+        notes.append("ignored " + ", ".join(repr(w) for w in dict.fromkeys(elsewhere))
+                     + ": outside every description, it changes nothing")
+    if not in_np:
+        return None
+    words = list(dict.fromkeys(in_np))
+    said = " or ".join(f"'{w}'" for w in words[:3])
+    return f"I don't know the word{'s' * (len(words) > 1)} {said}; say it another way (a colour, a kind, a size or a place)"
+
+
+def _stated(h: Hyp) -> tuple[set[str], set[str], set[str]]:
+    """(colours, kinds, sizes) a noun phrase's own words state."""
+    colors = {lx.COLOR_WORDS[w] for w in h.phrase.words if w in lx.COLOR_WORDS}
+    kinds = {lx.KIND_WORDS[t.word] for t in h.phrase.tokens if t.word in lx.KIND_WORDS and t.tag.startswith("NN")}
+    sizes = {lx.SIZE_WORDS[w] for w in h.phrase.words if w in lx.SIZE_WORDS}
+    return colors, kinds, sizes
+
+
+def overridden(best: Hyp, scene: Scene) -> str | None:
+    """Why an object a noun phrase grounded to contradicts its stated words, else None."""
+    for h in best.walk():
+        if h.phrase.label != "NP" or h.g.kind not in ("obj", "objs"):
+            continue
+        colors, kinds, sizes = _stated(h)
+        if len(colors) > 1 or len(kinds) > 1:
+            continue  # "the red and blue blocks": a conjunction states several
+        for oid in h.g.objects():
+            obj = scene.by_id(oid)
+            wrong = [w for w, ok in ((next(iter(colors), None), obj.color in colors),
+                                     (next(iter(kinds), None), obj.kind in kinds)) if w and not ok]
+            # A size is relative ("the big one" among small ones): wrong only if some object has it.
+            if sizes and obj.size not in sizes and any(o.size in sizes and (not kinds or o.kind in kinds)
+                                                       for o in scene.objects):
+                wrong.append(next(iter(sizes)))
+            if wrong:
+                return (f"'{h.phrase.text()}' says {' '.join(wrong)}, but the best fit there, object {oid} "
+                        f"({obj.describe()}), is not; which one do you mean?")
+    return None
+
+
+__all__ = ["unread_words", "overridden", "UNSURE_CONFIDENCE"]

@@ -1,0 +1,141 @@
+"""Labels are names: find where an instruction names an object by the text printed on it.
+
+A scene object's `label` ("6", "adidas", "A") is what people call it by: "box 6", "the 7",
+"block number twelve", "the adidas block", "the one with the bmw logo", "the block labelled
+A", and as a landmark, "left of the 8". `mark_labels(text, scene)` rewrites each such
+mention as "the label_<id> <noun>", a token the ADCG search grounds to that one object
+(search.py) and every other reader ignores, and notes what it read. Number words
+("twelve") read as digits; word labels also match misspelt ("addidas") by rapidfuzz's
+ratio. Digit and one-letter labels need a cue ("box 6", "the 7", "labelled A"), so that
+"the 2 blocks" stays a count.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from rapidfuzz import fuzz
+
+from grounders import lexicon as lx
+from world.scene import Scene
+
+TOKEN = re.compile(r"^label_(\d+)$")
+FUZZY_MIN = 80  # rapidfuzz ratio (0-100) for a misspelt word label: "addidas" ~ "adidas" is 92
+_DETERMINERS = {"the", "a", "an", "that", "this"}
+_NUMBER_NOUNS = {"number", "no", "num", "#", "nr"}
+_CUES = (("with", "the", "label"), ("with", "the", "number"), ("with", "label"), ("with", "number"),
+         ("that", "says"), ("labelled",), ("labeled",), ("marked",), ("saying",), ("with", "the"), ("with", "a"),
+         ("with",), ("tagged",))
+_AFTER = (("printed", "on", "it"), ("written", "on", "it"), ("on", "it"), ("logo",), ("sticker",), ("label",),
+          ("sign",), ("print",), ("brand",), ("one",))
+_DIGITS = {w: str(n) for w, n in lx.NUMBER_WORDS.items() if w not in ("both", "pair")}
+
+
+@dataclass(frozen=True)
+class Marked:
+    text: str
+    notes: tuple[str, ...] = ()
+    named: tuple[int, ...] = ()  # the ids named by label, in order
+
+
+def _label_words(label: str) -> tuple[str, ...]:
+    return tuple(re.findall(r"[a-z0-9#]+", label.lower()))
+
+
+def _match(words: list[str], i: int, label: tuple[str, ...]) -> tuple[int, bool]:
+    """(length, fuzzy) of `label` matching words[i:], or (0, False)."""
+    k = len(label)
+    said = words[i:i + k]
+    if len(said) < k:
+        return 0, False
+    if [(_DIGITS.get(w, w)) for w in said] == list(label):
+        return k, False
+    if k == 1 and label[0].isalpha() and len(label[0]) >= 4 and said[0][:1] == label[0][:1] \
+            and said[0] not in lx.symbol_vocabulary() and fuzz.ratio(said[0], label[0]) >= FUZZY_MIN:
+        return 1, True
+    return 0, False
+
+
+def _needs_cue(label: tuple[str, ...]) -> bool:
+    """A digit, a number word or one letter could be a count or an article: only with a cue."""
+    return len(label) == 1 and (label[0].isdigit() or len(label[0]) <= 2 or label[0] in lx.symbol_vocabulary())
+
+
+def mark_labels(text: str, scene: Scene) -> Marked:
+    """`text` with every label mention rewritten as 'the label_<id> <noun>' (module docstring)."""
+    labels = [(o.id, _label_words(o.label)) for o in scene.objects if o.label and _label_words(o.label)]
+    if not labels:
+        return Marked(text)
+    words = text.split()
+    out: list[str] = []
+    notes: list[str] = []
+    named: list[int] = []
+    i = 0
+    while i < len(words):
+        hit = None
+        for oid, label in labels:
+            k, fuzzy = _match(words, i, label)
+            if k:
+                hit = (oid, label, k, fuzzy)
+                break
+        if hit is None:
+            out.append(words[i])
+            i += 1
+            continue
+        oid, label, k, fuzzy = hit
+        end = i + k
+        after = words[end] if end < len(words) else None
+        # What stands before the label in the output: a number noun, a kind noun, a cue, a determiner.
+        noun = None
+        cued = False
+        if out and out[-1] in _NUMBER_NOUNS:
+            out.pop()
+            cued = True
+        for cue in _CUES:
+            if tuple(out[-len(cue):]) == cue and len(out) > len(cue):
+                del out[-len(cue):]
+                cued = True
+                break
+        if out and (out[-1] in lx.KIND_WORDS or out[-1] in lx.GENERIC_NOUNS) and out[-1] not in lx.PLURAL_NOUNS:
+            noun = out.pop()
+            cued = True
+        if out and out[-1] in _DETERMINERS:
+            out.pop()
+            cued = True
+        plural_after = after in lx.PLURAL_NOUNS
+        if not cued and _needs_cue(label) or (plural_after and label[0].isdigit()):
+            out.extend(words[i:end] if noun is None else [noun, *words[i:end]])
+            i = end
+            continue
+        for tail in _AFTER:
+            if tuple(words[end:end + len(tail)]) == tail:
+                end += len(tail)
+                break
+        if noun is None and end < len(words) and words[end] in lx.KIND_WORDS and words[end] not in lx.PLURAL_NOUNS:
+            noun = words[end]
+            end += 1
+        out.extend(["the", f"label_{oid}"] + ([noun] if noun else []))
+        said = " ".join(words[i:i + k])
+        notes.append(f"read '{said}' as the label of object {oid} ('{' '.join(label)}'"
+                     + (", spelt differently)" if fuzzy else ")"))
+        named.append(oid)
+        i = end
+    return Marked(" ".join(out), tuple(notes), tuple(named))
+
+
+def named_ids(words) -> set[int]:
+    """The object ids that label tokens among `words` name."""
+    return {int(m.group(1)) for w in words if (m := TOKEN.match(w))}
+
+
+def label_name(obj) -> str | None:
+    """How a question names a labelled object: 'block 6' for a number, 'the adidas block' for a word."""
+    if not obj.label:
+        return None
+    kind = "teddy bear" if obj.kind == "teddy" else obj.kind
+    label = obj.label.strip()
+    return f"{kind} {label}" if len(label) <= 2 or label.isdigit() else f"the {label} {kind}"
+
+
+__all__ = ["Marked", "mark_labels", "named_ids", "label_name", "TOKEN", "FUZZY_MIN"]
