@@ -44,6 +44,9 @@ def cmd_ground(args: argparse.Namespace) -> int:
               + (f": {grounding.reason}" if grounding.reason else ""))
     if args.explain and grounding.phrases is not None:
         _print_phrases(grounding.phrases.to_dict(), 0)
+    if args.explain and not args.json:
+        for note in grounding.notes:  # what normalizing changed, words ignored, labels read
+            print(f"note: {note}")
     if args.image:
         if not hasattr(grounder, "save_image"):
             print(f"--image needs the neural grounder; {args.grounder} has no image", file=sys.stderr)

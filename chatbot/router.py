@@ -27,6 +27,8 @@ from dataclasses import dataclass, field, replace
 
 from grounders import lexicon
 from grounders.base import Grounder, GrounderError, Grounding
+from grounders.labels import mark_labels
+from grounders.normalize import normalize
 from world.scene import COLORS, KINDS, SIZES, Scene
 
 MODES = ("auto", "adcg", "neural")
@@ -90,7 +92,16 @@ class Route:
 
 
 def rule_for(text: str, scene: Scene) -> tuple[str | None, str]:
-    """(grounder or None, reason) from the words and the scene alone; None means ask both."""
+    """(grounder or None, reason) from the words and the scene alone; None means ask both.
+
+    The words are read as the grounders read them (grounders/normalize.py: typos corrected,
+    fillers gone), and a label named as a name ("box 6", "the adidas block") goes to ADCG,
+    which grounds labels exactly (grounders/labels.py).
+    """
+    text = normalize(text, symbolic_words(), [o.label for o in scene.objects if o.label]).text
+    named = mark_labels(text, scene).named
+    if named:
+        return "adcg", f"label of object {named[0]}"
     words = words_of(text)
     hits = [w for w in words if w in STRUCTURE_WORDS]
     if hits:

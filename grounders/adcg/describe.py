@@ -1,4 +1,4 @@
-"""Words for an object, for the dialog's questions: the attributes that set it apart, then where
+"""Words for an object, for the dialog's questions: its label if it carries one ("block 6"), else the attributes that set it apart, then where
 it stands as the user sees it ("the red block on the left"), and its relation to another
 object ("the red block next to the blue mug"). The inverse of grounding, by the same
 conventions: directions in the user's frame, containers from the scene's structures.
@@ -6,6 +6,7 @@ conventions: directions in the user's frame, containers from the scene's structu
 
 from __future__ import annotations
 
+from grounders.labels import label_name
 from grounders.lexicon import EXTREME_PHRASES, SIDE_WORDING
 from world import space
 from world.scene import Scene, SceneObject
@@ -31,8 +32,19 @@ def _on_top(o: SceneObject, scene: Scene) -> SceneObject | None:
     return max(below, key=lambda p: p.position[2]) if below else None
 
 
+def _named(obj: SceneObject, scene: Scene) -> str | None:
+    """'block 6' / 'the adidas block' when `obj` carries a label no other object carries."""
+    if obj.label and sum(1 for p in scene.objects if p.label and p.label.lower() == obj.label.lower()) == 1:
+        return label_name(obj)
+    return None
+
+
 def describe(obj: SceneObject, scene: Scene) -> str:
-    """The shortest description that singles `obj` out, e.g. 'the red block on the left'."""
+    """The shortest description that singles `obj` out: its label ('block 6', 'the adidas
+    block') if it has one, else e.g. 'the red block on the left'."""
+    named = _named(obj, scene)
+    if named:
+        return named
     for size, color in ((False, False), (False, True), (True, True)):
         same = [p for p in scene.objects if _words(p, size, color) == _words(obj, size, color)]
         if len(same) == 1:
@@ -59,7 +71,7 @@ def _table_place(o: SceneObject, scene: Scene) -> str:
 
 def describe_relation(obj: SceneObject, other: SceneObject | None, scene: Scene) -> str:
     """'the red block next to the blue mug'; with no `other`, where it stands on the table."""
-    base = f"the {_words(obj, False, True)}"
+    base = _named(obj, scene) or f"the {_words(obj, False, True)}"
     if other is None:
         return f"{base} {_table_place(obj, scene)} of the table"
     ref = describe(other, scene)

@@ -17,6 +17,7 @@ from pathlib import Path
 import torch
 
 from grounders.base import NEURAL, GrounderError, Grounding, failed
+from grounders.lexicon import symbol_vocabulary
 from grounders.neural.encoder import ModelConfig
 from grounders.neural.language import MAX_CHARS, PRONOUNS, parse_instruction
 from grounders.neural.perspective import to_speaker
@@ -25,6 +26,7 @@ from grounders.neural.rlstm import RLSTM
 from grounders.neural.scoring import EncodedView, TwoStage
 from grounders.neural.slstm import SLSTM
 from grounders.neural.vocab import Vocab
+from grounders.normalize import normalize
 from world.scene import Scene, SceneObject
 
 WEIGHTS = Path(__file__).parent / "weights" / "neural.pt"
@@ -125,6 +127,9 @@ class NeuralGrounder:
         if len(text) > MAX_CHARS:
             return Grounding(text=text[:80] + "...", grounder=self.name,
                              reason=f"text of {len(text)} characters is too long; at most {MAX_CHARS}")
+        said = text
+        norm = normalize(text, self.vocabulary() | symbol_vocabulary(), [o.label for o in scene.objects if o.label])
+        text = norm.text or text
         inst = parse_instruction(text)
         _, props, encoded = self.view(scene)
         ids = [p.object_id for p in props]
@@ -141,7 +146,10 @@ class NeuralGrounder:
             dest = ground_expression(self.model, encoded, ids, inst.destination, scene.user)
             if dest["referents"]:
                 destination = {"object": dest["referents"][0]}
-        return Grounding(text=text, grounder=self.name, action=inst.action, relation=inst.relation,
+        result["notes"] = tuple(norm.notes) + tuple(result.get("notes", ()))
+        if norm.unsure and not result.get("reason"):
+            result.update(ambiguous=True, reason=norm.reason())
+        return Grounding(text=said, grounder=self.name, action=inst.action, relation=inst.relation,
                          destination=destination, seconds=time.perf_counter() - start, **result)
 
     def describe(self, obj: SceneObject, scene: Scene) -> str:
