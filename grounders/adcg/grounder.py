@@ -145,7 +145,10 @@ class AdcgGrounder:
 
     def _stepped(self, step: moves.Stepped, scene: Scene, start: float, notes: list[str]) -> Grounding:
         """A move by a distance: the object from the instruction, the spot `steps` from the landmark."""
-        head = self._core(step.head, scene, start, notes + [f"read the distance '{step.phrase}'"])
+        # The object alone, without its verb: a place verb would take "at the front" as the destination.
+        words = step.head.split()
+        np_text = " ".join(words[1:]) if len(words) > 1 and ACTION_WORDS.get(words[0]) == "place" else step.head
+        head = self._core(np_text, scene, start, notes + [f"read the distance '{step.phrase}'"])
         relation = SYMBOL_RELATIONS[_SIDE_OF_DIRECTION[step.direction]]
         if step.landmark is not None:
             lm = self._core(step.landmark, scene, start, [])
