@@ -54,6 +54,23 @@ def _stated(h: Hyp) -> tuple[set[str], set[str], set[str]]:
     return colors, kinds, sizes
 
 
+_SIZE_ORDER = {"small": 0, "medium": 1, "large": 2}
+
+
+def _wrong_size(obj, size: str, kinds: set[str], scene: Scene) -> bool:
+    """Whether `obj` contradicts a stated size. Sizes are relative ("the big one" among small
+    ones), so it does when some such object has exactly that size, or when it is the
+    opposite extreme ("small" for the largest of several sizes)."""
+    if obj.size == size:
+        return False
+    pool = [o for o in scene.objects if not kinds or o.kind in kinds]
+    if any(o.size == size for o in pool):
+        return True
+    ranks = {_SIZE_ORDER[o.size] for o in pool}
+    mine = _SIZE_ORDER[obj.size]
+    return len(ranks) > 1 and ((size == "small" and mine == max(ranks)) or (size == "large" and mine == min(ranks)))
+
+
 def overridden(best: Hyp, scene: Scene) -> str | None:
     """Why an object a noun phrase grounded to contradicts its stated words, else None."""
     for h in best.walk():
@@ -66,9 +83,7 @@ def overridden(best: Hyp, scene: Scene) -> str | None:
             obj = scene.by_id(oid)
             wrong = [w for w, ok in ((next(iter(colors), None), obj.color in colors),
                                      (next(iter(kinds), None), obj.kind in kinds)) if w and not ok]
-            # A size is relative ("the big one" among small ones): wrong only if some object has it.
-            if sizes and obj.size not in sizes and any(o.size in sizes and (not kinds or o.kind in kinds)
-                                                       for o in scene.objects):
+            if len(sizes) == 1 and _wrong_size(obj, next(iter(sizes)), kinds, scene):
                 wrong.append(next(iter(sizes)))
             if wrong:
                 return (f"'{h.phrase.text()}' says {' '.join(wrong)}, but the best fit there, object {oid} "

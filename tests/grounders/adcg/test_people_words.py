@@ -1,0 +1,187 @@
+"""People's words through the ADCG grounder (issue 13): typos and informal phrasing, negation,
+chains, words it does not know, stated attributes, labels as names, and moves with
+destinations. Every scene is written here; the user stands in front (their left is -y,
+toward them is +x)."""
+
+import pytest
+
+from world.scene import Scene, SceneObject
+
+
+def block(i, color, x, y, z=0.025, size="medium", label=None):
+    return SceneObject(i, "block", color, (x, y, z), size=size, label=label)
+
+
+@pytest.fixture(scope="module")
+def mixed() -> Scene:
+    """A white mug in the middle; a blue block behind it (away from the user), a red block left
+    of that one, a red block left of the mug, a big red block in front, a green bottle."""
+    objs = (SceneObject(1, "mug", "white", (0.55, 0.0, 0.045)), block(2, "blue", 0.40, 0.0),
+            block(3, "red", 0.40, -0.12), block(4, "red", 0.55, -0.12), block(5, "red", 0.70, 0.12, size="large"),
+            SceneObject(6, "bottle", "green", (0.62, 0.22, 0.1)))
+    return Scene(objects=objs, user="front")
+
+
+@pytest.fixture(scope="module")
+def labelled() -> Scene:
+    """Six same-coloured blocks in a row, each with a digit or a brand printed on it."""
+    labels = ["6", "7", "8", "adidas", "bmw", "12"]
+    objs = tuple(block(i + 1, "yellow", 0.5, -0.2 + 0.08 * i, label=lab) for i, lab in enumerate(labels))
+    return Scene(objects=objs, user="front")
+
+
+# --- typos and informal phrasing ----------------------------------------------------------------
+@pytest.mark.parametrize("text, gold, action", [
+    ("pick up the blu blokc", 2, "pick"), ("grab the botle", 6, "pick"), ("gimme the grene bottle", 6, "pick"),
+    ("hey robot pls grab the blue block thx", 2, "pick"), ("could you maybe pick the bottle up", 6, "pick"),
+    ("yo get that blue one", 2, "pick"), ("blue block pls", 2, None), ("grab blue cube", 2, "pick"),
+    ("pick up the blue cbue", 2, "pick"), ("the bottle on the rigth", 6, None),
+])
+def test_typos_and_informal(grounder, mixed, text, gold, action):
+    g = grounder.ground(text, mixed)
+    assert g.referents == (gold,) and g.action == action and not g.ambiguous, g
+    assert g.text == text
+
+
+def test_corrections_are_in_the_notes(grounder, mixed):
+    notes = grounder.ground("pick up the blu blokc", mixed).to_dict()["notes"]
+    assert any("'blokc' as 'block'" in n for n in notes)
+
+
+def test_a_tied_typo_that_changes_the_meaning_asks(grounder):
+    # 'blck' is 'black' or 'block': the black mug or the white block.
+    scene = Scene(objects=(SceneObject(1, "mug", "black", (0.5, 0.1, 0.045)), block(2, "white", 0.5, -0.1)),
+                  user="front")
+    g = grounder.ground("pick up the blck one", scene)
+    assert g.ambiguous and "'blck'" in g.reason and "'black'" in g.reason and "'block'" in g.reason
+
+
+# --- negation and chains ------------------------------------------------------------------------
+@pytest.mark.parametrize("text, gold", [
+    ("the block that isn't red", 2), ("pick up the cube that is not red", 2),
+    ("the red block except the big one", None), ("not the blue one", None),
+])
+def test_negation_singular(grounder, mixed, text, gold):
+    g = grounder.ground(text, mixed)
+    if gold is None:  # more than one object is left: ask, and never the excluded one
+        assert g.ambiguous
+    else:
+        assert g.referents == (gold,) and not g.ambiguous, g
+    excluded = {"the block that isn't red": {3, 4, 5}, "pick up the cube that is not red": {3, 4, 5},
+                "the red block except the big one": {5, 2}, "not the blue one": {2}}[text]
+    assert not set(g.referents) & excluded
+
+
+def test_negation_leaves_one(grounder, mixed):
+    g = grounder.ground("the red block except the big one that is left of the mug", mixed)
+    assert 5 not in g.referents
+    g = grounder.ground("the bottle but not the green one", mixed)
+    assert not g.referents and g.reason
+
+
+def test_any_but_picks_without_asking(grounder, mixed):
+    g = grounder.ground("any block but the red ones", mixed)
+    assert g.referents == (2,) and not g.ambiguous
+    g = grounder.ground("grab any cube except the blue one", mixed)
+    assert len(g.referents) == 1 and g.referents[0] in (3, 4, 5) and not g.ambiguous
+
+
+def test_plural_negation(grounder, mixed):
+    g = grounder.ground("pick up the blocks except the blue one", mixed)
+    assert 2 not in g.referents and set(g.referents) <= {3, 4, 5}
+
+
+@pytest.mark.parametrize("text", ["the cube left of the one behind the mug",
+                                  "grab the cube to the left of the one behind the mug",
+                                  "pick up the red cube left of the block behind the mug"])
+def test_chains(grounder, mixed, text):
+    assert grounder.ground(text, mixed).referents == (3,)
+
+
+# --- never act on a word it ignored; never override a stated colour, kind or size ---------------
+@pytest.mark.parametrize("text, word", [("pick up the striped block", "striped"),
+                                        ("put the blue block left of the shiny mug", "shiny")])
+def test_unknown_modifier_asks(grounder, mixed, text, word):
+    g = grounder.ground(text, mixed)
+    assert g.ambiguous and f"'{word}'" in g.reason and "don't know" in g.reason
+
+
+def test_unknown_word_outside_a_description_is_noted(grounder, mixed):
+    g = grounder.ground("pick up the blue block carefully", mixed)
+    assert g.referents == (2,) and not g.ambiguous
+    assert any("'carefully'" in n and "changes nothing" in n for n in g.notes)
+
+
+@pytest.mark.parametrize("text, word", [("grab the purple block", "purple"), ("pick up the green block", "green"),
+                                        ("the small red block in front", "small")])
+def test_a_stated_attribute_is_never_overridden(grounder, mixed, text, word):
+    g = grounder.ground(text, mixed)
+    assert g.ambiguous and word in g.reason, g  # "small": the red block in front is the large one
+
+
+# --- labels are names ---------------------------------------------------------------------------
+@pytest.mark.parametrize("text, gold", [
+    ("pick up box 6", 1), ("grab the 7", 2), ("block number twelve", 6), ("the adidas block", 4),
+    ("pick up the addidas one", 4), ("the one with the bmw logo", 5), ("the block labelled 8", 3),
+    ("gimme number seven", 2),
+])
+def test_labels_exact_and_fuzzy(grounder, labelled, text, gold):
+    g = grounder.ground(text, labelled)
+    assert g.referents == (gold,) and not g.ambiguous, g
+    assert any("label" in n for n in g.to_dict()["notes"])
+
+
+def test_label_as_landmark(grounder, labelled):
+    g = grounder.ground("put the 7 on the 12", labelled)
+    assert g.referents == (2,) and g.destination == {"object": 6}
+    g = grounder.ground("put box 6 right of the 8", labelled)
+    block_8_y = labelled.by_id(3).position[1]
+    assert g.referents == (1,) and g.relation == "right of" and g.destination["position"][1] > block_8_y + 0.05
+
+
+def test_label_and_contradicting_kind_asks(grounder, labelled):
+    g = grounder.ground("the adidas mug", labelled)
+    assert g.ambiguous and "mug" in g.reason
+
+
+def test_questions_name_labels(grounder, labelled):
+    assert grounder.describe(labelled.by_id(1), labelled) == "block 6"
+    assert grounder.describe(labelled.by_id(4), labelled) == "the adidas block"
+
+
+# --- moves with destinations --------------------------------------------------------------------
+def test_move_by_spaces_from_a_landmark(grounder, mixed):
+    g = grounder.ground("move the red block at the front so it sits two spaces right of the mug", mixed)
+    assert g.referents == (5,) and g.action == "place" and g.relation == "right of"
+    x, y, _ = g.destination["position"]
+    assert abs(x - 0.55) < 0.01 and abs(y - 0.12) < 0.01  # two 6 cm steps to the user's right (+y)
+
+
+def test_move_by_blocks_from_itself(grounder, mixed):
+    g = grounder.ground("slide the blue block one block toward me", mixed)
+    assert g.referents == (2,) and g.action == "place"
+    x, y, _ = g.destination["position"]
+    assert abs(x - 0.46) < 0.01 and abs(y) < 0.01
+    g = grounder.ground("shift the blue cube 2 spaces to the left", mixed)
+    assert g.destination["position"][1] == pytest.approx(-0.12, abs=0.01)
+
+
+def test_move_it_by_a_distance_leaves_the_spot_to_the_dialog(grounder, mixed):
+    g = grounder.ground("slide it one block toward me", mixed)
+    assert g.action == "place" and g.destination is None and g.relation == "in front of"
+    assert any("'it'" in n for n in g.notes)
+
+
+@pytest.mark.parametrize("text, gold, dest", [
+    ("take the blue block and put it on top of the big red block", 2, {"object": 5}),
+    ("place the blue cube on top of the bottle", 2, {"object": 6}),
+    ("move the blue block so it sits on the big red one", 2, {"object": 5}),
+])
+def test_moves_onto_objects(grounder, mixed, text, gold, dest):
+    g = grounder.ground(text, mixed)
+    assert g.referents == (gold,) and g.action == "place" and g.destination == dest, g
+
+
+def test_move_to_a_table_region(grounder, mixed):
+    g = grounder.ground("put the blue block on the left", mixed)
+    assert g.referents == (2,) and g.action == "place" and g.destination["position"][1] < -0.05
