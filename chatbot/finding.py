@@ -21,6 +21,7 @@ from chatbot.clarify.claims import NounPhrase, kind_of, read_claims
 from chatbot.reply import Reply
 from chatbot.router import COUNT_WORDS, ORDINAL_WORDS, STRUCTURE_WORDS, Route, symbolic_words, words_of
 from chatbot.state import Pending
+from grounders.normalize import normalize
 
 _PLURAL = ("them", "those", "these", "both", "all")
 # Where a noun phrase's head ends: "the cup [next to the bear]", "the block [on the left]".
@@ -158,7 +159,7 @@ class ObjectFinding(Clarifying):
         as an unknown token. Words are matched whole, never as substrings.
         """
         known = self._known_words()
-        words = words_of(phrase)
+        words = words_of(normalize(phrase, known).text)  # a typo the grounders correct is no unknown word
         unknown = [w for w in words if w not in known and not w.isdigit() and len(w) > 1]
         if not unknown:
             return []
