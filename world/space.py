@@ -255,6 +255,13 @@ def stepped_point(origin: Sequence[float], direction: str, steps: float, user: s
     return origin[0] + dx, origin[1] + dy
 
 
+def past_end(end: Sequence[float], before: Sequence[float], steps: float = 1.0) -> tuple[float, float]:
+    """Robot-frame (x, y) `steps` MOVE_STEPs past a line's `end`, away from its neighbour `before`."""
+    dx, dy = end[0] - before[0], end[1] - before[1]
+    norm = math.hypot(dx, dy) or 1.0
+    return end[0] + dx / norm * steps * MOVE_STEP, end[1] + dy / norm * steps * MOVE_STEP
+
+
 def midpoint(points: Sequence[Sequence[float]]) -> tuple[float, float] | None:
     """The midpoint of the two points farthest apart; None for fewer than two."""
     if len(points) < 2:
@@ -356,7 +363,7 @@ __all__ = [
     "BETWEEN_INSIDE", "BETWEEN_SCALE", "BETWEEN_TIE", "BETWEEN_NEAR", "BETWEEN_MAX_RATIO", "BETWEEN_MIN_SPACING",
     "BETWEEN_PLACE_SPACING", "BETWEEN_RADIUS_DIVISOR", "BETWEEN_MIN_RADIUS",
     "CLEARANCE", "BESIDE_SCALES", "FAN_DEGREES", "NEAR_MAX_RADIUS", "RING_STEP", "MOVED_TOLERANCE", "PLACE_CHECK_TOLERANCE", "PLACE_CHECK_TOLERANCE",
-    "MOVE_STEP", "stepped_point",
+    "MOVE_STEP", "stepped_point", "past_end",
     "coords", "axis_value", "table_centre", "offset", "distance", "closeness", "side_lead", "on_top", "relation_score",
     "relation_holds", "plain_relation", "region_margin", "in_region", "table_place", "clamp_to_reach",
     "region_point", "beside_points", "midpoint", "is_free", "NEXT_TO_DIRECTIONS", "spots_beside", "spots_near",

@@ -113,6 +113,9 @@ class AdcgGrounder:
         step = moves.split(text)
         if step is not None:
             return self._stepped(step, scene, start, notes)
+        end = moves.split_end(text)
+        if end is not None:
+            return self._at_end(end, scene, start, notes)
         return self._core(text, scene, start, notes)
 
     def _negated(self, neg: negation.Negated, scene: Scene, start: float, notes: list[str]) -> Grounding:
@@ -142,6 +145,34 @@ class AdcgGrounder:
         reason = kept.reason if kept.reason and "know the word" in kept.reason else None
         return replace(kept, referents=(best,), probabilities=probs, ambiguous=ambiguous or bool(reason),
                        reason=reason, confidence=round(share if not ambiguous else share / 2, 4), notes=tuple(notes))
+
+    def _at_end(self, end: moves.AtEnd, scene: Scene, start: float, notes: list[str]) -> Grounding:
+        """'put X at the far end of the row': the spot one step past that end of the line."""
+        words = end.head.split()
+        head = self._core(" ".join(words[1:]) or end.head, scene, start, notes + [f"read the end of {end.line!r}"])
+        line = self._core(end.line, scene, start, [])
+        members = [scene.by_id(i) for i in line.referents]
+        if len(members) < 2:
+            return replace(head, action="place", destination=None, ambiguous=True, confidence=0.0,
+                           reason=f"I see no line of objects for '{end.line}'")
+        a, b = max(((p, q) for k, p in enumerate(members) for q in members[k + 1:]),
+                   key=lambda pq: math.dist(pq[0].position[:2], pq[1].position[:2]))
+        moved = scene.by_id(head.referents[0]) if len(head.referents) == 1 else None
+        if end.which in ("left", "right", "front", "back"):
+            lead = space.axis_value(a, end.which, scene.user) - space.axis_value(b, end.which, scene.user)
+            if abs(lead) < space.DIR_TIE and end.which in ("front", "back") and moved is not None:
+                lead = space.distance(a, moved) - space.distance(b, moved)  # a row's "far end": far from it
+            chosen = a if lead > 0 else b
+        elif end.which == "other" and moved is not None:
+            chosen = a if space.distance(a, moved) > space.distance(b, moved) else b
+        else:
+            return replace(head, action="place", destination=None, ambiguous=True, confidence=0.0,
+                           reason=f"which end of '{end.line}' do you mean?")
+        rest = [o for o in members if o.id != chosen.id]
+        before = min(rest, key=lambda o: math.dist(o.position[:2], chosen.position[:2]))
+        point = space.clamp_to_reach(*space.past_end(chosen.position, before.position))
+        return replace(head, action="place", destination={"position": point}, relation="next to",
+                       notes=head.notes + (f"the end of {end.line!r} is object {chosen.id}",))
 
     def _stepped(self, step: moves.Stepped, scene: Scene, start: float, notes: list[str]) -> Grounding:
         """A move by a distance: the object from the instruction, the spot `steps` from the landmark."""

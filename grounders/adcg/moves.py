@@ -1,5 +1,5 @@
 """Moves by a distance: "move X two spaces right of the one in the corner", "slide it one block
-toward me", "shift the red cube 3 blocks to the left".
+toward me", "shift the red cube 3 blocks to the left"; and to a line's end: "put it at the far end of the row".
 
 `split(text)` finds a trailing distance phrase (a count, a unit from lexicon.DISTANCE_UNITS,
 a direction from lexicon.DISTANCE_DIRECTIONS, optionally "of"/"from" a landmark) and
@@ -24,6 +24,32 @@ _PATTERN = re.compile(
     rf"^(?P<head>.+?)\s+(?:so\s+(?:that\s+)?(?:it|they)\s+(?:sits|is|lies|ends\s+up|stands|goes)\s+)?"
     rf"(?P<n>\d+(?:\.\d+)?|a\s+couple\s+of|a\s+few|{'|'.join(_COUNT)})\s+(?P<unit>{_UNITS})\s+"
     rf"(?P<dir>{_DIRS})(?:\s+(?:of|from)?\s*(?P<landmark>(?:the|a|an|that|this|it|my|your)\b.*))?$")
+
+
+_END = re.compile(r"^(?P<head>.+?)\s+(?:at|on|to|onto|by)\s+(?:the\s+)?(?P<which>(?:far|near|other|left|right|front|back|"
+                  r"top|bottom|leftmost|rightmost)\s+)?end\s+of\s+(?P<line>.+)$")
+# Which end of a line a word picks: a direction in the user's frame, or relative to the person / the moved object.
+END_WORDS = {"left": "left", "leftmost": "left", "right": "right", "rightmost": "right", "front": "front",
+             "near": "front", "back": "back", "far": "back", "top": "back", "bottom": "front", "other": "other"}
+
+
+@dataclass(frozen=True)
+class AtEnd:
+    head: str  # the instruction without the destination ("put the green block")
+    which: str | None  # left / right / front / back / other, or None for an end not named
+    line: str  # the structure's words ("the row")
+
+
+def split_end(text: str) -> AtEnd | None:
+    """'put X at the far end of the row' as an `AtEnd`, or None."""
+    words = text.split()
+    if not words or lx.ACTION_WORDS.get(words[0]) != "place":
+        return None
+    m = _END.match(text)
+    if not m:
+        return None
+    which = m["which"].strip() if m["which"] else None
+    return AtEnd(m["head"], END_WORDS.get(which) if which else None, m["line"])
 
 
 @dataclass(frozen=True)
@@ -53,4 +79,4 @@ def split(text: str) -> Stepped | None:
     return Stepped(m["head"], steps * lx.DISTANCE_UNITS[m["unit"]], direction, landmark, phrase)
 
 
-__all__ = ["Stepped", "split"]
+__all__ = ["Stepped", "split", "AtEnd", "split_end", "END_WORDS"]

@@ -185,3 +185,29 @@ def test_moves_onto_objects(grounder, mixed, text, gold, dest):
 def test_move_to_a_table_region(grounder, mixed):
     g = grounder.ground("put the blue block on the left", mixed)
     assert g.referents == (2,) and g.action == "place" and g.destination["position"][1] < -0.05
+
+
+@pytest.mark.parametrize("text, end_id", [("put the green block at the far end of the row", 1),
+                                          ("put the green block at the right end of the row", 5),
+                                          ("move the mug to the left end of the row", 1)])
+def test_move_to_the_end_of_a_row(grounder, row_of_five, text, end_id):
+    g = grounder.ground(text, row_of_five)
+    assert g.action == "place" and len(g.referents) == 1
+    end = row_of_five.by_id(end_id).position
+    x, y, _ = g.destination["position"]
+    assert abs(x - end[0]) < 0.02 and 0.04 < abs(y - end[1]) < 0.08  # one step past that end, along the row
+
+
+def test_an_end_not_named_asks(grounder, row_of_five):
+    g = grounder.ground("put the green block at the end of the row", row_of_five)
+    assert g.ambiguous and g.destination is None and "which end" in g.reason
+
+
+def test_the_stated_colour_wins_over_a_structure(grounder):
+    """Issue 13's example: 'the purple block in the middle of the long column' picked a yellow block."""
+    colors = ["yellow", "yellow", "yellow", "yellow", "purple"]
+    objs = tuple(block(i + 1, c, 0.30 + 0.08 * i, 0.1) for i, c in enumerate(colors)) + (block(6, "red", 0.5, -0.2),)
+    scene = Scene(objects=objs, user="front")
+    g = grounder.ground("the purple block in the middle of the long column", scene)
+    assert g.ambiguous or g.referents == (5,), g
+    assert g.ambiguous or scene.by_id(g.referents[0]).color == "purple"
