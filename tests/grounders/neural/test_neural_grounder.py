@@ -76,7 +76,7 @@ def test_actions_and_destinations(grounder, table):
 
 @pytest.mark.parametrize("text, words", [
     ("", "empty text"), ("   ", "empty text"), ("x" * 10240, "too long"),
-    ("blok pyramd", "unknown words 'blok', 'pyramd'"), ("!!!", "names no object"),
+    ("glorp pyramd", "unknown words 'glorp', 'pyramd'"), ("!!!", "names no object"),
 ])
 def test_bad_input_comes_back_with_a_reason(grounder, table, text, words):
     g = grounder.ground(text, table)

@@ -19,3 +19,10 @@ def test_typos_and_fillers_before_the_networks(neural):
     g = neural.ground("hey robot pls grab the gren botle thx", scene)
     assert g.referents == (4,) and g.text == "hey robot pls grab the gren botle thx"
     assert any("'botle' as 'bottle'" in n for n in g.notes) and any("'hey'" in n for n in g.notes)
+
+
+def test_a_typo_is_no_unknown_word(neural):
+    scene = Scene((SceneObject(1, "block", "red", (0.5, 0.1, 0.025)), SceneObject(2, "mug", "blue", (0.5, -0.1, 0.045))),
+                  user="front")
+    g = neural.ground("the blok", scene)  # once refused as "unknown words 'blok'"
+    assert g.referents == (1,) and any("'blok' as 'block'" in n for n in g.notes)
