@@ -29,6 +29,7 @@ _CUES = (("with", "the", "label"), ("with", "the", "number"), ("with", "label"),
          ("with",), ("tagged",))
 _AFTER = (("printed", "on", "it"), ("written", "on", "it"), ("on", "it"), ("logo",), ("sticker",), ("label",),
           ("sign",), ("print",), ("brand",), ("one",))
+_WORDS = lx.symbol_vocabulary()  # a label that is also a word ("red") needs a cue
 _DIGITS = {w: str(n) for w, n in lx.NUMBER_WORDS.items() if w not in ("both", "pair")}
 
 
@@ -52,14 +53,14 @@ def _match(words: list[str], i: int, label: tuple[str, ...]) -> tuple[int, bool]
     if [(_DIGITS.get(w, w)) for w in said] == list(label):
         return k, False
     if k == 1 and label[0].isalpha() and len(label[0]) >= 4 and said[0][:1] == label[0][:1] \
-            and said[0] not in lx.symbol_vocabulary() and fuzz.ratio(said[0], label[0]) >= FUZZY_MIN:
+            and said[0] not in _WORDS and fuzz.ratio(said[0], label[0]) >= FUZZY_MIN:
         return 1, True
     return 0, False
 
 
 def _needs_cue(label: tuple[str, ...]) -> bool:
     """A digit, a number word or one letter could be a count or an article: only with a cue."""
-    return len(label) == 1 and (label[0].isdigit() or len(label[0]) <= 2 or label[0] in lx.symbol_vocabulary())
+    return len(label) == 1 and (label[0].isdigit() or len(label[0]) <= 2 or label[0] in _WORDS)
 
 
 def mark_labels(text: str, scene: Scene) -> Marked:

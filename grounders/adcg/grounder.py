@@ -88,8 +88,9 @@ class AdcgGrounder:
         ground differently makes the grounding ask, naming the word and its candidates."""
         text = text if isinstance(text, str) else ("" if text is None else str(text))
         norm = normalize(text, self._known, [o.label for o in scene.objects if o.label])
-        g = self._read(norm.text, scene, start, list(norm.notes))
-        if norm.unsure:
+        if not norm.unsure:
+            g = self._read(norm.text, scene, start, list(norm.notes))
+        else:
             word, candidates = norm.unsure[0]
             readings = [self._read(_swap(norm.text, word, c), scene, start, list(norm.notes)) for c in candidates]
             if len({r.referents for r in readings}) == 1 and readings[0].referents and not readings[0].ambiguous:
@@ -123,6 +124,8 @@ class AdcgGrounder:
         kept = self._core(neg.positive, scene, start, notes + [f"read the negation: not {neg.excluded!r}"])
         gone = self._core(neg.excluded, scene, start, [])
         excluded = set(gone.referents) | _alike(gone.probabilities)
+        if not kept.probabilities:  # the positive part found nothing: its reason stands
+            return kept
         if not gone.referents:
             return replace(kept, notes=kept.notes + (f"nothing fits {neg.excluded!r}, so nothing was excluded",))
         plural = len(kept.referents) > 1

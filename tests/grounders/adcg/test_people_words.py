@@ -211,3 +211,11 @@ def test_the_stated_colour_wins_over_a_structure(grounder):
     g = grounder.ground("the purple block in the middle of the long column", scene)
     assert g.ambiguous or g.referents == (5,), g
     assert g.ambiguous or scene.by_id(g.referents[0]).color == "purple"
+
+
+def test_a_tied_typo_whose_readings_agree_does_not_ask(grounder):
+    scene = Scene(objects=(block(1, "black", 0.5, 0.1), SceneObject(2, "mug", "white", (0.5, -0.1, 0.045))),
+                  user="front")
+    g = grounder.ground("pick up the blck", scene)  # 'the black' and 'the block' are both object 1
+    assert g.referents == (1,) and not g.ambiguous
+    assert any("means the same object" in n for n in g.notes)
