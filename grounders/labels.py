@@ -130,6 +130,15 @@ def named_ids(words) -> set[int]:
     return {int(m.group(1)) for w in words if (m := TOKEN.match(w))}
 
 
+def unmark(text: str, scene: Scene) -> str:
+    """`text` with each label token shown as the label people read ("the label_3 block" -> "the 'adidas' block")."""
+    def said(m: re.Match) -> str:
+        oid = int(m.group(1))
+        obj = next((o for o in scene.objects if o.id == oid), None)
+        return f"'{obj.label}'" if obj is not None and obj.label else m.group(0)
+    return re.sub(r"\blabel[_ ](\d+)\b", said, text)  # phrase texts show the token as "label 3"
+
+
 def label_name(obj) -> str | None:
     """How a question names a labelled object: 'block 6' for a number, 'the adidas block' for a word."""
     if not obj.label:
@@ -139,4 +148,4 @@ def label_name(obj) -> str | None:
     return f"{kind} {label}" if len(label) <= 2 or label.isdigit() else f"the {label} {kind}"
 
 
-__all__ = ["Marked", "mark_labels", "named_ids", "label_name", "TOKEN", "FUZZY_MIN"]
+__all__ = ["Marked", "mark_labels", "named_ids", "unmark", "label_name", "TOKEN", "FUZZY_MIN"]

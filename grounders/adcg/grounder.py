@@ -21,7 +21,7 @@ from grounders.adcg.search import Hyp, SearchConfig
 from grounders.adcg.tagger import lexicon_tags
 from grounders.base import ADCG, Grounding, PhraseGrounding, failed
 from grounders.labels import TOKEN as LABEL_TOKEN
-from grounders.labels import mark_labels
+from grounders.labels import mark_labels, unmark
 from grounders.lexicon import (
     ACTION_WORDS,
     COLOR_WORDS,
@@ -98,7 +98,9 @@ class AdcgGrounder:
                     f"'{word}' read as {' or '.join(repr(c) for c in candidates)} means the same object",))
             else:
                 g = replace(readings[0], ambiguous=True, reason=norm.reason(), confidence=0.0)
-        return replace(g, text=text[:400], seconds=time.perf_counter() - start)
+        notes = tuple(unmark(n, scene) for n in g.notes)  # people read labels, not label tokens
+        reason = unmark(g.reason, scene) if g.reason else g.reason
+        return replace(g, text=text[:400], notes=notes, reason=reason, seconds=time.perf_counter() - start)
 
     def _read(self, text: str, scene: Scene, start: float, notes: list[str]) -> Grounding:
         """Labels, then negation, then a move by a distance, else one plain parse and search."""

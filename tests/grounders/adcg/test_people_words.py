@@ -142,6 +142,8 @@ def test_label_as_landmark(grounder, labelled):
 def test_label_and_contradicting_kind_asks(grounder, labelled):
     g = grounder.ground("the adidas mug", labelled)
     assert g.ambiguous and "mug" in g.reason
+    assert "'adidas'" in g.reason and "label 4" not in g.reason  # people read the label, not its token
+    assert not any("label_" in n for n in grounder.ground("put box 6 two spaces left of the 8", labelled).notes)
 
 
 def test_questions_name_labels(grounder, labelled):
