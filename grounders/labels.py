@@ -23,12 +23,6 @@ from world.scene import Scene
 TOKEN = re.compile(r"^label_(\d+)$")
 FUZZY_MIN = 80  # rapidfuzz ratio (0-100) for a misspelt word label: "addidas" ~ "adidas" is 92
 _DETERMINERS = {"the", "a", "an", "that", "this"}
-_NUMBER_NOUNS = {"number", "no", "num", "#", "nr"}
-_CUES = (("with", "the", "label"), ("with", "the", "number"), ("with", "label"), ("with", "number"),
-         ("that", "says"), ("labelled",), ("labeled",), ("marked",), ("saying",), ("with", "the"), ("with", "a"),
-         ("with",), ("tagged",))
-_AFTER = (("printed", "on", "it"), ("written", "on", "it"), ("on", "it"), ("logo",), ("sticker",), ("label",),
-          ("sign",), ("print",), ("brand",), ("one",))
 _WORDS = lx.symbol_vocabulary()  # a label that is also a word ("red") needs a cue
 _DIGITS = {w: str(n) for w, n in lx.NUMBER_WORDS.items() if w not in ("both", "pair")}
 
@@ -90,10 +84,10 @@ def mark_labels(text: str, scene: Scene) -> Marked:
         # What stands before the label in the output: a number noun, a kind noun, a cue, a determiner.
         noun = None
         cued = False
-        if out and out[-1] in _NUMBER_NOUNS:
+        if out and out[-1] in lx.LABEL_NUMBER_NOUNS:
             out.pop()
             cued = True
-        for cue in _CUES:
+        for cue in lx.LABEL_CUES:
             if tuple(out[-len(cue):]) == cue and len(out) > len(cue):
                 del out[-len(cue):]
                 cued = True
@@ -109,7 +103,7 @@ def mark_labels(text: str, scene: Scene) -> Marked:
             out.extend(words[i:end] if noun is None else [noun, *words[i:end]])
             i = end
             continue
-        for tail in _AFTER:
+        for tail in lx.LABEL_AFTER:
             if tuple(words[end:end + len(tail)]) == tail:
                 end += len(tail)
                 break

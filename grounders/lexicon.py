@@ -127,14 +127,17 @@ NOT_TYPOS = frozenset(
     "one ones done gone none bone cone tone zone lone line lime fine five fire hire wire lift gift "
     "sort sorts part parts side sides edge edges corner corners spot spots space spaces step steps "
     "mind kind find bind wind slide slides shift push pull nudge drag same else also both".split())
-# Negation cues: what follows names the objects NOT meant (grounders/adcg/negation.py).
-NEGATION_WORDS = ("not", "but", "except", "excluding", "besides", "other than", "apart from", "isn't", "is not",
-                  "aren't", "are not", "that's not", "that is not", "which isn't", "which is not")
-# A label is named by these words ("box 6", "block number twelve", "the block labelled A").
-LABEL_NOUNS = ("box", "block", "cube", "number", "no", "num", "#", "tag", "label", "sticker")
-LABEL_CUES = ("labelled", "labeled", "marked", "saying", "that says", "with the label", "with label",
-              "with the number", "with number", "printed", "with the", "with a", "with")
-LABEL_LOGO = ("logo", "sticker", "label", "print", "sign", "writing", "text", "brand", "on it")
+# Negation: what follows these names the objects NOT meant (grounders/adcg/negation.py), longest first.
+EXCEPT_PHRASES = ("but not", "except for", "other than", "apart from", "and not", "but", "except", "excluding",
+                  "besides", "not")
+# A label is named after these words ("box 6", "block number twelve", "the block labelled A",
+# "the one with the bmw logo"), and may be followed by the others (grounders/labels.py).
+LABEL_NUMBER_NOUNS = ("number", "no", "num", "#", "nr")
+LABEL_CUES = (("with", "the", "label"), ("with", "the", "number"), ("with", "label"), ("with", "number"),
+              ("that", "says"), ("labelled",), ("labeled",), ("marked",), ("saying",), ("with", "the"), ("with", "a"),
+              ("with",), ("tagged",))
+LABEL_AFTER = (("printed", "on", "it"), ("written", "on", "it"), ("on", "it"), ("logo",), ("sticker",), ("label",),
+               ("sign",), ("print",), ("brand",), ("one",))
 # Distances in a move ("two spaces right of X", "one block toward me"): units and directions.
 DISTANCE_UNITS = {"space": 1.0, "spaces": 1.0, "block": 1.0, "blocks": 1.0, "block length": 1.0,
                   "block lengths": 1.0, "spot": 1.0, "spots": 1.0, "step": 1.0, "steps": 1.0,
@@ -146,6 +149,11 @@ DISTANCE_DIRECTIONS = {"left": "left", "right": "right", "to the left": "left", 
                        "in front": "front", "toward you": "back", "towards you": "back", "behind": "back",
                        "in front of": "front", "left of": "left", "right of": "right", "to the left of": "left",
                        "to the right of": "right", "closer": "front", "nearer": "front"}
+DISTANCE_COUNTS = {"a": 1.0, "an": 1.0, "half": 0.5, "a couple of": 2.0, "couple": 2.0, "few": 2.0, "a few": 2.0}
+# Which end of a line a word picks ("the far end of the row"): a direction in the user's frame,
+# or "other" (the end away from the moved object). Far / top = away from the person.
+LINE_END_WORDS = {"left": "left", "leftmost": "left", "right": "right", "rightmost": "right", "front": "front",
+                  "near": "front", "back": "back", "far": "back", "top": "back", "bottom": "front", "other": "other"}
 
 # Penn tags for closed-class words the tagger may not have seen in training.
 CLOSED_TAGS = {
@@ -268,5 +276,5 @@ __all__ = ["KIND_WORDS", "GENERIC_NOUNS", "PLURAL_NOUNS", "CONTAINER_WORDS", "CO
            "POSITION_PHRASES", "DESCRIBED_RELATIONS", "NEXT_TO_SYNONYMS", "SIDE_WORDING", "EXTREME_PHRASES", "POSITION_SYNONYMS",
            "KIND_SYNONYMS", "SIZE_SYNONYMS", "RELATION_PHRASES", "RELATION_PATTERNS", "SIDE_RELATIONS",
            "REGION_WORDS", "PLACE_REGIONS", "NEURAL_DIRECTION_WORDS", "DESTINATION_PHRASES", "ON_PHRASES",
-           "RELATION_MARKS", "INFORMAL_WORDS", "NOT_TYPOS", "NEGATION_WORDS", "LABEL_NOUNS", "LABEL_CUES",
-           "LABEL_LOGO", "DISTANCE_UNITS", "DISTANCE_DIRECTIONS"]
+           "RELATION_MARKS", "INFORMAL_WORDS", "NOT_TYPOS", "EXCEPT_PHRASES", "LABEL_NUMBER_NOUNS", "LABEL_CUES",
+           "LABEL_AFTER", "DISTANCE_UNITS", "DISTANCE_DIRECTIONS", "DISTANCE_COUNTS", "LINE_END_WORDS"]

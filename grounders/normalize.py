@@ -38,7 +38,7 @@ _PARTICLE = re.compile(r"^(pick|lift|take|grab)\s+((?:the|a|that|this|those|thes
 
 
 # Words that are never typos: common words, and the words that name a label ("logo" is not "lego").
-_PROTECTED = lx.NOT_TYPOS | {w for phrase in lx.LABEL_CUES + lx.LABEL_LOGO + lx.LABEL_NOUNS for w in phrase.split()}
+_PROTECTED = lx.NOT_TYPOS | {w for phrase in lx.LABEL_CUES + lx.LABEL_AFTER for w in phrase} | set(lx.LABEL_NUMBER_NOUNS)
 
 
 @dataclass(frozen=True)

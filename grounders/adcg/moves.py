@@ -16,23 +16,18 @@ from dataclasses import dataclass
 
 from grounders import lexicon as lx
 
-_COUNT = {**{w: float(n) for w, n in lx.NUMBER_WORDS.items() if w not in ("both", "pair")}, "a": 1.0, "an": 1.0,
-          "half": 0.5, "a couple of": 2.0, "couple": 2.0, "few": 2.0, "a few": 2.0}
+_COUNT = {**{w: float(n) for w, n in lx.NUMBER_WORDS.items() if w not in ("both", "pair")}, **lx.DISTANCE_COUNTS}
+_COUNTS = "|".join(sorted((c.replace(" ", r"\s+") for c in _COUNT), key=len, reverse=True))
 _UNITS = "|".join(sorted((re.escape(u) for u in lx.DISTANCE_UNITS), key=len, reverse=True))
 _DIRS = "|".join(sorted((re.escape(d) for d in lx.DISTANCE_DIRECTIONS), key=len, reverse=True))
 _PATTERN = re.compile(
     rf"^(?P<head>.+?)\s+(?:so\s+(?:that\s+)?(?:it|they)\s+(?:sits|is|lies|ends\s+up|stands|goes)\s+)?"
-    rf"(?P<n>\d+(?:\.\d+)?|a\s+couple\s+of|a\s+few|{'|'.join(_COUNT)})\s+(?P<unit>{_UNITS})\s+"
+    rf"(?P<n>\d+(?:\.\d+)?|{_COUNTS})\s+(?P<unit>{_UNITS})\s+"
     rf"(?P<dir>{_DIRS})(?:\s+(?:of|from)?\s*(?P<landmark>(?:the|a|an|that|this|it|my|your)\b.*))?$")
 
 
 _END = re.compile(r"^(?P<head>.+?)\s+(?:at|on|to|onto|by)\s+(?:the\s+)?(?P<which>(?:far|near|other|left|right|front|back|"
                   r"top|bottom|leftmost|rightmost)\s+)?end\s+of\s+(?P<line>.+)$")
-# Which end of a line a word picks: a direction in the user's frame, or relative to the person / the moved object.
-END_WORDS = {"left": "left", "leftmost": "left", "right": "right", "rightmost": "right", "front": "front",
-             "near": "front", "back": "back", "far": "back", "top": "back", "bottom": "front", "other": "other"}
-
-
 @dataclass(frozen=True)
 class AtEnd:
     head: str  # the instruction without the destination ("put the green block")
@@ -49,7 +44,7 @@ def split_end(text: str) -> AtEnd | None:
     if not m:
         return None
     which = m["which"].strip() if m["which"] else None
-    return AtEnd(m["head"], END_WORDS.get(which) if which else None, m["line"])
+    return AtEnd(m["head"], lx.LINE_END_WORDS.get(which) if which else None, m["line"])
 
 
 @dataclass(frozen=True)
@@ -79,4 +74,4 @@ def split(text: str) -> Stepped | None:
     return Stepped(m["head"], steps * lx.DISTANCE_UNITS[m["unit"]], direction, landmark, phrase)
 
 
-__all__ = ["Stepped", "split", "AtEnd", "split_end", "END_WORDS"]
+__all__ = ["Stepped", "split", "AtEnd", "split_end"]

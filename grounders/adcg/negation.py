@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 from grounders import lexicon as lx
 
-_EXCEPT = r"(?:but\s+not|but|except\s+for|except|excluding|other\s+than|apart\s+from|besides|and\s+not|not)"
+_EXCEPT = "(?:" + "|".join(p.replace(" ", r"\s+") for p in lx.EXCEPT_PHRASES) + ")"
 _IS_NOT = r"(?:(?:that|which|who)\s+)?(?:is|are)\s+not"
 _ATTRIBUTES = set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS) | set(lx.SIZE_SUPERLATIVES)
 # A place's destination after the negated words ends their scope: "put the block that is not blue on the mug".

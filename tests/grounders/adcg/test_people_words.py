@@ -221,3 +221,22 @@ def test_a_tied_typo_whose_readings_agree_does_not_ask(grounder):
     g = grounder.ground("pick up the blck", scene)  # 'the black' and 'the block' are both object 1
     assert g.referents == (1,) and not g.ambiguous
     assert any("means the same object" in n for n in g.notes)
+
+
+@pytest.mark.parametrize("text, steps, direction, landmark", [
+    ("move it a couple of spaces left", 2.0, "left", None),
+    ("move the red block a few blocks to the right of the mug", 2.0, "right", "the mug"),
+    ("slide the cube 3 spaces away from me", 3.0, "back", None),
+])
+def test_distance_phrases(text, steps, direction, landmark):
+    from grounders.adcg.moves import split
+    got = split(text)
+    assert (got.steps, got.direction, got.landmark) == (steps, direction, landmark)
+
+
+def test_negation_phrases():
+    from grounders.adcg.negation import split
+    assert split("any block but the green ones").excluded == "the green ones"
+    assert split("the cube that is not blue").excluded == "the blue cube"
+    assert split("put the block that is not blue on the mug").positive == "put the block on the mug"
+    assert split("pick up the red block") is None
