@@ -70,6 +70,9 @@ def cmd_ground(args: argparse.Namespace) -> int:
         ids = ", ".join(str(i) for i in grounding.referents) or "nothing"
         print(f"{args.text!r} -> {ids}" + (" (ambiguous)" if grounding.ambiguous else "")
               + (f": {grounding.reason}" if grounding.reason else ""))
+    if args.explain and not args.json:
+        for note in grounding.notes:  # what normalizing changed, words ignored, labels read
+            print(f"note: {note}")
     if args.explain and grounding.phrases is not None:
         _print_phrases(grounding.phrases.to_dict(), 0)
     if args.image:

@@ -22,6 +22,7 @@ from chatbot.dialog.events import Grounded, Refused
 from chatbot.dialog.reply import Reply
 from chatbot.dialog.scene_questions import inventory
 from chatbot.dialog.state import Pending
+from grounders.normalize import normalize
 from grounders.router import (
     COUNT_WORDS,
     ORDINAL_WORDS,
@@ -160,7 +161,7 @@ def _unknown_words(ctx: TurnContext, phrase: str) -> list[str]:
     as an unknown token. Words are matched whole, never as substrings.
     """
     known = _known_words(ctx)
-    words = words_of(phrase)
+    words = words_of(normalize(phrase, known).text)  # a typo the grounders correct is no unknown word
     unknown = [w for w in words if w not in known and not w.isdigit() and len(w) > 1]
     if not unknown:
         return []
