@@ -24,8 +24,8 @@ import time
 from collections import Counter, defaultdict
 
 from world.checks import resting_on
-from world.grasp import DISC_HAND, NoGrasp, plan_grasp
 from world.generate import generate
+from world.grasp import DISC_HAND, NoGrasp, plan_grasp
 from world.placing import STACK_ONTO
 from world.scene import REACH_RADIUS, REACH_X, REACH_Y, Scene
 from world.sim import Sim, SimConfig
