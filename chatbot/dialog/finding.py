@@ -128,6 +128,8 @@ def _use_route(ctx: TurnContext, route: Route, phrase: str, p: Pending, role: st
         return ctx.reply(f"{prefix}'{phrase}' means {len(referents)} objects ({names}); I can handle one at a "
                            "time. Which one?", Refused("plural"))
     if ambiguous or len(referents) != 1:
+        if g.ambiguous and g.reason:  # what the grounder could not read (a word, a typo tie, a colour): said first
+            prefix = f"{prefix}{g.reason.rstrip('.?')}{'?' if g.reason.endswith('?') else '.'} "
         return clarify(ctx, route, probs or {i: 1.0 / len(referents) for i in referents}, p, role, prefix)
     if role != "destination":  # "the other one" later means another of this kind, not of an older question
         kind = ctx.scene.by_id(referents[0]).kind
