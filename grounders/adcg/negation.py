@@ -48,9 +48,14 @@ def _cut_destination(neg: str, place: bool) -> tuple[str, str]:
     return (parts[0], " " + parts[1]) if len(parts) == 2 and parts[0] else (neg, "")
 
 
+# "the nearest but one", "last but one": an ordinal, not an exception (lexicon.BUT_ONE_WORDS).
+_BUT_ONE = re.compile(r"\b(?:%s)[\s-]+but[\s-]+one\b" % "|".join(
+    sorted({w.split("_")[0] for w in lx.BUT_ONE_WORDS} | {"last"})))
+
+
 def split(text: str) -> Negated | None:
     """The instruction's negation as a `Negated`, or None when nothing is negated."""
-    words = text.split()
+    words = _BUT_ONE.sub("", text).split()
     if not any(w in ("not", "but", "except", "excluding", "other", "apart", "besides") for w in words):
         return None
     place = bool(words) and lx.ACTION_WORDS.get(words[0]) == "place"
