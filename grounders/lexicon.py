@@ -121,6 +121,19 @@ RELATION_WORDS = {
 # "between" relates an object to a pair (a conjunction or a plural: an abstract symbol).
 RELATIONS = ("on", "in", "of", "from", "at", "to", "next_to", "left_of", "right_of", "front_of", "behind", "between")
 CONJUNCTIONS = {"and"}
+# English closed-class words and discourse markers: they carry no attribute of an object, so an
+# unknown one is never "a word I don't know" (grounders/adcg/checks.py), only noted as ignored.
+FUNCTION_WORDS = frozenset("""
+i me my mine myself you your yours yourself he him his she her hers it its itself we us our ours they them
+their theirs what which who whom whose am is are was were be been being have has had having do does did
+doing done would should could can cannot will shall may might must ought and or if because as until while
+of at by for with about through during then once here there when where why how such nor than too very just
+now also still even ever yet already maybe perhaps really quite rather pretty kinda sorta like want wanna
+need see look find get got mean meant think guess know say said tell let lets please pls thanks thank ok
+okay alright alrighty yes yeah yep sure well oh ooh ah um umm uh hmm hm er erm hey hi hiya hello yo wow
+oops whichever whatever thing things stuff way
+""".split())
+
 FILLER_PHRASES = [
     ("could", "you", "please"), ("can", "you", "please"), ("would", "you", "please"), ("could", "you"),
     ("can", "you"), ("would", "you"), ("will", "you"), ("i", "want", "you", "to"), ("i", "would", "like", "you", "to"),
@@ -296,7 +309,7 @@ def ordinal_of(word: str) -> int | None:
 __all__ = ["KIND_WORDS", "GENERIC_NOUNS", "PLURAL_NOUNS", "CONTAINER_WORDS", "COLOR_WORDS", "SIZE_WORDS",
            "SIZE_SUPERLATIVES", "DIRECTION_WORDS", "SUPERLATIVE_DIRECTIONS", "OPPOSITE", "NUMBER_WORDS",
            "ORDINAL_WORDS", "BUT_ONE_WORDS", "ORIENTATION_WORDS", "EXTENT_WORDS", "PLACE_NOUNS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "RELATION_WORDS", "RELATIONS",
-           "FILLER_PHRASES", "CLOSED_TAGS", "CONJUNCTIONS", "TAGSET", "stem", "number_of", "ordinal_of",
+           "FILLER_PHRASES", "FUNCTION_WORDS", "CLOSED_TAGS", "CONJUNCTIONS", "TAGSET", "stem", "number_of", "ordinal_of",
            "VOCABULARY_TABLES", "symbol_vocabulary", "SYMBOL_RELATIONS", "SIDE_SYMBOLS", "POSITION_WORDS",
            "POSITION_PHRASES", "DESCRIBED_RELATIONS", "NEXT_TO_SYNONYMS", "SIDE_WORDING", "EXTREME_PHRASES", "POSITION_SYNONYMS",
            "KIND_SYNONYMS", "SIZE_SYNONYMS", "RELATION_PHRASES", "RELATION_PATTERNS", "SIDE_RELATIONS",

@@ -31,7 +31,8 @@ def unread_words(best: Hyp, unknown: list[str], notes: list[str]) -> str | None:
                 continue
             placed.add(tok.word)
             # a manner word ("carefully", "gently") says how, not which
-            if h.phrase.label == "NP" and tok.tag in _CONTENT_TAGS and not tok.word.endswith("ly"):
+            if (h.phrase.label == "NP" and tok.tag in _CONTENT_TAGS and not tok.word.endswith("ly")
+                    and tok.word not in lx.FUNCTION_WORDS):
                 in_np.append(tok.word)
             else:
                 elsewhere.append(tok.word)

@@ -9,10 +9,12 @@ raised as GroundingFailed (grounders/base.py), never reported as "nothing found"
 from __future__ import annotations
 
 import math
+import re
 import time
 from dataclasses import replace
 from pathlib import Path
 
+from grounders import lexicon as lx
 from grounders.adcg import calibrate, checks, moves, negation
 from grounders.adcg.describe import describe, describe_relation
 from grounders.adcg.model import Model
@@ -202,7 +204,16 @@ class AdcgGrounder:
         return replace(head, action="place", destination={"position": point}, relation=relation)
 
     def _core(self, text: str, scene: Scene, start: float, notes: list[str]) -> Grounding:
-        """Parse and search one normalized instruction, then check what it said against the answer."""
+        """Parse and search one normalized instruction, then check what it said against the answer.
+
+        Function words the model never saw ("hmm", "which is", "there") carry no attribute; left in,
+        they only break the parse, so they are left out, and a note says so."""
+        text = _relative_clause(text)
+        words = text.split()
+        spare = [w for w in words if w in lx.FUNCTION_WORDS and w not in self._known]
+        if spare and len(spare) < len(words):
+            text = " ".join(w for w in words if w not in spare)
+            notes = list(notes) + ["left out " + ", ".join(repr(w) for w in dict.fromkeys(spare))]
         an = self.model.analyze(text)
         notes = list(notes) + list(an.notes)
         unknown = [w for w in an.words if w not in self._known and not LABEL_TOKEN.match(w)]
@@ -268,6 +279,19 @@ class AdcgGrounder:
 
 
 _SIDE_OF_DIRECTION = {"left": "left_of", "right": "right_of", "front": "front_of", "back": "behind"}
+
+
+_ATTRIBUTE = "|".join(sorted(set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS), key=len, reverse=True))
+_KIND = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS), key=len, reverse=True))
+# "the block that is red" -> "the red block"; "the mug which is on the left" -> "the mug on the left"
+_ATTRIBUTE_CLAUSE = re.compile(rf"\b({_KIND})\s+(?:that|which)\s+(?:is|are|'s)\s+((?:(?:{_ATTRIBUTE})\s*)+)(?=$|\s+(?:and|then|,))")
+_CLAUSE = re.compile(r"\b(?:that|which|who)\s+(?:is|are|'s)\s+(?!not\b|n't\b)")
+
+
+def _relative_clause(text: str) -> str:
+    """A relative clause of a description read as its plain form (the grammar has no clauses)."""
+    text = _ATTRIBUTE_CLAUSE.sub(lambda m: f"{m[2].strip()} {m[1]}", text)
+    return _CLAUSE.sub("", text)
 
 
 def _swap(text: str, word: str, replacement: str) -> str:

@@ -240,3 +240,20 @@ def test_negation_phrases():
     assert split("the cube that is not blue").excluded == "the blue cube"
     assert split("put the block that is not blue on the mug").positive == "put the block on the mug"
     assert split("pick up the red block") is None
+
+
+def test_function_words_the_model_never_saw_are_not_words_it_does_not_know():
+    """'is', 'which', 'there', 'hmm' carry no attribute: an unknown one never makes the grounder ask."""
+    from grounders import GROUNDERS
+    from grounders.adcg.checks import unread_words  # noqa: F401 - the check under test
+    from world.scene import scene_from_dict
+
+    scene = scene_from_dict({"version": 1, "objects": [
+        {"id": 1, "kind": "block", "color": "red", "position": [0.5, -0.1]},
+        {"id": 2, "kind": "block", "color": "blue", "position": [0.5, 0.1]}]})
+    grounder = GROUNDERS["adcg"]()
+    for text in ("hmm the block which is red", "pick up the block that is red", "is there a red block",
+                 "the block that is on the left"):
+        g = grounder.ground(text, scene)
+        assert g.referents == (1,) and not g.ambiguous, (text, g)
+    assert grounder.ground("the block that is not red", scene).referents == (2,)
