@@ -16,6 +16,8 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
+from world.files import read_limited
+
 KINDS = ("block", "mug", "can", "bottle", "bowl", "ball", "duck", "teddy", "lego")
 COLORS = ("red", "green", "blue", "yellow", "orange", "purple", "white", "black", "brown", "pink")
 SIZES = ("small", "medium", "large")
@@ -59,6 +61,9 @@ REACH_RADIUS = 0.78  # and within this distance of the base axis: the box's far 
 # a limit, and after settling in physics it sits a fraction of a millimetre past it.
 REACH_SLACK = 0.002
 MAX_SCENE_BYTES = 5_000_000  # 200 objects take about 30 kB; anything far larger is not a scene
+# Rows, columns, groups and towers name at most this many members in all: 200 objects, each in a
+# few structures, stay far below it, and the grounder builds a symbol for every one.
+MAX_STRUCTURE_MEMBERS = 4000
 MIN_GAP = 0.005  # the air the arm leaves between an object it places and its neighbours
 # Scenes people write: surfaces may meet (a row of touching cubes), and footprints may cut into
 # each other by this much (hand-measured positions) before the loader calls it interpenetration.
@@ -288,6 +293,30 @@ def reach_notes(objects: tuple[SceneObject, ...], where: str) -> list[str]:
     return notes
 
 
+def _structures(structures: Any, ids: set[int], where: str) -> dict[str, list[list[int]]]:
+    """`structures` checked: a type -> lists of existing ids, at most MAX_STRUCTURE_MEMBERS in all.
+
+    The bound is counted while walking, so a 440k-row list (or a YAML alias bomb of one) stops at
+    the first member past it instead of being checked, stored and searched in full."""
+    shape = f"{where}: field 'structures' must map a type to lists of existing object ids"
+    if not isinstance(structures, dict):
+        raise SceneError(shape)
+    n_members = 0
+    for groups in structures.values():
+        if not isinstance(groups, list):
+            raise SceneError(shape)
+        for group in groups:
+            if not isinstance(group, list):
+                raise SceneError(shape)
+            n_members += max(1, len(group))  # an empty group still costs a symbol
+            if n_members > MAX_STRUCTURE_MEMBERS:
+                raise SceneError(f"{where}: field 'structures' has over {MAX_STRUCTURE_MEMBERS} members in all; "
+                                 f"a table of at most 200 objects holds no more (each object in a few structures)")
+            if not all(isinstance(i, int) and not isinstance(i, bool) and i in ids for i in group):
+                raise SceneError(shape)
+    return structures
+
+
 def scene_from_dict(data: Any, where: str = "<scene>") -> Scene:
     """Build and validate a Scene from parsed JSON. Raises SceneError naming `where`."""
     if not isinstance(data, dict):
@@ -315,30 +344,11 @@ def scene_from_dict(data: Any, where: str = "<scene>") -> Scene:
     objects, notes = settle_heights(objects, where)
     check_layout(objects, where)
     notes += reach_notes(objects, where)
-    structures = data.get("structures", {})
-    if not isinstance(structures, dict) or not all(
-        isinstance(v, list) and all(isinstance(g, list) and all(
-            isinstance(i, int) and not isinstance(i, bool) and i in seen for i in g) for g in v)
-        for v in structures.values()
-    ):
-        raise SceneError(f"{where}: field 'structures' must map a type to lists of existing object ids")
+    structures = _structures(data.get("structures", {}), seen, where)
     name = data.get("name", "")
     if not isinstance(name, str):
         raise SceneError(f"{where}: field 'name' must be text")
     return Scene(objects=objects, user=user, structures=structures, name=name, notes=tuple(notes))
-
-
-def read_limited(path: Path, limit: int, what: str) -> str:
-    """The UTF-8 text of a regular file of at most `limit` bytes. A directory, a device (/dev/zero)
-    or a pipe would block or never end: ValueError naming the path, before anything is read."""
-    if path.exists() and not path.is_file():
-        kind = "a directory" if path.is_dir() else "not a regular file (a device or a pipe)"
-        raise ValueError(f"{path}: is {kind}; name a {what}")
-    with path.open("rb") as f:
-        data = f.read(limit + 1)
-    if len(data) > limit:
-        raise ValueError(f"{path}: the file is over {limit} bytes; a {what} is at most {limit}")
-    return data.decode("utf-8")
 
 
 def load_scene(path: str | Path) -> Scene:
@@ -365,4 +375,5 @@ def load_scene(path: str | Path) -> Scene:
 
 __all__ = ["KINDS", "COLORS", "SIZES", "USER_POSITIONS", "COLOR_RGBA", "KIND_DIMENSIONS", "SIZE_SCALE",
            "REACH_X", "REACH_Y", "REACH_RADIUS", "REACH_SLACK", "TABLE_X", "TABLE_Y", "SceneError", "SceneObject", "Scene", "scene_from_dict",
-           "load_scene", "check_layout", "settle_heights", "footprints_cut", "reach_notes", "TOUCH_TOLERANCE", "read_limited", "MAX_SCENE_BYTES"]
+           "load_scene", "check_layout", "settle_heights", "footprints_cut", "reach_notes", "TOUCH_TOLERANCE", "read_limited", "MAX_SCENE_BYTES",
+           "MAX_STRUCTURE_MEMBERS"]

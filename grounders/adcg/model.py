@@ -20,9 +20,11 @@ from grounders.adcg.symbols import Geometry
 from grounders.adcg.tagger import Tagger
 from grounders.adcg.tokens import tokenize
 from grounders.base import GrounderError
+from grounders.integrity import check_manifest, read_weights
 from world.scene import Scene
 
 WEIGHTS_DIR = Path(__file__).parent / "weights"
+MAX_LANGUAGE_BYTES = 5_000_000  # each file is about 13 kB; /dev/urandom in its place is refused
 
 
 @dataclass(frozen=True)
@@ -40,16 +42,18 @@ class Model:
 
     @classmethod
     def load(cls, directory: str | Path | None = None) -> Model:
-        """Load the three files; GrounderError naming the training command if any is bad."""
+        """Load the three files (bounded reads, hashes checked against manifest.json);
+        GrounderError naming the file and the training command if any is bad."""
         d = Path(directory) if directory is not None else WEIGHTS_DIR
-        factors = Factors.load(d / "factors.json")
+        blobs = {name: read_weights(d / name, TRAIN_COMMAND, f"ADCG {what}", MAX_LANGUAGE_BYTES)
+                 for name, what in (("factors.json", "weights"), ("tagger.json", "tagger"), ("grammar.pcfg", "grammar"))}
+        check_manifest(d, blobs, TRAIN_COMMAND)
+        factors = Factors.from_bytes(blobs["factors.json"], d / "factors.json")
         try:
-            tagger = Tagger.from_dict(json.loads((d / "tagger.json").read_text()))
-            parser = Parser.from_text((d / "grammar.pcfg").read_text())
-        except FileNotFoundError as exc:
-            raise GrounderError(f"ADCG file {exc.filename} is missing; rebuild it with `{TRAIN_COMMAND}`") from None
-        except (OSError, ValueError, KeyError, TypeError) as exc:
-            raise GrounderError(f"ADCG tagger or grammar in {d} is unreadable ({exc}); "
+            tagger = Tagger.from_dict(json.loads(blobs["tagger.json"].decode("utf-8")))
+            parser = Parser.from_text(blobs["grammar.pcfg"].decode("utf-8"))
+        except (ValueError, KeyError, TypeError) as exc:
+            raise GrounderError(f"ADCG tagger or grammar in {d} is unreadable ({str(exc)[:120]}); "
                                 f"rebuild them with `{TRAIN_COMMAND}`") from None
         return cls(factors, tagger, parser)
 

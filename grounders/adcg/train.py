@@ -41,6 +41,7 @@ from grounders.adcg.phrases import Phrase, attach_regions, from_tree, is_conjunc
 from grounders.adcg.search import DIRECTION_SYMBOLS
 from grounders.adcg.symbols import ACTIONS, CONTAINER_TYPES, Container, Geometry, adcg_containers
 from grounders.adcg.tagger import Tagger
+from grounders.integrity import file_entries
 from grounders.lexicon import RELATIONS
 
 Row = tuple[dict[str, float], float]
@@ -228,6 +229,7 @@ def main(argv: list[str] | None = None) -> int:
     weights = fit(rows, args.l2)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
+    (out / "manifest.json").unlink(missing_ok=True)  # its hashes are of the old files: loads in between skip them
     (out / "factors.json").write_text(json.dumps({"weights": weights, "l2": args.l2}, indent=0, sort_keys=True) + "\n")
     (out / "tagger.json").write_text(json.dumps(tagger.to_dict()) + "\n")
     (out / "grammar.pcfg").write_text(grammar)
@@ -242,6 +244,7 @@ def main(argv: list[str] | None = None) -> int:
         fresh = build_corpus(400, args.seed + 1000)
         result["accuracy_fresh_400"] = accuracy(Model.load(out), fresh, mode="adcg")
     result["seconds"] = round(time.time() - start, 1)
+    result["files"] = file_entries(out, ("factors.json", "tagger.json", "grammar.pcfg"))  # checked at load
     (out / "manifest.json").write_text(json.dumps(result, indent=1) + "\n")
     print(json.dumps(result))
     return 0

@@ -9,6 +9,7 @@ is logged and raised as GroundingFailed.
 
 from __future__ import annotations
 
+import io
 import time
 from collections import OrderedDict
 from dataclasses import dataclass
@@ -17,6 +18,7 @@ from pathlib import Path
 import torch
 
 from grounders.base import NEURAL, GrounderError, Grounding, failed
+from grounders.integrity import check_finite, check_manifest, read_weights
 from grounders.neural.encoder import ModelConfig
 from grounders.neural.language import MAX_CHARS, PRONOUNS, parse_instruction
 from grounders.neural.perspective import to_speaker
@@ -43,15 +45,20 @@ class NeuralConfig:
 
 
 def load_two_stage(path: Path | str | None = None) -> TwoStage:
-    """The networks from a weights file; a missing or unreadable one is a GrounderError naming the fix."""
+    """The networks from a weights file: read bounded (a FIFO or a device in its place is refused,
+    never opened blocking), hash-checked against the manifest beside it, every tensor and
+    temperature finite (and temperatures > 0). Anything wrong is a GrounderError naming the file
+    and the command that rebuilds it."""
     path = Path(path) if path else WEIGHTS
     # A grounding is a few small batches: one thread does it in ~20 ms, while two threads on a
     # busy CPU spin waiting for each other and take ten times as long.
     torch.set_num_threads(1)
-    if not path.is_file():
+    if not path.exists():
         raise GrounderError(f"no neural grounder weights at {path}; build them with `{REBUILD}` (about 15 minutes)")
+    data = read_weights(path, REBUILD, "the neural grounder weights")
+    check_manifest(path.parent, {path.name: data}, REBUILD)
     try:
-        state = torch.load(path, map_location="cpu", weights_only=True)
+        state = torch.load(io.BytesIO(data), map_location="cpu", weights_only=True)
         vocab = Vocab(tuple(state["vocab"]))
         config = ModelConfig(**state["model_config"])
         s_model = SLSTM(config)
@@ -64,7 +71,26 @@ def load_two_stage(path: Path | str | None = None) -> TwoStage:
         detail = (str(exc).strip().splitlines() or [""])[0][:120]
         raise GrounderError(f"the neural grounder weights at {path} are damaged or from another version "
                             f"({type(exc).__name__}: {detail}); rebuild them with `{REBUILD}`") from None
+    _check_numbers(path, {**_prefixed("slstm", state["slstm"]), **_prefixed("rlstm", state["rlstm"])},
+                   {"temperature": temperature, "temperature_relational": temperature_relational})
     return TwoStage(s_model, r_model, vocab, temperature, temperature_relational)
+
+
+def _prefixed(prefix: str, tensors: dict) -> dict:
+    return {f"{prefix}.{k}": v for k, v in tensors.items()}
+
+
+def _check_numbers(path: Path, tensors: dict, temperatures: dict[str, float]) -> None:
+    """NaN weights made every turn fail inside OpenCV's kmeans; a temperature of 0 made NaN posteriors."""
+    for name, tensor in tensors.items():
+        if torch.is_tensor(tensor) and tensor.is_floating_point() and not bool(torch.isfinite(tensor).all()):
+            raise GrounderError(f"the neural grounder weights at {path} hold NaN or infinite values in {name}; "
+                                f"the file is damaged; rebuild it with `{REBUILD}`")
+    check_finite(temperatures.items(), path, REBUILD)
+    for name, value in temperatures.items():
+        if value <= 0:
+            raise GrounderError(f"the neural grounder weights at {path} have {name} {value!r}; a temperature must "
+                                f"be above 0; rebuild them with `{REBUILD}`")
 
 
 class NeuralGrounder:

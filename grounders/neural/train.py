@@ -317,6 +317,7 @@ def run(cfg: TrainConfig, args) -> int:
     hist = fit(s_model, r_model, data, cfg, deadline)
     args.out.mkdir(parents=True, exist_ok=True)
     weights = args.out / WEIGHTS_FILE
+    (args.out / MANIFEST_FILE).unlink(missing_ok=True)  # its sha256 is of the old weights: calibration loads these
     state = {"vocab": list(vocab.words), "model_config": asdict(mcfg), "temperature": 1.0,
              "slstm": s_model.state_dict(), "rlstm": r_model.state_dict()}
     torch.save(state, weights)
