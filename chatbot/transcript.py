@@ -33,6 +33,7 @@ from typing import Any
 
 import yaml
 
+from chatbot.bounded_yaml import YAMLLimitError, compose
 from world.scene import USER_POSITIONS, Scene, SceneError, load_scene, read_limited, scene_from_dict
 
 GROUNDER_NAMES = ("auto", "adcg", "neural")
@@ -271,17 +272,10 @@ def _refuse_tags(c: _Checker, root: yaml.Node | None) -> None:
 
 def parse_transcript(text: str, where: str = "<transcript>", base: Path | None = None) -> Transcript:
     """Validate transcript YAML text and build its scene. Raises TranscriptError naming the line."""
-    loader = yaml.SafeLoader(text)
     try:
-        root = loader.get_single_node()
-    except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark or exc.context_mark
-        line = f" line {mark.line + 1}" if mark else ""
-        raise TranscriptError(f"{where}:{line}: bad YAML: {exc.problem or exc.context}") from None
-    except (yaml.YAMLError, RecursionError) as exc:
-        raise TranscriptError(f"{where}: bad YAML: {exc}") from None
-    finally:
-        loader.dispose()
+        root, loader = compose(text)  # aliases counted as they expand; raw control bytes named by line
+    except YAMLLimitError as exc:
+        raise TranscriptError(f"{where}: {exc}") from None
     c = _Checker(where, loader)
     _refuse_tags(c, root)
     if root is None:
