@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import random
 import sys
 import time
@@ -38,6 +39,7 @@ from grounders.neural.expressions import (
     self_expression,
 )
 from grounders.neural.geometry import GEOM_DIM, region_geometry
+from world.files import open_regular, read_limited
 from world.scene import COLORS, USER_POSITIONS, Scene
 
 DEFAULT_DIR = Path("data/neural")
@@ -45,6 +47,7 @@ SPLIT_SEEDS = {"train": 0, "val": 100_000, "test": 200_000}  # disjoint scene se
 SELF_PER_REGION = 3
 PAIRS_PER_SCENE = 24
 IMAGE_PER_REGION = 2
+MAX_DATA_BYTES = 500_000_000  # the index of the default 2,000-scene split is a few MB
 FORMAT = 2  # bumped when the files change shape; `python -m grounders.neural.train` re-renders older ones
 
 
@@ -152,15 +155,17 @@ def save(data: SplitData, out_dir: Path, split: str) -> None:
 def is_current(out_dir: Path, split: str = "train") -> bool:
     """Whether `out_dir` holds a split written by this version of `save`."""
     try:
-        return json.loads((out_dir / f"{split}.json").read_text()).get("format") == FORMAT
-    except (OSError, ValueError):
+        return json.loads(read_limited(out_dir / f"{split}.json", MAX_DATA_BYTES, "dataset index")).get("format") == FORMAT
+    except (OSError, ValueError, AttributeError):
         return False
 
 
 def load(out_dir: Path, split: str) -> tuple[dict[str, np.ndarray], dict]:
     """The arrays and the expressions of one split written by `save`."""
-    arrays = dict(np.load(out_dir / f"{split}.npz"))
-    meta = json.loads((out_dir / f"{split}.json").read_text())
+    fd = open_regular(out_dir / f"{split}.npz")  # a FIFO or a device in its place is refused, never read
+    with os.fdopen(fd, "rb") as f, np.load(f, allow_pickle=False) as npz:
+        arrays = dict(npz)
+    meta = json.loads(read_limited(out_dir / f"{split}.json", MAX_DATA_BYTES, "dataset index"))
     return arrays, meta
 
 
