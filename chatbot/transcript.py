@@ -40,6 +40,7 @@ GROUNDER_NAMES = ("auto", "adcg", "neural")
 POLICY_NAMES = ("pomdp", "heuristic", "generic")
 EXPECT_KEYS = ("asks", "says", "picks", "places", "refuses", "grounder")
 MAX_BYTES = 2_000_000  # a transcript is a conversation, not a data set
+MAX_PARTS = 64  # a recording past MAX_BYTES continues in a new part; a chain this long is 128 MB of turns
 
 
 class TranscriptError(ValueError):
@@ -81,6 +82,7 @@ class Transcript:
     user_position: str | None = None
     description: str = ""
     path: Path | None = None
+    continues: str | None = None  # the file this one continues (a recording past MAX_BYTES rolls over)
 
 
 class _Checker:
@@ -281,7 +283,7 @@ def parse_transcript(text: str, where: str = "<transcript>", base: Path | None =
     if root is None:
         raise TranscriptError(f"{where}: the file is empty; a transcript needs 'version', 'scene' and 'turns'")
     keys = c.mapping(root, "the transcript", ("version", "scene", "user_position", "grounder", "policy",
-                                              "description", "recorded", "turns"))
+                                              "description", "recorded", "continues", "turns"))
     for required in ("version", "scene", "turns"):
         if required not in keys:
             raise c.fail(root, f"missing key {required!r}; a transcript needs 'version', 'scene' and 'turns'")
@@ -302,14 +304,42 @@ def parse_transcript(text: str, where: str = "<transcript>", base: Path | None =
         policy=c.text(keys["policy"], "'policy'", POLICY_NAMES) if "policy" in keys else "pomdp",
         user_position=c.text(keys["user_position"], "'user_position'", USER_POSITIONS) if "user_position" in keys else None,
         description=c.text(keys["description"], "'description'") if "description" in keys else "",
+        continues=_continues(c, keys["continues"]) if "continues" in keys else None,
     )
 
 
+def _continues(c: _Checker, node: yaml.Node) -> str:
+    name = c.text(node, "'continues'")
+    if not name or "/" in name or "\\" in name or name in (".", "..") or not name.endswith(".yaml"):
+        raise c.fail(node, f"'continues' is {name!r}; it names the earlier part, a .yaml file in the same folder")
+    return name
+
+
 def load_transcript(path: str | Path) -> Transcript:
-    """Read and validate a transcript file. Raises TranscriptError (never a traceback) for a bad file."""
+    """Read and validate a transcript file. Raises TranscriptError (never a traceback) for a bad file.
+
+    A file with `continues: NAME` is a later part of one recording: the parts before it are read
+    (the same folder, links not followed, at most MAX_PARTS), and the result holds the first
+    part's scene and settings and every part's turns in order, so it replays from the start."""
     path = Path(path)
+    t = _load_one(path, follow_links=True)
+    parts, seen = [t], {path.name}
+    while parts[0].continues is not None:
+        name = parts[0].continues
+        if name in seen or len(parts) >= MAX_PARTS:
+            why = "names itself or a later part" if name in seen else f"is more than {MAX_PARTS} parts long"
+            raise TranscriptError(f"{path}: the chain of 'continues' parts {why}; replay the first part instead")
+        seen.add(name)
+        parts.insert(0, _load_one(path.parent / name, follow_links=False))
+    first = parts[0]
+    turns = tuple(turn for part in parts for turn in part.turns)
+    return Transcript(first.scene, turns, first.grounder, first.policy, first.user_position,
+                      t.description or first.description, path, t.continues)
+
+
+def _load_one(path: Path, follow_links: bool) -> Transcript:
     try:
-        text = read_limited(path, MAX_BYTES, "transcript")  # refuses /dev/zero, pipes and directories unread
+        text = read_limited(path, MAX_BYTES, "transcript", follow_links)  # refuses /dev/zero, pipes and directories unread
     except FileNotFoundError:
         raise TranscriptError(f"{path}: no such transcript file") from None
     except (OSError, UnicodeDecodeError) as exc:
@@ -317,7 +347,7 @@ def load_transcript(path: str | Path) -> Transcript:
     except ValueError as exc:
         raise TranscriptError(str(exc)) from None
     t = parse_transcript(text, str(path), base=path.parent)
-    return Transcript(t.scene, t.turns, t.grounder, t.policy, t.user_position, t.description, path)
+    return Transcript(t.scene, t.turns, t.grounder, t.policy, t.user_position, t.description, path, t.continues)
 
 
 def _dump(data: Any) -> str:
@@ -330,6 +360,13 @@ def header_text(scene: Scene, grounder: str, policy: str, user: str | None, reco
     if user is not None:
         head["user_position"] = user
     return _dump(head) + "turns:\n"
+
+
+def continuation_header(header: str, previous: str) -> str:
+    """`header` (from header_text) for a later part of the same recording, continuing `previous`
+    (a file name in the same folder): the scene and settings stay those the recording began with."""
+    assert header.endswith("turns:\n")
+    return header[: -len("turns:\n")] + yaml.safe_dump({"continues": previous}, default_flow_style=False) + "turns:\n"
 
 
 def turn_text(turn: dict[str, Any]) -> str:
@@ -382,4 +419,5 @@ def replay_main(files: list[str], verbose: bool = False) -> int:
 
 
 __all__ = ["GROUNDER_NAMES", "POLICY_NAMES", "EXPECT_KEYS", "TranscriptError", "Expect", "Turn", "Transcript",
-           "parse_transcript", "load_transcript", "header_text", "turn_text", "TranscriptWriter", "replay_main"]
+           "parse_transcript", "load_transcript", "header_text", "continuation_header", "turn_text", "TranscriptWriter",
+           "replay_main", "MAX_BYTES", "MAX_PARTS"]

@@ -321,6 +321,10 @@ def scene_from_dict(data: Any, where: str = "<scene>") -> Scene:
     """Build and validate a Scene from parsed JSON. Raises SceneError naming `where`."""
     if not isinstance(data, dict):
         raise SceneError(f"{where}: a scene must be a JSON object with 'version' and 'objects', got {type(data).__name__}")
+    if "objects" not in data and "version" not in data:
+        # Another program's JSON: its key names are its business, not something to echo back.
+        raise SceneError(f"{where}: this JSON is not a robochat scene (it has no 'version' or 'objects' field); "
+                         "a scene looks like {\"version\": 1, \"objects\": [...]}")
     unknown = sorted(set(data) - _SCENE_KEYS)
     if unknown:
         raise SceneError(f"{where}: unknown field(s) {', '.join(map(repr, unknown))}; known: {', '.join(sorted(_SCENE_KEYS))}")
