@@ -11,6 +11,7 @@ import sys
 from typing import TextIO
 
 from chatbot.commands import Outcome, Session, printable
+from chatbot.line_bounds import read_line
 from chatbot.startup import StartConfig, StartError, check_start, scene_map, start_session
 from world.scene import SceneError
 
@@ -44,11 +45,10 @@ def converse(session: Session, lines: TextIO, out: TextIO, first_map: str = "", 
         if interactive:
             out.write("you> ")
             out.flush()
-        raw = lines.readline()
-        if not raw:
+        line = read_line(lines)  # at most MAX_LINE characters kept: a 50 MB line is skipped, not stored
+        if line is None:
             out.write("\n" if interactive else "")
             break
-        line = raw.rstrip("\r\n")
         if not interactive:
             out.write(f"you> {printable(line)}\n")
         outcome = session.run(line)

@@ -24,6 +24,7 @@ from typing import Any
 from chatbot.handlers import CommandHandlers
 from chatbot.intent import clean_input, parse_command
 from chatbot.perspective import resolve
+from chatbot.line_bounds import cut_line
 from chatbot.recorder import Recorder
 from chatbot.reply import Reply
 from chatbot.router import MODES, Router
@@ -171,6 +172,8 @@ class DialogManager(CommandHandlers):
 
     def handle(self, text: str) -> Reply:
         """Answer one utterance. Never raises; the turn is in the transcript before this returns."""
+        if isinstance(text, str):
+            text = cut_line(text)  # what is answered is what is recorded: a replay gives the same reply
         with self._lock:
             self._events = []
             try:

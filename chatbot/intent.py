@@ -13,6 +13,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from chatbot.line_bounds import MAX_LINE, cut_length
 from grounders.lexicon import REGION_WORDS, RELATION_PATTERNS
 
 KINDS = ("pick", "place", "put_down", "put_back", "point", "undo", "reset", "look", "help", "unknown")
@@ -226,6 +227,10 @@ def clean_input(text: object) -> tuple[str, str | None]:
     """
     if not isinstance(text, str):
         return "", f"I can only read text, not {type(text).__name__}. Nothing changed."
+    cut = cut_length(text)
+    if cut is not None:  # the reader kept only the start of the line (line_bounds.py)
+        return "", (f"That line was {cut} characters; I read the first {MAX_LINE} and take one instruction of at "
+                    f"most {MAX_CHARS} characters at a time. Nothing changed; please type a single instruction.")
     cleaned = _ESCAPES.sub(" ", text)  # terminal escape sequences, whole, not just their ESC byte
     cleaned = "".join(ch if ch.isprintable() else " " if ch.isspace() else "" for ch in cleaned)
     cleaned = re.sub(r"\s+", " ", cleaned).strip()
