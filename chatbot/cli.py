@@ -3,8 +3,12 @@
 from __future__ import annotations
 
 import argparse
+import errno
+import os
 import sys
 
+from chatbot.text_safety import safe_text
+from grounders.base import GrounderError
 from world.scene import USER_POSITIONS, Scene, SceneError, load_scene
 
 GENERATORS = ("tabletop", "blocks", "row", "column", "tower", "group", "scatter", "mixed")
@@ -40,8 +44,8 @@ def cmd_ground(args: argparse.Namespace) -> int:
         print(grounding.to_json())
     else:
         ids = ", ".join(str(i) for i in grounding.referents) or "nothing"
-        print(f"{args.text!r} -> {ids}" + (" (ambiguous)" if grounding.ambiguous else "")
-              + (f": {grounding.reason}" if grounding.reason else ""))
+        print(safe_text(f"{args.text!r} -> {ids}" + (" (ambiguous)" if grounding.ambiguous else "")
+                        + (f": {grounding.reason}" if grounding.reason else "")))
     if args.explain and grounding.phrases is not None:
         _print_phrases(grounding.phrases.to_dict(), 0)
     if args.image:
@@ -119,16 +123,51 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
+    if sys.stdout is None:  # started with fd 1 closed (`robochat ... >&-`)
+        _say("robochat: standard output is closed; nothing written (run it with an output to write to)")
+        return 1
     try:
-        return args.func(args)
-    except SceneError as exc:
-        print(f"robochat: {exc}", file=sys.stderr)
+        status = args.func(args)
+        sys.stdout.flush()  # a full disk shows here, not as a traceback at exit
+        return status
+    except (SceneError, GrounderError) as exc:
+        # GrounderError: missing, truncated or damaged weights; the message names the rebuild command
+        _say(f"robochat: {safe_text(exc)}")
         return 2
     except KeyboardInterrupt:
         return 130
     except BrokenPipeError:  # `robochat scene | head`: the reader left; say nothing more
-        sys.stderr.close()
+        _silence_stdout()
         return 0
+    except OSError as exc:
+        if not _is_stdout_error(exc):
+            raise
+        _silence_stdout()
+        _say(f"robochat: cannot write the output ({exc.strerror or exc}); standard output is closed or full")
+        return 1
+
+
+def _is_stdout_error(exc: OSError) -> bool:
+    """A write to standard output that failed: closed (EBADF, EPIPE) or full (ENOSPC, EFBIG, EIO)."""
+    return exc.errno in (errno.EBADF, errno.EPIPE, errno.ENOSPC, errno.EFBIG, errno.EIO) or (
+        isinstance(exc, ValueError) and "closed file" in str(exc))
+
+
+def _silence_stdout() -> None:
+    """Point fd 1 at /dev/null, so that the interpreter's last flush at exit cannot fail again."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, 1)
+        os.close(devnull)
+    except OSError:
+        pass
+
+
+def _say(message: str) -> None:
+    try:
+        print(message, file=sys.stderr, flush=True)
+    except (OSError, ValueError):
+        pass  # stderr is gone too: the exit status says it
 
 
 if __name__ == "__main__":

@@ -16,6 +16,7 @@ from typing import Any
 
 from chatbot.reply import Reply
 from chatbot.saving import SaveRefused, save_scene, save_transcript
+from chatbot.text_safety import safe_text
 from world.scene import USER_POSITIONS, SceneError, load_scene
 
 POLICIES = ("pomdp", "heuristic", "generic")
@@ -90,8 +91,10 @@ class Outcome:
 
 
 def printable(text: str, limit: int = MAX_ECHO) -> str:
-    """`text` safe to echo on a terminal: control characters spelled out, long lines shortened."""
-    shown = "".join(ch if ch.isprintable() or ch == " " else repr(ch)[1:-1] for ch in text[: limit + 1])
+    """`text` safe to echo on a terminal: control characters, bidi controls and lone surrogates
+    spelled out (text_safety.safe_text), long lines shortened."""
+    text = text if isinstance(text, str) else str(text)
+    shown = safe_text(text[: limit + 1])
     if len(text) > limit:
         shown = f"{shown[:limit]}... (+{len(text) - limit} more characters)"
     return shown

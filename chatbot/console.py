@@ -12,6 +12,7 @@ from typing import TextIO
 
 from chatbot.commands import Outcome, Session, printable
 from chatbot.line_bounds import read_line
+from chatbot.text_safety import safe_text
 from chatbot.startup import StartConfig, StartError, check_start, scene_map, start_session
 from world.scene import SceneError
 
@@ -37,10 +38,26 @@ def _indent(prefix: str, text: str) -> str:
     return "\n".join([prefix + lines[0]] + [pad + line for line in lines[1:]])
 
 
+class SafeOutput:
+    """A text stream that writes everything through `safe_text`: a label, a name or a file name
+    from a file never reaches the terminal as an escape sequence, a bidi override or a lone
+    surrogate (which would stop the console with a UnicodeEncodeError)."""
+
+    def __init__(self, out: TextIO) -> None:
+        self._out = out
+
+    def write(self, text: str) -> int:
+        return self._out.write(safe_text(text, multiline=True))
+
+    def flush(self) -> None:
+        self._out.flush()
+
+
 def converse(session: Session, lines: TextIO, out: TextIO, first_map: str = "", interactive: bool = False) -> int:
     """Feed every line of `lines` through `session`, printing each exchange. Returns 0 at the end
     of input or after /quit. `interactive` (a person at a terminal) prompts instead of echoing."""
     last_map = first_map
+    out = out if isinstance(out, SafeOutput) else SafeOutput(out)
     while True:
         if interactive:
             out.write("you> ")
@@ -73,21 +90,21 @@ def run_console(args: argparse.Namespace) -> int:
         check_start(config)
         session = start_session(config, progress=_progress)
     except (StartError, FileExistsError) as exc:
-        print(f"robochat: {exc}", file=sys.stderr)
+        print(f"robochat: {safe_text(exc)}", file=sys.stderr)
         return 2
     except SceneError:
         raise  # cli.py names the file and exits 2
     except Exception as exc:  # noqa: BLE001 - a start-up fault is a sentence, not a traceback
-        print(f"robochat: could not start the dialog ({type(exc).__name__}: {exc}); "
+        print(f"robochat: could not start the dialog ({type(exc).__name__}: {safe_text(exc)}); "
               "`make setup` reinstalls the dependencies", file=sys.stderr)
         return 1
     dialog = session.dialog
     first_map = scene_map(dialog.scene)
-    sys.stdout.write(first_map.rstrip("\n") + "\n")
+    SafeOutput(sys.stdout).write(first_map.rstrip("\n") + "\n")
     status = dialog.state if isinstance(dialog.state, dict) else {}
     print(f"robochat: scene {status.get('scene', '?')}, grounder {status.get('grounder', '?')}, "
           f"policy {status.get('policy', '?')}, user {status.get('user', '?')}; "
-          f"transcript {dialog.transcript_path}", file=sys.stderr, flush=True)
+          f"transcript {safe_text(dialog.transcript_path)}", file=sys.stderr, flush=True)
     try:
         return converse(session, sys.stdin, sys.stdout, first_map, interactive=sys.stdin.isatty())
     finally:
@@ -96,4 +113,4 @@ def run_console(args: argparse.Namespace) -> int:
             close()  # the transcript is already on disk turn by turn; this releases the file and the sim
 
 
-__all__ = ["run_console", "converse"]
+__all__ = ["run_console", "converse", "SafeOutput"]

@@ -9,6 +9,8 @@ from rich.table import Table
 from rich.text import Text
 from textual.widgets import Static
 
+from chatbot.text_safety import safe_text
+
 
 class BeliefPanel(Static):
     """Hidden while idle; while clarifying, one row per candidate: id, name, bar, probability."""
@@ -33,7 +35,7 @@ class BeliefPanel(Static):
         table.add_column(justify="right")
         table.add_column()
         for obj, p in sorted(self.belief.items(), key=lambda kv: (-kv[1], kv[0])):
-            name = (labels or {}).get(obj, "")
+            name = safe_text((labels or {}).get(obj, ""))
             mark = Text("<- asking", style="bold") if obj == asking else Text("")
             table.add_row(str(obj), Text(name), Bar(1.0, 0.0, p, width=16, color="green", bgcolor="grey23"), f"{p:.2f}", mark)
         self.update(table)

@@ -8,6 +8,7 @@ from textual.containers import VerticalScroll
 from textual.widgets import Static
 
 from chatbot.commands import printable
+from chatbot.text_safety import safe_text
 
 SPEAKERS = {"user": "you", "robot": "robot", "note": "", "error": "robot"}
 
@@ -21,7 +22,8 @@ class Turn(Static):
         self.text = text
         label = SPEAKERS[speaker]
         # Text, not markup: a typed '[bold]' or '[/]' must show as typed, never restyle the log.
-        self.update(Text.assemble((f"{label}> " if label else "", "bold"), text))
+        # safe_text: a label or a file name from a file may hold ESC, BEL or U+202E; shown escaped.
+        self.update(Text.assemble((f"{label}> " if label else "", "bold"), safe_text(text, multiline=True)))
 
 
 class ConversationLog(VerticalScroll, can_focus=True):

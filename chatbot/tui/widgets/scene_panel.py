@@ -10,6 +10,7 @@ from rich.text import Text
 from textual.widgets import Static
 
 from chatbot.reply import Reply
+from chatbot.text_safety import safe_text
 
 TARGET_STYLE = "bold reverse"
 
@@ -42,6 +43,7 @@ class ScenePanel(Static):
 
     def show(self, map_text: str, target: int | None = None, held: list[int] | None = None,
              labels: dict[int, str] | None = None) -> None:
+        map_text = safe_text(map_text, multiline=True)  # labels come from scene files
         text = Text(map_text.rstrip("\n"), no_wrap=True, overflow="crop")  # a wrapped map is unreadable
         # The map stars the last target itself; the panel only makes that mark stand out. A reply
         # that starred nothing (a question) still has a target: the object asked about.
@@ -52,7 +54,7 @@ class ScenePanel(Static):
         text.highlight_regex(r"\bheld\b|holding [a-z]\d+", "bold")
         if not re.search(r"\bheld\b|holding", map_text):
             for obj in held or []:
-                name = (labels or {}).get(obj, "")
+                name = safe_text((labels or {}).get(obj, ""))
                 text.append(f"\nheld: {obj}" + (f" ({name})" if name else ""), style="bold")
         self.map_text, self.target = map_text, target
         self.update(text)

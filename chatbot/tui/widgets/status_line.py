@@ -8,6 +8,8 @@ from typing import Any
 from rich.text import Text
 from textual.widgets import Static
 
+from chatbot.text_safety import safe_text
+
 
 def describe_state(state: dict[str, Any]) -> str:
     """One line from a Reply's `state`: 'grounder auto -> adcg (counts) | policy pomdp | ...'."""
@@ -36,9 +38,9 @@ class StatusLine(Static):
         if state is not None:
             self.state = dict(state)
         if activity is not None:
-            self.activity = activity
+            self.activity = safe_text(activity)
         line = Text(f"[{self.activity}] " if self.activity else "", style="bold")
-        line.append(describe_state(self.state) if self.state else "starting")
+        line.append(safe_text(describe_state(self.state)) if self.state else "starting")
         self.update(line)
 
     @property
