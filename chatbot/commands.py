@@ -16,7 +16,7 @@ from typing import Any
 
 from chatbot.reply import Reply
 from chatbot.saving import SaveRefused, save_scene, save_transcript
-from chatbot.text_safety import safe_text
+from chatbot.text_safety import safe_name, safe_text
 from world.scene import USER_POSITIONS, SceneError, load_scene
 
 POLICIES = ("pomdp", "heuristic", "generic")
@@ -225,12 +225,13 @@ class Session:
     def _cmd_load(self, path: str) -> Outcome:
         target = Path(path).expanduser()
         if target.suffix.lower() in (".yaml", ".yml"):
-            return Outcome(f"{path} looks like a transcript; /load reads scene JSON, /replay {path} replays it.",
+            shown = safe_name(path)
+            return Outcome(f"{shown} looks like a transcript; /load reads scene JSON, /replay {shown} replays it.",
                            ok=False)
         try:
             scene = load_scene(target)
         except SceneError as exc:
-            return Outcome(f"Could not load that scene: {exc}. The current scene is unchanged.", ok=False)
+            return Outcome(f"Could not load that scene: {safe_text(exc)}. The current scene is unchanged.", ok=False)
         return self._from_reply(self.dialog.new_scene(scene))
 
     def _cmd_save(self, path: str, *flags: str) -> Outcome:
@@ -241,11 +242,11 @@ class Session:
         try:
             if Path(path).suffix.lower() == ".json":
                 written = save_scene(self.dialog.scene, path, overwrite=overwrite)
-                return Outcome(f"Saved the current scene to {written}; /load {written} starts on it again.")
+                return Outcome(f"Saved the current scene to {safe_name(written)}; /load {safe_name(written)} starts on it again.")
             written = save_transcript(self.dialog, path, overwrite=overwrite)
         except SaveRefused as exc:
             return Outcome(str(exc), ok=False)
-        return Outcome(f"Saved the transcript so far to {written}; /replay {written} plays it back.")
+        return Outcome(f"Saved the transcript so far to {safe_name(written)}; /replay {safe_name(written)} plays it back.")
 
     def _cmd_reset(self) -> Outcome:
         return self._from_reply(self.dialog.reset())
@@ -276,7 +277,7 @@ class Session:
         try:
             transcript = load_transcript(Path(path).expanduser())
         except TranscriptError as exc:
-            return Outcome(f"Could not replay that transcript: {exc}. Nothing changed.", ok=False)
+            return Outcome(f"Could not replay that transcript: {safe_text(exc)}. Nothing changed.", ok=False)
         dialog = self.dialog
         dialog.new_scene(transcript.scene)
         dialog.set_grounder(transcript.grounder)
@@ -287,7 +288,7 @@ class Session:
         bad = [i + 1 for i, t in enumerate(turns) if not t.ok]
         verdict = (f"all {len(turns)} turns as expected" if not bad
                    else f"{len(bad)} of {len(turns)} turns differ (turn {', '.join(map(str, bad))})")
-        return Outcome(f"Replayed {path}: {verdict}. You can carry on from here.", ok=not bad, turns=tuple(turns))
+        return Outcome(f"Replayed {safe_name(path)}: {verdict}. You can carry on from here.", ok=not bad, turns=tuple(turns))
 
     def _replay_turn(self, turn: Any, check_turn: Any) -> ReplayedTurn:
         """One transcript turn (words, or a `set` of settings shown as the slash commands it stands for)."""

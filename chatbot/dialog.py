@@ -18,6 +18,7 @@ import logging
 import threading
 import time
 from collections.abc import Callable, Mapping
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -184,8 +185,7 @@ class DialogManager(CommandHandlers):
                 reply = self._reply(f"Something went wrong inside me ({type(exc).__name__}: {exc}). The "
                                     "conversation and its transcript are intact; try again, or say 'reset'.",
                                     {"type": "error", "error": type(exc).__name__})
-            self._record({"user": text if isinstance(text, str) else repr(text)}, reply)
-            return reply
+            return self._record({"user": text if isinstance(text, str) else repr(text)}, reply)
 
     def set_policy(self, name: str) -> Reply:
         with self._lock:
@@ -249,12 +249,13 @@ class DialogManager(CommandHandlers):
         """
         path = Path(path).expanduser()
         with self._lock:
-            if path.exists() and not overwrite:
-                raise FileExistsError(f"{path} already exists; nothing written. Choose another name, or "
-                                      "ask to overwrite it explicitly.")
-            if path.exists() and path.is_dir():
+            if path.is_dir():
                 raise IsADirectoryError(f"{path} is a directory; name a file such as {path / 'dialog.yaml'}")
-            return self._recorder.save(path)
+            try:  # from memory, the whole conversation, opened without following links
+                return self._recorder.save(path, overwrite=overwrite)
+            except FileExistsError:
+                raise FileExistsError(f"{path} already exists; nothing written. Choose another name, or "
+                                      "ask to overwrite it explicitly.") from None
 
     def close(self) -> None:
         with self._lock:
@@ -337,13 +338,19 @@ class DialogManager(CommandHandlers):
     def _setting(self, key: str, value: str, text: str) -> Reply:
         self._events = [{"type": "setting", key: value}]
         reply = self._reply(text)
-        self._record({"set": {key: value}}, reply)
-        return reply
+        return self._record({"set": {key: value}}, reply)
 
-    def _record(self, turn: dict[str, Any], reply: Reply) -> None:
+    def _record(self, turn: dict[str, Any], reply: Reply) -> Reply:
+        """Record the turn; the reply shown, with a sentence added when the autosave failed (the
+        recorded reply never has it: a replay of the file would not fail to write)."""
         self._st.turn += 1
         digest = self._sim.state_digest() if self._sim is not None else None
-        self._recorder.record(turn, reply, digest)
+        problem = self._recorder.record(turn, reply, digest)
+        if problem is None:
+            return reply
+        return replace(reply, text=f"{reply.text}\n{problem}",
+                       events=reply.events + ({"type": "transcript_error", "error": problem},),
+                       state={**reply.state, "transcript_error": problem})
 
 
 __all__ = ["DialogManager", "shared_grounder"]

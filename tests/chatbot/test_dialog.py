@@ -6,6 +6,7 @@ import pytest
 
 from chatbot.dialog import DialogManager
 from chatbot.reply import Reply
+from chatbot.transcript import load_transcript
 from tests.chatbot.dialog_support import SCENE, ScriptedGrounder, reply_changing_nothing
 
 
@@ -170,8 +171,11 @@ def test_autosave_writes_every_turn_and_never_overwrites(tmp_path):
         dm.handle("pick up the blue block")
         text = path.read_text()
         assert "pick up the blue block" in text and "picks: 2" in text
-        dm.handle("x" * 10_240)
-        assert "x" * 10_240 in path.read_text()  # the transcript keeps what was typed
+        reply = dm.handle("x" * 10_240)
+        # the transcript keeps what the dialog answered: the line cut at 10,000, marked, as the reply says
+        recorded = load_transcript(path).turns[-1]
+        assert recorded.user == "x" * 10_000 + " [line cut: 10240 characters in all]" and recorded.robot == reply.text
+        assert "10240 characters" in reply.text
         with pytest.raises(FileExistsError, match="already exists"):
             dm.save_transcript(path)
         copy = dm.save_transcript(tmp_path / "copy.yaml")
