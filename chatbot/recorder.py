@@ -75,9 +75,9 @@ class Recorder:
         FileExistsError: an explicit `path` that already exists (never overwritten).
     """
 
-    def __init__(self, path: str | Path | None | bool, header: str, part_bytes: int = PART_BYTES):
+    def __init__(self, path: str | Path | None | bool, header: str, part_bytes: int | None = None):
         self.header = header
-        self.part_bytes = part_bytes
+        self.part_bytes = part_bytes or PART_BYTES
         self._turns: list[str] = []  # this scene's turns, as written
         self._written = 0  # how many of them are on disk
         self._log: TurnLog | None = None

@@ -117,9 +117,11 @@ class TurnLog:
             raise TurnLogError(f"{safe_name(self.path)} not written: {_why(exc)}") from None
         try:
             st = _check_regular(fd, self.path)
-            if (st.st_dev, st.st_ino) != self._identity:
-                raise TurnLogError(f"{safe_name(self.path)} not written: it was replaced by another "
-                                                 "file since the conversation began")
+            # Same device and inode and the length this log left it at: an inode number can be
+            # reused at once by a file made in its place, the length then differs.
+            if (st.st_dev, st.st_ino) != self._identity or st.st_size != self.size:
+                raise TurnLogError(f"{safe_name(self.path)} not written: it was replaced or changed by "
+                                   "something else since the conversation began")
             before = st.st_size
             try:
                 _write_all(fd, data)

@@ -23,6 +23,8 @@ def describe_state(state: dict[str, Any]) -> str:
              f"scene {state.get('scene', '?')}"]
     if state.get("transcript"):
         parts.append(f"transcript {state['transcript']}")
+    if state.get("transcript_error"):
+        parts.append("AUTOSAVE NOT WRITTEN (see the reply; /save FILE keeps everything)")
     return " | ".join(parts)
 
 
