@@ -1,7 +1,8 @@
 """Language -> which object(s): the ADCG factor-graph grounder and the INGRESS neural grounder.
 
 `GROUNDERS` maps a name (`ADCG`, `NEURAL`) to a zero-argument factory; factories import
-lazily so that using ADCG never loads torch. Knows nothing of dialog; imports only `world`.
+lazily so that using ADCG never loads torch. `Router` ("auto") picks a grounder per utterance
+and says why. Knows nothing of dialog; imports only `world`.
 """
 
 from __future__ import annotations
@@ -9,6 +10,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from grounders.base import ADCG, NEURAL, Grounder, GrounderError, Grounding, GroundingFailed, PhraseGrounding
+from grounders.router import MODES, Route, Router
 
 
 def _adcg() -> Grounder:
@@ -25,4 +27,5 @@ def _neural() -> Grounder:
 
 GROUNDERS: dict[str, Callable[[], Grounder]] = {ADCG: _adcg, NEURAL: _neural}
 
-__all__ = ["GROUNDERS", "ADCG", "NEURAL", "Grounder", "GrounderError", "GroundingFailed", "Grounding", "PhraseGrounding"]
+__all__ = ["GROUNDERS", "ADCG", "NEURAL", "MODES", "Grounder", "GrounderError", "GroundingFailed", "Grounding",
+           "PhraseGrounding", "Route", "Router"]

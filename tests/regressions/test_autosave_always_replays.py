@@ -10,10 +10,10 @@ from __future__ import annotations
 
 import pytest
 
-import chatbot.recorder as recorder
+import chatbot.transcripts.recorder as recorder
 from chatbot.dialog import DialogManager
-from chatbot.replay import replay_files
-from chatbot.transcript import load_transcript
+from chatbot.transcripts.format import load_transcript
+from chatbot.transcripts.replay import replay_files
 from tests.chatbot.dialog_support import ScriptedGrounder
 from world.scene import Scene, SceneObject
 

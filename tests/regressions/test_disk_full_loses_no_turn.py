@@ -17,8 +17,8 @@ import sys
 import textwrap
 from pathlib import Path
 
-from chatbot.replay import replay_files
-from chatbot.transcript import load_transcript
+from chatbot.transcripts.format import load_transcript
+from chatbot.transcripts.replay import replay_files
 from tests.chatbot.dialog_support import ScriptedGrounder
 
 ROOT = Path(__file__).resolve().parents[2]

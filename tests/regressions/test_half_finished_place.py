@@ -1,7 +1,7 @@
 """Half-finished place commands (found by `python -m chatbot.stress`): "move it to the left of" was
 grounded as the object phrase "it to the left of" ("I can't find it to the left of here"), and "put it
 on the" grounded "the" as a landmark. Now the destination counts as not said yet, and the dialog asks
-where to put the object (chatbot/intent.py).
+where to put the object (chatbot/dialog/intent.py).
 """
 
 from __future__ import annotations
@@ -9,7 +9,7 @@ from __future__ import annotations
 import pytest
 
 from chatbot.dialog import DialogManager
-from chatbot.intent import parse_command
+from chatbot.dialog.intent import parse_command
 from tests.chatbot.dialog_support import SCENE, ScriptedGrounder
 
 
@@ -30,7 +30,7 @@ def test_whole_place_commands_still_parse():
 def test_dialog_asks_where():
     dm = DialogManager(SCENE, grounders={"adcg": ScriptedGrounder("adcg")}, grounder="adcg", transcript=False)
     try:
-        assert "picked" in [e["type"] for e in dm.handle("pick up the blue block").events]
+        assert "picked" in [e.TYPE for e in dm.handle("pick up the blue block").events]
         for text in ("move it to the left of", "put it on the"):
             reply = dm.handle(text)
             assert reply.text.startswith("Where should I put the medium blue block (2)?"), reply.text

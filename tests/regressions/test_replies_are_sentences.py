@@ -1,6 +1,6 @@
 """Every reply is a sentence (found by `python -m chatbot.stress`): the reply to an answer the dialog
 could not read ended with a bare parenthesis, "Do you mean the brown ball? (yes, no, describe it,
-or 'cancel')", in about one turn in ten of the fuzz while a question was open (chatbot/asking.py).
+or 'cancel')", in about one turn in ten of the fuzz while a question was open (chatbot/dialog/asking.py).
 """
 
 from __future__ import annotations
@@ -8,8 +8,8 @@ from __future__ import annotations
 import pytest
 
 from chatbot.dialog import DialogManager
-from chatbot.stress.fuzz import is_sentence
-from chatbot.stress.utterances import utterances
+from chatbot.evaluation.stress.fuzz import is_sentence
+from chatbot.evaluation.stress.utterances import utterances
 from tests.chatbot.dialog_support import SCENE, ScriptedGrounder
 
 
@@ -23,9 +23,9 @@ def dm():
 def test_unreadable_answer_gets_a_sentence(dm):
     dm.new_scene(SCENE)
     question = dm.handle("pick up the red block")  # two red blocks: a question
-    assert any(e["type"] == "asked" for e in question.events)
+    assert any(e.TYPE == "asked" for e in question.events)
     reply = dm.handle("blorp zzzt")
-    assert any(e["type"] == "unclear_answer" for e in reply.events)
+    assert any(e.TYPE == "unclear_answer" for e in reply.events)
     assert is_sentence(reply.text), reply.text
     assert "cancel" in reply.text and dm.state["mode"] == "clarifying"
 

@@ -9,13 +9,13 @@ from __future__ import annotations
 
 import os
 
-import chatbot.saving as saving
-from chatbot.commands import Session
-from chatbot.dialog import DialogManager
-from chatbot.turn_log import TurnLog, TurnLogError, write_new
-from tests.chatbot.dialog_support import SCENE, ScriptedGrounder
-
 import pytest
+
+import chatbot.transcripts.saving as saving
+from chatbot.app.commands import Session
+from chatbot.dialog import DialogManager
+from chatbot.transcripts.turn_log import TurnLog, TurnLogError, write_new
+from tests.chatbot.dialog_support import SCENE, ScriptedGrounder
 
 
 def _dialog(path):

@@ -13,7 +13,7 @@ import os
 
 import pytest
 
-from chatbot.transcript import TranscriptError, parse_transcript
+from chatbot.transcripts.format import TranscriptError, parse_transcript
 from world import files
 from world.scene import MAX_STRUCTURE_MEMBERS, SceneError, load_scene, scene_from_dict
 

@@ -1,0 +1,256 @@
+"""Which grounder takes an utterance, and why.
+
+`Router(mode, grounders)`: mode "adcg" or "neural" forces one grounder for the whole
+conversation; "auto" decides per utterance and records the reason:
+
+1. words for structures (row, column, tower, group, ...), counts ("two", "3") or
+   ordinals ("second", "last", "middle ... of") -> ADCG, the grounder with abstract
+   symbols for containers, numbers and indices (ADCG paper section 4);
+2. a scene of blocks only -> ADCG (blocks differ only in colour, size and place:
+   symbolic features say everything);
+3. open-vocabulary words (ones outside ADCG's lexicon: "rubber", "shiny", "striped",
+   a printed label) -> the neural grounder, which scores any caption;
+4. otherwise both are asked and the higher calibrated confidence decides.
+
+A rule's grounder that finds nothing, or is unsure (confidence below LOW_CONFIDENCE),
+is checked against the other, and the higher confidence wins, except that ADCG's reasoned
+"nothing" under rule 1 stands ("I don't see a row of five here": the neural grounder has no
+rows, counts or ordinals to know better); a grounder that cannot load (missing weights) is
+skipped with the reason said.
+
+A grounder that raises `GrounderError` while grounding has failed: the router logs it and
+raises `GroundingFailed` (naming the grounder) rather than take the failure for "found
+nothing" and ask the other grounder; the dialog says that the grounder failed.
+
+Errors:
+    GroundingFailed(GrounderError)   a grounder raised while grounding `text`
+"""
+
+from __future__ import annotations
+
+import logging
+import re
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field, replace
+
+from grounders import lexicon
+from grounders.base import ADCG, NEURAL, Grounder, GrounderError, Grounding, GroundingFailed, failed
+from world.scene import COLORS, KINDS, SIZES, Scene
+
+# The grounder modes: every name in grounders.GROUNDERS forces that grounder; AUTO routes per utterance.
+AUTO = "auto"
+GROUNDER_NAMES = (ADCG, NEURAL)  # the keys of grounders.GROUNDERS
+MODES = (AUTO, *GROUNDER_NAMES)
+DEFAULT_MODE = AUTO
+log = logging.getLogger(__name__)
+LOW_CONFIDENCE = 0.5  # below this a rule's choice is checked against the other grounder
+# Rule 1's reasons: what only ADCG's symbols express. A rule-1 "nothing" from ADCG stands (Router.route).
+_STRUCTURE, _COUNT, _ORDINAL = "structure word", "count word", "ordinal word"
+_ADCG_ONLY_RULES = (_STRUCTURE, _COUNT, _ORDINAL)
+
+STRUCTURE_WORDS = frozenset(
+    "row rows line lines column columns col tower towers stack stacks pile piles group groups cluster clusters "
+    "bunch bunches heap heaps set sets pair pairs".split())
+COUNT_WORDS = frozenset("two three four five six seven eight nine ten eleven twelve both couple".split())
+ORDINAL_WORDS = frozenset(
+    "first second third fourth fifth sixth seventh eighth ninth tenth eleventh twelfth last middle "
+    "1st 2nd 3rd 4th 5th 6th 7th 8th 9th 10th 11th 12th".split())
+# The words a symbolic world model can ground without a learned caption model: kinds,
+# colours, sizes, directions, and the function words of a command.
+SYMBOLIC_WORDS = frozenset(
+    set(KINDS) | set(COLORS) | set(SIZES) | {k + "s" for k in KINDS}
+    | set("cube cubes box boxes object objects thing things one ones item items piece pieces".split())
+    | set("small little tiny big large huge medium sized size smaller larger bigger biggest smallest largest".split())
+    | set("left right front back behind near far middle centre center top bottom side edge end corner "
+          "leftmost rightmost nearest farthest furthest closest close closer next beside between near "
+          "above below under over on onto in into of from to at by with the a an this that these those "
+          "it its me my you your robot table other another same which who is are and or not any "
+          "pick up put place move set get grab take give hand show point lift drop stack".split())
+)
+
+
+_symbolic_cache: frozenset[str] | None = None
+
+
+def symbolic_words() -> frozenset[str]:
+    """The words ADCG's symbols cover: its lexicon (grounders/lexicon.py) and SYMBOLIC_WORDS.
+
+    A word outside this set is one only a learned caption model can score: open vocabulary.
+    """
+    global _symbolic_cache
+    if _symbolic_cache is None:
+        words = set(SYMBOLIC_WORDS) | lexicon.symbol_vocabulary()
+        _symbolic_cache = frozenset(words)
+    return _symbolic_cache
+
+
+def words_of(text: str) -> list[str]:
+    """Lower-case words, matched as whole words (never substrings: 'me' is not in 'metal')."""
+    return re.findall(r"[a-z0-9']+", text.lower())
+
+
+@dataclass(frozen=True)
+class Route:
+    """The grounding that answered, which grounder gave it, and why that one.
+
+    `considered` holds the calibrated confidence of every grounder that was asked.
+    """
+
+    grounder: str
+    reason: str
+    grounding: Grounding
+    considered: dict[str, float] = field(default_factory=dict)
+
+
+def rule_for(text: str, scene: Scene) -> tuple[str | None, str]:
+    """(grounder or None, reason) from the words and the scene alone; None means ask both."""
+    words = words_of(text)
+    hits = [w for w in words if w in STRUCTURE_WORDS]
+    if hits:
+        return ADCG, f"{_STRUCTURE} '{hits[0]}'"
+    counts = [w for w in words if w in COUNT_WORDS or w.isdigit()]
+    if counts:
+        return ADCG, f"{_COUNT} '{counts[0]}'"
+    ordinals = [w for w in words if w in ORDINAL_WORDS]
+    if ordinals:
+        return ADCG, f"{_ORDINAL} '{ordinals[0]}'"
+    if scene.objects and all(o.kind == "block" for o in scene.objects):
+        return ADCG, "a scene of blocks only"
+    labels = {o.label.lower() for o in scene.objects if o.label}
+    known = symbolic_words()
+    open_words = [w for w in words if w not in known and w not in labels]
+    open_words += [w for w in words if w in labels]
+    if open_words:
+        return NEURAL, "open-vocabulary word" + ("s " if len(open_words) > 1 else " ") + ", ".join(
+            f"'{w}'" for w in open_words[:3])
+    return None, "no rule applies"
+
+
+class Router:
+    """Send each utterance to a grounder and say why (see the module docstring for the rules).
+
+    Args:
+        mode: one of MODES ("auto", or a grounder's name to force it).
+        grounders: name -> Grounder, or name -> zero-argument factory that builds one.
+    """
+
+    def __init__(self, mode: str, grounders: Mapping[str, Grounder | Callable[[], Grounder]]):
+        if mode not in MODES:
+            raise ValueError(f"unknown grounder {mode!r}; choose one of {', '.join(MODES)}")
+        self.mode = mode
+        self._sources = dict(grounders)
+        self._built: dict[str, Grounder] = {}
+        self.unavailable: dict[str, str] = {}
+
+    def needed(self) -> list[str]:
+        """The grounders this mode can use."""
+        return [n for n in (ADCG, NEURAL) if n in self._sources and (self.mode == AUTO or self.mode == n)]
+
+    def get(self, name: str) -> Grounder | None:
+        """The grounder `name`, built on first use; None (with the reason kept) if it cannot load."""
+        if name in self._built:
+            return self._built[name]
+        if name in self.unavailable or name not in self._sources:
+            return None
+        source = self._sources[name]
+        try:
+            grounder = source if hasattr(source, "ground") else source()  # a factory has no ground()
+        except (GrounderError, ImportError, OSError, RuntimeError, ValueError) as exc:
+            text = " ".join(str(exc).split())
+            if len(text) > 240:  # a state-dict mismatch lists every key: keep the head and the fix at the end
+                text = f"{text[:160]} ... {text[-70:]}"
+            self.unavailable[name] = f"{name} grounder unavailable: {text}"
+            return None
+        self._built[name] = grounder
+        return grounder
+
+    def loaded(self) -> tuple[Grounder, ...]:
+        """The grounders built so far (none is built by asking)."""
+        return tuple(self._built.values())
+
+    def available(self) -> list[str]:
+        return [n for n in self.needed() if self.get(n) is not None]
+
+    def route(self, text: str, scene: Scene) -> Route | None:
+        """Ground `text` with the right grounder. None when no grounder can run at all."""
+        names = self.available()
+        if not names:
+            return None
+        if self.mode != AUTO:
+            if self.mode not in names:
+                return None
+            return self._ask(self.mode, text, scene, f"{self.mode} chosen for this conversation")
+        choice, reason = rule_for(text, scene)
+        if len(names) == 1:
+            lone = names[0]
+            why = reason if choice == lone else self.unavailable.get(NEURAL if lone == ADCG else ADCG, reason)
+            return self._ask(lone, text, scene, f"only {lone} is available ({why})" if choice != lone else why)
+        if choice is not None:
+            first = self._ask(choice, text, scene, reason)
+            if first.grounding.referents and first.grounding.confidence >= LOW_CONFIDENCE:
+                return first
+            if not first.grounding.referents and first.grounding.reason and reason.startswith(_ADCG_ONLY_RULES):
+                return first  # "no row of five here" is the answer: the neural grounder has no rows or counts
+            other = NEURAL if choice == ADCG else ADCG
+            second = self._ask(other, text, scene, "")
+            if not first.grounding.referents:
+                why = f"{choice} found nothing ({reason}), so {other} was asked"
+                return replace(second, reason=why) if second.grounding.referents else first
+            # The rule's grounder was unsure: the other's calibrated confidence may overrule it.
+            conf = {choice: first.grounding.confidence, other: second.grounding.confidence}
+            considered = {k: round(float(v), 4) for k, v in conf.items()}
+            if second.grounding.referents and conf[other] > conf[choice]:
+                why = f"{reason} chose {choice}, but it was unsure ({conf[choice]:.2f}): {other} {conf[other]:.2f} decided"
+                return Route(other, why, second.grounding, considered)
+            return Route(choice, f"{reason} ({choice} {conf[choice]:.2f} vs {other} {conf[other]:.2f})",
+                         first.grounding, considered)
+        return self._both(text, scene)
+
+    def _ask(self, name: str, text: str, scene: Scene, reason: str) -> Route:
+        grounding = self._ground(name, text, scene)
+        return Route(name, reason, grounding, {name: round(float(grounding.confidence), 4)})
+
+    def _ground(self, name: str, text: str, scene: Scene) -> Grounding:
+        grounder = self._build_or_fail(name)
+        try:
+            return grounder.ground(text, scene)
+        except GroundingFailed:
+            raise  # the grounder logged it with its traceback
+        except GrounderError as exc:
+            raise failed(name, text, exc) from exc
+
+    def _build_or_fail(self, name: str) -> Grounder:
+        grounder = self.get(name)
+        if grounder is None:
+            raise GrounderError(self.unavailable.get(name, f"no grounder named {name!r}"))
+        return grounder
+
+    def _both(self, text: str, scene: Scene) -> Route:
+        got = {name: self._ground(name, text, scene) for name in (ADCG, NEURAL)}
+        conf = {name: round(float(g.confidence), 4) for name, g in got.items()}
+        found = [n for n, g in got.items() if g.referents]
+        # Finding something beats finding nothing; then the calibrated confidence; ties go to ADCG,
+        # the cheaper and more literal of the two.
+        best = max((ADCG, NEURAL), key=lambda n: (n in found, conf[n], n == ADCG))
+        other = NEURAL if best == ADCG else ADCG
+        reason = f"both asked: {best} {conf[best]:.2f} vs {other} {conf[other]:.2f}"
+        alike = _alike(got[ADCG])
+        if best == NEURAL and len(alike) > 1 and set(got[NEURAL].referents) <= alike:
+            # The world model knows every object's attributes: when several fit the words equally,
+            # a pixel grounder's certainty about one of them is not evidence, so ask instead.
+            reason = f"both asked: neural {conf[NEURAL]:.2f}, but adcg sees {len(alike)} objects that fit alike"
+            return Route(ADCG, reason, got[ADCG], conf)
+        return Route(best, reason, got[best], conf)
+
+
+def _alike(grounding: Grounding, share: float = 0.9) -> set[int]:
+    """Ids an ambiguous grounding rates within `share` of its best (the objects the words fit equally)."""
+    if not grounding.ambiguous or not grounding.probabilities:
+        return set()
+    top = max(grounding.probabilities.values())
+    return {i for i, v in grounding.probabilities.items() if v >= share * top}
+
+
+__all__ = ["ADCG", "NEURAL", "AUTO", "GROUNDER_NAMES", "MODES", "DEFAULT_MODE", "STRUCTURE_WORDS", "COUNT_WORDS",
+           "ORDINAL_WORDS", "SYMBOLIC_WORDS", "Route", "Router",
+           "rule_for", "symbolic_words", "words_of"]

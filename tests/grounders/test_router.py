@@ -1,0 +1,156 @@
+"""Router: the auto rules, forced grounders, confidence when both are asked, unavailable grounders."""
+
+import pytest
+
+from grounders.base import GrounderError, Grounding
+from grounders.router import Router, rule_for
+from tests.chatbot.dialog_support import SCENE, ScriptedGrounder
+from world.scene import Scene, SceneObject
+
+BLOCKS = Scene((SceneObject(1, "block", "red", (0.5, 0.1, 0.025)), SceneObject(2, "block", "blue", (0.5, -0.1, 0.025))))
+
+
+@pytest.mark.parametrize("text, scene, want, why", [
+    ("the middle block in the row", SCENE, "adcg", "structure word 'row'"),
+    ("the two blocks on the left", SCENE, "adcg", "count word 'two'"),
+    ("the 3 blocks", SCENE, "adcg", "count word '3'"),
+    ("the second mug from the left", SCENE, "adcg", "ordinal word 'second'"),
+    ("the red one", BLOCKS, "adcg", "a scene of blocks only"),
+    ("the rubber duck", SCENE, "neural", "open-vocabulary word 'rubber'"),
+    ("the shiny striped duck", SCENE, "neural", "open-vocabulary words 'shiny', 'striped'"),
+    ("the green mug", SCENE, None, "no rule applies"),
+])
+def test_auto_rules(text, scene, want, why):
+    assert rule_for(text, scene) == (want, why)
+
+
+def test_rules_match_words_not_substrings():
+    # "rowing" holds "row", "metal" holds "me": neither is a structure word here.
+    assert rule_for("the rowing duck", SCENE)[0] == "neural"
+
+
+def test_forced_grounder_is_used_for_everything():
+    adcg, neural = ScriptedGrounder("adcg"), ScriptedGrounder("neural")
+    route = Router("neural", {"adcg": adcg, "neural": neural}).route("the middle block in the row", SCENE)
+    assert route.grounder == "neural" and "chosen for this conversation" in route.reason and not adcg.calls
+
+
+def test_both_asked_confidence_decides():
+    router = Router("auto", {"adcg": ScriptedGrounder("adcg", 0.6), "neural": ScriptedGrounder("neural", 0.8)})
+    route = router.route("the green mug", SCENE)
+    assert route.grounder == "neural" and route.reason == "both asked: neural 0.80 vs adcg 0.60"
+    assert route.considered == {"adcg": 0.6, "neural": 0.8}
+
+
+def test_a_grounder_that_finds_nothing_yields_to_the_other():
+    class Blind(ScriptedGrounder):
+        def ground(self, text, scene):
+            return super().ground("nothing", scene)
+
+    router = Router("auto", {"adcg": ScriptedGrounder("adcg"), "neural": Blind("neural")})
+    route = router.route("the green shiny mug", SCENE)
+    assert route.grounder == "adcg" and "neural found nothing" in route.reason
+
+
+def test_unavailable_grounder_is_skipped_with_the_reason():
+    def missing():
+        raise GrounderError("weights missing; run python -m grounders.neural.train")
+
+    router = Router("auto", {"adcg": ScriptedGrounder("adcg"), "neural": missing})
+    route = router.route("the rubber duck", SCENE)
+    assert route.grounder == "adcg" and "weights missing" in route.reason
+    assert "neural" in router.unavailable
+    assert Router("neural", {"neural": missing}).route("the duck", SCENE) is None
+
+
+def test_unknown_mode_is_refused():
+    with pytest.raises(ValueError, match="choose one of auto, adcg, neural"):
+        Router("magic", {})
+
+
+def test_an_unsure_rule_choice_is_checked_against_the_other():
+    router = Router("auto", {"adcg": ScriptedGrounder("adcg", 0.9), "neural": ScriptedGrounder("neural", 0.3)})
+    route = router.route("the rubber duck", SCENE)
+    assert route.grounder == "adcg" and "unsure (0.30): adcg 0.90 decided" in route.reason
+    sure = Router("auto", {"adcg": ScriptedGrounder("adcg", 0.4), "neural": ScriptedGrounder("neural", 0.8)})
+    assert sure.route("the rubber duck", SCENE).grounder == "neural"
+
+
+class Certain:
+    """A pixel grounder that is sure of the first object of the kind, whatever the words."""
+
+    name = "neural"
+
+    def ground(self, text, scene):
+        from grounders.base import Grounding
+
+        mug = min(o.id for o in scene.objects if o.kind == "mug")
+        return Grounding(text, "neural", referents=(mug,), probabilities={mug: 1.0}, confidence=1.0)
+
+    def vocabulary(self):
+        return frozenset()
+
+    def describe(self, obj, scene):
+        return "the mug"
+
+    def describe_relation(self, obj, other, scene):
+        return "the mug on the table"
+
+
+def test_certainty_about_one_of_several_alike_objects_yields_to_asking():
+    scene = Scene(objects=(SceneObject(1, "mug", "red", (0.45, 0.2, 0.045)),
+                           SceneObject(2, "mug", "blue", (0.45, -0.2, 0.045)),
+                           SceneObject(3, "duck", "yellow", (0.6, 0.0, 0.035))))
+    router = Router("auto", {"adcg": ScriptedGrounder("adcg", 0.2), "neural": Certain()})
+    route = router.route("the mug", scene)
+    assert route.grounder == "adcg" and route.grounding.ambiguous
+    assert "2 objects that fit alike" in route.reason
+
+
+def test_adcgs_reasoned_nothing_for_a_structure_stands():
+    """"the row of five" with no such row: ADCG's "nothing forms a row of five" is the answer, not the
+    neural grounder's best guess (it has no rows or counts)."""
+    class NoRow(ScriptedGrounder):
+        def ground(self, text, scene):
+            return Grounding(text, self.name, reason="nothing on the table forms a row of five")
+
+    router = Router("auto", {"adcg": NoRow("adcg"), "neural": ScriptedGrounder("neural")})
+    route = router.route("the duck in the row of five", SCENE)
+    assert route.grounder == "adcg" and not route.grounding.referents and "row of five" in route.grounding.reason
+    route = router.route("the green mug", SCENE)  # outside rule 1 the other grounder's answer counts
+    assert route.grounder == "neural" and route.grounding.referents
+
+
+class _Raising(ScriptedGrounder):
+    """A grounder that fails the way grounders report a fault: GrounderError, after logging."""
+
+    def ground(self, text, scene):
+        self.calls.append(text)
+        raise GrounderError("factor graph exploded")
+
+
+def test_a_grounder_that_raises_is_a_failure_not_nothing_found(caplog):
+    from grounders.base import GroundingFailed
+
+    broken, other = _Raising(), ScriptedGrounder("neural")
+    router = Router("auto", {"adcg": broken, "neural": other})
+    with pytest.raises(GroundingFailed) as info:
+        router.route("the middle block in the row", SCENE)  # rule 1: adcg, which raises
+    assert info.value.grounder == "adcg" and "factor graph exploded" in str(info.value)
+    assert len(broken.calls) == 1 and other.calls == []  # the failure was not passed to the other grounder
+    assert "adcg grounder failed" in caplog.text
+
+
+def test_the_dialog_says_the_grounder_failed_and_moves_nothing():
+    from chatbot.dialog import DialogManager
+    from chatbot.dialog.events import Failed
+
+    dm = DialogManager(SCENE, grounders={"adcg": _Raising()}, grounder="adcg", transcript=False)
+    try:
+        before = dm.state
+        reply = dm.handle("pick up the blue block")
+        assert "adcg grounder failed" in reply.text and "factor graph exploded" in reply.text
+        assert Failed("ground", None, "grounder failed") in reply.events and reply.held is None
+        assert dm.state["mode"] == before["mode"] == "idle"
+    finally:
+        dm.close()
