@@ -14,6 +14,7 @@ import pytest
 import chatbot.transcripts.saving as saving
 from chatbot.app.commands import Session
 from chatbot.dialog import DialogManager
+from chatbot.dialog.events import TranscriptNotWritten
 from chatbot.transcripts.turn_log import TurnLog, TurnLogError, write_new
 from tests.chatbot.dialog_support import SCENE, ScriptedGrounder
 
@@ -32,7 +33,8 @@ def test_link_swapped_in_for_the_autosave_is_not_followed(tmp_path):
         path.symlink_to(victim)
         reply = dm.handle("put it down")
         assert "Autosave" in reply.text and "symbolic link" in reply.text
-        assert any(getattr(e, "get", lambda k: None)("type") == "transcript_error" for e in reply.events)
+        assert any(isinstance(e, TranscriptNotWritten) for e in reply.events)
+        assert reply.state["transcript_error"]  # what the TUI's status line shows
         assert victim.read_text() == "precious\n"
         saved = dm.save_transcript(tmp_path / "whole.yaml")  # memory still has every turn
         assert "put it down" in saved.read_text()
