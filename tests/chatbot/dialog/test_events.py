@@ -22,7 +22,7 @@ def test_to_dict_keeps_the_keys_and_their_order():
 
 
 def test_every_type_string_has_one_class():
-    assert len(ev.EVENT_TYPES) == 15 and all(cls.TYPE == name for name, cls in ev.EVENT_TYPES.items())
+    assert len(ev.EVENT_TYPES) == 16 and all(cls.TYPE == name for name, cls in ev.EVENT_TYPES.items())
 
 
 def test_events_are_frozen_and_name_their_object():
