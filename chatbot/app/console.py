@@ -78,7 +78,7 @@ def converse(session: Session, lines: TextIO, out: TextIO, first_map: str = "", 
 
 def _progress(fraction: float | None, message: str) -> None:
     done = "" if fraction is None else f" ({fraction:.0%})"
-    print(f"robochat: {message}{done}", file=sys.stderr, flush=True)
+    print(safe_text(f"robochat: {message}{done}"), file=sys.stderr, flush=True)
 
 
 def run_console(args: argparse.Namespace) -> int:
@@ -102,9 +102,9 @@ def run_console(args: argparse.Namespace) -> int:
     first_map = scene_map(dialog.scene)
     SafeOutput(sys.stdout).write(first_map.rstrip("\n") + "\n")
     status = dialog.state if isinstance(dialog.state, dict) else {}
-    print(f"robochat: scene {status.get('scene', '?')}, grounder {status.get('grounder', '?')}, "
-          f"policy {status.get('policy', '?')}, user {status.get('user', '?')}; "
-          f"transcript {safe_text(dialog.transcript_path)}", file=sys.stderr, flush=True)
+    print(safe_text(f"robochat: scene {status.get('scene', '?')}, grounder {status.get('grounder', '?')}, "
+                    f"policy {status.get('policy', '?')}, user {status.get('user', '?')}; "
+                    f"transcript {dialog.transcript_path}"), file=sys.stderr, flush=True)
     try:
         return converse(session, sys.stdin, sys.stdout, first_map, interactive=sys.stdin.isatty())
     finally:

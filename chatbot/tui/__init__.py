@@ -49,13 +49,14 @@ def private_terminal() -> Iterator[None]:
 def run_app(args: argparse.Namespace) -> int:
     """Open the TUI. A bad --scene file raises SceneError before the screen opens (exit 2 in cli)."""
     from chatbot.app.startup import StartConfig, StartError, build_scene, check_start
+    from chatbot.text_safety import safe_text
     from chatbot.tui.app import RobochatApp
 
     config = StartConfig.from_args(args)
     try:
         check_start(config)
     except StartError as exc:
-        print(f"robochat: {exc}", file=sys.stderr)
+        print(f"robochat: {safe_text(exc)}", file=sys.stderr)
         return 2
     scene = build_scene(config) if config.scene_file else None  # fail fast, with the file's own error
     with private_terminal():
