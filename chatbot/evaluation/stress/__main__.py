@@ -2,7 +2,8 @@
 
 Progress goes to stderr; the last line on stdout is one JSON object:
 {"utterances", "crashes", "malformed_files", "unclear_errors", "replays", "replays_identical",
- "memory_growth_mb", ...} with a few extra counts (not_sentences, refusal_changed_state, slash_lines,
+ "memory_growth_mb", "autosaves", "autosaves_replayed", "escape_leaks", "hangs", "peak_rss_mb",
+ "disk_full_turns_lost", ...} with a few extra counts (not_sentences, refusal_changed_state, slash_lines,
  recordings_replay, conversation_turns, rss_mb, seconds, ...) and, under "examples", what went wrong
  when something did.
 The exit status is 0 when every promise held, 1 otherwise.
@@ -33,6 +34,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--turns", type=int, default=1000, help="turns of the long conversation (default 1000)")
     p.add_argument("--lines", type=int, default=500,
                    help="typed lines with slash commands through the screens' Session, recorded and replayed (default 500)")
+    p.add_argument("--hostile", type=int, default=1,
+                   help="rounds of hostile robochat --no-tui sessions (escapes, FIFOs, alias bombs, a 50 MB line, "
+                        "many decimals, a file-size limit), each autosave replayed (default 1; 0 skips them)")
     p.add_argument("--seed", type=int, default=0, help="seed of the generators (default 0)")
     p.add_argument("--json", action="store_true", help="print the summary as one JSON line (always the last line)")
     return p
@@ -47,7 +51,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"stress: {message}", file=sys.stderr, flush=True)
 
     summary = run_stress(utterances=args.utterances, auto=args.auto, files=args.files, n_subprocess=args.subprocess,
-                         replays=args.replays, other_process=not args.no_other_process, turns=args.turns, lines=args.lines, seed=args.seed, progress=say)
+                         replays=args.replays, other_process=not args.no_other_process, turns=args.turns, lines=args.lines, seed=args.seed, hostile=args.hostile, progress=say)
     summary["seconds"] = round(time.perf_counter() - start, 1)
     if not args.json:
         for key, value in summary.items():

@@ -15,7 +15,8 @@ from chatbot.evaluation.stress.malformed import cases, clear
 from chatbot.evaluation.stress.utterances import KIND_WEIGHTS, utterances
 
 KEYS = ["utterances", "crashes", "malformed_files", "unclear_errors", "replays", "replays_identical",
-        "memory_growth_mb"]
+        "memory_growth_mb", "autosaves", "autosaves_replayed", "escape_leaks", "hangs", "peak_rss_mb",
+        "disk_full_turns_lost"]
 
 
 def _last_json(capsys) -> dict:
@@ -25,7 +26,7 @@ def _last_json(capsys) -> dict:
 
 def test_small_stress_run_finds_nothing(capsys):
     code = main(["--json", "--utterances", "300", "--files", "60", "--replays", "3", "--turns", "50", "--lines", "60",
-                 "--subprocess", "0", "--no-other-process"])
+                 "--subprocess", "0", "--no-other-process", "--hostile", "0"])
     summary = _last_json(capsys)
     assert list(summary)[: len(KEYS)] == KEYS
     assert summary["utterances"] >= 300 and summary["malformed_files"] == 60 and summary["replays"] == 3
@@ -73,6 +74,17 @@ def test_clear_judge(tmp_path, message, lacks):
 
 
 @pytest.mark.slow
+def test_hostile_sessions_leak_nothing_and_every_autosave_replays():
+    from chatbot.evaluation.stress.hostile import run_hostile
+
+    result = run_hostile(1)
+    assert result.sessions >= 6 and result.autosaves >= 4, result.examples
+    assert result.autosaves_replayed == result.autosaves and result.escape_leaks == 0, result.examples
+    assert result.hangs == 0 and result.disk_full_turns_lost == 0 and result.peak_rss_mb <= 1000, result.examples
+    assert result.disk_full_turns_reported > 0  # the file-size limit was really reached
+
+
+@pytest.mark.slow
 def test_full_stress_run(capsys):
     code = main(["--json"])
     summary = _last_json(capsys)
@@ -80,4 +92,7 @@ def test_full_stress_run(capsys):
     assert summary["replays"] >= 100 and summary["conversation_turns"] == 1000
     assert summary["crashes"] == 0 and summary["unclear_errors"] == 0, summary["examples"]
     assert summary["replays_identical"] == summary["replays"] and summary["memory_growth_mb"] <= 50
+    assert summary["autosaves"] > 0 and summary["autosaves_replayed"] == summary["autosaves"]
+    assert summary["escape_leaks"] == summary["hangs"] == summary["disk_full_turns_lost"] == 0
+    assert summary["peak_rss_mb"] <= 1000
     assert code == 0, summary["examples"]
