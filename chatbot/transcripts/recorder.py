@@ -128,7 +128,7 @@ class Recorder:
         except (OSError, FileExistsError) as exc:
             self.problem = str(exc)
             log.warning("transcript not written: %s", exc)
-            return (f"(Autosave: {self.pending} turn(s) not written to {safe_name(self.path)}: {safe_text(exc)}. "
+            return (f"(Autosave: {self.pending} turn(s) not written: {safe_text(exc)}. "
                     "They are kept in memory and written with the next turn; /save FILE writes the whole "
                     "conversation now.)")
         self.problem = None
