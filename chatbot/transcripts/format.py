@@ -1,4 +1,4 @@
-"""Transcript YAML v1: the schema, loading with line-numbered errors, and autosave.
+"""Transcript YAML v1: the schema, loading with line-numbered errors, and the recorder's text.
 
 Format (DESIGN.md), with three optional recorded keys per turn (`robot`, the reply text,
 compared exactly when present; `digest`, the world's state digest after the turn;
@@ -10,6 +10,8 @@ changed outside the words of the conversation (the TUI's /policy, /grounder, /us
     user_position: front      # optional, else the scene's
     grounder: auto            # auto | adcg | neural
     policy: pomdp             # pomdp | heuristic | generic
+    continues: talk.yaml      # optional: this file is a later part of that recording (same folder);
+                              # loading it gives the first part's scene and every part's turns
     description: what this transcript shows     # optional
     turns:
       - user: pick up the cup
