@@ -21,9 +21,11 @@ from typing import Any, TextIO
 
 from grounders.base import Grounder, GrounderError, Grounding
 from grounders.router import MODES, Router
+from world.files import read_limited
 from world.scene import Scene, SceneError, load_scene
 
 GROUNDER_NAMES = ("adcg", "neural")
+MAX_BATCH_BYTES = 100_000_000  # a million instructions; /dev/urandom in its place is refused unread
 
 
 class LineError(ValueError):
@@ -138,9 +140,10 @@ class Batch:
         return {"id": ident, "line": number, **grounding.to_dict()}
 
     def run_file(self, path: str | Path, default_mode: str = "auto") -> Iterator[dict[str, Any]]:
-        """Every non-blank line of the batch file, grounded. Raises OSError if the file cannot be read."""
+        """Every non-blank line of the batch file, grounded. Raises OSError if the file cannot be read,
+        ValueError if it is not a regular file (a FIFO or a device is refused, never read) or too large."""
         path = Path(path)
-        lines = path.read_text(encoding="utf-8").splitlines()
+        lines = read_limited(path, MAX_BATCH_BYTES, "batch file (JSON lines)").splitlines()
         for number, raw in enumerate(lines, start=1):
             if raw.strip():
                 yield self.ground_line(raw, path.parent, default_mode, number)
@@ -170,7 +173,7 @@ def run_batch(path: str | Path, default_mode: str = "auto", out: TextIO | None =
     try:
         for result in batch.run_file(path, default_mode):
             print(json.dumps(result), file=out)
-    except (OSError, UnicodeDecodeError) as exc:
+    except (OSError, ValueError) as exc:  # UnicodeDecodeError is a ValueError
         print(f"robochat: cannot read batch file {str(path)!r}: {exc}", file=sys.stderr)
         return 2
     out.flush()

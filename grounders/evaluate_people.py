@@ -34,6 +34,7 @@ from typing import Any
 
 from grounders.base import Grounding
 from grounders.batch import Batch, LineError
+from world.files import read_limited
 from world.scene import Scene
 
 DEFAULT_SET = Path(__file__).resolve().parent.parent / "tests" / "data" / "people"
@@ -80,7 +81,7 @@ def read_set(root: Path) -> list[Item]:
         raise ValueError(f"no */instructions.jsonl under {root}; give --set the folder that holds the style folders")
     items = []
     for path in files:
-        for number, raw in enumerate(path.read_text(encoding="utf-8").splitlines(), start=1):
+        for number, raw in enumerate(read_limited(path, 50_000_000, "instructions file").splitlines(), start=1):
             if not raw.strip():
                 continue
             try:
