@@ -22,6 +22,7 @@ from textual.widgets import Footer, Input, ProgressBar
 
 from chatbot.app.commands import INSTANT, Outcome, Session, command_name, printable
 from chatbot.app.startup import StartConfig, build_scene, build_session, scene_map
+from chatbot.dialog.line_bounds import cut_line
 from chatbot.tui.messages import ModelsProgress, Note, SceneShown, SessionReady, StartupFailed, TurnDone
 from chatbot.tui.widgets import (
     BeliefPanel,
@@ -164,6 +165,7 @@ class ChatScreen(Screen):
 
     def submit(self, line: str) -> None:
         """Take one line as if typed: run it now, queue it, or refuse it with a reason."""
+        line = cut_line(line)  # bounded as the console bounds it: what the dialog answers is what it records
         log = self.query_one(ConversationLog)
         log.say("user", line)
         if not line.strip() or command_name(line) in INSTANT:
