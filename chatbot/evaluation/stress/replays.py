@@ -74,7 +74,7 @@ def _start_other_process(folder: Path, names: list[str], hash_seed: str = "12345
     """`python -m chatbot.stress.replays` on `names`, started now so that it reads the same files as this
     process does (others may be editing the tree) and runs alongside the replays here."""
     env = dict(os.environ, PYTHONHASHSEED=hash_seed, PYTHONWARNINGS="ignore")
-    return subprocess.Popen([sys.executable, "-m", "chatbot.stress.replays", str(folder), *names],
+    return subprocess.Popen([sys.executable, "-m", "chatbot.evaluation.stress.replays", str(folder), *names],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
 
 
