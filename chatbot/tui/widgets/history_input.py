@@ -7,8 +7,6 @@ from textual import events
 from textual.binding import Binding
 from textual.widgets import Input
 
-from chatbot.dialog.line_bounds import cut_line
-
 
 class HistoryInput(Input):
     """An `Input` that remembers submitted lines (at most `MAX_HISTORY`)."""
@@ -42,8 +40,7 @@ class HistoryInput(Input):
 
     def _on_paste(self, event: events.Paste) -> None:
         if event.text:
-            # cut_line: a 50 MB paste keeps its first 10,000 characters and says how long it was
-            joined = cut_line(" ".join(part for part in event.text.splitlines() if part.strip()))
+            joined = " ".join(part for part in event.text.splitlines() if part.strip())
             if self.selection.is_empty:
                 self.insert_text_at_cursor(joined)
             else:
