@@ -63,14 +63,34 @@ NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, 
 ORDINAL_WORDS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7,
                  "eighth": 8, "ninth": 9, "tenth": 10, "eleventh": 11, "twelfth": 12, "last": -1,
                  "1st": 1, "2nd": 2, "3rd": 3, "4th": 4, "5th": 5, "6th": 6, "7th": 7, "8th": 8, "9th": 9,
-                 "10th": 10, "11th": 11, "12th": 12}
+                 "10th": 10, "11th": 11, "12th": 12,
+                 # counted from the far end: -2 is the one before the last
+                 "penultimate": -2, "next_to_last": -2, "second_to_last": -2, "last_but_one": -2,
+                 "third_to_last": -3}
+# "the nearest-but-one block of the column": the second counted from that side (not in DIRECTION_WORDS,
+# so the word adds no pull toward the extreme itself).
+BUT_ONE_WORDS = {"nearest_but_one": "front", "closest_but_one": "front", "farthest_but_one": "back",
+                 "furthest_but_one": "back", "leftmost_but_one": "left", "rightmost_but_one": "right",
+                 "top_but_one": "top", "highest_but_one": "top", "lowest_but_one": "bottom"}
+# Words that name a container's orientation in the person's view: a row runs across it.
+ORIENTATION_WORDS = {"horizontal": "row", "vertical": "column"}
+# A structure's size, read only on a container noun ("the long line", "the short tower", "the
+# biggest group"): long = most members, short = fewest. On an object they stay sizes.
+EXTENT_WORDS = {"long": "long", "longest": "long", "longer": "long", "tall": "long", "tallest": "long",
+                "taller": "long", "high": "long", "big": "long", "biggest": "long", "bigger": "long",
+                "large": "long", "largest": "long", "huge": "long",
+                "short": "short", "shortest": "short", "shorter": "short", "low": "short", "little": "short",
+                "small": "short", "smallest": "short", "smaller": "short", "tiny": "short"}
+# Nouns for a part of a structure or of the table that name a place, not an object ("the right end").
+PLACE_NOUNS = {"end", "ends", "corner", "corners", "side", "edge"}
 
 # Verbs -> action. Multi-word verbs are joined by the tokenizer ("point_at").
 ACTION_WORDS = {
     "pick": "pick", "grab": "pick", "take": "pick", "lift": "pick", "get": "pick", "fetch": "pick",
     "grasp": "pick", "hand": "pick", "give": "pick", "bring": "pick", "raise": "pick",
     "put": "place", "place": "place", "set": "place", "move": "place", "drop": "place", "stack": "place",
-    "lay": "place", "leave": "place", "position": "place",
+    "lay": "place", "leave": "place", "position": "place", "slide": "place", "shift": "place", "push": "place",
+    "nudge": "place", "drag": "place",
     "point": "point", "point_at": "point", "point_to": "point", "show": "point", "show_me": "point",
     "indicate": "point", "touch": "point", "tap": "point",
     "give_me": "pick", "hand_me": "pick", "bring_me": "pick", "pass_me": "pick",
@@ -85,6 +105,8 @@ MWES = [
     ("next", "to"), ("left", "of"), ("right", "of"), ("close", "to"), ("on", "the", "left", "of"),
     ("on", "the", "right", "of"), ("point", "at"), ("point", "to"), ("show", "me"), ("in", "back", "of"),
     ("away", "from"), ("give", "me"), ("hand", "me"), ("bring", "me"), ("pass", "me"), ("in", "between"),
+    ("next", "to", "last"), ("second", "to", "last"), ("third", "to", "last"), ("last", "but", "one"),
+    *((w.split("_")[0], "but", "one") for w in BUT_ONE_WORDS),
 ]
 RELATION_WORDS = {
     "on": "on", "onto": "on", "upon": "on", "on_top_of": "on", "atop": "on",
@@ -104,7 +126,55 @@ FILLER_PHRASES = [
     ("can", "you"), ("would", "you"), ("will", "you"), ("i", "want", "you", "to"), ("i", "would", "like", "you", "to"),
     ("i'd", "like", "you", "to"), ("go", "ahead", "and"), ("now",), ("please",), ("pls",), ("plz",), ("kindly",),
     ("robot",), ("ok",), ("okay",), ("hey",), ("just",), ("thanks",), ("thank", "you"),
+    # people's informal phrasing (issue 13): greetings, hedges, thanks
+    ("could", "you", "maybe"), ("can", "you", "maybe"), ("would", "you", "mind"), ("if", "you", "can"),
+    ("for", "me", "please"), ("real", "quick"), ("pretty", "please"), ("maybe",), ("yo",), ("hi",), ("hello",),
+    ("thx",), ("ty",), ("cheers",), ("pleas",), ("thank", "u"), ("kthx",),
 ]
+# Informal spellings and contractions people type -> what the grammar reads (grounders/normalize.py).
+INFORMAL_WORDS = {"gimme": "give me", "lemme": "let me", "u": "you", "ur": "your", "da": "the", "teh": "the",
+                  "isnt": "is not", "isn't": "is not", "aint": "is not", "arent": "are not", "aren't": "are not",
+                  "dont": "do not", "don't": "do not", "thats": "that is", "that's": "that is",
+                  "whats": "what is", "wanna": "want to", "gotta": "have to", "pls": "please", "plz": "please"}
+# Common English words that are not typos of a lexicon word one edit away ("bit" is not "big",
+# "let" not "left"): the typo corrector leaves them alone.
+NOT_TYPOS = frozenset(
+    "bit let sit sits lit lot so is as if or be by we us no yes do does did done go goes went sat set put "
+    "bin lid cap tip top hit hat cat dog man men way ways end ends see saw look looks like make made keep "
+    "kept then than them they there their these those thin thing long tall short wide high low lowest "
+    "bar bag bet bed bat pan pen pot pin pit red rod rid ran run rub rug mud mum mag map mat mop bug bud "
+    "got get gets what which who whom whose where when why how can cant won't wont will would should "
+    "could shall may might must ever even every very much many more most less least few lots some "
+    "one ones done gone none bone cone tone zone lone line lime fine five fire hire wire lift gift "
+    "sort sorts part parts side sides edge edges corner corners spot spots space spaces step steps "
+    "mind kind find bind wind slide slides shift push pull nudge drag same else also both".split())
+# Negation: what follows these names the objects NOT meant (grounders/adcg/negation.py), longest first.
+EXCEPT_PHRASES = ("but not", "except for", "other than", "apart from", "and not", "but", "except", "excluding",
+                  "besides", "not")
+# A label is named after these words ("box 6", "block number twelve", "the block labelled A",
+# "the one with the bmw logo"), and may be followed by the others (grounders/labels.py).
+LABEL_NUMBER_NOUNS = ("number", "no", "num", "#", "nr")
+LABEL_CUES = (("with", "the", "label"), ("with", "the", "number"), ("with", "label"), ("with", "number"),
+              ("that", "says"), ("labelled",), ("labeled",), ("marked",), ("saying",), ("with", "the"), ("with", "a"),
+              ("with",), ("tagged",))
+LABEL_AFTER = (("printed", "on", "it"), ("written", "on", "it"), ("on", "it"), ("logo",), ("sticker",), ("label",),
+               ("sign",), ("print",), ("brand",), ("one",))
+# Distances in a move ("two spaces right of X", "one block toward me"): units and directions.
+DISTANCE_UNITS = {"space": 1.0, "spaces": 1.0, "block": 1.0, "blocks": 1.0, "block length": 1.0,
+                  "block lengths": 1.0, "spot": 1.0, "spots": 1.0, "step": 1.0, "steps": 1.0,
+                  "cube": 1.0, "cubes": 1.0, "square": 1.0, "squares": 1.0}
+DISTANCE_DIRECTIONS = {"left": "left", "right": "right", "to the left": "left", "to the right": "right",
+                       "toward me": "front", "towards me": "front", "closer to me": "front", "forward": "back",
+                       "forwards": "back", "away from me": "back", "away": "back", "back": "back",
+                       "backward": "back", "backwards": "back", "further away": "back", "farther away": "back",
+                       "in front": "front", "toward you": "back", "towards you": "back", "behind": "back",
+                       "in front of": "front", "left of": "left", "right of": "right", "to the left of": "left",
+                       "to the right of": "right", "closer": "front", "nearer": "front"}
+DISTANCE_COUNTS = {"a": 1.0, "an": 1.0, "half": 0.5, "a couple of": 2.0, "couple": 2.0, "few": 2.0, "a few": 2.0}
+# Which end of a line a word picks ("the far end of the row"): a direction in the user's frame,
+# or "other" (the end away from the moved object). Far / top = away from the person.
+LINE_END_WORDS = {"left": "left", "leftmost": "left", "right": "right", "rightmost": "right", "front": "front",
+                  "near": "front", "back": "back", "far": "back", "top": "back", "bottom": "front", "other": "other"}
 
 # Penn tags for closed-class words the tagger may not have seen in training.
 CLOSED_TAGS = {
@@ -113,12 +183,16 @@ CLOSED_TAGS = {
     "it": "PRP", "them": "PRP", "me": "PRP", "you": "PRP", "i": "PRP", "myself": "PRP",
     "my": "PRP$", "your": "PRP$", "its": "PRP$", "up": "RP", "down": "RP",
     "to": "TO", "and": "CC", "whole": "JJ", "entire": "JJ", "other": "JJ", "same": "JJ",
+    "penultimate": "JJ", "next_to_last": "JJ", "second_to_last": "JJ", "third_to_last": "JJ", "last_but_one": "JJ",
+    "horizontal": "JJ", "vertical": "JJ", "end": "NN", "corner": "NN",
+    **{w: "JJS" for w in BUT_ONE_WORDS},
 }
 TAGSET = ("DT", "JJ", "JJS", "NN", "NNS", "CD", "IN", "TO", "VB", "RP", "PRP", "PRP$", "CC")
 
 
 # --- ADCG's vocabulary, as the router and the Grounder protocol read it -------------------------
 VOCABULARY_TABLES = (KIND_WORDS, GENERIC_NOUNS, CONTAINER_WORDS, COLOR_WORDS, SIZE_WORDS, SIZE_SUPERLATIVES,
+                     BUT_ONE_WORDS, ORIENTATION_WORDS, EXTENT_WORDS, PLACE_NOUNS,
                      DIRECTION_WORDS, SUPERLATIVE_DIRECTIONS, NUMBER_WORDS, ORDINAL_WORDS, ACTION_WORDS, ME_WORDS,
                      YOU_WORDS, RELATION_WORDS, CLOSED_TAGS)
 
@@ -221,10 +295,11 @@ def ordinal_of(word: str) -> int | None:
 
 __all__ = ["KIND_WORDS", "GENERIC_NOUNS", "PLURAL_NOUNS", "CONTAINER_WORDS", "COLOR_WORDS", "SIZE_WORDS",
            "SIZE_SUPERLATIVES", "DIRECTION_WORDS", "SUPERLATIVE_DIRECTIONS", "OPPOSITE", "NUMBER_WORDS",
-           "ORDINAL_WORDS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "RELATION_WORDS", "RELATIONS",
+           "ORDINAL_WORDS", "BUT_ONE_WORDS", "ORIENTATION_WORDS", "EXTENT_WORDS", "PLACE_NOUNS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "RELATION_WORDS", "RELATIONS",
            "FILLER_PHRASES", "CLOSED_TAGS", "CONJUNCTIONS", "TAGSET", "stem", "number_of", "ordinal_of",
            "VOCABULARY_TABLES", "symbol_vocabulary", "SYMBOL_RELATIONS", "SIDE_SYMBOLS", "POSITION_WORDS",
            "POSITION_PHRASES", "DESCRIBED_RELATIONS", "NEXT_TO_SYNONYMS", "SIDE_WORDING", "EXTREME_PHRASES", "POSITION_SYNONYMS",
            "KIND_SYNONYMS", "SIZE_SYNONYMS", "RELATION_PHRASES", "RELATION_PATTERNS", "SIDE_RELATIONS",
            "REGION_WORDS", "PLACE_REGIONS", "NEURAL_DIRECTION_WORDS", "DESTINATION_PHRASES", "ON_PHRASES",
-           "RELATION_MARKS"]
+           "RELATION_MARKS", "INFORMAL_WORDS", "NOT_TYPOS", "EXCEPT_PHRASES", "LABEL_NUMBER_NOUNS", "LABEL_CUES",
+           "LABEL_AFTER", "DISTANCE_UNITS", "DISTANCE_DIRECTIONS", "DISTANCE_COUNTS", "LINE_END_WORDS"]

@@ -42,6 +42,10 @@ def cmd_scene(args: argparse.Namespace) -> int:
     if args.user:
         scene = scene.with_user(args.user)
     print(scene.to_json() if args.json else render_map(scene))
+    from world.load_notes import load_notes
+
+    for note in load_notes(scene):
+        print(f"robochat: scene: {note}", file=sys.stderr)
     return 0
 
 
@@ -69,6 +73,9 @@ def cmd_ground(args: argparse.Namespace) -> int:
         ids = ", ".join(str(i) for i in grounding.referents) or "nothing"
         print(safe_text(f"{args.text!r} -> {ids}" + (" (ambiguous)" if grounding.ambiguous else "")
                         + (f": {grounding.reason}" if grounding.reason else "")))
+    if args.explain and not args.json:
+        for note in grounding.notes:  # what normalizing changed, words ignored, labels read
+            print(safe_text(f"note: {note}"))
     if args.explain and grounding.phrases is not None:
         _print_phrases(grounding.phrases.to_dict(), 0)
     if args.image:

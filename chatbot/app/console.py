@@ -14,6 +14,7 @@ from chatbot.app.commands import Outcome, Session, printable
 from chatbot.app.startup import StartConfig, StartError, check_start, scene_map, start_session
 from chatbot.dialog.line_bounds import read_line
 from chatbot.text_safety import safe_text
+from world.load_notes import load_notes
 from world.scene import SceneError
 
 
@@ -101,6 +102,8 @@ def run_console(args: argparse.Namespace) -> int:
     dialog = session.dialog
     first_map = scene_map(dialog.scene)
     SafeOutput(sys.stdout).write(first_map.rstrip("\n") + "\n")
+    for note in load_notes(dialog.scene):
+        print(safe_text(f"robochat: scene: {note}"), file=sys.stderr, flush=True)
     status = dialog.state if isinstance(dialog.state, dict) else {}
     print(safe_text(f"robochat: scene {status.get('scene', '?')}, grounder {status.get('grounder', '?')}, "
                     f"policy {status.get('policy', '?')}, user {status.get('user', '?')}; "

@@ -22,6 +22,7 @@ from chatbot.dialog.events import Grounded, Refused
 from chatbot.dialog.reply import Reply
 from chatbot.dialog.scene_questions import inventory
 from chatbot.dialog.state import Pending
+from grounders.normalize import normalize
 from grounders.router import (
     COUNT_WORDS,
     ORDINAL_WORDS,
@@ -127,6 +128,8 @@ def _use_route(ctx: TurnContext, route: Route, phrase: str, p: Pending, role: st
         return ctx.reply(f"{prefix}'{phrase}' means {len(referents)} objects ({names}); I can handle one at a "
                            "time. Which one?", Refused("plural"))
     if ambiguous or len(referents) != 1:
+        if g.ambiguous and g.reason:  # what the grounder could not read (a word, a typo tie, a colour): said first
+            prefix = f"{prefix}{g.reason.rstrip('.?')}{'?' if g.reason.endswith('?') else '.'} "
         return clarify(ctx, route, probs or {i: 1.0 / len(referents) for i in referents}, p, role, prefix)
     if role != "destination":  # "the other one" later means another of this kind, not of an older question
         kind = ctx.scene.by_id(referents[0]).kind
@@ -160,7 +163,7 @@ def _unknown_words(ctx: TurnContext, phrase: str) -> list[str]:
     as an unknown token. Words are matched whole, never as substrings.
     """
     known = _known_words(ctx)
-    words = words_of(phrase)
+    words = words_of(normalize(phrase, known).text)  # a typo the grounders correct is no unknown word
     unknown = [w for w in words if w not in known and not w.isdigit() and len(w) > 1]
     if not unknown:
         return []
