@@ -79,7 +79,9 @@ async def test_the_tui_log_and_map_show_escapes_spelled_out():
         panel = app.query_one(ScenePanel)
         panel.show(f"map b1 {OSC}\n", held=[1], labels={1: OSC})
         await pilot.pause()
-        for widget in (turn, panel):
-            rendered = widget.render()
-            text = getattr(rendered, "plain", None) or str(rendered)
-            assert unsafe_characters(text) == [] and "\\x1b]0;PWNED" in text
+        from textual.widgets import Static
+
+        shown = [turn, *panel.query(Static)]  # the log entry; the panel's picture and notes
+        texts = [getattr(w.render(), "plain", None) or str(w.render()) for w in shown]
+        assert all(unsafe_characters(t) == [] for t in texts)
+        assert "\\x1b]0;PWNED" in texts[0] and any("\\x1b]0;PWNED" in t for t in texts[1:])
