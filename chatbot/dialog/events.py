@@ -148,9 +148,18 @@ class UnclearAnswer(Event):
     TYPE: ClassVar[str] = "unclear_answer"
 
 
+@dataclass(frozen=True)
+class TranscriptNotWritten(Event):
+    """The autosave could not take this turn (disk full, a size limit, a link swapped in); `error`
+    is the sentence shown. Only on the reply shown, never recorded: a replay writes no file."""
+
+    TYPE: ClassVar[str] = "transcript_error"
+    error: str
+
+
 EVENT_TYPES: dict[str, type[Event]] = {cls.TYPE: cls for cls in (
     Refused, Failed, Error, NewScene, Setting, Picked, Placed, Pointed, Undone, Reset, Grounded, UserMoved, Asked,
-    Cancelled, UnclearAnswer)}
+    Cancelled, UnclearAnswer, TranscriptNotWritten)}
 
 
 def about(event: Event) -> int | None:
@@ -160,4 +169,5 @@ def about(event: Event) -> int | None:
 
 
 __all__ = ["EVENT_TYPES", "Event", "Refused", "Failed", "Error", "NewScene", "Setting", "Picked", "Placed", "Pointed",
-           "Undone", "Reset", "Grounded", "UserMoved", "Asked", "Cancelled", "UnclearAnswer", "about"]
+           "Undone", "Reset", "Grounded", "UserMoved", "Asked", "Cancelled", "UnclearAnswer",
+           "TranscriptNotWritten", "about"]

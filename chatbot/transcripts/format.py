@@ -1,4 +1,4 @@
-"""Transcript YAML v1: the schema, loading with line-numbered errors, and autosave.
+"""Transcript YAML v1: the schema, loading with line-numbered errors, and the recorder's text.
 
 Format (DESIGN.md), with three optional recorded keys per turn (`robot`, the reply text,
 compared exactly when present; `digest`, the world's state digest after the turn;
@@ -10,6 +10,8 @@ changed outside the words of the conversation (the TUI's /policy, /grounder, /us
     user_position: front      # optional, else the scene's
     grounder: auto            # auto | adcg | neural
     policy: pomdp             # pomdp | heuristic | generic
+    continues: talk.yaml      # optional: this file is a later part of that recording (same folder);
+                              # loading it gives the first part's scene and every part's turns
     description: what this transcript shows     # optional
     turns:
       - user: pick up the cup
@@ -25,7 +27,6 @@ Errors:
 
 from __future__ import annotations
 
-import os
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -34,11 +35,13 @@ from typing import Any
 import yaml
 
 from chatbot.clarify.policies import DEFAULT_POLICY, POLICIES
+from chatbot.transcripts.bounded_yaml import YAMLLimitError, compose
 from grounders.router import DEFAULT_MODE, GROUNDER_NAMES, MODES
 from world.scene import USER_POSITIONS, Scene, SceneError, load_scene, read_limited, scene_from_dict
 
 EXPECT_KEYS = ("asks", "says", "picks", "places", "refuses", "grounder")
 MAX_BYTES = 2_000_000  # a transcript is a conversation, not a data set
+MAX_PARTS = 64  # a recording past MAX_BYTES continues in a new part; a chain this long is 128 MB of turns
 
 
 class TranscriptError(ValueError):
@@ -80,6 +83,7 @@ class Transcript:
     user_position: str | None = None
     description: str = ""
     path: Path | None = None
+    continues: str | None = None  # the file this one continues (a recording past MAX_BYTES rolls over)
 
 
 class _Checker:
@@ -271,23 +275,16 @@ def _refuse_tags(c: _Checker, root: yaml.Node | None) -> None:
 
 def parse_transcript(text: str, where: str = "<transcript>", base: Path | None = None) -> Transcript:
     """Validate transcript YAML text and build its scene. Raises TranscriptError naming the line."""
-    loader = yaml.SafeLoader(text)
     try:
-        root = loader.get_single_node()
-    except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark or exc.context_mark
-        line = f" line {mark.line + 1}" if mark else ""
-        raise TranscriptError(f"{where}:{line}: bad YAML: {exc.problem or exc.context}") from None
-    except (yaml.YAMLError, RecursionError) as exc:
-        raise TranscriptError(f"{where}: bad YAML: {exc}") from None
-    finally:
-        loader.dispose()
+        root, loader = compose(text)  # aliases counted as they expand; raw control bytes named by line
+    except YAMLLimitError as exc:
+        raise TranscriptError(f"{where}: {exc}") from None
     c = _Checker(where, loader)
     _refuse_tags(c, root)
     if root is None:
         raise TranscriptError(f"{where}: the file is empty; a transcript needs 'version', 'scene' and 'turns'")
     keys = c.mapping(root, "the transcript", ("version", "scene", "user_position", "grounder", "policy",
-                                              "description", "recorded", "turns"))
+                                              "description", "recorded", "continues", "turns"))
     for required in ("version", "scene", "turns"):
         if required not in keys:
             raise c.fail(root, f"missing key {required!r}; a transcript needs 'version', 'scene' and 'turns'")
@@ -308,14 +305,42 @@ def parse_transcript(text: str, where: str = "<transcript>", base: Path | None =
         policy=c.text(keys["policy"], "'policy'", POLICIES) if "policy" in keys else DEFAULT_POLICY,
         user_position=c.text(keys["user_position"], "'user_position'", USER_POSITIONS) if "user_position" in keys else None,
         description=c.text(keys["description"], "'description'") if "description" in keys else "",
+        continues=_continues(c, keys["continues"]) if "continues" in keys else None,
     )
 
 
+def _continues(c: _Checker, node: yaml.Node) -> str:
+    name = c.text(node, "'continues'")
+    if not name or "/" in name or "\\" in name or name in (".", "..") or not name.endswith(".yaml"):
+        raise c.fail(node, f"'continues' is {name!r}; it names the earlier part, a .yaml file in the same folder")
+    return name
+
+
 def load_transcript(path: str | Path) -> Transcript:
-    """Read and validate a transcript file. Raises TranscriptError (never a traceback) for a bad file."""
+    """Read and validate a transcript file. Raises TranscriptError (never a traceback) for a bad file.
+
+    A file with `continues: NAME` is a later part of one recording: the parts before it are read
+    (the same folder, links not followed, at most MAX_PARTS), and the result holds the first
+    part's scene and settings and every part's turns in order, so it replays from the start."""
     path = Path(path)
+    t = _load_one(path, follow_links=True)
+    parts, seen = [t], {path.name}
+    while parts[0].continues is not None:
+        name = parts[0].continues
+        if name in seen or len(parts) >= MAX_PARTS:
+            why = "names itself or a later part" if name in seen else f"is more than {MAX_PARTS} parts long"
+            raise TranscriptError(f"{path}: the chain of 'continues' parts {why}; replay the first part instead")
+        seen.add(name)
+        parts.insert(0, _load_one(path.parent / name, follow_links=False))
+    first = parts[0]
+    turns = tuple(turn for part in parts for turn in part.turns)
+    return Transcript(first.scene, turns, first.grounder, first.policy, first.user_position,
+                      t.description or first.description, path, t.continues)
+
+
+def _load_one(path: Path, follow_links: bool) -> Transcript:
     try:
-        text = read_limited(path, MAX_BYTES, "transcript")  # refuses /dev/zero, pipes and directories unread
+        text = read_limited(path, MAX_BYTES, "transcript", follow_links)  # refuses /dev/zero, pipes and directories unread
     except FileNotFoundError:
         raise TranscriptError(f"{path}: no such transcript file") from None
     except (OSError, UnicodeDecodeError) as exc:
@@ -323,7 +348,7 @@ def load_transcript(path: str | Path) -> Transcript:
     except ValueError as exc:
         raise TranscriptError(str(exc)) from None
     t = parse_transcript(text, str(path), base=path.parent)
-    return Transcript(t.scene, t.turns, t.grounder, t.policy, t.user_position, t.description, path)
+    return Transcript(t.scene, t.turns, t.grounder, t.policy, t.user_position, t.description, path, t.continues)
 
 
 def _dump(data: Any) -> str:
@@ -338,47 +363,17 @@ def header_text(scene: Scene, grounder: str, policy: str, user: str | None, reco
     return _dump(head) + "turns:\n"
 
 
+def continuation_header(header: str, previous: str) -> str:
+    """`header` (from header_text) for a later part of the same recording, continuing `previous`
+    (a file name in the same folder): the scene and settings stay those the recording began with."""
+    assert header.endswith("turns:\n")
+    return header[: -len("turns:\n")] + yaml.safe_dump({"continues": previous}, default_flow_style=False) + "turns:\n"
+
+
 def turn_text(turn: dict[str, Any]) -> str:
     """One turn as a YAML list item, at the indentation the header's 'turns:' takes."""
     return _dump([turn])
 
 
-class TranscriptWriter:
-    """Appends each turn to the file as it happens (flushed and synced: a crash loses no turn).
-
-    The file is opened for each write and closed again, so that an abandoned conversation
-    leaves no open handle behind. Refuses to replace an existing file: the
-    FileExistsError names it.
-    """
-
-    def __init__(self, path: str | Path, header: str, sync: bool = True):
-        self.path = Path(path).expanduser()
-        self.sync = sync  # False for a private scratch copy: no fsync per turn
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        try:
-            with open(self.path, "x", encoding="utf-8") as f:
-                _write(f, header, sync)
-        except FileExistsError:
-            raise FileExistsError(f"{self.path} already exists; choose another transcript file name") from None
-
-    def append(self, turn: dict[str, Any]) -> None:
-        with open(self.path, "a", encoding="utf-8") as f:
-            _write(f, turn_text(turn), self.sync)
-
-    def close(self) -> None:
-        """Nothing stays open between turns; kept so that callers can say they are done."""
-
-
-def _write(f, text: str, sync: bool = True) -> None:
-    f.write(text)
-    f.flush()
-    if not sync:
-        return
-    try:
-        os.fsync(f.fileno())
-    except OSError:
-        pass  # some file systems cannot sync; the flush already handed the bytes to the OS
-
-
-__all__ = ["EXPECT_KEYS", "TranscriptError", "Expect", "Turn", "Transcript",
-           "parse_transcript", "load_transcript", "header_text", "turn_text", "TranscriptWriter"]
+__all__ = ["EXPECT_KEYS", "TranscriptError", "Expect", "Turn", "Transcript", "parse_transcript", "load_transcript",
+           "header_text", "continuation_header", "turn_text", "MAX_BYTES", "MAX_PARTS"]

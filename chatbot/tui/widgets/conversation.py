@@ -10,6 +10,7 @@ from textual.containers import VerticalScroll
 from textual.widgets import Static
 
 from chatbot.app.commands import printable
+from chatbot.text_safety import safe_text
 
 SPEAKERS = {"user": "you", "robot": "robot", "note": "", "error": "robot"}
 
@@ -33,7 +34,8 @@ class Turn(Static):
     def _paint(self) -> None:
         label = SPEAKERS[self.speaker]
         # Text, not markup: a typed '[bold]' or '[/]' must show as typed, never restyle the log.
-        self.update(Text.assemble((f"{label}> " if label else "", "bold"), self.text,
+        # safe_text: a label or a file name from a file may hold ESC, BEL or U+202E; shown escaped.
+        self.update(Text.assemble((f"{label}> " if label else "", "bold"), safe_text(self.text, multiline=True),
                                   ("  (queued)" if self.queued else "", "italic")))
 
 

@@ -19,6 +19,7 @@ from textual.widgets import Static
 
 from chatbot.dialog.events import about
 from chatbot.dialog.reply import Reply
+from chatbot.text_safety import safe_text
 
 TARGET_STYLE = "bold reverse"
 MIN_MAP_WIDTH, MAX_MAP_WIDTH = 40, 100  # world/ascii.py clamps to this range
@@ -96,8 +97,9 @@ class ScenePanel(VerticalScroll, can_focus=True):
 
     def show(self, map_text: str, target: int | None = None, held: list[int] | None = None,
              labels: dict[int, str] | None = None, scene: Any = None) -> None:
+        map_text = safe_text(map_text, multiline=True)  # labels and names come from scene files
         self.map_text, self.target = map_text, target
-        self._held, self._labels = list(held or []), dict(labels or {})
+        self._held, self._labels = list(held or []), {k: safe_text(v) for k, v in (labels or {}).items()}
         if scene is not None:
             self._scene = scene
         self.draw()

@@ -12,6 +12,8 @@ from typing import Any
 from rich.text import Text
 from textual.widgets import Static
 
+from chatbot.text_safety import safe_text
+
 
 def short_path(path: str) -> str:
     """`path` with the home folder written `~` (what a person would type)."""
@@ -36,7 +38,9 @@ def describe_state(state: dict[str, Any], transcript: str | None = None, compact
              f"{name('scene')}{state.get('scene', '?')}"]
     if state.get("transcript"):
         parts.append(f"{name('transcript')}{transcript or state['transcript']}")
-    return " | ".join(parts)
+    if state.get("transcript_error"):
+        parts.append("AUTOSAVE NOT WRITTEN (see the reply; /save FILE keeps everything)")
+    return safe_text(" | ".join(parts))
 
 
 class StatusLine(Static):
@@ -58,7 +62,7 @@ class StatusLine(Static):
         self.show()
 
     def _line(self, width: int) -> Text:
-        lead = f"[{self.activity}] " if self.activity else ""
+        lead = f"[{safe_text(self.activity)}] " if self.activity else ""
         body = describe_state(self.state) if self.state else "starting"
         where = str(self.state.get("transcript") or "")
         shorter = [(short_path(where), False), (Path(where).name, False), (Path(where).name, True)]
