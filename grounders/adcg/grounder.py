@@ -286,11 +286,15 @@ _KIND = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS), key=len, rev
 # "the block that is red" -> "the red block"; "the mug which is on the left" -> "the mug on the left"
 _ATTRIBUTE_CLAUSE = re.compile(rf"\b({_KIND})\s+(?:that|which)\s+(?:is|are|'s)\s+((?:(?:{_ATTRIBUTE})\s*)+)(?=$|\s+(?:and|then|,))")
 _CLAUSE = re.compile(r"\b(?:that|which|who)\s+(?:is|are|'s)\s+(?!not\b|n't\b)")
+# "on the far right" is the extreme right, not the far-and-right corner ("the far right corner" is)
+_FAR_SIDE = re.compile(r"\b(?:far|very|extreme)\s+(left|right)\b(?!\s*(?:-\s*)?(?:hand\s+)?corner)")
 
 
 def _relative_clause(text: str) -> str:
-    """A relative clause of a description read as its plain form (the grammar has no clauses)."""
+    """Plain forms the grammar reads: a relative clause ("the block that is red" -> "the red block")
+    and an intensified side ("the far right" -> "the right")."""
     text = _ATTRIBUTE_CLAUSE.sub(lambda m: f"{m[2].strip()} {m[1]}", text)
+    text = _FAR_SIDE.sub(r"\1", text)
     return _CLAUSE.sub("", text)
 
 

@@ -49,8 +49,8 @@ def _cut_destination(neg: str, place: bool) -> tuple[str, str]:
 
 
 # "the nearest but one", "last but one": an ordinal, not an exception (lexicon.BUT_ONE_WORDS).
-_BUT_ONE = re.compile(r"\b(?:%s)[\s-]+but[\s-]+one\b" % "|".join(
-    sorted({w.split("_")[0] for w in lx.BUT_ONE_WORDS} | {"last"})))
+_BUT_ONE_HEADS = "|".join(sorted({w.split("_")[0] for w in lx.BUT_ONE_WORDS} | {"last"}))
+_BUT_ONE = re.compile(rf"\b(?:{_BUT_ONE_HEADS})[\s-]+but[\s-]+one\b")
 
 
 def split(text: str) -> Negated | None:

@@ -1,7 +1,7 @@
 """The router reads words as the grounders do (grounders/normalize.py) and sends a label named as
 a name to ADCG, which grounds labels (grounders/labels.py)."""
 
-from chatbot.router import rule_for
+from grounders.router import rule_for
 from world.scene import Scene, SceneObject
 
 TABLE = Scene((SceneObject(1, "mug", "red", (0.5, 0.1, 0.045), label="adidas"),

@@ -257,3 +257,4 @@ def test_function_words_the_model_never_saw_are_not_words_it_does_not_know():
         g = grounder.ground(text, scene)
         assert g.referents == (1,) and not g.ambiguous, (text, g)
     assert grounder.ground("the block that is not red", scene).referents == (2,)
+    assert grounder.ground("the block on the far right", scene).referents == (2,)  # the extreme right
