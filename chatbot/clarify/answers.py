@@ -9,7 +9,11 @@ Kinds:
     no         "no", "nope", "not that one"
     correct    a no with a description: "no, the red one", "nope the one on the left"
     describe   a description alone: "the red one", "the left one", "the one on the right"
-    other      "the other one", "no, the other one"
+    other      "the other one", "no, the other one" (the next candidate by belief)
+    this       "this one", "that one", "that's the one I mean" (the object just asked about)
+    any        "either", "any of them", "whichever" (any is fine: the likeliest)
+    all        "both", "all of them", "both red ones" (a plural; `description` narrows it)
+    ordinal    "the first one you said": `index` counts the questions asked (-1 the last)
     none       "neither", "none of them"
     cancel     "cancel", "never mind", "stop"
     unknown    anything else; the dialog says it did not understand and asks again
@@ -26,7 +30,8 @@ from grounders.lexicon import KIND_SYNONYMS
 from grounders.router import STRUCTURE_WORDS
 from world.scene import COLORS, KINDS, SIZES
 
-KINDS_OF_ANSWER = ("yes", "no", "correct", "describe", "other", "none", "cancel", "unknown")
+KINDS_OF_ANSWER = ("yes", "no", "correct", "describe", "other", "this", "any", "all", "ordinal", "none", "cancel",
+                   "unknown")
 
 YES_WORDS = frozenset({"yes", "yeah", "yep", "yup", "yea", "ya", "sure", "correct", "exactly", "affirmative",
                        "ok", "okay", "indeed", "absolutely", "definitely", "certainly", "aye"})
@@ -39,18 +44,33 @@ CANCEL_PHRASES = (("cancel",), ("stop",), ("abort",), ("quit",), ("never", "mind
                   ("forget", "it"), ("forget", "about", "it"))
 NONE_PHRASES = (("neither",), ("none",), ("nothing",), ("not", "any"))
 OTHER_WORDS = frozenset({"other", "another"})
+ANY_PHRASES = (("either",), ("whichever",), ("any", "of", "them"), ("any", "one"), ("anyone",), ("any",),
+               ("doesn", "'", "t", "matter"), ("does", "not", "matter"), ("don", "'", "t", "care"))
+ALL_PHRASES = (("both",), ("all", "of", "them"), ("all", "three"), ("all", "four"), ("all",), ("each", "of", "them"))
+THIS_PHRASES = (("this", "one"), ("that", "one"), ("this",), ("that",), ("it",))
+# "the first one you said": an ordinal of the questions asked, not of positions on the table
+SAID_PHRASES = (("you", "said"), ("you", "asked"), ("you", "mentioned"), ("you", "named"), ("you", "suggested"))
+ORDINAL_INDEX = {"first": 0, "1st": 0, "second": 1, "2nd": 1, "third": 2, "3rd": 2, "last": -1, "latest": -1}
+# Relation words inside an answer: neither a description nor noise ("the one closest TO ME").
+RELATION_FILLER = frozenset({"to", "from", "away", "me", "my", "myself", "in", "on", "at", "of", "row", "side",
+                             "your", "yours", "end", "edge", "corner", "by"})
+TYPOS = {"nxt": "next", "nex": "next", "rigth": "right", "lef": "left", "smal": "small", "bigest": "biggest",
+         "closet": "closest", "furthst": "furthest", "tallst": "tallest"}
 ARTICLES = frozenset({"the", "a", "an"})
 # Words that carry no description: "no, I mean the one" has nothing to re-ground.
 FILLER = frozenset({"the", "a", "an", "one", "ones", "i", "mean", "meant", "it", "its", "is", "was", "that", "this",
                     "please", "um", "uh", "erm", "oh", "well", "actually", "sorry", "like", "want", "wanted",
                     "thing", "object", "item", "just", "rather", "instead", "but", "you", "of", "them", "those",
-                    "s", "'", "m", "do", "did", "thanks", "thank"})
+                    "s", "'", "m", "do", "did", "thanks", "thank", "fine", "good", "great", "okay", "ok", "hmm", "hm", "suppose", "guess", "think",
+                    "maybe", "probably", "go", "with", "take", "pick", "grab", "get", "up", "want", "sorry", "oh"})
 DIRECTION_WORDS = frozenset({"left", "right", "front", "back", "behind", "near", "nearest", "closest", "closer",
+                             "nearer", "farther", "close",
                              "far", "farthest", "furthest", "further", "middle", "center", "centre", "between",
                              "next", "beside", "top", "bottom", "rear", "leftmost", "rightmost", "robot", "above",
                              "below", "under"})
 SIZE_WORDS = frozenset(SIZES) | {"big", "bigger", "biggest", "little", "tiny", "smaller", "smallest", "larger",
-                                 "largest", "tall", "taller", "short", "shorter", "huge"}
+                                 "largest", "tall", "taller", "tallest", "short", "shorter", "shortest", "huge",
+                                 "highest", "lowest", "widest", "wider", "thinnest", "narrowest"}
 ORDINAL_WORDS = frozenset({"first", "second", "third", "fourth", "last", "1st", "2nd", "3rd"})
 MATERIAL_WORDS = frozenset({"metal", "plastic", "wooden", "glass", "shiny", "round", "square", "striped",
                             "plain", "dark", "light", "bright", "pale", "four", "number", "label", "labelled",
@@ -70,6 +90,7 @@ class Answer:
     kind: str
     description: str = ""
     note: str = ""
+    index: int = 0  # for kind 'ordinal': which question asked (0 the first, -1 the last)
 
     @property
     def says_yes(self) -> bool:
@@ -79,10 +100,15 @@ class Answer:
     def says_no(self) -> bool:
         return self.kind in ("no", "correct", "other")
 
+    @property
+    def names_asked(self) -> bool:
+        """'this one', 'yes': the answer means the object just asked about."""
+        return self.kind in ("yes", "this")
+
 
 def tokens(text: str) -> list[str]:
     """Lower-case word tokens (nltk's regexp `wordpunct_tokenize`: needs no downloaded data)."""
-    return [t for t in wordpunct_tokenize(text.lower()) if re.fullmatch(r"[a-z0-9']+", t)]
+    return [TYPOS.get(t, t) for t in wordpunct_tokenize(text.lower()) if re.fullmatch(r"[a-z0-9']+", t)]
 
 
 def _find(seq: list[str], phrase: tuple[str, ...]) -> int:
@@ -110,7 +136,7 @@ def _without(seq: list[str], phrases) -> list[str]:
 def _description_after(words: list[str], start: int, extra: frozenset[str]) -> str:
     """The words after the response word, if any of them describes something."""
     rest = [w for w in words[start:] if w not in YES_WORDS and w not in NO_WORDS]
-    content = [w for w in rest if w not in FILLER]
+    content = [w for w in rest if w not in FILLER and w not in RELATION_FILLER]
     known = [w for w in content if w in DESCRIPTION_WORDS or w in extra or w.isdigit()]
     # Half the words at least must describe: a line of noise with one digit in it is no description.
     if not known or 2 * len(known) < len(content):
@@ -142,6 +168,23 @@ def _drop_negated_clauses(text: str, extra: frozenset[str]) -> tuple[str, bool]:
     return ", ".join(kept), True
 
 
+def _special(words: list[str], extra: frozenset[str]) -> Answer | None:
+    """The answers that point into the question's context: any / all / ordinal / this."""
+    said = _has_any(words, SAID_PHRASES)
+    ordinal = next((ORDINAL_INDEX[w] for w in words if w in ORDINAL_INDEX), None)
+    if said and ordinal is not None:
+        return Answer("ordinal", index=ordinal)
+    if _has_any(words, ALL_PHRASES):
+        description = _description_after(_without(words, ALL_PHRASES), 0, extra)
+        return Answer("all", description)
+    if _has_any(words, ANY_PHRASES) and not any(w in NO_WORDS for w in words):
+        return Answer("any")
+    content = [w for w in _without(words, YES_PHRASES) if w not in FILLER and w not in YES_WORDS]
+    if _has_any(words, THIS_PHRASES[:2]) and not content and not any(w in NO_WORDS for w in words):
+        return Answer("this")
+    return None
+
+
 def parse_answer(text: str, extra_words: frozenset[str] | set[str] = frozenset()) -> Answer:
     """Classify a reply to "Do you mean ...?" by its words.
 
@@ -167,6 +210,9 @@ def parse_answer(text: str, extra_words: frozenset[str] | set[str] = frozenset()
         return Answer("cancel")
     if _has_any(words, NONE_PHRASES):
         return Answer("none")
+    special = _special(words, extra)
+    if special is not None:
+        return special
     first_yes = next((i for i, w in enumerate(words) if w in YES_WORDS), -1)
     first_no = next((i for i, w in enumerate(words) if w in NO_WORDS), -1)
     if first_yes < 0 and first_no < 0 and (_has_any(words, YES_PHRASES) or words == ["right"]):

@@ -1,7 +1,8 @@
 """Questions about candidates: their descriptions, their texts, and what a yes would mean.
 
 For every candidate x the bank holds a self-referential question ("Do you mean the blue
-mug?", the grounder's `describe`) and a relational one ("Do you mean the blue mug on the
+mug?", the grounder's `describe`, reworded by contrast.py to name what tells x from the other
+candidates) and a relational one ("Do you mean the blue mug on the
 left?", `describe_relation`, or x beside a landmark when that tells more). `fit[q, s]` is
 1 when question q's description fits candidate s, else 0: a user whose target is s says
 yes to q when it fits (INGRESS section 5.2.2: two identical blue cups make "the blue
@@ -25,6 +26,7 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
+from chatbot.clarify.contrast import contrast
 from chatbot.clarify.similarity import meteor
 from world.scene import Scene, SceneObject
 
@@ -107,7 +109,9 @@ class QuestionBank:
         rows: list[np.ndarray] = []
         self.questions: list[Question] = []
         for o in objs:
-            question = Question(o.id, "self", _safe(lambda o=o: describer.describe(o, scene), o.describe()))
+            others = [x for x in objs if x.id != o.id]
+            words = contrast(_safe(lambda o=o: describer.describe(o, scene), o.describe()), o, others, scene)
+            question = Question(o.id, "self", words)
             self.questions.append(question)
             rows.append(self._fit_row(question))
         for o in objs:

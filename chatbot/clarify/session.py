@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from chatbot.clarify.among import ground_among
 from chatbot.clarify.answers import Answer, parse_answer, tokens
 from chatbot.clarify.belief import BeliefConfig, select_candidates, with_kind
 from chatbot.clarify.planner import Rewards
@@ -50,13 +51,20 @@ class Choose:
 
 
 @dataclass(frozen=True)
+class ChooseAll:
+    """The user meant several ("both", "all of them"): act on each of `object_ids`, in order."""
+
+    object_ids: tuple[int, ...]
+
+
+@dataclass(frozen=True)
 class GiveUp:
     """The clarification ended without an object; `reason` says why, for the user."""
 
     reason: str
 
 
-Step = Ask | Choose | GiveUp
+Step = Ask | Choose | ChooseAll | GiveUp
 
 
 @dataclass(frozen=True)
@@ -90,7 +98,7 @@ class Session:
         self.cancelled = False
         self.history: list[tuple[Ask | None, Answer]] = []
         self.pending: Ask | None = None
-        self.final: Choose | GiveUp | None = None
+        self.final: Choose | ChooseAll | GiveUp | None = None
         self.plan_seconds: list[float] = []
         self.model_seconds = 0.0
         self._bank: QuestionBank | None = None
@@ -166,7 +174,13 @@ class Session:
             self.final = GiveUp("cancelled")
         elif answer.kind == "none":
             self.final = GiveUp("you said it is none of these; please describe the object again")
+        elif answer.kind in ("any", "ordinal", "other", "all"):
+            answer = self._in_context(answer, reground or self.reground)
+            if answer.kind == "unknown":
+                return answer
         else:
+            if answer.kind == "this":
+                answer = Answer("yes", note=answer.note)
             answer = self._update(answer, reground or self.reground)
             if answer.kind == "unknown":
                 return answer
@@ -174,10 +188,39 @@ class Session:
         self.pending = None
         return answer
 
+    def _in_context(self, answer: Answer, reground: Reground | None) -> Answer:
+        """Answers that point into the dialog: 'either' (the likeliest), 'the first one you said'
+        (the questions asked), 'the other one' (the next by belief, not the one just asked about),
+        'both' (every candidate the words fit)."""
+        asked = self.pending
+        if answer.kind == "any":
+            self.final = Choose(asked.object_id if asked is not None else self.ids[int(np.argmax(self.b))])
+        elif answer.kind == "ordinal":
+            named = [a.object_id for a, _ in self.history if a is not None] + ([asked.object_id] if asked else [])
+            if not named or not -len(named) <= answer.index < len(named):
+                return Answer("unknown", note=f"I've asked about {len(named)} so far; which one do you mean?")
+            self.final = Choose(named[answer.index])
+        elif answer.kind == "other":
+            live = [self.ids[k] for k in np.argsort(-self.b, kind="stable")
+                    if self.b[k] > 0 and (asked is None or self.ids[k] != asked.object_id)]
+            if asked is None or len(live) == 1:
+                self.final = Choose(live[0] if live else self.ids[int(np.argmax(self.b))])
+            else:  # several left: "the other one" is a no to this one, and the policy asks on
+                return self._update(answer, reground)
+        else:  # all
+            probs = self.description_probabilities(answer.description, reground) if answer.description else None
+            chosen = list(self.ids) if probs is None else [i for i, p in zip(self.ids, probs) if p >= 0.5 * probs.max()]
+            self.final = ChooseAll(tuple(chosen))
+        return answer
+
     def description_probabilities(self, description: str, reground: Reground | None) -> np.ndarray | None:
-        """The re-grounded description over the candidates (kind filled in), or None if unusable."""
-        if not description or reground is None:
+        """The description read among the candidates (among.py), else re-grounded over them (kind
+        filled in); None if unusable."""
+        if not description:
             return None
+        probs = ground_among(description, self.ids, self.scene)
+        if probs is not None or reground is None:
+            return probs
         return restrict_probabilities(reground, with_kind(description, self.kind), self.ids)
 
     def verdict(self, probs: np.ndarray | None, asked: Ask | None) -> bool | None:
@@ -204,4 +247,4 @@ class Session:
         raise NotImplementedError
 
 
-__all__ = ["Ask", "Choose", "GiveUp", "Step", "ClarifyConfig", "Session", "Reground", "CLEAR_MARGIN"]
+__all__ = ["Ask", "Choose", "ChooseAll", "GiveUp", "Step", "ClarifyConfig", "Session", "Reground", "CLEAR_MARGIN"]

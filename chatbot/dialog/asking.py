@@ -35,12 +35,31 @@ HELP = ("I can pick up, put down and point at the objects on the table. Try:\n"
         "When I ask 'do you mean ...?', answer yes, no, 'no, the red one', 'the other one', 'neither' or 'cancel'.")
 
 
+# "the red one, and put it in the bowl": the answer, then a command said in the same line
+_THEN = re.compile(r"[\s,;.]+(?:and\s+then|and|then)\s+(?=(?:put|place|move|drop|set|give|pick|grab|take|point|"
+                   r"hand|bring|stack|lift|show)\b)|[,;.]\s*(?=(?:put|place|move|drop|set|give|point|hand|bring|stack)\b)",
+                   re.I)
+
+
 @dataclass(frozen=True)
 class Resume:
-    """The question is settled (or replaced): carry on with `pending`, the reply starting with `prefix`."""
+    """The question is settled (or replaced): carry on with `pending`, the reply starting with `prefix`.
+
+    `more`: the same action for further objects ("both"); `then`: a command said after the answer
+    in the same line, run once this one is done."""
 
     pending: Pending
     prefix: str
+    more: tuple[Pending, ...] = ()
+    then: str = ""
+
+
+def split_answer(text: str) -> tuple[str, str]:
+    """'the red one, and put it in the bowl' -> ('the red one', 'put it in the bowl'); else (text, '')."""
+    m = _THEN.search(text)
+    if m is None or not text[:m.start()].strip():
+        return text, ""
+    return text[:m.start()].strip(), text[m.end():].strip()
 
 
 def clarify(ctx: TurnContext, route: Route, probs: dict[int, float], p: Pending, role: str,
@@ -68,14 +87,13 @@ def next_step(ctx: TurnContext, prefix: str) -> int | Reply:
     kind = type(step).__name__
     if kind == "Ask":
         events: list[Event] = []
-        highlight = None
+        highlight = step.object_id  # the asked object is marked on the map under every policy
         if getattr(step, "pointing", False):
             done = actions.point(ctx.sim, ctx.scene, step.object_id, text="")
             ctx.changed()
             if done.ok:
                 st.remember(done.n_actions, done.pointing)
             events.extend(done.events)
-            highlight = step.object_id
         st.question = step.text
         return ctx.reply(prefix + step.text, *events, Asked(step.object_id, getattr(step, "kind", ""), step.text),
                          highlight=highlight)
@@ -84,6 +102,10 @@ def next_step(ctx: TurnContext, prefix: str) -> int | Reply:
         st.last_candidates, st.last_belief = p.candidates, belief_of(st.session)
         st.clear_question()
         return step.object_id
+    if kind == "ChooseAll":
+        st.last_candidates, st.last_belief = p.candidates, belief_of(st.session)
+        st.clear_question()
+        return step.object_ids
     reason = getattr(step, "reason", "")
     st.last_candidates = p.candidates
     st.clear_question()
@@ -92,8 +114,9 @@ def next_step(ctx: TurnContext, prefix: str) -> int | Reply:
 
 
 def answer(ctx: TurnContext, text: str, prefix: str) -> Reply | Resume:
-    """Read `text` as the answer to the open question."""
+    """Read `text` as the answer to the open question (a command after it is passed on in `then`)."""
     st = ctx.st
+    text, then = split_answer(text)
     replaced = new_request(ctx, text)
     if replaced is not None:
         st.clear_question()
@@ -112,11 +135,13 @@ def answer(ctx: TurnContext, text: str, prefix: str) -> Reply | Resume:
     step = next_step(ctx, prefix)
     if isinstance(step, Reply):
         return step
+    ids = step if isinstance(step, tuple) else (step,)
+    more = tuple(replace(p, target=i) if p.role != "destination" else replace(p, landmark=i) for i in ids[1:])
     if p.role == "destination":
-        p.landmark = step
+        p.landmark = ids[0]
     else:
-        p.target = step
-    return Resume(p, prefix)
+        p.target = ids[0]
+    return Resume(p, prefix, more, then)
 
 
 def new_request(ctx: TurnContext, text: str) -> Pending | None:

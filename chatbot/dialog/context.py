@@ -71,7 +71,7 @@ class TurnContext:
         """The reply stage: `text` with every event of the turn, the map after it and the state."""
         self.events.extend(events)
         return Reply(text=text, scene_ascii=self.map(highlight, summary), events=tuple(self.events),
-                     state=self.status(self), held=self.held)
+                     state=self.status(self), held=self.held, highlight=highlight)
 
     def map(self, highlight: int | None = None, summary: str = "") -> str:
         try:

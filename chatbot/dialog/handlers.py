@@ -22,7 +22,8 @@ from chatbot.dialog.asking import HELP, Resume
 from chatbot.dialog.context import TurnContext
 from chatbot.dialog.events import Failed, Placed, Refused, Reset, Undone
 from chatbot.dialog.finding import bare_noun_phrase, find, find_pair
-from chatbot.dialog.intent import Command
+from chatbot.dialog.intent import Command, parse_command
+from chatbot.dialog.reading import read
 from chatbot.dialog.reply import Reply
 from chatbot.dialog.state import Pending
 from grounders.base import GroundingFailed
@@ -63,6 +64,9 @@ def _dispatch(ctx: TurnContext, cmd: Command, text: str, prefix: str) -> Reply:
     if st.mode == "clarifying":
         if handler.says:
             return ctx.reply(f"{prefix}{handler.run(ctx, cmd, prefix)}\n{st.question}")
+        head, then = asking.split_answer(text)
+        if then and not _replaces_question(parse_command(head)):  # "the red one, and put it in the bowl"
+            return _resume(ctx, asking.answer(ctx, text, prefix))
         if not _replaces_question(cmd):  # a bare "grab" is no new instruction: the question stays
             return _resume(ctx, asking.answer(ctx, text, prefix))
         prefix += "OK, forget my question. "
@@ -77,7 +81,21 @@ def _replaces_question(cmd: Command) -> bool:
 
 
 def _resume(ctx: TurnContext, got: Reply | Resume) -> Reply:
-    return proceed(ctx, got.pending, got.prefix) if isinstance(got, Resume) else got
+    """Carry on after an answer: the action, then the same for each further object ("both"), then
+    a command said in the same line ("the red one, and put it in the bowl")."""
+    if not isinstance(got, Resume):
+        return got
+    reply = proceed(ctx, got.pending, got.prefix)
+    for pending in got.more:
+        if ctx.st.mode == "clarifying":
+            break
+        reply = proceed(ctx, pending, reply.text + " ")
+    if got.then and ctx.st.mode != "clarifying":
+        reading = read(ctx, got.then)
+        if isinstance(reading, Reply):
+            return reading
+        reply = dispatch(ctx, reading.command, reading.text, reply.text + " ")
+    return reply
 
 
 def _act(ctx: TurnContext, cmd: Command, prefix: str) -> Reply:

@@ -14,13 +14,15 @@ class Reply:
     happened, in order (chatbot/dialog/events.py: Picked(3), Asked(...), ...); `held` the
     object in the gripper after the turn, or None; `state` a small dict the TUI shows:
     {"mode": "idle"|"clarifying", "grounder", "route_reason", "policy", "user", "scene",
-     "held", "belief": {id: p}, "transcript": path}."""
+     "held", "belief": {id: p}, "transcript": path}; `highlight` the object the turn is about
+    (the one a question asks about, under every policy: starred on the map, marked in the belief panel)."""
 
     text: str
     scene_ascii: str = ""
     events: tuple[Event, ...] = ()
     state: dict[str, Any] = field(default_factory=dict)
     held: int | None = None
+    highlight: int | None = None
 
 
 __all__ = ["Reply"]

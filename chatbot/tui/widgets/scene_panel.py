@@ -16,7 +16,9 @@ TARGET_STYLE = "bold reverse"
 
 
 def last_target(reply: Reply) -> int | None:
-    """The object the last event of `reply` was about (picked, placed, pointed at, asked about)."""
+    """The object the reply marks (`highlight`: the one asked about), else the one its last event was about."""
+    if getattr(reply, "highlight", None) is not None:
+        return reply.highlight
     for event in reversed(reply.events):
         obj = about(event)
         if obj is not None:
