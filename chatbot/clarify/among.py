@@ -74,18 +74,18 @@ def _keep(objs: list[SceneObject], kept: list[SceneObject]) -> list[SceneObject]
 
 
 def _by_distance(objs, words, i, scene, user, exclude, nearest: bool) -> tuple[list[SceneObject], bool]:
-    """'closest to me / to you / to the bowl', 'furthest from me': (survivors, understood)."""
+    """'closest to me / to you / to the bowl', 'furthest from me', 'the far one': (survivors, whether
+    the words after it were used up naming what it is near)."""
     rest = [w for w in words[i + 1:] if w not in ("to", "from", "away", "of", "the", "a", "an", "one", "please")]
+    marks = _landmarks(words[i + 1:], scene, exclude) if rest and rest[0] not in ME_WORDS | ROBOT_WORDS else []
     if rest and rest[0] in ROBOT_WORDS:
         key = lambda o: -(o.position[0] ** 2 + o.position[1] ** 2) ** 0.5  # nearness to the robot's base
-    elif not rest or rest[0] in ME_WORDS:
-        key = lambda o: space.axis_value(o, "front", user)
-    else:
-        marks = _landmarks(words[i + 1:], scene, exclude)
-        if not marks:
-            return objs, False
+    elif marks:
         key = lambda o: -min(space.distance(o, m) for m in marks)
-    return _extreme(objs, key, nearest, ROW_TIE / 2), True
+    else:
+        key = lambda o: space.axis_value(o, "front", user)
+    used = bool(rest) and (rest[0] in ME_WORDS | ROBOT_WORDS or bool(marks))
+    return _extreme(objs, key, nearest, ROW_TIE / 2), used
 
 
 def ground_among(text: str, ids: list[int], scene: Scene) -> np.ndarray | None:
@@ -136,9 +136,10 @@ def ground_among(text: str, ids: list[int], scene: Scene) -> np.ndarray | None:
             objs = _extreme(objs, lambda o: space.axis_value(o, side, user, frame), True, ROW_TIE)
             understood = True
         elif w in NEAR_WORDS | FAR_WORDS and (w not in ("near", "close") or k + 1 < len(head)):
-            objs, ok = _by_distance(objs, head, k, scene, user, set(ids), w in NEAR_WORDS)
-            understood |= ok
-            break  # the rest of the words name what it is close to
+            objs, used = _by_distance(objs, head, k, scene, user, set(ids), w in NEAR_WORDS)
+            understood = True
+            if used:
+                break  # the rest of the words name what it is close to
         elif w in POSITION_WORDS:
             position = POSITION_WORDS[w]
             if position == "middle":

@@ -55,6 +55,12 @@ class PomdpSession(Session):
         question = self.bank.questions[result.index]
         return Ask(question.text, question.object_id, question.kind, question.other_id)
 
+    def _ask_for_target(self) -> Ask:
+        """Below the success target the plan's best question, even where picking paid more."""
+        result = self.plan()
+        question = self.bank.questions[int(np.argmax(result.ask_values))]
+        return Ask(question.text, question.object_id, question.kind, question.other_id)
+
     def _update(self, answer: Answer, reground) -> Answer:
         factors = []
         asked = self.pending

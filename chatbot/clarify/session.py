@@ -77,6 +77,10 @@ class ClarifyConfig:
     max_questions: int = 6  # then pick the most likely rather than annoy the user further
     confident: float = 0.9  # the heuristic picks without asking above this probability
     plan_corrections: float = 0.0  # rho: 0 plans with equation 4's yes/no only (the paper); see planner.py
+    # The success target P (`--target-success`, `/target`): act only when the belief gives the likeliest
+    # object at least P, ask otherwise; None leaves it to the policy. Asking may go on longer under it.
+    target_success: float | None = None
+    max_questions_target: int = 10  # the question limit while a target is set (then the likeliest, as usual)
 
 
 class Session:
@@ -139,12 +143,17 @@ class Session:
             return self.final
         if self.pending is not None:
             return self.pending
-        if self.n_questions >= self.config.max_questions:
-            self.final = Choose(self.ids[int(np.argmax(self.b))])
+        target = self.config.target_success
+        limit = self.config.max_questions if target is None else self.config.max_questions_target
+        best = int(np.argmax(self.b))
+        if self.n_questions >= limit or (target is not None and self.b[best] >= target):
+            self.final = Choose(self.ids[best])
             return self.final
         self.bank  # noqa: B018 -- build the questions outside the timed decision
         start = time.perf_counter()
         step = self._decide()
+        if target is not None and not isinstance(step, Ask):  # short of the target: ask rather than act
+            step = self._ask_for_target()
         self.plan_seconds.append(time.perf_counter() - start)
         if isinstance(step, Ask):
             self.pending = step
@@ -236,6 +245,16 @@ class Session:
         if rest >= CLEAR_MARGIN * mine:
             return False
         return None
+
+    def _ask_for_target(self) -> Ask:
+        """A question when the policy would act below the success target: about the likeliest object,
+        in the policy's own manner (a policy with a planner overrides this with its best question)."""
+        x = self.ids[int(np.argmax(self.b))]
+        question = self.bank.self_question(x)
+        pointing = self.policy != "pomdp"
+        if self.policy == "generic":
+            return Ask("Do you mean this one?", x, "generic", pointing=True)
+        return Ask(question.text, x, question.kind, question.other_id, pointing=pointing)
 
     def index(self, object_id: int) -> int:
         return self.ids.index(object_id)

@@ -13,6 +13,13 @@ paired per-scenario difference in questions between policies, with its standard 
 and `plan_seconds_6_distinct` the same when no two of its questions (12 to 16) are alike.
 `--p-describe` sets how often the simulated user adds a description to an answer;
 `--dialogs FILE` writes every dialog, for reading where the policies differ.
+
+`crowded` is the pre-registered crowded set (chatbot/evaluation/crowded.py: 600 scenarios of
+4-8 look-alikes, a 90%-truthful user with partial corrections), in the same shape.
+`calibration` runs the POMDP with a success target P (`ClarifyConfig.target_success`) for P in
+`TARGETS` on both sets: measured `success` on the ambiguous episodes, `questions`, and
+`asked_unambiguous`, the share of unambiguous episodes (the target named outright) that asked
+anything. `--quick` runs a small sample of each for a smoke check; the default is the full measurement.
 Progress goes to stderr; the last stdout line is one JSON object.
 """
 
@@ -32,6 +39,7 @@ from chatbot.clarify import Ask, Choose, Clarifier, ClarifyConfig
 from chatbot.clarify.planner import Rewards, plan
 from chatbot.clarify.policies import POLICIES, POMDP
 from chatbot.clarify.pomdp import PomdpSession
+from chatbot.evaluation.crowded import CROWDED_CONFIG, N_CROWDED, crowded_scenario
 from chatbot.evaluation.simuser import SimUser, SimUserConfig
 from grounders.base import GrounderError
 from grounders.router import ADCG, GROUNDER_NAMES
@@ -39,6 +47,9 @@ from world.generate import generate
 from world.scene import Scene
 
 MAX_TURNS = 12  # a session that neither picks nor gives up by then counts as a failure
+TARGETS = (0.85, 0.90, 0.95, 0.99)  # the success targets the calibration measures
+N_CALIBRATION = 200  # scenarios per set and target (ambiguous and unambiguous episodes each)
+CROWDED_USER = SimUserConfig(truthful=0.9, p_describe=0.5, partial=True)  # crowded.py's user
 
 BASELINE_FIRST = tuple(reversed(POLICIES))  # the JSON line lists generic, heuristic, pomdp
 
@@ -135,7 +146,8 @@ def planning_speed(grounder, n_candidates: int = 6, n_plans: int = 50, seed: int
 
 
 def evaluate(n_scenarios: int, grounder_name: str, base_seed: int = 0, policies=BASELINE_FIRST,
-             config: ClarifyConfig | None = None, user: SimUserConfig | None = None, dialogs=None) -> dict:
+             config: ClarifyConfig | None = None, user: SimUserConfig | None = None, dialogs=None,
+             planning: bool = True) -> dict:
     """Run every policy on the same scenarios; returns the summary dict printed as JSON.
 
     `user` changes how the simulated user answers (SimUserConfig; default: as the paper's
@@ -181,11 +193,91 @@ def evaluate(n_scenarios: int, grounder_name: str, base_seed: int = 0, policies=
                            "questions_by_alike": {str(k): round(mean(r["questions"] for r in rows if r["n_alike"] == k), 3)
                                                   for k in sorted({r["n_alike"] for r in rows})}}
     summary["differences"] = paired_differences(results)
-    if POMDP in summary:
+    if POMDP in summary and planning:
         own, distinct = planning_speed(grounder)
         summary[POMDP]["plan_seconds_6"] = round(own, 6)
         summary[POMDP]["plan_seconds_6_distinct"] = round(distinct, 6)
     return summary
+
+
+def _reground_for(grounder, scene: Scene):
+    cache: dict[str, dict[int, float]] = {}
+
+    def reground(text):
+        if text not in cache:
+            cache[text] = dict(grounder.ground(text, scene).probabilities)
+        return cache[text]
+
+    return reground
+
+
+def evaluate_crowded(n_scenarios: int, grounder, base_seed: int = 0, policies=BASELINE_FIRST) -> dict:
+    """Every policy on the crowded set (crowded.py), paired; the same shape as `evaluate`'s policies."""
+    results: dict[str, list[dict]] = {p: [] for p in policies}
+    for i in range(n_scenarios):
+        c = crowded_scenario(i, base_seed)
+        reground = _reground_for(grounder, c.scene)
+        candidates = reground(c.instruction)
+        for policy in policies:
+            results[policy].append(run_session(policy, c.scene, c.target, candidates, grounder, reground,
+                                               7919 * i + 3, CROWDED_CONFIG, CROWDED_USER))
+        if (i + 1) % 50 == 0 or i + 1 == n_scenarios:
+            done = ", ".join(f"{p} {mean(r['questions'] for r in results[p]):.2f}q "
+                             f"{mean(r['success'] for r in results[p]):.3f}" for p in policies)
+            print(f"[evaluate] crowded {i + 1}/{n_scenarios}: {done}", file=sys.stderr, flush=True)
+    summary: dict = {"scenarios": n_scenarios}
+    for policy in policies:
+        rows = results[policy]
+        summary[policy] = {"questions": round(mean(r["questions"] for r in rows), 3),
+                           "success": round(mean(r["success"] for r in rows), 3),
+                           "reward": round(mean(dialog_reward(r) for r in rows), 3)}
+    summary["differences"] = paired_differences(results)
+    summary["differences"].update(paired_differences(results, "reward"))
+    return summary
+
+
+def unambiguous_instruction(scene: Scene, target: int) -> tuple[str, int]:
+    """An instruction that names one object outright: the target by colour and kind when no other
+    object shares both, else an object whose kind is alone on the table."""
+    t = scene.by_id(target)
+    if sum(o.kind == t.kind and o.color == t.color for o in scene.objects) == 1:
+        return f"pick up the {t.color} {t.kind}", target
+    alone = [o for o in scene.objects if sum(p.kind == o.kind for p in scene.objects) == 1]
+    o = alone[0] if alone else t
+    return f"pick up the {o.kind}", o.id
+
+
+def calibration(n_scenarios: int, grounder, targets=TARGETS, base_seed: int = 0) -> list[dict]:
+    """The POMDP with a success target P on both sets (module docstring): one row per set and P."""
+    rows = []
+    for set_name in ("default", "crowded"):
+        episodes = []
+        for i in range(n_scenarios):
+            if set_name == "default":
+                scene, kind, target = scenario(i, base_seed)
+                phrase = f"pick up the {kind}"
+                plain, plain_target = unambiguous_instruction(scene, target)
+                user, config = SimUserConfig(), ClarifyConfig()
+            else:
+                c = crowded_scenario(i, base_seed)
+                scene, phrase, target = c.scene, c.instruction, c.target
+                plain, plain_target = c.unambiguous, c.unambiguous_target
+                user, config = CROWDED_USER, CROWDED_CONFIG
+            episodes.append((scene, phrase, target, plain, plain_target, user, config, 7919 * i + 5))
+        for p in targets:
+            ambiguous, asked_plain = [], []
+            for scene, phrase, target, plain, plain_target, user, config, seed in episodes:
+                reground = _reground_for(grounder, scene)
+                cfg = replace(config, target_success=p)
+                ambiguous.append(run_session(POMDP, scene, target, reground(phrase), grounder, reground, seed, cfg,
+                                             user))
+                got = run_session(POMDP, scene, plain_target, reground(plain), grounder, reground, seed, cfg, user)
+                asked_plain.append(got["questions"] > 0)
+            rows.append({"set": set_name, "target": p, "success": round(mean(r["success"] for r in ambiguous), 3),
+                         "questions": round(mean(r["questions"] for r in ambiguous), 3),
+                         "asked_unambiguous": round(mean(asked_plain), 3)})
+            print(f"[evaluate] calibration {rows[-1]}", file=sys.stderr, flush=True)
+    return rows
 
 
 def dialog_reward(row: dict, rewards: Rewards | None = None) -> float:
@@ -195,16 +287,18 @@ def dialog_reward(row: dict, rewards: Rewards | None = None) -> float:
     return (r.correct if row["success"] else r.wrong) + r.ask * row["questions"]
 
 
-def paired_differences(results: dict[str, list[dict]]) -> dict[str, dict[str, float]]:
+def paired_differences(results: dict[str, list[dict]], what: str = "questions") -> dict[str, dict[str, float]]:
     """Mean per-scenario difference in questions, with its standard error, for each neighbouring
     pair of policies ('pomdp-heuristic', 'heuristic-generic'): the same scenarios, so the
     comparison is paired, and a difference within about two errors is no difference."""
     out = {}
+    value = dialog_reward if what == "reward" else (lambda r: r["questions"])
+    suffix = "" if what == "questions" else f" {what}"
     for a, b in zip(POLICIES, POLICIES[1:]):
         if a in results and b in results and len(results[a]) > 1:
-            d = np.array([ra["questions"] - rb["questions"] for ra, rb in zip(results[a], results[b])], dtype=float)
-            out[f"{a}-{b}"] = {"questions": round(float(d.mean()), 3),
-                               "se": round(float(d.std(ddof=1) / np.sqrt(d.size)), 3)}
+            d = np.array([value(ra) - value(rb) for ra, rb in zip(results[a], results[b])], dtype=float)
+            out[f"{a}-{b}{suffix}"] = {what: round(float(d.mean()), 3),
+                                       "se": round(float(d.std(ddof=1) / np.sqrt(d.size)), 3)}
     return out
 
 
@@ -222,6 +316,14 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--p-describe", type=float, default=SimUserConfig.p_describe, metavar="P",
                         help="how often the simulated user adds a description to a truthful answer "
                              f"(default {SimUserConfig.p_describe}); 0 answers yes / no only")
+    parser.add_argument("--target-success", type=float, metavar="P",
+                        help="run the default set's policies with a success target P: act only when the belief "
+                             "gives the likeliest object at least P (the calibration rows measure P in "
+                             f"{', '.join(map(str, TARGETS))} whatever this says)")
+    parser.add_argument("--quick", action="store_true",
+                        help="a smoke run: 30 default scenarios, 30 crowded, 20 per calibration row "
+                             "(the default, without it, is the full measurement)")
+    parser.add_argument("--no-crowded", action="store_true", help="skip the crowded set and the calibration")
     parser.add_argument("--dialogs", type=argparse.FileType("w"), metavar="FILE",
                         help="also write every scenario's dialogs (questions, answers, outcome per policy) "
                              "to FILE, one JSON line per scenario")
@@ -232,10 +334,17 @@ def main(argv: list[str] | None = None) -> int:
         parser.error(f"--plan-corrections must be a probability 0..1, got {args.plan_corrections}")
     if not 0.0 <= args.p_describe <= 1.0:
         parser.error(f"--p-describe must be a probability 0..1, got {args.p_describe}")
+    if args.target_success is not None and not 0.0 < args.target_success < 1.0:
+        parser.error(f"--target-success must be a probability between 0 and 1, got {args.target_success}")
+    n_default = 30 if args.quick else args.scenarios
     try:
-        summary = evaluate(args.scenarios, args.grounder, args.seed, config=ClarifyConfig(
-            plan_corrections=args.plan_corrections), user=replace(SimUserConfig(), p_describe=args.p_describe),
-            dialogs=args.dialogs)
+        summary = evaluate(n_default, args.grounder, args.seed, config=ClarifyConfig(
+            plan_corrections=args.plan_corrections, target_success=args.target_success),
+            user=replace(SimUserConfig(), p_describe=args.p_describe), dialogs=args.dialogs)
+        if not args.no_crowded:
+            grounder = load_grounder(args.grounder)
+            summary["crowded"] = evaluate_crowded(30 if args.quick else N_CROWDED, grounder, args.seed)
+            summary["calibration"] = calibration(20 if args.quick else N_CALIBRATION, grounder, base_seed=args.seed)
     except (ImportError, GrounderError) as exc:
         print(f"cannot load the {args.grounder} grounder: {exc}; or try --grounder template", file=sys.stderr)
         return 2

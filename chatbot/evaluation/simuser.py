@@ -10,7 +10,11 @@ attributes and relations: "no, the red one", "the one on the left", "the one nex
 green ball", or, when the answers so far rule out all but the target, "the other one". A
 truthful yes to a verbal question that fits other objects too ("the red mug?" with two red
 mugs) adds what tells them apart as often: "yes, the small one" (equation 3 counts a
-description with either answer). The generic baseline only gets yes or no. Every draw comes from one seeded `random.Random`.
+description with either answer). Corrections come in the phrasings people use in context
+("the smallest one", "the one closest to me", "the one furthest from me", "this one" for a
+yes). With `partial` (the crowded set, evaluation/crowded.py) a correction names one thing
+the target shares with other candidates: an attribute, or a side it is on with others.
+The generic baseline only gets yes or no. Every draw comes from one seeded `random.Random`.
 """
 
 from __future__ import annotations
@@ -28,6 +32,9 @@ from world import space
 from world.scene import Scene, SceneObject
 
 
+SIDE_GROUP = 0.04  # metres: the objects this close to the extreme are all "on the left" (among.py's ROW_TIE)
+
+
 @dataclass(frozen=True)
 class SimUserConfig:
     """How the simulated user behaves."""
@@ -35,6 +42,7 @@ class SimUserConfig:
     truthful: float = 0.99  # section 5.2.1
     p_describe: float = 0.8  # a truthful "no" comes with a correction this often
     p_bare: float = 0.3  # ... and then without the leading "no," this often ("the red one")
+    partial: bool = False  # corrections that narrow but do not settle (the crowded set)
 
 
 def _matches(phrase: NounPhrase, obj: SceneObject) -> bool:
@@ -109,7 +117,7 @@ class SimUser:
         self._remember_no(ask)
         if not honest or ask.kind == GENERIC or self.rng.random() >= self.config.p_describe:
             return self.rng.choice(("no", "nope", "no, not that one"))
-        options = self.corrections()
+        options = self.partial_corrections() if self.config.partial else self.corrections()
         if not options:
             return "no"
         correction = self.rng.choice(options)
@@ -119,13 +127,14 @@ class SimUser:
 
     def _yes(self, ask: Ask, honest: bool) -> str:
         """'yes', or 'yes, the small one' when a verbal question fits other objects as well as the target."""
-        word = self.rng.choice(("yes", "yeah", "yep", "that's it"))
+        word = self.rng.choice(("yes", "yeah", "yep", "that's it", "this one", "yes, that one"))
         if not honest or ask.pointing or self.rng.random() >= self.config.p_describe:
             return word
         claims = read_claims(description_of(ask.text))
         also = [o for o in self.peers if o.id != self.target.id and self.fits(claims, o)]
         if not also:
             return word
+        word = word if word in ("yes", "yeah", "yep") else "yes"
         self.rejected |= {o.id for o in self.peers if o.id != self.target.id and not self.fits(claims, o)}
         options = self.corrections(among=[self.target, *also])
         return f"{word}, {self.rng.choice(options)}" if options else word
@@ -152,13 +161,39 @@ class SimUser:
                 options.append(f"the {t.size} one")
         word = facts.position_word(t, peers, self.scene)
         if word is not None:
-            options.append(f"the one {facts.POSITION_PHRASES[word]}")
+            natural = {"front": "the one closest to me", "back": "the one furthest from me"}
+            options.append(natural[word] if word in natural and self.rng.random() < 0.5
+                           else f"the one {facts.POSITION_PHRASES[word]}")
+        for group in (peers, left):
+            volumes = sorted(o.radius * o.radius * o.height for o in group)
+            mine = t.radius * t.radius * t.height
+            if len(group) >= 2 and mine == volumes[-1] and volumes[-2] < mine:
+                options.append("the biggest one")
+            if len(group) >= 2 and mine == volumes[0] and volumes[1] > mine:
+                options.append("the smallest one")
         landmark = self._landmark()
         if landmark is not None:
             options.append(f"the one next to the {landmark.color} {landmark.kind}")
         if among is None and len(left) == 1 and len(peers) >= 2:  # all others ruled out: "the other one"
             options.append("the other one")
         return list(dict.fromkeys(options))
+
+    def partial_corrections(self) -> list[str]:
+        """One attribute the target shares with other candidates, or a side it shares: "the red one"
+        among three red, "the one on the left" among the leftmost two (within 4 cm of the extreme)."""
+        t, peers = self.target, self.peers
+        options = []
+        if sum(o.color == t.color for o in peers) >= 2:
+            options.append(f"the {t.color} one")
+        if sum(o.size == t.size for o in peers) >= 2:
+            options.append(f"the {t.size} one")
+        for side in ("left", "right", "front", "back"):
+            values = [space.axis_value(o, side, self.scene.user) for o in peers]
+            best = max(values)
+            group = [o for o, v in zip(peers, values) if best - v <= SIDE_GROUP]
+            if t in group and 2 <= len(group) < len(peers):
+                options.append(f"the one {facts.POSITION_PHRASES[side]}")
+        return options
 
     def _landmark(self) -> SceneObject | None:
         """A nearby object of another kind that the target, and no other peer, is clearly next to."""
