@@ -99,6 +99,16 @@ def cmd_tui(args: argparse.Namespace) -> int:
     return run_app(args)
 
 
+def _probability(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a probability like 0.95, got {text!r}") from None
+    if not 0.0 < value < 1.0:
+        raise argparse.ArgumentTypeError(f"must lie between 0 and 1 (e.g. 0.95), got {text!r}")
+    return value
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="robochat", description="Talk to a simulated robot arm in plain English.")
     parser.add_argument("--scene", metavar="FILE", help="start on this scene JSON file instead of the default scene")
@@ -107,6 +117,9 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--policy", choices=POLICIES, default=DEFAULT_POLICY,
                         help=f"clarification policy (default {DEFAULT_POLICY})")
     parser.add_argument("--user", choices=USER_POSITIONS, help="where the person stands (default: the scene's)")
+    parser.add_argument("--target-success", type=_probability, metavar="P",
+                        help="success target: act only when at least P sure of the object (0 < P < 1, e.g. 0.95), "
+                             "ask otherwise; /target changes it (default: the policy decides)")
     parser.add_argument("--transcript", metavar="FILE", help="autosave the conversation here (default: transcripts dir under ~/.robochat)")
     parser.set_defaults(func=cmd_tui)
     sub = parser.add_subparsers(dest="command")

@@ -45,6 +45,8 @@ SPECS = (
     CommandSpec("undo", "/undo", "take back the last pick or place"),
     CommandSpec("policy", "/policy NAME", f"clarification policy: {', '.join(POLICIES)}", 1, 1),
     CommandSpec("grounder", "/grounder NAME", f"who grounds: {', '.join(MODES)}", 1, 1),
+    CommandSpec("target", "/target P|off", "success target: act only when at least P sure (e.g. /target 0.95)",
+                1, 1),
     CommandSpec("user", "/user POSITION", f"where you stand: {', '.join(USER_POSITIONS)}", 1, 1),
     CommandSpec("replay", "/replay FILE", "replay a transcript's turns here and check what it expects", 1, 1),
     CommandSpec("quit", "/quit", "leave (the transcript is already on disk)"),
@@ -253,6 +255,10 @@ class Session:
 
     def _cmd_grounder(self, name: str) -> Outcome:
         return self._choice("grounder", name.lower(), MODES, self.dialog.set_grounder)
+
+    def _cmd_target(self, value: str) -> Outcome:
+        reply = self.dialog.set_target(value)
+        return self._from_reply(reply, ok=not any(type(e).__name__ == "Refused" for e in reply.events))
 
     def _cmd_user(self, position: str) -> Outcome:
         return self._choice("user position", position.lower(), USER_POSITIONS, self.dialog.set_user)

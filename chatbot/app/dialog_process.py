@@ -24,7 +24,7 @@ from multiprocessing.connection import Connection
 from typing import Any
 
 ATTRIBUTES = ("scene", "state", "transcript_path", "models_ready", "policy")  # read-only properties
-METHODS = ("handle", "set_policy", "set_grounder", "set_user", "new_scene", "reset", "undo",
+METHODS = ("handle", "set_policy", "set_grounder", "set_target", "set_user", "new_scene", "reset", "undo",
            "save_transcript", "load_models", "close")
 START_TIMEOUT_S = 120  # a cold interpreter importing the dialog on a busy machine
 CLOSE_TIMEOUT_S = 15  # how long quitting waits for a turn in flight before it kills the child

@@ -38,13 +38,15 @@ class StartConfig:
     generator: str = DEFAULT_GENERATOR
     seed: int = DEFAULT_SEED
     n_objects: int = DEFAULT_N_OBJECTS
+    target_success: float | None = None  # --target-success: act only when at least this sure
 
     @classmethod
     def from_args(cls, args: argparse.Namespace) -> StartConfig:
         """From `robochat`'s parsed arguments (missing attributes take the defaults)."""
         return cls(scene_file=getattr(args, "scene", None), grounder=getattr(args, "grounder", None) or DEFAULT_MODE,
                    policy=getattr(args, "policy", None) or DEFAULT_POLICY, user=getattr(args, "user", None),
-                   transcript=getattr(args, "transcript", None))
+                   transcript=getattr(args, "transcript", None),
+                   target_success=getattr(args, "target_success", None))
 
 
 def check_start(config: StartConfig) -> None:
@@ -70,8 +72,9 @@ def build_session(config: StartConfig, scene: Scene, progress: Progress | None =
     if factory is None:
         from chatbot.dialog import DialogManager as factory
 
+    extra = {"target_success": config.target_success} if config.target_success is not None else {}
     dialog = factory(scene, grounder=config.grounder, policy=config.policy, user=config.user,
-                     transcript=config.transcript)
+                     transcript=config.transcript, **extra)
     dialog.load_models(progress=_adapt(progress))
     return Session(dialog, generator=config.generator, seed=config.seed)
 

@@ -5,7 +5,7 @@
 size they have (or, when none has that size, the smaller / larger ones of them), a
 superlative or comparative among them ("the tallest", "the bigger one"), a position among
 them ("the left one", "the one in the back row", "the one closest to me": the user's frame
-unless the words say "your"), a relation to another object ("the one next to the duck",
+unless the words say "your"), a word of a printed label ("the mom one"), a relation to another object ("the one next to the duck",
 "the one closest to the bowl", through world/space.py). It returns a distribution over
 `ids` (uniform over the survivors) or None when the words say nothing it can use here,
 so that the caller falls back to the grounder. The question's context is what the grounder
@@ -85,7 +85,8 @@ def _by_distance(objs, words, i, scene, user, exclude, nearest: bool) -> tuple[l
     else:
         key = lambda o: space.axis_value(o, "front", user)
     used = bool(rest) and (rest[0] in ME_WORDS | ROBOT_WORDS or bool(marks))
-    return _extreme(objs, key, nearest, ROW_TIE / 2), used
+    tie = ROW_TIE / 2 if not used or rest[0] in ME_WORDS else ROW_TIE / 4  # distances from a point are sharper
+    return _extreme(objs, key, nearest, tie), used
 
 
 def ground_among(text: str, ids: list[int], scene: Scene) -> np.ndarray | None:
@@ -113,6 +114,9 @@ def ground_among(text: str, ids: list[int], scene: Scene) -> np.ndarray | None:
         kept = [o for o in objs if o.kind in head_kinds]
         if kept:
             objs = kept
+    labelled = [o for o in objs if o.label and set(tokens(o.label)) & set(head)]
+    if labelled:  # "the mom one", "the one that says dad": the printed label
+        objs, understood = labelled, True
     colors = {w for w in head if w in COLORS}
     if colors:
         objs, understood = _keep(objs, [o for o in objs if o.color in colors]), True

@@ -1,12 +1,11 @@
 """Question wording that names the difference: what tells the asked object from the other candidates.
 
-`contrast(description, obj, others, scene)` takes a describer's words for `obj` and
-(1) drops the colour or size words every candidate shares ("the small red block" among
-small blocks is "the red block": "small" tells nothing), then (2) when what is left fits
-other candidates as well as `obj` (read among the candidates, among.py), adds the position
-among them that singles `obj` out, in the user's frame ("the red block on the left"). A
-description that already tells `obj` apart, or that names a relation, is kept as it is
-apart from (1).
+`contrast(description, obj, others, scene)` takes a describer's words for `obj`; when they
+already single `obj` out among the candidates (read among them, among.py) they stay. Else it
+(1) drops the colour or size words every candidate shares ("the small block" among small
+blocks tells nothing), then (2) when what is left still fits other candidates, adds the
+position among them that singles `obj` out, in the user's frame ("the block on the left").
+A description that names a relation gets (1) only: the grounder's fit judges the relation.
 """
 
 from __future__ import annotations
@@ -33,6 +32,9 @@ def contrast(description: str, obj: SceneObject, others: list[SceneObject], scen
     """`description` reworded to name what tells `obj` from `others` (module docstring)."""
     if not others:
         return description
+    ids = [o.id for o in [obj, *others]]
+    if _singles_out(description, obj, ids, scene):
+        return description
     words = description.split()
     low = tokens(description)
     head_len = next((k for k, w in enumerate(low) if k > 0 and w in RELATION_STARTS and w not in ("left", "right")),
@@ -52,7 +54,6 @@ def contrast(description: str, obj: SceneObject, others: list[SceneObject], scen
     text = " ".join(kept) if kept else description
     if head_len < len(low):
         return text  # a relation names it ("the mug next to the bowl"): the grounder's fit decides
-    ids = [o.id for o in everyone]
     verdict = _singles_out(text, obj, ids, scene)
     if verdict or (verdict is None and len(tokens(text)) > 2):  # words among.py cannot read ("labelled coke")
         return text

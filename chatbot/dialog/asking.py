@@ -65,7 +65,7 @@ def split_answer(text: str) -> tuple[str, str]:
 def clarify(ctx: TurnContext, route: Route, probs: dict[int, float], p: Pending, role: str,
             prefix: str) -> int | Reply:
     """Ask which of `probs` the phrase for `role` means; the id when it is clear at once, else a question."""
-    from chatbot.clarify import Clarifier
+    from chatbot.clarify import Clarifier, ClarifyConfig
 
     ranked = sorted(probs.items(), key=lambda kv: (-kv[1], kv[0]))
     top = ranked[0][1]
@@ -75,7 +75,8 @@ def clarify(ctx: TurnContext, route: Route, probs: dict[int, float], p: Pending,
     p.role, p.grounder, p.candidates = role, route.grounder, tuple(cands)
     st = ctx.st
     describer = CheckedDescriber(ctx.router.get(route.grounder), ctx.router.get(WORLD_MODEL_GROUNDER))
-    st.session = Clarifier(ctx.policy).start(cands, ctx.scene, describer, lambda text: reground(ctx, text))
+    config = ClarifyConfig(target_success=ctx.target_success)
+    st.session = Clarifier(ctx.policy, config).start(cands, ctx.scene, describer, lambda text: reground(ctx, text))
     st.pending, st.mode = p, "clarifying"
     return next_step(ctx, prefix)
 

@@ -34,6 +34,7 @@ class TurnContext:
         status: builds Reply.state from the context (the manager knows the transcript and settings).
         frame: the frame the words were said in (perspective.resolve), None for the default.
         events: what happened this turn, in order; every Reply carries them all.
+        target_success: the success target P (`/target`): the clarification acts only at belief >= P.
     """
 
     sim: Any
@@ -46,6 +47,7 @@ class TurnContext:
     frame: str | None = None
     events: list[Any] = field(default_factory=list)
     snapshot: Scene | None = None
+    target_success: float | None = None
 
     @property
     def scene(self) -> Scene:

@@ -79,7 +79,7 @@ class DialogManager:
 
     def __init__(self, scene: Scene, *, grounder: str = DEFAULT_MODE, policy: str = DEFAULT_POLICY, user: str | None = None,
                  transcript: str | Path | None | bool = None, grounders: Mapping[str, Any] | None = None,
-                 sim_config: Any = None):
+                 sim_config: Any = None, target_success: float | None = None):
         _check("grounder", grounder, MODES)
         _check("policy", policy, POLICIES)
         if user is not None:
@@ -89,6 +89,7 @@ class DialogManager:
         self._scene_cache = scene
         self._user = scene.user
         self._policy = policy
+        self._target = parse_target(target_success) if target_success is not None else None
         sources = dict(grounders) if grounders is not None else {n: (lambda n=n: shared_grounder(n)) for n in GROUNDER_NAMES}
         self._router = Router(grounder, sources)
         self._sim: Any = None
@@ -201,6 +202,19 @@ class DialogManager:
             self._policy = name
             return self._setting("policy", name, f"Clarification policy is now {name}.")
 
+    def set_target(self, value: str | float | None) -> Reply:
+        """The success target P ('0.95'), or 'off': clarification acts only when its belief reaches P."""
+        with self._lock:
+            try:
+                target = parse_target(value)
+            except ValueError as exc:
+                return self._context().reply(str(exc), Refused("bad target"))
+            self._target = target
+            if target is None:
+                return self._setting("target", "off", "No success target: the policy decides when to act.")
+            return self._setting("target", f"{target:g}", f"Success target is now {target:g}: I'll act only when "
+                                 f"I'm at least {target:.0%} sure, and ask otherwise.")
+
     def set_grounder(self, name: str) -> Reply:
         with self._lock:
             if name not in MODES:
@@ -284,7 +298,8 @@ class DialogManager:
     def _context(self) -> TurnContext:
         """A fresh context for one turn (or for the reply to a setting)."""
         return TurnContext(sim=self._sim, base=self._scene_cache, user=self._user, st=self._st, router=self._router,
-                           policy=self._policy, status=lambda ctx: self._snapshot(ctx.user))
+                           policy=self._policy, status=lambda ctx: self._snapshot(ctx.user),
+                           target_success=self._target)
 
     def _start_sim(self, scene: Scene) -> None:
         from world.sim import Sim, SimConfig
@@ -327,4 +342,17 @@ class DialogManager:
         self._recorder.record(turn, reply, digest)
 
 
-__all__ = ["DialogManager", "shared_grounder"]
+def parse_target(value: str | float | None) -> float | None:
+    """'0.95' -> 0.95; 'off' / None -> None. Raises ValueError naming the value unless 0 < P < 1."""
+    if value is None or (isinstance(value, str) and value.strip().lower() in ("off", "none", "")):
+        return None
+    try:
+        target = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"a success target is a probability like 0.95 (or 'off'), got {value!r}") from None
+    if not 0.0 < target < 1.0:
+        raise ValueError(f"a success target must lie between 0 and 1 (e.g. 0.95), got {value!r}")
+    return target
+
+
+__all__ = ["DialogManager", "parse_target", "shared_grounder"]

@@ -202,9 +202,10 @@ def _turn(c: _Checker, node: yaml.Node, index: int) -> Turn:
         raise c.fail(node, f"{what} needs exactly one of 'user' (what the person typed) or 'set' (a settings change)")
     settings = None
     if "set" in keys:
-        s = c.mapping(keys["set"], f"{what} 'set'", ("policy", "grounder", "user"))
-        choices = {"policy": POLICIES, "grounder": MODES, "user": USER_POSITIONS}
-        settings = {k: c.text(v, f"{what} 'set' {k}", choices[k]) for k, v in s.items()}
+        s = c.mapping(keys["set"], f"{what} 'set'", ("policy", "grounder", "user", "target"))
+        choices = {"policy": POLICIES, "grounder": MODES, "user": USER_POSITIONS, "target": None}
+        settings = {k: c.text(v, f"{what} 'set' {k}", choices[k]) if k != "target" else str(v.value)
+                    for k, v in s.items()}
         if not settings:
             raise c.fail(keys["set"], f"{what} 'set' is empty; give at least one of policy, grounder or user")
     user = c.text(keys["user"], f"{what} 'user'") if "user" in keys else None

@@ -112,7 +112,8 @@ def _run_turn(dm: Any, turn: Turn) -> Reply:
         return dm.handle(turn.user)
     reply = None
     for key, value in turn.settings.items():
-        reply = {"policy": dm.set_policy, "grounder": dm.set_grounder, "user": dm.set_user}[key](value)
+        reply = {"policy": dm.set_policy, "grounder": dm.set_grounder, "user": dm.set_user,
+                 "target": dm.set_target}[key](value)
     return reply
 
 

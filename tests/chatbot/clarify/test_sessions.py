@@ -30,7 +30,9 @@ def test_pomdp_asks_a_question_that_splits_the_two_blue_mugs(mugs, template, reg
     session = start("pomdp", mugs, template, reground, uniform)
     step = session.next()
     assert isinstance(step, Ask) and not step.pointing
-    assert step.kind == "relational" or step.object_id == 3  # never the useless "the blue mug?"
+    assert step.text != "Do you mean the blue mug?"  # the useless question, with two blue mugs
+    # a question about one of the blue mugs names what tells it from the other (contrast.py)
+    assert step.object_id == 3 or step.kind == "relational" or "right" in step.text or "left" in step.text
 
 
 def test_pomdp_picks_when_confident(mugs, template, reground):
@@ -165,9 +167,15 @@ def test_unknown_policy_names_the_choices():
 def test_without_reground_identical_descriptions_fit_each_other(mugs, template):
     from chatbot.clarify.questions import QuestionBank
 
+    from dataclasses import replace
+
     bank = QuestionBank([1, 2, 3], mugs, template)
-    assert bank.fit[0].tolist() == [1.0, 1.0, 0.0]  # "the blue mug" fits both blue mugs
+    # the self questions name what tells the two blue mugs apart (contrast.py), so they fit one each
+    assert bank.questions[0].description != bank.questions[1].description
+    assert bank.fit[0].tolist() == [1.0, 0.0, 0.0]
     assert bank.fit[3].tolist() == [1.0, 0.0, 0.0]  # "the blue mug on the right" only mug 1
+    bank.questions[1] = replace(bank.questions[1], description=bank.questions[0].description)
+    assert bank._fit_by_words()[0].tolist() == [1.0, 1.0, 0.0]  # identical words fit both
 
 
 def test_relational_question_uses_a_landmark_when_that_tells_more(mugs, template, reground):
