@@ -26,6 +26,7 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
+from chatbot.clarify.among import ground_among
 from chatbot.clarify.contrast import contrast
 from chatbot.clarify.similarity import meteor
 from world.scene import Scene, SceneObject
@@ -170,8 +171,14 @@ class QuestionBank:
         return added
 
     def _fit_row(self, question: Question) -> np.ndarray:
-        """fit[q, s] for every candidate s: the re-grounded description, scaled so its best is 1."""
-        probs = restrict_probabilities(self.reground, question.description, self.ids) if self.reground else None
+        """fit[q, s] for every candidate s: the description read among the candidates as an answer
+        would be (among.py: how a person hearing the question in context reads it), else re-grounded
+        by the grounder; scaled so its best is 1."""
+        probs = ground_among(question.description, self.ids, self.scene) if self.reground else None
+        if probs is not None and np.allclose(probs, probs[0]):
+            probs = None  # words it reads but cannot split ("the mug"): the grounder's reading decides
+        if probs is None and self.reground:
+            probs = restrict_probabilities(self.reground, question.description, self.ids)
         if probs is not None:  # the grounder's reading decides, even against the describer's intent
             return (probs >= FIT_RATIO * probs.max()).astype(float)
         row = np.zeros(len(self.ids))

@@ -32,7 +32,8 @@ HELP = ("I can pick up, put down and point at the objects on the table. Try:\n"
         "  put it down / put it back / point at the teddy bear / what do you see\n"
         "  how many red blocks are there? / is there a mug? / what are you holding?\n"
         "  undo / reset / 'I'm standing behind you' / 'the block on my left' / 'on your right'\n"
-        "When I ask 'do you mean ...?', answer yes, no, 'no, the red one', 'the other one', 'neither' or 'cancel'.")
+        "When I ask 'do you mean ...?', answer yes, no, 'no, the red one', 'the small one', 'the one closest to me',\n"
+        "  'the other one', 'either', 'both', 'neither' or 'cancel' (or 'the red one, and put it in the bowl').")
 
 
 # "the red one, and put it in the bowl": the answer, then a command said in the same line

@@ -121,7 +121,7 @@ class SimUser:
         if not options:
             return "no"
         correction = self.rng.choice(options)
-        if correction == "the other one" or self.rng.random() >= self.config.p_bare:
+        if correction == "the other one" or self.config.partial or self.rng.random() >= self.config.p_bare:
             return f"no, {correction}"
         return correction
 
