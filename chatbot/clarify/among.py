@@ -19,6 +19,7 @@ import numpy as np
 
 from chatbot.clarify.answers import tokens
 from chatbot.clarify.claims import kind_of, read_claims, read_phrase
+from grounders.lexicon import RELATION_PHRASES
 from world import space
 from world.scene import COLORS, Scene, SceneObject
 
@@ -89,9 +90,25 @@ def _by_distance(objs, words, i, scene, user, exclude, nearest: bool) -> tuple[l
     return _extreme(objs, key, nearest, tie), used
 
 
-def ground_among(text: str, ids: list[int], scene: Scene) -> np.ndarray | None:
-    """`text`'s meaning among the candidates `ids` (module docstring); None when it says nothing usable."""
+def _relation_to_it(words: list[str]) -> tuple[int, str] | None:
+    """(where it starts, relation) of "next to it" / "left of that": a relation to the object talked about."""
+    for i in range(len(words)):
+        for phrase, relation in RELATION_PHRASES:
+            n = len(phrase)
+            if tuple(words[i:i + n]) == phrase and words[i + n:i + n + 1] in (["it"], ["that"], ["this"]):
+                return i, relation
+    return None
+
+
+def ground_among(text: str, ids: list[int], scene: Scene, it: SceneObject | None = None) -> np.ndarray | None:
+    """`text`'s meaning among the candidates `ids` (module docstring); None when it says nothing usable.
+
+    `it`: the object the conversation is about (the one being moved), for "the one next to it"."""
     words = tokens(text)
+    # "right next to", "right behind": an intensifier, not the right-hand side
+    words = [w for k, w in enumerate(words) if not (w == "right" and words[k + 1:k + 2] and words[k + 1] in
+                                                     ("next", "by", "beside", "behind", "near", "in", "on", "there"))]
+    text = " ".join(words)
     if not words or len(ids) < 2:
         return None
     objs = [scene.by_id(i) for i in ids if i in scene.ids]
@@ -108,6 +125,9 @@ def ground_among(text: str, ids: list[int], scene: Scene) -> np.ndarray | None:
                                                                    "under", "left", "right", "in", "close", "to")
                        and read_phrase(words[k + 1:]).kinds | read_phrase(words[k + 1:]).colors), len(words))
         head_end = rel_at
+    to_it = _relation_to_it(words) if it is not None and claims.relation is None else None
+    if to_it is not None:
+        head_end = to_it[0]
     head = words[:head_end]
     head_kinds = {k for k in (kind_of(w) for w in head) if k}
     if head_kinds:
@@ -163,6 +183,13 @@ def ground_among(text: str, ids: list[int], scene: Scene) -> np.ndarray | None:
             if relation == "next to" and len(objs) > 1:
                 objs = _extreme(objs, lambda o: -min(space.distance(o, m) for m in marks), True, ROW_TIE / 4)
             understood = True
+    if to_it is not None:
+        relation = "next to" if to_it[1] in ("on", "in") else to_it[1]
+        held = [o for o in objs if space.relation_score(relation, o, it, user, frame) > space.HOLD_SCORE]
+        objs = _keep(objs, held) if len(held) < len(objs) else objs
+        if relation == "next to" and len(objs) > 1:
+            objs = _extreme(objs, lambda o: -space.distance(o, it), True, ROW_TIE / 4)
+        understood = True
     if not understood or len(objs) == len(start):
         return None if not understood else np.full(len(ids), 1.0 / len(ids))
     chosen = {o.id for o in objs}

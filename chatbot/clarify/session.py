@@ -22,7 +22,7 @@ from chatbot.clarify.answers import Answer, parse_answer, tokens
 from chatbot.clarify.belief import BeliefConfig, select_candidates, with_kind
 from chatbot.clarify.planner import Rewards
 from chatbot.clarify.questions import Describer, QuestionBank, restrict_probabilities
-from world.scene import Scene
+from world.scene import Scene, SceneObject
 
 Reground = Callable[[str], dict[int, float]]
 CLEAR_MARGIN = 2.0  # a description means one object over another when it is this many times likelier
@@ -104,6 +104,7 @@ class Session:
         self.pending: Ask | None = None
         self.final: Choose | ChooseAll | GiveUp | None = None
         self.plan_seconds: list[float] = []
+        self.it: SceneObject | None = None  # the object being moved, for "the one next to it" (asking.py sets it)
         self.model_seconds = 0.0
         self._bank: QuestionBank | None = None
         self.kind = self._main_kind()
@@ -227,7 +228,7 @@ class Session:
         filled in); None if unusable."""
         if not description:
             return None
-        probs = ground_among(description, self.ids, self.scene)
+        probs = ground_among(description, self.ids, self.scene, self.it)
         if probs is not None or reground is None:
             return probs
         return restrict_probabilities(reground, with_kind(description, self.kind), self.ids)

@@ -78,6 +78,8 @@ def clarify(ctx: TurnContext, route: Route, probs: dict[int, float], p: Pending,
     describer = CheckedDescriber(ctx.router.get(route.grounder), ctx.router.get(WORLD_MODEL_GROUNDER))
     config = ClarifyConfig(target_success=ctx.target_success)
     st.session = Clarifier(ctx.policy, config).start(cands, ctx.scene, describer, lambda text: reground(ctx, text))
+    if role == "destination" and p.target is not None and p.target in ctx.scene.ids:
+        st.session.it = ctx.scene.by_id(p.target)  # "the one next to it": the object being moved
     st.pending, st.mode = p, "clarifying"
     return next_step(ctx, prefix)
 

@@ -236,15 +236,25 @@ def evaluate_crowded(n_scenarios: int, grounder, base_seed: int = 0, policies=BA
     return summary
 
 
-def unambiguous_instruction(scene: Scene, target: int) -> tuple[str, int]:
-    """An instruction that names one object outright: the target by colour and kind when no other
-    object shares both, else an object whose kind is alone on the table."""
+def unambiguous_instruction(scene: Scene, target: int) -> tuple[str, int] | None:
+    """An instruction that names one object outright: the target by colour and kind (or size, colour
+    and kind) when no other object shares them, else an object alone of its kind, else one alone in
+    its colour and kind; None when the scene has no such object."""
+    def alone(obj, keys):
+        return sum(all(getattr(o, k) == getattr(obj, k) for k in keys) for o in scene.objects) == 1
+
     t = scene.by_id(target)
-    if sum(o.kind == t.kind and o.color == t.color for o in scene.objects) == 1:
+    if alone(t, ("kind", "color")):
         return f"pick up the {t.color} {t.kind}", target
-    alone = [o for o in scene.objects if sum(p.kind == o.kind for p in scene.objects) == 1]
-    o = alone[0] if alone else t
-    return f"pick up the {o.kind}", o.id
+    if alone(t, ("kind", "color", "size")):
+        return f"pick up the {t.size} {t.color} {t.kind}", target
+    for o in scene.objects:
+        if alone(o, ("kind",)):
+            return f"pick up the {o.kind}", o.id
+    for o in scene.objects:
+        if alone(o, ("kind", "color")):
+            return f"pick up the {o.color} {o.kind}", o.id
+    return None
 
 
 def calibration(n_scenarios: int, grounder, targets=TARGETS, base_seed: int = 0) -> list[dict]:
@@ -256,7 +266,7 @@ def calibration(n_scenarios: int, grounder, targets=TARGETS, base_seed: int = 0)
             if set_name == "default":
                 scene, kind, target = scenario(i, base_seed)
                 phrase = f"pick up the {kind}"
-                plain, plain_target = unambiguous_instruction(scene, target)
+                plain, plain_target = unambiguous_instruction(scene, target) or (None, None)
                 user, config = SimUserConfig(), ClarifyConfig()
             else:
                 c = crowded_scenario(i, base_seed)
@@ -271,8 +281,9 @@ def calibration(n_scenarios: int, grounder, targets=TARGETS, base_seed: int = 0)
                 cfg = replace(config, target_success=p)
                 ambiguous.append(run_session(POMDP, scene, target, reground(phrase), grounder, reground, seed, cfg,
                                              user))
-                got = run_session(POMDP, scene, plain_target, reground(plain), grounder, reground, seed, cfg, user)
-                asked_plain.append(got["questions"] > 0)
+                if plain is not None:
+                    got = run_session(POMDP, scene, plain_target, reground(plain), grounder, reground, seed, cfg, user)
+                    asked_plain.append(got["questions"] > 0)
             rows.append({"set": set_name, "target": p, "success": round(mean(r["success"] for r in ambiguous), 3),
                          "questions": round(mean(r["questions"] for r in ambiguous), 3),
                          "asked_unambiguous": round(mean(asked_plain), 3)})
