@@ -18,7 +18,7 @@ def test_scenarios_are_ambiguous_and_repeatable():
 
 
 def test_tiny_run_prints_the_summary_line(capsys):
-    assert evaluate.main(["--json", "--scenarios", "4", "--grounder", "template"]) == 0
+    assert evaluate.main(["--json", "--scenarios", "4", "--grounder", "template", "--no-crowded"]) == 0
     out = capsys.readouterr()
     summary = json.loads(out.out.strip().splitlines()[-1])
     assert summary["scenarios"] == 4 and summary["grounder"] == "template"
@@ -37,13 +37,14 @@ def test_bad_scenario_count_is_refused(capsys):
 
 
 def test_real_grounder_smoke(capsys):
-    assert evaluate.main(["--json", "--scenarios", "2"]) == 0  # the default: ADCG
+    assert evaluate.main(["--json", "--scenarios", "2", "--no-crowded"]) == 0  # the default: ADCG
     summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     assert summary["grounder"] == "adcg" and summary["pomdp"]["questions"] >= 1.0
 
 
 def test_p_describe_sets_the_simulated_users_descriptions(capsys):
-    assert evaluate.main(["--json", "--scenarios", "3", "--grounder", "template", "--p-describe", "0"]) == 0
+    assert evaluate.main(["--json", "--scenarios", "3", "--grounder", "template", "--p-describe", "0",
+                          "--no-crowded"]) == 0
     summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     assert summary["p_describe"] == 0.0
     with pytest.raises(SystemExit) as exc:
@@ -60,12 +61,12 @@ def test_yes_no_users_answer_without_descriptions():
     user = SimUser(scene, target, seed=3, config=SimUserConfig(p_describe=0.0))
     others = [o.id for o in scene.objects if o.kind == kind and o.id != target]
     answers = {user.answer(Ask(f"Do you mean the {kind}?", i, "self")) for i in others * 20}
-    assert answers <= {"yes", "yeah", "yep", "that's it", "no", "nope", "no, not that one"}
+    assert answers <= {"yes", "yeah", "yep", "that's it", "this one", "yes, that one", "no", "nope", "no, not that one"}
 
 
 def test_dialogs_file_holds_every_policys_turns(tmp_path, capsys):
     path = tmp_path / "dialogs.jsonl"
-    assert evaluate.main(["--json", "--scenarios", "2", "--grounder", "template", "--dialogs", str(path)]) == 0
+    assert evaluate.main(["--json", "--scenarios", "2", "--grounder", "template", "--no-crowded", "--dialogs", str(path)]) == 0
     summary = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     lines = [json.loads(line) for line in path.read_text().splitlines()]
     assert [d["scenario"] for d in lines] == [0, 1]
