@@ -139,7 +139,10 @@ def ground_among(text: str, ids: list[int], scene: Scene, it: SceneObject | None
         objs, understood = labelled, True
     colors = {w for w in head if w in COLORS}
     if colors:
-        objs, understood = _keep(objs, [o for o in objs if o.color in colors]), True
+        kept = [o for o in objs if o.color in colors]
+        if not kept:
+            return None  # a colour no candidate has: the words mean something else (the grounder may know)
+        objs, understood = kept, True
     for k, w in enumerate(head):
         if w in SUPERLATIVES:
             what, larger = SUPERLATIVES[w]
