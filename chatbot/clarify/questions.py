@@ -1,7 +1,8 @@
 """Questions about candidates: their descriptions, their texts, and what a yes would mean.
 
 For every candidate x the bank holds a self-referential question ("Do you mean the blue
-mug?", the grounder's `describe`) and a relational one ("Do you mean the blue mug on the
+mug?", the grounder's `describe`, reworded by contrast.py to name what tells x from the other
+candidates) and a relational one ("Do you mean the blue mug on the
 left?", `describe_relation`, or x beside a landmark when that tells more). `fit[q, s]` is
 1 when question q's description fits candidate s, else 0: a user whose target is s says
 yes to q when it fits (INGRESS section 5.2.2: two identical blue cups make "the blue
@@ -25,6 +26,8 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
+from chatbot.clarify.among import ground_among
+from chatbot.clarify.contrast import contrast
 from chatbot.clarify.similarity import meteor
 from world.scene import Scene, SceneObject
 
@@ -107,7 +110,9 @@ class QuestionBank:
         rows: list[np.ndarray] = []
         self.questions: list[Question] = []
         for o in objs:
-            question = Question(o.id, "self", _safe(lambda o=o: describer.describe(o, scene), o.describe()))
+            others = [x for x in objs if x.id != o.id]
+            words = contrast(_safe(lambda o=o: describer.describe(o, scene), o.describe()), o, others, scene)
+            question = Question(o.id, "self", words)
             self.questions.append(question)
             rows.append(self._fit_row(question))
         for o in objs:
@@ -166,8 +171,14 @@ class QuestionBank:
         return added
 
     def _fit_row(self, question: Question) -> np.ndarray:
-        """fit[q, s] for every candidate s: the re-grounded description, scaled so its best is 1."""
-        probs = restrict_probabilities(self.reground, question.description, self.ids) if self.reground else None
+        """fit[q, s] for every candidate s: the description read among the candidates as an answer
+        would be (among.py: how a person hearing the question in context reads it), else re-grounded
+        by the grounder; scaled so its best is 1."""
+        probs = ground_among(question.description, self.ids, self.scene) if self.reground else None
+        if probs is not None and np.allclose(probs, probs[0]):
+            probs = None  # words it reads but cannot split ("the mug"): the grounder's reading decides
+        if probs is None and self.reground:
+            probs = restrict_probabilities(self.reground, question.description, self.ids)
         if probs is not None:  # the grounder's reading decides, even against the describer's intent
             return (probs >= FIT_RATIO * probs.max()).astype(float)
         row = np.zeros(len(self.ids))

@@ -17,11 +17,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from chatbot.clarify.among import ground_among
 from chatbot.clarify.answers import Answer, parse_answer, tokens
 from chatbot.clarify.belief import BeliefConfig, select_candidates, with_kind
 from chatbot.clarify.planner import Rewards
 from chatbot.clarify.questions import Describer, QuestionBank, restrict_probabilities
-from world.scene import Scene
+from world.scene import Scene, SceneObject
 
 Reground = Callable[[str], dict[int, float]]
 CLEAR_MARGIN = 2.0  # a description means one object over another when it is this many times likelier
@@ -50,13 +51,20 @@ class Choose:
 
 
 @dataclass(frozen=True)
+class ChooseAll:
+    """The user meant several ("both", "all of them"): act on each of `object_ids`, in order."""
+
+    object_ids: tuple[int, ...]
+
+
+@dataclass(frozen=True)
 class GiveUp:
     """The clarification ended without an object; `reason` says why, for the user."""
 
     reason: str
 
 
-Step = Ask | Choose | GiveUp
+Step = Ask | Choose | ChooseAll | GiveUp
 
 
 @dataclass(frozen=True)
@@ -69,6 +77,10 @@ class ClarifyConfig:
     max_questions: int = 6  # then pick the most likely rather than annoy the user further
     confident: float = 0.9  # the heuristic picks without asking above this probability
     plan_corrections: float = 0.0  # rho: 0 plans with equation 4's yes/no only (the paper); see planner.py
+    # The success target P (`--target-success`, `/target`): act only when the belief gives the likeliest
+    # object at least P, ask otherwise; None leaves it to the policy. Asking may go on longer under it.
+    target_success: float | None = None
+    max_questions_target: int = 10  # the question limit while a target is set (then the likeliest, as usual)
 
 
 class Session:
@@ -90,8 +102,9 @@ class Session:
         self.cancelled = False
         self.history: list[tuple[Ask | None, Answer]] = []
         self.pending: Ask | None = None
-        self.final: Choose | GiveUp | None = None
+        self.final: Choose | ChooseAll | GiveUp | None = None
         self.plan_seconds: list[float] = []
+        self.it: SceneObject | None = None  # the object being moved, for "the one next to it" (asking.py sets it)
         self.model_seconds = 0.0
         self._bank: QuestionBank | None = None
         self.kind = self._main_kind()
@@ -131,12 +144,17 @@ class Session:
             return self.final
         if self.pending is not None:
             return self.pending
-        if self.n_questions >= self.config.max_questions:
-            self.final = Choose(self.ids[int(np.argmax(self.b))])
+        target = self.config.target_success
+        limit = self.config.max_questions if target is None else self.config.max_questions_target
+        best = int(np.argmax(self.b))
+        if self.n_questions >= limit or (target is not None and self.b[best] >= target):
+            self.final = Choose(self.ids[best])
             return self.final
         self.bank  # noqa: B018 -- build the questions outside the timed decision
         start = time.perf_counter()
         step = self._decide()
+        if target is not None and not isinstance(step, Ask):  # short of the target: ask rather than act
+            step = self._ask_for_target()
         self.plan_seconds.append(time.perf_counter() - start)
         if isinstance(step, Ask):
             self.pending = step
@@ -166,7 +184,13 @@ class Session:
             self.final = GiveUp("cancelled")
         elif answer.kind == "none":
             self.final = GiveUp("you said it is none of these; please describe the object again")
+        elif answer.kind in ("any", "ordinal", "other", "all"):
+            answer = self._in_context(answer, reground or self.reground)
+            if answer.kind == "unknown":
+                return answer
         else:
+            if answer.kind == "this":
+                answer = Answer("yes", note=answer.note)
             answer = self._update(answer, reground or self.reground)
             if answer.kind == "unknown":
                 return answer
@@ -174,10 +198,39 @@ class Session:
         self.pending = None
         return answer
 
+    def _in_context(self, answer: Answer, reground: Reground | None) -> Answer:
+        """Answers that point into the dialog: 'either' (the likeliest), 'the first one you said'
+        (the questions asked), 'the other one' (the next by belief, not the one just asked about),
+        'both' (every candidate the words fit)."""
+        asked = self.pending
+        if answer.kind == "any":
+            self.final = Choose(asked.object_id if asked is not None else self.ids[int(np.argmax(self.b))])
+        elif answer.kind == "ordinal":
+            named = [a.object_id for a, _ in self.history if a is not None] + ([asked.object_id] if asked else [])
+            if not named or not -len(named) <= answer.index < len(named):
+                return Answer("unknown", note=f"I've asked about {len(named)} so far; which one do you mean?")
+            self.final = Choose(named[answer.index])
+        elif answer.kind == "other":
+            live = [self.ids[k] for k in np.argsort(-self.b, kind="stable")
+                    if self.b[k] > 0 and (asked is None or self.ids[k] != asked.object_id)]
+            if asked is None or len(live) == 1:
+                self.final = Choose(live[0] if live else self.ids[int(np.argmax(self.b))])
+            else:  # several left: "the other one" is a no to this one, and the policy asks on
+                return self._update(answer, reground)
+        else:  # all
+            probs = self.description_probabilities(answer.description, reground) if answer.description else None
+            chosen = list(self.ids) if probs is None else [i for i, p in zip(self.ids, probs) if p >= 0.5 * probs.max()]
+            self.final = ChooseAll(tuple(chosen))
+        return answer
+
     def description_probabilities(self, description: str, reground: Reground | None) -> np.ndarray | None:
-        """The re-grounded description over the candidates (kind filled in), or None if unusable."""
-        if not description or reground is None:
+        """The description read among the candidates (among.py), else re-grounded over them (kind
+        filled in); None if unusable."""
+        if not description:
             return None
+        probs = ground_among(description, self.ids, self.scene, self.it)
+        if probs is not None or reground is None:
+            return probs
         return restrict_probabilities(reground, with_kind(description, self.kind), self.ids)
 
     def verdict(self, probs: np.ndarray | None, asked: Ask | None) -> bool | None:
@@ -194,6 +247,16 @@ class Session:
             return False
         return None
 
+    def _ask_for_target(self) -> Ask:
+        """A question when the policy would act below the success target: about the likeliest object,
+        in the policy's own manner (a policy with a planner overrides this with its best question)."""
+        x = self.ids[int(np.argmax(self.b))]
+        question = self.bank.self_question(x)
+        pointing = self.policy != "pomdp"
+        if self.policy == "generic":
+            return Ask("Do you mean this one?", x, "generic", pointing=True)
+        return Ask(question.text, x, question.kind, question.other_id, pointing=pointing)
+
     def index(self, object_id: int) -> int:
         return self.ids.index(object_id)
 
@@ -204,4 +267,4 @@ class Session:
         raise NotImplementedError
 
 
-__all__ = ["Ask", "Choose", "GiveUp", "Step", "ClarifyConfig", "Session", "Reground", "CLEAR_MARGIN"]
+__all__ = ["Ask", "Choose", "ChooseAll", "GiveUp", "Step", "ClarifyConfig", "Session", "Reground", "CLEAR_MARGIN"]
