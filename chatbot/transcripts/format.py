@@ -37,7 +37,11 @@ from chatbot.clarify.policies import DEFAULT_POLICY, POLICIES
 from grounders.router import DEFAULT_MODE, GROUNDER_NAMES, MODES
 from world.scene import USER_POSITIONS, Scene, SceneError, load_scene, read_limited, scene_from_dict
 
-EXPECT_KEYS = ("asks", "says", "picks", "places", "refuses", "grounder")
+EXPECT_KEYS = ("asks", "says", "picks", "places", "refuses", "grounder", "after")
+# `after:` facts about the world once the turn is done: pairs [A, B], lists of ids, or the held object.
+AFTER_PAIRS = ("rests_on", "left_of", "right_of", "in_front_of", "behind", "next_to")
+AFTER_LISTS = ("on_table", "moved", "unmoved")
+AFTER_KEYS = AFTER_PAIRS + AFTER_LISTS + ("held",)
 MAX_BYTES = 2_000_000  # a transcript is a conversation, not a data set
 
 
@@ -51,10 +55,11 @@ class Expect:
 
     asks: bool | None = None
     says: tuple[str, ...] = ()
-    picks: int | None = None
-    places: dict[str, Any] | None = None
+    picks: int | tuple[int, ...] | None = None  # a list: these picks, in this order
+    places: dict[str, Any] | tuple[dict[str, Any], ...] | None = None  # a list: these places, in this order
     refuses: bool | None = None
     grounder: str | None = None
+    after: dict[str, Any] | None = None  # facts about the world after the turn (AFTER_KEYS)
 
 
 @dataclass(frozen=True)
@@ -176,22 +181,74 @@ def _expect(c: _Checker, node: yaml.Node, what: str) -> Expect:
             says = (c.text(n, f"{what} 'says'"),)
     places = None
     if "places" in keys:
-        p = c.mapping(keys["places"], f"{what} 'places'", ("object", "onto", "near"))
-        if "object" not in p or ("onto" in p) == ("near" in p):
-            raise c.fail(keys["places"], f"{what} 'places' needs 'object' and exactly one of 'onto' or 'near'")
-        places = {"object": c.integer(p["object"], "'places' object")}
-        if "onto" in p:
-            places["onto"] = c.integer(p["onto"], "'places' onto")
+        n = keys["places"]
+        if isinstance(n, yaml.SequenceNode):
+            if not n.value:
+                raise c.fail(n, f"{what} 'places' is an empty list; give at least one place")
+            places = tuple(_place(c, v, f"{what} 'places' item {i + 1}") for i, v in enumerate(n.value))
         else:
-            places["near"] = c.point(p["near"], "'places' near")
+            places = _place(c, n, f"{what} 'places'")
+    picks = None
+    if "picks" in keys:
+        n = keys["picks"]
+        if isinstance(n, yaml.SequenceNode):
+            if not n.value:
+                raise c.fail(n, f"{what} 'picks' is an empty list; give at least one object id")
+            picks = tuple(c.integer(v, f"{what} 'picks' item") for v in n.value)
+        else:
+            picks = c.integer(n, f"{what} 'picks'")
     return Expect(
         asks=c.boolean(keys["asks"], f"{what} 'asks'") if "asks" in keys else None,
         says=says,
-        picks=c.integer(keys["picks"], f"{what} 'picks'") if "picks" in keys else None,
+        picks=picks,
         places=places,
         refuses=c.boolean(keys["refuses"], f"{what} 'refuses'") if "refuses" in keys else None,
         grounder=c.text(keys["grounder"], f"{what} 'grounder'", GROUNDER_NAMES) if "grounder" in keys else None,
+        after=_after(c, keys["after"], f"{what} 'after'") if "after" in keys else None,
     )
+
+
+def _place(c: _Checker, node: yaml.Node, what: str) -> dict[str, Any]:
+    p = c.mapping(node, what, ("object", "onto", "near"))
+    if "object" not in p or ("onto" in p) == ("near" in p):
+        raise c.fail(node, f"{what} needs 'object' and exactly one of 'onto' or 'near'")
+    place: dict[str, Any] = {"object": c.integer(p["object"], f"{what} object")}
+    if "onto" in p:
+        place["onto"] = c.integer(p["onto"], f"{what} onto")
+    else:
+        place["near"] = c.point(p["near"], f"{what} near")
+    return place
+
+
+def _after(c: _Checker, node: yaml.Node, what: str) -> dict[str, Any]:
+    """`after: {rests_on: [[A, B]], on_table: [ids], held: id | null, left_of: [[A, B]], moved: [ids], ...}`."""
+    keys = c.mapping(node, what, AFTER_KEYS)
+    if not keys:
+        raise c.fail(node, f"{what} is empty; give at least one of {', '.join(AFTER_KEYS)}")
+    out: dict[str, Any] = {}
+    for key, n in keys.items():
+        if key == "held":
+            if isinstance(n, yaml.ScalarNode) and n.tag.endswith("null"):
+                out[key] = None
+            else:
+                out[key] = c.integer(n, f"{what} 'held' (an object id, or null for an empty hand)")
+            continue
+        if not isinstance(n, yaml.SequenceNode):
+            shape = "a list of [A, B] pairs" if key in AFTER_PAIRS else "a list of object ids"
+            raise c.fail(n, f"{what} {key!r} must be {shape}, got {c._kind(n)}")
+        if key in AFTER_LISTS:
+            out[key] = tuple(c.integer(v, f"{what} {key!r} item") for v in n.value)
+            continue
+        pairs = []
+        for v in n.value:
+            if not isinstance(v, yaml.SequenceNode) or len(v.value) != 2:
+                raise c.fail(v, f"{what} {key!r} items must be pairs [A, B] of object ids, got {c._kind(v)}")
+            a, b = (c.integer(x, f"{what} {key!r} pair item") for x in v.value)
+            if a == b:
+                raise c.fail(v, f"{what} {key!r} pair [{a}, {b}] names one object twice")
+            pairs.append((a, b))
+        out[key] = tuple(pairs)
+    return out
 
 
 def _turn(c: _Checker, node: yaml.Node, index: int) -> Turn:
@@ -380,5 +437,5 @@ def _write(f, text: str, sync: bool = True) -> None:
         pass  # some file systems cannot sync; the flush already handed the bytes to the OS
 
 
-__all__ = ["EXPECT_KEYS", "TranscriptError", "Expect", "Turn", "Transcript",
+__all__ = ["EXPECT_KEYS", "AFTER_KEYS", "AFTER_PAIRS", "AFTER_LISTS", "TranscriptError", "Expect", "Turn", "Transcript",
            "parse_transcript", "load_transcript", "header_text", "turn_text", "TranscriptWriter"]

@@ -18,10 +18,13 @@ from typing import Any, TypeVar
 
 from chatbot.dialog.events import Asked, Event, Failed, Grounded, Picked, Placed, Refused, Undone
 from chatbot.dialog.reply import Reply
-from chatbot.transcripts.format import Expect, Transcript, TranscriptError, Turn, load_transcript
+from chatbot.transcripts.format import AFTER_PAIRS, Expect, Transcript, TranscriptError, Turn, load_transcript
 from world import space
+from world.checks import resting_on
 
 NEAR_M = space.PLACE_CHECK_TOLERANCE  # `places: {near: [x, y, z]}` holds within 3 cm (DESIGN.md)
+MOVED_M = 0.01  # `after: moved / unmoved`: more / less than 1 cm from where it stood when the transcript began
+TABLE_CONTACT_M = 0.01  # `after: on_table`: its bottom within this of the table top
 
 
 E = TypeVar("E", bound=Event)
@@ -69,9 +72,15 @@ def check_turn(expect: Expect, reply: Reply) -> list[str]:
         if text.lower() not in reply.text.lower():
             problems.append(f"expected the reply to say {text!r}")
     picked = [e.object for e in _of(reply, Picked)]
-    if expect.picks is not None and expect.picks not in picked:
+    if isinstance(expect.picks, tuple):
+        if not _in_order(expect.picks, picked):
+            problems.append(f"expected picks of objects {', '.join(map(str, expect.picks))} in that order, got "
+                            f"{_ids(picked, 'picked')}")
+    elif expect.picks is not None and expect.picks not in picked:
         problems.append(f"expected a pick of object {expect.picks}, got {_ids(picked, 'picked')}")
-    if expect.places is not None:
+    if isinstance(expect.places, tuple):
+        problems.extend(_check_place_list(expect.places, _of(reply, Placed)))
+    elif expect.places is not None:
         problems.extend(_check_places(expect.places, _of(reply, Placed)))
     refused = bool(_of(reply, Refused) or _of(reply, Failed))
     if expect.refuses is not None and expect.refuses != refused:
@@ -83,6 +92,89 @@ def check_turn(expect: Expect, reply: Reply) -> list[str]:
     if expect.grounder is not None and expect.grounder not in grounded:
         problems.append(f"expected grounder {expect.grounder}, got {', '.join(grounded) or 'no grounding'}")
     return problems
+
+
+def _in_order(want: tuple[int, ...], got: list[int]) -> bool:
+    """`want` appears in `got` in this order (other ids may come between)."""
+    it = iter(got)
+    return all(any(g == w for g in it) for w in want)
+
+
+def _check_place_list(want: tuple[dict[str, Any], ...], placed: list[Placed]) -> list[str]:
+    """Each wanted place, in order: the first place of that object after the previous match must fit it."""
+    at = 0
+    for w in want:
+        idx = next((i for i in range(at, len(placed)) if placed[i].object == w["object"]), None)
+        if idx is None:
+            return [f"expected object {w['object']} placed (in the order listed), got "
+                    f"{_ids([e.object for e in placed], 'placed')}"]
+        problems = _check_places(w, [placed[idx]])
+        if problems:
+            return problems
+        at = idx + 1
+    return []
+
+
+def check_after(after: dict[str, Any] | None, scene: Any, held: int | None,
+                start: dict[int, tuple[float, ...]]) -> list[str]:
+    """Every `after:` fact that does not hold in `scene` (the world after the turn, as the user sees it).
+
+    `start`: each object's position when the transcript began (for moved / unmoved)."""
+    if not after:
+        return []
+    problems = []
+    ids = set(scene.ids)
+    for key, value in after.items():
+        named = [value] if key == "held" and value is not None else \
+            [i for pair in value for i in pair] if key in AFTER_PAIRS else [] if key == "held" else list(value)
+        missing = sorted({i for i in named if i not in ids})
+        if missing:
+            problems.append(f"after: {key} names object {', '.join(map(str, missing))}, which the scene does not have")
+            continue
+        if key == "held":
+            if held != value:
+                problems.append(f"after: expected {'an empty hand' if value is None else f'object {value} held'}, got "
+                                f"{'an empty hand' if held is None else f'object {held} held'}")
+        elif key == "rests_on":
+            for a, b in value:
+                if a == held or a not in resting_ids(scene, b):
+                    problems.append(f"after: expected object {a} resting on object {b}, got {_where(scene, a, held)}")
+        elif key == "on_table":
+            for a in value:
+                if a == held or not on_table(scene.by_id(a)):
+                    problems.append(f"after: expected object {a} on the table, got {_where(scene, a, held)}")
+        elif key in ("moved", "unmoved"):
+            for a in value:
+                d = math.dist(scene.by_id(a).position, start[a]) if a in start else 0.0
+                if (d > MOVED_M) != (key == "moved"):
+                    problems.append(f"after: expected object {a} {'moved' if key == 'moved' else 'unmoved'} (more / less "
+                                    f"than {MOVED_M} m from where it began), got {d:.3f} m")
+        else:
+            relation = key.replace("_", " ")
+            for a, b in value:
+                if not space.relation_holds(relation, scene.by_id(a), scene.by_id(b), scene.user):
+                    problems.append(f"after: expected object {a} {relation} object {b} (as you see it), got "
+                                    f"{_where(scene, a, held)}")
+    return problems
+
+
+def resting_ids(scene: Any, support: int) -> list[int]:
+    """Ids of the objects standing directly on (or in) `support` (world.checks.resting_on)."""
+    return resting_on([(o, o.position) for o in scene.objects], support)
+
+
+def on_table(obj: Any) -> bool:
+    return obj.position[2] - obj.height / 2 < TABLE_CONTACT_M
+
+
+def _where(scene: Any, a: int, held: int | None) -> str:
+    if a == held:
+        return "it is held"
+    obj = scene.by_id(a)
+    under = [o.id for o in scene.objects if a in resting_ids(scene, o.id)]
+    at = "(" + ", ".join(f"{v:.2f}" for v in obj.position) + ")"
+    return f"it stands on object {under[0]} at {at}" if under else \
+        f"it is on the table at {at}" if on_table(obj) else f"it is at {at}"
 
 
 def _ids(ids: list[int], verb: str) -> str:
@@ -132,9 +224,12 @@ def replay(transcript: Transcript, grounders: Mapping[str, Any] | None = None, s
     try:
         dm.load_models(warm=False)
         before = dm.state_digest()
+        start = {o.id: o.position for o in dm.scene.objects}
         for i, turn in enumerate(transcript.turns):
             reply = _run_turn(dm, turn)
             problems = check_turn(turn.expect, reply)
+            if turn.expect.after:
+                problems.extend(check_after(turn.expect.after, dm.scene, reply.held, start))
             after = dm.state_digest()
             if turn.expect.refuses and before is not None and after != before:
                 problems.append("expected a refusal with nothing moved, but the world changed")
@@ -187,4 +282,4 @@ def replay_files(files: list[str], verbose: bool = False, grounders: Mapping[str
     return 1 if failed else 0
 
 
-__all__ = ["NEAR_M", "TurnResult", "ReplayResult", "check_turn", "replay", "report", "replay_files"]
+__all__ = ["NEAR_M", "MOVED_M", "TurnResult", "ReplayResult", "check_turn", "check_after", "resting_ids", "on_table", "replay", "report", "replay_files"]
