@@ -95,6 +95,11 @@ def resting_on(objects: list[tuple[SceneObject, tuple]], support_id: int) -> lis
     return sorted(out)
 
 
+def standing_on(scene, support_id: int) -> list[int]:
+    """`resting_on` over a Scene snapshot: the ids of the objects standing directly on (or in) `support_id`."""
+    return resting_on([(o, o.position) for o in scene.objects], support_id)
+
+
 def weld(cid: int, arm_body: int, body: int, link: int = 11) -> int:
     """A fixed constraint holding `body` where it is now relative to the arm's link (the grasp point)."""
     ls = pybullet.getLinkState(arm_body, link, computeForwardKinematics=True, physicsClientId=cid)
@@ -107,4 +112,4 @@ def weld(cid: int, arm_body: int, body: int, link: int = 11) -> int:
     return c
 
 
-__all__ = ["pose", "bottom_centre", "is_still", "offset", "displaced", "reach_problem", "resting_on", "weld"]
+__all__ = ["pose", "bottom_centre", "is_still", "offset", "displaced", "reach_problem", "resting_on", "standing_on", "weld"]

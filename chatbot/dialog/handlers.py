@@ -17,7 +17,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 from typing import Any
 
-from chatbot.dialog import actions, asking, placement, scene_questions
+from chatbot.dialog import actions, asking, placement, plans, scene_questions, steps
 from chatbot.dialog.asking import HELP, Resume
 from chatbot.dialog.context import TurnContext
 from chatbot.dialog.events import Failed, Placed, Refused, Reset, Undone
@@ -57,8 +57,17 @@ def dispatch(ctx: TurnContext, cmd: Command, text: str, prefix: str) -> Reply:
                          Failed("ground", None, "grounder failed"))
 
 
+_NOT_PLANS = ("help", "look", "undo", "reset", *scene_questions.KINDS)
+
+
 def _dispatch(ctx: TurnContext, cmd: Command, text: str, prefix: str) -> Reply:
     st = ctx.st
+    plan = steps.parse_plan(text) if cmd.kind not in _NOT_PLANS and not scene_questions.is_question(text) else None
+    if plan and (st.mode != "clarifying" or len(plan) > 1 or plan[0].kind not in ("move", "pick")):
+        if st.mode == "clarifying":
+            prefix += "OK, forget my question. "
+            st.clear_question()
+        return plans.start(ctx, plan, prefix)
     handler = HANDLERS.get(cmd.kind, HANDLERS["unknown"])
     if st.mode == "clarifying":
         if handler.says:
@@ -113,6 +122,8 @@ def _unknown(ctx: TurnContext, cmd: Command, prefix: str) -> Reply:
 def proceed(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
     """Resolve what `p` still lacks (target, landmark), asking where needed, then act."""
     cmd, held = p.command, ctx.held
+    if cmd.kind == "plan":  # a question about one phrase of a plan was answered
+        return plans.resume(ctx, p, prefix)
     if cmd.kind == "pick" and held is not None and p.target is None:
         early = _holding_refusal(ctx, cmd, held, prefix)
         if early is not None:
@@ -165,12 +176,15 @@ def _finish(ctx: TurnContext, done: actions.Done, prefix: str) -> Reply:
 
 
 def _undo_last_change(ctx: TurnContext) -> list[Any] | None:
-    """Undo the newest instruction that moved something (and any points after it); None if none."""
+    """Undo the newest instruction that moved something (and any points after it); None if none.
+    `ctx.st.undone_moves` says how many moves it had when it was a plan (else 0)."""
     groups = ctx.st.groups
+    ctx.st.undone_moves = 0
     if not any(not pointing for _, pointing in groups):
         return None
     results = []
     while groups:
+        ctx.st.undone_moves = ctx.st.plan_steps.pop(len(groups), 0)
         n, pointing = groups.pop()
         for _ in range(n):
             results.append(ctx.sim.undo())
@@ -182,8 +196,11 @@ def _undo_last_change(ctx: TurnContext) -> list[Any] | None:
 
 def _do_pick(ctx: TurnContext, obj_id: int, prefix: str) -> Reply:
     scene = ctx.scene
+    origin = plans.origin_of(scene, obj_id)
     done = actions.pick(ctx.sim, scene, obj_id)
     ctx.changed()
+    if done.ok:
+        ctx.st.origins[obj_id] = origin
     if done.ok:
         ctx.st.picked_from[obj_id] = scene.by_id(obj_id).position
         ctx.st.last_pick_turn = ctx.st.turn + 1
@@ -200,10 +217,12 @@ def _do_place(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
     cmd, scene = p.command, ctx.scene
     n_before = 0
     if ctx.held != p.target:
+        origin = plans.origin_of(scene, p.target)
         got = actions.pick(ctx.sim, scene, p.target)
         ctx.changed()
         if not got.ok:
             return _finish(ctx, got, prefix)
+        ctx.st.origins[p.target] = origin
         ctx.st.picked_from[p.target] = scene.by_id(p.target).position
         ctx.events.extend(got.events)
         n_before, scene = 1, ctx.scene
@@ -229,7 +248,36 @@ def _do_place(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
         ctx.changed()
         ctx.events.append(Undone(1))
         return ctx.reply(prefix + done.text, *done.events, highlight=done.highlight)
+    if done.ok:
+        ctx.st.last_move = {"how": _how(cmd, p)}
     return _finish(ctx, _plus(done, n_before), prefix)
+
+
+def _how(cmd: Command, p: Pending) -> tuple:
+    """The destination of a finished place, as a plan's move says it (for "do the same with X")."""
+    if cmd.relation in ("on", "in"):
+        return ("on", p.landmark)
+    if cmd.relation == "between":
+        return ("between", *p.pair)
+    if cmd.relation in LANDMARK_RELATIONS:
+        return ("by", cmd.relation, p.landmark)
+    if cmd.relation == "table":
+        return ("down",)
+    frame = "robot" if cmd.region_frame == "your" else "user" if cmd.region_frame == "my" else None
+    return ("region", cmd.region or "middle", frame)
+
+
+def _put_back(ctx: TurnContext, cmd: Command, prefix: str) -> Reply:
+    """'put it back': to its exact pose before it was last moved, onto what it stood on (a tower) when
+    that is free; an object not held is fetched first when it has moved."""
+    st, held = ctx.st, ctx.held
+    named = cmd.target is not None or cmd.pronoun not in (None, "it", "that", "this")
+    which = held if held is not None and not named else st.last_referent if not named else None
+    origin = st.origins.get(which) if which is not None else None
+    if not named and (origin is None or (held is not None and origin[1] is None)):
+        return _put_down(ctx, prefix, back=True)
+    step = steps.Step("put_back", cmd, target=cmd.target, pronoun=None if cmd.target else (cmd.pronoun or "it"))
+    return plans.start(ctx, [step], prefix)
 
 
 def _put_down(ctx: TurnContext, prefix: str, back: bool, n_before: int = 0) -> Reply:
@@ -267,6 +315,9 @@ def _do_undo(ctx: TurnContext, prefix: str) -> Reply:
                            Failed("undo", None, bad[0].reason))
     said = [r.summary for r in results if r.summary and "pointing" not in r.summary]
     text = "; ".join(said) or "the last action"
+    if st.undone_moves:
+        return ctx.reply(f"{prefix}Undone the whole command ({st.undone_moves} move{'s' if st.undone_moves > 1 else ''}): "
+                         f"{text}.", Undone(len(results)))
     return ctx.reply(f"{prefix}Undone: {text}.", Undone(len(results)))
 
 
@@ -318,7 +369,7 @@ HANDLERS: dict[str, Handler] = {
     "undo": Handler(lambda ctx, cmd, prefix: _do_undo(ctx, prefix)),
     "reset": Handler(lambda ctx, cmd, prefix: _do_reset(ctx, prefix)),
     "put_down": Handler(lambda ctx, cmd, prefix: _put_down(ctx, prefix, back=False)),
-    "put_back": Handler(lambda ctx, cmd, prefix: _put_down(ctx, prefix, back=True)),
+    "put_back": Handler(_put_back),
     "pick": Handler(_act),
     "point": Handler(_act),
     "place": Handler(_act),

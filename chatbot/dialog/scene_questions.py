@@ -8,6 +8,8 @@ relations are not read here: "how many blocks are on the left?" counts the block
 
 from __future__ import annotations
 
+import re
+
 from chatbot.clarify.claims import read_claims
 from chatbot.dialog import actions
 from chatbot.dialog.intent import Command
@@ -18,6 +20,14 @@ KINDS = ("count", "exists", "holding")
 _GENERIC = frozenset("thing things object objects item items".split())
 WHERE_USER = {"front": "in front of me", "behind": "behind me", "left": "at my left", "right": "at my right"}
 _NUMBERS = ("no", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven", "twelve")
+
+
+_QUESTION = re.compile(r"^(?:what|what's|whats|which|where|how|who|is|are|does|do|can|could\s+you\s+tell)\b", re.I)
+
+
+def is_question(text: str) -> bool:
+    """The words ask something rather than tell the robot to act ("what's on the red block?")."""
+    return bool(_QUESTION.match(text.strip())) and not re.match(r"^(?:can|could)\s+you\s+(?!tell)", text.strip(), re.I)
 
 
 def inventory(scene: Scene, held: int | None) -> str:

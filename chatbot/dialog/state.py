@@ -30,6 +30,7 @@ class Pending:
     frame: str | None = None
     candidates: tuple[int, ...] = ()
     pair: tuple[int, ...] = ()  # "between A and B": the landmarks found so far, in the words' order
+    plan: Any = None  # a chatbot.dialog.plans.PlanRun while one of a plan's phrases is asked about
 
 
 @dataclass
@@ -46,6 +47,11 @@ class DialogState:
     last_pick_turn: int | None = None  # the turn whose pick a "no, the other one" corrects
     picked_from: dict[int, tuple[float, float, float]] = field(default_factory=dict)  # "put it back"
     groups: list[tuple[int, bool]] = field(default_factory=list)  # (sim steps, only pointing) per instruction
+    undone_moves: int = 0  # the moves of the plan the last undo took back (0: not a plan)
+    plan_steps: dict[int, int] = field(default_factory=dict)  # len(groups) after a plan -> its moves
+    origins: dict[int, tuple[Any, int | None]] = field(default_factory=dict)  # before its last move: (xyz, support)
+    last_plan_objects: tuple[int, ...] = ()  # what the last plan moved ("the rest", "that tower")
+    last_move: dict[str, Any] | None = None  # the last place's destination, for "do the same with X"
     grounder: str | None = None  # who grounded the last phrase
     route_reason: str = ""
     turn: int = 0
@@ -54,7 +60,9 @@ class DialogState:
         """One instruction took `n_actions` sim steps: one 'undo' takes them all back."""
         if n_actions:
             self.groups.append((n_actions, pointing))
-            del self.groups[:-MAX_UNDO]
+            if len(self.groups) > MAX_UNDO:
+                del self.groups[:-MAX_UNDO]
+                self.plan_steps.clear()  # their indexes moved; an old plan then undoes as one instruction
 
     def clear_question(self) -> None:
         self.mode, self.session, self.pending, self.question = "idle", None, None, ""
@@ -66,6 +74,9 @@ class DialogState:
         self.last_pick_turn = None
         self.picked_from.clear()
         self.groups.clear()
+        self.plan_steps.clear()
+        self.origins.clear()
+        self.last_plan_objects, self.last_move = (), None
 
 
 def belief_of(session: Any) -> dict[int, float]:

@@ -20,7 +20,7 @@ from chatbot.dialog.events import Asked, Event, Failed, Grounded, Picked, Placed
 from chatbot.dialog.reply import Reply
 from chatbot.transcripts.format import AFTER_PAIRS, Expect, Transcript, TranscriptError, Turn, load_transcript
 from world import space
-from world.checks import resting_on
+from world.checks import standing_on
 
 NEAR_M = space.PLACE_CHECK_TOLERANCE  # `places: {near: [x, y, z]}` holds within 3 cm (DESIGN.md)
 MOVED_M = 0.01  # `after: moved / unmoved`: more / less than 1 cm from where it stood when the transcript began
@@ -160,7 +160,7 @@ def check_after(after: dict[str, Any] | None, scene: Any, held: int | None,
 
 def resting_ids(scene: Any, support: int) -> list[int]:
     """Ids of the objects standing directly on (or in) `support` (world.checks.resting_on)."""
-    return resting_on([(o, o.position) for o in scene.objects], support)
+    return standing_on(scene, support)
 
 
 def on_table(obj: Any) -> bool:

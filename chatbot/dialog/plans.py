@@ -1,0 +1,561 @@
+"""Grounding and running a plan: the steps of one command (chatbot/dialog/steps.py) on the sim.
+
+`start(ctx, steps, prefix)` grounds every phrase of every step first (`_ground`), asking
+before the first step moves anything when a phrase is ambiguous (the question's Pending
+holds the plan, and `resume` carries on once it is answered). Then the steps become
+moves (`Move`: an object and where it goes) and run one by one, each a real pick and
+place verified by the sim. A plan of three or more moves is said before it runs. On a
+failed move the robot stops, says what was done and what failed, and the finished moves
+stay; the whole command is one undo.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass, field
+from typing import Any
+
+from chatbot.clarify.claims import read_claims
+from chatbot.dialog import actions, placement
+from chatbot.dialog.context import TurnContext
+from chatbot.dialog.events import Failed, Placed, Refused, Undone
+from chatbot.dialog.finding import find
+from chatbot.dialog.intent import Command
+from chatbot.dialog.reply import Reply
+from chatbot.dialog.scene_questions import matching
+from chatbot.dialog.state import Pending
+from chatbot.dialog.steps import Step
+from grounders.router import STRUCTURE_WORDS, words_of
+from world import space
+from world.checks import standing_on as resting_ids
+from world.scene import Scene
+
+ANNOUNCE_AT = 3  # a plan of this many moves or more is said before it runs
+_SIZE_RANK = {"small": 0, "medium": 1, "large": 2}
+_STRUCTURE = re.compile(r"\b(?:tower|stack|pile|row|line|column|group|cluster|bunch)\b", re.I)
+_SAME_COLOUR = re.compile(r"\b(?:of\s+)?the\s+same\s+colou?r\b", re.I)
+_RELATIONAL = re.compile(r"\b(?:on|in|at|of|near|next|beside|left|right|front|behind|back|between|closest|nearest|"
+                         r"farthest|furthest|far|middle|top|bottom|row|column|tower|stack|group|first|second|third|last)\b")
+
+
+@dataclass
+class Move:
+    """One pick and place: `obj` goes `how` (("on", id), ("by", relation, id), ("between", a, b),
+    ("region", region, frame), ("give",), ("table", xy), ("back",), ("xy", (x, y), support))."""
+
+    obj: int
+    how: tuple
+
+
+@dataclass
+class PlanRun:
+    """A plan being grounded: the steps, and what each phrase named (slot -> id or ids)."""
+
+    steps: list[Step]
+    found: dict[tuple[int, str], Any] = field(default_factory=dict)
+    asking: tuple[int, str] | None = None
+
+
+# ----- grounding -----------------------------------------------------------------------------------
+
+
+def start(ctx: TurnContext, steps: list[Step], prefix: str) -> Reply:
+    unknown = next((s for s in steps if s.kind == "unknown"), None)
+    if unknown is not None or not steps:
+        said = unknown.command.text if unknown is not None else ""
+        return ctx.reply(f"{prefix}I read part of that as steps, but not '{said}'. Nothing moved; say the steps "
+                         "again, e.g. 'put the red block on the blue block, then the green block on the red block'.",
+                         Refused("plan not understood"))
+    run = PlanRun(steps)
+    return _ground(ctx, run, Pending(Command("plan", "plan"), frame=ctx.frame), prefix)
+
+
+def resume(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
+    """A question about one of the plan's phrases was answered: note the answer and carry on."""
+    run: PlanRun | None = getattr(p, "plan", None)
+    if run is None or run.asking is None:
+        return ctx.reply(f"{prefix}I lost track of that command; please say it again.", Refused("plan lost"))
+    value = p.landmark if run.asking[1] in ("destination", "pair0", "pair1") else p.target
+    run.found[run.asking] = value
+    run.asking, p.target, p.landmark = None, None, None
+    return _ground(ctx, run, p, prefix)
+
+
+def _ground(ctx: TurnContext, run: PlanRun, p: Pending, prefix: str) -> Reply:
+    p.plan = run
+    for i, step in enumerate(run.steps):
+        for role in _roles(step):
+            if (i, role) in run.found:
+                continue
+            got = _ground_slot(ctx, run, i, step, role, p, prefix)
+            if isinstance(got, Reply):
+                if ctx.st.mode == "clarifying":
+                    run.asking = (i, role)
+                return got
+            run.found[(i, role)] = got
+    return _run(ctx, run, prefix)
+
+
+def _roles(step: Step) -> list[str]:
+    if step.kind in ("stack", "row"):
+        return ["set"]
+    if step.kind == "swap":
+        return ["set"] if step.plural else ["target", "other"]
+    roles = ["set" if step.plural else "target"]
+    if step.kind in ("move", "same") and step.command.relation in ("on", "in", "next to", "left of", "right of",
+                                                                  "in front of", "behind"):
+        roles.append("destination")
+    if step.kind == "move" and step.command.relation == "between":
+        roles += ["pair0", "pair1"]
+    return roles
+
+
+def _previous_targets(run: PlanRun, i: int) -> list[int]:
+    for j in range(i - 1, -1, -1):
+        for role in ("target", "set", "other"):
+            got = run.found.get((j, role))
+            if got is not None:
+                return list(got) if isinstance(got, (list, tuple)) else [got]
+    return []
+
+
+def _ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, p: Pending, prefix: str) -> Any:
+    scene, st = ctx.scene, ctx.st
+    if role == "set":
+        return _ground_set(ctx, run, i, step, prefix)
+    if role == "target":
+        if step.pronoun is not None and step.target is None:
+            before = _previous_targets(run, i)
+            if before:
+                return before[-1]
+            if step.kind in ("move", "give", "put_back") and ctx.held is not None:
+                return ctx.held
+            if st.last_referent is not None and st.last_referent in scene.ids:
+                return st.last_referent
+            return ctx.reply(f"{prefix}I don't know what '{step.pronoun}' is yet; name the object.",
+                             Refused("unknown pronoun"))
+        p.target = None
+        return _find_one(ctx, step.target, p, "target", prefix)
+    if role == "other":
+        return _find_one(ctx, step.other, p, "target", prefix)
+    moving = run.found.get((i, "target"))
+    p.target = moving if isinstance(moving, int) else None
+    if role in ("pair0", "pair1"):
+        parts = [s for s in re.split(r"\s+and\s+", step.command.destination or "", maxsplit=1) if s.strip()]
+        if len(parts) != 2:
+            return ctx.reply(f"{prefix}Between which two objects?", Refused("no pair"))
+        return _find_one(ctx, parts[int(role[-1])], p, "destination", prefix)
+    dest = step.command.destination or ""
+    if _SAME_COLOUR.search(dest):
+        return ("same colour", _SAME_COLOUR.sub("", dest).strip())
+    if dest in ("them", "it", "that", "those", "these", "that one", "each other"):
+        before = _previous_targets(run, i)
+        if before:
+            return before[-1]
+    if _STRUCTURE.search(dest):
+        top = _structure_top(ctx, run, dest, exclude={p.target} if p.target is not None else set())
+        if top is not None:
+            return top
+    return _find_one(ctx, dest, p, "destination", prefix)
+
+
+def _find_one(ctx: TurnContext, phrase: str | None, p: Pending, role: str, prefix: str) -> int | Reply:
+    """A phrase that names one object: attribute words alone ("blue", "the big red") are read directly
+    when they fit one object; anything else goes to the find stage (which may ask)."""
+    phrase = _fill_kind(phrase or "")
+    if phrase and not _RELATIONAL.search(phrase):
+        found = matching(ctx.scene, phrase)
+        if found is not None:
+            found = [o for o in found if o.id != p.target or role != "destination"]
+            if len(found) == 1:
+                return found[0].id
+    return find(ctx, phrase, None, p, role, prefix)
+
+
+def _fill_kind(phrase: str) -> str:
+    """'blue' -> 'the blue one', 'big yellow' -> 'the big yellow one': words the grounders read."""
+    phrase = phrase.strip()
+    if not phrase:
+        return phrase
+    claims = read_claims(phrase).head
+    words = words_of(phrase)
+    if not claims.kinds and (claims.colors or claims.sizes) and "one" not in words and not _STRUCTURE.search(phrase):
+        phrase = f"{phrase} one"
+    if not re.match(r"^(?:the|a|an|this|that|these|those|my|your)\b", phrase) and not phrase.startswith("block "):
+        phrase = f"the {phrase}"
+    return phrase
+
+
+def _ground_set(ctx: TurnContext, run: PlanRun, i: int, step: Step, prefix: str) -> list[int] | Reply:
+    """The objects a plural names ("all the red blocks", "the two mugs", "the tower on the right", "them")."""
+    scene = ctx.scene
+    phrase = step.target
+    if phrase is None:
+        ids = _previous_targets(run, i) or list(ctx.st.last_plan_objects)
+        if not ids:
+            return ctx.reply(f"{prefix}Which objects do you mean? Name them, e.g. 'the red blocks'.", Refused("plural"))
+    elif _STRUCTURE.search(phrase) and not re.search(r"\b(?:blocks|ones)\b", phrase):
+        route = ctx.router.route(phrase, scene)
+        ids = [r for r in (route.grounding.referents if route else ()) if r in scene.ids]
+        if len(ids) < 2 and ids:
+            ids = _tower_of(scene, ids[0])
+    else:
+        found = matching(scene, _singular(phrase)) if not _RELATIONAL.search(_strip_ones(phrase)) else None
+        if found is None:
+            route = ctx.router.route(phrase, scene)
+            ids = [r for r in (route.grounding.referents if route else ()) if r in scene.ids]
+            if len(ids) < 2 and route is not None:
+                probs = route.grounding.probabilities
+                top = max(probs.values(), default=0.0)
+                ids = [k for k, v in probs.items() if k in scene.ids and v >= 0.5 * top] if top else ids
+        else:
+            ids = [o.id for o in found]
+    if step.rest:
+        ids = [k for k in ids if k not in ctx.st.last_plan_objects]
+    dest = step.command.destination
+    ids = [k for k in ids if scene.by_id(k).kind != "bowl" or step.kind in ("stack", "row")]
+    if dest:  # "every ball in the bowl": the bowl is not one of the balls
+        words = set(words_of(dest))
+        ids = [k for k in ids if not (scene.by_id(k).kind in words and scene.by_id(k).color in words)]
+    if not ids:
+        return ctx.reply(f"{prefix}I can't find {phrase or 'them'} here. Nothing moved.", Refused("nothing fits"))
+    if step.count is not None and len(ids) != step.count:
+        names = ", ".join(actions.name(scene.by_id(k)) for k in ids)
+        return ctx.reply(f"{prefix}You said {step.count}, but I see {len(ids)} that fit {phrase}: {names}. Which "
+                         f"{step.count} do you mean? Nothing moved.", Refused("count mismatch"))
+    return ids
+
+
+def _singular(phrase: str) -> str:
+    words = []
+    for w in phrase.split():
+        if w in ("ones",):
+            continue
+        if w.endswith("ies") and len(w) > 4:
+            w = w[:-3] + "y"
+        elif w.endswith("s") and len(w) > 3 and not w.endswith("ss"):
+            w = w[:-1]
+        words.append(w)
+    out = " ".join(words)
+    return {"red": "red one", "blue": "blue one", "green": "green one", "yellow": "yellow one"}.get(out.removeprefix("the "), out)
+
+
+def _strip_ones(phrase: str) -> str:
+    return re.sub(r"^(?:the\s+)?", "", phrase)
+
+
+def _tower_of(scene: Scene, obj_id: int) -> list[int]:
+    """The stack `obj_id` stands in, bottom first."""
+    obj = scene.by_id(obj_id)
+    members = [o for o in scene.objects if math.dist(o.position[:2], obj.position[:2]) < space.ON_XY_MAX]
+    return [o.id for o in sorted(members, key=lambda o: o.position[2])]
+
+
+def _structure_top(ctx: TurnContext, run: PlanRun, phrase: str, exclude: set[int]) -> int | None:
+    """"the tower", "that stack", "the green tower": the top block of the structure the words name."""
+    scene = ctx.scene
+    towers = _towers(scene, exclude)
+    if not towers:
+        return None
+    bare = re.fullmatch(r"(?:the|that|this|my)\s+(?:tower|stack|pile)", phrase.strip())
+    if bare:
+        built = [k for k in ctx.st.last_plan_objects if k in scene.ids and k not in exclude]
+        for tower in towers:
+            if built and tower[-1] in built:
+                return tower[-1]
+        if len(towers) == 1:
+            return towers[0][-1]
+    if re.search(r"\b(?:tallest|highest|biggest|largest)\b", phrase):
+        return max(towers, key=lambda t: (len(t), scene.by_id(t[-1]).position[2]))[-1]
+    if re.search(r"\b(?:shortest|smallest|lowest)\b", phrase):
+        return min(towers, key=lambda t: (len(t), scene.by_id(t[-1]).position[2]))[-1]
+    colours = read_claims(phrase).head.colors
+    if colours:
+        fits = [t for t in towers if all(scene.by_id(k).color in colours for k in t)] or \
+            [t for t in towers if any(scene.by_id(k).color in colours for k in t)]
+        if len(fits) == 1:
+            return fits[0][-1]
+    if re.search(r"\bother\b", phrase):
+        used = set(ctx.st.last_plan_objects) | {ctx.st.last_referent}
+        others = [t for t in towers if not used & set(t)]
+        if len(others) == 1:
+            return others[0][-1]
+    route = ctx.router.route(phrase, scene)
+    ids = [r for r in (route.grounding.referents if route else ()) if r in scene.ids and r not in exclude]
+    if ids:
+        return max(ids, key=lambda k: scene.by_id(k).position[2])
+    return None
+
+
+def _towers(scene: Scene, exclude: set[int]) -> list[list[int]]:
+    """Every stack of two or more objects on the table, bottom first (not counting `exclude`)."""
+    seen, out = set(), []
+    for o in sorted(scene.objects, key=lambda o: o.position[2]):
+        if o.id in seen or o.id in exclude or not _on_table(o):
+            continue
+        tower = [k for k in _tower_of(scene, o.id) if k not in exclude]
+        seen.update(tower)
+        if len(tower) > 1:
+            out.append(tower)
+    return out
+
+
+def _on_table(obj) -> bool:
+    return obj.position[2] - obj.height / 2 < 0.01
+
+
+# ----- steps into moves ------------------------------------------------------------------------------
+
+
+def _moves(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
+    scene, st = ctx.scene, ctx.st
+    out: list[Move] = []
+    for i, step in enumerate(run.steps):
+        f = run.found
+        objs = f.get((i, "set")) or ([f[(i, "target")]] if (i, "target") in f else [])
+        cmd = step.command
+        if step.kind == "pick":
+            out.extend(Move(o, ("hold",)) for o in objs)
+        elif step.kind == "put_down":
+            if ctx.held is not None or out:
+                out.append(Move(out[-1].obj if out else ctx.held, ("down",)))
+        elif step.kind == "give":
+            out.extend(Move(o, ("give",)) for o in objs)
+        elif step.kind == "put_back":
+            out.extend(Move(o, ("back",)) for o in objs)
+        elif step.kind == "swap":
+            a, b = (objs[0], objs[1]) if step.plural else (f[(i, "target")], f[(i, "other")])
+            out.extend([Move(a, ("aside", b)), Move(b, ("pose_of", a)), Move(a, ("pose_of", b))])
+        elif step.kind == "stack":
+            order = sorted(objs, key=lambda k: (-_SIZE_RANK.get(scene.by_id(k).size, 1), -scene.by_id(k).radius,
+                                                scene.by_id(k).position[2]))
+            if step.largest_on_top:
+                order.reverse()
+            base = order[0]
+            for below, above in zip(order, order[1:]):
+                out.append(Move(above, ("on", below)))
+            if not out:
+                return ctx.reply(f"A tower needs two or more objects; I found only {actions.name(scene.by_id(base))}.",
+                                 Refused("too few"))
+        elif step.kind == "row" and step.region == "apart":
+            tower = sorted(objs, key=lambda k: -scene.by_id(k).position[2])
+            out.extend(Move(k, ("table_near", tuple(scene.by_id(tower[-1]).position[:2]))) for k in tower[:-1])
+        elif step.kind == "row":
+            out.extend(_row_moves(scene, objs, step.region or "front"))
+        elif step.kind == "same":
+            last = st.last_move
+            if not last:
+                return ctx.reply("Do the same as what? I haven't moved anything yet.", Refused("nothing to repeat"))
+            how = last["how"]
+            out.extend(Move(o, how) for o in objs)
+        else:  # move
+            dest = f.get((i, "destination"))
+            if cmd.relation in ("on", "in") and isinstance(dest, tuple) and dest[0] == "same colour":
+                for o in objs:
+                    obj = scene.by_id(o)
+                    fits = [x for x in scene.objects if x.id != o and x.color == obj.color and
+                            (not dest[1] or x.kind in words_of(_singular(dest[1])))]
+                    if len(fits) != 1:
+                        return ctx.reply(f"I can't tell which {dest[1] or 'object'} is the same colour as "
+                                         f"{actions.name(obj)}. Nothing moved.", Refused("nothing fits"))
+                    out.append(Move(o, ("on", fits[0].id)))
+            elif cmd.relation in ("on", "in"):
+                container = scene.by_id(dest).kind == "bowl"
+                below = dest
+                for o in objs:
+                    out.append(Move(o, ("on", below)))
+                    below = dest if container else o
+            elif cmd.relation == "between":
+                out.extend(Move(o, ("between", f[(i, "pair0")], f[(i, "pair1")])) for o in objs)
+            elif cmd.relation in ("next to", "left of", "right of", "in front of", "behind"):
+                out.extend(Move(o, ("by", cmd.relation, dest)) for o in objs)
+            elif cmd.relation == "table":
+                out.extend(Move(o, ("down",)) for o in objs)
+            elif cmd.relation == "region":
+                frame = "robot" if cmd.region_frame == "your" else "user" if cmd.region_frame == "my" else None
+                out.extend(Move(o, ("region", cmd.region or "middle", frame)) for o in objs)
+            else:
+                return ctx.reply(f"Where should I put {actions.name(scene.by_id(objs[0]))}? Nothing moved.",
+                                 Refused("no destination"))
+    return out
+
+
+def _row_moves(scene: Scene, objs: list[int], region: str) -> list[Move]:
+    """A row along a table region (the user's frame), in the order the objects stand across it."""
+    region = {"near side": "front", "far side": "back"}.get(region, region)
+    user = scene.user
+    along = "left" if region in ("front", "back", "middle") else "front"
+    order = sorted(objs, key=lambda k: -space.axis_value(scene.by_id(k), along, user))
+    width = max(scene.by_id(k).radius for k in objs) * 2 * math.sqrt(2) + space.CLEARANCE
+    cx, cy = space.region_point(region, user, "user", (0.2, 0.14))
+    n = len(order)
+    moves = []
+    for j, k in enumerate(order):
+        t = ((n - 1) / 2 - j) * width
+        dx, dy = space.offset(user, "user", t, 0.0) if along == "left" else space.offset(user, "user", 0.0, t)
+        moves.append(Move(k, ("xy", (cx + dx, cy + dy), None)))
+    return moves
+
+
+# ----- running ---------------------------------------------------------------------------------------
+
+
+def _run(ctx: TurnContext, run: PlanRun, prefix: str) -> Reply:
+    st = ctx.st
+    st.clear_question()
+    moves = _moves(ctx, run)
+    if isinstance(moves, Reply):
+        return moves
+    if not moves:
+        return ctx.reply(f"{prefix}There's nothing to do.", Refused("empty plan"))
+    if ctx.held is not None and moves[0].obj != ctx.held:
+        return ctx.reply(f"{prefix}I'm holding {actions.name(ctx.scene.by_id(ctx.held))}; I'll need to put it down "
+                         "before I can move another object. Say 'put it down' or where to put it.", Refused("hand full"))
+    said: list[str] = []
+    if len(moves) >= ANNOUNCE_AT:
+        objs = list(dict.fromkeys(m.obj for m in moves))
+        names = [actions.name(ctx.scene.by_id(k)) for k in objs]
+        plural = _kinds_word(ctx.scene, objs)
+        said.append(f"I'll make {len(moves)} moves with {len(objs)} {plural}: {_listed(names)}.")
+    total, done_texts, moved = 0, [], []
+    for n, move in enumerate(moves):
+        got = _do_move(ctx, move)
+        if isinstance(got, str):  # failed: this move is taken back; the finished ones stay
+            if total:
+                st.remember(total, False)
+                st.plan_steps[len(st.groups)] = n
+            st.last_plan_objects = tuple(dict.fromkeys(moved))
+            done = " ".join(done_texts)
+            kept = f"{done} " if done else ""
+            left = len(moves) - n
+            what = (f"{kept}Then I stopped: {got} I did {n} of {len(moves)} moves; the {left} left are not done"
+                    f"{' and the finished ones stay' if n else ''}.")
+            return ctx.reply(prefix + " ".join(said + [what]), Failed("plan", move.obj, "step failed"),
+                             highlight=move.obj)
+        steps, text = got
+        total += steps
+        done_texts.append(text)
+        moved.append(move.obj)
+    st.remember(total, False)
+    st.plan_steps[len(st.groups)] = len(moves)
+    st.last_plan_objects = tuple(dict.fromkeys(moved))
+    st.last_referent = moves[-1].obj
+    last = moves[-1]
+    if last.how[0] in ("on", "by", "between", "region", "give"):
+        st.last_move = {"how": last.how}
+    return ctx.reply(prefix + " ".join(said + done_texts), highlight=last.obj)
+
+
+def _kinds_word(scene: Scene, objs: list[int]) -> str:
+    kinds = {scene.by_id(k).kind for k in objs}
+    if len(kinds) == 1:
+        kind = kinds.pop()
+        return kind + ("s" if len(objs) > 1 else "") if kind != "teddy" else "teddies" if len(objs) > 1 else kind
+    return "objects" if len(objs) > 1 else "object"
+
+
+def _listed(names: list[str]) -> str:
+    return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]
+
+
+def origin_of(scene: Scene, obj_id: int) -> tuple[tuple[float, float, float], int | None]:
+    """Where `obj_id` stands now and what it stands on (for "put it back")."""
+    support = next((o.id for o in scene.objects if o.id != obj_id and obj_id in resting_ids(scene, o.id)), None)
+    return scene.by_id(obj_id).position, support
+
+
+def _do_move(ctx: TurnContext, move: Move) -> tuple[int, str] | str:
+    """Pick `move.obj` (unless held) and place it; (sim steps, sentence) or the failure's sentence
+    (with the world as it was before this move)."""
+    sim, st = ctx.sim, ctx.st
+    scene = ctx.scene
+    obj = scene.by_id(move.obj)
+    kind = move.how[0]
+    picked = 0
+    if ctx.held != move.obj:
+        if kind != "back":
+            st.origins[move.obj] = origin_of(scene, move.obj)
+        got = actions.pick(sim, scene, move.obj)
+        ctx.changed()
+        if not got.ok:
+            return got.text.replace(" Nothing changed.", "")
+        ctx.events.extend(got.events)
+        st.picked_from[move.obj] = obj.position
+        picked, scene = 1, ctx.scene
+    if kind == "hold":
+        st.last_pick_turn = st.turn + 1
+        return picked, f"I picked up {actions.name(obj)}."
+    done = _place(ctx, scene, move)
+    ctx.changed()
+    if not done.ok:
+        if picked:
+            sim.undo()
+            ctx.changed()
+            ctx.events.append(Undone(1))
+        return done.text.replace(" Nothing changed.", "")
+    ctx.events.extend(done.events)
+    return picked + done.n_actions, done.text
+
+
+def _place(ctx: TurnContext, scene: Scene, move: Move) -> actions.Done:
+    sim, obj_id, how = ctx.sim, move.obj, move.how
+    obj = scene.by_id(obj_id)
+    kind = how[0]
+    if kind == "on":
+        return actions.place_on(sim, scene, obj_id, how[1])
+    if kind == "by":
+        return actions.place_by(sim, scene, obj_id, how[1], how[2], scene.user, ctx.frame)
+    if kind == "between":
+        a, b = scene.by_id(how[1]), scene.by_id(how[2])
+        return actions.place_at(sim, scene, obj_id, placement.between(scene, obj, a, b),
+                                f"down between {actions.name(a)} and {actions.name(b)}")
+    if kind == "region":
+        frame = how[2] if how[2] is not None else ctx.frame
+        where = "down in the middle" if how[1] in ("middle", "centre", "center") else f"down on the {how[1]}"
+        return actions.place_at(sim, scene, obj_id, placement.region(scene, obj, how[1], scene.user, frame), where)
+    if kind == "give":
+        return actions.place_at(sim, scene, obj_id, placement.region(scene, obj, "front", scene.user, None),
+                                "down in front of you, within your reach")
+    if kind == "down":
+        origin = ctx.st.picked_from.get(obj_id, obj.position)
+        return actions.place_at(sim, scene, obj_id, placement.near(scene, obj, origin[:2]), "down")
+    if kind == "table_near":
+        return actions.place_at(sim, scene, obj_id, placement.near(scene, obj, how[1], max_radius=0.3),
+                                "down on the table")
+    if kind == "xy":
+        spots = [how[1]] + placement.near(scene, obj, how[1], max_radius=0.1)
+        return actions.place_at(sim, scene, obj_id, spots, "down in the row")
+    if kind == "back":
+        origin = ctx.st.origins.get(obj_id)
+        if origin is None:
+            return actions.Done(f"I don't know where {actions.name(obj)} was before; it hasn't moved since the start.",
+                                (Refused("no origin"),), ok=False)
+        return _to_pose(sim, scene, obj_id, origin, "back where it was")
+    if kind == "aside":
+        other = scene.by_id(how[1])
+        spots = [s for s in placement.near(scene, obj, other.position[:2], max_radius=0.3)
+                 if math.dist(s, other.position[:2]) > 0.08 and math.dist(s, ctx.st.origins[obj_id][0][:2]) > 0.06]
+        return actions.place_at(sim, scene, obj_id, spots, "aside for a moment")
+    if kind == "pose_of":
+        origin = ctx.st.origins.get(how[1])
+        return _to_pose(sim, scene, obj_id, origin, f"where {actions.name(scene.by_id(how[1]))} was")
+    raise ValueError(f"unknown move {how!r}")
+
+
+def _to_pose(sim: Any, scene: Scene, obj_id: int, origin: tuple, words: str) -> actions.Done:
+    """Back onto what it stood on (a tower position), or onto the table at its old spot."""
+    xyz, support = origin
+    if support is not None and support in scene.ids:
+        top = [k for k in resting_ids(scene, support) if k != obj_id]
+        if not top:
+            done = actions.place_on(sim, scene, obj_id, support)
+            if done.ok:
+                return actions.Done(done.text.replace(" on ", f" {words}, on ", 1), done.events, done.n_actions,
+                                    True, done.highlight, done.summary)
+            return done
+    obj = scene.by_id(obj_id)
+    return actions.place_at(sim, scene, obj_id, placement.near(scene, obj, xyz[:2], exact_first=True), words)
+
+
+__all__ = ["ANNOUNCE_AT", "Move", "PlanRun", "origin_of", "resume", "start"]

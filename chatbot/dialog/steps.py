@@ -1,0 +1,292 @@
+"""A command as a plan: the words of one utterance read as a list of steps.
+
+`parse_plan(text)` returns the steps of a compound, quantified or collective command, or
+None when the words are one plain command (chatbot/dialog/intent.py's `parse_command` then
+reads them as before). It reads:
+
+- sequences: "A and B", "A, then B", "A and then B", "A; after that B", "A and the duck next to
+  the mug" (the second clause borrows the first one's verb);
+- quantifiers: "all / every / each / both / the two / the three ... / the rest" make a step's
+  target a set (`Step.plural`; `Step.count` when a number was said);
+- collective goals: "stack the red blocks", "make a tower of the three green blocks", "put the
+  blocks in a row along the front", "line up the mugs";
+- "swap A and B", "do the same with X", "put X back (where it was)", "hand me X" / "give it to
+  me", "put it down near me" / "toward me", and verbless terse clauses ("orange on purple").
+
+Only words are read here; grounding and acting are chatbot/dialog/plans.py's job.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, replace
+
+from chatbot.dialog.intent import PRONOUNS, Command, normalise, parse_command
+
+STEP_KINDS = ("move", "pick", "put_back", "swap", "stack", "row", "same", "give", "put_down")
+NUMBER_WORDS = {"two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "2": 2, "3": 3, "4": 4, "5": 5, "6": 6}
+
+_THEN = re.compile(r"\s*(?:[,;.]\s*|\s)(?:and\s+)?(?:then|after\s+that|afterwards|finally)\b[\s,]*|\s*;\s*|\.\s+", re.I)
+_VERB = r"(?:pick\s+up|pick|grab|take|get|lift|put|place|move|set|stack|lay|drop|stick|pop|swap|switch|give|hand|pass|" \
+        r"bring|line\s+up|make|build|return|point|show)"
+_AND_VERB = re.compile(rf"\s*,?\s+and\s+(?=(?:also\s+)?{_VERB}\b)|\s*,\s+(?={_VERB}\b)", re.I)
+_QUANT = re.compile(r"^(?:(?P<all>all(?:\s+of)?|every|each(?:\s+of)?|both(?:\s+of)?)\s+(?:the\s+|my\s+)?"
+                    r"|the\s+(?P<n>two|three|four|five|six)\s+|(?:the\s+)?(?:other\s+)?(?P<d>[2-6])\s+"
+                    r"|the\s+rest(?:\s+of)?\s*(?:the\s+)?|the\s+other\s+(?P<o>two|three|four|2|3|4)\s+)", re.I)
+_PLURAL_NOUN = re.compile(r"\b(?:blocks|cubes|boxes|mugs|cups|cans|bottles|bowls|balls|ducks|teddies|teddys|legos|bricks|"
+                          r"ones|things|objects|reds|blues|greens|yellows)\b", re.I)
+_SWAP = re.compile(r"^(?:swap|switch|exchange)\s+(?:the\s+places\s+of\s+)?(?P<a>.+?)\s+(?:and|with|for)\s+(?P<b>.+)$", re.I)
+_SWAP_PLURAL = re.compile(r"^(?:swap|switch|exchange)\s+(?P<a>(?:the\s+)?(?:two|both)\s+.+)$", re.I)
+_SAME = re.compile(r"^(?:(?:now\s+)?do\s+the\s+same\s+(?:thing\s+)?(?:with|for|to)|same\s+(?:thing\s+)?(?:with|for)|"
+                   r"and\s+the\s+same\s+(?:with|for))\s+(?P<obj>.+)$|^(?:and\s+)?(?P<obj2>.+?)\s+too$", re.I)
+_STACK = re.compile(r"^(?:stack(?:\s+up)?|pile(?:\s+up)?)\s+(?P<obj>.+?)(?:\s+(?:into|in|as)\s+(?:a\s+)?(?:tower|stack|pile))?"
+                    r"(?:\s+on\s+top\s+of\s+(?:each\s+other|one\s+another))?(?P<order>\s*[,:;]\s*.*\bat\s+(?:the\s+)?(?:bottom|top))?$"
+                    r"|^(?:make|build)\s+(?:a\s+)?(?:tower|stack|pile)\s+(?:of|from|with|out\s+of)\s+(?P<obj2>.+?)"
+                    r"(?P<order2>\s*[,:;]\s*.*\bat\s+(?:the\s+)?(?:bottom|top).*)?$"
+                    r"|^(?P<obj3>.+?)\s+on\s+top\s+of\s+(?:each\s+other|one\s+another)(?P<order3>\s*[,:;]\s*.*\bat\s+(?:the\s+)?(?:bottom|top))?$",
+                    re.I)
+_ROW = re.compile(r"^(?:put|place|set|arrange|move|lay)\s+(?P<obj>.+?)\s+in\s+(?:a\s+)?(?:row|line)"
+                  r"(?:\s+(?:along|at|on|in)\s+(?:the\s+)?(?P<region>front|back|left|right|middle|near\s+side|far\s+side)"
+                  r"(?:\s+(?:edge|side))?(?:\s+of\s+the\s+table)?)?$"
+                  r"|^line\s+up\s+(?P<obj2>.+?)(?:\s+(?:along|at|on|in)\s+(?:the\s+)?(?P<region2>front|back|left|right|middle))?$"
+                  r"|^line\s+(?P<obj3>.+?)\s+up$", re.I)
+_BACK = re.compile(r"^(?:put|place|set|move)\s+(?P<obj>.*?)\s*\bback(?:\s+(?:where|were)\s+(?:it|they)\s+(?:was|were|came\s+from)"
+                   r"|\s+in\s+(?:its|their)\s+(?:old\s+)?(?:place|spot))?$|^return\s+(?P<obj2>.+?)(?:\s+to\s+where\s+it\s+was)?$",
+                   re.I)
+_GIVE = re.compile(r"^(?:hand|pass)\s+me\s+(?P<obj>.+)$|^(?:give|hand|pass|bring)\s+(?P<obj2>.+?)\s+(?:to|over\s+to)\s+me$",
+                   re.I)
+_NEAR_ME = re.compile(r"^(?P<head>.+?)\s+(?:(?:down\s+)?(?:near|close\s+to|next\s+to|by|toward|towards|over\s+to|in\s+front\s+of)\s+me"
+                      r"|(?:down\s+)?on\s+my\s+side)$", re.I)
+_TAKE_OFF = re.compile(r"^(?:take|lift|get|pick)\s+(?P<obj>.+?)\s+off(?:(?:\s+of)?\s+(?P<from>.+))?$", re.I)
+_COURTESY = re.compile(r"^(?:(?:thanks|thank\s+you|cheers|lovely|great|cool|perfect|nice|good|ok(?:ay)?|hi|hey|hello|now|"
+                       r"so|and|also|alright)\b[\s,.!:;)(\-]*)+", re.I)
+_VERB_SYNONYMS = re.compile(r"^(?:pop|plonk|chuck|shove|stick)\s+", re.I)
+_TRAILING_TOO = re.compile(r"\s+(?:too|as\s+well|also)$", re.I)
+_FOR_ME = re.compile(r"\s+for\s+me\b", re.I)
+_APART = re.compile(r"^(?:take|break)\s+(?P<obj>.+?)\s+apart\b[\s,]*(?:(?:and\s+)?(?:put\s+)?(?:all\s+of\s+)?(?:them|it)\s+"
+                    r"(?:on|onto)\s+the\s+table)?$|^(?:unstack|dismantle)\s+(?P<obj2>.+)$", re.I)
+_ARTICLE = re.compile(r"^(?:the|a|an)\s", re.I)
+_ORDER_TOP = re.compile(r"\b(?:large|big|biggest|largest)\b[^,]*\bat\s+the\s+top\b|\b(?:small|smallest|little)\b[^,]*\bat\s+the\s+bottom\b",
+                        re.I)
+
+
+@dataclass(frozen=True)
+class Step:
+    """One step of a plan.
+
+    `kind`: move (pick and place, `command` holds the relation and destination), pick,
+    put_back, swap (`target` and `other`), stack / row (`target` names the set), same
+    (the last command again on `target`), give (to the person's edge), put_down.
+    `plural`: `target` names a set; `count` the number said ("the three ..."), `rest` for
+    "the rest". `largest_on_top`: a stack's order when the words ask for it.
+    """
+
+    kind: str
+    command: Command
+    target: str | None = None
+    pronoun: str | None = None
+    other: str | None = None
+    plural: bool = False
+    count: int | None = None
+    rest: bool = False
+    largest_on_top: bool = False
+    region: str | None = None
+
+
+def quantified(phrase: str | None) -> tuple[str | None, bool, int | None, bool]:
+    """'all the red blocks' -> ('the red blocks', True, None, False); 'the two mugs' -> ('the mugs', True, 2, False)."""
+    if not phrase:
+        return phrase, False, None, False
+    m = _QUANT.match(phrase + " ")
+    if m:
+        rest_word = phrase[m.end():].strip() if m.end() <= len(phrase) else ""
+        n = m.group("n") or m.group("d") or m.group("o")
+        is_rest = m.group(0).strip().startswith("the rest")
+        body = ("the " + rest_word) if rest_word else "the objects"
+        if m.group("all") and m.group("all").startswith("all") and not _PLURAL_NOUN.search(rest_word) \
+                and rest_word.split()[:1] != ["them"]:
+            return phrase, False, None, False  # "each lego on ..." names a plural, "all right" does not
+        return body, True, NUMBER_WORDS.get(n.lower()) if n else (2 if m.group(0).lower().startswith("both") else None), \
+            is_rest
+    if phrase in ("them", "those", "these", "all of them", "both of them", "both"):
+        return None, True, 2 if "both" in phrase else None, False
+    if _PLURAL_NOUN.search(_head(phrase)) and not re.search(r"\b(?:row|column|tower|stack|group|line|pile)\s+of\b",
+                                                            phrase):
+        return phrase, True, None, False
+    return phrase, False, None, False
+
+
+_BREAKS = frozenset("of on in at by to from with near next beside behind left right front between under over above "
+                    "below closest nearest farthest that which".split())
+
+
+def _head(phrase: str) -> str:
+    """The words before the first relation word: "the block" of "the block between the two green blocks"."""
+    words = phrase.split()
+    cut = next((i for i, w in enumerate(words) if i and w in _BREAKS), len(words))
+    return " ".join(words[:cut])
+
+
+def _step_of(clause: str, previous: Step | None) -> Step | None:
+    """One clause as a step, or None when it is not one the plan reader knows."""
+    c = _tidy(clause)
+    if not c:
+        return None
+    m = _SWAP_PLURAL.match(c)
+    if m and not _SWAP.match(c):
+        return Step("swap", Command("place", c), target=m.group("a"), plural=True, count=2)
+    m = _SWAP.match(c)
+    if m:
+        return Step("swap", Command("place", c), target=m.group("a").strip(), other=m.group("b").strip())
+    m = _SAME.match(c)
+    if m:
+        obj = (m.group("obj") or m.group("obj2")).strip()
+        if obj and not obj.startswith(("put", "move", "place")):
+            body, plural, count, rest = quantified(obj)
+            return Step("same", Command("place", c), target=body, plural=plural, count=count, rest=rest)
+    m = _APART.match(c)
+    if m:
+        return Step("row", Command("place", c), target=(m.group("obj") or m.group("obj2")), plural=True, region="apart")
+    m = _STACK.match(c)
+    if m and not re.search(r"\s(?:on|onto)\s+(?!top\s+of\s+(?:each|one))", m.group("obj") or m.group("obj3") or " "):
+        obj = m.group("obj") or m.group("obj2") or m.group("obj3")
+        order = m.group("order") or m.group("order2") or m.group("order3") or ""
+        body, _, count, rest = quantified(obj)
+        return Step("stack", Command("place", c), target=body, plural=True, count=count, rest=rest,
+                    largest_on_top=bool(_ORDER_TOP.search(order)))
+    m = _ROW.match(c)
+    if m:
+        obj = m.group("obj") or m.group("obj2") or m.group("obj3")
+        region = m.group("region") or m.group("region2") or "front"
+        body, _, count, rest = quantified(obj)
+        return Step("row", Command("place", c), target=body, plural=True, count=count, rest=rest,
+                    region=re.sub(r"\s+", " ", region))
+    m = _GIVE.match(c)
+    if m:
+        obj = (m.group("obj") or m.group("obj2")).strip()
+        target, pronoun = (None, obj) if obj in PRONOUNS else (obj, None)
+        return Step("give", Command("place", c), target=target, pronoun=pronoun)
+    m = _NEAR_ME.match(c)
+    if m and re.match(r"^(?:put|place|set|move|lay|bring|drop)\b", m.group("head")):
+        head = re.sub(r"^(?:put|place|set|move|lay|bring|drop)\s+", "", m.group("head"))
+        head = re.sub(r"\s+(?:down|over)$", "", head).strip()
+        target, pronoun = (None, head) if head in PRONOUNS else (head or None, None)
+        return Step("give", Command("place", c), target=target, pronoun=pronoun)
+    m = _BACK.match(c)
+    if m:
+        obj = (m.group("obj") or m.group("obj2") or "").strip()
+        target, pronoun = (None, obj or "it") if not obj or obj in PRONOUNS else (obj, None)
+        body, plural, count, rest = quantified(target)
+        return Step("put_back", Command("put_back", c), target=body, pronoun=pronoun, plural=plural)
+    m = _TAKE_OFF.match(c)
+    if m:
+        return Step("pick", Command("pick", c, target=m.group("obj")), target=m.group("obj"))
+    c = _TRAILING_TOO.sub("", c)
+    cmd = parse_command(c)
+    if cmd.kind == "unknown" and previous is not None and previous.kind == "move":
+        verb = previous.command.text.split()[0]
+        borrowed = parse_command(f"{verb} {c}")
+        if borrowed.kind == "place" and borrowed.relation is not None:
+            cmd = borrowed
+    if cmd.kind == "unknown" and not _ARTICLE.match(c):
+        terse = parse_command(f"put {c}")  # "orange on purple", "small yellow on the white block"
+        if terse.kind == "place" and terse.relation is not None and (terse.target or terse.pronoun):
+            cmd = terse
+    if cmd.kind == "unknown" and previous is not None:
+        verb = previous.command.text.split()[0]
+        borrowed = parse_command(f"{verb} {c}")  # "put the purple one and then the orange one on ..."
+        if borrowed.kind == previous.command.kind and (borrowed.target or borrowed.pronoun):
+            cmd = borrowed
+    if cmd.kind == "place":
+        body, plural, count, rest = quantified(cmd.target) if cmd.target else (None, cmd.pronoun in ("them", "both"),
+                                                                                  None, False)
+        return Step("move", cmd, target=body, pronoun=cmd.pronoun, plural=plural, count=count, rest=rest)
+    if cmd.kind == "pick":
+        body, plural, count, rest = quantified(cmd.target)
+        return Step("pick", cmd, target=body, pronoun=cmd.pronoun, plural=plural, count=count, rest=rest)
+    if cmd.kind == "put_down":
+        return Step("put_down", cmd)
+    return None
+
+
+def _tidy(clause: str) -> str:
+    """A clause without courtesies, 'for me', a trailing 'too' ('the little duck in the bowl too' after a
+    like command), and with 'pop' / 'plonk' read as 'put'."""
+    c = normalise(_COURTESY.sub("", normalise(clause)))
+    c = _FOR_ME.sub("", c)
+    c = _VERB_SYNONYMS.sub("put ", c)
+    return c.strip(" ,")
+
+
+def _split_objects(step: Step) -> list[Step]:
+    """'put the orange ball and the green ball in the bowl': one move per object, the same destination."""
+    if step.kind not in ("move", "put_back") or not step.target or " and " not in step.target:
+        return [step]
+    if step.command.relation == "between":
+        return [step]
+    parts = [p.strip() for p in re.split(r"\s*,\s*|\s+and\s+", step.target) if p.strip()]
+    if len(parts) < 2 or any(p in ("the", "a") for p in parts):
+        return [step]
+    return [replace(step, target=p, command=replace(step.command, target=p), plural=False) for p in parts]
+
+
+def parse_plan(text: str) -> list[Step] | None:
+    """The steps of `text` when it is more than one plain command, else None."""
+    norm = normalise(re.sub(r"(?<=\w)[!?]+(?=\s)", ",", text))
+    if not norm:
+        return None
+    clauses = [c for c in _THEN.split(norm) if c and c.strip(" ,")]
+    split: list[str] = []
+    for c in clauses:
+        split.extend(s for s in _AND_VERB.split(c) if s.strip(" ,"))
+    steps: list[Step] = []
+    for clause in split:
+        got = _clause_steps(clause, steps[-1] if steps else None)
+        if got is None:
+            return None if len(split) == 1 else [] if not steps else steps + [Step("unknown", Command("unknown", clause))]
+        steps.extend(got)
+    # "put the purple one and then the orange one on the other tower": the last destination serves all
+    for i in range(len(steps) - 2, -1, -1):
+        s, nxt = steps[i], steps[i + 1]
+        if s.kind == "move" and s.command.relation is None and nxt.kind == "move" and nxt.command.relation:
+            cmd = nxt.command
+            steps[i] = replace(s, command=replace(s.command, relation=cmd.relation, destination=cmd.destination,
+                                                  region=cmd.region, region_frame=cmd.region_frame))
+    if len(steps) == 1 and steps[0].kind in ("move", "pick", "put_down") and not steps[0].plural:
+        plain = parse_command(text)
+        if plain.kind == steps[0].command.kind and plain.target == steps[0].command.target and \
+                plain.relation == steps[0].command.relation:
+            return None  # one plain command: intent.py's reading stands
+        if _TRAILING_TOO.search(normalise(text)) and steps[0].kind == "move":
+            return steps
+    if len(steps) == 1 and steps[0].kind == "put_back" and not steps[0].plural:
+        if parse_command(text).kind == "put_back":
+            return None  # "put it back", "put the duck back": the put_back handler decides
+    return steps
+
+
+def _clause_steps(clause: str, previous: Step | None) -> list[Step] | None:
+    """A clause's steps. "the white mug next to the red mug and the duck next to the blue mug" splits at
+    an "and" where both sides are whole places (the right one borrowing the verb); "the orange ball and
+    the green ball in the bowl" is one destination for two objects."""
+    for m in re.finditer(r"\s+and\s+", clause):
+        left, right = clause[:m.start()], clause[m.end():]
+        if re.search(r"\bbetween\s*$|\bbetween\b(?!.*\band\b)", left):
+            continue  # "between the red block and the blue one" is one destination
+        first = _step_of(left, previous)
+        if first is None or first.kind != "move" or first.command.relation in (None, "between"):
+            continue
+        second = _step_of(right, first)
+        if second is not None and second.kind != "unknown" and (second.kind != "move" or second.command.relation):
+            rest = _clause_steps(right, first) or [second]
+            return _split_objects(first) + rest
+    step = _step_of(clause, previous)
+    return None if step is None else _split_objects(step)
+
+
+def _relation_words(cmd: Command) -> str:
+    return {"on": "on", "in": "in", "next to": "next to", "left of": "to the left of", "right of": "to the right of",
+            "in front of": "in front of", "behind": "behind"}.get(cmd.relation or "", cmd.relation or "")
+
+
+__all__ = ["STEP_KINDS", "Step", "parse_plan", "quantified"]
