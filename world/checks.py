@@ -96,8 +96,17 @@ def resting_on(objects: list[tuple[SceneObject, tuple]], support_id: int) -> lis
 
 
 def standing_on(scene, support_id: int) -> list[int]:
-    """`resting_on` over a Scene snapshot: the ids of the objects standing directly on (or in) `support_id`."""
-    return resting_on([(o, o.position) for o in scene.objects], support_id)
+    """`resting_on` over a Scene snapshot: the ids of the objects standing directly on (or in) `support_id`.
+
+    In a bowl an object's centre may sit below the bowl's: inside its rim, its bottom between the
+    bowl's floor and rim, counts as in it."""
+    support = next(o for o in scene.objects if o.id == support_id)
+    if support.kind != "bowl":
+        return resting_on([(o, o.position) for o in scene.objects], support_id)
+    floor, rim = support.position[2] - support.height / 2, support.position[2] + support.height / 2
+    return sorted(o.id for o in scene.objects if o.id != support_id
+                  and math.dist(o.position[:2], support.position[:2]) < support.radius
+                  and floor - 0.005 < o.position[2] - o.height / 2 < rim)
 
 
 def weld(cid: int, arm_body: int, body: int, link: int = 11) -> int:

@@ -118,12 +118,30 @@ def plan_place_on(h: Handles, obj: SceneObject, other: SceneObject) -> Put | Act
         surface, word = pos[2] - other.height / 2 + BOWL_BASE, "in"
     else:
         surface, word = pos[2] + other.height / 2, "on"
-    problem = (_beside_problem(h, obj, other, pos, surface)
-               or _room_problem(h, "place_on", obj, pos[:2], surface, other.id, h.held))
+    xy, problem = (pos[0], pos[1]), None
+    for spot in _bowl_spots(obj, other, pos) if other.kind == "bowl" else [xy]:
+        problem = (_beside_problem(h, obj, other, (*spot, pos[2]), surface)
+                   or _room_problem(h, "place_on", obj, spot, surface, other.id, h.held))
+        if problem is None:
+            xy = spot
+            break
     if problem is not None:
         return problem
-    return Put("place_on", (pos[0], pos[1]), surface, other.id, f"place of {name(obj)} {word} {name(other)}",
+    return Put("place_on", xy, surface, other.id, f"place of {name(obj)} {word} {name(other)}",
                f"placed {name(obj)} {word} {name(other)}")
+
+
+def _bowl_spots(obj: SceneObject, bowl: SceneObject, pos) -> list[tuple[float, float]]:
+    """Where in a bowl `obj` may go: its centre, then round it as far as the floor leaves room
+    (a second and third object beside the first)."""
+    spots = [(pos[0], pos[1])]
+    room = bowl.radius - BOWL_WALL - obj.radius - 0.001
+    for r in (room, room * 0.75):
+        if r <= 0.01:
+            continue
+        spots.extend((pos[0] + r * math.cos(a), pos[1] + r * math.sin(a))
+                     for a in (k * math.pi / 4 for k in range(8)))
+    return spots
 
 
 def _beside_problem(h: Handles, obj: SceneObject, other: SceneObject, pos, surface: float) -> ActionResult | None:

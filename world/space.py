@@ -292,8 +292,13 @@ def spots_beside(scene: Scene, obj: SceneObject, landmark: SceneObject, relation
         for dl, dn in dirs:
             dx, dy = offset(user, frame, dl * gap * scale, dn * gap * scale)
             xy = (landmark.position[0] + dx, landmark.position[1] + dy)
+            if relation == NEXT_TO and math.dist(xy, landmark.position[:2]) >= NEXT_TO_MAX:
+                continue  # a spot a person would not call "next to" it (relation_holds)
             if is_free(scene, obj, xy):
                 spots.append(xy)
+    if relation == NEXT_TO and len(spots) < max_tries:  # crowded round it: any free spot still next to it
+        ring = spots_near(scene, obj, tuple(landmark.position[:2]), 8 * max_tries, max_radius=NEXT_TO_MAX)
+        spots += [xy for xy in ring if xy not in spots and math.dist(xy, landmark.position[:2]) < NEXT_TO_MAX]
     return spots[:max_tries]
 
 

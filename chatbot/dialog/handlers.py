@@ -63,7 +63,7 @@ _NOT_PLANS = ("help", "look", "undo", "reset", *scene_questions.KINDS)
 def _dispatch(ctx: TurnContext, cmd: Command, text: str, prefix: str) -> Reply:
     st = ctx.st
     plan = steps.parse_plan(text) if cmd.kind not in _NOT_PLANS and not scene_questions.is_question(text) else None
-    if plan and (st.mode != "clarifying" or len(plan) > 1 or plan[0].kind not in ("move", "pick")):
+    if plan and (st.mode != "clarifying" or len(plan) > 1 or plan[0].plural or plan[0].kind not in ("move", "pick")):
         if st.mode == "clarifying":
             prefix += "OK, forget my question. "
             st.clear_question()
@@ -359,7 +359,7 @@ def _say_look(ctx: TurnContext, cmd: Command, prefix: str) -> str:
 
 
 def _say_scene_answer(ctx: TurnContext, cmd: Command, prefix: str) -> str:
-    return scene_questions.answer(cmd, ctx.scene, ctx.held)
+    return scene_questions.answer(cmd, ctx.scene, ctx.held, ground=lambda phrase: plans.ground_words(ctx, phrase))
 
 
 HANDLERS: dict[str, Handler] = {

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 from grounders.lexicon import REGION_WORDS, RELATION_PATTERNS
 
-KINDS = ("pick", "place", "put_down", "put_back", "point", "undo", "reset", "look", "help", "unknown")
+KINDS = ("pick", "place", "put_down", "put_back", "point", "undo", "reset", "look", "help", "what", "unknown")
 
 _POLITE = re.compile(
     r"^(?:(?:ok(?:ay)?|hey|hi|hello|robot|so|now|then|and|also|next|alright|right|well|um+|uh+|"
@@ -39,6 +39,12 @@ _PATTERNS: list[tuple[str, re.Pattern]] = [
                            re.I)),
     ("look", re.compile(r"^(?:what\s+(?:do\s+you\s+see|can\s+you\s+see|is\s+on\s+the\s+table|'?s\s+on\s+the\s+table|is\s+there)"
                         r"|describe\s+the\s+(?:scene|table)|look(?:\s+around)?|list\s+(?:the\s+)?objects)\b", re.I)),
+    # "what's under the red block?", "which mug is closest to the duck?", "what is left of the mug?"
+    ("what", re.compile(r"^(?:what(?:'s|s|\s+is|\s+are)|which\s+(?P<kind>\w+)\s+(?:is|are))\s+(?:(?:sitting|standing|lying|"
+                        r"stacked|left)\s+)?(?P<obj>(?:on|in|under|underneath|beneath|below|above|on\s+top\s+of|inside|"
+                        r"to\s+the\s+(?:left|right)\s+of|left\s+of|right\s+of|in\s+front\s+of|behind|next\s+to|"
+                        r"beside|near|closest\s+to|nearest\s+to|nearest|closest|farthest\s+from|furthest\s+from)\b.*)$",
+                        re.I)),
     ("put_back", re.compile(r"^(?:put|place|set)\s+(?P<obj>.*?)\s*\bback(?:\s+where\s+it\s+was)?$|^return\s+(?P<obj2>.+)$", re.I)),
     ("put_down", re.compile(r"^(?:(?:put|place|set|lay)\s+(?P<obj>.*?)\s*\bdown|drop\s+(?P<obj2>.+)|let\s+(?:it\s+)?go|release(?:\s+it)?)$",
                             re.I)),

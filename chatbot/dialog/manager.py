@@ -168,6 +168,7 @@ class DialogManager:
             sim.reset(self._initial)
             self._sim = sim
             self._scene_cache = sim.scene()
+            self._st.start_positions = {o.id: o.position for o in self._scene_cache.objects}
 
     def detach_sim(self) -> Any:
         """Hand the sim back (the caller closes it); this conversation then has none until the next turn."""
@@ -236,6 +237,7 @@ class DialogManager:
             self._initial = scene
             self._user = scene.user
             self._st.forget_scene()
+            self._st.start_positions = {o.id: o.position for o in self.scene.objects}
             self._recorder.rotate(self._header())
             return self._context().reply(f"New table with {len(scene.objects)} objects. What should I do?",
                                NewScene(len(scene.objects)))
@@ -291,6 +293,7 @@ class DialogManager:
 
         self._sim = Sim(scene, self._sim_config if self._sim_config is not None else SimConfig())
         self._scene_cache = self._sim.scene()
+        self._st.start_positions = {o.id: o.position for o in self._scene_cache.objects}
 
     def _move_user(self, position: str) -> None:
         """The person walked round the table: the same objects, another viewpoint."""

@@ -29,9 +29,11 @@ from chatbot.dialog.steps import Step
 from grounders.router import STRUCTURE_WORDS, words_of
 from world import space
 from world.checks import standing_on as resting_ids
+from world.scene import REACH_X, REACH_Y
 from world.scene import Scene
 
 ANNOUNCE_AT = 3  # a plan of this many moves or more is said before it runs
+ROW_MIN_GAP = 0.02  # metres between footprints in a row closed up to fit the reach (the sim checks the fingers)
 _SIZE_RANK = {"small": 0, "medium": 1, "large": 2}
 _STRUCTURE = re.compile(r"\b(?:tower|stack|pile|row|line|column|group|cluster|bunch)\b", re.I)
 _SAME_COLOUR = re.compile(r"\b(?:of\s+)?the\s+same\s+colou?r\b", re.I)
@@ -103,6 +105,8 @@ def _roles(step: Step) -> list[str]:
     if step.kind == "swap":
         return ["set"] if step.plural else ["target", "other"]
     roles = ["set" if step.plural else "target"]
+    if step.kind == "move" and step.command.relation == "where":
+        roles.append("other")
     if step.kind in ("move", "same") and step.command.relation in ("on", "in", "next to", "left of", "right of",
                                                                   "in front of", "behind"):
         roles.append("destination")
@@ -145,7 +149,7 @@ def _ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, 
         parts = [s for s in re.split(r"\s+and\s+", step.command.destination or "", maxsplit=1) if s.strip()]
         if len(parts) != 2:
             return ctx.reply(f"{prefix}Between which two objects?", Refused("no pair"))
-        return _find_one(ctx, parts[int(role[-1])], p, "destination", prefix)
+        return _find_one(ctx, parts[int(role[-1])], p, "destination", prefix, _prior(run, i))
     dest = step.command.destination or ""
     if _SAME_COLOUR.search(dest):
         return ("same colour", _SAME_COLOUR.sub("", dest).strip())
@@ -157,10 +161,21 @@ def _ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, 
         top = _structure_top(ctx, run, dest, exclude={p.target} if p.target is not None else set())
         if top is not None:
             return top
-    return _find_one(ctx, dest, p, "destination", prefix)
+    return _find_one(ctx, dest, p, "destination", prefix, _prior(run, i))
 
 
-def _find_one(ctx: TurnContext, phrase: str | None, p: Pending, role: str, prefix: str) -> int | Reply:
+def _prior(run: PlanRun, i: int) -> tuple[int, ...]:
+    """The objects the plan's earlier steps named."""
+    out: list[int] = []
+    for (j, _), got in run.found.items():
+        if j < i:
+            out.extend(got if isinstance(got, (list, tuple)) and all(isinstance(g, int) for g in got) else
+                       [got] if isinstance(got, int) else [])
+    return tuple(out)
+
+
+def _find_one(ctx: TurnContext, phrase: str | None, p: Pending, role: str, prefix: str,
+              prior: tuple[int, ...] = ()) -> int | Reply:
     """A phrase that names one object: attribute words alone ("blue", "the big red") are read directly
     when they fit one object; anything else goes to the find stage (which may ask)."""
     phrase = _fill_kind(phrase or "")
@@ -170,7 +185,47 @@ def _find_one(ctx: TurnContext, phrase: str | None, p: Pending, role: str, prefi
             found = [o for o in found if o.id != p.target or role != "destination"]
             if len(found) == 1:
                 return found[0].id
+            named = [o.id for o in found if o.id in prior]
+            if len(named) == 1:  # "the green block on the yellow one, then the blue one on the green block"
+                return named[0]
+            relative = _relative_size(ctx.scene, phrase, p.target if role == "destination" else None)
+            if not found and relative is not None:
+                return relative
     return find(ctx, phrase, None, p, role, prefix)
+
+
+def _relative_size(scene: Scene, phrase: str, exclude: int | None) -> int | None:
+    """'the big yellow one' when no yellow one is large: the bigger of the yellow ones, if one is."""
+    np = read_claims(phrase).head
+    if not np.sizes or len(np.sizes) != 1:
+        return None
+    alike = [o for o in scene.objects if o.id != exclude and (not np.kinds or o.kind in np.kinds)
+             and (not np.colors or o.color in np.colors)]
+    if len(alike) < 2:
+        return None
+    rank = sorted(alike, key=lambda o: _SIZE_RANK.get(o.size, 1), reverse="large" in np.sizes)
+    if "medium" in np.sizes or _SIZE_RANK[rank[0].size] == _SIZE_RANK[rank[1].size]:
+        return None
+    return rank[0].id
+
+
+def ground_words(ctx: TurnContext, phrase: str) -> list[int]:
+    """The objects a phrase names, without asking (a question's landmark, "the back row"): attribute
+    words alone are matched directly, anything else goes through the router."""
+    phrase = _fill_kind(phrase)
+    if not _RELATIONAL.search(phrase):
+        found = matching(ctx.scene, phrase)
+        if found:
+            return [o.id for o in found]
+    if _STRUCTURE.search(phrase) and re.search(r"\b(?:tower|stack|pile)\b", phrase):
+        top = _structure_top(ctx, PlanRun([]), phrase, set())
+        if top is not None:
+            return _tower_of(ctx.scene, top)
+    route = ctx.router.route(phrase, ctx.scene)
+    if route is None:
+        return []
+    ids = [i for i in route.grounding.referents if i in ctx.scene.ids]
+    return ids
 
 
 def _fill_kind(phrase: str) -> str:
@@ -195,6 +250,8 @@ def _ground_set(ctx: TurnContext, run: PlanRun, i: int, step: Step, prefix: str)
         ids = _previous_targets(run, i) or list(ctx.st.last_plan_objects)
         if not ids:
             return ctx.reply(f"{prefix}Which objects do you mean? Name them, e.g. 'the red blocks'.", Refused("plural"))
+    elif re.search(r"\b(?:tower|stack|pile)\b", phrase) and _structure_top(ctx, run, phrase, set()) is not None:
+        ids = _tower_of(scene, _structure_top(ctx, run, phrase, set()))
     elif _STRUCTURE.search(phrase) and not re.search(r"\b(?:blocks|ones)\b", phrase):
         route = ctx.router.route(phrase, scene)
         ids = [r for r in (route.grounding.referents if route else ()) if r in scene.ids]
@@ -311,6 +368,7 @@ def _on_table(obj) -> bool:
 def _moves(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
     scene, st = ctx.scene, ctx.st
     out: list[Move] = []
+    tops: dict[int, int] = {}  # a landmark stacked on earlier in this plan -> what is now its top
     for i, step in enumerate(run.steps):
         f = run.found
         objs = f.get((i, "set")) or ([f[(i, "target")]] if (i, "target") in f else [])
@@ -332,6 +390,12 @@ def _moves(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
                                                 scene.by_id(k).position[2]))
             if step.largest_on_top:
                 order.reverse()
+            if len(step.order) == len(objs):
+                said = _said_order(ctx, objs, step)
+                if said is None:
+                    return ctx.reply("I couldn't tell which block you meant at each level of the tower. Nothing moved.",
+                                     Refused("stack order"))
+                order = said
             base = order[0]
             for below, above in zip(order, order[1:]):
                 out.append(Move(above, ("on", below)))
@@ -340,7 +404,7 @@ def _moves(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
                                  Refused("too few"))
         elif step.kind == "row" and step.region == "apart":
             tower = sorted(objs, key=lambda k: -scene.by_id(k).position[2])
-            out.extend(Move(k, ("table_near", tuple(scene.by_id(tower[-1]).position[:2]))) for k in tower[:-1])
+            out.extend(Move(k, ("table_near", tower[-1])) for k in tower[:-1])
         elif step.kind == "row":
             out.extend(_row_moves(scene, objs, step.region or "front"))
         elif step.kind == "same":
@@ -356,16 +420,26 @@ def _moves(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
                     obj = scene.by_id(o)
                     fits = [x for x in scene.objects if x.id != o and x.color == obj.color and
                             (not dest[1] or x.kind in words_of(_singular(dest[1])))]
-                    if len(fits) != 1:
+                    if len(fits) == 1:
+                        out.append(Move(o, ("on", fits[0].id)))
+                    elif len(fits) > 1:
                         return ctx.reply(f"I can't tell which {dest[1] or 'object'} is the same colour as "
                                          f"{actions.name(obj)}. Nothing moved.", Refused("nothing fits"))
-                    out.append(Move(o, ("on", fits[0].id)))
+                if not out:
+                    return ctx.reply(f"No {dest[1] or 'object'} has the colour of any of them. Nothing moved.",
+                                     Refused("nothing fits"))
+            elif cmd.relation == "where":
+                other = f[(i, "other")]
+                start = ctx.st.start_positions.get(other) if step.rest else None
+                out.extend(Move(o, ("xy", tuple(start[:2]), None) if start else ("pose_of", other)) for o in objs)
             elif cmd.relation in ("on", "in"):
                 container = scene.by_id(dest).kind == "bowl"
-                below = dest
+                below = tops.get(dest, dest)  # "the purple one and then the orange one on the other tower"
                 for o in objs:
                     out.append(Move(o, ("on", below)))
                     below = dest if container else o
+                if not container:
+                    tops[dest] = below
             elif cmd.relation == "between":
                 out.extend(Move(o, ("between", f[(i, "pair0")], f[(i, "pair1")])) for o in objs)
             elif cmd.relation in ("next to", "left of", "right of", "in front of", "behind"):
@@ -381,21 +455,51 @@ def _moves(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
     return out
 
 
+def _said_order(ctx: TurnContext, objs: list[int], step: Step) -> list[int] | None:
+    """The stack's members in the order the words named them ("the one nearest me", "the middle one", ...)."""
+    scene = ctx.scene
+    kind = scene.by_id(objs[0]).kind
+    left, out = list(objs), []
+    for phrase in step.order:
+        words = re.sub(r"\bone\b", f"{kind}", phrase)
+        route = ctx.router.route(words, scene)
+        probs = dict(route.grounding.probabilities) if route is not None else {}
+        for r in (route.grounding.referents if route is not None else ()):
+            probs[r] = probs.get(r, 0.0) + 1.0
+        best = max(left, key=lambda k: (probs.get(k, 0.0), -k)) if left else None
+        if best is None or probs.get(best, 0.0) <= 0.0:
+            return None
+        out.append(best)
+        left.remove(best)
+    return out
+
+
 def _row_moves(scene: Scene, objs: list[int], region: str) -> list[Move]:
     """A row along a table region (the user's frame), in the order the objects stand across it."""
     region = {"near side": "front", "far side": "back"}.get(region, region)
     user = scene.user
     along = "left" if region in ("front", "back", "middle") else "front"
     order = sorted(objs, key=lambda k: -space.axis_value(scene.by_id(k), along, user))
-    width = max(scene.by_id(k).radius for k in objs) * 2 * math.sqrt(2) + space.CLEARANCE
+    footprint = max(scene.by_id(k).radius for k in objs) * 2 * math.sqrt(2)
+    room = (REACH_X[1] - REACH_X[0] if along == "front" and user in ("front", "behind") or
+            along == "left" and user in ("left", "right") else REACH_Y[1] - REACH_Y[0]) - 2 * space.REACH_INSET - footprint
+    width = footprint + space.CLEARANCE
+    if len(objs) > 1:  # a long row closes up to fit the reach, down to ROW_MIN_GAP between footprints
+        width = max(footprint + ROW_MIN_GAP, min(width, room / (len(objs) - 1)))
     cx, cy = space.region_point(region, user, "user", (0.2, 0.14))
     n = len(order)
-    moves = []
-    for j, k in enumerate(order):
+    spots = []
+    for j in range(n):
         t = ((n - 1) / 2 - j) * width
         dx, dy = space.offset(user, "user", t, 0.0) if along == "left" else space.offset(user, "user", 0.0, t)
-        moves.append(Move(k, ("xy", (cx + dx, cy + dy), None)))
-    return moves
+        spots.append((cx + dx, cy + dy))
+    # slide the whole row back inside the reach, keeping its spacing
+    lo_x, hi_x = REACH_X[0] + space.REACH_INSET, REACH_X[1] - space.REACH_INSET
+    lo_y, hi_y = REACH_Y[0] + space.REACH_INSET, REACH_Y[1] - space.REACH_INSET
+    xs, ys = [x for x, _ in spots], [y for _, y in spots]
+    sx = (lo_x - min(xs)) if min(xs) < lo_x else (hi_x - max(xs)) if max(xs) > hi_x else 0.0
+    sy = (lo_y - min(ys)) if min(ys) < lo_y else (hi_y - max(ys)) if max(ys) > hi_y else 0.0
+    return [Move(k, ("xy", (x + sx, y + sy), None)) for k, (x, y) in zip(order, spots)]
 
 
 # ----- running ---------------------------------------------------------------------------------------
@@ -412,6 +516,8 @@ def _run(ctx: TurnContext, run: PlanRun, prefix: str) -> Reply:
     if ctx.held is not None and moves[0].obj != ctx.held:
         return ctx.reply(f"{prefix}I'm holding {actions.name(ctx.scene.by_id(ctx.held))}; I'll need to put it down "
                          "before I can move another object. Say 'put it down' or where to put it.", Refused("hand full"))
+    if moves[-1].how[0] in ("on", "by", "between", "region", "give"):
+        st.last_move = {"how": moves[-1].how}  # "do the same with X" repeats what was asked, done or not
     said: list[str] = []
     if len(moves) >= ANNOUNCE_AT:
         objs = list(dict.fromkeys(m.obj for m in moves))
@@ -424,13 +530,17 @@ def _run(ctx: TurnContext, run: PlanRun, prefix: str) -> Reply:
         if isinstance(got, str):  # failed: this move is taken back; the finished ones stay
             if total:
                 st.remember(total, False)
-                st.plan_steps[len(st.groups)] = n
+                if n > 1:
+                    st.plan_steps[len(st.groups)] = n
             st.last_plan_objects = tuple(dict.fromkeys(moved))
             done = " ".join(done_texts)
             kept = f"{done} " if done else ""
             left = len(moves) - n
-            what = (f"{kept}Then I stopped: {got} I did {n} of {len(moves)} moves; the {left} left are not done"
-                    f"{' and the finished ones stay' if n else ''}.")
+            if len(moves) == 1:
+                what = f"{got} Nothing changed."
+            else:
+                what = (f"{kept}Then I stopped: {got} I did {n} of {len(moves)} moves; the {left} left are not done"
+                        f"{' and the finished ones stay' if n else ''}.")
             return ctx.reply(prefix + " ".join(said + [what]), Failed("plan", move.obj, "step failed"),
                              highlight=move.obj)
         steps, text = got
@@ -438,12 +548,11 @@ def _run(ctx: TurnContext, run: PlanRun, prefix: str) -> Reply:
         done_texts.append(text)
         moved.append(move.obj)
     st.remember(total, False)
-    st.plan_steps[len(st.groups)] = len(moves)
+    if len(moves) > 1:
+        st.plan_steps[len(st.groups)] = len(moves)
     st.last_plan_objects = tuple(dict.fromkeys(moved))
     st.last_referent = moves[-1].obj
     last = moves[-1]
-    if last.how[0] in ("on", "by", "between", "region", "give"):
-        st.last_move = {"how": last.how}
     return ctx.reply(prefix + " ".join(said + done_texts), highlight=last.obj)
 
 
@@ -520,9 +629,11 @@ def _place(ctx: TurnContext, scene: Scene, move: Move) -> actions.Done:
     if kind == "down":
         origin = ctx.st.picked_from.get(obj_id, obj.position)
         return actions.place_at(sim, scene, obj_id, placement.near(scene, obj, origin[:2]), "down")
-    if kind == "table_near":
-        return actions.place_at(sim, scene, obj_id, placement.near(scene, obj, how[1], max_radius=0.3),
-                                "down on the table")
+    if kind == "table_near":  # beside the tower it came from
+        base = scene.by_id(how[1])
+        spots = placement.beside(scene, obj, base, "next to", scene.user, None) or \
+            placement.near(scene, obj, base.position[:2], max_radius=0.3)
+        return actions.place_at(sim, scene, obj_id, spots, "down on the table")
     if kind == "xy":
         spots = [how[1]] + placement.near(scene, obj, how[1], max_radius=0.1)
         return actions.place_at(sim, scene, obj_id, spots, "down in the row")
@@ -538,7 +649,10 @@ def _place(ctx: TurnContext, scene: Scene, move: Move) -> actions.Done:
                  if math.dist(s, other.position[:2]) > 0.08 and math.dist(s, ctx.st.origins[obj_id][0][:2]) > 0.06]
         return actions.place_at(sim, scene, obj_id, spots, "aside for a moment")
     if kind == "pose_of":
-        origin = ctx.st.origins.get(how[1])
+        origin = ctx.st.origins.get(how[1]) or (ctx.st.start_positions.get(how[1]), None)
+        if origin[0] is None:
+            return actions.Done(f"I don't know where {actions.name(scene.by_id(how[1]))} was.", (Refused("no origin"),),
+                                ok=False)
         return _to_pose(sim, scene, obj_id, origin, f"where {actions.name(scene.by_id(how[1]))} was")
     raise ValueError(f"unknown move {how!r}")
 
@@ -555,7 +669,12 @@ def _to_pose(sim: Any, scene: Scene, obj_id: int, origin: tuple, words: str) -> 
                                     True, done.highlight, done.summary)
             return done
     obj = scene.by_id(obj_id)
-    return actions.place_at(sim, scene, obj_id, placement.near(scene, obj, xyz[:2], exact_first=True), words)
+    done = actions.place_at(sim, scene, obj_id, placement.near(scene, obj, xyz[:2], exact_first=True), words)
+    pos = next((e.position for e in done.events if isinstance(e, Placed)), None) if done.ok else None
+    if pos and math.dist(pos[:2], xyz[:2]) > space.MOVED_TOLERANCE:
+        done = actions.Done(done.text.replace(words, f"down near {words.removeprefix('back ')} (that spot is taken)"),
+                            done.events, done.n_actions, True, done.highlight, done.summary)
+    return done
 
 
-__all__ = ["ANNOUNCE_AT", "Move", "PlanRun", "origin_of", "resume", "start"]
+__all__ = ["ANNOUNCE_AT", "Move", "PlanRun", "ground_words", "origin_of", "resume", "start"]

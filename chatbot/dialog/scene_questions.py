@@ -9,20 +9,35 @@ relations are not read here: "how many blocks are on the left?" counts the block
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 
 from chatbot.clarify.claims import read_claims
 from chatbot.dialog import actions
 from chatbot.dialog.intent import Command
-from world.checks import reach_problem
+from world import space
+from world.checks import reach_problem, standing_on
 from world.scene import Scene, SceneObject
 
-KINDS = ("count", "exists", "holding")
+KINDS = ("count", "exists", "holding", "what")
+# "how many blocks are left of the blue block": the object words, a relation, the landmark words
+_REL = re.compile(r"^(?P<obj>.*?)\s*\b(?:(?:are|is)\s+)?(?:(?:still|now|sitting|standing|lying|stacked|left)\s+)*"
+                  r"(?P<rel>on\s+top\s+of|on|in|inside|under|underneath|beneath|below|above|to\s+the\s+left\s+of|"
+                  r"left\s+of|on\s+the\s+left\s+of|to\s+the\s+right\s+of|right\s+of|on\s+the\s+right\s+of|"
+                  r"in\s+front\s+of|behind|next\s+to|beside|near|closest\s+to|nearest\s+to|nearest|closest|"
+                  r"farthest\s+from|furthest\s+from)\s+(?P<landmark>.+?)(?:\s+(?:now|still|at\s+the\s+moment))?$", re.I)
+_REL_NAMES = {"on top of": "on", "on": "on", "in": "on", "inside": "on", "above": "on", "under": "under",
+              "underneath": "under", "beneath": "under", "below": "under", "to the left of": "left of",
+              "left of": "left of", "on the left of": "left of", "to the right of": "right of", "right of": "right of",
+              "on the right of": "right of", "in front of": "in front of", "behind": "behind", "next to": "next to",
+              "beside": "next to", "near": "next to", "closest to": "closest", "nearest to": "closest",
+              "nearest": "closest", "closest": "closest", "farthest from": "farthest", "furthest from": "farthest"}
 _GENERIC = frozenset("thing things object objects item items".split())
 WHERE_USER = {"front": "in front of me", "behind": "behind me", "left": "at my left", "right": "at my right"}
 _NUMBERS = ("no", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven", "twelve")
 
 
-_QUESTION = re.compile(r"^(?:what|what's|whats|which|where|how|who|is|are|does|do|can|could\s+you\s+tell)\b", re.I)
+_QUESTION = re.compile(r"^(?:what|what's|whats|which|where|how|who|is|are|(?:do|can)\s+you\s+see|could\s+you\s+tell)\b",
+                       re.I)
 
 
 def is_question(text: str) -> bool:
@@ -64,20 +79,103 @@ def matching(scene: Scene, phrase: str) -> list[SceneObject] | None:
             and (not np.sizes or o.size in np.sizes)]
 
 
-def answer(cmd: Command, scene: Scene, held: int | None) -> str:
-    """The reply to a question about the table (`cmd.kind` in KINDS)."""
+def answer(cmd: Command, scene: Scene, held: int | None,
+           ground: Callable[[str], list[int]] | None = None) -> str:
+    """The reply to a question about the table (`cmd.kind` in KINDS).
+
+    `ground(phrase)` finds the objects a phrase names (a landmark, "the back row"); without it
+    relations are not read and only kinds, colours and sizes count."""
     if cmd.kind == "holding":
         return f"I'm holding {actions.name(scene.by_id(held))}." if held is not None else "Nothing: my gripper is empty."
     phrase = cmd.target or ""
+    if cmd.kind == "what":
+        return _what(cmd, scene, held, ground)
+    rel = _REL.match(phrase) if ground is not None else None
+    if rel and rel.group("landmark").strip() not in ("the table", "table"):
+        return _relational(cmd, scene, held, ground, rel)
     found = matching(scene, phrase)
     if found is None:
         return (f"I can tell you about objects by kind, colour and size, e.g. 'how many red blocks are there?'; "
                 f"'{phrase}' names none of those.")
+    return _said(cmd.kind, found, f"any {phrase} on the table")
+
+
+def _said(kind: str, found: list[SceneObject], none: str) -> str:
     names = _listed(found)
-    if cmd.kind == "count":
+    if kind == "count":
         count = _NUMBERS[len(found)] if len(found) < len(_NUMBERS) else str(len(found))
-        return f"{count.capitalize()}: {names}." if found else f"None: I don't see any {phrase} on the table."
-    return f"Yes: {names}." if found else f"No, I don't see any {phrase} on the table."
+        return f"{count.capitalize()}: {names}. That's {len(found)}." if found else f"None: I don't see {none} (0)."
+    return f"Yes: {names}." if found else f"No, I don't see {none}."
+
+
+def related(scene: Scene, relation: str, landmark: SceneObject, among: list[SceneObject],
+            held: int | None = None) -> list[SceneObject]:
+    """The objects of `among` that stand in `relation` to `landmark` (world/space.py's tests; "on" and
+    "under" mean standing directly on / under; "closest" the nearest one)."""
+    among = [o for o in among if o.id != landmark.id and o.id != held]
+    if relation == "on":
+        ids = standing_on(scene, landmark.id)
+        return [o for o in among if o.id in ids]
+    if relation == "under":
+        return [o for o in among if landmark.id in standing_on(scene, o.id)]
+    if relation in ("closest", "farthest"):
+        if not among:
+            return []
+        pick = min if relation == "closest" else max
+        return [pick(among, key=lambda o: space.distance(o, landmark))]
+    return [o for o in among if space.relation_holds(relation, o, landmark, scene.user)]
+
+
+def _landmark(scene: Scene, phrase: str, ground: Callable[[str], list[int]]) -> list[SceneObject]:
+    return [scene.by_id(i) for i in ground(phrase) if i in scene.ids]
+
+
+def _relational(cmd: Command, scene: Scene, held: int | None, ground: Callable[[str], list[int]], rel) -> str:
+    obj_words, rel_words, land_words = rel.group("obj").strip(), rel.group("rel").lower(), rel.group("landmark").strip()
+    relation = _REL_NAMES.get(re.sub(r"\s+", " ", rel_words), "next to")
+    marks = _landmark(scene, land_words, ground)
+    among = matching(scene, obj_words) if obj_words else list(scene.objects)
+    if among is None:
+        among = list(scene.objects)
+    if re.search(r"\b(?:row|column|line|tower|stack|pile|group|cluster)\b", land_words) and relation == "on":
+        found = [o for o in among if o.id in {m.id for m in marks}]  # "how many blocks are in the front row"
+        return _said(cmd.kind, found, f"any {obj_words or 'objects'} {rel_words} {land_words}")
+    if len(marks) != 1:
+        what = "nothing" if not marks else f"{len(marks)} objects"
+        return f"I can't tell which object '{land_words}' is (it fits {what}), so I can't answer that."
+    mark = marks[0]
+    if relation == "on" and mark.kind != "bowl" and rel_words in ("in", "inside"):
+        relation = "on"
+    found = related(scene, relation, mark, among, held)
+    return _said(cmd.kind, found, f"any {obj_words or 'objects'} {rel_words} {actions.name(mark)}")
+
+
+def _what(cmd: Command, scene: Scene, held: int | None, ground: Callable[[str], list[int]] | None) -> str:
+    """'what's under the red block?', 'which mug is closest to the duck?', 'what's in the back row?'."""
+    text = cmd.target or ""
+    which = re.match(r"^which\s+(\w+)\s+(?:is|are)\b", cmd.text)
+    rel = _REL.match(text)
+    if rel is None or ground is None:
+        return look(scene, held)
+    land_words = rel.group("landmark").strip()
+    if land_words in ("the table", "table"):
+        return look(scene, held)
+    rel_words = re.sub(r"\s+", " ", rel.group("rel").lower())
+    relation = _REL_NAMES.get(rel_words, "next to")
+    among = (matching(scene, which.group(1)) if which else None) or list(scene.objects)
+    marks = _landmark(scene, land_words, ground)
+    if re.search(r"\b(?:row|column|line|tower|stack|pile|group|cluster)\b", land_words):
+        found = [m for m in marks if m in among and m.id != held]
+        return f"{_listed(found)[:1].upper()}{_listed(found)[1:]}." if found else f"Nothing is {rel_words} {land_words}."
+    if len(marks) != 1:
+        return f"I can't tell which object '{land_words}' is, so I can't say what is {rel_words} it."
+    mark = marks[0]
+    found = related(scene, relation, mark, among, held)
+    if not found:
+        return f"Nothing is {rel_words} {actions.name(mark)}."
+    verb = "is" if len(found) == 1 else "are"
+    names = _listed(found)
+    return f"{names[0].upper()}{names[1:]} {verb} {rel_words} {actions.name(mark)}."
 
 
 def _listed(objects: list[SceneObject]) -> str:
@@ -88,4 +186,4 @@ def _listed(objects: list[SceneObject]) -> str:
     return ", ".join(names[:-1]) + " and " + names[-1]
 
 
-__all__ = ["KINDS", "WHERE_USER", "answer", "inventory", "look", "matching"]
+__all__ = ["KINDS", "WHERE_USER", "answer", "is_question", "related", "inventory", "look", "matching"]

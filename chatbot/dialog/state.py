@@ -51,6 +51,7 @@ class DialogState:
     plan_steps: dict[int, int] = field(default_factory=dict)  # len(groups) after a plan -> its moves
     origins: dict[int, tuple[Any, int | None]] = field(default_factory=dict)  # before its last move: (xyz, support)
     last_plan_objects: tuple[int, ...] = ()  # what the last plan moved ("the rest", "that tower")
+    start_positions: dict[int, Any] = field(default_factory=dict)  # where each object stood at the start
     last_move: dict[str, Any] | None = None  # the last place's destination, for "do the same with X"
     grounder: str | None = None  # who grounded the last phrase
     route_reason: str = ""

@@ -58,8 +58,12 @@ _GIVE = re.compile(r"^(?:hand|pass)\s+me\s+(?P<obj>.+)$|^(?:give|hand|pass|bring
 _NEAR_ME = re.compile(r"^(?P<head>.+?)\s+(?:(?:down\s+)?(?:near|close\s+to|next\s+to|by|toward|towards|over\s+to|in\s+front\s+of)\s+me"
                       r"|(?:down\s+)?on\s+my\s+side)$", re.I)
 _TAKE_OFF = re.compile(r"^(?:take|lift|get|pick)\s+(?P<obj>.+?)\s+off(?:(?:\s+of)?\s+(?P<from>.+))?$", re.I)
+_WHERE_WAS = re.compile(r"^(?:put|place|move|set)\s+(?P<obj>.+?)\s+(?:back\s+)?(?:in\s+the\s+spot\s+)?where\s+(?P<other>.+?)\s+"
+                        r"(?:was|were|used\s+to\s+be|stood|had\s+been)(?P<start>\s+at\s+the\s+(?:start|beginning))?"
+                        r"(?:\s+before)?$", re.I)
+_ON_TOP = re.compile(r"\s+on\s+top$", re.I)
 _COURTESY = re.compile(r"^(?:(?:thanks|thank\s+you|cheers|lovely|great|cool|perfect|nice|good|ok(?:ay)?|hi|hey|hello|now|"
-                       r"so|and|also|alright)\b[\s,.!:;)(\-]*)+", re.I)
+                       r"so|and|also|alright|finally|lastly)\b[\s,.!:;)(\-]*)+", re.I)
 _VERB_SYNONYMS = re.compile(r"^(?:pop|plonk|chuck|shove|stick)\s+", re.I)
 _TRAILING_TOO = re.compile(r"\s+(?:too|as\s+well|also)$", re.I)
 _FOR_ME = re.compile(r"\s+for\s+me\b", re.I)
@@ -91,6 +95,7 @@ class Step:
     rest: bool = False
     largest_on_top: bool = False
     region: str | None = None
+    order: tuple[str, ...] = ()  # a stack's members bottom first, as said ("the one nearest me at the bottom, then ...")
 
 
 def quantified(phrase: str | None) -> tuple[str | None, bool, int | None, bool]:
@@ -101,7 +106,7 @@ def quantified(phrase: str | None) -> tuple[str | None, bool, int | None, bool]:
     if m:
         rest_word = phrase[m.end():].strip() if m.end() <= len(phrase) else ""
         n = m.group("n") or m.group("d") or m.group("o")
-        is_rest = m.group(0).strip().startswith("the rest")
+        is_rest = m.group(0).strip().startswith(("the rest", "other", "the other"))
         body = ("the " + rest_word) if rest_word else "the objects"
         if m.group("all") and m.group("all").startswith("all") and not _PLURAL_NOUN.search(rest_word) \
                 and rest_word.split()[:1] != ["them"]:
@@ -152,8 +157,10 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
         obj = m.group("obj") or m.group("obj2") or m.group("obj3")
         order = m.group("order") or m.group("order2") or m.group("order3") or ""
         body, _, count, rest = quantified(obj)
+        first = re.sub(r"\s+(?:goes\s+|should\s+be\s+|is\s+)?at\s+(?:the\s+)?bottom.*$", "", order.strip(" ,:;"))
         return Step("stack", Command("place", c), target=body, plural=True, count=count, rest=rest,
-                    largest_on_top=bool(_ORDER_TOP.search(order)))
+                    largest_on_top=bool(_ORDER_TOP.search(order)),
+                    order=(first,) if first and re.match(r"^the\s", first) and "bottom" in order else ())
     m = _ROW.match(c)
     if m:
         obj = m.group("obj") or m.group("obj2") or m.group("obj3")
@@ -178,6 +185,11 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
         target, pronoun = (None, obj or "it") if not obj or obj in PRONOUNS else (obj, None)
         body, plural, count, rest = quantified(target)
         return Step("put_back", Command("put_back", c), target=body, pronoun=pronoun, plural=plural)
+    m = _WHERE_WAS.match(c)
+    if m:
+        return Step("move", Command("place", c, target=m.group("obj"), relation="where"), target=m.group("obj"),
+                    other=m.group("other"), rest=bool(m.group("start")))
+    c = _ON_TOP.sub(" on the tower", c)
     m = _TAKE_OFF.match(c)
     if m:
         return Step("pick", Command("pick", c, target=m.group("obj")), target=m.group("obj"))
@@ -240,8 +252,15 @@ def parse_plan(text: str) -> list[Step] | None:
     for c in clauses:
         split.extend(s for s in _AND_VERB.split(c) if s.strip(" ,"))
     steps: list[Step] = []
+    split = [c for c in split if _tidy(c)]
+    if not split:
+        return None
     for clause in split:
         got = _clause_steps(clause, steps[-1] if steps else None)
+        if got is None and steps and steps[-1].kind == "stack" and steps[-1].order and re.match(r"^the\s", _tidy(clause)):
+            steps[-1] = replace(steps[-1], order=steps[-1].order + (re.sub(r"\s+(?:on\s+top|at\s+the\s+top)$", "",
+                                                                          _tidy(clause)),))
+            continue
         if got is None:
             return None if len(split) == 1 else [] if not steps else steps + [Step("unknown", Command("unknown", clause))]
         steps.extend(got)
@@ -253,12 +272,14 @@ def parse_plan(text: str) -> list[Step] | None:
             steps[i] = replace(s, command=replace(s.command, relation=cmd.relation, destination=cmd.destination,
                                                   region=cmd.region, region_frame=cmd.region_frame))
     if len(steps) == 1 and steps[0].kind in ("move", "pick", "put_down") and not steps[0].plural:
-        plain = parse_command(text)
-        if plain.kind == steps[0].command.kind and plain.target == steps[0].command.target and \
-                plain.relation == steps[0].command.relation:
-            return None  # one plain command: intent.py's reading stands
+        plain, mine = parse_command(text), steps[0].command
+        if steps[0].kind == "move" and re.search(r"\b(?:tower|stack|pile)\b", mine.destination or ""):
+            return steps  # "on the tower": on its top block (chatbot/dialog/plans.py)
         if _TRAILING_TOO.search(normalise(text)) and steps[0].kind == "move":
             return steps
+        if (plain.kind, plain.target, plain.relation, plain.destination) == (mine.kind, mine.target, mine.relation,
+                                                                             mine.destination):
+            return None  # one plain command: intent.py's reading stands
     if len(steps) == 1 and steps[0].kind == "put_back" and not steps[0].plural:
         if parse_command(text).kind == "put_back":
             return None  # "put it back", "put the duck back": the put_back handler decides
