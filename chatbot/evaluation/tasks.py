@@ -111,9 +111,14 @@ def episode(index: int, scene: Scene) -> Episode | None:
         if kind == "stack":
             text = (f"stack {words}", f"make a tower of {words}", f"stack {words} on top of each other")[index % 3]
             return Episode(kind, scene, [text], {"held": None}, len(ids) - 1, notes={"tower": ids})
-        region = ("front", "back", "left", "right")[index % 4]
-        text = f"put {words} in a row along the {region}" if index % 2 else f"line up {words} at the {region}"
-        return Episode(kind, scene, [text], {"held": None, "on_table": ids}, len(ids), notes={"row": (ids, region)})
+        start = {o.id: o.position for o in scene.objects}
+        for k in range(4):  # a side where they do not stand in a row already
+            region = ("front", "back", "left", "right")[(index + k) % 4]
+            text = f"put {words} in a row along the {region}" if index % 2 else f"line up {words} at the {region}"
+            ep = Episode(kind, scene, [text], {"held": None, "on_table": ids}, len(ids), notes={"row": (ids, region)})
+            if _extra_facts(ep, scene, start):
+                return ep
+        return None
     if len(free) < 3:
         return None
     (a, aw), (b, bw), (c, cw) = free[index % 2], free[2], free[(index % 2) ^ 1]
@@ -173,6 +178,9 @@ def _extra_facts(ep: Episode, scene: Scene, start: dict[int, tuple]) -> list[str
                   for i in ids]
         if max(across) - min(across) > 0.03 or any(b - a < 0.04 for a, b in zip(ys, ys[1:])):
             problems.append(f"{ids} do not stand in a row")
+        outside = [i for i in ids if not space.in_region(scene.by_id(i), region, scene.user)]
+        if outside:
+            problems.append(f"{outside} are not on the {region} of the table")
     return problems
 
 
