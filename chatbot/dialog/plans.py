@@ -33,6 +33,7 @@ from world.scene import REACH_X, REACH_Y
 from world.scene import Scene
 
 ANNOUNCE_AT = 3  # a plan of this many moves or more is said before it runs
+GROUP_TOUCH = 0.03  # metres of air at most between a spot "in the group" and its nearest member
 ROW_MIN_GAP = 0.02  # metres between footprints in a row closed up to fit the reach (the sim checks the fingers)
 _SIZE_RANK = {"small": 0, "medium": 1, "large": 2}
 _STRUCTURE = re.compile(r"\b(?:tower|stack|pile|row|line|column|group|cluster|bunch)\b", re.I)
@@ -107,6 +108,8 @@ def _roles(step: Step) -> list[str]:
     roles = ["set" if step.plural else "target"]
     if step.kind == "move" and step.command.relation == "where":
         roles.append("other")
+    if step.kind == "move" and step.command.relation == "end":
+        roles.append("row")
     if step.kind in ("move", "same") and step.command.relation in ("on", "in", "next to", "left of", "right of",
                                                                   "in front of", "behind"):
         roles.append("destination")
@@ -143,6 +146,11 @@ def _ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, 
         return _find_one(ctx, step.target, p, "target", prefix)
     if role == "other":
         return _find_one(ctx, step.other, p, "target", prefix)
+    if role == "row":
+        ids = [k for k in ground_words(ctx, step.command.destination or "") if k != run.found.get((i, "target"))]
+        if len(ids) < 2:
+            return ctx.reply(f"{prefix}I can't find {step.command.destination} here. Nothing moved.", Refused("nothing fits"))
+        return ids
     moving = run.found.get((i, "target"))
     p.target = moving if isinstance(moving, int) else None
     if role in ("pair0", "pair1"):
@@ -157,6 +165,10 @@ def _ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, 
         before = _previous_targets(run, i)
         if before:
             return before[-1]
+    if re.search(r"\b(?:group|cluster|bunch)\b", dest):
+        ids = [k for k in ground_words(ctx, dest) if k != p.target]
+        if len(ids) >= 2:
+            return ("group", tuple(ids))
     if _STRUCTURE.search(dest):
         top = _structure_top(ctx, run, dest, exclude={p.target} if p.target is not None else set())
         if top is not None:
@@ -428,6 +440,10 @@ def _moves(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
                 if not out:
                     return ctx.reply(f"No {dest[1] or 'object'} has the colour of any of them. Nothing moved.",
                                      Refused("nothing fits"))
+            elif cmd.relation in ("on", "in") and isinstance(dest, tuple) and dest[0] == "group":
+                out.extend(Move(o, ("group", dest[1])) for o in objs)
+            elif cmd.relation == "end":
+                out.extend(Move(o, ("end", tuple(f[(i, "row")]), step.region)) for o in objs)
             elif cmd.relation == "where":
                 other = f[(i, "other")]
                 start = ctx.st.start_positions.get(other) if step.rest else None
@@ -648,6 +664,16 @@ def _place(ctx: TurnContext, scene: Scene, move: Move) -> actions.Done:
         spots = [s for s in placement.near(scene, obj, other.position[:2], max_radius=0.3)
                  if math.dist(s, other.position[:2]) > 0.08 and math.dist(s, ctx.st.origins[obj_id][0][:2]) > 0.06]
         return actions.place_at(sim, scene, obj_id, spots, "aside for a moment")
+    if kind == "group":  # a free spot touching the group
+        members = [scene.by_id(k) for k in how[1] if k in scene.ids and k != obj_id]
+        cx = sum(m.position[0] for m in members) / len(members)
+        cy = sum(m.position[1] for m in members) / len(members)
+        ring = space.spots_near(scene, obj, (cx, cy), 60, max_radius=0.25)
+        touching = [xy for xy in ring if min(math.dist(xy, m.position[:2]) - m.radius for m in members)
+                    < obj.radius + space.CLEARANCE + GROUP_TOUCH]
+        return actions.place_at(sim, scene, obj_id, touching[:placement.MAX_TRIES], "down with the group")
+    if kind == "end":
+        return actions.place_at(sim, scene, obj_id, _row_end(scene, obj, how[1], how[2]), "down at the end of the row")
     if kind == "pose_of":
         origin = ctx.st.origins.get(how[1]) or (ctx.st.start_positions.get(how[1]), None)
         if origin[0] is None:
@@ -655,6 +681,30 @@ def _place(ctx: TurnContext, scene: Scene, move: Move) -> actions.Done:
                                 ok=False)
         return _to_pose(sim, scene, obj_id, origin, f"where {actions.name(scene.by_id(how[1]))} was")
     raise ValueError(f"unknown move {how!r}")
+
+
+def _row_end(scene: Scene, obj, row: tuple[int, ...], side: str | None) -> list[tuple[float, float]]:
+    """The spot that extends a row by one, in its own spacing, at the end the words name (the user's
+    left / right / near / far), else at whichever end has room."""
+    members = [scene.by_id(k) for k in row if k in scene.ids and k != obj.id]
+    (ax, ay), (bx, by) = members[0].position[:2], members[-1].position[:2]
+    dx, dy = bx - ax, by - ay
+    length = math.hypot(dx, dy) or 1.0
+    ux, uy = dx / length, dy / length
+    along = sorted(members, key=lambda m: m.position[0] * ux + m.position[1] * uy)
+    gaps = [math.dist(a.position[:2], b.position[:2]) for a, b in zip(along, along[1:])]
+    step = sorted(gaps)[len(gaps) // 2] if gaps else 0.08
+    ends = [(along[-1], (ux, uy)), (along[0], (-ux, -uy))]
+    if side in ("left", "right", "near", "far", "front", "back"):
+        direction = {"near": "front", "far": "back"}.get(side, side)
+        ends.sort(key=lambda e: -space.axis_value(e[0], direction, scene.user))
+    spots = []
+    for end, (vx, vy) in ends:
+        xy = (end.position[0] + vx * step, end.position[1] + vy * step)
+        spots.extend([xy] + [s for s in placement.near(scene, obj, xy, max_radius=0.03) if s != xy])
+        if side:
+            break
+    return spots[:placement.MAX_TRIES]
 
 
 def _to_pose(sim: Any, scene: Scene, obj_id: int, origin: tuple, words: str) -> actions.Done:

@@ -61,6 +61,8 @@ _TAKE_OFF = re.compile(r"^(?:take|lift|get|pick)\s+(?P<obj>.+?)\s+off(?:(?:\s+of
 _WHERE_WAS = re.compile(r"^(?:put|place|move|set)\s+(?P<obj>.+?)\s+(?:back\s+)?(?:in\s+the\s+spot\s+)?where\s+(?P<other>.+?)\s+"
                         r"(?:was|were|used\s+to\s+be|stood|had\s+been)(?P<start>\s+at\s+the\s+(?:start|beginning))?"
                         r"(?:\s+before)?$", re.I)
+_END_OF = re.compile(r"^(?:put|place|move|set|add)\s+(?P<obj>.+?)\s+(?:at|on|to|onto)\s+the\s+(?:(?P<side>left|right|near|far|front|"
+                     r"back|other)\s+)?end\s+of\s+(?P<row>.+)$", re.I)
 _ON_TOP = re.compile(r"\s+on\s+top$", re.I)
 _COURTESY = re.compile(r"^(?:(?:thanks|thank\s+you|cheers|lovely|great|cool|perfect|nice|good|ok(?:ay)?|hi|hey|hello|now|"
                        r"so|and|also|alright|finally|lastly)\b[\s,.!:;)(\-]*)+", re.I)
@@ -185,6 +187,11 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
         target, pronoun = (None, obj or "it") if not obj or obj in PRONOUNS else (obj, None)
         body, plural, count, rest = quantified(target)
         return Step("put_back", Command("put_back", c), target=body, pronoun=pronoun, plural=plural)
+    m = _END_OF.match(c)
+    if m:
+        target, pronoun = (None, m.group("obj")) if m.group("obj") in PRONOUNS else (m.group("obj"), None)
+        return Step("move", Command("place", c, target=target, pronoun=pronoun, relation="end",
+                                    destination=m.group("row")), target=target, pronoun=pronoun, region=m.group("side"))
     m = _WHERE_WAS.match(c)
     if m:
         return Step("move", Command("place", c, target=m.group("obj"), relation="where"), target=m.group("obj"),
@@ -273,7 +280,7 @@ def parse_plan(text: str) -> list[Step] | None:
                                                   region=cmd.region, region_frame=cmd.region_frame))
     if len(steps) == 1 and steps[0].kind in ("move", "pick", "put_down") and not steps[0].plural:
         plain, mine = parse_command(text), steps[0].command
-        if steps[0].kind == "move" and re.search(r"\b(?:tower|stack|pile)\b", mine.destination or ""):
+        if steps[0].kind == "move" and re.search(r"\b(?:tower|stack|pile|group|cluster|bunch)\b", mine.destination or ""):
             return steps  # "on the tower": on its top block (chatbot/dialog/plans.py)
         if _TRAILING_TOO.search(normalise(text)) and steps[0].kind == "move":
             return steps
