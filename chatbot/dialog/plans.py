@@ -515,7 +515,17 @@ def _row_moves(scene: Scene, objs: list[int], region: str) -> list[Move]:
     xs, ys = [x for x, _ in spots], [y for _, y in spots]
     sx = (lo_x - min(xs)) if min(xs) < lo_x else (hi_x - max(xs)) if max(xs) > hi_x else 0.0
     sy = (lo_y - min(ys)) if min(ys) < lo_y else (hi_y - max(ys)) if max(ys) > hi_y else 0.0
-    return [Move(k, ("xy", (x + sx, y + sy), None)) for k, (x, y) in zip(order, spots)]
+    spots = [(x + sx, y + sy) for x, y in spots]
+    # the line nearest that side whose every spot is clear of the objects not in the row
+    others = Scene(tuple(o for o in scene.objects if o.id not in objs), user=user)
+    for across in (0.0, -0.04, -0.08, 0.04, -0.12, 0.08):
+        for shift in (0.0, 0.04, -0.04, 0.08, -0.08):
+            dl, dn = (shift, across) if along == "left" else (across, shift)
+            ox, oy = space.offset(user, "user", dl, dn)
+            moved = [(x + ox, y + oy) for x, y in spots]
+            if all(space.is_free(others, scene.by_id(k), xy) for k, xy in zip(order, moved)):
+                return [Move(k, ("xy", xy, None)) for k, xy in zip(order, moved)]
+    return [Move(k, ("xy", xy, None)) for k, xy in zip(order, spots)]
 
 
 # ----- running ---------------------------------------------------------------------------------------

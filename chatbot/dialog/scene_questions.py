@@ -104,7 +104,7 @@ def _said(kind: str, found: list[SceneObject], none: str) -> str:
     names = _listed(found)
     if kind == "count":
         count = _NUMBERS[len(found)] if len(found) < len(_NUMBERS) else str(len(found))
-        return f"{count.capitalize()}: {names}. That's {len(found)}." if found else f"None: I don't see {none} (0)."
+        return f"{count.capitalize()}: {names}. That's {len(found)}." if found else f"None: I don't see {none}."
     return f"Yes: {names}." if found else f"No, I don't see {none}."
 
 
