@@ -79,12 +79,13 @@ def _by_distance(objs, words, i, scene, user, exclude, nearest: bool) -> tuple[l
     the words after it were used up naming what it is near)."""
     rest = [w for w in words[i + 1:] if w not in ("to", "from", "away", "of", "the", "a", "an", "one", "please")]
     marks = _landmarks(words[i + 1:], scene, exclude) if rest and rest[0] not in ME_WORDS | ROBOT_WORDS else []
-    if rest and rest[0] in ROBOT_WORDS:
-        key = lambda o: -(o.position[0] ** 2 + o.position[1] ** 2) ** 0.5  # nearness to the robot's base
-    elif marks:
-        key = lambda o: -min(space.distance(o, m) for m in marks)
-    else:
-        key = lambda o: space.axis_value(o, "front", user)
+    def key(o) -> float:
+        if rest and rest[0] in ROBOT_WORDS:
+            return -(o.position[0] ** 2 + o.position[1] ** 2) ** 0.5  # nearness to the robot's base
+        if marks:
+            return -min(space.distance(o, m) for m in marks)
+        return space.axis_value(o, "front", user)
+
     used = bool(rest) and (rest[0] in ME_WORDS | ROBOT_WORDS or bool(marks))
     tie = ROW_TIE / 2 if not used or rest[0] in ME_WORDS else ROW_TIE / 4  # distances from a point are sharper
     return _extreme(objs, key, nearest, tie), used
@@ -147,7 +148,7 @@ def ground_among(text: str, ids: list[int], scene: Scene, it: SceneObject | None
         if w in SUPERLATIVES:
             what, larger = SUPERLATIVES[w]
             scale = max(_measure(o, what) for o in objs)
-            objs, understood = _extreme(objs, lambda o: _measure(o, what), larger, SIZE_TIE * scale), True
+            objs, understood = _extreme(objs, lambda o, what=what: _measure(o, what), larger, SIZE_TIE * scale), True
         elif w in ("small", "little", "tiny", "large", "big", "huge", "medium"):
             size = {"little": "small", "tiny": "small", "big": "large", "huge": "large"}.get(w, w)
             same = [o for o in objs if o.size == size]
@@ -160,7 +161,7 @@ def ground_among(text: str, ids: list[int], scene: Scene, it: SceneObject | None
             continue  # "furthest left": the position word says which way
         elif w in NEAR_WORDS | FAR_WORDS and k + 1 < len(head) and head[k + 1] in ("row", "side", "end", "edge"):
             side = "front" if w in NEAR_WORDS else "back"  # "the close row": the row nearer the user
-            objs = _extreme(objs, lambda o: space.axis_value(o, side, user, frame), True, ROW_TIE)
+            objs = _extreme(objs, lambda o, side=side: space.axis_value(o, side, user, frame), True, ROW_TIE)
             understood = True
         elif w in NEAR_WORDS | FAR_WORDS and (w not in ("near", "close") or k + 1 < len(head)):
             objs, used = _by_distance(objs, head, k, scene, user, set(ids), w in NEAR_WORDS)
@@ -172,16 +173,16 @@ def ground_among(text: str, ids: list[int], scene: Scene, it: SceneObject | None
             if position == "middle":
                 if len(objs) >= 3:
                     centre = np.mean([space.coords(o, user, frame)[0] for o in objs])
-                    objs = _extreme(objs, lambda o: -abs(space.coords(o, user, frame)[0] - centre), True, ROW_TIE / 2)
+                    objs = _extreme(objs, lambda o, centre=centre: -abs(space.coords(o, user, frame)[0] - centre), True, ROW_TIE / 2)
             else:
-                objs = _extreme(objs, lambda o: space.axis_value(o, position, user, frame), True, ROW_TIE)
+                objs = _extreme(objs, lambda o, position=position: space.axis_value(o, position, user, frame), True, ROW_TIE)
             understood = True
     if claims.relation is not None and claims.landmark is not None:
         marks = _landmarks(words[head_end:], scene, set(ids))
         if marks:
             relation = "next to" if claims.relation in ("on", "in") else claims.relation
-            score = lambda o: max(space.relation_score(relation, o, m, user, frame) for m in marks)
-            held = [o for o in objs if score(o) > space.HOLD_SCORE]
+            held = [o for o in objs
+                    if max(space.relation_score(relation, o, m, user, frame) for m in marks) > space.HOLD_SCORE]
             objs = _keep(objs, held) if len(held) < len(objs) else objs
             if relation == "next to" and len(objs) > 1:
                 objs = _extreme(objs, lambda o: -min(space.distance(o, m) for m in marks), True, ROW_TIE / 4)

@@ -62,7 +62,7 @@ FILLER = frozenset({"the", "a", "an", "one", "ones", "i", "mean", "meant", "it",
                     "please", "um", "uh", "erm", "oh", "well", "actually", "sorry", "like", "want", "wanted",
                     "thing", "object", "item", "just", "rather", "instead", "but", "you", "of", "them", "those",
                     "s", "'", "m", "do", "did", "thanks", "thank", "fine", "good", "great", "okay", "ok", "hmm", "hm", "suppose", "guess", "think",
-                    "maybe", "probably", "go", "with", "take", "pick", "grab", "get", "up", "want", "sorry", "oh"})
+                    "maybe", "probably", "go", "with", "take", "pick", "grab", "get", "up"})
 DIRECTION_WORDS = frozenset({"left", "right", "front", "back", "behind", "near", "nearest", "closest", "closer",
                              "nearer", "farther", "close",
                              "far", "farthest", "furthest", "further", "middle", "center", "centre", "between",

@@ -31,7 +31,6 @@ from chatbot.clarify.session import Ask
 from world import space
 from world.scene import Scene, SceneObject
 
-
 SIDE_GROUP = 0.04  # metres: the objects this close to the extreme are all "on the left" (among.py's ROW_TIE)
 
 

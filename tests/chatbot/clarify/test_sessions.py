@@ -165,9 +165,9 @@ def test_unknown_policy_names_the_choices():
 
 
 def test_without_reground_identical_descriptions_fit_each_other(mugs, template):
-    from chatbot.clarify.questions import QuestionBank
-
     from dataclasses import replace
+
+    from chatbot.clarify.questions import QuestionBank
 
     bank = QuestionBank([1, 2, 3], mugs, template)
     # the self questions name what tells the two blue mugs apart (contrast.py), so they fit one each
