@@ -90,7 +90,7 @@ class AdcgGrounder:
         """Normalize (typos, informal words), then read it; a typo whose corrections tie and
         ground differently makes the grounding ask, naming the word and its candidates."""
         text = text if isinstance(text, str) else ("" if text is None else str(text))
-        norm = normalize(text, self._known, [o.label for o in scene.objects if o.label])
+        norm = normalize(structure_first(text.lower()), self._known, [o.label for o in scene.objects if o.label])
         if not norm.unsure:
             g = self._read(norm.text, scene, start, list(norm.notes))
         else:
@@ -290,9 +290,30 @@ _CLAUSE = re.compile(r"\b(?:that|which|who)\s+(?:is|are|'s)\s+(?!not\b|n't\b)")
 _FAR_SIDE = re.compile(r"\b(?:far|very|extreme)\s+(left|right)\b(?!\s*(?:-\s*)?(?:hand\s+)?corner)")
 
 
+_CONTAINER_WORDS = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
+_CONTAINER = re.compile(rf"\b(?:{_CONTAINER_WORDS})\b")
+_LEADING_PREPOSITION = re.compile(r"^(?:in|from|of|on|along|at|for|within)\s+")
+_BACK_REFERENCE = re.compile(r"\s+(?:there|of it|in it|from it|of that|in that|on it|of them)\b")
+_NEXT_STEP = re.compile(r"^(?:then|and|after|before|next)\b")
+
+
+def structure_first(text: str) -> str:
+    """'the tall tower, the top block' -> 'the top block in the tall tower': people name the
+    structure first and the member after it; the grammar names the member first. Applies to a
+    comma-separated part that names a structure and no action, followed by parts that name none."""
+    parts = [p.strip() for p in text.split(",")]
+    for i, part in enumerate(parts[:-1]):
+        rest = ", ".join(parts[i + 1:])
+        if (_CONTAINER.search(part) and not _CONTAINER.search(rest) and not _NEXT_STEP.match(rest)
+                and not any(w in lx.ACTION_WORDS for w in part.split())):
+            member = _BACK_REFERENCE.sub("", f" {rest} ").replace(" its ", " the ").strip()
+            return ", ".join(parts[:i] + [f"{member} in {_LEADING_PREPOSITION.sub('', part)}"])
+    return text
+
+
 def _relative_clause(text: str) -> str:
-    """Plain forms the grammar reads: a relative clause ("the block that is red" -> "the red block")
-    and an intensified side ("the far right" -> "the right")."""
+    """Plain forms the grammar reads: a relative clause ("the block that is red" -> "the red block") and an intensified side
+    ("the far right" -> "the right")."""
     text = _ATTRIBUTE_CLAUSE.sub(lambda m: f"{m[2].strip()} {m[1]}", text)
     text = _FAR_SIDE.sub(r"\1", text)
     return _CLAUSE.sub("", text)

@@ -258,3 +258,19 @@ def test_function_words_the_model_never_saw_are_not_words_it_does_not_know():
         assert g.referents == (1,) and not g.ambiguous, (text, g)
     assert grounder.ground("the block that is not red", scene).referents == (2,)
     assert grounder.ground("the block on the far right", scene).referents == (2,)  # the extreme right
+
+
+def test_the_structure_named_first_and_the_member_after_it():
+    """'the tall tower, the top block': the member of the structure, not the whole structure."""
+    from grounders import GROUNDERS
+    from grounders.adcg.grounder import structure_first
+    from world.generate import generate
+
+    assert structure_first("the tall tower, the top block") == "the top block in the tall tower"
+    assert structure_first("stack them into a tower, then the red one") == "stack them into a tower, then the red one"
+    assert structure_first("pick up the red block, then the blue one") == "pick up the red block, then the blue one"
+    scene = generate("mixed", seed=3, n_objects=12)  # a row [11, 10, 5, 7, 2] and a tower [4, 12]
+    grounder = GROUNDERS["adcg"]()
+    assert grounder.ground("the tower, the top block", scene).referents == (12,)
+    assert grounder.ground("that row, pick up the middle block", scene).referents == (5,)
+    assert grounder.ground("in the row, the leftmost one", scene).referents == (11,)
