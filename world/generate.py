@@ -18,6 +18,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+from world.generators import GENERATOR_NAMES
 from world.generators.blocks import blocks as _blocks
 from world.generators.blocks import column, group, mixed, row, scatter, tower
 from world.generators.tabletop import tabletop
@@ -41,6 +42,8 @@ GENERATORS: dict[str, Callable[..., Scene]] = {
     "mixed": mixed,
 }
 
+
+assert tuple(GENERATORS) == GENERATOR_NAMES, "world/generators/__init__.py names the generators"
 
 HAND_GENERATORS = ("blocks", "row", "column", "tower", "group", "scatter", "mixed")  # those with a by-hand mode
 

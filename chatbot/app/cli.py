@@ -12,20 +12,9 @@ from chatbot.clarify.policies import DEFAULT_POLICY, POLICIES
 from chatbot.text_safety import safe_text
 from grounders.base import GrounderError
 from grounders.router import ADCG, AUTO, DEFAULT_MODE, MODES
+from world.generators import GENERATOR_NAMES
 from world.scene import USER_POSITIONS, Scene, SceneError, load_scene
 
-
-class GeneratorNames:
-    """The names in world.generate.GENERATORS, read only when argparse needs them (loading the
-    generators loads numpy, which a plain `robochat --help` should not wait for)."""
-
-    def __iter__(self):
-        from world.generate import GENERATORS
-
-        return iter(GENERATORS)
-
-    def __contains__(self, name: object) -> bool:
-        return name in list(self)
 
 def _scene_from_args(args: argparse.Namespace) -> Scene:
     from world.generate import generate
@@ -135,7 +124,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command")
 
     def scene_args(p: argparse.ArgumentParser) -> None:
-        p.add_argument("--generator", choices=GeneratorNames(), default=DEFAULT_GENERATOR,
+        p.add_argument("--generator", choices=GENERATOR_NAMES, default=DEFAULT_GENERATOR,
                        help=f"scene generator (default {DEFAULT_GENERATOR})")
         p.add_argument("--seed", type=int, default=0, help="generator seed (default 0)")
         p.add_argument("--objects", type=int, default=8, help="number of objects (default 8)")

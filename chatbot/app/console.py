@@ -14,7 +14,6 @@ from chatbot.app.commands import Outcome, Session, printable
 from chatbot.app.startup import StartConfig, StartError, check_start, scene_map, start_session
 from chatbot.dialog.line_bounds import read_line
 from chatbot.text_safety import safe_text
-from world.load_notes import load_notes
 from world.scene import SceneError
 
 
@@ -102,6 +101,8 @@ def run_console(args: argparse.Namespace) -> int:
     dialog = session.dialog
     first_map = scene_map(dialog.scene)
     SafeOutput(sys.stdout).write(first_map.rstrip("\n") + "\n")
+    from world.load_notes import load_notes  # after start-up, which has loaded pybullet already
+
     for note in load_notes(dialog.scene):
         print(safe_text(f"robochat: scene: {note}"), file=sys.stderr, flush=True)
     status = dialog.state if isinstance(dialog.state, dict) else {}

@@ -204,7 +204,8 @@ def _alias(rng: random.Random) -> Made:
         turns = ["- user: a\n  expect: {says: &a0 [x, x, x, x, x, x, x, x, x]}\n"]
         for i in range(1, rng.randint(4, 9)):
             turns.append(f"- user: a\n  expect: {{says: &a{i} [" + ", ".join([f"*a{i - 1}"] * 9) + "]}\n")
-        return body.replace("turns:\n", "turns:\n" + "".join(turns), 1).encode(), ("says", "text")
+        # refused by the alias bound (the expansion names aliases) or, when small, as a list where text goes
+        return body.replace("turns:\n", "turns:\n" + "".join(turns), 1).encode(), ("says", "text", "alias")
     turn = rng.choice(("- &t {user: hi}\n- *t\n", "- &t {user: hi, expect: &e {asks: true}}\n- {user: b, expect: *e}\n"))
     return body.replace("turns:\n", "turns:\n" + turn, 1).encode(), ("anchor", "alias")
 

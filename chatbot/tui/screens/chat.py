@@ -37,7 +37,6 @@ from chatbot.tui.widgets import (
     held_ids,
     last_target,
 )
-from world.load_notes import load_notes
 
 LOADING_NOTE = "Loading the grounders and the simulated arm... type away: your lines wait until it is ready."
 
@@ -107,6 +106,10 @@ class ChatScreen(Screen):
         try:
             scene = self.start_scene or build_scene(self.config)
             self.post_message(SceneShown(scene_map(scene), scene.name, scene))
+            from world.load_notes import load_notes  # here, off the screen's thread: it loads pybullet
+
+            for note in load_notes(scene):
+                self.post_message(Note(f"Scene: {note}."))
             started = time.perf_counter()
             session = self._build(scene)
         except Exception as exc:  # noqa: BLE001 - shown in the log; the app stays up for /help and /quit
@@ -138,9 +141,6 @@ class ChatScreen(Screen):
     def on_scene_shown(self, message: SceneShown) -> None:
         self.scene = message.scene
         self.query_one(ScenePanel).show(message.map_text, scene=message.scene)
-        if message.scene is not None:
-            for note in load_notes(message.scene):
-                self.query_one(ConversationLog).say("note", f"Scene: {note}.")
 
     def on_models_progress(self, message: ModelsProgress) -> None:
         bar = self.query_one(ProgressBar)
