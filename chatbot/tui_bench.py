@@ -13,7 +13,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import platform
 import statistics
 import subprocess
 import sys
@@ -22,6 +21,7 @@ import time
 from pathlib import Path
 
 from grounders.router import DEFAULT_MODE, MODES
+from world.provenance import cpu_name, git_commit
 
 CHILD_TIMEOUT_S = 300
 TICK_S = 0.02  # the UI ticker while a turn runs: a gap much longer than this is a frozen screen
@@ -82,14 +82,6 @@ def _one_start(transcript: Path, grounder: str, turn: str, dialog: str) -> dict[
     return times
 
 
-def _commit() -> str:
-    try:
-        out = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True, timeout=5,
-                             cwd=Path(__file__).resolve().parent)
-        return out.stdout.strip() or "unknown"
-    except (OSError, subprocess.SubprocessError):
-        return "unknown"
-
 
 def _variant(dialog: str, args: argparse.Namespace, tmp: Path) -> dict[str, object]:
     """Median first paint, models ready and UI stall over `args.starts` fresh starts."""
@@ -134,7 +126,7 @@ def main(argv: list[str] | None = None) -> int:
         stall, thread_stall = variants["process"]["ui_stall_ms"], variants["thread"]["ui_stall_ms"]
         if stall and thread_stall:
             result["stall_ratio_thread_vs_process"] = round(thread_stall / stall, 1)
-    result.update({"cpu": platform.processor() or platform.machine(), "commit": _commit()})
+    result.update({"cpu": cpu_name(), "commit": git_commit() or "unknown"})
     print(json.dumps(result))
     return 0
 

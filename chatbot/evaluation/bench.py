@@ -16,14 +16,12 @@ from __future__ import annotations
 
 import argparse
 import json
-import platform
 import statistics
-import subprocess
 import sys
 import time
-from pathlib import Path
 
 from grounders.router import DEFAULT_MODE, MODES
+from world.provenance import cpu_name, git_commit
 from world.scene import Scene, SceneObject
 
 SCENES = (("tabletop", 8), ("tabletop", 12), ("row", 6), ("mixed", 10), ("scatter", 8))
@@ -58,13 +56,6 @@ def instructions(n: int) -> list[tuple[Scene, int, str]]:
         seed += 1
     return out[:n]
 
-
-def _commit() -> str:
-    try:
-        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
-                              cwd=Path(__file__).parent, timeout=5).stdout.strip()
-    except (OSError, subprocess.SubprocessError):
-        return ""
 
 
 def run(n: int, grounder: str) -> dict:
@@ -110,7 +101,7 @@ def run(n: int, grounder: str) -> dict:
             "p90_seconds": round(timed[int(0.9 * (len(timed) - 1))], 4), "max_seconds": round(timed[-1], 4),
             "median_seconds_all_replies": round(statistics.median(times), 4),
             "picked_right": len(picked), "grounders_used": grounders_used, "load_seconds": round(load_s, 2),
-            "failures": failures[:5], "cpu": platform.processor() or platform.machine(), "commit": _commit()}
+            "failures": failures[:5], "cpu": cpu_name(), "commit": git_commit()}
 
 
 def main(argv: list[str] | None = None) -> int:
