@@ -24,7 +24,8 @@ TOKEN = re.compile(r"^label_(\d+)$")
 FUZZY_MIN = 80  # rapidfuzz ratio (0-100) for a misspelt word label: "addidas" ~ "adidas" is 92
 _DETERMINERS = {"the", "a", "an", "that", "this"}
 _WORDS = lx.symbol_vocabulary()  # a label that is also a word ("red") needs a cue
-_DIGITS = {w: str(n) for w, n in lx.NUMBER_WORDS.items() if w not in ("both", "pair")}
+_DIGITS = {w: str(n) for w, n in (lx.NUMBER_WORDS | lx.LABEL_NUMBER_WORDS).items() if w not in ("both", "pair")}
+_TENS = {w for w, n in lx.LABEL_NUMBER_WORDS.items() if n >= 20}
 
 
 @dataclass(frozen=True)
@@ -38,14 +39,24 @@ def _label_words(label: str) -> tuple[str, ...]:
     return tuple(re.findall(r"[a-z0-9#]+", label.lower()))
 
 
+def _possessive(word: str, label: str) -> bool:
+    """'dads' / "dad's" for the label 'dad' ("dad's mug": the mug with 'dad' on it)."""
+    return label.isalpha() and len(label) >= 2 and word in (label + "s", label + "'s")
+
+
 def _match(words: list[str], i: int, label: tuple[str, ...]) -> tuple[int, bool]:
     """(length, fuzzy) of `label` matching words[i:], or (0, False)."""
     k = len(label)
     said = words[i:i + k]
     if len(said) < k:
         return 0, False
+    if k == 1 and label[0].isdigit() and said[0] in _TENS and i + 1 < len(words) and words[i + 1] in _DIGITS:
+        if str(int(_DIGITS[said[0]]) + int(_DIGITS[words[i + 1]])) == label[0]:  # "twenty one"
+            return 2, False
     if [(_DIGITS.get(w, w)) for w in said] == list(label):
         return k, False
+    if k == 1 and _possessive(said[0], label[0]):
+        return 1, False
     if k == 1 and label[0].isalpha() and len(label[0]) >= 4 and said[0][:1] == label[0][:1] \
             and said[0] not in _WORDS and fuzz.ratio(said[0], label[0]) >= FUZZY_MIN:
         return 1, True
@@ -93,6 +104,11 @@ def mark_labels(text: str, scene: Scene) -> Marked:
                 cued = True
                 break
         if out and (out[-1] in lx.KIND_WORDS or out[-1] in lx.GENERIC_NOUNS) and out[-1] not in lx.PLURAL_NOUNS:
+            noun = out.pop()
+            cued = True
+        if noun is None and len(out) >= 2 and out[-1] == "of" and out[-2] in lx.KIND_WORDS \
+                and out[-2] not in lx.PLURAL_NOUNS:
+            out.pop()  # "the can of coke": the can with 'coke' on it
             noun = out.pop()
             cued = True
         if out and out[-1] in _DETERMINERS:

@@ -143,9 +143,28 @@ FILLER_PHRASES = [
     ("could", "you", "maybe"), ("can", "you", "maybe"), ("would", "you", "mind"), ("if", "you", "can"),
     ("for", "me", "please"), ("real", "quick"), ("pretty", "please"), ("maybe",), ("yo",), ("hi",), ("hello",),
     ("thx",), ("ty",), ("cheers",), ("pleas",), ("thank", "u"), ("kthx",),
+    # discourse markers and hedges: they say how the person feels, never which object
+    ("i", "mean"), ("no", "worries"), ("no", "problem"), ("you", "know"), ("kind", "of"), ("sort", "of"),
+    ("if", "possible"), ("if", "you", "would"), ("when", "you", "can"), ("um",), ("umm",), ("uh",), ("erm",),
+    ("hmm",), ("kinda",), ("sorta",), ("go", "on", "then"), ("go", "on"), ("for", "me"), ("be", "a", "pal", "and"),
+    ("while", "you're", "at", "it"), ("yeah",), ("lol",), ("righto",), ("right", "then"), ("oh", "and"),
 ]
+# Discourse openers, dropped only at the start ("so grab the cube", "well, the red one"); elsewhere
+# they may carry meaning ("so it sits on ...", "well away from").
+DISCOURSE_OPENERS = frozenset("so well alright oh ah anyway actually basically".split())
+# Nouns for the table or the whole scene ("on the table", "of the board", "in the layout"): every
+# object is there, so a phrase with one as its landmark changes no referent (grounders/normalize.py).
+SETTING_NOUNS = frozenset("table tabletop board layout scene surface workspace desk grid setup arrangement "
+                          "workbench".split())
+# Verbs of where a thing is ("the block that sits left of ...", "the cube lying in front"): they say
+# "is", nothing more.
+POSTURE_VERBS = frozenset("sit sits sitting sat stand stands standing stood lie lies lying rest rests resting "
+                          "located situated positioned placed parked kept".split())
+# Irregular comparatives the suffix rules of grounders/wordforms.py cannot undo.
+IRREGULAR_FORMS = {"farther": "far", "further": "far"}
 # Informal spellings and contractions people type -> what the grammar reads (grounders/normalize.py).
-INFORMAL_WORDS = {"gimme": "give me", "lemme": "let me", "u": "you", "ur": "your", "da": "the", "teh": "the",
+INFORMAL_WORDS = {"w": "with", "k": "ok", "lil": "little", "ta": "thanks", "n": "and", "us": "me", "gimmie": "give me",
+                  "gimme": "give me", "lemme": "let me", "u": "you", "ur": "your", "da": "the", "teh": "the",
                   "isnt": "is not", "isn't": "is not", "aint": "is not", "arent": "are not", "aren't": "are not",
                   "dont": "do not", "don't": "do not", "thats": "that is", "that's": "that is",
                   "whats": "what is", "wanna": "want to", "gotta": "have to", "pls": "please", "plz": "please"}
@@ -166,11 +185,18 @@ EXCEPT_PHRASES = ("but not", "except for", "other than", "apart from", "and not"
                   "besides", "not")
 # A label is named after these words ("box 6", "block number twelve", "the block labelled A",
 # "the one with the bmw logo"), and may be followed by the others (grounders/labels.py).
-LABEL_NUMBER_NOUNS = ("number", "no", "num", "#", "nr")
+LABEL_NUMBER_NOUNS = ("number", "no", "num", "#", "nr", "letter")
+# Number words past twelve, for labels ("the block numbered thirty", "number twenty one").
+LABEL_NUMBER_WORDS = {"thirteen": 13, "fourteen": 14, "fifteen": 15, "sixteen": 16, "seventeen": 17,
+                      "eighteen": 18, "nineteen": 19, "twenty": 20, "thirty": 30, "forty": 40, "fifty": 50,
+                      "sixty": 60, "seventy": 70, "eighty": 80, "ninety": 90, "zero": 0}
 LABEL_CUES = (("with", "the", "label"), ("with", "the", "number"), ("with", "label"), ("with", "number"),
-              ("that", "says"), ("labelled",), ("labeled",), ("marked",), ("saying",), ("with", "the"), ("with", "a"),
-              ("with",), ("tagged",))
-LABEL_AFTER = (("printed", "on", "it"), ("written", "on", "it"), ("on", "it"), ("logo",), ("sticker",), ("label",),
+              ("that", "says"), ("labelled",), ("labeled",), ("marked",), ("saying",),
+              ("with", "the", "word"), ("with", "the", "writing"), ("with", "writing"), ("that", "reads"),
+              ("lettered",), ("numbered",), ("that", "has"), ("that", "has", "the"), ("that", "has", "a"),
+              ("with", "the"), ("with", "a"), ("with",), ("tagged",), ("showing",), ("that", "shows"))
+LABEL_AFTER = (("printed", "on", "it"), ("written", "on", "it"), ("printed", "on", "them"), ("on", "it"), ("on", "them"),
+               ("printed",), ("written",), ("logo",), ("sticker",), ("label",),
                ("sign",), ("print",), ("brand",), ("one",))
 # Distances in a move ("two spaces right of X", "one block toward me"): units and directions.
 DISTANCE_UNITS = {"space": 1.0, "spaces": 1.0, "block": 1.0, "blocks": 1.0, "block length": 1.0,
@@ -314,5 +340,6 @@ __all__ = ["KIND_WORDS", "GENERIC_NOUNS", "PLURAL_NOUNS", "CONTAINER_WORDS", "CO
            "POSITION_PHRASES", "DESCRIBED_RELATIONS", "NEXT_TO_SYNONYMS", "SIDE_WORDING", "EXTREME_PHRASES", "POSITION_SYNONYMS",
            "KIND_SYNONYMS", "SIZE_SYNONYMS", "RELATION_PHRASES", "RELATION_PATTERNS", "SIDE_RELATIONS",
            "REGION_WORDS", "PLACE_REGIONS", "NEURAL_DIRECTION_WORDS", "DESTINATION_PHRASES", "ON_PHRASES",
-           "RELATION_MARKS", "INFORMAL_WORDS", "NOT_TYPOS", "EXCEPT_PHRASES", "LABEL_NUMBER_NOUNS", "LABEL_CUES",
+           "RELATION_MARKS", "INFORMAL_WORDS", "DISCOURSE_OPENERS", "SETTING_NOUNS", "POSTURE_VERBS",
+           "IRREGULAR_FORMS", "NOT_TYPOS", "EXCEPT_PHRASES", "LABEL_NUMBER_NOUNS", "LABEL_NUMBER_WORDS", "LABEL_CUES",
            "LABEL_AFTER", "DISTANCE_UNITS", "DISTANCE_DIRECTIONS", "DISTANCE_COUNTS", "LINE_END_WORDS"]

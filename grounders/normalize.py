@@ -25,6 +25,7 @@ from rapidfuzz import fuzz, process
 from rapidfuzz.distance import OSA
 
 from grounders import lexicon as lx
+from grounders.wordforms import base_form
 
 _TOKEN = re.compile(r"[a-z0-9#]+(?:'[a-z]+)?")
 # "take X and put it on Y" -> "put X on Y"; "move X so it sits on Y" -> "move X on Y" (a distance
@@ -38,7 +39,29 @@ _PARTICLE = re.compile(r"^(pick|lift|take|grab)\s+((?:the|a|that|this|those|thes
 
 
 # Words that are never typos: common words, and the words that name a label ("logo" is not "lego").
-_PROTECTED = lx.NOT_TYPOS | {w for phrase in lx.LABEL_CUES + lx.LABEL_AFTER for w in phrase} | set(lx.LABEL_NUMBER_NOUNS)
+_LABEL_WORDS = {w for phrase in lx.LABEL_CUES + lx.LABEL_AFTER for w in phrase} | set(lx.LABEL_NUMBER_NOUNS)
+_PROTECTED = lx.NOT_TYPOS | _LABEL_WORDS
+# Besides the grounder's words, a typo may be of a politeness word ("plesae", "thaks", "jsut": dropped
+# after correction), of "which", or of a label word ("numbr", "lable"): none of them names an attribute.
+_EXTRA_TARGETS = frozenset({w for p in lx.FILLER_PHRASES if len(p) == 1 for w in p if len(w) >= 4}
+                           | {w for w in _LABEL_WORDS if len(w) >= 4} | {"which", "thanks", "please"})
+_SETTING = "|".join(sorted(lx.SETTING_NOUNS))
+_POSTURE = "|".join(sorted(lx.POSTURE_VERBS))
+_PARTS = "edge|edges|side|sides|corner|corners|end|ends|centre|center|middle"
+# "the table's edge", "the board corner" -> "the edge"; "on the table", "of the board" -> gone.
+_SETTING_PART = re.compile(rf"\b(?:the|this|that)\s+(?:{_SETTING})(?:'s)?\s+({_PARTS})\b")
+_SETTING_PP = re.compile(rf"\s*\b(?:on|of|in|at|across|from|onto|upon)\s+(?:the|this|that|my|your|our)\s+"
+                         rf"(?:{_SETTING})\b(?!\s+(?:{_PARTS})\b)")
+_POSTURE_CLAUSE = re.compile(rf"\b(that|which|who)\s+(?:is\s+|are\s+)?(?:{_POSTURE})\b")
+_NOUNS = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | set(lx.CONTAINER_WORDS), key=len, reverse=True))
+_POSTURE_AFTER_NOUN = re.compile(rf"\b({_NOUNS})\s+(?:{_POSTURE})\b")
+_PLACE_VERBS = tuple(w for w, a in lx.ACTION_WORDS.items() if a == "place")
+_SIDES = "left|right|far|near|back|front|top|bottom|upper|lower"
+_HANDED = re.compile(r"\b(left|right)\s+hand(?:ed)?\b(?!\s+me\b)")  # "the right-hand end": 'hand' is no verb
+# "the far side", "the left edge", "on the left side of X": the side is the direction
+_SIDE_NOUN = re.compile(rf"\b({_SIDES})\s+(?:side|edge|half|part|area)\b")
+_OWN_SIDE = re.compile(r"\b(?:on|at|from)\s+(my|your)\s+(?:side|end|half|edge)(?:\s+of\s+the\s+(?:table|board))?\b")
+_WHICHEVER = re.compile(r"\b(?:whichever|whatever)\s+(?:(\w+)\s+)?(?:is|are|'s|s)\b|\bwhatevers\b|\bwhatever's\b")
 
 
 @dataclass(frozen=True)
@@ -58,9 +81,10 @@ class Normalized:
 
 
 def _drop_fillers(words: list[str]) -> tuple[list[str], list[str]]:
-    """Fillers anywhere except 'robot', 'now', 'ok', 'hey', ... which go only at the start."""
+    """Fillers anywhere except 'robot', 'now', 'ok', 'hey', 'so', ... which go only at the start."""
     leading_only = {("robot",), ("ok",), ("okay",), ("hey",), ("now",), ("hi",), ("hello",), ("yo",)}
-    phrases = sorted(lx.FILLER_PHRASES, key=len, reverse=True)
+    leading_only |= {(w,) for w in lx.DISCOURSE_OPENERS}
+    phrases = sorted([*lx.FILLER_PHRASES, *((w,) for w in lx.DISCOURSE_OPENERS)], key=len, reverse=True)
     out, dropped, i = [], [], 0
     while i < len(words):
         for phrase in phrases:
@@ -79,6 +103,14 @@ def _targets(vocabulary: frozenset[str]) -> tuple[str, ...]:
     return tuple(sorted(w for w in vocabulary if len(w) >= 3 and w.isalpha()))
 
 
+def _transposed(typed: str, known: str) -> bool:
+    """Whether `typed` is `known` with two neighbouring letters swapped."""
+    if len(typed) != len(known):
+        return False
+    diff = [i for i, (a, b) in enumerate(zip(typed, known)) if a != b]
+    return len(diff) == 2 and diff[1] == diff[0] + 1 and typed[diff[0]] == known[diff[1]] and typed[diff[1]] == known[diff[0]]
+
+
 def correct(word: str, vocabulary: frozenset[str]) -> tuple[str | None, tuple[str, ...]]:
     """(correction or None, tied candidates): the nearest known word(s) with `word`'s first letter."""
     limit = 2 if len(word) >= 7 else 1
@@ -88,7 +120,10 @@ def correct(word: str, vocabulary: frozenset[str]) -> tuple[str | None, tuple[st
         return None, ()
     best = min(d for _, d, _ in found)
     near = [w for w, d, _ in found if d == best]
-    # Among equally near words, the one sharing most characters in order (Indel ratio) wins.
+    # Two neighbouring letters swapped is the commonest slip ("balck"): such a reading wins; then,
+    # among equally near words, the one sharing most characters in order (Indel ratio).
+    swapped = [w for w in near if _transposed(word, w)]
+    near = swapped or near
     ratio = {w: fuzz.ratio(word, w) for w in near}
     top = max(ratio.values())
     near = sorted(w for w in near if ratio[w] == top)
@@ -117,6 +152,7 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
     words, dropped = _drop_fillers(words)
     if dropped:
         notes.append("left out " + ", ".join(f"'{d}'" for d in dict.fromkeys(dropped)))
+    words = _comparisons(words, vocab, notes)
     unsure: list[tuple[str, tuple[str, ...]]] = []
     out = []
     for w in words:
@@ -124,7 +160,12 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
                 or w in lx.INFORMAL_WORDS):
             out.append(w)
             continue
-        fixed, tied = correct(w, vocab)
+        base = base_form(w, vocab)
+        if base:
+            notes.append(f"read '{w}' as '{base}'")
+            out.append(base)
+            continue
+        fixed, tied = correct(w, vocab | _EXTRA_TARGETS)
         if fixed:
             notes.append(f"read '{w}' as '{fixed}' (typo)")
             out.append(fixed)
@@ -133,6 +174,9 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
                 unsure.append((w, tied))
                 notes.append(f"'{w}' could be " + " or ".join(f"'{c}'" for c in tied))
             out.append(w)
+    out, dropped = _drop_fillers(out)  # a politeness word that was misspelt
+    if dropped:
+        notes.append("left out " + ", ".join(f"'{d}'" for d in dict.fromkeys(dropped)))
     joined = " ".join(out)
     moved = _PARTICLE.sub(r"\1 up \2", joined)
     if moved != joined:
@@ -145,7 +189,100 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
     if m:
         moved = f"{m['head']} {m['dest']}"
         notes.append(f"read 'so it sits ...' as the destination: '{moved}'")
+    moved = _setting_and_posture(moved, notes)
+    moved = _sides_and_wh(moved, vocab, notes)
     return Normalized(moved, tuple(notes), tuple(unsure))
+
+
+def _superlative(comparative: str, vocab: frozenset[str]) -> str | None:
+    """'smaller' -> 'smallest', 'bigger' -> 'biggest', 'closer' -> 'closest' (a word of `vocab`), else None."""
+    stem = comparative[:-2]
+    for form in (stem + "est", comparative[:-1] + "st"):
+        if form in vocab:
+            return form
+    base = base_form(comparative, vocab) or lx.IRREGULAR_FORMS.get(comparative)
+    return {"far": "farthest", "near": "nearest"}.get(base or "") if base else None
+
+
+def _comparisons(words: list[str], vocab: frozenset[str], notes: list[str]) -> list[str]:
+    """"the smaller of the two mugs" -> "the smallest mug", "the closer one" -> "the closest one": a
+    comparative after 'the' (no 'than') picks one of a pair, as the superlative does."""
+    out: list[str] = []
+    i = 0
+    while i < len(words):
+        w = words[i]
+        most = (_superlative(w, vocab) if out and out[-1] == "the" and w.endswith("er") and w not in vocab
+                and words[i + 1:i + 2] != ["than"] else None)
+        if most is None:
+            out.append(w)
+            i += 1
+            continue
+        out.append(most)
+        notes.append(f"read 'the {w}' as 'the {most}'")
+        i += 1
+        if words[i:i + 1] == ["of"]:
+            j = i + 1 + (words[i + 1:i + 2] in (["the"], ["these"], ["those"]))
+            if words[j:j + 1] and words[j] in ("two", "both", "2", "pair"):
+                i = j + 1  # "of the two red mugs" -> "red mug"
+                rest = words[i:i + 4]
+                for k, r in enumerate(rest):
+                    if r in lx.PLURAL_NOUNS:
+                        single = next((s for s in (r[:-1], r[:-2]) if lx.KIND_WORDS.get(s) == lx.KIND_WORDS.get(r)
+                                       or s in lx.CONTAINER_WORDS or s in lx.GENERIC_NOUNS), None)
+                        out.extend(rest[:k] + [single or r])
+                        i += k + 1
+                        break
+                else:
+                    out.append("one")
+    return out
+
+
+def _sides_and_wh(text: str, vocab: frozenset[str], notes: list[str]) -> str:
+    """People's ways to say a side, a relative 'whichever' and a comparison of two, in the forms the
+    grammar reads: "the right-hand side" -> "the right", "on my side" -> "near me", "whichever tower is
+    closest" -> "the tower closest", "the smaller of the two mugs" -> "the smallest mugs"."""
+    kept = text
+    text = _HANDED.sub(r"\1", text)
+    if "side" not in vocab:
+        text = _SIDE_NOUN.sub(r"\1", text)
+        text = _OWN_SIDE.sub(lambda m: "near me" if m[1] == "my" else "near you", text)
+    text = " ".join(_WHICHEVER.sub(lambda m: f"the {m[1]}" if m[1] else "the one", text).split())
+    if text != kept:
+        notes.append(f"read as '{text}'")
+    return text
+
+
+def _setting_and_posture(text: str, notes: list[str]) -> str:
+    """Words that locate nothing: the table named as the place everything is ("the red block on
+    the table" -> "the red block"; kept as a move's destination, "put it on the table") and verbs of
+    where a thing is ("the block that sits left of the mug" -> "the block that is left of the mug")."""
+    kept = text
+    text = _SETTING_PART.sub(r"the \1", text)
+    destination = None
+    if text.split()[:1] and text.split()[0] in _PLACE_VERBS:
+        last = list(_SETTING_PP.finditer(text))
+        if last and last[-1].end() == len(text) and re.match(r"\s*(?:on|onto|upon)\b", last[-1].group(0)):
+            destination = last[-1]
+    text = "".join(part for part in _split_keeping(text, destination))
+    text = _POSTURE_CLAUSE.sub(r"\1 is", text)
+    text = _POSTURE_AFTER_NOUN.sub(r"\1", text)
+    text = " ".join(text.split())
+    if text != kept and text:
+        notes.append(f"left out words that locate nothing (the table, 'sits'): '{text}'")
+        return text
+    return kept
+
+
+def _split_keeping(text: str, keep: re.Match | None) -> list[str]:
+    """`text` without its setting phrases, except `keep`."""
+    parts, at = [], 0
+    for m in _SETTING_PP.finditer(text):
+        if keep is not None and m.span() == keep.span():
+            continue
+        parts.append(text[at:m.start()])
+        at = m.end()
+    parts.append(text[at:])
+    return parts
 
 
 __all__ = ["Normalized", "normalize", "correct"]

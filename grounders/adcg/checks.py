@@ -1,9 +1,11 @@
 """Never act on a word you ignored; never override a stated colour, kind or size.
 
-After the search, `unread_words` looks at every word ADCG does not know: one inside a noun
-phrase (the referent's or a landmark's: "the striped block", "left of the shiny mug") could
-change which object is meant, so the grounding asks ("I don't know the word 'striped'");
-one elsewhere ("carefully") changes nothing, and a note says so. `overridden` checks each
+After the search, `unread_words` looks at every word ADCG does not know: a content word inside
+a noun phrase (the referent's or a landmark's: "the striped block", "left of the shiny mug")
+could change which object is meant, so the grounding asks ("I don't know the word 'striped'");
+one elsewhere ("carefully"), or of a class that never picks an object out (closed-class and
+discourse words, the table itself, "sits", "labelled", the verb that opens a command: "use the
+red block"), changes nothing, and a note says so. `overridden` checks each
 noun phrase grounded to objects against the colour, kind and size its own words state, so
 a structure or a direction can never turn "the purple block" into a yellow one.
 """
@@ -16,6 +18,24 @@ from world.scene import Scene
 
 UNSURE_CONFIDENCE = 0.2  # the calibrated confidence of a grounding that must ask about a word
 _CONTENT_TAGS = ("JJ", "JJS", "NN", "NNS", "CD", "VB")
+_LABEL_WORDS = frozenset(w for p in lx.LABEL_CUES + lx.LABEL_AFTER for w in p) | set(lx.LABEL_NUMBER_NOUNS)
+# Word classes that can never change which object is meant: closed-class and discourse words, the
+# table as the place of everything, verbs of where a thing is, and the words that say "a label".
+_HARMLESS = lx.FUNCTION_WORDS | lx.SETTING_NOUNS | lx.POSTURE_VERBS | lx.DISCOURSE_OPENERS | _LABEL_WORDS
+_OPENS_NP = {"the", "a", "an", "that", "this", "these", "those", "my", "your", "its", "it", "them", "all", "each",
+             "every", "any"}
+
+
+def _verb_of_command(tok, following: str | None) -> bool:
+    """The first word of a command, right before its object ("use the red block"): an unknown verb
+    names what to do, never which object."""
+    return tok.index == 0 and following in _OPENS_NP
+
+
+def _harmless(tok, following: str | None) -> bool:
+    # a manner word ("carefully", "gently") says how, not which
+    return (tok.word in _HARMLESS or tok.word.endswith("ly") or tok.tag not in _CONTENT_TAGS
+            or _verb_of_command(tok, following))
 
 
 def unread_words(best: Hyp, unknown: list[str], notes: list[str]) -> str | None:
@@ -25,14 +45,13 @@ def unread_words(best: Hyp, unknown: list[str], notes: list[str]) -> str | None:
     in_np: list[str] = []
     elsewhere: list[str] = []
     placed = set()
+    words = {t.index: t.word for t in best.phrase.all_tokens()}
     for h in best.walk():
         for tok in h.phrase.tokens:
             if tok.word not in unknown:
                 continue
             placed.add(tok.word)
-            # a manner word ("carefully", "gently") says how, not which
-            if (h.phrase.label == "NP" and tok.tag in _CONTENT_TAGS and not tok.word.endswith("ly")
-                    and tok.word not in lx.FUNCTION_WORDS):
+            if h.phrase.label == "NP" and not _harmless(tok, words.get(tok.index + 1)):
                 in_np.append(tok.word)
             else:
                 elsewhere.append(tok.word)
