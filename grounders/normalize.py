@@ -156,6 +156,11 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
     unsure: list[tuple[str, tuple[str, ...]]] = []
     out = []
     for w in words:
+        base = base_form(w, vocab) if w in _PROTECTED else None
+        if base in lx.PLACE_NOUNS:  # "the ends", "the corners": a common word, but its singular is known
+            notes.append(f"read '{w}' as '{base}'")
+            out.append(base)
+            continue
         if (w in vocab or w in label_words or w in _PROTECTED or len(w) < 3 or not w.isalpha()
                 or w in lx.INFORMAL_WORDS):
             out.append(w)

@@ -32,6 +32,13 @@ def _verb_of_command(tok, following: str | None) -> bool:
     return tok.index == 0 and following in _OPENS_NP
 
 
+def command_verb(words, known) -> bool:
+    """Whether the first of `words` is an unknown verb opening a command ("use the red block",
+    "toss me the duck"): unknown, followed by a determiner, a pronoun or 'me'."""
+    return len(words) > 2 and words[0] not in known and words[0].isalpha() and words[1] in _OPENS_NP | {"me"} \
+        and words[0] not in lx.KIND_WORDS
+
+
 def _harmless(tok, following: str | None) -> bool:
     # a manner word ("carefully", "gently") says how, not which
     return (tok.word in _HARMLESS or tok.word.endswith("ly") or tok.tag not in _CONTENT_TAGS
@@ -111,4 +118,4 @@ def overridden(best: Hyp, scene: Scene) -> str | None:
     return None
 
 
-__all__ = ["unread_words", "overridden", "UNSURE_CONFIDENCE"]
+__all__ = ["unread_words", "overridden", "command_verb", "UNSURE_CONFIDENCE"]

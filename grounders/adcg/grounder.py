@@ -15,7 +15,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from grounders import lexicon as lx
-from grounders.adcg import calibrate, checks, moves, negation
+from grounders.adcg import calibrate, checks, moves, negation, ties
 from grounders.adcg.describe import describe, describe_relation
 from grounders.adcg.model import Model
 from grounders.adcg.scoring import answer_of
@@ -215,6 +215,9 @@ class AdcgGrounder:
             text = " ".join(w for w in words if w not in spare)
             notes = list(notes) + ["left out " + ", ".join(repr(w) for w in dict.fromkeys(spare))]
         an = self.model.analyze(text)
+        if checks.command_verb(an.words, self._known):  # "use the red block": the verb names no object
+            notes = list(notes) + [f"read {an.words[0]!r} as the verb: it names no object"]
+            an = self.model.analyze(" ".join(text.split()[1 + (an.words[1] == "me"):]))
         notes = list(notes) + list(an.notes)
         unknown = [w for w in an.words if w not in self._known and not LABEL_TOKEN.match(w)]
         if unknown:
@@ -243,6 +246,15 @@ class AdcgGrounder:
         probs = _probabilities(patient)
         referents = tuple(answer.referents)
         ambiguous, share, fit = _ambiguity(patient, probs, referents)
+        if ambiguous and patient is not None and patient.g.kind == "obj" and share > 0:
+            tied = sorted(i for i, p in probs.items() if p >= AMBIGUITY_RATIO * share)
+            picked = ties.break_tie([t.word for t in patient.phrase.all_tokens()], tied, scene)
+            if picked is not None and (patient.p >= 0.5 or len(tied) > 1):
+                chosen, why = picked
+                mass = sum(probs[i] for i in tied)
+                probs = {i: (mass if i == chosen else p) for i, p in probs.items() if i == chosen or i not in tied}
+                referents, share, ambiguous = (chosen,), mass, False
+                notes.append(why)
         self.last_confidence_inputs = (share, fit)  # for calibrate.py
         confidence = round(calibrate.apply((share, fit), self._calibration), 4) if referents else 0.0
         destination, relation = _destination(best, scene)

@@ -83,3 +83,92 @@ def test_label_names_for_questions():
     scene = _labelled()
     assert label_name(scene.by_id(1)) == "block 6"
     assert label_name(scene.by_id(2)) == "the adidas block"
+
+
+# --- words that cannot change the referent (issue 13: over-asking) --------------------------------
+# A grounder's vocabulary without the inflected forms and side nouns (as ADCG's tagger knows it).
+PLAIN = VOCAB - {"bigger", "smaller", "tinier", "nearer", "farther", "side", "edge", "sides", "ends"}
+@pytest.mark.parametrize("typed, read", [
+    ("so pick up the green cube", "pick up the green cube"),
+    ("well, the blue mug I guess", "the blue mug i guess"),
+    ("i mean the green cube", "the green cube"),
+    ("no problem, lift the yellow bowl", "lift the yellow bowl"),
+    ("um grab the sort of orange ball", "grab the orange ball"),
+    ("go on then, fetch the pink duck", "fetch the pink duck"),
+])
+def test_discourse_markers_and_hedges_go(typed, read):
+    assert normalize(typed, VOCAB).text == read
+
+
+def test_so_keeps_its_meaning_after_the_start():
+    # 'so' opening a sentence is discourse; 'so it sits' after a move is the destination.
+    assert normalize("so move the cube so it sits next to the mug", VOCAB).text == "move the cube next to the mug"
+
+
+@pytest.mark.parametrize("typed", ["pleaes grab the green cube", "grab the green cube plase", "grab the green cube thnaks",
+                                   "jsut grab the green cube"])
+def test_misspelt_politeness_is_corrected_then_dropped(typed):
+    n = normalize(typed, VOCAB)
+    assert n.text == "grab the green cube" and not n.unsure
+
+
+@pytest.mark.parametrize("word", ["cold", "hot", "wooden", "shiny"])
+def test_content_words_are_not_taken_for_politeness(word):
+    assert normalize(f"the {word} mug", VOCAB).text == f"the {word} mug"
+
+
+@pytest.mark.parametrize("typed, read", [
+    ("the green cube on the desk", "the green cube"),
+    ("the mug at the left of the board", "the mug at the left"),
+    ("the bowl nearest the table edge", "the bowl nearest the edge"),
+    ("put the cube on the table", "put the cube on the table"),  # a destination stays
+    ("the cube that stands left of the mug", "the cube that is left of the mug"),
+    ("the duck sitting behind the bowl", "the duck behind the bowl"),
+])
+def test_the_table_and_verbs_of_place_locate_nothing(typed, read):
+    assert normalize(typed, VOCAB).text == read
+
+
+@pytest.mark.parametrize("typed, read", [
+    ("the smaller cube", "the smallest cube"), ("the tinier cube", "the tiny cube"), ("a bigger cube than that", "a big cube than that"),
+    ("the cube nearer to me", "the cube near to me"), ("the nearer of the two balls", "the nearest ball"),
+    ("the larger of both mugs", "the largest mug"), ("the cubes at the ends", "the cubes at the end"),
+    ("the bowl farther from me", "the bowl far from me"),
+])
+def test_inflected_forms_read_as_the_known_word(typed, read):
+    assert normalize(typed, PLAIN).text == read
+
+
+def test_stemming_does_not_reach_into_other_words():
+    assert normalize("the rowing duck", VOCAB).text == "the rowing duck"
+
+
+@pytest.mark.parametrize("typed, read", [
+    ("the ball on the right-hand side", "the ball on the right"),
+    ("the cube at the far edge", "the cube at the far"),
+    ("the mug on my side of the table", "the mug near me"),
+    ("whichever bowl is nearest me", "the bowl nearest me"),
+    ("grab whatevers left of the mug", "grab the one left of the mug"),
+])
+def test_sides_and_whichever(typed, read):
+    assert normalize(typed, PLAIN).text == read
+
+
+def test_a_swapped_pair_of_letters_wins_over_a_dropped_letter():
+    # 'blakc' is 'black' with two letters swapped; 'back' would need a letter dropped and one changed
+    assert normalize("the blakc mug", VOCAB).text == "the black mug"
+    assert normalize("the balck mug", VOCAB).text == "the black mug"
+
+
+@pytest.mark.parametrize("said, oid", [
+    ("grab moms mug", 5), ("mom's mug", 5), ("the bottle of fanta", 6), ("the cube numbered thirty", 7),
+    ("the block with the letter q on it", 8), ("cube number twenty one", 9),
+])
+def test_more_label_mentions(said, oid):
+    objs = [SceneObject(5, "mug", "white", (0.5, -0.1, 0.045), label="mom"),
+            SceneObject(6, "bottle", "orange", (0.5, 0.1, 0.1), label="fanta"),
+            SceneObject(7, "block", "red", (0.6, 0.1, 0.025), label="30"),
+            SceneObject(8, "block", "red", (0.6, -0.1, 0.025), label="Q"),
+            SceneObject(9, "block", "red", (0.65, 0.0, 0.025), label="21")]
+    assert mark_labels(normalize(said, VOCAB, ["mom", "fanta", "30", "Q", "21"]).text,
+                       Scene(objects=tuple(objs), user="front")).named == (oid,)

@@ -1,0 +1,70 @@
+"""A superlative picks one: break a tie the factors left among objects that the words' superlative
+ranks clearly apart ("the mug furthest to my left", "the block closest to me", "the rightmost cube").
+
+ADCG's object factor scores each candidate on its own; on a word order the grammar reads only as
+a flat noun phrase it may rate two mugs alike for "furthest to my left" although one is plainly
+further left. `break_tie` reads the superlative and its direction from the words (the person's
+frame, or the robot's after "your" / "robot"), ranks the tied objects along it with
+world/space.py's `axis_value`, and keeps the first when it leads the second by at least
+space.CORPUS_LEAD (what "the leftmost" means in the corpus); otherwise the tie stands and the
+dialog asks. A superlative about a landmark ("left of the nearest mug") is not the referent's and
+breaks nothing.
+"""
+
+from __future__ import annotations
+
+from grounders import lexicon as lx
+from world import space
+from world.scene import Scene
+
+# superlative -> the direction it ranks by when no direction word follows it
+_SUPERLATIVES = {"leftmost": "left", "rightmost": "right", "nearest": "front", "closest": "front",
+                 "farthest": "back", "furthest": "back", "frontmost": "front", "backmost": "back"}
+_ROBOT = {"your", "you", "robot", "robot's", "yourself"}
+_WINDOW = 4  # words after the superlative that may name its direction ("furthest to my left")
+
+
+def _first_noun(words: list[str]) -> int | None:
+    return next((i for i, w in enumerate(words) if w in lx.KIND_WORDS or w in lx.GENERIC_NOUNS), None)
+
+
+def direction_of(words: list[str]) -> tuple[str, str] | None:
+    """(direction, frame) the referent's superlative ranks by, else None."""
+    head = _first_noun(words)
+    for i, w in enumerate(words):
+        if w not in _SUPERLATIVES:
+            continue
+        window = words[i + 1:i + 1 + _WINDOW]
+        noun = _first_noun(window)
+        if noun is not None and (head is None or i + 1 + noun != head):
+            return None  # "left of the nearest mug": the superlative is the landmark's
+        frame = "robot" if any(x in _ROBOT for x in window[: noun if noun is not None else None]) else "user"
+        side = next((lx.DIRECTION_WORDS[x] for x in window[: noun if noun is not None else None]
+                     if lx.DIRECTION_WORDS.get(x) in ("left", "right", "front", "back")), None)
+        if side is None:
+            side = _SUPERLATIVES[w]
+            if frame == "robot" and w in ("nearest", "closest", "farthest", "furthest"):
+                side = "front" if w in ("nearest", "closest") else "back"  # "closest to you": near the robot
+        return side, frame
+    return None
+
+
+def break_tie(words: list[str], tied: list[int], scene: Scene) -> tuple[int, str] | None:
+    """(the object the superlative picks among `tied`, a note), or None when it does not pick one."""
+    if len(tied) < 2:
+        return None
+    read = direction_of(words)
+    if read is None:
+        return None
+    side, frame = read
+    ranked = sorted(tied, key=lambda i: -space.axis_value(scene.by_id(i), side, scene.user, frame))
+    lead = (space.axis_value(scene.by_id(ranked[0]), side, scene.user, frame)
+            - space.axis_value(scene.by_id(ranked[1]), side, scene.user, frame))
+    if lead < space.CORPUS_LEAD:
+        return None
+    who = "your" if frame == "robot" else "the person's"
+    return ranked[0], (f"objects {', '.join(map(str, sorted(tied)))} fit the words alike; the superlative "
+                       f"picks {ranked[0]}, {lead * 100:.0f} cm further {side} in {who} view")
+
+
+__all__ = ["break_tie", "direction_of"]
