@@ -57,6 +57,8 @@ _NOUNS = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | set(lx.CON
 _POSTURE_AFTER_NOUN = re.compile(rf"\b({_NOUNS})\s+(?:{_POSTURE})\b")
 _PLACE_VERBS = tuple(w for w, a in lx.ACTION_WORDS.items() if a == "place")
 _SIDES = "left|right|far|near|back|front|top|bottom|upper|lower"
+_BENEFICIARY = re.compile(r"^(" + "|".join(w for w, a in lx.ACTION_WORDS.items() if a == "pick" and "_" not in w
+                                           and f"{w}_me" not in lx.ACTION_WORDS) + r")\s+me\s+(?=(?:the|a|an|that|this)\b)")
 _HANDED = re.compile(r"\b(left|right)\s+hand(?:ed)?\b(?!\s+me\b)")  # "the right-hand end": 'hand' is no verb
 # "the far side", "the left edge", "on the left side of X": the side is the direction
 _SIDE_NOUN = re.compile(rf"\b({_SIDES})\s+(?:side|edge|half|part|area)\b")
@@ -196,6 +198,7 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
         notes.append(f"read 'so it sits ...' as the destination: '{moved}'")
     moved = _setting_and_posture(moved, notes)
     moved = _sides_and_wh(moved, vocab, notes)
+    moved = _BENEFICIARY.sub(r"\1 ", moved)  # "grab me the cube": the grammar has "give me", not "grab me"
     return Normalized(moved, tuple(notes), tuple(unsure))
 
 

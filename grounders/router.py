@@ -10,7 +10,8 @@ conversation; "auto" decides per utterance and records the reason:
    symbolic features say everything);
 3. open-vocabulary words (ones outside ADCG's lexicon: "rubber", "shiny", "striped",
    a printed label) -> the neural grounder, which scores any caption;
-4. otherwise both are asked and the higher calibrated confidence decides.
+4. otherwise both are asked and the higher calibrated confidence decides (within CONFIDENCE_TIE
+   it is a tie, and ties go to ADCG).
 
 A rule's grounder that finds nothing, or is unsure (confidence below LOW_CONFIDENCE),
 is checked against the other, and the higher confidence wins, except that ADCG's reasoned
@@ -46,6 +47,7 @@ MODES = (AUTO, *GROUNDER_NAMES)
 DEFAULT_MODE = AUTO
 log = logging.getLogger(__name__)
 LOW_CONFIDENCE = 0.5  # below this a rule's choice is checked against the other grounder
+CONFIDENCE_TIE = 0.01  # calibrated confidences this close are a tie, which goes to ADCG (0.998 vs 1.0 says nothing)
 # Rule 1's reasons: what only ADCG's symbols express. A rule-1 "nothing" from ADCG stands (Router.route).
 _STRUCTURE, _COUNT, _ORDINAL = "structure word", "count word", "ordinal word"
 _ADCG_ONLY_RULES = (_STRUCTURE, _COUNT, _ORDINAL)
@@ -242,7 +244,7 @@ class Router:
         found = [n for n, g in got.items() if g.referents]
         # Finding something beats finding nothing; then the calibrated confidence; ties go to ADCG,
         # the cheaper and more literal of the two.
-        best = max((ADCG, NEURAL), key=lambda n: (n in found, conf[n], n == ADCG))
+        best = max((ADCG, NEURAL), key=lambda n: (n in found, round(conf[n] / CONFIDENCE_TIE), n == ADCG))
         other = NEURAL if best == ADCG else ADCG
         reason = f"both asked: {best} {conf[best]:.2f} vs {other} {conf[other]:.2f}"
         alike = _alike(got[ADCG])

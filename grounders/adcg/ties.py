@@ -8,7 +8,8 @@ frame, or the robot's after "your" / "robot"), ranks the tied objects along it w
 world/space.py's `axis_value`, and keeps the first when it leads the second by at least
 space.CORPUS_LEAD (what "the leftmost" means in the corpus); otherwise the tie stands and the
 dialog asks. A superlative about a landmark ("left of the nearest mug") is not the referent's and
-breaks nothing.
+breaks nothing. "top" / "bottom" / "on top of" rank by height where the tied objects stand at
+different heights (space.CORPUS_HEIGHT_LEAD apart; flat ones are the direction words' case).
 """
 
 from __future__ import annotations
@@ -21,6 +22,9 @@ from world.scene import Scene
 _SUPERLATIVES = {"leftmost": "left", "rightmost": "right", "nearest": "front", "closest": "front",
                  "farthest": "back", "furthest": "back", "frontmost": "front", "backmost": "back"}
 _ROBOT = {"your", "you", "robot", "robot's", "yourself"}
+# words that rank by height; on candidates that lie flat they mean far / near, as on a board (features.py)
+_VERTICAL = {"top": 1.0, "topmost": 1.0, "highest": 1.0, "uppermost": 1.0, "on_top_of": 1.0,
+             "bottom": -1.0, "bottommost": -1.0, "lowest": -1.0}
 _WINDOW = 4  # words after the superlative that may name its direction ("furthest to my left")
 
 
@@ -49,13 +53,30 @@ def direction_of(words: list[str]) -> tuple[str, str] | None:
     return None
 
 
+def _height_tie(words: list[str], tied: list[int], scene: Scene) -> tuple[int, str] | None:
+    """"the top one", "the block on top of the short stack": the highest of `tied` when they stand at
+    different heights (by space.CORPUS_HEIGHT_LEAD)."""
+    sign = next((_VERTICAL[w] for w in words if w in _VERTICAL), None)
+    if sign is None:
+        return None
+    zs = {i: scene.by_id(i).position[2] for i in tied}
+    if max(zs.values()) - min(zs.values()) < space.BOARD_FLAT_Z:
+        return None  # flat: "top" is the far side, which the direction words rank
+    ranked = sorted(tied, key=lambda i: -sign * zs[i])
+    lead = sign * (zs[ranked[0]] - zs[ranked[1]])
+    if lead < space.CORPUS_HEIGHT_LEAD:
+        return None
+    return ranked[0], (f"objects {', '.join(map(str, sorted(tied)))} fit the words alike; "
+                       f"{ranked[0]} stands {lead * 100:.0f} cm {'higher' if sign > 0 else 'lower'}")
+
+
 def break_tie(words: list[str], tied: list[int], scene: Scene) -> tuple[int, str] | None:
     """(the object the superlative picks among `tied`, a note), or None when it does not pick one."""
     if len(tied) < 2:
         return None
     read = direction_of(words)
     if read is None:
-        return None
+        return _height_tie(words, tied, scene)
     side, frame = read
     ranked = sorted(tied, key=lambda i: -space.axis_value(scene.by_id(i), side, scene.user, frame))
     lead = (space.axis_value(scene.by_id(ranked[0]), side, scene.user, frame)

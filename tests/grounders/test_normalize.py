@@ -172,3 +172,10 @@ def test_more_label_mentions(said, oid):
             SceneObject(9, "block", "red", (0.65, 0.0, 0.025), label="21")]
     assert mark_labels(normalize(said, VOCAB, ["mom", "fanta", "30", "Q", "21"]).text,
                        Scene(objects=tuple(objs), user="front")).named == (oid,)
+
+
+@pytest.mark.parametrize("typed, read", [("grab me the pink cube", "grab the pink cube"),
+                                         ("fetch me that mug", "fetch that mug"),
+                                         ("give me the pink cube", "give me the pink cube")])
+def test_a_beneficiary_after_a_pick_verb_goes(typed, read):
+    assert normalize(typed, VOCAB).text == read

@@ -42,6 +42,13 @@ def test_both_asked_confidence_decides():
     assert route.considered == {"adcg": 0.6, "neural": 0.8}
 
 
+def test_confidences_a_hair_apart_are_a_tie_that_goes_to_adcg():
+    router = Router("auto", {"adcg": ScriptedGrounder("adcg", 0.997), "neural": ScriptedGrounder("neural", 1.0)})
+    assert router.route("the green mug", SCENE).grounder == "adcg"
+    router = Router("auto", {"adcg": ScriptedGrounder("adcg", 0.96), "neural": ScriptedGrounder("neural", 1.0)})
+    assert router.route("the green mug", SCENE).grounder == "neural"
+
+
 def test_a_grounder_that_finds_nothing_yields_to_the_other():
     class Blind(ScriptedGrounder):
         def ground(self, text, scene):
