@@ -1,6 +1,7 @@
 """People's text -> the text the grounders read: informal words, fillers and typos, each change noted.
 
-`normalize(text, vocabulary, labels)` lower-cases, spells out informal words ("gimme" ->
+`normalize(text, vocabulary, labels)` keeps the command of a scene-setting text and applies a
+self-repair ("the third — no, sorry, the second", grounders/discourse.py), lower-cases, spells out informal words ("gimme" ->
 "give me", "isn't" -> "is not"), drops greetings, hedges and thanks ("hey robot pls",
 "could you maybe", "thx"), puts a particle back after its verb ("pick the cube up" ->
 "pick up the cube") and corrects typos against `vocabulary` (the grounder's words) with
@@ -25,6 +26,7 @@ from rapidfuzz import fuzz, process
 from rapidfuzz.distance import OSA
 
 from grounders import lexicon as lx
+from grounders.discourse import command_only, repair
 from grounders.wordforms import base_form
 
 _TOKEN = re.compile(r"[a-z0-9#]+(?:'[a-z]+)?")
@@ -139,10 +141,12 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
     """The text a grounder reads, with a note per change (see the module docstring); never raises."""
     if not isinstance(text, str):
         text = "" if text is None else str(text)
+    text, context = command_only(text)
+    text, repaired = repair(text)
     label_words = {w for lab in labels for w in _TOKEN.findall(str(lab).lower())}
     vocab = frozenset(vocabulary) | label_words  # a misspelt brand ("addidas") corrects to its label
     raw = _TOKEN.findall(text.lower().replace("’", "'"))
-    notes: list[str] = []
+    notes: list[str] = [n for n in (context, repaired) if n]
     words: list[str] = []
     for w in raw:
         if w in lx.INFORMAL_WORDS and w not in vocab:

@@ -7,6 +7,7 @@ import pytest
 from grounders.labels import label_name, mark_labels, named_ids
 from grounders.lexicon import symbol_vocabulary
 from grounders.normalize import correct, normalize
+from grounders.discourse import command_only, repair
 from world.scene import Scene, SceneObject
 
 VOCAB = symbol_vocabulary()
@@ -179,3 +180,40 @@ def test_more_label_mentions(said, oid):
                                          ("give me the pink cube", "give me the pink cube")])
 def test_a_beneficiary_after_a_pick_verb_goes(typed, read):
     assert normalize(typed, VOCAB).text == read
+
+
+@pytest.mark.parametrize("said, read", [
+    ("grab the fourth mug from the left - no, sorry, the fifth", "grab the fifth mug from the left"),
+    ("put the cube left of the bowl — no wait, right of the bowl", "put the cube right of the bowl"),
+    ("the green ball, no, the yellow one", "the yellow one"),
+    ("in the back row — oops, I mean the front row — take the pink cube", "in the front row, take the pink cube"),
+    ("slide it three spaces left; no, actually two", "slide it two spaces left"),
+])
+def test_a_self_repair_replaces_what_it_corrects(said, read):
+    assert repair(said)[0].rstrip(".") == read
+
+
+@pytest.mark.parametrize("said", ["no, the yellow one", "the cube with no label", "not the green one, the pink one",
+                                  "put it by the bowl, hmm, no, there is no room"])
+def test_no_repair_without_a_correction(said):
+    assert repair(said) == (said, None)
+
+
+def test_the_repair_is_in_the_notes():
+    n = normalize("take the fourth cube — no, sorry, the fifth", VOCAB)
+    assert n.text == "take the fifth cube" and any("correction" in note for note in n.notes)
+
+
+@pytest.mark.parametrize("said, read", [
+    ("The cubes along the back make a word. Grab the Q.", "Grab the Q."),
+    ("I'm over on your left. Take the pink cube nearest me.", "Take the pink cube nearest me."),
+])
+def test_scene_setting_sentences_before_a_command_go(said, read):
+    assert command_only(said)[0] == read
+
+
+@pytest.mark.parametrize("said", ["There's a tall stack on the left. Take its top cube.",
+                                  "There are two bowls. Grab that bowl on the right.",
+                                  "Grab the pink cube. It is the small one.", "the pink cube"])
+def test_a_command_that_refers_back_keeps_its_context(said):
+    assert command_only(said) == (said, None)
