@@ -202,6 +202,7 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
         notes.append(f"read 'so it sits ...' as the destination: '{moved}'")
     moved = _setting_and_posture(moved, notes)
     moved = _sides_and_wh(moved, vocab, notes)
+    moved = _partitive(moved, notes)
     moved = _BENEFICIARY.sub(r"\1 ", moved)  # "grab me the cube": the grammar has "give me", not "grab me"
     return Normalized(moved, tuple(notes), tuple(unsure))
 
@@ -217,20 +218,22 @@ def _superlative(comparative: str, vocab: frozenset[str]) -> str | None:
 
 
 def _comparisons(words: list[str], vocab: frozenset[str], notes: list[str]) -> list[str]:
-    """"the smaller of the two mugs" -> "the smallest mug", "the closer one" -> "the closest one": a
-    comparative after 'the' (no 'than') picks one of a pair, as the superlative does."""
+    """"the smaller of the two mugs" -> "the smallest mug", "the closer one" -> "the closest one", "the
+    one that is farther away" -> "... farthest away": a comparative after 'the' or 'that is' (no
+    'than') picks one of a pair, as the superlative does."""
     out: list[str] = []
     i = 0
     while i < len(words):
         w = words[i]
-        most = (_superlative(w, vocab) if out and out[-1] == "the" and w.endswith("er") and w not in vocab
+        chooses = out[-1:] == ["the"] or (out[-1:] in (["is"], ["are"]) and out[-2:-1] in (["that"], ["which"]))
+        most = (_superlative(w, vocab) if chooses and w.endswith("er") and w not in vocab
                 and words[i + 1:i + 2] != ["than"] else None)
         if most is None:
             out.append(w)
             i += 1
             continue
         out.append(most)
-        notes.append(f"read 'the {w}' as 'the {most}'")
+        notes.append(f"read '{w}' as '{most}'")
         i += 1
         if words[i:i + 1] == ["of"]:
             j = i + 1 + (words[i + 1:i + 2] in (["the"], ["these"], ["those"]))
@@ -247,6 +250,32 @@ def _comparisons(words: list[str], vocab: frozenset[str], notes: list[str]) -> l
                 else:
                     out.append("one")
     return out
+
+
+_PLURALS = "|".join(sorted(lx.PLURAL_NOUNS, key=len, reverse=True))
+_MODIFIERS = "|".join(sorted(set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS), key=len, reverse=True))
+# "of the two ducks, take the one on my left" -> "take the duck on my left"
+_PARTITIVE = re.compile(rf"^(?:of|from|out\s+of)\s+(?:the|these|those|all\s+the)\s+(?:(?:two|three|four|five|both|\d+)\s+)?"
+                        rf"((?:(?:{_MODIFIERS})\s+)*)({_PLURALS})\s+(.*?)\bthe\s+((?:\w+\s+)?)one\b")
+
+
+def _singular(plural: str) -> str:
+    """'ducks' -> 'duck', 'boxes' -> 'box', 'teddies' -> 'teddy' (a lexicon noun), else the word."""
+    for single in (plural[:-1], plural[:-2], plural[:-3] + "y"):
+        if single in lx.KIND_WORDS or single in lx.CONTAINER_WORDS or single in lx.GENERIC_NOUNS:
+            return single
+    return plural
+
+
+def _partitive(text: str, notes: list[str]) -> str:
+    """A choice among a named group said first ("of the three mugs, I want the one closest to you")
+    as the grammar reads it: the group's noun in place of 'one'."""
+    m = _PARTITIVE.match(text)
+    if m is None:
+        return text
+    out = f"{m[3]}the {m[4]}{m[1]}{_singular(m[2])}{text[m.end():]}"
+    notes.append(f"read '{m.group(0)}' as '{out[:m.end()]}'")
+    return " ".join(out.split())
 
 
 def _sides_and_wh(text: str, vocab: frozenset[str], notes: list[str]) -> str:

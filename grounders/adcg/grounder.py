@@ -248,7 +248,15 @@ class AdcgGrounder:
         ambiguous, share, fit = _ambiguity(patient, probs, referents)
         if ambiguous and patient is not None and patient.g.kind == "obj" and share > 0:
             tied = sorted(i for i, p in probs.items() if p >= AMBIGUITY_RATIO * share)
-            picked = ties.break_tie([t.word for t in patient.phrase.all_tokens()], tied, scene)
+            said = [t.word for t in patient.phrase.all_tokens()]
+            picked = ties.break_tie(said, tied, scene)
+            near = ties.landmark_of(said) if picked is None else None
+            if near is not None:
+                landmark = self._core(" ".join(near[1]), scene, start, [])
+                stated = {COLOR_WORDS[w] for w in near[1] if w in COLOR_WORDS}
+                if (landmark.referents and not landmark.ambiguous  # and its stated colour holds (rule 5)
+                        and all(not stated or scene.by_id(i).color in stated for i in landmark.referents)):
+                    picked = ties.landmark_tie(said, tied, landmark.referents, scene)
             if picked is not None and (patient.p >= 0.5 or len(tied) > 1):
                 chosen, why = picked
                 mass = sum(probs[i] for i in tied)

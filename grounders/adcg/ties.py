@@ -8,7 +8,8 @@ frame, or the robot's after "your" / "robot"), ranks the tied objects along it w
 world/space.py's `axis_value`, and keeps the first when it leads the second by at least
 space.CORPUS_LEAD (what "the leftmost" means in the corpus); otherwise the tie stands and the
 dialog asks. A superlative about a landmark ("left of the nearest mug") is not the referent's and
-breaks nothing. "top" / "bottom" / "on top of" rank by height where the tied objects stand at
+breaks nothing; one relative to a landmark ("the block closest to the red tower") ranks by the
+distance to what the landmark's words ground to (`landmark_tie`, by space.CORPUS_NEAREST_LEAD). "top" / "bottom" / "on top of" rank by height where the tied objects stand at
 different heights (space.CORPUS_HEIGHT_LEAD apart; flat ones are the direction words' case).
 """
 
@@ -70,6 +71,44 @@ def _height_tie(words: list[str], tied: list[int], scene: Scene) -> tuple[int, s
                        f"{ranked[0]} stands {lead * 100:.0f} cm {'higher' if sign > 0 else 'lower'}")
 
 
+def landmark_of(words: list[str]) -> tuple[str, list[str]] | None:
+    """('near' or 'far', the landmark's words) for the referent's "closest to the bowl", "farthest
+    from the red tower"; None when the superlative is about the person or the robot, or absent."""
+    for i, w in enumerate(words):
+        if w not in ("nearest", "closest", "farthest", "furthest"):
+            continue
+        rest = words[i + 1:]
+        if rest[:1] and rest[0] in ("to", "from"):
+            rest = rest[1:]
+        elif not rest[:1] or rest[0] not in ("the", "that", "this", "a"):
+            return None  # "the nearest mug": the referent's own superlative
+        noun = next((k for k, x in enumerate(rest[:_WINDOW])
+                     if x in lx.KIND_WORDS or x in lx.GENERIC_NOUNS or x in lx.CONTAINER_WORDS), None)
+        if noun is None or any(x in _ROBOT or x in lx.ME_WORDS for x in rest[:noun]):
+            return None
+        return ("near" if w in ("nearest", "closest") else "far"), rest[:noun + 1]
+    return None
+
+
+def landmark_tie(words: list[str], tied: list[int], landmark: tuple[int, ...], scene: Scene) -> tuple[int, str] | None:
+    """The one of `tied` nearest (or farthest from) the `landmark` objects' centre, when it leads the
+    next by space.CORPUS_NEAREST_LEAD; else None."""
+    read = landmark_of(words)
+    pool = [i for i in tied if i not in landmark]
+    if read is None or not landmark or len(pool) < 2:
+        return None
+    points = [scene.by_id(i).position for i in landmark]
+    cx, cy = sum(p[0] for p in points) / len(points), sum(p[1] for p in points) / len(points)
+    sign = 1.0 if read[0] == "near" else -1.0
+    gap = {i: sign * ((scene.by_id(i).position[0] - cx) ** 2 + (scene.by_id(i).position[1] - cy) ** 2) ** 0.5 for i in pool}
+    ranked = sorted(pool, key=lambda i: gap[i])
+    lead = gap[ranked[1]] - gap[ranked[0]]
+    if lead < space.CORPUS_NEAREST_LEAD:
+        return None
+    return ranked[0], (f"objects {', '.join(map(str, sorted(tied)))} fit the words alike; {ranked[0]} is "
+                       f"{lead * 100:.0f} cm {'nearer to' if sign > 0 else 'farther from'} '{' '.join(read[1])}'")
+
+
 def break_tie(words: list[str], tied: list[int], scene: Scene) -> tuple[int, str] | None:
     """(the object the superlative picks among `tied`, a note), or None when it does not pick one."""
     if len(tied) < 2:
@@ -88,4 +127,4 @@ def break_tie(words: list[str], tied: list[int], scene: Scene) -> tuple[int, str
                        f"picks {ranked[0]}, {lead * 100:.0f} cm further {side} in {who} view")
 
 
-__all__ = ["break_tie", "direction_of"]
+__all__ = ["break_tie", "direction_of", "landmark_of", "landmark_tie"]

@@ -217,3 +217,13 @@ def test_scene_setting_sentences_before_a_command_go(said, read):
                                   "Grab the pink cube. It is the small one.", "the pink cube"])
 def test_a_command_that_refers_back_keeps_its_context(said):
     assert command_only(said) == (said, None)
+
+
+@pytest.mark.parametrize("typed, read", [
+    ("of the two bowls, grab the one on my right", "grab the bowl on my right"),
+    ("from the three yellow cubes take the one nearest me", "take the yellow cube nearest me"),
+    ("of the two stacks, the tall one", "the tall stack"),
+    ("the mug that is nearer to me", "the mug that is nearest to me"),
+])
+def test_a_choice_among_a_group_named_first(typed, read):
+    assert normalize(typed, PLAIN).text == read

@@ -3,7 +3,7 @@ the user stands in front (their left is -y, toward them is +x; the robot's left 
 
 import pytest
 
-from grounders.adcg.ties import break_tie, direction_of
+from grounders.adcg.ties import break_tie, direction_of, landmark_of, landmark_tie
 from world.scene import Scene, SceneObject
 
 # three bowls in a line across the table; a fourth nearer the person than the middle one; a mug on the middle one
@@ -39,3 +39,21 @@ def test_a_clear_lead_breaks_the_tie(words, tied, want):
 ])
 def test_no_lead_no_break(words, tied):
     assert break_tie(words.split(), tied, ROW) is None
+
+
+@pytest.mark.parametrize("words, want", [
+    ("the bowl closest to the red mug", ("near", ["the", "red", "mug"])),
+    ("bowl farthest from the mug", ("far", ["the", "mug"])),
+    ("the bowl nearest the tall tower", ("near", ["the", "tall", "tower"])),
+    ("the nearest bowl", None), ("the bowl closest to me", None),
+])
+def test_the_landmark_of_a_superlative(words, want):
+    assert landmark_of(words.split()) == want
+
+
+def test_a_landmark_superlative_ranks_by_distance():
+    # the mug stands on bowl 2; bowls 1, 3 and 4 are each 15 cm from it, so none of them leads
+    assert landmark_tie("the bowl closest to the red mug".split(), [1, 3, 4], (5,), ROW) is None
+    picked = landmark_tie("the bowl closest to the red mug".split(), [1, 2, 4], (5,), ROW)
+    assert picked is not None and picked[0] == 2
+    assert landmark_tie("the bowl farthest from the red mug".split(), [2, 4], (5,), ROW)[0] == 4
