@@ -26,6 +26,7 @@ _DETERMINERS = {"the", "a", "an", "that", "this"}
 _WORDS = lx.symbol_vocabulary()  # a label that is also a word ("red") needs a cue
 _DIGITS = {w: str(n) for w, n in (lx.NUMBER_WORDS | lx.LABEL_NUMBER_WORDS).items() if w not in ("both", "pair")}
 _TENS = {w for w, n in lx.LABEL_NUMBER_WORDS.items() if n >= 20}
+_AFTER_A_LABEL = {"and", "or", "then", "please", "pls"} | set(lx.KIND_WORDS) | {t[0] for t in lx.LABEL_AFTER}
 
 
 @dataclass(frozen=True)
@@ -53,6 +54,8 @@ def _match(words: list[str], i: int, label: tuple[str, ...]) -> tuple[int, bool]
     if k == 1 and label[0].isdigit() and said[0] in _TENS and i + 1 < len(words) and words[i + 1] in _DIGITS:
         if str(int(_DIGITS[said[0]]) + int(_DIGITS[words[i + 1]])) == label[0]:  # "twenty one"
             return 2, False
+    if said == ["a"] and words[i + 1:i + 2] and words[i + 1] not in _AFTER_A_LABEL:
+        return 0, False  # "marked with a 6": the article, not the label 'A'
     if [(_DIGITS.get(w, w)) for w in said] == list(label):
         return k, False
     if k == 1 and _possessive(said[0], label[0]):
@@ -98,11 +101,14 @@ def mark_labels(text: str, scene: Scene) -> Marked:
         if out and out[-1] in lx.LABEL_NUMBER_NOUNS:
             out.pop()
             cued = True
-        for cue in lx.LABEL_CUES:
-            if tuple(out[-len(cue):]) == cue and len(out) > len(cue):
-                del out[-len(cue):]
-                cued = True
-                break
+        found = True
+        while found:  # "marked with a 7": two cues
+            found = False
+            for cue in lx.LABEL_CUES:
+                if tuple(out[-len(cue):]) == cue and len(out) > len(cue):
+                    del out[-len(cue):]
+                    cued = found = True
+                    break
         if out and (out[-1] in lx.KIND_WORDS or out[-1] in lx.GENERIC_NOUNS) and out[-1] not in lx.PLURAL_NOUNS:
             noun = out.pop()
             cued = True
@@ -115,6 +121,8 @@ def mark_labels(text: str, scene: Scene) -> Marked:
             out.pop()
             cued = True
         plural_after = after in lx.PLURAL_NOUNS
+        if after in lx.KIND_WORDS and not plural_after and label[0].isdigit():
+            cued = True  # "grab 7 block": a count would take a plural, so the 7 names it
         if not cued and _needs_cue(label) or (plural_after and label[0].isdigit()):
             out.extend(words[i:end] if noun is None else [noun, *words[i:end]])
             i = end

@@ -148,6 +148,10 @@ FILLER_PHRASES = [
     ("if", "possible"), ("if", "you", "would"), ("when", "you", "can"), ("um",), ("umm",), ("uh",), ("erm",),
     ("hmm",), ("kinda",), ("sorta",), ("go", "on", "then"), ("go", "on"), ("for", "me"), ("be", "a", "pal", "and"),
     ("while", "you're", "at", "it"), ("yeah",), ("lol",), ("righto",), ("right", "then"), ("oh", "and"),
+    # vocatives and requests that name no object ("can i get the red one" is a bare description)
+    ("mate",), ("buddy",), ("pal",), ("dude",), ("bro",), ("haha",), ("asap",), ("rn",), ("kk",),
+    ("can", "i", "get"), ("can", "i", "have"), ("could", "i", "get"), ("could", "i", "have"), ("may", "i", "have"),
+    ("i'd", "like"), ("i", "would", "like"), ("i", "want"), ("i", "need"), ("let", "me", "have"),
 ]
 # Discourse openers, dropped only at the start ("so grab the cube", "well, the red one"); elsewhere
 # they may carry meaning ("so it sits on ...", "well away from").
@@ -164,6 +168,8 @@ POSTURE_VERBS = frozenset("sit sits sitting sat stand stands standing stood lie 
 IRREGULAR_FORMS = {"farther": "far", "further": "far"}
 # Informal spellings and contractions people type -> what the grammar reads (grounders/normalize.py).
 INFORMAL_WORDS = {"w": "with", "k": "ok", "lil": "little", "ta": "thanks", "n": "and", "us": "me", "gimmie": "give me",
+                  "ya": "you", "yer": "your", "dat": "that", "dis": "this", "em": "them", "r": "are", "thanx": "thanks",
+                  "thnx": "thanks", "tnx": "thanks", "pleez": "please", "plox": "please", "cud": "could", "wud": "would",
                   "gimme": "give me", "lemme": "let me", "u": "you", "ur": "your", "da": "the", "teh": "the",
                   "isnt": "is not", "isn't": "is not", "aint": "is not", "arent": "are not", "aren't": "are not",
                   "dont": "do not", "don't": "do not", "thats": "that is", "that's": "that is",

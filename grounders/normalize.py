@@ -115,8 +115,11 @@ def _transposed(typed: str, known: str) -> bool:
     return len(diff) == 2 and diff[1] == diff[0] + 1 and typed[diff[0]] == known[diff[1]] and typed[diff[1]] == known[diff[0]]
 
 
-def correct(word: str, vocabulary: frozenset[str]) -> tuple[str | None, tuple[str, ...]]:
-    """(correction or None, tied candidates): the nearest known word(s) with `word`'s first letter."""
+def correct(word: str, vocabulary: frozenset[str], verb_here: bool = True) -> tuple[str | None, tuple[str, ...]]:
+    """(correction or None, tied candidates): the nearest known word(s) with `word`'s first letter.
+
+    `verb_here` False (the word neither opens the command nor follows 'and' / 'then') rules out
+    the verbs among tied candidates: "the lft cube" is 'left', not 'lift'."""
     limit = 2 if len(word) >= 7 else 1
     pool = [w for w in _targets(vocabulary) if w[0] == word[0] and abs(len(w) - len(word)) <= limit]
     found = process.extract(word, pool, scorer=OSA.distance, score_cutoff=limit, limit=None)
@@ -131,6 +134,8 @@ def correct(word: str, vocabulary: frozenset[str]) -> tuple[str | None, tuple[st
     ratio = {w: fuzz.ratio(word, w) for w in near}
     top = max(ratio.values())
     near = sorted(w for w in near if ratio[w] == top)
+    if not verb_here and len(near) > 1:
+        near = [w for w in near if w not in lx.ACTION_WORDS] or near
     meanings = {lx.stem(w).rstrip("s") for w in near}
     if len(meanings) > 1:
         return None, tuple(near[:3])
@@ -176,7 +181,7 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
             notes.append(f"read '{w}' as '{base}'")
             out.append(base)
             continue
-        fixed, tied = correct(w, vocab | _EXTRA_TARGETS)
+        fixed, tied = correct(w, vocab | _EXTRA_TARGETS, verb_here=not out or out[-1] in ("and", "then"))
         if fixed:
             notes.append(f"read '{w}' as '{fixed}' (typo)")
             out.append(fixed)

@@ -227,3 +227,21 @@ def test_a_command_that_refers_back_keeps_its_context(said):
 ])
 def test_a_choice_among_a_group_named_first(typed, read):
     assert normalize(typed, PLAIN).text == read
+
+
+@pytest.mark.parametrize("typed, read", [
+    ("grab the pink cube mate", "grab the pink cube"), ("can i get the pink cube", "the pink cube"),
+    ("cud ya grab dat pink one thanx", "grab that pink one"),
+    ("the lft cube", "the left cube"),  # 'lift' is a verb, and no verb stands here
+])
+def test_more_informal_words(typed, read):
+    assert normalize(typed, VOCAB).text == read
+
+
+def test_a_tie_with_a_verb_stays_where_a_verb_may_stand():
+    assert normalize("lft the cube", VOCAB).unsure
+
+
+@pytest.mark.parametrize("said, oid", [("grab 6 block", 1), ("the one marked with a 6", 1)])
+def test_label_named_before_its_noun_or_after_two_cues(said, oid):
+    assert mark_labels(said, _labelled()).named == (oid,)
