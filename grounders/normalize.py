@@ -208,6 +208,7 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
     moved = _setting_and_posture(moved, notes)
     moved = _sides_and_wh(moved, vocab, notes)
     moved = _partitive(moved, notes)
+    moved = _parts_of(moved, notes)
     moved = _BENEFICIARY.sub(r"\1 ", moved)  # "grab me the cube": the grammar has "give me", not "grab me"
     return Normalized(moved, tuple(notes), tuple(unsure))
 
@@ -270,6 +271,33 @@ def _singular(plural: str) -> str:
         if single in lx.KIND_WORDS or single in lx.CONTAINER_WORDS or single in lx.GENERIC_NOUNS:
             return single
     return plural
+
+
+_CONTAINERS = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
+_PARTS_OF = "top|bottom|middle|centre|center|left|right|far|near|front|back|base"
+# "top of the tall stack" (no noun before 'of') -> "the top one in the tall stack"
+_BARE_PART = re.compile(rf"(?:^|(?<=\s))(?<!on\s)(?<!onto\s)(?:the\s+)?(?<!on\sthe\s)({_PARTS_OF})\s+of\s+"
+                       rf"(?=(?:the|a|that|this)\s+(?:\w+\s+){{0,2}}(?:{_CONTAINERS})\b)")
+# "the tall towers top one", "the red stack's top block" -> "the top one in the tall tower"
+_POSSESSIVE = re.compile(rf"\b(the\s+(?:\w+\s+)?)({_CONTAINERS})(?:'s|s)\s+({_PARTS_OF}|last|first|second)\s+(one|block|cube)\b")
+
+
+def _parts_of(text: str, notes: list[str]) -> str:
+    """A part of a structure said without its noun ("top of the tall stack") or with a possessive
+    ("the tall tower's top one"), as the grammar reads it: "the top one in the tall stack"."""
+    kept = text
+    text = re.sub(r"\b(on|onto)\s+the\s+(?=top\s+of\b)", r"\1 ", text)  # "on the top of X" is "on top of X"
+    def part(m: re.Match) -> str:
+        before = text[:m.start()].split()
+        if before and before[-1] not in lx.ACTION_WORDS and before[-1] not in ("me", "and", "then", "up"):
+            return m.group(0)  # "the block left of the row": a relation, not a part
+        return f"the {m[1]} one in "
+    text = _BARE_PART.sub(part, text)
+    text = _POSSESSIVE.sub(lambda m: f"the {m[3]} {m[4]} in {m[1]}{_singular(m[2])}", text)
+    text = " ".join(text.split())
+    if text != kept:
+        notes.append(f"read as '{text}'")
+    return text
 
 
 def _partitive(text: str, notes: list[str]) -> str:

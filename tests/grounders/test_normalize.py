@@ -245,3 +245,15 @@ def test_a_tie_with_a_verb_stays_where_a_verb_may_stand():
 @pytest.mark.parametrize("said, oid", [("grab 6 block", 1), ("the one marked with a 6", 1)])
 def test_label_named_before_its_noun_or_after_two_cues(said, oid):
     assert mark_labels(said, _labelled()).named == (oid,)
+
+
+@pytest.mark.parametrize("typed, read", [
+    ("grab the bottom of the green stack", "grab the bottom one in the green stack"),
+    ("middle of that row", "the middle one in that row"),
+    ("the short towers top block", "the top block in the short tower"),
+    ("put it on the top of the green stack", "put it on top of the green stack"),  # a destination, not a part
+    ("the cube on top of the tower", "the cube on top of the tower"),
+    ("the cube left of the row", "the cube left of the row"),
+])
+def test_a_part_of_a_structure_said_without_its_noun(typed, read):
+    assert normalize(typed, PLAIN).text == read
