@@ -4,10 +4,10 @@ fillers gone, every change noted; label mentions rewritten as the object's label
 
 import pytest
 
+from grounders.discourse import command_only, repair
 from grounders.labels import label_name, mark_labels, named_ids
 from grounders.lexicon import symbol_vocabulary
 from grounders.normalize import correct, normalize
-from grounders.discourse import command_only, repair
 from world.scene import Scene, SceneObject
 
 VOCAB = symbol_vocabulary()
