@@ -1,6 +1,7 @@
 """People's text -> the text the grounders read: informal words, fillers and typos, each change noted.
 
-`normalize(text, vocabulary, labels)` lower-cases, spells out informal words ("gimme" ->
+`normalize(text, vocabulary, labels)` keeps the command of a scene-setting text and applies a
+self-repair ("the third — no, sorry, the second", grounders/discourse.py), lower-cases, spells out informal words ("gimme" ->
 "give me", "isn't" -> "is not"), drops greetings, hedges and thanks ("hey robot pls",
 "could you maybe", "thx"), puts a particle back after its verb ("pick the cube up" ->
 "pick up the cube") and corrects typos against `vocabulary` (the grounder's words) with
@@ -25,20 +26,20 @@ from rapidfuzz import fuzz, process
 from rapidfuzz.distance import OSA
 
 from grounders import lexicon as lx
+from grounders.discourse import command_only, repair
+from grounders.phrasing import comparisons, rephrase
+from grounders.wordforms import base_form
 
 _TOKEN = re.compile(r"[a-z0-9#]+(?:'[a-z]+)?")
-# "take X and put it on Y" -> "put X on Y"; "move X so it sits on Y" -> "move X on Y" (a distance
-# after "so it sits" is grounders/adcg/moves.py's to read).
-_TAKE_AND_PUT = re.compile(r"^(?:take|grab|pick\s+up|get|lift)\s+(?P<obj>.+?)\s+and\s+(?:then\s+)?"
-                           r"(?P<verb>put|place|set|move|drop|stack|slide|lay)\s+(?:it|them)\s+(?:down\s+)?(?P<dest>.+)$")
-_SO_IT_SITS = re.compile(r"^(?P<head>(?:move|put|place|set|slide|shift)\s+.+?)\s+so\s+(?:that\s+)?(?:it|they)\s+"
-                         r"(?:sits|is|lies|ends\s+up|stands|goes|rests)\s+(?P<dest>(?:on|onto|in|into|next|beside|near|by|"
-                         r"behind|left|right|to|at)\b.*)$")
-_PARTICLE = re.compile(r"^(pick|lift|take|grab)\s+((?:the|a|that|this|those|these)\s+(?:\w+\s+){0,4}?\w+)\s+up$")
 
 
 # Words that are never typos: common words, and the words that name a label ("logo" is not "lego").
-_PROTECTED = lx.NOT_TYPOS | {w for phrase in lx.LABEL_CUES + lx.LABEL_AFTER for w in phrase} | set(lx.LABEL_NUMBER_NOUNS)
+_LABEL_WORDS = {w for phrase in lx.LABEL_CUES + lx.LABEL_AFTER for w in phrase} | set(lx.LABEL_NUMBER_NOUNS)
+_PROTECTED = lx.NOT_TYPOS | _LABEL_WORDS
+# Besides the grounder's words, a typo may be of a politeness word ("plesae", "thaks", "jsut": dropped
+# after correction), of "which", or of a label word ("numbr", "lable"): none of them names an attribute.
+_EXTRA_TARGETS = frozenset({w for p in lx.FILLER_PHRASES if len(p) == 1 for w in p if len(w) >= 4}
+                           | {w for w in _LABEL_WORDS if len(w) >= 4} | {"which", "thanks", "please"})
 
 
 @dataclass(frozen=True)
@@ -58,9 +59,10 @@ class Normalized:
 
 
 def _drop_fillers(words: list[str]) -> tuple[list[str], list[str]]:
-    """Fillers anywhere except 'robot', 'now', 'ok', 'hey', ... which go only at the start."""
+    """Fillers anywhere except 'robot', 'now', 'ok', 'hey', 'so', ... which go only at the start."""
     leading_only = {("robot",), ("ok",), ("okay",), ("hey",), ("now",), ("hi",), ("hello",), ("yo",)}
-    phrases = sorted(lx.FILLER_PHRASES, key=len, reverse=True)
+    leading_only |= {(w,) for w in lx.DISCOURSE_OPENERS}
+    phrases = sorted([*lx.FILLER_PHRASES, *((w,) for w in lx.DISCOURSE_OPENERS)], key=len, reverse=True)
     out, dropped, i = [], [], 0
     while i < len(words):
         for phrase in phrases:
@@ -79,8 +81,19 @@ def _targets(vocabulary: frozenset[str]) -> tuple[str, ...]:
     return tuple(sorted(w for w in vocabulary if len(w) >= 3 and w.isalpha()))
 
 
-def correct(word: str, vocabulary: frozenset[str]) -> tuple[str | None, tuple[str, ...]]:
-    """(correction or None, tied candidates): the nearest known word(s) with `word`'s first letter."""
+def _transposed(typed: str, known: str) -> bool:
+    """Whether `typed` is `known` with two neighbouring letters swapped."""
+    if len(typed) != len(known):
+        return False
+    diff = [i for i, (a, b) in enumerate(zip(typed, known)) if a != b]
+    return len(diff) == 2 and diff[1] == diff[0] + 1 and typed[diff[0]] == known[diff[1]] and typed[diff[1]] == known[diff[0]]
+
+
+def correct(word: str, vocabulary: frozenset[str], verb_here: bool = True) -> tuple[str | None, tuple[str, ...]]:
+    """(correction or None, tied candidates): the nearest known word(s) with `word`'s first letter.
+
+    `verb_here` False (the word neither opens the command nor follows 'and' / 'then') rules out
+    the verbs among tied candidates: "the lft cube" is 'left', not 'lift'."""
     limit = 2 if len(word) >= 7 else 1
     pool = [w for w in _targets(vocabulary) if w[0] == word[0] and abs(len(w) - len(word)) <= limit]
     found = process.extract(word, pool, scorer=OSA.distance, score_cutoff=limit, limit=None)
@@ -88,10 +101,15 @@ def correct(word: str, vocabulary: frozenset[str]) -> tuple[str | None, tuple[st
         return None, ()
     best = min(d for _, d, _ in found)
     near = [w for w, d, _ in found if d == best]
-    # Among equally near words, the one sharing most characters in order (Indel ratio) wins.
+    # Two neighbouring letters swapped is the commonest slip ("balck"): such a reading wins; then,
+    # among equally near words, the one sharing most characters in order (Indel ratio).
+    swapped = [w for w in near if _transposed(word, w)]
+    near = swapped or near
     ratio = {w: fuzz.ratio(word, w) for w in near}
     top = max(ratio.values())
     near = sorted(w for w in near if ratio[w] == top)
+    if not verb_here and len(near) > 1:
+        near = [w for w in near if w not in lx.ACTION_WORDS] or near
     meanings = {lx.stem(w).rstrip("s") for w in near}
     if len(meanings) > 1:
         return None, tuple(near[:3])
@@ -102,10 +120,12 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
     """The text a grounder reads, with a note per change (see the module docstring); never raises."""
     if not isinstance(text, str):
         text = "" if text is None else str(text)
+    text, context = command_only(text)
+    text, repaired = repair(text)
     label_words = {w for lab in labels for w in _TOKEN.findall(str(lab).lower())}
     vocab = frozenset(vocabulary) | label_words  # a misspelt brand ("addidas") corrects to its label
     raw = _TOKEN.findall(text.lower().replace("’", "'"))
-    notes: list[str] = []
+    notes: list[str] = [n for n in (context, repaired) if n]
     words: list[str] = []
     for w in raw:
         if w in lx.INFORMAL_WORDS and w not in vocab:
@@ -117,14 +137,25 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
     words, dropped = _drop_fillers(words)
     if dropped:
         notes.append("left out " + ", ".join(f"'{d}'" for d in dict.fromkeys(dropped)))
+    words = comparisons(words, vocab, notes)
     unsure: list[tuple[str, tuple[str, ...]]] = []
     out = []
     for w in words:
+        base = base_form(w, vocab) if w in _PROTECTED else None
+        if base in lx.PLACE_NOUNS:  # "the ends", "the corners": a common word, but its singular is known
+            notes.append(f"read '{w}' as '{base}'")
+            out.append(base)
+            continue
         if (w in vocab or w in label_words or w in _PROTECTED or len(w) < 3 or not w.isalpha()
                 or w in lx.INFORMAL_WORDS):
             out.append(w)
             continue
-        fixed, tied = correct(w, vocab)
+        base = base_form(w, vocab)
+        if base:
+            notes.append(f"read '{w}' as '{base}'")
+            out.append(base)
+            continue
+        fixed, tied = correct(w, vocab | _EXTRA_TARGETS, verb_here=not out or out[-1] in ("and", "then"))
         if fixed:
             notes.append(f"read '{w}' as '{fixed}' (typo)")
             out.append(fixed)
@@ -133,18 +164,10 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
                 unsure.append((w, tied))
                 notes.append(f"'{w}' could be " + " or ".join(f"'{c}'" for c in tied))
             out.append(w)
-    joined = " ".join(out)
-    moved = _PARTICLE.sub(r"\1 up \2", joined)
-    if moved != joined:
-        notes.append("read the verb's 'up' after the object as 'pick up ...'")
-    m = _TAKE_AND_PUT.match(moved)
-    if m:
-        moved = f"{m['verb']} {m['obj']} {m['dest']}"
-        notes.append(f"read 'take ... and {m['verb']} it ...' as one move: '{moved}'")
-    m = _SO_IT_SITS.match(moved)
-    if m:
-        moved = f"{m['head']} {m['dest']}"
-        notes.append(f"read 'so it sits ...' as the destination: '{moved}'")
+    out, dropped = _drop_fillers(out)  # a politeness word that was misspelt
+    if dropped:
+        notes.append("left out " + ", ".join(f"'{d}'" for d in dict.fromkeys(dropped)))
+    moved = rephrase(" ".join(out), vocab, notes)
     return Normalized(moved, tuple(notes), tuple(unsure))
 
 

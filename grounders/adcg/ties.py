@@ -1,0 +1,130 @@
+"""A superlative picks one: break a tie the factors left among objects that the words' superlative
+ranks clearly apart ("the mug furthest to my left", "the block closest to me", "the rightmost cube").
+
+ADCG's object factor scores each candidate on its own; on a word order the grammar reads only as
+a flat noun phrase it may rate two mugs alike for "furthest to my left" although one is plainly
+further left. `break_tie` reads the superlative and its direction from the words (the person's
+frame, or the robot's after "your" / "robot"), ranks the tied objects along it with
+world/space.py's `axis_value`, and keeps the first when it leads the second by at least
+space.CORPUS_LEAD (what "the leftmost" means in the corpus); otherwise the tie stands and the
+dialog asks. A superlative about a landmark ("left of the nearest mug") is not the referent's and
+breaks nothing; one relative to a landmark ("the block closest to the red tower") ranks by the
+distance to what the landmark's words ground to (`landmark_tie`, by space.CORPUS_NEAREST_LEAD). "top" / "bottom" / "on top of" rank by height where the tied objects stand at
+different heights (space.CORPUS_HEIGHT_LEAD apart; flat ones are the direction words' case).
+"""
+
+from __future__ import annotations
+
+from grounders import lexicon as lx
+from world import space
+from world.scene import Scene
+
+# superlative -> the direction it ranks by when no direction word follows it
+_SUPERLATIVES = {"leftmost": "left", "rightmost": "right", "nearest": "front", "closest": "front",
+                 "farthest": "back", "furthest": "back", "frontmost": "front", "backmost": "back"}
+_ROBOT = {"your", "you", "robot", "robot's", "yourself"}
+# words that rank by height; on candidates that lie flat they mean far / near, as on a board (features.py)
+_VERTICAL = {"top": 1.0, "topmost": 1.0, "highest": 1.0, "uppermost": 1.0, "on_top_of": 1.0,
+             "bottom": -1.0, "bottommost": -1.0, "lowest": -1.0}
+_WINDOW = 4  # words after the superlative that may name its direction ("furthest to my left")
+
+
+def _first_noun(words: list[str]) -> int | None:
+    return next((i for i, w in enumerate(words) if w in lx.KIND_WORDS or w in lx.GENERIC_NOUNS), None)
+
+
+def direction_of(words: list[str]) -> tuple[str, str] | None:
+    """(direction, frame) the referent's superlative ranks by, else None."""
+    head = _first_noun(words)
+    for i, w in enumerate(words):
+        if w not in _SUPERLATIVES:
+            continue
+        window = words[i + 1:i + 1 + _WINDOW]
+        noun = _first_noun(window)
+        if noun is not None and (head is None or i + 1 + noun != head):
+            return None  # "left of the nearest mug": the superlative is the landmark's
+        frame = "robot" if any(x in _ROBOT for x in window[: noun if noun is not None else None]) else "user"
+        side = next((lx.DIRECTION_WORDS[x] for x in window[: noun if noun is not None else None]
+                     if lx.DIRECTION_WORDS.get(x) in ("left", "right", "front", "back")), None)
+        if side is None:
+            side = _SUPERLATIVES[w]
+            if frame == "robot" and w in ("nearest", "closest", "farthest", "furthest"):
+                side = "front" if w in ("nearest", "closest") else "back"  # "closest to you": near the robot
+        return side, frame
+    return None
+
+
+def _height_tie(words: list[str], tied: list[int], scene: Scene) -> tuple[int, str] | None:
+    """"the top one", "the block on top of the short stack": the highest of `tied` when they stand at
+    different heights (by space.CORPUS_HEIGHT_LEAD)."""
+    sign = next((_VERTICAL[w] for w in words if w in _VERTICAL), None)
+    if sign is None:
+        return None
+    zs = {i: scene.by_id(i).position[2] for i in tied}
+    if max(zs.values()) - min(zs.values()) < space.BOARD_FLAT_Z:
+        return None  # flat: "top" is the far side, which the direction words rank
+    ranked = sorted(tied, key=lambda i: -sign * zs[i])
+    lead = sign * (zs[ranked[0]] - zs[ranked[1]])
+    if lead < space.CORPUS_HEIGHT_LEAD:
+        return None
+    return ranked[0], (f"objects {', '.join(map(str, sorted(tied)))} fit the words alike; "
+                       f"{ranked[0]} stands {lead * 100:.0f} cm {'higher' if sign > 0 else 'lower'}")
+
+
+def landmark_of(words: list[str]) -> tuple[str, list[str]] | None:
+    """('near' or 'far', the landmark's words) for the referent's "closest to the bowl", "farthest
+    from the red tower"; None when the superlative is about the person or the robot, or absent."""
+    for i, w in enumerate(words):
+        if w not in ("nearest", "closest", "farthest", "furthest"):
+            continue
+        rest = words[i + 1:]
+        if rest[:1] and rest[0] in ("to", "from"):
+            rest = rest[1:]
+        elif not rest[:1] or rest[0] not in ("the", "that", "this", "a"):
+            return None  # "the nearest mug": the referent's own superlative
+        noun = next((k for k, x in enumerate(rest[:_WINDOW])
+                     if x in lx.KIND_WORDS or x in lx.GENERIC_NOUNS or x in lx.CONTAINER_WORDS), None)
+        if noun is None or any(x in _ROBOT or x in lx.ME_WORDS for x in rest[:noun]):
+            return None
+        return ("near" if w in ("nearest", "closest") else "far"), rest[:noun + 1]
+    return None
+
+
+def landmark_tie(words: list[str], tied: list[int], landmark: tuple[int, ...], scene: Scene) -> tuple[int, str] | None:
+    """The one of `tied` nearest (or farthest from) the `landmark` objects' centre, when it leads the
+    next by space.CORPUS_NEAREST_LEAD; else None."""
+    read = landmark_of(words)
+    pool = [i for i in tied if i not in landmark]
+    if read is None or not landmark or len(pool) < 2:
+        return None
+    points = [scene.by_id(i).position for i in landmark]
+    cx, cy = sum(p[0] for p in points) / len(points), sum(p[1] for p in points) / len(points)
+    sign = 1.0 if read[0] == "near" else -1.0
+    gap = {i: sign * ((scene.by_id(i).position[0] - cx) ** 2 + (scene.by_id(i).position[1] - cy) ** 2) ** 0.5 for i in pool}
+    ranked = sorted(pool, key=lambda i: gap[i])
+    lead = gap[ranked[1]] - gap[ranked[0]]
+    if lead < space.CORPUS_NEAREST_LEAD:
+        return None
+    return ranked[0], (f"objects {', '.join(map(str, sorted(tied)))} fit the words alike; {ranked[0]} is "
+                       f"{lead * 100:.0f} cm {'nearer to' if sign > 0 else 'farther from'} '{' '.join(read[1])}'")
+
+
+def break_tie(words: list[str], tied: list[int], scene: Scene) -> tuple[int, str] | None:
+    """(the object the superlative picks among `tied`, a note), or None when it does not pick one."""
+    if len(tied) < 2:
+        return None
+    read = direction_of(words)
+    if read is None:
+        return _height_tie(words, tied, scene)
+    side, frame = read
+    ranked = sorted(tied, key=lambda i: -space.axis_value(scene.by_id(i), side, scene.user, frame))
+    lead = (space.axis_value(scene.by_id(ranked[0]), side, scene.user, frame)
+            - space.axis_value(scene.by_id(ranked[1]), side, scene.user, frame))
+    if lead < space.CORPUS_LEAD:
+        return None
+    who = "your" if frame == "robot" else "the person's"
+    return ranked[0], (f"objects {', '.join(map(str, sorted(tied)))} fit the words alike; the superlative "
+                       f"picks {ranked[0]}, {lead * 100:.0f} cm further {side} in {who} view")
+
+
+__all__ = ["break_tie", "direction_of", "landmark_of", "landmark_tie"]
