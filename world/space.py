@@ -14,10 +14,10 @@ footprints), that is a separate named constant below, with the reason beside it.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 from world.frames import frame_coords, user_to_robot
-from world.scene import REACH_X, REACH_Y, Scene, SceneObject
+from world.scene import REACH_RADIUS, REACH_X, REACH_Y, Scene, SceneObject
 
 # --- the table ------------------------------------------------------------------------------
 TABLE_CENTRE = ((REACH_X[0] + REACH_X[1]) / 2, (REACH_Y[0] + REACH_Y[1]) / 2)  # robot frame: the middle of the reach
@@ -101,6 +101,9 @@ BETWEEN_MIN_RADIUS = 0.02  # metres: ...but at least this far
 
 # --- free spots (placement) -------------------------------------------------------------------
 CLEARANCE = 0.045  # metres between footprints: room for the fingers to let go now and to grasp it again later
+# With a hand check (`fits`, world/room.py) a crowded place may also offer spots this tight: the
+# grasp planner, not the margin, then says whether the fingers have room.
+TIGHT_CLEARANCE = 0.012
 BESIDE_SCALES = (1.0, 1.25, 1.5, 1.8)  # "next to": spots at these multiples of the touching distance plus CLEARANCE
 FAN_DEGREES = 30.0  # "left of" may also be a little in front or behind when straight left is taken
 NEAR_MAX_RADIUS = 0.25  # metres: how far round a point placement looks for a free spot
@@ -285,13 +288,22 @@ def midpoint(points: Sequence[Sequence[float]]) -> tuple[float, float] | None:
 
 
 # --- free spots ---------------------------------------------------------------------------------
-def is_free(scene: Scene, obj: SceneObject, xy: tuple[float, float]) -> bool:
-    """Inside the reach and CLEARANCE clear of every object except `obj` itself."""
+def is_free(scene: Scene, obj: SceneObject, xy: tuple[float, float], clearance: float = CLEARANCE) -> bool:
+    """Inside the reach (the box and REACH_RADIUS from the base) and `clearance` clear of every
+    object except `obj` itself."""
     x, y = xy
-    if not (REACH_X[0] <= x <= REACH_X[1] and REACH_Y[0] <= y <= REACH_Y[1]):
+    if not (REACH_X[0] <= x <= REACH_X[1] and REACH_Y[0] <= y <= REACH_Y[1]) or math.hypot(x, y) > REACH_RADIUS:
         return False
-    return all(math.dist(xy, other.position[:2]) >= obj.radius + other.radius + CLEARANCE
+    return all(math.dist(xy, other.position[:2]) >= obj.radius + other.radius + clearance
                for other in scene.objects if other.id != obj.id)
+
+
+Fits = Callable[[tuple[float, float]], bool]  # a hand check on a free spot (world/room.py's fits_for)
+
+
+def _usable(scene: Scene, obj: SceneObject, xy: tuple[float, float], fits: Fits | None,
+            clearance: float = CLEARANCE) -> bool:
+    return is_free(scene, obj, xy, clearance) and (fits is None or fits(xy))
 
 
 def _fanned(direction: tuple[float, float], degrees: float = FAN_DEGREES) -> list[tuple[float, float]]:
@@ -310,43 +322,51 @@ NEXT_TO_DIRECTIONS = [(1, 0), (-1, 0), (0, 1), (0, -1)] + [(a * math.sqrt(0.5), 
 
 
 def spots_beside(scene: Scene, obj: SceneObject, landmark: SceneObject, relation: str, user: str,
-                 frame: str | None, max_tries: int) -> list[tuple[float, float]]:
+                 frame: str | None, max_tries: int, fits: Fits | None = None) -> list[tuple[float, float]]:
     """Free spots for `obj` `relation` (a side or NEXT_TO) `landmark`, nearest first (maybe none).
 
     Tries BESIDE_SCALES multiples of the touching distance plus CLEARANCE: straight to the
-    side and fanned by FAN_DEGREES for a side, the sides then the corners for next to.
+    side and fanned by FAN_DEGREES for a side, the sides then the corners for next to. With a
+    hand check `fits`, every spot must pass it, and a crowded landmark also gets the same
+    spots at TIGHT_CLEARANCE (and, for next to, any such spot within NEXT_TO_MAX).
     """
     dirs = _fanned(SIDE_OF[relation]) if relation in SIDE_OF else NEXT_TO_DIRECTIONS
     gap = obj.radius + landmark.radius + CLEARANCE
-    spots = []
-    for scale in BESIDE_SCALES:
-        for dl, dn in dirs:
-            dx, dy = offset(user, frame, dl * gap * scale, dn * gap * scale)
-            xy = (landmark.position[0] + dx, landmark.position[1] + dy)
-            if relation == NEXT_TO and math.dist(xy, landmark.position[:2]) >= NEXT_TO_MAX:
-                continue  # a spot a person would not call "next to" it (relation_holds)
-            if is_free(scene, obj, xy):
-                spots.append(xy)
-    if relation == NEXT_TO and len(spots) < max_tries:  # crowded round it: any free spot still next to it
-        ring = spots_near(scene, obj, tuple(landmark.position[:2]), 8 * max_tries, max_radius=NEXT_TO_MAX)
-        spots += [xy for xy in ring if xy not in spots and math.dist(xy, landmark.position[:2]) < NEXT_TO_MAX]
+    spots: list[tuple[float, float]] = []
+    for clearance in (CLEARANCE, TIGHT_CLEARANCE) if fits is not None else (CLEARANCE,):
+        if clearance != CLEARANCE and len(spots) >= max_tries:
+            break
+        for scale in BESIDE_SCALES:
+            for dl, dn in dirs:
+                dx, dy = offset(user, frame, dl * gap * scale, dn * gap * scale)
+                xy = (landmark.position[0] + dx, landmark.position[1] + dy)
+                if relation == NEXT_TO and math.dist(xy, landmark.position[:2]) >= NEXT_TO_MAX:
+                    continue  # a spot a person would not call "next to" it (relation_holds)
+                if xy not in spots and _usable(scene, obj, xy, fits, clearance):
+                    spots.append(xy)
+        if relation == NEXT_TO and len(spots) < max_tries:  # crowded round it: any free spot still next to it
+            ring = spots_near(scene, obj, tuple(landmark.position[:2]), 8 * max_tries, max_radius=NEXT_TO_MAX,
+                              fits=fits, clearance=clearance)
+            spots += [xy for xy in ring if xy not in spots and math.dist(xy, landmark.position[:2]) < NEXT_TO_MAX]
     return spots[:max_tries]
 
 
 def spots_near(scene: Scene, obj: SceneObject, xy: tuple[float, float], max_tries: int,
-               max_radius: float = NEAR_MAX_RADIUS, exact_first: bool = False) -> list[tuple[float, float]]:
-    """Free spots nearest `xy` on rings RING_STEP apart out to `max_radius` (a deterministic order).
+               max_radius: float = NEAR_MAX_RADIUS, exact_first: bool = False, fits: Fits | None = None,
+               clearance: float = CLEARANCE) -> list[tuple[float, float]]:
+    """Free spots nearest `xy` on rings RING_STEP apart out to `max_radius` (a deterministic order),
+    each passing the hand check `fits` when one is given.
 
     `exact_first` offers `xy` itself even when it looks tight.
     """
-    spots = [xy] if exact_first or is_free(scene, obj, xy) else []
+    spots = [xy] if exact_first or _usable(scene, obj, xy, fits, clearance) else []
     for ring in range(1, int(max_radius / RING_STEP) + 1):
         r = ring * RING_STEP
         n = 8 * ring
         for k in range(n):
             a = 2 * math.pi * k / n
             cand = (xy[0] + r * math.cos(a), xy[1] + r * math.sin(a))
-            if is_free(scene, obj, cand):
+            if _usable(scene, obj, cand, fits, clearance):
                 spots.append(cand)
                 if len(spots) >= max_tries:
                     return spots
@@ -354,19 +374,19 @@ def spots_near(scene: Scene, obj: SceneObject, xy: tuple[float, float], max_trie
 
 
 def spots_between(scene: Scene, obj: SceneObject, first: SceneObject, second: SceneObject,
-                  max_tries: int) -> list[tuple[float, float]]:
+                  max_tries: int, fits: Fits | None = None) -> list[tuple[float, float]]:
     """Free spots between two objects: their midpoint first, then the nearest around it, no
     farther than their spacing over BETWEEN_RADIUS_DIVISOR (beyond that it is no longer between)."""
     mid = ((first.position[0] + second.position[0]) / 2, (first.position[1] + second.position[1]) / 2)
     radius = max(BETWEEN_MIN_RADIUS, distance(first, second) / BETWEEN_RADIUS_DIVISOR)
-    return spots_near(scene, obj, mid, max_tries, max_radius=radius)
+    return spots_near(scene, obj, mid, max_tries, max_radius=radius, fits=fits)
 
 
 def spots_in_region(scene: Scene, obj: SceneObject, region: str, user: str, frame: str | None,
-                    max_tries: int) -> list[tuple[float, float]]:
+                    max_tries: int, fits: Fits | None = None) -> list[tuple[float, float]]:
     """Free spots in a table region: round the REGION_PLACE_OFFSET spot, within REGION_PLACE_RADIUS."""
     spot = region_point(region, user, frame, REGION_PLACE_OFFSET)
-    return spots_near(scene, obj, spot, max_tries, max_radius=REGION_PLACE_RADIUS)
+    return spots_near(scene, obj, spot, max_tries, max_radius=REGION_PLACE_RADIUS, fits=fits)
 
 
 __all__ = [
@@ -381,7 +401,7 @@ __all__ = [
     "LINE_RESIDUAL", "TOWER_OFFSET", "BOARD_FLAT_Z", "SPREAD_FLOOR",
     "BETWEEN_INSIDE", "BETWEEN_SCALE", "BETWEEN_TIE", "BETWEEN_NEAR", "BETWEEN_MAX_RATIO", "BETWEEN_MIN_SPACING",
     "BETWEEN_PLACE_SPACING", "BETWEEN_RADIUS_DIVISOR", "BETWEEN_MIN_RADIUS",
-    "CLEARANCE", "BESIDE_SCALES", "FAN_DEGREES", "NEAR_MAX_RADIUS", "RING_STEP", "MOVED_TOLERANCE", "PLACE_CHECK_TOLERANCE",
+    "CLEARANCE", "TIGHT_CLEARANCE", "Fits", "BESIDE_SCALES", "FAN_DEGREES", "NEAR_MAX_RADIUS", "RING_STEP", "MOVED_TOLERANCE", "PLACE_CHECK_TOLERANCE",
     "MOVE_STEP", "stepped_point", "past_end",
     "coords", "axis_value", "table_centre", "offset", "distance", "closeness", "side_lead", "on_top", "relation_score",
     "relation_holds", "plain_relation", "region_margin", "in_region", "table_place", "clamp_to_reach",

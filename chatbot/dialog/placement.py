@@ -3,13 +3,14 @@ object: a free spot.
 
 Directions follow world/frames.py: the user's frame unless the words said "your" (the
 robot's). A spot is free when it is inside the arm's reach and clear of every other
-object by a margin; the sim still verifies the place physically.
+object by a margin, and the hand has room there (world/room.py: to let go, to pick it up
+again, and not to box in a neighbour); the sim still verifies the place physically.
 """
 
 from __future__ import annotations
 
 from grounders.lexicon import PLACE_REGIONS, SIDE_RELATIONS
-from world import space
+from world import room, space
 from world.frames import LEFT, NEAR, ROBOT_LEFT, ROBOT_NEAR
 from world.scene import Scene, SceneObject
 from world.space import CLEARANCE, FAN_DEGREES, NEAR_MAX_RADIUS
@@ -34,7 +35,7 @@ def is_free(scene: Scene, obj: SceneObject, xy: tuple[float, float]) -> bool:
 def beside(scene: Scene, obj: SceneObject, landmark: SceneObject, relation: str, user: str,
            frame: str | None) -> list[tuple[float, float]]:
     """Free spots `relation` ("left of", "next to", ...) `landmark`, nearest first (maybe none)."""
-    return space.spots_beside(scene, obj, landmark, relation, user, frame, MAX_TRIES)
+    return space.spots_beside(scene, obj, landmark, relation, user, frame, MAX_TRIES, room.fits_for(scene, obj))
 
 
 def near(scene: Scene, obj: SceneObject, xy: tuple[float, float], max_radius: float = NEAR_MAX_RADIUS,
@@ -44,17 +45,19 @@ def near(scene: Scene, obj: SceneObject, xy: tuple[float, float], max_radius: fl
     `exact_first` offers `xy` itself even when it looks tight ("put it back" where it stood
     in a row 1 cm from its neighbours: the sim judges the fingers' room).
     """
-    return space.spots_near(scene, obj, xy, MAX_TRIES, max_radius=max_radius, exact_first=exact_first)
+    return space.spots_near(scene, obj, xy, MAX_TRIES, max_radius=max_radius, exact_first=exact_first,
+                            fits=room.fits_for(scene, obj))
 
 
 def between(scene: Scene, obj: SceneObject, first: SceneObject, second: SceneObject) -> list[tuple[float, float]]:
     """Free spots between two objects: their midpoint first, then the nearest free spots around it."""
-    return space.spots_between(scene, obj, first, second, MAX_TRIES)
+    return space.spots_between(scene, obj, first, second, MAX_TRIES, room.fits_for(scene, obj))
 
 
 def region(scene: Scene, obj: SceneObject, region: str, user: str, frame: str | None) -> list[tuple[float, float]]:
     """Free spots in a table region ("left", "middle", "back", ...) of the arm's reach."""
-    return space.spots_in_region(scene, obj, PLACE_REGIONS.get(region, "middle"), user, frame, MAX_TRIES)
+    return space.spots_in_region(scene, obj, PLACE_REGIONS.get(region, "middle"), user, frame, MAX_TRIES,
+                                  room.fits_for(scene, obj))
 
 
 __all__ = ["CLEARANCE", "FAN_DEGREES", "MAX_TRIES", "DIRECTION_OF", "REGION_OF", "frame_axes", "is_free", "beside",

@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from chatbot.clarify.claims import read_claims
-from chatbot.dialog import actions, placement
+from chatbot.dialog import actions, layouts, placement
 from chatbot.dialog.context import TurnContext
 from chatbot.dialog.events import Failed, Placed, Refused, Undone
 from chatbot.dialog.finding import find
@@ -29,11 +29,10 @@ from chatbot.dialog.steps import Step
 from grounders.router import words_of
 from world import space
 from world.checks import standing_on as resting_ids
-from world.scene import REACH_X, REACH_Y, Scene
+from world.scene import Scene
 
 ANNOUNCE_AT = 3  # a plan of this many moves or more is said before it runs
 GROUP_TOUCH = 0.03  # metres of air at most between a spot "in the group" and its nearest member
-ROW_MIN_GAP = 0.02  # metres between footprints in a row closed up to fit the reach (the sim checks the fingers)
 _SIZE_RANK = {"small": 0, "medium": 1, "large": 2}
 _STRUCTURE = re.compile(r"\b(?:tower|stack|pile|row|line|column|group|cluster|bunch)\b", re.I)
 _SAME_COLOUR = re.compile(r"\b(?:of\s+)?the\s+same\s+colou?r\b", re.I)
@@ -44,7 +43,7 @@ _RELATIONAL = re.compile(r"\b(?:on|in|at|of|near|next|beside|left|right|front|be
 @dataclass
 class Move:
     """One pick and place: `obj` goes `how` (("on", id), ("by", relation, id), ("between", a, b),
-    ("region", region, frame), ("give",), ("table", xy), ("back",), ("xy", (x, y), support))."""
+    ("region", region, frame), ("give",), ("table", xy), ("back",), ("xy", (x, y), support), ("row", (x, y)))."""
 
     obj: int
     how: tuple
@@ -417,7 +416,7 @@ def _moves(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
             tower = sorted(objs, key=lambda k: -scene.by_id(k).position[2])
             out.extend(Move(k, ("table_near", tower[-1])) for k in tower[:-1])
         elif step.kind == "row":
-            out.extend(_row_moves(scene, objs, step.region or "front"))
+            out.extend(Move(k, ("row", xy)) for k, xy in layouts.row_spots(scene, objs, step.region or "front"))
         elif step.kind == "same":
             last = st.last_move
             if not last:
@@ -487,44 +486,6 @@ def _said_order(ctx: TurnContext, objs: list[int], step: Step) -> list[int] | No
         out.append(best)
         left.remove(best)
     return out
-
-
-def _row_moves(scene: Scene, objs: list[int], region: str) -> list[Move]:
-    """A row along a table region (the user's frame), in the order the objects stand across it."""
-    region = {"near side": "front", "far side": "back"}.get(region, region)
-    user = scene.user
-    along = "left" if region in ("front", "back", "middle") else "front"
-    order = sorted(objs, key=lambda k: -space.axis_value(scene.by_id(k), along, user))
-    footprint = max(scene.by_id(k).radius for k in objs) * 2 * math.sqrt(2)
-    room = (REACH_X[1] - REACH_X[0] if along == "front" and user in ("front", "behind") or
-            along == "left" and user in ("left", "right") else REACH_Y[1] - REACH_Y[0]) - 2 * space.REACH_INSET - footprint
-    width = footprint + space.CLEARANCE
-    if len(objs) > 1:  # a long row closes up to fit the reach, down to ROW_MIN_GAP between footprints
-        width = max(footprint + ROW_MIN_GAP, min(width, room / (len(objs) - 1)))
-    cx, cy = space.region_point(region, user, "user", (0.2, 0.14))
-    n = len(order)
-    spots = []
-    for j in range(n):
-        t = ((n - 1) / 2 - j) * width
-        dx, dy = space.offset(user, "user", t, 0.0) if along == "left" else space.offset(user, "user", 0.0, t)
-        spots.append((cx + dx, cy + dy))
-    # slide the whole row back inside the reach, keeping its spacing
-    lo_x, hi_x = REACH_X[0] + space.REACH_INSET, REACH_X[1] - space.REACH_INSET
-    lo_y, hi_y = REACH_Y[0] + space.REACH_INSET, REACH_Y[1] - space.REACH_INSET
-    xs, ys = [x for x, _ in spots], [y for _, y in spots]
-    sx = (lo_x - min(xs)) if min(xs) < lo_x else (hi_x - max(xs)) if max(xs) > hi_x else 0.0
-    sy = (lo_y - min(ys)) if min(ys) < lo_y else (hi_y - max(ys)) if max(ys) > hi_y else 0.0
-    spots = [(x + sx, y + sy) for x, y in spots]
-    # the line nearest that side whose every spot is clear of the objects not in the row
-    others = Scene(tuple(o for o in scene.objects if o.id not in objs), user=user)
-    for across in (0.0, -0.04, -0.08, 0.04, -0.12, 0.08):
-        for shift in (0.0, 0.04, -0.04, 0.08, -0.08):
-            dl, dn = (shift, across) if along == "left" else (across, shift)
-            ox, oy = space.offset(user, "user", dl, dn)
-            moved = [(x + ox, y + oy) for x, y in spots]
-            if all(space.is_free(others, scene.by_id(k), xy) for k, xy in zip(order, moved)):
-                return [Move(k, ("xy", xy, None)) for k, xy in zip(order, moved)]
-    return [Move(k, ("xy", xy, None)) for k, xy in zip(order, spots)]
 
 
 # ----- running ---------------------------------------------------------------------------------------
@@ -662,6 +623,9 @@ def _place(ctx: TurnContext, scene: Scene, move: Move) -> actions.Done:
     if kind == "xy":
         spots = [how[1]] + placement.near(scene, obj, how[1], max_radius=0.1)
         return actions.place_at(sim, scene, obj_id, spots, "down in the row")
+    if kind == "row":  # a spot layouts.row_spots checked ahead; only a hair off it keeps the line
+        spots = [how[1]] + placement.near(scene, obj, how[1], max_radius=space.RING_STEP)
+        return actions.place_at(sim, scene, obj_id, spots, "down in the row")
     if kind == "back":
         origin = ctx.st.origins.get(obj_id)
         if origin is None:
@@ -670,8 +634,11 @@ def _place(ctx: TurnContext, scene: Scene, move: Move) -> actions.Done:
         return _to_pose(sim, scene, obj_id, origin, "back where it was")
     if kind == "aside":
         other = scene.by_id(how[1])
-        spots = [s for s in placement.near(scene, obj, other.position[:2], max_radius=0.3)
-                 if math.dist(s, other.position[:2]) > 0.08 and math.dist(s, ctx.st.origins[obj_id][0][:2]) > 0.06]
+        spots = layouts.park_spots(scene.with_objects(tuple(o.moved(ctx.st.origins[obj_id][0]) if o.id == obj_id else o
+                                                            for o in scene.objects)), obj_id, other.id,
+                                   placement.MAX_TRIES) or \
+            [s for s in placement.near(scene, obj, other.position[:2], max_radius=0.3)
+             if math.dist(s, other.position[:2]) > 0.08 and math.dist(s, ctx.st.origins[obj_id][0][:2]) > 0.06]
         return actions.place_at(sim, scene, obj_id, spots, "aside for a moment")
     if kind == "group":  # a free spot touching the group
         members = [scene.by_id(k) for k in how[1] if k in scene.ids and k != obj_id]

@@ -1,0 +1,83 @@
+"""Whether the hand can use a free spot: pure geometry over a Scene, no physics.
+
+A spot that world/space.py calls free (clear of every footprint by a margin) may still be
+useless in a crowded scene: the fingers or the wrist (world/grasp.py's `HandModel`, turned
+with the hand's yaw) would meet a tall neighbour, so the sim refuses to let go there, or the
+object could not be picked up again afterwards, or it would leave a neighbour that can be
+picked now with no room for the hand. `spot_fits` asks the grasp planner all three before a
+spot is offered (the first only when the grasp the object will be carried by is known:
+`release_fits` turns that grasp as world/placing.py does); the sim still checks and verifies
+the place itself.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+from world.arm import wrap_yaw
+from world.config import SimConfig
+from world.grasp import MAX_OPENING, OPEN_MARGIN, Grasp, clearance, plan_grasp
+from world.scene import Scene, SceneObject
+
+_DROP_GAP = SimConfig().drop_gap
+NEIGHBOUR_REACH = 0.15  # metres of air beyond both footprints within which a new object may crowd a neighbour's grasp
+
+
+def _on_table(obj: SceneObject, xy: tuple[float, float]) -> tuple[float, float, float]:
+    return (float(xy[0]), float(xy[1]), obj.height / 2)
+
+
+def _graspable(obj: SceneObject, position, others: list[tuple[SceneObject, tuple]]) -> bool:
+    return isinstance(plan_grasp(obj, position, obj.yaw, others), Grasp)
+
+
+def release_fits(obj: SceneObject, xy: tuple[float, float], grasp: Grasp, grasped_at,
+                 others: list[tuple[SceneObject, tuple]]) -> bool:
+    """Whether the hand, holding `obj` by `grasp` (planned with `obj` at `grasped_at`), has room to let
+    go of it on the table over `xy`, turned a quarter either way if need be (world/placing.py). The
+    wrist may carry it half a turn round (its housing then on the other side), so a turn counts
+    only when both wrist turns have room."""
+    off = (grasp.point[0] - grasped_at[0], grasp.point[1] - grasped_at[1])
+    hang = grasp.z - (grasped_at[2] - obj.height / 2)
+    release_z = _DROP_GAP + hang
+    opening = min(MAX_OPENING, grasp.width + 2 * OPEN_MARGIN)
+    yaw0 = wrap_yaw(grasp.yaw)
+    for turn in (0.0, math.pi / 2, -math.pi / 2):
+        c, s = math.cos(turn), math.sin(turn)
+        hand = (xy[0] + c * off[0] - s * off[1], xy[1] + s * off[0] + c * off[1])
+        if not any(clearance(hand, release_z, yaw0 + turn + half, opening, others)[1] for half in (0.0, math.pi)):
+            return True
+    return False
+
+
+def spot_fits(scene: Scene, obj: SceneObject, xy: tuple[float, float], carried: int | None = None,
+              grasp: Grasp | None = None) -> bool:
+    """Whether the hand could set `obj` down on the table at `xy` and pick it up again there, without
+    taking the room the hand needs from a neighbour that can be picked now; with `grasp` (how it
+    will be held, planned where it stands in `scene`), also whether it has room to let go there.
+
+    `carried` (besides `obj`) is left out of the neighbours: it is in the hand, not on the table.
+    """
+    away = {obj.id, carried}
+    others = [(o, o.position) for o in scene.objects if o.id not in away]
+    here = _on_table(obj, xy)
+    if grasp is not None and not release_fits(obj, xy, grasp, obj.position, others):
+        return False
+    if not _graspable(obj, here, others):
+        return False
+    for other, pos in others:
+        if math.dist(pos[:2], xy) > obj.radius + other.radius + NEIGHBOUR_REACH:
+            continue
+        rest = [(o, p) for o, p in others if o.id != other.id]
+        if _graspable(other, pos, rest) and not _graspable(other, pos, rest + [(obj, here)]):
+            return False
+    return True
+
+
+def fits_for(scene: Scene, obj: SceneObject, carried: int | None = None) -> Callable[[tuple[float, float]], bool]:
+    """`spot_fits` for one object on one scene, as the spot searches of world/space.py take it."""
+    return lambda xy: spot_fits(scene, obj, xy, carried)
+
+
+__all__ = ["NEIGHBOUR_REACH", "release_fits", "spot_fits", "fits_for"]
