@@ -125,12 +125,17 @@ def _matrix(quat) -> list[list[float]]:
 def mesh_extent(obj: SceneObject, axis: float, z_from: float) -> tuple[float, float]:
     """(lo, hi) of a mesh object along object-frame direction `axis`, over the parts reaching above `z_from`
     (object frame, centre at 0): what must pass between the fingers as they come down."""
+    return _extent(obj.kind, obj.radius, obj.height, axis, z_from)
+
+
+@functools.lru_cache(maxsize=4096)  # a spot search asks the same few axes of the same objects many times
+def _extent(kind: str, radius: float, height: float, axis: float, z_from: float) -> tuple[float, float]:
     d = np.array([math.cos(axis), math.sin(axis), 0.0])
     lo, hi = math.inf, -math.inf
-    for part in _mesh_parts(obj.kind, obj.radius, obj.height):
+    for part in _mesh_parts(kind, radius, height):
         if part[:, 2].max() > z_from:
             proj = part @ d
-            lo, hi = min(lo, proj.min()), max(hi, proj.max())
+            lo, hi = min(lo, float(proj.min())), max(hi, float(proj.max()))
     return lo, hi
 
 
@@ -171,14 +176,9 @@ def _rect_distance(px: float, py: float, cx: float, cy: float, yaw: float, x0: f
     return math.hypot(du, dv)
 
 
-def clearance(point, z: float, yaw: float, opening: float, neighbours,
-              hand: HandModel = HAND) -> tuple[float, tuple[int, ...]]:
-    """Least gap between fingers/palm and the neighbours' footprints; and who is closer than CLEARANCE.
-
-    `neighbours` are (SceneObject, position) pairs; only those tall enough to meet the fingers
-    (or the palm) on their way down count.
-    """
-    least, blocking = math.inf, []
+def _gaps(point, z: float, yaw: float, opening: float, neighbours, hand: HandModel):
+    """(neighbour id, least gap from fingers / palm / wrist / forearm to its footprint) for each
+    neighbour tall enough to meet one of them on the way down."""
     half = opening / 2
     for other, pos in neighbours:
         top = pos[2] + other.height / 2
@@ -197,11 +197,42 @@ def clearance(point, z: float, yaw: float, opening: float, neighbours,
             gaps.append(_rect_distance(pos[0], pos[1], point[0], point[1], to_base, 0.0, FOREARM_LENGTH,
                                        FOREARM_HALF))
         if gaps:
-            gap = min(gaps) - footprint_radius(other)
-            least = min(least, gap)
-            if gap < CLEARANCE:
-                blocking.append(other.id)
+            yield other.id, min(gaps) - footprint_radius(other)
+
+
+def clearance(point, z: float, yaw: float, opening: float, neighbours,
+              hand: HandModel = HAND) -> tuple[float, tuple[int, ...]]:
+    """Least gap between fingers/palm and the neighbours' footprints; and who is closer than CLEARANCE.
+
+    `neighbours` are (SceneObject, position) pairs; only those tall enough to meet the fingers
+    (or the palm) on their way down count.
+    """
+    least, blocking = math.inf, []
+    for oid, gap in _gaps(point, z, yaw, opening, neighbours, hand):
+        least = min(least, gap)
+        if gap < CLEARANCE:
+            blocking.append(oid)
     return least, tuple(blocking)
+
+
+def is_clear(point, z: float, yaw: float, opening: float, neighbours, hand: HandModel = HAND) -> bool:
+    """Whether no neighbour comes closer than CLEARANCE (`clearance` with no blockers), stopping at the first."""
+    return all(gap >= CLEARANCE for _, gap in _gaps(point, z, yaw, opening, neighbours, hand))
+
+
+def can_grasp(obj: SceneObject, position, yaw: float, neighbours, hand: HandModel = HAND) -> bool:
+    """Whether `plan_grasp` would find a grasp, stopping at the first candidate with room."""
+    z = position[2] - obj.height / 2 + grasp_height(obj)
+    options = candidates(obj, position, yaw)
+    if hand.extra_yaws and obj.kind in ("mug", "duck", "teddy", "lego"):
+        n = hand.extra_yaws
+        options = options + candidates(obj, position, yaw, tuple(k * math.pi / n for k in range(n) if k * 2 % n))
+    for point, cyaw, width in options:
+        if width + 2 * MIN_MARGIN > MAX_OPENING or math.hypot(*point) > REACH_RADIUS + REACH_SLACK:
+            continue
+        if is_clear(point, z, cyaw, min(MAX_OPENING, width + 2 * OPEN_MARGIN), neighbours, hand):
+            return True
+    return False
 
 
 def plan_grasp(obj: SceneObject, position, yaw: float, neighbours, hand: HandModel = HAND) -> Grasp | NoGrasp:
@@ -245,4 +276,4 @@ def _best_grasp(obj: SceneObject, options, z: float, neighbours, hand: HandModel
     return NoGrasp("blocked", narrowest, tuple(sorted(blockers)))
 
 
-__all__ = ["HandModel", "HAND", "DISC_HAND", "Grasp", "NoGrasp", "plan_grasp", "grasp_height", "footprint_radius", "clearance", "MAX_OPENING"]
+__all__ = ["HandModel", "HAND", "DISC_HAND", "Grasp", "NoGrasp", "plan_grasp", "can_grasp", "is_clear", "grasp_height", "footprint_radius", "clearance", "MAX_OPENING"]

@@ -17,7 +17,7 @@ from collections.abc import Callable
 
 from world.arm import wrap_yaw
 from world.config import SimConfig
-from world.grasp import MAX_OPENING, OPEN_MARGIN, Grasp, clearance, plan_grasp
+from world.grasp import MAX_OPENING, OPEN_MARGIN, Grasp, can_grasp, is_clear
 from world.scene import Scene, SceneObject
 
 _DROP_GAP = SimConfig().drop_gap
@@ -29,7 +29,7 @@ def _on_table(obj: SceneObject, xy: tuple[float, float]) -> tuple[float, float, 
 
 
 def _graspable(obj: SceneObject, position, others: list[tuple[SceneObject, tuple]]) -> bool:
-    return isinstance(plan_grasp(obj, position, obj.yaw, others), Grasp)
+    return can_grasp(obj, position, obj.yaw, others)
 
 
 def release_fits(obj: SceneObject, xy: tuple[float, float], grasp: Grasp, grasped_at,
@@ -46,7 +46,7 @@ def release_fits(obj: SceneObject, xy: tuple[float, float], grasp: Grasp, graspe
     for turn in (0.0, math.pi / 2, -math.pi / 2):
         c, s = math.cos(turn), math.sin(turn)
         hand = (xy[0] + c * off[0] - s * off[1], xy[1] + s * off[0] + c * off[1])
-        if not any(clearance(hand, release_z, yaw0 + turn + half, opening, others)[1] for half in (0.0, math.pi)):
+        if all(is_clear(hand, release_z, yaw0 + turn + half, opening, others) for half in (0.0, math.pi)):
             return True
     return False
 
@@ -59,25 +59,35 @@ def spot_fits(scene: Scene, obj: SceneObject, xy: tuple[float, float], carried: 
 
     `carried` (besides `obj`) is left out of the neighbours: it is in the hand, not on the table.
     """
+    return fits_for(scene, obj, carried, grasp)(xy)
+
+
+def fits_for(scene: Scene, obj: SceneObject, carried: int | None = None,
+             grasp: Grasp | None = None) -> Callable[[tuple[float, float]], bool]:
+    """`spot_fits` for one object on one scene, as the spot searches of world/space.py take it (what
+    does not depend on the spot, which neighbours can be picked now, is worked out once)."""
     away = {obj.id, carried}
     others = [(o, o.position) for o in scene.objects if o.id not in away]
-    here = _on_table(obj, xy)
-    if grasp is not None and not release_fits(obj, xy, grasp, obj.position, others):
-        return False
-    if not _graspable(obj, here, others):
-        return False
-    for other, pos in others:
-        if math.dist(pos[:2], xy) > obj.radius + other.radius + NEIGHBOUR_REACH:
-            continue
-        rest = [(o, p) for o, p in others if o.id != other.id]
-        if _graspable(other, pos, rest) and not _graspable(other, pos, rest + [(obj, here)]):
+    rests = {other.id: [(o, p) for o, p in others if o.id != other.id] for other, _ in others}
+    pickable_now: dict[int, bool] = {}
+
+    def fits(xy: tuple[float, float]) -> bool:
+        here = _on_table(obj, xy)
+        if grasp is not None and not release_fits(obj, xy, grasp, obj.position, others):
             return False
-    return True
+        if not _graspable(obj, here, others):
+            return False
+        for other, pos in others:
+            if math.dist(pos[:2], xy) > obj.radius + other.radius + NEIGHBOUR_REACH:
+                continue
+            rest = rests[other.id]
+            if other.id not in pickable_now:
+                pickable_now[other.id] = _graspable(other, pos, rest)
+            if pickable_now[other.id] and not _graspable(other, pos, rest + [(obj, here)]):
+                return False
+        return True
 
-
-def fits_for(scene: Scene, obj: SceneObject, carried: int | None = None) -> Callable[[tuple[float, float]], bool]:
-    """`spot_fits` for one object on one scene, as the spot searches of world/space.py take it."""
-    return lambda xy: spot_fits(scene, obj, xy, carried)
+    return fits
 
 
 __all__ = ["NEIGHBOUR_REACH", "release_fits", "spot_fits", "fits_for"]

@@ -22,6 +22,7 @@ ROW_SHIFTS = (0.0, 0.04, -0.04, 0.08, -0.08, 0.12, -0.12)  # metres along the ro
 ROW_REGION_MARGIN = 0.02  # metres inside the region: a landing a little off the spot still stands in it
 ROW_FINE_STEP = 0.02  # metres: the finer grid a crowded table is searched on
 PARK_RADIUS = 0.3  # metres round the swap's objects where a parked one may stand
+PARK_HAND_REACH = 0.2  # metres of air beyond both footprints past which a parked object cannot touch the hand
 
 
 def _moved(scene: Scene, obj_id: int, xy: tuple[float, float]) -> Scene:
@@ -128,26 +129,33 @@ def row_spots(scene: Scene, objs: Sequence[int], region: str) -> list[tuple[int,
 
 def park_spots(scene: Scene, first: int, second: int, max_tries: int) -> list[tuple[float, float]]:
     """Spots to park `first` on while `second` goes where `first` stands and `first` then goes where
-    `second` stood: free for the hand, nearest first, and leaving both of those places usable."""
+    `second` stood: free for the hand, nearest first, far enough from both places for the other
+    object to go there, and (where the table allows it) leaving the hand room at both."""
     a, b = scene.by_id(first), scene.by_id(second)
     a_xy, b_xy = tuple(a.position[:2]), tuple(b.position[:2])
     lifted = _without(scene, first)
-    out = []
-    ring = space.spots_near(lifted, a, a_xy, 200, max_radius=PARK_RADIUS, fits=room.fits_for(lifted, a))
+    apart = a.radius + b.radius + space.TIGHT_CLEARANCE
+    fits = room.fits_for(lifted, a)
+    ring = [xy for xy in space.spots_near(lifted, a, a_xy, 1000, max_radius=PARK_RADIUS)
+            if math.dist(xy, a_xy) >= apart and math.dist(xy, b_xy) >= 2 * a.radius + space.TIGHT_CLEARANCE]
+    # The first object's way back does not depend on where it was parked; the second's way in does
+    # only when the parked one stands within a hand's reach of it.
+    back_fits = room.spot_fits(_without(_moved(scene, second, a_xy), first), a, b_xy)
+    in_fits_far = room.spot_fits(_without(lifted, second), b, a_xy)
+    good, usable = [], []
     for xy in ring:
-        if math.dist(xy, b_xy) <= 0.08 or math.dist(xy, a_xy) <= 0.06:
+        if not fits(xy):
             continue
-        parked = _moved(scene, first, xy)
-        b_gone = _without(parked, second)
-        if not room.spot_fits(b_gone, b, a_xy):
+        usable.append(xy)
+        if not back_fits:
             continue
-        swapped = _moved(parked, second, a_xy)
-        if not room.spot_fits(_without(swapped, first), a, b_xy):
+        near = math.dist(xy, a_xy) < a.radius + b.radius + PARK_HAND_REACH
+        if not (room.spot_fits(_without(_moved(scene, first, xy), second), b, a_xy) if near else in_fits_far):
             continue
-        out.append(xy)
-        if len(out) >= max_tries:
+        good.append(xy)
+        if len(good) >= max_tries:
             break
-    return out
+    return good or usable[:max_tries]
 
 
 __all__ = ["ROW_MIN_GAP", "row_spots", "park_spots"]
