@@ -111,11 +111,15 @@ class _View:
     def draw(self, held: int | None, highlight: int | None) -> list[str]:
         grid = [[" "] * self.cols for _ in range(self.rows)]
         piles = stacks(self.scene, held)
+        discs = [(p[0].position[0], p[0].position[1], p[0].radius) for p in piles]
+        hypot = math.hypot
         for row in range(self.rows):
             for col in range(self.cols):
                 x, y = self.point(row, col)
-                if any(math.hypot(x - p[0].position[0], y - p[0].position[1]) <= p[0].radius for p in piles):
-                    grid[row][col] = "."
+                for px, py, r in discs:
+                    if hypot(x - px, y - py) <= r:
+                        grid[row][col] = "."
+                        break
         taken = [[False] * self.cols for _ in range(self.rows)]
         for pile in sorted(piles, key=lambda p: self.cell(p[0].position)):
             top = pile[-1]

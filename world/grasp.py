@@ -215,13 +215,17 @@ def clearance(point, z: float, yaw: float, opening: float, neighbours,
     return least, tuple(blocking)
 
 
-def is_clear(point, z: float, yaw: float, opening: float, neighbours, hand: HandModel = HAND) -> bool:
-    """Whether no neighbour comes closer than CLEARANCE (`clearance` with no blockers), stopping at the first."""
-    return all(gap >= CLEARANCE for _, gap in _gaps(point, z, yaw, opening, neighbours, hand))
+def is_clear(point, z: float, yaw: float, opening: float, neighbours, hand: HandModel = HAND,
+             margin: float = 0.0) -> bool:
+    """Whether no neighbour comes closer than CLEARANCE + `margin` (with no margin: `clearance` finds
+    no blockers), stopping at the first that does."""
+    return all(gap >= CLEARANCE + margin for _, gap in _gaps(point, z, yaw, opening, neighbours, hand))
 
 
-def can_grasp(obj: SceneObject, position, yaw: float, neighbours, hand: HandModel = HAND) -> bool:
-    """Whether `plan_grasp` would find a grasp, stopping at the first candidate with room."""
+def can_grasp(obj: SceneObject, position, yaw: float, neighbours, hand: HandModel = HAND,
+              margin: float = 0.0) -> bool:
+    """Whether `plan_grasp` would find a grasp (with `margin` more air than it asks for), stopping at
+    the first candidate with room."""
     z = position[2] - obj.height / 2 + grasp_height(obj)
     options = candidates(obj, position, yaw)
     if hand.extra_yaws and obj.kind in ("mug", "duck", "teddy", "lego"):
@@ -230,7 +234,7 @@ def can_grasp(obj: SceneObject, position, yaw: float, neighbours, hand: HandMode
     for point, cyaw, width in options:
         if width + 2 * MIN_MARGIN > MAX_OPENING or math.hypot(*point) > REACH_RADIUS + REACH_SLACK:
             continue
-        if is_clear(point, z, cyaw, min(MAX_OPENING, width + 2 * OPEN_MARGIN), neighbours, hand):
+        if is_clear(point, z, cyaw, min(MAX_OPENING, width + 2 * OPEN_MARGIN), neighbours, hand, margin):
             return True
     return False
 

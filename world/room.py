@@ -21,6 +21,11 @@ from world.grasp import MAX_OPENING, OPEN_MARGIN, Grasp, can_grasp, is_clear
 from world.scene import Scene, SceneObject
 
 _DROP_GAP = SimConfig().drop_gap
+# metres of air beyond what the grasp planner asks for, for a grasp that only comes after a place: a
+# placed object lands a few millimetres off its spot (the sim allows up to 1.5 cm).
+LANDING_MARGIN = 0.006
+ROUND_KINDS = ("can", "ball", "bottle")  # world/grasp.py tries these every pi/8 from whatever yaw they have
+ROUND_TURNS = (0.0, math.pi / 16)
 NEIGHBOUR_REACH = 0.15  # metres of air beyond both footprints within which a new object may crowd a neighbour's grasp
 
 
@@ -28,8 +33,11 @@ def _on_table(obj: SceneObject, xy: tuple[float, float]) -> tuple[float, float, 
     return (float(xy[0]), float(xy[1]), obj.height / 2)
 
 
-def _graspable(obj: SceneObject, position, others: list[tuple[SceneObject, tuple]]) -> bool:
-    return can_grasp(obj, position, obj.yaw, others)
+def _graspable(obj: SceneObject, position, others: list[tuple[SceneObject, tuple]], margin: float = 0.0) -> bool:
+    """Whether `obj` at `position` can be grasped; with a `margin` (a grasp after a place) a round
+    object must also be graspable turned half a candidate step, since it lands at any yaw."""
+    turns = ROUND_TURNS if margin and obj.kind in ROUND_KINDS else (0.0,)
+    return all(can_grasp(obj, position, obj.yaw + t, others, margin=margin) for t in turns)
 
 
 def release_fits(obj: SceneObject, xy: tuple[float, float], grasp: Grasp, grasped_at,
@@ -75,7 +83,7 @@ def fits_for(scene: Scene, obj: SceneObject, carried: int | None = None,
         here = _on_table(obj, xy)
         if grasp is not None and not release_fits(obj, xy, grasp, obj.position, others):
             return False
-        if not _graspable(obj, here, others):
+        if not _graspable(obj, here, others, LANDING_MARGIN):
             return False
         for other, pos in others:
             if math.dist(pos[:2], xy) > obj.radius + other.radius + NEIGHBOUR_REACH:
@@ -83,11 +91,11 @@ def fits_for(scene: Scene, obj: SceneObject, carried: int | None = None,
             rest = rests[other.id]
             if other.id not in pickable_now:
                 pickable_now[other.id] = _graspable(other, pos, rest)
-            if pickable_now[other.id] and not _graspable(other, pos, rest + [(obj, here)]):
+            if pickable_now[other.id] and not _graspable(other, pos, rest + [(obj, here)], LANDING_MARGIN):
                 return False
         return True
 
     return fits
 
 
-__all__ = ["NEIGHBOUR_REACH", "release_fits", "spot_fits", "fits_for"]
+__all__ = ["LANDING_MARGIN", "NEIGHBOUR_REACH", "release_fits", "spot_fits", "fits_for"]

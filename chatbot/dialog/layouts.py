@@ -138,24 +138,30 @@ def park_spots(scene: Scene, first: int, second: int, max_tries: int) -> list[tu
     fits = room.fits_for(lifted, a)
     ring = [xy for xy in space.spots_near(lifted, a, a_xy, 1000, max_radius=PARK_RADIUS)
             if math.dist(xy, a_xy) >= apart and math.dist(xy, b_xy) >= 2 * a.radius + space.TIGHT_CLEARANCE]
-    # The first object's way back does not depend on where it was parked; the second's way in does
-    # only when the parked one stands within a hand's reach of it.
-    back_fits = room.spot_fits(_without(_moved(scene, second, a_xy), first), a, b_xy)
+    # Where the second object goes in does not depend on the parked one unless it stands within a
+    # hand's reach of it; where the first goes back does not depend on it at all (and the sim judges
+    # that exact spot itself). When the table leaves no spot that keeps the second's way in free,
+    # the parked object should at least stay pickable once the second stands in its place.
     in_fits_far = room.spot_fits(_without(lifted, second), b, a_xy)
-    good, usable = [], []
+    good, pickable, usable = [], [], []
     for xy in ring:
         if not fits(xy):
             continue
         usable.append(xy)
-        if not back_fits:
-            continue
-        near = math.dist(xy, a_xy) < a.radius + b.radius + PARK_HAND_REACH
-        if not (room.spot_fits(_without(_moved(scene, first, xy), second), b, a_xy) if near else in_fits_far):
-            continue
-        good.append(xy)
+        parked = _moved(scene, first, xy)
+        if math.dist(xy, a_xy) >= a.radius + b.radius + PARK_HAND_REACH:
+            if in_fits_far:
+                good.append(xy)
+            pickable.append(xy)
+        else:
+            if room.spot_fits(_without(parked, second), b, a_xy):
+                good.append(xy)
+            after = _moved(parked, second, a_xy)
+            if _grasp(after, after.by_id(first)) is not None:
+                pickable.append(xy)
         if len(good) >= max_tries:
             break
-    return good or usable[:max_tries]
+    return good or pickable[:max_tries] or usable[:max_tries]
 
 
 __all__ = ["ROW_MIN_GAP", "row_spots", "park_spots"]
