@@ -204,7 +204,7 @@ def _release_pose(h: Handles, obj: SceneObject, xy, surface: float, support, car
     others = [(o, p) for o, p in h.scene_now() if o.id not in (obj.id, support)]
     best = None
     release_z = surface + h.config.drop_gap + hang
-    for turn in (0.0, math.pi / 2, -math.pi / 2):
+    for turn in release_turns(obj):
         yaw = _release_yaw(h, (*xy, release_z), yaw0 + turn)
         # The object turns with the hand by what the wrist really turns (the wrap may add half a turn).
         c, s = math.cos(yaw - yaw0), math.sin(yaw - yaw0)
@@ -214,6 +214,15 @@ def _release_pose(h: Handles, obj: SceneObject, xy, surface: float, support, car
             return hand, yaw, hang, opening
         best = best or by
     return None, best, hang, opening
+
+
+def release_turns(obj: SceneObject) -> tuple[float, ...]:
+    """The hand turns tried to let go of `obj`: a quarter either way, and for a round object (the same
+    seen from any side) the eighths and sixteenths between, tried only when those have no room."""
+    quarter = (0.0, math.pi / 2, -math.pi / 2)
+    if obj.kind not in ("can", "ball", "bottle"):
+        return quarter
+    return quarter + tuple(sign * k * math.pi / 8 for k in (1, 2, 3) for sign in (1, -1))
 
 
 def _release_yaw(h: Handles, pose, yaw: float) -> float:
@@ -309,4 +318,4 @@ def _verify(h: Handles, obj: SceneObject, plan: Put, before) -> ActionResult:
     return ActionResult(ok=True, action=action, object_id=obj.id, summary=plan.summary, **extra)
 
 
-__all__ = ["Put", "plan_place", "plan_place_on", "put", "STACK_ONTO", "BOWL_BASE"]
+__all__ = ["Put", "plan_place", "plan_place_on", "put", "release_turns", "STACK_ONTO", "BOWL_BASE"]

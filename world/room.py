@@ -18,6 +18,7 @@ from collections.abc import Callable
 from world.arm import wrap_yaw
 from world.config import SimConfig
 from world.grasp import MAX_OPENING, OPEN_MARGIN, Grasp, can_grasp, is_clear
+from world.placing import release_turns
 from world.scene import Scene, SceneObject
 
 _DROP_GAP = SimConfig().drop_gap
@@ -51,7 +52,7 @@ def release_fits(obj: SceneObject, xy: tuple[float, float], grasp: Grasp, graspe
     release_z = _DROP_GAP + hang
     opening = min(MAX_OPENING, grasp.width + 2 * OPEN_MARGIN)
     yaw0 = wrap_yaw(grasp.yaw)
-    for turn in (0.0, math.pi / 2, -math.pi / 2):
+    for turn in release_turns(obj):
         c, s = math.cos(turn), math.sin(turn)
         hand = (xy[0] + c * off[0] - s * off[1], xy[1] + s * off[0] + c * off[1])
         if all(is_clear(hand, release_z, yaw0 + turn + half, opening, others) for half in (0.0, math.pi)):
