@@ -71,10 +71,11 @@ def spot_fits(scene: Scene, obj: SceneObject, xy: tuple[float, float], carried: 
     return fits_for(scene, obj, carried, grasp)(xy)
 
 
-def fits_for(scene: Scene, obj: SceneObject, carried: int | None = None,
-             grasp: Grasp | None = None) -> Callable[[tuple[float, float]], bool]:
+def fits_for(scene: Scene, obj: SceneObject, carried: int | None = None, grasp: Grasp | None = None,
+             neighbours: bool = True) -> Callable[[tuple[float, float]], bool]:
     """`spot_fits` for one object on one scene, as the spot searches of world/space.py take it (what
-    does not depend on the spot, which neighbours can be picked now, is worked out once)."""
+    does not depend on the spot, which neighbours can be picked now, is worked out once).
+    `neighbours=False` leaves out the neighbours' grasps (the object's own release and grasp only)."""
     away = {obj.id, carried}
     others = [(o, o.position) for o in scene.objects if o.id not in away]
     rests = {other.id: [(o, p) for o, p in others if o.id != other.id] for other, _ in others}
@@ -86,7 +87,7 @@ def fits_for(scene: Scene, obj: SceneObject, carried: int | None = None,
             return False
         if not _graspable(obj, here, others, LANDING_MARGIN):
             return False
-        for other, pos in others:
+        for other, pos in others if neighbours else ():
             if math.dist(pos[:2], xy) > obj.radius + other.radius + NEIGHBOUR_REACH:
                 continue
             rest = rests[other.id]
@@ -99,4 +100,10 @@ def fits_for(scene: Scene, obj: SceneObject, carried: int | None = None,
     return fits
 
 
-__all__ = ["LANDING_MARGIN", "NEIGHBOUR_REACH", "release_fits", "spot_fits", "fits_for"]
+def fits_tiers(scene: Scene, obj: SceneObject) -> tuple[Callable[[tuple[float, float]], bool], ...]:
+    """The hand checks a spot search tries in turn: spots that leave every neighbour pickable first,
+    then (a crowded table) spots where only the object itself has the hand's room."""
+    return fits_for(scene, obj), fits_for(scene, obj, neighbours=False)
+
+
+__all__ = ["LANDING_MARGIN", "NEIGHBOUR_REACH", "release_fits", "spot_fits", "fits_for", "fits_tiers"]

@@ -301,6 +301,13 @@ def is_free(scene: Scene, obj: SceneObject, xy: tuple[float, float], clearance: 
 Fits = Callable[[tuple[float, float]], bool]  # a hand check on a free spot (world/room.py's fits_for)
 
 
+def _tiers(fits: Fits | Sequence[Fits] | None) -> list[Fits | None]:
+    """Hand checks strictest first: spots passing one come before those passing only the next."""
+    if fits is None or callable(fits):
+        return [fits]
+    return list(fits)
+
+
 def _usable(scene: Scene, obj: SceneObject, xy: tuple[float, float], fits: Fits | None,
             clearance: float = CLEARANCE) -> bool:
     return is_free(scene, obj, xy, clearance) and (fits is None or fits(xy))
@@ -322,59 +329,68 @@ NEXT_TO_DIRECTIONS = [(1, 0), (-1, 0), (0, 1), (0, -1)] + [(a * math.sqrt(0.5), 
 
 
 def spots_beside(scene: Scene, obj: SceneObject, landmark: SceneObject, relation: str, user: str,
-                 frame: str | None, max_tries: int, fits: Fits | None = None) -> list[tuple[float, float]]:
+                 frame: str | None, max_tries: int, fits: Fits | Sequence[Fits] | None = None) -> list[tuple[float, float]]:
     """Free spots for `obj` `relation` (a side or NEXT_TO) `landmark`, nearest first (maybe none).
 
     Tries BESIDE_SCALES multiples of the touching distance plus CLEARANCE: straight to the
     side and fanned by FAN_DEGREES for a side, the sides then the corners for next to. With a
-    hand check `fits`, every spot must pass it, and a crowded landmark also gets the same
-    spots at TIGHT_CLEARANCE (and, for next to, any such spot within NEXT_TO_MAX).
+    hand check `fits` (or several, strictest first), every spot must pass it, and a crowded
+    landmark also gets the same spots at TIGHT_CLEARANCE (and, for next to, any such spot
+    within NEXT_TO_MAX).
     """
     dirs = _fanned(SIDE_OF[relation]) if relation in SIDE_OF else NEXT_TO_DIRECTIONS
     gap = obj.radius + landmark.radius + CLEARANCE
     spots: list[tuple[float, float]] = []
-    for clearance in (CLEARANCE, TIGHT_CLEARANCE) if fits is not None else (CLEARANCE,):
-        if clearance != CLEARANCE and len(spots) >= max_tries:
-            break
-        for scale in BESIDE_SCALES:
-            for dl, dn in dirs:
-                dx, dy = offset(user, frame, dl * gap * scale, dn * gap * scale)
-                xy = (landmark.position[0] + dx, landmark.position[1] + dy)
-                if relation == NEXT_TO and math.dist(xy, landmark.position[:2]) >= NEXT_TO_MAX:
-                    continue  # a spot a person would not call "next to" it (relation_holds)
-                if xy not in spots and _usable(scene, obj, xy, fits, clearance):
-                    spots.append(xy)
-        if relation == NEXT_TO and len(spots) < max_tries:  # crowded round it: any free spot still next to it
-            ring = spots_near(scene, obj, tuple(landmark.position[:2]), 8 * max_tries, max_radius=NEXT_TO_MAX,
-                              fits=fits, clearance=clearance)
-            spots += [xy for xy in ring if xy not in spots and math.dist(xy, landmark.position[:2]) < NEXT_TO_MAX]
+    checks = _tiers(fits)
+    for check in checks:
+        for clearance in (CLEARANCE, TIGHT_CLEARANCE) if check is not None else (CLEARANCE,):
+            if len(spots) >= max_tries:
+                break
+            for scale in BESIDE_SCALES:
+                for dl, dn in dirs:
+                    dx, dy = offset(user, frame, dl * gap * scale, dn * gap * scale)
+                    xy = (landmark.position[0] + dx, landmark.position[1] + dy)
+                    if relation == NEXT_TO and math.dist(xy, landmark.position[:2]) >= NEXT_TO_MAX:
+                        continue  # a spot a person would not call "next to" it (relation_holds)
+                    if xy not in spots and _usable(scene, obj, xy, check, clearance):
+                        spots.append(xy)
+            if relation == NEXT_TO and len(spots) < max_tries:  # crowded round it: any free spot still next to it
+                ring = spots_near(scene, obj, tuple(landmark.position[:2]), 8 * max_tries, max_radius=NEXT_TO_MAX,
+                                  fits=check, clearance=clearance)
+                spots += [xy for xy in ring if xy not in spots and math.dist(xy, landmark.position[:2]) < NEXT_TO_MAX]
     return spots[:max_tries]
 
 
 def spots_near(scene: Scene, obj: SceneObject, xy: tuple[float, float], max_tries: int,
-               max_radius: float = NEAR_MAX_RADIUS, exact_first: bool = False, fits: Fits | None = None,
-               clearance: float = CLEARANCE) -> list[tuple[float, float]]:
+               max_radius: float = NEAR_MAX_RADIUS, exact_first: bool = False,
+               fits: Fits | Sequence[Fits] | None = None, clearance: float = CLEARANCE) -> list[tuple[float, float]]:
     """Free spots nearest `xy` on rings RING_STEP apart out to `max_radius` (a deterministic order),
-    each passing the hand check `fits` when one is given.
+    each passing the hand check `fits` when one is given (several: strictest first, and spots
+    that pass only a later one come after).
 
     `exact_first` offers `xy` itself even when it looks tight.
     """
-    spots = [xy] if exact_first or _usable(scene, obj, xy, fits, clearance) else []
-    for ring in range(1, int(max_radius / RING_STEP) + 1):
-        r = ring * RING_STEP
-        n = 8 * ring
-        for k in range(n):
-            a = 2 * math.pi * k / n
-            cand = (xy[0] + r * math.cos(a), xy[1] + r * math.sin(a))
-            if _usable(scene, obj, cand, fits, clearance):
-                spots.append(cand)
-                if len(spots) >= max_tries:
-                    return spots
+    spots = [xy] if exact_first else []
+    for check in _tiers(fits):
+        if len(spots) >= max_tries:
+            break
+        if xy not in spots and _usable(scene, obj, xy, check, clearance):
+            spots.append(xy)
+        for ring in range(1, int(max_radius / RING_STEP) + 1):
+            r = ring * RING_STEP
+            n = 8 * ring
+            for k in range(n):
+                a = 2 * math.pi * k / n
+                cand = (xy[0] + r * math.cos(a), xy[1] + r * math.sin(a))
+                if cand not in spots and _usable(scene, obj, cand, check, clearance):
+                    spots.append(cand)
+                    if len(spots) >= max_tries:
+                        return spots
     return spots
 
 
 def spots_between(scene: Scene, obj: SceneObject, first: SceneObject, second: SceneObject,
-                  max_tries: int, fits: Fits | None = None) -> list[tuple[float, float]]:
+                  max_tries: int, fits: Fits | Sequence[Fits] | None = None) -> list[tuple[float, float]]:
     """Free spots between two objects: their midpoint first, then the nearest around it, no
     farther than their spacing over BETWEEN_RADIUS_DIVISOR (beyond that it is no longer between)."""
     mid = ((first.position[0] + second.position[0]) / 2, (first.position[1] + second.position[1]) / 2)
@@ -383,7 +399,7 @@ def spots_between(scene: Scene, obj: SceneObject, first: SceneObject, second: Sc
 
 
 def spots_in_region(scene: Scene, obj: SceneObject, region: str, user: str, frame: str | None,
-                    max_tries: int, fits: Fits | None = None) -> list[tuple[float, float]]:
+                    max_tries: int, fits: Fits | Sequence[Fits] | None = None) -> list[tuple[float, float]]:
     """Free spots in a table region: round the REGION_PLACE_OFFSET spot, within REGION_PLACE_RADIUS."""
     spot = region_point(region, user, frame, REGION_PLACE_OFFSET)
     return spots_near(scene, obj, spot, max_tries, max_radius=REGION_PLACE_RADIUS, fits=fits)

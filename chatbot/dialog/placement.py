@@ -35,7 +35,7 @@ def is_free(scene: Scene, obj: SceneObject, xy: tuple[float, float]) -> bool:
 def beside(scene: Scene, obj: SceneObject, landmark: SceneObject, relation: str, user: str,
            frame: str | None) -> list[tuple[float, float]]:
     """Free spots `relation` ("left of", "next to", ...) `landmark`, nearest first (maybe none)."""
-    return space.spots_beside(scene, obj, landmark, relation, user, frame, MAX_TRIES, room.fits_for(scene, obj))
+    return space.spots_beside(scene, obj, landmark, relation, user, frame, MAX_TRIES, room.fits_tiers(scene, obj))
 
 
 def near(scene: Scene, obj: SceneObject, xy: tuple[float, float], max_radius: float = NEAR_MAX_RADIUS,
@@ -46,18 +46,18 @@ def near(scene: Scene, obj: SceneObject, xy: tuple[float, float], max_radius: fl
     in a row 1 cm from its neighbours: the sim judges the fingers' room).
     """
     return space.spots_near(scene, obj, xy, MAX_TRIES, max_radius=max_radius, exact_first=exact_first,
-                            fits=room.fits_for(scene, obj))
+                            fits=room.fits_tiers(scene, obj))
 
 
 def between(scene: Scene, obj: SceneObject, first: SceneObject, second: SceneObject) -> list[tuple[float, float]]:
     """Free spots between two objects: their midpoint first, then the nearest free spots around it."""
-    return space.spots_between(scene, obj, first, second, MAX_TRIES, room.fits_for(scene, obj))
+    return space.spots_between(scene, obj, first, second, MAX_TRIES, room.fits_tiers(scene, obj))
 
 
 def region(scene: Scene, obj: SceneObject, region: str, user: str, frame: str | None) -> list[tuple[float, float]]:
     """Free spots in a table region ("left", "middle", "back", ...) of the arm's reach."""
     return space.spots_in_region(scene, obj, PLACE_REGIONS.get(region, "middle"), user, frame, MAX_TRIES,
-                                  room.fits_for(scene, obj))
+                                  room.fits_tiers(scene, obj))
 
 
 __all__ = ["CLEARANCE", "FAN_DEGREES", "MAX_TRIES", "DIRECTION_OF", "REGION_OF", "frame_axes", "is_free", "beside",
