@@ -162,7 +162,7 @@ def _unknown_words(ctx: TurnContext, phrase: str) -> list[str]:
     coffee cup" is not: the head 'cup' is known, and the neural grounder reads the rest
     as an unknown token. Words are matched whole, never as substrings.
     """
-    known = _known_words(ctx)
+    known = known_words(ctx)
     words = words_of(normalize(phrase, known).text)  # a typo the grounders correct is no unknown word
     unknown = [w for w in words if w not in known and not w.isdigit() and len(w) > 1]
     if not unknown:
@@ -205,10 +205,10 @@ def bare_noun_phrase(ctx: TurnContext, text: str) -> str | None:
     it names a kind and every word is one the grounders know."""
     if not read_claims(text).head.kinds:
         return None
-    known = _known_words(ctx)
+    known = known_words(ctx)
     return text if all(w in known or w.isdigit() for w in words_of(text)) else None
 
-def _known_words(ctx: TurnContext) -> set[str]:
+def known_words(ctx: TurnContext) -> set[str]:
     """Every word some grounder reads, and the words printed on this table's objects."""
     known = set(symbolic_words()) | STRUCTURE_WORDS | COUNT_WORDS | ORDINAL_WORDS | _extra_vocabulary(ctx.router)
     return known | {w for o in ctx.scene.objects if o.label for w in words_of(o.label)}
@@ -245,4 +245,4 @@ def _extra_vocabulary(router: Any) -> set[str]:
     return words
 
 
-__all__ = ["bare_noun_phrase", "find", "find_pair"]
+__all__ = ["bare_noun_phrase", "find", "find_pair", "known_words"]

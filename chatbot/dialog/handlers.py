@@ -63,7 +63,9 @@ _NOT_PLANS = ("help", "look", "undo", "reset", *scene_questions.KINDS)
 
 def _dispatch(ctx: TurnContext, cmd: Command, text: str, prefix: str) -> Reply:
     st = ctx.st
-    plan = steps.parse_plan(text) if cmd.kind not in _NOT_PLANS and not scene_questions.is_question(text) else None
+    labels = [o.label for o in ctx.scene.objects if o.label]
+    plan = steps.parse_plan(text, labels) if cmd.kind not in _NOT_PLANS and not scene_questions.is_question(text) \
+        else None
     if plan and (st.mode != "clarifying" or len(plan) > 1 or plan[0].plural or plan[0].kind not in ("move", "pick")):
         if st.mode == "clarifying":
             prefix += "OK, forget my question. "

@@ -1,6 +1,7 @@
 """The read stage: the typed line -> a Command, with the speaker's viewpoint taken out of the words.
 
-`read` cleans the input (control characters, length), resolves perspective ("my left",
+`read` cleans the input (control characters, length), corrects typos in command words and drops
+hesitations (chatbot/dialog/wording.py), resolves perspective ("my left",
 "I'm standing behind you": chatbot/dialog/perspective.py), moves the user when the words
 say they moved, and parses what is left (chatbot/dialog/intent.py). A line that says only
 where the user stands, or that cannot be read, is answered here.
@@ -12,9 +13,11 @@ from dataclasses import dataclass
 
 from chatbot.dialog.context import TurnContext
 from chatbot.dialog.events import Refused, UserMoved
+from chatbot.dialog.finding import known_words
 from chatbot.dialog.intent import Command, clean_input, parse_command
 from chatbot.dialog.perspective import resolve
 from chatbot.dialog.reply import Reply
+from chatbot.dialog.wording import tidy
 
 WHERE_WORDS = {"front": "in front of me, across the table", "behind": "behind me, sharing my view",
                "left": "at my left side", "right": "at my right side"}
@@ -35,7 +38,8 @@ def read(ctx: TurnContext, text: str) -> Reading | Reply:
     clean, problem = clean_input(text)
     if problem:
         return ctx.reply(problem, Refused("bad input"))
-    view = resolve(clean)
+    labels = [o.label for o in ctx.scene.objects if o.label]
+    view = resolve(tidy(clean, known_words(ctx), labels))  # typos in command words, hesitations
     prefix = ""
     if view.user and view.user != ctx.user:
         ctx.move_user(view.user)

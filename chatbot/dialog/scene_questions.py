@@ -14,6 +14,7 @@ from collections.abc import Callable
 from chatbot.clarify.claims import read_claims
 from chatbot.dialog import actions
 from chatbot.dialog.intent import Command
+from grounders.labels import mark_labels
 from world import space
 from world.checks import reach_problem, standing_on
 from world.scene import Scene, SceneObject
@@ -71,7 +72,11 @@ def look(scene: Scene, held: int | None) -> str:
 
 def matching(scene: Scene, phrase: str) -> list[SceneObject] | None:
     """The objects with every kind, colour and size `phrase` names (all of them for "things"); None when
-    it names none of those."""
+    it names none of those. A label printed on an object is its name ("the dad mug", "block 7"): the
+    objects named so, when the phrase names one (grounders/labels.py)."""
+    named = mark_labels(phrase, scene).named
+    if named:
+        return [o for o in scene.objects if o.id in named]
     np = read_claims(phrase).head
     if not (np.kinds or np.colors or np.sizes):
         return list(scene.objects) if _GENERIC.intersection(np.words) else None

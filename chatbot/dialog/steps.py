@@ -19,6 +19,7 @@ Only words are read here; grounding and acting are chatbot/dialog/plans.py's job
 from __future__ import annotations
 
 import re
+from collections.abc import Iterable
 from dataclasses import dataclass, replace
 
 from chatbot.dialog.intent import PRONOUNS, Command, normalise, parse_command
@@ -249,8 +250,25 @@ def _split_objects(step: Step) -> list[Step]:
     return [replace(step, target=p, command=replace(step.command, target=p), plural=False) for p in parts]
 
 
-def parse_plan(text: str) -> list[Step] | None:
-    """The steps of `text` when it is more than one plain command, else None."""
+def _label_numbers(text: str, labels: Iterable[str]) -> str:
+    """'put the 7 on the 3' with blocks labelled 7 and 3 -> 'put number 7 on number 3': a label, not a
+    count (a count comes before a plural: "the 2 blocks"). grounders/labels.py reads "number 7"."""
+    digits = {str(lab).strip() for lab in labels if str(lab).strip().isdigit()}
+
+    def named(m: re.Match) -> str:
+        after = " ".join(text[m.end():].split()[:2])
+        if m.group(1) not in digits or _PLURAL_NOUN.search(after) or after.startswith("of them"):
+            return m.group(0)
+        return f"number {m.group(1)}"
+    if digits:
+        text = re.sub(r"\bthe\s+(?:other\s+)?(\d+)\b", named, text)
+    return text
+
+
+def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
+    """The steps of `text` when it is more than one plain command, else None. `labels`: the labels
+    printed on the table's objects, names rather than counts."""
+    text = _label_numbers(text, labels)
     norm = normalise(re.sub(r"(?<=\w)[!?]+(?=\s)", ",", text))
     if not norm:
         return None

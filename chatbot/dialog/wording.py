@@ -1,0 +1,81 @@
+"""People's typing tidied before a command is read: typos in command words corrected, hesitations dropped.
+
+`tidy(text, known, labels)` keeps the words' order and every comma, full stop and semicolon
+(the plan reader splits steps at them, chatbot/dialog/steps.py) and changes only what the
+command reader would trip over: a misspelt verb, relation or sequence word ("pikc up",
+"nxet to", "thne", "adn") and hesitations ("um", "uh", "like" before a verb). A misspelt word
+is corrected first against the command words (so "thne" is "then", not "the"), then against
+`known` (every word a grounder reads) with grounders/normalize.py's rule: same first letter,
+one edit (two from 7 letters), a tie between meanings left as typed. Label words printed on
+the table's objects are never corrected away. The grounders read each phrase through
+grounders/normalize.py again, so nothing here needs to be complete.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable
+
+from rapidfuzz.distance import OSA
+
+from grounders import lexicon as lx
+from grounders.normalize import correct
+
+# The words the command and plan readers match (chatbot/dialog/intent.py, steps.py): verbs,
+# relation words, sequence and quantifier words.
+COMMAND_WORDS = frozenset("""
+pick up grab take get lift put place move set stack lay drop swap switch exchange give hand pass bring line make
+build return point show undo reset help then and after afterwards finally next front left right behind between
+beside near onto into inside top bottom back where all every each both rest other same too also tower row apart
+unstack first second third last them
+""".split())
+HESITATIONS = frozenset({"um", "umm", "uh", "uhh", "uhm", "erm", "er", "hmm", "hm", "ehm"})
+_SPELT = {w: s for w, s in lx.INFORMAL_WORDS.items() if "'" not in w and " " not in s}  # "teh" -> "the"
+_WORD = re.compile(r"[A-Za-z0-9#]+(?:'[A-Za-z]+)?")
+_PROTECTED = lx.NOT_TYPOS | lx.FUNCTION_WORDS | {w for phrase in lx.FILLER_PHRASES for w in phrase}
+
+
+def _command_word(word: str) -> str | None:
+    """The one command word within one edit of `word` (same first letter), else None."""
+    near = [w for w in COMMAND_WORDS if len(w) >= 3 and w[0] == word[0] and OSA.distance(word, w) <= 1]
+    return near[0] if len(near) == 1 else None
+
+
+def _fixed(word: str, before: str | None, after: str | None, vocab: frozenset[str]) -> str:
+    """What `word` becomes: "" for a hesitation, a correction, or itself."""
+    low = word.lower()
+    if low in HESITATIONS:
+        return ""
+    if low == "like" and after in COMMAND_WORDS and before in ("you", "and", "then", "just", None):
+        return ""  # "could you like put ...": a hesitation, not "like the red one"
+    if low in _SPELT and low not in vocab:
+        return _SPELT[low]
+    if not low.isalpha() or len(low) < 3 or low in vocab or low in _PROTECTED or low in lx.INFORMAL_WORDS:
+        return word
+    return _command_word(low) or correct(low, vocab)[0] or word
+
+
+def tidy(text: str, known: Iterable[str], labels: Iterable[str] = ()) -> str:
+    """`text` with command-word typos corrected and hesitations dropped (module docstring); never raises."""
+    label_words = {w for lab in labels for w in re.findall(r"[a-z0-9#]+", str(lab).lower())}
+    vocab = frozenset(known) | COMMAND_WORDS | label_words
+    spans = list(_WORD.finditer(text))
+    out, at = [], 0
+    for i, m in enumerate(spans):
+        before = spans[i - 1].group(0).lower() if i else None
+        after = spans[i + 1].group(0).lower() if i + 1 < len(spans) else None
+        word = _fixed(m.group(0), before, after, vocab)
+        out.append(text[at:m.start()])
+        out.append(word)
+        at = m.end()
+    out.append(text[at:])
+    tidied = "".join(out)
+    if tidied == text:
+        return text
+    tidied = re.sub(r"\s+", " ", tidied)
+    tidied = re.sub(r"\s+([,;.!?])", r"\1", tidied)
+    tidied = re.sub(r"([,;])(?:\s*[,;])+", r"\1", tidied)  # "put it, um, there" -> "put it, there"
+    return tidied.strip(" ,;")
+
+
+__all__ = ["COMMAND_WORDS", "HESITATIONS", "tidy"]
