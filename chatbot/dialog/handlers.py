@@ -30,6 +30,7 @@ from grounders.base import GroundingFailed
 from world import space
 
 LANDMARK_RELATIONS = ("on", "in", "next to", "left of", "right of", "in front of", "behind")
+DESTINATION_PRONOUNS = ("it", "that", "this", "that one", "this one")
 _NO = re.compile(r"^(?:no|nope|nah|wrong(?:\s+one)?|not\s+(?:that|this)(?:\s+one)?|that'?s\s+(?:wrong|not\s+it)|"
                  r"not\s+it)\b[\s,.!]*(?:(?:i\s+meant?|i\s+said|pick\s+up|take|get)\s+)?(?P<rest>.*)$", re.I)
 _ANSWER_WORDS = re.compile(r"^(?:yes|yeah|yep|no|nope|neither|none|cancel|never\s*mind|sure|ok|okay)\b", re.I)
@@ -148,12 +149,16 @@ def proceed(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
         early = _holding_refusal(ctx, cmd, held, prefix)
         if early is not None:
             return early
+    before = ctx.st.last_referent  # "put the yellow block on it": the object talked about before this one
     if p.target is None:
         found = find(ctx, cmd.target, cmd.pronoun, p, "target", prefix)
         if isinstance(found, Reply):
             return found
         p.target = found
     ctx.st.last_referent = p.target
+    if cmd.destination in DESTINATION_PRONOUNS and p.landmark is None and before is not None \
+            and before != p.target and before in ctx.scene.ids:
+        p.landmark = before
     if cmd.kind == "pick":
         return _do_pick(ctx, p.target, prefix)
     if cmd.kind == "point":

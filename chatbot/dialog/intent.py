@@ -56,7 +56,9 @@ _PATTERNS: list[tuple[str, re.Pattern]] = [
 ]
 
 RELATIONS = RELATION_PATTERNS  # (name, regular expression), longest first: grounders/lexicon.py
-_RELATION = re.compile(r"\b(?:" + "|".join(f"(?P<r{i}>{p})" for i, (_, p) in enumerate(RELATIONS)) + r")\s+", re.I)
+# After "the" a relation word is an adjective: "the near red block" ("a" may be a label: "block a on block b").
+_RELATION = re.compile(r"(?<!\bthe\s)\b(?:" + "|".join(f"(?P<r{i}>{p})" for i, (_, p) in enumerate(RELATIONS))
+                       + r")\s+", re.I)
 _DANGLING = re.compile(r"(?:^|\s+)(?:" + "|".join(p for _, p in RELATIONS) + r")(?:\s+the)?$", re.I)
 # A place's destination can be a table region: "put it on the left", "move it to the middle".
 _REGION = re.compile(r"^(?:on|to|at|in|towards?)\s+(?:the\s+)?(?:(your|my)\s+)?"

@@ -38,7 +38,7 @@ def read(ctx: TurnContext, text: str) -> Reading | Reply:
     clean, problem = clean_input(text)
     if problem:
         return ctx.reply(problem, Refused("bad input"))
-    labels = [o.label for o in ctx.scene.objects if o.label]
+    labels = {o.label: o.kind for o in ctx.scene.objects if o.label}
     view = resolve(tidy(clean, known_words(ctx), labels))  # typos in command words, hesitations
     prefix = ""
     if view.user and view.user != ctx.user:

@@ -67,7 +67,7 @@ _END_OF = re.compile(r"^(?:put|place|move|set|add)\s+(?P<obj>.+?)\s+(?:at|on|to|
 _ON_TOP = re.compile(r"\s+on\s+top$", re.I)
 _COURTESY = re.compile(r"^(?:(?:thanks|thank\s+you|cheers|lovely|great|cool|perfect|nice|good|ok(?:ay)?|hi|hey|hello|now|"
                        r"so|and|also|alright|finally|lastly)\b[\s,.!:;)(\-]*)+", re.I)
-_VERB_SYNONYMS = re.compile(r"^(?:pop|plonk|chuck|shove|stick)\s+", re.I)
+_VERB_SYNONYMS = re.compile(r"^(?:pop|plonk|chuck|shove|stick|add)\s+", re.I)
 _TRAILING_TOO = re.compile(r"\s+(?:too|as\s+well|also)$", re.I)
 _FOR_ME = re.compile(r"\s+for\s+me\b", re.I)
 _APART = re.compile(r"^(?:take|break)\s+(?P<obj>.+?)\s+apart\b[\s,]*(?:(?:and\s+)?(?:put\s+)?(?:all\s+of\s+)?(?:them|it)\s+"
@@ -217,6 +217,8 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
         borrowed = parse_command(f"{verb} {c}")  # "put the purple one and then the orange one on ..."
         if borrowed.kind == previous.command.kind and (borrowed.target or borrowed.pronoun):
             cmd = borrowed
+    if cmd.kind == "place" and _joins_line(cmd):  # "move the duck to the back row": onto the row's end
+        cmd = replace(cmd, relation="end")
     if cmd.kind == "place":
         body, plural, count, rest = quantified(cmd.target) if cmd.target else (None, cmd.pronoun in ("them", "both"),
                                                                                   None, False)
@@ -227,6 +229,26 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
     if cmd.kind == "put_down":
         return Step("put_down", cmd)
     return None
+
+
+_LINE_WORDS = frozenset({"row", "line", "column"})
+_NOT_MODIFIERS = frozenset(_BREAKS - {"left", "right", "front", "near"}) | {"block", "blocks", "mug", "mugs", "one"}
+
+
+def _joins_line(cmd: Command) -> bool:
+    """The destination is a row itself, said with "in / into / to / onto / at" ("put the duck in the back
+    row", "add it to the row of blue blocks"), not an object in it ("on the block in the row")."""
+    dest = (cmd.destination or "").strip()
+    if cmd.relation not in ("in", "on", "next to") or not dest:
+        return False
+    words = dest.split()
+    at = next((i for i, w in enumerate(words) if w in _LINE_WORDS), None)
+    if at is None or words[0] not in ("the", "that", "this") or any(w in _NOT_MODIFIERS for w in words[1:at]):
+        return False
+    if at + 1 < len(words) and words[at + 1] != "of":
+        return False
+    said = re.search(r"(?<!next\s)(?<!close\s)\b(?:in|into|to|onto|on|at|join)\s+" + re.escape(dest) + "$", cmd.text)
+    return said is not None
 
 
 def _tidy(clause: str) -> str:

@@ -7,7 +7,9 @@ command reader would trip over: a misspelt verb, relation or sequence word ("pik
 is corrected first against the command words (so "thne" is "then", not "the"), then against
 `known` (every word a grounder reads) with grounders/normalize.py's rule: same first letter,
 one edit (two from 7 letters), a tie between meanings left as typed. Label words printed on
-the table's objects are never corrected away. The grounders read each phrase through
+the table's objects are never corrected away, and a label said as a bare name is given the
+cue grounders/labels.py reads ("dad's mug" -> "the dad mug", "put A on B" -> "put block A on
+block B"). The grounders read each phrase through
 grounders/normalize.py again, so nothing here needs to be complete.
 """
 
@@ -55,16 +57,39 @@ def _fixed(word: str, before: str | None, after: str | None, vocab: frozenset[st
     return _command_word(low) or correct(low, vocab)[0] or word
 
 
-def tidy(text: str, known: Iterable[str], labels: Iterable[str] = ()) -> str:
-    """`text` with command-word typos corrected and hesitations dropped (module docstring); never raises."""
-    label_words = {w for lab in labels for w in re.findall(r"[a-z0-9#]+", str(lab).lower())}
+_DETERMINERS = frozenset({"the", "a", "an", "this", "that", "my", "your"})
+_DESCRIBING = frozenset(lx.COLOR_WORDS) | frozenset(lx.SIZE_WORDS) | frozenset(lx.KIND_WORDS) | lx.GENERIC_NOUNS \
+    | frozenset(lx.SIZE_SUPERLATIVES)
+_CUED = frozenset(lx.KIND_WORDS) | set(lx.LABEL_NUMBER_NOUNS) | _DETERMINERS | {"labelled", "labeled", "letter", "marked"}
+
+
+def _label_name(word: str, before: str | None, after: str | None, kinds: dict[str, str]) -> str | None:
+    """A label said as a bare name, rewritten the way grounders/labels.py reads one: "dad's mug" -> "the
+    dad mug", "put A on B" (capital letters that are labels) -> "put block A on block B"; None otherwise."""
+    low = word.lower()
+    if low.endswith("'s") and low[:-2] in kinds:
+        return word[:-2] if before in _DETERMINERS else f"the {word[:-2]}"
+    if len(word) == 1 and word.isupper() and word != "I" and low in kinds and before not in _CUED:
+        if word == "A" and after in _DESCRIBING:
+            return None  # "A red block ...": the article
+        return f"{kinds[low]} {word}"
+    return None
+
+
+def tidy(text: str, known: Iterable[str], labels: dict[str, str] | Iterable[str] = ()) -> str:
+    """`text` with command-word typos corrected and hesitations dropped (module docstring); never raises.
+
+    `labels`: the labels printed on the table's objects, each mapped to its object's kind word
+    ({"A": "block"}) where known, for labels said as bare names."""
+    kinds = {str(lab).strip().lower(): (labels[lab] if isinstance(labels, dict) else "block") for lab in labels}
+    label_words = {w for lab in kinds for w in re.findall(r"[a-z0-9#]+", lab)}
     vocab = frozenset(known) | COMMAND_WORDS | label_words
     spans = list(_WORD.finditer(text))
     out, at = [], 0
     for i, m in enumerate(spans):
         before = spans[i - 1].group(0).lower() if i else None
         after = spans[i + 1].group(0).lower() if i + 1 < len(spans) else None
-        word = _fixed(m.group(0), before, after, vocab)
+        word = _label_name(m.group(0), before, after, kinds) or _fixed(m.group(0), before, after, vocab)
         out.append(text[at:m.start()])
         out.append(word)
         at = m.end()
