@@ -28,7 +28,7 @@ class SimConfig:
     place_tolerance: float = 0.015  # the 1.5 cm
     disturb_tolerance: float = 0.01  # the 1 cm
     tilt_tolerance: float = 0.2  # rad (11 degrees): beyond this a placed object is not upright
-    history: int = 32  # undo steps kept
+    history: int = 128  # undo steps kept: a plan of up to 64 moves (a pick and a place each) undoes as one command
     arm: ArmConfig = field(default_factory=ArmConfig)
 
 

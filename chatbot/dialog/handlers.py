@@ -38,8 +38,8 @@ _ANSWER_WORDS = re.compile(r"^(?:yes|yeah|yep|no|nope|neither|none|cancel|never\
 
 @dataclass(frozen=True)
 class Handler:
-    """What a command kind does. `says` handlers return text and move nothing (a question stays open);
-    the others return the turn's Reply."""
+    """What a command kind does. `says` handlers return text (or text and an object id for the map to
+    mark) and move nothing (a question stays open); the others return the turn's Reply."""
 
     run: Callable[[TurnContext, Command, str], Any]
     says: bool = False
@@ -64,6 +64,13 @@ _NOT_PLANS = ("help", "look", "undo", "reset", *scene_questions.KINDS)
 
 def _dispatch(ctx: TurnContext, cmd: Command, text: str, prefix: str) -> Reply:
     st = ctx.st
+    waiting, st.where_for = st.where_for, ()
+    if waiting and st.mode != "clarifying" and cmd.kind == "unknown":  # "where should I put them?" "in the bowl"
+        put = parse_command(f"put them {cmd.text}")
+        if put.kind == "place" and put.relation is not None and put.pronoun == "them":
+            st.last_plan_objects = waiting
+            text = put.text
+            cmd = put
     labels = [o.label for o in ctx.scene.objects if o.label]
     plan = steps.parse_plan(text, labels) if cmd.kind not in _NOT_PLANS and not scene_questions.is_question(text) \
         else None
@@ -75,7 +82,8 @@ def _dispatch(ctx: TurnContext, cmd: Command, text: str, prefix: str) -> Reply:
     handler = HANDLERS.get(cmd.kind, HANDLERS["unknown"])
     if st.mode == "clarifying":
         if handler.says:
-            return ctx.reply(f"{prefix}{handler.run(ctx, cmd, prefix)}\n{st.question}")
+            said, shown = _say(ctx, handler, cmd, prefix)
+            return ctx.reply(f"{prefix}{said}\n{st.question}", highlight=shown)
         head, then = asking.split_answer(text)
         if then and not _replaces_question(parse_command(head)):  # "the red one, and put it in the bowl"
             return _resume(ctx, asking.answer(ctx, text, prefix))
@@ -84,8 +92,15 @@ def _dispatch(ctx: TurnContext, cmd: Command, text: str, prefix: str) -> Reply:
         prefix += "OK, forget my question. "
         st.clear_question()
     if handler.says:
-        return ctx.reply(prefix + handler.run(ctx, cmd, prefix))
+        said, shown = _say(ctx, handler, cmd, prefix)
+        return ctx.reply(prefix + said, highlight=shown)
     return handler.run(ctx, cmd, prefix)
+
+
+def _say(ctx: TurnContext, handler: Handler, cmd: Command, prefix: str) -> tuple[str, int | None]:
+    """A `says` handler's text, and the object its answer names for the map to mark (or None)."""
+    got = handler.run(ctx, cmd, prefix)
+    return got if isinstance(got, tuple) else (got, None)
 
 
 def _replaces_question(cmd: Command) -> bool:
@@ -97,6 +112,13 @@ def _resume(ctx: TurnContext, got: Reply | Resume) -> Reply:
     a command said in the same line ("the red one, and put it in the bowl")."""
     if not isinstance(got, Resume):
         return got
+    if got.more and got.pending.command.kind == "pick":  # "both" to a pick: one hand, so where do they go?
+        ids = [got.pending.target, *(p.target for p in got.more)]
+        if not got.then:
+            return plans.ask_where(ctx, ids, got.prefix)
+        ctx.st.last_plan_objects = tuple(ids)  # "both, and put them in the bowl"
+        reading = read(ctx, got.then)
+        return reading if isinstance(reading, Reply) else dispatch(ctx, reading.command, reading.text, got.prefix)
     reply = proceed(ctx, got.pending, got.prefix)
     for pending in got.more:
         if ctx.st.mode == "clarifying":
@@ -383,8 +405,12 @@ def _say_look(ctx: TurnContext, cmd: Command, prefix: str) -> str:
     return scene_questions.look(ctx.scene, ctx.held)
 
 
-def _say_scene_answer(ctx: TurnContext, cmd: Command, prefix: str) -> str:
-    return scene_questions.answer(cmd, ctx.scene, ctx.held, ground=lambda phrase: plans.ground_words(ctx, phrase))
+def _say_scene_answer(ctx: TurnContext, cmd: Command, prefix: str) -> tuple[str, int | None]:
+    """The answer, with the first object it names marked on the map ("what's left of the mug?")."""
+    shown: list[int] = []
+    text = scene_questions.answer(cmd, ctx.scene, ctx.held, ground=lambda phrase: plans.ground_words(ctx, phrase),
+                                  shown=shown)
+    return text, (shown[0] if shown else None)
 
 
 HANDLERS: dict[str, Handler] = {

@@ -541,6 +541,11 @@ def _run(ctx: TurnContext, run: PlanRun, prefix: str) -> Reply:
     if ctx.held is not None and moves[0].obj != ctx.held:
         return ctx.reply(f"{prefix}I'm holding {actions.name(ctx.scene.by_id(ctx.held))}; I'll need to put it down "
                          "before I can move another object. Say 'put it down' or where to put it.", Refused("hand full"))
+    if _held_together(moves, ctx.held):  # "pick up the blue blocks and put them in the bowl": each move picks
+        moves = [m for j, m in enumerate(moves) if m.how[0] != "hold" or not any(n.obj == m.obj for n in moves[j + 1:])]
+        held_together = _held_together(moves, ctx.held)
+        if held_together:
+            return ask_where(ctx, held_together, prefix)
     if moves[-1].how[0] in ("on", "by", "between", "region", "give"):
         st.last_move = {"how": moves[-1].how}  # "do the same with X" repeats what was asked, done or not
     said: list[str] = []
@@ -579,6 +584,35 @@ def _run(ctx: TurnContext, run: PlanRun, prefix: str) -> Reply:
     st.last_referent = moves[-1].obj
     last = moves[-1]
     return ctx.reply(prefix + " ".join(said + done_texts), highlight=last.obj)
+
+
+def _held_together(moves: list[Move], held: int | None) -> list[int]:
+    """The objects a plan would pick up while the hand still holds another ("pick up both"), else []."""
+    holds = [m.obj for m in moves if m.how[0] == "hold"]
+    for m in moves:
+        if held is not None and m.obj != held:
+            return list(dict.fromkeys(holds))
+        held = m.obj if m.how[0] == "hold" else None
+    return []
+
+
+def ask_where(ctx: TurnContext, objs: list[int], prefix: str) -> Reply:
+    """More objects to pick up than the one hand holds: say so and ask where they go; the answer ("in the
+    bowl", "put them next to the duck") moves them one by one. Nothing moves now."""
+    st = ctx.st
+    st.clear_question()
+    st.last_plan_objects = tuple(objs)
+    st.where_for = tuple(objs)
+    names = _listed([actions.name(ctx.scene.by_id(k)) for k in objs])
+    return ctx.reply(f"{prefix}I can hold only one thing at a time, so I can't pick up {names} together. Where "
+                     f"should I put them? Say e.g. 'in the bowl' or 'next to the {_landmark_hint(ctx, objs)}' and I'll "
+                     "move them there one by one, or name the one to pick up. Nothing moved.",
+                     Refused("one hand"), highlight=objs[0])
+
+
+def _landmark_hint(ctx: TurnContext, objs: list[int]) -> str:
+    others = [o for o in ctx.scene.objects if o.id not in objs and o.kind not in (ctx.scene.by_id(objs[0]).kind, "bowl")]
+    return (others[0].kind if others else "table").replace("teddy", "teddy bear")
 
 
 def _kinds_word(scene: Scene, objs: list[int]) -> str:
@@ -736,4 +770,4 @@ def _to_pose(sim: Any, scene: Scene, obj_id: int, origin: tuple, words: str) -> 
     return done
 
 
-__all__ = ["ANNOUNCE_AT", "Move", "PlanRun", "ground_words", "origin_of", "resume", "start"]
+__all__ = ["ANNOUNCE_AT", "Move", "PlanRun", "ask_where", "ground_words", "origin_of", "resume", "start"]

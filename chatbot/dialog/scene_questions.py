@@ -85,19 +85,21 @@ def matching(scene: Scene, phrase: str) -> list[SceneObject] | None:
 
 
 def answer(cmd: Command, scene: Scene, held: int | None,
-           ground: Callable[[str], list[int]] | None = None) -> str:
+           ground: Callable[[str], list[int]] | None = None, shown: list[int] | None = None) -> str:
     """The reply to a question about the table (`cmd.kind` in KINDS).
 
     `ground(phrase)` finds the objects a phrase names (a landmark, "the back row"); without it
-    relations are not read and only kinds, colours and sizes count."""
+    relations are not read and only kinds, colours and sizes count. `shown`, when given, gets the
+    ids of the objects a relation question's answer names, for the map to highlight."""
     if cmd.kind == "holding":
         return f"I'm holding {actions.name(scene.by_id(held))}." if held is not None else "Nothing: my gripper is empty."
     phrase = cmd.target or ""
+    shown = [] if shown is None else shown
     if cmd.kind == "what":
-        return _what(cmd, scene, held, ground)
+        return _what(cmd, scene, held, ground, shown)
     rel = _REL.match(phrase) if ground is not None else None
     if rel and rel.group("landmark").strip() not in ("the table", "table"):
-        return _relational(cmd, scene, held, ground, rel)
+        return _relational(cmd, scene, held, ground, rel, shown)
     found = matching(scene, phrase)
     if found is None:
         return (f"I can tell you about objects by kind, colour and size, e.g. 'how many red blocks are there?'; "
@@ -135,7 +137,8 @@ def _landmark(scene: Scene, phrase: str, ground: Callable[[str], list[int]]) -> 
     return [scene.by_id(i) for i in ground(phrase) if i in scene.ids]
 
 
-def _relational(cmd: Command, scene: Scene, held: int | None, ground: Callable[[str], list[int]], rel) -> str:
+def _relational(cmd: Command, scene: Scene, held: int | None, ground: Callable[[str], list[int]], rel,
+                shown: list[int]) -> str:
     obj_words, rel_words, land_words = rel.group("obj").strip(), rel.group("rel").lower(), rel.group("landmark").strip()
     relation = _REL_NAMES.get(re.sub(r"\s+", " ", rel_words), "next to")
     marks = _landmark(scene, land_words, ground)
@@ -144,6 +147,7 @@ def _relational(cmd: Command, scene: Scene, held: int | None, ground: Callable[[
         among = list(scene.objects)
     if re.search(r"\b(?:row|column|line|tower|stack|pile|group|cluster)\b", land_words) and relation == "on":
         found = [o for o in among if o.id in {m.id for m in marks}]  # "how many blocks are in the front row"
+        shown.extend(o.id for o in found)
         return _said(cmd.kind, found, f"any {obj_words or 'objects'} {rel_words} {land_words}")
     if len(marks) != 1:
         what = "nothing" if not marks else f"{len(marks)} objects"
@@ -152,10 +156,12 @@ def _relational(cmd: Command, scene: Scene, held: int | None, ground: Callable[[
     if relation == "on" and mark.kind != "bowl" and rel_words in ("in", "inside"):
         relation = "on"
     found = related(scene, relation, mark, among, held)
+    shown.extend(o.id for o in found)
     return _said(cmd.kind, found, f"any {obj_words or 'objects'} {rel_words} {actions.name(mark)}")
 
 
-def _what(cmd: Command, scene: Scene, held: int | None, ground: Callable[[str], list[int]] | None) -> str:
+def _what(cmd: Command, scene: Scene, held: int | None, ground: Callable[[str], list[int]] | None,
+          shown: list[int]) -> str:
     """'what's under the red block?', 'which mug is closest to the duck?', 'what's in the back row?'."""
     text = cmd.target or ""
     which = re.match(r"^which\s+(\w+)\s+(?:is|are)\b", cmd.text)
@@ -171,11 +177,13 @@ def _what(cmd: Command, scene: Scene, held: int | None, ground: Callable[[str], 
     marks = _landmark(scene, land_words, ground)
     if re.search(r"\b(?:row|column|line|tower|stack|pile|group|cluster)\b", land_words):
         found = [m for m in marks if m in among and m.id != held]
+        shown.extend(o.id for o in found)
         return f"{_listed(found)[:1].upper()}{_listed(found)[1:]}." if found else f"Nothing is {rel_words} {land_words}."
     if len(marks) != 1:
         return f"I can't tell which object '{land_words}' is, so I can't say what is {rel_words} it."
     mark = marks[0]
     found = related(scene, relation, mark, among, held)
+    shown.extend(o.id for o in found)
     if not found:
         return f"Nothing is {rel_words} {actions.name(mark)}."
     verb = "is" if len(found) == 1 else "are"

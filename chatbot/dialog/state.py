@@ -11,7 +11,10 @@ from typing import Any
 
 from chatbot.dialog.intent import Command
 
-MAX_UNDO = 30  # the sim keeps 32 undo steps; an instruction takes at most two
+from world.config import SimConfig
+
+MAX_UNDO = 30  # instructions kept for undo
+UNDO_STEPS = SimConfig().history  # the sim's undo steps: only instructions whose steps all fit are kept
 
 
 @dataclass
@@ -53,6 +56,7 @@ class DialogState:
     last_plan_objects: tuple[int, ...] = ()  # what the last plan moved ("the rest", "that tower")
     start_positions: dict[int, Any] = field(default_factory=dict)  # where each object stood at the start
     last_move: dict[str, Any] | None = None  # the last place's destination, for "do the same with X"
+    where_for: tuple[int, ...] = ()  # asked "where should I put them?": a bare destination next turn moves these
     grounder: str | None = None  # who grounded the last phrase
     route_reason: str = ""
     turn: int = 0
@@ -61,9 +65,14 @@ class DialogState:
         """One instruction took `n_actions` sim steps: one 'undo' takes them all back."""
         if n_actions:
             self.groups.append((n_actions, pointing))
-            if len(self.groups) > MAX_UNDO:
-                del self.groups[:-MAX_UNDO]
-                self.plan_steps.clear()  # their indexes moved; an old plan then undoes as one instruction
+            if len(self.groups) > MAX_UNDO or sum(n for n, _ in self.groups) > UNDO_STEPS:
+                dropped = 0
+                while len(self.groups) > 1 and (len(self.groups) > MAX_UNDO or
+                                                sum(n for n, _ in self.groups) > UNDO_STEPS):
+                    del self.groups[0]
+                    dropped += 1
+                # plan_steps is keyed by len(groups) after each plan: the keys move with the dropped ones
+                self.plan_steps = {k - dropped: v for k, v in self.plan_steps.items() if k - dropped > 0}
 
     def clear_question(self) -> None:
         self.mode, self.session, self.pending, self.question = "idle", None, None, ""
@@ -77,7 +86,7 @@ class DialogState:
         self.groups.clear()
         self.plan_steps.clear()
         self.origins.clear()
-        self.last_plan_objects, self.last_move = (), None
+        self.last_plan_objects, self.last_move, self.where_for = (), None, ()
 
 
 def belief_of(session: Any) -> dict[int, float]:
