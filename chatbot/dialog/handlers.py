@@ -251,6 +251,7 @@ def _do_pick(ctx: TurnContext, obj_id: int, prefix: str) -> Reply:
     if done.ok:
         ctx.st.picked_from[obj_id] = scene.by_id(obj_id).position
         ctx.st.last_pick_turn = ctx.st.turn + 1
+        ctx.st.last_move = {"how": ("hold",)}  # "now the red one": pick that one up too
     return _finish(ctx, done, prefix)
 
 

@@ -546,7 +546,7 @@ def _run(ctx: TurnContext, run: PlanRun, prefix: str) -> Reply:
         held_together = _held_together(moves, ctx.held)
         if held_together:
             return ask_where(ctx, held_together, prefix)
-    if moves[-1].how[0] in ("on", "by", "between", "region", "give"):
+    if moves[-1].how[0] in ("on", "by", "between", "region", "give", "hold"):
         st.last_move = {"how": moves[-1].how}  # "do the same with X" repeats what was asked, done or not
     said: list[str] = []
     if len(moves) >= ANNOUNCE_AT:

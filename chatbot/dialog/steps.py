@@ -38,8 +38,15 @@ _PLURAL_NOUN = re.compile(r"\b(?:blocks|cubes|boxes|mugs|cups|cans|bottles|bowls
                           r"ones|things|objects|reds|blues|greens|yellows)\b", re.I)
 _SWAP = re.compile(r"^(?:swap|switch|exchange)\s+(?:the\s+places\s+of\s+)?(?P<a>.+?)\s+(?:and|with|for)\s+(?P<b>.+)$", re.I)
 _SWAP_PLURAL = re.compile(r"^(?:swap|switch|exchange)\s+(?P<a>(?:the\s+)?(?:two|both)\s+.+)$", re.I)
-_SAME = re.compile(r"^(?:(?:now\s+)?do\s+the\s+same\s+(?:thing\s+)?(?:with|for|to)|same\s+(?:thing\s+)?(?:with|for)|"
-                   r"and\s+the\s+same\s+(?:with|for))\s+(?P<obj>.+)$|^(?:and\s+)?(?P<obj2>.+?)\s+too$", re.I)
+_SAME = re.compile(r"^(?:(?:now\s+)?(?:do|doing)\s+(?:the\s+same(?:\s+thing)?|(?:that|it|this)(?:\s+(?:again|too|as\s+well))?)"
+                   r"(?:\s+again)?(?:\s+but)?\s+(?:with|for|to|on|using)"
+                   r"|(?:and\s+)?(?:the\s+)?same(?:\s+thing)?(?:\s+again)?(?:\s+but)?\s+(?:with|for|to)"
+                   r"|repeat(?:\s+(?:that|it|this))?(?:\s+again)?(?:\s+but)?\s+(?:with|for|on|using)"
+                   r"|again\s+(?:with|for))\s+(?P<obj>.+)$"
+                   r"|^(?:and\s+)?(?P<obj2>.+?)\s+(?:too|as\s+well)$", re.I)
+# "and the fanta", "now the red one": a noun phrase alone after a command is that command again on it
+_AND_ALSO = re.compile(r"^\s*(?:and|now|and\s+now|next|then|and\s+then)\s*,?\s+(?P<obj>(?:the|a|an|block|box|number)\s.+)$",
+                       re.I)
 _STACK = re.compile(r"^(?:stack(?:\s+up)?|pile(?:\s+up)?)\s+(?P<obj>.+?)(?:\s+(?:into|in|as)\s+(?:a\s+)?(?:tower|stack|pile))?"
                     r"(?:\s+on\s+top\s+of\s+(?:each\s+other|one\s+another))?(?P<order>\s*[,:;]\s*.*\bat\s+(?:the\s+)?(?:bottom|top))?$"
                     r"|^(?:make|build)\s+(?:a\s+)?(?:tower|stack|pile)\s+(?:of|from|with|out\s+of)\s+(?P<obj2>.+?)"
@@ -251,6 +258,14 @@ def _joins_line(cmd: Command) -> bool:
     return said is not None
 
 
+def _names_only(phrase: str) -> bool:
+    """The words are object names alone ("the fanta", "the red one and the duck"): no verb, no destination."""
+    c = normalise(phrase)
+    if not c or re.match(rf"^{_VERB}\b", c) or parse_command(c).kind not in ("unknown", "pick"):
+        return False
+    return parse_command(f"put {c}").relation is None
+
+
 def _tidy(clause: str) -> str:
     """A clause without courtesies, 'for me', a trailing 'too' ('the little duck in the bowl too' after a
     like command), and with 'pop' / 'plonk' read as 'put'."""
@@ -262,7 +277,7 @@ def _tidy(clause: str) -> str:
 
 def _split_objects(step: Step) -> list[Step]:
     """'put the orange ball and the green ball in the bowl': one move per object, the same destination."""
-    if step.kind not in ("move", "put_back") or not step.target or " and " not in step.target:
+    if step.kind not in ("move", "put_back", "same") or not step.target or " and " not in step.target:
         return [step]
     if step.command.relation == "between":
         return [step]
@@ -291,6 +306,10 @@ def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
     """The steps of `text` when it is more than one plain command, else None. `labels`: the labels
     printed on the table's objects, names rather than counts."""
     text = _label_numbers(text, labels)
+    also = _AND_ALSO.match(text.strip().lower().rstrip(".!?"))
+    if also and not also.group("obj").startswith("the same") and _names_only(also.group("obj")):
+        obj = _TRAILING_TOO.sub("", normalise(also.group("obj")))
+        return _split_objects(Step("same", Command("place", f"the same with {obj}"), target=obj))
     norm = normalise(re.sub(r"(?<=\w)[!?]+(?=\s)", ",", text))
     if not norm:
         return None
