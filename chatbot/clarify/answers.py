@@ -46,7 +46,8 @@ NONE_PHRASES = (("neither",), ("none",), ("nothing",), ("not", "any"))
 OTHER_WORDS = frozenset({"other", "another"})
 ANY_PHRASES = (("either",), ("whichever",), ("any", "of", "them"), ("any", "one"), ("anyone",), ("any",),
                ("doesn", "'", "t", "matter"), ("does", "not", "matter"), ("don", "'", "t", "care"))
-ALL_PHRASES = (("both",), ("all", "of", "them"), ("all", "three"), ("all", "four"), ("all",), ("each", "of", "them"))
+ALL_PHRASES = (("both",), ("all", "of", "them"), ("all", "three"), ("all", "four"), ("all",), ("each", "of", "them"),
+               ("the", "two"), ("the", "three"), ("those", "two"), ("these", "two"), ("them", "both"))
 THIS_PHRASES = (("this", "one"), ("that", "one"), ("this",), ("that",), ("it",))
 # "the first one you said": an ordinal of the questions asked, not of positions on the table
 SAID_PHRASES = (("you", "said"), ("you", "asked"), ("you", "mentioned"), ("you", "named"), ("you", "suggested"))

@@ -168,6 +168,9 @@ def _ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, 
         ids = [k for k in ground_words(ctx, dest) if k != p.target]
         if len(ids) >= 2:
             return ("group", tuple(ids))
+    built = next((j for j in range(i - 1, -1, -1) if run.steps[j].kind == "stack"), None)
+    if built is not None and re.fullmatch(r"(?:the|that|this|my|your|our|its)\s+(?:new\s+)?(?:tower|stack|pile)", dest):
+        return ("built", built)  # "stack the red blocks, then put the blue one on top": the tower step j builds
     if _STRUCTURE.search(dest):
         top = _structure_top(ctx, run, dest, exclude={p.target} if p.target is not None else set())
         if top is not None:
@@ -379,7 +382,7 @@ def _on_table(obj) -> bool:
 def _moves(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
     scene, st = ctx.scene, ctx.st
     out: list[Move] = []
-    tops: dict[int, int] = {}  # a landmark stacked on earlier in this plan -> what is now its top
+    tops: dict[Any, int] = {}  # a landmark (or ("built", step)) stacked on earlier in this plan -> its top now
     for i, step in enumerate(run.steps):
         f = run.found
         objs = f.get((i, "set")) or ([f[(i, "target")]] if (i, "target") in f else [])
@@ -410,6 +413,7 @@ def _moves(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
             base = order[0]
             for below, above in zip(order, order[1:]):
                 out.append(Move(above, ("on", below)))
+            tops[("built", i)] = order[-1]
             if not out:
                 return ctx.reply(f"A tower needs two or more objects; I found only {actions.name(scene.by_id(base))}.",
                                  Refused("too few"))
@@ -447,6 +451,14 @@ def _moves(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
                 other = f[(i, "other")]
                 start = ctx.st.start_positions.get(other) if step.rest else None
                 out.extend(Move(o, ("xy", tuple(start[:2]), None) if start else ("pose_of", other)) for o in objs)
+            elif cmd.relation in ("on", "in") and isinstance(dest, tuple) and dest[0] == "built":
+                below = tops.get(dest)
+                if below is None:
+                    return ctx.reply("I can't tell which tower you mean. Nothing moved.", Refused("nothing fits"))
+                for o in objs:
+                    out.append(Move(o, ("on", below)))
+                    below = o
+                tops[dest] = below
             elif cmd.relation in ("on", "in"):
                 container = scene.by_id(dest).kind == "bowl"
                 below = tops.get(dest, dest)  # "the purple one and then the orange one on the other tower"

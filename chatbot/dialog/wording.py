@@ -5,7 +5,7 @@
 command reader would trip over: a misspelt verb, relation or sequence word ("pikc up",
 "nxet to", "thne", "adn") and hesitations ("um", "uh", "like" before a verb). A misspelt word
 is corrected first against the command words (so "thne" is "then", not "the"), then against
-`known` (every word a grounder reads) with grounders/normalize.py's rule: same first letter,
+the content words of `known` (every word a grounder reads; never to a function word: "arm" is not "are") with grounders/normalize.py's rule: same first letter,
 one edit (two from 7 letters), a tie between meanings left as typed. Label words printed on
 the table's objects are never corrected away, and a label said as a bare name is given the
 cue grounders/labels.py reads ("dad's mug" -> "the dad mug", "put A on B" -> "put block A on
@@ -43,7 +43,7 @@ def _command_word(word: str) -> str | None:
     return near[0] if len(near) == 1 else None
 
 
-def _fixed(word: str, before: str | None, after: str | None, vocab: frozenset[str]) -> str:
+def _fixed(word: str, before: str | None, after: str | None, vocab: frozenset[str], targets: frozenset[str]) -> str:
     """What `word` becomes: "" for a hesitation, a correction, or itself."""
     low = word.lower()
     if low in HESITATIONS:
@@ -54,7 +54,7 @@ def _fixed(word: str, before: str | None, after: str | None, vocab: frozenset[st
         return _SPELT[low]
     if not low.isalpha() or len(low) < 3 or low in vocab or low in _PROTECTED or low in lx.INFORMAL_WORDS:
         return word
-    return _command_word(low) or correct(low, vocab)[0] or word
+    return _command_word(low) or correct(low, targets)[0] or word
 
 
 _DETERMINERS = frozenset({"the", "a", "an", "this", "that", "my", "your"})
@@ -84,12 +84,13 @@ def tidy(text: str, known: Iterable[str], labels: dict[str, str] | Iterable[str]
     kinds = {str(lab).strip().lower(): (labels[lab] if isinstance(labels, dict) else "block") for lab in labels}
     label_words = {w for lab in kinds for w in re.findall(r"[a-z0-9#]+", lab)}
     vocab = frozenset(known) | COMMAND_WORDS | label_words
+    targets = vocab - lx.FUNCTION_WORDS  # a typo is of a content word: "arm" is not "are"
     spans = list(_WORD.finditer(text))
     out, at = [], 0
     for i, m in enumerate(spans):
         before = spans[i - 1].group(0).lower() if i else None
         after = spans[i + 1].group(0).lower() if i + 1 < len(spans) else None
-        word = _label_name(m.group(0), before, after, kinds) or _fixed(m.group(0), before, after, vocab)
+        word = _label_name(m.group(0), before, after, kinds) or _fixed(m.group(0), before, after, vocab, targets)
         out.append(text[at:m.start()])
         out.append(word)
         at = m.end()
