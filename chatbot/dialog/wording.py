@@ -48,7 +48,8 @@ def _fixed(word: str, before: str | None, after: str | None, vocab: frozenset[st
     low = word.lower()
     if low in HESITATIONS:
         return ""
-    if low == "like" and after in COMMAND_WORDS and before in ("you", "and", "then", "just", None):
+    if low == "like" and after and (after in COMMAND_WORDS or _command_word(after)) \
+            and before in ("you", "and", "then", "just", None):
         return ""  # "could you like put ...": a hesitation, not "like the red one"
     if low in _SPELT and low not in vocab:
         return _SPELT[low]
