@@ -10,7 +10,6 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from chatbot.dialog.intent import Command
-
 from world.config import SimConfig
 
 MAX_UNDO = 30  # instructions kept for undo

@@ -10,8 +10,11 @@ reads them as before). It reads:
   target a set (`Step.plural`; `Step.count` when a number was said);
 - collective goals: "stack the red blocks", "make a tower of the three green blocks", "put the
   blocks in a row along the front", "line up the mugs";
-- "swap A and B", "do the same with X", "put X back (where it was)", "hand me X" / "give it to
-  me", "put it down near me" / "toward me", and verbless terse clauses ("orange on purple").
+- "swap A and B", "do the same with X" ("do that again with X", "repeat that with X", "and X",
+  "now X as well"), "put X back (where it was)", "hand me X" / "give it to me", "put it down near
+  me" / "toward me", and verbless terse clauses ("orange on purple");
+- a row as the destination ("move the duck to the back row": relation "end", its end), and digit
+  labels as names ("put the 7 on the 3" with blocks labelled 7 and 3: `parse_plan(text, labels)`).
 
 Only words are read here; grounding and acting are chatbot/dialog/plans.py's job.
 """
