@@ -21,14 +21,17 @@ KINDS = ("pick", "place", "put_down", "put_back", "point", "undo", "reset", "loo
 _POLITE = re.compile(
     r"^(?:(?:ok(?:ay)?|hey|hi|hello|robot|so|now|then|and|also|next|alright|right|well|um+|uh+|"
     r"please|pls|plz|kindly|just|go\s+ahead\s+and|i\s+want\s+you\s+to|i'?d\s+like\s+you\s+to|"
-    r"(?:could|can|would|will)\s+you(?:\s+please)?|would\s+you\s+mind)\b[\s,]*)+",
+    r"(?:could|can|would|will)\s+you(?:\s+please)?|would\s+you\s+mind|actually|oops|whoops|wait|"
+    r"oh\s+no)\b[\s,]*)+",
     re.I,
 )
 _TRAILING = re.compile(r"[\s,]*\b(?:please|pls|plz|thanks|thank\s+you|now|for\s+me)\s*[.!?]*$|[\s.!?]+$", re.I)
 
 _PATTERNS: list[tuple[str, re.Pattern]] = [
     ("help", re.compile(r"^(?:help|\?+|what\s+can\s+you\s+do|how\s+does\s+this\s+work|commands?|what\s+do\s+i\s+say)\b", re.I)),
-    ("undo", re.compile(r"^(?:undo(?:\s+(?:that|it|the\s+last(?:\s+\w+)?))?|take\s+that\s+back|revert(?:\s+that)?)$", re.I)),
+    ("undo", re.compile(r"^(?:no\b[\s,]*(?:wait\b[\s,]*)?)?(?:(?:undo|revert|reverse)(?:\s+(?:that|it|this|everything|all(?:\s+of)?(?:\s+(?:that|it|this))?|"
+                        r"the\s+whole\s+(?:thing|command|lot)|(?:that|the|your|my)\s+last(?:\s+\w+)?|"
+                        r"(?:that|the|your)\s+(?:move|moves|step|steps|command|action)))?|take\s+(?:that|it)\s+back)$", re.I)),
     ("reset", re.compile(r"^(?:reset(?:\s+the\s+(?:table|scene|world))?|start\s+(?:over|again)|restore\s+the\s+table)$", re.I)),
     # questions about the table (chatbot/dialog/scene_questions.py)
     ("count", re.compile(r"^how\s+many\s+(?P<obj>.+?)(?:\s+(?:are|is)\s+there|\s+(?:do|can)\s+you\s+see|"

@@ -133,6 +133,15 @@ def _ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, 
     if role == "target":
         if step.pronoun is not None and step.target is None:
             before = _previous_targets(run, i)
+            if before and "other" in step.pronoun and before[-1] in scene.ids:  # "then the other one"
+                kind = scene.by_id(before[-1]).kind
+                prior = set(_prior(run, i))
+                others = [o for o in scene.objects if o.kind == kind and o.id not in prior]
+                alike = [o for o in others if o.color == scene.by_id(before[-1]).color]
+                for group in (others, alike):
+                    if len(group) == 1:
+                        return group[0].id
+                return _find_one(ctx, f"the {'teddy bear' if kind == 'teddy' else kind}", p, "target", prefix)
             if before:
                 return before[-1]
             if step.kind in ("move", "give", "put_back") and ctx.held is not None:
@@ -142,9 +151,9 @@ def _ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, 
             return ctx.reply(f"{prefix}I don't know what '{step.pronoun}' is yet; name the object.",
                              Refused("unknown pronoun"))
         p.target = None
-        return _find_one(ctx, step.target, p, "target", prefix)
+        return _find_one(ctx, _borrow_kind(ctx, run, i, step.target), p, "target", prefix)
     if role == "other":
-        return _find_one(ctx, step.other, p, "target", prefix)
+        return _find_one(ctx, _borrow_kind(ctx, run, i, step.other), p, "target", prefix)
     if role == "row":
         ids = [k for k in ground_words(ctx, step.command.destination or "") if k != run.found.get((i, "target"))]
         if len(ids) < 2:
@@ -176,6 +185,17 @@ def _ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, 
         if top is not None:
             return top
     return _find_one(ctx, dest, p, "destination", prefix, _prior(run, i))
+
+
+def _borrow_kind(ctx: TurnContext, run: PlanRun, i: int, phrase: str | None) -> str | None:
+    """'the big one' after 'the little duck' in the same command: the big duck."""
+    if not phrase or not re.search(r"\bone\b", phrase) or read_claims(phrase).head.kinds:
+        return phrase
+    before = _previous_targets(run, i)
+    if not before or before[-1] not in ctx.scene.ids:
+        return phrase
+    kind = ctx.scene.by_id(before[-1]).kind
+    return re.sub(r"\bone\b", "teddy bear" if kind == "teddy" else kind, phrase, count=1)
 
 
 def _prior(run: PlanRun, i: int) -> tuple[int, ...]:

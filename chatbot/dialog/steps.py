@@ -76,7 +76,8 @@ _END_OF = re.compile(r"^(?:put|place|move|set|add)\s+(?P<obj>.+?)\s+(?:at|on|to|
                      r"back|other)\s+)?end\s+of\s+(?P<row>.+)$", re.I)
 _ON_TOP = re.compile(r"\s+on\s+top$", re.I)
 _COURTESY = re.compile(r"^(?:(?:thanks|thank\s+you|cheers|lovely|great|cool|perfect|nice|good|ok(?:ay)?|hi|hey|hello|now|"
-                       r"so|and|also|alright|finally|lastly)\b[\s,.!:;)(\-]*)+", re.I)
+                       r"so|and|also|alright|finally|lastly|first(?:ly|\s+of\s+all)?|secondly|to\s+(?:start|begin)(?:\s+with)?)"
+                       r"\b[\s,.!:;)(\-]*)+", re.I)
 _VERB_SYNONYMS = re.compile(r"^(?:pop|plonk|chuck|shove|stick|add)\s+", re.I)
 _TRAILING_TOO = re.compile(r"\s+(?:too|as\s+well|also)$", re.I)
 _FOR_ME = re.compile(r"\s+for\s+me\b", re.I)

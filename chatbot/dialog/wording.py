@@ -58,6 +58,8 @@ def _fixed(word: str, before: str | None, after: str | None, vocab: frozenset[st
     return _command_word(low) or correct(low, targets)[0] or word
 
 
+# "on the teddy's left" -> "to the left of the teddy": the relation the command reader knows
+_SIDE_OF = re.compile(r"\b(?:on|to|at)\s+(?:the\s+)?([A-Za-z]+)'s\s+(left|right)(?:[\s-]+(?:hand\s+)?side)?\b", re.I)
 _DETERMINERS = frozenset({"the", "a", "an", "this", "that", "my", "your"})
 _DESCRIBING = frozenset(lx.COLOR_WORDS) | frozenset(lx.SIZE_WORDS) | frozenset(lx.KIND_WORDS) | lx.GENERIC_NOUNS \
     | frozenset(lx.SIZE_SUPERLATIVES)
@@ -86,6 +88,8 @@ def tidy(text: str, known: Iterable[str], labels: dict[str, str] | Iterable[str]
     label_words = {w for lab in kinds for w in re.findall(r"[a-z0-9#]+", lab)}
     vocab = frozenset(known) | COMMAND_WORDS | label_words
     targets = vocab - lx.FUNCTION_WORDS  # a typo is of a content word: "arm" is not "are"
+    text = _SIDE_OF.sub(lambda m: f"to the {m.group(2).lower()} of the {m.group(1)}"
+                        if m.group(1).lower() in lx.KIND_WORDS else m.group(0), text)
     spans = list(_WORD.finditer(text))
     out, at = [], 0
     for i, m in enumerate(spans):

@@ -129,3 +129,23 @@ def test_a_relation_answer_is_marked_on_the_map(dm):
     reply = dm.handle("which mug is closest to the duck?")
     assert "green mug (4)" in reply.text and reply.highlight == 4
     assert dm.handle("how many ducks are there?").highlight is None
+
+
+@pytest.mark.parametrize("text", ["undo everything", "actually undo that", "oops, take that back", "no wait, undo",
+                                  "undo that last move", "undo the whole thing", "undo all of that"])
+def test_undo_said_many_ways(text):
+    assert parse_command(text).kind == "undo"
+
+
+def test_a_kind_possessive_side_and_a_leading_first():
+    assert tidy("put the duck on the teddy's left", KNOWN) == "put the duck to the left of the teddy"
+    assert steps_of("first put the small duck in the bowl, then the big duck next to the bottle") == [
+        ("move", "the small duck", "in", "the bowl"), ("move", "the big duck", "next to", "the bottle")]
+
+
+def test_one_and_the_other_one_take_the_kind_said_before(dm):
+    reply = dm.handle("put the small red block next to the duck, then put the other one next to the mug")
+    assert placed(reply) == [3, 1]
+    dm.handle("reset")
+    reply = dm.handle("put the small red block next to the duck and then put the big red one next to the mug")
+    assert placed(reply) == [3, 1]
