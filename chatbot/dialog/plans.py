@@ -169,6 +169,9 @@ def _ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, 
     dest = step.command.destination or ""
     if _SAME_COLOUR.search(dest):
         return ("same colour", _SAME_COLOUR.sub("", dest).strip())
+    built = next((j for j in range(i - 1, -1, -1) if run.steps[j].kind == "stack"), None)
+    if dest in ("them", "it", "that") and built == i - 1:
+        return ("built", built)  # "stack the red blocks and put the ball on top of it"
     if dest in ("them", "it", "that", "those", "these", "that one", "each other"):
         before = _previous_targets(run, i)
         if before:
@@ -177,7 +180,6 @@ def _ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, 
         ids = [k for k in ground_words(ctx, dest) if k != p.target]
         if len(ids) >= 2:
             return ("group", tuple(ids))
-    built = next((j for j in range(i - 1, -1, -1) if run.steps[j].kind == "stack"), None)
     if built is not None and re.fullmatch(r"(?:the|that|this|my|your|our|its)\s+(?:new\s+)?(?:tower|stack|pile)", dest):
         return ("built", built)  # "stack the red blocks, then put the blue one on top": the tower step j builds
     if _STRUCTURE.search(dest):

@@ -74,7 +74,7 @@ _WHERE_WAS = re.compile(r"^(?:put|place|move|set)\s+(?P<obj>.+?)\s+(?:back\s+)?(
                         r"(?:\s+before)?$", re.I)
 _END_OF = re.compile(r"^(?:put|place|move|set|add)\s+(?P<obj>.+?)\s+(?:at|on|to|onto)\s+the\s+(?:(?P<side>left|right|near|far|front|"
                      r"back|other)\s+)?end\s+of\s+(?P<row>.+)$", re.I)
-_ON_TOP = re.compile(r"\s+on\s+top$", re.I)
+_ON_TOP = re.compile(r"\s+on\s+(?:the\s+(?:very\s+)?)?top(?:\s+of\s+(?:the\s+)?(?:tower|stack|pile|them))?$", re.I)
 _COURTESY = re.compile(r"^(?:(?:thanks|thank\s+you|cheers|lovely|great|cool|perfect|nice|good|ok(?:ay)?|hi|hey|hello|now|"
                        r"so|and|also|alright|finally|lastly|first(?:ly|\s+of\s+all)?|secondly|to\s+(?:start|begin)(?:\s+with)?)"
                        r"\b[\s,.!:;)(\-]*)+", re.I)

@@ -149,3 +149,11 @@ def test_one_and_the_other_one_take_the_kind_said_before(dm):
     dm.handle("reset")
     reply = dm.handle("put the small red block next to the duck and then put the big red one next to the mug")
     assert placed(reply) == [3, 1]
+
+
+@pytest.mark.parametrize("text", ["make a tower of the red blocks and put the duck on the top",
+                                  "stack the red blocks, then the duck on top of the stack",
+                                  "stack the red blocks and put the duck on top of it"])
+def test_on_the_top_after_a_stack_is_the_new_tower(dm, text):
+    reply = dm.handle(text)
+    assert [(e.object, e.onto) for e in reply.events if isinstance(e, Placed)] == [(3, 1), (5, 3)]
