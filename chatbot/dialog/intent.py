@@ -19,13 +19,13 @@ from grounders.lexicon import REGION_WORDS, RELATION_PATTERNS
 KINDS = ("pick", "place", "put_down", "put_back", "point", "undo", "reset", "look", "help", "what", "unknown")
 
 _POLITE = re.compile(
-    r"^(?:(?:ok(?:ay)?|hey|hi|hello|robot|so|now|then|and|also|next|alright|right|well|um+|uh+|"
+    r"^(?:(?:ok(?:ay)?|hey|hi|hiya|hello|robot|so|now|then|and|also|next|alright|right|well|um+|uh+|"
     r"please|pls|plz|kindly|just|go\s+ahead\s+and|i\s+want\s+you\s+to|i'?d\s+like\s+you\s+to|"
     r"(?:could|can|would|will)\s+you(?:\s+please)?|would\s+you\s+mind|actually|oops|whoops|wait|"
     r"oh\s+no)\b[\s,]*)+",
     re.I,
 )
-_TRAILING = re.compile(r"[\s,]*\b(?:please|pls|plz|thanks|thank\s+you|now|for\s+me)\s*[.!?]*$|[\s.!?]+$", re.I)
+_TRAILING = re.compile(r"[\s,]*\b(?:please|pls|plz|thanks|thank\s+you|now|for\s+me|cheers|ta)\s*[.!?]*$|[\s.!?]+$", re.I)
 
 _PATTERNS: list[tuple[str, re.Pattern]] = [
     ("help", re.compile(r"^(?:help|\?+|what\s+can\s+you\s+do|how\s+does\s+this\s+work|commands?|what\s+do\s+i\s+say)\b", re.I)),
@@ -77,7 +77,7 @@ _ON_THE_TABLE = re.compile(r"\s+(?:(?:that|which)(?:\s+is|'s)\s+)?(?:on|from|off
 # to the left"); after "the" it is a noun ("the block at the back").
 _PARTICLE = re.compile(r"(?<!\bthe)\s+(?:down|over|back)$", re.I)
 PRONOUNS = ("it", "that", "this", "that one", "this one", "the other one", "the other", "other one", "them",
-            "the same one", "the last one", "one")
+            "the same one", "the last one", "one", "him", "her")
 
 
 @dataclass(frozen=True)

@@ -169,6 +169,10 @@ def _ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, 
     dest = step.command.destination or ""
     if _SAME_COLOUR.search(dest):
         return ("same colour", _SAME_COLOUR.sub("", dest).strip())
+    if dest in ("there", "over there"):  # "put the red one in there too": where the last move went
+        there = _last_destination(ctx, run, i)
+        if there is not None:
+            return there
     built = next((j for j in range(i - 1, -1, -1) if run.steps[j].kind == "stack"), None)
     if dest in ("them", "it", "that") and built == i - 1:
         return ("built", built)  # "stack the red blocks and put the ball on top of it"
@@ -187,6 +191,17 @@ def _ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, 
         if top is not None:
             return top
     return _find_one(ctx, dest, p, "destination", prefix, _prior(run, i))
+
+
+def _last_destination(ctx: TurnContext, run: PlanRun, i: int) -> int | None:
+    """The landmark an earlier step of this plan, or else the last command, put something on or by."""
+    for j in range(i - 1, -1, -1):
+        got = run.found.get((j, "destination"))
+        if isinstance(got, int):
+            return got
+    how = (ctx.st.last_move or {}).get("how", ())
+    landmark = how[1] if how[:1] == ("on",) else how[2] if how[:1] == ("by",) else None
+    return landmark if isinstance(landmark, int) and landmark in ctx.scene.ids else None
 
 
 def _borrow_kind(ctx: TurnContext, run: PlanRun, i: int, phrase: str | None) -> str | None:

@@ -276,7 +276,19 @@ def _tidy(clause: str) -> str:
     c = normalise(_COURTESY.sub("", normalise(clause)))
     c = _FOR_ME.sub("", c)
     c = _VERB_SYNONYMS.sub("put ", c)
+    m = _WANT.match(c) or _GOES.match(c)
+    if m:  # "i want the duck in the bowl", "the big duck goes next to the bottle": a place
+        put = f"put {m.group('obj')} {m.group('rest')}" if "rest" in m.groupdict() and m.group("rest") else \
+            f"put {m.group('obj')}"
+        if parse_command(put).relation is not None:
+            c = put
     return c.strip(" ,")
+
+
+_WANT = re.compile(r"^(?:i\s+(?:want|need|would\s+like|'d\s+like)|let'?s\s+(?:have|put))\s+(?P<obj>.+)$", re.I)
+_GOES = re.compile(r"^(?P<obj>.+?)\s+(?:goes|should\s+go|needs\s+to\s+go|has\s+to\s+go|can\s+go|must\s+go|belongs)"
+                   r"\s+(?P<rest>(?:on|in|into|onto|next|beside|near|by|behind|left|right|to|at|between|in\s+front)\b.*)$",
+                   re.I)
 
 
 def _split_objects(step: Step) -> list[Step]:

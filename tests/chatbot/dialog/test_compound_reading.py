@@ -157,3 +157,16 @@ def test_one_and_the_other_one_take_the_kind_said_before(dm):
 def test_on_the_top_after_a_stack_is_the_new_tower(dm, text):
     reply = dm.handle(text)
     assert [(e.object, e.onto) for e in reply.events if isinstance(e, Placed)] == [(3, 1), (5, 3)]
+
+
+def test_wants_and_goes_are_places():
+    assert steps_of("I want the big duck next to the bottle and the little one in the bowl") == [
+        ("move", "the big duck", "next to", "the bottle"), ("move", "the little one", "in", "the bowl")]
+    assert steps_of("grab the duck and drop it in the bowl, then the ball goes next to the mug") == [
+        ("pick", "the duck", None, None), ("move", None, "in", "the bowl"), ("move", "the ball", "next to", "the mug")]
+    assert parse_command("I want the red ball").kind == "pick"
+
+
+def test_there_is_the_last_destination(dm):
+    reply = dm.handle("put the small red block next to the duck, and after that put the blue block over there too")
+    assert placed(reply) == [3, 2]
