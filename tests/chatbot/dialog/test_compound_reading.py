@@ -168,5 +168,5 @@ def test_wants_and_goes_are_places():
 
 
 def test_there_is_the_last_destination(dm):
-    reply = dm.handle("put the small red block next to the duck, and after that put the blue block over there too")
+    reply = dm.handle("put the small red block next to the duck, and after that put the blue block near there too")
     assert placed(reply) == [3, 2]
