@@ -30,6 +30,7 @@ from grounders.base import GroundingFailed
 from world import space
 
 LANDMARK_RELATIONS = ("on", "in", "next to", "left of", "right of", "in front of", "behind")
+DESTINATION_PRONOUNS = ("it", "that", "this", "that one", "this one")
 _NO = re.compile(r"^(?:no|nope|nah|wrong(?:\s+one)?|not\s+(?:that|this)(?:\s+one)?|that'?s\s+(?:wrong|not\s+it)|"
                  r"not\s+it)\b[\s,.!]*(?:(?:i\s+meant?|i\s+said|pick\s+up|take|get)\s+)?(?P<rest>.*)$", re.I)
 _ANSWER_WORDS = re.compile(r"^(?:yes|yeah|yep|no|nope|neither|none|cancel|never\s*mind|sure|ok|okay)\b", re.I)
@@ -37,8 +38,8 @@ _ANSWER_WORDS = re.compile(r"^(?:yes|yeah|yep|no|nope|neither|none|cancel|never\
 
 @dataclass(frozen=True)
 class Handler:
-    """What a command kind does. `says` handlers return text and move nothing (a question stays open);
-    the others return the turn's Reply."""
+    """What a command kind does. `says` handlers return text (or text and an object id for the map to
+    mark) and move nothing (a question stays open); the others return the turn's Reply."""
 
     run: Callable[[TurnContext, Command, str], Any]
     says: bool = False
@@ -63,7 +64,16 @@ _NOT_PLANS = ("help", "look", "undo", "reset", *scene_questions.KINDS)
 
 def _dispatch(ctx: TurnContext, cmd: Command, text: str, prefix: str) -> Reply:
     st = ctx.st
-    plan = steps.parse_plan(text) if cmd.kind not in _NOT_PLANS and not scene_questions.is_question(text) else None
+    waiting, st.where_for = st.where_for, ()
+    if waiting and st.mode != "clarifying" and cmd.kind == "unknown":  # "where should I put them?" "in the bowl"
+        put = parse_command(f"put them {cmd.text}")
+        if put.kind == "place" and put.relation is not None and put.pronoun == "them":
+            st.last_plan_objects = waiting
+            text = put.text
+            cmd = put
+    labels = [o.label for o in ctx.scene.objects if o.label]
+    plan = steps.parse_plan(text, labels) if cmd.kind not in _NOT_PLANS and not scene_questions.is_question(text) \
+        else None
     if plan and (st.mode != "clarifying" or len(plan) > 1 or plan[0].plural or plan[0].kind not in ("move", "pick")):
         if st.mode == "clarifying":
             prefix += "OK, forget my question. "
@@ -72,7 +82,8 @@ def _dispatch(ctx: TurnContext, cmd: Command, text: str, prefix: str) -> Reply:
     handler = HANDLERS.get(cmd.kind, HANDLERS["unknown"])
     if st.mode == "clarifying":
         if handler.says:
-            return ctx.reply(f"{prefix}{handler.run(ctx, cmd, prefix)}\n{st.question}")
+            said, shown = _say(ctx, handler, cmd, prefix)
+            return ctx.reply(f"{prefix}{said}\n{st.question}", highlight=shown)
         head, then = asking.split_answer(text)
         if then and not _replaces_question(parse_command(head)):  # "the red one, and put it in the bowl"
             return _resume(ctx, asking.answer(ctx, text, prefix))
@@ -81,8 +92,15 @@ def _dispatch(ctx: TurnContext, cmd: Command, text: str, prefix: str) -> Reply:
         prefix += "OK, forget my question. "
         st.clear_question()
     if handler.says:
-        return ctx.reply(prefix + handler.run(ctx, cmd, prefix))
+        said, shown = _say(ctx, handler, cmd, prefix)
+        return ctx.reply(prefix + said, highlight=shown)
     return handler.run(ctx, cmd, prefix)
+
+
+def _say(ctx: TurnContext, handler: Handler, cmd: Command, prefix: str) -> tuple[str, int | None]:
+    """A `says` handler's text, and the object its answer names for the map to mark (or None)."""
+    got = handler.run(ctx, cmd, prefix)
+    return got if isinstance(got, tuple) else (got, None)
 
 
 def _replaces_question(cmd: Command) -> bool:
@@ -94,6 +112,13 @@ def _resume(ctx: TurnContext, got: Reply | Resume) -> Reply:
     a command said in the same line ("the red one, and put it in the bowl")."""
     if not isinstance(got, Resume):
         return got
+    if got.more and got.pending.command.kind == "pick":  # "both" to a pick: one hand, so where do they go?
+        ids = [got.pending.target, *(p.target for p in got.more)]
+        if not got.then:
+            return plans.ask_where(ctx, ids, got.prefix)
+        ctx.st.last_plan_objects = tuple(ids)  # "both, and put them in the bowl"
+        reading = read(ctx, got.then)
+        return reading if isinstance(reading, Reply) else dispatch(ctx, reading.command, reading.text, got.prefix)
     reply = proceed(ctx, got.pending, got.prefix)
     for pending in got.more:
         if ctx.st.mode == "clarifying":
@@ -146,12 +171,16 @@ def proceed(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
         early = _holding_refusal(ctx, cmd, held, prefix)
         if early is not None:
             return early
+    before = ctx.st.last_referent  # "put the yellow block on it": the object talked about before this one
     if p.target is None:
         found = find(ctx, cmd.target, cmd.pronoun, p, "target", prefix)
         if isinstance(found, Reply):
             return found
         p.target = found
     ctx.st.last_referent = p.target
+    if cmd.destination in DESTINATION_PRONOUNS and p.landmark is None and before is not None \
+            and before != p.target and before in ctx.scene.ids:
+        p.landmark = before
     if cmd.kind == "pick":
         return _do_pick(ctx, p.target, prefix)
     if cmd.kind == "point":
@@ -222,6 +251,7 @@ def _do_pick(ctx: TurnContext, obj_id: int, prefix: str) -> Reply:
     if done.ok:
         ctx.st.picked_from[obj_id] = scene.by_id(obj_id).position
         ctx.st.last_pick_turn = ctx.st.turn + 1
+        ctx.st.last_move = {"how": ("hold",)}  # "now the red one": pick that one up too
     return _finish(ctx, done, prefix)
 
 
@@ -376,8 +406,12 @@ def _say_look(ctx: TurnContext, cmd: Command, prefix: str) -> str:
     return scene_questions.look(ctx.scene, ctx.held)
 
 
-def _say_scene_answer(ctx: TurnContext, cmd: Command, prefix: str) -> str:
-    return scene_questions.answer(cmd, ctx.scene, ctx.held, ground=lambda phrase: plans.ground_words(ctx, phrase))
+def _say_scene_answer(ctx: TurnContext, cmd: Command, prefix: str) -> tuple[str, int | None]:
+    """The answer, with the first object it names marked on the map ("what's left of the mug?")."""
+    shown: list[int] = []
+    text = scene_questions.answer(cmd, ctx.scene, ctx.held, ground=lambda phrase: plans.ground_words(ctx, phrase),
+                                  shown=shown)
+    return text, (shown[0] if shown else None)
 
 
 HANDLERS: dict[str, Handler] = {

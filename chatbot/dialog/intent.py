@@ -19,16 +19,19 @@ from grounders.lexicon import REGION_WORDS, RELATION_PATTERNS
 KINDS = ("pick", "place", "put_down", "put_back", "point", "undo", "reset", "look", "help", "what", "unknown")
 
 _POLITE = re.compile(
-    r"^(?:(?:ok(?:ay)?|hey|hi|hello|robot|so|now|then|and|also|next|alright|right|well|um+|uh+|"
+    r"^(?:(?:ok(?:ay)?|hey|hi|hiya|hello|robot|so|now|then|and|also|next|alright|right|well|um+|uh+|"
     r"please|pls|plz|kindly|just|go\s+ahead\s+and|i\s+want\s+you\s+to|i'?d\s+like\s+you\s+to|"
-    r"(?:could|can|would|will)\s+you(?:\s+please)?|would\s+you\s+mind)\b[\s,]*)+",
+    r"(?:could|can|would|will)\s+you(?:\s+please)?|would\s+you\s+mind|actually|oops|whoops|wait|"
+    r"oh\s+no)\b[\s,]*)+",
     re.I,
 )
-_TRAILING = re.compile(r"[\s,]*\b(?:please|pls|plz|thanks|thank\s+you|now|for\s+me)\s*[.!?]*$|[\s.!?]+$", re.I)
+_TRAILING = re.compile(r"[\s,]*\b(?:please|pls|plz|thanks|thank\s+you|now|for\s+me|cheers|ta)\s*[.!?]*$|[\s.!?]+$", re.I)
 
 _PATTERNS: list[tuple[str, re.Pattern]] = [
     ("help", re.compile(r"^(?:help|\?+|what\s+can\s+you\s+do|how\s+does\s+this\s+work|commands?|what\s+do\s+i\s+say)\b", re.I)),
-    ("undo", re.compile(r"^(?:undo(?:\s+(?:that|it|the\s+last(?:\s+\w+)?))?|take\s+that\s+back|revert(?:\s+that)?)$", re.I)),
+    ("undo", re.compile(r"^(?:no\b[\s,]*(?:wait\b[\s,]*)?)?(?:(?:undo|revert|reverse)(?:\s+(?:that|it|this|everything|all(?:\s+of)?(?:\s+(?:that|it|this))?|"
+                        r"the\s+whole\s+(?:thing|command|lot)|(?:that|the|your|my)\s+last(?:\s+\w+)?|"
+                        r"(?:that|the|your)\s+(?:move|moves|step|steps|command|action)))?|take\s+(?:that|it)\s+back)$", re.I)),
     ("reset", re.compile(r"^(?:reset(?:\s+the\s+(?:table|scene|world))?|start\s+(?:over|again)|restore\s+the\s+table)$", re.I)),
     # questions about the table (chatbot/dialog/scene_questions.py)
     ("count", re.compile(r"^how\s+many\s+(?P<obj>.+?)(?:\s+(?:are|is)\s+there|\s+(?:do|can)\s+you\s+see|"
@@ -56,7 +59,9 @@ _PATTERNS: list[tuple[str, re.Pattern]] = [
 ]
 
 RELATIONS = RELATION_PATTERNS  # (name, regular expression), longest first: grounders/lexicon.py
-_RELATION = re.compile(r"\b(?:" + "|".join(f"(?P<r{i}>{p})" for i, (_, p) in enumerate(RELATIONS)) + r")\s+", re.I)
+# After "the" a relation word is an adjective: "the near red block" ("a" may be a label: "block a on block b").
+_RELATION = re.compile(r"(?<!\bthe\s)\b(?:" + "|".join(f"(?P<r{i}>{p})" for i, (_, p) in enumerate(RELATIONS))
+                       + r")\s+", re.I)
 _DANGLING = re.compile(r"(?:^|\s+)(?:" + "|".join(p for _, p in RELATIONS) + r")(?:\s+the)?$", re.I)
 # A place's destination can be a table region: "put it on the left", "move it to the middle".
 _REGION = re.compile(r"^(?:on|to|at|in|towards?)\s+(?:the\s+)?(?:(your|my)\s+)?"
@@ -72,7 +77,7 @@ _ON_THE_TABLE = re.compile(r"\s+(?:(?:that|which)(?:\s+is|'s)\s+)?(?:on|from|off
 # to the left"); after "the" it is a noun ("the block at the back").
 _PARTICLE = re.compile(r"(?<!\bthe)\s+(?:down|over|back)$", re.I)
 PRONOUNS = ("it", "that", "this", "that one", "this one", "the other one", "the other", "other one", "them",
-            "the same one", "the last one", "one")
+            "the same one", "the last one", "one", "him", "her")
 
 
 @dataclass(frozen=True)

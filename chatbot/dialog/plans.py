@@ -132,6 +132,15 @@ def _ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, 
     if role == "target":
         if step.pronoun is not None and step.target is None:
             before = _previous_targets(run, i)
+            if before and "other" in step.pronoun and before[-1] in scene.ids:  # "then the other one"
+                kind = scene.by_id(before[-1]).kind
+                prior = set(_prior(run, i))
+                others = [o for o in scene.objects if o.kind == kind and o.id not in prior]
+                alike = [o for o in others if o.color == scene.by_id(before[-1]).color]
+                for group in (others, alike):
+                    if len(group) == 1:
+                        return group[0].id
+                return _find_one(ctx, f"the {'teddy bear' if kind == 'teddy' else kind}", p, "target", prefix)
             if before:
                 return before[-1]
             if step.kind in ("move", "give", "put_back") and ctx.held is not None:
@@ -141,9 +150,9 @@ def _ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, 
             return ctx.reply(f"{prefix}I don't know what '{step.pronoun}' is yet; name the object.",
                              Refused("unknown pronoun"))
         p.target = None
-        return _find_one(ctx, step.target, p, "target", prefix)
+        return _find_one(ctx, _borrow_kind(ctx, run, i, step.target), p, "target", prefix)
     if role == "other":
-        return _find_one(ctx, step.other, p, "target", prefix)
+        return _find_one(ctx, _borrow_kind(ctx, run, i, step.other), p, "target", prefix)
     if role == "row":
         ids = [k for k in ground_words(ctx, step.command.destination or "") if k != run.found.get((i, "target"))]
         if len(ids) < 2:
@@ -159,6 +168,13 @@ def _ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, 
     dest = step.command.destination or ""
     if _SAME_COLOUR.search(dest):
         return ("same colour", _SAME_COLOUR.sub("", dest).strip())
+    if dest in ("there", "over there"):  # "put the red one in there too": where the last move went
+        there = _last_destination(ctx, run, i)
+        if there is not None:
+            return there
+    built = next((j for j in range(i - 1, -1, -1) if run.steps[j].kind == "stack"), None)
+    if dest in ("them", "it", "that") and built == i - 1:
+        return ("built", built)  # "stack the red blocks and put the ball on top of it"
     if dest in ("them", "it", "that", "those", "these", "that one", "each other"):
         before = _previous_targets(run, i)
         if before:
@@ -167,11 +183,35 @@ def _ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, 
         ids = [k for k in ground_words(ctx, dest) if k != p.target]
         if len(ids) >= 2:
             return ("group", tuple(ids))
+    if built is not None and re.fullmatch(r"(?:the|that|this|my|your|our|its)\s+(?:new\s+)?(?:tower|stack|pile)", dest):
+        return ("built", built)  # "stack the red blocks, then put the blue one on top": the tower step j builds
     if _STRUCTURE.search(dest):
         top = _structure_top(ctx, run, dest, exclude={p.target} if p.target is not None else set())
         if top is not None:
             return top
     return _find_one(ctx, dest, p, "destination", prefix, _prior(run, i))
+
+
+def _last_destination(ctx: TurnContext, run: PlanRun, i: int) -> int | None:
+    """The landmark an earlier step of this plan, or else the last command, put something on or by."""
+    for j in range(i - 1, -1, -1):
+        got = run.found.get((j, "destination"))
+        if isinstance(got, int):
+            return got
+    how = (ctx.st.last_move or {}).get("how", ())
+    landmark = how[1] if how[:1] == ("on",) else how[2] if how[:1] == ("by",) else None
+    return landmark if isinstance(landmark, int) and landmark in ctx.scene.ids else None
+
+
+def _borrow_kind(ctx: TurnContext, run: PlanRun, i: int, phrase: str | None) -> str | None:
+    """'the big one' after 'the little duck' in the same command: the big duck."""
+    if not phrase or not re.search(r"\bone\b", phrase) or read_claims(phrase).head.kinds:
+        return phrase
+    before = _previous_targets(run, i)
+    if not before or before[-1] not in ctx.scene.ids:
+        return phrase
+    kind = ctx.scene.by_id(before[-1]).kind
+    return re.sub(r"\bone\b", "teddy bear" if kind == "teddy" else kind, phrase, count=1)
 
 
 def _prior(run: PlanRun, i: int) -> tuple[int, ...]:
@@ -378,7 +418,7 @@ def _on_table(obj) -> bool:
 def _moves(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
     scene, st = ctx.scene, ctx.st
     out: list[Move] = []
-    tops: dict[int, int] = {}  # a landmark stacked on earlier in this plan -> what is now its top
+    tops: dict[Any, int] = {}  # a landmark (or ("built", step)) stacked on earlier in this plan -> its top now
     for i, step in enumerate(run.steps):
         f = run.found
         objs = f.get((i, "set")) or ([f[(i, "target")]] if (i, "target") in f else [])
@@ -409,6 +449,7 @@ def _moves(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
             base = order[0]
             for below, above in zip(order, order[1:]):
                 out.append(Move(above, ("on", below)))
+            tops[("built", i)] = order[-1]
             if not out:
                 return ctx.reply(f"A tower needs two or more objects; I found only {actions.name(scene.by_id(base))}.",
                                  Refused("too few"))
@@ -446,6 +487,14 @@ def _moves(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
                 other = f[(i, "other")]
                 start = ctx.st.start_positions.get(other) if step.rest else None
                 out.extend(Move(o, ("xy", tuple(start[:2]), None) if start else ("pose_of", other)) for o in objs)
+            elif cmd.relation in ("on", "in") and isinstance(dest, tuple) and dest[0] == "built":
+                below = tops.get(dest)
+                if below is None:
+                    return ctx.reply("I can't tell which tower you mean. Nothing moved.", Refused("nothing fits"))
+                for o in objs:
+                    out.append(Move(o, ("on", below)))
+                    below = o
+                tops[dest] = below
             elif cmd.relation in ("on", "in"):
                 container = scene.by_id(dest).kind == "bowl"
                 below = tops.get(dest, dest)  # "the purple one and then the orange one on the other tower"
@@ -502,7 +551,12 @@ def _run(ctx: TurnContext, run: PlanRun, prefix: str) -> Reply:
     if ctx.held is not None and moves[0].obj != ctx.held:
         return ctx.reply(f"{prefix}I'm holding {actions.name(ctx.scene.by_id(ctx.held))}; I'll need to put it down "
                          "before I can move another object. Say 'put it down' or where to put it.", Refused("hand full"))
-    if moves[-1].how[0] in ("on", "by", "between", "region", "give"):
+    if _held_together(moves, ctx.held):  # "pick up the blue blocks and put them in the bowl": each move picks
+        moves = [m for j, m in enumerate(moves) if m.how[0] != "hold" or not any(n.obj == m.obj for n in moves[j + 1:])]
+        held_together = _held_together(moves, ctx.held)
+        if held_together:
+            return ask_where(ctx, held_together, prefix)
+    if moves[-1].how[0] in ("on", "by", "between", "region", "give", "hold"):
         st.last_move = {"how": moves[-1].how}  # "do the same with X" repeats what was asked, done or not
     said: list[str] = []
     if len(moves) >= ANNOUNCE_AT:
@@ -540,6 +594,35 @@ def _run(ctx: TurnContext, run: PlanRun, prefix: str) -> Reply:
     st.last_referent = moves[-1].obj
     last = moves[-1]
     return ctx.reply(prefix + " ".join(said + done_texts), highlight=last.obj)
+
+
+def _held_together(moves: list[Move], held: int | None) -> list[int]:
+    """The objects a plan would pick up while the hand still holds another ("pick up both"), else []."""
+    holds = [m.obj for m in moves if m.how[0] == "hold"]
+    for m in moves:
+        if held is not None and m.obj != held:
+            return list(dict.fromkeys(holds))
+        held = m.obj if m.how[0] == "hold" else None
+    return []
+
+
+def ask_where(ctx: TurnContext, objs: list[int], prefix: str) -> Reply:
+    """More objects to pick up than the one hand holds: say so and ask where they go; the answer ("in the
+    bowl", "put them next to the duck") moves them one by one. Nothing moves now."""
+    st = ctx.st
+    st.clear_question()
+    st.last_plan_objects = tuple(objs)
+    st.where_for = tuple(objs)
+    names = _listed([actions.name(ctx.scene.by_id(k)) for k in objs])
+    return ctx.reply(f"{prefix}I can hold only one thing at a time, so I can't pick up {names} together. Where "
+                     f"should I put them? Say e.g. 'in the bowl' or 'next to the {_landmark_hint(ctx, objs)}' and I'll "
+                     "move them there one by one, or name the one to pick up. Nothing moved.",
+                     Refused("one hand"), highlight=objs[0])
+
+
+def _landmark_hint(ctx: TurnContext, objs: list[int]) -> str:
+    others = [o for o in ctx.scene.objects if o.id not in objs and o.kind not in (ctx.scene.by_id(objs[0]).kind, "bowl")]
+    return (others[0].kind if others else "table").replace("teddy", "teddy bear")
 
 
 def _kinds_word(scene: Scene, objs: list[int]) -> str:
@@ -703,4 +786,4 @@ def _to_pose(sim: Any, scene: Scene, obj_id: int, origin: tuple, words: str) -> 
     return done
 
 
-__all__ = ["ANNOUNCE_AT", "Move", "PlanRun", "ground_words", "origin_of", "resume", "start"]
+__all__ = ["ANNOUNCE_AT", "Move", "PlanRun", "ask_where", "ground_words", "origin_of", "resume", "start"]

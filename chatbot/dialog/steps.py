@@ -10,8 +10,11 @@ reads them as before). It reads:
   target a set (`Step.plural`; `Step.count` when a number was said);
 - collective goals: "stack the red blocks", "make a tower of the three green blocks", "put the
   blocks in a row along the front", "line up the mugs";
-- "swap A and B", "do the same with X", "put X back (where it was)", "hand me X" / "give it to
-  me", "put it down near me" / "toward me", and verbless terse clauses ("orange on purple").
+- "swap A and B", "do the same with X" ("do that again with X", "repeat that with X", "and X",
+  "now X as well"), "put X back (where it was)", "hand me X" / "give it to me", "put it down near
+  me" / "toward me", and verbless terse clauses ("orange on purple");
+- a row as the destination ("move the duck to the back row": relation "end", its end), and digit
+  labels as names ("put the 7 on the 3" with blocks labelled 7 and 3: `parse_plan(text, labels)`).
 
 Only words are read here; grounding and acting are chatbot/dialog/plans.py's job.
 """
@@ -19,6 +22,7 @@ Only words are read here; grounding and acting are chatbot/dialog/plans.py's job
 from __future__ import annotations
 
 import re
+from collections.abc import Iterable
 from dataclasses import dataclass, replace
 
 from chatbot.dialog.intent import PRONOUNS, Command, normalise, parse_command
@@ -37,8 +41,15 @@ _PLURAL_NOUN = re.compile(r"\b(?:blocks|cubes|boxes|mugs|cups|cans|bottles|bowls
                           r"ones|things|objects|reds|blues|greens|yellows)\b", re.I)
 _SWAP = re.compile(r"^(?:swap|switch|exchange)\s+(?:the\s+places\s+of\s+)?(?P<a>.+?)\s+(?:and|with|for)\s+(?P<b>.+)$", re.I)
 _SWAP_PLURAL = re.compile(r"^(?:swap|switch|exchange)\s+(?P<a>(?:the\s+)?(?:two|both)\s+.+)$", re.I)
-_SAME = re.compile(r"^(?:(?:now\s+)?do\s+the\s+same\s+(?:thing\s+)?(?:with|for|to)|same\s+(?:thing\s+)?(?:with|for)|"
-                   r"and\s+the\s+same\s+(?:with|for))\s+(?P<obj>.+)$|^(?:and\s+)?(?P<obj2>.+?)\s+too$", re.I)
+_SAME = re.compile(r"^(?:(?:now\s+)?(?:do|doing)\s+(?:the\s+same(?:\s+thing)?|(?:that|it|this)(?:\s+(?:again|too|as\s+well))?)"
+                   r"(?:\s+again)?(?:\s+but)?\s+(?:with|for|to|on|using)"
+                   r"|(?:and\s+)?(?:the\s+)?same(?:\s+thing)?(?:\s+again)?(?:\s+but)?\s+(?:with|for|to)"
+                   r"|repeat(?:\s+(?:that|it|this))?(?:\s+again)?(?:\s+but)?\s+(?:with|for|on|using)"
+                   r"|again\s+(?:with|for))\s+(?P<obj>.+)$"
+                   r"|^(?:and\s+)?(?P<obj2>.+?)\s+(?:too|as\s+well)$", re.I)
+# "and the fanta", "now the red one": a noun phrase alone after a command is that command again on it
+_AND_ALSO = re.compile(r"^\s*(?:and|now|and\s+now|next|then|and\s+then)\s*,?\s+(?P<obj>(?:the|a|an|block|box|number)\s.+)$",
+                       re.I)
 _STACK = re.compile(r"^(?:stack(?:\s+up)?|pile(?:\s+up)?)\s+(?P<obj>.+?)(?:\s+(?:into|in|as)\s+(?:a\s+)?(?:tower|stack|pile))?"
                     r"(?:\s+on\s+top\s+of\s+(?:each\s+other|one\s+another))?(?P<order>\s*[,:;]\s*.*\bat\s+(?:the\s+)?(?:bottom|top))?$"
                     r"|^(?:make|build)\s+(?:a\s+)?(?:tower|stack|pile)\s+(?:of|from|with|out\s+of)\s+(?P<obj2>.+?)"
@@ -63,10 +74,11 @@ _WHERE_WAS = re.compile(r"^(?:put|place|move|set)\s+(?P<obj>.+?)\s+(?:back\s+)?(
                         r"(?:\s+before)?$", re.I)
 _END_OF = re.compile(r"^(?:put|place|move|set|add)\s+(?P<obj>.+?)\s+(?:at|on|to|onto)\s+the\s+(?:(?P<side>left|right|near|far|front|"
                      r"back|other)\s+)?end\s+of\s+(?P<row>.+)$", re.I)
-_ON_TOP = re.compile(r"\s+on\s+top$", re.I)
+_ON_TOP = re.compile(r"\s+on\s+(?:the\s+(?:very\s+)?)?top(?:\s+of\s+(?:the\s+)?(?:tower|stack|pile|them))?$", re.I)
 _COURTESY = re.compile(r"^(?:(?:thanks|thank\s+you|cheers|lovely|great|cool|perfect|nice|good|ok(?:ay)?|hi|hey|hello|now|"
-                       r"so|and|also|alright|finally|lastly)\b[\s,.!:;)(\-]*)+", re.I)
-_VERB_SYNONYMS = re.compile(r"^(?:pop|plonk|chuck|shove|stick)\s+", re.I)
+                       r"so|and|also|alright|finally|lastly|first(?:ly|\s+of\s+all)?|secondly|to\s+(?:start|begin)(?:\s+with)?)"
+                       r"\b[\s,.!:;)(\-]*)+", re.I)
+_VERB_SYNONYMS = re.compile(r"^(?:pop|plonk|chuck|shove|stick|add)\s+", re.I)
 _TRAILING_TOO = re.compile(r"\s+(?:too|as\s+well|also)$", re.I)
 _FOR_ME = re.compile(r"\s+for\s+me\b", re.I)
 _APART = re.compile(r"^(?:take|break)\s+(?P<obj>.+?)\s+apart\b[\s,]*(?:(?:and\s+)?(?:put\s+)?(?:all\s+of\s+)?(?:them|it)\s+"
@@ -216,6 +228,8 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
         borrowed = parse_command(f"{verb} {c}")  # "put the purple one and then the orange one on ..."
         if borrowed.kind == previous.command.kind and (borrowed.target or borrowed.pronoun):
             cmd = borrowed
+    if cmd.kind == "place" and _joins_line(cmd):  # "move the duck to the back row": onto the row's end
+        cmd = replace(cmd, relation="end")
     if cmd.kind == "place":
         body, plural, count, rest = quantified(cmd.target) if cmd.target else (None, cmd.pronoun in ("them", "both"),
                                                                                   None, False)
@@ -228,18 +242,58 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
     return None
 
 
+_LINE_WORDS = frozenset({"row", "line", "column"})
+_NOT_MODIFIERS = frozenset(_BREAKS - {"left", "right", "front", "near"}) | {"block", "blocks", "mug", "mugs", "one"}
+
+
+def _joins_line(cmd: Command) -> bool:
+    """The destination is a row itself, said with "in / into / to / onto / at" ("put the duck in the back
+    row", "add it to the row of blue blocks"), not an object in it ("on the block in the row")."""
+    dest = (cmd.destination or "").strip()
+    if cmd.relation not in ("in", "on", "next to") or not dest:
+        return False
+    words = dest.split()
+    at = next((i for i, w in enumerate(words) if w in _LINE_WORDS), None)
+    if at is None or words[0] not in ("the", "that", "this") or any(w in _NOT_MODIFIERS for w in words[1:at]):
+        return False
+    if at + 1 < len(words) and words[at + 1] != "of":
+        return False
+    said = re.search(r"(?<!next\s)(?<!close\s)\b(?:in|into|to|onto|on|at|join)\s+" + re.escape(dest) + "$", cmd.text)
+    return said is not None
+
+
+def _names_only(phrase: str) -> bool:
+    """The words are object names alone ("the fanta", "the red one and the duck"): no verb, no destination."""
+    c = normalise(phrase)
+    if not c or re.match(rf"^{_VERB}\b", c) or parse_command(c).kind not in ("unknown", "pick"):
+        return False
+    return parse_command(f"put {c}").relation is None
+
+
 def _tidy(clause: str) -> str:
     """A clause without courtesies, 'for me', a trailing 'too' ('the little duck in the bowl too' after a
     like command), and with 'pop' / 'plonk' read as 'put'."""
     c = normalise(_COURTESY.sub("", normalise(clause)))
     c = _FOR_ME.sub("", c)
     c = _VERB_SYNONYMS.sub("put ", c)
+    m = _WANT.match(c) or _GOES.match(c)
+    if m:  # "i want the duck in the bowl", "the big duck goes next to the bottle": a place
+        put = f"put {m.group('obj')} {m.group('rest')}" if "rest" in m.groupdict() and m.group("rest") else \
+            f"put {m.group('obj')}"
+        if parse_command(put).relation is not None:
+            c = put
     return c.strip(" ,")
+
+
+_WANT = re.compile(r"^(?:i\s+(?:want|need|would\s+like|'d\s+like)|let'?s\s+(?:have|put))\s+(?P<obj>.+)$", re.I)
+_GOES = re.compile(r"^(?P<obj>.+?)\s+(?:goes|should\s+go|needs\s+to\s+go|has\s+to\s+go|can\s+go|must\s+go|belongs)"
+                   r"\s+(?P<rest>(?:on|in|into|onto|next|beside|near|by|behind|left|right|to|at|between|in\s+front)\b.*)$",
+                   re.I)
 
 
 def _split_objects(step: Step) -> list[Step]:
     """'put the orange ball and the green ball in the bowl': one move per object, the same destination."""
-    if step.kind not in ("move", "put_back") or not step.target or " and " not in step.target:
+    if step.kind not in ("move", "put_back", "same") or not step.target or " and " not in step.target:
         return [step]
     if step.command.relation == "between":
         return [step]
@@ -249,8 +303,29 @@ def _split_objects(step: Step) -> list[Step]:
     return [replace(step, target=p, command=replace(step.command, target=p), plural=False) for p in parts]
 
 
-def parse_plan(text: str) -> list[Step] | None:
-    """The steps of `text` when it is more than one plain command, else None."""
+def _label_numbers(text: str, labels: Iterable[str]) -> str:
+    """'put the 7 on the 3' with blocks labelled 7 and 3 -> 'put number 7 on number 3': a label, not a
+    count (a count comes before a plural: "the 2 blocks"). grounders/labels.py reads "number 7"."""
+    digits = {str(lab).strip() for lab in labels if str(lab).strip().isdigit()}
+
+    def named(m: re.Match) -> str:
+        after = " ".join(text[m.end():].split()[:2])
+        if m.group(1) not in digits or _PLURAL_NOUN.search(after) or after.startswith("of them"):
+            return m.group(0)
+        return f"number {m.group(1)}"
+    if digits:
+        text = re.sub(r"\bthe\s+(?:other\s+)?(\d+)\b", named, text)
+    return text
+
+
+def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
+    """The steps of `text` when it is more than one plain command, else None. `labels`: the labels
+    printed on the table's objects, names rather than counts."""
+    text = _label_numbers(text, labels)
+    also = _AND_ALSO.match(text.strip().lower().rstrip(".!?"))
+    if also and not also.group("obj").startswith("the same") and _names_only(also.group("obj")):
+        obj = _TRAILING_TOO.sub("", normalise(also.group("obj")))
+        return _split_objects(Step("same", Command("place", f"the same with {obj}"), target=obj))
     norm = normalise(re.sub(r"(?<=\w)[!?]+(?=\s)", ",", text))
     if not norm:
         return None
