@@ -37,6 +37,7 @@ CONTAINER_WORDS = {
     "row": "row", "line": "row", "rows": "row", "lines": "row",
     "column": "column", "columns": "column", "file": "column",
     "group": "group", "cluster": "group", "bunch": "group", "heap": "group", "groups": "group", "clusters": "group",
+    "clump": "group", "clumps": "group",
     "tower": "tower", "stack": "tower", "pile": "tower", "towers": "tower", "stacks": "tower", "piles": "tower",
 }
 COLOR_WORDS = {c: c for c in COLORS} | {"grey": "black", "violet": "purple", "gold": "yellow"}
@@ -74,13 +75,28 @@ BUT_ONE_WORDS = {"nearest_but_one": "front", "closest_but_one": "front", "farthe
                  "top_but_one": "top", "highest_but_one": "top", "lowest_but_one": "bottom"}
 # Words that name a container's orientation in the person's view: a row runs across it.
 ORIENTATION_WORDS = {"horizontal": "row", "vertical": "column"}
-# A structure's size, read only on a container noun ("the long line", "the short tower", "the
-# biggest group"): long = most members, short = fewest. On an object they stay sizes.
+# A structure's size or spacing, read only on a container noun ("the long line", "the short tower",
+# "the biggest group", "the touching row", "the loose group"): long = most members, short = fewest,
+# tight = the least space between members, loose = the most. On an object they stay sizes.
 EXTENT_WORDS = {"long": "long", "longest": "long", "longer": "long", "tall": "long", "tallest": "long",
-                "taller": "long", "high": "long", "big": "long", "biggest": "long", "bigger": "long",
-                "large": "long", "largest": "long", "huge": "long",
-                "short": "short", "shortest": "short", "shorter": "short", "low": "short", "little": "short",
-                "small": "short", "smallest": "short", "smaller": "short", "tiny": "short"}
+                "taller": "long", "high": "long", "higher": "long", "highest": "long", "big": "long",
+                "biggest": "long", "bigger": "long", "large": "long", "largest": "long", "larger": "long",
+                "huge": "long",
+                "short": "short", "shortest": "short", "shorter": "short", "low": "short", "lower": "short",
+                "lowest": "short", "little": "short", "small": "short", "smallest": "short", "smaller": "short",
+                "tiny": "short",
+                "tight": "tight", "tighter": "tight", "tightest": "tight", "touching": "tight", "packed": "tight",
+                "compact": "tight", "dense": "tight",
+                "loose": "loose", "looser": "loose", "loosest": "loose", "spread": "loose", "sparse": "loose",
+                "spaced": "loose"}
+# Height words that size a tower ("the highest stack"); on a row or column they stay board words
+# ("the lower row" is the one nearer the person).
+TOWER_ONLY_EXTENT = {"higher", "highest", "lower", "lowest"}
+# How a hand-laid structure looks ("the leaning tower", "the crooked line"): every structure people
+# build is a little off, so these name no different one and change nothing (known words, read as no attribute).
+SHAPE_WORDS = {"leaning", "crooked", "wobbly", "wonky", "skewed", "slanted", "slanting", "tilted", "tilting", "bent",
+               "curved", "curvy", "wavy", "uneven", "messy", "sloppy", "jagged", "lopsided", "diagonal", "angled",
+               "irregular", "rough", "shaky", "unsteady", "off-centre", "off-center"}
 # Nouns for a part of a structure or of the table that name a place, not an object ("the right end").
 PLACE_NOUNS = {"end", "ends", "corner", "corners", "side", "edge"}
 
@@ -205,7 +221,7 @@ TAGSET = ("DT", "JJ", "JJS", "NN", "NNS", "CD", "IN", "TO", "VB", "RP", "PRP", "
 
 # --- ADCG's vocabulary, as the router and the Grounder protocol read it -------------------------
 VOCABULARY_TABLES = (KIND_WORDS, GENERIC_NOUNS, CONTAINER_WORDS, COLOR_WORDS, SIZE_WORDS, SIZE_SUPERLATIVES,
-                     BUT_ONE_WORDS, ORIENTATION_WORDS, EXTENT_WORDS, PLACE_NOUNS,
+                     BUT_ONE_WORDS, ORIENTATION_WORDS, EXTENT_WORDS, SHAPE_WORDS, PLACE_NOUNS,
                      DIRECTION_WORDS, SUPERLATIVE_DIRECTIONS, NUMBER_WORDS, ORDINAL_WORDS, ACTION_WORDS, ME_WORDS,
                      YOU_WORDS, RELATION_WORDS, CLOSED_TAGS)
 
@@ -308,7 +324,7 @@ def ordinal_of(word: str) -> int | None:
 
 __all__ = ["KIND_WORDS", "GENERIC_NOUNS", "PLURAL_NOUNS", "CONTAINER_WORDS", "COLOR_WORDS", "SIZE_WORDS",
            "SIZE_SUPERLATIVES", "DIRECTION_WORDS", "SUPERLATIVE_DIRECTIONS", "OPPOSITE", "NUMBER_WORDS",
-           "ORDINAL_WORDS", "BUT_ONE_WORDS", "ORIENTATION_WORDS", "EXTENT_WORDS", "PLACE_NOUNS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "RELATION_WORDS", "RELATIONS",
+           "ORDINAL_WORDS", "BUT_ONE_WORDS", "ORIENTATION_WORDS", "EXTENT_WORDS", "TOWER_ONLY_EXTENT", "SHAPE_WORDS", "PLACE_NOUNS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "RELATION_WORDS", "RELATIONS",
            "FILLER_PHRASES", "FUNCTION_WORDS", "CLOSED_TAGS", "CONJUNCTIONS", "TAGSET", "stem", "number_of", "ordinal_of",
            "VOCABULARY_TABLES", "symbol_vocabulary", "SYMBOL_RELATIONS", "SIDE_SYMBOLS", "POSITION_WORDS",
            "POSITION_PHRASES", "DESCRIBED_RELATIONS", "NEXT_TO_SYNONYMS", "SIDE_WORDING", "EXTREME_PHRASES", "POSITION_SYNONYMS",

@@ -80,7 +80,7 @@ def make_view(desc: Description, children: list[Child], geo: Geometry) -> View:
             directions.extend(named if len(named) > 1 else [lm.value])
         elif ch.relation == "between" and lm.kind in ("container", "objs"):
             landmarks.append(("between", lm))
-        elif lm.kind == "container" and ch.relation in ("in", "of", "on", "at"):
+        elif lm.kind == "container" and ch.relation in ("in", "of", "on", "at", "from"):  # "the top block off the stack"
             container = lm.value
         elif lm.kind in ("obj", "objs"):
             landmarks.append((ch.relation, lm))
@@ -315,7 +315,7 @@ class Wording:
     number: int | None
     directions: tuple[tuple[str, str, float, float], ...]  # direction, frame, scene mean and half-spread
     conjuncts: frozenset[int] | None = None  # a conjunction's: the objects its conjuncts grounded to
-    extent: str | None = None  # "long" / "short": the container with the most / fewest members
+    extent: str | None = None  # "long" / "short" / "tight" / "loose": the extreme container on that scale
 
 
 def container_wording(desc: Description, children: list[Child], geo: Geometry) -> Wording:
@@ -361,10 +361,8 @@ def container_features(w: Wording, c: Container, geo: Geometry, shape: dict[str,
         f["c:color_frac"] = sum(geo.obj[i].color in w.colors for i in c.members) / n
     if w.number:
         f["c:card_match" if n == w.number else "c:card_mismatch"] = 1.0
-    if w.extent:
-        sizes = geo.container_sizes().get(c.type, [n])
-        best = max(sizes) if w.extent == "long" else min(sizes)
-        f["c:extent_best" if n == best else "c:extent_other"] = 1.0
+    if w.extent:  # one feature pair for every scale, so "the touching row" learns from "the long row"
+        f["c:extent_best" if geo.extreme(w.extent, c) else "c:extent_other"] = 1.0
     for direction, frame, mean, half in w.directions:
         # -1..1 across the scene's own extent, so the more extreme of two right-hand rows wins.
         centre = sum(geo.coord(i, direction, frame) for i in c.members) / n

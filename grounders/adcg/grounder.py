@@ -15,7 +15,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from grounders import lexicon as lx
-from grounders.adcg import calibrate, checks, moves, negation
+from grounders.adcg import calibrate, checks, moves, negation, structure_words
 from grounders.adcg.describe import describe, describe_relation
 from grounders.adcg.model import Model
 from grounders.adcg.scoring import answer_of
@@ -208,7 +208,10 @@ class AdcgGrounder:
 
         Function words the model never saw ("hmm", "which is", "there") carry no attribute; left in,
         they only break the parse, so they are left out, and a note says so."""
-        text = _relative_clause(text)
+        said = text
+        text = _relative_clause(structure_words.plain(text))
+        if structure_words.plain(said) != said:
+            notes = list(notes) + [f"read {said!r} as {text!r}"]
         words = text.split()
         spare = [w for w in words if w in lx.FUNCTION_WORDS and w not in self._known]
         if spare and len(spare) < len(words):

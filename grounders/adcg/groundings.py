@@ -123,7 +123,8 @@ def describe_words(words: tuple[str, ...], tags: tuple[str, ...]) -> Description
             d["generic"] = True
         if word in lx.COLOR_WORDS:
             colors.append(lx.COLOR_WORDS[word])
-        if on_container and word in lx.EXTENT_WORDS:
+        if on_container and word in lx.EXTENT_WORDS and (word not in lx.TOWER_ONLY_EXTENT or d["container"] == "tower"
+                                                         or any(lx.CONTAINER_WORDS.get(w) == "tower" for w in words)):
             extent = lx.EXTENT_WORDS[word]  # a size word on "tower" sizes the tower, not its blocks
             continue
         if word in lx.BUT_ONE_WORDS:

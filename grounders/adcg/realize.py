@@ -40,6 +40,15 @@ EXTENT_SAY = {"long": {"row": ["long", "longest", "long"], "column": ["long", "l
                        "tower": ["tall", "tallest", "high", "biggest"], "group": ["big", "biggest", "large"]},
               "short": {"row": ["short", "shortest"], "column": ["short", "shortest"],
                         "tower": ["short", "shortest", "small", "low"], "group": ["little", "small", "smallest"]}}
+# Comparatives, said when there are exactly two of the type ("the longer row", "the smaller stack").
+EXTENT_COMPARE = {"long": {"row": ["longer"], "column": ["longer"], "tower": ["taller", "higher", "bigger"],
+                           "group": ["bigger", "larger"]},
+                  "short": {"row": ["shorter"], "column": ["shorter"], "tower": ["shorter", "smaller", "lower"],
+                            "group": ["smaller"]}}
+# Spacing words: "the touching row", "the tight group", "the loose cluster".
+SPACING_SAY = {"tight": ["touching", "tight", "tightest", "packed", "compact"],
+               "loose": ["loose", "loosest", "spread", "sparse"]}
+SPACING_LEAD = 0.01  # metres: a structure is "the tight one" only when its typical gap is this much below the others'
 ORIENTATION_SAY = {"row": "horizontal", "column": "vertical"}
 REGION_WORDS = {"left": [("on", "left"), ("at", "left")], "right": [("on", "right"), ("at", "right")],
                 "front": [("at", "front"), ("in", "front")], "back": [("at", "back"), ("in", "back")]}
@@ -198,14 +207,31 @@ class Realizer:
         extent = self._container_extent(c, same)
         if extent:
             options += ["extent", "extent"]
+        spacing = self._container_spacing(c, same)
+        if spacing:
+            options += ["spacing"]
+        color = self._container_color(c, same)
+        if color:
+            options += ["color", "color"]
         if c.type in ORIENTATION_SAY and not any(x.type == ("column" if c.type == "row" else "row")
                                                  for x in self.containers) and len(same) == 1:
             options.append("orient")
         if not options:
             return None
         choice = self.rng.choice(options)
-        if choice == "extent":  # "the long row", "the short tower", "the biggest group"
-            return node("NP", *self.det(0.0), leaf("JJ", self.rng.choice(EXTENT_SAY[extent][c.type])), word, gold=gold)
+        if choice == "extent":  # "the long row", "the short tower", "the biggest group", "the taller stack"
+            says = EXTENT_SAY[extent][c.type] + (EXTENT_COMPARE[extent][c.type] * 2 if len(same) == 2 else [])
+            return node("NP", *self.det(0.0), leaf("JJ", self.rng.choice(says)), word, gold=gold)
+        if choice == "spacing":  # "the touching row", "the loose group"
+            return node("NP", *self.det(0.0), leaf("JJ", self.rng.choice(SPACING_SAY[spacing])), word, gold=gold)
+        if choice == "color":  # "the blue row", "the column of red blocks", "the stack of small green cubes"
+            if self.rng.random() < 0.5:
+                return node("NP", *self.det(0.0), leaf("JJ", color), word, gold=gold)
+            sizes = {self.geo.obj[i].size for i in c.members}
+            size = self.attr_leaves(next(iter(sizes)), None) if len(sizes) == 1 and self.rng.random() < 0.3 else []
+            members = node("NP", *size, leaf("JJ", color), *self.noun(kind, plural=True))
+            return node("NP", node("NP", *self.det(0.0), word), node("PP", leaf("IN", "of"), members, gold="rel:of"),
+                        gold=gold)
         if choice == "orient":  # "the vertical line"
             noun = leaf("NN", self.rng.choice(["line", "line", CONTAINER_SYNONYMS[c.type][0]]))
             return node("NP", *self.det(0.0), leaf("JJ", ORIENTATION_SAY[c.type]), noun, gold=gold)
@@ -238,6 +264,29 @@ class Realizer:
         if n == sizes[0] and sizes.count(n) == 1:
             return "short"
         return None
+
+    def _container_spacing(self, c: Container, same: list[Container]) -> str | None:
+        """'tight' / 'loose' when `c` alone has clearly the least / most room between its members."""
+        if len(same) < 2 or c.type == "tower":
+            return None
+        mine = self.geo.spacing(c)
+        rest = [self.geo.spacing(x) for x in same if x != c]
+        if mine + SPACING_LEAD <= min(rest):
+            return "tight"
+        if mine - SPACING_LEAD >= max(rest):
+            return "loose"
+        return None
+
+    def _container_color(self, c: Container, same: list[Container]) -> str | None:
+        """The colour every member of `c` has, when no other container of the type is half that colour."""
+        colors = {self.geo.obj[i].color for i in c.members}
+        if len(same) < 2 or len(colors) != 1:
+            return None
+        color = next(iter(colors))
+        for x in same:
+            if x != c and 2 * sum(self.geo.obj[i].color == color for i in x.members) >= len(x.members):
+                return None
+        return color
 
     def _person_pp(self, c: Container, same: list[Container]) -> Tree | None:
         """'in front of the robot', 'behind me': a side of a person the container is nearest to."""

@@ -35,6 +35,7 @@ from world.space import (
     LINE_TOLERANCE,
     LINK_GAP,
     ON_TABLE_Z,
+    SPACING_TIE,
     STACK_XY,
     TOWER_OFFSET,
     WIDE_GAP_FACTOR,
@@ -86,14 +87,42 @@ class Geometry:
         self.links = _link_masks(self)
         self._sizes: dict[str, list[int]] | None = None
 
-    def container_sizes(self) -> dict[str, list[int]]:
-        """Member counts of every container the scene's objects form, per type (computed once):
-        what "the long row" and "the short tower" compare against."""
+    def well_formed(self, ctype: str) -> list[Container]:
+        """Every container of the type that the scene's objects form and a person would call one
+        (a row or column that lines up with no wide gap; computed once): what "the long row",
+        "the short tower" and "the touching row" compare against."""
         if self._sizes is None:
             self._sizes = {}
             for c in adcg_containers(self.ids, self):
-                self._sizes.setdefault(c.type, []).append(len(c.members))
-        return self._sizes
+                if c.type in ("row", "column") and not (line_fit(self, c.type, c.members) and regular(self, c.members)):
+                    continue
+                self._sizes.setdefault(c.type, []).append(c)
+        return self._sizes.get(ctype, [])
+
+    def spacing(self, c: Container) -> float:
+        """A container's typical room between members (metres): the median face gap between line
+        neighbours, each group member's to its nearest, a tower's centre offsets (0 when touching)."""
+        m = c.members
+        if len(m) < 2:
+            return 0.0
+        if c.type == "group":
+            gaps = sorted(min(self.face_gap(a, b) for b in m if b != a) for a in m)
+        elif c.type == "tower":
+            gaps = sorted(math.dist(self.obj[a].position[:2], self.obj[b].position[:2]) for a, b in zip(m, m[1:]))
+        else:
+            gaps = sorted(self.face_gap(a, b) for a, b in zip(m, m[1:]))
+        return max(0.0, gaps[len(gaps) // 2])
+
+    def extreme(self, scale: str, c: Container) -> bool:
+        """Whether `c` is the extreme of its type on a size word's scale: long / short (most /
+        fewest members) or tight / loose (least / most room between members, within SPACING_TIE)."""
+        others = self.well_formed(c.type) + [c]
+        if scale in ("long", "short"):
+            sizes = [len(x.members) for x in others]
+            return len(c.members) == (max(sizes) if scale == "long" else min(sizes))
+        room = [self.spacing(x) for x in others]
+        mine = self.spacing(c)
+        return mine <= min(room) + SPACING_TIE if scale == "tight" else mine >= max(room) - SPACING_TIE
 
     def mask(self, ids) -> int:
         return sum(self.bit[i] for i in ids)

@@ -49,6 +49,8 @@ def lexicon_tags() -> dict[str, str]:
     tags.update({w: "JJ" for w in lx.ORDINAL_WORDS})
     tags.update({w: "IN" for w in lx.RELATION_WORDS})
     tags.update({w: "VB" for w in lx.ACTION_WORDS})
+    for word in (*lx.EXTENT_WORDS, *lx.SHAPE_WORDS):  # "the longer row", "the touching row", "the leaning tower"
+        tags.setdefault(word, "JJ")
     tags.update(lx.CLOSED_TAGS)
     return tags
 
