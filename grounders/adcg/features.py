@@ -316,6 +316,7 @@ class Wording:
     directions: tuple[tuple[str, str, float, float], ...]  # direction, frame, scene mean and half-spread
     conjuncts: frozenset[int] | None = None  # a conjunction's: the objects its conjuncts grounded to
     extent: str | None = None  # "long" / "short" / "tight" / "loose": the extreme container on that scale
+    either_line: bool = False  # "line": a row or a column
 
 
 def container_wording(desc: Description, children: list[Child], geo: Geometry) -> Wording:
@@ -335,7 +336,7 @@ def container_wording(desc: Description, children: list[Child], geo: Geometry) -
                           for i in ch.landmark.objects()) if desc.conjunction else None
     return Wording(desc.container, tuple(k for d in member_desc for k in d.kinds),
                    tuple(k for d in member_desc for k in d.colors), numbers[0] if numbers else None, tuple(placed),
-                   conjuncts, desc.extent)
+                   conjuncts, desc.extent, desc.either_line)
 
 
 def container_features(w: Wording, c: Container, geo: Geometry, shape: dict[str, float]) -> dict[str, float]:
@@ -348,7 +349,8 @@ def container_features(w: Wording, c: Container, geo: Geometry, shape: dict[str,
         same = frozenset(c.members) == w.conjuncts
         return {"c:conj:bias": 1.0, f"c:conj:{c.type}": 1.0, ("c:conj:members" if same else "c:conj:other"): 1.0}
     f = dict(shape)
-    if w.container == c.type:
+    lines = ("row", "column") if w.either_line and c.type in ("row", "column") else (c.type,)
+    if w.container == c.type or (w.either_line and c.type in lines):
         f["c:lex_match"] = 1.0
     elif w.container:
         f["c:lex_mismatch"] = 1.0
@@ -362,7 +364,7 @@ def container_features(w: Wording, c: Container, geo: Geometry, shape: dict[str,
     if w.number:
         f["c:card_match" if n == w.number else "c:card_mismatch"] = 1.0
     if w.extent:  # one feature pair for every scale, so "the touching row" learns from "the long row"
-        f["c:extent_best" if geo.extreme(w.extent, c) else "c:extent_other"] = 1.0
+        f["c:extent_best" if geo.extreme(w.extent, c, lines) else "c:extent_other"] = 1.0
     for direction, frame, mean, half in w.directions:
         # -1..1 across the scene's own extent, so the more extreme of two right-hand rows wins.
         centre = sum(geo.coord(i, direction, frame) for i in c.members) / n

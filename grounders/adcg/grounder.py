@@ -90,7 +90,8 @@ class AdcgGrounder:
         """Normalize (typos, informal words), then read it; a typo whose corrections tie and
         ground differently makes the grounding ask, naming the word and its candidates."""
         text = text if isinstance(text, str) else ("" if text is None else str(text))
-        norm = normalize(structure_first(text.lower()), self._known, [o.label for o in scene.objects if o.label])
+        said = structure_first(structure_words.statement(text.lower()))
+        norm = normalize(said, self._known, [o.label for o in scene.objects if o.label])
         if not norm.unsure:
             g = self._read(norm.text, scene, start, list(norm.notes))
         else:
@@ -308,7 +309,7 @@ def structure_first(text: str) -> str:
     for i, part in enumerate(parts[:-1]):
         rest = ", ".join(parts[i + 1:])
         if (_CONTAINER.search(part) and not _CONTAINER.search(rest) and not _NEXT_STEP.match(rest)
-                and not any(w in lx.ACTION_WORDS for w in part.split())):
+                and not any(w in lx.ACTION_WORDS and w not in lx.CONTAINER_WORDS for w in part.split())):
             member = _BACK_REFERENCE.sub("", f" {rest} ").replace(" its ", " the ").strip()
             return ", ".join(parts[:i] + [f"{member} in {_LEADING_PREPOSITION.sub('', part)}"])
     return text
@@ -398,7 +399,8 @@ def _missing_structure(best: Hyp | None) -> str | None:
         turned = [ORIENTATION_WORDS[w] for w in h.phrase.words if w in ORIENTATION_WORDS]
         if turned and named[-1] in ("row", "column"):
             named[-1] = turned[-1]  # "the vertical line" names a column
-        if h.g.kind != "container" or h.g.value.type != named[-1]:
+        either = not turned and any(w in lx.LINE_WORDS for w in h.phrase.words)  # "the line": a row or a column
+        if h.g.kind != "container" or (h.g.value.type != named[-1] and not (either and h.g.value.type == "column")):
             return h.phrase.text()
         stated = [n for c in h.walk() if c.phrase.label == "NP" for n in map(number_of, c.phrase.words) if n]
         if stated and len(h.g.value.members) != stated[-1]:

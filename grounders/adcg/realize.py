@@ -192,7 +192,7 @@ class Realizer:
     def np_container(self, c: Container, allow_bare: bool = True) -> Tree | None:
         """'the row', 'the row of five blocks', 'the row of five', 'the row on the right', 'the right row of 5 blocks'."""
         same = self.container_candidates(c.type)
-        word = leaf("NN", self.rng.choice(CONTAINER_SYNONYMS[c.type]))
+        word = leaf("NN", self.rng.choice(self._container_nouns(c.type)))
         gold = c.key()
         n = len(c.members)
         options = []
@@ -264,6 +264,15 @@ class Realizer:
         if n == sizes[0] and sizes.count(n) == 1:
             return "short"
         return None
+
+    def _container_nouns(self, ctype: str) -> list[str]:
+        """The nouns for a container type here: "line" for a row or a column only where the
+        scene has no line of the other way, so "the line" is never ambiguous between them."""
+        nouns = [w for w in CONTAINER_SYNONYMS[ctype] if w != "line"]
+        other = {"row": "column", "column": "row"}.get(ctype)
+        if other and not self.container_candidates(other):
+            nouns += ["line"] if ctype == "row" else ["column", "line"]
+        return nouns
 
     def _container_spacing(self, c: Container, same: list[Container]) -> str | None:
         """'tight' / 'loose' when `c` alone has clearly the least / most room between its members."""

@@ -19,9 +19,11 @@ from grounders import lexicon as lx
 
 _WORDS = lambda table: "|".join(sorted(table, key=len, reverse=True))  # noqa: E731 (a regex alternation)
 _CONTAINER = _WORDS(lx.CONTAINER_WORDS)
-_PLURAL_CONTAINER = _WORDS(w for w in lx.CONTAINER_WORDS if w in lx.PLURAL_NOUNS)
-_SINGULAR = {w: next((s for s, t in lx.CONTAINER_WORDS.items() if t == lx.CONTAINER_WORDS[w] and s not in lx.PLURAL_NOUNS
-                     and s[0] == w[0]), w[:-1]) for w in lx.CONTAINER_WORDS if w in lx.PLURAL_NOUNS}
+_CONTAINER_RE = re.compile(rf"\b(?:{_CONTAINER})\b")
+_PLURALS = {w for w in lx.CONTAINER_WORDS if w in lx.PLURAL_NOUNS or (w.endswith("s") and w[:-1] in lx.CONTAINER_WORDS)}
+_PLURAL_CONTAINER = _WORDS(_PLURALS)
+_SINGULAR = {w: w[:-1] if w[:-1] in lx.CONTAINER_WORDS else next(
+    (s for s, t in lx.CONTAINER_WORDS.items() if t == lx.CONTAINER_WORDS[w] and s not in _PLURALS), w) for w in _PLURALS}
 _EXTENT = _WORDS(lx.EXTENT_WORDS)
 _KIND = _WORDS(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS))
 _COUNT = r"(?:(?:two|three|four|five|both|2|3|4|5)\s+)?"
@@ -85,8 +87,85 @@ def _member_first(text: str) -> str:
     return f"the {member} in the {structure}"
 
 
+# "the red stack is all wonky, 2nd block from bottom", "the blue line's crooked; get the one in the
+# middle of it", "there are two towers on the right. from the taller of the two, ...": a sentence about
+# a structure, then what to take from it. The statement's verb and what follows it describe the
+# structure's look (every hand-laid one is a little off), so only the structure's words are kept.
+_SEPARATOR = re.compile(r"\s*(?:[,;:!?]|\.+|\s-+\s|\s*—\s*)\s*")
+_STATEMENT = re.compile(
+    rf"^(?:(?:there|here)\s+(?:is|are|'s)\s+)?((?:[\w-]+\s+){{0,4}}?(?:{_CONTAINER})\b(?:\s+(?:of|on|in|at|near|with)\s+.*?)?)"
+    r"(?:'s\b|(?:\s+(?:only|just|really|all|kinda|slightly|also))?"
+    r"\s+(?:is|are|looks|look|leans|lean|goes|go|has|have|sits|runs|seems|was|were)\b)(.*)$")
+_OF_IT = re.compile(r"\b(of|in|on|from|off)\s+(?:it|that|them|those|this)\b")
+_ITS = re.compile(r"\bits\s+((?:[\w-]+\s+){0,2}(?:end|top|bottom|middle|centre|center|block|cube|one|side))\b")
+_GO_TO = re.compile(r"^(?:(?:then|now|so|and)\s+)?(?:go|look|move|turn)\s+(?:over\s+)?(?:to|at)\s+(.+?)\s+(?:and\s+)?(?:then\s+)?"
+                    r"(?=(?:take|grab|pick|get|lift|remove|point|touch)\b)(.*)$")
+_INTRODUCED = re.compile(rf"\b(?:there\s+(?:are|is|'re)|of|from|among)\s+(?:the\s+)?(?:two|three|four|2|3|4|some)\s+({_PLURAL_CONTAINER})\b")
+_BARE_EXTENT = re.compile(rf"\bthe\s+({_EXTENT})(?:\s+one|\s+of\s+(?:the\s+)?(?:two|three|four|2|3|4|them|those))\b")
+
+
+_INTRO_PART = re.compile(rf"^(?:there\s+(?:are|is|'re)\s+|of\s+|from\s+|among\s+)?(?:the\s+)?"
+                         rf"(?:two|three|four|2|3|4|some)\s+(?:{_PLURAL_CONTAINER})\b")
+
+
+def _acts(part: str) -> bool:
+    """Whether a part of the sentence has a verb (a container noun like 'stack' is no verb here)."""
+    return any(w in lx.ACTION_WORDS and w not in lx.CONTAINER_WORDS for w in part.split())
+
+
+def statement(text: str) -> str:
+    """A sentence about a structure followed by what to take from it, as one description
+    ('the red stack, 2nd block from bottom'; 'get the one in the middle of the blue line')."""
+    parts = [p for p in _SEPARATOR.split(text.strip()) if p]
+    if len(parts) < 2:
+        return text
+    introduced = _INTRODUCED.search(text)
+    if introduced:  # "of the two towers, ... the taller one": the taller tower
+        noun = _SINGULAR.get(introduced[1], introduced[1])
+        parts = [_BARE_EXTENT.sub(lambda m, n=noun: f"the {m[1]} {n}", p) for p in parts]
+        if _INTRO_PART.match(parts[0]) and not _acts(parts[0]):
+            parts = parts[1:]  # the introduction itself names nothing to take
+    if len(parts) == 1 and _GO_TO.match(parts[0]):  # "go to the longer line and take its middle block"
+        go = _GO_TO.match(parts[0])
+        parts = [go[1], go[2]]
+    m = _STATEMENT.match(parts[0]) if parts else None
+    if m is None and len(parts) == 2 and _GO_TO.match(" ".join(parts[0:1]) + " and take") is None \
+            and _CONTAINER_RE.search(parts[0]) and not _acts(parts[0]) \
+            and (_OF_IT.search(parts[1]) or _ITS.search(parts[1])):
+        m = re.match(r"(.*)()", parts[0])  # the structure named alone, then "its" / "of it"
+    if m is None or any(w in lx.ACTION_WORDS for w in m[1].split() if w not in lx.CONTAINER_WORDS) or len(parts) < 2:
+        return " , ".join(parts) if introduced and parts else text
+    structure = m[1] if m[1].startswith(("the ", "that ", "this ")) else f"the {m[1]}"
+    rest = " , ".join(parts[1:])
+    go = _GO_TO.match(rest)
+    if go:
+        rest = go[2]
+    if _OF_IT.search(rest) or _ITS.search(rest):
+        rest = _ITS.sub(lambda b: f"the {b[1]} of {structure}", _OF_IT.sub(lambda b: f"{b[1]} {structure}", rest))
+        return rest
+    return f"{structure} , {rest}"
+
+
+# "the middle one of the three blue ones", "the right one of the 2 red blocks" -> "the middle blue one"
+_PLURAL_KIND = _WORDS({w for w in lx.PLURAL_NOUNS if w not in lx.CONTAINER_WORDS})
+_MEMBER_OF_PLURAL = re.compile(
+    rf"\bthe\s+((?:[\w-]+\s+){{0,2}}?)(one|block|cube|box)\s+(?:of|among)\s+(?:the|these|those)\s+"
+    rf"(?:(?:two|three|four|five|2|3|4|5)\s+)?((?:[\w-]+\s+){{0,2}}?)({_PLURAL_KIND})\b(?!\s+(?:in|of|on)\b)")
+_SINGULAR_KIND = {"ones": "one", "boxes": "box", "blocks": "block", "cubes": "cube"}
+
+
+def _member_of_plural(m: re.Match) -> str:
+    attrs = m[3].split()
+    if not m[1].strip() or any(w not in lx.COLOR_WORDS and w not in lx.SIZE_WORDS for w in attrs):
+        return m[0]
+    noun = _SINGULAR_KIND.get(m[4], m[4][:-1] if m[4].endswith("s") else m[4])
+    noun = m[2] if noun == "one" and m[2] != "one" else noun
+    return f"the {m[1]}{' '.join(attrs)} {noun}".replace("  ", " ")
+
+
 def plain(text: str) -> str:
     """The text with structure phrases rewritten to their plain forms (unchanged when none applies)."""
+    text = _MEMBER_OF_PLURAL.sub(_member_of_plural, text)
     text = _member_first(_APPOSITION.sub(lambda m: f"{m[1]} of {m[2]}", text))
     text = _PARTITIVE.sub(lambda m: f"the {m[1]} {_SINGULAR.get(m[2], m[2])}", text)
     text = _SPACING_AFTER.sub(lambda m: f"{_spacing(m[3])} {m[1]} of {m[2]}", text)
@@ -117,4 +196,4 @@ def _part(m: re.Match) -> str:
     return f"{before}the {word} one {m[4]} "
 
 
-__all__ = ["plain"]
+__all__ = ["plain", "statement"]

@@ -113,10 +113,11 @@ class Geometry:
             gaps = sorted(self.face_gap(a, b) for a, b in zip(m, m[1:]))
         return max(0.0, gaps[len(gaps) // 2])
 
-    def extreme(self, scale: str, c: Container) -> bool:
-        """Whether `c` is the extreme of its type on a size word's scale: long / short (most /
-        fewest members) or tight / loose (least / most room between members, within SPACING_TIE)."""
-        others = self.well_formed(c.type) + [c]
+    def extreme(self, scale: str, c: Container, types: Sequence[str] = ()) -> bool:
+        """Whether `c` is the extreme among the containers of `types` (default: its own type) on a
+        size word's scale: long / short (most / fewest members) or tight / loose (least / most room
+        between members, within SPACING_TIE). "The long line" compares rows and columns alike."""
+        others = [x for t in (types or (c.type,)) for x in self.well_formed(t)] + [c]
         if scale in ("long", "short"):
             sizes = [len(x.members) for x in others]
             return len(c.members) == (max(sizes) if scale == "long" else min(sizes))
