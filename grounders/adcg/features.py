@@ -350,8 +350,10 @@ def container_features(w: Wording, c: Container, geo: Geometry, shape: dict[str,
         return {"c:conj:bias": 1.0, f"c:conj:{c.type}": 1.0, ("c:conj:members" if same else "c:conj:other"): 1.0}
     f = dict(shape)
     lines = ("row", "column") if w.either_line and c.type in ("row", "column") else (c.type,)
-    if w.container == c.type or (w.either_line and c.type in lines):
+    if w.container == c.type:
         f["c:lex_match"] = 1.0
+    elif w.either_line and c.type == "column":
+        f["c:no_word"] = 1.0  # "the line" may be a column: no mismatch, but a row fits the word best
     elif w.container:
         f["c:lex_mismatch"] = 1.0
     else:
