@@ -91,6 +91,9 @@ EXTENT_WORDS = {"long": "long", "longest": "long", "longer": "long", "tall": "lo
                 "compact": "tight", "dense": "tight",
                 "loose": "loose", "looser": "loose", "loosest": "loose", "spread": "loose", "sparse": "loose",
                 "spaced": "loose"}
+# On objects, "touching" narrows a description to the ones that touch another like them ("the two
+# red blocks that touch", "the middle one of the blue ones pushed together").
+TOUCH_WORDS = {"touching"}
 # Height words that size a tower ("the highest stack"); on a row or column they stay board words
 # ("the lower row" is the one nearer the person).
 TOWER_ONLY_EXTENT = {"higher", "highest", "lower", "lowest"}
@@ -326,7 +329,7 @@ def ordinal_of(word: str) -> int | None:
 
 __all__ = ["KIND_WORDS", "GENERIC_NOUNS", "PLURAL_NOUNS", "CONTAINER_WORDS", "COLOR_WORDS", "SIZE_WORDS",
            "SIZE_SUPERLATIVES", "DIRECTION_WORDS", "SUPERLATIVE_DIRECTIONS", "OPPOSITE", "NUMBER_WORDS",
-           "ORDINAL_WORDS", "BUT_ONE_WORDS", "ORIENTATION_WORDS", "EXTENT_WORDS", "LINE_WORDS", "TOWER_ONLY_EXTENT", "SHAPE_WORDS", "PLACE_NOUNS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "RELATION_WORDS", "RELATIONS",
+           "ORDINAL_WORDS", "BUT_ONE_WORDS", "ORIENTATION_WORDS", "EXTENT_WORDS", "TOUCH_WORDS", "LINE_WORDS", "TOWER_ONLY_EXTENT", "SHAPE_WORDS", "PLACE_NOUNS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "RELATION_WORDS", "RELATIONS",
            "FILLER_PHRASES", "FUNCTION_WORDS", "CLOSED_TAGS", "CONJUNCTIONS", "TAGSET", "stem", "number_of", "ordinal_of",
            "VOCABULARY_TABLES", "symbol_vocabulary", "SYMBOL_RELATIONS", "SIDE_SYMBOLS", "POSITION_WORDS",
            "POSITION_PHRASES", "DESCRIBED_RELATIONS", "NEXT_TO_SYNONYMS", "SIDE_WORDING", "EXTREME_PHRASES", "POSITION_SYNONYMS",

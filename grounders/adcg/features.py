@@ -94,6 +94,9 @@ def make_view(desc: Description, children: list[Child], geo: Geometry) -> View:
         # Nothing fits every word ("the small lego" when the only lego is large): the noun
         # outranks the adjectives, so compare among objects of that kind.
         pool = [i for i in geo.ids if geo.obj[i].kind in desc.kinds]
+    if desc.touching:  # "the two red blocks that touch": those with a like one face to face
+        pool = [i for i in pool if any(j != i and not geo.stacked(i, j) and geo.face_gap(i, j) <= space.TOUCH_GAP
+                                       for j in pool)] or pool
     if container is not None:
         pool = [i for i in container.members if i in pool] or list(container.members)
     lm_ids = {i for _, g in landmarks for i in g.objects()}

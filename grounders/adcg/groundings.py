@@ -97,6 +97,7 @@ class Description:
     extent: str | None = None  # "long" / "short": a container's size word ("the short tower")
     count_from: str | None = None  # "the nearest-but-one": counted (ordinal 2) from this side
     either_line: bool = False  # "the line": a row or a column, whichever the rest of the words fit
+    touching: bool = False  # "the blocks that touch": only those touching another that fits the words
 
     @property
     def has_noun(self) -> bool:
@@ -158,7 +159,7 @@ def describe_words(words: tuple[str, ...], tags: tuple[str, ...]) -> Description
                        d["number"], d["container"], d["generic"], d["plural"], d["person"], d["pronoun"],
                        tuple(lx.stem(w) for w in words),
                        any(w in lx.CONJUNCTIONS and t == "CC" for w, t in zip(words, tags)), extent, count_from,
-                       either_line)
+                       either_line, not on_container and any(w in lx.TOUCH_WORDS for w in words))
 
 
 __all__ = ["G", "parse_key", "Description", "describe_words"]

@@ -49,7 +49,7 @@ _END_SIDE = {"left": "leftmost", "leftmost": "leftmost", "right": "rightmost", "
              "top": "top", "upper": "top", "bottom": "bottom", "lower": "bottom"}
 _PART = re.compile(
     rf"(^|\S+\s+)(?:the\s+)?(?:very\s+)?(?:({_WORDS(_END_SIDE)})\s+)?(end|top|bottom|middle|centre|center)\s+"
-    rf"(of|in|on)\s+(?={_DET}\s+(?:[\w-]+\s+){{0,4}}?(?:{_CONTAINER})\b)")
+    rf"(of|in|on)\s+(?=({_DET}\s+)?(?:[\w-]+\s+){{0,4}}?(?:{_CONTAINER})\b)")
 # "the green block on top of the short tower" (a description, not a destination)
 _ON_TOP = re.compile(rf"\bthe\s+((?:[\w-]+\s+){{0,3}}?(?:{_KIND}))\s+(?:on|at)\s+(?:the\s+)?top\s+of\s+"
                      rf"(?={_DET}\s+(?:[\w-]+\s+){{0,3}}?(?:{_CONTAINER})\b)")
@@ -156,15 +156,36 @@ _SINGULAR_KIND = {"ones": "one", "boxes": "box", "blocks": "block", "cubes": "cu
 
 def _member_of_plural(m: re.Match) -> str:
     attrs = m[3].split()
-    if not m[1].strip() or any(w not in lx.COLOR_WORDS and w not in lx.SIZE_WORDS for w in attrs):
+    if not m[1].strip() or any(w not in lx.COLOR_WORDS and w not in lx.SIZE_WORDS and w not in lx.TOUCH_WORDS
+                               for w in attrs):
         return m[0]
     noun = _SINGULAR_KIND.get(m[4], m[4][:-1] if m[4].endswith("s") else m[4])
     noun = m[2] if noun == "one" and m[2] != "one" else noun
     return f"the {m[1]}{' '.join(attrs)} {noun}".replace("  ", " ")
 
 
+# "pushed together", "squished up against each other", "that touch" -> "touching"
+_TOUCH = re.compile(r"\b(?:(?:that|which)\s+(?:are\s+|is\s+)?(?:all\s+)?)?(?:(?:pushed|squished|squashed|packed|jammed|crammed|"
+                    r"bunched|shoved|butted)\s+(?:right\s+)?(?:up\s+)?(?:together|against\s+each\s+other|against\s+one\s+another)"
+                    r"|touching\s+(?:each\s+other|one\s+another)"
+                    r"|(?<=that\s)touch(?:es)?(?:\s+each\s+other|\s+one\s+another)?"
+                    r"|(?<=which\s)touch(?:es)?(?:\s+each\s+other|\s+one\s+another)?)\b"
+                    r"(?:\s+so\s+(?:that\s+)?they\s+touch)?")
+_TOUCHING_AFTER = re.compile(rf"\bthe\s+((?:(?:two|three|four|2|3|4)\s+)?(?:[\w-]+\s+){{0,2}}?(?:{_KIND}))\s+touching\b")
+
+
+def touching(text: str) -> str:
+    """Ways of saying blocks touch, as one word before the noun: 'the two blue ones pushed together'
+    -> 'the two touching blue ones'; 'the blocks that touch' -> 'the touching blocks'."""
+    text = _TOUCH.sub("touching", text)
+    text = re.sub(r"\b(the\s+(?:two|three|four|2|3|4))\s+touching\b(?!\s+[\w-]*(?:s|ones)\b)", r"\1 touching ones", text)
+    return _TOUCHING_AFTER.sub(lambda m: "the touching " + m[1] if not re.match(r"(?:two|three|four|2|3|4)\s", m[1])
+                               else "the " + m[1].split(maxsplit=1)[0] + " touching " + m[1].split(maxsplit=1)[1], text)
+
+
 def plain(text: str) -> str:
     """The text with structure phrases rewritten to their plain forms (unchanged when none applies)."""
+    text = touching(text)
     text = _MEMBER_OF_PLURAL.sub(_member_of_plural, text)
     text = _member_first(_APPOSITION.sub(lambda m: f"{m[1]} of {m[2]}", text))
     text = _PARTITIVE.sub(lambda m: f"the {m[1]} {_SINGULAR.get(m[2], m[2])}", text)
@@ -172,9 +193,15 @@ def plain(text: str) -> str:
     text = _SPACING_BEFORE.sub(lambda m: f"{_spacing(m[2])} {m[1]} of ", text)
     text = _SPACED_OUT.sub("spread", text)
     text = _PART.sub(_part, text)
+    text = _BARE_MEMBER.sub(lambda m: f"the {m[1]} one {m[2]} the ", text)
     if not any(lx.ACTION_WORDS.get(w) == "place" for w in text.split()):
         text = _ON_TOP.sub(lambda m: f"the top {m[1]} of ", text)
     return text
+
+
+# "rightmost in shorter row" (what structure_first makes of "shorter row, rightmost"): the member needs a noun
+_BARE_MEMBER = re.compile(rf"^(?:the\s+)?({_WORDS(_END_SIDE.values())}|middle|first|last|second|third|2nd|3rd)\s+"
+                          rf"(in|of|on)\s+(?:the\s+)?(?=(?:[\w-]+\s+){{0,4}}?(?:{_CONTAINER})\b)")
 
 
 def _spacing(said: str) -> str:
@@ -193,7 +220,7 @@ def _part(m: re.Match) -> str:
         word = _END_SIDE[side] if side else "end"
     else:
         word = "middle" if part in ("centre", "center") else part
-    return f"{before}the {word} one {m[4]} "
+    return f"{before}the {word} one {m[4]} " + ("" if m[5] else "the ")
 
 
-__all__ = ["plain", "statement"]
+__all__ = ["plain", "statement", "touching"]
