@@ -43,7 +43,8 @@ CONTAINER_WORDS = {
 COLOR_WORDS = {c: c for c in COLORS} | {"grey": "black", "violet": "purple", "gold": "yellow"}
 SIZE_WORDS = {"small": "small", "little": "small", "tiny": "small", "medium": "medium",
               "large": "large", "big": "large", "huge": "large"}
-SIZE_SUPERLATIVES = {"smallest": "small", "largest": "large", "biggest": "large"}
+SIZE_SUPERLATIVES = {"smallest": "small", "largest": "large", "biggest": "large",
+                     "smaller": "small", "larger": "large", "bigger": "large"}  # "the smaller one" of two
 
 # Direction words -> direction symbol. front = toward the person, back = away from them.
 DIRECTION_WORDS = {

@@ -52,7 +52,7 @@ _ADCG_ONLY_RULES = (_STRUCTURE, _COUNT, _ORDINAL)
 
 STRUCTURE_WORDS = frozenset(
     "row rows line lines column columns col tower towers stack stacks pile piles group groups cluster clusters "
-    "bunch bunches heap heaps set sets pair pairs".split())
+    "bunch bunches heap heaps set sets pair pairs clump clumps".split())
 COUNT_WORDS = frozenset("two three four five six seven eight nine ten eleven twelve both couple".split())
 ORDINAL_WORDS = frozenset(
     "first second third fourth fifth sixth seventh eighth ninth tenth eleventh twelfth last middle "

@@ -83,6 +83,7 @@ WIDE_GAP_FACTOR = 1.75  # one starts another line. Face gaps, not bounding-circl
 LINE_LINK_ANGLE = 38.0  # degrees off the axis a neighbour may lie: 25 of skew or bend plus some of a quarter-spacing jitter
 LINE_MAX_SKEW = 32.0  # degrees: a fitted line this far off across (row) or toward-away (column) is still that line
 LINE_RESIDUAL = 0.35  # a member's distance off the fitted line, over the typical spacing: a quarter plus a bend
+LINE_PAIR_GAP = 0.065  # metres between faces: two blocks farther apart are strays, not "the short row" of two
 TOUCH_GAP = 0.006  # metres between faces: blocks laid by hand this close are "touching" ("the two that touch")
 SPACING_TIE = 0.005  # metres: two structures whose typical face gaps differ by less are spaced alike ("the tight row")
 # Towers stacked by hand: a block may sit off the one below by up to a third of a block.
@@ -380,7 +381,7 @@ __all__ = [
     "EXTREME_SAY", "EXTREME_SAY_ADCG", "EXTREME_TIE", "DIR_TIE", "MIDDLE_TIE", "CORPUS_LEAD",
     "CORPUS_HEIGHT_LEAD", "CORPUS_NEAREST_LEAD", "CORPUS_CONTAINER_LEAD",
     "LINE_TOLERANCE", "LINK_GAP", "LINE_LINK_GAP", "WIDE_GAP_SLACK", "WIDE_GAP_FACTOR", "LINE_LINK_ANGLE", "LINE_MAX_SKEW",
-    "LINE_RESIDUAL", "SPACING_TIE", "TOUCH_GAP", "TOWER_OFFSET", "BOARD_FLAT_Z", "SPREAD_FLOOR",
+    "LINE_RESIDUAL", "LINE_PAIR_GAP", "SPACING_TIE", "TOUCH_GAP", "TOWER_OFFSET", "BOARD_FLAT_Z", "SPREAD_FLOOR",
     "BETWEEN_INSIDE", "BETWEEN_SCALE", "BETWEEN_TIE", "BETWEEN_NEAR", "BETWEEN_MAX_RATIO", "BETWEEN_MIN_SPACING",
     "BETWEEN_PLACE_SPACING", "BETWEEN_RADIUS_DIVISOR", "BETWEEN_MIN_RADIUS",
     "CLEARANCE", "BESIDE_SCALES", "FAN_DEGREES", "NEAR_MAX_RADIUS", "RING_STEP", "MOVED_TOLERANCE", "PLACE_CHECK_TOLERANCE",

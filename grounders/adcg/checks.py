@@ -47,6 +47,20 @@ def unread_words(best: Hyp, unknown: list[str], notes: list[str]) -> str | None:
     return f"I don't know the word{'s' * (len(words) > 1)} {said}; say it another way (a colour, a kind, a size or a place)"
 
 
+def structure_words_off_structure(best: Hyp) -> str | None:
+    """The question for a size, spacing or shape word that only a structure reads ("taller",
+    "crooked") in an instruction that names no structure ("the taller of the two cans"): no
+    factor used it, so the grounding asks rather than act without it; else None."""
+    words = [w for h in best.walk() for w in h.phrase.words]
+    if any(w in lx.CONTAINER_WORDS for w in words):
+        return None
+    off = [w for w in words if (w in lx.EXTENT_WORDS or w in lx.SHAPE_WORDS) and w not in lx.SIZE_WORDS
+           and w not in lx.SIZE_SUPERLATIVES and w not in lx.TOUCH_WORDS and w not in lx.DIRECTION_WORDS]
+    if not off:
+        return None
+    return f"I read '{off[0]}' only of a row, column, tower or group; say which object another way"
+
+
 def _stated(h: Hyp) -> tuple[set[str], set[str], set[str]]:
     """(colours, kinds, sizes) a noun phrase's own words state."""
     colors = {lx.COLOR_WORDS[w] for w in h.phrase.words if w in lx.COLOR_WORDS}
@@ -92,4 +106,4 @@ def overridden(best: Hyp, scene: Scene) -> str | None:
     return None
 
 
-__all__ = ["unread_words", "overridden", "UNSURE_CONFIDENCE"]
+__all__ = ["unread_words", "overridden", "structure_words_off_structure", "UNSURE_CONFIDENCE"]

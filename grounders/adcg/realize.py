@@ -192,7 +192,7 @@ class Realizer:
     def np_container(self, c: Container, allow_bare: bool = True) -> Tree | None:
         """'the row', 'the row of five blocks', 'the row of five', 'the row on the right', 'the right row of 5 blocks'."""
         same = self.container_candidates(c.type)
-        word = leaf("NN", self.rng.choice(self._container_nouns(c.type)))
+        word = leaf("NN", self.rng.choice(CONTAINER_SYNONYMS[c.type]))
         gold = c.key()
         n = len(c.members)
         options = []
@@ -219,8 +219,6 @@ class Realizer:
         if not options:
             return None
         choice = self.rng.choice(options)
-        if word[0] == "line" and not self._line_clear(c, choice, same, extent, spacing, color):
-            word = leaf("NN", CONTAINER_SYNONYMS[c.type][0])
         if choice == "extent":  # "the long row", "the short tower", "the biggest group", "the taller stack"
             says = EXTENT_SAY[extent][c.type] + (EXTENT_COMPARE[extent][c.type] * 2 if len(same) == 2 else [])
             return node("NP", *self.det(0.0), leaf("JJ", self.rng.choice(says)), word, gold=gold)
@@ -266,28 +264,6 @@ class Realizer:
         if n == sizes[0] and sizes.count(n) == 1:
             return "short"
         return None
-
-    def _container_nouns(self, ctype: str) -> list[str]:
-        """The nouns for a container type: a row or a column may also be "a line"."""
-        return CONTAINER_SYNONYMS[ctype] + (["column", "line"] if ctype == "column" else [])
-
-    def _line_clear(self, c: Container, choice: str, same: list[Container], extent, spacing, color) -> bool:
-        """Whether "line" for row or column `c` is clear: no line runs the other way, or what the
-        phrase says (a count, a size, a spacing, a colour) singles `c` out among both; a bare "the
-        line" is the row (people mean one across their view first)."""
-        other = self.container_candidates({"row": "column", "column": "row"}[c.type])
-        if not other:
-            return True
-        both = same + other
-        if choice == "of_n":
-            return sum(len(x.members) == len(c.members) for x in both) == 1
-        if choice == "extent":
-            return self._container_extent(c, both) == extent
-        if choice == "spacing":
-            return self._container_spacing(c, both) == spacing
-        if choice == "color":
-            return self._container_color(c, both) == color
-        return c.type == "row" and choice == "bare"
 
     def _container_spacing(self, c: Container, same: list[Container]) -> str | None:
         """'tight' / 'loose' when `c` alone has clearly the least / most room between its members."""

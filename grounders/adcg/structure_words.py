@@ -70,6 +70,15 @@ _LEADING = re.compile(
     rf"(?=(?:{_WORDS(_MEMBER_WORDS)})\b)(.+)$")
 
 
+_HAND = re.compile(r"\b(left|right)[\s-]hand(?:ed)?\b")
+
+
+def _apposition(text: str) -> str:
+    """'the shorter stack, the one with only two blocks in it' -> 'the shorter stack of two';
+    'the right-hand end' -> 'the right end'."""
+    return _APPOSITION.sub(lambda m: f"{m[1]} of {m[2]}", _HAND.sub(r"\1", text))
+
+
 def _member_first(text: str) -> str:
     """'short row left end' -> 'the left end in the short row' (only when the rest names no structure
     and no action: 'tower of three' or 'row then ...' stay as they are)."""
@@ -93,7 +102,7 @@ def _member_first(text: str) -> str:
 # structure's look (every hand-laid one is a little off), so only the structure's words are kept.
 _SEPARATOR = re.compile(r"\s*(?:[,;:!?]|\.+|\s-+\s|\s*—\s*)\s*")
 _STATEMENT = re.compile(
-    rf"^(?:(?:there|here)\s+(?:is|are|'s)\s+)?((?:[\w-]+\s+){{0,4}}?(?:{_CONTAINER})\b(?:\s+(?:of|on|in|at|near|with)\s+.*?)?)"
+    rf"^(?:(?:there|here)\s+(?:is|are|'s)\s+)?((?:[\w-]+\s+){{0,6}}?(?:{_CONTAINER})\b(?:\s+(?:of|on|in|at|near|with)\s+.*?)?)"
     r"(?:'s\b|(?:\s+(?:only|just|really|all|kinda|slightly|also))?"
     r"\s+(?:is|are|looks|look|leans|lean|goes|go|has|have|sits|runs|seems|was|were)\b)(.*)$")
 _OF_IT = re.compile(r"\b(of|in|on|from|off)\s+(?:it|that|them|those|this)\b")
@@ -116,6 +125,7 @@ def _acts(part: str) -> bool:
 def statement(text: str) -> str:
     """A sentence about a structure followed by what to take from it, as one description
     ('the red stack, 2nd block from bottom'; 'get the one in the middle of the blue line')."""
+    text = _apposition(text)
     parts = [p for p in _SEPARATOR.split(text.strip()) if p]
     if len(parts) < 2:
         return text
@@ -183,11 +193,16 @@ def touching(text: str) -> str:
                                else "the " + m[1].split(maxsplit=1)[0] + " touching " + m[1].split(maxsplit=1)[1], text)
 
 
+# "the one squeezed in the middle", "the block sitting at the end": how it sits, then where
+_POSTURE = re.compile(r"\b(one|block|cube|box)\s+(?:that\s+is\s+|that's\s+|which\s+is\s+)?(?:squeezed|sitting|sat|stuck|"
+                      r"standing|lying|placed|wedged|jammed|perched|resting)\s+(?=in|at|on|between|by|near|to)\b")
+
+
 def plain(text: str) -> str:
     """The text with structure phrases rewritten to their plain forms (unchanged when none applies)."""
-    text = touching(text)
+    text = touching(_POSTURE.sub(r"\1 ", text))
     text = _MEMBER_OF_PLURAL.sub(_member_of_plural, text)
-    text = _member_first(_APPOSITION.sub(lambda m: f"{m[1]} of {m[2]}", text))
+    text = _member_first(_apposition(text))
     text = _PARTITIVE.sub(lambda m: f"the {m[1]} {_SINGULAR.get(m[2], m[2])}", text)
     text = _SPACING_AFTER.sub(lambda m: f"{_spacing(m[3])} {m[1]} of {m[2]}", text)
     text = _SPACING_BEFORE.sub(lambda m: f"{_spacing(m[2])} {m[1]} of ", text)

@@ -31,6 +31,7 @@ from world.space import (
     LINE_LINK_ANGLE,
     LINE_LINK_GAP,
     LINE_MAX_SKEW,
+    LINE_PAIR_GAP,
     LINE_RESIDUAL,
     LINE_TOLERANCE,
     LINK_GAP,
@@ -94,10 +95,16 @@ class Geometry:
         if self._sizes is None:
             self._sizes = {}
             for c in adcg_containers(self.ids, self):
-                if c.type in ("row", "column") and not (line_fit(self, c.type, c.members) and regular(self, c.members)):
-                    continue
-                self._sizes.setdefault(c.type, []).append(c)
+                if self.well_formed_one(c):
+                    self._sizes.setdefault(c.type, []).append(c)
         return self._sizes.get(ctype, [])
+
+    def well_formed_one(self, c: Container) -> bool:
+        """A structure a person would name: a line that lines up with no wide gap; two blocks farther
+        apart than LINE_PAIR_GAP are two strays, no "short row"."""
+        if c.type in ("row", "column") and len(c.members) == 2 and self.face_gap(*c.members) > LINE_PAIR_GAP:
+            return False
+        return c.type not in ("row", "column") or (line_fit(self, c.type, c.members) and regular(self, c.members))
 
     def spacing(self, c: Container) -> float:
         """A container's typical room between members (metres): the median face gap between line
@@ -117,6 +124,8 @@ class Geometry:
         """Whether `c` is the extreme among the containers of `types` (default: its own type) on a
         size word's scale: long / short (most / fewest members) or tight / loose (least / most room
         between members, within SPACING_TIE). "The long line" compares rows and columns alike."""
+        if not self.well_formed_one(c):
+            return False
         others = [x for t in (types or (c.type,)) for x in self.well_formed(t)] + [c]
         if scale in ("long", "short"):
             sizes = [len(x.members) for x in others]
