@@ -207,6 +207,9 @@ def verb_action(phrase: Phrase) -> str | None:
     return None
 
 
+_BARE_ONE = {"the", "one", "that", "this", "thing", "object"}
+
+
 def repair_attachment(root: Phrase) -> tuple[Phrase, str | None]:
     """Move a destination PP between the VP and its object NP by the verb's class.
 
@@ -226,6 +229,14 @@ def repair_attachment(root: Phrase) -> tuple[Phrase, str | None]:
         return replace(root, children=kids), f"attached '{moved.text()}' to the verb as the destination"
     if not place and pps and nps:
         np_ = nps[0]
+        last = np_.children[-1] if np_.children else None
+        inner = last.children[0] if last is not None and last.label == "PP" and len(last.children) == 1 else None
+        if inner is not None and not inner.children and set(inner.words) <= _BARE_ONE and len(pps) == 1:
+            # "the cube left of the one behind the mug": a bare "the one" takes the modifier after it
+            new_inner = replace(inner, children=(pps[0],))
+            new_np = replace(np_, children=np_.children[:-1] + (replace(last, children=(new_inner,)),))
+            kids = tuple(new_np if c is np_ else c for c in root.children if c.label != "PP")
+            return replace(root, children=kids), f"attached '{pps[0].text()}' to '{inner.text()}'"
         new_np = replace(np_, children=np_.children + tuple(pps))
         kids = tuple(new_np if c is np_ else c for c in root.children if c.label != "PP")
         return replace(root, children=kids), f"attached '{pps[0].text()}' to the noun phrase"

@@ -70,6 +70,11 @@ _LEADING = re.compile(
     rf"(?=(?:{_WORDS(_MEMBER_WORDS)})\b)(.+)$")
 
 
+def _partitive(text: str) -> str:
+    """'the longer of the two rows' -> 'the longer row'."""
+    return _PARTITIVE.sub(lambda m: f"the {m[1]} {_SINGULAR.get(m[2], m[2])}", text)
+
+
 _HAND = re.compile(r"\b(left|right)[\s-]hand(?:ed)?\b")
 
 
@@ -125,7 +130,7 @@ def _acts(part: str) -> bool:
 def statement(text: str) -> str:
     """A sentence about a structure followed by what to take from it, as one description
     ('the red stack, 2nd block from bottom'; 'get the one in the middle of the blue line')."""
-    text = _apposition(text)
+    text = _partitive(_apposition(text))
     parts = [p for p in _SEPARATOR.split(text.strip()) if p]
     if len(parts) < 2:
         return text
@@ -203,7 +208,7 @@ def plain(text: str) -> str:
     text = touching(_POSTURE.sub(r"\1 ", text))
     text = _MEMBER_OF_PLURAL.sub(_member_of_plural, text)
     text = _member_first(_apposition(text))
-    text = _PARTITIVE.sub(lambda m: f"the {m[1]} {_SINGULAR.get(m[2], m[2])}", text)
+    text = _partitive(text)
     text = _SPACING_AFTER.sub(lambda m: f"{_spacing(m[3])} {m[1]} of {m[2]}", text)
     text = _SPACING_BEFORE.sub(lambda m: f"{_spacing(m[2])} {m[1]} of ", text)
     text = _SPACED_OUT.sub("spread", text)

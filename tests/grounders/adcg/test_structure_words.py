@@ -110,6 +110,8 @@ CASES = [
     ("the tall tower leans a bit, take its top block", (12,)),
     ("the long line is kinda crooked, get the one in the middle of it", (3,)),
     ("the leaning tower of four, the second block", (10,)),
+    ("from the longer of the two rows, take the middle block", (3,)),
+    ("in the shorter row, the one with only three blocks, take the block on the far right", (8,)),
 ]
 
 
@@ -117,6 +119,19 @@ CASES = [
 def test_structure_words_ground(adcg, table, text, gold):
     g = adcg.ground(text, table)
     assert tuple(sorted(g.referents)) == gold and not g.ambiguous, (text, g.referents, g.reason, g.notes)
+
+
+def test_two_strays_a_hand_apart_are_no_short_row(adcg):
+    """Three touching blocks in a row, five in a longer one, and two strays 13 cm apart that line up:
+    the strays are no row of two, so "the short row" is the three."""
+    objs = [_block(1 + k, 0.45, -0.2 + 0.051 * k, color="blue") for k in range(3)]
+    objs += [_block(4 + k, 0.62, -0.2 + 0.065 * k, color="green") for k in range(5)]
+    objs += [_block(9, 0.42, 0.15, color="red"), _block(10, 0.44, 0.28, color="yellow")]
+    scene = scene_from_dict({"version": 1, "user": "front", "objects": objs})
+    geo = Geometry(scene)
+    assert not geo.well_formed_one(Container("row", (9, 10)))
+    assert geo.extreme("short", Container("row", (1, 2, 3)))
+    assert tuple(sorted(adcg.ground("the short row", scene).referents)) == (1, 2, 3)
 
 
 def test_a_stated_colour_inside_a_sized_structure_is_never_overridden(adcg, table):
