@@ -80,7 +80,7 @@ def make_view(desc: Description, children: list[Child], geo: Geometry) -> View:
             directions.extend(named if len(named) > 1 else [lm.value])
         elif ch.relation == "between" and lm.kind in ("container", "objs"):
             landmarks.append(("between", lm))
-        elif lm.kind == "container" and ch.relation in ("in", "of", "on", "at"):
+        elif lm.kind == "container" and ch.relation in ("in", "of", "on", "at", "from"):  # "the top block off the stack"
             container = lm.value
         elif lm.kind in ("obj", "objs"):
             landmarks.append((ch.relation, lm))
@@ -94,6 +94,9 @@ def make_view(desc: Description, children: list[Child], geo: Geometry) -> View:
         # Nothing fits every word ("the small lego" when the only lego is large): the noun
         # outranks the adjectives, so compare among objects of that kind.
         pool = [i for i in geo.ids if geo.obj[i].kind in desc.kinds]
+    if desc.touching:  # "the two red blocks that touch": those with a like one face to face
+        pool = [i for i in pool if any(j != i and not geo.stacked(i, j) and geo.face_gap(i, j) <= space.TOUCH_GAP
+                                       for j in pool)] or pool
     if container is not None:
         pool = [i for i in container.members if i in pool] or list(container.members)
     lm_ids = {i for _, g in landmarks for i in g.objects()}
@@ -315,7 +318,8 @@ class Wording:
     number: int | None
     directions: tuple[tuple[str, str, float, float], ...]  # direction, frame, scene mean and half-spread
     conjuncts: frozenset[int] | None = None  # a conjunction's: the objects its conjuncts grounded to
-    extent: str | None = None  # "long" / "short": the container with the most / fewest members
+    extent: str | None = None  # "long" / "short" / "tight" / "loose": the extreme container on that scale
+    either_line: bool = False  # "line": a row or a column
 
 
 def container_wording(desc: Description, children: list[Child], geo: Geometry) -> Wording:
@@ -335,7 +339,7 @@ def container_wording(desc: Description, children: list[Child], geo: Geometry) -
                           for i in ch.landmark.objects()) if desc.conjunction else None
     return Wording(desc.container, tuple(k for d in member_desc for k in d.kinds),
                    tuple(k for d in member_desc for k in d.colors), numbers[0] if numbers else None, tuple(placed),
-                   conjuncts, desc.extent)
+                   conjuncts, desc.extent, desc.either_line)
 
 
 def container_features(w: Wording, c: Container, geo: Geometry, shape: dict[str, float]) -> dict[str, float]:
@@ -348,8 +352,11 @@ def container_features(w: Wording, c: Container, geo: Geometry, shape: dict[str,
         same = frozenset(c.members) == w.conjuncts
         return {"c:conj:bias": 1.0, f"c:conj:{c.type}": 1.0, ("c:conj:members" if same else "c:conj:other"): 1.0}
     f = dict(shape)
+    lines = ("row", "column") if w.either_line and c.type in ("row", "column") else (c.type,)
     if w.container == c.type:
         f["c:lex_match"] = 1.0
+    elif w.either_line and c.type == "column":
+        f["c:no_word"] = 1.0  # "the line" may be a column: no mismatch, but a row fits the word best
     elif w.container:
         f["c:lex_mismatch"] = 1.0
     else:
@@ -361,10 +368,8 @@ def container_features(w: Wording, c: Container, geo: Geometry, shape: dict[str,
         f["c:color_frac"] = sum(geo.obj[i].color in w.colors for i in c.members) / n
     if w.number:
         f["c:card_match" if n == w.number else "c:card_mismatch"] = 1.0
-    if w.extent:
-        sizes = geo.container_sizes().get(c.type, [n])
-        best = max(sizes) if w.extent == "long" else min(sizes)
-        f["c:extent_best" if n == best else "c:extent_other"] = 1.0
+    if w.extent:  # one feature pair for every scale, so "the touching row" learns from "the long row"
+        f["c:extent_best" if geo.extreme(w.extent, c, lines) else "c:extent_other"] = 1.0
     for direction, frame, mean, half in w.directions:
         # -1..1 across the scene's own extent, so the more extreme of two right-hand rows wins.
         centre = sum(geo.coord(i, direction, frame) for i in c.members) / n

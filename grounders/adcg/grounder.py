@@ -15,7 +15,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from grounders import lexicon as lx
-from grounders.adcg import calibrate, checks, moves, negation, ties
+from grounders.adcg import calibrate, checks, moves, negation, structure_words, ties
 from grounders.adcg.describe import describe, describe_relation
 from grounders.adcg.model import Model
 from grounders.adcg.scoring import answer_of
@@ -90,7 +90,8 @@ class AdcgGrounder:
         """Normalize (typos, informal words), then read it; a typo whose corrections tie and
         ground differently makes the grounding ask, naming the word and its candidates."""
         text = text if isinstance(text, str) else ("" if text is None else str(text))
-        norm = normalize(structure_first(text.lower()), self._known, [o.label for o in scene.objects if o.label])
+        said = structure_first(structure_words.statement(text.lower()))
+        norm = normalize(said, self._known, [o.label for o in scene.objects if o.label])
         if not norm.unsure:
             g = self._read(norm.text, scene, start, list(norm.notes))
         else:
@@ -208,7 +209,10 @@ class AdcgGrounder:
 
         Function words the model never saw ("hmm", "which is", "there") carry no attribute; left in,
         they only break the parse, so they are left out, and a note says so."""
-        text = _relative_clause(text)
+        said = text
+        text = _relative_clause(structure_words.plain(text))
+        if structure_words.plain(said) != said:
+            notes = list(notes) + [f"read {said!r} as {text!r}"]
         words = text.split()
         spare = [w for w in words if w in lx.FUNCTION_WORDS and w not in self._known]
         if spare and len(spare) < len(words):
@@ -283,7 +287,8 @@ class AdcgGrounder:
             reason = "I could not tell which object you mean; name it, e.g. 'the red block'"
             ambiguous = True
         if best is not None:
-            said = checks.unread_words(best, unknown, notes) or checks.overridden(best, scene)
+            said = (checks.unread_words(best, unknown, notes) or checks.structure_words_off_structure(best)
+                    or checks.overridden(best, scene))
             if said and not reason:
                 reason, ambiguous, confidence = said, True, min(confidence, checks.UNSURE_CONFIDENCE)
         return Grounding(text=text[:400], grounder=self.name, referents=referents, probabilities=probs,
@@ -325,7 +330,7 @@ def structure_first(text: str) -> str:
     for i, part in enumerate(parts[:-1]):
         rest = ", ".join(parts[i + 1:])
         if (_CONTAINER.search(part) and not _CONTAINER.search(rest) and not _NEXT_STEP.match(rest)
-                and not any(w in lx.ACTION_WORDS for w in part.split())):
+                and not any(w in lx.ACTION_WORDS and w not in lx.CONTAINER_WORDS for w in part.split())):
             member = _BACK_REFERENCE.sub("", f" {rest} ").replace(" its ", " the ").strip()
             return ", ".join(parts[:i] + [f"{member} in {_LEADING_PREPOSITION.sub('', part)}"])
     return text
@@ -415,7 +420,8 @@ def _missing_structure(best: Hyp | None) -> str | None:
         turned = [ORIENTATION_WORDS[w] for w in h.phrase.words if w in ORIENTATION_WORDS]
         if turned and named[-1] in ("row", "column"):
             named[-1] = turned[-1]  # "the vertical line" names a column
-        if h.g.kind != "container" or h.g.value.type != named[-1]:
+        either = not turned and any(w in lx.LINE_WORDS for w in h.phrase.words)  # "the line": a row or a column
+        if h.g.kind != "container" or (h.g.value.type != named[-1] and not (either and h.g.value.type == "column")):
             return h.phrase.text()
         stated = [n for c in h.walk() if c.phrase.label == "NP" for n in map(number_of, c.phrase.words) if n]
         if stated and len(h.g.value.members) != stated[-1]:

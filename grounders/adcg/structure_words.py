@@ -1,0 +1,246 @@
+"""What people say about a structure and its members, read as the plain forms the grammar knows.
+
+    the taller of the two towers          -> the taller tower
+    the far end of the column             -> the farthest one of the column
+    the top of the short stack            -> the top one of the short stack
+    the row of blocks that are touching   -> the touching row of blocks
+    the green block on top of the tower   -> the top green block of the tower   (not after a place verb)
+
+A part noun ("end", "top", "middle") names the member at that place only when a structure word
+follows it; after a preposition ("put it at the far end of the row") it names a place, which the
+move reader (moves.py) handles, so it is left alone.
+"""
+
+from __future__ import annotations
+
+import re
+
+from grounders import lexicon as lx
+
+_WORDS = lambda table: "|".join(sorted(table, key=len, reverse=True))  # noqa: E731 (a regex alternation)
+_CONTAINER = _WORDS(lx.CONTAINER_WORDS)
+_CONTAINER_RE = re.compile(rf"\b(?:{_CONTAINER})\b")
+_PLURALS = {w for w in lx.CONTAINER_WORDS if w in lx.PLURAL_NOUNS or (w.endswith("s") and w[:-1] in lx.CONTAINER_WORDS)}
+_PLURAL_CONTAINER = _WORDS(_PLURALS)
+_SINGULAR = {w: w[:-1] if w[:-1] in lx.CONTAINER_WORDS else next(
+    (s for s, t in lx.CONTAINER_WORDS.items() if t == lx.CONTAINER_WORDS[w] and s not in _PLURALS), w) for w in _PLURALS}
+_EXTENT = _WORDS(lx.EXTENT_WORDS)
+_KIND = _WORDS(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS))
+_COUNT = r"(?:(?:two|three|four|five|both|2|3|4|5)\s+)?"
+_DET = r"(?:the|that|this|these|those)"
+
+# "the longer of the two rows", "the shortest one of the stacks"
+_PARTITIVE = re.compile(rf"\b{_DET}\s+({_EXTENT})\s+(?:one\s+)?(?:of|among)\s+{_DET}\s+{_COUNT}({_PLURAL_CONTAINER})\b")
+
+# "the row of blocks that are touching", "the row of touching blocks", "the spread out group"
+_SPACING_AFTER = re.compile(
+    rf"\b({_CONTAINER})\s+of\s+((?:\w+\s+){{0,2}}?(?:{_KIND}))\s+(?:that\s+|which\s+)?(?:are\s+|is\s+)?"
+    r"(touching|touch|spread\s+out|spaced\s+out|spaced\s+apart|close\s+together|packed\s+together)(?:\s+each\s+other)?\b")
+_SPACING_BEFORE = re.compile(rf"\b({_CONTAINER})\s+of\s+(touching|packed|loose|spread[\s-]out|spaced[\s-]out)\s+")
+_SPACED_OUT = re.compile(r"\b(?:spread|spaced)[\s-](?:out|apart)\b")
+_SPACING_WORD = {"touch": "touching", "touching": "touching", "close together": "tight", "packed together": "packed"}
+
+# "the far end of the column", "the very top of the tall tower", "the middle of the row"
+_PREPOSITIONS = {"at", "to", "on", "onto", "from", "by", "near", "past", "beyond", "toward", "towards", "into", "off",
+                 "beside", "in", "of", "next_to", "close_to", "behind"}
+_END_SIDE = {"left": "leftmost", "leftmost": "leftmost", "right": "rightmost", "rightmost": "rightmost",
+             "near": "nearest", "nearer": "nearest", "nearest": "nearest", "close": "nearest", "closest": "nearest",
+             "front": "nearest", "far": "farthest", "farther": "farthest", "farthest": "farthest", "back": "farthest",
+             "top": "top", "upper": "top", "bottom": "bottom", "lower": "bottom"}
+_PART = re.compile(
+    rf"(^|\S+\s+)(?:the\s+)?(?:very\s+)?(?:({_WORDS(_END_SIDE)})\s+)?(end|top|bottom|middle|centre|center)\s+"
+    rf"(of|in|on)\s+(?=({_DET}\s+)?(?:[\w-]+\s+){{0,4}}?(?:{_CONTAINER})\b)")
+# "the green block on top of the short tower" (a description, not a destination)
+_ON_TOP = re.compile(rf"\bthe\s+((?:[\w-]+\s+){{0,3}}?(?:{_KIND}))\s+(?:on|at)\s+(?:the\s+)?top\s+of\s+"
+                     rf"(?={_DET}\s+(?:[\w-]+\s+){{0,3}}?(?:{_CONTAINER})\b)")
+
+
+# "the shorter stack, the one with only two blocks in it" -> "the shorter stack of two"
+_APPOSITION = re.compile(
+    rf"\b({_CONTAINER})\s*,?\s+(?:the\s+one\s+)?(?:with|that\s+has|that\s*'?s|that\s+is|which\s+has|which\s+is)\s+"
+    r"(?:only\s+|just\s+)?(\w+)\s+(?:blocks?|cubes?|boxes|high|tall|long|in\s+it)(?:\s+in\s+it)?\b")
+# "short row left end", "tall tower 2nd from top", "short towers top block": a structure named first,
+# with no comma, then its member (a possessive without its apostrophe).
+_MEMBER_WORDS = {"end", "top", "bottom", "middle", "centre", "center", "one", "1", "block", "cube", "piece",
+                 "leftmost", "rightmost", "nearest", "farthest", "furthest", "closest", "highest", "lowest", "first",
+                 "last", "left", "right", "far", "near", "front", "back", "upper", "lower", "2nd", "3rd", "second",
+                 "third", "next_to_last", "penultimate"}
+_LEADING = re.compile(
+    rf"^(?:the\s+)?((?:[\w-]+\s+){{0,2}}?(?:{_CONTAINER}))(?:'s|s'|s)?\s+"
+    rf"(?=(?:{_WORDS(_MEMBER_WORDS)})\b)(.+)$")
+
+
+def _partitive(text: str) -> str:
+    """'the longer of the two rows' -> 'the longer row'."""
+    return _PARTITIVE.sub(lambda m: f"the {m[1]} {_SINGULAR.get(m[2], m[2])}", text)
+
+
+_HAND = re.compile(r"\b(left|right)[\s-]hand(?:ed)?\b")
+
+
+def _apposition(text: str) -> str:
+    """'the shorter stack, the one with only two blocks in it' -> 'the shorter stack of two';
+    'the right-hand end' -> 'the right end'."""
+    return _APPOSITION.sub(lambda m: f"{m[1]} of {m[2]}", _HAND.sub(r"\1", text))
+
+
+def _member_first(text: str) -> str:
+    """'short row left end' -> 'the left end in the short row' (only when the rest names no structure
+    and no action: 'tower of three' or 'row then ...' stay as they are)."""
+    m = _LEADING.match(text)
+    if m is None:
+        return text
+    structure, member = m[1], m[2].strip()
+    words = member.split()
+    if (any(w in lx.CONTAINER_WORDS or w in lx.ACTION_WORDS for w in words)
+            or any(w in lx.ACTION_WORDS for w in structure.split()) or words[0] in _PREPOSITIONS):
+        return text
+    head = structure.split()[-1]
+    if head in _SINGULAR:  # "towers top block": "tower's"
+        structure = structure[: -len(head)] + _SINGULAR[head]
+    return f"the {member} in the {structure}"
+
+
+# "the red stack is all wonky, 2nd block from bottom", "the blue line's crooked; get the one in the
+# middle of it", "there are two towers on the right. from the taller of the two, ...": a sentence about
+# a structure, then what to take from it. The statement's verb and what follows it describe the
+# structure's look (every hand-laid one is a little off), so only the structure's words are kept.
+_SEPARATOR = re.compile(r"\s*(?:[,;:!?]|\.+|\s-+\s|\s*—\s*)\s*")
+_STATEMENT = re.compile(
+    rf"^(?:(?:there|here)\s+(?:is|are|'s)\s+)?((?:[\w-]+\s+){{0,6}}?(?:{_CONTAINER})\b(?:\s+(?:of|on|in|at|near|with)\s+.*?)?)"
+    r"(?:'s\b|(?:\s+(?:only|just|really|all|kinda|slightly|also))?"
+    r"\s+(?:is|are|looks|look|leans|lean|goes|go|has|have|sits|runs|seems|was|were)\b)(.*)$")
+_OF_IT = re.compile(r"\b(of|in|on|from|off)\s+(?:it|that|them|those|this)\b")
+_ITS = re.compile(r"\bits\s+((?:[\w-]+\s+){0,2}(?:end|top|bottom|middle|centre|center|block|cube|one|side))\b")
+_GO_TO = re.compile(r"^(?:(?:then|now|so|and)\s+)?(?:go|look|move|turn)\s+(?:over\s+)?(?:to|at)\s+(.+?)\s+(?:and\s+)?(?:then\s+)?"
+                    r"(?=(?:take|grab|pick|get|lift|remove|point|touch)\b)(.*)$")
+_INTRODUCED = re.compile(rf"\b(?:there\s+(?:are|is|'re)|of|from|among)\s+(?:the\s+)?(?:two|three|four|2|3|4|some)\s+({_PLURAL_CONTAINER})\b")
+_BARE_EXTENT = re.compile(rf"\bthe\s+({_EXTENT})(?:\s+one|\s+of\s+(?:the\s+)?(?:two|three|four|2|3|4|them|those))\b")
+
+
+_INTRO_PART = re.compile(rf"^(?:there\s+(?:are|is|'re)\s+|of\s+|from\s+|among\s+)?(?:the\s+)?"
+                         rf"(?:two|three|four|2|3|4|some)\s+(?:{_PLURAL_CONTAINER})\b")
+
+
+def _acts(part: str) -> bool:
+    """Whether a part of the sentence has a verb (a container noun like 'stack' is no verb here)."""
+    return any(w in lx.ACTION_WORDS and w not in lx.CONTAINER_WORDS for w in part.split())
+
+
+def statement(text: str) -> str:
+    """A sentence about a structure followed by what to take from it, as one description
+    ('the red stack, 2nd block from bottom'; 'get the one in the middle of the blue line')."""
+    text = _partitive(_apposition(text))
+    parts = [p for p in _SEPARATOR.split(text.strip()) if p]
+    if len(parts) < 2:
+        return text
+    introduced = _INTRODUCED.search(text)
+    if introduced:  # "of the two towers, ... the taller one": the taller tower
+        noun = _SINGULAR.get(introduced[1], introduced[1])
+        parts = [_BARE_EXTENT.sub(lambda m, n=noun: f"the {m[1]} {n}", p) for p in parts]
+        if _INTRO_PART.match(parts[0]) and not _acts(parts[0]):
+            parts = parts[1:]  # the introduction itself names nothing to take
+    if len(parts) == 1 and _GO_TO.match(parts[0]):  # "go to the longer line and take its middle block"
+        go = _GO_TO.match(parts[0])
+        parts = [go[1], go[2]]
+    m = _STATEMENT.match(parts[0]) if parts else None
+    if m is None and len(parts) == 2 and _GO_TO.match(" ".join(parts[0:1]) + " and take") is None \
+            and _CONTAINER_RE.search(parts[0]) and not _acts(parts[0]) \
+            and (_OF_IT.search(parts[1]) or _ITS.search(parts[1])):
+        m = re.match(r"(.*)()", parts[0])  # the structure named alone, then "its" / "of it"
+    if m is None or any(w in lx.ACTION_WORDS for w in m[1].split() if w not in lx.CONTAINER_WORDS) or len(parts) < 2:
+        return " , ".join(parts) if introduced and parts else text
+    structure = m[1] if m[1].startswith(("the ", "that ", "this ")) else f"the {m[1]}"
+    rest = " , ".join(parts[1:])
+    go = _GO_TO.match(rest)
+    if go:
+        rest = go[2]
+    if _OF_IT.search(rest) or _ITS.search(rest):
+        rest = _ITS.sub(lambda b: f"the {b[1]} of {structure}", _OF_IT.sub(lambda b: f"{b[1]} {structure}", rest))
+        return rest
+    return f"{structure} , {rest}"
+
+
+# "the middle one of the three blue ones", "the right one of the 2 red blocks" -> "the middle blue one"
+_PLURAL_KIND = _WORDS({w for w in lx.PLURAL_NOUNS if w not in lx.CONTAINER_WORDS})
+_MEMBER_OF_PLURAL = re.compile(
+    rf"\bthe\s+((?:[\w-]+\s+){{0,2}}?)(one|block|cube|box)\s+(?:of|among)\s+(?:the|these|those)\s+"
+    rf"(?:(?:two|three|four|five|2|3|4|5)\s+)?((?:[\w-]+\s+){{0,2}}?)({_PLURAL_KIND})\b(?!\s+(?:in|of|on)\b)")
+_SINGULAR_KIND = {"ones": "one", "boxes": "box", "blocks": "block", "cubes": "cube"}
+
+
+def _member_of_plural(m: re.Match) -> str:
+    attrs = m[3].split()
+    if not m[1].strip() or any(w not in lx.COLOR_WORDS and w not in lx.SIZE_WORDS and w not in lx.TOUCH_WORDS
+                               for w in attrs):
+        return m[0]
+    noun = _SINGULAR_KIND.get(m[4], m[4][:-1] if m[4].endswith("s") else m[4])
+    noun = m[2] if noun == "one" and m[2] != "one" else noun
+    return f"the {m[1]}{' '.join(attrs)} {noun}".replace("  ", " ")
+
+
+# "pushed together", "squished up against each other", "that touch" -> "touching"
+_TOUCH = re.compile(r"\b(?:(?:that|which)\s+(?:are\s+|is\s+)?(?:all\s+)?)?(?:(?:pushed|squished|squashed|packed|jammed|crammed|"
+                    r"bunched|shoved|butted)\s+(?:right\s+)?(?:up\s+)?(?:together|against\s+each\s+other|against\s+one\s+another)"
+                    r"|touching\s+(?:each\s+other|one\s+another)"
+                    r"|(?<=that\s)touch(?:es)?(?:\s+each\s+other|\s+one\s+another)?"
+                    r"|(?<=which\s)touch(?:es)?(?:\s+each\s+other|\s+one\s+another)?)\b"
+                    r"(?:\s+so\s+(?:that\s+)?they\s+touch)?")
+_TOUCHING_AFTER = re.compile(rf"\bthe\s+((?:(?:two|three|four|2|3|4)\s+)?(?:[\w-]+\s+){{0,2}}?(?:{_KIND}))\s+touching\b")
+
+
+def touching(text: str) -> str:
+    """Ways of saying blocks touch, as one word before the noun: 'the two blue ones pushed together'
+    -> 'the two touching blue ones'; 'the blocks that touch' -> 'the touching blocks'."""
+    text = _TOUCH.sub("touching", text)
+    text = re.sub(r"\b(the\s+(?:two|three|four|2|3|4))\s+touching\b(?!\s+[\w-]*(?:s|ones)\b)", r"\1 touching ones", text)
+    return _TOUCHING_AFTER.sub(lambda m: "the touching " + m[1] if not re.match(r"(?:two|three|four|2|3|4)\s", m[1])
+                               else "the " + m[1].split(maxsplit=1)[0] + " touching " + m[1].split(maxsplit=1)[1], text)
+
+
+# "the one squeezed in the middle", "the block sitting at the end": how it sits, then where
+_POSTURE = re.compile(r"\b(one|block|cube|box)\s+(?:that\s+is\s+|that's\s+|which\s+is\s+)?(?:squeezed|sitting|sat|stuck|"
+                      r"standing|lying|placed|wedged|jammed|perched|resting)\s+(?=in|at|on|between|by|near|to)\b")
+
+
+def plain(text: str) -> str:
+    """The text with structure phrases rewritten to their plain forms (unchanged when none applies)."""
+    text = touching(_POSTURE.sub(r"\1 ", text))
+    text = _MEMBER_OF_PLURAL.sub(_member_of_plural, text)
+    text = _member_first(_apposition(text))
+    text = _partitive(text)
+    text = _SPACING_AFTER.sub(lambda m: f"{_spacing(m[3])} {m[1]} of {m[2]}", text)
+    text = _SPACING_BEFORE.sub(lambda m: f"{_spacing(m[2])} {m[1]} of ", text)
+    text = _SPACED_OUT.sub("spread", text)
+    text = _PART.sub(_part, text)
+    text = _BARE_MEMBER.sub(lambda m: f"the {m[1]} one {m[2]} the ", text)
+    if not any(lx.ACTION_WORDS.get(w) == "place" for w in text.split()):
+        text = _ON_TOP.sub(lambda m: f"the top {m[1]} of ", text)
+    return text
+
+
+# "rightmost in shorter row" (what structure_first makes of "shorter row, rightmost"): the member needs a noun
+_BARE_MEMBER = re.compile(rf"^(?:the\s+)?({_WORDS(_END_SIDE.values())}|middle|first|last|second|third|2nd|3rd)\s+"
+                          rf"(in|of|on)\s+(?:the\s+)?(?=(?:[\w-]+\s+){{0,4}}?(?:{_CONTAINER})\b)")
+
+
+def _spacing(said: str) -> str:
+    said = " ".join(said.split())
+    if said.startswith(("spread", "spaced")) or said == "loose":
+        return "spread"
+    return _SPACING_WORD.get(said, said)
+
+
+def _part(m: re.Match) -> str:
+    before = m[1]
+    if before.strip() in _PREPOSITIONS:
+        return m[0]
+    side, part = m[2], m[3]
+    if part == "end":
+        word = _END_SIDE[side] if side else "end"
+    else:
+        word = "middle" if part in ("centre", "center") else part
+    return f"{before}the {word} one {m[4]} " + ("" if m[5] else "the ")
+
+
+__all__ = ["plain", "statement", "touching"]
