@@ -97,9 +97,11 @@ def read_set(root: Path) -> list[Item]:
 
 
 def destination_xy(destination: dict[str, Any] | None, scene: Scene) -> tuple[float, float] | None:
-    """The x-y point a destination names: a position's, or the named object's; None if neither."""
+    """The x-y point a destination names: a position's (or a bare [x, y, z]), or the named object's; None if neither."""
     if not destination:
         return None
+    if isinstance(destination, (list, tuple)):  # a bare [x, y] or [x, y, z], as a set's writer may give a position
+        return (float(destination[0]), float(destination[1])) if len(destination) >= 2 else None
     if destination.get("position") is not None:
         x, y = destination["position"][:2]
         return float(x), float(y)

@@ -183,6 +183,17 @@ DISTANCE_DIRECTIONS = {"left": "left", "right": "right", "to the left": "left", 
                        "in front": "front", "toward you": "back", "towards you": "back", "behind": "back",
                        "in front of": "front", "left of": "left", "right of": "right", "to the left of": "left",
                        "to the right of": "right", "closer": "front", "nearer": "front"}
+# Measured distances (metres): "5 cm left of the mug", "a block's width from it" (grounders/adcg/moves.py).
+DISTANCE_METRES = {**dict.fromkeys(("cm", "cms", "centimeter", "centimeters", "centimetre", "centimetres"), 0.01),
+                   **dict.fromkeys(("mm", "millimeter", "millimeters", "millimetre", "millimetres"), 0.001),
+                   **dict.fromkeys(("inch", "inches"), 0.0254),
+                   **dict.fromkeys(("block's width", "blocks' width", "block width", "block widths", "cube's width",
+                                    "cube width", "width", "widths", "block's length", "cube's length"), 0.05)}
+DISTANCE_DIRECTIONS.update({"to my left": "left", "to my right": "right", "over to the left": "left",
+                            "over to the right": "right", "nearer to me": "front", "nearer me": "front",
+                            "toward the robot": "back", "towards the robot": "back", "up": "back", "down": "front",
+                            "further from me": "back", "farther from me": "back", "further back": "back",
+                            "farther back": "back", "forward toward me": "front"})
 DISTANCE_COUNTS = {"a": 1.0, "an": 1.0, "half": 0.5, "a couple of": 2.0, "couple": 2.0, "few": 2.0, "a few": 2.0}
 # Which end of a line a word picks ("the far end of the row"): a direction in the user's frame,
 # or "other" (the end away from the moved object). Far / top = away from the person.
@@ -315,4 +326,4 @@ __all__ = ["KIND_WORDS", "GENERIC_NOUNS", "PLURAL_NOUNS", "CONTAINER_WORDS", "CO
            "KIND_SYNONYMS", "SIZE_SYNONYMS", "RELATION_PHRASES", "RELATION_PATTERNS", "SIDE_RELATIONS",
            "REGION_WORDS", "PLACE_REGIONS", "NEURAL_DIRECTION_WORDS", "DESTINATION_PHRASES", "ON_PHRASES",
            "RELATION_MARKS", "INFORMAL_WORDS", "NOT_TYPOS", "EXCEPT_PHRASES", "LABEL_NUMBER_NOUNS", "LABEL_CUES",
-           "LABEL_AFTER", "DISTANCE_UNITS", "DISTANCE_DIRECTIONS", "DISTANCE_COUNTS", "LINE_END_WORDS"]
+           "LABEL_AFTER", "DISTANCE_UNITS", "DISTANCE_METRES", "DISTANCE_DIRECTIONS", "DISTANCE_COUNTS", "LINE_END_WORDS"]

@@ -268,6 +268,30 @@ def stepped_point(origin: Sequence[float], direction: str, steps: float, user: s
     return origin[0] + dx, origin[1] + dy
 
 
+BESIDE_GAP = 0.01  # metres between surfaces where a careful person sets an object beside another (a grounder's point)
+CORNER_POINT_OFFSET = (0.30, 0.175)  # (leftness, nearness) off the centre: a table corner's spot, 5 cm inside the reach
+
+
+def beside_distance(landmark_radius: float, obj_radius: float, gap: float = BESIDE_GAP) -> float:
+    """Centre to centre (metres) for an object set `gap` from a landmark's side: touching plus the gap."""
+    return landmark_radius + obj_radius + gap
+
+
+def toward(origin: Sequence[float], leftness: float, nearness: float, metres: float, user: str,
+           frame: str = "user") -> tuple[float, float]:
+    """Robot-frame (x, y) `metres` from `origin` along the (leftness, nearness) direction in `frame` (normalized)."""
+    norm = math.hypot(leftness, nearness) or 1.0
+    dx, dy = offset(user, frame, leftness / norm * metres, nearness / norm * metres)
+    return origin[0] + dx, origin[1] + dy
+
+
+def corner_point(depth: str, side: str, user: str, frame: str = "user") -> tuple[float, float]:
+    """The robot-frame (x, y) of a table corner's spot: `depth` front/back and `side` left/right (CORNER_POINT_OFFSET)."""
+    dl, dn = REGION_DIRECTIONS[side][0], REGION_DIRECTIONS[depth][1]
+    dx, dy = offset(user, frame, dl * CORNER_POINT_OFFSET[0], dn * CORNER_POINT_OFFSET[1])
+    return TABLE_CENTRE[0] + dx, TABLE_CENTRE[1] + dy
+
+
 def past_end(end: Sequence[float], before: Sequence[float], steps: float = 1.0) -> tuple[float, float]:
     """Robot-frame (x, y) `steps` MOVE_STEPs past a line's `end`, away from its neighbour `before`."""
     dx, dy = end[0] - before[0], end[1] - before[1]
@@ -382,7 +406,8 @@ __all__ = [
     "BETWEEN_INSIDE", "BETWEEN_SCALE", "BETWEEN_TIE", "BETWEEN_NEAR", "BETWEEN_MAX_RATIO", "BETWEEN_MIN_SPACING",
     "BETWEEN_PLACE_SPACING", "BETWEEN_RADIUS_DIVISOR", "BETWEEN_MIN_RADIUS",
     "CLEARANCE", "BESIDE_SCALES", "FAN_DEGREES", "NEAR_MAX_RADIUS", "RING_STEP", "MOVED_TOLERANCE", "PLACE_CHECK_TOLERANCE",
-    "MOVE_STEP", "stepped_point", "past_end",
+    "MOVE_STEP", "stepped_point", "past_end", "BESIDE_GAP", "CORNER_POINT_OFFSET", "beside_distance", "toward",
+    "corner_point",
     "coords", "axis_value", "table_centre", "offset", "distance", "closeness", "side_lead", "on_top", "relation_score",
     "relation_holds", "plain_relation", "region_margin", "in_region", "table_place", "clamp_to_reach",
     "region_point", "beside_points", "midpoint", "is_free", "NEXT_TO_DIRECTIONS", "spots_beside", "spots_near",

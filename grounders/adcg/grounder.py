@@ -15,7 +15,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from grounders import lexicon as lx
-from grounders.adcg import calibrate, checks, moves, negation
+from grounders.adcg import calibrate, checks, destinations, moves, negation
 from grounders.adcg.describe import describe, describe_relation
 from grounders.adcg.model import Model
 from grounders.adcg.scoring import answer_of
@@ -43,8 +43,9 @@ from grounders.lexicon import (
     number_of,
     symbol_vocabulary,
 )
+from grounders.move_words import tidy as tidy_move
 from grounders.normalize import normalize
-from world import space
+from world import landmark_points, space
 from world.scene import Scene, SceneObject
 
 AMBIGUITY_RATIO = 0.5  # a runner-up at least half as probable as the best makes the dialog ask
@@ -108,7 +109,8 @@ class AdcgGrounder:
     def _read(self, text: str, scene: Scene, start: float, notes: list[str]) -> Grounding:
         """Labels, then negation, then a move by a distance, else one plain parse and search."""
         marked = mark_labels(text, scene)
-        text, notes = marked.text, notes + list(marked.notes)
+        text, tidied = tidy_move(marked.text)
+        notes = notes + list(marked.notes) + list(tidied)
         if negation.in_destination(text):
             g = self._core(text, scene, start, notes)
             return replace(g, ambiguous=True, confidence=0.0,
@@ -116,13 +118,61 @@ class AdcgGrounder:
         neg = negation.split(text)
         if neg is not None:
             return self._negated(neg, scene, start, notes)
-        step = moves.split(text)
+        return self._moved(text, scene, start, notes) or self._core(text, scene, start, notes)
+
+    def _moved(self, text: str, scene: Scene, start: float, notes: list[str]) -> Grounding | None:
+        """A move whose destination the grammar does not read (grounders/adcg/moves.py), else None."""
+        said = moves.take_and(text)
+        under = moves.split_under(said)
+        if under is not None:
+            head = self._object_of(said[:said.rfind(" under")] if " under" in said else said, scene, start, notes)
+            return replace(head, action="place", destination=None, relation="under", ambiguous=True, confidence=0.0,
+                           reason=f"I can't put things under {under}: I'd have to lift it first. Say another place, "
+                                  "e.g. next to it or on it")
+        step = moves.split(said)
         if step is not None:
             return self._stepped(step, scene, start, notes)
-        end = moves.split_end(text)
+        diagonal = moves.split_diagonal(said)
+        if diagonal is not None:
+            return self._diagonal(diagonal, scene, start, notes)
+        end = moves.split_end(said)
         if end is not None:
             return self._at_end(end, scene, start, notes)
-        return self._core(text, scene, start, notes)
+        region = moves.split_region(said)
+        if region is not None:
+            head = self._object_of(region.head, scene, start, notes + [f"read the place '{region.phrase}'"])
+            point = destinations.region(scene, region, _one(head, scene))
+            return replace(head, action="place", destination={"position": point}, relation="in")
+        return None
+
+    def _object_of(self, head: str, scene: Scene, start: float, notes: list[str]) -> Grounding:
+        """The moved object's grounding from a move's words without the destination; its verb goes, since a
+        place verb would take "at the front" as the destination."""
+        words = head.split()
+        if len(words) > 2 and words[-1] in ("down", "over", "back"):  # "put the red block down"
+            words = words[:-1]
+        np_text = " ".join(words[1:]) if len(words) > 1 and ACTION_WORDS.get(words[0]) == "place" else " ".join(words)
+        return self._core(np_text, scene, start, notes)
+
+    def _landmark(self, words: str, scene: Scene, start: float, direction: str | None,
+                  moved: SceneObject | None) -> SceneObject | str:
+        """The object a destination is measured from (a structure's member nearest the named side), or why not."""
+        lm = self._core(words, scene, start, [])
+        if not lm.referents or lm.ambiguous:
+            return f"'{words}' fits more than one object; say which one" if lm.probabilities else \
+                f"I can't find '{words}' to measure from"
+        return landmark_points.anchor(scene, lm.referents, direction, moved)
+
+    def _diagonal(self, d: moves.Diagonal, scene: Scene, start: float, notes: list[str]) -> Grounding:
+        """'place it diagonally behind the tower, corners touching': off one of the landmark's corners."""
+        head = self._object_of(d.head, scene, start, notes + [f"read a diagonal from {d.landmark!r}"])
+        moved = _one(head, scene)
+        lm = self._landmark(d.landmark, scene, start, None, moved)
+        if isinstance(lm, str):
+            return replace(head, action="place", destination=None, ambiguous=True, confidence=0.0, reason=lm)
+        relation = "behind" if d.depth == "back" else "in front of" if d.depth == "front" else "next to"
+        return replace(head, action="place", destination={"position": destinations.diagonal(scene, d, lm, moved)},
+                       relation=relation)
 
     def _negated(self, neg: negation.Negated, scene: Scene, start: float, notes: list[str]) -> Grounding:
         """What the positive part means, less what the excluded phrase names."""
@@ -156,8 +206,7 @@ class AdcgGrounder:
 
     def _at_end(self, end: moves.AtEnd, scene: Scene, start: float, notes: list[str]) -> Grounding:
         """'put X at the far end of the row': the spot one step past that end of the line."""
-        words = end.head.split()
-        head = self._core(" ".join(words[1:]) or end.head, scene, start, notes + [f"read the end of {end.line!r}"])
+        head = self._object_of(end.head, scene, start, notes + [f"read the end of {end.line!r}"])
         line = self._core(end.line, scene, start, [])
         members = [scene.by_id(i) for i in line.referents]
         if len(members) < 2:
@@ -173,34 +222,33 @@ class AdcgGrounder:
             chosen = a if lead > 0 else b
         elif end.which == "other" and moved is not None:
             chosen = a if space.distance(a, moved) > space.distance(b, moved) else b
+        elif moved is not None and abs(space.distance(a, moved) - space.distance(b, moved)) > END_LEAD:
+            chosen = a if space.distance(a, moved) < space.distance(b, moved) else b  # the end it is nearer
         else:
             return replace(head, action="place", destination=None, ambiguous=True, confidence=0.0,
                            reason=f"which end of '{end.line}' do you mean?")
         rest = [o for o in members if o.id != chosen.id]
         before = min(rest, key=lambda o: math.dist(o.position[:2], chosen.position[:2]))
-        point = space.clamp_to_reach(*space.past_end(chosen.position, before.position))
+        point = destinations.line_end(chosen, before)
         return replace(head, action="place", destination={"position": point}, relation="next to",
                        notes=head.notes + (f"the end of {end.line!r} is object {chosen.id}",))
 
     def _stepped(self, step: moves.Stepped, scene: Scene, start: float, notes: list[str]) -> Grounding:
-        """A move by a distance: the object from the instruction, the spot `steps` from the landmark."""
-        # The object alone, without its verb: a place verb would take "at the front" as the destination.
-        words = step.head.split()
-        np_text = " ".join(words[1:]) if len(words) > 1 and ACTION_WORDS.get(words[0]) == "place" else step.head
-        head = self._core(np_text, scene, start, notes + [f"read the distance '{step.phrase}'"])
-        relation = SYMBOL_RELATIONS[_SIDE_OF_DIRECTION[step.direction]]
+        """A move by a distance: the object from the instruction, the spot that far from the landmark (or itself)."""
+        head = self._object_of(step.head, scene, start, notes + [f"read the distance '{step.phrase}'"])
+        relation = SYMBOL_RELATIONS[_SIDE_OF_DIRECTION[step.direction]] if step.direction else "next to"
+        moved = _one(head, scene)
         if step.landmark is not None:
-            lm = self._core(step.landmark, scene, start, [])
-            if len(lm.referents) != 1 or lm.ambiguous:
+            lm = self._landmark(step.landmark, scene, start, step.direction, moved)
+            if isinstance(lm, str):
                 return replace(head, action="place", destination=None, relation=relation, ambiguous=True,
-                               confidence=0.0, reason=f"'{step.landmark}' fits more than one object; say which one")
-            origin = scene.by_id(lm.referents[0]).position
-        elif len(head.referents) == 1:
-            origin = scene.by_id(head.referents[0]).position
-        else:  # "slide it one block toward me": 'it' is the dialog's, so the spot is too
+                               confidence=0.0, reason=lm)
+        elif moved is None:  # "slide it one block toward me": 'it' is the dialog's, so the spot is too
             return replace(head, action="place", destination=None, relation=relation, notes=head.notes + (
                 f"the spot is {step.phrase} from the object the dialog resolves 'it' to",))
-        point = space.clamp_to_reach(*space.stepped_point(origin, step.direction, step.steps, scene.user))
+        else:
+            lm = None
+        point = destinations.stepped(scene, step, lm, moved)
         return replace(head, action="place", destination={"position": point}, relation=relation)
 
     def _core(self, text: str, scene: Scene, start: float, notes: list[str]) -> Grounding:
@@ -245,7 +293,7 @@ class AdcgGrounder:
         ambiguous, share, fit = _ambiguity(patient, probs, referents)
         self.last_confidence_inputs = (share, fit)  # for calibrate.py
         confidence = round(calibrate.apply((share, fit), self._calibration), 4) if referents else 0.0
-        destination, relation = _destination(best, scene)
+        destination, relation = _destination(best, scene, scene.by_id(referents[0]) if len(referents) == 1 else None)
         reason = None
         weak, unclear, unpaired = _weak_destination(best), _unclear_conjunct(best), _unpaired(best)
         missing = _missing_structure(best)
@@ -276,6 +324,14 @@ class AdcgGrounder:
 
     def describe_relation(self, obj: SceneObject, other: SceneObject | None, scene: Scene) -> str:
         return describe_relation(obj, other, scene)
+
+
+END_LEAD = 0.03  # metres: an end of a line nearer the moved object by this is "the end" when none is named
+
+
+def _one(g: Grounding, scene: Scene) -> SceneObject | None:
+    """The one object a grounding names, or None."""
+    return scene.by_id(g.referents[0]) if len(g.referents) == 1 else None
 
 
 _SIDE_OF_DIRECTION = {"left": "left_of", "right": "right_of", "front": "front_of", "back": "behind"}
@@ -425,7 +481,7 @@ def _unclear_conjunct(best: Hyp | None) -> str | None:
     return None
 
 
-def _destination(best: Hyp | None, scene: Scene) -> tuple[dict | None, str | None]:
+def _destination(best: Hyp | None, scene: Scene, moved: SceneObject | None) -> tuple[dict | None, str | None]:
     if best is None or best.phrase.label != "VP":
         return None, None
     pp = next((h for h in best.children if h.phrase.label == "PP"), None)
@@ -436,14 +492,16 @@ def _destination(best: Hyp | None, scene: Scene) -> tuple[dict | None, str | Non
     if rel == "between":
         point = _between_point(scene, lm.objects())
         return ({"position": point}, text) if point is not None else (None, None)
-    if lm.kind == "obj" and rel == "on":
+    if lm.kind == "obj" and rel in ("on", "in"):  # "in the bowl" is into it, not beside it
         return {"object": lm.value}, text
     if lm.kind == "container":
         members = lm.value.members
         top = max(members, key=lambda i: scene.by_id(i).position[2])
-        return ({"object": top}, "on") if rel == "on" else ({"position": _beside(scene, top, rel)}, text)
+        if rel == "on":
+            return {"object": top}, "on"
+        return {"position": landmark_points.beside_point(scene, members, SIDE_SYMBOLS.get(rel, space.NEXT_TO), moved)}, text
     if lm.kind == "obj":
-        return {"position": _beside(scene, lm.value, rel)}, text
+        return {"position": landmark_points.beside_point(scene, (lm.value,), SIDE_SYMBOLS.get(rel, space.NEXT_TO), moved)}, text
     if lm.kind == "dir":
         return {"position": _region_point(scene, lm.value[0], lm.value[1])}, f"{text} the {lm.value[0]}"
     return None, None
@@ -457,18 +515,6 @@ def _between_point(scene: Scene, ids: tuple[int, ...]) -> list[float] | None:
     """The midpoint of the pair (a plural's two farthest apart); None for fewer than two objects."""
     mid = space.midpoint([scene.by_id(i).position[:2] for i in ids])
     return space.clamp_to_reach(*mid) if mid is not None else None
-
-
-def _beside(scene: Scene, landmark: int, relation: str) -> list[float]:
-    """A spot space.BESIDE_OFFSET from the landmark: on the named side, or on the freest side for 'next to'."""
-    lm = scene.by_id(landmark)
-    best, best_clear = None, -1.0
-    for x, y in space.beside_points(lm, SIDE_SYMBOLS.get(relation, space.NEXT_TO), scene.user):
-        spot = space.clamp_to_reach(x, y)
-        clear = min((math.dist(spot[:2], o.position[:2]) for o in scene.objects if o.id != landmark), default=1.0)
-        if clear > best_clear:
-            best, best_clear = spot, clear
-    return best
 
 
 def _phrase_tree(h: Hyp) -> PhraseGrounding:

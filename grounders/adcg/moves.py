@@ -1,12 +1,17 @@
-"""Moves by a distance: "move X two spaces right of the one in the corner", "slide it one block
-toward me", "shift the red cube 3 blocks to the left"; and to a line's end: "put it at the far end of the row".
+"""The destination words of a move that the grammar does not read, split off the instruction.
 
-`split(text)` finds a trailing distance phrase (a count, a unit from lexicon.DISTANCE_UNITS,
-a direction from lexicon.DISTANCE_DIRECTIONS, optionally "of"/"from" a landmark) and
-returns a `Stepped`: the instruction before it, the steps, the direction (user frame) and
-the landmark's words, or None for the object itself. The grounder grounds the instruction
-and the landmark with the same search and puts the destination `steps` MOVE_STEPs from the
-landmark (world/space.py). Input is normalized text (grounders/normalize.py).
+People give moves as "move X two spaces right of the one in the corner", "slide it one block
+toward me", "put it 5 cm left of the mug", "set it a block's width from the bowl", "put it at the
+far end of the row", "place it diagonally behind the tower, corners touching", "put it in the back
+left corner", "move it to the middle of the table", "put it near me". Each `split_*` takes
+normalized text (grounders/normalize.py) that starts with a place verb and returns a frozen record:
+the instruction without its destination (`head`) and what the destination words say; or None.
+The grounder (grounders/adcg/grounder.py) grounds the head and the landmark with its own search, and
+grounders/adcg/destinations.py turns the record into a point. `take_and` first reads "take X and
+put it ..." as "put X ...", so the same splits apply.
+
+Not read here: "under" (putting X under Y means lifting Y first; `split_under` finds it so the
+grounder can say so), and a destination inside a negation (grounders/adcg/negation.py).
 """
 
 from __future__ import annotations
@@ -18,16 +23,82 @@ from grounders import lexicon as lx
 
 _COUNT = {**{w: float(n) for w, n in lx.NUMBER_WORDS.items() if w not in ("both", "pair")}, **lx.DISTANCE_COUNTS}
 _COUNTS = "|".join(sorted((c.replace(" ", r"\s+") for c in _COUNT), key=len, reverse=True))
-_UNITS = "|".join(sorted((re.escape(u) for u in lx.DISTANCE_UNITS), key=len, reverse=True))
-_DIRS = "|".join(sorted((re.escape(d) for d in lx.DISTANCE_DIRECTIONS), key=len, reverse=True))
+_UNIT_WORDS = {**{u: ("steps", v) for u, v in lx.DISTANCE_UNITS.items()},
+               **{u: ("metres", v) for u, v in lx.DISTANCE_METRES.items()}}
+_UNITS = "|".join(sorted((re.escape(u).replace(r"\ ", r"\s+") for u in _UNIT_WORDS), key=len, reverse=True))
+_DIRS = "|".join(sorted((re.escape(d).replace(r"\ ", r"\s+") for d in lx.DISTANCE_DIRECTIONS), key=len, reverse=True))
+_HEDGE = r"(?:(?:about|around|roughly|approximately|maybe|exactly|just|only)\s+)?"
+_SO_IT = r"(?:so\s+(?:that\s+)?(?:it|they)(?:'s|\s+sits|\s+is|\s+lies|\s+ends\s+up|\s+stands|\s+goes)\s+)?"
+# "two spaces", "5 cm", "5cm", "a block's width", "a couple of blocks"
+_AMOUNT = rf"(?:(?P<n>\d+(?:\.\d+)?)\s*|(?P<w>{_COUNTS})\s+)(?P<unit>{_UNITS})"
+_LANDMARK = r"(?P<landmark>(?:the|a|an|that|this|it|my|your|box|block|number|label_\w+)\b.*)"
 _PATTERN = re.compile(
-    rf"^(?P<head>.+?)\s+(?:so\s+(?:that\s+)?(?:it|they)\s+(?:sits|is|lies|ends\s+up|stands|goes)\s+)?"
-    rf"(?P<n>\d+(?:\.\d+)?|{_COUNTS})\s+(?P<unit>{_UNITS})\s+"
-    rf"(?P<dir>{_DIRS})(?:\s+(?:of|from)?\s*(?P<landmark>(?:the|a|an|that|this|it|my|your)\b.*))?$")
+    rf"^(?P<head>.+?)\s+{_SO_IT}{_HEDGE}{_AMOUNT}\s+"
+    rf"(?:(?:further|farther|more|over)\s+)?(?P<dir>{_DIRS})(?:\s+(?:of|from)?\s*{_LANDMARK})?$")
+# "a block's width from the bowl", "5 cm away from the mug": a distance with no side named.
+_FROM = re.compile(rf"^(?P<head>.+?)\s+{_SO_IT}{_HEDGE}{_AMOUNT}\s+"
+                   rf"(?:away\s+)?from\s+{_LANDMARK}$")
+# "move it left by two spaces", "slide the cube to the right 5 cm"
+_DIR_FIRST = re.compile(rf"^(?P<head>.+?)\s+(?:over\s+)?(?P<dir>{_DIRS})\s+(?:by\s+)?{_HEDGE}{_AMOUNT}$")
+_TAKE_AND = re.compile(r"^(?:take|grab|pick\s+up|pick|get|lift|fetch|grasp)\s+(?P<obj>.+?)\s+(?:up\s+)?(?:,\s*)?and\s+"
+                       r"(?:then\s+)?(?P<verb>\w+)\s+(?:it|that|this|that\s+one|this\s+one)\s+(?P<rest>.+)$")
+
+
+def take_and(text: str) -> str:
+    """'take the red block and put it two spaces left' -> 'put the red block two spaces left'; else `text`."""
+    m = _TAKE_AND.match(text)
+    if m and lx.ACTION_WORDS.get(m["verb"]) == "place":
+        return f"{m['verb']} {m['obj']} {m['rest']}"
+    return text
+
+
+def _is_place(text: str) -> bool:
+    words = text.split()
+    return bool(words) and lx.ACTION_WORDS.get(words[0]) == "place"
+
+
+@dataclass(frozen=True)
+class Stepped:
+    head: str  # the instruction without the distance ("move the block at the far left")
+    steps: float  # in slots (space.MOVE_STEP each); 0 when `metres` says the distance
+    direction: str | None  # left / right / front / back in the user's frame; None: toward the moved object
+    landmark: str | None  # the landmark's words, or None: from the moved object itself
+    phrase: str  # the distance phrase as said, for notes
+    metres: float | None = None  # a measured distance ("5 cm", "a block's width"), from the landmark's side
+
+
+def _count(n: str) -> float:
+    return float(n) if n[0].isdigit() else _COUNT.get(" ".join(n.split()), 1.0)
+
+
+def split(text: str) -> Stepped | None:
+    """The distance phrase of a place instruction as a `Stepped`, or None."""
+    if not _is_place(text):
+        return None
+    m = _PATTERN.match(text) or _FROM.match(text) or _DIR_FIRST.match(text)
+    if not m:
+        return None
+    kind, per = _UNIT_WORDS[" ".join(m["unit"].split())]
+    amount = _count(m["n"] or m["w"]) * per
+    groups = m.groupdict()
+    direction = lx.DISTANCE_DIRECTIONS[" ".join(groups["dir"].split())] if groups.get("dir") else None
+    landmark = groups.get("landmark")
+    if groups.get("dir") == "away" and landmark not in (None, "it", "me"):  # "5 cm away from the mug": no side named
+        direction = None
+    if landmark in ("it", None):
+        landmark = None
+    if direction is None and landmark is None:
+        return None
+    start = min(m.start(k) for k in ("n", "w", "dir") if groups.get(k))
+    if kind == "metres":
+        return Stepped(m["head"], 0.0, direction, landmark, text[start:], metres=amount)
+    return Stepped(m["head"], amount, direction, landmark, text[start:])
 
 
 _END = re.compile(r"^(?P<head>.+?)\s+(?:at|on|to|onto|by)\s+(?:the\s+)?(?P<which>(?:far|near|other|left|right|front|back|"
-                  r"top|bottom|leftmost|rightmost)\s+)?end\s+of\s+(?P<line>.+)$")
+                  r"top|bottom|leftmost|rightmost)(?:[\s-]*hand)?\s+)?end\s+of\s+(?P<line>.+)$")
+
+
 @dataclass(frozen=True)
 class AtEnd:
     head: str  # the instruction without the destination ("put the green block")
@@ -37,41 +108,119 @@ class AtEnd:
 
 def split_end(text: str) -> AtEnd | None:
     """'put X at the far end of the row' as an `AtEnd`, or None."""
-    words = text.split()
-    if not words or lx.ACTION_WORDS.get(words[0]) != "place":
+    if not _is_place(text):
         return None
     m = _END.match(text)
     if not m:
         return None
-    which = m["which"].strip() if m["which"] else None
+    which = m["which"].split()[0].split("-")[0] if m["which"] else None
     return AtEnd(m["head"], lx.LINE_END_WORDS.get(which) if which else None, m["line"])
 
 
+_SIDE = r"(?:to\s+the\s+|on\s+the\s+)?(?P<{}>left|right)"
+_DEPTH = r"(?P<{}>behind|in\s+front|in\s+back)"
+_DIAGONAL = re.compile(
+    rf"^(?P<head>.+?)\s+{_SO_IT}diagonally\s+(?:(?:{_DEPTH.format('d1')})(?:\s+of)?(?:\s+and)?(?:\s+{_SIDE.format('s1')})?"
+    rf"|(?:{_SIDE.format('s2')})(?:\s+of)?(?:\s+and)?(?:\s+{_DEPTH.format('d2')})?|(?:across\s+)?from|to|next\s+to|beside|off)"
+    rf"(?:\s+of)?\s+(?P<landmark>.+?)(?P<touch>\s*,?\s*(?:with\s+(?:the|their|its)\s+)?corners?\s+(?:touching|to\s+corner)"
+    rf"|\s*,?\s*touching\s+(?:at\s+)?(?:the|a)\s+corners?)?$")
+
+
 @dataclass(frozen=True)
-class Stepped:
-    head: str  # the instruction without the distance ("move the block at the far left")
-    steps: float
-    direction: str  # left / right / front / back, in the user's frame
-    landmark: str | None  # the landmark's words, or None: from the moved object itself
-    phrase: str  # the distance phrase as said, for notes
+class Diagonal:
+    head: str
+    depth: str | None  # front / back in the user's frame, or None: the side toward the moved object
+    side: str | None  # left / right, or None: the side toward the moved object
+    landmark: str
+    touching: bool  # "corners touching": no gap at the corner
 
 
-def split(text: str) -> Stepped | None:
-    """The trailing distance phrase of a place instruction as a `Stepped`, or None."""
-    words = text.split()
-    if not words or lx.ACTION_WORDS.get(words[0]) != "place":
+def split_diagonal(text: str) -> Diagonal | None:
+    """'place it diagonally behind the tower, corners touching' as a `Diagonal`, or None."""
+    if not _is_place(text):
         return None
-    m = _PATTERN.match(text)
+    m = _DIAGONAL.match(text)
     if not m:
         return None
-    n = m["n"]
-    steps = float(n) if n[0].isdigit() else _COUNT.get(n, _COUNT.get(" ".join(n.split()), 1.0))
-    direction = lx.DISTANCE_DIRECTIONS[m["dir"]]
-    landmark = m["landmark"]
-    if landmark in ("it", None):
-        landmark = None
-    phrase = text[m.start("n"):]
-    return Stepped(m["head"], steps * lx.DISTANCE_UNITS[m["unit"]], direction, landmark, phrase)
+    depth_word = m["d1"] or m["d2"]
+    depth = None if depth_word is None else "back" if depth_word.split()[-1] in ("behind", "back") else "front"
+    return Diagonal(m["head"], depth, m["s1"] or m["s2"], m["landmark"].strip(), m["touch"] is not None)
 
 
-__all__ = ["Stepped", "split", "AtEnd", "split_end"]
+# Table regions people name that the grammar does not: corners, "... of the table", the user's side.
+_DEPTH_WORD = r"far|near|back|front|top|bottom|upper|lower|rear"
+_CORNER = re.compile(rf"^(?:(?P<d1>{_DEPTH_WORD})[\s-]*(?P<s1>left|right)|(?P<s2>left|right)[\s-]*(?P<d2>{_DEPTH_WORD}))"
+                     r"(?:[\s-]*hand)?\s+corner(?:\s+of\s+the\s+(?:table|workspace))?$")
+_OF_TABLE = re.compile(rf"^(?:(?:very|far)\s+)?(?P<r>left|right|{_DEPTH_WORD}|middle|centre|center)(?:[\s-]*hand)?"
+                       r"(?:\s+(?:side|edge|end|half|part|area))?\s+of\s+the\s+(?:table|workspace)$")
+_MIDDLE = re.compile(r"^(?:very\s+|exact\s+)?(?:middle|centre|center)(?:\s+of\s+(?:the\s+)?(?:table|workspace|everything))?$")
+_TOWARD_USER = re.compile(r"^(?:(?:near|close\s+to|closer\s+to|next\s+to|by|toward|towards|in\s+front\s+of)\s+me|my\s+side"
+                          r"|the\s+(?:side|edge)\s+(?:nearest|closest)\s+(?:to\s+)?me|(?:near|my)\s+(?:side|edge))"
+                          r"(?:\s+of\s+the\s+table)?$")
+_AWAY = re.compile(r"^(?:(?:away\s+from|far\s+from|farther\s+from|further\s+from)\s+me|(?:toward|towards|near|close\s+to)"
+                   r"\s+(?:you|the\s+robot)|your\s+side|the\s+(?:far|robot's)\s+(?:side|edge))(?:\s+of\s+the\s+table)?$")
+_PREPOSITION = re.compile(r"^(?:all\s+the\s+way\s+)?(?:over\s+)?(?:in|on|to|at|into|onto|up\s+to|down\s+to|over)\s+(?:the\s+)?")
+# A head that already names a destination ("put it on the block in the corner"): the region is the landmark's.
+_HEAD_DESTINATION = re.compile(r"\b(?:on|onto|upon|atop|next\s+to|beside|between|behind|near|by|left\s+of|right\s+of|"
+                               r"in\s+front\s+of|close\s+to|under|into|inside)\b")
+_DEPTHS = {"far": "back", "back": "back", "top": "back", "upper": "back", "rear": "back",
+           "near": "front", "front": "front", "bottom": "front", "lower": "front"}
+
+
+@dataclass(frozen=True)
+class Region:
+    head: str
+    depth: str | None  # front / back in the user's frame
+    side: str | None  # left / right; both None: the middle of the table
+    phrase: str
+    keep_side: bool = False  # "toward me": the object keeps its left-right place, only comes nearer
+
+
+def _region_of(place: str) -> tuple[str | None, str | None, bool] | None:
+    m = _CORNER.match(place)
+    if m:
+        return _DEPTHS[m["d1"] or m["d2"]], m["s1"] or m["s2"], False
+    m = _OF_TABLE.match(place)
+    if m:
+        r = m["r"]
+        return (_DEPTHS[r], None, False) if r in _DEPTHS else (None, r, False) if r in ("left", "right") else (None, None, False)
+    if _MIDDLE.match(place) and "of" in place.split():
+        return None, None, False
+    if _TOWARD_USER.match(place):
+        return "front", None, place.split()[0] in ("toward", "towards", "closer")
+    if _AWAY.match(place):
+        return "back", None, place.split()[0] in ("away", "farther", "further", "toward", "towards")
+    return None
+
+
+def split_region(text: str) -> Region | None:
+    """'put X in the back left corner', '... in the middle of the table', '... near me' as a `Region`, or None.
+
+    Plain regions ("on the left", "in the middle") are the grammar's; only the forms above come here."""
+    if not _is_place(text):
+        return None
+    words = text.split()
+    for cut in range(2, len(words)):  # the longest tail that is a region, after the object's words
+        head, tail = " ".join(words[:cut]), " ".join(words[cut:])
+        for candidate in dict.fromkeys((_PREPOSITION.sub("", tail), tail)):
+            got = _region_of(candidate)
+            if got is None:
+                continue
+            if _HEAD_DESTINATION.search(" ".join(words[1:cut])):
+                return None
+            depth, side, keep = got
+            return Region(re.sub(r"\s+(?:down|over)$", "", head), depth, side, tail, keep)
+    return None
+
+
+_UNDER = re.compile(r"^(?P<head>.+?)\s+(?:under|underneath|beneath|below)\s+(?P<landmark>.+)$")
+
+
+def split_under(text: str) -> str | None:
+    """The landmark's words of 'put X under Y' (which this robot cannot do), or None."""
+    m = _UNDER.match(text) if _is_place(text) else None
+    return m["landmark"] if m else None
+
+
+__all__ = ["Stepped", "split", "AtEnd", "split_end", "Diagonal", "split_diagonal", "Region", "split_region",
+           "split_under", "take_and"]

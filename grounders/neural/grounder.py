@@ -20,6 +20,7 @@ import torch
 from grounders.base import NEURAL, GrounderError, Grounding, failed
 from grounders.integrity import check_finite, check_manifest, read_weights
 from grounders.lexicon import symbol_vocabulary
+from grounders.move_words import tidy as tidy_move
 from grounders.neural.encoder import ModelConfig
 from grounders.neural.language import MAX_CHARS, PRONOUNS, parse_instruction
 from grounders.neural.perspective import to_speaker
@@ -29,6 +30,8 @@ from grounders.neural.scoring import EncodedView, TwoStage
 from grounders.neural.slstm import SLSTM
 from grounders.neural.vocab import Vocab
 from grounders.normalize import normalize
+from world import space
+from world.landmark_points import beside_point
 from world.scene import Scene, SceneObject
 
 WEIGHTS = Path(__file__).parent / "weights" / "neural.pt"
@@ -156,6 +159,7 @@ class NeuralGrounder:
         said = text
         norm = normalize(text, self.vocabulary() | symbol_vocabulary(), [o.label for o in scene.objects if o.label])
         text = norm.text or text
+        text, tidied = tidy_move(text)
         inst = parse_instruction(text)
         _, props, encoded = self.view(scene)
         ids = [p.object_id for p in props]
@@ -171,8 +175,8 @@ class NeuralGrounder:
         if inst.destination:
             dest = ground_expression(self.model, encoded, ids, inst.destination, scene.user)
             if dest["referents"]:
-                destination = {"object": dest["referents"][0]}
-        result["notes"] = tuple(norm.notes) + tuple(result.get("notes", ()))
+                destination = _destination(scene, dest["referents"][0], inst.relation, result["referents"])
+        result["notes"] = tuple(norm.notes) + tidied + tuple(result.get("notes", ()))
         if norm.unsure and not result.get("reason"):
             result.update(ambiguous=True, reason=norm.reason())
         return Grounding(text=said, grounder=self.name, action=inst.action, relation=inst.relation,
@@ -216,6 +220,19 @@ def _relation_caption(model: TwoStage, encoded: EncodedView, i: int, j: int) -> 
     fc = encoded.image_context(i, peers) if j < 0 else encoded.r_feats[j:j + 1]
     row = model.r_model.caption(model.r_model.pair(f, fc), banned=model.banned)[0]
     return model.vocab.decode(row.tolist())
+
+
+# The neural splitter's relation words (grounders/lexicon.py DESTINATION_PHRASES) -> world/space.py's relations.
+_BESIDE = {"next to": space.NEXT_TO, "beside": space.NEXT_TO, "near": space.NEXT_TO, "left of": space.LEFT_OF,
+           "right of": space.RIGHT_OF, "in front of": space.IN_FRONT_OF, "behind": space.BEHIND}
+
+
+def _destination(scene: Scene, landmark: int, relation: str | None, referents: tuple[int, ...]) -> dict:
+    """{"object": id} for on / in; for a side or "next to", the spot beside it (world/landmark_points.py)."""
+    if relation not in _BESIDE:
+        return {"object": landmark}
+    moved = scene.by_id(referents[0]) if len(referents) == 1 else None
+    return {"position": beside_point(scene, (landmark,), _BESIDE[relation], moved)}
 
 
 __all__ = ["NeuralGrounder", "NeuralConfig", "load_two_stage", "WEIGHTS", "REBUILD"]

@@ -156,7 +156,9 @@ def test_move_by_spaces_from_a_landmark(grounder, mixed):
     g = grounder.ground("move the red block at the front so it sits two spaces right of the mug", mixed)
     assert g.referents == (5,) and g.action == "place" and g.relation == "right of"
     x, y, _ = g.destination["position"]
-    assert abs(x - 0.55) < 0.01 and abs(y - 0.12) < 0.01  # two 6 cm steps to the user's right (+y)
+    # the second slot to the user's right (+y): the mug's half-width, the large block's, a 1 cm gap, then one more
+    # slot of the block's width plus the gap
+    assert abs(x - 0.55) < 0.01 and abs(y - (0.045 + 0.03 + 0.01 + 0.07)) < 0.01
 
 
 def test_move_by_blocks_from_itself(grounder, mixed):
@@ -200,8 +202,15 @@ def test_move_to_the_end_of_a_row(grounder, row_of_five, text, end_id):
     assert abs(x - end[0]) < 0.02 and 0.04 < abs(y - end[1]) < 0.08  # one step past that end, along the row
 
 
-def test_an_end_not_named_asks(grounder, row_of_five):
-    g = grounder.ground("put the green block at the end of the row", row_of_five)
+def test_an_end_not_named_is_the_nearer_one(grounder, row_of_five):
+    g = grounder.ground("put the green block at the end of the row", row_of_five)  # block 6 stands off end 5
+    end = row_of_five.by_id(5).position
+    assert not g.ambiguous and abs(g.destination["position"][1] - (end[1] + 0.08)) < 0.01  # one row spacing on
+
+
+def test_an_end_not_named_asks_when_both_are_as_near(grounder, row_of_five):
+    scene = row_of_five.with_objects(row_of_five.objects[:5] + (SceneObject(6, "block", "green", (0.62, 0.0, 0.025)),))
+    g = grounder.ground("put the green block at the end of the row", scene)
     assert g.ambiguous and g.destination is None and "which end" in g.reason
 
 

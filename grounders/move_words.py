@@ -1,0 +1,80 @@
+"""What people add to a move's destination that names no other place, read as the plain form.
+
+"put it next to the mug on its left" is "put it left of the mug"; "in front of the bottle, in
+front meaning toward me" and "... from my point of view" say the convention both grounders already
+use (directions are the user's); "with a little gap", "about a centimetre away", "keeping the same
+spacing as the others" say how a careful person sets it down, which is how the grounders place it
+anyway (world/landmark_points.py, grounders/adcg/destinations.py). `tidy(text)` returns the plain
+text and a note per change; text that is no place instruction comes back as it was. Input is
+normalized text (grounders/normalize.py: lower case, no punctuation). Both grounders call it.
+"""
+
+from __future__ import annotations
+
+import re
+
+from grounders.lexicon import ACTION_WORDS
+
+_GAP_WORDS = r"(?:gap|space|room|bit\s+of\s+space)"
+_SMALL = r"(?:a\s+)?(?:little|small|tiny|slight|narrow|bit\s+of\s+a|wee)?\s*"
+_CM = r"(?:about\s+|roughly\s+|around\s+|approximately\s+|just\s+)?(?:a|one|1|half\s+a)\s*(?:centimetre|centimeter|cm)"
+# Each (pattern, replacement, note): applied in order, each once over the whole text.
+_RULES: list[tuple[re.Pattern, str, str]] = [
+    # the gap a careful person leaves anyway
+    (re.compile(rf"\s+(?:with|leaving|and\s+leave|leave)\s+{_SMALL}{_GAP_WORDS}(?:\s+between\s+(?:them|the\s+two|it\s+and\s+\w+))?"
+                rf"(?:\s+{_CM})?(?=\s|$)"), "", "a small gap"),
+    (re.compile(rf"\s+(?:with|leaving)\s+{_CM}(?:\s+(?:gap|of\s+space|between\s+them|away))?(?=\s|$)"), "", "a centimetre's gap"),
+    (re.compile(rf"\s+{_CM}\s+(?:away|apart|gap|off)(?:\s+from\s+it)?(?!\s+from\b)(?=\s|$)"), "", "a centimetre's gap"),
+    (re.compile(rf"\s+(?:a\s+)?(?:little|small|tiny|slight|narrow)\s+gap(?:\s+{_CM})?$"), "", "a small gap"),
+    (re.compile(rf"\s+{_CM}$"), "", "a centimetre's gap"),
+    # the line's own spacing is how a line's next slot is measured
+    (re.compile(r"\s+(?:keeping|with|at|using|in)\s+the\s+same\s+(?:spacing|gaps?|distance)(?:\s+as\s+(?:the\s+)?others?)?"
+                r"(?:\s+(?:blocks|ones))?(?=\s|$)"), "", "the line's spacing"),
+    (re.compile(r"\s+(?:so\s+(?:that\s+)?it\s+)?continu(?:ing|es)\s+the\s+(?:row|line|column|stack)"
+                r"(?:\s+with\s+the\s+same\s+spacing)?(?=\s|$)"), "", "the line's spacing"),
+    # the user's frame, said out loud
+    (re.compile(r"\s+(?:from|by)\s+my\s+(?:point\s+of\s+view|perspective|view|side)|\s+as\s+i\s+(?:see|look\s+at)\s+it"
+                r"|\s+the\s+way\s+i\s+see\s+it"), "", "your point of view"),
+    (re.compile(r"\s+(?:in\s+front|front)\s+(?:meaning|means|as\s+in|i\s+mean)\s+(?:toward|towards|closer\s+to|nearer)\s+me"), "",
+     "'in front' is toward you"),
+    (re.compile(r"\s+by\s+(?:behind|back)\s+i\s+mean\s+(?:on\s+)?the\s+far\s+side(?:\s+of\s+it)?(?:\s+from\s+me)?"), "",
+     "'behind' is away from you"),
+    (re.compile(r"(\bin\s+front\s+of\s+(?:the\s+)?\w+(?:\s+\w+)??)\s+(?:toward|towards|closer\s+to)\s+me(?=\s|$)"), r"\1",
+     "'in front' is toward you"),
+    (re.compile(r"(\bbehind\s+(?:the\s+)?\w+(?:\s+\w+)??)\s+away\s+from\s+me(?=\s|$)"), r"\1", "'behind' is away from you"),
+    # "next to X on its left" names the side
+    (re.compile(r"\b(?:right\s+)?(?:next\s+to|beside|by)\s+(?P<lm>.+?)\s+on\s+(?:its|my|the|his|her)\s+(?P<side>left|right|far|"
+                r"near|back|front)(?:\s+(?:hand\s+)?side)?(?:\s+of\s+it)?(?=\s|$)"), "SIDE", "the named side"),
+    # "in front of the mug, a block's width away from it": the distance on that side
+    (re.compile(r"\b(?P<rel>in\s+front\s+of|behind|(?:to\s+the\s+)?(?:left|right)\s+of)\s+(?P<lm>.+?)\s+(?:about\s+|roughly\s+)?"
+                r"(?P<amt>(?:a|one|two|three|\d+(?:\.\d+)?)\s*(?:block's\s+width|block\s+widths?|cm|centimet(?:re|er)s?|"
+                r"spaces?|blocks?|block\s+lengths?))\s+(?:away|apart)(?:\s+from\s+it)?$"), "AMOUNT", "the distance on that side"),
+    # "directly in front of", "immediately left of": the careful spot is the plain one
+    (re.compile(r"\b(?:directly|immediately|exactly|just|right)\s+(?=in\s+front\s+of|behind|to\s+the\s+(?:left|right)\s+of|"
+                r"(?:left|right)\s+of|next\s+to|beside|on\s+top\s+of)"), "", ""),
+]
+_SIDE_RELATION = {"left": "left of", "right": "right of", "far": "behind", "back": "behind", "near": "in front of",
+                  "front": "in front of"}
+
+
+def tidy(text: str) -> tuple[str, tuple[str, ...]]:
+    """(plain text, notes) for a place instruction; `text` unchanged otherwise (see the module docstring)."""
+    words = text.split()
+    if not words or ACTION_WORDS.get(words[0]) != "place":
+        return text, ()
+    notes: list[str] = []
+    for pattern, replacement, note in _RULES:
+        if replacement == "SIDE":
+            new = pattern.sub(lambda m: f"{_SIDE_RELATION[m['side']]} {m['lm']}", text)
+        elif replacement == "AMOUNT":
+            new = pattern.sub(lambda m: f"{m['amt']} {m['rel']} {m['lm']}", text)
+        else:
+            new = pattern.sub(replacement, text)
+        if new != text:
+            text = " ".join(new.split())
+            if note and note not in notes:
+                notes.append(note)
+    return text, tuple(f"read the place as a careful person sets it down ({n})" for n in notes)
+
+
+__all__ = ["tidy"]

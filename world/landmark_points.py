@@ -1,0 +1,66 @@
+"""The point a grounder reports for a place beside a landmark ("next to the mug", "left of the row"):
+touching plus space.BESIDE_GAP on the named side, as a careful person sets it down; for "next to",
+the free side nearest the moved object. Both grounders use it, so they agree on where "next to" is.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+from world import space
+from world.scene import KIND_DIMENSIONS, Scene, SceneObject
+
+DEFAULT_RADIUS = KIND_DIMENSIONS["block"][0]  # the moved object's half-width when the words leave it to the dialog ('it')
+
+
+def _radius(moved: SceneObject | None) -> float:
+    return moved.radius if moved is not None else DEFAULT_RADIUS
+
+
+def clearance(scene: Scene, xy: Sequence[float], radius: float, skip: set[int]) -> float:
+    """The least gap (metres, negative when cutting in) from a footprint at `xy` to any object not in `skip`."""
+    return min((math.dist(xy[:2], o.position[:2]) - o.radius - radius for o in scene.objects if o.id not in skip),
+               default=1.0)
+
+
+def anchor(scene: Scene, ids: Sequence[int], direction: str | None, moved: SceneObject | None) -> SceneObject:
+    """The object of a landmark's ids a destination is measured from: the only one; a stack's widest;
+    a line's or group's member farthest toward `direction`, else the member nearest the moved object."""
+    objs = [scene.by_id(i) for i in ids]
+    if len(objs) == 1 or all(space.distance(o, objs[0]) < space.ON_XY_MAX for o in objs):
+        return max(objs, key=lambda o: (o.radius, -o.position[2]))
+    if direction is not None:
+        return max(objs, key=lambda o: space.axis_value(o, direction, scene.user))
+    if moved is not None:
+        return min(objs, key=lambda o: space.distance(o, moved))
+    return objs[0]
+
+
+def beside_point(scene: Scene, ids: Sequence[int], relation: str, moved: SceneObject | None) -> list[float]:
+    """A spot BESIDE_GAP from the landmark's side: `relation` a side (the member farthest that way, for a
+    structure) or NEXT_TO (the free side nearest the moved object, else the freest)."""
+    r = _radius(moved)
+    side = relation if relation in space.SIDE_OF else None
+    members = [anchor(scene, ids, _direction(side), moved)] if side else [scene.by_id(i) for i in ids]
+    dirs = [space.SIDE_OF[side]] if side else list(space.SIDE_OF.values())
+    skip = {moved.id} if moved is not None else set()
+    spots = []
+    for lm in members:
+        stack = {o.id for o in scene.objects if space.distance(o, lm) < space.ON_XY_MAX}
+        for dl, dn in dirs:
+            xy = space.toward(lm.position, dl, dn, space.beside_distance(lm.radius, r), scene.user)
+            spots.append((xy, clearance(scene, xy, r, skip | stack)))
+    free = [s for s in spots if s[1] >= 0.0]
+    if free and moved is not None:
+        xy = min(free, key=lambda s: math.dist(s[0], moved.position[:2]))[0]
+    else:
+        xy = max(spots, key=lambda s: s[1])[0]
+    return space.clamp_to_reach(*xy)
+
+
+def _direction(side: str | None) -> str | None:
+    return {space.LEFT_OF: "left", space.RIGHT_OF: "right", space.IN_FRONT_OF: "front", space.BEHIND: "back"}.get(side)
+
+
+__all__ = ["DEFAULT_RADIUS", "clearance", "anchor", "beside_point"]
