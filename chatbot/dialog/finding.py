@@ -15,13 +15,15 @@ import re
 from typing import Any
 
 from chatbot.clarify.claims import NounPhrase, kind_of, read_claims
-from chatbot.dialog import actions
+from chatbot.dialog import actions, placement
 from chatbot.dialog.asking import clarify
 from chatbot.dialog.context import TurnContext
 from chatbot.dialog.events import Grounded, Refused
 from chatbot.dialog.reply import Reply
 from chatbot.dialog.scene_questions import inventory
 from chatbot.dialog.state import Pending
+from grounders.adcg import destinations, moves
+from grounders.base import ADCG
 from grounders.normalize import normalize
 from grounders.router import (
     COUNT_WORDS,
@@ -71,6 +73,55 @@ def find_pair(ctx: TurnContext, p: Pending, prefix: str) -> None | Reply:
         return ctx.reply(f"{prefix}'{parts[0]}' and '{parts[1]}' are the same object; between which two?",
                            Refused("no pair"))
     return None
+
+def find_place(ctx: TurnContext, p: Pending, prefix: str) -> None | Reply:
+    """For a place whose destination only a grounder reads (placement.grounded_move: "two spaces right of
+    the mug", "5 cm toward me", "diagonally behind the tower", "in the back left corner"): ground the whole
+    line and fill `p.point` from its Grounding.destination (and `p.target` from its referent when the line
+    names the object). None when the dialog's own reading places it, or once `p.point` is set; a Reply
+    that asks or refuses otherwise. A move from the object itself ("slide it one block toward me") is
+    measured from the object 'it' names, with the grounder's own geometry."""
+    found = placement.grounded_move(p.command.text) if p.point is None else None
+    if found is None:
+        return None
+    if isinstance(found, str):
+        return ctx.reply(f"{prefix}I can't put things under {found}: I'd have to lift it first. Say another place, "
+                         "e.g. next to it or on it.", Refused("under"))
+    grounder = ctx.router.get(ADCG)
+    g = grounder.ground(p.command.text, ctx.scene) if grounder is not None else None
+    if g is None:
+        route = ctx.router.route(p.command.text, ctx.scene)
+        g = route.grounding if route is not None else None
+    if p.target is None:
+        target = _target_of(ctx, p, g, found, prefix)
+        if isinstance(target, Reply):
+            return target
+        p.target = target
+    moved = ctx.scene.by_id(p.target)
+    if isinstance(found, moves.Stepped) and found.landmark is None:  # from the object itself
+        at = ctx.st.picked_from.get(p.target, moved.position) if ctx.held == p.target else moved.position
+        xy = destinations.stepped(ctx.scene, found, None, moved.moved(tuple(at)))[:2]
+    elif g is not None and g.destination and g.destination.get("position"):
+        xy = g.destination["position"][:2]
+    else:
+        why = g.reason if g is not None and g.reason else "I can't tell where that is"
+        return ctx.reply(f"{prefix}{why.rstrip('.')}. Say it another way, e.g. 'put it two spaces left of the "
+                         "mug'.", Refused("no destination"))
+    p.point, p.where = (float(xy[0]), float(xy[1])), placement.spoken_place(found)
+    return None
+
+
+def _target_of(ctx: TurnContext, p: Pending, g: Any, found: Any, prefix: str) -> int | Reply:
+    """The moved object of a grounded place: the pronoun's, the grounding's single sure referent, or
+    found from the words before the destination (asking where they fit several)."""
+    cmd = p.command
+    if cmd.pronoun is not None or (cmd.target or "").split()[:1] in (["it"], ["that"], ["this"]):
+        return _pronoun(ctx, cmd.pronoun or cmd.target.split()[0], p, "target", prefix)
+    if g is not None and len(g.referents) == 1 and not g.ambiguous:
+        return g.referents[0]
+    words = found.head.split()[1:]
+    return find(ctx, " ".join(words), None, p, "target", prefix)
+
 
 def find(ctx: TurnContext, phrase: str | None, pronoun: str | None, p: Pending, role: str, prefix: str) -> int | Reply:
     """The object `phrase` (or `pronoun`) names, or a Reply: a question, or a refusal with the reason."""
@@ -245,4 +296,4 @@ def _extra_vocabulary(router: Any) -> set[str]:
     return words
 
 
-__all__ = ["bare_noun_phrase", "find", "find_pair"]
+__all__ = ["bare_noun_phrase", "find", "find_pair", "find_place"]

@@ -21,7 +21,7 @@ from chatbot.dialog import actions, asking, placement, plans, scene_questions, s
 from chatbot.dialog.asking import HELP, Resume
 from chatbot.dialog.context import TurnContext
 from chatbot.dialog.events import Failed, Placed, Refused, Reset, Undone
-from chatbot.dialog.finding import bare_noun_phrase, find, find_pair
+from chatbot.dialog.finding import bare_noun_phrase, find, find_pair, find_place
 from chatbot.dialog.intent import Command, parse_command
 from chatbot.dialog.reading import read
 from chatbot.dialog.reply import Reply
@@ -64,6 +64,8 @@ _NOT_PLANS = ("help", "look", "undo", "reset", *scene_questions.KINDS)
 def _dispatch(ctx: TurnContext, cmd: Command, text: str, prefix: str) -> Reply:
     st = ctx.st
     plan = steps.parse_plan(text) if cmd.kind not in _NOT_PLANS and not scene_questions.is_question(text) else None
+    if plan and len(plan) == 1 and cmd.kind == "place" and placement.grounded_move(text) is not None:
+        plan = None  # one move to a place only the grounder reads ("one block toward me"): finding.find_place
     if plan and (st.mode != "clarifying" or len(plan) > 1 or plan[0].plural or plan[0].kind not in ("move", "pick")):
         if st.mode == "clarifying":
             prefix += "OK, forget my question. "
@@ -146,6 +148,10 @@ def proceed(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
         early = _holding_refusal(ctx, cmd, held, prefix)
         if early is not None:
             return early
+    if cmd.kind == "place":
+        grounded = find_place(ctx, p, prefix)  # a destination only the grounder reads ("two spaces left of X")
+        if grounded is not None:
+            return grounded
     if p.target is None:
         found = find(ctx, cmd.target, cmd.pronoun, p, "target", prefix)
         if isinstance(found, Reply):
@@ -160,9 +166,11 @@ def proceed(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
         return ctx.reply(f"{prefix}I'm holding {actions.name(ctx.scene.by_id(held))}; I'll need to put it "
                            "down before I can move another object. Say 'put it down' or where to put it.",
                            Refused("hand full"))
-    if cmd.relation is None:
+    if cmd.relation is None and p.point is None:
         return ctx.reply(f"{prefix}Where should I put {actions.name(ctx.scene.by_id(p.target))}? Say e.g. "
                            "'put it on the blue block' or 'put it down'.", Refused("no destination"))
+    if p.point is not None:
+        return _do_place(ctx, p, prefix)
     if cmd.relation == "between" and len(p.pair) < 2:
         found = find_pair(ctx, p, prefix)
         if isinstance(found, Reply):
@@ -244,7 +252,10 @@ def _do_place(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
         ctx.st.picked_from[p.target] = scene.by_id(p.target).position
         ctx.events.extend(got.events)
         n_before, scene = 1, ctx.scene
-    if cmd.relation in ("on", "in"):
+    if p.point is not None:
+        done = actions.place_at(ctx.sim, scene, p.target, placement.at_point(scene, scene.by_id(p.target), p.point),
+                                f"down {p.where}")
+    elif cmd.relation in ("on", "in"):
         done = actions.place_on(ctx.sim, scene, p.target, p.landmark)
     elif cmd.relation == "between":
         a, b = (scene.by_id(i) for i in p.pair)
@@ -266,7 +277,7 @@ def _do_place(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
         ctx.changed()
         ctx.events.append(Undone(1))
         return ctx.reply(prefix + done.text, *done.events, highlight=done.highlight)
-    if done.ok:
+    if done.ok and p.point is None:  # a point read by the grounder is no destination to do again
         ctx.st.last_move = {"how": _how(cmd, p)}
     return _finish(ctx, _plus(done, n_before), prefix)
 

@@ -50,7 +50,7 @@ _PATTERNS: list[tuple[str, re.Pattern]] = [
     ("put_down", re.compile(r"^(?:(?:put|place|set|lay)\s+(?P<obj>.*?)\s*\bdown|drop\s+(?P<obj2>.+)|let\s+(?:it\s+)?go|release(?:\s+it)?)$",
                             re.I)),
     ("point", re.compile(r"^(?:point\s+(?:at|to|towards?)|show\s+me|indicate|which\s+(?:one\s+)?is|where\s+is)\s+(?P<obj>.+)$", re.I)),
-    ("place", re.compile(r"^(?:put|place|move|set|stack|lay|drop|stick)\s+(?P<obj>.+)$", re.I)),
+    ("place", re.compile(r"^(?:put|place|move|set|stack|lay|drop|stick|slide|shift|push|nudge|drag)\s+(?P<obj>.+)$", re.I)),
     ("pick", re.compile(r"^(?:pick\s+up|pick|grab|take|get|lift|fetch|hold|give\s+me|hand\s+me|bring\s+me|pass\s+me|"
                         r"i\s+(?:want|need)|can\s+i\s+have|i'?d\s+like)(?:\s+(?P<obj>.+?))?(?:\s+up)?$", re.I)),
 ]
@@ -200,7 +200,7 @@ def parse_command(text: str) -> Command:
             phrase, relation, dest, region, region_frame = _split_place(obj or "")
             phrase = _PARTICLE.sub("", phrase)  # "put the red block down next to the mug"
             if relation is None:
-                if kind == "place" and norm.startswith(("move", "put", "place", "set")):
+                if kind == "place" and norm.startswith(("move", "put", "place", "set", "slide", "shift", "push", "nudge", "drag")):
                     # "put the red block on", "move it to the left of": the destination is still to come
                     target, pronoun = _object(_DANGLING.sub("", phrase))
                     return Command("place", norm, target, pronoun)

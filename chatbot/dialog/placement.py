@@ -8,7 +8,12 @@ object by a margin; the sim still verifies the place physically.
 
 from __future__ import annotations
 
+import math
+import re
+
+from grounders.adcg import moves
 from grounders.lexicon import PLACE_REGIONS, SIDE_RELATIONS
+from grounders.move_words import tidy
 from world import space
 from world.frames import LEFT, NEAR, ROBOT_LEFT, ROBOT_NEAR
 from world.scene import Scene, SceneObject
@@ -57,5 +62,41 @@ def region(scene: Scene, obj: SceneObject, region: str, user: str, frame: str | 
     return space.spots_in_region(scene, obj, PLACE_REGIONS.get(region, "middle"), user, frame, MAX_TRIES)
 
 
-__all__ = ["CLEARANCE", "FAN_DEGREES", "MAX_TRIES", "DIRECTION_OF", "REGION_OF", "frame_axes", "is_free", "beside",
+AT_POINT_RADIUS = 0.06  # metres: how far from a grounder's point placement looks when that spot itself is taken
+
+
+def at_point(scene: Scene, obj: SceneObject, xy: tuple[float, float]) -> list[tuple[float, float]]:
+    """A grounder's destination point first when nothing stands on it (the sim judges the fingers' room),
+    then free spots close round it (out to NEAR_MAX_RADIUS when none is that close)."""
+    cut = any(math.dist(xy, o.position[:2]) < obj.radius + o.radius for o in scene.objects if o.id != obj.id)
+    spots = [] if cut else [xy]
+    spots += [s for s in space.spots_near(scene, obj, xy, MAX_TRIES, max_radius=AT_POINT_RADIUS) if s != xy]
+    if len(spots) < 2:
+        spots += [s for s in space.spots_near(scene, obj, xy, MAX_TRIES) if s not in spots]
+    return spots[:MAX_TRIES]
+
+
+def grounded_move(text: str) -> moves.Stepped | moves.Diagonal | moves.Region | str | None:
+    """What a place's destination words say when only a grounder reads them (grounders/adcg/moves.py):
+    a distance ("two spaces left of the mug", "5 cm toward me"), a diagonal, a table corner ("in the back
+    left corner"); the landmark's words for "under" (which the robot cannot do); else None, and the
+    dialog's own reading (chatbot/dialog/intent.py, the functions above) places it: the table's sides,
+    middle and "near me" are its own."""
+    said, _ = tidy(moves.take_and(" ".join(re.sub(r"[,;.!?]", " ", text.lower()).split())))
+    region = moves.split_region(said)
+    corner = region if region is not None and region.depth and region.side else None  # the rest: intent.py's regions
+    return moves.split(said) or moves.split_diagonal(said) or corner or moves.split_under(said)
+
+
+def spoken_place(found: moves.Stepped | moves.Diagonal | moves.Region) -> str:
+    """The destination in the user's words, to complete "I put the red block (3) down ..."."""
+    if isinstance(found, moves.Stepped):
+        return found.phrase
+    if isinstance(found, moves.Diagonal):
+        return f"diagonally {'behind' if found.depth == 'back' else 'in front of' if found.depth == 'front' else 'off'} " \
+               f"{found.landmark}" + (", corners touching" if found.touching else "")
+    return found.phrase
+
+
+__all__ = ["AT_POINT_RADIUS", "at_point", "grounded_move", "spoken_place", "CLEARANCE", "FAN_DEGREES", "MAX_TRIES", "DIRECTION_OF", "REGION_OF", "frame_axes", "is_free", "beside",
            "near", "between", "region"]

@@ -31,6 +31,8 @@ class Pending:
     candidates: tuple[int, ...] = ()
     pair: tuple[int, ...] = ()  # "between A and B": the landmarks found so far, in the words' order
     plan: Any = None  # a chatbot.dialog.plans.PlanRun while one of a plan's phrases is asked about
+    point: tuple[float, float] | None = None  # a destination only the grounder read ("two spaces left of X")
+    where: str = ""  # ...in the user's words, for the reply ("two spaces left of the mug")
 
 
 @dataclass
