@@ -49,6 +49,9 @@ _RULES: list[tuple[re.Pattern, str, str]] = [
     (re.compile(r"\b(?P<rel>in\s+front\s+of|behind|(?:to\s+the\s+)?(?:left|right)\s+of)\s+(?P<lm>.+?)\s+(?:about\s+|roughly\s+)?"
                 r"(?P<amt>(?:a|one|two|three|\d+(?:\.\d+)?)\s*(?:block's\s+width|block\s+widths?|cm|centimet(?:re|er)s?|"
                 r"spaces?|blocks?|block\s+lengths?))\s+(?:away|apart)(?:\s+from\s+it)?$"), "AMOUNT", "the distance on that side"),
+    # "the end of the row on the right side" is its right end
+    (re.compile(r"\bend\s+of\s+(?P<line>.+?)\s+on\s+(?:the|its)\s+(?P<w>left|right|far|near)(?:\s+(?:hand\s+)?side)?$"),
+     "END", "the named end"),
     # "directly in front of", "immediately left of": the careful spot is the plain one
     (re.compile(r"\b(?:directly|immediately|exactly|just|right)\s+(?=in\s+front\s+of|behind|to\s+the\s+(?:left|right)\s+of|"
                 r"(?:left|right)\s+of|next\s+to|beside|on\s+top\s+of)"), "", ""),
@@ -66,6 +69,8 @@ def tidy(text: str) -> tuple[str, tuple[str, ...]]:
     for pattern, replacement, note in _RULES:
         if replacement == "SIDE":
             new = pattern.sub(lambda m: f"{_SIDE_RELATION[m['side']]} {m['lm']}", text)
+        elif replacement == "END":
+            new = pattern.sub(lambda m: f"{m['w']} end of {m['line']}", text)
         elif replacement == "AMOUNT":
             new = pattern.sub(lambda m: f"{m['amt']} {m['rel']} {m['lm']}", text)
         else:

@@ -1,10 +1,12 @@
 """Where a move's destination words put the object: a robot-frame point [x, y, 0] kept inside the reach.
 
 A careful person sets an object touching or about a centimetre (space.BESIDE_GAP) from the named
-side of a landmark, not ten centimetres off; a "space" is one slot of the moved object's width
-plus that gap; a measured distance ("5 cm left of the mug") is laid from the landmark's side; the
-next slot past a line's end is one of the line's own spacings on. The records come from
-grounders/adcg/moves.py; every length and direction is world/space.py's.
+side of a landmark, not ten centimetres off. "One space right of X" is that first slot; each further
+space is one more of the moved object's widths, and "two spaces left" from where it stands moves it
+two of its widths (the pitch of a row of touching blocks). A measured distance ("5 cm left of the
+mug") is laid from the landmark's side. The next slot past a line's end is one of the line's own
+spacings on. The records come from grounders/adcg/moves.py; every length and direction is
+world/space.py's.
 """
 
 from __future__ import annotations
@@ -36,7 +38,7 @@ def stepped(scene: Scene, step: Stepped, landmark: SceneObject | None, moved: Sc
         dl, dn = space.REGION_DIRECTIONS[step.direction]
     if landmark is None:
         assert moved is not None and step.direction is not None
-        metres = step.metres if step.metres is not None else step.steps * space.MOVE_STEP
+        metres = step.metres if step.metres is not None else step.steps * 2 * r  # a space: its own width
         return space.clamp_to_reach(*space.toward(moved.position, dl, dn, metres, user))
     if step.direction is None:  # "a block's width from the mug": on the side the moved object is now
         dl, dn = _lean(scene, landmark.position, moved.position) if moved is not None else (0.0, 1.0)
@@ -45,7 +47,7 @@ def stepped(scene: Scene, step: Stepped, landmark: SceneObject | None, moved: Sc
     if step.metres is not None:
         metres = max(landmark.radius + step.metres, space.beside_distance(landmark.radius, r, space.BESIDE_GAP / 2))
     elif step.steps >= 1:
-        metres = space.beside_distance(landmark.radius, r) + (step.steps - 1) * (2 * r + space.BESIDE_GAP)
+        metres = space.beside_distance(landmark.radius, r) + (step.steps - 1) * 2 * r
     else:  # "half a block left of the mug": that much of a block between them
         metres = landmark.radius + r + step.steps * 2 * DEFAULT_RADIUS
     return space.clamp_to_reach(*space.toward(landmark.position, dl, dn, metres, user))

@@ -15,7 +15,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from grounders import lexicon as lx
-from grounders.adcg import calibrate, checks, destinations, moves, negation
+from grounders.adcg import calibrate, checks, destinations, moves, negation, shorthand
 from grounders.adcg.describe import describe, describe_relation
 from grounders.adcg.model import Model
 from grounders.adcg.scoring import answer_of
@@ -91,7 +91,7 @@ class AdcgGrounder:
         """Normalize (typos, informal words), then read it; a typo whose corrections tie and
         ground differently makes the grounding ask, naming the word and its candidates."""
         text = text if isinstance(text, str) else ("" if text is None else str(text))
-        norm = normalize(structure_first(text.lower()), self._known, [o.label for o in scene.objects if o.label])
+        norm = normalize(structure_first(shorthand.arrow(text).lower()), self._known, [o.label for o in scene.objects if o.label])
         if not norm.unsure:
             g = self._read(norm.text, scene, start, list(norm.notes))
         else:
@@ -207,8 +207,9 @@ class AdcgGrounder:
     def _at_end(self, end: moves.AtEnd, scene: Scene, start: float, notes: list[str]) -> Grounding:
         """'put X at the far end of the row': the spot one step past that end of the line."""
         head = self._object_of(end.head, scene, start, notes + [f"read the end of {end.line!r}"])
-        line = self._core(end.line, scene, start, [])
-        members = [scene.by_id(i) for i in line.referents]
+        words = end.line if end.line.split()[0] in ("the", "that", "this", "its") else f"the {end.line}"
+        line = self._core(words, scene, start, [])
+        members = [scene.by_id(i) for i in _coloured(scene, words.split(), line.referents)]
         if len(members) < 2:
             return replace(head, action="place", destination=None, ambiguous=True, confidence=0.0,
                            reason=f"I see no line of objects for '{end.line}'")
@@ -256,7 +257,7 @@ class AdcgGrounder:
 
         Function words the model never saw ("hmm", "which is", "there") carry no attribute; left in,
         they only break the parse, so they are left out, and a note says so."""
-        text = _relative_clause(text)
+        text = shorthand.plain(_relative_clause(text))
         words = text.split()
         spare = [w for w in words if w in lx.FUNCTION_WORDS and w not in self._known]
         if spare and len(spare) < len(words):
@@ -495,9 +496,9 @@ def _destination(best: Hyp | None, scene: Scene, moved: SceneObject | None) -> t
     if lm.kind == "obj" and rel in ("on", "in"):  # "in the bowl" is into it, not beside it
         return {"object": lm.value}, text
     if lm.kind == "container":
-        members = lm.value.members
+        members = _coloured(scene, pp.children[0].phrase.words, lm.value.members)
         top = max(members, key=lambda i: scene.by_id(i).position[2])
-        if rel == "on":
+        if rel == "on" or (rel == "in" and lm.value.type == "tower"):  # "put it on / in the short tower": on its top
             return {"object": top}, "on"
         return {"position": landmark_points.beside_point(scene, members, SIDE_SYMBOLS.get(rel, space.NEXT_TO), moved)}, text
     if lm.kind == "obj":
@@ -505,6 +506,19 @@ def _destination(best: Hyp | None, scene: Scene, moved: SceneObject | None) -> t
     if lm.kind == "dir":
         return {"position": _region_point(scene, lm.value[0], lm.value[1])}, f"{text} the {lm.value[0]}"
     return None, None
+
+
+def _coloured(scene: Scene, words: list[str], members: tuple[int, ...] | list[int]) -> tuple[int, ...]:
+    """A structure's members, or, when its words name a colour its members lack ("the blue row" grounded
+    to a red one), the objects of that colour: the landmark a destination is measured from must be the
+    one named."""
+    own = list(words)
+    cut = next((k for k, w in enumerate(own) if k and w in RELATION_WORDS and w != "of"), len(own))
+    named = {COLOR_WORDS[w] for w in own[:cut] if w in COLOR_WORDS}  # not a landmark's ("the row by the red mug")
+    if not named or all(scene.by_id(i).color in named for i in members):
+        return tuple(members)
+    alike = tuple(o.id for o in scene.objects if o.color in named)
+    return alike if len(alike) >= 2 else tuple(members)
 
 
 def _region_point(scene: Scene, direction: str, frame: str) -> list[float]:

@@ -157,17 +157,17 @@ def test_move_by_spaces_from_a_landmark(grounder, mixed):
     assert g.referents == (5,) and g.action == "place" and g.relation == "right of"
     x, y, _ = g.destination["position"]
     # the second slot to the user's right (+y): the mug's half-width, the large block's, a 1 cm gap, then one more
-    # slot of the block's width plus the gap
-    assert abs(x - 0.55) < 0.01 and abs(y - (0.045 + 0.03 + 0.01 + 0.07)) < 0.01
+    # of the block's widths
+    assert abs(x - 0.55) < 0.01 and abs(y - (0.045 + 0.03 + 0.01 + 0.06)) < 0.01
 
 
 def test_move_by_blocks_from_itself(grounder, mixed):
     g = grounder.ground("slide the blue block one block toward me", mixed)
     assert g.referents == (2,) and g.action == "place"
     x, y, _ = g.destination["position"]
-    assert abs(x - 0.46) < 0.01 and abs(y) < 0.01
+    assert abs(x - 0.45) < 0.01 and abs(y) < 0.01  # one of its own widths (5 cm) toward the user (+x)
     g = grounder.ground("shift the blue cube 2 spaces to the left", mixed)
-    assert g.destination["position"][1] == pytest.approx(-0.12, abs=0.01)
+    assert g.destination["position"][1] == pytest.approx(-0.10, abs=0.01)  # two of its 5 cm widths
 
 
 def test_move_it_by_a_distance_leaves_the_spot_to_the_dialog(grounder, mixed):
