@@ -1,5 +1,8 @@
 """What people add to a move's destination that names no other place, read as the plain form.
 
+A correction in the same line ("two spaces to the right, no, just one space") replaces the
+destination it corrects, and the object stays (`repair`).
+
 "put it next to the mug on its left" is "put it left of the mug"; "in front of the bottle, in
 front meaning toward me" and "... from my point of view" say the convention both grounders already
 use (directions are the user's); "with a little gap", "about a centimetre away", "keeping the same
@@ -39,7 +42,7 @@ _RULES: list[tuple[re.Pattern, str, str]] = [
      "'in front' is toward you"),
     (re.compile(r"\s+by\s+(?:behind|back)\s+i\s+mean\s+(?:on\s+)?the\s+far\s+side(?:\s+of\s+it)?(?:\s+from\s+me)?"), "",
      "'behind' is away from you"),
-    (re.compile(r"(\bin\s+front\s+of\s+(?:the\s+)?\w+(?:\s+\w+)??)\s+(?:toward|towards|closer\s+to)\s+me(?=\s|$)"), r"\1",
+    (re.compile(r"(\bin\s+front\s+of\s+(?:the\s+)?\w+(?:\s+\w+){0,4}?)\s+(?:toward|towards|closer\s+to)\s+me(?=\s|$)"), r"\1",
      "'in front' is toward you"),
     (re.compile(r"(\bbehind\s+(?:the\s+)?\w+(?:\s+\w+)??)\s+away\s+from\s+me(?=\s|$)"), r"\1", "'behind' is away from you"),
     # "next to X on its left" names the side
@@ -56,6 +59,51 @@ _RULES: list[tuple[re.Pattern, str, str]] = [
     (re.compile(r"\b(?:directly|immediately|exactly|just|right)\s+(?=in\s+front\s+of|behind|to\s+the\s+(?:left|right)\s+of|"
                 r"(?:left|right)\s+of|next\s+to|beside|on\s+top\s+of)"), "", ""),
 ]
+# A self-repair: what follows the last of these replaces what it corrects ("two spaces right, no, one space").
+_REPAIR = re.compile(r"\s(?:hmm\s+)?(?:no|nope|nah|sorry|oops|wait|actually|rather|or\s+rather|i\s+mean|scratch\s+that|"
+                     r"i(?:'ve|\s+have)?\s+changed\s+my\s+mind)(?:\s+(?:no|wait|actually|sorry|i(?:'ve|\s+have)?\s+changed"
+                     r"\s+my\s+mind|i\s+mean|make\s+(?:it|that)|there's\s+no\s+room(?:\s+there)?|that\s+won't\s+fit))*\s")
+_COUNT = r"(?:\d+(?:\.\d+)?|one|two|three|four|five|a|a\s+couple\s+of|half\s+a)"
+_DISTANCE = re.compile(rf"\b{_COUNT}\s*(?:spaces?|blocks?|spots?|steps?|cm|centimet(?:re|er)s?|mm|inch(?:es)?|"
+                       r"block's\s+width|block\s+widths?|block\s+lengths?)\b")
+_RELATION = re.compile(r"\b(?:so\s+(?:that\s+)?it\b|on\s+top\s+of|onto|on|into|inside|in\s+front\s+of|in|next\s+to|beside|"
+                       r"behind|between|(?:to\s+the\s+)?(?:left|right)\s+of|at|to|diagonally|near)\b")
+_RETOLD = re.compile(r"^(?:.*?\s)?(?:put|place|move|set|drop|slide|shift|stick)\s+(?:it|that|this|that\s+one|this\s+one)\s+(?P<d>.+)$")
+
+
+_OFF = re.compile(r"\boff\s+(?:of\s+)?(?=the\b)")
+_INSIDE = re.compile(r"\binside\s+(?:of\s+)?(?=the\b)")
+
+
+def _destination_start(head: str) -> int | None:
+    """Where a place instruction's destination begins: 'so it ...', a distance, else its last relation word."""
+    so = re.search(r"\bso\s+(?:that\s+)?it\b", head)
+    if so:
+        return so.start()
+    dist = _DISTANCE.search(head)
+    if dist:
+        return dist.start()
+    starts = [m.start() for m in _RELATION.finditer(head) if m.start() > len(head.split()[0])]
+    return starts[-1] if starts else None
+
+
+def repair(text: str) -> str:
+    """'move X two spaces right no one space right' -> 'move X one space right'; '... no, put it on Y' ->
+    '... on Y' (the object stays); text without a repair of its destination comes back as it was."""
+    marks = list(_REPAIR.finditer(f" {text} "))
+    if not marks:
+        return text
+    m = marks[-1]
+    first, fix = text[:max(m.start() - 1, 0)].strip(), f" {text} "[m.end():].strip()
+    fix = re.sub(r"\binstead\b", "", fix).strip()
+    retold = _RETOLD.match(fix)
+    fix = retold["d"] if retold else fix
+    if not first or not fix or not (_DISTANCE.match(fix) or _RELATION.match(fix)):
+        return text
+    cut = _destination_start(first)
+    return f"{first[:cut].strip()} {fix}" if cut else text
+
+
 _SIDE_RELATION = {"left": "left of", "right": "right of", "far": "behind", "back": "behind", "near": "in front of",
                   "front": "in front of"}
 
@@ -66,6 +114,18 @@ def tidy(text: str) -> tuple[str, tuple[str, ...]]:
     if not words or ACTION_WORDS.get(words[0]) != "place":
         return text, ()
     notes: list[str] = []
+    text, notes = _apply(text, notes)  # the glosses first: "by behind I mean ..." is no correction
+    fixed = repair(text)
+    corrected = fixed != text
+    text = _OFF.sub("from ", fixed)  # "put the T off the end of the row on the tower": where it stands now
+    text = _INSIDE.sub("in ", text)
+    text, notes = _apply(text, notes)
+    said = tuple(f"read the place as a careful person sets it down ({n})" for n in notes)
+    return text, (("read your correction as the place to put it",) if corrected else ()) + said
+
+
+def _apply(text: str, notes: list[str]) -> tuple[str, list[str]]:
+    """Every rule of _RULES once over `text`, each change's note added to `notes`."""
     for pattern, replacement, note in _RULES:
         if replacement == "SIDE":
             new = pattern.sub(lambda m: f"{_SIDE_RELATION[m['side']]} {m['lm']}", text)
@@ -79,7 +139,7 @@ def tidy(text: str) -> tuple[str, tuple[str, ...]]:
             text = " ".join(new.split())
             if note and note not in notes:
                 notes.append(note)
-    return text, tuple(f"read the place as a careful person sets it down ({n})" for n in notes)
+    return text, notes
 
 
-__all__ = ["tidy"]
+__all__ = ["tidy", "repair"]

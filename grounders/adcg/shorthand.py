@@ -33,6 +33,7 @@ _END_COLOUR = re.compile(rf"\b(?:the\s+)?(?P<end>far|near|left|right|front|back)
                          r"(?:\s+(?P<n>block|cube|one))?\b")
 _BARE_END = re.compile(rf"^(?P<v>\w+)\s+(?:the\s+)?(?P<end>far|near|left|right|front|back)\s+end\s+of\s+"
                        rf"(?=(?:the\s+)?(?:\w+\s+)?(?:{_LINES})\b)")
+_HAND = re.compile(r"\b(left|right)[\s-]+hand\b")  # "the right-hand end" is its right end
 _ARROW = re.compile(r"^\s*(?P<obj>[^-=>→]+?)\s*(?:->|=>|→|-->)\s*(?:to\s+)?(?P<dest>.+)$")
 
 
@@ -46,6 +47,7 @@ def arrow(text: str) -> str:
 
 def plain(text: str) -> str:
     """The hurried forms above rewritten; anything else unchanged."""
+    text = _HAND.sub(r"\1", text)
     text = _POSSESSIVE.sub(lambda m: f"the {m['p']} {m['n'] or 'block'} of the {m['s']}", text)
     text = _END_LINE_NOUN.sub(lambda m: f"the {m['n']} at the {m['end']} end of the {m['line']}", text)
     text = _END_COLOUR.sub(lambda m: f"the {m['c']} {m['n'] or 'one'} at the {m['end']} end", text)
