@@ -19,6 +19,7 @@ from chatbot.dialog import actions, placement
 from chatbot.dialog.asking import clarify
 from chatbot.dialog.context import TurnContext
 from chatbot.dialog.events import Grounded, Refused
+from chatbot.dialog.intent import parse_command
 from chatbot.dialog.reply import Reply
 from chatbot.dialog.scene_questions import inventory
 from chatbot.dialog.state import Pending
@@ -83,6 +84,7 @@ def find_place(ctx: TurnContext, p: Pending, prefix: str) -> None | Reply:
     measured from the object 'it' names, with the grounder's own geometry."""
     found = placement.grounded_move(p.command.text) if p.point is None else None
     if found is None:
+        _plain_place(p)
         return None
     if isinstance(found, str):
         return ctx.reply(f"{prefix}I can't put things under {found}: I'd have to lift it first. Say another place, "
@@ -109,6 +111,17 @@ def find_place(ctx: TurnContext, p: Pending, prefix: str) -> None | Reply:
                          "mug'.", Refused("no destination"))
     p.point, p.where = (float(xy[0]), float(xy[1])), placement.spoken_place(found)
     return None
+
+
+def _plain_place(p: Pending) -> None:
+    """Read a place again in its plain words when remarks hid its destination from intent.py ("next to the
+    mug, on its left, with a little gap" is "left of the mug"); the object the first reading found stays."""
+    said = placement.plain_words(p.command.text)
+    if said == " ".join(re.sub(r"[,;.!?]", " ", p.command.text.lower()).split()):
+        return
+    again = parse_command(said)
+    if again.kind == "place" and again.relation is not None:
+        p.command = again
 
 
 def _target_of(ctx: TurnContext, p: Pending, g: Any, found: Any, prefix: str) -> int | Reply:

@@ -64,7 +64,8 @@ _NOT_PLANS = ("help", "look", "undo", "reset", *scene_questions.KINDS)
 def _dispatch(ctx: TurnContext, cmd: Command, text: str, prefix: str) -> Reply:
     st = ctx.st
     plan = steps.parse_plan(text) if cmd.kind not in _NOT_PLANS and not scene_questions.is_question(text) else None
-    if plan and len(plan) == 1 and cmd.kind == "place" and placement.grounded_move(text) is not None:
+    if plan and len(plan) == 1 and cmd.kind == "place" and (placement.grounded_move(text) is not None
+                                                            or placement.plain_words(text) != _plain(text)):
         plan = None  # one move to a place only the grounder reads ("one block toward me"): finding.find_place
     if plan and (st.mode != "clarifying" or len(plan) > 1 or plan[0].plural or plan[0].kind not in ("move", "pick")):
         if st.mode == "clarifying":
@@ -85,6 +86,10 @@ def _dispatch(ctx: TurnContext, cmd: Command, text: str, prefix: str) -> Reply:
     if handler.says:
         return ctx.reply(prefix + handler.run(ctx, cmd, prefix))
     return handler.run(ctx, cmd, prefix)
+
+
+def _plain(text: str) -> str:
+    return " ".join(re.sub(r"[,;.!?]", " ", text.lower()).split())
 
 
 def _replaces_question(cmd: Command) -> bool:
@@ -152,6 +157,7 @@ def proceed(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
         grounded = find_place(ctx, p, prefix)  # a destination only the grounder reads ("two spaces left of X")
         if grounded is not None:
             return grounded
+        cmd = p.command  # read again in plain words when remarks hid the destination
     if p.target is None:
         found = find(ctx, cmd.target, cmd.pronoun, p, "target", prefix)
         if isinstance(found, Reply):

@@ -76,13 +76,20 @@ def at_point(scene: Scene, obj: SceneObject, xy: tuple[float, float]) -> list[tu
     return spots[:MAX_TRIES]
 
 
+def plain_words(text: str) -> str:
+    """A place's words as the grounders read them: lower case, no punctuation, "take X and put it ..." as
+    "put X ...", and the remarks that name no other place gone (grounders/move_words.py: "next to the
+    mug, on its left" is "left of the mug")."""
+    return tidy(moves.take_and(" ".join(re.sub(r"[,;.!?]", " ", text.lower()).split())))[0]
+
+
 def grounded_move(text: str) -> moves.Stepped | moves.Diagonal | moves.Region | str | None:
     """What a place's destination words say when only a grounder reads them (grounders/adcg/moves.py):
     a distance ("two spaces left of the mug", "5 cm toward me"), a diagonal, a table corner ("in the back
     left corner"); the landmark's words for "under" (which the robot cannot do); else None, and the
     dialog's own reading (chatbot/dialog/intent.py, the functions above) places it: the table's sides,
     middle and "near me" are its own."""
-    said, _ = tidy(moves.take_and(" ".join(re.sub(r"[,;.!?]", " ", text.lower()).split())))
+    said = plain_words(text)
     region = moves.split_region(said)
     corner = region if region is not None and region.depth and region.side else None  # the rest: intent.py's regions
     return moves.split(said) or moves.split_diagonal(said) or corner or moves.split_under(said)
@@ -98,5 +105,5 @@ def spoken_place(found: moves.Stepped | moves.Diagonal | moves.Region) -> str:
     return found.phrase
 
 
-__all__ = ["AT_POINT_RADIUS", "at_point", "grounded_move", "spoken_place", "CLEARANCE", "FAN_DEGREES", "MAX_TRIES", "DIRECTION_OF", "REGION_OF", "frame_axes", "is_free", "beside",
+__all__ = ["AT_POINT_RADIUS", "at_point", "plain_words", "grounded_move", "spoken_place", "CLEARANCE", "FAN_DEGREES", "MAX_TRIES", "DIRECTION_OF", "REGION_OF", "frame_axes", "is_free", "beside",
            "near", "between", "region"]

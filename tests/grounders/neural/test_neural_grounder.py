@@ -74,6 +74,16 @@ def test_actions_and_destinations(grounder, table):
     assert json.loads(g.to_json())["grounder"] == "neural"
 
 
+def test_a_side_destination_is_a_spot_beside_not_on(grounder, table):
+    """'in front of the teddy' is where a careful person sets it: touching plus a centimetre toward the
+    user (the user stands behind the robot, so toward them is -x), not on the teddy (issue 13)."""
+    g = grounder.ground("put the blue block in front of the brown teddy bear", table)
+    assert g.relation == "in front of" and g.referents == (4,), g.to_dict()
+    assert g.destination["position"][:2] == pytest.approx([0.62 - (0.06 + 0.025 + 0.01), 0.0], abs=0.005)
+    g = grounder.ground("put the blue block next to the brown teddy bear on its left", table)
+    assert g.destination["position"][:2] == pytest.approx([0.62, 0.095], abs=0.005)
+
+
 @pytest.mark.parametrize("text, words", [
     ("", "empty text"), ("   ", "empty text"), ("x" * 10240, "too long"),
     ("glorp pyramd", "unknown words 'glorp', 'pyramd'"), ("!!!", "names no object"),
