@@ -89,11 +89,15 @@ def find_place(ctx: TurnContext, p: Pending, prefix: str) -> None | Reply:
     if isinstance(found, str):
         return ctx.reply(f"{prefix}I can't put things under {found}: I'd have to lift it first. Say another place, "
                          "e.g. next to it or on it.", Refused("under"))
-    grounder = ctx.router.get(ADCG)
+    grounder = ctx.router.get(ADCG) if ADCG in ctx.router.needed() else None  # ADCG reads distances; not when forced off
     g = grounder.ground(p.command.text, ctx.scene) if grounder is not None else None
+    reason = "the destination is a distance, a diagonal or a corner, which adcg reads"
     if g is None:
         route = ctx.router.route(p.command.text, ctx.scene)
-        g = route.grounding if route is not None else None
+        g, reason = (route.grounding, route.reason) if route is not None else (None, "")
+    if g is not None:
+        ctx.st.grounder, ctx.st.route_reason = g.grounder, reason
+        ctx.events.append(Grounded("destination", g.grounder, reason, tuple(g.referents), bool(g.ambiguous)))
     if p.target is None:
         target = _target_of(ctx, p, g, found, prefix)
         if isinstance(target, Reply):
