@@ -71,6 +71,7 @@ _RELATION = re.compile(r"\b(?:so\s+(?:that\s+)?it\b|on\s+top\s+of|onto|on|into|i
 _RETOLD = re.compile(r"^(?:.*?\s)?(?:put|place|move|set|drop|slide|shift|stick)\s+(?:it|that|this|that\s+one|this\s+one)\s+(?P<d>.+)$")
 
 
+_TOUCHING = re.compile(r"\s+so\s+(?:that\s+)?it\s+(?:ends\s+up\s+|is\s+)?(?:touching|touches|against)\s+.+$")
 _OFF = re.compile(r"\boff\s+(?:of\s+)?(?=the\b)")
 _INSIDE = re.compile(r"\binside\s+(?:of\s+)?(?=the\b)")
 
@@ -115,6 +116,10 @@ def tidy(text: str) -> tuple[str, tuple[str, ...]]:
         return text, ()
     notes: list[str] = []
     text, notes = _apply(text, notes)  # the glosses first: "by behind I mean ..." is no correction
+    touching = _TOUCHING.search(text)
+    if touching and _DISTANCE.search(text[:touching.start()]):  # "one space left, so it ends up touching the 1"
+        text = text[:touching.start()]
+        notes.append("the distance says where")
     fixed = repair(text)
     corrected = fixed != text
     text = _OFF.sub("from ", fixed)  # "put the T off the end of the row on the tower": where it stands now

@@ -99,6 +99,9 @@ _END = re.compile(r"^(?P<head>.+?)\s+(?:at|on|to|onto|by)\s+(?:the\s+)?(?P<which
                   r"top|bottom|leftmost|rightmost)(?:[\s-]*hand)?\s+)?end\s+of\s+(?P<line>.+)$")
 
 
+_LATER_PLACE = re.compile(r"\b(?:on\s+top\s+of|onto|next\s+to|beside|behind|in\s+front\s+of|between|into)\b")
+
+
 @dataclass(frozen=True)
 class AtEnd:
     head: str  # the instruction without the destination ("put the green block")
@@ -112,6 +115,8 @@ def split_end(text: str) -> AtEnd | None:
         return None
     m = _END.match(text)
     if not m:
+        return None
+    if _LATER_PLACE.search(m["line"]):  # "at the left end of the row on top of the 10": the end is the object's
         return None
     which = m["which"].split()[0].split("-")[0] if m["which"] else None
     return AtEnd(m["head"], lx.LINE_END_WORDS.get(which) if which else None, m["line"])

@@ -152,3 +152,14 @@ def test_hurried_noun_phrases(text, plain):
 def test_hurried_moves_ground(grounder, two_rows):
     g = grounder.ground("move the right end blue 1 space left", two_rows)
     assert g.referents == (7,) and point(g) == pytest.approx((0.55, -0.05), abs=0.006)  # block 7 stands at y 0
+
+
+def test_a_touching_remark_after_a_distance_changes_nothing(grounder, table):
+    g = grounder.ground("shift the green block one space to the left so that it ends up touching the blue one", table)
+    assert g.referents == (3,) and not g.ambiguous and point(g) == pytest.approx((0.60, 0.10), abs=0.006)
+
+
+def test_an_end_in_the_object_words_is_not_the_destination():
+    from grounders.adcg.moves import split_end
+    assert split_end("put the block at the left end of the row on top of the mug") is None
+    assert split_end("put the mug at the far end of the row on the left").line == "the row on the left"
