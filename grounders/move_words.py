@@ -1,0 +1,150 @@
+"""What people add to a move's destination that names no other place, read as the plain form.
+
+A correction in the same line ("two spaces to the right, no, just one space") replaces the
+destination it corrects, and the object stays (`repair`).
+
+"put it next to the mug on its left" is "put it left of the mug"; "in front of the bottle, in
+front meaning toward me" and "... from my point of view" say the convention both grounders already
+use (directions are the user's); "with a little gap", "about a centimetre away", "keeping the same
+spacing as the others" say how a careful person sets it down, which is how the grounders place it
+anyway (world/landmark_points.py, grounders/adcg/destinations.py). `tidy(text)` returns the plain
+text and a note per change; text that is no place instruction comes back as it was. Input is
+normalized text (grounders/normalize.py: lower case, no punctuation). Both grounders call it.
+"""
+
+from __future__ import annotations
+
+import re
+
+from grounders.lexicon import ACTION_WORDS
+
+_GAP_WORDS = r"(?:gap|space|room|bit\s+of\s+space)"
+_SMALL = r"(?:a\s+)?(?:little|small|tiny|slight|narrow|bit\s+of\s+a|wee)?\s*"
+_CM = r"(?:about\s+|roughly\s+|around\s+|approximately\s+|just\s+)?(?:a|one|1|half\s+a)\s*(?:centimetre|centimeter|cm)"
+# Each (pattern, replacement, note): applied in order, each once over the whole text.
+_RULES: list[tuple[re.Pattern, str, str]] = [
+    # the gap a careful person leaves anyway
+    (re.compile(rf"\s+(?:with|leaving|and\s+leave|leave)\s+{_SMALL}{_GAP_WORDS}(?:\s+between\s+(?:them|the\s+two|it\s+and\s+\w+))?"
+                rf"(?:\s+{_CM})?(?=\s|$)"), "", "a small gap"),
+    (re.compile(rf"\s+(?:with|leaving)\s+{_CM}(?:\s+(?:gap|of\s+space|between\s+them|away))?(?=\s|$)"), "", "a centimetre's gap"),
+    (re.compile(rf"\s+{_CM}\s+(?:away|apart|gap|off)(?:\s+from\s+it)?(?!\s+from\b)(?=\s|$)"), "", "a centimetre's gap"),
+    (re.compile(rf"\s+(?:a\s+)?(?:little|small|tiny|slight|narrow)\s+gap(?:\s+{_CM})?$"), "", "a small gap"),
+    (re.compile(rf"\s+{_CM}$"), "", "a centimetre's gap"),
+    # the line's own spacing is how a line's next slot is measured
+    (re.compile(r"\s+(?:keeping|with|at|using|in)\s+the\s+same\s+(?:spacing|gaps?|distance)(?:\s+as\s+(?:the\s+)?others?)?"
+                r"(?:\s+(?:blocks|ones))?(?=\s|$)"), "", "the line's spacing"),
+    (re.compile(r"\s+(?:so\s+(?:that\s+)?it\s+)?continu(?:ing|es)\s+the\s+(?:row|line|column|stack)"
+                r"(?:\s+with\s+the\s+same\s+spacing)?(?=\s|$)"), "", "the line's spacing"),
+    # the user's frame, said out loud
+    (re.compile(r"\s+(?:from|by)\s+my\s+(?:point\s+of\s+view|perspective|view|side)|\s+as\s+i\s+(?:see|look\s+at)\s+it"
+                r"|\s+the\s+way\s+i\s+see\s+it"), "", "your point of view"),
+    (re.compile(r"\s+(?:in\s+front|front)\s+(?:meaning|means|as\s+in|i\s+mean)\s+(?:toward|towards|closer\s+to|nearer)\s+me"), "",
+     "'in front' is toward you"),
+    (re.compile(r"\s+by\s+(?:behind|back)\s+i\s+mean\s+(?:on\s+)?the\s+far\s+side(?:\s+of\s+it)?(?:\s+from\s+me)?"), "",
+     "'behind' is away from you"),
+    (re.compile(r"(\bin\s+front\s+of\s+(?:the\s+)?\w+(?:\s+\w+){0,4}?)\s+(?:toward|towards|closer\s+to)\s+me(?=\s|$)"), r"\1",
+     "'in front' is toward you"),
+    (re.compile(r"(\bbehind\s+(?:the\s+)?\w+(?:\s+\w+)??)\s+away\s+from\s+me(?=\s|$)"), r"\1", "'behind' is away from you"),
+    # "next to X on its left" names the side
+    (re.compile(r"\b(?:right\s+)?(?:next\s+to|beside|by)\s+(?P<lm>.+?)\s+on\s+(?:its|my|the|his|her)\s+(?P<side>left|right|far|"
+                r"near|back|front)(?:\s+(?:hand\s+)?side)?(?:\s+of\s+it)?(?=\s|$)"), "SIDE", "the named side"),
+    # "in front of the mug, a block's width away from it": the distance on that side
+    (re.compile(r"\b(?P<rel>in\s+front\s+of|behind|(?:to\s+the\s+)?(?:left|right)\s+of)\s+(?P<lm>.+?)\s+(?:about\s+|roughly\s+)?"
+                r"(?P<amt>(?:a|one|two|three|\d+(?:\.\d+)?)\s*(?:block's\s+width|block\s+widths?|cm|centimet(?:re|er)s?|"
+                r"spaces?|blocks?|block\s+lengths?))\s+(?:away|apart)(?:\s+from\s+it)?$"), "AMOUNT", "the distance on that side"),
+    # "the end of the row on the right side" is its right end
+    (re.compile(r"\bend\s+of\s+(?P<line>.+?)\s+on\s+(?:the|its)\s+(?P<w>left|right|far|near)(?:\s+(?:hand\s+)?side)?$"),
+     "END", "the named end"),
+    # "directly in front of", "immediately left of": the careful spot is the plain one
+    (re.compile(r"\b(?:directly|immediately|exactly|just|right)\s+(?=in\s+front\s+of|behind|to\s+the\s+(?:left|right)\s+of|"
+                r"(?:left|right)\s+of|next\s+to|beside|on\s+top\s+of)"), "", ""),
+]
+# A self-repair: what follows the last of these replaces what it corrects ("two spaces right, no, one space").
+_REPAIR = re.compile(r"\s(?:hmm\s+)?(?:no|nope|nah|sorry|oops|wait|actually|rather|or\s+rather|i\s+mean|scratch\s+that|"
+                     r"i(?:'ve|\s+have)?\s+changed\s+my\s+mind)(?:\s+(?:no|wait|actually|sorry|i(?:'ve|\s+have)?\s+changed"
+                     r"\s+my\s+mind|i\s+mean|make\s+(?:it|that)|there's\s+no\s+room(?:\s+there)?|that\s+won't\s+fit))*\s")
+_COUNT = r"(?:\d+(?:\.\d+)?|one|two|three|four|five|a|a\s+couple\s+of|half\s+a)"
+_DISTANCE = re.compile(rf"\b{_COUNT}\s*(?:spaces?|blocks?|spots?|steps?|cm|centimet(?:re|er)s?|mm|inch(?:es)?|"
+                       r"block's\s+width|block\s+widths?|block\s+lengths?)\b")
+_RELATION = re.compile(r"\b(?:so\s+(?:that\s+)?it\b|on\s+top\s+of|onto|on|into|inside|in\s+front\s+of|in|next\s+to|beside|"
+                       r"behind|between|(?:to\s+the\s+)?(?:left|right)\s+of|at|to|diagonally|near)\b")
+_RETOLD = re.compile(r"^(?:.*?\s)?(?:put|place|move|set|drop|slide|shift|stick)\s+(?:it|that|this|that\s+one|this\s+one)\s+(?P<d>.+)$")
+
+
+_TOUCHING = re.compile(r"\s+so\s+(?:that\s+)?it\s+(?:ends\s+up\s+|is\s+)?(?:touching|touches|against)\s+.+$")
+_OFF = re.compile(r"\boff\s+(?:of\s+)?(?=the\b)")
+_INSIDE = re.compile(r"\binside\s+(?:of\s+)?(?=the\b)")
+
+
+def _destination_start(head: str) -> int | None:
+    """Where a place instruction's destination begins: 'so it ...', a distance, else its last relation word."""
+    so = re.search(r"\bso\s+(?:that\s+)?it\b", head)
+    if so:
+        return so.start()
+    dist = _DISTANCE.search(head)
+    if dist:
+        return dist.start()
+    starts = [m.start() for m in _RELATION.finditer(head) if m.start() > len(head.split()[0])]
+    return starts[-1] if starts else None
+
+
+def repair(text: str) -> str:
+    """'move X two spaces right no one space right' -> 'move X one space right'; '... no, put it on Y' ->
+    '... on Y' (the object stays); text without a repair of its destination comes back as it was."""
+    marks = list(_REPAIR.finditer(f" {text} "))
+    if not marks:
+        return text
+    m = marks[-1]
+    first, fix = text[:max(m.start() - 1, 0)].strip(), f" {text} "[m.end():].strip()
+    fix = re.sub(r"\binstead\b", "", fix).strip()
+    retold = _RETOLD.match(fix)
+    fix = retold["d"] if retold else fix
+    if not first or not fix or not (_DISTANCE.match(fix) or _RELATION.match(fix)):
+        return text
+    cut = _destination_start(first)
+    return f"{first[:cut].strip()} {fix}" if cut else text
+
+
+_SIDE_RELATION = {"left": "left of", "right": "right of", "far": "behind", "back": "behind", "near": "in front of",
+                  "front": "in front of"}
+
+
+def tidy(text: str) -> tuple[str, tuple[str, ...]]:
+    """(plain text, notes) for a place instruction; `text` unchanged otherwise (see the module docstring)."""
+    words = text.split()
+    if not words or ACTION_WORDS.get(words[0]) != "place":
+        return text, ()
+    notes: list[str] = []
+    text, notes = _apply(text, notes)  # the glosses first: "by behind I mean ..." is no correction
+    touching = _TOUCHING.search(text)
+    if touching and _DISTANCE.search(text[:touching.start()]):  # "one space left, so it ends up touching the 1"
+        text = text[:touching.start()]
+        notes.append("the distance says where")
+    fixed = repair(text)
+    corrected = fixed != text
+    text = _OFF.sub("from ", fixed)  # "put the T off the end of the row on the tower": where it stands now
+    text = _INSIDE.sub("in ", text)
+    text, notes = _apply(text, notes)
+    said = tuple(f"read the place as a careful person sets it down ({n})" for n in notes)
+    return text, (("read your correction as the place to put it",) if corrected else ()) + said
+
+
+def _apply(text: str, notes: list[str]) -> tuple[str, list[str]]:
+    """Every rule of _RULES once over `text`, each change's note added to `notes`."""
+    for pattern, replacement, note in _RULES:
+        if replacement == "SIDE":
+            new = pattern.sub(lambda m: f"{_SIDE_RELATION[m['side']]} {m['lm']}", text)
+        elif replacement == "END":
+            new = pattern.sub(lambda m: f"{m['w']} end of {m['line']}", text)
+        elif replacement == "AMOUNT":
+            new = pattern.sub(lambda m: f"{m['amt']} {m['rel']} {m['lm']}", text)
+        else:
+            new = pattern.sub(replacement, text)
+        if new != text:
+            text = " ".join(new.split())
+            if note and note not in notes:
+                notes.append(note)
+    return text, notes
+
+
+__all__ = ["tidy", "repair"]
