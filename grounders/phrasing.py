@@ -63,7 +63,8 @@ def comparisons(words: list[str], vocab: frozenset[str], notes: list[str]) -> li
     while i < len(words):
         w = words[i]
         chooses = out[-1:] == ["the"] or (out[-1:] in (["is"], ["are"]) and out[-2:-1] in (["that"], ["which"]))
-        most = (_superlative(w, vocab) if chooses and w.endswith("er") and w not in vocab
+        partitive = words[i + 1:i + 2] == ["of"]  # "the smaller of the two": a known comparative still picks one
+        most = (_superlative(w, vocab) if chooses and w.endswith("er") and (w not in vocab or partitive)
                 and words[i + 1:i + 2] != ["than"] else None)
         if most is None:
             out.append(w)
