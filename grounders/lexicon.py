@@ -164,6 +164,10 @@ NOT_TYPOS = frozenset(
 # Negation: what follows these names the objects NOT meant (grounders/adcg/negation.py), longest first.
 EXCEPT_PHRASES = ("but not", "except for", "other than", "apart from", "and not", "but", "except", "excluding",
                   "besides", "not")
+# Words that negate part of a description; the router sends them to ADCG, whose negation reading
+# removes the excluded objects (the neural grounder's captions have no "not"). "but one" is an ordinal.
+NEGATION_WORDS = frozenset({"not", "except", "excluding", "neither", "nor", "besides", "but"})
+NEGATION_PHRASES = (("other", "than"), ("apart", "from"), ("rather", "than"))
 # A label is named after these words ("box 6", "block number twelve", "the block labelled A",
 # "the one with the bmw logo"), and may be followed by the others (grounders/labels.py).
 LABEL_NUMBER_NOUNS = ("number", "no", "num", "#", "nr")
@@ -314,5 +318,5 @@ __all__ = ["KIND_WORDS", "GENERIC_NOUNS", "PLURAL_NOUNS", "CONTAINER_WORDS", "CO
            "POSITION_PHRASES", "DESCRIBED_RELATIONS", "NEXT_TO_SYNONYMS", "SIDE_WORDING", "EXTREME_PHRASES", "POSITION_SYNONYMS",
            "KIND_SYNONYMS", "SIZE_SYNONYMS", "RELATION_PHRASES", "RELATION_PATTERNS", "SIDE_RELATIONS",
            "REGION_WORDS", "PLACE_REGIONS", "NEURAL_DIRECTION_WORDS", "DESTINATION_PHRASES", "ON_PHRASES",
-           "RELATION_MARKS", "INFORMAL_WORDS", "NOT_TYPOS", "EXCEPT_PHRASES", "LABEL_NUMBER_NOUNS", "LABEL_CUES",
+           "RELATION_MARKS", "INFORMAL_WORDS", "NOT_TYPOS", "EXCEPT_PHRASES", "NEGATION_WORDS", "NEGATION_PHRASES", "LABEL_NUMBER_NOUNS", "LABEL_CUES",
            "LABEL_AFTER", "DISTANCE_UNITS", "DISTANCE_DIRECTIONS", "DISTANCE_COUNTS", "LINE_END_WORDS"]

@@ -5,7 +5,10 @@ conversation; "auto" decides per utterance and records the reason:
 
 1. words for structures (row, column, tower, group, ...), counts ("two", "3") or
    ordinals ("second", "last", "middle ... of") -> ADCG, the grounder with abstract
-   symbols for containers, numbers and indices (ADCG paper section 4);
+   symbols for containers, numbers and indices (ADCG paper section 4); a negation
+   ("not the red one", "any mug but the blue ones", "neither ... nor") -> ADCG, which
+   removes the excluded objects (grounders/adcg/negation.py): a caption scorer reads
+   "the mug that is not red" as "the red mug", so ADCG's answer stands;
 2. a scene of blocks only -> ADCG (blocks differ only in colour, size and place:
    symbolic features say everything);
 3. open-vocabulary words (ones outside ADCG's lexicon: "rubber", "shiny", "striped",
@@ -47,8 +50,8 @@ DEFAULT_MODE = AUTO
 log = logging.getLogger(__name__)
 LOW_CONFIDENCE = 0.5  # below this a rule's choice is checked against the other grounder
 # Rule 1's reasons: what only ADCG's symbols express. A rule-1 "nothing" from ADCG stands (Router.route).
-_STRUCTURE, _COUNT, _ORDINAL = "structure word", "count word", "ordinal word"
-_ADCG_ONLY_RULES = (_STRUCTURE, _COUNT, _ORDINAL)
+_STRUCTURE, _COUNT, _ORDINAL, _NEGATION = "structure word", "count word", "ordinal word", "negation"
+_ADCG_ONLY_RULES = (_STRUCTURE, _COUNT, _ORDINAL, _NEGATION)
 
 STRUCTURE_WORDS = frozenset(
     "row rows line lines column columns col tower towers stack stacks pile piles group groups cluster clusters "
@@ -91,6 +94,18 @@ def words_of(text: str) -> list[str]:
     return re.findall(r"[a-z0-9']+", text.lower())
 
 
+def negation_word(words: list[str]) -> str | None:
+    """The first word (or phrase) of `words` that negates part of a description, else None
+    ("but one" counts from an end: "the last but one" is no negation)."""
+    for k, w in enumerate(words):
+        nxt = words[k + 1] if k + 1 < len(words) else ""
+        if w in lexicon.NEGATION_WORDS and not (w == "but" and nxt == "one"):
+            return w
+        if (w, nxt) in lexicon.NEGATION_PHRASES:
+            return f"{w} {nxt}"
+    return None
+
+
 @dataclass(frozen=True)
 class Route:
     """The grounding that answered, which grounder gave it, and why that one.
@@ -116,6 +131,9 @@ def rule_for(text: str, scene: Scene) -> tuple[str | None, str]:
     if named:
         return ADCG, f"label of object {named[0]}"
     words = words_of(text)
+    negated = negation_word(words)
+    if negated:
+        return ADCG, f"{_NEGATION} '{negated}'"
     hits = [w for w in words if w in STRUCTURE_WORDS]
     if hits:
         return ADCG, f"{_STRUCTURE} '{hits[0]}'"
@@ -200,6 +218,8 @@ class Router:
             first = self._ask(choice, text, scene, reason)
             if first.grounding.referents and first.grounding.confidence >= LOW_CONFIDENCE:
                 return first
+            if reason.startswith(_NEGATION):
+                return first  # the other grounder would read the excluded objects as the meant ones
             if not first.grounding.referents and first.grounding.reason and reason.startswith(_ADCG_ONLY_RULES):
                 return first  # "no row of five here" is the answer: the neural grounder has no rows or counts
             other = NEURAL if choice == ADCG else ADCG
@@ -263,5 +283,5 @@ def _alike(grounding: Grounding, share: float = 0.9) -> set[int]:
 
 
 __all__ = ["ADCG", "NEURAL", "AUTO", "GROUNDER_NAMES", "MODES", "DEFAULT_MODE", "STRUCTURE_WORDS", "COUNT_WORDS",
-           "ORDINAL_WORDS", "SYMBOLIC_WORDS", "Route", "Router",
+           "ORDINAL_WORDS", "SYMBOLIC_WORDS", "Route", "Router", "negation_word",
            "rule_for", "symbolic_words", "words_of"]

@@ -15,7 +15,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from grounders import lexicon as lx
-from grounders.adcg import calibrate, checks, moves, negation
+from grounders.adcg import calibrate, checks, exclusions, moves, negation
 from grounders.adcg.describe import describe, describe_relation
 from grounders.adcg.model import Model
 from grounders.adcg.scoring import answer_of
@@ -125,34 +125,39 @@ class AdcgGrounder:
         return self._core(text, scene, start, notes)
 
     def _negated(self, neg: negation.Negated, scene: Scene, start: float, notes: list[str]) -> Grounding:
-        """What the positive part means, less what the excluded phrase names."""
-        kept = self._core(neg.positive, scene, start, notes + [f"read the negation: not {neg.excluded!r}"])
-        gone = self._core(neg.excluded, scene, start, [])
-        excluded = set(gone.referents) | _alike(gone.probabilities)
-        if not kept.probabilities:  # the positive part found nothing: its reason stands
-            return kept
-        if not gone.referents:
-            return replace(kept, notes=kept.notes + (f"nothing fits {neg.excluded!r}, so nothing was excluded",))
-        plural = len(kept.referents) > 1
-        probs = {i: p for i, p in kept.probabilities.items() if i not in excluded}
-        total = sum(probs.values())
-        notes = list(kept.notes) + [f"excluded {', '.join(map(str, sorted(excluded)))} ({neg.excluded})"]
-        if not probs or total <= 0:
-            return replace(kept, referents=(), probabilities={}, ambiguous=True, confidence=0.0, notes=tuple(notes),
+        """What the positive part means among the candidates the excluded parts leave
+        (grounders/adcg/negation.py): superlatives and ordinals rank among the rest."""
+        notes = notes + [f"read the negation: not {neg.excluded!r}"]
+        first = self._core(neg.positive, scene, start, notes)
+        best = self._best(neg.positive, scene)
+        if best is None or not (first.probabilities or first.referents):
+            return first  # the positive part found nothing: its reason stands
+        pool = exclusions.candidates(_patient(best), scene)
+        outside = frozenset(o.id for o in scene.objects if o.id not in pool)
+        excluded: set[int] = set()
+        for part in neg.parts:
+            if part.kind != "phrase":
+                excluded |= exclusions.removed(part, pool, scene)
+                continue
+            gone = self._core(part.phrase, scene, start, [], exclude=outside)  # grounded among the candidates
+            excluded |= (set(gone.referents) | _alike(gone.probabilities)) & set(pool)
+        if not excluded:
+            return replace(first, notes=first.notes + (f"nothing fits {neg.excluded!r}, so nothing was excluded",))
+        if not set(pool) - excluded:
+            return replace(first, referents=(), probabilities={}, ambiguous=True, confidence=0.0,
                            reason=f"everything that fits {neg.positive!r} is {neg.excluded!r}")
-        probs = {i: p / total for i, p in probs.items()}
-        ranked = sorted(probs.items(), key=lambda kv: (-kv[1], kv[0]))
-        if plural:
-            referents = tuple(i for i in kept.referents if i not in excluded)
-            return replace(kept, referents=referents, probabilities=probs, notes=tuple(notes))
-        best, share = ranked[0]
-        runner = ranked[1][1] if len(ranked) > 1 else 0.0
-        ambiguous = runner >= AMBIGUITY_RATIO * share and not neg.any_
-        if neg.any_ and runner >= AMBIGUITY_RATIO * share:
-            notes.append(f"'any': chose {best} of the {sum(p >= AMBIGUITY_RATIO * share for _, p in ranked)} that fit")
-        reason = kept.reason if kept.reason and "know the word" in kept.reason else None
-        return replace(kept, referents=(best,), probabilities=probs, ambiguous=ambiguous or bool(reason),
-                       reason=reason, confidence=round(share if not ambiguous else share / 2, 4), notes=tuple(notes))
+        notes = notes + [f"excluded {', '.join(map(str, sorted(excluded)))} ({neg.excluded})"]
+        g = self._core(neg.positive, scene, start, notes, exclude=frozenset(excluded))
+        if g.referents and set(g.referents) & excluded:  # the search kept no survivor it could rank
+            return replace(g, referents=(), ambiguous=True, confidence=0.0,
+                           reason=f"everything that fits {neg.positive!r} is {neg.excluded!r}")
+        survivors = [i for i, p in g.probabilities.items() if i not in excluded]
+        if g.ambiguous and g.referents and not g.reason and (neg.any_ or len(g.referents) > 1 or len(survivors) == 1):
+            # "any block but the green ones" (any will do), "the blocks except the blue one" (a set),
+            # or one candidate left: nothing to ask
+            why = "'any': chose one of those left" if neg.any_ and len(g.referents) == 1 else "one answer is left"
+            g = replace(g, ambiguous=False, confidence=max(g.confidence, 0.5), notes=g.notes + (why,))
+        return g
 
     def _at_end(self, end: moves.AtEnd, scene: Scene, start: float, notes: list[str]) -> Grounding:
         """'put X at the far end of the row': the spot one step past that end of the line."""
@@ -203,17 +208,29 @@ class AdcgGrounder:
         point = space.clamp_to_reach(*space.stepped_point(origin, step.direction, step.steps, scene.user))
         return replace(head, action="place", destination={"position": point}, relation=relation)
 
-    def _core(self, text: str, scene: Scene, start: float, notes: list[str]) -> Grounding:
-        """Parse and search one normalized instruction, then check what it said against the answer.
-
-        Function words the model never saw ("hmm", "which is", "there") carry no attribute; left in,
-        they only break the parse, so they are left out, and a note says so."""
+    def _plain(self, text: str, notes: list[str]) -> tuple[str, list[str]]:
+        """The plain form the grammar reads (relative clauses, function words it never saw left out)."""
         text = _relative_clause(text)
         words = text.split()
         spare = [w for w in words if w in lx.FUNCTION_WORDS and w not in self._known]
         if spare and len(spare) < len(words):
             text = " ".join(w for w in words if w not in spare)
             notes = list(notes) + ["left out " + ", ".join(repr(w) for w in dict.fromkeys(spare))]
+        return text, notes
+
+    def _best(self, text: str, scene: Scene) -> Hyp | None:
+        """The search's best hypothesis for `text` (the negation reads its candidates from it)."""
+        an = self.model.analyze(self._plain(text, [])[0])
+        return self.model.search(an.root, scene, self.config).best if an.root is not None and scene.objects else None
+
+    def _core(self, text: str, scene: Scene, start: float, notes: list[str],
+              exclude: frozenset[int] = frozenset()) -> Grounding:
+        """Parse and search one normalized instruction, then check what it said against the answer.
+        `exclude`: objects the command's noun phrase may not mean (a negation's).
+
+        Function words the model never saw ("hmm", "which is", "there") carry no attribute; left in,
+        they only break the parse, so they are left out, and a note says so."""
+        text, notes = self._plain(text, notes)
         an = self.model.analyze(text)
         notes = list(notes) + list(an.notes)
         unknown = [w for w in an.words if w not in self._known and not LABEL_TOKEN.match(w)]
@@ -233,7 +250,7 @@ class AdcgGrounder:
                 return empty("there's no word for an object, a colour or a place in it", ambiguous=True)
             return empty(f"I don't know the word{'s' * (len(unknown) > 1)} {', '.join(repr(w) for w in unknown[:5])}; "
                          "name an object, a colour or a place", ambiguous=True)
-        result = self.model.search(an.root, scene, self.config)
+        result = self.model.search(an.root, scene, replace(self.config, exclude=exclude) if exclude else self.config)
         if not result.finished:
             notes.append("search did not finish within its time cap")
         notes.append(f"{self.config.mode} searched {result.n_symbols} symbols")

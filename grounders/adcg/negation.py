@@ -1,11 +1,20 @@
 """Negation in a description: split "the cube that is not blue", "not the red one", "any block but
-the green ones", "the block except the big one" into what is meant and what is excluded.
+the green ones", "the block that is neither red nor blue", "a mug but not one of the red ones",
+"any block except the two nearest me" into what is meant and what is excluded.
 
-`split(text)` returns a `Negated` (the instruction without the negated part, the noun phrase
-naming the excluded objects, whether "any" said that any survivor will do) or None. The
-grounder grounds both with the same ADCG search and removes the excluded objects from the
-first one's distribution (grounders/adcg/grounder.py), so the factor graph needs no
-negation factor: "not X" composes two groundings it already makes.
+`split(text)` returns a `Negated`: the instruction without the negated part, each excluded part
+as an `Exclusion` (several: "not blue, not red and not yellow", "neither red nor green"), and
+whether "any" said that any survivor will do. An exclusion is one of
+    attributes   only colours, sizes and kinds ("blue", "a bottle", "the red ones"): every
+                 candidate with one of them is out
+    ends         "at either end", "the ones on the ends": the two extreme candidates of their line
+    predicate    "under anything", "on top of another", "touching another": a fact of the scene
+    phrase       anything else ("next to the duck", "the two on the left"): grounded by ADCG
+                 among the candidates, its referents are out
+The grounder (grounders/adcg/grounder.py) works out the candidates, the objects each exclusion
+removes, and grounds the positive part with those objects out of its noun phrase's comparison
+set (SearchConfig.exclude), so "the top yellow block that isn't on the tall tower" is the top
+one of the rest. The factor graph needs no negation factor: "not X" composes groundings it makes.
 Input is normalized text (grounders/normalize.py: "isn't" is already "is not").
 """
 
@@ -16,18 +25,51 @@ from dataclasses import dataclass
 
 from grounders import lexicon as lx
 
-_EXCEPT = "(?:" + "|".join(p.replace(" ", r"\s+") for p in lx.EXCEPT_PHRASES) + ")"
-_IS_NOT = r"(?:(?:that|which|who)\s+)?(?:is|are)\s+not"
+_EXCEPT_WORDS = (*lx.EXCEPT_PHRASES, "rather than", "neither")
+_MARK = re.compile(
+    r"(?:^|\s)(?P<mark>(?:(?:that|which|who)\s+)?(?:is|are|s)\s+(?:not|neither)|"
+    + "|".join(p.replace(" ", r"\s+") for p in sorted(_EXCEPT_WORDS, key=len, reverse=True)) + r")(?=\s|$)")
 _ATTRIBUTES = set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS) | set(lx.SIZE_SUPERLATIVES)
+_ARTICLES = {"a", "an", "the", "any", "either", "both", "all", "those", "these", "that", "this", "of", "ones", "one",
+             "thing", "things", "object", "objects", "anything", "something"}
+# Leading words that only say "which of them": "one of the red ones", "either of the ones in the grid".
+_OF_THE = re.compile(r"^(?:(?:any|either|one|both|all|none|each|some)\s+of\s+)?(?:the\s+|those\s+|them\s+)?")
+# Separators between several excluded parts ("not blue, not red n not yellow", "red or green").
+_PARTS = re.compile(r"\s+(?:(?:and|or|but|n|nor)\s+)?(?:not|neither|nor)\s+|\s+(?:or|nor)\s+|\s+(?:and|n)\s+(?=(?:the|a|an)?\s*"
+                    r"(?:" + "|".join(sorted(_ATTRIBUTES | set(lx.KIND_WORDS), key=len, reverse=True)) + r")\b)")
 # A place's destination after the negated words ends their scope: "put the block that is not blue on the mug".
 _DESTINATION = re.compile(r"\s+(?=(?:on|onto|into|in|next|beside|near|by|to|left|right|behind|in front)\b)")
+_ENDS = re.compile(r"\b(?:ends?|extremes?|edges?)\b")
+# Facts about an object and any other ("under anything", "touching another"): predicate name by words.
+_OTHER = r"(?:anything|something|another(?:\s+(?:one|block|object))?|any\s+others?|others|the\s+others|any\s+other\s+\w+|" \
+         r"a\s+\w+|any\s+\w+|other\s+\w+)"
+PREDICATES = (
+    ("covered", re.compile(rf"^(?:(?:right\s+|directly\s+)?(?:under|underneath|beneath|below)\s+{_OTHER}|covered|"
+                           r"(?:with|having)\s+(?:anything|something|a\s+\w+|another\s+\w+)\s+on\s+(?:it|top))$")),
+    ("resting", re.compile(rf"^(?:on|on_top_of|on\s+top\s+of|atop|sitting\s+on|stacked\s+on)\s+{_OTHER}$")),
+    ("touching", re.compile(rf"^(?:touching|against|in\s+contact\s+with)\s+{_OTHER}$")),
+)
+
+
+@dataclass(frozen=True)
+class Exclusion:
+    """One excluded part: its `kind` (attributes / ends / predicate / phrase) and what it names."""
+
+    kind: str
+    words: str  # the part as said ("red", "next to the duck", "at either end")
+    colors: tuple[str, ...] = ()
+    sizes: tuple[str, ...] = ()
+    kinds: tuple[str, ...] = ()
+    phrase: str = ""  # for a phrase: the noun phrase ADCG grounds ("the mug next to the duck")
+    predicate: str = ""  # for a predicate: covered / resting / touching
 
 
 @dataclass(frozen=True)
 class Negated:
     positive: str  # the instruction with the negation taken out ("pick up the cube")
-    excluded: str  # a noun phrase for what is not meant ("the blue cube")
+    excluded: str  # what is not meant, as said ("the blue cube"; several joined by " or ")
     any_: bool = False  # "any block but ...": any survivor will do, no need to ask
+    parts: tuple[Exclusion, ...] = ()
 
 
 def _head_noun(words: list[str]) -> str:
@@ -35,10 +77,8 @@ def _head_noun(words: list[str]) -> str:
     return nouns[-1] if nouns else "one"
 
 
-def _bare(np_words: list[str]) -> list[str]:
-    """'the red one' -> 'the one': the excluded phrase without its distinguishing attributes."""
-    kept = [w for w in np_words if w not in _ATTRIBUTES]
-    return kept if any(w in lx.KIND_WORDS or w in lx.GENERIC_NOUNS for w in kept) else ["the", "one"]
+def _has_noun(words: list[str]) -> bool:
+    return any(w in lx.KIND_WORDS or w in lx.GENERIC_NOUNS or w in lx.CONTAINER_WORDS for w in words)
 
 
 def _cut_destination(neg: str, place: bool) -> tuple[str, str]:
@@ -51,44 +91,80 @@ def _cut_destination(neg: str, place: bool) -> tuple[str, str]:
 # "the nearest but one", "last but one": an ordinal, not an exception (lexicon.BUT_ONE_WORDS).
 _BUT_ONE_HEADS = "|".join(sorted({w.split("_")[0] for w in lx.BUT_ONE_WORDS} | {"last"}))
 _BUT_ONE = re.compile(rf"\b(?:{_BUT_ONE_HEADS})[\s-]+but[\s-]+one\b")
+_TRIGGERS = {"not", "but", "except", "excluding", "other", "apart", "besides", "neither", "nor", "rather"}
+
+
+def exclusion(part: str, head: str) -> Exclusion | None:
+    """One excluded part as an `Exclusion`, read against the positive's head noun `head`."""
+    part = part.strip()
+    words = _OF_THE.sub("", part).split()
+    if not words:
+        return None
+    for name, pattern in PREDICATES:
+        if pattern.match(part):
+            return Exclusion("predicate", part, predicate=name)
+    if _ENDS.search(part) and not any(w in lx.KIND_WORDS or w in lx.CONTAINER_WORDS for w in words):
+        return Exclusion("ends", part)
+    if all(w in _ATTRIBUTES or w in lx.KIND_WORDS or w in _ARTICLES for w in words):
+        colors = tuple(lx.COLOR_WORDS[w] for w in words if w in lx.COLOR_WORDS)
+        sizes = tuple(lx.SIZE_WORDS.get(w) or lx.SIZE_SUPERLATIVES[w] for w in words if w in lx.SIZE_WORDS
+                      or w in lx.SIZE_SUPERLATIVES)
+        kinds = tuple(lx.KIND_WORDS[w] for w in words if w in lx.KIND_WORDS)
+        if colors or sizes or kinds:
+            return Exclusion("attributes", part, colors, sizes, kinds)
+    first = part.split()[0]
+    if first in ("the", "a", "an", "that", "this", "those", "these") or _has_noun(part.split()[:1]):
+        phrase = part if _has_noun(part.split()) else f"{part} {head}" if first in ("the", "that") and len(
+            part.split()) == 1 else part
+    else:  # "next to the duck", "in the back row": the head noun with that modifier
+        phrase = f"the {head} {part}"
+    return Exclusion("phrase", part, phrase=phrase)
 
 
 def split(text: str) -> Negated | None:
     """The instruction's negation as a `Negated`, or None when nothing is negated."""
-    words = _BUT_ONE.sub("", text).split()
-    if not any(w in ("not", "but", "except", "excluding", "other", "apart", "besides") for w in words):
+    text = _BUT_ONE.sub(lambda m: m[0].replace(" ", "_").replace("-", "_"), text)
+    if not _TRIGGERS & set(text.split()):
         return None
-    place = bool(words) and lx.ACTION_WORDS.get(words[0]) == "place"
-    m = re.match(rf"^(?P<pre>.*?\S)\s+{_IS_NOT}\s+(?P<neg>.+)$", text)
-    if m:  # "the cube that is not blue": excluded = "the blue cube"
-        neg, rest = _cut_destination(m["neg"], place)
-        pre = m["pre"].split()
-        noun = _head_noun(pre)
-        neg_words = neg.split()
-        if neg_words and neg_words[0] in ("a", "an", "the"):
-            neg_words = neg_words[1:]
-        excluded = (["the", *neg_words, noun] if all(w in _ATTRIBUTES for w in neg_words)
-                    else ["the", noun, *neg_words])
-        return Negated(m["pre"] + rest, " ".join(excluded), _any(pre))
-    m = re.match(rf"^(?P<pre>.*?)(?:^|\s+){_EXCEPT}\s+(?P<neg>.+)$", text)
-    if not m:
+    place = bool(text.split()) and lx.ACTION_WORDS.get(text.split()[0]) == "place"
+    m = _MARK.search(text)
+    if m is None:
         return None
-    neg, rest = _cut_destination(m["neg"], place)
-    pre = m["pre"].split()
-    neg_words = neg.split()
-    if not neg_words:
+    pre, neg = text[:m.start()].strip(), text[m.end():].strip()
+    neg, rest = _cut_destination(neg, place)
+    pre_words = [w for w in pre.split() if w != "other"]  # "the other mug, not the red one"
+    if not neg:
         return None
-    if neg_words[0] not in ("the", "a", "an", "that", "this", "those", "these", "any"):
-        neg_words = ["the", *neg_words]
-    if not any(w in lx.KIND_WORDS or w in lx.GENERIC_NOUNS or w in lx.CONTAINER_WORDS for w in pre):
-        # "not the red one", "pick up not the red one": what is meant is the excluded phrase, bare
-        pre = [w for w in pre if w not in ("the", "a")] + _bare(neg_words)
-    return Negated(" ".join(pre) + rest, " ".join(neg_words), _any(pre))
+    head = _head_noun(pre_words)
+    if not _has_noun(pre_words):
+        # "not the red one", "pick up not the red one": what is meant is the excluded phrase's noun
+        excluded_words = neg.split()
+        noun = _head_noun(excluded_words)
+        pre_words = [w for w in pre_words if w not in ("the", "a")] + ["the", noun]
+        head = noun
+    parts = [p for p in _PARTS.split(neg) if p.strip()]
+    found = tuple(e for e in (exclusion(p, head) for p in parts) if e is not None)
+    if not found:
+        return None
+    positive = " ".join(pre_words) + rest
+    said = " or ".join(_said(e, head) for e in found)
+    return Negated(positive, said, _any(pre_words), found)
+
+
+def _said(e: Exclusion, head: str) -> str:
+    """An exclusion as a noun phrase for the notes ("the blue cube", "the mug next to the duck")."""
+    if e.kind == "attributes" and _has_noun(e.words.split()) and e.words.split()[0] in ("the", "a", "an"):
+        return e.words  # "the green ones"
+    if e.kind == "attributes":
+        words = [w for w in _OF_THE.sub("", e.words).split() if w in _ATTRIBUTES]
+        noun = next((w for w in e.words.split() if w in lx.KIND_WORDS), head)
+        return " ".join(["the", *words, noun])
+    return e.phrase or e.words
 
 
 def _any(pre: list[str]) -> bool:
     """'any block', 'a block': any object left over will do."""
-    return any(w in ("any", "a", "an", "whichever") for w in pre)
+    return any(w in ("any", "a", "an", "whichever", "either") for w in pre)
 
 
 def in_destination(text: str) -> bool:
@@ -102,4 +178,4 @@ def in_destination(text: str) -> bool:
     return neg is not None and rel is not None and rel < neg
 
 
-__all__ = ["Negated", "split", "in_destination"]
+__all__ = ["Negated", "Exclusion", "PREDICATES", "split", "exclusion", "in_destination"]

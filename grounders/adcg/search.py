@@ -59,6 +59,9 @@ class SearchConfig:
     beam: int = 4
     threshold: float = 0.75  # eq. 4's p_T: objects at least this probable seed the abstract space
     time_cap: float = 30.0  # seconds; the DCG marks a run that passes it "did not finish"
+    # Objects the command's own noun phrase may not mean ("the block that is not red": the red
+    # ones), so superlatives and ordinals rank among the rest (grounders/adcg/negation.py).
+    exclude: frozenset[int] = frozenset()
 
 
 @dataclass(frozen=True)
@@ -95,6 +98,7 @@ class _Run:
         self.n_symbols, self.finished = 0, True
         self.deadline = time.perf_counter() + cfg.time_cap
         self.shapes: dict[tuple[str, tuple[int, ...]], dict[str, float]] = {}
+        self.target: tuple[str, tuple[int, int]] | None = None  # the patient NP's key, where `exclude` applies
 
     def phrase(self, ph: Phrase) -> list[Hyp]:
         kids = [self.phrase(c) for c in ph.children]
@@ -148,11 +152,14 @@ class _Run:
         return self._top(out)
 
     def _np_combo(self, ph: Phrase, desc, combo: tuple[Hyp, ...]) -> list[Hyp]:
-        children = [_child(h) for h in combo]
+        children = [as_child(h) for h in combo]
         base = sum(h.logp for h in combo)
         view = make_view(desc, children, self.geo)
+        excluded = self.cfg.exclude if self.cfg.exclude and ph.key() == self.target else frozenset()
+        if excluded:
+            view.pool = [i for i in view.pool if i not in excluded] or view.pool
         feats = object_features(desc, view, self.geo)
-        p_obj = {i: self.f.prob(f) for i, f in feats.items()}
+        p_obj = {i: (FLOOR if i in excluded else self.f.prob(f)) for i, f in feats.items()}
         named = named_ids(ph.words)
         if named:  # a label is a name (grounders/labels.py): it picks its object whatever else is said
             p_obj = {i: LABEL_HIT if i in named else min(p, LABEL_MISS) for i, p in p_obj.items()}
@@ -206,7 +213,7 @@ class _Run:
         return scored
 
 
-def _child(h: Hyp) -> Child:
+def as_child(h: Hyp) -> Child:
     """A child PP hypothesis as its parent NP sees it: relation, landmark, landmark's words."""
     if h.phrase.label != "PP":
         return Child("", h.g, describe_words(h.phrase.words, h.phrase.tags))
@@ -215,15 +222,24 @@ def _child(h: Hyp) -> Child:
     return Child(h.g.value if h.g.kind == "rel" else "", landmark.g if landmark else None, desc)
 
 
+def patient_key(root: Phrase) -> tuple[str, tuple[int, int]] | None:
+    """The key of the phrase naming what the command acts on: a bare NP, or the VP's first NP."""
+    if root.label == "NP":
+        return root.key()
+    np_ = next((c for c in root.children if c.label == "NP"), None) if root.label == "VP" else None
+    return np_.key() if np_ is not None else None
+
+
 def search(root: Phrase, factors: Factors, geo: Geometry, cfg: SearchConfig | None = None) -> SearchResult:
     """Ground every phrase of the tree; the best root hypothesis first in `hyps`."""
     cfg = cfg or SearchConfig()
     start = time.perf_counter()
     run = _Run(factors, geo, cfg)
+    run.target = patient_key(root)
     hyps = run.phrase(root)
     n_phrases = sum(1 for _ in root.walk())
     return SearchResult(hyps[0] if hyps else None, hyps, run.n_symbols, n_phrases, run.finished,
                         time.perf_counter() - start)
 
 
-__all__ = ["SearchConfig", "Hyp", "SearchResult", "search", "DIRECTION_SYMBOLS"]
+__all__ = ["SearchConfig", "Hyp", "SearchResult", "search", "patient_key", "as_child", "DIRECTION_SYMBOLS"]

@@ -1,0 +1,69 @@
+"""Which objects a negation's excluded part removes (grounders/adcg/negation.py reads the words).
+
+`candidates(patient, scene)` is the comparison set of the command's noun phrase, as the search
+built it (its words' kind, colour and size, inside the container it names); `removed(part,
+pool, scene)` is what an attributes, ends or predicate exclusion takes out of that set. A phrase
+exclusion ("next to the duck") is grounded by ADCG itself, among the same candidates.
+"""
+
+from __future__ import annotations
+
+from grounders.adcg.features import make_view
+from grounders.adcg.groundings import describe_words
+from grounders.adcg.negation import Exclusion
+from grounders.adcg.search import Hyp, as_child
+from grounders.adcg.symbols import Geometry
+from world import space
+from world.scene import Scene
+
+TOUCH_GAP = 0.005  # metres between footprints: closer than this, two objects touch (hand-laid blocks)
+
+
+def candidates(patient: Hyp | None, scene: Scene) -> list[int]:
+    """The ids the patient noun phrase compares (every object when there is none); in a
+    container's order when the phrase names one ("the blocks in the row")."""
+    if patient is None or patient.phrase.label != "NP":
+        return [o.id for o in scene.objects]
+    desc = describe_words(patient.phrase.words, patient.phrase.tags)
+    view = make_view(desc, [as_child(h) for h in patient.children], Geometry(scene))
+    return list(view.pool)
+
+
+def removed(part: Exclusion, pool: list[int], scene: Scene) -> set[int]:
+    """The candidates an attributes, ends or predicate exclusion names (a phrase: none here)."""
+    objs = [scene.by_id(i) for i in pool]
+    if part.kind == "attributes":
+        return {o.id for o in objs if (not part.colors or o.color in part.colors)
+                and (not part.sizes or o.size in part.sizes) and (not part.kinds or o.kind in part.kinds)}
+    if part.kind == "ends":
+        return _ends(pool, scene)
+    if part.kind == "predicate":
+        return {o.id for o in objs if _holds(part.predicate, o, scene)}
+    return set()
+
+
+def _ends(pool: list[int], scene: Scene) -> set[int]:
+    """Both extremes of the candidates' line: along the axis (the person's across or toward)
+    where they spread most. Fewer than three candidates have no middle, so no ends are said."""
+    if len(pool) < 3:
+        return set()
+    coords = {i: space.coords(scene.by_id(i), scene.user) for i in pool}
+    axis = max((0, 1), key=lambda a: max(c[a] for c in coords.values()) - min(c[a] for c in coords.values()))
+    ranked = sorted(pool, key=lambda i: coords[i][axis])
+    return {ranked[0], ranked[-1]}
+
+
+def _holds(predicate: str, obj, scene: Scene) -> bool:
+    others = [o for o in scene.objects if o.id != obj.id]
+    if predicate == "covered":  # something stands on it
+        return any(space.on_top(o, obj, space.ON_XY_MAX) for o in others)
+    if predicate == "resting":  # it stands on something
+        return any(space.on_top(obj, o, space.ON_XY_MAX) for o in others)
+    if predicate == "touching":
+        geo_gap = [space.distance(obj, o) - obj.radius - o.radius for o in others
+                   if abs(o.position[2] - obj.position[2]) < 0.5 * (obj.radius + o.radius)]
+        return any(g < TOUCH_GAP for g in geo_gap)
+    return False
+
+
+__all__ = ["candidates", "removed", "TOUCH_GAP"]
