@@ -25,6 +25,7 @@ from rapidfuzz import fuzz, process
 from rapidfuzz.distance import OSA
 
 from grounders import lexicon as lx
+from grounders import viewpoint
 
 _TOKEN = re.compile(r"[a-z0-9#]+(?:'[a-z]+)?")
 # "take X and put it on Y" -> "put X on Y"; "move X so it sits on Y" -> "move X on Y" (a distance
@@ -102,10 +103,11 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
     """The text a grounder reads, with a note per change (see the module docstring); never raises."""
     if not isinstance(text, str):
         text = "" if text is None else str(text)
+    text, notes = viewpoint.rephrase(text.lower().replace("’", "'"))
+    notes = list(notes)
     label_words = {w for lab in labels for w in _TOKEN.findall(str(lab).lower())}
     vocab = frozenset(vocabulary) | label_words  # a misspelt brand ("addidas") corrects to its label
-    raw = _TOKEN.findall(text.lower().replace("’", "'"))
-    notes: list[str] = []
+    raw = _TOKEN.findall(text)
     words: list[str] = []
     for w in raw:
         if w in lx.INFORMAL_WORDS and w not in vocab:

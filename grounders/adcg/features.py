@@ -82,6 +82,8 @@ def make_view(desc: Description, children: list[Child], geo: Geometry) -> View:
             landmarks.append(("between", lm))
         elif lm.kind == "container" and ch.relation in ("in", "of", "on", "at"):
             container = lm.value
+        elif lm.kind == "container" and (ch.relation in SIDE_DIRECTION or ch.relation in ("next_to", "to")):
+            landmarks.append((ch.relation, lm))  # "the block next to the short tower": near any of its members
         elif lm.kind in ("obj", "objs"):
             landmarks.append((ch.relation, lm))
     if count_dir is None and desc.count_from is not None:
@@ -224,28 +226,32 @@ def _landmark_features(out, relation: str, lm: G, view: View, geo: Geometry) -> 
         for i in lm_ids:
             out[i]["o:in_set"] = 1.0
         return
-    if lm.kind != "obj":
-        return
-    # One predicate per relation, but shared feature names: what "satisfies" the relation
-    # and which object satisfies it best, so a relation seen in one phrasing teaches another.
-    L = lm.value
-    if relation == "on":
+    if lm.kind == "obj" and relation == "on":
+        # One predicate per relation, but shared feature names: what "satisfies" the relation
+        # and which object satisfies it best, so a relation seen in one phrasing teaches another.
+        L = lm.value
         above = [i for i in geo.ids if i != L and geo.stacked(i, L) and geo.z[i] > geo.z[L]]
         for i in above:
             out[i]["o:lm_sat"] = 1.0
         if above:
             out[min(above, key=lambda i: geo.z[i])]["o:lm_best"] = 1.0
         return
-    cands = [i for i in view.pool if i != L and not geo.stacked(i, L)]
+    if lm.kind not in ("obj", "objs", "container") or relation == "on" or not lm_ids:
+        return
+    # A landmark of several objects (a tower, "the two mugs"): its nearest member counts, and a
+    # side lies beyond its outermost one.
+    cands = [i for i in view.pool if i not in lm_ids and not any(geo.stacked(i, L) for L in lm_ids)]
     if relation in SIDE_DIRECTION:
         d = SIDE_DIRECTION[relation]
-        cands = [i for i in cands if geo.coord(i, d) - geo.coord(L, d) > space.SIDE_MIN_LEAD]
+        edge = max(geo.coord(L, d) for L in lm_ids)
+        cands = [i for i in cands if geo.coord(i, d) - edge > space.SIDE_MIN_LEAD]
     if relation in SIDE_DIRECTION or relation in ("next_to", "to", "at"):
-        ranked = sorted(cands, key=lambda i: geo.gap(i, L))
+        gap = {i: min(geo.gap(i, L) for L in lm_ids) for i in cands}
+        ranked = sorted(cands, key=gap.__getitem__)
         for rank, i in enumerate(ranked):
             out[i]["o:lm_sat"] = 1.0
             out[i]["o:near_rank"] = 1.0 - rank / max(1, len(ranked) - 1)
-            out[i]["o:near_close"] = space.closeness(geo.gap(i, L), space.GAP_DECAY)
+            out[i]["o:near_close"] = space.closeness(gap[i], space.GAP_DECAY)
         if ranked:
             out[ranked[0]]["o:lm_best"] = 1.0
 
