@@ -25,7 +25,7 @@ from rapidfuzz import fuzz, process
 from rapidfuzz.distance import OSA
 
 from grounders import lexicon as lx
-from grounders import viewpoint
+from grounders import phrasing
 
 _TOKEN = re.compile(r"[a-z0-9#]+(?:'[a-z]+)?")
 # "take X and put it on Y" -> "put X on Y"; "move X so it sits on Y" -> "move X on Y" (a distance
@@ -103,7 +103,7 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
     """The text a grounder reads, with a note per change (see the module docstring); never raises."""
     if not isinstance(text, str):
         text = "" if text is None else str(text)
-    text, notes = viewpoint.rephrase(text.lower().replace("’", "'"))
+    text, notes = phrasing.rephrase(text.lower().replace("’", "'"))
     notes = list(notes)
     label_words = {w for lab in labels for w in _TOKEN.findall(str(lab).lower())}
     vocab = frozenset(vocabulary) | label_words  # a misspelt brand ("addidas") corrects to its label

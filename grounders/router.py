@@ -218,7 +218,7 @@ class Router:
             first = self._ask(choice, text, scene, reason)
             if first.grounding.referents and first.grounding.confidence >= LOW_CONFIDENCE:
                 return first
-            if reason.startswith(_NEGATION):
+            if choice == ADCG and negation_word(words_of(normalize(text, symbolic_words()).text)):
                 return first  # the other grounder would read the excluded objects as the meant ones
             if not first.grounding.referents and first.grounding.reason and reason.startswith(_ADCG_ONLY_RULES):
                 return first  # "no row of five here" is the answer: the neural grounder has no rows or counts

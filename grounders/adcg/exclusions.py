@@ -17,6 +17,7 @@ from world import space
 from world.scene import Scene
 
 TOUCH_GAP = 0.005  # metres between footprints: closer than this, two objects touch (hand-laid blocks)
+BESIDE_GAP = 0.03  # metres between footprints: "next to one" in a line of blocks (the line's own spacing)
 
 
 def candidates(patient: Hyp | None, scene: Scene) -> list[int]:
@@ -63,7 +64,10 @@ def _holds(predicate: str, obj, scene: Scene) -> bool:
         geo_gap = [space.distance(obj, o) - obj.radius - o.radius for o in others
                    if abs(o.position[2] - obj.position[2]) < 0.5 * (obj.radius + o.radius)]
         return any(g < TOUCH_GAP for g in geo_gap)
+    if predicate == "beside":  # another object right beside it, as in a row laid by hand
+        return any(space.distance(obj, o) - obj.radius - o.radius < BESIDE_GAP for o in others
+                   if not space.on_top(o, obj, space.ON_XY_MAX) and not space.on_top(obj, o, space.ON_XY_MAX))
     return False
 
 
-__all__ = ["candidates", "removed", "TOUCH_GAP"]
+__all__ = ["candidates", "removed", "TOUCH_GAP", "BESIDE_GAP"]

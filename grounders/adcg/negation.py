@@ -8,7 +8,8 @@ whether "any" said that any survivor will do. An exclusion is one of
     attributes   only colours, sizes and kinds ("blue", "a bottle", "the red ones"): every
                  candidate with one of them is out
     ends         "at either end", "the ones on the ends": the two extreme candidates of their line
-    predicate    "under anything", "on top of another", "touching another": a fact of the scene
+    predicate    "under anything", "on top of another", "touching another", "next to one": a fact
+                 of the scene ("that has nothing on top of it" is "not under anything")
     phrase       anything else ("next to the duck", "the two on the left"): grounded by ADCG
                  among the candidates, its referents are out
 The grounder (grounders/adcg/grounder.py) works out the candidates, the objects each exclusion
@@ -41,14 +42,21 @@ _PARTS = re.compile(r"\s+(?:(?:and|or|but|n|nor)\s+)?(?:not|neither|nor)\s+|\s+(
 _DESTINATION = re.compile(r"\s+(?=(?:on|onto|into|in|next|beside|near|by|to|left|right|behind|in front)\b)")
 _ENDS = re.compile(r"\b(?:ends?|extremes?|edges?)\b")
 # Facts about an object and any other ("under anything", "touching another"): predicate name by words.
-_OTHER = r"(?:anything|something|another(?:\s+(?:one|block|object))?|any\s+others?|others|the\s+others|any\s+other\s+\w+|" \
+_OTHER = r"(?:any\s+of\s+the\s+others|any\s+of\s+them|anything|something|another(?:\s+(?:one|block|object))?|any\s+others?|others|the\s+others|any\s+other\s+\w+|" \
          r"a\s+\w+|any\s+\w+|other\s+\w+)"
 PREDICATES = (
     ("covered", re.compile(rf"^(?:(?:right\s+|directly\s+)?(?:under|underneath|beneath|below)\s+{_OTHER}|covered|"
-                           r"(?:with|having)\s+(?:anything|something|a\s+\w+|another\s+\w+)\s+on\s+(?:it|top))$")),
-    ("resting", re.compile(rf"^(?:on|on_top_of|on\s+top\s+of|atop|sitting\s+on|stacked\s+on)\s+{_OTHER}$")),
-    ("touching", re.compile(rf"^(?:touching|against|in\s+contact\s+with)\s+{_OTHER}$")),
+                           r"(?:with|having)\s+(?:anything|something|a\s+\w+|another\s+\w+)\s+on\s+(?:it|top))")),
+    ("resting", re.compile(rf"^(?:on|on_top_of|on\s+top\s+of|atop|sitting\s+on|stacked\s+on)\s+{_OTHER}")),
+    ("touching", re.compile(rf"^(?:touching|against|in\s+contact\s+with)\s+{_OTHER}")),
+    ("beside", re.compile(r"^(?:next_to|next\s+to|beside|by|near)\s+(?:one|another|anything|something|any\s+others?|others|"
+                          r"the\s+others|any\s+other\s+\w+|other\s+\w+)")),
 )
+# "a black block that has nothing on top of it": not under anything
+_NOTHING_ON = re.compile(r"\b(?:(?:that|which)\s+)?(?:has|have|with)\s+(?:nothing|no\s+\w+|none)\s+(?:sitting\s+|stacked\s+|"
+                         r"resting\s+|standing\s+)?(?:on_top_of|on\s+top\s+of|on|above)(?:\s+(?:of\s+)?(?:it|them|top))?\b")
+_CONTAINER_PP = re.compile(r"\s+(?P<pp>(?:in|of|from|on)\s+(?:the|that|this)\s+(?:[a-z]+\s+){0,2}(?:"
+                           + "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True)) + r"))$")
 
 
 @dataclass(frozen=True)
@@ -101,8 +109,9 @@ def exclusion(part: str, head: str) -> Exclusion | None:
     if not words:
         return None
     for name, pattern in PREDICATES:
-        if pattern.match(part):
-            return Exclusion("predicate", part, predicate=name)
+        m = pattern.match(part)
+        if m:
+            return Exclusion("predicate", m[0], predicate=name)
     if _ENDS.search(part) and not any(w in lx.KIND_WORDS or w in lx.CONTAINER_WORDS for w in words):
         return Exclusion("ends", part)
     if all(w in _ATTRIBUTES or w in lx.KIND_WORDS or w in _ARTICLES for w in words):
@@ -124,6 +133,7 @@ def exclusion(part: str, head: str) -> Exclusion | None:
 def split(text: str) -> Negated | None:
     """The instruction's negation as a `Negated`, or None when nothing is negated."""
     text = _BUT_ONE.sub(lambda m: m[0].replace(" ", "_").replace("-", "_"), text)
+    text = _NOTHING_ON.sub(" that is not under anything", text)
     if not _TRIGGERS & set(text.split()):
         return None
     place = bool(text.split()) and lx.ACTION_WORDS.get(text.split()[0]) == "place"
@@ -136,17 +146,33 @@ def split(text: str) -> Negated | None:
     if not neg:
         return None
     head = _head_noun(pre_words)
-    if not _has_noun(pre_words):
+    if not _has_noun(pre_words) and any(w in _ATTRIBUTES or w in lx.DIRECTION_WORDS for w in pre_words):
+        pre_words = pre_words + ["one"]  # "orange that is not at an end", "top yellow that isn't ..."
+    elif not _has_noun(pre_words):
         # "not the red one", "pick up not the red one": what is meant is the excluded phrase's noun
         excluded_words = neg.split()
         noun = _head_noun(excluded_words)
         pre_words = [w for w in pre_words if w not in ("the", "a")] + ["the", noun]
         head = noun
     parts = [p for p in _PARTS.split(neg) if p.strip()]
-    found = tuple(e for e in (exclusion(p, head) for p in parts) if e is not None)
+    found, tail = [], ""
+    for p in parts:
+        e = exclusion(p, head)
+        if e is None:
+            continue
+        found.append(e)
+        left = p.strip()[len(e.words):].strip() if e.kind in ("predicate",) else ""
+        pp = _CONTAINER_PP.search(" " + p.strip())
+        if left:  # "touching any of the others in the bottom row": the rest is the positive's
+            tail = " " + left
+        elif pp and not _CONTAINER_PP.search(" " + " ".join(pre_words)) and pp.start() > 0:
+            tail = " " + pp["pp"]  # "not the one nearest me in the small cluster": the cluster is the positive's too
+            bare = exclusion(p.strip()[:-len(pp["pp"])], head)
+            if bare is not None and bare.kind == "attributes":  # "neither red nor blue in the middle row"
+                found[-1] = bare
     if not found:
         return None
-    positive = " ".join(pre_words) + rest
+    positive = " ".join(pre_words) + tail + rest
     said = " or ".join(_said(e, head) for e in found)
     return Negated(positive, said, _any(pre_words), found)
 

@@ -1,4 +1,4 @@
-"""People's words for whose view and which landmark -> the forms both grounders read.
+"""People's phrasings of whose view, which landmark and which set -> the forms both grounders read.
 
 `rephrase(text)` (lower-case text, punctuation kept) returns the rewritten text and a note per
 kind of change. Run by grounders/normalize.py before anything else, so the router, ADCG and
@@ -12,6 +12,10 @@ the neural grounder read the same words:
     extremes       "farthest to your left" -> "your leftmost"; "nearer to you" -> "nearest to you"
     landmarks      "closest to the tower", "nearest the bowl" -> "next to ...": the nearest to a
                    landmark, not the nearest to the person (that is "closest to me / you")
+    partitive      "of the two ducks, take the one on my left" -> "take the duck on my left"
+    antecedent     "find the white block, then take the red one nearest to it" -> "... nearest to the white block"
+    from a set     "a block from the long row" -> "a block in the long row"
+    which one      "whichever tower is closest to you" -> "the tower closest to you"
     clause verbs   "the mug that stands directly behind ...", "the one sitting just above" ->
                    "the mug behind ...", "the one above": posture verbs and "directly" say no more
 """
@@ -19,6 +23,8 @@ the neural grounder read the same words:
 from __future__ import annotations
 
 import re
+
+from grounders import lexicon as lx
 
 _PERSON = r"(?:me|you|u|myself|yourself|the\s+robot|robot|us|the\s+user)"
 _STANCE_VERB = r"(?:standing|stood|sitting|sat|positioned|located|placed|stand|sit|am|'m|m)"
@@ -34,10 +40,15 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
                           r"(?:to|from)\s+the\s+robot\s*,?\s*i\s+mean|i\s+mean)\b"), " "),
     # "from your point of view, robot, which block is farthest to your left": robot's view is said by "your"
     ("stance", re.compile(r"\bfrom\s+your\s+(?:point\s+of\s+view|perspective|view|viewpoint|side)\b"), " "),
+    ("stance", re.compile(r"\s*[,;:\-\u2014]*\s*\bnot\s+(?:to|from|for|near)\s+(?:me|you|u)\s*(?=[.!?]|$)"), " "),
+    # "..., robot." / "can nearest u robot": the robot addressed, not a landmark
+    ("robot's", re.compile(r"(?:(?<=[,;:\-\u2014])\s*|(?<=\byou )|(?<=\bu )|^)(?:hey\s+)?robot\s*(?=[,.!?;:\-\u2014]|$)"), " "),
     ("robot's", re.compile(r"\b(?:the\s+)?robot\s*'?s\s+(?:own\s+)?(?:arm\s+)?base\b|\b(?:the\s+)?base\s+of\s+the\s+robot\b|"
                            r"\byour\s+(?:own\s+)?base\b|\bthe\s+robot\s+base\b"), " you "),
     ("robot's", re.compile(r"\b(?:the\s+)?robot\s*'?s\b|\byour\s+own\b"), " your "),
     ("hands, sides", re.compile(r"\b(left|right)\s*-?\s*hand(?:ed)?\b(?!\s+(?:me|it|them|over))"), r" \1 "),
+    ("extremes", re.compile(r"\b(?:nearer|closer|nearest|closest)\s+(?:to\s+)?(?:the\s+|(my|your)\s+)?(left|right)"
+                            r"(?:\s+(?:side|end|half|edge))?\b"), lambda m: f" on {m[1] or 'the'} {m[2]} "),
     ("hands, sides", re.compile(r"\bon\s+(my|your)\s+(?:(?:own|near)\s+)?(?:side|end|half)(?:\s+of\s+the\s+table)?\b"),
      lambda m: " near me " if m[1] == "my" else " near you "),
     ("hands, sides", re.compile(r"\b(?:on|at|by)\s+the\s+(?:far|back)\s+(?:side|edge|end|half)(?:\s+of\s+the\s+table)?\b"),
@@ -61,14 +72,63 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
                                 r"lies|resting|rests|placed|located|positioned|situated|sat|stood)\s+(?:(?:right|directly|just|"
                                 r"immediately|exactly|up|down)\s+)?(?=(?:on|upon|atop|under|underneath|beneath|below|above|over|"
                                 r"behind|in\s+front|next|beside|by|near|left|right|between|in|across|to)\b)"), " "),
+    # "whichever tower is closest to you" -> "the tower closest to you"
+    ("which one", re.compile(r"(?:\bwhichever|\bwhich\s+of\s+the|^which)\s+((?:[a-z]+\s+){0,6}?)(?:is|are|s)\s+"), r" the \1"),
     ("clause verbs", re.compile(r"\b(?:directly|immediately|exactly|just|(?<!the )(?<!your )(?<!my )(?<!on )(?<!to )right)\s+(?=(?:on|upon|atop|under|underneath|beneath|below|"
                                 r"above|over|behind|in\s+front|next|beside|between|across)\b)"), ""),
 ]
 
 
+_PARTITIVE = re.compile(r"^\s*(?:of|out\s+of|among|amongst|from|between)\s+(?:all\s+)?(?:the|these|those)\s+"
+                        r"(?:(?:two|three|four|five|six|both|several|\d+)\s+)?(?P<np>[a-z ]+?)\s*[,;:\-\u2014]+\s*(?P<cmd>.+)$")
+_ONE = re.compile(r"\b(?P<det>the|that|this)\s+(?P<mods>(?:[a-z]+\s+){0,2}?)one\b(?!\s+of\b)")
+_SINGULAR = {"boxes": "box", "teddies": "teddy", "legos": "lego", "bricks": "brick"}
+
+
+def _partitive(text: str) -> str:
+    """'of the two ducks, take the one on my left' -> 'take the duck on my left': the set named
+    first and 'the one' after it; the grammar reads the noun in its place."""
+    m = _PARTITIVE.match(text)
+    if not m:
+        return text
+    words = m["np"].split()
+    k = next((i for i, w in enumerate(words) if w in lx.KIND_WORDS and w in lx.PLURAL_NOUNS), None)
+    if k is None:
+        return text
+    noun = _SINGULAR.get(words[k], words[k][:-1])
+    adjectives, rest = " ".join(words[:k]), " ".join(words[k + 1:])
+    cmd = m["cmd"]
+    one = _ONE.search(cmd)
+    if one is None:
+        return cmd if noun in cmd or words[k] in cmd else text
+    said = " ".join(w for w in (one["det"], one["mods"].strip(), adjectives, noun, rest) if w)
+    return cmd[:one.start()] + said + cmd[one.end():]
+
+
+_CONTAINERS = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
+# "find the white block, and then take the red block nearest to it": 'it' is the block found first
+_FIND_THEN = re.compile(r"^\s*(?:first\s+)?(?:find|locate|spot|look\s+at|see|there\s+is|there's|there\s+are)\s+(?P<np>[^,;.]+?)"
+                        r"(?:\s+first)?\s*(?:[,;.]+\s*|\s+)(?:and\s+)?(?:then\s+|now\s+)?(?P<cmd>(?:i\s+want|take|pick|grab|get|"
+                        r"give|hand|point|touch|move|put|place|lift)\b.*\b(?:it|that\s+one)\b.*)$")
+# "a block from the long row": a member of it (a count "from the left" stays a count)
+_FROM_CONTAINER = re.compile(rf"\b(?<!away )from\s+(?=(?:the|that|this|whichever)\s+(?:[a-z]+\s+){{0,2}}(?:{_CONTAINERS})\b)")
+
+
+def _antecedent(text: str) -> str:
+    m = _FIND_THEN.match(text)
+    if not m:
+        return text
+    np_ = m["np"].strip()
+    return re.sub(r"\b(?:it|that\s+one)\b", np_, m["cmd"], count=1)
+
+
 def rephrase(text: str) -> tuple[str, tuple[str, ...]]:
     """`text` with the rewrites above and one note per kind of change; never raises."""
     notes = []
+    turned = _partitive(_antecedent(text))
+    if turned != text:
+        text, notes = turned, ["partitive"]
+    text = _FROM_CONTAINER.sub("in ", text)
     for kind, pattern, replacement in _RULES:
         new = pattern.sub(replacement, text)
         if new != text:
@@ -77,6 +137,10 @@ def rephrase(text: str) -> tuple[str, tuple[str, ...]]:
                 notes.append(kind)
     text = re.sub(r"\s+", " ", text).strip()
     text = re.sub(r"^(?:[,.;:!?]\s*)+", "", text)
+    turned = _partitive(text)  # once more: a stance sentence may have stood before it
+    if turned != text:
+        text = turned
+        notes += [] if "partitive" in notes else ["partitive"]
     return text, tuple(f"read the {k} words in their plain form" for k in notes)
 
 
