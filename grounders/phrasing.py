@@ -105,6 +105,11 @@ def _partitive(text: str) -> str:
     return cmd[:one.start()] + said + cmd[one.end():]
 
 
+_ATTRS = "|".join(sorted(set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS), key=len, reverse=True))
+# "red closest to the black one", "grab blue by the mug": an attribute with no noun before a relation
+_BARE_ATTRIBUTE = re.compile(rf"^((?:(?:pick\s+up|take|grab|get|give\s+me|hand\s+me|fetch|lift|point\s+at|touch)\s+)?"
+                             rf"(?:the\s+|a\s+|that\s+)?(?:(?:{_ATTRS})\s+)+)(?=(?:next|left|right|on|in|near|by|behind|beside|"
+                             r"closest|nearest|under|above|below|to|that|which|from|at)\b)")
 _CONTAINERS = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
 # "find the white block, and then take the red block nearest to it": 'it' is the block found first
 _FIND_THEN = re.compile(r"^\s*(?:first\s+)?(?:find|locate|spot|look\s+at|see|there\s+is|there's|there\s+are)\s+(?P<np>[^,;.]+?)"
@@ -129,6 +134,7 @@ def rephrase(text: str) -> tuple[str, tuple[str, ...]]:
     if turned != text:
         text, notes = turned, ["partitive"]
     text = _FROM_CONTAINER.sub("in ", text)
+    text = _BARE_ATTRIBUTE.sub(r"\1one ", text)
     for kind, pattern, replacement in _RULES:
         new = pattern.sub(replacement, text)
         if new != text:

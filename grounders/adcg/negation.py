@@ -49,7 +49,7 @@ PREDICATES = (
                            r"(?:with|having)\s+(?:anything|something|a\s+\w+|another\s+\w+)\s+on\s+(?:it|top))")),
     ("resting", re.compile(rf"^(?:on|on_top_of|on\s+top\s+of|atop|sitting\s+on|stacked\s+on)\s+{_OTHER}")),
     ("touching", re.compile(rf"^(?:touching|against|in\s+contact\s+with)\s+{_OTHER}")),
-    ("beside", re.compile(r"^(?:next_to|next\s+to|beside|by|near)\s+(?:one|another|anything|something|any\s+others?|others|"
+    ("beside", re.compile(r"^(?:next_to|next\s+to|beside|by|near)\s+(?:another|anything|something|any\s+others?|others|"
                           r"the\s+others|any\s+other\s+\w+|other\s+\w+)")),
 )
 # "a black block that has nothing on top of it": not under anything
@@ -146,8 +146,10 @@ def split(text: str) -> Negated | None:
     if not neg:
         return None
     head = _head_noun(pre_words)
-    if not _has_noun(pre_words) and any(w in _ATTRIBUTES or w in lx.DIRECTION_WORDS for w in pre_words):
-        pre_words = pre_words + ["one"]  # "orange that is not at an end", "top yellow that isn't ..."
+    cut = next((k for k, w in enumerate(pre_words) if k and w in lx.RELATION_WORDS), len(pre_words))
+    if not _has_noun(pre_words[:cut]) and any(w in _ATTRIBUTES or w in lx.DIRECTION_WORDS for w in pre_words[:cut]):
+        # "orange that is not at an end", "red in back row that's not ...": the head noun is 'one'
+        pre_words = pre_words[:cut] + ["one"] + pre_words[cut:]
     elif not _has_noun(pre_words):
         # "not the red one", "pick up not the red one": what is meant is the excluded phrase's noun
         excluded_words = neg.split()
