@@ -73,7 +73,7 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
                                 r"immediately|exactly|up|down)\s+)?(?=(?:on|upon|atop|under|underneath|beneath|below|above|over|"
                                 r"behind|in\s+front|next|beside|by|near|left|right|between|in|across|to)\b)"), " "),
     # "whichever tower is closest to you" -> "the tower closest to you"
-    ("which one", re.compile(r"(?:\bwhichever|\bwhich\s+of\s+the|^which)\s+((?:[a-z]+\s+){0,6}?)(?:is|are|s)\s+"), r" the \1"),
+    ("which one", re.compile(r"(?:\bwhichever|\bwhich\s+of\s+the|^which)\s+((?:[a-z]+\s+){0,6}?)(?:is|are|s)\s+"), r" the \1that is "),
     ("clause verbs", re.compile(r"\b(?:directly|immediately|exactly|just|(?<!the )(?<!your )(?<!my )(?<!on )(?<!to )right)\s+(?=(?:on|upon|atop|under|underneath|beneath|below|"
                                 r"above|over|behind|in\s+front|next|beside|between|across)\b)"), ""),
 ]
@@ -85,14 +85,14 @@ _ONE = re.compile(r"\b(?P<det>the|that|this)\s+(?P<mods>(?:[a-z]+\s+){0,2}?)one\
 _SINGULAR = {"boxes": "box", "teddies": "teddy", "legos": "lego", "bricks": "brick"}
 
 
-def _partitive(text: str) -> str:
+def partitive(text: str) -> str:
     """'of the two ducks, take the one on my left' -> 'take the duck on my left': the set named
     first and 'the one' after it; the grammar reads the noun in its place."""
     m = _PARTITIVE.match(text)
     if not m:
         return text
     words = m["np"].split()
-    k = next((i for i, w in enumerate(words) if w in lx.KIND_WORDS and w in lx.PLURAL_NOUNS), None)
+    k = next((i for i, w in enumerate(words) if (w in lx.KIND_WORDS or w in lx.CONTAINER_WORDS) and w in lx.PLURAL_NOUNS), None)
     if k is None:
         return text
     noun = _SINGULAR.get(words[k], words[k][:-1])
@@ -105,11 +105,37 @@ def _partitive(text: str) -> str:
     return cmd[:one.start()] + said + cmd[one.end():]
 
 
-_ATTRS = "|".join(sorted(set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS), key=len, reverse=True))
-# "red closest to the black one", "grab blue by the mug": an attribute with no noun before a relation
-_BARE_ATTRIBUTE = re.compile(rf"^((?:(?:pick\s+up|take|grab|get|give\s+me|hand\s+me|fetch|lift|point\s+at|touch)\s+)?"
-                             rf"(?:the\s+|a\s+|that\s+)?(?:(?:{_ATTRS})\s+)+)(?=(?:next|left|right|on|in|near|by|behind|beside|"
-                             r"closest|nearest|under|above|below|to|that|which|from|at)\b)")
+_ATTRIBUTE_WORDS = set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS)
+_NOUNS = set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | set(lx.CONTAINER_WORDS)
+# An attribute said as a predicate or in a list keeps its place: "that is red", "red or blue", "not red".
+_PREDICATIVE = {"is", "are", "s", "not", "nor", "or", "neither", "either", "and", "than", "but", "isnt", "were", "was"}
+# What may follow a noun-less attribute for it to name 'one': a relation, a clause, the end ("a label may follow").
+_FOLLOWERS = {w for r in lx.RELATION_WORDS for w in r.split("_")} | set(lx.DIRECTION_WORDS) | {
+    "next", "left", "right", "that", "which", "thats", "then", "please", "pls", "under", "below", "beneath",
+    "underneath", "farthest", "furthest", "closer", "nearer", "sitting", "standing", "there", "here", ""}
+_WORD = re.compile(r"[a-z0-9_']+|[^a-z0-9_'\s]+")
+
+
+def _bare_attributes(text: str) -> str:
+    """'red closest to the black one' -> 'red one closest to the black one', 'left of the blue one
+    next to orange' -> '... next to orange one': a colour or size with no noun names 'one'."""
+    words = _WORD.findall(text)
+    out, k = [], 0
+    while k < len(words):
+        w = words[k]
+        if w in _ATTRIBUTE_WORDS and (not out or out[-1] not in _PREDICATIVE and out[-1] not in _ATTRIBUTE_WORDS):
+            j = k
+            while j < len(words) and words[j] in _ATTRIBUTE_WORDS:
+                j += 1
+            nxt = words[j] if j < len(words) else ""
+            out += words[k:j]
+            if nxt in _FOLLOWERS or not nxt[:1].isalnum():
+                out.append("one")
+            k = j
+            continue
+        out.append(w)
+        k += 1
+    return " ".join(out)
 _CONTAINERS = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
 # "find the white block, and then take the red block nearest to it": 'it' is the block found first
 _FIND_THEN = re.compile(r"^\s*(?:first\s+)?(?:find|locate|spot|look\s+at|see|there\s+is|there's|there\s+are)\s+(?P<np>[^,;.]+?)"
@@ -117,6 +143,17 @@ _FIND_THEN = re.compile(r"^\s*(?:first\s+)?(?:find|locate|spot|look\s+at|see|the
                         r"give|hand|point|touch|move|put|place|lift)\b.*\b(?:it|that\s+one)\b.*)$")
 # "a block from the long row": a member of it (a count "from the left" stays a count)
 _FROM_CONTAINER = re.compile(rf"\b(?<!away )from\s+(?=(?:the|that|this|whichever)\s+(?:[a-z]+\s+){{0,2}}(?:{_CONTAINERS})\b)")
+
+
+# "the top block of the tower that is closest to you": the clause makes the superlative the tower's
+# ("the block in the column closest to me" is the block's), said as "near you",
+# a region the grammar attaches to the structure (grounders/adcg/phrases.py attach_regions)
+_STRUCTURE_NEAREST = re.compile(rf"\b({_CONTAINERS})\s+(?:(?:that|which)\s+(?:is|are|'s)\s+|that's\s+)(?:the\s+)?"
+                                rf"(?:closest|nearest)\s+(?:to\s+)?(?={_PERSON}\b)")
+
+
+# "top of the red tower": the top one of it (not "on top of", a relation)
+_TOP_OF = re.compile(r"(?<!\bon )(?<!\bon the )(?<!\bonto )\b(?:the\s+)?(top|bottom)\s+(?=of\s+(?:the|that|this|whichever)\b)")
 
 
 def _antecedent(text: str) -> str:
@@ -130,24 +167,26 @@ def _antecedent(text: str) -> str:
 def rephrase(text: str) -> tuple[str, tuple[str, ...]]:
     """`text` with the rewrites above and one note per kind of change; never raises."""
     notes = []
-    turned = _partitive(_antecedent(text))
+    turned = partitive(_antecedent(text))
     if turned != text:
         text, notes = turned, ["partitive"]
-    text = _FROM_CONTAINER.sub("in ", text)
-    text = _BARE_ATTRIBUTE.sub(r"\1one ", text)
     for kind, pattern, replacement in _RULES:
         new = pattern.sub(replacement, text)
         if new != text:
             text = new
             if kind not in notes:
                 notes.append(kind)
+    text = _FROM_CONTAINER.sub("in ", text)
+    text = _TOP_OF.sub(r" the \1 one ", text)
+    text = _STRUCTURE_NEAREST.sub(r"\1 near ", text)
+    text = _bare_attributes(text)
     text = re.sub(r"\s+", " ", text).strip()
     text = re.sub(r"^(?:[,.;:!?]\s*)+", "", text)
-    turned = _partitive(text)  # once more: a stance sentence may have stood before it
+    turned = partitive(text)  # once more: a stance sentence may have stood before it
     if turned != text:
         text = turned
         notes += [] if "partitive" in notes else ["partitive"]
     return text, tuple(f"read the {k} words in their plain form" for k in notes)
 
 
-__all__ = ["rephrase"]
+__all__ = ["rephrase", "partitive"]

@@ -15,7 +15,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from grounders import lexicon as lx
-from grounders.adcg import calibrate, checks, exclusions, moves, negation
+from grounders.adcg import beneath, calibrate, checks, exclusions, moves, negation
 from grounders.adcg.describe import describe, describe_relation
 from grounders.adcg.model import Model
 from grounders.adcg.scoring import answer_of
@@ -44,6 +44,7 @@ from grounders.lexicon import (
     symbol_vocabulary,
 )
 from grounders.normalize import normalize
+from grounders.phrasing import partitive
 from world import space
 from world.scene import Scene, SceneObject
 
@@ -90,7 +91,7 @@ class AdcgGrounder:
         """Normalize (typos, informal words), then read it; a typo whose corrections tie and
         ground differently makes the grounding ask, naming the word and its candidates."""
         text = text if isinstance(text, str) else ("" if text is None else str(text))
-        norm = normalize(structure_first(text.lower()), self._known, [o.label for o in scene.objects if o.label])
+        norm = normalize(structure_first(partitive(text.lower())), self._known, [o.label for o in scene.objects if o.label])
         if not norm.unsure:
             g = self._read(norm.text, scene, start, list(norm.notes))
         else:
@@ -116,6 +117,9 @@ class AdcgGrounder:
         neg = negation.split(text)
         if neg is not None:
             return self._negated(neg, scene, start, notes)
+        under = beneath.split(text)
+        if under is not None:
+            return self._under(under, scene, start, notes)
         step = moves.split(text)
         if step is not None:
             return self._stepped(step, scene, start, notes)
@@ -158,6 +162,24 @@ class AdcgGrounder:
             why = "'any': chose one of those left" if neg.any_ and len(g.referents) == 1 else "one answer is left"
             g = replace(g, ambiguous=False, confidence=max(g.confidence, 0.5), notes=g.notes + (why,))
         return g
+
+    def _under(self, under: beneath.Under, scene: Scene, start: float, notes: list[str]) -> Grounding:
+        """Among what the noun phrase fits, the object the landmark stands on (the highest below it)."""
+        head = self._core(under.head, scene, start, notes + [f"read 'under {under.landmark}'"])
+        landmark = self._core(under.landmark, scene, start, [])
+        if len(landmark.referents) != 1 or landmark.ambiguous:
+            return replace(head, referents=(), probabilities={}, ambiguous=True, confidence=0.0,
+                           reason=f"which one is '{under.landmark}'?")
+        top = scene.by_id(landmark.referents[0])
+        pool = exclusions.candidates(_patient(self._best(under.head, scene)), scene)
+        below = [scene.by_id(i) for i in pool if space.on_top(top, scene.by_id(i), space.ON_XY_MAX)]
+        if not below:
+            return replace(head, referents=(), probabilities={}, ambiguous=True, confidence=0.0,
+                           reason=f"nothing that fits {under.head!r} is under {under.landmark!r}")
+        best = max(below, key=lambda o: o.position[2])
+        return replace(head, referents=(best.id,), probabilities={best.id: 1.0}, ambiguous=False, reason=None,
+                       confidence=max(head.confidence, 0.9), notes=head.notes + (
+                           f"{under.landmark!r} is object {top.id}; directly under it stands object {best.id}",))
 
     def _at_end(self, end: moves.AtEnd, scene: Scene, start: float, notes: list[str]) -> Grounding:
         """'put X at the far end of the row': the spot one step past that end of the line."""
