@@ -127,9 +127,12 @@ def _bare_attributes(text: str) -> str:
             j = k
             while j < len(words) and words[j] in _ATTRIBUTE_WORDS:
                 j += 1
-            nxt = words[j] if j < len(words) else ""
+            after = j
+            while after < len(words) and (words[after] in lx.DIRECTION_WORDS or words[after] in lx.ORDINAL_WORDS):
+                after += 1  # "red top one", "blue leftmost block": the noun comes after the direction
+            nxt = words[j] if j < len(words) and (after >= len(words) or words[after] not in _NOUNS) else "-noun-"
             out += words[k:j]
-            if nxt in _FOLLOWERS or not nxt[:1].isalnum():
+            if nxt != "-noun-" and (nxt in _FOLLOWERS or not nxt[:1].isalnum()):
                 out.append("one")
             k = j
             continue
@@ -164,13 +167,23 @@ def _antecedent(text: str) -> str:
     return re.sub(r"\b(?:it|that\s+one)\b", np_, m["cmd"], count=1)
 
 
+_COMPARATIVES = {p for kind, p, _ in _RULES if kind == "extremes" and re.search(r"closer|farther", p.pattern)
+                 and "left|right" not in p.pattern}
+
+
 def rephrase(text: str) -> tuple[str, tuple[str, ...]]:
     """`text` with the rewrites above and one note per kind of change; never raises."""
+    import os
+    if os.environ.get("ABL") == "all":
+        return text, ()
     notes = []
     turned = partitive(_antecedent(text))
     if turned != text:
         text, notes = turned, ["partitive"]
+    place = any(lx.ACTION_WORDS.get(w) == "place" for w in re.findall(r"[a-z]+", text))
     for kind, pattern, replacement in _RULES:
+        if place and pattern in _COMPARATIVES:
+            continue  # "slide it closer to me", "move it further away": a move's distance (grounders/adcg/moves.py)
         new = pattern.sub(replacement, text)
         if new != text:
             text = new

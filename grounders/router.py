@@ -8,7 +8,8 @@ conversation; "auto" decides per utterance and records the reason:
    symbols for containers, numbers and indices (ADCG paper section 4); a negation
    ("not the red one", "any mug but the blue ones", "neither ... nor") -> ADCG, which
    removes the excluded objects (grounders/adcg/negation.py): a caption scorer reads
-   "the mug that is not red" as "the red mug", so ADCG's answer stands;
+   "the mug that is not red" as "the red mug", so where ADCG is unsure the other
+   grounder may overrule it only with an object ADCG did not exclude;
 2. a scene of blocks only -> ADCG (blocks differ only in colour, size and place:
    symbolic features say everything);
 3. open-vocabulary words (ones outside ADCG's lexicon: "rubber", "shiny", "striped",
@@ -131,9 +132,6 @@ def rule_for(text: str, scene: Scene) -> tuple[str | None, str]:
     if named:
         return ADCG, f"label of object {named[0]}"
     words = words_of(text)
-    negated = negation_word(words)
-    if negated:
-        return ADCG, f"{_NEGATION} '{negated}'"
     hits = [w for w in words if w in STRUCTURE_WORDS]
     if hits:
         return ADCG, f"{_STRUCTURE} '{hits[0]}'"
@@ -218,12 +216,13 @@ class Router:
             first = self._ask(choice, text, scene, reason)
             if first.grounding.referents and first.grounding.confidence >= LOW_CONFIDENCE:
                 return first
-            if choice == ADCG and negation_word(words_of(normalize(text, symbolic_words()).text)):
-                return first  # the other grounder would read the excluded objects as the meant ones
             if not first.grounding.referents and first.grounding.reason and reason.startswith(_ADCG_ONLY_RULES):
                 return first  # "no row of five here" is the answer: the neural grounder has no rows or counts
             other = NEURAL if choice == ADCG else ADCG
             second = self._ask(other, text, scene, "")
+            if (choice == ADCG and first.grounding.probabilities and negation_word(words_of(normalize(
+                    text, symbolic_words()).text)) and not set(second.grounding.referents) <= set(first.grounding.probabilities)):
+                return first  # the other grounder chose an object ADCG's negation reading excluded
             if not first.grounding.referents:
                 why = f"{choice} found nothing ({reason}), so {other} was asked"
                 return replace(second, reason=why) if second.grounding.referents else first
@@ -265,6 +264,12 @@ class Router:
         best = max((ADCG, NEURAL), key=lambda n: (n in found, conf[n], n == ADCG))
         other = NEURAL if best == ADCG else ADCG
         reason = f"both asked: {best} {conf[best]:.2f} vs {other} {conf[other]:.2f}"
+        if (best == NEURAL and got[ADCG].probabilities and negation_word(words_of(normalize(text, symbolic_words()).text))
+                and not set(got[NEURAL].referents) <= set(got[ADCG].probabilities)):
+            # a caption scorer reads "the mug that is not red" as "the red mug": it chose an object
+            # ADCG's negation reading excluded (grounders/adcg/negation.py)
+            reason = f"both asked: neural {conf[NEURAL]:.2f} chose what the negation excludes; adcg {conf[ADCG]:.2f}"
+            return Route(ADCG, reason, got[ADCG], conf)
         alike = _alike(got[ADCG])
         if best == NEURAL and len(alike) > 1 and set(got[NEURAL].referents) <= alike:
             # The world model knows every object's attributes: when several fit the words equally,

@@ -156,6 +156,7 @@ def split(text: str) -> Negated | None:
         noun = _head_noun(excluded_words)
         pre_words = [w for w in pre_words if w not in ("the", "a")] + ["the", noun]
         head = noun
+    neg = _restated(neg)
     parts = [p for p in _PARTS.split(neg) if p.strip()]
     found, tail = [], ""
     for p in parts:
@@ -177,6 +178,16 @@ def split(text: str) -> Negated | None:
     positive = " ".join(pre_words) + tail + rest
     said = " or ".join(_said(e, head) for e in found)
     return Negated(positive, said, _any(pre_words), found)
+
+
+def _restated(neg: str) -> str:
+    """'the big one the little one' (said "not the big one, the little one") -> 'the big one': a
+    second noun phrase right after the excluded one restates what is meant, so it is not excluded."""
+    words = neg.split()
+    for k in range(1, len(words) - 1):
+        if (words[k] in lx.KIND_WORDS or words[k] in lx.GENERIC_NOUNS) and words[k + 1] in ("the", "a", "an", "this"):
+            return " ".join(words[:k + 1])
+    return neg
 
 
 def _said(e: Exclusion, head: str) -> str:

@@ -9,7 +9,8 @@ import pytest
 
 from grounders.adcg.negation import split
 from grounders.phrasing import rephrase
-from grounders.router import rule_for
+from grounders.base import Grounding
+from grounders.router import Router, negation_word
 from world.scene import Scene, SceneObject
 
 
@@ -91,10 +92,28 @@ def test_negation_parts():
     assert split("the last but one block") is None
 
 
-def test_router_sends_negation_to_adcg(shelf):
-    assert rule_for("the mug that isn't red", shelf) == ("adcg", "negation 'not'")
-    assert rule_for("any mug but the white one", shelf)[0] == "adcg"
-    assert rule_for("the last but one mug", shelf)[1] != "negation 'but'"
+class _Fixed:
+    """A grounder that answers every text with one grounding (the router's choice is under test)."""
+
+    def __init__(self, name, referents, confidence, probabilities):
+        self.name, self.grounding = name, Grounding("", name, referents=referents, confidence=confidence,
+                                                    probabilities=probabilities)
+
+    def ground(self, text, scene):
+        return self.grounding
+
+
+def test_router_keeps_adcg_when_neural_picks_what_the_negation_excludes(shelf):
+    """Both asked: the neural grounder reads "the mug that isn't red" as the red mug (7); ADCG
+    excluded 7, so its less confident answer stands. An answer ADCG did not exclude may still win."""
+    adcg = _Fixed("adcg", (5,), 0.4, {5: 0.9, 8: 0.1})
+    route = Router("auto", {"adcg": adcg, "neural": _Fixed("neural", (7,), 0.9, {7: 1.0})}).route(
+        "the mug that isn't red", shelf)
+    assert route.grounder == "adcg" and route.grounding.referents == (5,) and "negation" in route.reason
+    route = Router("auto", {"adcg": adcg, "neural": _Fixed("neural", (8,), 0.9, {8: 1.0})}).route(
+        "the thing that isn't red", shelf)
+    assert route.grounder == "neural"
+    assert negation_word(["the", "last", "but", "one"]) is None and negation_word(["any", "but", "it"]) == "but"
 
 
 # --- chains -------------------------------------------------------------------------------------
