@@ -173,9 +173,6 @@ _COMPARATIVES = {p for kind, p, _ in _RULES if kind == "extremes" and re.search(
 
 def rephrase(text: str) -> tuple[str, tuple[str, ...]]:
     """`text` with the rewrites above and one note per kind of change; never raises."""
-    import os
-    if os.environ.get("ABL") == "all":
-        return text, ()
     notes = []
     turned = partitive(_antecedent(text))
     if turned != text:
