@@ -8,8 +8,8 @@ robot's left side (+y) has their left at +x and "near" at +y; the robot's own le
 import pytest
 
 from grounders.adcg.negation import split
-from grounders.phrasing import rephrase
 from grounders.base import Grounding
+from grounders.phrasing import rephrase
 from grounders.router import Router, negation_word
 from world.scene import Scene, SceneObject
 
