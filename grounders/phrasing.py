@@ -51,9 +51,9 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
                             r"(?:\s+(?:side|end|half|edge))?\b"), lambda m: f" on {m[1] or 'the'} {m[2]} "),
     ("hands, sides", re.compile(r"\bon\s+(my|your)\s+(?:(?:own|near)\s+)?(?:side|end|half)(?:\s+of\s+the\s+table)?\b"),
      lambda m: " near me " if m[1] == "my" else " near you "),
-    ("hands, sides", re.compile(r"\b(?:on|at|by)\s+the\s+(?:far|back)\s+(?:side|edge|end|half)(?:\s+of\s+the\s+table)?\b"),
+    ("hands, sides", re.compile(r"\b(?:on|at|by)\s+the\s+(?:far|back)\s+(?:side|edge|half)(?:\s+of\s+the\s+table)?\b"),
      " at the back "),
-    ("hands, sides", re.compile(r"\b(?:on|at|by)\s+the\s+(?:near|front)\s+(?:side|edge|end|half)(?:\s+of\s+the\s+table)?\b"),
+    ("hands, sides", re.compile(r"\b(?:on|at|by)\s+the\s+(?:near|front)\s+(?:side|edge|half)(?:\s+of\s+the\s+table)?\b"),
      " in front "),
     ("hands, sides", re.compile(r"\b(?:on|at|to|toward|towards)\s+(?:the\s+|(my|your)\s+)?(left|right)\s+(?:side|half|edge)"
                                 r"(?:\s+of\s+the\s+table)?\b"), lambda m: f" on {m[1] or 'the'} {m[2]} "),
@@ -68,7 +68,7 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
                              r"the\s+(?:left|right|front|back|middle|centre|center|edge)\b)(?=[a-z0-9])|"
                              r"(?=(?:the|a|an|that|this|those|these|it|them)\s+(?!robot\b|user\b|(?:left|right|front|back|"
                              r"middle|centre|center|edge)\b)))"), " next to "),
-    ("clause verbs", re.compile(r"\b(?:(?:that|which)\s+(?:is\s+|are\s+|'s\s+|s\s+)?|(?<=\s))(?:sitting|standing|stands|sits|lying|"
+    ("clause verbs", re.compile(r"\b(?:(?:that|which)\s+(?:is\s+|are\s+|'s\s+|s\s+)?|(?<=\s)(?<!\bit )(?<!\bthey )(?<!\bthem ))(?:sitting|standing|stands|sits|lying|"
                                 r"lies|resting|rests|placed|located|positioned|situated|sat|stood)\s+(?:(?:right|directly|just|"
                                 r"immediately|exactly|up|down)\s+)?(?=(?:on|upon|atop|under|underneath|beneath|below|above|over|"
                                 r"behind|in\s+front|next|beside|by|near|left|right|between|in|across|to)\b)"), " "),
