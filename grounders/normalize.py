@@ -26,6 +26,7 @@ from rapidfuzz import fuzz, process
 from rapidfuzz.distance import OSA
 
 from grounders import lexicon as lx
+from grounders import viewpoint
 from grounders.discourse import command_only, repair
 from grounders.phrasing import comparisons, rephrase
 from grounders.wordforms import base_form
@@ -120,12 +121,13 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
     """The text a grounder reads, with a note per change (see the module docstring); never raises."""
     if not isinstance(text, str):
         text = "" if text is None else str(text)
+    text, seen = viewpoint.rephrase(text.lower().replace("’", "'"))
     text, context = command_only(text)
     text, repaired = repair(text)
     label_words = {w for lab in labels for w in _TOKEN.findall(str(lab).lower())}
     vocab = frozenset(vocabulary) | label_words  # a misspelt brand ("addidas") corrects to its label
-    raw = _TOKEN.findall(text.lower().replace("’", "'"))
-    notes: list[str] = [n for n in (context, repaired) if n]
+    raw = _TOKEN.findall(text.lower())
+    notes: list[str] = [*seen, *(n for n in (context, repaired) if n)]
     words: list[str] = []
     for w in raw:
         if w in lx.INFORMAL_WORDS and w not in vocab:

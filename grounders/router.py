@@ -5,7 +5,11 @@ conversation; "auto" decides per utterance and records the reason:
 
 1. words for structures (row, column, tower, group, ...), counts ("two", "3") or
    ordinals ("second", "last", "middle ... of") -> ADCG, the grounder with abstract
-   symbols for containers, numbers and indices (ADCG paper section 4);
+   symbols for containers, numbers and indices (ADCG paper section 4); a negation
+   ("not the red one", "any mug but the blue ones", "neither ... nor") -> ADCG, which
+   removes the excluded objects (grounders/adcg/negation.py): a caption scorer reads
+   "the mug that is not red" as "the red mug", so where ADCG is unsure the other
+   grounder may overrule it only with an object ADCG did not exclude;
 2. a scene of blocks only -> ADCG (blocks differ only in colour, size and place:
    symbolic features say everything);
 3. open-vocabulary words (ones outside ADCG's lexicon: "rubber", "shiny", "striped",
@@ -49,8 +53,8 @@ log = logging.getLogger(__name__)
 LOW_CONFIDENCE = 0.5  # below this a rule's choice is checked against the other grounder
 CONFIDENCE_TIE = 0.01  # calibrated confidences this close are a tie, which goes to ADCG (0.998 vs 1.0 says nothing)
 # Rule 1's reasons: what only ADCG's symbols express. A rule-1 "nothing" from ADCG stands (Router.route).
-_STRUCTURE, _COUNT, _ORDINAL = "structure word", "count word", "ordinal word"
-_ADCG_ONLY_RULES = (_STRUCTURE, _COUNT, _ORDINAL)
+_STRUCTURE, _COUNT, _ORDINAL, _NEGATION = "structure word", "count word", "ordinal word", "negation"
+_ADCG_ONLY_RULES = (_STRUCTURE, _COUNT, _ORDINAL, _NEGATION)
 
 STRUCTURE_WORDS = frozenset(
     "row rows line lines column columns col tower towers stack stacks pile piles group groups cluster clusters "
@@ -91,6 +95,18 @@ def symbolic_words() -> frozenset[str]:
 def words_of(text: str) -> list[str]:
     """Lower-case words, matched as whole words (never substrings: 'me' is not in 'metal')."""
     return re.findall(r"[a-z0-9']+", text.lower())
+
+
+def negation_word(words: list[str]) -> str | None:
+    """The first word (or phrase) of `words` that negates part of a description, else None
+    ("but one" counts from an end: "the last but one" is no negation)."""
+    for k, w in enumerate(words):
+        nxt = words[k + 1] if k + 1 < len(words) else ""
+        if w in lexicon.NEGATION_WORDS and not (w == "but" and nxt == "one"):
+            return w
+        if (w, nxt) in lexicon.NEGATION_PHRASES:
+            return f"{w} {nxt}"
+    return None
 
 
 @dataclass(frozen=True)
@@ -206,6 +222,9 @@ class Router:
                 return first  # "no row of five here" is the answer: the neural grounder has no rows or counts
             other = NEURAL if choice == ADCG else ADCG
             second = self._ask(other, text, scene, "")
+            if (choice == ADCG and first.grounding.probabilities and negation_word(words_of(normalize(
+                    text, symbolic_words()).text)) and not set(second.grounding.referents) <= set(first.grounding.probabilities)):
+                return first  # the other grounder chose an object ADCG's negation reading excluded
             if not first.grounding.referents:
                 why = f"{choice} found nothing ({reason}), so {other} was asked"
                 return replace(second, reason=why) if second.grounding.referents else first
@@ -247,6 +266,12 @@ class Router:
         best = max((ADCG, NEURAL), key=lambda n: (n in found, round(conf[n] / CONFIDENCE_TIE), n == ADCG))
         other = NEURAL if best == ADCG else ADCG
         reason = f"both asked: {best} {conf[best]:.2f} vs {other} {conf[other]:.2f}"
+        if (best == NEURAL and got[ADCG].probabilities and negation_word(words_of(normalize(text, symbolic_words()).text))
+                and not set(got[NEURAL].referents) <= set(got[ADCG].probabilities)):
+            # a caption scorer reads "the mug that is not red" as "the red mug": it chose an object
+            # ADCG's negation reading excluded (grounders/adcg/negation.py)
+            reason = f"both asked: neural {conf[NEURAL]:.2f} chose what the negation excludes; adcg {conf[ADCG]:.2f}"
+            return Route(ADCG, reason, got[ADCG], conf)
         alike = _alike(got[ADCG])
         if best == NEURAL and len(alike) > 1 and set(got[NEURAL].referents) <= alike:
             # The world model knows every object's attributes: when several fit the words equally,
@@ -265,5 +290,5 @@ def _alike(grounding: Grounding, share: float = 0.9) -> set[int]:
 
 
 __all__ = ["ADCG", "NEURAL", "AUTO", "GROUNDER_NAMES", "MODES", "DEFAULT_MODE", "STRUCTURE_WORDS", "COUNT_WORDS",
-           "ORDINAL_WORDS", "SYMBOLIC_WORDS", "Route", "Router",
+           "ORDINAL_WORDS", "SYMBOLIC_WORDS", "Route", "Router", "negation_word",
            "rule_for", "symbolic_words", "words_of"]

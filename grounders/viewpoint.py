@@ -1,0 +1,202 @@
+"""Whose view, which landmark and which set, as people say them -> the forms both grounders read.
+
+`rephrase(text)` (lower-case text, punctuation kept) returns the rewritten text and a note per
+kind of change. Run by grounders/normalize.py before anything else, so the router, ADCG and
+the neural grounder read the same words:
+
+    stance         "I'm standing behind you, so ...", "from where I stand", "as you look at me":
+                   where the person stands is the scene's `user`; the clause says nothing more
+    robot's        "the robot's right", "your base", "the robot's side" -> "your right", "you"
+    hands, sides   "left-hand end" -> "left end"; "on my side (of the table)" -> "near me",
+                   "on your side" -> "near you", "on the far side" -> "at the back"
+    extremes       "farthest to your left" -> "your leftmost"; "nearer to you" -> "nearest to you"
+    landmarks      "closest to the tower", "nearest the bowl" -> "next to ...": the nearest to a
+                   landmark, not the nearest to the person (that is "closest to me / you")
+    partitive      "of the two ducks, take the one on my left" -> "take the duck on my left"
+    antecedent     "find the white block, then take the red one nearest to it" -> "... nearest to the white block"
+    from a set     "a block from the long row" -> "a block in the long row"
+    which one      "whichever tower is closest to you" -> "the tower closest to you"
+    clause verbs   "the mug that stands directly behind ...", "the one sitting just above" ->
+                   "the mug behind ...", "the one above": posture verbs and "directly" say no more
+"""
+
+from __future__ import annotations
+
+import re
+
+from grounders import lexicon as lx
+
+_PERSON = r"(?:me|you|u|myself|yourself|the\s+robot|robot|us|the\s+user)"
+_STANCE_VERB = r"(?:standing|stood|sitting|sat|positioned|located|placed|stand|sit|am|'m|m)"
+_PLACE = r"(?:behind|in\s+front\s+of|across|opposite|facing|at|on|to|beside|next\s+to|by|over|around|near)"
+_RULES: list[tuple[str, re.Pattern[str], str]] = [
+    # "i'm standing behind you, so ...", "i am at your left side.", "i'm opposite you"
+    ("stance", re.compile(rf"(?:^|(?<=[.;,!?]))\s*(?:(?:ok|okay|so|now|note|fyi)\s*,?\s*)?(?:from\s+where\s+)?i\s*(?:'m|am|m)?\s*"
+                          rf"(?:{_STANCE_VERB}\s+)?(?:(?:right|over|just)\s+)?{_PLACE}\b[^.;,!?]*?"
+                          rf"(?:you|table|side|robot|base|end|corner|arm)\b[^.;,!?]*(?:[.;,!?]+\s*(?:so\b)?|\s+so\b|$)"), " "),
+    ("stance", re.compile(r"\b(?:from\s+where\s+i\s*(?:'m|am|m)?\s*(?:standing|stand|am|sitting|sit)|as\s+i\s+see\s+(?:it|them)|"
+                          r"the\s+way\s+i\s+see\s+(?:it|them)|from\s+my\s+(?:point\s+of\s+view|perspective|view|viewpoint|angle)|"
+                          r"as\s+(?:i|you)\s+(?:look|looking)\s+at\s+(?:it|them|me|you|the\s+table)|as\s+you\s+face\s+me|"
+                          r"(?:to|from)\s+the\s+robot\s*,?\s*i\s+mean|i\s+mean)\b"), " "),
+    # "from your point of view, robot, which block is farthest to your left": robot's view is said by "your"
+    ("stance", re.compile(r"\bfrom\s+your\s+(?:point\s+of\s+view|perspective|view|viewpoint|side)\b"), " "),
+    ("stance", re.compile(r"\s*[,;:\-\u2014]*\s*\bnot\s+(?:to|from|for|near)\s+(?:me|you|u)\s*(?=[.!?]|$)"), " "),
+    # "..., robot." / "can nearest u robot": the robot addressed, not a landmark
+    ("robot's", re.compile(r"(?:(?<=[,;:\-\u2014])\s*|(?<=\byou )|(?<=\bu )|^)(?:hey\s+)?robot\s*(?=[,.!?;:\-\u2014]|$)"), " "),
+    ("robot's", re.compile(r"\b(?:the\s+)?robot\s*'?s\s+(?:own\s+)?(?:arm\s+)?base\b|\b(?:the\s+)?base\s+of\s+the\s+robot\b|"
+                           r"\byour\s+(?:own\s+)?base\b|\bthe\s+robot\s+base\b"), " you "),
+    ("robot's", re.compile(r"\b(?:the\s+)?robot\s*'?s\b|\byour\s+own\b"), " your "),
+    ("hands, sides", re.compile(r"\b(left|right)\s*-?\s*hand(?:ed)?\b(?!\s+(?:me|it|them|over))"), r" \1 "),
+    ("extremes", re.compile(r"\b(?:nearer|closer|nearest|closest)\s+(?:to\s+)?(?:the\s+|(my|your)\s+)?(left|right)"
+                            r"(?:\s+(?:side|end|half|edge))?\b"), lambda m: f" on {m[1] or 'the'} {m[2]} "),
+    ("hands, sides", re.compile(r"\bon\s+(my|your)\s+(?:(?:own|near)\s+)?(?:side|end|half)(?:\s+of\s+the\s+table)?\b"),
+     lambda m: " near me " if m[1] == "my" else " near you "),
+    ("hands, sides", re.compile(r"\b(?:on|at|by)\s+the\s+(?:far|back)\s+(?:side|edge|half)(?:\s+of\s+the\s+table)?\b"),
+     " at the back "),
+    ("hands, sides", re.compile(r"\b(?:on|at|by)\s+the\s+(?:near|front)\s+(?:side|edge|half)(?:\s+of\s+the\s+table)?\b"),
+     " in front "),
+    ("hands, sides", re.compile(r"\b(?:on|at|to|toward|towards)\s+(?:the\s+|(my|your)\s+)?(left|right)\s+(?:side|half|edge)"
+                                r"(?:\s+of\s+the\s+table)?\b"), lambda m: f" on {m[1] or 'the'} {m[2]} "),
+    ("extremes", re.compile(r"\b(?:(?:the\s+)?(?:farthest|furthest|most)|(?:further|farther|more))\s+(?:to|toward|towards|on)\s+"
+                            r"(?:the\s+)?(my|your)?\s*(left|right)\b"), lambda m: f" on {m[1] or 'the'} {m[2]} "),
+    ("extremes", re.compile(r"\b(?:farthest|furthest|further|farther)\s+(left|right)\b"), r" on the \1 "),
+    ("extremes", re.compile(rf"\b(?:closer|nearer)\s+(?=(?:to\s+)?{_PERSON}\b)"), " nearest "),
+    ("extremes", re.compile(rf"\b(?:farther|further)\s+(?:away\s+)?from\s+(?={_PERSON}\b)"), " farthest from "),
+    ("extremes", re.compile(r"\b(?:farther|further)\s+away\b(?!\s+from)"), " farthest "),
+    # "closest to the tower", "nearest the bowl": a landmark, so the relation is "next to" it
+    ("landmarks", re.compile(rf"\b(?:closest|nearest|closer|nearer)\s+(?:to\s+(?!{_PERSON}\b|my\b|your\b|"
+                             r"the\s+(?:left|right|front|back|middle|centre|center|edge)\b)(?=[a-z0-9])|"
+                             r"(?=(?:the|a|an|that|this|those|these|it|them)\s+(?!robot\b|user\b|(?:left|right|front|back|"
+                             r"middle|centre|center|edge)\b)))"), " next to "),
+    ("clause verbs", re.compile(r"\b(?:(?:that|which)\s+(?:is\s+|are\s+|'s\s+|s\s+)?|(?<=\s)(?<!\bit )(?<!\bthey )(?<!\bthem ))(?:sitting|standing|stands|sits|lying|"
+                                r"lies|resting|rests|placed|located|positioned|situated|sat|stood)\s+(?:(?:right|directly|just|"
+                                r"immediately|exactly|up|down)\s+)?(?=(?:on|upon|atop|under|underneath|beneath|below|above|over|"
+                                r"behind|in\s+front|next|beside|by|near|left|right|between|in|across|to)\b)"), " "),
+    # "whichever tower is closest to you" -> "the tower closest to you"
+    ("which one", re.compile(r"(?:\bwhichever|\bwhich\s+of\s+the|^which)\s+((?:[a-z]+\s+){0,6}?)(?:is|are|s)\s+"), r" the \1that is "),
+    ("clause verbs", re.compile(r"\b(?:directly|immediately|exactly|just|(?<!the )(?<!your )(?<!my )(?<!on )(?<!to )right)\s+(?=(?:on|upon|atop|under|underneath|beneath|below|"
+                                r"above|over|behind|in\s+front|next|beside|between|across)\b)"), ""),
+]
+
+
+_PARTITIVE = re.compile(r"^\s*(?:of|out\s+of|among|amongst|from|between)\s+(?:all\s+)?(?:the|these|those)\s+"
+                        r"(?:(?:two|three|four|five|six|both|several|\d+)\s+)?(?P<np>[a-z ]+?)\s*[,;:\-\u2014]+\s*(?P<cmd>.+)$")
+_ONE = re.compile(r"\b(?P<det>the|that|this)\s+(?P<mods>(?:[a-z]+\s+){0,2}?)one\b(?!\s+of\b)")
+_SINGULAR = {"boxes": "box", "teddies": "teddy", "legos": "lego", "bricks": "brick"}
+
+
+def partitive(text: str) -> str:
+    """'of the two ducks, take the one on my left' -> 'take the duck on my left': the set named
+    first and 'the one' after it; the grammar reads the noun in its place."""
+    m = _PARTITIVE.match(text)
+    if not m:
+        return text
+    words = m["np"].split()
+    k = next((i for i, w in enumerate(words) if (w in lx.KIND_WORDS or w in lx.CONTAINER_WORDS) and w in lx.PLURAL_NOUNS), None)
+    if k is None:
+        return text
+    noun = _SINGULAR.get(words[k], words[k][:-1])
+    adjectives, rest = " ".join(words[:k]), " ".join(words[k + 1:])
+    cmd = m["cmd"]
+    one = _ONE.search(cmd)
+    if one is None:
+        return cmd if noun in cmd or words[k] in cmd else text
+    said = " ".join(w for w in (one["det"], one["mods"].strip(), adjectives, noun, rest) if w)
+    return cmd[:one.start()] + said + cmd[one.end():]
+
+
+_ATTRIBUTE_WORDS = set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS)
+_NOUNS = set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | set(lx.CONTAINER_WORDS)
+# An attribute said as a predicate or in a list keeps its place: "that is red", "red or blue", "not red".
+_PREDICATIVE = {"is", "are", "s", "not", "nor", "or", "neither", "either", "and", "than", "but", "isnt", "were", "was"}
+# What may follow a noun-less attribute for it to name 'one': a relation, a clause, the end ("a label may follow").
+_FOLLOWERS = {w for r in lx.RELATION_WORDS for w in r.split("_")} | set(lx.DIRECTION_WORDS) | {
+    "next", "left", "right", "that", "which", "thats", "then", "please", "pls", "under", "below", "beneath",
+    "underneath", "farthest", "furthest", "closer", "nearer", "sitting", "standing", "there", "here", ""}
+_WORD = re.compile(r"[a-z0-9_']+|[^a-z0-9_'\s]+")
+
+
+def _bare_attributes(text: str) -> str:
+    """'red closest to the black one' -> 'red one closest to the black one', 'left of the blue one
+    next to orange' -> '... next to orange one': a colour or size with no noun names 'one'."""
+    words = _WORD.findall(text)
+    out, k = [], 0
+    while k < len(words):
+        w = words[k]
+        if w in _ATTRIBUTE_WORDS and (not out or out[-1] not in _PREDICATIVE and out[-1] not in _ATTRIBUTE_WORDS):
+            j = k
+            while j < len(words) and words[j] in _ATTRIBUTE_WORDS:
+                j += 1
+            after = j
+            while after < len(words) and (words[after] in lx.DIRECTION_WORDS or words[after] in lx.ORDINAL_WORDS):
+                after += 1  # "red top one", "blue leftmost block": the noun comes after the direction
+            nxt = words[j] if j < len(words) and (after >= len(words) or words[after] not in _NOUNS) else "-noun-"
+            out += words[k:j]
+            if nxt != "-noun-" and (nxt in _FOLLOWERS or not nxt[:1].isalnum()):
+                out.append("one")
+            k = j
+            continue
+        out.append(w)
+        k += 1
+    return " ".join(out)
+_CONTAINERS = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
+# "find the white block, and then take the red block nearest to it": 'it' is the block found first
+_FIND_THEN = re.compile(r"^\s*(?:first\s+)?(?:find|locate|spot|look\s+at|see|there\s+is|there's|there\s+are)\s+(?P<np>[^,;.]+?)"
+                        r"(?:\s+first)?\s*(?:[,;.]+\s*|\s+)(?:and\s+)?(?:then\s+|now\s+)?(?P<cmd>(?:i\s+want|take|pick|grab|get|"
+                        r"give|hand|point|touch|move|put|place|lift)\b.*\b(?:it|that\s+one)\b.*)$")
+# "a block from the long row": a member of it (a count "from the left" stays a count)
+_FROM_CONTAINER = re.compile(rf"\b(?<!away )from\s+(?=(?:the|that|this|whichever)\s+(?:[a-z]+\s+){{0,2}}(?:{_CONTAINERS})\b)")
+
+
+# "the top block of the tower that is closest to you": the clause makes the superlative the tower's
+# ("the block in the column closest to me" is the block's), said as "near you",
+# a region the grammar attaches to the structure (grounders/adcg/phrases.py attach_regions)
+_STRUCTURE_NEAREST = re.compile(rf"\b({_CONTAINERS})\s+(?:(?:that|which)\s+(?:is|are|'s)\s+|that's\s+)(?:the\s+)?"
+                                rf"(?:closest|nearest)\s+(?:to\s+)?(?={_PERSON}\b)")
+
+
+# "top of the red tower": the top one of it (not "on top of", a relation)
+_TOP_OF = re.compile(r"(?<!\bon )(?<!\bon the )(?<!\bonto )\b(?:the\s+)?(top|bottom)\s+(?=of\s+(?:the|that|this|whichever)\b)")
+
+
+def _antecedent(text: str) -> str:
+    m = _FIND_THEN.match(text)
+    if not m:
+        return text
+    np_ = m["np"].strip()
+    return re.sub(r"\b(?:it|that\s+one)\b", np_, m["cmd"], count=1)
+
+
+_COMPARATIVES = {p for kind, p, _ in _RULES if kind == "extremes" and re.search(r"closer|farther", p.pattern)
+                 and "left|right" not in p.pattern}
+
+
+def rephrase(text: str) -> tuple[str, tuple[str, ...]]:
+    """`text` with the rewrites above and one note per kind of change; never raises."""
+    notes = []
+    turned = partitive(_antecedent(text))
+    if turned != text:
+        text, notes = turned, ["partitive"]
+    place = any(lx.ACTION_WORDS.get(w) == "place" for w in re.findall(r"[a-z]+", text))
+    for kind, pattern, replacement in _RULES:
+        if place and pattern in _COMPARATIVES:
+            continue  # "slide it closer to me", "move it further away": a move's distance (grounders/adcg/moves.py)
+        new = pattern.sub(replacement, text)
+        if new != text:
+            text = new
+            if kind not in notes:
+                notes.append(kind)
+    text = _FROM_CONTAINER.sub("in ", text)
+    text = _TOP_OF.sub(r" the \1 one ", text)
+    text = _STRUCTURE_NEAREST.sub(r"\1 near ", text)
+    text = _bare_attributes(text)
+    text = re.sub(r"\s+", " ", text).strip()
+    text = re.sub(r"^(?:[,.;:!?]\s*)+", "", text)
+    turned = partitive(text)  # once more: a stance sentence may have stood before it
+    if turned != text:
+        text = turned
+        notes += [] if "partitive" in notes else ["partitive"]
+    return text, tuple(f"read the {k} words in their plain form" for k in notes)
+
+
+__all__ = ["rephrase", "partitive"]
