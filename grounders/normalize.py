@@ -36,11 +36,20 @@ _TOKEN = re.compile(r"[a-z0-9#]+(?:'[a-z]+)?")
 
 # Words that are never typos: common words, and the words that name a label ("logo" is not "lego").
 _LABEL_WORDS = {w for phrase in lx.LABEL_CUES + lx.LABEL_AFTER for w in phrase} | set(lx.LABEL_NUMBER_NOUNS)
-_PROTECTED = lx.NOT_TYPOS | _LABEL_WORDS
+# The words of measured distances ("a block's width", "5 cm"): grounders/adcg/moves.py reads them.
+_DISTANCE_WORDS = {w for unit in (*lx.DISTANCE_UNITS, *lx.DISTANCE_METRES) for w in unit.split()}
+_PROTECTED = lx.NOT_TYPOS | _LABEL_WORDS | _DISTANCE_WORDS | {"diagonally"}  # "diagonal" is a shape word
 # Besides the grounder's words, a typo may be of a politeness word ("plesae", "thaks", "jsut": dropped
 # after correction), of "which", or of a label word ("numbr", "lable"): none of them names an attribute.
 _EXTRA_TARGETS = frozenset({w for p in lx.FILLER_PHRASES if len(p) == 1 for w in p if len(w) >= 4}
                            | {w for w in _LABEL_WORDS if len(w) >= 4} | {"which", "thanks", "please"})
+
+
+def _is_move(text: str) -> bool:
+    """A place command: its first word a place verb, or "take X and put it ..."."""
+    words = _TOKEN.findall(text)
+    return bool(words) and (lx.ACTION_WORDS.get(words[0]) == "place"
+                            or any(lx.ACTION_WORDS.get(w) == "place" for w in words[1:] if w in ("put", "place", "set")))
 
 
 @dataclass(frozen=True)
@@ -121,7 +130,10 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
     """The text a grounder reads, with a note per change (see the module docstring); never raises."""
     if not isinstance(text, str):
         text = "" if text is None else str(text)
-    text, seen = viewpoint.rephrase(text.lower().replace("’", "'"))
+    text = text.lower().replace("’", "'")
+    # A move's destination words are grounders/adcg/moves.py's to read ("on the far side of it",
+    # "corners touching"): the viewpoint rewrites are for descriptions.
+    text, seen = (text, ()) if _is_move(text) else viewpoint.rephrase(text)
     text, context = command_only(text)
     text, repaired = repair(text)
     label_words = {w for lab in labels for w in _TOKEN.findall(str(lab).lower())}

@@ -93,7 +93,9 @@ class AdcgGrounder:
         ground differently makes the grounding ask, naming the word and its candidates."""
         text = text if isinstance(text, str) else ("" if text is None else str(text))
         said = structure_first(structure_words.statement(partitive(shorthand.arrow(text).lower())))
+        said, tidied = tidy_move(said)  # a move's remarks ("by behind I mean ...") before fillers are dropped
         norm = normalize(said, self._known, [o.label for o in scene.objects if o.label])
+        norm = replace(norm, notes=tuple(tidied) + norm.notes)
         if not norm.unsure:
             g = self._read(norm.text, scene, start, list(norm.notes))
         else:
