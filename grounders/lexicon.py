@@ -66,7 +66,7 @@ ORDINAL_WORDS = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "
                  "10th": 10, "11th": 11, "12th": 12,
                  # counted from the far end: -2 is the one before the last
                  "penultimate": -2, "next_to_last": -2, "second_to_last": -2, "last_but_one": -2,
-                 "third_to_last": -3}
+                 "third_to_last": -3, "fourth_to_last": -4}
 # "the nearest-but-one block of the column": the second counted from that side (not in DIRECTION_WORDS,
 # so the word adds no pull toward the extreme itself).
 BUT_ONE_WORDS = {"nearest_but_one": "front", "closest_but_one": "front", "farthest_but_one": "back",
@@ -83,6 +83,16 @@ EXTENT_WORDS = {"long": "long", "longest": "long", "longer": "long", "tall": "lo
                 "small": "short", "smallest": "short", "smaller": "short", "tiny": "short"}
 # Nouns for a part of a structure or of the table that name a place, not an object ("the right end").
 PLACE_NOUNS = {"end", "ends", "corner", "corners", "side", "edge"}
+# Words for the whole layout ("the top left block of the grid"): every object, so they add nothing
+# (grounders/adcg/board.py); a tower's "level" is one of its blocks ("the second level of the stack").
+LAYOUT_NOUNS = {"grid": "NN", "board": "NN", "layout": "NN", "arrangement": "NN", "setup": "NN", "formation": "NN"}
+LEVEL_NOUNS = {"level": "NN", "levels": "NNS", "layer": "NN", "layers": "NNS", "tier": "NN", "tiers": "NNS",
+               "storey": "NN"}
+# Words of counting from an end that grounders/adcg/counting.py reads ("the one before the last",
+# "counting from the left", "two in from the far end", "no. 2 from the left").
+COUNTING_WORDS = {"counting": "VB", "counted": "VB", "count": "VB", "starting": "VB", "beginning": "VB",
+                  "going": "VB", "before": "IN", "after": "IN", "immediately": "JJ", "no": "NN", "number": "NN",
+                  "nr": "NN"}
 
 # Verbs -> action. Multi-word verbs are joined by the tokenizer ("point_at").
 ACTION_WORDS = {
@@ -105,7 +115,7 @@ MWES = [
     ("next", "to"), ("left", "of"), ("right", "of"), ("close", "to"), ("on", "the", "left", "of"),
     ("on", "the", "right", "of"), ("point", "at"), ("point", "to"), ("show", "me"), ("in", "back", "of"),
     ("away", "from"), ("give", "me"), ("hand", "me"), ("bring", "me"), ("pass", "me"), ("in", "between"),
-    ("next", "to", "last"), ("second", "to", "last"), ("third", "to", "last"), ("last", "but", "one"),
+    ("next", "to", "last"), ("second", "to", "last"), ("third", "to", "last"), ("fourth", "to", "last"), ("last", "but", "one"),
     *((w.split("_")[0], "but", "one") for w in BUT_ONE_WORDS),
 ]
 RELATION_WORDS = {
@@ -143,6 +153,7 @@ FILLER_PHRASES = [
     ("could", "you", "maybe"), ("can", "you", "maybe"), ("would", "you", "mind"), ("if", "you", "can"),
     ("for", "me", "please"), ("real", "quick"), ("pretty", "please"), ("maybe",), ("yo",), ("hi",), ("hello",),
     ("thx",), ("ty",), ("cheers",), ("pleas",), ("thank", "u"), ("kthx",),
+    ("i'd", "like"), ("i", "would", "like"), ("id", "like"),  # "i'd like the second block": a request
 ]
 # Informal spellings and contractions people type -> what the grammar reads (grounders/normalize.py).
 INFORMAL_WORDS = {"gimme": "give me", "lemme": "let me", "u": "you", "ur": "your", "da": "the", "teh": "the",
@@ -196,7 +207,8 @@ CLOSED_TAGS = {
     "it": "PRP", "them": "PRP", "me": "PRP", "you": "PRP", "i": "PRP", "myself": "PRP",
     "my": "PRP$", "your": "PRP$", "its": "PRP$", "up": "RP", "down": "RP",
     "to": "TO", "and": "CC", "whole": "JJ", "entire": "JJ", "other": "JJ", "same": "JJ",
-    "penultimate": "JJ", "next_to_last": "JJ", "second_to_last": "JJ", "third_to_last": "JJ", "last_but_one": "JJ",
+    "penultimate": "JJ", "next_to_last": "JJ", "second_to_last": "JJ", "third_to_last": "JJ", "fourth_to_last": "JJ",
+    "last_but_one": "JJ",
     "horizontal": "JJ", "vertical": "JJ", "end": "NN", "corner": "NN",
     **{w: "JJS" for w in BUT_ONE_WORDS},
 }
@@ -205,7 +217,8 @@ TAGSET = ("DT", "JJ", "JJS", "NN", "NNS", "CD", "IN", "TO", "VB", "RP", "PRP", "
 
 # --- ADCG's vocabulary, as the router and the Grounder protocol read it -------------------------
 VOCABULARY_TABLES = (KIND_WORDS, GENERIC_NOUNS, CONTAINER_WORDS, COLOR_WORDS, SIZE_WORDS, SIZE_SUPERLATIVES,
-                     BUT_ONE_WORDS, ORIENTATION_WORDS, EXTENT_WORDS, PLACE_NOUNS,
+                     BUT_ONE_WORDS, ORIENTATION_WORDS, EXTENT_WORDS, PLACE_NOUNS, LAYOUT_NOUNS, LEVEL_NOUNS,
+                     COUNTING_WORDS,
                      DIRECTION_WORDS, SUPERLATIVE_DIRECTIONS, NUMBER_WORDS, ORDINAL_WORDS, ACTION_WORDS, ME_WORDS,
                      YOU_WORDS, RELATION_WORDS, CLOSED_TAGS)
 
@@ -308,7 +321,8 @@ def ordinal_of(word: str) -> int | None:
 
 __all__ = ["KIND_WORDS", "GENERIC_NOUNS", "PLURAL_NOUNS", "CONTAINER_WORDS", "COLOR_WORDS", "SIZE_WORDS",
            "SIZE_SUPERLATIVES", "DIRECTION_WORDS", "SUPERLATIVE_DIRECTIONS", "OPPOSITE", "NUMBER_WORDS",
-           "ORDINAL_WORDS", "BUT_ONE_WORDS", "ORIENTATION_WORDS", "EXTENT_WORDS", "PLACE_NOUNS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "RELATION_WORDS", "RELATIONS",
+           "ORDINAL_WORDS", "BUT_ONE_WORDS", "ORIENTATION_WORDS", "EXTENT_WORDS", "PLACE_NOUNS", "LAYOUT_NOUNS",
+           "LEVEL_NOUNS", "COUNTING_WORDS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "RELATION_WORDS", "RELATIONS",
            "FILLER_PHRASES", "FUNCTION_WORDS", "CLOSED_TAGS", "CONJUNCTIONS", "TAGSET", "stem", "number_of", "ordinal_of",
            "VOCABULARY_TABLES", "symbol_vocabulary", "SYMBOL_RELATIONS", "SIDE_SYMBOLS", "POSITION_WORDS",
            "POSITION_PHRASES", "DESCRIBED_RELATIONS", "NEXT_TO_SYNONYMS", "SIDE_WORDING", "EXTREME_PHRASES", "POSITION_SYNONYMS",

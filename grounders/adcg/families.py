@@ -435,7 +435,7 @@ FAMILIES: dict[str, tuple[str, Family]] = {
     "attr_plain": ("attribute", attr_plain), "attr_bare": ("attribute", attr_bare), "attr_one": ("attribute", attr_one),
     "size_kind": ("size", size_kind), "size_generic": ("size", size_generic),
     "dir_superlative": ("extreme", dir_superlative), "dir_region": ("extreme", dir_region),
-    "dir_closest": ("extreme", dir_closest), "dir_middle": ("extreme", dir_middle),
+    "dir_closest": ("extreme", dir_closest), "dir_middle": ("extreme", dir_middle), "dir_corner": ("extreme", dir_corner),
     "idx_in": ("container_index", idx_in), "idx_of_n": ("container_index", idx_of_n),
     "idx_from": ("counting", idx_from), "nest_from": ("counting", nest_from),
     "cont_ref": ("container", cont_ref), "cont_whole": ("container", cont_whole),

@@ -124,19 +124,33 @@ def _tied_ranks(geo: Geometry, pool: list[int], direction: str, frame: str) -> d
     return {i: sum(coord[j] > coord[i] + DIR_TIE for j in pool) for i in pool}
 
 
-def _middle(geo: Geometry, pool: list[int], container: Container | None) -> list[int]:
+# Spreads whose smaller is at least this share of the larger make a block (a grid), not a line:
+# its middle is the one nearest the centre of both ("the centre block" of three rows of three).
+GRID_SPREAD = 0.6
+_AXIS_OF = {"left": 0, "right": 0, "front": 1, "back": 1}
+
+
+def _middle(geo: Geometry, pool: list[int], container: Container | None, others=()) -> list[int]:
     """The object(s) "in the middle": a container's middle member (odd counts), else, among 3+
-    scattered objects, the one nearest the centre of their spread along the axis (user's
-    left-right or near-far) where they spread most; two about as near are both returned."""
+    scattered objects, the one nearest the centre of their spread: along the axis the other
+    named directions leave free ("the upper middle block": left-right), else along the axis
+    where they spread most, or on both when they spread about as much (GRID_SPREAD); two about
+    as near are both returned."""
     if container is not None:
         members = list(container.members)
         return [members[len(members) // 2]] if len(members) % 2 == 1 else []
     if len(pool) < 3:
         return []
-    axis = max((0, 1), key=lambda a: max(geo.user[i][a] for i in pool) - min(geo.user[i][a] for i in pool))
-    values = {i: geo.user[i][axis] for i in pool}
-    centre = 0.5 * (max(values.values()) + min(values.values()))
-    off = sorted((abs(v - centre), i) for i, v in values.items())
+    spread = [max(geo.user[i][a] for i in pool) - min(geo.user[i][a] for i in pool) for a in (0, 1)]
+    named = {_AXIS_OF[d] for d, _ in others if d in _AXIS_OF}
+    if len(named) == 1:
+        axes = [1 - named.pop()]
+    elif min(spread) >= GRID_SPREAD * max(spread) and not named:
+        axes = [0, 1]
+    else:
+        axes = [max((0, 1), key=lambda a: spread[a])]
+    centre = [0.5 * (max(geo.user[i][a] for i in pool) + min(geo.user[i][a] for i in pool)) for a in (0, 1)]
+    off = sorted((sum((geo.user[i][a] - centre[a]) ** 2 for a in axes) ** 0.5, i) for i in pool)
     return [i for d, i in off[:2] if d <= off[0][0] + MIDDLE_TIE]
 
 
@@ -151,9 +165,12 @@ def object_features(desc: Description, view: View, geo: Geometry) -> dict[int, d
     if len(view.pool) == 1 and view.pool[0] in out:
         out[view.pool[0]]["o:only_fit"] = 1.0  # the words single it out: "the cup" with one cup
     n = view.number or 1
-    for direction, frame in board_directions(view.directions, view.pool, geo):
+    directions = board_directions(view.directions, view.pool, geo)
+    sides = {d for d, _ in directions if d != "middle"}
+    first_all = set(view.pool) if len(sides) >= 2 and n == 1 else set()
+    for direction, frame in directions:
         if direction == "middle":
-            for i in _middle(geo, view.pool, view.container):
+            for i in _middle(geo, view.pool, view.container, [d for d in directions if d[0] != "middle"]):
                 out[i]["o:dir_middle"] = 1.0
             continue
         for i, rank in _tied_ranks(geo, view.pool, direction, frame).items():
@@ -161,6 +178,10 @@ def object_features(desc: Description, view: View, geo: Geometry) -> dict[int, d
             f["o:dir_rank"] = f.get("o:dir_rank", 0.0) + (1.0 - rank / max(1, len(view.pool) - 1))
             if rank < n:
                 f["o:dir_top_n"] = f.get("o:dir_top_n", 0.0) + 1.0
+            else:
+                first_all.discard(i)
+    for i in first_all:  # "the top left block": first toward every named side at once, a corner
+        out[i]["o:dir_corner"] = 1.0
     if desc.ordinal is not None:
         if view.count_dir is not None:
             (d0, f0), = board_directions([view.count_dir], view.pool, geo)
@@ -331,6 +352,12 @@ def container_wording(desc: Description, children: list[Child], geo: Geometry) -
         if d in ("left", "right", "front", "back"):
             vals = [geo.coord(i, d, fr) for i in geo.ids]
             placed.append((d, fr, sum(vals) / len(vals), max(space.SPREAD_FLOOR, (max(vals) - min(vals)) / 2)))
+        elif d == "middle" and desc.container in ("row", "column"):
+            # "the middle row": the one across the middle of the layout (a row's place is near-far)
+            across = "front" if desc.container == "row" else "left"
+            vals = [geo.coord(i, across, fr) for i in geo.ids]
+            placed.append(("middle", fr, 0.5 * (max(vals) + min(vals)),
+                           max(space.SPREAD_FLOOR, (max(vals) - min(vals)) / 2)))
     conjuncts = frozenset(i for ch in children if not ch.relation and ch.landmark is not None
                           for i in ch.landmark.objects()) if desc.conjunction else None
     return Wording(desc.container, tuple(k for d in member_desc for k in d.kinds),
@@ -366,6 +393,11 @@ def container_features(w: Wording, c: Container, geo: Geometry, shape: dict[str,
         best = max(sizes) if w.extent == "long" else min(sizes)
         f["c:extent_best" if n == best else "c:extent_other"] = 1.0
     for direction, frame, mean, half in w.directions:
+        if direction == "middle":  # 1 across the layout's middle, -1 at its edge (a row's place is near-far)
+            across = "front" if w.container == "row" else "left"
+            centre = sum(geo.coord(i, across, frame) for i in c.members) / n
+            f["c:dir_score"] = f.get("c:dir_score", 0.0) + max(-1.0, 1.0 - 2.0 * abs(centre - mean) / half)
+            continue
         # -1..1 across the scene's own extent, so the more extreme of two right-hand rows wins.
         centre = sum(geo.coord(i, direction, frame) for i in c.members) / n
         f["c:dir_score"] = f.get("c:dir_score", 0.0) + max(-1.0, min(1.0, (centre - mean) / half))

@@ -15,7 +15,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from grounders import lexicon as lx
-from grounders.adcg import calibrate, checks, moves, negation
+from grounders.adcg import board, calibrate, checks, counting, framing, moves, negation
 from grounders.adcg.describe import describe, describe_relation
 from grounders.adcg.model import Model
 from grounders.adcg.scoring import answer_of
@@ -90,7 +90,7 @@ class AdcgGrounder:
         """Normalize (typos, informal words), then read it; a typo whose corrections tie and
         ground differently makes the grounding ask, naming the word and its candidates."""
         text = text if isinstance(text, str) else ("" if text is None else str(text))
-        norm = normalize(structure_first(text.lower()), self._known, [o.label for o in scene.objects if o.label])
+        norm = normalize(structure_first(framing.reframe(text.lower())), self._known, [o.label for o in scene.objects if o.label])
         if not norm.unsure:
             g = self._read(norm.text, scene, start, list(norm.notes))
         else:
@@ -208,7 +208,9 @@ class AdcgGrounder:
 
         Function words the model never saw ("hmm", "which is", "there") carry no attribute; left in,
         they only break the parse, so they are left out, and a note says so."""
-        text = _relative_clause(text)
+        text, read = counting.rewrite(_relative_clause(text))
+        text, board_read = board.rewrite(text)
+        notes = list(notes) + read + board_read
         words = text.split()
         spare = [w for w in words if w in lx.FUNCTION_WORDS and w not in self._known]
         if spare and len(spare) < len(words):

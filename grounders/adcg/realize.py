@@ -15,6 +15,7 @@ import random
 
 from nltk import Tree
 
+from grounders.adcg.features import GRID_SPREAD
 from grounders.adcg.symbols import Container, Geometry, recorded_containers
 from world import space
 
@@ -35,13 +36,14 @@ SUPERLATIVE = {"left": "leftmost", "right": "rightmost", "front": "nearest", "ba
                "top": "top", "bottom": "bottom"}
 # Board words for a person facing the table: the far side is "top" / "upper" / "back" / "far".
 BOARD_WORDS = {"left": ["left"], "right": ["right"], "front": ["front", "near", "bottom", "lower"],
-               "back": ["back", "far", "top", "upper"]}
+               "back": ["back", "far", "top", "upper"], "middle": ["middle", "middle", "centre", "center"]}
 EXTENT_SAY = {"long": {"row": ["long", "longest", "long"], "column": ["long", "longest"],
                        "tower": ["tall", "tallest", "high", "biggest"], "group": ["big", "biggest", "large"]},
               "short": {"row": ["short", "shortest"], "column": ["short", "shortest"],
                         "tower": ["short", "shortest", "small", "low"], "group": ["little", "small", "smallest"]}}
 ORIENTATION_SAY = {"row": "horizontal", "column": "vertical"}
-REGION_WORDS = {"left": [("on", "left"), ("at", "left")], "right": [("on", "right"), ("at", "right")],
+REGION_WORDS = {"middle": [("in", "middle"), ("in", "centre")],
+                "left": [("on", "left"), ("at", "left")], "right": [("on", "right"), ("at", "right")],
                 "front": [("at", "front"), ("in", "front")], "back": [("at", "back"), ("in", "back")]}
 
 
@@ -118,10 +120,12 @@ class Realizer:
         where they spread most, if nearer than any other by MARGIN ("the mug in the middle")."""
         if len(ids) < 3:
             return None
-        axis = max((0, 1), key=lambda a: max(self.geo.user[i][a] for i in ids) - min(self.geo.user[i][a] for i in ids))
-        values = [self.geo.user[i][axis] for i in ids]
-        centre = 0.5 * (max(values) + min(values))
-        (d0, first), (d1, _) = sorted((abs(v - centre), i) for v, i in zip(values, ids))[:2]
+        spread = [max(self.geo.user[i][a] for i in ids) - min(self.geo.user[i][a] for i in ids) for a in (0, 1)]
+        # as features._middle reads it: both axes when they spread about as much (a grid), else the wider
+        axes = [0, 1] if min(spread) >= GRID_SPREAD * max(spread) else [max((0, 1), key=lambda a: spread[a])]
+        centre = [0.5 * (max(self.geo.user[i][a] for i in ids) + min(self.geo.user[i][a] for i in ids)) for a in (0, 1)]
+        off = sorted((sum((self.geo.user[i][a] - centre[a]) ** 2 for a in axes) ** 0.5, i) for i in ids)
+        (d0, first), (d1, _) = off[:2]
         return first if d1 - d0 >= MARGIN else None
 
     def unique_attrs(self, target: int, pool: list[int] | None = None) -> tuple[str | None, str | None] | None:
@@ -253,9 +257,23 @@ class Realizer:
                 return self.pp(prep, self.np_person(who), relation)
         return None
 
+    def _middle_line(self, c: Container, same: list[Container]) -> bool:
+        """Whether row / column `c` of 3+ is the one across the middle of the layout ("the middle row"):
+        its centre nearest the midpoint of every object's spread, clear of the next by the corpus lead."""
+        if c.type not in ("row", "column") or len(same) < 3:
+            return False
+        across = "front" if c.type == "row" else "left"
+        vals = [self.geo.coord(i, across) for i in self.geo.ids]
+        mid = 0.5 * (max(vals) + min(vals))
+        off = sorted((abs(sum(self.geo.coord(i, across) for i in x.members) / len(x.members) - mid), x.key())
+                     for x in same)
+        return off[0][1] == c.key() and off[1][0] - off[0][0] > space.CORPUS_CONTAINER_LEAD
+
     def _container_direction(self, c: Container, same: list[Container]) -> str | None:
         if len(same) < 2:
             return None
+        if self.rng.random() < 0.5 and self._middle_line(c, same):
+            return "middle"
         for direction in self.rng.sample(["left", "right", "front", "back"], 4):
             def centre(x: Container, d=direction) -> float:
                 return sum(self.geo.coord(i, d) for i in x.members) / len(x.members)

@@ -50,6 +50,8 @@ def lexicon_tags() -> dict[str, str]:
     tags.update({w: "IN" for w in lx.RELATION_WORDS})
     tags.update({w: "VB" for w in lx.ACTION_WORDS})
     tags.update(lx.CLOSED_TAGS)
+    for table in (lx.LAYOUT_NOUNS, lx.LEVEL_NOUNS, lx.COUNTING_WORDS):  # read by board.py, counting.py
+        tags.update({w: t for w, t in table.items() if w not in tags})
     return tags
 
 

@@ -1,0 +1,79 @@
+"""Board words for a person facing the table, rewritten into the forms the grammar reads.
+
+For a person at the table its far side is the "top" ("upper", "back") and their own side the
+"bottom" ("lower", "front"): features.py reads top / bottom that way when the objects lie flat.
+People also name corners ("the block in the upper-left corner", "the top right one", "the
+lower left corner of the grid"), the whole layout ("the grid", "the board", "the table") and a
+tower's "levels". `rewrite(text)` puts these in the grammar's forms: a corner becomes two
+direction adjectives on the noun ("the upper left block"), "of the grid" goes (the grid is
+every object), a level is one of the tower's blocks. The words are the lexicon's
+(LAYOUT_NOUNS, LEVEL_NOUNS).
+"""
+
+from __future__ import annotations
+
+import re
+
+from grounders import lexicon as lx
+
+_NOUN = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS), key=len, reverse=True))
+_DEPTH = r"top|upper|bottom|lower|back|far|front|near|rear"
+_SIDE = r"left|right"
+_S = r"[\s-]+"
+_LAYOUT = "|".join(sorted(lx.LAYOUT_NOUNS, key=len, reverse=True))
+_LEVEL = "|".join(sorted(lx.LEVEL_NOUNS, key=len, reverse=True))
+# "upper left", "top-right", "left top", "bottom right hand": depth and side in either order
+_CORNER = rf"(?:very{_S}|far{_S})?(?:(?P<d1>{_DEPTH}){_S}(?P<s1>{_SIDE})|(?P<s2>{_SIDE}){_S}(?P<d2>{_DEPTH}))(?:{_S}hand)?"
+
+
+def _corner_words(m: re.Match) -> str:
+    return f"{m['d1'] or m['d2']} {m['s1'] or m['s2']}"
+
+
+def _corner_np(m: re.Match) -> str:
+    return f"the {_corner_words(m)} {m['pre'] or ''}{m['noun']}"
+
+
+_RULES: list[tuple[re.Pattern, object, str]] = [
+    # "of the grid", "on the board", "in the whole layout": the layout is every object, so it adds nothing
+    (re.compile(rf"\s+(?:of|in|on|across|from) (?:the |this |that )?(?:whole |entire |square |table )?(?:{_LAYOUT})"
+                rf"(?: of (?:{_NOUN}))?\b"), "", "the layout"),
+    # "the grid's top left" -> "the top left"
+    (re.compile(rf"\bthe (?:{_LAYOUT})(?:'s| s) "), "the ", "the layout"),
+    # "the red block in the upper-left corner (of the table)" -> "the upper left red block"
+    (re.compile(rf"\b(?:the|which|what|a|any) (?P<pre>(?:\w+ )*?)(?P<noun>{_NOUN}) (?:(?:that is|that's|which is|is) )?"
+                rf"(?:(?:sitting|standing|lying|placed|located) )?(?:in|at|on|near|by|nearest to|closest to|nearest|closest) "
+                rf"the {_CORNER}(?:{_S}corner)?(?: of the table)?\b"), _corner_np, "a corner"),
+    (re.compile(rf"\b(?:whatever|whichever|anything|something|what)(?: is)?(?: (?:sitting|standing|lying|placed))? "
+                rf"(?:in|at|on|near|by|nearest to|closest to) the {_CORNER}(?:{_S}corner)?(?: of the table)?\b"),
+     lambda m: f"the {_corner_words(m)} one", "a corner"),
+    # "the upper left corner block", "the top-right corner cube" -> "the upper left block"
+    (re.compile(rf"\b(?:the )?{_CORNER}{_S}corner{_S}(?P<pre>)(?P<noun>{_NOUN})\b"), _corner_np, "a corner"),
+    # "the top right corner (of the table)", "top left corner" as the whole noun phrase -> "the top right one"
+    (re.compile(rf"\b(?:the )?{_CORNER}{_S}corner(?: of the table)?\b"), lambda m: f"the {_corner_words(m)} one",
+     "a corner"),
+    # "the top level of the tower", "the second layer" -> "the top one of the tower"
+    (re.compile(rf"\b(?:{_LEVEL})\b"), "one", "a level of a tower"),
+    # "the far side of the table", "the top edge" -> the back: "at the back"
+    (re.compile(r"\b(?:on|at|along|by|near) the (?:far|top|upper|back) (?:side|edge|end)(?: of the table)?\b"),
+     "at the back", "the far side"),
+    (re.compile(r"\b(?:on|at|along|by|near) the (?:near|bottom|lower|front) (?:side|edge|end)(?: of the table)?\b"
+                r"|\bon my side(?: of the table)?\b"), "in front", "the near side"),
+    # "the left-hand block", "on the right hand side" -> "the left block", "on the right"
+    (re.compile(rf"\b(left|right){_S}hand(?:{_S}side)?\b"), r"\1", "a side"),
+]
+
+
+def rewrite(text: str) -> tuple[str, list[str]]:
+    """(text in the forms the grammar reads, a note naming each kind of rewrite applied)."""
+    notes = []
+    for pattern, replacement, what in _RULES:
+        new = pattern.sub(replacement, text)
+        if new != text:
+            notes.append(what)
+            text = new
+    text = re.sub(r"\s+", " ", text).strip()
+    return text, ([f"read board words ({', '.join(dict.fromkeys(notes))}) as: {text!r}"] if notes else [])
+
+
+__all__ = ["rewrite"]

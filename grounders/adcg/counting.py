@@ -1,0 +1,115 @@
+"""People's ways of counting from an end, rewritten into the forms the grammar reads.
+
+"the one before the last", "the second from last", "two in from the far end", "the block second
+from the top", "the 2nd counting from the end nearest me", "no. 2 from the left" all name an
+ordinal counted from one end of a set or a structure; the grammar reads one form of each
+("the next-to-last one", "the second block from the near end"). `rewrite(text)` maps the others
+onto it and returns the notes saying what it read. The words are the lexicon's
+(ORDINAL_WORDS, END_PHRASES); the counting itself is done by the features (features.py).
+"""
+
+from __future__ import annotations
+
+import re
+
+from grounders import lexicon as lx
+
+_ORD_BY_K = {k: w for w, k in lx.ORDINAL_WORDS.items() if 0 < k <= 12 and not w[0].isdigit()}
+_FROM_LAST = {2: "next to last", 3: "third to last", 4: "fourth to last"}
+_ORD = "|".join(sorted((w for w, k in lx.ORDINAL_WORDS.items() if 0 < k <= 12), key=len, reverse=True))
+_NUM = "|".join(sorted([w for w in lx.NUMBER_WORDS if w not in ("both", "pair")] + [str(k) for k in range(1, 13)],
+                       key=len, reverse=True))
+_NOUN = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS), key=len, reverse=True))
+_S = r"[\s-]+"  # people join these words with spaces or hyphens
+_ATTR = "|".join(sorted(set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS), key=len, reverse=True))
+_DIR = "|".join(sorted(lx.DIRECTION_WORDS, key=len, reverse=True))
+_CONTAINERS = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
+
+
+def _k(word: str) -> int:
+    """2 for 'second', '2nd', 'two' or '2'."""
+    return lx.ORDINAL_WORDS.get(word) or lx.NUMBER_WORDS.get(word) or int(word)
+
+
+def _ordinal(k: int) -> str:
+    return _ORD_BY_K.get(k, f"{k}th")
+
+
+def _from_last(k: int) -> str:
+    return "last" if k == 1 else _FROM_LAST.get(k, f"{_ordinal(k)} to last")
+
+
+_RULES: list[tuple[re.Pattern, object, str]] = [
+    # "counting from the left", "counted from", "starting from", "going from": the side counted from
+    (re.compile(r"\b(?:counting|counted|starting|beginning|going|as you count|if you count)\s+(?:from|at)\b"),
+     "from", "counting from"),
+    # "from the left-hand side", "from the left side" -> "from the left"
+    (re.compile(rf"\bfrom the (left|right){_S}(?:hand{_S})?(?:side|edge)\b"), r"from the \1", "side"),
+    # "the end nearest me", "my end", "this end", "the end on my side": the near end (the person's frame)
+    (re.compile(rf"\b(?:the end (?:(?:that is|that's|which is)\s+)?(?:nearest|closest|nearer|closer|near|next)(?: to)? (?:me|us)"
+                rf"|the end (?:on|at|by) my side|the end by me|my end|this end|the end (?:facing|toward|towards) me)\b"),
+     "the near end", "the end nearest you"),
+    (re.compile(r"\bthe end (?:(?:that is|which is)\s+)?(?:farthest|furthest|farther|further) (?:away )?from (?:me|us)\b"
+                r"|\bthe end away from (?:me|us)\b|\bthat end\b"), "the far end", "the end away from you"),
+    # "your end", "the end nearest the robot", "the robot's side": counted from the robot
+    (re.compile(r"\b(?:your end|your side|the end (?:nearest|closest|nearer|closer|near|next)(?: to)? (?:you|the robot)"
+                r"|the robot(?:'s| s)? (?:side|end)|the end (?:on|at|by) (?:your|the robot's) side)\b"),
+     "the robot's end", "the robot's end"),
+    # "the end of the row nearest me" -> "the near end of the row"
+    (re.compile(rf"\bthe end of (the (?:\w+ )?(?:{'|'.join(lx.CONTAINER_WORDS)})) (?:nearest|closest|near)(?: to)? me\b"),
+     r"the near end of \1", "the end nearest you"),
+    # "the second from last", "the 2nd block to last", "the second last", "the third from the end"
+    (re.compile(rf"\b({_ORD}|{_NUM})(?:{_S}({_NOUN}))?{_S}(?:from|to){_S}(?:the{_S})?(?:very{_S})?(?:last|end)\b"
+                rf"(?!{_S}but)"),
+     lambda m: _from_last(_k(m[1])) + (f" {m[2]}" if m[2] else ""), "counted from the last"),
+    (re.compile(rf"\b({_ORD}){_S}last\b(?!{_S}but)"), lambda m: _from_last(_k(m[1])), "counted from the last"),
+    (re.compile(rf"\blast{_S}but{_S}(two|three)\b"), lambda m: _from_last(_k(m[1]) + 1), "counted from the last"),
+    (re.compile(rf"\b(?:one{_S})?but{_S}last\b"), "next to last", "counted from the last"),
+    # "the one (just) before the last (one)" -> "the next to last one"; "the one after the first" -> "the second one"
+    (re.compile(rf"\bthe ((?:\w+ )*?)({_NOUN}) (?:just |right |immediately )?before the (?:very )?last(?: (?:{_NOUN}))?\b"),
+     r"the next to last \1\2", "the one before the last"),
+    (re.compile(rf"\bthe ((?:\w+ )*?)({_NOUN}) (?:just |right |immediately )?after the first(?: (?:{_NOUN}))?\b"),
+     r"the second \1\2", "the one after the first"),
+    # "no. 2 from the left", "number two from the right", "#3 from the top" (a label would have been read already)
+    (re.compile(rf"\b(?:the )?(?:({_NOUN}) )?(?:no\.?|number|nr\.?|num\.?|#)\s*({_NUM})(?= (?:from|counting)\b)"),
+     lambda m: f"the {_ordinal(_k(m[2]))} {m[1] or 'one'}", "a number counted from an end"),
+    # "two in from the far end", "the block two in from the left" -> "the second (block) from ..."
+    (re.compile(rf"\b(?:the )?(?:({_NOUN}) )?({_NUM}|{_ORD}) in from\b"),
+     lambda m: f"the {_ordinal(_k(m[2]))} {m[1] + ' ' if m[1] else ''}from", "counted in from an end"),
+    # "2nd red from left", "middle blue in the bottom row": an ordinal and a colour with no noun -> "the 2nd red one"
+    (re.compile(rf"\b(?:the )?({_ORD}|middle|next to last)((?: (?:{_ATTR}))+)(?= (?:from|in|on|at|of)\b|$)"),
+     r"the \1\2 one", "an ordinal without its noun"),
+    # "from left" -> "from the left"; "in back row" -> "in the back row"
+    (re.compile(r"\bfrom (?=(?:left|right|front|back|top|bottom|far|near)\b)"), "from the ", "a missing article"),
+    (re.compile(rf"\b(in|of|on) ((?:(?:{_DIR}|{_ATTR}) )+(?:{_CONTAINERS}))\b"), r"\1 the \2", "a missing article"),
+    # "3rd from the left back row" -> "3rd from the left in the back row"
+    (re.compile(rf"\b(from the (?:left|right|front|back|top|bottom|far|near)(?: end)?) ((?:(?:{_DIR}|{_ATTR}) )*"
+                rf"(?:{_CONTAINERS}))\b"), r"\1 in the \2", "a missing preposition"),
+    # "next to last on the right" -> "second from the right"
+    (re.compile(r"\b(?:next to last|second to last|penultimate)( one| block| cube)? on the (left|right)\b"),
+     r"second\1 from the \2", "counted from the last"),
+    # "2nd from the end in the far row, right side end" -> "2nd from the right end in the far row"
+    (re.compile(r"\bfrom the end\b(.*?) (left|right|far|near)(?: hand| side)* end$"), r"from the \2 end\1",
+     "which end"),
+    # "far end of the blue line" (no head noun) -> "the one at the far end of the blue line"
+    (re.compile(r"^(?:the )?((?:far|near|left|right|top|bottom|front|back) end) of\b"), r"the one at the \1 of",
+     "an end without its noun"),
+    # "the block second from the top" -> "the second block from the top"
+    (re.compile(rf"\bthe ((?:\w+ )*?)({_NOUN}) (?:(?:that is|that's|which is) )?({_ORD}|next to last|second to last"
+                rf"|third to last) (?=from\b)"), r"the \3 \1\2 ", "an ordinal after its noun"),
+]
+
+
+def rewrite(text: str) -> tuple[str, list[str]]:
+    """(text in the forms the grammar reads, a note per kind of rewrite applied)."""
+    notes = []
+    for pattern, replacement, what in _RULES:
+        new = pattern.sub(replacement, text)
+        if new != text:
+            notes.append(what)
+            text = new
+    text = re.sub(r"\s+", " ", text).strip()
+    return text, ([f"read counting words ({', '.join(dict.fromkeys(notes))}) as: {text!r}"] if notes else [])
+
+
+__all__ = ["rewrite"]

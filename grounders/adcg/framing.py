@@ -1,0 +1,200 @@
+"""Utterances that set the scene before they say what to take, rearranged into one instruction.
+
+People name the structure first and the member after it, in several clauses: "There's a line of
+mugs at the back. Counting from my right, take the second one."; "In the top row, the one
+farthest from me, count in from my left-hand end and take the second block."; "bottom row,
+middle"; "top row far left"; and correct themselves: "take the block that's third from my left -
+no, sorry, second from my left". `reframe(text)` (lower-case text with its punctuation) returns
+comma-separated parts that `grounder.structure_first` joins into one noun phrase:
+
+    sentences            "there's X. S" -> "X, S"; "look at X and take Y" -> "X, take Y"
+    self-corrections     "X - no, sorry, Y" -> X with Y in place of what Y restates
+    counting clauses     "counting from E, take the 2nd block" -> "take the 2nd block from E"
+    appositives          "the top row, the one farthest from me" -> "the top row"; viewpoint
+                         asides ("as I see it from here") go: directions are the person's anyway
+    terse structure-first "bottom row middle" -> "bottom row, the middle one"
+"""
+
+from __future__ import annotations
+
+import re
+
+from grounders import lexicon as lx
+
+_CONTAINER = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
+_NOUN = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | {"item", "items", "stuff"}, key=len,
+                        reverse=True))
+_ORD = "|".join(sorted({w for w, k in lx.ORDINAL_WORDS.items() if k > 0}, key=len, reverse=True))
+_VERBS = "|".join(sorted(lx.ACTION_WORDS, key=len, reverse=True))
+_DASH = re.compile(r"\s*(?:—|–|--|\s-\s)\s*")
+_MARKER = re.compile(r"(?:^|[,;]\s*)(?:(?:no|nope|sorry|wait|oops|actually|rather|or rather|i mean|i meant)"
+                     r"(?:[\s,]+|$))+(?![0-9])")
+_COUNTING = re.compile(r"^(?:and\s+)?(?:counting|count|counted|starting|start|going|beginning)(?:\s+in)?\s+"
+                       r"((?:from|at)\s+.+?)(?:\s+and\s+(.+))?$")
+_LEAD_IN = re.compile(r"^(?:please\s+)?(?:look(?:ing)?\s+at|see|consider|there(?:'s|\s+is|\s+are|'re))\s+")
+_ASIDE = re.compile(r"^(?:as i see|as you see|from where i|from here|from my (?:view|point of view)|as seen from|in my view"
+                    r"|where |running )")
+# "the middle column" right after "the vertical line of blocks in the middle": the same structure again
+_RESTATED = re.compile(rf"^(?:the|that|this)\s+(?:\w+\s+){{0,2}}(?:{_CONTAINER})$")
+_APPOSITIVE = re.compile(r"^(?:which|that)\s+(?:is|'s)\s+|^the ones?\b|^i mean\s+")
+_POSITION = re.compile(rf"^(?:{_ORD}|middle|centre|center|top|bottom|left|right|far|near|last|first|upper|lower|"
+                       r"leftmost|rightmost|nearest|farthest|next|penultimate|\d+(?:st|nd|rd|th))\b")
+_PREP = re.compile(r"\s(?=(?:from|on|in|at|of|counting|closest|nearest|farthest)\b)")
+_POLITE = re.compile(r"[\s,]+(?:pls|please|plz|thanks|thank you|thx|ty|cheers)[\s.!]*$")
+
+
+def _has(pattern: str, text: str) -> bool:
+    return re.search(rf"\b(?:{pattern})\b", text) is not None
+
+
+def _last_match_start(pattern: str, text: str) -> int | None:
+    hits = list(re.finditer(rf"\b(?:{pattern})\b", text))
+    return hits[-1].start() if hits else None
+
+
+def _correct(text: str) -> str:
+    """'X - no, sorry, Y [- rest]' -> X with its last phrase like Y replaced by Y (then the rest)."""
+    parts = _DASH.split(text)
+    marked = [i for i, p in enumerate(parts) if i and _MARKER.match(p)]
+    if marked:  # the correction is the part between the dashes
+        i = marked[0]
+        before, said, rest = ", ".join(parts[:i]), _MARKER.sub("", parts[i], count=1), ", ".join(parts[i + 1:])
+    else:
+        joined = ", ".join(parts)
+        m = _MARKER.search(joined)
+        if m is None or m.start() == 0:
+            return joined
+        before, said, rest = joined[:m.start()], joined[m.end():], ""
+    before, said = before.rstrip(" ,"), said.strip(" ,.")
+    if not said:
+        return before + (", " + rest if rest else "")
+    if _has(_CONTAINER, said) and _has(_CONTAINER, before):
+        at = _determiner_before(before, _last_match_start(_CONTAINER, before))
+    elif _has(_NOUN, said) and _has(_NOUN, before):
+        at = _determiner_before(before, _last_match_start(_NOUN, before))
+    elif re.match(rf"^(?:{_ORD})\b", said) and _has(_ORD, before):
+        at = _last_match_start(_ORD, before)
+    else:
+        at = before.rfind(", ") + 2 if ", " in before else 0
+    return before[:at] + said + (", " + rest if rest else "")
+
+
+def _determiner_before(text: str, index: int | None) -> int:
+    """Where the noun phrase whose noun starts at `index` begins (its determiner and adjectives)."""
+    if index is None:
+        return len(text)
+    words = list(re.finditer(r"\S+", text[:index]))
+    start = index
+    for w in reversed(words):
+        if w.group() in ("the", "a", "an", "that", "this", "my", "your"):
+            return w.start()
+        if w.group() in lx.ACTION_WORDS or w.group() in lx.RELATION_WORDS or w.group().endswith(","):
+            return start
+        start = w.start()
+    return start
+
+
+def _sentences(text: str) -> str:
+    """Sentences and lead-ins as comma parts: "there's a line of mugs. take the second" -> "a line of mugs, take ..."."""
+    sentences = [s.strip() for s in re.split(r"(?<!\bno)[.!?;:]+(?:\s+|$)", text) if s.strip()]
+    out = []
+    for s in sentences:
+        led = _LEAD_IN.sub("", s)
+        if led != s:
+            # "look at the bottom row, the one nearest me, and take the middle block": the "and" starts the command
+            led = re.sub(rf",?\s+and\s+(?=(?:then\s+)?(?:{_VERBS})\b)", ", ", led)
+        out.append(re.sub(r"\s+running\s+[^,]*", "", led))  # "a line running away from me": its type says so
+    return ", ".join(out)
+
+
+def _counting(parts: list[str]) -> list[str]:
+    """Move a counting clause ("counting from my right", "count in from the end and take X") into
+    the command: after its ordinal's noun, as "from ..."."""
+    out: list[str] = []
+    carry = None
+    for part in parts:
+        m = _COUNTING.match(part)
+        if m:
+            origin = re.sub(r"^at\s+", "from ", m[1])
+            if m[2]:
+                out.append(_insert_origin(m[2], origin))
+            elif out and re.search(rf"\b(?:{_ORD})\b", out[-1]) and not _has(_CONTAINER, out[-1]):
+                out[-1] = _insert_origin(out[-1], origin)
+            else:
+                carry = origin
+            continue
+        if carry and re.search(rf"\b(?:{_ORD}|next to last|penultimate)\b", part):
+            part, carry = _insert_origin(part, carry), None
+        out.append(part)
+    return out
+
+
+def _insert_origin(part: str, origin: str) -> str:
+    """'take the second block in the row' + 'from my right' -> 'take the second block from my right in the row'."""
+    m = re.search(rf"\b(?:{_ORD}|next to last|penultimate)\b(?:\s+\w+)*?\s+(?:{_NOUN})\b", part)
+    if m is None:
+        return f"{part} {origin}"
+    return f"{part[:m.end()]} {origin}{part[m.end():]}"
+
+
+def _appositives(parts: list[str]) -> list[str]:
+    """Asides go; "the one ..." after a structure restates it and goes, after an object it narrows it."""
+    out: list[str] = []
+    for part in parts:
+        if _ASIDE.match(part) or (out and _RESTATED.match(part) and _has(_CONTAINER, out[-1])):
+            continue
+        if out and _APPOSITIVE.match(part) and not re.search(rf"\b(?:{_VERBS})\b", part):
+            prev = out[-1]
+            if _has(_CONTAINER, prev) or _has(_CONTAINER, part) or " and " in part or _has(
+                    r"corner|top|bottom|upper|lower|farthest|nearest|leftmost|rightmost", prev):
+                continue
+            out[-1] = f"{prev} {_APPOSITIVE.sub('', part).strip()}"
+            continue
+        out.append(part)
+    return out
+
+
+def _terse(parts: list[str]) -> list[str]:
+    """'bottom row middle' -> ['bottom row', 'the middle one']; a bare member part gets its article and noun."""
+    out: list[str] = []
+    for part in parts:
+        m = re.match(rf"^((?:\w+\s+)*?(?:{_CONTAINER})(?:\s+of\s+(?:{_NOUN}))?)\s+(?!(?:of|in|on|at|from|to|with|that|"
+                     rf"which|nearest|closest|farthest|furthest|and|is|are)\b)(\S.*)$", part)
+        if m and not re.match(rf"^(?:{_VERBS})\b", m[1]) and _POSITION.match(m[2]):
+            out += [m[1], m[2]]
+        else:
+            out.append(part)
+    if len(out) < 2 or not any(_has(_CONTAINER, p) for p in out):
+        return out
+    fixed = []
+    for part in out:
+        if not _has(_CONTAINER, part):
+            part = _member(part)
+        elif not re.match(r"^(?:the|a|an|that|this|in|on|of|at|from|along)\b", part):
+            part = "the " + part
+        fixed.append(part)
+    return fixed
+
+
+def _member(part: str) -> str:
+    """'middle' -> 'the middle one'; 'right end' -> 'the one at the right end'; '2nd from my right' -> 'the 2nd one ...'."""
+    if not _POSITION.match(part):
+        return part
+    end = re.match(r"^(?:the\s+)?((?:far|near|left|right|top|bottom|front|back)(?:\s+(?:hand|side))?)\s+end$", part)
+    if end:
+        return f"the one at the {end[1]} end"
+    if not _has(_NOUN, part):
+        m = _PREP.search(part)
+        part = f"{part[:m.start()]} one{part[m.start():]}" if m else f"{part} one"
+    return "the " + part
+
+
+def reframe(text: str) -> str:
+    """The instruction with its scene-setting clauses in the order structure_first reads (module docstring)."""
+    text = _sentences(_correct(_POLITE.sub("", text.strip())))
+    parts = [p.strip(" .") for p in text.split(",") if p.strip(" .")]
+    parts = _terse(_appositives(_counting(parts)))
+    return ", ".join(parts)
+
+
+__all__ = ["reframe"]
