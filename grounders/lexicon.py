@@ -74,6 +74,8 @@ BUT_ONE_WORDS = {"nearest_but_one": "front", "closest_but_one": "front", "farthe
                  "top_but_one": "top", "highest_but_one": "top", "lowest_but_one": "bottom"}
 # Words that name a container's orientation in the person's view: a row runs across it.
 ORIENTATION_WORDS = {"horizontal": "row", "vertical": "column"}
+# A "line" runs either way: a row or a column, whichever the objects form ("the blue line").
+EITHER_LINE_WORDS = {"line", "lines"}
 # A structure's size, read only on a container noun ("the long line", "the short tower", "the
 # biggest group"): long = most members, short = fewest. On an object they stay sizes.
 EXTENT_WORDS = {"long": "long", "longest": "long", "longer": "long", "tall": "long", "tallest": "long",
@@ -321,7 +323,7 @@ def ordinal_of(word: str) -> int | None:
 
 __all__ = ["KIND_WORDS", "GENERIC_NOUNS", "PLURAL_NOUNS", "CONTAINER_WORDS", "COLOR_WORDS", "SIZE_WORDS",
            "SIZE_SUPERLATIVES", "DIRECTION_WORDS", "SUPERLATIVE_DIRECTIONS", "OPPOSITE", "NUMBER_WORDS",
-           "ORDINAL_WORDS", "BUT_ONE_WORDS", "ORIENTATION_WORDS", "EXTENT_WORDS", "PLACE_NOUNS", "LAYOUT_NOUNS",
+           "ORDINAL_WORDS", "BUT_ONE_WORDS", "ORIENTATION_WORDS", "EITHER_LINE_WORDS", "EXTENT_WORDS", "PLACE_NOUNS", "LAYOUT_NOUNS",
            "LEVEL_NOUNS", "COUNTING_WORDS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "RELATION_WORDS", "RELATIONS",
            "FILLER_PHRASES", "FUNCTION_WORDS", "CLOSED_TAGS", "CONJUNCTIONS", "TAGSET", "stem", "number_of", "ordinal_of",
            "VOCABULARY_TABLES", "symbol_vocabulary", "SYMBOL_RELATIONS", "SIDE_SYMBOLS", "POSITION_WORDS",

@@ -20,7 +20,9 @@ _NOUN = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS), key=len, rev
 _DEPTH = r"top|upper|bottom|lower|back|far|front|near|rear"
 _SIDE = r"left|right"
 _S = r"[\s-]+"
-_LAYOUT = "|".join(sorted(lx.LAYOUT_NOUNS, key=len, reverse=True))
+_CONTAINER = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
+_GRID = "grids?"
+_LAYOUT = "|".join(sorted(set(lx.LAYOUT_NOUNS) - {"grid"}, key=len, reverse=True))
 _LEVEL = "|".join(sorted(lx.LEVEL_NOUNS, key=len, reverse=True))
 # "upper left", "top-right", "left top", "bottom right hand": depth and side in either order
 _CORNER = rf"(?:very{_S}|far{_S})?(?:(?P<d1>{_DEPTH}){_S}(?P<s1>{_SIDE})|(?P<s2>{_SIDE}){_S}(?P<d2>{_DEPTH}))(?:{_S}hand)?"
@@ -35,8 +37,11 @@ def _corner_np(m: re.Match) -> str:
 
 
 _RULES: list[tuple[re.Pattern, object, str]] = [
-    # "of the grid", "on the board", "in the whole layout": the layout is every object, so it adds nothing
-    (re.compile(rf"\s+(?:of|in|on|across|from) (?:the |this |that )?(?:whole |entire |square |table )?(?:{_LAYOUT})"
+    # "of the square grid of blocks": a grid is a group of blocks laid in rows and columns
+    (re.compile(rf"\b(?:of|in|on|across|from) (?:the |this |that )(?:whole |entire |square |big |little |small )?"
+                rf"(?:{_GRID})(?: of (?:{_NOUN}))?\b"), "in the group", "a grid"),
+    # "on the board", "of the whole layout", "of the table layout": the layout is every object, so it adds nothing
+    (re.compile(rf"\s+(?:of|in|on|across|from) (?:the |this |that )?(?:whole |entire |table )?(?:{_LAYOUT})"
                 rf"(?: of (?:{_NOUN}))?\b"), "", "the layout"),
     # "the grid's top left" -> "the top left"
     (re.compile(rf"\bthe (?:{_LAYOUT})(?:'s| s) "), "the ", "the layout"),
@@ -52,6 +57,11 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     # "the top right corner (of the table)", "top left corner" as the whole noun phrase -> "the top right one"
     (re.compile(rf"\b(?:the )?{_CORNER}{_S}corner(?: of the table)?\b"), lambda m: f"the {_corner_words(m)} one",
      "a corner"),
+    # "the row nearest to me" -> "the front row"; "the line farthest from me" -> "the back line"
+    (re.compile(rf"\bthe ((?:\w+ )*?)({_CONTAINER}) (?:(?:that is|which is) )?(?:nearest|closest|nearer|closer)"
+                rf"(?: to)? (?:me|us)\b"), r"the front \1\2", "a structure near you"),
+    (re.compile(rf"\bthe ((?:\w+ )*?)({_CONTAINER}) (?:(?:that is|which is) )?(?:farthest|furthest|farther|further)"
+                rf"(?: away)? from (?:me|us)\b"), r"the back \1\2", "a structure away from you"),
     # "the top level of the tower", "the second layer" -> "the top one of the tower"
     (re.compile(rf"\b(?:{_LEVEL})\b"), "one", "a level of a tower"),
     # "the far side of the table", "the top edge" -> the back: "at the back"

@@ -24,6 +24,7 @@ _S = r"[\s-]+"  # people join these words with spaces or hyphens
 _ATTR = "|".join(sorted(set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS), key=len, reverse=True))
 _DIR = "|".join(sorted(lx.DIRECTION_WORDS, key=len, reverse=True))
 _CONTAINERS = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
+_VERB = "|".join(sorted(lx.ACTION_WORDS, key=len, reverse=True))
 
 
 def _k(word: str) -> int:
@@ -56,7 +57,8 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
                 r"|the robot(?:'s| s)? (?:side|end)|the end (?:on|at|by) (?:your|the robot's) side)\b"),
      "the robot's end", "the robot's end"),
     # "the end of the row nearest me" -> "the near end of the row"
-    (re.compile(rf"\bthe end of (the (?:\w+ )?(?:{'|'.join(lx.CONTAINER_WORDS)})) (?:nearest|closest|near)(?: to)? me\b"),
+    (re.compile(rf"\bthe end of (the (?:\w+ )?(?:{'|'.join(lx.CONTAINER_WORDS)})) (?:(?:that is|which is) )?"
+                rf"(?:nearest|closest|near)(?: to)? me\b"),
      r"the near end of \1", "the end nearest you"),
     # "the second from last", "the 2nd block to last", "the second last", "the third from the end"
     (re.compile(rf"\b({_ORD}|{_NUM})(?:{_S}({_NOUN}))?{_S}(?:from|to){_S}(?:the{_S})?(?:very{_S})?(?:last|end)\b"
@@ -79,6 +81,9 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     # "2nd red from left", "middle blue in the bottom row": an ordinal and a colour with no noun -> "the 2nd red one"
     (re.compile(rf"\b(?:the )?({_ORD}|middle|next to last)((?: (?:{_ATTR}))+)(?= (?:from|in|on|at|of)\b|$)"),
      r"the \1\2 one", "an ordinal without its noun"),
+    # "3rd from the left", "grab 2nd in the row": an ordinal with no noun and no article -> "the 3rd one"
+    (re.compile(rf"(^|\b(?:{_VERB}) )({_ORD})(?= (?:from|in|on|of|at)\b)"), r"\1the \2 one", "an ordinal without its noun"),
+    (re.compile(rf"\bthe ({_ORD}) (?=(?:from|in|on|of|at)\b)"), r"the \1 one ", "an ordinal without its noun"),
     # "from left" -> "from the left"; "in back row" -> "in the back row"
     (re.compile(r"\bfrom (?=(?:left|right|front|back|top|bottom|far|near)\b)"), "from the ", "a missing article"),
     (re.compile(rf"\b(in|of|on) ((?:(?:{_DIR}|{_ATTR}) )+(?:{_CONTAINERS}))\b"), r"\1 the \2", "a missing article"),

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from grounders import lexicon as lx
 from grounders.adcg.groundings import Description, G
 from grounders.adcg.pairs import between_features, conjunct_features
-from grounders.adcg.symbols import Container, Geometry, line_fit, regular
+from grounders.adcg.symbols import Container, Geometry, adcg_containers, line_fit, regular
 from world import space
 from world.space import DIR_TIE, LINE_TOLERANCE, MIDDLE_TIE
 
@@ -81,7 +81,9 @@ def make_view(desc: Description, children: list[Child], geo: Geometry) -> View:
         elif ch.relation == "between" and lm.kind in ("container", "objs"):
             landmarks.append(("between", lm))
         elif lm.kind == "container" and ch.relation in ("in", "of", "on", "at"):
-            container = lm.value
+            # "the second block in the left column of the grid": the smaller structure, inside the other
+            if container is None or len(lm.value.members) < len(container.members):
+                container = lm.value
         elif lm.kind in ("obj", "objs"):
             landmarks.append((ch.relation, lm))
     if count_dir is None and desc.count_from is not None:
@@ -107,14 +109,36 @@ BOARD = {"top": "back", "bottom": "front"}
 
 
 def board_directions(directions, pool: list[int], geo: Geometry) -> list[tuple[str, str]]:
-    """Top / bottom in the board sense when the candidates lie flat (heights within BOARD_FLAT_Z):
-    for a person facing the table "the top row" and "the upper left block" are the far ones."""
+    """Top / bottom in the board sense when the candidates lie flat (heights within BOARD_FLAT_Z) or
+    with a side ("the upper left block": a corner): for a person facing the table "the top row" and
+    "the upper left block" are the far ones."""
     if not any(d in BOARD for d, _ in directions) or not pool:
         return list(directions)
     zs = [geo.z[i] for i in pool]
-    if max(zs) - min(zs) >= space.BOARD_FLAT_Z:
+    corner = any(d in ("left", "right") for d, _ in directions)  # "the top left block": a corner of the table
+    if max(zs) - min(zs) >= space.BOARD_FLAT_Z and not corner:
         return list(directions)
     return [(BOARD.get(d, d), f) for d, f in directions]
+
+
+CORNER_TIE = 0.1  # of the pool's spread: objects this close to the farthest into a corner are all in it
+
+
+def _corner(geo: Geometry, pool: list[int], directions: list[tuple[str, str]]) -> list[int]:
+    """The object(s) farthest into the corner two or more named sides make ("the top left block"):
+    the largest sum of each side's coordinate scaled to 0..1 over the pool, ties within CORNER_TIE.
+    A hand-laid grid's corner block is rarely first toward both sides by a clear margin."""
+    sides = list(dict.fromkeys((d, f) for d, f in directions if d in _AXIS_OF))
+    if len({_AXIS_OF[d] for d, _ in sides}) < 2 or len(pool) < 2:
+        return []
+    score = dict.fromkeys(pool, 0.0)
+    for d, f in sides:
+        vals = {i: geo.coord(i, d, f) for i in pool}
+        lo, hi = min(vals.values()), max(vals.values())
+        for i in pool:
+            score[i] += (vals[i] - lo) / (hi - lo) if hi - lo > DIR_TIE else 1.0
+    best = max(score.values())
+    return [i for i in pool if score[i] >= best - CORNER_TIE]
 
 
 def _tied_ranks(geo: Geometry, pool: list[int], direction: str, frame: str) -> dict[int, int]:
@@ -166,22 +190,27 @@ def object_features(desc: Description, view: View, geo: Geometry) -> dict[int, d
         out[view.pool[0]]["o:only_fit"] = 1.0  # the words single it out: "the cup" with one cup
     n = view.number or 1
     directions = board_directions(view.directions, view.pool, geo)
-    sides = {d for d, _ in directions if d != "middle"}
-    first_all = set(view.pool) if len(sides) >= 2 and n == 1 else set()
+    corner = set(_corner(geo, view.pool, directions)) if n == 1 else set()
+    for i in corner:
+        out[i]["o:dir_corner"] = 1.0
+    met: dict[int, int] = {}  # how many of the named directions each object is first toward
     for direction, frame in directions:
         if direction == "middle":
             for i in _middle(geo, view.pool, view.container, [d for d in directions if d[0] != "middle"]):
                 out[i]["o:dir_middle"] = 1.0
+                met[i] = met.get(i, 0) + 1
             continue
         for i, rank in _tied_ranks(geo, view.pool, direction, frame).items():
             f = out[i]
             f["o:dir_rank"] = f.get("o:dir_rank", 0.0) + (1.0 - rank / max(1, len(view.pool) - 1))
             if rank < n:
                 f["o:dir_top_n"] = f.get("o:dir_top_n", 0.0) + 1.0
-            else:
-                first_all.discard(i)
-    for i in first_all:  # "the top left block": first toward every named side at once, a corner
-        out[i]["o:dir_corner"] = 1.0
+                met[i] = met.get(i, 0) + 1
+    if n == 1 and len(set(directions)) >= 2:
+        # "the top left block": first toward one named side only is not the corner (nor "the upper middle")
+        for i, k in met.items():
+            if i not in corner and k < len(set(directions)):
+                out[i]["o:dir_partial"] = 1.0
     if desc.ordinal is not None:
         if view.count_dir is not None:
             (d0, f0), = board_directions([view.count_dir], view.pool, geo)
@@ -337,6 +366,18 @@ class Wording:
     directions: tuple[tuple[str, str, float, float], ...]  # direction, frame, scene mean and half-spread
     conjuncts: frozenset[int] | None = None  # a conjunction's: the objects its conjuncts grounded to
     extent: str | None = None  # "long" / "short": the container with the most / fewest members
+    either_line: bool = False  # "the line": a row or a column
+
+
+def _line_centres(geo: Geometry, ctype: str, frame: str) -> list[float]:
+    """Where the scene's rows (or columns) lie across their run: each one's mean near-far (or
+    left-right) place, over every row (column) of 3+ the objects form; computed once per scene."""
+    cache = geo.__dict__.setdefault("_line_centres", {})
+    if (ctype, frame) not in cache:
+        across = "front" if ctype == "row" else "left"
+        cache[(ctype, frame)] = [sum(geo.coord(i, across, frame) for i in c.members) / len(c.members)
+                                 for c in adcg_containers(geo.ids, geo) if c.type == ctype and len(c.members) >= 3]
+    return cache[(ctype, frame)]
 
 
 def container_wording(desc: Description, children: list[Child], geo: Geometry) -> Wording:
@@ -353,16 +394,16 @@ def container_wording(desc: Description, children: list[Child], geo: Geometry) -
             vals = [geo.coord(i, d, fr) for i in geo.ids]
             placed.append((d, fr, sum(vals) / len(vals), max(space.SPREAD_FLOOR, (max(vals) - min(vals)) / 2)))
         elif d == "middle" and desc.container in ("row", "column"):
-            # "the middle row": the one across the middle of the layout (a row's place is near-far)
-            across = "front" if desc.container == "row" else "left"
-            vals = [geo.coord(i, across, fr) for i in geo.ids]
-            placed.append(("middle", fr, 0.5 * (max(vals) + min(vals)),
-                           max(space.SPREAD_FLOOR, (max(vals) - min(vals)) / 2)))
+            # "the middle row": the one across the middle of the rows (a row's place is near-far)
+            vals = _line_centres(geo, desc.container, fr)
+            if vals:
+                placed.append(("middle", fr, 0.5 * (max(vals) + min(vals)),
+                               max(space.SPREAD_FLOOR, (max(vals) - min(vals)) / 2)))
     conjuncts = frozenset(i for ch in children if not ch.relation and ch.landmark is not None
                           for i in ch.landmark.objects()) if desc.conjunction else None
     return Wording(desc.container, tuple(k for d in member_desc for k in d.kinds),
                    tuple(k for d in member_desc for k in d.colors), numbers[0] if numbers else None, tuple(placed),
-                   conjuncts, desc.extent)
+                   conjuncts, desc.extent, desc.either_line)
 
 
 def container_features(w: Wording, c: Container, geo: Geometry, shape: dict[str, float]) -> dict[str, float]:
@@ -375,7 +416,7 @@ def container_features(w: Wording, c: Container, geo: Geometry, shape: dict[str,
         same = frozenset(c.members) == w.conjuncts
         return {"c:conj:bias": 1.0, f"c:conj:{c.type}": 1.0, ("c:conj:members" if same else "c:conj:other"): 1.0}
     f = dict(shape)
-    if w.container == c.type:
+    if w.container == c.type or (w.either_line and c.type in ("row", "column")):
         f["c:lex_match"] = 1.0
     elif w.container:
         f["c:lex_mismatch"] = 1.0

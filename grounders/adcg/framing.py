@@ -39,7 +39,7 @@ _RESTATED = re.compile(rf"^(?:the|that|this)\s+(?:\w+\s+){{0,2}}(?:{_CONTAINER})
 _APPOSITIVE = re.compile(r"^(?:which|that)\s+(?:is|'s)\s+|^the ones?\b|^i mean\s+")
 _POSITION = re.compile(rf"^(?:{_ORD}|middle|centre|center|top|bottom|left|right|far|near|last|first|upper|lower|"
                        r"leftmost|rightmost|nearest|farthest|next|penultimate|\d+(?:st|nd|rd|th))\b")
-_PREP = re.compile(r"\s(?=(?:from|on|in|at|of|counting|closest|nearest|farthest)\b)")
+_PREP = re.compile(r"\s(?=(?:from|frm|on|in|at|of|counting|closest|nearest|farthest)\b)")
 _POLITE = re.compile(r"[\s,]+(?:pls|please|plz|thanks|thank you|thx|ty|cheers)[\s.!]*$")
 
 
@@ -94,6 +94,9 @@ def _determiner_before(text: str, index: int | None) -> int:
     return start
 
 
+_OF_STUFF = re.compile(rf"\b({_CONTAINER})\s+of\s+(?:stuff|things|objects|items)\b")
+
+
 def _sentences(text: str) -> str:
     """Sentences and lead-ins as comma parts: "there's a line of mugs. take the second" -> "a line of mugs, take ..."."""
     sentences = [s.strip() for s in re.split(r"(?<!\bno)[.!?;:]+(?:\s+|$)", text) if s.strip()]
@@ -138,13 +141,17 @@ def _insert_origin(part: str, origin: str) -> str:
 
 
 def _appositives(parts: list[str]) -> list[str]:
-    """Asides go; "the one ..." after a structure restates it and goes, after an object it narrows it."""
+    """Asides go; "the one ..." after a structure restates it and goes (unless it is the last part:
+    "upper left group, the far one" names the member), after an object it narrows it."""
     out: list[str] = []
-    for part in parts:
+    for k, part in enumerate(parts):
         if _ASIDE.match(part) or (out and _RESTATED.match(part) and _has(_CONTAINER, out[-1])):
             continue
         if out and _APPOSITIVE.match(part) and not re.search(rf"\b(?:{_VERBS})\b", part):
             prev = out[-1]
+            if _has(_CONTAINER, prev) and k == len(parts) - 1 and part.startswith("the one"):
+                out.append(part)
+                continue
             if _has(_CONTAINER, prev) or _has(_CONTAINER, part) or " and " in part or _has(
                     r"corner|top|bottom|upper|lower|farthest|nearest|leftmost|rightmost", prev):
                 continue
@@ -176,6 +183,28 @@ def _terse(parts: list[str]) -> list[str]:
     return fixed
 
 
+_PLURAL_KIND = "|".join(sorted((w for w in lx.KIND_WORDS if w in lx.PLURAL_NOUNS), key=len, reverse=True))
+_SET = re.compile(rf"^(?:the\s+|all\s+the\s+)?((?:\w+\s+)*?)({_PLURAL_KIND})((?:\s+(?:in|at|on)\s+the\s+\w+)?)$")
+
+
+def _set_first(parts: list[str]) -> list[str]:
+    """'cans in the back, 2nd from right' -> 'the 2nd can from right in the back': a set, then its member."""
+    if len(parts) != 2:
+        return parts
+    m = _SET.match(parts[0])
+    member = re.sub(r"^the\s+", "", parts[1])
+    if m is None or not _POSITION.match(member) or _has(_CONTAINER, member):
+        return parts
+    noun = f"{m[1]}{lx.KIND_WORDS[m[2]]}"
+    if re.search(r"\bone\b", member):  # "the red blocks, the last one" -> "the last red block"
+        return [re.sub(r"^(?:the\s+)?", "the ", re.sub(r"\bone\b", noun, member, count=1)) + m[3]]
+    if _has(_NOUN, member):
+        return parts
+    at = _PREP.search(member)
+    said = f"{member[:at.start()]} {noun}{member[at.start():]}" if at else f"{member} {noun}"
+    return [f"the {said}{m[3]}"]
+
+
 def _member(part: str) -> str:
     """'middle' -> 'the middle one'; 'right end' -> 'the one at the right end'; '2nd from my right' -> 'the 2nd one ...'."""
     if not _POSITION.match(part):
@@ -189,11 +218,16 @@ def _member(part: str) -> str:
     return "the " + part
 
 
+_WHICH_END = re.compile(r"\bfrom the end\b(.*?),?\s+(?:the\s+|on the\s+)?(\w+)(?:[\s-]+(?:hand|side))*\s+end\s*$")
+
+
 def reframe(text: str) -> str:
     """The instruction with its scene-setting clauses in the order structure_first reads (module docstring)."""
-    text = _sentences(_correct(_POLITE.sub("", text.strip())))
+    text = _sentences(_correct(_OF_STUFF.sub(r"\1", _POLITE.sub("", text.strip()))))
+    # "2nd from the end in the far row, right side end": which end, said last
+    text = _WHICH_END.sub(r"from the \2 end\1", text)
     parts = [p.strip(" .") for p in text.split(",") if p.strip(" .")]
-    parts = _terse(_appositives(_counting(parts)))
+    parts = _set_first(_terse(_appositives(_counting(parts))))
     return ", ".join(parts)
 
 

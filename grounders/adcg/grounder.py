@@ -109,6 +109,10 @@ class AdcgGrounder:
         """Labels, then negation, then a move by a distance, else one plain parse and search."""
         marked = mark_labels(text, scene)
         text, notes = marked.text, notes + list(marked.notes)
+        # people's counting and board words in the grammar's forms, before "but" ("the last but two") reads as an exception
+        text, read = counting.rewrite(text)
+        text, board_read = board.rewrite(text)
+        notes += read + board_read
         if negation.in_destination(text):
             g = self._core(text, scene, start, notes)
             return replace(g, ambiguous=True, confidence=0.0,
@@ -208,9 +212,7 @@ class AdcgGrounder:
 
         Function words the model never saw ("hmm", "which is", "there") carry no attribute; left in,
         they only break the parse, so they are left out, and a note says so."""
-        text, read = counting.rewrite(_relative_clause(text))
-        text, board_read = board.rewrite(text)
-        notes = list(notes) + read + board_read
+        text = _relative_clause(text)
         words = text.split()
         spare = [w for w in words if w in lx.FUNCTION_WORDS and w not in self._known]
         if spare and len(spare) < len(words):
@@ -397,6 +399,9 @@ def _missing_structure(best: Hyp | None) -> str | None:
         turned = [ORIENTATION_WORDS[w] for w in h.phrase.words if w in ORIENTATION_WORDS]
         if turned and named[-1] in ("row", "column"):
             named[-1] = turned[-1]  # "the vertical line" names a column
+        elif named[-1] == "row" and h.g.kind == "container" and h.g.value.type == "column" and any(
+                w in lx.EITHER_LINE_WORDS for w in h.phrase.words):
+            named[-1] = "column"  # "the blue line" may run toward the person
         if h.g.kind != "container" or h.g.value.type != named[-1]:
             return h.phrase.text()
         stated = [n for c in h.walk() if c.phrase.label == "NP" for n in map(number_of, c.phrase.words) if n]

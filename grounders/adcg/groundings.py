@@ -96,6 +96,7 @@ class Description:
     conjunction: bool = False  # "the red block and the blue block": the phrase names its conjuncts together
     extent: str | None = None  # "long" / "short": a container's size word ("the short tower")
     count_from: str | None = None  # "the nearest-but-one": counted (ordinal 2) from this side
+    either_line: bool = False  # "the line": a row or a column, whichever the objects form
 
     @property
     def has_noun(self) -> bool:
@@ -151,10 +152,12 @@ def describe_words(words: tuple[str, ...], tags: tuple[str, ...]) -> Description
     orientation = [lx.ORIENTATION_WORDS[w] for w in words if w in lx.ORIENTATION_WORDS]
     if orientation and d["container"] in ("row", "column"):
         d["container"] = orientation[-1]  # "the vertical line": a column
+    either = not orientation and d["container"] == "row" and any(w in lx.EITHER_LINE_WORDS for w in words)
     return Description(tuple(kinds), tuple(colors), tuple(sizes), d["size_superlative"], tuple(dirs), d["ordinal"],
                        d["number"], d["container"], d["generic"], d["plural"], d["person"], d["pronoun"],
                        tuple(lx.stem(w) for w in words),
-                       any(w in lx.CONJUNCTIONS and t == "CC" for w, t in zip(words, tags)), extent, count_from)
+                       any(w in lx.CONJUNCTIONS and t == "CC" for w, t in zip(words, tags)), extent, count_from,
+                       either)
 
 
 __all__ = ["G", "parse_key", "Description", "describe_words"]
