@@ -65,9 +65,9 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     # "the top level of the tower", "the second layer" -> "the top one of the tower"
     (re.compile(rf"\b(?:{_LEVEL})\b"), "one", "a level of a tower"),
     # "the far side of the table", "the top edge" -> the back: "at the back"
-    (re.compile(r"\b(?:on|at|along|by|near) the (?:far|top|upper|back) (?:side|edge|end)(?: of the table)?\b"),
+    (re.compile(r"\b(?:on|at|along|by|near) the (?:far|top|upper|back) (?:side|edge)(?: of the table)?(?! of)\b"),
      "at the back", "the far side"),
-    (re.compile(r"\b(?:on|at|along|by|near) the (?:near|bottom|lower|front) (?:side|edge|end)(?: of the table)?\b"
+    (re.compile(r"\b(?:on|at|along|by|near) the (?:near|bottom|lower|front) (?:side|edge)(?: of the table)?(?! of)\b"
                 r"|\bon my side(?: of the table)?\b"), "in front", "the near side"),
     # "the left-hand block", "on the right hand side" -> "the left block", "on the right"
     (re.compile(rf"\b(left|right){_S}hand(?:{_S}side)?\b"), r"\1", "a side"),

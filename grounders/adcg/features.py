@@ -141,6 +141,24 @@ def _corner(geo: Geometry, pool: list[int], directions: list[tuple[str, str]]) -
     return [i for i in pool if score[i] >= best - CORNER_TIE]
 
 
+def _joint(geo: Geometry, view: View, directions: list[tuple[str, str]]) -> set[int] | None:
+    """The objects the named directions pick together, when they are two or more ("the top left
+    block": the corner; "the upper middle block": the middle of the top ones), else None; None too
+    when none fits them all, so each direction counts alone."""
+    sides = [d for d in dict.fromkeys(directions) if d[0] in _AXIS_OF]
+    middle = any(d == "middle" for d, _ in directions)
+    if len(sides) + middle < 2:
+        return None
+    if len({_AXIS_OF[d] for d, _ in sides}) >= 2:
+        found = set(_corner(geo, view.pool, sides))
+    else:
+        ranks = [_tied_ranks(geo, view.pool, d, f) for d, f in sides]
+        found = {i for i in view.pool if all(r[i] == 0 for r in ranks)}
+    if middle:
+        found &= set(_middle(geo, view.pool, view.container, sides))
+    return found or None
+
+
 def _tied_ranks(geo: Geometry, pool: list[int], direction: str, frame: str) -> dict[int, int]:
     """Each object's rank toward `direction`: how many are ahead of it by more than DIR_TIE, so two
     mugs side by side across the user's view are both "the one on the left" and the dialog asks."""
@@ -190,27 +208,21 @@ def object_features(desc: Description, view: View, geo: Geometry) -> dict[int, d
         out[view.pool[0]]["o:only_fit"] = 1.0  # the words single it out: "the cup" with one cup
     n = view.number or 1
     directions = board_directions(view.directions, view.pool, geo)
-    corner = set(_corner(geo, view.pool, directions)) if n == 1 else set()
-    for i in corner:
-        out[i]["o:dir_corner"] = 1.0
-    met: dict[int, int] = {}  # how many of the named directions each object is first toward
+    joint = _joint(geo, view, directions) if n == 1 else None
+    for i in joint or ():
+        if len({_AXIS_OF.get(d) for d, _ in directions if d in _AXIS_OF}) >= 2:
+            out[i]["o:dir_corner"] = 1.0
     for direction, frame in directions:
         if direction == "middle":
-            for i in _middle(geo, view.pool, view.container, [d for d in directions if d[0] != "middle"]):
+            for i in joint or _middle(geo, view.pool, view.container, [d for d in directions if d[0] != "middle"]):
                 out[i]["o:dir_middle"] = 1.0
-                met[i] = met.get(i, 0) + 1
             continue
         for i, rank in _tied_ranks(geo, view.pool, direction, frame).items():
             f = out[i]
             f["o:dir_rank"] = f.get("o:dir_rank", 0.0) + (1.0 - rank / max(1, len(view.pool) - 1))
-            if rank < n:
+            # with two or more named directions "first" means first into the place they name together
+            if (rank < n) if joint is None else (i in joint):
                 f["o:dir_top_n"] = f.get("o:dir_top_n", 0.0) + 1.0
-                met[i] = met.get(i, 0) + 1
-    if n == 1 and len(set(directions)) >= 2:
-        # "the top left block": first toward one named side only is not the corner (nor "the upper middle")
-        for i, k in met.items():
-            if i not in corner and k < len(set(directions)):
-                out[i]["o:dir_partial"] = 1.0
     if desc.ordinal is not None:
         if view.count_dir is not None:
             (d0, f0), = board_directions([view.count_dir], view.pool, geo)

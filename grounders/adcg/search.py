@@ -184,14 +184,19 @@ class _Run:
         return [hyp(G("obj", i), p) for i, p in ranked[: self.cfg.beam]]
 
     def _containers(self, desc, children, p_obj: dict[int, float], number: int | None) -> list[tuple[float, Container]]:
+        wording = container_wording(desc, children, self.geo)
+        # "the orange row", "the blue line": a stated colour is the members' own (never overridden)
+        colored = set(wording.colors) if wording.colors and wording.conjuncts is None else None
         if self.cfg.mode == "dcg":
-            space = (Container(t, self.geo.order(t, s)) for s in dcg_subsets(self.geo.ids) for t in CONTAINER_TYPES)
+            space = (Container(t, self.geo.order(t, s)) for s in dcg_subsets(self.geo.ids) for t in CONTAINER_TYPES
+                     if colored is None or all(self.geo.obj[i].color in colored for i in s))
         else:
             seed = [i for i, p in p_obj.items() if p >= self.cfg.threshold]
             if number and len(seed) < number:
                 seed = [i for i, _ in sorted(p_obj.items(), key=lambda kv: -kv[1])[:number]]
+            if colored is not None:
+                seed = [i for i in seed if self.geo.obj[i].color in colored] or seed
             space = iter(adcg_containers(seed, self.geo, number, whole=desc.conjunction))
-        wording = container_wording(desc, children, self.geo)
         scored = []
         for k, c in enumerate(space):
             if k % 512 == 0 and time.perf_counter() > self.deadline:
