@@ -20,6 +20,8 @@ _NOUN = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS), key=len, rev
 _DEPTH = r"top|upper|bottom|lower|back|far|front|near|rear"
 _SIDE = r"left|right"
 _S = r"[\s-]+"
+# a noun's own modifiers ("the small red"), never a phrase of its own ("the one in the row")
+_MODS = r"(?:(?!(?:the|a|an|in|of|on|at|from|to|and|that|which|is)\b)\w+ )*?"
 _CONTAINER = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
 _GRID = "grids?"
 _LAYOUT = "|".join(sorted(set(lx.LAYOUT_NOUNS) - {"grid"}, key=len, reverse=True))
@@ -46,7 +48,7 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     # "the grid's top left" -> "the top left"
     (re.compile(rf"\bthe (?:{_LAYOUT})(?:'s| s) "), "the ", "the layout"),
     # "the red block in the upper-left corner (of the table)" -> "the upper left red block"
-    (re.compile(rf"\b(?:the|which|what|a|any) (?P<pre>(?:\w+ )*?)(?P<noun>{_NOUN}) (?:(?:that is|that's|which is|is) )?"
+    (re.compile(rf"\b(?:the|which|what|a|any) (?P<pre>{_MODS})(?P<noun>{_NOUN}) (?:(?:that is|that's|which is|is) )?"
                 rf"(?:(?:sitting|standing|lying|placed|located) )?(?:in|at|on|near|by|nearest to|closest to|nearest|closest) "
                 rf"the {_CORNER}(?:{_S}corner)?(?: of the table)?\b"), _corner_np, "a corner"),
     (re.compile(rf"\b(?:whatever|whichever|anything|something|what)(?: is)?(?: (?:sitting|standing|lying|placed))? "
@@ -58,9 +60,9 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(rf"\b(?:the )?{_CORNER}{_S}corner(?: of the table)?\b"), lambda m: f"the {_corner_words(m)} one",
      "a corner"),
     # "the row nearest to me" -> "the front row"; "the line farthest from me" -> "the back line"
-    (re.compile(rf"\bthe ((?:\w+ )*?)({_CONTAINER}) (?:(?:that is|which is) )?(?:nearest|closest|nearer|closer)"
+    (re.compile(rf"\bthe ({_MODS})({_CONTAINER}) (?:(?:that is|which is) )?(?:nearest|closest|nearer|closer)"
                 rf"(?: to)? (?:me|us)\b"), r"the front \1\2", "a structure near you"),
-    (re.compile(rf"\bthe ((?:\w+ )*?)({_CONTAINER}) (?:(?:that is|which is) )?(?:farthest|furthest|farther|further)"
+    (re.compile(rf"\bthe ({_MODS})({_CONTAINER}) (?:(?:that is|which is) )?(?:farthest|furthest|farther|further)"
                 rf"(?: away)? from (?:me|us)\b"), r"the back \1\2", "a structure away from you"),
     # "the top level of the tower", "the second layer" -> "the top one of the tower"
     (re.compile(rf"\b(?:{_LEVEL})\b"), "one", "a level of a tower"),

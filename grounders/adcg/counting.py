@@ -21,6 +21,8 @@ _NUM = "|".join(sorted([w for w in lx.NUMBER_WORDS if w not in ("both", "pair")]
                        key=len, reverse=True))
 _NOUN = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS), key=len, reverse=True))
 _S = r"[\s-]+"  # people join these words with spaces or hyphens
+# a noun's own modifiers ("the small red"), never a phrase of its own ("the one in the row")
+_MODS = r"(?:(?!(?:the|a|an|in|of|on|at|from|to|and|that|which|is)\b)\w+ )*?"
 _ATTR = "|".join(sorted(set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS), key=len, reverse=True))
 _DIR = "|".join(sorted(lx.DIRECTION_WORDS, key=len, reverse=True))
 _CONTAINERS = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
@@ -68,9 +70,9 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(rf"\blast{_S}but{_S}(two|three)\b"), lambda m: _from_last(_k(m[1]) + 1), "counted from the last"),
     (re.compile(rf"\b(?:one{_S})?but{_S}last\b"), "next to last", "counted from the last"),
     # "the one (just) before the last (one)" -> "the next to last one"; "the one after the first" -> "the second one"
-    (re.compile(rf"\bthe ((?:\w+ )*?)({_NOUN}) (?:just |right |immediately )?before the (?:very )?last(?: (?:{_NOUN}))?\b"),
+    (re.compile(rf"\bthe ({_MODS})({_NOUN}) (?:just |right |immediately )?before the (?:very )?last(?: (?:{_NOUN}))?\b"),
      r"the next to last \1\2", "the one before the last"),
-    (re.compile(rf"\bthe ((?:\w+ )*?)({_NOUN}) (?:just |right |immediately )?after the first(?: (?:{_NOUN}))?\b"),
+    (re.compile(rf"\bthe ({_MODS})({_NOUN}) (?:just |right |immediately )?after the first(?: (?:{_NOUN}))?\b"),
      r"the second \1\2", "the one after the first"),
     # "no. 2 from the left", "number two from the right", "#3 from the top" (a label would have been read already)
     (re.compile(rf"\b(?:the )?(?:({_NOUN}) )?(?:no\.?|number|nr\.?|num\.?|#)\s*({_NUM})(?= (?:from|counting)\b)"),
@@ -100,7 +102,7 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(r"^(?:the )?((?:far|near|left|right|top|bottom|front|back) end) of\b"), r"the one at the \1 of",
      "an end without its noun"),
     # "the block second from the top" -> "the second block from the top"
-    (re.compile(rf"\bthe ((?:\w+ )*?)({_NOUN}) (?:(?:that is|that's|which is) )?({_ORD}|next to last|second to last"
+    (re.compile(rf"\bthe ({_MODS})({_NOUN}) (?:(?:that is|that's|which is) )?({_ORD}|next to last|second to last"
                 rf"|third to last) (?=from\b)"), r"the \3 \1\2 ", "an ordinal after its noun"),
 ]
 
