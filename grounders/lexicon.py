@@ -93,7 +93,7 @@ LEVEL_NOUNS = {"level": "NN", "levels": "NNS", "layer": "NN", "layers": "NNS", "
 # Words of counting from an end that grounders/adcg/counting.py reads ("the one before the last",
 # "counting from the left", "two in from the far end", "no. 2 from the left").
 COUNTING_WORDS = {"counting": "VB", "counted": "VB", "count": "VB", "starting": "VB", "beginning": "VB",
-                  "going": "VB", "before": "IN", "after": "IN", "immediately": "JJ", "no": "NN", "number": "NN",
+                  "going": "VB", "no": "NN", "number": "NN",
                   "nr": "NN"}
 
 # Verbs -> action. Multi-word verbs are joined by the tokenizer ("point_at").
@@ -155,7 +155,6 @@ FILLER_PHRASES = [
     ("could", "you", "maybe"), ("can", "you", "maybe"), ("would", "you", "mind"), ("if", "you", "can"),
     ("for", "me", "please"), ("real", "quick"), ("pretty", "please"), ("maybe",), ("yo",), ("hi",), ("hello",),
     ("thx",), ("ty",), ("cheers",), ("pleas",), ("thank", "u"), ("kthx",),
-    ("i'd", "like"), ("i", "would", "like"), ("id", "like"),  # "i'd like the second block": a request
 ]
 # Informal spellings and contractions people type -> what the grammar reads (grounders/normalize.py).
 INFORMAL_WORDS = {"gimme": "give me", "lemme": "let me", "u": "you", "ur": "your", "da": "the", "teh": "the",

@@ -5,10 +5,10 @@ For a person at the table its far side is the "top" ("upper", "back") and their 
 People also name corners ("the block in the upper-left corner", "the top right one", "the
 lower left corner of the grid"), the whole layout ("the grid", "the board", "the table") and a
 tower's "levels". `rewrite(text)` puts these in the grammar's forms: a corner becomes two
-direction adjectives on the noun ("the upper left block"), "of the grid" goes (the grid is
-every object), a level is one of the tower's blocks. The words are the lexicon's
-(LAYOUT_NOUNS, LEVEL_NOUNS).
-"""
+direction adjectives on the noun ("the upper left block"), a grid is the group of blocks it is
+("of the grid" -> "in the group"), "of the board" / "of the layout" go (the layout is every
+object), a level is one of the tower's blocks. The words are the lexicon's (LAYOUT_NOUNS,
+LEVEL_NOUNS). "The row nearest to me" named alone is the front row (framing.py)."""
 
 from __future__ import annotations
 
@@ -59,11 +59,6 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     # "the top right corner (of the table)", "top left corner" as the whole noun phrase -> "the top right one"
     (re.compile(rf"\b(?:the )?{_CORNER}{_S}corner(?: of the table)?\b"), lambda m: f"the {_corner_words(m)} one",
      "a corner"),
-    # "the row nearest to me" -> "the front row"; "the line farthest from me" -> "the back line"
-    (re.compile(rf"\bthe ({_MODS})({_CONTAINER}) (?:(?:that is|which is) )?(?:nearest|closest|nearer|closer)"
-                rf"(?: to)? (?:me|us)\b"), r"the front \1\2", "a structure near you"),
-    (re.compile(rf"\bthe ({_MODS})({_CONTAINER}) (?:(?:that is|which is) )?(?:farthest|furthest|farther|further)"
-                rf"(?: away)? from (?:me|us)\b"), r"the back \1\2", "a structure away from you"),
     # "the top level of the tower", "the second layer" -> "the top one of the tower"
     (re.compile(rf"\b(?:{_LEVEL})\b"), "one", "a level of a tower"),
     # "the far side of the table", "the top edge" -> the back: "at the back"

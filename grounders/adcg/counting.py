@@ -99,8 +99,8 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(r"\bfrom the end\b(.*?) (left|right|far|near)(?: hand| side)* end$"), r"from the \2 end\1",
      "which end"),
     # "far end of the blue line" (no head noun) -> "the one at the far end of the blue line"
-    (re.compile(r"^(?:the )?((?:far|near|left|right|top|bottom|front|back) end) of\b"), r"the one at the \1 of",
-     "an end without its noun"),
+    (re.compile(r"^(?:the )?((?:far|near|left|right|top|bottom|front|back) end)\b(?= of\b| in\b|$)"),
+     r"the one at the \1", "an end without its noun"),
     # "the block second from the top" -> "the second block from the top"
     (re.compile(rf"\bthe ({_MODS})({_NOUN}) (?:(?:that is|that's|which is) )?({_ORD}|next to last|second to last"
                 rf"|third to last) (?=from\b)"), r"the \3 \1\2 ", "an ordinal after its noun"),

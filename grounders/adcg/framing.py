@@ -68,6 +68,8 @@ def _correct(text: str) -> str:
     before, said = before.rstrip(" ,"), said.strip(" ,.")
     if not said:
         return before + (", " + rest if rest else "")
+    if not _has(rf"{_CONTAINER}|{_NOUN}|{_ORD}|left|right|front|back|top|bottom|middle|near|far|end", said):
+        return ", ".join(parts)  # "no, I've changed my mind": nothing said in place of anything
     if _has(_CONTAINER, said) and _has(_CONTAINER, before):
         at = _determiner_before(before, _last_match_start(_CONTAINER, before))
     elif _has(_NOUN, said) and _has(_NOUN, before):
@@ -171,7 +173,9 @@ def _terse(parts: list[str]) -> list[str]:
             out += [m[1], m[2]]
         else:
             out.append(part)
-    if len(out) < 2 or not any(_has(_CONTAINER, p) for p in out):
+    # the articles and nouns a terse utterance leaves out; never inside a command ("take X, keeping ...")
+    if len(out) < 2 or not any(_has(_CONTAINER, p) for p in out) or any(
+            re.match(rf"^(?:{_VERBS})\b", p) for p in out):
         return out
     fixed = []
     for part in out:
@@ -205,6 +209,20 @@ def _set_first(parts: list[str]) -> list[str]:
     return [f"the {said}{m[3]}"]
 
 
+_NEAREST = re.compile(rf"^((?:in|on|of|at|along)\s+)?the\s+((?:\w+\s+)*?)({_CONTAINER})\s+(?:(?:that is|which is|that's)\s+)?"
+                      r"(?:(nearest|closest|nearer|closer)(?:\s+to)?|(farthest|furthest|farther|further)(?:\s+away)?\s+from)"
+                      r"\s+(?:me|us)$")
+
+
+def _near_structure(part: str) -> str:
+    """A structure named alone as nearest the person ("in the row nearest to me, take ..."): the front
+    row. (Inside a phrase, "the block in the column closest to me" is the block closest to me.)"""
+    m = _NEAREST.match(part)
+    if m is None:
+        return part
+    return f"{m[1] or ''}the {'front' if m[4] else 'back'} {m[2]}{m[3]}"
+
+
 def _member(part: str) -> str:
     """'middle' -> 'the middle one'; 'right end' -> 'the one at the right end'; '2nd from my right' -> 'the 2nd one ...'."""
     if not _POSITION.match(part):
@@ -228,6 +246,8 @@ def reframe(text: str) -> str:
     text = _WHICH_END.sub(r"from the \2 end\1", text)
     parts = [p.strip(" .") for p in text.split(",") if p.strip(" .")]
     parts = _set_first(_terse(_appositives(_counting(parts))))
+    if len(parts) > 1:
+        parts = [_near_structure(p) for p in parts]
     return ", ".join(parts)
 
 

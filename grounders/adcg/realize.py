@@ -117,7 +117,7 @@ class Realizer:
 
     def middle(self, ids: list[int]) -> int | None:
         """Among 3+ scattered objects, the one nearest the centre of their spread on the axis
-        where they spread most, if nearer than any other by MARGIN ("the mug in the middle")."""
+        where they spread most (on both, for a grid), if nearer than any other by MARGIN ("the mug in the middle")."""
         if len(ids) < 3:
             return None
         spread = [max(self.geo.user[i][a] for i in ids) - min(self.geo.user[i][a] for i in ids) for a in (0, 1)]

@@ -88,8 +88,6 @@ def test_counting_leaves_plain_words_alone():
     ("the top block of the square grid of blocks", "the top block in the group"),
     ("the left block on the board", "the left block"),
     ("the second level of the tower", "the second one of the tower"),
-    ("the row closest to me", "the front row"),
-    ("the line farthest from me", "the back line"),
 ])
 def test_board_words_read_as_the_grammars_forms(said, read):
     assert board.rewrite(said)[0] == read
@@ -105,6 +103,8 @@ def test_board_words_read_as_the_grammars_forms(said, read):
     ("bottom row middle pls", "the bottom row, the middle one"),
     ("column, far end", "the column, the one at the far end"),
     ("cans at the back, 2nd from right", "the 2nd can from right at the back"),
+    ("in the row nearest to me, take the last one", "in the front row, take the last one"),
+    ("the row farthest from me, the middle block", "the back row, the middle block"),
     ("pick up the blue block and put it on the mug", "pick up the blue block and put it on the mug"),
 ])
 def test_scene_setting_clauses_become_one_instruction(said, read):
