@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from grounders import lexicon as lx
 from grounders.adcg.groundings import Description, G
 from grounders.adcg.pairs import between_features, conjunct_features
-from grounders.adcg.symbols import Container, Geometry, line_fit, regular
+from grounders.adcg.symbols import Container, Geometry, adcg_containers, line_fit, regular
 from world import space
 from world.space import DIR_TIE, LINE_TOLERANCE, MIDDLE_TIE
 
@@ -81,7 +81,9 @@ def make_view(desc: Description, children: list[Child], geo: Geometry) -> View:
         elif ch.relation == "between" and lm.kind in ("container", "objs"):
             landmarks.append(("between", lm))
         elif lm.kind == "container" and ch.relation in ("in", "of", "on", "at", "from"):  # "the top block off the stack"
-            container = lm.value
+            # "the second block in the left column of the grid": the smaller structure, inside the other
+            if container is None or len(lm.value.members) < len(container.members):
+                container = lm.value
         elif lm.kind == "container" and (ch.relation in SIDE_DIRECTION or ch.relation in ("next_to", "to")):
             landmarks.append((ch.relation, lm))  # "the block next to the short tower": near any of its members
         elif lm.kind in ("obj", "objs"):
@@ -112,14 +114,54 @@ BOARD = {"top": "back", "bottom": "front"}
 
 
 def board_directions(directions, pool: list[int], geo: Geometry) -> list[tuple[str, str]]:
-    """Top / bottom in the board sense when the candidates lie flat (heights within BOARD_FLAT_Z):
-    for a person facing the table "the top row" and "the upper left block" are the far ones."""
+    """Top / bottom in the board sense when the candidates lie flat (heights within BOARD_FLAT_Z) or
+    with a side ("the upper left block": a corner): for a person facing the table "the top row" and
+    "the upper left block" are the far ones."""
     if not any(d in BOARD for d, _ in directions) or not pool:
         return list(directions)
     zs = [geo.z[i] for i in pool]
-    if max(zs) - min(zs) >= space.BOARD_FLAT_Z:
+    corner = any(d in ("left", "right") for d, _ in directions)  # "the top left block": a corner of the table
+    if max(zs) - min(zs) >= space.BOARD_FLAT_Z and not corner:
         return list(directions)
     return [(BOARD.get(d, d), f) for d, f in directions]
+
+
+CORNER_TIE = 0.1  # of the pool's spread: objects this close to the farthest into a corner are all in it
+
+
+def _corner(geo: Geometry, pool: list[int], directions: list[tuple[str, str]]) -> list[int]:
+    """The object(s) farthest into the corner two or more named sides make ("the top left block"):
+    the largest sum of each side's coordinate scaled to 0..1 over the pool, ties within CORNER_TIE.
+    A hand-laid grid's corner block is rarely first toward both sides by a clear margin."""
+    sides = list(dict.fromkeys((d, f) for d, f in directions if d in _AXIS_OF))
+    if len({_AXIS_OF[d] for d, _ in sides}) < 2 or len(pool) < 2:
+        return []
+    score = dict.fromkeys(pool, 0.0)
+    for d, f in sides:
+        vals = {i: geo.coord(i, d, f) for i in pool}
+        lo, hi = min(vals.values()), max(vals.values())
+        for i in pool:
+            score[i] += (vals[i] - lo) / (hi - lo) if hi - lo > DIR_TIE else 1.0
+    best = max(score.values())
+    return [i for i in pool if score[i] >= best - CORNER_TIE]
+
+
+def _joint(geo: Geometry, view: View, directions: list[tuple[str, str]]) -> set[int] | None:
+    """The objects the named directions pick together, when they are two or more ("the top left
+    block": the corner; "the upper middle block": the middle of the top ones), else None; None too
+    when none fits them all, so each direction counts alone."""
+    sides = [d for d in dict.fromkeys(directions) if d[0] in _AXIS_OF]
+    middle = any(d == "middle" for d, _ in directions)
+    if len(sides) + middle < 2:
+        return None
+    if len({_AXIS_OF[d] for d, _ in sides}) >= 2:
+        found = set(_corner(geo, view.pool, sides))
+    else:
+        ranks = [_tied_ranks(geo, view.pool, d, f) for d, f in sides]
+        found = {i for i in view.pool if all(r[i] == 0 for r in ranks)}
+    if middle:
+        found &= set(_middle(geo, view.pool, view.container, sides))
+    return found or None
 
 
 def _tied_ranks(geo: Geometry, pool: list[int], direction: str, frame: str) -> dict[int, int]:
@@ -129,19 +171,33 @@ def _tied_ranks(geo: Geometry, pool: list[int], direction: str, frame: str) -> d
     return {i: sum(coord[j] > coord[i] + DIR_TIE for j in pool) for i in pool}
 
 
-def _middle(geo: Geometry, pool: list[int], container: Container | None) -> list[int]:
+# Spreads whose smaller is at least this share of the larger make a block (a grid), not a line:
+# its middle is the one nearest the centre of both ("the centre block" of three rows of three).
+GRID_SPREAD = 0.6
+_AXIS_OF = {"left": 0, "right": 0, "front": 1, "back": 1}
+
+
+def _middle(geo: Geometry, pool: list[int], container: Container | None, others=()) -> list[int]:
     """The object(s) "in the middle": a container's middle member (odd counts), else, among 3+
-    scattered objects, the one nearest the centre of their spread along the axis (user's
-    left-right or near-far) where they spread most; two about as near are both returned."""
+    scattered objects, the one nearest the centre of their spread: along the axis the other
+    named directions leave free ("the upper middle block": left-right), else along the axis
+    where they spread most, or on both when they spread about as much (GRID_SPREAD); two about
+    as near are both returned."""
     if container is not None:
         members = list(container.members)
         return [members[len(members) // 2]] if len(members) % 2 == 1 else []
     if len(pool) < 3:
         return []
-    axis = max((0, 1), key=lambda a: max(geo.user[i][a] for i in pool) - min(geo.user[i][a] for i in pool))
-    values = {i: geo.user[i][axis] for i in pool}
-    centre = 0.5 * (max(values.values()) + min(values.values()))
-    off = sorted((abs(v - centre), i) for i, v in values.items())
+    spread = [max(geo.user[i][a] for i in pool) - min(geo.user[i][a] for i in pool) for a in (0, 1)]
+    named = {_AXIS_OF[d] for d, _ in others if d in _AXIS_OF}
+    if len(named) == 1:
+        axes = [1 - named.pop()]
+    elif min(spread) >= GRID_SPREAD * max(spread) and not named:
+        axes = [0, 1]
+    else:
+        axes = [max((0, 1), key=lambda a: spread[a])]
+    centre = [0.5 * (max(geo.user[i][a] for i in pool) + min(geo.user[i][a] for i in pool)) for a in (0, 1)]
+    off = sorted((sum((geo.user[i][a] - centre[a]) ** 2 for a in axes) ** 0.5, i) for i in pool)
     return [i for d, i in off[:2] if d <= off[0][0] + MIDDLE_TIE]
 
 
@@ -156,15 +212,21 @@ def object_features(desc: Description, view: View, geo: Geometry) -> dict[int, d
     if len(view.pool) == 1 and view.pool[0] in out:
         out[view.pool[0]]["o:only_fit"] = 1.0  # the words single it out: "the cup" with one cup
     n = view.number or 1
-    for direction, frame in board_directions(view.directions, view.pool, geo):
+    directions = board_directions(view.directions, view.pool, geo)
+    joint = _joint(geo, view, directions) if n == 1 else None
+    for i in joint or ():
+        if len({_AXIS_OF.get(d) for d, _ in directions if d in _AXIS_OF}) >= 2:
+            out[i]["o:dir_corner"] = 1.0
+    for direction, frame in directions:
         if direction == "middle":
-            for i in _middle(geo, view.pool, view.container):
+            for i in joint or _middle(geo, view.pool, view.container, [d for d in directions if d[0] != "middle"]):
                 out[i]["o:dir_middle"] = 1.0
             continue
         for i, rank in _tied_ranks(geo, view.pool, direction, frame).items():
             f = out[i]
             f["o:dir_rank"] = f.get("o:dir_rank", 0.0) + (1.0 - rank / max(1, len(view.pool) - 1))
-            if rank < n:
+            # with two or more named directions "first" means first into the place they name together
+            if (rank < n) if joint is None else (i in joint):
                 f["o:dir_top_n"] = f.get("o:dir_top_n", 0.0) + 1.0
     if desc.ordinal is not None:
         if view.count_dir is not None:
@@ -328,6 +390,17 @@ class Wording:
     either_line: bool = False  # "line": a row or a column
 
 
+def _line_centres(geo: Geometry, ctype: str, frame: str) -> list[float]:
+    """Where the scene's rows (or columns) lie across their run: each one's mean near-far (or
+    left-right) place, over every row (column) of 3+ the objects form; computed once per scene."""
+    cache = geo.__dict__.setdefault("_line_centres", {})
+    if (ctype, frame) not in cache:
+        across = "front" if ctype == "row" else "left"
+        cache[(ctype, frame)] = [sum(geo.coord(i, across, frame) for i in c.members) / len(c.members)
+                                 for c in adcg_containers(geo.ids, geo) if c.type == ctype and len(c.members) >= 3]
+    return cache[(ctype, frame)]
+
+
 def container_wording(desc: Description, children: list[Child], geo: Geometry) -> Wording:
     member_desc = [desc] + [ch.desc for ch in children if ch.relation == "of" and ch.desc is not None]
     numbers = [d.number for d in member_desc if d.number]
@@ -341,6 +414,12 @@ def container_wording(desc: Description, children: list[Child], geo: Geometry) -
         if d in ("left", "right", "front", "back"):
             vals = [geo.coord(i, d, fr) for i in geo.ids]
             placed.append((d, fr, sum(vals) / len(vals), max(space.SPREAD_FLOOR, (max(vals) - min(vals)) / 2)))
+        elif d == "middle" and desc.container in ("row", "column"):
+            # "the middle row": the one across the middle of the rows (a row's place is near-far)
+            vals = _line_centres(geo, desc.container, fr)
+            if vals:
+                placed.append(("middle", fr, 0.5 * (max(vals) + min(vals)),
+                               max(space.SPREAD_FLOOR, (max(vals) - min(vals)) / 2)))
     conjuncts = frozenset(i for ch in children if not ch.relation and ch.landmark is not None
                           for i in ch.landmark.objects()) if desc.conjunction else None
     return Wording(desc.container, tuple(k for d in member_desc for k in d.kinds),
@@ -377,6 +456,11 @@ def container_features(w: Wording, c: Container, geo: Geometry, shape: dict[str,
     if w.extent:  # one feature pair for every scale, so "the touching row" learns from "the long row"
         f["c:extent_best" if geo.extreme(w.extent, c, lines) else "c:extent_other"] = 1.0
     for direction, frame, mean, half in w.directions:
+        if direction == "middle":  # 1 across the layout's middle, -1 at its edge (a row's place is near-far)
+            across = "front" if w.container == "row" else "left"
+            centre = sum(geo.coord(i, across, frame) for i in c.members) / n
+            f["c:dir_score"] = f.get("c:dir_score", 0.0) + max(-1.0, 1.0 - 2.0 * abs(centre - mean) / half)
+            continue
         # -1..1 across the scene's own extent, so the more extreme of two right-hand rows wins.
         centre = sum(geo.coord(i, direction, frame) for i in c.members) / n
         f["c:dir_score"] = f.get("c:dir_score", 0.0) + max(-1.0, min(1.0, (centre - mean) / half))

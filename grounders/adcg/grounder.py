@@ -15,7 +15,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from grounders import lexicon as lx
-from grounders.adcg import beneath, calibrate, checks, destinations, exclusions, moves, negation, shorthand, structure_words, ties
+from grounders.adcg import beneath, board, calibrate, checks, counting, destinations, exclusions, framing, moves, negation, shorthand, structure_words, ties
 from grounders.adcg.describe import describe, describe_relation
 from grounders.adcg.model import Model
 from grounders.adcg.scoring import answer_of
@@ -92,7 +92,7 @@ class AdcgGrounder:
         """Normalize (typos, informal words), then read it; a typo whose corrections tie and
         ground differently makes the grounding ask, naming the word and its candidates."""
         text = text if isinstance(text, str) else ("" if text is None else str(text))
-        said = structure_first(structure_words.statement(partitive(shorthand.arrow(text).lower())))
+        said = structure_first(structure_words.statement(partitive(framing.reframe(shorthand.arrow(text).lower()))))
         said, tidied = tidy_move(said)  # a move's remarks ("by behind I mean ...") before fillers are dropped
         norm = normalize(said, self._known, [o.label for o in scene.objects if o.label])
         norm = replace(norm, notes=tuple(tidied) + norm.notes)
@@ -115,6 +115,10 @@ class AdcgGrounder:
         marked = mark_labels(text, scene)
         text, tidied = tidy_move(marked.text)
         notes = notes + list(marked.notes) + list(tidied)
+        # people's counting and board words in the grammar's forms, before "but" ("the last but two") reads as an exception
+        text, read = counting.rewrite(text)
+        text, board_read = board.rewrite(text)
+        notes += read + board_read
         if negation.in_destination(text):
             g = self._core(text, scene, start, notes)
             return replace(g, ambiguous=True, confidence=0.0,
