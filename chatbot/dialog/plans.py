@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from chatbot.clarify.claims import read_claims
-from chatbot.dialog import actions, placement
+from chatbot.dialog import actions, handover, placement
 from chatbot.dialog.context import TurnContext
 from chatbot.dialog.events import Failed, Placed, Refused, Undone
 from chatbot.dialog.finding import find
@@ -78,7 +78,7 @@ def resume(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
     run: PlanRun | None = getattr(p, "plan", None)
     if run is None or run.asking is None:
         return ctx.reply(f"{prefix}I lost track of that command; please say it again.", Refused("plan lost"))
-    value = p.landmark if run.asking[1] in ("destination", "pair0", "pair1") else p.target
+    value = p.landmark if run.asking[1] in ("destination", "pair0", "pair1", "base") else p.target
     run.found[run.asking] = value
     run.asking, p.target, p.landmark = None, None, None
     return _ground(ctx, run, p, prefix)
@@ -100,7 +100,10 @@ def _ground(ctx: TurnContext, run: PlanRun, p: Pending, prefix: str) -> Reply:
 
 
 def _roles(step: Step) -> list[str]:
-    if step.kind in ("stack", "row"):
+    if step.kind == "stack":  # a listed tower ("a, b and c, a at the bottom") grounds each level
+        levels = [f"level{j}" for j in range(len(step.order))] if step.target is None and step.order else ["set"]
+        return levels + (["base"] if step.other else [])
+    if step.kind == "row":
         return ["set"]
     if step.kind == "swap":
         return ["set"] if step.plural else ["target", "other"]
@@ -145,6 +148,11 @@ def _ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, 
         return _find_one(ctx, step.target, p, "target", prefix)
     if role == "other":
         return _find_one(ctx, step.other, p, "target", prefix)
+    if role.startswith("level"):
+        return _find_one(ctx, step.order[int(role[5:])], p, "target", prefix)
+    if role == "base":  # the block a said-order tower goes on ("on the orange block", "onto the left tower")
+        top = _structure_top(ctx, run, step.other, set()) if _STRUCTURE.search(step.other) else None
+        return top if top is not None else _find_one(ctx, step.other, p, "destination", prefix, _prior(run, i))
     if role == "row":
         ids = [k for k in ground_words(ctx, step.command.destination or "") if k != run.found.get((i, "target"))]
         if len(ids) < 2:
@@ -382,7 +390,8 @@ def _moves(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
     tops: dict[int, int] = {}  # a landmark stacked on earlier in this plan -> what is now its top
     for i, step in enumerate(run.steps):
         f = run.found
-        objs = f.get((i, "set")) or ([f[(i, "target")]] if (i, "target") in f else [])
+        objs = f.get((i, "set")) or ([f[(i, "target")]] if (i, "target") in f else []) or \
+            [f[(i, f"level{j}")] for j in range(len(step.order)) if (i, f"level{j}") in f]
         cmd = step.command
         if step.kind == "pick":
             out.extend(Move(o, ("hold",)) for o in objs)
@@ -401,13 +410,17 @@ def _moves(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
                                                 scene.by_id(k).position[2]))
             if step.largest_on_top:
                 order.reverse()
-            if len(step.order) == len(objs):
+            if step.target is None and step.order:
+                order = objs  # each level grounded on its own, bottom first
+            elif step.order and len(step.order) <= len(objs):
                 said = _said_order(ctx, objs, step)
                 if said is None:
                     return ctx.reply("I couldn't tell which block you meant at each level of the tower. Nothing moved.",
                                      Refused("stack order"))
-                order = said
+                order = said + [k for k in order if k not in said]
             base = order[0]
+            if (i, "base") in f:
+                out.append(Move(order[0], ("on", f[(i, "base")])))
             for below, above in zip(order, order[1:]):
                 out.append(Move(above, ("on", below)))
             if not out:
@@ -476,7 +489,7 @@ def _said_order(ctx: TurnContext, objs: list[int], step: Step) -> list[int] | No
     kind = scene.by_id(objs[0]).kind
     left, out = list(objs), []
     for phrase in step.order:
-        words = re.sub(r"\bone\b", f"{kind}", phrase)
+        words = re.sub(r"\bone\b", f"{kind}", _fill_kind(phrase))
         route = ctx.router.route(words, scene)
         probs = dict(route.grounding.probabilities) if route is not None else {}
         for r in (route.grounding.referents if route is not None else ()):
@@ -648,9 +661,10 @@ def _place(ctx: TurnContext, scene: Scene, move: Move) -> actions.Done:
         frame = how[2] if how[2] is not None else ctx.frame
         where = "down in the middle" if how[1] in ("middle", "centre", "center") else f"down on the {how[1]}"
         return actions.place_at(sim, scene, obj_id, placement.region(scene, obj, how[1], scene.user, frame), where)
-    if kind == "give":
-        return actions.place_at(sim, scene, obj_id, placement.region(scene, obj, "front", scene.user, None),
-                                "down in front of you, within your reach")
+    if kind == "give":  # the front region's spots, then the rest of the person's edge
+        spots = placement.region(scene, obj, "front", scene.user, None)
+        spots += [xy for xy in handover.spots(scene, obj, scene.user) if xy not in spots]
+        return actions.place_at(sim, scene, obj_id, spots, "down in front of you, within your reach")
     if kind == "down":
         origin = ctx.st.picked_from.get(obj_id, obj.position)
         return actions.place_at(sim, scene, obj_id, placement.near(scene, obj, origin[:2]), "down")

@@ -21,6 +21,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, replace
 
+from chatbot.dialog import step_forms
 from chatbot.dialog.intent import PRONOUNS, Command, normalise, parse_command
 
 STEP_KINDS = ("move", "pick", "put_back", "swap", "stack", "row", "same", "give", "put_down")
@@ -53,7 +54,7 @@ _ROW = re.compile(r"^(?:put|place|set|arrange|move|lay)\s+(?P<obj>.+?)\s+in\s+(?
 _BACK = re.compile(r"^(?:put|place|set|move)\s+(?P<obj>.*?)\s*\bback(?:\s+(?:where|were)\s+(?:it|they)\s+(?:was|were|came\s+from)"
                    r"|\s+in\s+(?:its|their)\s+(?:old\s+)?(?:place|spot))?$|^return\s+(?P<obj2>.+?)(?:\s+to\s+where\s+it\s+was)?$",
                    re.I)
-_GIVE = re.compile(r"^(?:hand|pass)\s+me\s+(?P<obj>.+)$|^(?:give|hand|pass|bring)\s+(?P<obj2>.+?)\s+(?:to|over\s+to)\s+me$",
+_GIVE = re.compile(r"^(?:(?:can|could|would|will)\s+you\s+)?(?:hand|pass|give|bring)\s+me\s+(?P<obj>.+)$|^(?:give|hand|pass|bring)\s+(?P<obj2>.+?)\s+(?:to|over\s+to)\s+me$",
                    re.I)
 _NEAR_ME = re.compile(r"^(?P<head>.+?)\s+(?:(?:down\s+)?(?:near|close\s+to|next\s+to|by|toward|towards|over\s+to|in\s+front\s+of)\s+me"
                       r"|(?:down\s+)?on\s+my\s+side)$", re.I)
@@ -109,6 +110,8 @@ def quantified(phrase: str | None) -> tuple[str | None, bool, int | None, bool]:
         rest_word = phrase[m.end():].strip() if m.end() <= len(phrase) else ""
         n = m.group("n") or m.group("d") or m.group("o")
         is_rest = m.group(0).strip().startswith(("the rest", "other", "the other"))
+        if rest_word in ("them", "those", "these", "of them"):
+            return None, True, 2 if m.group(0).lower().startswith("both") else None, False
         body = ("the " + rest_word) if rest_word else "the objects"
         if m.group("all") and m.group("all").startswith("all") and not _PLURAL_NOUN.search(rest_word) \
                 and rest_word.split()[:1] != ["them"]:
@@ -174,7 +177,8 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
     if m:
         obj = (m.group("obj") or m.group("obj2")).strip()
         target, pronoun = (None, obj) if obj in PRONOUNS else (obj, None)
-        return Step("give", Command("place", c), target=target, pronoun=pronoun)
+        body, plural, count, rest = quantified(target) if target else (None, obj in ("them", "both"), None, False)
+        return Step("give", Command("place", c), target=body, pronoun=pronoun, plural=plural, count=count, rest=rest)
     m = _NEAR_ME.match(c)
     if m and re.match(r"^(?:put|place|set|move|lay|bring|drop)\b", m.group("head")):
         head = re.sub(r"^(?:put|place|set|move|lay|bring|drop)\s+", "", m.group("head"))
@@ -186,6 +190,7 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
         obj = (m.group("obj") or m.group("obj2") or "").strip()
         target, pronoun = (None, obj or "it") if not obj or obj in PRONOUNS else (obj, None)
         body, plural, count, rest = quantified(target)
+        plural = plural or pronoun in ("them", "those", "these")
         return Step("put_back", Command("put_back", c), target=body, pronoun=pronoun, plural=plural)
     m = _END_OF.match(c)
     if m:
@@ -234,26 +239,30 @@ def _tidy(clause: str) -> str:
     c = normalise(_COURTESY.sub("", normalise(clause)))
     c = _FOR_ME.sub("", c)
     c = _VERB_SYNONYMS.sub("put ", c)
-    return c.strip(" ,")
+    return step_forms.clause_form(c.strip(" ,"))
 
 
 def _split_objects(step: Step) -> list[Step]:
     """'put the orange ball and the green ball in the bowl': one move per object, the same destination."""
-    if step.kind not in ("move", "put_back") or not step.target or " and " not in step.target:
+    if step.kind not in ("move", "put_back", "give") or not step.target or " and " not in step.target:
         return [step]
     if step.command.relation == "between":
         return [step]
     parts = [p.strip() for p in re.split(r"\s*,\s*|\s+and\s+", step.target) if p.strip()]
     if len(parts) < 2 or any(p in ("the", "a") for p in parts):
         return [step]
-    return [replace(step, target=p, command=replace(step.command, target=p), plural=False) for p in parts]
+    return [replace(step, target=quantified(p)[0], command=replace(step.command, target=p), plural=quantified(p)[1])
+            for p in parts]
 
 
 def parse_plan(text: str) -> list[Step] | None:
     """The steps of `text` when it is more than one plain command, else None."""
-    norm = normalise(re.sub(r"(?<=\w)[!?]+(?=\s)", ",", text))
+    norm = step_forms.reword(normalise(re.sub(r"(?<=\w)[!?]+(?=\s)", ",", text)))
     if not norm:
         return None
+    stacked = _ordered_stack(norm)
+    if stacked is not None:
+        return [stacked]
     clauses = [c for c in _THEN.split(norm) if c and c.strip(" ,")]
     split: list[str] = []
     for c in clauses:
@@ -287,10 +296,34 @@ def parse_plan(text: str) -> list[Step] | None:
         if (plain.kind, plain.target, plain.relation, plain.destination) == (mine.kind, mine.target, mine.relation,
                                                                              mine.destination):
             return None  # one plain command: intent.py's reading stands
+    if len(steps) == 1 and steps[0].kind == "give" and not steps[0].plural and _GIVE_ME.match(_tidy(norm)):
+        return None  # a lone "give me the duck" stays a pick (intent.py): the person may say where next
     if len(steps) == 1 and steps[0].kind == "put_back" and not steps[0].plural:
         if parse_command(text).kind == "put_back":
             return None  # "put it back", "put the duck back": the put_back handler decides
     return steps
+
+
+_GIVE_ME = re.compile(r"^(?:(?:can|could|would|will)\s+you\s+)?(?:give|bring)\s+me\b")
+_LISTED = re.compile(r",|\sand\s")
+
+
+def _ordered_stack(norm: str) -> Step | None:
+    """'stack the cups with the white one at the bottom, then ...': a stack step whose levels are said."""
+    tidy = _tidy(norm)
+    got = step_forms.ordered_stack(tidy)
+    if got is None:
+        return None
+    members, levels, base = got
+    body, plural, count, rest = quantified(members)
+    listed = bool(_LISTED.search(members))
+    if not (plural or listed) or (base and base.strip() in PRONOUNS):
+        return None
+    if listed:  # "a, b and c, a at the bottom": the levels said, then the members not yet said
+        named = tuple(step_forms.named(p) for p in re.split(r"\s*,\s*(?:and\s+)?|\s+and\s+", members) if p.strip())
+        levels = levels + tuple(p for p in named if p not in levels)
+    return Step("stack", Command("place", tidy), target=None if listed else body, plural=True,
+                count=None if listed else count, rest=rest, order=levels, other=base)
 
 
 def _clause_steps(clause: str, previous: Step | None) -> list[Step] | None:

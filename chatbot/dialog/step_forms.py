@@ -1,0 +1,119 @@
+"""Word orders and phrasings that hurried and non-native speakers use, rewritten into the forms the
+plan reader (chatbot/dialog/steps.py) knows.
+
+`reword(text)` works on a whole normalised command, before it is cut into clauses:
+
+- the object named first: "the cup, put it on the tray", "the cup put on the tray", "the ball take
+  out of the bowl" -> "put the cup on the tray", "take the ball out of the bowl";
+- "next of" / "behind of" / "in front the" -> "next to" / "behind" / "in front of";
+- "back on its place", "to their places", "how they were", "where it was before" -> "back (where it was)".
+
+`clause_form(clause)` reads one verbless clause that only names an object and "back"
+("..., then the mug back where it was") as a put-back.
+
+`ordered_stack(clause)` reads a tower whose levels are said in order ("stack the cups with the white one
+at the bottom, then the red one, then the blue one", "build a tower of X, Y and Z, X at the bottom,
+Y on X and Z on top", "stack ... - red first, then blue"): (the members' phrase, the levels bottom
+first), or None.
+"""
+
+from __future__ import annotations
+
+import re
+
+_MOVE_VERBS = r"(?:put|place|set|give|hand|pass|move|take|bring|stack|stand|lay|return|drop)"
+_LEAD = r"(?P<lead>^|,\s*(?:and\s+)?(?:also\s+)?|;\s*|\band\s+(?:also\s+)?|\b(?:then|also|now|next)\s+)"
+_OBJECT_FIRST = re.compile(
+    _LEAD + r"(?P<np>(?:the|a|an|this|that)\s+(?:(?!" + _MOVE_VERBS + r"\b|and\b|then\b)[^\s,;]+\s+){0,7}?"
+    r"(?:(?!" + _MOVE_VERBS + r"\b|and\b|then\b)[^\s,;]+))\s*,?\s+(?:(?:you\s+)?(?:can|could|please)\s+)?"
+    r"(?P<verb>" + _MOVE_VERBS + r"(?:\s+up)?)\b(?:\s+(?P<pro>it|them))?(?=\s|$)", re.I)
+_WORD_FIXES = (
+    (re.compile(r"\bnext\s+of\b"), "next to"),
+    (re.compile(r"\bbehind\s+of\b"), "behind"),
+    (re.compile(r"\bin\s+front\s+(?!of\b)(?=the\b|a\b)"), "in front of "),
+    (re.compile(r"\bon\s+(left|right)\s+side\b"), r"on the \1 side"),
+    (re.compile(r"\b(?:stand|sit)\s+(?=(?:it|them|the|a)\b)"), "put "),
+)
+_OWN_PLACE = re.compile(r"(?:\s+back)?\s+(?:on|to|in|at|into)\s+(?:his|her|its|their)\s+(?:own\s+)?(?:old\s+|original\s+|"
+                        r"first\s+)?(?:place|spot|position|places|spots|positions)\b")
+_HOW_THEY_WERE = re.compile(r"\bback\s+(?:how|as|like)\s+(?:it|they)\s+(?:was|were)\b")
+_WHERE_BEFORE = re.compile(r"\b(where\s+(?:it|they)\s+(?:was|were|came\s+from|stood|started))\s+(?:before|at\s+first|"
+                           r"originally|earlier)\b")
+_STARTED = re.compile(r"\b(?:back\s+)?to\s+where\s+(it|they)\s+(?:started|began|came\s+from|stood)\b")
+_NP_BACK = re.compile(r"^(?P<np>(?:the|a|an|that|this)\s+.+?)\s+back(?:\s+(?:where|were)\s+(?:it|they)\s+(?:was|were|"
+                      r"came\s+from))?$")
+
+
+def reword(text: str) -> str:
+    """`text` (normalised) with the forms above rewritten; anything else stays as it was."""
+    out = text
+    for pattern, plain in _WORD_FIXES:
+        out = pattern.sub(plain, out)
+    out = _OWN_PLACE.sub(" back", out)
+    out = _HOW_THEY_WERE.sub(r"back where they were", out)
+    out = _WHERE_BEFORE.sub(r"\1", out)
+    out = _STARTED.sub(lambda m: f"back where {m.group(1)} {'was' if m.group(1) == 'it' else 'were'}", out)
+    out = re.sub(r"\bwhere\s+(it|they)\s+(?:stood|started)\b",
+                 lambda m: f"where {m.group(1)} {'was' if m.group(1) == 'it' else 'were'}", out)
+    out = re.sub(r"\breturn\s+(.+?)\s+back\b", r"put \1 back", out)
+    out = _OBJECT_FIRST.sub(_object_after_verb, out)
+    return re.sub(r"\b(take|get|lift|pick)\s+(.+?)\s+out\s+(?:of|from)\b", r"\1 \2 off", out)
+
+
+def _object_after_verb(m: re.Match) -> str:
+    np, verb = m.group("np"), m.group("verb")
+    if re.fullmatch(r"(?:the|a|an|this|that)\s+(?:one|way|same|other)", np):
+        return m.group(0)
+    return f"{m.group('lead')}{verb} {np}"
+
+
+def clause_form(clause: str) -> str:
+    """'the mug back where it was' -> 'put the mug back where it was'; other clauses unchanged."""
+    if _NP_BACK.match(clause):
+        return f"put {clause}"
+    return clause
+
+
+_STACK_HEAD = re.compile(r"^(?P<verb>stack(?:\s+up)?|pile(?:\s+up)?|(?:make|build)\s+(?:a\s+)?(?:tower|stack|pile)\s+"
+                         r"(?:of|from|with|out\s+of)|put|place|move|set)\s+(?P<obj>.+?)"
+                         r"(?P<pile>\s+in(?:to)?\s+(?:a\s+)?(?:tower|stack|pile))?"
+                         r"(?:\s+(?:on|onto)\s+(?:(?:the\s+)?top\s+of\s+)?(?P<base>.+))?$")
+_ORDER_CUT = re.compile(r"(?:\s+with\s+|\s*[,:;.]\s*(?:with\s+)?|\s+-+\s+)(?=[^,.;]*\b(?:bottom|base|first|lowest)\b)")
+_BOTTOM = re.compile(r"^(?P<np>.+?)\s+(?:(?:is|goes|should\s+be|sits)\s+)?(?:(?:at|on)\s+(?:the\s+)?(?:bottom|base)"
+                     r"(?:\s+of\s+it)?|first|lowest|down\s+first)$")
+_LEVEL = re.compile(r"^(?:and\s+)?(?:then\s+)?(?!then\b)(?P<np>.+?)(?:\s+(?:(?:is|goes)\s+)?(?:on\s+(?:top\s+of\s+)?(?!top\b)\S+"
+                    r"(?:\s+one)?|(?:at|on)\s+(?:the\s+)?top|on\s+top|next|after\s+that|last|second|third|"
+                    r"in\s+the\s+middle))?$")
+
+
+def ordered_stack(command: str) -> tuple[str, tuple[str, ...], str | None] | None:
+    """A tower whose levels are said in order: (members' phrase, levels bottom first, the block it
+    goes on or None), else None. One level is enough ("..., blue first"): the rest follow it."""
+    cut = _ORDER_CUT.search(command)
+    if not cut:
+        return None
+    m = _STACK_HEAD.match(command[:cut.start()])
+    if not m or (m.group("verb") in ("put", "place", "move", "set") and not (m.group("pile") or m.group("base"))):
+        return None
+    rest = command[cut.end():].strip(" ,:;-")
+    parts = [p.strip() for p in re.split(r"\s*[,.;]\s*(?:and\s+)?(?:then\s+)?|\s+(?:and\s+)?then\s+|\s+and\s+", rest)
+             if p.strip()]
+    levels: list[str] = []
+    for n, part in enumerate(parts):
+        bottom = _BOTTOM.match(part) if n == 0 else None
+        got = bottom or _LEVEL.match(part)
+        if not got or not got.group("np"):
+            return None
+        levels.append(named(got.group("np")))
+    return (m.group("obj"), tuple(levels), m.group("base")) if levels else None
+
+
+def named(level: str) -> str:
+    """'yellow' / 'the yellow one' / 'a' (a label) -> a phrase the grounders read."""
+    level = level.strip()
+    if re.match(r"^(?:the|a|an)\s", level) and len(level.split()) > 1:
+        return level
+    return f"the {level}"
+
+
+__all__ = ["clause_form", "named", "ordered_stack", "reword"]
