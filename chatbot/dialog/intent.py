@@ -42,7 +42,7 @@ _PATTERNS: list[tuple[str, re.Pattern]] = [
                         r"|describe\s+the\s+(?:scene|table)|look(?:\s+around)?|list\s+(?:the\s+)?objects)\b", re.I)),
     # "what's under the red block?", "which mug is closest to the duck?", "what is left of the mug?"
     ("what", re.compile(r"^(?:what(?:'s|s|\s+is|\s+are)|which\s+(?P<kind>\w+)\s+(?:is|are))\s+(?:(?:sitting|standing|lying|"
-                        r"stacked|left)\s+)?(?P<obj>(?:on|in|under|underneath|beneath|below|above|on\s+top\s+of|inside|"
+                        r"stacked|left|directly|right|just|immediately|now)\s+){0,2}(?P<obj>(?:on|in|under|underneath|beneath|below|above|on\s+top\s+of|inside|"
                         r"to\s+the\s+(?:left|right)\s+of|left\s+of|right\s+of|in\s+front\s+of|behind|next\s+to|"
                         r"beside|near|closest\s+to|nearest\s+to|nearest|closest|farthest\s+from|furthest\s+from)\b.*)$",
                         re.I)),

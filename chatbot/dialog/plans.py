@@ -342,7 +342,7 @@ def _structure_top(ctx: TurnContext, run: PlanRun, phrase: str, exclude: set[int
                 return tower[-1]
         if len(towers) == 1:
             return towers[0][-1]
-    if re.search(r"\b(?:tallest|highest|biggest|largest)\b", phrase):
+    if re.search(r"\b(?:tallest|highest|biggest|largest|tall|taller|high|higher)\b", phrase):
         return max(towers, key=lambda t: (len(t), scene.by_id(t[-1]).position[2]))[-1]
     if re.search(r"\b(?:shortest|smallest|lowest)\b", phrase):
         return min(towers, key=lambda t: (len(t), scene.by_id(t[-1]).position[2]))[-1]
@@ -350,6 +350,11 @@ def _structure_top(ctx: TurnContext, run: PlanRun, phrase: str, exclude: set[int
     if colours:
         fits = [t for t in towers if all(scene.by_id(k).color in colours for k in t)] or \
             [t for t in towers if any(scene.by_id(k).color in colours for k in t)]
+        if len(fits) == 1:
+            return fits[0][-1]
+    kinds = read_claims(phrase).head.kinds  # "the lego stack", "the cup tower"
+    if kinds:
+        fits = [t for t in towers if all(scene.by_id(k).kind in kinds for k in t)]
         if len(fits) == 1:
             return fits[0][-1]
     if re.search(r"\bother\b", phrase):

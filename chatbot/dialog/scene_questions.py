@@ -21,10 +21,13 @@ from world.scene import Scene, SceneObject
 KINDS = ("count", "exists", "holding", "what")
 # "how many blocks are left of the blue block": the object words, a relation, the landmark words
 _REL = re.compile(r"^(?P<obj>.*?)\s*\b(?:(?:are|is)\s+)?(?:(?:still|now|sitting|standing|lying|stacked|left)\s+)*"
-                  r"(?P<rel>on\s+top\s+of|on|in|inside|under|underneath|beneath|below|above|to\s+the\s+left\s+of|"
+                  r"(?P<rel>on\s+top\s+of|on\s+the\s+left\s+of|on\s+the\s+right\s+of|in\s+front\s+of|on|in|inside|under|underneath|beneath|below|above|to\s+the\s+left\s+of|"
                   r"left\s+of|on\s+the\s+left\s+of|to\s+the\s+right\s+of|right\s+of|on\s+the\s+right\s+of|"
                   r"in\s+front\s+of|behind|next\s+to|beside|near|closest\s+to|nearest\s+to|nearest|closest|"
-                  r"farthest\s+from|furthest\s+from)\s+(?P<landmark>.+?)(?:\s+(?:now|still|at\s+the\s+moment))?$", re.I)
+                  r"farthest\s+from|furthest\s+from)\s+(?P<landmark>.+?)(?:\s+(?:now|still|itself|at\s+the\s+moment|"
+                  r"at\s+this\s+point|right\s+now))*(?P<aside>\s*,\s*(?:not|counting|including|excluding)\b.*)?$", re.I)
+_STRUCTURE_WORDS = re.compile(r"\b(?:row|column|line|tower|stack|pile|group|cluster)\b")
+_TALL = re.compile(r"^(?P<obj>\w+)\s+(?:tall|high)\s+(?:is|are)\s+(?P<landmark>.+?)(?:\s+(?:now|still))?$", re.I)
 _REL_NAMES = {"on top of": "on", "on": "on", "in": "on", "inside": "on", "above": "on", "under": "under",
               "underneath": "under", "beneath": "under", "below": "under", "to the left of": "left of",
               "left of": "left of", "on the left of": "left of", "to the right of": "right of", "right of": "right of",
@@ -90,7 +93,17 @@ def answer(cmd: Command, scene: Scene, held: int | None,
     phrase = cmd.target or ""
     if cmd.kind == "what":
         return _what(cmd, scene, held, ground)
+    tall = _TALL.match(phrase) if ground is not None and cmd.kind == "count" else None
+    if tall and _STRUCTURE_WORDS.search(tall.group("landmark")):  # "how many blocks tall is that tower?"
+        members = _landmark(scene, tall.group("landmark"), ground)
+        return _said("count", members, f"any {tall.group('obj')} in {tall.group('landmark')}")
     rel = _REL.match(phrase) if ground is not None else None
+    if rel and rel.group("landmark").strip() in ("the table", "table") and rel.group("rel").lower() == "on" \
+            and re.search(r"\b(?:still|sitting|standing|lying|out)\b|\bnot\b", phrase):
+        # "how many blocks are still on the table?": the ones standing on nothing else
+        among = matching(scene, rel.group("obj").strip()) or []
+        found = [o for o in among if o.id != held and not any(o.id in standing_on(scene, x.id) for x in scene.objects)]
+        return _said(cmd.kind, found, f"any {rel.group('obj').strip()} on the table itself")
     if rel and rel.group("landmark").strip() not in ("the table", "table"):
         return _relational(cmd, scene, held, ground, rel)
     found = matching(scene, phrase)
@@ -137,8 +150,13 @@ def _relational(cmd: Command, scene: Scene, held: int | None, ground: Callable[[
     among = matching(scene, obj_words) if obj_words else list(scene.objects)
     if among is None:
         among = list(scene.objects)
-    if re.search(r"\b(?:row|column|line|tower|stack|pile|group|cluster)\b", land_words) and relation == "on":
+    if _STRUCTURE_WORDS.search(land_words) and relation == "on":
         found = [o for o in among if o.id in {m.id for m in marks}]  # "how many blocks are in the front row"
+        return _said(cmd.kind, found, f"any {obj_words or 'objects'} {rel_words} {land_words}")
+    if _STRUCTURE_WORDS.search(land_words) and len(marks) > 1 and relation in _SIDES:
+        # "how many cans are left of the tower": in that relation to every member of it
+        found = [o for o in among if o not in marks and o.id != held
+                 and all(space.relation_holds(relation, o, m, scene.user) for m in marks)]
         return _said(cmd.kind, found, f"any {obj_words or 'objects'} {rel_words} {land_words}")
     if len(marks) != 1:
         what = "nothing" if not marks else f"{len(marks)} objects"
@@ -146,8 +164,25 @@ def _relational(cmd: Command, scene: Scene, held: int | None, ground: Callable[[
     mark = marks[0]
     if relation == "on" and mark.kind != "bowl" and rel_words in ("in", "inside"):
         relation = "on"
-    found = related(scene, relation, mark, among, held)
+    if relation == "on" and cmd.kind == "count" and re.search(r"\b(?:stacked|piled)\b", cmd.target or ""):
+        found = [o for o in among if o.id != held and o.id in _above(scene, mark.id)]  # the whole pile on it
+    else:
+        found = related(scene, relation, mark, among, held)
     return _said(cmd.kind, found, f"any {obj_words or 'objects'} {rel_words} {actions.name(mark)}")
+
+
+_SIDES = ("left of", "right of", "in front of", "behind", "next to")
+
+
+def _above(scene: Scene, base: int) -> set[int]:
+    """Every object in the pile standing on `base`, however high."""
+    out, todo = set(), [base]
+    while todo:
+        for k in standing_on(scene, todo.pop()):
+            if k not in out and k != base:
+                out.add(k)
+                todo.append(k)
+    return out
 
 
 def _what(cmd: Command, scene: Scene, held: int | None, ground: Callable[[str], list[int]] | None) -> str:
