@@ -16,14 +16,14 @@ from world.scene import REACH_RADIUS, REACH_X, REACH_Y, Scene, SceneObject
 
 DEPTHS = (0.0, 0.04, 0.08, 0.12, 0.16)  # metres in from the person's edge of the reach, tried in turn
 ACROSS_STEP = 0.03  # metres between the spots tried along the edge
-RADIUS_MARGIN = 0.03  # metres inside REACH_RADIUS: the far corners of the reach box are past the arm
+RADIUS_MARGIN = 0.02  # metres inside REACH_RADIUS: the far corners of the reach box are past the arm
 MAX_SPOTS = 8
 
 
 def spots(scene: Scene, obj: SceneObject, user: str) -> list[tuple[float, float]]:
     """Free robot-frame (x, y) spots at `user`'s edge of the reach for `obj`, best first (maybe none)."""
     near, left = NEAR[user], LEFT[user]
-    inset = space.REACH_INSET + obj.radius
+    inset = space.REACH_INSET  # the reach bounds the object's centre; is_free keeps it clear of the others
     # the edge's centre: the reach box's middle moved out to the person's side
     cx, cy = (REACH_X[0] + REACH_X[1]) / 2, (REACH_Y[0] + REACH_Y[1]) / 2
     half_near = (REACH_X[1] - REACH_X[0]) / 2 if near[0] else (REACH_Y[1] - REACH_Y[0]) / 2

@@ -666,9 +666,9 @@ def _place(ctx: TurnContext, scene: Scene, move: Move) -> actions.Done:
         frame = how[2] if how[2] is not None else ctx.frame
         where = "down in the middle" if how[1] in ("middle", "centre", "center") else f"down on the {how[1]}"
         return actions.place_at(sim, scene, obj_id, placement.region(scene, obj, how[1], scene.user, frame), where)
-    if kind == "give":  # the front region's spots, then the rest of the person's edge
-        spots = placement.region(scene, obj, "front", scene.user, None)
-        spots += [xy for xy in handover.spots(scene, obj, scene.user) if xy not in spots]
+    if kind == "give":  # the person's edge of the reach, then anywhere in the front region
+        spots = handover.spots(scene, obj, scene.user)
+        spots += [xy for xy in placement.region(scene, obj, "front", scene.user, None) if xy not in spots]
         return actions.place_at(sim, scene, obj_id, spots, "down in front of you, within your reach")
     if kind == "down":
         origin = ctx.st.picked_from.get(obj_id, obj.position)

@@ -66,7 +66,9 @@ _END_OF = re.compile(r"^(?:put|place|move|set|add)\s+(?P<obj>.+?)\s+(?:at|on|to|
                      r"back|other)\s+)?end\s+of\s+(?P<row>.+)$", re.I)
 _ON_TOP = re.compile(r"\s+on\s+top$", re.I)
 _COURTESY = re.compile(r"^(?:(?:thanks|thank\s+you|cheers|lovely|great|cool|perfect|nice|good|ok(?:ay)?|hi|hey|hello|now|"
-                       r"so|and|also|alright|finally|lastly)\b[\s,.!:;)(\-]*)+", re.I)
+                       r"so|and|also|alright|finally|lastly|sorry|oops|my\s+(?:mistake|bad)|actually|nope|hmm+|wait|please|pls|"
+                       r"first)\b[\s,.!:;)(\-]*)+", re.I)
+_TRAILING_COURTESY = re.compile(r"(?:[\s,]+(?:please|pls|quick(?:ly)?|thanks|thank\s+you|if\s+you\s+can))+$", re.I)
 _VERB_SYNONYMS = re.compile(r"^(?:pop|plonk|chuck|shove|stick)\s+", re.I)
 _TRAILING_TOO = re.compile(r"\s+(?:too|as\s+well|also)$", re.I)
 _FOR_ME = re.compile(r"\s+for\s+me\b", re.I)
@@ -236,7 +238,7 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
 def _tidy(clause: str) -> str:
     """A clause without courtesies, 'for me', a trailing 'too' ('the little duck in the bowl too' after a
     like command), and with 'pop' / 'plonk' read as 'put'."""
-    c = normalise(_COURTESY.sub("", normalise(clause)))
+    c = normalise(_TRAILING_COURTESY.sub("", _COURTESY.sub("", normalise(clause))))
     c = _FOR_ME.sub("", c)
     c = _VERB_SYNONYMS.sub("put ", c)
     return step_forms.clause_form(c.strip(" ,"))
