@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from chatbot.clarify.claims import read_claims
-from chatbot.dialog import actions, handover, placement
+from chatbot.dialog import actions, finding, handover, placement
 from chatbot.dialog.context import TurnContext
 from chatbot.dialog.events import Failed, Placed, Refused, Undone
 from chatbot.dialog.finding import find
@@ -66,11 +66,25 @@ def start(ctx: TurnContext, steps: list[Step], prefix: str) -> Reply:
     unknown = next((s for s in steps if s.kind == "unknown"), None)
     if unknown is not None or not steps:
         said = unknown.command.text if unknown is not None else ""
-        return ctx.reply(f"{prefix}I read part of that as steps, but not '{said}'. Nothing moved; say the steps "
+        return ctx.reply(f"{prefix}I read part of that as steps, but not '{said}'{_unknown_words(ctx, said)}. "
+                         "Nothing moved; say the steps "
                          "again, e.g. 'put the red block on the blue block, then the green block on the red block'.",
                          Refused("plan not understood"))
     run = PlanRun(steps)
     return _ground(ctx, run, Pending(Command("plan", "plan"), frame=ctx.frame), prefix)
+
+
+_COMMAND_WORDS = frozenset("put place set move stack pick up take grab give hand pass bring lift drop lay swap switch "
+                           "line make build return point show then and after that it them me down back".split())
+
+
+def _unknown_words(ctx: TurnContext, said: str) -> str:
+    """' (I don't know the word 'wiggle')' for the words of an unread step no reader knows, else ''."""
+    known = finding._known_words(ctx) | _COMMAND_WORDS  # what the grounders read, the labels, the verbs
+    unknown = [w for w in dict.fromkeys(words_of(said)) if w not in known and not w.isdigit()]
+    if not unknown:
+        return ""
+    return f" (I don't know the word{'s' if len(unknown) > 1 else ''} {', '.join(repr(w) for w in unknown[:3])})"
 
 
 def resume(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
@@ -416,7 +430,7 @@ def _moves(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
             if step.largest_on_top:
                 order.reverse()
             if step.target is None and step.order:
-                order = objs  # each level grounded on its own, bottom first
+                order = list(dict.fromkeys(objs))  # each level grounded on its own, bottom first
             elif step.order and len(step.order) <= len(objs):
                 said = _said_order(ctx, objs, step)
                 if said is None:

@@ -75,6 +75,11 @@ _FOR_ME = re.compile(r"\s+for\s+me\b", re.I)
 _APART = re.compile(r"^(?:take|break)\s+(?P<obj>.+?)\s+apart\b[\s,]*(?:(?:and\s+)?(?:put\s+)?(?:all\s+of\s+)?(?:them|it)\s+"
                     r"(?:on|onto)\s+the\s+table)?$|^(?:unstack|dismantle)\s+(?P<obj2>.+)$", re.I)
 _ARTICLE = re.compile(r"^(?:the|a|an)\s", re.I)
+# a clause that borrows the verb before it starts like an object ("... and then the orange one on it"),
+# not with a verb the reader does not know ("... and then wiggle the can")
+_NP_START = re.compile(r"^(?:the|a|an|this|that|these|those|it|them|both|all|each|every|one|two|three|four|my|your|"
+                       r"red|blue|green|yellow|white|black|orange|purple|pink|brown|grey|gray|small|little|big|large|"
+                       r"medium|tiny|tall|short|block|\d)\b", re.I)
 _ORDER_TOP = re.compile(r"\b(?:large|big|biggest|largest)\b[^,]*\bat\s+the\s+top\b|\b(?:small|smallest|little)\b[^,]*\bat\s+the\s+bottom\b",
                         re.I)
 
@@ -218,7 +223,7 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
         terse = parse_command(f"put {c}")  # "orange on purple", "small yellow on the white block"
         if terse.kind == "place" and terse.relation is not None and (terse.target or terse.pronoun):
             cmd = terse
-    if cmd.kind == "unknown" and previous is not None:
+    if cmd.kind == "unknown" and previous is not None and _NP_START.match(c):
         verb = previous.command.text.split()[0]
         borrowed = parse_command(f"{verb} {c}")  # "put the purple one and then the orange one on ..."
         if borrowed.kind == previous.command.kind and (borrowed.target or borrowed.pronoun):
