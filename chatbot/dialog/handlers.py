@@ -218,7 +218,7 @@ def _do_pick(ctx: TurnContext, obj_id: int, prefix: str) -> Reply:
     done = actions.pick(ctx.sim, scene, obj_id)
     ctx.changed()
     if done.ok:
-        ctx.st.origins[obj_id] = origin
+        plans.note_origin(ctx.st, obj_id, origin)
     if done.ok:
         ctx.st.picked_from[obj_id] = scene.by_id(obj_id).position
         ctx.st.last_pick_turn = ctx.st.turn + 1
@@ -240,7 +240,7 @@ def _do_place(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
         ctx.changed()
         if not got.ok:
             return _finish(ctx, got, prefix)
-        ctx.st.origins[p.target] = origin
+        plans.note_origin(ctx.st, p.target, origin)
         ctx.st.picked_from[p.target] = scene.by_id(p.target).position
         ctx.events.extend(got.events)
         n_before, scene = 1, ctx.scene

@@ -281,6 +281,9 @@ def _ground_set(ctx: TurnContext, run: PlanRun, i: int, step: Step, prefix: str)
     phrase = step.target
     if phrase is None:
         ids = _previous_targets(run, i) or list(ctx.st.last_plan_objects)
+        wanted = step.count or (2 if step.pronoun in ("them", "those", "these") else 0)
+        if len(ids) < wanted:  # "put both of them back" after two commands that moved one each
+            ids = recently_moved(ctx, wanted)
         if not ids:
             return ctx.reply(f"{prefix}Which objects do you mean? Name them, e.g. 'the red blocks'.", Refused("plural"))
     elif re.search(r"\b(?:tower|stack|pile)\b", phrase) and _structure_top(ctx, run, phrase, set()) is not None:
@@ -625,6 +628,17 @@ def _listed(names: list[str]) -> str:
     return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]
 
 
+def note_origin(st: Any, obj_id: int, origin: tuple) -> None:
+    """Where `obj_id` stood before the move now starting; the newest last ("put both of them back")."""
+    st.origins.pop(obj_id, None)
+    st.origins[obj_id] = origin
+
+
+def recently_moved(ctx: TurnContext, n: int) -> list[int]:
+    """The `n` objects moved last (oldest first), across commands."""
+    return [k for k in ctx.st.origins if k in ctx.scene.ids][-n:]
+
+
 def origin_of(scene: Scene, obj_id: int) -> tuple[tuple[float, float, float], int | None]:
     """Where `obj_id` stands now and what it stands on (for "put it back")."""
     support = next((o.id for o in scene.objects if o.id != obj_id and obj_id in resting_ids(scene, o.id)), None)
@@ -639,12 +653,14 @@ def _do_move(ctx: TurnContext, move: Move) -> tuple[int, str] | str:
     obj = scene.by_id(move.obj)
     kind = move.how[0]
     picked = 0
+    saved = dict(st.origins)  # a move that fails leaves no trace in "where it was"
     if ctx.held != move.obj:
         if kind != "back":
-            st.origins[move.obj] = origin_of(scene, move.obj)
+            note_origin(st, move.obj, origin_of(scene, move.obj))
         got = actions.pick(sim, scene, move.obj)
         ctx.changed()
         if not got.ok:
+            st.origins = saved
             return got.text.replace(" Nothing changed.", "")
         ctx.events.extend(got.events)
         st.picked_from[move.obj] = obj.position
@@ -659,6 +675,7 @@ def _do_move(ctx: TurnContext, move: Move) -> tuple[int, str] | str:
             sim.undo()
             ctx.changed()
             ctx.events.append(Undone(1))
+            st.origins = saved
         return done.text.replace(" Nothing changed.", "")
     ctx.events.extend(done.events)
     return picked + done.n_actions, done.text
@@ -769,4 +786,5 @@ def _to_pose(sim: Any, scene: Scene, obj_id: int, origin: tuple, words: str) -> 
     return done
 
 
-__all__ = ["ANNOUNCE_AT", "Move", "PlanRun", "ground_words", "origin_of", "resume", "start"]
+__all__ = ["ANNOUNCE_AT", "Move", "PlanRun", "ground_words", "note_origin", "origin_of", "recently_moved", "resume",
+           "start"]

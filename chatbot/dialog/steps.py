@@ -198,7 +198,8 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
         target, pronoun = (None, obj or "it") if not obj or obj in PRONOUNS else (obj, None)
         body, plural, count, rest = quantified(target)
         plural = plural or pronoun in ("them", "those", "these")
-        return Step("put_back", Command("put_back", c), target=body, pronoun=pronoun, plural=plural)
+        return Step("put_back", Command("put_back", c), target=body, pronoun=pronoun, plural=plural,
+                    count=count if body is None else None)
     m = _END_OF.match(c)
     if m:
         target, pronoun = (None, m.group("obj")) if m.group("obj") in PRONOUNS else (m.group("obj"), None)
