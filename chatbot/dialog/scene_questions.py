@@ -26,6 +26,8 @@ _REL = re.compile(r"^(?P<obj>.*?)\s*\b(?:(?:are|is)\s+)?(?:(?:still|now|sitting|
                   r"in\s+front\s+of|behind|next\s+to|beside|near|closest\s+to|nearest\s+to|nearest|closest|"
                   r"farthest\s+from|furthest\s+from)\s+(?P<landmark>.+?)(?:\s+(?:now|still|itself|at\s+the\s+moment|"
                   r"at\s+this\s+point|right\s+now))*(?P<aside>\s*,\s*(?:not|counting|including|excluding)\b.*)?$", re.I)
+_ON_TABLE_ITSELF = re.compile(r"\b(?:still|left|remaining)\b.*\bon\s+the\s+table\b|\bon\s+the\s+table\s+(?:itself|now)\b|"
+                              r"\bon\s+the\s+table\b.*\bnot\s+(?:in|on)\b", re.I)
 _STRUCTURE_WORDS = re.compile(r"\b(?:row|column|line|tower|stack|pile|group|cluster)\b")
 _TALL = re.compile(r"^(?P<obj>\w+)\s+(?:tall|high)\s+(?:is|are)\s+(?P<landmark>.+?)(?:\s+(?:now|still))?$", re.I)
 _REL_NAMES = {"on top of": "on", "on": "on", "in": "on", "inside": "on", "above": "on", "under": "under",
@@ -98,12 +100,12 @@ def answer(cmd: Command, scene: Scene, held: int | None,
         members = _landmark(scene, tall.group("landmark"), ground)
         return _said("count", members, f"any {tall.group('obj')} in {tall.group('landmark')}")
     rel = _REL.match(phrase) if ground is not None else None
-    if rel and rel.group("landmark").strip() in ("the table", "table") and rel.group("rel").lower() == "on" \
-            and re.search(r"\b(?:still|sitting|standing|lying|out)\b|\bnot\b", phrase):
-        # "how many blocks are still on the table?": the ones standing on nothing else
-        among = matching(scene, rel.group("obj").strip()) or []
+    on_table = _ON_TABLE_ITSELF.search(cmd.text) if cmd.kind in ("count", "exists") else None
+    if on_table:  # "how many blocks are still on the table?": the ones standing on nothing else
+        obj_words = re.split(r"\s+(?:are|is)\s+", phrase, maxsplit=1)[0].strip()
+        among = matching(scene, obj_words) or []
         found = [o for o in among if o.id != held and not any(o.id in standing_on(scene, x.id) for x in scene.objects)]
-        return _said(cmd.kind, found, f"any {rel.group('obj').strip()} on the table itself")
+        return _said(cmd.kind, found, f"any {obj_words} on the table itself")
     if rel and rel.group("landmark").strip() not in ("the table", "table"):
         return _relational(cmd, scene, held, ground, rel)
     found = matching(scene, phrase)
