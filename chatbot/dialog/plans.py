@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from chatbot.clarify.claims import read_claims
-from chatbot.dialog import actions, finding, handover, placement
+from chatbot.dialog import actions, finding, handover, placement, rows
 from chatbot.dialog.context import TurnContext
 from chatbot.dialog.events import Failed, Placed, Refused, Undone
 from chatbot.dialog.finding import find
@@ -93,6 +93,8 @@ def resume(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
     if run is None or run.asking is None:
         return ctx.reply(f"{prefix}I lost track of that command; please say it again.", Refused("plan lost"))
     value = p.landmark if run.asking[1] in ("destination", "pair0", "pair1", "base") else p.target
+    if run.asking[1] == "landmarks":
+        value = [p.landmark]
     run.found[run.asking] = value
     run.asking, p.target, p.landmark = None, None, None
     return _ground(ctx, run, p, prefix)
@@ -118,7 +120,7 @@ def _roles(step: Step) -> list[str]:
         levels = [f"level{j}" for j in range(len(step.order))] if step.target is None and step.order else ["set"]
         return levels + (["base"] if step.other else [])
     if step.kind == "row":
-        return ["set"]
+        return ["set", "landmarks"] if step.other else ["set"]
     if step.kind == "swap":
         return ["set"] if step.plural else ["target", "other"]
     roles = ["set" if step.plural else "target"]
@@ -160,6 +162,12 @@ def _ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, 
                              Refused("unknown pronoun"))
         p.target = None
         return _find_one(ctx, step.target, p, "target", prefix)
+    if role == "landmarks":  # a row's landmarks: "the two cans", "the bowl"
+        pair = _plural_pair(ctx, step.other, None)
+        if pair is not None:
+            return list(pair)
+        one = _find_one(ctx, step.other, p, "destination", prefix)
+        return one if isinstance(one, Reply) else [one]
     if role == "other":
         return _find_one(ctx, step.other, p, "target", prefix)
     if role.startswith("level"):
@@ -176,7 +184,10 @@ def _ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, 
     p.target = moving if isinstance(moving, int) else None
     if role in ("pair0", "pair1"):
         parts = [s for s in re.split(r"\s+and\s+", step.command.destination or "", maxsplit=1) if s.strip()]
-        if len(parts) != 2:
+        if len(parts) != 2:  # "between the two mugs", "between both cans": the pair a plural names
+            pair = _plural_pair(ctx, step.command.destination or "", p.target)
+            if pair is not None:
+                return pair[int(role[-1])]
             return ctx.reply(f"{prefix}Between which two objects?", Refused("no pair"))
         return _find_one(ctx, parts[int(role[-1])], p, "destination", prefix, _prior(run, i))
     dest = step.command.destination or ""
@@ -195,6 +206,16 @@ def _ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, 
         if top is not None:
             return top
     return _find_one(ctx, dest, p, "destination", prefix, _prior(run, i))
+
+
+def _plural_pair(ctx: TurnContext, phrase: str, moving: int | None) -> tuple[int, int] | None:
+    """The two objects 'the two mugs' / 'both cans' names, when exactly two fit."""
+    m = re.match(r"^(?:the\s+two|both(?:\s+of\s+the)?|the\s+2)\s+(?P<rest>.+)$", phrase.strip())
+    if not m:
+        return None
+    found = matching(ctx.scene, _singular("the " + m.group("rest")))
+    ids = [o.id for o in found or () if o.id != moving]
+    return (ids[0], ids[1]) if len(ids) == 2 else None
 
 
 def _prior(run: PlanRun, i: int) -> tuple[int, ...]:
@@ -451,6 +472,9 @@ def _moves(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
         elif step.kind == "row" and step.region == "apart":
             tower = sorted(objs, key=lambda k: -scene.by_id(k).position[2])
             out.extend(Move(k, ("table_near", tower[-1])) for k in tower[:-1])
+        elif step.kind == "row" and (i, "landmarks") in f:
+            marks = [k for k in f[(i, "landmarks")] if k not in objs]
+            out.extend(rows.beside(scene, objs, marks, step.command.relation or "behind"))
         elif step.kind == "row":
             out.extend(_row_moves(scene, objs, step.region or "front"))
         elif step.kind == "same":
@@ -586,7 +610,7 @@ def _run(ctx: TurnContext, run: PlanRun, prefix: str) -> Reply:
         said.append(f"I'll make {len(moves)} moves with {len(objs)} {plural}: {_listed(names)}.")
     total, done_texts, moved = 0, [], []
     for n, move in enumerate(moves):
-        got = _do_move(ctx, move)
+        got = _do_move(ctx, move, first=move.obj not in moved)
         if isinstance(got, str):  # failed: this move is taken back; the finished ones stay
             if total:
                 st.remember(total, False)
@@ -645,9 +669,10 @@ def origin_of(scene: Scene, obj_id: int) -> tuple[tuple[float, float, float], in
     return scene.by_id(obj_id).position, support
 
 
-def _do_move(ctx: TurnContext, move: Move) -> tuple[int, str] | str:
+def _do_move(ctx: TurnContext, move: Move, first: bool = True) -> tuple[int, str] | str:
     """Pick `move.obj` (unless held) and place it; (sim steps, sentence) or the failure's sentence
-    (with the world as it was before this move)."""
+    (with the world as it was before this move). `first`: the plan has not moved it yet, so where
+    it stands now is where "put it back" returns it (a swap's stop aside is no place to go back to)."""
     sim, st = ctx.sim, ctx.st
     scene = ctx.scene
     obj = scene.by_id(move.obj)
@@ -655,7 +680,7 @@ def _do_move(ctx: TurnContext, move: Move) -> tuple[int, str] | str:
     picked = 0
     saved = dict(st.origins)  # a move that fails leaves no trace in "where it was"
     if ctx.held != move.obj:
-        if kind != "back":
+        if kind != "back" and first:
             note_origin(st, move.obj, origin_of(scene, move.obj))
         got = actions.pick(sim, scene, move.obj)
         ctx.changed()

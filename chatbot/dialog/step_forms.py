@@ -67,6 +67,20 @@ def _object_after_verb(m: re.Match) -> str:
     return f"{m.group('lead')}{verb} {np}"
 
 
+_KIND_NOUNS = frozenset("block blocks cube mug mugs cup cups can cans bottle bottles bowl bowls ball balls duck ducks "
+                        "teddy teddies lego legos brick bricks".split())
+
+
+def shared_noun(parts: list[str]) -> list[str]:
+    """'the red', 'the blue mug' -> 'the red mug', 'the blue mug': a noun said once serves every part."""
+    last = parts[-1].split()
+    if len(last) < 2 or last[-1] not in _KIND_NOUNS:
+        return parts
+    noun = last[-1]  # "the red and blue blocks" stays plural: every red block and every blue one
+    return [p if set(p.split()) & _KIND_NOUNS or p.split()[-1] in ("one", "ones") or len(p.split()) > 3
+            else f"{p} {noun}" for p in parts[:-1]] + [parts[-1]]
+
+
 def clause_form(clause: str) -> str:
     """'the mug back where it was' -> 'put the mug back where it was'; other clauses unchanged."""
     if _NP_BACK.match(clause):
@@ -116,4 +130,4 @@ def named(level: str) -> str:
     return f"the {level}"
 
 
-__all__ = ["clause_form", "named", "ordered_stack", "reword"]
+__all__ = ["clause_form", "named", "ordered_stack", "reword", "shared_noun"]

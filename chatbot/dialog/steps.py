@@ -51,6 +51,9 @@ _ROW = re.compile(r"^(?:put|place|set|arrange|move|lay)\s+(?P<obj>.+?)\s+in\s+(?
                   r"(?:\s+(?:edge|side))?(?:\s+of\s+the\s+table)?)?$"
                   r"|^line\s+up\s+(?P<obj2>.+?)(?:\s+(?:along|at|on|in)\s+(?:the\s+)?(?P<region2>front|back|left|right|middle))?$"
                   r"|^line\s+(?P<obj3>.+?)\s+up$", re.I)
+_ROW_REL = r"(?P<rel>behind|in\s+front\s+of|(?:to|on)\s+the\s+(?:left|right)(?:\s+side)?\s+of|left\s+of|right\s+of)"
+_ROW_BY = re.compile(r"^(?:line\s+(?P<obj>.+?)\s+up|line\s+up\s+(?P<obj2>.+?)|(?:put|place|set|arrange|lay)\s+"
+                     r"(?P<obj3>.+?)\s+in\s+(?:a\s+)?(?:row|line))\s+" + _ROW_REL + r"\s+(?P<land>.+)$", re.I)
 _BACK = re.compile(r"^(?:put|place|set|move)\s+(?P<obj>.*?)\s*\bback(?:\s+(?:where|were)\s+(?:it|they)\s+(?:was|were|came\s+from)"
                    r"|\s+in\s+(?:its|their)\s+(?:old\s+)?(?:place|spot))?$|^return\s+(?P<obj2>.+?)(?:\s+to\s+where\s+it\s+was)?$",
                    re.I)
@@ -173,6 +176,12 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
         return Step("stack", Command("place", c), target=body, plural=True, count=count, rest=rest,
                     largest_on_top=bool(_ORDER_TOP.search(order)),
                     order=(first,) if first and re.match(r"^the\s", first) and "bottom" in order else ())
+    m = _ROW_BY.match(c)
+    if m:  # "line the mugs up behind the two cans": a row beside the landmarks, across their side
+        body, _, count, rest = quantified(m.group("obj") or m.group("obj2") or m.group("obj3"))
+        rel = re.sub(r"^(?:to\s+the\s+|on\s+the\s+)", "", m.group("rel")).replace(" side of", " of")
+        return Step("row", Command("place", c, relation=rel, destination=m.group("land")), target=body, plural=True,
+                    count=count, rest=rest, other=m.group("land"))
     m = _ROW.match(c)
     if m:
         obj = m.group("obj") or m.group("obj2") or m.group("obj3")
@@ -259,6 +268,7 @@ def _split_objects(step: Step) -> list[Step]:
     parts = [p.strip() for p in re.split(r"\s*,\s*|\s+and\s+", step.target) if p.strip()]
     if len(parts) < 2 or any(p in ("the", "a") for p in parts):
         return [step]
+    parts = step_forms.shared_noun(parts)  # "the red and the blue mug": a mug each
     return [replace(step, target=quantified(p)[0], command=replace(step.command, target=p), plural=quantified(p)[1])
             for p in parts]
 
