@@ -71,14 +71,17 @@ _KIND_NOUNS = frozenset("block blocks cube mug mugs cup cups can cans bottle bot
                         "teddy teddies lego legos brick bricks".split())
 
 
+_ATTRIBUTES_ONLY = re.compile(r"^(?:(?:the|a|an)\s+)?(?:(?:red|blue|green|yellow|white|black|orange|purple|pink|brown|grey|gray|"
+                              r"small|little|tiny|big|large|medium|tall|short)\s*)+$")
+
+
 def shared_noun(parts: list[str]) -> list[str]:
     """'the red', 'the blue mug' -> 'the red mug', 'the blue mug': a noun said once serves every part."""
     last = parts[-1].split()
     if len(last) < 2 or last[-1] not in _KIND_NOUNS:
         return parts
     noun = last[-1]  # "the red and blue blocks" stays plural: every red block and every blue one
-    return [p if set(p.split()) & _KIND_NOUNS or p.split()[-1] in ("one", "ones") or len(p.split()) > 3
-            else f"{p} {noun}" for p in parts[:-1]] + [parts[-1]]
+    return [f"{p} {noun}" if _ATTRIBUTES_ONLY.match(p) else p for p in parts[:-1]] + [parts[-1]]
 
 
 def clause_form(clause: str) -> str:
