@@ -245,4 +245,6 @@ def _extra_vocabulary(router: Any) -> set[str]:
     return words
 
 
-__all__ = ["bare_noun_phrase", "find", "find_pair"]
+known_words = _known_words  # public for the plan reader's "I don't know the word ..." (chatbot/dialog/plans.py)
+
+__all__ = ["bare_noun_phrase", "find", "find_pair", "known_words"]

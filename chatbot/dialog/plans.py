@@ -80,7 +80,7 @@ _COMMAND_WORDS = frozenset("put place set move stack pick up take grab give hand
 
 def _unknown_words(ctx: TurnContext, said: str) -> str:
     """' (I don't know the word 'wiggle')' for the words of an unread step no reader knows, else ''."""
-    known = finding._known_words(ctx) | _COMMAND_WORDS  # what the grounders read, the labels, the verbs
+    known = finding.known_words(ctx) | _COMMAND_WORDS  # what the grounders read, the labels, the verbs
     unknown = [w for w in dict.fromkeys(words_of(said)) if w not in known and not w.isdigit()]
     if not unknown:
         return ""
@@ -444,7 +444,7 @@ def _moves(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
         elif step.kind == "give":
             out.extend(Move(o, ("give",)) for o in objs)
         elif step.kind == "put_back":
-            out.extend(Move(o, ("back",)) for o in objs)
+            out.extend(_back_in_turn(ctx, objs))
         elif step.kind == "swap":
             a, b = (objs[0], objs[1]) if step.plural else (f[(i, "target")], f[(i, "other")])
             out.extend([Move(a, ("aside", b)), Move(b, ("pose_of", a)), Move(a, ("pose_of", b))])
@@ -474,7 +474,8 @@ def _moves(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
             out.extend(Move(k, ("table_near", tower[-1])) for k in tower[:-1])
         elif step.kind == "row" and (i, "landmarks") in f:
             marks = [k for k in f[(i, "landmarks")] if k not in objs]
-            out.extend(rows.beside(scene, objs, marks, step.command.relation or "behind"))
+            out.extend(Move(k, ("xy", xy, None)) for k, xy in rows.beside(scene, objs, marks,
+                                                                           step.command.relation or "behind"))
         elif step.kind == "row":
             out.extend(_row_moves(scene, objs, step.region or "front"))
         elif step.kind == "same":
@@ -527,6 +528,36 @@ def _moves(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
                 return ctx.reply(f"Where should I put {actions.name(scene.by_id(objs[0]))}? Nothing moved.",
                                  Refused("no destination"))
     return out
+
+
+def _back_in_turn(ctx: TurnContext, objs: list[int]) -> list[Move]:
+    """Put-back moves in an order that frees each spot before it is needed: an object whose old spot
+    another of them now holds goes after that one; two that took each other's spots (a swap) need
+    one of them aside first."""
+    scene, origins = ctx.scene, ctx.st.origins
+    left, out = [k for k in objs if k in scene.ids], []
+
+    def blocker(k: int) -> int | None:
+        if k not in origins:
+            return None
+        spot = origins[k][0][:2]
+        return next((b for b in left if b != k and math.dist(scene.by_id(b).position[:2], spot) <
+                     scene.by_id(b).radius + scene.by_id(k).radius), None)
+
+    while left:
+        free = next((k for k in left if blocker(k) is None), None)
+        if free is None:  # a cycle: the first one waits aside until its spot is free
+            k = left[0]
+            out.append(Move(k, ("aside_back", blocker(k))))
+            left.remove(k)
+            left.append(k)
+            free = next((j for j in left if j != k and blocker(j) in (None, k)), None)
+            if free is None:
+                break
+        out.append(Move(free, ("back",)))
+        left.remove(free)
+    seen = {m.obj for m in out if m.how[0] == "back"}
+    return out + [Move(k, ("back",)) for k in objs if k not in seen and k in scene.ids]
 
 
 def _said_order(ctx: TurnContext, objs: list[int], step: Step) -> list[int] | None:
@@ -680,7 +711,7 @@ def _do_move(ctx: TurnContext, move: Move, first: bool = True) -> tuple[int, str
     picked = 0
     saved = dict(st.origins)  # a move that fails leaves no trace in "where it was"
     if ctx.held != move.obj:
-        if kind != "back" and first:
+        if kind not in ("back", "aside_back") and first:
             note_origin(st, move.obj, origin_of(scene, move.obj))
         got = actions.pick(sim, scene, move.obj)
         ctx.changed()
@@ -743,11 +774,15 @@ def _place(ctx: TurnContext, scene: Scene, move: Move) -> actions.Done:
             return actions.Done(f"I don't know where {actions.name(obj)} was before; it hasn't moved since the start.",
                                 (Refused("no origin"),), ok=False)
         return _to_pose(sim, scene, obj_id, origin, "back where it was")
-    if kind == "aside":
+    if kind in ("aside", "aside_back"):
         other = scene.by_id(how[1])
         spots = [s for s in placement.near(scene, obj, other.position[:2], max_radius=0.3)
                  if math.dist(s, other.position[:2]) > 0.08 and math.dist(s, ctx.st.origins[obj_id][0][:2]) > 0.06]
-        return actions.place_at(sim, scene, obj_id, spots, "aside for a moment")
+        if kind == "aside_back":  # not back onto the spot it just left: another one goes back there
+            vacated = ctx.st.picked_from.get(obj_id, obj.position)[:2]
+            spots = [s for s in placement.near(scene, obj, other.position[:2], max_radius=0.3) + spots
+                     if math.dist(s, vacated) > 0.08 and math.dist(s, other.position[:2]) > 0.08]
+        return actions.place_at(sim, scene, obj_id, list(dict.fromkeys(spots)), "aside for a moment")
     if kind == "group":  # a free spot touching the group
         members = [scene.by_id(k) for k in how[1] if k in scene.ids and k != obj_id]
         cx = sum(m.position[0] for m in members) / len(members)

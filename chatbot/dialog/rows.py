@@ -2,27 +2,23 @@
 
 `beside(scene, objs, landmarks, relation)` lays the objects in a line across the relation's side
 of the landmarks (the person's frame), centred on them, as close as the objects' and the landmarks'
-footprints allow, and steps further out until every spot is free. The moves are the plan's
-("xy" moves, chatbot/dialog/plans.py); the sim verifies each place.
+footprints allow, and steps further out until every spot is free. chatbot/dialog/plans.py makes
+the spots its moves; the sim verifies each place.
 """
 
 from __future__ import annotations
-
-from typing import Any
 
 from world import space
 from world.frames import user_to_robot
 from world.scene import Scene
 
-OUT_STEPS = (0.0, 0.03, 0.06, 0.09, 0.12)  # metres further out from the landmarks, tried in turn
+OUT_STEPS = (0.02, 0.05, 0.08, 0.11, 0.14)  # metres further out from the landmarks (room for the fingers first)
 ALONG_SHIFTS = (0.0, 0.03, -0.03, 0.06, -0.06)  # metres the whole row may slide along itself
 
 
-def beside(scene: Scene, objs: list[int], landmarks: list[int], relation: str) -> list[Any]:
-    """The moves that put `objs` in a row on `relation`'s side of `landmarks` (may be unreachable:
-    the sim then says so)."""
-    from chatbot.dialog.plans import Move  # the plan's record; imported here as plans imports this module
-
+def beside(scene: Scene, objs: list[int], landmarks: list[int], relation: str) -> list[tuple[int, tuple[float, float]]]:
+    """(object id, robot-frame spot) for each of `objs`, in a row on `relation`'s side of `landmarks`,
+    in the order to place them (the spots may be unreachable: the sim then says so)."""
     user = scene.user
     side = space.SIDE_OF.get(relation, space.SIDE_OF["behind"])  # (left, near) unit direction
     across = (side[1], side[0]) if side[0] == 0 else (0, 1)  # the row runs perpendicular to the side
@@ -51,8 +47,8 @@ def beside(scene: Scene, objs: list[int], landmarks: list[int], relation: str) -
                 spots.append(_robot_xy(user, left, near))
             best = best or spots
             if all(space.is_free(others, o, xy) for o, xy in zip(order, spots)):
-                return [Move(o.id, ("xy", xy, None)) for o, xy in zip(order, spots)]
-    return [Move(o.id, ("xy", xy, None)) for o, xy in zip(order, best)]
+                return [(o.id, xy) for o, xy in zip(order, spots)]
+    return [(o.id, xy) for o, xy in zip(order, best)]
 
 
 def _extent(mark, side: tuple[float, float], user: str, cl: float, cn: float) -> float:

@@ -344,10 +344,21 @@ def _ordered_stack(norm: str) -> Step | None:
                 count=None if listed else count, rest=rest, order=levels, other=base)
 
 
+_AND_TOO = re.compile(r"^(?P<left>.+?),?\s+and\s+(?P<right>(?:the|a|an|both|all)\s+.+?)\s+(?:as\s+well|too|also)$")
+
+
 def _clause_steps(clause: str, previous: Step | None) -> list[Step] | None:
     """A clause's steps. "the white mug next to the red mug and the duck next to the blue mug" splits at
     an "and" where both sides are whole places (the right one borrowing the verb); "the orange ball and
     the green ball in the bowl" is one destination for two objects."""
+    m = _AND_TOO.match(clause)
+    if m:  # "put the cans back, and the bottle as well": the object borrows the whole step
+        first = _clause_steps(m.group("left"), previous)
+        if first and first[-1].kind in ("put_back", "give", "move") and (first[-1].target is not None or first[-1].plural):
+            body, plural, count, rest = quantified(m.group("right"))
+            again = replace(first[-1].command, target=body, pronoun=None)
+            return first + [replace(first[-1], command=again, target=body, pronoun=None, plural=plural, count=count,
+                                    rest=rest)]
     for m in re.finditer(r"\s+and\s+", clause):
         left, right = clause[:m.start()], clause[m.end():]
         if re.search(r"\bbetween\s*$|\bbetween\b(?!.*\band\b)", left):

@@ -95,3 +95,10 @@ def test_a_row_beside_landmarks():
 def test_an_unknown_verb_does_not_borrow_the_one_before():
     steps = parse_plan("put the cup on the box and then wobble the pen")
     assert steps[-1].kind == "unknown"
+
+
+def test_and_x_as_well_repeats_the_whole_step():
+    assert [(s.kind, s.target) for s in parse_plan("put the cups back where they were, and the tin as well")] == [
+        ("put_back", "the cups"), ("put_back", "the tin")]
+    assert read("move the tin next to the box, and the pen too") == [("move", "the tin", "next to", "the box"),
+                                                                     ("move", "the pen", "next to", "the box")]

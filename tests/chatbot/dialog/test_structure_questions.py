@@ -69,7 +69,6 @@ def test_a_row_beside_two_landmarks_lies_on_that_side_of_both():
     scene = _scene("front", [(1, "can", "red", (0.55, 0.06, 0.055)), (2, "can", "green", (0.55, -0.06, 0.055)),
                              (3, "lego", "red", (0.68, 0.25, 0.015)), (4, "lego", "blue", (0.68, -0.25, 0.015))])
     moves = rows.beside(scene, [3, 4], [1, 2], "behind")
-    assert sorted(m.obj for m in moves) == [3, 4]
-    for m in moves:
-        x, _ = m.how[1]
+    assert sorted(k for k, _ in moves) == [3, 4]
+    for _, (x, _) in moves:
         assert x < 0.55 - 0.05  # behind, as the person in front sees it: farther from them than both cans
