@@ -4,17 +4,19 @@ plan reader (chatbot/dialog/steps.py) knows.
 `reword(text)` works on a whole normalised command, before it is cut into clauses:
 
 - the object named first: "the cup, put it on the tray", "the cup put on the tray", "the ball take
-  out of the bowl" -> "put the cup on the tray", "take the ball out of the bowl";
+  out of the bowl" -> "put the cup on the tray", "take the ball off the bowl";
 - "next of" / "behind of" / "in front the" -> "next to" / "behind" / "in front of";
 - "back on its place", "to their places", "how they were", "where it was before" -> "back (where it was)".
 
 `clause_form(clause)` reads one verbless clause that only names an object and "back"
 ("..., then the mug back where it was") as a put-back.
 
-`ordered_stack(clause)` reads a tower whose levels are said in order ("stack the cups with the white one
+`ordered_stack(command)` reads a tower whose levels are said in order ("stack the cups with the white one
 at the bottom, then the red one, then the blue one", "build a tower of X, Y and Z, X at the bottom,
-Y on X and Z on top", "stack ... - red first, then blue"): (the members' phrase, the levels bottom
-first), or None.
+Y on X and Z on top", "stack them on the box - red first, then blue"): (the members' phrase, the
+levels bottom first, the block it goes on or None), or None.
+
+`shared_noun(parts)` gives a noun said once to every part of a list ("the red and the blue mug").
 """
 
 from __future__ import annotations
