@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from chatbot.clarify.claims import read_claims
-from chatbot.dialog import actions, layouts, placement
+from chatbot.dialog import actions, finding, handover, layouts, placement, rows
 from chatbot.dialog.context import TurnContext
 from chatbot.dialog.events import Failed, Placed, Refused, Undone
 from chatbot.dialog.finding import find
@@ -65,11 +65,25 @@ def start(ctx: TurnContext, steps: list[Step], prefix: str) -> Reply:
     unknown = next((s for s in steps if s.kind == "unknown"), None)
     if unknown is not None or not steps:
         said = unknown.command.text if unknown is not None else ""
-        return ctx.reply(f"{prefix}I read part of that as steps, but not '{said}'. Nothing moved; say the steps "
+        return ctx.reply(f"{prefix}I read part of that as steps, but not '{said}'{_unknown_words(ctx, said)}. "
+                         "Nothing moved; say the steps "
                          "again, e.g. 'put the red block on the blue block, then the green block on the red block'.",
                          Refused("plan not understood"))
     run = PlanRun(steps)
     return _ground(ctx, run, Pending(Command("plan", "plan"), frame=ctx.frame), prefix)
+
+
+_COMMAND_WORDS = frozenset("put place set move stack pick up take grab give hand pass bring lift drop lay swap switch "
+                           "line make build return point show then and after that it them me down back".split())
+
+
+def _unknown_words(ctx: TurnContext, said: str) -> str:
+    """' (I don't know the word 'wiggle')' for the words of an unread step no reader knows, else ''."""
+    known = finding.known_words(ctx) | _COMMAND_WORDS  # what the grounders read, the labels, the verbs
+    unknown = [w for w in dict.fromkeys(words_of(said)) if w not in known and not w.isdigit()]
+    if not unknown:
+        return ""
+    return f" (I don't know the word{'s' if len(unknown) > 1 else ''} {', '.join(repr(w) for w in unknown[:3])})"
 
 
 def resume(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
@@ -77,7 +91,9 @@ def resume(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
     run: PlanRun | None = getattr(p, "plan", None)
     if run is None or run.asking is None:
         return ctx.reply(f"{prefix}I lost track of that command; please say it again.", Refused("plan lost"))
-    value = p.landmark if run.asking[1] in ("destination", "pair0", "pair1") else p.target
+    value = p.landmark if run.asking[1] in ("destination", "pair0", "pair1", "base") else p.target
+    if run.asking[1] == "landmarks":
+        value = [p.landmark]
     run.found[run.asking] = value
     run.asking, p.target, p.landmark = None, None, None
     return _ground(ctx, run, p, prefix)
@@ -99,8 +115,11 @@ def _ground(ctx: TurnContext, run: PlanRun, p: Pending, prefix: str) -> Reply:
 
 
 def _roles(step: Step) -> list[str]:
-    if step.kind in ("stack", "row"):
-        return ["set"]
+    if step.kind == "stack":  # a listed tower ("a, b and c, a at the bottom") grounds each level
+        levels = [f"level{j}" for j in range(len(step.order))] if step.target is None and step.order else ["set"]
+        return levels + (["base"] if step.other else [])
+    if step.kind == "row":
+        return ["set", "landmarks"] if step.other else ["set"]
     if step.kind == "swap":
         return ["set"] if step.plural else ["target", "other"]
     roles = ["set" if step.plural else "target"]
@@ -151,8 +170,19 @@ def _ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, 
                              Refused("unknown pronoun"))
         p.target = None
         return _find_one(ctx, _borrow_kind(ctx, run, i, step.target), p, "target", prefix)
+    if role == "landmarks":  # a row's landmarks: "the two cans", "the bowl"
+        pair = _plural_pair(ctx, step.other, None)
+        if pair is not None:
+            return list(pair)
+        one = _find_one(ctx, step.other, p, "destination", prefix)
+        return one if isinstance(one, Reply) else [one]
     if role == "other":
         return _find_one(ctx, _borrow_kind(ctx, run, i, step.other), p, "target", prefix)
+    if role.startswith("level"):
+        return _find_one(ctx, step.order[int(role[5:])], p, "target", prefix)
+    if role == "base":  # the block a said-order tower goes on ("on the orange block", "onto the left tower")
+        top = _structure_top(ctx, run, step.other, set()) if _STRUCTURE.search(step.other) else None
+        return top if top is not None else _find_one(ctx, step.other, p, "destination", prefix, _prior(run, i))
     if role == "row":
         ids = [k for k in ground_words(ctx, step.command.destination or "") if k != run.found.get((i, "target"))]
         if len(ids) < 2:
@@ -162,7 +192,10 @@ def _ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, 
     p.target = moving if isinstance(moving, int) else None
     if role in ("pair0", "pair1"):
         parts = [s for s in re.split(r"\s+and\s+", step.command.destination or "", maxsplit=1) if s.strip()]
-        if len(parts) != 2:
+        if len(parts) != 2:  # "between the two mugs", "between both cans": the pair a plural names
+            pair = _plural_pair(ctx, step.command.destination or "", p.target)
+            if pair is not None:
+                return pair[int(role[-1])]
             return ctx.reply(f"{prefix}Between which two objects?", Refused("no pair"))
         return _find_one(ctx, parts[int(role[-1])], p, "destination", prefix, _prior(run, i))
     dest = step.command.destination or ""
@@ -212,6 +245,16 @@ def _borrow_kind(ctx: TurnContext, run: PlanRun, i: int, phrase: str | None) -> 
         return phrase
     kind = ctx.scene.by_id(before[-1]).kind
     return re.sub(r"\bone\b", "teddy bear" if kind == "teddy" else kind, phrase, count=1)
+
+
+def _plural_pair(ctx: TurnContext, phrase: str, moving: int | None) -> tuple[int, int] | None:
+    """The two objects 'the two mugs' / 'both cans' names, when exactly two fit."""
+    m = re.match(r"^(?:the\s+two|both(?:\s+of\s+the)?|the\s+2)\s+(?P<rest>.+)$", phrase.strip())
+    if not m:
+        return None
+    found = matching(ctx.scene, _singular("the " + m.group("rest")))
+    ids = [o.id for o in found or () if o.id != moving]
+    return (ids[0], ids[1]) if len(ids) == 2 else None
 
 
 def _prior(run: PlanRun, i: int) -> tuple[int, ...]:
@@ -298,6 +341,9 @@ def _ground_set(ctx: TurnContext, run: PlanRun, i: int, step: Step, prefix: str)
     phrase = step.target
     if phrase is None:
         ids = _previous_targets(run, i) or list(ctx.st.last_plan_objects)
+        wanted = step.count or (2 if step.pronoun in ("them", "those", "these") else 0)
+        if len(ids) < wanted:  # "put both of them back" after two commands that moved one each
+            ids = recently_moved(ctx, wanted)
         if not ids:
             return ctx.reply(f"{prefix}Which objects do you mean? Name them, e.g. 'the red blocks'.", Refused("plural"))
     elif re.search(r"\b(?:tower|stack|pile)\b", phrase) and _structure_top(ctx, run, phrase, set()) is not None:
@@ -373,7 +419,7 @@ def _structure_top(ctx: TurnContext, run: PlanRun, phrase: str, exclude: set[int
                 return tower[-1]
         if len(towers) == 1:
             return towers[0][-1]
-    if re.search(r"\b(?:tallest|highest|biggest|largest)\b", phrase):
+    if re.search(r"\b(?:tallest|highest|biggest|largest|tall|taller|high|higher)\b", phrase):
         return max(towers, key=lambda t: (len(t), scene.by_id(t[-1]).position[2]))[-1]
     if re.search(r"\b(?:shortest|smallest|lowest)\b", phrase):
         return min(towers, key=lambda t: (len(t), scene.by_id(t[-1]).position[2]))[-1]
@@ -381,6 +427,11 @@ def _structure_top(ctx: TurnContext, run: PlanRun, phrase: str, exclude: set[int
     if colours:
         fits = [t for t in towers if all(scene.by_id(k).color in colours for k in t)] or \
             [t for t in towers if any(scene.by_id(k).color in colours for k in t)]
+        if len(fits) == 1:
+            return fits[0][-1]
+    kinds = read_claims(phrase).head.kinds  # "the lego stack", "the cup tower"
+    if kinds:
+        fits = [t for t in towers if all(scene.by_id(k).kind in kinds for k in t)]
         if len(fits) == 1:
             return fits[0][-1]
     if re.search(r"\bother\b", phrase):
@@ -421,7 +472,8 @@ def _moves(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
     tops: dict[Any, int] = {}  # a landmark (or ("built", step)) stacked on earlier in this plan -> its top now
     for i, step in enumerate(run.steps):
         f = run.found
-        objs = f.get((i, "set")) or ([f[(i, "target")]] if (i, "target") in f else [])
+        objs = f.get((i, "set")) or ([f[(i, "target")]] if (i, "target") in f else []) or \
+            [f[(i, f"level{j}")] for j in range(len(step.order)) if (i, f"level{j}") in f]
         cmd = step.command
         if step.kind == "pick":
             out.extend(Move(o, ("hold",)) for o in objs)
@@ -431,7 +483,7 @@ def _moves(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
         elif step.kind == "give":
             out.extend(Move(o, ("give",)) for o in objs)
         elif step.kind == "put_back":
-            out.extend(Move(o, ("back",)) for o in objs)
+            out.extend(_back_in_turn(ctx, objs))
         elif step.kind == "swap":
             a, b = (objs[0], objs[1]) if step.plural else (f[(i, "target")], f[(i, "other")])
             out.extend([Move(a, ("aside", b)), Move(b, ("pose_of", a)), Move(a, ("pose_of", b))])
@@ -440,13 +492,17 @@ def _moves(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
                                                 scene.by_id(k).position[2]))
             if step.largest_on_top:
                 order.reverse()
-            if len(step.order) == len(objs):
+            if step.target is None and step.order:
+                order = list(dict.fromkeys(objs))  # each level grounded on its own, bottom first
+            elif step.order and len(step.order) <= len(objs):
                 said = _said_order(ctx, objs, step)
                 if said is None:
                     return ctx.reply("I couldn't tell which block you meant at each level of the tower. Nothing moved.",
                                      Refused("stack order"))
-                order = said
+                order = said + [k for k in order if k not in said]
             base = order[0]
+            if (i, "base") in f:
+                out.append(Move(order[0], ("on", f[(i, "base")])))
             for below, above in zip(order, order[1:]):
                 out.append(Move(above, ("on", below)))
             tops[("built", i)] = order[-1]
@@ -456,6 +512,10 @@ def _moves(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
         elif step.kind == "row" and step.region == "apart":
             tower = sorted(objs, key=lambda k: -scene.by_id(k).position[2])
             out.extend(Move(k, ("table_near", tower[-1])) for k in tower[:-1])
+        elif step.kind == "row" and (i, "landmarks") in f:
+            marks = [k for k in f[(i, "landmarks")] if k not in objs]
+            out.extend(Move(k, ("xy", xy, None)) for k, xy in rows.beside(scene, objs, marks,
+                                                                           step.command.relation or "behind"))
         elif step.kind == "row":
             out.extend(Move(k, ("row", xy)) for k, xy in layouts.row_spots(scene, objs, step.region or "front"))
         elif step.kind == "same":
@@ -518,13 +578,43 @@ def _moves(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
     return out
 
 
+def _back_in_turn(ctx: TurnContext, objs: list[int]) -> list[Move]:
+    """Put-back moves in an order that frees each spot before it is needed: an object whose old spot
+    another of them now holds goes after that one; two that took each other's spots (a swap) need
+    one of them aside first."""
+    scene, origins = ctx.scene, ctx.st.origins
+    left, out = [k for k in objs if k in scene.ids], []
+
+    def blocker(k: int) -> int | None:
+        if k not in origins:
+            return None
+        spot = origins[k][0][:2]
+        return next((b for b in left if b != k and math.dist(scene.by_id(b).position[:2], spot) <
+                     scene.by_id(b).radius + scene.by_id(k).radius), None)
+
+    while left:
+        free = next((k for k in left if blocker(k) is None), None)
+        if free is None:  # a cycle: the first one waits aside until its spot is free
+            k = left[0]
+            out.append(Move(k, ("aside_back", blocker(k))))
+            left.remove(k)
+            left.append(k)
+            free = next((j for j in left if j != k and blocker(j) in (None, k)), None)
+            if free is None:
+                break
+        out.append(Move(free, ("back",)))
+        left.remove(free)
+    seen = {m.obj for m in out if m.how[0] == "back"}
+    return out + [Move(k, ("back",)) for k in objs if k not in seen and k in scene.ids]
+
+
 def _said_order(ctx: TurnContext, objs: list[int], step: Step) -> list[int] | None:
     """The stack's members in the order the words named them ("the one nearest me", "the middle one", ...)."""
     scene = ctx.scene
     kind = scene.by_id(objs[0]).kind
     left, out = list(objs), []
     for phrase in step.order:
-        words = re.sub(r"\bone\b", f"{kind}", phrase)
+        words = re.sub(r"\bone\b", f"{kind}", _fill_kind(phrase))
         route = ctx.router.route(words, scene)
         probs = dict(route.grounding.probabilities) if route is not None else {}
         for r in (route.grounding.referents if route is not None else ()):
@@ -566,7 +656,7 @@ def _run(ctx: TurnContext, run: PlanRun, prefix: str) -> Reply:
         said.append(f"I'll make {len(moves)} moves with {len(objs)} {plural}: {_listed(names)}.")
     total, done_texts, moved = 0, [], []
     for n, move in enumerate(moves):
-        got = _do_move(ctx, move)
+        got = _do_move(ctx, move, first=move.obj not in moved)
         if isinstance(got, str):  # failed: this move is taken back; the finished ones stay
             if total:
                 st.remember(total, False)
@@ -637,26 +727,40 @@ def _listed(names: list[str]) -> str:
     return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]
 
 
+def note_origin(st: Any, obj_id: int, origin: tuple) -> None:
+    """Where `obj_id` stood before the move now starting; the newest last ("put both of them back")."""
+    st.origins.pop(obj_id, None)
+    st.origins[obj_id] = origin
+
+
+def recently_moved(ctx: TurnContext, n: int) -> list[int]:
+    """The `n` objects moved last (oldest first), across commands."""
+    return [k for k in ctx.st.origins if k in ctx.scene.ids][-n:]
+
+
 def origin_of(scene: Scene, obj_id: int) -> tuple[tuple[float, float, float], int | None]:
     """Where `obj_id` stands now and what it stands on (for "put it back")."""
     support = next((o.id for o in scene.objects if o.id != obj_id and obj_id in resting_ids(scene, o.id)), None)
     return scene.by_id(obj_id).position, support
 
 
-def _do_move(ctx: TurnContext, move: Move) -> tuple[int, str] | str:
+def _do_move(ctx: TurnContext, move: Move, first: bool = True) -> tuple[int, str] | str:
     """Pick `move.obj` (unless held) and place it; (sim steps, sentence) or the failure's sentence
-    (with the world as it was before this move)."""
+    (with the world as it was before this move). `first`: the plan has not moved it yet, so where
+    it stands now is where "put it back" returns it (a swap's stop aside is no place to go back to)."""
     sim, st = ctx.sim, ctx.st
     scene = ctx.scene
     obj = scene.by_id(move.obj)
     kind = move.how[0]
     picked = 0
+    saved = dict(st.origins)  # a move that fails leaves no trace in "where it was"
     if ctx.held != move.obj:
-        if kind != "back":
-            st.origins[move.obj] = origin_of(scene, move.obj)
+        if kind not in ("back", "aside_back") and first:
+            note_origin(st, move.obj, origin_of(scene, move.obj))
         got = actions.pick(sim, scene, move.obj)
         ctx.changed()
         if not got.ok:
+            st.origins = saved
             return got.text.replace(" Nothing changed.", "")
         ctx.events.extend(got.events)
         st.picked_from[move.obj] = obj.position
@@ -671,6 +775,7 @@ def _do_move(ctx: TurnContext, move: Move) -> tuple[int, str] | str:
             sim.undo()
             ctx.changed()
             ctx.events.append(Undone(1))
+            st.origins = saved
         return done.text.replace(" Nothing changed.", "")
     ctx.events.extend(done.events)
     return picked + done.n_actions, done.text
@@ -692,9 +797,10 @@ def _place(ctx: TurnContext, scene: Scene, move: Move) -> actions.Done:
         frame = how[2] if how[2] is not None else ctx.frame
         where = "down in the middle" if how[1] in ("middle", "centre", "center") else f"down on the {how[1]}"
         return actions.place_at(sim, scene, obj_id, placement.region(scene, obj, how[1], scene.user, frame), where)
-    if kind == "give":
-        return actions.place_at(sim, scene, obj_id, placement.region(scene, obj, "front", scene.user, None),
-                                "down in front of you, within your reach")
+    if kind == "give":  # the person's edge of the reach, then anywhere in the front region
+        spots = handover.spots(scene, obj, scene.user)
+        spots += [xy for xy in placement.region(scene, obj, "front", scene.user, None) if xy not in spots]
+        return actions.place_at(sim, scene, obj_id, spots, "down in front of you, within your reach")
     if kind == "down":
         origin = ctx.st.picked_from.get(obj_id, obj.position)
         return actions.place_at(sim, scene, obj_id, placement.near(scene, obj, origin[:2]), "down")
@@ -715,14 +821,18 @@ def _place(ctx: TurnContext, scene: Scene, move: Move) -> actions.Done:
             return actions.Done(f"I don't know where {actions.name(obj)} was before; it hasn't moved since the start.",
                                 (Refused("no origin"),), ok=False)
         return _to_pose(sim, scene, obj_id, origin, "back where it was")
-    if kind == "aside":
+    if kind in ("aside", "aside_back"):
         other = scene.by_id(how[1])
         spots = layouts.park_spots(scene.with_objects(tuple(o.moved(ctx.st.origins[obj_id][0]) if o.id == obj_id else o
                                                             for o in scene.objects)), obj_id, other.id,
                                    placement.MAX_TRIES) or \
             [s for s in placement.near(scene, obj, other.position[:2], max_radius=0.3)
              if math.dist(s, other.position[:2]) > 0.08 and math.dist(s, ctx.st.origins[obj_id][0][:2]) > 0.06]
-        return actions.place_at(sim, scene, obj_id, spots, "aside for a moment")
+        if kind == "aside_back":  # not back onto the spot it just left: another one goes back there
+            vacated = ctx.st.picked_from.get(obj_id, obj.position)[:2]
+            spots = [s for s in placement.near(scene, obj, other.position[:2], max_radius=0.3) + spots
+                     if math.dist(s, vacated) > 0.08 and math.dist(s, other.position[:2]) > 0.08]
+        return actions.place_at(sim, scene, obj_id, list(dict.fromkeys(spots)), "aside for a moment")
     if kind == "group":  # a free spot touching the group
         members = [scene.by_id(k) for k in how[1] if k in scene.ids and k != obj_id]
         cx = sum(m.position[0] for m in members) / len(members)
@@ -786,4 +896,5 @@ def _to_pose(sim: Any, scene: Scene, obj_id: int, origin: tuple, words: str) -> 
     return done
 
 
-__all__ = ["ANNOUNCE_AT", "Move", "PlanRun", "ask_where", "ground_words", "origin_of", "resume", "start"]
+__all__ = ["ANNOUNCE_AT", "Move", "PlanRun", "ask_where", "ground_words", "note_origin", "origin_of", "recently_moved",
+           "resume", "start"]

@@ -25,6 +25,7 @@ import re
 from collections.abc import Iterable
 from dataclasses import dataclass, replace
 
+from chatbot.dialog import step_forms
 from chatbot.dialog.intent import PRONOUNS, Command, normalise, parse_command
 
 STEP_KINDS = ("move", "pick", "put_back", "swap", "stack", "row", "same", "give", "put_down")
@@ -61,10 +62,13 @@ _ROW = re.compile(r"^(?:put|place|set|arrange|move|lay)\s+(?P<obj>.+?)\s+in\s+(?
                   r"(?:\s+(?:edge|side))?(?:\s+of\s+the\s+table)?)?$"
                   r"|^line\s+up\s+(?P<obj2>.+?)(?:\s+(?:along|at|on|in)\s+(?:the\s+)?(?P<region2>front|back|left|right|middle))?$"
                   r"|^line\s+(?P<obj3>.+?)\s+up$", re.I)
+_ROW_REL = r"(?P<rel>behind|in\s+front\s+of|(?:to|on)\s+the\s+(?:left|right)(?:\s+side)?\s+of|left\s+of|right\s+of)"
+_ROW_BY = re.compile(r"^(?:line\s+(?P<obj>.+?)\s+up|line\s+up\s+(?P<obj2>.+?)|(?:put|place|set|arrange|lay)\s+"
+                     r"(?P<obj3>.+?)\s+in\s+(?:a\s+)?(?:row|line))\s+" + _ROW_REL + r"\s+(?P<land>.+)$", re.I)
 _BACK = re.compile(r"^(?:put|place|set|move)\s+(?P<obj>.*?)\s*\bback(?:\s+(?:where|were)\s+(?:it|they)\s+(?:was|were|came\s+from)"
                    r"|\s+in\s+(?:its|their)\s+(?:old\s+)?(?:place|spot))?$|^return\s+(?P<obj2>.+?)(?:\s+to\s+where\s+it\s+was)?$",
                    re.I)
-_GIVE = re.compile(r"^(?:hand|pass)\s+me\s+(?P<obj>.+)$|^(?:give|hand|pass|bring)\s+(?P<obj2>.+?)\s+(?:to|over\s+to)\s+me$",
+_GIVE = re.compile(r"^(?:(?:can|could|would|will)\s+you\s+)?(?:hand|pass|give|bring)\s+me\s+(?P<obj>.+)$|^(?:give|hand|pass|bring)\s+(?P<obj2>.+?)\s+(?:to|over\s+to)\s+me$",
                    re.I)
 _NEAR_ME = re.compile(r"^(?P<head>.+?)\s+(?:(?:down\s+)?(?:near|close\s+to|next\s+to|by|toward|towards|over\s+to|in\s+front\s+of)\s+me"
                       r"|(?:down\s+)?on\s+my\s+side)$", re.I)
@@ -76,14 +80,21 @@ _END_OF = re.compile(r"^(?:put|place|move|set|add)\s+(?P<obj>.+?)\s+(?:at|on|to|
                      r"back|other)\s+)?end\s+of\s+(?P<row>.+)$", re.I)
 _ON_TOP = re.compile(r"\s+on\s+(?:the\s+(?:very\s+)?)?top(?:\s+of\s+(?:the\s+)?(?:tower|stack|pile|them))?$", re.I)
 _COURTESY = re.compile(r"^(?:(?:thanks|thank\s+you|cheers|lovely|great|cool|perfect|nice|good|ok(?:ay)?|hi|hey|hello|now|"
-                       r"so|and|also|alright|finally|lastly|first(?:ly|\s+of\s+all)?|secondly|to\s+(?:start|begin)(?:\s+with)?)"
+                       r"so|and|also|alright|finally|lastly|sorry|oops|my\s+(?:mistake|bad)|actually|nope|hmm+|wait|please|pls|"
+                       r"first(?:ly|\s+of\s+all)?|secondly|to\s+(?:start|begin)(?:\s+with)?)"
                        r"\b[\s,.!:;)(\-]*)+", re.I)
+_TRAILING_COURTESY = re.compile(r"(?:[\s,]+(?:please|pls|quick(?:ly)?|thanks|thank\s+you|if\s+you\s+can))+$", re.I)
 _VERB_SYNONYMS = re.compile(r"^(?:pop|plonk|chuck|shove|stick|add)\s+", re.I)
 _TRAILING_TOO = re.compile(r"\s+(?:too|as\s+well|also)$", re.I)
 _FOR_ME = re.compile(r"\s+for\s+me\b", re.I)
 _APART = re.compile(r"^(?:take|break)\s+(?P<obj>.+?)\s+apart\b[\s,]*(?:(?:and\s+)?(?:put\s+)?(?:all\s+of\s+)?(?:them|it)\s+"
                     r"(?:on|onto)\s+the\s+table)?$|^(?:unstack|dismantle)\s+(?P<obj2>.+)$", re.I)
 _ARTICLE = re.compile(r"^(?:the|a|an)\s", re.I)
+# a clause that borrows the verb before it starts like an object ("... and then the orange one on it"),
+# not with a verb the reader does not know ("... and then wiggle the can")
+_NP_START = re.compile(r"^(?:the|a|an|this|that|these|those|it|them|both|all|each|every|one|two|three|four|my|your|"
+                       r"red|blue|green|yellow|white|black|orange|purple|pink|brown|grey|gray|small|little|big|large|"
+                       r"medium|tiny|tall|short|block|\d)\b", re.I)
 _ORDER_TOP = re.compile(r"\b(?:large|big|biggest|largest)\b[^,]*\bat\s+the\s+top\b|\b(?:small|smallest|little)\b[^,]*\bat\s+the\s+bottom\b",
                         re.I)
 
@@ -121,6 +132,8 @@ def quantified(phrase: str | None) -> tuple[str | None, bool, int | None, bool]:
         rest_word = phrase[m.end():].strip() if m.end() <= len(phrase) else ""
         n = m.group("n") or m.group("d") or m.group("o")
         is_rest = m.group(0).strip().startswith(("the rest", "other", "the other"))
+        if rest_word in ("them", "those", "these", "of them"):
+            return None, True, 2 if m.group(0).lower().startswith("both") else None, False
         body = ("the " + rest_word) if rest_word else "the objects"
         if m.group("all") and m.group("all").startswith("all") and not _PLURAL_NOUN.search(rest_word) \
                 and rest_word.split()[:1] != ["them"]:
@@ -175,6 +188,12 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
         return Step("stack", Command("place", c), target=body, plural=True, count=count, rest=rest,
                     largest_on_top=bool(_ORDER_TOP.search(order)),
                     order=(first,) if first and re.match(r"^the\s", first) and "bottom" in order else ())
+    m = _ROW_BY.match(c)
+    if m:  # "line the mugs up behind the two cans": a row beside the landmarks, across their side
+        body, _, count, rest = quantified(m.group("obj") or m.group("obj2") or m.group("obj3"))
+        rel = re.sub(r"^(?:to\s+the\s+|on\s+the\s+)", "", m.group("rel")).replace(" side of", " of")
+        return Step("row", Command("place", c, relation=rel, destination=m.group("land")), target=body, plural=True,
+                    count=count, rest=rest, other=m.group("land"))
     m = _ROW.match(c)
     if m:
         obj = m.group("obj") or m.group("obj2") or m.group("obj3")
@@ -186,7 +205,8 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
     if m:
         obj = (m.group("obj") or m.group("obj2")).strip()
         target, pronoun = (None, obj) if obj in PRONOUNS else (obj, None)
-        return Step("give", Command("place", c), target=target, pronoun=pronoun)
+        body, plural, count, rest = quantified(target) if target else (None, obj in ("them", "both"), None, False)
+        return Step("give", Command("place", c), target=body, pronoun=pronoun, plural=plural, count=count, rest=rest)
     m = _NEAR_ME.match(c)
     if m and re.match(r"^(?:put|place|set|move|lay|bring|drop)\b", m.group("head")):
         head = re.sub(r"^(?:put|place|set|move|lay|bring|drop)\s+", "", m.group("head"))
@@ -198,7 +218,9 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
         obj = (m.group("obj") or m.group("obj2") or "").strip()
         target, pronoun = (None, obj or "it") if not obj or obj in PRONOUNS else (obj, None)
         body, plural, count, rest = quantified(target)
-        return Step("put_back", Command("put_back", c), target=body, pronoun=pronoun, plural=plural)
+        plural = plural or pronoun in ("them", "those", "these")
+        return Step("put_back", Command("put_back", c), target=body, pronoun=pronoun, plural=plural,
+                    count=count if body is None else None)
     m = _END_OF.match(c)
     if m:
         target, pronoun = (None, m.group("obj")) if m.group("obj") in PRONOUNS else (m.group("obj"), None)
@@ -223,7 +245,7 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
         terse = parse_command(f"put {c}")  # "orange on purple", "small yellow on the white block"
         if terse.kind == "place" and terse.relation is not None and (terse.target or terse.pronoun):
             cmd = terse
-    if cmd.kind == "unknown" and previous is not None:
+    if cmd.kind == "unknown" and previous is not None and _NP_START.match(c):
         verb = previous.command.text.split()[0]
         borrowed = parse_command(f"{verb} {c}")  # "put the purple one and then the orange one on ..."
         if borrowed.kind == previous.command.kind and (borrowed.target or borrowed.pronoun):
@@ -273,7 +295,7 @@ def _names_only(phrase: str) -> bool:
 def _tidy(clause: str) -> str:
     """A clause without courtesies, 'for me', a trailing 'too' ('the little duck in the bowl too' after a
     like command), and with 'pop' / 'plonk' read as 'put'."""
-    c = normalise(_COURTESY.sub("", normalise(clause)))
+    c = normalise(_TRAILING_COURTESY.sub("", _COURTESY.sub("", normalise(clause))))
     c = _FOR_ME.sub("", c)
     c = _VERB_SYNONYMS.sub("put ", c)
     m = _WANT.match(c) or _GOES.match(c)
@@ -282,7 +304,7 @@ def _tidy(clause: str) -> str:
             f"put {m.group('obj')}"
         if parse_command(put).relation is not None:
             c = put
-    return c.strip(" ,")
+    return step_forms.clause_form(c.strip(" ,"))
 
 
 _WANT = re.compile(r"^(?:i\s+(?:want|need|would\s+like|'d\s+like)|let'?s\s+(?:have|put))\s+(?P<obj>.+)$", re.I)
@@ -293,14 +315,16 @@ _GOES = re.compile(r"^(?P<obj>.+?)\s+(?:goes|should\s+go|needs\s+to\s+go|has\s+t
 
 def _split_objects(step: Step) -> list[Step]:
     """'put the orange ball and the green ball in the bowl': one move per object, the same destination."""
-    if step.kind not in ("move", "put_back", "same") or not step.target or " and " not in step.target:
+    if step.kind not in ("move", "put_back", "same", "give") or not step.target or " and " not in step.target:
         return [step]
     if step.command.relation == "between":
         return [step]
     parts = [p.strip() for p in re.split(r"\s*,\s*|\s+and\s+", step.target) if p.strip()]
     if len(parts) < 2 or any(p in ("the", "a") for p in parts):
         return [step]
-    return [replace(step, target=p, command=replace(step.command, target=p), plural=False) for p in parts]
+    parts = step_forms.shared_noun(parts)  # "the red and the blue mug": a mug each
+    return [replace(step, target=quantified(p)[0], command=replace(step.command, target=p), plural=quantified(p)[1])
+            for p in parts]
 
 
 def _label_numbers(text: str, labels: Iterable[str]) -> str:
@@ -326,9 +350,12 @@ def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
     if also and not also.group("obj").startswith("the same") and _names_only(also.group("obj")):
         obj = _TRAILING_TOO.sub("", normalise(also.group("obj")))
         return _split_objects(Step("same", Command("place", f"the same with {obj}"), target=obj))
-    norm = normalise(re.sub(r"(?<=\w)[!?]+(?=\s)", ",", text))
+    norm = step_forms.reword(normalise(re.sub(r"(?<=\w)[!?]+(?=\s)", ",", text)))
     if not norm:
         return None
+    stacked = _ordered_stack(norm)
+    if stacked is not None:
+        return [stacked]
     clauses = [c for c in _THEN.split(norm) if c and c.strip(" ,")]
     split: list[str] = []
     for c in clauses:
@@ -362,16 +389,51 @@ def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
         if (plain.kind, plain.target, plain.relation, plain.destination) == (mine.kind, mine.target, mine.relation,
                                                                              mine.destination):
             return None  # one plain command: intent.py's reading stands
+    if len(steps) == 1 and steps[0].kind == "give" and not steps[0].plural and _GIVE_ME.match(_tidy(norm)):
+        return None  # a lone "give me the duck" stays a pick (intent.py): the person may say where next
     if len(steps) == 1 and steps[0].kind == "put_back" and not steps[0].plural:
         if parse_command(text).kind == "put_back":
             return None  # "put it back", "put the duck back": the put_back handler decides
     return steps
 
 
+_GIVE_ME = re.compile(r"^(?:(?:can|could|would|will)\s+you\s+)?(?:give|bring)\s+me\b")
+_LISTED = re.compile(r",|\sand\s")
+
+
+def _ordered_stack(norm: str) -> Step | None:
+    """'stack the cups with the white one at the bottom, then ...': a stack step whose levels are said."""
+    tidy = _tidy(norm)
+    got = step_forms.ordered_stack(tidy)
+    if got is None:
+        return None
+    members, levels, base = got
+    body, plural, count, rest = quantified(members)
+    listed = bool(_LISTED.search(members))
+    if not (plural or listed) or (base and base.strip() in PRONOUNS):
+        return None
+    if listed:  # "a, b and c, a at the bottom": the levels said, then the members not yet said
+        named = tuple(step_forms.named(p) for p in re.split(r"\s*,\s*(?:and\s+)?|\s+and\s+", members) if p.strip())
+        levels = levels + tuple(p for p in named if p not in levels)
+    return Step("stack", Command("place", tidy), target=None if listed else body, plural=True,
+                count=None if listed else count, rest=rest, order=levels, other=base)
+
+
+_AND_TOO = re.compile(r"^(?P<left>.+?),?\s+and\s+(?P<right>(?:the|a|an|both|all)\s+.+?)\s+(?:as\s+well|too|also)$")
+
+
 def _clause_steps(clause: str, previous: Step | None) -> list[Step] | None:
     """A clause's steps. "the white mug next to the red mug and the duck next to the blue mug" splits at
     an "and" where both sides are whole places (the right one borrowing the verb); "the orange ball and
     the green ball in the bowl" is one destination for two objects."""
+    m = _AND_TOO.match(clause)
+    if m:  # "put the cans back, and the bottle as well": the object borrows the whole step
+        first = _clause_steps(m.group("left"), previous)
+        if first and first[-1].kind in ("put_back", "give", "move") and (first[-1].target is not None or first[-1].plural):
+            body, plural, count, rest = quantified(m.group("right"))
+            again = replace(first[-1].command, target=body, pronoun=None)
+            return first + [replace(first[-1], command=again, target=body, pronoun=None, plural=plural, count=count,
+                                    rest=rest)]
     for m in re.finditer(r"\s+and\s+", clause):
         left, right = clause[:m.start()], clause[m.end():]
         if re.search(r"\bbetween\s*$|\bbetween\b(?!.*\band\b)", left):
