@@ -40,7 +40,7 @@ _BENEFICIARY = re.compile(r"^(" + "|".join(w for w, a in lx.ACTION_WORDS.items()
 _HANDED = re.compile(r"\b(left|right)\s+hand(?:ed)?\b(?!\s+me\b)")  # "the right-hand end": 'hand' is no verb
 # "the far side", "the left edge", "on the left side of X": the side is the direction
 _SIDE_NOUN = re.compile(rf"\b({_SIDES})\s+(?:side|edge|half|part|area)\b")
-_OWN_SIDE = re.compile(r"\b(?:on|at|from)\s+(my|your)\s+(?:side|end|half|edge)(?:\s+of\s+the\s+(?:table|board))?\b")
+_OWN_SIDE = re.compile(r"\b(?:on|at)\s+(my|your)\s+(?:side|end|half|edge)(?:\s+of\s+the\s+(?:table|board))?\b")
 _WHICHEVER = re.compile(r"\b(?:whichever|whatever)\s+(?:(\w+)\s+)?(?:is|are|'s|s)\b|\bwhatevers\b|\bwhatever's\b")
 
 

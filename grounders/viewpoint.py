@@ -65,9 +65,9 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
     ("extremes", re.compile(r"\b(?:farther|further)\s+away\b(?!\s+from)"), " farthest "),
     # "closest to the tower", "nearest the bowl": a landmark, so the relation is "next to" it
     ("landmarks", re.compile(rf"\b(?:closest|nearest|closer|nearer)\s+(?:to\s+(?!{_PERSON}\b|my\b|your\b|"
-                             r"the\s+(?:left|right|front|back|middle|centre|center|edge)\b)(?=[a-z0-9])|"
+                             r"the\s+(?:left|right|front|back|middle|centre|center|edge|table|side|corner|end)\b)(?=[a-z0-9])|"
                              r"(?=(?:the|a|an|that|this|those|these|it|them)\s+(?!robot\b|user\b|(?:left|right|front|back|"
-                             r"middle|centre|center|edge)\b)))"), " next to "),
+                             r"middle|centre|center|edge|table|side|corner|end)\b)))"), " next to "),
     ("clause verbs", re.compile(r"\b(?:(?:that|which)\s+(?:is\s+|are\s+|'s\s+|s\s+)?|(?<=\s)(?<!\bit )(?<!\bthey )(?<!\bthem ))(?:sitting|standing|stands|sits|lying|"
                                 r"lies|resting|rests|placed|located|positioned|situated|sat|stood)\s+(?:(?:right|directly|just|"
                                 r"immediately|exactly|up|down)\s+)?(?=(?:on|upon|atop|under|underneath|beneath|below|above|over|"
@@ -155,8 +155,8 @@ _STRUCTURE_NEAREST = re.compile(rf"\b({_CONTAINERS})\s+(?:(?:that|which)\s+(?:is
                                 rf"(?:closest|nearest)\s+(?:to\s+)?(?={_PERSON}\b)")
 
 
-# "top of the red tower": the top one of it (not "on top of", a relation)
-_TOP_OF = re.compile(r"(?<!\bon )(?<!\bon the )(?<!\bonto )\b(?:the\s+)?(top|bottom)\s+(?=of\s+(?:the|that|this|whichever)\b)")
+# "top of the red tower": the top one of it (not "on top of", a relation; not "second from the top of", a count)
+_TOP_OF = re.compile(r"(?<!\bon )(?<!\bon the )(?<!\bonto )(?<!\bfrom )(?<!\bfrom the )\b(?:the\s+)?(top|bottom)\s+(?=of\s+(?:the|that|this|whichever)\b)")
 
 
 def _antecedent(text: str) -> str:

@@ -116,6 +116,7 @@ class AdcgGrounder:
         text, tidied = tidy_move(marked.text)
         notes = notes + list(marked.notes) + list(tidied)
         # people's counting and board words in the grammar's forms, before "but" ("the last but two") reads as an exception
+        plain = text  # a move's destination words are moves.py's ("in the back right corner"), before these rewrites
         text, read = counting.rewrite(text)
         text, board_read = board.rewrite(text)
         notes += read + board_read
@@ -129,7 +130,7 @@ class AdcgGrounder:
         under = beneath.split(text)
         if under is not None:
             return self._under(under, scene, start, notes)
-        return self._moved(text, scene, start, notes) or self._core(text, scene, start, notes)
+        return self._moved(plain, scene, start, notes) or self._core(text, scene, start, notes)
 
     def _moved(self, text: str, scene: Scene, start: float, notes: list[str]) -> Grounding | None:
         """A move whose destination the grammar does not read (grounders/adcg/moves.py), else None."""

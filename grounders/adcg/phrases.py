@@ -216,6 +216,8 @@ def repair_attachment(root: Phrase) -> tuple[Phrase, str | None]:
     Returns:
         The (maybe) repaired root and a note saying what moved, or None.
     """
+    if root.label == "NP":
+        return _nest_bare_one(root)
     if root.label != "VP":
         return root, None
     nps = [c for c in root.children if c.label == "NP"]
@@ -241,6 +243,20 @@ def repair_attachment(root: Phrase) -> tuple[Phrase, str | None]:
         kids = tuple(new_np if c is np_ else c for c in root.children if c.label != "PP")
         return replace(root, children=kids), f"attached '{pps[0].text()}' to the noun phrase"
     return root, None
+
+
+def _nest_bare_one(np_: Phrase) -> tuple[Phrase, str | None]:
+    """A flat NP 'the cube [left of the one] [behind the mug]': a bare "the one" names nothing by itself,
+    so the modifier after it is its own ("the one behind the mug"), not the cube's."""
+    kids = list(np_.children)
+    for k in range(len(kids) - 1):
+        pp, after = kids[k], kids[k + 1]
+        inner = pp.children[0] if pp.label == "PP" and len(pp.children) == 1 else None
+        if inner is not None and not inner.children and set(inner.words) <= _BARE_ONE and after.label == "PP":
+            nested = replace(pp, children=(replace(inner, children=(after,)),))
+            return replace(np_, children=tuple(kids[:k]) + (nested,) + tuple(kids[k + 2:])), \
+                f"attached '{after.text()}' to '{inner.text()}'"
+    return np_, None
 
 
 __all__ = ["Token", "Phrase", "PHRASE_LABELS", "from_tree", "repair_attachment", "verb_action", "is_conjunction"]

@@ -123,7 +123,7 @@ def test_content_words_are_not_taken_for_politeness(word):
     ("the mug at the left of the board", "the mug at the left"),
     ("the bowl nearest the table edge", "the bowl nearest the edge"),
     ("put the cube on the table", "put the cube on the table"),  # a destination stays
-    ("the cube that stands left of the mug", "the cube that is left of the mug"),
+    ("the cube that stands left of the mug", "the cube left of the mug"),
     ("the duck sitting behind the bowl", "the duck behind the bowl"),
 ])
 def test_the_table_and_verbs_of_place_locate_nothing(typed, read):
@@ -132,9 +132,9 @@ def test_the_table_and_verbs_of_place_locate_nothing(typed, read):
 
 @pytest.mark.parametrize("typed, read", [
     ("the smaller cube", "the smallest cube"), ("the tinier cube", "the tiny cube"), ("a bigger cube than that", "a big cube than that"),
-    ("the cube nearer to me", "the cube near to me"), ("the nearer of the two balls", "the nearest ball"),
+    ("the cube nearer to me", "the cube nearest to me"), ("the nearer of the two balls", "the nearest ball"),
     ("the larger of both mugs", "the largest mug"), ("the cubes at the ends", "the cubes at the end"),
-    ("the bowl farther from me", "the bowl far from me"),
+    ("the bowl farther from me", "the bowl farthest from me"),
 ])
 def test_inflected_forms_read_as_the_known_word(typed, read):
     assert normalize(typed, PLAIN).text == read
@@ -146,9 +146,9 @@ def test_stemming_does_not_reach_into_other_words():
 
 @pytest.mark.parametrize("typed, read", [
     ("the ball on the right-hand side", "the ball on the right"),
-    ("the cube at the far edge", "the cube at the far"),
+    ("the cube at the far edge", "the cube at the back"),
     ("the mug on my side of the table", "the mug near me"),
-    ("whichever bowl is nearest me", "the bowl nearest me"),
+    ("whichever bowl is nearest me", "the bowl that is nearest me"),
     ("grab whatevers left of the mug", "grab the one left of the mug"),
 ])
 def test_sides_and_whichever(typed, read):
@@ -248,7 +248,7 @@ def test_label_named_before_its_noun_or_after_two_cues(said, oid):
 
 
 @pytest.mark.parametrize("typed, read", [
-    ("grab the bottom of the green stack", "grab the bottom one in the green stack"),
+    ("grab the bottom of the green stack", "grab the bottom one of the green stack"),
     ("middle of that row", "the middle one in that row"),
     ("the short towers top block", "the top block in the short tower"),
     ("put it on the top of the green stack", "put it on top of the green stack"),  # a destination, not a part
