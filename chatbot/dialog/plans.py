@@ -27,7 +27,7 @@ from chatbot.dialog.scene_questions import matching
 from chatbot.dialog.state import Pending
 from chatbot.dialog.steps import Step
 from grounders.router import words_of
-from world import space
+from world import room, space
 from world.checks import standing_on as resting_ids
 from world.scene import Scene
 
@@ -470,6 +470,7 @@ def _moves(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
     scene, st = ctx.scene, ctx.st
     out: list[Move] = []
     tops: dict[Any, int] = {}  # a landmark (or ("built", step)) stacked on earlier in this plan -> its top now
+    laid = scene  # the table as this plan's rows will leave it
     for i, step in enumerate(run.steps):
         f = run.found
         objs = f.get((i, "set")) or ([f[(i, "target")]] if (i, "target") in f else []) or \
@@ -517,7 +518,12 @@ def _moves(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
             out.extend(Move(k, ("xy", xy, None)) for k, xy in rows.beside(scene, objs, marks,
                                                                            step.command.relation or "behind"))
         elif step.kind == "row":
-            out.extend(Move(k, ("row", xy)) for k, xy in layouts.row_spots(scene, objs, step.region or "front"))
+            spots = layouts.row_spots(laid, objs, step.region or "front")
+            out.extend(Move(k, ("row", xy)) for k, xy in spots)
+            # a later row of the same command is laid round this one, where its blocks will stand
+            where = dict(spots)
+            laid = laid.with_objects(tuple(o.moved((*where[o.id], o.height / 2)) if o.id in where else o
+                                           for o in laid.objects))
         elif step.kind == "same":
             last = st.last_move
             if not last:
@@ -821,17 +827,20 @@ def _place(ctx: TurnContext, scene: Scene, move: Move) -> actions.Done:
             return actions.Done(f"I don't know where {actions.name(obj)} was before; it hasn't moved since the start.",
                                 (Refused("no origin"),), ok=False)
         return _to_pose(sim, scene, obj_id, origin, "back where it was")
-    if kind in ("aside", "aside_back"):
+    if kind == "aside_back":  # not back onto the spot it just left: another one goes back there
+        other = scene.by_id(how[1])
+        vacated = ctx.st.picked_from.get(obj_id, obj.position)[:2]
+        ring = space.spots_near(scene, obj, other.position[:2], 4 * placement.MAX_TRIES, max_radius=0.3,
+                                fits=room.fits_tiers(scene, obj))  # the nearest few are all too close: look wider
+        spots = [s for s in ring if math.dist(s, vacated) > 0.08 and math.dist(s, other.position[:2]) > 0.08]
+        return actions.place_at(sim, scene, obj_id, spots[:placement.MAX_TRIES], "aside for a moment")
+    if kind == "aside":  # a swap's first object waits where both places stay usable (chatbot/dialog/layouts.py)
         other = scene.by_id(how[1])
         spots = layouts.park_spots(scene.with_objects(tuple(o.moved(ctx.st.origins[obj_id][0]) if o.id == obj_id else o
                                                             for o in scene.objects)), obj_id, other.id,
                                    placement.MAX_TRIES) or \
             [s for s in placement.near(scene, obj, other.position[:2], max_radius=0.3)
              if math.dist(s, other.position[:2]) > 0.08 and math.dist(s, ctx.st.origins[obj_id][0][:2]) > 0.06]
-        if kind == "aside_back":  # not back onto the spot it just left: another one goes back there
-            vacated = ctx.st.picked_from.get(obj_id, obj.position)[:2]
-            spots = [s for s in placement.near(scene, obj, other.position[:2], max_radius=0.3) + spots
-                     if math.dist(s, vacated) > 0.08 and math.dist(s, other.position[:2]) > 0.08]
         return actions.place_at(sim, scene, obj_id, list(dict.fromkeys(spots)), "aside for a moment")
     if kind == "group":  # a free spot touching the group
         members = [scene.by_id(k) for k in how[1] if k in scene.ids and k != obj_id]

@@ -42,7 +42,7 @@ _HOW_THEY_WERE = re.compile(r"\bback\s+(?:how|as|like)\s+(?:it|they)\s+(?:was|we
 _WHERE_BEFORE = re.compile(r"\b(where\s+(?:it|they)\s+(?:was|were|came\s+from|stood|started))\s+(?:before|at\s+first|"
                            r"originally|earlier)\b")
 _STARTED = re.compile(r"\b(?:back\s+)?to\s+where\s+(it|they)\s+(?:started|began|came\s+from|stood)\b")
-_NP_BACK = re.compile(r"^(?P<np>(?:the|a|an|that|this)\s+.+?)\s+back(?:\s+(?:where|were)\s+(?:it|they)\s+(?:was|were|"
+_NP_BACK = re.compile(r"^(?P<np>(?:the|a|an|that|this)\s+.+?)(?<!\bthe)(?<!\bat)(?<!\bin)(?<!\bto)\s+back(?:\s+(?:where|were)\s+(?:it|they)\s+(?:was|were|"
                       r"came\s+from))?$")
 
 

@@ -18,6 +18,7 @@ from __future__ import annotations
 import re
 from collections.abc import Iterable
 
+from nltk.stem import PorterStemmer
 from rapidfuzz.distance import OSA
 
 from grounders import lexicon as lx
@@ -37,6 +38,15 @@ _WORD = re.compile(r"[A-Za-z0-9#]+(?:'[A-Za-z]+)?")
 _PROTECTED = lx.NOT_TYPOS | lx.FUNCTION_WORDS | {w for phrase in lx.FILLER_PHRASES for w in phrase}
 
 
+_STEMMER = PorterStemmer()
+
+
+def _inflected(word: str, known: frozenset[str]) -> bool:
+    """`word` is a known word with an ending ("stacked" of "stack"), by NLTK's data-free Porter stemmer."""
+    stem = _STEMMER.stem(word)
+    return stem != word and any(_STEMMER.stem(k) == stem for k in known if k[:2] == word[:2])
+
+
 def _command_word(word: str) -> str | None:
     """The one command word within one edit of `word` (same first letter), else None."""
     near = [w for w in COMMAND_WORDS if len(w) >= 3 and w[0] == word[0] and OSA.distance(word, w) <= 1]
@@ -54,6 +64,8 @@ def _fixed(word: str, before: str | None, after: str | None, vocab: frozenset[st
     if low in _SPELT and low not in vocab:
         return _SPELT[low]
     if not low.isalpha() or len(low) < 3 or low in vocab or low in _PROTECTED or low in lx.INFORMAL_WORDS:
+        return word
+    if _inflected(low, vocab | targets):  # "stacked", "lined": an inflection of a known word, not a typo
         return word
     return _command_word(low) or correct(low, targets)[0] or word
 

@@ -49,8 +49,8 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     # "from the left-hand side", "from the left side" -> "from the left"
     (re.compile(rf"\bfrom the (left|right){_S}(?:hand{_S})?(?:side|edge)\b"), r"from the \1", "side"),
     # "the end nearest me", "my end", "this end", "the end on my side": the near end (the person's frame)
-    (re.compile(rf"\b(?:the end (?:(?:that is|that's|which is)\s+)?(?:nearest|closest|nearer|closer|near|next)(?: to)? (?:me|us)"
-                rf"|the end (?:on|at|by) my side|the end by me|my end|this end|the end (?:facing|toward|towards) me)\b"),
+    (re.compile(r"\b(?:the end (?:(?:that is|that's|which is)\s+)?(?:nearest|closest|nearer|closer|near|next)(?: to)? (?:me|us)"
+                r"|the end (?:on|at|by) my side|the end by me|my end|this end|the end (?:facing|toward|towards) me)\b"),
      "the near end", "the end nearest you"),
     (re.compile(r"\bthe end (?:(?:that is|which is)\s+)?(?:farthest|furthest|farther|further) (?:away )?from (?:me|us)\b"
                 r"|\bthe end away from (?:me|us)\b|\bthat end\b"), "the far end", "the end away from you"),

@@ -15,7 +15,21 @@ from dataclasses import replace
 from pathlib import Path
 
 from grounders import lexicon as lx
-from grounders.adcg import beneath, board, calibrate, checks, counting, destinations, exclusions, framing, moves, negation, shorthand, structure_words, ties
+from grounders.adcg import (
+    beneath,
+    board,
+    calibrate,
+    checks,
+    counting,
+    destinations,
+    exclusions,
+    framing,
+    moves,
+    negation,
+    shorthand,
+    structure_words,
+    ties,
+)
 from grounders.adcg.describe import describe, describe_relation
 from grounders.adcg.model import Model
 from grounders.adcg.scoring import answer_of

@@ -34,7 +34,7 @@ def test_rows_on_crowded_tables_stand_in_a_line_in_their_region():
         if problems:  # the plain line, when no line works: the sim then refuses the spot
             continue
         checked += 1
-        for k, xy in plan:
+        for k, _xy in plan:
             assert space.region_margin(after.by_id(k), region, scene.user) >= layouts.ROW_REGION_MARGIN - 1e-9
         xs = [space.axis_value(after.by_id(k), "front" if region in ("front", "back") else "left", scene.user)
               for k, _ in plan]

@@ -9,8 +9,8 @@ import pytest
 
 from grounders.adcg.negation import split
 from grounders.base import Grounding
-from grounders.viewpoint import rephrase
 from grounders.router import Router, negation_word
+from grounders.viewpoint import rephrase
 from world.scene import Scene, SceneObject
 
 
