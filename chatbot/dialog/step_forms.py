@@ -28,7 +28,7 @@ _LEAD = r"(?P<lead>^|,\s*(?:and\s+)?(?:also\s+)?|;\s*|\band\s+(?:also\s+)?|\b(?:
 _OBJECT_FIRST = re.compile(
     _LEAD + r"(?P<np>(?:the|a|an|this|that)\s+(?:(?!" + _MOVE_VERBS + r"\b|and\b|then\b)[^\s,;]+\s+){0,7}?"
     r"(?:(?!" + _MOVE_VERBS + r"\b|and\b|then\b)[^\s,;]+))\s*,?\s+(?:(?:you\s+)?(?:can|could|please)\s+)?"
-    r"(?P<verb>" + _MOVE_VERBS + r"(?:\s+up)?)\b(?:\s+(?P<pro>it|them))?(?=\s|$)", re.I)
+    r"(?<!\bthe )(?<!\ba )(?<!\bthat )(?<!\bthis )(?P<verb>" + _MOVE_VERBS + r"(?:\s+up)?)\b(?:\s+(?P<pro>it|them))?(?=\s|$)", re.I)
 _WORD_FIXES = (
     (re.compile(r"\bnext\s+of\b"), "next to"),
     (re.compile(r"\bbehind\s+of\b"), "behind"),
