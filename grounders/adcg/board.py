@@ -15,6 +15,7 @@ from __future__ import annotations
 import re
 
 from grounders import lexicon as lx
+from grounders import rewrite_rules
 
 _NOUN = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS), key=len, reverse=True))
 _DEPTH = r"top|upper|bottom|lower|back|far|front|near|rear"
@@ -73,14 +74,8 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
 
 def rewrite(text: str) -> tuple[str, list[str]]:
     """(text in the forms the grammar reads, a note naming each kind of rewrite applied)."""
-    notes = []
-    for pattern, replacement, what in _RULES:
-        new = pattern.sub(replacement, text)
-        if new != text:
-            notes.append(what)
-            text = new
-    text = re.sub(r"\s+", " ", text).strip()
-    return text, ([f"read board words ({', '.join(dict.fromkeys(notes))}) as: {text!r}"] if notes else [])
+    text, fired = rewrite_rules.apply(_RULES, text)
+    return text, ([f"read board words ({', '.join(fired)}) as: {text!r}"] if fired else [])
 
 
 __all__ = ["rewrite"]

@@ -13,6 +13,7 @@ from __future__ import annotations
 import re
 
 from grounders import lexicon as lx
+from grounders import rewrite_rules
 
 _ORD_BY_K = {k: w for w, k in lx.ORDINAL_WORDS.items() if 0 < k <= 12 and not w[0].isdigit()}
 _FROM_LAST = {2: "next to last", 3: "third to last", 4: "fourth to last"}
@@ -109,14 +110,8 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
 
 def rewrite(text: str) -> tuple[str, list[str]]:
     """(text in the forms the grammar reads, a note per kind of rewrite applied)."""
-    notes = []
-    for pattern, replacement, what in _RULES:
-        new = pattern.sub(replacement, text)
-        if new != text:
-            notes.append(what)
-            text = new
-    text = re.sub(r"\s+", " ", text).strip()
-    return text, ([f"read counting words ({', '.join(dict.fromkeys(notes))}) as: {text!r}"] if notes else [])
+    text, fired = rewrite_rules.apply(_RULES, text)
+    return text, ([f"read counting words ({', '.join(fired)}) as: {text!r}"] if fired else [])
 
 
 __all__ = ["rewrite"]
