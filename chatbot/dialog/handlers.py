@@ -17,7 +17,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 from typing import Any
 
-from chatbot.dialog import actions, asking, placement, plans, scene_questions, steps
+from chatbot.dialog import actions, asking, placement, plan_slots, plan_state, plans, scene_questions, steps
 from chatbot.dialog.asking import HELP, Resume
 from chatbot.dialog.context import TurnContext
 from chatbot.dialog.events import Failed, Placed, Refused, Reset, Undone
@@ -257,11 +257,11 @@ def _undo_last_change(ctx: TurnContext) -> list[Any] | None:
 
 def _do_pick(ctx: TurnContext, obj_id: int, prefix: str) -> Reply:
     scene = ctx.scene
-    origin = plans.origin_of(scene, obj_id)
+    origin = plan_state.origin_of(scene, obj_id)
     done = actions.pick(ctx.sim, scene, obj_id)
     ctx.changed()
     if done.ok:
-        plans.note_origin(ctx.st, obj_id, origin)
+        plan_state.note_origin(ctx.st, obj_id, origin)
     if done.ok:
         ctx.st.picked_from[obj_id] = scene.by_id(obj_id).position
         ctx.st.last_pick_turn = ctx.st.turn + 1
@@ -279,12 +279,12 @@ def _do_place(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
     cmd, scene = p.command, ctx.scene
     n_before = 0
     if ctx.held != p.target:
-        origin = plans.origin_of(scene, p.target)
+        origin = plan_state.origin_of(scene, p.target)
         got = actions.pick(ctx.sim, scene, p.target)
         ctx.changed()
         if not got.ok:
             return _finish(ctx, got, prefix)
-        plans.note_origin(ctx.st, p.target, origin)
+        plan_state.note_origin(ctx.st, p.target, origin)
         ctx.st.picked_from[p.target] = scene.by_id(p.target).position
         ctx.events.extend(got.events)
         n_before, scene = 1, ctx.scene
@@ -426,7 +426,7 @@ def _say_look(ctx: TurnContext, cmd: Command, prefix: str) -> str:
 def _say_scene_answer(ctx: TurnContext, cmd: Command, prefix: str) -> tuple[str, int | None]:
     """The answer, with the first object it names marked on the map ("what's left of the mug?")."""
     shown: list[int] = []
-    text = scene_questions.answer(cmd, ctx.scene, ctx.held, ground=lambda phrase: plans.ground_words(ctx, phrase),
+    text = scene_questions.answer(cmd, ctx.scene, ctx.held, ground=lambda phrase: plan_slots.ground_words(ctx, phrase),
                                   shown=shown)
     return text, (shown[0] if shown else None)
 

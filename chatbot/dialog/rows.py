@@ -2,7 +2,7 @@
 
 `beside(scene, objs, landmarks, relation)` lays the objects in a line across the relation's side
 of the landmarks (the person's frame), centred on them, as close as the objects' and the landmarks'
-footprints allow, and steps further out until every spot is free. chatbot/dialog/plans.py makes
+footprints allow, and steps further out until every spot is free. chatbot/dialog/plan_moves.py makes
 the spots its moves; the sim verifies each place.
 """
 

@@ -383,7 +383,7 @@ def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
     if len(steps) == 1 and steps[0].kind in ("move", "pick", "put_down") and not steps[0].plural:
         plain, mine = parse_command(text), steps[0].command
         if steps[0].kind == "move" and re.search(r"\b(?:tower|stack|pile|group|cluster|bunch)\b", mine.destination or ""):
-            return steps  # "on the tower": on its top block (chatbot/dialog/plans.py)
+            return steps  # "on the tower": on its top block (chatbot/dialog/towers.py)
         if _TRAILING_TOO.search(normalise(text)) and steps[0].kind == "move":
             return steps
         if (plain.kind, plain.target, plain.relation, plain.destination) == (mine.kind, mine.target, mine.relation,
