@@ -26,6 +26,9 @@ _DETERMINERS = {"the", "a", "an", "that", "this"}
 _WORDS = lx.symbol_vocabulary()  # a label that is also a word ("red") needs a cue
 _DIGITS = {w: str(n) for w, n in (lx.NUMBER_WORDS | lx.LABEL_NUMBER_WORDS).items() if w not in ("both", "pair")}
 _TENS = {w for w, n in lx.LABEL_NUMBER_WORDS.items() if n >= 20}
+# "move the mug one block to my left": a number before a distance unit and its direction is a count.
+_DISTANCE_NEXT = {"left", "right", "to", "toward", "towards", "away", "closer", "nearer", "further", "farther", "more",
+                  "back", "backward", "backwards", "forward", "forwards", "over", "from", "up", "down", "on", "at"}
 _AFTER_A_LABEL = {"and", "or", "then", "please", "pls"} | set(lx.KIND_WORDS) | {t[0] for t in lx.LABEL_AFTER}
 
 
@@ -98,6 +101,7 @@ def mark_labels(text: str, scene: Scene) -> Marked:
         # What stands before the label in the output: a number noun, a kind noun, a cue, a determiner.
         noun = None
         cued = False
+        said_determiner = bool(out) and out[-1] in _DETERMINERS
         if out and out[-1] in lx.LABEL_NUMBER_NOUNS:
             out.pop()
             cued = True
@@ -123,11 +127,15 @@ def mark_labels(text: str, scene: Scene) -> Marked:
         plural_after = after in lx.PLURAL_NOUNS
         if after in lx.KIND_WORDS and not plural_after and label[0].isdigit():
             cued = True  # "grab 7 block": a count would take a plural, so the 7 names it
-        if not cued and _needs_cue(label) or (plural_after and label[0].isdigit()):
+        distance = (label[0].isdigit() and after in lx.DISTANCE_UNITS and not said_determiner
+                    and end + 1 < len(words) and words[end + 1] in _DISTANCE_NEXT)
+        if not cued and _needs_cue(label) or (plural_after and label[0].isdigit()) or distance:
             out.extend(words[i:end] if noun is None else [noun, *words[i:end]])
             i = end
             continue
         for tail in lx.LABEL_AFTER:
+            if tail == ("one",) and end + 1 < len(words) and words[end + 1] in lx.DISTANCE_UNITS:
+                continue  # "block 6 one space left": the count of a distance
             if tuple(words[end:end + len(tail)]) == tail:
                 end += len(tail)
                 break

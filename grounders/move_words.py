@@ -21,8 +21,47 @@ from grounders.lexicon import ACTION_WORDS
 _GAP_WORDS = r"(?:gap|space|room|bit\s+of\s+space)"
 _SMALL = r"(?:a\s+)?(?:little|small|tiny|slight|narrow|bit\s+of\s+a|wee)?\s*"
 _CM = r"(?:about\s+|roughly\s+|around\s+|approximately\s+|just\s+)?(?:a|one|1|half\s+a)\s*(?:centimetre|centimeter|cm)"
-# Each (pattern, replacement, note): applied in order, each once over the whole text.
-_RULES: list[tuple[re.Pattern, str, str]] = [
+_PLACED = re.compile(r"\b(?:in\s+front\s+of|behind|(?:left|right)\s+of|next\s+to|beside|on|onto|near|by|in)\s+\S")
+
+
+def _if_placed(m: re.Match) -> str:
+    """A remark that restates closeness ("near to it", "touching it") goes only after a place already named."""
+    return "" if _PLACED.search(m.string[:m.start()]) else m.group(0)
+
+
+# Each (pattern, replacement, note): applied in order, each once over the whole text; a callable
+# replacement is re.sub's.
+_RULES: list[tuple[re.Pattern, object, str]] = [
+    # closeness said again after the place: a careful person sets it down touching or about a centimetre off
+    (re.compile(r"\s+(?:a\s+)?(?:hair|whisker|tiny\s+bit|little\s+bit|bit|touch)\s+(?:apart|away|off)(?:\s+not\s+touching)?$|"
+                r"\s+(?:but\s+)?not\s+(?:quite\s+)?touching(?:\s+(?:it|them))?$"), _if_placed, "a small gap"),
+    (re.compile(r"(?<!corner)(?<!corners)\s+(?:and\s+)?(?:just\s+|lightly\s+|gently\s+)?(?:(?:nearly|almost|not\s+quite|just\s+about)\s+)?"
+                r"(?:touching|touch)(?:\s+(?:to\s+)?(?:it|them|each\s+other|that\s+one))?(?:\s+or\s+(?:nearly|almost)(?:\s+so)?)?$"),
+     _if_placed, "touching"),
+    (re.compile(r"\s+(?:(?:quite|very|really)\s+)?(?:near|close|next)(?:\s+to)?\s+(?:it|them|that\s+one)$"), _if_placed, "close to it"),
+    # what the move makes, said after the place ("so the row is five long", "so it's three high")
+    (re.compile(r"\s+so\s+(?:that\s+)?(?:it|they|the\s+\w+|both\s+\w+|that\s+(?:little\s+)?\w+|the\s+(?:little\s+|short\s+|tall\s+)?\w+)"
+                r"(?:'s|\s+is|\s+are|\s+becomes?|\s+ends?\s+up|\s+will\s+be|\s+gets?)\s+(?:now\s+|then\s+)?(?:\w+\s+)?"
+                r"(?:blocks?\s+)?(?:high|tall|long)$"), "", "what the move makes"),
+    (re.compile(r"\s+it's\s+already\s+\w+\s+(?:blocks?\s+)?(?:high|tall|long)(?=\s|$)"), "", "what the move makes"),
+    (re.compile(r"\s+(?:so\s+(?:that\s+)?there(?:'s|\s+is)\s+no\s+(?:big\s+|more\s+)?gap(?:\s+any\s*more)?|(?:and\s+)?closing\s+the\s+gap)$"),
+     "", "what the move makes"),
+    (re.compile(r"\s+(?:like|as)\s+(?:the\s+)?next\s+(?:one|block)(?:\s+(?:of|in)\s+the\s+(?:row|line|column))?$"), "",
+     "the line's spacing"),
+    # the place words people use for the grammar's: "into" and "inside of" are in, "between of" is between
+    (re.compile(r"\binto\b"), "in", ""),
+    (re.compile(r"\b(between|behind|beside)\s+of\b"), r"\1", ""),
+    (re.compile(r"\binside(?:\s+of)?\b"), "in", ""),
+    (re.compile(r"\bat\s+(?:the\s+)?(left|right)\s+of\b"), r"\1 of", ""),
+    (re.compile(r"\b(?:to|on)\s+the\s+top\s+of\b|\bto\s+top\s+of\b"), "on top of", ""),
+    # "one space backward, away from me": the direction said twice
+    (re.compile(r"\b(?:backwards?|back|forwards?)\s+(?=(?:away\s+from|towards?|closer\s+to)\s+me$)"), "", ""),
+    # a stacking place said again: "on the short tower, on top of the blue block there" is the tower's top
+    (re.compile(r"(?P<first>\b(?:on\s+top\s+of|onto|on)\s+(?:the|that)\s+(?:\w+\s+){0,3}?(?:tower|stack|pile))\s+"
+                r"(?:(?:right|just)\s+(?:on\s+top\s+of|onto|on)\s+.+|(?:on\s+top\s+of|onto|on)\s+(?:the|that)\s+.+\s+there)$"),
+     r"\g<first>", "the stack's top"),
+    (re.compile(r"\b(?P<rel>on\s+top\s+of|onto|on)\s+the\s+(?:\w+\s+){1,2}?ones\s+(?P<s>the\s+(?:\w+\s+)?(?:tower|stack|pile))$"),
+     r"\g<rel> \g<s>", "the stack's top"),
     # the gap a careful person leaves anyway
     (re.compile(rf"\s+(?:with|leaving|and\s+leave|leave)\s+{_SMALL}{_GAP_WORDS}(?:\s+between\s+(?:them|the\s+two|it\s+and\s+\w+))?"
                 rf"(?:\s+{_CM})?(?=\s|$)"), "", "a small gap"),
@@ -45,16 +84,21 @@ _RULES: list[tuple[re.Pattern, str, str]] = [
     (re.compile(r"(\bin\s+front\s+of\s+(?:the\s+)?\w+(?:\s+\w+){0,4}?)\s+(?:toward|towards|closer\s+to)\s+me(?=\s|$)"), r"\1",
      "'in front' is toward you"),
     (re.compile(r"(\bbehind\s+(?:the\s+)?\w+(?:\s+\w+)??)\s+away\s+from\s+me(?=\s|$)"), r"\1", "'behind' is away from you"),
-    # "next to X on its left" names the side
-    (re.compile(r"\b(?:right\s+)?(?:next\s+to|beside|by)\s+(?P<lm>.+?)\s+on\s+(?:its|my|the|his|her)\s+(?P<side>left|right|far|"
+    # "until it touches X": beside X, on the side it comes from
+    (re.compile(r"\buntil\s+(?:it|they)(?:'s|\s+is|\s+are)?\s+(?:touch(?:es|ing)?|against|(?:right\s+)?next\s+to)\s+"), "next to ",
+     "touching"),
+    # "next to X on its left" names the side ("on mug left side": the landmark's noun for 'its')
+    (re.compile(r"\b(?:right\s+)?(?:next\s+to|beside|by)\s+(?P<lm>.+?)\s+on\s+(?:its|my|the|his|her|\w+(?='?s?\s+\w+\s+side))'?s?\s+(?P<side>left|right|far|"
                 r"near|back|front)(?:\s+(?:hand\s+)?side)?(?:\s+of\s+it)?(?=\s|$)"), "SIDE", "the named side"),
     # "in front of the mug, a block's width away from it": the distance on that side
     (re.compile(r"\b(?P<rel>in\s+front\s+of|behind|(?:to\s+the\s+)?(?:left|right)\s+of)\s+(?P<lm>.+?)\s+(?:about\s+|roughly\s+)?"
                 r"(?P<amt>(?:a|one|two|three|\d+(?:\.\d+)?)\s*(?:block's\s+width|block\s+widths?|cm|centimet(?:re|er)s?|"
                 r"spaces?|blocks?|block\s+lengths?))\s+(?:away|apart)(?:\s+from\s+it)?$"), "AMOUNT", "the distance on that side"),
-    # "the end of the row on the right side" is its right end
+    # "the end of the row on the right side", "the end of the green row, the right end": its right end
     (re.compile(r"\bend\s+of\s+(?P<line>.+?)\s+on\s+(?:the|its)\s+(?P<w>left|right|far|near)(?:\s+(?:hand\s+)?side)?$"),
      "END", "the named end"),
+    (re.compile(r"\bend\s+of\s+(?P<line>.+?)\s+(?:the|its)\s+(?P<w>left|right|far|near)(?:\s+hand)?\s+end$"), "END",
+     "the named end"),
     # "directly in front of", "immediately left of": the careful spot is the plain one
     (re.compile(r"\b(?:directly|immediately|exactly|just|right)\s+(?=in\s+front\s+of|behind|to\s+the\s+(?:left|right)\s+of|"
                 r"(?:left|right)\s+of|next\s+to|beside|on\s+top\s+of)"), "", ""),
@@ -109,12 +153,42 @@ _SIDE_RELATION = {"left": "left of", "right": "right of", "far": "behind", "back
                   "front": "in front of"}
 
 
+# "move X over to the group and set it on top of the block nearest me": the second place says where
+_MOVE_AND = re.compile(r"^(?P<obj>\w+\s+.+?)\s+(?:(?:over|across|back)\s+)?(?:to|toward|towards|into|in)\s+.+?\s+and\s+"
+                       r"(?:then\s+)?(?P<verb>\w+)\s+(?:it|that|this|them)\s+(?P<rest>.+)$")
+
+
+def _second_place(text: str) -> str:
+    """'move X to the group and set it on Y' -> 'set X on Y'; else `text`."""
+    m = _MOVE_AND.match(text)
+    if m and ACTION_WORDS.get(m["verb"]) == "place" and _PLACED.match(m["rest"]):
+        return f"{m['verb']} {m['obj'].split(' ', 1)[1]} {m['rest']}"
+    return text
+
+
+_OPENING = {"please", "pls", "could", "can", "would", "will", "you", "now", "ok", "okay", "robot", "hey", "kindly", "then"}
+_TAKE_AND = re.compile(r"^(?:take|grab|pick|get|lift|fetch|grasp)\s.+?\sand\s+(?:then\s+)?(?P<verb>\w+)\s+(?:it|that|this)\b")
+
+
+def _is_place(text: str) -> bool:
+    """A place instruction: a place verb first (after a polite opening), or 'take X and put it ...'."""
+    words = text.split()
+    lead = next((w for w in words if w.strip(",") not in _OPENING), None)
+    if lead is not None and ACTION_WORDS.get(lead) == "place":
+        return True
+    m = _TAKE_AND.match(" ".join(w for w in words if w.strip(",") not in _OPENING))
+    return bool(m) and ACTION_WORDS.get(m["verb"]) == "place"
+
+
 def tidy(text: str) -> tuple[str, tuple[str, ...]]:
     """(plain text, notes) for a place instruction; `text` unchanged otherwise (see the module docstring)."""
-    words = text.split()
-    if not words or ACTION_WORDS.get(words[0]) != "place":
+    if not _is_place(text):
         return text, ()
     notes: list[str] = []
+    text = _unpunctuated(text)
+    text, said = _second_place(text), text
+    if text != said:
+        notes.append("the second place")
     text, notes = _apply(text, notes)  # the glosses first: "by behind I mean ..." is no correction
     touching = _TOUCHING.search(text)
     if touching and _DISTANCE.search(text[:touching.start()]):  # "one space left, so it ends up touching the 1"
@@ -129,6 +203,16 @@ def tidy(text: str) -> tuple[str, tuple[str, ...]]:
     return text, (("read your correction as the place to put it",) if corrected else ()) + said
 
 
+# A comma inside a move marks a remark ("next to the mug, on its left, touching"); one before a
+# self-repair word ("..., no, one space") and the sentence and clause breaks stay for grounders/discourse.py.
+_SOFT_COMMA = re.compile(r"\s*,\s*(?!(?:hmm|um|uh|oh|no|nope|nah|oops|sorry|wait|actually)\b)")
+_END_STOP = re.compile(r"\s*[.!]+\s*$")
+
+
+def _unpunctuated(text: str) -> str:
+    return " ".join(_END_STOP.sub("", _SOFT_COMMA.sub(" ", text)).split())
+
+
 def _apply(text: str, notes: list[str]) -> tuple[str, list[str]]:
     """Every rule of _RULES once over `text`, each change's note added to `notes`."""
     for pattern, replacement, note in _RULES:
@@ -139,7 +223,7 @@ def _apply(text: str, notes: list[str]) -> tuple[str, list[str]]:
         elif replacement == "AMOUNT":
             new = pattern.sub(lambda m: f"{m['amt']} {m['rel']} {m['lm']}", text)
         else:
-            new = pattern.sub(replacement, text)
+            new = pattern.sub(replacement, text)  # a string, or a callable such as _if_placed
         if new != text:
             text = " ".join(new.split())
             if note and note not in notes:

@@ -26,7 +26,11 @@ _COUNTS = "|".join(sorted((c.replace(" ", r"\s+") for c in _COUNT), key=len, rev
 _UNIT_WORDS = {**{u: ("steps", v) for u, v in lx.DISTANCE_UNITS.items()},
                **{u: ("metres", v) for u, v in lx.DISTANCE_METRES.items()}}
 _UNITS = "|".join(sorted((re.escape(u).replace(r"\ ", r"\s+") for u in _UNIT_WORDS), key=len, reverse=True))
-_DIRS = "|".join(sorted((re.escape(d).replace(r"\ ", r"\s+") for d in lx.DISTANCE_DIRECTIONS), key=len, reverse=True))
+# Beside the lexicon's: the forms the normalizer leaves of "more to the left" ("on the left"), and learners' "at right".
+_DIRECTIONS = {**lx.DISTANCE_DIRECTIONS, "on the left": "left", "on the right": "right", "at left": "left",
+               "at right": "right", "at the left": "left", "at the right": "right", "to left": "left", "to right": "right",
+               "close to me": "front", "near me": "front", "nearer to me": "front"}
+_DIRS = "|".join(sorted((re.escape(d).replace(r"\ ", r"\s+") for d in _DIRECTIONS), key=len, reverse=True))
 _HEDGE = r"(?:(?:about|around|roughly|approximately|maybe|exactly|just|only)\s+)?"
 _SO_IT = r"(?:so\s+(?:that\s+)?(?:it|they)(?:'s|\s+sits|\s+is|\s+lies|\s+ends\s+up|\s+stands|\s+goes)\s+)?"
 # "two spaces", "5 cm", "5cm", "a block's width", "a couple of blocks"
@@ -34,7 +38,7 @@ _AMOUNT = rf"(?:(?P<n>\d+(?:\.\d+)?)\s*|(?P<w>{_COUNTS})\s+)(?P<unit>{_UNITS})"
 _LANDMARK = r"(?P<landmark>(?:the|a|an|that|this|it|my|your|box|block|number|label_\w+)\b.*)"
 _PATTERN = re.compile(
     rf"^(?P<head>.+?)\s+{_SO_IT}{_HEDGE}{_AMOUNT}\s+"
-    rf"(?:(?:further|farther|more|over)\s+)?(?P<dir>{_DIRS})(?:\s+(?:of|from)?\s*{_LANDMARK})?$")
+    rf"(?:(?:further|farther|far|more|over)\s+)?(?P<dir>{_DIRS})(?:\s+(?:of|from)?\s*{_LANDMARK})?$")
 # "a block's width from the bowl", "5 cm away from the mug": a distance with no side named.
 _FROM = re.compile(rf"^(?P<head>.+?)\s+{_SO_IT}{_HEDGE}{_AMOUNT}\s+"
                    rf"(?:away\s+)?from\s+{_LANDMARK}$")
@@ -81,7 +85,7 @@ def split(text: str) -> Stepped | None:
     kind, per = _UNIT_WORDS[" ".join(m["unit"].split())]
     amount = _count(m["n"] or m["w"]) * per
     groups = m.groupdict()
-    direction = lx.DISTANCE_DIRECTIONS[" ".join(groups["dir"].split())] if groups.get("dir") else None
+    direction = _DIRECTIONS[" ".join(groups["dir"].split())] if groups.get("dir") else None
     landmark = groups.get("landmark")
     if groups.get("dir") == "away" and landmark not in (None, "it", "me"):  # "5 cm away from the mug": no side named
         direction = None
