@@ -48,6 +48,13 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
      "", "what the move makes"),
     (re.compile(r"\s+(?:like|as)\s+(?:the\s+)?next\s+(?:one|block)(?:\s+(?:of|in)\s+the\s+(?:row|line|column))?$"), "",
      "the line's spacing"),
+    (re.compile(r"\s+so\s+(?:that\s+)?(?:it|the\s+(?:\w+\s+)?\w+)\s+(?:has|have|holds|makes|gets)\s+\w+(?:\s+(?:blocks?|in\s+it))?$"), "",
+     "what the move makes"),
+    (re.compile(r"(\bend\s+of\s+.+?)\s+(?:touching|against)\s+.+$"), r"\1", "the line's spacing"),
+    # "move X so it's right beside Y": the place after "so it is"
+    (re.compile(r"\bso\s+(?:that\s+)?(?:it|they)(?:'s|\s+is|\s+are|\s+sits|\s+ends\s+up|\s+stands|\s+lies)\s+(?=(?:right\s+|just\s+|"
+                r"directly\s+)?(?:in\s+front\s+of|behind|(?:to\s+the\s+)?(?:left|right)\s+of|next\s+to|beside|on\s+top\s+of|between)\b)"),
+     "", ""),
     # the place words people use for the grammar's: "into" and "inside of" are in, "between of" is between
     (re.compile(r"\binto\b"), "in", ""),
     (re.compile(r"\b(between|behind|beside)\s+of\b"), r"\1", ""),
@@ -70,14 +77,15 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(rf"\s+(?:a\s+)?(?:little|small|tiny|slight|narrow)\s+gap(?:\s+{_CM})?$"), "", "a small gap"),
     (re.compile(rf"\s+{_CM}$"), "", "a centimetre's gap"),
     # the line's own spacing is how a line's next slot is measured
-    (re.compile(r"\s+(?:keeping|with|at|using|in)\s+the\s+same\s+(?:spacing|gaps?|distance)(?:\s+as\s+(?:the\s+)?others?)?"
+    (re.compile(r"\s+(?:keeping|with|at|using|in)\s+(?:(?:roughly|about|approximately|more\s+or\s+less)\s+)?the\s+same\s+(?:spacing|gaps?|distance)(?:\s+as\s+(?:the\s+)?others?)?"
                 r"(?:\s+(?:blocks|ones))?(?=\s|$)"), "", "the line's spacing"),
     (re.compile(r"\s+(?:so\s+(?:that\s+)?it\s+)?continu(?:ing|es)\s+the\s+(?:row|line|column|stack)"
                 r"(?:\s+with\s+the\s+same\s+spacing)?(?=\s|$)"), "", "the line's spacing"),
     # the user's frame, said out loud
     (re.compile(r"\s+(?:from|by)\s+my\s+(?:point\s+of\s+view|perspective|view|side)|\s+as\s+i\s+(?:see|look\s+at)\s+it"
                 r"|\s+the\s+way\s+i\s+see\s+it"), "", "your point of view"),
-    (re.compile(r"\s+(?:in\s+front|front)\s+(?:meaning|means|as\s+in|i\s+mean)\s+(?:toward|towards|closer\s+to|nearer)\s+me"), "",
+    (re.compile(r"\s+(?:in\s+front|front)\s+(?:meaning|means|as\s+in|i\s+mean)\s+(?:toward|towards|closer\s+to|nearer)\s+me"
+                r"(?:\s+(?:the|on\s+the)\s+side\s+(?:nearer|nearest|closer|closest|near)(?:\s+to)?\s+(?:your\s+base|the\s+robot|me|you)\b)?"), "",
      "'in front' is toward you"),
     (re.compile(r"\s+by\s+(?:behind|back)\s+i\s+mean\s+(?:on\s+)?the\s+far\s+side(?:\s+of\s+it)?(?:\s+from\s+me)?"), "",
      "'behind' is away from you"),
@@ -154,16 +162,20 @@ _SIDE_RELATION = {"left": "left of", "right": "right of", "far": "behind", "back
 
 
 # "move X over to the group and set it on top of the block nearest me": the second place says where
-_MOVE_AND = re.compile(r"^(?P<obj>\w+\s+.+?)\s+(?:(?:over|across|back)\s+)?(?:to|toward|towards|into|in)\s+.+?\s+and\s+"
-                       r"(?:then\s+)?(?P<verb>\w+)\s+(?:it|that|this|them)\s+(?P<rest>.+)$")
+_MOVE_AND = re.compile(r"^(?P<obj>\w+\s+.+?)\s+(?:(?:over|across|back)\s+)?(?:(?P<src>out\s+of|off(?:\s+of)?|from|away\s+from)|"
+                       r"to|toward|towards|into|in)\s+(?P<first>.+?)\s+and\s+(?:then\s+)?(?P<verb>\w+)\s+(?:it|that|this|them)\s+"
+                       r"(?:(?:right|just|directly)\s+)?(?P<rest>.+)$")
 
 
 def _second_place(text: str) -> str:
-    """'move X to the group and set it on Y' -> 'set X on Y'; else `text`."""
+    """'move X to the group and set it on Y' -> 'set X on Y'; 'move X out of the group and set it on Y' ->
+    'set X from the group on Y' (where it stands says which); else `text`."""
     m = _MOVE_AND.match(text)
-    if m and ACTION_WORDS.get(m["verb"]) == "place" and _PLACED.match(m["rest"]):
-        return f"{m['verb']} {m['obj'].split(' ', 1)[1]} {m['rest']}"
-    return text
+    if not m or ACTION_WORDS.get(m["verb"]) != "place" or not _PLACED.match(m["rest"]) \
+            or ACTION_WORDS.get(text.split()[0]) != "place":
+        return text
+    source = f" from {m['first']}" if m["src"] else ""
+    return f"{m['verb']} {m['obj'].split(' ', 1)[1]}{source} {m['rest']}"
 
 
 _OPENING = {"please", "pls", "could", "can", "would", "will", "you", "now", "ok", "okay", "robot", "hey", "kindly", "then"}

@@ -17,6 +17,10 @@ conversation; "auto" decides per utterance and records the reason:
 4. otherwise both are asked and the higher calibrated confidence decides (within CONFIDENCE_TIE
    it is a tie, and ties go to ADCG).
 
+A move the neural grounder takes gets ADCG's place where ADCG grounds the same object and is
+sure of its reading: ADCG measures sides, distances, line ends and table regions with symbols, the
+neural grounder only scores a landmark.
+
 A rule's grounder that finds nothing, or is unsure (confidence below LOW_CONFIDENCE),
 is checked against the other, and the higher confidence wins, except that ADCG's reasoned
 "nothing" under rule 1 stands ("I don't see a row of five here": the neural grounder has no
@@ -202,6 +206,26 @@ class Router:
 
     def route(self, text: str, scene: Scene) -> Route | None:
         """Ground `text` with the right grounder. None when no grounder can run at all."""
+        route = self._route(text, scene)
+        return self._adcg_place(route, text, scene) if route is not None else None
+
+    def _adcg_place(self, route: Route, text: str, scene: Scene) -> Route:
+        """A move the neural grounder took: where both agree on the object, the place is ADCG's, whose
+        spatial symbols measure sides, distances, ends and regions (the neural grounder scores a landmark
+        only); ADCG unsure of its place leaves the neural one."""
+        g = route.grounding
+        if self.mode != AUTO or route.grounder != NEURAL or g.action != "place" or not g.referents \
+                or ADCG not in self.available():
+            return route
+        adcg = self._ground(ADCG, text, scene)
+        if adcg.destination is None or adcg.ambiguous or set(adcg.referents) != set(g.referents) \
+                or adcg.destination == g.destination:
+            return route
+        placed = replace(g, destination=adcg.destination, relation=adcg.relation,
+                         notes=g.notes + ("the place to put it is adcg's reading",))
+        return replace(route, grounding=placed)
+
+    def _route(self, text: str, scene: Scene) -> Route | None:
         names = self.available()
         if not names:
             return None

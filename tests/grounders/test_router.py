@@ -162,3 +162,32 @@ def test_the_dialog_says_the_grounder_failed_and_moves_nothing():
         assert dm.state["mode"] == before["mode"] == "idle"
     finally:
         dm.close()
+
+
+class _Fixed:
+    """A grounder that answers every text with one grounding."""
+
+    def __init__(self, name, **kw):
+        self.name, self.kw, self.calls = name, kw, 0
+
+    def ground(self, text, scene):
+        self.calls += 1
+        return Grounding(text=text, grounder=self.name, **self.kw)
+
+    def vocabulary(self):
+        return frozenset()
+
+
+@pytest.mark.parametrize("adcg_kw, takes_adcg", [
+    ({"referents": (1,), "confidence": 0.4, "destination": {"position": [0.5, 0.3, 0.0]}, "relation": "left of"}, True),
+    ({"referents": (2,), "confidence": 0.4, "destination": {"position": [0.5, 0.3, 0.0]}, "relation": "left of"}, False),
+    ({"referents": (1,), "confidence": 0.4, "destination": {"position": [0.5, 0.3, 0.0]}, "ambiguous": True}, False),
+    ({"referents": (1,), "confidence": 0.4}, False),
+])
+def test_a_move_the_neural_grounder_takes_gets_adcgs_place_where_they_agree(adcg_kw, takes_adcg):
+    neural = _Fixed("neural", referents=(1,), confidence=0.9, action="place", destination={"object": 2}, relation="on")
+    router = Router("auto", {"adcg": _Fixed("adcg", action="place", **adcg_kw), "neural": neural})
+    route = router.route("put the green mug left of the bowl", SCENE)
+    assert route.grounder == "neural" and route.grounding.referents == (1,)
+    want = adcg_kw["destination"] if takes_adcg else {"object": 2}
+    assert route.grounding.destination == want
