@@ -24,6 +24,11 @@ _CM = r"(?:about\s+|roughly\s+|around\s+|approximately\s+|just\s+)?(?:a|one|1|ha
 _PLACED = re.compile(r"\b(?:in\s+front\s+of|behind|(?:left|right)\s+of|next\s+to|beside|on|onto|near|by|in)\s+\S")
 
 
+def _after_distance(m: re.Match) -> str:
+    """A remark after a distance ("... past the end of its row") goes: the distance says where."""
+    return "" if _DISTANCE.search(m.string[:m.start()]) else m.group(0)
+
+
 def _if_placed(m: re.Match) -> str:
     """A remark that restates closeness ("near to it", "touching it") goes only after a place already named."""
     return "" if _PLACED.search(m.string[:m.start()]) else m.group(0)
@@ -46,8 +51,14 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(r"\s+it's\s+already\s+\w+\s+(?:blocks?\s+)?(?:high|tall|long)(?=\s|$)"), "", "what the move makes"),
     (re.compile(r"\s+(?:so\s+(?:that\s+)?there(?:'s|\s+is)\s+no\s+(?:big\s+|more\s+)?gap(?:\s+any\s*more)?|(?:and\s+)?closing\s+the\s+gap)$"),
      "", "what the move makes"),
-    (re.compile(r"\s+(?:like|as)\s+(?:the\s+)?next\s+(?:one|block)(?:\s+(?:of|in)\s+the\s+(?:row|line|column))?$"), "",
-     "the line's spacing"),
+    (re.compile(r"\s+(?:like|as)\s+(?:the\s+)?next\s+(?:one|block)(?:\s+(?:of|in)\s+the\s+(?:row|line|column))?$|"
+                r"\s+(?:the\s+)?next\s+(?:one|block)\s+(?:of|in)\s+the\s+(?:row|line|column)$"), "", "the line's spacing"),
+    # a caution, not a place: "just a nudge, it shouldn't bump the bowl"
+    (re.compile(r"\s+(?:just\s+)?a\s+(?:little\s+|tiny\s+|small\s+)?(?:nudge|bit)(?=\s|$)|\s+(?:it|but|and)\s+(?:should\s*n't|shouldn't|"
+                r"should\s+not|must\s*n't|mustn't|must\s+not|does\s*n't|doesn't|do\s+not|don't|can't|cannot)\s+\w+.*$"), "", "a caution"),
+    # "two blocks' worth further right, out past the end of its row": the distance says where
+    (re.compile(r"\b(blocks?|spaces?|cubes?)'?\s*(?:'s\s+)?worth\b"), r"\1", ""),
+    (re.compile(r"\s+(?:out\s+)?(?:past|beyond)\s+the\s+end(?:\s+of\s+(?:its|the|that)\s+\w+)?$"), _after_distance, "the distance says where"),
     (re.compile(r"\s+so\s+(?:that\s+)?(?:it|the\s+(?:\w+\s+)?\w+)\s+(?:has|have|holds|makes|gets)\s+\w+(?:\s+(?:blocks?|in\s+it))?$"), "",
      "what the move makes"),
     (re.compile(r"(\bend\s+of\s+.+?)\s+(?:touching|against)\s+.+$"), r"\1", "the line's spacing"),
@@ -82,8 +93,11 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(r"\s+(?:so\s+(?:that\s+)?it\s+)?continu(?:ing|es)\s+the\s+(?:row|line|column|stack)"
                 r"(?:\s+with\s+the\s+same\s+spacing)?(?=\s|$)"), "", "the line's spacing"),
     # the user's frame, said out loud
-    (re.compile(r"\s+(?:from|by)\s+my\s+(?:point\s+of\s+view|perspective|view|side)|\s+as\s+i\s+(?:see|look\s+at)\s+it"
-                r"|\s+the\s+way\s+i\s+see\s+it"), "", "your point of view"),
+    (re.compile(r"\s+(?:from|by)\s+my\s+(?:point\s+of\s+view|perspective|view|side)|"
+                r"(?:\s+(?:left|right|behind|in\s+front|front|back))?\s+(?:as\s+i\s+(?:see|look\s+at)\s+it|the\s+way\s+i\s+see\s+it)"
+                r"(?:\s+from\s+(?:back\s+|over\s+|down\s+)?(?:here|there|where\s+i\s+(?:am|stand|sit)))?"), "", "your point of view"),
+    (re.compile(r"(\b(?:to\s+the\s+)?(?:left|right)\s+of\s+(?:the\s+)?\w+(?:\s+\w+){0,3}?)\s+(?:my|your)\s+(?:left|right)(?=\s|$)"), r"\1",
+     "your point of view"),
     (re.compile(r"\s+(?:in\s+front|front)\s+(?:meaning|means|as\s+in|i\s+mean)\s+(?:toward|towards|closer\s+to|nearer)\s+me"
                 r"(?:\s+(?:the|on\s+the)\s+side\s+(?:nearer|nearest|closer|closest|near)(?:\s+to)?\s+(?:your\s+base|the\s+robot|me|you)\b)?"), "",
      "'in front' is toward you"),
@@ -192,6 +206,13 @@ def _is_place(text: str) -> bool:
     return bool(m) and ACTION_WORDS.get(m["verb"]) == "place"
 
 
+# "put the tall tower's top on the short one": a structure's size word with 'one' stands for that structure
+_ONE_FOR_STRUCTURE = re.compile(
+    r"^(?P<pre>.*\b(?P<noun>tower|stack|pile|row|column|line)(?:s|'s)?\b.*\b(?:on|onto|on\s+top\s+of|next\s+to|beside|to|end\s+of|"
+    r"behind|in\s+front\s+of|left\s+of|right\s+of)\s+the\s+(?:short|shorter|shortest|tall|taller|tallest|long|longer|longest|low|"
+    r"lower|high|higher|other)\s+)one$")
+
+
 def tidy(text: str) -> tuple[str, tuple[str, ...]]:
     """(plain text, notes) for a place instruction; `text` unchanged otherwise (see the module docstring)."""
     if not _is_place(text):
@@ -211,6 +232,10 @@ def tidy(text: str) -> tuple[str, tuple[str, ...]]:
     text = _OFF.sub("from ", fixed)  # "put the T off the end of the row on the tower": where it stands now
     text = _INSIDE.sub("in ", text)
     text, notes = _apply(text, notes)
+    structure = _ONE_FOR_STRUCTURE.match(text)
+    if structure:
+        text = structure["pre"] + structure["noun"]
+        notes.append(f"'one' is the other {structure['noun']}")
     said = tuple(f"read the place as a careful person sets it down ({n})" for n in notes)
     return text, (("read your correction as the place to put it",) if corrected else ()) + said
 
@@ -221,7 +246,14 @@ _SOFT_COMMA = re.compile(r"\s*,\s*(?!(?:hmm|um|uh|oh|no|nope|nah|oops|sorry|wait
 _END_STOP = re.compile(r"\s*[.!]+\s*$")
 
 
+_DASH = re.compile(r"\s*[\u2014\u2013]+\s*|\s+-+\s+|\s+-+$")
+_REPAIRED = re.compile(r"(?:[\u2014\u2013;,.!]|\s-+\s)\s*(?:(?:hmm|um|uh|oh)[\s,]+)?(?:no|nope|oops|sorry)\b")
+
+
 def _unpunctuated(text: str) -> str:
+    """Commas (and dashes, where no self-repair needs them as breaks) as spaces, no full stop at the end."""
+    if not _REPAIRED.search(text):
+        text = _DASH.sub(" ", text)
     return " ".join(_END_STOP.sub("", _SOFT_COMMA.sub(" ", text)).split())
 
 

@@ -19,7 +19,7 @@ conversation; "auto" decides per utterance and records the reason:
 
 A move the neural grounder takes gets ADCG's place where ADCG grounds the same object and is
 sure of its reading: ADCG measures sides, distances, line ends and table regions with symbols, the
-neural grounder only scores a landmark.
+neural grounder only scores a landmark (where both name a place, only for the same relation).
 
 A rule's grounder that finds nothing, or is unsure (confidence below LOW_CONFIDENCE),
 is checked against the other, and the higher confidence wins, except that ADCG's reasoned
@@ -212,7 +212,7 @@ class Router:
     def _adcg_place(self, route: Route, text: str, scene: Scene) -> Route:
         """A move the neural grounder took: where both agree on the object, the place is ADCG's, whose
         spatial symbols measure sides, distances, ends and regions (the neural grounder scores a landmark
-        only); ADCG unsure of its place leaves the neural one."""
+        only); ADCG unsure of its place, or reading another relation than the neural place's, leaves it."""
         g = route.grounding
         if self.mode != AUTO or route.grounder != NEURAL or g.action != "place" or not g.referents \
                 or ADCG not in self.available():
@@ -220,6 +220,8 @@ class Router:
         adcg = self._ground(ADCG, text, scene)
         if adcg.destination is None or adcg.ambiguous or set(adcg.referents) != set(g.referents) \
                 or adcg.destination == g.destination:
+            return route
+        if g.destination is not None and adcg.relation != g.relation:  # they read different places: leave it
             return route
         placed = replace(g, destination=adcg.destination, relation=adcg.relation,
                          notes=g.notes + ("the place to put it is adcg's reading",))

@@ -178,16 +178,21 @@ class _Fixed:
         return frozenset()
 
 
-@pytest.mark.parametrize("adcg_kw, takes_adcg", [
-    ({"referents": (1,), "confidence": 0.4, "destination": {"position": [0.5, 0.3, 0.0]}, "relation": "left of"}, True),
-    ({"referents": (2,), "confidence": 0.4, "destination": {"position": [0.5, 0.3, 0.0]}, "relation": "left of"}, False),
-    ({"referents": (1,), "confidence": 0.4, "destination": {"position": [0.5, 0.3, 0.0]}, "ambiguous": True}, False),
-    ({"referents": (1,), "confidence": 0.4}, False),
+_LEFT = {"position": [0.5, 0.3, 0.0]}
+
+
+@pytest.mark.parametrize("neural_place, adcg_kw, takes_adcg", [
+    ((None, None), {"referents": (1,), "destination": _LEFT, "relation": "left of"}, True),  # neural found no place
+    (({"position": [0.2, 0.0, 0.0]}, "left of"), {"referents": (1,), "destination": _LEFT, "relation": "left of"}, True),
+    (({"position": [0.2, 0.0, 0.0]}, "left of"), {"referents": (1,), "destination": _LEFT, "relation": "at the left"}, False),
+    ((None, None), {"referents": (2,), "destination": _LEFT, "relation": "left of"}, False),  # another object
+    ((None, None), {"referents": (1,), "destination": _LEFT, "ambiguous": True}, False),  # ADCG unsure
+    ((None, None), {"referents": (1,)}, False),
 ])
-def test_a_move_the_neural_grounder_takes_gets_adcgs_place_where_they_agree(adcg_kw, takes_adcg):
-    neural = _Fixed("neural", referents=(1,), confidence=0.9, action="place", destination={"object": 2}, relation="on")
-    router = Router("auto", {"adcg": _Fixed("adcg", action="place", **adcg_kw), "neural": neural})
+def test_a_move_the_neural_grounder_takes_gets_adcgs_place_where_they_agree(neural_place, adcg_kw, takes_adcg):
+    dest, rel = neural_place
+    neural = _Fixed("neural", referents=(1,), confidence=0.9, action="place", destination=dest, relation=rel)
+    router = Router("auto", {"adcg": _Fixed("adcg", action="place", confidence=0.4, **adcg_kw), "neural": neural})
     route = router.route("put the green mug left of the bowl", SCENE)
     assert route.grounder == "neural" and route.grounding.referents == (1,)
-    want = adcg_kw["destination"] if takes_adcg else {"object": 2}
-    assert route.grounding.destination == want
+    assert route.grounding.destination == (adcg_kw["destination"] if takes_adcg else dest)

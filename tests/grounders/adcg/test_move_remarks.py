@@ -44,6 +44,16 @@ def desk() -> Scene:
     ("move the cube over to the group and set it on top of the cube nearest me",
      "set the cube on top of the cube nearest me"),
     ("take the cube and put it left of the vase, touching it", "take the cube and put it left of the vase"),
+    ("move the cube out of the group and set it right behind the vase", "set the cube from the group behind the vase"),
+    ("move the cube so it's right beside the vase", "move the cube beside the vase"),
+    ("put the cube at the near end of the line, touching the grey one there, so the line has four",
+     "put the cube at the near end of the line"),
+    ("push the cube three spaces' worth to the left, out past the end of its line", "push the cube three spaces to the left"),
+    ("scoot the cube one space toward me, just a nudge, it mustn't knock the vase", "scoot the cube one space toward me"),
+    ("move the cube to the left end of the line, like the next one of the line", "move the cube to the left end of the line"),
+    ("put the low stack's top on the tall one", "put the low stack's top on the tall stack"),
+    ("move the cube to the right of the vase - right as i see it, from over here", "move the cube to the right of the vase"),
+    ("move the cube so it sits just left of the vase - my left - with a little gap", "move the cube left of the vase"),
 ])
 def test_remarks_become_the_plain_place(said, plain):
     assert tidy(said)[0] == plain
@@ -55,6 +65,8 @@ def test_remarks_become_the_plain_place(said, plain):
     "move the cube to the left and put it down",  # the second part names no place
     "place it diagonally behind the vase, corners touching",  # the corner is the place
     "pick up the cube touching the vase",  # no move at all
+    "put the cube from the stack on the small one",  # 'small' is a block's size: the one is a block
+    "put the cube past the end of the line",  # no distance: the end is the place
 ])
 def test_remarks_that_are_the_place_stay(said):
     assert tidy(said)[0] == " ".join(said.replace(",", " ").split())
