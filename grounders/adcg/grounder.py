@@ -169,7 +169,18 @@ class AdcgGrounder:
             head = self._object_of(region.head, scene, start, notes + [f"read the place '{region.phrase}'"])
             point = destinations.region(scene, region, _one(head, scene))
             return replace(head, action="place", destination={"position": point}, relation="in")
-        return None
+        onto = moves.split_onto(said)
+        return self._onto(onto, scene, start, notes) if onto is not None else None
+
+    def _onto(self, onto: moves.Onto, scene: Scene, start: float, notes: list[str]) -> Grounding | None:
+        """'put the block at the end of the row on top of the red one': the object and the landmark apart;
+        None (the plain parse reads it) unless both are found."""
+        head = self._object_of(onto.head, scene, start, notes + [f"read the place 'on top of {onto.landmark}'"])
+        lm = self._core(onto.landmark, scene, start, [])
+        if not head.referents or not lm.referents or lm.ambiguous or set(lm.referents) & set(head.referents):
+            return None
+        top = max((scene.by_id(i) for i in lm.referents), key=lambda o: o.position[2])
+        return replace(head, action="place", destination={"object": top.id}, relation="on")
 
     def _object_of(self, head: str, scene: Scene, start: float, notes: list[str]) -> Grounding:
         """The moved object's grounding from a move's words without the destination; its verb goes, since a

@@ -222,6 +222,29 @@ def split_region(text: str) -> Region | None:
     return None
 
 
+# "put the block on the left end of the row on top of the red one": the last "on top of" is the place,
+# the relation before it describes the object.
+_ONTO = re.compile(r"^(?P<head>\w+\s+.+?)\s+(?:on\s+top\s+of|onto|up\s+onto|on\s+to)\s+(?P<landmark>(?:the|a|that|this|label_\w+)\s+"
+                   r"(?:(?!\b(?:on\s+top\s+of|onto|on\s+to)\b).)+)$")
+_DESCRIBING = re.compile(r"\b(?:on|in|at|of|from|near|next\s+to|beside|behind|left|right|front|by|off)\b")
+
+
+@dataclass(frozen=True)
+class Onto:
+    head: str  # the instruction up to the place ("put the block on the left end of the row")
+    landmark: str  # what it goes on top of ("the red one")
+
+
+def split_onto(text: str) -> Onto | None:
+    """'put X <relation> Y on top of Z' (the object described by a place of its own) as an `Onto`, or None."""
+    if not _is_place(text):
+        return None
+    m = _ONTO.match(text)
+    if not m or not _DESCRIBING.search(m["head"].split(" ", 1)[1]):
+        return None
+    return Onto(m["head"], m["landmark"])
+
+
 _UNDER = re.compile(r"^(?P<head>.+?)\s+(?:under|underneath|beneath|below)\s+(?P<landmark>.+)$")
 
 
@@ -231,5 +254,5 @@ def split_under(text: str) -> str | None:
     return m["landmark"] if m else None
 
 
-__all__ = ["Stepped", "split", "AtEnd", "split_end", "Diagonal", "split_diagonal", "Region", "split_region",
+__all__ = ["Onto", "split_onto", "Stepped", "split", "AtEnd", "split_end", "Diagonal", "split_diagonal", "Region", "split_region",
            "split_under", "take_and"]

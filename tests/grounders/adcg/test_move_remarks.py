@@ -109,3 +109,13 @@ def test_a_stacking_place_said_twice_is_the_stacks_top(grounder, desk, text):
 def test_into_the_bowl_is_in_it(grounder, desk):
     g = grounder.ground("drop the orange block into the white bowl", desk)
     assert g.referents == (3,) and g.destination == {"object": 2} and not g.ambiguous, g
+
+
+@pytest.mark.parametrize("text", [
+    "put the block left of the purple block on top of the pink block",
+    "put the block at the far left on top of the short tower",
+    "stack the block on the left onto the pink one",
+])
+def test_an_object_described_by_its_own_place_then_on_top_of(grounder, desk, text):
+    g = grounder.ground(text, desk)
+    assert g.referents == (3,) and g.action == "place" and g.destination == {"object": 5}, g
