@@ -233,8 +233,8 @@ def tidy(text: str) -> tuple[str, tuple[str, ...]]:
     text = _INSIDE.sub("in ", text)
     text, notes = _apply(text, notes)
     structure = _ONE_FOR_STRUCTURE.match(text)
-    if structure:
-        text = structure["pre"] + structure["noun"]
+    if structure:  # "onto": "top on the short tower" would read as that tower's top (grounders/adcg/structure_words.py)
+        text = re.sub(r"\bon\s+the\s+(\w+)\s+$", r"onto the \1 ", structure["pre"]) + structure["noun"]
         notes.append(f"'one' is the other {structure['noun']}")
     said = tuple(f"read the place as a careful person sets it down ({n})" for n in notes)
     return text, (("read your correction as the place to put it",) if corrected else ()) + said

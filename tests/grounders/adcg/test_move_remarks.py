@@ -51,7 +51,8 @@ def desk() -> Scene:
     ("push the cube three spaces' worth to the left, out past the end of its line", "push the cube three spaces to the left"),
     ("scoot the cube one space toward me, just a nudge, it mustn't knock the vase", "scoot the cube one space toward me"),
     ("move the cube to the left end of the line, like the next one of the line", "move the cube to the left end of the line"),
-    ("put the low stack's top on the tall one", "put the low stack's top on the tall stack"),
+    ("put the low stack's top on the tall one", "put the low stack's top onto the tall stack"),
+    ("put the cube beside the low stack's top next to the tall one", "put the cube beside the low stack's top next to the tall stack"),
     ("move the cube to the right of the vase - right as i see it, from over here", "move the cube to the right of the vase"),
     ("move the cube so it sits just left of the vase - my left - with a little gap", "move the cube left of the vase"),
 ])
