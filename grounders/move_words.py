@@ -243,7 +243,7 @@ def tidy(text: str) -> tuple[str, tuple[str, ...]]:
 # A comma inside a move marks a remark ("next to the mug, on its left, touching"); one before a
 # self-repair word ("..., no, one space") and the sentence and clause breaks stay for grounders/discourse.py.
 _SOFT_COMMA = re.compile(r"\s*,\s*(?!(?:hmm|um|uh|oh|no|nope|nah|oops|sorry|wait|actually)\b)")
-_END_STOP = re.compile(r"\s*[.!]+\s*$")
+_END_STOP = re.compile(r"\s*[.!?]+\s*$")
 
 
 _DASH = re.compile(r"\s*[\u2014\u2013]+\s*|\s+-+\s+|\s+-+$")

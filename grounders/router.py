@@ -214,16 +214,16 @@ class Router:
         spatial symbols measure sides, distances, ends and regions (the neural grounder scores a landmark
         only); ADCG unsure of its place, or reading another relation than the neural place's, leaves it."""
         g = route.grounding
-        if self.mode != AUTO or route.grounder != NEURAL or g.action != "place" or not g.referents \
+        if self.mode != AUTO or route.grounder != NEURAL or g.action not in ("place", None) or not g.referents \
                 or ADCG not in self.available():
             return route
         adcg = self._ground(ADCG, text, scene)
-        if adcg.destination is None or adcg.ambiguous or set(adcg.referents) != set(g.referents) \
-                or adcg.destination == g.destination:
+        if adcg.action != "place" or adcg.destination is None or adcg.ambiguous \
+                or set(adcg.referents) != set(g.referents) or adcg.destination == g.destination:
             return route
         if g.destination is not None and adcg.relation != g.relation:  # they read different places: leave it
             return route
-        placed = replace(g, destination=adcg.destination, relation=adcg.relation,
+        placed = replace(g, action="place", destination=adcg.destination, relation=adcg.relation,
                          notes=g.notes + ("the place to put it is adcg's reading",))
         return replace(route, grounding=placed)
 

@@ -196,3 +196,10 @@ def test_a_move_the_neural_grounder_takes_gets_adcgs_place_where_they_agree(neur
     route = router.route("put the green mug left of the bowl", SCENE)
     assert route.grounder == "neural" and route.grounding.referents == (1,)
     assert route.grounding.destination == (adcg_kw["destination"] if takes_adcg else dest)
+
+
+def test_a_move_verb_the_neural_grounder_did_not_read_is_adcgs_move():
+    neural = _Fixed("neural", referents=(1,), confidence=0.9)  # "scoot the mug ...": no action, no place
+    adcg = _Fixed("adcg", referents=(1,), confidence=0.4, action="place", destination=_LEFT, relation="left of")
+    route = Router("auto", {"adcg": adcg, "neural": neural}).route("scoot the green mug left of the bowl", SCENE)
+    assert route.grounding.action == "place" and route.grounding.destination == _LEFT
