@@ -142,7 +142,9 @@ def mark_labels(text: str, scene: Scene) -> Marked:
         if noun is None and end < len(words) and words[end] in lx.KIND_WORDS and words[end] not in lx.PLURAL_NOUNS:
             noun = words[end]
             end += 1
-        out.extend(["the", f"label_{oid}"] + ([noun] if noun else []))
+        # "the red 9 block": the colour stays inside its noun phrase, so no second article
+        det = [] if out and (out[-1] in lx.COLOR_WORDS or out[-1] in lx.SIZE_WORDS) else ["the"]
+        out.extend(det + [f"label_{oid}"] + ([noun] if noun else []))
         said = " ".join(words[i:i + k])
         notes.append(f"read '{said}' as the label of object {oid} ('{' '.join(label)}'"
                      + (", spelt differently)" if fuzzy else ")"))

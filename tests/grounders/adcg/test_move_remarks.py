@@ -90,11 +90,18 @@ def point(g):
     # "one" before a distance unit is a count, though a block is labelled 1
     ("move the purple block one block to my right", 1, (0.62, -0.07)),
     ("move block 1 one space toward me", 6, (0.55, 0.0)),
+    # a colour before a label stays in the label's noun phrase
+    ("slide the black 1 block two blocks' worth to the left", 6, (0.50, -0.10)),
 ])
 def test_distances_and_sides_with_remarks(grounder, desk, text, moved, xy):
     g = grounder.ground(text, desk)
     assert g.referents == (moved,) and not g.ambiguous, g
     assert point(g) == pytest.approx(xy, abs=0.006)
+
+
+def test_a_colour_that_the_labelled_block_lacks_asks(grounder, desk):
+    g = grounder.ground("move the white 1 block one space to the left", desk)
+    assert g.ambiguous and "white" in g.reason, g
 
 
 @pytest.mark.parametrize("text", [
