@@ -7,9 +7,16 @@ destination it corrects, and the object stays (`repair`).
 front meaning toward me" and "... from my point of view" say the convention both grounders already
 use (directions are the user's); "with a little gap", "about a centimetre away", "keeping the same
 spacing as the others" say how a careful person sets it down, which is how the grounders place it
-anyway (world/landmark_points.py, grounders/adcg/destinations.py). `tidy(text)` returns the plain
-text and a note per change; text that is no place instruction comes back as it was. Input is
-normalized text (grounders/normalize.py: lower case, no punctuation). Both grounders call it.
+anyway (world/landmark_points.py, grounders/adcg/destinations.py); so do "touching it", "near to
+it", "a hair apart" after a place already named. What the move makes ("so the row is five long",
+"so it's three high"), a caution ("it shouldn't bump the bowl") and a stacking place said twice
+("on the short tower, on top of the blue block there": the tower's top) add no place. "move X over
+to the group and set it on Y" is "set X on Y"; "into", "inside of", "between of", "at right of",
+"to top of" are the grammar's "in", "between", "right of", "on top of"; "the short one" after a
+tower named is "the short tower". `tidy(text)` returns the plain text and a note per change; text
+that is no place instruction comes back as it was. Input is normalized text (grounders/normalize.py:
+lower case, no punctuation) or the raw line, whose commas (and dashes, where no self-repair needs
+them as breaks) become spaces. Both grounders call it.
 """
 
 from __future__ import annotations

@@ -3,7 +3,8 @@
 People give moves as "move X two spaces right of the one in the corner", "slide it one block
 toward me", "put it 5 cm left of the mug", "set it a block's width from the bowl", "put it at the
 far end of the row", "place it diagonally behind the tower, corners touching", "put it in the back
-left corner", "move it to the middle of the table", "put it near me". Each `split_*` takes
+left corner", "move it to the middle of the table", "put it near me", "put the block at the end
+of the row on top of the red one" (the object described by a place of its own). Each `split_*` takes
 normalized text (grounders/normalize.py) that starts with a place verb and returns a frozen record:
 the instruction without its destination (`head`) and what the destination words say; or None.
 The grounder (grounders/adcg/grounder.py) grounds the head and the landmark with its own search, and
