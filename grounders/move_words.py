@@ -220,6 +220,11 @@ _ONE_FOR_STRUCTURE = re.compile(
     r"lower|high|higher|other)\s+)one$")
 
 
+# "move X from the left end of the back row over to the other end": the other end of that row
+_OTHER_END = re.compile(r"^(?P<pre>.*\bend\s+of\s+(?P<line>(?:the|that)\s+(?:\w+\s+){0,2}?(?:row|line|column)s?)\b.*\bto\s+the\s+"
+                        r"(?:other|opposite)\s+end)(?:\s+(?:just\s+)?(?:past|beyond|after)\s+(?:the\s+)?(?:\S+\s+){0,2}\S+)?$")
+
+
 def tidy(text: str) -> tuple[str, tuple[str, ...]]:
     """(plain text, notes) for a place instruction; `text` unchanged otherwise (see the module docstring)."""
     if not _is_place(text):
@@ -239,6 +244,10 @@ def tidy(text: str) -> tuple[str, tuple[str, ...]]:
     text = _OFF.sub("from ", fixed)  # "put the T off the end of the row on the tower": where it stands now
     text = _INSIDE.sub("in ", text)
     text, notes = _apply(text, notes)
+    other = _OTHER_END.match(text)
+    if other:
+        text = f"{other['pre']} of {other['line']}"
+        notes.append(f"the other end of {other['line']}")
     structure = _ONE_FOR_STRUCTURE.match(text)
     if structure:  # "onto": "top on the short tower" would read as that tower's top (grounders/adcg/structure_words.py)
         text = re.sub(r"\bon\s+the\s+(\w+)\s+$", r"onto the \1 ", structure["pre"]) + structure["noun"]

@@ -55,6 +55,8 @@ def desk() -> Scene:
     ("put the cube beside the low stack's top next to the tall one", "put the cube beside the low stack's top next to the tall stack"),
     ("move the cube to the right of the vase - right as i see it, from over here", "move the cube to the right of the vase"),
     ("move the cube so it sits just left of the vase - my left - with a little gap", "move the cube left of the vase"),
+    ("move the cube from the near end of the grey line over to the other end, just past the vase",
+     "move the cube from the near end of the grey line over to the other end of the grey line"),
 ])
 def test_remarks_become_the_plain_place(said, plain):
     assert tidy(said)[0] == plain
@@ -127,3 +129,10 @@ def test_into_the_bowl_is_in_it(grounder, desk):
 def test_an_object_described_by_its_own_place_then_on_top_of(grounder, desk, text):
     g = grounder.ground(text, desk)
     assert g.referents == (3,) and g.action == "place" and g.destination == {"object": 5}, g
+
+
+def test_the_other_end_of_the_row_it_came_from(grounder):
+    row = Scene(objects=(block(1, "red", 0.5, -0.1), block(2, "green", 0.5, 0.0), block(3, "blue", 0.5, 0.1),
+                         block(4, "yellow", 0.35, 0.25)), user="front")
+    g = grounder.ground("move the red block from the left end of the row over to the other end, past the blue one", row)
+    assert g.referents == (1,) and point(g) == pytest.approx((0.5, 0.2), abs=0.006), g
