@@ -174,11 +174,14 @@ class AdcgGrounder:
 
     def _onto(self, onto: moves.Onto, scene: Scene, start: float, notes: list[str]) -> Grounding | None:
         """'put the block at the end of the row on top of the red one': the object and the landmark apart;
-        None (the plain parse reads it) unless both are found."""
+        None (the plain parse reads it) unless the object is found; a landmark not found asks where."""
         head = self._object_of(onto.head, scene, start, notes + [f"read the place 'on top of {onto.landmark}'"])
-        lm = self._core(onto.landmark, scene, start, [])
-        if not head.referents or not lm.referents or lm.ambiguous or set(lm.referents) & set(head.referents):
+        if len(head.referents) != 1 or head.ambiguous:
             return None
+        lm = self._core(onto.landmark, scene, start, [])
+        if not lm.referents or lm.ambiguous or set(lm.referents) & set(head.referents):
+            return replace(head, action="place", destination=None, relation="on", ambiguous=True, confidence=0.0,
+                           reason=f"which one is '{onto.landmark}', to put it on?")
         top = max((scene.by_id(i) for i in lm.referents), key=lambda o: o.position[2])
         return replace(head, action="place", destination={"object": top.id}, relation="on")
 

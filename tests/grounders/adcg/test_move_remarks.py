@@ -136,3 +136,8 @@ def test_the_other_end_of_the_row_it_came_from(grounder):
                          block(4, "yellow", 0.35, 0.25)), user="front")
     g = grounder.ground("move the red block from the left end of the row over to the other end, past the blue one", row)
     assert g.referents == (1,) and point(g) == pytest.approx((0.5, 0.2), abs=0.006), g
+
+
+def test_an_object_found_with_no_landmark_to_put_it_on_asks_where(grounder, desk):
+    g = grounder.ground("put the block left of the purple block on top of the green one", desk)
+    assert g.referents == (3,) and g.ambiguous and g.destination is None and "green" in g.reason, g
