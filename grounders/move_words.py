@@ -7,9 +7,16 @@ destination it corrects, and the object stays (`repair`).
 front meaning toward me" and "... from my point of view" say the convention both grounders already
 use (directions are the user's); "with a little gap", "about a centimetre away", "keeping the same
 spacing as the others" say how a careful person sets it down, which is how the grounders place it
-anyway (world/landmark_points.py, grounders/adcg/destinations.py). `tidy(text)` returns the plain
-text and a note per change; text that is no place instruction comes back as it was. Input is
-normalized text (grounders/normalize.py: lower case, no punctuation). Both grounders call it.
+anyway (world/landmark_points.py, grounders/adcg/destinations.py); so do "touching it", "near to
+it", "a hair apart" after a place already named. What the move makes ("so the row is five long",
+"so it's three high"), a caution ("it shouldn't bump the bowl") and a stacking place said twice
+("on the short tower, on top of the blue block there": the tower's top) add no place. "move X over
+to the group and set it on Y" is "set X on Y"; "into", "inside of", "between of", "at right of",
+"to top of" are the grammar's "in", "between", "right of", "on top of"; "the short one" after a
+tower named is "the short tower". `tidy(text)` returns the plain text and a note per change; text
+that is no place instruction comes back as it was. Input is normalized text (grounders/normalize.py:
+lower case, no punctuation) or the raw line, whose commas (and dashes, where no self-repair needs
+them as breaks) become spaces. Both grounders call it.
 """
 
 from __future__ import annotations
@@ -21,8 +28,65 @@ from grounders.lexicon import ACTION_WORDS
 _GAP_WORDS = r"(?:gap|space|room|bit\s+of\s+space)"
 _SMALL = r"(?:a\s+)?(?:little|small|tiny|slight|narrow|bit\s+of\s+a|wee)?\s*"
 _CM = r"(?:about\s+|roughly\s+|around\s+|approximately\s+|just\s+)?(?:a|one|1|half\s+a)\s*(?:centimetre|centimeter|cm)"
-# Each (pattern, replacement, note): applied in order, each once over the whole text.
-_RULES: list[tuple[re.Pattern, str, str]] = [
+_PLACED = re.compile(r"\b(?:in\s+front\s+of|behind|(?:left|right)\s+of|next\s+to|beside|on|onto|near|by|in)\s+\S")
+
+
+def _after_distance(m: re.Match) -> str:
+    """A remark after a distance ("... past the end of its row") goes: the distance says where."""
+    return "" if _DISTANCE.search(m.string[:m.start()]) else m.group(0)
+
+
+def _if_placed(m: re.Match) -> str:
+    """A remark that restates closeness ("near to it", "touching it") goes only after a place already named."""
+    return "" if _PLACED.search(m.string[:m.start()]) else m.group(0)
+
+
+# Each (pattern, replacement, note): applied in order, each once over the whole text; a callable
+# replacement is re.sub's.
+_RULES: list[tuple[re.Pattern, object, str]] = [
+    # closeness said again after the place: a careful person sets it down touching or about a centimetre off
+    (re.compile(r"\s+(?:a\s+)?(?:hair|whisker|tiny\s+bit|little\s+bit|bit|touch)\s+(?:apart|away|off)(?:\s+not\s+touching)?$|"
+                r"\s+(?:but\s+)?not\s+(?:quite\s+)?touching(?:\s+(?:it|them))?$"), _if_placed, "a small gap"),
+    (re.compile(r"(?<!corner)(?<!corners)\s+(?:and\s+)?(?:just\s+|lightly\s+|gently\s+)?(?:(?:nearly|almost|not\s+quite|just\s+about)\s+)?"
+                r"(?:touching|touch)(?:\s+(?:to\s+)?(?:it|them|each\s+other|that\s+one))?(?:\s+or\s+(?:nearly|almost)(?:\s+so)?)?$"),
+     _if_placed, "touching"),
+    (re.compile(r"\s+(?:(?:quite|very|really)\s+)?(?:near|close|next)(?:\s+to)?\s+(?:it|them|that\s+one)$"), _if_placed, "close to it"),
+    # what the move makes, said after the place ("so the row is five long", "so it's three high")
+    (re.compile(r"\s+so\s+(?:that\s+)?(?:it|they|the\s+\w+|both\s+\w+|that\s+(?:little\s+)?\w+|the\s+(?:little\s+|short\s+|tall\s+)?\w+)"
+                r"(?:'s|\s+is|\s+are|\s+becomes?|\s+ends?\s+up|\s+will\s+be|\s+gets?)\s+(?:now\s+|then\s+)?(?:\w+\s+)?"
+                r"(?:blocks?\s+)?(?:high|tall|long)$"), "", "what the move makes"),
+    (re.compile(r"\s+it's\s+already\s+\w+\s+(?:blocks?\s+)?(?:high|tall|long)(?=\s|$)"), "", "what the move makes"),
+    (re.compile(r"\s+(?:so\s+(?:that\s+)?there(?:'s|\s+is)\s+no\s+(?:big\s+|more\s+)?gap(?:\s+any\s*more)?|(?:and\s+)?closing\s+the\s+gap)$"),
+     "", "what the move makes"),
+    (re.compile(r"\s+(?:like|as)\s+(?:the\s+)?next\s+(?:one|block)(?:\s+(?:of|in)\s+the\s+(?:row|line|column))?$|"
+                r"\s+(?:the\s+)?next\s+(?:one|block)\s+(?:of|in)\s+the\s+(?:row|line|column)$"), "", "the line's spacing"),
+    # a caution, not a place: "just a nudge, it shouldn't bump the bowl"
+    (re.compile(r"\s+(?:just\s+)?a\s+(?:little\s+|tiny\s+|small\s+)?(?:nudge|bit)(?=\s|$)|\s+(?:it|but|and)\s+(?:should\s*n't|shouldn't|"
+                r"should\s+not|must\s*n't|mustn't|must\s+not|does\s*n't|doesn't|do\s+not|don't|can't|cannot)\s+\w+.*$"), "", "a caution"),
+    # "two blocks' worth further right, out past the end of its row": the distance says where
+    (re.compile(r"\b(blocks?|spaces?|cubes?)'?\s*(?:'s\s+)?worth\b"), r"\1", ""),
+    (re.compile(r"\s+(?:out\s+)?(?:past|beyond)\s+the\s+end(?:\s+of\s+(?:its|the|that)\s+\w+)?$"), _after_distance, "the distance says where"),
+    (re.compile(r"\s+so\s+(?:that\s+)?(?:it|the\s+(?:\w+\s+)?\w+)\s+(?:has|have|holds|makes|gets)\s+\w+(?:\s+(?:blocks?|in\s+it))?$"), "",
+     "what the move makes"),
+    (re.compile(r"(\bend\s+of\s+.+?)\s+(?:touching|against)\s+.+$"), r"\1", "the line's spacing"),
+    # "move X so it's right beside Y": the place after "so it is"
+    (re.compile(r"\bso\s+(?:that\s+)?(?:it|they)(?:'s|\s+is|\s+are|\s+sits|\s+ends\s+up|\s+stands|\s+lies)\s+(?=(?:right\s+|just\s+|"
+                r"directly\s+)?(?:in\s+front\s+of|behind|(?:to\s+the\s+)?(?:left|right)\s+of|next\s+to|beside|on\s+top\s+of|between)\b)"),
+     "", ""),
+    # the place words people use for the grammar's: "into" and "inside of" are in, "between of" is between
+    (re.compile(r"\binto\b"), "in", ""),
+    (re.compile(r"\b(between|behind|beside)\s+of\b"), r"\1", ""),
+    (re.compile(r"\binside(?:\s+of)?\b"), "in", ""),
+    (re.compile(r"\bat\s+(?:the\s+)?(left|right)\s+of\b"), r"\1 of", ""),
+    (re.compile(r"\b(?:to|on)\s+the\s+top\s+of\b|\bto\s+top\s+of\b"), "on top of", ""),
+    # "one space backward, away from me": the direction said twice
+    (re.compile(r"\b(?:backwards?|back|forwards?)\s+(?=(?:away\s+from|towards?|closer\s+to)\s+me$)"), "", ""),
+    # a stacking place said again: "on the short tower, on top of the blue block there" is the tower's top
+    (re.compile(r"(?P<first>\b(?:on\s+top\s+of|onto|on)\s+(?:the|that)\s+(?:\w+\s+){0,3}?(?:tower|stack|pile))\s+"
+                r"(?:(?:right|just)\s+(?:on\s+top\s+of|onto|on)\s+.+|(?:on\s+top\s+of|onto|on)\s+(?:the|that)\s+.+\s+there)$"),
+     r"\g<first>", "the stack's top"),
+    (re.compile(r"\b(?P<rel>on\s+top\s+of|onto|on)\s+the\s+(?:\w+\s+){1,2}?ones\s+(?P<s>the\s+(?:\w+\s+)?(?:tower|stack|pile))$"),
+     r"\g<rel> \g<s>", "the stack's top"),
     # the gap a careful person leaves anyway
     (re.compile(rf"\s+(?:with|leaving|and\s+leave|leave)\s+{_SMALL}{_GAP_WORDS}(?:\s+between\s+(?:them|the\s+two|it\s+and\s+\w+))?"
                 rf"(?:\s+{_CM})?(?=\s|$)"), "", "a small gap"),
@@ -31,30 +95,39 @@ _RULES: list[tuple[re.Pattern, str, str]] = [
     (re.compile(rf"\s+(?:a\s+)?(?:little|small|tiny|slight|narrow)\s+gap(?:\s+{_CM})?$"), "", "a small gap"),
     (re.compile(rf"\s+{_CM}$"), "", "a centimetre's gap"),
     # the line's own spacing is how a line's next slot is measured
-    (re.compile(r"\s+(?:keeping|with|at|using|in)\s+the\s+same\s+(?:spacing|gaps?|distance)(?:\s+as\s+(?:the\s+)?others?)?"
+    (re.compile(r"\s+(?:keeping|with|at|using|in)\s+(?:(?:roughly|about|approximately|more\s+or\s+less)\s+)?the\s+same\s+(?:spacing|gaps?|distance)(?:\s+as\s+(?:the\s+)?others?)?"
                 r"(?:\s+(?:blocks|ones))?(?=\s|$)"), "", "the line's spacing"),
     (re.compile(r"\s+(?:so\s+(?:that\s+)?it\s+)?continu(?:ing|es)\s+the\s+(?:row|line|column|stack)"
                 r"(?:\s+with\s+the\s+same\s+spacing)?(?=\s|$)"), "", "the line's spacing"),
     # the user's frame, said out loud
-    (re.compile(r"\s+(?:from|by)\s+my\s+(?:point\s+of\s+view|perspective|view|side)|\s+as\s+i\s+(?:see|look\s+at)\s+it"
-                r"|\s+the\s+way\s+i\s+see\s+it"), "", "your point of view"),
-    (re.compile(r"\s+(?:in\s+front|front)\s+(?:meaning|means|as\s+in|i\s+mean)\s+(?:toward|towards|closer\s+to|nearer)\s+me"), "",
+    (re.compile(r"\s+(?:from|by)\s+my\s+(?:point\s+of\s+view|perspective|view|side)|"
+                r"(?:\s+(?:left|right|behind|in\s+front|front|back))?\s+(?:as\s+i\s+(?:see|look\s+at)\s+it|the\s+way\s+i\s+see\s+it)"
+                r"(?:\s+from\s+(?:back\s+|over\s+|down\s+)?(?:here|there|where\s+i\s+(?:am|stand|sit)))?"), "", "your point of view"),
+    (re.compile(r"(\b(?:to\s+the\s+)?(?:left|right)\s+of\s+(?:the\s+)?\w+(?:\s+\w+){0,3}?)\s+(?:my|your)\s+(?:left|right)(?=\s|$)"), r"\1",
+     "your point of view"),
+    (re.compile(r"\s+(?:in\s+front|front)\s+(?:meaning|means|as\s+in|i\s+mean)\s+(?:toward|towards|closer\s+to|nearer)\s+me"
+                r"(?:\s+(?:the|on\s+the)\s+side\s+(?:nearer|nearest|closer|closest|near)(?:\s+to)?\s+(?:your\s+base|the\s+robot|me|you)\b)?"), "",
      "'in front' is toward you"),
     (re.compile(r"\s+by\s+(?:behind|back)\s+i\s+mean\s+(?:on\s+)?the\s+far\s+side(?:\s+of\s+it)?(?:\s+from\s+me)?"), "",
      "'behind' is away from you"),
     (re.compile(r"(\bin\s+front\s+of\s+(?:the\s+)?\w+(?:\s+\w+){0,4}?)\s+(?:toward|towards|closer\s+to)\s+me(?=\s|$)"), r"\1",
      "'in front' is toward you"),
     (re.compile(r"(\bbehind\s+(?:the\s+)?\w+(?:\s+\w+)??)\s+away\s+from\s+me(?=\s|$)"), r"\1", "'behind' is away from you"),
-    # "next to X on its left" names the side
-    (re.compile(r"\b(?:right\s+)?(?:next\s+to|beside|by)\s+(?P<lm>.+?)\s+on\s+(?:its|my|the|his|her)\s+(?P<side>left|right|far|"
+    # "until it touches X": beside X, on the side it comes from
+    (re.compile(r"\buntil\s+(?:it|they)(?:'s|\s+is|\s+are)?\s+(?:touch(?:es|ing)?|against|(?:right\s+)?next\s+to)\s+"), "next to ",
+     "touching"),
+    # "next to X on its left" names the side ("on mug left side": the landmark's noun for 'its')
+    (re.compile(r"\b(?:right\s+)?(?:next\s+to|beside|by)\s+(?P<lm>.+?)\s+on\s+(?:its|my|the|his|her|\w+(?='?s?\s+\w+\s+side))'?s?\s+(?P<side>left|right|far|"
                 r"near|back|front)(?:\s+(?:hand\s+)?side)?(?:\s+of\s+it)?(?=\s|$)"), "SIDE", "the named side"),
     # "in front of the mug, a block's width away from it": the distance on that side
     (re.compile(r"\b(?P<rel>in\s+front\s+of|behind|(?:to\s+the\s+)?(?:left|right)\s+of)\s+(?P<lm>.+?)\s+(?:about\s+|roughly\s+)?"
                 r"(?P<amt>(?:a|one|two|three|\d+(?:\.\d+)?)\s*(?:block's\s+width|block\s+widths?|cm|centimet(?:re|er)s?|"
                 r"spaces?|blocks?|block\s+lengths?))\s+(?:away|apart)(?:\s+from\s+it)?$"), "AMOUNT", "the distance on that side"),
-    # "the end of the row on the right side" is its right end
+    # "the end of the row on the right side", "the end of the green row, the right end": its right end
     (re.compile(r"\bend\s+of\s+(?P<line>.+?)\s+on\s+(?:the|its)\s+(?P<w>left|right|far|near)(?:\s+(?:hand\s+)?side)?$"),
      "END", "the named end"),
+    (re.compile(r"\bend\s+of\s+(?P<line>.+?)\s+(?:the|its)\s+(?P<w>left|right|far|near)(?:\s+hand)?\s+end$"), "END",
+     "the named end"),
     # "directly in front of", "immediately left of": the careful spot is the plain one
     (re.compile(r"\b(?:directly|immediately|exactly|just|right)\s+(?=in\s+front\s+of|behind|to\s+the\s+(?:left|right)\s+of|"
                 r"(?:left|right)\s+of|next\s+to|beside|on\s+top\s+of)"), "", ""),
@@ -109,12 +182,58 @@ _SIDE_RELATION = {"left": "left of", "right": "right of", "far": "behind", "back
                   "front": "in front of"}
 
 
+# "move X over to the group and set it on top of the block nearest me": the second place says where
+_MOVE_AND = re.compile(r"^(?P<obj>\w+\s+.+?)\s+(?:(?:over|across|back)\s+)?(?:(?P<src>out\s+of|off(?:\s+of)?|from|away\s+from)|"
+                       r"to|toward|towards|into|in)\s+(?P<first>.+?)\s+and\s+(?:then\s+)?(?P<verb>\w+)\s+(?:it|that|this|them)\s+"
+                       r"(?:(?:right|just|directly)\s+)?(?P<rest>.+)$")
+
+
+def _second_place(text: str) -> str:
+    """'move X to the group and set it on Y' -> 'set X on Y'; 'move X out of the group and set it on Y' ->
+    'set X from the group on Y' (where it stands says which); else `text`."""
+    m = _MOVE_AND.match(text)
+    if not m or ACTION_WORDS.get(m["verb"]) != "place" or not _PLACED.match(m["rest"]) \
+            or ACTION_WORDS.get(text.split()[0]) != "place":
+        return text
+    source = f" from {m['first']}" if m["src"] else ""
+    return f"{m['verb']} {m['obj'].split(' ', 1)[1]}{source} {m['rest']}"
+
+
+_OPENING = {"please", "pls", "could", "can", "would", "will", "you", "now", "ok", "okay", "robot", "hey", "kindly", "then"}
+_TAKE_AND = re.compile(r"^(?:take|grab|pick|get|lift|fetch|grasp)\s.+?\sand\s+(?:then\s+)?(?P<verb>\w+)\s+(?:it|that|this)\b")
+
+
+def _is_place(text: str) -> bool:
+    """A place instruction: a place verb first (after a polite opening), or 'take X and put it ...'."""
+    words = text.split()
+    lead = next((w for w in words if w.strip(",") not in _OPENING), None)
+    if lead is not None and ACTION_WORDS.get(lead) == "place":
+        return True
+    m = _TAKE_AND.match(" ".join(w for w in words if w.strip(",") not in _OPENING))
+    return bool(m) and ACTION_WORDS.get(m["verb"]) == "place"
+
+
+# "put the tall tower's top on the short one": a structure's size word with 'one' stands for that structure
+_ONE_FOR_STRUCTURE = re.compile(
+    r"^(?P<pre>.*\b(?P<noun>tower|stack|pile|row|column|line)(?:s|'s)?\b.*\b(?:on|onto|on\s+top\s+of|next\s+to|beside|to|end\s+of|"
+    r"behind|in\s+front\s+of|left\s+of|right\s+of)\s+the\s+(?:short|shorter|shortest|tall|taller|tallest|long|longer|longest|low|"
+    r"lower|high|higher|other)\s+)one$")
+
+
+# "move X from the left end of the back row over to the other end": the other end of that row
+_OTHER_END = re.compile(r"^(?P<pre>.*\bend\s+of\s+(?P<line>(?:the|that)\s+(?:\w+\s+){0,2}?(?:row|line|column)s?)\b.*\bto\s+the\s+"
+                        r"(?:other|opposite)\s+end)(?:\s+(?:just\s+)?(?:past|beyond|after)\s+(?:the\s+)?(?:\S+\s+){0,2}\S+)?$")
+
+
 def tidy(text: str) -> tuple[str, tuple[str, ...]]:
     """(plain text, notes) for a place instruction; `text` unchanged otherwise (see the module docstring)."""
-    words = text.split()
-    if not words or ACTION_WORDS.get(words[0]) != "place":
+    if not _is_place(text):
         return text, ()
     notes: list[str] = []
+    text = _unpunctuated(text)
+    text, said = _second_place(text), text
+    if text != said:
+        notes.append("the second place")
     text, notes = _apply(text, notes)  # the glosses first: "by behind I mean ..." is no correction
     touching = _TOUCHING.search(text)
     if touching and _DISTANCE.search(text[:touching.start()]):  # "one space left, so it ends up touching the 1"
@@ -125,8 +244,33 @@ def tidy(text: str) -> tuple[str, tuple[str, ...]]:
     text = _OFF.sub("from ", fixed)  # "put the T off the end of the row on the tower": where it stands now
     text = _INSIDE.sub("in ", text)
     text, notes = _apply(text, notes)
+    other = _OTHER_END.match(text)
+    if other:
+        text = f"{other['pre']} of {other['line']}"
+        notes.append(f"the other end of {other['line']}")
+    structure = _ONE_FOR_STRUCTURE.match(text)
+    if structure:  # "onto": "top on the short tower" would read as that tower's top (grounders/adcg/structure_words.py)
+        text = re.sub(r"\bon\s+the\s+(\w+)\s+$", r"onto the \1 ", structure["pre"]) + structure["noun"]
+        notes.append(f"'one' is the other {structure['noun']}")
     said = tuple(f"read the place as a careful person sets it down ({n})" for n in notes)
     return text, (("read your correction as the place to put it",) if corrected else ()) + said
+
+
+# A comma inside a move marks a remark ("next to the mug, on its left, touching"); one before a
+# self-repair word ("..., no, one space") and the sentence and clause breaks stay for grounders/discourse.py.
+_SOFT_COMMA = re.compile(r"\s*,\s*(?!(?:hmm|um|uh|oh|no|nope|nah|oops|sorry|wait|actually)\b)")
+_END_STOP = re.compile(r"\s*[.!?]+\s*$")
+
+
+_DASH = re.compile(r"\s*[\u2014\u2013]+\s*|\s+-+\s+|\s+-+$")
+_REPAIRED = re.compile(r"(?:[\u2014\u2013;,.!]|\s-+\s)\s*(?:(?:hmm|um|uh|oh)[\s,]+)?(?:no|nope|oops|sorry)\b")
+
+
+def _unpunctuated(text: str) -> str:
+    """Commas (and dashes, where no self-repair needs them as breaks) as spaces, no full stop at the end."""
+    if not _REPAIRED.search(text):
+        text = _DASH.sub(" ", text)
+    return " ".join(_END_STOP.sub("", _SOFT_COMMA.sub(" ", text)).split())
 
 
 def _apply(text: str, notes: list[str]) -> tuple[str, list[str]]:
@@ -139,7 +283,7 @@ def _apply(text: str, notes: list[str]) -> tuple[str, list[str]]:
         elif replacement == "AMOUNT":
             new = pattern.sub(lambda m: f"{m['amt']} {m['rel']} {m['lm']}", text)
         else:
-            new = pattern.sub(replacement, text)
+            new = pattern.sub(replacement, text)  # a string, or a callable such as _if_placed
         if new != text:
             text = " ".join(new.split())
             if note and note not in notes:

@@ -3,7 +3,8 @@
 People give moves as "move X two spaces right of the one in the corner", "slide it one block
 toward me", "put it 5 cm left of the mug", "set it a block's width from the bowl", "put it at the
 far end of the row", "place it diagonally behind the tower, corners touching", "put it in the back
-left corner", "move it to the middle of the table", "put it near me". Each `split_*` takes
+left corner", "move it to the middle of the table", "put it near me", "put the block at the end
+of the row on top of the red one" (the object described by a place of its own). Each `split_*` takes
 normalized text (grounders/normalize.py) that starts with a place verb and returns a frozen record:
 the instruction without its destination (`head`) and what the destination words say; or None.
 The grounder (grounders/adcg/grounder.py) grounds the head and the landmark with its own search, and
@@ -26,7 +27,11 @@ _COUNTS = "|".join(sorted((c.replace(" ", r"\s+") for c in _COUNT), key=len, rev
 _UNIT_WORDS = {**{u: ("steps", v) for u, v in lx.DISTANCE_UNITS.items()},
                **{u: ("metres", v) for u, v in lx.DISTANCE_METRES.items()}}
 _UNITS = "|".join(sorted((re.escape(u).replace(r"\ ", r"\s+") for u in _UNIT_WORDS), key=len, reverse=True))
-_DIRS = "|".join(sorted((re.escape(d).replace(r"\ ", r"\s+") for d in lx.DISTANCE_DIRECTIONS), key=len, reverse=True))
+# Beside the lexicon's: the forms the normalizer leaves of "more to the left" ("on the left"), and learners' "at right".
+_DIRECTIONS = {**lx.DISTANCE_DIRECTIONS, "on the left": "left", "on the right": "right", "at left": "left",
+               "at right": "right", "at the left": "left", "at the right": "right", "to left": "left", "to right": "right",
+               "close to me": "front", "near me": "front", "nearer to me": "front"}
+_DIRS = "|".join(sorted((re.escape(d).replace(r"\ ", r"\s+") for d in _DIRECTIONS), key=len, reverse=True))
 _HEDGE = r"(?:(?:about|around|roughly|approximately|maybe|exactly|just|only)\s+)?"
 _SO_IT = r"(?:so\s+(?:that\s+)?(?:it|they)(?:'s|\s+sits|\s+is|\s+lies|\s+ends\s+up|\s+stands|\s+goes)\s+)?"
 # "two spaces", "5 cm", "5cm", "a block's width", "a couple of blocks"
@@ -34,7 +39,7 @@ _AMOUNT = rf"(?:(?P<n>\d+(?:\.\d+)?)\s*|(?P<w>{_COUNTS})\s+)(?P<unit>{_UNITS})"
 _LANDMARK = r"(?P<landmark>(?:the|a|an|that|this|it|my|your|box|block|number|label_\w+)\b.*)"
 _PATTERN = re.compile(
     rf"^(?P<head>.+?)\s+{_SO_IT}{_HEDGE}{_AMOUNT}\s+"
-    rf"(?:(?:further|farther|more|over)\s+)?(?P<dir>{_DIRS})(?:\s+(?:of|from)?\s*{_LANDMARK})?$")
+    rf"(?:(?:further|farther|far|more|over)\s+)?(?P<dir>{_DIRS})(?:\s+(?:of|from)?\s*{_LANDMARK})?$")
 # "a block's width from the bowl", "5 cm away from the mug": a distance with no side named.
 _FROM = re.compile(rf"^(?P<head>.+?)\s+{_SO_IT}{_HEDGE}{_AMOUNT}\s+"
                    rf"(?:away\s+)?from\s+{_LANDMARK}$")
@@ -81,7 +86,7 @@ def split(text: str) -> Stepped | None:
     kind, per = _UNIT_WORDS[" ".join(m["unit"].split())]
     amount = _count(m["n"] or m["w"]) * per
     groups = m.groupdict()
-    direction = lx.DISTANCE_DIRECTIONS[" ".join(groups["dir"].split())] if groups.get("dir") else None
+    direction = _DIRECTIONS[" ".join(groups["dir"].split())] if groups.get("dir") else None
     landmark = groups.get("landmark")
     if groups.get("dir") == "away" and landmark not in (None, "it", "me"):  # "5 cm away from the mug": no side named
         direction = None
@@ -218,6 +223,29 @@ def split_region(text: str) -> Region | None:
     return None
 
 
+# "put the block on the left end of the row on top of the red one": the last "on top of" is the place,
+# the relation before it describes the object.
+_ONTO = re.compile(r"^(?P<head>\w+\s+.+?)\s+(?:on\s+top\s+of|onto|up\s+onto|on\s+to)\s+(?P<landmark>(?:the|a|that|this|label_\w+)\s+"
+                   r"(?:(?!\b(?:on\s+top\s+of|onto|on\s+to)\b).)+)$")
+_DESCRIBING = re.compile(r"\b(?:on|in|at|of|from|near|next\s+to|beside|behind|left|right|front|by|off)\b")
+
+
+@dataclass(frozen=True)
+class Onto:
+    head: str  # the instruction up to the place ("put the block on the left end of the row")
+    landmark: str  # what it goes on top of ("the red one")
+
+
+def split_onto(text: str) -> Onto | None:
+    """'put X <relation> Y on top of Z' (the object described by a place of its own) as an `Onto`, or None."""
+    if not _is_place(text):
+        return None
+    m = _ONTO.match(text)
+    if not m or not _DESCRIBING.search(m["head"].split(" ", 1)[1]):
+        return None
+    return Onto(m["head"], m["landmark"])
+
+
 _UNDER = re.compile(r"^(?P<head>.+?)\s+(?:under|underneath|beneath|below)\s+(?P<landmark>.+)$")
 
 
@@ -227,5 +255,5 @@ def split_under(text: str) -> str | None:
     return m["landmark"] if m else None
 
 
-__all__ = ["Stepped", "split", "AtEnd", "split_end", "Diagonal", "split_diagonal", "Region", "split_region",
+__all__ = ["Onto", "split_onto", "Stepped", "split", "AtEnd", "split_end", "Diagonal", "split_diagonal", "Region", "split_region",
            "split_under", "take_and"]

@@ -162,3 +162,44 @@ def test_the_dialog_says_the_grounder_failed_and_moves_nothing():
         assert dm.state["mode"] == before["mode"] == "idle"
     finally:
         dm.close()
+
+
+class _Fixed:
+    """A grounder that answers every text with one grounding."""
+
+    def __init__(self, name, **kw):
+        self.name, self.kw, self.calls = name, kw, 0
+
+    def ground(self, text, scene):
+        self.calls += 1
+        return Grounding(text=text, grounder=self.name, **self.kw)
+
+    def vocabulary(self):
+        return frozenset()
+
+
+_LEFT = {"position": [0.5, 0.3, 0.0]}
+
+
+@pytest.mark.parametrize("neural_place, adcg_kw, takes_adcg", [
+    ((None, None), {"referents": (1,), "destination": _LEFT, "relation": "left of"}, True),  # neural found no place
+    (({"position": [0.2, 0.0, 0.0]}, "left of"), {"referents": (1,), "destination": _LEFT, "relation": "left of"}, True),
+    (({"position": [0.2, 0.0, 0.0]}, "left of"), {"referents": (1,), "destination": _LEFT, "relation": "at the left"}, False),
+    ((None, None), {"referents": (2,), "destination": _LEFT, "relation": "left of"}, False),  # another object
+    ((None, None), {"referents": (1,), "destination": _LEFT, "ambiguous": True}, False),  # ADCG unsure
+    ((None, None), {"referents": (1,)}, False),
+])
+def test_a_move_the_neural_grounder_takes_gets_adcgs_place_where_they_agree(neural_place, adcg_kw, takes_adcg):
+    dest, rel = neural_place
+    neural = _Fixed("neural", referents=(1,), confidence=0.9, action="place", destination=dest, relation=rel)
+    router = Router("auto", {"adcg": _Fixed("adcg", action="place", confidence=0.4, **adcg_kw), "neural": neural})
+    route = router.route("put the green mug left of the bowl", SCENE)
+    assert route.grounder == "neural" and route.grounding.referents == (1,)
+    assert route.grounding.destination == (adcg_kw["destination"] if takes_adcg else dest)
+
+
+def test_a_move_verb_the_neural_grounder_did_not_read_is_adcgs_move():
+    neural = _Fixed("neural", referents=(1,), confidence=0.9)  # "scoot the mug ...": no action, no place
+    adcg = _Fixed("adcg", referents=(1,), confidence=0.4, action="place", destination=_LEFT, relation="left of")
+    route = Router("auto", {"adcg": adcg, "neural": neural}).route("scoot the green mug left of the bowl", SCENE)
+    assert route.grounding.action == "place" and route.grounding.destination == _LEFT
