@@ -104,8 +104,8 @@ def ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, p
             return list(pair)
         one = _find_one(ctx, step.other, p, "destination", prefix)
         return one if isinstance(one, Reply) else [one]
-    if role == "other":
-        return _find_one(ctx, _borrow_kind(ctx, run, i, step.other), p, "target", prefix)
+    if role == "other":  # "swap the yellow lego with the blue one": the blue lego
+        return _find_one(ctx, _borrow_kind(ctx, run, i, step.other, run.found.get((i, "target"))), p, "target", prefix)
     if role.startswith("level"):
         return _find_one(ctx, step.order[int(role[5:])], p, "target", prefix)
     if role == "base":  # the block a said-order tower goes on ("on the orange block", "onto the left tower")
@@ -164,11 +164,12 @@ def _last_destination(ctx: TurnContext, run: PlanRun, i: int) -> int | None:
     return landmark if isinstance(landmark, int) and landmark in ctx.scene.ids else None
 
 
-def _borrow_kind(ctx: TurnContext, run: PlanRun, i: int, phrase: str | None) -> str | None:
-    """'the big one' after 'the little duck' in the same command: the big duck."""
+def _borrow_kind(ctx: TurnContext, run: PlanRun, i: int, phrase: str | None, beside: Any = None) -> str | None:
+    """'the big one' after 'the little duck' in the same command: the big duck. `beside`: the object the
+    same step named first (a swap's first object), which the phrase borrows from before earlier steps."""
     if not phrase or not re.search(r"\bone\b", phrase) or read_claims(phrase).head.kinds:
         return phrase
-    before = _previous_targets(run, i)
+    before = [beside] if isinstance(beside, int) else _previous_targets(run, i)
     if not before or before[-1] not in ctx.scene.ids:
         return phrase
     kind = ctx.scene.by_id(before[-1]).kind
@@ -185,11 +186,11 @@ def _plural_pair(ctx: TurnContext, phrase: str, moving: int | None) -> tuple[int
     return (ids[0], ids[1]) if len(ids) == 2 else None
 
 
-def _prior(run: PlanRun, i: int) -> tuple[int, ...]:
-    """The objects the plan's earlier steps named."""
+def _prior(run: PlanRun, i: int, roles: tuple[str, ...] | None = None) -> tuple[int, ...]:
+    """The objects the plan's earlier steps named (in `roles` only, when given)."""
     out: list[int] = []
-    for (j, _), got in run.found.items():
-        if j < i:
+    for (j, role), got in run.found.items():
+        if j < i and (roles is None or role in roles):
             out.extend(got if isinstance(got, (list, tuple)) and all(isinstance(g, int) for g in got) else
                        [got] if isinstance(got, int) else [])
     return tuple(out)
@@ -267,6 +268,13 @@ def _ground_set(ctx: TurnContext, run: PlanRun, i: int, step: Step, prefix: str)
     """The objects a plural names ("all the red blocks", "the two mugs", "the tower on the right", "them")."""
     scene = ctx.scene
     phrase = step.target
+    if step.top_n:  # "the top two off the left tower" (off the tower just built when none is named)
+        top = structure_top(ctx, phrase or "the tower", set())
+        tower = tower_of(scene, top) if top is not None else []
+        if len(tower) <= step.top_n:
+            return ctx.reply(f"{prefix}I can't find a tower with more than {step.top_n} blocks"
+                             f"{' in ' + phrase if phrase else ''}. Nothing moved.", Refused("nothing fits"))
+        return tower[::-1][:step.top_n]  # top first: the order they can come off
     if phrase is None:
         ids = _previous_targets(run, i) or list(ctx.st.last_plan_objects)
         wanted = step.count or (2 if step.pronoun in ("them", "those", "these") else 0)
@@ -292,8 +300,8 @@ def _ground_set(ctx: TurnContext, run: PlanRun, i: int, step: Step, prefix: str)
                 ids = [k for k, v in probs.items() if k in scene.ids and v >= 0.5 * top] if top else ids
         else:
             ids = [o.id for o in found]
-    if step.rest:
-        ids = [k for k in ids if k not in ctx.st.last_plan_objects]
+    if step.rest:  # "the rest": not what this command's earlier steps or the last command moved
+        ids = [k for k in ids if k not in ctx.st.last_plan_objects and k not in _prior(run, i, ("target", "set"))]
     dest = step.command.destination
     ids = [k for k in ids if scene.by_id(k).kind != "bowl" or step.kind in ("stack", "row")]
     if dest:  # "every ball in the bowl": the bowl is not one of the balls

@@ -121,6 +121,7 @@ class Step:
     largest_on_top: bool = False
     region: str | None = None
     order: tuple[str, ...] = ()  # a stack's members bottom first, as said ("the one nearest me at the bottom, then ...")
+    top_n: int = 0  # "the top two (blocks) off the left tower": the set is the top N of the tower `target` names
 
 
 def quantified(phrase: str | None) -> tuple[str | None, bool, int | None, bool]:
@@ -134,13 +135,15 @@ def quantified(phrase: str | None) -> tuple[str | None, bool, int | None, bool]:
         is_rest = m.group(0).strip().startswith(("the rest", "other", "the other"))
         if rest_word in ("them", "those", "these", "of them"):
             return None, True, 2 if m.group(0).lower().startswith("both") else None, False
+        rest_word = re.sub(r"^(?:the|that|this|those|these|my)\s+", "", rest_word)  # "the rest of that group"
         body = ("the " + rest_word) if rest_word else "the objects"
         if m.group("all") and m.group("all").startswith("all") and not _PLURAL_NOUN.search(rest_word) \
                 and rest_word.split()[:1] != ["them"]:
             return phrase, False, None, False  # "each lego on ..." names a plural, "all right" does not
         return body, True, NUMBER_WORDS.get(n.lower()) if n else (2 if m.group(0).lower().startswith("both") else None), \
             is_rest
-    if phrase in ("them", "those", "these", "all of them", "both of them", "both"):
+    if phrase in ("them", "those", "these", "all of them", "both of them", "both", "them both", "them all", "them two",
+                  "all of those", "both of those"):
         return None, True, 2 if "both" in phrase else None, False
     if _PLURAL_NOUN.search(_head(phrase)) and not re.search(r"\b(?:row|column|tower|stack|group|line|pile)\s+of\b",
                                                             phrase):
@@ -233,7 +236,7 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
     c = _ON_TOP.sub(" on the tower", c)
     m = _TAKE_OFF.match(c)
     if m:
-        return Step("pick", Command("pick", c, target=m.group("obj")), target=m.group("obj"))
+        return _taken_off(c, m.group("obj"), m.group("from"))
     c = _TRAILING_TOO.sub("", c)
     cmd = parse_command(c)
     if cmd.kind == "unknown" and previous is not None and previous.kind == "move":
@@ -250,6 +253,9 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
         borrowed = parse_command(f"{verb} {c}")  # "put the purple one and then the orange one on ..."
         if borrowed.kind == previous.command.kind and (borrowed.target or borrowed.pronoun):
             cmd = borrowed
+    if cmd.kind == "place" and cmd.destination and _ORDER_NOTE.search(cmd.destination):
+        # "on the white block, with the green one lowest": the top one taken off goes on first and ends lowest
+        cmd = replace(cmd, destination=_ORDER_NOTE.sub("", cmd.destination))
     if cmd.kind == "place" and _joins_line(cmd):  # "move the duck to the back row": onto the row's end
         cmd = replace(cmd, relation="end")
     if cmd.kind == "place":
@@ -262,6 +268,27 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
     if cmd.kind == "put_down":
         return Step("put_down", cmd)
     return None
+
+
+_ORDER_NOTE = re.compile(r",?\s+with\s+the\s+(?:\w+\s+){1,3}?(?:(?:ending|ended|winding)\s+up\s+)?(?:lowest|highest|"
+                         r"at\s+the\s+(?:bottom|top)|on\s+(?:the\s+)?top|underneath|(?:above|below|over|under)\s+.+)$")
+_TOP_N = re.compile(r"^the\s+top\s+(?P<n>two|three|four|five|2|3|4|5)(?:\s+(?:blocks|ones|cubes|objects|things))?$")
+_TOWER_WORDS = re.compile(r"\b(?:tower|stack|pile)\b")
+
+
+def _taken_off(c: str, obj: str, from_: str | None) -> Step:
+    """'take the top two off (the left tower)': the top N of that tower (of the tower just built when none
+    is named); 'take the green block off the red one': the green block on the red one, the landmark
+    telling which green block is meant."""
+    top = _TOP_N.match(obj)
+    tower = from_ if from_ and _TOWER_WORDS.search(from_) else None
+    if top and (tower or not from_):
+        n = NUMBER_WORDS[top.group("n")]
+        return Step("pick", Command("pick", c, target=obj), target=tower, plural=True, count=n, top_n=n)
+    target = obj
+    if from_ and obj not in PRONOUNS and not re.search(r"\btable\b", from_):
+        target = f"{obj} on {from_}"
+    return Step("pick", Command("pick", c, target=obj), target=target)
 
 
 _LINE_WORDS = frozenset({"row", "line", "column"})

@@ -33,9 +33,13 @@ beside near onto into inside top bottom back where all every each both rest othe
 unstack first second third last them
 """.split())
 HESITATIONS = frozenset({"um", "umm", "uh", "uhh", "uhm", "erm", "er", "hmm", "hm", "ehm"})
+# Acknowledgements people open a turn with ("good.", "cool, now ..."): words of their own, never a typo of a
+# colour or a grid word ("gold", "col"); the plan reader drops them as courtesies.
+ACKNOWLEDGEMENTS = frozenset("good cool great nice fine super lovely perfect awesome brilliant excellent sweet neat "
+                             "right wonderful fab ace done".split())
 _SPELT = {w: s for w, s in lx.INFORMAL_WORDS.items() if "'" not in w and " " not in s}  # "teh" -> "the"
 _WORD = re.compile(r"[A-Za-z0-9#]+(?:'[A-Za-z]+)?")
-_PROTECTED = lx.NOT_TYPOS | lx.FUNCTION_WORDS | {w for phrase in lx.FILLER_PHRASES for w in phrase}
+_PROTECTED = lx.NOT_TYPOS | lx.FUNCTION_WORDS | ACKNOWLEDGEMENTS | {w for phrase in lx.FILLER_PHRASES for w in phrase}
 
 
 _STEMMER = PorterStemmer()
@@ -121,4 +125,4 @@ def tidy(text: str, known: Iterable[str], labels: dict[str, str] | Iterable[str]
     return tidied.strip(" ,;")
 
 
-__all__ = ["COMMAND_WORDS", "HESITATIONS", "tidy"]
+__all__ = ["ACKNOWLEDGEMENTS", "COMMAND_WORDS", "HESITATIONS", "tidy"]
