@@ -31,7 +31,8 @@ _PATTERNS: list[tuple[str, re.Pattern]] = [
     ("help", re.compile(r"^(?:help|\?+|what\s+can\s+you\s+do|how\s+does\s+this\s+work|commands?|what\s+do\s+i\s+say)\b", re.I)),
     ("undo", re.compile(r"^(?:no\b[\s,]*(?:wait\b[\s,]*)?)?(?:(?:undo|revert|reverse)(?:\s+(?:that|it|this|everything|all(?:\s+of)?(?:\s+(?:that|it|this))?|"
                         r"the\s+whole\s+(?:thing|command|lot)|(?:that|the|your|my)\s+last(?:\s+\w+)?|"
-                        r"(?:that|the|your)\s+(?:move|moves|step|steps|command|action)))?|take\s+(?:that|it)\s+back)$", re.I)),
+                        r"(?:that|the|your|this)\s+(?:move|moves|step|steps|command|action|swap|stack|tower|row|"
+                        r"pick|put|placement)))?|take\s+(?:that|it)\s+back)$", re.I)),
     ("reset", re.compile(r"^(?:reset(?:\s+the\s+(?:table|scene|world))?|start\s+(?:over|again)|restore\s+the\s+table)$", re.I)),
     # questions about the table (chatbot/dialog/scene_questions.py)
     ("count", re.compile(r"^how\s+many\s+(?P<obj>.+?)(?:\s+(?:are|is)\s+there|\s+(?:do|can)\s+you\s+see|"
@@ -76,6 +77,9 @@ _ON_THE_TABLE = re.compile(r"\s+(?:(?:that|which)(?:\s+is|'s)\s+)?(?:on|from|off
 # A particle between a place's object and its destination ("put it down on the left", "move the mug over
 # to the left"); after "the" it is a noun ("the block at the back").
 _PARTICLE = re.compile(r"(?<!\bthe)\s+(?:down|over|back)$", re.I)
+# A word that sharpens the relation after it ("right next to", "just behind", "directly on"); after "the"
+# (or "my", "your") "right" is the side: "the one on the right next to it".
+_INTENSIFIER = re.compile(r"(?<!\bthe)(?<!\bmy)(?<!\byour)\s+(?:right|just|directly|immediately|exactly|straight)$", re.I)
 PRONOUNS = ("it", "that", "this", "that one", "this one", "the other one", "the other", "other one", "them",
             "the same one", "the last one", "one", "him", "her")
 
@@ -204,6 +208,8 @@ def parse_command(text: str) -> Command:
         if kind == "place":
             phrase, relation, dest, region, region_frame = _split_place(obj or "")
             phrase = _PARTICLE.sub("", phrase)  # "put the red block down next to the mug"
+            if relation is not None:
+                phrase = _INTENSIFIER.sub("", phrase)  # "right next to it", "just behind the mug"
             if relation is None:
                 if kind == "place" and norm.startswith(("move", "put", "place", "set", "slide", "shift", "push", "nudge", "drag")):
                     # "put the red block on", "move it to the left of": the destination is still to come

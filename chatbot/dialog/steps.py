@@ -172,7 +172,12 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
         return Step("swap", Command("place", c), target=m.group("a"), plural=True, count=2)
     m = _SWAP.match(c)
     if m:
-        return Step("swap", Command("place", c), target=m.group("a").strip(), other=m.group("b").strip())
+        a, b = m.group("a").strip(), m.group("b").strip()
+        shared = _SHARED_PLACE.search(b)
+        if shared and _head(a) == a and _head(b) + shared.group(0) == b and a.split()[-1] in (b.split()[-1 - len(
+                shared.group(0).split())], "one"):  # "swap the green block and the yellow block in the back row"
+            a = a + shared.group(0)
+        return Step("swap", Command("place", c), target=a, other=b)
     m = _SAME.match(c)
     if m:
         obj = (m.group("obj") or m.group("obj2")).strip()
@@ -239,7 +244,7 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
         return _taken_off(c, m.group("obj"), m.group("from"))
     c = _TRAILING_TOO.sub("", c)
     cmd = parse_command(c)
-    if cmd.kind == "unknown" and previous is not None and previous.kind == "move":
+    if cmd.kind == "unknown" and previous is not None and previous.kind in ("move", "put_back"):
         verb = previous.command.text.split()[0]
         borrowed = parse_command(f"{verb} {c}")
         if borrowed.kind == "place" and borrowed.relation is not None:
@@ -270,6 +275,7 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
     return None
 
 
+_SHARED_PLACE = re.compile(r"\s+(?:in|from|of|on)\s+(?:the|that|this)\s+(?:\w+\s+){0,2}(?:row|line|column|group|pile|tower|stack)$")
 _ORDER_NOTE = re.compile(r",?\s+with\s+the\s+(?:\w+\s+){1,3}?(?:(?:ending|ended|winding)\s+up\s+)?(?:lowest|highest|"
                          r"at\s+the\s+(?:bottom|top)|on\s+(?:the\s+)?top|underneath|(?:above|below|over|under)\s+.+)$")
 _TOP_N = re.compile(r"^the\s+top\s+(?P<n>two|three|four|five|2|3|4|5)(?:\s+(?:blocks|ones|cubes|objects|things))?$")
@@ -354,18 +360,25 @@ def _split_objects(step: Step) -> list[Step]:
             for p in parts]
 
 
+_BARE_LABEL = re.compile(r"(\b(?:put|place|move|set|stack|take|grab|pick|lift|and|then|on|onto|to|of|with|swap|switch)\s+)"
+                         r"(\d+)\b(?!\s*(?:cm|mm|m|centimet|inch|space|spot|step|place)\w*)", re.I)
+
+
 def _label_numbers(text: str, labels: Iterable[str]) -> str:
     """'put the 7 on the 3' with blocks labelled 7 and 3 -> 'put number 7 on number 3': a label, not a
     count (a count comes before a plural: "the 2 blocks"). grounders/labels.py reads "number 7"."""
     digits = {str(lab).strip() for lab in labels if str(lab).strip().isdigit()}
 
-    def named(m: re.Match) -> str:
-        after = " ".join(text[m.end():].split()[:2])
-        if m.group(1) not in digits or _PLURAL_NOUN.search(after) or after.startswith("of them"):
+    def named(m: re.Match, lead: str = "") -> str:
+        digit = m.group(m.lastindex or 1)
+        after = " ".join(m.string[m.end():].split()[:2])
+        if digit not in digits or _PLURAL_NOUN.search(after) or after.startswith("of them"):
             return m.group(0)
-        return f"number {m.group(1)}"
+        return f"{lead}number {digit}"
     if digits:
         text = re.sub(r"\bthe\s+(?:other\s+)?(\d+)\b", named, text)
+        # a bare label after a verb, a list word or a relation ("put 2 and then 4 on 6", "stack 3 on 1")
+        text = _BARE_LABEL.sub(lambda m: named(m, m.group(1)), text)
     return text
 
 
@@ -461,12 +474,14 @@ def _clause_steps(clause: str, previous: Step | None) -> list[Step] | None:
             again = replace(first[-1].command, target=body, pronoun=None)
             return first + [replace(first[-1], command=again, target=body, pronoun=None, plural=plural, count=count,
                                     rest=rest)]
-    for m in re.finditer(r"\s+and\s+", clause):
+    swap = re.match(r"^(?:swap|switch|exchange)\s", _tidy(clause))  # "swap A and B": the "and" is the pair's
+    for m in re.finditer(r"\s+and\s+", clause if not swap else ""):
         left, right = clause[:m.start()], clause[m.end():]
         if re.search(r"\bbetween\s*$|\bbetween\b(?!.*\band\b)", left):
             continue  # "between the red block and the blue one" is one destination
         first = _step_of(left, previous)
-        if first is None or first.kind != "move" or first.command.relation in (None, "between"):
+        if first is None or (first.kind != "move" or first.command.relation in (None, "between")) and \
+                first.kind != "put_back":  # "put the duck back and the white one next to it"
             continue
         second = _step_of(right, first)
         if second is not None and second.kind != "unknown" and (second.kind != "move" or second.command.relation):
