@@ -278,6 +278,8 @@ def _do_point(ctx: TurnContext, obj_id: int, prefix: str) -> Reply:
 def _do_place(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
     cmd, scene = p.command, ctx.scene
     n_before = 0
+    if p.point is None:  # a point read by the grounder is no destination to do again
+        ctx.st.last_move = {"how": _how(cmd, p)}  # "do the same with X" repeats what was asked, done or not
     if ctx.held != p.target:
         origin = plan_state.origin_of(scene, p.target)
         got = actions.pick(ctx.sim, scene, p.target)
@@ -313,8 +315,6 @@ def _do_place(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
         ctx.changed()
         ctx.events.append(Undone(1))
         return ctx.reply(prefix + done.text, *done.events, highlight=done.highlight)
-    if done.ok and p.point is None:  # a point read by the grounder is no destination to do again
-        ctx.st.last_move = {"how": _how(cmd, p)}
     return _finish(ctx, _plus(done, n_before), prefix)
 
 

@@ -110,6 +110,7 @@ def normalise(text: str) -> str:
     text = text.replace("\u2019", "'")
     text = _POLITE.sub("", text)
     text = _TRAILING.sub("", text)
+    text = re.sub(r"\bover\s+(?=to\s+the\s+(?:left|right|front|back)\b)", "", text)  # "over to the right of X"
     return text.strip(" ,")
 
 

@@ -16,6 +16,7 @@ from chatbot.dialog.plan_state import Move, PlanRun
 from chatbot.dialog.reply import Reply
 from chatbot.dialog.steps import Step
 from grounders.router import words_of
+from world.frames import user_coords
 
 
 def moves_of(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
@@ -41,11 +42,17 @@ def moves_of(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
             a, b = (objs[0], objs[1]) if step.plural else (f[(i, "target")], f[(i, "other")])
             out.extend([Move(a, ("aside", b)), Move(b, ("pose_of", a)), Move(a, ("pose_of", b))])
         elif step.kind == "stack":
+            objs = [k for k in objs if k != f.get((i, "base"))]  # "stack the front row on the black block" (in it)
             order = sorted(objs, key=lambda k: (-SIZE_RANK.get(scene.by_id(k).size, 1), -scene.by_id(k).radius,
                                                 scene.by_id(k).position[2]))
             if step.largest_on_top:
                 order.reverse()
-            if step.target is None and step.order:
+            if step.sweep:  # "from left to right": the first side's object at the bottom
+                def along(k: int) -> float:
+                    leftness, nearness = user_coords(scene.by_id(k).position, scene.user)
+                    return {"left": -leftness, "right": leftness, "front": -nearness, "back": nearness}[step.sweep]
+                order = sorted(objs, key=along)
+            elif step.target is None and step.order:
                 order = list(dict.fromkeys(objs))  # each level grounded on its own, bottom first
             elif step.order and len(step.order) <= len(objs):
                 said = _said_order(ctx, objs, step)

@@ -89,6 +89,8 @@ _TRAILING_TOO = re.compile(r"\s+(?:too|as\s+well|also)$", re.I)
 _FOR_ME = re.compile(r"\s+for\s+me\b", re.I)
 _APART = re.compile(r"^(?:take|break)\s+(?P<obj>.+?)\s+apart\b[\s,]*(?:(?:and\s+)?(?:put\s+)?(?:all\s+of\s+)?(?:them|it)\s+"
                     r"(?:on|onto)\s+the\s+table)?$|^(?:unstack|dismantle)\s+(?P<obj2>.+)$", re.I)
+_RELATION_START = re.compile(r"^(?:(?:over|across|back)\s+)?(?:on|onto|into|in|next\s+to|beside|behind|in\s+front\s+of|"
+                             r"to\s+the\s+(?:left|right)\s+of|left\s+of|right\s+of|near|by|between|to)\s")
 _ARTICLE = re.compile(r"^(?:the|a|an)\s", re.I)
 # a clause that borrows the verb before it starts like an object ("... and then the orange one on it"),
 # not with a verb the reader does not know ("... and then wiggle the can")
@@ -122,12 +124,19 @@ class Step:
     region: str | None = None
     order: tuple[str, ...] = ()  # a stack's members bottom first, as said ("the one nearest me at the bottom, then ...")
     top_n: int = 0  # "the top two (blocks) off the left tower": the set is the top N of the tower `target` names
+    sweep: str | None = None  # a stack built "from left to right": the side whose object goes on first
+
+
+_PLURAL_PRONOUNS = frozenset({"them", "those", "these", "all of them", "both of them", "both", "them both", "them all",
+                              "them two", "all of those", "both of those", "both of these"})
 
 
 def quantified(phrase: str | None) -> tuple[str | None, bool, int | None, bool]:
     """'all the red blocks' -> ('the red blocks', True, None, False); 'the two mugs' -> ('the mugs', True, 2, False)."""
     if not phrase:
         return phrase, False, None, False
+    if phrase in _PLURAL_PRONOUNS:  # "put both on the mug": the ones just named
+        return None, True, 2 if "both" in phrase else None, False
     m = _QUANT.match(phrase + " ")
     if m:
         rest_word = phrase[m.end():].strip() if m.end() <= len(phrase) else ""
@@ -142,9 +151,6 @@ def quantified(phrase: str | None) -> tuple[str | None, bool, int | None, bool]:
             return phrase, False, None, False  # "each lego on ..." names a plural, "all right" does not
         return body, True, NUMBER_WORDS.get(n.lower()) if n else (2 if m.group(0).lower().startswith("both") else None), \
             is_rest
-    if phrase in ("them", "those", "these", "all of them", "both of them", "both", "them both", "them all", "them two",
-                  "all of those", "both of those"):
-        return None, True, 2 if "both" in phrase else None, False
     if _PLURAL_NOUN.search(_head(phrase)) and not re.search(r"\b(?:row|column|tower|stack|group|line|pile)\s+of\b",
                                                             phrase):
         return phrase, True, None, False
@@ -187,6 +193,14 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
     m = _APART.match(c)
     if m:
         return Step("row", Command("place", c), target=(m.group("obj") or m.group("obj2")), plural=True, region="apart")
+    sweep = _SWEEP.search(c)
+    if sweep and re.match(r"^(?:stack|pile)\s", c):  # "stack the front row on the black one, from left to right"
+        c = c[:sweep.start()].strip(" ,")
+        onto = re.match(r"^(?:stack|pile)(?:\s+up)?\s+(?P<obj>.+?)\s+(?:on|onto)\s+(?:(?:the\s+)?top\s+of\s+)?(?P<base>.+)$",
+                        c)
+        body, _, count, rest = quantified(onto.group("obj") if onto else re.sub(r"^(?:stack|pile)(?:\s+up)?\s+", "", c))
+        return Step("stack", Command("place", c), target=body, plural=True, count=count, rest=rest,
+                    other=onto.group("base") if onto else None, sweep=sweep.group("first"))
     m = _STACK.match(c)
     if m and not re.search(r"\s(?:on|onto)\s+(?!top\s+of\s+(?:each|one))", m.group("obj") or m.group("obj3") or " "):
         obj = m.group("obj") or m.group("obj2") or m.group("obj3")
@@ -238,6 +252,8 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
     if m:
         return Step("move", Command("place", c, target=m.group("obj"), relation="where"), target=m.group("obj"),
                     other=m.group("other"), rest=bool(m.group("start")))
+    if re.search(r"\s(?:next\s+to|beside|behind|in\s+front\s+of|left\s+of|right\s+of|near)\s", c):
+        c = _FLAT_NOTE.sub("", c)  # "to the right of the tower, both flat on the table": beside it, not stacked
     c = _ON_TOP.sub(" on the tower", c)
     m = _TAKE_OFF.match(c)
     if m:
@@ -253,6 +269,10 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
         terse = parse_command(f"put {c}")  # "orange on purple", "small yellow on the white block"
         if terse.kind == "place" and terse.relation is not None and (terse.target or terse.pronoun):
             cmd = terse
+    if cmd.kind == "unknown" and previous is not None and _RELATION_START.match(c):
+        there = parse_command(f"put it {c}")  # "grab the duck, then over to the mug": the one in hand goes there
+        if there.kind == "place" and there.relation is not None:
+            cmd = there
     if cmd.kind == "unknown" and previous is not None and _NP_START.match(c):
         verb = previous.command.text.split()[0]
         borrowed = parse_command(f"{verb} {c}")  # "put the purple one and then the orange one on ..."
@@ -275,6 +295,11 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
     return None
 
 
+# "going from left to right", "working from the front to the back", then maybe "- the leftmost goes on first"
+_SWEEP = re.compile(r",?\s*(?:going\s+|working\s+|starting\s+)?from\s+(?:the\s+)?(?P<first>left|right|front|back)"
+                    r"(?:\s+side)?\s+to\s+(?:the\s+)?(?:left|right|front|back)(?:\s+side)?(?:\s*[-,;:]+\s*.*)?$")
+_FLAT_NOTE = re.compile(r"(?:,\s*(?:both|each|all)\b[^,]*?|,?\s+(?:both\s+|each\s+|all\s+)?(?:flat|standing))\s+on\s+the\s+table"
+                        r"(?:\s+itself)?$")
 _SHARED_PLACE = re.compile(r"\s+(?:in|from|of|on)\s+(?:the|that|this)\s+(?:\w+\s+){0,2}(?:row|line|column|group|pile|tower|stack)$")
 _ORDER_NOTE = re.compile(r",?\s+with\s+the\s+(?:\w+\s+){1,3}?(?:(?:ending|ended|winding)\s+up\s+)?(?:lowest|highest|"
                          r"at\s+the\s+(?:bottom|top)|on\s+(?:the\s+)?top|underneath|(?:above|below|over|under)\s+.+)$")
@@ -331,6 +356,8 @@ def _tidy(clause: str) -> str:
     c = normalise(_TRAILING_COURTESY.sub("", _COURTESY.sub("", normalise(clause))))
     c = _FOR_ME.sub("", c)
     c = _VERB_SYNONYMS.sub("put ", c)
+    if re.match(r"^(?:stack|pile)\s", c) and _SWEEP.search(c):
+        return c.strip(" ,")  # "..., from left to right - the leftmost goes on first": read by _step_of
     m = _WANT.match(c) or _GOES.match(c)
     if m:  # "i want the duck in the bowl", "the big duck goes next to the bottle": a place
         put = f"put {m.group('obj')} {m.group('rest')}" if "rest" in m.groupdict() and m.group("rest") else \
@@ -360,6 +387,7 @@ def _split_objects(step: Step) -> list[Step]:
             for p in parts]
 
 
+_LABEL_LIST = re.compile(r"\b(?:blocks|cubes|boxes|numbers)\s+(\d+(?:\s*,\s*\d+)*\s*,?\s+and\s+\d+)\b", re.I)
 _BARE_LABEL = re.compile(r"(\b(?:put|place|move|set|stack|take|grab|pick|lift|and|then|on|onto|to|of|with|swap|switch)\s+)"
                          r"(\d+)\b(?!\s*(?:cm|mm|m|centimet|inch|space|spot|step|place)\w*)", re.I)
 
@@ -375,7 +403,10 @@ def _label_numbers(text: str, labels: Iterable[str]) -> str:
         if digit not in digits or _PLURAL_NOUN.search(after) or after.startswith("of them"):
             return m.group(0)
         return f"{lead}number {digit}"
-    if digits:
+    if digits:  # "blocks 1 and 3" -> "number 1 and number 3"
+        text = _LABEL_LIST.sub(lambda m: re.sub(r"\b(\d+)\b", lambda d: f"number {d.group(1)}" if d.group(1) in digits
+                                                else d.group(1), m.group(1)) if set(re.findall(r"\d+", m.group(1))) <= digits
+                               else m.group(0), text)
         text = re.sub(r"\bthe\s+(?:other\s+)?(\d+)\b", named, text)
         # a bare label after a verb, a list word or a relation ("put 2 and then 4 on 6", "stack 3 on 1")
         text = _BARE_LABEL.sub(lambda m: named(m, m.group(1)), text)
@@ -406,6 +437,11 @@ def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
         return None
     for clause in split:
         got = _clause_steps(clause, steps[-1] if steps else None)
+        if got is None and len(split) > 1 and _ARTICLE.match(_tidy(clause)):
+            # "the duck on the mug, then ...": in a sequence a verbless clause with a destination is a move
+            placed = _clause_steps(f"put {_tidy(clause)}", steps[-1] if steps else None)
+            if placed and all(s.kind == "move" and s.command.relation for s in placed):
+                got = placed
         if got is None and steps and steps[-1].kind == "stack" and steps[-1].order and re.match(r"^the\s", _tidy(clause)):
             steps[-1] = replace(steps[-1], order=steps[-1].order + (re.sub(r"\s+(?:on\s+top|at\s+the\s+top)$", "",
                                                                           _tidy(clause)),))

@@ -135,3 +135,43 @@ def test_put_back_and_a_second_object_beside_it(dm):
     dm.handle("put the duck next to the mug")
     r = dm.handle("put the duck back where it was and the blue block right next to it")
     assert check_after({"unmoved": (5,), "next_to": ((2, 5),)}, dm.scene, None, start) == [], r.text
+
+
+def test_a_stack_built_in_a_sweep_starts_from_the_side_said():
+    (step,) = parse_plan("pile the back line onto the grey cube, working from the right to the left - rightmost first")
+    assert (step.kind, step.target, step.other, step.sweep) == ("stack", "the back line", "the grey cube", "right")
+    (step,) = parse_plan("stack the cubes from front to back")
+    assert (step.kind, step.sweep, step.other) == ("stack", "front", None)
+
+
+def test_a_sweep_stack_on_the_sim(dm):
+    r = dm.handle("stack the blue block and the green block from left to right")
+    # the person in front: the green block (robot y -0.26) is further to their left than the blue one (y -0.15)
+    assert placed(r) == [(2, 6)]
+
+
+def test_a_list_of_numbered_blocks_and_a_flat_note():
+    labels = ["1", "2", "3"]
+    assert steps_of("shift cubes 1, 2 and 3 over to the left of the bowl, all flat on the table", labels) == [
+        ("move", "number 1", "left of", "the bowl"), ("move", "number 2", "left of", "the bowl"),
+        ("move", "number 3", "left of", "the bowl")]
+    assert steps_of("put it next to the bowl standing on the table")[0][2:] == ("next to", "the bowl")
+
+
+def test_verbless_clauses_in_a_sequence():
+    assert steps_of("the cup in the bowl, then the ball beside it") == [
+        ("move", "the cup", "in", "the bowl"), ("move", "the ball", "next to", "it")]
+    assert steps_of("lift the can and then onto the box") == [("pick", "the can", None, None), ("move", None, "on", "the box")]
+    assert steps_of("the red one, then the blue one") == []  # names alone say no move
+
+
+def test_both_alone_is_the_ones_just_named():
+    (step,) = parse_plan("set both on the box")
+    assert step.plural and step.count == 2 and step.target is None
+
+
+def test_do_the_same_after_a_place_that_failed(dm):
+    first = dm.handle("put the blue block on the duck")
+    assert not placed(first)
+    r = dm.handle("do the same with the green block")
+    assert "Do the same as what" not in r.text and "duck" in r.text
