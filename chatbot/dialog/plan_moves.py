@@ -16,6 +16,7 @@ from chatbot.dialog.plan_state import Move, PlanRun
 from chatbot.dialog.reply import Reply
 from chatbot.dialog.steps import Step
 from grounders.router import words_of
+from world import space
 from world.frames import user_coords
 
 
@@ -91,7 +92,14 @@ def moves_of(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
             out.extend(Move(o, how) for o in objs)
         else:  # move
             dest = f.get((i, "destination"))
-            if cmd.relation in ("on", "in") and isinstance(dest, tuple) and dest[0] == "same colour":
+            if step.each_on:
+                for o in objs:
+                    below = _each_landmark(scene, o, objs, *step.each_on)
+                    if below is None:
+                        return ctx.reply(f"I can't find a {step.each_on[0]} {step.each_on[1]} "
+                                         f"{actions.name(scene.by_id(o))}. Nothing moved.", Refused("nothing fits"))
+                    out.append(Move(o, ("on", below)))
+            elif cmd.relation in ("on", "in") and isinstance(dest, tuple) and dest[0] == "same colour":
                 for o in objs:
                     obj = scene.by_id(o)
                     fits = [x for x in scene.objects if x.id != o and x.color == obj.color and
@@ -141,6 +149,14 @@ def moves_of(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
                 return ctx.reply(f"Where should I put {actions.name(scene.by_id(objs[0]))}? Nothing moved.",
                                  Refused("no destination"))
     return out
+
+
+def _each_landmark(scene, obj_id: int, members: list[int], kind: str, relation: str) -> int | None:
+    """The nearest `kind` (not one of the members moving) that stands `relation` the member, as the person sees it."""
+    obj = scene.by_id(obj_id)
+    fits = [o for o in scene.objects if o.id not in members and (kind in ("one", "thing", "object") or o.kind == kind)
+            and space.relation_holds(relation, o, obj, scene.user)]
+    return min(fits, key=lambda o: space.distance(o, obj)).id if fits else None
 
 
 def _back_in_turn(ctx: TurnContext, objs: list[int]) -> list[Move]:

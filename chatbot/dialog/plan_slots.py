@@ -56,7 +56,7 @@ def roles(step: Step) -> list[str]:
     if step.kind == "move" and step.command.relation == "end":
         roles.append("row")
     if step.kind in ("move", "same") and step.command.relation in ("on", "in", "next to", "left of", "right of",
-                                                                  "in front of", "behind"):
+                                                                  "in front of", "behind") and not step.each_on:
         roles.append("destination")
     if step.kind == "move" and step.command.relation == "between":
         roles += ["pair0", "pair1"]

@@ -125,6 +125,7 @@ class Step:
     order: tuple[str, ...] = ()  # a stack's members bottom first, as said ("the one nearest me at the bottom, then ...")
     top_n: int = 0  # "the top two (blocks) off the left tower": the set is the top N of the tower `target` names
     sweep: str | None = None  # a stack built "from left to right": the side whose object goes on first
+    each_on: tuple[str, str] | None = None  # "each block on the block behind it": (the kind, the relation) per member
 
 
 _PLURAL_PRONOUNS = frozenset({"them", "those", "these", "all of them", "both of them", "both", "them both", "them all",
@@ -193,6 +194,14 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
     m = _APART.match(c)
     if m:
         return Step("row", Command("place", c), target=(m.group("obj") or m.group("obj2")), plural=True, region="apart")
+    m = _EACH_ON.match(c)
+    if m:  # "put each block in the front row on top of the block right behind it": a landmark per member
+        body, _, count, rest = quantified(m.group("obj"))
+        body = re.sub(r"^(the\s+(?:\w+\s+){0,3}?)(block|cube|mug|cup|can|bottle|ball|duck|lego|brick|box|one)\b", r"\1\2s",
+                      body or "")  # "each yellow block" names them all
+        where = re.sub(r"^to\s+the\s+", "", re.sub(r"\s+", " ", m.group("where"))).replace("beside", "next to")
+        return Step("move", Command("place", c, target=m.group("obj"), relation="on"), target=body, plural=True,
+                    count=count, rest=rest, each_on=(m.group("kind").rstrip("s"), where))
     sweep = _SWEEP.search(c)
     if sweep and re.match(r"^(?:stack|pile)\s", c):  # "stack the front row on the black one, from left to right"
         c = c[:sweep.start()].strip(" ,")
@@ -295,6 +304,9 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
     return None
 
 
+_EACH_ON = re.compile(r"^(?:put|place|set|move|stack)\s+(?P<obj>(?:each|every|all(?:\s+of)?)\s+.+?)\s+(?:on(?:\s+top\s+of)?|onto)"
+                      r"\s+(?:the|a)\s+(?P<kind>\w+)\s+(?:(?:right|just|directly|immediately|that'?s|that\s+is|which\s+is)\s+)?"
+                      r"(?P<where>behind|in\s+front\s+of|(?:to\s+the\s+)?(?:left|right)\s+of|beside|next\s+to)\s+(?:it|them)$")
 # "going from left to right", "working from the front to the back", then maybe "- the leftmost goes on first"
 _SWEEP = re.compile(r",?\s*(?:going\s+|working\s+|starting\s+)?from\s+(?:the\s+)?(?P<first>left|right|front|back)"
                     r"(?:\s+side)?\s+to\s+(?:the\s+)?(?:left|right|front|back)(?:\s+side)?(?:\s*[-,;:]+\s*.*)?$")

@@ -175,3 +175,25 @@ def test_do_the_same_after_a_place_that_failed(dm):
     assert not placed(first)
     r = dm.handle("do the same with the green block")
     assert "Do the same as what" not in r.text and "duck" in r.text
+
+
+# two rows of two: red at the back (far from the person in front), yellow at the front
+ROWS = Scene((
+    SceneObject(1, "block", "red", (0.42, 0.1, 0.025)),
+    SceneObject(2, "block", "red", (0.42, -0.1, 0.025)),
+    SceneObject(3, "block", "yellow", (0.58, 0.1, 0.025)),
+    SceneObject(4, "block", "yellow", (0.58, -0.1, 0.025)),
+), user="front", name="two-rows")
+
+
+def test_each_member_on_its_own_landmark():
+    (step,) = parse_plan("put every cube in the near row on top of the cube just behind it")
+    assert step.plural and step.each_on == ("cube", "behind") and step.target == "the cubes in the near row"
+    (step,) = parse_plan("set each mug onto the box to the left of it")
+    assert step.each_on == ("box", "left of")
+
+
+def test_each_member_on_the_block_behind_it_on_the_sim(dm):
+    dm.new_scene(ROWS)
+    r = dm.handle("put each yellow block on top of the block right behind it")
+    assert sorted(placed(r)) == [(3, 1), (4, 2)], r.text
