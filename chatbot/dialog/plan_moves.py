@@ -49,10 +49,7 @@ def moves_of(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
             if step.largest_on_top:
                 order.reverse()
             if step.sweep:  # "from left to right": the first side's object at the bottom
-                def along(k: int) -> float:
-                    leftness, nearness = user_coords(scene.by_id(k).position, scene.user)
-                    return {"left": -leftness, "right": leftness, "front": -nearness, "back": nearness}[step.sweep]
-                order = sorted(objs, key=along)
+                order = _swept(scene, objs, step.sweep)
             elif step.target is None and step.order:
                 order = list(dict.fromkeys(objs))  # each level grounded on its own, bottom first
             elif step.order and len(step.order) <= len(objs):
@@ -87,8 +84,13 @@ def moves_of(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
         elif step.kind == "same":
             last = st.last_move
             if not last:
+                if step.region == "there":
+                    return ctx.reply("Where is 'there'? Say where, e.g. 'put it next to the mug'.",
+                                     Refused("no destination"))
                 return ctx.reply("Do the same as what? I haven't moved anything yet.", Refused("nothing to repeat"))
             how = last["how"]
+            if how[0] == "hold" and step.region == "there":  # "put it over there" with no place said yet
+                return ctx.reply("Where is 'there'? Say where, e.g. 'put it next to the mug'.", Refused("no destination"))
             out.extend(Move(o, how) for o in objs)
         else:  # move
             dest = f.get((i, "destination"))
@@ -149,6 +151,14 @@ def moves_of(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
                 return ctx.reply(f"Where should I put {actions.name(scene.by_id(objs[0]))}? Nothing moved.",
                                  Refused("no destination"))
     return out
+
+
+def _swept(scene, objs: list[int], side: str) -> list[int]:
+    """`objs` from the `side` the person names (left / right / front / back, as they see the table) across."""
+    def along(k: int) -> float:
+        leftness, nearness = user_coords(scene.by_id(k).position, scene.user)
+        return {"left": -leftness, "right": leftness, "front": -nearness, "back": nearness}[side]
+    return sorted(objs, key=along)
 
 
 def _each_landmark(scene, obj_id: int, members: list[int], kind: str, relation: str) -> int | None:

@@ -90,7 +90,7 @@ def ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, p
                 return _find_one(ctx, f"the {'teddy bear' if kind == 'teddy' else kind}", p, "target", prefix)
             if before:
                 return before[-1]
-            if step.kind in ("move", "give", "put_back") and ctx.held is not None:
+            if step.kind in ("move", "give", "put_back", "same") and ctx.held is not None:
                 return ctx.held
             if st.last_referent is not None and st.last_referent in scene.ids:
                 return st.last_referent
@@ -301,7 +301,11 @@ def _ground_set(ctx: TurnContext, run: PlanRun, i: int, step: Step, prefix: str)
         else:
             ids = [o.id for o in found]
     if step.rest:  # "the rest": not what this command's earlier steps or the last command moved
-        ids = [k for k in ids if k not in ctx.st.last_plan_objects and k not in _prior(run, i, ("target", "set"))]
+        done = set(ctx.st.last_plan_objects) | set(_prior(run, i, ("target", "set")))
+        ids = [k for k in ids if k not in done]
+        if phrase == "the objects":  # a bare "the rest": of the kinds those were ("the rest" after two blocks)
+            kinds = {scene.by_id(k).kind for k in done if k in scene.ids}
+            ids = [k for k in ids if not kinds or scene.by_id(k).kind in kinds]
     dest = step.command.destination
     ids = [k for k in ids if scene.by_id(k).kind != "bowl" or step.kind in ("stack", "row")]
     if dest:  # "every ball in the bowl": the bowl is not one of the balls

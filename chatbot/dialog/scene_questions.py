@@ -148,6 +148,17 @@ def related(scene: Scene, relation: str, landmark: SceneObject, among: list[Scen
     return [o for o in among if space.relation_holds(relation, o, landmark, scene.user)]
 
 
+_HEAD_END = re.compile(r"\s(?:in|on|of|at|from|near|next|behind|beside|left|right|under|that|which)\s")
+
+
+def _names_structure(phrase: str) -> bool:
+    """'the front row', 'the row of blue blocks': the landmark is a structure itself, not an object in one
+    ('the green block in the back row')."""
+    cut = _HEAD_END.search(" " + phrase + " ")
+    head = (" " + phrase + " ")[:cut.start()] if cut else phrase
+    return bool(_STRUCTURE_WORDS.search(head))
+
+
 def _landmark(scene: Scene, phrase: str, ground: Callable[[str], list[int]]) -> list[SceneObject]:
     return [scene.by_id(i) for i in ground(phrase) if i in scene.ids]
 
@@ -160,7 +171,7 @@ def _relational(cmd: Command, scene: Scene, held: int | None, ground: Callable[[
     among = matching(scene, obj_words) if obj_words else list(scene.objects)
     if among is None:
         among = list(scene.objects)
-    if _STRUCTURE_WORDS.search(land_words) and relation == "on":
+    if _names_structure(land_words) and relation == "on":
         found = [o for o in among if o.id in {m.id for m in marks}]  # "how many blocks are in the front row"
         shown.extend(o.id for o in found)
         return _said(cmd.kind, found, f"any {obj_words or 'objects'} {rel_words} {land_words}")
@@ -212,7 +223,7 @@ def _what(cmd: Command, scene: Scene, held: int | None, ground: Callable[[str], 
     relation = _REL_NAMES.get(rel_words, "next to")
     among = (matching(scene, which.group(1)) if which else None) or list(scene.objects)
     marks = _landmark(scene, land_words, ground)
-    if re.search(r"\b(?:row|column|line|tower|stack|pile|group|cluster)\b", land_words):
+    if _names_structure(land_words):  # "what's in the back row?", not "what's on the block in the back row?"
         found = [m for m in marks if m in among and m.id != held]
         shown.extend(o.id for o in found)
         return f"{_listed(found)[:1].upper()}{_listed(found)[1:]}." if found else f"Nothing is {rel_words} {land_words}."

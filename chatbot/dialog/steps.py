@@ -191,6 +191,13 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
         if obj and not obj.startswith(("put", "move", "place")):
             body, plural, count, rest = quantified(obj)
             return Step("same", Command("place", c), target=body, plural=plural, count=count, rest=rest)
+    m = _THERE.match(c)
+    if m:  # "put the green block over there": where the last command put something
+        obj = m.group("obj").strip()
+        target, pronoun = (None, obj) if obj in PRONOUNS else (obj, None)
+        body, plural, count, rest = quantified(target) if target else (None, obj in ("them", "both"), None, False)
+        return Step("same", Command("place", c), target=body, pronoun=pronoun, plural=plural, count=count, rest=rest,
+                    region="there")
     m = _APART.match(c)
     if m:
         return Step("row", Command("place", c), target=(m.group("obj") or m.group("obj2")), plural=True, region="apart")
@@ -312,6 +319,7 @@ _SWEEP = re.compile(r",?\s*(?:going\s+|working\s+|starting\s+)?from\s+(?:the\s+)
                     r"(?:\s+side)?\s+to\s+(?:the\s+)?(?:left|right|front|back)(?:\s+side)?(?:\s*[-,;:]+\s*.*)?$")
 _FLAT_NOTE = re.compile(r"(?:,\s*(?:both|each|all)\b[^,]*?|,?\s+(?:both\s+|each\s+|all\s+)?(?:flat|standing))\s+on\s+the\s+table"
                         r"(?:\s+itself)?$")
+_THERE = re.compile(r"^(?:put|place|set|move|drop|stick)\s+(?P<obj>.+?)(?:\s+(?:down|back))?\s+(?:over\s+)?there(?:\s+too)?$")
 _SHARED_PLACE = re.compile(r"\s+(?:in|from|of|on)\s+(?:the|that|this)\s+(?:\w+\s+){0,2}(?:row|line|column|group|pile|tower|stack)$")
 _ORDER_NOTE = re.compile(r",?\s+with\s+the\s+(?:\w+\s+){1,3}?(?:(?:ending|ended|winding)\s+up\s+)?(?:lowest|highest|"
                          r"at\s+the\s+(?:bottom|top)|on\s+(?:the\s+)?top|underneath|(?:above|below|over|under)\s+.+)$")

@@ -197,3 +197,27 @@ def test_each_member_on_the_block_behind_it_on_the_sim(dm):
     dm.new_scene(ROWS)
     r = dm.handle("put each yellow block on top of the block right behind it")
     assert sorted(placed(r)) == [(3, 1), (4, 2)], r.text
+
+
+def test_over_there_is_where_the_last_move_went(dm):
+    r = dm.handle("pick up the duck")
+    r = dm.handle("put it over there")
+    assert "Where is 'there'" in r.text and dm.state["held"] == 5  # nothing put anywhere yet: ask
+    dm.handle("put it next to the mug")
+    r = dm.handle("put the blue block over there")
+    assert [o for o, _ in placed(r)] == [2]
+    assert check_after({"next_to": ((2, 4),)}, dm.scene, None, {}) == []
+
+
+def test_a_bare_rest_is_of_the_kind_just_moved_and_not_the_landmark(dm):
+    dm.handle("put both red blocks next to the mug")
+    r = dm.handle("put the rest next to the duck")
+    assert sorted(o for o, _ in placed(r)) == [2, 6]  # the other blocks, not the mug or the duck
+
+
+def test_a_question_about_a_block_in_a_row_is_about_that_block(dm):
+    dm.new_scene(ROWS)
+    r = dm.handle("put the left yellow block on the left red block")
+    assert placed(r) == [(4, 2)], r.text
+    text = dm.handle("what's on top of the left red block in the back row?").text
+    assert "yellow block (4)" in text, text  # not the red block itself, as "what's in the back row" would be
