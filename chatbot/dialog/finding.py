@@ -21,7 +21,7 @@ from chatbot.dialog.context import TurnContext
 from chatbot.dialog.events import Grounded, Refused
 from chatbot.dialog.intent import parse_command
 from chatbot.dialog.reply import Reply
-from chatbot.dialog.scene_questions import inventory
+from chatbot.dialog.scene_questions import inventory, matching
 from chatbot.dialog.state import Pending
 from grounders.adcg import destinations, moves
 from grounders.base import ADCG
@@ -160,11 +160,36 @@ def find(ctx: TurnContext, phrase: str | None, pronoun: str | None, p: Pending, 
     if absent:
         return ctx.reply(f"{prefix}I don't see {_article(absent)} {absent} on the table, so I can't find {phrase}. "
                            f"{inventory(ctx.scene, ctx.held)}", Refused("kind not on the table"))
+    recent = _demonstrative(ctx, phrase)
+    if recent is not None:
+        return recent
     route = ctx.router.route(phrase, ctx.scene)
     if route is None:
         why = "; ".join(ctx.router.unavailable.values()) or "no grounder is set up"
         return ctx.reply(f"{prefix}I can't ground anything right now: {why}.", Refused("no grounder"))
     return _use_route(ctx, route, phrase, p, role, prefix)
+
+_PLACE_WORDS = re.compile(r"\b(?:on|in|at|of|near|next|by|left|right|front|behind|back|between|top|bottom|closest|"
+                          r"nearest|far|farthest|furthest|middle|end|row|tower|stack)\b")
+_DEMONSTRATIVE = re.compile(r"^(?:that|this)\s+(?P<rest>(?!one$).+)$")
+
+
+def _demonstrative(ctx: TurnContext, phrase: str) -> int | None:
+    """'that red one', 'this mug': the object of that description the dialog named last (the one a
+    question's answer named, the last one moved, what the last plan moved), when one fits; else None."""
+    m = _DEMONSTRATIVE.match(phrase.strip())
+    if not m or _PLACE_WORDS.search(m.group("rest")):
+        return None  # "that block on the left" says which by where: the grounder reads it
+    fits = matching(ctx.scene, f"the {m.group('rest')}")
+    if not fits or len(fits) < 2:
+        return None  # one fits (or none): the grounder says so as for any description
+    ids = {o.id for o in fits}
+    st = ctx.st
+    for k in (st.last_shown, st.last_referent, *reversed(st.last_plan_objects)):
+        if k in ids:
+            return k
+    return None
+
 
 def _use_route(ctx: TurnContext, route: Route, phrase: str, p: Pending, role: str, prefix: str) -> int | Reply:
     g = route.grounding

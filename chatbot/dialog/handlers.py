@@ -428,6 +428,7 @@ def _say_scene_answer(ctx: TurnContext, cmd: Command, prefix: str) -> tuple[str,
     shown: list[int] = []
     text = scene_questions.answer(cmd, ctx.scene, ctx.held, ground=lambda phrase: plan_slots.ground_words(ctx, phrase),
                                   shown=shown)
+    ctx.st.last_shown = shown[0] if len(set(shown)) == 1 else None
     return text, (shown[0] if shown else None)
 
 

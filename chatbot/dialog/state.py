@@ -57,6 +57,7 @@ class DialogState:
     last_plan_objects: tuple[int, ...] = ()  # what the last plan moved ("the rest", "that tower")
     start_positions: dict[int, Any] = field(default_factory=dict)  # where each object stood at the start
     last_move: dict[str, Any] | None = None  # the last place's destination, for "do the same with X"
+    last_shown: int | None = None  # the one object the last question's answer named ("that red one" next)
     where_for: tuple[int, ...] = ()  # asked "where should I put them?": a bare destination next turn moves these
     grounder: str | None = None  # who grounded the last phrase
     route_reason: str = ""
@@ -87,7 +88,7 @@ class DialogState:
         self.groups.clear()
         self.plan_steps.clear()
         self.origins.clear()
-        self.last_plan_objects, self.last_move, self.where_for = (), None, ()
+        self.last_plan_objects, self.last_move, self.where_for, self.last_shown = (), None, (), None
 
 
 def belief_of(session: Any) -> dict[int, float]:

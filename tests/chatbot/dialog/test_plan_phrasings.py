@@ -221,3 +221,12 @@ def test_a_question_about_a_block_in_a_row_is_about_that_block(dm):
     assert placed(r) == [(4, 2)], r.text
     text = dm.handle("what's on top of the left red block in the back row?").text
     assert "yellow block (4)" in text, text  # not the red block itself, as "what's in the back row" would be
+
+
+def test_that_red_one_is_the_red_one_just_named(dm):
+    r = dm.handle("put the small red block on the blue block")
+    assert placed(r) == [(3, 2)]
+    assert "small red block (3)" in dm.handle("what's on the blue block?").text
+    dm.handle("put the duck next to the mug")  # the last one moved is now the duck
+    r = dm.handle("put that red one next to the green block")
+    assert [o for o, _ in placed(r)] == [3], r.text  # two red blocks stand there; the answer named this one
