@@ -19,6 +19,7 @@ from chatbot.dialog.state import Pending
 from chatbot.dialog.steps import Step
 from chatbot.dialog.towers import structure_top, tower_of
 from grounders.router import words_of
+from world import space
 from world.scene import Scene
 
 SIZE_RANK = {"small": 0, "medium": 1, "large": 2}
@@ -97,7 +98,16 @@ def ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, p
             return ctx.reply(f"{prefix}I don't know what '{step.pronoun}' is yet; name the object.",
                              Refused("unknown pronoun"))
         p.target = None
-        return _find_one(ctx, _borrow_kind(ctx, run, i, step.target), p, "target", prefix)
+        phrase = _borrow_kind(ctx, run, i, step.target)
+        if step.kind == "pick" and step.other and phrase:  # "take the green block off the red one"
+            alone = matching(scene, fill_kind(phrase)) if not _RELATIONAL.search(phrase) else None
+            if alone is not None and len(alone) > 1:  # several green blocks: the one on the red one
+                under = [scene.by_id(k) for k in ground_words(ctx, step.other) if k in scene.ids]
+                on = [o.id for o in alone if any(space.relation_holds("on", o, u, scene.user) for u in under)]
+                if len(on) == 1:
+                    return on[0]
+                phrase = f"{phrase} on {step.other}"
+        return _find_one(ctx, phrase, p, "target", prefix)
     if role == "landmarks":  # a row's landmarks: "the two cans", "the bowl"
         pair = _plural_pair(ctx, step.other, None)
         if pair is not None:

@@ -329,17 +329,15 @@ _TOWER_WORDS = re.compile(r"\b(?:tower|stack|pile)\b")
 
 def _taken_off(c: str, obj: str, from_: str | None) -> Step:
     """'take the top two off (the left tower)': the top N of that tower (of the tower just built when none
-    is named); 'take the green block off the red one': the green block on the red one, the landmark
-    telling which green block is meant."""
+    is named); 'take the green block off the red one': `other` is the landmark, which tells the green
+    block meant when several are (chatbot/dialog/plan_slots.py)."""
     top = _TOP_N.match(obj)
     tower = from_ if from_ and _TOWER_WORDS.search(from_) else None
     if top and (tower or not from_):
         n = NUMBER_WORDS[top.group("n")]
         return Step("pick", Command("pick", c, target=obj), target=tower, plural=True, count=n, top_n=n)
-    target = obj
-    if from_ and obj not in PRONOUNS and not re.search(r"\btable\b", from_):
-        target = f"{obj} on {from_}"
-    return Step("pick", Command("pick", c, target=obj), target=target)
+    other = from_ if from_ and obj not in PRONOUNS and not re.search(r"\btable\b", from_) else None
+    return Step("pick", Command("pick", c, target=obj), target=obj, other=other)
 
 
 _LINE_WORDS = frozenset({"row", "line", "column"})

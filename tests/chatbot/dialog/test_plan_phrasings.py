@@ -52,9 +52,18 @@ def test_an_order_note_after_a_destination_is_not_part_of_it():
 
 def test_taking_one_thing_off_another_keeps_the_landmark_for_finding_it():
     (take, put) = parse_plan("take the cube off the bowl and put it next to the can")
-    assert take.target == "the cube on the bowl" and take.command.target == "the cube"
+    assert (take.target, take.other) == ("the cube", "the bowl")
     (take, _) = parse_plan("take it off the table and put it on the box")
-    assert take.target is None or take.target == "it"
+    assert take.other is None
+
+
+def test_the_landmark_a_thing_is_taken_off_tells_which_one(dm):
+    dm.handle("put the small red block on the blue block")
+    r = dm.handle("take the red block off the blue block and put it next to the duck")
+    assert [o for o, _ in placed(r)] == [3], r.text  # two red blocks: the one standing on the blue block
+    dm.new_scene(TOWER)
+    r = dm.handle("take the green block off the tower and put it next to the mug")
+    assert [o for o, _ in placed(r)] == [3], r.text  # one green block: found by its own words
 
 
 def test_the_rest_of_that_group():
