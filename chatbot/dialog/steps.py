@@ -14,7 +14,13 @@ reads them as before). It reads:
   "now X as well"), "put X back (where it was)", "hand me X" / "give it to me", "put it down near
   me" / "toward me", and verbless terse clauses ("orange on purple");
 - a row as the destination ("move the duck to the back row": relation "end", its end), and digit
-  labels as names ("put the 7 on the 3" with blocks labelled 7 and 3: `parse_plan(text, labels)`).
+  labels as names ("put the 7 on the 3", "put 2 and then 4 on 6", "blocks 1 and 3" with blocks
+  labelled so: `parse_plan(text, labels)`);
+- "take the top two off (the left tower) and put them both on X" (`Step.top_n`), "take the green one off
+  the red one" (`Step.other`: the landmark, used when the words fit several), a stack built "from left to
+  right" (`Step.sweep`), "each block in the front row on the block behind it" (`Step.each_on`: a landmark
+  per member), "put X over there" (where the last move went), and notes that change nothing ("..., with
+  the green one lowest", "both flat on the table", "right next to").
 
 Only words are read here; grounding and acting are chatbot/dialog/plans.py's job.
 """
@@ -192,7 +198,8 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
             body, plural, count, rest = quantified(obj)
             return Step("same", Command("place", c), target=body, plural=plural, count=count, rest=rest)
     m = _THERE.match(c)
-    if m:  # "put the green block over there": where the last command put something
+    if m and parse_command(c).relation is None:  # "put the green block over there": where the last move went
+        # ("near there", "in there" name their relation: the plan grounds "there" as the last landmark)
         obj = m.group("obj").strip()
         target, pronoun = (None, obj) if obj in PRONOUNS else (obj, None)
         body, plural, count, rest = quantified(target) if target else (None, obj in ("them", "both"), None, False)
