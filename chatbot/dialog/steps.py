@@ -22,7 +22,9 @@ reads them as before). It reads:
   per member), "put X over there" (where the last move went), and notes that change nothing ("..., with
   the green one lowest", "both flat on the table", "right next to").
 
-Only words are read here; grounding and acting are chatbot/dialog/plans.py's job.
+Only words are read here; grounding and acting are chatbot/dialog/plans.py's job. Number labels are
+read first by chatbot/dialog/step_labels.py. The file is long because each clause pattern sits beside
+the branch of `_step_of` that builds its step; the rewrites that need no step are in step_forms.py.
 """
 
 from __future__ import annotations
@@ -33,6 +35,7 @@ from dataclasses import dataclass, replace
 
 from chatbot.dialog import step_forms
 from chatbot.dialog.intent import PRONOUNS, Command, normalise, parse_command
+from chatbot.dialog.step_labels import PLURAL_NOUN, label_numbers
 
 STEP_KINDS = ("move", "pick", "put_back", "swap", "stack", "row", "same", "give", "put_down")
 NUMBER_WORDS = {"two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "2": 2, "3": 3, "4": 4, "5": 5, "6": 6}
@@ -44,8 +47,6 @@ _AND_VERB = re.compile(rf"\s*,?\s+and\s+(?=(?:also\s+)?{_VERB}\b)|\s*,\s+(?={_VE
 _QUANT = re.compile(r"^(?:(?P<all>all(?:\s+of)?|every|each(?:\s+of)?|both(?:\s+of)?)\s+(?:the\s+|my\s+)?"
                     r"|the\s+(?P<n>two|three|four|five|six)\s+|(?:the\s+)?(?:other\s+)?(?P<d>[2-6])\s+"
                     r"|the\s+rest(?:\s+of)?\s*(?:the\s+)?|the\s+other\s+(?P<o>two|three|four|2|3|4)\s+)", re.I)
-_PLURAL_NOUN = re.compile(r"\b(?:blocks|cubes|boxes|mugs|cups|cans|bottles|bowls|balls|ducks|teddies|teddys|legos|bricks|"
-                          r"ones|things|objects|reds|blues|greens|yellows)\b", re.I)
 _SWAP = re.compile(r"^(?:swap|switch|exchange)\s+(?:the\s+places\s+of\s+)?(?P<a>.+?)\s+(?:and|with|for)\s+(?P<b>.+)$", re.I)
 _SWAP_PLURAL = re.compile(r"^(?:swap|switch|exchange)\s+(?P<a>(?:the\s+)?(?:two|both)\s+.+)$", re.I)
 _SAME = re.compile(r"^(?:(?:now\s+)?(?:do|doing)\s+(?:the\s+same(?:\s+thing)?|(?:that|it|this)(?:\s+(?:again|too|as\s+well))?)"
@@ -153,12 +154,12 @@ def quantified(phrase: str | None) -> tuple[str | None, bool, int | None, bool]:
             return None, True, 2 if m.group(0).lower().startswith("both") else None, False
         rest_word = re.sub(r"^(?:the|that|this|those|these|my)\s+", "", rest_word)  # "the rest of that group"
         body = ("the " + rest_word) if rest_word else "the objects"
-        if m.group("all") and m.group("all").startswith("all") and not _PLURAL_NOUN.search(rest_word) \
+        if m.group("all") and m.group("all").startswith("all") and not PLURAL_NOUN.search(rest_word) \
                 and rest_word.split()[:1] != ["them"]:
             return phrase, False, None, False  # "each lego on ..." names a plural, "all right" does not
         return body, True, NUMBER_WORDS.get(n.lower()) if n else (2 if m.group(0).lower().startswith("both") else None), \
             is_rest
-    if _PLURAL_NOUN.search(_head(phrase)) and not re.search(r"\b(?:row|column|tower|stack|group|line|pile)\s+of\b",
+    if PLURAL_NOUN.search(_head(phrase)) and not re.search(r"\b(?:row|column|tower|stack|group|line|pile)\s+of\b",
                                                             phrase):
         return phrase, True, None, False
     return phrase, False, None, False
@@ -412,36 +413,10 @@ def _split_objects(step: Step) -> list[Step]:
             for p in parts]
 
 
-_LABEL_LIST = re.compile(r"\b(?:blocks|cubes|boxes|numbers)\s+(\d+(?:\s*,\s*\d+)*\s*,?\s+and\s+\d+)\b", re.I)
-_BARE_LABEL = re.compile(r"(\b(?:put|place|move|set|stack|take|grab|pick|lift|and|then|on|onto|to|of|with|swap|switch)\s+)"
-                         r"(\d+)\b(?!\s*(?:cm|mm|m|centimet|inch|space|spot|step|place)\w*)", re.I)
-
-
-def _label_numbers(text: str, labels: Iterable[str]) -> str:
-    """'put the 7 on the 3' with blocks labelled 7 and 3 -> 'put number 7 on number 3': a label, not a
-    count (a count comes before a plural: "the 2 blocks"). grounders/labels.py reads "number 7"."""
-    digits = {str(lab).strip() for lab in labels if str(lab).strip().isdigit()}
-
-    def named(m: re.Match, lead: str = "") -> str:
-        digit = m.group(m.lastindex or 1)
-        after = " ".join(m.string[m.end():].split()[:2])
-        if digit not in digits or _PLURAL_NOUN.search(after) or after.startswith("of them"):
-            return m.group(0)
-        return f"{lead}number {digit}"
-    if digits:  # "blocks 1 and 3" -> "number 1 and number 3"
-        text = _LABEL_LIST.sub(lambda m: re.sub(r"\b(\d+)\b", lambda d: f"number {d.group(1)}" if d.group(1) in digits
-                                                else d.group(1), m.group(1)) if set(re.findall(r"\d+", m.group(1))) <= digits
-                               else m.group(0), text)
-        text = re.sub(r"\bthe\s+(?:other\s+)?(\d+)\b", named, text)
-        # a bare label after a verb, a list word or a relation ("put 2 and then 4 on 6", "stack 3 on 1")
-        text = _BARE_LABEL.sub(lambda m: named(m, m.group(1)), text)
-    return text
-
-
 def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
     """The steps of `text` when it is more than one plain command, else None. `labels`: the labels
     printed on the table's objects, names rather than counts."""
-    text = _label_numbers(text, labels)
+    text = label_numbers(text, labels)
     also = _AND_ALSO.match(text.strip().lower().rstrip(".!?"))
     if also and not also.group("obj").startswith("the same") and _names_only(also.group("obj")):
         obj = _TRAILING_TOO.sub("", normalise(also.group("obj")))
