@@ -74,7 +74,7 @@ def _dispatch(ctx: TurnContext, cmd: Command, text: str, prefix: str) -> Reply:
     labels = [o.label for o in ctx.scene.objects if o.label]
     plan = steps.parse_plan(text, labels) if cmd.kind not in _NOT_PLANS and not scene_questions.is_question(text) \
         else None
-    if plan and len(plan) == 1 and cmd.kind == "place" and (placement.grounded_move(text) is not None
+    if plan and len(plan) == 1 and cmd.kind == "place" and not plan[0].each_on and (placement.grounded_move(text) is not None
                                                             or placement.plain_words(text) != _plain(text)):
         plan = None  # one move to a place only the grounder reads ("one block toward me"): finding.find_place
     if plan and (st.mode != "clarifying" or len(plan) > 1 or plan[0].plural or plan[0].kind not in ("move", "pick")):
@@ -278,6 +278,8 @@ def _do_point(ctx: TurnContext, obj_id: int, prefix: str) -> Reply:
 def _do_place(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
     cmd, scene = p.command, ctx.scene
     n_before = 0
+    if p.point is None:  # a point read by the grounder is no destination to do again
+        ctx.st.last_move = {"how": _how(cmd, p)}  # "do the same with X" repeats what was asked, done or not
     if ctx.held != p.target:
         origin = plan_state.origin_of(scene, p.target)
         got = actions.pick(ctx.sim, scene, p.target)
@@ -313,8 +315,6 @@ def _do_place(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
         ctx.changed()
         ctx.events.append(Undone(1))
         return ctx.reply(prefix + done.text, *done.events, highlight=done.highlight)
-    if done.ok and p.point is None:  # a point read by the grounder is no destination to do again
-        ctx.st.last_move = {"how": _how(cmd, p)}
     return _finish(ctx, _plus(done, n_before), prefix)
 
 
@@ -428,6 +428,7 @@ def _say_scene_answer(ctx: TurnContext, cmd: Command, prefix: str) -> tuple[str,
     shown: list[int] = []
     text = scene_questions.answer(cmd, ctx.scene, ctx.held, ground=lambda phrase: plan_slots.ground_words(ctx, phrase),
                                   shown=shown)
+    ctx.st.last_shown = shown[0] if len(set(shown)) == 1 else None
     return text, (shown[0] if shown else None)
 
 

@@ -16,6 +16,8 @@ from chatbot.dialog.plan_state import Move, PlanRun
 from chatbot.dialog.reply import Reply
 from chatbot.dialog.steps import Step
 from grounders.router import words_of
+from world import space
+from world.frames import user_coords
 
 
 def moves_of(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
@@ -41,11 +43,14 @@ def moves_of(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
             a, b = (objs[0], objs[1]) if step.plural else (f[(i, "target")], f[(i, "other")])
             out.extend([Move(a, ("aside", b)), Move(b, ("pose_of", a)), Move(a, ("pose_of", b))])
         elif step.kind == "stack":
+            objs = [k for k in objs if k != f.get((i, "base"))]  # "stack the front row on the black block" (in it)
             order = sorted(objs, key=lambda k: (-SIZE_RANK.get(scene.by_id(k).size, 1), -scene.by_id(k).radius,
                                                 scene.by_id(k).position[2]))
             if step.largest_on_top:
                 order.reverse()
-            if step.target is None and step.order:
+            if step.sweep:  # "from left to right": the first side's object at the bottom
+                order = _swept(scene, objs, step.sweep)
+            elif step.target is None and step.order:
                 order = list(dict.fromkeys(objs))  # each level grounded on its own, bottom first
             elif step.order and len(step.order) <= len(objs):
                 said = _said_order(ctx, objs, step)
@@ -79,12 +84,24 @@ def moves_of(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
         elif step.kind == "same":
             last = st.last_move
             if not last:
+                if step.region == "there":
+                    return ctx.reply("Where is 'there'? Say where, e.g. 'put it next to the mug'.",
+                                     Refused("no destination"))
                 return ctx.reply("Do the same as what? I haven't moved anything yet.", Refused("nothing to repeat"))
             how = last["how"]
+            if how[0] == "hold" and step.region == "there":  # "put it over there" with no place said yet
+                return ctx.reply("Where is 'there'? Say where, e.g. 'put it next to the mug'.", Refused("no destination"))
             out.extend(Move(o, how) for o in objs)
         else:  # move
             dest = f.get((i, "destination"))
-            if cmd.relation in ("on", "in") and isinstance(dest, tuple) and dest[0] == "same colour":
+            if step.each_on:
+                for o in objs:
+                    below = _each_landmark(scene, o, objs, *step.each_on)
+                    if below is None:
+                        return ctx.reply(f"I can't find a {step.each_on[0]} {step.each_on[1]} "
+                                         f"{actions.name(scene.by_id(o))}. Nothing moved.", Refused("nothing fits"))
+                    out.append(Move(o, ("on", below)))
+            elif cmd.relation in ("on", "in") and isinstance(dest, tuple) and dest[0] == "same colour":
                 for o in objs:
                     obj = scene.by_id(o)
                     fits = [x for x in scene.objects if x.id != o and x.color == obj.color and
@@ -134,6 +151,22 @@ def moves_of(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
                 return ctx.reply(f"Where should I put {actions.name(scene.by_id(objs[0]))}? Nothing moved.",
                                  Refused("no destination"))
     return out
+
+
+def _swept(scene, objs: list[int], side: str) -> list[int]:
+    """`objs` from the `side` the person names (left / right / front / back, as they see the table) across."""
+    def along(k: int) -> float:
+        leftness, nearness = user_coords(scene.by_id(k).position, scene.user)
+        return {"left": -leftness, "right": leftness, "front": -nearness, "back": nearness}[side]
+    return sorted(objs, key=along)
+
+
+def _each_landmark(scene, obj_id: int, members: list[int], kind: str, relation: str) -> int | None:
+    """The nearest `kind` (not one of the members moving) that stands `relation` the member, as the person sees it."""
+    obj = scene.by_id(obj_id)
+    fits = [o for o in scene.objects if o.id not in members and (kind in ("one", "thing", "object") or o.kind == kind)
+            and space.relation_holds(relation, o, obj, scene.user)]
+    return min(fits, key=lambda o: space.distance(o, obj)).id if fits else None
 
 
 def _back_in_turn(ctx: TurnContext, objs: list[int]) -> list[Move]:

@@ -19,6 +19,7 @@ from chatbot.dialog.state import Pending
 from chatbot.dialog.steps import Step
 from chatbot.dialog.towers import structure_top, tower_of
 from grounders.router import words_of
+from world import space
 from world.scene import Scene
 
 SIZE_RANK = {"small": 0, "medium": 1, "large": 2}
@@ -56,7 +57,7 @@ def roles(step: Step) -> list[str]:
     if step.kind == "move" and step.command.relation == "end":
         roles.append("row")
     if step.kind in ("move", "same") and step.command.relation in ("on", "in", "next to", "left of", "right of",
-                                                                  "in front of", "behind"):
+                                                                  "in front of", "behind") and not step.each_on:
         roles.append("destination")
     if step.kind == "move" and step.command.relation == "between":
         roles += ["pair0", "pair1"]
@@ -90,22 +91,31 @@ def ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, p
                 return _find_one(ctx, f"the {'teddy bear' if kind == 'teddy' else kind}", p, "target", prefix)
             if before:
                 return before[-1]
-            if step.kind in ("move", "give", "put_back") and ctx.held is not None:
+            if step.kind in ("move", "give", "put_back", "same") and ctx.held is not None:
                 return ctx.held
             if st.last_referent is not None and st.last_referent in scene.ids:
                 return st.last_referent
             return ctx.reply(f"{prefix}I don't know what '{step.pronoun}' is yet; name the object.",
                              Refused("unknown pronoun"))
         p.target = None
-        return _find_one(ctx, _borrow_kind(ctx, run, i, step.target), p, "target", prefix)
+        phrase = _borrow_kind(ctx, run, i, step.target)
+        if step.kind == "pick" and step.other and phrase:  # "take the green block off the red one"
+            alone = matching(scene, fill_kind(phrase)) if not _RELATIONAL.search(phrase) else None
+            if alone is not None and len(alone) > 1:  # several green blocks: the one on the red one
+                under = [scene.by_id(k) for k in ground_words(ctx, step.other) if k in scene.ids]
+                on = [o.id for o in alone if any(space.relation_holds("on", o, u, scene.user) for u in under)]
+                if len(on) == 1:
+                    return on[0]
+                phrase = f"{phrase} on {step.other}"
+        return _find_one(ctx, phrase, p, "target", prefix)
     if role == "landmarks":  # a row's landmarks: "the two cans", "the bowl"
         pair = _plural_pair(ctx, step.other, None)
         if pair is not None:
             return list(pair)
         one = _find_one(ctx, step.other, p, "destination", prefix)
         return one if isinstance(one, Reply) else [one]
-    if role == "other":
-        return _find_one(ctx, _borrow_kind(ctx, run, i, step.other), p, "target", prefix)
+    if role == "other":  # "swap the yellow lego with the blue one": the blue lego
+        return _find_one(ctx, _borrow_kind(ctx, run, i, step.other, run.found.get((i, "target"))), p, "target", prefix)
     if role.startswith("level"):
         return _find_one(ctx, step.order[int(role[5:])], p, "target", prefix)
     if role == "base":  # the block a said-order tower goes on ("on the orange block", "onto the left tower")
@@ -164,11 +174,12 @@ def _last_destination(ctx: TurnContext, run: PlanRun, i: int) -> int | None:
     return landmark if isinstance(landmark, int) and landmark in ctx.scene.ids else None
 
 
-def _borrow_kind(ctx: TurnContext, run: PlanRun, i: int, phrase: str | None) -> str | None:
-    """'the big one' after 'the little duck' in the same command: the big duck."""
+def _borrow_kind(ctx: TurnContext, run: PlanRun, i: int, phrase: str | None, beside: Any = None) -> str | None:
+    """'the big one' after 'the little duck' in the same command: the big duck. `beside`: the object the
+    same step named first (a swap's first object), which the phrase borrows from before earlier steps."""
     if not phrase or not re.search(r"\bone\b", phrase) or read_claims(phrase).head.kinds:
         return phrase
-    before = _previous_targets(run, i)
+    before = [beside] if isinstance(beside, int) else _previous_targets(run, i)
     if not before or before[-1] not in ctx.scene.ids:
         return phrase
     kind = ctx.scene.by_id(before[-1]).kind
@@ -185,11 +196,11 @@ def _plural_pair(ctx: TurnContext, phrase: str, moving: int | None) -> tuple[int
     return (ids[0], ids[1]) if len(ids) == 2 else None
 
 
-def _prior(run: PlanRun, i: int) -> tuple[int, ...]:
-    """The objects the plan's earlier steps named."""
+def _prior(run: PlanRun, i: int, roles: tuple[str, ...] | None = None) -> tuple[int, ...]:
+    """The objects the plan's earlier steps named (in `roles` only, when given)."""
     out: list[int] = []
-    for (j, _), got in run.found.items():
-        if j < i:
+    for (j, role), got in run.found.items():
+        if j < i and (roles is None or role in roles):
             out.extend(got if isinstance(got, (list, tuple)) and all(isinstance(g, int) for g in got) else
                        [got] if isinstance(got, int) else [])
     return tuple(out)
@@ -267,6 +278,13 @@ def _ground_set(ctx: TurnContext, run: PlanRun, i: int, step: Step, prefix: str)
     """The objects a plural names ("all the red blocks", "the two mugs", "the tower on the right", "them")."""
     scene = ctx.scene
     phrase = step.target
+    if step.top_n:  # "the top two off the left tower" (off the tower just built when none is named)
+        top = structure_top(ctx, phrase or "the tower", set())
+        tower = tower_of(scene, top) if top is not None else []
+        if len(tower) <= step.top_n:
+            return ctx.reply(f"{prefix}I can't find a tower with more than {step.top_n} blocks"
+                             f"{' in ' + phrase if phrase else ''}. Nothing moved.", Refused("nothing fits"))
+        return tower[::-1][:step.top_n]  # top first: the order they can come off
     if phrase is None:
         ids = _previous_targets(run, i) or list(ctx.st.last_plan_objects)
         wanted = step.count or (2 if step.pronoun in ("them", "those", "these") else 0)
@@ -292,8 +310,12 @@ def _ground_set(ctx: TurnContext, run: PlanRun, i: int, step: Step, prefix: str)
                 ids = [k for k, v in probs.items() if k in scene.ids and v >= 0.5 * top] if top else ids
         else:
             ids = [o.id for o in found]
-    if step.rest:
-        ids = [k for k in ids if k not in ctx.st.last_plan_objects]
+    if step.rest:  # "the rest": not what this command's earlier steps or the last command moved
+        done = set(ctx.st.last_plan_objects) | set(_prior(run, i, ("target", "set")))
+        ids = [k for k in ids if k not in done]
+        if phrase == "the objects":  # a bare "the rest": of the kinds those were ("the rest" after two blocks)
+            kinds = {scene.by_id(k).kind for k in done if k in scene.ids}
+            ids = [k for k in ids if not kinds or scene.by_id(k).kind in kinds]
     dest = step.command.destination
     ids = [k for k in ids if scene.by_id(k).kind != "bowl" or step.kind in ("stack", "row")]
     if dest:  # "every ball in the bowl": the bowl is not one of the balls

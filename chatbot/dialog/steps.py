@@ -14,9 +14,17 @@ reads them as before). It reads:
   "now X as well"), "put X back (where it was)", "hand me X" / "give it to me", "put it down near
   me" / "toward me", and verbless terse clauses ("orange on purple");
 - a row as the destination ("move the duck to the back row": relation "end", its end), and digit
-  labels as names ("put the 7 on the 3" with blocks labelled 7 and 3: `parse_plan(text, labels)`).
+  labels as names ("put the 7 on the 3", "put 2 and then 4 on 6", "blocks 1 and 3" with blocks
+  labelled so: `parse_plan(text, labels)`);
+- "take the top two off (the left tower) and put them both on X" (`Step.top_n`), "take the green one off
+  the red one" (`Step.other`: the landmark, used when the words fit several), a stack built "from left to
+  right" (`Step.sweep`), "each block in the front row on the block behind it" (`Step.each_on`: a landmark
+  per member), "put X over there" (where the last move went), and notes that change nothing ("..., with
+  the green one lowest", "both flat on the table", "right next to").
 
-Only words are read here; grounding and acting are chatbot/dialog/plans.py's job.
+Only words are read here; grounding and acting are chatbot/dialog/plans.py's job. Number labels are
+read first by chatbot/dialog/step_labels.py. The file is long because each clause pattern sits beside
+the branch of `_step_of` that builds its step; the rewrites that need no step are in step_forms.py.
 """
 
 from __future__ import annotations
@@ -27,6 +35,7 @@ from dataclasses import dataclass, replace
 
 from chatbot.dialog import step_forms
 from chatbot.dialog.intent import PRONOUNS, Command, normalise, parse_command
+from chatbot.dialog.step_labels import PLURAL_NOUN, label_numbers
 
 STEP_KINDS = ("move", "pick", "put_back", "swap", "stack", "row", "same", "give", "put_down")
 NUMBER_WORDS = {"two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "2": 2, "3": 3, "4": 4, "5": 5, "6": 6}
@@ -38,8 +47,6 @@ _AND_VERB = re.compile(rf"\s*,?\s+and\s+(?=(?:also\s+)?{_VERB}\b)|\s*,\s+(?={_VE
 _QUANT = re.compile(r"^(?:(?P<all>all(?:\s+of)?|every|each(?:\s+of)?|both(?:\s+of)?)\s+(?:the\s+|my\s+)?"
                     r"|the\s+(?P<n>two|three|four|five|six)\s+|(?:the\s+)?(?:other\s+)?(?P<d>[2-6])\s+"
                     r"|the\s+rest(?:\s+of)?\s*(?:the\s+)?|the\s+other\s+(?P<o>two|three|four|2|3|4)\s+)", re.I)
-_PLURAL_NOUN = re.compile(r"\b(?:blocks|cubes|boxes|mugs|cups|cans|bottles|bowls|balls|ducks|teddies|teddys|legos|bricks|"
-                          r"ones|things|objects|reds|blues|greens|yellows)\b", re.I)
 _SWAP = re.compile(r"^(?:swap|switch|exchange)\s+(?:the\s+places\s+of\s+)?(?P<a>.+?)\s+(?:and|with|for)\s+(?P<b>.+)$", re.I)
 _SWAP_PLURAL = re.compile(r"^(?:swap|switch|exchange)\s+(?P<a>(?:the\s+)?(?:two|both)\s+.+)$", re.I)
 _SAME = re.compile(r"^(?:(?:now\s+)?(?:do|doing)\s+(?:the\s+same(?:\s+thing)?|(?:that|it|this)(?:\s+(?:again|too|as\s+well))?)"
@@ -89,6 +96,8 @@ _TRAILING_TOO = re.compile(r"\s+(?:too|as\s+well|also)$", re.I)
 _FOR_ME = re.compile(r"\s+for\s+me\b", re.I)
 _APART = re.compile(r"^(?:take|break)\s+(?P<obj>.+?)\s+apart\b[\s,]*(?:(?:and\s+)?(?:put\s+)?(?:all\s+of\s+)?(?:them|it)\s+"
                     r"(?:on|onto)\s+the\s+table)?$|^(?:unstack|dismantle)\s+(?P<obj2>.+)$", re.I)
+_RELATION_START = re.compile(r"^(?:(?:over|across|back)\s+)?(?:on|onto|into|in|next\s+to|beside|behind|in\s+front\s+of|"
+                             r"to\s+the\s+(?:left|right)\s+of|left\s+of|right\s+of|near|by|between|to)\s")
 _ARTICLE = re.compile(r"^(?:the|a|an)\s", re.I)
 # a clause that borrows the verb before it starts like an object ("... and then the orange one on it"),
 # not with a verb the reader does not know ("... and then wiggle the can")
@@ -121,12 +130,21 @@ class Step:
     largest_on_top: bool = False
     region: str | None = None
     order: tuple[str, ...] = ()  # a stack's members bottom first, as said ("the one nearest me at the bottom, then ...")
+    top_n: int = 0  # "the top two (blocks) off the left tower": the set is the top N of the tower `target` names
+    sweep: str | None = None  # a stack built "from left to right": the side whose object goes on first
+    each_on: tuple[str, str] | None = None  # "each block on the block behind it": (the kind, the relation) per member
+
+
+_PLURAL_PRONOUNS = frozenset({"them", "those", "these", "all of them", "both of them", "both", "them both", "them all",
+                              "them two", "all of those", "both of those", "both of these"})
 
 
 def quantified(phrase: str | None) -> tuple[str | None, bool, int | None, bool]:
     """'all the red blocks' -> ('the red blocks', True, None, False); 'the two mugs' -> ('the mugs', True, 2, False)."""
     if not phrase:
         return phrase, False, None, False
+    if phrase in _PLURAL_PRONOUNS:  # "put both on the mug": the ones just named
+        return None, True, 2 if "both" in phrase else None, False
     m = _QUANT.match(phrase + " ")
     if m:
         rest_word = phrase[m.end():].strip() if m.end() <= len(phrase) else ""
@@ -134,15 +152,14 @@ def quantified(phrase: str | None) -> tuple[str | None, bool, int | None, bool]:
         is_rest = m.group(0).strip().startswith(("the rest", "other", "the other"))
         if rest_word in ("them", "those", "these", "of them"):
             return None, True, 2 if m.group(0).lower().startswith("both") else None, False
+        rest_word = re.sub(r"^(?:the|that|this|those|these|my)\s+", "", rest_word)  # "the rest of that group"
         body = ("the " + rest_word) if rest_word else "the objects"
-        if m.group("all") and m.group("all").startswith("all") and not _PLURAL_NOUN.search(rest_word) \
+        if m.group("all") and m.group("all").startswith("all") and not PLURAL_NOUN.search(rest_word) \
                 and rest_word.split()[:1] != ["them"]:
             return phrase, False, None, False  # "each lego on ..." names a plural, "all right" does not
         return body, True, NUMBER_WORDS.get(n.lower()) if n else (2 if m.group(0).lower().startswith("both") else None), \
             is_rest
-    if phrase in ("them", "those", "these", "all of them", "both of them", "both"):
-        return None, True, 2 if "both" in phrase else None, False
-    if _PLURAL_NOUN.search(_head(phrase)) and not re.search(r"\b(?:row|column|tower|stack|group|line|pile)\s+of\b",
+    if PLURAL_NOUN.search(_head(phrase)) and not re.search(r"\b(?:row|column|tower|stack|group|line|pile)\s+of\b",
                                                             phrase):
         return phrase, True, None, False
     return phrase, False, None, False
@@ -169,16 +186,45 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
         return Step("swap", Command("place", c), target=m.group("a"), plural=True, count=2)
     m = _SWAP.match(c)
     if m:
-        return Step("swap", Command("place", c), target=m.group("a").strip(), other=m.group("b").strip())
+        a, b = m.group("a").strip(), m.group("b").strip()
+        shared = _SHARED_PLACE.search(b)
+        if shared and _head(a) == a and _head(b) + shared.group(0) == b and a.split()[-1] in (b.split()[-1 - len(
+                shared.group(0).split())], "one"):  # "swap the green block and the yellow block in the back row"
+            a = a + shared.group(0)
+        return Step("swap", Command("place", c), target=a, other=b)
     m = _SAME.match(c)
     if m:
         obj = (m.group("obj") or m.group("obj2")).strip()
         if obj and not obj.startswith(("put", "move", "place")):
             body, plural, count, rest = quantified(obj)
             return Step("same", Command("place", c), target=body, plural=plural, count=count, rest=rest)
+    m = _THERE.match(c)
+    if m and parse_command(c).relation is None:  # "put the green block over there": where the last move went
+        # ("near there", "in there" name their relation: the plan grounds "there" as the last landmark)
+        obj = m.group("obj").strip()
+        target, pronoun = (None, obj) if obj in PRONOUNS else (obj, None)
+        body, plural, count, rest = quantified(target) if target else (None, obj in ("them", "both"), None, False)
+        return Step("same", Command("place", c), target=body, pronoun=pronoun, plural=plural, count=count, rest=rest,
+                    region="there")
     m = _APART.match(c)
     if m:
         return Step("row", Command("place", c), target=(m.group("obj") or m.group("obj2")), plural=True, region="apart")
+    m = _EACH_ON.match(c)
+    if m:  # "put each block in the front row on top of the block right behind it": a landmark per member
+        body, _, count, rest = quantified(m.group("obj"))
+        body = re.sub(r"^(the\s+(?:\w+\s+){0,3}?)(block|cube|mug|cup|can|bottle|ball|duck|lego|brick|box|one)\b", r"\1\2s",
+                      body or "")  # "each yellow block" names them all
+        where = re.sub(r"^to\s+the\s+", "", re.sub(r"\s+", " ", m.group("where"))).replace("beside", "next to")
+        return Step("move", Command("place", c, target=m.group("obj"), relation="on"), target=body, plural=True,
+                    count=count, rest=rest, each_on=(m.group("kind").rstrip("s"), where))
+    sweep = _SWEEP.search(c)
+    if sweep and re.match(r"^(?:stack|pile)\s", c):  # "stack the front row on the black one, from left to right"
+        c = c[:sweep.start()].strip(" ,")
+        onto = re.match(r"^(?:stack|pile)(?:\s+up)?\s+(?P<obj>.+?)\s+(?:on|onto)\s+(?:(?:the\s+)?top\s+of\s+)?(?P<base>.+)$",
+                        c)
+        body, _, count, rest = quantified(onto.group("obj") if onto else re.sub(r"^(?:stack|pile)(?:\s+up)?\s+", "", c))
+        return Step("stack", Command("place", c), target=body, plural=True, count=count, rest=rest,
+                    other=onto.group("base") if onto else None, sweep=sweep.group("first"))
     m = _STACK.match(c)
     if m and not re.search(r"\s(?:on|onto)\s+(?!top\s+of\s+(?:each|one))", m.group("obj") or m.group("obj3") or " "):
         obj = m.group("obj") or m.group("obj2") or m.group("obj3")
@@ -230,13 +276,15 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
     if m:
         return Step("move", Command("place", c, target=m.group("obj"), relation="where"), target=m.group("obj"),
                     other=m.group("other"), rest=bool(m.group("start")))
+    if re.search(r"\s(?:next\s+to|beside|behind|in\s+front\s+of|left\s+of|right\s+of|near)\s", c):
+        c = _FLAT_NOTE.sub("", c)  # "to the right of the tower, both flat on the table": beside it, not stacked
     c = _ON_TOP.sub(" on the tower", c)
     m = _TAKE_OFF.match(c)
     if m:
-        return Step("pick", Command("pick", c, target=m.group("obj")), target=m.group("obj"))
+        return _taken_off(c, m.group("obj"), m.group("from"))
     c = _TRAILING_TOO.sub("", c)
     cmd = parse_command(c)
-    if cmd.kind == "unknown" and previous is not None and previous.kind == "move":
+    if cmd.kind == "unknown" and previous is not None and previous.kind in ("move", "put_back"):
         verb = previous.command.text.split()[0]
         borrowed = parse_command(f"{verb} {c}")
         if borrowed.kind == "place" and borrowed.relation is not None:
@@ -245,11 +293,18 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
         terse = parse_command(f"put {c}")  # "orange on purple", "small yellow on the white block"
         if terse.kind == "place" and terse.relation is not None and (terse.target or terse.pronoun):
             cmd = terse
+    if cmd.kind == "unknown" and previous is not None and _RELATION_START.match(c):
+        there = parse_command(f"put it {c}")  # "grab the duck, then over to the mug": the one in hand goes there
+        if there.kind == "place" and there.relation is not None:
+            cmd = there
     if cmd.kind == "unknown" and previous is not None and _NP_START.match(c):
         verb = previous.command.text.split()[0]
         borrowed = parse_command(f"{verb} {c}")  # "put the purple one and then the orange one on ..."
         if borrowed.kind == previous.command.kind and (borrowed.target or borrowed.pronoun):
             cmd = borrowed
+    if cmd.kind == "place" and cmd.destination and _ORDER_NOTE.search(cmd.destination):
+        # "on the white block, with the green one lowest": the top one taken off goes on first and ends lowest
+        cmd = replace(cmd, destination=_ORDER_NOTE.sub("", cmd.destination))
     if cmd.kind == "place" and _joins_line(cmd):  # "move the duck to the back row": onto the row's end
         cmd = replace(cmd, relation="end")
     if cmd.kind == "place":
@@ -262,6 +317,35 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
     if cmd.kind == "put_down":
         return Step("put_down", cmd)
     return None
+
+
+_EACH_ON = re.compile(r"^(?:put|place|set|move|stack)\s+(?P<obj>(?:each|every|all(?:\s+of)?)\s+.+?)\s+(?:on(?:\s+top\s+of)?|onto)"
+                      r"\s+(?:the|a)\s+(?P<kind>\w+)\s+(?:(?:right|just|directly|immediately|that'?s|that\s+is|which\s+is)\s+)?"
+                      r"(?P<where>behind|in\s+front\s+of|(?:to\s+the\s+)?(?:left|right)\s+of|beside|next\s+to)\s+(?:it|them)$")
+# "going from left to right", "working from the front to the back", then maybe "- the leftmost goes on first"
+_SWEEP = re.compile(r",?\s*(?:going\s+|working\s+|starting\s+)?from\s+(?:the\s+)?(?P<first>left|right|front|back)"
+                    r"(?:\s+side)?\s+to\s+(?:the\s+)?(?:left|right|front|back)(?:\s+side)?(?:\s*[-,;:]+\s*.*)?$")
+_FLAT_NOTE = re.compile(r"(?:,\s*(?:both|each|all)\b[^,]*?|,?\s+(?:both\s+|each\s+|all\s+)?(?:flat|standing))\s+on\s+the\s+table"
+                        r"(?:\s+itself)?$")
+_THERE = re.compile(r"^(?:put|place|set|move|drop|stick)\s+(?P<obj>.+?)(?:\s+(?:down|back))?\s+(?:over\s+)?there(?:\s+too)?$")
+_SHARED_PLACE = re.compile(r"\s+(?:in|from|of|on)\s+(?:the|that|this)\s+(?:\w+\s+){0,2}(?:row|line|column|group|pile|tower|stack)$")
+_ORDER_NOTE = re.compile(r",?\s+with\s+the\s+(?:\w+\s+){1,3}?(?:(?:ending|ended|winding)\s+up\s+)?(?:lowest|highest|"
+                         r"at\s+the\s+(?:bottom|top)|on\s+(?:the\s+)?top|underneath|(?:above|below|over|under)\s+.+)$")
+_TOP_N = re.compile(r"^the\s+top\s+(?P<n>two|three|four|five|2|3|4|5)(?:\s+(?:blocks|ones|cubes|objects|things))?$")
+_TOWER_WORDS = re.compile(r"\b(?:tower|stack|pile)\b")
+
+
+def _taken_off(c: str, obj: str, from_: str | None) -> Step:
+    """'take the top two off (the left tower)': the top N of that tower (of the tower just built when none
+    is named); 'take the green block off the red one': `other` is the landmark, which tells the green
+    block meant when several are (chatbot/dialog/plan_slots.py)."""
+    top = _TOP_N.match(obj)
+    tower = from_ if from_ and _TOWER_WORDS.search(from_) else None
+    if top and (tower or not from_):
+        n = NUMBER_WORDS[top.group("n")]
+        return Step("pick", Command("pick", c, target=obj), target=tower, plural=True, count=n, top_n=n)
+    other = from_ if from_ and obj not in PRONOUNS and not re.search(r"\btable\b", from_) else None
+    return Step("pick", Command("pick", c, target=obj), target=obj, other=other)
 
 
 _LINE_WORDS = frozenset({"row", "line", "column"})
@@ -298,6 +382,8 @@ def _tidy(clause: str) -> str:
     c = normalise(_TRAILING_COURTESY.sub("", _COURTESY.sub("", normalise(clause))))
     c = _FOR_ME.sub("", c)
     c = _VERB_SYNONYMS.sub("put ", c)
+    if re.match(r"^(?:stack|pile)\s", c) and _SWEEP.search(c):
+        return c.strip(" ,")  # "..., from left to right - the leftmost goes on first": read by _step_of
     m = _WANT.match(c) or _GOES.match(c)
     if m:  # "i want the duck in the bowl", "the big duck goes next to the bottle": a place
         put = f"put {m.group('obj')} {m.group('rest')}" if "rest" in m.groupdict() and m.group("rest") else \
@@ -327,25 +413,10 @@ def _split_objects(step: Step) -> list[Step]:
             for p in parts]
 
 
-def _label_numbers(text: str, labels: Iterable[str]) -> str:
-    """'put the 7 on the 3' with blocks labelled 7 and 3 -> 'put number 7 on number 3': a label, not a
-    count (a count comes before a plural: "the 2 blocks"). grounders/labels.py reads "number 7"."""
-    digits = {str(lab).strip() for lab in labels if str(lab).strip().isdigit()}
-
-    def named(m: re.Match) -> str:
-        after = " ".join(text[m.end():].split()[:2])
-        if m.group(1) not in digits or _PLURAL_NOUN.search(after) or after.startswith("of them"):
-            return m.group(0)
-        return f"number {m.group(1)}"
-    if digits:
-        text = re.sub(r"\bthe\s+(?:other\s+)?(\d+)\b", named, text)
-    return text
-
-
 def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
     """The steps of `text` when it is more than one plain command, else None. `labels`: the labels
     printed on the table's objects, names rather than counts."""
-    text = _label_numbers(text, labels)
+    text = label_numbers(text, labels)
     also = _AND_ALSO.match(text.strip().lower().rstrip(".!?"))
     if also and not also.group("obj").startswith("the same") and _names_only(also.group("obj")):
         obj = _TRAILING_TOO.sub("", normalise(also.group("obj")))
@@ -366,6 +437,11 @@ def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
         return None
     for clause in split:
         got = _clause_steps(clause, steps[-1] if steps else None)
+        if got is None and len(split) > 1 and _ARTICLE.match(_tidy(clause)):
+            # "the duck on the mug, then ...": in a sequence a verbless clause with a destination is a move
+            placed = _clause_steps(f"put {_tidy(clause)}", steps[-1] if steps else None)
+            if placed and all(s.kind == "move" and s.command.relation for s in placed):
+                got = placed
         if got is None and steps and steps[-1].kind == "stack" and steps[-1].order and re.match(r"^the\s", _tidy(clause)):
             steps[-1] = replace(steps[-1], order=steps[-1].order + (re.sub(r"\s+(?:on\s+top|at\s+the\s+top)$", "",
                                                                           _tidy(clause)),))
@@ -434,12 +510,14 @@ def _clause_steps(clause: str, previous: Step | None) -> list[Step] | None:
             again = replace(first[-1].command, target=body, pronoun=None)
             return first + [replace(first[-1], command=again, target=body, pronoun=None, plural=plural, count=count,
                                     rest=rest)]
-    for m in re.finditer(r"\s+and\s+", clause):
+    swap = re.match(r"^(?:swap|switch|exchange)\s", _tidy(clause))  # "swap A and B": the "and" is the pair's
+    for m in re.finditer(r"\s+and\s+", clause if not swap else ""):
         left, right = clause[:m.start()], clause[m.end():]
         if re.search(r"\bbetween\s*$|\bbetween\b(?!.*\band\b)", left):
             continue  # "between the red block and the blue one" is one destination
         first = _step_of(left, previous)
-        if first is None or first.kind != "move" or first.command.relation in (None, "between"):
+        if first is None or (first.kind != "move" or first.command.relation in (None, "between")) and \
+                first.kind != "put_back":  # "put the duck back and the white one next to it"
             continue
         second = _step_of(right, first)
         if second is not None and second.kind != "unknown" and (second.kind != "move" or second.command.relation):
