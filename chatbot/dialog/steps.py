@@ -465,15 +465,12 @@ def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
         if (plain.kind, plain.target, plain.relation, plain.destination) == (mine.kind, mine.target, mine.relation,
                                                                              mine.destination):
             return None  # one plain command: intent.py's reading stands
-    if len(steps) == 1 and steps[0].kind == "give" and not steps[0].plural and _GIVE_ME.match(_tidy(norm)):
-        return None  # a lone "give me the duck" stays a pick (intent.py): the person may say where next
     if len(steps) == 1 and steps[0].kind == "put_back" and not steps[0].plural:
         if parse_command(text).kind == "put_back":
             return None  # "put it back", "put the duck back": the put_back handler decides
     return steps
 
 
-_GIVE_ME = re.compile(r"^(?:(?:can|could|would|will)\s+you\s+)?(?:give|bring)\s+me\b")
 _LISTED = re.compile(r",|\sand\s")
 
 

@@ -48,11 +48,12 @@ def test_put_back_phrasings():
     assert [(s.kind, s.target) for s in steps] == [("move", "the cup"), ("put_back", "the pen")]
 
 
-def test_give_me_several_hands_each_over_and_one_stays_a_pick():
+def test_give_me_hands_each_over_one_or_several():
     assert read("give me the pen and the cup") == [("give", "the pen", None, None), ("give", "the cup", None, None)]
     (step,) = parse_plan("could you give me both cups")
     assert (step.kind, step.target, step.plural, step.count) == ("give", "the cups", True, 2)
-    assert parse_plan("give me the pen") is None  # a lone pick (intent.py), then "put it ..." says where
+    (step,) = parse_plan("give me the pen")  # handed over, like "hand me the pen"
+    assert step.kind == "give" and step.target == "the pen"
 
 
 @pytest.mark.parametrize("text,members,levels,base", [
