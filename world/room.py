@@ -13,7 +13,7 @@ the place itself.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Collection
 
 from world.arm import wrap_yaw
 from world.config import SimConfig
@@ -61,21 +61,24 @@ def release_fits(obj: SceneObject, xy: tuple[float, float], grasp: Grasp, graspe
 
 
 def spot_fits(scene: Scene, obj: SceneObject, xy: tuple[float, float], carried: int | None = None,
-              grasp: Grasp | None = None) -> bool:
+              grasp: Grasp | None = None, spare: Collection[int] = ()) -> bool:
     """Whether the hand could set `obj` down on the table at `xy` and pick it up again there, without
     taking the room the hand needs from a neighbour that can be picked now; with `grasp` (how it
     will be held, planned where it stands in `scene`), also whether it has room to let go there.
 
     `carried` (besides `obj`) is left out of the neighbours: it is in the hand, not on the table.
+    `spare`: neighbours whose room for the hand the spot may take (see `fits_for`).
     """
-    return fits_for(scene, obj, carried, grasp)(xy)
+    return fits_for(scene, obj, carried, grasp, spare=spare)(xy)
 
 
 def fits_for(scene: Scene, obj: SceneObject, carried: int | None = None, grasp: Grasp | None = None,
-             neighbours: bool = True) -> Callable[[tuple[float, float]], bool]:
+             neighbours: bool = True, spare: Collection[int] = ()) -> Callable[[tuple[float, float]], bool]:
     """`spot_fits` for one object on one scene, as the spot searches of world/space.py take it (what
     does not depend on the spot, which neighbours can be picked now, is worked out once).
-    `neighbours=False` leaves out the neighbours' grasps (the object's own release and grasp only)."""
+    `neighbours=False` leaves out the neighbours' grasps (the object's own release and grasp only);
+    `spare` leaves out only those neighbours' grasps (a row's own members, which the person asked
+    to stand close together: boxing one another in is what a tight row of tall objects does)."""
     away = {obj.id, carried}
     others = [(o, o.position) for o in scene.objects if o.id not in away]
     rests = {other.id: [(o, p) for o, p in others if o.id != other.id] for other, _ in others}
@@ -88,7 +91,7 @@ def fits_for(scene: Scene, obj: SceneObject, carried: int | None = None, grasp: 
         if not _graspable(obj, here, others, LANDING_MARGIN):
             return False
         for other, pos in others if neighbours else ():
-            if math.dist(pos[:2], xy) > obj.radius + other.radius + NEIGHBOUR_REACH:
+            if other.id in spare or math.dist(pos[:2], xy) > obj.radius + other.radius + NEIGHBOUR_REACH:
                 continue
             rest = rests[other.id]
             if other.id not in pickable_now:

@@ -20,6 +20,7 @@ ROW_MIN_GAP = 0.02  # metres between footprints in a row closed up to fit the re
 ROW_ACROSS = (0.0, -0.04, -0.08, 0.04, -0.12, 0.08, -0.16)  # metres toward the table's middle (-) or edge (+)
 ROW_SHIFTS = (0.0, 0.04, -0.04, 0.08, -0.08, 0.12, -0.12)  # metres along the row
 ROW_REGION_MARGIN = 0.02  # metres inside the region: a landing a little off the spot still stands in it
+ROW_WIDE_EXTRA = 0.06  # metres more between members that the wider spacing tries (a wrist's width beside a bottle)
 ROW_FINE_STEP = 0.02  # metres: the finer grid a crowded table is searched on
 PARK_RADIUS = 0.3  # metres round the swap's objects where a parked one may stand
 PARK_HAND_REACH = 0.2  # metres of air beyond both footprints past which a parked object cannot touch the hand
@@ -41,10 +42,13 @@ def _grasp(scene: Scene, obj: SceneObject) -> Grasp | None:
     return got if isinstance(got, Grasp) else None
 
 
-def _lay(scene: Scene, spots: dict[int, tuple[float, float]]) -> list[int] | None:
+def lay_order(scene: Scene, spots: dict[int, tuple[float, float]], spare_members: bool = False) -> list[int] | None:
     """An order in which every object can be picked where it stands and set down on its spot, each on
-    the table as the earlier moves left it; None when some object never can."""
+    the table as the earlier moves left it; None when some object never can. `spare_members`: a
+    member may take the hand's room beside another member (world/room.py's `spare`), never beside
+    an object outside the row."""
     left, order = list(spots), []
+    spare = tuple(spots) if spare_members else ()
     while left:
         for k in left:
             obj = scene.by_id(k)
@@ -52,7 +56,7 @@ def _lay(scene: Scene, spots: dict[int, tuple[float, float]]) -> list[int] | Non
             if grasp is None:
                 continue
             if space.is_free(scene, obj, spots[k], space.TIGHT_CLEARANCE) and room.spot_fits(scene, obj, spots[k],
-                                                                                           grasp=grasp):
+                                                                                           grasp=grasp, spare=spare):
                 scene = _moved(scene, k, spots[k])
                 order.append(k)
                 left.remove(k)
@@ -91,9 +95,10 @@ def _offsets(fine: bool) -> list[tuple[float, float]]:
 def row_spots(scene: Scene, objs: Sequence[int], region: str) -> list[tuple[int, tuple[float, float]]]:
     """(object, spot) for a row along a table region (the user's frame), in the order the objects stand
     across it, and in an order the arm can lay them: the nearest line to that side that works
-    (first with the usual room between footprints and spacing, then, on a crowded table, with
-    the hand check alone deciding and the row closed up), or the plain line when none does
-    (the sim then says which spot it refuses)."""
+    (first with the usual room between footprints and spacing, then spaced wider, then, on a
+    crowded table, with the hand check alone deciding and the row closed up, and last with the
+    members free to take one another's hand room), or the plain line when none does (the sim then
+    says which spot it refuses)."""
     region = {"near side": "front", "far side": "back"}.get(region, region)
     user = scene.user
     along = "left" if region in ("front", "back", "middle") else "front"
@@ -106,9 +111,15 @@ def row_spots(scene: Scene, objs: Sequence[int], region: str) -> list[tuple[int,
         width = max(footprint + ROW_MIN_GAP, min(width, room_m / (len(objs) - 1)))
     plain = _line(scene, order, region, along, width)
     others = Scene(tuple(o for o in scene.objects if o.id not in objs), user=user)
-    passes = ((space.CLEARANCE, width, False), (space.TIGHT_CLEARANCE, width, True),
-              (space.TIGHT_CLEARANCE, footprint + ROW_MIN_GAP, True))
-    for clearance, gap, fine in passes:
+    # Tall members crowd one another's hand room at the usual spacing: a wider one (where the reach
+    # allows) comes before closing up; a crowded table last lets members box one another in.
+    wide = min(width + ROW_WIDE_EXTRA, room_m / (len(objs) - 1)) if len(objs) > 1 else width
+    passes = [(space.CLEARANCE, width, False, False)]
+    if wide > width + 0.01:
+        passes.append((space.CLEARANCE, wide, False, False))
+    passes += [(space.TIGHT_CLEARANCE, width, True, False), (space.TIGHT_CLEARANCE, footprint + ROW_MIN_GAP, True, False),
+               (space.TIGHT_CLEARANCE, width, True, True), (space.TIGHT_CLEARANCE, footprint + ROW_MIN_GAP, True, True)]
+    for clearance, gap, fine, spare in passes:
         spots = _line(scene, order, region, along, gap)
         for across, shift in _offsets(fine):
             dl, dn = (shift, across) if along == "left" else (across, shift)
@@ -121,7 +132,7 @@ def row_spots(scene: Scene, objs: Sequence[int], region: str) -> list[tuple[int,
             if not all(space.region_margin(scene.by_id(k).moved((*xy, 0.0)), region, user) >= ROW_REGION_MARGIN
                        for k, xy in moved.items()):
                 continue
-            laid = _lay(scene, moved)
+            laid = lay_order(scene, moved, spare)
             if laid is not None:
                 return [(k, moved[k]) for k in laid]
     return list(zip(order, plain))
@@ -164,4 +175,4 @@ def park_spots(scene: Scene, first: int, second: int, max_tries: int) -> list[tu
     return good or pickable[:max_tries] or usable[:max_tries]
 
 
-__all__ = ["ROW_MIN_GAP", "row_spots", "park_spots"]
+__all__ = ["ROW_MIN_GAP", "lay_order", "row_spots", "park_spots"]

@@ -51,3 +51,38 @@ def test_a_parked_object_keeps_clear_of_both_places():
             assert math.dist(xy, b.position[:2]) >= 2 * a.radius + space.TIGHT_CLEARANCE
             lifted = scene.with_objects(tuple(o for o in scene.objects if o.id != a.id))
             assert room.spot_fits(lifted, a, xy)
+
+
+def test_a_row_of_tall_bottles_that_box_each_other_in_is_still_laid_in_its_region():
+    # Two white bottles on a crowded generated table: no line at the front leaves each bottle room for
+    # the hand beside the other, so the last pass lets the members take one another's room (never an
+    # outsider's); before, the plain line was returned and the sim refused it.
+    scene = generate("tabletop", seed=113, n_objects=10)
+    bottles = [o.id for o in scene.objects if o.kind == "bottle" and o.color == "white"]
+    assert len(bottles) == 2
+    plan = layouts.row_spots(scene, bottles, "front")
+    spots = dict(plan)
+    assert layouts.lay_order(scene, spots) is None  # no layout that keeps every member pickable...
+    assert layouts.lay_order(scene, spots, spare_members=True) == [k for k, _ in plan]  # ...but this one lays
+    problems, after = _laid(scene, plan)
+    assert not problems
+    for k in bottles:
+        assert space.region_margin(after.by_id(k), "front", scene.user) >= layouts.ROW_REGION_MARGIN - 1e-9
+
+
+def test_sparing_a_neighbour_only_lifts_that_neighbours_own_room():
+    scene = generate("tabletop", seed=113, n_objects=10)
+    obj = scene.by_id(6)
+    flipped = 0
+    for other in scene.objects:
+        if other.id == obj.id:
+            continue
+        for xy in space.spots_near(scene, obj, other.position[:2], 12, max_radius=0.2):
+            strict = room.spot_fits(scene, obj, xy)
+            assert room.spot_fits(scene, obj, xy, spare=(obj.id,)) == strict  # not a neighbour: no change
+            spared = room.spot_fits(scene, obj, xy, spare=(other.id,))
+            assert spared or not strict  # sparing never refuses more
+            flipped += spared and not strict
+            if spared and not strict:  # it was this neighbour's room, nobody else's
+                assert room.spot_fits(scene, obj, xy, spare=tuple(o.id for o in scene.objects if o.id != other.id)) is False
+    assert flipped
