@@ -11,7 +11,9 @@ finger is 2.4 cm wide across the closing axis and its outside lies 2.7 cm beyond
 fingertips reach 0.8 cm below the grasp point and the hand's palm starts 3.8 cm above it,
 spanning 21 x 7 cm; from 10 cm up the wrist housing is a 9.5 cm disc 2.7 cm out along the closing
 axis (`HandModel`), and the forearm runs back
-toward the base from 13 cm up. Tall neighbours (bottles, towers) meet those parts first.
+toward the base from 13 cm up. Tall neighbours (bottles, towers) meet those parts first; the wrist
+and forearm are kept clear of what a neighbour has at their height (`reach_above`: a bottle's neck,
+a teddy's head), the fingers and palm of its whole footprint.
 """
 
 from __future__ import annotations
@@ -47,12 +49,18 @@ class HandModel:
     wrist_radius: float = 0.095  # measured: link 6's AABB at grasps all over the reach
     wrist_offset: float = 0.027
     extra_yaws: int = 12
+    # The wrist and forearm keep clear of what a neighbour has at their height (a teddy's head, a
+    # bottle's neck), not of its whole footprint circle.
+    high_parts_exact: bool = True
 
 
 HAND = HandModel()
+# The model the scene generators were tuned with (world/generators/pickable.py): seeded scenes, which
+# transcripts replay, stay the ones generated before the wrist measured neighbours at its height.
+SCENE_HAND = HandModel(high_parts_exact=False)
 # The model before hands turned with their yaw: a fixed 11 cm wrist disc and two axes only.
 # Kept so that world.bench can count, in one run, the refusals the turning hand removed.
-DISC_HAND = HandModel(wrist_radius=0.11, wrist_offset=0.0, extra_yaws=0)
+DISC_HAND = HandModel(wrist_radius=0.11, wrist_offset=0.0, extra_yaws=0, high_parts_exact=False)
 FOREARM_ABOVE, FOREARM_HALF, FOREARM_LENGTH = 0.13, 0.08, 0.3  # links 4-5 run from the wrist toward the base
 OPEN_MARGIN = 0.01  # per side: the fingers pass the object with this much air
 MIN_MARGIN = 0.003  # the least air per side that still counts as graspable
@@ -83,7 +91,7 @@ class NoGrasp:
 
 def footprint_radius(obj: SceneObject) -> float:
     """Radius of a circle around the centre that holds the whole footprint (a block's corners too)."""
-    return obj.radius * math.sqrt(2) if obj.kind == "block" else obj.radius
+    return footprint_radius_of(obj.kind, obj.radius)
 
 
 def grasp_height(obj: SceneObject) -> float:
@@ -165,6 +173,40 @@ def candidates(obj: SceneObject, position, yaw: float,
     return out
 
 
+@functools.lru_cache(maxsize=8192)
+def _radius_above(kind: str, radius: float, height: float, level_mm: int) -> float:
+    """How far from its axis an object reaches at or above `level_mm` millimetres over its centre:
+    the exact cross-section of its collision parts there (each part's hull cut by that plane), or a
+    bottle's neck and shoulder. A teddy's head or a duck's is much narrower than its footprint,
+    so a wrist that passes high over it need not keep clear of the whole footprint circle."""
+    level = level_mm / 1000.0
+    if kind == "bottle":
+        return max((f * radius for f, _, z1 in BOTTLE_PARTS if (z1 - 0.5) * height > level), default=0.0)
+    if kind not in MESHES:
+        return radius * math.sqrt(2) if kind == "block" else radius
+    best = 0.0
+    for part in _mesh_parts(kind, radius, height):
+        z = part[:, 2]
+        above, below = part[z >= level], part[z < level]
+        if not len(above):
+            continue
+        points = [above[:, :2]]
+        if len(below):  # where the hull's edges between the two sides cross the plane
+            t = ((level - below[:, 2])[:, None] / (above[:, 2][None, :] - below[:, 2][:, None]))[..., None]
+            points.append((below[:, None, :2] + t * (above[None, :, :2] - below[:, None, :2])).reshape(-1, 2))
+        best = max(best, float(max(np.hypot(p[:, 0], p[:, 1]).max() for p in points)))
+    return min(best, footprint_radius_of(kind, radius))
+
+
+def footprint_radius_of(kind: str, radius: float) -> float:
+    return radius * math.sqrt(2) if kind == "block" else radius
+
+
+def reach_above(obj: SceneObject, centre_z: float, level: float) -> float:
+    """`_radius_above` for `obj` standing with its centre at `centre_z`, at world height `level`."""
+    return _radius_above(obj.kind, obj.radius, obj.height, int(math.floor((level - centre_z) * 1000)))
+
+
 def _rect_distance(px: float, py: float, cx: float, cy: float, yaw: float, x0: float, x1: float,
                    half_w: float) -> float:
     """Distance from point p to the rectangle [x0, x1] x [-half_w, half_w] in the frame at c turned by yaw."""
@@ -182,22 +224,26 @@ def _gaps(point, z: float, yaw: float, opening: float, neighbours, hand: HandMod
     half = opening / 2
     for other, pos in neighbours:
         top = pos[2] + other.height / 2
+        foot = footprint_radius(other)
         gaps = []
         if top > z - FINGER_REACH - 0.002:
             for x0, x1 in ((half, half + FINGER_DEPTH), (-half - FINGER_DEPTH, -half)):
-                gaps.append(_rect_distance(pos[0], pos[1], point[0], point[1], yaw, x0, x1, FINGER_HALF_WIDTH))
+                gaps.append(_rect_distance(pos[0], pos[1], point[0], point[1], yaw, x0, x1, FINGER_HALF_WIDTH) - foot)
         if top > z + PALM_ABOVE - 0.002:
             gaps.append(_rect_distance(pos[0], pos[1], point[0], point[1], yaw, -PALM_HALF[0], PALM_HALF[0],
-                                       PALM_HALF[1]))
+                                       PALM_HALF[1]) - foot)
+        # The wrist and the forearm pass high: only what the neighbour has up there counts.
         if top > z + WRIST_ABOVE:
             wrist = (point[0] + hand.wrist_offset * math.cos(yaw), point[1] + hand.wrist_offset * math.sin(yaw))
-            gaps.append(math.dist(pos[:2], wrist) - hand.wrist_radius)
+            high = reach_above(other, pos[2], z + WRIST_ABOVE) if hand.high_parts_exact else foot
+            gaps.append(math.dist(pos[:2], wrist) - hand.wrist_radius - high)
         if top > z + FOREARM_ABOVE:
             to_base = math.atan2(-point[1], -point[0])
             gaps.append(_rect_distance(pos[0], pos[1], point[0], point[1], to_base, 0.0, FOREARM_LENGTH,
-                                       FOREARM_HALF))
+                                       FOREARM_HALF) - (reach_above(other, pos[2], z + FOREARM_ABOVE)
+                                                        if hand.high_parts_exact else foot))
         if gaps:
-            yield other.id, min(gaps) - footprint_radius(other)
+            yield other.id, min(gaps)
 
 
 def clearance(point, z: float, yaw: float, opening: float, neighbours,
@@ -280,4 +326,4 @@ def _best_grasp(obj: SceneObject, options, z: float, neighbours, hand: HandModel
     return NoGrasp("blocked", narrowest, tuple(sorted(blockers)))
 
 
-__all__ = ["HandModel", "HAND", "DISC_HAND", "Grasp", "NoGrasp", "plan_grasp", "can_grasp", "is_clear", "grasp_height", "footprint_radius", "clearance", "MAX_OPENING"]
+__all__ = ["HandModel", "HAND", "SCENE_HAND", "DISC_HAND", "reach_above", "Grasp", "NoGrasp", "plan_grasp", "can_grasp", "is_clear", "grasp_height", "footprint_radius", "clearance", "MAX_OPENING"]

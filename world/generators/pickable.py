@@ -1,5 +1,6 @@
 """Which objects of a scene the arm could not take right now: free on top, yet no grasp clears
-the neighbours (world/grasp.py's planner, the one the sim uses). Generators prefer layouts
+the neighbours (world/grasp.py's planner, the one the sim uses, with the hand model the generators
+were tuned with, SCENE_HAND, so that seeded scenes stay the same). Generators prefer layouts
 where this list is empty.
 """
 
@@ -7,7 +8,7 @@ from __future__ import annotations
 
 import math
 
-from world.grasp import NoGrasp, plan_grasp
+from world.grasp import SCENE_HAND, NoGrasp, plan_grasp
 from world.scene import SceneObject
 
 # No neighbour whose centre is farther than this from an object's centre can meet the hand
@@ -34,7 +35,7 @@ def blocked_by(objects, only: set[int] | None = None) -> dict[int, tuple[int, ..
             continue
         neighbours = [(o, o.position) for o in objects
                       if o is not obj and math.dist(o.position[:2], obj.position[:2]) < REACH_OF_HAND]
-        grasp = plan_grasp(obj, obj.position, obj.yaw, neighbours)
+        grasp = plan_grasp(obj, obj.position, obj.yaw, neighbours, SCENE_HAND)
         if isinstance(grasp, NoGrasp) and grasp.why == "blocked":
             out[obj.id] = grasp.by
     return out
