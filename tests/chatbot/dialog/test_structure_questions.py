@@ -72,3 +72,20 @@ def test_a_row_beside_two_landmarks_lies_on_that_side_of_both():
     assert sorted(k for k, _ in moves) == [3, 4]
     for _, (x, _) in moves:
         assert x < 0.55 - 0.05  # behind, as the person in front sees it: farther from them than both cans
+
+
+def test_a_row_beside_landmarks_slides_along_to_where_the_hand_can_let_go_of_each():
+    # A tall bottle behind one can: the centred row is free by the footprints, but the wrist would meet
+    # the bottle letting go of a lego there; the row slides along the cans to where each release fits.
+    from chatbot.dialog import layouts
+
+    scene = _scene("front", [(1, "can", "red", (0.55, 0.06, 0.055)), (2, "can", "green", (0.55, -0.06, 0.055)),
+                             (3, "lego", "red", (0.68, 0.25, 0.015)), (4, "lego", "blue", (0.68, -0.25, 0.015)),
+                             (5, "bottle", "white", (0.3, -0.12, 0.1))])
+    centred = {3: (0.43, 0.0475), 4: (0.43, -0.0475)}
+    assert all(space.is_free(scene, scene.by_id(k), xy) for k, xy in centred.items())
+    assert layouts.lay_order(scene, centred) is None
+    moves = rows.beside(scene, [3, 4], [1, 2], "behind")
+    assert layouts.lay_order(scene, dict(moves)) == [k for k, _ in moves]
+    for _, (x, _) in moves:
+        assert x < 0.55 - 0.05
