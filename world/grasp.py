@@ -12,8 +12,8 @@ fingertips reach 0.8 cm below the grasp point and the hand's palm starts 3.8 cm 
 spanning 21 x 7 cm; from 10 cm up the wrist housing is a 9.5 cm disc 2.7 cm out along the closing
 axis (`HandModel`), and the forearm runs back
 toward the base from 13 cm up. Tall neighbours (bottles, towers) meet those parts first; the wrist
-and forearm are kept clear of what a neighbour has at their height (`reach_above`: a bottle's neck,
-a teddy's head), the fingers and palm of its whole footprint.
+is kept clear of what a neighbour has at its height (`reach_above`: a bottle's neck, a teddy's
+head), the fingers, palm and forearm of its whole footprint.
 """
 
 from __future__ import annotations
@@ -49,8 +49,10 @@ class HandModel:
     wrist_radius: float = 0.095  # measured: link 6's AABB at grasps all over the reach
     wrist_offset: float = 0.027
     extra_yaws: int = 12
-    # The wrist and forearm keep clear of what a neighbour has at their height (a teddy's head, a
-    # bottle's neck), not of its whole footprint circle.
+    # The wrist keeps clear of what a neighbour has at its height (a teddy's head, a bottle's
+    # neck), not of its whole footprint circle. (The forearm keeps clear of the whole footprint:
+    # a lego set down 14 cm from a bottle, its neck clear of the forearm box, still had the arm
+    # brush the bottle on the way down.)
     high_parts_exact: bool = True
 
 
@@ -232,16 +234,15 @@ def _gaps(point, z: float, yaw: float, opening: float, neighbours, hand: HandMod
         if top > z + PALM_ABOVE - 0.002:
             gaps.append(_rect_distance(pos[0], pos[1], point[0], point[1], yaw, -PALM_HALF[0], PALM_HALF[0],
                                        PALM_HALF[1]) - foot)
-        # The wrist and the forearm pass high: only what the neighbour has up there counts.
+        # The wrist passes high: only what the neighbour has up there counts.
         if top > z + WRIST_ABOVE:
             wrist = (point[0] + hand.wrist_offset * math.cos(yaw), point[1] + hand.wrist_offset * math.sin(yaw))
             high = reach_above(other, pos[2], z + WRIST_ABOVE) if hand.high_parts_exact else foot
             gaps.append(math.dist(pos[:2], wrist) - hand.wrist_radius - high)
-        if top > z + FOREARM_ABOVE:
+        if top > z + FOREARM_ABOVE:  # the forearm slopes down toward the wrist: its whole footprint counts
             to_base = math.atan2(-point[1], -point[0])
             gaps.append(_rect_distance(pos[0], pos[1], point[0], point[1], to_base, 0.0, FOREARM_LENGTH,
-                                       FOREARM_HALF) - (reach_above(other, pos[2], z + FOREARM_ABOVE)
-                                                        if hand.high_parts_exact else foot))
+                                       FOREARM_HALF) - foot)
         if gaps:
             yield other.id, min(gaps)
 

@@ -55,3 +55,12 @@ def test_the_real_pick_beside_the_bottle_lifts_the_mug_and_leaves_the_bottle():
         assert math.dist(sim.pose(2)[0], before) < 0.005  # the bottle was not pushed
         placed = sim.place(1, (0.45, -0.2))
         assert placed.ok, placed.message
+
+
+def test_the_forearm_still_keeps_clear_of_a_bottles_whole_footprint():
+    # A lego 14 cm from a tall bottle, the bottle beside the forearm's way toward the base: its neck
+    # alone would leave room, but the real arm brushed the bottle coming down there.
+    lego = _on_table(1, "lego", 0.458, -0.302, yaw=1.23)
+    bottle = _on_table(2, "bottle", 0.454, -0.166, color="green")
+    got = plan_grasp(lego, lego.position, lego.yaw, [(bottle, bottle.position)])
+    assert isinstance(got, NoGrasp) and got.by == (2,)
