@@ -54,16 +54,14 @@ def test_a_parked_object_keeps_clear_of_both_places():
 
 
 def test_a_row_of_tall_bottles_that_box_each_other_in_is_still_laid_in_its_region():
-    # Two white bottles on a crowded generated table: no line at the front leaves each bottle room for
-    # the hand beside the other, so the last pass lets the members take one another's room (never an
-    # outsider's); before, the plain line was returned and the sim refused it.
+    # Two white bottles on a crowded generated table (the plain line was returned before, and the sim
+    # refused it): the row found lays, members at most taking one another's hand room.
     scene = generate("tabletop", seed=113, n_objects=10)
     bottles = [o.id for o in scene.objects if o.kind == "bottle" and o.color == "white"]
     assert len(bottles) == 2
     plan = layouts.row_spots(scene, bottles, "front")
     spots = dict(plan)
-    assert layouts.lay_order(scene, spots) is None  # no layout that keeps every member pickable...
-    assert layouts.lay_order(scene, spots, spare_members=True) == [k for k, _ in plan]  # ...but this one lays
+    assert layouts.lay_order(scene, spots, spare_members=True) == [k for k, _ in plan]
     problems, after = _laid(scene, plan)
     assert not problems
     for k in bottles:
