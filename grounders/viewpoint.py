@@ -5,7 +5,8 @@ kind of change. Run by grounders/normalize.py before anything else, so the route
 the neural grounder read the same words:
 
     stance         "I'm standing behind you, so ...", "from where I stand", "as you look at me":
-                   where the person stands is the scene's `user`; the clause says nothing more
+                   where the person stands is the scene's `user`; the clause says nothing more, nor
+                   does a statement said with it ("..., so the tower is on my right.")
     robot's        "the robot's right", "your base", "the robot's side" -> "your right", "you"
     hands, sides   "left-hand end" -> "left end"; "on my side (of the table)" -> "near me",
                    "on your side" -> "near you", "on the far side" -> "at the back"
@@ -15,6 +16,8 @@ the neural grounder read the same words:
     partitive      "of the two ducks, take the one on my left" -> "take the duck on my left"
     antecedent     "find the white block, then take the red one nearest to it" -> "... nearest to the white block"
     from a set     "a block from the long row" -> "a block in the long row"
+    beyond         "the block just beyond the mug", "the one past it" -> "the block behind the mug":
+                   farther from the person than the landmark
     which one      "whichever tower is closest to you" -> "the tower closest to you"
     clause verbs   "the mug that stands directly behind ...", "the one sitting just above" ->
                    "the mug behind ...", "the one above": posture verbs and "directly" say no more
@@ -72,11 +75,50 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
                                 r"lies|resting|rests|placed|located|positioned|situated|sat|stood)\s+(?:(?:right|directly|just|"
                                 r"immediately|exactly|up|down)\s+)?(?=(?:on|upon|atop|under|underneath|beneath|below|above|over|"
                                 r"behind|in\s+front|next|beside|by|near|left|right|between|in|across|to)\b)"), " "),
+    # "the block just beyond the mug", "the one past it": farther from the person than it, i.e. behind it
+    ("beyond", re.compile(r"\b(?:(?:just|right|immediately|directly)\s+)?(?:beyond|past)\s+(?=(?:the|it|that|this|them|those|"
+                          r"these|my|your|[a-z]+\s+(?:one|block|cube|mug|can|bottle|bowl|ball|duck|teddy|lego|box)\b))"),
+     " behind "),
     # "whichever tower is closest to you" -> "the tower closest to you"
     ("which one", re.compile(r"(?:\bwhichever|\bwhich\s+of\s+the|^which)\s+((?:[a-z]+\s+){0,6}?)(?:is|are|s)\s+"), r" the \1that is "),
     ("clause verbs", re.compile(r"\b(?:directly|immediately|exactly|just|(?<!the )(?<!your )(?<!my )(?<!on )(?<!to )right)\s+(?=(?:on|upon|atop|under|underneath|beneath|below|"
                                 r"above|over|behind|in\s+front|next|beside|between|across)\b)"), ""),
 ]
+
+
+# What a stance sentence goes on to say about the table ("..., so the tower is on my right.",
+# "..., robot, so your left is my left too."): a statement, not a command, so it goes with the stance.
+_STANCE_AT = _RULES[0][1]
+_AFTERWARD = re.compile(r"\s*(?:[,;:\-\u2014]\s*)*(?:(?:hey\s+)?robot\s*[,;:\-\u2014]*\s*)?(?:(?:so|and|which\s+means|"
+                        r"meaning|that\s+means)\s*,?\s+)?(?P<said>[^.;!?]*?)\s*(?:[.;!?]+\s*|$)")
+_STATES = re.compile(r"\b(?:is|are|'s|s|runs?|goes|go|lies|lie|sits?|stands?|means?|looks?|faces?|spells?|"
+                     r"points?|has|have)\b")
+_SUBJECT = re.compile(r"^(?P<np>(?:the|that|this)\s+(?:[a-z]+\s+){0,3}?[a-z]+)\s+(?:is|are|'s|s|runs?|sits?|stands?|lies|lie)\b")
+
+
+def _commands(clause: str) -> bool:
+    return any(lx.ACTION_WORDS.get(w) for w in re.findall(r"[a-z]+", clause)) or bool(
+        re.search(r"\bi\s*(?:want|'d\s+like|would\s+like|need)\b", clause))
+
+
+def stance(text: str) -> tuple[str, bool]:
+    """'i'm standing at your left side, so the tower is on my right. take ...' -> 'take ...': where
+    the person stands is the scene's `user`, and a statement about the table said with it (one
+    with a verb of being and no command) adds nothing. Where the command then says "its"
+    ("... the grid is on my left. from its right column, ..."), the statement's subject stands in
+    ("the grid's"). Returns (text, whether anything went); lower-case text in, never raises."""
+    m = _STANCE_AT.search(text)
+    if m is None:
+        return text, False
+    rest = text[m.end():]
+    after = _AFTERWARD.match(rest)
+    said = after["said"] if after else ""
+    if after and said and _STATES.search(said) and not _commands(said) and _commands(rest[after.end():]):
+        rest = rest[after.end():]
+        subject = _SUBJECT.match(said)
+        if subject and not re.search(r"\b(?:my|your|me|you)\b", subject["np"]):
+            rest = re.sub(r"\bits\b", f"{subject['np']}'s", rest, count=1)
+    return (text[:m.start()] + " " + rest).strip(), True
 
 
 _PARTITIVE = re.compile(r"^\s*(?:of|out\s+of|among|amongst|from|between)\s+(?:all\s+)?(?:the|these|those)\s+"
@@ -173,10 +215,11 @@ _COMPARATIVES = {p for kind, p, _ in _RULES if kind == "extremes" and re.search(
 
 def rephrase(text: str) -> tuple[str, tuple[str, ...]]:
     """`text` with the rewrites above and one note per kind of change; never raises."""
-    notes = []
+    text, stood = stance(text)
+    notes = ["stance"] if stood else []
     turned = partitive(_antecedent(text))
     if turned != text:
-        text, notes = turned, ["partitive"]
+        text, notes = turned, notes + ["partitive"]
     place = any(lx.ACTION_WORDS.get(w) == "place" for w in re.findall(r"[a-z]+", text))
     for kind, pattern, replacement in _RULES:
         if place and pattern in _COMPARATIVES:
@@ -199,4 +242,4 @@ def rephrase(text: str) -> tuple[str, tuple[str, ...]]:
     return text, tuple(f"read the {k} words in their plain form" for k in notes)
 
 
-__all__ = ["rephrase", "partitive"]
+__all__ = ["rephrase", "partitive", "stance"]

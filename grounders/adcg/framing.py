@@ -209,7 +209,7 @@ def _set_first(parts: list[str]) -> list[str]:
     return [f"the {said}{m[3]}"]
 
 
-_NEAREST = re.compile(rf"^((?:in|on|of|at|along)\s+)?the\s+((?:\w+\s+)*?)({_CONTAINER})\s+(?:(?:that is|which is|that's)\s+)?"
+_NEAREST = re.compile(rf"^((?:in|on|of|at|along|from)\s+)?the\s+((?:\w+\s+)*?)({_CONTAINER})\s+(?:(?:that is|which is|that's)\s+)?"
                       r"(?:(nearest|closest|nearer|closer)(?:\s+to)?|(farthest|furthest|farther|further)(?:\s+away)?\s+from)"
                       r"\s+(?:me|us)$")
 

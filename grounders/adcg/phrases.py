@@ -21,7 +21,7 @@ from dataclasses import dataclass, replace
 
 from nltk import Tree
 
-from grounders.lexicon import ACTION_WORDS, CONTAINER_WORDS, DIRECTION_WORDS
+from grounders.lexicon import ACTION_WORDS, CONTAINER_WORDS, DIRECTION_WORDS, RELATION_WORDS
 
 PHRASE_LABELS = ("VP", "NP", "PP")
 
@@ -232,30 +232,63 @@ def repair_attachment(root: Phrase) -> tuple[Phrase, str | None]:
     if not place and pps and nps:
         np_ = nps[0]
         last = np_.children[-1] if np_.children else None
-        inner = last.children[0] if last is not None and last.label == "PP" and len(last.children) == 1 else None
-        if inner is not None and not inner.children and set(inner.words) <= _BARE_ONE and len(pps) == 1:
-            # "the cube left of the one behind the mug": a bare "the one" takes the modifier after it
-            new_inner = replace(inner, children=(pps[0],))
-            new_np = replace(np_, children=np_.children[:-1] + (replace(last, children=(new_inner,)),))
+        if last is not None and len(pps) == 1 and _nests(last, pps[0]):
+            # "take the cube left of the one behind the mug": the landmark takes the modifier after it
+            head, nested = _nest(np_, last, pps[0])
+            new_np, _ = _nest_bare_one(replace(head, children=np_.children[:-1] + (nested,)))
             kids = tuple(new_np if c is np_ else c for c in root.children if c.label != "PP")
-            return replace(root, children=kids), f"attached '{pps[0].text()}' to '{inner.text()}'"
+            return replace(root, children=kids), f"attached '{pps[0].text()}' to '{last.children[0].text()}'"
         new_np = replace(np_, children=np_.children + tuple(pps))
         kids = tuple(new_np if c is np_ else c for c in root.children if c.label != "PP")
         return replace(root, children=kids), f"attached '{pps[0].text()}' to the noun phrase"
     return root, None
 
 
+# Relations that chain one object to another ("left of", "behind", "on", "next to"), not membership
+# ("in the row", "of the row") nor a superlative's complement ("closest to me", "farthest from you").
+_CHAINING = {"on", "next_to", "left_of", "right_of", "front_of", "behind"}
+
+
+def _chain_link(pp: Phrase) -> bool:
+    """A PP relating its head to one plain object: 'left of the block', 'behind the red mug'."""
+    if pp.label != "PP" or len(pp.children) != 1 or _is_region(pp):
+        return False
+    inner = pp.children[0]
+    relations = {RELATION_WORDS.get(w) for w in pp.words}
+    return (bool(relations & _CHAINING) and not relations & {"in", "of", "from", "to", "between"}
+            and inner.label == "NP" and not inner.children and not is_conjunction(inner)
+            and not _is_container(inner) and not set(inner.words) & (set(DIRECTION_WORDS) | PERSON_WORDS))
+
+
+def _nests(pp: Phrase, after: Phrase) -> bool:
+    """Whether `after` modifies the landmark of `pp` rather than the head before it: always after a
+    bare "the one" (it names nothing by itself), and in a chain of relations between objects ("the
+    cube left of the block behind the mug": the block behind the mug), read as people chain them."""
+    inner = pp.children[0] if pp.label == "PP" and len(pp.children) == 1 else None
+    if inner is None or inner.children or after.label != "PP":
+        return False
+    return set(inner.words) <= _BARE_ONE or (_chain_link(pp) and _chain_link(after))
+
+
+def _nest(np_: Phrase, pp: Phrase, after: Phrase) -> tuple[Phrase, Phrase]:
+    """(the head NP without a superlative that belonged to `after`, `pp` with `after` under its landmark):
+    'the one right of the one closest to me' -> 'closest' is the inner one's."""
+    inner = pp.children[0]
+    moved = tuple(t for t in np_.tokens if t.tag == "JJS" and t.index == after.span[0] - 1 > inner.span[0])
+    new_inner = replace(inner, tokens=tuple(sorted(inner.tokens + moved, key=lambda t: t.index)), children=(after,))
+    return replace(np_, tokens=tuple(t for t in np_.tokens if t not in moved)), replace(pp, children=(new_inner,))
+
+
 def _nest_bare_one(np_: Phrase) -> tuple[Phrase, str | None]:
-    """A flat NP 'the cube [left of the one] [behind the mug]': a bare "the one" names nothing by itself,
-    so the modifier after it is its own ("the one behind the mug"), not the cube's."""
+    """A flat NP 'the cube [left of the one] [behind the mug]': the modifier after the landmark is the
+    landmark's ("the one behind the mug"), not the cube's (`_nests`)."""
     kids = list(np_.children)
     for k in range(len(kids) - 1):
         pp, after = kids[k], kids[k + 1]
-        inner = pp.children[0] if pp.label == "PP" and len(pp.children) == 1 else None
-        if inner is not None and not inner.children and set(inner.words) <= _BARE_ONE and after.label == "PP":
-            nested = replace(pp, children=(replace(inner, children=(after,)),))
-            return replace(np_, children=tuple(kids[:k]) + (nested,) + tuple(kids[k + 2:])), \
-                f"attached '{after.text()}' to '{inner.text()}'"
+        if _nests(pp, after):
+            head, nested = _nest(np_, pp, after)
+            rest, _ = _nest_bare_one(replace(head, children=tuple(kids[:k]) + (nested,) + tuple(kids[k + 2:])))
+            return rest, f"attached '{after.text()}' to '{pp.children[0].text()}'"
     return np_, None
 
 

@@ -48,7 +48,7 @@ _END_SIDE = {"left": "leftmost", "leftmost": "leftmost", "right": "rightmost", "
              "front": "nearest", "far": "farthest", "farther": "farthest", "farthest": "farthest", "back": "farthest",
              "top": "top", "upper": "top", "bottom": "bottom", "lower": "bottom"}
 _PART = re.compile(
-    rf"(^|\S+\s+)(?:the\s+)?(?:very\s+)?(?:({_WORDS(_END_SIDE)})\s+)?(end|top|bottom|middle|centre|center)\s+"
+    rf"(^|\S+\s+)(?:the\s+|(my|your)\s+)?(?:very\s+)?(?:({_WORDS(_END_SIDE)})\s+)?(end|top|bottom|middle|centre|center)\s+"
     rf"(of|in|on)\s+(?=({_DET}\s+)?(?:[\w-]+\s+){{0,4}}?(?:{_CONTAINER})\b)")
 # "the green block on top of the short tower" (a description, not a destination)
 _ON_TOP = re.compile(rf"\bthe\s+((?:[\w-]+\s+){{0,3}}?(?:{_KIND}))\s+(?:on|at)\s+(?:the\s+)?top\s+of\s+"
@@ -235,12 +235,13 @@ def _part(m: re.Match) -> str:
     before = m[1]
     if before.strip() in _PREPOSITIONS:
         return m[0]
-    side, part = m[2], m[3]
+    whose, side, part = m[2], m[3], m[4]
     if part == "end":
         word = _END_SIDE[side] if side else "end"
     else:
         word = "middle" if part in ("centre", "center") else part
-    return f"{before}the {word} one {m[4]} " + ("" if m[5] else "the ")
+    # "your left end of the row": the robot's leftmost one
+    return f"{before}{whose or 'the'} {word} one {m[5]} " + ("" if m[6] else "the ")
 
 
 __all__ = ["plain", "statement", "touching"]
