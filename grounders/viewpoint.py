@@ -36,7 +36,7 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
     # "i'm standing behind you, so ...", "i am at your left side.", "i'm opposite you"
     ("stance", re.compile(rf"(?:^|(?<=[.;,!?]))\s*(?:(?:ok|okay|so|now|note|fyi)\s*,?\s*)?(?:from\s+where\s+)?i\s*(?:'m|am|m)?\s*"
                           rf"(?:{_STANCE_VERB}\s+)?(?:(?:right|over|just)\s+)?{_PLACE}\b[^.;,!?]*?"
-                          rf"(?:you|table|side|robot|base|end|corner|arm)\b[^.;,!?]*(?:[.;,!?]+\s*(?:so\b)?|\s+so\b|$)"), " "),
+                          rf"(?:you|table|side|robot|base|end|corner|arm|left|right)\b[^.;,!?]*(?:[.;,!?]+\s*(?:so\b)?|\s+so\b|$)"), " "),
     ("stance", re.compile(r"\b(?:from\s+where\s+i\s*(?:'m|am|m)?\s*(?:standing|stand|am|sitting|sit)|as\s+i\s+see\s+(?:it|them)|"
                           r"the\s+way\s+i\s+see\s+(?:it|them)|from\s+my\s+(?:point\s+of\s+view|perspective|view|viewpoint|angle)|"
                           r"as\s+(?:i|you)\s+(?:look|looking)\s+at\s+(?:it|them|me|you|the\s+table)|as\s+you\s+face\s+me|"
@@ -45,11 +45,15 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
     ("stance", re.compile(r"\bfrom\s+your\s+(?:point\s+of\s+view|perspective|view|viewpoint|side)\b"), " "),
     ("stance", re.compile(r"\s*[,;:\-\u2014]*\s*\bnot\s+(?:to|from|for|near)\s+(?:me|you|u)\s*(?=[.!?]|$)"), " "),
     # "..., robot." / "can nearest u robot": the robot addressed, not a landmark
-    ("robot's", re.compile(r"(?:(?<=[,;:\-\u2014])\s*|(?<=\byou )|(?<=\bu )|^)(?:hey\s+)?robot\s*(?=[,.!?;:\-\u2014]|$)"), " "),
+    ("robot's", re.compile(r"(?:(?<=[,;:\-\u2014])\s*|(?<=\byou )|(?<=\bu )|^\s*)(?:hey\s+)?robot\s*(?=[,.!?;:\-\u2014]|$)"), " "),
     ("robot's", re.compile(r"\b(?:the\s+)?robot\s*'?s\s+(?:own\s+)?(?:arm\s+)?base\b|\b(?:the\s+)?base\s+of\s+the\s+robot\b|"
                            r"\byour\s+(?:own\s+)?base\b|\bthe\s+robot\s+base\b"), " you "),
     ("robot's", re.compile(r"\b(?:the\s+)?robot\s*'?s\b|\byour\s+own\b"), " your "),
     ("hands, sides", re.compile(r"\b(left|right)\s*-?\s*hand(?:ed)?\b(?!\s+(?:me|it|them|over))"), r" \1 "),
+    # "most close to you", "the more near one", "most far from me": the comparison in one word
+    ("extremes", re.compile(r"\b(most|more)\s+(close|near|far)\b"),
+     lambda m: " " + {"close": "closest", "near": "nearest", "far": "farthest"}[m[2]] if m[1] == "most" else
+     " " + {"close": "closer", "near": "nearer", "far": "farther"}[m[2]]),
     ("extremes", re.compile(r"\b(?:nearer|closer|nearest|closest)\s+(?:to\s+)?(?:the\s+|(my|your)\s+)?(left|right)"
                             r"(?:\s+(?:side|end|half|edge))?\b"), lambda m: f" on {m[1] or 'the'} {m[2]} "),
     ("hands, sides", re.compile(r"\bon\s+(my|your)\s+(?:(?:own|near)\s+)?(?:side|end|half)(?:\s+of\s+the\s+table)?\b"),
@@ -60,7 +64,7 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
      " in front "),
     ("hands, sides", re.compile(r"\b(?:on|at|to|toward|towards)\s+(?:the\s+|(my|your)\s+)?(left|right)\s+(?:side|half|edge)"
                                 r"(?:\s+of\s+the\s+table)?\b"), lambda m: f" on {m[1] or 'the'} {m[2]} "),
-    ("extremes", re.compile(r"\b(?:(?:the\s+)?(?:farthest|furthest|most)|(?:further|farther|more))\s+(?:to|toward|towards|on)\s+"
+    ("extremes", re.compile(r"\b(?:(?:the\s+)?(?:farthest|furthest|most)|(?:further|farther|more))\s+(?:to|toward|towards|on|at)\s+"
                             r"(?:the\s+)?(my|your)?\s*(left|right)\b"), lambda m: f" on {m[1] or 'the'} {m[2]} "),
     ("extremes", re.compile(r"\b(?:farthest|furthest|further|farther)\s+(left|right)\b"), r" on the \1 "),
     ("extremes", re.compile(rf"\b(?:closer|nearer)\s+(?=(?:to\s+)?{_PERSON}\b)"), " nearest "),
@@ -73,7 +77,7 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
                              r"middle|centre|center|edge|table|side|corner|end)\b)))"), " next to "),
     ("clause verbs", re.compile(r"\b(?:(?:that|which)\s+(?:is\s+|are\s+|'s\s+|s\s+)?|(?<=\s)(?<!\bit )(?<!\bthey )(?<!\bthem ))(?:sitting|standing|stands|sits|lying|"
                                 r"lies|resting|rests|placed|located|positioned|situated|sat|stood)\s+(?:(?:right|directly|just|"
-                                r"immediately|exactly|up|down)\s+)?(?=(?:on|upon|atop|under|underneath|beneath|below|above|over|"
+                                r"immediately|exactly|straight|up|down)\s+)?(?=(?:on|upon|atop|under|underneath|beneath|below|above|over|"
                                 r"behind|in\s+front|next|beside|by|near|left|right|between|in|across|to)\b)"), " "),
     # "the block just beyond the mug", "the one past it": farther from the person than it, i.e. behind it
     ("beyond", re.compile(r"\b(?:(?:just|right|immediately|directly)\s+)?(?:beyond|past)\s+(?=(?:the|it|that|this|them|those|"
@@ -81,7 +85,7 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
      " behind "),
     # "whichever tower is closest to you" -> "the tower closest to you"
     ("which one", re.compile(r"(?:\bwhichever|\bwhich\s+of\s+the|^which)\s+((?:[a-z]+\s+){0,6}?)(?:is|are|s)\s+"), r" the \1that is "),
-    ("clause verbs", re.compile(r"\b(?:directly|immediately|exactly|just|(?<!the )(?<!your )(?<!my )(?<!on )(?<!to )right)\s+(?=(?:on|upon|atop|under|underneath|beneath|below|"
+    ("clause verbs", re.compile(r"\b(?:directly|immediately|exactly|just|straight|(?<!the )(?<!your )(?<!my )(?<!on )(?<!to )right)\s+(?=(?:on|upon|atop|under|underneath|beneath|below|"
                                 r"above|over|behind|in\s+front|next|beside|between|across)\b)"), ""),
 ]
 
@@ -89,6 +93,7 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
 # What a stance sentence goes on to say about the table ("..., so the tower is on my right.",
 # "..., robot, so your left is my left too."): a statement, not a command, so it goes with the stance.
 _STANCE_AT = _RULES[0][1]
+_VOCATIVE = next(p for kind, p, _ in _RULES if kind == "robot's")  # "..., robot.": the robot addressed
 _AFTERWARD = re.compile(r"\s*(?:[,;:\-\u2014]\s*)*(?:(?:hey\s+)?robot\s*[,;:\-\u2014]*\s*)?(?:(?:so|and|which\s+means|"
                         r"meaning|that\s+means)\s*,?\s+)?(?P<said>[^.;!?]*?)\s*(?:[.;!?]+\s*|$)")
 _STATES = re.compile(r"\b(?:is|are|'s|s|runs?|goes|go|lies|lie|sits?|stands?|means?|looks?|faces?|spells?|"
@@ -101,15 +106,31 @@ def _commands(clause: str) -> bool:
         re.search(r"\bi\s*(?:want|'d\s+like|would\s+like|need)\b", clause))
 
 
+# "behind meaning further away from me", "in front as in closer to me", "further from me, that is",
+# "behind from where I am": the person's own view, which every direction word already is.
+_ME = r"(?:me|where\s+i\s*(?:am|'m|stand|m)(?:\s+standing)?|my\s+(?:side|end|edge))"
+_GLOSS = re.compile(
+    r"(?:\s*[-\u2014\u2013,;(]+\s*|\s+)(?:by\s+)?(?:behind|in\s+front|front|back|further|farther|closer|nearer|far|near)\s+"
+    r"(?:(?:meaning|means|as\s+in|i\s+mean|being|is)\s+)?(?:(?:further|farther|closer|nearer|toward|towards|away)\s+)?"
+    rf"(?:(?:away\s+)?(?:from|to)\s+)?{_ME}(?:\s*,?\s*that\s+is)?\s*\)?(?=\s*(?:[-\u2014\u2013,;.!?]|$))")
+
+
+def _glosses(text: str) -> str:
+    return _GLOSS.sub(lambda m: " " if re.search(r"meaning|means|as\s+in|i\s+mean|that\s+is|being|from\s+where|[-\u2014(]",
+                                                 m[0]) else m[0], text)  # "nearer to me" alone is a description
+
+
 def stance(text: str) -> tuple[str, bool]:
     """'i'm standing at your left side, so the tower is on my right. take ...' -> 'take ...': where
     the person stands is the scene's `user`, and a statement about the table said with it (one
     with a verb of being and no command) adds nothing. Where the command then says "its"
     ("... the grid is on my left. from its right column, ..."), the statement's subject stands in
-    ("the grid's"). Returns (text, whether anything went); lower-case text in, never raises."""
-    m = _STANCE_AT.search(text)
+    ("from the right column of the grid"). Returns (text, whether anything went); lower-case text in, never raises."""
+    called = _VOCATIVE.sub(" ", _glosses(text))
+    m = _STANCE_AT.search(called)
     if m is None:
-        return text, False
+        return called, called != text
+    text = called
     rest = text[m.end():]
     after = _AFTERWARD.match(rest)
     said = after["said"] if after else ""
@@ -117,8 +138,21 @@ def stance(text: str) -> tuple[str, bool]:
         rest = rest[after.end():]
         subject = _SUBJECT.match(said)
         if subject and not re.search(r"\b(?:my|your|me|you)\b", subject["np"]):
-            rest = re.sub(r"\bits\b", f"{subject['np']}'s", rest, count=1)
+            rest = _its(rest, subject["np"])
     return (text[:m.start()] + " " + rest).strip(), True
+
+
+_HEADS = set(lx.KIND_WORDS) | set(lx.CONTAINER_WORDS) | set(lx.GENERIC_NOUNS) | {
+    "top", "bottom", "end", "middle", "centre", "center", "side", "half", "corner"}
+
+
+def _its(text: str, np_: str) -> str:
+    """'from its right column, take ...' + 'the grid' -> 'from the right column of the grid, take ...'."""
+    m = re.search(r"\bits\s+((?:[a-z-]+\s+){0,3}?)([a-z-]+)(?![a-z-])(?!\s+(?:[a-z-]+\s+)?(?:" + "|".join(
+        sorted(_HEADS, key=len, reverse=True)) + r")\b)", text)
+    if m is None or m[2] not in _HEADS:
+        return text
+    return f"{text[:m.start()]}the {m[1]}{m[2]} of {np_}{text[m.end():]}"
 
 
 _PARTITIVE = re.compile(r"^\s*(?:of|out\s+of|among|amongst|from|between)\s+(?:all\s+)?(?:the|these|those)\s+"
@@ -201,6 +235,24 @@ _STRUCTURE_NEAREST = re.compile(rf"\b({_CONTAINERS})\s+(?:(?:that|which)\s+(?:is
 _TOP_OF = re.compile(r"(?<!\bon )(?<!\bon the )(?<!\bonto )(?<!\bfrom )(?<!\bfrom the )\b(?:the\s+)?(top|bottom)\s+(?=of\s+(?:the|that|this|whichever)\b)")
 
 
+_MEMBER_NOUN = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS), key=len, reverse=True))
+_MEMBER_OF = re.compile(
+    rf"\b(the\s+(?:[a-z]+\s+){{0,3}}?(?:{_MEMBER_NOUN}))\s+(of|in|from|on)\s+((?:the\s+)?(?:[a-z]+\s+){{0,2}}?(?:{_CONTAINERS}))"
+    r"\s+(?:(?:that|which)\s+(?:is|are|'s|s)\s+|that's\s+)?(?:the\s+)?((?:most\s+|more\s+)?(?:closest|nearest|farthest|"
+    r"furthest|close|near|far|closer|nearer|farther|further)(?:\s+away)?(?:\s+(?:to|from))?\s+" + _PERSON + r")\b")
+
+
+def member_superlative(text: str) -> str | None:
+    """'the block of the column which is closest to you' -> 'the block closest to you in the column':
+    the other reading of a superlative said after a structure (the member's, not the structure's),
+    for a grounder to try when the structure's reading leaves no single answer (one column is
+    trivially the closest). None when the text has no such clause."""
+    m = _MEMBER_OF.search(text)
+    if m is None or m[1].split()[-1] in lx.PLURAL_NOUNS:
+        return None
+    return f"{text[:m.start()]}{m[1]} {m[4]} in {m[3]}{text[m.end():]}"
+
+
 def _antecedent(text: str) -> str:
     m = _FIND_THEN.match(text)
     if not m:
@@ -242,4 +294,4 @@ def rephrase(text: str) -> tuple[str, tuple[str, ...]]:
     return text, tuple(f"read the {k} words in their plain form" for k in notes)
 
 
-__all__ = ["rephrase", "partitive", "stance"]
+__all__ = ["rephrase", "partitive", "stance", "member_superlative"]

@@ -59,7 +59,7 @@ from grounders.lexicon import (
 )
 from grounders.move_words import tidy as tidy_move
 from grounders.normalize import normalize
-from grounders.viewpoint import partitive, stance
+from grounders.viewpoint import member_superlative, partitive, stance
 from world import landmark_points, space
 from world.scene import Scene, SceneObject
 
@@ -120,9 +120,22 @@ class AdcgGrounder:
                     f"'{word}' read as {' or '.join(repr(c) for c in candidates)} means the same object",))
             else:
                 g = replace(readings[0], ambiguous=True, reason=norm.reason(), confidence=0.0)
+        g = self._member_reading(g, said, scene, start)
         notes = tuple(unmark(n, scene) for n in g.notes)  # people read labels, not label tokens
         reason = unmark(g.reason, scene) if g.reason else g.reason
         return replace(g, text=text[:400], notes=notes, reason=reason, seconds=time.perf_counter() - start)
+
+    def _member_reading(self, g: Grounding, said: str, scene: Scene, start: float) -> Grounding:
+        """'the block of the row which is closest to you', read as the row's superlative, leaving no
+        single answer: the member's reading instead, when it finds one (viewpoint.member_superlative)."""
+        alt = member_superlative(said) if g.ambiguous or len(g.referents) != 1 else None
+        if alt is None:
+            return g
+        norm = normalize(alt, self._known, [o.label for o in scene.objects if o.label])
+        other = self._read(norm.text, scene, start, list(norm.notes)) if not norm.unsure else None
+        if other is None or other.ambiguous or not other.referents:
+            return g
+        return replace(other, notes=other.notes + (f"read the superlative as the member's: {alt!r}",))
 
     def _read(self, text: str, scene: Scene, start: float, notes: list[str]) -> Grounding:
         """Labels, then negation, then a move by a distance, else one plain parse and search."""

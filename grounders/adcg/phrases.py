@@ -238,9 +238,13 @@ def repair_attachment(root: Phrase) -> tuple[Phrase, str | None]:
             new_np, _ = _nest_bare_one(replace(head, children=np_.children[:-1] + (nested,)))
             kids = tuple(new_np if c is np_ else c for c in root.children if c.label != "PP")
             return replace(root, children=kids), f"attached '{pps[0].text()}' to '{last.children[0].text()}'"
-        new_np = replace(np_, children=np_.children + tuple(pps))
+        new_np, nested = _nest_bare_one(replace(np_, children=np_.children + tuple(pps)))
         kids = tuple(new_np if c is np_ else c for c in root.children if c.label != "PP")
-        return replace(root, children=kids), f"attached '{pps[0].text()}' to the noun phrase"
+        return replace(root, children=kids), nested or f"attached '{pps[0].text()}' to the noun phrase"
+    if not place and nps:  # "pick up the cube [left of the block] [behind the mug]", parsed flat inside the NP
+        new_np, note = _nest_bare_one(nps[0])
+        if note:
+            return replace(root, children=tuple(new_np if c is nps[0] else c for c in root.children)), note
     return root, None
 
 
@@ -249,15 +253,23 @@ def repair_attachment(root: Phrase) -> tuple[Phrase, str | None]:
 _CHAINING = {"on", "next_to", "left_of", "right_of", "front_of", "behind"}
 
 
-def _chain_link(pp: Phrase) -> bool:
-    """A PP relating its head to one plain object: 'left of the block', 'behind the red mug'."""
+def _chain_link(pp: Phrase, chained: bool = False) -> bool:
+    """A PP relating its head to one plain object: 'left of the block', 'behind the red mug' (or, when
+    `chained`, to an object that is itself related on: 'left of the block behind the mug')."""
     if pp.label != "PP" or len(pp.children) != 1 or _is_region(pp):
         return False
     inner = pp.children[0]
     relations = {RELATION_WORDS.get(w) for w in pp.words}
+    links = all(_chain_link(c, True) for c in inner.children) if chained else not inner.children
     return (bool(relations & _CHAINING) and not relations & {"in", "of", "from", "to", "between"}
-            and inner.label == "NP" and not inner.children and not is_conjunction(inner)
+            and inner.label == "NP" and links and not is_conjunction(inner)
             and not _is_container(inner) and not set(inner.words) & (set(DIRECTION_WORDS) | PERSON_WORDS))
+
+
+def _membership(pp: Phrase) -> bool:
+    """'in the near row', 'of the tall tower': a PP placing its head in a structure."""
+    return (pp.label == "PP" and len(pp.children) == 1 and _is_container(pp.children[0])
+            and bool({RELATION_WORDS.get(w) for w in pp.words} & {"in", "of"}))
 
 
 def _nests(pp: Phrase, after: Phrase) -> bool:
@@ -267,7 +279,7 @@ def _nests(pp: Phrase, after: Phrase) -> bool:
     inner = pp.children[0] if pp.label == "PP" and len(pp.children) == 1 else None
     if inner is None or inner.children or after.label != "PP":
         return False
-    return set(inner.words) <= _BARE_ONE or (_chain_link(pp) and _chain_link(after))
+    return set(inner.words) <= _BARE_ONE or (_chain_link(pp) and _chain_link(after, chained=True))
 
 
 def _nest(np_: Phrase, pp: Phrase, after: Phrase) -> tuple[Phrase, Phrase]:
@@ -285,7 +297,10 @@ def _nest_bare_one(np_: Phrase) -> tuple[Phrase, str | None]:
     kids = list(np_.children)
     for k in range(len(kids) - 1):
         pp, after = kids[k], kids[k + 1]
-        if _nests(pp, after):
+        # "the block in the near row in front of the white block in the far row": the head is in one row
+        # already, so the second membership is the landmark's
+        second = _membership(after) and any(_membership(c) for c in kids[:k]) and _chain_link(pp)
+        if _nests(pp, after) or second:
             head, nested = _nest(np_, pp, after)
             rest, _ = _nest_bare_one(replace(head, children=tuple(kids[:k]) + (nested,) + tuple(kids[k + 2:])))
             return rest, f"attached '{after.text()}' to '{pp.children[0].text()}'"
