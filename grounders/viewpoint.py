@@ -32,6 +32,7 @@ from grounders import lexicon as lx
 _PERSON = r"(?:me|you|u|myself|yourself|the\s+robot|robot|us|the\s+user)"
 _STANCE_VERB = r"(?:standing|stood|sitting|sat|positioned|located|placed|stand|sit|am|'m|m)"
 _PLACE = r"(?:behind|in\s+front\s+of|across|opposite|facing|at|on|to|beside|next\s+to|by|over|around|near)"
+_HEAD_NOUNS = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.CONTAINER_WORDS) | set(lx.GENERIC_NOUNS), key=len, reverse=True))
 _RULES: list[tuple[str, re.Pattern[str], str]] = [
     # "i'm standing behind you, so ...", "i am at your left side.", "i'm opposite you"
     ("stance", re.compile(rf"(?:^|(?<=[.;,!?]))\s*(?:(?:ok|okay|so|now|note|fyi)\s*,?\s*)?(?:from\s+where\s+)?i\s*(?:'m|am|m)?\s*"
@@ -67,6 +68,9 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
     ("extremes", re.compile(r"\b(?:(?:the\s+)?(?:farthest|furthest|most)|(?:further|farther|more))\s+(?:to|toward|towards|on|at)\s+"
                             r"(?:the\s+)?(my|your)?\s*(left|right)\b"), lambda m: f" on {m[1] or 'the'} {m[2]} "),
     ("extremes", re.compile(r"\b(?:farthest|furthest|further|farther)\s+(left|right)\b"), r" on the \1 "),
+    # "the closest tower to you" -> "the tower closest to you": the superlative with its complement
+    ("extremes", re.compile(rf"\b(closest|nearest|farthest|furthest)\s+((?:[a-z]+\s+){{0,2}}?(?:{_HEAD_NOUNS}))\s+(to|from)\s+"
+                            rf"(?={_PERSON}\b|my\b|your\b)"), r" \2 \1 \3 "),
     ("extremes", re.compile(rf"\b(?:closer|nearer)\s+(?=(?:to\s+)?{_PERSON}\b)"), " nearest "),
     ("extremes", re.compile(rf"\b(?:farther|further)\s+(?:away\s+)?from\s+(?={_PERSON}\b)"), " farthest from "),
     ("extremes", re.compile(r"\b(?:farther|further)\s+away\b(?!\s+from)"), " farthest "),
@@ -115,7 +119,14 @@ _GLOSS = re.compile(
     rf"(?:(?:away\s+)?(?:from|to)\s+)?{_ME}(?:\s*,?\s*that\s+is)?\s*\)?(?=\s*(?:[-\u2014\u2013,;.!?]|$))")
 
 
+# "closest to you - to you, robot, I mean, not closest to me", "your left, not mine": whose view, said twice
+_NOT_MINE = re.compile(r"(?:\s*[-\u2014\u2013,;(]+\s*)(?:(?:to|from)\s+(?:you|u)\s*,?\s*(?:(?:robot|i\s+mean)\s*,?\s*)*)?"
+                       r"not\s+(?:(?:the\s+)?(?:closest|nearest|farthest|furthest|closer|nearer|farther|further)\s+)?"
+                       r"(?:(?:to|from)\s+)?(?:me|mine|my\s+(?:left|right))\b\s*\)?(?=\s*(?:[-\u2014\u2013,;:.!?]|$))")
+
+
 def _glosses(text: str) -> str:
+    text = _NOT_MINE.sub(" ", text)
     return _GLOSS.sub(lambda m: " " if re.search(r"meaning|means|as\s+in|i\s+mean|that\s+is|being|from\s+where|[-\u2014(]",
                                                  m[0]) else m[0], text)  # "nearer to me" alone is a description
 

@@ -129,6 +129,17 @@ def test_stance_sentences(text, want):
     assert stance(text)[0] == want
 
 
+@pytest.mark.parametrize("text, gold", [
+    ("the block behind the green tower - behind meaning further away from me", 8),
+    ("the purple block just beyond the tower, behind as in further from where I stand", 8),
+    ("of the two red blocks, the one that's closer to you, robot - not to me", 2),
+    ("the nearest red block to you, robot", 2),
+])
+def test_glosses_and_whose_view_said_twice(grounder, porch, text, gold):
+    g = grounder.ground(text, porch)
+    assert g.referents == (gold,) and not g.ambiguous, g
+
+
 def test_member_superlative_is_offered_only_after_a_structure():
     assert member_superlative("the block of the row which is closest to you") == "the block closest to you in the row"
     assert member_superlative("the cube in the column that's farthest from me now") == \
@@ -142,6 +153,10 @@ def test_member_superlative_is_offered_only_after_a_structure():
     ("the one past it", "the one behind it"),
     ("the can most close to you", "the can closest to you"),
     ("the can more far from me", "the can farthest from me"),
+    ("the closest tower to you", "the tower closest to you"),
+    ("the cup behind the bowl - behind meaning further away from me", "the cup behind the bowl"),
+    ("the cup closest to you - to you, robot, i mean, not closest to me.", "the cup closest to you ."),
+    ("the cup nearer to me", "the cup nearest to me"),  # a comparison alone is a description, not a gloss
 ])
 def test_phrasing_of_chains_and_comparisons(text, want):
     assert rephrase(text)[0] == want
