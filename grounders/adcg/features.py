@@ -441,7 +441,7 @@ def container_features(w: Wording, c: Container, geo: Geometry, shape: dict[str,
     if w.container == c.type:
         f["c:lex_match"] = 1.0
     elif w.either_line and c.type == "column":
-        f["c:no_word"] = 1.0  # "the line" may be a column: no mismatch, but a row fits the word best
+        f["c:line_column"] = 1.0  # "the line" may be a column (the corpus calls either one a line)
     elif w.container:
         f["c:lex_mismatch"] = 1.0
     else:

@@ -27,7 +27,7 @@ KIND_SYNONYMS = {"block": [("block",), ("block",), ("cube",), ("box",)], "mug": 
 PLURALS = {"block": "blocks", "cube": "cubes", "box": "boxes", "mug": "mugs", "cup": "cups", "can": "cans",
            "tin": "tins", "bottle": "bottles", "bowl": "bowls", "ball": "balls", "duck": "ducks", "teddy": "teddies",
            "bear": "bears", "lego": "legos", "brick": "bricks"}
-CONTAINER_SYNONYMS = {"row": ["row", "row", "line"], "column": ["column"], "tower": ["tower", "tower", "stack", "pile"],
+CONTAINER_SYNONYMS = {"row": ["row", "row", "line"], "column": ["column", "column", "line"], "tower": ["tower", "tower", "stack", "pile"],
                       "group": ["group", "cluster", "bunch"]}
 NUMBERS = ["zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven", "twelve"]
 ORDINALS = ["", "first", "second", "third", "fourth", "fifth", "sixth", "seventh"]
@@ -195,8 +195,13 @@ class Realizer:
 
     def np_container(self, c: Container, allow_bare: bool = True) -> Tree | None:
         """'the row', 'the row of five blocks', 'the row of five', 'the row on the right', 'the right row of 5 blocks'."""
-        same = self.container_candidates(c.type)
-        word = leaf("NN", self.rng.choice(CONTAINER_SYNONYMS[c.type]))
+        said = self.rng.choice(CONTAINER_SYNONYMS[c.type])
+        word = leaf("NN", said)
+        # "line" runs either way (a row or a column in the person's view), so what makes the named one
+        # unique is weighed against every row and column.
+        either = said == "line"
+        same = [x for x in self.containers if x.type in ("row", "column")] if either else self.container_candidates(c.type)
+        mixed = len({x.type for x in same}) > 1
         gold = c.key()
         n = len(c.members)
         options = []
@@ -205,7 +210,7 @@ class Realizer:
         if sum(len(x.members) == n for x in same) == 1:
             options.append("of_n")
         kind = self.geo.obj[c.members[0]].kind
-        direction = self._container_direction(c, same)
+        direction = None if mixed else self._container_direction(c, same)  # "the middle line" reads a row's place
         if direction:
             options += ["region", "adj"]
         extent = self._container_extent(c, same)

@@ -127,13 +127,43 @@ def _acts(part: str) -> bool:
     return any(w in lx.ACTION_WORDS and w not in lx.CONTAINER_WORDS for w in part.split())
 
 
+# "the reds", "two blues": a colour said as a noun names things of that colour
+_COLOR_PLURAL = re.compile(rf"\b({_WORDS(lx.COLOR_WORDS)})s\b")
+_NUMBER = r"(?:two|three|four|five|both|pair|couple|2|3|4|5)"
+# "the 2 touching ones", "those three red blocks", "the pair of blues that touch": a few things said first
+_FEW = re.compile(rf"^(?:(?:so|and|now|ok|okay)\s+)?(?:the|those|these)\s+(?:{_NUMBER}\s+)(?:of\s+)?(?:[\w-]+\s+){{0,3}}?"
+                  rf"(?:{_WORDS(lx.PLURAL_NOUNS)}|touching)\b(?:\s+(?:touching|that\s+touch|that\s+are\s+touching)\b)?"
+                  r"(?:\s+(?:at|on|in|near|by)\s+.*)?$")
+# then the one of them to take: "get the right one (of those)", "grab the left block"
+_ONE_OF = re.compile(r"\bthe\s+((?:[\w-]+\s+){0,2}?)(one|block|cube|box)\b(\s+(?:of|from|among)\s+(?:those|them|these|the\s+two|the\s+pair)\b)?")
+
+
+def _one_of_few(parts: list[str]) -> str | None:
+    """'the 2 reds that touch .. get the right one of those' -> 'get the right one of the 2 red ones that touch':
+    a few things named in one part, then which of them to take in the last; None when the parts are no such pair.
+    Earlier parts that name no action (the row they sit in) are left out: the few already say which."""
+    parts = [touching(p) for p in parts]  # "that touch" says how they sit: no action
+    if len(parts) < 2 or any(_acts(p) for p in parts[:-1]):
+        return None
+    few, rest = parts[-2], parts[-1]
+    if not _FEW.match(few) or _CONTAINER_RE.search(few):
+        return None
+    one = _ONE_OF.search(rest)
+    if one is None or not one[1].strip() or rest[one.end():].strip():
+        return None  # "the right one": a member word is needed, and nothing may follow it
+    return rest[:one.start()] + f"the {one[1]}{one[2]} of {few}"
+
+
 def statement(text: str) -> str:
     """A sentence about a structure followed by what to take from it, as one description
     ('the red stack, 2nd block from bottom'; 'get the one in the middle of the blue line')."""
-    text = _partitive(_apposition(text))
+    text = _partitive(_apposition(_COLOR_PLURAL.sub(r"\1 ones", text)))
     parts = [p for p in _SEPARATOR.split(text.strip()) if p]
     if len(parts) < 2:
         return text
+    picked = _one_of_few(parts)
+    if picked is not None:
+        return picked
     introduced = _INTRODUCED.search(text)
     if introduced:  # "of the two towers, ... the taller one": the taller tower
         noun = _SINGULAR.get(introduced[1], introduced[1])
@@ -183,19 +213,20 @@ def _member_of_plural(m: re.Match) -> str:
 _TOUCH = re.compile(r"\b(?:(?:that|which)\s+(?:are\s+|is\s+)?(?:all\s+)?)?(?:(?:pushed|squished|squashed|packed|jammed|crammed|"
                     r"bunched|shoved|butted)\s+(?:right\s+)?(?:up\s+)?(?:together|against\s+each\s+other|against\s+one\s+another)"
                     r"|touching\s+(?:each\s+other|one\s+another)"
+                    r"|(?<=that\s)(?:are|is)\s+(?:all\s+)?touching|(?<=which\s)(?:are|is)\s+(?:all\s+)?touching"
                     r"|(?<=that\s)touch(?:es)?(?:\s+each\s+other|\s+one\s+another)?"
                     r"|(?<=which\s)touch(?:es)?(?:\s+each\s+other|\s+one\s+another)?)\b"
                     r"(?:\s+so\s+(?:that\s+)?they\s+touch)?")
-_TOUCHING_AFTER = re.compile(rf"\bthe\s+((?:(?:two|three|four|2|3|4)\s+)?(?:[\w-]+\s+){{0,2}}?(?:{_KIND}))\s+touching\b")
+_TOUCHING_AFTER = re.compile(rf"\b(the|those|these)\s+((?:(?:two|three|four|2|3|4)\s+)?(?:[\w-]+\s+){{0,2}}?(?:{_KIND}))\s+touching\b")
 
 
 def touching(text: str) -> str:
     """Ways of saying blocks touch, as one word before the noun: 'the two blue ones pushed together'
     -> 'the two touching blue ones'; 'the blocks that touch' -> 'the touching blocks'."""
     text = _TOUCH.sub("touching", text)
-    text = re.sub(r"\b(the\s+(?:two|three|four|2|3|4))\s+touching\b(?!\s+[\w-]*(?:s|ones)\b)", r"\1 touching ones", text)
-    return _TOUCHING_AFTER.sub(lambda m: "the touching " + m[1] if not re.match(r"(?:two|three|four|2|3|4)\s", m[1])
-                               else "the " + m[1].split(maxsplit=1)[0] + " touching " + m[1].split(maxsplit=1)[1], text)
+    text = re.sub(r"\b(the\s+(?:two|three|four|2|3|4))\s+touching\b(?!\s+(?:[\w-]+\s+){0,2}?[\w-]*(?:s|ones)\b)", r"\1 touching ones", text)
+    return _TOUCHING_AFTER.sub(lambda m: f"{m[1]} touching {m[2]}" if not re.match(r"(?:two|three|four|2|3|4)\s", m[2])
+                               else f"{m[1]} " + m[2].split(maxsplit=1)[0] + " touching " + m[2].split(maxsplit=1)[1], text)
 
 
 # "the one squeezed in the middle", "the block sitting at the end": how it sits, then where

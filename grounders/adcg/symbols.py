@@ -326,7 +326,8 @@ def _median_gap(geo: Geometry, members: Sequence[int]) -> float:
 
 
 def _split_at_wide_gap(geo: Geometry, members: tuple[int, ...]) -> list[tuple[int, ...]]:
-    """The two runs either side of a gap much wider than the rest (a stray that lined up)."""
+    """The runs either side of a gap much wider than the rest (a stray that lined up), split again
+    while one is left: a row of five with two tower bases lined up past its end is the row of five."""
     if len(members) < 3:
         return []
     gaps = [geo.face_gap(a, b) for a, b in zip(members, members[1:])]
@@ -334,7 +335,8 @@ def _split_at_wide_gap(geo: Geometry, members: tuple[int, ...]) -> list[tuple[in
     rest = sorted(gaps[:k] + gaps[k + 1:])
     if not _wide(gaps[k], rest[len(rest) // 2]):
         return []
-    return [run for run in (members[:k + 1], members[k + 1:]) if len(run) >= 2]
+    runs = [run for run in (members[:k + 1], members[k + 1:]) if len(run) >= 2]
+    return runs + [part for run in runs for part in _split_at_wide_gap(geo, run)]
 
 
 def regular(geo: Geometry, members: tuple[int, ...]) -> bool:

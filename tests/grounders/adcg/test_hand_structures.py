@@ -98,3 +98,38 @@ def test_top_row_is_the_far_row_for_a_person_facing_the_table(adcg):
     near = set(adcg.ground("point at the bottom row", scene).referents)
     assert far == {1, 2, 3} and near == {4, 5, 6}  # x grows toward a user in front
     assert adcg.ground("pick up the upper left block", scene).referents == (3,)
+
+
+def _line_and_pair_scene():
+    """A person at the robot's left: to them a wobbly green line running toward them is a column, a
+    red line across their view a row; two yellow blocks touch and a third stands apart."""
+    objs = [_block(k + 1, x, y, color="green")
+            for k, (x, y) in enumerate([(0.45, -0.12), (0.458, -0.06), (0.452, 0.005), (0.466, 0.06), (0.475, 0.125)])]
+    objs += [_block(6 + k, 0.38 + 0.062 * k, -0.30, color="red") for k in range(3)]
+    objs += [_block(9, 0.66, -0.05, color="yellow"), _block(10, 0.7115, -0.05, color="yellow"),
+             _block(11, 0.64, 0.10, color="yellow")]
+    return scene_from_dict({"version": 1, "user": "left", "objects": objs})
+
+
+@pytest.mark.parametrize("text,gold", [
+    # "line" names a column as well as a row: the colour says which line
+    ("take the middle block of the green line", 3),
+    ("pick up the nearest block in the green line", 5),
+    ("the red line, the block on its left end", 8),
+    # a few things named first, then which of them to take
+    ("the two yellows that are touching - grab the right one", 9),
+    ("those 2 yellow blocks that touch; take the left one of them", 10),
+])
+def test_a_line_either_way_and_one_of_a_touching_pair(adcg, text, gold):
+    g = adcg.ground(text, _line_and_pair_scene())
+    assert g.referents == (gold,) and not g.ambiguous, (text, g.referents, g.reason, g.notes)
+
+
+def test_a_row_with_two_tower_bases_lined_up_past_its_end_is_the_row_alone():
+    """Four touching-ish blocks in a row, then 7 cm on a two-block tower and 8 cm on another: the
+    wide gaps split the line twice, so the row of four is proposed and well formed."""
+    objs = [_block(k + 1, 0.45, 0.20 - 0.057 * k, color="blue") for k in range(4)]
+    objs += [_block(5, 0.452, 0.20 - 0.057 * 3 - 0.12), _block(6, 0.452, 0.20 - 0.057 * 3 - 0.12, 0.075),
+             _block(7, 0.448, 0.20 - 0.057 * 3 - 0.25), _block(8, 0.448, 0.20 - 0.057 * 3 - 0.25, 0.075)]
+    geo = Geometry(scene_from_dict({"version": 1, "user": "front", "objects": objs}))
+    assert [str(c) for c in geo.well_formed("row")] == ["row(4,3,2,1)"]  # left to right as the person sees it

@@ -80,6 +80,11 @@ def test_plain_forms(said, plain):
     ("of the two towers, go to the short one and take its top block", "take the top block of the short tower"),
     ("there are two rows here. from the longer one, take the left block", "from the longer row , take the left block"),
     ("pick up the red block, then put it on the tower", "pick up the red block, then put it on the tower"),
+    # a few things named first, then which of them to take
+    ("the three greens in a bunch -- grab the middle one", "the three green ones in a bunch -- grab the middle one"),
+    ("those two yellows that are touching; take the left one", "take the left one of those two touching yellow ones"),
+    ("the 2 blocks that touch, i want the far one of them", "i want the far one of the 2 touching blocks"),
+    ("the two purple blocks, then put it on the tower", "the two purple blocks, then put it on the tower"),
 ])
 def test_a_sentence_about_a_structure_then_its_member(said, plain):
     assert structure_words.statement(said) == plain
