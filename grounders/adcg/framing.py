@@ -197,7 +197,7 @@ def _set_first(parts: list[str]) -> list[str]:
         return parts
     m = _SET.match(parts[0])
     member = re.sub(r"^the\s+", "", parts[1])
-    if m is None or not _POSITION.match(member) or _has(_CONTAINER, member):
+    if m is None or _has(_CONTAINER, parts[0]) or not _POSITION.match(member) or _has(_CONTAINER, member):
         return parts
     noun = f"{m[1]}{lx.KIND_WORDS[m[2]]}"
     if re.search(r"\bone\b", member):  # "the red blocks, the last one" -> "the last red block"

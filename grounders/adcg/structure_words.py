@@ -154,10 +154,17 @@ def _one_of_few(parts: list[str]) -> str | None:
     return rest[:one.start()] + f"the {one[1]}{one[2]} of {few}"
 
 
+# "from the shortest stack take the top block": the structure, then the command, with no comma between
+_FROM_THEN_VERB = re.compile(rf"^((?:from|in|out\s+of|of)\s+(?:the|that|this)\s+(?:[\w-]+\s+){{0,3}}?(?:{_CONTAINER})"
+                             rf"(?:\s+of\s+(?:\w+\s+)?(?:{_KIND}|\d+|two|three|four|five|six))?)\s+"
+                             r"((?:please\s+)?(?:take|grab|get|pick|lift|remove|give|hand|point|show)\b.*)$")
+
+
 def statement(text: str) -> str:
     """A sentence about a structure followed by what to take from it, as one description
     ('the red stack, 2nd block from bottom'; 'get the one in the middle of the blue line')."""
     text = _partitive(_apposition(_COLOR_PLURAL.sub(r"\1 ones", text)))
+    text = _FROM_THEN_VERB.sub(r"\1 , \2", text)
     parts = [p for p in _SEPARATOR.split(text.strip()) if p]
     if len(parts) < 2:
         return text

@@ -116,6 +116,8 @@ def _line_and_pair_scene():
     ("take the middle block of the green line", 3),
     ("pick up the nearest block in the green line", 5),
     ("the red line, the block on its left end", 8),
+    ("from the green line take the nearest block", 5),  # the structure, then the command, no comma
+    ("the red line of three blocks, the middle one", 7),  # a line "of three blocks" is no set of blocks
     # a few things named first, then which of them to take
     ("the two yellows that are touching - grab the right one", 9),
     ("those 2 yellow blocks that touch; take the left one of them", 10),

@@ -80,6 +80,7 @@ def test_plain_forms(said, plain):
     ("of the two towers, go to the short one and take its top block", "take the top block of the short tower"),
     ("there are two rows here. from the longer one, take the left block", "from the longer row , take the left block"),
     ("pick up the red block, then put it on the tower", "pick up the red block, then put it on the tower"),
+    ("out of the short stack grab the top one", "out of the short stack , grab the top one"),
     # a few things named first, then which of them to take
     ("the three greens in a bunch -- grab the middle one", "the three green ones in a bunch -- grab the middle one"),
     ("those two yellows that are touching; take the left one", "take the left one of those two touching yellow ones"),
