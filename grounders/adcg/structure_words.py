@@ -227,10 +227,17 @@ _TOUCH = re.compile(r"\b(?:(?:that|which)\s+(?:are\s+|is\s+)?(?:all\s+)?)?(?:(?:
 _TOUCHING_AFTER = re.compile(rf"\b(the|those|these)\s+((?:(?:two|three|four|2|3|4)\s+)?(?:[\w-]+\s+){{0,2}}?(?:{_KIND}))\s+touching\b")
 
 
+# "the two blocks in the long row touching" (what _TOUCH makes of "... that touch each other"): the
+# clause said after the structure still says which blocks
+_TOUCHING_TRAIL = re.compile(rf"\b(the|those|these)\s+((?:two|three|four|2|3|4)\s+)?((?:[\w-]+\s+){{0,2}}?(?:{_KIND}))\s+"
+                             rf"((?:in|of|from|on)\s+(?:the\s+)?(?:[\w-]+\s+){{0,3}}?(?:{_CONTAINER}))\s+touching\b")
+
+
 def touching(text: str) -> str:
     """Ways of saying blocks touch, as one word before the noun: 'the two blue ones pushed together'
     -> 'the two touching blue ones'; 'the blocks that touch' -> 'the touching blocks'."""
     text = _TOUCH.sub("touching", text)
+    text = _TOUCHING_TRAIL.sub(lambda m: f"{m[1]} {m[2] or ''}touching {m[3]} {m[4]}", text)
     text = re.sub(r"\b(the\s+(?:two|three|four|2|3|4))\s+touching\b(?!\s+(?:[\w-]+\s+){0,2}?[\w-]*(?:s|ones)\b)", r"\1 touching ones", text)
     return _TOUCHING_AFTER.sub(lambda m: f"{m[1]} touching {m[2]}" if not re.match(r"(?:two|three|four|2|3|4)\s", m[2])
                                else f"{m[1]} " + m[2].split(maxsplit=1)[0] + " touching " + m[2].split(maxsplit=1)[1], text)

@@ -121,10 +121,12 @@ def _line_and_pair_scene():
     # a few things named first, then which of them to take
     ("the two yellows that are touching - grab the right one", 9),
     ("those 2 yellow blocks that touch; take the left one of them", 10),
+    ("point at the two blocks of the yellow row that touch each other", None),  # the clause after the row
 ])
 def test_a_line_either_way_and_one_of_a_touching_pair(adcg, text, gold):
     g = adcg.ground(text, _line_and_pair_scene())
-    assert g.referents == (gold,) and not g.ambiguous, (text, g.referents, g.reason, g.notes)
+    want = (9, 10) if gold is None else (gold,)
+    assert tuple(sorted(g.referents)) == want and not g.ambiguous, (text, g.referents, g.reason, g.notes)
 
 
 def test_a_row_with_two_tower_bases_lined_up_past_its_end_is_the_row_alone():
