@@ -154,6 +154,24 @@ def _one_of_few(parts: list[str]) -> str | None:
     return rest[:one.start()] + f"the {one[1]}{one[2]} of {few}"
 
 
+# "the tower more high", "the most close block": a comparison said with more / most, as one word
+_GRADED = {"high": ("higher", "highest"), "tall": ("taller", "tallest"), "long": ("longer", "longest"),
+           "short": ("shorter", "shortest"), "big": ("bigger", "biggest"), "small": ("smaller", "smallest"),
+           "far": ("farther", "farthest"), "close": ("closer", "closest"), "near": ("nearer", "nearest"),
+           "low": ("lower", "lowest")}
+_MORE = re.compile(rf"\b(more|most)\s+({_WORDS(_GRADED)})\b")
+# "the tower higher" (what _MORE makes of "the tower more high"): the comparison before its noun
+_AFTER_NOUN = re.compile(rf"\b(the|a)\s+((?:[\w-]+\s+){{0,2}}?)({_CONTAINER}|{_KIND})\s+"
+                         rf"({_WORDS({f for pair in _GRADED.values() for f in pair})})\b(?!\s+(?:than|from|to|away)\b)")
+
+
+def graded(text: str) -> str:
+    """'the top block of the tower more high' -> 'the top block of the higher tower'; 'the one most close
+    to me' -> 'the one closest to me'."""
+    text = _MORE.sub(lambda m: _GRADED[m[2]][m[1] == "most"], text)
+    return _AFTER_NOUN.sub(lambda m: f"{m[1]} {m[4]} {m[2]}{m[3]}", text)
+
+
 # "from the shortest stack take the top block": the structure, then the command, with no comma between
 _FROM_THEN_VERB = re.compile(rf"^((?:from|in|out\s+of|of)\s+(?:the|that|this)\s+(?:[\w-]+\s+){{0,3}}?(?:{_CONTAINER})"
                              rf"(?:\s+of\s+(?:\w+\s+)?(?:{_KIND}|\d+|two|three|four|five|six))?)\s+"
@@ -163,7 +181,7 @@ _FROM_THEN_VERB = re.compile(rf"^((?:from|in|out\s+of|of)\s+(?:the|that|this)\s+
 def statement(text: str) -> str:
     """A sentence about a structure followed by what to take from it, as one description
     ('the red stack, 2nd block from bottom'; 'get the one in the middle of the blue line')."""
-    text = _partitive(_apposition(_COLOR_PLURAL.sub(r"\1 ones", text)))
+    text = _partitive(_apposition(graded(_COLOR_PLURAL.sub(r"\1 ones", text))))
     text = _FROM_THEN_VERB.sub(r"\1 , \2", text)
     parts = [p for p in _SEPARATOR.split(text.strip()) if p]
     if len(parts) < 2:
@@ -288,4 +306,4 @@ def _part(m: re.Match) -> str:
     return f"{before}the {word} one {m[4]} " + ("" if m[5] else "the ")
 
 
-__all__ = ["plain", "statement", "touching"]
+__all__ = ["plain", "statement", "touching", "graded"]

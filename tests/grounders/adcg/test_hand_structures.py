@@ -81,6 +81,9 @@ CASES = [
     ("pick up the bottom block of the short tower", 16),
     ("pick up the purple block in the middle of the long line", 4),
     ("the middle block in the row of blocks", 4),
+    # a comparison said with more / most, before or after its noun
+    ("take the top of the stack more short", 17),
+    ("the bottom block of the most tall tower", 12),
 ]
 
 
