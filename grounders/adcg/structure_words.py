@@ -142,7 +142,7 @@ def _one_of_few(parts: list[str]) -> str | None:
     """'the 2 reds that touch .. get the right one of those' -> 'get the right one of the 2 red ones that touch':
     a few things named in one part, then which of them to take in the last; None when the parts are no such pair.
     Earlier parts that name no action (the row they sit in) are left out: the few already say which."""
-    parts = [touching(p) for p in parts]  # "that touch" says how they sit: no action
+    parts = [touching(_COLOR_PLURAL.sub(r"\1 ones", p)) for p in parts]  # "that touch" says how they sit: no action
     if len(parts) < 2 or any(_acts(p) for p in parts[:-1]):
         return None
     few, rest = parts[-2], parts[-1]
@@ -181,7 +181,7 @@ _FROM_THEN_VERB = re.compile(rf"^((?:from|in|out\s+of|of)\s+(?:the|that|this)\s+
 def statement(text: str) -> str:
     """A sentence about a structure followed by what to take from it, as one description
     ('the red stack, 2nd block from bottom'; 'get the one in the middle of the blue line')."""
-    text = _partitive(_apposition(graded(_COLOR_PLURAL.sub(r"\1 ones", text))))
+    text = _partitive(_apposition(graded(text)))
     text = _FROM_THEN_VERB.sub(r"\1 , \2", text)
     parts = [p for p in _SEPARATOR.split(text.strip()) if p]
     if len(parts) < 2:

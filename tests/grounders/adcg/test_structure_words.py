@@ -85,7 +85,7 @@ def test_plain_forms(said, plain):
     ("the one most near to me", "the one nearest to me"),
     ("the mug more far from the bowl", "the mug farther from the bowl"),  # "from" follows: it stays after
     # a few things named first, then which of them to take
-    ("the three greens in a bunch -- grab the middle one", "the three green ones in a bunch -- grab the middle one"),
+    ("the three greens in a bunch -- grab the middle one", "the three greens in a bunch -- grab the middle one"),
     ("those two yellows that are touching; take the left one", "take the left one of those two touching yellow ones"),
     ("the 2 blocks that touch, i want the far one of them", "i want the far one of the 2 touching blocks"),
     ("the two purple blocks, then put it on the tower", "the two purple blocks, then put it on the tower"),
