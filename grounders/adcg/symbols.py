@@ -102,9 +102,16 @@ class Geometry:
     def well_formed_one(self, c: Container) -> bool:
         """A structure a person would name: a line that lines up with no wide gap; two blocks farther
         apart than LINE_PAIR_GAP are two strays, no "short row"."""
-        if c.type in ("row", "column") and len(c.members) == 2 and self.face_gap(*c.members) > LINE_PAIR_GAP:
+        if c.type in ("row", "column") and len(c.members) == 2 and (
+                self.face_gap(*c.members) > LINE_PAIR_GAP or self._in_cluster(c.members)):
             return False
         return c.type not in ("row", "column") or (line_fit(self, c.type, c.members) and regular(self, c.members))
+
+    def _in_cluster(self, pair: Sequence[int]) -> bool:
+        """Whether a third object on the table stands as close to the pair as a group member would: two
+        blocks of a triangle of three are a corner of that clump, no "short row"."""
+        near = (self.links["group"][pair[0]] | self.links["group"][pair[1]]) & self.ground_mask & ~self.mask(pair)
+        return bool(near)
 
     def spacing(self, c: Container) -> float:
         """A container's typical room between members (metres): the median face gap between line

@@ -140,3 +140,12 @@ def test_a_row_with_two_tower_bases_lined_up_past_its_end_is_the_row_alone():
              _block(7, 0.448, 0.20 - 0.057 * 3 - 0.25), _block(8, 0.448, 0.20 - 0.057 * 3 - 0.25, 0.075)]
     geo = Geometry(scene_from_dict({"version": 1, "user": "front", "objects": objs}))
     assert [str(c) for c in geo.well_formed("row")] == ["row(4,3,2,1)"]  # left to right as the person sees it
+
+
+def test_two_corners_of_a_clump_of_three_are_no_short_row():
+    """Three blocks in a little triangle: any two of them line up, but a person sees one clump."""
+    objs = [_block(1, 0.50, 0.10), _block(2, 0.50, 0.04), _block(3, 0.555, 0.07)]
+    objs += [_block(4 + k, 0.35, -0.05 - 0.056 * k, color="blue") for k in range(3)]
+    geo = Geometry(scene_from_dict({"version": 1, "user": "front", "objects": objs}))
+    assert [str(c) for c in geo.well_formed("row")] == ["row(6,5,4)"]
+    assert {frozenset(c.members) for c in geo.well_formed("group")} == {frozenset({1, 2, 3}), frozenset({4, 5, 6})}
