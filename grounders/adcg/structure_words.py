@@ -114,7 +114,7 @@ _OF_IT = re.compile(r"\b(of|in|on|from|off)\s+(?:it|that|them|those|this)\b")
 _ITS = re.compile(r"\bits\s+((?:[\w-]+\s+){0,2}(?:end|top|bottom|middle|centre|center|block|cube|one|side))\b")
 _GO_TO = re.compile(r"^(?:(?:then|now|so|and)\s+)?(?:go|look|move|turn)\s+(?:over\s+)?(?:to|at)\s+(.+?)\s+(?:and\s+)?(?:then\s+)?"
                     r"(?=(?:take|grab|pick|get|lift|remove|point|touch)\b)(.*)$")
-_INTRODUCED = re.compile(rf"\b(?:there\s+(?:are|is|'re)|of|from|among)\s+(?:the\s+)?(?:two|three|four|2|3|4|some)\s+({_PLURAL_CONTAINER})\b")
+_INTRODUCED = re.compile(rf"(?:^|\b(?:there\s+(?:are|is|'re)|of|from|among)\s+)(?:the\s+)?(?:two|three|four|2|3|4|some)\s+({_PLURAL_CONTAINER})\b")
 _BARE_EXTENT = re.compile(rf"\bthe\s+({_EXTENT})(?:\s+one|\s+of\s+(?:the\s+)?(?:two|three|four|2|3|4|them|those))\b")
 
 

@@ -81,6 +81,9 @@ def test_plain_forms(said, plain):
     ("there are two rows here. from the longer one, take the left block", "from the longer row , take the left block"),
     ("pick up the red block, then put it on the tower", "pick up the red block, then put it on the tower"),
     ("out of the short stack grab the top one", "out of the short stack , grab the top one"),
+    # the structures introduced first with no 'there are' (what reframe leaves of it)
+    ("the two stacks over by the mug, from the shorter of the two, take the top block",
+     "from the shorter stack , take the top block"),
     ("the middle cube of the line more long", "the middle cube of the longer line"),
     ("the one most near to me", "the one nearest to me"),
     ("the mug more far from the bowl", "the mug farther from the bowl"),  # "from" follows: it stays after
