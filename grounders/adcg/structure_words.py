@@ -184,6 +184,9 @@ def statement(text: str) -> str:
     text = _partitive(_apposition(graded(text)))
     text = _FROM_THEN_VERB.sub(r"\1 , \2", text)
     parts = [p for p in _SEPARATOR.split(text.strip()) if p]
+    if len(parts) == 1 and _GO_TO.match(parts[0]):  # "go to the longer line and take its middle block"
+        go = _GO_TO.match(parts[0])
+        parts = [go[1], go[2]]
     if len(parts) < 2:
         return text
     picked = _one_of_few(parts)

@@ -81,6 +81,8 @@ def test_plain_forms(said, plain):
     ("there are two rows here. from the longer one, take the left block", "from the longer row , take the left block"),
     ("pick up the red block, then put it on the tower", "pick up the red block, then put it on the tower"),
     ("out of the short stack grab the top one", "out of the short stack , grab the top one"),
+    ("go over to the taller stack and grab its bottom block", "grab the bottom block of the taller stack"),
+    ("look at the mug and take the red block", "look at the mug and take the red block"),
     # the structures introduced first with no 'there are' (what reframe leaves of it)
     ("the two stacks over by the mug, from the shorter of the two, take the top block",
      "from the shorter stack , take the top block"),
