@@ -165,6 +165,12 @@ _AFTER_NOUN = re.compile(rf"\b(the|a)\s+((?:[\w-]+\s+){{0,2}}?)({_CONTAINER}|{_K
                          rf"({_WORDS({f for pair in _GRADED.values() for f in pair})})\b(?!\s+(?:than|from|to|away)\b)")
 
 
+# "get the middle 1", "the far left 1": the digit stands for "one" after a place word (after a noun,
+# "block 1", it is a label)
+_ONE_DIGIT = re.compile(r"\b(the\s+(?:very\s+|far\s+)?(?:middle|left|right|leftmost|rightmost|top|bottom|last|first|near|far|"
+                        r"nearest|farthest|furthest|closest|front|back|other|centre|center|end|upper|lower)\s+)1\b(?![.\d])")
+
+
 def graded(text: str) -> str:
     """'the top block of the tower more high' -> 'the top block of the higher tower'; 'the one most close
     to me' -> 'the one closest to me'."""
@@ -181,7 +187,7 @@ _FROM_THEN_VERB = re.compile(rf"^((?:from|in|out\s+of|of)\s+(?:the|that|this)\s+
 def statement(text: str) -> str:
     """A sentence about a structure followed by what to take from it, as one description
     ('the red stack, 2nd block from bottom'; 'get the one in the middle of the blue line')."""
-    text = _partitive(_apposition(graded(text)))
+    text = _partitive(_apposition(graded(_ONE_DIGIT.sub(r"\1one", text))))
     text = _FROM_THEN_VERB.sub(r"\1 , \2", text)
     parts = [p for p in _SEPARATOR.split(text.strip()) if p]
     if len(parts) == 1 and _GO_TO.match(parts[0]):  # "go to the longer line and take its middle block"

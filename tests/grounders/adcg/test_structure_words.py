@@ -82,6 +82,8 @@ def test_plain_forms(said, plain):
     ("pick up the red block, then put it on the tower", "pick up the red block, then put it on the tower"),
     ("out of the short stack grab the top one", "out of the short stack , grab the top one"),
     ("go over to the taller stack and grab its bottom block", "grab the bottom block of the taller stack"),
+    ("the green stack, grab the top 1", "the green stack, grab the top one"),
+    ("take block 1", "take block 1"),
     ("look at the mug and take the red block", "look at the mug and take the red block"),
     # the structures introduced first with no 'there are' (what reframe leaves of it)
     ("the two stacks over by the mug, from the shorter of the two, take the top block",
