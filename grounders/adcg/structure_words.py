@@ -181,7 +181,7 @@ def graded(text: str) -> str:
 # "from the shortest stack take the top block": the structure, then the command, with no comma between
 _FROM_THEN_VERB = re.compile(rf"^((?:from|in|out\s+of|of)\s+(?:the|that|this)\s+(?:[\w-]+\s+){{0,3}}?(?:{_CONTAINER})"
                              rf"(?:\s+of\s+(?:\w+\s+)?(?:{_KIND}|\d+|two|three|four|five|six))?)\s+"
-                             r"((?:please\s+)?(?:take|grab|get|pick|lift|remove|give|hand|point|show)\b.*)$")
+                             r"((?:please\s+)?(?:take|grab|get|pick|lift|remove|give|hand|point|show)\b.*|the\s+\S.*)$")
 
 
 def statement(text: str) -> str:
@@ -214,7 +214,8 @@ def statement(text: str) -> str:
         m = re.match(r"(.*)()", parts[0])  # the structure named alone, then "its" / "of it"
     if m is None or any(w in lx.ACTION_WORDS for w in m[1].split() if w not in lx.CONTAINER_WORDS) or len(parts) < 2:
         return " , ".join(parts) if introduced and parts else text
-    structure = m[1] if m[1].startswith(("the ", "that ", "this ")) else f"the {m[1]}"
+    named = re.sub(r"^(?:from|in|out\s+of|of)\s+", "", m[1])  # "from the red line, the block at its end"
+    structure = named if named.startswith(("the ", "that ", "this ")) else f"the {named}"
     rest = " , ".join(parts[1:])
     go = _GO_TO.match(rest)
     if go:
@@ -244,10 +245,11 @@ def _member_of_plural(m: re.Match) -> str:
 
 
 # "pushed together", "squished up against each other", "that touch" -> "touching"
-_TOUCH = re.compile(r"\b(?:(?:that|which)\s+(?:are\s+|is\s+)?(?:all\s+)?)?(?:(?:pushed|squished|squashed|packed|jammed|crammed|"
+_TOUCH = re.compile(r"\b(?:(?:that|which|who)\s+(?:are\s+|is\s+)?(?:all\s+)?)?(?:(?:pushed|squished|squashed|packed|jammed|crammed|"
                     r"bunched|shoved|butted)\s+(?:right\s+)?(?:up\s+)?(?:together|against\s+each\s+other|against\s+one\s+another)"
-                    r"|touching\s+(?:each\s+other|one\s+another)"
+                    r"|touching\s+(?:each\s+others?|one\s+another)"
                     r"|(?<=that\s)(?:are|is)\s+(?:all\s+)?touching|(?<=which\s)(?:are|is)\s+(?:all\s+)?touching"
+                    r"|(?<=who\s)(?:are|is)\s+(?:all\s+)?touching"
                     r"|(?<=that\s)touch(?:es)?(?:\s+each\s+other|\s+one\s+another)?"
                     r"|(?<=which\s)touch(?:es)?(?:\s+each\s+other|\s+one\s+another)?)\b"
                     r"(?:\s+so\s+(?:that\s+)?they\s+touch)?")

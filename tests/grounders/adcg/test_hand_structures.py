@@ -125,6 +125,7 @@ def _line_and_pair_scene():
     ("the two yellows that are touching - grab the right one", 9),
     ("those 2 yellow blocks that touch; take the left one of them", 10),
     ("point at the two blocks of the yellow row that touch each other", None),  # the clause after the row
+    ("show me the two blocks in the yellow row who are touching each others", None),
 ])
 def test_a_line_either_way_and_one_of_a_touching_pair(adcg, text, gold):
     g = adcg.ground(text, _line_and_pair_scene())

@@ -84,6 +84,8 @@ def test_plain_forms(said, plain):
     ("go over to the taller stack and grab its bottom block", "grab the bottom block of the taller stack"),
     ("the green stack, grab the top 1", "the green stack, grab the top one"),
     ("take block 1", "take block 1"),
+    ("from the tall stack the bottom one", "from the tall stack , the bottom one"),
+    ("out of the blue line the block at its near end", "the block at the near end of the blue line"),
     ("look at the mug and take the red block", "look at the mug and take the red block"),
     # the structures introduced first with no 'there are' (what reframe leaves of it)
     ("the two stacks over by the mug, from the shorter of the two, take the top block",
