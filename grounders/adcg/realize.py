@@ -27,8 +27,8 @@ KIND_SYNONYMS = {"block": [("block",), ("block",), ("cube",), ("box",)], "mug": 
 PLURALS = {"block": "blocks", "cube": "cubes", "box": "boxes", "mug": "mugs", "cup": "cups", "can": "cans",
            "tin": "tins", "bottle": "bottles", "bowl": "bowls", "ball": "balls", "duck": "ducks", "teddy": "teddies",
            "bear": "bears", "lego": "legos", "brick": "bricks"}
-CONTAINER_SYNONYMS = {"row": ["row", "row", "line"], "column": ["column", "column", "line"], "tower": ["tower", "tower", "stack", "pile"],
-                      "group": ["group", "cluster", "bunch"]}
+CONTAINER_SYNONYMS = {"row": ["row", "row", "line"], "column": ["column", "column", "line"],
+                      "tower": ["tower", "tower", "stack", "pile"], "group": ["group", "cluster", "bunch"]}
 NUMBERS = ["zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven", "twelve"]
 ORDINALS = ["", "first", "second", "third", "fourth", "fifth", "sixth", "seventh"]
 ORDINAL_DIGITS = ["", "1st", "2nd", "3rd", "4th", "5th", "6th", "7th"]

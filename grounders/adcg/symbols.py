@@ -101,7 +101,7 @@ class Geometry:
 
     def well_formed_one(self, c: Container) -> bool:
         """A structure a person would name: a line that lines up with no wide gap; two blocks farther
-        apart than LINE_PAIR_GAP are two strays, no "short row"."""
+        apart than LINE_PAIR_GAP, or two corners of a clump, are no "short row"."""
         if c.type in ("row", "column") and len(c.members) == 2 and (
                 self.face_gap(*c.members) > LINE_PAIR_GAP or self._in_cluster(c.members)):
             return False
