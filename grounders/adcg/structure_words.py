@@ -114,7 +114,7 @@ _OF_IT = re.compile(r"\b(of|in|on|from|off)\s+(?:it|that|them|those|this)\b")
 _ITS = re.compile(r"\bits\s+((?:[\w-]+\s+){0,2}(?:end|top|bottom|middle|centre|center|block|cube|one|side))\b")
 _GO_TO = re.compile(r"^(?:(?:then|now|so|and)\s+)?(?:go|look|move|turn)\s+(?:over\s+)?(?:to|at)\s+(.+?)\s+(?:and\s+)?(?:then\s+)?"
                     r"(?=(?:take|grab|pick|get|lift|remove|point|touch)\b)(.*)$")
-_INTRODUCED = re.compile(rf"\b(?:there\s+(?:are|is|'re)|of|from|among)\s+(?:the\s+)?(?:two|three|four|2|3|4|some)\s+({_PLURAL_CONTAINER})\b")
+_INTRODUCED = re.compile(rf"(?:^|\b(?:there\s+(?:are|is|'re)|of|from|among)\s+)(?:the\s+)?(?:two|three|four|2|3|4|some)\s+({_PLURAL_CONTAINER})\b")
 _BARE_EXTENT = re.compile(rf"\bthe\s+({_EXTENT})(?:\s+one|\s+of\s+(?:the\s+)?(?:two|three|four|2|3|4|them|those))\b")
 
 
@@ -127,13 +127,77 @@ def _acts(part: str) -> bool:
     return any(w in lx.ACTION_WORDS and w not in lx.CONTAINER_WORDS for w in part.split())
 
 
+# "the reds", "two blues": a colour said as a noun names things of that colour
+_COLOR_PLURAL = re.compile(rf"\b({_WORDS(lx.COLOR_WORDS)})s\b")
+_NUMBER = r"(?:two|three|four|five|both|pair|couple|2|3|4|5)"
+# "the 2 touching ones", "those three red blocks", "the pair of blues that touch": a few things said first
+_FEW = re.compile(rf"^(?:(?:so|and|now|ok|okay)\s+)?(?:the|those|these)\s+(?:{_NUMBER}\s+)(?:of\s+)?(?:[\w-]+\s+){{0,3}}?"
+                  rf"(?:{_WORDS(lx.PLURAL_NOUNS)}|touching)\b(?:\s+(?:touching|that\s+touch|that\s+are\s+touching)\b)?"
+                  r"(?:\s+(?:at|on|in|near|by)\s+.*)?$")
+# then the one of them to take: "get the right one (of those)", "grab the left block"
+_ONE_OF = re.compile(r"\bthe\s+((?:[\w-]+\s+){0,2}?)(one|block|cube|box)\b(\s+(?:of|from|among)\s+(?:those|them|these|the\s+two|the\s+pair)\b)?")
+
+
+def _one_of_few(parts: list[str]) -> str | None:
+    """'the 2 reds that touch .. get the right one of those' -> 'get the right one of the 2 red ones that touch':
+    a few things named in one part, then which of them to take in the last; None when the parts are no such pair.
+    Earlier parts that name no action (the row they sit in) are left out: the few already say which."""
+    parts = [touching(_COLOR_PLURAL.sub(r"\1 ones", p)) for p in parts]  # "that touch" says how they sit: no action
+    if len(parts) < 2 or any(_acts(p) for p in parts[:-1]):
+        return None
+    few, rest = parts[-2], parts[-1]
+    if not _FEW.match(few) or _CONTAINER_RE.search(few):
+        return None
+    one = _ONE_OF.search(rest)
+    if one is None or not one[1].strip() or rest[one.end():].strip():
+        return None  # "the right one": a member word is needed, and nothing may follow it
+    return rest[:one.start()] + f"the {one[1]}{one[2]} of {few}"
+
+
+# "the tower more high", "the most close block": a comparison said with more / most, as one word
+_GRADED = {"high": ("higher", "highest"), "tall": ("taller", "tallest"), "long": ("longer", "longest"),
+           "short": ("shorter", "shortest"), "big": ("bigger", "biggest"), "small": ("smaller", "smallest"),
+           "far": ("farther", "farthest"), "close": ("closer", "closest"), "near": ("nearer", "nearest"),
+           "low": ("lower", "lowest")}
+_MORE = re.compile(rf"\b(more|most)\s+({_WORDS(_GRADED)})\b")
+# "the tower higher" (what _MORE makes of "the tower more high"): the comparison before its noun
+_AFTER_NOUN = re.compile(rf"\b(the|a)\s+((?:[\w-]+\s+){{0,2}}?)({_CONTAINER}|{_KIND})\s+"
+                         rf"({_WORDS({f for pair in _GRADED.values() for f in pair})})\b(?!\s+(?:than|from|to|away)\b)")
+
+
+# "get the middle 1", "the far left 1": the digit stands for "one" after a place word (after a noun,
+# "block 1", it is a label)
+_ONE_DIGIT = re.compile(r"\b(the\s+(?:very\s+|far\s+)?(?:middle|left|right|leftmost|rightmost|top|bottom|last|first|near|far|"
+                        r"nearest|farthest|furthest|closest|front|back|other|centre|center|end|upper|lower)\s+)1\b(?![.\d])")
+
+
+def graded(text: str) -> str:
+    """'the top block of the tower more high' -> 'the top block of the higher tower'; 'the one most close
+    to me' -> 'the one closest to me'."""
+    text = _MORE.sub(lambda m: _GRADED[m[2]][m[1] == "most"], text)
+    return _AFTER_NOUN.sub(lambda m: f"{m[1]} {m[4]} {m[2]}{m[3]}", text)
+
+
+# "from the shortest stack take the top block": the structure, then the command, with no comma between
+_FROM_THEN_VERB = re.compile(rf"^((?:from|in|out\s+of|of)\s+(?:the|that|this)\s+(?:[\w-]+\s+){{0,3}}?(?:{_CONTAINER})"
+                             rf"(?:\s+of\s+(?:\w+\s+)?(?:{_KIND}|\d+|two|three|four|five|six))?)\s+"
+                             r"((?:please\s+)?(?:take|grab|get|pick|lift|remove|give|hand|point|show)\b.*|the\s+\S.*)$")
+
+
 def statement(text: str) -> str:
     """A sentence about a structure followed by what to take from it, as one description
     ('the red stack, 2nd block from bottom'; 'get the one in the middle of the blue line')."""
-    text = _partitive(_apposition(text))
+    text = _partitive(_apposition(graded(_ONE_DIGIT.sub(r"\1one", text))))
+    text = _FROM_THEN_VERB.sub(r"\1 , \2", text)
     parts = [p for p in _SEPARATOR.split(text.strip()) if p]
+    if len(parts) == 1 and _GO_TO.match(parts[0]):  # "go to the longer line and take its middle block"
+        go = _GO_TO.match(parts[0])
+        parts = [go[1], go[2]]
     if len(parts) < 2:
         return text
+    picked = _one_of_few(parts)
+    if picked is not None:
+        return picked
     introduced = _INTRODUCED.search(text)
     if introduced:  # "of the two towers, ... the taller one": the taller tower
         noun = _SINGULAR.get(introduced[1], introduced[1])
@@ -150,7 +214,8 @@ def statement(text: str) -> str:
         m = re.match(r"(.*)()", parts[0])  # the structure named alone, then "its" / "of it"
     if m is None or any(w in lx.ACTION_WORDS for w in m[1].split() if w not in lx.CONTAINER_WORDS) or len(parts) < 2:
         return " , ".join(parts) if introduced and parts else text
-    structure = m[1] if m[1].startswith(("the ", "that ", "this ")) else f"the {m[1]}"
+    named = re.sub(r"^(?:from|in|out\s+of|of)\s+", "", m[1])  # "from the red line, the block at its end"
+    structure = named if named.startswith(("the ", "that ", "this ")) else f"the {named}"
     rest = " , ".join(parts[1:])
     go = _GO_TO.match(rest)
     if go:
@@ -180,22 +245,31 @@ def _member_of_plural(m: re.Match) -> str:
 
 
 # "pushed together", "squished up against each other", "that touch" -> "touching"
-_TOUCH = re.compile(r"\b(?:(?:that|which)\s+(?:are\s+|is\s+)?(?:all\s+)?)?(?:(?:pushed|squished|squashed|packed|jammed|crammed|"
+_TOUCH = re.compile(r"\b(?:(?:that|which|who)\s+(?:are\s+|is\s+)?(?:all\s+)?)?(?:(?:pushed|squished|squashed|packed|jammed|crammed|"
                     r"bunched|shoved|butted)\s+(?:right\s+)?(?:up\s+)?(?:together|against\s+each\s+other|against\s+one\s+another)"
-                    r"|touching\s+(?:each\s+other|one\s+another)"
+                    r"|touching\s+(?:each\s+others?|one\s+another)"
+                    r"|(?<=that\s)(?:are|is)\s+(?:all\s+)?touching|(?<=which\s)(?:are|is)\s+(?:all\s+)?touching"
+                    r"|(?<=who\s)(?:are|is)\s+(?:all\s+)?touching"
                     r"|(?<=that\s)touch(?:es)?(?:\s+each\s+other|\s+one\s+another)?"
                     r"|(?<=which\s)touch(?:es)?(?:\s+each\s+other|\s+one\s+another)?)\b"
                     r"(?:\s+so\s+(?:that\s+)?they\s+touch)?")
-_TOUCHING_AFTER = re.compile(rf"\bthe\s+((?:(?:two|three|four|2|3|4)\s+)?(?:[\w-]+\s+){{0,2}}?(?:{_KIND}))\s+touching\b")
+_TOUCHING_AFTER = re.compile(rf"\b(the|those|these)\s+((?:(?:two|three|four|2|3|4)\s+)?(?:[\w-]+\s+){{0,2}}?(?:{_KIND}))\s+touching\b")
+
+
+# "the two blocks in the long row touching" (what _TOUCH makes of "... that touch each other"): the
+# clause said after the structure still says which blocks
+_TOUCHING_TRAIL = re.compile(rf"\b(the|those|these)\s+((?:two|three|four|2|3|4)\s+)?((?:[\w-]+\s+){{0,2}}?(?:{_KIND}))\s+"
+                             rf"((?:in|of|from|on)\s+(?:the\s+)?(?:[\w-]+\s+){{0,3}}?(?:{_CONTAINER}))\s+touching\b")
 
 
 def touching(text: str) -> str:
     """Ways of saying blocks touch, as one word before the noun: 'the two blue ones pushed together'
     -> 'the two touching blue ones'; 'the blocks that touch' -> 'the touching blocks'."""
     text = _TOUCH.sub("touching", text)
-    text = re.sub(r"\b(the\s+(?:two|three|four|2|3|4))\s+touching\b(?!\s+[\w-]*(?:s|ones)\b)", r"\1 touching ones", text)
-    return _TOUCHING_AFTER.sub(lambda m: "the touching " + m[1] if not re.match(r"(?:two|three|four|2|3|4)\s", m[1])
-                               else "the " + m[1].split(maxsplit=1)[0] + " touching " + m[1].split(maxsplit=1)[1], text)
+    text = _TOUCHING_TRAIL.sub(lambda m: f"{m[1]} {m[2] or ''}touching {m[3]} {m[4]}", text)
+    text = re.sub(r"\b(the\s+(?:two|three|four|2|3|4))\s+touching\b(?!\s+(?:[\w-]+\s+){0,2}?[\w-]*(?:s|ones)\b)", r"\1 touching ones", text)
+    return _TOUCHING_AFTER.sub(lambda m: f"{m[1]} touching {m[2]}" if not re.match(r"(?:two|three|four|2|3|4)\s", m[2])
+                               else f"{m[1]} " + m[2].split(maxsplit=1)[0] + " touching " + m[2].split(maxsplit=1)[1], text)
 
 
 # "the one squeezed in the middle", "the block sitting at the end": how it sits, then where
@@ -244,4 +318,4 @@ def _part(m: re.Match) -> str:
     return f"{before}{whose or 'the'} {word} one {m[5]} " + ("" if m[6] else "the ")
 
 
-__all__ = ["plain", "statement", "touching"]
+__all__ = ["plain", "statement", "touching", "graded"]

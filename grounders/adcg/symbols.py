@@ -101,10 +101,17 @@ class Geometry:
 
     def well_formed_one(self, c: Container) -> bool:
         """A structure a person would name: a line that lines up with no wide gap; two blocks farther
-        apart than LINE_PAIR_GAP are two strays, no "short row"."""
-        if c.type in ("row", "column") and len(c.members) == 2 and self.face_gap(*c.members) > LINE_PAIR_GAP:
+        apart than LINE_PAIR_GAP, or two corners of a clump, are no "short row"."""
+        if c.type in ("row", "column") and len(c.members) == 2 and (
+                self.face_gap(*c.members) > LINE_PAIR_GAP or self._in_cluster(c.members)):
             return False
         return c.type not in ("row", "column") or (line_fit(self, c.type, c.members) and regular(self, c.members))
+
+    def _in_cluster(self, pair: Sequence[int]) -> bool:
+        """Whether a third object on the table stands as close to the pair as a group member would: two
+        blocks of a triangle of three are a corner of that clump, no "short row"."""
+        near = (self.links["group"][pair[0]] | self.links["group"][pair[1]]) & self.ground_mask & ~self.mask(pair)
+        return bool(near)
 
     def spacing(self, c: Container) -> float:
         """A container's typical room between members (metres): the median face gap between line
@@ -326,7 +333,8 @@ def _median_gap(geo: Geometry, members: Sequence[int]) -> float:
 
 
 def _split_at_wide_gap(geo: Geometry, members: tuple[int, ...]) -> list[tuple[int, ...]]:
-    """The two runs either side of a gap much wider than the rest (a stray that lined up)."""
+    """The runs either side of a gap much wider than the rest (a stray that lined up), split again
+    while one is left: a row of five with two tower bases lined up past its end is the row of five."""
     if len(members) < 3:
         return []
     gaps = [geo.face_gap(a, b) for a, b in zip(members, members[1:])]
@@ -334,7 +342,8 @@ def _split_at_wide_gap(geo: Geometry, members: tuple[int, ...]) -> list[tuple[in
     rest = sorted(gaps[:k] + gaps[k + 1:])
     if not _wide(gaps[k], rest[len(rest) // 2]):
         return []
-    return [run for run in (members[:k + 1], members[k + 1:]) if len(run) >= 2]
+    runs = [run for run in (members[:k + 1], members[k + 1:]) if len(run) >= 2]
+    return runs + [part for run in runs for part in _split_at_wide_gap(geo, run)]
 
 
 def regular(geo: Geometry, members: tuple[int, ...]) -> bool:

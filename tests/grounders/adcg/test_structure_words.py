@@ -80,6 +80,24 @@ def test_plain_forms(said, plain):
     ("of the two towers, go to the short one and take its top block", "take the top block of the short tower"),
     ("there are two rows here. from the longer one, take the left block", "from the longer row , take the left block"),
     ("pick up the red block, then put it on the tower", "pick up the red block, then put it on the tower"),
+    ("out of the short stack grab the top one", "out of the short stack , grab the top one"),
+    ("go over to the taller stack and grab its bottom block", "grab the bottom block of the taller stack"),
+    ("the green stack, grab the top 1", "the green stack, grab the top one"),
+    ("take block 1", "take block 1"),
+    ("from the tall stack the bottom one", "from the tall stack , the bottom one"),
+    ("out of the blue line the block at its near end", "the block at the near end of the blue line"),
+    ("look at the mug and take the red block", "look at the mug and take the red block"),
+    # the structures introduced first with no 'there are' (what reframe leaves of it)
+    ("the two stacks over by the mug, from the shorter of the two, take the top block",
+     "from the shorter stack , take the top block"),
+    ("the middle cube of the line more long", "the middle cube of the longer line"),
+    ("the one most near to me", "the one nearest to me"),
+    ("the mug more far from the bowl", "the mug farther from the bowl"),  # "from" follows: it stays after
+    # a few things named first, then which of them to take
+    ("the three greens in a bunch -- grab the middle one", "the three greens in a bunch -- grab the middle one"),
+    ("those two yellows that are touching; take the left one", "take the left one of those two touching yellow ones"),
+    ("the 2 blocks that touch, i want the far one of them", "i want the far one of the 2 touching blocks"),
+    ("the two purple blocks, then put it on the tower", "the two purple blocks, then put it on the tower"),
 ])
 def test_a_sentence_about_a_structure_then_its_member(said, plain):
     assert structure_words.statement(said) == plain
