@@ -190,7 +190,7 @@ FILLER_PHRASES = [
 DISCOURSE_OPENERS = frozenset("so well alright oh ah anyway actually basically".split())
 # Nouns for the table or the whole scene ("on the table", "of the board", "in the layout"): every
 # object is there, so a phrase with one as its landmark changes no referent (grounders/normalize.py).
-SETTING_NOUNS = frozenset("table tabletop board layout scene surface workspace desk grid setup arrangement "
+SETTING_NOUNS = frozenset("table tabletop board layout scene surface workspace desk setup arrangement "
                           "workbench".split())
 # Verbs of where a thing is ("the block that sits left of ...", "the cube lying in front"): they say
 # "is", nothing more.

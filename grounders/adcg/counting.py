@@ -49,6 +49,9 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
      "from", "counting from"),
     # "from the left-hand side", "from the left side" -> "from the left"
     (re.compile(rf"\bfrom the (left|right){_S}(?:hand{_S})?(?:side|edge)\b"), r"from the \1", "side"),
+    # "from my left-hand end", "from your right end": a side's end is that side ("from my left")
+    (re.compile(rf"\bfrom (my|your|the) (left|right)(?:{_S}hand)?(?:{_S}side)?{_S}end(?: of\b)?"),
+     lambda m: f"from {m[1]} {m[2]}" + (" in" if m[0].endswith(" of") else ""), "a side's end"),
     # "the end nearest me", "my end", "this end", "the end on my side": the near end (the person's frame)
     (re.compile(r"\b(?:the end (?:(?:that is|that's|which is)\s+)?(?:nearest|closest|nearer|closer|near|next)(?: to)? (?:me|us)"
                 r"|the end (?:on|at|by) my side|the end by me|my end|this end|the end (?:facing|toward|towards) me)\b"),

@@ -26,6 +26,10 @@ _NOUN = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | {"item", "i
                         reverse=True))
 _ORD = "|".join(sorted({w for w, k in lx.ORDINAL_WORDS.items() if k > 0}, key=len, reverse=True))
 _VERBS = "|".join(sorted(lx.ACTION_WORDS, key=len, reverse=True))
+# an ordinal as people write it ("next-to-last", "second to last"), and a correction that is only one
+_ORD_SAID = "|".join(sorted({w.replace("_", "[ -]") for w in lx.ORDINAL_WORDS if not w[0].isdigit()}, key=len,
+                            reverse=True))
+_BARE_ORDINAL = re.compile(rf"^(?:just\s+|only\s+)?(?:the\s+)?({_ORD_SAID})(?:\s+(?:one|ones))?$")
 _DASH = re.compile(r"\s*(?:—|–|--|\s-\s)\s*")
 _MARKER = re.compile(r"(?:^|[,;]\s*)(?:(?:no|nope|sorry|wait|oops|actually|rather|or rather|i mean|i meant)"
                      r"(?:[\s,]+|$))+(?![0-9])")
@@ -70,6 +74,11 @@ def _correct(text: str) -> str:
         return before + (", " + rest if rest else "")
     if not _has(rf"{_CONTAINER}|{_NOUN}|{_ORD}|left|right|front|back|top|bottom|middle|near|far|end", said):
         return ", ".join(parts)  # "no, I've changed my mind": nothing said in place of anything
+    bare = _BARE_ORDINAL.match(said)
+    if bare and _has(_ORD_SAID, before):  # "the last block on the right - no, wait, the next-to-last one"
+        at = _last_match_start(_ORD_SAID, before)
+        end = at + re.match(rf"(?:{_ORD_SAID})\b", before[at:]).end()
+        return before[:at] + bare[1] + before[end:] + (", " + rest if rest else "")
     if _has(_CONTAINER, said) and _has(_CONTAINER, before):
         at = _determiner_before(before, _last_match_start(_CONTAINER, before))
     elif _has(_NOUN, said) and _has(_NOUN, before):

@@ -168,7 +168,8 @@ def split(text: str) -> Negated | None:
         pp = _CONTAINER_PP.search(" " + p.strip())
         if left:  # "touching any of the others in the bottom row": the rest is the positive's
             tail = " " + left
-        elif pp and not _CONTAINER_PP.search(" " + " ".join(pre_words)) and pp.start() > 0:
+        elif pp and not _CONTAINER_PP.search(" " + " ".join(pre_words)) and pp.start() > 0 \
+                and not _only_which(p.strip()[:-len(pp["pp"])]):
             tail = " " + pp["pp"]  # "not the one nearest me in the small cluster": the cluster is the positive's too
             bare = exclusion(p.strip()[:-len(pp["pp"])], head)
             if bare is not None and bare.kind == "attributes":  # "neither red nor blue in the middle row"
@@ -180,12 +181,19 @@ def split(text: str) -> Negated | None:
     return Negated(positive, said, _any(pre_words), found)
 
 
+def _only_which(words: str) -> bool:
+    """'the ones', 'either of the ones', 'any of those': words that say only "which of them", so a
+    container after them ("except the ones in the grid") is the whole exclusion, not the positive's."""
+    return not [w for w in _OF_THE.sub("", words.strip()).split() if w not in _ARTICLES]
+
+
 def _restated(neg: str) -> str:
     """'the big one the little one' (said "not the big one, the little one") -> 'the big one': a
     second noun phrase right after the excluded one restates what is meant, so it is not excluded."""
     words = neg.split()
     for k in range(1, len(words) - 1):
-        if (words[k] in lx.KIND_WORDS or words[k] in lx.GENERIC_NOUNS) and words[k + 1] in ("the", "a", "an", "this"):
+        if (words[k] in lx.KIND_WORDS or words[k] in lx.GENERIC_NOUNS or words[k] in lx.CONTAINER_WORDS) \
+                and words[k + 1] in ("the", "a", "an", "this"):
             return " ".join(words[:k + 1])
     return neg
 

@@ -43,6 +43,7 @@ from grounders.adcg.symbols import (
     Container,
     Geometry,
     adcg_containers,
+    spread_lines,
     dcg_subsets,
 )
 from grounders.labels import named_ids
@@ -203,7 +204,10 @@ class _Run:
                 seed = [i for i, _ in sorted(p_obj.items(), key=lambda kv: -kv[1])[:number]]
             if colored is not None:
                 seed = [i for i in seed if self.geo.obj[i].color in colored] or seed
-            space = iter(adcg_containers(seed, self.geo, number, whole=desc.conjunction))
+            space = adcg_containers(seed, self.geo, number, whole=desc.conjunction)
+            if wording.kinds:  # "the line of three mugs along the back": the mugs, set out a hand apart
+                space += spread_lines([i for i in seed if self.geo.obj[i].kind in wording.kinds], self.geo)
+            space = iter(space)
         scored = []
         for k, c in enumerate(space):
             if k % 512 == 0 and time.perf_counter() > self.deadline:

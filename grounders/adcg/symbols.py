@@ -138,7 +138,10 @@ class Geometry:
         return sum(self.bit[i] for i in ids)
 
     def connected(self, ctype: str, ids: Sequence[int]) -> bool:
-        """True when the members form one chain under the type's linking (no holes)."""
+        """True when the members form one chain under the type's linking (no holes), or a line of
+        things set out apart (`_spread_line`: "the line of three mugs along the back")."""
+        if ctype in ("row", "column") and len(ids) >= SPREAD_LINE_MIN and _spread_line(self, ctype, ids) is not None:
+            return True
         members = self.mask(ids)
         seen = frontier = self.bit[ids[0]]
         while frontier:
@@ -311,7 +314,31 @@ def adcg_containers(seed: Sequence[int], geo: Geometry, number: int | None = Non
             for run in runs:
                 c = Container(ctype, run)
                 out.setdefault((ctype, frozenset(run)), c)
+    for c in spread_lines(ground_level, geo):
+        out.setdefault((c.type, frozenset(c.members)), c)
     return list(out.values())
+
+
+def spread_lines(ids: Sequence[int], geo: Geometry) -> list[Container]:
+    """The row or column `ids` form when they line up but stand too far apart to link (none or one)."""
+    found = ((t, _spread_line(geo, t, ids)) for t in ("row", "column"))
+    return [Container(t, m) for t, m in found if m is not None]
+
+
+SPREAD_LINE_STEP = 0.2  # metres between centres: a line of mugs set out along an edge, each a hand's width apart
+SPREAD_LINE_MIN = 3  # two far-apart things are two things, not a line
+
+
+def _spread_line(geo: Geometry, ctype: str, seed: Sequence[int]) -> tuple[int, ...] | None:
+    """The seed objects as one line of the type when they line up but stand too far apart to link
+    ("a line of three mugs along the far edge", the mugs a hand's width apart), else None."""
+    if len(seed) < SPREAD_LINE_MIN or len(seed) > 8:
+        return None
+    members = geo.order(ctype, seed)
+    steps = [math.dist(geo.obj[a].position[:2], geo.obj[b].position[:2]) for a, b in zip(members, members[1:])]
+    if max(steps) > SPREAD_LINE_STEP or not line_fit(geo, ctype, members) or not regular(geo, members):
+        return None
+    return members
 
 
 def _wide(gap: float, typical: float) -> bool:
@@ -326,7 +353,8 @@ def _median_gap(geo: Geometry, members: Sequence[int]) -> float:
 
 
 def _split_at_wide_gap(geo: Geometry, members: tuple[int, ...]) -> list[tuple[int, ...]]:
-    """The two runs either side of a gap much wider than the rest (a stray that lined up)."""
+    """The runs either side of a gap much wider than the rest (a stray that lined up), and theirs in
+    turn: a row with two tower bases lined up past its end ("1 2 3 4 5 . . 9 . . 12") splits twice."""
     if len(members) < 3:
         return []
     gaps = [geo.face_gap(a, b) for a, b in zip(members, members[1:])]
@@ -334,7 +362,8 @@ def _split_at_wide_gap(geo: Geometry, members: tuple[int, ...]) -> list[tuple[in
     rest = sorted(gaps[:k] + gaps[k + 1:])
     if not _wide(gaps[k], rest[len(rest) // 2]):
         return []
-    return [run for run in (members[:k + 1], members[k + 1:]) if len(run) >= 2]
+    halves = [run for run in (members[:k + 1], members[k + 1:]) if len(run) >= 2]
+    return halves + [run for half in halves for run in _split_at_wide_gap(geo, half)]
 
 
 def regular(geo: Geometry, members: tuple[int, ...]) -> bool:
@@ -384,5 +413,5 @@ def recorded_containers(scene: Scene) -> list[Container]:
             if len(ids) >= 2]
 
 
-__all__ = ["regular", "line_fit", "CONTAINER_TYPES", "DIRECTIONS", "FRAMES", "ACTIONS", "Container", "Geometry", "adcg_containers",
+__all__ = ["regular", "line_fit", "CONTAINER_TYPES", "DIRECTIONS", "FRAMES", "ACTIONS", "Container", "Geometry", "adcg_containers", "spread_lines",
            "dcg_subsets", "dcg_space_size", "recorded_containers"]
