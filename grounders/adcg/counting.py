@@ -96,6 +96,10 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     # "3rd from the left back row" -> "3rd from the left in the back row"
     (re.compile(rf"\b(from the (?:left|right|front|back|top|bottom|far|near)(?: end)?) ((?:(?:{_DIR}|{_ATTR}) )*"
                 rf"(?:{_CONTAINERS}))\b"), r"\1 in the \2", "a missing preposition"),
+    # "3rd from the left in the back", "2nd from right at the front": counted across the things along that edge,
+    # which is the row there ("in the back row")
+    (re.compile(rf"^(?!.*\b(?:{_CONTAINERS})\b)(.*\b(?:{_ORD}|next to last)\b.*\bfrom the (?:left|right)\b.*?"
+                rf"\b(?:in|at|along) the (?:back|front|far|near))$"), r"\1 row", "a row along an edge"),
     # "next to last on the right" -> "second from the right"
     (re.compile(r"\b(?:next to last|second to last|penultimate)( one| block| cube)? on the (left|right)\b"),
      r"second\1 from the \2", "counted from the last"),

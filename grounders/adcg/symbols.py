@@ -87,6 +87,24 @@ class Geometry:
         # Neighbour bitmasks per container type: who could stand next to whom in one container.
         self.links = _link_masks(self)
         self._sizes: dict[str, list[int]] | None = None
+        self._bands: dict[str, list[tuple[int, ...]]] = {}
+
+    def spread_bands(self, ctype: str) -> list[tuple[int, ...]]:
+        """Lines of things set out apart on the table (a row of mugs and cans along the back, a hand
+        between each): three or more that share one band across the person's view (a row) or
+        toward them (a column) and pass `_spread_line`; computed once per type."""
+        if ctype not in self._bands:
+            axis = 1 if ctype == "row" else 0  # a row's members share their nearness
+            # things standing alone: a tower's blocks and a linked line's members are those structures' own
+            alone = [i for i in self.ids if not self.links["tower"][i]]
+            found: dict[frozenset, tuple[int, ...]] = {}
+            for a in alone:
+                band = [i for i in alone if abs(self.user[i][axis] - self.user[a][axis]) <= SPREAD_BAND]
+                line = _spread_line(self, ctype, band) if len(band) >= SPREAD_LINE_MIN else None
+                if line is not None and not any(self.links[ctype][p] & self.bit[q] for p, q in zip(line, line[1:])):
+                    found.setdefault(frozenset(line), line)
+            self._bands[ctype] = list(found.values())
+        return self._bands[ctype]
 
     def well_formed(self, ctype: str) -> list[Container]:
         """Every container of the type that the scene's objects form and a person would call one
@@ -316,6 +334,11 @@ def adcg_containers(seed: Sequence[int], geo: Geometry, number: int | None = Non
                 out.setdefault((ctype, frozenset(run)), c)
     for c in spread_lines(ground_level, geo):
         out.setdefault((c.type, frozenset(c.members)), c)
+    ground = set(ground_level)
+    for ctype in ("row", "column"):
+        for members in geo.spread_bands(ctype):
+            if ground.issuperset(members):
+                out.setdefault((ctype, frozenset(members)), Container(ctype, members))
     return list(out.values())
 
 
@@ -327,6 +350,7 @@ def spread_lines(ids: Sequence[int], geo: Geometry) -> list[Container]:
 
 SPREAD_LINE_STEP = 0.2  # metres between centres: a line of mugs set out along an edge, each a hand's width apart
 SPREAD_LINE_MIN = 3  # two far-apart things are two things, not a line
+SPREAD_BAND = 0.03  # metres: things set out along one edge by hand stay this close to one line across it
 
 
 def _spread_line(geo: Geometry, ctype: str, seed: Sequence[int]) -> tuple[int, ...] | None:
