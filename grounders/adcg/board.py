@@ -40,6 +40,10 @@ def _corner_np(m: re.Match) -> str:
 
 
 _RULES: list[tuple[re.Pattern, object, str]] = [
+    # "the line in the middle of the grid": a place in the layout is that place on the table ("in the middle")
+    (re.compile(rf"\b((?:in|at|on|along|across) the (?:very )?(?:{_DEPTH}|{_SIDE}|middle|centre|center)"
+                rf"(?:{_S}(?:{_SIDE}|side|edge|half))?) of (?:the |this |that )?(?:whole |entire )?(?:{_GRID})\b"),
+     r"\1", "a place in the grid"),
     # "of the square grid of blocks": a grid is a group of blocks laid in rows and columns
     (re.compile(rf"\b(?:of|in|on|across|from) (?:the |this |that )(?:whole |entire |square |big |little |small )?"
                 rf"(?:{_GRID})(?: of (?:{_NOUN}))?\b"), "in the group", "a grid"),

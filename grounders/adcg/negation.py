@@ -48,7 +48,9 @@ PREDICATES = (
     ("covered", re.compile(rf"^(?:(?:right\s+|directly\s+)?(?:under|underneath|beneath|below)\s+{_OTHER}|covered|"
                            r"(?:with|having)\s+(?:anything|something|a\s+\w+|another\s+\w+)\s+on\s+(?:it|top))")),
     ("resting", re.compile(rf"^(?:on|on_top_of|on\s+top\s+of|atop|sitting\s+on|stacked\s+on)\s+{_OTHER}")),
-    ("touching", re.compile(rf"^(?:touching|against|in\s+contact\s+with)\s+{_OTHER}")),
+    ("touching", re.compile(rf"^(?:touching|against|in\s+contact\s+with)\s+{_OTHER}|"
+                            r"^(?:(?:one|either|any|both)\s+of\s+)?(?:the\s+|those\s+)?(?:two\s+|2\s+)?"
+                            r"touching(?:\s+(?:pair|two|2|ones?|blocks?|cubes?|objects?|things?))?$")),
     ("beside", re.compile(r"^(?:next_to|next\s+to|beside|by|near)\s+(?:another|anything|something|any\s+others?|others|"
                           r"the\s+others|any\s+other\s+\w+|other\s+\w+)")),
 )

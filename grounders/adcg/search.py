@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from grounders.adcg.factors import Factors
 from grounders.adcg.features import (
@@ -207,6 +207,9 @@ class _Run:
             space = adcg_containers(seed, self.geo, number, whole=desc.conjunction)
             if wording.kinds:  # "the line of three mugs along the back": the mugs, set out a hand apart
                 space += spread_lines([i for i in seed if self.geo.obj[i].kind in wording.kinds], self.geo)
+            if wording.either_line and not any(c.type == "row" for c in space):
+                # "the blue line" where the blue blocks run toward the person: no row to prefer, the column is the line
+                wording = replace(wording, container="column", either_line=False)
             space = iter(space)
         scored = []
         for k, c in enumerate(space):
