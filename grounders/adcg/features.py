@@ -358,7 +358,7 @@ def container_geometry(c: Container, geo: Geometry) -> dict[str, float]:
     nears = [geo.user[i][1] for i in m]
     zs = [geo.z[i] for i in m]
     stacked_all = all(geo.stacked(a, b) for a, b in zip(m, m[1:]))
-    ground = max(zs) < space.ON_TABLE_Z
+    ground = all(geo.on_table[i] for i in m)
     if t == "tower":
         f["c:tower:stacked"] = float(stacked_all)
         f["c:tower:from_table"] = float(min(zs) < space.ON_TABLE_Z)

@@ -43,7 +43,6 @@ from grounders.adcg.symbols import (
     Container,
     Geometry,
     adcg_containers,
-    spread_lines,
     dcg_subsets,
 )
 from grounders.labels import named_ids
@@ -204,9 +203,9 @@ class _Run:
                 seed = [i for i, _ in sorted(p_obj.items(), key=lambda kv: -kv[1])[:number]]
             if colored is not None:
                 seed = [i for i in seed if self.geo.obj[i].color in colored] or seed
+            if wording.kinds and wording.conjuncts is None:  # "the line of three mugs": its members are mugs
+                seed = [i for i in seed if self.geo.obj[i].kind in wording.kinds] or seed
             space = adcg_containers(seed, self.geo, number, whole=desc.conjunction)
-            if wording.kinds:  # "the line of three mugs along the back": the mugs, set out a hand apart
-                space += spread_lines([i for i in seed if self.geo.obj[i].kind in wording.kinds], self.geo)
             if wording.either_line and not any(c.type == "row" for c in space):
                 # "the blue line" where the blue blocks run toward the person: no row to prefer, the column is the line
                 wording = replace(wording, container="column", either_line=False)

@@ -53,6 +53,7 @@ ACTIONS = ("pick", "place", "point")
 # Rows and columns link chain neighbours in the person's view (see `_line_links`); towers
 # link centres within TOWER_OFFSET footprint widths (a hand-stacked block sits off by a third).
 STACK_TOLERANCE = STACK_XY
+STANDS_ON_DZ = 0.01  # metres: a centre this much higher than a stacked neighbour's stands on it
 
 
 @dataclass(frozen=True)
@@ -83,7 +84,10 @@ class Geometry:
                        for o in scene.objects}
         self.half = {o.id: o.radius for o in scene.objects}  # half the footprint's width (a block's half side)
         self.bit = {oid: 1 << k for k, oid in enumerate(self.ids)}
-        self.ground_mask = sum(self.bit[i] for i in self.ids if self.z[i] < ON_TABLE_Z)
+        # on the table: a low centre, or nothing under it (a mug's or a bottle's centre stands high)
+        self.on_table = {i: self.z[i] < ON_TABLE_Z or not any(
+            j != i and self.z[j] < self.z[i] - STANDS_ON_DZ and self.stacked(i, j) for j in self.ids) for i in self.ids}
+        self.ground_mask = sum(self.bit[i] for i in self.ids if self.on_table[i])
         # Neighbour bitmasks per container type: who could stand next to whom in one container.
         self.links = _link_masks(self)
         self._sizes: dict[str, list[int]] | None = None
@@ -263,7 +267,7 @@ def _link_masks(geo: Geometry) -> dict[str, dict[int, int]]:
     uv = np.array([geo.user[i] for i in geo.ids])  # (N, 2) leftness, nearness
     r = np.array([geo.radius[i] for i in geo.ids])  # (N,)
     half = np.array([geo.half[i] for i in geo.ids])  # (N,)
-    on_table = np.array([geo.z[i] < ON_TABLE_Z for i in geo.ids])  # (N,)
+    on_table = np.array([geo.on_table[i] for i in geo.ids])  # (N,)
     dist = np.linalg.norm(xy[:, None, :] - xy[None, :, :], axis=-1)  # (N, N)
     gap = dist - r[:, None] - r[None, :]
     limit = np.maximum(STACK_TOLERANCE, TOWER_OFFSET * 2.0 * np.minimum(half[:, None], half[None, :]))
