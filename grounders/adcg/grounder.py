@@ -26,6 +26,7 @@ from grounders.adcg import (
     framing,
     moves,
     negation,
+    redundant,
     shorthand,
     structure_words,
     ties,
@@ -144,7 +145,21 @@ class AdcgGrounder:
         under = beneath.split(text)
         if under is not None:
             return self._under(under, scene, start, notes)
-        return self._moved(plain, scene, start, notes) or self._core(text, scene, start, notes)
+        g = self._moved(plain, scene, start, notes) or self._core(text, scene, start, notes)
+        return self._shared_colour(g, text, scene, start, notes)
+
+    def _shared_colour(self, g: Grounding, text: str, scene: Scene, start: float, notes: list[str]) -> Grounding:
+        """An ambiguous count said with a colour every member shares (grounders/adcg/redundant.py):
+        clear when read without the colour, naming the same object, which has that colour."""
+        if not g.ambiguous or g.reason or len(g.referents) != 1 or g.action == "place":
+            return g
+        for word, plain in redundant.variants(text):
+            alt = self._core(plain, scene, start, notes)
+            if alt.referents == g.referents and not alt.ambiguous and redundant.holds(
+                    word, scene.by_id(alt.referents[0]).color):
+                said = f"read without {word!r} as well: the same object, clearly, and it is {word}"
+                return replace(alt, notes=alt.notes + (said,))
+        return g
 
     def _moved(self, text: str, scene: Scene, start: float, notes: list[str]) -> Grounding | None:
         """A move whose destination the grammar does not read (grounders/adcg/moves.py), else None."""

@@ -148,3 +148,20 @@ def test_except_the_ones_in_the_grid(adcg, user):
     assert _one(adcg.ground("any yellow block except the ones in the grid", scene)) == (5,)
     said = "i want a yellow block, but not either of the ones in the grid. the one on its own."
     assert _one(adcg.ground(said, scene)) == (5,)
+
+
+# --- a colour every counted member shares -----------------------------------------------------
+def red_back_row_blue_front(user: str) -> Scene:
+    """Red blocks 1..5 in a row at the back, left to right; blue blocks 6..8 in a row at the front."""
+    objs = [thing(1 + k, "block", "red", user, 0.16 - 0.07 * k, -0.15 + 0.003 * k) for k in range(5)]
+    objs += [thing(6 + k, "block", "blue", user, 0.08 - 0.055 * k, 0.12) for k in range(3)]
+    return Scene(objects=tuple(objs), user=user)
+
+
+@pytest.mark.parametrize("user", USERS)
+def test_a_colour_the_whole_row_shares_does_not_blur_the_count(adcg, user):
+    scene = red_back_row_blue_front(user)
+    assert _one(adcg.ground("grab the 2nd red one from the left in the back row", scene)) == (2,)
+    assert _one(adcg.ground("the middle blue block in the front row", scene)) == (7,)
+    g = adcg.ground("the second green block from the left in the back row", scene)
+    assert g.ambiguous or not g.referents  # a colour nobody there has is never dropped to find one
