@@ -217,7 +217,8 @@ NOT_TYPOS = frozenset(
     "could shall may might must ever even every very much many more most less least few lots some "
     "one ones done gone none bone cone tone zone lone line lime fine five fire hire wire lift gift "
     "sort sorts part parts side sides edge edges corner corners spot spots space spaces step steps "
-    "mind kind find bind wind slide slides shift push pull nudge drag same else also both".split())
+    "mind kind find bind wind slide slides shift push pull nudge drag same else also both "
+    "alone loner own itself odd".split())
 # Negation: what follows these names the objects NOT meant (grounders/adcg/negation.py), longest first.
 EXCEPT_PHRASES = ("but not", "except for", "other than", "apart from", "and not", "but", "except", "excluding",
                   "besides", "not")

@@ -31,7 +31,7 @@ def candidates(patient: Hyp | None, scene: Scene) -> list[int]:
 
 
 def removed(part: Exclusion, pool: list[int], scene: Scene) -> set[int]:
-    """The candidates an attributes, ends or predicate exclusion names (a phrase: none here)."""
+    """The candidates an attributes, ends, predicate or membership exclusion names (a phrase: none here)."""
     objs = [scene.by_id(i) for i in pool]
     if part.kind == "attributes":
         return {o.id for o in objs if (not part.colors or o.color in part.colors)
@@ -40,7 +40,32 @@ def removed(part: Exclusion, pool: list[int], scene: Scene) -> set[int]:
         return _ends(pool, scene)
     if part.kind == "predicate":
         return {o.id for o in objs if _holds(part.predicate, o, scene)}
+    if part.kind == "member":
+        inside = _members(Geometry(scene), part.containers)
+        return {o.id for o in objs if o.id in inside}
     return set()
+
+
+def _members(geo: Geometry, types: tuple[str, ...]) -> set[int]:
+    """The objects in a structure of those types, the structures that share fewest members with
+    others first; a line that runs across others (a "column" through two rows' members) is theirs,
+    not a structure of its own."""
+    found = [c for t in ("tower", "row", "column", "group") for c in geo.well_formed(t)]
+
+    def crossed(c) -> float:  # the share of its members that some other structure also holds
+        others = [set(d.members) for d in found if set(d.members) != set(c.members)]
+        return sum(any(i in o for o in others) for i in c.members) / len(c.members)
+
+    structures = sorted(found, key=lambda c: (crossed(c), -len(c.members)))
+    claimed: set[int] = set()
+    inside: set[int] = set()
+    for c in structures:
+        if 2 * len(claimed.intersection(c.members)) > len(c.members):
+            continue
+        claimed.update(c.members)
+        if c.type in types:
+            inside.update(c.members)
+    return inside
 
 
 def _ends(pool: list[int], scene: Scene) -> set[int]:

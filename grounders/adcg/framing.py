@@ -44,6 +44,8 @@ _APPOSITIVE = re.compile(r"^(?:which|that)\s+(?:is|'s)\s+|^the ones?\b|^i mean\s
 _POSITION = re.compile(rf"^(?:{_ORD}|middle|centre|center|top|bottom|left|right|far|near|last|first|upper|lower|"
                        r"leftmost|rightmost|nearest|farthest|next|penultimate|\d+(?:st|nd|rd|th))\b")
 _PREP = re.compile(r"\s(?=(?:from|frm|on|in|at|of|counting|closest|nearest|farthest)\b)")
+_NEGATED = re.compile(r"^(?:(?:but|and|though|although|or)\s+)?(?:not|except|excluding|neither|nor)\b|"
+                      r"^(?:which|that)\s+(?:is|are|'s)\s+(?:not|neither)\b")
 _POLITE = re.compile(r"[\s,]+(?:pls|please|plz|thanks|thank you|thx|ty|cheers)[\s.!]*$")
 
 
@@ -160,6 +162,9 @@ def _appositives(parts: list[str]) -> list[str]:
             continue
         if out and _APPOSITIVE.match(part) and not re.search(rf"\b(?:{_VERBS})\b", part):
             prev = out[-1]
+            if _NEGATED.search(part):  # "the red block, which is not in the row": an exclusion, never an aside
+                out[-1] = f"{prev} {part}"
+                continue
             if _has(_CONTAINER, prev) and k == len(parts) - 1 and part.startswith("the one"):
                 out.append(part)
                 continue
@@ -188,7 +193,9 @@ def _terse(parts: list[str]) -> list[str]:
         return out
     fixed = []
     for part in out:
-        if not _has(_CONTAINER, part):
+        if _NEGATED.match(part):  # "..., but not one from either row, not from the column": an exclusion
+            pass
+        elif not _has(_CONTAINER, part):
             part = _member(part)
         elif not re.match(r"^(?:the|a|an|that|this|in|on|of|at|from|along)\b", part):
             part = "the " + part

@@ -451,7 +451,8 @@ _CONTAINER_WORDS = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
 _CONTAINER = re.compile(rf"\b(?:{_CONTAINER_WORDS})\b")
 _LEADING_PREPOSITION = re.compile(r"^(?:in|from|of|on|along|at|for|within)\s+")
 _BACK_REFERENCE = re.compile(r"\s+(?:there|of it|in it|from it|of that|in that|on it|of them)\b")
-_NEXT_STEP = re.compile(r"^(?:then|and|after|before|next)\b")
+_NEGATED = re.compile(r"\b(?:not|except|excluding|but)\b")
+_NEXT_STEP = re.compile(r"^(?:then|and|after|before|next)\b|^(?:but|though|although|except|and)?\s*not\b|^except\b")
 
 
 def structure_first(text: str) -> str:
@@ -462,9 +463,13 @@ def structure_first(text: str) -> str:
     for i, part in enumerate(parts[:-1]):
         rest = ", ".join(parts[i + 1:])
         if (_CONTAINER.search(part) and not _CONTAINER.search(rest) and not _NEXT_STEP.match(rest)
+                and not _NEGATED.search(part)
                 and not any(w in lx.ACTION_WORDS and w not in lx.CONTAINER_WORDS for w in part.split())):
+            where = _LEADING_PREPOSITION.sub('', part)
+            if _NEGATED.search(rest) and len(parts) > i + 2:  # "X, pick a green block, though not ...": X is where
+                return ", ".join(parts[:i] + [f"{parts[i + 1]} in {where}"] + parts[i + 2:])
             member = _BACK_REFERENCE.sub("", f" {rest} ").replace(" its ", " the ").strip()
-            return ", ".join(parts[:i] + [f"{member} in {_LEADING_PREPOSITION.sub('', part)}"])
+            return ", ".join(parts[:i] + [f"{member} in {where}"])
     return text
 
 

@@ -10,6 +10,8 @@ whether "any" said that any survivor will do. An exclusion is one of
     ends         "at either end", "the ones on the ends": the two extreme candidates of their line
     predicate    "under anything", "on top of another", "touching another", "next to one": a fact
                  of the scene ("that has nothing on top of it" is "not under anything")
+    member       "in a tower", "part of any row or stack", "from either row": a member of any row,
+                 column, group or tower the scene forms
     phrase       anything else ("next to the duck", "the two on the left"): grounded by ADCG
                  among the candidates, its referents are out
 The grounder (grounders/adcg/grounder.py) works out the candidates, the objects each exclusion
@@ -54,6 +56,11 @@ PREDICATES = (
     ("beside", re.compile(r"^(?:next_to|next\s+to|beside|by|near)\s+(?:another|anything|something|any\s+others?|others|"
                           r"the\s+others|any\s+other\s+\w+|other\s+\w+)")),
 )
+# "not in a tower", "isn't part of any row", "not one from either row", "not in the towers": membership in
+# any structure of the type, said with only these words around the container nouns (a named one, "the
+# near row", "the tall tower", is a phrase ADCG grounds)
+_MEMBER_WORDS = frozenset("part of in inside from on within belonging to one ones any either each a an the some those "
+                          "these or and nor at all block blocks".split())
 # "a black block that has nothing on top of it": not under anything
 _NOTHING_ON = re.compile(r"\b(?:(?:that|which)\s+)?(?:has|have|with)\s+(?:nothing|no\s+\w+|none)\s+(?:sitting\s+|stacked\s+|"
                          r"resting\s+|standing\s+)?(?:on_top_of|on\s+top\s+of|on|above)(?:\s+(?:of\s+)?(?:it|them|top))?\b")
@@ -72,6 +79,7 @@ class Exclusion:
     kinds: tuple[str, ...] = ()
     phrase: str = ""  # for a phrase: the noun phrase ADCG grounds ("the mug next to the duck")
     predicate: str = ""  # for a predicate: covered / resting / touching
+    containers: tuple[str, ...] = ()  # for a membership: the container types ("row", "tower") it is part of
 
 
 @dataclass(frozen=True)
@@ -114,6 +122,12 @@ def exclusion(part: str, head: str) -> Exclusion | None:
         m = pattern.match(part)
         if m:
             return Exclusion("predicate", m[0], predicate=name)
+    said = part.split()
+    if any(w in lx.CONTAINER_WORDS for w in said) and all(w in lx.CONTAINER_WORDS or w in _MEMBER_WORDS for w in said):
+        # "in a tower", "part of any row", "from either row", "in a row, a column or a tower": a member of
+        # any structure of those types
+        types = tuple(dict.fromkeys(lx.CONTAINER_WORDS[w] for w in said if w in lx.CONTAINER_WORDS))
+        return Exclusion("member", part, containers=types)
     if _ENDS.search(part) and not any(w in lx.KIND_WORDS or w in lx.CONTAINER_WORDS for w in words):
         return Exclusion("ends", part)
     if all(w in _ATTRIBUTES or w in lx.KIND_WORDS or w in _ARTICLES for w in words):
@@ -136,8 +150,11 @@ def split(text: str) -> Negated | None:
     """The instruction's negation as a `Negated`, or None when nothing is negated."""
     text = _BUT_ONE.sub(lambda m: m[0].replace(" ", "_").replace("-", "_"), text)
     text = _NOTHING_ON.sub(" that is not under anything", text)
+    alone = _ALONE.search(text) is not None and not re.search(r"\bleave\b", text)
+    if alone:
+        text = " ".join(_ALONE.sub(" ", text).split())
     if not _TRIGGERS & set(text.split()):
-        return None
+        return Negated(text, "the ones in a row, column, group or tower", False, (_ALONE_PART,)) if alone else None
     place = bool(text.split()) and lx.ACTION_WORDS.get(text.split()[0]) == "place"
     m = _MARK.search(text)
     if m is None:
@@ -158,7 +175,12 @@ def split(text: str) -> Negated | None:
         noun = _head_noun(excluded_words)
         pre_words = [w for w in pre_words if w not in ("the", "a")] + ["the", noun]
         head = noun
-    neg = _restated(neg)
+    neg = _OTHER_ONE.sub("", _restated(neg)).strip() or neg
+    also = ""
+    m_also = _ALSO.search(neg)
+    if m_also and m_also.start() > 0:  # "not in a tower and is on my right": the rest is what is meant too
+        neg, also = neg[:m_also.start()], " " + m_also[1]
+    pre_words = pre_words[:-1] if pre_words and pre_words[-1] in _HEDGES else pre_words
     parts = [p for p in _PARTS.split(neg) if p.strip()]
     found, tail = [], ""
     for p in parts:
@@ -167,7 +189,7 @@ def split(text: str) -> Negated | None:
             continue
         found.append(e)
         left = p.strip()[len(e.words):].strip() if e.kind in ("predicate",) else ""
-        pp = _CONTAINER_PP.search(" " + p.strip())
+        pp = _CONTAINER_PP.search(" " + p.strip()) if e.kind != "member" else None
         if left:  # "touching any of the others in the bottom row": the rest is the positive's
             tail = " " + left
         elif pp and not _CONTAINER_PP.search(" " + " ".join(pre_words)) and pp.start() > 0 \
@@ -176,9 +198,11 @@ def split(text: str) -> Negated | None:
             bare = exclusion(p.strip()[:-len(pp["pp"])], head)
             if bare is not None and bare.kind == "attributes":  # "neither red nor blue in the middle row"
                 found[-1] = bare
+    if alone:
+        found.append(_ALONE_PART)
     if not found:
         return None
-    positive = " ".join(pre_words) + tail + rest
+    positive = " ".join(pre_words) + tail + also + rest
     said = " or ".join(_said(e, head) for e in found)
     return Negated(positive, said, _any(pre_words), found)
 
@@ -189,12 +213,27 @@ def _only_which(words: str) -> bool:
     return not [w for w in _OF_THE.sub("", words.strip()).split() if w not in _ARTICLES]
 
 
+# "not the leftmost green, the other one", "not the one nearest me; the other blue one": what is meant,
+# said again after the excluded part (the survivors are "the other"), so it is not excluded
+_OTHER_ONE = re.compile(r"\s+(?:so\s+|just\s+|i\s+mean\s+|rather\s+)?(?:the|that)\s+other(?:\s+[a-z]+){0,2}\s*$")
+_HEDGES = {"though", "although", "well", "actually", "only", "just"}  # "pick a green block, though not ..."
+
+
+# "the block on its own", "the loner", "so the odd one out": in no row, column, group or tower
+_ALONE = re.compile(r"\s*\b(?:(?:that|which)\s+is\s+|(?:standing|sitting|lying)\s+|so\s+|,\s*)?(?:the\s+)?"
+                    r"(?:odd\s+one\s+out|loner|lone\s+one|one\s+on\s+its\s+own|on\s+(?:its|the|their)\s+own|by\s+itself|all\s+alone|alone)\b")
+_ALONE_PART = Exclusion("member", "on its own", containers=("row", "column", "group", "tower"))
+# "which is not in a tower and is on my right": after the excluded part, more of what is meant
+_ALSO = re.compile(r"\s+(?:and|but)\s+(?:also\s+)?(?:is|are|it\s+is|that\s+is|which\s+is)\s+(?!not\b|neither\b|n't\b)(.+)$")
+
+
 def _restated(neg: str) -> str:
     """'the big one the little one' (said "not the big one, the little one") -> 'the big one': a
     second noun phrase right after the excluded one restates what is meant, so it is not excluded."""
     words = neg.split()
     for k in range(1, len(words) - 1):
-        if (words[k] in lx.KIND_WORDS or words[k] in lx.GENERIC_NOUNS or words[k] in lx.CONTAINER_WORDS) \
+        container = words[k] in lx.CONTAINER_WORDS and not any(w in lx.CONTAINER_WORDS for w in words[k + 1:k + 4])
+        if (words[k] in lx.KIND_WORDS or words[k] in lx.GENERIC_NOUNS or container) \
                 and words[k + 1] in ("the", "a", "an", "this"):
             return " ".join(words[:k + 1])
     return neg

@@ -165,3 +165,34 @@ def test_a_colour_the_whole_row_shares_does_not_blur_the_count(adcg, user):
     assert _one(adcg.ground("the middle blue block in the front row", scene)) == (7,)
     g = adcg.ground("the second green block from the left in the back row", scene)
     assert g.ambiguous or not g.referents  # a colour nobody there has is never dropped to find one
+
+
+# --- membership of structures, "the other one", a negated clause after a structure ----------------
+def structures_and_strays(user: str) -> Scene:
+    """White blocks 1..4 in a row at the back; white blocks 5..7 in a column at the person's right,
+    nearest first; a tower of white 8 under red 9; white block 10 alone at the front left; a red
+    block 11 alone at the front right, and a red block 12 at the row's right end."""
+    objs = [thing(1 + k, "block", "white", user, 0.15 - 0.06 * k, -0.2) for k in range(4)]
+    objs += [thing(5 + k, "block", "white", user, -0.22, 0.1 - 0.06 * k) for k in range(3)]
+    objs += [thing(8, "block", "white", user, 0.0, 0.0), thing(9, "block", "red", user, 0.0, 0.0, 0.075),
+             thing(10, "block", "white", user, 0.2, 0.15), thing(11, "block", "red", user, -0.05, 0.2),
+             thing(12, "block", "red", user, -0.09, -0.2)]
+    return Scene(objects=tuple(objs), user=user)
+
+
+@pytest.mark.parametrize("user", USERS)
+def test_not_in_any_structure_of_a_type(adcg, user):
+    scene = structures_and_strays(user)
+    assert _one(adcg.ground("a white block that isn't in a row, a column or a tower", scene)) == (10,)
+    assert _one(adcg.ground("the red block which is not in the row and not in a tower", scene)) == (11,)
+    assert _one(adcg.ground("the white block on its own", scene)) == (10,)
+    assert _one(adcg.ground("a white cube, not one from the row, not from the column - so the odd one out", scene)) \
+        in ((8,), (10,))  # the tower's base is in no row or column; the loner is in nothing at all
+
+
+@pytest.mark.parametrize("user", USERS)
+def test_the_other_one_after_an_exclusion_is_what_is_meant(adcg, user):
+    scene = structures_and_strays(user)
+    said = "from the column, pick a white block - though not the nearest one, and not the farthest, the other one"
+    assert _one(adcg.ground(said, scene)) == (6,)
+    assert _one(adcg.ground("the red block which is not in a tower and is at the back", scene)) == (12,)
