@@ -188,6 +188,10 @@ FILLER_PHRASES = [
 # Discourse openers, dropped only at the start ("so grab the cube", "well, the red one"); elsewhere
 # they may carry meaning ("so it sits on ...", "well away from").
 DISCOURSE_OPENERS = frozenset("so well alright oh ah anyway actually basically".split())
+# How a hand-laid line looks ("the bendy row", "the slanted line", "the wonky stack"): every line people
+# lay is a little so, and a structure is recognised whatever its wobble, so these pick nothing out
+HAND_SHAPE_WORDS = frozenset("bendy wavy wobbly wonky crooked curvy curved wiggly slanted slanting skewed "
+                             "leaning tilted uneven messy again".split())
 # Nouns for the table or the whole scene ("on the table", "of the board", "in the layout"): every
 # object is there, so a phrase with one as its landmark changes no referent (grounders/normalize.py).
 SETTING_NOUNS = frozenset("table tabletop board layout scene surface workspace desk setup arrangement "
@@ -397,6 +401,6 @@ __all__ = ["KIND_WORDS", "GENERIC_NOUNS", "PLURAL_NOUNS", "CONTAINER_WORDS", "CO
            "KIND_SYNONYMS", "SIZE_SYNONYMS", "RELATION_PHRASES", "RELATION_PATTERNS", "SIDE_RELATIONS",
            "REGION_WORDS", "PLACE_REGIONS", "NEURAL_DIRECTION_WORDS", "DESTINATION_PHRASES", "ON_PHRASES",
            "RELATION_MARKS", "INFORMAL_WORDS", "DISCOURSE_OPENERS", "SETTING_NOUNS", "POSTURE_VERBS",
-           "IRREGULAR_FORMS", "NOT_TYPOS", "EXCEPT_PHRASES", "NEGATION_WORDS", "NEGATION_PHRASES", "LABEL_NUMBER_NOUNS", "LABEL_NUMBER_WORDS", "LABEL_CUES",
+           "IRREGULAR_FORMS", "NOT_TYPOS", "HAND_SHAPE_WORDS", "EXCEPT_PHRASES", "NEGATION_WORDS", "NEGATION_PHRASES", "LABEL_NUMBER_NOUNS", "LABEL_NUMBER_WORDS", "LABEL_CUES",
            "LABEL_AFTER", "DISTANCE_UNITS", "DISTANCE_DIRECTIONS", "DISTANCE_COUNTS", "LINE_END_WORDS",
            "DISTANCE_METRES"]

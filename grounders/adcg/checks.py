@@ -20,8 +20,10 @@ UNSURE_CONFIDENCE = 0.2  # the calibrated confidence of a grounding that must as
 _CONTENT_TAGS = ("JJ", "JJS", "NN", "NNS", "CD", "VB")
 _LABEL_WORDS = frozenset(w for p in lx.LABEL_CUES + lx.LABEL_AFTER for w in p) | set(lx.LABEL_NUMBER_NOUNS)
 # Word classes that can never change which object is meant: closed-class and discourse words, the
-# table as the place of everything, verbs of where a thing is, and the words that say "a label".
-_HARMLESS = lx.FUNCTION_WORDS | lx.SETTING_NOUNS | lx.POSTURE_VERBS | lx.DISCOURSE_OPENERS | _LABEL_WORDS
+# table as the place of everything, verbs of where a thing is, the words that say "a label", and how
+# a hand-laid line looks ("bendy").
+_HARMLESS = lx.FUNCTION_WORDS | lx.SETTING_NOUNS | lx.POSTURE_VERBS | lx.DISCOURSE_OPENERS | _LABEL_WORDS \
+    | lx.HAND_SHAPE_WORDS
 _OPENS_NP = {"the", "a", "an", "that", "this", "these", "those", "my", "your", "its", "it", "them", "all", "each",
              "every", "any"}
 

@@ -47,6 +47,11 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     # "counting from the left", "counted from", "starting from", "going from": the side counted from
     (re.compile(r"\b(?:counting|counted|starting|beginning|going|as you count|if you count)\s+(?:from|at)\b"),
      "from", "counting from"),
+    # "if you count from left", "when i count from the right": the side counted from
+    (re.compile(r",?\s*\b(?:when|if|as|while)\s+(?:i|you|we|one)\s+(?:count|counts|start|begin)(?:\s+them|\s+it)?\s+"
+                r"(?:from|at)\b"), " from", "counting from"),
+    # "the before-last block", "the block before last": the next to last
+    (re.compile(rf"\bthe before{_S}(?:the{_S})?last\b"), "the next to last", "the one before the last"),
     # "from the left-hand side", "from the left side" -> "from the left"
     (re.compile(rf"\bfrom the (left|right){_S}(?:hand{_S})?(?:side|edge)\b"), r"from the \1", "side"),
     # "from my left-hand end", "from your right end": a side's end is that side ("from my left")
@@ -111,7 +116,16 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
      r"the one at the \1", "an end without its noun"),
     # "the block second from the top" -> "the second block from the top"
     (re.compile(rf"\bthe ({_MODS})({_NOUN}) (?:(?:that is|that's|which is) )?({_ORD}|next to last|second to last"
-                rf"|third to last) (?=from\b)"), r"the \3 \1\2 ", "an ordinal after its noun"),
+                rf"|third to last|last|first) (?=from\b)"), r"the \3 \1\2 ", "an ordinal after its noun"),
+    # "the second from the left of the far row" -> "... from the left in the far row" (not "left of" the row)
+    (re.compile(rf"\b(from (?:the|my|your) (?:left|right|far end|near end)) of (the (?:\w+ )?(?:{_CONTAINERS}))\b"),
+     r"\1 in \2", "a missing preposition"),
+    # "the next to last of the long row" -> "the next to last one in the long row"
+    (re.compile(rf"\bthe ({_ORD}|next to last|middle) (?:of|in) (the (?:\w+ )?(?:{_CONTAINERS}))\b"),
+     r"the \1 one in \2", "an ordinal without its noun"),
+    # "in the row the next to last block from the right": the structure said first, with no comma
+    (re.compile(rf"^((?:in|of|from) the (?:\w+ )?(?:{_CONTAINERS})) (the (?:{_ORD}|next to last|middle)\b.*)$"),
+     r"\2 \1", "the structure said first"),
 ]
 
 

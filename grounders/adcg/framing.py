@@ -13,6 +13,7 @@ comma-separated parts that `grounder.structure_first` joins into one noun phrase
     appositives          "the top row, the one farthest from me" -> "the top row"; viewpoint
                          asides ("as I see it from here") go: directions are the person's anyway
     terse structure-first "bottom row middle" -> "bottom row, the middle one"
+    counting aloud       "count from my end: one, two, three - the third one" -> the count goes
 """
 
 from __future__ import annotations
@@ -33,7 +34,7 @@ _BARE_ORDINAL = re.compile(rf"^(?:just\s+|only\s+)?(?:the\s+)?({_ORD_SAID})(?:\s
 _DASH = re.compile(r"\s*(?:—|–|--|\s-\s)\s*")
 _MARKER = re.compile(r"(?:^|[,;]\s*)(?:(?:no|nope|sorry|wait|oops|actually|rather|or rather|i mean|i meant)"
                      r"(?:[\s,]+|$))+(?![0-9])")
-_COUNTING = re.compile(r"^(?:and\s+)?(?:counting|count|counted|starting|start|going|beginning)(?:\s+in)?\s+"
+_COUNTING = re.compile(r"^(?:and\s+)?(?:(?:if|when|as)\s+(?:i|you|we)\s+)?(?:counting|count|counted|starting|start|going|beginning)(?:\s+in)?\s+"
                        r"((?:from|at)\s+.+?)(?:\s+and\s+(.+))?$")
 _LEAD_IN = re.compile(r"^(?:please\s+)?(?:look(?:ing)?\s+at|see|consider|there(?:'s|\s+is|\s+are|'re))\s+")
 _ASIDE = re.compile(r"^(?:as i see|as you see|from where i|from here|from my (?:view|point of view)|as seen from|in my view"
@@ -46,6 +47,13 @@ _POSITION = re.compile(rf"^(?:{_ORD}|middle|centre|center|top|bottom|left|right|
 _PREP = re.compile(r"\s(?=(?:from|frm|on|in|at|of|counting|closest|nearest|farthest)\b)")
 _NEGATED = re.compile(r"^(?:(?:but|and|though|although|or)\s+)?(?:not|except|excluding|neither|nor)\b|"
                       r"^(?:which|that)\s+(?:is|are|'s)\s+(?:not|neither)\b")
+# "count from my end: one, two - that second one": the counting said aloud, which the ordinal after it says
+_CHANT = re.compile(r"[:,]?\s*\b(?:one|1)(?:\s*[,.]*\s*(?:two|2))(?:\s*[,.]*\s*(?:three|3)(?:\s*[,.]*\s*(?:four|4)"
+                    r"(?:\s*[,.]*\s*(?:five|5))?)?)?(?:\s*(?:\.\.+|…|-+|—|,|\.|and\s+stop\s+there))*"
+                    r"(?=\s+(?:the|that|this|it's|its|take|grab|pick)\b|\s*$)")
+# "count up the tower from the table": from its bottom
+_COUNT_UP = re.compile(rf"\bcount(?:ing)?\s+up(?:\s+(?:the|that)\s+(?:\w+\s+)?(?:{_CONTAINER}))?\s+from\s+the\s+"
+                       r"(?:table|bottom|ground)\b")
 _POLITE = re.compile(r"[\s,]+(?:pls|please|plz|thanks|thank you|thx|ty|cheers)[\s.!]*$")
 
 
@@ -142,12 +150,15 @@ def _counting(parts: list[str]) -> list[str]:
         if carry and re.search(rf"\b(?:{_ORD}|next to last|penultimate)\b", part):
             part, carry = _insert_origin(part, carry), None
         out.append(part)
+    counted = [k for k, p in enumerate(out) if re.search(rf"\b(?:{_ORD}|last|next to last|next-to-last|penultimate)\b", p)]
+    if carry and counted:  # "the last one of the short row, if you count from my right": said after its count
+        out[counted[-1]] = _insert_origin(out[counted[-1]], carry)
     return out
 
 
 def _insert_origin(part: str, origin: str) -> str:
     """'take the second block in the row' + 'from my right' -> 'take the second block from my right in the row'."""
-    m = re.search(rf"\b(?:{_ORD}|next to last|penultimate)\b(?:\s+\w+)*?\s+(?:{_NOUN})\b", part)
+    m = re.search(rf"\b(?:{_ORD}|last|next to last|next-to-last|penultimate)\b(?:\s+\w+)*?\s+(?:{_NOUN})\b", part)
     if m is None:
         return f"{part} {origin}"
     return f"{part[:m.end()]} {origin}{part[m.end():]}"
@@ -183,7 +194,7 @@ def _terse(parts: list[str]) -> list[str]:
     for part in parts:
         m = re.match(rf"^((?:\w+\s+)*?(?:{_CONTAINER})(?:\s+of\s+(?:{_NOUN}))?)\s+(?!(?:of|in|on|at|from|to|with|that|"
                      rf"which|nearest|closest|farthest|furthest|and|is|are)\b)(\S.*)$", part)
-        if m and not re.match(rf"^(?:{_VERBS})\b", m[1]) and _POSITION.match(m[2]):
+        if m and not re.match(rf"^(?:{_VERBS})\b", m[1]) and _POSITION.match(m[2]) and not _NEAREST.match(part):
             out += [m[1], m[2]]
         else:
             out.append(part)
@@ -226,7 +237,7 @@ def _set_first(parts: list[str]) -> list[str]:
 
 
 _NEAREST = re.compile(rf"^((?:in|on|of|at|along)\s+)?the\s+((?:\w+\s+)*?)({_CONTAINER})\s+(?:(?:that is|which is|that's)\s+)?"
-                      r"(?:(nearest|closest|nearer|closer)(?:\s+to)?|(farthest|furthest|farther|further)(?:\s+away)?\s+from)"
+                      r"(?:(nearest|closest|nearer|closer|near)(?:\s+to)?|(farthest|furthest|farther|further)(?:\s+away)?\s+from)"
                       r"\s+(?:me|us)$")
 
 
@@ -257,7 +268,8 @@ _WHICH_END = re.compile(r"\bfrom the end\b(.*?),?\s+(?:the\s+|on the\s+)?(\w+)(?
 
 def reframe(text: str) -> str:
     """The instruction with its scene-setting clauses in the order structure_first reads (module docstring)."""
-    text = _sentences(_correct(_OF_STUFF.sub(r"\1", _POLITE.sub("", text.strip()))))
+    text = _COUNT_UP.sub("counting from the bottom", _CHANT.sub(", ", text.strip()).strip(" ,"))
+    text = _sentences(_correct(_OF_STUFF.sub(r"\1", _POLITE.sub("", text))))
     # "2nd from the end in the far row, right side end": which end, said last
     text = _WHICH_END.sub(r"from the \2 end\1", text)
     parts = [p.strip(" .") for p in text.split(",") if p.strip(" .")]

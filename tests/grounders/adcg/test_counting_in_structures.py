@@ -196,3 +196,46 @@ def test_the_other_one_after_an_exclusion_is_what_is_meant(adcg, user):
     said = "from the column, pick a white block - though not the nearest one, and not the farthest, the other one"
     assert _one(adcg.ground(said, scene)) == (6,)
     assert _one(adcg.ground("the red block which is not in a tower and is at the back", scene)) == (12,)
+
+
+# --- counting said aloud, "before-last", "when I count from", a line's wobble -----------------------
+@pytest.mark.parametrize("said, read", [
+    ("count from my left: one, two, three - the third one.", "the third one from my left"),
+    ("in the row, from my right, one, two... that second cube", "in the row, from my right, that second cube"),
+    ("count up the stack from the table: one, two - that second one", "that second one from the bottom"),
+])
+def test_counting_aloud_goes_and_its_origin_stays(said, read):
+    assert framing.reframe(said) == read
+
+
+@pytest.mark.parametrize("said, read", [
+    ("take the before-last cube of the long line", "take the next to last cube of the long line"),
+    ("the third block when you count from the left", "the third block from the left"),
+    ("in the column the second block from the far end", "the second block from the far end in the column"),
+])
+def test_before_last_and_when_you_count_from(said, read):
+    assert counting.rewrite(said)[0] == read
+
+
+@pytest.mark.parametrize("user", USERS)
+def test_a_wobbly_line_is_still_the_line(adcg, user):
+    scene = row_and_towers(user)
+    assert _one(adcg.ground("the bendy row again: from my left, one, two, three. the third block", scene)) == (3,)
+    assert _one(adcg.ground("i need in the long row the block before the last when i count from left", scene)) == (4,)
+
+
+@pytest.mark.parametrize("said, read", [
+    ("in the line near to me, the second cube counting from the left", "in the front line, the second cube from the left"),
+    ("the last one of the short row, if you count from my right", "the last one from my right in the short row"),
+])
+def test_a_structure_near_me_and_an_if_you_count_clause(said, read):
+    assert counting.rewrite(framing.reframe(said))[0] == read
+
+
+@pytest.mark.parametrize("said, read", [
+    ("the third from the right of the back line", "the third one from the right in the back line"),
+    ("the middle of the short column", "the middle one in the short column"),
+    ("the green cube which is last from my left", "the last green cube from my left"),
+])
+def test_an_ordinal_of_a_structure_without_its_noun(said, read):
+    assert counting.rewrite(said)[0] == read
