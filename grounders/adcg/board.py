@@ -55,7 +55,10 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     # "the red block in the upper-left corner (of the table)" -> "the upper left red block"
     (re.compile(rf"\b(?:the|which|what|a|any) (?P<pre>{_MODS})(?P<noun>{_NOUN}) (?:(?:that is|that's|which is|is) )?"
                 rf"(?:(?:sitting|standing|lying|placed|located) )?(?:in|at|on|near|by|nearest to|closest to|nearest|closest) "
-                rf"the {_CORNER}(?:{_S}corner)?(?: of the table)?\b"), _corner_np, "a corner"),
+                rf"(?:the )?{_CORNER}(?:{_S}corner)?(?: of the table)?\b"), _corner_np, "a corner"),
+    # "give me block in upper left corner", "block at top right": the article left out
+    (re.compile(rf"(?:^|(?<=\bme )|(?<=\bgrab )|(?<=\btake )|(?<=\bpick )|(?<=\bget ))(?P<pre>(?:(?:{'|'.join(sorted(lx.COLOR_WORDS, key=len, reverse=True))}) )?)(?P<noun>{_NOUN}) "
+                rf"(?:in|at|on) (?:the )?{_CORNER}(?:{_S}corner)?\b"), _corner_np, "a corner"),
     (re.compile(rf"\b(?:whatever|whichever|anything|something|what)(?: is)?(?: (?:sitting|standing|lying|placed))? "
                 rf"(?:in|at|on|near|by|nearest to|closest to) the {_CORNER}(?:{_S}corner)?(?: of the table)?\b"),
      lambda m: f"the {_corner_words(m)} one", "a corner"),
@@ -71,6 +74,12 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
      "at the back", "the far side"),
     (re.compile(r"\b(?:on|at|along|by|near) the (?:near|bottom|lower|front) (?:side|edge)(?: of the table)?(?! of)\b"
                 r"|\bon my side(?: of the table)?\b"), "in front", "the near side"),
+    # "the block which is most at right", "most to the left": the rightmost, the leftmost
+    (re.compile(r"\b(?:the )?most (?:at|to|on|toward|towards)? ?(?:the |my |your )?(left|right)\b(?! of)"), r"\1most",
+     "a side"),
+    # "nearest my edge of the table", "at my edge": the person's side
+    (re.compile(r"\b(?:nearest|closest|near|next to|by|at|along) (?:to )?my (?:edge|side|end)(?: of the table)?\b"),
+     "nearest me", "the near side"),
     # "the left-hand block", "on the right hand side" -> "the left block", "on the right"
     (re.compile(rf"\b(left|right){_S}hand(?:{_S}side)?\b"), r"\1", "a side"),
 ]

@@ -124,7 +124,8 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(rf"\bthe ({_ORD}|next to last|middle) (?:of|in) (the (?:\w+ )?(?:{_CONTAINERS}))\b"),
      r"the \1 one in \2", "an ordinal without its noun"),
     # "in the row the next to last block from the right": the structure said first, with no comma
-    (re.compile(rf"^((?:in|of|from) the (?:\w+ )?(?:{_CONTAINERS})) (the (?:{_ORD}|next to last|middle)\b.*)$"),
+    (re.compile(rf"^((?:in|of|from) the (?:\w+ )?(?:{_CONTAINERS})) (the (?:{_ORD}|next to last|middle)\b.*|"
+                r"the .*\b(?:leftmost|rightmost|nearest|farthest|furthest|closest|top|bottom)\b.*)$"),
      r"\2 \1", "the structure said first"),
 ]
 
