@@ -48,8 +48,9 @@ _PREP = re.compile(r"\s(?=(?:from|frm|on|in|at|of|counting|closest|nearest|farth
 _NEGATED = re.compile(r"^(?:(?:but|and|though|although|or)\s+)?(?:not|except|excluding|neither|nor)\b|"
                       r"^(?:which|that)\s+(?:is|are|'s)\s+(?:not|neither)\b")
 # "count from my end: one, two - that second one": the counting said aloud, which the ordinal after it says
-_CHANT = re.compile(r"[:,]?\s*\b(?:one|1)(?:\s*[,.]*\s*(?:two|2))(?:\s*[,.]*\s*(?:three|3)(?:\s*[,.]*\s*(?:four|4)"
-                    r"(?:\s*[,.]*\s*(?:five|5))?)?)?(?:\s*(?:\.\.+|…|-+|—|,|\.|and\s+stop\s+there))*"
+_SEP = r"(?:\s*[,.]+\s*|\s+)"  # between numbers counted aloud: "one, two", "1 2", never "12"
+_CHANT = re.compile(rf"[:,]?\s*\b(?:one|1){_SEP}(?:two|2)\b(?:{_SEP}(?:three|3)\b(?:{_SEP}(?:four|4)\b"
+                    rf"(?:{_SEP}(?:five|5)\b)?)?)?(?:\s*(?:\.\.+|…|-+|—|,|\.|and\s+stop\s+there))*"
                     r"(?=\s+(?:the|that|this|it's|its|take|grab|pick)\b|\s*$)")
 # "count up the tower from the table": from its bottom
 _COUNT_UP = re.compile(rf"\bcount(?:ing)?\s+up(?:\s+(?:the|that)\s+(?:\w+\s+)?(?:{_CONTAINER}))?\s+from\s+the\s+"

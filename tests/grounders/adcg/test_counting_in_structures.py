@@ -239,3 +239,8 @@ def test_a_structure_near_me_and_an_if_you_count_clause(said, read):
 ])
 def test_an_ordinal_of_a_structure_without_its_noun(said, read):
     assert counting.rewrite(said)[0] == read
+
+
+@pytest.mark.parametrize("said", ["put the 7 on the 12", "move block 1 2 spaces left", "take one of the two mugs"])
+def test_numbers_that_are_not_counted_aloud_stay(said):
+    assert framing.reframe(said) == said
