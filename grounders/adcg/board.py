@@ -44,7 +44,14 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(rf"\b((?:in|at|on|along|across) the (?:very )?(?:{_DEPTH}|{_SIDE}|middle|centre|center)"
                 rf"(?:{_S}(?:{_SIDE}|side|edge|half))?) of (?:the |this |that )?(?:whole |entire )?(?:{_GRID})\b"),
      r"\1", "a place in the grid"),
-    # "of the square grid of blocks": a grid is a group of blocks laid in rows and columns
+    # "except the ones in the grid": what is excluded is the group of blocks laid in rows and columns
+    (re.compile(rf"\b(not|except|but|excluding)\b(.*?)\b(?:of|in|on|across|from) (?:the |this |that )"
+                rf"(?:whole |entire |square |big |little |small )?(?:{_GRID})(?: of (?:{_NOUN}))?\b"),
+     r"\1\2in the group", "a grid"),
+    # "the top left block of the grid": elsewhere the grid alone is the whole layout, so it adds nothing
+    (re.compile(rf"\s+(?:of|in|on|across|from) (?:the |this |that )(?:whole |entire )?(?:{_GRID})\b(?! of)"), "",
+     "a grid"),
+    # "of the square grid of blocks": a grid named as a thing of its own is the group of blocks it is
     (re.compile(rf"\b(?:of|in|on|across|from) (?:the |this |that )(?:whole |entire |square |big |little |small )?"
                 rf"(?:{_GRID})(?: of (?:{_NOUN}))?\b"), "in the group", "a grid"),
     # "on the board", "of the whole layout", "of the table layout": the layout is every object, so it adds nothing

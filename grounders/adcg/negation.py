@@ -215,7 +215,9 @@ def _only_which(words: str) -> bool:
 
 # "not the leftmost green, the other one", "not the one nearest me; the other blue one": what is meant,
 # said again after the excluded part (the survivors are "the other"), so it is not excluded
-_OTHER_ONE = re.compile(r"\s+(?:so\s+|just\s+|i\s+mean\s+|rather\s+)?(?:the|that)\s+other(?:\s+[a-z]+){0,2}\s*$")
+_OTHER_ONE = re.compile(r"(?<!\bto)(?<!\bof)(?<!\bby)(?<!\bon)(?<!\bin)(?<!\bat)(?<!\bnext)(?<!\bfrom)(?<!\bthan)"
+                        r"(?<!\bnear)(?<!\bbeside)(?<!\bunder)(?<!\bbehind)(?<!\btouching)"
+                        r"\s+(?:so\s+|just\s+|i\s+mean\s+|rather\s+)?(?:the|that)\s+other(?:\s+[a-z]+){0,2}\s*$")
 _HEDGES = {"though", "although", "well", "actually", "only", "just"}  # "pick a green block, though not ..."
 
 

@@ -94,7 +94,8 @@ def test_a_bare_ordinal_correction_keeps_the_noun_and_side():
 
 def test_a_place_in_the_grid_is_that_place_on_the_table():
     assert board.rewrite("the column in the middle of the grid")[0] == "the column in the middle"
-    assert board.rewrite("the top left block of the grid")[0] == "the top left block in the group"
+    assert board.rewrite("the top left block of the grid")[0] == "the top left block"
+    assert board.rewrite("any block except the ones in the grid")[0] == "any block except the ones in the group"
 
 
 # --- counting inside a structure ----------------------------------------------------------------
@@ -244,3 +245,9 @@ def test_an_ordinal_of_a_structure_without_its_noun(said, read):
 @pytest.mark.parametrize("said", ["put the 7 on the 12", "move block 1 2 spaces left", "take one of the two mugs"])
 def test_numbers_that_are_not_counted_aloud_stay(said):
     assert framing.reframe(said) == said
+
+
+def test_the_other_after_a_relation_is_the_landmark_not_a_restatement():
+    from grounders.adcg import negation
+    assert negation.split("the block that is not next to the other blocks").excluded == "the block next to the other blocks"
+    assert negation.split("a white block not the left one the other white").excluded == "the left one"
