@@ -121,7 +121,7 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(rf"\b(from (?:the|my|your) (?:left|right|far end|near end)) of (the (?:\w+ )?(?:{_CONTAINERS}))\b"),
      r"\1 in \2", "a missing preposition"),
     # "the next to last of the long row" -> "the next to last one in the long row"
-    (re.compile(rf"\bthe ({_ORD}|next to last|middle) (?:of|in) (the (?:\w+ )?(?:{_CONTAINERS}))\b"),
+    (re.compile(rf"(?<!\bin )(?<!\bat )\bthe ({_ORD}|next to last) (?:of|in) (the (?:\w+ )?(?:{_CONTAINERS}))\b"),
      r"the \1 one in \2", "an ordinal without its noun"),
     # "in the row the next to last block from the right": the structure said first, with no comma
     (re.compile(rf"^((?:in|of|from) the (?:\w+ )?(?:{_CONTAINERS})) (the (?:{_ORD}|next to last|middle)\b.*|"

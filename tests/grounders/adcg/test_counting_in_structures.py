@@ -235,7 +235,8 @@ def test_a_structure_near_me_and_an_if_you_count_clause(said, read):
 
 @pytest.mark.parametrize("said, read", [
     ("the third from the right of the back line", "the third one from the right in the back line"),
-    ("the middle of the short column", "the middle one in the short column"),
+    ("the fourth of the short column", "the fourth one of the short column"),
+    ("the purple block in the middle of the long row", "the purple block in the middle of the long row"),
     ("the green cube which is last from my left", "the last green cube from my left"),
 ])
 def test_an_ordinal_of_a_structure_without_its_noun(said, read):
