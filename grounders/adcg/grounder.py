@@ -26,6 +26,7 @@ from grounders.adcg import (
     framing,
     moves,
     negation,
+    redundant,
     shorthand,
     structure_words,
     ties,
@@ -157,7 +158,21 @@ class AdcgGrounder:
         under = beneath.split(text)
         if under is not None:
             return self._under(under, scene, start, notes)
-        return self._moved(plain, scene, start, notes) or self._core(text, scene, start, notes)
+        g = self._moved(plain, scene, start, notes) or self._core(text, scene, start, notes)
+        return self._shared_colour(g, text, scene, start, notes)
+
+    def _shared_colour(self, g: Grounding, text: str, scene: Scene, start: float, notes: list[str]) -> Grounding:
+        """An ambiguous count said with a colour every member shares (grounders/adcg/redundant.py):
+        clear when read without the colour, naming the same object, which has that colour."""
+        if not g.ambiguous or g.reason or len(g.referents) != 1 or g.action == "place":
+            return g
+        for word, plain in redundant.variants(text):
+            alt = self._core(plain, scene, start, notes)
+            if alt.referents == g.referents and not alt.ambiguous and redundant.holds(
+                    word, scene.by_id(alt.referents[0]).color):
+                said = f"read without {word!r} as well: the same object, clearly, and it is {word}"
+                return replace(alt, notes=alt.notes + (said,))
+        return g
 
     def _moved(self, text: str, scene: Scene, start: float, notes: list[str]) -> Grounding | None:
         """A move whose destination the grammar does not read (grounders/adcg/moves.py), else None."""
@@ -463,7 +478,8 @@ _CONTAINER_WORDS = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
 _CONTAINER = re.compile(rf"\b(?:{_CONTAINER_WORDS})\b")
 _LEADING_PREPOSITION = re.compile(r"^(?:in|from|of|on|along|at|for|within)\s+")
 _BACK_REFERENCE = re.compile(r"\s+(?:there|of it|in it|from it|of that|in that|on it|of them)\b")
-_NEXT_STEP = re.compile(r"^(?:then|and|after|before|next)\b")
+_NEGATED = re.compile(r"\b(?:not|except|excluding|but)\b")
+_NEXT_STEP = re.compile(r"^(?:then|and|after|before|next)\b|^(?:but|though|although|except|and)?\s*not\b|^except\b")
 
 
 def structure_first(text: str) -> str:
@@ -474,9 +490,13 @@ def structure_first(text: str) -> str:
     for i, part in enumerate(parts[:-1]):
         rest = ", ".join(parts[i + 1:])
         if (_CONTAINER.search(part) and not _CONTAINER.search(rest) and not _NEXT_STEP.match(rest)
+                and not _NEGATED.search(part)
                 and not any(w in lx.ACTION_WORDS and w not in lx.CONTAINER_WORDS for w in part.split())):
+            where = _LEADING_PREPOSITION.sub('', part)
+            if _NEGATED.search(rest) and len(parts) > i + 2:  # "X, pick a green block, though not ...": X is where
+                return ", ".join(parts[:i] + [f"{parts[i + 1]} in {where}"] + parts[i + 2:])
             member = _BACK_REFERENCE.sub("", f" {rest} ").replace(" its ", " the ").strip()
-            return ", ".join(parts[:i] + [f"{member} in {_LEADING_PREPOSITION.sub('', part)}"])
+            return ", ".join(parts[:i] + [f"{member} in {where}"])
     return text
 
 

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from grounders.adcg.factors import Factors
 from grounders.adcg.features import (
@@ -203,7 +203,13 @@ class _Run:
                 seed = [i for i, _ in sorted(p_obj.items(), key=lambda kv: -kv[1])[:number]]
             if colored is not None:
                 seed = [i for i in seed if self.geo.obj[i].color in colored] or seed
-            space = iter(adcg_containers(seed, self.geo, number, whole=desc.conjunction))
+            if wording.kinds and wording.conjuncts is None:  # "the line of three mugs": its members are mugs
+                seed = [i for i in seed if self.geo.obj[i].kind in wording.kinds] or seed
+            space = adcg_containers(seed, self.geo, number, whole=desc.conjunction)
+            if wording.either_line and not any(c.type == "row" for c in space):
+                # "the blue line" where the blue blocks run toward the person: no row to prefer, the column is the line
+                wording = replace(wording, container="column", either_line=False)
+            space = iter(space)
         scored = []
         for k, c in enumerate(space):
             if k % 512 == 0 and time.perf_counter() > self.deadline:

@@ -53,6 +53,7 @@ ACTIONS = ("pick", "place", "point")
 # Rows and columns link chain neighbours in the person's view (see `_line_links`); towers
 # link centres within TOWER_OFFSET footprint widths (a hand-stacked block sits off by a third).
 STACK_TOLERANCE = STACK_XY
+STANDS_ON_DZ = 0.01  # metres: a centre this much higher than a stacked neighbour's stands on it
 
 
 @dataclass(frozen=True)
@@ -83,10 +84,31 @@ class Geometry:
                        for o in scene.objects}
         self.half = {o.id: o.radius for o in scene.objects}  # half the footprint's width (a block's half side)
         self.bit = {oid: 1 << k for k, oid in enumerate(self.ids)}
-        self.ground_mask = sum(self.bit[i] for i in self.ids if self.z[i] < ON_TABLE_Z)
+        # on the table: a low centre, or nothing under it (a mug's or a bottle's centre stands high)
+        self.on_table = {i: self.z[i] < ON_TABLE_Z or not any(
+            j != i and self.z[j] < self.z[i] - STANDS_ON_DZ and self.stacked(i, j) for j in self.ids) for i in self.ids}
+        self.ground_mask = sum(self.bit[i] for i in self.ids if self.on_table[i])
         # Neighbour bitmasks per container type: who could stand next to whom in one container.
         self.links = _link_masks(self)
         self._sizes: dict[str, list[int]] | None = None
+        self._bands: dict[str, list[tuple[int, ...]]] = {}
+
+    def spread_bands(self, ctype: str) -> list[tuple[int, ...]]:
+        """Lines of things set out apart on the table (a row of mugs and cans along the back, a hand
+        between each): three or more that share one band across the person's view (a row) or
+        toward them (a column) and pass `_spread_line`; computed once per type."""
+        if ctype not in self._bands:
+            axis = 1 if ctype == "row" else 0  # a row's members share their nearness
+            # things standing alone: a tower's blocks and a linked line's members are those structures' own
+            alone = [i for i in self.ids if not self.links["tower"][i]]
+            found: dict[frozenset, tuple[int, ...]] = {}
+            for a in alone:
+                band = [i for i in alone if abs(self.user[i][axis] - self.user[a][axis]) <= SPREAD_BAND]
+                line = _spread_line(self, ctype, band) if len(band) >= SPREAD_LINE_MIN else None
+                if line is not None and not any(self.links[ctype][p] & self.bit[q] for p, q in zip(line, line[1:])):
+                    found.setdefault(frozenset(line), line)
+            self._bands[ctype] = list(found.values())
+        return self._bands[ctype]
 
     def well_formed(self, ctype: str) -> list[Container]:
         """Every container of the type that the scene's objects form and a person would call one
@@ -145,7 +167,10 @@ class Geometry:
         return sum(self.bit[i] for i in ids)
 
     def connected(self, ctype: str, ids: Sequence[int]) -> bool:
-        """True when the members form one chain under the type's linking (no holes)."""
+        """True when the members form one chain under the type's linking (no holes), or a line of
+        things set out apart (`_spread_line`: "the line of three mugs along the back")."""
+        if ctype in ("row", "column") and len(ids) >= SPREAD_LINE_MIN and _spread_line(self, ctype, ids) is not None:
+            return True
         members = self.mask(ids)
         seen = frontier = self.bit[ids[0]]
         while frontier:
@@ -249,7 +274,7 @@ def _link_masks(geo: Geometry) -> dict[str, dict[int, int]]:
     uv = np.array([geo.user[i] for i in geo.ids])  # (N, 2) leftness, nearness
     r = np.array([geo.radius[i] for i in geo.ids])  # (N,)
     half = np.array([geo.half[i] for i in geo.ids])  # (N,)
-    on_table = np.array([geo.z[i] < ON_TABLE_Z for i in geo.ids])  # (N,)
+    on_table = np.array([geo.on_table[i] for i in geo.ids])  # (N,)
     dist = np.linalg.norm(xy[:, None, :] - xy[None, :, :], axis=-1)  # (N, N)
     gap = dist - r[:, None] - r[None, :]
     limit = np.maximum(STACK_TOLERANCE, TOWER_OFFSET * 2.0 * np.minimum(half[:, None], half[None, :]))
@@ -318,7 +343,37 @@ def adcg_containers(seed: Sequence[int], geo: Geometry, number: int | None = Non
             for run in runs:
                 c = Container(ctype, run)
                 out.setdefault((ctype, frozenset(run)), c)
+    for c in spread_lines(ground_level, geo):
+        out.setdefault((c.type, frozenset(c.members)), c)
+    ground = set(ground_level)
+    for ctype in ("row", "column"):
+        for members in geo.spread_bands(ctype):
+            if ground.issuperset(members):
+                out.setdefault((ctype, frozenset(members)), Container(ctype, members))
     return list(out.values())
+
+
+def spread_lines(ids: Sequence[int], geo: Geometry) -> list[Container]:
+    """The row or column `ids` form when they line up but stand too far apart to link (none or one)."""
+    found = ((t, _spread_line(geo, t, ids)) for t in ("row", "column"))
+    return [Container(t, m) for t, m in found if m is not None]
+
+
+SPREAD_LINE_STEP = 0.2  # metres between centres: a line of mugs set out along an edge, each a hand's width apart
+SPREAD_LINE_MIN = 3  # two far-apart things are two things, not a line
+SPREAD_BAND = 0.03  # metres: things set out along one edge by hand stay this close to one line across it
+
+
+def _spread_line(geo: Geometry, ctype: str, seed: Sequence[int]) -> tuple[int, ...] | None:
+    """The seed objects as one line of the type when they line up but stand too far apart to link
+    ("a line of three mugs along the far edge", the mugs a hand's width apart), else None."""
+    if len(seed) < SPREAD_LINE_MIN or len(seed) > 8:
+        return None
+    members = geo.order(ctype, seed)
+    steps = [math.dist(geo.obj[a].position[:2], geo.obj[b].position[:2]) for a, b in zip(members, members[1:])]
+    if max(steps) > SPREAD_LINE_STEP or not line_fit(geo, ctype, members) or not regular(geo, members):
+        return None
+    return members
 
 
 def _wide(gap: float, typical: float) -> bool:
@@ -393,5 +448,5 @@ def recorded_containers(scene: Scene) -> list[Container]:
             if len(ids) >= 2]
 
 
-__all__ = ["regular", "line_fit", "CONTAINER_TYPES", "DIRECTIONS", "FRAMES", "ACTIONS", "Container", "Geometry", "adcg_containers",
+__all__ = ["regular", "line_fit", "CONTAINER_TYPES", "DIRECTIONS", "FRAMES", "ACTIONS", "Container", "Geometry", "adcg_containers", "spread_lines",
            "dcg_subsets", "dcg_space_size", "recorded_containers"]
