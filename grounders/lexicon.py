@@ -164,6 +164,7 @@ now also still even ever yet already maybe perhaps really quite rather pretty ki
 need see look find get got mean meant think guess know say said tell let lets please pls thanks thank ok
 okay alright alrighty yes yeah yep sure well oh ooh ah um umm uh hmm hm er erm hey hi hiya hello yo wow
 oops whichever whatever thing things stuff way
+though although again sorry either anyhow
 """.split())
 
 FILLER_PHRASES = [
@@ -178,7 +179,8 @@ FILLER_PHRASES = [
     # discourse markers and hedges: they say how the person feels, never which object
     ("i", "mean"), ("no", "worries"), ("no", "problem"), ("you", "know"), ("kind", "of"), ("sort", "of"),
     ("if", "possible"), ("if", "you", "would"), ("when", "you", "can"), ("um",), ("umm",), ("uh",), ("erm",),
-    ("hmm",), ("kinda",), ("sorta",), ("go", "on", "then"), ("go", "on"), ("for", "me"), ("be", "a", "pal", "and"),
+    ("hmm",), ("kinda",), ("sorta",), ("go", "on", "then"), ("go", "on", "and"), ("go", "on"), ("go", "and"),
+    ("come", "and"), ("come", "on"), ("a", "little", "bit"), ("a", "bit"), ("for", "me"), ("be", "a", "pal", "and"),
     ("while", "you're", "at", "it"), ("yeah",), ("lol",), ("righto",), ("right", "then"), ("oh", "and"),
     # vocatives and requests that name no object ("can i get the red one" is a bare description)
     ("mate",), ("buddy",), ("pal",), ("dude",), ("bro",), ("haha",), ("asap",), ("rn",), ("kk",),
@@ -196,6 +198,9 @@ SETTING_NOUNS = frozenset("table tabletop board layout scene surface workspace d
 # "is", nothing more.
 POSTURE_VERBS = frozenset("sit sits sitting sat stand stands standing stood lie lies lying rest rests resting "
                           "located situated positioned placed parked kept".split())
+# Verbs of the person's or the hand's going somewhere ("go to the longer row and take ...", "the
+# one that comes first"): what follows says where; the verb never says which object.
+MOTION_VERBS = frozenset("go goes going went come comes coming came".split())
 # Irregular comparatives the suffix rules of grounders/wordforms.py cannot undo.
 IRREGULAR_FORMS = {"farther": "far", "further": "far"}
 # Informal spellings and contractions people type -> what the grammar reads (grounders/normalize.py).
@@ -398,4 +403,4 @@ __all__ = ["KIND_WORDS", "GENERIC_NOUNS", "PLURAL_NOUNS", "CONTAINER_WORDS", "CO
            "RELATION_MARKS", "INFORMAL_WORDS", "DISCOURSE_OPENERS", "SETTING_NOUNS", "POSTURE_VERBS",
            "IRREGULAR_FORMS", "NOT_TYPOS", "EXCEPT_PHRASES", "NEGATION_WORDS", "NEGATION_PHRASES", "LABEL_NUMBER_NOUNS", "LABEL_NUMBER_WORDS", "LABEL_CUES",
            "LABEL_AFTER", "DISTANCE_UNITS", "DISTANCE_DIRECTIONS", "DISTANCE_COUNTS", "LINE_END_WORDS",
-           "DISTANCE_METRES"]
+           "DISTANCE_METRES", "MOTION_VERBS"]

@@ -38,7 +38,9 @@ _TOKEN = re.compile(r"[a-z0-9#]+(?:'[a-z]+)?")
 _LABEL_WORDS = {w for phrase in lx.LABEL_CUES + lx.LABEL_AFTER for w in phrase} | set(lx.LABEL_NUMBER_NOUNS)
 # The words of measured distances ("a block's width", "5 cm"): grounders/adcg/moves.py reads them.
 _DISTANCE_WORDS = {w for unit in (*lx.DISTANCE_UNITS, *lx.DISTANCE_METRES) for w in unit.split()}
-_PROTECTED = lx.NOT_TYPOS | _LABEL_WORDS | _DISTANCE_WORDS | {"diagonally"}  # "diagonal" is a shape word
+# Function words and verbs of place are words, never slips ("too" is not "top" or "two", "standing" not
+# "slanting"); "diagonal" is a shape word.
+_PROTECTED = lx.NOT_TYPOS | lx.FUNCTION_WORDS | lx.POSTURE_VERBS | _LABEL_WORDS | _DISTANCE_WORDS | {"diagonally"}
 # Besides the grounder's words, a typo may be of a politeness word ("plesae", "thaks", "jsut": dropped
 # after correction), of "which", or of a label word ("numbr", "lable"): none of them names an attribute.
 _EXTRA_TARGETS = frozenset({w for p in lx.FILLER_PHRASES if len(p) == 1 for w in p if len(w) >= 4}
@@ -66,6 +68,19 @@ class Normalized:
             return None
         word, candidates = self.unsure[0]
         return f"I'm not sure what '{word}' means: " + " or ".join(f"'{c}'" for c in candidates) + "?"
+
+
+def _one_written_as_digit(words: list[str], k: int, labels: set[str]) -> bool:
+    """Whether words[k] is "1" standing for the pronoun "one" ("the middle 1", "get the red 1"):
+    after a describing word and before no noun or unit (not "1 space", "block 1", "number 1"),
+    in a scene where no object is labelled 1."""
+    if words[k] != "1" or "1" in labels or k == 0:
+        return False
+    before, after = words[k - 1], (words[k + 1] if k + 1 < len(words) else "")
+    describing = (before in lx.COLOR_WORDS or before in lx.SIZE_WORDS or before in lx.ORDINAL_WORDS
+                  or before in lx.POSITION_WORDS or before in ("the", "that", "this", "other"))
+    noun = after in lx.KIND_WORDS or after in lx.GENERIC_NOUNS or after in lx.CONTAINER_WORDS or after in _DISTANCE_WORDS
+    return describing and not noun
 
 
 def _drop_fillers(words: list[str]) -> tuple[list[str], list[str]]:
@@ -151,6 +166,9 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
     words, dropped = _drop_fillers(words)
     if dropped:
         notes.append("left out " + ", ".join(f"'{d}'" for d in dict.fromkeys(dropped)))
+    if any(_one_written_as_digit(words, k, label_words) for k in range(len(words))):
+        words = ["one" if _one_written_as_digit(words, k, label_words) else w for k, w in enumerate(words)]
+        notes.append("read '1' as 'one'")
     words = comparisons(words, vocab, notes)
     unsure: list[tuple[str, tuple[str, ...]]] = []
     out = []

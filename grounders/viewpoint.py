@@ -51,18 +51,29 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
                             r"(?:\s+(?:side|end|half|edge))?\b"), lambda m: f" on {m[1] or 'the'} {m[2]} "),
     ("hands, sides", re.compile(r"\bon\s+(my|your)\s+(?:(?:own|near)\s+)?(?:side|end|half)(?:\s+of\s+the\s+table)?\b"),
      lambda m: " near me " if m[1] == "my" else " near you "),
+    # "nearest my edge of the table", "closest to your side": nearest the person (or the robot)
+    ("hands, sides", re.compile(r"\b(?:nearest|closest|nearer|closer)\s+(?:to\s+)?(my|your)\s+(?:edge|side|end)"
+                                r"(?:\s+of\s+the\s+table)?\b"), lambda m: " nearest me " if m[1] == "my" else " nearest you "),
+    # "toward the back", "towards the left": a side of the table, as "at the back" says it
+    ("hands, sides", re.compile(r"\b(?:toward|towards)\s+the\s+(back|front|left|right|middle|centre|center)\b"),
+     r" at the \1 "),
     ("hands, sides", re.compile(r"\b(?:on|at|by)\s+the\s+(?:far|back)\s+(?:side|edge|half)(?:\s+of\s+the\s+table)?\b"),
      " at the back "),
     ("hands, sides", re.compile(r"\b(?:on|at|by)\s+the\s+(?:near|front)\s+(?:side|edge|half)(?:\s+of\s+the\s+table)?\b"),
      " in front "),
     ("hands, sides", re.compile(r"\b(?:on|at|to|toward|towards)\s+(?:the\s+|(my|your)\s+)?(left|right)\s+(?:side|half|edge)"
                                 r"(?:\s+of\s+the\s+table)?\b"), lambda m: f" on {m[1] or 'the'} {m[2]} "),
-    ("extremes", re.compile(r"\b(?:(?:the\s+)?(?:farthest|furthest|most)|(?:further|farther|more))\s+(?:to|toward|towards|on)\s+"
+    # "most close to you", "more near the bowl", "the most far from me": a superlative said in two words
+    ("extremes", re.compile(r"\b(?:the\s+)?(?:most|more)\s+(close|near|far)\b"),
+     lambda m: {"close": " closest ", "near": " nearest ", "far": " farthest "}[m[1]]),
+    ("extremes", re.compile(r"\b(?:(?:the\s+)?(?:farthest|furthest|most)|(?:further|farther|more))\s+(?:to|toward|towards|on|at)\s+"
                             r"(?:the\s+)?(my|your)?\s*(left|right)\b"), lambda m: f" on {m[1] or 'the'} {m[2]} "),
     ("extremes", re.compile(r"\b(?:farthest|furthest|further|farther)\s+(left|right)\b"), r" on the \1 "),
     ("extremes", re.compile(rf"\b(?:closer|nearer)\s+(?=(?:to\s+)?{_PERSON}\b)"), " nearest "),
-    ("extremes", re.compile(rf"\b(?:farther|further)\s+(?:away\s+)?from\s+(?={_PERSON}\b)"), " farthest from "),
-    ("extremes", re.compile(r"\b(?:farther|further)\s+away\b(?!\s+from)"), " farthest "),
+    ("extremes", re.compile(rf"\b(?:farther|further|farthest|furthest)\s+(?:away\s+)?from\s+(?={_PERSON}\b)"),
+     " farthest from "),
+    # "away" alone is away from the one speaking: "the block furthest away" is "farthest from me"
+    ("extremes", re.compile(r"\b(?:farther|further|farthest|furthest)\s+away\b(?!\s+from)"), " farthest from me "),
     # "closest to the tower", "nearest the bowl": a landmark, so the relation is "next to" it
     ("landmarks", re.compile(rf"\b(?:closest|nearest|closer|nearer)\s+(?:to\s+(?!{_PERSON}\b|my\b|your\b|"
                              r"the\s+(?:left|right|front|back|middle|centre|center|edge|table|side|corner|end)\b)(?=[a-z0-9])|"

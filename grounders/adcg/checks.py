@@ -21,7 +21,10 @@ _CONTENT_TAGS = ("JJ", "JJS", "NN", "NNS", "CD", "VB")
 _LABEL_WORDS = frozenset(w for p in lx.LABEL_CUES + lx.LABEL_AFTER for w in p) | set(lx.LABEL_NUMBER_NOUNS)
 # Word classes that can never change which object is meant: closed-class and discourse words, the
 # table as the place of everything, verbs of where a thing is, and the words that say "a label".
-_HARMLESS = lx.FUNCTION_WORDS | lx.SETTING_NOUNS | lx.POSTURE_VERBS | lx.DISCOURSE_OPENERS | _LABEL_WORDS
+# A unit of distance ("one space to the left") says how far a move goes, which grounders/adcg/moves.py
+# reads; it never says which object moves.
+_UNIT_WORDS = frozenset(w for unit in (*lx.DISTANCE_UNITS, *lx.DISTANCE_METRES) for w in unit.split())
+_HARMLESS = lx.FUNCTION_WORDS | lx.SETTING_NOUNS | lx.POSTURE_VERBS | lx.DISCOURSE_OPENERS | _LABEL_WORDS | lx.MOTION_VERBS
 _OPENS_NP = {"the", "a", "an", "that", "this", "these", "those", "my", "your", "its", "it", "them", "all", "each",
              "every", "any"}
 
@@ -39,10 +42,16 @@ def command_verb(words, known) -> bool:
         and words[0] not in lx.KIND_WORDS
 
 
-def _harmless(tok, following: str | None) -> bool:
+def _distance_unit(tok, before: str | None, moving: bool) -> bool:
+    """A unit after a number or in a move ("2 cm", "move it one space to the left": moves.py has
+    read the distance, and the count may be gone): how far a move goes, not which object."""
+    return tok.word in _UNIT_WORDS and (moving or (before is not None and (before.isdigit() or before in lx.NUMBER_WORDS)))
+
+
+def _harmless(tok, following: str | None, before: str | None = None, moving: bool = False) -> bool:
     # a manner word ("carefully", "gently") says how, not which
     return (tok.word in _HARMLESS or tok.word.endswith("ly") or tok.tag not in _CONTENT_TAGS
-            or _verb_of_command(tok, following))
+            or _verb_of_command(tok, following) or _distance_unit(tok, before, moving))
 
 
 def unread_words(best: Hyp, unknown: list[str], notes: list[str]) -> str | None:
@@ -53,12 +62,13 @@ def unread_words(best: Hyp, unknown: list[str], notes: list[str]) -> str | None:
     elsewhere: list[str] = []
     placed = set()
     words = {t.index: t.word for t in best.phrase.all_tokens()}
+    moving = any(lx.ACTION_WORDS.get(w) == "place" for w in words.values())
     for h in best.walk():
         for tok in h.phrase.tokens:
             if tok.word not in unknown:
                 continue
             placed.add(tok.word)
-            if h.phrase.label == "NP" and not _harmless(tok, words.get(tok.index + 1)):
+            if h.phrase.label == "NP" and not _harmless(tok, words.get(tok.index + 1), words.get(tok.index - 1), moving):
                 in_np.append(tok.word)
             else:
                 elsewhere.append(tok.word)

@@ -70,6 +70,8 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(rf"\b({_ORD}){_S}last\b(?!{_S}but)"), lambda m: _from_last(_k(m[1])), "counted from the last"),
     (re.compile(rf"\blast{_S}but{_S}(two|three)\b"), lambda m: _from_last(_k(m[1]) + 1), "counted from the last"),
     (re.compile(rf"\b(?:one{_S})?but{_S}last\b"), "next to last", "counted from the last"),
+    # "the before-last block" (French "l'avant-dernier", German "vorletzte")
+    (re.compile(rf"\bbefore{_S}(?:the{_S})?last\b(?={_S}(?:{_NOUN})\b)"), "next to last", "counted from the last"),
     # "the one (just) before the last (one)" -> "the next to last one"; "the one after the first" -> "the second one"
     (re.compile(rf"\bthe ({_MODS})({_NOUN}) (?:just |right |immediately )?before the (?:very )?last(?: (?:{_NOUN}))?\b"),
      r"the next to last \1\2", "the one before the last"),

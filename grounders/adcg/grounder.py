@@ -24,6 +24,7 @@ from grounders.adcg import (
     destinations,
     exclusions,
     framing,
+    lead,
     moves,
     negation,
     shorthand,
@@ -498,7 +499,8 @@ def _ambiguity(patient: Hyp | None, probs: dict[int, float], referents: tuple[in
         ranked = sorted(probs.values(), reverse=True)
         share = ranked[0] if ranked else 0.0
         runner = ranked[1] if len(ranked) > 1 else 0.0
-        return runner >= AMBIGUITY_RATIO * share or patient.p < 0.5, share, patient.p
+        close = runner >= AMBIGUITY_RATIO * share or patient.p < 0.5
+        return close and not lead.clear_lead(patient.object_probs, referents[0]), share, patient.p
     return patient.p < 0.5, 1.0, patient.p
 
 

@@ -54,6 +54,25 @@ def direction_of(words: list[str]) -> tuple[str, str] | None:
     return None
 
 
+_SIDE_PREPOSITIONS = {"on", "at", "to"}
+_SIDES = {"left": "left", "right": "right"}
+
+
+def side_of(words: list[str]) -> tuple[str, str] | None:
+    """(side, frame) of the referent's own "on the left" / "at my right" / "to your left" (not "on
+    the left of the mug", a relation to a landmark), else None. Among objects the factors rate
+    alike, "the block in the top row on the left" is the one furthest that way."""
+    for i in range(len(words) - 1):
+        if words[i] not in _SIDE_PREPOSITIONS:
+            continue
+        k = i + 1 + (words[i + 1] in ("the", "my", "your"))
+        side = _SIDES.get(words[k]) if k < len(words) else None
+        if side is None or (k + 1 < len(words) and words[k + 1] in ("of", "side")):
+            continue
+        return side, "robot" if words[i + 1] == "your" else "user"
+    return None
+
+
 def _height_tie(words: list[str], tied: list[int], scene: Scene) -> tuple[int, str] | None:
     """"the top one", "the block on top of the short stack": the highest of `tied` when they stand at
     different heights (by space.CORPUS_HEIGHT_LEAD)."""
@@ -113,7 +132,7 @@ def break_tie(words: list[str], tied: list[int], scene: Scene) -> tuple[int, str
     """(the object the superlative picks among `tied`, a note), or None when it does not pick one."""
     if len(tied) < 2:
         return None
-    read = direction_of(words)
+    read = direction_of(words) or side_of(words)
     if read is None:
         return _height_tie(words, tied, scene)
     side, frame = read
@@ -127,4 +146,4 @@ def break_tie(words: list[str], tied: list[int], scene: Scene) -> tuple[int, str
                        f"picks {ranked[0]}, {lead * 100:.0f} cm further {side} in {who} view")
 
 
-__all__ = ["break_tie", "direction_of", "landmark_of", "landmark_tie"]
+__all__ = ["break_tie", "direction_of", "landmark_of", "landmark_tie", "side_of"]

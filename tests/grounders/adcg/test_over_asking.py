@@ -1,0 +1,149 @@
+"""Over-asking (issue 13): where the words pick one object out, the grounding acts; a word that
+cannot change the referent is noted, not asked about; a content word that could change it still
+asks (rule 5). Scenes are written here; the user stands in front (left is -y, toward them is +x)."""
+
+import pytest
+
+from grounders.adcg.lead import clear_lead
+from grounders.adcg.ties import break_tie, side_of
+from grounders.lexicon import symbol_vocabulary
+from grounders.normalize import normalize
+from world.scene import Scene, SceneObject
+
+from .conftest import block
+
+
+@pytest.fixture(scope="module")
+def two_rows() -> Scene:
+    """A far row of four red blocks (1-4, left to right) and a near row of three blue ones (5-7)."""
+    far = [block(i, "red", 0.40, -0.18 + 0.11 * (i - 1)) for i in range(1, 5)]
+    near = [block(4 + i, "blue", 0.62, -0.12 + 0.12 * (i - 1)) for i in range(1, 4)]
+    return Scene(objects=tuple(far + near), user="front")
+
+
+@pytest.fixture(scope="module")
+def spread() -> Scene:
+    """Four blocks of four colours: the orange one far back, the teal one nearest the person."""
+    return Scene(objects=(block(1, "orange", 0.35, 0.0), block(2, "green", 0.50, -0.2), block(3, "white", 0.52, 0.2),
+                          block(4, "pink", 0.70, 0.0)), user="front")
+
+
+@pytest.mark.parametrize("object_probs, chosen, lead", [
+    ({1: 0.9998, 2: 0.71, 3: 0.71}, 1, True),  # one fits every word, the rest only some
+    ({1: 0.9998, 2: 0.9995}, 1, False),  # two fit: "the red block" with two red blocks
+    ({1: 0.6, 2: 0.2}, 1, False),  # a weak best is no lead
+    ({1: 0.995}, 1, True),
+    ({1: 0.2, 2: 0.999}, 1, False),  # the chosen one is not the best fit
+])
+def test_a_clear_lead_is_read_from_the_factor_itself(object_probs, chosen, lead):
+    assert clear_lead(object_probs, chosen) is lead
+
+
+@pytest.mark.parametrize("text, gold", [
+    ("grab 2nd red from left in back row", 2), ("the third red block from the left in the far row", 3),
+    ("gimme the middle blue in the near row", 6),
+])
+def test_a_member_picked_by_its_place_in_a_row_is_not_asked_about(grounder, two_rows, text, gold):
+    g = grounder.ground(text, two_rows)
+    assert g.referents == (gold,) and not g.ambiguous, g
+
+
+def test_two_objects_that_both_fit_still_ask(grounder, two_rows):
+    g = grounder.ground("the blue block", two_rows)
+    assert g.ambiguous, g
+
+
+@pytest.mark.parametrize("said", ["and your left is my left too", "too"])
+def test_a_function_word_is_never_a_typo(said):
+    n = normalize(f"{said}, take the red block", symbol_vocabulary())
+    assert not n.unsure and "too" in n.text.split(), n
+
+
+@pytest.mark.parametrize("text", ["the block furthest away", "get the one that is farthest away",
+                                  "the block furthest away from me"])
+def test_furthest_away_is_the_far_side(grounder, spread, text):
+    g = grounder.ground(text, spread)
+    assert g.referents == (1,) and not g.ambiguous, g
+
+
+def test_a_distance_unit_in_a_move_is_noted(grounder, spread):
+    g = grounder.ground("move the pink block one space to the left", spread)
+    assert g.referents == (4,) and not g.ambiguous and g.action == "place" and g.destination, g
+
+
+def test_a_distance_unit_left_over_from_a_move_is_noted(grounder):
+    """The label's number and the count sit side by side ("labelled 5 one space"): the unit is left
+    in the words the grammar reads, and a unit of distance never says which object moves."""
+    labelled = Scene(objects=(SceneObject(1, "block", "red", (0.45, -0.1, 0.025), label="5"),
+                              SceneObject(2, "block", "blue", (0.45, 0.1, 0.025), label="8")), user="front")
+    g = grounder.ground("move the block labelled 5 one space to the left", labelled)
+    assert g.referents == (1,) and not g.ambiguous, g
+    assert any("'space'" in note and "changes nothing" in note for note in g.notes), g.notes
+
+
+def test_an_unknown_noun_in_a_description_still_asks(grounder, spread):
+    g = grounder.ground("grab the block in the alcove", spread)
+    assert g.ambiguous and "'alcove'" in (g.reason or ""), g
+
+
+@pytest.mark.parametrize("text, gold", [("go and get the pink block", 4), ("come on, grab the white cube", 3)])
+def test_a_verb_of_going_is_noted_not_asked(grounder, spread, text, gold):
+    g = grounder.ground(text, spread)
+    assert g.referents == (gold,) and not g.ambiguous, g
+
+
+def test_one_typed_as_a_digit(grounder, two_rows):
+    g = grounder.ground("get the middle blue 1", two_rows)
+    assert g.referents == (6,) and not g.ambiguous, g
+    assert "read '1' as 'one'" in g.notes
+
+
+def test_a_digit_that_is_a_label_stays_a_label():
+    labelled = Scene(objects=(SceneObject(1, "block", "red", (0.5, -0.1, 0.025), label="1"),
+                              SceneObject(2, "block", "red", (0.5, 0.1, 0.025), label="2")), user="front")
+    n = normalize("take the red 1", symbol_vocabulary(), [o.label for o in labelled.objects])
+    assert n.text.split()[-1] == "1", n
+
+
+@pytest.mark.parametrize("text, gold", [
+    ("the block most close to me", 4), ("take the block that is more close to you, robot", 1),
+    ("the one most far from me", 1), ("the block which is most at my right", 3), ("the block more at left", 2),
+    ("the block nearest my edge of the table", 4), ("the block toward the back", 1),
+])
+def test_superlatives_said_in_two_words(grounder, spread, text, gold):
+    g = grounder.ground(text, spread)
+    assert g.referents == (gold,) and not g.ambiguous, g
+
+
+@pytest.mark.parametrize("text, gold", [
+    ("the white block again", 3), ("the pink one though", 4), ("sorry, the green block", 2),
+    ("the orange block, a bit further back", 1),
+])
+def test_discourse_words_change_nothing(grounder, spread, text, gold):
+    g = grounder.ground(text, spread)
+    assert g.referents == (gold,) and not g.ambiguous, g
+
+
+def test_the_before_last_member(grounder, two_rows):
+    g = grounder.ground("pick the before-last block of the far row, counting from my left", two_rows)
+    assert g.referents == (3,) and not g.ambiguous, g
+
+
+def test_a_verb_of_place_is_no_typo():
+    n = normalize("the block standing in the back row", symbol_vocabulary())
+    assert not n.unsure, n
+
+
+@pytest.mark.parametrize("words, want", [
+    ("the block in the far row on the left", ("left", "user")), ("the one at my right", ("right", "user")),
+    ("the cube to your left", ("left", "robot")), ("the block on the left of the mug", None),
+    ("the block on the left side of the bowl", None), ("the red block", None),
+])
+def test_a_side_said_of_the_referent(words, want):
+    assert side_of(words.split()) == want
+
+
+def test_a_side_breaks_a_tie_among_members_alike(two_rows):
+    picked = break_tie("the block in the far row on the left".split(), [1, 2, 3, 4], two_rows)
+    assert picked is not None and picked[0] == 1
+    assert break_tie("the block on the left of the mug".split(), [1, 2, 3, 4], two_rows) is None
