@@ -207,6 +207,7 @@ IRREGULAR_FORMS = {"farther": "far", "further": "far"}
 INFORMAL_WORDS = {"w": "with", "k": "ok", "lil": "little", "ta": "thanks", "n": "and", "us": "me", "gimmie": "give me",
                   "ya": "you", "yer": "your", "dat": "that", "dis": "this", "em": "them", "r": "are", "thanx": "thanks",
                   "thnx": "thanks", "tnx": "thanks", "pleez": "please", "plox": "please", "cud": "could", "wud": "would",
+                  "into": "in",  # "into the bowl": the grammar's word for it is "in"
                   "gimme": "give me", "lemme": "let me", "u": "you", "ur": "your", "da": "the", "teh": "the",
                   "isnt": "is not", "isn't": "is not", "aint": "is not", "arent": "are not", "aren't": "are not",
                   "dont": "do not", "don't": "do not", "thats": "that is", "that's": "that is",

@@ -59,10 +59,14 @@ _SIDES = {"left": "left", "right": "right"}
 
 
 def side_of(words: list[str]) -> tuple[str, str] | None:
-    """(side, frame) of the referent's own "on the left" / "at my right" / "to your left" (not "on
+    """(side, frame) of the referent's own "on the left" / "at my right" / "to your left" / "near me" (not "on
     the left of the mug", a relation to a landmark), else None. Among objects the factors rate
     alike, "the block in the top row on the left" is the one furthest that way."""
     for i in range(len(words) - 1):
+        if words[i] == "near":  # "the block of the row near me": the one nearest the person (or the robot)
+            who = words[i + 1 + (words[i + 1] == "to")] if i + 1 + (words[i + 1] == "to") < len(words) else ""
+            if who in lx.ME_WORDS or who in _ROBOT:
+                return "front", "user" if who in lx.ME_WORDS else "robot"
         if words[i] not in _SIDE_PREPOSITIONS:
             continue
         k = i + 1 + (words[i + 1] in ("the", "my", "your"))

@@ -147,3 +147,18 @@ def test_a_side_breaks_a_tie_among_members_alike(two_rows):
     picked = break_tie("the block in the far row on the left".split(), [1, 2, 3, 4], two_rows)
     assert picked is not None and picked[0] == 1
     assert break_tie("the block on the left of the mug".split(), [1, 2, 3, 4], two_rows) is None
+
+
+@pytest.mark.parametrize("words, want", [("the block of the row near me", ("front", "user")),
+                                         ("the block of the column near to you", ("front", "robot")),
+                                         ("the block near the mug", None)])
+def test_near_the_person_said_of_the_referent(words, want):
+    assert side_of(words.split()) == want
+
+
+def test_into_is_in(grounder):
+    scene = Scene(objects=(SceneObject(1, "block", "red", (0.45, -0.15, 0.025)),
+                           SceneObject(2, "bowl", "yellow", (0.5, 0.15, 0.03), size="small"),
+                           SceneObject(3, "bowl", "blue", (0.6, 0.0, 0.03))), user="front")
+    g = grounder.ground("put the red block into the little yellow bowl", scene)
+    assert g.referents == (1,) and not g.ambiguous and g.destination == {"object": 2} and g.relation == "in", g
