@@ -164,7 +164,7 @@ now also still even ever yet already maybe perhaps really quite rather pretty ki
 need see look find get got mean meant think guess know say said tell let lets please pls thanks thank ok
 okay alright alrighty yes yeah yep sure well oh ooh ah um umm uh hmm hm er erm hey hi hiya hello yo wow
 oops whichever whatever thing things stuff way
-though although again sorry either anyhow
+though although again sorry either anyhow since meaning
 """.split())
 
 FILLER_PHRASES = [
@@ -208,6 +208,8 @@ INFORMAL_WORDS = {"w": "with", "k": "ok", "lil": "little", "ta": "thanks", "n": 
                   "ya": "you", "yer": "your", "dat": "that", "dis": "this", "em": "them", "r": "are", "thanx": "thanks",
                   "thnx": "thanks", "tnx": "thanks", "pleez": "please", "plox": "please", "cud": "could", "wud": "would",
                   "into": "in",  # "into the bowl": the grammar's word for it is "in"
+                  "guy": "one", "guys": "ones", "something": "thing",  # "the green guy", "a small yellow something"
+                  "pop": "put", "plonk": "put", "scoot": "slide",  # "pop it in the bowl", "scoot it over"
                   "gimme": "give me", "lemme": "let me", "u": "you", "ur": "your", "da": "the", "teh": "the",
                   "isnt": "is not", "isn't": "is not", "aint": "is not", "arent": "are not", "aren't": "are not",
                   "dont": "do not", "don't": "do not", "thats": "that is", "that's": "that is",
@@ -245,7 +247,7 @@ LABEL_CUES = (("with", "the", "label"), ("with", "the", "number"), ("with", "lab
               ("with", "the"), ("with", "a"), ("with",), ("tagged",), ("showing",), ("that", "shows"))
 LABEL_AFTER = (("printed", "on", "it"), ("written", "on", "it"), ("printed", "on", "them"), ("on", "it"), ("on", "them"),
                ("printed",), ("written",), ("logo",), ("sticker",), ("label",),
-               ("sign",), ("print",), ("brand",), ("one",))
+               ("sign",), ("print",), ("brand",), ("badge",), ("emblem",), ("one",))
 # Distances in a move ("two spaces right of X", "one block toward me"): units and directions.
 DISTANCE_UNITS = {"space": 1.0, "spaces": 1.0, "block": 1.0, "blocks": 1.0, "block length": 1.0,
                   "block lengths": 1.0, "spot": 1.0, "spots": 1.0, "step": 1.0, "steps": 1.0,

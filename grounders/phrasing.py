@@ -5,7 +5,8 @@
 on Y", "move X so it sits on Y", the table as the place of everything ("the cube on the table"),
 verbs of where a thing is ("the cube that sits left of ..."), sides ("the right-hand side"),
 "whichever", a choice among a group said first ("of the two ducks, the one on my left"), a part
-of a structure without its noun ("top of the tall stack") and a beneficiary ("grab me the cube").
+of a structure without its noun ("top of the tall stack"), a beneficiary ("grab me the cube") and "out of the
+row" (in it), "lift out the ..." and "straight behind" (behind).
 """
 
 from __future__ import annotations
@@ -37,6 +38,11 @@ _PLACE_VERBS = tuple(w for w, a in lx.ACTION_WORDS.items() if a == "place")
 _SIDES = "left|right|far|near|back|front|top|bottom|upper|lower"
 _BENEFICIARY = re.compile(r"^(" + "|".join(w for w, a in lx.ACTION_WORDS.items() if a == "pick" and "_" not in w
                                            and f"{w}_me" not in lx.ACTION_WORDS) + r")\s+me\s+(?=(?:the|a|an|that|this)\b)")
+# "take the yellow one out of the row" is "... in the row"; "lift out the bottom block" is "lift the bottom block";
+# "straight behind" / "straight in front of" is "behind" / "in front of" (as "directly" is)
+_OUT_OF = re.compile(r"\bout\s+of\s+(?=(?:the|that|this|it|them|its)\b)(?!the\s+way\b)")  # not "out of the way"
+_VERB_OUT = re.compile(r"^(lift|take|get|pull|pick)\s+out\s+(?=(?:the|that|this|a|an)\b)")
+_STRAIGHT = re.compile(r"\bstraight\s+(?=(?:in\s+front|behind|across|opposite|above|below|under|beneath|over)\b)")
 _HANDED = re.compile(r"\b(left|right)\s+hand(?:ed)?\b(?!\s+me\b)")  # "the right-hand end": 'hand' is no verb
 # "the far side", "the left edge", "on the left side of X": the side is the direction
 _SIDE_NOUN = re.compile(rf"\b({_SIDES})\s+(?:side|edge|half|part|area)\b")
@@ -204,6 +210,10 @@ def rephrase(joined: str, vocab: frozenset[str], notes: list[str]) -> str:
     if m:
         moved = f"{m['head']} {m['dest']}"
         notes.append(f"read 'so it sits ...' as the destination: '{moved}'")
+    kept = moved
+    moved = _STRAIGHT.sub("", _VERB_OUT.sub(r"\1 ", _OUT_OF.sub("in ", moved)))
+    if moved != kept:
+        notes.append(f"read 'out of', 'lift out' or 'straight' as: '{moved}'")
     moved = _setting_and_posture(moved, notes)
     moved = _sides_and_wh(moved, vocab, notes)
     moved = _partitive(moved, notes)

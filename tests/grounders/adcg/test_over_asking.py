@@ -162,3 +162,34 @@ def test_into_is_in(grounder):
                            SceneObject(3, "bowl", "blue", (0.6, 0.0, 0.03))), user="front")
     g = grounder.ground("put the red block into the little yellow bowl", scene)
     assert g.referents == (1,) and not g.ambiguous and g.destination == {"object": 2} and g.relation == "in", g
+
+
+@pytest.fixture(scope="module")
+def shelf_of_three() -> Scene:
+    """A row of three green blocks across the table (4-6), a lone yellow block behind the middle one (7),
+    a white bowl (8) and a block with a printed logo (9)."""
+    objs = (block(4, "green", 0.55, -0.12), block(5, "green", 0.55, 0.0), block(6, "green", 0.55, 0.12),
+            block(7, "yellow", 0.38, 0.0), SceneObject(8, "bowl", "white", (0.6, 0.3, 0.03)),
+            SceneObject(9, "block", "red", (0.7, -0.3, 0.025), label="bmw"))
+    return Scene(objects=objs, user="front")
+
+
+@pytest.mark.parametrize("text, gold", [
+    ("take the yellow block out of the row", 7), ("lift out the green block on the left", 4),
+    ("the block straight behind the middle green block", 7), ("hey gimme the yellow guy", 7),
+    ("a yellow something", 7), ("the red block with the bmw badge", 9),
+    ("the green block on the left, since i am in front", 4),
+])
+def test_ways_of_saying_that_change_no_referent(grounder, shelf_of_three, text, gold):
+    g = grounder.ground(text, shelf_of_three)
+    assert g.referents == (gold,) and not g.ambiguous, g
+
+
+def test_pop_it_in_is_a_move(grounder, shelf_of_three):
+    g = grounder.ground("take the yellow block and pop it into the white bowl", shelf_of_three)
+    assert g.referents == (7,) and g.action == "place" and g.destination == {"object": 8} and not g.ambiguous, g
+
+
+def test_out_of_the_way_is_not_in_the_way():
+    n = normalize("move the yellow block out of the way", symbol_vocabulary())
+    assert "in the way" not in n.text, n
