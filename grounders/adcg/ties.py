@@ -136,9 +136,14 @@ def break_tie(words: list[str], tied: list[int], scene: Scene) -> tuple[int, str
     """(the object the superlative picks among `tied`, a note), or None when it does not pick one."""
     if len(tied) < 2:
         return None
-    read = direction_of(words) or side_of(words)
+    read = direction_of(words)
     if read is None:
-        return _height_tie(words, tied, scene)
+        # a side said of the referent ranks only what "top" / "bottom" leave tied: "the top block of
+        # the tower on your left" is the tower's top, wherever its blocks sit
+        picked = _height_tie(words, tied, scene)
+        read = side_of(words) if picked is None else None
+        if read is None:
+            return picked
     side, frame = read
     ranked = sorted(tied, key=lambda i: -space.axis_value(scene.by_id(i), side, scene.user, frame))
     lead = (space.axis_value(scene.by_id(ranked[0]), side, scene.user, frame)

@@ -193,3 +193,10 @@ def test_pop_it_in_is_a_move(grounder, shelf_of_three):
 def test_out_of_the_way_is_not_in_the_way():
     n = normalize("move the yellow block out of the way", symbol_vocabulary())
     assert "in the way" not in n.text, n
+
+
+def test_top_ranks_before_a_side_of_the_tower():
+    tower = Scene(objects=(block(1, "red", 0.5, 0.1), block(2, "red", 0.5, 0.1, 0.075), block(3, "blue", 0.5, -0.15)),
+                  user="front")
+    picked = break_tie("the top block of the tower on your left".split(), [1, 2], tower)
+    assert picked is not None and picked[0] == 2
