@@ -59,6 +59,12 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
                             r"(?:\s+(?:side|end|half|edge))?\b"), lambda m: f" on {m[1] or 'the'} {m[2]} "),
     ("hands, sides", re.compile(r"\bon\s+(my|your)\s+(?:(?:own|near)\s+)?(?:side|end|half)(?:\s+of\s+the\s+table)?\b"),
      lambda m: " near me " if m[1] == "my" else " near you "),
+    # "nearest my edge of the table", "closest to your side": nearest the person (or the robot)
+    ("hands, sides", re.compile(r"\b(?:nearest|closest|nearer|closer)\s+(?:to\s+)?(my|your)\s+(?:edge|side|end)"
+                                r"(?:\s+of\s+the\s+table)?\b"), lambda m: " nearest me " if m[1] == "my" else " nearest you "),
+    # "toward the back", "towards the left": a side of the table, as "at the back" says it
+    ("hands, sides", re.compile(r"\b(?:toward|towards)\s+the\s+(back|front|left|right|middle|centre|center)\b"),
+     r" at the \1 "),
     ("hands, sides", re.compile(r"\b(?:on|at|by)\s+the\s+(?:far|back)\s+(?:side|edge|half)(?:\s+of\s+the\s+table)?\b"),
      " at the back "),
     ("hands, sides", re.compile(r"\b(?:on|at|by)\s+the\s+(?:near|front)\s+(?:side|edge|half)(?:\s+of\s+the\s+table)?\b"),
@@ -72,8 +78,10 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
     ("extremes", re.compile(rf"\b(closest|nearest|farthest|furthest)\s+((?:[a-z]+\s+){{0,2}}?(?:{_HEAD_NOUNS}))\s+(to|from)\s+"
                             rf"(?={_PERSON}\b|my\b|your\b)"), r" \2 \1 \3 "),
     ("extremes", re.compile(rf"\b(?:closer|nearer)\s+(?=(?:to\s+)?{_PERSON}\b)"), " nearest "),
-    ("extremes", re.compile(rf"\b(?:farther|further)\s+(?:away\s+)?from\s+(?={_PERSON}\b)"), " farthest from "),
-    ("extremes", re.compile(r"\b(?:farther|further)\s+away\b(?!\s+from)"), " farthest "),
+    ("extremes", re.compile(rf"\b(?:farther|further|farthest|furthest)\s+(?:away\s+)?from\s+(?={_PERSON}\b)"),
+     " farthest from "),
+    # "away" alone is away from the one speaking: "the block furthest away" is "farthest from me"
+    ("extremes", re.compile(r"\b(?:farther|further|farthest|furthest)\s+away\b(?!\s+from)"), " farthest from me "),
     # "closest to the tower", "nearest the bowl": a landmark, so the relation is "next to" it
     ("landmarks", re.compile(rf"\b(?:closest|nearest|closer|nearer)\s+(?:to\s+(?!{_PERSON}\b|my\b|your\b|"
                              r"the\s+(?:left|right|front|back|middle|centre|center|edge|table|side|corner|end)\b)(?=[a-z0-9])|"

@@ -54,6 +54,29 @@ def direction_of(words: list[str]) -> tuple[str, str] | None:
     return None
 
 
+_SIDE_PREPOSITIONS = {"on", "at", "to"}
+_SIDES = {"left": "left", "right": "right"}
+
+
+def side_of(words: list[str]) -> tuple[str, str] | None:
+    """(side, frame) of the referent's own "on the left" / "at my right" / "to your left" / "near me" (not "on
+    the left of the mug", a relation to a landmark), else None. Among objects the factors rate
+    alike, "the block in the top row on the left" is the one furthest that way."""
+    for i in range(len(words) - 1):
+        if words[i] == "near":  # "the block of the row near me": the one nearest the person (or the robot)
+            who = words[i + 1 + (words[i + 1] == "to")] if i + 1 + (words[i + 1] == "to") < len(words) else ""
+            if who in lx.ME_WORDS or who in _ROBOT:
+                return "front", "user" if who in lx.ME_WORDS else "robot"
+        if words[i] not in _SIDE_PREPOSITIONS:
+            continue
+        k = i + 1 + (words[i + 1] in ("the", "my", "your"))
+        side = _SIDES.get(words[k]) if k < len(words) else None
+        if side is None or (k + 1 < len(words) and words[k + 1] in ("of", "side")):
+            continue
+        return side, "robot" if words[i + 1] == "your" else "user"
+    return None
+
+
 def _height_tie(words: list[str], tied: list[int], scene: Scene) -> tuple[int, str] | None:
     """"the top one", "the block on top of the short stack": the highest of `tied` when they stand at
     different heights (by space.CORPUS_HEIGHT_LEAD)."""
@@ -115,7 +138,12 @@ def break_tie(words: list[str], tied: list[int], scene: Scene) -> tuple[int, str
         return None
     read = direction_of(words)
     if read is None:
-        return _height_tie(words, tied, scene)
+        # a side said of the referent ranks only what "top" / "bottom" leave tied: "the top block of
+        # the tower on your left" is the tower's top, wherever its blocks sit
+        picked = _height_tie(words, tied, scene)
+        read = side_of(words) if picked is None else None
+        if read is None:
+            return picked
     side, frame = read
     ranked = sorted(tied, key=lambda i: -space.axis_value(scene.by_id(i), side, scene.user, frame))
     lead = (space.axis_value(scene.by_id(ranked[0]), side, scene.user, frame)
@@ -127,4 +155,4 @@ def break_tie(words: list[str], tied: list[int], scene: Scene) -> tuple[int, str
                        f"picks {ranked[0]}, {lead * 100:.0f} cm further {side} in {who} view")
 
 
-__all__ = ["break_tie", "direction_of", "landmark_of", "landmark_tie"]
+__all__ = ["break_tie", "direction_of", "landmark_of", "landmark_tie", "side_of"]
