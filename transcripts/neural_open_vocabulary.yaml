@@ -7,7 +7,7 @@ scene: {file: scenes/kitchen.json}
 grounder: auto
 policy: pomdp
 turns:
-  - user: give me the brown stuffed animal
+  - user: pick up the brown stuffed animal
     expect: {picks: 4, grounder: neural}
   - user: put it down
     expect: {places: {object: 4, near: [0.62, -0.13]}}
