@@ -62,19 +62,64 @@ def side_of(words: list[str]) -> tuple[str, str] | None:
     """(side, frame) of the referent's own "on the left" / "at my right" / "to your left" / "near me" (not "on
     the left of the mug", a relation to a landmark), else None. Among objects the factors rate
     alike, "the block in the top row on the left" is the one furthest that way."""
+    return next(iter(sides_of(words)), None)
+
+
+def sides_of(words: list[str]) -> list[tuple[str, str]]:
+    """Every (side, frame) `side_of` reads, in the order said: "the mug near me on my left" says both,
+    and among two mugs near the person only the second tells them apart."""
+    found: list[tuple[str, str]] = []
     for i in range(len(words) - 1):
         if words[i] == "near":  # "the block of the row near me": the one nearest the person (or the robot)
             who = words[i + 1 + (words[i + 1] == "to")] if i + 1 + (words[i + 1] == "to") < len(words) else ""
             if who in lx.ME_WORDS or who in _ROBOT:
-                return "front", "user" if who in lx.ME_WORDS else "robot"
+                found.append(("front", "user" if who in lx.ME_WORDS else "robot"))
+            continue
         if words[i] not in _SIDE_PREPOSITIONS:
             continue
         k = i + 1 + (words[i + 1] in ("the", "my", "your"))
         side = _SIDES.get(words[k]) if k < len(words) else None
         if side is None or (k + 1 < len(words) and words[k + 1] in ("of", "side")):
             continue
-        return side, "robot" if words[i + 1] == "your" else "user"
+        found.append((side, "robot" if words[i + 1] == "your" else "user"))
+    return list(dict.fromkeys(found))
+
+
+# a corner as people say it of a flat layout ("the top left block", "the block at the front right"): far or
+# near, then left or right. Not "far left", which is the leftmost (direction words).
+_CORNER_DEPTH = {"top": "back", "upper": "back", "back": "back", "rear": "back",
+                 "bottom": "front", "lower": "front", "front": "front"}
+
+
+def corner_of(words: list[str]) -> tuple[str, str, str] | None:
+    """(depth, side, frame) for the referent's "top left" / "front right" / "upper-right" (a depth word
+    right before left or right, not "... of the mug"), else None."""
+    for i in range(len(words) - 1):
+        depth, side = _CORNER_DEPTH.get(words[i]), _SIDES.get(words[i + 1])
+        if depth is None or side is None or (i + 2 < len(words) and words[i + 2] == "of"):
+            continue
+        return depth, side, "robot" if i > 0 and words[i - 1] == "your" else "user"
     return None
+
+
+def _corner_tie(words: list[str], tied: list[int], scene: Scene) -> tuple[int, str] | None:
+    """The one of `tied` furthest into the corner the words name (both axes summed), when it leads the
+    next by space.CORPUS_LEAD: of two blocks in the top row, "the top left one" is the left one."""
+    read = corner_of(words)
+    if read is None:
+        return None
+    depth, side, frame = read
+
+    def into(i: int) -> float:
+        obj = scene.by_id(i)
+        return space.axis_value(obj, depth, scene.user, frame) + space.axis_value(obj, side, scene.user, frame)
+
+    ranked = sorted(tied, key=lambda i: -into(i))
+    lead = into(ranked[0]) - into(ranked[1])
+    if lead < space.CORPUS_LEAD:
+        return None
+    return ranked[0], (f"objects {', '.join(map(str, sorted(tied)))} fit the words alike; {ranked[0]} lies "
+                       f"{lead * 100:.0f} cm further into the {depth} {side} corner")
 
 
 def _height_tie(words: list[str], tied: list[int], scene: Scene) -> tuple[int, str] | None:
@@ -137,13 +182,18 @@ def break_tie(words: list[str], tied: list[int], scene: Scene) -> tuple[int, str
     if len(tied) < 2:
         return None
     read = direction_of(words)
-    if read is None:
-        # a side said of the referent ranks only what "top" / "bottom" leave tied: "the top block of
-        # the tower on your left" is the tower's top, wherever its blocks sit
-        picked = _height_tie(words, tied, scene)
-        read = side_of(words) if picked is None else None
-        if read is None:
-            return picked
+    if read is not None:
+        return _side_tie(read, tied, scene)
+    # a side said of the referent ranks only what "top" / "bottom" leave tied: "the top block of
+    # the tower on your left" is the tower's top, wherever its blocks sit
+    picked = _height_tie(words, tied, scene) or _corner_tie(words, tied, scene)
+    if picked is not None:
+        return picked
+    # each side said may be what the tied share ("near me") or what tells them apart ("on my left")
+    return next((p for p in (_side_tie(r, tied, scene) for r in sides_of(words)) if p is not None), None)
+
+
+def _side_tie(read: tuple[str, str], tied: list[int], scene: Scene) -> tuple[int, str] | None:
     side, frame = read
     ranked = sorted(tied, key=lambda i: -space.axis_value(scene.by_id(i), side, scene.user, frame))
     lead = (space.axis_value(scene.by_id(ranked[0]), side, scene.user, frame)
@@ -155,4 +205,4 @@ def break_tie(words: list[str], tied: list[int], scene: Scene) -> tuple[int, str
                        f"picks {ranked[0]}, {lead * 100:.0f} cm further {side} in {who} view")
 
 
-__all__ = ["break_tie", "direction_of", "landmark_of", "landmark_tie", "side_of"]
+__all__ = ["break_tie", "corner_of", "direction_of", "landmark_of", "landmark_tie", "side_of", "sides_of"]

@@ -5,7 +5,7 @@ asks (rule 5). Scenes are written here; the user stands in front (left is -y, to
 import pytest
 
 from grounders.adcg.lead import clear_lead
-from grounders.adcg.ties import break_tie, side_of
+from grounders.adcg.ties import break_tie, corner_of, side_of
 from grounders.lexicon import symbol_vocabulary
 from grounders.normalize import normalize
 from world.scene import Scene, SceneObject
@@ -200,3 +200,46 @@ def test_top_ranks_before_a_side_of_the_tower():
                   user="front")
     picked = break_tie("the top block of the tower on your left".split(), [1, 2], tower)
     assert picked is not None and picked[0] == 2
+
+
+@pytest.fixture(scope="module")
+def two_near_mugs() -> Scene:
+    """Two white mugs at the person's edge (1 on their left, 2 on their right) and a white mug far back (3)."""
+    return Scene(objects=(SceneObject(1, "mug", "white", (0.66, -0.16, 0.05)),
+                          SceneObject(2, "mug", "white", (0.66, 0.12, 0.05)),
+                          SceneObject(3, "mug", "white", (0.32, 0.0, 0.05))), user="front")
+
+
+def test_every_side_said_is_read_when_the_first_is_shared(two_near_mugs):
+    """'near me' holds of both near mugs; 'on my left' tells them apart."""
+    picked = break_tie("the mug near me on my left".split(), [1, 2], two_near_mugs)
+    assert picked is not None and picked[0] == 1
+    assert break_tie("the mug near me".split(), [1, 2], two_near_mugs) is None
+
+
+def test_two_near_mugs_one_on_my_left_is_no_question(grounder, two_near_mugs):
+    g = grounder.ground("of the mugs close to me, grab the one on my left", two_near_mugs)
+    assert g.referents == (1,) and not g.ambiguous, g
+
+
+@pytest.fixture(scope="module")
+def far_pair() -> Scene:
+    """Two green blocks at the back, 6 cm apart across the person's view (1 left), two red ones near them."""
+    return Scene(objects=(block(1, "green", 0.34, -0.03), block(2, "green", 0.34, 0.03),
+                          block(3, "red", 0.62, -0.15), block(4, "red", 0.62, 0.15)), user="front")
+
+
+@pytest.mark.parametrize("words, want", [
+    ("the top left block".split(), ("back", "left", "user")), ("the block at the front right".split(), ("front", "right", "user")),
+    ("the block on the far left".split(), None), ("the block top left of the mug".split(), None),
+])
+def test_a_corner_said_of_the_referent(words, want):
+    assert corner_of(words) == want
+
+
+def test_a_corner_breaks_a_tie_by_both_axes(far_pair):
+    picked = break_tie("the top left block".split(), [1, 2], far_pair)
+    assert picked is not None and picked[0] == 1
+    assert break_tie("the top right block".split(), [1, 2], far_pair)[0] == 2
+    # 3 is further left, 1 further back: summed, the two lie alike far into the corner only if the lead is small
+    assert break_tie("the bottom left block".split(), [3, 4], far_pair)[0] == 3
