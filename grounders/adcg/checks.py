@@ -27,6 +27,17 @@ _LABEL_WORDS = frozenset(w for p in lx.LABEL_CUES + lx.LABEL_AFTER for w in p) |
 _UNIT_WORDS = frozenset(w for unit in (*lx.DISTANCE_UNITS, *lx.DISTANCE_METRES) for w in unit.split())
 _HARMLESS = lx.FUNCTION_WORDS | lx.SETTING_NOUNS | lx.POSTURE_VERBS | lx.DISCOURSE_OPENERS | _LABEL_WORDS \
     | lx.HAND_SHAPE_WORDS | lx.MOTION_VERBS
+# What is left of a contraction once its apostrophe is gone ("it's", "I've", "there's" -> "it s"), and
+# the speaker's hedges ("the yellow one, I believe", "unless I've miscounted", "of course"): they say how
+# sure the person is, never which object.
+_CLITICS = frozenset("s ve ll re m d t".split())
+_HEDGES = frozenset("believe suppose reckon assume unless another".split())
+# A clause the speaker opens after naming the object, with a subordinator and its own subject ("take the
+# middle block, after you've moved the top one out of the way", "the bottom one, if you can get it out
+# without toppling the rest"): it says when or how to do it, not which object. Before the object ("when
+# you're ready, take the striped block") it opens no such clause, and its words are read as ever.
+_SUBORDINATORS = frozenset("after before once unless if when while without".split())
+_SUBJECTS = frozenset("you i we it they he she".split())
 _OPENS_NP = {"the", "a", "an", "that", "this", "these", "those", "my", "your", "its", "it", "them", "all", "each",
              "every", "any"}
 
@@ -50,10 +61,30 @@ def _distance_unit(tok, before: str | None, moving: bool) -> bool:
     return tok.word in _UNIT_WORDS and (moving or (before is not None and (before.isdigit() or before in lx.NUMBER_WORDS)))
 
 
+def _hedge(tok, following: str | None, before: str | None) -> bool:
+    """A clitic, a hedge, "of course", or "after" ending "the one I'm after" (sought, not next)."""
+    return (tok.word in _CLITICS or tok.word in _HEDGES or (tok.word == "course" and before == "of")
+            or (tok.word == "after" and following is None and before is not None
+                and (before in ("m", "am", "re", "are", "is", "i", "we") or before.endswith(("'m", "'re")))))
+
+
+def _clause_start(words: dict[int, str]) -> int | None:
+    """The index where a clause about the doing opens after the object is named (see _SUBORDINATORS), else None."""
+    named = False
+    for i in sorted(words):
+        w = words[i]
+        if w in lx.KIND_WORDS or w in lx.GENERIC_NOUNS:
+            named = True
+        elif named and w in _SUBORDINATORS and (w == "without" or words.get(i + 1) in _SUBJECTS):
+            return i
+    return None
+
+
 def _harmless(tok, following: str | None, before: str | None = None, moving: bool = False) -> bool:
     # a manner word ("carefully", "gently") says how, not which
     return (tok.word in _HARMLESS or tok.word.endswith("ly") or tok.tag not in _CONTENT_TAGS
-            or _verb_of_command(tok, following) or _distance_unit(tok, before, moving))
+            or _verb_of_command(tok, following) or _distance_unit(tok, before, moving)
+            or _hedge(tok, following, before))
 
 
 def unread_words(best: Hyp, unknown: list[str], notes: list[str]) -> str | None:
@@ -65,12 +96,14 @@ def unread_words(best: Hyp, unknown: list[str], notes: list[str]) -> str | None:
     placed = set()
     words = {t.index: t.word for t in best.phrase.all_tokens()}
     moving = any(lx.ACTION_WORDS.get(w) == "place" for w in words.values())
+    clause = _clause_start(words)
     for h in best.walk():
         for tok in h.phrase.tokens:
             if tok.word not in unknown:
                 continue
             placed.add(tok.word)
-            if h.phrase.label == "NP" and not _harmless(tok, words.get(tok.index + 1), words.get(tok.index - 1), moving):
+            if h.phrase.label == "NP" and not (clause is not None and tok.index >= clause) \
+                    and not _harmless(tok, words.get(tok.index + 1), words.get(tok.index - 1), moving):
                 in_np.append(tok.word)
             else:
                 elsewhere.append(tok.word)

@@ -243,3 +243,23 @@ def test_a_corner_breaks_a_tie_by_both_axes(far_pair):
     assert break_tie("the top right block".split(), [1, 2], far_pair)[0] == 2
     # 3 is further left, 1 further back: summed, the two lie alike far into the corner only if the lead is small
     assert break_tie("the bottom left block".split(), [3, 4], far_pair)[0] == 3
+
+
+@pytest.mark.parametrize("text, gold", [
+    ("the pink block, I believe", 4), ("the white cube, there's no other", 3), ("the green one, unless I've got it wrong", 2),
+    ("the orange block is the one I'm after", 1), ("the white block, of course", 3),
+    ("take the pink block after you've put the scoop out of the way", 4),
+    ("grab the green block if you can get it out without bumping anything", 2),
+])
+def test_hedges_clitics_and_a_clause_about_the_doing_are_noted_not_asked(grounder, spread, text, gold):
+    g = grounder.ground(text, spread)
+    assert g.referents == (gold,) and not g.ambiguous, g
+
+
+@pytest.mark.parametrize("text, word", [
+    ("take the striped block when you are ready", "striped"),  # said before the clause opens
+    ("the block right after the glossy one", "glossy"), ("the block after the striped one", "striped"),
+])
+def test_a_content_word_outside_such_a_clause_still_asks(grounder, spread, text, word):
+    g = grounder.ground(text, spread)
+    assert g.ambiguous and f"'{word}'" in (g.reason or ""), g
