@@ -162,7 +162,7 @@ _GRADED = {"high": ("higher", "highest"), "tall": ("taller", "tallest"), "long":
 _MORE = re.compile(rf"\b(more|most)\s+({_WORDS(_GRADED)})\b")
 # "the tower higher" (what _MORE makes of "the tower more high"): the comparison before its noun
 _AFTER_NOUN = re.compile(rf"\b(the|a)\s+((?:[\w-]+\s+){{0,2}}?)({_CONTAINER}|{_KIND})\s+"
-                         rf"({_WORDS({f for pair in _GRADED.values() for f in pair})})\b(?!\s+(?:than|from|to|away)\b)")
+                         rf"({_WORDS({f for pair in _GRADED.values() for f in pair})})\b(?!\s+(?:than|from|to|away|my|your|me|you|the|this|that|it)\b)")
 
 
 # "get the middle 1", "the far left 1": the digit stands for "one" after a place word (after a noun,
