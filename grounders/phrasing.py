@@ -197,6 +197,21 @@ def _split_keeping(text: str, keep: re.Match | None) -> list[str]:
     return parts
 
 
+# "the red mug small", "the green ball little": a size or colour said after its noun, as several languages
+# put it, at the end of the description (the text's end, or a preposition or clause after it)
+_ADJECTIVES = "|".join(sorted((re.escape(w) for w in {*lx.SIZE_WORDS, *lx.COLOR_WORDS} if " " not in w), key=len, reverse=True))
+_KINDS = "|".join(sorted((re.escape(w) for w in lx.KIND_WORDS if " " not in w), key=len, reverse=True))
+_POSTPOSED = re.compile(rf"\b(the|a|an)\s+((?:[\w-]+\s+){{0,2}}?)({_KINDS})\s+({_ADJECTIVES})(?:\s+one)?"
+                        rf"(?=\s*$|\s*,|\s+(?:on|in|near|at|of|from|to|by|beside|behind|which|that|who|please)\b)")
+
+
+def _postposed(text: str, notes: list[str]) -> str:
+    moved = _POSTPOSED.sub(r"\1 \2\4 \3", text)
+    if moved != text:
+        notes.append(f"read a size or colour after its noun as before it: '{moved}'")
+    return moved
+
+
 def rephrase(joined: str, vocab: frozenset[str], notes: list[str]) -> str:
     """The phrase-level rewrites of the module docstring, in order, each noted."""
     moved = _PARTICLE.sub(r"\1 up \2", joined)
@@ -219,7 +234,7 @@ def rephrase(joined: str, vocab: frozenset[str], notes: list[str]) -> str:
     moved = _partitive(moved, notes)
     moved = _parts_of(moved, notes)
     moved = _BENEFICIARY.sub(r"\1 ", moved)  # "grab me the cube": the grammar has "give me", not "grab me"
-    return moved
+    return _postposed(moved, notes)
 
 
 __all__ = ["comparisons", "rephrase"]

@@ -263,3 +263,26 @@ def test_hedges_clitics_and_a_clause_about_the_doing_are_noted_not_asked(grounde
 def test_a_content_word_outside_such_a_clause_still_asks(grounder, spread, text, word):
     g = grounder.ground(text, spread)
     assert g.ambiguous and f"'{word}'" in (g.reason or ""), g
+
+
+@pytest.fixture(scope="module")
+def two_sizes() -> Scene:
+    """A small (1) and a large (2) blue bowl, a large (3) and a small (4) yellow block."""
+    return Scene(objects=(SceneObject(1, "bowl", "blue", (0.45, -0.2, 0.03), size="small"),
+                          SceneObject(2, "bowl", "blue", (0.45, 0.2, 0.04), size="large"),
+                          SceneObject(3, "block", "yellow", (0.6, -0.1, 0.035), size="large"),
+                          SceneObject(4, "block", "yellow", (0.6, 0.1, 0.02), size="small")), user="front")
+
+
+@pytest.mark.parametrize("text, gold", [
+    ("the blue bowl big", 2), ("give me the yellow block little please", 4), ("the bowl small", 1),
+    ("put the small block in the bowl large", 4),
+])
+def test_a_size_said_after_its_noun_is_read(grounder, two_sizes, text, gold):
+    g = grounder.ground(text, two_sizes)
+    assert g.referents == (gold,) and not g.ambiguous, g
+
+
+def test_a_word_after_the_noun_that_is_no_size_is_left_alone():
+    n = normalize("the block left of the bowl", symbol_vocabulary())
+    assert n.text == "the block left of the bowl", n
