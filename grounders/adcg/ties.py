@@ -177,6 +177,26 @@ def landmark_tie(words: list[str], tied: list[int], landmark: tuple[int, ...], s
                        f"{lead * 100:.0f} cm {'nearer to' if sign > 0 else 'farther from'} '{' '.join(read[1])}'")
 
 
+_SIZE_RANK = {"small": 0, "medium": 1, "large": 2}
+
+
+def _size_tie(words: list[str], tied: list[int], scene: Scene) -> tuple[int, str] | None:
+    """"the big blue can" where the blue cans are medium and small: sizes are relative (as checks.py
+    reads them), so the larger of the tied is the big one when it is strictly the largest (the smallest
+    for "small" / "little"); a size said of a landmark ("left of the big mug") ranks nothing here."""
+    head = _first_noun(words)
+    stated = [lx.SIZE_WORDS.get(w) or lx.SIZE_SUPERLATIVES.get(w) for w in words[: head if head is not None else None]]
+    stated = [x for x in stated if x in ("small", "large")]
+    if len(set(stated)) != 1:
+        return None
+    sign = 1 if stated[0] == "large" else -1
+    ranked = sorted(tied, key=lambda i: -sign * _SIZE_RANK[scene.by_id(i).size])
+    if _SIZE_RANK[scene.by_id(ranked[0]).size] == _SIZE_RANK[scene.by_id(ranked[1]).size]:
+        return None
+    return ranked[0], (f"objects {', '.join(map(str, sorted(tied)))} fit the words alike; {ranked[0]} is the "
+                       f"{'largest' if sign > 0 else 'smallest'} of them")
+
+
 def break_tie(words: list[str], tied: list[int], scene: Scene) -> tuple[int, str] | None:
     """(the object the superlative picks among `tied`, a note), or None when it does not pick one."""
     if len(tied) < 2:
@@ -186,7 +206,7 @@ def break_tie(words: list[str], tied: list[int], scene: Scene) -> tuple[int, str
         return _side_tie(read, tied, scene)
     # a side said of the referent ranks only what "top" / "bottom" leave tied: "the top block of
     # the tower on your left" is the tower's top, wherever its blocks sit
-    picked = _height_tie(words, tied, scene) or _corner_tie(words, tied, scene)
+    picked = _height_tie(words, tied, scene) or _corner_tie(words, tied, scene) or _size_tie(words, tied, scene)
     if picked is not None:
         return picked
     # each side said may be what the tied share ("near me") or what tells them apart ("on my left")

@@ -286,3 +286,27 @@ def test_a_size_said_after_its_noun_is_read(grounder, two_sizes, text, gold):
 def test_a_word_after_the_noun_that_is_no_size_is_left_alone():
     n = normalize("the block left of the bowl", symbol_vocabulary())
     assert n.text == "the block left of the bowl", n
+
+
+@pytest.fixture(scope="module")
+def no_large() -> Scene:
+    """Two green cans, a medium (1) and a small (2) one, and a medium red can (3): nothing is large."""
+    return Scene(objects=(SceneObject(1, "can", "green", (0.45, -0.15, 0.06), size="medium"),
+                          SceneObject(2, "can", "green", (0.5, 0.15, 0.05), size="small"),
+                          SceneObject(3, "can", "red", (0.65, 0.0, 0.06), size="medium")), user="front")
+
+
+@pytest.mark.parametrize("words, gold", [("the big green can", 1), ("the little green can", 2), ("the bigger green can", 1)])
+def test_a_size_is_relative_among_the_tied(no_large, words, gold):
+    picked = break_tie(words.split(), [1, 2], no_large)
+    assert picked is not None and picked[0] == gold
+
+
+def test_a_size_that_ranks_nothing_apart_breaks_no_tie(no_large):
+    assert break_tie("the big can".split(), [1, 3], no_large) is None  # both medium
+    assert break_tie("the can left of the big can".split(), [1, 2], no_large) is None  # the landmark's size
+
+
+def test_the_big_one_of_two_where_none_is_large(grounder, no_large):
+    g = grounder.ground("grab the big green can", no_large)
+    assert g.referents == (1,) and not g.ambiguous, g
