@@ -205,7 +205,15 @@ _POSTPOSED = re.compile(rf"\b(the|a|an)\s+((?:[\w-]+\s+){{0,2}}?)({_KINDS})\s+({
                         rf"(?=\s*$|\s*,|\s+(?:on|in|near|at|of|from|to|by|beside|behind|which|that|who|please)\b)")
 
 
+# "sandwiched between a couple of blue ones", "between a pair of mugs": between two
+_BETWEEN_COUPLE = re.compile(r"\bbetween\s+(?:a\s+)?(?:couple|pair)\s+of\s+(?:the\s+)?")
+
+
 def _postposed(text: str, notes: list[str]) -> str:
+    paired = _BETWEEN_COUPLE.sub("between two ", text)
+    if paired != text:
+        notes.append("read 'between a couple of' as 'between two'")
+    text = paired
     moved = _POSTPOSED.sub(r"\1 \2\4 \3", text)
     if moved != text:
         notes.append(f"read a size or colour after its noun as before it: '{moved}'")

@@ -310,3 +310,17 @@ def test_a_size_that_ranks_nothing_apart_breaks_no_tie(no_large):
 def test_the_big_one_of_two_where_none_is_large(grounder, no_large):
     g = grounder.ground("grab the big green can", no_large)
     assert g.referents == (1,) and not g.ambiguous, g
+
+
+@pytest.mark.parametrize("text", ["the white block between a couple of red ones", "the white block between a pair of red blocks"])
+def test_between_a_couple_is_between_two(grounder, text):
+    """A white block between two red ones (1, 3), and a white block off to the side (4)."""
+    scene = Scene(objects=(block(1, "red", 0.5, -0.1), block(2, "white", 0.5, 0.0), block(3, "red", 0.5, 0.1),
+                           block(4, "white", 0.7, 0.25)), user="front")
+    g = grounder.ground(text, scene)
+    assert g.referents == (2,) and not g.ambiguous, g
+
+
+def test_a_couple_of_spaces_is_still_a_distance():
+    n = normalize("move the red block a couple of spaces to the left", symbol_vocabulary())
+    assert "couple" in n.text, n
