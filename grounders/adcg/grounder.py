@@ -424,6 +424,9 @@ class AdcgGrounder:
         destination, relation = _destination(best, scene, scene.by_id(referents[0]) if len(referents) == 1 else None)
         reason = None
         weak, unclear, unpaired = _weak_destination(best), _unclear_conjunct(best), _unpaired(best)
+        if weak and self._picks_out(weak, best, scene, start):
+            notes.append(f"'{weak}' read alone picks out the same object: it is the place")
+            weak = None
         missing = _missing_structure(best)
         if missing:  # "the row of five" where no five blocks stand in a row: no object of it is meant
             return empty(f"nothing on the table forms {_indefinite(missing)}", action=answer.action,
@@ -447,6 +450,17 @@ class AdcgGrounder:
                          action=answer.action, destination=destination, relation=relation, ambiguous=ambiguous,
                          reason=reason, confidence=confidence, seconds=time.perf_counter() - start,
                          phrases=_phrase_tree(best) if best is not None else None, notes=tuple(notes))
+
+    def _picks_out(self, words: str, best: Hyp, scene: Scene, start: float) -> bool:
+        """Whether a destination's landmark words, grounded alone, name just the object the move's
+        parse put there ("on the big red one" where no red one is large: the factor fits 'big' weakly,
+        the words alone, read with relative sizes and ties, still pick that one out)."""
+        pp = next((h for h in best.children if h.phrase.label == "PP"), None)
+        lm = pp.children[0].g if pp is not None and pp.children else None
+        if lm is None or lm.kind != "obj":
+            return False
+        alone = self._core(words, scene, start, [])
+        return alone.referents == (lm.value,) and not alone.ambiguous and not alone.reason
 
     def describe(self, obj: SceneObject, scene: Scene) -> str:
         return describe(obj, scene)

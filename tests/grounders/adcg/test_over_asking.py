@@ -324,3 +324,16 @@ def test_between_a_couple_is_between_two(grounder, text):
 def test_a_couple_of_spaces_is_still_a_distance():
     n = normalize("move the red block a couple of spaces to the left", symbol_vocabulary())
     assert "couple" in n.text, n
+
+
+def test_a_place_named_with_a_relative_size_is_no_question(grounder, no_large):
+    g = grounder.ground("put the red can next to the big green can", no_large)
+    assert g.referents == (3,) and not g.ambiguous and g.action == "place", g
+    assert g.destination is not None and g.destination.get("object") in (None, 1), g
+    g = grounder.ground("put the red can on the big green can", no_large)
+    assert g.referents == (3,) and not g.ambiguous and g.destination == {"object": 1}, g
+
+
+def test_a_place_with_an_unknown_word_still_asks(grounder, no_large):
+    g = grounder.ground("put the red can next to the glossy green can", no_large)
+    assert g.ambiguous, g
