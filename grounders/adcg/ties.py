@@ -55,6 +55,8 @@ def direction_of(words: list[str]) -> tuple[str, str] | None:
 
 
 _SIDE_PREPOSITIONS = {"on", "at", "to"}
+_END_SIDES = {"near": "front", "nearer": "front", "front": "front", "far": "back", "farther": "back",
+              "further": "back", "back": "back"}
 _SIDES = {"left": "left", "right": "right"}
 
 
@@ -70,6 +72,9 @@ def sides_of(words: list[str]) -> list[tuple[str, str]]:
     and among two mugs near the person only the second tells them apart."""
     found: list[tuple[str, str]] = []
     for i in range(len(words) - 1):
+        if words[i] in _END_SIDES and words[i + 1] == "end":  # "the one at the near end": the end nearer the person
+            found.append((_END_SIDES[words[i]], "user"))
+            continue
         if words[i] == "near":  # "the block of the row near me": the one nearest the person (or the robot)
             who = words[i + 1 + (words[i + 1] == "to")] if i + 1 + (words[i + 1] == "to") < len(words) else ""
             if who in lx.ME_WORDS or who in _ROBOT:

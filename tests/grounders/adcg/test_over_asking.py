@@ -337,3 +337,17 @@ def test_a_place_named_with_a_relative_size_is_no_question(grounder, no_large):
 def test_a_place_with_an_unknown_word_still_asks(grounder, no_large):
     g = grounder.ground("put the red can next to the glossy green can", no_large)
     assert g.ambiguous, g
+
+
+@pytest.fixture(scope="module")
+def toward_me() -> Scene:
+    """A column of three blue blocks running from the back (1) toward the person (3)."""
+    return Scene(objects=(block(1, "blue", 0.35, 0.0), block(2, "blue", 0.45, 0.01), block(3, "blue", 0.55, 0.0)),
+                 user="front")
+
+
+@pytest.mark.parametrize("words, gold", [("the one at the near end of the column", 3),
+                                         ("the one at the far end of the column", 1)])
+def test_a_near_or_far_end_breaks_a_tie_between_the_ends(toward_me, words, gold):
+    picked = break_tie(words.split(), [1, 3], toward_me)
+    assert picked is not None and picked[0] == gold
