@@ -5,7 +5,9 @@ a noun phrase (the referent's or a landmark's: "the striped block", "left of the
 could change which object is meant, so the grounding asks ("I don't know the word 'striped'");
 one elsewhere ("carefully"), or of a class that never picks an object out (closed-class and
 discourse words, the table itself, "sits", "labelled", the verb that opens a command: "use the
-red block"), changes nothing, and a note says so. `overridden` checks each
+red block", the speaker's hedges: "the yellow one, I believe", a contraction's leftover "s", "the
+one I'm after", or a clause about the doing opened after the object: "..., after you've moved the
+top one out of the way"), changes nothing, and a note says so. `overridden` checks each
 noun phrase grounded to objects against the colour, kind and size its own words state, so
 a structure or a direction can never turn "the purple block" into a yellow one.
 """

@@ -11,6 +11,10 @@ dialog asks. A superlative about a landmark ("left of the nearest mug") is not t
 breaks nothing; one relative to a landmark ("the block closest to the red tower") ranks by the
 distance to what the landmark's words ground to (`landmark_tie`, by space.CORPUS_NEAREST_LEAD). "top" / "bottom" / "on top of" rank by height where the tied objects stand at
 different heights (space.CORPUS_HEIGHT_LEAD apart; flat ones are the direction words' case).
+A corner ("the top left block") ranks by both of its axes summed; a stated size ranks the tied by
+their sizes, relative as people mean them ("the big blue can" of a medium and a small one); every
+side said of the referent is tried in turn ("the mug near me on my left": both mugs are near, the
+second tells them apart), "the near end" / "the far end" among them.
 """
 
 from __future__ import annotations
