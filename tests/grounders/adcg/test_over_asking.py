@@ -5,7 +5,7 @@ asks (rule 5). Scenes are written here; the user stands in front (left is -y, to
 import pytest
 
 from grounders.adcg.lead import clear_lead
-from grounders.adcg.ties import break_tie, side_of
+from grounders.adcg.ties import break_tie, corner_of, side_of
 from grounders.lexicon import symbol_vocabulary
 from grounders.normalize import normalize
 from world.scene import Scene, SceneObject
@@ -200,3 +200,154 @@ def test_top_ranks_before_a_side_of_the_tower():
                   user="front")
     picked = break_tie("the top block of the tower on your left".split(), [1, 2], tower)
     assert picked is not None and picked[0] == 2
+
+
+@pytest.fixture(scope="module")
+def two_near_mugs() -> Scene:
+    """Two white mugs at the person's edge (1 on their left, 2 on their right) and a white mug far back (3)."""
+    return Scene(objects=(SceneObject(1, "mug", "white", (0.66, -0.16, 0.05)),
+                          SceneObject(2, "mug", "white", (0.66, 0.12, 0.05)),
+                          SceneObject(3, "mug", "white", (0.32, 0.0, 0.05))), user="front")
+
+
+def test_every_side_said_is_read_when_the_first_is_shared(two_near_mugs):
+    """'near me' holds of both near mugs; 'on my left' tells them apart."""
+    picked = break_tie("the mug near me on my left".split(), [1, 2], two_near_mugs)
+    assert picked is not None and picked[0] == 1
+    assert break_tie("the mug near me".split(), [1, 2], two_near_mugs) is None
+
+
+def test_two_near_mugs_one_on_my_left_is_no_question(grounder, two_near_mugs):
+    g = grounder.ground("of the mugs close to me, grab the one on my left", two_near_mugs)
+    assert g.referents == (1,) and not g.ambiguous, g
+
+
+@pytest.fixture(scope="module")
+def far_pair() -> Scene:
+    """Two green blocks at the back, 6 cm apart across the person's view (1 left), two red ones near them."""
+    return Scene(objects=(block(1, "green", 0.34, -0.03), block(2, "green", 0.34, 0.03),
+                          block(3, "red", 0.62, -0.15), block(4, "red", 0.62, 0.15)), user="front")
+
+
+@pytest.mark.parametrize("words, want", [
+    ("the top left block".split(), ("back", "left", "user")), ("the block at the front right".split(), ("front", "right", "user")),
+    ("the block on the far left".split(), None), ("the block top left of the mug".split(), None),
+])
+def test_a_corner_said_of_the_referent(words, want):
+    assert corner_of(words) == want
+
+
+def test_a_corner_breaks_a_tie_by_both_axes(far_pair):
+    picked = break_tie("the top left block".split(), [1, 2], far_pair)
+    assert picked is not None and picked[0] == 1
+    assert break_tie("the top right block".split(), [1, 2], far_pair)[0] == 2
+    # 3 is further left, 1 further back: summed, the two lie alike far into the corner only if the lead is small
+    assert break_tie("the bottom left block".split(), [3, 4], far_pair)[0] == 3
+
+
+@pytest.mark.parametrize("text, gold", [
+    ("the pink block, I believe", 4), ("the white cube, there's no other", 3), ("the green one, unless I've got it wrong", 2),
+    ("the orange block is the one I'm after", 1), ("the white block, of course", 3),
+    ("take the pink block after you've put the scoop out of the way", 4),
+    ("grab the green block if you can get it out without bumping anything", 2),
+])
+def test_hedges_clitics_and_a_clause_about_the_doing_are_noted_not_asked(grounder, spread, text, gold):
+    g = grounder.ground(text, spread)
+    assert g.referents == (gold,) and not g.ambiguous, g
+
+
+@pytest.mark.parametrize("text, word", [
+    ("take the striped block when you are ready", "striped"),  # said before the clause opens
+    ("the block right after the glossy one", "glossy"), ("the block after the striped one", "striped"),
+])
+def test_a_content_word_outside_such_a_clause_still_asks(grounder, spread, text, word):
+    g = grounder.ground(text, spread)
+    assert g.ambiguous and f"'{word}'" in (g.reason or ""), g
+
+
+@pytest.fixture(scope="module")
+def two_sizes() -> Scene:
+    """A small (1) and a large (2) blue bowl, a large (3) and a small (4) yellow block."""
+    return Scene(objects=(SceneObject(1, "bowl", "blue", (0.45, -0.2, 0.03), size="small"),
+                          SceneObject(2, "bowl", "blue", (0.45, 0.2, 0.04), size="large"),
+                          SceneObject(3, "block", "yellow", (0.6, -0.1, 0.035), size="large"),
+                          SceneObject(4, "block", "yellow", (0.6, 0.1, 0.02), size="small")), user="front")
+
+
+@pytest.mark.parametrize("text, gold", [
+    ("the blue bowl big", 2), ("give me the yellow block little please", 4), ("the bowl small", 1),
+    ("put the small block in the bowl large", 4),
+])
+def test_a_size_said_after_its_noun_is_read(grounder, two_sizes, text, gold):
+    g = grounder.ground(text, two_sizes)
+    assert g.referents == (gold,) and not g.ambiguous, g
+
+
+def test_a_word_after_the_noun_that_is_no_size_is_left_alone():
+    n = normalize("the block left of the bowl", symbol_vocabulary())
+    assert n.text == "the block left of the bowl", n
+
+
+@pytest.fixture(scope="module")
+def no_large() -> Scene:
+    """Two green cans, a medium (1) and a small (2) one, and a medium red can (3): nothing is large."""
+    return Scene(objects=(SceneObject(1, "can", "green", (0.45, -0.15, 0.06), size="medium"),
+                          SceneObject(2, "can", "green", (0.5, 0.15, 0.05), size="small"),
+                          SceneObject(3, "can", "red", (0.65, 0.0, 0.06), size="medium")), user="front")
+
+
+@pytest.mark.parametrize("words, gold", [("the big green can", 1), ("the little green can", 2), ("the bigger green can", 1)])
+def test_a_size_is_relative_among_the_tied(no_large, words, gold):
+    picked = break_tie(words.split(), [1, 2], no_large)
+    assert picked is not None and picked[0] == gold
+
+
+def test_a_size_that_ranks_nothing_apart_breaks_no_tie(no_large):
+    assert break_tie("the big can".split(), [1, 3], no_large) is None  # both medium
+    assert break_tie("the can left of the big can".split(), [1, 2], no_large) is None  # the landmark's size
+
+
+def test_the_big_one_of_two_where_none_is_large(grounder, no_large):
+    g = grounder.ground("grab the big green can", no_large)
+    assert g.referents == (1,) and not g.ambiguous, g
+
+
+@pytest.mark.parametrize("text", ["the white block between a couple of red ones", "the white block between a pair of red blocks"])
+def test_between_a_couple_is_between_two(grounder, text):
+    """A white block between two red ones (1, 3), and a white block off to the side (4)."""
+    scene = Scene(objects=(block(1, "red", 0.5, -0.1), block(2, "white", 0.5, 0.0), block(3, "red", 0.5, 0.1),
+                           block(4, "white", 0.7, 0.25)), user="front")
+    g = grounder.ground(text, scene)
+    assert g.referents == (2,) and not g.ambiguous, g
+
+
+def test_a_couple_of_spaces_is_still_a_distance():
+    n = normalize("move the red block a couple of spaces to the left", symbol_vocabulary())
+    assert "couple" in n.text, n
+
+
+def test_a_place_named_with_a_relative_size_is_no_question(grounder, no_large):
+    g = grounder.ground("put the red can next to the big green can", no_large)
+    assert g.referents == (3,) and not g.ambiguous and g.action == "place", g
+    assert g.destination is not None and g.destination.get("object") in (None, 1), g
+    g = grounder.ground("put the red can on the big green can", no_large)
+    assert g.referents == (3,) and not g.ambiguous and g.destination == {"object": 1}, g
+
+
+def test_a_place_with_an_unknown_word_still_asks(grounder, no_large):
+    g = grounder.ground("put the red can next to the glossy green can", no_large)
+    assert g.ambiguous, g
+
+
+@pytest.fixture(scope="module")
+def toward_me() -> Scene:
+    """A column of three blue blocks running from the back (1) toward the person (3)."""
+    return Scene(objects=(block(1, "blue", 0.35, 0.0), block(2, "blue", 0.45, 0.01), block(3, "blue", 0.55, 0.0)),
+                 user="front")
+
+
+@pytest.mark.parametrize("words, gold", [("the one at the near end of the column", 3),
+                                         ("the one at the far end of the column", 1)])
+def test_a_near_or_far_end_breaks_a_tie_between_the_ends(toward_me, words, gold):
+    picked = break_tie(words.split(), [1, 3], toward_me)
+    assert picked is not None and picked[0] == gold
