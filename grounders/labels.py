@@ -27,7 +27,7 @@ _WORDS = lx.symbol_vocabulary()  # a label that is also a word ("red") needs a c
 _DIGITS = {w: str(n) for w, n in (lx.NUMBER_WORDS | lx.LABEL_NUMBER_WORDS).items() if w not in ("both", "pair")}
 _TENS = {w for w, n in lx.LABEL_NUMBER_WORDS.items() if n >= 20}
 # "move the mug one block to my left": a number before a distance unit and its direction is a count.
-_DISTANCE_NEXT = {"left", "right", "to", "toward", "towards", "away", "closer", "nearer", "further", "farther", "more",
+_DISTANCE_NEXT = {"left", "right", "to", "toward", "towards", "away", "closer", "nearer", "close", "near", "further", "farther", "more",
                   "back", "backward", "backwards", "forward", "forwards", "over", "from", "up", "down", "on", "at"}
 _AFTER_A_LABEL = {"and", "or", "then", "please", "pls"} | set(lx.KIND_WORDS) | {t[0] for t in lx.LABEL_AFTER}
 

@@ -18,8 +18,10 @@ from grounders.wordforms import base_form
 
 # "take X and put it on Y" -> "put X on Y"; "move X so it sits on Y" -> "move X on Y" (a distance
 # after "so it sits" is grounders/adcg/moves.py's to read).
+_PLACE_VERBS = "|".join(sorted((w for w, a in lx.ACTION_WORDS.items() if a == "place" and "_" not in w), key=len,
+                                reverse=True))  # "pop it in the bowl", "scoot it over" too
 _TAKE_AND_PUT = re.compile(r"^(?:take|grab|pick\s+up|get|lift)\s+(?P<obj>.+?)\s+and\s+(?:then\s+)?"
-                           r"(?P<verb>put|place|set|move|drop|stack|slide|lay)\s+(?:it|them)\s+(?:down\s+)?(?P<dest>.+)$")
+                           rf"(?P<verb>{_PLACE_VERBS})\s+(?:it|them)\s+(?:down\s+)?(?P<dest>.+)$")
 _SO_IT_SITS = re.compile(r"^(?P<head>(?:move|put|place|set|slide|shift)\s+.+?)\s+so\s+(?:that\s+)?(?:it|they)\s+"
                          r"(?:sits|is|lies|ends\s+up|stands|goes|rests)\s+(?P<dest>(?:on|onto|in|into|next|beside|near|by|"
                          r"behind|left|right|to|at)\b.*)$")

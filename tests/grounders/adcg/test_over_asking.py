@@ -71,14 +71,14 @@ def test_a_distance_unit_in_a_move_is_noted(grounder, spread):
     assert g.referents == (4,) and not g.ambiguous and g.action == "place" and g.destination, g
 
 
-def test_a_distance_unit_left_over_from_a_move_is_noted(grounder):
-    """The label's number and the count sit side by side ("labelled 5 one space"): the unit is left
-    in the words the grammar reads, and a unit of distance never says which object moves."""
+def test_a_label_then_a_distance_is_read_as_both(grounder):
+    """The label's number and the count sit side by side ("labelled 5 one space"): the label names
+    the block and "one space to the left" is the move's distance, neither asked about."""
     labelled = Scene(objects=(SceneObject(1, "block", "red", (0.45, -0.1, 0.025), label="5"),
                               SceneObject(2, "block", "blue", (0.45, 0.1, 0.025), label="8")), user="front")
     g = grounder.ground("move the block labelled 5 one space to the left", labelled)
-    assert g.referents == (1,) and not g.ambiguous, g
-    assert any("'space'" in note and "changes nothing" in note for note in g.notes), g.notes
+    assert g.referents == (1,) and not g.ambiguous and g.action == "place", g
+    assert any("'one space to the left'" in note for note in g.notes), g.notes
 
 
 def test_an_unknown_noun_in_a_description_still_asks(grounder, spread):
