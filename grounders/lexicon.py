@@ -95,6 +95,9 @@ EXTENT_WORDS = {"long": "long", "longest": "long", "longer": "long", "tall": "lo
 # On objects, "touching" narrows a description to the ones that touch another like them ("the two
 # red blocks that touch", "the middle one of the blue ones pushed together").
 TOUCH_WORDS = {"touching"}
+# On objects, "apart" narrows a description to the one standing clearly farther from the others than
+# any of them from its nearest ("the one sitting apart", "the lone block of the row"; structure_words.py).
+APART_WORDS = {"apart", "lone", "lonely", "solitary", "isolated"}
 # Height words that size a tower ("the highest stack"); on a row or column they stay board words
 # ("the lower row" is the one nearer the person).
 TOWER_ONLY_EXTENT = {"higher", "highest", "lower", "lowest"}
@@ -298,7 +301,7 @@ TAGSET = ("DT", "JJ", "JJS", "NN", "NNS", "CD", "IN", "TO", "VB", "RP", "PRP", "
 
 # --- ADCG's vocabulary, as the router and the Grounder protocol read it -------------------------
 VOCABULARY_TABLES = (KIND_WORDS, GENERIC_NOUNS, CONTAINER_WORDS, COLOR_WORDS, SIZE_WORDS, SIZE_SUPERLATIVES,
-                     BUT_ONE_WORDS, ORIENTATION_WORDS, EXTENT_WORDS, SHAPE_WORDS, PLACE_NOUNS, LAYOUT_NOUNS, LEVEL_NOUNS,
+                     BUT_ONE_WORDS, ORIENTATION_WORDS, EXTENT_WORDS, APART_WORDS, SHAPE_WORDS, PLACE_NOUNS, LAYOUT_NOUNS, LEVEL_NOUNS,
                      COUNTING_WORDS,
                      DIRECTION_WORDS, SUPERLATIVE_DIRECTIONS, NUMBER_WORDS, ORDINAL_WORDS, ACTION_WORDS, ME_WORDS,
                      YOU_WORDS, RELATION_WORDS, CLOSED_TAGS)
@@ -402,7 +405,7 @@ def ordinal_of(word: str) -> int | None:
 
 __all__ = ["KIND_WORDS", "GENERIC_NOUNS", "PLURAL_NOUNS", "CONTAINER_WORDS", "COLOR_WORDS", "SIZE_WORDS",
            "SIZE_SUPERLATIVES", "DIRECTION_WORDS", "SUPERLATIVE_DIRECTIONS", "OPPOSITE", "NUMBER_WORDS",
-           "ORDINAL_WORDS", "BUT_ONE_WORDS", "ORIENTATION_WORDS", "EXTENT_WORDS", "TOUCH_WORDS", "LINE_WORDS", "TOWER_ONLY_EXTENT", "SHAPE_WORDS", "PLACE_NOUNS", "LAYOUT_NOUNS", "LEVEL_NOUNS", "COUNTING_WORDS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "RELATION_WORDS", "RELATIONS",
+           "ORDINAL_WORDS", "BUT_ONE_WORDS", "ORIENTATION_WORDS", "EXTENT_WORDS", "TOUCH_WORDS", "APART_WORDS", "LINE_WORDS", "TOWER_ONLY_EXTENT", "SHAPE_WORDS", "PLACE_NOUNS", "LAYOUT_NOUNS", "LEVEL_NOUNS", "COUNTING_WORDS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "RELATION_WORDS", "RELATIONS",
            "FILLER_PHRASES", "FUNCTION_WORDS", "CLOSED_TAGS", "CONJUNCTIONS", "TAGSET", "stem", "number_of", "ordinal_of",
            "VOCABULARY_TABLES", "symbol_vocabulary", "SYMBOL_RELATIONS", "SIDE_SYMBOLS", "POSITION_WORDS",
            "POSITION_PHRASES", "DESCRIBED_RELATIONS", "NEXT_TO_SYNONYMS", "SIDE_WORDING", "EXTREME_PHRASES", "POSITION_SYNONYMS",

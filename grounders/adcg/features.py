@@ -103,11 +103,28 @@ def make_view(desc: Description, children: list[Child], geo: Geometry) -> View:
                                        for j in pool)] or pool
     if container is not None:
         pool = [i for i in container.members if i in pool] or list(container.members)
+    if desc.apart:
+        pool = loner(geo, pool)
     lm_ids = {i for _, g in landmarks for i in g.objects()}
     pool = [i for i in pool if i not in lm_ids] or pool or list(geo.ids)
     return View(pool, directions, count_dir, container, landmarks, desc.number)
 
 
+
+
+APART_MARGIN = 0.01  # metres: the loner's room to its nearest exceeds every other's by this much
+
+
+def loner(geo: Geometry, pool: list[int]) -> list[int]:
+    """The one of `pool` standing apart ("two touch and the third sits a little apart"): its face gap
+    to its nearest fellow exceeds every other member's by APART_MARGIN; else the whole pool."""
+    if len(pool) < 3:
+        return pool
+    room = {i: min(geo.face_gap(i, j) for j in pool if j != i) for i in pool}
+    ranked = sorted(pool, key=room.__getitem__, reverse=True)
+    if room[ranked[0]] - room[ranked[1]] < APART_MARGIN or room[ranked[0]] <= space.TOUCH_GAP:
+        return pool
+    return ranked[:1]
 
 
 BOARD = {"top": "back", "bottom": "front"}

@@ -98,6 +98,7 @@ class Description:
     count_from: str | None = None  # "the nearest-but-one": counted (ordinal 2) from this side
     either_line: bool = False  # "the line": a row or a column, whichever the rest of the words fit
     touching: bool = False  # "the blocks that touch": only those touching another that fits the words
+    apart: bool = False  # "the one sitting apart": the one clearly farther from the others than they are from theirs
 
     @property
     def has_noun(self) -> bool:
@@ -159,7 +160,8 @@ def describe_words(words: tuple[str, ...], tags: tuple[str, ...]) -> Description
                        d["number"], d["container"], d["generic"], d["plural"], d["person"], d["pronoun"],
                        tuple(lx.stem(w) for w in words),
                        any(w in lx.CONJUNCTIONS and t == "CC" for w, t in zip(words, tags)), extent, count_from,
-                       either_line, not on_container and any(w in lx.TOUCH_WORDS for w in words))
+                       either_line, not on_container and any(w in lx.TOUCH_WORDS for w in words),
+                       not on_container and any(w in lx.APART_WORDS for w in words))
 
 
 __all__ = ["G", "parse_key", "Description", "describe_words"]

@@ -150,7 +150,7 @@ def split(text: str) -> Negated | None:
     """The instruction's negation as a `Negated`, or None when nothing is negated."""
     text = _BUT_ONE.sub(lambda m: m[0].replace(" ", "_").replace("-", "_"), text)
     text = _NOTHING_ON.sub(" that is not under anything", text)
-    alone = _ALONE.search(text) is not None and not re.search(r"\bleave\b", text)
+    alone = _ALONE.search(text) is not None and not re.search(r"\bleave\b", text) and not _of_named(text)
     if alone:
         text = " ".join(_ALONE.sub(" ", text).split())
     if not _TRIGGERS & set(text.split()):
@@ -224,6 +224,17 @@ _HEDGES = {"though", "although", "well", "actually", "only", "just"}  # "pick a 
 # "the block on its own", "the loner", "so the odd one out": in no row, column, group or tower
 _ALONE = re.compile(r"\s*\b(?:(?:that|which)\s+is\s+|(?:standing|sitting|lying)\s+|so\s+|,\s*)?(?:the\s+)?"
                     r"(?:odd\s+one\s+out|loner|lone\s+one|one\s+on\s+its\s+own|on\s+(?:its|the|their)\s+own|by\s+itself|all\s+alone|alone)\b")
+_DENIALS = {"not", "except", "excluding", "besides", "neither", "nor", "but", "isn't", "aren't"}
+
+
+def _of_named(text: str) -> bool:
+    """'the one by itself in the row': alone among a named structure's members (a loner of it,
+    structure_words.py; "alone after the gap" says a line), not outside every structure, unless the instruction also denies something."""
+    words = text.split()
+    named = any((w in lx.CONTAINER_WORDS and w not in lx.PLURAL_NOUNS) or w in ("gap", "gaps") for w in words)
+    return named and not _DENIALS & set(words)
+
+
 _ALONE_PART = Exclusion("member", "on its own", containers=("row", "column", "group", "tower"))
 # "which is not in a tower and is on my right": after the excluded part, more of what is meant
 _ALSO = re.compile(r"\s+(?:and|but)\s+(?:also\s+)?(?:is|are|it\s+is|that\s+is|which\s+is)\s+(?!not\b|neither\b|n't\b)(.+)$")

@@ -277,8 +277,17 @@ _POSTURE = re.compile(r"\b(one|block|cube|box)\s+(?:that\s+is\s+|that's\s+|which
                       r"standing|lying|placed|wedged|jammed|perched|resting)\s+(?=in|at|on|between|by|near|to)\b")
 
 
+# "the one sitting apart", "the block off by itself", "the one which is alone after the gap" -> "the apart one"
+_APART = re.compile(
+    r"\b(the|that|this)\s+((?:[\w-]+\s+){0,2}?)(one|block|cube|box|piece)\s+(?:that\s+is\s+|that's\s+|which\s+is\s+|"
+    r"who\s+is\s+|that\s+|which\s+)?(?:(?:sitting|standing|stands|sits|set|placed|lying|is|left)\s+)?"
+    r"(?:(?:a\s+)?(?:little|bit|a\s+bit|slightly|way)\s+)?(?:off\s+)?(?:apart|by\s+itself|alone|all\s+alone|on\s+its\s+own)\b"
+    r"(?:\s+(?:from|after|past|beyond)\s+(?:the\s+)?(?:others?|rest|them|(?:big\s+|wide\s+)?gap|other\s+(?:two|three|ones)))?")
+
+
 def plain(text: str) -> str:
     """The text with structure phrases rewritten to their plain forms (unchanged when none applies)."""
+    text = _APART.sub(lambda m: f"{m[1]} apart {m[2]}{m[3]}", text)
     text = touching(_POSTURE.sub(r"\1 ", text))
     text = _MEMBER_OF_PLURAL.sub(_member_of_plural, text)
     text = _member_first(_apposition(text))

@@ -49,7 +49,7 @@ def lexicon_tags() -> dict[str, str]:
     tags.update({w: "JJ" for w in lx.ORDINAL_WORDS})
     tags.update({w: "IN" for w in lx.RELATION_WORDS})
     tags.update({w: "VB" for w in lx.ACTION_WORDS})
-    for word in (*lx.EXTENT_WORDS, *lx.SHAPE_WORDS):  # "the longer row", "the touching row", "the leaning tower"
+    for word in (*lx.EXTENT_WORDS, *lx.SHAPE_WORDS, *lx.APART_WORDS):  # "the longer row", "the touching row", "the leaning tower"
         tags.setdefault(word, "JJ")
     tags.update(lx.CLOSED_TAGS)
     for table in (lx.LAYOUT_NOUNS, lx.LEVEL_NOUNS, lx.COUNTING_WORDS):  # read by board.py, counting.py

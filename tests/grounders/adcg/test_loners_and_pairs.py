@@ -1,0 +1,58 @@
+"""Loners and pairs inside hand-laid structures (issue 13): "the one sitting apart", "the block off
+by itself", "the lone block of the row", on small tables of our own seen from every side.
+
+The scene: a row of five pink blocks across the person's view, left to right 1..5, where 1 and 2
+touch, 3 and 4 touch 8 mm beyond them and 5 stands 2.2 cm off on the right; on its right, well in front of it, a column of three orange
+blocks 6..8 (near to far), 6 and 7 touching, 8 2.2 cm beyond; a tower of two black blocks far left."""
+
+import pytest
+
+from grounders import GROUNDERS
+from grounders.adcg.features import loner
+from grounders.adcg.symbols import Geometry
+from world.frames import user_to_robot
+from world.scene import Scene, SceneObject
+
+USERS = ("front", "behind", "left", "right")
+SIDE = 0.05  # a medium block
+
+
+def block(i: int, color: str, user: str, left: float, near: float, z: float = 0.025) -> SceneObject:
+    dx, dy = user_to_robot(left, near, user)
+    return SceneObject(i, "block", color, (0.5 + dx, dy, z))
+
+
+def table(user: str) -> Scene:
+    lefts = (0.12, 0.12 - SIDE, 0.12 - 2 * SIDE - 0.008, 0.12 - 3 * SIDE - 0.008, 0.12 - 4 * SIDE - 0.03)
+    objs = [block(k + 1, "pink", user, lft, -0.08 + 0.003 * k) for k, lft in enumerate(lefts)]
+    nears = (0.16, 0.16 - SIDE, 0.16 - 2 * SIDE - 0.022)
+    objs += [block(6 + k, "orange", user, -0.22, nr + 0.06) for k, nr in enumerate(nears)]
+    objs += [block(9, "black", user, 0.24, 0.1), block(10, "black", user, 0.24, 0.1, 0.075)]
+    return Scene(objects=tuple(objs), user=user)
+
+
+@pytest.fixture(scope="module")
+def adcg():
+    return GROUNDERS["adcg"]()
+
+
+@pytest.mark.parametrize("user", USERS)
+def test_the_loner_of_a_row_is_its_member_with_the_most_room(user):
+    scene = table(user)
+    geo = Geometry(scene)
+    assert loner(geo, [1, 2, 3, 4, 5]) == [5]
+    assert loner(geo, [1, 2, 3, 4]) == [1, 2, 3, 4]  # two touching pairs: nobody stands apart
+    assert loner(geo, [6, 7, 8]) == [8]
+
+
+@pytest.mark.parametrize("user", USERS)
+@pytest.mark.parametrize("text, want", [
+    ("in the pink row, take the one sitting apart", 5),
+    ("the block off by itself in the row of pink blocks", 5),
+    ("grab the lone block of the pink row", 5),
+    ("from the orange column pick up the one that is by itself", 8),
+    ("the orange block which is alone after the gap", 8),
+])
+def test_a_loner_named_in_words(adcg, user, text, want):
+    g = adcg.ground(text, table(user))
+    assert g.referents == (want,), (text, user, g.referents, g.reason)
