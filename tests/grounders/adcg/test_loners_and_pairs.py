@@ -1,9 +1,10 @@
 """Loners and pairs inside hand-laid structures (issue 13): "the one sitting apart", "the block off
 by itself", "the lone block of the row", on small tables of our own seen from every side.
 
-The scene: a row of five pink blocks across the person's view, left to right 1..5, where 1 and 2
-touch, 3 and 4 touch 8 mm beyond them and 5 stands 2.2 cm off on the right; on its right, well in front of it, a column of three orange
-blocks 6..8 (near to far), 6 and 7 touching, 8 2.2 cm beyond; a tower of two black blocks far left."""
+The scene: a row of five pink blocks across the person's view, left to right 1..5, 8 mm apart
+except 3 and 4, which touch, and 5, which stands 2.2 cm off on the right; on its right, well in
+front of it, a column of three orange blocks 6..8 (near to far), 6 and 7 touching, 8 2.2 cm
+beyond; a tower of two black blocks at the front left and, beside it, two green blocks touching."""
 
 import pytest
 
@@ -23,11 +24,13 @@ def block(i: int, color: str, user: str, left: float, near: float, z: float = 0.
 
 
 def table(user: str) -> Scene:
-    lefts = (0.12, 0.12 - SIDE, 0.12 - 2 * SIDE - 0.008, 0.12 - 3 * SIDE - 0.008, 0.12 - 4 * SIDE - 0.03)
+    step = SIDE + 0.008
+    lefts = (0.12, 0.12 - step, 0.12 - 2 * step, 0.12 - 2 * step - SIDE, 0.12 - 2 * step - 2 * SIDE - 0.022)
     objs = [block(k + 1, "pink", user, lft, -0.08 + 0.003 * k) for k, lft in enumerate(lefts)]
     nears = (0.16, 0.16 - SIDE, 0.16 - 2 * SIDE - 0.022)
     objs += [block(6 + k, "orange", user, -0.22, nr + 0.06) for k, nr in enumerate(nears)]
     objs += [block(9, "black", user, 0.24, 0.1), block(10, "black", user, 0.24, 0.1, 0.075)]
+    objs += [block(11, "green", user, 0.3, 0.22), block(12, "green", user, 0.3 - SIDE, 0.22)]
     return Scene(objects=tuple(objs), user=user)
 
 
@@ -41,7 +44,7 @@ def test_the_loner_of_a_row_is_its_member_with_the_most_room(user):
     scene = table(user)
     geo = Geometry(scene)
     assert loner(geo, [1, 2, 3, 4, 5]) == [5]
-    assert loner(geo, [1, 2, 3, 4]) == [1, 2, 3, 4]  # two touching pairs: nobody stands apart
+    assert loner(geo, [1, 2, 3, 4]) == [1, 2, 3, 4]  # all about as close: nobody stands apart
     assert loner(geo, [6, 7, 8]) == [8]
 
 
@@ -56,3 +59,24 @@ def test_the_loner_of_a_row_is_its_member_with_the_most_room(user):
 def test_a_loner_named_in_words(adcg, user, text, want):
     g = adcg.ground(text, table(user))
     assert g.referents == (want,), (text, user, g.referents, g.reason)
+
+
+@pytest.mark.parametrize("user", USERS)
+@pytest.mark.parametrize("text, want", [
+    ("in the pink row a couple of blocks are jammed together; of those two, give me the one on the left", 3),
+    ("pink row - the 2 touching ones - pick the left one", 3),
+    ("in the orange column there are two blocks touching, the one further away from me please", 7),
+    ("in the orange column two blocks touch. take whichever of them is closer to me", 6),
+    ("in the pink row two blocks touch and the last one sits a bit apart - take the one sitting apart", 5),
+])
+def test_a_pair_stated_then_picked_from(adcg, user, text, want):
+    g = adcg.ground(text, table(user))
+    assert g.referents == (want,) and not g.ambiguous, (text, user, g.referents, g.reason, g.notes)
+
+
+def test_a_statement_without_a_pick_or_a_structure_is_left_alone():
+    from grounders.adcg.pair_words import restate
+    for said in ("the two touching blocks", "two blocks are touching, take the left one",
+                 "in the row two blocks are touching, put the red one on them",
+                 "in the row two blocks are touching, put the left one on the tower"):
+        assert restate(said) == said

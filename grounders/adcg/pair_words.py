@@ -1,0 +1,98 @@
+"""A touching pair or a loner said first as a statement, then which of it to take, read as one plain
+description the grammar knows:
+
+    in the long row two blocks are touching, give me the right one of them
+                                            -> give me the rightmost touching block in the long row
+    the back row has a pair pushed together - of the two, the one on the left
+                                            -> take the leftmost touching block in the back row
+    in that row, two touch and one stands apart - the one standing apart
+                                            -> take the apart block in that row
+
+The statement names the pair ("two ... touching", "a pair", "the 2 touching ones") and, anywhere
+before the pick, the structure it sits in; the pick says a side ("the right one", "whichever is
+further from me", "the nearer one of that pair") or that it stands apart. The pair's colour and
+kind words carry over; words the lexicon does not know (the look of a hand-laid line) do not.
+"""
+
+from __future__ import annotations
+
+import re
+
+from grounders import lexicon as lx
+from grounders.adcg import structure_words
+
+_SEPARATOR = re.compile(r"\s*(?:[,;:!?()]|\.+(?:\s|$)|\s-+\s|\s*—\s*)\s*")
+_PAIR = re.compile(r"\b(?:two|2|pair|couple|both)\b")
+# where the pick points: the first of these said in it
+_SIDES = (
+    (re.compile(r"\b(?:right|rightmost|right-hand)\b"), "rightmost"),
+    (re.compile(r"\b(?:left|leftmost|left-hand)\b"), "leftmost"),
+    (re.compile(r"\b(?:near|nearer|nearest|close|closer|closest)\b"), "nearest"),
+    (re.compile(r"\b(?:far|farther|farthest|further|furthest|away)\b"), "farthest"),
+    (re.compile(r"\b(?:top|upper|higher|highest)\b"), "top"),
+    (re.compile(r"\b(?:bottom|lower|lowest)\b"), "bottom"),
+)
+_PICK = re.compile(r"\b(?:one|block|cube|whichever|which)\b")
+_OF_PAIR = re.compile(r"\b(?:of|from)\s+(?:them|those|these|that|the)(?:\s+(?:two|2|touching|pair))*\b")
+_ACTION = re.compile(r"\b(take|grab|get|pick\s+up|pick|lift|give\s+me|hand\s+me|point\s+at|point\s+to|show\s+me|touch)\b")
+_STRUCTURE = re.compile(rf"\b((?:[\w'-]+\s+){{0,3}}?)({'|'.join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))})\b")
+_KEEP = set(lx.COLOR_WORDS) | set(lx.EXTENT_WORDS) | set(lx.DIRECTION_WORDS) | set(lx.SIZE_WORDS) | {
+    "far", "near", "back", "front"}
+_NEAR_ME = re.compile(r"\s+(?:near|nearest|close|closest)\s+(?:to\s+)?me\b")
+_CUT = {"the", "a", "an", "of", "in", "at", "on", "from", "that", "this", "my", "your"}  # the structure's words follow the last
+
+
+def _structure(clauses: list[str]) -> str | None:
+    """'in the long row' from the first clause naming a (singular) structure, its known words only."""
+    for clause in clauses:
+        for m in _STRUCTURE.finditer(clause):
+            if m[2] in lx.PLURAL_NOUNS:
+                continue
+            words = m[1].split()
+            cut = max((k + 1 for k, w in enumerate(words) if w in _CUT), default=0)
+            before = [w for w in words[cut:] if w in _KEEP]
+            if _NEAR_ME.match(clause[m.end():]):
+                before.insert(0, "near")  # "the row near me"
+            return " ".join(["in the", *before, m[2]])
+    return None
+
+
+def _attributes(said: str) -> list[str]:
+    """The colour and size words said before the pick ('two white blocks are touching'), once each."""
+    return list(dict.fromkeys(w for w in said.split() if w in lx.COLOR_WORDS or w in lx.SIZE_WORDS))
+
+
+_BARE_TOUCH = re.compile(r"\b((?:two|2|pair|couple)\s+(?:[\w-]+\s+){0,2}?)(?:touch|touches)\b")  # "two blocks touch"
+
+
+def restate(text: str) -> str:
+    """The text read as one plain description when it states a touching pair or a loner and then picks
+    from it; otherwise unchanged."""
+    said = _BARE_TOUCH.sub(r"\1touching", structure_words.touching(text))
+    clauses = [c for c in _SEPARATOR.split(said) if c]
+    if len(clauses) < 2:
+        return text
+    pick_at = next((k for k in range(len(clauses) - 1, 0, -1) if _PICK.search(clauses[k])), None)
+    if pick_at is None:
+        return text
+    pick = " ".join(clauses[pick_at:])
+    if any(lx.ACTION_WORDS.get(w) == "place" for w in said.split()):
+        return text  # a move: where it goes is the move reader's (moves.py)
+    before = clauses[:pick_at]
+    if not any("touching" in c.split() and _PAIR.search(c) for c in before):
+        return text
+    structure = _structure(before + [pick])
+    if structure is None:
+        return text
+    act = _ACTION.search(said)
+    verb = act[1] if act else "take"
+    plain_pick = structure_words.plain(pick)
+    if "apart" in plain_pick.split():
+        return f"{verb} the apart block {structure}"
+    side = next((word for pattern, word in _SIDES if pattern.search(_OF_PAIR.sub(" ", pick))), None)
+    if side is None:
+        return text
+    return " ".join([verb, "the", side, "touching", *_attributes(" ".join(before)), "block", structure])
+
+
+__all__ = ["restate"]
