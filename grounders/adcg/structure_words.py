@@ -184,10 +184,46 @@ _FROM_THEN_VERB = re.compile(rf"^((?:from|in|out\s+of|of)\s+(?:the|that|this)\s+
                              r"((?:please\s+)?(?:take|grab|get|pick|lift|remove|give|hand|point|show)\b.*|the\s+\S.*)$")
 
 
+# "the triangle", "the little triangle-ish clump", "the square of four", "the l shape": a clump named for
+# its outline is the group of those blocks; "the point of the triangle" is one of its blocks
+_SHAPE_NOUN = re.compile(r"\b(?:triangle|triangular|square|l[\s-]shape|l[\s-]shaped)(?:[\s-]ish)?"
+                         rf"(?:\s+(?:thing|shape|formation|(?:{_CONTAINER})))?(?=\s+of\s+(?:three|four|five|3|4|5)\b|\b)")
+_SHAPED = re.compile(r"\b(?:triangle|triangular|l[\s-]shape|l[\s-]shaped)\b|\bsquare\s+of\s+(?:four|4)\b|\bsquare[\s-]ish\b")
+_AT_POINT = re.compile(r"\b(?:at|on)\s+the\s+(?:point|tip|apex|corner)\s+(?=of\s)")
+_POINT = re.compile(r"\bthe\s+(?:point|tip|apex|corner)\b(?!\s+(?:at|to)\b)")
+
+
+_MAKE_GROUP = re.compile(rf"\b(?:the\s+)?((?:[\w-]+\s+){{0,4}}?(?:{_KIND}))\s+(?:make|makes|form|forms|are\s+in)\s+(?:a|an|one)\s+group\b")
+_OF_GROUP = re.compile(r"\s+(?:of|in)\s+(?:the|that|this)\s+group\b")
+
+
+# "the one on the right-hand side of that clump": the member at that side of a structure said before
+_SIDE_OF_IT = re.compile(r"\bthe\s+(one|block|cube)\s+(?:on|at)\s+the\s+(left|right|far|near|back|front)(?:[\s-]hand)?\s+side\s+"
+                         rf"of\s+(that|this|the\s+same)\s+({_CONTAINER})\b")
+
+
+def _side_of_it(text: str) -> str:
+    return _SIDE_OF_IT.sub(lambda m: f"the {_END_SIDE[m[2]]} {m[1]} of {m[3]} {m[4]}", text)
+
+
+def shapes(text: str) -> str:
+    """A clump named for its outline ('the black triangle thing, the point that's furthest') read as
+    the group it is ('the black group, the one that's furthest'); unchanged when no outline is named."""
+    if not _SHAPED.search(text):
+        return text
+    text = " ".join(_SHAPE_NOUN.sub("group", _POINT.sub("the one", _AT_POINT.sub("", text))).split())
+    made = _MAKE_GROUP.search(text)
+    if made:  # "the three green blocks make a group ..., the one of the group ...": said once is enough
+        attrs = [w for w in made[1].split() if w in lx.COLOR_WORDS or w in lx.SIZE_WORDS]
+        rest = _OF_GROUP.sub("", text[made.end():])
+        text = text[:made.start()] + " ".join(["the", *attrs, "group"]) + rest
+    return text
+
+
 def statement(text: str) -> str:
     """A sentence about a structure followed by what to take from it, as one description
     ('the red stack, 2nd block from bottom'; 'get the one in the middle of the blue line')."""
-    text = _partitive(_apposition(graded(_ONE_DIGIT.sub(r"\1one", text))))
+    text = _partitive(_apposition(graded(_ONE_DIGIT.sub(r"\1one", _side_of_it(shapes(text))))))
     text = _FROM_THEN_VERB.sub(r"\1 , \2", text)
     parts = [p for p in _SEPARATOR.split(text.strip()) if p]
     if len(parts) == 1 and _GO_TO.match(parts[0]):  # "go to the longer line and take its middle block"

@@ -80,3 +80,36 @@ def test_a_statement_without_a_pick_or_a_structure_is_left_alone():
                  "in the row two blocks are touching, put the red one on them",
                  "in the row two blocks are touching, put the left one on the tower"):
         assert restate(said) == said
+
+
+def shapes_table(user: str) -> Scene:
+    """Blue blocks 21 (front left), 22 (front right) and 23 (behind them, between) make a triangle at
+    the person's left; yellow blocks 24..27 a 2 x 2 square at their right (24 front left, 25 front
+    right, 26 back left, 27 back right); a red block 28 alone at the back."""
+    objs = [block(21, "blue", user, 0.2, 0.05), block(22, "blue", user, 0.2 - 0.058, 0.05),
+            block(23, "blue", user, 0.2 - 0.029, 0.05 - 0.056)]
+    objs += [block(24 + k, "yellow", user, -0.1 - 0.056 * (k % 2), 0.05 - 0.056 * (k // 2)) for k in range(4)]
+    objs.append(block(28, "red", user, 0.0, -0.2))
+    return Scene(objects=tuple(objs), user=user)
+
+
+@pytest.mark.parametrize("user", USERS)
+@pytest.mark.parametrize("text, want", [
+    ("the blue triangle, the point that is farthest from me", 23),
+    ("the blue blocks form a triangle. take the one at the tip of the triangle farthest from me", 23),
+    ("in the triangle-ish clump, the one on the left-hand side of that clump", 21),
+    ("from the yellow square of four, take the front right one", 25),
+    ("point at the block at the back of the square of four", None),
+])
+def test_a_clump_named_for_its_outline(adcg, user, text, want):
+    g = adcg.ground(text, shapes_table(user))
+    if want is None:  # the back of the square is two blocks: a tie to ask about, not the red one
+        assert set(g.referents) <= {26, 27} and g.action == "point", (text, user, g.referents, g.action)
+        return
+    assert g.referents == (want,) and not g.ambiguous, (text, user, g.referents, g.reason, g.notes)
+
+
+def test_an_outline_word_changes_nothing_without_a_shape():
+    from grounders.adcg.structure_words import shapes
+    for said in ("point at the red block", "pick up the square block", "the point of the row"):
+        assert shapes(said) == said
