@@ -321,8 +321,20 @@ _APART = re.compile(
     r"(?:\s+(?:from|after|past|beyond)\s+(?:the\s+)?(?:others?|rest|them|(?:big\s+|wide\s+)?gap|other\s+(?:two|three|ones)))?")
 
 
+# "in my row there is a big gap": a remark on the line's look; "the one with the bigger gap before it"
+# is the one standing apart
+_GAP_REMARK = re.compile(r"(?:(?:^|(?<=\s))(?:there\s+(?:is|are|'s)\s+)(?:a|one)\s+(?:big|bigger|wide|wider|large|larger)\s+gap"
+                         r"(?:\s+in\s+it)?|\s*,?\s*\b(?:after|past|beyond|behind)\s+the\s+(?:big|bigger|wide|wider|large|larger)\s+gap)"
+                         r"(?=\s*(?:[,;.]|\s-\s|$))")
+_GAP_IN = re.compile(r"\b(?:there\s+(?:is|are|'s)\s+)?(?:a|one)\s+(?:big|bigger|wide|wider|large|larger)\s+gap\s+"
+                     rf"((?:in|of)\s+(?:the|my|that|this)\s+(?:[\w-]+\s+){{0,3}}?(?:{_CONTAINER})\b)")
+_GAP_ONE = re.compile(r"(?:\b(the|that)\s+((?:[\w-]+\s+){0,2}?)(one|block|cube)\s+|\s+)(?:with|that\s+has|which\s+has)\s+(?:the|a)\s+"
+                      r"(?:big|bigger|biggest|wide|wider|widest|large|larger)\s+gap\s+(?:before|after|beside|next\s+to)\s+it\b")
+
+
 def plain(text: str) -> str:
     """The text with structure phrases rewritten to their plain forms (unchanged when none applies)."""
+    text = _GAP_ONE.sub(lambda m: f"{m[1]} {m[2]}{m[3]} apart" if m[1] else "", _GAP_REMARK.sub("", _GAP_IN.sub(r"\1", text)))
     text = _APART.sub(lambda m: f"{m[1]} apart {m[2]}{m[3]}", text)
     text = touching(_POSTURE.sub(r"\1 ", text))
     text = _MEMBER_OF_PLURAL.sub(_member_of_plural, text)

@@ -113,3 +113,14 @@ def test_an_outline_word_changes_nothing_without_a_shape():
     from grounders.adcg.structure_words import shapes
     for said in ("point at the red block", "pick up the square block", "the point of the row"):
         assert shapes(said) == said
+
+
+@pytest.mark.parametrize("user", USERS)
+@pytest.mark.parametrize("text, want", [
+    ("there is a wide gap in the pink row, i want the block alone after the gap", 5),
+    ("the pink row: take the one with the bigger gap next to it", 5),
+    ("the orange block at the far end of the orange column, after the big gap", 8),
+])
+def test_a_gap_said_of_a_line(adcg, user, text, want):
+    g = adcg.ground(text, table(user))
+    assert g.referents == (want,) and not g.ambiguous, (text, user, g.referents, g.reason, g.notes)
