@@ -52,6 +52,9 @@ def consistent(geo: Geometry, oid: int, desc: Description) -> bool:
 PERSON_SIDES = {"front_of": "front", "behind": "back", "next_to": "front", "at": "front"}
 
 
+_NEAREST_PERSON = ("to", "from", "next_to")  # "closest to you", "farthest from me": nearness to that person
+
+
 def _person_side(ch: Child) -> tuple[str, str]:
     """'in front of the robot' / 'behind me': the side toward (or away from) that person."""
     return PERSON_SIDES[ch.relation], "robot" if ch.landmark.value == "robot" else "user"
@@ -407,7 +410,11 @@ def container_wording(desc: Description, children: list[Child], geo: Geometry) -
     dirs = list(desc.directions) + [ch.landmark.value for ch in children
                                     if ch.landmark is not None and ch.landmark.kind == "dir"]
     dirs += [_person_side(ch) for ch in children if ch.landmark is not None and ch.landmark.kind == "person"
-             and ch.relation in PERSON_SIDES]
+             and ch.relation in PERSON_SIDES and ch.relation not in _NEAREST_PERSON]
+    for ch in children:  # "the tower closest to you": in that person's frame, as make_view reads an object's
+        if ch.landmark is not None and ch.landmark.kind == "person" and ch.relation in _NEAREST_PERSON:
+            frame = "robot" if ch.landmark.value == "robot" else "user"
+            dirs = [(d, frame) for d, _ in dirs] or [("front" if ch.relation != "from" else "back", frame)]
     placed = []
     dirs = [(BOARD.get(d, d), fr) for d, fr in dirs]  # rows, columns and groups lie flat: "the top row" is the far one
     for d, fr in dirs:

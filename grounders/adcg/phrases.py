@@ -175,7 +175,38 @@ def attach_regions(phrase: Phrase) -> Phrase:
             out[-1] = replace(prev, children=tuple(new_cont if c is cont else c for c in prev.children))
             continue
         out.append(kid)
-    return replace(phrase, children=tuple(out))
+    return _nearest_structure(replace(phrase, children=tuple(out)))
+
+
+_NEAREST = {"closest", "nearest", "farthest", "furthest"}
+
+
+def _nearest_structure(np_: Phrase) -> Phrase:
+    """'the top block of the tower closest to you': the head already says which member ('top',
+    'second'), so a superlative on a person after the structure picks the structure. Without such a
+    word ("the block in the row closest to me") it stays the head's, as the corpus annotates it."""
+    if np_.label != "NP":
+        return np_
+    sup = next((t for t in np_.tokens if t.word in _NEAREST), None)
+    if sup is None or not any(t is not sup and (t.word in DIRECTION_WORDS or t.tag in ("JJS", "OD", "ORD"))
+                              for t in np_.tokens):
+        return np_
+    kids = list(np_.children)
+    for k in range(len(kids) - 1):
+        member, person = kids[k], kids[k + 1]
+        inner = member.children[0] if _membership(member) or (
+            member.label == "PP" and len(member.children) == 1 and _is_container(member.children[0])
+            and "from" in member.words) else None
+        if inner is None or inner.span[1] != sup.index or person.span[0] != sup.index + 1:
+            continue
+        if person.label != "PP" or not {RELATION_WORDS.get(w) for w in person.words} & {"to", "from"} \
+                or not any(set(c.words) & PERSON_WORDS for c in person.children):
+            continue
+        new_inner = replace(inner, tokens=inner.tokens + (sup,), children=inner.children + (person,))
+        new_member = replace(member, children=(new_inner,))
+        return replace(np_, tokens=tuple(t for t in np_.tokens if t is not sup),
+                       children=tuple(kids[:k]) + (new_member,) + tuple(kids[k + 2:]))
+    return np_
 
 
 def _hoist(pp: Phrase) -> list[Phrase]:

@@ -65,6 +65,9 @@ _MEMBER_WORDS = {"end", "top", "bottom", "middle", "centre", "center", "one", "1
                  "leftmost", "rightmost", "nearest", "farthest", "furthest", "closest", "highest", "lowest", "first",
                  "last", "left", "right", "far", "near", "front", "back", "upper", "lower", "2nd", "3rd", "second",
                  "third", "next_to_last", "penultimate"}
+# A superlative with its complement after a structure picks the structure ("the tower closest to you").
+_COMPARED = {"nearest", "closest", "farthest", "furthest", "leftmost", "rightmost", "highest", "lowest"}
+_COMPLEMENT = {"to", "from", "me", "you", "u", "my", "your", "the", "us", "of", "on", "in", "at"}
 _LEADING = re.compile(
     rf"^(?:the\s+)?((?:[\w-]+\s+){{0,2}}?(?:{_CONTAINER}))(?:'s|s'|s)?\s+"
     rf"(?=(?:{_WORDS(_MEMBER_WORDS)})\b)(.+)$")
@@ -95,6 +98,8 @@ def _member_first(text: str) -> str:
     if (any(w in lx.CONTAINER_WORDS or w in lx.ACTION_WORDS for w in words)
             or any(w in lx.ACTION_WORDS for w in structure.split()) or words[0] in _PREPOSITIONS):
         return text
+    if words[0] in _COMPARED and len(words) > 1 and words[1] in _COMPLEMENT:
+        return text  # "the tower closest to you", "the row nearest me": which structure, not a member of it
     head = structure.split()[-1]
     if head in _SINGULAR:  # "towers top block": "tower's"
         structure = structure[: -len(head)] + _SINGULAR[head]
