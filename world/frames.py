@@ -4,9 +4,15 @@ Robot frame: x forward, y left, z up. The person's frame for each `user` positio
   front:  faces -x, left = -y, near = +x      behind: faces +x, left = +y, near = -x
   left:   faces -y, left = +x, near = +y      right:  faces +y, left = -x, near = -y
 "Near" points toward the person; "far", "back" and "behind" point away.
+The person stands along a table edge, so their nearness is a distance to that edge (a coordinate);
+the robot stands at its base, a point at the origin, so nearness to the robot ("the block closest to
+you") is the distance from the base: of two blocks at x 0.40, one straight ahead and one 0.2 m to a
+side, the straight one is the nearer.
 """
 
 from __future__ import annotations
+
+import math
 
 LEFT = {"front": (0.0, -1.0), "behind": (0.0, 1.0), "left": (1.0, 0.0), "right": (-1.0, 0.0)}
 NEAR = {"front": (1.0, 0.0), "behind": (-1.0, 0.0), "left": (0.0, 1.0), "right": (0.0, -1.0)}
@@ -22,8 +28,9 @@ def user_coords(position, user: str) -> tuple[float, float]:
 
 
 def robot_coords(position) -> tuple[float, float]:
-    """(leftness, nearness-to-the-robot) in the robot's own frame."""
-    return position[1], -position[0]
+    """(leftness, nearness-to-the-robot) in the robot's own frame: nearness is minus the distance
+    across the table from the base (module docstring)."""
+    return position[1], -math.hypot(position[0], position[1])
 
 
 def frame_coords(position, frame: str, user: str) -> tuple[float, float]:

@@ -31,7 +31,7 @@ def candidates(patient: Hyp | None, scene: Scene) -> list[int]:
 
 
 def removed(part: Exclusion, pool: list[int], scene: Scene) -> set[int]:
-    """The candidates an attributes, ends, predicate or membership exclusion names (a phrase: none here)."""
+    """The candidates an attributes, ends, predicate, membership or labels exclusion names (a phrase: none here)."""
     objs = [scene.by_id(i) for i in pool]
     if part.kind == "attributes":
         return {o.id for o in objs if (not part.colors or o.color in part.colors)
@@ -40,6 +40,8 @@ def removed(part: Exclusion, pool: list[int], scene: Scene) -> set[int]:
         return _ends(pool, scene)
     if part.kind == "predicate":
         return {o.id for o in objs if _holds(part.predicate, o, scene)}
+    if part.kind == "labels":  # named by their labels: those very objects
+        return set(part.ids) & set(pool)
     if part.kind == "member":
         inside = _members(Geometry(scene), part.containers)
         return {o.id for o in objs if o.id in inside}

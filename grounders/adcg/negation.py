@@ -12,6 +12,8 @@ whether "any" said that any survivor will do. An exclusion is one of
                  of the scene ("that has nothing on top of it" is "not under anything")
     member       "in a tower", "part of any row or stack", "from either row": a member of any row,
                  column, group or tower the scene forms
+    labels       "the 7 and the 12", "the ones with an A or a B": objects named by their labels
+                 (grounders/labels.py has already marked them as label tokens)
     phrase       anything else ("next to the duck", "the two on the left"): grounded by ADCG
                  among the candidates, its referents are out
 The grounder (grounders/adcg/grounder.py) works out the candidates, the objects each exclusion
@@ -27,6 +29,7 @@ import re
 from dataclasses import dataclass
 
 from grounders import lexicon as lx
+from grounders.labels import TOKEN as _LABEL
 
 _EXCEPT_WORDS = (*lx.EXCEPT_PHRASES, "rather than", "neither")
 _MARK = re.compile(
@@ -38,7 +41,7 @@ _ARTICLES = {"a", "an", "the", "any", "either", "both", "all", "those", "these",
 # Leading words that only say "which of them": "one of the red ones", "either of the ones in the grid".
 _OF_THE = re.compile(r"^(?:(?:any|either|one|both|all|none|each|some)\s+of\s+)?(?:the\s+|those\s+|them\s+)?")
 # Separators between several excluded parts ("not blue, not red n not yellow", "red or green").
-_PARTS = re.compile(r"\s+(?:(?:and|or|but|n|nor)\s+)?(?:not|neither|nor)\s+|\s+(?:or|nor)\s+|\s+(?:and|n)\s+(?=(?:the|a|an)?\s*"
+_PARTS = re.compile(r"\s+(?:(?:and|or|but|n|nor)\s+)?(?:also\s+)?(?:not|neither|nor)\s+|\s+(?:or|nor)\s+|\s+(?:and|n)\s+(?=(?:the|a|an)?\s*"
                     r"(?:" + "|".join(sorted(_ATTRIBUTES | set(lx.KIND_WORDS), key=len, reverse=True)) + r")\b)")
 # A place's destination after the negated words ends their scope: "put the block that is not blue on the mug".
 _DESTINATION = re.compile(r"\s+(?=(?:on|onto|into|in|next|beside|near|by|to|left|right|behind|in front)\b)")
@@ -80,6 +83,7 @@ class Exclusion:
     phrase: str = ""  # for a phrase: the noun phrase ADCG grounds ("the mug next to the duck")
     predicate: str = ""  # for a predicate: covered / resting / touching
     containers: tuple[str, ...] = ()  # for a membership: the container types ("row", "tower") it is part of
+    ids: tuple[int, ...] = ()  # for labels: the objects the labels name
 
 
 @dataclass(frozen=True)
@@ -112,12 +116,26 @@ _BUT_ONE = re.compile(rf"\b(?:{_BUT_ONE_HEADS})[\s-]+but[\s-]+one\b")
 _TRIGGERS = {"not", "but", "except", "excluding", "other", "apart", "besides", "neither", "nor", "rather"}
 
 
+# Words that may stand around labels in an exclusion of names only ("the ones with an A or a B on them").
+_NAMING = _ARTICLES | _ATTRIBUTES | set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | {
+    "and", "or", "n", "with", "on", "them", "it", "marked", "labelled", "labeled", "printed", "written", "letter",
+    "letters", "number", "numbers", "digit", "logo"}
+
+
+def _labels(words: list[str]) -> tuple[int, ...]:
+    """The ids of the label tokens among `words` when the words only name labelled objects, else ()."""
+    ids = tuple(int(m[1]) for w in words if (m := _LABEL.match(w)))
+    return ids if ids and all(_LABEL.match(w) or w in _NAMING for w in words) else ()
+
+
 def exclusion(part: str, head: str) -> Exclusion | None:
     """One excluded part as an `Exclusion`, read against the positive's head noun `head`."""
     part = part.strip()
     words = _OF_THE.sub("", part).split()
     if not words:
         return None
+    if ids := _labels(part.split()):
+        return Exclusion("labels", part, ids=ids)
     for name, pattern in PREDICATES:
         m = pattern.match(part)
         if m:
@@ -235,7 +253,9 @@ def _restated(neg: str) -> str:
     words = neg.split()
     for k in range(1, len(words) - 1):
         container = words[k] in lx.CONTAINER_WORDS and not any(w in lx.CONTAINER_WORDS for w in words[k + 1:k + 4])
-        if (words[k] in lx.KIND_WORDS or words[k] in lx.GENERIC_NOUNS or container) \
+        plural_named = (words[k] == "ones" or words[k] in lx.PLURAL_NOUNS) and _LABEL.match(words[k + 2] if k + 2 < len(
+            words) else "")  # "the ones [with] the 7 or the 9": labels saying which ones, no restatement
+        if (words[k] in lx.KIND_WORDS or words[k] in lx.GENERIC_NOUNS or container) and not plural_named \
                 and words[k + 1] in ("the", "a", "an", "this"):
             return " ".join(words[:k + 1])
     return neg

@@ -35,3 +35,21 @@ def towers() -> Scene:
 def test_structure_nearest_a_person(grounder, towers, text, gold):
     g = grounder.ground(text, towers)
     assert set(g.referents) == gold and not g.ambiguous, (text, g)
+
+
+@pytest.fixture(scope="module")
+def fan() -> Scene:
+    """Seen from the robot's base: a green block straight ahead at 0.44 m, a red one 0.42 m out but
+    0.25 m to the side (0.49 m from the base), and a green tower of two off to the other side."""
+    objs = (block(1, "green", 0.44, 0.0), block(2, "red", 0.42, 0.25),
+            block(3, "green", 0.43, -0.26), block(4, "green", 0.431, -0.259, 0.075))
+    return Scene(objects=objs, user="front")
+
+
+@pytest.mark.parametrize("text,gold", [
+    ("the block closest to you", {1}),
+    ("the green block nearest to the robot", {1}),
+])
+def test_closest_to_the_robot_is_nearest_its_base(grounder, fan, text, gold):
+    g = grounder.ground(text, fan)
+    assert set(g.referents) == gold and not g.ambiguous, (text, g)
