@@ -71,10 +71,21 @@ def _members(geo: Geometry, types: tuple[str, ...]) -> set[int]:
 
 
 def _ends(pool: list[int], scene: Scene) -> set[int]:
-    """Both extremes of the candidates' line: along the axis (the person's across or toward)
+    """The candidates at an end of a line: when they lie in two or more of the scene's rows and
+    columns ("the white one not at an end", whites in two rows), an end of the line each is in;
+    else both extremes of the candidates' own line, along the axis (the person's across or toward)
     where they spread most. Fewer than three candidates have no middle, so no ends are said."""
+    lines = [c for t in ("row", "column") for c in Geometry(scene).well_formed(t)
+             if len(c.members) >= 3 and set(c.members) & set(pool)]
+    if len({c.members for c in lines}) >= 2 and all(any(i in c.members for c in lines) for i in pool):
+        return {i for c in lines for i in _extremes(list(c.members), scene) if i in pool}
     if len(pool) < 3:
         return set()
+    return _extremes(pool, scene)
+
+
+def _extremes(pool: list[int], scene: Scene) -> set[int]:
+    """Both extremes of `pool` along the axis where it spreads most in the person's view."""
     coords = {i: space.coords(scene.by_id(i), scene.user) for i in pool}
     axis = max((0, 1), key=lambda a: max(c[a] for c in coords.values()) - min(c[a] for c in coords.values()))
     ranked = sorted(pool, key=lambda i: coords[i][axis])

@@ -193,6 +193,7 @@ def split(text: str) -> Negated | None:
         noun = _head_noun(excluded_words)
         pre_words = [w for w in pre_words if w not in ("the", "a")] + ["the", noun]
         head = noun
+    neg = _ASIDE.split(neg, maxsplit=1)[0].strip() or neg
     neg = _OTHER_ONE.sub("", _restated(neg)).strip() or neg
     also = ""
     m_also = _ALSO.search(neg)
@@ -236,6 +237,10 @@ def _only_which(words: str) -> bool:
 _OTHER_ONE = re.compile(r"(?<!\bto)(?<!\bof)(?<!\bby)(?<!\bon)(?<!\bin)(?<!\bat)(?<!\bnext)(?<!\bfrom)(?<!\bthan)"
                         r"(?<!\bnear)(?<!\bbeside)(?<!\bunder)(?<!\bbehind)(?<!\btouching)"
                         r"\s+(?:so\s+|just\s+|i\s+mean\s+|rather\s+)?(?:the|that)\s+other(?:\s+[a-z]+){0,2}\s*$")
+# "not red - there's only one of those, I think", "not the one at the end, I believe": an aside about
+# the scene or a hedge after the excluded words ends their scope (the punctuation is gone by now)
+_ASIDE = re.compile(r"\s+(?:there\s*'?s|there\s+(?:is|are)|i\s+(?:think|believe|guess|reckon|suppose)|if\s+i\s*'?m|"
+                    r"that\s+should|it\s+should|it\s+seems|i\s+am\s+(?:pretty\s+)?sure)\b")
 _HEDGES = {"though", "although", "well", "actually", "only", "just"}  # "pick a green block, though not ..."
 
 

@@ -40,3 +40,27 @@ def test_also_between_negated_parts():
 def test_also_not_leaves_the_survivor(grounder, shelf):
     g = grounder.ground("grab the block which is not yellow and also not blue", shelf)
     assert set(g.referents) == {5} and not g.ambiguous, g
+
+
+@pytest.fixture(scope="module")
+def two_rows() -> Scene:
+    """Two rows across the user's view, three blocks each: the far one (x 0.42; a user in front has
+    "near" at +x) black, white, black; the near one white, white, white. One lone white block off to the user's right. A red and a green mug."""
+    b = lambda i, c, x, y: SceneObject(i, "block", c, (x, y, 0.025))
+    objs = (b(1, "black", 0.42, -0.1), b(2, "white", 0.42, -0.05), b(3, "black", 0.42, 0.0),
+            b(4, "white", 0.62, -0.1), b(5, "white", 0.62, -0.05), b(6, "white", 0.62, 0.0),
+            SceneObject(7, "mug", "red", (0.5, 0.25, 0.045)), SceneObject(8, "mug", "green", (0.4, 0.28, 0.045)))
+    return Scene(objects=objs, user="front")
+
+
+def test_an_end_is_an_end_of_the_line_each_is_in(grounder, two_rows):
+    """The whites lie in two rows: the far white is in its row's middle, so it is not "at an end"."""
+    g = grounder.ground("the white block that is not at an end and not in the near row", two_rows)
+    assert set(g.referents) == {2} and not g.ambiguous, g
+
+
+def test_an_aside_after_the_excluded_words_ends_them(grounder, two_rows):
+    g = grounder.ground("a mug that is not red - there is just the one, i believe", two_rows)
+    assert set(g.referents) == {8} and not g.ambiguous, g
+    neg = split("a mug that is not red i think")
+    assert neg is not None and [e.colors for e in neg.parts] == [("red",)]

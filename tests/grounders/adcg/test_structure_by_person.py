@@ -53,3 +53,11 @@ def fan() -> Scene:
 def test_closest_to_the_robot_is_nearest_its_base(grounder, fan, text, gold):
     g = grounder.ground(text, fan)
     assert set(g.referents) == gold and not g.ambiguous, (text, g)
+
+
+def test_the_robot_addressed_as_the_subject(grounder, fan):
+    """"robot, you take ...": 'you' is who acts, not a landmark to be near."""
+    g = grounder.ground("robot, you take the red block", fan)
+    assert set(g.referents) == {2} and not g.ambiguous, g
+    g = grounder.ground("you can grab the block that is not green", fan)
+    assert set(g.referents) == {2} and not g.ambiguous, g
