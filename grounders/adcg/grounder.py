@@ -258,8 +258,9 @@ class AdcgGrounder:
             if part.kind != "phrase":
                 excluded |= exclusions.removed(part, pool, scene)
                 continue
-            gone = self._core(part.phrase, scene, start, [], exclude=outside)  # grounded among the candidates
-            excluded |= (set(gone.referents) | _alike(gone.probabilities)) & set(pool)
+            # grounded among the candidates; a named structure ("in the near row") among all, and all its members go
+            gone = self._core(part.phrase, scene, start, [], exclude=frozenset() if part.whole else outside)
+            excluded |= (set(gone.referents) | (set() if part.whole else _alike(gone.probabilities))) & set(pool)
         if not excluded:
             return replace(first, notes=first.notes + (f"nothing fits {neg.excluded!r}, so nothing was excluded",))
         if not set(pool) - excluded:

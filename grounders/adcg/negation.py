@@ -67,6 +67,9 @@ _MEMBER_WORDS = frozenset("part of in inside from on within belonging to one one
 # "a black block that has nothing on top of it": not under anything
 _NOTHING_ON = re.compile(r"\b(?:(?:that|which)\s+)?(?:has|have|with)\s+(?:nothing|no\s+\w+|none)\s+(?:sitting\s+|stacked\s+|"
                          r"resting\s+|standing\s+)?(?:on_top_of|on\s+top\s+of|on|above)(?:\s+(?:of\s+)?(?:it|them|top))?\b")
+_NAMED_STRUCTURE = re.compile(r"^(?:(?:part|one|any)\s+of\s+|inside\s+|within\s+|in\s+|from\s+|of\s+|on\s+)"
+                              r"(?P<np>(?:the|that|this)\s+(?:[a-z]+\s+){0,3}(?:"
+                              + "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True)) + r"))$")
 _CONTAINER_PP = re.compile(r"\s+(?P<pp>(?:in|of|from|on)\s+(?:the|that|this)\s+(?:[a-z]+\s+){0,2}(?:"
                            + "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True)) + r"))$")
 
@@ -84,6 +87,7 @@ class Exclusion:
     predicate: str = ""  # for a predicate: covered / resting / touching
     containers: tuple[str, ...] = ()  # for a membership: the container types ("row", "tower") it is part of
     ids: tuple[int, ...] = ()  # for labels: the objects the labels name
+    whole: bool = False  # for a phrase: it names one structure ("in the near row"); all its members are out
 
 
 @dataclass(frozen=True)
@@ -155,6 +159,9 @@ def exclusion(part: str, head: str) -> Exclusion | None:
         kinds = tuple(lx.KIND_WORDS[w] for w in words if w in lx.KIND_WORDS)
         if colors or sizes or kinds:
             return Exclusion("attributes", part, colors, sizes, kinds)
+    named = _NAMED_STRUCTURE.match(part)
+    if named:  # "in the near row", "from the tall tower": a member of that one structure
+        return Exclusion("phrase", part, phrase=named["np"], whole=True)
     first = part.split()[0]
     if first in ("the", "a", "an", "that", "this", "those", "these") or _has_noun(part.split()[:1]):
         phrase = part if _has_noun(part.split()) else f"{part} {head}" if first in ("the", "that") and len(

@@ -64,3 +64,11 @@ def test_an_aside_after_the_excluded_words_ends_them(grounder, two_rows):
     assert set(g.referents) == {8} and not g.ambiguous, g
     neg = split("a mug that is not red i think")
     assert neg is not None and [e.colors for e in neg.parts] == [("red",)]
+
+
+def test_not_in_a_named_structure_excludes_all_its_members(grounder, two_rows):
+    """"not in the near row": every member of that row is out, not just the one it would pick."""
+    neg = split("the white block that is not in the near row")
+    assert neg is not None and neg.parts[0].whole and neg.parts[0].phrase == "the near row"
+    g = grounder.ground("the white block that is not in the near row", two_rows)
+    assert set(g.referents) == {2} and not g.ambiguous, g
