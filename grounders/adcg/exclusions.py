@@ -31,7 +31,7 @@ def candidates(patient: Hyp | None, scene: Scene) -> list[int]:
 
 
 def removed(part: Exclusion, pool: list[int], scene: Scene) -> set[int]:
-    """The candidates an attributes, ends, predicate or membership exclusion names (a phrase: none here)."""
+    """The candidates an attributes, ends, predicate, membership or labels exclusion names (a phrase: none here)."""
     objs = [scene.by_id(i) for i in pool]
     if part.kind == "attributes":
         return {o.id for o in objs if (not part.colors or o.color in part.colors)
@@ -40,6 +40,8 @@ def removed(part: Exclusion, pool: list[int], scene: Scene) -> set[int]:
         return _ends(pool, scene)
     if part.kind == "predicate":
         return {o.id for o in objs if _holds(part.predicate, o, scene)}
+    if part.kind == "labels":  # named by their labels: those very objects
+        return set(part.ids) & set(pool)
     if part.kind == "member":
         inside = _members(Geometry(scene), part.containers)
         return {o.id for o in objs if o.id in inside}
@@ -69,10 +71,21 @@ def _members(geo: Geometry, types: tuple[str, ...]) -> set[int]:
 
 
 def _ends(pool: list[int], scene: Scene) -> set[int]:
-    """Both extremes of the candidates' line: along the axis (the person's across or toward)
+    """The candidates at an end of a line: when they lie in two or more of the scene's rows and
+    columns ("the white one not at an end", whites in two rows), an end of the line each is in;
+    else both extremes of the candidates' own line, along the axis (the person's across or toward)
     where they spread most. Fewer than three candidates have no middle, so no ends are said."""
+    lines = [c for t in ("row", "column") for c in Geometry(scene).well_formed(t)
+             if len(c.members) >= 3 and set(c.members) & set(pool)]
+    if len({c.members for c in lines}) >= 2 and all(any(i in c.members for c in lines) for i in pool):
+        return {i for c in lines for i in _extremes(list(c.members), scene) if i in pool}
     if len(pool) < 3:
         return set()
+    return _extremes(pool, scene)
+
+
+def _extremes(pool: list[int], scene: Scene) -> set[int]:
+    """Both extremes of `pool` along the axis where it spreads most in the person's view."""
     coords = {i: space.coords(scene.by_id(i), scene.user) for i in pool}
     axis = max((0, 1), key=lambda a: max(c[a] for c in coords.values()) - min(c[a] for c in coords.values()))
     ranked = sorted(pool, key=lambda i: coords[i][axis])

@@ -12,6 +12,8 @@ whether "any" said that any survivor will do. An exclusion is one of
                  of the scene ("that has nothing on top of it" is "not under anything")
     member       "in a tower", "part of any row or stack", "from either row": a member of any row,
                  column, group or tower the scene forms
+    labels       "the 7 and the 12", "the ones with an A or a B": objects named by their labels
+                 (grounders/labels.py has already marked them as label tokens)
     phrase       anything else ("next to the duck", "the two on the left"): grounded by ADCG
                  among the candidates, its referents are out
 The grounder (grounders/adcg/grounder.py) works out the candidates, the objects each exclusion
@@ -27,6 +29,7 @@ import re
 from dataclasses import dataclass
 
 from grounders import lexicon as lx
+from grounders.labels import TOKEN as _LABEL
 
 _EXCEPT_WORDS = (*lx.EXCEPT_PHRASES, "rather than", "neither")
 _MARK = re.compile(
@@ -38,7 +41,7 @@ _ARTICLES = {"a", "an", "the", "any", "either", "both", "all", "those", "these",
 # Leading words that only say "which of them": "one of the red ones", "either of the ones in the grid".
 _OF_THE = re.compile(r"^(?:(?:any|either|one|both|all|none|each|some)\s+of\s+)?(?:the\s+|those\s+|them\s+)?")
 # Separators between several excluded parts ("not blue, not red n not yellow", "red or green").
-_PARTS = re.compile(r"\s+(?:(?:and|or|but|n|nor)\s+)?(?:not|neither|nor)\s+|\s+(?:or|nor)\s+|\s+(?:and|n)\s+(?=(?:the|a|an)?\s*"
+_PARTS = re.compile(r"\s+(?:(?:and|or|but|n|nor)\s+)?(?:also\s+)?(?:not|neither|nor)\s+|\s+(?:or|nor)\s+|\s+(?:and|n)\s+(?=(?:the|a|an)?\s*"
                     r"(?:" + "|".join(sorted(_ATTRIBUTES | set(lx.KIND_WORDS), key=len, reverse=True)) + r")\b)")
 # A place's destination after the negated words ends their scope: "put the block that is not blue on the mug".
 _DESTINATION = re.compile(r"\s+(?=(?:on|onto|into|in|next|beside|near|by|to|left|right|behind|in front)\b)")
@@ -64,6 +67,9 @@ _MEMBER_WORDS = frozenset("part of in inside from on within belonging to one one
 # "a black block that has nothing on top of it": not under anything
 _NOTHING_ON = re.compile(r"\b(?:(?:that|which)\s+)?(?:has|have|with)\s+(?:nothing|no\s+\w+|none)\s+(?:sitting\s+|stacked\s+|"
                          r"resting\s+|standing\s+)?(?:on_top_of|on\s+top\s+of|on|above)(?:\s+(?:of\s+)?(?:it|them|top))?\b")
+_NAMED_STRUCTURE = re.compile(r"^(?:(?:part|one|any)\s+of\s+|inside\s+|within\s+|in\s+|from\s+|of\s+|on\s+)"
+                              r"(?P<np>(?:the|that|this)\s+(?:[a-z]+\s+){0,3}(?:"
+                              + "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True)) + r"))$")
 _CONTAINER_PP = re.compile(r"\s+(?P<pp>(?:in|of|from|on)\s+(?:the|that|this)\s+(?:[a-z]+\s+){0,2}(?:"
                            + "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True)) + r"))$")
 
@@ -80,6 +86,8 @@ class Exclusion:
     phrase: str = ""  # for a phrase: the noun phrase ADCG grounds ("the mug next to the duck")
     predicate: str = ""  # for a predicate: covered / resting / touching
     containers: tuple[str, ...] = ()  # for a membership: the container types ("row", "tower") it is part of
+    ids: tuple[int, ...] = ()  # for labels: the objects the labels name
+    whole: bool = False  # for a phrase: it names one structure ("in the near row"); all its members are out
 
 
 @dataclass(frozen=True)
@@ -112,12 +120,26 @@ _BUT_ONE = re.compile(rf"\b(?:{_BUT_ONE_HEADS})[\s-]+but[\s-]+one\b")
 _TRIGGERS = {"not", "but", "except", "excluding", "other", "apart", "besides", "neither", "nor", "rather"}
 
 
+# Words that may stand around labels in an exclusion of names only ("the ones with an A or a B on them").
+_NAMING = _ARTICLES | _ATTRIBUTES | set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | {
+    "and", "or", "n", "with", "on", "them", "it", "marked", "labelled", "labeled", "printed", "written", "letter",
+    "letters", "number", "numbers", "digit", "logo"}
+
+
+def _labels(words: list[str]) -> tuple[int, ...]:
+    """The ids of the label tokens among `words` when the words only name labelled objects, else ()."""
+    ids = tuple(int(m[1]) for w in words if (m := _LABEL.match(w)))
+    return ids if ids and all(_LABEL.match(w) or w in _NAMING for w in words) else ()
+
+
 def exclusion(part: str, head: str) -> Exclusion | None:
     """One excluded part as an `Exclusion`, read against the positive's head noun `head`."""
     part = part.strip()
     words = _OF_THE.sub("", part).split()
     if not words:
         return None
+    if ids := _labels(part.split()):
+        return Exclusion("labels", part, ids=ids)
     for name, pattern in PREDICATES:
         m = pattern.match(part)
         if m:
@@ -137,6 +159,9 @@ def exclusion(part: str, head: str) -> Exclusion | None:
         kinds = tuple(lx.KIND_WORDS[w] for w in words if w in lx.KIND_WORDS)
         if colors or sizes or kinds:
             return Exclusion("attributes", part, colors, sizes, kinds)
+    named = _NAMED_STRUCTURE.match(part)
+    if named:  # "in the near row", "from the tall tower": a member of that one structure
+        return Exclusion("phrase", part, phrase=named["np"], whole=True)
     first = part.split()[0]
     if first in ("the", "a", "an", "that", "this", "those", "these") or _has_noun(part.split()[:1]):
         phrase = part if _has_noun(part.split()) else f"{part} {head}" if first in ("the", "that") and len(
@@ -175,6 +200,7 @@ def split(text: str) -> Negated | None:
         noun = _head_noun(excluded_words)
         pre_words = [w for w in pre_words if w not in ("the", "a")] + ["the", noun]
         head = noun
+    neg = _ASIDE.split(neg, maxsplit=1)[0].strip() or neg
     neg = _OTHER_ONE.sub("", _restated(neg)).strip() or neg
     also = ""
     m_also = _ALSO.search(neg)
@@ -218,6 +244,10 @@ def _only_which(words: str) -> bool:
 _OTHER_ONE = re.compile(r"(?<!\bto)(?<!\bof)(?<!\bby)(?<!\bon)(?<!\bin)(?<!\bat)(?<!\bnext)(?<!\bfrom)(?<!\bthan)"
                         r"(?<!\bnear)(?<!\bbeside)(?<!\bunder)(?<!\bbehind)(?<!\btouching)"
                         r"\s+(?:so\s+|just\s+|i\s+mean\s+|rather\s+)?(?:the|that)\s+other(?:\s+[a-z]+){0,2}\s*$")
+# "not red - there's only one of those, I think", "not the one at the end, I believe": an aside about
+# the scene or a hedge after the excluded words ends their scope (the punctuation is gone by now)
+_ASIDE = re.compile(r"\s+(?:there\s*'?s|there\s+(?:is|are)|i\s+(?:think|believe|guess|reckon|suppose)|if\s+i\s*'?m|"
+                    r"that\s+should|it\s+should|it\s+seems|i\s+am\s+(?:pretty\s+)?sure)\b")
 _HEDGES = {"though", "although", "well", "actually", "only", "just"}  # "pick a green block, though not ..."
 
 
@@ -246,7 +276,9 @@ def _restated(neg: str) -> str:
     words = neg.split()
     for k in range(1, len(words) - 1):
         container = words[k] in lx.CONTAINER_WORDS and not any(w in lx.CONTAINER_WORDS for w in words[k + 1:k + 4])
-        if (words[k] in lx.KIND_WORDS or words[k] in lx.GENERIC_NOUNS or container) \
+        plural_named = (words[k] == "ones" or words[k] in lx.PLURAL_NOUNS) and _LABEL.match(words[k + 2] if k + 2 < len(
+            words) else "")  # "the ones [with] the 7 or the 9": labels saying which ones, no restatement
+        if (words[k] in lx.KIND_WORDS or words[k] in lx.GENERIC_NOUNS or container) and not plural_named \
                 and words[k + 1] in ("the", "a", "an", "this"):
             return " ".join(words[:k + 1])
     return neg
