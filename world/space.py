@@ -390,18 +390,24 @@ def spots_beside(scene: Scene, obj: SceneObject, landmark: SceneObject, relation
 
 def spots_near(scene: Scene, obj: SceneObject, xy: tuple[float, float], max_tries: int,
                max_radius: float = NEAR_MAX_RADIUS, exact_first: bool = False,
-               fits: Fits | Sequence[Fits] | None = None, clearance: float = CLEARANCE) -> list[tuple[float, float]]:
+               fits: Fits | Sequence[Fits] | None = None, clearance: float = CLEARANCE,
+               tight: bool = False) -> list[tuple[float, float]]:
     """Free spots nearest `xy` on rings RING_STEP apart out to `max_radius` (a deterministic order),
     each passing the hand check `fits` when one is given (several: strictest first, and spots
     that pass only a later one come after).
 
-    `exact_first` offers `xy` itself even when it looks tight.
+    `exact_first` offers `xy` itself even when it looks tight. `tight` (with a hand check): when
+    too few spots are `clearance` clear, spots TIGHT_CLEARANCE clear that pass the check come
+    after them (a crowded table, where the grasp planner, not the margin, says there is room).
     """
     spots = [xy] if exact_first else []
-    for check in _tiers(fits):
+    passes = [(check, clearance) for check in _tiers(fits)]
+    if tight and fits is not None and clearance > TIGHT_CLEARANCE:
+        passes += [(check, TIGHT_CLEARANCE) for check in _tiers(fits)]
+    for check, margin in passes:
         if len(spots) >= max_tries:
             break
-        if xy not in spots and _usable(scene, obj, xy, check, clearance):
+        if xy not in spots and _usable(scene, obj, xy, check, margin):
             spots.append(xy)
         for ring in range(1, int(max_radius / RING_STEP) + 1):
             r = ring * RING_STEP
@@ -409,7 +415,7 @@ def spots_near(scene: Scene, obj: SceneObject, xy: tuple[float, float], max_trie
             for k in range(n):
                 a = 2 * math.pi * k / n
                 cand = (xy[0] + r * math.cos(a), xy[1] + r * math.sin(a))
-                if cand not in spots and _usable(scene, obj, cand, check, clearance):
+                if cand not in spots and _usable(scene, obj, cand, check, margin):
                     spots.append(cand)
                     if len(spots) >= max_tries:
                         return spots
@@ -429,7 +435,7 @@ def spots_in_region(scene: Scene, obj: SceneObject, region: str, user: str, fram
                     max_tries: int, fits: Fits | Sequence[Fits] | None = None) -> list[tuple[float, float]]:
     """Free spots in a table region: round the REGION_PLACE_OFFSET spot, within REGION_PLACE_RADIUS."""
     spot = region_point(region, user, frame, REGION_PLACE_OFFSET)
-    return spots_near(scene, obj, spot, max_tries, max_radius=REGION_PLACE_RADIUS, fits=fits)
+    return spots_near(scene, obj, spot, max_tries, max_radius=REGION_PLACE_RADIUS, fits=fits, tight=True)
 
 
 __all__ = [

@@ -2,15 +2,15 @@
 
 The search walks the band nearest the person, across its whole width and a few depths inward, so a
 crowded middle of the edge does not make the hand-over fail while the rest of the person's side is
-free. Spots come nearest-the-person first, then nearest the middle of that edge; the sim still
-verifies the place.
+free. Spots come nearest-the-person first, then nearest the middle of that edge; on a crowded
+edge, tighter spots the hand check of world/room.py passes come after; the sim still verifies the place.
 """
 
 from __future__ import annotations
 
 import math
 
-from world import space
+from world import room, space
 from world.frames import LEFT, NEAR
 from world.scene import REACH_RADIUS, REACH_X, REACH_Y, Scene, SceneObject
 
@@ -31,16 +31,19 @@ def spots(scene: Scene, obj: SceneObject, user: str) -> list[tuple[float, float]
     out: list[tuple[float, float]] = []
     n_across = int((half_across - inset) / ACROSS_STEP)
     across = sorted((k * ACROSS_STEP for k in range(-n_across, n_across + 1)), key=abs)
-    for depth in DEPTHS:
-        d = half_near - inset - depth
-        for t in across:
-            xy = (cx + near[0] * d + left[0] * t, cy + near[1] * d + left[1] * t)
-            if math.hypot(*xy) > REACH_RADIUS - RADIUS_MARGIN:
-                continue
-            if space.is_free(scene, obj, xy):
-                out.append(xy)
-                if len(out) >= MAX_SPOTS:
-                    return out
+    # a crowded edge: spots only TIGHT_CLEARANCE clear, where the grasp planner says the hand has room
+    passes = [(space.CLEARANCE, None)] + [(space.TIGHT_CLEARANCE, fits) for fits in room.fits_tiers(scene, obj)]
+    for clearance, fits in passes:
+        for depth in DEPTHS:
+            d = half_near - inset - depth
+            for t in across:
+                xy = (cx + near[0] * d + left[0] * t, cy + near[1] * d + left[1] * t)
+                if xy in out or math.hypot(*xy) > REACH_RADIUS - RADIUS_MARGIN:
+                    continue
+                if space.is_free(scene, obj, xy, clearance) and (fits is None or fits(xy)):
+                    out.append(xy)
+                    if len(out) >= MAX_SPOTS:
+                        return out
     return out
 
 

@@ -51,7 +51,7 @@ def near(scene: Scene, obj: SceneObject, xy: tuple[float, float], max_radius: fl
     in a row 1 cm from its neighbours: the sim judges the fingers' room).
     """
     return space.spots_near(scene, obj, xy, MAX_TRIES, max_radius=max_radius, exact_first=exact_first,
-                            fits=room.fits_tiers(scene, obj))
+                            fits=room.fits_tiers(scene, obj), tight=True)
 
 
 def between(scene: Scene, obj: SceneObject, first: SceneObject, second: SceneObject) -> list[tuple[float, float]]:

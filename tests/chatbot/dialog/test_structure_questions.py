@@ -89,3 +89,24 @@ def test_a_row_beside_landmarks_slides_along_to_where_the_hand_can_let_go_of_eac
     assert layouts.lay_order(scene, dict(moves)) == [k for k, _ in moves]
     for _, (x, _) in moves:
         assert x < 0.55 - 0.05
+
+
+def test_a_hand_over_on_a_crowded_edge_takes_a_tight_spot_the_hand_has_room_for():
+    # three ducks and two blocks fill the person's edge (user on the robot's left): no spot there is
+    # space.CLEARANCE clear, but one is clear enough for the grasp planner; the real place succeeds there
+    from world import room
+    from world.sim import Sim
+
+    scene = _scene("left", [(1, "mug", "red", (0.45, -0.2, 0.045)), (2, "duck", "yellow", (0.40, 0.25, 0.036)),
+                            (3, "duck", "green", (0.55, 0.26, 0.036)), (4, "duck", "blue", (0.68, 0.22, 0.036)),
+                            (5, "block", "red", (0.47, 0.17, 0.025)), (6, "block", "blue", (0.62, 0.15, 0.025))])
+    mug = scene.by_id(1)
+    spots = handover.spots(scene, mug, "left")
+    assert spots and not any(space.is_free(scene, mug, xy) for xy in spots)
+    assert all(space.is_free(scene, mug, xy, space.TIGHT_CLEARANCE) and room.fits_for(scene, mug, neighbours=False)(xy)
+               for xy in spots)
+    assert spots[0][1] > 0.25  # still at the person's edge
+    with Sim(scene) as sim:
+        assert sim.pick(1).ok
+        placed = sim.place(1, spots[0])
+        assert placed.ok, placed.message
