@@ -21,6 +21,7 @@ from chatbot.dialog.context import TurnContext
 from chatbot.dialog.events import Failed, Refused
 from chatbot.dialog.intent import Command
 from chatbot.dialog.plan_moves import moves_of
+from chatbot.dialog.plan_order import blockers_first
 from chatbot.dialog.plan_slots import ground_slot, roles, unknown_words
 from chatbot.dialog.plan_state import Move, PlanRun
 from chatbot.dialog.reply import Reply
@@ -81,6 +82,8 @@ def _run(ctx: TurnContext, run: PlanRun, prefix: str) -> Reply:
         return moves
     if not moves:
         return ctx.reply(f"{prefix}There's nothing to do.", Refused("empty plan"))
+    if ctx.held is None:
+        moves = blockers_first(ctx.scene, moves)
     if ctx.held is not None and moves[0].obj != ctx.held:
         return ctx.reply(f"{prefix}I'm holding {actions.name(ctx.scene.by_id(ctx.held))}; I'll need to put it down "
                          "before I can move another object. Say 'put it down' or where to put it.", Refused("hand full"))
