@@ -19,6 +19,8 @@ from world.outcome import ActionResult, Reason, fail, name
 from world.scene import REACH_RADIUS, SceneObject
 
 TIGHT_AIR = 0.012  # m: an opening this little wider than the object leaves the fingers no room for the arm's lag
+# kinds whose top is as wide as where the fingers close (a duck's head, a bottle's neck, a ball's crown are narrower)
+RIM_KINDS = ("can", "block", "lego", "mug", "bowl")
 TOP_AIR = 0.01  # m between the fingertips and the object's top where a tight grasp stops to settle
 
 
@@ -79,16 +81,13 @@ def do_pick(h: Handles, obj: SceneObject, pos) -> ActionResult:
     arm.move_to(above, yaw)
     speed = descent_speed(cfg.approach_speed, plan.point)
     top = pos[2] + obj.height / 2 + FINGER_REACH + TOP_AIR  # the hand here: fingertips just over the top
-    tight = plan.opening - plan.width < TIGHT_AIR
+    tight = obj.kind in RIM_KINDS and plan.opening - plan.width < TIGHT_AIR
     if tight and grasp[2] < top < above[2]:
         arm.move_to((*plan.point, top), yaw, speed=speed)  # settle the lag out before the fingers pass the rim
     missed = arm.move_to(grasp, yaw, speed=speed) > 0.01
-    if missed and h.touching(obj.id):  # a finger met the top: back off, and try once more if it stood firm
-        arm.move_to(above, yaw)
-        if math.dist(h.pose(obj.id)[0], pos) > cfg.disturb_tolerance / 2:
-            return fail("pick", obj.id, Reason.GRASP_SLIPPED, f"my fingers met the top of {name(obj)} and "
-                        "pushed it; it is back where it was")
-        arm.move_to((*plan.point, max(top, grasp[2])), yaw, speed=speed * 0.6)
+    if missed and tight and h.touching(obj.id) and math.dist(h.pose(obj.id)[0], pos) < cfg.disturb_tolerance / 2:
+        arm.move_to(above, yaw)  # a finger met the rim and the object stood firm: back off, once more slower
+        arm.move_to((*plan.point, top), yaw, speed=speed * 0.6)
         missed = arm.move_to(grasp, yaw, speed=speed * 0.6) > 0.01
     if missed and not h.touching(obj.id):  # could not get down: back up, other wrist turn
         arm.move_to(above, yaw)
