@@ -46,7 +46,9 @@ def test_also_not_leaves_the_survivor(grounder, shelf):
 def two_rows() -> Scene:
     """Two rows across the user's view, three blocks each: the far one (x 0.42; a user in front has
     "near" at +x) black, white, black; the near one white, white, white. One lone white block off to the user's right. A red and a green mug."""
-    b = lambda i, c, x, y: SceneObject(i, "block", c, (x, y, 0.025))
+    def b(i, c, x, y):
+        return SceneObject(i, "block", c, (x, y, 0.025))
+
     objs = (b(1, "black", 0.42, -0.1), b(2, "white", 0.42, -0.05), b(3, "black", 0.42, 0.0),
             b(4, "white", 0.62, -0.1), b(5, "white", 0.62, -0.05), b(6, "white", 0.62, 0.0),
             SceneObject(7, "mug", "red", (0.5, 0.25, 0.045)), SceneObject(8, "mug", "green", (0.4, 0.28, 0.045)))
