@@ -21,6 +21,7 @@ from world.files import read_limited
 KINDS = ("block", "mug", "can", "bottle", "bowl", "ball", "duck", "teddy", "lego")
 COLORS = ("red", "green", "blue", "yellow", "orange", "purple", "white", "black", "brown", "pink")
 SIZES = ("small", "medium", "large")
+SIZE_RANK = {size: rank for rank, size in enumerate(SIZES)}  # small < medium < large
 USER_POSITIONS = ("front", "behind", "left", "right")
 
 # RGBA for rendering; kept here so the sim, the camera and the map agree.
@@ -377,7 +378,7 @@ def load_scene(path: str | Path) -> Scene:
     return replace(scene, name=scene.name or path.stem)
 
 
-__all__ = ["KINDS", "COLORS", "SIZES", "USER_POSITIONS", "COLOR_RGBA", "KIND_DIMENSIONS", "SIZE_SCALE",
+__all__ = ["KINDS", "COLORS", "SIZES", "SIZE_RANK", "USER_POSITIONS", "COLOR_RGBA", "KIND_DIMENSIONS", "SIZE_SCALE",
            "REACH_X", "REACH_Y", "REACH_RADIUS", "REACH_SLACK", "TABLE_X", "TABLE_Y", "SceneError", "SceneObject", "Scene", "scene_from_dict",
            "load_scene", "check_layout", "settle_heights", "footprints_cut", "reach_notes", "TOUCH_TOLERANCE", "read_limited", "MAX_SCENE_BYTES",
            "MAX_STRUCTURE_MEMBERS"]

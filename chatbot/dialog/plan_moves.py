@@ -11,13 +11,14 @@ from typing import Any
 from chatbot.dialog import actions, layouts, rows
 from chatbot.dialog.context import TurnContext
 from chatbot.dialog.events import Refused
-from chatbot.dialog.plan_slots import SIZE_RANK, fill_kind, singular
+from chatbot.dialog.plan_slots import fill_kind, singular
 from chatbot.dialog.plan_state import Move, PlanRun
 from chatbot.dialog.reply import Reply
 from chatbot.dialog.steps import Step
 from grounders.router import words_of
 from world import space
 from world.frames import user_coords
+from world.scene import SIZE_RANK
 
 
 def moves_of(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:

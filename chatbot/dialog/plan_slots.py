@@ -20,9 +20,8 @@ from chatbot.dialog.steps import Step
 from chatbot.dialog.towers import structure_top, tower_of
 from grounders.router import words_of
 from world import space
-from world.scene import Scene
+from world.scene import SIZE_RANK, Scene
 
-SIZE_RANK = {"small": 0, "medium": 1, "large": 2}
 _STRUCTURE = re.compile(r"\b(?:tower|stack|pile|row|line|column|group|cluster|bunch)\b", re.I)
 _SAME_COLOUR = re.compile(r"\b(?:of\s+)?the\s+same\s+colou?r\b", re.I)
 _RELATIONAL = re.compile(r"\b(?:on|in|at|of|near|next|beside|left|right|front|behind|back|between|closest|nearest|"
@@ -349,4 +348,4 @@ def _strip_ones(phrase: str) -> str:
 
 
 
-__all__ = ["SIZE_RANK", "fill_kind", "ground_slot", "ground_words", "roles", "singular", "unknown_words"]
+__all__ = ["fill_kind", "ground_slot", "ground_words", "roles", "singular", "unknown_words"]

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from grounders import lexicon as lx
 from grounders.adcg.search import Hyp
-from world.scene import Scene
+from world.scene import SIZE_RANK, Scene
 
 UNSURE_CONFIDENCE = 0.2  # the calibrated confidence of a grounding that must ask about a word
 _CONTENT_TAGS = ("JJ", "JJS", "NN", "NNS", "CD", "VB")
@@ -142,7 +142,6 @@ def _stated(h: Hyp) -> tuple[set[str], set[str], set[str]]:
     return colors, kinds, sizes
 
 
-_SIZE_ORDER = {"small": 0, "medium": 1, "large": 2}
 
 
 def _wrong_size(obj, size: str, kinds: set[str], scene: Scene) -> bool:
@@ -154,8 +153,8 @@ def _wrong_size(obj, size: str, kinds: set[str], scene: Scene) -> bool:
     pool = [o for o in scene.objects if not kinds or o.kind in kinds]
     if any(o.size == size for o in pool):
         return True
-    ranks = {_SIZE_ORDER[o.size] for o in pool}
-    mine = _SIZE_ORDER[obj.size]
+    ranks = {SIZE_RANK[o.size] for o in pool}
+    mine = SIZE_RANK[obj.size]
     return len(ranks) > 1 and ((size == "small" and mine == max(ranks)) or (size == "large" and mine == min(ranks)))
 
 

@@ -17,6 +17,7 @@ from grounders.adcg.groundings import Description, G
 from grounders.adcg.pairs import between_features, conjunct_features
 from grounders.adcg.symbols import Container, Geometry, adcg_containers, line_fit, regular
 from world import space
+from world.scene import SIZE_RANK
 from world.space import DIR_TIE, LINE_TOLERANCE, MIDDLE_TIE
 
 SIDE_DIRECTION = {"left_of": "left", "right_of": "right", "front_of": "front", "behind": "back"}
@@ -265,11 +266,10 @@ def object_features(desc: Description, view: View, geo: Geometry) -> dict[int, d
     for relation, lm in view.landmarks:
         _landmark_features(out, relation, lm, view, geo)
     if desc.size_superlative:
-        sizes = {"small": 0, "medium": 1, "large": 2}
         sign = 1 if desc.size_superlative == "large" else -1
-        best = max(sign * sizes[geo.obj[i].size] for i in view.pool)
+        best = max(sign * SIZE_RANK[geo.obj[i].size] for i in view.pool)
         for i in view.pool:  # every object of the extreme size: two large ones leave "the biggest" ambiguous
-            if sign * sizes[geo.obj[i].size] == best:
+            if sign * SIZE_RANK[geo.obj[i].size] == best:
                 out[i]["o:size_sup"] = 1.0
     return out
 

@@ -21,7 +21,7 @@ from __future__ import annotations
 
 from grounders import lexicon as lx
 from world import space
-from world.scene import Scene
+from world.scene import SIZE_RANK, Scene
 
 # superlative -> the direction it ranks by when no direction word follows it
 _SUPERLATIVES = {"leftmost": "left", "rightmost": "right", "nearest": "front", "closest": "front",
@@ -186,7 +186,6 @@ def landmark_tie(words: list[str], tied: list[int], landmark: tuple[int, ...], s
                        f"{lead * 100:.0f} cm {'nearer to' if sign > 0 else 'farther from'} '{' '.join(read[1])}'")
 
 
-_SIZE_RANK = {"small": 0, "medium": 1, "large": 2}
 
 
 def _size_tie(words: list[str], tied: list[int], scene: Scene) -> tuple[int, str] | None:
@@ -199,8 +198,8 @@ def _size_tie(words: list[str], tied: list[int], scene: Scene) -> tuple[int, str
     if len(set(stated)) != 1:
         return None
     sign = 1 if stated[0] == "large" else -1
-    ranked = sorted(tied, key=lambda i: -sign * _SIZE_RANK[scene.by_id(i).size])
-    if _SIZE_RANK[scene.by_id(ranked[0]).size] == _SIZE_RANK[scene.by_id(ranked[1]).size]:
+    ranked = sorted(tied, key=lambda i: -sign * SIZE_RANK[scene.by_id(i).size])
+    if SIZE_RANK[scene.by_id(ranked[0]).size] == SIZE_RANK[scene.by_id(ranked[1]).size]:
         return None
     return ranked[0], (f"objects {', '.join(map(str, sorted(tied)))} fit the words alike; {ranked[0]} is the "
                        f"{'largest' if sign > 0 else 'smallest'} of them")
