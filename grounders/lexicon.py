@@ -87,7 +87,7 @@ EXTENT_WORDS = {"long": "long", "longest": "long", "longer": "long", "tall": "lo
                 "huge": "long",
                 "short": "short", "shortest": "short", "shorter": "short", "low": "short", "lower": "short",
                 "lowest": "short", "little": "short", "small": "short", "smallest": "short", "smaller": "short",
-                "tiny": "short",
+                "tiny": "short", "stubby": "short", "stumpy": "short", "squat": "short",
                 "tight": "tight", "tighter": "tight", "tightest": "tight", "touching": "tight", "packed": "tight",
                 "compact": "tight", "dense": "tight",
                 "loose": "loose", "looser": "loose", "loosest": "loose", "spread": "loose", "sparse": "loose",
@@ -187,6 +187,13 @@ FILLER_PHRASES = [
     ("while", "you're", "at", "it"), ("yeah",), ("lol",), ("righto",), ("right", "then"), ("oh", "and"),
     # vocatives and requests that name no object ("can i get the red one" is a bare description)
     ("mate",), ("buddy",), ("pal",), ("dude",), ("bro",), ("haha",), ("asap",), ("rn",), ("kk",),
+    # endearments and asides about how to do it ("gently now", "careful", "take hold of"): never which object
+    ("dear",), ("my", "dear"), ("be", "a", "dear", "and"), ("hon",), ("honey",), ("sweetheart",), ("sweetie",),
+    ("darling",), ("luv",), ("petal",), ("ducky",), ("bless", "it"), ("bless", "you"), ("bless", "him"),
+    ("bless", "her"), ("bless",), ("ha",), ("hah",), ("heh",), ("hehe",),
+    ("gently", "now"), ("careful", "now"), ("easy", "now"), ("steady", "now"), ("be", "careful"), ("careful",),
+    ("gently",), ("carefully",), ("gingerly",), ("slowly",), ("take", "care"), ("hold", "of"),
+    ("a", "tiny", "bit"), ("a", "wee", "bit"), ("a", "teeny", "bit"), ("a", "little", "bit"), ("tiny", "bit"),
     ("can", "i", "get"), ("can", "i", "have"), ("could", "i", "get"), ("could", "i", "have"), ("may", "i", "have"),
     ("i'd", "like"), ("i", "would", "like"), ("i", "want"), ("i", "need"), ("let", "me", "have"),
 ]
@@ -215,12 +222,23 @@ INFORMAL_WORDS = {"w": "with", "k": "ok", "lil": "little", "ta": "thanks", "n": 
                   "ya": "you", "yer": "your", "dat": "that", "dis": "this", "em": "them", "r": "are", "thanx": "thanks",
                   "thnx": "thanks", "tnx": "thanks", "pleez": "please", "plox": "please", "cud": "could", "wud": "would",
                   "into": "in",  # "into the bowl": the grammar's word for it is "in"
-                  "guy": "one", "guys": "ones", "something": "thing",  # "the green guy", "a small yellow something"
+                  "guy": "one", "guys": "ones", "fellow": "one", "fella": "one", "chap": "one", "something": "thing",  # "the green guy", "a small yellow something"
                   "pop": "put", "plonk": "put", "scoot": "slide",  # "pop it in the bowl", "scoot it over"
                   "gimme": "give me", "lemme": "let me", "u": "you", "ur": "your", "da": "the", "teh": "the",
                   "isnt": "is not", "isn't": "is not", "aint": "is not", "arent": "are not", "aren't": "are not",
                   "dont": "do not", "don't": "do not", "thats": "that is", "that's": "that is",
                   "whats": "what is", "wanna": "want to", "gotta": "have to", "pls": "please", "plz": "please"}
+# Shorthand that always means one word (grounders/abbreviations.py reads "blk", "L"/"R" and "w/o" in context).
+ABBREVIATIONS = {"blks": "blocks",
+                 "col": "column", "cols": "columns", "clmn": "column", "stk": "stack", "twr": "tower",
+                 "grn": "green", "blu": "blue", "wht": "white",
+                 "ylw": "yellow", "yel": "yellow", "yllw": "yellow", "org": "orange", "orng": "orange",
+                 "prpl": "purple", "purp": "purple", "pnk": "pink", "brn": "brown", "gry": "grey",
+                 "btm": "bottom", "mid": "middle", "ctr": "centre", "cntr": "centre",
+                 "rt": "right", "rgt": "right", "frnt": "front", "bck": "back",
+                 "nxt": "next", "btwn": "between", "betw": "between", "thru": "through",
+                 "sm": "small", "sml": "small", "med": "medium", "lg": "large", "lrg": "large",
+                 "non": "not", "tippy": "very", "tippity": "very"}
 # Common English words that are not typos of a lexicon word one edit away ("bit" is not "big",
 # "let" not "left"): the typo corrector leaves them alone.
 NOT_TYPOS = frozenset(
@@ -411,7 +429,7 @@ __all__ = ["KIND_WORDS", "GENERIC_NOUNS", "PLURAL_NOUNS", "CONTAINER_WORDS", "CO
            "POSITION_PHRASES", "DESCRIBED_RELATIONS", "NEXT_TO_SYNONYMS", "SIDE_WORDING", "EXTREME_PHRASES", "POSITION_SYNONYMS",
            "KIND_SYNONYMS", "SIZE_SYNONYMS", "RELATION_PHRASES", "RELATION_PATTERNS", "SIDE_RELATIONS",
            "REGION_WORDS", "PLACE_REGIONS", "NEURAL_DIRECTION_WORDS", "DESTINATION_PHRASES", "ON_PHRASES",
-           "RELATION_MARKS", "INFORMAL_WORDS", "DISCOURSE_OPENERS", "SETTING_NOUNS", "POSTURE_VERBS",
+           "RELATION_MARKS", "INFORMAL_WORDS", "ABBREVIATIONS", "DISCOURSE_OPENERS", "SETTING_NOUNS", "POSTURE_VERBS",
            "IRREGULAR_FORMS", "NOT_TYPOS", "HAND_SHAPE_WORDS", "EXCEPT_PHRASES", "NEGATION_WORDS", "NEGATION_PHRASES", "LABEL_NUMBER_NOUNS", "LABEL_NUMBER_WORDS", "LABEL_CUES",
            "LABEL_AFTER", "DISTANCE_UNITS", "DISTANCE_DIRECTIONS", "DISTANCE_COUNTS", "LINE_END_WORDS",
            "DISTANCE_METRES", "MOTION_VERBS"]

@@ -25,6 +25,7 @@ from functools import lru_cache
 from rapidfuzz import fuzz, process
 from rapidfuzz.distance import OSA
 
+from grounders import abbreviations, asides
 from grounders import lexicon as lx
 from grounders import viewpoint
 from grounders.discourse import command_only, repair
@@ -151,10 +152,13 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
     text, seen = (text, ()) if _is_move(text) else viewpoint.rephrase(text)
     text, context = command_only(text)
     text, repaired = repair(text)
+    text, spelled = abbreviations.expand_text(text)
     label_words = {w for lab in labels for w in _TOKEN.findall(str(lab).lower())}
     vocab = frozenset(vocabulary) | label_words  # a misspelt brand ("addidas") corrects to its label
-    raw = _TOKEN.findall(text.lower())
-    notes: list[str] = [*seen, *(n for n in (context, repaired) if n)]
+    text, aside = asides.read(text, vocab)
+    spelled += aside
+    raw, short = abbreviations.expand(_TOKEN.findall(text.lower()), label_words, vocab)
+    notes: list[str] = [*seen, *(n for n in (context, repaired) if n), *spelled, *short]
     words: list[str] = []
     for w in raw:
         if w in lx.INFORMAL_WORDS and w not in vocab:

@@ -16,8 +16,10 @@ from __future__ import annotations
 
 from grounders import lexicon as lx
 from grounders.adcg.search import Hyp
+from grounders.labels import TOKEN as LABEL_TOKEN
 from world.scene import SIZE_RANK, Scene
 
+_ASK = "I don't know the word"
 UNSURE_CONFIDENCE = 0.2  # the calibrated confidence of a grounding that must ask about a word
 _CONTENT_TAGS = ("JJ", "JJS", "NN", "NNS", "CD", "VB")
 _LABEL_WORDS = frozenset(w for p in lx.LABEL_CUES + lx.LABEL_AFTER for w in p) | set(lx.LABEL_NUMBER_NOUNS)
@@ -75,9 +77,10 @@ def _clause_start(words: dict[int, str]) -> int | None:
     named = False
     for i in sorted(words):
         w = words[i]
-        if w in lx.KIND_WORDS or w in lx.GENERIC_NOUNS:
+        if w in lx.KIND_WORDS or w in lx.GENERIC_NOUNS or LABEL_TOKEN.match(w):  # "grab the M, before I forget"
             named = True
-        elif named and w in _SUBORDINATORS and (w == "without" or words.get(i + 1) in _SUBJECTS):
+        elif named and w in _SUBORDINATORS and (words.get(i + 1, "").endswith("ing") if w == "without"
+                                                else words.get(i + 1) in _SUBJECTS):
             return i
     return None
 
@@ -117,7 +120,12 @@ def unread_words(best: Hyp, unknown: list[str], notes: list[str]) -> str | None:
         return None
     words = list(dict.fromkeys(in_np))
     said = " or ".join(f"'{w}'" for w in words[:3])
-    return f"I don't know the word{'s' * (len(words) > 1)} {said}; say it another way (a colour, a kind, a size or a place)"
+    return f"{_ASK}{'s' * (len(words) > 1)} {said}; say it another way (a colour, a kind, a size or a place)"
+
+
+def asks_about_a_word(reason: str | None) -> bool:
+    """Whether `reason` is unread_words' question (an excluded part's words must be read too)."""
+    return bool(reason) and reason.startswith(_ASK)
 
 
 def structure_words_off_structure(best: Hyp) -> str | None:
@@ -178,4 +186,4 @@ def overridden(best: Hyp, scene: Scene) -> str | None:
     return None
 
 
-__all__ = ["unread_words", "overridden", "command_verb", "structure_words_off_structure", "UNSURE_CONFIDENCE"]
+__all__ = ["unread_words", "asks_about_a_word", "overridden", "command_verb", "structure_words_off_structure", "UNSURE_CONFIDENCE"]

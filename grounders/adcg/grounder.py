@@ -261,6 +261,9 @@ class AdcgGrounder:
                 continue
             # grounded among the candidates; a named structure ("in the near row") among all, and all its members go
             gone = self._core(part.phrase, scene, start, [], exclude=frozenset() if part.whole else outside)
+            if checks.asks_about_a_word(gone.reason):  # "not the 1 itself, the neighbour": rule 5 holds there too
+                return replace(first, ambiguous=True, confidence=min(first.confidence, checks.UNSURE_CONFIDENCE),
+                               reason=gone.reason)
             excluded |= (set(gone.referents) | (set() if part.whole else _alike(gone.probabilities))) & set(pool)
         if not excluded:
             return replace(first, notes=first.notes + (f"nothing fits {neg.excluded!r}, so nothing was excluded",))
