@@ -10,6 +10,7 @@ One table, lexicon.ABBREVIATIONS, holds the shorthand that always means one word
                shape is named ("the corner of the L", "the L's short arm": those still ask);
     "w/o"      "without"; "n't" contractions ("doesn't", "won't") -> "... not", and "doesn't
                say X" -> "is not labelled X" (the label cue the negation reads);
+    "point it out" -> "point at it"; "count together" -> "count";
     "X for Y"  a spelled letter ("the K, K for kitten", "D as in dog"): the aside goes.
 `expand_text(text)` works on the raw line (the slash and apostrophe are still there),
 `expand(words, labels, known)` on its words; both return what they changed as notes.
@@ -37,6 +38,11 @@ _WITHOUT = re.compile(r"\bw\s*/\s*o\b")  # viewpoint.rephrase spaces a slash out
 _SPELLED = re.compile(r"(?P<sep>[\s,;\u2014\u2013-]+)(?P<l>[a-z])\s+(?:for|as\s+in|like\s+in)\s+(?P<w>[a-z]+)\b")
 
 
+# "point it out to me" is "point at it"; "let's count together" counts all the same.
+_POINT_OUT = re.compile(r"\bpoint\s+(?:(?P<o>it|them|that|this|those)\s+)?out\b(?:\s+to\s+me\b)?")
+_TOGETHER = re.compile(r"\b(?P<v>count|counting)\s+(?:it\s+)?(?:together|with\s+me)\b")
+
+
 def expand_text(text: str) -> tuple[str, list[str]]:
     """(text with 'w/o', "n't" and a spelled letter read, notes); lower-cased input."""
     notes: list[str] = []
@@ -53,6 +59,13 @@ def expand_text(text: str) -> tuple[str, list[str]]:
     if _SAYS_NOT.search(text):
         text = _SAYS_NOT.sub("is not labelled", text)
         notes.append("read 'does not say' as 'is not labelled'")
+
+    if _POINT_OUT.search(text):
+        text = _POINT_OUT.sub(lambda m: "point at " + (m["o"] or ""), text).replace("point at  ", "point at ")
+        notes.append("read 'point out' as 'point at'")
+    if _TOGETHER.search(text):
+        text = _TOGETHER.sub(lambda m: m["v"], text)
+        notes.append("left out 'together': counting with someone counts the same")
 
     def spelled(m: re.Match) -> str:
         if not m["w"].startswith(m["l"]):

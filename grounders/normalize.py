@@ -87,11 +87,13 @@ def _one_written_as_digit(words: list[str], k: int, labels: set[str]) -> bool:
 def _drop_fillers(words: list[str]) -> tuple[list[str], list[str]]:
     """Fillers anywhere except 'robot', 'now', 'ok', 'hey', 'so', ... which go only at the start."""
     leading_only = {("robot",), ("ok",), ("okay",), ("hey",), ("now",), ("hi",), ("hello",), ("yo",)}
-    leading_only |= {(w,) for w in lx.DISCOURSE_OPENERS}
-    phrases = sorted([*lx.FILLER_PHRASES, *((w,) for w in lx.DISCOURSE_OPENERS)], key=len, reverse=True)
+    leading_only |= {(w,) for w in lx.DISCOURSE_OPENERS} | {("next",)}  # "and next, the red one"; not "next to"
+    phrases = sorted([*lx.FILLER_PHRASES, *((w,) for w in lx.DISCOURSE_OPENERS), ("next",)], key=len, reverse=True)
     out, dropped, i = [], [], 0
     while i < len(words):
         for phrase in phrases:
+            if phrase == ("next",) and words[i + 1:i + 2] == ["to"]:
+                continue
             if tuple(words[i:i + len(phrase)]) == phrase and (not out or phrase not in leading_only):
                 dropped.append(" ".join(phrase))
                 i += len(phrase)

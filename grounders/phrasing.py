@@ -44,7 +44,7 @@ _BENEFICIARY = re.compile(r"^(" + "|".join(w for w, a in lx.ACTION_WORDS.items()
 # "straight behind" / "straight in front of" is "behind" / "in front of" (as "directly" is)
 _OUT_OF = re.compile(r"\bout\s+of\s+(?=(?:the|that|this|it|them|its)\b)(?!the\s+way\b)")  # not "out of the way"
 _VERB_OUT = re.compile(r"^(lift|take|get|pull|pick)\s+out\s+(?=(?:the|that|this|a|an)\b)")
-_STRAIGHT = re.compile(r"\bstraight\s+(?=(?:in\s+front|behind|across|opposite|above|below|under|beneath|over)\b)")
+_STRAIGHT = re.compile(r"\bstraight\s+(?=(?:in\s+front|behind|across|opposite|above|below|under|beneath|over|back|forward|ahead|toward|towards|away|up|down)\b)")
 _HANDED = re.compile(r"\b(left|right)\s+hand(?:ed)?\b(?!\s+me\b)")  # "the right-hand end": 'hand' is no verb
 # "the far side", "the left edge", "on the left side of X": the side is the direction
 _SIDE_NOUN = re.compile(rf"\b({_SIDES})\s+(?:side|edge|half|part|area)\b")

@@ -162,3 +162,23 @@ def test_stubby_is_a_structure_size(word):
 def test_expand_leaves_known_words_and_labels():
     words, notes = expand(["the", "mid", "blk"], {"mid"}, VOCAB)
     assert words == ["the", "mid", "block"] and notes == ["read 'blk' as 'block'"]
+
+
+@pytest.mark.parametrize("typed, expected", [
+    ("point it out to me", "point at it"), ("point out the red block", "point at the red block"),
+    ("point that out", "point at that"), ("point them out to me please", "point at them"),
+    ("let's count together from the left end", "let's count from the left end"),
+    ("counting together from my end, the second", "counting from my end the second"),
+    ("count with me from the far end", "count from the far end"),
+    ("then look straight back from it", "then look back from it"),
+])
+def test_particles_and_company_that_change_nothing(typed, expected):
+    assert read(typed) == expected
+
+
+@pytest.mark.parametrize("typed, expected", [
+    ("oh, and next I'd like the red tower", "the red tower"), ("next, grab the blue one", "grab the blue one"),
+    ("next to the mug, the red block", "next to the mug the red block"), ("the next one along", "the next one along"),
+])
+def test_next_opens_a_command_but_next_to_stays(typed, expected):
+    assert read(typed) == expected
