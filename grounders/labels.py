@@ -6,8 +6,8 @@ A", and as a landmark, "left of the 8". `mark_labels(text, scene)` rewrites each
 mention as "the label_<id> <noun>", a token the ADCG search grounds to that one object
 (search.py) and every other reader ignores, and notes what it read. Number words
 ("twelve") read as digits; word labels also match misspelt ("addidas") by rapidfuzz's
-ratio. Digit and one-letter labels need a cue ("box 6", "the 7", "labelled A"), so that
-"the 2 blocks" stays a count.
+ratio. Digit labels, and the letters "a" and "i", need a cue ("box 6", "the 7", "labelled A"),
+so that "the 2 blocks" stays a count; any other letter names its label alone ("grab E").
 """
 
 from __future__ import annotations
@@ -59,6 +59,8 @@ def _match(words: list[str], i: int, label: tuple[str, ...]) -> tuple[int, bool]
             return 2, False
     if said == ["a"] and words[i + 1:i + 2] and words[i + 1] not in _AFTER_A_LABEL:
         return 0, False  # "marked with a 6": the article, not the label 'A'
+    if said == ["i"] and words[i + 1:i + 2] and words[i + 1] not in _AFTER_A_LABEL:
+        return 0, False  # "the one I want": the pronoun, not the label 'I'
     if [(_DIGITS.get(w, w)) for w in said] == list(label):
         return k, False
     if k == 1 and _possessive(said[0], label[0]):
@@ -69,8 +71,15 @@ def _match(words: list[str], i: int, label: tuple[str, ...]) -> tuple[int, bool]
     return 0, False
 
 
+# One letter that is no word of its own ("grab E", "behind B", "except D and F") names its label
+# without a cue; "a" and "i" are words ("a block", "or I").
+_WORD_LETTERS = {"a", "i"}
+
+
 def _needs_cue(label: tuple[str, ...]) -> bool:
-    """A digit, a number word or one letter could be a count or an article: only with a cue."""
+    """A digit, a number word or a two-letter label could be a count or a word: only with a cue."""
+    if len(label) == 1 and len(label[0]) == 1 and label[0].isalpha():
+        return label[0] in _WORD_LETTERS or label[0] in _WORDS
     return len(label) == 1 and (label[0].isdigit() or len(label[0]) <= 2 or label[0] in _WORDS)
 
 

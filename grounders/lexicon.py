@@ -192,7 +192,7 @@ FILLER_PHRASES = [
     ("darling",), ("luv",), ("petal",), ("ducky",), ("bless", "it"), ("bless", "you"), ("bless", "him"),
     ("bless", "her"), ("bless",), ("ha",), ("hah",), ("heh",), ("hehe",),
     ("gently", "now"), ("careful", "now"), ("easy", "now"), ("steady", "now"), ("be", "careful"), ("careful",),
-    ("gently",), ("carefully",), ("gingerly",), ("slowly",), ("take", "care"), ("hold", "of"),
+    ("take", "care"), ("hold", "of"),  # a lone "gently", "carefully" is noted by grounders/adcg/checks.py
     ("a", "tiny", "bit"), ("a", "wee", "bit"), ("a", "teeny", "bit"), ("a", "little", "bit"), ("tiny", "bit"),
     ("can", "i", "get"), ("can", "i", "have"), ("could", "i", "get"), ("could", "i", "have"), ("may", "i", "have"),
     ("i'd", "like"), ("i", "would", "like"), ("i", "want"), ("i", "need"), ("let", "me", "have"),

@@ -45,7 +45,8 @@ _PROTECTED = lx.NOT_TYPOS | lx.FUNCTION_WORDS | lx.POSTURE_VERBS | _LABEL_WORDS 
 # Besides the grounder's words, a typo may be of a politeness word ("plesae", "thaks", "jsut": dropped
 # after correction), of "which", or of a label word ("numbr", "lable"): none of them names an attribute.
 _EXTRA_TARGETS = frozenset({w for p in lx.FILLER_PHRASES if len(p) == 1 for w in p if len(w) >= 4}
-                           | {w for w in _LABEL_WORDS if len(w) >= 4} | {"which", "thanks", "please"})
+                           | {w for w in _LABEL_WORDS if len(w) >= 4} | {"which", "thanks", "please"}) \
+    - {"careful"}  # "carefully" is a word of its own (a manner, noted by grounders/adcg/checks.py)
 
 
 def _is_move(text: str) -> bool:

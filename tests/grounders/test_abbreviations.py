@@ -101,10 +101,10 @@ def test_endearments_are_noted_and_dropped(typed, expected):
     ("lift the top block off, gently now", "lift the top block off"),
     ("careful, grab the blue cube", "grab the blue cube"),
     ("take hold of the green mug", "take the green mug"),
-    ("pick up the red block carefully", "pick up the red block"),
+    ("pick up the red block, steady now", "pick up the red block"),
     ("the tower that is a tiny bit wobbly", "the tower that is wobbly"),
     ("grab hold of the yellow one, be careful", "grab the yellow one"),
-    ("take the white ball slowly", "take the white ball"),
+    ("take care, the white ball", "the white ball"),
     ("the leaning stack a wee bit crooked, its tippy top block", "the leaning stack crooked its very top block"),
 ])
 def test_manner_asides_are_noted_and_dropped(typed, expected):
