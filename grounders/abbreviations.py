@@ -10,7 +10,7 @@ One table, lexicon.ABBREVIATIONS, holds the shorthand that always means one word
                shape is named ("the corner of the L", "the L's short arm": those still ask);
     "w/o"      "without"; "n't" contractions ("doesn't", "won't") -> "... not", and "doesn't
                say X" -> "is not labelled X" (the label cue the negation reads);
-    "point it out" -> "point at it"; "count together" -> "count";
+    "point it out" -> "point at it"; "get it out" -> "get it"; "count together" -> "count";
     "X for Y"  a spelled letter ("the K, K for kitten", "D as in dog"): the aside goes.
 `expand_text(text)` works on the raw line (the slash and apostrophe are still there),
 `expand(words, labels, known)` on its words; both return what they changed as notes.
@@ -40,6 +40,8 @@ _SPELLED = re.compile(r"(?P<sep>[\s,;\u2014\u2013-]+)(?P<l>[a-z])\s+(?:for|as\s+
 
 # "point it out to me" is "point at it"; "let's count together" counts all the same.
 _POINT_OUT = re.compile(r"\bpoint\s+(?:(?P<o>it|them|that|this|those)\s+)?out\b(?:\s+to\s+me\b)?")
+# "if you can get it out without toppling the rest": the object comes out of its place; 'out' says no more.
+_GET_OUT = re.compile(r"\b(?P<v>get|take|pull|lift|slide|ease|wiggle)\s+(?P<o>it|them)\s+out\b(?!\s+of\b)")
 _TOGETHER = re.compile(r"\b(?P<v>count|counting)\s+(?:it\s+)?(?:together|with\s+me)\b")
 
 
@@ -63,6 +65,9 @@ def expand_text(text: str) -> tuple[str, list[str]]:
     if _POINT_OUT.search(text):
         text = _POINT_OUT.sub(lambda m: "point at " + (m["o"] or ""), text).replace("point at  ", "point at ")
         notes.append("read 'point out' as 'point at'")
+    if _GET_OUT.search(text):
+        text = _GET_OUT.sub(lambda m: f"{m['v']} {m['o']}", text)
+        notes.append("left out 'out' after 'get it': it says no more")
     if _TOGETHER.search(text):
         text = _TOGETHER.sub(lambda m: m["v"], text)
         notes.append("left out 'together': counting with someone counts the same")

@@ -271,7 +271,7 @@ LABEL_CUES = (("with", "the", "label"), ("with", "the", "number"), ("with", "lab
               ("with", "the", "word"), ("with", "the", "writing"), ("with", "writing"), ("that", "reads"),
               ("lettered",), ("numbered",), ("that", "has"), ("that", "has", "the"), ("that", "has", "a"),
               ("with", "the"), ("with", "a"), ("with",), ("tagged",), ("showing",), ("that", "shows"))
-LABEL_AFTER = (("printed", "on", "it"), ("written", "on", "it"), ("printed", "on", "them"), ("on", "it"), ("on", "them"),
+LABEL_AFTER = (("on", "the", "side"), ("on", "its", "side"), ("printed", "on", "it"), ("written", "on", "it"), ("printed", "on", "them"), ("on", "it"), ("on", "them"),
                ("printed",), ("written",), ("logo",), ("sticker",), ("label",),
                ("sign",), ("print",), ("brand",), ("badge",), ("emblem",), ("one",))
 # Distances in a move ("two spaces right of X", "one block toward me"): units and directions.

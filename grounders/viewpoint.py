@@ -39,7 +39,7 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
                           rf"(?:{_STANCE_VERB}\s+)?(?:(?:right|over|just)\s+)?{_PLACE}\b[^.;,!?]*?"
                           rf"(?:you|table|side|robot|base|end|corner|arm|left|right)\b[^.;,!?]*(?:[.;,!?]+\s*(?:so\b)?|\s+so\b|$)"), " "),
     ("stance", re.compile(r"\b(?:from\s+where\s+i\s*(?:'m|am|m)?\s*(?:standing|stand|am|sitting|sit)|as\s+i\s+see\s+(?:it|them)|"
-                          r"the\s+way\s+i\s+see\s+(?:it|them)|from\s+my\s+(?:point\s+of\s+view|perspective|view|viewpoint|angle)|"
+                          r"the\s+way\s+i\s+see\s+(?:it|them)|from\s+my\s+(?:point\s+of\s+view|perspective|view|viewpoint|angle|side)(?!\s+of\b)|"
                           r"as\s+(?:i|you)\s+(?:look|looking)\s+at\s+(?:it|them|me|you|the\s+table)|as\s+you\s+face\s+me|"
                           r"(?:to|from)\s+the\s+robot\s*,?\s*i\s+mean|i\s+mean)\b"), " "),
     # "from your point of view, robot, which block is farthest to your left": robot's view is said by "your"

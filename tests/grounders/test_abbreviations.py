@@ -182,3 +182,13 @@ def test_particles_and_company_that_change_nothing(typed, expected):
 ])
 def test_next_opens_a_command_but_next_to_stays(typed, expected):
     assert read(typed) == expected
+
+
+@pytest.mark.parametrize("typed, expected", [
+    ("the top one, if you can get it out without knocking the rest", "the top one get it without knocking the rest"),
+    ("take it out of the row", "take it in the row"),  # "out of" a row is in it (phrasing.py)
+    ("from my side, the nearest block", "the nearest block"),
+    ("from my side of the table the red one", "from my side the red one"),
+])
+def test_get_it_out_and_from_my_side(typed, expected):
+    assert read(typed) == expected

@@ -26,3 +26,11 @@ def test_a_letter_names_its_label(text, oid):
 def test_words_and_digits_without_a_cue_stay(text):
     marked = mark_labels(text, _lettered()).text.split()
     assert "label_1" not in marked and "label_6" not in marked and "label_9" not in marked
+
+
+def test_on_the_side_follows_a_label():
+    scene = Scene(objects=(SceneObject(1, "mug", "white", (0.5, -0.1, 0.045), label="dad"),
+                           SceneObject(2, "mug", "white", (0.5, 0.1, 0.045), label="mum")), user="front")
+    for text in ("the mug that says dad on the side", "the one marked mum on its side"):
+        marked = mark_labels(text, scene).text
+        assert "label_" in marked and "side" not in marked.split()
