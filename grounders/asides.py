@@ -6,6 +6,10 @@
               as the object's. A comparison whose noun is known ("like the red one") stays.
     touching  "pressed together", "pushed up against each other", "squeezed together": the
               structure word "touching" (lexicon.TOUCH_WORDS), which the grounders read.
+    remarks   a piece between breaks that opens with a subject of its own and names nothing
+              on the table (", my eyes aren't what they were", "- he'd want his tea", "otherwise
+              tell me", "it's a long way up"): it says how the person feels or why, never which
+              object; a piece with a word of a kind, colour, size, place or count stays.
 `read(text, known)` returns (text, notes); input is lower-cased.
 """
 
@@ -13,11 +17,44 @@ from __future__ import annotations
 
 import re
 
+from grounders import lexicon as lx
+
 _BREAK = r"(?=\s*(?:[,;.!?()\u2014\u2013]|\s-+\s|$))"
 _SIMILE = re.compile(r"[\s,]*\b(?:just\s+)?(?:like|as)\s+(?P<np>(?:a|an|my|your|our|some|the)\s+(?:[a-z']+\s+){0,3}"
                      r"(?P<noun>[a-z]+))" + _BREAK)
 _TOUCHING = re.compile(r"\b(?:pressed|pushed|squeezed|squashed|jammed|packed|butted|squished|snuggled)\s+(?:up\s+)?"
                        r"(?:together|against\s+each\s+other|against\s+one\s+another)\b")
+
+
+_PIECES = re.compile(r"(\s*(?:[,;.!?\u2014\u2013]+|\s-+)\s*)")
+_OWN_SUBJECT = re.compile(r"^(?:my|his|her|our|their|he|she|we|they|he'd|she'd|we'd|they'd|he's|she's|it's|it\s+is|"
+                          r"that's|i'm|i've|i'll|it'll|otherwise|mind|though)\b")
+_CONTENT = (set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | set(lx.CONTAINER_WORDS) | set(lx.COLOR_WORDS)
+            | set(lx.SIZE_WORDS) | set(lx.SIZE_SUPERLATIVES) | set(lx.DIRECTION_WORDS) | set(lx.ORDINAL_WORDS)
+            | set(lx.NUMBER_WORDS) | set(lx.PLACE_NOUNS) | set(lx.EXTENT_WORDS) | set(lx.CONTAINER_WORDS)
+            | {w for w in lx.RELATION_WORDS if w not in ("of", "to", "at", "in", "on", "from")} | {"it", "them", "one"})
+_WAY_UP = re.compile(r"\ba\s+long\s+way\s+(?:up|down|off|over)\b")  # "it's a long way up": no structure's length
+
+
+def _remarks(text: str, known: frozenset[str], notes: list[str]) -> str:
+    """`text` without the pieces that are remarks (see the module docstring); the first piece stays."""
+    parts = _PIECES.split(text)
+    out = [parts[0]]
+    for k in range(1, len(parts) - 1, 2):
+        piece = parts[k + 1].strip()
+        words = re.findall(r"[a-z0-9']+", _WAY_UP.sub("", piece))
+        remark = (bool(piece) and _OWN_SUBJECT.match(piece) is not None and k + 1 > 1
+                  and not any(w in _CONTENT or (w in known and w not in lx.FUNCTION_WORDS and w not in _SKIP)
+                              for w in words[1:]))
+        if remark:
+            notes.append(f"left out '{piece}': a remark, it names no object")
+            continue
+        out += [parts[k], parts[k + 1]]
+    return "".join(out)
+
+
+# Known words a remark may hold that name nothing ("want", "need", "get": verbs of the person).
+_SKIP = set(lx.ACTION_WORDS) | {"s", "d", "ll", "ve", "m", "re", "is", "are", "was", "were", "a", "an", "the", "that", "this"}
 
 
 def read(text: str, known: frozenset[str]) -> tuple[str, list[str]]:
@@ -30,6 +67,7 @@ def read(text: str, known: frozenset[str]) -> tuple[str, list[str]]:
         notes.append(f"left out '{m[0].strip(' ,')}': a comparison, it names no object")
         return ""
     text = _SIMILE.sub(simile, text)
+    text = _remarks(text, known, notes)
     for m in list(_TOUCHING.finditer(text)):
         notes.append(f"read '{m[0]}' as 'touching'")
     return _TOUCHING.sub("touching", text), notes

@@ -192,3 +192,26 @@ def test_next_opens_a_command_but_next_to_stays(typed, expected):
 ])
 def test_get_it_out_and_from_my_side(typed, expected):
     assert read(typed) == expected
+
+
+@pytest.mark.parametrize("typed, expected", [
+    ("the green cup, my hands are full", "the green cup"),
+    ("grab the yellow duck - she'd love that", "grab the yellow duck"),
+    ("the top block; it's a long way up", "the top block"),
+    ("pick the blue tin. otherwise tell me", "pick the blue tin"),
+    ("the brown bear, he's my favourite", "the brown bear"),
+    ("fetch the pink ball - we'd better hurry", "fetch the pink ball"),
+    ("the white mug, that's the one", "the white mug that is the one"),
+    ("the orange can, i'm sure it's that", "the orange can"),
+])
+def test_a_remark_with_its_own_subject_names_nothing(typed, expected):
+    # a piece that holds "one" or "it" may point back at the object: it stays
+    assert read(typed) == expected
+
+
+@pytest.mark.parametrize("typed", [
+    "the red block, it's on the left", "the cube - it's the big one", "the mug, my left one",
+    "take the tin, it is next to the bowl",
+])
+def test_a_piece_that_names_a_place_or_size_stays(typed):
+    assert len(read(typed).split()) > 4
