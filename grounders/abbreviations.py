@@ -13,7 +13,8 @@ One table, lexicon.ABBREVIATIONS, holds the shorthand that always means one word
     "point it out" -> "point at it"; "get it out" -> "get it"; "count together" -> "count";
     "X for Y"  a spelled letter ("the K, K for kitten", "D as in dog"): the aside goes.
 `expand_text(text)` works on the raw line (the slash and apostrophe are still there),
-`expand(words, labels, known)` on its words; both return what they changed as notes.
+`expand(words, labels, known)` on its words, `line(text, labels, known)` on a line whose
+punctuation other rewrites still read; each returns what it changed as notes.
 """
 
 from __future__ import annotations
@@ -104,16 +105,20 @@ def _blk(words: list[str], k: int) -> str:
     return "black" if after in _NOUNS and not (k and words[k - 1] in lx.COLOR_WORDS) else "block"
 
 
+def _reading(words: list[str], k: int, labels: set[str], known: frozenset[str]) -> str | None:
+    w = words[k]
+    if w in labels or w in known:
+        return None
+    return (_blk(words, k) if w == "blk" else _side_letter(words, k, labels) if w in _SIDE_LETTERS
+            else lx.ABBREVIATIONS.get(w))
+
+
 def expand(words: list[str], labels: set[str], known: frozenset[str] = frozenset()) -> tuple[list[str], list[str]]:
     """(words with the shorthand read, notes); a scene label or a `known` word is left as typed."""
     out: list[str] = []
     notes: list[str] = []
     for k, w in enumerate(words):
-        if w in labels or w in known:
-            out.append(w)
-            continue
-        read = (_blk(words, k) if w == "blk" else _side_letter(words, k, labels) if w in _SIDE_LETTERS
-                else lx.ABBREVIATIONS.get(w))
+        read = _reading(words, k, labels, known)
         if read is None:
             out.append(w)
             continue
@@ -122,4 +127,22 @@ def expand(words: list[str], labels: set[str], known: frozenset[str] = frozenset
     return out, notes
 
 
-__all__ = ["expand", "expand_text"]
+_PIECE = re.compile(r"[a-z0-9#]+(?:'[a-z]+)?|[^a-z0-9#]+")
+
+
+def line(text: str, labels: set[str], known: frozenset[str] = frozenset()) -> tuple[str, list[str]]:
+    """(a lower-cased line with its shorthand read, punctuation kept, notes): for the rewrites that
+    read a line before it is split into words ("wavy back row, middle blk")."""
+    pieces = _PIECE.findall(text.lower())
+    at = [i for i, p in enumerate(pieces) if p[0].isalnum() or p[0] == "#"]
+    words = [pieces[i] for i in at]
+    notes: list[str] = []
+    for k, i in enumerate(at):
+        read = _reading(words, k, labels, known)
+        if read is not None:
+            pieces[i] = read
+            notes.append(f"read '{words[k]}' as '{read}'")
+    return "".join(pieces), notes
+
+
+__all__ = ["expand", "expand_text", "line"]

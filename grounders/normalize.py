@@ -25,9 +25,8 @@ from functools import lru_cache
 from rapidfuzz import fuzz, process
 from rapidfuzz.distance import OSA
 
-from grounders import abbreviations, asides
+from grounders import abbreviations, asides, viewpoint
 from grounders import lexicon as lx
-from grounders import viewpoint
 from grounders.discourse import command_only, repair
 from grounders.phrasing import comparisons, rephrase
 from grounders.wordforms import base_form

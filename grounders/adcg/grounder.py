@@ -14,6 +14,7 @@ import time
 from dataclasses import replace
 from pathlib import Path
 
+from grounders import abbreviations
 from grounders import lexicon as lx
 from grounders.adcg import (
     beneath,
@@ -109,8 +110,11 @@ class AdcgGrounder:
         """Normalize (typos, informal words), then read it; a typo whose corrections tie and
         ground differently makes the grounding ask, naming the word and its candidates."""
         text = text if isinstance(text, str) else ("" if text is None else str(text))
-        said = structure_first(structure_words.statement(partitive(framing.reframe(partitive(stance(pair_words.restate(shorthand.arrow(text).lower()))[0])))))
+        label_words = {w for o in scene.objects if o.label for w in o.label.lower().split()}
+        said, short = abbreviations.line(shorthand.arrow(text).lower(), label_words, self._known)  # "middle blk"
+        said = structure_first(structure_words.statement(partitive(framing.reframe(partitive(stance(pair_words.restate(said))[0])))))
         said, tidied = tidy_move(said)  # a move's remarks ("by behind I mean ...") before fillers are dropped
+        tidied = short + list(tidied)
         norm = normalize(said, self._known, [o.label for o in scene.objects if o.label])
         norm = replace(norm, notes=tuple(tidied) + norm.notes)
         if not norm.unsure:

@@ -5,7 +5,7 @@ stands in front (their left is -y, toward them is +x)."""
 
 import pytest
 
-from world.scene import Scene, SceneObject
+from world.scene import Scene
 
 from .conftest import block
 
