@@ -25,8 +25,8 @@ from functools import lru_cache
 from rapidfuzz import fuzz, process
 from rapidfuzz.distance import OSA
 
+from grounders import abbreviations, asides, viewpoint
 from grounders import lexicon as lx
-from grounders import viewpoint
 from grounders.discourse import command_only, repair
 from grounders.phrasing import comparisons, rephrase
 from grounders.wordforms import base_form
@@ -44,7 +44,8 @@ _PROTECTED = lx.NOT_TYPOS | lx.FUNCTION_WORDS | lx.POSTURE_VERBS | _LABEL_WORDS 
 # Besides the grounder's words, a typo may be of a politeness word ("plesae", "thaks", "jsut": dropped
 # after correction), of "which", or of a label word ("numbr", "lable"): none of them names an attribute.
 _EXTRA_TARGETS = frozenset({w for p in lx.FILLER_PHRASES if len(p) == 1 for w in p if len(w) >= 4}
-                           | {w for w in _LABEL_WORDS if len(w) >= 4} | {"which", "thanks", "please"})
+                           | {w for w in _LABEL_WORDS if len(w) >= 4} | {"which", "thanks", "please"}) \
+    - {"careful"}  # "carefully" is a word of its own (a manner, noted by grounders/adcg/checks.py)
 
 
 def _is_move(text: str) -> bool:
@@ -86,11 +87,13 @@ def _one_written_as_digit(words: list[str], k: int, labels: set[str]) -> bool:
 def _drop_fillers(words: list[str]) -> tuple[list[str], list[str]]:
     """Fillers anywhere except 'robot', 'now', 'ok', 'hey', 'so', ... which go only at the start."""
     leading_only = {("robot",), ("ok",), ("okay",), ("hey",), ("now",), ("hi",), ("hello",), ("yo",)}
-    leading_only |= {(w,) for w in lx.DISCOURSE_OPENERS}
-    phrases = sorted([*lx.FILLER_PHRASES, *((w,) for w in lx.DISCOURSE_OPENERS)], key=len, reverse=True)
+    leading_only |= {(w,) for w in lx.DISCOURSE_OPENERS} | {("next",)}  # "and next, the red one"; not "next to"
+    phrases = sorted([*lx.FILLER_PHRASES, *((w,) for w in lx.DISCOURSE_OPENERS), ("next",)], key=len, reverse=True)
     out, dropped, i = [], [], 0
     while i < len(words):
         for phrase in phrases:
+            if phrase == ("next",) and words[i + 1:i + 2] == ["to"]:
+                continue
             if tuple(words[i:i + len(phrase)]) == phrase and (not out or phrase not in leading_only):
                 dropped.append(" ".join(phrase))
                 i += len(phrase)
@@ -151,10 +154,13 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
     text, seen = (text, ()) if _is_move(text) else viewpoint.rephrase(text)
     text, context = command_only(text)
     text, repaired = repair(text)
+    text, spelled = abbreviations.expand_text(text)
     label_words = {w for lab in labels for w in _TOKEN.findall(str(lab).lower())}
     vocab = frozenset(vocabulary) | label_words  # a misspelt brand ("addidas") corrects to its label
-    raw = _TOKEN.findall(text.lower())
-    notes: list[str] = [*seen, *(n for n in (context, repaired) if n)]
+    text, aside = asides.read(text, vocab)
+    spelled += aside
+    raw, short = abbreviations.expand(_TOKEN.findall(text.lower()), label_words, vocab)
+    notes: list[str] = [*seen, *(n for n in (context, repaired) if n), *spelled, *short]
     words: list[str] = []
     for w in raw:
         if w in lx.INFORMAL_WORDS and w not in vocab:

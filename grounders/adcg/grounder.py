@@ -14,6 +14,7 @@ import time
 from dataclasses import replace
 from pathlib import Path
 
+from grounders import abbreviations
 from grounders import lexicon as lx
 from grounders.adcg import (
     beneath,
@@ -109,8 +110,11 @@ class AdcgGrounder:
         """Normalize (typos, informal words), then read it; a typo whose corrections tie and
         ground differently makes the grounding ask, naming the word and its candidates."""
         text = text if isinstance(text, str) else ("" if text is None else str(text))
-        said = structure_first(structure_words.statement(partitive(framing.reframe(partitive(stance(pair_words.restate(shorthand.arrow(text).lower()))[0])))))
+        label_words = {w for o in scene.objects if o.label for w in o.label.lower().split()}
+        said, short = abbreviations.line(shorthand.arrow(text).lower(), label_words, self._known)  # "middle blk"
+        said = structure_first(structure_words.statement(partitive(framing.reframe(partitive(stance(pair_words.restate(said))[0])))))
         said, tidied = tidy_move(said)  # a move's remarks ("by behind I mean ...") before fillers are dropped
+        tidied = short + list(tidied)
         norm = normalize(said, self._known, [o.label for o in scene.objects if o.label])
         norm = replace(norm, notes=tuple(tidied) + norm.notes)
         if not norm.unsure:
@@ -261,6 +265,9 @@ class AdcgGrounder:
                 continue
             # grounded among the candidates; a named structure ("in the near row") among all, and all its members go
             gone = self._core(part.phrase, scene, start, [], exclude=frozenset() if part.whole else outside)
+            if checks.asks_about_a_word(gone.reason):  # "not the 1 itself, the neighbour": rule 5 holds there too
+                return replace(first, ambiguous=True, confidence=min(first.confidence, checks.UNSURE_CONFIDENCE),
+                               reason=gone.reason)
             excluded |= (set(gone.referents) | (set() if part.whole else _alike(gone.probabilities))) & set(pool)
         if not excluded:
             return replace(first, notes=first.notes + (f"nothing fits {neg.excluded!r}, so nothing was excluded",))
