@@ -85,6 +85,8 @@ LINE_MAX_SKEW = 32.0  # degrees: a fitted line this far off across (row) or towa
 LINE_RESIDUAL = 0.35  # a member's distance off the fitted line, over the typical spacing: a quarter plus a bend
 LINE_PAIR_GAP = 0.065  # metres between faces: two blocks farther apart are strays, not "the short row" of two
 TOUCH_GAP = 0.006  # metres between faces: blocks laid by hand this close are "touching" ("the two that touch")
+PAIR_UNIT_MARGIN = 0.006  # metres: two touching neighbours in a line are "a pair" when both gaps beside them are this much wider
+PAIR_UNIT_SPREAD = 0.02  # metres: two that do not touch, when both gaps beside them are this much wider (past a hand's jitter)
 SPACING_TIE = 0.005  # metres: two structures whose typical face gaps differ by less are spaced alike ("the tight row")
 # Towers stacked by hand: a block may sit off the one below by up to a third of a block.
 TOWER_OFFSET = 0.4  # centres closer than this many footprint widths (the narrower object's) are one stack
@@ -447,7 +449,7 @@ __all__ = [
     "EXTREME_SAY", "EXTREME_SAY_ADCG", "EXTREME_TIE", "DIR_TIE", "MIDDLE_TIE", "CORPUS_LEAD",
     "CORPUS_HEIGHT_LEAD", "CORPUS_NEAREST_LEAD", "CORPUS_CONTAINER_LEAD",
     "LINE_TOLERANCE", "LINK_GAP", "LINE_LINK_GAP", "WIDE_GAP_SLACK", "WIDE_GAP_FACTOR", "LINE_LINK_ANGLE", "LINE_MAX_SKEW",
-    "LINE_RESIDUAL", "LINE_PAIR_GAP", "SPACING_TIE", "TOUCH_GAP", "TOWER_OFFSET", "BOARD_FLAT_Z", "SPREAD_FLOOR",
+    "LINE_RESIDUAL", "LINE_PAIR_GAP", "PAIR_UNIT_MARGIN", "PAIR_UNIT_SPREAD", "SPACING_TIE", "TOUCH_GAP", "TOWER_OFFSET", "BOARD_FLAT_Z", "SPREAD_FLOOR",
     "BETWEEN_INSIDE", "BETWEEN_SCALE", "BETWEEN_TIE", "BETWEEN_NEAR", "BETWEEN_MAX_RATIO", "BETWEEN_MIN_SPACING",
     "BETWEEN_PLACE_SPACING", "BETWEEN_RADIUS_DIVISOR", "BETWEEN_MIN_RADIUS",
     "CLEARANCE", "TIGHT_CLEARANCE", "Fits", "BESIDE_SCALES", "FAN_DEGREES", "NEAR_MAX_RADIUS", "RING_STEP", "MOVED_TOLERANCE", "PLACE_CHECK_TOLERANCE",

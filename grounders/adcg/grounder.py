@@ -27,6 +27,7 @@ from grounders.adcg import (
     lead,
     moves,
     negation,
+    pair_units,
     pair_words,
     redundant,
     shorthand,
@@ -154,6 +155,11 @@ class AdcgGrounder:
             g = self._core(text, scene, start, notes)
             return replace(g, ambiguous=True, confidence=0.0,
                            reason="I can't read 'not' in the place to put it yet; name that place another way")
+        paired = pair_units.split(text, scene)  # "the right block of the left pair"
+        if paired is not None:
+            outside = frozenset(o.id for o in scene.objects if o.id not in paired.pair)
+            g = self._core(paired.member_text(text), scene, start, notes + [paired.note], exclude=outside)
+            return g if paired.rest is not None else pair_units.as_pair(g, paired)
         neg = negation.split(text)
         if neg is not None:
             return self._negated(neg, scene, start, notes)

@@ -19,7 +19,7 @@ from __future__ import annotations
 import re
 
 from grounders import lexicon as lx
-from grounders.adcg import structure_words
+from grounders.adcg import pair_units, structure_words
 
 _SEPARATOR = re.compile(r"\s*(?:[,;:!?()]|\.+(?:\s|$)|\s-+\s|\s*—\s*)\s*")
 _PAIR = re.compile(r"\b(?:two|2|pair|couple|both)\b")
@@ -68,6 +68,8 @@ _BARE_TOUCH = re.compile(r"\b((?:two|2|pair|couple)\s+(?:[\w-]+\s+){0,2}?)(?:tou
 def restate(text: str) -> str:
     """The text read as one plain description when it states a touching pair or a loner and then picks
     from it; otherwise unchanged."""
+    if pair_units.names_pair(text.lower()):
+        return text  # "the left block of the pair on the right": a pair as a unit, pair_units.py
     said = _BARE_TOUCH.sub(r"\1touching", structure_words.touching(text))
     clauses = [c for c in _SEPARATOR.split(said) if c]
     if len(clauses) < 2:

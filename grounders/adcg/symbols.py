@@ -36,8 +36,11 @@ from world.space import (
     LINE_TOLERANCE,
     LINK_GAP,
     ON_TABLE_Z,
+    PAIR_UNIT_MARGIN,
+    PAIR_UNIT_SPREAD,
     SPACING_TIE,
     STACK_XY,
+    TOUCH_GAP,
     TOWER_OFFSET,
     WIDE_GAP_FACTOR,
     WIDE_GAP_SLACK,
@@ -353,6 +356,21 @@ def adcg_containers(seed: Sequence[int], geo: Geometry, number: int | None = Non
     return list(out.values())
 
 
+def pair_units(geo: Geometry, members: Sequence[int]) -> list[tuple[int, int]]:
+    """The pairs a line is laid in, as a person sees them: two neighbours closer to each other than
+    to the members either side of them ("the purple row is two pairs", "the right block of the left
+    pair"): touching, with both gaps beside them PAIR_UNIT_MARGIN wider, or PAIR_UNIT_SPREAD closer
+    than both (a hand's 1-2 cm jitter in an evenly spaced row makes no pairs). `members` in line order."""
+    gaps = [geo.face_gap(a, b) for a, b in zip(members, members[1:])]
+    out = []
+    for k, inner in enumerate(gaps):
+        beside = gaps[max(0, k - 1):k] + gaps[k + 1:k + 2]
+        wider = PAIR_UNIT_MARGIN if inner <= TOUCH_GAP else PAIR_UNIT_SPREAD
+        if beside and inner <= LINE_PAIR_GAP and all(g >= inner + wider for g in beside):
+            out.append((members[k], members[k + 1]))
+    return out
+
+
 def spread_lines(ids: Sequence[int], geo: Geometry) -> list[Container]:
     """The row or column `ids` form when they line up but stand too far apart to link (none or one)."""
     found = ((t, _spread_line(geo, t, ids)) for t in ("row", "column"))
@@ -448,5 +466,5 @@ def recorded_containers(scene: Scene) -> list[Container]:
             if len(ids) >= 2]
 
 
-__all__ = ["regular", "line_fit", "CONTAINER_TYPES", "DIRECTIONS", "FRAMES", "ACTIONS", "Container", "Geometry", "adcg_containers", "spread_lines",
+__all__ = ["regular", "line_fit", "pair_units", "CONTAINER_TYPES", "DIRECTIONS", "FRAMES", "ACTIONS", "Container", "Geometry", "adcg_containers", "spread_lines",
            "dcg_subsets", "dcg_space_size", "recorded_containers"]
