@@ -87,9 +87,16 @@ def _apposition(text: str) -> str:
     return _APPOSITION.sub(lambda m: f"{m[1]} of {m[2]}", _HAND.sub(r"\1", text))
 
 
+_VERB_FIRST = re.compile(rf"^((?:please\s+)?(?:{_WORDS({w for w in lx.ACTION_WORDS if '_' not in w})}))\s+(?=the\s+)")
+
+
 def _member_first(text: str) -> str:
     """'short row left end' -> 'the left end in the short row' (only when the rest names no structure
     and no action: 'tower of three' or 'row then ...' stay as they are)."""
+    verb = _VERB_FIRST.match(text)  # "take the row's far end": the verb, then the same reading
+    if verb is not None and _LEADING.match(text[verb.end():]) and "'s" in text[verb.end():].split()[1]:
+        rest = _member_first(text[verb.end():])
+        return text if rest == text[verb.end():] else f"{verb[1]} {rest}"
     m = _LEADING.match(text)
     if m is None:
         return text
@@ -349,6 +356,7 @@ def plain(text: str) -> str:
     text = _SPACING_BEFORE.sub(lambda m: f"{_spacing(m[2])} {m[1]} of ", text)
     text = _SPACED_OUT.sub("spread", text)
     text = _PART.sub(_part, text)
+    text = _NEAREST_ME_IN.sub(r"the \2 \1 ", text)
     text = _BARE_MEMBER.sub(lambda m: f"the {m[1]} one {m[2]} the ", text)
     if not any(lx.ACTION_WORDS.get(w) == "place" for w in text.split()):
         text = _ON_TOP.sub(lambda m: f"the top {m[1]} of ", text)
@@ -358,6 +366,12 @@ def plain(text: str) -> str:
 # "rightmost in shorter row" (what structure_first makes of "shorter row, rightmost"): the member needs a noun
 _BARE_MEMBER = re.compile(rf"^(?:the\s+)?({_WORDS(_END_SIDE.values())}|middle|first|last|second|third|2nd|3rd)\s+"
                           rf"(in|of|on)\s+(?:the\s+)?(?=(?:[\w-]+\s+){{0,4}}?(?:{_CONTAINER})\b)")
+
+
+# "the one nearest me in the row": the member nearest the person, not the one near "me in the row"
+_NEAREST_ME_IN = re.compile(
+    rf"\bthe\s+((?:[\w-]+\s+){{0,2}}?(?:{_KIND}))\s+(nearest|closest|farthest|furthest)\s+(?:to\s+|from\s+)?me\s+"
+    rf"(?=(?:in|of|from|on)\s+(?:{_DET}\s+)?(?:[\w-]+\s+){{0,3}}?(?:{_CONTAINER})\b)")
 
 
 def _spacing(said: str) -> str:

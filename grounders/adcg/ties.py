@@ -20,6 +20,7 @@ second tells them apart), "the near end" / "the far end" among them.
 from __future__ import annotations
 
 from grounders import lexicon as lx
+from grounders.adcg.symbols import Geometry
 from world import space
 from world.scene import SIZE_RANK, Scene
 
@@ -211,14 +212,16 @@ def break_tie(words: list[str], tied: list[int], scene: Scene) -> tuple[int, str
         return None
     read = direction_of(words)
     if read is not None:
-        return _side_tie(read, tied, scene)
+        return _side_tie(read, tied, scene) or _line_end_tie(read, tied, scene)
     # a side said of the referent ranks only what "top" / "bottom" leave tied: "the top block of
     # the tower on your left" is the tower's top, wherever its blocks sit
     picked = _height_tie(words, tied, scene) or _corner_tie(words, tied, scene) or _size_tie(words, tied, scene)
     if picked is not None:
         return picked
     # each side said may be what the tied share ("near me") or what tells them apart ("on my left")
-    return next((p for p in (_side_tie(r, tied, scene) for r in sides_of(words)) if p is not None), None)
+    sides = sides_of(words)
+    return next((p for p in (_side_tie(r, tied, scene) for r in sides) if p is not None), None) or next(
+        (p for p in (_line_end_tie(r, tied, scene) for r in sides) if p is not None), None)
 
 
 def _side_tie(read: tuple[str, str], tied: list[int], scene: Scene) -> tuple[int, str] | None:
@@ -231,6 +234,26 @@ def _side_tie(read: tuple[str, str], tied: list[int], scene: Scene) -> tuple[int
     who = "your" if frame == "robot" else "the person's"
     return ranked[0], (f"objects {', '.join(map(str, sorted(tied)))} fit the words alike; the superlative "
                        f"picks {ranked[0]}, {lead * 100:.0f} cm further {side} in {who} view")
+
+
+def _line_end_tie(read: tuple[str, str], tied: list[int], scene: Scene) -> tuple[int, str] | None:
+    """A slanted line's end: "the farthest one of the row" where the row runs away from the person
+    as it goes right picks its far end, although the member beside it is nearly as far. Only for a
+    line whose two ends lie CORPUS_LEAD apart along the side said, one of them among the tied."""
+    side, frame = read
+    geo = Geometry(scene)
+    for ctype in ("row", "column"):
+        for c in geo.well_formed(ctype):
+            if len(c.members) < 3 or not set(tied) <= set(c.members):
+                continue
+            ends = sorted((c.members[0], c.members[-1]),
+                          key=lambda i: -space.axis_value(scene.by_id(i), side, scene.user, frame))
+            lead = (space.axis_value(scene.by_id(ends[0]), side, scene.user, frame)
+                    - space.axis_value(scene.by_id(ends[1]), side, scene.user, frame))
+            if lead >= space.CORPUS_LEAD and ends[0] in tied:
+                return ends[0], (f"objects {', '.join(map(str, sorted(tied)))} fit the words alike; {ends[0]} is "
+                                 f"the end of the slanted {ctype} lying {lead * 100:.0f} cm further {side}")
+    return None
 
 
 __all__ = ["break_tie", "corner_of", "direction_of", "landmark_of", "landmark_tie", "side_of", "sides_of"]
