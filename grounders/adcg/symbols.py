@@ -93,6 +93,7 @@ class Geometry:
         self.ground_mask = sum(self.bit[i] for i in self.ids if self.on_table[i])
         # Neighbour bitmasks per container type: who could stand next to whom in one container.
         self.links = _link_masks(self)
+        _cut_corners(self)
         self._sizes: dict[str, list[int]] | None = None
         self._bands: dict[str, list[tuple[int, ...]]] = {}
 
@@ -293,6 +294,70 @@ def _link_masks(geo: Geometry) -> dict[str, dict[int, int]]:
     # Row a of a boolean matrix as an int whose bit b is set when a links to b (geo.bit order).
     return {t: {geo.ids[a]: int.from_bytes(np.packbits(m[a], bitorder="little").tobytes(), "little")
                 for a in range(n)} for t, m in table.items()}
+
+
+CORNER_SPACING_LEAD = 0.008  # metres: a corner block's gap fits one line's own spacing this much better
+CORNER_OFF_LEAD = 0.01  # metres: a corner block lies this much closer to one line's run than to the other's
+
+
+def _cut_corners(geo: Geometry) -> None:
+    """A row meeting a column at a corner (an L, not a grid's corner): the block at the corner is an end
+    of both chains, and goes to the one it belongs to as a person sees it, so the other no longer takes
+    in its neighbour's end block. It belongs to the line whose colour it shares (each line one colour),
+    else the one it lines up with better (CORNER_OFF_LEAD), else the one whose spacing its gap keeps
+    (CORNER_SPACING_LEAD); otherwise to both. Cuts that one link in `geo.links`."""
+    ground = [i for i in geo.ids if geo.on_table[i] and not geo.links["tower"][i]]
+    if len(ground) < 5:
+        return
+    rows = [geo.order("row", c) for c in _components(geo, "row", ground) if len(c) >= 3]
+    cols = [geo.order("column", c) for c in _components(geo, "column", ground) if len(c) >= 3]
+    for row in rows:
+        for col in cols:
+            for corner in {row[0], row[-1]} & {col[0], col[-1]}:
+                r_run = row[1:] if row[0] == corner else row[-2::-1]  # from the corner's neighbour outward
+                c_run = col[1:] if col[0] == corner else col[-2::-1]
+                if _grid_corner(geo, corner, r_run[0], c_run[0]):
+                    continue
+                owner = _corner_owner(geo, corner, r_run, c_run)
+                if owner is None:
+                    continue
+                ctype, lost = ("column", c_run[0]) if owner == "row" else ("row", r_run[0])
+                geo.links[ctype][corner] &= ~geo.bit[lost]
+                geo.links[ctype][lost] &= ~geo.bit[corner]
+
+
+def _grid_corner(geo: Geometry, corner: int, r_next: int, c_next: int) -> bool:
+    """Whether something stands where a grid would have its next block (the row's and the column's
+    neighbours' fourth corner): then the corner block is the grid's, in both lines."""
+    p = np.array(geo.obj[r_next].position[:2]) + np.array(geo.obj[c_next].position[:2]) - np.array(
+        geo.obj[corner].position[:2])
+    reach = 2.0 * geo.half[corner]
+    return any(math.dist(geo.obj[i].position[:2], p) < reach for i in geo.ids if i not in (corner, r_next, c_next))
+
+
+def _off_run(geo: Geometry, corner: int, run: Sequence[int]) -> float:
+    """How far the corner's centre lies off the line through its run's first two members (metres)."""
+    a, b, c = (np.array(geo.user[i]) for i in (run[0], run[1], corner))
+    d = (b - a) / max(1e-9, float(np.linalg.norm(b - a)))
+    return float(abs(d[0] * (c - a)[1] - d[1] * (c - a)[0]))
+
+
+def _corner_owner(geo: Geometry, corner: int, r_run: Sequence[int], c_run: Sequence[int]) -> str | None:
+    """'row', 'column' or None (both): which line the corner block belongs to (see `_cut_corners`)."""
+    colour = {t: {geo.obj[i].color for i in run} for t, run in (("row", r_run), ("column", c_run))}
+    mine = geo.obj[corner].color
+    if all(len(c) == 1 for c in colour.values()) and colour["row"] != colour["column"]:
+        return next((t for t, c in colour.items() if mine in c), None)
+    off = {"row": _off_run(geo, corner, r_run), "column": _off_run(geo, corner, c_run)}
+    if abs(off["row"] - off["column"]) >= CORNER_OFF_LEAD:
+        return min(off, key=off.get)
+    fit = {}
+    for t, run in (("row", r_run), ("column", c_run)):
+        gaps = sorted(geo.face_gap(a, b) for a, b in zip(run, run[1:]))
+        fit[t] = abs(geo.face_gap(corner, run[0]) - gaps[len(gaps) // 2])
+    if abs(fit["row"] - fit["column"]) >= CORNER_SPACING_LEAD:
+        return min(fit, key=fit.get)
+    return None
 
 
 def _members(geo: Geometry, mask: int) -> list[int]:
