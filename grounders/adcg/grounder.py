@@ -110,7 +110,7 @@ class AdcgGrounder:
         """Normalize (typos, informal words), then read it; a typo whose corrections tie and
         ground differently makes the grounding ask, naming the word and its candidates."""
         text = text if isinstance(text, str) else ("" if text is None else str(text))
-        said = structure_first(structure_words.statement(partitive(framing.reframe(partitive(stance(pair_words.restate(shorthand.arrow(text).lower()))[0])))))
+        said = structure_first(structure_words.statement(partitive(framing.reframe(partitive(structure_words.said_of(stance(pair_words.restate(shorthand.arrow(text).lower()))[0]))))))
         said, tidied = tidy_move(said)  # a move's remarks ("by behind I mean ...") before fillers are dropped
         norm = normalize(said, self._known, [o.label for o in scene.objects if o.label])
         norm = replace(norm, notes=tuple(tidied) + norm.notes)

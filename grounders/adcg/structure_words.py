@@ -232,6 +232,47 @@ def shapes(text: str) -> str:
     return text
 
 
+# "the blue ones are all squished together, get the middle one", "legos are pushed up in a line - the left
+# one": how some things stand, said of them, then which of them to take (the look of a hand-laid clump).
+_LOOK = (r"(?:touching|touch|squished|squashed|squeezed|pushed|packed|jammed|crammed|bunched|shoved|butted|"
+         r"lined|lying|sitting|standing|set|placed|laid|put|huddled|clustered|close|next)")
+_PLURAL_STATEMENT = re.compile(
+    rf"^(?:(?:so|ok|okay|well|now)\s+)?(?:(?:the|those|these|all\s+the)\s+)?((?:(?:{_WORDS(lx.COLOR_WORDS)}|{_WORDS(lx.SIZE_WORDS)}|"
+    rf"two|three|four|five|2|3|4|5)\s+){{0,3}})({_WORDS({w for w in lx.PLURAL_NOUNS if w not in lx.CONTAINER_WORDS})})"
+    rf"((?:\s+(?:in|of|on|at)\s+(?:the|that|this)\s+(?:[\w-]+\s+){{0,2}}?(?:{_CONTAINER}))?)"
+    rf"\s+(?:are|'re|r|were|sit|stand|lie)\b(?:\s+(?:all|kind\s+of|kinda|sort\s+of|really|just|pretty\s+much))*"
+    rf"\s+{_LOOK}\b(.*)$")
+_IN_A_LINE = re.compile(r"\bin\s+(?:a|one)\s+(line|row|column)\b")
+_ONE_IN_MIDDLE = re.compile(r"\bthe\s+(one|block|cube)\s+(?:(?:that\s+is\s+|that's\s+)?(?:squeezed|squished|stuck|sitting|sat|"
+                            r"caught|jammed|wedged)\s+)?in\s+the\s+(?:very\s+)?middle\b(?!\s+of\b)")
+_ONE_ON_SIDE = re.compile(r"\bthe\s+(one|block|cube)\s+(?:on|at|to)\s+(?:the\s+|my\s+)?(left|right)(?:\s+end|\s+side)?\b(?!\s+of\b)")
+_PICK_WORD = re.compile(r"\b(?:one|1|block|cube|box)\b")
+
+
+def _plural_statement(parts: list[str]) -> str | None:
+    """'the blue ones are all squished together , get the middle one' -> 'get the middle one of the blue
+    ones'; 'legos are squished in a line , middle one' -> 'the middle one in the row of legos'. None when
+    the first part says nothing of that shape or the last names no member."""
+    m = _PLURAL_STATEMENT.match(parts[0])
+    if m is None or _CONTAINER_RE.search(m[2]) or not _PICK_WORD.search(parts[-1]):
+        return None
+    pick = _ONE_ON_SIDE.sub(r"the \2 \1", _ONE_IN_MIDDLE.sub(lambda b: f"the middle {b[1]}", " , ".join(parts[1:])))
+    pick = pick if re.match(r"^(?:\w+\s+)?(?:the|that|this)\b", pick) or pick.split()[0] in lx.ACTION_WORDS \
+        else f"the {pick}"
+    things = f"{m[1]}{m[2]}{m[3]}".strip()
+    line = _IN_A_LINE.search(m[4])
+    if line and not m[3]:
+        return f"{pick} in the {line[1]} of {things}"
+    return f"{pick} of the {things}"
+
+
+def said_of(text: str) -> str:
+    """How some things stand, then which of them to take, as one description (`_plural_statement`);
+    read before framing.py, which would join the two clauses; otherwise unchanged."""
+    parts = [p for p in _SEPARATOR.split(text.strip()) if p]
+    return (_plural_statement(parts) or text) if len(parts) >= 2 else text
+
+
 def statement(text: str) -> str:
     """A sentence about a structure followed by what to take from it, as one description
     ('the red stack, 2nd block from bottom'; 'get the one in the middle of the blue line')."""
@@ -243,6 +284,9 @@ def statement(text: str) -> str:
         parts = [go[1], go[2]]
     if len(parts) < 2:
         return text
+    said_of = _plural_statement(parts)
+    if said_of is not None:
+        return said_of
     picked = _one_of_few(parts)
     if picked is not None:
         return picked
