@@ -414,7 +414,7 @@ _BARE_MEMBER = re.compile(rf"^(?:the\s+)?({_WORDS(_END_SIDE.values())}|middle|fi
 
 # "the one nearest me in the row": the member nearest the person, not the one near "me in the row"
 _NEAREST_ME_IN = re.compile(
-    rf"\bthe\s+((?:[\w-]+\s+){{0,2}}?(?:{_KIND}))\s+(nearest|closest|farthest|furthest)\s+(?:to\s+|from\s+)?me\s+"
+    rf"(?:\bthe\s+|^)((?:(?:{_WORDS(set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS))})\s+){{0,2}}(?:{_KIND}))\s+(nearest|closest|farthest|furthest)\s+(?:to\s+|from\s+)?me\s+"
     rf"(?=(?:in|of|from|on)\s+(?:{_DET}\s+)?(?:[\w-]+\s+){{0,3}}?(?:{_CONTAINER})\b)")
 
 

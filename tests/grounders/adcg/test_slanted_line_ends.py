@@ -46,6 +46,8 @@ def adcg():
     ("lift the one nearest me in the skewed row", 1),
     ("the near end of the row of green blocks", 1),
     ("the closest block of the slanting green line", 1),
+    ("green row, one closest to me", 1),
+    ("take the green block farthest from me in the row", 5),
 ])
 def test_the_end_of_a_slanted_row(adcg, user, text, want):
     g = adcg.ground(text, table(user))
