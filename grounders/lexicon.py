@@ -220,7 +220,9 @@ INFORMAL_WORDS = {"w": "with", "k": "ok", "lil": "little", "ta": "thanks", "n": 
                   "gimme": "give me", "lemme": "let me", "u": "you", "ur": "your", "da": "the", "teh": "the",
                   "isnt": "is not", "isn't": "is not", "aint": "is not", "arent": "are not", "aren't": "are not",
                   "dont": "do not", "don't": "do not", "thats": "that is", "that's": "that is",
-                  "whats": "what is", "wanna": "want to", "gotta": "have to", "pls": "please", "plz": "please"}
+                  "whats": "what is", "wanna": "want to", "gotta": "have to", "pls": "please", "plz": "please",
+                  # a technician's shorthand for structures ("top blk of the 3-stack", "yellow col, middle")
+                  "blk": "block", "blks": "blocks", "col": "column", "cols": "columns", "diag": "diagonal"}
 # Common English words that are not typos of a lexicon word one edit away ("bit" is not "big",
 # "let" not "left"): the typo corrector leaves them alone.
 NOT_TYPOS = frozenset(
