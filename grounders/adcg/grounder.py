@@ -22,6 +22,7 @@ from grounders.adcg import (
     checks,
     counting,
     destinations,
+    diagonals,
     exclusions,
     framing,
     lead,
@@ -160,6 +161,12 @@ class AdcgGrounder:
             outside = frozenset(o.id for o in scene.objects if o.id not in paired.pair)
             g = self._core(paired.member_text(text), scene, start, notes + [paired.note], exclude=outside)
             return g if paired.rest is not None else pair_units.as_pair(g, paired)
+        diagonal = diagonals.split(text, scene)  # "the far end of the diagonal"
+        if diagonal is not None:
+            outside = frozenset(o.id for o in scene.objects if o.id not in diagonal.members)
+            g = self._core(diagonal.rest or pair_units.whole_text(text), scene, start, notes + [diagonal.note],
+                           exclude=outside)
+            return g if diagonal.rest is not None else pair_units.as_members(g, diagonal.members)
         neg = negation.split(text)
         if neg is not None:
             return self._negated(neg, scene, start, notes)

@@ -143,12 +143,22 @@ def _verb(text: str) -> str:
     return next((w for w in text.split() if w in lx.ACTION_WORDS), "")
 
 
-def as_pair(g: Grounding, said: PairSaid) -> Grounding:
-    """ADCG's reading of "the two blocks" inside the pair, answered as the pair itself (both members,
-    their share of the probability mass), keeping its action and notes."""
-    mass = sum(g.probabilities.get(i, 0.0) for i in said.pair) or 1.0
-    return replace(g, referents=tuple(sorted(said.pair)), probabilities={i: mass / 2 for i in said.pair},
+def as_members(g: Grounding, members: tuple[int, ...]) -> Grounding:
+    """ADCG's reading of "the blocks" inside a pair or a line, answered as all its members (their share
+    of the probability mass), keeping its action and notes."""
+    mass = sum(g.probabilities.get(i, 0.0) for i in members) or 1.0
+    return replace(g, referents=tuple(sorted(members)), probabilities={i: mass / len(members) for i in members},
                    ambiguous=False, reason=None)
+
+
+def as_pair(g: Grounding, said: PairSaid) -> Grounding:
+    """The pair itself, from ADCG's reading of "the two blocks" inside it."""
+    return as_members(g, said.pair)
+
+
+def whole_text(text: str) -> str:
+    """What ADCG grounds for a named pair or line itself: the command's verb and "the blocks"."""
+    return f"{_verb(text)} the two blocks".strip()
 
 
 def names_pair(text: str) -> bool:
@@ -183,4 +193,4 @@ def split(text: str, scene: Scene) -> PairSaid | None:
     return None
 
 
-__all__ = ["PairSaid", "as_pair", "names_pair", "scene_pairs", "split"]
+__all__ = ["PairSaid", "as_members", "as_pair", "whole_text", "names_pair", "scene_pairs", "split"]
