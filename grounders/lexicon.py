@@ -234,6 +234,7 @@ NOT_TYPOS = frozenset(
     "could shall may might must ever even every very much many more most less least few lots some "
     "one ones done gone none bone cone tone zone lone line lime fine five fire hire wire lift gift "
     "sort sorts part parts side sides edge edges corner corners spot spots space spaces step steps "
+    "bend bends leg legs arm arms elbow "
     "mind kind find bind wind slide slides shift push pull nudge drag same else also both "
     "alone loner own itself odd".split())
 # Negation: what follows these names the objects NOT meant (grounders/adcg/negation.py), longest first.

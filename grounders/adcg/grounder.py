@@ -23,6 +23,7 @@ from grounders.adcg import (
     counting,
     destinations,
     diagonals,
+    ell_words,
     exclusions,
     framing,
     lead,
@@ -161,6 +162,11 @@ class AdcgGrounder:
             outside = frozenset(o.id for o in scene.objects if o.id not in paired.pair)
             g = self._core(paired.member_text(text), scene, start, notes + [paired.note], exclude=outside)
             return g if paired.rest is not None else pair_units.as_pair(g, paired)
+        ell = ell_words.split(text, scene)  # "the corner block of the L", "the L's short arm, the end block"
+        if ell is not None:
+            outside = frozenset(o.id for o in scene.objects if o.id not in ell.members)
+            g = self._core(ell.rest or pair_units.whole_text(text), scene, start, notes + [ell.note], exclude=outside)
+            return g if ell.rest is not None else pair_units.as_members(g, ell.members)
         diagonal = diagonals.split(text, scene)  # "the far end of the diagonal"
         if diagonal is not None:
             outside = frozenset(o.id for o in scene.objects if o.id not in diagonal.members)

@@ -93,6 +93,7 @@ class Geometry:
         self.ground_mask = sum(self.bit[i] for i in self.ids if self.on_table[i])
         # Neighbour bitmasks per container type: who could stand next to whom in one container.
         self.links = _link_masks(self)
+        self.corners: list[tuple[int, tuple[int, ...], tuple[int, ...]]] = []  # (corner, row, column) of each L
         _cut_corners(self)
         self._sizes: dict[str, list[int]] | None = None
         self._bands: dict[str, list[tuple[int, ...]]] = {}
@@ -306,6 +307,7 @@ def _cut_corners(geo: Geometry) -> None:
     in its neighbour's end block. It belongs to the line whose colour it shares (each line one colour),
     else the one it lines up with better (CORNER_OFF_LEAD), else the one whose spacing its gap keeps
     (CORNER_SPACING_LEAD); otherwise to both. Cuts that one link in `geo.links`."""
+    geo.corners = []
     ground = [i for i in geo.ids if geo.on_table[i] and not geo.links["tower"][i]]
     if len(ground) < 5:
         return
@@ -318,6 +320,7 @@ def _cut_corners(geo: Geometry) -> None:
                 c_run = col[1:] if col[0] == corner else col[-2::-1]
                 if _grid_corner(geo, corner, r_run[0], c_run[0]):
                     continue
+                geo.corners.append((corner, row, col))
                 owner = _corner_owner(geo, corner, r_run, c_run)
                 if owner is None:
                     continue

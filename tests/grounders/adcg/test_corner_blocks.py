@@ -90,3 +90,22 @@ def test_a_corner_member_named_by_its_line(adcg, user, how, text, want):
     g = adcg.ground(text, ell(user, how))
     assert g.referents == (want,), (text, user, how, g.referents, g.reason, g.notes)
     assert not g.ambiguous
+
+
+@pytest.mark.parametrize("user", USERS)
+@pytest.mark.parametrize("how", ["colour", "spacing"])
+@pytest.mark.parametrize("text, want", [
+    ("the corner block of the L", 5),
+    ("pick up the block where the row and the column meet", 5),
+    ("grab the L's corner", 5),
+    ("the blocks make an L shape; take the one in the bend of the L", 5),
+    ("the one at the elbow of the L please", 5),
+    ("the long arm of the L, the leftmost block", 1),
+    ("from the L's short leg, the end block", 8),
+    ("the short side of the L, the end", 8),
+    ("in the longer part of the L take the second block from the left", 2),
+])
+def test_the_l_shape_named(adcg, user, how, text, want):
+    g = adcg.ground(text, ell(user, how))
+    assert g.referents == (want,), (text, user, how, g.referents, g.reason, g.notes)
+    assert not g.ambiguous
