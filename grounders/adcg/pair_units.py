@@ -21,11 +21,11 @@ import re
 from dataclasses import dataclass, replace
 
 from grounders import lexicon as lx
-from grounders.base import Grounding
 from grounders.adcg.symbols import Geometry, _components, adcg_containers, line_fit, pair_units
+from grounders.base import Grounding
 from world import space
-from world.space import LINE_PAIR_GAP
 from world.scene import Scene
+from world.space import LINE_PAIR_GAP
 
 _SIDE = {"left": "left", "leftmost": "left", "left-hand": "left", "lefthand": "left",
          "right": "right", "rightmost": "right", "right-hand": "right", "righthand": "right",
