@@ -21,7 +21,7 @@ import re
 from dataclasses import dataclass, replace
 
 from grounders import lexicon as lx
-from grounders.adcg.symbols import Geometry, _components, adcg_containers, line_fit, pair_units
+from grounders.adcg.symbols import Geometry, adcg_containers, line_fit, linked_components, pair_units
 from grounders.base import Grounding
 from world import space
 from world.scene import Scene
@@ -83,7 +83,7 @@ def scene_pairs(scene: Scene, within: str | None = None) -> list[tuple[int, int]
         for pair in units:
             found.setdefault(frozenset(pair), tuple(pair))
     ground = [i for i in geo.ids if geo.on_table[i] and not geo.links["tower"][i]]
-    for comp in _components(geo, "group", ground) if within is None else ():
+    for comp in linked_components(geo, "group", ground) if within is None else ():
         if len(comp) == 2:
             found.setdefault(frozenset(comp), (comp[0], comp[1]))
     return list(found.values())

@@ -392,6 +392,11 @@ def _components(geo: Geometry, ctype: str, ids: Sequence[int]) -> list[list[int]
     return out
 
 
+def linked_components(geo: Geometry, ctype: str, ids: Sequence[int]) -> list[list[int]]:
+    """The chains of two or more of `ids` that the type's links join (what a container is built from)."""
+    return _components(geo, ctype, ids)
+
+
 def adcg_containers(seed: Sequence[int], geo: Geometry, number: int | None = None,
                     whole: bool = False) -> list[Container]:
     """The reduced abstract space of eq. 5: containers built only from the seed objects.
@@ -534,5 +539,5 @@ def recorded_containers(scene: Scene) -> list[Container]:
             if len(ids) >= 2]
 
 
-__all__ = ["regular", "line_fit", "pair_units", "CONTAINER_TYPES", "DIRECTIONS", "FRAMES", "ACTIONS", "Container", "Geometry", "adcg_containers", "spread_lines",
+__all__ = ["regular", "line_fit", "pair_units", "linked_components", "CONTAINER_TYPES", "DIRECTIONS", "FRAMES", "ACTIONS", "Container", "Geometry", "adcg_containers", "spread_lines",
            "dcg_subsets", "dcg_space_size", "recorded_containers"]
