@@ -70,7 +70,7 @@ def lines(scene: Scene) -> list[tuple[int, ...]]:
                 chain.append(nxt)
             while (prev := _next(uv, chain[0], -step, dist, chain)) is not None:
                 chain.insert(0, prev)
-            if len(chain) >= 3:
+            if len(chain) >= 3 and len({geo.obj[i].kind for i in chain}) == 1:  # a line laid of one kind of thing
                 found.add(frozenset(chain))
     maximal = [s for s in found if not any(s < t for t in found)]
     return [geo.order("row", tuple(s)) for s in maximal]
@@ -104,6 +104,24 @@ def _rest(text: str, span: tuple[int, int], whole_clause: bool) -> str | None:
     return _BARE_SUPERLATIVE.sub(r"the \1 one ", " ".join(words))
 
 
+SKEWED_LINE = 8.0  # degrees off its axis: a row or column this slanted is what "the slanted row" names
+
+
+def _skewed_line(scene: Scene) -> bool:
+    """Whether the scene has a row or column of three or more a person would name (Geometry.well_formed)
+    that runs SKEWED_LINE or more off its axis: then "the slanted line" is that one."""
+    geo = Geometry(scene)
+    for t in ("row", "column"):
+        for c in geo.well_formed(t):
+            if len(c.members) < 3:
+                continue
+            a, b = np.array(geo.user[c.members[0]]), np.array(geo.user[c.members[-1]])
+            along, across = (abs(b - a)[0], abs(b - a)[1]) if t == "row" else (abs(b - a)[1], abs(b - a)[0])
+            if math.degrees(math.atan2(across, along)) >= SKEWED_LINE:
+                return True
+    return False
+
+
 def split(text: str, scene: Scene) -> DiagonalSaid | None:
     """The diagonal line `text` names and the words left for its member, or None (read it plainly)."""
     if any(lx.ACTION_WORDS.get(w) == "place" for w in text.split()):
@@ -112,6 +130,8 @@ def split(text: str, scene: Scene) -> DiagonalSaid | None:
     corner = _CORNER_TO_CORNER.search(text)
     if m is None and corner is None:
         return None
+    if m is not None and "diagonal" not in m[0] and "staircase" not in m[0] and _skewed_line(scene):
+        return None  # "the slanted row" where a row stands skewed: that row (a row may slant up to 32 degrees)
     found = lines(scene)
     colour = (m["colour"] or m["colour2"]) if m else None
     if colour is None and corner is not None:

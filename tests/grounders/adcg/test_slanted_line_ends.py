@@ -53,3 +53,16 @@ def test_the_end_of_a_slanted_row(adcg, user, text, want):
     g = adcg.ground(text, table(user))
     assert g.referents == (want,), (text, user, g.referents, g.reason, g.notes)
     assert not g.ambiguous
+
+
+@pytest.mark.parametrize("user", USERS)
+@pytest.mark.parametrize("text, want", [
+    ("in the slanted row, the third one from my left", 3),
+    ("the slanting line, second block from the left", 2),
+])
+def test_the_slanted_row_is_no_diagonal(adcg, user, text, want):
+    from grounders.adcg.diagonals import split
+
+    assert split(text, table(user)) is None
+    g = adcg.ground(text, table(user))
+    assert g.referents == (want,), (text, user, g.referents, g.reason, g.notes)
