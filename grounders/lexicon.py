@@ -238,7 +238,7 @@ ABBREVIATIONS = {"blks": "blocks",
                  "rt": "right", "rgt": "right", "frnt": "front", "bck": "back",
                  "nxt": "next", "btwn": "between", "betw": "between", "thru": "through",
                  "sm": "small", "sml": "small", "med": "medium", "lg": "large", "lrg": "large",
-                 "non": "not", "tippy": "very", "tippity": "very"}
+                 "diag": "diagonal", "non": "not", "tippy": "very", "tippity": "very"}
 # Common English words that are not typos of a lexicon word one edit away ("bit" is not "big",
 # "let" not "left"): the typo corrector leaves them alone.
 NOT_TYPOS = frozenset(
@@ -250,6 +250,7 @@ NOT_TYPOS = frozenset(
     "could shall may might must ever even every very much many more most less least few lots some "
     "one ones done gone none bone cone tone zone lone line lime fine five fire hire wire lift gift "
     "sort sorts part parts side sides edge edges corner corners spot spots space spaces step steps "
+    "bend bends leg legs arm arms elbow "
     "mind kind find bind wind slide slides shift push pull nudge drag same else also both "
     "alone loner own itself odd".split())
 # Negation: what follows these names the objects NOT meant (grounders/adcg/negation.py), longest first.

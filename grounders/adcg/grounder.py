@@ -23,11 +23,14 @@ from grounders.adcg import (
     checks,
     counting,
     destinations,
+    diagonals,
+    ell_words,
     exclusions,
     framing,
     lead,
     moves,
     negation,
+    pair_units,
     pair_words,
     redundant,
     shorthand,
@@ -112,7 +115,7 @@ class AdcgGrounder:
         text = text if isinstance(text, str) else ("" if text is None else str(text))
         label_words = {w for o in scene.objects if o.label for w in o.label.lower().split()}
         said, short = abbreviations.line(shorthand.arrow(text).lower(), label_words, self._known)  # "middle blk"
-        said = structure_first(structure_words.statement(partitive(framing.reframe(partitive(stance(pair_words.restate(said))[0])))))
+        said = structure_first(structure_words.statement(partitive(framing.reframe(partitive(structure_words.said_of(stance(pair_words.restate(said))[0]))))))
         said, tidied = tidy_move(said)  # a move's remarks ("by behind I mean ...") before fillers are dropped
         tidied = short + list(tidied)
         norm = normalize(said, self._known, [o.label for o in scene.objects if o.label])
@@ -158,6 +161,22 @@ class AdcgGrounder:
             g = self._core(text, scene, start, notes)
             return replace(g, ambiguous=True, confidence=0.0,
                            reason="I can't read 'not' in the place to put it yet; name that place another way")
+        paired = pair_units.split(text, scene)  # "the right block of the left pair"
+        if paired is not None:
+            outside = frozenset(o.id for o in scene.objects if o.id not in paired.pair)
+            g = self._core(paired.member_text(text), scene, start, notes + [paired.note], exclude=outside)
+            return g if paired.rest is not None else pair_units.as_pair(g, paired)
+        ell = ell_words.split(text, scene)  # "the corner block of the L", "the L's short arm, the end block"
+        if ell is not None:
+            outside = frozenset(o.id for o in scene.objects if o.id not in ell.members)
+            g = self._core(ell.rest or pair_units.whole_text(text), scene, start, notes + [ell.note], exclude=outside)
+            return g if ell.rest is not None else pair_units.as_members(g, ell.members)
+        diagonal = diagonals.split(text, scene)  # "the far end of the diagonal"
+        if diagonal is not None:
+            outside = frozenset(o.id for o in scene.objects if o.id not in diagonal.members)
+            g = self._core(diagonal.rest or pair_units.whole_text(text), scene, start, notes + [diagonal.note],
+                           exclude=outside)
+            return g if diagonal.rest is not None else pair_units.as_members(g, diagonal.members)
         neg = negation.split(text)
         if neg is not None:
             return self._negated(neg, scene, start, notes)

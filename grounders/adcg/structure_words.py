@@ -87,9 +87,16 @@ def _apposition(text: str) -> str:
     return _APPOSITION.sub(lambda m: f"{m[1]} of {m[2]}", _HAND.sub(r"\1", text))
 
 
+_VERB_FIRST = re.compile(rf"^((?:please\s+)?(?:{_WORDS({w for w in lx.ACTION_WORDS if '_' not in w})}))\s+(?=the\s+)")
+
+
 def _member_first(text: str) -> str:
     """'short row left end' -> 'the left end in the short row' (only when the rest names no structure
     and no action: 'tower of three' or 'row then ...' stay as they are)."""
+    verb = _VERB_FIRST.match(text)  # "take the row's far end": the verb, then the same reading
+    if verb is not None and _LEADING.match(text[verb.end():]) and "'s" in text[verb.end():].split()[1]:
+        rest = _member_first(text[verb.end():])
+        return text if rest == text[verb.end():] else f"{verb[1]} {rest}"
     m = _LEADING.match(text)
     if m is None:
         return text
@@ -225,6 +232,47 @@ def shapes(text: str) -> str:
     return text
 
 
+# "the blue ones are all squished together, get the middle one", "legos are pushed up in a line - the left
+# one": how some things stand, said of them, then which of them to take (the look of a hand-laid clump).
+_LOOK = (r"(?:touching|touch|squished|squashed|squeezed|pushed|packed|jammed|crammed|bunched|shoved|butted|"
+         r"lined|lying|sitting|standing|set|placed|laid|put|huddled|clustered|close|next)")
+_PLURAL_STATEMENT = re.compile(
+    rf"^(?:(?:so|ok|okay|well|now)\s+)?(?:(?:the|those|these|all\s+the)\s+)?((?:(?:{_WORDS(lx.COLOR_WORDS)}|{_WORDS(lx.SIZE_WORDS)}|"
+    rf"two|three|four|five|2|3|4|5)\s+){{0,3}})({_WORDS({w for w in lx.PLURAL_NOUNS if w not in lx.CONTAINER_WORDS})})"
+    rf"((?:\s+(?:in|of|on|at)\s+(?:the|that|this)\s+(?:[\w-]+\s+){{0,2}}?(?:{_CONTAINER}))?)"
+    rf"\s+(?:are|'re|r|were|sit|stand|lie)\b(?:\s+(?:all|kind\s+of|kinda|sort\s+of|really|just|pretty\s+much))*"
+    rf"\s+{_LOOK}\b(.*)$")
+_IN_A_LINE = re.compile(r"\bin\s+(?:a|one)\s+(line|row|column)\b")
+_ONE_IN_MIDDLE = re.compile(r"\bthe\s+(one|block|cube)\s+(?:(?:that\s+is\s+|that's\s+)?(?:squeezed|squished|stuck|sitting|sat|"
+                            r"caught|jammed|wedged)\s+)?in\s+the\s+(?:very\s+)?middle\b(?!\s+of\b)")
+_ONE_ON_SIDE = re.compile(r"\bthe\s+(one|block|cube)\s+(?:on|at|to)\s+(?:the\s+|my\s+)?(left|right)(?:\s+end|\s+side)?\b(?!\s+of\b)")
+_PICK_WORD = re.compile(r"\b(?:one|1|block|cube|box)\b")
+
+
+def _plural_statement(parts: list[str]) -> str | None:
+    """'the blue ones are all squished together , get the middle one' -> 'get the middle one of the blue
+    ones'; 'legos are squished in a line , middle one' -> 'the middle one in the row of legos'. None when
+    the first part says nothing of that shape or the last names no member."""
+    m = _PLURAL_STATEMENT.match(parts[0])
+    if m is None or _CONTAINER_RE.search(m[2]) or not _PICK_WORD.search(parts[-1]):
+        return None
+    pick = _ONE_ON_SIDE.sub(r"the \2 \1", _ONE_IN_MIDDLE.sub(lambda b: f"the middle {b[1]}", " , ".join(parts[1:])))
+    pick = pick if re.match(r"^(?:\w+\s+)?(?:the|that|this)\b", pick) or pick.split()[0] in lx.ACTION_WORDS \
+        else f"the {pick}"
+    things = f"{m[1]}{m[2]}{m[3]}".strip()
+    line = _IN_A_LINE.search(m[4])
+    if line and not m[3]:
+        return f"{pick} in the {line[1]} of {things}"
+    return f"{pick} of the {things}"
+
+
+def said_of(text: str) -> str:
+    """How some things stand, then which of them to take, as one description (`_plural_statement`);
+    read before framing.py, which would join the two clauses; otherwise unchanged."""
+    parts = [p for p in _SEPARATOR.split(text.strip()) if p]
+    return (_plural_statement(parts) or text) if len(parts) >= 2 else text
+
+
 def statement(text: str) -> str:
     """A sentence about a structure followed by what to take from it, as one description
     ('the red stack, 2nd block from bottom'; 'get the one in the middle of the blue line')."""
@@ -236,6 +284,9 @@ def statement(text: str) -> str:
         parts = [go[1], go[2]]
     if len(parts) < 2:
         return text
+    said_of = _plural_statement(parts)
+    if said_of is not None:
+        return said_of
     picked = _one_of_few(parts)
     if picked is not None:
         return picked
@@ -349,6 +400,7 @@ def plain(text: str) -> str:
     text = _SPACING_BEFORE.sub(lambda m: f"{_spacing(m[2])} {m[1]} of ", text)
     text = _SPACED_OUT.sub("spread", text)
     text = _PART.sub(_part, text)
+    text = _NEAREST_ME_IN.sub(r"the \2 \1 ", text)
     text = _BARE_MEMBER.sub(lambda m: f"the {m[1]} one {m[2]} the ", text)
     if not any(lx.ACTION_WORDS.get(w) == "place" for w in text.split()):
         text = _ON_TOP.sub(lambda m: f"the top {m[1]} of ", text)
@@ -358,6 +410,12 @@ def plain(text: str) -> str:
 # "rightmost in shorter row" (what structure_first makes of "shorter row, rightmost"): the member needs a noun
 _BARE_MEMBER = re.compile(rf"^(?:the\s+)?({_WORDS(_END_SIDE.values())}|middle|first|last|second|third|2nd|3rd)\s+"
                           rf"(in|of|on)\s+(?:the\s+)?(?=(?:[\w-]+\s+){{0,4}}?(?:{_CONTAINER})\b)")
+
+
+# "the one nearest me in the row": the member nearest the person, not the one near "me in the row"
+_NEAREST_ME_IN = re.compile(
+    rf"(?:\bthe\s+|^)((?:(?:{_WORDS(set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS))})\s+){{0,2}}(?:{_KIND}))\s+(nearest|closest|farthest|furthest)\s+(?:to\s+|from\s+)?me\s+"
+    rf"(?=(?:in|of|from|on)\s+(?:{_DET}\s+)?(?:[\w-]+\s+){{0,3}}?(?:{_CONTAINER})\b)")
 
 
 def _spacing(said: str) -> str:
