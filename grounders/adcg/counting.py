@@ -132,9 +132,54 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
 ]
 
 
+# "the block after the blue one", "the one just before the white one", "the cube following the red one":
+# the neighbour on the side the counting runs toward (after) or comes from (before)
+_SEQUENCE = re.compile(rf"\bthe ({_MODS})({_NOUN}) (?:(?:that|which) (?:comes?|is|sits?|stands?) |coming |sitting )?"
+                       r"(?:just |right |immediately |directly |straight )?(?:next )?(after|before|following|preceding)"
+                       rf" the ({_MODS})({_NOUN})\b")
+# the end counted from, as the rules above leave it ("from the left", "from the near end", "from the top")
+_COUNTED_FROM = re.compile(r"\bfrom (?:the |my |your )?(left|right|near|front|far|back|top|bottom)\b")
+# the side "after" lies on, counted from each end: away from that end
+_AFTER_FROM = {"left": "right of", "right": "left of", "near": "behind", "front": "behind", "far": "in front of",
+               "back": "in front of"}
+_OPPOSITE = {"right of": "left of", "left of": "right of", "behind": "in front of", "in front of": "behind",
+             "on": "under", "under": "on"}
+
+
+def _after_side(text: str) -> str:
+    """The relation that "after" means in `text`: away from the end it counts from; else in the
+    order people count a structure (a row left to right, a column from the near end, a tower up)."""
+    words = set(text.split())
+    tower = any(lx.CONTAINER_WORDS.get(w) == "tower" for w in words)
+    said = _COUNTED_FROM.findall(text)
+    if said:
+        end = said[-1]
+        if end in ("top", "bottom"):
+            return ("under" if end == "top" else "on") if tower else ("in front of" if end == "top" else "behind")
+        return _AFTER_FROM[end]
+    if tower:
+        return "on"
+    return "behind" if any(lx.CONTAINER_WORDS.get(w) == "column" for w in words) else "right of"
+
+
+def _sequence(text: str) -> tuple[str, list[str]]:
+    """'the block after the blue one' -> 'the block right of the blue one' (see _after_side)."""
+    m = _SEQUENCE.search(text)
+    if m is None:
+        return text, []
+    side = _after_side(text)
+    side = side if m[3] in ("after", "following") else _OPPOSITE[side]
+    said = f"the {m[1]}{m[2]} {side} the {m[4]}{m[5]}"
+    text = text[:m.start()] + said + text[m.end():]
+    # the end counted from has said which way "after" runs; the grammar has no use for it beside a neighbour
+    return _COUNTED_FROM.sub("", text).replace(" ,", ","), ["the one after another"]
+
+
 def rewrite(text: str) -> tuple[str, list[str]]:
     """(text in the forms the grammar reads, a note per kind of rewrite applied)."""
     text, fired = rewrite_rules.apply(_RULES, text)
+    text, seq = _sequence(text)
+    fired += seq
     return text, ([f"read counting words ({', '.join(fired)}) as: {text!r}"] if fired else [])
 
 

@@ -55,6 +55,8 @@ _CHANT = re.compile(rf"[:,]?\s*\b(?:one|1){_SEP}(?:two|2)\b(?:{_SEP}(?:three|3)\
 # "count up the tower from the table": from its bottom
 _COUNT_UP = re.compile(rf"\bcount(?:ing)?\s+up(?:\s+(?:the|that)\s+(?:\w+\s+)?(?:{_CONTAINER}))?\s+from\s+the\s+"
                        r"(?:table|bottom|ground)\b")
+# "the block after the yellow one": a neighbour in the counting order, which the end counted from says (counting.py)
+_SEQUENCE = r"after|before|following|preceding"
 _POLITE = re.compile(r"[\s,]+(?:pls|please|plz|thanks|thank you|thx|ty|cheers)[\s.!]*$")
 
 
@@ -148,10 +150,11 @@ def _counting(parts: list[str]) -> list[str]:
             else:
                 carry = origin
             continue
-        if carry and re.search(rf"\b(?:{_ORD}|next to last|penultimate)\b", part):
+        if carry and re.search(rf"\b(?:{_ORD}|next to last|penultimate|{_SEQUENCE})\b", part):
             part, carry = _insert_origin(part, carry), None
         out.append(part)
-    counted = [k for k, p in enumerate(out) if re.search(rf"\b(?:{_ORD}|last|next to last|next-to-last|penultimate)\b", p)]
+    counted = [k for k, p in enumerate(out)
+               if re.search(rf"\b(?:{_ORD}|last|next to last|next-to-last|penultimate|{_SEQUENCE})\b", p)]
     if carry and counted:  # "the last one of the short row, if you count from my right": said after its count
         out[counted[-1]] = _insert_origin(out[counted[-1]], carry)
     return out
