@@ -24,6 +24,7 @@ from grounders.adcg import (
     destinations,
     exclusions,
     framing,
+    landmark_ends,
     lead,
     moves,
     negation,
@@ -147,6 +148,9 @@ class AdcgGrounder:
         notes = notes + list(marked.notes) + list(tidied)
         # people's counting and board words in the grammar's forms, before "but" ("the last but two") reads as an exception
         plain = text  # a move's destination words are moves.py's ("in the back right corner"), before these rewrites
+        ends = landmark_ends.split(text)
+        if ends is not None and (g := self._landmark_end(ends, scene, start, notes)) is not None:
+            return g
         text, read = counting.rewrite(text)
         text, board_read = board.rewrite(text)
         notes += read + board_read
@@ -162,6 +166,13 @@ class AdcgGrounder:
             return self._under(under, scene, start, notes)
         g = self._moved(plain, scene, start, notes) or self._core(text, scene, start, notes)
         return self._shared_colour(g, text, scene, start, notes)
+
+    def _landmark_end(self, ends: landmark_ends.Split, scene: Scene, start: float, notes: list[str]) -> Grounding | None:
+        """Counted from the end a landmark names ("second from the teddy end"); None when the landmark is not one object."""
+        lm = self._core(ends.landmark, scene, start, [])
+        if len(lm.referents) != 1 or lm.ambiguous:
+            return None
+        return landmark_ends.choose(ends, lambda t: self._read(t, scene, start, notes), lm.referents[0], scene)
 
     def _shared_colour(self, g: Grounding, text: str, scene: Scene, start: float, notes: list[str]) -> Grounding:
         """An ambiguous count said with a colour every member shares (grounders/adcg/redundant.py):
