@@ -189,6 +189,9 @@ FILLER_PHRASES = [
     ("mate",), ("buddy",), ("pal",), ("dude",), ("bro",), ("haha",), ("asap",), ("rn",), ("kk",),
     ("can", "i", "get"), ("can", "i", "have"), ("could", "i", "get"), ("could", "i", "have"), ("may", "i", "have"),
     ("i'd", "like"), ("i", "would", "like"), ("i", "want"), ("i", "need"), ("let", "me", "have"),
+    # "any mug is fine", "either would do": any will do, which "any" / "either" already say
+    ("is", "fine"), ("would", "be", "fine"), ("will", "be", "fine"), ("is", "ok"), ("is", "okay"), ("would", "do"),
+    ("will", "do"), ("is", "good"), ("is", "alright"),
 ]
 # Discourse openers, dropped only at the start ("so grab the cube", "well, the red one"); elsewhere
 # they may carry meaning ("so it sits on ...", "well away from").
@@ -239,7 +242,7 @@ EXCEPT_PHRASES = ("but not", "except for", "other than", "apart from", "and not"
                   "besides", "not")
 # Words that negate part of a description; the router sends them to ADCG, whose negation reading
 # removes the excluded objects (the neural grounder's captions have no "not"). "but one" is an ordinal.
-NEGATION_WORDS = frozenset({"not", "except", "excluding", "neither", "nor", "besides", "but"})
+NEGATION_WORDS = frozenset({"not", "except", "excluding", "neither", "nor", "besides", "but", "non"})  # "non-red"
 NEGATION_PHRASES = (("other", "than"), ("apart", "from"), ("rather", "than"))
 # A label is named after these words ("box 6", "block number twelve", "the block labelled A",
 # "the one with the bmw logo"), and may be followed by the others (grounders/labels.py).

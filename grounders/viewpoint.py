@@ -178,8 +178,11 @@ def _its(text: str, np_: str) -> str:
 
 
 _PARTITIVE = re.compile(r"^\s*(?:of|out\s+of|among|amongst|from|between)\s+(?:all\s+)?(?:the|these|those)\s+"
-                        r"(?:(?:two|three|four|five|six|both|several|\d+)\s+)?(?P<np>[a-z ]+?)\s*[,;:\-\u2014]+\s*(?P<cmd>.+)$")
+                        r"(?:(?:two|three|four|five|six|both|several|\d+)\s+)?(?P<np>[a-z' ]+?)\s*[,;:\-\u2014]+\s*(?P<cmd>.+)$")
 _ONE = re.compile(r"\b(?P<det>the|that|this)\s+(?P<mods>(?:[a-z]+\s+){0,2}?)one\b(?!\s+of\b)")
+# "of the blocks that aren't red, the leftmost", "..., the second from the left": a rank with its noun left out
+_BARE_RANK = re.compile(r"\b(?P<det>the)\s+(?P<mods>(?:[a-z]+(?:most|est)|first|second|third|fourth|fifth|last|middle"
+                        r"|\d+(?:st|nd|rd|th)))(?=\s*$|\s+(?:from|on|in|at|to)\b)")
 _SINGULAR = {"boxes": "box", "teddies": "teddy", "legos": "lego", "bricks": "brick"}
 
 
@@ -196,9 +199,12 @@ def partitive(text: str) -> str:
     noun = _SINGULAR.get(words[k], words[k][:-1])
     adjectives, rest = " ".join(words[:k]), " ".join(words[k + 1:])
     cmd = m["cmd"]
-    one = _ONE.search(cmd)
+    one = _ONE.search(cmd) or _BARE_RANK.search(cmd)
     if one is None:
         return cmd if noun in cmd or words[k] in cmd else text
+    if re.match(r"(?:that|which)\b", rest):  # "of the mugs that aren't blue, the one on the right": the clause last
+        said = " ".join(w for w in (one["det"], one["mods"].strip(), adjectives, noun) if w)
+        return f"{cmd[:one.start()]}{said}{cmd[one.end():].rstrip()} {rest}"
     said = " ".join(w for w in (one["det"], one["mods"].strip(), adjectives, noun, rest) if w)
     return cmd[:one.start()] + said + cmd[one.end():]
 

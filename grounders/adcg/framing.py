@@ -32,7 +32,7 @@ _ORD_SAID = "|".join(sorted({w.replace("_", "[ -]") for w in lx.ORDINAL_WORDS if
                             reverse=True))
 _BARE_ORDINAL = re.compile(rf"^(?:just\s+|only\s+)?(?:the\s+)?({_ORD_SAID})(?:\s+(?:one|ones))?$")
 _DASH = re.compile(r"\s*(?:—|–|--|\s-\s)\s*")
-_MARKER = re.compile(r"(?:^|[,;]\s*)(?:(?:no|nope|sorry|wait|oops|actually|rather|or rather|i mean|i meant)"
+_MARKER = re.compile(r"(?:^|[,;]\s*)(?:(?:well|oh|hmm|um|uh)[\s,]+)?(?:(?:no|nope|sorry|wait|oops|actually|rather|or rather|i mean|i meant)"
                      r"(?:[\s,]+|$))+(?![0-9])")
 _COUNTING = re.compile(r"^(?:and\s+)?(?:(?:if|when|as)\s+(?:i|you|we)\s+)?(?:counting|count|counted|starting|start|going|beginning)(?:\s+in)?\s+"
                        r"((?:from|at)\s+.+?)(?:\s+and\s+(.+))?$")
@@ -55,6 +55,9 @@ _CHANT = re.compile(rf"[:,]?\s*\b(?:one|1){_SEP}(?:two|2)\b(?:{_SEP}(?:three|3)\
 # "count up the tower from the table": from its bottom
 _COUNT_UP = re.compile(rf"\bcount(?:ing)?\s+up(?:\s+(?:the|that)\s+(?:\w+\s+)?(?:{_CONTAINER}))?\s+from\s+the\s+"
                        r"(?:table|bottom|ground)\b")
+# a correction that says what is not meant ("not the red one"), then maybe what is ("the green one")
+_NEGATED_FIX = re.compile(r"^(?:but\s+)?not\s+(?P<not>.+?)(?:\s*[,;]\s*(?:(?:but|so|i mean|rather)\s+)?(?P<then>"
+                          r"(?:the|that|this|a|an)\s+.+))?$")
 # "the block after the yellow one": a neighbour in the counting order, which the end counted from says (counting.py)
 _SEQUENCE = r"after|before|following|preceding"
 _POLITE = re.compile(r"[\s,]+(?:pls|please|plz|thanks|thank you|thx|ty|cheers)[\s.!]*$")
@@ -85,6 +88,11 @@ def _correct(text: str) -> str:
     before, said = before.rstrip(" ,"), said.strip(" ,.")
     if not said:
         return before + (", " + rest if rest else "")
+    negated = _NEGATED_FIX.match(said)
+    if negated and negated["then"] and not negated["then"].startswith(("the other", "that other", "another")):
+        said = negated["then"]  # "no, sorry, not the red one, the green one": the green one replaces it
+    elif negated:  # "well, no, actually not the one nearest me; the other blue one": one more exclusion
+        return before + ", " + said + (", " + rest if rest else "")
     if not _has(rf"{_CONTAINER}|{_NOUN}|{_ORD}|left|right|front|back|top|bottom|middle|near|far|end", said):
         return ", ".join(parts)  # "no, I've changed my mind": nothing said in place of anything
     bare = _BARE_ORDINAL.match(said)
@@ -100,6 +108,9 @@ def _correct(text: str) -> str:
         at = _last_match_start(_ORD, before)
     else:
         at = before.rfind(", ") + 2 if ", " in before else 0
+    kind = re.search(rf"\b(?:{'|'.join(sorted(lx.KIND_WORDS, key=len, reverse=True))})\b", before[at:])
+    if kind and re.search(r"\bone\b", said) and not _has("|".join(lx.KIND_WORDS), said):
+        said = re.sub(r"\bone\b", kind[0], said, count=1)  # "the red mug - no, the green one": a green mug
     return before[:at] + said + (", " + rest if rest else "")
 
 

@@ -171,8 +171,31 @@ def exclusion(part: str, head: str) -> Exclusion | None:
     return Exclusion("phrase", part, phrase=phrase)
 
 
+_NOUN_WORDS = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS), key=len, reverse=True))
+_ATTRIBUTE_WORDS = "|".join(sorted(_ATTRIBUTES, key=len, reverse=True))
+# "the leftmost non-red block", "a non blue or green cube": the attributes negated before the noun
+_NON_ATTRIBUTE = re.compile(rf"\bnon[\s-]?((?:{_ATTRIBUTE_WORDS})(?:(?:\s+or\s+|\s+|-)(?:{_ATTRIBUTE_WORDS}))*)"
+                            rf"\s+((?:(?:{_ATTRIBUTE_WORDS})\s+)*(?:{_NOUN_WORDS}))\b")
+# "the red non-block thing", "a non-mug": a kind negated, the rest is "one"
+_NON_KIND = re.compile(rf"\bnon[\s-]?({'|'.join(sorted(lx.KIND_WORDS, key=len, reverse=True))})"
+                       rf"(?:\s+(?:{_NOUN_WORDS}))?\b")
+
+
+def _non(text: str) -> str:
+    """'the leftmost non-red block' -> 'the leftmost block that is not red'; 'the red non-block thing'
+    -> 'the red one that is not a block'."""
+    m = _NON_ATTRIBUTE.search(text)
+    if m is not None:
+        clause = f" that is not {m[1].replace('-', ' ')}"
+        place = lx.ACTION_WORDS.get(text.split()[0]) == "place"
+        # the clause closes the noun phrase: the whole description, or a place's object before its destination
+        text = text[:m.start()] + m[2] + (clause + text[m.end():] if place else text[m.end():] + clause)
+    return _NON_KIND.sub(lambda m: f"one that is not a {m[1]}", text)
+
+
 def split(text: str) -> Negated | None:
     """The instruction's negation as a `Negated`, or None when nothing is negated."""
+    text = _non(text)
     text = _BUT_ONE.sub(lambda m: m[0].replace(" ", "_").replace("-", "_"), text)
     text = _NOTHING_ON.sub(" that is not under anything", text)
     alone = _ALONE.search(text) is not None and not re.search(r"\bleave\b", text) and not _of_named(text)
