@@ -61,7 +61,7 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(rf"\bthe (?:{_LAYOUT})(?:'s| s) "), "the ", "the layout"),
     # "the red block in the upper-left corner (of the table)" -> "the upper left red block"
     (re.compile(rf"\b(?:the|which|what|a|any) (?P<pre>{_MODS})(?P<noun>{_NOUN}) (?:(?:that is|that's|which is|is) )?"
-                rf"(?:(?:sitting|standing|lying|placed|located) )?(?:in|at|on|near|by|nearest to|closest to|nearest|closest) "
+                rf"(?:(?:sitting|standing|lying|placed|located) )?(?:in|at|on|near|by|nearest to|closest to|nearest|closest|next to) "
                 rf"(?:the )?{_CORNER}(?:{_S}corner)?(?: of the table)?\b"), _corner_np, "a corner"),
     # "give me block in upper left corner", "block at top right": the article left out
     (re.compile(rf"(?:^|(?<=\bme )|(?<=\bgrab )|(?<=\btake )|(?<=\bpick )|(?<=\bget ))(?P<pre>(?:(?:{'|'.join(sorted(lx.COLOR_WORDS, key=len, reverse=True))}) )?)(?P<noun>{_NOUN}) "

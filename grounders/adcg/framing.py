@@ -281,10 +281,18 @@ def _member(part: str) -> str:
 _WHICH_END = re.compile(r"\bfrom the end\b(.*?),?\s+(?:the\s+|on the\s+)?(\w+)(?:[\s-]+(?:hand|side))*\s+end\s*$")
 
 
+# "down in the bottom-left corner there's a mug, that's the one": the place said first, then what is there
+_THERE_IS = re.compile(r"^(?:(?:down|up|over|out|right|way)\s+)*(?P<place>(?:in|at|on|by|along)\s+the\s+[^,]+?)\s+"
+                       r"there(?:'s|\s+is|\s+are|'re|s)\s+(?:a|an|one|some|this|that)\s+"
+                       rf"(?P<np>(?:[a-z-]+\s+){{0,2}}(?:{_NOUN}))\b(?:[\s,]+(?:that(?:'s|\s+is)|it(?:'s|\s+is))\s+"
+                       r"(?:the\s+one|what|it)\b[^,]*)?")
+
+
 def reframe(text: str) -> str:
     """The instruction with its scene-setting clauses in the order structure_first reads (module docstring)."""
     text = _COUNT_UP.sub("counting from the bottom", _CHANT.sub(", ", text.strip()).strip(" ,"))
     text = _sentences(_correct(_OF_STUFF.sub(r"\1", _POLITE.sub("", text))))
+    text = _THERE_IS.sub(lambda m: f"the {m['np']} {m['place']}", text)
     # "2nd from the end in the far row, right side end": which end, said last
     text = _WHICH_END.sub(r"from the \2 end\1", text)
     parts = [p.strip(" .") for p in text.split(",") if p.strip(" .")]
