@@ -81,7 +81,7 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     # "the before-last block" (French "l'avant-dernier", German "vorletzte")
     (re.compile(rf"\bbefore{_S}(?:the{_S})?last\b(?={_S}(?:{_NOUN})\b)"), "next to last", "counted from the last"),
     # "the one (just) before the last (one)" -> "the next to last one"; "the one after the first" -> "the second one"
-    (re.compile(rf"\bthe ({_MODS})({_NOUN}) (?:just |right |immediately )?before the (?:very )?last(?: (?:{_NOUN}))?\b"),
+    (re.compile(rf"\bthe ({_MODS})({_NOUN}) (?:just |right |immediately )?before (?:the )?(?:very )?last(?: (?:{_NOUN}))?\b"),
      r"the next to last \1\2", "the one before the last"),
     (re.compile(rf"\bthe ({_MODS})({_NOUN}) (?:just |right |immediately )?after the first(?: (?:{_NOUN}))?\b"),
      r"the second \1\2", "the one after the first"),
@@ -116,6 +116,13 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     # "far end of the blue line" (no head noun) -> "the one at the far end of the blue line"
     (re.compile(r"^(?:the )?((?:far|near|left|right|top|bottom|front|back) end)\b(?= of\b| in\b|$)"),
      r"the one at the \1", "an end without its noun"),
+    # "the one next to last in the back row", "the block second to last": counted from the last, after its noun
+    (re.compile(rf"\bthe ({_MODS})({_NOUN}) (?:(?:that is|that's|which is) )?(next to last|second to last|third to last)"
+                r"(?= (?:in|of|on|from|at)\b|$)"), r"the \3 \1\2", "an ordinal after its noun"),
+    # "the back row's next to last block", "the tower's second block from the top": the structure's member
+    (re.compile(rf"\bthe ((?:\w+ )?(?:{_CONTAINERS}))(?:'s| s) ((?:{_ORD}|next to last|second to last|third to last|last"
+                rf"|first|middle) (?:{_MODS})(?:{_NOUN})(?: from the (?:left|right|top|bottom|near end|far end))?)"),
+     r"the \2 in the \1", "an ordinal of a structure's"),
     # "the block second from the top" -> "the second block from the top"
     (re.compile(rf"\bthe ({_MODS})({_NOUN}) (?:(?:that is|that's|which is) )?({_ORD}|next to last|second to last"
                 rf"|third to last|last|first) (?=from\b)"), r"the \3 \1\2 ", "an ordinal after its noun"),
@@ -125,10 +132,15 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     # "the next to last of the long row" -> "the next to last one in the long row"
     (re.compile(rf"(?<!\bin )(?<!\bat )\bthe ({_ORD}|next to last) (?:of|in) (the (?:\w+ )?(?:{_CONTAINERS}))\b"),
      r"the \1 one in \2", "an ordinal without its noun"),
+    # "in the row that is behind the mug": a structure's relation said as a clause
+    (re.compile(rf"\b(the (?:\w+ )?(?:{_CONTAINERS})) (?:that is|that's|that s|which is|which s) (?=(?:behind|in front of"
+                r"|left of|right of|next to|near|beside|closest to|nearest to|by|on)\b)"), r"\1 ", "a structure's relation"),
     # "in the row the next to last block from the right": the structure said first, with no comma
-    (re.compile(rf"^((?:in|of|from) the (?:\w+ )?(?:{_CONTAINERS})) (the (?:{_ORD}|next to last|middle)\b.*|"
+    (re.compile(rf"^((?:in|of|from) the (?:\w+ )?(?:{_CONTAINERS})"
+                rf"(?: (?:behind|in front of|left of|right of|next to|near|beside|closest to|nearest to|by) the "
+                rf"(?:\w+ ){{0,2}}?(?:{_NOUN}))?) ((?:(?:{_VERB}) (?:up )?)?)(the (?:{_ORD}|next to last|middle)\b.*|"
                 r"the .*\b(?:leftmost|rightmost|nearest|farthest|furthest|closest|top|bottom)\b.*)$"),
-     r"\2 \1", "the structure said first"),
+     r"\2\3 \1", "the structure said first"),
 ]
 
 

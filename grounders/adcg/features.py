@@ -20,6 +20,7 @@ from world import space
 from world.scene import SIZE_RANK
 from world.space import DIR_TIE, LINE_TOLERANCE, MIDDLE_TIE
 
+OF_SIDE_SPAN = 0.5  # metres: a structure this far past an object's side scores as one not there (half a table)
 SIDE_DIRECTION = {"left_of": "left", "right_of": "right", "front_of": "front", "behind": "back"}
 
 
@@ -444,6 +445,10 @@ def container_wording(desc: Description, children: list[Child], geo: Geometry) -
             if vals:
                 placed.append(("middle", fr, 0.5 * (max(vals) + min(vals)),
                                max(space.SPREAD_FLOOR, (max(vals) - min(vals)) / 2)))
+    for ch in children:  # "the row behind the mug": on that side of an object (container_features scores it)
+        if ch.landmark is not None and ch.landmark.kind in ("obj", "objs") and ch.relation in SIDE_DIRECTION:
+            d = SIDE_DIRECTION[ch.relation]
+            placed.append((f"of:{d}", "user", max(geo.coord(i, d) for i in ch.landmark.objects()), 0.0))
     conjuncts = frozenset(i for ch in children if not ch.relation and ch.landmark is not None
                           for i in ch.landmark.objects()) if desc.conjunction else None
     return Wording(desc.container, tuple(k for d in member_desc for k in d.kinds),
@@ -480,6 +485,11 @@ def container_features(w: Wording, c: Container, geo: Geometry, shape: dict[str,
     if w.extent:  # one feature pair for every scale, so "the touching row" learns from "the long row"
         f["c:extent_best" if geo.extreme(w.extent, c, lines) else "c:extent_other"] = 1.0
     for direction, frame, mean, half in w.directions:
+        if direction.startswith("of:"):  # beyond the landmark's edge on that side, the nearest best; else -1
+            lead = sum(geo.coord(i, direction[3:], frame) for i in c.members) / n - mean
+            score = 1.0 - min(1.0, lead / OF_SIDE_SPAN) if lead > space.SIDE_MIN_LEAD else -1.0
+            f["c:dir_score"] = f.get("c:dir_score", 0.0) + score
+            continue
         if direction == "middle":  # 1 across the layout's middle, -1 at its edge (a row's place is near-far)
             across = "front" if w.container == "row" else "left"
             centre = sum(geo.coord(i, across, frame) for i in c.members) / n

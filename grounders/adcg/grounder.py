@@ -272,7 +272,8 @@ class AdcgGrounder:
                 continue
             # grounded among the candidates; a named structure ("in the near row") among all, and all its members go
             gone = self._core(part.phrase, scene, start, [], exclude=frozenset() if part.whole else outside)
-            excluded |= (set(gone.referents) | (set() if part.whole else _alike(gone.probabilities))) & set(pool)
+            alike = set() if part.whole or len(gone.referents) > 1 else _alike(gone.probabilities)  # a set is itself
+            excluded |= (set(gone.referents) | alike) & set(pool)
         if not excluded:
             return replace(first, notes=first.notes + (f"nothing fits {neg.excluded!r}, so nothing was excluded",))
         if not set(pool) - excluded:

@@ -21,7 +21,7 @@ from dataclasses import dataclass, replace
 
 from nltk import Tree
 
-from grounders.lexicon import ACTION_WORDS, CONTAINER_WORDS, DIRECTION_WORDS, RELATION_WORDS
+from grounders.lexicon import ACTION_WORDS, CONTAINER_WORDS, DIRECTION_WORDS, ORDINAL_WORDS, RELATION_WORDS
 
 PHRASE_LABELS = ("VP", "NP", "PP")
 
@@ -169,7 +169,8 @@ def attach_regions(phrase: Phrase) -> Phrase:
     for kid in kids:
         prev = out[-1] if out else None
         inner = [c for c in prev.children if _is_container(c)] if prev is not None and prev.label == "PP" else []
-        if phrase.label == "NP" and _is_region(kid) and inner:
+        if phrase.label == "NP" and inner and (_is_region(kid) or _picks_member(phrase) and _chain_link(kid)
+                                               and not inner[0].children and _membership(prev)):
             cont = inner[0]
             new_cont = replace(cont, children=cont.children + (kid,))
             out[-1] = replace(prev, children=tuple(new_cont if c is cont else c for c in prev.children))
@@ -179,6 +180,14 @@ def attach_regions(phrase: Phrase) -> Phrase:
 
 
 _NEAREST = {"closest", "nearest", "farthest", "furthest"}
+
+
+def _picks_member(np_: Phrase) -> bool:
+    """'the second block in the row behind the mug', 'the middle one of the row left of the bowl': the
+    head says which member (an ordinal or a superlative), so a relation right after the structure
+    says which structure (attach_regions), as for a region."""
+    return any(t.tag in ("OD", "ORD", "JJS") or t.word in ORDINAL_WORDS or t.word in ("middle", "last", "first")
+               or t.word.endswith("most") for t in np_.tokens)
 
 
 def _nearest_structure(np_: Phrase) -> Phrase:
