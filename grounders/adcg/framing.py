@@ -288,6 +288,36 @@ _THERE_IS = re.compile(r"^(?:(?:down|up|over|out|right|way)\s+)*(?P<place>(?:in|
                        r"(?:the\s+one|what|it)\b[^,]*)?")
 
 
+_COLOUR = "|".join(sorted(lx.COLOR_WORDS, key=len, reverse=True))
+_HEDGE = (r"(?:i\s+think|i\s+believe|i\s+guess|i\s+reckon|i\s+suppose|probably|maybe|unless\s+i'?m\s+wrong|"
+          r"if\s+i'?(?:m|\s+am)\s+(?:right|not\s+wrong|seeing\s+(?:it|this)\s+right)|"
+          r"if\s+i'?(?:ve|\s+have)?\s+counted\s+(?:it\s+)?right)")
+
+
+def _said_colour(name: str) -> str:
+    return rf"(?:the\s+|a\s+)?(?P<{name}>{_COLOUR})(?:\s+(?:one|{_NOUN}))?"
+
+
+# "second from the top - the blue one, if I'm right", "- blue, I think", "- I think it's white", "should be red":
+# the colour the person believes the counted one has, said with a hedge
+_HEDGED = re.compile(
+    r"(?:\s*[,;(]|\s+[-\u2014\u2013]+|\.)\s*(?:"
+    rf"(?:(?:it'?s|it\s+is|that'?s|probably)\s+)?{_said_colour('c1')}\s*,?\s*{_HEDGE}"
+    rf"|{_HEDGE}\s*,?\s*(?:that\s+)?(?:it'?s|it\s+is|its|that'?s)\s+{_said_colour('c2')}"
+    rf"|(?:(?:it|that|this)\s+)?should\s+be\s+{_said_colour('c3')}(?:\s*,?\s*{_HEDGE})?"
+    r")\s*\)?(?=\s*(?:[,.;!?)]|[-\u2014\u2013]|$))")
+
+
+def hedged(text: str) -> tuple[str, str | None]:
+    """(text without an aside restating the counted one's colour with a hedge, that colour or None):
+    "on the tall tower, second from the top - the blue one, if I'm right" -> the count, and 'blue'
+    to check the answer against (the grounder asks when the counted one is another colour)."""
+    m = _HEDGED.search(text.lower())
+    if m is None or not text[:m.start()].strip():
+        return text, None
+    return (text[:m.start()] + text[m.end():]).strip(" ,"), lx.COLOR_WORDS[m["c1"] or m["c2"] or m["c3"]]
+
+
 def reframe(text: str) -> str:
     """The instruction with its scene-setting clauses in the order structure_first reads (module docstring)."""
     text = _COUNT_UP.sub("counting from the bottom", _CHANT.sub(", ", text.strip()).strip(" ,"))
@@ -302,4 +332,4 @@ def reframe(text: str) -> str:
     return ", ".join(parts)
 
 
-__all__ = ["reframe"]
+__all__ = ["reframe", "hedged"]

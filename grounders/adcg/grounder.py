@@ -110,7 +110,8 @@ class AdcgGrounder:
         """Normalize (typos, informal words), then read it; a typo whose corrections tie and
         ground differently makes the grounding ask, naming the word and its candidates."""
         text = text if isinstance(text, str) else ("" if text is None else str(text))
-        said = structure_first(structure_words.statement(partitive(framing.reframe(partitive(stance(pair_words.restate(shorthand.arrow(text).lower()))[0])))))
+        plain, believed = framing.hedged(text)  # "- the blue one, if I'm right": checked against the answer below
+        said = structure_first(structure_words.statement(partitive(framing.reframe(partitive(stance(pair_words.restate(shorthand.arrow(plain).lower()))[0])))))
         said, tidied = tidy_move(said)  # a move's remarks ("by behind I mean ...") before fillers are dropped
         norm = normalize(said, self._known, [o.label for o in scene.objects if o.label])
         norm = replace(norm, notes=tuple(tidied) + norm.notes)
@@ -125,6 +126,7 @@ class AdcgGrounder:
             else:
                 g = replace(readings[0], ambiguous=True, reason=norm.reason(), confidence=0.0)
         g = self._member_reading(g, said, scene, start)
+        g = _believed_colour(g, believed, scene)
         notes = tuple(unmark(n, scene) for n in g.notes)  # people read labels, not label tokens
         reason = unmark(g.reason, scene) if g.reason else g.reason
         return replace(g, text=text[:400], notes=notes, reason=reason, seconds=time.perf_counter() - start)
@@ -539,6 +541,18 @@ def _relative_clause(text: str) -> str:
 
 def _swap(text: str, word: str, replacement: str) -> str:
     return " ".join(replacement if w == word else w for w in text.split())
+
+
+def _believed_colour(g: Grounding, colour: str | None, scene: Scene) -> Grounding:
+    """A colour said with a hedge ("- the blue one, I think") checks the answer: the same colour is
+    noted; another makes the grounding ask, since a stated colour is never overridden."""
+    if colour is None or len(g.referents) != 1:
+        return g
+    obj = scene.by_id(g.referents[0])
+    if obj.color == colour:
+        return replace(g, notes=g.notes + (f"object {obj.id} is {colour}, as you thought",))
+    return replace(g, ambiguous=True, confidence=0.0,
+                   reason=f"the one I count is the {obj.color} {obj.kind}, not a {colour} one: is that the one you mean?")
 
 
 def _alike(probs: dict[int, float]) -> set[int]:
