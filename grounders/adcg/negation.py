@@ -74,6 +74,10 @@ _CONTAINER_PP = re.compile(r"\s+(?P<pp>(?:in|of|from|on)\s+(?:the|that|this)\s+(
                            + "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True)) + r"))$")
 
 
+_EITHER_OF_N = re.compile(r"^(?:(?:either|both|any|one|none|each)\s+of\s+)?(?:the|those|these)\s+"
+                          r"(?P<n>two|three|four|2|3|4)\s+(?P<rest>.+)$")
+
+
 @dataclass(frozen=True)
 class Exclusion:
     """One excluded part: its `kind` (attributes / ends / predicate / phrase) and what it names."""
@@ -162,6 +166,11 @@ def exclusion(part: str, head: str) -> Exclusion | None:
     named = _NAMED_STRUCTURE.match(part)
     if named:  # "in the near row", "from the tall tower": a member of that one structure
         return Exclusion("phrase", part, phrase=named["np"], whole=True)
+    several = _EITHER_OF_N.match(part)
+    if several:  # "either of the two on my left", "any of the three nearest me": those two (three), all out
+        noun = next((w for w in several["rest"].split() if w in lx.PLURAL_NOUNS), None)
+        plural = "" if noun else f" {head}s" if f"{head}s" in lx.PLURAL_NOUNS else " ones"
+        return Exclusion("phrase", part, phrase=f"the {several['n']}{plural} {several['rest']}".strip())
     first = part.split()[0]
     if first in ("the", "a", "an", "that", "this", "those", "these") or _has_noun(part.split()[:1]):
         phrase = part if _has_noun(part.split()) else f"{part} {head}" if first in ("the", "that") and len(
@@ -223,6 +232,15 @@ def split(text: str) -> Negated | None:
         noun = _head_noun(excluded_words)
         pre_words = [w for w in pre_words if w not in ("the", "a")] + ["the", noun]
         head = noun
+    command = _COMMAND_AFTER.search(neg)
+    if command and command.start() > 0 and not any(w in lx.KIND_WORDS or w in lx.GENERIC_NOUNS for w in pre_words):
+        # "from the long row, not any of the white ones, take the one on the right": the command after it is what is meant
+        said = command[1].split()
+        if not _has_noun(said):  # "grab the rightmost": the one that is rightmost
+            said.insert(next((k + 1 for k, w in enumerate(said) if w.endswith(("most", "est")) or w in lx.ORDINAL_WORDS),
+                             len(said)), "one")
+        neg, pre_words = neg[:command.start()], said + pre_words
+        head = _head_noun(pre_words)
     neg = _ASIDE.split(neg, maxsplit=1)[0].strip() or neg
     neg = _OTHER_ONE.sub("", _restated(neg)).strip() or neg
     also = ""
@@ -266,11 +284,13 @@ def _only_which(words: str) -> bool:
 # said again after the excluded part (the survivors are "the other"), so it is not excluded
 _OTHER_ONE = re.compile(r"(?<!\bto)(?<!\bof)(?<!\bby)(?<!\bon)(?<!\bin)(?<!\bat)(?<!\bnext)(?<!\bfrom)(?<!\bthan)"
                         r"(?<!\bnear)(?<!\bbeside)(?<!\bunder)(?<!\bbehind)(?<!\btouching)"
-                        r"\s+(?:so\s+|just\s+|i\s+mean\s+|rather\s+)?(?:the|that)\s+other(?:\s+[a-z]+){0,2}\s*$")
+                        r"\s+(?:so\s+|just\s+|i\s+mean\s+|rather\s+)?(?:the|that)\s+other(?:\s+[a-z]+){0,5}\s*$")
 # "not red - there's only one of those, I think", "not the one at the end, I believe": an aside about
 # the scene or a hedge after the excluded words ends their scope (the punctuation is gone by now)
 _ASIDE = re.compile(r"\s+(?:there\s*'?s|there\s+(?:is|are)|i\s+(?:think|believe|guess|reckon|suppose)|if\s+i\s*'?m|"
                     r"that\s+should|it\s+should|it\s+seems|i\s+am\s+(?:pretty\s+)?sure)\b")
+# the command said after a negated part ("..., not the white ones, take the one on the right")
+_COMMAND_AFTER = re.compile(r"\s+((?:take|grab|pick(?:\s+up)?|get|give\s+me|hand\s+me|fetch|lift)\s+.+)$")
 _HEDGES = {"though", "although", "well", "actually", "only", "just"}  # "pick a green block, though not ..."
 
 

@@ -251,3 +251,30 @@ def test_a_hedged_colour_that_does_not_fit_asks(adcg):
     g = adcg.ground("the second block from the top of the tall tower - the red one, i think", towers_and_rows("front"))
     assert g.ambiguous and "blue" in g.reason and "red" in g.reason
     assert framing.hedged("the blue block, not the red one") == ("the blue block, not the red one", None)
+
+
+NEGATED_IN_STRUCTURES = [
+    ("a yellow block from the tall tower - not the bottom one, the other yellow", [4]),
+    ("the yellow block in the tall tower that is not the one at the bottom", [4]),
+    ("i'd like the yellow block in the tall stack that is not the one at the bottom - the other yellow, higher up", [4]),
+    ("any orange block except the two on the left", [15]),
+    ("a white block from the long row, not the left one and not the right one", [10]),
+    ("from the long row - not any of the white ones - take the one on the right", [11]),
+    ("in the long row, not the white ones, grab the rightmost", [11]),
+    ("any block from the long row except the two that are furthest to my left", [9]),
+    ("a blue block from the long row, but not either of the two on my left", [11]),
+    ("from the short tower, not the green one, take the top", [6]),
+]
+
+
+@pytest.mark.parametrize("user", USERS)
+def test_negation_inside_a_structure_and_before_the_command(adcg, user):
+    scene = towers_and_rows(user)
+    for text, gold in NEGATED_IN_STRUCTURES:
+        g = adcg.ground(text, scene)
+        assert list(g.referents) == gold and not g.ambiguous, (user, text, g.referents, g.reason, g.notes)
+
+
+def test_either_of_the_two_excludes_both():
+    part = negation.split("a blue block in the row but not either of the two on my left").parts[0]
+    assert part.phrase == "the two blocks on my left"
