@@ -184,7 +184,7 @@ def _sequence(text: str) -> tuple[str, list[str]]:
     said = f"the {m[1]}{m[2]} {side} the {m[4]}{m[5]}"
     text = text[:m.start()] + said + text[m.end():]
     # the end counted from has said which way "after" runs; the grammar has no use for it beside a neighbour
-    return _COUNTED_FROM.sub("", text).replace(" ,", ","), ["the one after another"]
+    return " ".join(_COUNTED_FROM.sub("", text).split()).replace(" ,", ","), ["the one after another"]
 
 
 def rewrite(text: str) -> tuple[str, list[str]]:
