@@ -34,8 +34,11 @@ _BARE_ORDINAL = re.compile(rf"^(?:just\s+|only\s+)?(?:the\s+)?({_ORD_SAID})(?:\s
 _DASH = re.compile(r"\s*(?:—|–|--|\s-\s)\s*")
 _MARKER = re.compile(r"(?:^|[,;]\s*)(?:(?:well|oh|hmm|um|uh)[\s,]+)?(?:(?:no|nope|sorry|wait|oops|actually|rather|or rather|i mean|i meant)"
                      r"(?:[\s,]+|$))+(?![0-9])")
-_COUNTING = re.compile(r"^(?:and\s+)?(?:(?:if|when|as)\s+(?:i|you|we)\s+)?(?:counting|count|counted|starting|start|going|beginning)(?:\s+in)?\s+"
+_COUNTING = re.compile(r"^(?:(?:and|but|now|so)\s+)?(?:(?:if|when|as)\s+(?:i|you|we)\s+)?(?:counting|count|counted|starting|start|going|beginning)(?:\s+in)?\s+"
                        r"((?:from|at)\s+.+?)(?:\s+and\s+(.+))?$")
+# "the long row, from the right end, the second block": the end counted from said as a clause of its own
+_FROM_END_PART = re.compile(r"^(?:(?:and|but|now|so)\s+)?(from\s+(?:the|my|your)\s+(?:[a-z-]+\s+){0,2}?"
+                            r"(?:left|right|end|top|bottom|side))()$")
 _LEAD_IN = re.compile(r"^(?:please\s+)?(?:look(?:ing)?\s+at|see|consider|there(?:'s|\s+is|\s+are|'re))\s+")
 _ASIDE = re.compile(r"^(?:as i see|as you see|from where i|from here|from my (?:view|point of view)|as seen from|in my view"
                     r"|where |running )")
@@ -151,7 +154,7 @@ def _counting(parts: list[str]) -> list[str]:
     out: list[str] = []
     carry = None
     for part in parts:
-        m = _COUNTING.match(part)
+        m = _COUNTING.match(part) or _FROM_END_PART.match(part)
         if m:
             origin = re.sub(r"^at\s+", "from ", m[1])
             if m[2]:
@@ -318,9 +321,16 @@ def hedged(text: str) -> tuple[str, str | None]:
     return (text[:m.start()] + text[m.end():]).strip(" ,"), lx.COLOR_WORDS[m["c1"] or m["c2"] or m["c3"]]
 
 
+# "counting from the far end this time", "now the white column", "the third one back toward me": how
+# the count runs again, said with the count; the end counted from already says it
+_THIS_TIME = re.compile(r"(?:^|\s+)(?:this|that)\s+time\b|^now\s+|(?<=\bone)\s+(?:back\s+)?(?:toward|towards)\s+me\b"
+                        r"|\bbut\s+(?=(?:(?:counting|count|starting|start)\s+)?from\s+(?:the|my|your)\s)")
+
+
 def reframe(text: str) -> str:
     """The instruction with its scene-setting clauses in the order structure_first reads (module docstring)."""
     text = _COUNT_UP.sub("counting from the bottom", _CHANT.sub(", ", text.strip()).strip(" ,"))
+    text = _THIS_TIME.sub("", text)
     text = _sentences(_correct(_OF_STUFF.sub(r"\1", _POLITE.sub("", text))))
     text = _THERE_IS.sub(lambda m: f"the {m['np']} {m['place']}", text)
     # "2nd from the end in the far row, right side end": which end, said last

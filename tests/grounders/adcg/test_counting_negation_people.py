@@ -278,3 +278,23 @@ def test_negation_inside_a_structure_and_before_the_command(adcg, user):
 def test_either_of_the_two_excludes_both():
     part = negation.split("a blue block in the row but not either of the two on my left").parts[0]
     assert part.phrase == "the two blocks on my left"
+
+
+COUNTED_AGAIN = [  # the same structure again, counted from the other end "this time"
+    ("now the long row, but counting from the right this time - one, two - the second one", [11]),
+    ("the long row again, but this time count from my right: the third one", [10]),
+    ("and now the long row, counting from the right this time, the second block", [11]),
+    ("so, the long row, but start from the right this time, the fourth block", [9]),
+    ("this time count from the right in the long row and take the second block", [11]),
+    ("same long row, but from the right end this time: the second block", [11]),
+    ("but counting from the right this time, the second block of the long row", [11]),
+    ("now the short row, counting from my left this time, the second one", [14]),
+]
+
+
+@pytest.mark.parametrize("user", USERS)
+def test_counting_again_from_the_other_end(adcg, user):
+    scene = towers_and_rows(user)
+    for text, gold in COUNTED_AGAIN:
+        g = adcg.ground(text, scene)
+        assert list(g.referents) == gold and not g.ambiguous, (user, text, g.referents, g.reason, g.notes)
