@@ -121,6 +121,11 @@ def mark_labels(text: str, scene: Scene) -> Marked:
             out.pop()  # "the can of coke": the can with 'coke' on it
             noun = out.pop()
             cued = True
+        if not cued and words[i:end] == ["one"]:  # "the one at the bottom", "the one block that ...": a pronoun
+            if after not in lx.KIND_WORDS and after not in lx.GENERIC_NOUNS:  # "the one block": the only block
+                out.append(words[i])
+            i = end
+            continue
         if out and out[-1] in _DETERMINERS:
             out.pop()
             cued = True

@@ -298,3 +298,33 @@ def test_counting_again_from_the_other_end(adcg, user):
     for text, gold in COUNTED_AGAIN:
         g = adcg.ground(text, scene)
         assert list(g.referents) == gold and not g.ambiguous, (user, text, g.referents, g.reason, g.notes)
+
+
+def labelled_stack(user: str) -> Scene:
+    """A stack at the centre, bottom to top: orange 1 (label '4'), white 2 ('2'), orange 3 ('3');
+    blue block 4, labelled '1', alone at the person's right."""
+    def block(i, color, label, left, z):
+        dx, dy = user_to_robot(left, 0.0, user)
+        return SceneObject(i, "block", color, (0.5 + dx, dy, z), label=label)
+    return Scene(objects=(block(1, "orange", "4", 0.0, 0.025), block(2, "white", "2", 0.0, 0.075),
+                          block(3, "orange", "3", 0.0, 0.125), block(4, "blue", "1", -0.2, 0.025)), user=user)
+
+
+ONE_AS_A_PRONOUN = [  # "the one" is a pronoun; the block labelled 1 takes a cue ("block one", "the 1")
+    ("the orange block in the stack that is not the one at the bottom", [3]),
+    ("take the one on top of the stack", [3]),
+    ("the one at the bottom of the stack", [1]),
+    ("the one block that is blue", [4]),
+    ("the orange one that isn't the one at the bottom", [3]),
+    ("block one", [4]),
+    ("the 1", [4]),
+    ("number one", [4]),
+]
+
+
+@pytest.mark.parametrize("user", ("front", "right"))
+def test_the_one_is_a_pronoun_not_the_label_1(adcg, user):
+    scene = labelled_stack(user)
+    for text, gold in ONE_AS_A_PRONOUN:
+        g = adcg.ground(text, scene)
+        assert list(g.referents) == gold and not g.ambiguous, (user, text, g.referents, g.reason, g.notes)
