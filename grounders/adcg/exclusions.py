@@ -8,6 +8,8 @@ exclusion ("next to the duck") is grounded by ADCG itself, among the same candid
 
 from __future__ import annotations
 
+import re
+
 from grounders.adcg.features import make_view
 from grounders.adcg.groundings import describe_words
 from grounders.adcg.negation import Exclusion
@@ -16,6 +18,7 @@ from grounders.adcg.symbols import Geometry
 from world import space
 from world.scene import Scene
 
+_MUTUAL = re.compile(r"\b(?:two|2|pair|side\s+by\s+side|each\s+other)\b")
 TOUCH_GAP = 0.005  # metres between footprints: closer than this, two objects touch (hand-laid blocks)
 BESIDE_GAP = 0.03  # metres between footprints: "next to one" in a line of blocks (the line's own spacing)
 
@@ -39,6 +42,10 @@ def removed(part: Exclusion, pool: list[int], scene: Scene) -> set[int]:
     if part.kind == "ends":
         return _ends(pool, scene)
     if part.kind == "predicate":
+        if part.predicate == "touching" and _MUTUAL.search(part.words):
+            # "either of the two that sit side by side", "the touching pair": two of the candidates touch each other
+            among = Scene(objects=tuple(objs), user=scene.user)
+            return {o.id for o in objs if _holds("touching", o, among)}
         return {o.id for o in objs if _holds(part.predicate, o, scene)}
     if part.kind == "labels":  # named by their labels: those very objects
         return set(part.ids) & set(pool)

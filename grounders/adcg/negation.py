@@ -55,7 +55,11 @@ PREDICATES = (
     ("resting", re.compile(rf"^(?:on|on_top_of|on\s+top\s+of|atop|sitting\s+on|stacked\s+on)\s+{_OTHER}")),
     ("touching", re.compile(rf"^(?:touching|against|in\s+contact\s+with)\s+{_OTHER}|"
                             r"^(?:(?:one|either|any|both)\s+of\s+)?(?:the\s+|those\s+)?(?:two\s+|2\s+)?"
-                            r"touching(?:\s+(?:pair|two|2|ones?|blocks?|cubes?|objects?|things?))?$")),
+                            r"touching(?:\s+(?:pair|two|2|ones?|blocks?|cubes?|objects?|things?))?$|"
+                            # "either of the two that sit side by side", "the ones side by side"
+                            r"^(?:(?:one|either|any|both)\s+of\s+)?(?:the\s+|those\s+)?(?:two\s+|2\s+)?(?:ones?\s+)?"
+                            r"(?:(?:that|which)\s+)?(?:(?:is|are|sit|sits|stand|stands|lie|lies|sitting|standing)\s+)?"
+                            r"side\s+by\s+side$")),
     ("beside", re.compile(r"^(?:next_to|next\s+to|beside|by|near)\s+(?:another|anything|something|any\s+others?|others|"
                           r"the\s+others|any\s+other\s+\w+|other\s+\w+)")),
 )
