@@ -16,7 +16,7 @@ from grounders.adcg.negation import Exclusion
 from grounders.adcg.search import Hyp, as_child
 from grounders.adcg.symbols import Geometry
 from world import space
-from world.scene import Scene
+from world.scene import SIZE_RANK, Scene
 
 _MUTUAL = re.compile(r"\b(?:two|2|pair|side\s+by\s+side|each\s+other)\b")
 TOUCH_GAP = 0.005  # metres between footprints: closer than this, two objects touch (hand-laid blocks)
@@ -37,8 +37,15 @@ def removed(part: Exclusion, pool: list[int], scene: Scene) -> set[int]:
     """The candidates an attributes, ends, predicate, membership or labels exclusion names (a phrase: none here)."""
     objs = [scene.by_id(i) for i in pool]
     if part.kind == "attributes":
-        return {o.id for o in objs if (not part.colors or o.color in part.colors)
-                and (not part.sizes or o.size in part.sizes) and (not part.kinds or o.kind in part.kinds)}
+        out = {o.id for o in objs if (not part.colors or o.color in part.colors)
+               and (not part.sizes or o.size in part.sizes) and (not part.kinds or o.kind in part.kinds)}
+        if out or part.sizes[:1] not in (("large",), ("small",)) or part.colors or part.kinds \
+                or len({o.size for o in objs}) < 2:
+            return out
+        # "either blue mug, except the big one" when the bigger is medium: the size is said between them
+        rank = {o.id: SIZE_RANK[o.size] for o in objs}
+        extreme = max(rank.values()) if part.sizes[0] == "large" else min(rank.values())
+        return {i for i, r in rank.items() if r == extreme}
     if part.kind == "ends":
         return _ends(pool, scene)
     if part.kind == "predicate":

@@ -328,3 +328,32 @@ def test_the_one_is_a_pronoun_not_the_label_1(adcg, user):
     for text, gold in ONE_AS_A_PRONOUN:
         g = adcg.ground(text, scene)
         assert list(g.referents) == gold and not g.ambiguous, (user, text, g.referents, g.reason, g.notes)
+
+
+def two_blue_mugs(user: str) -> Scene:
+    """A medium blue mug 1 at the person's left, a small blue mug 2 at their right, a medium red mug 3 behind."""
+    def mug(i, color, size, left, near):
+        dx, dy = user_to_robot(left, near, user)
+        return SceneObject(i, "mug", color, (0.5 + dx, dy, 0.045), size=size)
+    return Scene(objects=(mug(1, "blue", "medium", 0.15, 0.05), mug(2, "blue", "small", -0.15, 0.05),
+                          mug(3, "red", "medium", 0.0, -0.15)), user=user)
+
+
+SIZES_BETWEEN_THEM = [  # neither mug is large nor... the size word is said between the two
+    ("either blue mug is fine, except the big one", [2]),
+    ("a blue mug, but not the bigger one", [2]),
+    ("the blue mug that isn't the large one", [2]),
+    ("blue mug, not the big one", [2]),
+    ("any blue mug except the little one", [1]),
+    ("a blue mug but not the tiny one", [1]),
+    ("take a blue mug - not the smaller one", [1]),
+    ("either blue mug would do - oh, except the big one. so the other one", [2]),
+]
+
+
+@pytest.mark.parametrize("user", ("front", "behind"))
+def test_a_size_excluded_between_two(adcg, user):
+    scene = two_blue_mugs(user)
+    for text, gold in SIZES_BETWEEN_THEM:
+        g = adcg.ground(text, scene)
+        assert list(g.referents) == gold and not g.ambiguous, (user, text, g.referents, g.reason, g.notes)
