@@ -81,7 +81,7 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     # "the before-last block" (French "l'avant-dernier", German "vorletzte")
     (re.compile(rf"\bbefore{_S}(?:the{_S})?last\b(?={_S}(?:{_NOUN})\b)"), "next to last", "counted from the last"),
     # "the one (just) before the last (one)" -> "the next to last one"; "the one after the first" -> "the second one"
-    (re.compile(rf"\bthe ({_MODS})({_NOUN}) (?:just |right |immediately )?before the (?:very )?last(?: (?:{_NOUN}))?\b"),
+    (re.compile(rf"\bthe ({_MODS})({_NOUN}) (?:just |right |immediately )?before (?:the )?(?:very )?last(?: (?:{_NOUN}))?\b"),
      r"the next to last \1\2", "the one before the last"),
     (re.compile(rf"\bthe ({_MODS})({_NOUN}) (?:just |right |immediately )?after the first(?: (?:{_NOUN}))?\b"),
      r"the second \1\2", "the one after the first"),
@@ -116,6 +116,13 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     # "far end of the blue line" (no head noun) -> "the one at the far end of the blue line"
     (re.compile(r"^(?:the )?((?:far|near|left|right|top|bottom|front|back) end)\b(?= of\b| in\b|$)"),
      r"the one at the \1", "an end without its noun"),
+    # "the one next to last in the back row", "the block second to last": counted from the last, after its noun
+    (re.compile(rf"\bthe ({_MODS})({_NOUN}) (?:(?:that is|that's|which is) )?(next to last|second to last|third to last)"
+                r"(?= (?:in|of|on|from|at)\b|$)"), r"the \3 \1\2", "an ordinal after its noun"),
+    # "the back row's next to last block", "the tower's second block from the top": the structure's member
+    (re.compile(rf"\bthe ((?:\w+ )?(?:{_CONTAINERS}))(?:'s| s) ((?:{_ORD}|next to last|second to last|third to last|last"
+                rf"|first|middle) (?:{_MODS})(?:{_NOUN})(?: from the (?:left|right|top|bottom|near end|far end))?)"),
+     r"the \2 in the \1", "an ordinal of a structure's"),
     # "the block second from the top" -> "the second block from the top"
     (re.compile(rf"\bthe ({_MODS})({_NOUN}) (?:(?:that is|that's|which is) )?({_ORD}|next to last|second to last"
                 rf"|third to last|last|first) (?=from\b)"), r"the \3 \1\2 ", "an ordinal after its noun"),
@@ -125,16 +132,66 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     # "the next to last of the long row" -> "the next to last one in the long row"
     (re.compile(rf"(?<!\bin )(?<!\bat )\bthe ({_ORD}|next to last) (?:of|in) (the (?:\w+ )?(?:{_CONTAINERS}))\b"),
      r"the \1 one in \2", "an ordinal without its noun"),
+    # "in the row that is behind the mug": a structure's relation said as a clause
+    (re.compile(rf"\b(the (?:\w+ )?(?:{_CONTAINERS})) (?:that is|that's|that s|which is|which s) (?=(?:behind|in front of"
+                r"|left of|right of|next to|near|beside|closest to|nearest to|by|on)\b)"), r"\1 ", "a structure's relation"),
     # "in the row the next to last block from the right": the structure said first, with no comma
-    (re.compile(rf"^((?:in|of|from) the (?:\w+ )?(?:{_CONTAINERS})) (the (?:{_ORD}|next to last|middle)\b.*|"
+    (re.compile(rf"^((?:in|of|from) the (?:\w+ )?(?:{_CONTAINERS})"
+                rf"(?: (?:behind|in front of|left of|right of|next to|near|beside|closest to|nearest to|by) the "
+                rf"(?:\w+ ){{0,2}}?(?:{_NOUN}))?) ((?:(?:{_VERB}) (?:up )?)?)(the (?:{_ORD}|next to last|middle)\b.*|"
                 r"the .*\b(?:leftmost|rightmost|nearest|farthest|furthest|closest|top|bottom)\b.*)$"),
-     r"\2 \1", "the structure said first"),
+     r"\2\3 \1", "the structure said first"),
 ]
+
+
+# "the block after the blue one", "the one just before the white one", "the cube following the red one":
+# the neighbour on the side the counting runs toward (after) or comes from (before)
+_SEQUENCE = re.compile(rf"\bthe ({_MODS})({_NOUN}) (?:(?:that|which) (?:comes?|is|sits?|stands?) |coming |sitting )?"
+                       r"(?:just |right |immediately |directly |straight )?(?:next )?(after|before|following|preceding)"
+                       rf" the ({_MODS})({_NOUN})\b")
+# the end counted from, as the rules above leave it ("from the left", "from the near end", "from the top")
+_COUNTED_FROM = re.compile(r"\bfrom (?:the |my |your )?(left|right|near|front|far|back|top|bottom)\b")
+# the side "after" lies on, counted from each end: away from that end
+_AFTER_FROM = {"left": "right of", "right": "left of", "near": "behind", "front": "behind", "far": "in front of",
+               "back": "in front of"}
+_OPPOSITE = {"right of": "left of", "left of": "right of", "behind": "in front of", "in front of": "behind",
+             "on": "under", "under": "on"}
+
+
+def _after_side(text: str) -> str:
+    """The relation that "after" means in `text`: away from the end it counts from; else in the
+    order people count a structure (a row left to right, a column from the near end, a tower up)."""
+    words = set(text.split())
+    tower = any(lx.CONTAINER_WORDS.get(w) == "tower" for w in words)
+    said = _COUNTED_FROM.findall(text)
+    if said:
+        end = said[-1]
+        if end in ("top", "bottom"):
+            return ("under" if end == "top" else "on") if tower else ("in front of" if end == "top" else "behind")
+        return _AFTER_FROM[end]
+    if tower:
+        return "on"
+    return "behind" if any(lx.CONTAINER_WORDS.get(w) == "column" for w in words) else "right of"
+
+
+def _sequence(text: str) -> tuple[str, list[str]]:
+    """'the block after the blue one' -> 'the block right of the blue one' (see _after_side)."""
+    m = _SEQUENCE.search(text)
+    if m is None:
+        return text, []
+    side = _after_side(text)
+    side = side if m[3] in ("after", "following") else _OPPOSITE[side]
+    said = f"the {m[1]}{m[2]} {side} the {m[4]}{m[5]}"
+    text = text[:m.start()] + said + text[m.end():]
+    # the end counted from has said which way "after" runs; the grammar has no use for it beside a neighbour
+    return " ".join(_COUNTED_FROM.sub("", text).split()).replace(" ,", ","), ["the one after another"]
 
 
 def rewrite(text: str) -> tuple[str, list[str]]:
     """(text in the forms the grammar reads, a note per kind of rewrite applied)."""
     text, fired = rewrite_rules.apply(_RULES, text)
+    text, seq = _sequence(text)
+    fired += seq
     return text, ([f"read counting words ({', '.join(fired)}) as: {text!r}"] if fired else [])
 
 

@@ -32,10 +32,13 @@ _ORD_SAID = "|".join(sorted({w.replace("_", "[ -]") for w in lx.ORDINAL_WORDS if
                             reverse=True))
 _BARE_ORDINAL = re.compile(rf"^(?:just\s+|only\s+)?(?:the\s+)?({_ORD_SAID})(?:\s+(?:one|ones))?$")
 _DASH = re.compile(r"\s*(?:—|–|--|\s-\s)\s*")
-_MARKER = re.compile(r"(?:^|[,;]\s*)(?:(?:no|nope|sorry|wait|oops|actually|rather|or rather|i mean|i meant)"
+_MARKER = re.compile(r"(?:^|[,;]\s*)(?:(?:well|um|uh|erm)[\s,]+)?(?:(?:no|nope|sorry|wait|oops|actually|rather|or rather|i mean|i meant)"
                      r"(?:[\s,]+|$))+(?![0-9])")
-_COUNTING = re.compile(r"^(?:and\s+)?(?:(?:if|when|as)\s+(?:i|you|we)\s+)?(?:counting|count|counted|starting|start|going|beginning)(?:\s+in)?\s+"
+_COUNTING = re.compile(r"^(?:(?:and|but|now|so)\s+)?(?:(?:if|when|as)\s+(?:i|you|we)\s+)?(?:counting|count|counted|starting|start|going|beginning)(?:\s+in)?\s+"
                        r"((?:from|at)\s+.+?)(?:\s+and\s+(.+))?$")
+# "the long row, from the right end, the second block": the end counted from said as a clause of its own
+_FROM_END_PART = re.compile(r"^(?:(?:and|but|now|so)\s+)?(from\s+(?:the|my|your)\s+(?:[a-z-]+\s+){0,2}?"
+                            r"(?:left|right|end|top|bottom|side))()$")
 _LEAD_IN = re.compile(r"^(?:please\s+)?(?:look(?:ing)?\s+at|see|consider|there(?:'s|\s+is|\s+are|'re))\s+")
 _ASIDE = re.compile(r"^(?:as i see|as you see|from where i|from here|from my (?:view|point of view)|as seen from|in my view"
                     r"|where |running )")
@@ -55,6 +58,11 @@ _CHANT = re.compile(rf"[:,]?\s*\b(?:one|1){_SEP}(?:two|2)\b(?:{_SEP}(?:three|3)\
 # "count up the tower from the table": from its bottom
 _COUNT_UP = re.compile(rf"\bcount(?:ing)?\s+up(?:\s+(?:the|that)\s+(?:\w+\s+)?(?:{_CONTAINER}))?\s+from\s+the\s+"
                        r"(?:table|bottom|ground)\b")
+# a correction that says what is not meant ("not the red one"), then maybe what is ("the green one")
+_NEGATED_FIX = re.compile(r"^(?:but\s+)?not\s+(?P<not>.+?)(?:\s*[,;]\s*(?:(?:but|so|i mean|rather)\s+)?(?P<then>"
+                          r"(?:the|that|this|a|an)\s+.+))?$")
+# "the block after the yellow one": a neighbour in the counting order, which the end counted from says (counting.py)
+_SEQUENCE = r"after|before|following|preceding"
 _POLITE = re.compile(r"[\s,]+(?:pls|please|plz|thanks|thank you|thx|ty|cheers)[\s.!]*$")
 
 
@@ -83,6 +91,11 @@ def _correct(text: str) -> str:
     before, said = before.rstrip(" ,"), said.strip(" ,.")
     if not said:
         return before + (", " + rest if rest else "")
+    negated = _NEGATED_FIX.match(said)
+    if negated and negated["then"] and not negated["then"].startswith(("the other", "that other", "another")):
+        said = negated["then"]  # "no, sorry, not the red one, the green one": the green one replaces it
+    elif negated:  # "well, no, actually not the one nearest me; the other blue one": one more exclusion
+        return before + ", " + said + (", " + rest if rest else "")
     if not _has(rf"{_CONTAINER}|{_NOUN}|{_ORD}|left|right|front|back|top|bottom|middle|near|far|end", said):
         return ", ".join(parts)  # "no, I've changed my mind": nothing said in place of anything
     bare = _BARE_ORDINAL.match(said)
@@ -98,6 +111,9 @@ def _correct(text: str) -> str:
         at = _last_match_start(_ORD, before)
     else:
         at = before.rfind(", ") + 2 if ", " in before else 0
+    kind = re.search(rf"\b(?:{'|'.join(sorted(lx.KIND_WORDS, key=len, reverse=True))})\b", before[at:])
+    if kind and re.search(r"\bone\b", said) and not _has("|".join(lx.KIND_WORDS), said):
+        said = re.sub(r"\bone\b", kind[0], said, count=1)  # "the red mug - no, the green one": a green mug
     return before[:at] + said + (", " + rest if rest else "")
 
 
@@ -138,7 +154,7 @@ def _counting(parts: list[str]) -> list[str]:
     out: list[str] = []
     carry = None
     for part in parts:
-        m = _COUNTING.match(part)
+        m = _COUNTING.match(part) or _FROM_END_PART.match(part)
         if m:
             origin = re.sub(r"^at\s+", "from ", m[1])
             if m[2]:
@@ -148,10 +164,11 @@ def _counting(parts: list[str]) -> list[str]:
             else:
                 carry = origin
             continue
-        if carry and re.search(rf"\b(?:{_ORD}|next to last|penultimate)\b", part):
+        if carry and re.search(rf"\b(?:{_ORD}|next to last|penultimate|{_SEQUENCE})\b", part):
             part, carry = _insert_origin(part, carry), None
         out.append(part)
-    counted = [k for k, p in enumerate(out) if re.search(rf"\b(?:{_ORD}|last|next to last|next-to-last|penultimate)\b", p)]
+    counted = [k for k, p in enumerate(out)
+               if re.search(rf"\b(?:{_ORD}|last|next to last|next-to-last|penultimate|{_SEQUENCE})\b", p)]
     if carry and counted:  # "the last one of the short row, if you count from my right": said after its count
         out[counted[-1]] = _insert_origin(out[counted[-1]], carry)
     return out
@@ -267,10 +284,55 @@ def _member(part: str) -> str:
 _WHICH_END = re.compile(r"\bfrom the end\b(.*?),?\s+(?:the\s+|on the\s+)?(\w+)(?:[\s-]+(?:hand|side))*\s+end\s*$")
 
 
+# "down in the bottom-left corner there's a mug, that's the one": the place said first, then what is there
+_THERE_IS = re.compile(r"^(?:(?:down|up|over|out|right|way)\s+)*(?P<place>(?:in|at|on|by|along)\s+the\s+[^,]+?)\s+"
+                       r"there(?:'s|\s+is|\s+are|'re|s)\s+(?:a|an|one|some|this|that)\s+"
+                       rf"(?P<np>(?:[a-z-]+\s+){{0,2}}(?:{_NOUN}))\b(?:[\s,]+(?:that(?:'s|\s+is)|it(?:'s|\s+is))\s+"
+                       r"(?:the\s+one|what|it)\b[^,]*)?")
+
+
+_COLOUR = "|".join(sorted(lx.COLOR_WORDS, key=len, reverse=True))
+_HEDGE = (r"(?:i\s+think|i\s+believe|i\s+guess|i\s+reckon|i\s+suppose|probably|maybe|unless\s+i'?m\s+wrong|"
+          r"if\s+i'?(?:m|\s+am)\s+(?:right|not\s+wrong|seeing\s+(?:it|this)\s+right)|"
+          r"if\s+i'?(?:ve|\s+have)?\s+counted\s+(?:it\s+)?right)")
+
+
+def _said_colour(name: str) -> str:
+    return rf"(?:the\s+|a\s+)?(?P<{name}>{_COLOUR})(?:\s+(?:one|{_NOUN}))?"
+
+
+# "second from the top - the blue one, if I'm right", "- blue, I think", "- I think it's white", "should be red":
+# the colour the person believes the counted one has, said with a hedge
+_HEDGED = re.compile(
+    r"(?:\s*[,;(]|\s+[-\u2014\u2013]+|\.)\s*(?:"
+    rf"(?:(?:it'?s|it\s+is|that'?s|probably)\s+)?{_said_colour('c1')}\s*,?\s*{_HEDGE}"
+    rf"|{_HEDGE}\s*,?\s*(?:that\s+)?(?:it'?s|it\s+is|its|that'?s)\s+{_said_colour('c2')}"
+    rf"|(?:(?:it|that|this)\s+)?should\s+be\s+{_said_colour('c3')}(?:\s*,?\s*{_HEDGE})?"
+    r")\s*\)?(?=\s*(?:[,.;!?)]|[-\u2014\u2013]|$))")
+
+
+def hedged(text: str) -> tuple[str, str | None]:
+    """(text without an aside restating the counted one's colour with a hedge, that colour or None):
+    "on the tall tower, second from the top - the blue one, if I'm right" -> the count, and 'blue'
+    to check the answer against (the grounder asks when the counted one is another colour)."""
+    m = _HEDGED.search(text.lower())
+    if m is None or not text[:m.start()].strip():
+        return text, None
+    return (text[:m.start()] + text[m.end():]).strip(" ,"), lx.COLOR_WORDS[m["c1"] or m["c2"] or m["c3"]]
+
+
+# "counting from the far end this time", "now the white column", "the third one back toward me": how
+# the count runs again, said with the count; the end counted from already says it
+_THIS_TIME = re.compile(r"(?:^|\s+)(?:this|that)\s+time\b|^now\s+|(?<=\bone)\s+(?:back\s+)?(?:toward|towards)\s+me\b"
+                        r"|\bbut\s+(?=(?:(?:counting|count|starting|start)\s+)?from\s+(?:the|my|your)\s)")
+
+
 def reframe(text: str) -> str:
     """The instruction with its scene-setting clauses in the order structure_first reads (module docstring)."""
     text = _COUNT_UP.sub("counting from the bottom", _CHANT.sub(", ", text.strip()).strip(" ,"))
+    text = _THIS_TIME.sub("", text)
     text = _sentences(_correct(_OF_STUFF.sub(r"\1", _POLITE.sub("", text))))
+    text = _THERE_IS.sub(lambda m: f"the {m['np']} {m['place']}", text)
     # "2nd from the end in the far row, right side end": which end, said last
     text = _WHICH_END.sub(r"from the \2 end\1", text)
     parts = [p.strip(" .") for p in text.split(",") if p.strip(" .")]
@@ -280,4 +342,4 @@ def reframe(text: str) -> str:
     return ", ".join(parts)
 
 
-__all__ = ["reframe"]
+__all__ = ["reframe", "hedged"]

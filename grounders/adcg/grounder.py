@@ -27,6 +27,7 @@ from grounders.adcg import (
     ell_words,
     exclusions,
     framing,
+    landmark_ends,
     lead,
     moves,
     negation,
@@ -113,8 +114,9 @@ class AdcgGrounder:
         """Normalize (typos, informal words), then read it; a typo whose corrections tie and
         ground differently makes the grounding ask, naming the word and its candidates."""
         text = text if isinstance(text, str) else ("" if text is None else str(text))
+        plain, believed = framing.hedged(text)  # "- the blue one, if I'm right": checked against the answer below
         label_words = {w for o in scene.objects if o.label for w in o.label.lower().split()}
-        said, short = abbreviations.line(shorthand.arrow(text).lower(), label_words, self._known)  # "middle blk"
+        said, short = abbreviations.line(shorthand.arrow(plain).lower(), label_words, self._known)  # "middle blk"
         said = structure_first(structure_words.statement(partitive(framing.reframe(partitive(structure_words.said_of(stance(pair_words.restate(said))[0]))))))
         said, tidied = tidy_move(said)  # a move's remarks ("by behind I mean ...") before fillers are dropped
         tidied = short + list(tidied)
@@ -131,6 +133,7 @@ class AdcgGrounder:
             else:
                 g = replace(readings[0], ambiguous=True, reason=norm.reason(), confidence=0.0)
         g = self._member_reading(g, said, scene, start)
+        g = _believed_colour(g, believed, scene)
         notes = tuple(unmark(n, scene) for n in g.notes)  # people read labels, not label tokens
         reason = unmark(g.reason, scene) if g.reason else g.reason
         return replace(g, text=text[:400], notes=notes, reason=reason, seconds=time.perf_counter() - start)
@@ -154,6 +157,9 @@ class AdcgGrounder:
         notes = notes + list(marked.notes) + list(tidied)
         # people's counting and board words in the grammar's forms, before "but" ("the last but two") reads as an exception
         plain = text  # a move's destination words are moves.py's ("in the back right corner"), before these rewrites
+        ends = landmark_ends.split(text)
+        if ends is not None and (g := self._landmark_end(ends, scene, start, notes)) is not None:
+            return g
         text, read = counting.rewrite(text)
         text, board_read = board.rewrite(text)
         notes += read + board_read
@@ -185,6 +191,13 @@ class AdcgGrounder:
             return self._under(under, scene, start, notes)
         g = self._moved(plain, scene, start, notes) or self._core(text, scene, start, notes)
         return self._shared_colour(g, text, scene, start, notes)
+
+    def _landmark_end(self, ends: landmark_ends.Split, scene: Scene, start: float, notes: list[str]) -> Grounding | None:
+        """Counted from the end a landmark names ("second from the teddy end"); None when the landmark is not one object."""
+        lm = self._core(ends.landmark, scene, start, [])
+        if len(lm.referents) != 1 or lm.ambiguous:
+            return None
+        return landmark_ends.choose(ends, lambda t: self._read(t, scene, start, notes), lm.referents[0], scene)
 
     def _shared_colour(self, g: Grounding, text: str, scene: Scene, start: float, notes: list[str]) -> Grounding:
         """An ambiguous count said with a colour every member shares (grounders/adcg/redundant.py):
@@ -287,7 +300,8 @@ class AdcgGrounder:
             if checks.asks_about_a_word(gone.reason):  # "not the 1 itself, the neighbour": rule 5 holds there too
                 return replace(first, ambiguous=True, confidence=min(first.confidence, checks.UNSURE_CONFIDENCE),
                                reason=gone.reason)
-            excluded |= (set(gone.referents) | (set() if part.whole else _alike(gone.probabilities))) & set(pool)
+            alike = set() if part.whole or len(gone.referents) > 1 else _alike(gone.probabilities)  # a set is itself
+            excluded |= (set(gone.referents) | alike) & set(pool)
         if not excluded:
             return replace(first, notes=first.notes + (f"nothing fits {neg.excluded!r}, so nothing was excluded",))
         if not set(pool) - excluded:
@@ -553,6 +567,18 @@ def _relative_clause(text: str) -> str:
 
 def _swap(text: str, word: str, replacement: str) -> str:
     return " ".join(replacement if w == word else w for w in text.split())
+
+
+def _believed_colour(g: Grounding, colour: str | None, scene: Scene) -> Grounding:
+    """A colour said with a hedge ("- the blue one, I think") checks the answer: the same colour is
+    noted; another makes the grounding ask, since a stated colour is never overridden."""
+    if colour is None or len(g.referents) != 1:
+        return g
+    obj = scene.by_id(g.referents[0])
+    if obj.color == colour:
+        return replace(g, notes=g.notes + (f"object {obj.id} is {colour}, as you thought",))
+    return replace(g, ambiguous=True, confidence=0.0,
+                   reason=f"the one I count is the {obj.color} {obj.kind}, not a {colour} one: is that the one you mean?")
 
 
 def _alike(probs: dict[int, float]) -> set[int]:

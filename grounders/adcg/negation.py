@@ -55,7 +55,11 @@ PREDICATES = (
     ("resting", re.compile(rf"^(?:on|on_top_of|on\s+top\s+of|atop|sitting\s+on|stacked\s+on)\s+{_OTHER}")),
     ("touching", re.compile(rf"^(?:touching|against|in\s+contact\s+with)\s+{_OTHER}|"
                             r"^(?:(?:one|either|any|both)\s+of\s+)?(?:the\s+|those\s+)?(?:two\s+|2\s+)?"
-                            r"touching(?:\s+(?:pair|two|2|ones?|blocks?|cubes?|objects?|things?))?$")),
+                            r"touching(?:\s+(?:pair|two|2|ones?|blocks?|cubes?|objects?|things?))?$|"
+                            # "either of the two that sit side by side", "the ones side by side"
+                            r"^(?:(?:one|either|any|both)\s+of\s+)?(?:the\s+|those\s+)?(?:two\s+|2\s+)?(?:ones?\s+)?"
+                            r"(?:(?:that|which)\s+)?(?:(?:is|are|sit|sits|stand|stands|lie|lies|sitting|standing)\s+)?"
+                            r"side\s+by\s+side$")),
     ("beside", re.compile(r"^(?:next_to|next\s+to|beside|by|near)\s+(?:another|anything|something|any\s+others?|others|"
                           r"the\s+others|any\s+other\s+\w+|other\s+\w+)")),
 )
@@ -72,6 +76,10 @@ _NAMED_STRUCTURE = re.compile(r"^(?:(?:part|one|any)\s+of\s+|inside\s+|within\s+
                               + "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True)) + r"))$")
 _CONTAINER_PP = re.compile(r"\s+(?P<pp>(?:in|of|from|on)\s+(?:the|that|this)\s+(?:[a-z]+\s+){0,2}(?:"
                            + "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True)) + r"))$")
+
+
+_EITHER_OF_N = re.compile(r"^(?:(?:either|both|any|one|none|each)\s+of\s+)?(?:the|those|these)\s+"
+                          r"(?P<n>two|three|four|2|3|4)\s+(?P<rest>.+)$")
 
 
 @dataclass(frozen=True)
@@ -162,6 +170,11 @@ def exclusion(part: str, head: str) -> Exclusion | None:
     named = _NAMED_STRUCTURE.match(part)
     if named:  # "in the near row", "from the tall tower": a member of that one structure
         return Exclusion("phrase", part, phrase=named["np"], whole=True)
+    several = _EITHER_OF_N.match(part)
+    if several:  # "either of the two on my left", "any of the three nearest me": those two (three), all out
+        noun = next((w for w in several["rest"].split() if w in lx.PLURAL_NOUNS), None)
+        plural = "" if noun else f" {head}s" if f"{head}s" in lx.PLURAL_NOUNS else " ones"
+        return Exclusion("phrase", part, phrase=f"the {several['n']}{plural} {several['rest']}".strip())
     first = part.split()[0]
     if first in ("the", "a", "an", "that", "this", "those", "these") or _has_noun(part.split()[:1]):
         phrase = part if _has_noun(part.split()) else f"{part} {head}" if first in ("the", "that") and len(
@@ -171,8 +184,31 @@ def exclusion(part: str, head: str) -> Exclusion | None:
     return Exclusion("phrase", part, phrase=phrase)
 
 
+_NOUN_WORDS = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS), key=len, reverse=True))
+_ATTRIBUTE_WORDS = "|".join(sorted(_ATTRIBUTES, key=len, reverse=True))
+# "the leftmost non-red block", "a non blue or green cube": the attributes negated before the noun
+_NON_ATTRIBUTE = re.compile(rf"\bnon[\s-]?((?:{_ATTRIBUTE_WORDS})(?:(?:\s+or\s+|\s+|-)(?:{_ATTRIBUTE_WORDS}))*)"
+                            rf"\s+((?:(?:{_ATTRIBUTE_WORDS})\s+)*(?:{_NOUN_WORDS}))\b")
+# "the red non-block thing", "a non-mug": a kind negated, the rest is "one"
+_NON_KIND = re.compile(rf"\bnon[\s-]?({'|'.join(sorted(lx.KIND_WORDS, key=len, reverse=True))})"
+                       rf"(?:\s+(?:{_NOUN_WORDS}))?\b")
+
+
+def _non(text: str) -> str:
+    """'the leftmost non-red block' -> 'the leftmost block that is not red'; 'the red non-block thing'
+    -> 'the red one that is not a block'."""
+    m = _NON_ATTRIBUTE.search(text)
+    if m is not None:
+        clause = f" that is not {m[1].replace('-', ' ')}"
+        place = lx.ACTION_WORDS.get(text.split()[0]) == "place"
+        # the clause closes the noun phrase: the whole description, or a place's object before its destination
+        text = text[:m.start()] + m[2] + (clause + text[m.end():] if place else text[m.end():] + clause)
+    return _NON_KIND.sub(lambda m: f"one that is not a {m[1]}", text)
+
+
 def split(text: str) -> Negated | None:
     """The instruction's negation as a `Negated`, or None when nothing is negated."""
+    text = _non(text)
     text = _BUT_ONE.sub(lambda m: m[0].replace(" ", "_").replace("-", "_"), text)
     text = _NOTHING_ON.sub(" that is not under anything", text)
     alone = _ALONE.search(text) is not None and not re.search(r"\bleave\b", text) and not _of_named(text)
@@ -200,6 +236,15 @@ def split(text: str) -> Negated | None:
         noun = _head_noun(excluded_words)
         pre_words = [w for w in pre_words if w not in ("the", "a")] + ["the", noun]
         head = noun
+    command = _COMMAND_AFTER.search(neg)
+    if command and command.start() > 0 and not any(w in lx.KIND_WORDS or w in lx.GENERIC_NOUNS for w in pre_words):
+        # "from the long row, not any of the white ones, take the one on the right": the command after it is what is meant
+        said = command[1].split()
+        if not _has_noun(said):  # "grab the rightmost": the one that is rightmost
+            said.insert(next((k + 1 for k, w in enumerate(said) if w.endswith(("most", "est")) or w in lx.ORDINAL_WORDS),
+                             len(said)), "one")
+        neg, pre_words = neg[:command.start()], said + pre_words
+        head = _head_noun(pre_words)
     neg = _ASIDE.split(neg, maxsplit=1)[0].strip() or neg
     neg = _OTHER_ONE.sub("", _restated(neg)).strip() or neg
     also = ""
@@ -243,11 +288,13 @@ def _only_which(words: str) -> bool:
 # said again after the excluded part (the survivors are "the other"), so it is not excluded
 _OTHER_ONE = re.compile(r"(?<!\bto)(?<!\bof)(?<!\bby)(?<!\bon)(?<!\bin)(?<!\bat)(?<!\bnext)(?<!\bfrom)(?<!\bthan)"
                         r"(?<!\bnear)(?<!\bbeside)(?<!\bunder)(?<!\bbehind)(?<!\btouching)"
-                        r"\s+(?:so\s+|just\s+|i\s+mean\s+|rather\s+)?(?:the|that)\s+other(?:\s+[a-z]+){0,2}\s*$")
+                        r"\s+(?:so\s+|just\s+|i\s+mean\s+|rather\s+)?(?:the|that)\s+other(?:\s+[a-z]+){0,5}\s*$")
 # "not red - there's only one of those, I think", "not the one at the end, I believe": an aside about
 # the scene or a hedge after the excluded words ends their scope (the punctuation is gone by now)
 _ASIDE = re.compile(r"\s+(?:there\s*'?s|there\s+(?:is|are)|i\s+(?:think|believe|guess|reckon|suppose)|if\s+i\s*'?m|"
                     r"that\s+should|it\s+should|it\s+seems|i\s+am\s+(?:pretty\s+)?sure)\b")
+# the command said after a negated part ("..., not the white ones, take the one on the right")
+_COMMAND_AFTER = re.compile(r"\s+((?:take|grab|pick(?:\s+up)?|get|give\s+me|hand\s+me|fetch|lift)\s+.+)$")
 _HEDGES = {"though", "although", "well", "actually", "only", "just"}  # "pick a green block, though not ..."
 
 
