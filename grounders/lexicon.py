@@ -126,6 +126,8 @@ ACTION_WORDS = {
     "put": "place", "place": "place", "set": "place", "move": "place", "drop": "place", "stack": "place",
     "lay": "place", "leave": "place", "position": "place", "slide": "place", "shift": "place", "push": "place",
     "nudge": "place", "drag": "place", "pop": "place", "scoot": "place", "shove": "place", "plonk": "place",
+    "add": "place", "tuck": "place", "park": "place", "stick": "place", "relocate": "place", "reposition": "place",
+    "transfer": "place", "stash": "place",
     "point": "point", "point_at": "point", "point_to": "point", "show": "point", "show_me": "point",
     "indicate": "point", "touch": "point", "tap": "point",
     "give_me": "pick", "hand_me": "pick", "bring_me": "pick", "pass_me": "pick",

@@ -19,7 +19,8 @@ conversation; "auto" decides per utterance and records the reason:
 
 A move the neural grounder takes gets ADCG's place where ADCG grounds the same object and is
 sure of its reading: ADCG measures sides, distances, line ends and table regions with symbols, the
-neural grounder only scores a landmark (where both name a place, only for the same relation).
+neural grounder only scores a landmark (where both name a place, only for the same relation, or where
+ADCG read what a caption scorer cannot: two landmarks of "between", a side said as a noun, "where X was").
 
 A rule's grounder that finds nothing, or is unsure (confidence below LOW_CONFIDENCE),
 is checked against the other, and the higher confidence wins, except that ADCG's reasoned
@@ -43,6 +44,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
 
 from grounders import lexicon
+from grounders.adcg import relative
 from grounders.base import ADCG, NEURAL, Grounder, GrounderError, Grounding, GroundingFailed, failed
 from grounders.labels import mark_labels
 from grounders.normalize import normalize
@@ -221,8 +223,9 @@ class Router:
         if adcg.action != "place" or adcg.destination is None or adcg.ambiguous \
                 or set(adcg.referents) != set(g.referents) or adcg.destination == g.destination:
             return route
-        if g.destination is not None and adcg.relation != g.relation:  # they read different places: leave it
-            return route
+        if g.destination is not None and adcg.relation != g.relation and not (
+                adcg.relation == "between" or relative.misread(normalize(text, symbolic_words()).text)):
+            return route  # they read different places: leave it, unless ADCG read two landmarks or a side said as a noun
         placed = replace(g, action="place", destination=adcg.destination, relation=adcg.relation,
                          notes=g.notes + ("the place to put it is adcg's reading",))
         return replace(route, grounding=placed)

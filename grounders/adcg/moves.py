@@ -161,6 +161,9 @@ def split_diagonal(text: str) -> Diagonal | None:
 _DEPTH_WORD = r"far|near|back|front|top|bottom|upper|lower|rear"
 _CORNER = re.compile(rf"^(?:(?P<d1>{_DEPTH_WORD})[\s-]*(?P<s1>left|right)|(?P<s2>left|right)[\s-]*(?P<d2>{_DEPTH_WORD}))"
                      r"(?:[\s-]*hand)?\s+corner(?:\s+of\s+the\s+(?:table|workspace))?$")
+# "the corner at the back on the left", "the left corner at the far side"
+_CORNER_AFTER = re.compile(rf"^corner\s+(?:at|in|on)\s+the\s+(?P<d>{_DEPTH_WORD})(?:\s+side)?\s+(?:on\s+the\s+|to\s+the\s+|and\s+)?(?P<s>left|right)"
+                           r"(?:\s+side)?(?:\s+of\s+the\s+(?:table|workspace))?$")
 _OF_TABLE = re.compile(rf"^(?:(?:very|far)\s+)?(?P<r>left|right|{_DEPTH_WORD}|middle|centre|center)(?:[\s-]*hand)?"
                        r"(?:\s+(?:side|edge|end|half|part|area))?\s+of\s+the\s+(?:table|workspace)$")
 _MIDDLE = re.compile(r"^(?:very\s+|exact\s+)?(?:middle|centre|center)(?:\s+of\s+(?:the\s+)?(?:table|workspace|everything))?$")
@@ -190,6 +193,9 @@ def _region_of(place: str) -> tuple[str | None, str | None, bool] | None:
     m = _CORNER.match(place)
     if m:
         return _DEPTHS[m["d1"] or m["d2"]], m["s1"] or m["s2"], False
+    m = _CORNER_AFTER.match(place)
+    if m:
+        return _DEPTHS[m["d"]], m["s"], False
     m = _OF_TABLE.match(place)
     if m:
         r = m["r"]
