@@ -89,9 +89,16 @@ def _tidy(text: str) -> str:
         text = cut
 
 
+_TAKE_AND = re.compile(r"^(?:take|grab|pick\s+up|pick|get|lift|fetch|grasp)\s+(?P<obj>.+?)\s+(?:up\s+)?and\s+(?:then\s+)?"
+                       r"(?P<verb>\w+)\s+(?:it|that|this|that\s+one|this\s+one)(?:\s+(?:down|over|in|back|up|away))?$")
+
+
 def _verb_and_object(head: str) -> tuple[str, str] | None:
     """(how it was said: "place", "pick" for take/bring with "to", or "" for no verb; the object's words),
-    or None when the head is no move's object."""
+    or None when the head is no move's object. "take X and pop it" is a place verb's."""
+    took = _TAKE_AND.match(head)
+    if took and lx.ACTION_WORDS.get(took["verb"]) == "place":
+        return "place", took["obj"]
     words = head.split()
     if not words:
         return None

@@ -191,6 +191,7 @@ def test_next_to_it_names_no_landmark_of_this_line(grounder, table):
     ("bring me the red block", None, None),
     ("show me the block next to the mug", None, None),
     ("take the cube next to the mug", None, None),  # "take X next to Y" picks the X there
+    ("take the red cube from the front row and pop it into the bowl", "in", ("the bowl",)),
 ])
 def test_candidates(text, relation, landmarks):
     found = relative.candidates(text)
