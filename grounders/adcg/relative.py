@@ -63,7 +63,7 @@ _PICK_VERBS = {"take", "bring", "carry", "get"}  # a move only with "to": "take 
 _MOVE_VERBS = {"tuck", "stick", "park", "transfer", "relocate", "reposition", "carry", "bring", "take", "rest", "stand",
                "sit", "settle", "return", "get", "add", "lower", "deposit", "stash", "plant", "send"}
 _GOES = re.compile(r"^(?P<obj>.+?)\s+(?:goes|go|should\s+go|needs\s+to\s+go|has\s+to\s+go|must\s+go|belongs|moves|to\s+go)\s+")
-_PARTICLE = re.compile(r"\s+(?:down|over|in|back|up|away|across|along)$")
+_PARTICLE = re.compile(r"\s+(?:down|over|in|back|up|away|across|along|instead|again|too)$")
 _FILLER = re.compile(r"\s+(?:please|pls|plz|thanks|thank\s+you|thx|now|then|too|as\s+well|for\s+me)$")
 _LANDMARK_START = re.compile(r"^(?:the|a|an|that|this|those|these|my|your|its|it|them|each|both|label_\w+|box|block|number|\w+)\b")
 _NOUNS = set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | set(lx.CONTAINER_WORDS) | set(lx.COLOR_WORDS) | set(lx.PLURAL_NOUNS)

@@ -203,3 +203,17 @@ def test_a_move_verb_the_neural_grounder_did_not_read_is_adcgs_move():
     adcg = _Fixed("adcg", referents=(1,), confidence=0.4, action="place", destination=_LEFT, relation="left of")
     route = Router("auto", {"adcg": adcg, "neural": neural}).route("scoot the green mug left of the bowl", SCENE)
     assert route.grounding.action == "place" and route.grounding.destination == _LEFT
+
+
+@pytest.mark.parametrize("text, adcg_relation, takes_adcg", [
+    ("put the green mug in the gap between the bowl and the can", "between", True),  # two landmarks: only ADCG reads both
+    ("put the green mug on the bowl's left", "left of", True),  # a side said as a noun
+    ("put the green mug on the far side of the bowl", "behind", True),
+    ("put the green mug on the bowl", "next to", False),  # they read different places: the neural one stands
+])
+def test_adcgs_reading_of_two_landmarks_or_a_side_noun_beats_a_neural_place(text, adcg_relation, takes_adcg):
+    neural = _Fixed("neural", referents=(1,), confidence=0.9, action="place", destination={"object": 2}, relation="in")
+    router = Router("auto", {"adcg": _Fixed("adcg", action="place", confidence=0.4, referents=(1,), destination=_LEFT,
+                                            relation=adcg_relation), "neural": neural})
+    route = router.route(text, SCENE)
+    assert route.grounding.destination == (_LEFT if takes_adcg else {"object": 2})
