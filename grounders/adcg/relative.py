@@ -37,20 +37,25 @@ _RELATIONS: list[tuple[str, str]] = [
      r"|betwixt", BETWEEN),
     (r"(?:to|on|at)\s+(?:the\s+)?left" + _SIDE_NOUN + r"\s+of|left\s+(?:side\s+)?of", space.LEFT_OF),
     (r"(?:to|on|at)\s+(?:the\s+)?right" + _SIDE_NOUN + r"\s+of|right\s+(?:side\s+)?of", space.RIGHT_OF),
-    (r"in\s+(?:the\s+)?front\s+of|(?:on|at|to)\s+(?:the\s+)?(?:near|front|nearer|closer)(?:\s+side)?\s+of|(?:on|at)\s+my(?:\s+side)?\s+of|near\s+me\s+of"
+    (r"in\s+(?:the\s+)?front\s+of|in\s+front(?!\s+of)|(?:on|at|to)\s+(?:the\s+)?(?:near|front|nearer|closer)(?:\s+side)?\s+of|(?:on|at)\s+my(?:\s+side)?\s+of|near\s+me\s+of"
      r"|(?:on|at)\s+the\s+side\s+nearest\s+(?:to\s+)?me\s+of|(?:at|to)\s+the\s+front\s+of", space.IN_FRONT_OF),
     (r"behind|in\s+back\s+of|(?:on|at|to)\s+(?:the\s+)?(?:far|back|other|farther|further|rear)(?:\s+side)?\s+of"
      r"|(?:at|to)\s+the\s+(?:back|rear)\s+of|beyond", space.BEHIND),
-    (r"(?:right\s+|just\s+|up\s+)?(?:next\s+to|beside|besides|alongside|by\s+the\s+side\s+of|close\s+to|near\s+to|near|by|against"
+    (r"(?:so\s+(?:that\s+)?it\s+)?(?:touches|touch|is\s+touching|touching)|(?:right\s+|just\s+|up\s+)?(?:next\s+to|beside|besides|alongside|by\s+the\s+side\s+of|close\s+to|near\s+to|near|by|against"
      r"|up\s+against|over\s+by)", space.NEXT_TO),
     (r"(?:up\s+)?(?:on\s+top\s+of|onto|on\s+to|atop|upon|on\s+the\s+top\s+of|to\s+the\s+top\s+of|at\s+the\s+top\s+of|on)", ON),
     (r"into|inside(?:\s+of)?|in", IN),
     (r"(?:over\s+|across\s+|back\s+|up\s+|down\s+)?to", TO),
 ]
 _PATTERN = re.compile("|".join(f"(?P<r{k}>\\b(?:{p})\\b)" for k, (p, _) in enumerate(_RELATIONS)))
+_FRONTED = re.compile(r"^(?P<place>(?:%s)\s+(?:the|that|this|a)\s+.+?)\s+(?P<verb>\w+)\s+(?P<obj>(?:the|that|this|a)\s+.+)$"
+                      % "|".join(p for p, rel in _RELATIONS if rel not in ("in", "on", "to")))
 # "on the mug's left", "to the red block's right hand side": the landmark before the side
 _POSSESSIVE = re.compile(r"\b(?:on|to|at)\s+(?P<lm>(?:the|that|this)\s+(?:\w+\s+){0,3}?\w+)'s\s+(?P<side>left|right|front|near|back|far)"
                          + _SIDE_NOUN + r"(?=\s|$)")
+_BARE_SIDE = re.compile(r"\b(?:on|to|at)\s+(?P<lm>(?:(?:the|that|this)\s+)?(?:\w+\s+){0,2}?(?:%s))\s+(?P<side>left|right|front|near|back|far)"
+                        r"(?:(?:[\s-]*hand)?\s+side(?=\s|$)|$)" % "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | set(lx.CONTAINER_WORDS),
+                                                                       key=len, reverse=True)))
 _POSSESSIVE_SIDE = {"left": "left of", "right": "right of", "front": "in front of", "near": "in front of", "back": "behind",
                     "far": "behind"}
 # "where the green one was", "in the green block's place", "in place of the red block": the spot it holds
@@ -80,8 +85,12 @@ class Relative:
     phrase: str  # the destination as said, for notes
 
 
+_LEAD = re.compile(r"^(?:and\s+then|and|then|also|next|after\s+that|so)\s+|^(?:can|could|would|will|shall|should)\s+(?=(?:the|a|an|that|this)\s.*\sgo\b)")
+
+
 def _tidy(text: str) -> str:
     text = " ".join(text.split())
+    text = _LEAD.sub("", _LEAD.sub("", text))
     while True:
         cut = _FILLER.sub("", text)
         if cut == text:
@@ -99,6 +108,9 @@ def _verb_and_object(head: str) -> tuple[str, str] | None:
     took = _TAKE_AND.match(head)
     if took and lx.ACTION_WORDS.get(took["verb"]) == "place":
         return "place", took["obj"]
+    topic = re.match(r"^(?P<obj>(?:the|that|this|a)\s+.+?)\s+(?P<verb>\w+)\s+(?:it|that\s+one|this\s+one)(?:\s+(?:down|over))?$", head)
+    if topic and lx.ACTION_WORDS.get(topic["verb"]) == "place":  # "the red block, put it behind the can"
+        return "place", topic["obj"]
     words = head.split()
     if not words:
         return None
@@ -158,6 +170,10 @@ def candidates(text: str) -> list[Relative]:
     """Every reading of `text` as 'move X <relation> Y', the last relation first (maybe none)."""
     text = _tidy(text)
     text = _POSSESSIVE.sub(lambda m: f"{_POSSESSIVE_SIDE[m['side']]} {m['lm']}", text)
+    text = _BARE_SIDE.sub(lambda m: f"{_POSSESSIVE_SIDE[m['side']]} {m['lm']}", text)
+    fronted = _FRONTED.match(text)  # "behind the green block, put the red block"
+    if fronted and lx.ACTION_WORDS.get(fronted["verb"]) == "place":
+        text = f"{fronted['verb']} {fronted['obj']} {fronted['place']}"
     out: list[Relative] = []
     where = _WHERE.match(text)
     if where:
@@ -183,7 +199,7 @@ def candidates(text: str) -> list[Relative]:
 
 
 # The phrases the grammar reads wrongly rather than not at all: these readings beat a parse that found a place.
-_MISREAD = re.compile(r"^add\s.+\sto\s+(?:the|that)\s+(?:\w+\s+)?(?:tower|stack|pile)$|\b(?:side\s+of|near\s+me\s+of|(?:near|far|other|my|farther|further|nearer)\s+of|back\s+of|(?:on|at|to)\s+the\s+(?:front|near|far|rear|other|back)\s+of|'s\s+(?:left|right|front|back|near|far)"
+_MISREAD = re.compile(r"\btouch(?:es|ing)?\b|\bin\s+front\s+(?!of\b)|\b(?:left|right|front|near|back|far)(?:\s+side)?$|^add\s.+\sto\s+(?:the|that)\s+(?:\w+\s+)?(?:tower|stack|pile)$|\b(?:side\s+of|near\s+me\s+of|(?:near|far|other|my|farther|further|nearer)\s+of|back\s+of|(?:on|at|to)\s+the\s+(?:front|near|far|rear|other|back)\s+of|'s\s+(?:left|right|front|back|near|far)"
                       r"|midway|halfway|gap\s+between|space\s+between|middle\s+between|in\s+between|middle\s+of\s+.+\s+and\s+"
                       r"|where\s+.+\s+(?:was|were|stood|used\s+to\s+be|sat)|place\s+of|beyond)\b")
 

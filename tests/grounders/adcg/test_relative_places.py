@@ -98,6 +98,34 @@ def test_behind_said_as_a_side(grounder, table, text):
 
 
 @pytest.mark.parametrize("text", [
+    "the red block, put it behind the green one",
+    "behind the green block, put the red block",
+    "can the red block go behind the green one",
+    "and the red block behind the green one",
+    "then the red cube behind the green cube",
+    "red block: behind the green block",
+    "put red block on green block back side",
+    "I want the red block behind the green one",
+])
+def test_behind_said_in_other_orders(grounder, table, text):
+    check(grounder, table, text, 1, (0.56, 0.15))
+
+
+@pytest.mark.parametrize("text, xy", [
+    ("put red block in front green block", (0.68, 0.15)),
+    ("put red block on green block right side", (0.62, 0.21)),
+    ("red block on right side of green block", (0.62, 0.21)),
+    ("put red block at right of green block", (0.62, 0.21)),
+    ("place red block near of green block", (0.62, 0.09)),  # the free side nearest it
+    ("put the red block so that it touches the green block", (0.62, 0.09)),
+    ("red block up against the green block", (0.62, 0.09)),
+    ("could the red block go in front of the green block please", (0.68, 0.15)),
+])
+def test_learners_forms_and_touching(grounder, table, text, xy):
+    check(grounder, table, text, 1, xy)
+
+
+@pytest.mark.parametrize("text", [
     "place the green one in between the red and blue blocks",
     "green block between red and blue",
     "move the green block in the gap between the red block and the blue block",
