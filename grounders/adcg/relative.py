@@ -48,14 +48,15 @@ _RELATIONS: list[tuple[str, str]] = [
     (r"(?:over\s+|across\s+|back\s+|up\s+|down\s+)?to", TO),
 ]
 _PATTERN = re.compile("|".join(f"(?P<r{k}>\\b(?:{p})\\b)" for k, (p, _) in enumerate(_RELATIONS)))
-_FRONTED = re.compile(r"^(?P<place>(?:%s)\s+(?:the|that|this|a)\s+.+?)\s+(?P<verb>\w+)\s+(?P<obj>(?:the|that|this|a)\s+.+)$"
-                      % "|".join(p for p, rel in _RELATIONS if rel not in ("in", "on", "to")))
+_SIDE_PHRASES = "|".join(p for p, rel in _RELATIONS if rel not in (IN, ON, TO))
+_FRONTED = re.compile(rf"^(?P<place>(?:{_SIDE_PHRASES})\s+(?:the|that|this|a)\s+.+?)\s+(?P<verb>\w+)\s+(?P<obj>(?:the|that|this|a)\s+.+)$")
 # "on the mug's left", "to the red block's right hand side": the landmark before the side
 _POSSESSIVE = re.compile(r"\b(?:on|to|at)\s+(?P<lm>(?:the|that|this)\s+(?:\w+\s+){0,3}?\w+)'s\s+(?P<side>left|right|front|near|back|far)"
                          + _SIDE_NOUN + r"(?=\s|$)")
-_BARE_SIDE = re.compile(r"\b(?:on|to|at)\s+(?P<lm>(?:(?:the|that|this)\s+)?(?:\w+\s+){0,2}?(?:%s))\s+(?P<side>left|right|front|near|back|far)"
-                        r"(?:(?:[\s-]*hand)?\s+side(?=\s|$)|$)" % "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | set(lx.CONTAINER_WORDS),
-                                                                       key=len, reverse=True)))
+_NOUN_WORDS = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | set(lx.CONTAINER_WORDS), key=len, reverse=True))
+# "on the green block right side" (a learner's possessive), "on green block right" (the normalizer drops 'side')
+_BARE_SIDE = re.compile(rf"\b(?:on|to|at)\s+(?P<lm>(?:(?:the|that|this)\s+)?(?:\w+\s+){{0,2}}?(?:{_NOUN_WORDS}))\s+"
+                        r"(?P<side>left|right|front|near|back|far)(?:(?:[\s-]*hand)?\s+side(?=\s|$)|$)")
 _POSSESSIVE_SIDE = {"left": "left of", "right": "right of", "front": "in front of", "near": "in front of", "back": "behind",
                     "far": "behind"}
 # "where the green one was", "in the green block's place", "in place of the red block": the spot it holds
@@ -147,11 +148,12 @@ def _landmarks(words: str, relation: str) -> tuple[str, ...] | None:
         first = f"{first} {_singular(noun)}"  # "the red and the blue blocks": the red block
     if noun is not None and second.split()[-1] == noun and noun in lx.PLURAL_NOUNS:
         second = " ".join(second.split()[:-1] + [_singular(noun)])
-    if not first.split()[0] in ("the", "a", "an", "that", "this", "my") and not first.startswith("label_"):
-        first = f"the {first}"
-    if not second.split()[0] in ("the", "a", "an", "that", "this", "my") and not second.startswith("label_"):
-        second = f"the {second}"
-    return first, second
+    return _determined(first), _determined(second)
+
+
+def _determined(words: str) -> str:
+    """'red block' -> 'the red block': a conjunct of "between red and blue" as the grammar reads a landmark."""
+    return words if words.split()[0] in ("the", "a", "an", "that", "this", "my") or words.startswith("label_") else f"the {words}"
 
 
 def _singular(noun: str) -> str:
