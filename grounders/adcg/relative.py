@@ -1,18 +1,25 @@
 """A move's destination as one relation to a landmark, read apart from the grammar.
 
 People name a destination in more ways than the grammar parses whole: with no verb ("blue block next
-to the red one", "the red block goes left of the mug"), with a verb it has no word for ("tuck it in
-behind the can", "bring X over to Y", "add X to the tower"), with a side said as a noun ("on the
-mug's left", "on the far side of the bowl", "on my side of it", "at the back of the group"), a
-"between" said loosely ("in between the red and blue blocks", "midway between", "in the gap between
-A and B", "in the middle of A and B"), or a place an object holds ("where the green one was", "in
-the green block's place"). `split(text)` finds the relation and returns a frozen `Relative`: the words
-of the moved object (`head`), the relation (world/space.py's names, or "between", "on", "in", "at")
-and the landmark's words (two for "between"). Candidates come last relation first, since an object may be
-described by a place of its own ("put the block left of the mug next to the bowl"); the grounder
-(grounders/adcg/grounder.py) grounds the head and landmark with its own search, takes the first
-candidate where both are found, and computes the point as for any destination
-(world/landmark_points.py). Input is normalized text (grounders/normalize.py).
+to the red one", "the red block goes left of the mug", "can the red block go behind it"), with a verb
+it had no word for ("tuck it in behind the can", "bring X over to Y", "add X to the tower"), with a
+side said as a noun ("on the mug's left", "on the far side of the bowl", "on my side of it", "on
+green block right side"), a "between" said loosely ("in between the red and blue blocks", "midway
+between", "in the gap between A and B", "in the middle of A and B"), the place first ("behind the
+can, put the red block"), or a place an object holds ("where the green one was").
+
+`resolve(text, g, scene, ground)` is the grounder's fallback after its own reading `g`: where `g`
+found no place, saw no move, asked, read a table region after an object's relation, or the words
+are ones the grammar misreads (`misread`), it tries `candidates(text)` (frozen `Relative` records:
+the moved object's words, the relation in world/space.py's names or BETWEEN/ON/IN/AT/TO, the
+landmark's words), last relation first since an object may be described by a place of its own, and
+takes the first whose object and landmark the grounder's own search finds, each alone. A line with
+no verb is a move only where its object's words are plain (colour, size, kind), and the object does
+not already stand so (then the words describe it). The point is the one every destination uses
+(world/landmark_points.py: touching plus a centimetre on the free side nearest the moved object, or
+the named side, with the moved object's own footprint). `as_put`/`kept` give the same no-verb and
+new-verb lines to grounders/adcg/moves.py's distance, end and corner readings. Input is normalized
+text (grounders/normalize.py).
 """
 
 from __future__ import annotations
