@@ -30,6 +30,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
 from grounders import lexicon as lx
+from grounders.adcg.moves import split_region
 from grounders.base import Grounding
 from world import landmark_points, space
 from world.scene import Scene, SceneObject
@@ -238,6 +239,8 @@ def as_put(text: str) -> Put | None:
     goes = _GOES.match(text + " ")
     if goes:
         return Put(f"put {goes['obj']} {text[goes.end():]}".strip(), False)
+    if _ASIDE.search(text):
+        return None
     plain = 0
     while plain < len(words) and (words[plain] in _PLAIN_WORDS or words[plain].startswith("label_")):
         plain += 1
@@ -247,6 +250,9 @@ def as_put(text: str) -> Put | None:
 
 
 MOVED_AWAY = 0.03  # metres: a verbless place this far from where the object stands is a move, not a description
+# Words of an aside that describes where a named object is ("the one next to the bowl", "it's at the end of
+# the row, I think", "top meaning the far side"): a line with no verb that has one describes, it moves nothing.
+_ASIDE = re.compile(r"\b(?:the\s+one|that\s+one|it's|it\s+is|i\s+think|meaning|which\s+is|that\s+is|there|i\s+mean|i\s+guess)\b")
 
 
 def kept(g: Grounding | None, put: Put, scene: Scene) -> Grounding | None:
@@ -256,9 +262,13 @@ def kept(g: Grounding | None, put: Put, scene: Scene) -> Grounding | None:
         return g
     if len(g.referents) != 1 or g.ambiguous or not g.destination or g.destination.get("position") is None:
         return None
-    here = scene.by_id(g.referents[0]).position[:2]
-    if math.dist(here, g.destination["position"][:2]) < MOVED_AWAY:
+    obj = scene.by_id(g.referents[0])
+    if math.dist(obj.position[:2], g.destination["position"][:2]) < MOVED_AWAY:
         return None
+    region = split_region(put.text) if g.relation == "in" else None
+    if region is not None and all(space.in_region(obj, r, scene.user) for r in (region.depth, region.side) if r) \
+            and (region.depth or region.side or space.in_region(obj, "middle", scene.user)):
+        return None  # "the mug in the front left corner": it stands in that part of the table
     return replace(g, notes=g.notes + ("no verb, and it is not there now: a move",))
 
 
@@ -364,7 +374,8 @@ def resolve(text: str, g: Grounding, scene: Scene, ground: GroundWords) -> Groun
         if ids is None or (moved_ids and set(moved_ids) & set(ids)):
             continue
         moved = scene.by_id(moved_ids[0]) if moved_ids else None
-        if not rel.verb and (moved is None or not _plain_head(rel.head) or _holds(scene, moved, rel.relation, ids)
+        if not rel.verb and (moved is None or not _plain_head(rel.head) or _ASIDE.search(text)
+                             or _holds(scene, moved, rel.relation, ids)
                              or _described(scene, g, moved, rel.relation, ids)):
             continue
         dest, relation = destination(scene, rel.relation, ids, moved, " ".join(rel.landmarks))

@@ -170,8 +170,6 @@ def test_on_the_tower_is_its_top(grounder, table, text):
 
 
 @pytest.mark.parametrize("text, xy", [
-    ("red block in the top left corner", (0.35, -0.30)),
-    ("the red block in the back left corner", (0.35, -0.30)),
     ("put the red block into the corner at the back on the left", (0.35, -0.30)),
     ("add the red block to the right end of the row", (0.70, 0.10)),
     ("tuck the red block in the front right corner", (0.70, 0.30)),
@@ -188,12 +186,22 @@ def test_corners_ends_and_distances_with_any_verb(grounder, table, text, xy):
     ("the leftmost orange block behind the mug", None),  # a head that ranks starts a description
     ("pick up the red block next to the mug", 1),
     ("take the blue block next to the red one", 2),
+    ("green block, the one in front of the blue block", 3),  # an aside describes
+    ("the mug, it's left of the red block i think", 4),
+    ("the white mug in the front left corner", 4),  # it stands in that part of the table already
+    ("red block in the top left corner", 1),
+    ("the green block in the front right corner meaning near me", 3),
 ])
 def test_a_line_that_describes_where_an_object_stands_moves_nothing(grounder, table, text, got):
     g = grounder.ground(text, table)
     assert g.action != "place", g
     if got is not None:
         assert g.referents == (got,), g
+
+
+@pytest.mark.parametrize("text", ["green block in the top left corner", "the green block in the back left corner"])
+def test_a_corner_with_no_verb_where_the_object_is_elsewhere(grounder, table, text):
+    check(grounder, table, text, 3, (0.35, -0.30))
 
 
 def test_a_measured_distance_with_no_verb_is_laid_from_the_landmarks_side(grounder, table):
