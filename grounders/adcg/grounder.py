@@ -163,8 +163,7 @@ class AdcgGrounder:
             return self._under(under, scene, start, notes)
         put = relative.as_put(plain)  # "add X to the end of the row", "red block in the top left corner"
         g = self._moved(plain, scene, start, notes) or (put and relative.kept(self._moved(put.text, scene, start, notes), put, scene)) \
-            or self._core(text, scene, start, notes)
-        g = relative.resolve(plain, g, scene, lambda words: self._core(words, scene, start, notes))
+            or relative.resolve(plain, self._core(text, scene, start, notes), scene, lambda w: self._core(w, scene, start, notes))
         return self._shared_colour(g, text, scene, start, notes)
 
     def _shared_colour(self, g: Grounding, text: str, scene: Scene, start: float, notes: list[str]) -> Grounding:
