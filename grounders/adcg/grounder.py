@@ -34,6 +34,7 @@ from grounders.adcg import (
     pair_units,
     pair_words,
     redundant,
+    relative,
     shorthand,
     structure_words,
     ties,
@@ -189,7 +190,9 @@ class AdcgGrounder:
         under = beneath.split(text)
         if under is not None:
             return self._under(under, scene, start, notes)
-        g = self._moved(plain, scene, start, notes) or self._core(text, scene, start, notes)
+        put = relative.as_put(plain)  # "add X to the end of the row", "red block in the top left corner"
+        g = self._moved(plain, scene, start, notes) or (put and relative.kept(self._moved(put.text, scene, start, notes), put, scene)) \
+            or relative.resolve(plain, self._core(text, scene, start, notes), scene, lambda w: self._core(w, scene, start, notes))
         return self._shared_colour(g, text, scene, start, notes)
 
     def _landmark_end(self, ends: landmark_ends.Split, scene: Scene, start: float, notes: list[str]) -> Grounding | None:
