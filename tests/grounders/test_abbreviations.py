@@ -36,7 +36,7 @@ def test_every_abbreviation_reads_as_a_known_word(short, word):
     ("top blk of the stk", "top block of the stack"),
     ("lift the btm blk in the col", "lift the bottom block in the column"),
     ("the grn blk mid row", "the green block middle row"),
-    ("the only non-green blk", "the only not green block"),
+    ("the only non-green blk", "the only non green block"),  # "non" is a negation word itself (lexicon.NEGATION_WORDS)
 ])
 def test_block_and_black_read_by_context(typed, expected):
     assert read(typed) == expected
