@@ -43,6 +43,9 @@ NEXT_TO_DECAY = NEXT_TO_MAX / math.log(1 / HOLD_SCORE)  # graded "next to" falls
 NEXT_TO_CLOSE = 0.12  # metres between centres: plainly next to, so a describer says "next to" rather than a side
 SIDE_DECAY = 0.02  # metres of lead where graded "left of" has gone from 0.5 to 0.73
 SIDE_MIN_LEAD = 0.03  # metres: ADCG's "left of L" candidates lie at least this far to that side of L
+# "behind the mug" is first what stands straight behind it: an object offset sideways by more than its lead
+# (outside a 45-degree cone) is more "left of" it than "behind" it, so it ranks after every object inside.
+SIDE_CONE = 1.0  # sideways offset over lead toward the side
 AXIS_MIN = 0.03  # metres: an offset below this is too small to name (the neural corpus's relations)
 ON_XY_MAX = 0.03  # metres between centres across the table: still "on" / "under" one another
 STACK_XY = 0.015  # metres: centres this close across the table are one stack (a tower, "on the block")
@@ -153,6 +156,12 @@ def side_lead(a: SceneObject, b: SceneObject, relation: str, user: str, frame: s
     (al, an), (bl, bn) = coords(a, user, frame), coords(b, user, frame)
     dl, dn = SIDE_OF[relation]
     return dl * (al - bl) + dn * (an - bn)
+
+
+def in_side_cone(lead: float, sideways: float) -> bool:
+    """Whether an object `lead` metres toward a side of a landmark and `sideways` metres off that
+    side's axis stands in that side's cone (SIDE_CONE): "straight behind it" rather than "behind and left"."""
+    return lead > 0.0 and abs(sideways) <= SIDE_CONE * lead
 
 
 def on_top(a: SceneObject, b: SceneObject, xy_max: float = STACK_XY) -> bool:
@@ -442,7 +451,7 @@ __all__ = [
     "TABLE_CENTRE", "REACH_INSET", "MIDDLE_HALF_WIDTH", "REGION_SAY_MARGIN", "REGION_DIRECTIONS",
     "REGION_PLACE_OFFSET", "REGION_PLACE_RADIUS", "REGION_POINT_OFFSET", "ON_TABLE_Z",
     "NEXT_TO", "LEFT_OF", "RIGHT_OF", "IN_FRONT_OF", "BEHIND", "ON", "UNDER", "BETWEEN", "RELATIONS", "SIDE_OF",
-    "HOLD_SCORE", "NEXT_TO_MAX", "NEXT_TO_DECAY", "NEXT_TO_CLOSE", "SIDE_DECAY", "SIDE_MIN_LEAD", "AXIS_MIN",
+    "HOLD_SCORE", "NEXT_TO_MAX", "NEXT_TO_DECAY", "NEXT_TO_CLOSE", "SIDE_DECAY", "SIDE_MIN_LEAD", "SIDE_CONE", "AXIS_MIN",
     "ON_XY_MAX", "STACK_XY", "STACK_XY_CAMERA", "BESIDE_OFFSET", "GAP_DECAY", "PEER_DECAY", "SIDE_PEER_DECAY", "LANDMARK_MAX", "LANDMARK_LEAD",
     "EXTREME_SAY", "EXTREME_SAY_ADCG", "EXTREME_TIE", "DIR_TIE", "MIDDLE_TIE", "CORPUS_LEAD",
     "CORPUS_HEIGHT_LEAD", "CORPUS_NEAREST_LEAD", "CORPUS_CONTAINER_LEAD",
@@ -453,7 +462,7 @@ __all__ = [
     "CLEARANCE", "TIGHT_CLEARANCE", "Fits", "BESIDE_SCALES", "FAN_DEGREES", "NEAR_MAX_RADIUS", "RING_STEP", "MOVED_TOLERANCE", "PLACE_CHECK_TOLERANCE",
     "MOVE_STEP", "stepped_point", "past_end", "BESIDE_GAP", "CORNER_POINT_OFFSET", "beside_distance", "toward",
     "corner_point",
-    "coords", "axis_value", "table_centre", "offset", "distance", "closeness", "side_lead", "on_top", "relation_score",
+    "coords", "axis_value", "table_centre", "offset", "distance", "closeness", "side_lead", "in_side_cone", "on_top", "relation_score",
     "relation_holds", "plain_relation", "region_margin", "in_region", "table_place", "clamp_to_reach",
     "region_point", "beside_points", "midpoint", "is_free", "NEXT_TO_DIRECTIONS", "spots_beside", "spots_near",
     "spots_between", "spots_in_region",

@@ -387,10 +387,11 @@ def related(rz: Realizer, relation: str, landmark: int, kind: str) -> int | None
     if relation != "next_to":
         d = {"left_of": "left", "right_of": "right", "front_of": "front", "behind": "back"}[relation]
         cands = [i for i in cands if g.coord(i, d) - g.coord(landmark, d) > space.SIDE_MIN_LEAD]
-    dist = sorted((g.gap(i, landmark), i) for i in cands)
-    if not dist or (len(dist) > 1 and dist[1][0] - dist[0][0] < space.CORPUS_NEAREST_LEAD):
+    # straight that way first, then nearest (Geometry.side_rank)
+    dist = sorted((*g.side_rank(i, (landmark,), relation), i) for i in cands)
+    if not dist or (len(dist) > 1 and dist[1][0] == dist[0][0] and dist[1][1] - dist[0][1] < space.CORPUS_NEAREST_LEAD):
         return None
-    return dist[0][1]
+    return dist[0][2]
 
 
 def rel_next(rz: Realizer, relations=("next_to",)):

@@ -332,7 +332,7 @@ def _landmark_features(out, relation: str, lm: G, view: View, geo: Geometry) -> 
         cands = [i for i in cands if geo.coord(i, d) - edge > space.SIDE_MIN_LEAD]
     if relation in SIDE_DIRECTION or relation in ("next_to", "to", "at"):
         gap = {i: min(geo.gap(i, L) for L in lm_ids) for i in cands}
-        ranked = sorted(cands, key=gap.__getitem__)
+        ranked = sorted(cands, key=lambda i: geo.side_rank(i, lm_ids, relation))
         for rank, i in enumerate(ranked):
             out[i]["o:lm_sat"] = 1.0
             out[i]["o:near_rank"] = 1.0 - rank / max(1, len(ranked) - 1)

@@ -29,12 +29,13 @@ from grounders.adcg import (
     negation,
     pair_words,
     redundant,
+    scope,
     shorthand,
     structure_words,
     ties,
 )
 from grounders.adcg.describe import describe, describe_relation
-from grounders.adcg.model import Model
+from grounders.adcg.model import FLAT_PARSE, Model
 from grounders.adcg.scoring import answer_of
 from grounders.adcg.search import Hyp, SearchConfig
 from grounders.adcg.tagger import lexicon_tags
@@ -105,19 +106,23 @@ class AdcgGrounder:
         """The words ADCG's lexicon names (grounders/lexicon.py)."""
         return symbol_vocabulary()
 
-    def _ground(self, text: str, scene: Scene, start: float) -> Grounding:
+    def _ground(self, text: str, scene: Scene, start: float, exclude: frozenset[int] = frozenset()) -> Grounding:
         """Normalize (typos, informal words), then read it; a typo whose corrections tie and
         ground differently makes the grounding ask, naming the word and its candidates."""
         text = text if isinstance(text, str) else ("" if text is None else str(text))
-        said = structure_first(structure_words.statement(partitive(framing.reframe(partitive(stance(pair_words.restate(shorthand.arrow(text).lower()))[0])))))
+        framed = partitive(framing.reframe(partitive(stance(pair_words.restate(shorthand.arrow(text).lower()))[0])))
+        within = self._scoped(framed, scene, start)
+        if within is not None:
+            return replace(within, text=text[:400], seconds=time.perf_counter() - start)
+        said = structure_first(structure_words.statement(framed))
         said, tidied = tidy_move(said)  # a move's remarks ("by behind I mean ...") before fillers are dropped
         norm = normalize(said, self._known, [o.label for o in scene.objects if o.label])
         norm = replace(norm, notes=tuple(tidied) + norm.notes)
         if not norm.unsure:
-            g = self._read(norm.text, scene, start, list(norm.notes))
+            g = self._read(norm.text, scene, start, list(norm.notes), exclude)
         else:
             word, candidates = norm.unsure[0]
-            readings = [self._read(_swap(norm.text, word, c), scene, start, list(norm.notes)) for c in candidates]
+            readings = [self._read(_swap(norm.text, word, c), scene, start, list(norm.notes), exclude) for c in candidates]
             if len({r.referents for r in readings}) == 1 and readings[0].referents and not readings[0].ambiguous:
                 g = replace(readings[0], notes=readings[0].notes + (
                     f"'{word}' read as {' or '.join(repr(c) for c in candidates)} means the same object",))
@@ -127,6 +132,27 @@ class AdcgGrounder:
         notes = tuple(unmark(n, scene) for n in g.notes)  # people read labels, not label tokens
         reason = unmark(g.reason, scene) if g.reason else g.reason
         return replace(g, text=text[:400], notes=notes, reason=reason, seconds=time.perf_counter() - start)
+
+    def _scoped(self, text: str, scene: Scene, start: float) -> Grounding | None:
+        """'in the big clump, the one right of the one closest to me': the rest read among the scope's
+        members (grounders/adcg/scope.py); None when the text has no scope or the reading finds no one object."""
+        said = scope.split(text)
+        if said is None:
+            return None
+        group = self._ground(said.scope, scene, start)
+        members = frozenset(group.referents)
+        if (group.ambiguous or group.reason or len(members) < 2 or len(members) == len(scene.objects)
+                or any(FLAT_PARSE in n for n in group.notes)):  # a scope the grammar could not parse names no set
+            return None
+        note = f"read {said.rest!r} among {said.scope!r} (objects {', '.join(map(str, sorted(members)))})"
+        if not scope.names_structure(said.rest):
+            inside = self._ground(said.rest, scope.sub_scene(scene, members), start)
+            if inside.referents and not inside.ambiguous and not inside.reason:
+                return replace(inside, notes=inside.notes + (note,))
+        whole = self._ground(said.rest, scene, start, exclude=frozenset(scene.ids) - members)
+        if whole.reason or not whole.referents or whole.ambiguous or not set(whole.referents) <= members:
+            return None
+        return replace(whole, notes=whole.notes + (note,))
 
     def _member_reading(self, g: Grounding, said: str, scene: Scene, start: float) -> Grounding:
         """'the block of the row which is closest to you', read as the row's superlative, leaving no
@@ -140,7 +166,8 @@ class AdcgGrounder:
             return g
         return replace(other, notes=other.notes + (f"read the superlative as the member's: {alt!r}",))
 
-    def _read(self, text: str, scene: Scene, start: float, notes: list[str]) -> Grounding:
+    def _read(self, text: str, scene: Scene, start: float, notes: list[str],
+              exclude: frozenset[int] = frozenset()) -> Grounding:
         """Labels, then negation, then a move by a distance, else one plain parse and search."""
         marked = mark_labels(text, scene)
         text, tidied = tidy_move(marked.text)
@@ -160,7 +187,7 @@ class AdcgGrounder:
         under = beneath.split(text)
         if under is not None:
             return self._under(under, scene, start, notes)
-        g = self._moved(plain, scene, start, notes) or self._core(text, scene, start, notes)
+        g = self._moved(plain, scene, start, notes) or self._core(text, scene, start, notes, exclude)
         return self._shared_colour(g, text, scene, start, notes)
 
     def _shared_colour(self, g: Grounding, text: str, scene: Scene, start: float, notes: list[str]) -> Grounding:

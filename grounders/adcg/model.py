@@ -36,6 +36,9 @@ class Analysis:
     notes: tuple[str, ...]
 
 
+FLAT_PARSE = "parser fell back to a flat noun phrase"
+
+
 class Model:
     def __init__(self, factors: Factors, tagger: Tagger, parser: Parser) -> None:
         self.factors, self.tagger, self.parser = factors, tagger, parser
@@ -66,7 +69,7 @@ class Model:
         tags = tuple(self.tagger.tag(toks.words))
         parse = self.parser.parse(toks.words, tags)
         if parse.fallback:
-            notes.append("parser fell back to a flat noun phrase (no full parse of this word order)")
+            notes.append(FLAT_PARSE + " (no full parse of this word order)")
         root = from_tree(parse.tree)
         if root is not None:
             root, moved = repair_attachment(root)
@@ -79,4 +82,4 @@ class Model:
         return search(root, self.factors, Geometry(scene), cfg or SearchConfig())
 
 
-__all__ = ["Model", "Analysis", "WEIGHTS_DIR"]
+__all__ = ["Model", "Analysis", "WEIGHTS_DIR", "FLAT_PARSE"]

@@ -28,6 +28,7 @@ import numpy as np
 from world.frames import frame_coords
 from world.scene import Scene
 from world.space import (
+    in_side_cone,
     LINE_LINK_ANGLE,
     LINE_LINK_GAP,
     LINE_MAX_SKEW,
@@ -68,6 +69,9 @@ class Container:
 
     def __str__(self) -> str:
         return f"{self.type}({','.join(map(str, self.members))})"
+
+
+_SIDE_DIRECTION = {"left_of": "left", "right_of": "right", "front_of": "front", "behind": "back"}
 
 
 class Geometry:
@@ -214,6 +218,25 @@ class Geometry:
         if direction == "bottom":
             return -self.z[oid]
         return 0.0
+
+    def in_cone(self, oid: int, landmark: int, direction: str) -> bool:
+        """Whether `oid` stands in the cone toward `direction` (left / right / front / back) of `landmark`
+        in the person's view: straight behind it, not behind and off to one side (space.in_side_cone)."""
+        across = {"left": "front", "right": "front", "front": "left", "back": "left"}[direction]
+        return in_side_cone(self.coord(oid, direction) - self.coord(landmark, direction),
+                                  self.coord(oid, across) - self.coord(landmark, across))
+
+    def side_rank(self, oid: int, landmark_ids, relation: str) -> tuple[bool, float]:
+        """How plainly `oid` is `relation` ('behind', 'left_of', ...) of a landmark, smaller first: objects
+        outside that side's cone of every member after those inside it (space.SIDE_CONE), then by the gap
+        plus the sideways offset ("the one behind the mug" is the one straight behind it, not the nearest
+        one a little behind and well to the left). Any other relation ranks by the gap alone."""
+        d = _SIDE_DIRECTION.get(relation)
+        if d is None:
+            return False, min(self.gap(oid, L) for L in landmark_ids)
+        across = "front" if d in ("left", "right") else "left"
+        return (not any(self.in_cone(oid, L, d) for L in landmark_ids),
+                min(self.gap(oid, L) + abs(self.coord(oid, across) - self.coord(L, across)) for L in landmark_ids))
 
     def gap(self, a: int, b: int) -> float:
         """Distance between the two bounding circles on the table (negative when stacked)."""

@@ -1,0 +1,85 @@
+"""A structure named first as the set the rest of the sentence picks from (issue 13's chains).
+
+    "in the big clump, the one right of the one closest to me"
+    "of the blocks in the back row, the one left of the red one"
+    "from the short row take the block nearest to the cluster"
+    "looking at the column on my right, take the block in it nearest to me"
+
+Everything said after the scope is read among the scope's members: each superlative ("closest to
+me") and each landmark named only by its place ("the one closest to me" in "the one right of the
+one closest to me") is ranked inside the structure, not over the whole table. `split` finds the
+scope and the rest; the ADCG grounder grounds the scope, then the rest on `sub_scene` (the members
+alone); where the rest names a landmark outside the scope ("the block closest to the little
+cluster"), it grounds the rest on the whole table with every other object excluded as its referent.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, replace
+
+from grounders import lexicon as lx
+from world.scene import Scene
+
+# Nouns that name a set of objects as one thing, beyond the lexicon's containers ("the pair", "the grid").
+_SET_NOUNS = {"pair", "pairs", "trio", "grid", "cluster", "clusters", "set"}
+_SCOPE_NOUNS = set(lx.CONTAINER_WORDS) | set(lx.PLURAL_NOUNS) | _SET_NOUNS
+_ACTIONS = sorted((w for w in lx.ACTION_WORDS if w.isalpha()), key=len, reverse=True)
+_LEAD = re.compile(r"^\s*(?:(?:ok|okay|so|now|right|then)\s*,?\s+)?(?:(?:in|of|from|among|amongst|out\s+of|within|inside|"
+                   r"along|looking\s+at|at|for)\s+)?")
+_BREAK = re.compile(rf"\s*(?:[,;:\u2014\u2013]|\s-\s)\s*|\s+(?=(?:(?:please|pls|could\s+you|can\s+you|now|then)\s+)?"
+                    rf"(?:{'|'.join(_ACTIONS)})\b)")
+# "in it", "of them", "from that one": the scope said again inside the rest
+_BACK = re.compile(r"\s+(?:in|of|from|among|inside|within)\s+(?:it|them|that(?:\s+one)?|there|those)\b")
+_NOT_A_SCOPE = re.compile(r"\b(?:not|except|but|then|and|it|its)\b")
+_NEXT = re.compile(r"^(?:then|and|after|before|next|but|though|although|except|not)\b")
+
+
+@dataclass(frozen=True)
+class Scoped:
+    """`scope` names the structure or set ("the big clump"); `rest` what to pick from it."""
+
+    scope: str
+    rest: str
+
+
+def split(text: str) -> Scoped | None:
+    """'in the big clump, the one right of the one closest to me' -> Scoped('the big clump', 'the one
+    right of the one closest to me'); None when the text does not open with a structure or a set
+    (a plural, "the two mugs"), or names an action, a negation or a pronoun inside it."""
+    lead = _LEAD.match(text)
+    body = text[lead.end():]
+    brk = _BREAK.search(body)
+    if brk is None or brk.start() == 0:
+        return None
+    scope, rest = body[:brk.start()].strip(), body[brk.end():].strip()
+    words = re.findall(r"[a-z]+", scope)
+    preposition = lead.group(0).strip() != ""
+    if (not words or len(words) > 8 or not set(words) & _SCOPE_NOUNS or set(words) & set(lx.ACTION_WORDS)
+            or _NOT_A_SCOPE.search(scope) or not rest or _NEXT.match(rest)):
+        return None
+    if not preposition and not set(words) & (set(lx.CONTAINER_WORDS) | _SET_NOUNS):
+        return None  # "the blocks, all of them": a bare plural first is a list, not a scope
+    if not re.search(r"[a-z]", rest):
+        return None
+    if scope.split()[0] not in ("the", "that", "this", "those", "these", "my", "your"):
+        scope = "the " + scope
+    rest = re.sub(r"\bits\b", "the", _BACK.sub("", f" {rest} "))  # "take its top block": the scope's
+    return Scoped(scope, rest.strip(" ,.;:"))
+
+
+def names_structure(rest: str) -> bool:
+    """Whether the rest names a structure of its own ("the block closest to the little cluster"): its
+    landmark then lies outside the scope, so the rest is read on the whole table."""
+    return bool(set(re.findall(r"[a-z]+", rest)) & (set(lx.CONTAINER_WORDS) | _SET_NOUNS))
+
+
+def sub_scene(scene: Scene, members: frozenset[int] | set[int]) -> Scene:
+    """The scene with only `members` on the table (the structures the generator recorded, where all
+    their members are kept); the person stands where they stood."""
+    kept = tuple(o for o in scene.objects if o.id in members)
+    structures = {t: [s for s in lists if set(s) <= members] for t, lists in scene.structures.items()}
+    return replace(scene, objects=kept, structures={t: s for t, s in structures.items() if s})
+
+
+__all__ = ["Scoped", "split", "names_structure", "sub_scene"]
