@@ -74,7 +74,7 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
      " in front "),
     ("hands, sides", re.compile(r"\b(?:on|at|to|toward|towards)\s+(?:the\s+|(my|your)\s+)?(left|right)\s+(?:side|half|edge)"
                                 r"(?:\s+of\s+the\s+table)?\b"), lambda m: f" on {m[1] or 'the'} {m[2]} "),
-    ("extremes", re.compile(r"\b(?:(?:the\s+)?(?:farthest|furthest|most)|(?:further|farther|more))\s+(?:to|toward|towards|on|at)\s+"
+    ("extremes", re.compile(r"\b(?:(?:the\s+)?(?:farthest|furthest|most)|(?:further|farther|more))\s+(?:over\s+)?(?:to|toward|towards|on|at)\s+"
                             r"(?:the\s+)?(my|your)?\s*(left|right)\b"), lambda m: f" on {m[1] or 'the'} {m[2]} "),
     ("extremes", re.compile(r"\b(?:farthest|furthest|further|farther)\s+(left|right)\b"), r" on the \1 "),
     # "the closest tower to you" -> "the tower closest to you": the superlative with its complement
@@ -136,8 +136,33 @@ _NOT_MINE = re.compile(r"(?:\s*[-\u2014\u2013,;(]+\s*)(?:(?:to|from)\s+(?:you|u)
                        r"(?:(?:to|from)\s+)?(?:me|mine|my\s+(?:left|right))\b\s*\)?(?=\s*(?:[-\u2014\u2013,;:.!?]|$))")
 
 
+# "- since i'm standing behind you that's my right too, i think -", "- that's my left, since i'm facing you -",
+# ", which, since i'm behind you, is my left too": whose view, said again as an aside between dashes (or
+# to the end); the scene's `user` already says where the person stands, so the aside adds nothing.
+_ASIDE_CUT = re.compile(r"(\s+[-\u2014\u2013]+\s+|\s*[\u2014\u2013(;)]\s*|,\s*(?=which\b))")
+_ASIDE = re.compile(r"\b(?:since|as|because|cos|cause)\s+i\s*(?:'m|am|m)\b|^\W*(?:which\s*,?\s*)?(?:that\s*'?s|that\s+is|"
+                    r"which\s+is|is|thats)\s+(?:also\s+)?(?:my|your)\s+(?:left|right)\b")
+
+
+def _asides(text: str) -> str:
+    parts = _ASIDE_CUT.split(text)
+    kept = [parts[0]]
+    for cut, part in zip(parts[1::2], parts[2::2]):
+        if _ASIDE.search(part) and not _commands(part):
+            kept.append(" " if cut.strip() in ("(", ",") else cut)  # an aside between dashes leaves one dash
+            continue
+        kept += [cut, part]
+    out = "".join(kept)
+    if out == text:
+        return text
+    if "(" not in out:
+        out = out.replace(")", " ")
+    out = re.sub(r"(?:\s*[-\u2014\u2013]+\s*){2,}", " - ", out)
+    return re.sub(r"(?:\s*[-\u2014\u2013,;:]+)+\s*(?=[.!?]*\s*$)", "", out)
+
+
 def _glosses(text: str) -> str:
-    text = _NOT_MINE.sub(" ", text)
+    text = _asides(_NOT_MINE.sub(" ", text))
     return _GLOSS.sub(lambda m: " " if re.search(r"meaning|means|as\s+in|i\s+mean|that\s+is|being|from\s+where|[-\u2014(]",
                                                  m[0]) else m[0], text)  # "nearer to me" alone is a description
 

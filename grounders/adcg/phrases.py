@@ -313,28 +313,83 @@ def _nests(pp: Phrase, after: Phrase) -> bool:
     return set(inner.words) <= _BARE_ONE or (_chain_link(pp) and _chain_link(after, chained=True))
 
 
-def _nest(np_: Phrase, pp: Phrase, after: Phrase) -> tuple[Phrase, Phrase]:
-    """(the head NP without a superlative that belonged to `after`, `pp` with `after` under its landmark):
-    'the one right of the one closest to me' -> 'closest' is the inner one's."""
+def _nest(np_: Phrase, pp: Phrase, after: Phrase, *more: Phrase) -> tuple[Phrase, Phrase]:
+    """(the head NP without a superlative that belonged to `after`, `pp` with `after` (and `more`) under its
+    landmark): 'the one right of the one closest to me' -> 'closest' is the inner one's."""
     inner = pp.children[0]
     moved = tuple(t for t in np_.tokens if t.tag == "JJS" and t.index == after.span[0] - 1 > inner.span[0])
-    new_inner = replace(inner, tokens=tuple(sorted(inner.tokens + moved, key=lambda t: t.index)), children=(after,))
+    new_inner = replace(inner, tokens=tuple(sorted(inner.tokens + moved, key=lambda t: t.index)),
+                        children=inner.children + (after, *more))
     return replace(np_, tokens=tuple(t for t in np_.tokens if t not in moved)), replace(pp, children=(new_inner,))
+
+
+def _position(pp: Phrase) -> bool:
+    """'at the left end', 'in the middle': a PP naming a place inside some structure, said before it."""
+    return pp.label == "PP" and len(pp.children) == 1 and _is_direction(pp.children[0]) and not pp.children[0].children
+
+
+def _of_structure(pp: Phrase) -> bool:
+    return _membership(pp) and not pp.children[0].children and "of" in {RELATION_WORDS.get(w) for w in pp.words}
+
+
+def _object_relation(pp: Phrase) -> bool:
+    """'in front of the red one (at the left end)': a chaining relation whose landmark is an object,
+    whatever is said about that object after it."""
+    if pp.label != "PP" or len(pp.children) != 1 or _is_region(pp):
+        return False
+    inner, relations = pp.children[0], {RELATION_WORDS.get(w) for w in pp.words}
+    return (bool(relations & _CHAINING) and not relations & {"in", "of", "from", "to", "between"} and inner.label == "NP"
+            and not is_conjunction(inner) and not _is_container(inner)
+            and not set(inner.words) & (set(DIRECTION_WORDS) | PERSON_WORDS))
+
+
+def _hoist_chain(kids: list[Phrase]) -> list[Phrase]:
+    """'the block [in the middle row [in front of the red one at its left end] [of the back row]]': a
+    relation to an object said after a membership, with more said after it, is the head's, not the
+    structure's (the structure is the head's place; the object and what follows describe the landmark)."""
+    out: list[Phrase] = []
+    for kid in kids:
+        cont = kid.children[0] if _membership(kid) else None
+        links = [j for j, c in enumerate(cont.children) if _object_relation(c)] if cont is not None else []
+        if not links or (len(cont.children) == links[0] + 1 and not cont.children[links[0]].children[0].children):
+            out.append(kid)
+            continue
+        j = links[0]
+        kept = replace(cont, children=cont.children[:j])
+        out += [replace(kid, children=(kept,)), *cont.children[j:]]
+    return out
 
 
 def _nest_bare_one(np_: Phrase) -> tuple[Phrase, str | None]:
     """A flat NP 'the cube [left of the one] [behind the mug]': the modifier after the landmark is the
     landmark's ("the one behind the mug"), not the cube's (`_nests`)."""
-    kids = list(np_.children)
+    kids = _hoist_chain(list(np_.children))
     for k in range(len(kids) - 1):
         pp, after = kids[k], kids[k + 1]
         # "the block in the near row in front of the white block in the far row": the head is in one row
         # already, so the second membership is the landmark's
         second = _membership(after) and any(_membership(c) for c in kids[:k]) and _chain_link(pp)
+        # "in front of the one [in the middle] [of the column]", "left of the red one [at the left end] [of
+        # the back row]": a place said with its structure after a landmark is the landmark's, both parts
+        placed = (k + 2 < len(kids) and _position(after) and _of_structure(kids[k + 2])
+                  and (_chain_link(pp) or _nests(pp, after)))
+        inner = pp.children[0] if pp.label == "PP" and len(pp.children) == 1 else None
+        if (inner is not None and inner.children and _position(inner.children[-1]) and _of_structure(after)
+                and _object_relation(pp)):  # "in front of [the red one at the left end] [of the back row]"
+            new_inner = replace(inner, children=inner.children + (after,))
+            rest, _ = _nest_bare_one(replace(np_, children=tuple(kids[:k]) + (replace(pp, children=(new_inner,)),)
+                                             + tuple(kids[k + 2:])))
+            return rest, f"attached '{after.text()}' to '{inner.text()}'"
+        if placed:
+            head, nested = _nest(np_, pp, after, kids[k + 2])
+            rest, _ = _nest_bare_one(replace(head, children=tuple(kids[:k]) + (nested,) + tuple(kids[k + 3:])))
+            return rest, f"attached '{after.text()} {kids[k + 2].text()}' to '{pp.children[0].text()}'"
         if _nests(pp, after) or second:
             head, nested = _nest(np_, pp, after)
             rest, _ = _nest_bare_one(replace(head, children=tuple(kids[:k]) + (nested,) + tuple(kids[k + 2:])))
             return rest, f"attached '{after.text()}' to '{pp.children[0].text()}'"
+    if kids != list(np_.children):
+        return replace(np_, children=tuple(kids)), "attached the relation after the structure to the head"
     return np_, None
 
 
