@@ -137,7 +137,7 @@ class AdcgGrounder:
         """'in the big clump, the one right of the one closest to me': the rest read among the scope's
         members (grounders/adcg/scope.py); None when the text has no scope or the reading finds no one object."""
         said = scope.split(text)
-        if said is None:
+        if said is None or scope.counts_along(said.rest):  # "the tall tower, the second block": its own order
             return None
         group = self._ground(said.scope, scene, start)
         members = frozenset(group.referents)

@@ -32,6 +32,10 @@ _BREAK = re.compile(rf"\s*(?:[,;:\u2014\u2013]|\s-\s)\s*|\s+(?=(?:(?:please|pls|
 # "in it", "of them", "from that one": the scope said again inside the rest
 _BACK = re.compile(r"\s+(?:in|of|from|among|inside|within)\s+(?:it|them|that(?:\s+one)?|there|those)\b")
 _NOT_A_SCOPE = re.compile(r"\b(?:not|except|but|then|and|it|its)\b")
+_NUMBERS = "|".join(sorted((w for w in lx.NUMBER_WORDS if w.isalpha() and w != "one"), key=len, reverse=True))
+_COUNTED = re.compile(rf"^the\s+(?P<n>{_NUMBERS}|\d+)\s+(?:(?:blocks|ones|cubes|things|objects)\s+)?(?:in|of|from)\s+"
+                      r"(?:the|that|this)\s+(?P<rest>(?:[a-z]+\s+){0,2}?(?:" + "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
+                      + r"))$")
 _NEXT = re.compile(r"^(?:then|and|after|before|next|but|though|although|except|not)\b")
 
 
@@ -64,8 +68,22 @@ def split(text: str) -> Scoped | None:
         return None
     if scope.split()[0] not in ("the", "that", "this", "those", "these", "my", "your"):
         scope = "the " + scope
+    counted = _COUNTED.match(scope)
+    if counted:  # "the three in that cluster": the cluster of three
+        scope = f"the {counted['rest']} of {counted['n']}"
     rest = re.sub(r"\bits\b", "the", _BACK.sub("", f" {rest} "))  # "take its top block": the scope's
     return Scoped(scope, rest.strip(" ,.;:"))
+
+
+_ALONG = set(lx.ORDINAL_WORDS) | {"middle", "centre", "center", "top", "bottom", "end", "ends", "before", "after", "next"}
+
+
+def counts_along(rest: str) -> bool:
+    """Whether the rest counts or places along the structure ("the second block", "the top one", "the
+    middle one"): the structure's own order says which, so the rest is read as a member of it, not
+    among its members laid loose on the table."""
+    words = re.findall(r"[a-z0-9_-]+", rest)
+    return any(w in _ALONG or w.replace("-", "_") in _ALONG for w in words)
 
 
 def names_structure(rest: str) -> bool:
@@ -82,4 +100,4 @@ def sub_scene(scene: Scene, members: frozenset[int] | set[int]) -> Scene:
     return replace(scene, objects=kept, structures={t: s for t, s in structures.items() if s})
 
 
-__all__ = ["Scoped", "split", "names_structure", "sub_scene"]
+__all__ = ["Scoped", "split", "names_structure", "counts_along", "sub_scene"]

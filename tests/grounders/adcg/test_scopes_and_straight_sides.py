@@ -53,6 +53,8 @@ CLUMP = ((1, "block", "white", 0.12, -0.04), (2, "block", "white", 0.06, -0.10),
     ("from the clump take the one in front of the one farthest from me", 1),
     ("in the clump take the block nearest the red block", 2),
     ("within the cluster, pick up the cube that is closest to the red one", 2),
+    ("of the four in that clump, the one nearest me", 1),
+    ("of the three in the row - the leftmost", 7),
 ])
 def test_a_structure_named_first_scopes_every_part_after_it(grounder, user, text, gold):
     g = grounder.ground(text, _laid(user, CLUMP))
@@ -66,6 +68,7 @@ def test_a_structure_named_first_scopes_every_part_after_it(grounder, user, text
     ("looking at the column on my right, take the block in it nearest to me",
      ("the column on my right", "take the block nearest to me")),
     ("the tall tower, take its top block", ("the tall tower", "take the top block")),
+    ("of the three in that cluster, the one on your left", ("the cluster of three", "the one on your left")),
 ])
 def test_split_finds_the_scope_and_the_rest(text, parts):
     said = scope.split(text)
