@@ -28,7 +28,6 @@ import numpy as np
 from world.frames import frame_coords
 from world.scene import Scene
 from world.space import (
-    in_side_cone,
     LINE_LINK_ANGLE,
     LINE_LINK_GAP,
     LINE_MAX_SKEW,
@@ -42,6 +41,7 @@ from world.space import (
     TOWER_OFFSET,
     WIDE_GAP_FACTOR,
     WIDE_GAP_SLACK,
+    in_side_cone,
 )
 
 CONTAINER_TYPES = ("row", "column", "tower", "group")
