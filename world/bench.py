@@ -7,7 +7,9 @@ and sets each down at a random free spot on the table or onto another object (pl
 A pick whose object finds no spot is undone. A request the sim refuses before moving (out of reach, too wide, something on top, no room)
 is counted under `refused` by reason and not as an attempt; every attempt that ran physics
 counts, success or failure. `refusals_removed` counts the picks that ran where the hand model
-before the turning hand (`world.grasp.DISC_HAND`) would have refused for want of room.
+before the turning hand (`world.grasp.DISC_HAND`) would have refused for want of room;
+`refusals_removed_measured` those where the turning hand before the arm was measured
+(`world.grasp.PREVIOUS_HAND`: wrist disc, flat forearm box, footprint circles) would have.
 `--crowded` sets crowded household tables (tabletop, 14..20 objects) instead of the mix.
 Progress goes to stderr; one JSON line to stdout.
 """
@@ -25,7 +27,7 @@ from collections import Counter, defaultdict
 
 from world.checks import resting_on
 from world.generate import generate
-from world.grasp import DISC_HAND, NoGrasp, plan_grasp
+from world.grasp import DISC_HAND, PREVIOUS_HAND, HandModel, NoGrasp, plan_grasp
 from world.placing import STACK_ONTO
 from world.scene import REACH_RADIUS, REACH_X, REACH_Y, Scene
 from world.sim import Sim, SimConfig
@@ -49,6 +51,7 @@ class Tally:
         self.pick_cpu_seconds = 0.0  # process CPU time: what a pick costs when other work shares the cores
         self.refused: Counter = Counter()
         self.refusals_removed = 0
+        self.refusals_removed_measured = 0
         self.failures: Counter = Counter()
         self.by_kind = defaultdict(lambda: [0, 0, 0, 0])  # picks, picked, places, placed
         self.by_generator = defaultdict(lambda: [0, 0, 0, 0])
@@ -89,12 +92,13 @@ def _choose(sim: Sim, rng: random.Random) -> list[int]:
     return ids
 
 
-def _disc_hand_refuses(sim: Sim, oid: int) -> bool:
-    """Whether the fixed-disc hand model would have found no room to pick `oid` as it stands now."""
+def _disc_hand_refuses(sim: Sim, oid: int, hand: HandModel = DISC_HAND) -> bool:
+    """Whether an older hand model (the fixed disc by default) would have found no room to pick
+    `oid` as it stands now."""
     scene = sim.scene()
     obj = scene.by_id(oid)
     others = [(o, o.position) for o in scene.objects if o.id != oid]
-    plan = plan_grasp(obj, obj.position, obj.yaw, others, DISC_HAND)
+    plan = plan_grasp(obj, obj.position, obj.yaw, others, hand)
     return isinstance(plan, NoGrasp) and plan.why == "blocked"
 
 
@@ -110,6 +114,7 @@ def episode(index: int, tally: Tally, config: SimConfig, crowded: bool = False) 
                 break
             kind = sim.scene().by_id(oid).kind
             disc_refuses = _disc_hand_refuses(sim, oid)
+            previous_refuses = _disc_hand_refuses(sim, oid, PREVIOUS_HAND)
             steps, start, cpu = sim.n_steps, time.perf_counter(), time.process_time()
             r = sim.pick(oid)
             if sim.n_steps == steps:  # refused before moving
@@ -118,6 +123,7 @@ def episode(index: int, tally: Tally, config: SimConfig, crowded: bool = False) 
                 continue
             done += 1
             tally.refusals_removed += int(disc_refuses)
+            tally.refusals_removed_measured += int(previous_refuses)
             tally.picks += 1
             tally.pick_seconds += time.perf_counter() - start
             tally.pick_cpu_seconds += time.process_time() - cpu
@@ -189,6 +195,7 @@ def run_bench(episodes: int = 40, grasp: str = "friction", crowded: bool = False
         "grasp": grasp,
         "refused": dict(sorted(tally.refused.items())),
         "refusals_removed": tally.refusals_removed,
+        "refusals_removed_measured": tally.refusals_removed_measured,
         "crowded": crowded,
         "failures": dict(sorted(tally.failures.items())),
         "per_kind": _rates(tally.by_kind),

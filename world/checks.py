@@ -90,7 +90,8 @@ def resting_on(objects: list[tuple[SceneObject, tuple]], support_id: int) -> lis
             continue
         bottom = pos[2] - obj.height / 2
         inside = math.dist(pos[:2], s_pos[:2]) < footprint_radius(s_obj)
-        if inside and s_pos[2] < pos[2] and bottom < top + 0.01:
+        # its bottom above the support's middle: a bowl does not rest on the ball inside it
+        if inside and s_pos[2] < pos[2] and s_pos[2] < bottom < top + 0.01:
             out.append(obj.id)
     return sorted(out)
 
@@ -100,13 +101,19 @@ def standing_on(scene, support_id: int) -> list[int]:
 
     In a bowl an object's centre may sit below the bowl's: inside its rim, its bottom between the
     bowl's floor and rim, counts as in it."""
-    support = next(o for o in scene.objects if o.id == support_id)
+    return contents([(o, o.position) for o in scene.objects], support_id)
+
+
+def contents(objects: list[tuple[SceneObject, tuple]], support_id: int) -> list[int]:
+    """`standing_on` over (object, position) pairs: `resting_on`, and for a bowl every object whose
+    bottom lies between its floor and rim inside it (a small ball's centre sits below the bowl's)."""
+    support, s_pos = next((o, p) for o, p in objects if o.id == support_id)
     if support.kind != "bowl":
-        return resting_on([(o, o.position) for o in scene.objects], support_id)
-    floor, rim = support.position[2] - support.height / 2, support.position[2] + support.height / 2
-    return sorted(o.id for o in scene.objects if o.id != support_id
-                  and math.dist(o.position[:2], support.position[:2]) < support.radius
-                  and floor - 0.005 < o.position[2] - o.height / 2 < rim)
+        return resting_on(objects, support_id)
+    floor, rim = s_pos[2] - support.height / 2, s_pos[2] + support.height / 2
+    return sorted(o.id for o, p in objects if o.id != support_id
+                  and math.dist(p[:2], s_pos[:2]) < support.radius
+                  and floor - 0.005 < p[2] - o.height / 2 < rim)
 
 
 def weld(cid: int, arm_body: int, body: int, link: int = 11) -> int:
@@ -121,4 +128,4 @@ def weld(cid: int, arm_body: int, body: int, link: int = 11) -> int:
     return c
 
 
-__all__ = ["pose", "bottom_centre", "is_still", "offset", "displaced", "reach_problem", "resting_on", "standing_on", "weld"]
+__all__ = ["pose", "bottom_centre", "is_still", "offset", "displaced", "reach_problem", "resting_on", "standing_on", "contents", "weld"]

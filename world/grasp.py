@@ -6,14 +6,17 @@ stay from the neighbours; the best one with room to spare wins. A block in a row
 the fingers closing across the row; a tower's top block is taken high enough that the fingertips
 stay above the block below.
 
-Panda hand geometry (measured from panda.urdf link AABBs): the finger pads open to 8 cm; each
-finger is 2.4 cm wide across the closing axis and its outside lies 2.7 cm beyond its pad; the
-fingertips reach 0.8 cm below the grasp point and the hand's palm starts 3.8 cm above it,
-spanning 21 x 7 cm; from 10 cm up the wrist housing is a 9.5 cm disc 2.7 cm out along the closing
-axis (`HandModel`), and the forearm runs back
-toward the base from 13 cm up. Tall neighbours (bottles, towers) meet those parts first; the wrist
-is kept clear of what a neighbour has at its height (`reach_above`: a bottle's neck, a teddy's
-head), the fingers, palm and forearm of its whole footprint.
+Panda hand geometry (measured from panda.urdf link AABBs and by ray casts under the posed arm):
+the finger pads open to 8 cm; each finger is 2.4 cm wide across the closing axis and its outside
+lies 2.7 cm beyond its pad; the fingertips reach 0.8 cm below the grasp point; the hand's
+underside is 21 x 6 cm from 3.8 cm above it and 21 x 8 cm from 5.8 cm; the wrist flange (link 7)
+spans 20 x 11 cm from 10 cm up; links 2-6 (world/arm_clearance.py's surveyed table) lie 16 cm
+above the grasp point over it and back toward the base, then rise with the forearm. Each part
+keeps clear of what a neighbour has at that part's height, judged toward the part (`reach_toward`:
+a block's square, a mesh's convex parts, a bottle's neck high up); a grasp inside a bowl keeps the
+fingers inside its wall. That is `HAND`; the older models (`SCENE_HAND`, `DISC_HAND`,
+`PREVIOUS_HAND`: footprint circles, a wrist disc, a flat forearm box 13 cm up) stay for the scene
+generators and the benchmark's counts.
 """
 
 from __future__ import annotations
@@ -24,6 +27,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from world.arm_clearance import arm_gap
 from world.bodies import BOTTLE_PARTS, BOWL_WALL, DATA, MESHES, mesh_fit
 from world.scene import REACH_RADIUS, REACH_SLACK, SceneObject
 
@@ -54,17 +58,36 @@ class HandModel:
     # a lego set down 14 cm from a bottle, its neck clear of the forearm box, still had the arm
     # brush the bottle on the way down.)
     high_parts_exact: bool = True
+    # The arm above the hand as ray-cast under it (`measured_arm`): the wrist flange (link 7) is a
+    # box WRIST_HALF in the hand's frame, and links 2-6 follow world/arm_clearance.py's survey (16 cm
+    # above the grasp point near the wrist, rising back toward the base), so a neighbour lower than
+    # the arm where the arm passes is no obstacle. Off: the older models, a wrist disc 10 cm up
+    # (`wrist_radius`, `wrist_offset`) and a flat forearm box 13 cm up.
+    measured_arm: bool = True
+    # When the fingers opened OPEN_MARGIN wider than the object have no room (a ball in a bowl beside
+    # another, a block between close neighbours), try them opened only SNUG_MARGIN wider.
+    snug_opening: bool = True
 
 
 HAND = HandModel()
 # The model the scene generators were tuned with (world/generators/pickable.py): seeded scenes, which
 # transcripts replay, stay the ones generated before the wrist measured neighbours at its height.
-SCENE_HAND = HandModel(high_parts_exact=False)
+SCENE_HAND = HandModel(high_parts_exact=False, measured_arm=False, snug_opening=False)
 # The model before hands turned with their yaw: a fixed 11 cm wrist disc and two axes only.
 # Kept so that world.bench can count, in one run, the refusals the turning hand removed.
-DISC_HAND = HandModel(wrist_radius=0.11, wrist_offset=0.0, extra_yaws=0, high_parts_exact=False)
+DISC_HAND = HandModel(wrist_radius=0.11, wrist_offset=0.0, extra_yaws=0, high_parts_exact=False, measured_arm=False,
+                      snug_opening=False)
+# The turning hand before the arm was measured (a wrist disc, a flat forearm box, footprint circles):
+# world.bench counts the refusals the measured hand removed against it too.
+PREVIOUS_HAND = HandModel(measured_arm=False, snug_opening=False)
 FOREARM_ABOVE, FOREARM_HALF, FOREARM_LENGTH = 0.13, 0.08, 0.3  # links 4-5 run from the wrist toward the base
+# The measured arm (HandModel.measured_arm): ray casts under the arm at 40 grasps over the reach
+# found the wrist flange (link 7) no lower than 10.8 cm above the grasp point and within 9 x 5 cm of
+# it (half lengths along, across the closing axis); links 2-6 are world/arm_clearance.py's survey.
+WRIST_HALF = (0.10, 0.055)
+HAND_STEPS = (0.03, 0.04)  # half widths across the closing axis of the hand 4 cm and 6 cm above the grasp point
 OPEN_MARGIN = 0.01  # per side: the fingers pass the object with this much air
+SNUG_MARGIN = 0.005  # per side, where OPEN_MARGIN has no room (HandModel.snug_opening)
 MIN_MARGIN = 0.003  # the least air per side that still counts as graspable
 CLEARANCE = 0.002  # fingers and palm must miss neighbours by at least this
 TOP_BELOW_PALM = 0.03  # grasp this far below the top so the palm never lands on the object
@@ -209,6 +232,43 @@ def reach_above(obj: SceneObject, centre_z: float, level: float) -> float:
     return _radius_above(obj.kind, obj.radius, obj.height, int(math.floor((level - centre_z) * 1000)))
 
 
+_TURN_STEPS = 64  # directions a mesh neighbour's reach is tabled for
+
+
+def reach_toward(obj: SceneObject, pos, yaw: float, level: float, direction: float) -> float:
+    """How far `obj` (centre at `pos`, turned `yaw`) reaches from its axis toward world angle
+    `direction`, over its parts that rise above world height `level`: a block's square, a mesh's
+    convex parts (never more than `reach_above`), a round object's radius there."""
+    if obj.kind == "block":
+        a = direction - yaw
+        return obj.radius * (abs(math.cos(a)) + abs(math.sin(a)))
+    around = reach_above(obj, pos[2], level)
+    if obj.kind not in MESHES:
+        return around
+    step = 2 * math.pi / _TURN_STEPS
+    k = math.floor((direction - yaw) / step)
+    z_from = round(level - pos[2], 3)
+    far = max(_extent(obj.kind, obj.radius, obj.height, (i % _TURN_STEPS) * step, z_from)[1] for i in (k, k + 1))
+    # the two tabled directions either side bound it within r (1 - cos(step / 2)), under 0.1 mm
+    return min(around, far + 0.0005)
+
+
+def _rect_gap(other: SceneObject, pos, level: float, cx: float, cy: float, yaw: float, x0: float, x1: float,
+              half_w: float) -> float:
+    """Least distance from `other`'s parts above `level` to the rectangle of `_rect_distance`, judged
+    along the line from its centre to the rectangle's nearest point."""
+    dx, dy = pos[0] - cx, pos[1] - cy
+    c, s = math.cos(yaw), math.sin(yaw)
+    u, v = dx * c + dy * s, -dx * s + dy * c
+    nu, nv = min(max(u, x0), x1), min(max(v, -half_w), half_w)
+    du, dv = nu - u, nv - v
+    d = math.hypot(du, dv)
+    if d < 1e-9:
+        return -reach_above(other, pos[2], level)
+    direction = math.atan2(du * s + dv * c, du * c - dv * s)
+    return d - reach_toward(other, pos, other.yaw, level, direction)
+
+
 def _rect_distance(px: float, py: float, cx: float, cy: float, yaw: float, x0: float, x1: float,
                    half_w: float) -> float:
     """Distance from point p to the rectangle [x0, x1] x [-half_w, half_w] in the frame at c turned by yaw."""
@@ -220,6 +280,48 @@ def _rect_distance(px: float, py: float, cx: float, cy: float, yaw: float, x0: f
     return math.hypot(du, dv)
 
 
+def _arm_gaps(point, z: float, yaw: float, other: SceneObject, pos, top: float, foot: float):
+    """Gaps from the measured wrist flange and forearm (HandModel.measured_arm) to one neighbour."""
+    if top > z + WRIST_ABOVE:  # the flange passes high: only what the neighbour has up there counts
+        high = reach_above(other, pos[2], z + WRIST_ABOVE)
+        yield _rect_distance(pos[0], pos[1], point[0], point[1], yaw, -WRIST_HALF[0], WRIST_HALF[0],
+                             WRIST_HALF[1]) - high
+    gap = arm_gap(point, z, pos, top, lambda level: reach_above(other, pos[2], level))  # links 2-6 where lower
+    if gap is not None:
+        yield gap
+
+
+def _old_arm_gaps(point, z: float, yaw: float, other: SceneObject, pos, top: float, foot: float,
+                  hand: HandModel):
+    """Gaps from the older wrist disc and flat forearm box (the scene generators' and bench's models)."""
+    if top > z + WRIST_ABOVE:
+        wrist = (point[0] + hand.wrist_offset * math.cos(yaw), point[1] + hand.wrist_offset * math.sin(yaw))
+        high = reach_above(other, pos[2], z + WRIST_ABOVE) if hand.high_parts_exact else foot
+        yield math.dist(pos[:2], wrist) - hand.wrist_radius - high
+    if top > z + FOREARM_ABOVE:
+        to_base = math.atan2(-point[1], -point[0])
+        yield _rect_distance(pos[0], pos[1], point[0], point[1], to_base, 0.0, FOREARM_LENGTH,
+                             FOREARM_HALF) - foot
+
+
+def _rect_corners(cx: float, cy: float, yaw: float, x0: float, x1: float, half_w: float):
+    c, s = math.cos(yaw), math.sin(yaw)
+    return [(cx + u * c - v * s, cy + u * s + v * c) for u in (x0, x1) for v in (-half_w, half_w)]
+
+
+def _bowl_gaps(point, z: float, yaw: float, half: float, bowl: SceneObject, pos):
+    """For a grasp inside `bowl` (an object lying in it): how far the fingers and the hand stay
+    inside its wall wherever they pass below its rim (its floor is below the fingertips)."""
+    rim, inner = pos[2] + bowl.height / 2, bowl.radius - BOWL_WALL
+    parts = [(z - FINGER_REACH, x0, x1, FINGER_HALF_WIDTH)
+             for x0, x1 in ((half, half + FINGER_DEPTH), (-half - FINGER_DEPTH, -half))]
+    parts += [(z + PALM_ABOVE, -PALM_HALF[0], PALM_HALF[0], HAND_STEPS[0]),
+              (z + PALM_ABOVE + 0.02, -PALM_HALF[0], PALM_HALF[0], HAND_STEPS[1])]
+    for low, x0, x1, half_w in parts:
+        if low < rim:
+            yield inner - max(math.dist(c, pos[:2]) for c in _rect_corners(point[0], point[1], yaw, x0, x1, half_w))
+
+
 def _gaps(point, z: float, yaw: float, opening: float, neighbours, hand: HandModel):
     """(neighbour id, least gap from fingers / palm / wrist / forearm to its footprint) for each
     neighbour tall enough to meet one of them on the way down."""
@@ -227,22 +329,38 @@ def _gaps(point, z: float, yaw: float, opening: float, neighbours, hand: HandMod
     for other, pos in neighbours:
         top = pos[2] + other.height / 2
         foot = footprint_radius(other)
+        if (hand.measured_arm and other.kind == "bowl" and z > pos[2] - other.height / 2
+                and math.dist(point, pos[:2]) < other.radius - BOWL_WALL):
+            gaps = list(_bowl_gaps(point, z, yaw, half, other, pos))  # in the bowl: only its wall counts
+            if gaps:
+                yield other.id, min(gaps)
+            continue
         gaps = []
         if top > z - FINGER_REACH - 0.002:
+            # what the neighbour has above the fingertips (a teddy's legs and body are narrower than
+            # its footprint circle; a block's cross-section is its footprint)
             for x0, x1 in ((half, half + FINGER_DEPTH), (-half - FINGER_DEPTH, -half)):
-                gaps.append(_rect_distance(pos[0], pos[1], point[0], point[1], yaw, x0, x1, FINGER_HALF_WIDTH) - foot)
+                if hand.measured_arm:
+                    gaps.append(_rect_gap(other, pos, z - FINGER_REACH - 0.002, point[0], point[1], yaw, x0, x1,
+                                          FINGER_HALF_WIDTH))
+                else:
+                    gaps.append(_rect_distance(pos[0], pos[1], point[0], point[1], yaw, x0, x1, FINGER_HALF_WIDTH)
+                                - foot)
         if top > z + PALM_ABOVE - 0.002:
-            gaps.append(_rect_distance(pos[0], pos[1], point[0], point[1], yaw, -PALM_HALF[0], PALM_HALF[0],
-                                       PALM_HALF[1]) - foot)
-        # The wrist passes high: only what the neighbour has up there counts.
-        if top > z + WRIST_ABOVE:
-            wrist = (point[0] + hand.wrist_offset * math.cos(yaw), point[1] + hand.wrist_offset * math.sin(yaw))
-            high = reach_above(other, pos[2], z + WRIST_ABOVE) if hand.high_parts_exact else foot
-            gaps.append(math.dist(pos[:2], wrist) - hand.wrist_radius - high)
-        if top > z + FOREARM_ABOVE:  # the forearm slopes down toward the wrist: its whole footprint counts
-            to_base = math.atan2(-point[1], -point[0])
-            gaps.append(_rect_distance(pos[0], pos[1], point[0], point[1], to_base, 0.0, FOREARM_LENGTH,
-                                       FOREARM_HALF) - foot)
+            # the palm passes over a teddy's head or a duck's: the measured hand keeps clear of what
+            # the neighbour has at the palm's height, the older models of its whole footprint
+            if hand.measured_arm:  # the hand's underside in two steps (ray-cast: 4 cm, then 6 cm up)
+                for above, across in ((PALM_ABOVE, HAND_STEPS[0]), (PALM_ABOVE + 0.02, HAND_STEPS[1])):
+                    if top > z + above - 0.002:
+                        gaps.append(_rect_gap(other, pos, z + above, point[0], point[1], yaw, -PALM_HALF[0],
+                                              PALM_HALF[0], across))
+            else:
+                gaps.append(_rect_distance(pos[0], pos[1], point[0], point[1], yaw, -PALM_HALF[0], PALM_HALF[0],
+                                           PALM_HALF[1]) - foot)
+        if hand.measured_arm:
+            gaps.extend(_arm_gaps(point, z, yaw, other, pos, top, foot))
+        else:
+            gaps.extend(_old_arm_gaps(point, z, yaw, other, pos, top, foot, hand))
         if gaps:
             yield other.id, min(gaps)
 
@@ -281,8 +399,9 @@ def can_grasp(obj: SceneObject, position, yaw: float, neighbours, hand: HandMode
     for point, cyaw, width in options:
         if width + 2 * MIN_MARGIN > MAX_OPENING or math.hypot(*point) > REACH_RADIUS + REACH_SLACK:
             continue
-        if is_clear(point, z, cyaw, min(MAX_OPENING, width + 2 * OPEN_MARGIN), neighbours, hand, margin):
-            return True
+        for air in _airs(hand):
+            if is_clear(point, z, cyaw, min(MAX_OPENING, width + 2 * air), neighbours, hand, margin):
+                return True
     return False
 
 
@@ -304,19 +423,27 @@ def plan_grasp(obj: SceneObject, position, yaw: float, neighbours, hand: HandMod
     return found
 
 
+def _airs(hand: HandModel) -> tuple[float, ...]:
+    return (OPEN_MARGIN, SNUG_MARGIN) if hand.snug_opening else (OPEN_MARGIN,)
+
+
 def _best_grasp(obj: SceneObject, options, z: float, neighbours, hand: HandModel) -> Grasp | NoGrasp:
     best, narrowest, blockers = None, math.inf, set()
     for point, cyaw, width in options:
         narrowest = min(narrowest, width)
         if width + 2 * MIN_MARGIN > MAX_OPENING or math.hypot(*point) > REACH_RADIUS + REACH_SLACK:
             continue
-        opening = min(MAX_OPENING, width + 2 * OPEN_MARGIN)
-        gap, by = clearance(point, z, cyaw, opening, neighbours, hand)
+        for air in _airs(hand):
+            opening = min(MAX_OPENING, width + 2 * air)
+            gap, by = clearance(point, z, cyaw, opening, neighbours, hand)
+            if not by:
+                break
         blockers.update(by)
         if by:
             continue
-        # Past 3 cm of air prefer the narrower axis, then the point nearer the base (a bowl's rim).
-        score = (round(min(gap, 0.03), 3), -round(width, 3), -math.hypot(*point))
+        # The fingers wide open first; past 3 cm of air prefer the narrower axis, then the point
+        # nearer the base (a bowl's rim).
+        score = (air == OPEN_MARGIN, round(min(gap, 0.03), 3), -round(width, 3), -math.hypot(*point))
         if best is None or score > best[0]:
             best = (score, Grasp((float(point[0]), float(point[1])), float(z), float(cyaw), float(width),
                                  float(opening), float(gap)))
@@ -327,4 +454,4 @@ def _best_grasp(obj: SceneObject, options, z: float, neighbours, hand: HandModel
     return NoGrasp("blocked", narrowest, tuple(sorted(blockers)))
 
 
-__all__ = ["HandModel", "HAND", "SCENE_HAND", "DISC_HAND", "reach_above", "Grasp", "NoGrasp", "plan_grasp", "can_grasp", "is_clear", "grasp_height", "footprint_radius", "clearance", "MAX_OPENING"]
+__all__ = ["HandModel", "HAND", "SCENE_HAND", "DISC_HAND", "PREVIOUS_HAND", "reach_toward", "reach_above", "Grasp", "NoGrasp", "plan_grasp", "can_grasp", "is_clear", "grasp_height", "footprint_radius", "clearance", "MAX_OPENING"]

@@ -36,7 +36,7 @@ def refusal(h: Handles, obj: SceneObject) -> ActionResult | None:
     if where is not None:
         reason, text = where
         return fail("pick", obj.id, reason, f"cannot pick {name(obj)} at {pos[0]:.2f}, {pos[1]:.2f}: {text}")
-    above = checks.resting_on(h.scene_now(), obj.id)
+    above = checks.contents(h.scene_now(), obj.id)
     if above:
         return fail("pick", obj.id, Reason.NOT_GRASPABLE, f"{name(obj)} has {name(h.objects[above[0]])} "
                     "on top of it; move that first")

@@ -33,6 +33,7 @@ from world.scene import MIN_GAP, SceneObject
 
 STACK_ONTO = ("block", "lego", "can", "mug", "bowl")  # flat (or, for the bowl, hollow) tops
 BOWL_BASE = 0.006  # the bowl's floor thickness (world/bodies.py)
+BOWL_GAP = 0.002  # air between two things side by side in a bowl (they may roll together)
 
 
 def _parse_xy(position) -> tuple[float, float] | None:
@@ -119,23 +120,37 @@ def plan_place_on(h: Handles, obj: SceneObject, other: SceneObject) -> Put | Act
     else:
         surface, word = pos[2] + other.height / 2, "on"
     xy, problem = (pos[0], pos[1]), None
-    for spot in _bowl_spots(obj, other, pos) if other.kind == "bowl" else [xy]:
+    empty = other.kind == "bowl" and not [i for i in checks.contents(h.scene_now(), other.id) if i != obj.id]
+    for spot in _bowl_spots(obj, other, pos, empty) if other.kind == "bowl" else [xy]:
         problem = (_beside_problem(h, obj, other, (*spot, pos[2]), surface)
                    or _room_problem(h, "place_on", obj, spot, surface, other.id, h.held))
         if problem is None:
             xy = spot
             break
+    inside = [i for i in checks.contents(h.scene_now(), other.id) if i != obj.id]
+    if problem is not None and inside:
+        who = ", ".join(name(h.objects[i]) for i in inside)
+        return fail("place_on", obj.id, Reason.TARGET_OCCUPIED, f"cannot put {name(obj)} in {name(other)}: "
+                    f"no room left beside {who} in it")
     if problem is not None:
         return problem
     return Put("place_on", xy, surface, other.id, f"place of {name(obj)} {word} {name(other)}",
                f"placed {name(obj)} {word} {name(other)}")
 
 
-def _bowl_spots(obj: SceneObject, bowl: SceneObject, pos) -> list[tuple[float, float]]:
+def _bowl_spots(obj: SceneObject, bowl: SceneObject, pos, empty: bool = False) -> list[tuple[float, float]]:
     """Where in a bowl `obj` may go: its centre, then round it as far as the floor leaves room
-    (a second and third object beside the first)."""
+    (a second and third object beside the first). Into an empty bowl that would have room for two
+    like it side by side but not for a second beside one in the middle (small balls), it goes to one
+    side first, starting on the side toward the base."""
     spots = [(pos[0], pos[1])]
-    room = bowl.radius - BOWL_WALL - obj.radius - 0.001
+    inner = bowl.radius - BOWL_WALL - 0.001
+    room = inner - obj.radius
+    if empty and 2 * obj.radius + BOWL_GAP > room and 4 * obj.radius + 2 * BOWL_GAP <= 2 * inner:
+        side = obj.radius + BOWL_GAP
+        toward = math.atan2(-pos[1], -pos[0])
+        spots = [(pos[0] + side * math.cos(toward + a), pos[1] + side * math.sin(toward + a))
+                 for a in (k * math.pi / 4 for k in range(8))] + spots
     for r in (room, room * 0.75):
         if r <= 0.01:
             continue
@@ -145,11 +160,14 @@ def _bowl_spots(obj: SceneObject, bowl: SceneObject, pos) -> list[tuple[float, f
 
 
 def _beside_problem(h: Handles, obj: SceneObject, other: SceneObject, pos, surface: float) -> ActionResult | None:
-    """A refusal when something beside the support rises above its top, too close for `obj` to sit there."""
+    """A refusal when something beside the support rises above its top, too close for `obj` to sit there
+    (in a bowl what is already in it may touch `obj`: it only must not be where `obj` goes)."""
+    inside = set(checks.contents(h.scene_now(), other.id)) if other.kind == "bowl" else set()
     for o, p in h.scene_now():
         if o.id in (obj.id, other.id) or p[2] + o.height / 2 <= surface + 0.002:
             continue
-        if math.dist(p[:2], pos[:2]) < obj.radius + o.radius + MIN_GAP:
+        gap = BOWL_GAP if o.id in inside else MIN_GAP
+        if math.dist(p[:2], pos[:2]) < obj.radius + o.radius + gap:
             return fail("place_on", obj.id, Reason.TOO_CLOSE, f"cannot put {name(obj)} on {name(other)}: "
                         f"{name(o)} stands too close beside it")
     return None
@@ -165,8 +183,8 @@ def _support_problem(h: Handles, obj: SceneObject, other: SceneObject, tilt: flo
         return refuse(Reason.NOT_STACKABLE, f"it is tilted by {math.degrees(tilt):.0f} degrees")
     if h.held == other.id:
         return refuse(Reason.BAD_TARGET, "I am holding it")
-    on_top = [i for i in checks.resting_on(h.scene_now(), other.id) if i != obj.id]
-    if on_top:
+    on_top = [i for i in checks.contents(h.scene_now(), other.id) if i != obj.id]
+    if on_top and other.kind != "bowl":  # a bowl takes several side by side (plan_place_on finds the room)
         return refuse(Reason.TARGET_OCCUPIED, f"{name(h.objects[on_top[0]])} is already on it")
     if other.kind == "bowl" and footprint_radius(obj) > other.radius - BOWL_WALL - 0.008:
         return refuse(Reason.NOT_STACKABLE, f"it is too big to go into the bowl ({obj.radius * 200:.0f} cm across)")
@@ -209,7 +227,8 @@ def _release_pose(h: Handles, obj: SceneObject, xy, surface: float, support, car
         # The object turns with the hand by what the wrist really turns (the wrap may add half a turn).
         c, s = math.cos(yaw - yaw0), math.sin(yaw - yaw0)
         hand = (xy[0] + c * off[0] - s * off[1], xy[1] + s * off[0] + c * off[1])
-        gap, by = clearance(hand, release_z, yaw, opening, others)
+        # over a bowl the hand lets go higher (put), where the arm clears more
+        gap, by = clearance(hand, _release_height(h, support, hand, release_z, opening), yaw, opening, others)
         if not by:
             return hand, yaw, hang, opening
         best = best or by
@@ -309,7 +328,10 @@ def _verify(h: Handles, obj: SceneObject, plan: Put, before) -> ActionResult:
         what = "the table" if support is None else name(h.objects[support])
         return fail(action, obj.id, reason, f"{name(obj)} did not come to rest {where} {what} (it ended "
                     f"{(pos[2] - target[2]) * 100:+.1f} cm from there); it is back in my hand", **extra)
-    if err > cfg.place_tolerance:
+    # a ball let go in a bowl rolls on its floor to the wall or to what is already in it: in it is in it
+    in_bowl = support is not None and h.objects[support].kind == "bowl" and obj.id in checks.contents(
+        h.scene_now(), support)
+    if err > cfg.place_tolerance and not in_bowl:
         return fail(action, obj.id, Reason.GRASP_SLIPPED, f"{name(obj)} landed {err * 100:.1f} cm from the "
                     "target; it is back in my hand", **extra)
     problem = disturbance(h, action, obj, moved, before, None)

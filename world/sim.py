@@ -307,7 +307,11 @@ class Sim:
 
     # -- what the handles reach ----------------------------------------------------------------
     def _scene_now(self) -> list[tuple[SceneObject, tuple[float, float, float]]]:
-        return [(obj, self.pose(oid)[0]) for oid, obj in self._objects.items()]
+        out = []
+        for oid, obj in self._objects.items():  # with the yaw it has now: the hand checks a block's square
+            pos, yaw, _ = self.pose(oid)
+            out.append((obj.moved(pos, yaw), pos))
+        return out
 
     def _bottom_centre(self, object_id: int) -> tuple[float, float, float]:
         return checks.bottom_centre(self._cid, self._bodies[object_id], self._objects[object_id].height)
