@@ -39,8 +39,10 @@ def underside(reach_mm: int, z_mm: int) -> tuple[tuple[float, ...], ...]:
     return tuple(tuple(min(row[band][i] for row in rows) for i in range(len(U_BINS))) for band in range(len(BANDS)))
 
 
-def _cells(rows, rise: float) -> list[tuple[float, float, float, float, float]]:
-    """(u0, u1, |v| from, |v| to, lowest height) of the runs of cells lower than `rise`, merged along u."""
+@functools.lru_cache(maxsize=16384)
+def _cells(reach_mm: int, z_mm: int, rise_mm: int) -> tuple[tuple[float, float, float, float, float], ...]:
+    """(u0, u1, |v| from, |v| to, lowest height) of the runs of cells lower than `rise_mm`, merged along u."""
+    rows, rise = underside(reach_mm, z_mm), rise_mm / 1000
     out = []
     for k, row in enumerate(rows):
         inner = BANDS[k - 1] if k else 0.0
@@ -51,7 +53,7 @@ def _cells(rows, rise: float) -> list[tuple[float, float, float, float, float]]:
             elif h >= rise and start is not None:
                 out.append((U_BINS[start] - CELL, U_BINS[i - 1] + CELL, inner, BANDS[k], min(row[start:i])))
                 start = None
-    return out
+    return tuple(out)
 
 
 def arm_gap(point, z: float, centre, top: float, reach_at: Callable[[float], float]) -> float | None:
@@ -62,7 +64,7 @@ def arm_gap(point, z: float, centre, top: float, reach_at: Callable[[float], flo
     if rise <= LOWEST:
         return None
     reach = math.hypot(point[0], point[1])
-    cells = _cells(underside(int(reach * 1000), int(max(z, 0.0) * 1000)), rise)
+    cells = _cells(int(reach * 1000), int(max(z, 0.0) * 1000), math.ceil(rise * 1000))
     if not cells:
         return None
     to_base = math.atan2(-point[1], -point[0])

@@ -83,6 +83,9 @@ FOREARM_ABOVE, FOREARM_HALF, FOREARM_LENGTH = 0.13, 0.08, 0.3  # links 4-5 run f
 # found the wrist flange (link 7) no lower than 10.8 cm above the grasp point and within 9 x 5 cm of
 # it (half lengths along, across the closing axis); links 2-6 are world/arm_clearance.py's survey.
 WRIST_HALF = (0.10, 0.055)
+# no part of the hand or flange lies farther than 0.114 m from the grasp point (a palm corner): a
+# neighbour whose footprint keeps this far misses them by more than any margin a check asks for
+HAND_REACH = 0.13
 HAND_STEPS = (0.03, 0.04)  # half widths across the closing axis of the hand 4 cm and 6 cm above the grasp point
 OPEN_MARGIN = 0.01  # per side: the fingers pass the object with this much air
 SNUG_MARGIN = 0.005  # per side, where OPEN_MARGIN has no room (HandModel.snug_opening)
@@ -227,6 +230,11 @@ def _gaps(point, z: float, yaw: float, opening: float, neighbours, hand: HandMod
             gaps = list(_bowl_gaps(point, z, yaw, half, other, pos))  # in the bowl: only its wall counts
             if gaps:
                 yield other.id, min(gaps)
+            continue
+        if hand.measured_arm and math.dist(point, pos[:2]) - foot > HAND_REACH:
+            gap = arm_gap(point, z, pos, top, lambda level: reach_above(other, pos[2], level))
+            if gap is not None:  # too far for the hand's own parts: only the arm can meet it
+                yield other.id, gap
             continue
         gaps = []
         if top > z - FINGER_REACH - 0.002:
