@@ -42,8 +42,11 @@ WRIST_ABOVE = 0.10  # the wrist housing (link 6) starts this far above the grasp
 class HandModel:
     """The parts of the hand model that decide crowded grasps.
 
-    The wrist housing is a disc of `wrist_radius` about a point `wrist_offset` out along the
-    closing axis (it turns with the hand). Mesh kinds (mug, duck, teddy, lego) are tried along
+    With `measured_arm` (the default) the hand's parts are the ray-cast ones of the module
+    docstring, each checked against what a neighbour has at its height and toward it. Without it
+    (the older models) the wrist housing is a disc of `wrist_radius` about a point `wrist_offset`
+    out along the closing axis (it turns with the hand), the forearm a flat box, and every
+    neighbour its footprint circle. Mesh kinds (mug, duck, teddy, lego) are tried along
     their two main axes first; only when both are blocked or too wide are `extra_yaws` more hand
     angles tried.
     """
