@@ -89,6 +89,10 @@ WRIST_HALF = (0.10, 0.055)
 # no part of the hand or flange lies farther than 0.114 m from the grasp point (a palm corner): a
 # neighbour whose footprint keeps this far misses them by more than any margin a check asks for
 HAND_REACH = 0.13
+# a finger's collision shape spans 1.3 cm to one side of its middle and 1.6 cm to the other (AABB
+# in the hand's frame): the measured hand takes the wider side both ways (a block 3 mm past the
+# 1.2 cm half width was pushed)
+FINGER_SIDE = 0.016
 HAND_STEPS = (0.03, 0.04)  # half widths across the closing axis of the hand 4 cm and 6 cm above the grasp point
 OPEN_MARGIN = 0.01  # per side: the fingers pass the object with this much air
 SNUG_MARGIN = 0.005  # per side, where OPEN_MARGIN has no room (HandModel.snug_opening)
@@ -246,7 +250,7 @@ def _gaps(point, z: float, yaw: float, opening: float, neighbours, hand: HandMod
             for x0, x1 in ((half, half + FINGER_DEPTH), (-half - FINGER_DEPTH, -half)):
                 if hand.measured_arm:
                     gaps.append(_rect_gap(other, pos, z - FINGER_REACH - 0.002, point[0], point[1], yaw, x0, x1,
-                                          FINGER_HALF_WIDTH))
+                                          FINGER_SIDE))
                 else:
                     gaps.append(_rect_distance(pos[0], pos[1], point[0], point[1], yaw, x0, x1, FINGER_HALF_WIDTH)
                                 - foot)
