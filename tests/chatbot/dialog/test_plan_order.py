@@ -7,10 +7,11 @@ from chatbot.dialog.plan_state import Move
 from world.grasp import NoGrasp, plan_grasp
 from world.scene import scene_from_dict
 
-# a tin with a tall bottle set down 9 cm beside it (the hand has no room round the tin), a block far off
+# a tin with a tall bottle set down 2 mm beside it (the hand has no room round the tin: at 9 cm, 1.5 cm
+# of air, the measured hand takes it across the gap, as pybullet does), a block far off
 SCENE = scene_from_dict({"version": 1, "user": "front", "objects": [
     {"id": 1, "kind": "can", "color": "red", "size": "medium", "position": [0.5, 0.0, 0.055]},
-    {"id": 2, "kind": "bottle", "color": "green", "size": "medium", "position": [0.5, 0.09, 0.1]},
+    {"id": 2, "kind": "bottle", "color": "green", "size": "medium", "position": [0.5, 0.066, 0.1]},
     {"id": 3, "kind": "block", "color": "blue", "size": "medium", "position": [0.4, -0.2, 0.025]}]})
 
 
