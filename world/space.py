@@ -428,7 +428,9 @@ def spots_between(scene: Scene, obj: SceneObject, first: SceneObject, second: Sc
     farther than their spacing over BETWEEN_RADIUS_DIVISOR (beyond that it is no longer between)."""
     mid = ((first.position[0] + second.position[0]) / 2, (first.position[1] + second.position[1]) / 2)
     radius = max(BETWEEN_MIN_RADIUS, distance(first, second) / BETWEEN_RADIUS_DIVISOR)
-    return spots_near(scene, obj, mid, max_tries, max_radius=radius, fits=fits)
+    # the gap between two objects is often crowded: spots closer than CLEARANCE that the hand
+    # check accepts come after the roomy ones, as everywhere else a spot is searched
+    return spots_near(scene, obj, mid, max_tries, max_radius=radius, fits=fits, tight=True)
 
 
 def spots_in_region(scene: Scene, obj: SceneObject, region: str, user: str, frame: str | None,

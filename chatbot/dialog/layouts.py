@@ -35,6 +35,11 @@ def _without(scene: Scene, obj_id: int) -> Scene:
     return scene.with_objects(tuple(o for o in scene.objects if o.id != obj_id))
 
 
+def _toward(xy: tuple[float, float], to: tuple[float, float], metres: float) -> tuple[float, float]:
+    d = math.dist(xy, to) or 1.0
+    return (xy[0] + (to[0] - xy[0]) * metres / d, xy[1] + (to[1] - xy[1]) * metres / d)
+
+
 def _grasp(scene: Scene, obj: SceneObject) -> Grasp | None:
     """The grasp a pick of `obj` where it stands now would use, or None when it cannot be picked."""
     others = [(o, o.position) for o in scene.objects if o.id != obj.id]
@@ -165,7 +170,9 @@ def park_spots(scene: Scene, first: int, second: int, max_tries: int) -> list[tu
                 good.append(xy)
             pickable.append(xy)
         else:
-            if room.spot_fits(_without(parked, second), b, a_xy):
+            # a parked object lands up to a few millimetres off its spot: judge the way in with it
+            # that much nearer, or a spot at the edge of fitting leaves the second no room
+            if room.spot_fits(_without(_moved(scene, first, _toward(xy, a_xy, room.LANDING_MARGIN)), second), b, a_xy):
                 good.append(xy)
             after = _moved(parked, second, a_xy)
             if _grasp(after, after.by_id(first)) is not None:

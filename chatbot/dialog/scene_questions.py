@@ -148,14 +148,18 @@ def related(scene: Scene, relation: str, landmark: SceneObject, among: list[Scen
     return [o for o in among if space.relation_holds(relation, o, landmark, scene.user)]
 
 
+_SIDE_ADJECTIVE = re.compile(r"\b(?:left|right|leftmost|rightmost|front|back|far|near)\s+(?=(?:\w+\s+)?(?:row|column|line|tower|"
+                             r"stack|pile|group|cluster)s?\b)")
 _HEAD_END = re.compile(r"\s(?:in|on|of|at|from|near|next|behind|beside|left|right|under|that|which)\s")
 
 
 def _names_structure(phrase: str) -> bool:
     """'the front row', 'the row of blue blocks': the landmark is a structure itself, not an object in one
     ('the green block in the back row')."""
-    cut = _HEAD_END.search(" " + phrase + " ")
-    head = (" " + phrase + " ")[:cut.start()] if cut else phrase
+    # "that tower" starts with a determiner, "the left tower" has a side for an adjective: neither ends the head
+    said = _SIDE_ADJECTIVE.sub("", re.sub(r"^\s*(?:that|this|those|these)\s+", "the ", phrase.lower()))
+    cut = _HEAD_END.search(" " + said + " ")
+    head = (" " + said + " ")[:cut.start()] if cut else said
     return bool(_STRUCTURE_WORDS.search(head))
 
 

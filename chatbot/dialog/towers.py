@@ -33,6 +33,12 @@ def structure_top(ctx: TurnContext, phrase: str, exclude: set[int]) -> int | Non
                 return tower[-1]
         if len(towers) == 1:
             return towers[0][-1]
+    side = _SIDE.match(phrase.strip().lower())
+    if side:  # "the left tower", "the tower at the back": the one farthest that way, with what is left of one taken down
+        said = (side.group(1) or side.group(2)).split()[0]
+        got = _side_tower(scene, towers + _former_bases(ctx, towers, exclude), _SIDE_NAMES.get(said, said))
+        if got is not None:
+            return got[-1]
     if re.search(r"\b(?:tallest|highest|biggest|largest|tall|taller|high|higher)\b", phrase):
         return max(towers, key=lambda t: (len(t), scene.by_id(t[-1]).position[2]))[-1]
     if re.search(r"\b(?:shortest|smallest|lowest)\b", phrase):
@@ -58,6 +64,33 @@ def structure_top(ctx: TurnContext, phrase: str, exclude: set[int]) -> int | Non
     if ids:
         return max(ids, key=lambda k: scene.by_id(k).position[2])
     return None
+
+
+_SIDE = re.compile(r"^(?:the|that|this)\s+(?:(left|right|front|back|near|far|nearest|farthest|furthest)(?:most)?\s+(?:\w+\s+)?"
+                   r"(?:tower|stack|pile)|(?:\w+\s+)?(?:tower|stack|pile)\s+(?:on|at|in|to)\s+(?:the\s+|your\s+|my\s+)?"
+                   r"(left|right|front|back|far\s+side|near\s+side)(?:\s+(?:side|end))?)$")
+_SIDE_NAMES = {"near": "front", "nearest": "front", "far": "back", "farthest": "back", "furthest": "back",
+               "leftmost": "left", "rightmost": "right"}
+SIDE_TOWER_LEAD = 0.03  # metres: the tower named by its side must lead the next one that way by this much
+
+
+def _side_tower(scene: Scene, towers: list[list[int]], side: str) -> list[int] | None:
+    """The tower farthest toward `side` (the user's left, right, front or back), if it plainly leads."""
+    if len(towers) < 2:
+        return None
+    ranked = sorted(towers, key=lambda t: -space.axis_value(scene.by_id(t[0]), side, scene.user))
+    lead = space.axis_value(scene.by_id(ranked[0][0]), side, scene.user) - \
+        space.axis_value(scene.by_id(ranked[1][0]), side, scene.user)
+    return ranked[0] if lead >= SIDE_TOWER_LEAD else None
+
+
+def _former_bases(ctx: TurnContext, towers: list[list[int]], exclude: set[int]) -> list[list[int]]:
+    """What is left of towers this dialog took down to one block: a block on the table that something
+    taken off it stood on ("how many are left in the left tower?" when one block remains)."""
+    scene, standing = ctx.scene, {k for t in towers for k in t}
+    bases = {support for _, support in ctx.st.origins.values() if support is not None}
+    return [[k] for k in sorted(bases) if k in scene.ids and k not in standing and k not in exclude
+            and on_table(scene.by_id(k)) and len(tower_of(scene, k)) == 1]
 
 
 def towers_on(scene: Scene, exclude: set[int]) -> list[list[int]]:
