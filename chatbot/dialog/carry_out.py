@@ -7,7 +7,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from chatbot.dialog import actions, handover, layouts, placement
+from chatbot.dialog import actions, handover, layouts, placement, tower_room
 from chatbot.dialog.context import TurnContext
 from chatbot.dialog.events import Placed, Refused, Undone
 from chatbot.dialog.plan_state import Move, note_origin, origin_of
@@ -110,6 +110,10 @@ def _place(ctx: TurnContext, scene: Scene, move: Move) -> actions.Done:
             [s for s in placement.near(scene, obj, other.position[:2], max_radius=0.3)
              if math.dist(s, other.position[:2]) > 0.08 and math.dist(s, ctx.st.origins[obj_id][0][:2]) > 0.06]
         return actions.place_at(sim, scene, obj_id, list(dict.fromkeys(spots)), "aside for a moment")
+    if kind == "clear":  # out of the way of the tower about to grow beside it (chatbot/dialog/tower_room.py)
+        return actions.place_at(sim, scene, obj_id, tower_room.clear_spots(scene, obj_id, how[1], list(how[2]),
+                                                                            placement.MAX_TRIES),
+                                "aside first, out of the growing tower's way")
     if kind == "group":  # a free spot touching the group
         members = [scene.by_id(k) for k in how[1] if k in scene.ids and k != obj_id]
         cx = sum(m.position[0] for m in members) / len(members)

@@ -8,7 +8,7 @@ import math
 import re
 from typing import Any
 
-from chatbot.dialog import actions, layouts, rows
+from chatbot.dialog import actions, layouts, rows, tower_room
 from chatbot.dialog.context import TurnContext
 from chatbot.dialog.events import Refused
 from chatbot.dialog.plan_slots import fill_kind, singular
@@ -60,6 +60,11 @@ def moves_of(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
                                      Refused("stack order"))
                 order = said + [k for k in order if k not in said]
             base = order[0]
+            if not out:  # the table as it stands: members the growing tower would box in go aside first
+                on = f[(i, "base")] if (i, "base") in f else order[0]
+                climbing = order if (i, "base") in f else order[1:]
+                for k in tower_room.boxed_in(scene, on, climbing):
+                    out.append(Move(k, ("clear", on, tuple(climbing[:climbing.index(k)]))))
             if (i, "base") in f:
                 out.append(Move(order[0], ("on", f[(i, "base")])))
             for below, above in zip(order, order[1:]):

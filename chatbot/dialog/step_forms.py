@@ -97,6 +97,9 @@ _STACK_HEAD = re.compile(r"^(?P<verb>stack(?:\s+up)?|pile(?:\s+up)?|(?:make|buil
                          r"(?:of|from|with|out\s+of)|put|place|move|set)\s+(?P<obj>.+?)"
                          r"(?P<pile>\s+in(?:to)?\s+(?:a\s+)?(?:tower|stack|pile))?"
                          r"(?:\s+(?:on|onto)\s+(?:(?:the\s+)?top\s+of\s+)?(?P<base>.+))?$")
+# "build a tower on the box from A, B and C": the block it goes on said before the members
+_BASE_FIRST = re.compile(r"^(?P<verb>make|build)\s+(?:a\s+)?(?:tower|stack|pile)\s+(?:on|onto)\s+(?:(?:the\s+)?top\s+of\s+)?"
+                         r"(?P<base>.+?)\s+(?:of|from|with|out\s+of|using)\s+(?P<obj>.+)$")
 _ORDER_CUT = re.compile(r"(?:\s+with\s+|\s*[,:;.]\s*(?:with\s+)?|\s+-+\s+)(?=[^,.;]*\b(?:bottom|base|first|lowest)\b)")
 _BOTTOM = re.compile(r"^(?P<np>.+?)\s+(?:(?:is|goes|should\s+be|sits)\s+)?(?:(?:at|on)\s+(?:the\s+)?(?:bottom|base)"
                      r"(?:\s+of\s+it)?|first|lowest|down\s+first)$")
@@ -108,10 +111,17 @@ _LEVEL = re.compile(r"^(?:and\s+)?(?:then\s+)?(?!then\b)(?P<np>.+?)(?:\s+(?:(?:i
 def ordered_stack(command: str) -> tuple[str, tuple[str, ...], str | None] | None:
     """A tower whose levels are said in order: (members' phrase, levels bottom first, the block it
     goes on or None), else None. One level is enough ("..., blue first"): the rest follow it."""
-    cut = _ORDER_CUT.search(command)
-    if not cut:
-        return None
-    m = _STACK_HEAD.match(command[:cut.start()])
+    # the last place the levels can start: "stack the green, red and white blocks on the box with the green
+    # one at the bottom" lists its members with commas before the levels begin
+    for cut in reversed(list(_ORDER_CUT.finditer(command))):
+        got = _levels_after(command, cut)
+        if got is not None:
+            return got
+    return None
+
+
+def _levels_after(command: str, cut: re.Match) -> tuple[str, tuple[str, ...], str | None] | None:
+    m = _STACK_HEAD.match(_BASE_FIRST.sub(r"\g<verb> a tower of \g<obj> on \g<base>", command[:cut.start()]))
     if not m or (m.group("verb") in ("put", "place", "move", "set") and not (m.group("pile") or m.group("base"))):
         return None
     rest = command[cut.end():].strip(" ,:;-")

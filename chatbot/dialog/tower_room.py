@@ -1,0 +1,64 @@
+"""Keeping a tower's later members pickable while it grows: pure geometry over the scene.
+
+A tower built on a block in a tight row grows tall beside the members still waiting in the row,
+and the hand, which needs room for its wrist at a tall neighbour's height, may no longer fit beside
+one of them by its turn ("put 1, 3 and 5 on 6" with 5 standing between 4 and 6). `boxed_in` finds
+those members before anything moves; each then goes aside first, to a spot near where it stood
+where the grown tower leaves the hand room (`clear_spots`), and joins the tower from there.
+"""
+
+from __future__ import annotations
+
+from chatbot.dialog.layouts import _grasp
+from world import room, space
+from world.scene import Scene
+
+CLEAR_SEARCH = 80  # free spots round the member's own spot looked at (the nearest that stay clear are kept)
+CLEAR_RADIUS = 0.25  # metres round it
+
+
+def _stacked(scene: Scene, base: int, members: list[int]) -> Scene:
+    """`scene` with `members` stacked on `base` in order, each centred over it."""
+    b = scene.by_id(base)
+    x, y = b.position[0], b.position[1]
+    top = b.position[2] + b.height / 2
+    moved = {}
+    for k in members:
+        o = scene.by_id(k)
+        moved[k] = o.moved((x, y, top + o.height / 2))
+        top += o.height
+    return scene.with_objects(tuple(moved.get(o.id, o) for o in scene.objects))
+
+
+def boxed_in(scene: Scene, base: int, order: list[int]) -> list[int]:
+    """The members of `order` (stacked in turn on `base`) that can be picked where they stand now but
+    not once the members before them stand on the tower."""
+    out = []
+    for j, k in enumerate(order):
+        if j == 0 or _grasp(scene, scene.by_id(k)) is None:
+            continue
+        grown = _stacked(scene, base, order[:j])
+        if _grasp(grown, grown.by_id(k)) is None:
+            out.append(k)
+    return out
+
+
+def clear_spots(scene: Scene, obj_id: int, base: int, before: list[int], max_tries: int) -> list[tuple[float, float]]:
+    """Spots near `obj_id` where it has the hand's room now and still has it once `before` stand on
+    `base` (nearest first)."""
+    obj = scene.by_id(obj_id)
+    ring = space.spots_near(scene, obj, tuple(obj.position[:2]), CLEAR_SEARCH, max_radius=CLEAR_RADIUS,
+                            fits=room.fits_tiers(scene, obj), tight=True)
+    grown = _stacked(scene, base, [k for k in before if k != obj_id])
+    out = []
+    for xy in ring:
+        there = grown.with_objects(tuple(o.moved((xy[0], xy[1], o.height / 2)) if o.id == obj_id else o
+                                         for o in grown.objects))
+        if _grasp(there, there.by_id(obj_id)) is not None:
+            out.append(xy)
+            if len(out) >= max_tries:
+                break
+    return out
+
+
+__all__ = ["boxed_in", "clear_spots"]
