@@ -54,16 +54,22 @@ class HandModel:
     # a lego set down 14 cm from a bottle, its neck clear of the forearm box, still had the arm
     # brush the bottle on the way down.)
     high_parts_exact: bool = True
+    # The forearm rises toward the elbow: measured by casting rays up at the arm over top-down grasps
+    # all over the reach, its underside stands 0.145 m over the grasp point 0.12 m back toward the
+    # base, 0.2 m at 0.18 m, 0.26 m at 0.26 m. Beyond FOREARM_FLAT it is taken this many metres higher
+    # per metre back (below every measurement); 0 keeps it flat at FOREARM_ABOVE all along.
+    forearm_rise: float = 0.6
 
 
 HAND = HandModel()
 # The model the scene generators were tuned with (world/generators/pickable.py): seeded scenes, which
 # transcripts replay, stay the ones generated before the wrist measured neighbours at its height.
-SCENE_HAND = HandModel(high_parts_exact=False)
+SCENE_HAND = HandModel(high_parts_exact=False, forearm_rise=0.0)
 # The model before hands turned with their yaw: a fixed 11 cm wrist disc and two axes only.
 # Kept so that world.bench can count, in one run, the refusals the turning hand removed.
-DISC_HAND = HandModel(wrist_radius=0.11, wrist_offset=0.0, extra_yaws=0, high_parts_exact=False)
+DISC_HAND = HandModel(wrist_radius=0.11, wrist_offset=0.0, extra_yaws=0, high_parts_exact=False, forearm_rise=0.0)
 FOREARM_ABOVE, FOREARM_HALF, FOREARM_LENGTH = 0.13, 0.08, 0.3  # links 4-5 run from the wrist toward the base
+FOREARM_FLAT = 0.12  # metres back from the grasp point before the forearm's underside starts to rise
 OPEN_MARGIN = 0.01  # per side: the fingers pass the object with this much air
 MIN_MARGIN = 0.003  # the least air per side that still counts as graspable
 CLEARANCE = 0.002  # fingers and palm must miss neighbours by at least this
@@ -239,8 +245,10 @@ def _gaps(point, z: float, yaw: float, opening: float, neighbours, hand: HandMod
             wrist = (point[0] + hand.wrist_offset * math.cos(yaw), point[1] + hand.wrist_offset * math.sin(yaw))
             high = reach_above(other, pos[2], z + WRIST_ABOVE) if hand.high_parts_exact else foot
             gaps.append(math.dist(pos[:2], wrist) - hand.wrist_radius - high)
-        if top > z + FOREARM_ABOVE:  # the forearm slopes down toward the wrist: its whole footprint counts
-            to_base = math.atan2(-point[1], -point[0])
+        to_base = math.atan2(-point[1], -point[0])
+        back = (pos[0] - point[0]) * math.cos(to_base) + (pos[1] - point[1]) * math.sin(to_base) - foot
+        if top > z + FOREARM_ABOVE + hand.forearm_rise * max(0.0, back - FOREARM_FLAT):
+            # the forearm slopes down toward the wrist: its whole footprint counts, at the height it has there
             gaps.append(_rect_distance(pos[0], pos[1], point[0], point[1], to_base, 0.0, FOREARM_LENGTH,
                                        FOREARM_HALF) - foot)
         if gaps:

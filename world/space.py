@@ -39,7 +39,10 @@ SIDE_OF = {LEFT_OF: (1, 0), RIGHT_OF: (-1, 0), IN_FRONT_OF: (0, 1), BEHIND: (0, 
 HOLD_SCORE = 0.5  # every relation_score is above this exactly when relation_holds
 
 NEXT_TO_MAX = 0.2  # metres between centres: a person agrees two objects are "next to" each other
-NEXT_TO_DECAY = NEXT_TO_MAX / math.log(1 / HOLD_SCORE)  # graded "next to" falls to HOLD_SCORE at NEXT_TO_MAX
+NEXT_TO_DECAY = NEXT_TO_MAX / math.log(1 / HOLD_SCORE)
+# metres: a "next to" spot is chosen this far inside NEXT_TO_MAX, since a placed object lands up to
+# about 1.5 cm from its spot (world/placing.py) and should still be next to the landmark where it lands
+NEXT_TO_PLACE_MAX = NEXT_TO_MAX - 0.015  # graded "next to" falls to HOLD_SCORE at NEXT_TO_MAX
 NEXT_TO_CLOSE = 0.12  # metres between centres: plainly next to, so a describer says "next to" rather than a side
 SIDE_DECAY = 0.02  # metres of lead where graded "left of" has gone from 0.5 to 0.73
 SIDE_MIN_LEAD = 0.03  # metres: ADCG's "left of L" candidates lie at least this far to that side of L
@@ -377,14 +380,14 @@ def spots_beside(scene: Scene, obj: SceneObject, landmark: SceneObject, relation
                 for dl, dn in dirs:
                     dx, dy = offset(user, frame, dl * gap * scale, dn * gap * scale)
                     xy = (landmark.position[0] + dx, landmark.position[1] + dy)
-                    if relation == NEXT_TO and math.dist(xy, landmark.position[:2]) >= NEXT_TO_MAX:
+                    if relation == NEXT_TO and math.dist(xy, landmark.position[:2]) >= NEXT_TO_PLACE_MAX:
                         continue  # a spot a person would not call "next to" it (relation_holds)
                     if xy not in spots and _usable(scene, obj, xy, check, clearance):
                         spots.append(xy)
             if relation == NEXT_TO and len(spots) < max_tries:  # crowded round it: any free spot still next to it
                 ring = spots_near(scene, obj, tuple(landmark.position[:2]), 8 * max_tries, max_radius=NEXT_TO_MAX,
                                   fits=check, clearance=clearance)
-                spots += [xy for xy in ring if xy not in spots and math.dist(xy, landmark.position[:2]) < NEXT_TO_MAX]
+                spots += [xy for xy in ring if xy not in spots and math.dist(xy, landmark.position[:2]) < NEXT_TO_PLACE_MAX]
     return spots[:max_tries]
 
 
@@ -444,7 +447,7 @@ __all__ = [
     "TABLE_CENTRE", "REACH_INSET", "MIDDLE_HALF_WIDTH", "REGION_SAY_MARGIN", "REGION_DIRECTIONS",
     "REGION_PLACE_OFFSET", "REGION_PLACE_RADIUS", "REGION_POINT_OFFSET", "ON_TABLE_Z",
     "NEXT_TO", "LEFT_OF", "RIGHT_OF", "IN_FRONT_OF", "BEHIND", "ON", "UNDER", "BETWEEN", "RELATIONS", "SIDE_OF",
-    "HOLD_SCORE", "NEXT_TO_MAX", "NEXT_TO_DECAY", "NEXT_TO_CLOSE", "SIDE_DECAY", "SIDE_MIN_LEAD", "AXIS_MIN",
+    "HOLD_SCORE", "NEXT_TO_MAX", "NEXT_TO_PLACE_MAX", "NEXT_TO_DECAY", "NEXT_TO_CLOSE", "SIDE_DECAY", "SIDE_MIN_LEAD", "AXIS_MIN",
     "ON_XY_MAX", "STACK_XY", "STACK_XY_CAMERA", "BESIDE_OFFSET", "GAP_DECAY", "PEER_DECAY", "SIDE_PEER_DECAY", "LANDMARK_MAX", "LANDMARK_LEAD",
     "EXTREME_SAY", "EXTREME_SAY_ADCG", "EXTREME_TIE", "DIR_TIE", "MIDDLE_TIE", "CORPUS_LEAD",
     "CORPUS_HEIGHT_LEAD", "CORPUS_NEAREST_LEAD", "CORPUS_CONTAINER_LEAD",

@@ -27,9 +27,12 @@ _POLITE = re.compile(
 )
 _TRAILING = re.compile(r"[\s,]*\b(?:please|pls|plz|thanks|thank\s+you|now|for\s+me|cheers|ta)\s*[.!?]*$|[\s.!?]+$", re.I)
 
+# "nope, undo", "sorry, I think that was a mistake. Please undo that": a remark before the undo itself
+_SORRY = (r"[\s,.!?;]*(?:(?:no|nope|nah|oops|whoops|sorry|oh\s+no|argh|ugh|hmm|actually|wait|wrong|my\s+bad|that'?s\s+wrong)\b"
+          r"(?:[^.!?;]*[.!?;]|[\s,]+)\s*)*")
 _PATTERNS: list[tuple[str, re.Pattern]] = [
     ("help", re.compile(r"^(?:help|\?+|what\s+can\s+you\s+do|how\s+does\s+this\s+work|commands?|what\s+do\s+i\s+say)\b", re.I)),
-    ("undo", re.compile(r"^(?:no\b[\s,]*(?:wait\b[\s,]*)?)?(?:(?:undo|revert|reverse)(?:\s+(?:that|it|this|everything|all(?:\s+of)?(?:\s+(?:that|it|this))?|"
+    ("undo", re.compile(_SORRY + r"(?:no\b[\s,]*(?:wait\b[\s,]*)?)?(?:(?:please|pls|can\s+you|could\s+you|just)\s+)?(?:(?:undo|revert|reverse)(?:\s+(?:that|it|this|everything|all(?:\s+of)?(?:\s+(?:that|it|this))?|"
                         r"the\s+whole\s+(?:thing|command|lot)|(?:that|the|your|my)\s+last(?:\s+\w+)?|"
                         r"(?:that|the|your|this)\s+(?:move|moves|step|steps|command|action|swap|stack|tower|row|"
                         r"pick|put|placement)))?|take\s+(?:that|it)\s+back)$", re.I)),

@@ -266,7 +266,8 @@ def fill_kind(phrase: str) -> str:
         return phrase
     claims = read_claims(phrase).head
     words = words_of(phrase)
-    if not claims.kinds and (claims.colors or claims.sizes) and "one" not in words and not _STRUCTURE.search(phrase):
+    if not claims.kinds and (claims.colors or claims.sizes) and "one" not in words and "ones" not in words \
+            and not _STRUCTURE.search(phrase):
         phrase = f"{phrase} one"
     if not re.match(r"^(?:the|a|an|this|that|these|those|my|your)\b", phrase) and not phrase.startswith("block "):
         phrase = f"the {phrase}"

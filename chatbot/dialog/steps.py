@@ -48,7 +48,8 @@ _QUANT = re.compile(r"^(?:(?P<all>all(?:\s+of)?|every|each(?:\s+of)?|both(?:\s+o
                     r"|the\s+(?P<n>two|three|four|five|six)\s+|(?:the\s+)?(?:other\s+)?(?P<d>[2-6])\s+"
                     r"|the\s+rest(?:\s+of)?\s*(?:the\s+)?|the\s+other\s+(?P<o>two|three|four|2|3|4)\s+)", re.I)
 _SWAP = re.compile(r"^(?:swap|switch|exchange)\s+(?:the\s+places\s+of\s+)?(?P<a>.+?)\s+(?:and|with|for)\s+(?P<b>.+)$", re.I)
-_SWAP_PLURAL = re.compile(r"^(?:swap|switch|exchange)\s+(?P<a>(?:the\s+)?(?:two|both)\s+.+)$", re.I)
+_SWAP_PLURAL = re.compile(r"^(?:swap|switch|exchange)\s+(?:the\s+places\s+of\s+|round\s+|around\s+)?"
+                          r"(?P<a>(?:the\s+|these\s+|those\s+)?(?:two|2|both)\s+.+?)(?:\s+(?:round|around|over))?$", re.I)
 _SAME = re.compile(r"^(?:(?:now\s+)?(?:do|doing)\s+(?:the\s+same(?:\s+thing)?|(?:that|it|this)(?:\s+(?:again|too|as\s+well))?)"
                    r"(?:\s+again)?(?:\s+but)?\s+(?:with|for|to|on|using)"
                    r"|(?:and\s+)?(?:the\s+)?same(?:\s+thing)?(?:\s+again)?(?:\s+but)?\s+(?:with|for|to)"
@@ -183,7 +184,7 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
         return None
     m = _SWAP_PLURAL.match(c)
     if m and not _SWAP.match(c):
-        return Step("swap", Command("place", c), target=m.group("a"), plural=True, count=2)
+        return Step("swap", Command("place", c), target=quantified(m.group("a"))[0] or m.group("a"), plural=True, count=2)
     m = _SWAP.match(c)
     if m:
         a, b = m.group("a").strip(), m.group("b").strip()
