@@ -15,6 +15,7 @@ from chatbot.clarify.claims import read_claims
 from chatbot.dialog import actions
 from chatbot.dialog.intent import Command
 from grounders.labels import mark_labels
+from grounders.lexicon import PLACE_REGIONS
 from world import space
 from world.checks import reach_problem, standing_on
 from world.scene import Scene, SceneObject
@@ -171,10 +172,16 @@ def _relational(cmd: Command, scene: Scene, held: int | None, ground: Callable[[
                 shown: list[int]) -> str:
     obj_words, rel_words, land_words = rel.group("obj").strip(), rel.group("rel").lower(), rel.group("landmark").strip()
     relation = _REL_NAMES.get(re.sub(r"\s+", " ", rel_words), "next to")
-    marks = _landmark(scene, land_words, ground)
     among = matching(scene, obj_words) if obj_words else list(scene.objects)
     if among is None:
         among = list(scene.objects)
+    side = _TABLE_SIDE.match(land_words.lower())
+    if side and relation == "on" and rel_words in ("on", "in", "at"):  # "how many cans are on the right side?"
+        region = PLACE_REGIONS.get(re.sub(r"\s+", " ", side.group(1)), "middle")
+        found = [o for o in among if o.id != held and space.in_region(o, region, scene.user)]
+        shown.extend(o.id for o in found)
+        return _said(cmd.kind, found, f"any {obj_words or 'objects'} {rel_words} {land_words}")
+    marks = _landmark(scene, land_words, ground)
     if _names_structure(land_words) and relation == "on":
         found = [o for o in among if o.id in {m.id for m in marks}]  # "how many blocks are in the front row"
         shown.extend(o.id for o in found)
@@ -199,6 +206,9 @@ def _relational(cmd: Command, scene: Scene, held: int | None, ground: Callable[[
 
 
 _SIDES = ("left of", "right of", "in front of", "behind", "next to")
+# a part of the table as a landmark: "the right side", "the left", "the back half", "the far side of the table"
+_TABLE_SIDE = re.compile(r"^(?:the\s+|my\s+|your\s+)?(left|right|front|back|near\s+side|far\s+side|middle|centre|center)"
+                         r"(?:\s+(?:side|half|end|part|edge))?(?:\s+of\s+the\s+table)?$")
 
 
 def _above(scene: Scene, base: int) -> set[int]:
