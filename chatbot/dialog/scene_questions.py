@@ -2,8 +2,9 @@
 block?", "what are you holding?".
 
 `inventory` and `look` say what is on the table ("what do you see"); `answer(cmd, scene, held)` reads the object words with the clarifier's claim reader (kinds,
-colours, sizes; words, never substrings) and counts the objects that have them. Places and
-relations are not read here: "how many blocks are on the left?" counts the blocks.
+colours, sizes; words, never substrings) and counts the objects that have them; with a `ground`
+function it reads relations to a landmark or a structure ("how many blocks are in the left tower?")
+and parts of the table ("how many cans are on the right side?").
 """
 
 from __future__ import annotations

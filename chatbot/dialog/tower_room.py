@@ -9,12 +9,18 @@ where the grown tower leaves the hand room (`clear_spots`), and joins the tower 
 
 from __future__ import annotations
 
-from chatbot.dialog.layouts import _grasp
 from world import room, space
-from world.scene import Scene
+from world.grasp import Grasp, plan_grasp
+from world.scene import Scene, SceneObject
 
 CLEAR_SEARCH = 80  # free spots round the member's own spot looked at (the nearest that stay clear are kept)
 CLEAR_RADIUS = 0.25  # metres round it
+
+
+def _grasp(scene: Scene, obj: SceneObject) -> Grasp | None:
+    """The grasp a pick of `obj` where it stands in `scene` would use, or None when it cannot be picked."""
+    got = plan_grasp(obj, obj.position, obj.yaw, [(o, o.position) for o in scene.objects if o.id != obj.id])
+    return got if isinstance(got, Grasp) else None
 
 
 def _stacked(scene: Scene, base: int, members: list[int]) -> Scene:
