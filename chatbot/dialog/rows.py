@@ -16,7 +16,7 @@ from world.frames import user_to_robot
 from world.scene import Scene
 
 OUT_STEPS = (0.02, 0.05, 0.08, 0.11, 0.14)  # metres further out from the landmarks (room for the fingers first)
-ALONG_SHIFTS = (0.0, 0.015, -0.015, 0.03, -0.03, 0.045, -0.045, 0.06, -0.06)  # metres the whole row may slide along itself
+ALONG_SHIFTS = (0.0, 0.015, -0.015, 0.03, -0.03, 0.045, -0.045, 0.06, -0.06, 0.075, -0.075, 0.09, -0.09)  # metres the whole row may slide along itself
 ROW_CLOSE_GAP = 0.015  # metres between footprints in a row closed up beside crowded landmarks
 
 

@@ -2,8 +2,9 @@
 block?", "what are you holding?".
 
 `inventory` and `look` say what is on the table ("what do you see"); `answer(cmd, scene, held)` reads the object words with the clarifier's claim reader (kinds,
-colours, sizes; words, never substrings) and counts the objects that have them. Places and
-relations are not read here: "how many blocks are on the left?" counts the blocks.
+colours, sizes; words, never substrings) and counts the objects that have them; with a `ground`
+function it reads relations to a landmark or a structure ("how many blocks are in the left tower?")
+and parts of the table ("how many cans are on the right side?").
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ from chatbot.clarify.claims import read_claims
 from chatbot.dialog import actions
 from chatbot.dialog.intent import Command
 from grounders.labels import mark_labels
+from grounders.lexicon import PLACE_REGIONS
 from world import space
 from world.checks import reach_problem, standing_on
 from world.scene import Scene, SceneObject
@@ -148,14 +150,18 @@ def related(scene: Scene, relation: str, landmark: SceneObject, among: list[Scen
     return [o for o in among if space.relation_holds(relation, o, landmark, scene.user)]
 
 
+_SIDE_ADJECTIVE = re.compile(r"\b(?:left|right|leftmost|rightmost|front|back|far|near)\s+(?=(?:\w+\s+)?(?:row|column|line|tower|"
+                             r"stack|pile|group|cluster)s?\b)")
 _HEAD_END = re.compile(r"\s(?:in|on|of|at|from|near|next|behind|beside|left|right|under|that|which)\s")
 
 
 def _names_structure(phrase: str) -> bool:
     """'the front row', 'the row of blue blocks': the landmark is a structure itself, not an object in one
     ('the green block in the back row')."""
-    cut = _HEAD_END.search(" " + phrase + " ")
-    head = (" " + phrase + " ")[:cut.start()] if cut else phrase
+    # "that tower" starts with a determiner, "the left tower" has a side for an adjective: neither ends the head
+    said = _SIDE_ADJECTIVE.sub("", re.sub(r"^\s*(?:that|this|those|these)\s+", "the ", phrase.lower()))
+    cut = _HEAD_END.search(" " + said + " ")
+    head = (" " + said + " ")[:cut.start()] if cut else said
     return bool(_STRUCTURE_WORDS.search(head))
 
 
@@ -167,10 +173,16 @@ def _relational(cmd: Command, scene: Scene, held: int | None, ground: Callable[[
                 shown: list[int]) -> str:
     obj_words, rel_words, land_words = rel.group("obj").strip(), rel.group("rel").lower(), rel.group("landmark").strip()
     relation = _REL_NAMES.get(re.sub(r"\s+", " ", rel_words), "next to")
-    marks = _landmark(scene, land_words, ground)
     among = matching(scene, obj_words) if obj_words else list(scene.objects)
     if among is None:
         among = list(scene.objects)
+    side = _TABLE_SIDE.match(land_words.lower())
+    if side and relation == "on" and rel_words in ("on", "in", "at"):  # "how many cans are on the right side?"
+        region = PLACE_REGIONS.get(re.sub(r"\s+", " ", side.group(1)), "middle")
+        found = [o for o in among if o.id != held and space.in_region(o, region, scene.user)]
+        shown.extend(o.id for o in found)
+        return _said(cmd.kind, found, f"any {obj_words or 'objects'} {rel_words} {land_words}")
+    marks = _landmark(scene, land_words, ground)
     if _names_structure(land_words) and relation == "on":
         found = [o for o in among if o.id in {m.id for m in marks}]  # "how many blocks are in the front row"
         shown.extend(o.id for o in found)
@@ -195,6 +207,9 @@ def _relational(cmd: Command, scene: Scene, held: int | None, ground: Callable[[
 
 
 _SIDES = ("left of", "right of", "in front of", "behind", "next to")
+# a part of the table as a landmark: "the right side", "the left", "the back half", "the far side of the table"
+_TABLE_SIDE = re.compile(r"^(?:the\s+|my\s+|your\s+)?(left|right|front|back|near\s+side|far\s+side|middle|centre|center)"
+                         r"(?:\s+(?:side|half|end|part|edge))?(?:\s+of\s+the\s+table)?$")
 
 
 def _above(scene: Scene, base: int) -> set[int]:
