@@ -50,7 +50,8 @@ def _pose(arm, point, yaw: float) -> float:
 def cast(sim, point, yaw: float, reach: float = 0.32):
     """((u, v, height above the grasp point) for each ray that hits links 2-6) with the arm posed
     for `point`, `yaw`, or None when IK cannot reach it; u runs back toward the base."""
-    arm, cid = sim.arm, sim._cid
+    arm = sim.arm
+    cid = arm.cid
     if _pose(arm, point, yaw) > 0.005:
         return None
     x, y, z = point

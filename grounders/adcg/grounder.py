@@ -150,6 +150,8 @@ class AdcgGrounder:
         said = scope.split(text)
         if said is None or scope.counts_along(said.rest):  # "the tall tower, the second block": its own order
             return None
+        if pair_units.split(text, scene) is not None:  # "white column: the near block of the back pair": the pair's own reading
+            return None
         group = self._ground(said.scope, scene, start)
         members = frozenset(group.referents)
         if (group.ambiguous or group.reason or len(members) < 2 or len(members) == len(scene.objects)
