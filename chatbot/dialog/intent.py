@@ -19,9 +19,10 @@ from grounders.lexicon import REGION_WORDS, RELATION_PATTERNS
 KINDS = ("pick", "place", "put_down", "put_back", "point", "undo", "reset", "look", "help", "what", "unknown")
 
 _POLITE = re.compile(
-    r"^(?:(?:ok(?:ay)?|hey|hi|hiya|hello|robot|so|now|then|and|also|next|alright|right|well|um+|uh+|"
-    r"please|pls|plz|kindly|just|go\s+ahead\s+and|i\s+want\s+you\s+to|i'?d\s+like\s+you\s+to|"
-    r"(?:could|can|would|will)\s+you(?:\s+please)?|would\s+you\s+mind|actually|oops|whoops|wait|"
+    r"^(?:(?:ok(?:ay)?|(?:hey|hi|hiya|hello)(?:\s+there)?|good\s+(?:morning|afternoon|evening)|robot|so|now|then|and|also|next|alright|right|well|um+|uh+|"
+    r"please|pls|plz|kindly|just|go\s+ahead\s+and|i\s+(?:want|need)\s+you\s+to|i(?:'?d|\s+would)\s+(?:like|love)\s+(?:you|u)\s+to|"
+    r"(?:could|can|would|will)\s+(?:you|u|ya)(?:\s+please)?(?:\s+(?:kindly|maybe|perhaps))?|would\s+you\s+mind|"
+    r"(?:would|could)\s+you\s+be\s+so\s+kind\s+as\s+to|actually|oops|whoops|wait|"
     r"oh\s+no)\b[\s,]*)+",
     re.I,
 )
@@ -83,6 +84,9 @@ _PARTICLE = re.compile(r"(?<!\bthe)\s+(?:down|over|back)$", re.I)
 # A word that sharpens the relation after it ("right next to", "just behind", "directly on"); after "the"
 # (or "my", "your") "right" is the side: "the one on the right next to it".
 _INTENSIFIER = re.compile(r"(?<!\bthe)(?<!\bmy)(?<!\byour)\s+(?:right|just|directly|immediately|exactly|straight)$", re.I)
+# "put it (down) on the table next to the mug": the table is said as well as the landmark the spot is by
+_TABLE_THEN = re.compile(r"\s+(?:down\s+)?(?:on|onto)\s+the\s+table\s+(?:(?:right|just)\s+)?(?=(?:by|next\s+to|beside|near|"
+                         r"close\s+to|behind|in\s+front\s+of|to\s+the\s+(?:left|right)\s+of|left\s+of|right\s+of)\s)")
 PRONOUNS = ("it", "that", "this", "that one", "this one", "the other one", "the other", "other one", "them",
             "the same one", "the last one", "one", "him", "her")
 
@@ -210,7 +214,8 @@ def parse_command(text: str) -> Command:
         if kind == "put_down" and obj and _split_place(obj)[1] is not None:
             kind = "place"  # "drop it next to the duck": a place, not a put-down where it is
         if kind == "place":
-            phrase, relation, dest, region, region_frame = _split_place(obj or "")
+            obj = _TABLE_THEN.sub(" ", obj or "")  # "on the table by the orange one": beside it, on the table
+            phrase, relation, dest, region, region_frame = _split_place(obj)
             phrase = _PARTICLE.sub("", phrase)  # "put the red block down next to the mug"
             if relation is not None:
                 phrase = _INTENSIFIER.sub("", phrase)  # "right next to it", "just behind the mug"

@@ -285,7 +285,12 @@ def _ground_set(ctx: TurnContext, run: PlanRun, i: int, step: Step, prefix: str)
             return ctx.reply(f"{prefix}I can't find a tower with more than {step.top_n} blocks"
                              f"{' in ' + phrase if phrase else ''}. Nothing moved.", Refused("nothing fits"))
         return tower[::-1][:step.top_n]  # top first: the order they can come off
-    if phrase is None:
+    if phrase is None and step.pronoun == "everything":  # "put everything back": each object moved so far
+        ids = [k for k in ctx.st.origins if k in scene.ids]
+        if not ids:
+            return ctx.reply(f"{prefix}I haven't moved anything yet, so everything is where it was. Nothing moved.",
+                             Refused("nothing moved"))
+    elif phrase is None:
         ids = _previous_targets(run, i) or list(ctx.st.last_plan_objects)
         wanted = step.count or (2 if step.pronoun in ("them", "those", "these") else 0)
         if len(ids) < wanted:  # "put both of them back" after two commands that moved one each

@@ -41,8 +41,13 @@ _OWN_PLACE = re.compile(r"(?:\s+back)?\s+(?:on|to|in|at|into)\s+(?:his|her|its|t
 _HOW_THEY_WERE = re.compile(r"\bback\s+(?:how|as|like)\s+(?:it|they)\s+(?:was|were)\b")
 _WHERE_BEFORE = re.compile(r"\b(where\s+(?:it|they)\s+(?:was|were|came\s+from|stood|started))\s+(?:before|at\s+first|"
                            r"originally|earlier)\b")
+# "put everything back exactly where it was at the start", "... back the way it was": back, each where it was
+_EXACTLY_BACK = re.compile(r"\bback\s+(?:(?:exactly|just|precisely|right)\s+)?(?:(?:to\s+)?(?:where|how|the\s+way)\s+"
+                           r"(?P<who>it|they|everything|things)\s+(?:was|were|stood)(?:\s+(?:at\s+the\s+(?:start|beginning)|"
+                           r"at\s+first|originally|before|earlier|to\s+begin\s+with))?)$")
 _STARTED = re.compile(r"\b(?:back\s+)?to\s+where\s+(it|they)\s+(?:started|began|came\s+from|stood)\b")
-_NP_BACK = re.compile(r"^(?P<np>(?:the|a|an|that|this)\s+.+?)(?<!\bthe)(?<!\bat)(?<!\bin)(?<!\bto)\s+back(?:\s+(?:where|were)\s+(?:it|they)\s+(?:was|were|"
+_NP_BACK = re.compile(r"^(?!(?:put|place|set|move|take|bring|give|hand|return|stack|lay|drop|get|pick|come|go|step|bring)\b)"
+                      r"(?P<np>(?:the|a|an|that|this|both|all|each|every|\d+|\w+)\b[^,;]*?)(?<!\bthe)(?<!\bat)(?<!\bin)(?<!\bto)\s+back(?:\s+(?:where|were)\s+(?:it|they)\s+(?:was|were|"
                       r"came\s+from))?$")
 
 
@@ -52,6 +57,8 @@ def reword(text: str) -> str:
     for pattern, plain in _WORD_FIXES:
         out = pattern.sub(plain, out)
     out = _OWN_PLACE.sub(" back", out)
+    out = _EXACTLY_BACK.sub(lambda m: "back where they were" if m.group("who") in ("they", "things") else
+                            "back where it was", out)
     out = _HOW_THEY_WERE.sub(r"back where they were", out)
     out = _WHERE_BEFORE.sub(r"\1", out)
     out = _STARTED.sub(lambda m: f"back where {m.group(1)} {'was' if m.group(1) == 'it' else 'were'}", out)
@@ -86,9 +93,15 @@ def shared_noun(parts: list[str]) -> list[str]:
     return [f"{p} {noun}" if _ATTRIBUTES_ONLY.match(p) else p for p in parts[:-1]] + [parts[-1]]
 
 
+_NP_WHERE = re.compile(r"^(?!(?:put|place|set|move|take|bring|give|hand|return|stack|lay|drop|get|pick)\b)"
+                       r"(?P<np>(?:\w+\s+){0,5}?\w+)\s+(?:back\s+)?(?:in\s+the\s+spot\s+|to\s+)?where\s+(?!(?:it|they)\b)"
+                       r"(?:\w+\s+){1,5}?(?:was|were|used\s+to\s+be|stood|had\s+been)\b")
+
+
 def clause_form(clause: str) -> str:
-    """'the mug back where it was' -> 'put the mug back where it was'; other clauses unchanged."""
-    if _NP_BACK.match(clause):
+    """'the mug back where it was', 'both cups back', '12 back', 'the duck where the mug was' -> the same
+    with 'put' before it; other clauses unchanged."""
+    if _NP_BACK.match(clause) or _NP_WHERE.match(clause):
         return f"put {clause}"
     return clause
 

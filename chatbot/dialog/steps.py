@@ -55,7 +55,7 @@ _SAME = re.compile(r"^(?:(?:now\s+)?(?:do|doing)\s+(?:the\s+same(?:\s+thing)?|(?
                    r"|(?:and\s+)?(?:the\s+)?same(?:\s+thing)?(?:\s+again)?(?:\s+but)?\s+(?:with|for|to)"
                    r"|repeat(?:\s+(?:that|it|this))?(?:\s+again)?(?:\s+but)?\s+(?:with|for|on|using)"
                    r"|again\s+(?:with|for))\s+(?P<obj>.+)$"
-                   r"|^(?:and\s+)?(?P<obj2>.+?)\s+(?:too|as\s+well)$", re.I)
+                   r"|^(?:and\s+)?(?P<obj2>.+?)\s+(?:too|as\s+well|also)$", re.I)
 # "and the fanta", "now the red one": a noun phrase alone after a command is that command again on it
 _AND_ALSO = re.compile(r"^\s*(?:and|now|and\s+now|next|then|and\s+then)\s*,?\s+(?P<obj>(?:the|a|an|block|box|number)\s.+)$",
                        re.I)
@@ -69,7 +69,8 @@ _ROW = re.compile(r"^(?:put|place|set|arrange|move|lay)\s+(?P<obj>.+?)\s+in\s+(?
                   r"(?:\s+(?:along|at|on|in)\s+(?:the\s+)?(?P<region>front|back|left|right|middle|near\s+side|far\s+side)"
                   r"(?:\s+(?:edge|side))?(?:\s+of\s+the\s+table)?)?$"
                   r"|^line\s+up\s+(?P<obj2>.+?)(?:\s+(?:along|at|on|in)\s+(?:the\s+)?(?P<region2>front|back|left|right|middle))?$"
-                  r"|^line\s+(?P<obj3>.+?)\s+up$", re.I)
+                  r"|^line\s+(?P<obj3>.+?)\s+up(?:\s+(?:along|at|on|in|across)\s+(?:the\s+)?(?P<region3>front|back|left|right|"
+                  r"middle|near\s+side|far\s+side)(?:\s+(?:edge|side))?(?:\s+of\s+the\s+table)?)?$", re.I)
 _ROW_REL = r"(?P<rel>behind|in\s+front\s+of|(?:to|on)\s+the\s+(?:left|right)(?:\s+side)?\s+of|left\s+of|right\s+of)"
 _ROW_BY = re.compile(r"^(?:line\s+(?P<obj>.+?)\s+up|line\s+up\s+(?P<obj2>.+?)|(?:put|place|set|arrange|lay)\s+"
                      r"(?P<obj3>.+?)\s+in\s+(?:a\s+)?(?:row|line))\s+" + _ROW_REL + r"\s+(?P<land>.+)$", re.I)
@@ -81,18 +82,20 @@ _GIVE = re.compile(r"^(?:(?:can|could|would|will)\s+you\s+)?(?:hand|pass|give|br
 _NEAR_ME = re.compile(r"^(?P<head>.+?)\s+(?:(?:down\s+)?(?:near|close\s+to|next\s+to|by|toward|towards|over\s+to|in\s+front\s+of)\s+me"
                       r"|(?:down\s+)?on\s+my\s+side)$", re.I)
 _TAKE_OFF = re.compile(r"^(?:take|lift|get|pick)\s+(?P<obj>.+?)\s+off(?:(?:\s+of)?\s+(?P<from>.+))?$", re.I)
-_WHERE_WAS = re.compile(r"^(?:put|place|move|set)\s+(?P<obj>.+?)\s+(?:back\s+)?(?:in\s+the\s+spot\s+)?where\s+(?P<other>.+?)\s+"
+_WHERE_WAS = re.compile(r"^(?:put|place|move|set)\s+(?P<obj>.+?)\s+(?:back\s+)?(?:in\s+the\s+spot\s+|to\s+|into\s+the\s+spot\s+)?where\s+(?P<other>.+?)\s+"
                         r"(?:was|were|used\s+to\s+be|stood|had\s+been)(?P<start>\s+at\s+the\s+(?:start|beginning))?"
                         r"(?:\s+before)?$", re.I)
 _END_OF = re.compile(r"^(?:put|place|move|set|add)\s+(?P<obj>.+?)\s+(?:at|on|to|onto)\s+the\s+(?:(?P<side>left|right|near|far|front|"
                      r"back|other)\s+)?end\s+of\s+(?P<row>.+)$", re.I)
 _ON_TOP = re.compile(r"\s+on\s+(?:the\s+(?:very\s+)?)?top(?:\s+of\s+(?:the\s+)?(?:tower|stack|pile|them))?$", re.I)
-_COURTESY = re.compile(r"^(?:(?:thanks|thank\s+you|cheers|lovely|great|cool|perfect|nice|good|ok(?:ay)?|hi|hey|hello|now|"
+_COURTESY = re.compile(r"^(?:(?:thanks|thank\s+you|cheers|lovely|great|cool|perfect|nice|good|ok(?:ay)?|(?:hi|hey|hello)(?:\s+there)?|now|"
                        r"so|and|also|alright|finally|lastly|sorry|oops|my\s+(?:mistake|bad)|actually|nope|hmm+|wait|please|pls|"
                        r"first(?:ly|\s+of\s+all)?|secondly|to\s+(?:start|begin)(?:\s+with)?)"
                        r"\b[\s,.!:;)(\-]*)+", re.I)
 _TRAILING_COURTESY = re.compile(r"(?:[\s,]+(?:please|pls|quick(?:ly)?|thanks|thank\s+you|if\s+you\s+can))+$", re.I)
 _VERB_SYNONYMS = re.compile(r"^(?:pop|plonk|chuck|shove|stick|add)\s+", re.I)
+_EVERYTHING = re.compile(r"^(?:everything|every\s*thing|all(?:\s+of)?\s+(?:it|that|this)|it\s+all|all|the\s+lot|"
+                         r"all\s+the\s+things|everything\s+(?:you|i)\s+(?:moved|touched|changed))$", re.I)
 _TRAILING_TOO = re.compile(r"\s+(?:too|as\s+well|also)$", re.I)
 _FOR_ME = re.compile(r"\s+for\s+me\b", re.I)
 _APART = re.compile(r"^(?:take|break)\s+(?P<obj>.+?)\s+apart\b[\s,]*(?:(?:and\s+)?(?:put\s+)?(?:all\s+of\s+)?(?:them|it)\s+"
@@ -244,7 +247,7 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
     m = _ROW.match(c)
     if m:
         obj = m.group("obj") or m.group("obj2") or m.group("obj3")
-        region = m.group("region") or m.group("region2") or "front"
+        region = m.group("region") or m.group("region2") or m.group("region3") or "front"
         body, _, count, rest = quantified(obj)
         return Step("row", Command("place", c), target=body, plural=True, count=count, rest=rest,
                     region=re.sub(r"\s+", " ", region))
@@ -263,13 +266,15 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
     m = _BACK.match(c)
     if m:
         obj = (m.group("obj") or m.group("obj2") or "").strip()
+        if _EVERYTHING.match(obj):  # "put everything back": every object moved so far, each where it was
+            return Step("put_back", Command("put_back", c), pronoun="everything", plural=True)
         target, pronoun = (None, obj or "it") if not obj or obj in PRONOUNS else (obj, None)
         body, plural, count, rest = quantified(target)
         plural = plural or pronoun in ("them", "those", "these")
         return Step("put_back", Command("put_back", c), target=body, pronoun=pronoun, plural=plural,
                     count=count if body is None else None)
-    m = _END_OF.match(c)
-    if m:
+    m = _END_OF.match(c) or (None if re.match(rf"^{_VERB}\b", c) else _END_OF.match(f"put {c}"))
+    if m:  # "(put) the black block at the right end of the row"
         target, pronoun = (None, m.group("obj")) if m.group("obj") in PRONOUNS else (m.group("obj"), None)
         return Step("move", Command("place", c, target=target, pronoun=pronoun, relation="end",
                                     destination=m.group("row")), target=target, pronoun=pronoun, region=m.group("side"))
@@ -450,6 +455,14 @@ def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
         if got is None:
             return None if len(split) == 1 else [] if not steps else steps + [Step("unknown", Command("unknown", clause))]
         steps.extend(got)
+    # "put the yellow ball in the bowl, and then the orange ball as well": "as well" repeats the step before it
+    for i in range(1, len(steps)):
+        s, before = steps[i], steps[i - 1]
+        if s.kind == "same" and s.region is None and before.kind in ("move", "put_back", "give") and \
+                (before.target is not None or before.pronoun is not None):
+            again = replace(before.command, target=s.target, pronoun=s.pronoun)
+            steps[i] = replace(before, command=again, target=s.target, pronoun=s.pronoun, plural=s.plural,
+                               count=s.count, rest=s.rest)
     # "put the purple one and then the orange one on the other tower": the last destination serves all
     for i in range(len(steps) - 2, -1, -1):
         s, nxt = steps[i], steps[i + 1]
@@ -509,11 +522,16 @@ def _clause_steps(clause: str, previous: Step | None) -> list[Step] | None:
             return first + [replace(first[-1], command=again, target=body, pronoun=None, plural=plural, count=count,
                                     rest=rest)]
     swap = re.match(r"^(?:swap|switch|exchange)\s", _tidy(clause))  # "swap A and B": the "and" is the pair's
-    for m in re.finditer(r"\s+and\s+", clause if not swap else ""):
+    # "orange on the blue one, black on the orange": a comma between two whole places splits as "and" does
+    for m in re.finditer(r"\s*,\s*(?:and\s+)?|\s+and\s+", clause if not swap else ""):
         left, right = clause[:m.start()], clause[m.end():]
+        if "," in m.group(0) and any(note.match(clause[m.start():]) for note in (_SWEEP, _FLAT_NOTE, _ORDER_NOTE)):
+            continue  # ", from left to right", ", all flat on the table", ", with the green one lowest": notes
         if re.search(r"\bbetween\s*$|\bbetween\b(?!.*\band\b)", left):
             continue  # "between the red block and the blue one" is one destination
         first = _step_of(left, previous)
+        if first is None and "," in m.group(0) and _ARTICLE.match(left.strip()):
+            first = _step_of(f"put {left.strip()}", previous)  # "the can by the mug, the duck on the box"
         if first is None or (first.kind != "move" or first.command.relation in (None, "between")) and \
                 first.kind != "put_back":  # "put the duck back and the white one next to it"
             continue
