@@ -97,6 +97,11 @@ def ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, p
             return ctx.reply(f"{prefix}I don't know what '{step.pronoun}' is yet; name the object.",
                              Refused("unknown pronoun"))
         p.target = None
+        other = _OTHER_OF.match(step.target or "")
+        if other:  # "red on the mug, other red on the blue block": the one of that kind the plan has not named
+            got = _other_of(ctx, run, i, other.group("rest"))
+            if got is not None:
+                return got
         phrase = _borrow_kind(ctx, run, i, step.target)
         if step.kind == "pick" and step.other and phrase:  # "take the green block off the red one"
             alone = matching(scene, fill_kind(phrase)) if not _RELATIONAL.search(phrase) else None
@@ -159,6 +164,11 @@ def ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, p
         top = structure_top(ctx, dest, exclude={p.target} if p.target is not None else set())
         if top is not None:
             return top
+    other = _OTHER_OF.match(dest)
+    if other:  # "put A on the left red one and B on the other red one": the red one not used yet
+        got = _other_of(ctx, run, i, other.group("rest"), moving=p.target)
+        if got is not None:
+            return got
     return _find_one(ctx, dest, p, "destination", prefix, _prior(run, i))
 
 
@@ -173,16 +183,42 @@ def _last_destination(ctx: TurnContext, run: PlanRun, i: int) -> int | None:
     return landmark if isinstance(landmark, int) and landmark in ctx.scene.ids else None
 
 
+_OTHER_OF = re.compile(r"^(?:the\s+)?other\s+(?!one$|ones$)(?P<rest>.+)$")
+
+
+def _other_of(ctx: TurnContext, run: PlanRun, i: int, rest: str, moving: int | None = None) -> int | None:
+    """The one object `rest` ("yellow", "red block") describes that this plan's earlier steps did not name,
+    of the kind they moved when `rest` names no kind; None when not exactly one fits."""
+    found = matching(ctx.scene, fill_kind(rest))
+    if not found:
+        return None
+    prior = set(_prior(run, i))
+    left = [o for o in found if o.id not in prior and o.id != moving]
+    before = [k for k in _previous_targets(run, i) if k in ctx.scene.ids]
+    if before and not read_claims(rest).head.kinds and moving is None:
+        left = [o for o in left if o.kind == ctx.scene.by_id(before[-1]).kind] or left
+    return left[0].id if len(left) == 1 and prior else None
+
+
 def _borrow_kind(ctx: TurnContext, run: PlanRun, i: int, phrase: str | None, beside: Any = None) -> str | None:
     """'the big one' after 'the little duck' in the same command: the big duck. `beside`: the object the
     same step named first (a swap's first object), which the phrase borrows from before earlier steps."""
-    if not phrase or not re.search(r"\bone\b", phrase) or read_claims(phrase).head.kinds:
+    if not phrase or read_claims(phrase).head.kinds:
+        return phrase
+    head = read_claims(phrase).head
+    bare = not re.search(r"\bone\b", phrase) and bool(head.colors or head.sizes) and not _STRUCTURE.search(phrase) \
+        and len(phrase.split()) <= 4
+    if not bare and not re.search(r"\bone\b", phrase):
         return phrase
     before = [beside] if isinstance(beside, int) else _previous_targets(run, i)
     if not before or before[-1] not in ctx.scene.ids:
         return phrase
     kind = ctx.scene.by_id(before[-1]).kind
-    return re.sub(r"\bone\b", "teddy bear" if kind == "teddy" else kind, phrase, count=1)
+    noun = "teddy bear" if kind == "teddy" else kind
+    if bare:  # "small red on the blue block, green on the small red": a colour alone, of the kind just moved
+        said = fill_kind(f"{phrase} {noun}")
+        return said if matching(ctx.scene, said) else phrase
+    return re.sub(r"\bone\b", noun, phrase, count=1)
 
 
 def _plural_pair(ctx: TurnContext, phrase: str, moving: int | None) -> tuple[int, int] | None:

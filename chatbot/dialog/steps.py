@@ -527,10 +527,13 @@ def _clause_steps(clause: str, previous: Step | None) -> list[Step] | None:
         left, right = clause[:m.start()], clause[m.end():]
         if "," in m.group(0) and any(note.match(clause[m.start():]) for note in (_SWEEP, _FLAT_NOTE, _ORDER_NOTE)):
             continue  # ", from left to right", ", all flat on the table", ", with the green one lowest": notes
+        if "," in m.group(0) and (_RELATION_START.match(right) or re.match(r"^(?:with|without|on\s+(?:its|his|her|their)|"
+                                                                         r"leaving|so|but)\b", right)):
+            continue  # "next to the mug, on its left, with a little gap": more words about the same place
         if re.search(r"\bbetween\s*$|\bbetween\b(?!.*\band\b)", left):
             continue  # "between the red block and the blue one" is one destination
         first = _step_of(left, previous)
-        if first is None and "," in m.group(0) and _ARTICLE.match(left.strip()):
+        if first is None and _ARTICLE.match(left.strip()):
             first = _step_of(f"put {left.strip()}", previous)  # "the can by the mug, the duck on the box"
         if first is None or (first.kind != "move" or first.command.relation in (None, "between")) and \
                 first.kind != "put_back":  # "put the duck back and the white one next to it"

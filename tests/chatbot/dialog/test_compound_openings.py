@@ -170,3 +170,42 @@ def test_as_well_on_the_sim_goes_where_the_step_before_went(dm):
 def test_a_verbless_end_of_the_row(text, side):
     (step,) = parse_plan(text)
     assert (step.kind, step.command.relation, step.region) == ("move", "end", side)
+
+
+@pytest.mark.parametrize("text", [
+    "put the small red block next to the mug, then the other red block next to the duck",
+    "small red next to the mug, other red next to the duck",
+    "the small red block next to the mug and the other red one next to the duck",
+    "move the little red block beside the mug, then the other red beside the duck",
+    "put the small red cube next to the mug; the other red block next to the duck",
+    "place the small red block next to the mug and then put the other red one next to the duck",
+])
+def test_the_other_one_of_a_kind_is_the_one_not_named_yet(dm, text):
+    r = dm.handle(text)
+    assert check_after({"next_to": ((3, 4), (1, 5))}, dm.scene, None, {}) == [], r.text
+
+
+@pytest.mark.parametrize("text", [
+    "put the duck next to the big red block and the blue block on the other red block",
+    "duck beside the large red block, blue block on the other red one",
+    "move the duck next to the big red one, then the blue block onto the other red",
+    "the duck by the large red block and then the blue block on top of the other red block",
+    "put the duck next to the medium red block; put the blue block on the other red one",
+    "set the duck beside the big red block and then the blue block on the other red cube",
+])
+def test_the_other_one_as_a_destination(dm, text):
+    r = dm.handle(text)
+    assert check_after({"next_to": ((5, 1),), "rests_on": ((2, 3),)}, dm.scene, None, {}) == [], r.text
+
+
+@pytest.mark.parametrize("text", [
+    "small red on the blue block, green on the small red",
+    "put the small red on the blue, then the green on the small red",
+    "small red one onto the blue one, and the green onto the small red",
+    "stack small red on blue, green on small red",
+    "the small red on top of the blue, the green on top of the small red",
+    "place small red on the blue block and then green on the little red",
+])
+def test_a_bare_colour_names_a_block_of_the_plan(dm, text):
+    r = dm.handle(text)
+    assert check_after({"rests_on": ((3, 2), (6, 3))}, dm.scene, None, {}) == [], r.text
