@@ -75,6 +75,11 @@ def _last_match_start(pattern: str, text: str) -> int | None:
     return hits[-1].start() if hits else None
 
 
+_WHOSE_SIDE = re.compile(r"^(?:on\s+|to\s+|at\s+)?(?P<whose>my|your|the\s+robot's)\s+(?:own\s+)?(?P<side>left|right)"
+                         r"(?:[\s-]hand)?(?:\s+side)?(?:\s*,?\s*(?:and\s+)?(?:not|rather\s+than)\s+(?:my|your|the\s+robot's|yours|mine)"
+                         r"(?:\s+(?:left|right))?)?$")
+
+
 def _correct(text: str) -> str:
     """'X - no, sorry, Y [- rest]' -> X with its last phrase like Y replaced by Y (then the rest)."""
     parts = _DASH.split(text)
@@ -96,6 +101,11 @@ def _correct(text: str) -> str:
         said = negated["then"]  # "no, sorry, not the red one, the green one": the green one replaces it
     elif negated:  # "well, no, actually not the one nearest me; the other blue one": one more exclusion
         return before + ", " + said + (", " + rest if rest else "")
+    side = _WHOSE_SIDE.match(said)
+    if side and (at := list(re.finditer(r"\b(?:the|my|your)\s+(?:own\s+)?(left|right)\b", before))):
+        # "the one on the left - I mean my left": whose side, said again; the side it names replaces the one before
+        hit = at[-1]
+        return before[:hit.start()] + f"{side['whose']} {side['side']}" + before[hit.end():] + (", " + rest if rest else "")
     if not _has(rf"{_CONTAINER}|{_NOUN}|{_ORD}|left|right|front|back|top|bottom|middle|near|far|end", said):
         return ", ".join(parts)  # "no, I've changed my mind": nothing said in place of anything
     bare = _BARE_ORDINAL.match(said)
@@ -294,7 +304,9 @@ _THERE_IS = re.compile(r"^(?:(?:down|up|over|out|right|way)\s+)*(?P<place>(?:in|
 _COLOUR = "|".join(sorted(lx.COLOR_WORDS, key=len, reverse=True))
 _HEDGE = (r"(?:i\s+think|i\s+believe|i\s+guess|i\s+reckon|i\s+suppose|probably|maybe|unless\s+i'?m\s+wrong|"
           r"if\s+i'?(?:m|\s+am)\s+(?:right|not\s+wrong|seeing\s+(?:it|this)\s+right)|"
-          r"if\s+i'?(?:ve|\s+have)?\s+counted\s+(?:it\s+)?right)")
+          r"if\s+i'?(?:ve|\s+have)?\s+counted\s+(?:it\s+)?right|"
+          r"i'?(?:m|\s+am)\s+(?:fairly\s+|pretty\s+|quite\s+|almost\s+|nearly\s+)?(?:sure|certain|positive)|"
+          r"if\s+i\s+remember\s+(?:right|rightly|correctly)|i'?d\s+say|i'?m\s+guessing|as\s+far\s+as\s+i\s+can\s+(?:tell|see))")
 
 
 def _said_colour(name: str) -> str:
@@ -311,12 +323,20 @@ _HEDGED = re.compile(
     r")\s*\)?(?=\s*(?:[,.;!?)]|[-\u2014\u2013]|$))")
 
 
+# "..., I think", "- I'm fairly sure", "(if I remember right)": a hedge said alone adds nothing to what it hedges
+_BARE_HEDGE = re.compile(rf"(?:\s*[,;(]|\s+[-\u2014\u2013]+)\s*(?:(?:well|but|though)\s+)?{_HEDGE}(?:\s+(?:anyway|at\s+least))?"
+                         r"\s*\)?(?=\s*(?:[,.;!?)]|\s[-\u2014\u2013]|$))")
+
+
 def hedged(text: str) -> tuple[str, str | None]:
     """(text without an aside restating the counted one's colour with a hedge, that colour or None):
     "on the tall tower, second from the top - the blue one, if I'm right" -> the count, and 'blue'
     to check the answer against (the grounder asks when the counted one is another colour)."""
     m = _HEDGED.search(text.lower())
     if m is None or not text[:m.start()].strip():
+        bare = _BARE_HEDGE.search(text.lower())
+        if bare is not None and text[:bare.start()].strip():
+            return (text[:bare.start()] + text[bare.end():]).strip(" ,"), None
         return text, None
     return (text[:m.start()] + text[m.end():]).strip(" ,"), lx.COLOR_WORDS[m["c1"] or m["c2"] or m["c3"]]
 
@@ -327,6 +347,10 @@ _THIS_TIME = re.compile(r"(?:^|\s+)(?:this|that)\s+time\b|^now\s+|(?<=\bone)\s+(
                         r"|\bbut\s+(?=(?:(?:counting|count|starting|start)\s+)?from\s+(?:the|my|your)\s)")
 
 
+# "- you know, the one by the teddy": a filler that opens an afterthought says nothing of the referent
+_FILLER = re.compile(r"^(?:(?:you|ya|y')\s*know|you\s+see|like|um+|uh+|erm+)(?:\s+|$)(?=(?:the|that|this|a|an|one|it|on|in|at|by|near|next)\b|$)")
+
+
 def reframe(text: str) -> str:
     """The instruction with its scene-setting clauses in the order structure_first reads (module docstring)."""
     text = _COUNT_UP.sub("counting from the bottom", _CHANT.sub(", ", text.strip()).strip(" ,"))
@@ -335,7 +359,8 @@ def reframe(text: str) -> str:
     text = _THERE_IS.sub(lambda m: f"the {m['np']} {m['place']}", text)
     # "2nd from the end in the far row, right side end": which end, said last
     text = _WHICH_END.sub(r"from the \2 end\1", text)
-    parts = [p.strip(" .") for p in text.split(",") if p.strip(" .")]
+    parts = [_FILLER.sub("", p.strip(" .")) for p in text.split(",")]
+    parts = [p for p in parts if p.strip(" .")]
     parts = _set_first(_terse(_appositives(_counting(parts))))
     if len(parts) > 1:
         parts = [_near_structure(p) for p in parts]

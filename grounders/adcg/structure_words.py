@@ -59,6 +59,10 @@ _ON_TOP = re.compile(rf"\bthe\s+((?:[\w-]+\s+){{0,3}}?(?:{_KIND}))\s+(?:on|at)\s
 _APPOSITION = re.compile(
     rf"\b({_CONTAINER})\s*,?\s+(?:the\s+one\s+)?(?:with|that\s+has|that\s*'?s|that\s+is|which\s+has|which\s+is)\s+"
     r"(?:only\s+|just\s+)?(\w+)\s+(?:blocks?|cubes?|boxes|high|tall|long|in\s+it)(?:\s+in\s+it)?\b")
+# "the taller tower, the four-high one", "the long row - the five-block one": its size said again
+_SIZED_ONE = re.compile(
+    rf"\b({_CONTAINER})\s*,?\s+(?:the|that)\s+(two|three|four|five|six|seven|2|3|4|5|6|7)[\s-]+(?:blocks?[\s-]+)?"
+    r"(?:high|tall|long|blocks?|cubes?|storey|story|level)\s+(?:one|stack|tower|row|line|column)\b(?=\s*(?:,|$))")
 # "short row left end", "tall tower 2nd from top", "short towers top block": a structure named first,
 # with no comma, then its member (a possessive without its apostrophe).
 _MEMBER_WORDS = {"end", "top", "bottom", "middle", "centre", "center", "one", "1", "block", "cube", "piece",
@@ -84,7 +88,8 @@ _HAND = re.compile(r"\b(left|right)[\s-]hand(?:ed)?\b")
 def _apposition(text: str) -> str:
     """'the shorter stack, the one with only two blocks in it' -> 'the shorter stack of two';
     'the right-hand end' -> 'the right end'."""
-    return _APPOSITION.sub(lambda m: f"{m[1]} of {m[2]}", _HAND.sub(r"\1", text))
+    text = _SIZED_ONE.sub(lambda m: f"{m[1]} of {m[2]}", _HAND.sub(r"\1", text))
+    return _APPOSITION.sub(lambda m: f"{m[1]} of {m[2]}", text)
 
 
 _VERB_FIRST = re.compile(rf"^((?:please\s+)?(?:{_WORDS({w for w in lx.ACTION_WORDS if '_' not in w})}))\s+(?=the\s+)")
@@ -283,7 +288,7 @@ def statement(text: str) -> str:
         go = _GO_TO.match(parts[0])
         parts = [go[1], go[2]]
     if len(parts) < 2:
-        return text
+        return _member_at(text)
     said_of = _plural_statement(parts)
     if said_of is not None:
         return said_of
@@ -314,7 +319,7 @@ def statement(text: str) -> str:
         rest = go[2]
     if _OF_IT.search(rest) or _ITS.search(rest):
         rest = _ITS.sub(lambda b: f"the {b[1]} of {structure}", _OF_IT.sub(lambda b: f"{b[1]} {structure}", rest))
-        return rest
+        return _member_at(rest)
     return f"{structure} , {rest}"
 
 
@@ -388,8 +393,31 @@ _GAP_ONE = re.compile(r"(?:\b(the|that)\s+((?:[\w-]+\s+){0,2}?)(one|block|cube)\
                       r"(?:big|bigger|biggest|wide|wider|widest|large|larger)\s+gap\s+(?:before|after|beside|next\s+to)\s+it\b")
 
 
+# "the block at the very top of the tall tower", "the one right at the bottom of it": a thing said, then
+# where in the structure it sits, is that member (a place after a verb of placing is a destination)
+_MEMBER_AT = re.compile(
+    rf"\bthe\s+((?:[\w-]+\s+){{0,2}}?)({_KIND}|one)\s+(?:(?:that|which)\s+(?:is|'s)\s+|that's\s+|sitting\s+)?"
+    rf"(?:right\s+|up\s+|down\s+)?(?:at|on)\s+(?:the\s+)?(?:very\s+)?(?:({_WORDS(_END_SIDE)})\s+)?"
+    rf"(end|top|bottom|middle|centre|center)(?:\s+one)?\s+(of|in|on)\s+(?=(?:{_DET}\s+)?(?:[\w-]+\s+){{0,4}}?(?:{_CONTAINER})\b)")
+
+
+def _member_at(text: str) -> str:
+    """'the block at the very top of the tall tower' -> 'the top block of the tall tower' (the head noun only)."""
+    def one(m: re.Match) -> str:
+        before = text[:m.start()].split()
+        # a destination after a verb of placing; a landmark after the head noun; a bare "end" (which end?) stays
+        if (any(lx.ACTION_WORDS.get(w) == "place" for w in before) or (m[4] == "end" and not m[3])
+                or any(w in lx.KIND_WORDS or w in lx.GENERIC_NOUNS or w == "one" for w in before)):
+            return m[0]
+        word = (_END_SIDE[m[3]] if m[3] else "end") if m[4] == "end" else (
+            "middle" if m[4] in ("centre", "center") else m[4])
+        return f"the {word} {m[1]}{m[2]} {m[5]} "
+    return _MEMBER_AT.sub(one, text)
+
+
 def plain(text: str) -> str:
     """The text with structure phrases rewritten to their plain forms (unchanged when none applies)."""
+    text = _member_at(text)
     text = _GAP_ONE.sub(lambda m: f"{m[1]} {m[2]}{m[3]} apart" if m[1] else "", _GAP_REMARK.sub("", _GAP_IN.sub(r"\1", text)))
     text = _APART.sub(lambda m: f"{m[1]} apart {m[2]}{m[3]}", text)
     text = touching(_POSTURE.sub(r"\1 ", text))
