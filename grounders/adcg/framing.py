@@ -216,6 +216,37 @@ def _appositives(parts: list[str]) -> list[str]:
     return out
 
 
+_COUNT_SAID = r"(?:two|three|four|five|six|seven|eight|nine|[2-9])"
+# "the short tower - just two high, that one", "the long row, only five in it", "longer row, the four at the
+# back", "four high it is, I counted": how many the structure named before holds, said again after it
+_SIZE_AGAIN = re.compile(
+    rf"^(?:(?:it'?s|it\s+is|that'?s|that\s+is|which\s+is|with)\s+)?(?:the\s+)?(?:only\s+|just\s+)?(?P<n>{_COUNT_SAID})"
+    r"(?:[\s-]+(?:blocks?|cubes?|ones?|of\s+them|in\s+it|in\s+all|total))?(?:[\s-]+(?:high|tall|long|deep|wide))?"
+    r"(?:\s+(?P<where>(?:at|in|on|toward|towards|near|by)\s+the\s+[a-z-]+(?:\s+[a-z-]+)?))?"
+    r"(?:\s+(?:it\s+is|they\s+are|i\s+counted|i\s+think|i\s+believe))?$")
+_THAT_ONE = re.compile(r"^(?:that|this|yes,?\s+that|that'?s|that\s+is)(?:\s+the)?\s+one(?:\s+(?:there|please|yes))?$|^bless\s+it$|^i\s+counted$")
+
+
+def _size_again(parts: list[str]) -> list[str]:
+    """Fold a restated count ("- just two high") into the structure before it ("the short tower of two"),
+    so it still says which structure (never dropped: a count that fits no structure finds none); a
+    closing "that one" goes."""
+    out: list[str] = []
+    for part in parts:
+        m = _SIZE_AGAIN.match(part)
+        at = next((k for k in range(len(out) - 1, -1, -1) if _has(_CONTAINER, out[k])), None) if m else None
+        if m and at is not None and not re.search(rf"\b(?:{_CONTAINER})\s+of\s+(?:{_COUNT_SAID})\b", out[at]):
+            head = _last_match_start(_CONTAINER, out[at])
+            word = re.match(r"\S+", out[at][head:])[0]
+            where = f" {m['where']}" if m["where"] else ""
+            out[at] = f"{out[at][:head]}{word} of {m['n']}{where}{out[at][head + len(word):]}"
+            continue
+        if out and _THAT_ONE.match(part):
+            continue
+        out.append(part)
+    return out
+
+
 def _terse(parts: list[str]) -> list[str]:
     """'bottom row middle' -> ['bottom row', 'the middle one']; a bare member part gets its article and noun."""
     out: list[str] = []
@@ -361,7 +392,7 @@ def reframe(text: str) -> str:
     text = _WHICH_END.sub(r"from the \2 end\1", text)
     parts = [_FILLER.sub("", p.strip(" .")) for p in text.split(",")]
     parts = [p for p in parts if p.strip(" .")]
-    parts = _set_first(_terse(_appositives(_counting(parts))))
+    parts = _set_first(_terse(_appositives(_counting(_size_again(parts)))))
     if len(parts) > 1:
         parts = [_near_structure(p) for p in parts]
     return ", ".join(parts)

@@ -85,10 +85,17 @@ def _partitive(text: str) -> str:
 _HAND = re.compile(r"\b(left|right)[\s-]hand(?:ed)?\b")
 
 
+# "the two-high stack", "the 5-block row": the count before the noun -> "the stack of two"
+_SIZED_BEFORE = re.compile(
+    rf"\b(the|that|this|a)\s+((?:[\w]+\s+){{0,2}}?)(two|three|four|five|six|seven|2|3|4|5|6|7)[\s-]+(?:blocks?[\s-]+)?"
+    rf"(?:high|tall|long|blocks?|cubes?|storey|story|level)\s+({_CONTAINER})\b")
+
+
 def _apposition(text: str) -> str:
     """'the shorter stack, the one with only two blocks in it' -> 'the shorter stack of two';
     'the right-hand end' -> 'the right end'."""
     text = _SIZED_ONE.sub(lambda m: f"{m[1]} of {m[2]}", _HAND.sub(r"\1", text))
+    text = _SIZED_BEFORE.sub(lambda m: f"{m[1]} {m[2]}{m[4]} of {m[3]}", text)
     return _APPOSITION.sub(lambda m: f"{m[1]} of {m[2]}", text)
 
 
