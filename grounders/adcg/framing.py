@@ -27,6 +27,8 @@ _NOUN = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | {"item", "i
                         reverse=True))
 _ORD = "|".join(sorted({w for w, k in lx.ORDINAL_WORDS.items() if k > 0}, key=len, reverse=True))
 _VERBS = "|".join(sorted(lx.ACTION_WORDS, key=len, reverse=True))
+_PLAIN_VERBS = "|".join(sorted((w for w in lx.ACTION_WORDS if w not in lx.CONTAINER_WORDS and "_" not in w), key=len,
+                               reverse=True))
 # an ordinal as people write it ("next-to-last", "second to last"), and a correction that is only one
 _ORD_SAID = "|".join(sorted({w.replace("_", "[ -]") for w in lx.ORDINAL_WORDS if not w[0].isdigit()}, key=len,
                             reverse=True))
@@ -227,6 +229,16 @@ _SIZE_AGAIN = re.compile(
 _THAT_ONE = re.compile(r"^(?:that|this|yes,?\s+that|that'?s|that\s+is)(?:\s+the)?\s+one(?:\s+(?:there|please|yes))?$|^bless\s+it$|^i\s+counted$")
 
 
+# "near row, end that's furthest from you": the member at the end that is farthest from someone
+_END_THAT = re.compile(r"^(?:the\s+|that\s+)?end\s+(?:(?:that'?s|thats|that\s+is|which\s+is|which'?s)\s+)?"
+                       r"(nearest|closest|nearer|closer|farthest|furthest|farther|further)\b(.*)$")
+
+
+def _end_that(parts: list[str]) -> list[str]:
+    return [_END_THAT.sub(r"the end one \1\2", p) if k and any(_has(_CONTAINER, q) for q in parts[:k]) else p
+            for k, p in enumerate(parts)]
+
+
 def _size_again(parts: list[str]) -> list[str]:
     """Fold a restated count ("- just two high") into the structure before it ("the short tower of two"),
     so it still says which structure (never dropped: a count that fits no structure finds none); a
@@ -259,7 +271,7 @@ def _terse(parts: list[str]) -> list[str]:
             out.append(part)
     # the articles and nouns a terse utterance leaves out; never inside a command ("take X, keeping ...")
     if len(out) < 2 or not any(_has(_CONTAINER, p) for p in out) or any(
-            re.match(rf"^(?:{_VERBS})\b", p) for p in out):
+            re.match(rf"^(?:{_VERBS})\b", p) or re.search(rf"\b(?:{_PLAIN_VERBS})\b", p) for p in out):
         return out
     fixed = []
     for part in out:
@@ -382,17 +394,24 @@ _THIS_TIME = re.compile(r"(?:^|\s+)(?:this|that)\s+time\b|^now\s+|(?<=\bone)\s+(
 _FILLER = re.compile(r"^(?:(?:you|ya|y')\s*know|you\s+see|like|um+|uh+|erm+)(?:\s+|$)(?=(?:the|that|this|a|an|one|it|on|in|at|by|near|next)\b|$)")
 
 
+_VERB_ON_STRUCTURE = re.compile(
+    rf"^(?P<verb>(?:please\s+)?(?:{_PLAIN_VERBS})(?:\s+hold\s+of|\s+up)?)\s+(?P<where>(?:the|that|this)\s+(?:[\w-]+\s+){{0,3}}?"
+    rf"(?:{_CONTAINER}))(?P<member>\s*,\s*(?:the|that|this)\s+(?:[\w-]+\s+){{0,2}}?(?:{_NOUN}|one)\b)")
+
+
 def reframe(text: str) -> str:
     """The instruction with its scene-setting clauses in the order structure_first reads (module docstring)."""
     text = _COUNT_UP.sub("counting from the bottom", _CHANT.sub(", ", text.strip()).strip(" ,"))
     text = _THIS_TIME.sub("", text)
     text = _sentences(_correct(_OF_STUFF.sub(r"\1", _POLITE.sub("", text))))
+    # "take hold of the tallest tower, the block at its top": the verb is the member's
+    text = _VERB_ON_STRUCTURE.sub(lambda m: f"{m['where']}, {m['verb']} {m['member'].strip(' ,')}", text)
     text = _THERE_IS.sub(lambda m: f"the {m['np']} {m['place']}", text)
     # "2nd from the end in the far row, right side end": which end, said last
     text = _WHICH_END.sub(r"from the \2 end\1", text)
     parts = [_FILLER.sub("", p.strip(" .")) for p in text.split(",")]
     parts = [p for p in parts if p.strip(" .")]
-    parts = _set_first(_terse(_appositives(_counting(_size_again(parts)))))
+    parts = _set_first(_terse(_appositives(_counting(_end_that(_size_again(parts))))))
     if len(parts) > 1:
         parts = [_near_structure(p) for p in parts]
     return ", ".join(parts)

@@ -404,7 +404,7 @@ _GAP_ONE = re.compile(r"(?:\b(the|that)\s+((?:[\w-]+\s+){0,2}?)(one|block|cube)\
 # where in the structure it sits, is that member (a place after a verb of placing is a destination)
 _MEMBER_AT = re.compile(
     rf"\bthe\s+((?:[\w-]+\s+){{0,2}}?)({_KIND}|one)\s+(?:(?:that|which)\s+(?:is|'s)\s+|that's\s+|sitting\s+)?"
-    rf"(?:right\s+|up\s+|down\s+)?(?:at|on)\s+(?:the\s+)?(?:very\s+)?(?:({_WORDS(_END_SIDE)})\s+)?"
+    rf"(?:right\s+|up\s+|down\s+)?(?:at|on)\s+(?:the\s+)?(?:(?:very|tippy|tip|way)[\s-]+)*(?:({_WORDS(_END_SIDE)})\s+)?"
     rf"(end|top|bottom|middle|centre|center)(?:\s+one)?\s+(of|in|on)\s+(?=(?:{_DET}\s+)?(?:[\w-]+\s+){{0,4}}?(?:{_CONTAINER})\b)")
 
 
