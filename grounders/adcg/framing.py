@@ -235,7 +235,7 @@ _END_THAT = re.compile(r"^(?:the\s+|that\s+)?end\s+(?:(?:that'?s|thats|that\s+is
 
 
 def _end_that(parts: list[str]) -> list[str]:
-    return [_END_THAT.sub(r"the end one \1\2", p) if k and any(_has(_CONTAINER, q) for q in parts[:k]) else p
+    return [_END_THAT.sub(r"the one \1\2", p) if k and any(_has(_CONTAINER, q) for q in parts[:k]) else p
             for k, p in enumerate(parts)]
 
 
