@@ -295,7 +295,7 @@ def statement(text: str) -> str:
         go = _GO_TO.match(parts[0])
         parts = [go[1], go[2]]
     if len(parts) < 2:
-        return _member_at(text)
+        return _member_at(text, ends=False)
     said_of = _plural_statement(parts)
     if said_of is not None:
         return said_of
@@ -326,7 +326,7 @@ def statement(text: str) -> str:
         rest = go[2]
     if _OF_IT.search(rest) or _ITS.search(rest):
         rest = _ITS.sub(lambda b: f"the {b[1]} of {structure}", _OF_IT.sub(lambda b: f"{b[1]} {structure}", rest))
-        return _member_at(rest)
+        return _member_at(rest, ends=False)
     return f"{structure} , {rest}"
 
 
@@ -408,12 +408,13 @@ _MEMBER_AT = re.compile(
     rf"(end|top|bottom|middle|centre|center)(?:\s+one)?\s+(of|in|on)\s+(?=(?:{_DET}\s+)?(?:[\w-]+\s+){{0,4}}?(?:{_CONTAINER})\b)")
 
 
-def _member_at(text: str) -> str:
-    """'the block at the very top of the tall tower' -> 'the top block of the tall tower' (the head noun only)."""
+def _member_at(text: str, ends: bool = True) -> str:
+    """'the block at the very top of the tall tower' -> 'the top block of the tall tower' (the head noun only;
+    an end too where `ends`: a sentence about a structure keeps "at its near end" for the counting words)."""
     def one(m: re.Match) -> str:
         before = text[:m.start()].split()
         # a destination after a verb of placing; a landmark after the head noun; a bare "end" (which end?) stays
-        if (any(lx.ACTION_WORDS.get(w) == "place" for w in before) or (m[4] == "end" and not m[3])
+        if (any(lx.ACTION_WORDS.get(w) == "place" for w in before) or (m[4] == "end" and (not m[3] or not ends))
                 or any(w in lx.KIND_WORDS or w in lx.GENERIC_NOUNS or w == "one" for w in before)):
             return m[0]
         word = (_END_SIDE[m[3]] if m[3] else "end") if m[4] == "end" else (
