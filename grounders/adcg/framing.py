@@ -222,8 +222,8 @@ _COUNT_SAID = r"(?:two|three|four|five|six|seven|eight|nine|[2-9])"
 # "the short tower - just two high, that one", "the long row, only five in it", "longer row, the four at the
 # back", "four high it is, I counted": how many the structure named before holds, said again after it
 _SIZE_AGAIN = re.compile(
-    rf"^(?:(?:it'?s|it\s+is|that'?s|that\s+is|which\s+is|with)\s+)?(?:the\s+)?(?:only\s+|just\s+)?(?P<n>{_COUNT_SAID})"
-    r"(?:[\s-]+(?:blocks?|cubes?|ones?|of\s+them|in\s+it|in\s+all|total))?(?:[\s-]+(?:high|tall|long|deep|wide))?"
+    rf"^(?:(?:it'?s|it\s+is|that'?s|that\s+is|which\s+is|with)\s+)?(?:the\s+)?(?P<only>only\s+|just\s+)?(?P<n>{_COUNT_SAID})"
+    r"(?P<unit>(?:[\s-]+(?:blocks?|cubes?|ones?|of\s+them|in\s+it|in\s+all|total))?(?:[\s-]+(?:high|tall|long|deep|wide))?)"
     r"(?:\s+(?P<where>(?:at|in|on|toward|towards|near|by)\s+the\s+[a-z-]+(?:\s+[a-z-]+)?))?"
     r"(?:\s+(?:it\s+is|they\s+are|i\s+counted|i\s+think|i\s+believe))?$")
 _THAT_ONE = re.compile(r"^(?:that|this|yes,?\s+that|that'?s|that\s+is)(?:\s+the)?\s+one(?:\s+(?:there|please|yes))?$|^bless\s+it$|^i\s+counted$")
@@ -246,6 +246,8 @@ def _size_again(parts: list[str]) -> list[str]:
     out: list[str] = []
     for part in parts:
         m = _SIZE_AGAIN.match(part)
+        if m and not (m["only"] or m["unit"] or m["where"]):
+            m = None  # "- the 9": a number said alone names a label, not how many
         at = next((k for k in range(len(out) - 1, -1, -1) if _has(_CONTAINER, out[k])), None) if m else None
         if m and at is not None and not re.search(rf"\b(?:{_CONTAINER})\s+of\s+(?:{_COUNT_SAID})\b", out[at]):
             head = _last_match_start(_CONTAINER, out[at])
@@ -349,7 +351,7 @@ _HEDGE = (r"(?:i\s+think|i\s+believe|i\s+guess|i\s+reckon|i\s+suppose|probably|m
           r"if\s+i'?(?:m|\s+am)\s+(?:right|not\s+wrong|seeing\s+(?:it|this)\s+right)|"
           r"if\s+i'?(?:ve|\s+have)?\s+counted\s+(?:it\s+)?right|"
           r"i'?(?:m|\s+am)\s+(?:fairly\s+|pretty\s+|quite\s+|almost\s+|nearly\s+)?(?:sure|certain|positive)|"
-          r"if\s+i\s+remember\s+(?:right|rightly|correctly)|i'?d\s+say|i'?m\s+guessing|as\s+far\s+as\s+i\s+can\s+(?:tell|see))")
+          r"if\s+i\s+remember\s+(?:right|rightly|correctly)|i'?d\s+(?:say|guess|imagine)|i'?m\s+guessing|as\s+far\s+as\s+i\s+can\s+(?:tell|see))")
 
 
 def _said_colour(name: str) -> str:

@@ -103,3 +103,12 @@ def test_a_hedged_or_restating_afterthought(grounder, text, gold):
 def test_a_hedge_never_settles_what_the_words_leave_open(grounder, text):
     g = grounder.ground(text, _mugs_and_bear())
     assert g.ambiguous, g
+
+
+@pytest.mark.parametrize("said", [
+    "the block left of the 4 in the front row - the 7, i'd guess",
+    "in the far line, the one after the 2, the 3",
+])
+def test_a_number_said_alone_after_a_structure_is_a_label_not_its_size(said):
+    from grounders.adcg.framing import reframe
+    assert " of 7" not in reframe(said) and " of 3" not in reframe(said)
