@@ -27,6 +27,8 @@ _NOUN = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | {"item", "i
                         reverse=True))
 _ORD = "|".join(sorted({w for w, k in lx.ORDINAL_WORDS.items() if k > 0}, key=len, reverse=True))
 _VERBS = "|".join(sorted(lx.ACTION_WORDS, key=len, reverse=True))
+_PLAIN_VERBS = "|".join(sorted((w for w in lx.ACTION_WORDS if w not in lx.CONTAINER_WORDS and "_" not in w), key=len,
+                               reverse=True))
 # an ordinal as people write it ("next-to-last", "second to last"), and a correction that is only one
 _ORD_SAID = "|".join(sorted({w.replace("_", "[ -]") for w in lx.ORDINAL_WORDS if not w[0].isdigit()}, key=len,
                             reverse=True))
@@ -75,6 +77,11 @@ def _last_match_start(pattern: str, text: str) -> int | None:
     return hits[-1].start() if hits else None
 
 
+_WHOSE_SIDE = re.compile(r"^(?:on\s+|to\s+|at\s+)?(?P<whose>my|your|the\s+robot's)\s+(?:own\s+)?(?P<side>left|right)"
+                         r"(?:[\s-]hand)?(?:\s+side)?(?:\s*,?\s*(?:and\s+)?(?:not|rather\s+than)\s+(?:my|your|the\s+robot's|yours|mine)"
+                         r"(?:\s+(?:left|right))?)?$")
+
+
 def _correct(text: str) -> str:
     """'X - no, sorry, Y [- rest]' -> X with its last phrase like Y replaced by Y (then the rest)."""
     parts = _DASH.split(text)
@@ -96,6 +103,11 @@ def _correct(text: str) -> str:
         said = negated["then"]  # "no, sorry, not the red one, the green one": the green one replaces it
     elif negated:  # "well, no, actually not the one nearest me; the other blue one": one more exclusion
         return before + ", " + said + (", " + rest if rest else "")
+    side = _WHOSE_SIDE.match(said)
+    if side and (at := list(re.finditer(r"\b(?:the|my|your)\s+(?:own\s+)?(left|right)\b", before))):
+        # "the one on the left - I mean my left": whose side, said again; the side it names replaces the one before
+        hit = at[-1]
+        return before[:hit.start()] + f"{side['whose']} {side['side']}" + before[hit.end():] + (", " + rest if rest else "")
     if not _has(rf"{_CONTAINER}|{_NOUN}|{_ORD}|left|right|front|back|top|bottom|middle|near|far|end", said):
         return ", ".join(parts)  # "no, I've changed my mind": nothing said in place of anything
     bare = _BARE_ORDINAL.match(said)
@@ -206,6 +218,49 @@ def _appositives(parts: list[str]) -> list[str]:
     return out
 
 
+_COUNT_SAID = r"(?:two|three|four|five|six|seven|eight|nine|[2-9])"
+# "the short tower - just two high, that one", "the long row, only five in it", "longer row, the four at the
+# back", "four high it is, I counted": how many the structure named before holds, said again after it
+_SIZE_AGAIN = re.compile(
+    rf"^(?:(?:it'?s|it\s+is|that'?s|that\s+is|which\s+is|with)\s+)?(?:the\s+)?(?P<only>only\s+|just\s+)?(?P<n>{_COUNT_SAID})"
+    r"(?P<unit>(?:[\s-]+(?:blocks?|cubes?|ones?|of\s+them|in\s+it|in\s+all|total))?(?:[\s-]+(?:high|tall|long|deep|wide))?)"
+    r"(?:\s+(?P<where>(?:at|in|on|toward|towards|near|by)\s+the\s+[a-z-]+(?:\s+[a-z-]+)?))?"
+    r"(?:\s+(?:it\s+is|they\s+are|i\s+counted|i\s+think|i\s+believe))?$")
+_THAT_ONE = re.compile(r"^(?:that|this|yes,?\s+that|that'?s|that\s+is)(?:\s+the)?\s+one(?:\s+(?:there|please|yes))?$|^bless\s+it$|^i\s+counted$")
+
+
+# "near row, end that's furthest from you": the member at the end that is farthest from someone
+_END_THAT = re.compile(r"^(?:the\s+|that\s+)?end\s+(?:(?:that'?s|thats|that\s+is|which\s+is|which'?s)\s+)?"
+                       r"(nearest|closest|nearer|closer|farthest|furthest|farther|further)\b(.*)$")
+
+
+def _end_that(parts: list[str]) -> list[str]:
+    return [_END_THAT.sub(r"the one \1\2", p) if k and any(_has(_CONTAINER, q) for q in parts[:k]) else p
+            for k, p in enumerate(parts)]
+
+
+def _size_again(parts: list[str]) -> list[str]:
+    """Fold a restated count ("- just two high") into the structure before it ("the short tower of two"),
+    so it still says which structure (never dropped: a count that fits no structure finds none); a
+    closing "that one" goes."""
+    out: list[str] = []
+    for part in parts:
+        m = _SIZE_AGAIN.match(part)
+        if m and not (m["only"] or m["unit"] or m["where"]):
+            m = None  # "- the 9": a number said alone names a label, not how many
+        at = next((k for k in range(len(out) - 1, -1, -1) if _has(_CONTAINER, out[k])), None) if m else None
+        if m and at is not None and not re.search(rf"\b(?:{_CONTAINER})\s+of\s+(?:{_COUNT_SAID})\b", out[at]):
+            head = _last_match_start(_CONTAINER, out[at])
+            word = re.match(r"\S+", out[at][head:])[0]
+            where = f" {m['where']}" if m["where"] else ""
+            out[at] = f"{out[at][:head]}{word} of {m['n']}{where}{out[at][head + len(word):]}"
+            continue
+        if out and _THAT_ONE.match(part):
+            continue
+        out.append(part)
+    return out
+
+
 def _terse(parts: list[str]) -> list[str]:
     """'bottom row middle' -> ['bottom row', 'the middle one']; a bare member part gets its article and noun."""
     out: list[str] = []
@@ -218,7 +273,7 @@ def _terse(parts: list[str]) -> list[str]:
             out.append(part)
     # the articles and nouns a terse utterance leaves out; never inside a command ("take X, keeping ...")
     if len(out) < 2 or not any(_has(_CONTAINER, p) for p in out) or any(
-            re.match(rf"^(?:{_VERBS})\b", p) for p in out):
+            re.match(rf"^(?:{_VERBS})\b", p) or re.search(rf"\b(?:{_PLAIN_VERBS})\b", p) for p in out):
         return out
     fixed = []
     for part in out:
@@ -294,7 +349,9 @@ _THERE_IS = re.compile(r"^(?:(?:down|up|over|out|right|way)\s+)*(?P<place>(?:in|
 _COLOUR = "|".join(sorted(lx.COLOR_WORDS, key=len, reverse=True))
 _HEDGE = (r"(?:i\s+think|i\s+believe|i\s+guess|i\s+reckon|i\s+suppose|probably|maybe|unless\s+i'?m\s+wrong|"
           r"if\s+i'?(?:m|\s+am)\s+(?:right|not\s+wrong|seeing\s+(?:it|this)\s+right)|"
-          r"if\s+i'?(?:ve|\s+have)?\s+counted\s+(?:it\s+)?right)")
+          r"if\s+i'?(?:ve|\s+have)?\s+counted\s+(?:it\s+)?right|"
+          r"i'?(?:m|\s+am)\s+(?:fairly\s+|pretty\s+|quite\s+|almost\s+|nearly\s+)?(?:sure|certain|positive)|"
+          r"if\s+i\s+remember\s+(?:right|rightly|correctly)|i'?d\s+(?:say|guess|imagine)|i'?m\s+guessing|as\s+far\s+as\s+i\s+can\s+(?:tell|see))")
 
 
 def _said_colour(name: str) -> str:
@@ -311,12 +368,20 @@ _HEDGED = re.compile(
     r")\s*\)?(?=\s*(?:[,.;!?)]|[-\u2014\u2013]|$))")
 
 
+# "..., I think", "- I'm fairly sure", "(if I remember right)": a hedge said alone adds nothing to what it hedges
+_BARE_HEDGE = re.compile(rf"(?:\s*[,;(]|\s+[-\u2014\u2013]+)\s*(?:(?:well|but|though)\s+)?{_HEDGE}(?:\s+(?:anyway|at\s+least))?"
+                         r"\s*\)?(?=\s*(?:[,.;!?)]|\s[-\u2014\u2013]|$))")
+
+
 def hedged(text: str) -> tuple[str, str | None]:
     """(text without an aside restating the counted one's colour with a hedge, that colour or None):
     "on the tall tower, second from the top - the blue one, if I'm right" -> the count, and 'blue'
     to check the answer against (the grounder asks when the counted one is another colour)."""
     m = _HEDGED.search(text.lower())
     if m is None or not text[:m.start()].strip():
+        bare = _BARE_HEDGE.search(text.lower())
+        if bare is not None and text[:bare.start()].strip():
+            return (text[:bare.start()] + text[bare.end():]).strip(" ,"), None
         return text, None
     return (text[:m.start()] + text[m.end():]).strip(" ,"), lx.COLOR_WORDS[m["c1"] or m["c2"] or m["c3"]]
 
@@ -327,16 +392,28 @@ _THIS_TIME = re.compile(r"(?:^|\s+)(?:this|that)\s+time\b|^now\s+|(?<=\bone)\s+(
                         r"|\bbut\s+(?=(?:(?:counting|count|starting|start)\s+)?from\s+(?:the|my|your)\s)")
 
 
+# "- you know, the one by the teddy": a filler that opens an afterthought says nothing of the referent
+_FILLER = re.compile(r"^(?:(?:you|ya|y')\s*know|you\s+see|like|um+|uh+|erm+)(?:\s+|$)(?=(?:the|that|this|a|an|one|it|on|in|at|by|near|next)\b|$)")
+
+
+_VERB_ON_STRUCTURE = re.compile(
+    rf"^(?P<verb>(?:please\s+)?(?:{_PLAIN_VERBS})(?:\s+hold\s+of|\s+up)?)\s+(?P<where>(?:the|that|this)\s+(?:[\w-]+\s+){{0,3}}?"
+    rf"(?:{_CONTAINER}))(?P<member>\s*,\s*(?:the|that|this)\s+(?:[\w-]+\s+){{0,2}}?(?:{_NOUN}|one)\b)")
+
+
 def reframe(text: str) -> str:
     """The instruction with its scene-setting clauses in the order structure_first reads (module docstring)."""
     text = _COUNT_UP.sub("counting from the bottom", _CHANT.sub(", ", text.strip()).strip(" ,"))
     text = _THIS_TIME.sub("", text)
     text = _sentences(_correct(_OF_STUFF.sub(r"\1", _POLITE.sub("", text))))
+    # "take hold of the tallest tower, the block at its top": the verb is the member's
+    text = _VERB_ON_STRUCTURE.sub(lambda m: f"{m['where']}, {m['verb']} {m['member'].strip(' ,')}", text)
     text = _THERE_IS.sub(lambda m: f"the {m['np']} {m['place']}", text)
     # "2nd from the end in the far row, right side end": which end, said last
     text = _WHICH_END.sub(r"from the \2 end\1", text)
-    parts = [p.strip(" .") for p in text.split(",") if p.strip(" .")]
-    parts = _set_first(_terse(_appositives(_counting(parts))))
+    parts = [_FILLER.sub("", p.strip(" .")) for p in text.split(",")]
+    parts = [p for p in parts if p.strip(" .")]
+    parts = _set_first(_terse(_appositives(_counting(_end_that(_size_again(parts))))))
     if len(parts) > 1:
         parts = [_near_structure(p) for p in parts]
     return ", ".join(parts)
