@@ -239,7 +239,7 @@ def _gaps(point, z: float, yaw: float, opening: float, neighbours, hand: HandMod
                 yield other.id, min(gaps)
             continue
         if hand.measured_arm and math.dist(point, pos[:2]) - foot > HAND_REACH:
-            gap = arm_gap(point, z, pos, top, lambda level: reach_above(other, pos[2], level))
+            gap = arm_gap(point, z, pos, top, lambda level, o=other, p=pos: reach_above(o, p[2], level))
             if gap is not None:  # too far for the hand's own parts: only the arm can meet it
                 yield other.id, gap
             continue
