@@ -17,6 +17,7 @@ grounders and the router read text through here.
 
 from __future__ import annotations
 
+
 import re
 from collections.abc import Iterable
 from dataclasses import dataclass
@@ -84,14 +85,23 @@ def _one_written_as_digit(words: list[str], k: int, labels: set[str]) -> bool:
     return describing and not noun
 
 
-def _drop_fillers(words: list[str]) -> tuple[list[str], list[str]]:
-    """Fillers anywhere except 'robot', 'now', 'ok', 'hey', 'so', ... which go only at the start."""
+@lru_cache(maxsize=None)
+def _filler_table() -> tuple[dict[str, list[tuple[str, ...]]], frozenset[tuple[str, ...]]]:
+    """Filler phrases by their first word, longest first; and those that go only at the start."""
     leading_only = {("robot",), ("ok",), ("okay",), ("hey",), ("now",), ("hi",), ("hello",), ("yo",)}
     leading_only |= {(w,) for w in lx.DISCOURSE_OPENERS} | {("next",)}  # "and next, the red one"; not "next to"
-    phrases = sorted([*lx.FILLER_PHRASES, *((w,) for w in lx.DISCOURSE_OPENERS), ("next",)], key=len, reverse=True)
+    by_first: dict[str, list[tuple[str, ...]]] = {}
+    for phrase in sorted({*lx.FILLER_PHRASES, *((w,) for w in lx.DISCOURSE_OPENERS), ("next",)}, key=len, reverse=True):
+        by_first.setdefault(phrase[0], []).append(phrase)
+    return by_first, frozenset(leading_only)
+
+
+def _drop_fillers(words: list[str]) -> tuple[list[str], list[str]]:
+    """Fillers anywhere except 'robot', 'now', 'ok', 'hey', 'so', ... which go only at the start."""
+    by_first, leading_only = _filler_table()
     out, dropped, i = [], [], 0
     while i < len(words):
-        for phrase in phrases:
+        for phrase in by_first.get(words[i], ()):
             if phrase == ("next",) and words[i + 1:i + 2] == ["to"]:
                 continue
             if tuple(words[i:i + len(phrase)]) == phrase and (not out or phrase not in leading_only):

@@ -47,11 +47,21 @@ def _clean(text: str) -> tuple[str, list[str]]:
     return stripped.lower().replace("’", "'"), notes
 
 
+def _by_first_word(phrases) -> dict[str, list[tuple[str, ...]]]:
+    """Phrases by their first word, longest first."""
+    table: dict[str, list[tuple[str, ...]]] = {}
+    for phrase in sorted(phrases, key=len, reverse=True):
+        table.setdefault(phrase[0], []).append(phrase)
+    return table
+
+
+_FILLERS_BY_FIRST = _by_first_word(FILLER_PHRASES)
+
+
 def _drop_fillers(words: list[str]) -> list[str]:
     out, i = [], 0
-    phrases = sorted(FILLER_PHRASES, key=len, reverse=True)
     while i < len(words):
-        for phrase in phrases:
+        for phrase in _FILLERS_BY_FIRST.get(words[i], ()):
             if tuple(words[i:i + len(phrase)]) == phrase and (i == 0 or phrase not in _LEADING_ONLY):
                 i += len(phrase)
                 break
