@@ -21,7 +21,7 @@ from __future__ import annotations
 import re
 from collections.abc import Iterable
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cache, lru_cache
 
 from rapidfuzz import fuzz, process
 from rapidfuzz.distance import OSA
@@ -85,7 +85,7 @@ def _one_written_as_digit(words: list[str], k: int, labels: set[str]) -> bool:
     return describing and not noun
 
 
-@lru_cache(maxsize=None)
+@cache
 def _filler_table() -> tuple[dict[str, list[tuple[str, ...]]], frozenset[tuple[str, ...]]]:
     """Filler phrases by their first word, longest first; and those that go only at the start."""
     leading_only = {("robot",), ("ok",), ("okay",), ("hey",), ("now",), ("hi",), ("hello",), ("yo",)}
