@@ -17,7 +17,6 @@ grounders and the router read text through here.
 
 from __future__ import annotations
 
-
 import re
 from collections.abc import Iterable
 from dataclasses import dataclass
