@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from grounders import lexicon as lx
+from grounders.adcg.pair_units import CLAUSE_BREAK, ITS, MEMBER_WORDS
 from grounders.adcg.symbols import Geometry
 from world.scene import Scene
 
@@ -34,10 +35,7 @@ _NAMED = re.compile(
     r"(?:(?:diagonal|slanted|slanting|sloping)\s+(?:line|row)|diagonal|staircase)"
     rf"(?:\s+(?:line|row))?(?:\s+of\s+(?:(?P<colour2>{_COLORS})\s+)?(?:ones|blocks|cubes))?\b")
 _CORNER_TO_CORNER = re.compile(r"\bcorner\s+to\s+corner\b")
-_CLAUSE = re.compile(r"\s*(?:[,;:!?()]|\.+(?:\s|$)|\s-+\s|\s*—\s*)\s*")
-_ITS = re.compile(r"\b(?:its|their)\b|\b(?:of|in|from)\s+(?:it|that|them|those)\b")
-_OBJECT_WORDS = set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | set(lx.COLOR_WORDS) | set(lx.DIRECTION_WORDS) | set(
-    lx.ORDINAL_WORDS) | set(lx.SIZE_WORDS) | {"end"}
+_OBJECT_WORDS = MEMBER_WORDS | {"end"}
 
 
 @dataclass(frozen=True)
@@ -90,12 +88,12 @@ def _rest(text: str, span: tuple[int, int], whole_clause: bool) -> str | None:
     """The words that pick the member: the text without the line's phrase (or, for "they run corner to
     corner", without that clause), "its" and "of it"."""
     if whole_clause:
-        cuts = [0] + [m.end() for m in _CLAUSE.finditer(text)] + [len(text)]
+        cuts = [0] + [m.end() for m in CLAUSE_BREAK.finditer(text)] + [len(text)]
         start = max(c for c in cuts if c <= span[0])
         end = min((c for c in cuts if c > span[1]), default=len(text))
         span = (start, end) if (start, end) != (0, len(text)) else (0, span[1])  # one clause: what follows it
-    left = _ITS.sub(" ", text[:span[0]] + " " + text[span[1]:])
-    clauses = [c for c in _CLAUSE.split(left) if c]
+    left = ITS.sub(" ", text[:span[0]] + " " + text[span[1]:])
+    clauses = [c for c in CLAUSE_BREAK.split(left) if c]
     words = " ".join(clauses).split()
     if not any(w in _OBJECT_WORDS for w in words):
         return None

@@ -17,6 +17,7 @@ import re
 from dataclasses import dataclass
 
 from grounders import lexicon as lx
+from grounders.adcg.pair_units import CLAUSE_BREAK, ITS, MEMBER_WORDS
 from grounders.adcg.symbols import Geometry
 from world.scene import Scene
 
@@ -31,10 +32,7 @@ _ARM_NAMED = re.compile(
     rf"\b(?:(?:of|in|from|on|along)\s+)?(?:the\s+)?(?P<size>long|longer|longest|short|shorter|shortest)\s+{_ARM}\s+"
     rf"(?:of|in)\s+(?:the\s+)?{_L}\b"
     rf"|\b(?:(?:of|in|from|on|along)\s+)?(?:the\s+)?{_L}(?:'s|s)\s+(?P<size2>long|longer|longest|short|shorter|shortest)\s+{_ARM}\b")
-_CLAUSE = re.compile(r"\s*(?:[,;:!?()]|\.+(?:\s|$)|\s-+\s|\s*—\s*)\s*")
-_ITS = re.compile(r"\b(?:its|their)\b|\b(?:of|in|from)\s+(?:it|that|them|those)\b")
-_OBJECT_WORDS = set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | set(lx.COLOR_WORDS) | set(lx.DIRECTION_WORDS) | set(
-    lx.ORDINAL_WORDS) | set(lx.SIZE_WORDS) | {"end"}
+_OBJECT_WORDS = MEMBER_WORDS | {"end"}
 
 
 @dataclass(frozen=True)
@@ -47,8 +45,8 @@ class EllSaid:
 
 
 def _rest(text: str, span: tuple[int, int]) -> str | None:
-    left = _ITS.sub(" ", text[:span[0]] + " " + text[span[1]:])
-    words = " ".join(c for c in _CLAUSE.split(left) if c and not re.search(rf"\b{_L}\b", c)).split()
+    left = ITS.sub(" ", text[:span[0]] + " " + text[span[1]:])
+    words = " ".join(c for c in CLAUSE_BREAK.split(left) if c and not re.search(rf"\b{_L}\b", c)).split()
     if not any(w in _OBJECT_WORDS for w in words):
         return None
     if words[0] not in lx.ACTION_WORDS and words[0] not in ("the", "that", "this"):

@@ -45,13 +45,16 @@ _PAIR = re.compile(
     rf"(?:\s+(?:on|to|at|toward|towards)\s+{_OWNER}?(?P<side2>{_SIDES})(?:\s+hand)?(?:\s+side)?\b"
     rf"|\s+(?P<side3>nearest|closest|nearer|closer|farthest|furthest|farther|further)"
     rf"(?:\s+(?:to|from)\s+(?P<whom>me|you|us))?\b)?")
-_CLAUSE = re.compile(r"\s*(?:[,;:!?()]|\.+(?:\s|$)|\s-+\s|\s*—\s*)\s*")
+# where a clause ends (a comma, a dash, a full stop ...) and "its" / "of it", for every reader of a
+# shape's member (this one, diagonals.py, ell_words.py)
+CLAUSE_BREAK = re.compile(r"\s*(?:[,;:!?()]|\.+(?:\s|$)|\s-+\s|\s*—\s*)\s*")
+ITS = re.compile(r"\b(?:its|their)\b|\b(?:of|in|from)\s+(?:it|that|them|those)\b")
 _LINE_COLOUR = re.compile(rf"\b({_COLORS})\s+(?:ones?\s+)?(?:row|line|column|blocks|cubes|ones)\b")
 _CONTAINERS = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
 # the line the pair is in, said beside the member's words ("in the yellow row"): the pair says it all
 _IN_LINE = re.compile(rf"(?:\b(?:in|of|from|on|at|within)\s+)?\b(?:the\s+|that\s+)?(?:[\w-]+\s+){{0,2}}?"
                       rf"(?:{_CONTAINERS})(?:'s|s')?\b")
-_OBJECT_WORDS = set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | set(lx.COLOR_WORDS) | set(lx.DIRECTION_WORDS) | set(
+MEMBER_WORDS = frozenset(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | set(lx.COLOR_WORDS) | set(lx.DIRECTION_WORDS) | set(
     lx.ORDINAL_WORDS) | set(lx.SIZE_WORDS)
 
 
@@ -100,7 +103,7 @@ def _colours(text: str, m: re.Match) -> set[str]:
     """Colours said of the pair itself or of the line it is part of ("the purple row is two pairs")."""
     said = {lx.COLOR_WORDS[m["colour"]]} if m["colour"] else set()
     said |= {lx.COLOR_WORDS[c] for c in _LINE_COLOUR.findall(text)}
-    for clause in _CLAUSE.split(text):
+    for clause in CLAUSE_BREAK.split(text):
         if re.search(r"\bpairs?\b", clause):
             said |= {lx.COLOR_WORDS[w] for w in clause.split() if w in lx.COLOR_WORDS}
     return said
@@ -132,9 +135,9 @@ def _after_statement(clause: str) -> str:
 def _rest(text: str, m: re.Match) -> str | None:
     """The words that pick the member, without the pair phrase and the clauses that only state pairs."""
     left = (text[:m.start()] + " " + text[m.end():]).strip()
-    clauses = [_after_statement(c) for c in _CLAUSE.split(left) if c]
+    clauses = [_after_statement(c) for c in CLAUSE_BREAK.split(left) if c]
     words = _IN_LINE.sub(" ", " ".join(clauses)).split()
-    if not any(w in _OBJECT_WORDS for w in words):
+    if not any(w in MEMBER_WORDS for w in words):
         return None
     return " ".join(words)
 
@@ -193,4 +196,4 @@ def split(text: str, scene: Scene) -> PairSaid | None:
     return None
 
 
-__all__ = ["PairSaid", "as_members", "as_pair", "whole_text", "names_pair", "scene_pairs", "split"]
+__all__ = ["CLAUSE_BREAK", "ITS", "MEMBER_WORDS", "PairSaid", "as_members", "as_pair", "whole_text", "names_pair", "scene_pairs", "split"]
