@@ -20,6 +20,7 @@ from pathlib import Path
 import pybullet
 import pybullet_data
 
+from world.body_sizes import BOTTLE_PARTS, BOWL_WALL  # pybullet-free, so grasp.py needs no pybullet
 from world.scene import COLOR_RGBA, TABLE_X, TABLE_Y, Scene, SceneObject
 
 DATA = Path(pybullet_data.getDataPath())
@@ -49,9 +50,6 @@ MESHES = {
     "lego": MeshSpec("lego/lego.obj", None, up_y=True),
 }
 
-BOTTLE_BODY = 0.85  # body radius / footprint radius: a slim bottle (a body grasp fits every size)
-BOTTLE_PARTS = ((BOTTLE_BODY, 0.0, 0.62), (0.6, 0.62, 0.72), (0.35, 0.72, 1.0))  # (radius, z0, z1) fractions
-BOWL_WALL = 0.006  # wall thickness (m)
 BOWL_SEGMENTS = 12  # createVisualShapeArray crashes past ~16 parts
 
 

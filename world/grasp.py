@@ -25,7 +25,7 @@ import math
 from dataclasses import dataclass
 
 from world.arm_clearance import arm_gap
-from world.bodies import BOTTLE_PARTS, BOWL_WALL
+from world.body_sizes import BOTTLE_PARTS, BOWL_WALL
 from world.scene import REACH_RADIUS, REACH_SLACK, SceneObject
 from world.shapes import footprint_radius, mesh_extent, reach_above, reach_toward
 

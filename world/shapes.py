@@ -9,7 +9,7 @@ import math
 
 import numpy as np
 
-from world.bodies import BOTTLE_PARTS, DATA, MESHES, mesh_fit
+from world.body_sizes import BOTTLE_PARTS
 from world.scene import SceneObject
 
 
@@ -22,6 +22,8 @@ def footprint_radius(obj: SceneObject) -> float:
 @functools.cache
 def _mesh_parts(kind: str, radius: float, height: float) -> tuple[np.ndarray, ...]:
     """Convex parts of `kind`'s collision mesh as vertex arrays in the object frame (metres)."""
+    from world.bodies import DATA, MESHES, mesh_fit  # pybullet only where a mesh is read
+
     spec = MESHES[kind]
     scale, frame_pos, quat, half = mesh_fit(kind, radius, height)
     if spec.collision is None:  # a box
@@ -73,6 +75,8 @@ def _radius_above(kind: str, radius: float, height: float, level_mm: int) -> flo
     level = level_mm / 1000.0
     if kind == "bottle":
         return max((f * radius for f, _, z1 in BOTTLE_PARTS if (z1 - 0.5) * height > level), default=0.0)
+    from world.bodies import MESHES
+
     if kind not in MESHES:
         return radius * math.sqrt(2) if kind == "block" else radius
     best = 0.0
@@ -109,6 +113,8 @@ def reach_toward(obj: SceneObject, pos, yaw: float, level: float, direction: flo
         a = direction - yaw
         return obj.radius * (abs(math.cos(a)) + abs(math.sin(a)))
     around = reach_above(obj, pos[2], level)
+    from world.bodies import MESHES
+
     if obj.kind not in MESHES:
         return around
     step = 2 * math.pi / _TURN_STEPS
