@@ -10,16 +10,16 @@ descriptor, its size, the signals that end the app cleanly).
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 
-from chatbot.tui.terminal import private_terminal
+from chatbot.tui.terminal import lingering_threads, private_terminal
 
 
 def run_app(args: argparse.Namespace) -> int:
     """Open the TUI. A bad --scene file raises SceneError before the screen opens (exit 2 in cli)."""
     from chatbot.app.startup import StartConfig, StartError, build_scene, check_start
     from chatbot.text_safety import safe_text
-    from chatbot.tui.app import RobochatApp
 
     config = StartConfig.from_args(args)
     try:
@@ -28,14 +28,30 @@ def run_app(args: argparse.Namespace) -> int:
         print(f"robochat: {safe_text(exc)}", file=sys.stderr)
         return 2
     scene = build_scene(config) if config.scene_file else None  # fail fast, with the file's own error
+    code = 1
+    try:
+        code = _run_on_screen(config, scene)
+        return code
+    finally:
+        if lingering_threads():
+            os._exit(code)  # the transcript is closed: nothing is lost by not waiting for them
+
+
+def _run_on_screen(config, scene) -> int:
+    from chatbot.tui.app import RobochatApp
+
     with private_terminal():
         app = RobochatApp(config, scene=scene)
         try:
             app.run()
         finally:
             app.close_dialog()
-    if app.transcript_path:
-        print(f"robochat: the transcript is in {app.transcript_path}", file=sys.stderr)
+    try:
+        if app.transcript_path:
+            print(f"robochat: the transcript is in {app.transcript_path}", file=sys.stderr)
+            sys.stderr.flush()
+    except OSError:  # the terminal is gone (its window closed while the app was quitting)
+        pass
     return app.return_code or 0
 
 

@@ -1,6 +1,7 @@
 """The real terminal under the app: a private descriptor for the screen (C-level prints from
-pybullet go to /dev/null), a driver that reads the size from that descriptor, and the signals
-(SIGTERM, SIGHUP, SIGINT) that end the app cleanly instead of leaving the terminal raw.
+pybullet go to /dev/null), a driver that reads the size from that descriptor, the signals
+(SIGTERM, SIGHUP, SIGINT) that end the app cleanly instead of leaving the terminal raw, and the
+threads a terminal closed mid-quit leaves behind.
 """
 
 from __future__ import annotations
@@ -9,6 +10,8 @@ import contextlib
 import os
 import signal
 import sys
+import threading
+import time
 from collections.abc import Callable, Iterator
 
 from textual.driver import Driver
@@ -109,4 +112,20 @@ def release_exit_signals(loop, caught: list[signal.Signals]) -> None:
             loop.remove_signal_handler(sig)
 
 
-__all__ = ["private_terminal", "terminal_size", "driver_class", "catch_exit_signals", "release_exit_signals", "EXIT_SIGNALS"]
+def lingering_threads(grace_s: float = 3.0) -> list[threading.Thread]:
+    """The non-daemon threads other than this one still running after `grace_s` seconds.
+
+    When the terminal goes away while the app is quitting (the window closed just after ctrl+q),
+    Textual's input thread never hears that it should stop: it spins on the hung-up descriptor,
+    reading end-of-file for ever, and the interpreter waits for it at exit, so the process would
+    stay, busy, with nothing on screen. `run_app` ends the process itself when this is not empty.
+    """
+    deadline = time.monotonic() + grace_s
+    for thread in threading.enumerate():
+        if thread is not threading.current_thread() and not thread.daemon:
+            thread.join(max(0.0, deadline - time.monotonic()))
+    return [t for t in threading.enumerate() if t is not threading.current_thread() and not t.daemon and t.is_alive()]
+
+
+__all__ = ["private_terminal", "terminal_size", "driver_class", "catch_exit_signals", "release_exit_signals",
+           "lingering_threads", "EXIT_SIGNALS"]

@@ -43,9 +43,9 @@ class Terminal:
             raise AssertionError(f"tmux {' '.join(args)} failed: {done.stderr.strip()}")
         return done.stdout
 
-    def start(self, columns: int, rows: int, scene: Path, env: str = "") -> None:
+    def start(self, columns: int, rows: int, scene: Path, env: str = "", grounder: str = "adcg") -> None:
         """robochat on a `columns` x `rows` terminal; when it exits, the pane says how and stays."""
-        command = (f"cd {ROOT} && {env} {sys.executable} -m chatbot.cli --scene {scene} --grounder adcg "
+        command = (f"cd {ROOT} && {env} {sys.executable} -m chatbot.cli --scene {scene} --grounder {grounder} "
                    f"--transcript {self.transcript}; echo \"robochat exited $?\"; sleep 600")
         self.tmux("-f", os.devnull, "new-session", "-d", "-s", "robochat", "-x", str(columns), "-y", str(rows),
                   command)
@@ -200,11 +200,12 @@ def test_at_80x24_everything_shows_and_a_paste_is_three_turns_in_order(terminal,
     assert "gripper: holding b4" in "\n".join(lines)  # the map panel's gripper line, in view
 
 
-@pytest.mark.parametrize("how", ["SIGTERM", "SIGHUP", "ctrl+c", "terminal closed"])
+@pytest.mark.parametrize("how", ["SIGTERM", "SIGHUP", "ctrl+c", "terminal closed", "terminal closed mid-quit"])
 def test_signals_and_ctrl_c_restore_the_terminal_and_keep_the_transcript(terminal, data_dir, how):
     import signal
 
-    terminal.start(100, 30, data_dir / "scenes" / "four_front.json")
+    # auto loads the neural grounder too: its slower shutdown is what a closing window could catch
+    terminal.start(100, 30, data_dir / "scenes" / "four_front.json", grounder="auto" if "mid-quit" in how else "adcg")
     terminal.wait_for("robochat ready", ready, READY_S)
     terminal.type("pick up the red block")
     terminal.wait_for("the pick answered", lambda s: "picked up the small red block" in "\n".join(s), TURN_S)
@@ -214,9 +215,16 @@ def test_signals_and_ctrl_c_restore_the_terminal_and_keep_the_transcript(termina
         terminal.tmux("send-keys", "-t", "robochat", "C-c")
     elif how == "terminal closed":
         terminal.close()  # the pty goes away: the kernel hangs up the app (SIGHUP)
+    elif how == "terminal closed mid-quit":
+        # Quit during a turn, and the window closed while the app shuts down: Textual's input
+        # thread then never stopped and kept the process alive, spinning on the hung-up terminal.
+        terminal.type("put it down next to the blue block")
+        terminal.tmux("send-keys", "-t", "robochat", "C-q")
+        time.sleep(1.5)
+        terminal.close()
     else:
         os.kill(app, getattr(signal, how))
-    if how != "terminal closed":
+    if not how.startswith("terminal closed"):
         # Back on the normal screen, in cooked mode: the shell's echo prints where the transcript is.
         lines = terminal.wait_for("robochat gone and the shell's screen back",
                                   lambda s: any(line.startswith("robochat exited") for line in s), TURN_S)
@@ -228,7 +236,9 @@ def test_signals_and_ctrl_c_restore_the_terminal_and_keep_the_transcript(termina
         deadline = time.monotonic() + TURN_S
         while _alive(app) and time.monotonic() < deadline:
             time.sleep(0.25)
-        assert not _alive(app), "robochat was still running after its terminal closed"
+        if _alive(app):
+            os.kill(app, signal.SIGKILL)  # not left behind for the rest of the run
+            raise AssertionError("robochat was still running after its terminal closed")
     assert "pick up the red block" in terminal.transcript.read_text()
 
 
