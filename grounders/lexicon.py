@@ -296,7 +296,10 @@ DISTANCE_METRES = {**dict.fromkeys(("cm", "cms", "centimeter", "centimeters", "c
                    **dict.fromkeys(("mm", "millimeter", "millimeters", "millimetre", "millimetres"), 0.001),
                    **dict.fromkeys(("inch", "inches"), 0.0254),
                    **dict.fromkeys(("block's width", "blocks' width", "block width", "block widths", "cube's width",
-                                    "cube width", "width", "widths", "block's length", "cube's length"), 0.05)}
+                                    "cube width", "width", "widths", "block's length", "cube's length"), 0.05),
+                   # a person's hand laid flat across the knuckles, and a finger: the rough rulers people use
+                   **dict.fromkeys(("hand's width", "hand width", "hands width", "hand's breadth", "hand breadth"), 0.09),
+                   **dict.fromkeys(("finger's width", "finger width", "fingers width"), 0.02)}
 DISTANCE_DIRECTIONS.update({"to my left": "left", "to my right": "right", "over to the left": "left",
                             "over to the right": "right", "nearer to me": "front", "nearer me": "front",
                             "toward the robot": "back", "towards the robot": "back", "up": "back", "down": "front",

@@ -24,6 +24,7 @@ from __future__ import annotations
 import re
 
 from grounders.lexicon import ACTION_WORDS
+from grounders.move_forms import command
 
 _GAP_WORDS = r"(?:gap|space|room|bit\s+of\s+space)"
 _SMALL = r"(?:a\s+)?(?:little|small|tiny|slight|narrow|bit\s+of\s+a|wee)?\s*"
@@ -116,8 +117,32 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     # "until it touches X": beside X, on the side it comes from
     (re.compile(r"\buntil\s+(?:it|they)(?:'s|\s+is|\s+are)?\s+(?:touch(?:es|ing)?|against|(?:right\s+)?next\s+to)\s+"), "next to ",
      "touching"),
+    # "up against the left side of X" is left of it, touching; "between the mug and me" is in front of it
+    (re.compile(r"\b(?:right\s+|just\s+)?(?:up\s+)?against\s+(?:the\s+)?(?P<side>left|right|front|near|back|far)(?:\s+(?:hand\s+)?side)?"
+                r"\s+of\b"), lambda m: _SIDE_RELATION[m["side"]], "touching"),
+    (re.compile(r"(\bin\s+front\s+of\s+.+?)\s+between\s+(?:it|them|that\s+one|the\s+(?:\w+\s+){0,2}?\w+)\s+and\s+(?:me|myself)$"),
+     r"\1", "'in front' is toward you"),
+    (re.compile(r"\bbetween\s+(?P<lm>(?:the|that|this)\s+(?:\w+\s+){0,2}?\w+)\s+and\s+(?:me|myself)$|"
+                r"\bbetween\s+me\s+and\s+(?P<lm2>(?:the|that|this)\s+.+)$"),
+     lambda m: f"in front of {m['lm'] or m['lm2']}", "'between it and me' is in front of it"),
+    (re.compile(r"\bbetween\s+(?P<lm>(?:the|that|this)\s+(?:\w+\s+){0,2}?\w+)\s+and\s+(?:you|the\s+robot|your\s+base)$"),
+     lambda m: f"behind {m['lm']}", "'between it and you' is behind it"),
+    # "to a spot two blocks left of X", "in the place right behind X": the place is what follows
+    (re.compile(r"\b(?:to|into|in|at|onto)\s+(?:a|the|some)\s+(?:spot|place|position|point)\s+(?:that(?:'s|\s+is)\s+|which\s+is\s+)?"
+                r"(?=(?:\S+\s+(?:spaces?|blocks?|cm|centimet(?:re|er)s?|inch(?:es)?|block\s+widths?)\b)|(?:just\s+|right\s+)?"
+                r"(?:(?:to\s+the\s+)?left|(?:to\s+the\s+)?right|behind|in\s+front|next\s+to|beside|between|near|by)\b)"), "", ""),
+    # what the move makes, said as an order ("make it three high"), and a gap it leaves ("so there's a gap")
+    (re.compile(r"\s+(?:and\s+|to\s+)?make\s+(?:it|that|them|the\s+\w+)\s+(?:\w+\s+)?(?:blocks?\s+|levels?\s+)?(?:high|tall|long)$"),
+     "", "what the move makes"),
+    (re.compile(r"(\b(?:on|onto|on\s+top\s+of)\s+.*\b(?:tower|stack|pile|one)\b.*?)\s+(?:and\s+)?make\s+(?:it|that)\s+"
+                r"(?:two|three|four|five|six|seven|\d)$"), r"\1", "what the move makes"),
+    (re.compile(r"\s+so\s+(?:that\s+)?there(?:'s|\s+is)\s+(?:a\s+)?(?:small\s+|little\s+|tiny\s+|bit\s+of\s+a\s+)?(?:gap|space)"
+                r"(?:\s+\w+){0,3}$"), "", "a small gap"),
+    (re.compile(r"\s+(?:that's|that\s+is|i\s+mean|meaning)\s+(?:\S+\s+){1,4}?(?:and\s+)?(?:not|no)\s+(?:more|further|farther|less)"
+                r"(?:\s+than\s+that)?$|\s+(?:and\s+|but\s+)?(?:not|no)\s+(?:more|further|farther)(?:\s+than\s+that)?$"),
+     "", "the distance says where"),
     # "next to X on its left" names the side ("on mug left side": the landmark's noun for 'its')
-    (re.compile(r"\b(?:right\s+)?(?:next\s+to|beside|by)\s+(?P<lm>.+?)\s+on\s+(?:its|my|the|his|her|\w+(?='?s?\s+\w+\s+side))'?s?\s+(?P<side>left|right|far|"
+    (re.compile(r"\b(?:right\s+)?(?:next\s+to|beside|by|(?:up\s+)?against|touching)\s+(?P<lm>.+?)\s+on\s+(?:its|my|the|his|her|\w+(?='?s?\s+\w+\s+side))'?s?\s+(?P<side>left|right|far|"
                 r"near|back|front)(?:\s+(?:hand\s+)?side)?(?:\s+of\s+it)?(?=\s|$)"), "SIDE", "the named side"),
     # "in front of the mug, a block's width away from it": the distance on that side
     (re.compile(r"\b(?P<rel>in\s+front\s+of|behind|(?:to\s+the\s+)?(?:left|right)\s+of)\s+(?P<lm>.+?)\s+(?:about\s+|roughly\s+)?"
@@ -227,8 +252,9 @@ _OTHER_END = re.compile(r"^(?P<pre>.*\bend\s+of\s+(?P<line>(?:the|that)\s+(?:\w+
 
 def tidy(text: str) -> tuple[str, tuple[str, ...]]:
     """(plain text, notes) for a place instruction; `text` unchanged otherwise (see the module docstring)."""
+    text, formed = command(text)  # "would you mind moving X ...", "at the end of the row, put X"
     if not _is_place(text):
-        return text, ()
+        return text, formed
     notes: list[str] = []
     text = _unpunctuated(text)
     text, said = _second_place(text), text
@@ -253,7 +279,7 @@ def tidy(text: str) -> tuple[str, tuple[str, ...]]:
         text = re.sub(r"\bon\s+the\s+(\w+)\s+$", r"onto the \1 ", structure["pre"]) + structure["noun"]
         notes.append(f"'one' is the other {structure['noun']}")
     said = tuple(f"read the place as a careful person sets it down ({n})" for n in notes)
-    return text, (("read your correction as the place to put it",) if corrected else ()) + said
+    return text, formed + (("read your correction as the place to put it",) if corrected else ()) + said
 
 
 # A comma inside a move marks a remark ("next to the mug, on its left, touching"); one before a

@@ -26,12 +26,17 @@ def clearance(scene: Scene, xy: Sequence[float], radius: float, skip: set[int]) 
 
 def anchor(scene: Scene, ids: Sequence[int], direction: str | None, moved: SceneObject | None) -> SceneObject:
     """The object of a landmark's ids a destination is measured from: the only one; a stack's widest;
-    a line's or group's member farthest toward `direction`, else the member nearest the moved object."""
+    a line's or group's member farthest toward `direction` (the middle of three or more level that way), else the member nearest the moved object."""
     objs = [scene.by_id(i) for i in ids]
     if len(objs) == 1 or all(space.distance(o, objs[0]) < space.ON_XY_MAX for o in objs):
         return max(objs, key=lambda o: (o.radius, -o.position[2]))
     if direction is not None:
-        return max(objs, key=lambda o: space.axis_value(o, direction, scene.user))
+        lead = max(space.axis_value(o, direction, scene.user) for o in objs)
+        front = [o for o in objs if lead - space.axis_value(o, direction, scene.user) <= space.EXTREME_TIE]
+        if len(front) > 2:  # "in front of the row": a row's side is its middle, not whichever end comes first
+            mid = space.midpoint([o.position[:2] for o in front])
+            return min(front, key=lambda o: math.dist(o.position[:2], mid))
+        return max(front, key=lambda o: space.axis_value(o, direction, scene.user))
     if moved is not None:
         return min(objs, key=lambda o: space.distance(o, moved))
     return objs[0]

@@ -67,6 +67,7 @@ from grounders.lexicon import (
     number_of,
     symbol_vocabulary,
 )
+from grounders.move_forms import command as move_command
 from grounders.move_words import tidy as tidy_move
 from grounders.normalize import normalize
 from grounders.viewpoint import member_superlative, partitive, stance
@@ -119,13 +120,14 @@ class AdcgGrounder:
         plain, believed = framing.hedged(text)  # "- the blue one, if I'm right": checked against the answer below
         label_words = {w for o in scene.objects if o.label for w in o.label.lower().split()}
         said, short = abbreviations.line(shorthand.arrow(plain).lower(), label_words, self._known)  # "middle blk"
+        said, formed = move_command(said)  # "would you mind moving X ...", "let's have X on Y": before the structure rewrites
         framed = partitive(framing.reframe(partitive(structure_words.said_of(stance(pair_words.restate(said))[0]))))
         within = self._scoped(framed, scene, start)
         if within is not None:
             return replace(within, text=text[:400], seconds=time.perf_counter() - start)
         said = structure_first(structure_words.statement(framed))
         said, tidied = tidy_move(said)  # a move's remarks ("by behind I mean ...") before fillers are dropped
-        tidied = short + list(tidied)
+        tidied = short + list(formed) + list(tidied)
         norm = normalize(said, self._known, [o.label for o in scene.objects if o.label])
         norm = replace(norm, notes=tuple(tidied) + norm.notes)
         if not norm.unsure:

@@ -33,13 +33,19 @@ _DIRECTIONS = {**lx.DISTANCE_DIRECTIONS, "on the left": "left", "on the right": 
                "close to me": "front", "near me": "front", "nearer to me": "front"}
 _DIRS = "|".join(sorted((re.escape(d).replace(r"\ ", r"\s+") for d in _DIRECTIONS), key=len, reverse=True))
 _HEDGE = r"(?:(?:about|around|roughly|approximately|maybe|exactly|just|only)\s+)?"
+# "2 block widths right of where it is now", "of its current spot": from the moved object itself
+_HERE = r"(?:where\s+(?:it|they)(?:'s|\s+is|\s+are|\s+stands|\s+sits)(?:\s+now)?|(?:its|it's)\s+(?:current|present)\s+(?:spot|place|position))"
 _SO_IT = r"(?:so\s+(?:that\s+)?(?:it|they)(?:'s|\s+sits|\s+is|\s+lies|\s+ends\s+up|\s+stands|\s+goes)\s+)?"
 # "two spaces", "5 cm", "5cm", "a block's width", "a couple of blocks"
 _AMOUNT = rf"(?:(?P<n>\d+(?:\.\d+)?)\s*|(?P<w>{_COUNTS})\s+)(?P<unit>{_UNITS})"
-_LANDMARK = r"(?P<landmark>(?:the|a|an|that|this|it|my|your|box|block|number|label_\w+)\b.*)"
+_NOUN = "|".join(sorted({*lx.KIND_WORDS, *lx.GENERIC_NOUNS, *lx.CONTAINER_WORDS}, key=len, reverse=True))
+_COLOUR = "|".join(sorted(lx.COLOR_WORDS, key=len, reverse=True))
+# A landmark with its article, or said bare as people type it ("right of red block", "left of blue")
+_LANDMARK = (rf"(?P<landmark>(?:the|a|an|that|this|it|my|your|box|block|number|label_\w+)\b.*|"
+             rf"(?:(?:\w+\s+){{0,2}}(?:{_NOUN})|(?:{_COLOUR}))(?:\s+(?:one|{_NOUN}))?)")
 _PATTERN = re.compile(
     rf"^(?P<head>.+?)\s+{_SO_IT}{_HEDGE}{_AMOUNT}\s+"
-    rf"(?:(?:further|farther|far|more|over)\s+)?(?P<dir>{_DIRS})(?:\s+(?:of|from)?\s*{_LANDMARK})?$")
+    rf"(?:(?:further|farther|far|more|over)\s+){{0,2}}(?P<dir>{_DIRS})(?:\s+(?:of|from)?\s*(?:{_HERE}|{_LANDMARK}))?$")
 # "a block's width from the bowl", "5 cm away from the mug": a distance with no side named.
 _FROM = re.compile(rf"^(?P<head>.+?)\s+{_SO_IT}{_HEDGE}{_AMOUNT}\s+"
                    rf"(?:away\s+)?from\s+{_LANDMARK}$")

@@ -94,7 +94,7 @@ class Relative:
     phrase: str  # the destination as said, for notes
 
 
-_LEAD = re.compile(r"^(?:and\s+then|and|then|also|next|after\s+that|so)\s+|^(?:can|could|would|will|shall|should)\s+(?=(?:the|a|an|that|this)\s.*\sgo\b)")
+_LEAD = re.compile(r"^(?:and\s+then|and|then|also|next(?!\s+to\b)|after\s+that|so)\s+|^(?:can|could|would|will|shall|should)\s+(?=(?:the|a|an|that|this)\s.*\sgo\b)")
 
 
 def _tidy(text: str) -> str:

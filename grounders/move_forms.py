@@ -1,0 +1,101 @@
+"""A move said in a form other than "verb X place", rewritten as that plain command.
+
+People wrap a move in a request ("would you mind moving X behind Y", "how about sliding X left",
+"I need X moved behind Y", "I'd like X put on the tower", "let's have X on top of Y", "X, I want it
+next to the mug", "can we get X over by the bowl"), say the place first ("at the end of the row,
+put X", "two spaces left of the mug, set X"), or soften the place with a degree word ("a little to
+the right of Y", "slightly behind Y", "a bit further left"). `command(text)` returns the plain
+command ("move X behind Y", "put X on top of Y", "put X right of Y", "move X 3 cm left") and a note
+per change; any other text comes back as it was. A bare request with no place ("I'd like the red
+block") stays a request: only a participle ("moved", "put"), "to go/be", "it" standing for the
+topic, or "let's have" with a place after it makes one a move. Input is lower-cased text, with or
+without commas; grounders/move_words.py calls it before its own reading, so both grounders and the
+dialog read the same command.
+"""
+
+from __future__ import annotations
+
+import re
+
+from grounders.lexicon import ACTION_WORDS
+
+# Gerunds of the place verbs people use in "would you mind moving ..."
+_GERUNDS = {"moving": "move", "putting": "put", "placing": "place", "setting": "set", "sliding": "slide",
+            "shifting": "shift", "dropping": "drop", "sticking": "stick", "popping": "pop", "parking": "park",
+            "plonking": "plonk", "nudging": "nudge", "pushing": "push", "scooting": "scoot", "shoving": "shove",
+            "stacking": "stack", "laying": "lay", "tucking": "tuck", "positioning": "position"}
+_GERUND = "|".join(_GERUNDS)
+# Where a place begins: a relation, a distance, an end, a table region.
+_PLACE = (r"(?:(?:right|just|directly|somewhere|up|down|over|back)\s+)?(?:on\s+top\s+of|onto|on|in\s+front\s+of|inside|into|in|"
+          r"behind|beside|next\s+to|between|by|near|close\s+to|against|at|to\s+the|(?:to\s+)?(?:the\s+)?(?:left|right)\s+of|"
+          r"diagonally|touching|\d+(?:\.\d+)?\s*\w+|(?:one|two|three|four|five|a|an|half\s+a|a\s+couple\s+of)\s+"
+          r"(?:spaces?|blocks?|block\s+widths?|block's\s+width|cm|centimet(?:re|er)s?|inch(?:es)?|steps?|spots?)|"
+          r"(?:further|farther|over)\s+\w+|where)\b")
+_OPEN = r"^(?:(?:hey|ok|okay|so|well|alright|right|now|please|robot)[\s,]+)*"
+_ASK = (r"(?:(?:could|would|can|will)\s+you\s+(?:please\s+)?(?:mind\s+)?|would\s+you\s+be\s+so\s+kind\s+as\s+to\s+|"
+        r"(?:do\s+you\s+)?mind\s+|how\s+about\s+|what\s+about\s+|try\s+|start\s+by\s+|i'd\s+like\s+you\s+to\s+try\s+)")
+_WRAPPED_GERUND = re.compile(_OPEN + _ASK + rf"(?P<verb>{_GERUND})\s+(?P<rest>.+)$")
+_WANT = (r"(?:i(?:'d|\s+would)\s+(?:like|love|prefer)|i\s+(?:want|need|wanna\s+have)|we\s+need|"
+         r"(?:can|could|may)\s+(?:i|we)\s+(?:have|get)|let's\s+(?:have|get)|lets\s+(?:have|get)|let\s+us\s+(?:have|get)|"
+         r"(?:can|could)\s+you\s+(?:get|have))")
+_PARTICIPLE = (r"(?:moved|put|placed|set|shifted|slid|dropped|stuck|popped|parked|nudged|pushed|sitting|standing|"
+               r"to\s+(?:go|be|sit|stand|end\s+up)(?:\s+(?:moved|put|placed|set))?|going)")
+# "i need the orange block moved behind the red one"; "let's have the red block on the tower"
+_WANTED = re.compile(_OPEN + _WANT + rf"\s+(?P<obj>(?:the|that|this|a|an)\s+.+?)\s+(?P<part>{_PARTICIPLE}\s+)?(?P<place>{_PLACE}.*)$")
+# "the orange block, i want it behind the red one"; "that one, i'd like it moved onto the tower"
+_TOPIC = re.compile(rf"^(?:(?:ok|okay|so|now|right|well)[\s,]+)*(?P<obj>(?:the|that|this)\s+.+?)\s*,?\s+(?:{_WANT}|i\s+want|"
+                    rf"(?:could|can|would)\s+you\s+(?:put|move|set|place|get|have))\s+(?:it|that\s+one|this\s+one)\s+"
+                    rf"(?:{_PARTICIPLE}\s+)?(?P<place>{_PLACE}.*)$")
+_VERBS = "|".join(sorted((w for w, a in ACTION_WORDS.items() if a == "place" and w.isalpha()), key=len, reverse=True))
+# "at the far end of the row, put the orange block"; "two spaces left of the mug, set the red one down"
+_FRONTED = re.compile(rf"^(?P<place>{_PLACE}.+?)\s*,\s*(?:(?:please|pls|can\s+you|could\s+you)\s+)?(?P<verb>{_VERBS})\s+"
+                      r"(?P<obj>(?:the|that|this|a|an)\s+.+?)(?:\s+(?:down|there|please|pls))*$")
+# Degree words that soften a place: "a little to the right of", "slightly behind", "a bit further left"
+_DEGREE = r"(?:just\s+)?(?:a\s+(?:little|tiny|wee|small)(?:\s+bit)?(?:\s+way)?|a\s+(?:bit|tad|touch|smidge|hair)|slightly|somewhat|a\s+little\s+more)"
+_SOFT_PLACE = re.compile(rf"\s+{_DEGREE}\s+(?:(?:further|farther|more)\s+)?(?=(?:to\s+the\s+|over\s+to\s+the\s+)?(?:left|right)\s+of\b|"
+                         r"in\s+front\s+of\b|behind\b|closer\s+to\s+(?!me\b)|nearer\s+(?:to\s+)?(?!me\b))")
+# With no landmark after it, the degree says a small distance from where the object stands.
+_SOFT_STEP = re.compile(rf"\s+{_DEGREE}\s+(?:(?:further|farther|more|over)\s+)*(?P<dir>(?:over\s+)?(?:to\s+(?:the|my)\s+)?(?:left|right)|"
+                        r"(?:towards?|closer\s+to|nearer(?:\s+to)?)\s+me|(?:away\s+from\s+me)|back|forwards?|"
+                        r"(?:further|farther)\s+(?:back|away))$")
+# Without a participle a want is a move only after "let's", or with a place only a move reaches ("onto", "into"):
+# "I'd like the block on the tower" may ask for the one that is there.
+_LETS = re.compile(_OPEN + r"(?:let'?s|let\s+us)\s")
+_MOTION = re.compile(r"(?:right\s+|just\s+)?(?:onto|into|over\s+to|across\s+to)\s")
+SMALL_STEP = "3 cm"  # "a little to the left": about a finger's width or two, less than a block
+
+
+def command(text: str) -> tuple[str, tuple[str, ...]]:
+    """(the plain command, notes) for a wrapped, place-first or softened move; `text` unchanged otherwise."""
+    notes: list[str] = []
+    said = text
+    m = _WRAPPED_GERUND.match(text)
+    if m:
+        text = f"{_GERUNDS[m['verb']]} {m['rest']}"
+    else:
+        m = _WANTED.match(text) or _TOPIC.match(text)
+        if m and (m.re is _TOPIC or m["part"] or _LETS.match(text) or _MOTION.match(m["place"])):
+            text = f"put {m['obj'].strip(' ,')} {m['place']}"
+    if text != said:
+        notes.append("read the request as the move it asks for")
+    m = _FRONTED.match(text)
+    if m and not ACTION_WORDS.get(text.split()[0]) == "place":
+        text = f"{m['verb']} {m['obj']} {m['place']}"
+        notes.append("read the place said first")
+    soft = _SOFT_PLACE.sub(" ", text)
+    if soft != text:
+        text = " ".join(soft.split())
+        notes.append("'a little' beside a landmark is the careful spot beside it")
+    soft = _SOFT_STEP.sub(lambda s: f" {SMALL_STEP} {_plain_dir(s['dir'])}", text)
+    if soft != text:
+        text = " ".join(soft.split())
+        notes.append(f"'a little' is a small distance ({SMALL_STEP})")
+    return text, tuple(notes)
+
+
+def _plain_dir(words: str) -> str:
+    words = re.sub(r"^over\s+", "", words)
+    return re.sub(r"^to\s+my\s+", "to the ", words)
+
+
+__all__ = ["command", "SMALL_STEP"]
