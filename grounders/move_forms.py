@@ -4,7 +4,8 @@ People wrap a move in a request ("would you mind moving X behind Y", "how about 
 "I need X moved behind Y", "I'd like X put on the tower", "let's have X on top of Y", "X, I want it
 next to the mug", "can we get X over by the bowl"), say the place first ("at the end of the row,
 put X", "two spaces left of the mug, set X"), or soften the place with a degree word ("a little to
-the right of Y", "slightly behind Y", "a bit further left"). `command(text)` returns the plain
+the right of Y", "slightly behind Y", "a bit further left"), or name the line it lengthens ("extend the
+row with X": X at its end). `command(text)` returns the plain
 command ("move X behind Y", "put X on top of Y", "put X right of Y", "move X 3 cm left") and a note
 per change; any other text comes back as it was. A bare request with no place ("I'd like the red
 block") stays a request: only a participle ("moved", "put"), "to go/be", "it" standing for the
@@ -65,6 +66,12 @@ _MOTION = re.compile(r"(?:right\s+|just\s+)?(?:onto|into|over\s+to|across\s+to)\
 SMALL_STEP = "3 cm"  # "a little to the left": about a finger's width or two, less than a block
 
 
+# "extend the row with X", "continue the blue line with X on the right", "lengthen the column by X": its end
+_EXTEND = re.compile(r"^(?:extend|continue|lengthen|grow|finish)\s+(?P<line>(?:the|that|this)\s+(?:\w+\s+){0,2}?(?:row|line|column))\s+"
+                     r"(?:with|by\s+adding|using|by)\s+(?P<obj>(?:the|that|this|a|an)\s+.+?)(?:\s+(?:on|at|to)\s+the\s+"
+                     r"(?P<side>left|right|near|far|front|back)(?:\s+(?:end|side))?)?$")
+
+
 def command(text: str) -> tuple[str, tuple[str, ...]]:
     """(the plain command, notes) for a wrapped, place-first or softened move; `text` unchanged otherwise."""
     notes: list[str] = []
@@ -76,6 +83,10 @@ def command(text: str) -> tuple[str, tuple[str, ...]]:
         m = _WANTED.match(text) or _TOPIC.match(text)
         if m and (m.re is _TOPIC or m["part"] or _LETS.match(text) or _MOTION.match(m["place"])):
             text = f"put {m['obj'].strip(' ,')} {m['place']}"
+    m = _EXTEND.match(text)
+    if m:
+        end = f"the {m['side']} end" if m["side"] else "the end"
+        text = f"put {m['obj']} at {end} of {m['line']}"
     if text != said:
         notes.append("read the request as the move it asks for")
     m = _FRONTED.match(text)

@@ -130,7 +130,33 @@ def split_end(text: str) -> AtEnd | None:
     if _LATER_PLACE.search(m["line"]):  # "at the left end of the row on top of the 10": the end is the object's
         return None
     which = m["which"].split()[0].split("-")[0] if m["which"] else None
-    return AtEnd(m["head"], lx.LINE_END_WORDS.get(which) if which else None, m["line"])
+    line = m["line"]
+    said = _END_AFTER.match(line) if which is None else None
+    if said is not None and _along(said["line"], said["way"]):  # "the end of the column nearest me": its near end
+        return AtEnd(m["head"], _end_way(said["way"]), said["line"])
+    return AtEnd(m["head"], lx.LINE_END_WORDS.get(which) if which else None, line)
+
+
+# "the end of the column nearest me", "the end of the row on the left": the end, named after the line
+_END_AFTER = re.compile(r"^(?P<line>.+?)\s+(?:that(?:'s|\s+is)\s+)?(?P<way>(?:nearest|closest|nearer|closer)(?:\s+to)?\s+me|near\s+me|"
+                        r"(?:farthest|furthest|farther|further)\s+(?:away\s+)?from\s+me|away\s+from\s+me|"
+                        r"(?:on|at|to)\s+(?:the|my)\s+(?:left|right)(?:\s+(?:hand\s+)?side)?)$")
+
+
+def _end_way(way: str) -> str:
+    side = re.search(r"\b(left|right)\b", way)
+    if side:
+        return side[1]
+    return "back" if re.match(r"(?:farthest|furthest|farther|further|away)\b", way) else "front"
+
+
+def _along(line: str, way: str) -> bool:
+    """Whether `way` runs along the line, so that it names an end, not which line: near and far along a
+    column, left and right along a row ("the row on the left" among rows is which row)."""
+    noun = next((w for w in reversed(line.split()) if lx.CONTAINER_WORDS.get(w) in ("row", "column")), None)
+    kind = lx.CONTAINER_WORDS.get(noun) if noun else None
+    sideways = bool(re.search(r"\b(?:left|right)\b", way))
+    return (kind == "row" and sideways) or (kind == "column" and not sideways)
 
 
 _SIDE = r"(?:to\s+the\s+|on\s+the\s+)?(?P<{}>left|right)"

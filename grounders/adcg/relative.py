@@ -354,7 +354,11 @@ def _wanted(text: str, g: Grounding) -> bool:
     """Whether the grounding leaves the move's place to this reading: no place found, no move seen, a
     phrase the grammar misreads, a table region read after an object's relation, or an ambiguity it may settle."""
     region = (g.relation or "").startswith("at the")  # "in front of the can on the right": 'on the right' is the can's
-    return g.action != "place" or g.destination is None or g.ambiguous or misread(text) or region
+    lost_between = g.relation != "between" and _BETWEEN_SAID.search(text) is not None  # a fallback parse kept one of the pair
+    return g.action != "place" or g.destination is None or g.ambiguous or misread(text) or region or lost_between
+
+
+_BETWEEN_SAID = re.compile(r"\bbetween\s+\S.*\sand\s+\S")
 
 
 def resolve(text: str, g: Grounding, scene: Scene, ground: GroundWords) -> Grounding:
