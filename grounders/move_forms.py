@@ -39,8 +39,9 @@ _WRAPPED_GERUND = re.compile(_OPEN + _ASK + rf"(?P<verb>{_GERUND})\s+(?P<rest>.+
 _WANT = (r"(?:i(?:'d|\s+would)\s+(?:like|love|prefer)|i\s+(?:want|need|wanna\s+have)|we\s+need|"
          r"(?:can|could|may)\s+(?:i|we)\s+(?:have|get)|let's\s+(?:have|get)|lets\s+(?:have|get)|let\s+us\s+(?:have|get)|"
          r"(?:can|could)\s+you\s+(?:get|have))")
-_PARTICIPLE = (r"(?:moved|put|placed|set|shifted|slid|dropped|stuck|popped|parked|nudged|pushed|sitting|standing|"
-               r"to\s+(?:go|be|sit|stand|end\s+up)(?:\s+(?:moved|put|placed|set))?|going)")
+# ("sitting", "going" would describe: "I need the block sitting by the mug" asks for that block)
+_PARTICIPLE = (r"(?:moved|put|placed|set|shifted|slid|dropped|stuck|popped|parked|nudged|pushed|"
+               r"to\s+(?:go|be|sit|stand|end\s+up)(?:\s+(?:moved|put|placed|set))?)")
 # "i need the orange block moved behind the red one"; "let's have the red block on the tower"
 _WANTED = re.compile(_OPEN + _WANT + rf"\s+(?P<obj>(?:the|that|this|a|an)\s+.+?)\s+(?P<part>{_PARTICIPLE}\s+)?(?P<place>{_PLACE}.*)$")
 # "the orange block, i want it behind the red one"; "that one, i'd like it moved onto the tower"
@@ -49,20 +50,22 @@ _TOPIC = re.compile(rf"^(?:(?:ok|okay|so|now|right|well)[\s,]+)*(?P<obj>(?:the|t
                     rf"(?:{_PARTICIPLE}\s+)?(?P<place>{_PLACE}.*)$")
 _VERBS = "|".join(sorted((w for w, a in ACTION_WORDS.items() if a == "place" and w.isalpha()), key=len, reverse=True))
 # "at the far end of the row, put the orange block"; "two spaces left of the mug, set the red one down"
-_FRONTED = re.compile(rf"^(?P<place>{_PLACE}.+?)\s*,\s*(?:(?:please|pls|can\s+you|could\s+you)\s+)?(?P<verb>{_VERBS})\s+"
+_FRONTED = re.compile(rf"^(?!(?:on\s+second|by\s+the\s+way|in\s+that\s+case|at\s+(?:last|once|least)|in\s+fact|on\s+reflection|"
+                      rf"to\s+the\s+(?:best|robot)|in\s+(?:the\s+)?(?:meantime|end))\b)(?P<place>{_PLACE}.+?)\s*,\s*(?:(?:please|pls|can\s+you|could\s+you)\s+)?(?P<verb>{_VERBS})\s+"
                       r"(?P<obj>(?:the|that|this|a|an)\s+.+?)(?:\s+(?:down|there|please|pls))*$")
 # Degree words that soften a place: "a little to the right of", "slightly behind", "a bit further left"
 _DEGREE = r"(?:just\s+)?(?:a\s+(?:little|tiny|wee|small)(?:\s+bit)?(?:\s+way)?|a\s+(?:bit|tad|touch|smidge|hair)|slightly|somewhat|a\s+little\s+more)"
 _SOFT_PLACE = re.compile(rf"\s+{_DEGREE}\s+(?:(?:further|farther|more)\s+)?(?=(?:to\s+the\s+|over\s+to\s+the\s+)?(?:left|right)\s+of\b|"
                          r"in\s+front\s+of\b|behind\b|closer\s+to\s+(?!me\b)|nearer\s+(?:to\s+)?(?!me\b))")
 # With no landmark after it, the degree says a small distance from where the object stands.
-_SOFT_STEP = re.compile(rf"\s+{_DEGREE}\s+(?:(?:further|farther|more|over)\s+)*(?P<dir>(?:over\s+)?(?:to\s+(?:the|my)\s+)?(?:left|right)|"
+_SOFT_STEP = re.compile(rf"(?:\s+and|\s*,)?\s+{_DEGREE}\s+(?:(?:further|farther|more|over)\s+)*(?P<dir>(?:over\s+)?(?:to\s+(?:the|my)\s+)?(?:left|right)|"
                         r"(?:towards?|closer\s+to|nearer(?:\s+to)?)\s+me|(?:away\s+from\s+me)|back|forwards?|"
                         r"(?:further|farther)\s+(?:back|away))$")
 # Without a participle a want is a move only after "let's", or with a place only a move reaches ("onto", "into"):
 # "I'd like the block on the tower" may ask for the one that is there.
 _LETS = re.compile(_OPEN + r"(?:let'?s|let\s+us)\s")
 _MOTION = re.compile(r"(?:right\s+|just\s+)?(?:onto|into|over\s+to|across\s+to)\s")
+_LANDMARKED = re.compile(r"\b(?:in\s+front\s+of|behind|(?:left|right)\s+of|next\s+to|beside|by|between|near)\s+(?:the|that|this)\s+\w")
 SMALL_STEP = "3 cm"  # "a little to the left": about a finger's width or two, less than a block
 
 
@@ -70,6 +73,13 @@ SMALL_STEP = "3 cm"  # "a little to the left": about a finger's width or two, le
 _EXTEND = re.compile(r"^(?:extend|continue|lengthen|grow|finish)\s+(?P<line>(?:the|that|this)\s+(?:\w+\s+){0,2}?(?:row|line|column))\s+"
                      r"(?:with|by\s+adding|using|by)\s+(?P<obj>(?:the|that|this|a|an)\s+.+?)(?:\s+(?:on|at|to)\s+the\s+"
                      r"(?P<side>left|right|near|far|front|back)(?:\s+(?:end|side))?)?$")
+
+
+# "the red block goes behind the mug", "X should go on top of the tower", "X needs to go two spaces left"
+_GOES = re.compile(rf"^(?:(?:ok|okay|so|now|right|well)[\s,]+)*(?P<obj>(?:the|that|this)\s+.+?)\s+(?:goes|should\s+go|needs\s+to\s+go|"
+                   rf"has\s+to\s+go|must\s+go|is\s+to\s+go|will\s+go|belongs|wants\s+to\s+go|ought\s+to\s+go)\s+(?P<place>{_PLACE}.*)$")
+# "one closer to me", "two further left": a count of spaces said without the unit
+_BARE_COUNT = re.compile(r"\b(?P<n>one|two|three)\s+(?=(?:further|farther|closer|nearer|more)\s)")
 
 
 def command(text: str) -> tuple[str, tuple[str, ...]]:
@@ -83,6 +93,9 @@ def command(text: str) -> tuple[str, tuple[str, ...]]:
         m = _WANTED.match(text) or _TOPIC.match(text)
         if m and (m.re is _TOPIC or m["part"] or _LETS.match(text) or _MOTION.match(m["place"])):
             text = f"put {m['obj'].strip(' ,')} {m['place']}"
+    m = _GOES.match(text)
+    if m:
+        text = f"put {m['obj']} {m['place']}"
     m = _EXTEND.match(text)
     if m:
         end = f"the {m['side']} end" if m["side"] else "the end"
@@ -93,11 +106,14 @@ def command(text: str) -> tuple[str, tuple[str, ...]]:
     if m and not ACTION_WORDS.get(text.split()[0]) == "place":
         text = f"{m['verb']} {m['obj']} {m['place']}"
         notes.append("read the place said first")
+    if ACTION_WORDS.get(text.split()[0] if text.split() else "") == "place":
+        text = _BARE_COUNT.sub(lambda c: f"{c['n']} space ", text)
     soft = _SOFT_PLACE.sub(" ", text)
     if soft != text:
         text = " ".join(soft.split())
         notes.append("'a little' beside a landmark is the careful spot beside it")
-    soft = _SOFT_STEP.sub(lambda s: f" {SMALL_STEP} {_plain_dir(s['dir'])}", text)
+    beside = _LANDMARKED.search(text)  # "behind the red block and a little to the left": the spot behind it, near enough
+    soft = _SOFT_STEP.sub("" if beside else lambda s: f" {SMALL_STEP} {_plain_dir(s['dir'])}", text)
     if soft != text:
         text = " ".join(soft.split())
         notes.append(f"'a little' is a small distance ({SMALL_STEP})")

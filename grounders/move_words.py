@@ -142,7 +142,7 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
                 r"(?:\s+than\s+that)?$|\s+(?:and\s+|but\s+)?(?:not|no)\s+(?:more|further|farther)(?:\s+than\s+that)?$"),
      "", "the distance says where"),
     # "next to X on its left" names the side ("on mug left side": the landmark's noun for 'its')
-    (re.compile(r"\b(?:right\s+)?(?:next\s+to|beside|by|(?:up\s+)?against|touching)\s+(?P<lm>.+?)\s+on\s+(?:its|my|the|his|her|\w+(?='?s?\s+\w+\s+side))'?s?\s+(?P<side>left|right|far|"
+    (re.compile(r"\b(?:right\s+)?(?:next\s+to|beside|by|(?:up\s+)?against|touching)\s+(?P<lm>.+?)\s+(?:to\s+its|on\s+(?:its|my|the|his|her|\w+(?='?s?\s+\w+\s+side)))'?s?\s+(?P<side>left|right|far|"
                 r"near|back|front)(?:\s+(?:hand\s+)?side)?(?:\s+of\s+it)?(?=\s|$)"), "SIDE", "the named side"),
     # "in front of the mug, a block's width away from it": the distance on that side
     (re.compile(r"\b(?P<rel>in\s+front\s+of|behind|(?:to\s+the\s+)?(?:left|right)\s+of)\s+(?P<lm>.+?)\s+(?:about\s+|roughly\s+)?"
