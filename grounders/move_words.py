@@ -45,6 +45,9 @@ def _if_placed(m: re.Match) -> str:
 # Each (pattern, replacement, note): applied in order, each once over the whole text; a callable
 # replacement is re.sub's.
 _RULES: list[tuple[re.Pattern, object, str]] = [
+    # the gap the move leaves, said as its outcome ("so there's a little gap")
+    (re.compile(r"\s+so\s+(?:that\s+)?there(?:'s|\s+is)\s+(?:a\s+)?(?:small\s+|little\s+|tiny\s+|bit\s+of\s+a\s+)?(?:gap|space)"
+                r"(?:\s+\w+){0,3}$"), "", "a small gap"),
     # closeness said again after the place: a careful person sets it down touching or about a centimetre off
     (re.compile(r"\s+(?:a\s+)?(?:hair|whisker|tiny\s+bit|little\s+bit|bit|touch)\s+(?:apart|away|off)(?:\s+not\s+touching)?$|"
                 r"\s+(?:but\s+)?not\s+(?:quite\s+)?touching(?:\s+(?:it|them))?$"), _if_placed, "a small gap"),
@@ -120,6 +123,8 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     # "up against the left side of X" is left of it, touching; "between the mug and me" is in front of it
     (re.compile(r"\b(?:right\s+|just\s+)?(?:up\s+)?against\s+(?:the\s+)?(?P<side>left|right|front|near|back|far)(?:\s+(?:hand\s+)?side)?"
                 r"\s+of\b"), lambda m: _SIDE_RELATION[m["side"]], "touching"),
+    (re.compile(r"\b(?:right\s+|just\s+)?(?:up\s+)?against\s+(?P<lm>(?:the|that|this)\s+(?:\w+\s+){0,3}?\w+)'s\s+(?P<side>left|right|front|"
+                r"near|back|far)(?:\s+(?:hand\s+)?side)?(?=\s|$)"), lambda m: f"{_SIDE_RELATION[m['side']]} {m['lm']}", "touching"),
     (re.compile(r"(\bin\s+front\s+of\s+.+?)\s+between\s+(?:it|them|that\s+one|the\s+(?:\w+\s+){0,2}?\w+)\s+and\s+(?:me|myself)$"),
      r"\1", "'in front' is toward you"),
     (re.compile(r"\bbetween\s+(?P<lm>(?:the|that|this)\s+(?:\w+\s+){0,2}?\w+)\s+and\s+(?:me|myself)$|"
@@ -136,8 +141,6 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
      "", "what the move makes"),
     (re.compile(r"(\b(?:on|onto|on\s+top\s+of)\s+.*\b(?:tower|stack|pile|one)\b.*?)\s+(?:and\s+)?make\s+(?:it|that)\s+"
                 r"(?:two|three|four|five|six|seven|\d)$"), r"\1", "what the move makes"),
-    (re.compile(r"\s+so\s+(?:that\s+)?there(?:'s|\s+is)\s+(?:a\s+)?(?:small\s+|little\s+|tiny\s+|bit\s+of\s+a\s+)?(?:gap|space)"
-                r"(?:\s+\w+){0,3}$"), "", "a small gap"),
     (re.compile(r"\s+(?:that's|that\s+is|i\s+mean|meaning)\s+(?:\S+\s+){1,4}?(?:and\s+)?(?:not|no)\s+(?:more|further|farther|less)"
                 r"(?:\s+than\s+that)?$|\s+(?:and\s+|but\s+)?(?:not|no)\s+(?:more|further|farther)(?:\s+than\s+that)?$"),
      "", "the distance says where"),

@@ -138,7 +138,7 @@ def split_end(text: str) -> AtEnd | None:
 
 
 # "the end of the column nearest me", "the end of the row on the left": the end, named after the line
-_END_AFTER = re.compile(r"^(?P<line>.+?)\s+(?:that(?:'s|\s+is)\s+)?(?P<way>(?:nearest|closest|nearer|closer)(?:\s+to)?\s+me|near\s+me|"
+_END_AFTER = re.compile(r"^(?P<line>.+?)\s+(?:that(?:'s|\s+is)\s+)?(?P<way>(?:nearest|closest|nearer|closer|close)(?:\s+to)?\s+me|near\s+me|"
                         r"(?:farthest|furthest|farther|further)\s+(?:away\s+)?from\s+me|away\s+from\s+me|"
                         r"(?:on|at|to)\s+(?:the|my)\s+(?:left|right)(?:\s+(?:hand\s+)?side)?)$")
 
