@@ -132,6 +132,9 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
      lambda m: f"in front of {m['lm'] or m['lm2']}", "'between it and me' is in front of it"),
     (re.compile(r"\bbetween\s+(?P<lm>(?:the|that|this)\s+(?:\w+\s+){0,2}?\w+)\s+and\s+(?:you|the\s+robot|your\s+base)$"),
      lambda m: f"behind {m['lm']}", "'between it and you' is behind it"),
+    # "in with the red ones", "among the others", "alongside the group": beside them
+    (re.compile(r"\b(?:in\s+with|in\s+among|among(?:st)?|amid(?:st)?|together\s+with|along\s+with)\s+(?=(?:the|those|these|that)\s)"),
+     "next to ", "beside them"),
     # "to a spot two blocks left of X", "in the place right behind X": the place is what follows
     (re.compile(r"\b(?:to|into|in|at|onto)\s+(?:a|the|some)\s+(?:spot|place|position|point)\s+(?:that(?:'s|\s+is)\s+|which\s+is\s+)?"
                 r"(?=(?:\S+\s+(?:spaces?|blocks?|cm|centimet(?:re|er)s?|inch(?:es)?|block\s+widths?)\b)|(?:just\s+|right\s+)?"
