@@ -120,6 +120,14 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     # "until it touches X": beside X, on the side it comes from
     (re.compile(r"\buntil\s+(?:it|they)(?:'s|\s+is|\s+are)?\s+(?:touch(?:es|ing)?|against|(?:right\s+)?next\s+to)\s+"), "next to ",
      "touching"),
+    # the careful writer's words for the plain places: "adjacent to", "flush against", "to the immediate left of",
+    # "at the midpoint between"
+    (re.compile(r"\b(?:directly\s+|immediately\s+)?(?:adjacent\s+to|adjoining|abutting|alongside\s+of)\b"), "next to", ""),
+    (re.compile(r"\bflush\s+(?:up\s+)?(?:against|with|to)\b"), "against", "touching"),
+    (re.compile(r"\bto\s+the\s+(?:immediate|direct)\s+(left|right)\s+of\b"), r"\1 of", ""),
+    (re.compile(r"\b(?:directly\s+|immediately\s+)(?=in\s+front\s+of\b|behind\b)"), "", ""),
+    (re.compile(r"\b(?:at|to|in|on)\s+(?:the\s+)?(?:exact\s+)?(?:midpoint|mid-point|middle\s+point|halfway\s+point|half-way\s+point|"
+                r"centre\s+point|center\s+point|point\s+halfway|position\s+halfway|spot\s+halfway)\s+(?:between|of)\b"), "between", ""),
     # "up against the left side of X" is left of it, touching; "between the mug and me" is in front of it
     (re.compile(r"\b(?:right\s+|just\s+)?(?:up\s+)?against\s+(?:the\s+)?(?P<side>left|right|front|near|back|far)(?:\s+(?:hand\s+)?side)?"
                 r"\s+of\b"), lambda m: _SIDE_RELATION[m["side"]], "touching"),

@@ -315,3 +315,40 @@ def test_what_the_move_makes(grounder, text):
 ])
 def test_remarks_after_a_distance(grounder, text, spot):
     check_all_users(grounder, open_table, text, 9, spot)
+
+
+# --- a careful writer's words for the plain places ------------------------------------------------------
+@pytest.mark.parametrize("text, spot", [
+    ("put the orange block adjacent to the red block on its right side", (-0.06, 0.0)),
+    ("place the orange block directly adjacent to the blue block, on its left", (-0.10, 0.0)),
+    ("put the orange block so it is flush against the right side of the red block", (-0.06, 0.0)),
+    ("set the orange block flush with the red block's left side", (0.06, 0.0)),
+    ("place the orange block to the immediate left of the red block", (0.06, 0.0)),
+    ("position the orange block to the immediate right of the red block", (-0.06, 0.0)),
+    ("put the orange block at the midpoint between the red block and the blue block", (-0.08, 0.0)),
+    ("move the orange block to the exact midpoint of the red block and the blue block", (-0.08, 0.0)),
+    ("place the orange block at the halfway point between the red and blue blocks", (-0.08, 0.0)),
+    ("position the orange block immediately behind the blue block", (-0.16, -0.06)),
+])
+def test_a_careful_writers_words(grounder, text, spot):
+    check_all_users(grounder, open_table, text, 9, spot, tol=0.015)
+
+
+@pytest.mark.parametrize("text", [
+    "put the white block in with the red ones",
+    "drop the white block among the red blocks",
+    "set the white block down amongst the red ones",
+    "put the white block in among the red blocks",
+    "the white block goes in with the red blocks",
+    "place the white block together with the red ones",
+    "i need the white block moved in with the red ones",
+    "pop the white block along with the red blocks",
+])
+def test_in_with_a_clump_is_beside_it(grounder, text):
+    for user in USERS:
+        scene = lined_table(user)
+        g = grounder.ground(text, scene)
+        assert g.referents == (13,) and not g.ambiguous, (user, text, g)
+        got = _spot(g, scene)
+        nearest = min(math.dist(got, (-0.12, 0.06)), math.dist(got, (-0.17, 0.08)), math.dist(got, (-0.13, 0.12)))
+        assert 0.045 <= nearest <= 0.075, (user, text, got)  # touching plus about a centimetre from a member
