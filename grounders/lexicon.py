@@ -243,7 +243,9 @@ ABBREVIATIONS = {"blks": "blocks",
                  "rt": "right", "rgt": "right", "frnt": "front", "bck": "back",
                  "nxt": "next", "btwn": "between", "betw": "between", "thru": "through",
                  "sm": "small", "sml": "small", "med": "medium", "lg": "large", "lrg": "large",
-                 "diag": "diagonal", "tippy": "very", "tippity": "very"}
+                 "diag": "diagonal", "tippy": "very", "tippity": "very",
+                 "mv": "move", "plc": "place", "bhd": "behind", "bhnd": "behind", "bw": "between", "twd": "toward",
+                 "twds": "towards", "spc": "space", "spcs": "spaces", "sp": "space"}
 # Common English words that are not typos of a lexicon word one edit away ("bit" is not "big",
 # "let" not "left"): the typo corrector leaves them alone.
 NOT_TYPOS = frozenset(

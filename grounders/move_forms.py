@@ -44,10 +44,24 @@ _PARTICIPLE = (r"(?:moved|put|placed|set|shifted|slid|dropped|stuck|popped|parke
                r"to\s+(?:go|be|sit|stand|end\s+up)(?:\s+(?:moved|put|placed|set))?)")
 # "i need the orange block moved behind the red one"; "let's have the red block on the tower"
 _WANTED = re.compile(_OPEN + _WANT + rf"\s+(?P<obj>(?:the|that|this|a|an)\s+.+?)\s+(?P<part>{_PARTICIPLE}\s+)?(?P<place>{_PLACE}.*)$")
+# A hesitant request before a place verb ("I was wondering if you could put ...", "would it be possible to
+# move ...", "i guess put ...") and the politeness after the place ("..., if that's ok", "that would be great")
+_HEDGE_OPEN = re.compile(r"^(?:(?:um+|uh+|er+m?|hmm+|so|well|ok|okay|oh|right|now)[\s,.]+)*(?:i\s+was\s+wondering\s+if\s+you\s+(?:could|can|might)|"
+                         r"i\s+wonder\s+if\s+you\s+(?:could|can|might)|would\s+it\s+be\s+possible\s+(?:for\s+you\s+)?to|"
+                         r"is\s+it\s+possible\s+(?:for\s+you\s+)?to|do\s+you\s+think\s+you\s+(?:could|can)|if\s+you\s+(?:could|can|would)|"
+                         r"i\s+guess|i\s+think|(?:maybe|perhaps)\s+you\s+(?:could|can)|you\s+(?:could|can|might)|"
+                         r"(?:could|can|would)\s+you\s+(?:maybe|perhaps|possibly|please)|(?:maybe|perhaps))[\s,.]+(?=(?:\w+[\s,.]+){0,2}?"
+                         rf"(?:{'|'.join(w for w, a in ACTION_WORDS.items() if a == 'place' and w.isalpha())}|{_GERUND})\b)")
+_HEDGE_CLOSE = re.compile(r"[\s,.]+(?:(?:if\s+(?:that's|that\s+is|it's|it\s+is)\s+(?:ok|okay|alright|all\s+right|fine|possible)|"
+                          r"if\s+you\s+(?:don't|do\s+not)\s+mind|if\s+you\s+can|if\s+possible|(?:that|it)\s+would\s+be\s+"
+                          r"(?:great|lovely|nice|good|perfect|brilliant|awesome)|thanks?(?:\s+you)?|please|maybe|perhaps|i\s+think|"
+                          r"i\s+guess|or\s+something)[\s,.?!]*)+$")
+
+
 # "the orange block, i want it behind the red one"; "that one, i'd like it moved onto the tower"
-_TOPIC = re.compile(rf"^(?:(?:ok|okay|so|now|right|well)[\s,]+)*(?P<obj>(?:the|that|this)\s+.+?)\s*,?\s+(?:{_WANT}|i\s+want|"
+_TOPIC = re.compile(rf"^(?:(?:ok|okay|so|now|right|well|um+|uh+|er+m?|hmm+)[\s,]+)*(?P<obj>(?:the|that|this)\s+.+?)\s*,?\s+(?:{_WANT}|i\s+want|"
                     rf"(?:could|can|would)\s+you\s+(?:put|move|set|place|get|have))\s+(?:it|that\s+one|this\s+one)\s+"
-                    rf"(?:{_PARTICIPLE}\s+)?(?P<place>{_PLACE}.*)$")
+                    rf"(?:{_PARTICIPLE}\s+)?(?P<place>{_PLACE}.*?)(?:{_HEDGE_CLOSE.pattern})?$")
 _VERBS = "|".join(sorted((w for w, a in ACTION_WORDS.items() if a == "place" and w.isalpha()), key=len, reverse=True))
 # "at the far end of the row, put the orange block"; "two spaces left of the mug, set the red one down"
 _FRONTED = re.compile(rf"^(?!(?:on\s+second|by\s+the\s+way|in\s+that\s+case|at\s+(?:last|once|least)|in\s+fact|on\s+reflection|"
@@ -82,10 +96,19 @@ _GOES = re.compile(rf"^(?:(?:ok|okay|so|now|right|well)[\s,]+)*(?P<obj>(?:the|th
 _BARE_COUNT = re.compile(r"\b(?P<n>one|two|three)\s+(?=(?:further|farther|closer|nearer|more)\s)")
 
 
+def _unhedged(text: str) -> str:
+    """The request without its hedges, where a place verb follows them; else `text`."""
+    cut = _HEDGE_OPEN.sub("", text)
+    if cut == text:
+        return text
+    return _HEDGE_CLOSE.sub("", cut) or text
+
+
 def command(text: str) -> tuple[str, tuple[str, ...]]:
     """(the plain command, notes) for a wrapped, place-first or softened move; `text` unchanged otherwise."""
     notes: list[str] = []
     said = text
+    text = _unhedged(text)
     m = _WRAPPED_GERUND.match(text)
     if m:
         text = f"{_GERUNDS[m['verb']]} {m['rest']}"
