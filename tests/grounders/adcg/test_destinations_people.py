@@ -352,3 +352,24 @@ def test_in_with_a_clump_is_beside_it(grounder, text):
         got = _spot(g, scene)
         nearest = min(math.dist(got, (-0.12, 0.06)), math.dist(got, (-0.17, 0.08)), math.dist(got, (-0.13, 0.12)))
         assert 0.045 <= nearest <= 0.075, (user, text, got)  # touching plus about a centimetre from a member
+
+
+# --- a hesitant request and the politeness after it ------------------------------------------------------
+@pytest.mark.parametrize("text", [
+    "i was wondering if you could put the orange block behind the red block",
+    "would it be possible to move the orange block behind the red one",
+    "if you could slide the orange block behind the red block that would be great",
+    "um, could you maybe put the orange block behind the red one?",
+    "er, the orange one, could you put it behind the red one, if that's ok",
+    "i guess put the orange block behind the red block, if you don't mind",
+    "do you think you could set the orange cube down behind the red cube",
+    "hmm, maybe you could park the orange block behind the red block please",
+    "is it possible to place the orange block behind the red block, thanks",
+])
+def test_a_hesitant_request(grounder, text):
+    check_all_users(grounder, open_table, text, 9, (0.0, -0.06))
+
+
+@pytest.mark.parametrize("text", ["i think the red one", "maybe the red block", "i guess the one on the left"])
+def test_a_hedge_before_no_move_stays(text):
+    assert command(text) == (text, ())
