@@ -80,6 +80,7 @@ _SOFT_STEP = re.compile(rf"(?:\s+and|\s*,)?\s+{_DEGREE}\s+(?:(?:further|farther|
 _LETS = re.compile(_OPEN + r"(?:let'?s|let\s+us)\s")
 _MOTION = re.compile(r"(?:right\s+|just\s+)?(?:onto|into|over\s+to|across\s+to)\s")
 _LANDMARKED = re.compile(r"\b(?:in\s+front\s+of|behind|(?:left|right)\s+of|next\s+to|beside|by|between|near)\s+(?:the|that|this)\s+\w")
+_SO_ITS = re.compile(r"\bso\s+(?:that\s+)?its\s+(?=(?:right|just|directly|in|on|behind|next|beside|between|left|to|at|touching|\d|one|two|a)\b)")
 SMALL_STEP = "3 cm"  # "a little to the left": about a finger's width or two, less than a block
 
 
@@ -131,6 +132,7 @@ def command(text: str) -> tuple[str, tuple[str, ...]]:
         notes.append("read the place said first")
     if ACTION_WORDS.get(text.split()[0] if text.split() else "") == "place":
         text = _BARE_COUNT.sub(lambda c: f"{c['n']} space ", text)
+    text = _SO_ITS.sub("so it's ", text)  # "so its right of the green one": a texter's it's
     soft = _SOFT_PLACE.sub(" ", text)
     if soft != text:
         text = " ".join(soft.split())

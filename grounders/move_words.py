@@ -62,7 +62,8 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(r"\s+it's\s+already\s+\w+\s+(?:blocks?\s+)?(?:high|tall|long)(?=\s|$)"), "", "what the move makes"),
     (re.compile(r"\s+(?:so\s+(?:that\s+)?there(?:'s|\s+is)\s+no\s+(?:big\s+|more\s+)?gap(?:\s+any\s*more)?|(?:and\s+)?closing\s+the\s+gap)$"),
      "", "what the move makes"),
-    (re.compile(r"\s+(?:like|as)\s+(?:the\s+)?next\s+(?:one|block)(?:\s+(?:of|in)\s+the\s+(?:row|line|column))?$|"
+    (re.compile(r"\s+(?:like|as|i\s+mean|so)?\s*(?:in\s+)?(?:the\s+)?next\s+(?:slot|spot|space|place|position)(?:\s+(?:over|along|on|up|down))?$|"
+                r"\s+(?:like|as)\s+(?:the\s+)?next\s+(?:one|block)(?:\s+(?:of|in)\s+the\s+(?:row|line|column))?$|"
                 r"\s+(?:the\s+)?next\s+(?:one|block)\s+(?:of|in)\s+the\s+(?:row|line|column)$"), "", "the line's spacing"),
     # a caution, not a place: "just a nudge, it shouldn't bump the bowl"
     (re.compile(r"\s+(?:just\s+)?a\s+(?:little\s+|tiny\s+|small\s+)?(?:nudge|bit)(?=\s|$)|\s+(?:it|but|and)\s+(?:should\s*n't|shouldn't|"
@@ -87,7 +88,7 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(r"\b(?:backwards?|back|forwards?)\s+(?=(?:away\s+from|towards?|closer\s+to)\s+me$)"), "", ""),
     # a stacking place said again: "on the short tower, on top of the blue block there" is the tower's top
     (re.compile(r"(?P<first>\b(?:on\s+top\s+of|onto|on)\s+(?:the|that)\s+(?:\w+\s+){0,3}?(?:tower|stack|pile))\s+"
-                r"(?:(?:right|just)\s+(?:on\s+top\s+of|onto|on)\s+.+|(?:on\s+top\s+of|onto|on)\s+(?:the|that)\s+.+\s+there)$"),
+                r"(?:(?:like\s+|i\s+mean\s+)?(?:right|just)\s+(?:on\s+top\s+of|onto|on)\s+.+|(?:on\s+top\s+of|onto|on)\s+(?:the|that)\s+.+\s+there)$"),
      r"\g<first>", "the stack's top"),
     (re.compile(r"\b(?P<rel>on\s+top\s+of|onto|on)\s+the\s+(?:\w+\s+){1,2}?ones\s+(?P<s>the\s+(?:\w+\s+)?(?:tower|stack|pile))$"),
      r"\g<rel> \g<s>", "the stack's top"),
@@ -128,6 +129,12 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(r"\b(?:directly\s+|immediately\s+)(?=in\s+front\s+of\b|behind\b)"), "", ""),
     (re.compile(r"\b(?:at|to|in|on)\s+(?:the\s+)?(?:exact\s+)?(?:midpoint|mid-point|middle\s+point|halfway\s+point|half-way\s+point|"
                 r"centre\s+point|center\s+point|point\s+halfway|position\s+halfway|spot\s+halfway)\s+(?:between|of)\b"), "between", ""),
+    # "next to the mug, on the side toward me" is in front of it; "... on the side away from me" behind it
+    (re.compile(r"\b(?:right\s+)?(?:next\s+to|beside|by)\s+(?P<lm>(?:the|that|this)\s+.+?)\s+(?:on|at)\s+the\s+(?:side|one)\s+"
+                r"(?P<way>toward|towards|nearest|closest|nearer|closer|facing|near|away\s+from|farthest\s+from|furthest\s+from|"
+                r"(?:farther|further)\s+from)(?:\s+to)?\s+(?P<who>me|you|the\s+robot)$"),
+     lambda m: f"{'behind' if (m['who'] == 'me') == bool(re.match(r'away|farthest|furthest|farther|further', m['way'])) else 'in front of'} {m['lm']}",
+     "the named side"),
     # "up against the left side of X" is left of it, touching; "between the mug and me" is in front of it
     (re.compile(r"\b(?:right\s+|just\s+)?(?:up\s+)?against\s+(?:the\s+)?(?P<side>left|right|front|near|back|far)(?:\s+(?:hand\s+)?side)?"
                 r"\s+of\b"), lambda m: _SIDE_RELATION[m["side"]], "touching"),

@@ -373,3 +373,40 @@ def test_a_hesitant_request(grounder, text):
 @pytest.mark.parametrize("text", ["i think the red one", "maybe the red block", "i guess the one on the left"])
 def test_a_hedge_before_no_move_stays(text):
     assert command(text) == (text, ())
+
+
+# --- a side said as "the side toward me", and texters' words --------------------------------------------
+@pytest.mark.parametrize("text, spot", [
+    ("put the orange block next to the blue block, on the side toward me", (-0.16, 0.06)),
+    ("set the orange block beside the blue one on the side nearest me", (-0.16, 0.06)),
+    ("place the orange block by the blue block, on the side closest to me", (-0.16, 0.06)),
+    ("move the orange cube next to the blue cube on the side facing me", (-0.16, 0.06)),
+    ("put the orange block next to the blue block, on the side away from me", (-0.16, -0.06)),
+    ("put the orange block beside the blue block on the side toward you", (-0.16, -0.06)),
+    ("set the orange block by the blue block on the side facing the robot", (-0.16, -0.06)),
+    ("slide the orange block next to the blue block on the side farthest from me", (-0.16, -0.06)),
+])
+def test_the_side_toward_me(grounder, text, spot):
+    check_all_users(grounder, open_table, text, 9, spot)
+
+
+@pytest.mark.parametrize("text, spot", [
+    ("chuck the orange block behind the red one", (0.0, -0.06)),
+    ("bung the orange block left of the red block", (0.06, 0.0)),
+    ("plop the orange one in front of the blue one", (-0.16, 0.06)),
+    ("mv orange blk 2 spaces left", (0.12, 0.16)),
+    ("move the orange block so its right of the red block", (-0.06, 0.0)),
+    ("slide the orange block so its behind the red block lol", (0.0, -0.06)),
+    ("put the orange block at the left end of the green row, like the next slot over", (0.12, -0.16)),
+    ("add the orange block to the left end of the row in the next spot", (0.12, -0.16)),
+])
+def test_texters_words(grounder, text, spot):
+    check_all_users(grounder, open_table, text, 9, spot)
+
+
+@pytest.mark.parametrize("text", [
+    "move the orange block onto the tower, like right on top of the yellow one",
+    "pop the orange one on the yellow stack like just on top of the yellow block",
+])
+def test_a_stack_said_again_with_like(grounder, text):
+    check_on(grounder, open_table, text, 9, 8)
