@@ -135,6 +135,12 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
                 r"(?:farther|further)\s+from)(?:\s+to)?\s+(?P<who>me|you|the\s+robot)$"),
      lambda m: f"{'behind' if (m['who'] == 'me') == bool(re.match(r'away|farthest|furthest|farther|further', m['way'])) else 'in front of'} {m['lm']}",
      "the named side"),
+    # "over by the pair of blue ones, like behind them": the second place says on which side of the first
+    (re.compile(r"\b(?:over\s+)?(?:by|near|next\s+to|beside|to|towards?)\s+(?P<lm>(?:the|those|that|these)\s+.+?)\??\s+(?:(?:like|i\s+mean|"
+                r"more\s+like|so|just)\s+)?(?P<rel>behind|in\s+front\s+of|(?:to\s+the\s+)?(?:left|right)\s+of|beside|next\s+to|"
+                r"on\s+top\s+of|on)\s+(?:them|it|that|those|that\s+one)(?=\s|$)"), lambda m: f"{m['rel']} {m['lm']}", "the side said after"),
+    (re.compile(r"(\bbehind\s+(?:the|those|that)\s+.+?)\s+(?:farther|further|far|away)\s+from\s+me$"), r"\1", "'behind' is away from you"),
+    (re.compile(r"(\bin\s+front\s+of\s+(?:the|those|that)\s+.+?)\s+(?:closer|nearer|close|near)\s+to\s+me$"), r"\1", "'in front' is toward you"),
     # "up against the left side of X" is left of it, touching; "between the mug and me" is in front of it
     (re.compile(r"\b(?:right\s+|just\s+)?(?:up\s+)?against\s+(?:the\s+)?(?P<side>left|right|front|near|back|far)(?:\s+(?:hand\s+)?side)?"
                 r"\s+of\b"), lambda m: _SIDE_RELATION[m["side"]], "touching"),

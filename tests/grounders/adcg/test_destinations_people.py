@@ -410,3 +410,18 @@ def test_texters_words(grounder, text, spot):
 ])
 def test_a_stack_said_again_with_like(grounder, text):
     check_on(grounder, open_table, text, 9, 8)
+
+
+# --- a rough place, then the side of it ("over by the blue block, like behind it") ------------------------
+@pytest.mark.parametrize("text, spot", [
+    ("move the orange block over by the blue block, like behind it", (-0.16, -0.06)),
+    ("put the orange block near the blue block, i mean behind it, farther from me", (-0.16, -0.06)),
+    ("could you move the orange one over to the blue one? like in front of it, closer to me", (-0.16, 0.06)),
+    ("the orange block, could you put it by the blue block, more like to the left of it", (-0.10, 0.0)),
+    ("slide the orange block towards the blue block, just in front of it", (-0.16, 0.06)),
+    ("set the orange block next to the blue block so behind it", (-0.16, -0.06)),
+    ("put the orange cube beside the blue cube like left of it", (-0.10, 0.0)),
+    ("drop the orange block by the red block like behind that one", (0.0, -0.06)),
+])
+def test_a_rough_place_then_its_side(grounder, text, spot):
+    check_all_users(grounder, open_table, text, 9, spot)
