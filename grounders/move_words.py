@@ -277,13 +277,15 @@ _OTHER_END = re.compile(r"^(?P<pre>.*\bend\s+of\s+(?P<line>(?:the|that)\s+(?:\w+
                         r"(?:other|opposite)\s+end)(?:\s+(?:just\s+)?(?:past|beyond|after)\s+(?:the\s+)?(?:\S+\s+){0,2}\S+)?$")
 
 
-def tidy(text: str) -> tuple[str, tuple[str, ...]]:
-    """(plain text, notes) for a place instruction; `text` unchanged otherwise (see the module docstring)."""
+def tidy(text: str, keep_asides: bool = False) -> tuple[str, tuple[str, ...]]:
+    """(plain text, notes) for a place instruction; `text` unchanged otherwise (see the module docstring).
+    `keep_asides`: an aside set off by a pair of dashes ("X - the one on my left - and put it ...") stays
+    marked, for the readers of asides that run after this."""
     text, formed = command(text)  # "would you mind moving X ...", "at the end of the row, put X"
     if not _is_place(text):
         return text, formed
     notes: list[str] = []
-    text = _unpunctuated(text)
+    text = _unpunctuated(text, keep_asides and len(_DASH.findall(text)) >= 2)
     text, said = _second_place(text), text
     if text != said:
         notes.append("the second place")
@@ -319,9 +321,9 @@ _DASH = re.compile(r"\s*[\u2014\u2013]+\s*|\s+-+\s+|\s+-+$")
 _REPAIRED = re.compile(r"(?:[\u2014\u2013;,.!]|\s-+\s)\s*(?:(?:hmm|um|uh|oh)[\s,]+)?(?:no|nope|oops|sorry)\b")
 
 
-def _unpunctuated(text: str) -> str:
-    """Commas (and dashes, where no self-repair needs them as breaks) as spaces, no full stop at the end."""
-    if not _REPAIRED.search(text):
+def _unpunctuated(text: str, keep_dashes: bool = False) -> str:
+    """Commas (and dashes, where no self-repair or aside needs them as breaks) as spaces, no full stop at the end."""
+    if not keep_dashes and not _REPAIRED.search(text):
         text = _DASH.sub(" ", text)
     return " ".join(_END_STOP.sub("", _SOFT_COMMA.sub(" ", text)).split())
 

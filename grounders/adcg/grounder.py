@@ -67,7 +67,6 @@ from grounders.lexicon import (
     number_of,
     symbol_vocabulary,
 )
-from grounders.move_forms import command as move_command
 from grounders.move_words import tidy as tidy_move
 from grounders.normalize import normalize
 from grounders.viewpoint import member_superlative, partitive, stance
@@ -120,7 +119,7 @@ class AdcgGrounder:
         plain, believed = framing.hedged(text)  # "- the blue one, if I'm right": checked against the answer below
         label_words = {w for o in scene.objects if o.label for w in o.label.lower().split()}
         said, short = abbreviations.line(shorthand.arrow(plain).lower(), label_words, self._known)  # "middle blk"
-        said, formed = move_command(said)  # "would you mind moving X ...", "let's have X on Y": before the structure rewrites
+        said, formed = tidy_move(said, keep_asides=True)  # a move's wording, before the structure rewrites
         framed = partitive(framing.reframe(partitive(structure_words.said_of(stance(pair_words.restate(said))[0]))))
         within = self._scoped(framed, scene, start)
         if within is not None:

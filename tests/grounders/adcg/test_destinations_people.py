@@ -61,8 +61,8 @@ def _spot(g, scene):
     assert g.action == "place" and g.destination, g
     d = g.destination
     xy = scene.by_id(d["object"]).position[:2] if d.get("object") is not None else d["position"][:2]
-    (l, n), (cl, cn) = user_coords(xy, scene.user), user_coords(space.TABLE_CENTRE, scene.user)
-    return l - cl, n - cn
+    (left, near), (cl, cn) = user_coords(xy, scene.user), user_coords(space.TABLE_CENTRE, scene.user)
+    return left - cl, near - cn
 
 
 def check_all_users(grounder, table, text, moved, spot, tol=TOL):
