@@ -91,7 +91,7 @@ _EXTEND = re.compile(r"^(?:extend|continue|lengthen|grow|finish)\s+(?P<line>(?:t
 
 
 # "the red block goes behind the mug", "X should go on top of the tower", "X needs to go two spaces left"
-_GOES = re.compile(rf"^(?:(?:ok|okay|so|now|right|well)[\s,]+)*(?P<obj>(?:the|that|this)\s+.+?)\s+(?:goes|should\s+go|needs\s+to\s+go|"
+_GOES = re.compile(rf"^(?:(?:ok|okay|so|now|right|well)[\s,]+)*(?P<obj>(?:the|that|this)\s+.+?)(?<!\bthat)(?<!\bwhich)\s+(?:goes|should\s+go|needs\s+to\s+go|"
                    rf"has\s+to\s+go|must\s+go|is\s+to\s+go|will\s+go|belongs|wants\s+to\s+go|ought\s+to\s+go)\s+(?P<place>{_PLACE}.*)$")
 # "one closer to me", "two further left": a count of spaces said without the unit
 _BARE_COUNT = re.compile(r"\b(?P<n>one|two|three)\s+(?=(?:further|farther|closer|nearer|more)\s)")
@@ -106,7 +106,8 @@ def _unhedged(text: str) -> str:
 
 
 def command(text: str) -> tuple[str, tuple[str, ...]]:
-    """(the plain command, notes) for a wrapped, place-first or softened move; `text` unchanged otherwise."""
+    """(the plain command, notes) for a wrapped, place-first or softened move; `text` unchanged otherwise
+    (a description that softens a place, "the block a little to the left", keeps its words)."""
     notes: list[str] = []
     said = text
     text = _unhedged(text)
@@ -130,8 +131,9 @@ def command(text: str) -> tuple[str, tuple[str, ...]]:
     if m and not ACTION_WORDS.get(text.split()[0]) == "place":
         text = f"{m['verb']} {m['obj']} {m['place']}"
         notes.append("read the place said first")
-    if ACTION_WORDS.get(text.split()[0] if text.split() else "") == "place":
-        text = _BARE_COUNT.sub(lambda c: f"{c['n']} space ", text)
+    if not _placing(text):  # a description ("the block a little to the left") keeps its words
+        return text, tuple(notes)
+    text = _BARE_COUNT.sub(lambda c: f"{c['n']} space ", text)
     text = _SO_ITS.sub("so it's ", text)  # "so its right of the green one": a texter's it's
     soft = _SOFT_PLACE.sub(" ", text)
     if soft != text:
@@ -143,6 +145,20 @@ def command(text: str) -> tuple[str, tuple[str, ...]]:
         text = " ".join(soft.split())
         notes.append(f"'a little' is a small distance ({SMALL_STEP})")
     return text, tuple(notes)
+
+
+_OPENING = {"please", "pls", "could", "can", "would", "will", "you", "now", "ok", "okay", "robot", "hey", "kindly", "then", "just"}
+_TAKE_AND = re.compile(r"\b(?:take|grab|pick|get|lift|fetch|grasp)\s.+?\sand\s+(?:then\s+)?(?P<verb>\w+)\s+(?:it|that|this)\b")
+
+
+def _placing(text: str) -> bool:
+    """A place command: a place verb first (after a polite opening), or "take X and put it ..."."""
+    words = [w.strip(",.?!") for w in text.split()]
+    lead = next((w for w in words if w not in _OPENING), None)
+    if lead is not None and ACTION_WORDS.get(lead) == "place":
+        return True
+    took = _TAKE_AND.search(text)
+    return bool(took) and ACTION_WORDS.get(took["verb"]) == "place"
 
 
 def _plain_dir(words: str) -> str:

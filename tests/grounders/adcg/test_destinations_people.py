@@ -425,3 +425,17 @@ def test_a_stack_said_again_with_like(grounder, text):
 ])
 def test_a_rough_place_then_its_side(grounder, text, spot):
     check_all_users(grounder, open_table, text, 9, spot)
+
+
+@pytest.mark.parametrize("text", [
+    "the block a little to the left",
+    "pick up the mug slightly to my left",
+    "the one a bit behind the red block",
+    "grab the cube a tad to the right of the mug",
+    "the block that goes next to the mug",
+    "which block is a little further back",
+    "the green one slightly in front of the others",
+    "show me the block a touch to the right",
+])
+def test_a_description_keeps_its_softened_place(text):
+    assert command(text) == (text, ())
