@@ -229,6 +229,7 @@ INFORMAL_WORDS = {"w": "with", "k": "ok", "lil": "little", "ta": "thanks", "n": 
                   "into": "in",  # "into the bowl": the grammar's word for it is "in"
                   "guy": "one", "guys": "ones", "fellow": "one", "fella": "one", "chap": "one", "something": "thing",  # "the green guy", "a small yellow something"
                   "pop": "put", "plonk": "put", "scoot": "slide",  # "pop it in the bowl", "scoot it over"
+                  "chuck": "put", "bung": "put", "plop": "put",  # "chuck it in the bowl"
                   "gimme": "give me", "lemme": "let me", "u": "you", "ur": "your", "da": "the", "teh": "the",
                   "isnt": "is not", "isn't": "is not", "aint": "is not", "arent": "are not", "aren't": "are not",
                   "dont": "do not", "don't": "do not", "thats": "that is", "that's": "that is",
@@ -243,7 +244,9 @@ ABBREVIATIONS = {"blks": "blocks",
                  "rt": "right", "rgt": "right", "frnt": "front", "bck": "back",
                  "nxt": "next", "btwn": "between", "betw": "between", "thru": "through",
                  "sm": "small", "sml": "small", "med": "medium", "lg": "large", "lrg": "large",
-                 "diag": "diagonal", "tippy": "very", "tippity": "very"}
+                 "diag": "diagonal", "tippy": "very", "tippity": "very",
+                 "mv": "move", "plc": "place", "bhd": "behind", "bhnd": "behind", "bw": "between", "twd": "toward",
+                 "twds": "towards", "spc": "space", "spcs": "spaces", "sp": "space"}
 # Common English words that are not typos of a lexicon word one edit away ("bit" is not "big",
 # "let" not "left"): the typo corrector leaves them alone.
 NOT_TYPOS = frozenset(
@@ -296,7 +299,10 @@ DISTANCE_METRES = {**dict.fromkeys(("cm", "cms", "centimeter", "centimeters", "c
                    **dict.fromkeys(("mm", "millimeter", "millimeters", "millimetre", "millimetres"), 0.001),
                    **dict.fromkeys(("inch", "inches"), 0.0254),
                    **dict.fromkeys(("block's width", "blocks' width", "block width", "block widths", "cube's width",
-                                    "cube width", "width", "widths", "block's length", "cube's length"), 0.05)}
+                                    "cube width", "width", "widths", "block's length", "cube's length"), 0.05),
+                   # a person's hand laid flat across the knuckles, and a finger: the rough rulers people use
+                   **dict.fromkeys(("hand's width", "hand width", "hands width", "hand's breadth", "hand breadth"), 0.09),
+                   **dict.fromkeys(("finger's width", "finger width", "fingers width"), 0.02)}
 DISTANCE_DIRECTIONS.update({"to my left": "left", "to my right": "right", "over to the left": "left",
                             "over to the right": "right", "nearer to me": "front", "nearer me": "front",
                             "toward the robot": "back", "towards the robot": "back", "up": "back", "down": "front",

@@ -24,6 +24,7 @@ from __future__ import annotations
 import re
 
 from grounders.lexicon import ACTION_WORDS
+from grounders.move_forms import command
 
 _GAP_WORDS = r"(?:gap|space|room|bit\s+of\s+space)"
 _SMALL = r"(?:a\s+)?(?:little|small|tiny|slight|narrow|bit\s+of\s+a|wee)?\s*"
@@ -44,6 +45,9 @@ def _if_placed(m: re.Match) -> str:
 # Each (pattern, replacement, note): applied in order, each once over the whole text; a callable
 # replacement is re.sub's.
 _RULES: list[tuple[re.Pattern, object, str]] = [
+    # the gap the move leaves, said as its outcome ("so there's a little gap")
+    (re.compile(r"\s+so\s+(?:that\s+)?there(?:'s|\s+is)\s+(?:a\s+)?(?:small\s+|little\s+|tiny\s+|bit\s+of\s+a\s+)?(?:gap|space)"
+                r"(?:\s+\w+){0,3}$"), "", "a small gap"),
     # closeness said again after the place: a careful person sets it down touching or about a centimetre off
     (re.compile(r"\s+(?:a\s+)?(?:hair|whisker|tiny\s+bit|little\s+bit|bit|touch)\s+(?:apart|away|off)(?:\s+not\s+touching)?$|"
                 r"\s+(?:but\s+)?not\s+(?:quite\s+)?touching(?:\s+(?:it|them))?$"), _if_placed, "a small gap"),
@@ -58,7 +62,8 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(r"\s+it's\s+already\s+\w+\s+(?:blocks?\s+)?(?:high|tall|long)(?=\s|$)"), "", "what the move makes"),
     (re.compile(r"\s+(?:so\s+(?:that\s+)?there(?:'s|\s+is)\s+no\s+(?:big\s+|more\s+)?gap(?:\s+any\s*more)?|(?:and\s+)?closing\s+the\s+gap)$"),
      "", "what the move makes"),
-    (re.compile(r"\s+(?:like|as)\s+(?:the\s+)?next\s+(?:one|block)(?:\s+(?:of|in)\s+the\s+(?:row|line|column))?$|"
+    (re.compile(r"\s+(?:like|as|i\s+mean|so)?\s*(?:in\s+)?(?:the\s+)?next\s+(?:slot|spot|space|place|position)(?:\s+(?:over|along|on|up|down))?$|"
+                r"\s+(?:like|as)\s+(?:the\s+)?next\s+(?:one|block)(?:\s+(?:of|in)\s+the\s+(?:row|line|column))?$|"
                 r"\s+(?:the\s+)?next\s+(?:one|block)\s+(?:of|in)\s+the\s+(?:row|line|column)$"), "", "the line's spacing"),
     # a caution, not a place: "just a nudge, it shouldn't bump the bowl"
     (re.compile(r"\s+(?:just\s+)?a\s+(?:little\s+|tiny\s+|small\s+)?(?:nudge|bit)(?=\s|$)|\s+(?:it|but|and)\s+(?:should\s*n't|shouldn't|"
@@ -83,7 +88,7 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(r"\b(?:backwards?|back|forwards?)\s+(?=(?:away\s+from|towards?|closer\s+to)\s+me$)"), "", ""),
     # a stacking place said again: "on the short tower, on top of the blue block there" is the tower's top
     (re.compile(r"(?P<first>\b(?:on\s+top\s+of|onto|on)\s+(?:the|that)\s+(?:\w+\s+){0,3}?(?:tower|stack|pile))\s+"
-                r"(?:(?:right|just)\s+(?:on\s+top\s+of|onto|on)\s+.+|(?:on\s+top\s+of|onto|on)\s+(?:the|that)\s+.+\s+there)$"),
+                r"(?:(?:like\s+|i\s+mean\s+)?(?:right|just)\s+(?:on\s+top\s+of|onto|on)\s+.+|(?:on\s+top\s+of|onto|on)\s+(?:the|that)\s+.+\s+there)$"),
      r"\g<first>", "the stack's top"),
     (re.compile(r"\b(?P<rel>on\s+top\s+of|onto|on)\s+the\s+(?:\w+\s+){1,2}?ones\s+(?P<s>the\s+(?:\w+\s+)?(?:tower|stack|pile))$"),
      r"\g<rel> \g<s>", "the stack's top"),
@@ -116,8 +121,55 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     # "until it touches X": beside X, on the side it comes from
     (re.compile(r"\buntil\s+(?:it|they)(?:'s|\s+is|\s+are)?\s+(?:touch(?:es|ing)?|against|(?:right\s+)?next\s+to)\s+"), "next to ",
      "touching"),
+    # the careful writer's words for the plain places: "adjacent to", "flush against", "to the immediate left of",
+    # "at the midpoint between"
+    (re.compile(r"\b(?:directly\s+|immediately\s+)?(?:adjacent\s+to|adjoining|abutting|alongside\s+of)\b"), "next to", ""),
+    (re.compile(r"\bflush\s+(?:up\s+)?(?:against|with|to)\b"), "against", "touching"),
+    (re.compile(r"\bto\s+the\s+(?:immediate|direct)\s+(left|right)\s+of\b"), r"\1 of", ""),
+    (re.compile(r"\b(?:directly\s+|immediately\s+)(?=in\s+front\s+of\b|behind\b)"), "", ""),
+    (re.compile(r"\b(?:at|to|in|on)\s+(?:the\s+)?(?:exact\s+)?(?:midpoint|mid-point|middle\s+point|halfway\s+point|half-way\s+point|"
+                r"centre\s+point|center\s+point|point\s+halfway|position\s+halfway|spot\s+halfway)\s+(?:between|of)\b"), "between", ""),
+    # "next to the mug, on the side toward me" is in front of it; "... on the side away from me" behind it
+    (re.compile(r"\b(?:right\s+)?(?:next\s+to|beside|by)\s+(?P<lm>(?:the|that|this)\s+.+?)\s+(?:on|at)\s+the\s+(?:side|one)\s+"
+                r"(?P<way>toward|towards|nearest|closest|nearer|closer|facing|near|away\s+from|farthest\s+from|furthest\s+from|"
+                r"(?:farther|further)\s+from)(?:\s+to)?\s+(?P<who>me|you|the\s+robot)$"),
+     lambda m: f"{'behind' if (m['who'] == 'me') == bool(re.match(r'away|farthest|furthest|farther|further', m['way'])) else 'in front of'} {m['lm']}",
+     "the named side"),
+    # "over by the pair of blue ones, like behind them": the second place says on which side of the first
+    (re.compile(r"\b(?:over\s+)?(?:by|near|next\s+to|beside|to|towards?)\s+(?P<lm>(?:the|those|that|these)\s+.+?)\??\s+(?:(?:like|i\s+mean|"
+                r"more\s+like|so|just)\s+)?(?P<rel>behind|in\s+front\s+of|(?:to\s+the\s+)?(?:left|right)\s+of|beside|next\s+to|"
+                r"on\s+top\s+of|on)\s+(?:them|it|that|those|that\s+one)(?=\s|$)"), lambda m: f"{m['rel']} {m['lm']}", "the side said after"),
+    (re.compile(r"(\bbehind\s+(?:the|those|that)\s+.+?)\s+(?:farther|further|far|away)\s+from\s+me$"), r"\1", "'behind' is away from you"),
+    (re.compile(r"(\bin\s+front\s+of\s+(?:the|those|that)\s+.+?)\s+(?:closer|nearer|close|near)\s+to\s+me$"), r"\1", "'in front' is toward you"),
+    # "up against the left side of X" is left of it, touching; "between the mug and me" is in front of it
+    (re.compile(r"\b(?:right\s+|just\s+)?(?:up\s+)?against\s+(?:the\s+)?(?P<side>left|right|front|near|back|far)(?:\s+(?:hand\s+)?side)?"
+                r"\s+of\b"), lambda m: _SIDE_RELATION[m["side"]], "touching"),
+    (re.compile(r"\b(?:right\s+|just\s+)?(?:up\s+)?against\s+(?P<lm>(?:the|that|this)\s+(?:\w+\s+){0,3}?\w+)'s\s+(?P<side>left|right|front|"
+                r"near|back|far)(?:\s+(?:hand\s+)?side)?(?=\s|$)"), lambda m: f"{_SIDE_RELATION[m['side']]} {m['lm']}", "touching"),
+    (re.compile(r"(\bin\s+front\s+of\s+.+?)\s+between\s+(?:it|them|that\s+one|the\s+(?:\w+\s+){0,2}?\w+)\s+and\s+(?:me|myself)$"),
+     r"\1", "'in front' is toward you"),
+    (re.compile(r"\bbetween\s+(?P<lm>(?:the|that|this)\s+(?:\w+\s+){0,2}?\w+)\s+and\s+(?:me|myself)$|"
+                r"\bbetween\s+me\s+and\s+(?P<lm2>(?:the|that|this)\s+.+)$"),
+     lambda m: f"in front of {m['lm'] or m['lm2']}", "'between it and me' is in front of it"),
+    (re.compile(r"\bbetween\s+(?P<lm>(?:the|that|this)\s+(?:\w+\s+){0,2}?\w+)\s+and\s+(?:you|the\s+robot|your\s+base)$"),
+     lambda m: f"behind {m['lm']}", "'between it and you' is behind it"),
+    # "in with the red ones", "among the others", "alongside the group": beside them
+    (re.compile(r"\b(?:in\s+with|in\s+among|among(?:st)?|amid(?:st)?|together\s+with|along\s+with)\s+(?=(?:the|those|these|that)\s)"),
+     "next to ", "beside them"),
+    # "to a spot two blocks left of X", "in the place right behind X": the place is what follows
+    (re.compile(r"\b(?:to|into|in|at|onto)\s+(?:a|the|some)\s+(?:spot|place|position|point)\s+(?:that(?:'s|\s+is)\s+|which\s+is\s+)?"
+                r"(?=(?:\S+\s+(?:spaces?|blocks?|cm|centimet(?:re|er)s?|inch(?:es)?|block\s+widths?)\b)|(?:just\s+|right\s+)?"
+                r"(?:(?:to\s+the\s+)?left|(?:to\s+the\s+)?right|behind|in\s+front|next\s+to|beside|between|near|by)\b)"), "", ""),
+    # what the move makes, said as an order ("make it three high"), and a gap it leaves ("so there's a gap")
+    (re.compile(r"\s+(?:and\s+|to\s+)?make\s+(?:it|that|them|the\s+\w+)\s+(?:\w+\s+)?(?:blocks?\s+|levels?\s+)?(?:high|tall|long)$"),
+     "", "what the move makes"),
+    (re.compile(r"(\b(?:on|onto|on\s+top\s+of)\s+.*\b(?:tower|stack|pile|one)\b.*?)\s+(?:and\s+)?make\s+(?:it|that)\s+"
+                r"(?:two|three|four|five|six|seven|\d)$"), r"\1", "what the move makes"),
+    (re.compile(r"\s+(?:that's|that\s+is|i\s+mean|meaning)\s+(?:\S+\s+){1,4}?(?:and\s+)?(?:not|no)\s+(?:more|further|farther|less)"
+                r"(?:\s+than\s+that)?$|\s+(?:and\s+|but\s+)?(?:not|no)\s+(?:more|further|farther)(?:\s+than\s+that)?$"),
+     "", "the distance says where"),
     # "next to X on its left" names the side ("on mug left side": the landmark's noun for 'its')
-    (re.compile(r"\b(?:right\s+)?(?:next\s+to|beside|by)\s+(?P<lm>.+?)\s+on\s+(?:its|my|the|his|her|\w+(?='?s?\s+\w+\s+side))'?s?\s+(?P<side>left|right|far|"
+    (re.compile(r"\b(?:right\s+)?(?:next\s+to|beside|by|(?:up\s+)?against|touching)\s+(?P<lm>.+?)\s+(?:to\s+its|on\s+(?:its|my|the|his|her|\w+(?='?s?\s+\w+\s+side)))'?s?\s+(?P<side>left|right|far|"
                 r"near|back|front)(?:\s+(?:hand\s+)?side)?(?:\s+of\s+it)?(?=\s|$)"), "SIDE", "the named side"),
     # "in front of the mug, a block's width away from it": the distance on that side
     (re.compile(r"\b(?P<rel>in\s+front\s+of|behind|(?:to\s+the\s+)?(?:left|right)\s+of)\s+(?P<lm>.+?)\s+(?:about\s+|roughly\s+)?"
@@ -225,12 +277,15 @@ _OTHER_END = re.compile(r"^(?P<pre>.*\bend\s+of\s+(?P<line>(?:the|that)\s+(?:\w+
                         r"(?:other|opposite)\s+end)(?:\s+(?:just\s+)?(?:past|beyond|after)\s+(?:the\s+)?(?:\S+\s+){0,2}\S+)?$")
 
 
-def tidy(text: str) -> tuple[str, tuple[str, ...]]:
-    """(plain text, notes) for a place instruction; `text` unchanged otherwise (see the module docstring)."""
+def tidy(text: str, keep_asides: bool = False) -> tuple[str, tuple[str, ...]]:
+    """(plain text, notes) for a place instruction; `text` unchanged otherwise (see the module docstring).
+    `keep_asides`: an aside set off by a pair of dashes ("X - the one on my left - and put it ...") stays
+    marked, for the readers of asides that run after this."""
+    text, formed = command(text)  # "would you mind moving X ...", "at the end of the row, put X"
     if not _is_place(text):
-        return text, ()
+        return text, formed
     notes: list[str] = []
-    text = _unpunctuated(text)
+    text = _unpunctuated(text, keep_asides and len(_DASH.findall(text)) >= 2)
     text, said = _second_place(text), text
     if text != said:
         notes.append("the second place")
@@ -253,7 +308,7 @@ def tidy(text: str) -> tuple[str, tuple[str, ...]]:
         text = re.sub(r"\bon\s+the\s+(\w+)\s+$", r"onto the \1 ", structure["pre"]) + structure["noun"]
         notes.append(f"'one' is the other {structure['noun']}")
     said = tuple(f"read the place as a careful person sets it down ({n})" for n in notes)
-    return text, (("read your correction as the place to put it",) if corrected else ()) + said
+    return text, formed + (("read your correction as the place to put it",) if corrected else ()) + said
 
 
 # A comma inside a move marks a remark ("next to the mug, on its left, touching"); one before a
@@ -266,9 +321,9 @@ _DASH = re.compile(r"\s*[\u2014\u2013]+\s*|\s+-+\s+|\s+-+$")
 _REPAIRED = re.compile(r"(?:[\u2014\u2013;,.!]|\s-+\s)\s*(?:(?:hmm|um|uh|oh)[\s,]+)?(?:no|nope|oops|sorry)\b")
 
 
-def _unpunctuated(text: str) -> str:
-    """Commas (and dashes, where no self-repair needs them as breaks) as spaces, no full stop at the end."""
-    if not _REPAIRED.search(text):
+def _unpunctuated(text: str, keep_dashes: bool = False) -> str:
+    """Commas (and dashes, where no self-repair or aside needs them as breaks) as spaces, no full stop at the end."""
+    if not keep_dashes and not _REPAIRED.search(text):
         text = _DASH.sub(" ", text)
     return " ".join(_END_STOP.sub("", _SOFT_COMMA.sub(" ", text)).split())
 

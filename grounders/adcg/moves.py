@@ -33,13 +33,19 @@ _DIRECTIONS = {**lx.DISTANCE_DIRECTIONS, "on the left": "left", "on the right": 
                "close to me": "front", "near me": "front", "nearer to me": "front"}
 _DIRS = "|".join(sorted((re.escape(d).replace(r"\ ", r"\s+") for d in _DIRECTIONS), key=len, reverse=True))
 _HEDGE = r"(?:(?:about|around|roughly|approximately|maybe|exactly|just|only)\s+)?"
+# "2 block widths right of where it is now", "of its current spot": from the moved object itself
+_HERE = r"(?:where\s+(?:it|they)(?:'s|\s+is|\s+are|\s+stands|\s+sits)(?:\s+now)?|(?:its|it's)\s+(?:current|present)\s+(?:spot|place|position))"
 _SO_IT = r"(?:so\s+(?:that\s+)?(?:it|they)(?:'s|\s+sits|\s+is|\s+lies|\s+ends\s+up|\s+stands|\s+goes)\s+)?"
 # "two spaces", "5 cm", "5cm", "a block's width", "a couple of blocks"
 _AMOUNT = rf"(?:(?P<n>\d+(?:\.\d+)?)\s*|(?P<w>{_COUNTS})\s+)(?P<unit>{_UNITS})"
-_LANDMARK = r"(?P<landmark>(?:the|a|an|that|this|it|my|your|box|block|number|label_\w+)\b.*)"
+_NOUN = "|".join(sorted({*lx.KIND_WORDS, *lx.GENERIC_NOUNS, *lx.CONTAINER_WORDS}, key=len, reverse=True))
+_COLOUR = "|".join(sorted(lx.COLOR_WORDS, key=len, reverse=True))
+# A landmark with its article, or said bare as people type it ("right of red block", "left of blue")
+_LANDMARK = (rf"(?P<landmark>(?:the|a|an|that|this|it|my|your|box|block|number|label_\w+)\b.*|"
+             rf"(?:(?:\w+\s+){{0,2}}(?:{_NOUN})|(?:{_COLOUR}))(?:\s+(?:one|{_NOUN}))?)")
 _PATTERN = re.compile(
     rf"^(?P<head>.+?)\s+{_SO_IT}{_HEDGE}{_AMOUNT}\s+"
-    rf"(?:(?:further|farther|far|more|over)\s+)?(?P<dir>{_DIRS})(?:\s+(?:of|from)?\s*{_LANDMARK})?$")
+    rf"(?:(?:further|farther|far|more|over)\s+){{0,2}}(?P<dir>{_DIRS})(?:\s+(?:of|from)?\s*(?:{_HERE}|{_LANDMARK}))?$")
 # "a block's width from the bowl", "5 cm away from the mug": a distance with no side named.
 _FROM = re.compile(rf"^(?P<head>.+?)\s+{_SO_IT}{_HEDGE}{_AMOUNT}\s+"
                    rf"(?:away\s+)?from\s+{_LANDMARK}$")
@@ -124,7 +130,33 @@ def split_end(text: str) -> AtEnd | None:
     if _LATER_PLACE.search(m["line"]):  # "at the left end of the row on top of the 10": the end is the object's
         return None
     which = m["which"].split()[0].split("-")[0] if m["which"] else None
-    return AtEnd(m["head"], lx.LINE_END_WORDS.get(which) if which else None, m["line"])
+    line = m["line"]
+    said = _END_AFTER.match(line) if which is None else None
+    if said is not None and _along(said["line"], said["way"]):  # "the end of the column nearest me": its near end
+        return AtEnd(m["head"], _end_way(said["way"]), said["line"])
+    return AtEnd(m["head"], lx.LINE_END_WORDS.get(which) if which else None, line)
+
+
+# "the end of the column nearest me", "the end of the row on the left": the end, named after the line
+_END_AFTER = re.compile(r"^(?P<line>.+?)\s+(?:that(?:'s|\s+is)\s+)?(?P<way>(?:nearest|closest|nearer|closer|close)(?:\s+to)?\s+me|near\s+me|"
+                        r"(?:farthest|furthest|farther|further)\s+(?:away\s+)?from\s+me|away\s+from\s+me|"
+                        r"(?:on|at|to)\s+(?:the|my)\s+(?:left|right)(?:\s+(?:hand\s+)?side)?)$")
+
+
+def _end_way(way: str) -> str:
+    side = re.search(r"\b(left|right)\b", way)
+    if side:
+        return side[1]
+    return "back" if re.match(r"(?:farthest|furthest|farther|further|away)\b", way) else "front"
+
+
+def _along(line: str, way: str) -> bool:
+    """Whether `way` runs along the line, so that it names an end, not which line: near and far along a
+    column, left and right along a row ("the row on the left" among rows is which row)."""
+    noun = next((w for w in reversed(line.split()) if lx.CONTAINER_WORDS.get(w) in ("row", "column")), None)
+    kind = lx.CONTAINER_WORDS.get(noun) if noun else None
+    sideways = bool(re.search(r"\b(?:left|right)\b", way))
+    return (kind == "row" and sideways) or (kind == "column" and not sideways)
 
 
 _SIDE = r"(?:to\s+the\s+|on\s+the\s+)?(?P<{}>left|right)"
