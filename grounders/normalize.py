@@ -27,6 +27,7 @@ from rapidfuzz.distance import OSA
 
 from grounders import abbreviations, asides, viewpoint
 from grounders import lexicon as lx
+from grounders.antecedents import said_in_steps
 from grounders.discourse import command_only, repair
 from grounders.phrasing import comparisons, rephrase
 from grounders.wordforms import base_form
@@ -158,6 +159,7 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
     if not isinstance(text, str):
         text = "" if text is None else str(text)
     text = text.lower().replace("’", "'")
+    text, chained = said_in_steps(text)  # "there's a bowl near the duck; drop the ball into it" (grounders/antecedents.py)
     # A move's destination words are grounders/adcg/moves.py's to read ("on the far side of it",
     # "corners touching"): the viewpoint rewrites are for descriptions.
     text, seen = (text, ()) if _is_move(text) else viewpoint.rephrase(text)
@@ -169,7 +171,7 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
     text, aside = asides.read(text, vocab)
     spelled += aside
     raw, short = abbreviations.expand(_TOKEN.findall(text.lower()), label_words, vocab)
-    notes: list[str] = [*seen, *(n for n in (context, repaired) if n), *spelled, *short]
+    notes: list[str] = [*chained, *seen, *(n for n in (context, repaired) if n), *spelled, *short]
     words: list[str] = []
     for w in raw:
         if w in lx.INFORMAL_WORDS and w not in vocab:

@@ -10,8 +10,11 @@ conversation; "auto" decides per utterance and records the reason:
    removes the excluded objects (grounders/adcg/negation.py): a caption scorer reads
    "the mug that is not red" as "the red mug", so where ADCG is unsure the other
    grounder may overrule it only with an object ADCG did not exclude;
-2. a scene of blocks only -> ADCG (blocks differ only in colour, size and place:
-   symbolic features say everything);
+2. a chain of relations in ADCG's words ("the cube left of the one behind the mug", said in
+   steps too: "there's a block behind the mug; take the one left of it", grounders/antecedents.py)
+   -> ADCG, which nests each relation under its landmark; a caption scorer reads one pair. A scene
+   of blocks only -> ADCG (blocks differ only in colour, size and place: symbolic features say
+   everything);
 3. open-vocabulary words (ones outside ADCG's lexicon: "rubber", "shiny", "striped",
    a printed label) -> the neural grounder, which scores any caption;
 4. otherwise both are asked and the higher calibrated confidence decides (within CONFIDENCE_TIE
@@ -83,6 +86,11 @@ SYMBOLIC_WORDS = frozenset(
 )
 
 
+# A relation to an object whose landmark has a relation of its own ("the cube left of the one behind the
+# mug"): ADCG nests the second under the first (grounders/adcg/phrases.py); a caption scorer reads one pair.
+CHAIN = re.compile(r"\b(?:(?:left|right)\s+of|front\s+of|behind|next\s+to|beside|near|close\s+to|on\s+top\s+of|under|below|"
+                   r"beneath|beyond|past|into|inside|onto)\b(?!\s+(?:me|you|us|myself|yourself)\b)")
+
 _symbolic_cache: frozenset[str] | None = None
 
 
@@ -128,6 +136,13 @@ class Route:
     considered: dict[str, float] = field(default_factory=dict)
 
 
+def open_vocabulary(words: list[str], scene: Scene) -> list[str]:
+    """The words outside ADCG's lexicon (a printed label counts as one: the neural grounder reads it)."""
+    labels = {o.label.lower() for o in scene.objects if o.label}
+    known = symbolic_words()
+    return [w for w in words if w not in known and w not in labels] + [w for w in words if w in labels]
+
+
 def rule_for(text: str, scene: Scene) -> tuple[str | None, str]:
     """(grounder or None, reason) from the words and the scene alone; None means ask both.
 
@@ -149,12 +164,12 @@ def rule_for(text: str, scene: Scene) -> tuple[str | None, str]:
     ordinals = [w for w in words if w in ORDINAL_WORDS]
     if ordinals:
         return ADCG, f"{_ORDINAL} '{ordinals[0]}'"
+    chain = CHAIN.findall(" ".join(words))
+    if len(chain) >= 2 and not open_vocabulary(words, scene):
+        return ADCG, f"a chain of relations ('{chain[0]}' ... '{chain[1]}')"
     if scene.objects and all(o.kind == "block" for o in scene.objects):
         return ADCG, "a scene of blocks only"
-    labels = {o.label.lower() for o in scene.objects if o.label}
-    known = symbolic_words()
-    open_words = [w for w in words if w not in known and w not in labels]
-    open_words += [w for w in words if w in labels]
+    open_words = open_vocabulary(words, scene)
     if open_words:
         return NEURAL, "open-vocabulary word" + ("s " if len(open_words) > 1 else " ") + ", ".join(
             f"'{w}'" for w in open_words[:3])

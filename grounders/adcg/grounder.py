@@ -14,7 +14,7 @@ import time
 from dataclasses import replace
 from pathlib import Path
 
-from grounders import abbreviations
+from grounders import abbreviations, antecedents, asked
 from grounders import lexicon as lx
 from grounders.adcg import (
     beneath,
@@ -119,13 +119,14 @@ class AdcgGrounder:
         plain, believed = framing.hedged(text)  # "- the blue one, if I'm right": checked against the answer below
         label_words = {w for o in scene.objects if o.label for w in o.label.lower().split()}
         said, short = abbreviations.line(shorthand.arrow(plain).lower(), label_words, self._known)  # "middle blk"
-        framed = partitive(framing.reframe(partitive(structure_words.said_of(stance(pair_words.restate(said))[0]))))
+        said, chained = antecedents.said_in_steps(stance(pair_words.restate(said))[0])  # "there's a block ...; take the one left of it"
+        framed = partitive(framing.reframe(partitive(structure_words.said_of(said))))
         within = self._scoped(framed, scene, start)
         if within is not None:
             return replace(within, text=text[:400], seconds=time.perf_counter() - start)
         said = structure_first(structure_words.statement(framed))
         said, tidied = tidy_move(said)  # a move's remarks ("by behind I mean ...") before fillers are dropped
-        tidied = short + list(tidied)
+        tidied = short + chained + list(tidied)
         norm = normalize(said, self._known, [o.label for o in scene.objects if o.label])
         norm = replace(norm, notes=tuple(tidied) + norm.notes)
         if not norm.unsure:
@@ -142,7 +143,8 @@ class AdcgGrounder:
         g = _believed_colour(g, believed, scene)
         notes = tuple(unmark(n, scene) for n in g.notes)  # people read labels, not label tokens
         reason = unmark(g.reason, scene) if g.reason else g.reason
-        return replace(g, text=text[:400], notes=notes, reason=reason, seconds=time.perf_counter() - start)
+        return replace(g, text=text[:400], notes=notes, reason=reason, action=asked.action(text, g.action),
+                       seconds=time.perf_counter() - start)
 
     def _scoped(self, text: str, scene: Scene, start: float) -> Grounding | None:
         """'in the big clump, the one right of the one closest to me': the rest read among the scope's

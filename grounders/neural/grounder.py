@@ -17,6 +17,7 @@ from pathlib import Path
 
 import torch
 
+from grounders import asked
 from grounders.base import NEURAL, GrounderError, Grounding, failed
 from grounders.integrity import check_finite, check_manifest, read_weights
 from grounders.lexicon import symbol_vocabulary
@@ -179,7 +180,7 @@ class NeuralGrounder:
         result["notes"] = tuple(norm.notes) + tidied + tuple(result.get("notes", ()))
         if norm.unsure and not result.get("reason"):
             result.update(ambiguous=True, reason=norm.reason())
-        return Grounding(text=said, grounder=self.name, action=inst.action, relation=inst.relation,
+        return Grounding(text=said, grounder=self.name, action=asked.action(said, inst.action), relation=inst.relation,
                          destination=destination, seconds=time.perf_counter() - start, **result)
 
     def describe(self, obj: SceneObject, scene: Scene) -> str:

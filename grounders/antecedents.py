@@ -1,0 +1,206 @@
+"""A pronoun whose antecedent is said earlier in the same line, read as that description.
+
+People introduce an object first and refer back to it in the command: "behind the mug there's a
+block; take the one left of it", "there's a bowl near the duck - drop the ball into it", "see the
+block behind the mug? the cube to its left", "a block sits behind the mug, I want the one left of
+that one", "the mug has a block behind it; get the block left of that". Each clause after the first
+that refers back ("it", "its left", "that one", "that block") gets the description the clause
+before it set up, so a chain said in steps becomes one nested description the grammar reads ("take
+the one left of the block behind the mug"); a last clause that only points back ("- that one",
+"that mug is the one I want") is the one before it.
+
+    introduced   "there's / there is / you'll see / see / find / look at / spot / first NP [PLACE]"
+                 "PLACE there's / is / sits / you'll see NP"      ("behind the mug is a block")
+                 "NP is / sits / stands PLACE"                   ("a block sits behind the mug")
+                 "NP has NP2 PLACE it"                           -> "NP2 PLACE NP"
+    referred to  "it", "that one", "this one", "that"/"this" + the introduced noun, "its left/right"
+
+A clause that itself commands (a verb of `lexicon.ACTION_WORDS`) never sets an antecedent up:
+"pick up the red block and put it on the blue one" is a plan of two steps, the dialog's to read.
+A structure introduced ("there's a row at the back; take its middle block") is left to
+grounders/adcg/framing.py, which reads members of structures.
+
+`possessed(text)` reads a description with what it has near it as the converse relation: "the
+bowl with the ball beside it", "the bowl that has the ball in front of it", "the bowl the ball is
+next to" -> "the bowl next to / behind / next to the ball".
+"""
+
+from __future__ import annotations
+
+import re
+
+from grounders import lexicon as lx
+
+_NOUNS = sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | {"something", "thing", "toy", "toys", "cup"},
+                key=len, reverse=True)
+_NOUN = "|".join(_NOUNS)
+_CONTAINER = re.compile(r"\b(?:" + "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True)) + r")\b")
+# a relation said before its landmark, with the words people put in front of it ("just", "right")
+_REL = (r"(?:(?:just|right|directly|straight|immediately|sitting|standing|placed|set)\s+)*"
+        r"(?:to\s+the\s+(?:left|right)\s+of|on\s+the\s+(?:left|right)\s+of|(?:left|right)\s+of|in\s+front\s+of|"
+        r"in\s+back\s+of|behind|beyond|past|next\s+to|beside|besides|by|near|close\s+to|on\s+top\s+of|on|under|"
+        r"beneath|below|underneath|above|between)")
+_BREAK = re.compile(r"\s*(?:[.?!;:]+|\s-+\s|[\u2014\u2013]+|,\s*(?:and\s+)?then\b|,\s*and\b|,|\band\s+then\b|\bthen\b)\s*")
+_FILLER = re.compile(r"^(?:(?:ok|okay|so|now|well|right|alright|and|oh|um|hmm|first(?:\s+of\s+all)?)\b[\s,]*)+")
+_INTRO = re.compile(r"^(?:there(?:'s|\s+is|\s+are|re)|you(?:'ll|\s+will|\s+can)?\s+see|i\s+(?:can\s+)?see|see|find|locate|"
+                    r"spot|notice|look\s+at|look\s+for|check\s+out|start\s+(?:at|with|from)|begin\s+(?:at|with)|"
+                    r"go\s+(?:over\s+)?to|we\s+have|you\s+have|you've\s+got|there's\s+got\s+to\s+be)\s+(?P<np>.+)$")
+_PLACE_FIRST = re.compile(rf"^(?:look\s+)?(?P<place>{_REL}\s+.+?)\s*,?\s+(?:there(?:'s|\s+is|\s+are)|is|are|sits|stands|lies|"
+                          r"you(?:'ll|\s+will|\s+can)?\s+see|i\s+(?:can\s+)?see|you\s+have|we\s+have)\s+(?P<np>.+)$")
+_NP_PLACE = re.compile(rf"^(?P<np>(?:the|a|an|one|some)\s+.+?)\s+(?:is|'s|are|sits|stands|lies|rests)\s+(?P<place>{_REL}\s+.+)$")
+_HAS = re.compile(rf"^(?P<owner>(?:the|a|an)\s+.+?)\s+(?:has|have|has\s+got|'s\s+got)\s+(?P<np>(?:the|a|an|one|some)\s+.+?)\s+"
+                  r"(?P<rel>to\s+its\s+(?:left|right)|on\s+its\s+(?:left|right)|in\s+front\s+of\s+it|behind\s+it|"
+                  r"next\s+to\s+it|beside\s+it|near\s+it|by\s+it|on\s+(?:top\s+of\s+)?it)$")
+_POINTER = re.compile(r"^(?:it's\s+|it\s+is\s+)?(?:that|this|it)(?:\s+(?:one|" + _NOUN + r"))?(?:\s+(?:is|'s)\s+the\s+one"
+                      r"(?:\s+(?:i\s+want|i'm\s+after|i\s+am\s+after|i\s+mean|i\s+need|i'd\s+like))?)?(?:\s+please|\s+pls)?$"
+                      r"|^(?:that's|that\s+is|it's|it\s+is)\s+(?:the\s+one|it|mine)(?:\s+(?:i\s+want|i'm\s+after|i\s+mean))?$")
+
+
+def _back(noun: str | None) -> re.Pattern[str]:
+    """What refers back in a clause: 'it', 'that one', 'that block' (the introduced noun)."""
+    nouns = "one" if noun is None else f"one|{re.escape(noun)}|{re.escape(noun.rstrip('s'))}"
+    return re.compile(rf"\b(?:it(?!'s)|(?:that|this)\s+(?:{nouns})|(?<=\bof\s)that|(?<=\bto\s)that|"
+                      rf"(?<=\bbehind\s)that|(?<=\bnear\s)that|(?<=\bbeside\s)that)\b(?!\s+(?:is|'s)\b)")
+
+
+_ITS_SIDE = re.compile(r"\b(?:to|on|at)\s+its\s+(left|right)(?:\s*-?\s*hand)?(?:\s+side)?\b")
+_ITS_REL = re.compile(r"\bits\s+(left|right)\b")
+
+
+def _definite(np_: str) -> str:
+    np_ = re.sub(r"\s+(?:over\s+)?there$|\s+first$|\s+here$", "", np_.strip(" ,?!"))
+    np_ = re.sub(r"^(?:a|an|one|some)\s+", "the ", np_)
+    return np_ if re.match(r"^(?:the|that|this|my|your)\b", np_) else f"the {np_}"
+
+
+def _head(np_: str) -> str | None:
+    found = re.findall(rf"\b({_NOUN})\b", np_)
+    return found[0] if found else None
+
+
+def _structure_first(np_: str) -> bool:
+    """'a row of blocks at the back': a structure, whose members framing.py reads."""
+    head, container = re.search(rf"\b(?:{_NOUN})\b", np_), _CONTAINER.search(np_)
+    return container is not None and (head is None or container.start() < head.start())
+
+
+def _introduced(clause: str) -> str | None:
+    """The description a clause sets up, or None when it sets none up (or commands)."""
+    clause = _FILLER.sub("", clause.strip(" ,"))
+    words = re.findall(r"[a-z]+", clause)
+    if any(lx.ACTION_WORDS.get(w) for w in words) and not _INTRO.match(clause):
+        return None
+    for pattern in (_HAS, _PLACE_FIRST, _NP_PLACE, _INTRO):
+        m = pattern.match(clause)
+        if m is None:
+            continue
+        np_ = m["np"].strip()
+        if pattern is _HAS:
+            rel = re.sub(r"\bits\s+(left|right)$", r"the \1 of", m["rel"])
+            rel = re.sub(r"\s*\bit$", "", rel)
+            np_ = f"{np_} {rel} {m['owner']}"
+        elif pattern is not _INTRO:
+            np_ = f"{np_} {m['place']}"
+        elif re.match(rf"^{_REL}\b", np_):  # "look at ..." is _INTRO; "start at" took the relation
+            return None
+        if _head(np_) is None or _structure_first(np_):
+            return None
+        return _definite(np_)
+    if _POINTER.match(clause) is None and _head(clause) and re.match(r"^(?:the|a|an)\s", clause) and \
+            not re.search(rf"\b(?:it|its|that\s+one|this\s+one)\b", clause):
+        return _definite(clause)  # "first the block behind the mug, then ...": a description alone
+    return None
+
+
+def _refer(clause: str, antecedent: str) -> str | None:
+    """The clause with its back-reference replaced by the antecedent, or None when it has none."""
+    said = _ITS_SIDE.sub(lambda m: f"to the {m[1]} of {antecedent}", clause)
+    said = _ITS_REL.sub(lambda m: f"the {m[1]} of {antecedent}", said)
+    if said == clause:
+        said = _back(_head(antecedent)).sub(antecedent, clause, count=1)
+    return said if said != clause else None
+
+
+# "look behind the mug, there's a block": the place said first, as its own clause
+_LOOK_PLACE = re.compile(rf"\b(?:look|just\s+look|if\s+you\s+look)\s+(?P<place>{_REL}\s+[^,.;:?!]+?)\s*,\s*"
+                         r"(?P<there>there(?:'s|\s+is|\s+are)|you(?:'ll|\s+will)?\s+see)\b")
+# "left of that block is the one I want": the wanted one said as the subject
+_WANTED = re.compile(r"(?:^|(?<=[.;:!?,\u2014-]\s))\s*(?P<x>[^.;:!?,\u2014]+?)\s+(?:is|'s)\s+(?:the\s+one|what|the\s+block|"
+                     r"the\s+thing)\s+(?:i\s+want|i'm\s+after|i\s+am\s+after|i\s+mean|i\s+need|i'd\s+like)\b")
+
+
+def _wanted(m: re.Match[str]) -> str:
+    x = m["x"].strip()
+    return f"the one {x}" if re.match(rf"^{_REL}\b", x) else x
+
+
+def resolve(text: str) -> tuple[str, str | None]:
+    """(the command with each back-reference read as its antecedent, a note), or (text, None)."""
+    if not re.search(r"\b(?:it|its|that|this)\b", text):
+        return text, None
+    said = _WANTED.sub(_wanted, _LOOK_PLACE.sub(lambda m: f"{m['place']} {m['there']}", text.strip()))
+    clauses = [c for c in _BREAK.split(said) if c and c.strip(" ,")]
+    if len(clauses) < 2:
+        return text, None
+    antecedent = _introduced(clauses[0])
+    if antecedent is None:
+        return text, None
+    command = None
+    for clause in clauses[1:]:
+        clause = _FILLER.sub("", clause.strip(" ,"))
+        if command is not None and _POINTER.match(clause):
+            continue  # "- that one": the one just described
+        said = _refer(clause, antecedent)
+        if said is None:
+            if command is None and _introduced(clause) is None:
+                return text, None  # a clause that neither refers back nor sets up: not a chain said in steps
+            antecedent = _introduced(clause) or antecedent
+            continue
+        command = said
+        antecedent = _definite(re.sub(rf"^.*?\b(?=(?:the|a|an)\s+(?:[a-z]+\s+){{0,3}}(?:{_NOUN})\b)", "", said, count=1)) \
+            if not _commands(said) else antecedent
+    if command is None:
+        return text, None
+    return command, f"read the back-reference in '{text[:80]}' as '{command}'"
+
+
+def _commands(clause: str) -> bool:
+    return any(lx.ACTION_WORDS.get(w) for w in re.findall(r"[a-z]+", clause))
+
+
+_CONVERSE = {"behind": "in front of", "in front of": "behind", "left of": "right of", "right of": "left of",
+             "next to": "next to", "beside": "next to", "near": "near", "by": "next to", "close to": "near",
+             "on top of": "under", "on": "under", "under": "on", "beneath": "on", "below": "on", "underneath": "on",
+             "to the left of": "right of", "to the right of": "left of"}
+_SIDE_OF_IT = r"(?:to\s+its\s+(?P<side>left|right)|on\s+its\s+(?P<side2>left|right)|(?P<rel>behind|in\s+front\s+of|next\s+to|" \
+              r"beside|near|by|close\s+to|on\s+top\s+of|on|under|beneath|below|underneath)\s+it)"
+_WITH = re.compile(rf"\b(?P<owner>(?:{_NOUN}))\s+(?:with|that\s+has|which\s+has|that's\s+got|that\s+have|having)\s+"
+                   rf"(?P<np>(?:the|a|an)\s+(?:[a-z]+\s+){{0,2}}?(?:{_NOUN}))\s+(?:right\s+|just\s+)?{_SIDE_OF_IT}")
+_OBJECT_CLAUSE = re.compile(rf"\b(?P<owner>(?:{_NOUN}))\s+(?:that\s+|which\s+)?(?P<np>(?:the|a|an)\s+(?:[a-z]+\s+){{0,2}}?"
+                            rf"(?:{_NOUN}))\s+(?:is|'s|sits|stands)\s+(?:right\s+|just\s+)?(?P<rel>behind|in\s+front\s+of|"
+                            r"next\s+to|beside|near|by|close\s+to|on\s+top\s+of|on|under|left\s+of|right\s+of)(?=\s*(?:[,.;!?]|$))")
+
+
+def _converse(rel: str) -> str:
+    return _CONVERSE.get(re.sub(r"\s+", " ", rel), "near")
+
+
+def possessed(text: str) -> tuple[str, str | None]:
+    """(text with 'NOUN with NP beside it' / 'NOUN the NP is next to' read as 'NOUN next to NP', a note)."""
+    def with_(m: re.Match[str]) -> str:
+        side = m["side"] or m["side2"]
+        rel = ({"left": "right of", "right": "left of"}[side]) if side else _converse(m["rel"])
+        return f"{m['owner']} {rel} {m['np']}"
+    new = _WITH.sub(with_, text)
+    new = _OBJECT_CLAUSE.sub(lambda m: f"{m['owner']} {_converse(m['rel'])} {m['np']}", new)
+    return (new, f"read '{text[:80]}' as '{new}'") if new != text else (text, None)
+
+
+def said_in_steps(text: str) -> tuple[str, list[str]]:
+    """Both readings above in turn: (the text, a note per change)."""
+    text, resolved = resolve(text)
+    text, had = possessed(text)
+    return text, [n for n in (resolved, had) if n]
+
+
+__all__ = ["resolve", "possessed", "said_in_steps"]
