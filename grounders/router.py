@@ -14,7 +14,7 @@ conversation; "auto" decides per utterance and records the reason:
    steps too: "there's a block behind the mug; take the one left of it", grounders/antecedents.py)
    -> ADCG, which nests each relation under its landmark; a caption scorer reads one pair. A scene
    of blocks only -> ADCG (blocks differ only in colour, size and place: symbolic features say
-   everything);
+   everything); so does a distance from the robot ("the mug closest to you"), measured from its base;
 3. open-vocabulary words (ones outside ADCG's lexicon: "rubber", "shiny", "striped",
    a printed label) -> the neural grounder, which scores any caption;
 4. otherwise both are asked and the higher calibrated confidence decides (within CONFIDENCE_TIE
@@ -90,6 +90,11 @@ SYMBOLIC_WORDS = frozenset(
 # mug"): ADCG nests the second under the first (grounders/adcg/phrases.py); a caption scorer reads one pair.
 CHAIN = re.compile(r"\b(?:(?:left|right)\s+of|front\s+of|behind|next\s+to|beside|near|close\s+to|on\s+top\s+of|under|below|"
                    r"beneath|beyond|past|into|inside|onto)\b(?!\s+(?:me|you|us|myself|yourself)\b)")
+
+# "the mug closest to you", "near you", "farthest from the robot": nearness to the robot is the distance
+# from its base (world/frames.py), which ADCG measures; a caption scorer reads depth in the camera's view.
+ROBOT_DISTANCE = re.compile(r"\b(?:close|closer|closest|near|nearer|nearest|far|farther|farthest|further|furthest)"
+                            r"(?:\s+away)?\s+(?:to\s+|from\s+)?(?:you|u|yourself|the\s+robot|robot)\b")
 
 _symbolic_cache: frozenset[str] | None = None
 
@@ -167,6 +172,9 @@ def rule_for(text: str, scene: Scene) -> tuple[str | None, str]:
     chain = CHAIN.findall(" ".join(words))
     if len(chain) >= 2 and not open_vocabulary(words, scene):
         return ADCG, f"a chain of relations ('{chain[0]}' ... '{chain[1]}')"
+    near_robot = ROBOT_DISTANCE.search(" ".join(words))
+    if near_robot and not open_vocabulary(words, scene):
+        return ADCG, f"a distance from the robot ('{near_robot[0]}')"
     if scene.objects and all(o.kind == "block" for o in scene.objects):
         return ADCG, "a scene of blocks only"
     open_words = open_vocabulary(words, scene)

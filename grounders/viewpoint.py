@@ -8,6 +8,8 @@ the neural grounder read the same words:
                    where the person stands is the scene's `user`; the clause says nothing more, nor
                    does a statement said with it ("..., so the tower is on my right.")
     robot's        "the robot's right", "your base", "the robot's side" -> "your right", "you"
+    robot's view   "the leftmost mug from your point of view", "as you see it" -> "your leftmost mug":
+                   every side word without an owner of its own is the robot's
     hands, sides   "left-hand end" -> "left end"; "on my side (of the table)" -> "near me",
                    "on your side" -> "near you", "on the far side" -> "at the back"
     extremes       "farthest to your left" -> "your leftmost"; "nearer to you" -> "nearest to you"
@@ -318,10 +320,28 @@ _COMPARATIVES = {p for kind, p, _ in _RULES if kind == "extremes" and re.search(
                  and "left|right" not in p.pattern}
 
 
+# "the leftmost mug from your point of view", "as you see it, the block on the right": the robot's view
+# said once for the whole line, so each side word without its own owner is the robot's ("your")
+_ROBOT_VIEW = re.compile(r"\b(?:from|in)\s+(?:your|the\s+robot\s*'?s)\s+(?:own\s+)?(?:point\s+of\s+view|perspective|view|"
+                         r"viewpoint|side|angle)\b|\bas\s+you\s+see\s+(?:it|them)\b|\bfrom\s+where\s+you\s+(?:are|stand|sit)\b"
+                         r"|\bfor\s+you(?=\s*(?:[,.!?;]|$))|\bfrom\s+the\s+robot\s*'?s\s+(?:side|end)\b")
+_BARE_SIDE = re.compile(r"(?<!\byour\s)(?<!\bmy\s)\b(?:the\s+)?(?:(?:far|very|extreme)\s+)?(leftmost|rightmost|left|right)\b"
+                        r"(?!\s+of\b|\s*-?\s*hand\b)")
+
+
+def robot_view(text: str) -> tuple[str, bool]:
+    """(text with a robot-view phrase gone and its side words said as the robot's, whether it had one)."""
+    if _ROBOT_VIEW.search(text) is None:
+        return text, False
+    said = _ROBOT_VIEW.sub(" ", text)
+    return _BARE_SIDE.sub(lambda m: f"your {m[1]}", said), True
+
+
 def rephrase(text: str) -> tuple[str, tuple[str, ...]]:
     """`text` with the rewrites above and one note per kind of change; never raises."""
+    text, robots = robot_view(text)
     text, stood = stance(text)
-    notes = ["stance"] if stood else []
+    notes = (["stance"] if stood else []) + (["robot's view"] if robots else [])
     turned = partitive(_antecedent(text))
     if turned != text:
         text, notes = turned, notes + ["partitive"]
@@ -347,4 +367,4 @@ def rephrase(text: str) -> tuple[str, tuple[str, ...]]:
     return text, tuple(f"read the {k} words in their plain form" for k in notes)
 
 
-__all__ = ["rephrase", "partitive", "stance", "member_superlative"]
+__all__ = ["rephrase", "partitive", "stance", "member_superlative", "robot_view"]

@@ -561,7 +561,8 @@ _ATTRIBUTE = "|".join(sorted(set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS), key=len, 
 _KIND = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS), key=len, reverse=True))
 # "the block that is red" -> "the red block"; "the mug which is on the left" -> "the mug on the left"
 _ATTRIBUTE_CLAUSE = re.compile(rf"\b({_KIND})\s+(?:that|which)\s+(?:is|are|'s)\s+((?:(?:{_ATTRIBUTE})\s*)+)(?=$|\s+(?:and|then|,))")
-_CLAUSE = re.compile(r"\b(?:that|which|who)\s+(?:is|are|'s)\s+(?!not\b|n't\b)")
+# "the mug that is the closest to you": the superlative's own "the" goes with the clause
+_CLAUSE = re.compile(r"\b(?:that|which|who)\s+(?:is|are|'s)\s+(?!not\b|n't\b)(?:the\s+(?=(?:very\s+)?[a-z]+(?:est|most)\b))?")
 # "on the far right" is the extreme right, not the far-and-right corner ("the far right corner" is)
 _FAR_SIDE = re.compile(r"\b(?:far|very|extreme)\s+(left|right)\b(?!\s*(?:-\s*)?(?:hand\s+)?corner)")
 
