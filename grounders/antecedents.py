@@ -45,7 +45,7 @@ _FILLER = re.compile(r"^(?:(?:ok|okay|so|now|well|right|alright|and|oh|um|hmm|fi
 _INTRO = re.compile(r"^(?:there(?:'s|\s+is|\s+are|re)|you(?:'ll|\s+will|\s+can)?\s+see|i\s+(?:can\s+)?see|see|find|locate|"
                     r"spot|notice|look\s+at|look\s+for|check\s+out|start\s+(?:at|with|from)|begin\s+(?:at|with)|"
                     r"go\s+(?:over\s+)?to|we\s+have|you\s+have|you've\s+got|there's\s+got\s+to\s+be)\s+(?P<np>.+)$")
-_PLACE_FIRST = re.compile(rf"^(?:look\s+)?(?P<place>{_REL}\s+.+?)\s*,?\s+(?:there(?:'s|\s+is|\s+are)|is|are|sits|stands|lies|"
+_PLACE_FIRST = re.compile(rf"^(?:look\s+)?(?P<place>(?:{_REL}|at|over|in|on)\s+.+?)\s*,?\s+(?:there(?:'s|\s+is|\s+are)|is|are|sits|stands|lies|"
                           r"you(?:'ll|\s+will|\s+can)?\s+see|i\s+(?:can\s+)?see|you\s+have|we\s+have)\s+(?P<np>.+)$")
 _NP_PLACE = re.compile(rf"^(?P<np>(?:the|a|an|one|some)\s+.+?)\s+(?:is|'s|are|sits|stands|lies|rests)\s+(?P<place>{_REL}\s+.+)$")
 _HAS = re.compile(rf"^(?P<owner>(?:the|a|an)\s+.+?)\s+(?:has|have|has\s+got|'s\s+got)\s+(?P<np>(?:the|a|an|one|some)\s+.+?)\s+"
@@ -156,12 +156,30 @@ def resolve(text: str) -> tuple[str, str | None]:
                 return text, None  # a clause that neither refers back nor sets up: not a chain said in steps
             antecedent = _introduced(clause) or antecedent
             continue
-        command = said
-        antecedent = _definite(re.sub(rf"^.*?\b(?=(?:the|a|an)\s+(?:[a-z]+\s+){{0,3}}(?:{_NOUN})\b)", "", said, count=1)) \
-            if not _commands(said) else antecedent
+        if _late_verb(said):
+            return text, None  # "the duck beside grab that cup": not one clause, the breaks were misread
+        step = _STEP.match(said)
+        if step is not None:  # "to the right of that a mug": the next object of the chain, its place first
+            command = antecedent = _definite(f"{step['np']} {step['place']}")
+        elif _commands(said):
+            command = said
+        else:
+            intro = _INTRO.match(said)  # "go to the ball just behind it"
+            command = antecedent = _definite(intro["np"] if intro else said)
     if command is None:
         return text, None
     return command, f"read the back-reference in '{text[:80]}' as '{command}'"
+
+
+_STEP = re.compile(rf"^(?P<place>{_REL}\s+.+?)\s+(?:there's\s+|there\s+is\s+|is\s+|sits\s+|stands\s+)?"
+                   rf"(?P<np>(?:a|an|one|another)\s+(?:[a-z]+\s+){{0,3}}?(?:{_NOUN}))$")
+
+
+def _late_verb(clause: str) -> bool:
+    """Whether the clause's action verb comes late (past its third word): two clauses run together."""
+    words = re.findall(r"[a-z']+", clause)
+    at = next((k for k, w in enumerate(words) if lx.ACTION_WORDS.get(w)), None)
+    return at is not None and at > 2 and not re.match(r"^(?:i|you|can|could|would|will|please|pls|now|just|and)\b", clause)
 
 
 def _commands(clause: str) -> bool:

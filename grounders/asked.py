@@ -16,7 +16,9 @@ import re
 # "which blue block is", "which of the", "which one's", "which blk on the diagonal is": a noun phrase, then its verb
 _WHICH = re.compile(r"\bwhich\s+(?:of\b|one(?:'s|s)?\b|(?!is\b|are\b|'s\b|has\b|have\b|sits\b|stands\b|was\b)"
                     r"(?:[a-z0-9-]+\s+){1,4}?(?:is|are|'s|sits|stands|lies|would|do|does|should)\b)")
-_OPENING = re.compile(r"(?:^|[.;:!?,\u2014-]\s*)(?:(?:so|ok|okay|now|tell\s+me|say)\s*,?\s*)?which\b")
+_VERB = r"(?:is|are|'s|was|has|have|sits|stands|lies|rests|isn't|aren't)\b"
+# "..., which is not in the row": a relative clause after a comma, not a question
+_OPENING = re.compile(rf"(?:^|[.;:!?,\u2014-]\s*)(?:(?:so|ok|okay|now|tell\s+me|say)\s*,?\s*)?which\b(?!\s+{_VERB})")
 _SHOW = re.compile(r"\b(?:point\s+(?:it\s+out|to\s+it|at\s+it|to\s+that|at\s+that)|show\s+me(?:\s+which)?\b|point\s+(?:to|at)\b)")
 
 

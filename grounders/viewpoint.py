@@ -101,7 +101,11 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
                           r"these|my|your|[a-z]+\s+(?:one|block|cube|mug|can|bottle|bowl|ball|duck|teddy|lego|box)\b))"),
      " behind "),
     # "whichever tower is closest to you" -> "the tower closest to you"
-    ("which one", re.compile(r"(?:\bwhichever|\bwhich\s+of\s+the|^which)\s+((?:[a-z]+\s+){0,6}?)(?:is|are|s)\s+"), r" the \1that is "),
+    # "which back-row block is closest to you?", "robot, which mug is ...", "in the left col which blk is ...":
+    # the question's noun phrase (a relative "which is" / ", which is not ..." has none, and stays)
+    ("which one", re.compile(r"(?:\bwhichever|\bwhich\s+of\s+the|^[\s,;:]*which|\bwhich(?=\s+(?!is\b|are\b|s\b|sits\b|has\b)[a-z-]+\s))"
+                             r"\s+((?:[a-z-]+\s+){0,6}?)(?:is|are|s)\s+"),
+     lambda m: f" the {m[1] or 'one '}that is " if m[1] or m[0].lstrip(" ,;:").startswith("whichever") else m[0]),
     ("clause verbs", re.compile(r"\b(?:directly|immediately|exactly|just|straight|(?<!the )(?<!your )(?<!my )(?<!on )(?<!to )right)\s+(?=(?:on|upon|atop|under|underneath|beneath|below|"
                                 r"above|over|behind|in\s+front|next|beside|between|across)\b)"), ""),
 ]

@@ -178,6 +178,7 @@ def test_a_which_question_is_answered_by_pointing(text):
 @pytest.mark.parametrize("text", [
     "the block which is behind the mug", "the cube which sits left of the bowl", "the mug which is more near to me",
     "the block of the row which is the most close to you", "a ball", "the one that is red",
+    "the red block alone, which is not in the row", "the mug, which sits by the bowl",
 ])
 def test_a_relative_which_asks_nothing(text):
     assert action(text, None) is None
