@@ -117,8 +117,19 @@ def _refer(clause: str, antecedent: str) -> str | None:
     said = _ITS_SIDE.sub(lambda m: f"to the {m[1]} of {antecedent}", clause)
     said = _ITS_REL.sub(lambda m: f"the {m[1]} of {antecedent}", said)
     if said == clause:
-        said = _back(_head(antecedent)).sub(antecedent, clause, count=1)
+        for m in _back(_head(antecedent)).finditer(clause):
+            before = re.findall(r"[a-z']+", clause[:m.start()])
+            if before and (before[-1] in _GOVERNORS or lx.ACTION_WORDS.get(before[-1])):
+                said = clause[:m.start()] + antecedent + clause[m.end():]
+                break
     return said if said != clause else None
+
+
+# what a back-reference that names an object follows: a relation or a command's verb ("left of it",
+# "into it", "take that one", "fetch me that can"), not "unless I've got it wrong"
+_GOVERNORS = {"of", "to", "behind", "near", "beside", "besides", "by", "in", "into", "on", "onto", "at", "past", "beyond",
+              "under", "below", "beneath", "underneath", "above", "inside", "next", "with", "from", "me", "up", "nearest",
+              "closest", "toward", "towards", "against", "over", "front", "off"}
 
 
 # "look behind the mug, there's a block": the place said first, as its own clause
