@@ -10,6 +10,7 @@ the one left of the block behind the mug"); a last clause that only points back 
 "that mug is the one I want") is the one before it.
 
     introduced   "there's / there is / you'll see / see / find / look at / spot / first NP [PLACE]"
+                 "what's PLACE"                                  ("what's under the white one? grab that")
                  "PLACE there's / is / sits / you'll see NP"      ("behind the mug is a block")
                  "NP is / sits / stands PLACE"                   ("a block sits behind the mug")
                  "NP has NP2 PLACE it"                           -> "NP2 PLACE NP"
@@ -51,6 +52,7 @@ _NP_PLACE = re.compile(rf"^(?P<np>(?:the|a|an|one|some)\s+.+?)\s+(?:is|'s|are|si
 _HAS = re.compile(rf"^(?P<owner>(?:the|a|an)\s+.+?)\s+(?:has|have|has\s+got|'s\s+got)\s+(?P<np>(?:the|a|an|one|some)\s+.+?)\s+"
                   r"(?P<rel>to\s+its\s+(?:left|right)|on\s+its\s+(?:left|right)|in\s+front\s+of\s+it|behind\s+it|"
                   r"next\s+to\s+it|beside\s+it|near\s+it|by\s+it|on\s+(?:top\s+of\s+)?it)$")
+_WHAT = re.compile(rf"^(?:what(?:'s|s|\s+is)|whatever(?:'s|\s+is))\s+(?P<place>{_REL}\s+.+)$")
 _POINTER = re.compile(r"^(?:it's\s+|it\s+is\s+)?(?:that|this|it)(?:\s+(?:one|" + _NOUN + r"))?(?:\s+(?:is|'s)\s+the\s+one"
                       r"(?:\s+(?:i\s+want|i'm\s+after|i\s+am\s+after|i\s+mean|i\s+need|i'd\s+like))?)?(?:\s+please|\s+pls)?$"
                       r"|^(?:that's|that\s+is|it's|it\s+is)\s+(?:the\s+one|it|mine)(?:\s+(?:i\s+want|i'm\s+after|i\s+mean))?$")
@@ -60,7 +62,7 @@ def _back(noun: str | None) -> re.Pattern[str]:
     """What refers back in a clause: 'it', 'that one', 'that block' (the introduced noun)."""
     nouns = "one" if noun is None else f"one|{re.escape(noun)}|{re.escape(noun.rstrip('s'))}"
     return re.compile(rf"\b(?:it(?!'s)|(?:that|this)\s+(?:{nouns})|(?<=\bof\s)that|(?<=\bto\s)that|"
-                      rf"(?<=\bbehind\s)that|(?<=\bnear\s)that|(?<=\bbeside\s)that)\b(?!\s+(?:is|'s)\b)")
+                      rf"(?<=\bbehind\s)that|(?<=\bnear\s)that|(?<=\bbeside\s)that|that(?=\s*(?:please|pls)?\s*$))\b(?!\s+(?:is|'s)\b)")
 
 
 _ITS_SIDE = re.compile(r"\b(?:to|on|at)\s+its\s+(left|right)(?:\s*-?\s*hand)?(?:\s+side)?\b")
@@ -90,6 +92,9 @@ def _introduced(clause: str) -> str | None:
     words = re.findall(r"[a-z]+", clause)
     if any(lx.ACTION_WORDS.get(w) for w in words) and not _INTRO.match(clause):
         return None
+    what = _WHAT.match(clause)
+    if what is not None:  # "what's under the white one? grab that"
+        return f"the one {what['place']}"
     for pattern in (_HAS, _PLACE_FIRST, _NP_PLACE, _INTRO):
         m = pattern.match(clause)
         if m is None:

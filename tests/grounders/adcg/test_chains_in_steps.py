@@ -96,6 +96,7 @@ def test_a_chain_in_one_phrase(grounder, yard, text):
     "Behind the mug is a block. Left of that block is the one I want.",
     "the mug has a block behind it; get the block left of that",
     "first the block behind the mug, then the block left of it - that one",
+    "whats behind the mug? take the one left of that",
 ])
 def test_a_chain_said_in_steps(grounder, yard, text):
     assert _sure(grounder.ground(text, yard), 3)
