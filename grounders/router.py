@@ -14,7 +14,8 @@ conversation; "auto" decides per utterance and records the reason:
    steps too: "there's a block behind the mug; take the one left of it", grounders/antecedents.py)
    -> ADCG, which nests each relation under its landmark; a caption scorer reads one pair. A scene
    of blocks only -> ADCG (blocks differ only in colour, size and place: symbolic features say
-   everything); so does a distance from the robot ("the mug closest to you"), measured from its base;
+   everything); so does a distance from the robot or the person ("the mug closest to you", "near me"),
+   measured from the base or the person's edge;
 3. open-vocabulary words (ones outside ADCG's lexicon: "rubber", "shiny", "striped",
    a printed label) -> the neural grounder, which scores any caption;
 4. otherwise both are asked and the higher calibrated confidence decides (within CONFIDENCE_TIE
@@ -91,10 +92,11 @@ SYMBOLIC_WORDS = frozenset(
 CHAIN = re.compile(r"\b(?:(?:left|right)\s+of|front\s+of|behind|next\s+to|beside|near|close\s+to|on\s+top\s+of|under|below|"
                    r"beneath|beyond|past|into|inside|onto)\b(?!\s+(?:me|you|us|myself|yourself)\b)")
 
-# "the mug closest to you", "near you", "farthest from the robot": nearness to the robot is the distance
-# from its base (world/frames.py), which ADCG measures; a caption scorer reads depth in the camera's view.
+# "the mug closest to you", "near me", "farthest from the robot": nearness to the robot is the distance
+# from its base, to the person the distance to their edge (world/frames.py), which ADCG measures; a
+# caption scorer reads depth in the camera's view.
 ROBOT_DISTANCE = re.compile(r"\b(?:close|closer|closest|near|nearer|nearest|far|farther|farthest|further|furthest)"
-                            r"(?:\s+away)?\s+(?:to\s+|from\s+)?(?:you|u|yourself|the\s+robot|robot)\b")
+                            r"(?:\s+away)?\s+(?:to\s+|from\s+)?(?:you|u|yourself|the\s+robot|robot|me|myself)\b")
 
 _symbolic_cache: frozenset[str] | None = None
 

@@ -39,7 +39,7 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
     # "i'm standing behind you, so ...", "i am at your left side.", "i'm opposite you"
     ("stance", re.compile(rf"(?:^|(?<=[.;,!?]))\s*(?:(?:ok|okay|so|now|note|fyi)\s*,?\s*)?(?:from\s+where\s+)?i\s*(?:'m|am|m)?\s*"
                           rf"(?:{_STANCE_VERB}\s+)?(?:(?:right|over|just)\s+)?{_PLACE}\b[^.;,!?]*?"
-                          rf"(?:you|table|side|robot|base|end|corner|arm|left|right)\b[^.;,!?]*(?:[.;,!?]+\s*(?:so\b)?|\s+so\b|$)"), " "),
+                          rf"(?:you|table|side|robot|base|end|corner|arm|left|right)\b[^.;,!?\u2014]*?(?:[.;,!?:\u2014]+\s*(?:so\b)?|\s-+\s*(?:so\b)?|\s+so\b|$)"), " "),
     ("stance", re.compile(r"\b(?:from\s+where\s+i\s*(?:'m|am|m)?\s*(?:standing|stand|am|sitting|sit)|as\s+i\s+see\s+(?:it|them)|"
                           r"the\s+way\s+i\s+see\s+(?:it|them)|from\s+my\s+(?:point\s+of\s+view|perspective|view|viewpoint|angle|side)(?!\s+of\b)|"
                           r"as\s+(?:i|you)\s+(?:look|looking)\s+at\s+(?:it|them|me|you|the\s+table)|as\s+you\s+face\s+me|"
@@ -116,7 +116,7 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
 _STANCE_AT = _RULES[0][1]
 _VOCATIVE = next(p for kind, p, _ in _RULES if kind == "robot's")  # "..., robot.": the robot addressed
 _AFTERWARD = re.compile(r"\s*(?:[,;:\-\u2014]\s*)*(?:(?:hey\s+)?robot\s*[,;:\-\u2014]*\s*)?(?:(?:so|and|which\s+means|"
-                        r"meaning|that\s+means)\s*,?\s+)?(?P<said>[^.;!?]*?)\s*(?:[.;!?]+\s*|$)")
+                        r"meaning|that\s+means)\s*,?\s+)?(?P<said>[^.;:!?\u2014]*?)\s*(?:[.;:!?\u2014]+\s*|\s-+\s+|$)")
 _STATES = re.compile(r"\b(?:is|are|'s|s|runs?|goes|go|lies|lie|sits?|stands?|means?|looks?|faces?|spells?|"
                      r"points?|has|have)\b")
 _SUBJECT = re.compile(r"^(?P<np>(?:the|that|this)\s+(?:[a-z]+\s+){0,3}?[a-z]+)\s+(?:is|are|'s|s|runs?|sits?|stands?|lies|lie)\b")
@@ -187,7 +187,9 @@ def stance(text: str) -> tuple[str, bool]:
     rest = text[m.end():]
     after = _AFTERWARD.match(rest)
     said = after["said"] if after else ""
-    if after and said and _STATES.search(said) and not _commands(said) and _commands(rest[after.end():]):
+    then = rest[after.end():] if after else ""
+    if after and said and _STATES.search(said) and not _commands(said) and (
+            _commands(then) or re.match(rf"^(?:the|a)\s+(?:[a-z-]+\s+){{0,3}}?(?:{_HEAD_NOUNS})\b", then)):
         rest = rest[after.end():]
         subject = _SUBJECT.match(said)
         if subject and not re.search(r"\b(?:my|your|me|you)\b", subject["np"]):

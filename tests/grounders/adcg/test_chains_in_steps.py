@@ -187,7 +187,43 @@ def test_a_relative_which_asks_nothing(text):
 
 @pytest.mark.parametrize("text", [
     "the cube left of the one behind the mug", "there's a block behind the mug; take the one left of it",
-    "the mug closest to you", "the mug the farthest away from the robot",
+    "the mug closest to you", "the mug the farthest away from the robot", "the red one nearest me",
 ])
 def test_chains_and_the_robots_distance_go_to_adcg(kitchen, text):
     assert rule_for(text, kitchen)[0] == "adcg"
+
+
+@pytest.mark.parametrize("text", [
+    "i'm standing on your right - so my left is near you - take the mug furthest to my left",
+    "i'm on your right side: the mug furthest to my left",
+    "i'm at your right, so my left is toward your base: take the mug farthest to my left",
+    "i am standing to your right \u2014 grab the mug furthest to my left",
+    "i'm over on your right; my left is by your base. the mug the most to my left",
+    "i'm by your right arm - the mug on my far left please",
+    "from where i stand, at your right, the mug furthest to my left",
+    "i'm at the robot's right side, so the mugs run from my left to my right: the leftmost mug, please",
+])
+def test_a_stance_and_its_statement_said_with_a_dash_or_a_colon(grounder, corner, text):
+    assert _sure(grounder.ground(text, corner), 1)
+
+
+@pytest.fixture(scope="module")
+def behind() -> Scene:
+    """The user behind the robot (their view is the robot's: left +y, near -x). Red blocks near (1)
+    and far (2) on the left, blue blocks near (3) and far (4) on the right, a mug and a teddy between."""
+    return Scene(objects=(
+        _o(1, "block", "red", 0.40, 0.22), _o(2, "block", "red", 0.68, 0.18), _o(3, "block", "blue", 0.45, -0.20),
+        _o(4, "block", "blue", 0.72, -0.26), _o(5, "mug", "white", 0.55, 0.0, 0.045), _o(6, "teddy", "brown", 0.80, 0.02, 0.06)),
+        user="behind")
+
+
+@pytest.mark.parametrize("text, gold", [
+    ("i'm behind you, so your left is my left too: the red block nearest me", 1),
+    ("from where i stand, the red block on my left that's nearest you", 1), ("the red one on my side", 1),
+    ("the red block farthest from me", 2), ("the red block beyond the mug", 2),
+    ("the blue block on the right, far from you", 4), ("of the blue blocks, the one farther from you, robot", 4),
+    ("i'm right behind you, so take the blue block furthest away on our right", 4),
+    ("the blue block on your right that's closer to you", 3),
+])
+def test_the_person_behind_shares_the_robots_view(grounder, behind, text, gold):
+    assert _sure(grounder.ground(text, behind), gold)
