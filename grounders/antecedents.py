@@ -49,7 +49,7 @@ _INTRO = re.compile(r"^(?:there(?:'s|\s+is|\s+are|re)|you(?:'ll|\s+will|\s+can)?
 _PLACE_FIRST = re.compile(rf"^(?:look\s+)?(?P<place>(?:{_REL}|at|over|in|on)\s+.+?)\s*,?\s+(?:there(?:'s|\s+is|\s+are)|is|are|sits|stands|lies|"
                           r"you(?:'ll|\s+will|\s+can)?\s+see|i\s+(?:can\s+)?see|you\s+have|we\s+have)\s+(?P<np>.+)$")
 _NP_PLACE = re.compile(rf"^(?P<np>(?:the|a|an|one|some)\s+.+?)\s+(?:is|'s|are|sits|stands|lies|rests)\s+(?P<place>{_REL}\s+.+)$")
-_HAS = re.compile(rf"^(?P<owner>(?:the|a|an)\s+.+?)\s+(?:has|have|has\s+got|'s\s+got)\s+(?P<np>(?:the|a|an|one|some)\s+.+?)\s+"
+_HAS = re.compile(r"^(?P<owner>(?:the|a|an)\s+.+?)\s+(?:has|have|has\s+got|'s\s+got)\s+(?P<np>(?:the|a|an|one|some)\s+.+?)\s+"
                   r"(?P<rel>to\s+its\s+(?:left|right)|on\s+its\s+(?:left|right)|in\s+front\s+of\s+it|behind\s+it|"
                   r"next\s+to\s+it|beside\s+it|near\s+it|by\s+it|on\s+(?:top\s+of\s+)?it)$")
 _WHAT = re.compile(rf"^(?:what(?:'s|s|\s+is)|whatever(?:'s|\s+is))\s+(?P<place>{_REL}\s+.+)$")
@@ -112,7 +112,7 @@ def _introduced(clause: str) -> str | None:
             return None
         return _definite(np_)
     if _POINTER.match(clause) is None and _head(clause) and re.match(r"^(?:the|a|an)\s", clause) and \
-            not re.search(rf"\b(?:it|its|that\s+one|this\s+one)\b", clause):
+            not re.search(r"\b(?:it|its|that\s+one|this\s+one)\b", clause):
         return _definite(clause)  # "first the block behind the mug, then ...": a description alone
     return None
 
