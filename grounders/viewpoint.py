@@ -8,6 +8,8 @@ the neural grounder read the same words:
                    where the person stands is the scene's `user`; the clause says nothing more, nor
                    does a statement said with it ("..., so the tower is on my right.")
     robot's        "the robot's right", "your base", "the robot's side" -> "your right", "you"
+    robot's view   "the leftmost mug from your point of view", "as you see it" -> "your leftmost mug":
+                   every side word without an owner of its own is the robot's
     hands, sides   "left-hand end" -> "left end"; "on my side (of the table)" -> "near me",
                    "on your side" -> "near you", "on the far side" -> "at the back"
     extremes       "farthest to your left" -> "your leftmost"; "nearer to you" -> "nearest to you"
@@ -37,7 +39,7 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
     # "i'm standing behind you, so ...", "i am at your left side.", "i'm opposite you"
     ("stance", re.compile(rf"(?:^|(?<=[.;,!?]))\s*(?:(?:ok|okay|so|now|note|fyi)\s*,?\s*)?(?:from\s+where\s+)?i\s*(?:'m|am|m)?\s*"
                           rf"(?:{_STANCE_VERB}\s+)?(?:(?:right|over|just)\s+)?{_PLACE}\b[^.;,!?]*?"
-                          rf"(?:you|table|side|robot|base|end|corner|arm|left|right)\b[^.;,!?]*(?:[.;,!?]+\s*(?:so\b)?|\s+so\b|$)"), " "),
+                          rf"(?:you|table|side|robot|base|end|corner|arm|left|right)\b[^.;,!?\u2014]*?(?:[.;,!?:\u2014]+\s*(?:so\b)?|\s-+\s*(?:so\b)?|\s+so\b|$)"), " "),
     ("stance", re.compile(r"\b(?:from\s+where\s+i\s*(?:'m|am|m)?\s*(?:standing|stand|am|sitting|sit)|as\s+i\s+see\s+(?:it|them)|"
                           r"the\s+way\s+i\s+see\s+(?:it|them)|from\s+my\s+(?:point\s+of\s+view|perspective|view|viewpoint|angle|side)(?!\s+of\b)|"
                           r"as\s+(?:i|you)\s+(?:look|looking)\s+at\s+(?:it|them|me|you|the\s+table)|as\s+you\s+face\s+me|"
@@ -99,7 +101,11 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
                           r"these|my|your|[a-z]+\s+(?:one|block|cube|mug|can|bottle|bowl|ball|duck|teddy|lego|box)\b))"),
      " behind "),
     # "whichever tower is closest to you" -> "the tower closest to you"
-    ("which one", re.compile(r"(?:\bwhichever|\bwhich\s+of\s+the|^which)\s+((?:[a-z]+\s+){0,6}?)(?:is|are|s)\s+"), r" the \1that is "),
+    # "which back-row block is closest to you?", "robot, which mug is ...", "in the left col which blk is ...":
+    # the question's noun phrase (a relative "which is" / ", which is not ..." has none, and stays)
+    ("which one", re.compile(r"(?:\bwhichever|\bwhich\s+of\s+the|^[\s,;:]*which|\bwhich(?=\s+(?!is\b|are\b|s\b|sits\b|has\b)[a-z-]+\s))"
+                             r"\s+((?:[a-z-]+\s+){0,6}?)(?:is|are|s)\s+"),
+     lambda m: f" the {m[1] or 'one '}that is " if m[1] or m[0].lstrip(" ,;:").startswith("whichever") else m[0]),
     ("clause verbs", re.compile(r"\b(?:directly|immediately|exactly|just|straight|(?<!the )(?<!your )(?<!my )(?<!on )(?<!to )right)\s+(?=(?:on|upon|atop|under|underneath|beneath|below|"
                                 r"above|over|behind|in\s+front|next|beside|between|across)\b)"), ""),
 ]
@@ -110,7 +116,7 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
 _STANCE_AT = _RULES[0][1]
 _VOCATIVE = next(p for kind, p, _ in _RULES if kind == "robot's")  # "..., robot.": the robot addressed
 _AFTERWARD = re.compile(r"\s*(?:[,;:\-\u2014]\s*)*(?:(?:hey\s+)?robot\s*[,;:\-\u2014]*\s*)?(?:(?:so|and|which\s+means|"
-                        r"meaning|that\s+means)\s*,?\s+)?(?P<said>[^.;!?]*?)\s*(?:[.;!?]+\s*|$)")
+                        r"meaning|that\s+means)\s*,?\s+)?(?P<said>[^.;:!?\u2014]*?)\s*(?:[.;:!?\u2014]+\s*|\s-+\s+|$)")
 _STATES = re.compile(r"\b(?:is|are|'s|s|runs?|goes|go|lies|lie|sits?|stands?|means?|looks?|faces?|spells?|"
                      r"points?|has|have)\b")
 _SUBJECT = re.compile(r"^(?P<np>(?:the|that|this)\s+(?:[a-z]+\s+){0,3}?[a-z]+)\s+(?:is|are|'s|s|runs?|sits?|stands?|lies|lie)\b")
@@ -181,7 +187,9 @@ def stance(text: str) -> tuple[str, bool]:
     rest = text[m.end():]
     after = _AFTERWARD.match(rest)
     said = after["said"] if after else ""
-    if after and said and _STATES.search(said) and not _commands(said) and _commands(rest[after.end():]):
+    then = rest[after.end():] if after else ""
+    if after and said and _STATES.search(said) and not _commands(said) and (
+            _commands(then) or re.match(rf"^(?:the|a)\s+(?:[a-z-]+\s+){{0,3}}?(?:{_HEAD_NOUNS})\b", then)):
         rest = rest[after.end():]
         subject = _SUBJECT.match(said)
         if subject and not re.search(r"\b(?:my|your|me|you)\b", subject["np"]):
@@ -318,10 +326,28 @@ _COMPARATIVES = {p for kind, p, _ in _RULES if kind == "extremes" and re.search(
                  and "left|right" not in p.pattern}
 
 
+# "the leftmost mug from your point of view", "as you see it, the block on the right": the robot's view
+# said once for the whole line, so each side word without its own owner is the robot's ("your")
+_ROBOT_VIEW = re.compile(r"\b(?:from|in)\s+(?:your|the\s+robot\s*'?s)\s+(?:own\s+)?(?:point\s+of\s+view|perspective|view|"
+                         r"viewpoint|side|angle)\b|\bas\s+you\s+see\s+(?:it|them)\b|\bfrom\s+where\s+you\s+(?:are|stand|sit)\b"
+                         r"|\bfor\s+you(?=\s*(?:[,.!?;]|$))|\bfrom\s+the\s+robot\s*'?s\s+(?:side|end)\b")
+_BARE_SIDE = re.compile(r"(?<!\byour\s)(?<!\bmy\s)\b(?:the\s+)?(?:(?:far|very|extreme)\s+)?(leftmost|rightmost|left|right)\b"
+                        r"(?!\s+of\b|\s*-?\s*hand\b)")
+
+
+def robot_view(text: str) -> tuple[str, bool]:
+    """(text with a robot-view phrase gone and its side words said as the robot's, whether it had one)."""
+    if _ROBOT_VIEW.search(text) is None:
+        return text, False
+    said = _ROBOT_VIEW.sub(" ", text)
+    return _BARE_SIDE.sub(lambda m: f"your {m[1]}", said), True
+
+
 def rephrase(text: str) -> tuple[str, tuple[str, ...]]:
     """`text` with the rewrites above and one note per kind of change; never raises."""
+    text, robots = robot_view(text)
     text, stood = stance(text)
-    notes = ["stance"] if stood else []
+    notes = (["stance"] if stood else []) + (["robot's view"] if robots else [])
     turned = partitive(_antecedent(text))
     if turned != text:
         text, notes = turned, notes + ["partitive"]
@@ -347,4 +373,4 @@ def rephrase(text: str) -> tuple[str, tuple[str, ...]]:
     return text, tuple(f"read the {k} words in their plain form" for k in notes)
 
 
-__all__ = ["rephrase", "partitive", "stance", "member_superlative"]
+__all__ = ["rephrase", "partitive", "stance", "member_superlative", "robot_view"]

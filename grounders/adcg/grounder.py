@@ -14,7 +14,7 @@ import time
 from dataclasses import replace
 from pathlib import Path
 
-from grounders import abbreviations
+from grounders import abbreviations, antecedents, asked
 from grounders import lexicon as lx
 from grounders.adcg import (
     beneath,
@@ -120,13 +120,14 @@ class AdcgGrounder:
         label_words = {w for o in scene.objects if o.label for w in o.label.lower().split()}
         said, short = abbreviations.line(shorthand.arrow(plain).lower(), label_words, self._known)  # "middle blk"
         said, formed = tidy_move(said, keep_asides=True)  # a move's wording, before the structure rewrites
-        framed = partitive(framing.reframe(partitive(structure_words.said_of(stance(pair_words.restate(said))[0]))))
+        said, chained = antecedents.said_in_steps(stance(pair_words.restate(said))[0])  # "there's a block ...; take the one left of it"
+        framed = partitive(framing.reframe(partitive(structure_words.said_of(said))))
         within = self._scoped(framed, scene, start)
         if within is not None:
             return replace(within, text=text[:400], seconds=time.perf_counter() - start)
         said = structure_first(structure_words.statement(framed))
         said, tidied = tidy_move(said)  # a move's remarks ("by behind I mean ...") before fillers are dropped
-        tidied = short + list(formed) + list(tidied)
+        tidied = short + list(formed) + chained + list(tidied)
         norm = normalize(said, self._known, [o.label for o in scene.objects if o.label])
         norm = replace(norm, notes=tuple(tidied) + norm.notes)
         if not norm.unsure:
@@ -143,7 +144,8 @@ class AdcgGrounder:
         g = _believed_colour(g, believed, scene)
         notes = tuple(unmark(n, scene) for n in g.notes)  # people read labels, not label tokens
         reason = unmark(g.reason, scene) if g.reason else g.reason
-        return replace(g, text=text[:400], notes=notes, reason=reason, seconds=time.perf_counter() - start)
+        return replace(g, text=text[:400], notes=notes, reason=reason, action=asked.action(text, g.action),
+                       seconds=time.perf_counter() - start)
 
     def _scoped(self, text: str, scene: Scene, start: float) -> Grounding | None:
         """'in the big clump, the one right of the one closest to me': the rest read among the scope's
@@ -560,7 +562,8 @@ _ATTRIBUTE = "|".join(sorted(set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS), key=len, 
 _KIND = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS), key=len, reverse=True))
 # "the block that is red" -> "the red block"; "the mug which is on the left" -> "the mug on the left"
 _ATTRIBUTE_CLAUSE = re.compile(rf"\b({_KIND})\s+(?:that|which)\s+(?:is|are|'s)\s+((?:(?:{_ATTRIBUTE})\s*)+)(?=$|\s+(?:and|then|,))")
-_CLAUSE = re.compile(r"\b(?:that|which|who)\s+(?:is|are|'s)\s+(?!not\b|n't\b)")
+# "the mug that is the closest to you": the superlative's own "the" goes with the clause
+_CLAUSE = re.compile(r"\b(?:that|which|who)\s+(?:is|are|'s)\s+(?!not\b|n't\b)(?:the\s+(?=(?:very\s+)?[a-z]+(?:est|most)\b))?")
 # "on the far right" is the extreme right, not the far-and-right corner ("the far right corner" is)
 _FAR_SIDE = re.compile(r"\b(?:far|very|extreme)\s+(left|right)\b(?!\s*(?:-\s*)?(?:hand\s+)?corner)")
 
