@@ -40,7 +40,9 @@ _COUNTING = re.compile(r"^(?:(?:and|but|now|so)\s+)?(?:(?:if|when|as)\s+(?:i|you
                        r"((?:from|at)\s+.+?)(?:\s+and\s+(.+))?$")
 # "the long row, from the right end, the second block": the end counted from said as a clause of its own
 _FROM_END_PART = re.compile(r"^(?:(?:and|but|now|so)\s+)?(from\s+(?:the|my|your)\s+(?:[a-z-]+\s+){0,2}?"
-                            r"(?:left|right|end|top|bottom|side))()$")
+                            r"(?:left|right|end|top|bottom|side))()"
+                            rf"(?:\s+(?P<where>(?:in|of|on|along|up|down)\s+(?:the|that|this)\s+(?:[\w-]+\s+){{0,2}}?"
+                            rf"(?:{_CONTAINER})))?$")
 _LEAD_IN = re.compile(r"^(?:please\s+)?(?:look(?:ing)?\s+at|see|consider|there(?:'s|\s+is|\s+are|'re))\s+")
 _ASIDE = re.compile(r"^(?:as i see|as you see|from where i|from here|from my (?:view|point of view)|as seen from|in my view"
                     r"|where |running )")
@@ -52,14 +54,64 @@ _POSITION = re.compile(rf"^(?:{_ORD}|middle|centre|center|top|bottom|left|right|
 _PREP = re.compile(r"\s(?=(?:from|frm|on|in|at|of|counting|closest|nearest|farthest)\b)")
 _NEGATED = re.compile(r"^(?:(?:but|and|though|although|or)\s+)?(?:not|except|excluding|neither|nor)\b|"
                       r"^(?:which|that)\s+(?:is|are|'s)\s+(?:not|neither)\b")
-# "count from my end: one, two - that second one": the counting said aloud, which the ordinal after it says
-_SEP = r"(?:\s*[,.]+\s*|\s+)"  # between numbers counted aloud: "one, two", "1 2", never "12"
-_CHANT = re.compile(rf"[:,]?\s*\b(?:one|1){_SEP}(?:two|2)\b(?:{_SEP}(?:three|3)\b(?:{_SEP}(?:four|4)\b"
-                    rf"(?:{_SEP}(?:five|5)\b)?)?)?(?:\s*(?:\.\.+|…|-+|—|,|\.|and\s+stop\s+there))*"
-                    r"(?=\s+(?:the|that|this|it's|its|take|grab|pick)\b|\s*$)")
-# "count up the tower from the table": from its bottom
-_COUNT_UP = re.compile(rf"\bcount(?:ing)?\s+up(?:\s+(?:the|that)\s+(?:\w+\s+)?(?:{_CONTAINER}))?\s+from\s+the\s+"
+# "count from my end: one, two - that second one": the counting said aloud. Its last number is the
+# ordinal where no ordinal is said after it ("one, two, three - that one", "..., and stop there")
+_SEP = r"(?:\s*[,.]+\s*|\s*-+\s*|\s+)"  # between numbers counted aloud: "one, two", "1 2", "one-two", never "12"
+_COUNTED = ("one", "two", "three", "four", "five", "six", "seven", "eight")
+
+
+def _counted_on(k: int) -> str:
+    """'two' (then maybe 'three' ...) after 'one': each number counted aloud from the k-th on."""
+    if k >= len(_COUNTED):
+        return ""
+    return rf"{_SEP}(?:{_COUNTED[k]}|{k + 1})\b" + (f"(?:{_counted_on(k + 1)})?" if k + 1 < len(_COUNTED) else "")
+
+
+_CHANT = re.compile(r"[:,]?\s*\b(?:one|1)" + _counted_on(1)
+                    + r"(?:\s*(?:\.\.+|…|-+|—|,|\.|!|(?:and\s+)?stop\s+there|(?:and\s+)?that'?s\s+(?:it|where\s+i\s+stop)))*"
+                    r"(?=\s+(?:and\s+)?(?:the|that|this|it's|its|take|grab|pick|give|get|hand|lift|from|counting|there"
+                    r"|yes|please)\b|\s*$)")
+# what points at the one the count stopped on ("that one", "that's the one", "take that block")
+_STOPPED_ON = re.compile(rf"\b(?:(?:that|this|it)(?:'s|\s+is)\s+the\s+one|(?:that|this|the)\s+((?:{_NOUN})\b|one\b)"
+                         r"(?!\s+(?:on|in|at|of|from|by|near|next|that|which|left|right|behind)\b)"
+                         r"|(?:that|this)\s*$)")
+# "count up the tower from the table": from its bottom (the tower said stays)
+_COUNT_UP = re.compile(rf"\bcount(?:ing)?\s+up(?:\s+(?P<what>(?:the|that)\s+(?:\w+\s+)?(?:{_CONTAINER})))?\s+from\s+the\s+"
                        r"(?:table|bottom|ground)\b")
+# "let's count together from ...", "count them from ...", "start at the left end and count": the end counted from
+_COUNT_LEAD = re.compile(r"\b(?:(?:now\s+)?let'?s|let\s+us|we(?:'ll|\s+will)?)\s+(?=count\b)|"
+                         r"(?<=\bcount)(?:\s+(?:them|it|these|those|together|along|off|with\s+me))+(?=\s|$)")
+_START_AT = re.compile(r"\b(?:start|begin)(?:ning)?\s+(?:at|from)\s+(?P<end>(?:the|my|your)\s+[^,.:;]*?)"
+                       r"\s+and\s+count(?:\s+(?:in|along|up|down))?\b")
+_CHANT_ORD = "|".join(sorted({w for w, k in lx.ORDINAL_WORDS.items() if k > 0} | {"last", "penultimate"}, key=len,
+                             reverse=True))
+
+
+def _chant(text: str) -> str:
+    """The counting said aloud goes; where nothing after it says which one, its last number does."""
+    m = _CHANT.search(text)
+    if m is None:
+        return text
+    n = len(re.findall(r"\b(?:one|two|three|four|five|six|seven|eight|[1-8])\b", m[0]))
+    before, rest = text[:m.start()], re.sub(r"^\s*and\s+", " ", text[m.end():])
+    if not re.search(rf"\b(?:{_CHANT_ORD}|middle|next[\s-]to[\s-]last)\b", rest):
+        ordinal = next(w for w, k in lx.ORDINAL_WORDS.items() if k == n and w.isalpha())
+        said = _STOPPED_ON.search(rest)
+        if said is not None:
+            rest = f"{rest[:said.start()]}the {ordinal} {said[1] or 'one'}{rest[said.end():]}"
+        else:
+            rest = f", the {ordinal} one{rest}"
+    return f"{before}, {rest.strip(' ,')}".strip(" ,")
+
+
+def _count_words(text: str) -> str:
+    """'let's count together from X', 'start at X and count', 'count up the tower from the table', counting
+    aloud: in the forms the counting clauses below read."""
+    text = _START_AT.sub(lambda m: f"counting from {m['end']},", _COUNT_LEAD.sub("", text))
+    text = _COUNT_UP.sub(lambda m: (f"{m['what']}, " if m["what"] else "") + "counting from the bottom", text)
+    return _chant(text)
+
+
 # a correction that says what is not meant ("not the red one"), then maybe what is ("the green one")
 _NEGATED_FIX = re.compile(r"^(?:but\s+)?not\s+(?P<not>.+?)(?:\s*[,;]\s*(?:(?:but|so|i mean|rather)\s+)?(?P<then>"
                           r"(?:the|that|this|a|an)\s+.+))?$")
@@ -169,6 +221,8 @@ def _counting(parts: list[str]) -> list[str]:
         m = _COUNTING.match(part) or _FROM_END_PART.match(part)
         if m:
             origin = re.sub(r"^at\s+", "from ", m[1])
+            if m.groupdict().get("where"):  # "from my left in the back row, ...": the structure is a part of its own
+                out.append(m["where"])
             if m[2]:
                 out.append(_insert_origin(m[2], origin))
             elif out and re.search(rf"\b(?:{_ORD})\b", out[-1]) and not _has(_CONTAINER, out[-1]):
@@ -403,7 +457,7 @@ _VERB_ON_STRUCTURE = re.compile(
 
 def reframe(text: str) -> str:
     """The instruction with its scene-setting clauses in the order structure_first reads (module docstring)."""
-    text = _COUNT_UP.sub("counting from the bottom", _CHANT.sub(", ", text.strip()).strip(" ,"))
+    text = _count_words(text.strip())
     text = _THIS_TIME.sub("", text)
     text = _sentences(_correct(_OF_STUFF.sub(r"\1", _POLITE.sub("", text))))
     # "take hold of the tallest tower, the block at its top": the verb is the member's

@@ -203,7 +203,7 @@ def test_the_other_one_after_an_exclusion_is_what_is_meant(adcg, user):
 @pytest.mark.parametrize("said, read", [
     ("count from my left: one, two, three - the third one.", "the third one from my left"),
     ("in the row, from my right, one, two... that second cube", "in the row, that second cube from my right"),
-    ("count up the stack from the table: one, two - that second one", "that second one from the bottom"),
+    ("count up the stack from the table: one, two - that second one", "the stack, that second one from the bottom"),
 ])
 def test_counting_aloud_goes_and_its_origin_stays(said, read):
     assert framing.reframe(said) == read
