@@ -57,6 +57,9 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     # "from my left-hand end", "from your right end": a side's end is that side ("from my left")
     (re.compile(rf"\bfrom (my|your|the) (left|right)(?:{_S}hand)?(?:{_S}side)?{_S}end(?: of\b)?"),
      lambda m: f"from {m[1]} {m[2]}" + (" in" if m[0].endswith(" of") else ""), "a side's end"),
+    # "from the end on my right", "the end to my left", "the end at the left": that side's end is that side
+    (re.compile(rf"\bfrom the end (?:that is |that's |which is )?(?:on|at|to|toward|towards|by) (my|your|the) (left|right)"
+                rf"(?:{_S}hand)?(?:{_S}side)?\b"), r"from \1 \2", "a side's end"),
     # "the end nearest me", "my end", "this end", "the end on my side": the near end (the person's frame)
     (re.compile(r"\b(?:the end (?:(?:that is|that's|which is)\s+)?(?:nearest|closest|nearer|closer|near|next)(?: to)? (?:me|us)"
                 r"|the end (?:on|at|by) my side|the end by me|my end|this end|the end (?:facing|toward|towards) me)\b"),
@@ -123,6 +126,9 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(rf"\bthe ((?:\w+ )?(?:{_CONTAINERS}))(?:'s| s) ((?:{_ORD}|next to last|second to last|third to last|last"
                 rf"|first|middle) (?:{_MODS})(?:{_NOUN})(?: from the (?:left|right|top|bottom|near end|far end))?)"),
      r"the \2 in the \1", "an ordinal of a structure's"),
+    # "the biggest group's yellow block", "the column's blue one": a member named by its own words
+    (re.compile(rf"\bthe ((?:\w+ )?(?:{_CONTAINERS}))(?:'s| s) ((?:(?:{_ATTR}) )+(?:{_NOUN}))\b"),
+     r"the \2 in the \1", "a structure's member"),
     # "the block second from the top" -> "the second block from the top"
     (re.compile(rf"\bthe ({_MODS})({_NOUN}) (?:(?:that is|that's|which is) )?({_ORD}|next to last|second to last"
                 rf"|third to last|last|first) (?=from\b)"), r"the \3 \1\2 ", "an ordinal after its noun"),

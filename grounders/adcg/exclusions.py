@@ -88,11 +88,15 @@ def _ends(pool: list[int], scene: Scene) -> set[int]:
     """The candidates at an end of a line: when they lie in two or more of the scene's rows and
     columns ("the white one not at an end", whites in two rows), an end of the line each is in;
     else both extremes of the candidates' own line, along the axis (the person's across or toward)
-    where they spread most. Fewer than three candidates have no middle, so no ends are said."""
+    where they spread most; candidates that all lie in one line, that line's ends. Fewer than three
+    candidates outside a line have no middle, so no ends are said."""
     lines = [c for t in ("row", "column") for c in Geometry(scene).well_formed(t)
              if len(c.members) >= 3 and set(c.members) & set(pool)]
     if len({c.members for c in lines}) >= 2 and all(any(i in c.members for c in lines) for i in pool):
         return {i for c in lines for i in _extremes(list(c.members), scene) if i in pool}
+    if len({c.members for c in lines}) == 1 and set(pool) <= set(lines[0].members):
+        # "the blue block in the back row that isn't on an end": the row's ends, not the blue ones' own
+        return {i for i in _extremes(list(lines[0].members), scene) if i in pool}
     if len(pool) < 3:
         return set()
     return _extremes(pool, scene)

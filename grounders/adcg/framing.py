@@ -48,6 +48,9 @@ _ASIDE = re.compile(r"^(?:as i see|as you see|from where i|from here|from my (?:
                     r"|where |running )")
 # "the middle column" right after "the vertical line of blocks in the middle": the same structure again
 _RESTATED = re.compile(rf"^(?:the|that|this)\s+(?:\w+\s+){{0,2}}(?:{_CONTAINER})$")
+# "in the column on my left, the blue-and-green one, count from my end ...": a structure's colours said again
+_DESCRIBED_AGAIN = re.compile(rf"^the\s+(?:{'|'.join(sorted(lx.COLOR_WORDS, key=len, reverse=True))})"
+                              rf"(?:(?:[\s-]+and[\s-]+|[\s-]+)(?:{'|'.join(sorted(lx.COLOR_WORDS, key=len, reverse=True))}))+\s+one$")
 _APPOSITIVE = re.compile(r"^(?:which|that)\s+(?:is|'s)\s+|^the ones?\b|^i mean\s+")
 _POSITION = re.compile(rf"^(?:{_ORD}|middle|centre|center|top|bottom|left|right|far|near|last|first|upper|lower|"
                        r"leftmost|rightmost|nearest|farthest|next|penultimate|\d+(?:st|nd|rd|th))\b")
@@ -80,7 +83,7 @@ _COUNT_UP = re.compile(rf"\bcount(?:ing)?\s+up(?:\s+(?P<what>(?:the|that)\s+(?:\
                        r"(?:table|bottom|ground)\b")
 # "let's count together from ...", "count them from ...", "start at the left end and count": the end counted from
 _COUNT_LEAD = re.compile(r"\b(?:(?:now\s+)?let'?s|let\s+us|we(?:'ll|\s+will)?)\s+(?=count\b)|"
-                         r"(?<=\bcount)(?:\s+(?:them|it|these|those|together|along|off|with\s+me))+(?=\s|$)")
+                         r"(?<=\bcount)(?:\s+(?:them|it|these|those|together|along|off|with\s+me))+(?=[\s,.:;!]|$)")
 _START_AT = re.compile(r"\b(?:start|begin)(?:ning)?\s+(?:at|from)\s+(?P<end>(?:the|my|your)\s+[^,.:;]*?)"
                        r"\s+and\s+count(?:\s+(?:in|along|up|down))?\b")
 _CHANT_ORD = "|".join(sorted({w for w, k in lx.ORDINAL_WORDS.items() if k > 0} | {"last", "penultimate"}, key=len,
@@ -94,7 +97,7 @@ def _chant(text: str) -> str:
         return text
     n = len(re.findall(r"\b(?:one|two|three|four|five|six|seven|eight|[1-8])\b", m[0]))
     before, rest = text[:m.start()], re.sub(r"^\s*and\s+", " ", text[m.end():])
-    if not re.search(rf"\b(?:{_CHANT_ORD}|middle|next[\s-]to[\s-]last)\b", rest):
+    if not re.search(rf"\b(?:{_CHANT_ORD}|middle|next[\s-]to[\s-]last)\b", text):
         ordinal = next(w for w, k in lx.ORDINAL_WORDS.items() if k == n and w.isalpha())
         said = _STOPPED_ON.search(rest)
         if said is not None:
@@ -221,8 +224,12 @@ def _counting(parts: list[str]) -> list[str]:
         m = _COUNTING.match(part) or _FROM_END_PART.match(part)
         if m:
             origin = re.sub(r"^at\s+", "from ", m[1])
-            if m.groupdict().get("where"):  # "from my left in the back row, ...": the structure is a part of its own
-                out.append(m["where"])
+            where = m.groupdict().get("where")
+            of = _ORIGIN_OF.match(origin)
+            if of and not where:  # "count from the right-hand end of that back row": the end, and the structure
+                origin, where = of["end"], f"in {of['what']}"
+            if where:  # "from my left in the back row, ...": the structure is a part of its own
+                out.append(where)
             if m[2]:
                 out.append(_insert_origin(m[2], origin))
             elif out and re.search(rf"\b(?:{_ORD})\b", out[-1]) and not _has(_CONTAINER, out[-1]):
@@ -240,8 +247,15 @@ def _counting(parts: list[str]) -> list[str]:
     return out
 
 
+_ORIGIN_OF = re.compile(rf"^(?P<end>from\s+(?:the|my|your)\s+(?:[\w-]+\s+){{0,2}}?(?:end|side|left|right|top|bottom))\s+"
+                        rf"(?:of|in|along)\s+(?P<what>(?:the|that|this)\s+(?:[\w-]+\s+){{0,2}}?(?:{_CONTAINER}))$")
+
+
 def _insert_origin(part: str, origin: str) -> str:
-    """'take the second block in the row' + 'from my right' -> 'take the second block from my right in the row'."""
+    """'take the second block in the row' + 'from my right' -> 'take the second block from my right in the row'
+    (a part that says its own end keeps it)."""
+    if re.search(rf"\b(?:{_ORD}|last|next to last|next-to-last|penultimate)\b.*\bfrom\s+(?:the|my|your)\s", part):
+        return part
     m = re.search(rf"\b(?:{_ORD}|last|next to last|next-to-last|penultimate)\b(?:\s+\w+)*?\s+(?:{_NOUN})\b", part)
     if m is None:
         return f"{part} {origin}"
@@ -253,7 +267,8 @@ def _appositives(parts: list[str]) -> list[str]:
     "upper left group, the far one" names the member), after an object it narrows it."""
     out: list[str] = []
     for k, part in enumerate(parts):
-        if _ASIDE.match(part) or (out and _RESTATED.match(part) and _has(_CONTAINER, out[-1])):
+        restated = _RESTATED.match(part) or (k < len(parts) - 1 and _DESCRIBED_AGAIN.match(part))
+        if _ASIDE.match(part) or (out and restated and _has(_CONTAINER, out[-1])):
             continue
         if out and _APPOSITIVE.match(part) and not re.search(rf"\b(?:{_VERBS})\b", part):
             prev = out[-1]
@@ -280,7 +295,9 @@ _SIZE_AGAIN = re.compile(
     r"(?P<unit>(?:[\s-]+(?:blocks?|cubes?|ones?|of\s+them|in\s+it|in\s+all|total))?(?:[\s-]+(?:high|tall|long|deep|wide))?)"
     r"(?:\s+(?P<where>(?:at|in|on|toward|towards|near|by)\s+the\s+[a-z-]+(?:\s+[a-z-]+)?))?"
     r"(?:\s+(?:it\s+is|they\s+are|i\s+counted|i\s+think|i\s+believe))?$")
-_THAT_ONE = re.compile(r"^(?:that|this|yes,?\s+that|that'?s|that\s+is)(?:\s+the)?\s+one(?:\s+(?:there|please|yes))?$|^bless\s+it$|^i\s+counted$")
+_THAT_ONE = re.compile(r"^(?:that|this|yes,?\s+that|that'?s|that\s+is)(?:\s+the)?\s+(?:one|fellow|chap|guy|lad|thing)"
+                       r"(?:\s+(?:there|please|yes|i\s+(?:want|need|mean|meant|'m\s+after|am\s+after)))?$"
+                       r"|^bless\s+it$|^i\s+counted$|^count(?:ing)?$|^(?:and\s+)?stop\s+there$")
 
 
 # "near row, end that's furthest from you": the member at the end that is farthest from someone
@@ -455,6 +472,11 @@ _VERB_ON_STRUCTURE = re.compile(
     rf"(?:{_CONTAINER}))(?P<member>\s*,\s*(?:the|that|this)\s+(?:[\w-]+\s+){{0,2}}?(?:{_NOUN}|one)\b)")
 
 
+# "in the back row a red block, not the left one": the structure said first, with no comma before what is taken
+_WHERE_FIRST = re.compile(rf"^((?:in|from|of|along)\s+(?:the|that|this)\s+(?:[\w-]+\s+){{0,3}}?(?:{_CONTAINER}))"
+                          r"\s+(?=(?:a|an|any)\s)")
+
+
 def reframe(text: str) -> str:
     """The instruction with its scene-setting clauses in the order structure_first reads (module docstring)."""
     text = _count_words(text.strip())
@@ -462,6 +484,7 @@ def reframe(text: str) -> str:
     text = _sentences(_correct(_OF_STUFF.sub(r"\1", _POLITE.sub("", text))))
     # "take hold of the tallest tower, the block at its top": the verb is the member's
     text = _VERB_ON_STRUCTURE.sub(lambda m: f"{m['where']}, {m['verb']} {m['member'].strip(' ,')}", text)
+    text = _WHERE_FIRST.sub(r"\1, ", text)
     text = _THERE_IS.sub(lambda m: f"the {m['np']} {m['place']}", text)
     # "2nd from the end in the far row, right side end": which end, said last
     text = _WHICH_END.sub(r"from the \2 end\1", text)

@@ -75,7 +75,11 @@ _NAMED_STRUCTURE = re.compile(r"^(?:(?:part|one|any)\s+of\s+|inside\s+|within\s+
                               r"(?P<np>(?:the|that|this)\s+(?:[a-z]+\s+){0,3}(?:"
                               + "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True)) + r"))$")
 _CONTAINER_PP = re.compile(r"\s+(?P<pp>(?:in|of|from|on)\s+(?:the|that|this)\s+(?:[a-z]+\s+){0,2}(?:"
-                           + "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True)) + r"))$")
+                           + "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True)) + r")"
+                           # "in the column on my left", "of the row nearest me": the structure with its place
+                           r"(?:\s+(?:on|at|to)\s+(?:my|your|the)\s+[a-z]+|\s+(?:nearest|closest)\s+(?:to\s+)?me)?)$")
+# "and isn't on the end either", "not touching one too": said of the exclusion, not a part of it
+_TRAILING = re.compile(r"\s+(?:either|too|as\s+well|also)\s*$")
 
 
 _EITHER_OF_N = re.compile(r"^(?:(?:either|both|any|one|none|each)\s+of\s+)?(?:the|those|these)\s+"
@@ -158,8 +162,13 @@ def exclusion(part: str, head: str) -> Exclusion | None:
         # any structure of those types
         types = tuple(dict.fromkeys(lx.CONTAINER_WORDS[w] for w in said if w in lx.CONTAINER_WORDS))
         return Exclusion("member", part, containers=types)
-    if _ENDS.search(part) and not any(w in lx.KIND_WORDS or w in lx.CONTAINER_WORDS for w in words):
-        return Exclusion("ends", part)
+    if _ENDS.search(part) and not any(w in lx.CONTAINER_WORDS for w in words) and not any(
+            w in lx.KIND_WORDS for k, w in enumerate(words) if not (k and _ENDS.fullmatch(words[k - 1]))):
+        return Exclusion("ends", part)  # "at either end", "an end block" (not "the mug at the end")
+    pp = _CONTAINER_PP.search(" " + part)
+    if pp and pp.start() > 0 and _ENDS.search(part[:pp.start()]) and not any(
+            w in lx.KIND_WORDS or w in lx.CONTAINER_WORDS for w in _OF_THE.sub("", part[:pp.start()]).split()):
+        return Exclusion("ends", part[:pp.start()].strip())  # "at either end in the column": its ends (split keeps the column)
     if all(w in _ATTRIBUTES or w in lx.KIND_WORDS or w in _ARTICLES for w in words):
         colors = tuple(lx.COLOR_WORDS[w] for w in words if w in lx.COLOR_WORDS)
         sizes = tuple(lx.SIZE_WORDS.get(w) or lx.SIZE_SUPERLATIVES[w] for w in words if w in lx.SIZE_WORDS
@@ -232,7 +241,7 @@ def split(text: str) -> Negated | None:
         pre_words = pre_words[:cut] + ["one"] + pre_words[cut:]
     elif not _has_noun(pre_words):
         # "not the red one", "pick up not the red one": what is meant is the excluded phrase's noun
-        excluded_words = neg.split()
+        excluded_words = (_OTHER_ONE.sub("", _restated(neg)).strip() or neg).split()  # "not the red mug, the other one"
         noun = _head_noun(excluded_words)
         pre_words = [w for w in pre_words if w not in ("the", "a")] + ["the", noun]
         head = noun
@@ -251,8 +260,17 @@ def split(text: str) -> Negated | None:
     m_also = _ALSO.search(neg)
     if m_also and m_also.start() > 0:  # "not in a tower and is on my right": the rest is what is meant too
         neg, also = neg[:m_also.start()], " " + m_also[1]
+        said_of = also.split()
+        n_attr = next((k for k, w in enumerate(said_of) if w not in _ATTRIBUTES), len(said_of))
+        at = next((k for k in range(len(pre_words) - 1, -1, -1) if pre_words[k] in lx.KIND_WORDS
+                   or pre_words[k] in lx.GENERIC_NOUNS), None)
+        if at is not None and n_attr and (n_attr == len(said_of) or said_of[n_attr] in lx.RELATION_WORDS
+                                          or said_of[n_attr] in ("in", "on", "at", "from", "of")):
+            # "... and is green (in the back row)": a green one
+            pre_words = pre_words[:at] + said_of[:n_attr] + pre_words[at:]
+            also = "".join(f" {w}" for w in said_of[n_attr:])
     pre_words = pre_words[:-1] if pre_words and pre_words[-1] in _HEDGES else pre_words
-    parts = [p for p in _PARTS.split(neg) if p.strip()]
+    parts = [_TRAILING.sub("", p) for p in _PARTS.split(neg) if p.strip()]
     found, tail = [], ""
     for p in parts:
         e = exclusion(p, head)
