@@ -473,8 +473,9 @@ _VERB_ON_STRUCTURE = re.compile(
 
 
 # "in the back row a red block, not the left one": the structure said first, with no comma before what is taken
-_WHERE_FIRST = re.compile(rf"^((?:in|from|of|along)\s+(?:the|that|this)\s+(?:[\w-]+\s+){{0,3}}?(?:{_CONTAINER}))"
-                          r"\s+(?=(?:a|an|any)\s)")
+_WHERE_FIRST = re.compile(rf"^((?:in|from|of|along)\s+(?:the|that|this)\s+(?:[\w-]+\s+){{0,3}}?(?:{_CONTAINER})"
+                          r"(?:\s+(?:of|with)\s+(?:[\w-]+\s+)?(?:length|height|size|two|three|four|five|six|[2-9])\b)?)"
+                          rf"\s+(?=(?:a|an|any|{_PLAIN_VERBS})\s)")
 
 
 def reframe(text: str) -> str:

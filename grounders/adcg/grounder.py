@@ -33,6 +33,7 @@ from grounders.adcg import (
     negation,
     pair_units,
     pair_words,
+    ranked,
     redundant,
     relative,
     scope,
@@ -124,8 +125,9 @@ class AdcgGrounder:
         if within is not None:
             return replace(within, text=text[:400], seconds=time.perf_counter() - start)
         said = structure_first(structure_words.statement(framed))
+        said, ranks = ranked.rewrite(said, scene)  # "the medium-height tower", before normalize splits its words
         said, tidied = tidy_move(said)  # a move's remarks ("by behind I mean ...") before fillers are dropped
-        tidied = short + list(tidied)
+        tidied = short + ranks + list(tidied)
         norm = normalize(said, self._known, [o.label for o in scene.objects if o.label])
         norm = replace(norm, notes=tuple(tidied) + norm.notes)
         if not norm.unsure:
@@ -190,9 +192,10 @@ class AdcgGrounder:
         ends = landmark_ends.split(text)
         if ends is not None and (g := self._landmark_end(ends, scene, start, notes)) is not None:
             return g
+        text, ranks = ranked.rewrite(text, scene)  # "the medium tower", "the second tallest stack": by its count
         text, read = counting.rewrite(text)
         text, board_read = board.rewrite(text)
-        notes += read + board_read
+        notes += ranks + read + board_read
         if negation.in_destination(text):
             g = self._core(text, scene, start, notes)
             return replace(g, ambiguous=True, confidence=0.0,
