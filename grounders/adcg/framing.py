@@ -472,6 +472,49 @@ _VERB_ON_STRUCTURE = re.compile(
     rf"(?:{_CONTAINER}))(?P<member>\s*,\s*(?:the|that|this)\s+(?:[\w-]+\s+){{0,2}}?(?:{_NOUN}|one)\b)")
 
 
+_EXTENT_SAID = "|".join(sorted(lx.EXTENT_WORDS, key=len, reverse=True))
+_PLURAL_CONTAINER = "|".join(sorted((w for w in lx.CONTAINER_WORDS if w.endswith("s")), key=len, reverse=True))
+# "two green stacks", "there are two lines of red blocks": structures introduced, to be picked from by size
+_INTRODUCED = re.compile(rf"^(?:(?:there|here)\s*(?:'re|'s|\s+are|\s+is)\s+|i\s+see\s+|you'?ve\s+got\s+|we\s+have\s+)?"
+                         rf"(?:two|three|2|3|a\s+couple\s+of|a\s+pair\s+of)\s+(?P<mods>(?:[\w-]+\s+){{0,2}}?)"
+                         rf"(?P<what>{_PLURAL_CONTAINER})(?:\s+of\s+(?P<of>(?:[\w-]+\s+){{0,2}}?(?:{_NOUN})))?(?:\s+here|\s+there)?$")
+# "one tall and one stubby", "a long one and a short one": the introduced structures described, nothing picked
+_DESCRIBED_BOTH = re.compile(rf"^(?:one|a)\s+(?:[\w-]+\s+)?(?:one\s+)?and\s+(?:one|a|the\s+other)\s+[\w-]+(?:\s+one)?$")
+# "the taller of the two", "take the longer one", "the shortest of them": one of them, by its size
+_PICKED_BY_SIZE = re.compile(rf"^(?P<verb>(?:{_PLAIN_VERBS})\s+)?(?:the|that)\s+(?P<extent>{_EXTENT_SAID})\s+"
+                             r"(?:one|of\s+(?:the|those|them|these)(?:\s+(?:two|three|2|3))?(?:\s+ones)?|of\s+them)$")
+_FROM_THAT = re.compile(r"^(?:and\s+)?(?:then\s+)?(?:from|of|in|on)\s+(?:that|it|this|that\s+one|this\s+one)\s+")
+
+
+def _elided(parts: list[str]) -> list[str]:
+    """'two green stacks, ..., the taller of the two, the top block of it' -> 'the taller green stack, the top block
+    of it': a structure picked by its size among those just introduced, with the noun left out ("take the longer
+    one, and from that the first block": the verb goes to the member)."""
+    out: list[str] = []
+    said, verb = None, ""
+    for part in parts:
+        intro = _INTRODUCED.match(part)
+        picked = _PICKED_BY_SIZE.match(part) if said else None
+        if intro:
+            said = (intro["mods"], intro["what"], intro["of"])
+            out.append(part)
+        elif said and _DESCRIBED_BOTH.match(part):
+            continue
+        elif picked:
+            mods, what, of = said
+            single = what[:-1] if what[:-1] in lx.CONTAINER_WORDS else what
+            if out and _INTRODUCED.match(out[-1]):
+                out.pop()  # the introduction said only which structures there are
+            out.append(f"the {picked['extent']} {mods}{single}" + (f" of {of}" if of else ""))
+            said, verb = None, picked["verb"] or ""
+        elif verb:
+            out.append(verb + _FROM_THAT.sub("", part))
+            verb = ""
+        else:
+            out.append(_FROM_THAT.sub("", part) if out and _has(_CONTAINER, out[-1]) else part)
+    return out + ([verb.strip()] if verb else [])
+
+
 # "in the back row a red block, not the left one": the structure said first, with no comma before what is taken
 _WHERE_FIRST = re.compile(rf"^((?:in|from|of|along)\s+(?:the|that|this)\s+(?:[\w-]+\s+){{0,3}}?(?:{_CONTAINER})"
                           r"(?:\s+(?:of|with)\s+(?:[\w-]+\s+)?(?:length|height|size|two|three|four|five|six|[2-9])\b)?)"
@@ -490,7 +533,7 @@ def reframe(text: str) -> str:
     # "2nd from the end in the far row, right side end": which end, said last
     text = _WHICH_END.sub(r"from the \2 end\1", text)
     parts = [_FILLER.sub("", p.strip(" .")) for p in text.split(",")]
-    parts = [p for p in parts if p.strip(" .")]
+    parts = _elided([p for p in parts if p.strip(" .")])
     parts = _set_first(_terse(_appositives(_counting(_end_that(_size_again(parts))))))
     if len(parts) > 1:
         parts = [_near_structure(p) for p in parts]

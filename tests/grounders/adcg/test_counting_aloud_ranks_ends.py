@@ -175,3 +175,28 @@ def test_candidates_in_one_line_lose_that_lines_ends():
     scene = scene_a("front")
     assert exclusions._ends([7, 9, 10], scene) == {7, 10}
     assert exclusions._ends([2, 6], scene) == {6}  # the blue and the red one: the red stands at the row's end
+
+
+# --- a structure picked by size among those just introduced, its noun left out ---------------------
+ELIDED = [
+    ("two towers here; the taller of the two, the top block of it", [13]),
+    ("there are two stacks. take the shorter one, and from that the bottom block", [14]),
+    ("I see two towers, a tall one and a short one - the shorter of them, its top", [15]),
+    ("two stacks, one big and one small; the bigger one, give me the middle block", [12]),
+    ("there's two towers: the smaller of those, the block on top", [15]),
+    ("two towers - grab the taller one, then from it the top cube", [13]),
+    ("you've got two stacks there, the shorter of the two, bottom block please", [14]),
+    ("a couple of towers, the tallest of them, the middle one", [12]),
+]
+
+
+@pytest.mark.parametrize("user", USERS)
+def test_the_taller_of_the_two_names_the_structures_just_introduced(adcg, user):
+    _check(adcg, scene_a(user), ELIDED)
+
+
+def test_the_introduction_goes_and_its_words_stay():
+    assert framing.reframe("two green stacks, one tall and one stubby; the taller of the two, the top block of it") == \
+        "the taller green stack, the top block of it"
+    assert framing.reframe("there are two lines of red blocks, take the longer one, and from that the first block") == \
+        "the longer line of red blocks, take the first block"
