@@ -135,6 +135,12 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     # "the second from the left of the far row" -> "... from the left in the far row" (not "left of" the row)
     (re.compile(rf"\b(from (?:the|my|your) (?:left|right|far end|near end)) of (the (?:\w+ )?(?:{_CONTAINERS}))\b"),
      r"\1 in \2", "a missing preposition"),
+    # "the last one on the left of the back row": the side of the row's members, not the place left of the row
+    (re.compile(rf"\b((?:{_ORD}|next to last|first|last) (?:{_MODS})(?:{_NOUN}) (?:on|to|at) (?:the|my|your) (?:left|right)"
+                rf"(?: side| hand side| end)?) of (the (?:\w+ )?(?:{_CONTAINERS}))\b"), r"\1 in \2", "a missing preposition"),
+    # "the second one on the left (side) in the back row": counted from the left ("the last one on the left" is its first)
+    (re.compile(rf"\b(?!last\b|first\b)({_ORD}) ((?:{_MODS})(?:{_NOUN})) (?:on|to|at) (the|my|your) (left|right)"
+                rf"(?: side| hand side| end)?(?= (?:in|of) the\b|,|$)"), r"\1 \2 from \3 \4", "counted from a side"),
     # "the next to last of the long row" -> "the next to last one in the long row"
     (re.compile(rf"(?<!\bin )(?<!\bat )\bthe ({_ORD}|next to last) (?:of|in) (the (?:\w+ )?(?:{_CONTAINERS}))\b"),
      r"the \1 one in \2", "an ordinal without its noun"),

@@ -486,6 +486,22 @@ _PICKED_BY_SIZE = re.compile(rf"^(?P<verb>(?:{_PLAIN_VERBS})\s+)?(?:the|that)\s+
 _FROM_THAT = re.compile(r"^(?:and\s+)?(?:then\s+)?(?:from|of|in|on)\s+(?:that|it|this|that\s+one|this\s+one)\s+")
 
 
+# "2nd from the right in the back row, grab it", "- pick it up please": the command's verb said last
+_VERB_LAST = re.compile(rf"^(?P<verb>(?:{_PLAIN_VERBS}))(?P<up>\s+up)?\s+(?:it|that(?:\s+one)?|this(?:\s+one)?|that\s+block|them)"
+                        r"(?P<up2>\s+up)?(?:\s+(?:please|pls|plz|for\s+me|then|now))*$")
+
+
+def _verb_last(parts: list[str]) -> list[str]:
+    """'X, grab it' -> 'grab X' (the verb on the last part that names the object, after any structure part)."""
+    if len(parts) < 2 or (m := _VERB_LAST.match(parts[-1])) is None or any(
+            re.search(rf"\b(?:{_PLAIN_VERBS})\b", p) for p in parts[:-1]):
+        return parts
+    verb = m["verb"] + (" up" if m["up"] or m["up2"] else "")
+    member = parts[-2]
+    article = "" if re.match(r"^(?:the|a|an|that|this|my|your|in|on|of|from|at|along)\b", member) else "the "
+    return parts[:-2] + [f"{verb} {article}{member}"]
+
+
 def _elided(parts: list[str]) -> list[str]:
     """'two green stacks, ..., the taller of the two, the top block of it' -> 'the taller green stack, the top block
     of it': a structure picked by its size among those just introduced, with the noun left out ("take the longer
@@ -533,7 +549,7 @@ def reframe(text: str) -> str:
     # "2nd from the end in the far row, right side end": which end, said last
     text = _WHICH_END.sub(r"from the \2 end\1", text)
     parts = [_FILLER.sub("", p.strip(" .")) for p in text.split(",")]
-    parts = _elided([p for p in parts if p.strip(" .")])
+    parts = _verb_last(_elided([p for p in parts if p.strip(" .")]))
     parts = _set_first(_terse(_appositives(_counting(_end_that(_size_again(parts))))))
     if len(parts) > 1:
         parts = [_near_structure(p) for p in parts]

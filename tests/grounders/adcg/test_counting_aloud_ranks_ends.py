@@ -200,3 +200,39 @@ def test_the_introduction_goes_and_its_words_stay():
         "the taller green stack, the top block of it"
     assert framing.reframe("there are two lines of red blocks, take the longer one, and from that the first block") == \
         "the longer line of red blocks, take the first block"
+
+
+# --- the verb said last; an ordinal "on the left of" a row -----------------------------------------
+VERB_LAST = [
+    ("2nd from the right in the back row, grab it", [5]),
+    ("the third from my left in the back row - pick it up please", [3]),
+    ("second block from the left of the back row, take that one", [2]),
+    ("the top block of the tall tower, lift it", [13]),
+    ("the green one in the column, get it for me", [8]),
+    ("the back row's fourth block from the left, grab that", [4]),
+    ("leftmost cube in the back row... take it then", [1]),
+    ("the bottom block of the short tower - pick that one up", [14]),
+]
+ON_THE_SIDE = [
+    ("last one on the left of the back row", [1]),
+    ("the first block on the right of the back row", [6]),
+    ("the second one on the left side of the back row", [2]),
+    ("the last cube on the right end of the back row", [6]),
+    ("in the back row, the third block on my right", [4]),
+    ("the 2nd cube on the left in the back row", [2]),
+    ("the back row, second one to the right", [5]),
+    ("the fourth block on the left of the back row", [4]),
+]
+
+
+@pytest.mark.parametrize("user", USERS)
+def test_a_verb_said_last_is_the_command(adcg, user):
+    scene = scene_a(user)
+    _check(adcg, scene, VERB_LAST)
+    for text, _ in VERB_LAST:
+        assert adcg.ground(text, scene).action == "pick", text
+
+
+@pytest.mark.parametrize("user", USERS)
+def test_an_ordinal_on_a_side_of_a_row_counts_from_that_side(adcg, user):
+    _check(adcg, scene_a(user), ON_THE_SIDE)
