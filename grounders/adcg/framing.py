@@ -419,6 +419,7 @@ _THERE_IS = re.compile(r"^(?:(?:down|up|over|out|right|way)\s+)*(?P<place>(?:in|
 
 _COLOUR = "|".join(sorted(lx.COLOR_WORDS, key=len, reverse=True))
 _HEDGE = (r"(?:i\s+think|i\s+believe|i\s+guess|i\s+reckon|i\s+suppose|probably|maybe|unless\s+i'?m\s+wrong|"
+          r"unless\s+i'?(?:ve|\s+have)?\s+(?:miscounted|counted\s+wrong|got\s+it\s+wrong|mixed\s+(?:it|them)\s+up)|"
           r"if\s+i'?(?:m|\s+am)\s+(?:right|not\s+wrong|seeing\s+(?:it|this)\s+right)|"
           r"if\s+i'?(?:ve|\s+have)?\s+counted\s+(?:it\s+)?right|"
           r"i'?(?:m|\s+am)\s+(?:fairly\s+|pretty\s+|quite\s+|almost\s+|nearly\s+)?(?:sure|certain|positive)|"
