@@ -88,6 +88,18 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
      r"the next to last \1\2", "the one before the last"),
     (re.compile(rf"\bthe ({_MODS})({_NOUN}) (?:just |right |immediately )?after the first(?: (?:{_NOUN}))?\b"),
      r"the second \1\2", "the one after the first"),
+    # "the next-to-top one", "the one just below the top", "the block above the bottom one": second from that end
+    (re.compile(rf"\bnext{_S}to{_S}(top|bottom)(?:{_S}most)?(?: (?:one|block|cube))?\b"), r"second from the \1",
+     "counted from the top or bottom"),
+    (re.compile(r"\b(the (?:one|block|cube)) (?:just |right |directly )?(?:below|under|underneath|beneath) the (?:very )?top"
+                r"(?: one| block| cube)?\b"), r"\1 second from the top", "counted from the top or bottom"),
+    (re.compile(r"\b(the (?:one|block|cube)) (?:just |right |directly )?(?:above|over|on top of) the (?:very )?bottom"
+                r"(?: one| block| cube)?\b"), r"\1 second from the bottom", "counted from the top or bottom"),
+    # "two down from the top", "one up from the bottom": that many steps from the end, so one more counted
+    (re.compile(rf"\b({_NUM}) (?:down|below) from the (?:very )?top\b"),
+     lambda m: f"{_ordinal(_k(m[1]) + 1)} from the top", "steps from the top or bottom"),
+    (re.compile(rf"\b({_NUM}) (?:up|above) from the (?:very )?bottom\b"),
+     lambda m: f"{_ordinal(_k(m[1]) + 1)} from the bottom", "steps from the top or bottom"),
     # "no. 2 from the left", "number two from the right", "#3 from the top" (a label would have been read already)
     (re.compile(rf"\b(?:the )?(?:({_NOUN}) )?(?:no\.?|number|nr\.?|num\.?|#)\s*({_NUM})(?= (?:from|counting)\b)"),
      lambda m: f"the {_ordinal(_k(m[2]))} {m[1] or 'one'}", "a number counted from an end"),
@@ -133,7 +145,8 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(rf"\bthe ({_MODS})({_NOUN}) (?:(?:that is|that's|which is) )?({_ORD}|next to last|second to last"
                 rf"|third to last|last|first) (?=from\b)"), r"the \3 \1\2 ", "an ordinal after its noun"),
     # "the second from the left of the far row" -> "... from the left in the far row" (not "left of" the row)
-    (re.compile(rf"\b(from (?:the|my|your) (?:left|right|far end|near end)) of (the (?:\w+ )?(?:{_CONTAINERS}))\b"),
+    (re.compile(rf"\b(from (?:the|my|your) (?:left|right|far end|near end|(?:left|right)(?: hand)?(?: side| end)))"
+                rf" of (the (?:\w+ )?(?:{_CONTAINERS}))\b"),
      r"\1 in \2", "a missing preposition"),
     # "the last one on the left of the back row": the side of the row's members, not the place left of the row
     (re.compile(rf"\b((?:{_ORD}|next to last|first|last) (?:{_MODS})(?:{_NOUN}) (?:on|to|at) (?:the|my|your) (?:left|right)"

@@ -338,8 +338,11 @@ def _terse(parts: list[str]) -> list[str]:
     for part in parts:
         m = re.match(rf"^((?:\w+\s+)*?(?:{_CONTAINER})(?:\s+of\s+(?:{_NOUN}))?)\s+(?!(?:of|in|on|at|from|to|with|that|"
                      rf"which|nearest|closest|farthest|furthest|and|is|are)\b)(\S.*)$", part)
-        if m and not re.match(rf"^(?:{_VERBS})\b", m[1]) and _POSITION.match(m[2]) and not _NEAREST.match(part):
-            out += [m[1], m[2]]
+        member = re.sub(r"^the\s+", "", m[2]) if m else ""
+        if m and not re.match(rf"^(?:{_VERBS})\b", m[1]) and (_POSITION.match(member) or (
+                member != m[2] and re.match(rf"^(?:(?:{_COLOUR}|big|small|little|large)\s+)*(?:one|{_NOUN})\b", member))) \
+                and not _NEAREST.match(part):
+            out += [m[1], m[2]]  # "bottom row middle", "shorter line the far end of it", "back row the red one"
         else:
             out.append(part)
     # the articles and nouns a terse utterance leaves out; never inside a command ("take X, keeping ...")
@@ -538,6 +541,20 @@ _WHERE_FIRST = re.compile(rf"^((?:in|from|of|along)\s+(?:the|that|this)\s+(?:[\w
                           rf"\s+(?=(?:a|an|any|{_PLAIN_VERBS})\s)")
 
 
+def _rejoin(parts: list[str]) -> list[str]:
+    """'the block that's, like, two down from the top': a clause a filler cut off goes on where it stopped."""
+    out: list[str] = []
+    for part in parts:
+        if not part.strip(" ."):
+            continue
+        if out and re.search(r"\b(?:that'?s|that\s+is|which\s+is|which'?s|who'?s|it'?s|is|are|the)$",
+                                                 out[-1].strip()):
+            out[-1] = f"{out[-1].strip()} {part.strip()}"
+        else:
+            out.append(part)
+    return out
+
+
 def reframe(text: str) -> str:
     """The instruction with its scene-setting clauses in the order structure_first reads (module docstring)."""
     text = _count_words(text.strip())
@@ -549,7 +566,7 @@ def reframe(text: str) -> str:
     text = _THERE_IS.sub(lambda m: f"the {m['np']} {m['place']}", text)
     # "2nd from the end in the far row, right side end": which end, said last
     text = _WHICH_END.sub(r"from the \2 end\1", text)
-    parts = [_FILLER.sub("", p.strip(" .")) for p in text.split(",")]
+    parts = _rejoin([_FILLER.sub("", p.strip(" .")) for p in text.split(",")])
     parts = _verb_last(_elided([p for p in parts if p.strip(" .")]))
     parts = _set_first(_terse(_appositives(_counting(_end_that(_size_again(parts))))))
     if len(parts) > 1:

@@ -236,3 +236,40 @@ def test_a_verb_said_last_is_the_command(adcg, user):
 @pytest.mark.parametrize("user", USERS)
 def test_an_ordinal_on_a_side_of_a_row_counts_from_that_side(adcg, user):
     _check(adcg, scene_a(user), ON_THE_SIDE)
+
+
+# --- next to the top, steps down from the top, a filler inside the clause, terse structure first ----
+NEXT_TO_TOP = [
+    ("the tall tower, the next-to-top one", [12]),
+    ("the next to top block of the tall stack", [12]),
+    ("in the tall tower the block just below the top", [12]),
+    ("the cube right under the top one in the tall tower", [12]),
+    ("the block one down from the top of the tall tower", [12]),
+    ("grab the one that's, like, one up from the bottom of the tall stack", [12]),
+    ("the tall tower's next-to-bottom block", [12]),
+    ("on the tall tower, the one above the bottom one", [12]),
+]
+HESITANT_AND_TERSE = [
+    ("the block that's, um, second from my left in the back row", [2]),
+    ("the one that is, like, third from the right in the back row", [4]),
+    ("back row the green one", [3]),
+    ("short tower the top of it", [15]),
+    ("column the block at the far end", [7]),
+    ("the next to last one on the right end of the back row", [5]),
+]
+
+
+@pytest.mark.parametrize("user", USERS)
+def test_next_to_the_top_and_steps_from_an_end(adcg, user):
+    _check(adcg, scene_a(user), NEXT_TO_TOP)
+
+
+@pytest.mark.parametrize("user", USERS)
+def test_a_filler_inside_a_clause_and_a_terse_structure_first(adcg, user):
+    _check(adcg, scene_a(user), HESITANT_AND_TERSE)
+
+
+def test_steps_from_an_end_count_one_more():
+    from grounders.adcg import counting
+    assert counting.rewrite("the block two down from the top of the tower")[0] == "the third block from the top of the tower"
+    assert counting.rewrite("the next-to-top one")[0] == "the second one from the top"
