@@ -14,6 +14,9 @@ comma-separated parts that `grounder.structure_first` joins into one noun phrase
                          asides ("as I see it from here") go: directions are the person's anyway
     terse structure-first "bottom row middle" -> "bottom row, the middle one"
     counting aloud       "count from my end: one, two, three - the third one" -> the count goes
+                         (spoken_counts.py; "one, two, three - that one": the third one)
+    picked by size       "two stacks, ...; the taller of the two, its top" -> "the taller stack, its top"
+    the verb said last   "2nd from the right in the back row, grab it" -> "grab the 2nd from ..."
 """
 
 from __future__ import annotations
@@ -21,6 +24,7 @@ from __future__ import annotations
 import re
 
 from grounders import lexicon as lx
+from grounders.adcg import spoken_counts
 
 _CONTAINER = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
 _NOUN = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | {"item", "items", "stuff"}, key=len,
@@ -57,64 +61,6 @@ _POSITION = re.compile(rf"^(?:{_ORD}|middle|centre|center|top|bottom|left|right|
 _PREP = re.compile(r"\s(?=(?:from|frm|on|in|at|of|counting|closest|nearest|farthest)\b)")
 _NEGATED = re.compile(r"^(?:(?:but|and|though|although|or)\s+)?(?:not|except|excluding|neither|nor)\b|"
                       r"^(?:which|that)\s+(?:is|are|'s)\s+(?:not|neither)\b")
-# "count from my end: one, two - that second one": the counting said aloud. Its last number is the
-# ordinal where no ordinal is said after it ("one, two, three - that one", "..., and stop there")
-_SEP = r"(?:\s*[,.]+\s*|\s*-+\s*|\s+)"  # between numbers counted aloud: "one, two", "1 2", "one-two", never "12"
-_COUNTED = ("one", "two", "three", "four", "five", "six", "seven", "eight")
-
-
-def _counted_on(k: int) -> str:
-    """'two' (then maybe 'three' ...) after 'one': each number counted aloud from the k-th on."""
-    if k >= len(_COUNTED):
-        return ""
-    return rf"{_SEP}(?:{_COUNTED[k]}|{k + 1})\b" + (f"(?:{_counted_on(k + 1)})?" if k + 1 < len(_COUNTED) else "")
-
-
-_CHANT = re.compile(r"[:,]?\s*\b(?:one|1)" + _counted_on(1)
-                    + r"(?:\s*(?:\.\.+|…|-+|—|,|\.|!|(?:and\s+)?stop\s+there|(?:and\s+)?that'?s\s+(?:it|where\s+i\s+stop)))*"
-                    r"(?=\s+(?:and\s+)?(?:the|that|this|it's|its|take|grab|pick|give|get|hand|lift|from|counting|there"
-                    r"|yes|please)\b|\s*$)")
-# what points at the one the count stopped on ("that one", "that's the one", "take that block")
-_STOPPED_ON = re.compile(rf"\b(?:(?:that|this|it)(?:'s|\s+is)\s+the\s+one|(?:that|this|the)\s+((?:{_NOUN})\b|one\b)"
-                         r"(?!\s+(?:on|in|at|of|from|by|near|next|that|which|left|right|behind)\b)"
-                         r"|(?:that|this)\s*$)")
-# "count up the tower from the table": from its bottom (the tower said stays)
-_COUNT_UP = re.compile(rf"\bcount(?:ing)?\s+up(?:\s+(?P<what>(?:the|that)\s+(?:\w+\s+)?(?:{_CONTAINER})))?\s+from\s+the\s+"
-                       r"(?:table|bottom|ground)\b")
-# "let's count together from ...", "count them from ...", "start at the left end and count": the end counted from
-_COUNT_LEAD = re.compile(r"\b(?:(?:now\s+)?let'?s|let\s+us|we(?:'ll|\s+will)?)\s+(?=count\b)|"
-                         r"(?<=\bcount)(?:\s+(?:them|it|these|those|together|along|off|with\s+me))+(?=[\s,.:;!]|$)")
-_START_AT = re.compile(r"\b(?:start|begin)(?:ning)?\s+(?:at|from)\s+(?P<end>(?:the|my|your)\s+[^,.:;]*?)"
-                       r"\s+and\s+count(?:\s+(?:in|along|up|down))?\b")
-_CHANT_ORD = "|".join(sorted({w for w, k in lx.ORDINAL_WORDS.items() if k > 0} | {"last", "penultimate"}, key=len,
-                             reverse=True))
-
-
-def _chant(text: str) -> str:
-    """The counting said aloud goes; where nothing after it says which one, its last number does."""
-    m = _CHANT.search(text)
-    if m is None:
-        return text
-    n = len(re.findall(r"\b(?:one|two|three|four|five|six|seven|eight|[1-8])\b", m[0]))
-    before, rest = text[:m.start()], re.sub(r"^\s*and\s+", " ", text[m.end():])
-    if not re.search(rf"\b(?:{_CHANT_ORD}|middle|next[\s-]to[\s-]last)\b", text):
-        ordinal = next(w for w, k in lx.ORDINAL_WORDS.items() if k == n and w.isalpha())
-        said = _STOPPED_ON.search(rest)
-        if said is not None:
-            rest = f"{rest[:said.start()]}the {ordinal} {said[1] or 'one'}{rest[said.end():]}"
-        else:
-            rest = f", the {ordinal} one{rest}"
-    return f"{before}, {rest.strip(' ,')}".strip(" ,")
-
-
-def _count_words(text: str) -> str:
-    """'let's count together from X', 'start at X and count', 'count up the tower from the table', counting
-    aloud: in the forms the counting clauses below read."""
-    text = _START_AT.sub(lambda m: f"counting from {m['end']},", _COUNT_LEAD.sub("", text))
-    text = _COUNT_UP.sub(lambda m: (f"{m['what']}, " if m["what"] else "") + "counting from the bottom", text)
-    return _chant(text)
-
-
 # a correction that says what is not meant ("not the red one"), then maybe what is ("the green one")
 _NEGATED_FIX = re.compile(r"^(?:but\s+)?not\s+(?P<not>.+?)(?:\s*[,;]\s*(?:(?:but|so|i mean|rather)\s+)?(?P<then>"
                           r"(?:the|that|this|a|an)\s+.+))?$")
@@ -483,7 +429,7 @@ _INTRODUCED = re.compile(rf"^(?:(?:there|here)\s*(?:'re|'s|\s+are|\s+is)\s+|i\s+
                          rf"(?:two|three|2|3|a\s+couple\s+of|a\s+pair\s+of)\s+(?P<mods>(?:[\w-]+\s+){{0,2}}?)"
                          rf"(?P<what>{_PLURAL_CONTAINER})(?:\s+of\s+(?P<of>(?:[\w-]+\s+){{0,2}}?(?:{_NOUN})))?(?:\s+here|\s+there)?$")
 # "one tall and one stubby", "a long one and a short one": the introduced structures described, nothing picked
-_DESCRIBED_BOTH = re.compile(rf"^(?:one|a)\s+(?:[\w-]+\s+)?(?:one\s+)?and\s+(?:one|a|the\s+other)\s+[\w-]+(?:\s+one)?$")
+_DESCRIBED_BOTH = re.compile(r"^(?:one|a)\s+(?:[\w-]+\s+)?(?:one\s+)?and\s+(?:one|a|the\s+other)\s+[\w-]+(?:\s+one)?$")
 # "the taller of the two", "take the longer one", "the shortest of them": one of them, by its size
 _PICKED_BY_SIZE = re.compile(rf"^(?P<verb>(?:{_PLAIN_VERBS})\s+)?(?:the|that)\s+(?P<extent>{_EXTENT_SAID})\s+"
                              r"(?:one|of\s+(?:the|those|them|these)(?:\s+(?:two|three|2|3))?(?:\s+ones)?|of\s+them)$")
@@ -557,7 +503,7 @@ def _rejoin(parts: list[str]) -> list[str]:
 
 def reframe(text: str) -> str:
     """The instruction with its scene-setting clauses in the order structure_first reads (module docstring)."""
-    text = _count_words(text.strip())
+    text = spoken_counts.count_words(text.strip())
     text = _THIS_TIME.sub("", text)
     text = _sentences(_correct(_OF_STUFF.sub(r"\1", _POLITE.sub("", text))))
     # "take hold of the tallest tower, the block at its top": the verb is the member's
