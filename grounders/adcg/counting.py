@@ -30,6 +30,33 @@ _CONTAINERS = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
 _VERB = "|".join(sorted(lx.ACTION_WORDS, key=len, reverse=True))
 
 
+# "4th from the top of the tall one", "fourth from my left in the long bent one": a structure said by its size, its
+# noun left out; counted from the top or bottom it is a tower, from a side or an end a line
+_HEIGHT = r"(?:tall|taller|tallest|high|higher|highest|short|shorter|shortest|low|lower|lowest|big|bigger|biggest|small|smaller|smallest|little)"
+_LENGTH = r"(?:long|longer|longest|short|shorter|shortest|bent|crooked|wavy|wobbly|straight)"
+_SIZED_ONE = re.compile(rf"\b(of|in|from) the ((?:[\w-]+ ){{0,2}}?)({_HEIGHT}|{_LENGTH})((?: [\w-]+)?) one\b")
+
+
+def _sized_one(text: str) -> tuple[str, list[str]]:
+    """'... of the tall one' -> '... of the tall tower' (counted from the top or bottom), '... in the long one' ->
+    '... in the long line' (counted from a side or an end); else unchanged."""
+    if not re.search(rf"\b(?:{_ORD}|next to last|middle|top|bottom)\b", text):
+        return text, []
+    vertical = re.search(r"\b(?:top|bottom)\b", text) is not None
+    sideways = re.search(r"\bfrom (?:the |my |your )?(?:left|right|near|far|front|back)\b|\bend\b", text) is not None
+
+    def noun(m: re.Match) -> str:
+        size = m[3]
+        if vertical and re.fullmatch(_HEIGHT, size):
+            return f"{m[1]} the {m[2]}{size}{m[4]} tower"
+        if sideways and not vertical and re.fullmatch(_LENGTH, size):
+            return f"{m[1]} the {m[2]}{size}{m[4]} line"
+        return m[0]
+
+    said = _SIZED_ONE.sub(noun, text)
+    return said, (["a structure said by its size"] if said != text else [])
+
+
 def _k(word: str) -> int:
     """2 for 'second', '2nd', 'two' or '2'."""
     return lx.ORDINAL_WORDS.get(word) or lx.NUMBER_WORDS.get(word) or int(word)
@@ -214,7 +241,9 @@ def _sequence(text: str) -> tuple[str, list[str]]:
 
 def rewrite(text: str) -> tuple[str, list[str]]:
     """(text in the forms the grammar reads, a note per kind of rewrite applied)."""
+    text, sized = _sized_one(text)
     text, fired = rewrite_rules.apply(_RULES, text)
+    fired = sized + fired
     text, seq = _sequence(text)
     fired += seq
     return text, ([f"read counting words ({', '.join(fired)}) as: {text!r}"] if fired else [])

@@ -273,3 +273,27 @@ def test_steps_from_an_end_count_one_more():
     from grounders.adcg import counting
     assert counting.rewrite("the block two down from the top of the tower")[0] == "the third block from the top of the tower"
     assert counting.rewrite("the next-to-top one")[0] == "the second one from the top"
+
+
+# --- a structure said by its size with its noun left out ("the tall one") -------------------------
+SIZED_ONE = [
+    ("3rd from the top of the tall one", [11]),
+    ("the 2nd from the top of the taller one", [12]),
+    ("second from the bottom of the short one", [15]),
+    ("the top one of the tall one", [13]),
+    ("fourth from my left in the long one", [4]),
+    ("the 2nd one from the right in the long crooked one", [5]),
+    ("third from the left of the longer one", [3]),
+    ("the block second from my right in the long one", [5]),
+]
+
+
+@pytest.mark.parametrize("user", USERS)
+def test_the_tall_one_is_a_tower_and_the_long_one_a_line_when_counted(adcg, user):
+    _check(adcg, scene_a(user), SIZED_ONE)
+
+
+def test_a_sized_one_not_counted_is_left_alone():
+    from grounders.adcg import counting
+    assert counting.rewrite("the mug next to the tall one")[0] == "the mug next to the tall one"
+    assert counting.rewrite("the block in the long one")[0] == "the block in the long one"
