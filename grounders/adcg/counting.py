@@ -30,6 +30,33 @@ _CONTAINERS = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
 _VERB = "|".join(sorted(lx.ACTION_WORDS, key=len, reverse=True))
 
 
+# "4th from the top of the tall one", "fourth from my left in the long bent one": a structure said by its size, its
+# noun left out; counted from the top or bottom it is a tower, from a side or an end a line
+_HEIGHT = r"(?:tall|taller|tallest|high|higher|highest|short|shorter|shortest|low|lower|lowest|big|bigger|biggest|small|smaller|smallest|little)"
+_LENGTH = r"(?:long|longer|longest|short|shorter|shortest|bent|crooked|wavy|wobbly|straight)"
+_SIZED_ONE = re.compile(rf"\b(of|in|from) the ((?:[\w-]+ ){{0,2}}?)({_HEIGHT}|{_LENGTH})((?: [\w-]+)?) one\b")
+
+
+def _sized_one(text: str) -> tuple[str, list[str]]:
+    """'... of the tall one' -> '... of the tall tower' (counted from the top or bottom), '... in the long one' ->
+    '... in the long line' (counted from a side or an end); else unchanged."""
+    if not re.search(rf"\b(?:{_ORD}|next to last|middle|top|bottom)\b", text):
+        return text, []
+    vertical = re.search(r"\b(?:top|bottom)\b", text) is not None
+    sideways = re.search(r"\bfrom (?:the |my |your )?(?:left|right|near|far|front|back)\b|\bend\b", text) is not None
+
+    def noun(m: re.Match) -> str:
+        size = m[3]
+        if vertical and re.fullmatch(_HEIGHT, size):
+            return f"{m[1]} the {m[2]}{size}{m[4]} tower"
+        if sideways and not vertical and re.fullmatch(_LENGTH, size):
+            return f"{m[1]} the {m[2]}{size}{m[4]} line"
+        return m[0]
+
+    said = _SIZED_ONE.sub(noun, text)
+    return said, (["a structure said by its size"] if said != text else [])
+
+
 def _k(word: str) -> int:
     """2 for 'second', '2nd', 'two' or '2'."""
     return lx.ORDINAL_WORDS.get(word) or lx.NUMBER_WORDS.get(word) or int(word)
@@ -57,6 +84,9 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     # "from my left-hand end", "from your right end": a side's end is that side ("from my left")
     (re.compile(rf"\bfrom (my|your|the) (left|right)(?:{_S}hand)?(?:{_S}side)?{_S}end(?: of\b)?"),
      lambda m: f"from {m[1]} {m[2]}" + (" in" if m[0].endswith(" of") else ""), "a side's end"),
+    # "from the end on my right", "the end to my left", "the end at the left": that side's end is that side
+    (re.compile(rf"\bfrom the end (?:that is |that's |which is )?(?:on|at|to|toward|towards|by) (my|your|the) (left|right)"
+                rf"(?:{_S}hand)?(?:{_S}side)?\b"), r"from \1 \2", "a side's end"),
     # "the end nearest me", "my end", "this end", "the end on my side": the near end (the person's frame)
     (re.compile(r"\b(?:the end (?:(?:that is|that's|which is)\s+)?(?:nearest|closest|nearer|closer|near|next)(?: to)? (?:me|us)"
                 r"|the end (?:on|at|by) my side|the end by me|my end|this end|the end (?:facing|toward|towards) me)\b"),
@@ -85,6 +115,18 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
      r"the next to last \1\2", "the one before the last"),
     (re.compile(rf"\bthe ({_MODS})({_NOUN}) (?:just |right |immediately )?after the first(?: (?:{_NOUN}))?\b"),
      r"the second \1\2", "the one after the first"),
+    # "the next-to-top one", "the one just below the top", "the block above the bottom one": second from that end
+    (re.compile(rf"\bnext{_S}to{_S}(top|bottom)(?:{_S}most)?(?: (?:one|block|cube))?\b"), r"second from the \1",
+     "counted from the top or bottom"),
+    (re.compile(r"\b(the (?:one|block|cube)) (?:just |right |directly )?(?:below|under|underneath|beneath) the (?:very )?top"
+                r"(?: one| block| cube)?\b"), r"\1 second from the top", "counted from the top or bottom"),
+    (re.compile(r"\b(the (?:one|block|cube)) (?:just |right |directly )?(?:above|over|on top of) the (?:very )?bottom"
+                r"(?: one| block| cube)?\b"), r"\1 second from the bottom", "counted from the top or bottom"),
+    # "two down from the top", "one up from the bottom": that many steps from the end, so one more counted
+    (re.compile(rf"\b({_NUM}) (?:down|below) from the (?:very )?top\b"),
+     lambda m: f"{_ordinal(_k(m[1]) + 1)} from the top", "steps from the top or bottom"),
+    (re.compile(rf"\b({_NUM}) (?:up|above) from the (?:very )?bottom\b"),
+     lambda m: f"{_ordinal(_k(m[1]) + 1)} from the bottom", "steps from the top or bottom"),
     # "no. 2 from the left", "number two from the right", "#3 from the top" (a label would have been read already)
     (re.compile(rf"\b(?:the )?(?:({_NOUN}) )?(?:no\.?|number|nr\.?|num\.?|#)\s*({_NUM})(?= (?:from|counting)\b)"),
      lambda m: f"the {_ordinal(_k(m[2]))} {m[1] or 'one'}", "a number counted from an end"),
@@ -123,12 +165,22 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(rf"\bthe ((?:\w+ )?(?:{_CONTAINERS}))(?:'s| s) ((?:{_ORD}|next to last|second to last|third to last|last"
                 rf"|first|middle) (?:{_MODS})(?:{_NOUN})(?: from the (?:left|right|top|bottom|near end|far end))?)"),
      r"the \2 in the \1", "an ordinal of a structure's"),
+    # "the biggest group's yellow block", "the column's blue one": a member named by its own words
+    (re.compile(rf"\bthe ((?:\w+ )?(?:{_CONTAINERS}))(?:'s| s) ((?:(?:{_ATTR}) )+(?:{_NOUN}))\b"),
+     r"the \2 in the \1", "a structure's member"),
     # "the block second from the top" -> "the second block from the top"
     (re.compile(rf"\bthe ({_MODS})({_NOUN}) (?:(?:that is|that's|which is) )?({_ORD}|next to last|second to last"
                 rf"|third to last|last|first) (?=from\b)"), r"the \3 \1\2 ", "an ordinal after its noun"),
     # "the second from the left of the far row" -> "... from the left in the far row" (not "left of" the row)
-    (re.compile(rf"\b(from (?:the|my|your) (?:left|right|far end|near end)) of (the (?:\w+ )?(?:{_CONTAINERS}))\b"),
+    (re.compile(rf"\b(from (?:the|my|your) (?:left|right|far end|near end|(?:left|right)(?: hand)?(?: side| end)))"
+                rf" of (the (?:\w+ )?(?:{_CONTAINERS}))\b"),
      r"\1 in \2", "a missing preposition"),
+    # "the last one on the left of the back row": the side of the row's members, not the place left of the row
+    (re.compile(rf"\b((?:{_ORD}|next to last|first|last) (?:{_MODS})(?:{_NOUN}) (?:on|to|at) (?:the|my|your) (?:left|right)"
+                rf"(?: side| hand side| end)?) of (the (?:\w+ )?(?:{_CONTAINERS}))\b"), r"\1 in \2", "a missing preposition"),
+    # "the second one on the left (side) in the back row": counted from the left ("the last one on the left" is its first)
+    (re.compile(rf"\b(?!last\b|first\b)({_ORD}) ((?:{_MODS})(?:{_NOUN})) (?:on|to|at) (the|my|your) (left|right)"
+                rf"(?: side| hand side| end)?(?= (?:in|of) the\b|,|$)"), r"\1 \2 from \3 \4", "counted from a side"),
     # "the next to last of the long row" -> "the next to last one in the long row"
     (re.compile(rf"(?<!\bin )(?<!\bat )\bthe ({_ORD}|next to last) (?:of|in) (the (?:\w+ )?(?:{_CONTAINERS}))\b"),
      r"the \1 one in \2", "an ordinal without its noun"),
@@ -189,7 +241,9 @@ def _sequence(text: str) -> tuple[str, list[str]]:
 
 def rewrite(text: str) -> tuple[str, list[str]]:
     """(text in the forms the grammar reads, a note per kind of rewrite applied)."""
+    text, sized = _sized_one(text)
     text, fired = rewrite_rules.apply(_RULES, text)
+    fired = sized + fired
     text, seq = _sequence(text)
     fired += seq
     return text, ([f"read counting words ({', '.join(fired)}) as: {text!r}"] if fired else [])

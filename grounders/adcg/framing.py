@@ -14,6 +14,9 @@ comma-separated parts that `grounder.structure_first` joins into one noun phrase
                          asides ("as I see it from here") go: directions are the person's anyway
     terse structure-first "bottom row middle" -> "bottom row, the middle one"
     counting aloud       "count from my end: one, two, three - the third one" -> the count goes
+                         (spoken_counts.py; "one, two, three - that one": the third one)
+    picked by size       "two stacks, ...; the taller of the two, its top" -> "the taller stack, its top"
+    the verb said last   "2nd from the right in the back row, grab it" -> "grab the 2nd from ..."
 """
 
 from __future__ import annotations
@@ -21,6 +24,7 @@ from __future__ import annotations
 import re
 
 from grounders import lexicon as lx
+from grounders.adcg import spoken_counts
 
 _CONTAINER = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
 _NOUN = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | {"item", "items", "stuff"}, key=len,
@@ -40,26 +44,23 @@ _COUNTING = re.compile(r"^(?:(?:and|but|now|so)\s+)?(?:(?:if|when|as)\s+(?:i|you
                        r"((?:from|at)\s+.+?)(?:\s+and\s+(.+))?$")
 # "the long row, from the right end, the second block": the end counted from said as a clause of its own
 _FROM_END_PART = re.compile(r"^(?:(?:and|but|now|so)\s+)?(from\s+(?:the|my|your)\s+(?:[a-z-]+\s+){0,2}?"
-                            r"(?:left|right|end|top|bottom|side))()$")
+                            r"(?:left|right|end|top|bottom|side))()"
+                            rf"(?:\s+(?P<where>(?:in|of|on|along|up|down)\s+(?:the|that|this)\s+(?:[\w-]+\s+){{0,2}}?"
+                            rf"(?:{_CONTAINER})))?$")
 _LEAD_IN = re.compile(r"^(?:please\s+)?(?:look(?:ing)?\s+at|see|consider|there(?:'s|\s+is|\s+are|'re))\s+")
 _ASIDE = re.compile(r"^(?:as i see|as you see|from where i|from here|from my (?:view|point of view)|as seen from|in my view"
                     r"|where |running )")
 # "the middle column" right after "the vertical line of blocks in the middle": the same structure again
 _RESTATED = re.compile(rf"^(?:the|that|this)\s+(?:\w+\s+){{0,2}}(?:{_CONTAINER})$")
+# "in the column on my left, the blue-and-green one, count from my end ...": a structure's colours said again
+_DESCRIBED_AGAIN = re.compile(rf"^the\s+(?:{'|'.join(sorted(lx.COLOR_WORDS, key=len, reverse=True))})"
+                              rf"(?:(?:[\s-]+and[\s-]+|[\s-]+)(?:{'|'.join(sorted(lx.COLOR_WORDS, key=len, reverse=True))}))+\s+one$")
 _APPOSITIVE = re.compile(r"^(?:which|that)\s+(?:is|'s)\s+|^the ones?\b|^i mean\s+")
 _POSITION = re.compile(rf"^(?:{_ORD}|middle|centre|center|top|bottom|left|right|far|near|last|first|upper|lower|"
                        r"leftmost|rightmost|nearest|farthest|next|penultimate|\d+(?:st|nd|rd|th))\b")
 _PREP = re.compile(r"\s(?=(?:from|frm|on|in|at|of|counting|closest|nearest|farthest)\b)")
 _NEGATED = re.compile(r"^(?:(?:but|and|though|although|or)\s+)?(?:not|except|excluding|neither|nor)\b|"
                       r"^(?:which|that)\s+(?:is|are|'s)\s+(?:not|neither)\b")
-# "count from my end: one, two - that second one": the counting said aloud, which the ordinal after it says
-_SEP = r"(?:\s*[,.]+\s*|\s+)"  # between numbers counted aloud: "one, two", "1 2", never "12"
-_CHANT = re.compile(rf"[:,]?\s*\b(?:one|1){_SEP}(?:two|2)\b(?:{_SEP}(?:three|3)\b(?:{_SEP}(?:four|4)\b"
-                    rf"(?:{_SEP}(?:five|5)\b)?)?)?(?:\s*(?:\.\.+|…|-+|—|,|\.|and\s+stop\s+there))*"
-                    r"(?=\s+(?:the|that|this|it's|its|take|grab|pick)\b|\s*$)")
-# "count up the tower from the table": from its bottom
-_COUNT_UP = re.compile(rf"\bcount(?:ing)?\s+up(?:\s+(?:the|that)\s+(?:\w+\s+)?(?:{_CONTAINER}))?\s+from\s+the\s+"
-                       r"(?:table|bottom|ground)\b")
 # a correction that says what is not meant ("not the red one"), then maybe what is ("the green one")
 _NEGATED_FIX = re.compile(r"^(?:but\s+)?not\s+(?P<not>.+?)(?:\s*[,;]\s*(?:(?:but|so|i mean|rather)\s+)?(?P<then>"
                           r"(?:the|that|this|a|an)\s+.+))?$")
@@ -169,6 +170,12 @@ def _counting(parts: list[str]) -> list[str]:
         m = _COUNTING.match(part) or _FROM_END_PART.match(part)
         if m:
             origin = re.sub(r"^at\s+", "from ", m[1])
+            where = m.groupdict().get("where")
+            of = _ORIGIN_OF.match(origin)
+            if of and not where:  # "count from the right-hand end of that back row": the end, and the structure
+                origin, where = of["end"], f"in {of['what']}"
+            if where:  # "from my left in the back row, ...": the structure is a part of its own
+                out.append(where)
             if m[2]:
                 out.append(_insert_origin(m[2], origin))
             elif out and re.search(rf"\b(?:{_ORD})\b", out[-1]) and not _has(_CONTAINER, out[-1]):
@@ -186,8 +193,15 @@ def _counting(parts: list[str]) -> list[str]:
     return out
 
 
+_ORIGIN_OF = re.compile(rf"^(?P<end>from\s+(?:the|my|your)\s+(?:[\w-]+\s+){{0,2}}?(?:end|side|left|right|top|bottom))\s+"
+                        rf"(?:of|in|along)\s+(?P<what>(?:the|that|this)\s+(?:[\w-]+\s+){{0,2}}?(?:{_CONTAINER}))$")
+
+
 def _insert_origin(part: str, origin: str) -> str:
-    """'take the second block in the row' + 'from my right' -> 'take the second block from my right in the row'."""
+    """'take the second block in the row' + 'from my right' -> 'take the second block from my right in the row'
+    (a part that says its own end keeps it)."""
+    if re.search(rf"\b(?:{_ORD}|last|next to last|next-to-last|penultimate)\b.*\bfrom\s+(?:the|my|your)\s", part):
+        return part
     m = re.search(rf"\b(?:{_ORD}|last|next to last|next-to-last|penultimate)\b(?:\s+\w+)*?\s+(?:{_NOUN})\b", part)
     if m is None:
         return f"{part} {origin}"
@@ -199,7 +213,8 @@ def _appositives(parts: list[str]) -> list[str]:
     "upper left group, the far one" names the member), after an object it narrows it."""
     out: list[str] = []
     for k, part in enumerate(parts):
-        if _ASIDE.match(part) or (out and _RESTATED.match(part) and _has(_CONTAINER, out[-1])):
+        restated = _RESTATED.match(part) or (k < len(parts) - 1 and _DESCRIBED_AGAIN.match(part))
+        if _ASIDE.match(part) or (out and restated and _has(_CONTAINER, out[-1])):
             continue
         if out and _APPOSITIVE.match(part) and not re.search(rf"\b(?:{_VERBS})\b", part):
             prev = out[-1]
@@ -226,7 +241,9 @@ _SIZE_AGAIN = re.compile(
     r"(?P<unit>(?:[\s-]+(?:blocks?|cubes?|ones?|of\s+them|in\s+it|in\s+all|total))?(?:[\s-]+(?:high|tall|long|deep|wide))?)"
     r"(?:\s+(?P<where>(?:at|in|on|toward|towards|near|by)\s+the\s+[a-z-]+(?:\s+[a-z-]+)?))?"
     r"(?:\s+(?:it\s+is|they\s+are|i\s+counted|i\s+think|i\s+believe))?$")
-_THAT_ONE = re.compile(r"^(?:that|this|yes,?\s+that|that'?s|that\s+is)(?:\s+the)?\s+one(?:\s+(?:there|please|yes))?$|^bless\s+it$|^i\s+counted$")
+_THAT_ONE = re.compile(r"^(?:that|this|yes,?\s+that|that'?s|that\s+is)(?:\s+the)?\s+(?:one|fellow|chap|guy|lad|thing)"
+                       r"(?:\s+(?:there|please|yes|i\s+(?:want|need|mean|meant|'m\s+after|am\s+after)))?$"
+                       r"|^bless\s+it$|^i\s+counted$|^count(?:ing)?$|^(?:and\s+)?stop\s+there$")
 
 
 # "near row, end that's furthest from you": the member at the end that is farthest from someone
@@ -267,8 +284,11 @@ def _terse(parts: list[str]) -> list[str]:
     for part in parts:
         m = re.match(rf"^((?:\w+\s+)*?(?:{_CONTAINER})(?:\s+of\s+(?:{_NOUN}))?)\s+(?!(?:of|in|on|at|from|to|with|that|"
                      rf"which|nearest|closest|farthest|furthest|and|is|are)\b)(\S.*)$", part)
-        if m and not re.match(rf"^(?:{_VERBS})\b", m[1]) and _POSITION.match(m[2]) and not _NEAREST.match(part):
-            out += [m[1], m[2]]
+        member = re.sub(r"^the\s+", "", m[2]) if m else ""
+        if m and not re.match(rf"^(?:{_VERBS})\b", m[1]) and (_POSITION.match(member) or (
+                member != m[2] and re.match(rf"^(?:(?:{_COLOUR}|big|small|little|large)\s+)*(?:one|{_NOUN})\b", member))) \
+                and not _NEAREST.match(part):
+            out += [m[1], m[2]]  # "bottom row middle", "shorter line the far end of it", "back row the red one"
         else:
             out.append(part)
     # the articles and nouns a terse utterance leaves out; never inside a command ("take X, keeping ...")
@@ -348,6 +368,7 @@ _THERE_IS = re.compile(r"^(?:(?:down|up|over|out|right|way)\s+)*(?P<place>(?:in|
 
 _COLOUR = "|".join(sorted(lx.COLOR_WORDS, key=len, reverse=True))
 _HEDGE = (r"(?:i\s+think|i\s+believe|i\s+guess|i\s+reckon|i\s+suppose|probably|maybe|unless\s+i'?m\s+wrong|"
+          r"unless\s+i'?(?:ve|\s+have)?\s+(?:miscounted|counted\s+wrong|got\s+it\s+wrong|mixed\s+(?:it|them)\s+up)|"
           r"if\s+i'?(?:m|\s+am)\s+(?:right|not\s+wrong|seeing\s+(?:it|this)\s+right)|"
           r"if\s+i'?(?:ve|\s+have)?\s+counted\s+(?:it\s+)?right|"
           r"i'?(?:m|\s+am)\s+(?:fairly\s+|pretty\s+|quite\s+|almost\s+|nearly\s+)?(?:sure|certain|positive)|"
@@ -401,18 +422,98 @@ _VERB_ON_STRUCTURE = re.compile(
     rf"(?:{_CONTAINER}))(?P<member>\s*,\s*(?:the|that|this)\s+(?:[\w-]+\s+){{0,2}}?(?:{_NOUN}|one)\b)")
 
 
+_EXTENT_SAID = "|".join(sorted(lx.EXTENT_WORDS, key=len, reverse=True))
+_PLURAL_CONTAINER = "|".join(sorted((w for w in lx.CONTAINER_WORDS if w.endswith("s")), key=len, reverse=True))
+# "two green stacks", "there are two lines of red blocks": structures introduced, to be picked from by size
+_INTRODUCED = re.compile(rf"^(?:(?:there|here)\s*(?:'re|'s|\s+are|\s+is)\s+|i\s+see\s+|you'?ve\s+got\s+|we\s+have\s+)?"
+                         rf"(?:two|three|2|3|a\s+couple\s+of|a\s+pair\s+of)\s+(?P<mods>(?:[\w-]+\s+){{0,2}}?)"
+                         rf"(?P<what>{_PLURAL_CONTAINER})(?:\s+of\s+(?P<of>(?:[\w-]+\s+){{0,2}}?(?:{_NOUN})))?(?:\s+here|\s+there)?$")
+# "one tall and one stubby", "a long one and a short one": the introduced structures described, nothing picked
+_DESCRIBED_BOTH = re.compile(r"^(?:one|a)\s+(?:[\w-]+\s+)?(?:one\s+)?and\s+(?:one|a|the\s+other)\s+[\w-]+(?:\s+one)?$")
+# "the taller of the two", "take the longer one", "the shortest of them": one of them, by its size
+_PICKED_BY_SIZE = re.compile(rf"^(?P<verb>(?:{_PLAIN_VERBS})\s+)?(?:the|that)\s+(?P<extent>{_EXTENT_SAID})\s+"
+                             r"(?:one|of\s+(?:the|those|them|these)(?:\s+(?:two|three|2|3))?(?:\s+ones)?|of\s+them)$")
+_FROM_THAT = re.compile(r"^(?:and\s+)?(?:then\s+)?(?:from|of|in|on)\s+(?:that|it|this|that\s+one|this\s+one)\s+")
+
+
+# "2nd from the right in the back row, grab it", "- pick it up please": the command's verb said last
+_VERB_LAST = re.compile(rf"^(?P<verb>(?:{_PLAIN_VERBS}))(?P<up>\s+up)?\s+(?:it|that(?:\s+one)?|this(?:\s+one)?|that\s+block|them)"
+                        r"(?P<up2>\s+up)?(?:\s+(?:please|pls|plz|for\s+me|then|now))*$")
+
+
+def _verb_last(parts: list[str]) -> list[str]:
+    """'X, grab it' -> 'grab X' (the verb on the last part that names the object, after any structure part)."""
+    if len(parts) < 2 or (m := _VERB_LAST.match(parts[-1])) is None or any(
+            re.search(rf"\b(?:{_PLAIN_VERBS})\b", p) for p in parts[:-1]):
+        return parts
+    verb = m["verb"] + (" up" if m["up"] or m["up2"] else "")
+    member = parts[-2]
+    article = "" if re.match(r"^(?:the|a|an|that|this|my|your|in|on|of|from|at|along)\b", member) else "the "
+    return parts[:-2] + [f"{verb} {article}{member}"]
+
+
+def _elided(parts: list[str]) -> list[str]:
+    """'two green stacks, ..., the taller of the two, the top block of it' -> 'the taller green stack, the top block
+    of it': a structure picked by its size among those just introduced, with the noun left out ("take the longer
+    one, and from that the first block": the verb goes to the member)."""
+    out: list[str] = []
+    said, verb = None, ""
+    for part in parts:
+        intro = _INTRODUCED.match(part)
+        picked = _PICKED_BY_SIZE.match(part) if said else None
+        if intro:
+            said = (intro["mods"], intro["what"], intro["of"])
+            out.append(part)
+        elif said and _DESCRIBED_BOTH.match(part):
+            continue
+        elif picked:
+            mods, what, of = said
+            single = what[:-1] if what[:-1] in lx.CONTAINER_WORDS else what
+            if out and _INTRODUCED.match(out[-1]):
+                out.pop()  # the introduction said only which structures there are
+            out.append(f"the {picked['extent']} {mods}{single}" + (f" of {of}" if of else ""))
+            said, verb = None, picked["verb"] or ""
+        elif verb:
+            out.append(verb + _FROM_THAT.sub("", part))
+            verb = ""
+        else:
+            out.append(_FROM_THAT.sub("", part) if out and _has(_CONTAINER, out[-1]) else part)
+    return out + ([verb.strip()] if verb else [])
+
+
+# "in the back row a red block, not the left one": the structure said first, with no comma before what is taken
+_WHERE_FIRST = re.compile(rf"^((?:in|from|of|along)\s+(?:the|that|this)\s+(?:[\w-]+\s+){{0,3}}?(?:{_CONTAINER})"
+                          r"(?:\s+(?:of|with)\s+(?:[\w-]+\s+)?(?:length|height|size|two|three|four|five|six|[2-9])\b)?)"
+                          rf"\s+(?=(?:a|an|any|{_PLAIN_VERBS})\s)")
+
+
+def _rejoin(parts: list[str]) -> list[str]:
+    """'the block that's, like, two down from the top': a clause a filler cut off goes on where it stopped."""
+    out: list[str] = []
+    for part in parts:
+        if not part.strip(" ."):
+            continue
+        if out and re.search(r"\b(?:that'?s|that\s+is|which\s+is|which'?s|who'?s|it'?s|is|are|the)$",
+                                                 out[-1].strip()):
+            out[-1] = f"{out[-1].strip()} {part.strip()}"
+        else:
+            out.append(part)
+    return out
+
+
 def reframe(text: str) -> str:
     """The instruction with its scene-setting clauses in the order structure_first reads (module docstring)."""
-    text = _COUNT_UP.sub("counting from the bottom", _CHANT.sub(", ", text.strip()).strip(" ,"))
+    text = spoken_counts.count_words(text.strip())
     text = _THIS_TIME.sub("", text)
     text = _sentences(_correct(_OF_STUFF.sub(r"\1", _POLITE.sub("", text))))
     # "take hold of the tallest tower, the block at its top": the verb is the member's
     text = _VERB_ON_STRUCTURE.sub(lambda m: f"{m['where']}, {m['verb']} {m['member'].strip(' ,')}", text)
+    text = _WHERE_FIRST.sub(r"\1, ", text)
     text = _THERE_IS.sub(lambda m: f"the {m['np']} {m['place']}", text)
     # "2nd from the end in the far row, right side end": which end, said last
     text = _WHICH_END.sub(r"from the \2 end\1", text)
-    parts = [_FILLER.sub("", p.strip(" .")) for p in text.split(",")]
-    parts = [p for p in parts if p.strip(" .")]
+    parts = _rejoin([_FILLER.sub("", p.strip(" .")) for p in text.split(",")])
+    parts = _verb_last(_elided([p for p in parts if p.strip(" .")]))
     parts = _set_first(_terse(_appositives(_counting(_end_that(_size_again(parts))))))
     if len(parts) > 1:
         parts = [_near_structure(p) for p in parts]
