@@ -37,8 +37,10 @@ _TOKEN = re.compile(r"[a-z0-9#]+(?:'[a-z]+)?")
 
 # Words that are never typos: common words, and the words that name a label ("logo" is not "lego").
 _LABEL_WORDS = {w for phrase in lx.LABEL_CUES + lx.LABEL_AFTER for w in phrase} | set(lx.LABEL_NUMBER_NOUNS)
-# The words of measured distances ("a block's width", "5 cm"): grounders/adcg/moves.py reads them.
-_DISTANCE_WORDS = {w for unit in (*lx.DISTANCE_UNITS, *lx.DISTANCE_METRES) for w in unit.split()}
+# The words of distances ("a block's width", "5 cm", "one block towards me"): grounders/adcg/moves.py reads them.
+# Comparatives ("further", "closer") are left out: wordforms reads them as their known base ("far").
+_DISTANCE_WORDS = {w for unit in (*lx.DISTANCE_UNITS, *lx.DISTANCE_METRES, *lx.DISTANCE_DIRECTIONS)
+                   for w in unit.split() if not w.endswith("er")}
 # Function words and verbs of place are words, never slips ("too" is not "top" or "two", "standing" not
 # "slanting"); "diagonal" is a shape word.
 _PROTECTED = lx.NOT_TYPOS | lx.FUNCTION_WORDS | lx.POSTURE_VERBS | _LABEL_WORDS | _DISTANCE_WORDS | {"diagonally"}

@@ -20,7 +20,9 @@ def read(text: str, labels=()) -> str:
 @pytest.mark.parametrize("short, word", sorted(lx.ABBREVIATIONS.items()))
 def test_every_abbreviation_reads_as_a_known_word(short, word):
     assert short not in VOCAB, f"{short!r} is a word the grounders know: no shorthand"
-    assert all(w in VOCAB or w in lx.FUNCTION_WORDS or w in lx.NEGATION_WORDS for w in word.split()), word
+    move_words = {w for phrase in (*lx.DISTANCE_UNITS, *lx.DISTANCE_DIRECTIONS) for w in phrase.split()}
+    known = VOCAB | lx.FUNCTION_WORDS | lx.NEGATION_WORDS | move_words  # the distance reader's, before the grammar
+    assert all(w in known for w in word.split()), word
     n = normalize(f"the {short} thing", VOCAB)
     assert n.text.split()[1:1 + len(word.split())] == word.split() or word in ("very", "not")
     assert any(f"read '{short}'" in note for note in n.notes)

@@ -24,7 +24,8 @@ def test_typos_are_corrected_and_noted(typed, read):
     assert any("(typo)" in note for note in n.notes)
 
 
-@pytest.mark.parametrize("word", ["bit", "let", "logo", "long", "striped", "sits"])
+@pytest.mark.parametrize("word", ["bit", "let", "logo", "long", "striped", "sits", "towards", "toward", "forwards",
+                                  "backwards"])
 def test_common_words_are_no_typos(word):
     assert normalize(f"the {word} block", VOCAB).text == f"the {word} block"
 
