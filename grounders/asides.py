@@ -6,6 +6,10 @@
               as the object's. A comparison whose noun is known ("like the red one") stays.
     touching  "pressed together", "pushed up against each other", "squeezed together": the
               structure word "touching" (lexicon.TOUCH_WORDS), which the grounders read.
+    shapes    a clause on how a hand-laid line runs ("the row that bends away at its right end",
+              "- it wanders a little -", "not lined up quite straight"): every line people lay
+              does so a little, and a structure is recognised whatever its wobble, so the clause
+              goes with a note; left in, its places ("at its right end") were read as the object's.
     remarks   a piece between breaks that opens with a subject of its own and names nothing
               on the table (", my eyes aren't what they were", "- he'd want his tea", "otherwise
               tell me", "it's a long way up"): it says how the person feels or why, never which
@@ -26,6 +30,11 @@ _TOUCHING = re.compile(r"\b(?:pressed|pushed|squeezed|squashed|jammed|packed|but
                        r"(?:together|against\s+each\s+other|against\s+one\s+another)\b")
 
 
+_HOW_IT_RUNS = "|".join(sorted(lx.HAND_SHAPE_VERBS - {"straight", "lined"}))
+_SHAPE_CLAUSE = re.compile(r"[\s,]*\b(?:that|which|it)(?:'s|\s+is)?(?:\s+(?:sort\s+of|kind\s+of|kinda|a\s+bit|slightly|"
+                           rf"just|also|then|gently|sometimes))*\s+(?:{_HOW_IT_RUNS})\b[^,;.!?()\u2014\u2013]*?" + _BREAK)
+_NOT_STRAIGHT = re.compile(r"[\s,]*\b(?:not|isn't|is\s+not|aren't|are\s+not)\s+(?:quite\s+|all\s+|really\s+|very\s+)?"
+                           r"(?:lined\s+up|in\s+line)(?:\s+(?:quite|very|perfectly|really|exactly))?(?:\s+straight)?" + _BREAK)
 _PIECES = re.compile(r"(\s*(?:[,;.!?\u2014\u2013]+|\s-+)\s*)")
 _OWN_SUBJECT = re.compile(r"^(?:my|his|her|our|their|he|she|we|they|he'd|she'd|we'd|they'd|he's|she's|it's|it\s+is|"
                           r"that's|i'm|i've|i'll|it'll|otherwise|mind|though)\b")
@@ -67,6 +76,11 @@ def read(text: str, known: frozenset[str]) -> tuple[str, list[str]]:
         notes.append(f"left out '{m[0].strip(' ,')}': a comparison, it names no object")
         return ""
     text = _SIMILE.sub(simile, text)
+
+    def shape(m: re.Match) -> str:
+        notes.append(f"left out '{m[0].strip(' ,')}': how a hand-laid line runs, it picks out no object")
+        return ""
+    text = _NOT_STRAIGHT.sub(shape, _SHAPE_CLAUSE.sub(shape, text))
     text = _remarks(text, known, notes)
     for m in list(_TOUCHING.finditer(text)):
         notes.append(f"read '{m[0]}' as 'touching'")

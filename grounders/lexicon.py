@@ -201,7 +201,16 @@ FILLER_PHRASES = [
     # "any mug is fine", "either would do": any will do, which "any" / "either" already say
     ("is", "fine"), ("would", "be", "fine"), ("will", "be", "fine"), ("is", "ok"), ("is", "okay"), ("would", "do"),
     ("will", "do"), ("is", "good"), ("is", "alright"),
+    # the speaker framing the request or hedging it ("I'll have the duck", "I think", "I'd say") and
+    # interjections ("gosh", "goodness me"): how they talk, never which object
+    ("i'll", "have"), ("i'll", "take"), ("i", "will", "have"), ("i", "will", "take"), ("i'd", "have"), ("i'd", "take"),
+    ("i", "would", "have"), ("i", "would", "take"), ("i'll", "go", "with"), ("let's", "have"), ("let's", "take"),
+    ("let", "us", "have"), ("i", "think"), ("i", "guess"), ("i", "reckon"), ("i", "suppose"), ("i", "believe"),
+    ("i'd", "say"), ("i", "would", "say"), ("goodness", "me"), ("oh", "my"), ("gosh",), ("goodness",), ("golly",),
+    ("blimey",), ("crikey",), ("jeez",), ("heavens",), ("wow",), ("oops",), ("whoops",),
 ]
+# A cleft's opening ("it's the green bottle I'm after", "that's the one: the red mug"), dropped only at the start.
+CLEFT_OPENERS = (("it's",), ("it", "is"), ("that's",), ("that", "is"))
 # Discourse openers, dropped only at the start ("so grab the cube", "well, the red one"); elsewhere
 # they may carry meaning ("so it sits on ...", "well away from").
 DISCOURSE_OPENERS = frozenset("so well alright oh ah anyway actually basically".split())
@@ -220,6 +229,30 @@ POSTURE_VERBS = frozenset("sit sits sitting sat stand stands standing stood lie 
 # Verbs of the person's or the hand's going somewhere ("go to the longer row and take ...", "the
 # one that comes first"): what follows says where; the verb never says which object.
 MOTION_VERBS = frozenset("go goes going went come comes coming came".split())
+# How a hand-laid line runs, said as a verb ("the column that bends off to my right", "it climbs away as it goes",
+# "not lined up quite straight"): like HAND_SHAPE_WORDS, every line people lay does a little of it.
+HAND_SHAPE_VERBS = frozenset("bend bends bending bent curve curves curving curl curls curling climb climbs climbing "
+                             "slant slants veer veers veering drift drifts drifting sag sags sagging kink kinks "
+                             "wobble wobbles wander wanders wandering straight lined".split())
+# What is left of a contraction once its apostrophe is gone ("it's", "I've" -> "it s", "i ve"), and the
+# speaker's hedges ("the yellow one, I believe", "unless I've miscounted").
+CLITICS = frozenset("s ve ll re m d t".split())
+HEDGE_WORDS = frozenset("believe suppose reckon assume unless another".split())
+# The speaker's remarks about themselves, the moment or the job ("don't worry about that", "goodness no",
+# "silly me", "we'd call that the top row", "close enough"): how they
+# feel or talk, never which object.
+REMARK_WORDS = frozenset("worry worried bother fuss goodness gosh golly heavens jeez blimey crikey silly "
+                         "enough call remember remembered forget forgot forgotten "
+                         "hope wonder imagine bet trust lovely great perfect cool nice".split())
+# One table of the words that change nothing, by class: a grounder that did not use one notes it and
+# acts (grounders/adcg/checks.py), the router never takes one for open vocabulary (grounders/router.py),
+# and the typo matcher never corrects one (grounders/normalize.py).
+NO_REFERENT_CLASSES = {
+    "function word": FUNCTION_WORDS, "discourse opener": DISCOURSE_OPENERS, "setting": SETTING_NOUNS,
+    "verb of place": POSTURE_VERBS, "verb of going": MOTION_VERBS, "hand-laid shape": HAND_SHAPE_WORDS | HAND_SHAPE_VERBS,
+    "clitic": CLITICS, "hedge": HEDGE_WORDS, "remark": REMARK_WORDS,
+}
+NO_REFERENT_WORDS = frozenset().union(*NO_REFERENT_CLASSES.values())
 # Irregular comparatives the suffix rules of grounders/wordforms.py cannot undo.
 IRREGULAR_FORMS = {"farther": "far", "further": "far"}
 # Informal spellings and contractions people type -> what the grammar reads (grounders/normalize.py).
@@ -438,4 +471,5 @@ __all__ = ["KIND_WORDS", "GENERIC_NOUNS", "PLURAL_NOUNS", "CONTAINER_WORDS", "CO
            "RELATION_MARKS", "INFORMAL_WORDS", "ABBREVIATIONS", "DISCOURSE_OPENERS", "SETTING_NOUNS", "POSTURE_VERBS",
            "IRREGULAR_FORMS", "NOT_TYPOS", "HAND_SHAPE_WORDS", "EXCEPT_PHRASES", "NEGATION_WORDS", "NEGATION_PHRASES", "LABEL_NUMBER_NOUNS", "LABEL_NUMBER_WORDS", "LABEL_CUES",
            "LABEL_AFTER", "DISTANCE_UNITS", "DISTANCE_DIRECTIONS", "DISTANCE_COUNTS", "LINE_END_WORDS",
-           "DISTANCE_METRES", "MOTION_VERBS"]
+           "DISTANCE_METRES", "MOTION_VERBS", "HAND_SHAPE_VERBS", "CLITICS", "HEDGE_WORDS",
+           "REMARK_WORDS", "CLEFT_OPENERS", "NO_REFERENT_CLASSES", "NO_REFERENT_WORDS"]

@@ -38,9 +38,10 @@ _TOKEN = re.compile(r"[a-z0-9#]+(?:'[a-z]+)?")
 _LABEL_WORDS = {w for phrase in lx.LABEL_CUES + lx.LABEL_AFTER for w in phrase} | set(lx.LABEL_NUMBER_NOUNS)
 # The words of measured distances ("a block's width", "5 cm"): grounders/adcg/moves.py reads them.
 _DISTANCE_WORDS = {w for unit in (*lx.DISTANCE_UNITS, *lx.DISTANCE_METRES) for w in unit.split()}
-# Function words and verbs of place are words, never slips ("too" is not "top" or "two", "standing" not
-# "slanting"); "diagonal" is a shape word.
-_PROTECTED = lx.NOT_TYPOS | lx.FUNCTION_WORDS | lx.POSTURE_VERBS | _LABEL_WORDS | _DISTANCE_WORDS | {"diagonally"}
+# The words that change nothing (lexicon.NO_REFERENT_WORDS: function words, verbs of place, remarks) are
+# words, never slips ("too" is not "top" or "two", "standing" not "slanting", "lined" not "line");
+# "diagonal" is a shape word.
+_PROTECTED = lx.NOT_TYPOS | lx.NO_REFERENT_WORDS | _LABEL_WORDS | _DISTANCE_WORDS | {"diagonally"}
 # Besides the grounder's words, a typo may be of a politeness word ("plesae", "thaks", "jsut": dropped
 # after correction), of "which", or of a label word ("numbr", "lable"): none of them names an attribute.
 _EXTRA_TARGETS = frozenset({w for p in lx.FILLER_PHRASES if len(p) == 1 for w in p if len(w) >= 4}
@@ -88,9 +89,10 @@ def _one_written_as_digit(words: list[str], k: int, labels: set[str]) -> bool:
 def _filler_table() -> tuple[dict[str, list[tuple[str, ...]]], frozenset[tuple[str, ...]]]:
     """Filler phrases by their first word, longest first; and those that go only at the start."""
     leading_only = {("robot",), ("ok",), ("okay",), ("hey",), ("now",), ("hi",), ("hello",), ("yo",)}
-    leading_only |= {(w,) for w in lx.DISCOURSE_OPENERS} | {("next",)}  # "and next, the red one"; not "next to"
+    leading_only |= {(w,) for w in lx.DISCOURSE_OPENERS} | {("next",)} | set(lx.CLEFT_OPENERS)  # "and next, the red one"; not "next to"
     by_first: dict[str, list[tuple[str, ...]]] = {}
-    for phrase in sorted({*lx.FILLER_PHRASES, *((w,) for w in lx.DISCOURSE_OPENERS), ("next",)}, key=len, reverse=True):
+    for phrase in sorted({*lx.FILLER_PHRASES, *((w,) for w in lx.DISCOURSE_OPENERS), ("next",), *lx.CLEFT_OPENERS},
+                         key=len, reverse=True):
         by_first.setdefault(phrase[0], []).append(phrase)
     return by_first, frozenset(leading_only)
 

@@ -13,7 +13,8 @@ conversation; "auto" decides per utterance and records the reason:
 2. a scene of blocks only -> ADCG (blocks differ only in colour, size and place:
    symbolic features say everything);
 3. open-vocabulary words (ones outside ADCG's lexicon: "rubber", "shiny", "striped",
-   a printed label) -> the neural grounder, which scores any caption;
+   a printed label) -> the neural grounder, which scores any caption; a word of the lexicon's
+   table of words that change nothing ("think", "sorry", "I'll", "today") is none;
 4. otherwise both are asked and the higher calibrated confidence decides (within CONFIDENCE_TIE
    it is a tie, and ties go to ADCG).
 
@@ -115,6 +116,14 @@ def negation_word(words: list[str]) -> str | None:
     return None
 
 
+def _names_nothing_new(word: str, known: frozenset[str]) -> bool:
+    """Whether `word` is one ADCG's symbols cover, or one that changes nothing (lexicon.NO_REFERENT_WORDS:
+    "think", "sorry", "today"; a contraction of such words, "it's", "i'll", "let's"): no open vocabulary
+    for a caption scorer to read."""
+    parts = word.split("'")
+    return all(p in known or p in lexicon.NO_REFERENT_WORDS or not p for p in parts)
+
+
 @dataclass(frozen=True)
 class Route:
     """The grounding that answered, which grounder gave it, and why that one.
@@ -153,7 +162,7 @@ def rule_for(text: str, scene: Scene) -> tuple[str | None, str]:
         return ADCG, "a scene of blocks only"
     labels = {o.label.lower() for o in scene.objects if o.label}
     known = symbolic_words()
-    open_words = [w for w in words if w not in known and w not in labels]
+    open_words = [w for w in words if not _names_nothing_new(w, known) and w not in labels]
     open_words += [w for w in words if w in labels]
     if open_words:
         return NEURAL, "open-vocabulary word" + ("s " if len(open_words) > 1 else " ") + ", ".join(

@@ -23,25 +23,20 @@ _ASK = "I don't know the word"
 UNSURE_CONFIDENCE = 0.2  # the calibrated confidence of a grounding that must ask about a word
 _CONTENT_TAGS = ("JJ", "JJS", "NN", "NNS", "CD", "VB")
 _LABEL_WORDS = frozenset(w for p in lx.LABEL_CUES + lx.LABEL_AFTER for w in p) | set(lx.LABEL_NUMBER_NOUNS)
-# Word classes that can never change which object is meant: closed-class and discourse words, the
-# table as the place of everything, verbs of where a thing is, the words that say "a label", how a
-# hand-laid line looks ("bendy"), and verbs of going ("go and take"). A unit of distance ("one space
-# to the left") says how far a move goes, which grounders/adcg/moves.py reads; it never says which
-# object moves.
+# Word classes that can never change which object is meant: the lexicon's one table of them
+# (lexicon.NO_REFERENT_CLASSES: closed-class and discourse words, the table itself, verbs of where a thing
+# is and of going, how a hand-laid line looks or runs, a contraction's leftover "s", the speaker's hedges
+# and remarks), and the words that say "a label". A unit of distance ("one space to the left") says how
+# far a move goes, which grounders/adcg/moves.py reads; it never says which object moves.
 _UNIT_WORDS = frozenset(w for unit in (*lx.DISTANCE_UNITS, *lx.DISTANCE_METRES) for w in unit.split())
-_HARMLESS = lx.FUNCTION_WORDS | lx.SETTING_NOUNS | lx.POSTURE_VERBS | lx.DISCOURSE_OPENERS | _LABEL_WORDS \
-    | lx.HAND_SHAPE_WORDS | lx.MOTION_VERBS
-# What is left of a contraction once its apostrophe is gone ("it's", "I've", "there's" -> "it s"), and
-# the speaker's hedges ("the yellow one, I believe", "unless I've miscounted", "of course"): they say how
-# sure the person is, never which object.
-_CLITICS = frozenset("s ve ll re m d t".split())
-_HEDGES = frozenset("believe suppose reckon assume unless another".split())
+_HARMLESS = lx.NO_REFERENT_WORDS | _LABEL_WORDS
 # A clause the speaker opens after naming the object, with a subordinator and its own subject ("take the
 # middle block, after you've moved the top one out of the way", "the bottom one, if you can get it out
 # without toppling the rest"): it says when or how to do it, not which object. Before the object ("when
 # you're ready, take the striped block") it opens no such clause, and its words are read as ever.
 _SUBORDINATORS = frozenset("after before once unless if when while without".split())
 _SUBJECTS = frozenset("you i we it they he she".split())
+_OBJECT_PRONOUNS = frozenset(("it", "them"))
 _OPENS_NP = {"the", "a", "an", "that", "this", "these", "those", "my", "your", "its", "it", "them", "all", "each",
              "every", "any"}
 
@@ -66,14 +61,22 @@ def _distance_unit(tok, before: str | None, moving: bool) -> bool:
 
 
 def _hedge(tok, following: str | None, before: str | None) -> bool:
-    """A clitic, a hedge, "of course", or "after" ending "the one I'm after" (sought, not next)."""
-    return (tok.word in _CLITICS or tok.word in _HEDGES or (tok.word == "course" and before == "of")
+    """"of course", or "after" ending "the one I'm after" (sought, not next); clitics and hedges are in _HARMLESS."""
+    return ((tok.word == "course" and before == "of")
             or (tok.word == "after" and following is None and before is not None
                 and (before in ("m", "am", "re", "are", "is", "i", "we") or before.endswith(("'m", "'re")))))
 
 
-def _clause_start(words: dict[int, str]) -> int | None:
-    """The index where a clause about the doing opens after the object is named (see _SUBORDINATORS), else None."""
+def _bare_verb_on_it(word: str, following: str | None, before: str | None, unknown: frozenset[str]) -> bool:
+    """An unknown bare verb taking the named object as "it" ("..., balance it on top"): how to do it.
+    A participle or a relative clause ("the teddy hugging it", "the one that holds it") still describes."""
+    return (word in unknown and following in _OBJECT_PRONOUNS and not word.endswith(("ing", "ed", "s"))
+            and before not in _OPENS_NP | {"which", "who", "whose"})
+
+
+def _clause_start(words: dict[int, str], unknown: frozenset[str] = frozenset()) -> int | None:
+    """The index where a clause about the doing opens after the object is named (see _SUBORDINATORS;
+    or an unknown verb with the object as its own, "put the lego on the mug, balance it on top"), else None."""
     named = False
     for i in sorted(words):
         w = words[i]
@@ -81,6 +84,8 @@ def _clause_start(words: dict[int, str]) -> int | None:
             named = True
         elif named and w in _SUBORDINATORS and (words.get(i + 1, "").endswith("ing") if w == "without"
                                                 else words.get(i + 1) in _SUBJECTS):
+            return i
+        elif named and _bare_verb_on_it(w, words.get(i + 1), words.get(i - 1), unknown):
             return i
     return None
 
@@ -101,7 +106,7 @@ def unread_words(best: Hyp, unknown: list[str], notes: list[str]) -> str | None:
     placed = set()
     words = {t.index: t.word for t in best.phrase.all_tokens()}
     moving = any(lx.ACTION_WORDS.get(w) == "place" for w in words.values())
-    clause = _clause_start(words)
+    clause = _clause_start(words, frozenset(unknown))
     for h in best.walk():
         for tok in h.phrase.tokens:
             if tok.word not in unknown:

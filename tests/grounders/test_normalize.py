@@ -91,7 +91,7 @@ def test_label_names_for_questions():
 PLAIN = VOCAB - {"bigger", "smaller", "tinier", "nearer", "farther", "side", "edge", "sides", "ends"}
 @pytest.mark.parametrize("typed, read", [
     ("so pick up the green cube", "pick up the green cube"),
-    ("well, the blue mug I guess", "the blue mug i guess"),
+    ("well, the blue mug I guess", "the blue mug"),
     ("i mean the green cube", "the green cube"),
     ("no problem, lift the yellow bowl", "lift the yellow bowl"),
     ("um grab the sort of orange ball", "grab the orange ball"),
