@@ -10,6 +10,10 @@
               "- it wanders a little -", "not lined up quite straight"): every line people lay
               does so a little, and a structure is recognised whatever its wobble, so the clause
               goes with a note; left in, its places ("at its right end") were read as the object's.
+    doing     a piece that tells the robot not to do something to the object itself or to worry
+              ("just show me, don't move it", "but don't worry about that", "don't knock the
+              others over"): how to do it, not an exclusion; "don't take the red one" (a verb of
+              the command on another object) stays, and negation.py reads it.
     remarks   a piece between breaks that opens with a subject of its own and names nothing
               on the table (", my eyes aren't what they were", "- he'd want his tea", "otherwise
               tell me", "it's a long way up"): it says how the person feels or why, never which
@@ -62,6 +66,39 @@ def _remarks(text: str, known: frozenset[str], notes: list[str]) -> str:
     return "".join(out)
 
 
+_DONT = re.compile(r"^(?:(?:but|and|just|please|oh)\s+)*(?:don't|dont|do\s+not|never)\s+(?P<verb>[a-z]+)\b(?P<rest>.*)$")
+_ITSELF = frozenset("it them that this anything everything".split())
+# Verbs that choose an object ("don't take / give me / use / want the red one"): an exclusion, negation.py's.
+_SELECTING = frozenset(w.split("_")[0] for w in lx.ACTION_WORDS) | frozenset(
+    "use choose want need mean like bother go".split())
+_CLAUSES = re.compile(r"(\s*(?:[,;:.!?\u2014\u2013]+|\s-+)\s*)")  # _PIECES, and a colon
+
+
+def _about_the_doing(piece: str) -> bool:
+    """Whether `piece` says not to do something that picks no object out (see the module docstring)."""
+    m = _DONT.match(piece)
+    if m is None:
+        return False
+    rest = m["rest"].split()
+    return m["verb"] not in _SELECTING or bool(rest) and rest[0] in _ITSELF
+
+
+def _doing(text: str, notes: list[str]) -> str:
+    """`text` without the pieces that say how (not) to do it, where another piece remains."""
+    parts = _CLAUSES.split(text)
+    pieces = parts[0::2]
+    keep = [not _about_the_doing(p.strip()) for p in pieces]
+    if not any(k and p.strip() for k, p in zip(keep, pieces)):
+        return text
+    out: list[str] = []
+    for k, piece in enumerate(pieces):
+        if keep[k]:
+            out += ([parts[2 * k - 1]] if out and k else []) + [piece]
+        else:
+            notes.append(f"left out '{piece.strip()}': it says how to do it, not which object")
+    return "".join(out)
+
+
 # Known words a remark may hold that name nothing ("want", "need", "get": verbs of the person).
 _SKIP = set(lx.ACTION_WORDS) | {"s", "d", "ll", "ve", "m", "re", "is", "are", "was", "were", "a", "an", "the", "that", "this"}
 
@@ -81,6 +118,7 @@ def read(text: str, known: frozenset[str]) -> tuple[str, list[str]]:
         notes.append(f"left out '{m[0].strip(' ,')}': how a hand-laid line runs, it picks out no object")
         return ""
     text = _NOT_STRAIGHT.sub(shape, _SHAPE_CLAUSE.sub(shape, text))
+    text = _doing(text, notes)
     text = _remarks(text, known, notes)
     for m in list(_TOUCHING.finditer(text)):
         notes.append(f"read '{m[0]}' as 'touching'")

@@ -212,11 +212,36 @@ def fallback_tree(words: Sequence[str], tags: Sequence[str]) -> Tree:
             nps[-1] = Tree("NP", [nps[-1], part])
         elif part.label() == "NP":
             nps.append(part)
+    if len(nps) > 1 and _says_nothing(_head_group(nps[0])):
+        # "the one on the left, the red mug": a bare noun group after "the one" restates it, it is no landmark
+        nps = [_with_head(nps[0], nps[1]), *nps[2:]]
     # Later bare noun groups join the first as modifiers, so no word is silently lost.
     body = [Tree("NP", [nps[0], *[Tree("PP", [n]) for n in nps[1:]]])] if len(nps) > 1 else nps
     if verb and body:
         return Tree("S", [Tree("VP", verb + body)])
     return Tree("S", body or [Tree("NP", [Tree(t, [w]) for w, t in zip(words, tags)])])
+
+
+_CONTENTLESS = frozenset("the a an this that these those one ones thing things".split())
+
+
+def _says_nothing(np: Tree) -> bool:
+    """Whether a noun group names nothing of its own ("the one", "that", "it"): no kind, colour or place."""
+    return all(w in _CONTENTLESS for w in np.leaves())
+
+
+def _head_group(np: Tree) -> Tree:
+    """The noun group at the head of `np` (its PPs stripped)."""
+    while len(np) and isinstance(np[0], Tree) and np[0].label() == "NP":
+        np = np[0]
+    return np
+
+
+def _with_head(np: Tree, head: Tree) -> Tree:
+    """`np` with its head noun group replaced by `head`, its attachments kept."""
+    if len(np) and isinstance(np[0], Tree) and np[0].label() == "NP":
+        return Tree("NP", [_with_head(np[0], head), *np[1:]])
+    return head
 
 
 def _chunk_tree(chunk: Tree) -> Tree:

@@ -147,3 +147,45 @@ def test_the_clause_is_noted():
 def test_the_typo_matcher_never_corrects_a_word_of_the_table(typed):
     n = normalize(f"the red block {typed}", symbolic_words())
     assert typed in n.text.split() or not any("typo" in note for note in n.notes), n
+
+
+# --- "the one ..., the red mug": the noun group said after "the one" restates it --------------------
+# Left to the flat parse, it was a landmark with no preposition ("the one next to the red mug"), and
+# the stated kind and colour were overridden.
+
+@pytest.mark.parametrize("text, gold", [
+    ("the one, the blue mug", 2),
+    ("that's the one I want, the blue mug", 2),
+    ("the one I mean - the yellow duck", 4),
+    ("the one on the left, the red mug", 1),
+    ("the one near me, the white can", 5),
+    ("that one by the duck - the red mug", 1),
+    ("this one here, green bottle", 3),
+    ("the thing, yellow duck", 4),
+])
+def test_a_noun_group_after_the_one_restates_it(grounder, table, text, gold):
+    g = grounder.ground(text, table)
+    assert g.referents == (gold,) and not g.ambiguous, g
+
+
+# --- "don't move it", "don't worry about that": how to do it, not an exclusion ----------------------
+
+@pytest.mark.parametrize("text, gold", [
+    ("just show me the blue mug, don't move it", 2),
+    ("the red mug - but don't worry if it's wet", 1),
+    ("grab the yellow duck, don't drop it", 4),
+    ("the green bottle please, do not knock the others over", 3),
+    ("the white can, and don't rush", 5),
+    ("never mind the mess, the blue mug", 2),
+    ("pick up the white can, don't squeeze it too hard", 5),
+    ("the green bottle: don't tip it", 3),
+])
+def test_a_piece_on_how_not_to_do_it_is_no_exclusion(grounder, table, text, gold):
+    g = grounder.ground(text, table)
+    assert g.referents == (gold,) and not g.ambiguous, g
+
+
+@pytest.mark.parametrize("text", ["not the red mug, the other mug", "the other mug, not the red one"])
+def test_a_negated_verb_of_choosing_still_excludes(grounder, table, text):
+    g = grounder.ground(text, table)
+    assert 1 not in g.referents, g
