@@ -212,7 +212,7 @@ def fallback_tree(words: Sequence[str], tags: Sequence[str]) -> Tree:
             nps[-1] = Tree("NP", [nps[-1], part])
         elif part.label() == "NP":
             nps.append(part)
-    if len(nps) > 1 and _says_nothing(_head_group(nps[0])):
+    if len(nps) > 1 and _says_nothing(_head_group(nps[0])) and _names_a_thing(nps[1]):
         # "the one on the left, the red mug": a bare noun group after "the one" restates it, it is no landmark
         nps = [_with_head(nps[0], nps[1]), *nps[2:]]
     # Later bare noun groups join the first as modifiers, so no word is silently lost.
@@ -228,6 +228,11 @@ _CONTENTLESS = frozenset("the a an this that these those one ones thing things".
 def _says_nothing(np: Tree) -> bool:
     """Whether a noun group names nothing of its own ("the one", "that", "it"): no kind, colour or place."""
     return all(w in _CONTENTLESS for w in np.leaves())
+
+
+def _names_a_thing(np: Tree) -> bool:
+    """Whether a noun group has a noun or adjective of its own ("the red mug"; not "me", "the one")."""
+    return any(tag.startswith(("NN", "JJ")) and w not in _CONTENTLESS for w, tag in np.pos())
 
 
 def _head_group(np: Tree) -> Tree:
