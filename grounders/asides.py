@@ -36,9 +36,14 @@ _TOUCHING = re.compile(r"\b(?:pressed|pushed|squeezed|squashed|jammed|packed|but
 
 _HOW_IT_RUNS = "|".join(sorted(lx.HAND_SHAPE_VERBS - {"straight", "lined"}))
 _SHAPE_CLAUSE = re.compile(r"[\s,]*\b(?:that|which|it)(?:'s|\s+is)?(?:\s+(?:sort\s+of|kind\s+of|kinda|a\s+bit|slightly|"
-                           rf"just|also|then|gently|sometimes))*\s+(?:{_HOW_IT_RUNS})\b[^,;.!?()\u2014\u2013]*?" + _BREAK)
+                           rf"just|also|then|gently|sometimes))*\s+(?:{_HOW_IT_RUNS})\b[^,;.!?()\u2014\u2013]*?" + _BREAK, re.IGNORECASE)
+# ... or a piece that opens with the -ing form ("the five blocks - curving off to my right at the far end -")
+_RUNNING = "|".join(sorted(w for w in lx.HAND_SHAPE_VERBS | lx.HAND_SHAPE_WORDS if w.endswith("ing")))
+_SHAPE_PIECE = re.compile(rf"(?:(?<=[,;(\u2014\u2013])|(?<=\s-))\s*(?:{_RUNNING})\b[^,;.!?()\u2014\u2013]*?" + _BREAK,
+                          re.IGNORECASE)
 _NOT_STRAIGHT = re.compile(r"[\s,]*\b(?:not|isn't|is\s+not|aren't|are\s+not)\s+(?:quite\s+|all\s+|really\s+|very\s+)?"
-                           r"(?:lined\s+up|in\s+line)(?:\s+(?:quite|very|perfectly|really|exactly))?(?:\s+straight)?" + _BREAK)
+                           r"(?:lined\s+up|in\s+line)(?:\s+(?:quite|very|perfectly|really|exactly))?(?:\s+straight)?" + _BREAK,
+                           re.IGNORECASE)
 _PIECES = re.compile(r"(\s*(?:[,;.!?\u2014\u2013]+|\s-+)\s*)")
 _OWN_SUBJECT = re.compile(r"^(?:my|his|her|our|their|he|she|we|they|he'd|she'd|we'd|they'd|he's|she's|it's|it\s+is|"
                           r"that's|i'm|i've|i'll|it'll|otherwise|mind|though)\b")
@@ -103,6 +108,17 @@ def _doing(text: str, notes: list[str]) -> str:
 _SKIP = set(lx.ACTION_WORDS) | {"s", "d", "ll", "ve", "m", "re", "is", "are", "was", "were", "a", "an", "the", "that", "this"}
 
 
+def shapes(text: str) -> tuple[str, list[str]]:
+    """(text without the clauses on how a hand-laid line runs, notes). ADCG reads them first, before
+    its rewriters join the pieces (grounders/adcg/grounder.py); `read` again for the other grounder."""
+    notes: list[str] = []
+
+    def shape(m: re.Match) -> str:
+        notes.append(f"left out '{m[0].strip(' ,')}': how a hand-laid line runs, it picks out no object")
+        return ""
+    return _NOT_STRAIGHT.sub(shape, _SHAPE_PIECE.sub(shape, _SHAPE_CLAUSE.sub(shape, text))), notes
+
+
 def read(text: str, known: frozenset[str]) -> tuple[str, list[str]]:
     """(text with similes left out and touching phrases read, notes)."""
     notes: list[str] = []
@@ -113,11 +129,8 @@ def read(text: str, known: frozenset[str]) -> tuple[str, list[str]]:
         notes.append(f"left out '{m[0].strip(' ,')}': a comparison, it names no object")
         return ""
     text = _SIMILE.sub(simile, text)
-
-    def shape(m: re.Match) -> str:
-        notes.append(f"left out '{m[0].strip(' ,')}': how a hand-laid line runs, it picks out no object")
-        return ""
-    text = _NOT_STRAIGHT.sub(shape, _SHAPE_CLAUSE.sub(shape, text))
+    text, shaped = shapes(text)
+    notes += shaped
     text = _doing(text, notes)
     text = _remarks(text, known, notes)
     for m in list(_TOUCHING.finditer(text)):
@@ -125,4 +138,4 @@ def read(text: str, known: frozenset[str]) -> tuple[str, list[str]]:
     return _TOUCHING.sub("touching", text), notes
 
 
-__all__ = ["read"]
+__all__ = ["read", "shapes"]

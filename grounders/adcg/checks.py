@@ -74,6 +74,11 @@ def _bare_verb_on_it(word: str, following: str | None, before: str | None, unkno
             and before not in _OPENS_NP | {"which", "who", "whose"})
 
 
+def _says_which(word: str) -> bool:
+    """A word that may still pick an object out in a clause about the doing ("make it four", "... the red")."""
+    return word.isdigit() or word in lx.NUMBER_WORDS or word in lx.COLOR_WORDS or word in lx.KIND_WORDS
+
+
 def _clause_start(words: dict[int, str], unknown: frozenset[str] = frozenset()) -> int | None:
     """The index where a clause about the doing opens after the object is named (see _SUBORDINATORS;
     or an unknown verb with the object as its own, "put the lego on the mug, balance it on top"), else None."""
@@ -85,7 +90,8 @@ def _clause_start(words: dict[int, str], unknown: frozenset[str] = frozenset()) 
         elif named and w in _SUBORDINATORS and (words.get(i + 1, "").endswith("ing") if w == "without"
                                                 else words.get(i + 1) in _SUBJECTS):
             return i
-        elif named and _bare_verb_on_it(w, words.get(i + 1), words.get(i - 1), unknown):
+        elif named and _bare_verb_on_it(w, words.get(i + 1), words.get(i - 1), unknown) \
+                and not any(_says_which(words[j]) for j in words if j > i):
             return i
     return None
 

@@ -14,7 +14,7 @@ import time
 from dataclasses import replace
 from pathlib import Path
 
-from grounders import abbreviations
+from grounders import abbreviations, asides
 from grounders import lexicon as lx
 from grounders.adcg import (
     beneath,
@@ -116,7 +116,8 @@ class AdcgGrounder:
         """Normalize (typos, informal words), then read it; a typo whose corrections tie and
         ground differently makes the grounding ask, naming the word and its candidates."""
         text = text if isinstance(text, str) else ("" if text is None else str(text))
-        plain, believed = framing.hedged(text)  # "- the blue one, if I'm right": checked against the answer below
+        plain, shaped = asides.shapes(text)  # "the row that bends at its right end": before the rewriters join pieces
+        plain, believed = framing.hedged(plain)  # "- the blue one, if I'm right": checked against the answer below
         label_words = {w for o in scene.objects if o.label for w in o.label.lower().split()}
         said, short = abbreviations.line(shorthand.arrow(plain).lower(), label_words, self._known)  # "middle blk"
         framed = partitive(framing.reframe(partitive(structure_words.said_of(stance(pair_words.restate(said))[0]))))
@@ -125,7 +126,7 @@ class AdcgGrounder:
             return replace(within, text=text[:400], seconds=time.perf_counter() - start)
         said = structure_first(structure_words.statement(framed))
         said, tidied = tidy_move(said)  # a move's remarks ("by behind I mean ...") before fillers are dropped
-        tidied = short + list(tidied)
+        tidied = shaped + short + list(tidied)
         norm = normalize(said, self._known, [o.label for o in scene.objects if o.label])
         norm = replace(norm, notes=tuple(tidied) + norm.notes)
         if not norm.unsure:
