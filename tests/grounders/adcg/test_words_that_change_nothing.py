@@ -113,6 +113,11 @@ def test_a_bare_verb_on_it_after_the_object_says_how(grounder, table, text, gold
     assert g.referents == (gold,) and not g.ambiguous and g.reason is None, g
 
 
+def test_a_clause_about_the_doing_that_names_a_count_is_still_read(grounder, table):
+    g = grounder.ground("put the blue mug on the white can, make it two", table)
+    assert g.ambiguous and "know the word" in g.reason, g
+
+
 @pytest.mark.parametrize("text", ["the mug that cradles it", "the bottle that props it up", "the can which shields it"])
 def test_a_relative_clause_on_it_still_describes(grounder, table, text):
     g = grounder.ground(text, table)
@@ -131,6 +136,8 @@ def test_a_relative_clause_on_it_still_describes(grounder, table, text):
     ("the back line, it sags at the end, pick the green one", 4),
     ("the column that wobbles, the pink block", 8),
     ("the back row, which is slightly bent, the block at its left end", 1),
+    ("the back row - curving away at the right end - the second block from my left", 2),
+    ("The column on my left, drifting toward the right as it comes to me, the pink block", 8),
 ])
 def test_a_clause_on_how_a_line_runs_changes_nothing(grounder, hand_laid, text, gold):
     g = grounder.ground(text, hand_laid)
