@@ -253,6 +253,10 @@ NO_REFERENT_CLASSES = {
     "clitic": CLITICS, "hedge": HEDGE_WORDS, "remark": REMARK_WORDS,
 }
 NO_REFERENT_WORDS = frozenset().union(*NO_REFERENT_CLASSES.values())
+# Height words said of an object, not a structure ("the short bottle", "the taller of the two cans"): an
+# object's height grows with its size, so they are size words there (grounders/phrasing.py).
+HEIGHT_AS_SIZE = {"short": "small", "shorter": "smaller", "shortest": "smallest", "tall": "big", "taller": "bigger",
+                  "tallest": "biggest"}
 # Irregular comparatives the suffix rules of grounders/wordforms.py cannot undo.
 IRREGULAR_FORMS = {"farther": "far", "further": "far"}
 # Informal spellings and contractions people type -> what the grammar reads (grounders/normalize.py).
@@ -472,4 +476,4 @@ __all__ = ["KIND_WORDS", "GENERIC_NOUNS", "PLURAL_NOUNS", "CONTAINER_WORDS", "CO
            "IRREGULAR_FORMS", "NOT_TYPOS", "HAND_SHAPE_WORDS", "EXCEPT_PHRASES", "NEGATION_WORDS", "NEGATION_PHRASES", "LABEL_NUMBER_NOUNS", "LABEL_NUMBER_WORDS", "LABEL_CUES",
            "LABEL_AFTER", "DISTANCE_UNITS", "DISTANCE_DIRECTIONS", "DISTANCE_COUNTS", "LINE_END_WORDS",
            "DISTANCE_METRES", "MOTION_VERBS", "HAND_SHAPE_VERBS", "CLITICS", "HEDGE_WORDS",
-           "REMARK_WORDS", "CLEFT_OPENERS", "NO_REFERENT_CLASSES", "NO_REFERENT_WORDS"]
+           "REMARK_WORDS", "CLEFT_OPENERS", "HEIGHT_AS_SIZE", "NO_REFERENT_CLASSES", "NO_REFERENT_WORDS"]

@@ -28,7 +28,7 @@ from rapidfuzz.distance import OSA
 from grounders import abbreviations, asides, viewpoint
 from grounders import lexicon as lx
 from grounders.discourse import command_only, repair
-from grounders.phrasing import comparisons, rephrase
+from grounders.phrasing import comparisons, heights_as_sizes, rephrase
 from grounders.wordforms import base_form
 
 _TOKEN = re.compile(r"[a-z0-9#]+(?:'[a-z]+)?")
@@ -186,7 +186,7 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
     if any(_one_written_as_digit(words, k, label_words) for k in range(len(words))):
         words = ["one" if _one_written_as_digit(words, k, label_words) else w for k, w in enumerate(words)]
         notes.append("read '1' as 'one'")
-    words = comparisons(words, vocab, notes)
+    words = comparisons(heights_as_sizes(words, notes), vocab, notes)
     unsure: list[tuple[str, tuple[str, ...]]] = []
     out = []
     for w in words:

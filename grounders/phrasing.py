@@ -1,6 +1,7 @@
 """People's phrasings -> the forms the grammar reads, each change noted (grounders/normalize.py calls it).
 
-`comparisons(words, ...)` reads "the smaller of the two mugs" as "the smallest mug";
+`comparisons(words, ...)` reads "the smaller of the two mugs" as "the smallest mug" (and
+`heights_as_sizes` "the short bottle" as "the small bottle", where no structure is named);
 `rephrase(text, ...)` reads a particle after its object ("pick the cube up"), "take X and put it
 on Y", "move X so it sits on Y", the table as the place of everything ("the cube on the table"),
 verbs of where a thing is ("the cube that sits left of ..."), sides ("the right-hand side"),
@@ -60,6 +61,22 @@ def _superlative(comparative: str, vocab: frozenset[str]) -> str | None:
             return form
     base = base_form(comparative, vocab) or lx.IRREGULAR_FORMS.get(comparative)
     return {"far": "farthest", "near": "nearest"}.get(base or "") if base else None
+
+
+def heights_as_sizes(words: list[str], notes: list[str]) -> list[str]:
+    """"the short bottle", "the taller of the two cans" -> "small", "bigger": a height word said where
+    the words name an object of a kind that stands up (not a block) and no structure, whose height
+    is its size (lexicon.HEIGHT_AS_SIZE). A block's "short" or "tall" is a tower's, and stays."""
+    kinds = {lx.KIND_WORDS[w] for w in words if w in lx.KIND_WORDS}
+    if not kinds or "block" in kinds or any(w in lx.CONTAINER_WORDS for w in words):
+        return words
+    out = []
+    for w in words:
+        size = lx.HEIGHT_AS_SIZE.get(w)
+        if size is not None:
+            notes.append(f"read '{w}' as '{size}': said of an object, its height is its size")
+        out.append(size or w)
+    return out
 
 
 def comparisons(words: list[str], vocab: frozenset[str], notes: list[str]) -> list[str]:
@@ -247,4 +264,4 @@ def rephrase(joined: str, vocab: frozenset[str], notes: list[str]) -> str:
     return _postposed(moved, notes)
 
 
-__all__ = ["comparisons", "rephrase"]
+__all__ = ["heights_as_sizes", "comparisons", "rephrase"]

@@ -215,6 +215,15 @@ def fallback_tree(words: Sequence[str], tags: Sequence[str]) -> Tree:
     if len(nps) > 1 and _says_nothing(_head_group(nps[0])) and _names_a_thing(nps[1]):
         # "the one on the left, the red mug": a bare noun group after "the one" restates it, it is no landmark
         nps = [_with_head(nps[0], nps[1]), *nps[2:]]
+    if len(nps) > 1:
+        first, rest = nps[0], []
+        for later in nps[1:]:
+            merged = _restated(first, later)
+            if merged is None:
+                rest.append(later)
+            else:
+                first = merged
+        nps = [first, *rest]
     # Later bare noun groups join the first as modifiers, so no word is silently lost.
     body = [Tree("NP", [nps[0], *[Tree("PP", [n]) for n in nps[1:]]])] if len(nps) > 1 else nps
     if verb and body:
@@ -233,6 +242,35 @@ def _says_nothing(np: Tree) -> bool:
 def _names_a_thing(np: Tree) -> bool:
     """Whether a noun group has a noun or adjective of its own ("the red mug"; not "me", "the one")."""
     return any(tag.startswith(("NN", "JJ")) and w not in _CONTENTLESS for w, tag in np.pos())
+
+
+def _restated(np: Tree, later: Tree) -> Tree | None:
+    """`np` with `later` joined to it when `later` is "the <adjectives> one ..." said again of it ("the green
+    bottle ..., the small one (near me)"): its adjectives join `np`'s head noun group, its attachments
+    `np`'s; None when `later` is no such restatement (it stays a landmark)."""
+    group = _head_group(later)
+    words = group.leaves()
+    adjectives = [t for t in group if isinstance(t, Tree) and t.label() in ("JJ", "JJS")]
+    if not words or words[-1] not in ("one", "ones") or not adjectives or len(words) != len(adjectives) + 2:
+        return None  # only "the small one", "the red big one": a determiner, adjectives, "one"
+    np = np.copy(deep=True)
+    head = _head_group(np)
+    nouns = [k for k, t in enumerate(head) if isinstance(t, Tree) and t.label().startswith("NN")]
+    if not nouns:
+        return None
+    for offset, adjective in enumerate(adjectives):
+        head.insert(nouns[-1] + offset, adjective.copy(deep=True))
+    attached = _attachments(later)
+    return Tree("NP", [np, *attached]) if attached else np
+
+
+def _attachments(np: Tree) -> list[Tree]:
+    """The PPs (and ADJPs) attached along `np`'s head chain, innermost first."""
+    out: list[Tree] = []
+    while len(np) and isinstance(np[0], Tree) and np[0].label() == "NP":
+        out = [t.copy(deep=True) for t in np[1:]] + out
+        np = np[0]
+    return out
 
 
 def _head_group(np: Tree) -> Tree:

@@ -196,3 +196,57 @@ def test_a_piece_on_how_not_to_do_it_is_no_exclusion(grounder, table, text, gold
 def test_a_negated_verb_of_choosing_still_excludes(grounder, table, text):
     g = grounder.ground(text, table)
     assert 1 not in g.referents, g
+
+
+# --- height said of an object is its size; "the ..., the small one" restates it ---------------------
+# "short" / "tall" of a bottle or a can asked "I read 'short' only of a row, column, tower or group";
+# and "the green bottle, the short one" read the second noun group as a landmark ("next to the small one").
+
+@pytest.fixture(scope="module")
+def bottles_and_cans() -> Scene:
+    """The person at the robot's right: a small green bottle 1, a large green bottle 2, a small red can 3,
+    a large red can 4, a blue mug 5."""
+    def sized(i, kind, color, x, y, z, size):
+        return SceneObject(id=i, kind=kind, color=color, position=(x, y, z), size=size)
+    return Scene(objects=(sized(1, "bottle", "green", 0.45, -0.15, 0.08, "small"),
+                          sized(2, "bottle", "green", 0.60, 0.12, 0.1, "large"),
+                          sized(3, "can", "red", 0.40, 0.18, 0.05, "small"), sized(4, "can", "red", 0.62, -0.2, 0.07, "large"),
+                          sized(5, "mug", "blue", 0.52, 0.0, 0.04, "medium")), user="right")
+
+
+@pytest.mark.parametrize("text, gold", [
+    ("the short bottle", 1),
+    ("grab the taller of the two cans", 4),
+    ("the tallest bottle please", 2),
+    ("the green bottle, the short one", 1),
+    ("hand me the shorter can", 3),
+    ("pick up the tall red can", 4),
+    ("which bottle is the tall one", 2),
+    ("tall can", 4),
+])
+def test_a_height_said_of_an_object_is_its_size(grounder, bottles_and_cans, text, gold):
+    g = grounder.ground(text, bottles_and_cans)
+    assert g.referents == (gold,) and not g.ambiguous, g
+
+
+@pytest.mark.parametrize("text, gold", [
+    ("the green bottle, the small one", 1),
+    ("the red can - the big one - please", 4),
+    ("that bottle, the little one", 1),
+    ("get the can, the large one, for me", 4),
+    ("the bottle, the big green one", 2),
+    ("the mug, the blue one", 5),
+    ("the can, um, the small one", 3),
+    ("bottle... the large one", 2),
+])
+def test_the_one_said_again_with_its_adjectives_restates_the_object(grounder, bottles_and_cans, text, gold):
+    g = grounder.ground(text, bottles_and_cans)
+    assert g.referents == (gold,) and not g.ambiguous, g
+
+
+@pytest.mark.parametrize("words", [["the", "short", "tower"], ["the", "short", "block"], ["the", "tall", "one"],
+                                   ["the", "short", "row", "of", "bottles"]])
+def test_a_height_of_a_block_a_structure_or_nothing_named_stays(words):
+    from grounders.phrasing import heights_as_sizes
+
+    assert heights_as_sizes(list(words), []) == words
