@@ -250,3 +250,20 @@ def test_a_height_of_a_block_a_structure_or_nothing_named_stays(words):
     from grounders.phrasing import heights_as_sizes
 
     assert heights_as_sizes(list(words), []) == words
+
+
+# --- a verb of where a thing is, never a typo ("stuck" is not "stack" or "stick") -------------------
+
+@pytest.mark.parametrize("text, gold", [
+    ("the block stuck between the blue one and the green one in the back row", 3),
+    ("the purple one, wedged in the column on my left", 7),
+    ("the orange block perched at the far end of the column", 6),
+    ("the green block nestled right of the yellow", 4),
+    ("the white block stuck at the end of the back row", 5),
+    ("the red one stuck at the left end of the back row", 1),
+    ("the pink block that's wedged in the column", 8),
+    ("the blue cube perched on its own over on the right", 10),
+])
+def test_a_verb_of_where_a_thing_is_changes_nothing(grounder, hand_laid, text, gold):
+    g = grounder.ground(text, hand_laid)
+    assert g.referents == (gold,) and not g.ambiguous, g
