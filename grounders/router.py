@@ -24,7 +24,8 @@ neural grounder only scores a landmark (where both name a place, only for the sa
 ADCG read what a caption scorer cannot: two landmarks of "between", a side said as a noun, "where X was").
 
 A rule's grounder that finds nothing, or is unsure (confidence below LOW_CONFIDENCE),
-is checked against the other, and the higher confidence wins, except that ADCG's reasoned
+is checked against the other, and the higher confidence wins (but an answer that would ask
+never overrules one that would ask too: the rule's grounder asks), except that ADCG's reasoned
 "nothing" under rule 1 stands ("I don't see a row of five here": the neural grounder has no
 rows, counts or ordinals to know better); a grounder that cannot load (missing weights) is
 skipped with the reason said.
@@ -269,7 +270,10 @@ class Router:
             # The rule's grounder was unsure: the other's calibrated confidence may overrule it.
             conf = {choice: first.grounding.confidence, other: second.grounding.confidence}
             considered = {k: round(float(v), 4) for k, v in conf.items()}
-            if second.grounding.referents and conf[other] > conf[choice]:
+            # Only a sure answer overrules: where both would ask, the rule's grounder, which has the
+            # symbols for the words that chose it, asks about its own best object.
+            if second.grounding.referents and conf[other] > conf[choice] and not (
+                    second.grounding.ambiguous and first.grounding.ambiguous):
                 why = f"{reason} chose {choice}, but it was unsure ({conf[choice]:.2f}): {other} {conf[other]:.2f} decided"
                 return Route(other, why, second.grounding, considered)
             return Route(choice, f"{reason} ({choice} {conf[choice]:.2f} vs {other} {conf[other]:.2f})",

@@ -217,3 +217,23 @@ def test_adcgs_reading_of_two_landmarks_or_a_side_noun_beats_a_neural_place(text
                                             relation=adcg_relation), "neural": neural})
     route = router.route(text, SCENE)
     assert route.grounding.destination == (_LEFT if takes_adcg else {"object": 2})
+
+
+def _fixed_router(adcg: dict, neural: dict):
+    from tests.grounders.fixed import OBJECTS, FixedGrounder
+    from world.scene import Scene, SceneObject
+
+    scene = Scene(objects=tuple(SceneObject(o["id"], o["kind"], o["color"], tuple(o["position"])) for o in OBJECTS),
+                  user="front")
+    text = "the top block of the short tower"  # a structure word: rule 1 chooses adcg
+    router = Router("auto", {"adcg": FixedGrounder("adcg", {text: adcg}), "neural": FixedGrounder("neural", {text: neural})})
+    return router.route(text, scene)
+
+
+@pytest.mark.parametrize("neural_ambiguous, winner", [(True, "adcg"), (False, "neural")])
+def test_an_answer_that_would_ask_never_overrules_one_that_would_ask_too(neural_ambiguous, winner):
+    """ADCG, chosen by a structure word, is unsure and asks; the neural grounder, more confident but
+    asking too, does not take over (its object is not one ADCG's symbols read); a sure one still does."""
+    route = _fixed_router({"referents": (1,), "ambiguous": True, "confidence": 0.2},
+                          {"referents": (2,), "ambiguous": neural_ambiguous, "confidence": 0.4})
+    assert route.grounder == winner, route.reason
