@@ -201,17 +201,26 @@ def fallback_tree(words: Sequence[str], tags: Sequence[str]) -> Tree:
         return Tree("S", [])
     chunks = _CHUNKS.parse(list(zip(words, tags)))
     verb, parts = [], []
+    joined: set[int] = set()  # parts said after "and" / "or": a conjunct, never a restatement
     for piece in chunks:
         if isinstance(piece, Tree):
             parts.append(_chunk_tree(piece))
         elif piece[1] in ("VB", "RP") and not parts:
             verb.append(Tree(piece[1], [piece[0]]))
+        elif piece[1] == "CC":
+            joined.add(len(parts))
     nps: list[Tree] = []
-    for part in parts:
+    conjunct: set[int] = set()
+    for k, part in enumerate(parts):
         if part.label() in ("PP", "ADJP") and nps:
             nps[-1] = Tree("NP", [nps[-1], part])
         elif part.label() == "NP":
+            if k in joined:
+                conjunct.add(len(nps))
             nps.append(part)
+    if len(nps) > 1 and conjunct:
+        body = [Tree("NP", [nps[0], *[Tree("PP", [n]) for n in nps[1:]]])]
+        return Tree("S", [Tree("VP", verb + body)]) if verb else Tree("S", body)
     if len(nps) > 1 and _says_nothing(_head_group(nps[0])) and _names_a_thing(nps[1]):
         # "the one on the left, the red mug": a bare noun group after "the one" restates it, it is no landmark
         nps = [_with_head(nps[0], nps[1]), *nps[2:]]

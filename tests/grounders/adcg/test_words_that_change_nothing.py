@@ -267,3 +267,15 @@ def test_a_height_of_a_block_a_structure_or_nothing_named_stays(words):
 def test_a_verb_of_where_a_thing_is_changes_nothing(grounder, hand_laid, text, gold):
     g = grounder.ground(text, hand_laid)
     assert g.referents == (gold,) and not g.ambiguous, g
+
+
+def test_a_conjunct_is_never_read_as_a_restatement():
+    """"between the blue one and the small red one": the noun group after "and" is the second landmark;
+    without the "and" ("the mug, the small one") it restates the mug."""
+    from grounders.adcg.grammar import fallback_tree
+
+    conj = fallback_tree("the ball between the blue one and the small red one".split(),
+                         "DT NN IN DT JJ NN CC DT JJ JJ NN".split())
+    assert ["the", "small", "red", "one"] in [t.leaves() for t in conj.subtrees(lambda t: t.label() == "NP")]
+    again = fallback_tree("the mug the small one".split(), "DT NN DT JJ NN".split())
+    assert again[0].leaves() == ["the", "small", "mug"], again
