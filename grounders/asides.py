@@ -6,6 +6,14 @@
               as the object's. A comparison whose noun is known ("like the red one") stays.
     touching  "pressed together", "pushed up against each other", "squeezed together": the
               structure word "touching" (lexicon.TOUCH_WORDS), which the grounders read.
+    shapes    a clause on how a hand-laid line runs ("the row that bends away at its right end",
+              "- it wanders a little -", "not lined up quite straight"): every line people lay
+              does so a little, and a structure is recognised whatever its wobble, so the clause
+              goes with a note; left in, its places ("at its right end") were read as the object's.
+    doing     a piece that tells the robot not to do something to the object itself or to worry
+              ("just show me, don't move it", "but don't worry about that", "don't knock the
+              others over"): how to do it, not an exclusion; "don't take the red one" (a verb of
+              the command on another object) stays, and negation.py reads it.
     remarks   a piece between breaks that opens with a subject of its own and names nothing
               on the table (", my eyes aren't what they were", "- he'd want his tea", "otherwise
               tell me", "it's a long way up"): it says how the person feels or why, never which
@@ -26,6 +34,16 @@ _TOUCHING = re.compile(r"\b(?:pressed|pushed|squeezed|squashed|jammed|packed|but
                        r"(?:together|against\s+each\s+other|against\s+one\s+another)\b")
 
 
+_HOW_IT_RUNS = "|".join(sorted(lx.HAND_SHAPE_VERBS - {"straight", "lined"}))
+_SHAPE_CLAUSE = re.compile(r"[\s,]*\b(?:that|which|it)(?:'s|\s+is)?(?:\s+(?:sort\s+of|kind\s+of|kinda|a\s+bit|slightly|"
+                           rf"just|also|then|gently|sometimes))*\s+(?:{_HOW_IT_RUNS})\b[^,;.!?()\u2014\u2013]*?" + _BREAK, re.IGNORECASE)
+# ... or a piece that opens with the -ing form ("the five blocks - curving off to my right at the far end -")
+_RUNNING = "|".join(sorted(w for w in lx.HAND_SHAPE_VERBS | lx.HAND_SHAPE_WORDS if w.endswith("ing")))
+_SHAPE_PIECE = re.compile(rf"(?:(?<=[,;(\u2014\u2013])|(?<=\s-))\s*(?:{_RUNNING})\b[^,;.!?()\u2014\u2013]*?" + _BREAK,
+                          re.IGNORECASE)
+_NOT_STRAIGHT = re.compile(r"[\s,]*\b(?:not|isn't|is\s+not|aren't|are\s+not)\s+(?:quite\s+|all\s+|really\s+|very\s+)?"
+                           r"(?:lined\s+up|in\s+line)(?:\s+(?:quite|very|perfectly|really|exactly))?(?:\s+straight)?" + _BREAK,
+                           re.IGNORECASE)
 _PIECES = re.compile(r"(\s*(?:[,;.!?\u2014\u2013]+|\s-+)\s*)")
 _OWN_SUBJECT = re.compile(r"^(?:my|his|her|our|their|he|she|we|they|he'd|she'd|we'd|they'd|he's|she's|it's|it\s+is|"
                           r"that's|i'm|i've|i'll|it'll|otherwise|mind|though)\b")
@@ -53,8 +71,52 @@ def _remarks(text: str, known: frozenset[str], notes: list[str]) -> str:
     return "".join(out)
 
 
+_DONT = re.compile(r"^(?:(?:but|and|just|please|oh)\s+)*(?:don't|dont|do\s+not|never)\s+(?P<verb>[a-z]+)\b(?P<rest>.*)$")
+_ITSELF = frozenset("it them that this anything everything".split())
+# Verbs that choose an object ("don't take / give me / use / want the red one"): an exclusion, negation.py's.
+_SELECTING = frozenset(w.split("_")[0] for w in lx.ACTION_WORDS) | frozenset(
+    "use choose want need mean like bother go".split())
+_CLAUSES = re.compile(r"(\s*(?:[,;:.!?\u2014\u2013]+|\s-+)\s*)")  # _PIECES, and a colon
+
+
+def _about_the_doing(piece: str) -> bool:
+    """Whether `piece` says not to do something that picks no object out (see the module docstring)."""
+    m = _DONT.match(piece)
+    if m is None:
+        return False
+    rest = m["rest"].split()
+    return m["verb"] not in _SELECTING or bool(rest) and rest[0] in _ITSELF
+
+
+def _doing(text: str, notes: list[str]) -> str:
+    """`text` without the pieces that say how (not) to do it, where another piece remains."""
+    parts = _CLAUSES.split(text)
+    pieces = parts[0::2]
+    keep = [not _about_the_doing(p.strip()) for p in pieces]
+    if not any(k and p.strip() for k, p in zip(keep, pieces)):
+        return text
+    out: list[str] = []
+    for k, piece in enumerate(pieces):
+        if keep[k]:
+            out += ([parts[2 * k - 1]] if out and k else []) + [piece]
+        else:
+            notes.append(f"left out '{piece.strip()}': it says how to do it, not which object")
+    return "".join(out)
+
+
 # Known words a remark may hold that name nothing ("want", "need", "get": verbs of the person).
 _SKIP = set(lx.ACTION_WORDS) | {"s", "d", "ll", "ve", "m", "re", "is", "are", "was", "were", "a", "an", "the", "that", "this"}
+
+
+def shapes(text: str) -> tuple[str, list[str]]:
+    """(text without the clauses on how a hand-laid line runs, notes). ADCG reads them first, before
+    its rewriters join the pieces (grounders/adcg/grounder.py); `read` again for the other grounder."""
+    notes: list[str] = []
+
+    def shape(m: re.Match) -> str:
+        notes.append(f"left out '{m[0].strip(' ,')}': how a hand-laid line runs, it picks out no object")
+        return ""
+    return _NOT_STRAIGHT.sub(shape, _SHAPE_PIECE.sub(shape, _SHAPE_CLAUSE.sub(shape, text))), notes
 
 
 def read(text: str, known: frozenset[str]) -> tuple[str, list[str]]:
@@ -67,10 +129,13 @@ def read(text: str, known: frozenset[str]) -> tuple[str, list[str]]:
         notes.append(f"left out '{m[0].strip(' ,')}': a comparison, it names no object")
         return ""
     text = _SIMILE.sub(simile, text)
+    text, shaped = shapes(text)
+    notes += shaped
+    text = _doing(text, notes)
     text = _remarks(text, known, notes)
     for m in list(_TOUCHING.finditer(text)):
         notes.append(f"read '{m[0]}' as 'touching'")
     return _TOUCHING.sub("touching", text), notes
 
 
-__all__ = ["read"]
+__all__ = ["read", "shapes"]

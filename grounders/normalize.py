@@ -29,7 +29,7 @@ from grounders import abbreviations, asides, viewpoint
 from grounders import lexicon as lx
 from grounders.antecedents import said_in_steps
 from grounders.discourse import command_only, repair
-from grounders.phrasing import comparisons, rephrase
+from grounders.phrasing import comparisons, heights_as_sizes, rephrase
 from grounders.wordforms import base_form
 
 _TOKEN = re.compile(r"[a-z0-9#]+(?:'[a-z]+)?")
@@ -41,9 +41,10 @@ _LABEL_WORDS = {w for phrase in lx.LABEL_CUES + lx.LABEL_AFTER for w in phrase} 
 # Comparatives ("further", "closer") are left out: wordforms reads them as their known base ("far").
 _DISTANCE_WORDS = {w for unit in (*lx.DISTANCE_UNITS, *lx.DISTANCE_METRES, *lx.DISTANCE_DIRECTIONS)
                    for w in unit.split() if not w.endswith("er")}
-# Function words and verbs of place are words, never slips ("too" is not "top" or "two", "standing" not
-# "slanting"); "diagonal" is a shape word.
-_PROTECTED = lx.NOT_TYPOS | lx.FUNCTION_WORDS | lx.POSTURE_VERBS | _LABEL_WORDS | _DISTANCE_WORDS | {"diagonally"}
+# The words that change nothing (lexicon.NO_REFERENT_WORDS: function words, verbs of place, remarks) are
+# words, never slips ("too" is not "top" or "two", "standing" not "slanting", "lined" not "line");
+# "diagonal" is a shape word.
+_PROTECTED = lx.NOT_TYPOS | lx.NO_REFERENT_WORDS | _LABEL_WORDS | _DISTANCE_WORDS | {"diagonally"}
 # Besides the grounder's words, a typo may be of a politeness word ("plesae", "thaks", "jsut": dropped
 # after correction), of "which", or of a label word ("numbr", "lable"): none of them names an attribute.
 _EXTRA_TARGETS = frozenset({w for p in lx.FILLER_PHRASES if len(p) == 1 for w in p if len(w) >= 4}
@@ -91,9 +92,10 @@ def _one_written_as_digit(words: list[str], k: int, labels: set[str]) -> bool:
 def _filler_table() -> tuple[dict[str, list[tuple[str, ...]]], frozenset[tuple[str, ...]]]:
     """Filler phrases by their first word, longest first; and those that go only at the start."""
     leading_only = {("robot",), ("ok",), ("okay",), ("hey",), ("now",), ("hi",), ("hello",), ("yo",)}
-    leading_only |= {(w,) for w in lx.DISCOURSE_OPENERS} | {("next",)}  # "and next, the red one"; not "next to"
+    leading_only |= {(w,) for w in lx.DISCOURSE_OPENERS} | {("next",)} | set(lx.CLEFT_OPENERS)  # "and next, the red one"; not "next to"
     by_first: dict[str, list[tuple[str, ...]]] = {}
-    for phrase in sorted({*lx.FILLER_PHRASES, *((w,) for w in lx.DISCOURSE_OPENERS), ("next",)}, key=len, reverse=True):
+    for phrase in sorted({*lx.FILLER_PHRASES, *((w,) for w in lx.DISCOURSE_OPENERS), ("next",), *lx.CLEFT_OPENERS},
+                         key=len, reverse=True):
         by_first.setdefault(phrase[0], []).append(phrase)
     return by_first, frozenset(leading_only)
 
@@ -188,7 +190,7 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
     if any(_one_written_as_digit(words, k, label_words) for k in range(len(words))):
         words = ["one" if _one_written_as_digit(words, k, label_words) else w for k, w in enumerate(words)]
         notes.append("read '1' as 'one'")
-    words = comparisons(words, vocab, notes)
+    words = comparisons(heights_as_sizes(words, notes), vocab, notes)
     unsure: list[tuple[str, tuple[str, ...]]] = []
     out = []
     for w in words:

@@ -17,7 +17,8 @@ conversation; "auto" decides per utterance and records the reason:
    everything); so does a distance from the robot or the person ("the mug closest to you", "near me"),
    measured from the base or the person's edge;
 3. open-vocabulary words (ones outside ADCG's lexicon: "rubber", "shiny", "striped",
-   a printed label) -> the neural grounder, which scores any caption;
+   a printed label) -> the neural grounder, which scores any caption; a word of the lexicon's
+   table of words that change nothing ("think", "sorry", "I'll", "today") is none;
 4. otherwise both are asked and the higher calibrated confidence decides (within CONFIDENCE_TIE
    it is a tie, and ties go to ADCG).
 
@@ -27,7 +28,8 @@ neural grounder only scores a landmark (where both name a place, only for the sa
 ADCG read what a caption scorer cannot: two landmarks of "between", a side said as a noun, "where X was").
 
 A rule's grounder that finds nothing, or is unsure (confidence below LOW_CONFIDENCE),
-is checked against the other, and the higher confidence wins, except that ADCG's reasoned
+is checked against the other, and the higher confidence wins (but an answer that would ask
+never overrules one that would ask too: the rule's grounder asks), except that ADCG's reasoned
 "nothing" under rule 1 stands ("I don't see a row of five here": the neural grounder has no
 rows, counts or ordinals to know better); a grounder that cannot load (missing weights) is
 skipped with the reason said.
@@ -130,6 +132,14 @@ def negation_word(words: list[str]) -> str | None:
     return None
 
 
+def _names_nothing_new(word: str, known: frozenset[str]) -> bool:
+    """Whether `word` is one ADCG's symbols cover, or one that changes nothing (lexicon.NO_REFERENT_WORDS:
+    "think", "sorry", "today"; a contraction of such words, "it's", "i'll", "let's"): no open vocabulary
+    for a caption scorer to read."""
+    parts = word.split("'")
+    return all(p in known or p in lexicon.NO_REFERENT_WORDS or not p for p in parts)
+
+
 @dataclass(frozen=True)
 class Route:
     """The grounding that answered, which grounder gave it, and why that one.
@@ -147,7 +157,7 @@ def open_vocabulary(words: list[str], scene: Scene) -> list[str]:
     """The words outside ADCG's lexicon (a printed label counts as one: the neural grounder reads it)."""
     labels = {o.label.lower() for o in scene.objects if o.label}
     known = symbolic_words()
-    return [w for w in words if w not in known and w not in labels] + [w for w in words if w in labels]
+    return [w for w in words if not _names_nothing_new(w, known) and w not in labels] + [w for w in words if w in labels]
 
 
 def rule_for(text: str, scene: Scene) -> tuple[str | None, str]:
@@ -285,7 +295,10 @@ class Router:
             # The rule's grounder was unsure: the other's calibrated confidence may overrule it.
             conf = {choice: first.grounding.confidence, other: second.grounding.confidence}
             considered = {k: round(float(v), 4) for k, v in conf.items()}
-            if second.grounding.referents and conf[other] > conf[choice]:
+            # Only a sure answer overrules: where both would ask, the rule's grounder, which has the
+            # symbols for the words that chose it, asks about its own best object.
+            if second.grounding.referents and conf[other] > conf[choice] and not (
+                    second.grounding.ambiguous and first.grounding.ambiguous):
                 why = f"{reason} chose {choice}, but it was unsure ({conf[choice]:.2f}): {other} {conf[other]:.2f} decided"
                 return Route(other, why, second.grounding, considered)
             return Route(choice, f"{reason} ({choice} {conf[choice]:.2f} vs {other} {conf[other]:.2f})",

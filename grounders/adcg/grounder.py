@@ -14,7 +14,7 @@ import time
 from dataclasses import replace
 from pathlib import Path
 
-from grounders import abbreviations, antecedents, asked
+from grounders import abbreviations, antecedents, asides, asked
 from grounders import lexicon as lx
 from grounders.adcg import (
     beneath,
@@ -117,7 +117,8 @@ class AdcgGrounder:
         """Normalize (typos, informal words), then read it; a typo whose corrections tie and
         ground differently makes the grounding ask, naming the word and its candidates."""
         text = text if isinstance(text, str) else ("" if text is None else str(text))
-        plain, believed = framing.hedged(text)  # "- the blue one, if I'm right": checked against the answer below
+        plain, shaped = asides.shapes(text)  # "the row that bends at its right end": before the rewriters join pieces
+        plain, believed = framing.hedged(plain)  # "- the blue one, if I'm right": checked against the answer below
         label_words = {w for o in scene.objects if o.label for w in o.label.lower().split()}
         said, short = abbreviations.line(shorthand.arrow(plain).lower(), label_words, self._known)  # "middle blk"
         said, formed = tidy_move(said, keep_asides=True)  # a move's wording, before the structure rewrites
@@ -129,7 +130,7 @@ class AdcgGrounder:
         said = structure_first(structure_words.statement(framed))
         said, ranks = ranked.rewrite(said, scene)  # "the medium-height tower", before normalize splits its words
         said, tidied = tidy_move(said)  # a move's remarks ("by behind I mean ...") before fillers are dropped
-        tidied = short + list(formed) + chained + ranks + list(tidied)
+        tidied = shaped + short + list(formed) + chained + ranks + list(tidied)
         norm = normalize(said, self._known, [o.label for o in scene.objects if o.label])
         norm = replace(norm, notes=tuple(tidied) + norm.notes)
         if not norm.unsure:
