@@ -146,6 +146,13 @@ def moves_of(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
                     tops[dest] = below
             elif cmd.relation == "between":
                 out.extend(Move(o, ("between", f[(i, "pair0")], f[(i, "pair1")])) for o in objs)
+            elif cmd.relation == "next to" and isinstance(dest, tuple) and dest[0] == "group":
+                out.extend(Move(o, ("group", dest[1])) for o in objs)  # "next to the green ones": touching them
+            elif cmd.relation in ("left of", "right of", "in front of", "behind") and isinstance(dest, tuple) \
+                    and dest[0] == "group":  # "behind the red ones": behind the one farthest that way
+                side = {"left of": "left", "right of": "right", "in front of": "front", "behind": "back"}[cmd.relation]
+                lead = max(dest[1], key=lambda k: space.axis_value(scene.by_id(k), side, scene.user))
+                out.extend(Move(o, ("by", cmd.relation, lead)) for o in objs)
             elif cmd.relation in ("next to", "left of", "right of", "in front of", "behind"):
                 out.extend(Move(o, ("by", cmd.relation, dest)) for o in objs)
             elif cmd.relation == "table":

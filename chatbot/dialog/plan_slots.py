@@ -164,12 +164,37 @@ def ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, p
         top = structure_top(ctx, dest, exclude={p.target} if p.target is not None else set())
         if top is not None:
             return top
+    several = plural_landmark(ctx.scene, dest, p.target)
+    if several is not None:
+        return several
     other = _OTHER_OF.match(dest)
     if other:  # "put A on the left red one and B on the other red one": the red one not used yet
         got = _other_of(ctx, run, i, other.group("rest"), moving=p.target)
         if got is not None:
             return got
     return _find_one(ctx, dest, p, "destination", prefix, _prior(run, i))
+
+
+_PLURAL_HEAD = re.compile(r"^(?:(?:the|those|these|all\s+the|both(?:\s+of)?\s+the|the\s+(?:two|three|four|2|3|4))\s+)?"
+                          r"(?P<body>(?:\w+\s+){0,3}?(?:ones|blocks|cubes|boxes|mugs|cups|cans|bottles|bowls|balls|ducks|"
+                          r"teddies|teddys|legos|bricks|reds|blues|greens|yellows))$")
+
+
+def plural_landmark(scene: Scene, dest: str, moving: int | None) -> int | tuple | None:
+    """A destination that names several objects by their looks ("the green ones", "those red blocks"):
+    the top of the tower they make when they are one stack, else ("group", ids), the free spots
+    touching them; None when the words name one object or fewer than two fit."""
+    m = _PLURAL_HEAD.match(dest.strip())
+    if not m:
+        return None
+    found = matching(scene, singular("the " + m.group("body")))
+    ids = [o.id for o in found or () if o.id != moving]
+    if len(ids) < 2:
+        return None
+    tower = tower_of(scene, ids[0])
+    if set(ids) <= set(tower) and moving not in tower:
+        return tower[-1]
+    return ("group", tuple(ids))
 
 
 def _last_destination(ctx: TurnContext, run: PlanRun, i: int) -> int | None:
@@ -357,6 +382,8 @@ def _ground_set(ctx: TurnContext, run: PlanRun, i: int, step: Step, prefix: str)
         if phrase == "the objects":  # a bare "the rest": of the kinds those were ("the rest" after two blocks)
             kinds = {scene.by_id(k).kind for k in done if k in scene.ids}
             ids = [k for k in ids if not kinds or scene.by_id(k).kind in kinds]
+    if step.kind == "put_back" and any(k in ctx.st.origins for k in ids):
+        ids = [k for k in ids if k in ctx.st.origins]  # "put the two balls back": the balls that moved
     dest = step.command.destination
     ids = [k for k in ids if scene.by_id(k).kind != "bowl" or step.kind in ("stack", "row")]
     if dest:  # "every ball in the bowl": the bowl is not one of the balls
@@ -390,4 +417,4 @@ def _strip_ones(phrase: str) -> str:
 
 
 
-__all__ = ["fill_kind", "ground_slot", "ground_words", "roles", "singular", "unknown_words"]
+__all__ = ["fill_kind", "ground_slot", "ground_words", "plural_landmark", "roles", "singular", "unknown_words"]

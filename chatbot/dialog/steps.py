@@ -474,6 +474,8 @@ def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
         plain, mine = parse_command(text), steps[0].command
         if steps[0].kind == "move" and re.search(r"\b(?:tower|stack|pile|group|cluster|bunch)\b", mine.destination or ""):
             return steps  # "on the tower": on its top block (chatbot/dialog/towers.py)
+        if steps[0].kind == "move" and mine.relation in _BY_MANY and quantified(mine.destination)[1]:
+            return steps  # "next to the green ones": by several (chatbot/dialog/plan_slots.py, plural_landmark)
         if _TRAILING_TOO.search(normalise(text)) and steps[0].kind == "move":
             return steps
         if (plain.kind, plain.target, plain.relation, plain.destination) == (mine.kind, mine.target, mine.relation,
@@ -486,6 +488,7 @@ def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
 
 
 _LISTED = re.compile(r",|\sand\s")
+_BY_MANY = ("on", "in", "next to", "left of", "right of", "in front of", "behind")
 
 
 def _ordered_stack(norm: str) -> Step | None:

@@ -9,12 +9,18 @@ where the grown tower leaves the hand room (`clear_spots`), and joins the tower 
 
 from __future__ import annotations
 
+import math
+
 from world import room, space
-from world.grasp import Grasp, plan_grasp
+from world.grasp import Grasp, can_grasp, plan_grasp
 from world.scene import Scene, SceneObject
 
 CLEAR_SEARCH = 80  # free spots round the member's own spot looked at (the nearest that stay clear are kept)
 CLEAR_RADIUS = 0.25  # metres round it
+# metres: a member set aside lands this far off its spot (world/placing.py allows up to 1.5 cm, most land
+# within 5 mm); beside a tall tower the room for the hand can end within a few millimetres, so a spot
+# counts only when the hand still has room wherever round it the member lands
+LANDING_JITTER = 0.008
 
 
 def _grasp(scene: Scene, obj: SceneObject) -> Grasp | None:
@@ -36,6 +42,16 @@ def _stacked(scene: Scene, base: int, members: list[int]) -> Scene:
     return scene.with_objects(tuple(moved.get(o.id, o) for o in scene.objects))
 
 
+def _steady(scene: Scene, obj_id: int) -> bool:
+    """Whether `obj_id` can be picked where it stands and wherever within LANDING_JITTER of it it lands."""
+    obj = scene.by_id(obj_id)
+    others = [(o, o.position) for o in scene.objects if o.id != obj_id]
+    x, y, z = obj.position
+    shifts = [(0.0, 0.0)] + [(LANDING_JITTER * math.cos(k * math.pi / 4), LANDING_JITTER * math.sin(k * math.pi / 4))
+                             for k in range(8)]
+    return all(can_grasp(obj, (x + dx, y + dy, z), obj.yaw, others) for dx, dy in shifts)
+
+
 def boxed_in(scene: Scene, base: int, order: list[int]) -> list[int]:
     """The members of `order` (stacked in turn on `base`) that can be picked where they stand now but
     not once the members before them stand on the tower."""
@@ -51,7 +67,7 @@ def boxed_in(scene: Scene, base: int, order: list[int]) -> list[int]:
 
 def clear_spots(scene: Scene, obj_id: int, base: int, before: list[int], max_tries: int) -> list[tuple[float, float]]:
     """Spots near `obj_id` where it has the hand's room now and still has it once `before` stand on
-    `base` (nearest first)."""
+    `base` (nearest first), wherever round the spot it lands (`LANDING_JITTER`)."""
     obj = scene.by_id(obj_id)
     ring = space.spots_near(scene, obj, tuple(obj.position[:2]), CLEAR_SEARCH, max_radius=CLEAR_RADIUS,
                             fits=room.fits_tiers(scene, obj), tight=True)
@@ -60,7 +76,7 @@ def clear_spots(scene: Scene, obj_id: int, base: int, before: list[int], max_tri
     for xy in ring:
         there = grown.with_objects(tuple(o.moved((xy[0], xy[1], o.height / 2)) if o.id == obj_id else o
                                          for o in grown.objects))
-        if _grasp(there, there.by_id(obj_id)) is not None:
+        if _steady(there, obj_id):
             out.append(xy)
             if len(out) >= max_tries:
                 break

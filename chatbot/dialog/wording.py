@@ -30,7 +30,7 @@ COMMAND_WORDS = frozenset("""
 pick up grab take get lift put place move set stack lay drop swap switch exchange give hand pass bring line make
 build return point show undo reset help then and after afterwards finally next front left right behind between
 beside near onto into inside top bottom back where all every each both rest other same too also tower row apart
-unstack first second third last them
+unstack first second third last them used stood started
 """.split())
 HESITATIONS = frozenset({"um", "umm", "uh", "uhh", "uhm", "erm", "er", "hmm", "hm", "ehm"})
 # Acknowledgements people open a turn with ("good.", "cool, now ..."): words of their own, never a typo of a
