@@ -4,6 +4,7 @@ phrase is ambiguous. Pronouns and "the other one" read from the plan's earlier s
 
 from __future__ import annotations
 
+import math
 import re
 from typing import Any
 
@@ -118,6 +119,11 @@ def ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, p
             return list(pair)
         one = _find_one(ctx, step.other, p, "destination", prefix)
         return one if isinstance(one, Reply) else [one]
+    if role == "other" and step.kind == "move" and (step.other or "") in ("it", "that", "that one"):
+        # "take the blue one out and put the black one where it was": what the step before moved; with no
+        # step before, the object itself ("put the mug where it was": back)
+        before = [k for k in _previous_targets(run, i) if k != run.found.get((i, "target"))]
+        return before[-1] if before else run.found.get((i, "target"))
     if role == "other":  # "swap the yellow lego with the blue one": the blue lego
         return _find_one(ctx, _borrow_kind(ctx, run, i, step.other, run.found.get((i, "target"))), p, "target", prefix)
     if role.startswith("level"):
@@ -127,6 +133,8 @@ def ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, p
         return top if top is not None else _find_one(ctx, step.other, p, "destination", prefix, _prior(run, i))
     if role == "row":
         ids = [k for k in ground_words(ctx, step.command.destination or "") if k != run.found.get((i, "target"))]
+        if len(ids) < 2:
+            ids = [k for k in _row_as_it_stood(ctx, step.command.destination or "") if k != run.found.get((i, "target"))]
         if len(ids) < 2:
             return ctx.reply(f"{prefix}I can't find {step.command.destination} here. Nothing moved.", Refused("nothing fits"))
         return ids
@@ -195,6 +203,19 @@ def plural_landmark(scene: Scene, dest: str, moving: int | None) -> int | tuple 
     if set(ids) <= set(tower) and moving not in tower:
         return tower[-1]
     return ("group", tuple(ids))
+
+
+def _row_as_it_stood(ctx: TurnContext, phrase: str) -> list[int]:
+    """The row `phrase` named on the table as it stood at the start, less the members that have left their
+    spot since ("the end of the row" after every other block of it went onto a tower: what is left of it)."""
+    start = ctx.st.start_positions
+    if not start or not phrase:
+        return []
+    scene = ctx.scene
+    then = scene.with_objects(tuple(o.moved(start[o.id]) if o.id in start else o for o in scene.objects))
+    route = ctx.router.route(fill_kind(phrase), then)
+    ids = [k for k in (route.grounding.referents if route else ()) if k in scene.ids]
+    return [k for k in ids if math.dist(scene.by_id(k).position, start[k]) < space.MOVED_TOLERANCE]
 
 
 def _last_destination(ctx: TurnContext, run: PlanRun, i: int) -> int | None:

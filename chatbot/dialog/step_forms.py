@@ -6,7 +6,9 @@ plan reader (chatbot/dialog/steps.py) knows.
 - the object named first: "the cup, put it on the tray", "the cup put on the tray", "the ball take
   out of the bowl" -> "put the cup on the tray", "take the ball off the bowl";
 - "next of" / "behind of" / "in front the" -> "next to" / "behind" / "in front of";
-- "back on its place", "to their places", "how they were", "where it was before" -> "back (where it was)".
+- "back on its place", "to their places", "how they were", "where it was before" -> "back (where it was)";
+- "in the gap it leaves", "into the space left by the blue block", "in the duck's old spot" -> "where it
+  / the blue block / the duck was".
 
 `clause_form(clause)` reads one verbless clause that only names an object and "back"
 ("..., then the mug back where it was") as a put-back.
@@ -45,6 +47,16 @@ _WHERE_BEFORE = re.compile(r"\b(where\s+(?:it|they)\s+(?:was|were|came\s+from|st
 _EXACTLY_BACK = re.compile(r"\bback\s+(?:(?:exactly|just|precisely|right)\s+)?(?:(?:to\s+)?(?:where|how|the\s+way)\s+"
                            r"(?P<who>it|they|everything|things)\s+(?:was|were|stood)(?:\s+(?:at\s+the\s+(?:start|beginning)|"
                            r"at\s+first|originally|before|earlier|to\s+begin\s+with))?)$")
+# "in the gap it leaves", "into the space the blue block left", "in the hole left by it", "in the blue
+# block's old spot": where that object stood before it moved ("it": the object the step before moved)
+_GAP_WORDS = r"(?:gap|space|hole|slot|spot|empty\s+(?:spot|space|place)|place|position)"
+_GAP_LEFT = re.compile(r"\b(?:in(?:to)?|to|at|on)\s+(?:the\s+)?(?:same\s+)?" + _GAP_WORDS +
+                       r"\s+(?:that\s+|which\s+)?(?P<who>it|that(?:\s+one)?|the\s+(?:\w+\s+){0,2}?\w+)\s+"
+                       r"(?:leaves|left|will\s+leave|has\s+left|made|makes|vacated|vacates|had|occupied|was\s+in)\b")
+_GAP_BY = re.compile(r"\b(?:in(?:to)?|to|at)\s+(?:the\s+)?" + _GAP_WORDS + r"\s+(?:left\s+)?(?:by|of)\s+"
+                     r"(?P<who>it|that(?:\s+one)?|the\s+(?:\w+\s+){0,2}?\w+?)(?=\s*(?:$|[,;.]|\s+(?:and|then)\b))")
+_GAP_OF = re.compile(r"\b(?:in(?:to)?|to|at|on)\s+(?P<who>the\s+(?:\w+\s+){0,2}?\w+)'s\s+(?:old\s+|former\s+|"
+                     r"original\s+|empty\s+)?" + _GAP_WORDS + r"\b")
 _STARTED = re.compile(r"\b(?:back\s+)?to\s+where\s+(it|they)\s+(?:started|began|came\s+from|stood)\b")
 _NP_BACK = re.compile(r"^(?!(?:put|place|set|move|take|bring|give|hand|return|stack|lay|drop|get|pick|come|go|step|bring)\b)"
                       r"(?P<np>(?:the|a|an|that|this|both|all|each|every|\d+|\w+)\b[^,;]*?)(?<!\bthe)(?<!\bat)(?<!\bin)(?<!\bto)\s+back(?:\s+(?:where|were)\s+(?:it|they)\s+(?:was|were|"
@@ -56,6 +68,8 @@ def reword(text: str) -> str:
     out = text
     for pattern, plain in _WORD_FIXES:
         out = pattern.sub(plain, out)
+    for gap in (_GAP_LEFT, _GAP_BY, _GAP_OF):
+        out = gap.sub(lambda m: f"where {m.group('who')} was", out)
     out = _OWN_PLACE.sub(" back", out)
     out = _EXACTLY_BACK.sub(lambda m: "back where they were" if m.group("who") in ("they", "things") else
                             "back where it was", out)
