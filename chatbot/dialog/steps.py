@@ -278,8 +278,8 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
         target, pronoun = (None, m.group("obj")) if m.group("obj") in PRONOUNS else (m.group("obj"), None)
         return Step("move", Command("place", c, target=target, pronoun=pronoun, relation="end",
                                     destination=m.group("row")), target=target, pronoun=pronoun, region=m.group("side"))
-    m = _WHERE_WAS.match(c)
-    if m:
+    m = _WHERE_WAS.match(c) or (None if re.match(rf"^{_VERB}\b", c) else _WHERE_WAS.match(f"put {c}"))
+    if m:  # "(put) the black one where it was"
         return Step("move", Command("place", c, target=m.group("obj"), relation="where"), target=m.group("obj"),
                     other=m.group("other"), rest=bool(m.group("start")))
     if re.search(r"\s(?:next\s+to|beside|behind|in\s+front\s+of|left\s+of|right\s+of|near)\s", c):
