@@ -123,7 +123,7 @@ def _place(ctx: TurnContext, scene: Scene, move: Move) -> actions.Done:
                     < obj.radius + space.CLEARANCE + GROUP_TOUCH]
         return actions.place_at(sim, scene, obj_id, touching[:placement.MAX_TRIES], "down with the group")
     if kind == "end":
-        return actions.place_at(sim, scene, obj_id, _row_end(scene, obj, how[1], how[2]), "down at the end of the row")
+        return actions.place_at(sim, scene, obj_id, _row_end(scene, obj, how[1], how[2], how[3]), "down at the end of the row")
     if kind == "pose_of":
         origin = ctx.st.origins.get(how[1]) or (ctx.st.start_positions.get(how[1]), None)
         if origin[0] is None:
@@ -133,9 +133,11 @@ def _place(ctx: TurnContext, scene: Scene, move: Move) -> actions.Done:
     raise ValueError(f"unknown move {how!r}")
 
 
-def _row_end(scene: Scene, obj, row: tuple[int, ...], side: str | None) -> list[tuple[float, float]]:
-    """The spot that extends a row by one, in its own spacing, at the end the words name (the user's
-    left / right / near / far), else at whichever end has room."""
+def _row_end(scene: Scene, obj, row: tuple[int, ...], side: str | None,
+             spacing: float | None = None) -> list[tuple[float, float]]:
+    """The spot that extends a row by one, in its own spacing (`spacing` when given: the row's before
+    some of it left), at the end the words name (the user's left / right / near / far), else at
+    whichever end has room."""
     members = [scene.by_id(k) for k in row if k in scene.ids and k != obj.id]
     (ax, ay), (bx, by) = members[0].position[:2], members[-1].position[:2]
     dx, dy = bx - ax, by - ay
@@ -143,7 +145,7 @@ def _row_end(scene: Scene, obj, row: tuple[int, ...], side: str | None) -> list[
     ux, uy = dx / length, dy / length
     along = sorted(members, key=lambda m: m.position[0] * ux + m.position[1] * uy)
     gaps = [math.dist(a.position[:2], b.position[:2]) for a, b in zip(along, along[1:])]
-    step = sorted(gaps)[len(gaps) // 2] if gaps else 0.08
+    step = spacing or (sorted(gaps)[len(gaps) // 2] if gaps else 0.08)
     ends = [(along[-1], (ux, uy)), (along[0], (-ux, -uy))]
     if side in ("left", "right", "near", "far", "front", "back"):
         direction = {"near": "front", "far": "back"}.get(side, side)

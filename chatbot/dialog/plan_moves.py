@@ -123,7 +123,9 @@ def moves_of(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
             elif cmd.relation in ("on", "in") and isinstance(dest, tuple) and dest[0] == "group":
                 out.extend(Move(o, ("group", dest[1])) for o in objs)
             elif cmd.relation == "end":
-                out.extend(Move(o, ("end", tuple(f[(i, "row")]), step.region)) for o in objs)
+                row = f[(i, "row")]  # the row's ids, or ("stood", ids, spacing): what is left of the row at the start
+                ids, spacing = (row[1], row[2]) if isinstance(row, tuple) and row[:1] == ("stood",) else (row, None)
+                out.extend(Move(o, ("end", tuple(ids), step.region, spacing)) for o in objs)
             elif cmd.relation == "where":
                 other = f[(i, "other")]
                 start = ctx.st.start_positions.get(other) if step.rest else None

@@ -133,11 +133,13 @@ def ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, p
         return top if top is not None else _find_one(ctx, step.other, p, "destination", prefix, _prior(run, i))
     if role == "row":
         ids = [k for k in ground_words(ctx, step.command.destination or "") if k != run.found.get((i, "target"))]
-        if len(ids) < 2:
-            ids = [k for k in _row_as_it_stood(ctx, step.command.destination or "") if k != run.found.get((i, "target"))]
+        if len(ids) >= 2:
+            return ids
+        stood, spacing = _row_as_it_stood(ctx, step.command.destination or "")
+        ids = [k for k in stood if k != run.found.get((i, "target"))]
         if len(ids) < 2:
             return ctx.reply(f"{prefix}I can't find {step.command.destination} here. Nothing moved.", Refused("nothing fits"))
-        return ids
+        return ("stood", ids, spacing)  # extended in the row's own spacing, not the gaps its leavers made
     moving = run.found.get((i, "target"))
     p.target = moving if isinstance(moving, int) else None
     if role in ("pair0", "pair1"):
@@ -205,17 +207,24 @@ def plural_landmark(scene: Scene, dest: str, moving: int | None) -> int | tuple 
     return ("group", tuple(ids))
 
 
-def _row_as_it_stood(ctx: TurnContext, phrase: str) -> list[int]:
+def _row_as_it_stood(ctx: TurnContext, phrase: str) -> tuple[list[int], float | None]:
     """The row `phrase` named on the table as it stood at the start, less the members that have left their
-    spot since ("the end of the row" after every other block of it went onto a tower: what is left of it)."""
+    spot since ("the end of the row" after every other block of it went onto a tower: what is left of it),
+    and the row's spacing then (the median gap between neighbours; None when it held under two)."""
     start = ctx.st.start_positions
     if not start or not phrase:
-        return []
+        return [], None
     scene = ctx.scene
     then = scene.with_objects(tuple(o.moved(start[o.id]) if o.id in start else o for o in scene.objects))
     route = ctx.router.route(fill_kind(phrase), then)
     ids = [k for k in (route.grounding.referents if route else ()) if k in scene.ids]
-    return [k for k in ids if math.dist(scene.by_id(k).position, start[k]) < space.MOVED_TOLERANCE]
+    if len(ids) < 2:
+        return [], None
+    (ax, ay), (bx, by) = start[ids[0]][:2], start[ids[-1]][:2]
+    along = sorted(ids, key=lambda k: start[k][0] * (bx - ax) + start[k][1] * (by - ay))
+    gaps = sorted(math.dist(start[a][:2], start[b][:2]) for a, b in zip(along, along[1:]))
+    stayed = [k for k in ids if math.dist(scene.by_id(k).position, start[k]) < space.MOVED_TOLERANCE]
+    return stayed, gaps[len(gaps) // 2]
 
 
 def _last_destination(ctx: TurnContext, run: PlanRun, i: int) -> int | None:

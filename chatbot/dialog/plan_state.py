@@ -15,7 +15,8 @@ from world.scene import Scene
 @dataclass
 class Move:
     """One pick and place: `obj` goes `how` (("on", id), ("by", relation, id), ("between", a, b),
-    ("region", region, frame), ("give",), ("table", xy), ("back",), ("xy", (x, y), support), ("row", (x, y)))."""
+    ("region", region, frame), ("give",), ("table", xy), ("back",), ("xy", (x, y), support), ("row", (x, y)),
+    ("end", row ids, side, spacing or None), ("group", ids))."""
 
     obj: int
     how: tuple
