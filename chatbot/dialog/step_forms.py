@@ -5,7 +5,10 @@ plan reader (chatbot/dialog/steps.py) knows.
 
 - the object named first: "the cup, put it on the tray", "the cup put on the tray", "the ball take
   out of the bowl" -> "put the cup on the tray", "take the ball off the bowl";
-- "next of" / "behind of" / "in front the" -> "next to" / "behind" / "in front of";
+- "next of" / "behind of" / "in front the" -> "next to" / "behind" / "in front of"; "on the far side of" /
+  "on the near side of" -> "behind" / "in front of";
+- (`where_it_goes`, before anything else reads the command) the object first with where it belongs: "the
+  mug goes next to the duck", "the ball should be in the bowl" -> "put the mug next to the duck";
 - "back on its place", "to their places", "how they were", "where it was before" -> "back (where it was)";
 - "in the gap it leaves", "into the space left by the blue block", "in the duck's old spot" -> "where it
   / the blue block / the duck was".
@@ -32,12 +35,22 @@ _OBJECT_FIRST = re.compile(
     r"(?:(?!" + _MOVE_VERBS + r"\b|and\b|then\b)[^\s,;]+))\s*,?\s+(?:(?:you\s+)?(?:can|could|please)\s+)?"
     r"(?<!\bthe )(?<!\ba )(?<!\bthat )(?<!\bthis )(?P<verb>" + _MOVE_VERBS + r"(?:\s+up)?)\b(?:\s+(?P<pro>it|them))?(?=\s|$)", re.I)
 _WORD_FIXES = (
+    # "on the far side of the mug": behind it as the person sees it; "the near side": in front of it
+    (re.compile(r"\b(?:on|to|at|over)\s+the\s+(?:far|back|farther|further)\s+side\s+of\b"), "behind"),
+    (re.compile(r"\b(?:on|to|at)\s+the\s+(?:near|nearer|front|close|closer)\s+side\s+of\b"), "in front of"),
     (re.compile(r"\bnext\s+of\b"), "next to"),
     (re.compile(r"\bbehind\s+of\b"), "behind"),
     (re.compile(r"\bin\s+front\s+(?!of\b)(?=the\b|a\b)"), "in front of "),
     (re.compile(r"\bon\s+(left|right)\s+side\b"), r"on the \1 side"),
     (re.compile(r"\b(?:stand|sit)\s+(?=(?:it|them|the|a)\b)"), "put "),
 )
+# "the A block goes at the end of the row", "the mug should go next to the duck", "the ball needs to be in
+# the bowl": the object said first, then where it belongs -> "put the A block at ..."
+_GOES = re.compile(r"(?P<lead>^|,\s*(?:and\s+)?(?:also\s+)?|;\s*|\band\s+(?:also\s+)?|\b(?:then|also|now|next|first|so)\s+)"
+                   r"(?P<np>(?:the|a|an|this|that|my|your)\s+(?:(?!" + _MOVE_VERBS + r"\b|and\b|then\b)[^\s,;]+\s+)"
+                   r"{0,5}?[^\s,;]+)\s+(?:goes|go|should\s+go|must\s+go|needs\s+to\s+go|has\s+to\s+go|can\s+go|"
+                   r"will\s+go|belongs|should\s+sit|should\s+be|needs\s+to\s+be|has\s+to\s+be|must\s+be)\s+"
+                   r"(?=(?:on|onto|in|into|inside|at|to|next|beside|behind|left|right|in\s+front|by|near|between|back)\b)", re.I)
 _OWN_PLACE = re.compile(r"(?:\s+back)?\s+(?:on|to|in|at|into)\s+(?:his|her|its|their)\s+(?:own\s+)?(?:old\s+|original\s+|"
                         r"first\s+)?(?:place|spot|position|places|spots|positions)\b")
 _HOW_THEY_WERE = re.compile(r"\bback\s+(?:how|as|like)\s+(?:it|they)\s+(?:was|were)\b")
@@ -81,6 +94,12 @@ def reword(text: str) -> str:
     out = re.sub(r"\breturn\s+(.+?)\s+back\b", r"put \1 back", out)
     out = _OBJECT_FIRST.sub(_object_after_verb, out)
     return re.sub(r"\b(take|get|lift|pick)\s+(.+?)\s+out\s+(?:of|from)\b", r"\1 \2 off", out)
+
+
+def where_it_goes(text: str) -> str:
+    """'the mug goes next to the duck', 'and the ball should be in the bowl' -> 'put the mug next to the duck',
+    'and put the ball in the bowl': the object said first, then where it belongs."""
+    return _GOES.sub(lambda m: f"{m.group('lead')}put {m.group('np')} ", text)
 
 
 def _object_after_verb(m: re.Match) -> str:
@@ -172,4 +191,4 @@ def named(level: str) -> str:
     return f"the {level}"
 
 
-__all__ = ["clause_form", "named", "ordered_stack", "reword", "shared_noun"]
+__all__ = ["clause_form", "named", "ordered_stack", "reword", "shared_noun", "where_it_goes"]

@@ -42,7 +42,7 @@ NUMBER_WORDS = {"two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "2": 2, "3
 
 _THEN = re.compile(r"\s*(?:[,;.]\s*|\s)(?:and\s+)?(?:then|after\s+that|afterwards|finally)\b[\s,]*|\s*;\s*|\.\s+", re.I)
 _VERB = r"(?:pick\s+up|pick|grab|take|get|lift|put|place|move|set|stack|lay|drop|stick|pop|swap|switch|give|hand|pass|" \
-        r"bring|line\s+up|make|build|return|point|show)"
+        r"bring|line\s+up|make|build|return|point|show|pile)"
 _AND_VERB = re.compile(rf"\s*,?\s+and\s+(?=(?:also\s+)?{_VERB}\b)|\s*,\s+(?={_VERB}\b)", re.I)
 _QUANT = re.compile(r"^(?:(?P<all>all(?:\s+of)?|every|each(?:\s+of)?|both(?:\s+of)?)\s+(?:the\s+|my\s+)?"
                     r"|the\s+(?P<n>two|three|four|five|six)\s+|(?:the\s+)?(?:other\s+)?(?P<d>[2-6])\s+"
@@ -90,10 +90,14 @@ _END_OF = re.compile(r"^(?:put|place|move|set|add)\s+(?P<obj>.+?)\s+(?:at|on|to|
 _ON_TOP = re.compile(r"\s+on\s+(?:the\s+(?:very\s+)?)?top(?:\s+of\s+(?:the\s+)?(?:tower|stack|pile|them))?$", re.I)
 _COURTESY = re.compile(r"^(?:(?:thanks|thank\s+you|cheers|lovely|great|cool|perfect|nice|good|ok(?:ay)?|(?:hi|hey|hello)(?:\s+there)?|now|"
                        r"so|and|also|alright|finally|lastly|sorry|oops|my\s+(?:mistake|bad)|actually|nope|hmm+|wait|please|pls|"
-                       r"first(?:ly|\s+of\s+all)?|secondly|to\s+(?:start|begin)(?:\s+with)?)"
+                       r"first(?:ly|\s+of\s+all)?|secondly|to\s+(?:start|begin)(?:\s+with)?|"
+                       # a change of mind or a laugh before the command: "hmm no, ...", "lol jk ...", "oh no, I've
+                       # changed my mind, ...", "on second thought ..."
+                       r"no|nah|lol|haha+|jk|just\s+kidding|oh(?:\s+no)?|scratch\s+that|on\s+second\s+thoughts?|"
+                       r"(?:i've|i\s+have|i)\s+changed\s+my\s+mind|change\s+of\s+plan)"
                        r"\b[\s,.!:;)(\-]*)+", re.I)
 _TRAILING_COURTESY = re.compile(r"(?:[\s,]+(?:please|pls|quick(?:ly)?|thanks|thank\s+you|if\s+you\s+can))+$", re.I)
-_VERB_SYNONYMS = re.compile(r"^(?:pop|plonk|chuck|shove|stick|add)\s+", re.I)
+_VERB_SYNONYMS = re.compile(r"^(?:pop|plonk|chuck|shove|stick|add|pile(?!\s+up\b)(?=\s.+\s(?:on|onto)\s))\s+", re.I)
 _EVERYTHING = re.compile(r"^(?:everything|every\s*thing|all(?:\s+of)?\s+(?:it|that|this)|it\s+all|all|the\s+lot|"
                          r"all\s+the\s+things|everything\s+(?:you|i)\s+(?:moved|touched|changed))$", re.I)
 _TRAILING_TOO = re.compile(r"\s+(?:too|as\s+well|also)$", re.I)
@@ -422,7 +426,8 @@ def _split_objects(step: Step) -> list[Step]:
 def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
     """The steps of `text` when it is more than one plain command, else None. `labels`: the labels
     printed on the table's objects, names rather than counts."""
-    text = label_numbers(text, labels)
+    said = label_numbers(text, labels)
+    text = step_forms.where_it_goes(said)
     also = _AND_ALSO.match(text.strip().lower().rstrip(".!?"))
     if also and not also.group("obj").startswith("the same") and _names_only(also.group("obj")):
         obj = _TRAILING_TOO.sub("", normalise(also.group("obj")))
@@ -471,7 +476,7 @@ def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
             steps[i] = replace(s, command=replace(s.command, relation=cmd.relation, destination=cmd.destination,
                                                   region=cmd.region, region_frame=cmd.region_frame))
     if len(steps) == 1 and steps[0].kind in ("move", "pick", "put_down") and not steps[0].plural:
-        plain, mine = parse_command(text), steps[0].command
+        plain, mine = parse_command(said), steps[0].command
         if steps[0].kind == "move" and re.search(r"\b(?:tower|stack|pile|group|cluster|bunch)\b", mine.destination or ""):
             return steps  # "on the tower": on its top block (chatbot/dialog/towers.py)
         if steps[0].kind == "move" and mine.relation in _BY_MANY and quantified(mine.destination)[1]:
