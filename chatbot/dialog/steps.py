@@ -97,7 +97,7 @@ _COURTESY = re.compile(r"^(?:(?:thanks|thank\s+you|cheers|lovely|great|cool|perf
                        r"(?:i've|i\s+have|i)\s+changed\s+my\s+mind|change\s+of\s+plan)"
                        r"\b[\s,.!:;)(\-]*)+", re.I)
 _TRAILING_COURTESY = re.compile(r"(?:[\s,]+(?:please|pls|quick(?:ly)?|thanks|thank\s+you|if\s+you\s+can))+$", re.I)
-_VERB_SYNONYMS = re.compile(r"^(?:pop|plonk|chuck|shove|stick|add|pile(?!\s+up\b)(?=\s.+\s(?:on|onto)\s))\s+", re.I)
+_VERB_SYNONYMS = re.compile(r"^(?:pop|plonk|chuck|shove|stick|add)\s+", re.I)
 _EVERYTHING = re.compile(r"^(?:everything|every\s*thing|all(?:\s+of)?\s+(?:it|that|this)|it\s+all|all|the\s+lot|"
                          r"all\s+the\s+things|everything\s+(?:you|i)\s+(?:moved|touched|changed))$", re.I)
 _TRAILING_TOO = re.compile(r"\s+(?:too|as\s+well|also)$", re.I)
@@ -392,6 +392,7 @@ def _tidy(clause: str) -> str:
     c = normalise(_TRAILING_COURTESY.sub("", _COURTESY.sub("", normalise(clause))))
     c = _FOR_ME.sub("", c)
     c = _VERB_SYNONYMS.sub("put ", c)
+    c = re.sub(r"^pile\s+(?!up\b)", "stack ", c)  # "pile them on the white one": stack them on it
     if re.match(r"^(?:stack|pile)\s", c) and _SWEEP.search(c):
         return c.strip(" ,")  # "..., from left to right - the leftmost goes on first": read by _step_of
     m = _WANT.match(c) or _GOES.match(c)
