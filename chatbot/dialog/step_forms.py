@@ -35,6 +35,12 @@ _OBJECT_FIRST = re.compile(
     r"(?:(?!" + _MOVE_VERBS + r"\b|and\b|then\b)[^\s,;]+))\s*,?\s+(?:(?:you\s+)?(?:can|could|please)\s+)?"
     r"(?<!\bthe )(?<!\ba )(?<!\bthat )(?<!\bthis )(?P<verb>" + _MOVE_VERBS + r"(?:\s+up)?)\b(?:\s+(?P<pro>it|them))?(?=\s|$)", re.I)
 _WORD_FIXES = (
+    # words said to the robot, not about the table: "be a dear and ...", "..., dear, ...", "... for me, love"
+    (re.compile(r"\b(?:(?:could|would|can|will)\s+you\s+)?(?:be\s+a\s+(?:dear|love|star|darling|sweetheart|pal)|do\s+me\s+a\s+"
+                r"(?:favou?r|kindness))\s+and\s+"), ""),
+    (re.compile(r"(?:\s+for\s+me)?,?\s+\b(?:dear|love|darling|sweetie|sweetheart|honey|hun|mate|buddy|pal|my\s+friend)\b"
+                r"(?=\s*(?:[,.;!?]|$))"), ""),
+    (re.compile(r"\s+for\s+me(?=\s*(?:,|;|$|\band\b|\bthen\b))"), ""),
     # "on the far side of the mug": behind it as the person sees it; "the near side": in front of it
     (re.compile(r"\b(?:on|to|at|over)\s+the\s+(?:far|back|farther|further)\s+side\s+of\b"), "behind"),
     (re.compile(r"\b(?:on|to|at)\s+the\s+(?:near|nearer|front|close|closer)\s+side\s+of\b"), "in front of"),

@@ -355,6 +355,9 @@ def _taken_off(c: str, obj: str, from_: str | None) -> Step:
         n = NUMBER_WORDS[top.group("n")]
         return Step("pick", Command("pick", c, target=obj), target=tower, plural=True, count=n, top_n=n)
     other = from_ if from_ and obj not in PRONOUNS and not re.search(r"\btable\b", from_) else None
+    bare = re.sub(r"\s+(?:again|once\s+more|back)$", "", obj)
+    if bare in PRONOUNS:  # "take it off again": the object just named, as a pronoun
+        return Step("pick", Command("pick", c, pronoun=bare), pronoun=bare)
     return Step("pick", Command("pick", c, target=obj), target=obj, other=other)
 
 

@@ -101,3 +101,29 @@ def test_the_rewritten_forms_move_things_on_the_sim(shared_dm, text, mover, rela
     else:
         assert math.dist(scene.by_id(mover).position, TABLE.by_id(mover).position) > 0.01, r.text
         assert space.relation_holds(relation, scene.by_id(mover), scene.by_id(landmark), "front"), r.text
+
+
+@pytest.mark.parametrize("text,want", [
+    ("could you be a dear and put the cup in the bowl", [("move", "the cup", "in", "the bowl")]),
+    ("be a love and set the duck next to the mug, then the ball on the tray",
+     [("move", "the duck", "next to", "the mug"), ("move", "the ball", "on", "the tray")]),
+    ("put the red block on the blue one for me, dear", [("move", "the red block", "on", "the blue one")]),
+    ("move the mug behind the can for me please", [("move", "the mug", "behind", "the can")]),
+    ("do me a favour and put the teddy beside the bottle", [("move", "the teddy", "next to", "the bottle")]),
+    ("place the ball in the bowl, mate, and the duck on the block",
+     [("move", "the ball", "in", "the bowl"), ("move", "the duck", "on", "the block")]),
+    ("would you be a star and move the can left of the mug", [("move", "the can", "left of", "the mug")]),
+    ("set the cube in front of the duck for me, love", [("move", "the cube", "in front of", "the duck")]),
+])
+def test_words_said_to_the_robot_are_not_part_of_a_step(text, want):
+    assert moves_of(text) == want
+
+
+@pytest.mark.parametrize("text", [
+    "take it off again and put it back", "lift it off and put it next to the mug", "take that off and hand it to me",
+    "get it off again, then put it on the tray", "pick it off and set it down behind the can",
+    "now take it off and put it in the bowl", "lift that one off and put it back", "lift it off once more and put it by the duck",
+])
+def test_taking_it_off_is_the_object_just_named(text):
+    take = parse_plan(text)[0]
+    assert (take.kind, take.target) == ("pick", None) and take.pronoun in ("it", "that", "that one")
