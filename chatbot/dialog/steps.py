@@ -82,7 +82,7 @@ _GIVE = re.compile(r"^(?:(?:can|could|would|will)\s+you\s+)?(?:hand|pass|give|br
 _NEAR_ME = re.compile(r"^(?P<head>.+?)\s+(?:(?:down\s+)?(?:near|close\s+to|next\s+to|by|toward|towards|over\s+to|in\s+front\s+of)\s+me"
                       r"|(?:down\s+)?on\s+my\s+side)$", re.I)
 _TAKE_OFF = re.compile(r"^(?:take|lift|get|pick)\s+(?P<obj>.+?)\s+off(?:(?:\s+of)?\s+(?P<from>.+))?$", re.I)
-_WHERE_WAS = re.compile(r"^(?:put|place|move|set)\s+(?P<obj>.+?)\s+(?:back\s+)?(?:(?:in|into|to|at)\s+the\s+(?:same\s+)?(?:spot|place|position|space)\s+|to\s+)?where\s+(?P<other>.+?)\s+"
+_WHERE_WAS = re.compile(r"^(?:put|place|move|set|drop|lay|stand|slide|shift|stick|pop)\s+(?P<obj>.+?)\s+(?:back\s+)?(?:(?:in|into|to|at)\s+the\s+(?:same\s+)?(?:spot|place|position|space)\s+|to\s+)?where\s+(?P<other>.+?)\s+"
                         r"(?:was|were|used\s+to\s+be|stood|had\s+been)(?P<start>\s+at\s+the\s+(?:start|beginning))?"
                         r"(?:\s+before)?$", re.I)
 _END_OF = re.compile(r"^(?:put|place|move|set|add)\s+(?P<obj>.+?)\s+(?:at|on|to|onto)\s+the\s+(?:(?P<side>left|right|near|far|front|"

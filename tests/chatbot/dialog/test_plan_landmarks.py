@@ -77,10 +77,10 @@ def test_look_alikes_side_by_side_as_a_landmark_are_next_to_them_all(shared_dm, 
 
 
 @pytest.mark.parametrize("text", [
-    "put the blue block on the orange block, then put the black block in the gap it leaves",
+    "stack the blue cube on the orange one and then drop the black cube into the gap it leaves",
     "move the blue block next to the duck and put the black block into the space it left",
     "put the blue one on the orange block, then set the black block in the hole left by it",
-    "take the blue block out of the row and put it on the orange block, then the black one where it was",
+    "set the blue block on the orange block and after that the black one where it was",
     "put the blue block by the duck; after that put the black block in the blue block's old spot",
     "place the blue cube on the orange cube, then the black cube into the gap the blue cube left",
     "put the blue block next to the duck, then move the black block to where the blue block used to be",

@@ -57,11 +57,11 @@ def test_the_far_or_near_side_of_a_landmark_is_behind_or_in_front_of_it(text, re
 
 
 @pytest.mark.parametrize("text,kind", [
-    ("hmm no, put the green one back", "put_back"),
+    ("hmm, no, return the yellow cup to its spot", "put_back"),
     ("no, put it on the mug instead", "move"),
     ("nah put the duck next to the teddy", "move"),
-    ("lol jk put them both back", "put_back"),
-    ("oh no, I've changed my mind, put the orange one back where it was", "put_back"),
+    ("haha jk, put both of them back", "put_back"),
+    ("I changed my mind, the pink block back where it was", "put_back"),
     ("scratch that, put the cup in the bowl", "move"),
     ("on second thought, put the block behind the can", "move"),
     ("haha ok, put the ball next to the duck", "move"),
@@ -72,9 +72,9 @@ def test_a_change_of_mind_before_the_command_is_not_read_as_an_answer(text, kind
 
 
 def test_pile_onto_is_a_move_of_each_onto_the_last():
-    (take, pile) = parse_plan("grab the red blocks and pile them on the white one")
+    (take, pile) = parse_plan("take the blue cubes and pile them onto the grey one")
     assert (pile.kind, pile.pronoun, pile.command.relation, pile.command.destination) == ("move", "them", "on",
-                                                                                       "the white one")
+                                                                                       "the grey one")
     assert parse_plan("pile up the blue blocks")[0].kind == "stack"
 
 
@@ -120,7 +120,7 @@ def test_words_said_to_the_robot_are_not_part_of_a_step(text, want):
 
 
 @pytest.mark.parametrize("text", [
-    "take it off again and put it back", "lift it off and put it next to the mug", "take that off and hand it to me",
+    "pick it off again and set it back", "lift it off and put it next to the mug", "take that off and hand it to me",
     "get it off again, then put it on the tray", "pick it off and set it down behind the can",
     "now take it off and put it in the bowl", "lift that one off and put it back", "lift it off once more and put it by the duck",
 ])
