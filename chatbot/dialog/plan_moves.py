@@ -123,7 +123,9 @@ def moves_of(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
             elif cmd.relation in ("on", "in") and isinstance(dest, tuple) and dest[0] == "group":
                 out.extend(Move(o, ("group", dest[1])) for o in objs)
             elif cmd.relation == "end":
-                out.extend(Move(o, ("end", tuple(f[(i, "row")]), step.region)) for o in objs)
+                row = f[(i, "row")]  # the row's ids, or ("stood", ids, spacing): what is left of the row at the start
+                ids, spacing = (row[1], row[2]) if isinstance(row, tuple) and row[:1] == ("stood",) else (row, None)
+                out.extend(Move(o, ("end", tuple(ids), step.region, spacing)) for o in objs)
             elif cmd.relation == "where":
                 other = f[(i, "other")]
                 start = ctx.st.start_positions.get(other) if step.rest else None
@@ -146,6 +148,13 @@ def moves_of(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
                     tops[dest] = below
             elif cmd.relation == "between":
                 out.extend(Move(o, ("between", f[(i, "pair0")], f[(i, "pair1")])) for o in objs)
+            elif cmd.relation == "next to" and isinstance(dest, tuple) and dest[0] == "group":
+                out.extend(Move(o, ("group", dest[1])) for o in objs)  # "next to the green ones": touching them
+            elif cmd.relation in ("left of", "right of", "in front of", "behind") and isinstance(dest, tuple) \
+                    and dest[0] == "group":  # "behind the red ones": behind the one farthest that way
+                side = {"left of": "left", "right of": "right", "in front of": "front", "behind": "back"}[cmd.relation]
+                lead = max(dest[1], key=lambda k: space.axis_value(scene.by_id(k), side, scene.user))
+                out.extend(Move(o, ("by", cmd.relation, lead)) for o in objs)
             elif cmd.relation in ("next to", "left of", "right of", "in front of", "behind"):
                 out.extend(Move(o, ("by", cmd.relation, dest)) for o in objs)
             elif cmd.relation == "table":

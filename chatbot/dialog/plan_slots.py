@@ -4,6 +4,7 @@ phrase is ambiguous. Pronouns and "the other one" read from the plan's earlier s
 
 from __future__ import annotations
 
+import math
 import re
 from typing import Any
 
@@ -118,6 +119,11 @@ def ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, p
             return list(pair)
         one = _find_one(ctx, step.other, p, "destination", prefix)
         return one if isinstance(one, Reply) else [one]
+    if role == "other" and step.kind == "move" and (step.other or "") in ("it", "that", "that one"):
+        # "take the blue one out and put the black one where it was": what the step before moved; with no
+        # step before, the object itself ("put the mug where it was": back)
+        before = [k for k in _previous_targets(run, i) if k != run.found.get((i, "target"))]
+        return before[-1] if before else run.found.get((i, "target"))
     if role == "other":  # "swap the yellow lego with the blue one": the blue lego
         return _find_one(ctx, _borrow_kind(ctx, run, i, step.other, run.found.get((i, "target"))), p, "target", prefix)
     if role.startswith("level"):
@@ -127,9 +133,13 @@ def ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, p
         return top if top is not None else _find_one(ctx, step.other, p, "destination", prefix, _prior(run, i))
     if role == "row":
         ids = [k for k in ground_words(ctx, step.command.destination or "") if k != run.found.get((i, "target"))]
+        if len(ids) >= 2:
+            return ids
+        stood, spacing = _row_as_it_stood(ctx, step.command.destination or "")
+        ids = [k for k in stood if k != run.found.get((i, "target"))]
         if len(ids) < 2:
             return ctx.reply(f"{prefix}I can't find {step.command.destination} here. Nothing moved.", Refused("nothing fits"))
-        return ids
+        return ("stood", ids, spacing)  # extended in the row's own spacing, not the gaps its leavers made
     moving = run.found.get((i, "target"))
     p.target = moving if isinstance(moving, int) else None
     if role in ("pair0", "pair1"):
@@ -164,12 +174,57 @@ def ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, p
         top = structure_top(ctx, dest, exclude={p.target} if p.target is not None else set())
         if top is not None:
             return top
+    several = plural_landmark(ctx.scene, dest, p.target)
+    if several is not None:
+        return several
     other = _OTHER_OF.match(dest)
     if other:  # "put A on the left red one and B on the other red one": the red one not used yet
         got = _other_of(ctx, run, i, other.group("rest"), moving=p.target)
         if got is not None:
             return got
     return _find_one(ctx, dest, p, "destination", prefix, _prior(run, i))
+
+
+_PLURAL_HEAD = re.compile(r"^(?:(?:the|those|these|all\s+the|both(?:\s+of)?\s+the|the\s+(?:two|three|four|2|3|4))\s+)?"
+                          r"(?P<body>(?:\w+\s+){0,3}?(?:ones|blocks|cubes|boxes|mugs|cups|cans|bottles|bowls|balls|ducks|"
+                          r"teddies|teddys|legos|bricks|reds|blues|greens|yellows))$")
+
+
+def plural_landmark(scene: Scene, dest: str, moving: int | None) -> int | tuple | None:
+    """A destination that names several objects by their looks ("the green ones", "those red blocks"):
+    the top of the tower they make when they are one stack, else ("group", ids), the free spots
+    touching them; None when the words name one object or fewer than two fit."""
+    m = _PLURAL_HEAD.match(dest.strip())
+    if not m:
+        return None
+    found = matching(scene, singular("the " + m.group("body")))
+    ids = [o.id for o in found or () if o.id != moving]
+    if len(ids) < 2:
+        return None
+    tower = tower_of(scene, ids[0])
+    if set(ids) <= set(tower) and moving not in tower:
+        return tower[-1]
+    return ("group", tuple(ids))
+
+
+def _row_as_it_stood(ctx: TurnContext, phrase: str) -> tuple[list[int], float | None]:
+    """The row `phrase` named on the table as it stood at the start, less the members that have left their
+    spot since ("the end of the row" after every other block of it went onto a tower: what is left of it),
+    and the row's spacing then (the median gap between neighbours; None when it held under two)."""
+    start = ctx.st.start_positions
+    if not start or not phrase:
+        return [], None
+    scene = ctx.scene
+    then = scene.with_objects(tuple(o.moved(start[o.id]) if o.id in start else o for o in scene.objects))
+    route = ctx.router.route(fill_kind(phrase), then)
+    ids = [k for k in (route.grounding.referents if route else ()) if k in scene.ids]
+    if len(ids) < 2:
+        return [], None
+    (ax, ay), (bx, by) = start[ids[0]][:2], start[ids[-1]][:2]
+    along = sorted(ids, key=lambda k: start[k][0] * (bx - ax) + start[k][1] * (by - ay))
+    gaps = sorted(math.dist(start[a][:2], start[b][:2]) for a, b in zip(along, along[1:]))
+    stayed = [k for k in ids if math.dist(scene.by_id(k).position, start[k]) < space.MOVED_TOLERANCE]
+    return stayed, gaps[len(gaps) // 2]
 
 
 def _last_destination(ctx: TurnContext, run: PlanRun, i: int) -> int | None:
@@ -357,6 +412,8 @@ def _ground_set(ctx: TurnContext, run: PlanRun, i: int, step: Step, prefix: str)
         if phrase == "the objects":  # a bare "the rest": of the kinds those were ("the rest" after two blocks)
             kinds = {scene.by_id(k).kind for k in done if k in scene.ids}
             ids = [k for k in ids if not kinds or scene.by_id(k).kind in kinds]
+    if step.kind == "put_back" and any(k in ctx.st.origins for k in ids):
+        ids = [k for k in ids if k in ctx.st.origins]  # "put the two balls back": the balls that moved
     dest = step.command.destination
     ids = [k for k in ids if scene.by_id(k).kind != "bowl" or step.kind in ("stack", "row")]
     if dest:  # "every ball in the bowl": the bowl is not one of the balls
@@ -390,4 +447,4 @@ def _strip_ones(phrase: str) -> str:
 
 
 
-__all__ = ["fill_kind", "ground_slot", "ground_words", "roles", "singular", "unknown_words"]
+__all__ = ["fill_kind", "ground_slot", "ground_words", "plural_landmark", "roles", "singular", "unknown_words"]

@@ -5,8 +5,13 @@ plan reader (chatbot/dialog/steps.py) knows.
 
 - the object named first: "the cup, put it on the tray", "the cup put on the tray", "the ball take
   out of the bowl" -> "put the cup on the tray", "take the ball off the bowl";
-- "next of" / "behind of" / "in front the" -> "next to" / "behind" / "in front of";
-- "back on its place", "to their places", "how they were", "where it was before" -> "back (where it was)".
+- "next of" / "behind of" / "in front the" -> "next to" / "behind" / "in front of"; "on the far side of" /
+  "on the near side of" -> "behind" / "in front of";
+- (`where_it_goes`, before anything else reads the command) the object first with where it belongs: "the
+  mug goes next to the duck", "the ball should be in the bowl" -> "put the mug next to the duck";
+- "back on its place", "to their places", "how they were", "where it was before" -> "back (where it was)";
+- "in the gap it leaves", "into the space left by the blue block", "in the duck's old spot" -> "where it
+  / the blue block / the duck was".
 
 `clause_form(clause)` reads one verbless clause that only names an object and "back"
 ("..., then the mug back where it was") as a put-back.
@@ -30,12 +35,28 @@ _OBJECT_FIRST = re.compile(
     r"(?:(?!" + _MOVE_VERBS + r"\b|and\b|then\b)[^\s,;]+))\s*,?\s+(?:(?:you\s+)?(?:can|could|please)\s+)?"
     r"(?<!\bthe )(?<!\ba )(?<!\bthat )(?<!\bthis )(?P<verb>" + _MOVE_VERBS + r"(?:\s+up)?)\b(?:\s+(?P<pro>it|them))?(?=\s|$)", re.I)
 _WORD_FIXES = (
+    # words said to the robot, not about the table: "be a dear and ...", "..., dear, ...", "... for me, love"
+    (re.compile(r"\b(?:(?:could|would|can|will)\s+you\s+)?(?:be\s+a\s+(?:dear|love|star|darling|sweetheart|pal)|do\s+me\s+a\s+"
+                r"(?:favou?r|kindness))\s+and\s+"), ""),
+    (re.compile(r"(?:\s+for\s+me)?,?\s+\b(?:dear|love|darling|sweetie|sweetheart|honey|hun|mate|buddy|pal|my\s+friend)\b"
+                r"(?=\s*(?:[,.;!?]|$))"), ""),
+    (re.compile(r"\s+for\s+me(?=\s*(?:,|;|$|\band\b|\bthen\b))"), ""),
+    # "on the far side of the mug": behind it as the person sees it; "the near side": in front of it
+    (re.compile(r"\b(?:on|to|at|over)\s+the\s+(?:far|back|farther|further)\s+side\s+of\b"), "behind"),
+    (re.compile(r"\b(?:on|to|at)\s+the\s+(?:near|nearer|front|close|closer)\s+side\s+of\b"), "in front of"),
     (re.compile(r"\bnext\s+of\b"), "next to"),
     (re.compile(r"\bbehind\s+of\b"), "behind"),
     (re.compile(r"\bin\s+front\s+(?!of\b)(?=the\b|a\b)"), "in front of "),
     (re.compile(r"\bon\s+(left|right)\s+side\b"), r"on the \1 side"),
     (re.compile(r"\b(?:stand|sit)\s+(?=(?:it|them|the|a)\b)"), "put "),
 )
+# "the A block goes at the end of the row", "the mug should go next to the duck", "the ball needs to be in
+# the bowl": the object said first, then where it belongs -> "put the A block at ..."
+_GOES = re.compile(r"(?P<lead>^|,\s*(?:and\s+)?(?:also\s+)?|;\s*|\band\s+(?:also\s+)?|\b(?:then|also|now|next|first|so)\s+)"
+                   r"(?P<np>(?:the|a|an|this|that|my|your)\s+(?:(?!" + _MOVE_VERBS + r"\b|and\b|then\b)[^\s,;]+\s+)"
+                   r"{0,5}?[^\s,;]+)\s+(?:goes|go|should\s+go|must\s+go|needs\s+to\s+go|has\s+to\s+go|can\s+go|"
+                   r"will\s+go|belongs|should\s+sit|should\s+be|needs\s+to\s+be|has\s+to\s+be|must\s+be)\s+"
+                   r"(?=(?:on|onto|in|into|inside|at|to|next|beside|behind|left|right|in\s+front|by|near|between|back)\b)", re.I)
 _OWN_PLACE = re.compile(r"(?:\s+back)?\s+(?:on|to|in|at|into)\s+(?:his|her|its|their)\s+(?:own\s+)?(?:old\s+|original\s+|"
                         r"first\s+)?(?:place|spot|position|places|spots|positions)\b")
 _HOW_THEY_WERE = re.compile(r"\bback\s+(?:how|as|like)\s+(?:it|they)\s+(?:was|were)\b")
@@ -45,6 +66,16 @@ _WHERE_BEFORE = re.compile(r"\b(where\s+(?:it|they)\s+(?:was|were|came\s+from|st
 _EXACTLY_BACK = re.compile(r"\bback\s+(?:(?:exactly|just|precisely|right)\s+)?(?:(?:to\s+)?(?:where|how|the\s+way)\s+"
                            r"(?P<who>it|they|everything|things)\s+(?:was|were|stood)(?:\s+(?:at\s+the\s+(?:start|beginning)|"
                            r"at\s+first|originally|before|earlier|to\s+begin\s+with))?)$")
+# "in the gap it leaves", "into the space the blue block left", "in the hole left by it", "in the blue
+# block's old spot": where that object stood before it moved ("it": the object the step before moved)
+_GAP_WORDS = r"(?:gap|space|hole|slot|spot|empty\s+(?:spot|space|place)|place|position)"
+_GAP_LEFT = re.compile(r"\b(?:in(?:to)?|to|at|on)\s+(?:the\s+)?(?:same\s+)?" + _GAP_WORDS +
+                       r"\s+(?:that\s+|which\s+)?(?P<who>it|that(?:\s+one)?|the\s+(?:\w+\s+){0,2}?\w+)\s+"
+                       r"(?:leaves|left|will\s+leave|has\s+left|made|makes|vacated|vacates|had|occupied|was\s+in)\b")
+_GAP_BY = re.compile(r"\b(?:in(?:to)?|to|at)\s+(?:the\s+)?" + _GAP_WORDS + r"\s+(?:left\s+)?(?:by|of)\s+"
+                     r"(?P<who>it|that(?:\s+one)?|the\s+(?:\w+\s+){0,2}?\w+?)(?=\s*(?:$|[,;.]|\s+(?:and|then)\b))")
+_GAP_OF = re.compile(r"\b(?:in(?:to)?|to|at|on)\s+(?P<who>the\s+(?:\w+\s+){0,2}?\w+)'s\s+(?:old\s+|former\s+|"
+                     r"original\s+|empty\s+)?" + _GAP_WORDS + r"\b")
 _STARTED = re.compile(r"\b(?:back\s+)?to\s+where\s+(it|they)\s+(?:started|began|came\s+from|stood)\b")
 _NP_BACK = re.compile(r"^(?!(?:put|place|set|move|take|bring|give|hand|return|stack|lay|drop|get|pick|come|go|step|bring)\b)"
                       r"(?P<np>(?:the|a|an|that|this|both|all|each|every|\d+|\w+)\b[^,;]*?)(?<!\bthe)(?<!\bat)(?<!\bin)(?<!\bto)\s+back(?:\s+(?:where|were)\s+(?:it|they)\s+(?:was|were|"
@@ -56,6 +87,8 @@ def reword(text: str) -> str:
     out = text
     for pattern, plain in _WORD_FIXES:
         out = pattern.sub(plain, out)
+    for gap in (_GAP_LEFT, _GAP_BY, _GAP_OF):
+        out = gap.sub(lambda m: f"where {m.group('who')} was", out)
     out = _OWN_PLACE.sub(" back", out)
     out = _EXACTLY_BACK.sub(lambda m: "back where they were" if m.group("who") in ("they", "things") else
                             "back where it was", out)
@@ -67,6 +100,12 @@ def reword(text: str) -> str:
     out = re.sub(r"\breturn\s+(.+?)\s+back\b", r"put \1 back", out)
     out = _OBJECT_FIRST.sub(_object_after_verb, out)
     return re.sub(r"\b(take|get|lift|pick)\s+(.+?)\s+out\s+(?:of|from)\b", r"\1 \2 off", out)
+
+
+def where_it_goes(text: str) -> str:
+    """'the mug goes next to the duck', 'and the ball should be in the bowl' -> 'put the mug next to the duck',
+    'and put the ball in the bowl': the object said first, then where it belongs."""
+    return _GOES.sub(lambda m: f"{m.group('lead')}put {m.group('np')} ", text)
 
 
 def _object_after_verb(m: re.Match) -> str:
@@ -158,4 +197,4 @@ def named(level: str) -> str:
     return f"the {level}"
 
 
-__all__ = ["clause_form", "named", "ordered_stack", "reword", "shared_noun"]
+__all__ = ["clause_form", "named", "ordered_stack", "reword", "shared_noun", "where_it_goes"]

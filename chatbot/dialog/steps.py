@@ -42,7 +42,7 @@ NUMBER_WORDS = {"two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "2": 2, "3
 
 _THEN = re.compile(r"\s*(?:[,;.]\s*|\s)(?:and\s+)?(?:then|after\s+that|afterwards|finally)\b[\s,]*|\s*;\s*|\.\s+", re.I)
 _VERB = r"(?:pick\s+up|pick|grab|take|get|lift|put|place|move|set|stack|lay|drop|stick|pop|swap|switch|give|hand|pass|" \
-        r"bring|line\s+up|make|build|return|point|show)"
+        r"bring|line\s+up|make|build|return|point|show|pile)"
 _AND_VERB = re.compile(rf"\s*,?\s+and\s+(?=(?:also\s+)?{_VERB}\b)|\s*,\s+(?={_VERB}\b)", re.I)
 _QUANT = re.compile(r"^(?:(?P<all>all(?:\s+of)?|every|each(?:\s+of)?|both(?:\s+of)?)\s+(?:the\s+|my\s+)?"
                     r"|the\s+(?P<n>two|three|four|five|six)\s+|(?:the\s+)?(?:other\s+)?(?P<d>[2-6])\s+"
@@ -82,7 +82,7 @@ _GIVE = re.compile(r"^(?:(?:can|could|would|will)\s+you\s+)?(?:hand|pass|give|br
 _NEAR_ME = re.compile(r"^(?P<head>.+?)\s+(?:(?:down\s+)?(?:near|close\s+to|next\s+to|by|toward|towards|over\s+to|in\s+front\s+of)\s+me"
                       r"|(?:down\s+)?on\s+my\s+side)$", re.I)
 _TAKE_OFF = re.compile(r"^(?:take|lift|get|pick)\s+(?P<obj>.+?)\s+off(?:(?:\s+of)?\s+(?P<from>.+))?$", re.I)
-_WHERE_WAS = re.compile(r"^(?:put|place|move|set)\s+(?P<obj>.+?)\s+(?:back\s+)?(?:in\s+the\s+spot\s+|to\s+|into\s+the\s+spot\s+)?where\s+(?P<other>.+?)\s+"
+_WHERE_WAS = re.compile(r"^(?:put|place|move|set|drop|lay|stand|slide|shift|stick|pop)\s+(?P<obj>.+?)\s+(?:back\s+)?(?:(?:in|into|to|at)\s+the\s+(?:same\s+)?(?:spot|place|position|space)\s+|to\s+)?where\s+(?P<other>.+?)\s+"
                         r"(?:was|were|used\s+to\s+be|stood|had\s+been)(?P<start>\s+at\s+the\s+(?:start|beginning))?"
                         r"(?:\s+before)?$", re.I)
 _END_OF = re.compile(r"^(?:put|place|move|set|add)\s+(?P<obj>.+?)\s+(?:at|on|to|onto)\s+the\s+(?:(?P<side>left|right|near|far|front|"
@@ -90,7 +90,11 @@ _END_OF = re.compile(r"^(?:put|place|move|set|add)\s+(?P<obj>.+?)\s+(?:at|on|to|
 _ON_TOP = re.compile(r"\s+on\s+(?:the\s+(?:very\s+)?)?top(?:\s+of\s+(?:the\s+)?(?:tower|stack|pile|them))?$", re.I)
 _COURTESY = re.compile(r"^(?:(?:thanks|thank\s+you|cheers|lovely|great|cool|perfect|nice|good|ok(?:ay)?|(?:hi|hey|hello)(?:\s+there)?|now|"
                        r"so|and|also|alright|finally|lastly|sorry|oops|my\s+(?:mistake|bad)|actually|nope|hmm+|wait|please|pls|"
-                       r"first(?:ly|\s+of\s+all)?|secondly|to\s+(?:start|begin)(?:\s+with)?)"
+                       r"first(?:ly|\s+of\s+all)?|secondly|to\s+(?:start|begin)(?:\s+with)?|"
+                       # a change of mind or a laugh before the command: "hmm no, ...", "lol jk ...", "oh no, I've
+                       # changed my mind, ...", "on second thought ..."
+                       r"no|nah|lol|haha+|jk|just\s+kidding|oh(?:\s+no)?|scratch\s+that|on\s+second\s+thoughts?|"
+                       r"(?:i've|i\s+have|i)\s+changed\s+my\s+mind|change\s+of\s+plan)"
                        r"\b[\s,.!:;)(\-]*)+", re.I)
 _TRAILING_COURTESY = re.compile(r"(?:[\s,]+(?:please|pls|quick(?:ly)?|thanks|thank\s+you|if\s+you\s+can))+$", re.I)
 _VERB_SYNONYMS = re.compile(r"^(?:pop|plonk|chuck|shove|stick|add)\s+", re.I)
@@ -278,8 +282,8 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
         target, pronoun = (None, m.group("obj")) if m.group("obj") in PRONOUNS else (m.group("obj"), None)
         return Step("move", Command("place", c, target=target, pronoun=pronoun, relation="end",
                                     destination=m.group("row")), target=target, pronoun=pronoun, region=m.group("side"))
-    m = _WHERE_WAS.match(c)
-    if m:
+    m = _WHERE_WAS.match(c) or (None if re.match(rf"^{_VERB}\b", c) else _WHERE_WAS.match(f"put {c}"))
+    if m:  # "(put) the black one where it was"
         return Step("move", Command("place", c, target=m.group("obj"), relation="where"), target=m.group("obj"),
                     other=m.group("other"), rest=bool(m.group("start")))
     if re.search(r"\s(?:next\s+to|beside|behind|in\s+front\s+of|left\s+of|right\s+of|near)\s", c):
@@ -351,6 +355,9 @@ def _taken_off(c: str, obj: str, from_: str | None) -> Step:
         n = NUMBER_WORDS[top.group("n")]
         return Step("pick", Command("pick", c, target=obj), target=tower, plural=True, count=n, top_n=n)
     other = from_ if from_ and obj not in PRONOUNS and not re.search(r"\btable\b", from_) else None
+    bare = re.sub(r"\s+(?:again|once\s+more|back)$", "", obj)
+    if bare in PRONOUNS:  # "take it off again": the object just named, as a pronoun
+        return Step("pick", Command("pick", c, pronoun=bare), pronoun=bare)
     return Step("pick", Command("pick", c, target=obj), target=obj, other=other)
 
 
@@ -388,6 +395,7 @@ def _tidy(clause: str) -> str:
     c = normalise(_TRAILING_COURTESY.sub("", _COURTESY.sub("", normalise(clause))))
     c = _FOR_ME.sub("", c)
     c = _VERB_SYNONYMS.sub("put ", c)
+    c = re.sub(r"^pile\s+(?!up\b)", "stack ", c)  # "pile them on the white one": stack them on it
     if re.match(r"^(?:stack|pile)\s", c) and _SWEEP.search(c):
         return c.strip(" ,")  # "..., from left to right - the leftmost goes on first": read by _step_of
     m = _WANT.match(c) or _GOES.match(c)
@@ -422,7 +430,8 @@ def _split_objects(step: Step) -> list[Step]:
 def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
     """The steps of `text` when it is more than one plain command, else None. `labels`: the labels
     printed on the table's objects, names rather than counts."""
-    text = label_numbers(text, labels)
+    said = label_numbers(text, labels)
+    text = step_forms.where_it_goes(said)
     also = _AND_ALSO.match(text.strip().lower().rstrip(".!?"))
     if also and not also.group("obj").startswith("the same") and _names_only(also.group("obj")):
         obj = _TRAILING_TOO.sub("", normalise(also.group("obj")))
@@ -471,9 +480,11 @@ def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
             steps[i] = replace(s, command=replace(s.command, relation=cmd.relation, destination=cmd.destination,
                                                   region=cmd.region, region_frame=cmd.region_frame))
     if len(steps) == 1 and steps[0].kind in ("move", "pick", "put_down") and not steps[0].plural:
-        plain, mine = parse_command(text), steps[0].command
+        plain, mine = parse_command(said), steps[0].command
         if steps[0].kind == "move" and re.search(r"\b(?:tower|stack|pile|group|cluster|bunch)\b", mine.destination or ""):
             return steps  # "on the tower": on its top block (chatbot/dialog/towers.py)
+        if steps[0].kind == "move" and mine.relation in _BY_MANY and quantified(mine.destination)[1]:
+            return steps  # "next to the green ones": by several (chatbot/dialog/plan_slots.py, plural_landmark)
         if _TRAILING_TOO.search(normalise(text)) and steps[0].kind == "move":
             return steps
         if (plain.kind, plain.target, plain.relation, plain.destination) == (mine.kind, mine.target, mine.relation,
@@ -486,6 +497,7 @@ def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
 
 
 _LISTED = re.compile(r",|\sand\s")
+_BY_MANY = ("on", "in", "next to", "left of", "right of", "in front of", "behind")
 
 
 def _ordered_stack(norm: str) -> Step | None:
