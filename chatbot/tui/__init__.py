@@ -13,7 +13,7 @@ import argparse
 import os
 import sys
 
-from chatbot.tui.terminal import lingering_threads, private_terminal
+from chatbot.tui.terminal import private_terminal
 
 
 def run_app(args: argparse.Namespace) -> int:
@@ -27,6 +27,8 @@ def run_app(args: argparse.Namespace) -> int:
     except StartError as exc:
         print(f"robochat: {safe_text(exc)}", file=sys.stderr)
         return 2
+    from chatbot.tui.terminal import lingering_threads
+
     scene = build_scene(config) if config.scene_file else None  # fail fast, with the file's own error
     code = 1
     try:
