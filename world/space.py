@@ -88,7 +88,13 @@ WIDE_GAP_FACTOR = 1.75  # one starts another line. Face gaps, not bounding-circl
 # column never share a link; the chain is then fitted with a line (PCA) and tested in the person's frame.
 LINE_LINK_ANGLE = 38.0  # degrees off the axis a neighbour may lie: 25 of skew or bend plus some of a quarter-spacing jitter
 LINE_MAX_SKEW = 32.0  # degrees: a fitted line this far off across (row) or toward-away (column) is still that line
+LINE_SKEW_JITTER = 0.5  # plus atan(this / (members - 1)): two neighbours a quarter spacing off either way turn a
+#   short line's fit most (3 blocks: 14 degrees, 7: 5), on top of the hand's 25 (so 25 + 14 for three)
+LINE_EXTEND_ANGLE = 52.0  # degrees off the axis a line's end may link on to the next one that continues the
+#   fitted line (25 of skew plus two quarter-spacing offsets the opposite way); a lone pair never links this far
 LINE_RESIDUAL = 0.35  # a member's distance off the fitted line, over the typical spacing: a quarter plus a bend
+LINE_BREAK_GAP = 0.05  # metres between faces: a person sets two structures a block's width apart or more,
+LINE_BREAK_FACTOR = 1.5  # and that room is wider than this times any gap inside either (a hand varies them 2x)
 LINE_PAIR_GAP = 0.065  # metres between faces: two blocks farther apart are strays, not "the short row" of two
 TOUCH_GAP = 0.006  # metres between faces: blocks laid by hand this close are "touching" ("the two that touch")
 PAIR_UNIT_MARGIN = 0.006  # metres: two touching neighbours in a line are "a pair" when both gaps beside them are this much wider
@@ -462,7 +468,7 @@ __all__ = [
     "ON_XY_MAX", "STACK_XY", "STACK_XY_CAMERA", "BESIDE_OFFSET", "GAP_DECAY", "PEER_DECAY", "SIDE_PEER_DECAY", "LANDMARK_MAX", "LANDMARK_LEAD",
     "EXTREME_SAY", "EXTREME_SAY_ADCG", "EXTREME_TIE", "DIR_TIE", "MIDDLE_TIE", "CORPUS_LEAD",
     "CORPUS_HEIGHT_LEAD", "CORPUS_NEAREST_LEAD", "CORPUS_CONTAINER_LEAD",
-    "LINE_TOLERANCE", "LINK_GAP", "LINE_LINK_GAP", "WIDE_GAP_SLACK", "WIDE_GAP_FACTOR", "LINE_LINK_ANGLE", "LINE_MAX_SKEW",
+    "LINE_TOLERANCE", "LINK_GAP", "LINE_LINK_GAP", "WIDE_GAP_SLACK", "WIDE_GAP_FACTOR", "LINE_LINK_ANGLE", "LINE_MAX_SKEW", "LINE_SKEW_JITTER", "LINE_EXTEND_ANGLE", "LINE_BREAK_GAP", "LINE_BREAK_FACTOR",
     "LINE_RESIDUAL", "LINE_PAIR_GAP", "PAIR_UNIT_MARGIN", "PAIR_UNIT_SPREAD", "SPACING_TIE", "TOUCH_GAP", "TOWER_OFFSET", "BOARD_FLAT_Z", "SPREAD_FLOOR",
     "BETWEEN_INSIDE", "BETWEEN_SCALE", "BETWEEN_TIE", "BETWEEN_NEAR", "BETWEEN_MAX_RATIO", "BETWEEN_MIN_SPACING",
     "BETWEEN_PLACE_SPACING", "BETWEEN_RADIUS_DIVISOR", "BETWEEN_MIN_RADIUS",

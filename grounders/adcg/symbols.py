@@ -28,11 +28,15 @@ import numpy as np
 from world.frames import frame_coords
 from world.scene import Scene
 from world.space import (
+    LINE_EXTEND_ANGLE,
     LINE_LINK_ANGLE,
+    LINE_BREAK_FACTOR,
+    LINE_BREAK_GAP,
     LINE_LINK_GAP,
     LINE_MAX_SKEW,
     LINE_PAIR_GAP,
     LINE_RESIDUAL,
+    LINE_SKEW_JITTER,
     LINE_TOLERANCE,
     LINK_GAP,
     ON_TABLE_Z,
@@ -57,6 +61,7 @@ ACTIONS = ("pick", "place", "point")
 # Rows and columns link chain neighbours in the person's view (see `_line_links`); towers
 # link centres within TOWER_OFFSET footprint widths (a hand-stacked block sits off by a third).
 STACK_TOLERANCE = STACK_XY
+HAND_SKEW = 26.0  # degrees: the skew or bend a hand gives a line (25), and a little
 STANDS_ON_DZ = 0.01  # metres: a centre this much higher than a stacked neighbour's stands on it
 
 
@@ -97,6 +102,7 @@ class Geometry:
         self.ground_mask = sum(self.bit[i] for i in self.ids if self.on_table[i])
         # Neighbour bitmasks per container type: who could stand next to whom in one container.
         self.links = _link_masks(self)
+        _break_claimed(self)
         self.corners: list[tuple[int, tuple[int, ...], tuple[int, ...]]] = []  # (corner, row, column) of each L
         _cut_corners(self)
         self._sizes: dict[str, list[int]] | None = None
@@ -109,7 +115,8 @@ class Geometry:
         if ctype not in self._bands:
             axis = 1 if ctype == "row" else 0  # a row's members share their nearness
             # things standing alone: a tower's blocks and a linked line's members are those structures' own
-            alone = [i for i in self.ids if not self.links["tower"][i]]
+            # (a band across three structures is no line)
+            alone = [i for i in self.ids if not (self.links["tower"][i] | self.links["row"][i] | self.links["column"][i])]
             found: dict[frozenset, tuple[int, ...]] = {}
             for a in alone:
                 band = [i for i in alone if abs(self.user[i][axis] - self.user[a][axis]) <= SPREAD_BAND]
@@ -293,6 +300,77 @@ def _line_links(uv: np.ndarray, dist: np.ndarray, candidate: np.ndarray, axis: i
     return links & links.T
 
 
+def _chains(links: np.ndarray) -> list[list[int]]:
+    """The connected components of a symmetric link matrix, as index lists."""
+    n, seen, out = len(links), set(), []
+    for a in range(n):
+        if a in seen:
+            continue
+        comp, todo = [], [a]
+        seen.add(a)
+        while todo:
+            b = todo.pop()
+            comp.append(b)
+            for c in np.flatnonzero(links[b]):
+                if int(c) not in seen:
+                    seen.add(int(c))
+                    todo.append(int(c))
+        out.append(comp)
+    return out
+
+
+def _extend_chains(uv: np.ndarray, dist: np.ndarray, candidate: np.ndarray, links: np.ndarray,
+                   axis: int) -> np.ndarray:
+    """Join a line's end to the next object (or line) that continues it past LINE_LINK_ANGLE.
+
+    A hand-laid line skewed 25 degrees with its blocks a quarter spacing off it either way has steps
+    up to about 50 degrees off the axis, which `_line_links` leaves unlinked. Here an end of a chain
+    of two or more links to the nearest object beyond it within LINE_EXTEND_ANGLE when that object is
+    alone or the end of a chain that runs on the same way, and the joined members still fit one line
+    of the type (`_fits_line`); mutual, nearest pairs first, until nothing joins.
+    """
+    links = links.copy()
+    tan = math.tan(math.radians(LINE_EXTEND_ANGLE))
+    while True:
+        comp_of = {}
+        chains = _chains(links)
+        for k, comp in enumerate(chains):
+            for i in comp:
+                comp_of[i] = k
+        degree = links.sum(axis=1)
+        best: dict[int, tuple[float, int]] = {}
+        for comp in chains:
+            if len(comp) < 2:
+                continue
+            pts = uv[comp]
+            centre = pts.mean(axis=0)
+            for e in comp:
+                if degree[e] != 1:
+                    continue
+                out = uv[e] - centre  # from the chain toward its end e
+                for f in np.flatnonzero(candidate[e]):
+                    f = int(f)
+                    if comp_of[f] == comp_of[e] or degree[f] > 1:
+                        continue
+                    step = uv[f] - uv[e]
+                    if step @ out <= 0 or abs(step[1 - axis]) > abs(step[axis]) * tan:
+                        continue
+                    other = chains[comp_of[f]]
+                    if len(other) > 1 and (uv[other].mean(axis=0) - uv[f]) @ step <= 0:
+                        continue  # f's own chain runs back over this one
+                    if not _fits_line(uv[comp + other], axis):
+                        continue
+                    for a, b in ((e, f), (f, e)):
+                        if a not in best or dist[a, b] < best[a][0]:
+                            best[a] = (float(dist[a, b]), b)
+        # an end takes its nearest joiner; a lone object asked by two ends goes to the nearer
+        pairs = sorted({(d, min(a, b), max(a, b)) for a, (d, b) in best.items() if best.get(b, (0, -1))[1] == a})
+        if not pairs:
+            return links
+        _, a, b = pairs[0]
+        links[a, b] = links[b, a] = True
+
+
 def _link_masks(geo: Geometry) -> dict[str, dict[int, int]]:
     """Every pair's link at once (numpy), as one neighbour bitmask per object and type."""
     n = len(geo.ids)
@@ -311,13 +389,44 @@ def _link_masks(geo: Geometry) -> dict[str, dict[int, int]]:
     line_pool = ~stacked & off_diag & (gap <= LINE_LINK_GAP) & on_table[:, None] & on_table[None, :]
     table = {
         "tower": stacked & off_diag,
-        "row": _line_links(uv, dist, line_pool, 0),
-        "column": _line_links(uv, dist, line_pool, 1),
+        "row": _extend_chains(uv, dist, line_pool, _line_links(uv, dist, line_pool, 0), 0),
+        "column": _extend_chains(uv, dist, line_pool, _line_links(uv, dist, line_pool, 1), 1),
         "group": ~stacked & (gap <= LINK_GAP),
     }
     # Row a of a boolean matrix as an int whose bit b is set when a links to b (geo.bit order).
     return {t: {geo.ids[a]: int.from_bytes(np.packbits(m[a], bitorder="little").tobytes(), "little")
                 for a in range(n)} for t, m in table.items()}
+
+
+def _break_claimed(geo: Geometry) -> None:
+    """A line's link across a gap that parts two structures: at least LINE_BREAK_GAP between faces and
+    LINE_BREAK_FACTOR times every narrower gap in the line, with what lies past it another structure's
+    (a line of its own of two or more, a tower's base, a member of a line of three or more the other
+    way). Structures set a hand apart stay apart; a lone block past one wide gap stays the line's
+    ("the one alone after the gap"), and a line with one wider gap is one line. Cuts `geo.links`."""
+    ground = [i for i in geo.ids if geo.on_table[i]]
+    other = {"row": "column", "column": "row"}
+    across = {t: {i: len(c) for c in _components(geo, t, ground) for i in c} for t in other}
+    for ctype in ("row", "column"):
+        for comp in _components(geo, ctype, ground):
+            if len(comp) < 3:
+                continue
+            members = geo.order(ctype, comp)
+            gaps = [geo.face_gap(a, b) for a, b in zip(members, members[1:])]
+            inner = max([g for g in gaps if g < LINE_BREAK_GAP], default=0.0)
+            cuts = []
+            for k, g in enumerate(gaps):
+                if g < LINE_BREAK_GAP or g < LINE_BREAK_FACTOR * inner:
+                    continue
+                sides = (members[:k + 1], members[k + 1:])
+                if any(len(side) >= 2 or geo.links["tower"][side[0] if j else side[-1]]
+                       or across[other[ctype]].get(side[0] if j else side[-1], 0) >= 3
+                       for j, side in enumerate(sides)):
+                    cuts.append(k)
+            for k in cuts:
+                a, b = members[k], members[k + 1]
+                geo.links[ctype][a] &= ~geo.bit[b]
+                geo.links[ctype][b] &= ~geo.bit[a]
 
 
 CORNER_SPACING_LEAD = 0.008  # metres: a corner block's gap fits one line's own spacing this much better
@@ -341,7 +450,7 @@ def _cut_corners(geo: Geometry) -> None:
             for corner in {row[0], row[-1]} & {col[0], col[-1]}:
                 r_run = row[1:] if row[0] == corner else row[-2::-1]  # from the corner's neighbour outward
                 c_run = col[1:] if col[0] == corner else col[-2::-1]
-                if _grid_corner(geo, corner, r_run[0], c_run[0]):
+                if _grid_corner(geo, corner, r_run[0], c_run[0], {*row, *col}):
                     continue
                 geo.corners.append((corner, row, col))
                 owner = _corner_owner(geo, corner, r_run, c_run)
@@ -352,13 +461,14 @@ def _cut_corners(geo: Geometry) -> None:
                 geo.links[ctype][lost] &= ~geo.bit[corner]
 
 
-def _grid_corner(geo: Geometry, corner: int, r_next: int, c_next: int) -> bool:
-    """Whether something stands where a grid would have its next block (the row's and the column's
-    neighbours' fourth corner): then the corner block is the grid's, in both lines."""
+def _grid_corner(geo: Geometry, corner: int, r_next: int, c_next: int, lines: set[int]) -> bool:
+    """Whether something outside both lines stands where a grid would have its next block (the row's
+    and the column's neighbours' fourth corner): then the corner block is the grid's, in both lines.
+    (A member of either line standing there is the line's own, unevenly spaced by hand.)"""
     p = np.array(geo.obj[r_next].position[:2]) + np.array(geo.obj[c_next].position[:2]) - np.array(
         geo.obj[corner].position[:2])
     reach = 2.0 * geo.half[corner]
-    return any(math.dist(geo.obj[i].position[:2], p) < reach for i in geo.ids if i not in (corner, r_next, c_next))
+    return any(math.dist(geo.obj[i].position[:2], p) < reach for i in geo.ids if i not in lines)
 
 
 def _off_run(geo: Geometry, corner: int, run: Sequence[int]) -> float:
@@ -468,9 +578,13 @@ def pair_units(geo: Geometry, members: Sequence[int]) -> list[tuple[int, int]]:
 
 
 def spread_lines(ids: Sequence[int], geo: Geometry) -> list[Container]:
-    """The row or column `ids` form when they line up but stand too far apart to link (none or one)."""
+    """The row or column `ids` form when they line up but stand too far apart to link (none or one):
+    none where two of them are linked neighbours (that line is built from its links) or stand in a tower."""
+    if any(geo.links["tower"][i] for i in ids):
+        return []
     found = ((t, _spread_line(geo, t, ids)) for t in ("row", "column"))
-    return [Container(t, m) for t, m in found if m is not None]
+    return [Container(t, m) for t, m in found if m is not None
+            and not any(geo.links[t][p] & geo.bit[q] for p, q in zip(m, m[1:]))]
 
 
 SPREAD_LINE_STEP = 0.2  # metres between centres: a line of mugs set out along an edge, each a hand's width apart
@@ -525,18 +639,29 @@ def line_fit(geo: Geometry, ctype: str, members: Sequence[int]) -> bool:
     """Whether the members lie along one line of the type's direction in the person's view.
 
     Fits a line through the (leftness, nearness) centres (PCA: the principal axis of their
-    scatter) and asks that it run within LINE_MAX_SKEW of across the view (a row) or of
-    toward-and-away (a column), with every centre within LINE_TOLERANCE plus LINE_RESIDUAL
-    typical spacings of it: a skewed, bent or wavy hand-laid line passes, a blob does not.
+    scatter) and asks that it run within the skew a hand leaves (`_max_skew`) of across the
+    view (a row) or of toward-and-away (a column), with every centre within LINE_TOLERANCE plus
+    LINE_RESIDUAL typical spacings of it: a skewed, bent or wavy hand-laid line passes, a blob does not.
     """
-    pts = np.array([geo.user[i] for i in members])  # (M, 2)
+    return _fits_line(np.array([geo.user[i] for i in members]), 0 if ctype == "row" else 1)
+
+
+def _max_skew(n: int) -> float:
+    """Degrees a fitted line of `n` members may run off its axis: LINE_MAX_SKEW, or for a short line
+    the hand's 25 degrees plus the turn two neighbours a quarter spacing off either way give its fit."""
+    if n < 3:
+        return LINE_MAX_SKEW
+    return max(LINE_MAX_SKEW, HAND_SKEW + math.degrees(math.atan(LINE_SKEW_JITTER / (n - 1))))
+
+
+def _fits_line(pts: np.ndarray, axis: int) -> bool:
+    """`line_fit` on (M, 2) user-frame centres along `axis` (0: a row, 1: a column)."""
     centred = pts - pts.mean(axis=0)
     _, _, vt = np.linalg.svd(centred, full_matrices=False)
     direction = vt[0]  # (2,) unit principal axis
-    axis = np.array([1.0, 0.0]) if ctype == "row" else np.array([0.0, 1.0])
-    if abs(float(direction @ axis)) < math.cos(math.radians(LINE_MAX_SKEW)):
+    if abs(float(direction[axis])) < math.cos(math.radians(_max_skew(len(pts)))):
         return False
-    if len(members) < 3:
+    if len(pts) < 3:
         return True
     ordered = pts[np.argsort(centred @ direction)]
     spacing = float(np.median(np.linalg.norm(np.diff(ordered, axis=0), axis=1)))
