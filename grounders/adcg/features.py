@@ -199,12 +199,18 @@ GRID_SPREAD = 0.6
 _AXIS_OF = {"left": 0, "right": 0, "front": 1, "back": 1}
 
 
-def _middle(geo: Geometry, pool: list[int], container: Container | None, others=()) -> list[int]:
+def _middle(geo: Geometry, pool: list[int], container: Container | None, others=(), n: int = 1) -> list[int]:
     """The object(s) "in the middle": a container's middle member (odd counts), else, among 3+
     scattered objects, the one nearest the centre of their spread: along the axis the other
     named directions leave free ("the upper middle block": left-right), else along the axis
     where they spread most, or on both when they spread about as much (GRID_SPREAD); two about
-    as near are both returned."""
+    as near are both returned. With a count ("the middle two", "the two in the middle"): the n
+    members in the middle of a container, or of the pool along its longer spread, when as many
+    stand either side of them."""
+    if n > 1:
+        seq = list(container.members) if container is not None else _along(geo, pool)
+        extra = len(seq) - n
+        return seq[extra // 2:extra // 2 + n] if extra > 0 and extra % 2 == 0 else []
     if container is not None:
         members = list(container.members)
         return [members[len(members) // 2]] if len(members) % 2 == 1 else []
@@ -221,6 +227,13 @@ def _middle(geo: Geometry, pool: list[int], container: Container | None, others=
     centre = [0.5 * (max(geo.user[i][a] for i in pool) + min(geo.user[i][a] for i in pool)) for a in (0, 1)]
     off = sorted((sum((geo.user[i][a] - centre[a]) ** 2 for a in axes) ** 0.5, i) for i in pool)
     return [i for d, i in off[:2] if d <= off[0][0] + MIDDLE_TIE]
+
+
+def _along(geo: Geometry, pool: list[int]) -> list[int]:
+    """The pool in order along the axis (across or toward-away in the person's view) it spreads most."""
+    spread = [max(geo.user[i][a] for i in pool) - min(geo.user[i][a] for i in pool) for a in (0, 1)] if pool else [0, 0]
+    axis = max((0, 1), key=lambda a: spread[a])
+    return sorted(pool, key=lambda i: -geo.user[i][axis])
 
 
 def object_features(desc: Description, view: View, geo: Geometry) -> dict[int, dict[str, float]]:
@@ -241,7 +254,7 @@ def object_features(desc: Description, view: View, geo: Geometry) -> dict[int, d
             out[i]["o:dir_corner"] = 1.0
     for direction, frame in directions:
         if direction == "middle":
-            for i in joint or _middle(geo, view.pool, view.container, [d for d in directions if d[0] != "middle"]):
+            for i in joint or _middle(geo, view.pool, view.container, [d for d in directions if d[0] != "middle"], n):
                 out[i]["o:dir_middle"] = 1.0
             continue
         for i, rank in _tied_ranks(geo, view.pool, direction, frame).items():

@@ -139,6 +139,7 @@ class AdcgGrounder:
             else:
                 g = replace(readings[0], ambiguous=True, reason=norm.reason(), confidence=0.0)
         g = self._member_reading(g, said, scene, start)
+        g = self._placed_scope(g, framed, scene, start)
         g = _believed_colour(g, believed, scene)
         notes = tuple(unmark(n, scene) for n in g.notes)  # people read labels, not label tokens
         reason = unmark(g.reason, scene) if g.reason else g.reason
@@ -166,6 +167,16 @@ class AdcgGrounder:
         if whole.reason or not whole.referents or whole.ambiguous or not set(whole.referents) <= members:
             return None
         return replace(whole, notes=whole.notes + (note,))
+
+    def _placed_scope(self, g: Grounding, text: str, scene: Scene, start: float) -> Grounding:
+        """'the second block from the left in the row nearest me' left with no single answer, or one only a
+        tie-break chose: read with the structure and its place as the scope (scope.placed_first), when
+        that finds one object."""
+        flipped = scope.placed_first(text) if g.ambiguous or not g.referents or ties.broken(g.notes) else None
+        within = self._ground(flipped, scene, start) if flipped else None
+        if within is None or within.ambiguous or not within.referents or within.reason:
+            return g
+        return replace(within, notes=within.notes + (f"read {text!r} as {flipped!r}",))
 
     def _member_reading(self, g: Grounding, said: str, scene: Scene, start: float) -> Grounding:
         """'the block of the row which is closest to you', read as the row's superlative, leaving no

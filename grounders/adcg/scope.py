@@ -75,6 +75,25 @@ def split(text: str) -> Scoped | None:
     return Scoped(scope, rest.strip(" ,.;:"))
 
 
+_CONTAINER_RE = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
+_PLAIN = r"(?:(?!(?:in|of|from|on|at|the|that|this|and|but|not)\b)[a-z-]+\s+)"  # a structure's own words ("crooked")
+_MEMBER_THEN_PLACED = re.compile(
+    rf"^(?P<verb>(?:(?:please|pls|could\s+you|can\s+you)\s+)?(?:(?:{'|'.join(_ACTIONS)})\s+(?:up\s+)?)?)"
+    rf"(?P<member>(?:the|a)\s+.+?)\s+(?:in|of|from|on|at|along)\s+"
+    rf"(?P<scope>(?:the|that|this)\s+{_PLAIN}{{0,3}}?(?:{_CONTAINER_RE})\s+(?P<place>(?!of\b)[a-z].*?))\s*[.!?]*$")
+
+
+def placed_first(text: str) -> str | None:
+    """'the second block from the left in the row nearest me' -> 'in the row nearest me, the second block
+    from the left': a structure named by where it stands ("the stack on the right", "the line closest to
+    me"), said after its member, as the scope it is; for a grounder to try when the plain reading, which
+    may hang the place on the member, leaves no single answer. None when no structure with a place follows."""
+    m = _MEMBER_THEN_PLACED.match(text.strip())
+    if m is None or _NOT_A_SCOPE.search(m["scope"]):
+        return None
+    return f"in {m['scope']}, {m['verb']}{m['member']}"
+
+
 _ALONG = set(lx.ORDINAL_WORDS) | {"middle", "centre", "center", "top", "bottom", "end", "ends", "before", "after", "next"}
 
 
@@ -100,4 +119,4 @@ def sub_scene(scene: Scene, members: frozenset[int] | set[int]) -> Scene:
     return replace(scene, objects=kept, structures={t: s for t, s in structures.items() if s})
 
 
-__all__ = ["Scoped", "split", "names_structure", "counts_along", "sub_scene"]
+__all__ = ["Scoped", "split", "placed_first", "names_structure", "counts_along", "sub_scene"]

@@ -24,6 +24,8 @@ from grounders.adcg.symbols import Geometry
 from world import space
 from world.scene import SIZE_RANK, Scene
 
+TIE_NOTE = "fit the words alike"  # said in every tie-break's note (`broken`)
+
 # superlative -> the direction it ranks by when no direction word follows it
 _SUPERLATIVES = {"leftmost": "left", "rightmost": "right", "nearest": "front", "closest": "front",
                  "farthest": "back", "furthest": "back", "frontmost": "front", "backmost": "back"}
@@ -128,7 +130,7 @@ def _corner_tie(words: list[str], tied: list[int], scene: Scene) -> tuple[int, s
     lead = into(ranked[0]) - into(ranked[1])
     if lead < space.CORPUS_LEAD:
         return None
-    return ranked[0], (f"objects {', '.join(map(str, sorted(tied)))} fit the words alike; {ranked[0]} lies "
+    return ranked[0], (f"objects {', '.join(map(str, sorted(tied)))} {TIE_NOTE}; {ranked[0]} lies "
                        f"{lead * 100:.0f} cm further into the {depth} {side} corner")
 
 
@@ -145,7 +147,7 @@ def _height_tie(words: list[str], tied: list[int], scene: Scene) -> tuple[int, s
     lead = sign * (zs[ranked[0]] - zs[ranked[1]])
     if lead < space.CORPUS_HEIGHT_LEAD:
         return None
-    return ranked[0], (f"objects {', '.join(map(str, sorted(tied)))} fit the words alike; "
+    return ranked[0], (f"objects {', '.join(map(str, sorted(tied)))} {TIE_NOTE}; "
                        f"{ranked[0]} stands {lead * 100:.0f} cm {'higher' if sign > 0 else 'lower'}")
 
 
@@ -183,7 +185,7 @@ def landmark_tie(words: list[str], tied: list[int], landmark: tuple[int, ...], s
     lead = gap[ranked[1]] - gap[ranked[0]]
     if lead < space.CORPUS_NEAREST_LEAD:
         return None
-    return ranked[0], (f"objects {', '.join(map(str, sorted(tied)))} fit the words alike; {ranked[0]} is "
+    return ranked[0], (f"objects {', '.join(map(str, sorted(tied)))} {TIE_NOTE}; {ranked[0]} is "
                        f"{lead * 100:.0f} cm {'nearer to' if sign > 0 else 'farther from'} '{' '.join(read[1])}'")
 
 
@@ -202,7 +204,7 @@ def _size_tie(words: list[str], tied: list[int], scene: Scene) -> tuple[int, str
     ranked = sorted(tied, key=lambda i: -sign * SIZE_RANK[scene.by_id(i).size])
     if SIZE_RANK[scene.by_id(ranked[0]).size] == SIZE_RANK[scene.by_id(ranked[1]).size]:
         return None
-    return ranked[0], (f"objects {', '.join(map(str, sorted(tied)))} fit the words alike; {ranked[0]} is the "
+    return ranked[0], (f"objects {', '.join(map(str, sorted(tied)))} {TIE_NOTE}; {ranked[0]} is the "
                        f"{'largest' if sign > 0 else 'smallest'} of them")
 
 
@@ -232,7 +234,7 @@ def _side_tie(read: tuple[str, str], tied: list[int], scene: Scene) -> tuple[int
     if lead < space.CORPUS_LEAD:
         return None
     who = "your" if frame == "robot" else "the person's"
-    return ranked[0], (f"objects {', '.join(map(str, sorted(tied)))} fit the words alike; the superlative "
+    return ranked[0], (f"objects {', '.join(map(str, sorted(tied)))} {TIE_NOTE}; the superlative "
                        f"picks {ranked[0]}, {lead * 100:.0f} cm further {side} in {who} view")
 
 
@@ -251,9 +253,14 @@ def _line_end_tie(read: tuple[str, str], tied: list[int], scene: Scene) -> tuple
             lead = (space.axis_value(scene.by_id(ends[0]), side, scene.user, frame)
                     - space.axis_value(scene.by_id(ends[1]), side, scene.user, frame))
             if lead >= space.CORPUS_LEAD and ends[0] in tied:
-                return ends[0], (f"objects {', '.join(map(str, sorted(tied)))} fit the words alike; {ends[0]} is "
+                return ends[0], (f"objects {', '.join(map(str, sorted(tied)))} {TIE_NOTE}; {ends[0]} is "
                                  f"the end of the slanted {ctype} lying {lead * 100:.0f} cm further {side}")
     return None
 
 
-__all__ = ["break_tie", "corner_of", "direction_of", "landmark_of", "landmark_tie", "side_of", "sides_of"]
+def broken(notes) -> bool:
+    """Whether a grounding's answer is one a tie-break chose (its notes say so): the words fit several alike."""
+    return any(TIE_NOTE in n for n in notes)
+
+
+__all__ = ["broken", "TIE_NOTE", "break_tie", "corner_of", "direction_of", "landmark_of", "landmark_tie", "side_of", "sides_of"]
