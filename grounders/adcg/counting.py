@@ -91,10 +91,10 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     # "two in from the far end", "the block two in from the left" -> "the second (block) from ..."
     (re.compile(rf"\b(?:the )?(?:({_NOUN}) )?({_NUM}|{_ORD}) in from\b"),
      lambda m: f"the {_ordinal(_k(m[2]))} {m[1] + ' ' if m[1] else ''}from", "counted in from an end"),
-    # "the middle two blocks", "the centre 2 of the row", "the middle pair": a place before a count -> "the two
-    # middle blocks" (the grammar's order: count, then the place, then the noun)
-    (re.compile(rf"(?:\bthe |^)(?:very )?(middle|centre|center|central) (?!one\b)({_NUM}|pair)\b(?: (?:of )?({_NOUN}))?"),
-     lambda m: f"the {'two' if m[2] == 'pair' else m[2]} middle {m[3] if m[3] and m[3] not in ('one', 'ones') else 'ones'}",
+    # "the middle two blocks", "the centre 2 of the row": a place before a count -> "the two middle blocks" (the
+    # grammar's order: count, then the place, then the noun; "the middle pair" is a pair unit, pair_units.py)
+    (re.compile(rf"(?:\bthe |^)(?:very )?(middle|centre|center|central) (?!one\b)({_NUM})\b(?: (?:of )?({_NOUN}))?"),
+     lambda m: f"the {m[2]} middle {m[3] if m[3] and m[3] not in ('one', 'ones') else 'ones'}",
      "a place before a count"),
     # "2nd red from left", "middle blue in the bottom row": an ordinal and a colour with no noun -> "the 2nd red one"
     (re.compile(rf"\b(?:the )?({_ORD}|middle|next to last)((?: (?:{_ATTR}))+)(?= (?:from|in|on|at|of)\b|$)"),

@@ -170,13 +170,18 @@ class AdcgGrounder:
 
     def _placed_scope(self, g: Grounding, text: str, scene: Scene, start: float) -> Grounding:
         """'the second block from the left in the row nearest me' left with no single answer, or one only a
-        tie-break chose: read with the structure and its place as the scope (scope.placed_first), when
-        that finds one object."""
-        flipped = scope.placed_first(text) if g.ambiguous or not g.referents or ties.broken(g.notes) else None
-        within = self._ground(flipped, scene, start) if flipped else None
-        if within is None or within.ambiguous or not within.referents or within.reason:
+        tie-break chose: read with the structure and its place as the scope (scope.placed_first), when the
+        place picks one structure out of several (with one row, "the row furthest from me" is no choice, and
+        the place is the member's: "the end of the row furthest from me") and the reading finds one object."""
+        placed = scope.placed_first(text) if g.ambiguous or not g.referents or ties.broken(g.notes) else None
+        if placed is None:
             return g
-        return replace(within, notes=within.notes + (f"read {text!r} as {flipped!r}",))
+        if placed.rivals(scene) < 2:
+            return g  # the structure needs no place to be told apart
+        within = self._ground(placed.text, scene, start)
+        if within.ambiguous or not within.referents or within.reason:
+            return g
+        return replace(within, notes=within.notes + (f"read {text!r} as {placed.text!r}",))
 
     def _member_reading(self, g: Grounding, said: str, scene: Scene, start: float) -> Grounding:
         """'the block of the row which is closest to you', read as the row's superlative, leaving no

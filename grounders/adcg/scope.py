@@ -19,6 +19,7 @@ import re
 from dataclasses import dataclass, replace
 
 from grounders import lexicon as lx
+from grounders.adcg.symbols import Geometry
 from world.scene import Scene
 
 # Nouns that name a set of objects as one thing, beyond the lexicon's containers ("the pair", "the grid").
@@ -83,15 +84,39 @@ _MEMBER_THEN_PLACED = re.compile(
     rf"(?P<scope>(?:the|that|this)\s+{_PLAIN}{{0,3}}?(?:{_CONTAINER_RE})\s+(?P<place>(?!of\b)[a-z].*?))\s*[.!?]*$")
 
 
-def placed_first(text: str) -> str | None:
-    """'the second block from the left in the row nearest me' -> 'in the row nearest me, the second block
-    from the left': a structure named by where it stands ("the stack on the right", "the line closest to
-    me"), said after its member, as the scope it is; for a grounder to try when the plain reading, which
-    may hang the place on the member, leaves no single answer. None when no structure with a place follows."""
+@dataclass(frozen=True)
+class Placed:
+    """A member said before its structure and the structure's place: `text` with the structure first
+    ("in the row nearest me, the second block from the left"), the structure with its place (`scope`)
+    and without it (`bare`: "the row")."""
+
+    text: str
+    scope: str
+    bare: str
+
+    def rivals(self, scene: Scene) -> int:
+        """How many structures the bare words fit (well-formed ones of the type named; of the colour
+        said, where one is): one, and the place picks nothing out."""
+        words = re.findall(r"[a-z]+", self.bare)
+        types = {lx.CONTAINER_WORDS[w] for w in words if w in lx.CONTAINER_WORDS}
+        if "line" in words or "lines" in words:
+            types.add("column")
+        colours = {lx.COLOR_WORDS[w] for w in words if w in lx.COLOR_WORDS}
+        geo = Geometry(scene)
+        return sum(1 for t in types for c in geo.well_formed(t)
+                   if not colours or all(geo.obj[i].color in colours for i in c.members))
+
+
+def placed_first(text: str) -> Placed | None:
+    """'the second block from the left in the row nearest me' read with its structure first: a structure
+    named by where it stands ("the stack on the right", "the line closest to me") said after its member,
+    as the scope it is; for a grounder to try when the plain reading, which may hang the place on the
+    member, leaves no single answer. None when no structure with a place follows."""
     m = _MEMBER_THEN_PLACED.match(text.strip())
     if m is None or _NOT_A_SCOPE.search(m["scope"]):
         return None
-    return f"in {m['scope']}, {m['verb']}{m['member']}"
+    bare = m["scope"][:len(m["scope"]) - len(m["place"])].strip()
+    return Placed(f"in {m['scope']}, {m['verb']}{m['member']}", m["scope"], bare)
 
 
 _ALONG = set(lx.ORDINAL_WORDS) | {"middle", "centre", "center", "top", "bottom", "end", "ends", "before", "after", "next"}
@@ -119,4 +144,4 @@ def sub_scene(scene: Scene, members: frozenset[int] | set[int]) -> Scene:
     return replace(scene, objects=kept, structures={t: s for t, s in structures.items() if s})
 
 
-__all__ = ["Scoped", "split", "placed_first", "names_structure", "counts_along", "sub_scene"]
+__all__ = ["Placed", "Scoped", "split", "placed_first", "names_structure", "counts_along", "sub_scene"]

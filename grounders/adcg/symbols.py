@@ -400,10 +400,11 @@ def _link_masks(geo: Geometry) -> dict[str, dict[int, int]]:
 
 def _break_claimed(geo: Geometry) -> None:
     """A line's link across a gap that parts two structures: at least LINE_BREAK_GAP between faces and
-    LINE_BREAK_FACTOR times every narrower gap in the line, with what lies past it another structure's
-    (a line of its own of two or more, a tower's base, a member of a line of three or more the other
-    way). Structures set a hand apart stay apart; a lone block past one wide gap stays the line's
-    ("the one alone after the gap"), and a line with one wider gap is one line. Cuts `geo.links`."""
+    LINE_BREAK_FACTOR times every narrower gap in the line, with a structure on either side of it (a
+    run of two or more set closer, a tower's base, a member of a line of three or more the other way).
+    Structures set a hand apart stay apart; a lone block past one wide gap stays the line's ("the one
+    alone after the gap"), a line with one wider gap is one line, and so is a line spread evenly wide
+    (no narrower gaps). Cuts `geo.links`."""
     ground = [i for i in geo.ids if geo.on_table[i]]
     other = {"row": "column", "column": "row"}
     across = {t: {i: len(c) for c in _components(geo, t, ground) for i in c} for t in other}
@@ -413,20 +414,22 @@ def _break_claimed(geo: Geometry) -> None:
                 continue
             members = geo.order(ctype, comp)
             gaps = [geo.face_gap(a, b) for a, b in zip(members, members[1:])]
-            inner = max([g for g in gaps if g < LINE_BREAK_GAP], default=0.0)
-            cuts = []
-            for k, g in enumerate(gaps):
-                if g < LINE_BREAK_GAP or g < LINE_BREAK_FACTOR * inner:
-                    continue
-                sides = (members[:k + 1], members[k + 1:])
-                if any(len(side) >= 2 or geo.links["tower"][side[0] if j else side[-1]]
-                       or across[other[ctype]].get(side[0] if j else side[-1], 0) >= 3
-                       for j, side in enumerate(sides)):
-                    cuts.append(k)
-            for k in cuts:
+            inner = [g for g in gaps if g < LINE_BREAK_GAP]
+            if not inner:
+                continue
+            wide = [k for k, g in enumerate(gaps) if g >= LINE_BREAK_GAP and g >= LINE_BREAK_FACTOR * max(inner)]
+            bounds = [0] + [k + 1 for k in wide] + [len(members)]
+            runs = [members[a:b] for a, b in zip(bounds, bounds[1:])]  # the runs between wide gaps
+
+            def stands(run: tuple[int, ...], end: int) -> bool:
+                return (len(run) >= 2 or bool(geo.links["tower"][end])
+                        or across[other[ctype]].get(end, 0) >= 3)
+
+            for j, k in enumerate(wide):
                 a, b = members[k], members[k + 1]
-                geo.links[ctype][a] &= ~geo.bit[b]
-                geo.links[ctype][b] &= ~geo.bit[a]
+                if stands(runs[j], a) and stands(runs[j + 1], b):
+                    geo.links[ctype][a] &= ~geo.bit[b]
+                    geo.links[ctype][b] &= ~geo.bit[a]
 
 
 CORNER_SPACING_LEAD = 0.008  # metres: a corner block's gap fits one line's own spacing this much better
