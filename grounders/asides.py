@@ -6,6 +6,12 @@
               as the object's. A comparison whose noun is known ("like the red one") stays.
     touching  "pressed together", "pushed up against each other", "squeezed together": the
               structure word "touching" (lexicon.TOUCH_WORDS), which the grounders read.
+    shapes    how a hand-laid structure runs, said as a clause or a piece of its own ("the row that
+              bends a bit", "the one that sort of climbs away as it goes to my right", "- it slants
+              toward me -", "curving off to my right at the far end", "the column which is bending"):
+              every structure a person lays is a little off and is recognised whatever its wobble
+              (lexicon.SHAPE_WORDS), so the clause picks nothing out; it goes, with a note, so that
+              its direction words ("away", "my right") are not read as the object's place.
     remarks   a piece between breaks that opens with a subject of its own and names nothing
               on the table (", my eyes aren't what they were", "- he'd want his tea", "otherwise
               tell me", "it's a long way up"): it says how the person feels or why, never which
@@ -24,6 +30,40 @@ _SIMILE = re.compile(r"[\s,]*\b(?:just\s+)?(?:like|as)\s+(?P<np>(?:a|an|my|your|
                      r"(?P<noun>[a-z]+))" + _BREAK)
 _TOUCHING = re.compile(r"\b(?:pressed|pushed|squeezed|squashed|jammed|packed|butted|squished|snuggled)\s+(?:up\s+)?"
                        r"(?:together|against\s+each\s+other|against\s+one\s+another)\b")
+
+
+# Verbs for how a line or a tower runs off straight; "leans against" / "leans on" is a relation, not a shape.
+_SHAPE_VERB = (r"(?:bend|bends|bending|bent|curve|curves|curving|curved|climb|climbs|climbing|slant|slants|slanting|"
+               r"slope|slopes|sloping|lean|leans|leaning|veer|veers|veering|drift|drifts|drifting|wobble|wobbles|"
+               r"wobbling|zigzag|zigzags|zigzagging|tilt|tilts|tilting|kink|kinks|kinking|wander|wanders|wandering|"
+               r"snake|snakes|snaking|arc|arcs|arcing|bow|bows|bowing|sag|sags|sagging)\b(?!\s+(?:against|on|onto|into)\b)")
+_HEDGE = r"(?:(?:sort|kind)\s+of\s+|a\s+(?:bit|little)\s+|slightly\s+|just\s+|gently\s+|really\s+)?"
+_START = r"(?:(?:starts|begins|starting|beginning|start|begin)\s+(?:to\s+)?)?"
+_COMMAND = "|".join(sorted((w for w in lx.ACTION_WORDS if w.isalpha()), key=len, reverse=True))
+# a clause runs to the next break, or to the command said straight after it ("... that zigzags a bit take the ...")
+_CLAUSE_TO_BREAK = (r"[^,;:.!?()\u2014\u2013]*?(?=\s*(?:[,;:.!?()\u2014\u2013]|\s-+\s|$)|\s+(?:(?:please|pls|now|then)\s+)?"
+                    rf"(?:{_COMMAND})\b)")
+_SHAPE_CLAUSE = re.compile(rf"\s*\b(?:that|which|who)\s+(?:is\s+|are\s+|'s\s+|s\s+)?{_HEDGE}{_START}{_HEDGE}"
+                           rf"{_SHAPE_VERB}{_CLAUSE_TO_BREAK}")
+_SHAPE_PIECE = re.compile(rf"^(?:and\s+|but\s+)?(?:(?:it|they|which|that)(?:\s+(?:is|are))?\s+|it's\s+|they're\s+)?{_HEDGE}"
+                          rf"{_START}{_HEDGE}{_SHAPE_VERB}")
+
+
+def _shapes(text: str, notes: list[str]) -> str:
+    """`text` without the clauses and pieces that say how a structure runs (see the module docstring)."""
+    def clause(m: re.Match) -> str:
+        notes.append(f"left out '{m[0].strip()}': how the structure runs, it picks nothing out")
+        return ""
+    text = _SHAPE_CLAUSE.sub(clause, text)
+    parts = _PIECES.split(text)
+    out = [parts[0]]
+    for k in range(1, len(parts) - 1, 2):
+        piece = parts[k + 1].strip()
+        if piece and _SHAPE_PIECE.match(piece):
+            notes.append(f"left out '{piece}': how the structure runs, it picks nothing out")
+            continue
+        out += [parts[k], parts[k + 1]]
+    return "".join(out)
 
 
 _PIECES = re.compile(r"(\s*(?:[,;.!?\u2014\u2013]+|\s-+)\s*)")
@@ -67,10 +107,18 @@ def read(text: str, known: frozenset[str]) -> tuple[str, list[str]]:
         notes.append(f"left out '{m[0].strip(' ,')}': a comparison, it names no object")
         return ""
     text = _SIMILE.sub(simile, text)
+    text = _shapes(text, notes)
     text = _remarks(text, known, notes)
     for m in list(_TOUCHING.finditer(text)):
         notes.append(f"read '{m[0]}' as 'touching'")
     return _TOUCHING.sub("touching", text), notes
 
 
-__all__ = ["read"]
+def shapes(text: str) -> tuple[str, list[str]]:
+    """(`text` without what it says about how a structure runs, notes): for a reader whose first rewrites
+    would take a shape clause's direction words for the object's (the ADCG grounder, before its scopes)."""
+    notes: list[str] = []
+    return _shapes(text.lower(), notes), notes
+
+
+__all__ = ["read", "shapes"]

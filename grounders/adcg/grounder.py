@@ -14,7 +14,7 @@ import time
 from dataclasses import replace
 from pathlib import Path
 
-from grounders import abbreviations
+from grounders import abbreviations, asides
 from grounders import lexicon as lx
 from grounders.adcg import (
     beneath,
@@ -117,6 +117,7 @@ class AdcgGrounder:
         ground differently makes the grounding ask, naming the word and its candidates."""
         text = text if isinstance(text, str) else ("" if text is None else str(text))
         plain, believed = framing.hedged(text)  # "- the blue one, if I'm right": checked against the answer below
+        plain, runs = asides.shapes(plain)  # "the row that bends a bit": before a rewrite reads its "away" or "right"
         label_words = {w for o in scene.objects if o.label for w in o.label.lower().split()}
         said, short = abbreviations.line(shorthand.arrow(plain).lower(), label_words, self._known)  # "middle blk"
         framed = partitive(framing.reframe(partitive(structure_words.said_of(stance(pair_words.restate(said))[0]))))
@@ -125,7 +126,7 @@ class AdcgGrounder:
             return replace(within, text=text[:400], seconds=time.perf_counter() - start)
         said = structure_first(structure_words.statement(framed))
         said, tidied = tidy_move(said)  # a move's remarks ("by behind I mean ...") before fillers are dropped
-        tidied = short + list(tidied)
+        tidied = runs + short + list(tidied)
         norm = normalize(said, self._known, [o.label for o in scene.objects if o.label])
         norm = replace(norm, notes=tuple(tidied) + norm.notes)
         if not norm.unsure:
@@ -170,10 +171,11 @@ class AdcgGrounder:
 
     def _placed_scope(self, g: Grounding, text: str, scene: Scene, start: float) -> Grounding:
         """'the second block from the left in the row nearest me' left with no single answer, or one only a
-        tie-break chose: read with the structure and its place as the scope (scope.placed_first), when the
+        tie-break or a flat parse chose: read with the structure and its place as the scope (scope.placed_first), when the
         place picks one structure out of several (with one row, "the row furthest from me" is no choice, and
         the place is the member's: "the end of the row furthest from me") and the reading finds one object."""
-        placed = scope.placed_first(text) if g.ambiguous or not g.referents or ties.broken(g.notes) else None
+        unsure = g.ambiguous or not g.referents or ties.broken(g.notes) or any(FLAT_PARSE in n for n in g.notes)
+        placed = scope.placed_first(text) if unsure else None
         if placed is None:
             return g
         if placed.rivals(scene) < 2:
@@ -588,11 +590,17 @@ _NEGATED = re.compile(r"\b(?:not|except|excluding|but)\b")
 _NEXT_STEP = re.compile(r"^(?:then|and|after|before|next)\b|^(?:but|though|although|except|and)?\s*not\b|^except\b")
 
 
+_VERB_AFTER_STRUCTURE = re.compile(
+    rf"^((?:in|from|of|out\s+of|among|along)\s+(?:the|that|this)\s+[^,]*?\b(?:{_CONTAINER_WORDS})\b[^,]*?)\s+"
+    rf"(?=(?:(?:please|pls|now|then)\s+)?(?:{'|'.join(sorted((w for w in lx.ACTION_WORDS if w.isalpha() and w not in lx.CONTAINER_WORDS), key=len, reverse=True))})\b)")
+
+
 def structure_first(text: str) -> str:
     """'the tall tower, the top block' -> 'the top block in the tall tower': people name the
     structure first and the member after it; the grammar names the member first. Applies to a
-    comma-separated part that names a structure and no action, followed by parts that name none."""
-    parts = [p.strip() for p in text.split(",")]
+    comma-separated part that names a structure and no action, followed by parts that name none
+    (the command said straight after the structure is a part of its own: "from the back row take ...")."""
+    parts = [p.strip() for p in _VERB_AFTER_STRUCTURE.sub(r"\1, ", text).split(",")]
     for i, part in enumerate(parts[:-1]):
         rest = ", ".join(parts[i + 1:])
         if (_CONTAINER.search(part) and not _CONTAINER.search(rest) and not _NEXT_STEP.match(rest)

@@ -18,6 +18,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, replace
 
+from grounders import asides
 from grounders import lexicon as lx
 from grounders.adcg.symbols import Geometry
 from world.scene import Scene
@@ -76,11 +77,12 @@ def split(text: str) -> Scoped | None:
     return Scoped(scope, rest.strip(" ,.;:"))
 
 
+_ORDINALS = "|".join(sorted((w for w in lx.ORDINAL_WORDS if " " not in w), key=len, reverse=True))
 _CONTAINER_RE = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
 _PLAIN = r"(?:(?!(?:in|of|from|on|at|the|that|this|and|but|not)\b)[a-z-]+\s+)"  # a structure's own words ("crooked")
 _MEMBER_THEN_PLACED = re.compile(
     rf"^(?P<verb>(?:(?:please|pls|could\s+you|can\s+you)\s+)?(?:(?:{'|'.join(_ACTIONS)})\s+(?:up\s+)?)?)"
-    rf"(?P<member>(?:the|a)\s+.+?)\s+(?:in|of|from|on|at|along)\s+"
+    rf"(?P<member>(?:(?:the|a)\s+|(?=(?:{_ORDINALS})\b)).+?)\s+(?:in|of|from|on|at|along)\s+"
     rf"(?P<scope>(?:the|that|this)\s+{_PLAIN}{{0,3}}?(?:{_CONTAINER_RE})\s+(?P<place>(?!of\b)[a-z].*?))\s*[.!?]*$")
 
 
@@ -112,7 +114,7 @@ def placed_first(text: str) -> Placed | None:
     named by where it stands ("the stack on the right", "the line closest to me") said after its member,
     as the scope it is; for a grounder to try when the plain reading, which may hang the place on the
     member, leaves no single answer. None when no structure with a place follows."""
-    m = _MEMBER_THEN_PLACED.match(text.strip())
+    m = _MEMBER_THEN_PLACED.match(asides.shapes(text)[0].strip())
     if m is None or _NOT_A_SCOPE.search(m["scope"]):
         return None
     bare = m["scope"][:len(m["scope"]) - len(m["place"])].strip()

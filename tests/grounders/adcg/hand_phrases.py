@@ -15,6 +15,9 @@ NUMBERS = {2: "two", 3: "three", 4: "four", 5: "five", 6: "six", 7: "seven"}
 TYPE_WORDS = {"row": ("row", "line"), "column": ("column", "line"), "tower": ("tower", "stack", "pile")}
 SHAPES = {"row": ("crooked ", "slanted ", "wonky ", "uneven "), "column": ("crooked ", "bent ", "wobbly "),
           "tower": ("leaning ", "wobbly ", "messy ")}
+# How the structure runs, said after its name (it picks nothing out: every hand-laid structure is a little off)
+RUNS = ("", "", "", " that bends a bit", " which is slanting", " that sort of curves away at one end",
+        " that leans a little", " which kind of wanders")
 OPENERS = ("pick up ", "grab ", "take ", "could you take ", "", "please pick up ")
 PLACE_LEAD = 0.05  # metres: a structure named by where it stands leads the next of its type by this much
 
@@ -88,7 +91,8 @@ def phrases(scene, laid, rng: random.Random) -> list[tuple[str, str, tuple[int, 
             continue
         for kind, words, gold in _members(s):
             opener = "" if words.startswith("point") else rng.choice(OPENERS)
-            out.append((f"{s.type}/{kind}", opener + words.replace("{X}", rng.choice(names)), gold))
+            name = rng.choice(names) + rng.choice(RUNS if s.type != "tower" else ("", "", " that leans a little"))
+            out.append((f"{s.type}/{kind}", opener + words.replace("{X}", name), gold))
     return out
 
 
