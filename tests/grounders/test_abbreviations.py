@@ -126,7 +126,7 @@ def test_a_spelled_letter_keeps_the_letter(typed, expected):
 
 
 @pytest.mark.parametrize("typed, expected", [
-    ("the crooked row, bent like an old rope, its left end", "the crooked row bent its left end"),
+    ("the crooked row, bent like an old rope, its left end", "the crooked row its left end"),  # "bent": how it runs
     ("the column as wobbly as my grandad, the top one", "the column as wobbly the top one"),
     ("the slanted line like a little staircase, the middle one", "the slanted line the middle one"),
     ("the row of four, all touching like a wall, the right one", "the row of four all touching the right one"),
