@@ -5,8 +5,9 @@ two or three structures about 6 cm apart, every user position, coloured and blan
 words people use around them (`hand_phrases`: the structure named by colour, type, count or place,
 the member by its place in it, "the middle two", a clause on how it runs).
 
-The rates were, before this work and after it (300 tables, 775 structures; 40 tables, 474 phrases):
-structures 0.908 -> 0.988, phrases 0.861 -> 0.992. The thresholds below leave room for seeds to differ.
+The rates were, before this work and after it (seeds 0-299, 775 structures; seeds 0-39, 474 phrases):
+structures 0.908 -> 0.988, phrases 0.576 -> 0.992 (most of the rise: "the middle two", a structure
+named by its place after its member, a clause on how it runs). The thresholds leave room for seeds.
 """
 
 import random
