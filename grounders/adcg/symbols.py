@@ -28,10 +28,10 @@ import numpy as np
 from world.frames import frame_coords
 from world.scene import Scene
 from world.space import (
-    LINE_EXTEND_ANGLE,
-    LINE_LINK_ANGLE,
     LINE_BREAK_FACTOR,
     LINE_BREAK_GAP,
+    LINE_EXTEND_ANGLE,
+    LINE_LINK_ANGLE,
     LINE_LINK_GAP,
     LINE_MAX_SKEW,
     LINE_PAIR_GAP,
@@ -421,15 +421,18 @@ def _break_claimed(geo: Geometry) -> None:
             bounds = [0] + [k + 1 for k in wide] + [len(members)]
             runs = [members[a:b] for a, b in zip(bounds, bounds[1:])]  # the runs between wide gaps
 
-            def stands(run: tuple[int, ...], end: int) -> bool:
-                return (len(run) >= 2 or bool(geo.links["tower"][end])
-                        or across[other[ctype]].get(end, 0) >= 3)
-
+            claims = across[other[ctype]]
             for j, k in enumerate(wide):
                 a, b = members[k], members[k + 1]
-                if stands(runs[j], a) and stands(runs[j + 1], b):
+                if _stands(geo, runs[j], a, claims) and _stands(geo, runs[j + 1], b, claims):
                     geo.links[ctype][a] &= ~geo.bit[b]
                     geo.links[ctype][b] &= ~geo.bit[a]
+
+
+def _stands(geo: Geometry, run: Sequence[int], end: int, claims: dict[int, int]) -> bool:
+    """Whether a run beside a wide gap is a structure of its own: two or more, or its one block is a
+    tower's base or in a line of three or more the other way (`claims`: each object's line size)."""
+    return len(run) >= 2 or bool(geo.links["tower"][end]) or claims.get(end, 0) >= 3
 
 
 CORNER_SPACING_LEAD = 0.008  # metres: a corner block's gap fits one line's own spacing this much better

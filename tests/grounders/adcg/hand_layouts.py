@@ -56,7 +56,7 @@ def _line(rng: random.Random, n: int) -> tuple[list[tuple[float, float, float]],
     heading = max(-limit, min(limit, heading))
     a = c = 0.0
     out = [(0.0, 0.0, heading)]
-    for k, g in enumerate(gaps):
+    for g in gaps:
         heading = max(-limit, min(limit, heading + bend))
         step = 2 * HALF + g
         a, c = a + step * math.cos(heading), c + step * math.sin(heading)
