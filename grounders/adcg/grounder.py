@@ -174,7 +174,8 @@ class AdcgGrounder:
         tie-break or a flat parse chose: read with the structure and its place as the scope (scope.placed_first), when the
         place picks one structure out of several (with one row, "the row furthest from me" is no choice, and
         the place is the member's: "the end of the row furthest from me") and the reading finds one object."""
-        unsure = g.ambiguous or not g.referents or ties.broken(g.notes) or any(FLAT_PARSE in n for n in g.notes)
+        moving = g.action == "place" or any(lx.ACTION_WORDS.get(w) == "place" for w in text.split())  # a place is the move's
+        unsure = not moving and (g.ambiguous or not g.referents or ties.broken(g.notes) or any(FLAT_PARSE in n for n in g.notes))
         placed = scope.placed_first(text) if unsure else None
         if placed is None:
             return g
