@@ -35,11 +35,18 @@ _TOUCHING = re.compile(r"\b(?:pressed|pushed|squeezed|squashed|jammed|packed|but
 
 
 _HOW_IT_RUNS = "|".join(sorted(lx.HAND_SHAPE_VERBS - {"straight", "lined"}))
-_SHAPE_CLAUSE = re.compile(r"[\s,]*\b(?:that|which|it)(?:'s|\s+is)?(?:\s+(?:sort\s+of|kind\s+of|kinda|a\s+bit|slightly|"
-                           rf"just|also|then|gently|sometimes))*\s+(?:{_HOW_IT_RUNS})\b[^,;.!?()\u2014\u2013]*?" + _BREAK, re.IGNORECASE)
-# ... or a piece that opens with the -ing form ("the five blocks - curving off to my right at the far end -")
+_NOT_A_RELATION = r"(?!\s+(?:against|on|onto|into|over)\b)"  # "the block that leans against the mug" names a landmark
+_HEDGED = r"(?:\s*\b(?:sort\s+of|kind\s+of|kinda|a\s+bit|a\s+little|slightly|just|also|then|gently|sometimes|really))*"
+_STARTS = r"(?:\s+(?:starts|begins|starting|beginning|start|begin)(?:\s+to)?)?"  # "that starts to wander off"
+_COMMAND = "|".join(sorted((w for w in lx.ACTION_WORDS if w.isalpha()), key=len, reverse=True))
+# a clause runs to the next break, or to the command said straight after it ("... that zigzags a bit take the ...")
+_CLAUSE_END = (r"[^,;:.!?()\u2014\u2013]*?(?=\s*(?:[,;:.!?()\u2014\u2013]|\s-+\s|$)|\s+(?:(?:please|pls|now|then)\s+)?"
+               rf"(?:{_COMMAND})\b)")
+_SHAPE_CLAUSE = re.compile(rf"[\s,]*\b(?:that|which|it)(?:'s|\s+is)?{_HEDGED}{_STARTS}{_HEDGED}\s+(?:{_HOW_IT_RUNS})\b"
+                           rf"{_NOT_A_RELATION}{_CLAUSE_END}", re.IGNORECASE)
+# ... or a piece that opens with the -ing form ("the five blocks - kind of curving off to my right at the far end -")
 _RUNNING = "|".join(sorted(w for w in lx.HAND_SHAPE_VERBS | lx.HAND_SHAPE_WORDS if w.endswith("ing")))
-_SHAPE_PIECE = re.compile(rf"(?:(?<=[,;(\u2014\u2013])|(?<=\s-))\s*(?:{_RUNNING})\b[^,;.!?()\u2014\u2013]*?" + _BREAK,
+_SHAPE_PIECE = re.compile(rf"(?:(?<=[,;(\u2014\u2013])|(?<=\s-)){_HEDGED}\s*(?:{_RUNNING})\b{_NOT_A_RELATION}{_CLAUSE_END}",
                           re.IGNORECASE)
 _NOT_STRAIGHT = re.compile(r"[\s,]*\b(?:not|isn't|is\s+not|aren't|are\s+not)\s+(?:quite\s+|all\s+|really\s+|very\s+)?"
                            r"(?:lined\s+up|in\s+line)(?:\s+(?:quite|very|perfectly|really|exactly))?(?:\s+straight)?" + _BREAK,

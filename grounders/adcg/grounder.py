@@ -144,6 +144,7 @@ class AdcgGrounder:
             else:
                 g = replace(readings[0], ambiguous=True, reason=norm.reason(), confidence=0.0)
         g = self._member_reading(g, said, scene, start)
+        g = self._placed_scope(g, framed, scene, start)
         g = _believed_colour(g, believed, scene)
         notes = tuple(unmark(n, scene) for n in g.notes)  # people read labels, not label tokens
         reason = unmark(g.reason, scene) if g.reason else g.reason
@@ -172,6 +173,23 @@ class AdcgGrounder:
         if whole.reason or not whole.referents or whole.ambiguous or not set(whole.referents) <= members:
             return None
         return replace(whole, notes=whole.notes + (note,))
+
+    def _placed_scope(self, g: Grounding, text: str, scene: Scene, start: float) -> Grounding:
+        """'the second block from the left in the row nearest me' left with no single answer, or one only a
+        tie-break or a flat parse chose: read with the structure and its place as the scope (scope.placed_first), when the
+        place picks one structure out of several (with one row, "the row furthest from me" is no choice, and
+        the place is the member's: "the end of the row furthest from me") and the reading finds one object."""
+        moving = g.action == "place" or any(lx.ACTION_WORDS.get(w) == "place" for w in text.split())  # a place is the move's
+        unsure = not moving and (g.ambiguous or not g.referents or ties.broken(g.notes) or any(FLAT_PARSE in n for n in g.notes))
+        placed = scope.placed_first(text) if unsure else None
+        if placed is None:
+            return g
+        if placed.rivals(scene) < 2:
+            return g  # the structure needs no place to be told apart
+        within = self._ground(placed.text, scene, start)
+        if within.ambiguous or not within.referents or within.reason:
+            return g
+        return replace(within, notes=within.notes + (f"read {text!r} as {placed.text!r}",))
 
     def _member_reading(self, g: Grounding, said: str, scene: Scene, start: float) -> Grounding:
         """'the block of the row which is closest to you', read as the row's superlative, leaving no
@@ -580,11 +598,17 @@ _NEGATED = re.compile(r"\b(?:not|except|excluding|but)\b")
 _NEXT_STEP = re.compile(r"^(?:then|and|after|before|next)\b|^(?:but|though|although|except|and)?\s*not\b|^except\b")
 
 
+_VERB_AFTER_STRUCTURE = re.compile(
+    rf"^((?:in|from|of|out\s+of|among|along)\s+(?:the|that|this)\s+[^,]*?\b(?:{_CONTAINER_WORDS})\b[^,]*?)\s+"
+    rf"(?=(?:(?:please|pls|now|then)\s+)?(?:{'|'.join(sorted((w for w in lx.ACTION_WORDS if w.isalpha() and w not in lx.CONTAINER_WORDS), key=len, reverse=True))})\b)")
+
+
 def structure_first(text: str) -> str:
     """'the tall tower, the top block' -> 'the top block in the tall tower': people name the
     structure first and the member after it; the grammar names the member first. Applies to a
-    comma-separated part that names a structure and no action, followed by parts that name none."""
-    parts = [p.strip() for p in text.split(",")]
+    comma-separated part that names a structure and no action, followed by parts that name none
+    (the command said straight after the structure is a part of its own: "from the back row take ...")."""
+    parts = [p.strip() for p in _VERB_AFTER_STRUCTURE.sub(r"\1, ", text).split(",")]
     for i, part in enumerate(parts[:-1]):
         rest = ", ".join(parts[i + 1:])
         if (_CONTAINER.search(part) and not _CONTAINER.search(rest) and not _NEXT_STEP.match(rest)

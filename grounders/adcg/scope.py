@@ -18,7 +18,9 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, replace
 
+from grounders import asides
 from grounders import lexicon as lx
+from grounders.adcg.symbols import Geometry
 from world.scene import Scene
 
 # Nouns that name a set of objects as one thing, beyond the lexicon's containers ("the pair", "the grid").
@@ -75,6 +77,50 @@ def split(text: str) -> Scoped | None:
     return Scoped(scope, rest.strip(" ,.;:"))
 
 
+_ORDINALS = "|".join(sorted((w for w in lx.ORDINAL_WORDS if " " not in w), key=len, reverse=True))
+_CONTAINER_RE = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
+_PLAIN = r"(?:(?!(?:in|of|from|on|at|the|that|this|and|but|not)\b)[a-z-]+\s+)"  # a structure's own words ("crooked")
+_MEMBER_THEN_PLACED = re.compile(
+    rf"^(?P<verb>(?:(?:please|pls|could\s+you|can\s+you)\s+)?(?:(?:{'|'.join(_ACTIONS)})\s+(?:up\s+)?)?)"
+    rf"(?P<member>(?:(?:the|a)\s+|(?=(?:{_ORDINALS})\b)).+?)\s+(?:in|of|from|on|at|along)\s+"
+    rf"(?P<scope>(?:the|that|this)\s+{_PLAIN}{{0,3}}?(?:{_CONTAINER_RE})\s+(?P<place>(?!of\b)[a-z].*?))\s*[.!?]*$")
+
+
+@dataclass(frozen=True)
+class Placed:
+    """A member said before its structure and the structure's place: `text` with the structure first
+    ("in the row nearest me, the second block from the left"), the structure with its place (`scope`)
+    and without it (`bare`: "the row")."""
+
+    text: str
+    scope: str
+    bare: str
+
+    def rivals(self, scene: Scene) -> int:
+        """How many structures the bare words fit (well-formed ones of the type named; of the colour
+        said, where one is): one, and the place picks nothing out."""
+        words = re.findall(r"[a-z]+", self.bare)
+        types = {lx.CONTAINER_WORDS[w] for w in words if w in lx.CONTAINER_WORDS}
+        if "line" in words or "lines" in words:
+            types.add("column")
+        colours = {lx.COLOR_WORDS[w] for w in words if w in lx.COLOR_WORDS}
+        geo = Geometry(scene)
+        return sum(1 for t in types for c in geo.well_formed(t)
+                   if not colours or all(geo.obj[i].color in colours for i in c.members))
+
+
+def placed_first(text: str) -> Placed | None:
+    """'the second block from the left in the row nearest me' read with its structure first: a structure
+    named by where it stands ("the stack on the right", "the line closest to me") said after its member,
+    as the scope it is; for a grounder to try when the plain reading, which may hang the place on the
+    member, leaves no single answer. None when no structure with a place follows."""
+    m = _MEMBER_THEN_PLACED.match(asides.shapes(text)[0].strip())
+    if m is None or _NOT_A_SCOPE.search(m["scope"]):
+        return None
+    bare = m["scope"][:len(m["scope"]) - len(m["place"])].strip()
+    return Placed(f"in {m['scope']}, {m['verb']}{m['member']}", m["scope"], bare)
+
+
 _ALONG = set(lx.ORDINAL_WORDS) | {"middle", "centre", "center", "top", "bottom", "end", "ends", "before", "after", "next"}
 
 
@@ -100,4 +146,4 @@ def sub_scene(scene: Scene, members: frozenset[int] | set[int]) -> Scene:
     return replace(scene, objects=kept, structures={t: s for t, s in structures.items() if s})
 
 
-__all__ = ["Scoped", "split", "names_structure", "counts_along", "sub_scene"]
+__all__ = ["Placed", "Scoped", "split", "placed_first", "names_structure", "counts_along", "sub_scene"]
