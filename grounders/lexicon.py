@@ -234,7 +234,9 @@ MOTION_VERBS = frozenset("go goes going went come comes coming came".split())
 # "not lined up quite straight"): like HAND_SHAPE_WORDS, every line people lay does a little of it.
 HAND_SHAPE_VERBS = frozenset("bend bends bending bent curve curves curving curl curls curling climb climbs climbing "
                              "slant slants veer veers veering drift drifts drifting sag sags sagging kink kinks "
-                             "wobble wobbles wander wanders wandering straight lined".split())
+                             "wobble wobbles wobbling wander wanders wandering slanting slope slopes sloping tilt "
+                             "tilts tilting zigzag zigzags zigzagging snakes snaking arcs arcing curved lean leans leaning "
+                             "straight lined".split())
 # What is left of a contraction once its apostrophe is gone ("it's", "I've" -> "it s", "i ve"), and the
 # speaker's hedges ("the yellow one, I believe", "unless I've miscounted").
 CLITICS = frozenset("s ve ll re m d t".split())
