@@ -231,7 +231,7 @@ def main(argv: list[str] | None = None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     (out / "manifest.json").unlink(missing_ok=True)  # its hashes are of the old files: loads in between skip them
     (out / "factors.json").write_text(json.dumps({"weights": weights, "l2": args.l2}, indent=0, sort_keys=True) + "\n")
-    (out / "tagger.json").write_text(json.dumps(tagger.to_dict()) + "\n")
+    (out / "tagger.json").write_text(json.dumps(tagger.to_dict(), sort_keys=True) + "\n")  # the same bytes each run
     (out / "grammar.pcfg").write_text(grammar)
     result = {"command": " ".join(["python -m grounders.adcg.train", *(argv if argv is not None else sys.argv[1:])]),
               "seed": args.seed, "examples": len(examples), "rows": len(rows), "features": len(weights),
