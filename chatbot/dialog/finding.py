@@ -217,9 +217,10 @@ def _use_route(ctx: TurnContext, route: Route, phrase: str, p: Pending, role: st
         return ctx.reply(f"{prefix}I can't find {phrase} here{why}. {inventory(ctx.scene, ctx.held)}",
                            Refused("nothing fits"))
     if len(referents) > 1:  # a plural or a structure ("the group"), however sure the grounder is of which
+        # one at a time: ask among them, so that the answer ("the left one", "the blue one") is read
         names = ", ".join(actions.name(ctx.scene.by_id(i)) for i in referents)
-        return ctx.reply(f"{prefix}'{phrase}' means {len(referents)} objects ({names}); I can handle one at a "
-                           "time. Which one?", Refused("plural"))
+        said = f"{prefix}'{phrase}' means {len(referents)} objects ({names}); I can handle one at a time. "
+        return clarify(ctx, route, {i: 1.0 / len(referents) for i in referents}, p, role, said)
     if ambiguous or len(referents) != 1:
         if g.ambiguous and g.reason:  # what the grounder could not read (a word, a typo tie, a colour): said first
             prefix = f"{prefix}{g.reason.rstrip('.?')}{'?' if g.reason.endswith('?') else '.'} "
