@@ -502,10 +502,6 @@ class AdcgGrounder:
         probs = _probabilities(patient)
         referents = tuple(answer.referents)
         ambiguous, share, fit = _ambiguity(patient, probs, referents)
-        rival = None if ambiguous else _rival_structure(result.hyps, best, patient)
-        if rival is not None:  # two rows and "the row": which one is a question, not a guess
-            ambiguous = True
-            notes.append(f"'{patient.phrase.text()}' fits {rival.g} as well as {patient.g}")
         if ambiguous and patient is not None and patient.g.kind == "obj" and share > 0:
             tied = sorted(i for i, p in probs.items() if p >= AMBIGUITY_RATIO * share)
             said = [t.word for t in patient.phrase.all_tokens()]
@@ -686,22 +682,6 @@ def _ambiguity(patient: Hyp | None, probs: dict[int, float], referents: tuple[in
         close = runner >= AMBIGUITY_RATIO * share or patient.p < 0.5
         return close and not lead.clear_lead(patient.object_probs, referents[0]), share, patient.p
     return patient.p < 0.5, 1.0, patient.p
-
-
-def _rival_structure(hyps: list[Hyp], best: Hyp | None, patient: Hyp | None) -> Hyp | None:
-    """Another reading that names a structure of the same kind, with none of the chosen one's members,
-    about as probably (AMBIGUITY_RATIO, over the whole reading) as the best: "the row" on a table with two rows. `_ambiguity`
-    weighs objects against objects; a structure's rivals are whole other readings."""
-    if best is None or patient is None or patient.g.kind == "obj":
-        return None
-    mine = set(patient.g.objects())
-    for h in hyps:
-        other = _patient(h)
-        if (h is best or other is None or other.g.kind != patient.g.kind or set(other.g.objects()) & mine
-                or h.logp < best.logp + math.log(AMBIGUITY_RATIO)):
-            continue
-        return other
-    return None
 
 
 def _weak_destination(best: Hyp | None) -> str | None:
