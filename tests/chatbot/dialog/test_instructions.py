@@ -7,6 +7,7 @@ from __future__ import annotations
 import pytest
 
 from chatbot.dialog import DialogManager
+from chatbot.dialog.events import Picked
 from grounders.base import Grounding
 from tests.chatbot.dialog_support import SCENE, ScriptedGrounder
 
@@ -90,9 +91,11 @@ class StructureGrounder(ScriptedGrounder):
 
 
 def test_a_structure_is_several_objects_even_when_the_grounder_is_unsure():
+    # several objects where the command takes one: said, then asked about among them (nothing picked yet)
     dm = DialogManager(SCENE, grounders={"adcg": StructureGrounder()}, grounder="adcg", transcript=False)
     try:
         reply = dm.handle("pick up the group")
-        assert "means 3 objects" in reply.text and dm.state["mode"] == "idle", reply.text
+        assert "means 3 objects" in reply.text and dm.state["mode"] == "clarifying", reply.text
+        assert dm.state.get("held") is None and not any(isinstance(e, Picked) for e in reply.events), reply.text
     finally:
         dm.close()
