@@ -38,7 +38,7 @@ _HOW_IT_RUNS = "|".join(sorted(lx.HAND_SHAPE_VERBS - {"straight", "lined"}))
 _NOT_A_RELATION = r"(?!\s+(?:against|on|onto|into|over)\b)"  # "the block that leans against the mug" names a landmark
 _HEDGED = r"(?:\s*\b(?:sort\s+of|kind\s+of|kinda|a\s+bit|a\s+little|slightly|just|also|then|gently|sometimes|really))*"
 _STARTS = r"(?:\s+(?:starts|begins|starting|beginning|start|begin)(?:\s+to)?)?"  # "that starts to wander off"
-_COMMAND = "|".join(sorted((w for w in lx.ACTION_WORDS if w.isalpha()), key=len, reverse=True))
+_COMMAND = lx.verb_alternation()
 # a clause runs to the next break, or to the command said straight after it ("... that zigzags a bit take the ...")
 _CLAUSE_END = (r"[^,;:.!?()\u2014\u2013]*?(?=\s*(?:[,;:.!?()\u2014\u2013]|\s-+\s|$)|\s+(?:(?:please|pls|now|then)\s+)?"
                rf"(?:{_COMMAND})\b)")

@@ -377,6 +377,12 @@ VOCABULARY_TABLES = (KIND_WORDS, GENERIC_NOUNS, CONTAINER_WORDS, COLOR_WORDS, SI
                      YOU_WORDS, RELATION_WORDS, CLOSED_TAGS)
 
 
+def verb_alternation(exclude: frozenset[str] | set[str] = frozenset()) -> str:
+    """The one-word command verbs of ACTION_WORDS ("grab", "put", ...), longest first, as a regex
+    alternation, leaving out `exclude` (CONTAINER_WORDS where "stack" must stay a noun)."""
+    return "|".join(sorted((w for w in ACTION_WORDS if w.isalpha() and w not in exclude), key=len, reverse=True))
+
+
 def symbol_vocabulary() -> frozenset[str]:
     """Every word the ADCG tables name, multi-word entries split ("point_at" -> point, at)."""
     return frozenset(part for table in VOCABULARY_TABLES for word in table for part in str(word).lower().split("_"))

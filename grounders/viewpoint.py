@@ -51,7 +51,7 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
     ("robot's", re.compile(r"(?:(?<=[,;:\-\u2014])\s*|(?<=\byou )|(?<=\bu )|^\s*)(?:hey\s+)?robot\s*(?=[,.!?;:\-\u2014]|$)"), " "),
     # "robot, you take the block ...", "you can grab ...": the robot addressed as the subject, not a landmark
     ("robot's", re.compile(r"(?:^|(?<=[,;:.!?]))\s*(?:you|u)\s+(?:(?:can|could|should|will|must|please|pls|now|then|just)\s+)*"
-                           rf"(?=(?:{'|'.join(sorted((w for w in lx.ACTION_WORDS if w.isalpha()), key=len, reverse=True))})\b)"), " "),
+                           rf"(?=(?:{lx.verb_alternation()})\b)"), " "),
     ("robot's", re.compile(r"\b(?:the\s+)?robot\s*'?s\s+(?:own\s+)?(?:arm\s+)?base\b|\b(?:the\s+)?base\s+of\s+the\s+robot\b|"
                            r"\byour\s+(?:own\s+)?base\b|\bthe\s+robot\s+base\b"), " you "),
     ("robot's", re.compile(r"\b(?:the\s+)?robot\s*'?s\b|\byour\s+own\b"), " your "),

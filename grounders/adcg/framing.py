@@ -31,8 +31,7 @@ _NOUN = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | {"item", "i
                         reverse=True))
 _ORD = "|".join(sorted({w for w, k in lx.ORDINAL_WORDS.items() if k > 0}, key=len, reverse=True))
 _VERBS = "|".join(sorted(lx.ACTION_WORDS, key=len, reverse=True))
-_PLAIN_VERBS = "|".join(sorted((w for w in lx.ACTION_WORDS if w not in lx.CONTAINER_WORDS and "_" not in w), key=len,
-                               reverse=True))
+_PLAIN_VERBS = lx.verb_alternation(exclude=lx.CONTAINER_WORDS)
 # an ordinal as people write it ("next-to-last", "second to last"), and a correction that is only one
 _ORD_SAID = "|".join(sorted({w.replace("_", "[ -]") for w in lx.ORDINAL_WORDS if not w[0].isdigit()}, key=len,
                             reverse=True))

@@ -600,7 +600,7 @@ _NEXT_STEP = re.compile(r"^(?:then|and|after|before|next)\b|^(?:but|though|altho
 
 _VERB_AFTER_STRUCTURE = re.compile(
     rf"^((?:in|from|of|out\s+of|among|along)\s+(?:the|that|this)\s+[^,]*?\b(?:{_CONTAINER_WORDS})\b[^,]*?)\s+"
-    rf"(?=(?:(?:please|pls|now|then)\s+)?(?:{'|'.join(sorted((w for w in lx.ACTION_WORDS if w.isalpha() and w not in lx.CONTAINER_WORDS), key=len, reverse=True))})\b)")
+    rf"(?=(?:(?:please|pls|now|then)\s+)?(?:{lx.verb_alternation(exclude=lx.CONTAINER_WORDS)})\b)")
 
 
 def structure_first(text: str) -> str:

@@ -26,11 +26,11 @@ from world.scene import Scene
 # Nouns that name a set of objects as one thing, beyond the lexicon's containers ("the pair", "the grid").
 _SET_NOUNS = {"pair", "pairs", "trio", "grid", "cluster", "clusters", "set"}
 _SCOPE_NOUNS = set(lx.CONTAINER_WORDS) | set(lx.PLURAL_NOUNS) | _SET_NOUNS
-_ACTIONS = sorted((w for w in lx.ACTION_WORDS if w.isalpha()), key=len, reverse=True)
+_ACTIONS = lx.verb_alternation()
 _LEAD = re.compile(r"^\s*(?:(?:ok|okay|so|now|right|then)\s*,?\s+)?(?:(?:in|of|from|among|amongst|out\s+of|within|inside|"
                    r"along|looking\s+at|at|for)\s+)?")
 _BREAK = re.compile(rf"\s*(?:[,;:\u2014\u2013]|\s-\s)\s*|\s+(?=(?:(?:please|pls|could\s+you|can\s+you|now|then)\s+)?"
-                    rf"(?:{'|'.join(_ACTIONS)})\b)")
+                    rf"(?:{_ACTIONS})\b)")
 # "in it", "of them", "from that one": the scope said again inside the rest
 _BACK = re.compile(r"\s+(?:in|of|from|among|inside|within)\s+(?:it|them|that(?:\s+one)?|there|those)\b")
 _NOT_A_SCOPE = re.compile(r"\b(?:not|except|but|then|and|it|its)\b")
@@ -81,7 +81,7 @@ _ORDINALS = "|".join(sorted((w for w in lx.ORDINAL_WORDS if " " not in w), key=l
 _CONTAINER_RE = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
 _PLAIN = r"(?:(?!(?:in|of|from|on|at|the|that|this|and|but|not)\b)[a-z-]+\s+)"  # a structure's own words ("crooked")
 _MEMBER_THEN_PLACED = re.compile(
-    rf"^(?P<verb>(?:(?:please|pls|could\s+you|can\s+you)\s+)?(?:(?:{'|'.join(_ACTIONS)})\s+(?:up\s+)?)?)"
+    rf"^(?P<verb>(?:(?:please|pls|could\s+you|can\s+you)\s+)?(?:(?:{_ACTIONS})\s+(?:up\s+)?)?)"
     rf"(?P<member>(?:(?:the|a)\s+|(?=(?:{_ORDINALS})\b)).+?)\s+(?:in|of|from|on|at|along)\s+"
     rf"(?P<scope>(?:the|that|this)\s+{_PLAIN}{{0,3}}?(?:{_CONTAINER_RE})\s+(?P<place>(?!of\b)[a-z].*?))\s*[.!?]*$")
 
