@@ -20,7 +20,7 @@ from pathlib import Path
 import pybullet
 import pybullet_data
 
-from world.body_sizes import BOTTLE_PARTS, BOWL_WALL  # pybullet-free, so grasp.py needs no pybullet
+from world.body_sizes import BOTTLE_PARTS, BOWL_BASE, BOWL_WALL  # pybullet-free, so grasp.py needs no pybullet
 from world.scene import COLOR_RGBA, TABLE_X, TABLE_Y, Scene, SceneObject
 
 DATA = Path(pybullet_data.getDataPath())
@@ -144,7 +144,7 @@ def _bowl(cid: int, obj: SceneObject, rgba):
     """A flat base and BOWL_SEGMENTS wall boxes on a circle: a bowl the fingers can take by the rim."""
     r, h, n = obj.radius, obj.height, BOWL_SEGMENTS
     seg_len = 2 * r * math.tan(math.pi / n) + 0.002  # a little overlap closes the corners
-    base = 0.006
+    base = BOWL_BASE
     types = [pybullet.GEOM_CYLINDER] + [pybullet.GEOM_BOX] * n
     half = [[0, 0, 0]] + [[BOWL_WALL / 2, seg_len / 2, h / 2 - 0.001]] * n
     frames = [[0, 0, -h / 2 + base / 2]]

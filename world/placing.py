@@ -15,7 +15,7 @@ from dataclasses import dataclass, replace
 
 from world import checks, picking
 from world.arm import WRIST_MARGIN, wrap_yaw
-from world.bodies import BOWL_WALL
+from world.body_sizes import BOWL_BASE, BOWL_WALL
 from world.grasp import (
     FINGER_DEPTH,
     FINGER_REACH,
@@ -32,7 +32,6 @@ from world.outcome import ActionResult, Reason, fail, name
 from world.scene import MIN_GAP, SceneObject
 
 STACK_ONTO = ("block", "lego", "can", "mug", "bowl")  # flat (or, for the bowl, hollow) tops
-BOWL_BASE = 0.006  # the bowl's floor thickness (world/bodies.py)
 BOWL_GAP = 0.002  # air between two things side by side in a bowl (they may roll together)
 
 

@@ -16,6 +16,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
+from world.body_sizes import BOWL_BASE, BOWL_WALL
 from world.files import read_limited
 
 KINDS = ("block", "mug", "can", "bottle", "bowl", "ball", "duck", "teddy", "lego")
@@ -221,33 +222,55 @@ def footprints_cut(a: SceneObject, b: SceneObject) -> bool:
     return math.dist(a.position[:2], b.position[:2]) < a.radius + b.radius - TOUCH_TOLERANCE
 
 
+def fits_in_bowl(o: SceneObject, bowl: SceneObject) -> bool:
+    """True when `o`'s footprint lies inside `bowl`'s walls (a ball dropped there lands on its floor)."""
+    return (bowl.kind == "bowl" and o.id != bowl.id
+            and math.dist(o.position[:2], bowl.position[:2]) + o.radius <= bowl.radius - BOWL_WALL + TOUCH_TOLERANCE)
+
+
+def in_bowl(o: SceneObject, bowl: SceneObject) -> bool:
+    """True when `o` stands inside `bowl`: within its walls, its bottom between the bowl's floor and rim."""
+    floor, rim = bowl.position[2] - bowl.height / 2, bowl.position[2] + bowl.height / 2
+    return fits_in_bowl(o, bowl) and floor - 0.005 < o.position[2] - o.height / 2 < rim
+
+
 def settle_heights(objects: tuple[SceneObject, ...], where: str) -> tuple[tuple[SceneObject, ...], list[str]]:
     """Put each object at rest on the table or on the objects below it, as people expect a loader to.
 
-    Objects are settled lowest first (by the z they were given; a missing z counts as the table,
-    and ties keep the file's order, so `[x, y]` blocks listed bottom to top make a tower). An
+    Objects are settled lowest first (by the bottom the z they were given puts them at; a missing
+    z counts as the table, and ties keep the file's order, so `[x, y]` blocks listed bottom to top
+    make a tower, and a ball listed after its bowl goes in it). An
     object whose footprint cuts into one settled before it rests on the highest such one when it
     was given no z or its bottom was given above the other's middle; otherwise both stay where
-    they are and check_layout refuses the interpenetration. A z within
-    0.1 mm of its resting height is kept as written (recorded scenes stay bit-identical).
+    they are and check_layout refuses the interpenetration. An object that fits inside a bowl's
+    walls and was given no z, or a bottom below the bowl's rim, rests on the bowl's floor (a ball in
+    a bowl). A z within 0.1 mm of its resting height is kept as written (recorded scenes stay bit-identical).
 
     Returns:
         The settled objects in the file's order, and one note per object moved by more than
         SETTLE_REPORT from the z it was given.
     """
-    order = sorted(range(len(objects)), key=lambda i: (0.0 if math.isnan(objects[i].position[2])
-                                                       else objects[i].position[2], i))
+    def bottom(o: SceneObject) -> float:
+        return 0.0 if math.isnan(o.position[2]) else max(0.0, o.position[2] - o.height / 2)
+
+    order = sorted(range(len(objects)), key=lambda i: (bottom(objects[i]), i))
     settled: dict[int, SceneObject] = {}
     notes = []
     for i in order:
         o = objects[i]
         given = o.position[2]
-        below = [s for s in settled.values() if footprints_cut(s, o)
-                 and (math.isnan(given) or given - o.height / 2 > s.position[2])]
-        rest = max((s.position[2] + s.height / 2 for s in below), default=0.0) + o.height / 2
+        # (the height it would rest at, how, on what): the floor of a bowl it was dropped into (no z,
+        # or its bottom below the rim), else the tops of the objects it cuts into from above
+        inside = [s for s in settled.values() if fits_in_bowl(o, s)
+                  and (math.isnan(given) or given - o.height / 2 < s.position[2] + s.height / 2)]
+        supports = [(s.position[2] - s.height / 2 + BOWL_BASE, "in", s) for s in inside]
+        supports += [(s.position[2] + s.height / 2, "on", s) for s in settled.values() if footprints_cut(s, o)
+                     and s not in inside and (math.isnan(given) or given - o.height / 2 > s.position[2])]
+        top = max(supports, key=lambda t: t[0], default=None)
+        rest = (top[0] if top else 0.0) + o.height / 2
         z = given if not math.isnan(given) and abs(given - rest) <= 1e-4 else rest
         if not math.isnan(given) and abs(given - rest) > SETTLE_REPORT + 1e-9:
-            on = f"on object {max(below, key=lambda s: s.position[2]).id}" if below else "on the table"
+            on = f"{top[1]} object {top[2].id}" if top else "on the table"
             notes.append(f"{where}: object {o.id}: z {given:g} moved to {rest:.3f} to rest {on}")
         settled[i] = replace(o, position=(o.position[0], o.position[1], z))
     return tuple(settled[i] for i in range(len(objects))), notes
@@ -256,8 +279,8 @@ def settle_heights(objects: tuple[SceneObject, ...], where: str) -> tuple[tuple[
 def check_layout(objects: tuple[SceneObject, ...], where: str) -> None:
     """Raise SceneError for an object off the table or interpenetrating another.
 
-    Objects resting on another (a tower) share a footprint when their heights stack; touching
-    objects are legal (see footprints_cut).
+    Objects resting on another (a tower) share a footprint when their heights stack, and a bowl
+    shares its footprint with what stands in it; touching objects are legal (see footprints_cut).
     """
     for o in objects:
         x, y, z = o.position
@@ -271,7 +294,7 @@ def check_layout(objects: tuple[SceneObject, ...], where: str) -> None:
                              f"y {TABLE_Y[0]}..{TABLE_Y[1]})")
     for i, a in enumerate(objects):
         for b in objects[i + 1:]:
-            if not footprints_cut(a, b):
+            if not footprints_cut(a, b) or in_bowl(a, b) or in_bowl(b, a):
                 continue
             lo, hi = sorted((a, b), key=lambda o: o.position[2])
             stacked = hi.position[2] - lo.position[2] >= 0.5 * (lo.height + hi.height) - 0.01
@@ -380,5 +403,5 @@ def load_scene(path: str | Path) -> Scene:
 
 __all__ = ["KINDS", "COLORS", "SIZES", "SIZE_RANK", "USER_POSITIONS", "COLOR_RGBA", "KIND_DIMENSIONS", "SIZE_SCALE",
            "REACH_X", "REACH_Y", "REACH_RADIUS", "REACH_SLACK", "TABLE_X", "TABLE_Y", "SceneError", "SceneObject", "Scene", "scene_from_dict",
-           "load_scene", "check_layout", "settle_heights", "footprints_cut", "reach_notes", "TOUCH_TOLERANCE", "read_limited", "MAX_SCENE_BYTES",
+           "load_scene", "check_layout", "settle_heights", "footprints_cut", "fits_in_bowl", "in_bowl", "reach_notes", "TOUCH_TOLERANCE", "read_limited", "MAX_SCENE_BYTES",
            "MAX_STRUCTURE_MEMBERS"]

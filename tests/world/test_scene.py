@@ -208,6 +208,29 @@ def test_touching_blocks_and_two_d_positions_make_a_row_and_a_tower():
     assert scene.notes == ()  # nothing was given a z, so nothing was moved
 
 
+def test_what_is_written_inside_a_bowl_rests_on_its_floor():
+    def bowl_with(*inside):
+        return scene_from_dict({"version": 1, "user": "left", "objects": [
+            {"id": 7, "kind": "bowl", "color": "green", "position": [0.65, -0.2, 0.03]}, *inside]}, "bowl.json")
+    floor = 0.006  # the bowl's base
+    ball = {"id": 8, "kind": "ball", "color": "yellow", "position": [0.65, -0.2, 0.04]}  # a rough z inside it
+    scene = bowl_with(ball)
+    assert scene.by_id(8).position[2] == pytest.approx(floor + 0.03)
+    assert scene.notes == ()  # 4 mm: within what the loader keeps quiet about
+    assert bowl_with({**ball, "position": [0.65, -0.2]}).by_id(8).position[2] == pytest.approx(floor + 0.03)
+    low = bowl_with({**ball, "position": [0.65, -0.2, 0.02]})  # sunk through the floor: lifted onto it
+    assert low.notes == ("bowl.json: object 8: z 0.02 moved to 0.036 to rest in object 7",)
+    two = bowl_with({"id": 8, "kind": "ball", "color": "red", "size": "small", "position": [0.65, -0.175]},
+                    {"id": 9, "kind": "ball", "color": "blue", "size": "small", "position": [0.65, -0.225]})
+    assert [round(two.by_id(i).position[2], 3) for i in (8, 9)] == [0.03, 0.03]
+    on_rim = bowl_with({**ball, "position": [0.65, -0.2, 0.09]})  # written on top: kept, physics drops it in
+    assert on_rim.by_id(8).position[2] == pytest.approx(0.09)
+    with pytest.raises(SceneError, match="object 7 overlaps object 8"):  # too wide to go in: it cuts the wall
+        bowl_with({"id": 8, "kind": "teddy", "color": "brown", "size": "large", "position": [0.65, -0.2, 0.072]})
+    with pytest.raises(SceneError, match="object 7 overlaps object 8"):  # beside the bowl, not in it
+        bowl_with({**ball, "position": [0.65, -0.12, 0.03]})
+
+
 def test_interpenetration_beyond_two_millimetres_is_refused():
     def pair(gap):
         return {"version": 1, "objects": [
