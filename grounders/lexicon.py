@@ -274,6 +274,15 @@ INFORMAL_WORDS = {"w": "with", "k": "ok", "lil": "little", "ta": "thanks", "n": 
                   "isnt": "is not", "isn't": "is not", "aint": "is not", "arent": "are not", "aren't": "are not",
                   "dont": "do not", "don't": "do not", "thats": "that is", "that's": "that is",
                   "whats": "what is", "wanna": "want to", "gotta": "have to", "pls": "please", "plz": "please"}
+# What speech-to-text writes for a word said to the robot (grounders/homophones.py): never a word a
+# command needs in that place ("the read mug", "on the write end", "blew blocks", "the forth one").
+# "read" and "write" stay verbs where a verb stands (the first word, after "and" / "then").
+HOMOPHONES = {"read": "red", "write": "right", "rite": "right", "wright": "right", "blew": "blue",
+              "bowel": "bowl", "bowels": "bowls", "forth": "fourth", "fith": "fifth", "weight": "wait",
+              "peace": "piece", "pare": "pair", "pear": "pair"}
+# Number words speech-to-text writes as other words ("put the to between the for and the 1"): read as
+# the digit only where the scene has a block labelled with it and the word stands where a name would.
+NUMBER_HOMOPHONES = {"to": "2", "too": "2", "for": "4", "fore": "4", "ate": "8", "won": "1"}
 # Shorthand that always means one word (grounders/abbreviations.py reads "blk", "L"/"R" and "w/o" in context).
 ABBREVIATIONS = {"blks": "blocks",
                  "col": "column", "cols": "columns", "clmn": "column", "stk": "stack", "twr": "tower",
@@ -300,7 +309,7 @@ NOT_TYPOS = frozenset(
     "sort sorts part parts side sides edge edges corner corners spot spots space spaces step steps "
     "bend bends leg legs arm arms elbow "
     "mind kind find bind wind slide slides shift push pull nudge drag same else also both "
-    "alone loner own itself odd".split())
+    "alone loner own itself odd read write".split())
 # Negation: what follows these names the objects NOT meant (grounders/adcg/negation.py), longest first.
 EXCEPT_PHRASES = ("but not", "except for", "other than", "apart from", "and not", "but", "except", "excluding",
                   "besides", "not")

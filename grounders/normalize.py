@@ -25,7 +25,7 @@ from functools import cache, lru_cache
 from rapidfuzz import fuzz, process
 from rapidfuzz.distance import OSA
 
-from grounders import abbreviations, asides, viewpoint
+from grounders import abbreviations, asides, homophones, viewpoint
 from grounders import lexicon as lx
 from grounders.antecedents import said_in_steps
 from grounders.discourse import command_only, repair
@@ -175,7 +175,8 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
     text, aside = asides.read(text, vocab)
     spelled += aside
     raw, short = abbreviations.expand(_TOKEN.findall(text.lower()), label_words, vocab)
-    notes: list[str] = [*chained, *seen, *(n for n in (context, repaired) if n), *spelled, *short]
+    raw, heard = homophones.read(raw, label_words)
+    notes: list[str] = [*chained, *seen, *(n for n in (context, repaired) if n), *spelled, *short, *heard]
     words: list[str] = []
     for w in raw:
         if w in lx.INFORMAL_WORDS and w not in vocab:

@@ -26,6 +26,7 @@ from dataclasses import dataclass
 
 from nltk.tokenize import wordpunct_tokenize
 
+from grounders import homophones
 from grounders.lexicon import KIND_SYNONYMS
 from grounders.router import STRUCTURE_WORDS
 from world.scene import COLORS, KINDS, SIZES
@@ -108,8 +109,10 @@ class Answer:
 
 
 def tokens(text: str) -> list[str]:
-    """Lower-case word tokens (nltk's regexp `wordpunct_tokenize`: needs no downloaded data)."""
-    return [TYPOS.get(t, t) for t in wordpunct_tokenize(text.lower()) if re.fullmatch(r"[a-z0-9']+", t)]
+    """Lower-case word tokens (nltk's regexp `wordpunct_tokenize`: needs no downloaded data), a
+    dictated word read as the one said ("the read one", grounders/homophones.py)."""
+    words = [TYPOS.get(t, t) for t in wordpunct_tokenize(text.lower()) if re.fullmatch(r"[a-z0-9']+", t)]
+    return homophones.read(words, set(), command=False)[0]
 
 
 def _find(seq: list[str], phrase: tuple[str, ...]) -> int:

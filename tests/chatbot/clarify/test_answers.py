@@ -35,6 +35,9 @@ from chatbot.clarify import parse_answer
     ("cancel", "cancel", ""),
     ("never mind", "cancel", ""),
     ("stop", "cancel", ""),
+    ("the read one", "describe", "the red one"),  # dictated (grounders/homophones.py)
+    ("no the blew one", "correct", "the blue one"),
+    ("read one on the write", "describe", "red one on the right"),
 ])
 def test_answer_kinds(text, kind, description):
     answer = parse_answer(text)
