@@ -4,7 +4,8 @@ Self-repairs: "take the third block — no, sorry, second" means "take the secon
 People correct themselves mid-instruction: "... the white block — no, wait, the black one",
 "in the top row — sorry, I mean the bottom row — grab ...", "two spaces right — no, just one".
 `repair(text)` finds the repair marker (a break in the text, then "no", "nope", "oops" or
-"sorry", optionally "wait", "I mean", "actually"), takes the correction up to the next break, and
+"sorry", optionally "wait", "I mean", "actually"; or, without punctuation, "i mean", "no wait",
+"sorry" before the correction), takes the correction up to the next break, and
 puts it in place of the last word in what came before that is of the same class as the
 correction's first content word (a colour for a colour, an ordinal for an ordinal, a direction,
 a kind, a size, a number, a relation word), the determiner before it too when the correction
@@ -27,10 +28,14 @@ _BREAK = r"(?:\s*[\u2014\u2013;,.!]+\s*|\s+-+\s+)"
 _MARKER = re.compile(_BREAK + r"(?:(?:hmm|um|uh|oh)[\s,]+)?(?:no|nope|oops|sorry)\b[\s,!.]*"
                      r"(?:(?:wait|sorry|i\s+mean|i\s+meant|actually|rather|make\s+that|scratch\s+that)\b[\s,!.]*)*",
                      re.IGNORECASE)
+# Said without punctuation (dictated, or typed in a hurry): "the can on my right i mean my left",
+# "the third one no wait the second", "the red one sorry the blue one".
+_SPOKEN_MARKER = re.compile(r"\s+(?:(?:no\s+)?(?:wait\s+|sorry\s+)*(?:i\s+mean|i\s+meant|or\s+rather|make\s+that)"
+                            r"|no\s+(?:wait|sorry)|sorry|oops)\s+(?=(?:the|my|your|a|an)\b|\w+\s*$)", re.IGNORECASE)
 _NEXT_BREAK = re.compile(r"\s*[\u2014\u2013;]+\s*|\s+-+\s+")
 _WORD = re.compile(r"[a-z0-9]+(?:-[a-z0-9]+)*(?:'[a-z]+)?")
 _DETERMINERS = {"the", "a", "an", "that", "this"}
-_SKIP = {"just", "only", "actually", "the", "a", "an", "that", "this", "it's", "its", "make", "it"}
+_SKIP = {"just", "only", "actually", "the", "a", "an", "that", "this", "it's", "its", "make", "it", "my", "your"}
 _CLASSES = (
     ("ordinal", set(lx.ORDINAL_WORDS) | {w.replace("_", "-") for w in lx.ORDINAL_WORDS}),
     ("number", set(lx.NUMBER_WORDS) - {"one"} | {"one"}),
@@ -50,7 +55,7 @@ def _class(word: str) -> str | None:
 
 def repair(text: str) -> tuple[str, str | None]:
     """(text with the self-repair applied, a note) or (text, None); see the module docstring."""
-    m = _MARKER.search(text)
+    m = _MARKER.search(text) or _SPOKEN_MARKER.search(text)
     if m is None or not text[:m.start()].strip():
         return text, None
     before, after = text[:m.start()], text[m.end():]
@@ -77,6 +82,9 @@ def repair(text: str) -> tuple[str, str | None]:
             k -= 1
             start -= 1
         new = old[:k] + fix_words[start:]
+        kinds = [w for w in old[k:] if w in lx.KIND_WORDS]
+        if kinds and new[-1] == "one":  # "the blue block, no, the white one": still a block
+            new[-1] = kinds[0]
     joined = " ".join(new) + (f", {rest.strip()}" if rest.strip() else "")
     return joined, f"read the correction '{fix.strip()}' in place of '{' '.join(old[k:])}'"
 

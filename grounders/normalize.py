@@ -163,20 +163,21 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
     if not isinstance(text, str):
         text = "" if text is None else str(text)
     text = text.lower().replace("’", "'")
+    label_words = {w for lab in labels for w in _TOKEN.findall(str(lab).lower())}
+    text, heard = homophones.read_text(text, label_words)  # before the repair: "on my write i mean my left"
+    text, repaired = repair(text)  # before viewpoint, which drops an "i mean" of whose view
     text, chained = said_in_steps(text)  # "there's a bowl near the duck; drop the ball into it" (grounders/antecedents.py)
     # A move's destination words are grounders/adcg/moves.py's to read ("on the far side of it",
     # "corners touching"): the viewpoint rewrites are for descriptions.
     text, seen = (text, ()) if _is_move(text) else viewpoint.rephrase(text)
     text, context = command_only(text)
-    text, repaired = repair(text)
     text, spelled = abbreviations.expand_text(text)
-    label_words = {w for lab in labels for w in _TOKEN.findall(str(lab).lower())}
     vocab = frozenset(vocabulary) | label_words  # a misspelt brand ("addidas") corrects to its label
     text, aside = asides.read(text, vocab)
     spelled += aside
     raw, short = abbreviations.expand(_TOKEN.findall(text.lower()), label_words, vocab)
-    raw, heard = homophones.read(raw, label_words)
-    notes: list[str] = [*chained, *seen, *(n for n in (context, repaired) if n), *spelled, *short, *heard]
+    notes: list[str] = [*heard, *(n for n in (repaired,) if n), *chained, *seen, *(n for n in (context,) if n),
+                        *spelled, *short]
     words: list[str] = []
     for w in raw:
         if w in lx.INFORMAL_WORDS and w not in vocab:

@@ -186,7 +186,7 @@ def test_a_beneficiary_after_a_pick_verb_goes(typed, read):
 @pytest.mark.parametrize("said, read", [
     ("grab the fourth mug from the left - no, sorry, the fifth", "grab the fifth mug from the left"),
     ("put the cube left of the bowl — no wait, right of the bowl", "put the cube right of the bowl"),
-    ("the green ball, no, the yellow one", "the yellow one"),
+    ("the green ball, no, the yellow one", "the yellow ball"),
     ("in the back row — oops, I mean the front row — take the pink cube", "in the front row, take the pink cube"),
     ("slide it three spaces left; no, actually two", "slide it two spaces left"),
 ])
@@ -258,3 +258,20 @@ def test_label_named_before_its_noun_or_after_two_cues(said, oid):
 ])
 def test_a_part_of_a_structure_said_without_its_noun(typed, read):
     assert normalize(typed, PLAIN).text == read
+
+
+@pytest.mark.parametrize("said, read", [
+    ("the can on my right i mean my left", "the can on my left"),
+    ("take the third one no wait the second", "take the second one"),
+    ("the red one sorry the blue one", "the blue one"),
+    ("put it on the green one no wait the blue one", "put it on the blue one"),
+    ("grab the big mug i meant the small mug", "grab the small mug"),
+])
+def test_a_self_repair_said_without_punctuation(said, read):
+    assert repair(said)[0] == read
+
+
+@pytest.mark.parametrize("text", ["the block with no label", "pick the red block i mean it", "no the red one",
+                                  "is there no blue block"])
+def test_words_of_repair_that_repair_nothing_stay(text):
+    assert repair(text) == (text, None)

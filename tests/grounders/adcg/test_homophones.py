@@ -33,6 +33,10 @@ def _table() -> Scene:
     ("the one that says for", [7]),
     ("pick up block ate", [8]),
     ("grab the second block from the write in the front row", [2]),
+    ("read block in the front row", [1]),  # a noun follows: not the verb
+    ("the mug on my write i mean my left", [4]),  # a spoken self-repair, no punctuation
+    ("take the blew block no wait the white one", [3]),
+    ("the one with the for on it sorry the ate", [8]),
 ])
 def test_a_dictated_word_is_read_as_the_word_said(grounder, said, oids):
     g = grounder.ground(said, _table())
@@ -61,3 +65,12 @@ def test_number_words_name_labels_only_where_the_scene_prints_them():
         "put the to between the for and the 8"  # no block printed 2 or 4: the words stay
     assert "legos" in normalize("the row of logos", VOCAB, []).text  # nothing printed: the toy bricks
     assert "logo" in normalize("the block with the adidas logos", VOCAB, ["adidas"]).text
+
+
+@pytest.mark.parametrize("said, read", [
+    ("the one with the b m w on it", "the one with the bmw on it"),
+    ("grab a b c", "grab abc"),
+    ("the block marked x y", "the block marked x y"),  # nothing printed "xy": the letters stay
+])
+def test_a_label_said_letter_by_letter_is_the_label(said, read):
+    assert normalize(said, VOCAB, ["bmw", "abc", "7"]).text.startswith(read.replace(" on it", ""))
