@@ -74,6 +74,8 @@ def _match(words: list[str], i: int, label: tuple[str, ...]) -> tuple[int, bool]
 # One letter that is no word of its own ("grab E", "behind B", "except D and F") names its label
 # without a cue; "a" and "i" are words ("a block", "or I").
 _WORD_LETTERS = {"a", "i"}
+_LANDMARK_BEFORE = {w for w in lx.RELATION_WORDS if "_" not in w} | {"front", "left", "right", "under", "below", "beneath",
+                                                                     "underneath", "from", "past", "beyond"}
 
 
 def _needs_cue(label: tuple[str, ...]) -> bool:
@@ -138,6 +140,8 @@ def mark_labels(text: str, scene: Scene) -> Marked:
         if out and out[-1] in _DETERMINERS:
             out.pop()
             cued = True
+        if end == len(words) and out and out[-1] in _LANDMARK_BEFORE and label[0] in _WORD_LETTERS:
+            cued = True  # "the one behind the one behind A": a letter ending the line after its relation is no article
         plural_after = after in lx.PLURAL_NOUNS
         if after in lx.KIND_WORDS and not plural_after and label[0].isdigit():
             cued = True  # "grab 7 block": a count would take a plural, so the 7 names it

@@ -135,6 +135,22 @@ ACTION_WORDS = {
 ME_WORDS = {"me", "i", "myself", "user"}
 YOU_WORDS = {"you", "robot", "yourself", "base"}
 
+# A side said as a comparison with the landmark ("further back than the duck", "closer to me than the mug",
+# "more to the left than the can"): the side relation it is, in the person's view (grounders/phrasing.py).
+COMPARED_SIDES = (
+    (r"(?:further|farther)\s+(?:back|away|from\s+me|off)", "behind"),
+    (r"(?:closer|nearer)(?:\s+(?:to\s+)?me)?|(?:further|farther)\s+(?:forward|front|toward\s+me|towards\s+me)", "in front of"),
+    (r"(?:further|farther|more)\s+(?:to\s+(?:the|my)\s+)?left", "left of"),
+    (r"(?:further|farther|more)\s+(?:to\s+(?:the|my)\s+)?right", "right of"),
+)
+# A side left open ("across from the 2", "opposite the mug", "level with the blue one"): the landmark's side
+# where an object of the description stands straight out from it (grounders/adcg/either_side.py), each phrase
+# with the sides it may be. Level / even / abreast: at the same distance from the person, so left or right.
+EITHER_SIDES = (
+    (r"(?:across\s+(?:the\s+(?:way|gap)\s+)?from|opposite(?:\s+(?:to|from|of))?|facing|over\s+from|in\s+line\s+with|"
+     r"lined\s+up\s+with)", ("in front of", "behind", "left of", "right of")),
+    (r"(?:level\s+with|even\s+with|abreast\s+of|side\s+by\s+side\s+with|alongside)", ("left of", "right of")),
+)
 # Multi-word expressions the tokenizer joins (NLTK MWETokenizer) so that the grammar sees
 # one preposition or verb, tagged IN or VB.
 MWES = [
@@ -142,6 +158,8 @@ MWES = [
     ("next", "to"), ("left", "of"), ("right", "of"), ("close", "to"), ("on", "the", "left", "of"),
     ("on", "the", "right", "of"), ("point", "at"), ("point", "to"), ("show", "me"), ("in", "back", "of"),
     ("away", "from"), ("give", "me"), ("hand", "me"), ("bring", "me"), ("pass", "me"), ("in", "between"),
+    *(tuple(p.split("_")) for p in ("up_against", "right_up_against", "flush_against", "pressed_against",
+                                    "pushed_against", "butting_up_against", "snug_against")),
     ("next", "to", "last"), ("second", "to", "last"), ("third", "to", "last"), ("fourth", "to", "last"), ("last", "but", "one"),
     *((w.split("_")[0], "but", "one") for w in BUT_ONE_WORDS),
 ]
@@ -154,6 +172,10 @@ RELATION_WORDS = {
     "in_front_of": "front_of", "behind": "behind", "in_back_of": "behind", "away_from": "from",
     "among": "in", "along": "in", "off": "from", "above": "on", "over": "on",
     "between": "between", "in_between": "between", "betwixt": "between",
+    # touching a landmark is being next to it ("the block up against the can")
+    "against": "next_to", "up_against": "next_to", "right_up_against": "next_to", "flush_against": "next_to",
+    "pressed_against": "next_to", "pushed_against": "next_to", "butting_up_against": "next_to",
+    "snug_against": "next_to",
 }
 # "between" relates an object to a pair (a conjunction or a plural: an abstract symbol).
 RELATIONS = ("on", "in", "of", "from", "at", "to", "next_to", "left_of", "right_of", "front_of", "behind", "between")
@@ -481,7 +503,7 @@ def ordinal_of(word: str) -> int | None:
 
 __all__ = ["KIND_WORDS", "GENERIC_NOUNS", "PLURAL_NOUNS", "CONTAINER_WORDS", "COLOR_WORDS", "SIZE_WORDS",
            "SIZE_SUPERLATIVES", "DIRECTION_WORDS", "SUPERLATIVE_DIRECTIONS", "OPPOSITE", "NUMBER_WORDS",
-           "ORDINAL_WORDS", "BUT_ONE_WORDS", "ORIENTATION_WORDS", "EXTENT_WORDS", "TOUCH_WORDS", "APART_WORDS", "LINE_WORDS", "TOWER_ONLY_EXTENT", "SHAPE_WORDS", "PLACE_NOUNS", "LAYOUT_NOUNS", "LEVEL_NOUNS", "COUNTING_WORDS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "RELATION_WORDS", "RELATIONS",
+           "ORDINAL_WORDS", "BUT_ONE_WORDS", "ORIENTATION_WORDS", "EXTENT_WORDS", "TOUCH_WORDS", "APART_WORDS", "LINE_WORDS", "TOWER_ONLY_EXTENT", "SHAPE_WORDS", "PLACE_NOUNS", "LAYOUT_NOUNS", "LEVEL_NOUNS", "COUNTING_WORDS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "COMPARED_SIDES", "EITHER_SIDES", "RELATION_WORDS", "RELATIONS",
            "FILLER_PHRASES", "FUNCTION_WORDS", "CLOSED_TAGS", "CONJUNCTIONS", "TAGSET", "stem", "number_of", "ordinal_of",
            "VOCABULARY_TABLES", "symbol_vocabulary", "SYMBOL_RELATIONS", "SIDE_SYMBOLS", "POSITION_WORDS",
            "POSITION_PHRASES", "DESCRIBED_RELATIONS", "NEXT_TO_SYNONYMS", "SIDE_WORDING", "EXTREME_PHRASES", "POSITION_SYNONYMS",

@@ -29,7 +29,7 @@ from grounders import abbreviations, asides, viewpoint
 from grounders import lexicon as lx
 from grounders.antecedents import said_in_steps
 from grounders.discourse import command_only, repair
-from grounders.phrasing import comparisons, heights_as_sizes, rephrase
+from grounders.phrasing import comparisons, compared_sides, heights_as_sizes, rephrase
 from grounders.wordforms import base_form
 
 _TOKEN = re.compile(r"[a-z0-9#]+(?:'[a-z]+)?")
@@ -164,6 +164,8 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
         text = "" if text is None else str(text)
     text = text.lower().replace("’", "'")
     text, chained = said_in_steps(text)  # "there's a bowl near the duck; drop the ball into it" (grounders/antecedents.py)
+    text, compared = compared_sides(text)  # "further back than the duck": before "further" reads as "far"
+    chained = [*chained, *compared]
     # A move's destination words are grounders/adcg/moves.py's to read ("on the far side of it",
     # "corners touching"): the viewpoint rewrites are for descriptions.
     text, seen = (text, ()) if _is_move(text) else viewpoint.rephrase(text)

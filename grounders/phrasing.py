@@ -5,7 +5,8 @@
 `rephrase(text, ...)` reads a particle after its object ("pick the cube up"), "take X and put it
 on Y", "move X so it sits on Y", the table as the place of everything ("the cube on the table"),
 verbs of where a thing is ("the cube that sits left of ..."), sides ("the right-hand side"),
-"whichever", a choice among a group said first ("of the two ducks, the one on my left"), a part
+"whichever", a side said as a comparison ("further back than the duck" is behind it:
+`compared_sides`), a choice among a group said first ("of the two ducks, the one on my left"), a part
 of a structure without its noun ("top of the tall stack"), a beneficiary ("grab me the cube") and "out of the
 row" (in it), "lift out the ..." and "straight behind" (behind).
 """
@@ -61,6 +62,23 @@ def _superlative(comparative: str, vocab: frozenset[str]) -> str | None:
             return form
     base = base_form(comparative, vocab) or lx.IRREGULAR_FORMS.get(comparative)
     return {"far": "farthest", "near": "nearest"}.get(base or "") if base else None
+
+
+_COMPARED = [(re.compile(rf"\b(?:(?:a\s+)?(?:bit|little|tad|touch)\s+|slightly\s+|much\s+|just\s+)?(?:{said})\s+than\s+"
+                         r"(?!(?:me|you|us|that|this|it|them|the\s+others?|any|all)\b)"), relation + " ")
+             for said, relation in lx.COMPARED_SIDES]
+
+
+def compared_sides(text: str) -> tuple[str, list[str]]:
+    """'further back than the duck' -> 'behind the duck', 'closer to me than the mug' -> 'in front of the mug'
+    (lexicon.COMPARED_SIDES): a comparison with a landmark is that side of it, in the person's view."""
+    notes = []
+    for pattern, relation in _COMPARED:
+        new = pattern.sub(relation, text)
+        if new != text:
+            notes.append(f"read the comparison as '{relation.strip()}'")
+            text = new
+    return text, notes
 
 
 def heights_as_sizes(words: list[str], notes: list[str]) -> list[str]:
@@ -239,6 +257,25 @@ def _postposed(text: str, notes: list[str]) -> str:
     return moved
 
 
+# A description that opens on its relation names no head ("left of the one behind B", "grab behind the mug"):
+# the one standing there is meant. Only after a verb that takes an object, so "put it left of B" stays a move.
+_TAKING = "|".join(sorted((w.replace("_", r"\s+") for w, a in lx.ACTION_WORDS.items() if a in ("pick", "point")),
+                          key=len, reverse=True))
+_HEADLESS = re.compile(rf"^(?P<verb>(?:{_TAKING})\s+(?:up\s+)?)?(?=(?:just\s+|right\s+|directly\s+|immediately\s+)?"
+                       r"(?:(?:to\s+the\s+)?(?:left|right)\s+of|in\s+front\s+of|behind|next\s+to|beside|on\s+top\s+of|"
+                       r"on|above|under|underneath|below|beneath|across\s+from|opposite|level\s+with)\s+"
+                       r"(?:the|that|this|a|an|\d+|[a-z])\b)")
+
+
+def headless(text: str, notes: list[str]) -> str:
+    """'left of the one behind B' -> 'the one left of the one behind B' (see _HEADLESS)."""
+    m = _HEADLESS.match(text)
+    if m is None:
+        return text
+    notes.append("read the relation said first as 'the one' standing there")
+    return f"{m['verb'] or ''}the one {text[m.end():]}"
+
+
 def rephrase(joined: str, vocab: frozenset[str], notes: list[str]) -> str:
     """The phrase-level rewrites of the module docstring, in order, each noted."""
     moved = _PARTICLE.sub(r"\1 up \2", joined)
@@ -261,7 +298,7 @@ def rephrase(joined: str, vocab: frozenset[str], notes: list[str]) -> str:
     moved = _partitive(moved, notes)
     moved = _parts_of(moved, notes)
     moved = _BENEFICIARY.sub(r"\1 ", moved)  # "grab me the cube": the grammar has "give me", not "grab me"
-    return _postposed(moved, notes)
+    return headless(_postposed(moved, notes), notes)
 
 
-__all__ = ["heights_as_sizes", "comparisons", "rephrase"]
+__all__ = ["compared_sides", "heights_as_sizes", "comparisons", "rephrase"]

@@ -24,6 +24,7 @@ from grounders.adcg import (
     counting,
     destinations,
     diagonals,
+    either_side,
     ell_words,
     exclusions,
     framing,
@@ -211,6 +212,12 @@ class AdcgGrounder:
         notes = notes + list(marked.notes) + list(tidied)
         # people's counting and board words in the grammar's forms, before "but" ("the last but two") reads as an exception
         plain = text  # a move's destination words are moves.py's ("in the back right corner"), before these rewrites
+        sides = either_side.readings(text)  # "across from the 2", "level with the blue one": each side it may be
+        if sides is not None:
+            said, read = sides
+            chosen = either_side.choose(said, [(r, self._read(r.text, scene, start, notes, exclude)) for r in read], scene)
+            if chosen is not None:
+                return chosen
         ends = landmark_ends.split(text)
         if ends is not None and (g := self._landmark_end(ends, scene, start, notes)) is not None:
             return g
