@@ -8,7 +8,7 @@ verbs of where a thing is ("the cube that sits left of ..."), sides ("the right-
 "whichever", a side said as a comparison ("further back than the duck" is behind it:
 `compared_sides`), a choice among a group said first ("of the two ducks, the one on my left"), a part
 of a structure without its noun ("top of the tall stack"), a beneficiary ("grab me the cube") and "out of the
-row" (in it), "lift out the ..." and "straight behind" (behind).
+row" (in it), "lift out the ..." and "straight behind" (behind), "right in the centre" (in the centre).
 """
 
 from __future__ import annotations
@@ -47,6 +47,11 @@ _BENEFICIARY = re.compile(r"^(" + "|".join(w for w, a in lx.ACTION_WORDS.items()
 _OUT_OF = re.compile(r"\bout\s+of\s+(?=(?:the|that|this|it|them|its)\b)(?!the\s+way\b)")  # not "out of the way"
 _VERB_OUT = re.compile(r"^(lift|take|get|pull|pick)\s+out\s+(?=(?:the|that|this|a|an)\b)")
 _STRAIGHT = re.compile(r"\bstraight\s+(?=(?:in\s+front|behind|across|opposite|above|below|under|beneath|over|back|forward|ahead|toward|towards|away|up|down)\b)")
+# "right in the centre", "dead in the middle", "smack at the end": the word stresses the place and names no side
+# (after a noun or a verb of place only: "the one on the right in the middle row" keeps its side)
+_RIGHT_IN = re.compile(rf"\b({_NOUNS}|one|ones|it|is|are|sits|sitting|stands|standing|lies|lying|placed|"
+                       r"located|set|that|which)\s+(?:right|dead|smack(?:\s+bang)?|bang|slap)\s+(?=(?:in|at|on)\s+(?:the\s+)?(?:very\s+)?(?:middle|centre|"
+                       r"center|top|bottom|end|corner|front|back|edge)\b)")
 _HANDED = re.compile(r"\b(left|right)\s+hand(?:ed)?\b(?!\s+me\b)")  # "the right-hand end": 'hand' is no verb
 # "the far side", "the left edge", "on the left side of X": the side is the direction
 _SIDE_NOUN = re.compile(rf"\b({_SIDES})\s+(?:side|edge|half|part|area)\b")
@@ -290,7 +295,7 @@ def rephrase(joined: str, vocab: frozenset[str], notes: list[str]) -> str:
         moved = f"{m['head']} {m['dest']}"
         notes.append(f"read 'so it sits ...' as the destination: '{moved}'")
     kept = moved
-    moved = _STRAIGHT.sub("", _VERB_OUT.sub(r"\1 ", _OUT_OF.sub("in ", moved)))
+    moved = _RIGHT_IN.sub(r"\1 ", _STRAIGHT.sub("", _VERB_OUT.sub(r"\1 ", _OUT_OF.sub("in ", moved))))
     if moved != kept:
         notes.append(f"read 'out of', 'lift out' or 'straight' as: '{moved}'")
     moved = _setting_and_posture(moved, notes)
