@@ -15,6 +15,12 @@ Scene-setting: "The blocks along the far side spell out ROBOT. Take the B." `com
 drops the sentences before the command (the last sentence with an action verb) when none of them
 has one and the command refers back to nothing in them (no "it", "its", "them", "those", "that
 tower", "there"): what they say is already in the scene, and the command names its object itself.
+
+Restatements: "the block left of the block left of the yellow one - so two steps left from the yellow",
+"the block above the one above the 8 — above meaning farther from me". `restated(text)` splits off a last
+piece after a dash that says again, in other words, what came before it (it opens "so", "meaning", "i.e.",
+"that is", "in other words", "two steps", "follow it", "X meaning ...", "... from where I am"); a grounder
+that cannot read the whole line reads the description before it alone (grounders/adcg/grounder.py).
 """
 
 from __future__ import annotations
@@ -106,4 +112,25 @@ def command_only(text: str) -> tuple[str, str | None]:
     return command, f"read '{command}' alone: '{said[:80]}' sets the scene"
 
 
-__all__ = ["repair", "command_only"]
+_DASH = re.compile(r"\s+-+\s+|\s*[\u2014\u2013]+\s*")
+_RESTATING = re.compile(r"^(?:so|i\.?e\.?|that\s+is|in\s+other\s+words|meaning|as\s+in|or|like|basically)\b|"
+                        r"^(?:\w+\s+){0,2}(?:meaning|means|as\s+in)\b|"
+                        r"^(?:follow|go|count|move|step)\s+(?:it\s+|along\s+|on\s+|down\s+|up\s+|back\s+)|"
+                        r"^(?:one|two|three|\d)\s+(?:steps?|blocks?|places?|along|over|back|in)\b|"
+                        r"\bfrom\s+where\s+i\s+(?:am|stand|sit)\b|\bfrom\s+my\s+(?:side|view|point\s+of\s+view)\b",
+                        re.IGNORECASE)
+
+
+def restated(text: str) -> tuple[str, str] | None:
+    """(the description, its restatement) when `text` ends in a restatement after a dash, else None."""
+    parts = _DASH.split(text.strip())
+    if len(parts) < 2 or not parts[0].strip():
+        return None
+    tail = parts[-1].strip().rstrip(".!?")
+    if not _RESTATING.search(tail):
+        return None
+    head = " - ".join(p.strip() for p in parts[:-1])
+    return head, tail
+
+
+__all__ = ["repair", "command_only", "restated"]

@@ -145,10 +145,11 @@ COMPARED_SIDES = (
 )
 # A side left open ("across from the 2", "opposite the mug", "level with the blue one"): the landmark's side
 # where an object of the description stands straight out from it (grounders/adcg/either_side.py), each phrase
-# with the sides it may be. Level / even / abreast: at the same distance from the person, so left or right.
+# with the sides it may be. Across: over the gap from the landmark's own line. Level / even / abreast: at the same
+# distance from the person, so left or right.
 EITHER_SIDES = (
-    (r"(?:across\s+(?:the\s+(?:way|gap)\s+)?from|opposite(?:\s+(?:to|from|of))?|facing|over\s+from|in\s+line\s+with|"
-     r"lined\s+up\s+with)", ("in front of", "behind", "left of", "right of")),
+    (r"(?:across\s+(?:the\s+(?:way|gap|table)\s+)?from|opposite(?:\s+(?:to|from|of))?|facing|over\s+from)",
+     ("in front of", "behind", "left of", "right of")),
     (r"(?:level\s+with|even\s+with|abreast\s+of|side\s+by\s+side\s+with|alongside)", ("left of", "right of")),
 )
 # Multi-word expressions the tokenizer joins (NLTK MWETokenizer) so that the grammar sees
@@ -312,7 +313,7 @@ ABBREVIATIONS = {"blks": "blocks",
 # Common English words that are not typos of a lexicon word one edit away ("bit" is not "big",
 # "let" not "left"): the typo corrector leaves them alone.
 NOT_TYPOS = frozenset(
-    "bit let sit sits lit lot so is as if or be by we us no yes do does did done go goes went sat set put "
+    "bit smack bang slap dead let sit sits lit lot so is as if or be by we us no yes do does did done go goes went sat set put "
     "bin lid cap tip top hit hat cat dog man men way ways end ends see saw look looks like make made keep "
     "kept then than them they there their these those thin thing long tall short wide high low lowest "
     "bar bag bet bed bat pan pen pot pin pit red rod rid ran run rub rug mud mum mag map mat mop bug bud "

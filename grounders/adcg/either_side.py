@@ -3,7 +3,8 @@ the blue one" (lexicon.EITHER_SIDES).
 
 The phrase names no one side, so each side it may be is read in its place ("in front of the 2", "behind
 the 2", ...), and a reading counts only where its referent stands straight out from its landmark on that
-side (world.space.in_side_cone), the way "across" and "level" are said of the block facing it. One
+side (world.space.in_side_cone), the way "across" and "level" are said of the block facing it; "across" is over a gap, so a reading along
+the landmark's own line (toward its nearest neighbour) counts only where no reading across holds. One
 referent among the readings that hold is the answer; several are ambiguous unless one stands clearly
 straighter out; none leaves the plain reading, which asks about the word.
 """
@@ -23,6 +24,7 @@ _NOT_A_LANDMARK = r"(?!(?:me|you|us|the\s+robot|away|toward|towards|each\s+other
 _PATTERNS = [(re.compile(rf"\b{_INTENSIFIER}(?:{said})\s+{_NOT_A_LANDMARK}(?=\S)"), sides) for said, sides in lx.EITHER_SIDES]
 _SYMBOL = {"in front of": "front_of", "behind": "behind", "left of": "left_of", "right of": "right_of"}
 _SPACE = {"in front of": space.IN_FRONT_OF, "behind": space.BEHIND, "left of": space.LEFT_OF, "right of": space.RIGHT_OF}
+ALONG_ITS_LINE = 1.0  # added to a reading's straightness for "across" along the landmark's own line: across is over a gap
 CLEARLY_STRAIGHTER = 0.5  # a reading wins among several when its sideways-over-lead is at most this share of the next
 
 
@@ -31,16 +33,17 @@ class Reading:
     side: str  # "in front of", ...
     text: str  # the instruction with the side said
     nth: int  # how many times the side's words come before it in `text` (its PP among the parse's)
+    across: bool  # said as across / opposite / facing: over the gap from the landmark's line
 
 
 def readings(text: str) -> tuple[str, list[Reading]] | None:
     """(the phrase as said, one reading per side) for the first open side in `text`, else None."""
-    for pattern, sides in _PATTERNS:
+    for k, (pattern, sides) in enumerate(_PATTERNS):
         m = pattern.search(text)
         if m is None:
             continue
         before = text[:m.start()]
-        out = [Reading(side, f"{before}{side} {text[m.end():]}", len(re.findall(rf"\b{side}\b", before)))
+        out = [Reading(side, f"{before}{side} {text[m.end():]}", len(re.findall(rf"\b{side}\b", before)), k == 0)
                for side in sides]
         return m.group(0).strip(), out
     return None
@@ -77,7 +80,20 @@ def straightness(g: Grounding, reading: Reading, scene: Scene) -> float | None:
     lead = space.side_lead(obj, landmark, relation, scene.user)
     (al, an), (bl, bn) = space.coords(obj, scene.user), space.coords(landmark, scene.user)
     sideways = an - bn if relation in (space.LEFT_OF, space.RIGHT_OF) else al - bl
-    return abs(sideways) / lead if space.in_side_cone(lead, sideways) else None
+    if not space.in_side_cone(lead, sideways):
+        return None
+    return abs(sideways) / lead + (ALONG_ITS_LINE if reading.across and _along_its_line(landmark, relation, scene) else 0.0)
+
+
+def _along_its_line(landmark, relation: str, scene: Scene) -> bool:
+    """Whether `relation`'s side runs along the landmark's own line: its nearest neighbour lies that way."""
+    others = [o for o in scene.objects if o.id != landmark.id]
+    if not others:
+        return False
+    nearest = min(others, key=lambda o: space.distance(o, landmark))
+    (nl, nn), (ll, ln) = space.coords(nearest, scene.user), space.coords(landmark, scene.user)
+    lateral = abs(nl - ll) > abs(nn - ln)
+    return lateral == (relation in (space.LEFT_OF, space.RIGHT_OF))
 
 
 def choose(said: str, read: list[tuple[Reading, Grounding]], scene: Scene) -> Grounding | None:
@@ -97,4 +113,4 @@ def choose(said: str, read: list[tuple[Reading, Grounding]], scene: Scene) -> Gr
                    notes=best.notes + (note,))
 
 
-__all__ = ["Reading", "readings", "straightness", "choose", "CLEARLY_STRAIGHTER"]
+__all__ = ["Reading", "readings", "straightness", "choose", "ALONG_ITS_LINE", "CLEARLY_STRAIGHTER"]

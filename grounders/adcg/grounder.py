@@ -48,6 +48,7 @@ from grounders.adcg.scoring import answer_of
 from grounders.adcg.search import Hyp, SearchConfig
 from grounders.adcg.tagger import lexicon_tags
 from grounders.base import ADCG, Grounding, PhraseGrounding, failed
+from grounders.discourse import restated
 from grounders.labels import TOKEN as LABEL_TOKEN
 from grounders.labels import mark_labels, unmark
 from grounders.lexicon import (
@@ -146,6 +147,7 @@ class AdcgGrounder:
                 g = replace(readings[0], ambiguous=True, reason=norm.reason(), confidence=0.0)
         g = self._member_reading(g, said, scene, start)
         g = self._placed_scope(g, framed, scene, start)
+        g = self._before_restatement(g, text, scene, start)
         g = _believed_colour(g, believed, scene)
         notes = tuple(unmark(n, scene) for n in g.notes)  # people read labels, not label tokens
         reason = unmark(g.reason, scene) if g.reason else g.reason
@@ -174,6 +176,18 @@ class AdcgGrounder:
         if whole.reason or not whole.referents or whole.ambiguous or not set(whole.referents) <= members:
             return None
         return replace(whole, notes=whole.notes + (note,))
+
+    def _before_restatement(self, g: Grounding, text: str, scene: Scene, start: float) -> Grounding:
+        """'the block left of the block left of the yellow one - so two steps left from the yellow': a line
+        that asks or names no one object, read again without the restatement after its last dash (discourse.restated), when that
+        reading finds one object clearly."""
+        split = restated(text) if (g.ambiguous or len(g.referents) != 1) and g.action != "place" else None
+        if split is None:
+            return g
+        alone = self._ground(split[0], scene, start)
+        if alone.ambiguous or len(alone.referents) != 1 or alone.reason:
+            return g
+        return replace(alone, notes=alone.notes + (f"read without the restatement {split[1]!r}",))
 
     def _placed_scope(self, g: Grounding, text: str, scene: Scene, start: float) -> Grounding:
         """'the second block from the left in the row nearest me' left with no single answer, or one only a
