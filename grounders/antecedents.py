@@ -86,8 +86,9 @@ def _structure_first(np_: str) -> bool:
     return container is not None and (head is None or container.start() < head.start())
 
 
-def _introduced(clause: str) -> str | None:
-    """The description a clause sets up, or None when it sets none up (or commands)."""
+def _introduced(clause: str, structures: bool = False) -> str | None:
+    """The description a clause sets up, or None when it sets none up (or commands); a structure
+    ("find the taller tower first") only with `structures`, for a command that names it as a landmark."""
     clause = _FILLER.sub("", clause.strip(" ,"))
     words = re.findall(r"[a-z]+", clause)
     if any(lx.ACTION_WORDS.get(w) for w in words) and not _INTRO.match(clause):
@@ -108,6 +109,8 @@ def _introduced(clause: str) -> str | None:
             np_ = f"{np_} {m['place']}"
         elif re.match(rf"^{_REL}\b", np_):  # "look at ..." is _INTRO; "start at" took the relation
             return None
+        if structures and _structure_first(np_):
+            return _definite(np_)
         if _head(np_) is None or _structure_first(np_):
             return None
         return _definite(np_)
@@ -137,6 +140,21 @@ _GOVERNORS = {"of", "to", "behind", "near", "beside", "besides", "by", "in", "in
               "closest", "toward", "towards", "against", "over", "front", "off"}
 
 
+# the words before "it" that make it a landmark, not the set the member is of ("closest to it", "behind it")
+_LANDMARK_GOVERNORS = {"to", "behind", "near", "beside", "by", "past", "beyond", "nearest", "closest", "toward", "towards",
+                       "against", "front", "next"}
+
+
+def _as_landmark(clauses: list[str]) -> bool:
+    """Whether the later clauses refer back to a structure only as a landmark ("the block closest to it"),
+    never to its members ("its top block", "the block of it", "the one on it"): framing.py reads those."""
+    later = " ".join(clauses)
+    if re.search(r"\b(?:its|of\s+it|in\s+it|from\s+it|on\s+it|off\s+it|that\s+one|this\s+one)\b", later):
+        return False
+    found = [re.findall(r"[a-z']+", later[:m.start()])[-1:] for m in re.finditer(r"\bit\b", later)]
+    return bool(found) and all(w and w[0] in _LANDMARK_GOVERNORS for w in found)
+
+
 # "look behind the mug, there's a block": the place said first, as its own clause
 _LOOK_PLACE = re.compile(rf"\b(?:look|just\s+look|if\s+you\s+look)\s+(?P<place>{_REL}\s+[^,.;:?!]+?)\s*,\s*"
                          r"(?P<there>there(?:'s|\s+is|\s+are)|you(?:'ll|\s+will)?\s+see)\b")
@@ -159,6 +177,8 @@ def resolve(text: str) -> tuple[str, str | None]:
     if len(clauses) < 2:
         return text, None
     antecedent = _introduced(clauses[0])
+    if antecedent is None and _as_landmark(clauses[1:]):  # "find the tall tower, then take the block closest to it"
+        antecedent = _introduced(clauses[0], structures=True)
     if antecedent is None:
         return text, None
     command = None

@@ -205,3 +205,30 @@ def test_right_in_the_centre_names_no_side(grounder, user, text, gold):
 ])
 def test_a_letter_label_after_its_relation(grounder, user, text, gold):
     _one(grounder, text, lettered(user), gold)
+
+
+def yard(user: str) -> Scene:
+    """A row of four blocks at the back (1-4, left to right); in front of its right end a tower of three
+    (5 bottom, 6, 7 top), in front of its left end a tower of two (8 bottom, 9 top)."""
+    items = [(k + 1, "block", c, -0.12 + 0.08 * k, -0.1) for k, c in enumerate(["red", "blue", "green", "yellow"])]
+    items += [(5 + k, "block", c, 0.2, 0.08) for k, c in enumerate(["white", "black", "purple"])]
+    items += [(8 + k, "block", c, -0.2, 0.08) for k, c in enumerate(["orange", "white"])]
+    scene = laid(user, items)
+    stacked = {6: 1, 7: 2, 9: 1}
+    return Scene(objects=tuple(SceneObject(o.id, o.kind, o.color, (*o.position[:2], 0.025 + 0.05 * stacked.get(o.id, 0)),
+                                           size=o.size) for o in scene.objects), user=user)
+
+
+@pytest.mark.parametrize("user", USERS)
+@pytest.mark.parametrize("text, gold", [
+    ("find the taller tower first, and then take the block from the row that is closest to it", 4),
+    ("spot the short stack, then grab the block in the row nearest to it", 1),
+    ("look at the tall tower; now take the block in the row closest to it", 4),
+    ("first find the shorter tower, and then give me the block of the row that's nearest to it", 1),
+    ("you'll see a short tower; grab the block in the row nearest to it", 1),
+    ("check out the tall stack - take the block in the row that is closest to it", 4),
+    ("find the tall pile and then pick up the block along the row that's nearest to it", 4),
+    ("find the tall tower, then take its top block", 7),  # its members: framing's, as before
+])
+def test_a_structure_set_up_then_named_as_a_landmark(grounder, user, text, gold):
+    _one(grounder, text, yard(user), gold)
