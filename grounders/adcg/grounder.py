@@ -18,6 +18,7 @@ from grounders import abbreviations, antecedents, asides, asked
 from grounders import lexicon as lx
 from grounders.adcg import (
     beneath,
+    between_described,
     board,
     calibrate,
     checks,
@@ -269,7 +270,28 @@ class AdcgGrounder:
         g = self._moved(plain, scene, start, notes) or (put and relative.kept(self._moved(put.text, scene, start, notes), put, scene)) \
             or relative.resolve(plain, self._core(text, scene, start, notes, exclude), scene,
                                 lambda w: self._core(w, scene, start, notes))
-        return self._shared_colour(g, text, scene, start, notes)
+        return self._between_described(self._shared_colour(g, text, scene, start, notes), text, scene, start, notes)
+
+    def _between_described(self, g: Grounding, text: str, scene: Scene, start: float, notes: list[str]) -> Grounding:
+        """'the block between the red and the yellow' left unpaired or unclear: each landmark grounded alone
+        and the candidate between them (grounders/adcg/between_described.py)."""
+        unpaired = bool(g.reason and "to be between" in g.reason) or (g.ambiguous and not g.reason)
+        said = between_described.split(text) if unpaired and g.action != "place" and " between " in f" {text} " else None
+        if said is None:
+            return g
+        ends = [self._read(w, scene, start, []) for w in (said.first, said.second)]
+        if any(e.ambiguous or len(e.referents) != 1 or e.reason for e in ends) or ends[0].referents == ends[1].referents:
+            return g
+        a, b = ends[0].referents[0], ends[1].referents[0]
+        head = self._core(said.head, scene, start, notes)
+        top = max(head.probabilities.values(), default=0.0)
+        pool = [i for i, p in head.probabilities.items() if top and p >= 0.5 * top]
+        chosen, inside = between_described.choose(pool, a, b, scene)
+        if chosen is None:
+            return g
+        note = f"read {said.first!r} as object {a} and {said.second!r} as object {b}; object {chosen} stands between them"
+        return replace(head, referents=(chosen,), probabilities={chosen: 1.0}, ambiguous=False, reason=None,
+                       confidence=max(head.confidence, 0.8), relation=None, notes=g.notes + (note,))
 
     def _landmark_end(self, ends: landmark_ends.Split, scene: Scene, start: float, notes: list[str]) -> Grounding | None:
         """Counted from the end a landmark names ("second from the teddy end"); None when the landmark is not one object."""

@@ -232,3 +232,23 @@ def yard(user: str) -> Scene:
 ])
 def test_a_structure_set_up_then_named_as_a_landmark(grounder, user, text, gold):
     _one(grounder, text, yard(user), gold)
+
+
+@pytest.mark.parametrize("user", USERS)
+@pytest.mark.parametrize("text, gold", [
+    ("the block between the red and the green", 2),
+    ("grab the block between the red and green blocks", 2),
+    ("the block between the red block and the one left of the yellow block", 2),
+    ("take the cube between the green one and the block on the far left of the back row", 2),
+    ("the block in between the blue and the yellow", 3),
+    ("pick up the block between the black one and the one in front of the yellow block", 7),
+    ("the white block between the black and the purple", 7),
+    ("the block between the one behind the white block on the left and the green one", 2),
+])
+def test_between_landmarks_that_are_described(grounder, user, text, gold):
+    _one(grounder, text, facing(user), gold)
+
+
+def test_between_two_neighbours_is_nothing(grounder):
+    g = grounder.ground("the block between the black one and the one right of the black one", facing("front"))
+    assert g.ambiguous or g.reason or g.referents != (3,), g
