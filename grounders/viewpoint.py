@@ -167,8 +167,25 @@ def _asides(text: str) -> str:
     return re.sub(r"(?:\s*[-\u2014\u2013,;:]+)+\s*(?=[.!?]*\s*$)", "", out)
 
 
+# "the block above the one above the 8 - above meaning farther from me": a word of height given a flat
+# table's meaning in a gloss; the gloss goes and every use of the word before it reads as that side
+_AWAY = r"(?:further|farther|more)\s+(?:away\s+)?(?:from\s+)?(?:me|where\s+i\s*(?:am|'m|stand))|away\s+from\s+me|(?:further|farther)\s+back"
+_TOWARD = r"(?:closer|nearer)\s+(?:to\s+)?me|toward(?:s)?\s+me|(?:further|farther)\s+forward"
+_REDEFINED = re.compile(
+    r"(?:\s*[-\u2014\u2013,;(]+\s*|\s+)(?:with\s+|by\s+)?(?P<word>above|over|below|under|beneath|underneath)\s+(?:meaning|means|as\s+in|"
+    rf"i\s+mean|being|=)\s+(?P<way>{_AWAY}|{_TOWARD})\s*\)?(?=\s*(?:[-\u2014\u2013,;.!?]|$))")
+
+
+def _redefined(text: str) -> str:
+    m = _REDEFINED.search(text)
+    if m is None:
+        return text
+    side = "behind" if re.fullmatch(_AWAY, m["way"]) else "in front of"
+    return re.sub(rf"\b{m['word']}\b", side, text[:m.start()]) + text[m.end():]
+
+
 def _glosses(text: str) -> str:
-    text = _asides(_NOT_MINE.sub(" ", text))
+    text = _asides(_NOT_MINE.sub(" ", _redefined(text)))
     return _GLOSS.sub(lambda m: " " if re.search(r"meaning|means|as\s+in|i\s+mean|that\s+is|being|from\s+where|[-\u2014(]",
                                                  m[0]) else m[0], text)  # "nearer to me" alone is a description
 

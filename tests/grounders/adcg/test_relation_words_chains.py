@@ -252,3 +252,18 @@ def test_between_landmarks_that_are_described(grounder, user, text, gold):
 def test_between_two_neighbours_is_nothing(grounder):
     g = grounder.ground("the block between the black one and the one right of the black one", facing("front"))
     assert g.ambiguous or g.reason or g.referents != (3,), g
+
+
+@pytest.mark.parametrize("user", USERS)
+@pytest.mark.parametrize("text, gold", [
+    ("the block above the black one - above meaning farther from me", 2),
+    ("the block above the one left of the purple block \u2014 above meaning further away from me", 3),
+    ("grab the cube over the white one on the right, over meaning further back", 3),
+    ("the block below the blue one - below meaning closer to me", 6),
+    ("the one under the green block (under meaning nearer to me)", 7),
+    ("take the block beneath the yellow one, beneath as in toward me", 8),
+    ("the block left of the one above the purple one - above meaning away from me", 3),
+    ("the block above the black one, with above meaning further from where i am", 2),
+])
+def test_a_height_word_glossed_as_a_side(grounder, user, text, gold):
+    _one(grounder, text, facing(user), gold)
