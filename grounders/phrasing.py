@@ -74,10 +74,19 @@ _COMPARED = [(re.compile(rf"\b(?:(?:a\s+)?(?:bit|little|tad|touch)\s+|slightly\s
              for said, relation in lx.COMPARED_SIDES]
 
 
+# "the one that's touching the can": touching a landmark is being next to it ("the touching row" is a spacing word)
+_TOUCHING_LANDMARK = re.compile(r"\b(?:touching|touches|abutting)\s+(?=(?:the|that|this|a|an|label_\d+)\b)")
+
+
 def compared_sides(text: str) -> tuple[str, list[str]]:
     """'further back than the duck' -> 'behind the duck', 'closer to me than the mug' -> 'in front of the mug'
-    (lexicon.COMPARED_SIDES): a comparison with a landmark is that side of it, in the person's view."""
+    (lexicon.COMPARED_SIDES): a comparison with a landmark is that side of it, in the person's view; and
+    'touching the can' is 'next to the can'."""
     notes = []
+    touching = _TOUCHING_LANDMARK.sub("next to ", text)
+    if touching != text:
+        notes.append("read 'touching' a landmark as 'next to' it")
+        text = touching
     for pattern, relation in _COMPARED:
         new = pattern.sub(relation, text)
         if new != text:

@@ -267,3 +267,27 @@ def test_between_two_neighbours_is_nothing(grounder):
 ])
 def test_a_height_word_glossed_as_a_side(grounder, user, text, gold):
     _one(grounder, text, facing(user), gold)
+
+
+def tins(user: str) -> Scene:
+    """A red can (1) with a green block touching its right side (2); behind that block a blue one (3), in
+    front of it a yellow one (4), right of it a white one (5); another white block far right (6) and a
+    mug at the back right (7)."""
+    return laid(user, [(1, "can", "red", -0.2, 0.0), (2, "block", "green", -0.142, 0.0), (3, "block", "blue", -0.142, -0.09),
+                       (4, "block", "yellow", -0.142, 0.09), (5, "block", "white", -0.05, 0.005), (6, "block", "white", 0.15, 0.0),
+                       (7, "mug", "green", 0.2, -0.14)])
+
+
+@pytest.mark.parametrize("user", USERS)
+@pytest.mark.parametrize("text, gold", [
+    ("the cube just behind the one that's touching the can", 3),
+    ("the block in front of the block touching the can", 4),
+    ("grab the block right of the one that touches the can", 5),
+    ("the block behind the one up against the can", 3),
+    ("the one in front of the cube that's flush against the can", 4),
+    ("take the block to the right of the block abutting the can", 5),
+    ("the block touching the red can", 2),
+    ("the white block nearest the one touching the can", 5),
+])
+def test_touching_inside_a_chain(grounder, user, text, gold):
+    _one(grounder, text, tins(user), gold)
