@@ -3,8 +3,9 @@ the blue one" (lexicon.EITHER_SIDES).
 
 The phrase names no one side, so each side it may be is read in its place ("in front of the 2", "behind
 the 2", ...), and a reading counts only where its referent stands straight out from its landmark on that
-side (world.space.in_side_cone), the way "across" and "level" are said of the block facing it; "across" is over a gap, so a reading along
-the landmark's own line (toward its nearest neighbour) counts only where no reading across holds. One
+side (world.space.in_side_cone), the way "across" and "level" are said of the block facing it; "across"
+is over a gap, so a reading along the landmark's own line (toward its nearest neighbour) counts only
+where no reading across holds. One
 referent among the readings that hold is the answer; several are ambiguous unless one stands clearly
 straighter out; none leaves the plain reading, which asks about the word.
 """
@@ -108,8 +109,7 @@ def choose(said: str, read: list[tuple[Reading, Grounding]], scene: Scene) -> Gr
     if not rivals or best_s <= CLEARLY_STRAIGHTER * rivals[0][0]:
         return replace(best, notes=best.notes + (note,))
     sides = " or ".join(repr(t[1].side) for t in [held[0], rivals[0]])
-    return replace(best, ambiguous=True, confidence=min(best.confidence, 0.3),
-                   referents=best.referents, reason=f"{said!r} could be {sides}; which side do you mean?",
+    return replace(best, ambiguous=True, confidence=min(best.confidence, 0.3), reason=f"{said!r} could be {sides}; which side do you mean?",
                    notes=best.notes + (note,))
 
 
