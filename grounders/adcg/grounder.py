@@ -18,12 +18,14 @@ from grounders import abbreviations, antecedents, asides, asked
 from grounders import lexicon as lx
 from grounders.adcg import (
     beneath,
+    between_described,
     board,
     calibrate,
     checks,
     counting,
     destinations,
     diagonals,
+    either_side,
     ell_words,
     exclusions,
     framing,
@@ -47,6 +49,7 @@ from grounders.adcg.scoring import answer_of
 from grounders.adcg.search import Hyp, SearchConfig
 from grounders.adcg.tagger import lexicon_tags
 from grounders.base import ADCG, Grounding, PhraseGrounding, failed
+from grounders.discourse import restated
 from grounders.labels import TOKEN as LABEL_TOKEN
 from grounders.labels import mark_labels, unmark
 from grounders.lexicon import (
@@ -145,6 +148,7 @@ class AdcgGrounder:
                 g = replace(readings[0], ambiguous=True, reason=norm.reason(), confidence=0.0)
         g = self._member_reading(g, said, scene, start)
         g = self._placed_scope(g, framed, scene, start)
+        g = self._before_restatement(g, text, scene, start)
         g = _believed_colour(g, believed, scene)
         notes = tuple(unmark(n, scene) for n in g.notes)  # people read labels, not label tokens
         reason = unmark(g.reason, scene) if g.reason else g.reason
@@ -173,6 +177,18 @@ class AdcgGrounder:
         if whole.reason or not whole.referents or whole.ambiguous or not set(whole.referents) <= members:
             return None
         return replace(whole, notes=whole.notes + (note,))
+
+    def _before_restatement(self, g: Grounding, text: str, scene: Scene, start: float) -> Grounding:
+        """'the block left of the block left of the yellow one - so two steps left from the yellow': a line
+        that asks or names no one object, read again without the restatement after its last dash (discourse.restated), when that
+        reading finds one object clearly."""
+        split = restated(text) if (g.ambiguous or len(g.referents) != 1) and g.action != "place" else None
+        if split is None:
+            return g
+        alone = self._ground(split[0], scene, start)
+        if alone.ambiguous or len(alone.referents) != 1 or alone.reason:
+            return g
+        return replace(alone, notes=alone.notes + (f"read without the restatement {split[1]!r}",))
 
     def _placed_scope(self, g: Grounding, text: str, scene: Scene, start: float) -> Grounding:
         """'the second block from the left in the row nearest me' left with no single answer, or one only a
@@ -211,6 +227,12 @@ class AdcgGrounder:
         notes = notes + list(marked.notes) + list(tidied)
         # people's counting and board words in the grammar's forms, before "but" ("the last but two") reads as an exception
         plain = text  # a move's destination words are moves.py's ("in the back right corner"), before these rewrites
+        sides = either_side.readings(text)  # "across from the 2", "level with the blue one": each side it may be
+        if sides is not None:
+            said, read = sides
+            chosen = either_side.choose(said, [(r, self._read(r.text, scene, start, notes, exclude)) for r in read], scene)
+            if chosen is not None:
+                return chosen
         ends = landmark_ends.split(text)
         if ends is not None and (g := self._landmark_end(ends, scene, start, notes)) is not None:
             return g
@@ -248,7 +270,28 @@ class AdcgGrounder:
         g = self._moved(plain, scene, start, notes) or (put and relative.kept(self._moved(put.text, scene, start, notes), put, scene)) \
             or relative.resolve(plain, self._core(text, scene, start, notes, exclude), scene,
                                 lambda w: self._core(w, scene, start, notes))
-        return self._shared_colour(g, text, scene, start, notes)
+        return self._between_described(self._shared_colour(g, text, scene, start, notes), text, scene, start, notes)
+
+    def _between_described(self, g: Grounding, text: str, scene: Scene, start: float, notes: list[str]) -> Grounding:
+        """'the block between the red and the yellow' left unpaired or unclear: each landmark grounded alone
+        and the candidate between them (grounders/adcg/between_described.py)."""
+        unpaired = bool(g.reason and "to be between" in g.reason) or (g.ambiguous and not g.reason)
+        said = between_described.split(text) if unpaired and g.action != "place" and " between " in f" {text} " else None
+        if said is None:
+            return g
+        ends = [self._read(w, scene, start, []) for w in (said.first, said.second)]
+        if any(e.ambiguous or len(e.referents) != 1 or e.reason for e in ends) or ends[0].referents == ends[1].referents:
+            return g
+        a, b = ends[0].referents[0], ends[1].referents[0]
+        head = self._core(said.head, scene, start, notes)
+        top = max(head.probabilities.values(), default=0.0)
+        pool = [i for i, p in head.probabilities.items() if top and p >= 0.5 * top]
+        chosen, inside = between_described.choose(pool, a, b, scene)
+        if chosen is None:
+            return g
+        note = f"read {said.first!r} as object {a} and {said.second!r} as object {b}; object {chosen} stands between them"
+        return replace(head, referents=(chosen,), probabilities={chosen: 1.0}, ambiguous=False, reason=None,
+                       confidence=max(head.confidence, 0.8), relation=None, notes=g.notes + (note,))
 
     def _landmark_end(self, ends: landmark_ends.Split, scene: Scene, start: float, notes: list[str]) -> Grounding | None:
         """Counted from the end a landmark names ("second from the teddy end"); None when the landmark is not one object."""
