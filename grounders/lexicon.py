@@ -273,7 +273,7 @@ INFORMAL_WORDS = {"w": "with", "k": "ok", "lil": "little", "ta": "thanks", "n": 
                   "gimme": "give me", "lemme": "let me", "u": "you", "ur": "your", "da": "the", "teh": "the",
                   "isnt": "is not", "isn't": "is not", "aint": "is not", "arent": "are not", "aren't": "are not",
                   "dont": "do not", "don't": "do not", "thats": "that is", "that's": "that is",
-                  "whats": "what is", "wanna": "want to", "gotta": "have to", "pls": "please", "plz": "please"}
+                  "whats": "what is", "outta": "out of", "offa": "off of", "wanna": "want to", "gotta": "have to", "pls": "please", "plz": "please"}
 # What speech-to-text writes for a word said to the robot (grounders/homophones.py): never a word a
 # command needs in that place ("the read mug", "on the write end", "blew blocks", "the forth one").
 # "read" and "write" stay verbs where a verb stands (the first word, after "and" / "then").

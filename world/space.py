@@ -17,7 +17,7 @@ import math
 from collections.abc import Callable, Sequence
 
 from world.frames import frame_coords, user_to_robot
-from world.scene import REACH_RADIUS, REACH_X, REACH_Y, Scene, SceneObject
+from world.scene import REACH_RADIUS, REACH_X, REACH_Y, Scene, SceneObject, in_bowl
 
 # --- the table ------------------------------------------------------------------------------
 TABLE_CENTRE = ((REACH_X[0] + REACH_X[1]) / 2, (REACH_Y[0] + REACH_Y[1]) / 2)  # robot frame: the middle of the reach
@@ -176,8 +176,9 @@ def in_side_cone(lead: float, sideways: float) -> bool:
 
 
 def on_top(a: SceneObject, b: SceneObject, xy_max: float = STACK_XY) -> bool:
-    """Whether `a` stands on `b`: centres within `xy_max` across the table and `a` higher."""
-    return distance(a, b) < xy_max and a.position[2] > b.position[2]
+    """Whether `a` stands on `b`: centres within `xy_max` across the table and `a` higher; or `b` is
+    a bowl and `a` stands in it (a small ball's centre sits as low as the bowl's)."""
+    return in_bowl(a, b) or distance(a, b) < xy_max and a.position[2] > b.position[2]
 
 
 def relation_score(relation: str, a: SceneObject, b: SceneObject, user: str, frame: str = "user") -> float:
@@ -196,6 +197,8 @@ def relation_score(relation: str, a: SceneObject, b: SceneObject, user: str, fra
         return 1.0 / (1.0 + math.exp(-max(-50.0, min(50.0, lead / SIDE_DECAY))))
     if relation in (ON, UNDER):
         upper, lower = (a, b) if relation == ON else (b, a)
+        if in_bowl(upper, lower):
+            return 1.0
         if upper.position[2] <= lower.position[2]:
             return 0.0
         return closeness(distance(a, b), ON_XY_MAX / math.log(1 / HOLD_SCORE))

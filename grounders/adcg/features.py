@@ -17,7 +17,7 @@ from grounders.adcg.groundings import Description, G
 from grounders.adcg.pairs import between_features, conjunct_features
 from grounders.adcg.symbols import Container, Geometry, adcg_containers, line_fit, regular
 from world import space
-from world.scene import SIZE_RANK
+from world.scene import SIZE_RANK, in_bowl
 from world.space import DIR_TIE, LINE_TOLERANCE, MIDDLE_TIE
 
 OF_SIDE_SPAN = 0.5  # metres: a structure this far past an object's side scores as one not there (half a table)
@@ -325,11 +325,13 @@ def _landmark_features(out, relation: str, lm: G, view: View, geo: Geometry) -> 
         for i in lm_ids:
             out[i]["o:in_set"] = 1.0
         return
-    if lm.kind == "obj" and relation == "on":
+    if lm.kind == "obj" and (relation == "on" or relation == "in" and geo.obj[lm.value].kind == "bowl"):
         # One predicate per relation, but shared feature names: what "satisfies" the relation
         # and which object satisfies it best, so a relation seen in one phrasing teaches another.
+        # In a bowl a small ball's centre sits as low as the bowl's: what stands in it is on it.
         L = lm.value
-        above = [i for i in geo.ids if i != L and geo.stacked(i, L) and geo.z[i] > geo.z[L]]
+        above = [i for i in geo.ids if i != L and (geo.stacked(i, L) and geo.z[i] > geo.z[L]
+                                                   or in_bowl(geo.obj[i], geo.obj[L]))]
         for i in above:
             out[i]["o:lm_sat"] = 1.0
         if above:
