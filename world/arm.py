@@ -14,6 +14,8 @@ from dataclasses import dataclass
 
 import pybullet
 
+from world.bodies import ARM_URDF, DATA
+
 ARM_JOINTS = (0, 1, 2, 3, 4, 5, 6)
 FINGER_JOINTS = (9, 10)
 EE_LINK = 11  # panda_grasptarget: between the finger pads, 0.105 m below the hand flange
@@ -26,6 +28,7 @@ HOME = (0.0, -0.6, 0.0, -2.4, 0.0, 1.8, math.pi / 4, 0.04, 0.04)  # hand over th
 ARM_FORCES = (87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0)  # the Panda's joint torque limits (N m)
 FINGER_OPEN = 0.04  # per finger: the gripper opens 8 cm
 FINGER_REACH = 0.007  # the fingertips reach this far below the grasp target
+FINISH_ITERATIONS = 50  # the plain IK solve that takes the null-space posture the last few mm
 WRIST_MARGIN = 0.3  # rad: a grasp that leaves joint 7 less room than this is taken half a turn round
 
 
@@ -77,7 +80,14 @@ class Arm:
         # The arm never sleeps: it must wake whatever it touches.
         pybullet.changeDynamics(body, -1, activationState=pybullet.ACTIVATION_STATE_DISABLE_SLEEPING,
                                 physicsClientId=cid)
+        self._twin: tuple[int, int] | None = None  # (client, body) of the kinematic twin, made on first need
         self.reset_joints(HOME)
+
+    def close(self) -> None:
+        """Disconnect the IK twin's client, if one was made (the Sim disconnects the arm's own)."""
+        if self._twin is not None:
+            pybullet.disconnect(physicsClientId=self._twin[0])
+            self._twin = None
 
     # -- state -------------------------------------------------------------------------------
     def joints(self) -> list[float]:
@@ -130,18 +140,44 @@ class Arm:
             self.body, FINGER_JOINTS, pybullet.POSITION_CONTROL, targetPositions=[self.finger_target] * 2,
             forces=[self.config.grip_force] * 2, physicsClientId=self.cid)
 
-    def ik(self, position, yaw: float, iterations: int | None = None) -> list[float]:
-        """Null-space IK for the hand at `position` pointing down with closing axis `yaw` (7 arm joints)."""
+    def ik(self, position, yaw: float, iterations: int | None = None, exact: bool = False) -> list[float]:
+        """Null-space IK for the hand at `position` pointing down with closing axis `yaw` (7 arm joints).
+
+        The null-space pull toward HOME leaves the solution 3-5 mm off `position` (which way
+        depends on the pose); move_to's settle aims that out at the end of a motion. `exact`
+        finishes the solve: a plain solve, seeded from the null-space posture on a kinematic twin
+        (pybullet's IK seeds from a body's joints, and the simulated arm's must not be touched).
+        """
         rest = list(HOME)
         rest[6] = HOME[6] + yaw  # pull the wrist toward the wanted yaw
+        cid, body = self._twin_of_now() if exact else (self.cid, self.body)
         q = pybullet.calculateInverseKinematics(
-            self.body, EE_LINK, list(position), hand_orientation(yaw), lowerLimits=LOWER, upperLimits=UPPER,
+            body, EE_LINK, list(position), hand_orientation(yaw), lowerLimits=LOWER, upperLimits=UPPER,
             jointRanges=RANGES, restPoses=rest, maxNumIterations=iterations or self.config.ik_iterations,
-            residualThreshold=1e-5, physicsClientId=self.cid)
+            residualThreshold=1e-5, physicsClientId=cid)
+        if exact:
+            for j, v in zip(ARM_JOINTS, q):
+                pybullet.resetJointState(body, j, v, physicsClientId=cid)
+            q = pybullet.calculateInverseKinematics(body, EE_LINK, list(position), hand_orientation(yaw),
+                                                    maxNumIterations=FINISH_ITERATIONS, residualThreshold=1e-6,
+                                                    physicsClientId=cid)
         return list(q[:7])
 
-    def move_to(self, position, yaw: float | None = None, speed: float | None = None) -> float:
-        """Move the hand along a straight line to `position` (and closing axis `yaw`).
+    def _twin_of_now(self) -> tuple[int, int]:
+        """The kinematic twin (client, body), its joints set to the arm's now."""
+        if self._twin is None:
+            twin_cid = pybullet.connect(pybullet.DIRECT)
+            self._twin = twin_cid, pybullet.loadURDF(str(DATA / ARM_URDF), [0, 0, 0], useFixedBase=True,
+                                                     physicsClientId=twin_cid)
+        cid, body = self._twin
+        for j, v in zip(ARM_JOINTS + FINGER_JOINTS, self.joints()):
+            pybullet.resetJointState(body, j, v, physicsClientId=cid)
+        return cid, body
+
+    def move_to(self, position, yaw: float | None = None, speed: float | None = None, exact: bool = False) -> float:
+        """Move the hand along a straight line to `position` (and closing axis `yaw`); `exact` keeps
+        it on the line from the first waypoint (see ik), where the plain IK starts with a jump of
+        a few mm: what a lift between touching neighbours needs.
 
         Returns:
             The remaining distance (m) between the hand and `position` when the motion ends.
@@ -153,24 +189,25 @@ class Arm:
         n = max(2, math.ceil(math.dist(start, position) / step_len))
         if self.finger_target > 0.0:
             if turn > 0.3:  # empty hand: turn the wrist first, then travel (IK tracks one big change at a time)
-                self._line(start, start, yaw, math.ceil(turn / 0.2))
+                self._line(start, start, yaw, math.ceil(turn / 0.2), exact)
         else:  # holding something: turn on the way, slowly enough that the object stays in the fingers
             n = max(n, math.ceil(turn / 0.08))
-        self._line(start, position, yaw, n)
-        return self._converge(position)
+        self._line(start, position, yaw, n, exact)
+        return self._converge(position, exact)
 
-    def _line(self, start, end, yaw: float, n: int) -> None:
+    def _line(self, start, end, yaw: float, n: int, exact: bool = False) -> None:
         """n IK waypoints from start to end while the yaw goes from self.yaw to `yaw`, on a smoothstep
         timing (start and stop without a jolt, so a held object stays put)."""
         yaw0 = self.yaw
         for i in range(1, n + 1):
             s = i / n
             s = s * s * (3 - 2 * s)
-            self._command(self.ik([a + (b - a) * s for a, b in zip(start, end)], yaw0 + (yaw - yaw0) * s))
+            self._command(self.ik([a + (b - a) * s for a, b in zip(start, end)], yaw0 + (yaw - yaw0) * s,
+                                  exact=exact))
             self.step(self.config.steps_per_waypoint)
         self.yaw = yaw
 
-    def _converge(self, position) -> float:
+    def _converge(self, position, exact: bool = False) -> float:
         """Hold the final pose until the hand is within tolerance, aiming past the error that gravity
         and the motors' finite gain leave (an integral correction), for at most settle_steps."""
         aim = list(position)
@@ -184,7 +221,7 @@ class Arm:
             push = math.dist(aim, position)
             if push > 0.01:  # past reach the error never closes: never aim more than 1 cm off
                 aim = [p + (a - p) * 0.01 / push for a, p in zip(aim, position)]
-            self._command(self.ik(aim, self.yaw))
+            self._command(self.ik(aim, self.yaw, exact=exact))
             self.step(4)
             ee = self.ee_position()
             err = math.dist(ee, position)

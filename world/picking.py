@@ -17,11 +17,17 @@ from world.grasp import FINGER_REACH, NoGrasp, plan_grasp
 from world.handles import Handles, disturbance, neighbours, rise, travel_z
 from world.outcome import ActionResult, Reason, fail, name
 from world.scene import REACH_RADIUS, SceneObject
+from world.shapes import footprint_radius
 
 TIGHT_AIR = 0.012  # m: an opening this little wider than the object leaves the fingers no room for the arm's lag
 # kinds whose top is as wide as where the fingers close (a duck's head, a bottle's neck, a ball's crown are narrower)
 RIM_KINDS = ("can", "block", "lego", "mug", "bowl")
 TOP_AIR = 0.01  # m between the fingertips and the object's top where a tight grasp stops to settle
+# While the lifted object still stands beside a neighbour, a few mm of sideways drift shoves that
+# neighbour and drags its face up, tipping it: the lift starts exact (the plain IK's first waypoint
+# jumps 3-5 mm, see Arm.ik) and this slow (faster, the arm's dynamics carry the hand 2-3 mm off).
+CLEAR_SPEED = 0.12  # m/s
+NEAR = 0.01  # m of air between footprint circles within which a neighbour counts as beside the object
 
 
 def refusal(h: Handles, obj: SceneObject) -> ActionResult | None:
@@ -57,6 +63,15 @@ def refusal(h: Handles, obj: SceneObject) -> ActionResult | None:
 def descent_speed(speed: float, point) -> float:
     """Slower straight descents toward the edge of reach, where the stretched arm lags its targets."""
     return speed * min(1.0, max(0.35, (REACH_RADIUS + 0.02 - math.hypot(*point)) / 0.1))
+
+
+def clear_height(obj: SceneObject, pos, others) -> float | None:
+    """Hand rise after which `obj` (resting at `pos`) has cleared the tops of the neighbours beside it;
+    None when nothing stands beside it."""
+    bottom, reach = pos[2] - obj.height / 2, footprint_radius(obj) + NEAR
+    tops = [p[2] + o.height / 2 for o, p in others
+            if math.dist(p[:2], pos[:2]) < reach + footprint_radius(o) and p[2] + o.height / 2 > bottom]
+    return max(tops) - bottom + 0.005 if tops else None
 
 
 def _twin(yaw: float) -> float:
@@ -99,6 +114,9 @@ def do_pick(h: Handles, obj: SceneObject, pos) -> ActionResult:
     grip_offset = checks.offset(arm.ee_position(), h.pose(obj.id)[0])
     hang = arm.ee_position()[2] - (h.pose(obj.id)[0][2] - obj.height / 2)
     lift_to = max(travel_z(h, hang, obj.id), plan.z + cfg.lift)
+    beside = clear_height(obj, pos, neighbours(h, obj.id, h.held))
+    if beside is not None:
+        arm.move_to((*plan.point, min(lift_to, arm.ee_position()[2] + beside)), yaw, speed=CLEAR_SPEED, exact=True)
     arm.move_to((*plan.point, lift_to), yaw, speed=cfg.approach_speed * 1.5)
     now = h.pose(obj.id)[0]
     slipped = math.dist(checks.offset(arm.ee_position(), now), grip_offset) > 0.01

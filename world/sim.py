@@ -71,6 +71,8 @@ class Sim:
         cid, cfg = self._cid, self.config
         for saved in self._history:
             self._drop(saved)
+        if getattr(self, "_arm", None) is not None:
+            self._arm.close()
         pybullet.resetSimulation(physicsClientId=cid)
         pybullet.setGravity(0, 0, -9.81, physicsClientId=cid)
         pybullet.setPhysicsEngineParameter(fixedTimeStep=cfg.time_step, numSolverIterations=cfg.solver_iterations,
@@ -94,6 +96,8 @@ class Sim:
     def close(self) -> None:
         """Disconnect the physics client; the Sim is unusable afterwards."""
         if getattr(self, "_cid", -1) >= 0:
+            if getattr(self, "_arm", None) is not None:
+                self._arm.close()
             for saved in self._history:
                 pybullet.removeState(saved.state, physicsClientId=self._cid)
             pybullet.disconnect(physicsClientId=self._cid)
