@@ -6,6 +6,7 @@ import math
 import pytest
 
 from world.grasp import plan_grasp
+from world.picking import clear_height
 from world.scene import scene_from_dict
 from world.sim import Sim
 
@@ -52,6 +53,54 @@ def test_the_middle_of_a_row_of_touching_cubes_and_a_tower_without_z():
         assert sim.place(3, (0.4, -0.25, 0.0)).ok
         assert sim.pick(12).ok  # the top of the tower
         assert sim.place(12, (0.4, 0.25, 0.0)).ok
+    finally:
+        sim.close()
+
+
+def touching_x_line(size: str, x: float, y: float):
+    """Three touching blocks in a line along x (toward the base), the middle one (2) at (x, y)."""
+    side = {"medium": 0.05, "large": 0.06}[size]
+    return scene_from_dict({"version": 1, "objects": [
+        {"id": i, "kind": "block", "color": "red", "size": size, "position": [x + side * (i - 2), y]}
+        for i in (1, 2, 3)]}, "line")
+
+
+# places where the lift shoved the neighbour on the base's side 1-4 cm before the lift went exact and slow
+@pytest.mark.parametrize("size, x, y", [("medium", 0.35, 0.25), ("medium", 0.5, 0.0), ("medium", 0.65, -0.1),
+                                        ("large", 0.42, 0.1), ("large", 0.58, 0.25), ("large", 0.65, 0.0)])
+def test_the_middle_of_a_touching_line_toward_the_base_is_picked_without_a_shove(size, x, y):
+    scene = touching_x_line(size, x, y)
+    sim = Sim(scene)
+    try:
+        picked = sim.pick(2)
+        assert picked.ok, picked.message
+        assert sim.pose(2)[0][2] > 0.1
+        for i in (1, 3):
+            assert math.dist(sim.pose(i)[0][:2], scene.by_id(i).position[:2]) < 0.005, i
+    finally:
+        sim.close()
+
+
+def test_clear_height_is_the_rise_past_the_neighbours_beside_only():
+    scene = touching_x_line("large", 0.5, 0.0)
+    objs = {o.id: o for o in scene.objects}
+    at = {i: (*o.position[:2], o.height / 2) for i, o in objs.items()}
+    beside = [(objs[i], at[i]) for i in (1, 3)]
+    assert clear_height(objs[2], at[2], beside) == pytest.approx(objs[1].height + 0.005)
+    far = [(objs[1].moved((0.3, 0.2, at[1][2])), (0.3, 0.2, at[1][2]))]
+    assert clear_height(objs[2], at[2], far) is None
+
+
+def test_an_exact_ik_solution_puts_the_hand_on_its_target():
+    sim = Sim(scene_from_dict({"version": 1, "objects": [
+        {"id": 1, "kind": "block", "color": "red", "position": [0.3, 0.3]}]}, "ik"))
+    try:
+        arm = sim.arm
+        for target, yaw in (((0.5, 0.05, 0.03), math.pi / 2), ((0.38, -0.2, 0.1), 0.3), ((0.62, 0.2, 0.06), 0.0)):
+            arm.move_to(target, yaw)
+            q = arm.ik(target, yaw, exact=True)
+            arm.reset_joints([*q, 0.04, 0.04])
+            assert math.dist(arm.ee_position(), target) < 0.0005, target
     finally:
         sim.close()
 
