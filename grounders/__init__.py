@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from grounders.base import ADCG, NEURAL, Grounder, GrounderError, Grounding, GroundingFailed, PhraseGrounding
+from grounders.base import ADCG, ASKS_DESTINATION, ASKS_REFERENT, NEURAL, Grounder, GrounderError, Grounding, GroundingFailed, PhraseGrounding
 from grounders.router import MODES, Route, Router
 
 
@@ -27,5 +27,5 @@ def _neural() -> Grounder:
 
 GROUNDERS: dict[str, Callable[[], Grounder]] = {ADCG: _adcg, NEURAL: _neural}
 
-__all__ = ["GROUNDERS", "ADCG", "NEURAL", "MODES", "Grounder", "GrounderError", "GroundingFailed", "Grounding",
+__all__ = ["GROUNDERS", "ADCG", "ASKS_DESTINATION", "ASKS_REFERENT", "NEURAL", "MODES", "Grounder", "GrounderError", "GroundingFailed", "Grounding",
            "PhraseGrounding", "Route", "Router"]

@@ -170,6 +170,9 @@ def resolve(text: str) -> tuple[str, str | None]:
         if said is None:
             if command is None and _introduced(clause) is None:
                 return text, None  # a clause that neither refers back nor sets up: not a chain said in steps
+            if command is not None and _introduced(clause) is None:
+                command = f"{command}, {clause}"  # said of the command: "..., on my left side of the bowl"
+                continue
             antecedent = _introduced(clause) or antecedent
             continue
         if _late_verb(said):

@@ -70,6 +70,10 @@ class PhraseGrounding:
                 "probability": round(self.probability, 4), "children": [c.to_dict() for c in self.children]}
 
 
+ASKS_DESTINATION = "destination"  # Grounding.asks: the object is clear, the place to put it is not
+ASKS_REFERENT = "referent"  # Grounding.asks: which object is meant
+
+
 @dataclass(frozen=True)
 class Grounding:
     """What a grounder made of one utterance.
@@ -77,8 +81,10 @@ class Grounding:
     `probabilities` is a distribution over object ids for the referent (sums to <= 1);
     `referents` the chosen id(s): one for "the red cup", several for a plural ("the two
     blocks on the left"), empty when nothing fits (then `reason` says why). `ambiguous`
-    means the dialog should ask. `destination` is None, {"object": id} or
-    {"position": [x, y, z]} for a place, with `relation` ("on", "next to", "left of", ...).
+    means the dialog should ask; `asks` says about what: "destination" where the moved object is clear
+    and only the place is not ("which one is 'the red', to put it on?"), "referent" otherwise, None when
+    nothing is asked. `destination` is None, {"object": id} or {"position": [x, y, z]} for a place, with
+    `relation` ("on", "next to", "left of", ...).
     """
 
     text: str
@@ -94,6 +100,7 @@ class Grounding:
     seconds: float = 0.0
     phrases: PhraseGrounding | None = None
     notes: tuple[str, ...] = ()  # e.g. "parser fell back to a flat noun phrase"
+    asks: str | None = None  # ASKS_DESTINATION or ASKS_REFERENT when `ambiguous`
 
     def to_dict(self) -> dict[str, Any]:
         """The public `robochat ground --json` object (see DESIGN.md)."""
@@ -107,6 +114,8 @@ class Grounding:
             out["relation"] = self.relation
         if self.reason is not None:
             out["reason"] = self.reason
+        if self.ambiguous and self.asks is not None:
+            out["asks"] = self.asks
         if self.notes:
             out["notes"] = list(self.notes)
         return out
@@ -142,4 +151,4 @@ class Grounder(Protocol):
     def describe_relation(self, obj: SceneObject, other: SceneObject | None, scene: Scene) -> str: ...
 
 
-__all__ = ["ACTIONS", "ADCG", "NEURAL", "GrounderError", "GroundingFailed", "failed", "PhraseGrounding", "Grounding", "Grounder"]
+__all__ = ["ACTIONS", "ADCG", "NEURAL", "ASKS_DESTINATION", "ASKS_REFERENT", "GrounderError", "GroundingFailed", "failed", "PhraseGrounding", "Grounding", "Grounder"]

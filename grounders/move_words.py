@@ -65,6 +65,9 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(r"\s+(?:like|as|i\s+mean|so)?\s*(?:in\s+)?(?:the\s+)?next\s+(?:slot|spot|space|place|position)(?:\s+(?:over|along|on|up|down))?$|"
                 r"\s+(?:like|as)\s+(?:the\s+)?next\s+(?:one|block)(?:\s+(?:of|in)\s+the\s+(?:row|line|column))?$|"
                 r"\s+(?:the\s+)?next\s+(?:one|block)\s+(?:of|in)\s+the\s+(?:row|line|column)$"), "", "the line's spacing"),
+    # politeness after the place ("..., if you please", "if you would", "if you don't mind"; "please" itself the normalizer drops)
+    (re.compile(r"\s+if\s+you(?:\s+(?:please|would|will|could|can|don't\s+mind|do\s+not\s+mind|wouldn't\s+mind|would\s+be\s+so\s+kind))?$"),
+     "", ""),
     # a caution, not a place: "just a nudge, it shouldn't bump the bowl"
     (re.compile(r"\s+(?:just\s+)?a\s+(?:little\s+|tiny\s+|small\s+)?(?:nudge|bit)(?=\s|$)|\s+(?:it|but|and)\s+(?:should\s*n't|shouldn't|"
                 r"should\s+not|must\s*n't|mustn't|must\s+not|does\s*n't|doesn't|do\s+not|don't|can't|cannot)\s+\w+.*$"), "", "a caution"),
@@ -76,8 +79,12 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(r"(\bend\s+of\s+.+?)\s+(?:touching|against)\s+.+$"), r"\1", "the line's spacing"),
     # "move X so it's right beside Y": the place after "so it is"
     (re.compile(r"\bso\s+(?:that\s+)?(?:it|they)(?:'s|\s+is|\s+are|\s+sits|\s+ends\s+up|\s+stands|\s+lies)\s+(?=(?:right\s+|just\s+|"
-                r"directly\s+)?(?:in\s+front\s+of|behind|(?:to\s+the\s+)?(?:left|right)\s+of|next\s+to|beside|on\s+top\s+of|between)\b)"),
+                r"directly\s+)?(?:in\s+front\s+of|behind|(?:to\s+the\s+)?(?:left|right)\s+of|next\s+to|beside|on\s+top\s+of|between|"
+                r"(?:at|on)\s+the\s+(?:[\w-]+\s+){0,2}?end\s+of)\b)"),
      "", ""),
+    # "at the far end of the diagonal, one step past the last red": the end's next slot, said again
+    (re.compile(r"(\bend\s+of\s+.+?)\s+(?:just\s+)?(?:one|a|1)\s+(?:step|space|slot|spot|block|place)\s+(?:on\s+)?(?:past|beyond|after|"
+                r"from|on\s+from)\s+(?:the\s+)?(?:last|end|final|end\s+one)\b.*$"), r"\1", "the line's spacing"),
     # the place words people use for the grammar's: "into" and "inside of" are in, "between of" is between
     (re.compile(r"\binto\b"), "in", ""),
     (re.compile(r"\b(between|behind|beside)\s+of\b"), r"\1", ""),
@@ -170,7 +177,7 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
      "", "the distance says where"),
     # "next to X on its left" names the side ("on mug left side": the landmark's noun for 'its')
     (re.compile(r"\b(?:right\s+)?(?:next\s+to|beside|by|(?:up\s+)?against|touching)\s+(?P<lm>.+?)\s+(?:to\s+its|on\s+(?:its|my|the|his|her|\w+(?='?s?\s+\w+\s+side)))'?s?\s+(?P<side>left|right|far|"
-                r"near|back|front)(?:\s+(?:hand\s+)?side)?(?:\s+of\s+it)?(?=\s|$)"), "SIDE", "the named side"),
+                r"near|back|front)(?:\s+(?:hand\s+)?side)?(?:\s+of\s+(?:it|them|(?P=lm)))?(?=\s|$)"), "SIDE", "the named side"),
     # "in front of the mug, a block's width away from it": the distance on that side
     (re.compile(r"\b(?P<rel>in\s+front\s+of|behind|(?:to\s+the\s+)?(?:left|right)\s+of)\s+(?P<lm>.+?)\s+(?:about\s+|roughly\s+)?"
                 r"(?P<amt>(?:a|one|two|three|\d+(?:\.\d+)?)\s*(?:block's\s+width|block\s+widths?|cm|centimet(?:re|er)s?|"

@@ -1,6 +1,8 @@
 """The point a grounder reports for a place beside a landmark ("next to the mug", "left of the row"):
 touching plus space.BESIDE_GAP on the named side, as a careful person sets it down; for "next to",
 the free side nearest the moved object. Both grounders use it, so they agree on where "next to" is.
+A line's end, as a destination, is where the person sees it end (`continued`): a hand-laid row with
+one wider gap is still one row to the person who says "at the end of the row".
 """
 
 from __future__ import annotations
@@ -64,8 +66,49 @@ def beside_point(scene: Scene, ids: Sequence[int], relation: str, moved: SceneOb
     return space.clamp_to_reach(*xy)
 
 
+LINE_CONTINUES = 2.2  # a like object this many of a line's own spacings past its end still carries it on
+# (by hand one gap comes out up to 2x the rest); structures' own splits (symbols.py) cut there
+LINE_OFF_AXIS = 0.5  # ...and lies at most this many spacings off the line's axis (a quarter's jitter, skew)
+
+
+def continued(scene: Scene, ids: Sequence[int], alike: Sequence[int]) -> list[int]:
+    """The line `ids` (two or more objects standing on the table) carried on past either end by objects of
+    `alike` that continue it: each next one along the line's axis, past the end within LINE_CONTINUES of
+    the line's median spacing and within LINE_OFF_AXIS of it across; `ids` alone when none does."""
+    line = [scene.by_id(i) for i in ids]
+    if len(line) < 2:
+        return list(ids)
+    a, b = max(((p, q) for k, p in enumerate(line) for q in line[k + 1:]), key=lambda pq: space.distance(*pq))
+    length = space.distance(a, b)
+    if length < 1e-6:
+        return list(ids)
+    ux, uy = (b.position[0] - a.position[0]) / length, (b.position[1] - a.position[1]) / length
+
+    def along(o: SceneObject) -> float:
+        return (o.position[0] - a.position[0]) * ux + (o.position[1] - a.position[1]) * uy
+
+    def across(o: SceneObject) -> float:
+        return abs(-(o.position[0] - a.position[0]) * uy + (o.position[1] - a.position[1]) * ux)
+
+    steps = sorted(along(o) for o in line)
+    spacing = sorted(q - p for p, q in zip(steps, steps[1:]))[(len(steps) - 1) // 2]
+    members = {o.id for o in line}
+    pool = [scene.by_id(i) for i in alike if i not in members and scene.by_id(i).position[2] < space.ON_TABLE_Z]
+    grew = True
+    while grew:
+        grew = False
+        lo, hi = min(along(scene.by_id(i)) for i in members), max(along(scene.by_id(i)) for i in members)
+        for o in sorted(pool, key=lambda o: min(abs(along(o) - lo), abs(along(o) - hi))):
+            past = max(lo - along(o), along(o) - hi)
+            if o.id not in members and 0 < past <= LINE_CONTINUES * spacing and across(o) <= LINE_OFF_AXIS * spacing:
+                members.add(o.id)
+                grew = True
+                break
+    return [i for i in ids] + [i for i in members if i not in ids]
+
+
 def _direction(side: str | None) -> str | None:
     return {space.LEFT_OF: "left", space.RIGHT_OF: "right", space.IN_FRONT_OF: "front", space.BEHIND: "back"}.get(side)
 
 
-__all__ = ["DEFAULT_RADIUS", "clearance", "anchor", "beside_point"]
+__all__ = ["DEFAULT_RADIUS", "LINE_CONTINUES", "LINE_OFF_AXIS", "clearance", "anchor", "beside_point", "continued"]

@@ -88,10 +88,11 @@ def region(scene: Scene, reg: Region, moved: SceneObject | None) -> list[float]:
     return space.clamp_to_reach(*space.TABLE_CENTRE)
 
 
-def line_end(end: SceneObject, before: SceneObject) -> list[float]:
-    """The next slot past a line's `end`: one of the line's own spacings (end to `before`) further on."""
-    return space.clamp_to_reach(*space.past_end(end.position, before.position,
-                                                space.distance(end, before) / space.MOVE_STEP))
+def line_end(end: SceneObject, before: SceneObject, spacing: float | None = None) -> list[float]:
+    """The next slot past a line's `end`, away from `before`: one of the line's own spacings further on
+    (`spacing`, its typical one, else end to `before`)."""
+    step = spacing if spacing is not None else space.distance(end, before)
+    return space.clamp_to_reach(*space.past_end(end.position, before.position, step / space.MOVE_STEP))
 
 
 __all__ = ["DEFAULT_RADIUS", "stepped", "diagonal", "region", "line_end"]

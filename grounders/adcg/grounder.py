@@ -46,7 +46,7 @@ from grounders.adcg.model import FLAT_PARSE, Model
 from grounders.adcg.scoring import answer_of
 from grounders.adcg.search import Hyp, SearchConfig
 from grounders.adcg.tagger import lexicon_tags
-from grounders.base import ADCG, Grounding, PhraseGrounding, failed
+from grounders.base import ADCG, ASKS_DESTINATION, ASKS_REFERENT, Grounding, PhraseGrounding, failed
 from grounders.labels import TOKEN as LABEL_TOKEN
 from grounders.labels import mark_labels, unmark
 from grounders.lexicon import (
@@ -304,8 +304,7 @@ class AdcgGrounder:
             return None
         lm = self._core(onto.landmark, scene, start, [])
         if not lm.referents or lm.ambiguous or set(lm.referents) & set(head.referents):
-            return replace(head, action="place", destination=None, relation="on", ambiguous=True, confidence=0.0,
-                           reason=f"which one is '{onto.landmark}', to put it on?")
+            return _ask_where(head, f"which one is '{onto.landmark}', to put it on?", relation="on")
         top = max((scene.by_id(i) for i in lm.referents), key=lambda o: o.position[2])
         return replace(head, action="place", destination={"object": top.id}, relation="on")
 
@@ -333,7 +332,7 @@ class AdcgGrounder:
         moved = _one(head, scene)
         lm = self._landmark(d.landmark, scene, start, None, moved)
         if isinstance(lm, str):
-            return replace(head, action="place", destination=None, ambiguous=True, confidence=0.0, reason=lm)
+            return _ask_where(head, lm)
         relation = "behind" if d.depth == "back" else "in front of" if d.depth == "front" else "next to"
         return replace(head, action="place", destination={"position": destinations.diagonal(scene, d, lm, moved)},
                        relation=relation)
@@ -400,11 +399,10 @@ class AdcgGrounder:
         """'put X at the far end of the row': the spot one step past that end of the line."""
         head = self._object_of(end.head, scene, start, notes + [f"read the end of {end.line!r}"])
         words = end.line if end.line.split()[0] in ("the", "that", "this", "its") else f"the {end.line}"
-        line = self._core(words, scene, start, [])
-        members = [scene.by_id(i) for i in _coloured(scene, words.split(), line.referents)]
+        line = self._read(words, scene, start, [])  # the whole reader: "the diagonal", "the L's long arm"
+        members = [scene.by_id(i) for i in _line_as_seen(scene, _coloured(scene, words.split(), line.referents))]
         if len(members) < 2:
-            return replace(head, action="place", destination=None, ambiguous=True, confidence=0.0,
-                           reason=f"I see no line of objects for '{end.line}'")
+            return _ask_where(head, f"I see no line of objects for '{end.line}'")
         a, b = max(((p, q) for k, p in enumerate(members) for q in members[k + 1:]),
                    key=lambda pq: math.dist(pq[0].position[:2], pq[1].position[:2]))
         moved = scene.by_id(head.referents[0]) if len(head.referents) == 1 else None
@@ -418,11 +416,10 @@ class AdcgGrounder:
         elif moved is not None and abs(space.distance(a, moved) - space.distance(b, moved)) > END_LEAD:
             chosen = a if space.distance(a, moved) < space.distance(b, moved) else b  # the end it is nearer
         else:
-            return replace(head, action="place", destination=None, ambiguous=True, confidence=0.0,
-                           reason=f"which end of '{end.line}' do you mean?")
+            return _ask_where(head, f"which end of '{end.line}' do you mean?")
         rest = [o for o in members if o.id != chosen.id]
         before = min(rest, key=lambda o: math.dist(o.position[:2], chosen.position[:2]))
-        point = destinations.line_end(chosen, before)
+        point = destinations.line_end(chosen, before, _spacing(members))
         return replace(head, action="place", destination={"position": point}, relation="next to",
                        notes=head.notes + (f"the end of {end.line!r} is object {chosen.id}",))
 
@@ -434,8 +431,7 @@ class AdcgGrounder:
         if step.landmark is not None:
             lm = self._landmark(step.landmark, scene, start, step.direction, moved)
             if isinstance(lm, str):
-                return replace(head, action="place", destination=None, relation=relation, ambiguous=True,
-                               confidence=0.0, reason=lm)
+                return _ask_where(head, lm, relation=relation)
         elif moved is None:  # "slide it one block toward me": 'it' is the dialog's, so the spot is too
             return replace(head, action="place", destination=None, relation=relation, notes=head.notes + (
                 f"the spot is {step.phrase} from the object the dialog resolves 'it' to",))
@@ -522,7 +518,7 @@ class AdcgGrounder:
         self.last_confidence_inputs = (share, fit)  # for calibrate.py
         confidence = round(calibrate.apply((share, fit), self._calibration), 4) if referents else 0.0
         destination, relation = _destination(best, scene, scene.by_id(referents[0]) if len(referents) == 1 else None)
-        reason = None
+        reason, object_unclear = None, ambiguous
         weak, unclear, unpaired = _weak_destination(best), _unclear_conjunct(best), _unpaired(best)
         if weak and self._picks_out(weak, best, scene, start):
             notes.append(f"'{weak}' read alone picks out the same object: it is the place")
@@ -538,6 +534,7 @@ class AdcgGrounder:
             reason, ambiguous = f"nothing fits '{weak}' well as the place to put it", True
         elif unclear:
             reason, ambiguous = f"'{unclear}' fits more than one object; say which one to put it beside", True
+        place_reasons = {reason} if reason else set()
         if not referents and not (patient is not None and patient.g.kind == "it"):
             reason = "I could not tell which object you mean; name it, e.g. 'the red block'"
             ambiguous = True
@@ -546,10 +543,12 @@ class AdcgGrounder:
                     or checks.overridden(best, scene))
             if said and not reason:
                 reason, ambiguous, confidence = said, True, min(confidence, checks.UNSURE_CONFIDENCE)
+        about_place = reason in place_reasons and len(referents) == 1 and not object_unclear
         return Grounding(text=text[:400], grounder=self.name, referents=referents, probabilities=probs,
                          action=answer.action, destination=destination, relation=relation, ambiguous=ambiguous,
                          reason=reason, confidence=confidence, seconds=time.perf_counter() - start,
-                         phrases=_phrase_tree(best) if best is not None else None, notes=tuple(notes))
+                         phrases=_phrase_tree(best) if best is not None else None, notes=tuple(notes),
+                         asks=None if not ambiguous else ASKS_DESTINATION if about_place else ASKS_REFERENT)
 
     def _picks_out(self, words: str, best: Hyp, scene: Scene, start: float) -> bool:
         """Whether a destination's landmark words, grounded alone, name just the object the move's
@@ -557,6 +556,8 @@ class AdcgGrounder:
         the words alone, read with relative sizes and ties, still pick that one out)."""
         pp = next((h for h in best.children if h.phrase.label == "PP"), None)
         lm = pp.children[0].g if pp is not None and pp.children else None
+        if lm is not None and lm.kind == "objs" and len(lm.objects()) == 2:  # "between the two bottles"
+            return _names_the_pair(self._core(words, scene, start, []), lm.objects())
         if lm is None or lm.kind != "obj":
             return False
         alone = self._core(words, scene, start, [])
@@ -567,6 +568,26 @@ class AdcgGrounder:
 
     def describe_relation(self, obj: SceneObject, other: SceneObject | None, scene: Scene) -> str:
         return describe_relation(obj, other, scene)
+
+
+def _ask_where(head: Grounding, reason: str, **kw) -> Grounding:
+    """A move whose place is unclear: it asks about the place where the moved object is clear
+    (ASKS_DESTINATION), else about the object first."""
+    asks = ASKS_DESTINATION if len(head.referents) == 1 and not head.ambiguous else ASKS_REFERENT
+    return replace(head, action="place", destination=None, ambiguous=True, confidence=0.0, reason=reason, asks=asks, **kw)
+
+
+PAIR_LEAD = 3.0  # how many times every other object's share each of a plural's two must hold to be "the two"
+
+
+def _names_the_pair(alone: Grounding, pair: tuple[int, ...]) -> bool:
+    """Whether a plural read alone ("the two bottles", "both mugs", "the red ones") names just these two:
+    they are its referents and each holds PAIR_LEAD times the share of any other object (a plural of two
+    fits both alike, which the search's set factor scores low, but the words leave no choice)."""
+    if set(alone.referents) != set(pair) or alone.reason:  # a reason: a stated colour or kind the answer lacks
+        return False
+    others = [p for i, p in alone.probabilities.items() if i not in pair]
+    return all(alone.probabilities.get(i, 0.0) >= PAIR_LEAD * max(others, default=0.0) for i in pair)
 
 
 END_LEAD = 0.03  # metres: an end of a line nearer the moved object by this is "the end" when none is named
@@ -774,6 +795,22 @@ def _destination(best: Hyp | None, scene: Scene, moved: SceneObject | None) -> t
     if lm.kind == "dir":
         return {"position": _region_point(scene, lm.value[0], lm.value[1])}, f"{text} the {lm.value[0]}"
     return None, None
+
+
+def _spacing(members: list[SceneObject]) -> float:
+    """A line's median spacing between neighbours, centre to centre (its one wider gap does not count)."""
+    gaps = sorted(min(math.dist(o.position[:2], q.position[:2]) for q in members if q is not o) for o in members)
+    return gaps[(len(gaps) - 1) // 2]
+
+
+def _line_as_seen(scene: Scene, ids: tuple[int, ...]) -> list[int]:
+    """A line's members carried on past a wider gap by like objects (landmark_points.continued): the
+    same kind, and the same colour where all its members share one."""
+    objs = [scene.by_id(i) for i in ids]
+    colours = {o.color for o in objs}
+    alike = [o.id for o in scene.objects if o.kind in {m.kind for m in objs}
+             and (len(colours) > 1 or o.color in colours)]
+    return landmark_points.continued(scene, ids, alike)
 
 
 def _coloured(scene: Scene, words: list[str], members: tuple[int, ...] | list[int]) -> tuple[int, ...]:
