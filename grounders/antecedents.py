@@ -65,6 +65,9 @@ def _back(noun: str | None) -> re.Pattern[str]:
                       rf"(?<=\bbehind\s)that|(?<=\bnear\s)that|(?<=\bbeside\s)that|that(?=\s*(?:please|pls)?\s*$))\b(?!\s+(?:is|'s)\b)")
 
 
+# a clause that only says which side of the place just named: "on its left", "to the left of it", "on my side"
+_SIDE_REMARK = re.compile(r"^(?:(?:just|right)\s+)?(?:(?:on|to|at)\s+(?:its|the|my|your|his|her)\s+(?:left|right|near|far|front|back)?"
+                          r"(?:\s*-?\s*hand)?(?:\s+side)?|(?:to\s+the\s+)?(?:left|right)|in\s+front|behind)(?:\s+of\s+(?:it|them))?$")
 _ITS_SIDE = re.compile(r"\b(?:to|on|at)\s+its\s+(left|right)(?:\s*-?\s*hand)?(?:\s+side)?\b")
 _ITS_REL = re.compile(r"\bits\s+(left|right)\b")
 
@@ -166,6 +169,9 @@ def resolve(text: str) -> tuple[str, str | None]:
         clause = _FILLER.sub("", clause.strip(" ,"))
         if command is not None and _POINTER.match(clause):
             continue  # "- that one": the one just described
+        if command is not None and _SIDE_REMARK.match(clause) and lx.ACTION_WORDS.get(command.split()[0]) == "place":
+            command = f"{command}, {clause}"  # "..., put X next to it, on its left": the side of that place
+            continue
         said = _refer(clause, antecedent)
         if said is None:
             if command is None and _introduced(clause) is None:

@@ -84,10 +84,42 @@ _SO_ITS = re.compile(r"\bso\s+(?:that\s+)?its\s+(?=(?:right|just|directly|in|on|
 SMALL_STEP = "3 cm"  # "a little to the left": about a finger's width or two, less than a block
 
 
-# "extend the row with X", "continue the blue line with X on the right", "lengthen the column by X": its end
-_EXTEND = re.compile(r"^(?:extend|continue|lengthen|grow|finish)\s+(?P<line>(?:the|that|this)\s+(?:\w+\s+){0,2}?(?:row|line|column))\s+"
-                     r"(?:with|by\s+adding|using|by)\s+(?P<obj>(?:the|that|this|a|an)\s+.+?)(?:\s+(?:on|at|to)\s+the\s+"
-                     r"(?P<side>left|right|near|far|front|back)(?:\s+(?:end|side))?)?$")
+# A line lengthened by the move: "extend the row with X", "continue the blue line with X on the right", "carry the
+# row on with X", "make the column one longer with X", "use X to extend the row", "put X so it continues the line",
+# "set X down, carrying the row on one more block", "put X in line with the blue ones", "line X up with the row":
+# X at its end (the side said, else the end nearer X).
+_LENGTHEN = (r"(?:extend|extends|extending|continue|continues|continuing|lengthen|lengthens|lengthening|grow|grows|growing|"
+             r"finish|finishes|finishing|complete|completes|completing|carry\s+on|carries\s+on|carrying\s+on|add\s+to|adds\s+to|"
+             r"adding\s+to)")
+_LINE = r"(?P<line>(?:the|that|this|its)\s+(?:[\w-]+\s+){0,3}?(?:row|line|column|file|ones|others|blocks|cubes))"
+_OBJ = r"(?P<obj>(?:the|that|this|a|an)\s+.+?)"
+_SIDE_END = (r"(?:\s*,?\s+(?:on|at|to|off)\s+(?:the|its)\s+(?P<side>left|right|near|far|front|back)(?:[\s-]+hand)?(?:\s+(?:end|side))?"
+             r"(?:\s+of\s+(?:it|the\s+\w+))?)?")
+_ONE_MORE = r"(?:\s+(?:by\s+)?(?:one|a|another)\s+(?:more\s+)?(?:block|space|cube|slot|place)s?)?"
+_EXTEND_FORMS = (
+    re.compile(rf"^{_LENGTHEN}\s+{_LINE}\s+(?:on\s+)?(?:with|by\s+adding|using|by)\s+{_OBJ}{_SIDE_END}$"),
+    re.compile(rf"^carry\s+{_LINE}\s+on\s+(?:with|using|by\s+adding)\s+{_OBJ}{_SIDE_END}$"),
+    re.compile(rf"^make\s+{_LINE}\s+(?:one|a\s+block|a\s+bit|one\s+block)?\s*longer\s+(?:with|using|by\s+adding)\s+{_OBJ}{_SIDE_END}$"),
+    re.compile(rf"^use\s+{_OBJ}\s+to\s+{_LENGTHEN}\s+{_LINE}{_ONE_MORE}{_SIDE_END}$"),
+    re.compile(rf"^(?:\w+)\s+{_OBJ}\s*,?\s+(?:down\s*,?\s+)?(?:so\s+(?:that\s+)?it\s+|to\s+|and\s+)?{_LENGTHEN}\s+{_LINE}(?:\s+on)?{_ONE_MORE}{_SIDE_END}$"),
+    re.compile(rf"^(?:\w+)\s+{_OBJ}\s+(?:down\s+)?(?:right\s+)?in\s+line\s+with\s+{_LINE}{_SIDE_END}$"),
+    re.compile(rf"^line\s+{_OBJ}\s+up\s+(?:with|alongside)\s+{_LINE}{_SIDE_END}$"),
+    re.compile(rf"^(?:\w+)\s+{_OBJ}\s*,?\s+(?:down\s*,?\s+)?(?:so\s+(?:that\s+)?it\s+|to\s+|and\s+)?carr(?:y|ies|ying)\s+{_LINE}\s+on"
+               rf"{_ONE_MORE}{_SIDE_END}$"),
+)
+# "put X at the end of the row to extend it": the end says where
+_TO_EXTEND = re.compile(rf"(\bend\s+of\s+.+?)\s+(?:so\s+(?:that\s+)?it\s+|to\s+|and\s+)?{_LENGTHEN}\s+(?:it|them|the\s+\w+)(?:\s+on)?{_ONE_MORE}$")
+
+
+def _extended(text: str) -> str | None:
+    """'put X at the [side] end of LINE' for a move said as lengthening a line, else None."""
+    for k, form in enumerate(_EXTEND_FORMS):
+        m = form.match(text)
+        if m is None or (k in (4, 5, 7) and ACTION_WORDS.get(text.split()[0]) != "place"):  # "put X ...", not "see X ..."
+            continue
+        end = f"the {m['side']} end" if m["side"] else "the end"
+        return f"put {m['obj'].strip(' ,')} at {end} of {m['line']}"
+    return None
 
 
 # "the red block goes behind the mug", "X should go on top of the tower", "X needs to go two spaces left"
@@ -121,10 +153,7 @@ def command(text: str) -> tuple[str, tuple[str, ...]]:
     m = _GOES.match(text)
     if m:
         text = f"put {m['obj']} {m['place']}"
-    m = _EXTEND.match(text)
-    if m:
-        end = f"the {m['side']} end" if m["side"] else "the end"
-        text = f"put {m['obj']} at {end} of {m['line']}"
+    text = _extended(text) or _TO_EXTEND.sub(r"\1", text)
     if text != said:
         notes.append("read the request as the move it asks for")
     m = _FRONTED.match(text)

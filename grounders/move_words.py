@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import re
 
+from grounders import lexicon as lx
 from grounders.lexicon import ACTION_WORDS
 from grounders.move_forms import command
 
@@ -30,6 +31,12 @@ _GAP_WORDS = r"(?:gap|space|room|bit\s+of\s+space)"
 _SMALL = r"(?:a\s+)?(?:little|small|tiny|slight|narrow|bit\s+of\s+a|wee)?\s*"
 _CM = r"(?:about\s+|roughly\s+|around\s+|approximately\s+|just\s+)?(?:a|one|1|half\s+a)\s*(?:centimetre|centimeter|cm)"
 _PLACED = re.compile(r"\b(?:in\s+front\s+of|behind|(?:left|right)\s+of|next\s+to|beside|on|onto|near|by|in)\s+\S")
+
+
+# what names a place in a remark after one ("so it's touching the mug", "so it's two spaces left"): such a remark stays
+_PLACE_WORD = re.compile(r"\b(?:on|onto|in|into|at|next|beside|behind|front|left|right|between|near|by|against|touch\w*|end|top|"
+                         r"edge|corner|middle|centre|center|high|tall|long|gap|spaces?|blocks?|cm|line|row|column|stack|tower|"
+                         r"level|square|straight|flush|apart|away|closer|nearer|further|farther|over|past|beyond|toward\w*)\b")
 
 
 def _after_distance(m: re.Match) -> str:
@@ -65,6 +72,17 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(r"\s+(?:like|as|i\s+mean|so)?\s*(?:in\s+)?(?:the\s+)?next\s+(?:slot|spot|space|place|position)(?:\s+(?:over|along|on|up|down))?$|"
                 r"\s+(?:like|as)\s+(?:the\s+)?next\s+(?:one|block)(?:\s+(?:of|in)\s+the\s+(?:row|line|column))?$|"
                 r"\s+(?:the\s+)?next\s+(?:one|block)\s+(?:of|in)\s+the\s+(?:row|line|column)$"), "", "the line's spacing"),
+    # "between the bottle and the mug, halfway": between is halfway
+    (re.compile(r"(\bbetween\s+.+?\s+and\s+.+?)\s+(?:(?:right|exactly|just)\s+)?(?:halfway|half\s+way|midway|in\s+the\s+(?:middle|centre|center)"
+                r"(?:\s+of\s+them)?|equally\s+(?:spaced|apart)|evenly(?:\s+spaced)?)(?=\s|$)"), r"\1", "between is halfway"),
+    # why, said after the place: "so it's keeping them both company", "so it can see the others"
+    (re.compile(r"\s+so\s+(?:that\s+)?(?:it|they|he|she)(?:'s|\s+is|\s+are|\s+can|\s+will|\s+won't|\s+doesn't|\s+isn't)?\s+(?P<tail>.+)$"),
+     lambda m: "" if re.search(rf"{_PLACED.pattern}|\bbetween\s+\S", m.string[:m.start()]) and not _PLACE_WORD.search(m["tail"])
+     else m.group(0), "why, not where"),
+    # how to set it down, said after the place: "nice and square", "neatly", "good and straight on top"
+    (re.compile(r"(?:\s+(?:and\s+)?(?:(?:nice|good|nice\s+and|good\s+and|all)\s+(?:square|neat|straight|tidy|snug|gentle|gently|easy|slow|"
+                r"flush)|neatly|squarely|tidily|snugly|carefully|gently|softly|slowly|nicely|dead\s+straight|square\s+on)"
+                r"(?:\s+(?:on\s+(?:it|top)|please|now|like\s+that|there))?)+$"), "", "how to set it down"),
     # politeness after the place ("..., if you please", "if you would", "if you don't mind"; "please" itself the normalizer drops)
     (re.compile(r"\s+if\s+you(?:\s+(?:please|would|will|could|can|don't\s+mind|do\s+not\s+mind|wouldn't\s+mind|would\s+be\s+so\s+kind))?$"),
      "", ""),
@@ -160,6 +178,9 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
      lambda m: f"in front of {m['lm'] or m['lm2']}", "'between it and me' is in front of it"),
     (re.compile(r"\bbetween\s+(?P<lm>(?:the|that|this)\s+(?:\w+\s+){0,2}?\w+)\s+and\s+(?:you|the\s+robot|your\s+base)$"),
      lambda m: f"behind {m['lm']}", "'between it and you' is behind it"),
+    # "between the pair of mugs", "behind the pair of blue ones": the two of them as the landmark
+    (re.compile(r"\b(?P<rel>between|behind|in\s+front\s+of|next\s+to|beside|by|near|(?:left|right)\s+of)\s+(?:the|that|this)\s+"
+                r"pair\s+of\s+(?!(?:the|them|those)\b)"), r"\g<rel> the two ", ""),
     # "in with the red ones", "among the others", "alongside the group": beside them
     (re.compile(r"\b(?:in\s+with|in\s+among|among(?:st)?|amid(?:st)?|together\s+with|along\s+with)\s+(?=(?:the|those|these|that)\s)"),
      "next to ", "beside them"),
@@ -178,6 +199,9 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     # "next to X on its left" names the side ("on mug left side": the landmark's noun for 'its')
     (re.compile(r"\b(?:right\s+)?(?:next\s+to|beside|by|(?:up\s+)?against|touching)\s+(?P<lm>.+?)\s+(?:to\s+its|on\s+(?:its|my|the|his|her|\w+(?='?s?\s+\w+\s+side)))'?s?\s+(?P<side>left|right|far|"
                 r"near|back|front)(?:\s+(?:hand\s+)?side)?(?:\s+of\s+(?:it|them|(?P=lm)))?(?=\s|$)"), "SIDE", "the named side"),
+    # "beside the bowl on my side (of it)" is in front of it, toward me; "on your side" behind it
+    (re.compile(r"\b(?:right\s+)?(?:next\s+to|beside|by|(?:up\s+)?against|touching)\s+(?P<lm>.+?)\s+on\s+(?P<who>my|your|the\s+robot's)\s+side"
+                r"(?:\s+of\s+(?:it|them|(?P=lm)))?$"), lambda m: f"{'in front of' if m['who'] == 'my' else 'behind'} {m['lm']}", "the named side"),
     # "in front of the mug, a block's width away from it": the distance on that side
     (re.compile(r"\b(?P<rel>in\s+front\s+of|behind|(?:to\s+the\s+)?(?:left|right)\s+of)\s+(?P<lm>.+?)\s+(?:about\s+|roughly\s+)?"
                 r"(?P<amt>(?:a|one|two|three|\d+(?:\.\d+)?)\s*(?:block's\s+width|block\s+widths?|cm|centimet(?:re|er)s?|"
@@ -279,6 +303,28 @@ _ONE_FOR_STRUCTURE = re.compile(
     r"lower|high|higher|other)\s+)one$")
 
 
+_KINDS = "|".join(sorted((w for w, k in lx.KIND_WORDS.items() if k != "block"), key=len, reverse=True))
+_SAYS = "|".join(sorted({*lx.COLOR_WORDS, *lx.SIZE_WORDS}, key=len, reverse=True))
+# "set the orange duck in front of the yellow one": 'one' in the place is the moved object's kind, the yellow duck
+_ONE_FOR_KIND = re.compile(rf"^(?P<verb>\w+)\s+(?:the|that|this|a|an|my)\s+(?:\w+\s+){{0,3}}?(?P<kind>{_KINDS})\b(?P<mid>.*\b"
+                           rf"(?:on|onto|on\s+top\s+of|next\s+to|beside|by|behind|in\s+front\s+of|left\s+of|right\s+of|near|"
+                           rf"between|against)\s+the\s+(?:(?:{_SAYS})\s+){{1,2}})one(?P<rest>(?:\s+and\s+.+)?)$")
+
+
+def one_for_kind(text: str, colours_of: dict[str, set[str]]) -> tuple[str, tuple[str, ...]]:
+    """'set the orange duck in front of the yellow one' -> '... the yellow duck' (and a note), where the
+    scene has a duck of each colour said (`colours_of`: kind -> the colours it comes in there); else `text`.
+    A place naming a structure keeps its 'one' ("the short one" is the other tower, below)."""
+    m = _ONE_FOR_KIND.match(text)
+    if m is None or lx.ACTION_WORDS.get(m["verb"]) != "place" or re.search(rf"\b(?:{'|'.join(lx.CONTAINER_WORDS)})\b", text):
+        return text, ()
+    kind = lx.KIND_WORDS[m["kind"]]
+    said = {lx.COLOR_WORDS[w] for w in m["mid"].split()[-3:] if w in lx.COLOR_WORDS}
+    if not said <= colours_of.get(kind, set()):
+        return text, ()
+    return f"{text[:m.end('mid')]}{m['kind']}{m['rest']}", ("read 'one' in the place as the moved object's kind",)
+
+
 # "move X from the left end of the back row over to the other end": the other end of that row
 _OTHER_END = re.compile(r"^(?P<pre>.*\bend\s+of\s+(?P<line>(?:the|that)\s+(?:\w+\s+){0,2}?(?:row|line|column)s?)\b.*\bto\s+the\s+"
                         r"(?:other|opposite)\s+end)(?:\s+(?:just\s+)?(?:past|beyond|after)\s+(?:the\s+)?(?:\S+\s+){0,2}\S+)?$")
@@ -353,4 +399,4 @@ def _apply(text: str, notes: list[str]) -> tuple[str, list[str]]:
     return text, notes
 
 
-__all__ = ["tidy", "repair"]
+__all__ = ["tidy", "repair", "one_for_kind"]

@@ -24,7 +24,7 @@ from chatbot.dialog.reply import Reply
 from chatbot.dialog.scene_questions import inventory, matching
 from chatbot.dialog.state import Pending
 from grounders.adcg import destinations, moves
-from grounders.base import ADCG
+from grounders.base import ADCG, ASKS_DESTINATION
 from grounders.normalize import normalize
 from grounders.router import (
     COUNT_WORDS,
@@ -134,8 +134,8 @@ def _target_of(ctx: TurnContext, p: Pending, g: Any, found: Any, prefix: str) ->
     cmd = p.command
     if cmd.pronoun is not None or (cmd.target or "").split()[:1] in (["it"], ["that"], ["this"]):
         return _pronoun(ctx, cmd.pronoun or cmd.target.split()[0], p, "target", prefix)
-    if g is not None and len(g.referents) == 1 and not g.ambiguous:
-        return g.referents[0]
+    if g is not None and len(g.referents) == 1 and (not g.ambiguous or g.asks == ASKS_DESTINATION):
+        return g.referents[0]  # an unclear place with a clear object asks about the place, not the object
     words = found.head.split()[1:]
     return find(ctx, " ".join(words), None, p, "target", prefix)
 

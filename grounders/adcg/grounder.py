@@ -68,7 +68,7 @@ from grounders.lexicon import (
     number_of,
     symbol_vocabulary,
 )
-from grounders.move_words import tidy as tidy_move
+from grounders.move_words import one_for_kind, tidy as tidy_move
 from grounders.normalize import normalize
 from grounders.viewpoint import member_superlative, partitive, stance
 from world import landmark_points, space
@@ -208,6 +208,8 @@ class AdcgGrounder:
         """Labels, then negation, then a move by a distance, else one plain parse and search."""
         marked = mark_labels(text, scene)
         text, tidied = tidy_move(marked.text)
+        text, kinds = one_for_kind(text, _colours_of(scene))  # "the orange duck ... in front of the yellow one"
+        tidied = tidied + kinds
         notes = notes + list(marked.notes) + list(tidied)
         # people's counting and board words in the grammar's forms, before "but" ("the last but two") reads as an exception
         plain = text  # a move's destination words are moves.py's ("in the back right corner"), before these rewrites
@@ -795,6 +797,14 @@ def _destination(best: Hyp | None, scene: Scene, moved: SceneObject | None) -> t
     if lm.kind == "dir":
         return {"position": _region_point(scene, lm.value[0], lm.value[1])}, f"{text} the {lm.value[0]}"
     return None, None
+
+
+def _colours_of(scene: Scene) -> dict[str, set[str]]:
+    """Each kind on the table -> the colours it comes in there."""
+    out: dict[str, set[str]] = {}
+    for o in scene.objects:
+        out.setdefault(o.kind, set()).add(o.color)
+    return out
 
 
 def _spacing(members: list[SceneObject]) -> float:

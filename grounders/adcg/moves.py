@@ -106,8 +106,9 @@ def split(text: str) -> Stepped | None:
     return Stepped(m["head"], amount, direction, landmark, text[start:])
 
 
-_END = re.compile(r"^(?P<head>.+?)\s+(?:at|on|to|onto|by)\s+(?:the\s+)?(?P<which>(?:far|near|other|left|right|front|back|"
-                  r"top|bottom|leftmost|rightmost)(?:[\s-]*hand)?\s+)?end\s+of\s+(?P<line>.+)$")
+# "the far right end" and "the very left end" are the right and left ends: "far" there is a degree
+_END = re.compile(r"^(?P<head>.+?)\s+(?:at|on|to|onto|by)\s+(?:the\s+)?(?P<which>(?:(?:far|very|extreme)[\s-]+(?=(?:left|right)))?"
+                  r"(?:far|near|other|left|right|front|back|top|bottom|leftmost|rightmost)(?:[\s-]*hand)?\s+)?end\s+of\s+(?P<line>.+)$")
 
 
 _LATER_PLACE = re.compile(r"\b(?:on\s+top\s+of|onto|next\s+to|beside|behind|in\s+front\s+of|between|into)\b")
@@ -129,7 +130,7 @@ def split_end(text: str) -> AtEnd | None:
         return None
     if _LATER_PLACE.search(m["line"]):  # "at the left end of the row on top of the 10": the end is the object's
         return None
-    which = m["which"].split()[0].split("-")[0] if m["which"] else None
+    which = re.split(r"[\s-]+", m["which"].strip())[-2 if "hand" in m["which"] else -1] if m["which"] else None
     line = m["line"]
     said = _END_AFTER.match(line) if which is None else None
     if said is not None and _along(said["line"], said["way"]):  # "the end of the column nearest me": its near end

@@ -1,0 +1,249 @@
+"""Destinations where a person sees them (issue 13 item 7), on tables of our own laid in the user's
+frame and grounded for all four places the user can stand:
+
+- a line's end is past the whole line as the person sees it: a hand-laid row or column with one wider
+  gap (up to about twice the rest) is one line, and the next slot is one of its usual spacings on;
+  a diagonal and a slanting line are lines too;
+- "between the two mugs", "between both mugs", "in between the pair of mugs": a plural naming the only
+  two there are is the pair, with nothing to ask;
+- a side said after "next to it" when the landmark was named first ("the bowl - put X next to it, on
+  its left", "... on my side");
+- a move whose object is clear and whose place is not asks about the place (`Grounding.asks`).
+
+A block is 5 cm wide; the spots are checked within 2.5 cm in the user's frame."""
+
+import math
+
+import pytest
+
+from grounders.adcg import moves
+from grounders.base import ASKS_DESTINATION, ASKS_REFERENT
+from world import landmark_points, space
+from world.frames import user_coords, user_to_robot
+from world.scene import Scene, SceneObject
+
+USERS = ("front", "behind", "left", "right")
+TOL = 0.025
+
+
+def _at(leftness, nearness, user):
+    dx, dy = user_to_robot(leftness, nearness, user)
+    return round(space.TABLE_CENTRE[0] + dx, 3), round(space.TABLE_CENTRE[1] + dy, 3)
+
+
+def _obj(i, kind, color, leftness, nearness, user, z=0.025):
+    return SceneObject(i, kind, color, (*_at(leftness, nearness, user), z))
+
+
+def gap_table(user):
+    """A blue row at the back, four blocks about 5.5 cm apart and a fifth past one 11 cm gap on the right;
+    a green column on the left whose near block sits 10 cm on from the other two; a red block, a yellow
+    block and a white mug in front."""
+    objs = (_obj(1, "block", "blue", 0.14, -0.14, user), _obj(2, "block", "blue", 0.085, -0.142, user),
+            _obj(3, "block", "blue", 0.03, -0.138, user), _obj(4, "block", "blue", -0.025, -0.14, user),
+            _obj(5, "block", "blue", -0.135, -0.136, user),
+            _obj(6, "block", "green", 0.2, -0.05, user), _obj(7, "block", "green", 0.2, 0.0, user),
+            _obj(8, "block", "green", 0.198, 0.1, user),
+            _obj(9, "block", "red", 0.0, 0.12, user), _obj(10, "mug", "white", -0.15, 0.12, user, 0.045),
+            _obj(11, "block", "yellow", -0.05, 0.03, user))
+    return Scene(objects=objs, user=user)
+
+
+def diagonal_table(user):
+    """Three red blocks corner to corner from the front left to the back right, a green block alone at the
+    front right, a white bowl on the left and a yellow block at the back left."""
+    objs = (_obj(1, "block", "red", 0.08, 0.08, user), _obj(2, "block", "red", 0.02, 0.02, user),
+            _obj(3, "block", "red", -0.04, -0.04, user), _obj(4, "block", "green", -0.15, 0.13, user),
+            _obj(5, "bowl", "white", 0.17, -0.02, user, 0.03), _obj(6, "block", "yellow", 0.15, -0.15, user))
+    return Scene(objects=objs, user=user)
+
+
+def pair_table(user):
+    """Two white mugs 24 cm apart across the view, a green can and a red ball in front of them, two blue
+    blocks on the right, one in front of the other, and a yellow block at the front left."""
+    objs = (_obj(1, "mug", "white", 0.12, -0.08, user, 0.045), _obj(2, "mug", "white", -0.12, -0.08, user, 0.045),
+            _obj(3, "can", "green", 0.05, 0.13, user, 0.06), _obj(4, "ball", "red", -0.08, 0.14, user, 0.03),
+            _obj(5, "block", "blue", -0.2, 0.08, user), _obj(6, "block", "blue", -0.2, -0.06, user),
+            _obj(7, "block", "yellow", 0.2, 0.1, user))
+    return Scene(objects=objs, user=user)
+
+
+def _spot(g, scene):
+    assert g.action == "place" and g.destination, g
+    d = g.destination
+    xy = scene.by_id(d["object"]).position[:2] if d.get("object") is not None else d["position"][:2]
+    (left, near), (cl, cn) = user_coords(xy, scene.user), user_coords(space.TABLE_CENTRE, scene.user)
+    return left - cl, near - cn
+
+
+def _check(grounder, table, text, moved, spot):
+    for user in USERS:
+        scene = table(user)
+        g = grounder.ground(text, scene)
+        assert g.referents == (moved,) and not g.ambiguous, (user, text, g.reason, g.notes)
+        got = _spot(g, scene)
+        assert math.dist(got, spot) <= TOL, (user, text, got, spot, g.notes)
+
+
+# the blue row's right end is block 5, past the wide gap; the next slot is one usual spacing (5.5 cm) on
+ROW_RIGHT_END = (-0.19, -0.136)
+ROW_END_SAID = [
+    "put the red block at the right end of the blue row",
+    "move the red block to the right end of the row at the back",
+    "set the red one on the end of the blue line on the right",
+    "red block to the right end of the back row please",
+    "could you put the red block at the far right end of the row of blue blocks",
+    "place the red cube at the right-hand end of the blue row",
+    "slide the red block over to the end of the blue row, the right end",
+    "put the red block down at the rightmost end of the blue line",
+    "the red block goes at the right end of the blue row",
+]
+
+
+@pytest.mark.parametrize("text", ROW_END_SAID)
+def test_a_row_with_one_wide_gap_ends_past_it(grounder, text):
+    _check(grounder, gap_table, text, 9, ROW_RIGHT_END)
+
+
+@pytest.mark.parametrize("text, moved, spot", [
+    ("put the red block at the near end of the green column", 9, (0.198, 0.15)),
+    ("put the yellow block at the end of the green column nearest me", 11, (0.198, 0.15)),
+    ("move the red block to the far end of the green column", 9, (0.2, -0.1)),
+    ("put the red block at the very left end of the blue row", 9, (0.195, -0.14)),
+])
+def test_other_ends_of_hand_laid_lines(grounder, text, moved, spot):
+    _check(grounder, gap_table, text, moved, spot)
+
+
+# the diagonal's far end is block 3 (back right); one of its own spacings on, corner to corner
+DIAGONAL_SAID = [
+    ("put the green block at the far end of the diagonal", 4, (-0.1, -0.1)),
+    ("move the green block to the far end of the red diagonal", 4, (-0.1, -0.1)),
+    ("set the green one at the back end of the diagonal line", 4, (-0.1, -0.1)),
+    ("put the green block on the far end of the slanting line of red blocks", 4, (-0.1, -0.1)),
+    ("move the green block so it's at the far end of the diagonal, one step past the last red", 4, (-0.1, -0.1)),
+    ("put the yellow block at the near end of the diagonal", 6, (0.14, 0.14)),
+    ("the yellow block, put it at the near end of the diagonal, next slot", 6, (0.14, 0.14)),
+    ("move the yellow block to the front end of the diagonal of red blocks", 6, (0.14, 0.14)),
+]
+
+
+@pytest.mark.parametrize("text, moved, spot", DIAGONAL_SAID)
+def test_a_diagonal_is_a_line_to_extend(grounder, text, moved, spot):
+    _check(grounder, diagonal_table, text, moved, spot)
+
+
+# halfway between the two mugs
+BETWEEN_SAID = [
+    ("put the can between the two mugs", 3),
+    ("set the green can down between both mugs", 3),
+    ("could you place the can halfway between the two white mugs", 3),
+    ("the ball goes between the mugs", 4),
+    ("slide the red ball between those two mugs", 4),
+    ("put the ball in between the pair of mugs", 4),
+    ("move the can in between the two mugs", 3),
+    ("drop the red ball between the 2 mugs", 4),
+    ("put the can right between the mugs please", 3),
+]
+
+
+@pytest.mark.parametrize("text, moved", BETWEEN_SAID)
+def test_between_the_only_two_asks_nothing(grounder, text, moved):
+    _check(grounder, pair_table, text, moved, (0.0, -0.08))
+
+
+def test_between_two_of_three_still_asks(grounder):
+    """With three mugs, "the two mugs" does not say which two."""
+    scene = pair_table("front")
+    third = SceneObject(8, "mug", "white", (*_at(0.0, 0.05, "front"), 0.045))
+    scene = Scene(objects=scene.objects + (third,), user="front")
+    assert grounder.ground("put the can between the two mugs", scene).ambiguous
+
+
+# the bowl named first, the side said after "next to it"; the bowl's centre is at (0.17, -0.02)
+TOPIC_SIDE_SAID = [
+    ("the bowl - put the green block next to it, on its left", (0.275, -0.02)),
+    ("the bowl, set the green block beside it, on the right hand side of the bowl", (0.065, -0.02)),
+    ("the bowl: place the green block by it on my side", (0.17, 0.085)),
+    ("the white bowl, could you put the green block next to it, on the near side", (0.17, 0.085)),
+    ("see the bowl? put the green block beside it, to the left of it", (0.275, -0.02)),
+    ("the bowl. move the green block next to it - on the far side", (0.17, -0.125)),
+    ("the bowl, um, slide the green block up against it, on its right", (0.065, -0.02)),
+    ("the bowl - set the green block next to it on the left side", (0.275, -0.02)),
+    ("put the green block beside the bowl on my side of it", (0.17, 0.085)),
+]
+
+
+@pytest.mark.parametrize("text, spot", TOPIC_SIDE_SAID)
+def test_the_side_said_after_next_to_it(grounder, text, spot):
+    for user in USERS:
+        scene = diagonal_table(user)
+        g = grounder.ground(text, scene)
+        assert g.referents == (4,) and not g.ambiguous, (user, text, g.reason, g.notes)
+        got = _spot(g, scene)
+        want = space.clamp_to_reach(*_at(*spot, user))  # a spot past the reach comes back inside it
+        assert math.dist(got, _spot_of(want, scene)) <= TOL, (user, text, got, spot)
+
+
+def _spot_of(xy, scene):
+    (left, near), (cl, cn) = user_coords(xy, scene.user), user_coords(space.TABLE_CENTRE, scene.user)
+    return left - cl, near - cn
+
+
+@pytest.mark.parametrize("text", [
+    "put the red ball on the blue block",
+    "put the ball on top of the blue one",
+    "put the can next to the blue block",
+    "set the can down beside the blue block",
+    "put the can two spaces left of the blue block",
+    "put the can diagonally behind the blue block",
+    "move the can a hand's width from the blue block",
+    "put the yellow block on the mug",
+])
+def test_a_clear_object_with_an_unclear_place_asks_about_the_place(grounder, text):
+    g = grounder.ground(text, pair_table("left"))
+    assert len(g.referents) == 1 and g.ambiguous and g.asks == ASKS_DESTINATION, (text, g)
+    assert g.to_dict()["asks"] == ASKS_DESTINATION
+
+
+@pytest.mark.parametrize("text", ["put the mug next to the ball", "put the mug on the yellow block",
+                                  "put the block between the mugs"])
+def test_an_unclear_object_is_asked_about_first(grounder, text):
+    g = grounder.ground(text, pair_table("front"))
+    assert g.ambiguous and g.asks == ASKS_REFERENT, (text, g)
+
+
+def test_a_clear_move_asks_nothing(grounder):
+    g = grounder.ground("put the can between the two mugs", pair_table("front"))
+    assert not g.ambiguous and g.asks is None and "asks" not in g.to_dict()
+
+
+def _line(*points, color="blue", z=0.025):
+    return Scene(objects=tuple(SceneObject(i + 1, "block", color, (x, y, z)) for i, (x, y) in enumerate(points)), user="front")
+
+
+def test_a_line_carries_on_past_one_wider_gap():
+    scene = _line((0.5, -0.15), (0.5, -0.095), (0.5, -0.04), (0.502, 0.06), (0.5, 0.115))
+    assert sorted(landmark_points.continued(scene, [1, 2, 3], [4, 5])) == [1, 2, 3, 4, 5]
+
+
+def test_a_line_stops_at_a_break_wider_than_a_hand_makes():
+    scene = _line((0.5, -0.15), (0.5, -0.095), (0.5, -0.04), (0.5, 0.1))  # 14 cm: 2.5 spacings
+    assert landmark_points.continued(scene, [1, 2, 3], [4]) == [1, 2, 3]
+
+
+def test_a_line_does_not_take_a_block_off_its_axis_or_stacked():
+    off = _line((0.5, -0.15), (0.5, -0.095), (0.5, -0.04), (0.545, 0.03))
+    assert landmark_points.continued(off, [1, 2, 3], [4]) == [1, 2, 3]
+    stacked = Scene(objects=off.objects[:3] + (SceneObject(4, "block", "blue", (0.5, 0.03, 0.075)),), user="front")
+    assert landmark_points.continued(stacked, [1, 2, 3], [4]) == [1, 2, 3]
+
+
+@pytest.mark.parametrize("said, which", [("put it at the far right end of the row", "right"),
+                                         ("put it at the very left end of the row", "left"),
+                                         ("put it at the right-hand end of the row", "right"),
+                                         ("put it at the far end of the row", "back"),
+                                         ("put it at the left hand end of the row", "left")])
+def test_a_degree_before_an_end_names_that_end(said, which):
+    end = moves.split_end(said)
+    assert end is not None and end.which == which and end.line == "the row"
