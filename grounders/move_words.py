@@ -73,7 +73,7 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
                 r"\s+(?:like|as)\s+(?:the\s+)?next\s+(?:one|block)(?:\s+(?:of|in)\s+the\s+(?:row|line|column))?$|"
                 r"\s+(?:the\s+)?next\s+(?:one|block)\s+(?:of|in)\s+the\s+(?:row|line|column)$"), "", "the line's spacing"),
     # "between the bottle and the mug, halfway": between is halfway
-    (re.compile(r"(\bbetween\s+.+?\s+and\s+.+?)\s+(?:(?:right|exactly|just)\s+)?(?:halfway|half\s+way|midway|in\s+the\s+(?:middle|centre|center)"
+    (re.compile(r"(\bbetween\s+.+?)\s+(?:(?:right|exactly|just)\s+)?(?:halfway|half\s+way|midway|in\s+the\s+(?:middle|centre|center)"
                 r"(?:\s+of\s+them)?|equally\s+(?:spaced|apart)|evenly(?:\s+spaced)?)(?=\s|$)"), r"\1", "between is halfway"),
     # why, said after the place: "so it's keeping them both company", "so it can see the others"
     (re.compile(r"\s+so\s+(?:that\s+)?(?:it|they|he|she)(?:'s|\s+is|\s+are|\s+can|\s+will|\s+won't|\s+doesn't|\s+isn't)?\s+(?P<tail>.+)$"),

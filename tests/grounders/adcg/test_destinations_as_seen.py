@@ -247,3 +247,90 @@ def test_a_line_does_not_take_a_block_off_its_axis_or_stacked():
 def test_a_degree_before_an_end_names_that_end(said, which):
     end = moves.split_end(said)
     assert end is not None and end.which == which and end.line == "the row"
+
+
+# the blue row lengthened: the yellow block (nearer its right end) goes one usual spacing past block 5
+EXTEND_SAID = [
+    ("extend the blue row with the yellow block", 11),
+    ("use the yellow block to extend the blue row", 11),
+    ("put the yellow block so it extends the blue row", 11),
+    ("add the yellow block to the end of the blue row", 11),
+    ("put the yellow block in line with the blue ones", 11),
+    ("carry the blue row on with the yellow block", 11),
+    ("make the blue row one longer with the yellow block", 11),
+    ("put the yellow block at the end of the blue row to continue it", 11),
+    ("continue the blue row with the red block on the right", 9),
+    ("line the red block up with the blue row, on the right end", 9),
+    ("set the yellow block down, extending the blue row by one block", 11),
+]
+
+
+@pytest.mark.parametrize("text, moved", EXTEND_SAID)
+def test_a_line_lengthened_by_the_move(grounder, text, moved):
+    _check(grounder, gap_table, text, moved, ROW_RIGHT_END)
+
+
+def duck_table(user):
+    """An orange duck at the front left, a yellow duck in the middle and a yellow mug at the back right; a
+    green can, a green block, a white bottle and a red mug about."""
+    objs = (_obj(1, "duck", "orange", 0.15, 0.12, user, 0.03), _obj(2, "duck", "yellow", 0.0, -0.05, user, 0.035),
+            _obj(3, "mug", "yellow", -0.15, -0.1, user, 0.045), _obj(4, "can", "green", -0.15, 0.1, user, 0.06),
+            _obj(5, "block", "green", 0.15, -0.12, user), _obj(6, "bottle", "white", -0.02, 0.14, user, 0.1),
+            _obj(7, "mug", "red", -0.2, -0.1 - 0.1, user, 0.045))
+    return Scene(objects=objs, user=user)
+
+
+# 'one' in the place is a duck: the yellow duck (0, -0.05), not the yellow mug
+ONE_SAID = [
+    ("set the orange duck down right in front of the yellow one", (0.0, 0.05)),
+    ("put the orange duck behind the yellow one", (0.0, -0.15)),
+    ("move the orange duck next to the yellow one, on its left", (0.1, -0.05)),
+    ("put the orange duck to the right of the yellow one", (-0.1, -0.05)),
+    ("could you put the orange duck in front of the yellow one", (0.0, 0.05)),
+    ("the orange duck goes behind the yellow one", (0.0, -0.15)),
+    ("slide the orange duck left of the yellow one", (0.1, -0.05)),
+    ("pop the orange duck in front of the yellow one, between it and me", (0.0, 0.05)),
+]
+
+
+@pytest.mark.parametrize("text, spot", ONE_SAID)
+def test_one_in_the_place_is_the_moved_objects_kind(grounder, text, spot):
+    _check(grounder, duck_table, text, 1, spot)
+
+
+def test_one_of_another_kind_still_asks(grounder):
+    """A can on 'the yellow one': a yellow mug or the yellow duck; the can says nothing of which."""
+    g = grounder.ground("put the green can on the yellow one", duck_table("right"))
+    assert g.referents == (4,) and g.ambiguous and g.asks == ASKS_DESTINATION
+
+
+# how to set it down, and why, said after the place: the place is the same
+REMARKS_SAID = [
+    ("put the orange duck behind the yellow mug, neatly", (-0.15, -0.195)),
+    ("put the orange duck in front of the yellow mug good and straight", (-0.15, 0.0)),
+    ("put the orange duck in front of the yellow mug, carefully, if you would", (-0.15, 0.0)),
+    ("place the orange duck behind the yellow mug so they look like friends", (-0.15, -0.195)),
+    ("set the orange duck in front of the yellow mug so it can keep it company", (-0.15, 0.0)),
+    ("put the orange duck behind the yellow mug nice and square", (-0.15, -0.195)),
+    ("move the orange duck in front of the yellow mug, nice and gently", (-0.15, 0.0)),
+    ("put the orange duck behind the yellow mug squarely, if you please", (-0.15, -0.195)),
+]
+
+
+@pytest.mark.parametrize("text, spot", REMARKS_SAID)
+def test_manner_and_reasons_after_the_place_change_nothing(grounder, text, spot):
+    _check(grounder, duck_table, text, 1, spot)
+
+
+@pytest.mark.parametrize("text", [
+    "put the ball between the two mugs, halfway",
+    "put the ball between the two mugs right in the middle",
+    "put the ball between the mugs exactly halfway",
+    "put the ball between the mugs, midway, so it's keeping them both company",
+    "put the ball between both mugs, evenly spaced",
+    "put the ball between the mugs in the middle of them",
+    "set the ball between the two mugs, half way",
+    "put the ball between the pair of mugs so it can watch them",
+])
+def test_halfway_between_is_between(grounder, text):
+    _check(grounder, pair_table, text, 4, (0.0, -0.08))
