@@ -317,7 +317,10 @@ class AdcgGrounder:
         if len(words) > 2 and words[-1] in ("down", "over", "back"):  # "put the red block down"
             words = words[:-1]
         np_text = " ".join(words[1:]) if len(words) > 1 and ACTION_WORDS.get(words[0]) == "place" else " ".join(words)
-        return self._core(np_text, scene, start, notes)
+        # the counting and board words a pick's description gets ("second from the left", "the far right end of the row")
+        said, read = counting.rewrite(np_text)
+        said, board_read = board.rewrite(said)
+        return self._core(said, scene, start, notes + list(read) + list(board_read))
 
     def _landmark(self, words: str, scene: Scene, start: float, direction: str | None,
                   moved: SceneObject | None) -> SceneObject | str:

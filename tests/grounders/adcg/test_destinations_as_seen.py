@@ -334,3 +334,31 @@ def test_manner_and_reasons_after_the_place_change_nothing(grounder, text, spot)
 ])
 def test_halfway_between_is_between(grounder, text):
     _check(grounder, pair_table, text, 4, (0.0, -0.08))
+
+
+def corner_table(user):
+    """A blue row of four across the middle, a green block in the far right corner, a red block at the front
+    and a yellow one at the back left: "the far right end of the row" is the row's right end (block 4), not
+    the far right corner's block."""
+    objs = (_obj(1, "block", "blue", 0.12, 0.0, user), _obj(2, "block", "blue", 0.06, 0.002, user),
+            _obj(3, "block", "blue", 0.0, -0.001, user), _obj(4, "block", "blue", -0.06, 0.0, user),
+            _obj(5, "block", "green", -0.17, -0.16, user), _obj(6, "block", "red", 0.0, 0.13, user),
+            _obj(7, "block", "yellow", 0.1, -0.15, user))
+    return Scene(objects=objs, user=user)
+
+
+FAR_END_SAID = [
+    ("move the block at the far right end of the blue row one space to the right", (-0.11, 0.0)),
+    ("slide the block on the very right end of the row two spaces toward me", (-0.06, 0.1)),
+    ("could you move the block on the far right end of the row a block's width to the right", (-0.11, 0.0)),
+    ("put the block at the far right end of the line next to the red one", (0.0, 0.07)),
+    ("take the block at the far right-hand end of the row and put it one space right", (-0.11, 0.0)),
+    ("the block at the far right end of the blue row, move it behind the yellow one", (0.1, -0.195)),
+    ("shift the blue block on the extreme right end of the row 5 cm toward me", (-0.06, 0.05)),
+    ("move the block at the far right end of the row diagonally in front of the red block", (-0.06, 0.19)),
+]
+
+
+@pytest.mark.parametrize("text, spot", FAR_END_SAID)
+def test_the_far_right_end_of_a_row_is_its_right_end(grounder, text, spot):
+    _check(grounder, corner_table, text, 4, spot)
