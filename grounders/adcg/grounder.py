@@ -21,6 +21,7 @@ from grounders.adcg import (
     board,
     calibrate,
     checks,
+    colour_structures,
     counting,
     destinations,
     diagonals,
@@ -129,6 +130,8 @@ class AdcgGrounder:
             return replace(within, text=text[:400], seconds=time.perf_counter() - start)
         said = structure_first(structure_words.statement(framed))
         said, ranks = ranked.rewrite(said, scene)  # "the medium-height tower", before normalize splits its words
+        said, coloured = colour_structures.rewrite(said, scene)  # "the red-blue tower": by its count
+        ranks = list(ranks) + list(coloured)
         said, tidied = tidy_move(said)  # a move's remarks ("by behind I mean ...") before fillers are dropped
         tidied = shaped + short + list(formed) + chained + ranks + list(tidied)
         norm = normalize(said, self._known, [o.label for o in scene.objects if o.label])
@@ -217,6 +220,9 @@ class AdcgGrounder:
         if ends is not None and (g := self._landmark_end(ends, scene, start, notes)) is not None:
             return g
         text, ranks = ranked.rewrite(text, scene)  # "the medium tower", "the second tallest stack": by its count
+        text, coloured = colour_structures.rewrite(text, scene)
+        plain, _ = colour_structures.rewrite(plain, scene)
+        ranks = list(ranks) + list(coloured)
         text, read = counting.rewrite(text)
         text, board_read = board.rewrite(text)
         notes += ranks + read + board_read

@@ -362,3 +362,44 @@ FAR_END_SAID = [
 @pytest.mark.parametrize("text, spot", FAR_END_SAID)
 def test_the_far_right_end_of_a_row_is_its_right_end(grounder, text, spot):
     _check(grounder, corner_table, text, 4, spot)
+
+
+def tower_table(user):
+    """A red-and-blue tower of two on the left, a blue-white-blue tower of three on the right, a green tower
+    of four at the back, and a yellow block at the front."""
+    left, right, back = (0.12, 0.02), (-0.12, 0.02), (0.0, -0.14)
+    objs = (_obj(1, "block", "red", *left, user), _obj(2, "block", "blue", *left, user, 0.075),
+            _obj(3, "block", "blue", *right, user), _obj(4, "block", "white", *right, user, 0.075),
+            _obj(5, "block", "blue", *right, user, 0.125),
+            _obj(6, "block", "green", *back, user), _obj(7, "block", "green", *back, user, 0.075),
+            _obj(8, "block", "green", *back, user, 0.125), _obj(9, "block", "green", *back, user, 0.175),
+            _obj(10, "block", "yellow", 0.0, 0.14, user))
+    return Scene(objects=objs, user=user)
+
+
+COLOURED_TOWER_SAID = [
+    ("put the yellow block on the red and blue tower", 2),
+    ("put the yellow block onto the red-blue tower", 2),
+    ("stack the yellow block on top of the blue and red stack", 2),
+    ("could you put the yellow block on the short red/blue tower", 2),
+    ("place the yellow block on top of the tower of red and blue blocks", 2),
+    ("put the yellow block on the blue and white tower", 5),
+    ("set the yellow block onto the blue-white stack", 5),
+    ("move the yellow block to the top of the tower made of blue and white blocks", 5),
+    ("put the yellow one on the white and blue tower please", 5),
+]
+
+
+@pytest.mark.parametrize("text, top", COLOURED_TOWER_SAID)
+def test_a_tower_named_by_its_colours(grounder, text, top):
+    for user in USERS:
+        g = grounder.ground(text, tower_table(user))
+        assert g.referents == (10,) and not g.ambiguous and g.destination == {"object": top}, (user, text, g.reason, g.notes)
+
+
+def test_colours_no_structure_has_are_left_as_said(grounder):
+    from grounders.adcg import colour_structures
+
+    scene = tower_table("front")
+    assert colour_structures.rewrite("put it on the red and green tower", scene)[0] == "put it on the red and green tower"
+    assert colour_structures.rewrite("the green and blue towers", scene)[0] == "the green and blue towers"
