@@ -32,7 +32,7 @@ DIAG_STEP_TOLERANCE = 0.35  # the next block within this many steps of where the
 _COLORS = "|".join(sorted(lx.COLOR_WORDS, key=len, reverse=True))
 _NAMED = re.compile(
     rf"(?:\b(?:of|in|from|on|along|at)\s+)?(?:\b(?:the|that|this|a)\s+)?(?:(?P<colour>{_COLORS})\s+)?"
-    r"(?:(?:diagonal|slanted|slanting|sloping)\s+(?:line|row)|diagonal|staircase)"
+    r"(?:(?:diagonal|slanted|slanting|sloping|sloped|skewed|tilted|angled|slanty)\s+(?:line|row|column)|diagonal|staircase)"
     rf"(?:\s+(?:line|row))?(?:\s+of\s+(?:(?P<colour2>{_COLORS})\s+)?(?:ones|blocks|cubes))?\b")
 _CORNER_TO_CORNER = re.compile(r"\bcorner\s+to\s+corner\b")
 _OBJECT_WORDS = MEMBER_WORDS | {"end"}
@@ -105,10 +105,11 @@ def _rest(text: str, span: tuple[int, int], whole_clause: bool) -> str | None:
 SKEWED_LINE = 8.0  # degrees off its axis: a row or column this slanted is what "the slanted row" names
 
 
-def _skewed_line(scene: Scene) -> bool:
-    """Whether the scene has a row or column of three or more a person would name (Geometry.well_formed)
-    that runs SKEWED_LINE or more off its axis: then "the slanted line" is that one."""
+def _skewed_lines(scene: Scene) -> list[tuple[int, ...]]:
+    """The rows and columns of three or more a person would name (Geometry.well_formed) that run
+    SKEWED_LINE or more off their axis: what "the slanted line" names."""
     geo = Geometry(scene)
+    out = []
     for t in ("row", "column"):
         for c in geo.well_formed(t):
             if len(c.members) < 3:
@@ -116,8 +117,8 @@ def _skewed_line(scene: Scene) -> bool:
             a, b = np.array(geo.user[c.members[0]]), np.array(geo.user[c.members[-1]])
             along, across = (abs(b - a)[0], abs(b - a)[1]) if t == "row" else (abs(b - a)[1], abs(b - a)[0])
             if math.degrees(math.atan2(across, along)) >= SKEWED_LINE:
-                return True
-    return False
+                out.append(tuple(c.members))
+    return out
 
 
 def split(text: str, scene: Scene) -> DiagonalSaid | None:
@@ -128,9 +129,9 @@ def split(text: str, scene: Scene) -> DiagonalSaid | None:
     corner = _CORNER_TO_CORNER.search(text)
     if m is None and corner is None:
         return None
-    if m is not None and "diagonal" not in m[0] and "staircase" not in m[0] and _skewed_line(scene):
-        return None  # "the slanted row" where a row stands skewed: that row (a row may slant up to 32 degrees)
-    found = lines(scene)
+    skewed = _skewed_lines(scene) if m is not None and "diagonal" not in m[0] and "staircase" not in m[0] else []
+    # "the slanted row" where a row stands skewed: that row (a row may slant up to 32 degrees), else a diagonal
+    found = skewed or lines(scene)
     colour = (m["colour"] or m["colour2"]) if m else None
     if colour is None and corner is not None:
         said = [w for w in text[:corner.start()].split() if w in lx.COLOR_WORDS]
@@ -142,7 +143,7 @@ def split(text: str, scene: Scene) -> DiagonalSaid | None:
     span = (m.start(), m.end()) if m else (corner.start(), corner.end())
     rest = _rest(text, span, whole_clause=m is None)
     line = found[0]
-    return DiagonalSaid(members=line, rest=rest, note=f"read {text[span[0]:span[1]].strip()!r} as the diagonal line "
+    return DiagonalSaid(members=line, rest=rest, note=f"read {text[span[0]:span[1]].strip()!r} as the {'slanted' if skewed else 'diagonal'} line "
                         f"{', '.join(map(str, line))}" + (f"; its member by {rest!r}" if rest else ""))
 
 

@@ -403,3 +403,35 @@ def test_colours_no_structure_has_are_left_as_said(grounder):
     scene = tower_table("front")
     assert colour_structures.rewrite("put it on the red and green tower", scene)[0] == "put it on the red and green tower"
     assert colour_structures.rewrite("the green and blue towers", scene)[0] == "the green and blue towers"
+
+
+def skew_table(user):
+    """A straight white row of three at the back and a white row of five in front skewed about 17 degrees
+    (its left end nearer the person), and a red block on the left."""
+    objs = (_obj(1, "block", "white", 0.06, -0.16, user), _obj(2, "block", "white", 0.0, -0.16, user),
+            _obj(3, "block", "white", -0.06, -0.16, user),
+            _obj(4, "block", "white", 0.12, 0.10, user), _obj(5, "block", "white", 0.06, 0.082, user),
+            _obj(6, "block", "white", 0.0, 0.064, user), _obj(7, "block", "white", -0.06, 0.046, user),
+            _obj(8, "block", "white", -0.12, 0.028, user), _obj(9, "block", "red", 0.18, -0.05, user))
+    return Scene(objects=objs, user=user)
+
+
+@pytest.mark.parametrize("text, spot", [
+    ("put the red block at the right end of the slanted row", (-0.18, 0.01)),
+    ("move the red block to the left end of the slanting line", (0.18, 0.118)),
+    ("red block -> right end of the skewed row", (-0.18, 0.01)),
+    ("could you set the red block at the far right end of the tilted row", (-0.18, 0.01)),
+    ("put the red block at the end of the angled line on the right", (-0.18, 0.01)),
+    ("extend the slanted row with the red block on the right", (-0.18, 0.01)),
+])
+def test_the_slanted_row_is_the_skewed_one(grounder, text, spot):
+    _check(grounder, skew_table, text, 9, spot)
+
+
+@pytest.mark.parametrize("text, member", [("take the left block of the slanted row", 4),
+                                          ("pick up the middle block in the sloping row", 6),
+                                          ("grab the rightmost one of the skewed line", 8)])
+def test_a_member_of_the_slanted_row(grounder, text, member):
+    for user in USERS:
+        g = grounder.ground(text, skew_table(user))
+        assert g.referents == (member,) and not g.ambiguous, (user, text, g.reason, g.notes)
