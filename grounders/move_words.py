@@ -221,7 +221,7 @@ _REPAIR = re.compile(r"\s(?:hmm\s+)?(?:no|nope|nah|sorry|oops|wait|actually|rath
                      r"\s+my\s+mind|i\s+mean|make\s+(?:it|that)|there's\s+no\s+room(?:\s+there)?|that\s+won't\s+fit))*\s")
 _COUNT = r"(?:\d+(?:\.\d+)?|one|two|three|four|five|a|a\s+couple\s+of|half\s+a)"
 _DISTANCE = re.compile(rf"\b{_COUNT}\s*(?:spaces?|blocks?|spots?|steps?|cm|centimet(?:re|er)s?|mm|inch(?:es)?|"
-                       r"block's\s+width|block\s+widths?|block\s+lengths?)\b")
+                       r"block's\s+width|block\s+widths?|block\s+lengths?|(?:hand|finger)(?:'s|s)?\s+(?:width|breadth))\b")
 _RELATION = re.compile(r"\b(?:so\s+(?:that\s+)?it\b|on\s+top\s+of|onto|on|into|inside|in\s+front\s+of|in|next\s+to|beside|"
                        r"behind|between|(?:to\s+the\s+)?(?:left|right)\s+of|at|to|diagonally|near)\b")
 _RETOLD = re.compile(r"^(?:.*?\s)?(?:put|place|move|set|drop|slide|shift|stick)\s+(?:it|that|this|that\s+one|this\s+one)\s+(?P<d>.+)$")
@@ -253,6 +253,7 @@ def repair(text: str) -> str:
     m = marks[-1]
     first, fix = text[:max(m.start() - 1, 0)].strip(), f" {text} "[m.end():].strip()
     fix = re.sub(r"\binstead\b", "", fix).strip()
+    fix = re.sub(r"^(?:(?:just|only|actually|rather|more\s+like|make\s+(?:it|that))\s+)+", "", fix)  # "no, just one space"
     retold = _RETOLD.match(fix)
     fix = retold["d"] if retold else fix
     if not first or not fix or not (_DISTANCE.match(fix) or _RELATION.match(fix)):

@@ -435,3 +435,34 @@ def test_a_member_of_the_slanted_row(grounder, text, member):
     for user in USERS:
         g = grounder.ground(text, skew_table(user))
         assert g.referents == (member,) and not g.ambiguous, (user, text, g.reason, g.notes)
+
+
+def row_table(user):
+    """A blue row of four at the back, a red block in front and a white mug at the front left."""
+    objs = (_obj(1, "block", "blue", 0.12, -0.14, user), _obj(2, "block", "blue", 0.06, -0.138, user),
+            _obj(3, "block", "blue", 0.0, -0.141, user), _obj(4, "block", "blue", -0.06, -0.14, user),
+            _obj(5, "block", "red", 0.0, 0.1, user), _obj(6, "mug", "white", 0.15, 0.1, user, 0.045))
+    return Scene(objects=objs, user=user)
+
+
+# a distance corrected in the same line: the correction's distance, softened or not ("no, just one space")
+REPAIRED_SAID = [
+    ("move the block at the right end of the row two spaces to the right, no, just one space to the right", 4, (-0.11, -0.14)),
+    ("slide the red block two spaces left - no, only one space left", 5, (0.05, 0.1)),
+    ("move the red block three spaces toward me, no sorry, just two spaces toward me", 5, (0.0, 0.195)),
+    ("put the red block two spaces right of the mug no, make it one space right of the mug", 5, (0.07, 0.1)),
+    ("shift the red block 10 cm left, no, actually 5 cm left", 5, (0.05, 0.1)),
+    ("move the red block one space back, no, just two spaces back", 5, (0.0, 0.0)),
+    ("slide the block at the left end of the row one space left \u2014 no, just two spaces left", 1, (0.22, -0.14)),
+    ("move the red block a hand's width right, no, just a block's width right", 5, (-0.05, 0.1)),
+]
+
+
+@pytest.mark.parametrize("text, moved, spot", REPAIRED_SAID)
+def test_a_distance_corrected_in_the_line(grounder, text, moved, spot):
+    for user in USERS:
+        scene = row_table(user)
+        g = grounder.ground(text, scene)
+        assert g.referents == (moved,) and not g.ambiguous, (user, text, g.reason, g.notes)
+        want = _spot_of(space.clamp_to_reach(*_at(*spot, user)), scene)
+        assert math.dist(_spot(g, scene), want) <= TOL, (user, text, _spot(g, scene), want)
