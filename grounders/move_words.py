@@ -29,7 +29,8 @@ from grounders.move_forms import command
 
 _GAP_WORDS = r"(?:gap|space|room|bit\s+of\s+space)"
 _SMALL = r"(?:a\s+)?(?:little|small|tiny|slight|narrow|bit\s+of\s+a|wee)?\s*"
-_CM = r"(?:about\s+|roughly\s+|around\s+|approximately\s+|just\s+)?(?:a|one|1|half\s+a)\s*(?:centimetre|centimeter|cm)"
+_CM = (r"(?:about\s+|roughly\s+|around\s+|approximately\s+|just\s+)?(?:a|one|1|half\s+a|a\s+couple\s+of|a\s+few|two|2|couple\s+of)\s*"
+       r"(?:centimetres?|centimeters?|cms?)")
 _PLACED = re.compile(r"\b(?:in\s+front\s+of|behind|(?:left|right)\s+of|next\s+to|beside|on|onto|near|by|in)\s+\S")
 
 
@@ -94,11 +95,12 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(r"\s+(?:out\s+)?(?:past|beyond)\s+the\s+end(?:\s+of\s+(?:its|the|that)\s+\w+)?$"), _after_distance, "the distance says where"),
     (re.compile(r"\s+so\s+(?:that\s+)?(?:it|the\s+(?:\w+\s+)?\w+)\s+(?:has|have|holds|makes|gets)\s+\w+(?:\s+(?:blocks?|in\s+it))?$"), "",
      "what the move makes"),
-    (re.compile(r"(\bend\s+of\s+.+?)\s+(?:touching|against)\s+.+$"), r"\1", "the line's spacing"),
+    (re.compile(r"(\bend\s+of\s+.+?)\s+(?:(?:so\s+(?:that\s+)?it\s+)?(?:sits|is|'s)\s+)?(?:flush\s+|up\s+)?(?:touching|against)\s+"
+                r"(?!(?:the|that|this|its)\s+(?:[\w-]+\s+){0,2}?end\s+of\b).+$"), r"\1", "the line's spacing"),
     # "move X so it's right beside Y": the place after "so it is"
     (re.compile(r"\bso\s+(?:that\s+)?(?:it|they)(?:'s|\s+is|\s+are|\s+sits|\s+ends\s+up|\s+stands|\s+lies)\s+(?=(?:right\s+|just\s+|"
                 r"directly\s+)?(?:in\s+front\s+of|behind|(?:to\s+the\s+)?(?:left|right)\s+of|next\s+to|beside|on\s+top\s+of|between|"
-                r"(?:at|on)\s+the\s+(?:[\w-]+\s+){0,2}?end\s+of)\b)"),
+                r"(?:at|on|against|up\s+against)\s+the\s+(?:[\w-]+\s+){0,2}?end\s+of)\b)"),
      "", ""),
     # "at the far end of the diagonal, one step past the last red": the end's next slot, said again
     (re.compile(r"(\bend\s+of\s+.+?)\s+(?:just\s+)?(?:one|a|1)\s+(?:step|space|slot|spot|block|place)\s+(?:on\s+)?(?:past|beyond|after|"
@@ -121,7 +123,7 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(rf"\s+(?:with|leaving|and\s+leave|leave)\s+{_SMALL}{_GAP_WORDS}(?:\s+between\s+(?:them|the\s+two|it\s+and\s+\w+))?"
                 rf"(?:\s+{_CM})?(?=\s|$)"), "", "a small gap"),
     (re.compile(rf"\s+(?:with|leaving)\s+{_CM}(?:\s+(?:gap|of\s+space|between\s+them|away))?(?=\s|$)"), "", "a centimetre's gap"),
-    (re.compile(rf"\s+{_CM}\s+(?:away|apart|gap|off)(?:\s+from\s+it)?(?!\s+from\b)(?=\s|$)"), "", "a centimetre's gap"),
+    (re.compile(rf"\s+{_CM}\s+(?:away|apart|gap|off)(?:\s+(?:from\s+)?(?:it|them))?(?!\s+from\b)(?=\s|$)"), "", "a centimetre's gap"),
     (re.compile(rf"\s+(?:a\s+)?(?:little|small|tiny|slight|narrow)\s+gap(?:\s+{_CM})?$"), "", "a small gap"),
     (re.compile(rf"\s+{_CM}$"), "", "a centimetre's gap"),
     # the line's own spacing is how a line's next slot is measured
@@ -140,6 +142,10 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
      "'in front' is toward you"),
     (re.compile(r"\s+by\s+(?:behind|back)\s+i\s+mean\s+(?:on\s+)?the\s+far\s+side(?:\s+of\s+it)?(?:\s+from\s+me)?"), "",
      "'behind' is away from you"),
+    # "behind the teddy, on the side away from me": the side said again
+    (re.compile(r"(\b(?:behind|in\s+front\s+of)\s+.+?)\s+on\s+the\s+(?:side|one)\s+(?:away\s+from|farthest\s+from|furthest\s+from|"
+                r"(?:farther|further)\s+from|toward|towards|nearest(?:\s+to)?|closest(?:\s+to)?|nearer(?:\s+to)?|closer\s+to)\s+me\b"), r"\1",
+     "the side said again"),
     (re.compile(r"(\bin\s+front\s+of\s+(?:the\s+)?\w+(?:\s+\w+){0,4}?)\s+(?:toward|towards|closer\s+to)\s+me(?=\s|$)"), r"\1",
      "'in front' is toward you"),
     (re.compile(r"(\bbehind\s+(?:the\s+)?\w+(?:\s+\w+)??)\s+away\s+from\s+me(?=\s|$)"), r"\1", "'behind' is away from you"),
@@ -212,7 +218,7 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(r"\bend\s+of\s+(?P<line>.+?)\s+(?:the|its)\s+(?P<w>left|right|far|near)(?:\s+hand)?\s+end$"), "END",
      "the named end"),
     # "directly in front of", "immediately left of": the careful spot is the plain one
-    (re.compile(r"\b(?:directly|immediately|exactly|just|right)\s+(?=in\s+front\s+of|behind|to\s+the\s+(?:left|right)\s+of|"
+    (re.compile(r"\b(?:directly|immediately|exactly|just|right|square|squarely|dead|bang|straight)\s+(?=in\s+front\s+of|behind|to\s+the\s+(?:left|right)\s+of|"
                 r"(?:left|right)\s+of|next\s+to|beside|on\s+top\s+of)"), "", ""),
 ]
 # A self-repair: what follows the last of these replaces what it corrects ("two spaces right, no, one space").

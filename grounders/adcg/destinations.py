@@ -38,7 +38,7 @@ def stepped(scene: Scene, step: Stepped, landmark: SceneObject | None, moved: Sc
         dl, dn = space.REGION_DIRECTIONS[step.direction]
     if landmark is None:
         assert moved is not None and step.direction is not None
-        metres = step.metres if step.metres is not None else step.steps * 2 * r  # a space: its own width
+        metres = step.metres if step.metres is not None else step.steps * (step.pitch or 2 * r)  # a space: its own width
         return space.clamp_to_reach(*space.toward(moved.position, dl, dn, metres, user))
     if step.direction is None:  # "a block's width from the mug": on the side the moved object is now
         dl, dn = _lean(scene, landmark.position, moved.position) if moved is not None else (0.0, 1.0)
@@ -47,7 +47,7 @@ def stepped(scene: Scene, step: Stepped, landmark: SceneObject | None, moved: Sc
     if step.metres is not None:
         metres = max(landmark.radius + step.metres, space.beside_distance(landmark.radius, r, space.BESIDE_GAP / 2))
     elif step.steps >= 1:
-        metres = space.beside_distance(landmark.radius, r) + (step.steps - 1) * 2 * r
+        metres = space.beside_distance(landmark.radius, r) + (step.steps - 1) * (step.pitch or 2 * r)
     else:  # "half a block left of the mug": that much of a block between them
         metres = landmark.radius + r + step.steps * 2 * DEFAULT_RADIUS
     return space.clamp_to_reach(*space.toward(landmark.position, dl, dn, metres, user))

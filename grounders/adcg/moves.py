@@ -76,6 +76,11 @@ class Stepped:
     landmark: str | None  # the landmark's words, or None: from the moved object itself
     phrase: str  # the distance phrase as said, for notes
     metres: float | None = None  # a measured distance ("5 cm", "a block's width"), from the landmark's side
+    pitch: float | None = None  # metres a step is, where the unit names a block ("two block lengths"); None: the moved object's width
+
+
+BLOCK_PITCH = 0.05  # metres: "a block", "a block length" said of a move is a block's length, whatever is moved
+_BLOCK_UNITS = {"block", "blocks", "block length", "block lengths", "cube", "cubes"}
 
 
 def _count(n: str) -> float:
@@ -103,14 +108,19 @@ def split(text: str) -> Stepped | None:
     start = min(m.start(k) for k in ("n", "w", "dir") if groups.get(k))
     if kind == "metres":
         return Stepped(m["head"], 0.0, direction, landmark, text[start:], metres=amount)
-    return Stepped(m["head"], amount, direction, landmark, text[start:])
+    unit = " ".join(m["unit"].split())
+    return Stepped(m["head"], amount, direction, landmark, text[start:], pitch=BLOCK_PITCH if unit in _BLOCK_UNITS else None)
 
 
 # "the far right end" and "the very left end" are the right and left ends: "far" there is a degree
-_END = re.compile(r"^(?P<head>.+?)\s+(?:at|on|to|onto|by)\s+(?:the\s+)?(?P<which>(?:(?:far|very|extreme)[\s-]+(?=(?:left|right)))?"
+# the last end named is the place ("move the block at the left end of the row against the right end of that row")
+_END = re.compile(r"^(?P<head>.+)\s+(?:at|on|to|onto|by|against|up\s+against)\s+(?:the\s+)?(?P<which>(?:(?:far|very|extreme)[\s-]+(?=(?:left|right)))?"
                   r"(?:far|near|other|left|right|front|back|top|bottom|leftmost|rightmost)(?:[\s-]*hand)?\s+)?end\s+of\s+(?P<line>.+)$")
 
 
+# "the right end of that same row" / "of its own row": the line the moved object's words named
+_SAME_LINE = re.compile(r"^(?:(?:that|the|this)\s+(?:same|very\s+same)|its(?:\s+own)?|that)\s+(?P<noun>row|line|column)$")
+_HEAD_LINE = re.compile(r"\bthe\s+(?:[\w-]+\s+){0,2}?(?P<noun>row|line|column)\b")
 _LATER_PLACE = re.compile(r"\b(?:on\s+top\s+of|onto|next\s+to|beside|behind|in\s+front\s+of|between|into)\b")
 
 
@@ -130,6 +140,10 @@ def split_end(text: str) -> AtEnd | None:
         return None
     if _LATER_PLACE.search(m["line"]):  # "at the left end of the row on top of the 10": the end is the object's
         return None
+    same = _SAME_LINE.match(m["line"])
+    named = _HEAD_LINE.search(m["head"]) if same else None
+    if named is not None and lx.CONTAINER_WORDS.get(named["noun"]) == lx.CONTAINER_WORDS.get(same["noun"]):
+        m = _END.match(f"{m['head']} at the {m['which'] or ''} end of {named[0]}")  # "... of the short row ... of that same row"
     which = re.split(r"[\s-]+", m["which"].strip())[-2 if "hand" in m["which"] else -1] if m["which"] else None
     line = m["line"]
     said = _END_AFTER.match(line) if which is None else None

@@ -466,3 +466,33 @@ def test_a_distance_corrected_in_the_line(grounder, text, moved, spot):
         assert g.referents == (moved,) and not g.ambiguous, (user, text, g.reason, g.notes)
         want = _spot_of(space.clamp_to_reach(*_at(*spot, user)), scene)
         assert math.dist(_spot(g, scene), want) <= TOL, (user, text, _spot(g, scene), want)
+
+
+# "two blocks" said of a mug is two block lengths (10 cm), not two of the mug's own widths
+@pytest.mark.parametrize("text", [
+    "slide the mug two block lengths to my right",
+    "move the mug two blocks to the right",
+    "shift the white mug 2 block lengths right",
+    "push the mug over two cubes to my right",
+    "could you move the mug a couple of blocks to the right",
+    "move the mug two blocks further right",
+    "the mug, slide it two block lengths right",
+    "slide the mug to the right by two blocks",
+])
+def test_blocks_measure_a_move_in_block_lengths(grounder, text):
+    _check(grounder, row_table, text, 6, (0.05, 0.1))
+
+
+@pytest.mark.parametrize("text, moved, spot", [
+    ("move the red block so it sits square in front of the mug, touching it", 5, (0.15, 0.18)),
+    ("set the red block down just behind the mug, on the side away from me, a couple of centimetres off it", 5, (0.15, 0.02)),
+    ("put the red block behind the mug, on the side farthest from me", 5, (0.15, 0.02)),
+    ("place the red block squarely behind the mug", 5, (0.15, 0.02)),
+    ("put the red block in front of the mug on the side nearest me", 5, (0.15, 0.18)),
+    ("move the block at the left end of the row so it sits flush against the right end of that same row", 1, (-0.12, -0.14)),
+    ("put the red block up against the left end of the row", 5, (0.18, -0.14)),
+    ("slide the left block of the row over so it sits against the right end of the same row", 1, (-0.12, -0.14)),
+    ("move the block on the right end of the row to the left end of the same row", 4, (0.18, -0.14)),
+])
+def test_sides_said_again_and_ends_touched(grounder, text, moved, spot):
+    _check(grounder, row_table, text, moved, spot)
