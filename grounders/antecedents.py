@@ -65,6 +65,13 @@ def _back(noun: str | None) -> re.Pattern[str]:
                       rf"(?<=\bbehind\s)that|(?<=\bnear\s)that|(?<=\bbeside\s)that|that(?=\s*(?:please|pls)?\s*$))\b(?!\s+(?:is|'s)\b)")
 
 
+def _placing(command: str) -> bool:
+    """A place command: a place verb among its first words ("could you put X ...")."""
+    return any(lx.ACTION_WORDS.get(w) == "place" for w in command.split()[:4])
+
+
+# a clause after a place command that says more of its place ("on my left side of the bowl")
+_PLACE_REMARK = re.compile(rf"^(?:{_REL}|(?:on|to|at)\s+(?:my|its|your|the)\s+(?:left|right|near|far|front|back)\b)")
 # a clause that only says which side of the place just named: "on its left", "to the left of it", "on my side"
 _SIDE_REMARK = re.compile(r"^(?:(?:just|right)\s+)?(?:(?:on|to|at)\s+(?:its|the|my|your|his|her)\s+(?:left|right|near|far|front|back)?"
                           r"(?:\s*-?\s*hand)?(?:\s+side)?|(?:to\s+the\s+)?(?:left|right)|in\s+front|behind)(?:\s+of\s+(?:it|them))?$")
@@ -169,15 +176,15 @@ def resolve(text: str) -> tuple[str, str | None]:
         clause = _FILLER.sub("", clause.strip(" ,"))
         if command is not None and _POINTER.match(clause):
             continue  # "- that one": the one just described
-        if command is not None and _SIDE_REMARK.match(clause) and lx.ACTION_WORDS.get(command.split()[0]) == "place":
+        if command is not None and _SIDE_REMARK.match(clause) and _placing(command):
             command = f"{command}, {clause}"  # "..., put X next to it, on its left": the side of that place
             continue
         said = _refer(clause, antecedent)
         if said is None:
             if command is None and _introduced(clause) is None:
                 return text, None  # a clause that neither refers back nor sets up: not a chain said in steps
-            if command is not None and _introduced(clause) is None:
-                command = f"{command}, {clause}"  # said of the command: "..., on my left side of the bowl"
+            if command is not None and _introduced(clause) is None and _PLACE_REMARK.match(clause) and _placing(command):
+                command = f"{command}, {clause}"  # said of the command's place: "..., on my left side of the bowl"
                 continue
             antecedent = _introduced(clause) or antecedent
             continue
