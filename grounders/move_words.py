@@ -23,13 +23,21 @@ from __future__ import annotations
 
 import re
 
+from grounders import lexicon as lx
 from grounders.lexicon import ACTION_WORDS
 from grounders.move_forms import command
 
 _GAP_WORDS = r"(?:gap|space|room|bit\s+of\s+space)"
 _SMALL = r"(?:a\s+)?(?:little|small|tiny|slight|narrow|bit\s+of\s+a|wee)?\s*"
-_CM = r"(?:about\s+|roughly\s+|around\s+|approximately\s+|just\s+)?(?:a|one|1|half\s+a)\s*(?:centimetre|centimeter|cm)"
+_CM = (r"(?:about\s+|roughly\s+|around\s+|approximately\s+|just\s+)?(?:a|one|1|half\s+a|a\s+couple\s+of|a\s+few|two|2|couple\s+of)\s*"
+       r"(?:centimetres?|centimeters?|cms?)")
 _PLACED = re.compile(r"\b(?:in\s+front\s+of|behind|(?:left|right)\s+of|next\s+to|beside|on|onto|near|by|in)\s+\S")
+
+
+# what names a place in a remark after one ("so it's touching the mug", "so it's two spaces left"): such a remark stays
+_PLACE_WORD = re.compile(r"\b(?:on|onto|in|into|at|next|beside|behind|front|left|right|between|near|by|against|touch\w*|end|top|"
+                         r"edge|corner|middle|centre|center|high|tall|long|gap|spaces?|blocks?|cm|line|row|column|stack|tower|"
+                         r"level|square|straight|flush|apart|away|closer|nearer|further|farther|over|past|beyond|toward\w*)\b")
 
 
 def _after_distance(m: re.Match) -> str:
@@ -65,6 +73,20 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(r"\s+(?:like|as|i\s+mean|so)?\s*(?:in\s+)?(?:the\s+)?next\s+(?:slot|spot|space|place|position)(?:\s+(?:over|along|on|up|down))?$|"
                 r"\s+(?:like|as)\s+(?:the\s+)?next\s+(?:one|block)(?:\s+(?:of|in)\s+the\s+(?:row|line|column))?$|"
                 r"\s+(?:the\s+)?next\s+(?:one|block)\s+(?:of|in)\s+the\s+(?:row|line|column)$"), "", "the line's spacing"),
+    # "between the bottle and the mug, halfway": between is halfway
+    (re.compile(r"(\bbetween\s+.+?)\s+(?:(?:right|exactly|just)\s+)?(?:halfway|half\s+way|midway|in\s+the\s+(?:middle|centre|center)"
+                r"(?:\s+of\s+them)?|equally\s+(?:spaced|apart)|evenly(?:\s+spaced)?)(?=\s|$)"), r"\1", "between is halfway"),
+    # why, said after the place: "so it's keeping them both company", "so it can see the others"
+    (re.compile(r"\s+so\s+(?:that\s+)?(?:it|they|he|she)(?:'s|\s+is|\s+are|\s+can|\s+will|\s+won't|\s+doesn't|\s+isn't)?\s+(?P<tail>.+)$"),
+     lambda m: "" if re.search(rf"{_PLACED.pattern}|\bbetween\s+\S", m.string[:m.start()]) and not _PLACE_WORD.search(m["tail"])
+     else m.group(0), "why, not where"),
+    # how to set it down, said after the place: "nice and square", "neatly", "good and straight on top"
+    (re.compile(r"(?:\s+(?:and\s+)?(?:(?:nice|good|nice\s+and|good\s+and|all)\s+(?:square|neat|straight|tidy|snug|gentle|gently|easy|slow|"
+                r"flush)|neatly|squarely|tidily|snugly|carefully|gently|softly|slowly|nicely|dead\s+straight|square\s+on)"
+                r"(?:\s+(?:on\s+(?:it|top)|please|now|like\s+that|there))?)+$"), "", "how to set it down"),
+    # politeness after the place ("..., if you please", "if you would", "if you don't mind"; "please" itself the normalizer drops)
+    (re.compile(r"\s+if\s+you(?:\s+(?:please|would|will|could|can|don't\s+mind|do\s+not\s+mind|wouldn't\s+mind|would\s+be\s+so\s+kind))?$"),
+     "", ""),
     # a caution, not a place: "just a nudge, it shouldn't bump the bowl"
     (re.compile(r"\s+(?:just\s+)?a\s+(?:little\s+|tiny\s+|small\s+)?(?:nudge|bit)(?=\s|$)|\s+(?:it|but|and)\s+(?:should\s*n't|shouldn't|"
                 r"should\s+not|must\s*n't|mustn't|must\s+not|does\s*n't|doesn't|do\s+not|don't|can't|cannot)\s+\w+.*$"), "", "a caution"),
@@ -73,11 +95,16 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(r"\s+(?:out\s+)?(?:past|beyond)\s+the\s+end(?:\s+of\s+(?:its|the|that)\s+\w+)?$"), _after_distance, "the distance says where"),
     (re.compile(r"\s+so\s+(?:that\s+)?(?:it|the\s+(?:\w+\s+)?\w+)\s+(?:has|have|holds|makes|gets)\s+\w+(?:\s+(?:blocks?|in\s+it))?$"), "",
      "what the move makes"),
-    (re.compile(r"(\bend\s+of\s+.+?)\s+(?:touching|against)\s+.+$"), r"\1", "the line's spacing"),
+    (re.compile(r"(\bend\s+of\s+.+?)\s+(?:(?:so\s+(?:that\s+)?it\s+)?(?:sits|is|'s)\s+)?(?:flush\s+|up\s+)?(?:touching|against)\s+"
+                r"(?!(?:the|that|this|its)\s+(?:[\w-]+\s+){0,2}?end\s+of\b).+$"), r"\1", "the line's spacing"),
     # "move X so it's right beside Y": the place after "so it is"
     (re.compile(r"\bso\s+(?:that\s+)?(?:it|they)(?:'s|\s+is|\s+are|\s+sits|\s+ends\s+up|\s+stands|\s+lies)\s+(?=(?:right\s+|just\s+|"
-                r"directly\s+)?(?:in\s+front\s+of|behind|(?:to\s+the\s+)?(?:left|right)\s+of|next\s+to|beside|on\s+top\s+of|between)\b)"),
+                r"directly\s+)?(?:in\s+front\s+of|behind|(?:to\s+the\s+)?(?:left|right)\s+of|next\s+to|beside|on\s+top\s+of|between|"
+                r"(?:at|on|against|up\s+against)\s+the\s+(?:[\w-]+\s+){0,2}?end\s+of)\b)"),
      "", ""),
+    # "at the far end of the diagonal, one step past the last red": the end's next slot, said again
+    (re.compile(r"(\bend\s+of\s+.+?)\s+(?:just\s+)?(?:one|a|1)\s+(?:step|space|slot|spot|block|place)\s+(?:on\s+)?(?:past|beyond|after|"
+                r"from|on\s+from)\s+(?:the\s+)?(?:last|end|final|end\s+one)\b.*$"), r"\1", "the line's spacing"),
     # the place words people use for the grammar's: "into" and "inside of" are in, "between of" is between
     (re.compile(r"\binto\b"), "in", ""),
     (re.compile(r"\b(between|behind|beside)\s+of\b"), r"\1", ""),
@@ -96,7 +123,7 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(rf"\s+(?:with|leaving|and\s+leave|leave)\s+{_SMALL}{_GAP_WORDS}(?:\s+between\s+(?:them|the\s+two|it\s+and\s+\w+))?"
                 rf"(?:\s+{_CM})?(?=\s|$)"), "", "a small gap"),
     (re.compile(rf"\s+(?:with|leaving)\s+{_CM}(?:\s+(?:gap|of\s+space|between\s+them|away))?(?=\s|$)"), "", "a centimetre's gap"),
-    (re.compile(rf"\s+{_CM}\s+(?:away|apart|gap|off)(?:\s+from\s+it)?(?!\s+from\b)(?=\s|$)"), "", "a centimetre's gap"),
+    (re.compile(rf"\s+{_CM}\s+(?:away|apart|gap|off)(?:\s+(?:from\s+)?(?:it|them))?(?!\s+from\b)(?=\s|$)"), "", "a centimetre's gap"),
     (re.compile(rf"\s+(?:a\s+)?(?:little|small|tiny|slight|narrow)\s+gap(?:\s+{_CM})?$"), "", "a small gap"),
     (re.compile(rf"\s+{_CM}$"), "", "a centimetre's gap"),
     # the line's own spacing is how a line's next slot is measured
@@ -115,6 +142,10 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
      "'in front' is toward you"),
     (re.compile(r"\s+by\s+(?:behind|back)\s+i\s+mean\s+(?:on\s+)?the\s+far\s+side(?:\s+of\s+it)?(?:\s+from\s+me)?"), "",
      "'behind' is away from you"),
+    # "behind the teddy, on the side away from me": the side said again
+    (re.compile(r"(\b(?:behind|in\s+front\s+of)\s+.+?)\s+on\s+the\s+(?:side|one)\s+(?:away\s+from|farthest\s+from|furthest\s+from|"
+                r"(?:farther|further)\s+from|toward|towards|nearest(?:\s+to)?|closest(?:\s+to)?|nearer(?:\s+to)?|closer\s+to)\s+me\b"), r"\1",
+     "the side said again"),
     (re.compile(r"(\bin\s+front\s+of\s+(?:the\s+)?\w+(?:\s+\w+){0,4}?)\s+(?:toward|towards|closer\s+to)\s+me(?=\s|$)"), r"\1",
      "'in front' is toward you"),
     (re.compile(r"(\bbehind\s+(?:the\s+)?\w+(?:\s+\w+)??)\s+away\s+from\s+me(?=\s|$)"), r"\1", "'behind' is away from you"),
@@ -153,6 +184,9 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
      lambda m: f"in front of {m['lm'] or m['lm2']}", "'between it and me' is in front of it"),
     (re.compile(r"\bbetween\s+(?P<lm>(?:the|that|this)\s+(?:\w+\s+){0,2}?\w+)\s+and\s+(?:you|the\s+robot|your\s+base)$"),
      lambda m: f"behind {m['lm']}", "'between it and you' is behind it"),
+    # "between the pair of mugs", "behind the pair of blue ones": the two of them as the landmark
+    (re.compile(r"\b(?P<rel>between|behind|in\s+front\s+of|next\s+to|beside|by|near|(?:left|right)\s+of)\s+(?:the|that|this)\s+"
+                r"pair\s+of\s+(?!(?:the|them|those)\b)"), r"\g<rel> the two ", ""),
     # "in with the red ones", "among the others", "alongside the group": beside them
     (re.compile(r"\b(?:in\s+with|in\s+among|among(?:st)?|amid(?:st)?|together\s+with|along\s+with)\s+(?=(?:the|those|these|that)\s)"),
      "next to ", "beside them"),
@@ -170,7 +204,10 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
      "", "the distance says where"),
     # "next to X on its left" names the side ("on mug left side": the landmark's noun for 'its')
     (re.compile(r"\b(?:right\s+)?(?:next\s+to|beside|by|(?:up\s+)?against|touching)\s+(?P<lm>.+?)\s+(?:to\s+its|on\s+(?:its|my|the|his|her|\w+(?='?s?\s+\w+\s+side)))'?s?\s+(?P<side>left|right|far|"
-                r"near|back|front)(?:\s+(?:hand\s+)?side)?(?:\s+of\s+it)?(?=\s|$)"), "SIDE", "the named side"),
+                r"near|back|front)(?:\s+(?:hand\s+)?side)?(?:\s+of\s+(?:it|them|(?P=lm)))?(?=\s|$)"), "SIDE", "the named side"),
+    # "beside the bowl on my side (of it)" is in front of it, toward me; "on your side" behind it
+    (re.compile(r"\b(?:right\s+)?(?:next\s+to|beside|by|(?:up\s+)?against|touching)\s+(?P<lm>.+?)\s+on\s+(?P<who>my|your|the\s+robot's)\s+side"
+                r"(?:\s+of\s+(?:it|them|(?P=lm)))?$"), lambda m: f"{'in front of' if m['who'] == 'my' else 'behind'} {m['lm']}", "the named side"),
     # "in front of the mug, a block's width away from it": the distance on that side
     (re.compile(r"\b(?P<rel>in\s+front\s+of|behind|(?:to\s+the\s+)?(?:left|right)\s+of)\s+(?P<lm>.+?)\s+(?:about\s+|roughly\s+)?"
                 r"(?P<amt>(?:a|one|two|three|\d+(?:\.\d+)?)\s*(?:block's\s+width|block\s+widths?|cm|centimet(?:re|er)s?|"
@@ -181,7 +218,7 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(r"\bend\s+of\s+(?P<line>.+?)\s+(?:the|its)\s+(?P<w>left|right|far|near)(?:\s+hand)?\s+end$"), "END",
      "the named end"),
     # "directly in front of", "immediately left of": the careful spot is the plain one
-    (re.compile(r"\b(?:directly|immediately|exactly|just|right)\s+(?=in\s+front\s+of|behind|to\s+the\s+(?:left|right)\s+of|"
+    (re.compile(r"\b(?:directly|immediately|exactly|just|right|square|squarely|dead|bang|straight)\s+(?=in\s+front\s+of|behind|to\s+the\s+(?:left|right)\s+of|"
                 r"(?:left|right)\s+of|next\s+to|beside|on\s+top\s+of)"), "", ""),
 ]
 # A self-repair: what follows the last of these replaces what it corrects ("two spaces right, no, one space").
@@ -190,7 +227,7 @@ _REPAIR = re.compile(r"\s(?:hmm\s+)?(?:no|nope|nah|sorry|oops|wait|actually|rath
                      r"\s+my\s+mind|i\s+mean|make\s+(?:it|that)|there's\s+no\s+room(?:\s+there)?|that\s+won't\s+fit))*\s")
 _COUNT = r"(?:\d+(?:\.\d+)?|one|two|three|four|five|a|a\s+couple\s+of|half\s+a)"
 _DISTANCE = re.compile(rf"\b{_COUNT}\s*(?:spaces?|blocks?|spots?|steps?|cm|centimet(?:re|er)s?|mm|inch(?:es)?|"
-                       r"block's\s+width|block\s+widths?|block\s+lengths?)\b")
+                       r"block's\s+width|block\s+widths?|block\s+lengths?|(?:hand|finger)(?:'s|s)?\s+(?:width|breadth))\b")
 _RELATION = re.compile(r"\b(?:so\s+(?:that\s+)?it\b|on\s+top\s+of|onto|on|into|inside|in\s+front\s+of|in|next\s+to|beside|"
                        r"behind|between|(?:to\s+the\s+)?(?:left|right)\s+of|at|to|diagonally|near)\b")
 _RETOLD = re.compile(r"^(?:.*?\s)?(?:put|place|move|set|drop|slide|shift|stick)\s+(?:it|that|this|that\s+one|this\s+one)\s+(?P<d>.+)$")
@@ -222,6 +259,7 @@ def repair(text: str) -> str:
     m = marks[-1]
     first, fix = text[:max(m.start() - 1, 0)].strip(), f" {text} "[m.end():].strip()
     fix = re.sub(r"\binstead\b", "", fix).strip()
+    fix = re.sub(r"^(?:(?:just|only|actually|rather|more\s+like|make\s+(?:it|that))\s+)+", "", fix)  # "no, just one space"
     retold = _RETOLD.match(fix)
     fix = retold["d"] if retold else fix
     if not first or not fix or not (_DISTANCE.match(fix) or _RELATION.match(fix)):
@@ -270,6 +308,28 @@ _ONE_FOR_STRUCTURE = re.compile(
     r"^(?P<pre>.*\b(?P<noun>tower|stack|pile|row|column|line)(?:s|'s)?\b.*\b(?:on|onto|on\s+top\s+of|next\s+to|beside|to|end\s+of|"
     r"behind|in\s+front\s+of|left\s+of|right\s+of)\s+the\s+(?:short|shorter|shortest|tall|taller|tallest|long|longer|longest|low|"
     r"lower|high|higher|other)\s+)one$")
+
+
+_KINDS = "|".join(sorted((w for w, k in lx.KIND_WORDS.items() if k != "block"), key=len, reverse=True))
+_SAYS = "|".join(sorted({*lx.COLOR_WORDS, *lx.SIZE_WORDS}, key=len, reverse=True))
+# "set the orange duck in front of the yellow one": 'one' in the place is the moved object's kind, the yellow duck
+_ONE_FOR_KIND = re.compile(rf"^(?P<verb>\w+)\s+(?:the|that|this|a|an|my)\s+(?:\w+\s+){{0,3}}?(?P<kind>{_KINDS})\b(?P<mid>.*\b"
+                           rf"(?:on|onto|on\s+top\s+of|next\s+to|beside|by|behind|in\s+front\s+of|left\s+of|right\s+of|near|"
+                           rf"between|against)\s+the\s+(?:(?:{_SAYS})\s+){{1,2}})one(?P<rest>(?:\s+and\s+.+)?)$")
+
+
+def one_for_kind(text: str, colours_of: dict[str, set[str]]) -> tuple[str, tuple[str, ...]]:
+    """'set the orange duck in front of the yellow one' -> '... the yellow duck' (and a note), where the
+    scene has a duck of each colour said (`colours_of`: kind -> the colours it comes in there); else `text`.
+    A place naming a structure keeps its 'one' ("the short one" is the other tower, below)."""
+    m = _ONE_FOR_KIND.match(text)
+    if m is None or lx.ACTION_WORDS.get(m["verb"]) != "place" or re.search(rf"\b(?:{'|'.join(lx.CONTAINER_WORDS)})\b", text):
+        return text, ()
+    kind = lx.KIND_WORDS[m["kind"]]
+    said = {lx.COLOR_WORDS[w] for w in m["mid"].split()[-3:] if w in lx.COLOR_WORDS}
+    if not said <= colours_of.get(kind, set()):
+        return text, ()
+    return f"{text[:m.end('mid')]}{m['kind']}{m['rest']}", ("read 'one' in the place as the moved object's kind",)
 
 
 # "move X from the left end of the back row over to the other end": the other end of that row
@@ -346,4 +406,4 @@ def _apply(text: str, notes: list[str]) -> tuple[str, list[str]]:
     return text, notes
 
 
-__all__ = ["tidy", "repair"]
+__all__ = ["tidy", "repair", "one_for_kind"]

@@ -38,7 +38,7 @@ def stepped(scene: Scene, step: Stepped, landmark: SceneObject | None, moved: Sc
         dl, dn = space.REGION_DIRECTIONS[step.direction]
     if landmark is None:
         assert moved is not None and step.direction is not None
-        metres = step.metres if step.metres is not None else step.steps * 2 * r  # a space: its own width
+        metres = step.metres if step.metres is not None else step.steps * (step.pitch or 2 * r)  # a space: its own width
         return space.clamp_to_reach(*space.toward(moved.position, dl, dn, metres, user))
     if step.direction is None:  # "a block's width from the mug": on the side the moved object is now
         dl, dn = _lean(scene, landmark.position, moved.position) if moved is not None else (0.0, 1.0)
@@ -47,7 +47,7 @@ def stepped(scene: Scene, step: Stepped, landmark: SceneObject | None, moved: Sc
     if step.metres is not None:
         metres = max(landmark.radius + step.metres, space.beside_distance(landmark.radius, r, space.BESIDE_GAP / 2))
     elif step.steps >= 1:
-        metres = space.beside_distance(landmark.radius, r) + (step.steps - 1) * 2 * r
+        metres = space.beside_distance(landmark.radius, r) + (step.steps - 1) * (step.pitch or 2 * r)
     else:  # "half a block left of the mug": that much of a block between them
         metres = landmark.radius + r + step.steps * 2 * DEFAULT_RADIUS
     return space.clamp_to_reach(*space.toward(landmark.position, dl, dn, metres, user))
@@ -88,10 +88,11 @@ def region(scene: Scene, reg: Region, moved: SceneObject | None) -> list[float]:
     return space.clamp_to_reach(*space.TABLE_CENTRE)
 
 
-def line_end(end: SceneObject, before: SceneObject) -> list[float]:
-    """The next slot past a line's `end`: one of the line's own spacings (end to `before`) further on."""
-    return space.clamp_to_reach(*space.past_end(end.position, before.position,
-                                                space.distance(end, before) / space.MOVE_STEP))
+def line_end(end: SceneObject, before: SceneObject, spacing: float | None = None) -> list[float]:
+    """The next slot past a line's `end`, away from `before`: one of the line's own spacings further on
+    (`spacing`, its typical one, else end to `before`)."""
+    step = spacing if spacing is not None else space.distance(end, before)
+    return space.clamp_to_reach(*space.past_end(end.position, before.position, step / space.MOVE_STEP))
 
 
 __all__ = ["DEFAULT_RADIUS", "stepped", "diagonal", "region", "line_end"]

@@ -22,6 +22,7 @@ from grounders.adcg import (
     board,
     calibrate,
     checks,
+    colour_structures,
     counting,
     destinations,
     diagonals,
@@ -48,7 +49,7 @@ from grounders.adcg.model import FLAT_PARSE, Model
 from grounders.adcg.scoring import answer_of
 from grounders.adcg.search import Hyp, SearchConfig
 from grounders.adcg.tagger import lexicon_tags
-from grounders.base import ADCG, Grounding, PhraseGrounding, failed
+from grounders.base import ADCG, ASKS_DESTINATION, ASKS_REFERENT, Grounding, PhraseGrounding, failed
 from grounders.discourse import restated
 from grounders.labels import TOKEN as LABEL_TOKEN
 from grounders.labels import mark_labels, unmark
@@ -71,7 +72,7 @@ from grounders.lexicon import (
     number_of,
     symbol_vocabulary,
 )
-from grounders.move_words import tidy as tidy_move
+from grounders.move_words import one_for_kind, tidy as tidy_move
 from grounders.normalize import normalize
 from grounders.viewpoint import member_superlative, partitive, stance
 from world import landmark_points, space
@@ -132,6 +133,8 @@ class AdcgGrounder:
             return replace(within, text=text[:400], seconds=time.perf_counter() - start)
         said = structure_first(structure_words.statement(framed))
         said, ranks = ranked.rewrite(said, scene)  # "the medium-height tower", before normalize splits its words
+        said, coloured = colour_structures.rewrite(said, scene)  # "the red-blue tower": by its count
+        ranks = list(ranks) + list(coloured)
         said, tidied = tidy_move(said)  # a move's remarks ("by behind I mean ...") before fillers are dropped
         tidied = shaped + short + list(formed) + chained + ranks + list(tidied)
         norm = normalize(said, self._known, [o.label for o in scene.objects if o.label])
@@ -224,6 +227,8 @@ class AdcgGrounder:
         """Labels, then negation, then a move by a distance, else one plain parse and search."""
         marked = mark_labels(text, scene)
         text, tidied = tidy_move(marked.text)
+        text, kinds = one_for_kind(text, _colours_of(scene))  # "the orange duck ... in front of the yellow one"
+        tidied = tidied + kinds
         notes = notes + list(marked.notes) + list(tidied)
         # people's counting and board words in the grammar's forms, before "but" ("the last but two") reads as an exception
         plain = text  # a move's destination words are moves.py's ("in the back right corner"), before these rewrites
@@ -237,6 +242,9 @@ class AdcgGrounder:
         if ends is not None and (g := self._landmark_end(ends, scene, start, notes)) is not None:
             return g
         text, ranks = ranked.rewrite(text, scene)  # "the medium tower", "the second tallest stack": by its count
+        text, coloured = colour_structures.rewrite(text, scene)
+        plain, _ = colour_structures.rewrite(plain, scene)
+        ranks = list(ranks) + list(coloured)
         text, read = counting.rewrite(text)
         text, board_read = board.rewrite(text)
         notes += ranks + read + board_read
@@ -347,8 +355,7 @@ class AdcgGrounder:
             return None
         lm = self._core(onto.landmark, scene, start, [])
         if not lm.referents or lm.ambiguous or set(lm.referents) & set(head.referents):
-            return replace(head, action="place", destination=None, relation="on", ambiguous=True, confidence=0.0,
-                           reason=f"which one is '{onto.landmark}', to put it on?")
+            return _ask_where(head, f"which one is '{onto.landmark}', to put it on?", relation="on")
         top = max((scene.by_id(i) for i in lm.referents), key=lambda o: o.position[2])
         return replace(head, action="place", destination={"object": top.id}, relation="on")
 
@@ -359,7 +366,10 @@ class AdcgGrounder:
         if len(words) > 2 and words[-1] in ("down", "over", "back"):  # "put the red block down"
             words = words[:-1]
         np_text = " ".join(words[1:]) if len(words) > 1 and ACTION_WORDS.get(words[0]) == "place" else " ".join(words)
-        return self._core(np_text, scene, start, notes)
+        # the counting and board words a pick's description gets ("second from the left", "the far right end of the row")
+        said, read = counting.rewrite(np_text)
+        said, board_read = board.rewrite(said)
+        return self._core(said, scene, start, notes + list(read) + list(board_read))
 
     def _landmark(self, words: str, scene: Scene, start: float, direction: str | None,
                   moved: SceneObject | None) -> SceneObject | str:
@@ -376,7 +386,7 @@ class AdcgGrounder:
         moved = _one(head, scene)
         lm = self._landmark(d.landmark, scene, start, None, moved)
         if isinstance(lm, str):
-            return replace(head, action="place", destination=None, ambiguous=True, confidence=0.0, reason=lm)
+            return _ask_where(head, lm)
         relation = "behind" if d.depth == "back" else "in front of" if d.depth == "front" else "next to"
         return replace(head, action="place", destination={"position": destinations.diagonal(scene, d, lm, moved)},
                        relation=relation)
@@ -443,11 +453,10 @@ class AdcgGrounder:
         """'put X at the far end of the row': the spot one step past that end of the line."""
         head = self._object_of(end.head, scene, start, notes + [f"read the end of {end.line!r}"])
         words = end.line if end.line.split()[0] in ("the", "that", "this", "its") else f"the {end.line}"
-        line = self._core(words, scene, start, [])
-        members = [scene.by_id(i) for i in _coloured(scene, words.split(), line.referents)]
+        line = self._read(words, scene, start, [])  # the whole reader: "the diagonal", "the L's long arm"
+        members = [scene.by_id(i) for i in _line_as_seen(scene, _coloured(scene, words.split(), line.referents))]
         if len(members) < 2:
-            return replace(head, action="place", destination=None, ambiguous=True, confidence=0.0,
-                           reason=f"I see no line of objects for '{end.line}'")
+            return _ask_where(head, f"I see no line of objects for '{end.line}'")
         a, b = max(((p, q) for k, p in enumerate(members) for q in members[k + 1:]),
                    key=lambda pq: math.dist(pq[0].position[:2], pq[1].position[:2]))
         moved = scene.by_id(head.referents[0]) if len(head.referents) == 1 else None
@@ -461,11 +470,10 @@ class AdcgGrounder:
         elif moved is not None and abs(space.distance(a, moved) - space.distance(b, moved)) > END_LEAD:
             chosen = a if space.distance(a, moved) < space.distance(b, moved) else b  # the end it is nearer
         else:
-            return replace(head, action="place", destination=None, ambiguous=True, confidence=0.0,
-                           reason=f"which end of '{end.line}' do you mean?")
+            return _ask_where(head, f"which end of '{end.line}' do you mean?")
         rest = [o for o in members if o.id != chosen.id]
         before = min(rest, key=lambda o: math.dist(o.position[:2], chosen.position[:2]))
-        point = destinations.line_end(chosen, before)
+        point = destinations.line_end(chosen, before, _spacing(members))
         return replace(head, action="place", destination={"position": point}, relation="next to",
                        notes=head.notes + (f"the end of {end.line!r} is object {chosen.id}",))
 
@@ -477,8 +485,7 @@ class AdcgGrounder:
         if step.landmark is not None:
             lm = self._landmark(step.landmark, scene, start, step.direction, moved)
             if isinstance(lm, str):
-                return replace(head, action="place", destination=None, relation=relation, ambiguous=True,
-                               confidence=0.0, reason=lm)
+                return _ask_where(head, lm, relation=relation)
         elif moved is None:  # "slide it one block toward me": 'it' is the dialog's, so the spot is too
             return replace(head, action="place", destination=None, relation=relation, notes=head.notes + (
                 f"the spot is {step.phrase} from the object the dialog resolves 'it' to",))
@@ -565,7 +572,7 @@ class AdcgGrounder:
         self.last_confidence_inputs = (share, fit)  # for calibrate.py
         confidence = round(calibrate.apply((share, fit), self._calibration), 4) if referents else 0.0
         destination, relation = _destination(best, scene, scene.by_id(referents[0]) if len(referents) == 1 else None)
-        reason = None
+        reason, object_unclear = None, ambiguous
         weak, unclear, unpaired = _weak_destination(best), _unclear_conjunct(best), _unpaired(best)
         if weak and self._picks_out(weak, best, scene, start):
             notes.append(f"'{weak}' read alone picks out the same object: it is the place")
@@ -581,6 +588,7 @@ class AdcgGrounder:
             reason, ambiguous = f"nothing fits '{weak}' well as the place to put it", True
         elif unclear:
             reason, ambiguous = f"'{unclear}' fits more than one object; say which one to put it beside", True
+        place_reasons = {reason} if reason else set()
         if not referents and not (patient is not None and patient.g.kind == "it"):
             reason = "I could not tell which object you mean; name it, e.g. 'the red block'"
             ambiguous = True
@@ -589,10 +597,12 @@ class AdcgGrounder:
                     or checks.overridden(best, scene))
             if said and not reason:
                 reason, ambiguous, confidence = said, True, min(confidence, checks.UNSURE_CONFIDENCE)
+        about_place = reason in place_reasons and len(referents) == 1 and not object_unclear
         return Grounding(text=text[:400], grounder=self.name, referents=referents, probabilities=probs,
                          action=answer.action, destination=destination, relation=relation, ambiguous=ambiguous,
                          reason=reason, confidence=confidence, seconds=time.perf_counter() - start,
-                         phrases=_phrase_tree(best) if best is not None else None, notes=tuple(notes))
+                         phrases=_phrase_tree(best) if best is not None else None, notes=tuple(notes),
+                         asks=None if not ambiguous else ASKS_DESTINATION if about_place else ASKS_REFERENT)
 
     def _picks_out(self, words: str, best: Hyp, scene: Scene, start: float) -> bool:
         """Whether a destination's landmark words, grounded alone, name just the object the move's
@@ -600,6 +610,8 @@ class AdcgGrounder:
         the words alone, read with relative sizes and ties, still pick that one out)."""
         pp = next((h for h in best.children if h.phrase.label == "PP"), None)
         lm = pp.children[0].g if pp is not None and pp.children else None
+        if lm is not None and lm.kind == "objs" and len(lm.objects()) == 2:  # "between the two bottles"
+            return _names_the_pair(self._core(words, scene, start, []), lm.objects())
         if lm is None or lm.kind != "obj":
             return False
         alone = self._core(words, scene, start, [])
@@ -610,6 +622,26 @@ class AdcgGrounder:
 
     def describe_relation(self, obj: SceneObject, other: SceneObject | None, scene: Scene) -> str:
         return describe_relation(obj, other, scene)
+
+
+def _ask_where(head: Grounding, reason: str, **kw) -> Grounding:
+    """A move whose place is unclear: it asks about the place where the moved object is clear
+    (ASKS_DESTINATION), else about the object first."""
+    asks = ASKS_DESTINATION if len(head.referents) == 1 and not head.ambiguous else ASKS_REFERENT
+    return replace(head, action="place", destination=None, ambiguous=True, confidence=0.0, reason=reason, asks=asks, **kw)
+
+
+PAIR_LEAD = 3.0  # how many times every other object's share each of a plural's two must hold to be "the two"
+
+
+def _names_the_pair(alone: Grounding, pair: tuple[int, ...]) -> bool:
+    """Whether a plural read alone ("the two bottles", "both mugs", "the red ones") names just these two:
+    they are its referents and each holds PAIR_LEAD times the share of any other object (a plural of two
+    fits both alike, which the search's set factor scores low, but the words leave no choice)."""
+    if set(alone.referents) != set(pair) or alone.reason:  # a reason: a stated colour or kind the answer lacks
+        return False
+    others = [p for i, p in alone.probabilities.items() if i not in pair]
+    return all(alone.probabilities.get(i, 0.0) >= PAIR_LEAD * max(others, default=0.0) for i in pair)
 
 
 END_LEAD = 0.03  # metres: an end of a line nearer the moved object by this is "the end" when none is named
@@ -817,6 +849,30 @@ def _destination(best: Hyp | None, scene: Scene, moved: SceneObject | None) -> t
     if lm.kind == "dir":
         return {"position": _region_point(scene, lm.value[0], lm.value[1])}, f"{text} the {lm.value[0]}"
     return None, None
+
+
+def _colours_of(scene: Scene) -> dict[str, set[str]]:
+    """Each kind on the table -> the colours it comes in there."""
+    out: dict[str, set[str]] = {}
+    for o in scene.objects:
+        out.setdefault(o.kind, set()).add(o.color)
+    return out
+
+
+def _spacing(members: list[SceneObject]) -> float:
+    """A line's median spacing between neighbours, centre to centre (its one wider gap does not count)."""
+    gaps = sorted(min(math.dist(o.position[:2], q.position[:2]) for q in members if q is not o) for o in members)
+    return gaps[(len(gaps) - 1) // 2]
+
+
+def _line_as_seen(scene: Scene, ids: tuple[int, ...]) -> list[int]:
+    """A line's members carried on past a wider gap by like objects (landmark_points.continued): the
+    same kind, and the same colour where all its members share one."""
+    objs = [scene.by_id(i) for i in ids]
+    colours = {o.color for o in objs}
+    alike = [o.id for o in scene.objects if o.kind in {m.kind for m in objs}
+             and (len(colours) > 1 or o.color in colours)]
+    return landmark_points.continued(scene, ids, alike)
 
 
 def _coloured(scene: Scene, words: list[str], members: tuple[int, ...] | list[int]) -> tuple[int, ...]:
