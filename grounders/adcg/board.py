@@ -41,7 +41,7 @@ def _corner_np(m: re.Match) -> str:
 
 _RULES: list[tuple[re.Pattern, object, str]] = [
     # "the far right end of the row" is its right end: "far" there is a degree, and an end is no corner
-    (re.compile(rf"\b(?:far|very|extreme){_S}({_SIDE}(?:{_S}hand)?{_S}ends?)\b"), r"\1", "an end, not a corner"),
+    (re.compile(rf"\b(?:far|very|extreme){_S}((?:{_SIDE})(?:{_S}hand)?{_S}ends?)\b"), r"\1", "an end, not a corner"),
     # "the line in the middle of the grid": a place in the layout is that place on the table ("in the middle")
     (re.compile(rf"\b((?:in|at|on|along|across) the (?:very )?(?:{_DEPTH}|{_SIDE}|middle|centre|center)"
                 rf"(?:{_S}(?:{_SIDE}|side|edge|half))?) of (?:the |this |that )?(?:whole |entire )?(?:{_GRID})\b"),
