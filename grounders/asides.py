@@ -58,6 +58,10 @@ _CONTENT = (set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | set(lx.CONTAINER_WORDS)
             | set(lx.SIZE_WORDS) | set(lx.SIZE_SUPERLATIVES) | set(lx.DIRECTION_WORDS) | set(lx.ORDINAL_WORDS)
             | set(lx.NUMBER_WORDS) | set(lx.PLACE_NOUNS) | set(lx.EXTENT_WORDS) | set(lx.CONTAINER_WORDS)
             | {w for w in lx.RELATION_WORDS if w not in ("of", "to", "at", "in", "on", "from")} | {"it", "them", "one"})
+# ", just the one", "- there's only the one, I think", "well there's only one left": that one object is meant,
+# which the description already says
+_ONLY_ONE = re.compile(r"^(?:(?:well|so|and|oh)\s+)*(?:(?:just|only)\s+(?:the\s+)?one|there(?:'s|\s+is|\s+s)\s+(?:only|just)\s+"
+                       r"(?:the\s+)?one(?:\s+(?:left|of\s+(?:those|them|that\s+kind)))?)(?:\s+i\s+(?:think|believe|guess))?$")
 _WAY_UP = re.compile(r"\ba\s+long\s+way\s+(?:up|down|off|over)\b")  # "it's a long way up": no structure's length
 
 
@@ -71,7 +75,7 @@ def _remarks(text: str, known: frozenset[str], notes: list[str]) -> str:
         remark = (bool(piece) and _OWN_SUBJECT.match(piece) is not None and k + 1 > 1
                   and not any(w in _CONTENT or (w in known and w not in lx.FUNCTION_WORDS and w not in _SKIP)
                               for w in words[1:]))
-        if remark:
+        if remark or _ONLY_ONE.match(piece):
             notes.append(f"left out '{piece}': a remark, it names no object")
             continue
         out += [parts[k], parts[k + 1]]
@@ -116,14 +120,23 @@ _SKIP = set(lx.ACTION_WORDS) | {"s", "d", "ll", "ve", "m", "re", "is", "are", "w
 
 
 def shapes(text: str) -> tuple[str, list[str]]:
-    """(text without the clauses on how a hand-laid line runs, notes). ADCG reads them first, before
-    its rewriters join the pieces (grounders/adcg/grounder.py); `read` again for the other grounder."""
+    """(text without the clauses on how a hand-laid line runs, and without a piece that only says one
+    object is meant (", just the one"), notes). ADCG reads them first, before its rewriters join the
+    pieces (grounders/adcg/grounder.py); `read` again for the other grounder."""
     notes: list[str] = []
 
     def shape(m: re.Match) -> str:
         notes.append(f"left out '{m[0].strip(' ,')}': how a hand-laid line runs, it picks out no object")
         return ""
-    return _NOT_STRAIGHT.sub(shape, _SHAPE_PIECE.sub(shape, _SHAPE_CLAUSE.sub(shape, text))), notes
+    text = _NOT_STRAIGHT.sub(shape, _SHAPE_PIECE.sub(shape, _SHAPE_CLAUSE.sub(shape, text)))
+    parts = _PIECES.split(text)
+    kept = [parts[0]]
+    for k in range(1, len(parts) - 1, 2):
+        if _ONLY_ONE.match(parts[k + 1].strip().lower()):
+            notes.append(f"left out '{parts[k + 1].strip()}': a remark, it names no object")
+            continue
+        kept += [parts[k], parts[k + 1]]
+    return "".join(kept), notes
 
 
 def read(text: str, known: frozenset[str]) -> tuple[str, list[str]]:

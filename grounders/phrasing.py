@@ -41,6 +41,7 @@ _PLACE_VERBS = tuple(w for w, a in lx.ACTION_WORDS.items() if a == "place")
 _SIDES = "left|right|far|near|back|front|top|bottom|upper|lower"
 _BENEFICIARY = re.compile(r"^(" + "|".join(w for w, a in lx.ACTION_WORDS.items() if a == "pick" and "_" not in w
                                            and f"{w}_me" not in lx.ACTION_WORDS) + r")\s+me\s+(?=(?:the|a|an|that|this)\b)")
+_ME_UP = re.compile(r"^(pick|lift)\s+me\s+up\s+(?=(?:the|a|an|that|this|one|any)\b)")
 # "take the yellow one out of the row" is "... in the row"; "lift out the bottom block" is "lift the bottom block";
 # "straight behind" / "straight in front of" is "behind" / "in front of" (as "directly" is)
 _OUT_OF = re.compile(r"\bout\s+of\s+(?=(?:the|that|this|it|them|its)\b)(?!the\s+way\b)")  # not "out of the way"
@@ -120,6 +121,20 @@ _MODIFIERS = "|".join(sorted(set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS), key=len, 
 # "of the two ducks, take the one on my left" -> "take the duck on my left"
 _PARTITIVE = re.compile(rf"^(?:of|from|out\s+of)\s+(?:the|these|those|all\s+the)\s+(?:(?:two|three|four|five|both|\d+)\s+)?"
                         rf"((?:(?:{_MODIFIERS})\s+)*)({_PLURALS})\s+(.*?)\bthe\s+((?:\w+\s+)?)one\b")
+
+
+# "one of the red ones in the column", "any of the green blocks", "either of the mugs" -> "a red one in the
+# column", "any green block", "either mug": one member of the set said, which the grammar reads as the noun phrase
+_ONE_OF = re.compile(rf"(?:^|(?<=\s))(?:the\s+)?(one|any|either|any\s+one)\s+of\s+(?:the|those|these)\s+"
+                     rf"(?:(?:two|three|four|five|six|\d+)\s+)?((?:(?:{_MODIFIERS})\s+)*)({_PLURALS})\b")
+
+
+def _one_of(text: str, notes: list[str]) -> str:
+    """'one of the red ones in the column' -> 'a red one in the column' (see _ONE_OF)."""
+    said = _ONE_OF.sub(lambda m: f"{'a' if m[1] == 'one' else m[1].split()[0]} {m[2]}{_singular(m[3])}", text)
+    if said != text:
+        notes.append(f"read one of a set as: '{said}'")
+    return said
 
 
 def _singular(plural: str) -> str:
@@ -259,8 +274,10 @@ def rephrase(joined: str, vocab: frozenset[str], notes: list[str]) -> str:
     moved = _setting_and_posture(moved, notes)
     moved = _sides_and_wh(moved, vocab, notes)
     moved = _partitive(moved, notes)
+    moved = _one_of(moved, notes)
     moved = _parts_of(moved, notes)
     moved = _BENEFICIARY.sub(r"\1 ", moved)  # "grab me the cube": the grammar has "give me", not "grab me"
+    moved = _ME_UP.sub(r"\1 up ", moved)  # "pick me up the cube"
     return _postposed(moved, notes)
 
 

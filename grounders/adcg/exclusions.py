@@ -18,6 +18,7 @@ from grounders.adcg.symbols import Geometry
 from world import space
 from world.scene import SIZE_RANK, Scene
 
+_SIDE_BY_SIDE = re.compile(r"\bside\s+by\s+side\b")
 _MUTUAL = re.compile(r"\b(?:two|2|pair|side\s+by\s+side|each\s+other)\b")
 TOUCH_GAP = 0.005  # metres between footprints: closer than this, two objects touch (hand-laid blocks)
 BESIDE_GAP = 0.03  # metres between footprints: "next to one" in a line of blocks (the line's own spacing)
@@ -47,15 +48,20 @@ def removed(part: Exclusion, pool: list[int], scene: Scene) -> set[int]:
         extreme = max(rank.values()) if part.sizes[0] == "large" else min(rank.values())
         return {i for i, r in rank.items() if r == extreme}
     if part.kind == "ends":
-        return _ends(pool, scene)
+        return _ends(pool, scene, part.side, part.depth)
     if part.kind == "predicate":
+        if part.predicate == "touching" and _SIDE_BY_SIDE.search(part.words):
+            # "either of the two that sit side by side": two candidates with none between them, as a line lays them
+            among = Scene(objects=tuple(objs), user=scene.user)
+            return {o.id for o in objs if _holds("beside", o, among)}
         if part.predicate == "touching" and _MUTUAL.search(part.words):
             # "either of the two that sit side by side", "the touching pair": two of the candidates touch each other
             among = Scene(objects=tuple(objs), user=scene.user)
             return {o.id for o in objs if _holds("touching", o, among)}
         return {o.id for o in objs if _holds(part.predicate, o, scene)}
-    if part.kind == "labels":  # named by their labels: those very objects
-        return set(part.ids) & set(pool)
+    if part.kind == "labels":  # named by their labels: those very objects (letters said: the objects printed so)
+        named = {o.id for o in objs if o.label and o.label.strip().lower() in part.names}
+        return (set(part.ids) & set(pool)) | named
     if part.kind == "member":
         inside = _members(Geometry(scene), part.containers)
         return {o.id for o in objs if o.id in inside}
@@ -84,30 +90,38 @@ def _members(geo: Geometry, types: tuple[str, ...]) -> set[int]:
     return inside
 
 
-def _ends(pool: list[int], scene: Scene) -> set[int]:
-    """The candidates at an end of a line: when they lie in two or more of the scene's rows and
-    columns ("the white one not at an end", whites in two rows), an end of the line each is in;
-    else both extremes of the candidates' own line, along the axis (the person's across or toward)
-    where they spread most; candidates that all lie in one line, that line's ends. Fewer than three
-    candidates outside a line have no middle, so no ends are said."""
+def _ends(pool: list[int], scene: Scene, side: str = "", depth: tuple[int, ...] = (1,)) -> set[int]:
+    """The candidates at an end of a line (`depth` 2: next to an end; `side`: that end only): when they
+    lie in two or more of the scene's rows and columns ("the white one not at an end", whites in two
+    rows), an end of the line each is in; else both extremes of the candidates' own line, along the
+    axis (the person's across or toward) where they spread most; candidates that all lie in one line,
+    that line's ends. Fewer than three candidates outside a line have no middle, so no ends are said."""
     lines = [c for t in ("row", "column") for c in Geometry(scene).well_formed(t)
              if len(c.members) >= 3 and set(c.members) & set(pool)]
     if len({c.members for c in lines}) >= 2 and all(any(i in c.members for c in lines) for i in pool):
-        return {i for c in lines for i in _extremes(list(c.members), scene) if i in pool}
+        return {i for c in lines for i in _extremes(list(c.members), scene, side, depth) if i in pool}
     if len({c.members for c in lines}) == 1 and set(pool) <= set(lines[0].members):
         # "the blue block in the back row that isn't on an end": the row's ends, not the blue ones' own
-        return {i for i in _extremes(list(lines[0].members), scene) if i in pool}
+        return {i for i in _extremes(list(lines[0].members), scene, side, depth) if i in pool}
     if len(pool) < 3:
         return set()
-    return _extremes(pool, scene)
+    return _extremes(pool, scene, side, depth)
 
 
-def _extremes(pool: list[int], scene: Scene) -> set[int]:
-    """Both extremes of `pool` along the axis where it spreads most in the person's view."""
+_SIDE_DIRECTION = {"left": "left", "right": "right", "near": "front", "far": "back"}
+
+
+def _extremes(pool: list[int], scene: Scene, side: str = "", depth: tuple[int, ...] = (1,)) -> set[int]:
+    """The places `depth` counted in from both ends of `pool` (or from the end toward `side`), along
+    the axis where it spreads most in the person's view."""
     coords = {i: space.coords(scene.by_id(i), scene.user) for i in pool}
     axis = max((0, 1), key=lambda a: max(c[a] for c in coords.values()) - min(c[a] for c in coords.values()))
     ranked = sorted(pool, key=lambda i: coords[i][axis])
-    return {ranked[0], ranked[-1]}
+    orders = [ranked, ranked[::-1]]
+    if side in _SIDE_DIRECTION:
+        toward = _SIDE_DIRECTION[side]
+        orders = [max(orders, key=lambda o: space.axis_value(scene.by_id(o[0]), toward, scene.user))]
+    return {order[d - 1] for order in orders for d in depth if d <= len(order)}
 
 
 def _holds(predicate: str, obj, scene: Scene) -> bool:

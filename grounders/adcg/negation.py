@@ -41,7 +41,8 @@ _ARTICLES = {"a", "an", "the", "any", "either", "both", "all", "those", "these",
 # Leading words that only say "which of them": "one of the red ones", "either of the ones in the grid".
 _OF_THE = re.compile(r"^(?:(?:any|either|one|both|all|none|each|some)\s+of\s+)?(?:the\s+|those\s+|them\s+)?")
 # Separators between several excluded parts ("not blue, not red n not yellow", "red or green").
-_PARTS = re.compile(r"\s+(?:(?:and|or|but|n|nor)\s+)?(?:also\s+)?(?:not|neither|nor)\s+|\s+(?:or|nor)\s+|\s+(?:and|n)\s+(?=(?:the|a|an)?\s*"
+# "isn't an O and isn't at an end": the second denial said with its verb again
+_PARTS = re.compile(r"\s+(?:(?:and|or|but|n|nor)\s+(?:(?:that|which|it)\s+)?(?:(?:is|are|s)\s+)?)?(?:also\s+)?(?:not|neither|nor)\s+|\s+(?:or|nor)\s+|\s+(?:and|n)\s+(?=(?:the|a|an)?\s*"
                     r"(?:" + "|".join(sorted(_ATTRIBUTES | set(lx.KIND_WORDS), key=len, reverse=True)) + r")\b)")
 # A place's destination after the negated words ends their scope: "put the block that is not blue on the mug".
 _DESTINATION = re.compile(r"\s+(?=(?:on|onto|into|in|next|beside|near|by|to|left|right|behind|in front)\b)")
@@ -99,6 +100,9 @@ class Exclusion:
     predicate: str = ""  # for a predicate: covered / resting / touching
     containers: tuple[str, ...] = ()  # for a membership: the container types ("row", "tower") it is part of
     ids: tuple[int, ...] = ()  # for labels: the objects the labels name
+    names: tuple[str, ...] = ()  # for labels: letters said as names ("not A or I"), matched to the scene's labels
+    side: str = ""  # for ends: the one end said ("the right end": right / left / near / far), else both
+    depth: tuple[int, ...] = (1,)  # for ends: which places counted in from the end (2: "next to an end")
     whole: bool = False  # for a phrase: it names one structure ("in the near row"); all its members are out
 
 
@@ -144,6 +148,27 @@ def _labels(words: list[str]) -> tuple[int, ...]:
     return ids if ids and all(_LABEL.match(w) or w in _NAMING for w in words) else ()
 
 
+# "A or Z", "an O", "the I": letters said as names, which labels.py leaves alone where they are also words
+_LETTER_NAMES = re.compile(r"^(?:(?:the|an?|letter|letters)\s+)*[a-z](?:\s+(?:or|and|n|nor)\s+(?:(?:the|an?)\s+)?[a-z])*$")
+_SIDE = r"(?:(?P<side>left|right|near|far|front|back|top|bottom|my)(?:[\s-]+hand)?(?:\s+side)?\s+)"
+# "the one next to the right end", "next to an end", "the ones beside the ends", "one in from the end": the
+# second place counted in from that end (or from either)
+_NEXT_TO_END = re.compile(r"^(?:(?:the|an?|any)\s+)?(?:(?:ones?|blocks?|cubes?)\s+)?(?:(?:that|which)\s+(?:is|are|s)\s+)?"
+                          r"(?:(?:right|just|directly|immediately)\s+)?(?:next\s+to|beside|by|adjacent\s+to|one\s+in\s+from|in\s+from)"
+                          rf"\s+(?:(?:the|an?|either|each|both|one)\s+)?(?:very\s+)?{_SIDE}?(?:end|ends)(?:\s+(?:ones?|blocks?|cubes?))?$")
+# "next to one", "beside it", said right after an end ("not at an end and not next to one"): next to an end
+_NEXT_TO_IT = re.compile(r"^(?:the\s+ones?\s+|one\s+)?(?:(?:right|just|directly)\s+)?(?:next\s+to|beside|by|adjacent\s+to)\s+"
+                         r"(?:one|it|them|those|that|either|one\s+of\s+(?:them|those))$")
+_SIDE_END = re.compile(rf"\b{_SIDE}(?:end|ends)\b")
+_END_SIDES = {"my": "near", "front": "near", "back": "far", "bottom": "near", "top": "far"}
+
+
+def _end_side(part: str) -> str:
+    """'the right end' -> 'right', 'my end' -> 'near'; '' when no one end is said."""
+    m = _SIDE_END.search(part)
+    return _END_SIDES.get(m["side"], m["side"]) if m else ""
+
+
 def exclusion(part: str, head: str) -> Exclusion | None:
     """One excluded part as an `Exclusion`, read against the positive's head noun `head`."""
     part = part.strip()
@@ -152,6 +177,13 @@ def exclusion(part: str, head: str) -> Exclusion | None:
         return None
     if ids := _labels(part.split()):
         return Exclusion("labels", part, ids=ids)
+    if _LETTER_NAMES.match(part) and part.split()[-1] not in ("a", "an") or part in ("a", "an"):
+        # "not A or Z", "isn't an O": letters as names (no word of a description is one letter)
+        letters = tuple(w for w in re.findall(r"\b[a-z]\b", part) if w not in ("n",))
+        return Exclusion("labels", part, names=tuple(dict.fromkeys(
+            w for k, w in enumerate(letters) if not (w in ("a",) and k + 1 < len(letters) and part.startswith("an ")))))
+    if (m := _NEXT_TO_END.match(part)) is not None:
+        return Exclusion("ends", part, side=_END_SIDES.get(m["side"] or "", m["side"] or ""), depth=(2,))
     for name, pattern in PREDICATES:
         m = pattern.match(part)
         if m:
@@ -164,11 +196,11 @@ def exclusion(part: str, head: str) -> Exclusion | None:
         return Exclusion("member", part, containers=types)
     if _ENDS.search(part) and not any(w in lx.CONTAINER_WORDS for w in words) and not any(
             w in lx.KIND_WORDS for k, w in enumerate(words) if not (k and _ENDS.fullmatch(words[k - 1]))):
-        return Exclusion("ends", part)  # "at either end", "an end block" (not "the mug at the end")
+        return Exclusion("ends", part, side=_end_side(part))  # "at either end", "an end block" (not "the mug at the end")
     pp = _CONTAINER_PP.search(" " + part)
     if pp and pp.start() > 0 and _ENDS.search(part[:pp.start()]) and not any(
             w in lx.KIND_WORDS or w in lx.CONTAINER_WORDS for w in _OF_THE.sub("", part[:pp.start()]).split()):
-        return Exclusion("ends", part[:pp.start()].strip())  # "at either end in the column": its ends (split keeps the column)
+        return Exclusion("ends", part[:pp.start()].strip(), side=_end_side(part[:pp.start()]))  # "at either end in the column": its ends (split keeps the column)
     if all(w in _ATTRIBUTES or w in lx.KIND_WORDS or w in _ARTICLES for w in words):
         colors = tuple(lx.COLOR_WORDS[w] for w in words if w in lx.COLOR_WORDS)
         sizes = tuple(lx.SIZE_WORDS.get(w) or lx.SIZE_SUPERLATIVES[w] for w in words if w in lx.SIZE_WORDS
@@ -274,6 +306,8 @@ def split(text: str) -> Negated | None:
     found, tail = [], ""
     for p in parts:
         e = exclusion(p, head)
+        if found and found[-1].kind == "ends" and _NEXT_TO_IT.match(p.strip()):
+            e = Exclusion("ends", p.strip(), side=found[-1].side, depth=(2,))  # "not at an end and not next to one"
         if e is None:
             continue
         found.append(e)
@@ -310,7 +344,12 @@ _OTHER_ONE = re.compile(r"(?<!\bto)(?<!\bof)(?<!\bby)(?<!\bon)(?<!\bin)(?<!\bat)
 # "not red - there's only one of those, I think", "not the one at the end, I believe": an aside about
 # the scene or a hedge after the excluded words ends their scope (the punctuation is gone by now)
 _ASIDE = re.compile(r"\s+(?:there\s*'?s|there\s+(?:is|are)|i\s+(?:think|believe|guess|reckon|suppose)|if\s+i\s*'?m|"
-                    r"that\s+should|it\s+should|it\s+seems|i\s+am\s+(?:pretty\s+)?sure)\b")
+                    r"that\s+should|it\s+should|it\s+seems|i\s+am\s+(?:pretty\s+)?sure|"
+                    # the speaker's remark after the excluded words: "not green - well, there's one left",
+                    # "not a green one, I've had enough green", "not blue, just the one", "not red please"
+                    r"(?<!\bas\s)well|i\s*'?(?:ve|m|d|ll)|i\s+(?:have|had|am|was|want|need|mean|do|did|don\s*'?t|really|just|hate|like|"
+                    r"love|prefer|said|told|wanted|would|will|can|could)|just\s+(?:the\s+)?one|only\s+the\s+one|please|pls|thanks?|"
+                    r"thank\s+you|ok(?:ay)?|anyway|you\s+know|mind\s+you|if\s+you\s+(?:can|could|would|please|don\s*'?t\s+mind))\b")
 # the command said after a negated part ("..., not the white ones, take the one on the right")
 _COMMAND_AFTER = re.compile(r"\s+((?:take|grab|pick(?:\s+up)?|get|give\s+me|hand\s+me|fetch|lift)\s+.+)$")
 _HEDGES = {"though", "although", "well", "actually", "only", "just"}  # "pick a green block, though not ..."
