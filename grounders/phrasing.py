@@ -126,12 +126,20 @@ _PARTITIVE = re.compile(rf"^(?:of|from|out\s+of)\s+(?:the|these|those|all\s+the)
 # "one of the red ones in the column", "any of the green blocks", "either of the mugs" -> "a red one in the
 # column", "any green block", "either mug": one member of the set said, which the grammar reads as the noun phrase
 _ONE_OF = re.compile(rf"(?:^|(?<=\s))(?:the\s+)?(one|any|either|any\s+one)\s+of\s+(?:the|those|these)\s+"
-                     rf"(?:(?:two|three|four|five|six|\d+)\s+)?((?:(?:{_MODIFIERS})\s+)*)({_PLURALS})\b")
+                     rf"(?:(?:two|three|four|five|six|\d+)\s+)?((?:(?:{_MODIFIERS})\s+)*)(?:({_PLURALS})\b|"
+                     rf"(?<=\s)(?=(?:in|on|from|at|of|near|by|that|which|but|not)\b|$))")
+_DENIED = re.compile(r"\b(?:not|except|excluding|but|neither|nor|without|besides)\s+$")
 
 
 def _one_of(text: str, notes: list[str]) -> str:
-    """'one of the red ones in the column' -> 'a red one in the column' (see _ONE_OF)."""
-    said = _ONE_OF.sub(lambda m: f"{'a' if m[1] == 'one' else m[1].split()[0]} {m[2]}{_singular(m[3])}", text)
+    """'one of the red ones in the column' -> 'a red one in the column' (see _ONE_OF); "not one of the
+    ones side by side" stays: the negation reads which of them."""
+    def one(m: re.Match) -> str:
+        if _DENIED.search(text[:m.start()]) or not (m[3] or m[2]):
+            return m[0]
+        noun = _singular(m[3]) if m[3] else "one "
+        return f"{'a' if m[1] == 'one' else m[1].split()[0]} {m[2]}{noun}".rstrip() + ("" if m[3] else " ")
+    said = " ".join(_ONE_OF.sub(one, text).split())
     if said != text:
         notes.append(f"read one of a set as: '{said}'")
     return said

@@ -70,7 +70,49 @@ def _from_last(k: int) -> str:
     return "last" if k == 1 else _FROM_LAST.get(k, f"{_ordinal(k)} to last")
 
 
+# "the second nearest", "2nd-closest", "the third leftmost block": an ordinal said on a superlative, counted from
+# the end that superlative names ("the second nearest" is "the nearest but one"); "the 2nd closest to the bowl" is a
+# ranking by a landmark, left to the grammar
+_SUPERLATIVE_END = {"nearest": "near end", "closest": "near end", "farthest": "far end", "furthest": "far end",
+                    "leftmost": "left", "rightmost": "right", "highest": "top", "topmost": "top", "uppermost": "top",
+                    "lowest": "bottom", "bottommost": "bottom"}
+_BUT_ONE_OF = {"nearest": "nearest", "closest": "closest", "farthest": "farthest", "furthest": "furthest",
+               "leftmost": "leftmost", "rightmost": "rightmost", "highest": "highest", "topmost": "top",
+               "uppermost": "top", "lowest": "lowest", "bottommost": "lowest"}
+_SUP = "|".join(sorted(_SUPERLATIVE_END, key=len, reverse=True))
+
+
+def _ordinal_superlative(m: re.Match) -> str:
+    k, sup, noun = _k(m[1]), m[2], (m[3] or "").strip()
+    if k == 2:
+        return f"the {_BUT_ONE_OF[sup]} but one" + (f" {noun}" if noun else "")
+    return f"the {_ordinal(k)} {noun or 'one'} from the {_SUPERLATIVE_END[sup]}"
+
+
+
+# fillers between a relative clause's verb and its ordinal ("the block that's, like, second from my left")
+_HEDGE = r"(?:like|um+|uh+|er+|erm|sort of|kind of|kinda|sorta|maybe|probably|perhaps|roughly|about|i think|i guess)"
+_FROM_END = (r"from (?:the |my |your )?(?:very )?(?:left|right|top|bottom|near|far|front|back|end)(?:[\s-]+hand)?"
+             r"(?: side| end)?")
+
 _RULES: list[tuple[re.Pattern, object, str]] = [
+    (re.compile(rf"\b(that is|that's|which is|who is) (?:{_HEDGE} )+(?=(?:{_ORD}|next to last|second to last|last|first)\b)"),
+     r"\1 ", "a filler before an ordinal"),
+    (re.compile(rf"\b(?:the )?({_ORD}){_S}({_SUP})\b(?!(?: [\w-]+){{0,2}} (?:to|from) (?!me\b|us\b))((?: (?:{_MODS})(?:{_NOUN}))?)"),
+     _ordinal_superlative, "an ordinal on a superlative"),
+    # "the second closest to me", "2nd farthest from me": that end is the person's anyway
+    (re.compile(rf"\b((?:nearest|closest|farthest|furthest) but one(?: (?:{_MODS})(?:{_NOUN}))?) (?:to|from) (?:me|us)\b"),
+     r"\1", "an ordinal on a superlative"),
+    (re.compile(rf"\b((?:{_ORD}) (?:(?:{_MODS})(?:{_NOUN}) )?from the (?:near|far) end) (?:to|from) (?:me|us)\b"),
+     r"\1", "an ordinal on a superlative"),
+    # "the nearest but one of the 3 in the yellow column": the count of the set a structure names restates it
+    (re.compile(rf"\b((?:{_ORD}|but one|one|block|cube)) (?:of|from) the (?:{_NUM}) (?=(?:in|of|on|at|from) the\b)"),
+     r"\1 ", "a count of a structure's members"),
+    # "the block in the right column that is second from the top" -> "the second block from the top in the right column"
+    (re.compile(rf"\bthe ({_MODS})({_NOUN}) ((?:in|of|from|on) the (?:[\w-]+ ){{0,2}}?(?:{_CONTAINERS})) "
+                rf"(?:that is|that's|which is|who is) ({_ORD}|next to last|second to last|third to last|last|first) "
+                rf"({_FROM_END})"),
+     r"the \4 \1\2 \5 \3", "an ordinal after its structure"),
     # "counting from the left", "counted from", "starting from", "going from": the side counted from
     (re.compile(r"\b(?:counting|counted|starting|beginning|going|as you count|if you count)\s+(?:from|at)\b"),
      "from", "counting from"),

@@ -594,8 +594,9 @@ _CONTAINER_WORDS = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
 _CONTAINER = re.compile(rf"\b(?:{_CONTAINER_WORDS})\b")
 _LEADING_PREPOSITION = re.compile(r"^(?:in|from|of|on|along|at|for|within)\s+")
 _BACK_REFERENCE = re.compile(r"\s+(?:there|of it|in it|from it|of that|in that|on it|of them)\b")
-_NEGATED = re.compile(r"\b(?:not|except|excluding|but)\b")
-_NEXT_STEP = re.compile(r"^(?:then|and|after|before|next)\b|^(?:but|though|although|except|and)?\s*not\b|^except\b")
+_NEGATED = re.compile(r"\b(?:not|except|excluding|but|neither|nor|isnt|arent)\b|n't\b")
+_NEXT_STEP = re.compile(r"^(?:then|and|after|before|next)\b|^(?:but|though|although|except|and)?\s*(?:(?:is|are)\s+)?not\b|^except\b"
+                        r"|^(?:(?:but|and)\s+)?(?:isn't|isnt|aren't|arent|neither|nor)\b")
 
 
 _VERB_AFTER_STRUCTURE = re.compile(

@@ -42,7 +42,10 @@ _ARTICLES = {"a", "an", "the", "any", "either", "both", "all", "those", "these",
 _OF_THE = re.compile(r"^(?:(?:any|either|one|both|all|none|each|some)\s+of\s+)?(?:the\s+|those\s+|them\s+)?")
 # Separators between several excluded parts ("not blue, not red n not yellow", "red or green").
 # "isn't an O and isn't at an end": the second denial said with its verb again
-_PARTS = re.compile(r"\s+(?:(?:and|or|but|n|nor)\s+(?:(?:that|which|it)\s+)?(?:(?:is|are|s)\s+)?)?(?:also\s+)?(?:not|neither|nor)\s+|\s+(?:or|nor)\s+|\s+(?:and|n)\s+(?=(?:the|a|an)?\s*"
+_PARTS = re.compile(r"\s+(?:(?:and|or|but|n|nor)\s+)?(?:(?:that|which|it)\s+)?(?:(?:is|are|s)\s+)?(?:also\s+)?(?:not|neither|nor)\s+|"
+                    r"\s+(?:and|or|n)\s+(?:also\s+)?(?:except(?:\s+for)?|excluding|besides|apart\s+from|other\s+than|but)\s+|"
+                    # "except the ends and the ones next to them": a second set named by its own "the ones"
+                    r"\s+(?:and|or|n)\s+(?=(?:the\s+|any\s+)?ones?\s+(?:next|beside|by|at|on|in|near|touching)\b)|\s+(?:or|nor)\s+|\s+(?:and|n)\s+(?=(?:the|a|an)?\s*"
                     r"(?:" + "|".join(sorted(_ATTRIBUTES | set(lx.KIND_WORDS), key=len, reverse=True)) + r")\b)")
 # A place's destination after the negated words ends their scope: "put the block that is not blue on the mug".
 _DESTINATION = re.compile(r"\s+(?=(?:on|onto|into|in|next|beside|near|by|to|left|right|behind|in front)\b)")
@@ -58,9 +61,10 @@ PREDICATES = (
                             r"^(?:(?:one|either|any|both)\s+of\s+)?(?:the\s+|those\s+)?(?:two\s+|2\s+)?"
                             r"touching(?:\s+(?:pair|two|2|ones?|blocks?|cubes?|objects?|things?))?$|"
                             # "either of the two that sit side by side", "the ones side by side"
-                            r"^(?:(?:one|either|any|both)\s+of\s+)?(?:the\s+|those\s+)?(?:two\s+|2\s+)?(?:ones?\s+)?"
-                            r"(?:(?:that|which)\s+)?(?:(?:is|are|sit|sits|stand|stands|lie|lies|sitting|standing)\s+)?"
-                            r"side\s+by\s+side$")),
+                            r"^(?:(?:one|either|any|both)\s+of\s+)?(?:the\s+|those\s+|a\s+)?(?:two\s+|2\s+|pair\s+)?(?:ones?\s+)?"
+                            r"(?:(?:that|which)\s+)?(?:(?:is|are|sit|sits|stand|stands|lie|lies|sitting|standing|lying|placed|set|sat|put)\s+)?"
+                            r"side\s+by\s+side(?:\s+(?:ones?|blocks?|cubes?|pair|two))?"
+                            r"(?:\s+with\s+(?:another|any|each\s+other|the\s+other|one)(?:\s+[a-z]+)?)?$")),
     ("beside", re.compile(r"^(?:next_to|next\s+to|beside|by|near)\s+(?:another|anything|something|any\s+others?|others|"
                           r"the\s+others|any\s+other\s+\w+|other\s+\w+)")),
 )
@@ -142,14 +146,24 @@ _NAMING = _ARTICLES | _ATTRIBUTES | set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) |
     "letters", "number", "numbers", "digit", "logo"}
 
 
-def _labels(words: list[str]) -> tuple[int, ...]:
-    """The ids of the label tokens among `words` when the words only name labelled objects, else ()."""
+def _letter(words: list[str], k: int) -> bool:
+    """Whether words[k] is a letter said as a name ("A or Z", "not I"): "a" only where no noun phrase follows it."""
+    w = words[k]
+    if len(w) != 1 or not w.isalpha() or w == "n":
+        return False
+    after = words[k + 1] if k + 1 < len(words) else None
+    return w != "a" or after is None or after in ("or", "and", "nor", "n")  # "not a T": an article
+
+
+def _labels(words: list[str]) -> tuple[tuple[int, ...], tuple[str, ...]]:
+    """The ids of the label tokens, and the letters said as names, among `words` when the words only
+    name labelled objects ("the 7 and the 12", "A, I or the K"), else ((), ())."""
     ids = tuple(int(m[1]) for w in words if (m := _LABEL.match(w)))
-    return ids if ids and all(_LABEL.match(w) or w in _NAMING for w in words) else ()
+    letters = tuple(dict.fromkeys(w for k, w in enumerate(words) if _letter(words, k)))
+    named = all(_LABEL.match(w) or w in _NAMING or _letter(words, k) for k, w in enumerate(words))
+    return (ids, letters) if named and (ids or letters) else ((), ())
 
 
-# "A or Z", "an O", "the I": letters said as names, which labels.py leaves alone where they are also words
-_LETTER_NAMES = re.compile(r"^(?:(?:the|an?|letter|letters)\s+)*[a-z](?:\s+(?:or|and|n|nor)\s+(?:(?:the|an?)\s+)?[a-z])*$")
 _SIDE = r"(?:(?P<side>left|right|near|far|front|back|top|bottom|my)(?:[\s-]+hand)?(?:\s+side)?\s+)"
 # "the one next to the right end", "next to an end", "the ones beside the ends", "one in from the end": the
 # second place counted in from that end (or from either)
@@ -175,13 +189,9 @@ def exclusion(part: str, head: str) -> Exclusion | None:
     words = _OF_THE.sub("", part).split()
     if not words:
         return None
-    if ids := _labels(part.split()):
-        return Exclusion("labels", part, ids=ids)
-    if _LETTER_NAMES.match(part) and part.split()[-1] not in ("a", "an") or part in ("a", "an"):
-        # "not A or Z", "isn't an O": letters as names (no word of a description is one letter)
-        letters = tuple(w for w in re.findall(r"\b[a-z]\b", part) if w not in ("n",))
-        return Exclusion("labels", part, names=tuple(dict.fromkeys(
-            w for k, w in enumerate(letters) if not (w in ("a",) and k + 1 < len(letters) and part.startswith("an ")))))
+    ids, letters = _labels(part.split())
+    if ids or letters:  # "the 7 and the 12", "not A or Z", "isn't an O": objects named by their labels
+        return Exclusion("labels", part, ids=ids, names=letters)
     if (m := _NEXT_TO_END.match(part)) is not None:
         return Exclusion("ends", part, side=_END_SIDES.get(m["side"] or "", m["side"] or ""), depth=(2,))
     for name, pattern in PREDICATES:
@@ -264,6 +274,10 @@ def split(text: str) -> Negated | None:
     pre, neg = text[:m.start()].strip(), text[m.end():].strip()
     neg, rest = _cut_destination(neg, place)
     pre_words = [w for w in pre.split() if w != "other"]  # "the other mug, not the red one"
+    if len(pre_words) > 2 and pre_words[0] in ("of", "from") and pre_words[1] in ("the", "those", "these") \
+            and not any(w in lx.ACTION_WORDS for w in pre_words):
+        # "of the front row greens, not the pair side by side": any of that set but the excluded
+        pre_words = ["a"] + pre_words[2:] + (["one"] if pre_words[-1] in _ATTRIBUTES else [])
     if not neg:
         return None
     head = _head_noun(pre_words)
@@ -287,7 +301,17 @@ def split(text: str) -> Negated | None:
         neg, pre_words = neg[:command.start()], said + pre_words
         head = _head_noun(pre_words)
     neg = _ASIDE.split(neg, maxsplit=1)[0].strip() or neg
-    neg = _OTHER_ONE.sub("", _restated(neg)).strip() or neg
+    kept = _restated(neg)
+    restated = neg[len(kept):].split() if kept != neg else []
+    neg = _OTHER_ONE.sub("", kept).strip() or neg
+    said_again = [w for w in restated if w in _ATTRIBUTES] if "other" not in restated else []
+    at = next((k for k in range(len(pre_words) - 1, -1, -1) if pre_words[k] in lx.KIND_WORDS
+               or pre_words[k] in lx.GENERIC_NOUNS), None)
+    if said_again and at is not None and not any(w in _ATTRIBUTES for w in pre_words):
+        # "a block in the back row, not an end block, the red one": what is meant, said again with its colour
+        pre_words = pre_words[:at] + said_again + pre_words[at:]
+    elif said_again and at is None and restated[0] in ("the", "a", "an"):
+        pre_words = restated + pre_words  # "in the back row, not an end block, the red one"
     also = ""
     m_also = _ALSO.search(neg)
     if m_also and m_also.start() > 0:  # "not in a tower and is on my right": the rest is what is meant too
@@ -382,7 +406,8 @@ def _restated(neg: str) -> str:
         container = words[k] in lx.CONTAINER_WORDS and not any(w in lx.CONTAINER_WORDS for w in words[k + 1:k + 4])
         plural_named = (words[k] == "ones" or words[k] in lx.PLURAL_NOUNS) and _LABEL.match(words[k + 2] if k + 2 < len(
             words) else "")  # "the ones [with] the 7 or the 9": labels saying which ones, no restatement
-        if (words[k] in lx.KIND_WORDS or words[k] in lx.GENERIC_NOUNS or container) and not plural_named \
+        end = words[k] in ("end", "ends") and words[k + 1] == "the"  # "not the one next to the left end, the red one"
+        if (words[k] in lx.KIND_WORDS or words[k] in lx.GENERIC_NOUNS or container or end) and not plural_named \
                 and words[k + 1] in ("the", "a", "an", "this"):
             return " ".join(words[:k + 1])
     return neg
