@@ -423,16 +423,18 @@ def _member_at(text: str, ends: bool = True) -> str:
     return _MEMBER_AT.sub(one, text)
 
 
-# "the back row block", "a far row cube", "the left column one": a structure said as its member's modifier
+# "the back row block", "a far row cube", "the red back row block", "the left column one": a structure said as its
+# member's modifier (a colour before the structure's own words is the member's)
 _STRUCTURE_MODIFIER = re.compile(
-    rf"\b(the|a|an|any|that|this)\s+((?:(?:{_WORDS(set(lx.DIRECTION_WORDS) | set(lx.SIZE_WORDS) | set(lx.COLOR_WORDS))})\s+){{1,2}})"
+    rf"\b(the|a|an|any|that|this)\s+((?:(?:{_WORDS(lx.COLOR_WORDS)})\s+){{0,2}})"
+    rf"((?:(?:{_WORDS(set(lx.DIRECTION_WORDS) | set(lx.SIZE_WORDS))})\s+){{1,2}})"
     rf"({_WORDS(w for w, t in lx.CONTAINER_WORDS.items() if t in ('row', 'column') and w not in lx.PLURAL_NOUNS)})\s+"
     rf"((?:(?:{_WORDS(set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS))})\s+){{0,2}})(block|cube|one|box)\b(?!\s+(?:of|in)\b)")
 
 
 def plain(text: str) -> str:
     """The text with structure phrases rewritten to their plain forms (unchanged when none applies)."""
-    text = _STRUCTURE_MODIFIER.sub(lambda m: f"{m[1]} {m[4]}{m[5]} in the {m[2]}{m[3]}", text)
+    text = _STRUCTURE_MODIFIER.sub(lambda m: f"{m[1]} {m[2]}{m[5]}{m[6]} in the {m[3]}{m[4]}", text)
     text = _member_at(text)
     text = _GAP_ONE.sub(lambda m: f"{m[1]} {m[2]}{m[3]} apart" if m[1] else "", _GAP_REMARK.sub("", _GAP_IN.sub(r"\1", text)))
     text = _APART.sub(lambda m: f"{m[1]} apart {m[2]}{m[3]}", text)
