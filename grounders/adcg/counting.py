@@ -95,7 +95,38 @@ _HEDGE = r"(?:like|um+|uh+|er+|erm|sort of|kind of|kinda|sorta|maybe|probably|pe
 _FROM_END = (r"from (?:the |my |your )?(?:very )?(?:left|right|top|bottom|near|far|front|back|end)(?:[\s-]+hand)?"
              r"(?: side| end)?")
 
+_PLURAL = "|".join(sorted(lx.PLURAL_NOUNS, key=len, reverse=True))
+_COUNT_WORD = r"(?:{o}|next to last|second to last|third to last|penultimate|last|first|middle)".format(o=_ORD)
+
+
+def _single(plural: str) -> str:
+    """'ones' -> 'one', 'blocks' -> 'block', 'boxes' -> 'box' (a lexicon noun), else the word."""
+    for single in (plural[:-1], plural[:-2], plural[:-3] + "y"):
+        if single in lx.KIND_WORDS or single in lx.GENERIC_NOUNS:
+            return single
+    return plural
+
+
+def _set_noun(said: str) -> str:
+    """'red ones' -> 'red one', 'blue blocks' -> 'blue block', 'red' -> 'red one'."""
+    words = said.split()
+    last = words[-1]
+    return " ".join(words[:-1] + [_single(last)]) if last in lx.PLURAL_NOUNS else f"{said} one"
+
+
+_SET = rf"(?P<set>(?:(?:{_ATTR}) )*(?:{_PLURAL}|{_ATTR}))\b(?!(?: [\w-]+)? (?:{_PLURAL})\b)"
+# "of the reds in the back row, the second from the left": the set said first, then the count among it
+_SET_FIRST = re.compile(rf"^(?:of|from|among|out of) (?:the|those|these) {_SET}"
+                        rf"(?P<where>(?: (?:in|on|at|of|along) the (?:[\w-]+ ){{0,2}}?(?:{_CONTAINERS}))?)"
+                        rf" (?:(?:i want|take|grab|give me|get|pick up|pick) )?the (?P<k>{_COUNT_WORD})(?: one)?\b(?P<rest>.*)$")
+
+
 _RULES: list[tuple[re.Pattern, object, str]] = [
+    # "the third of the red ones", "the second of the reds", "the last of the blue blocks": counted among that set
+    (re.compile(rf"\bthe (?P<k>{_COUNT_WORD}) (?:one )?of (?:the|those|these) {_SET}"),
+     lambda m: f"the {m['k']} {_set_noun(m['set'])}", "an ordinal of a set"),
+    (_SET_FIRST, lambda m: f"the {m['k']} {_set_noun(m['set'])}{m['rest']}{m['where']}", "an ordinal of a set said first"),
+
     (re.compile(rf"\b(that is|that's|which is|who is) (?:{_HEDGE} )+(?=(?:{_ORD}|next to last|second to last|last|first)\b)"),
      r"\1 ", "a filler before an ordinal"),
     (re.compile(rf"\b(?:the )?({_ORD}){_S}({_SUP})\b(?!(?: [\w-]+){{0,2}} (?:to|from) (?!me\b|us\b))((?: (?:{_MODS})(?:{_NOUN}))?)"),
@@ -240,6 +271,10 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
                 rf"(?:\w+ ){{0,2}}?(?:{_NOUN}))?) ((?:(?:{_VERB}) (?:up )?)?)(the (?:{_ORD}|next to last|middle)\b.*|"
                 r"the .*\b(?:leftmost|rightmost|nearest|farthest|furthest|closest|top|bottom)\b.*)$"),
      r"\2\3 \1", "the structure said first"),
+    # "the second one from the left in the red in the back row" (the set said first, moved after): among the reds
+    (re.compile(rf"\bthe (?P<k>{_COUNT_WORD}) one (?P<end>(?:{_FROM_END} )?)in (?:the|those|these) {_SET}"
+                rf"(?= (?:in|on|of|along) the\b)"),
+     lambda m: f"the {m['k']} {_set_noun(m['set'])} {m['end']}".rstrip(), "an ordinal of a set said first"),
 ]
 
 

@@ -255,7 +255,9 @@ class AdcgGrounder:
         lm = self._core(ends.landmark, scene, start, [])
         if len(lm.referents) != 1 or lm.ambiguous:
             return None
-        return landmark_ends.choose(ends, lambda t: self._read(t, scene, start, notes), lm.referents[0], scene)
+        # what stands at the end is where the count starts, never one counted ("the 2nd one from the mug end")
+        away = frozenset(lm.referents)
+        return landmark_ends.choose(ends, lambda t: self._read(t, scene, start, notes, away), lm.referents[0], scene)
 
     def _shared_colour(self, g: Grounding, text: str, scene: Scene, start: float, notes: list[str]) -> Grounding:
         """An ambiguous count said with a colour every member shares (grounders/adcg/redundant.py):

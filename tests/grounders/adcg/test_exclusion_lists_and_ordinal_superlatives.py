@@ -231,3 +231,46 @@ def test_the_rewrites_leave_a_landmark_ranking_alone():
     assert counting.rewrite("the 2nd closest cube to the bowl")[0] == "the 2nd closest cube to the bowl"
     assert counting.rewrite("the second nearest mug")[0] == "the nearest but one mug"
     assert counting.rewrite("the third leftmost block in the row")[0] == "the third block from the left in the row"
+
+
+# --- an ordinal counted over a set said with "of" -------------------------------------------------
+OF_A_SET = [
+    ("the third of the reds in the back row counting from the left", [5]),
+    ("the second of the blue ones in the back row from my right", [2]),
+    ("of the reds in the back row, the second from the left", [3]),
+    ("the last of the yellow blocks in the column from the near end", [15]),
+    ("the first of the greens in the front row from the right", [10]),
+    ("of the red ones in the back row take the last one from the left", [5]),
+    ("the second of the green blocks in the front row from my left", [9]),
+    ("among the yellows in the column, the second from the near end", [13]),
+    ("the 2nd of the reds along the back row, counting from the right", [3]),
+]
+
+
+@pytest.mark.parametrize("user", USERS)
+def test_ordinal_of_a_set(adcg, user):
+    _check(adcg, OF_A_SET, user)
+
+
+# --- counting from the end a landmark names: the landmark itself is never counted ------------------
+LANDMARK_END = [
+    ("second from the mug end of the front row", [8]),
+    ("the second block from the mug end of the front row", [8]),
+    ("in the front row, the second one counting from the mug", [8]),
+    ("the third one from the end by the mug in the front row", [9]),
+    ("counting from the mug, the second in the front row", [8]),
+    ("the first one from the mug end of the front row", [7]),
+    ("the second one starting at the mug in the front row", [8]),
+    ("the third one in the front row counting from the end where the mug is", [9]),
+]
+
+
+@pytest.mark.parametrize("user", USERS)
+def test_landmark_end_is_not_counted(adcg, user):
+    _check(adcg, LANDMARK_END, user)
+
+
+def test_ordinal_of_a_set_rewrites():
+    assert counting.rewrite("the third of the red in the row")[0] == "the third red one in the row"
+    assert counting.rewrite("the last of the yellow blocks in the column")[0] == "the last yellow block in the column"
+    assert counting.rewrite("the middle of the row")[0] == "the middle of the row"  # a place, not a count
