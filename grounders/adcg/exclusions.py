@@ -68,6 +68,14 @@ def removed(part: Exclusion, pool: list[int], scene: Scene) -> set[int]:
     return set()
 
 
+def related(part: Exclusion, pool: list[int], scene: Scene, landmarks: tuple[int, ...]) -> set[int]:
+    """The candidates a related exclusion names: each standing `part.predicate` to one of the
+    `landmarks` (the grounded landmark phrase), with the colours it said."""
+    marks = [scene.by_id(i) for i in landmarks]
+    return {i for i in pool if i not in landmarks and (not part.colors or scene.by_id(i).color in part.colors)
+            and any(space.relation_holds(part.predicate, scene.by_id(i), m, scene.user) for m in marks)}
+
+
 def _members(geo: Geometry, types: tuple[str, ...]) -> set[int]:
     """The objects in a structure of those types, the structures that share fewest members with
     others first; a line that runs across others (a "column" through two rows' members) is theirs,
@@ -140,4 +148,4 @@ def _holds(predicate: str, obj, scene: Scene) -> bool:
     return False
 
 
-__all__ = ["candidates", "removed", "TOUCH_GAP", "BESIDE_GAP"]
+__all__ = ["candidates", "removed", "related", "TOUCH_GAP", "BESIDE_GAP"]

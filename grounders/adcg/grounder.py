@@ -352,6 +352,12 @@ class AdcgGrounder:
         outside = frozenset(o.id for o in scene.objects if o.id not in pool)
         excluded: set[int] = set()
         for part in neg.parts:
+            if part.kind == "related":  # "not the ones near the mug": the landmark grounded, then each candidate so placed
+                mark = self._core(part.phrase, scene, start, [])
+                if len(mark.referents) == 1 and not mark.ambiguous:
+                    excluded |= exclusions.related(part, pool, scene, mark.referents)
+                    continue
+                part = replace(part, kind="phrase", phrase=part.words)
             if part.kind != "phrase":
                 excluded |= exclusions.removed(part, pool, scene)
                 continue
@@ -598,7 +604,7 @@ _LEADING_PREPOSITION = re.compile(r"^(?:in|from|of|on|along|at|for|within)\s+")
 _BACK_REFERENCE = re.compile(r"\s+(?:there|of it|in it|from it|of that|in that|on it|of them)\b")
 _NEGATED = re.compile(r"\b(?:not|except|excluding|but|neither|nor|isnt|arent)\b|n't\b")
 _NEXT_STEP = re.compile(r"^(?:then|and|after|before|next)\b|^(?:but|though|although|except|and)?\s*(?:(?:is|are)\s+)?not\b|^except\b"
-                        r"|^(?:(?:but|and)\s+)?(?:isn't|isnt|aren't|arent|neither|nor)\b")
+                        r"|^(?:(?:but|and)\s+)?(?:isn't|isnt|aren't|arent|neither|nor|excluding|besides|apart\s+from|other\s+than)\b")
 
 
 _VERB_AFTER_STRUCTURE = re.compile(

@@ -14,6 +14,8 @@ whether "any" said that any survivor will do. An exclusion is one of
                  column, group or tower the scene forms
     labels       "the 7 and the 12", "the ones with an A or a B": objects named by their labels
                  (grounders/labels.py has already marked them as label tokens)
+    related      a set named by its place ("the ones near the mug", "the green blocks behind the bowl"):
+                 the landmark grounded by ADCG, every candidate standing so (world/space.py) is out
     phrase       anything else ("next to the duck", "the two on the left"): grounded by ADCG
                  among the candidates, its referents are out
 The grounder (grounders/adcg/grounder.py) works out the candidates, the objects each exclusion
@@ -89,6 +91,19 @@ _TRAILING = re.compile(r"\s+(?:either|too|as\s+well|also)\s*$")
 
 _EITHER_OF_N = re.compile(r"^(?:(?:either|both|any|one|none|each)\s+of\s+)?(?:the|those|these)\s+"
                           r"(?P<n>two|three|four|2|3|4)\s+(?P<rest>.+)$")
+
+
+# "not the ones near the mug", "except the green blocks behind the bowl": a set named by its place, so every
+# candidate that stands so is out (grounded as one noun phrase, a plural's referents are the whole set)
+_RELATIONS = {"near": "next to", "next to": "next to", "beside": "next to", "by": "next to", "close to": "next to",
+              "left of": "left of", "to the left of": "left of", "right of": "right of", "to the right of": "right of",
+              "behind": "behind", "in front of": "in front of", "on": "on", "on top of": "on", "under": "under"}
+_RELATED = re.compile(
+    r"^(?:(?:the|any|those|these|all\s+the|all)\s+)?(?P<attrs>(?:(?:" + "|".join(sorted(_ATTRIBUTES, key=len, reverse=True))
+    + r")\s+)*)(?:ones|" + "|".join(sorted(lx.PLURAL_NOUNS, key=len, reverse=True)) + r")\s+(?:(?:that|which)\s+(?:are|is|s)\s+)?"
+    r"(?:(?:standing|sitting|lying)\s+)?(?:(?:right|just|directly)\s+)?(?P<rel>" + "|".join(
+        sorted((k.replace(" ", r"[\s_]+") for k in _RELATIONS), key=len, reverse=True))
+    + r")\s+(?P<lm>(?:the|that|this)\s+.+)$")
 
 
 @dataclass(frozen=True)
@@ -218,6 +233,11 @@ def exclusion(part: str, head: str) -> Exclusion | None:
         kinds = tuple(lx.KIND_WORDS[w] for w in words if w in lx.KIND_WORDS)
         if colors or sizes or kinds:
             return Exclusion("attributes", part, colors, sizes, kinds)
+    related = _RELATED.match(_OF_THE.sub("", part))
+    if related:  # "the ones near the mug", "the green blocks behind the bowl": each candidate so placed
+        colors = tuple(lx.COLOR_WORDS[w] for w in related["attrs"].split() if w in lx.COLOR_WORDS)
+        return Exclusion("related", part, colors=colors, phrase=related["lm"],
+                         predicate=_RELATIONS[" ".join(related["rel"].replace("_", " ").split())])
     named = _NAMED_STRUCTURE.match(part)
     if named:  # "in the near row", "from the tall tower": a member of that one structure
         return Exclusion("phrase", part, phrase=named["np"], whole=True)
@@ -421,7 +441,7 @@ def _said(e: Exclusion, head: str) -> str:
         words = [w for w in _OF_THE.sub("", e.words).split() if w in _ATTRIBUTES]
         noun = next((w for w in e.words.split() if w in lx.KIND_WORDS), head)
         return " ".join(["the", *words, noun])
-    return e.phrase or e.words
+    return e.words if e.kind == "related" else e.phrase or e.words
 
 
 def _any(pre: list[str]) -> bool:

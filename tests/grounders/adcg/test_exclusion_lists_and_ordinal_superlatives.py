@@ -274,3 +274,24 @@ def test_ordinal_of_a_set_rewrites():
     assert counting.rewrite("the third of the red in the row")[0] == "the third red one in the row"
     assert counting.rewrite("the last of the yellow blocks in the column")[0] == "the last yellow block in the column"
     assert counting.rewrite("the middle of the row")[0] == "the middle of the row"  # a place, not a count
+
+
+# --- a set excluded by its place ------------------------------------------------------------------
+RELATED = [
+    ("a block in the front row, but not the ones near the mug", [8, 9, 10, 11]),
+    ("any front row block except the blocks next to the mug", [8, 9, 10, 11]),
+    ("a green block in the front row but not the green ones by the mug", [9, 10]),
+    ("a block of the column that isn't one of the yellow blocks in front of the white one in the column", [14, 15]),
+    ("the front row white block, not the ones beside the mug", [11]),
+    ("a front row block, excluding the ones that are close to the mug", [8, 9, 10, 11]),
+    ("a column block except the ones behind the white block in the column", [12, 13, 14]),
+    ("pick any yellow block in the column apart from the yellow ones behind the column's white one", [12, 13]),
+]
+
+
+@pytest.mark.parametrize("user", USERS)
+def test_a_set_excluded_by_its_place(adcg, user):
+    scene = table(user)
+    for text, gold in RELATED:
+        g = adcg.ground(text, scene)
+        assert len(g.referents) == 1 and g.referents[0] in gold and not g.ambiguous, (user, text, g.referents, g.notes)
