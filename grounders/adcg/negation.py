@@ -356,7 +356,7 @@ def split(text: str) -> Negated | None:
             continue
         found.append(e)
         left = p.strip()[len(e.words):].strip() if e.kind in ("predicate",) else ""
-        pp = _CONTAINER_PP.search(" " + p.strip()) if e.kind != "member" else None
+        pp = _CONTAINER_PP.search(" " + p.strip()) if e.kind not in ("member", "related") else None
         if left:  # "touching any of the others in the bottom row": the rest is the positive's
             tail = " " + left
         elif pp and not _CONTAINER_PP.search(" " + " ".join(pre_words)) and pp.start() > 0 \

@@ -427,7 +427,7 @@ def _member_at(text: str, ends: bool = True) -> str:
 # member's modifier (a colour before the structure's own words is the member's)
 _STRUCTURE_MODIFIER = re.compile(
     rf"\b(the|a|an|any|that|this)\s+((?:(?:{_WORDS(lx.COLOR_WORDS)})\s+){{0,2}})"
-    rf"((?:(?:{_WORDS(set(lx.DIRECTION_WORDS) | set(lx.SIZE_WORDS))})\s+){{1,2}})"
+    rf"((?:(?:{_WORDS(set(lx.DIRECTION_WORDS) | set(lx.SIZE_WORDS))})\s+){{0,2}})"
     rf"({_WORDS(w for w, t in lx.CONTAINER_WORDS.items() if t in ('row', 'column') and w not in lx.PLURAL_NOUNS)})\s+"
     rf"((?:(?:{_WORDS(set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS))})\s+){{0,2}})(block|cube|one|box)\b(?!\s+(?:of|in)\b)")
 
