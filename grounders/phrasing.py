@@ -128,6 +128,8 @@ _PARTITIVE = re.compile(rf"^(?:of|from|out\s+of)\s+(?:the|these|those|all\s+the)
 _ONE_OF = re.compile(rf"(?:^|(?<=\s))(?:the\s+)?(one|any|either|any\s+one)\s+of\s+(?:the|those|these)\s+"
                      rf"(?:(?:two|three|four|five|six|\d+)\s+)?((?:(?:{_MODIFIERS})\s+)*)(?:({_PLURALS})\b|"
                      rf"(?<=\s)(?=(?:in|on|from|at|of|near|by|that|which|but|not)\b|$))")
+_BEFORE_ONE_OF = {"up", "me", "and", "but", "then", "please", "pls", "just", "so", "now", "ok", "okay", "want", "need",
+                  "like", "take", "grab", "get", "from", "in", "is", "s"}
 _DENIED = re.compile(r"\b(?:not|except|excluding|but|neither|nor|without|besides)\s+$")
 
 
@@ -135,8 +137,10 @@ def _one_of(text: str, notes: list[str]) -> str:
     """'one of the red ones in the column' -> 'a red one in the column' (see _ONE_OF); "not one of the
     ones side by side" stays: the negation reads which of them."""
     def one(m: re.Match) -> str:
-        if _DENIED.search(text[:m.start()]) or not (m[3] or m[2]):
-            return m[0]
+        before = text[:m.start()].split()
+        if _DENIED.search(text[:m.start()]) or not (m[3] or m[2]) or (before and before[-1] not in _BEFORE_ONE_OF
+                                                                      and before[-1] not in lx.ACTION_WORDS):
+            return m[0]  # "the middle one of the three blocks": a place among them, the grammar's to read
         noun = _singular(m[3]) if m[3] else "one "
         return f"{'a' if m[1] == 'one' else m[1].split()[0]} {m[2]}{noun}".rstrip() + ("" if m[3] else " ")
     said = " ".join(_ONE_OF.sub(one, text).split())
