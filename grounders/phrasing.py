@@ -5,7 +5,8 @@
 `rephrase(text, ...)` reads a particle after its object ("pick the cube up"), "take X and put it
 on Y", "move X so it sits on Y", the table as the place of everything ("the cube on the table"),
 verbs of where a thing is ("the cube that sits left of ..."), sides ("the right-hand side"),
-"whichever", a choice among a group said first ("of the two ducks, the one on my left"), a part
+"whichever", a choice among a group said first ("of the two ducks, the one on my left"), one of a set
+("one of the red ones in the column" -> "a red one in the column"), a part
 of a structure without its noun ("top of the tall stack"), a beneficiary ("grab me the cube") and "out of the
 row" (in it), "lift out the ..." and "straight behind" (behind).
 """

@@ -7,13 +7,16 @@ as an `Exclusion` (several: "not blue, not red and not yellow", "neither red nor
 whether "any" said that any survivor will do. An exclusion is one of
     attributes   only colours, sizes and kinds ("blue", "a bottle", "the red ones"): every
                  candidate with one of them is out
-    ends         "at either end", "the ones on the ends": the two extreme candidates of their line
+    ends         "at either end", "the ones on the ends": the two extreme candidates of their line;
+                 one end ("the right end"), or the places next to an end ("next to an end",
+                 "not at an end and not next to one")
     predicate    "under anything", "on top of another", "touching another", "next to one": a fact
                  of the scene ("that has nothing on top of it" is "not under anything")
     member       "in a tower", "part of any row or stack", "from either row": a member of any row,
                  column, group or tower the scene forms
     labels       "the 7 and the 12", "the ones with an A or a B": objects named by their labels
-                 (grounders/labels.py has already marked them as label tokens)
+                 (grounders/labels.py has already marked them as label tokens; a letter it left as a
+                 word, "not A or I", is matched to the scene's labels)
     related      a set named by its place ("the ones near the mug", "the green blocks behind the bowl"):
                  the landmark grounded by ADCG, every candidate standing so (world/space.py) is out
     phrase       anything else ("next to the duck", "the two on the left"): grounded by ADCG
