@@ -137,7 +137,8 @@ class Negated:
 
 
 def _head_noun(words: list[str]) -> str:
-    nouns = [w for w in words if w in lx.KIND_WORDS or w in lx.GENERIC_NOUNS]
+    """The last kind said ("not the big mug and not the little one": mug), else the last generic noun."""
+    nouns = [w for w in words if w in lx.KIND_WORDS] or [w for w in words if w in lx.GENERIC_NOUNS]
     return nouns[-1] if nouns else "one"
 
 
@@ -298,20 +299,26 @@ def split(text: str) -> Negated | None:
     neg, rest = _cut_destination(neg, place)
     pre_words = [w for w in pre.split() if w != "other"]  # "the other mug, not the red one"
     if len(pre_words) > 2 and pre_words[0] in ("of", "from") and pre_words[1] in ("the", "those", "these") \
-            and not any(w in lx.ACTION_WORDS for w in pre_words):
+            and not any(w in lx.ACTION_WORDS for w in pre_words) and (pre_words[-1] in _ATTRIBUTES
+                                                                    or pre_words[-1] in lx.PLURAL_NOUNS):
         # "of the front row greens, not the pair side by side": any of that set but the excluded
         pre_words = ["a"] + pre_words[2:] + (["one"] if pre_words[-1] in _ATTRIBUTES else [])
     if not neg:
         return None
+    if pre_words and pre_words[-1] == "do" and all(w in ("please", "just", "so", "and", "but", "do") for w in pre_words):
+        pre_words = []  # "don't take the red mug, take the other one": the verb denied, not a word of the description
+    commanded = _COMMAND_AFTER.search(neg)
+    commanded = commanded is not None and commanded.start() > 0 and not _has_noun(pre_words)
     head = _head_noun(pre_words)
     cut = next((k for k, w in enumerate(pre_words) if k and w in lx.RELATION_WORDS), len(pre_words))
     if not _has_noun(pre_words[:cut]) and any(w in _ATTRIBUTES or w in lx.DIRECTION_WORDS for w in pre_words[:cut]):
         # "orange that is not at an end", "red in back row that's not ...": the head noun is 'one'
         pre_words = pre_words[:cut] + ["one"] + pre_words[cut:]
-    elif not _has_noun(pre_words):
+    elif not _has_noun(pre_words) and not commanded:
         # "not the red one", "pick up not the red one": what is meant is the excluded phrase's noun
         excluded_words = (_OTHER_ONE.sub("", _restated(neg)).strip() or neg).split()  # "not the red mug, the other one"
-        noun = _head_noun(excluded_words)
+        again = [w for w in neg[len(_restated(neg)):].split() if w in lx.KIND_WORDS]  # "not the red one, the green mug"
+        noun = again[-1] if again else _head_noun(excluded_words)
         pre_words = [w for w in pre_words if w not in ("the", "a")] + ["the", noun]
         head = noun
     command = _COMMAND_AFTER.search(neg)
@@ -321,8 +328,17 @@ def split(text: str) -> Negated | None:
         if not _has_noun(said):  # "grab the rightmost": the one that is rightmost
             said.insert(next((k + 1 for k, w in enumerate(said) if w.endswith(("most", "est")) or w in lx.ORDINAL_WORDS),
                              len(said)), "one")
-        neg, pre_words = neg[:command.start()], said + pre_words
+        neg, pre_words = neg[:command.start()], [w for w in said if w != "other"] + pre_words
+        verb = _COMMAND_AFTER.match(" " + neg)
+        if verb is not None and lx.ACTION_WORDS.get(neg.split()[0]):  # "don't take the red mug, take ...": the mug
+            neg = " ".join(neg.split()[2 if neg.startswith("pick up ") else 1:])
         head = _head_noun(pre_words)
+        inner = split(" ".join(pre_words)) if _MARK.search(" ".join(pre_words)) else None
+        if inner is not None:  # "don't take the red mug, take the other one that isn't green": both denials
+            first = split(f"the {head} that is not {neg.strip()}")
+            if first is not None:
+                return Negated(inner.positive + rest, " or ".join(x for x in (first.excluded, inner.excluded) if x),
+                               inner.any_, first.parts + inner.parts)
     neg = _ASIDE.split(neg, maxsplit=1)[0].strip() or neg
     kept = _restated(neg)
     restated = neg[len(kept):].split() if kept != neg else []

@@ -295,3 +295,44 @@ def test_a_set_excluded_by_its_place(adcg, user):
     for text, gold in RELATED:
         g = adcg.ground(text, scene)
         assert len(g.referents) == 1 and g.referents[0] in gold and not g.ambiguous, (user, text, g.referents, g.notes)
+
+
+# --- what is meant said after the exclusions ("..., the other mug") --------------------------------
+def mugs(user: str) -> Scene:
+    """Three mugs in a loose line across the person's view, left to right: a big red one (1), a small
+    green one (2), a medium blue one (3); a red block (4) and a green bowl (5) behind them."""
+    objs = [SceneObject(1, "mug", "red", (0.0, 0.0, 0.05), size="large"),
+            SceneObject(2, "mug", "green", (0.0, 0.0, 0.04), size="small"),
+            SceneObject(3, "mug", "blue", (0.0, 0.0, 0.045), size="medium")]
+    placed = []
+    for o, (lft, near) in zip(objs, ((0.18, 0.1), (0.0, 0.12), (-0.19, 0.09))):
+        dx, dy = user_to_robot(lft, near, user)
+        placed.append(SceneObject(o.id, o.kind, o.color, (0.5 + dx, dy, o.position[2]), size=o.size))
+    for i, kind, color, (lft, near) in ((4, "block", "red", (0.1, -0.15)), (5, "bowl", "green", (-0.12, -0.16))):
+        dx, dy = user_to_robot(lft, near, user)
+        placed.append(SceneObject(i, kind, color, (0.5 + dx, dy, 0.025 if kind == "block" else 0.03)))
+    return Scene(objects=tuple(placed), user=user)
+
+
+THE_OTHER = [
+    ("not the big mug and not the little one, the other mug", [3]),
+    ("not the red mug, not the green one - the other mug", [3]),
+    ("don't take the red mug, take the other mug that isn't green", [3]),
+    ("not the red one, the blue mug", [3]),
+    ("not the large mug nor the small one; the remaining mug", [3]),
+    ("the mug - not the red one, not the green one, the other", [3]),
+    ("a mug, but not the big one and not the tiny one", [3]),
+    ("not the blue mug and not the red one, the other mug", [2]),
+    ("pick up the mug that isn't big and isn't small", [3]),
+]
+
+
+@pytest.mark.parametrize("user", USERS)
+def test_the_other_after_the_exclusions(adcg, user):
+    scene = mugs(user)
+    wrong = []
+    for text, gold in THE_OTHER:
+        g = adcg.ground(text, scene)
+        if list(g.referents) != gold or g.ambiguous:
+            wrong.append((text, gold, list(g.referents), g.ambiguous, g.reason))
+    assert not wrong, (user, wrong)
