@@ -114,7 +114,8 @@ def _set_noun(said: str) -> str:
     return " ".join(words[:-1] + [_single(last)]) if last in lx.PLURAL_NOUNS else f"{said} one"
 
 
-_SET = rf"(?P<set>(?:(?:{_ATTR}) )*(?:{_PLURAL}|{_ATTR}))\b(?!(?: [\w-]+)? (?:{_PLURAL})\b)"
+# the set ends at its plural or colour: "of the blue stack" names a structure, no set ("the middle of the blue stack")
+_SET = rf"(?P<set>(?:(?:{_ATTR}) )*(?:{_PLURAL}|{_ATTR}))\b(?!(?: [\w-]+)? (?:{_PLURAL}|{_NOUN}|{_CONTAINERS})\b)"
 # "of the reds in the back row, the second from the left": the set said first, then the count among it
 _SET_FIRST = re.compile(rf"^(?:of|from|among|out of) (?:the|those|these) {_SET}"
                         rf"(?P<where>(?: (?:in|on|at|of|along) the (?:[\w-]+ ){{0,2}}?(?:{_CONTAINERS}))?)"

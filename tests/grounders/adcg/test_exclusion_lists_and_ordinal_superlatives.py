@@ -274,6 +274,8 @@ def test_ordinal_of_a_set_rewrites():
     assert counting.rewrite("the third of the red in the row")[0] == "the third red one in the row"
     assert counting.rewrite("the last of the yellow blocks in the column")[0] == "the last yellow block in the column"
     assert counting.rewrite("the middle of the row")[0] == "the middle of the row"  # a place, not a count
+    # a colour before a structure's noun names the structure, not a set
+    assert counting.rewrite("the block in the middle of the blue stack")[0] == "the block in the middle of the blue stack"
 
 
 # --- a set excluded by its place ------------------------------------------------------------------
