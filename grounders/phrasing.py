@@ -6,7 +6,8 @@
 on Y", "move X so it sits on Y", the table as the place of everything ("the cube on the table"),
 verbs of where a thing is ("the cube that sits left of ..."), sides ("the right-hand side"),
 "whichever", a side said as a comparison ("further back than the duck" is behind it:
-`compared_sides`), a choice among a group said first ("of the two ducks, the one on my left"), a part
+`compared_sides`), a choice among a group said first ("of the two ducks, the one on my left"), one of a set
+("one of the red ones in the column" -> "a red one in the column"), a part
 of a structure without its noun ("top of the tall stack"), a beneficiary ("grab me the cube") and "out of the
 row" (in it), "lift out the ..." and "straight behind" (behind), "right in the centre" (in the centre).
 """
@@ -42,6 +43,7 @@ _PLACE_VERBS = tuple(w for w, a in lx.ACTION_WORDS.items() if a == "place")
 _SIDES = "left|right|far|near|back|front|top|bottom|upper|lower"
 _BENEFICIARY = re.compile(r"^(" + "|".join(w for w, a in lx.ACTION_WORDS.items() if a == "pick" and "_" not in w
                                            and f"{w}_me" not in lx.ACTION_WORDS) + r")\s+me\s+(?=(?:the|a|an|that|this)\b)")
+_ME_UP = re.compile(r"^(pick|lift)\s+me\s+up\s+(?=(?:the|a|an|that|this|one|any)\b)")
 # "take the yellow one out of the row" is "... in the row"; "lift out the bottom block" is "lift the bottom block";
 # "straight behind" / "straight in front of" is "behind" / "in front of" (as "directly" is)
 _OUT_OF = re.compile(r"\bout\s+of\s+(?=(?:the|that|this|it|them|its)\b)(?!the\s+way\b)")  # not "out of the way"
@@ -152,6 +154,32 @@ _MODIFIERS = "|".join(sorted(set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS), key=len, 
 # "of the two ducks, take the one on my left" -> "take the duck on my left"
 _PARTITIVE = re.compile(rf"^(?:of|from|out\s+of)\s+(?:the|these|those|all\s+the)\s+(?:(?:two|three|four|five|both|\d+)\s+)?"
                         rf"((?:(?:{_MODIFIERS})\s+)*)({_PLURALS})\s+(.*?)\bthe\s+((?:\w+\s+)?)one\b")
+
+
+# "one of the red ones in the column", "any of the green blocks", "either of the mugs" -> "a red one in the
+# column", "any green block", "either mug": one member of the set said, which the grammar reads as the noun phrase
+_ONE_OF = re.compile(rf"(?:^|(?<=\s))(?:the\s+)?(one|any|either|any\s+one)\s+of\s+(?:the|those|these)\s+"
+                     rf"(?:(?:two|three|four|five|six|\d+)\s+)?((?:(?:{_MODIFIERS})\s+)*)(?:({_PLURALS})\b|"
+                     rf"(?<=\s)(?=(?:in|on|from|at|of|near|by|that|which|but|not)\b|$))")
+_BEFORE_ONE_OF = {"up", "me", "and", "but", "then", "please", "pls", "just", "so", "now", "ok", "okay", "want", "need",
+                  "like", "take", "grab", "get", "from", "in", "is", "s"}
+_DENIED = re.compile(r"\b(?:not|except|excluding|but|neither|nor|without|besides)\s+$")
+
+
+def _one_of(text: str, notes: list[str]) -> str:
+    """'one of the red ones in the column' -> 'a red one in the column' (see _ONE_OF); "not one of the
+    ones side by side" stays: the negation reads which of them."""
+    def one(m: re.Match) -> str:
+        before = text[:m.start()].split()
+        if _DENIED.search(text[:m.start()]) or not (m[3] or m[2]) or (before and before[-1] not in _BEFORE_ONE_OF
+                                                                      and before[-1] not in lx.ACTION_WORDS):
+            return m[0]  # "the middle one of the three blocks": a place among them, the grammar's to read
+        noun = _singular(m[3]) if m[3] else "one "
+        return f"{'a' if m[1] == 'one' else m[1].split()[0]} {m[2]}{noun}".rstrip() + ("" if m[3] else " ")
+    said = " ".join(_ONE_OF.sub(one, text).split())
+    if said != text:
+        notes.append(f"read one of a set as: '{said}'")
+    return said
 
 
 def _singular(plural: str) -> str:
@@ -310,8 +338,10 @@ def rephrase(joined: str, vocab: frozenset[str], notes: list[str]) -> str:
     moved = _setting_and_posture(moved, notes)
     moved = _sides_and_wh(moved, vocab, notes)
     moved = _partitive(moved, notes)
+    moved = _one_of(moved, notes)
     moved = _parts_of(moved, notes)
     moved = _BENEFICIARY.sub(r"\1 ", moved)  # "grab me the cube": the grammar has "give me", not "grab me"
+    moved = _ME_UP.sub(r"\1 up ", moved)  # "pick me up the cube"
     return headless(_postposed(moved, notes), notes)
 
 

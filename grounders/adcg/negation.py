@@ -7,13 +7,18 @@ as an `Exclusion` (several: "not blue, not red and not yellow", "neither red nor
 whether "any" said that any survivor will do. An exclusion is one of
     attributes   only colours, sizes and kinds ("blue", "a bottle", "the red ones"): every
                  candidate with one of them is out
-    ends         "at either end", "the ones on the ends": the two extreme candidates of their line
+    ends         "at either end", "the ones on the ends": the two extreme candidates of their line;
+                 one end ("the right end"), or the places next to an end ("next to an end",
+                 "not at an end and not next to one")
     predicate    "under anything", "on top of another", "touching another", "next to one": a fact
                  of the scene ("that has nothing on top of it" is "not under anything")
     member       "in a tower", "part of any row or stack", "from either row": a member of any row,
                  column, group or tower the scene forms
     labels       "the 7 and the 12", "the ones with an A or a B": objects named by their labels
-                 (grounders/labels.py has already marked them as label tokens)
+                 (grounders/labels.py has already marked them as label tokens; a letter it left as a
+                 word, "not A or I", is matched to the scene's labels)
+    related      a set named by its place ("the ones near the mug", "the green blocks behind the bowl"):
+                 the landmark grounded by ADCG, every candidate standing so (world/space.py) is out
     phrase       anything else ("next to the duck", "the two on the left"): grounded by ADCG
                  among the candidates, its referents are out
 The grounder (grounders/adcg/grounder.py) works out the candidates, the objects each exclusion
@@ -41,7 +46,11 @@ _ARTICLES = {"a", "an", "the", "any", "either", "both", "all", "those", "these",
 # Leading words that only say "which of them": "one of the red ones", "either of the ones in the grid".
 _OF_THE = re.compile(r"^(?:(?:any|either|one|both|all|none|each|some)\s+of\s+)?(?:the\s+|those\s+|them\s+)?")
 # Separators between several excluded parts ("not blue, not red n not yellow", "red or green").
-_PARTS = re.compile(r"\s+(?:(?:and|or|but|n|nor)\s+)?(?:also\s+)?(?:not|neither|nor)\s+|\s+(?:or|nor)\s+|\s+(?:and|n)\s+(?=(?:the|a|an)?\s*"
+# "isn't an O and isn't at an end": the second denial said with its verb again
+_PARTS = re.compile(r"\s+(?:(?:and|or|but|n|nor)\s+)?(?:(?:that|which|it)\s+)?(?:(?:is|are|s)\s+)?(?:also\s+)?(?:not|neither|nor)\s+|"
+                    r"\s+(?:and|or|n)\s+(?:also\s+)?(?:except(?:\s+for)?|excluding|besides|apart\s+from|other\s+than|but)\s+|"
+                    # "except the ends and the ones next to them": a second set named by its own "the ones"
+                    r"\s+(?:and|or|n)\s+(?=(?:the\s+|any\s+)?ones?\s+(?:next|beside|by|at|on|in|near|touching)\b)|\s+(?:or|nor)\s+|\s+(?:and|n)\s+(?=(?:the|a|an)?\s*"
                     r"(?:" + "|".join(sorted(_ATTRIBUTES | set(lx.KIND_WORDS), key=len, reverse=True)) + r")\b)")
 # A place's destination after the negated words ends their scope: "put the block that is not blue on the mug".
 _DESTINATION = re.compile(r"\s+(?=(?:on|onto|into|in|next|beside|near|by|to|left|right|behind|in front)\b)")
@@ -57,9 +66,10 @@ PREDICATES = (
                             r"^(?:(?:one|either|any|both)\s+of\s+)?(?:the\s+|those\s+)?(?:two\s+|2\s+)?"
                             r"touching(?:\s+(?:pair|two|2|ones?|blocks?|cubes?|objects?|things?))?$|"
                             # "either of the two that sit side by side", "the ones side by side"
-                            r"^(?:(?:one|either|any|both)\s+of\s+)?(?:the\s+|those\s+)?(?:two\s+|2\s+)?(?:ones?\s+)?"
-                            r"(?:(?:that|which)\s+)?(?:(?:is|are|sit|sits|stand|stands|lie|lies|sitting|standing)\s+)?"
-                            r"side\s+by\s+side$")),
+                            r"^(?:(?:one|either|any|both)\s+of\s+)?(?:the\s+|those\s+|a\s+)?(?:two\s+|2\s+|pair\s+)?(?:ones?\s+)?"
+                            r"(?:(?:that|which)\s+)?(?:(?:is|are|sit|sits|stand|stands|lie|lies|sitting|standing|lying|placed|set|sat|put)\s+)?"
+                            r"side\s+by\s+side(?:\s+(?:ones?|blocks?|cubes?|pair|two))?"
+                            r"(?:\s+with\s+(?:another|any|each\s+other|the\s+other|one)(?:\s+[a-z]+)?)?$")),
     ("beside", re.compile(r"^(?:next_to|next\s+to|beside|by|near)\s+(?:another|anything|something|any\s+others?|others|"
                           r"the\s+others|any\s+other\s+\w+|other\s+\w+)")),
 )
@@ -86,6 +96,19 @@ _EITHER_OF_N = re.compile(r"^(?:(?:either|both|any|one|none|each)\s+of\s+)?(?:th
                           r"(?P<n>two|three|four|2|3|4)\s+(?P<rest>.+)$")
 
 
+# "not the ones near the mug", "except the green blocks behind the bowl": a set named by its place, so every
+# candidate that stands so is out (grounded as one noun phrase, a plural's referents are the whole set)
+_RELATIONS = {"near": "next to", "next to": "next to", "beside": "next to", "by": "next to", "close to": "next to",
+              "left of": "left of", "to the left of": "left of", "right of": "right of", "to the right of": "right of",
+              "behind": "behind", "in front of": "in front of", "on": "on", "on top of": "on", "under": "under"}
+_RELATED = re.compile(
+    r"^(?:(?:the|any|those|these|all\s+the|all)\s+)?(?P<attrs>(?:(?:" + "|".join(sorted(_ATTRIBUTES, key=len, reverse=True))
+    + r")\s+)*)(?:ones|" + "|".join(sorted(lx.PLURAL_NOUNS, key=len, reverse=True)) + r")\s+(?:(?:that|which)\s+(?:are|is|s)\s+)?"
+    r"(?:(?:standing|sitting|lying)\s+)?(?:(?:right|just|directly)\s+)?(?P<rel>" + "|".join(
+        sorted((k.replace(" ", r"[\s_]+") for k in _RELATIONS), key=len, reverse=True))
+    + r")\s+(?P<lm>(?:the|that|this)\s+.+)$")
+
+
 @dataclass(frozen=True)
 class Exclusion:
     """One excluded part: its `kind` (attributes / ends / predicate / phrase) and what it names."""
@@ -99,6 +122,9 @@ class Exclusion:
     predicate: str = ""  # for a predicate: covered / resting / touching
     containers: tuple[str, ...] = ()  # for a membership: the container types ("row", "tower") it is part of
     ids: tuple[int, ...] = ()  # for labels: the objects the labels name
+    names: tuple[str, ...] = ()  # for labels: letters said as names ("not A or I"), matched to the scene's labels
+    side: str = ""  # for ends: the one end said ("the right end": right / left / near / far), else both
+    depth: tuple[int, ...] = (1,)  # for ends: which places counted in from the end (2: "next to an end")
     whole: bool = False  # for a phrase: it names one structure ("in the near row"); all its members are out
 
 
@@ -111,7 +137,8 @@ class Negated:
 
 
 def _head_noun(words: list[str]) -> str:
-    nouns = [w for w in words if w in lx.KIND_WORDS or w in lx.GENERIC_NOUNS]
+    """The last kind said ("not the big mug and not the little one": mug), else the last generic noun."""
+    nouns = [w for w in words if w in lx.KIND_WORDS] or [w for w in words if w in lx.GENERIC_NOUNS]
     return nouns[-1] if nouns else "one"
 
 
@@ -138,10 +165,41 @@ _NAMING = _ARTICLES | _ATTRIBUTES | set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) |
     "letters", "number", "numbers", "digit", "logo"}
 
 
-def _labels(words: list[str]) -> tuple[int, ...]:
-    """The ids of the label tokens among `words` when the words only name labelled objects, else ()."""
+def _letter(words: list[str], k: int) -> bool:
+    """Whether words[k] is a letter said as a name ("A or Z", "not I"): "a" only where no noun phrase follows it."""
+    w = words[k]
+    if len(w) != 1 or not w.isalpha() or w == "n":
+        return False
+    after = words[k + 1] if k + 1 < len(words) else None
+    return w != "a" or after is None or after in ("or", "and", "nor", "n")  # "not a T": an article
+
+
+def _labels(words: list[str]) -> tuple[tuple[int, ...], tuple[str, ...]]:
+    """The ids of the label tokens, and the letters said as names, among `words` when the words only
+    name labelled objects ("the 7 and the 12", "A, I or the K"), else ((), ())."""
     ids = tuple(int(m[1]) for w in words if (m := _LABEL.match(w)))
-    return ids if ids and all(_LABEL.match(w) or w in _NAMING for w in words) else ()
+    letters = tuple(dict.fromkeys(w for k, w in enumerate(words) if _letter(words, k)))
+    named = all(_LABEL.match(w) or w in _NAMING or _letter(words, k) for k, w in enumerate(words))
+    return (ids, letters) if named and (ids or letters) else ((), ())
+
+
+_SIDE = r"(?:(?P<side>left|right|near|far|front|back|top|bottom|my)(?:[\s-]+hand)?(?:\s+side)?\s+)"
+# "the one next to the right end", "next to an end", "the ones beside the ends", "one in from the end": the
+# second place counted in from that end (or from either)
+_NEXT_TO_END = re.compile(r"^(?:(?:the|an?|any)\s+)?(?:(?:ones?|blocks?|cubes?)\s+)?(?:(?:that|which)\s+(?:is|are|s)\s+)?"
+                          r"(?:(?:right|just|directly|immediately)\s+)?(?:next\s+to|beside|by|adjacent\s+to|one\s+in\s+from|in\s+from)"
+                          rf"\s+(?:(?:the|an?|either|each|both|one)\s+)?(?:very\s+)?{_SIDE}?(?:end|ends)(?:\s+(?:ones?|blocks?|cubes?))?$")
+# "next to one", "beside it", said right after an end ("not at an end and not next to one"): next to an end
+_NEXT_TO_IT = re.compile(r"^(?:the\s+ones?\s+|one\s+)?(?:(?:right|just|directly)\s+)?(?:next\s+to|beside|by|adjacent\s+to)\s+"
+                         r"(?:one|it|them|those|that|either|one\s+of\s+(?:them|those))$")
+_SIDE_END = re.compile(rf"\b{_SIDE}(?:end|ends)\b")
+_END_SIDES = {"my": "near", "front": "near", "back": "far", "bottom": "near", "top": "far"}
+
+
+def _end_side(part: str) -> str:
+    """'the right end' -> 'right', 'my end' -> 'near'; '' when no one end is said."""
+    m = _SIDE_END.search(part)
+    return _END_SIDES.get(m["side"], m["side"]) if m else ""
 
 
 def exclusion(part: str, head: str) -> Exclusion | None:
@@ -150,8 +208,11 @@ def exclusion(part: str, head: str) -> Exclusion | None:
     words = _OF_THE.sub("", part).split()
     if not words:
         return None
-    if ids := _labels(part.split()):
-        return Exclusion("labels", part, ids=ids)
+    ids, letters = _labels(part.split())
+    if ids or letters:  # "the 7 and the 12", "not A or Z", "isn't an O": objects named by their labels
+        return Exclusion("labels", part, ids=ids, names=letters)
+    if (m := _NEXT_TO_END.match(part)) is not None:
+        return Exclusion("ends", part, side=_END_SIDES.get(m["side"] or "", m["side"] or ""), depth=(2,))
     for name, pattern in PREDICATES:
         m = pattern.match(part)
         if m:
@@ -164,11 +225,11 @@ def exclusion(part: str, head: str) -> Exclusion | None:
         return Exclusion("member", part, containers=types)
     if _ENDS.search(part) and not any(w in lx.CONTAINER_WORDS for w in words) and not any(
             w in lx.KIND_WORDS for k, w in enumerate(words) if not (k and _ENDS.fullmatch(words[k - 1]))):
-        return Exclusion("ends", part)  # "at either end", "an end block" (not "the mug at the end")
+        return Exclusion("ends", part, side=_end_side(part))  # "at either end", "an end block" (not "the mug at the end")
     pp = _CONTAINER_PP.search(" " + part)
     if pp and pp.start() > 0 and _ENDS.search(part[:pp.start()]) and not any(
             w in lx.KIND_WORDS or w in lx.CONTAINER_WORDS for w in _OF_THE.sub("", part[:pp.start()]).split()):
-        return Exclusion("ends", part[:pp.start()].strip())  # "at either end in the column": its ends (split keeps the column)
+        return Exclusion("ends", part[:pp.start()].strip(), side=_end_side(part[:pp.start()]))  # "at either end in the column": its ends (split keeps the column)
     if all(w in _ATTRIBUTES or w in lx.KIND_WORDS or w in _ARTICLES for w in words):
         colors = tuple(lx.COLOR_WORDS[w] for w in words if w in lx.COLOR_WORDS)
         sizes = tuple(lx.SIZE_WORDS.get(w) or lx.SIZE_SUPERLATIVES[w] for w in words if w in lx.SIZE_WORDS
@@ -176,6 +237,11 @@ def exclusion(part: str, head: str) -> Exclusion | None:
         kinds = tuple(lx.KIND_WORDS[w] for w in words if w in lx.KIND_WORDS)
         if colors or sizes or kinds:
             return Exclusion("attributes", part, colors, sizes, kinds)
+    related = _RELATED.match(_OF_THE.sub("", part))
+    if related:  # "the ones near the mug", "the green blocks behind the bowl": each candidate so placed
+        colors = tuple(lx.COLOR_WORDS[w] for w in related["attrs"].split() if w in lx.COLOR_WORDS)
+        return Exclusion("related", part, colors=colors, phrase=related["lm"],
+                         predicate=_RELATIONS[" ".join(related["rel"].replace("_", " ").split())])
     named = _NAMED_STRUCTURE.match(part)
     if named:  # "in the near row", "from the tall tower": a member of that one structure
         return Exclusion("phrase", part, phrase=named["np"], whole=True)
@@ -232,17 +298,27 @@ def split(text: str) -> Negated | None:
     pre, neg = text[:m.start()].strip(), text[m.end():].strip()
     neg, rest = _cut_destination(neg, place)
     pre_words = [w for w in pre.split() if w != "other"]  # "the other mug, not the red one"
+    if len(pre_words) > 2 and pre_words[0] in ("of", "from") and pre_words[1] in ("the", "those", "these") \
+            and not any(w in lx.ACTION_WORDS for w in pre_words) and (pre_words[-1] in _ATTRIBUTES
+                                                                    or pre_words[-1] in lx.PLURAL_NOUNS):
+        # "of the front row greens, not the pair side by side": any of that set but the excluded
+        pre_words = ["a"] + pre_words[2:] + (["one"] if pre_words[-1] in _ATTRIBUTES else [])
     if not neg:
         return None
+    if pre_words and pre_words[-1] == "do" and all(w in ("please", "just", "so", "and", "but", "do") for w in pre_words):
+        pre_words = []  # "don't take the red mug, take the other one": the verb denied, not a word of the description
+    commanded = _COMMAND_AFTER.search(neg)
+    commanded = commanded is not None and commanded.start() > 0 and not _has_noun(pre_words)
     head = _head_noun(pre_words)
     cut = next((k for k, w in enumerate(pre_words) if k and w in lx.RELATION_WORDS), len(pre_words))
     if not _has_noun(pre_words[:cut]) and any(w in _ATTRIBUTES or w in lx.DIRECTION_WORDS for w in pre_words[:cut]):
         # "orange that is not at an end", "red in back row that's not ...": the head noun is 'one'
         pre_words = pre_words[:cut] + ["one"] + pre_words[cut:]
-    elif not _has_noun(pre_words):
+    elif not _has_noun(pre_words) and not commanded:
         # "not the red one", "pick up not the red one": what is meant is the excluded phrase's noun
         excluded_words = (_OTHER_ONE.sub("", _restated(neg)).strip() or neg).split()  # "not the red mug, the other one"
-        noun = _head_noun(excluded_words)
+        again = [w for w in neg[len(_restated(neg)):].split() if w in lx.KIND_WORDS]  # "not the red one, the green mug"
+        noun = again[-1] if again else _head_noun(excluded_words)
         pre_words = [w for w in pre_words if w not in ("the", "a")] + ["the", noun]
         head = noun
     command = _COMMAND_AFTER.search(neg)
@@ -252,10 +328,29 @@ def split(text: str) -> Negated | None:
         if not _has_noun(said):  # "grab the rightmost": the one that is rightmost
             said.insert(next((k + 1 for k, w in enumerate(said) if w.endswith(("most", "est")) or w in lx.ORDINAL_WORDS),
                              len(said)), "one")
-        neg, pre_words = neg[:command.start()], said + pre_words
+        neg, pre_words = neg[:command.start()], [w for w in said if w != "other"] + pre_words
+        verb = _COMMAND_AFTER.match(" " + neg)
+        if verb is not None and lx.ACTION_WORDS.get(neg.split()[0]):  # "don't take the red mug, take ...": the mug
+            neg = " ".join(neg.split()[2 if neg.startswith("pick up ") else 1:])
         head = _head_noun(pre_words)
+        inner = split(" ".join(pre_words)) if _MARK.search(" ".join(pre_words)) else None
+        if inner is not None:  # "don't take the red mug, take the other one that isn't green": both denials
+            first = split(f"the {head} that is not {neg.strip()}")
+            if first is not None:
+                return Negated(inner.positive + rest, " or ".join(x for x in (first.excluded, inner.excluded) if x),
+                               inner.any_, first.parts + inner.parts)
     neg = _ASIDE.split(neg, maxsplit=1)[0].strip() or neg
-    neg = _OTHER_ONE.sub("", _restated(neg)).strip() or neg
+    kept = _restated(neg)
+    restated = neg[len(kept):].split() if kept != neg else []
+    neg = _OTHER_ONE.sub("", kept).strip() or neg
+    said_again = [w for w in restated if w in _ATTRIBUTES] if "other" not in restated else []
+    at = next((k for k in range(len(pre_words) - 1, -1, -1) if pre_words[k] in lx.KIND_WORDS
+               or pre_words[k] in lx.GENERIC_NOUNS), None)
+    if said_again and at is not None and not any(w in _ATTRIBUTES for w in pre_words):
+        # "a block in the back row, not an end block, the red one": what is meant, said again with its colour
+        pre_words = pre_words[:at] + said_again + pre_words[at:]
+    elif said_again and at is None and restated[0] in ("the", "a", "an"):
+        pre_words = restated + pre_words  # "in the back row, not an end block, the red one"
     also = ""
     m_also = _ALSO.search(neg)
     if m_also and m_also.start() > 0:  # "not in a tower and is on my right": the rest is what is meant too
@@ -274,11 +369,13 @@ def split(text: str) -> Negated | None:
     found, tail = [], ""
     for p in parts:
         e = exclusion(p, head)
+        if found and found[-1].kind == "ends" and _NEXT_TO_IT.match(p.strip()):
+            e = Exclusion("ends", p.strip(), side=found[-1].side, depth=(2,))  # "not at an end and not next to one"
         if e is None:
             continue
         found.append(e)
         left = p.strip()[len(e.words):].strip() if e.kind in ("predicate",) else ""
-        pp = _CONTAINER_PP.search(" " + p.strip()) if e.kind != "member" else None
+        pp = _CONTAINER_PP.search(" " + p.strip()) if e.kind not in ("member", "related") else None
         if left:  # "touching any of the others in the bottom row": the rest is the positive's
             tail = " " + left
         elif pp and not _CONTAINER_PP.search(" " + " ".join(pre_words)) and pp.start() > 0 \
@@ -310,7 +407,12 @@ _OTHER_ONE = re.compile(r"(?<!\bto)(?<!\bof)(?<!\bby)(?<!\bon)(?<!\bin)(?<!\bat)
 # "not red - there's only one of those, I think", "not the one at the end, I believe": an aside about
 # the scene or a hedge after the excluded words ends their scope (the punctuation is gone by now)
 _ASIDE = re.compile(r"\s+(?:there\s*'?s|there\s+(?:is|are)|i\s+(?:think|believe|guess|reckon|suppose)|if\s+i\s*'?m|"
-                    r"that\s+should|it\s+should|it\s+seems|i\s+am\s+(?:pretty\s+)?sure)\b")
+                    r"that\s+should|it\s+should|it\s+seems|i\s+am\s+(?:pretty\s+)?sure|"
+                    # the speaker's remark after the excluded words: "not green - well, there's one left",
+                    # "not a green one, I've had enough green", "not blue, just the one", "not red please"
+                    r"(?<!\bas\s)well|i\s*'?(?:ve|m|d|ll)|i\s+(?:have|had|am|was|want|need|mean|do|did|don\s*'?t|really|just|hate|like|"
+                    r"love|prefer|said|told|wanted|would|will|can|could)|just\s+(?:the\s+)?one|only\s+the\s+one|please|pls|thanks?|"
+                    r"thank\s+you|ok(?:ay)?|anyway|you\s+know|mind\s+you|if\s+you\s+(?:can|could|would|please|don\s*'?t\s+mind))\b")
 # the command said after a negated part ("..., not the white ones, take the one on the right")
 _COMMAND_AFTER = re.compile(r"\s+((?:take|grab|pick(?:\s+up)?|get|give\s+me|hand\s+me|fetch|lift)\s+.+)$")
 _HEDGES = {"though", "although", "well", "actually", "only", "just"}  # "pick a green block, though not ..."
@@ -343,7 +445,8 @@ def _restated(neg: str) -> str:
         container = words[k] in lx.CONTAINER_WORDS and not any(w in lx.CONTAINER_WORDS for w in words[k + 1:k + 4])
         plural_named = (words[k] == "ones" or words[k] in lx.PLURAL_NOUNS) and _LABEL.match(words[k + 2] if k + 2 < len(
             words) else "")  # "the ones [with] the 7 or the 9": labels saying which ones, no restatement
-        if (words[k] in lx.KIND_WORDS or words[k] in lx.GENERIC_NOUNS or container) and not plural_named \
+        end = words[k] in ("end", "ends") and words[k + 1] == "the"  # "not the one next to the left end, the red one"
+        if (words[k] in lx.KIND_WORDS or words[k] in lx.GENERIC_NOUNS or container or end) and not plural_named \
                 and words[k + 1] in ("the", "a", "an", "this"):
             return " ".join(words[:k + 1])
     return neg
@@ -357,7 +460,7 @@ def _said(e: Exclusion, head: str) -> str:
         words = [w for w in _OF_THE.sub("", e.words).split() if w in _ATTRIBUTES]
         noun = next((w for w in e.words.split() if w in lx.KIND_WORDS), head)
         return " ".join(["the", *words, noun])
-    return e.phrase or e.words
+    return e.words if e.kind == "related" else e.phrase or e.words
 
 
 def _any(pre: list[str]) -> bool:
