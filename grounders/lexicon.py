@@ -98,6 +98,11 @@ TOUCH_WORDS = {"touching"}
 # On objects, "apart" narrows a description to the one standing clearly farther from the others than
 # any of them from its nearest ("the one sitting apart", "the lone block of the row"; structure_words.py).
 APART_WORDS = {"apart", "lone", "lonely", "solitary", "isolated"}
+# Adjectives for an object standing on its own ("the lone green block", "the stray cube", "the loose red
+# one", "the separate block"): with no structure named they mean what "the block on its own" means, in
+# no row, column, group or tower (grounders/adcg/negation.py); said of a structure's member ("the lone
+# block of the row") they are APART_WORDS, and "loose" said of a structure is its spacing (EXTENT_WORDS).
+LONER_WORDS = frozenset("lone lonely solitary isolated stray loose separate standalone".split())
 # Height words that size a tower ("the highest stack"); on a row or column they stay board words
 # ("the lower row" is the one nearer the person).
 TOWER_ONLY_EXTENT = {"higher", "highest", "lower", "lowest"}
@@ -241,6 +246,14 @@ HAND_SHAPE_VERBS = frozenset("bend bends bending bent curve curves curving curl 
 # speaker's hedges ("the yellow one, I believe", "unless I've miscounted").
 CLITICS = frozenset("s ve ll re m d t".split())
 HEDGE_WORDS = frozenset("believe suppose reckon assume unless another".split())
+# Words that say the description fits one object ("the single red block", "the only mug", "its sole
+# neighbour"): if it fits several the grounding asks anyway, so they pick nothing out of their own; and
+# intensifiers of a place ("dead centre", "smack in the middle", "bang on the end"): the place says it.
+UNIQUENESS_WORDS = frozenset("single sole only unique".split())
+INTENSIFIERS = frozenset("dead smack bang slap plumb".split())
+# "touching its neighbour", "next to its neighbours": the other members of what it stands in, which the
+# relation word ("touching", "next to") already reads; the noun names no object of its own
+FELLOW_NOUNS = frozenset("neighbour neighbours neighbor neighbors".split())
 # The speaker's remarks about themselves, the moment or the job ("don't worry about that", "goodness no",
 # "silly me", "we'd call that the top row", "close enough"): how they
 # feel or talk, never which object.
@@ -254,6 +267,7 @@ NO_REFERENT_CLASSES = {
     "function word": FUNCTION_WORDS, "discourse opener": DISCOURSE_OPENERS, "setting": SETTING_NOUNS,
     "verb of place": POSTURE_VERBS, "verb of going": MOTION_VERBS, "hand-laid shape": HAND_SHAPE_WORDS | HAND_SHAPE_VERBS,
     "clitic": CLITICS, "hedge": HEDGE_WORDS, "remark": REMARK_WORDS,
+    "uniqueness": UNIQUENESS_WORDS, "intensifier": INTENSIFIERS, "a member's fellows": FELLOW_NOUNS,
 }
 NO_REFERENT_WORDS = frozenset().union(*NO_REFERENT_CLASSES.values())
 # Height words said of an object, not a structure ("the short bottle", "the taller of the two cans"): an
@@ -481,7 +495,7 @@ def ordinal_of(word: str) -> int | None:
 
 __all__ = ["KIND_WORDS", "GENERIC_NOUNS", "PLURAL_NOUNS", "CONTAINER_WORDS", "COLOR_WORDS", "SIZE_WORDS",
            "SIZE_SUPERLATIVES", "DIRECTION_WORDS", "SUPERLATIVE_DIRECTIONS", "OPPOSITE", "NUMBER_WORDS",
-           "ORDINAL_WORDS", "BUT_ONE_WORDS", "ORIENTATION_WORDS", "EXTENT_WORDS", "TOUCH_WORDS", "APART_WORDS", "LINE_WORDS", "TOWER_ONLY_EXTENT", "SHAPE_WORDS", "PLACE_NOUNS", "LAYOUT_NOUNS", "LEVEL_NOUNS", "COUNTING_WORDS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "RELATION_WORDS", "RELATIONS",
+           "ORDINAL_WORDS", "BUT_ONE_WORDS", "ORIENTATION_WORDS", "EXTENT_WORDS", "TOUCH_WORDS", "APART_WORDS", "LONER_WORDS", "UNIQUENESS_WORDS", "INTENSIFIERS", "FELLOW_NOUNS", "LINE_WORDS", "TOWER_ONLY_EXTENT", "SHAPE_WORDS", "PLACE_NOUNS", "LAYOUT_NOUNS", "LEVEL_NOUNS", "COUNTING_WORDS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "RELATION_WORDS", "RELATIONS",
            "FILLER_PHRASES", "FUNCTION_WORDS", "CLOSED_TAGS", "CONJUNCTIONS", "TAGSET", "stem", "number_of", "ordinal_of",
            "VOCABULARY_TABLES", "symbol_vocabulary", "SYMBOL_RELATIONS", "SIDE_SYMBOLS", "POSITION_WORDS",
            "POSITION_PHRASES", "DESCRIBED_RELATIONS", "NEXT_TO_SYNONYMS", "SIDE_WORDING", "EXTREME_PHRASES", "POSITION_SYNONYMS",

@@ -46,9 +46,11 @@ _DISTANCE_WORDS = {w for unit in (*lx.DISTANCE_UNITS, *lx.DISTANCE_METRES, *lx.D
 # "diagonal" is a shape word.
 _PROTECTED = lx.NOT_TYPOS | lx.NO_REFERENT_WORDS | _LABEL_WORDS | _DISTANCE_WORDS | {"diagonally"}
 # Besides the grounder's words, a typo may be of a politeness word ("plesae", "thaks", "jsut": dropped
-# after correction), of "which", or of a label word ("numbr", "lable"): none of them names an attribute.
+# after correction), of "which", of a label word ("numbr", "lable"), or of a loner or uniqueness word ("singel",
+# "solitery"; lexicon.LONER_WORDS, UNIQUENESS_WORDS).
 _EXTRA_TARGETS = frozenset({w for p in lx.FILLER_PHRASES if len(p) == 1 for w in p if len(w) >= 4}
-                           | {w for w in _LABEL_WORDS if len(w) >= 4} | {"which", "thanks", "please"}) \
+                           | {w for w in _LABEL_WORDS if len(w) >= 4} | {"which", "thanks", "please"}
+                           | {w for w in lx.LONER_WORDS | lx.UNIQUENESS_WORDS if len(w) >= 5}) \
     - {"careful"}  # "carefully" is a word of its own (a manner, noted by grounders/adcg/checks.py)
 
 

@@ -220,9 +220,10 @@ def split(text: str) -> Negated | None:
     text = _non(text)
     text = _BUT_ONE.sub(lambda m: m[0].replace(" ", "_").replace("-", "_"), text)
     text = _NOTHING_ON.sub(" that is not under anything", text)
-    alone = _ALONE.search(text) is not None and not re.search(r"\bleave\b", text) and not _of_named(text)
+    alone = ((_ALONE.search(text) is not None or _LONER.search(text) is not None)
+             and not re.search(r"\bleave\b", text) and not _of_named(text))
     if alone:
-        text = " ".join(_ALONE.sub(" ", text).split())
+        text = " ".join(_LONER.sub(" ", _ALONE.sub(" ", text)).split())
     if not _TRIGGERS & set(text.split()):
         return Negated(text, "the ones in a row, column, group or tower", False, (_ALONE_PART,)) if alone else None
     place = bool(text.split()) and lx.ACTION_WORDS.get(text.split()[0]) == "place"
@@ -319,6 +320,8 @@ _HEDGES = {"though", "although", "well", "actually", "only", "just"}  # "pick a 
 # "the block on its own", "the loner", "so the odd one out": in no row, column, group or tower
 _ALONE = re.compile(r"\s*\b(?:(?:that|which)\s+is\s+|(?:standing|sitting|lying)\s+|so\s+|,\s*)?(?:the\s+)?"
                     r"(?:odd\s+one\s+out|loner|lone\s+one|one\s+on\s+its\s+own|on\s+(?:its|the|their)\s+own|by\s+itself|all\s+alone|alone)\b")
+# "the lone green block", "the stray one", "the loose red cube": an adjective saying the same (lexicon.LONER_WORDS)
+_LONER = re.compile(rf"\b(?:{'|'.join(sorted(lx.LONER_WORDS))})\s+(?=[a-z])")
 _DENIALS = {"not", "except", "excluding", "besides", "neither", "nor", "but", "isn't", "aren't"}
 
 
