@@ -6,7 +6,7 @@
               as the object's. A comparison whose noun is known ("like the red one") stays.
     touching  "pressed together", "pushed up against each other", "squeezed together": the
               structure word "touching" (lexicon.TOUCH_WORDS), which the grounders read.
-    shapes    a clause on how a hand-laid line runs ("the row that bends away at its right end",
+    shapes    a clause on how a hand-laid line runs ("the row that bends away at its right end", "the column that comes toward me",
               "- it wanders a little -", "not lined up quite straight"): every line people lay
               does so a little, and a structure is recognised whatever its wobble, so the clause
               goes with a note; left in, its places ("at its right end") were read as the object's.
@@ -44,6 +44,11 @@ _CLAUSE_END = (r"[^,;:.!?()\u2014\u2013]*?(?=\s*(?:[,;:.!?()\u2014\u2013]|\s-+\s
                rf"(?:{_COMMAND})\b)")
 _SHAPE_CLAUSE = re.compile(rf"[\s,]*\b(?:that|which|it)(?:'s|\s+is)?{_HEDGED}{_STARTS}{_HEDGED}\s+(?:{_HOW_IT_RUNS})\b"
                            rf"{_NOT_A_RELATION}{_CLAUSE_END}", re.IGNORECASE)
+# "the column that comes toward me", "the row which runs away from you": where a line runs, not which one it is
+_RUN_CLAUSE = re.compile(rf"[\s,]*\b(?:that|which|it)(?:'s|\s+is)?{_HEDGED}\s+(?:{'|'.join(sorted(lx.LINE_RUN_VERBS))})"
+                         r"\s+(?:(?:toward|towards|away\s+from|out\s+toward|out\s+towards)\s+(?:me|you|the\s+robot)|"
+                         r"(?:from\s+)?(?:left\s+to\s+right|right\s+to\s+left|front\s+to\s+back|back\s+to\s+front))"
+                         + _BREAK, re.IGNORECASE)
 # ... or a piece that opens with the -ing form ("the five blocks - kind of curving off to my right at the far end -")
 _RUNNING = "|".join(sorted(w for w in lx.HAND_SHAPE_VERBS | lx.HAND_SHAPE_WORDS if w.endswith("ing")))
 _SHAPE_PIECE = re.compile(rf"(?:(?<=[,;(\u2014\u2013])|(?<=\s-)){_HEDGED}\s*(?:{_RUNNING})\b{_NOT_A_RELATION}{_CLAUSE_END}",
@@ -123,7 +128,7 @@ def shapes(text: str) -> tuple[str, list[str]]:
     def shape(m: re.Match) -> str:
         notes.append(f"left out '{m[0].strip(' ,')}': how a hand-laid line runs, it picks out no object")
         return ""
-    return _NOT_STRAIGHT.sub(shape, _SHAPE_PIECE.sub(shape, _SHAPE_CLAUSE.sub(shape, text))), notes
+    return _NOT_STRAIGHT.sub(shape, _SHAPE_PIECE.sub(shape, _SHAPE_CLAUSE.sub(shape, _RUN_CLAUSE.sub(shape, text)))), notes
 
 
 def read(text: str, known: frozenset[str]) -> tuple[str, list[str]]:

@@ -242,6 +242,10 @@ HAND_SHAPE_VERBS = frozenset("bend bends bending bent curve curves curving curl 
                              "wobble wobbles wobbling wander wanders wandering slanting slope slopes sloping tilt "
                              "tilts tilting zigzag zigzags zigzagging snakes snaking arcs arcing curved lean leans leaning "
                              "straight lined".split())
+# How a line runs, said with where it runs to ("the column that comes toward me", "the row running away from
+# you"): every column runs toward the person and every row across, so the clause picks nothing out (grounders/asides.py).
+LINE_RUN_VERBS = frozenset("run runs running come comes coming go goes going head heads heading lead leads leading "
+                           "extend extends extending stretch stretches stretching point points pointing".split())
 # What is left of a contraction once its apostrophe is gone ("it's", "I've" -> "it s", "i ve"), and the
 # speaker's hedges ("the yellow one, I believe", "unless I've miscounted").
 CLITICS = frozenset("s ve ll re m d t".split())
@@ -495,7 +499,7 @@ def ordinal_of(word: str) -> int | None:
 
 __all__ = ["KIND_WORDS", "GENERIC_NOUNS", "PLURAL_NOUNS", "CONTAINER_WORDS", "COLOR_WORDS", "SIZE_WORDS",
            "SIZE_SUPERLATIVES", "DIRECTION_WORDS", "SUPERLATIVE_DIRECTIONS", "OPPOSITE", "NUMBER_WORDS",
-           "ORDINAL_WORDS", "BUT_ONE_WORDS", "ORIENTATION_WORDS", "EXTENT_WORDS", "TOUCH_WORDS", "APART_WORDS", "LONER_WORDS", "UNIQUENESS_WORDS", "INTENSIFIERS", "FELLOW_NOUNS", "LINE_WORDS", "TOWER_ONLY_EXTENT", "SHAPE_WORDS", "PLACE_NOUNS", "LAYOUT_NOUNS", "LEVEL_NOUNS", "COUNTING_WORDS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "RELATION_WORDS", "RELATIONS",
+           "ORDINAL_WORDS", "BUT_ONE_WORDS", "ORIENTATION_WORDS", "EXTENT_WORDS", "TOUCH_WORDS", "APART_WORDS", "LONER_WORDS", "LINE_RUN_VERBS", "UNIQUENESS_WORDS", "INTENSIFIERS", "FELLOW_NOUNS", "LINE_WORDS", "TOWER_ONLY_EXTENT", "SHAPE_WORDS", "PLACE_NOUNS", "LAYOUT_NOUNS", "LEVEL_NOUNS", "COUNTING_WORDS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "RELATION_WORDS", "RELATIONS",
            "FILLER_PHRASES", "FUNCTION_WORDS", "CLOSED_TAGS", "CONJUNCTIONS", "TAGSET", "stem", "number_of", "ordinal_of",
            "VOCABULARY_TABLES", "symbol_vocabulary", "SYMBOL_RELATIONS", "SIDE_SYMBOLS", "POSITION_WORDS",
            "POSITION_PHRASES", "DESCRIBED_RELATIONS", "NEXT_TO_SYNONYMS", "SIDE_WORDING", "EXTREME_PHRASES", "POSITION_SYNONYMS",

@@ -13,6 +13,7 @@ the neural grounder read the same words:
     hands, sides   "left-hand end" -> "left end"; "on my side (of the table)" -> "near me",
                    "on your side" -> "near you", "on the far side" -> "at the back"
     extremes       "farthest to your left" -> "your leftmost"; "nearer to you" -> "nearest to you"
+    toward         "the one toward my right" -> "on my right"; "the block toward me" -> "near me" (not in a move)
     landmarks      "closest to the tower", "nearest the bowl" -> "next to ...": the nearest to a
                    landmark, not the nearest to the person (that is "closest to me / you")
     partitive      "of the two ducks, take the one on my left" -> "take the duck on my left"
@@ -35,6 +36,7 @@ _PERSON = r"(?:me|you|u|myself|yourself|the\s+robot|robot|us|the\s+user)"
 _STANCE_VERB = r"(?:standing|stood|sitting|sat|positioned|located|placed|stand|sit|am|'m|m)"
 _PLACE = r"(?:behind|in\s+front\s+of|across|opposite|facing|at|on|to|beside|next\s+to|by|over|around|near)"
 _HEAD_NOUNS = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.CONTAINER_WORDS) | set(lx.GENERIC_NOUNS), key=len, reverse=True))
+_RUN = "|".join(sorted(lx.LINE_RUN_VERBS, key=len, reverse=True))
 _RULES: list[tuple[str, re.Pattern[str], str]] = [
     # "i'm standing behind you, so ...", "i am at your left side.", "i'm opposite you"
     ("stance", re.compile(rf"(?:^|(?<=[.;,!?]))\s*(?:(?:ok|okay|so|now|note|fyi)\s*,?\s*)?(?:from\s+where\s+)?i\s*(?:'m|am|m)?\s*"
@@ -62,6 +64,10 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
      " " + {"close": "closer", "near": "nearer", "far": "farther"}[m[2]]),
     ("extremes", re.compile(r"\b(?:nearer|closer|nearest|closest)\s+(?:to\s+)?(?:the\s+|(my|your)\s+)?(left|right)"
                             r"(?:\s+(?:side|end|half|edge))?\b"), lambda m: f" on {m[1] or 'the'} {m[2]} "),
+    # "near the edge of the table on my side", "at my edge": the person's side (the robot's for "your")
+    ("hands, sides", re.compile(r"\b(?:near|at|by|on|along)\s+(?:the\s+)?(?:edge|side)\s+(?:of\s+the\s+table\s+)?"
+                                r"(?:on|at|by|nearest|closest\s+to|near)\s+(my|your)\s+(?:side|end)\b"),
+     lambda m: " near me " if m[1] == "my" else " near you "),
     ("hands, sides", re.compile(r"\bon\s+(my|your)\s+(?:(?:own|near)\s+)?(?:side|end|half)(?:\s+of\s+the\s+table)?\b"),
      lambda m: " near me " if m[1] == "my" else " near you "),
     # "nearest my edge of the table", "closest to your side": nearest the person (or the robot)
@@ -70,6 +76,15 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
     # "toward the back", "towards the left": a side of the table, as "at the back" says it
     ("hands, sides", re.compile(r"\b(?:toward|towards)\s+the\s+(back|front|left|right|middle|centre|center)\b"),
      r" at the \1 "),
+    # "the one toward my right", "sticks out towards your left": on that side (a move's "toward my left" is its
+    # direction, grounders/adcg/moves.py, so these two are not applied in a move: _NOT_IN_MOVES)
+    # (a line that "runs toward me" says how it runs, grounders/asides.py: _RUN keeps it)
+    ("toward", re.compile(rf"\b(?:({_RUN})\s+)?(?:toward|towards)\s+(?:the\s+|(my|your)\s+)?(left|right)"
+                          r"(?:\s+(?:side|end|half|edge))?\b"),
+     lambda m: m[0] if m[1] else f" on {m[2] or 'the'} {m[3]} "),
+    # "the block that sits toward me", "the red one towards the robot": near the person (or the robot)
+    ("toward", re.compile(rf"\b(?:({_RUN})\s+)?(?:toward|towards)\s+(me|you|u|the\s+robot|robot)\b"),
+     lambda m: m[0] if m[1] else " near me " if m[2] == "me" else " near you "),
     ("hands, sides", re.compile(r"\b(?:on|at|by)\s+the\s+(?:far|back)\s+(?:side|edge|half)(?:\s+of\s+the\s+table)?\b"),
      " at the back "),
     ("hands, sides", re.compile(r"\b(?:on|at|by)\s+the\s+(?:near|front)\s+(?:side|edge|half)(?:\s+of\s+the\s+table)?\b"),
@@ -323,7 +338,7 @@ def _antecedent(text: str) -> str:
 
 
 _COMPARATIVES = {p for kind, p, _ in _RULES if kind == "extremes" and re.search(r"closer|farther", p.pattern)
-                 and "left|right" not in p.pattern}
+                 and "left|right" not in p.pattern} | {p for kind, p, _ in _RULES if kind == "toward"}
 
 
 # "the leftmost mug from your point of view", "as you see it, the block on the right": the robot's view
