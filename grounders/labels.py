@@ -138,6 +138,11 @@ def mark_labels(text: str, scene: Scene) -> Marked:
         if out and out[-1] in _DETERMINERS:
             out.pop()
             cued = True
+        # "the red 8", "that big blue 3": a determiner and the object's own colour or size words cue the label
+        said_of = next((j for j in (1, 2) if len(out) > j and out[-j - 1] in _DETERMINERS
+                        and all(w in lx.COLOR_WORDS or w in lx.SIZE_WORDS for w in out[-j:])), None)
+        if said_of is not None and after not in lx.NUMBER_WORDS and not (after or "").isdigit():
+            cued = True
         plural_after = after in lx.PLURAL_NOUNS
         if after in lx.KIND_WORDS and not plural_after and label[0].isdigit():
             cued = True  # "grab 7 block": a count would take a plural, so the 7 names it

@@ -319,6 +319,11 @@ NOT_TYPOS = frozenset(
     "bend bends leg legs arm arms elbow "
     "mind kind find bind wind slide slides shift push pull nudge drag same else also both "
     "alone loner own itself odd".split())
+# Words for an object with nothing printed on it ("the plain red block", "the unlabelled one", "the blank
+# cube"): among labelled look-alikes they name the ones without a label (grounders/adcg/negation.py);
+# never typos of "labelled".
+UNLABELLED_WORDS = frozenset("plain unlabelled unlabeled unmarked unnumbered unlettered blank unbranded".split())
+NOT_TYPOS = NOT_TYPOS | UNLABELLED_WORDS
 # Negation: what follows these names the objects NOT meant (grounders/adcg/negation.py), longest first.
 EXCEPT_PHRASES = ("but not", "except for", "other than", "apart from", "and not", "but", "except", "excluding",
                   "besides", "not")
@@ -499,7 +504,7 @@ def ordinal_of(word: str) -> int | None:
 
 __all__ = ["KIND_WORDS", "GENERIC_NOUNS", "PLURAL_NOUNS", "CONTAINER_WORDS", "COLOR_WORDS", "SIZE_WORDS",
            "SIZE_SUPERLATIVES", "DIRECTION_WORDS", "SUPERLATIVE_DIRECTIONS", "OPPOSITE", "NUMBER_WORDS",
-           "ORDINAL_WORDS", "BUT_ONE_WORDS", "ORIENTATION_WORDS", "EXTENT_WORDS", "TOUCH_WORDS", "APART_WORDS", "LONER_WORDS", "LINE_RUN_VERBS", "UNIQUENESS_WORDS", "INTENSIFIERS", "FELLOW_NOUNS", "LINE_WORDS", "TOWER_ONLY_EXTENT", "SHAPE_WORDS", "PLACE_NOUNS", "LAYOUT_NOUNS", "LEVEL_NOUNS", "COUNTING_WORDS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "RELATION_WORDS", "RELATIONS",
+           "ORDINAL_WORDS", "BUT_ONE_WORDS", "ORIENTATION_WORDS", "EXTENT_WORDS", "TOUCH_WORDS", "APART_WORDS", "LONER_WORDS", "LINE_RUN_VERBS", "UNLABELLED_WORDS", "UNIQUENESS_WORDS", "INTENSIFIERS", "FELLOW_NOUNS", "LINE_WORDS", "TOWER_ONLY_EXTENT", "SHAPE_WORDS", "PLACE_NOUNS", "LAYOUT_NOUNS", "LEVEL_NOUNS", "COUNTING_WORDS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "RELATION_WORDS", "RELATIONS",
            "FILLER_PHRASES", "FUNCTION_WORDS", "CLOSED_TAGS", "CONJUNCTIONS", "TAGSET", "stem", "number_of", "ordinal_of",
            "VOCABULARY_TABLES", "symbol_vocabulary", "SYMBOL_RELATIONS", "SIDE_SYMBOLS", "POSITION_WORDS",
            "POSITION_PHRASES", "DESCRIBED_RELATIONS", "NEXT_TO_SYNONYMS", "SIDE_WORDING", "EXTREME_PHRASES", "POSITION_SYNONYMS",

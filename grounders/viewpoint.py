@@ -112,7 +112,8 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
                                 r"immediately|exactly|straight|up|down)\s+)?(?=(?:on|upon|atop|under|underneath|beneath|below|above|over|"
                                 r"behind|in\s+front|next|beside|by|near|left|right|between|in|across|to)\b)"), " "),
     # "the block just beyond the mug", "the one past it": farther from the person than it, i.e. behind it
-    ("beyond", re.compile(r"\b(?:(?:just|right|immediately|directly)\s+)?(?:beyond|past)\s+(?=(?:the|it|that|this|them|those|"
+    ("beyond", re.compile(r"\b(?:(?:just|right|immediately|directly)\s+)?(?:beyond|past)\s+(?!the\s+(?:(?:big|bigger|wide|wider|"
+                          r"large|larger)\s+)?gaps?\b)(?=(?:the|it|that|this|them|those|"
                           r"these|my|your|[a-z]+\s+(?:one|block|cube|mug|can|bottle|bowl|ball|duck|teddy|lego|box)\b))"),
      " behind "),
     # "whichever tower is closest to you" -> "the tower closest to you"

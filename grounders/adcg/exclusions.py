@@ -111,6 +111,8 @@ def _extremes(pool: list[int], scene: Scene) -> set[int]:
 
 
 def _holds(predicate: str, obj, scene: Scene) -> bool:
+    if predicate == "labelled":  # something is printed on it (DESIGN: a scene object's `label`)
+        return bool(obj.label)
     others = [o for o in scene.objects if o.id != obj.id]
     if predicate == "covered":  # something stands on it
         return any(space.on_top(o, obj, space.ON_XY_MAX) for o in others)

@@ -60,6 +60,9 @@ PREDICATES = (
                             r"^(?:(?:one|either|any|both)\s+of\s+)?(?:the\s+|those\s+)?(?:two\s+|2\s+)?(?:ones?\s+)?"
                             r"(?:(?:that|which)\s+)?(?:(?:is|are|sit|sits|stand|stands|lie|lies|sitting|standing)\s+)?"
                             r"side\s+by\s+side$")),
+    # "not labelled", "the one that isn't numbered", "except the ones with a number"
+    ("labelled", re.compile(r"^(?:labell?ed|numbered|lettered|marked|branded|(?:with|having)\s+(?:a\s+|any\s+|the\s+)?"
+                            r"(?:labels?|numbers?|letters?|logos?|stickers?|writing|print|markings?))\b")),
     ("beside", re.compile(r"^(?:next_to|next\s+to|beside|by|near)\s+(?:another|anything|something|any\s+others?|others|"
                           r"the\s+others|any\s+other\s+\w+|other\s+\w+)")),
 )
@@ -96,7 +99,7 @@ class Exclusion:
     sizes: tuple[str, ...] = ()
     kinds: tuple[str, ...] = ()
     phrase: str = ""  # for a phrase: the noun phrase ADCG grounds ("the mug next to the duck")
-    predicate: str = ""  # for a predicate: covered / resting / touching
+    predicate: str = ""  # for a predicate: covered / resting / touching / beside / labelled
     containers: tuple[str, ...] = ()  # for a membership: the container types ("row", "tower") it is part of
     ids: tuple[int, ...] = ()  # for labels: the objects the labels name
     whole: bool = False  # for a phrase: it names one structure ("in the near row"); all its members are out
@@ -224,8 +227,13 @@ def split(text: str) -> Negated | None:
              and not re.search(r"\bleave\b", text) and not _of_named(text))
     if alone:
         text = " ".join(_LONER.sub(" ", _ALONE.sub(" ", text)).split())
+    plain = _PLAIN.search(text) is not None
+    if plain:
+        text = " ".join(_PLAIN.sub(" ", text).split())
     if not _TRIGGERS & set(text.split()):
-        return Negated(text, "the ones in a row, column, group or tower", False, (_ALONE_PART,)) if alone else None
+        own = ((_ALONE_PART,) if alone else ()) + ((_LABELLED_PART,) if plain else ())
+        said = " or ".join(("the ones in a row, column, group or tower",) * alone + ("the labelled ones",) * plain)
+        return Negated(text, said, False, own) if own else None
     place = bool(text.split()) and lx.ACTION_WORDS.get(text.split()[0]) == "place"
     m = _MARK.search(text)
     if m is None:
@@ -290,6 +298,8 @@ def split(text: str) -> Negated | None:
                 found[-1] = bare
     if alone:
         found.append(_ALONE_PART)
+    if plain:
+        found.append(_LABELLED_PART)
     if not found:
         return None
     positive = " ".join(pre_words) + tail + also + rest
@@ -334,6 +344,11 @@ def _of_named(text: str) -> bool:
 
 
 _ALONE_PART = Exclusion("member", "on its own", containers=("row", "column", "group", "tower"))
+# "the plain red block", "the unlabelled one", "the red block with no number on it": not a labelled one
+_PLAIN = re.compile(rf"\b(?:{'|'.join(sorted(lx.UNLABELLED_WORDS))})\s+(?=[a-z])|"
+                    r"\s*,?\s*\b(?:(?:that|which)\s+(?:has|have)\s+no|with\s+no|without\s+(?:a|any))\s+"
+                    r"(?:labels?|numbers?|letters?|logos?|stickers?|writing|print|markings?)(?:\s+on\s+(?:it|them))?\b")
+_LABELLED_PART = Exclusion("predicate", "labelled", predicate="labelled")
 # "which is not in a tower and is on my right": after the excluded part, more of what is meant
 _ALSO = re.compile(r"\s+(?:and|but)\s+(?:also\s+)?(?:is|are|it\s+is|that\s+is|which\s+is)\s+(?!not\b|neither\b|n't\b)(.+)$")
 
