@@ -222,14 +222,14 @@ def split(text: str) -> Negated | None:
     """The instruction's negation as a `Negated`, or None when nothing is negated."""
     text = _non(text)
     text = _BUT_ONE.sub(lambda m: m[0].replace(" ", "_").replace("-", "_"), text)
+    plain = _PLAIN.search(text) is not None  # before "with nothing on it": "with no number on it" is no label
+    if plain:
+        text = " ".join(_PLAIN.sub(" ", text).split())
     text = _NOTHING_ON.sub(" that is not under anything", text)
     alone = ((_ALONE.search(text) is not None or _LONER.search(text) is not None)
              and not re.search(r"\bleave\b", text) and not _of_named(text))
     if alone:
         text = " ".join(_LONER.sub(" ", _ALONE.sub(" ", text)).split())
-    plain = _PLAIN.search(text) is not None
-    if plain:
-        text = " ".join(_PLAIN.sub(" ", text).split())
     if not _TRIGGERS & set(text.split()):
         own = ((_ALONE_PART,) if alone else ()) + ((_LABELLED_PART,) if plain else ())
         said = " or ".join(("the ones in a row, column, group or tower",) * alone + ("the labelled ones",) * plain)
