@@ -42,7 +42,7 @@ _REL = (r"(?:(?:just|right|directly|straight|immediately|sitting|standing|placed
         r"in\s+back\s+of|behind|beyond|past|next\s+to|beside|besides|by|near|close\s+to|on\s+top\s+of|on|under|"
         r"beneath|below|underneath|above|between)")
 _BREAK = re.compile(r"\s*(?:[.?!;:]+|\s-+\s|[\u2014\u2013]+|,\s*(?:and\s+)?then\b|,\s*and\b|,|\band\s+then\b|\bthen\b)\s*")
-_FILLER = re.compile(r"^(?:(?:ok|okay|so|now|well|right|alright|and|oh|um|hmm|first(?:\s+of\s+all)?)\b[\s,]*)+")
+_FILLER = re.compile(r"^(?:(?:ok|okay|so|now|well|right|alright|and|oh|um|umm|uh|er|erm|hmm|first(?:\s+of\s+all)?)\b[\s,]*)+")
 _INTRO = re.compile(r"^(?:there(?:'s|\s+is|\s+are|re)|you(?:'ll|\s+will|\s+can)?\s+see|i\s+(?:can\s+)?see|see|find|locate|"
                     r"spot|notice|look\s+at|look\s+for|check\s+out|start\s+(?:at|with|from)|begin\s+(?:at|with)|"
                     r"go\s+(?:over\s+)?to|we\s+have|you\s+have|you've\s+got|there's\s+got\s+to\s+be)\s+(?P<np>.+)$")
@@ -125,11 +125,19 @@ def _refer(clause: str, antecedent: str) -> str | None:
         for m in _back(_head(antecedent)).finditer(clause):
             before = re.findall(r"[a-z']+", clause[:m.start()])
             if before and (before[-1] in _GOVERNORS or lx.ACTION_WORDS.get(before[-1])):
-                said = clause[:m.start()] + antecedent + clause[m.end():]
+                # "the block in the top row, middle of it": a place in a structure is the structure's
+                holder = _HOLDER.search(antecedent) if before[-1] == "of" and len(before) > 1 \
+                    and before[-2] in _MEMBER_PLACES else None
+                said = clause[:m.start()] + (holder["np"] if holder else antecedent) + clause[m.end():]
                 break
     return said if said != clause else None
 
 
+# a member's place in a structure ("middle of it", "the far end of it", "top of it") and the structure an
+# antecedent names its object in ("the block in the top row"): "it" is then the structure
+_MEMBER_PLACES = {"middle", "centre", "center", "end", "ends", "top", "bottom", "left", "right", "front", "back", "start"}
+_HOLDER = re.compile(r"\b(?:in|of|on|from|at)\s+(?P<np>(?:the|that|this|my|your)\s+(?:[a-z'-]+\s+){0,3}?(?:"
+                     + "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True)) + r"))\b")
 # what a back-reference that names an object follows: a relation or a command's verb ("left of it",
 # "into it", "take that one", "fetch me that can"), not "unless I've got it wrong"
 _GOVERNORS = {"of", "to", "behind", "near", "beside", "besides", "by", "in", "into", "on", "onto", "at", "past", "beyond",
@@ -164,6 +172,8 @@ def resolve(text: str) -> tuple[str, str | None]:
     command = None
     for clause in clauses[1:]:
         clause = _FILLER.sub("", clause.strip(" ,"))
+        if not clause.strip(" ,"):
+            continue  # "..., uh, middle of it": a filler said as a clause of its own
         if command is not None and _POINTER.match(clause):
             continue  # "- that one": the one just described
         said = _refer(clause, antecedent)

@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import re
 
-from grounders.lexicon import ACTION_WORDS
+from grounders.lexicon import ACTION_WORDS, CONTAINER_WORDS
 from grounders.move_forms import command
 
 _GAP_WORDS = r"(?:gap|space|room|bit\s+of\s+space)"
@@ -255,12 +255,23 @@ _OPENING = {"please", "pls", "could", "can", "would", "will", "you", "now", "ok"
 _TAKE_AND = re.compile(r"^(?:take|grab|pick|get|lift|fetch|grasp)\s.+?\sand\s+(?:then\s+)?(?P<verb>\w+)\s+(?:it|that|this)\b")
 
 
+def _structure_named(words: list[str], at: int) -> bool:
+    """Whether a place verb that is also a structure's noun names the structure ("stack on my right, middle
+    one", "stack, top block"): a comma after it, or a place word with no object between."""
+    word, after = words[at], (words[at + 1] if at + 1 < len(words) else None)
+    return word.strip(",") in CONTAINER_WORDS and (word.endswith(",") or after in _STRUCTURE_PLACE)
+
+
+_STRUCTURE_PLACE = {"on", "at", "by", "near", "nearest", "closest", "in", "to", "of", "left", "right", "furthest",
+                    "farthest", "over", "behind"}
+
+
 def _is_place(text: str) -> bool:
     """A place instruction: a place verb first (after a polite opening), or 'take X and put it ...'."""
     words = text.split()
     lead = next((w for w in words if w.strip(",") not in _OPENING), None)
     if lead is not None and ACTION_WORDS.get(lead) == "place":
-        return True
+        return not _structure_named(words, words.index(lead))
     m = _TAKE_AND.match(" ".join(w for w in words if w.strip(",") not in _OPENING))
     return bool(m) and ACTION_WORDS.get(m["verb"]) == "place"
 

@@ -155,7 +155,9 @@ class AdcgGrounder:
         """'in the big clump, the one right of the one closest to me': the rest read among the scope's
         members (grounders/adcg/scope.py); None when the text has no scope or the reading finds no one object."""
         said = scope.split(text)
-        if said is None or scope.counts_along(said.rest):  # "the tall tower, the second block": its own order
+        if said is not None and scope.counts_along(said.rest):  # "the tall tower, the second block": its own order
+            return self._member_of(said, scene, start)
+        if said is None:
             return None
         if pair_units.split(text, scene) is not None:  # "white column: the near block of the back pair": the pair's own reading
             return None
@@ -173,6 +175,17 @@ class AdcgGrounder:
         if whole.reason or not whole.referents or whole.ambiguous or not set(whole.referents) <= members:
             return None
         return replace(whole, notes=whole.notes + (note,))
+
+    def _member_of(self, said: scope.Scoped, scene: Scene, start: float) -> Grounding | None:
+        """'stack on my right, middle one' read as 'the middle one of the stack on my right' (scope.member_of),
+        kept when it names one object clearly; else None and the text is read as said."""
+        whole = scope.member_of(said)
+        if whole is None or scope.split(whole) is not None:  # read once, never split again
+            return None
+        g = self._ground(whole, scene, start)
+        if g.ambiguous or g.reason or len(g.referents) != 1 or any(FLAT_PARSE in n for n in g.notes):
+            return None
+        return replace(g, notes=g.notes + (f"read the member after its structure as {whole!r}",))
 
     def _placed_scope(self, g: Grounding, text: str, scene: Scene, start: float) -> Grounding:
         """'the second block from the left in the row nearest me' left with no single answer, or one only a

@@ -226,10 +226,10 @@ def split(text: str) -> Negated | None:
     if plain:
         text = " ".join(_PLAIN.sub(" ", text).split())
     text = _NOTHING_ON.sub(" that is not under anything", text)
-    alone = ((_ALONE.search(text) is not None or _LONER.search(text) is not None)
+    alone = ((_ALONE.search(text) is not None or _loner(text))
              and not re.search(r"\bleave\b", text) and not _of_named(text))
     if alone:
-        text = " ".join(_LONER.sub(" ", _ALONE.sub(" ", text)).split())
+        text = " ".join(_LONER.sub(lambda m: " " if _loner(text, m) else m[0], _ALONE.sub(" ", text)).split())
     if not _TRIGGERS & set(text.split()):
         own = ((_ALONE_PART,) if alone else ()) + ((_LABELLED_PART,) if plain else ())
         said = " or ".join(("the ones in a row, column, group or tower",) * alone + ("the labelled ones",) * plain)
@@ -332,6 +332,15 @@ _ALONE = re.compile(r"\s*\b(?:(?:that|which)\s+is\s+|(?:standing|sitting|lying)\
                     r"(?:odd\s+one\s+out|loner|lone\s+one|one\s+on\s+its\s+own|on\s+(?:its|the|their)\s+own|by\s+itself|all\s+alone|alone)\b")
 # "the lone green block", "the stray one", "the loose red cube": an adjective saying the same (lexicon.LONER_WORDS)
 _LONER = re.compile(rf"\b(?:{'|'.join(sorted(lx.LONER_WORDS))})\s+(?=[a-z])")
+
+
+def _loner(text: str, m: re.Match | None = None) -> bool:
+    """Whether a loner adjective is said of the object meant, before any place ("put the cube in front of
+    the lonely red block": the landmark's, read there as APART_WORDS)."""
+    m = m or _LONER.search(text)
+    return m is not None and not any(w in lx.RELATION_WORDS for w in text[:m.start()].split()[1:])
+
+
 _DENIALS = {"not", "except", "excluding", "besides", "neither", "nor", "but", "isn't", "aren't"}
 
 

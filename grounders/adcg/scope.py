@@ -49,6 +49,17 @@ class Scoped:
     rest: str
 
 
+def _acts(words: list[str]) -> bool:
+    """Whether the would-be scope names an action: a verb, or "stack" / "pile" as one ("stack it on ...");
+    "stack on my right, middle one" names the stack."""
+    nouns = set(lx.CONTAINER_WORDS)
+    return any(w in lx.ACTION_WORDS and (w not in nouns or (k + 1 < len(words) and words[k + 1] in _VERB_OBJECTS))
+               for k, w in enumerate(words))
+
+
+_VERB_OBJECTS = {"the", "a", "an", "it", "them", "this", "that", "these", "those", "all", "every", "each", "my", "your"}
+
+
 def split(text: str) -> Scoped | None:
     """'in the big clump, the one right of the one closest to me' -> Scoped('the big clump', 'the one
     right of the one closest to me'); None when the text does not open with a structure or a set
@@ -61,7 +72,7 @@ def split(text: str) -> Scoped | None:
     scope, rest = body[:brk.start()].strip(), body[brk.end():].strip()
     words = re.findall(r"[a-z]+", scope)
     preposition = lead.group(0).strip() != ""
-    if (not words or len(words) > 8 or not set(words) & _SCOPE_NOUNS or set(words) & set(lx.ACTION_WORDS)
+    if (not words or len(words) > 8 or not set(words) & _SCOPE_NOUNS or _acts(words)
             or _NOT_A_SCOPE.search(scope) or not rest or _NEXT.match(rest)):
         return None
     if not preposition and not set(words) & (set(lx.CONTAINER_WORDS) | _SET_NOUNS):
@@ -132,6 +143,22 @@ def counts_along(rest: str) -> bool:
     return any(w in _ALONG or w.replace("-", "_") in _ALONG for w in words)
 
 
+def member_of(said: Scoped) -> str | None:
+    """'stack on my right, middle one' -> 'the middle one of the stack on my right': a member placed along
+    its structure (counts_along), said as one noun phrase the grammar reads whole; None when the rest
+    names a structure or a landmark of its own."""
+    rest = said.rest.strip()
+    words = rest.split()
+    if (not words or names_structure(rest) or set(words) & (set(lx.RELATION_WORDS) | {"of", "in", "from", "at"})
+            or set(words) & set(lx.ACTION_WORDS) or _BREAK.search(rest)):
+        return None  # "..., take its top block": the command's own reading
+    if words[0] not in ("the", "that", "this"):
+        rest = "the " + rest
+    if not set(words) & (set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS)):
+        rest += " one"  # "the stack on my right, bottom"
+    return f"{rest} of {said.scope}"
+
+
 def names_structure(rest: str) -> bool:
     """Whether the rest names a structure of its own ("the block closest to the little cluster"): its
     landmark then lies outside the scope, so the rest is read on the whole table."""
@@ -146,4 +173,4 @@ def sub_scene(scene: Scene, members: frozenset[int] | set[int]) -> Scene:
     return replace(scene, objects=kept, structures={t: s for t, s in structures.items() if s})
 
 
-__all__ = ["Placed", "Scoped", "split", "placed_first", "names_structure", "counts_along", "sub_scene"]
+__all__ = ["member_of", "Placed", "Scoped", "split", "placed_first", "names_structure", "counts_along", "sub_scene"]
