@@ -90,7 +90,9 @@ def _introduced(clause: str) -> str | None:
     """The description a clause sets up, or None when it sets none up (or commands)."""
     clause = _FILLER.sub("", clause.strip(" ,"))
     words = re.findall(r"[a-z]+", clause)
-    if any(lx.ACTION_WORDS.get(w) for w in words) and not _INTRO.match(clause):
+    # a verb; "stack" / "pile" past the first word is the structure ("the cube in the left stack")
+    if any(lx.ACTION_WORDS.get(w) and (k == 0 or w not in lx.CONTAINER_WORDS) for k, w in enumerate(words)) \
+            and not _INTRO.match(clause):
         return None
     what = _WHAT.match(clause)
     if what is not None:  # "what's under the white one? grab that"
@@ -137,7 +139,7 @@ def _refer(clause: str, antecedent: str) -> str | None:
 # antecedent names its object in ("the block in the top row"): "it" is then the structure
 _MEMBER_PLACES = {"middle", "centre", "center", "end", "ends", "top", "bottom", "left", "right", "front", "back", "start"}
 _HOLDER = re.compile(r"\b(?:in|of|on|from|at)\s+(?P<np>(?:the|that|this|my|your)\s+(?:[a-z'-]+\s+){0,3}?(?:"
-                     + "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True)) + r"))\b")
+                     + "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True)) + r")\b.*)$")  # with its own place words
 # what a back-reference that names an object follows: a relation or a command's verb ("left of it",
 # "into it", "take that one", "fetch me that can"), not "unless I've got it wrong"
 _GOVERNORS = {"of", "to", "behind", "near", "beside", "besides", "by", "in", "into", "on", "onto", "at", "past", "beyond",
@@ -204,7 +206,7 @@ _STEP = re.compile(rf"^(?P<place>{_REL}\s+.+?)\s+(?:there's\s+|there\s+is\s+|is\
 def _late_verb(clause: str) -> bool:
     """Whether the clause's action verb comes late (past its third word): two clauses run together."""
     words = re.findall(r"[a-z']+", clause)
-    at = next((k for k, w in enumerate(words) if lx.ACTION_WORDS.get(w)), None)
+    at = next((k for k, w in enumerate(words) if lx.ACTION_WORDS.get(w) and (k == 0 or w not in lx.CONTAINER_WORDS)), None)
     return at is not None and at > 2 and not re.match(r"^(?:i|you|can|could|would|will|please|pls|now|just|and)\b", clause)
 
 

@@ -255,9 +255,6 @@ HEDGE_WORDS = frozenset("believe suppose reckon assume unless another".split())
 # intensifiers of a place ("dead centre", "smack in the middle", "bang on the end"): the place says it.
 UNIQUENESS_WORDS = frozenset("single sole only unique".split())
 INTENSIFIERS = frozenset("dead smack bang slap plumb".split())
-# "touching its neighbour", "next to its neighbours": the other members of what it stands in, which the
-# relation word ("touching", "next to") already reads; the noun names no object of its own
-FELLOW_NOUNS = frozenset("neighbour neighbours neighbor neighbors".split())
 # The speaker's remarks about themselves, the moment or the job ("don't worry about that", "goodness no",
 # "silly me", "we'd call that the top row", "close enough"): how they
 # feel or talk, never which object.
@@ -271,7 +268,7 @@ NO_REFERENT_CLASSES = {
     "function word": FUNCTION_WORDS, "discourse opener": DISCOURSE_OPENERS, "setting": SETTING_NOUNS,
     "verb of place": POSTURE_VERBS, "verb of going": MOTION_VERBS, "hand-laid shape": HAND_SHAPE_WORDS | HAND_SHAPE_VERBS,
     "clitic": CLITICS, "hedge": HEDGE_WORDS, "remark": REMARK_WORDS,
-    "uniqueness": UNIQUENESS_WORDS, "intensifier": INTENSIFIERS, "a member's fellows": FELLOW_NOUNS,
+    "uniqueness": UNIQUENESS_WORDS, "intensifier": INTENSIFIERS,
 }
 NO_REFERENT_WORDS = frozenset().union(*NO_REFERENT_CLASSES.values())
 # Height words said of an object, not a structure ("the short bottle", "the taller of the two cans"): an
@@ -504,7 +501,7 @@ def ordinal_of(word: str) -> int | None:
 
 __all__ = ["KIND_WORDS", "GENERIC_NOUNS", "PLURAL_NOUNS", "CONTAINER_WORDS", "COLOR_WORDS", "SIZE_WORDS",
            "SIZE_SUPERLATIVES", "DIRECTION_WORDS", "SUPERLATIVE_DIRECTIONS", "OPPOSITE", "NUMBER_WORDS",
-           "ORDINAL_WORDS", "BUT_ONE_WORDS", "ORIENTATION_WORDS", "EXTENT_WORDS", "TOUCH_WORDS", "APART_WORDS", "LONER_WORDS", "LINE_RUN_VERBS", "UNLABELLED_WORDS", "UNIQUENESS_WORDS", "INTENSIFIERS", "FELLOW_NOUNS", "LINE_WORDS", "TOWER_ONLY_EXTENT", "SHAPE_WORDS", "PLACE_NOUNS", "LAYOUT_NOUNS", "LEVEL_NOUNS", "COUNTING_WORDS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "RELATION_WORDS", "RELATIONS",
+           "ORDINAL_WORDS", "BUT_ONE_WORDS", "ORIENTATION_WORDS", "EXTENT_WORDS", "TOUCH_WORDS", "APART_WORDS", "LONER_WORDS", "LINE_RUN_VERBS", "UNLABELLED_WORDS", "UNIQUENESS_WORDS", "INTENSIFIERS", "LINE_WORDS", "TOWER_ONLY_EXTENT", "SHAPE_WORDS", "PLACE_NOUNS", "LAYOUT_NOUNS", "LEVEL_NOUNS", "COUNTING_WORDS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "RELATION_WORDS", "RELATIONS",
            "FILLER_PHRASES", "FUNCTION_WORDS", "CLOSED_TAGS", "CONJUNCTIONS", "TAGSET", "stem", "number_of", "ordinal_of",
            "VOCABULARY_TABLES", "symbol_vocabulary", "SYMBOL_RELATIONS", "SIDE_SYMBOLS", "POSITION_WORDS",
            "POSITION_PHRASES", "DESCRIBED_RELATIONS", "NEXT_TO_SYNONYMS", "SIDE_WORDING", "EXTREME_PHRASES", "POSITION_SYNONYMS",

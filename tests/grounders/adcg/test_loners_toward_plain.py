@@ -129,3 +129,45 @@ def test_plain_among_two_plain_ones_still_asks(grounder):
 def test_an_unknown_word_in_the_description_still_asks(grounder, labelled_scene):
     g = grounder.ground("the striped red block", labelled_scene)
     assert g.ambiguous, g
+
+
+@pytest.fixture(scope="module", params=["behind", "front"])
+def towers_scene(request) -> Scene:
+    """Two stacks side by side across the table (y -0.18 and +0.18), each of three, and a row of three far
+    back. Behind the robot the person's right is -y; in front of it, +y."""
+    right_y = -0.18 if request.param == "behind" else 0.18
+    objs = _stack(1, 0.47, right_y, ["white", "red", "blue"]) + _stack(4, 0.49, -right_y, ["green", "yellow", "white"])
+    objs += [block(7 + k, "pink", 0.66 + 0.01 * k, -0.08 + 0.07 * k) for k in range(3)]
+    return Scene(objects=tuple(objs), user=request.param)
+
+
+@pytest.mark.parametrize("text, gold", [
+    ("stack on my right, middle one", 2),
+    ("stack on my right - middle block", 2),
+    ("stack on my right, top block", 3),
+    ("stack on my left, the bottom one please", 4),
+    ("tower on my left, top cube", 6),
+    ("right stack, bottom one", 1),
+    ("the pile on my right, top", 3),
+    ("from the stack on my left, middle one", 5),
+])
+def test_a_member_said_after_its_structure_without_articles(grounder, towers_scene, text, gold):
+    g = grounder.ground(text, towers_scene)
+    assert g.referents == (gold,) and not g.ambiguous, g
+
+
+@pytest.mark.parametrize("text, gold", [
+    ("the block in the stack on my right, uh, top of it", 3),
+    ("the cube in the left stack, the bottom of it", 4),
+    ("the block in the far row, middle of it", 8),
+    ("the block in the stack on my left, erm, top of it", 6),
+    ("the cube in the pile on my right - the bottom of it", 1),
+])
+def test_a_place_of_it_after_a_member_in_a_structure_is_the_structure_s(grounder, towers_scene, text, gold):
+    g = grounder.ground(text, towers_scene)
+    assert g.referents == (gold,) and not g.ambiguous, g
+
+
+def test_stack_as_a_verb_still_moves(grounder, towers_scene):
+    g = grounder.ground("stack the red block on the pink one", towers_scene)
+    assert g.action == "place", g

@@ -44,7 +44,7 @@ def test_shorthand_and_asides_reach_the_object(grounder, yard, text, expected):
     ("the striped blk in the far row", "striped"),
     ("dear, the shiny one in the col", "shiny"),
     ("the red block, not the neighbour", "neighbour"),
-    ("the cube w/o a sticker", "without"),
+    ("the cube w/o a dent", "dent"),  # "w/o a sticker" is now read: no label (tests/grounders/adcg/test_loners_toward_plain.py)
 ])
 def test_a_word_that_could_change_the_referent_still_asks(grounder, yard, text, word):
     g = grounder.ground(text, yard)
