@@ -227,7 +227,8 @@ def _its(text: str, np_: str) -> str:
 
 
 _PARTITIVE = re.compile(r"^\s*(?:of|out\s+of|among|amongst|from|between)\s+(?:all\s+)?(?:the|these|those)\s+"
-                        r"(?:(?:two|three|four|five|six|both|several|\d+)\s+)?(?P<np>[a-z' ]+?)\s*[,;:\-\u2014]+\s*(?P<cmd>.+)$")
+                        r"(?:(?:same|very|other)\s+)?(?:(?:two|three|four|five|six|both|several|\d+)\s+)?(?P<np>[a-z' ]+?)\s*[,;:\-\u2014]+\s*(?P<cmd>.+)$")
+_CLAUSE_BREAK = re.compile(r"(?:\s*(?:[,;:\u2014]|(?<![a-z])-+)\s*)+")
 _ONE = re.compile(r"\b(?P<det>the|that|this)\s+(?P<mods>(?:[a-z]+\s+){0,2}?)one\b(?!\s+of\b)")
 # "of the blocks that aren't red, the leftmost", "..., the second from the left": a rank with its noun left out
 _BARE_RANK = re.compile(r"\b(?P<det>the)\s+(?P<mods>(?:[a-z]+(?:most|est)|first|second|third|fourth|fifth|last|middle"
@@ -240,9 +241,13 @@ def partitive(text: str) -> str:
     first and 'the one' after it; the grammar reads the noun in its place."""
     m = _PARTITIVE.match(text)
     if not m:
-        return text
+        # "on your left, robot - of the two red blocks, the one ...": the set named after an opening clause
+        at = next((b.end() for b in _CLAUSE_BREAK.finditer(text) if _PARTITIVE.match(text[b.end():])), None)
+        return text if at is None else text[:at] + partitive(text[at:])
     words = m["np"].split()
     k = next((i for i, w in enumerate(words) if (w in lx.KIND_WORDS or w in lx.CONTAINER_WORDS) and w in lx.PLURAL_NOUNS), None)
+    if k is None:  # "of the two red ones, the one nearer you": 'the red one'
+        k = next((i for i, w in enumerate(words) if w == "ones" and i > 0), None)
     if k is None:
         return text
     noun = _SINGULAR.get(words[k], words[k][:-1])

@@ -171,3 +171,26 @@ def test_a_place_of_it_after_a_member_in_a_structure_is_the_structure_s(grounder
 def test_stack_as_a_verb_still_moves(grounder, towers_scene):
     g = grounder.ground("stack the red block on the pink one", towers_scene)
     assert g.action == "place", g
+
+
+@pytest.fixture(scope="module")
+def two_reds() -> Scene:
+    """A person in front (their left is -y): two red blocks, 1 on their left and nearer the robot, 2 on their
+    right; a blue block and a green one around them."""
+    return Scene(objects=(block(1, "red", 0.42, -0.12), block(2, "red", 0.60, 0.14), block(3, "blue", 0.50, 0.0),
+                          block(4, "green", 0.66, -0.22)), user="front")
+
+
+@pytest.mark.parametrize("text, gold", [
+    ("of those same two red blocks, grab whichever is closer to you", 1),
+    ("of the very two red ones, the one nearer you", 1),
+    ("on my left, robot - of the two red blocks, the one that's more to my left", 1),
+    ("ok so, of the two red cubes, take the one on my right", 2),
+    ("hmm - of those two red blocks: the one further from you", 2),
+    ("now then, among the two red blocks, the one more to your left", 2),
+    ("of these same red blocks, pick the one on the right", 2),
+    ("listen - out of the two red ones, the one closer to me", 2),
+])
+def test_a_set_named_first_even_after_an_opening_clause(grounder, two_reds, text, gold):
+    g = grounder.ground(text, two_reds)
+    assert g.referents == (gold,) and not g.ambiguous, g
