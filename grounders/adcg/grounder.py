@@ -90,6 +90,7 @@ class AdcgGrounder:
         self._calibration = model.factors.calibration if calibrated else None
         self.last_confidence_inputs: tuple[float, float] = (0.0, 0.0)
         self._known = set(model.tagger.unigram) | set(lexicon_tags())
+        self._reading_member = False  # inside _member_of's own reading (it never nests)
 
     @classmethod
     def load(cls, path: str | Path | None = None, config: SearchConfig | None = None) -> AdcgGrounder:
@@ -180,9 +181,13 @@ class AdcgGrounder:
         """'stack on my right, middle one' read as 'the middle one of the stack on my right' (scope.member_of),
         kept when it names one object clearly; else None and the text is read as said."""
         whole = scope.member_of(said)
-        if whole is None or scope.split(whole) is not None:  # read once, never split again
+        if whole is None or self._reading_member:  # read once: the whole phrase is never split again
             return None
-        g = self._ground(whole, scene, start)
+        self._reading_member = True
+        try:
+            g = self._ground(whole, scene, start)
+        finally:
+            self._reading_member = False
         if g.ambiguous or g.reason or len(g.referents) != 1 or any(FLAT_PARSE in n for n in g.notes):
             return None
         return replace(g, notes=g.notes + (f"read the member after its structure as {whole!r}",))

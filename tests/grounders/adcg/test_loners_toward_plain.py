@@ -194,3 +194,11 @@ def two_reds() -> Scene:
 def test_a_set_named_first_even_after_an_opening_clause(grounder, two_reds, text, gold):
     g = grounder.ground(text, two_reds)
     assert g.referents == (gold,) and not g.ambiguous, g
+
+
+@pytest.mark.parametrize("text", ["Closest stack to you, robot - I want its bottom block.",
+                                  "nearest tower to me - give me its top block"])
+def test_a_member_said_after_its_structure_reads_once(grounder, towers_scene, text):
+    """The member's reading of a structure said first never reads itself again (it recursed once)."""
+    g = grounder.ground(text, towers_scene)
+    assert len(g.referents) == 1, g
