@@ -42,6 +42,7 @@ _REL = (r"(?:(?:just|right|directly|straight|immediately|sitting|standing|placed
         r"in\s+back\s+of|behind|beyond|past|next\s+to|beside|besides|by|near|close\s+to|on\s+top\s+of|on|under|"
         r"beneath|below|underneath|above|between)")
 _BREAK = re.compile(r"\s*(?:[.?!;:]+|\s-+\s|[\u2014\u2013]+|,\s*(?:and\s+)?then\b|,\s*and\b|,|\band\s+then\b|\bthen\b)\s*")
+_HESITATION = re.compile(r"^(?:um+|uh+|er+|erm+|hmm+|ah+)$")
 _FILLER = re.compile(r"^(?:(?:ok|okay|so|now|well|right|alright|and|oh|um|umm|uh|er|erm|hmm|first(?:\s+of\s+all)?)\b[\s,]*)+")
 _INTRO = re.compile(r"^(?:there(?:'s|\s+is|\s+are|re)|you(?:'ll|\s+will|\s+can)?\s+see|i\s+(?:can\s+)?see|see|find|locate|"
                     r"spot|notice|look\s+at|look\s+for|check\s+out|start\s+(?:at|with|from)|begin\s+(?:at|with)|"
@@ -173,9 +174,9 @@ def resolve(text: str) -> tuple[str, str | None]:
         return text, None
     command = None
     for clause in clauses[1:]:
+        if _HESITATION.match(clause.strip(" ,")):
+            continue  # "..., uh, middle of it": a hesitation said as a clause of its own ("well," still ends the chain)
         clause = _FILLER.sub("", clause.strip(" ,"))
-        if not clause.strip(" ,"):
-            continue  # "..., uh, middle of it": a filler said as a clause of its own
         if command is not None and _POINTER.match(clause):
             continue  # "- that one": the one just described
         said = _refer(clause, antecedent)

@@ -202,3 +202,12 @@ def test_a_member_said_after_its_structure_reads_once(grounder, towers_scene, te
     """The member's reading of a structure said first never reads itself again (it recursed once)."""
     g = grounder.ground(text, towers_scene)
     assert len(g.referents) == 1, g
+
+
+def test_a_discourse_word_said_as_a_clause_still_ends_the_chain():
+    """'..., well, closest to it': 'it' may be the landmark (the mug), so no back-reference is read;
+    only a hesitation ('uh', 'erm') is passed over."""
+    from grounders.antecedents import said_in_steps
+    text = "the blue cube in the near row that lines up with the bowl, well, nearest to it"
+    assert said_in_steps(text)[0] == text
+    assert said_in_steps("the cube in the near row, erm, middle of it")[0] == "the middle of the near row"
