@@ -13,6 +13,7 @@ the neural grounder read the same words:
     hands, sides   "left-hand end" -> "left end"; "on my side (of the table)" -> "near me",
                    "on your side" -> "near you", "on the far side" -> "at the back"
     extremes       "farthest to your left" -> "your leftmost"; "nearer to you" -> "nearest to you"
+    toward         "the one toward my right" -> "on my right"; "the block toward me" -> "near me" (not in a move)
     landmarks      "closest to the tower", "nearest the bowl" -> "next to ...": the nearest to a
                    landmark, not the nearest to the person (that is "closest to me / you")
     partitive      "of the two ducks, take the one on my left" -> "take the duck on my left"
@@ -35,6 +36,7 @@ _PERSON = r"(?:me|you|u|myself|yourself|the\s+robot|robot|us|the\s+user)"
 _STANCE_VERB = r"(?:standing|stood|sitting|sat|positioned|located|placed|stand|sit|am|'m|m)"
 _PLACE = r"(?:behind|in\s+front\s+of|across|opposite|facing|at|on|to|beside|next\s+to|by|over|around|near)"
 _HEAD_NOUNS = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.CONTAINER_WORDS) | set(lx.GENERIC_NOUNS), key=len, reverse=True))
+_RUN = "|".join(sorted(lx.LINE_RUN_VERBS | {"out"}, key=len, reverse=True))  # "sticks out toward me": off its line
 _RULES: list[tuple[str, re.Pattern[str], str]] = [
     # "i'm standing behind you, so ...", "i am at your left side.", "i'm opposite you"
     ("stance", re.compile(rf"(?:^|(?<=[.;,!?]))\s*(?:(?:ok|okay|so|now|note|fyi)\s*,?\s*)?(?:from\s+where\s+)?i\s*(?:'m|am|m)?\s*"
@@ -62,6 +64,10 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
      " " + {"close": "closer", "near": "nearer", "far": "farther"}[m[2]]),
     ("extremes", re.compile(r"\b(?:nearer|closer|nearest|closest)\s+(?:to\s+)?(?:the\s+|(my|your)\s+)?(left|right)"
                             r"(?:\s+(?:side|end|half|edge))?\b"), lambda m: f" on {m[1] or 'the'} {m[2]} "),
+    # "near the edge of the table on my side", "at my edge": the person's side (the robot's for "your")
+    ("hands, sides", re.compile(r"\b(?:near|at|by|on|along)\s+(?:the\s+)?(?:edge|side)\s+(?:of\s+the\s+table\s+)?"
+                                r"(?:on|at|by|nearest|closest\s+to|near)\s+(my|your)\s+(?:side|end)\b"),
+     lambda m: " near me " if m[1] == "my" else " near you "),
     ("hands, sides", re.compile(r"\bon\s+(my|your)\s+(?:(?:own|near)\s+)?(?:side|end|half)(?:\s+of\s+the\s+table)?\b"),
      lambda m: " near me " if m[1] == "my" else " near you "),
     # "nearest my edge of the table", "closest to your side": nearest the person (or the robot)
@@ -70,6 +76,15 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
     # "toward the back", "towards the left": a side of the table, as "at the back" says it
     ("hands, sides", re.compile(r"\b(?:toward|towards)\s+the\s+(back|front|left|right|middle|centre|center)\b"),
      r" at the \1 "),
+    # "the one toward my right", "sticks out towards your left": on that side (a move's "toward my left" is its
+    # direction, grounders/adcg/moves.py, so these two are not applied in a move: _NOT_IN_MOVES)
+    # (a line that "runs toward me" says how it runs, grounders/asides.py: _RUN keeps it)
+    ("toward", re.compile(rf"\b(?:({_RUN})\s+)?(?:toward|towards)\s+(?:the\s+|(my|your)\s+)?(left|right)"
+                          r"(?:\s+(?:side|end|half|edge))?\b"),
+     lambda m: m[0] if m[1] else f" on {m[2] or 'the'} {m[3]} "),
+    # "the block that sits toward me", "the red one towards the robot": near the person (or the robot)
+    ("toward", re.compile(rf"\b(?:({_RUN})\s+)?(?:toward|towards)\s+(me|you|u|the\s+robot|robot)\b"),
+     lambda m: m[0] if m[1] else " near me " if m[2] == "me" else " near you "),
     ("hands, sides", re.compile(r"\b(?:on|at|by)\s+the\s+(?:far|back)\s+(?:side|edge|half)(?:\s+of\s+the\s+table)?\b"),
      " at the back "),
     ("hands, sides", re.compile(r"\b(?:on|at|by)\s+the\s+(?:near|front)\s+(?:side|edge|half)(?:\s+of\s+the\s+table)?\b"),
@@ -97,7 +112,8 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
                                 r"immediately|exactly|straight|up|down)\s+)?(?=(?:on|upon|atop|under|underneath|beneath|below|above|over|"
                                 r"behind|in\s+front|next|beside|by|near|left|right|between|in|across|to)\b)"), " "),
     # "the block just beyond the mug", "the one past it": farther from the person than it, i.e. behind it
-    ("beyond", re.compile(r"\b(?:(?:just|right|immediately|directly)\s+)?(?:beyond|past)\s+(?=(?:the|it|that|this|them|those|"
+    ("beyond", re.compile(r"\b(?:(?:just|right|immediately|directly)\s+)?(?:beyond|past)\s+(?!the\s+(?:(?:big|bigger|wide|wider|"
+                          r"large|larger)\s+)?gaps?\b)(?=(?:the|it|that|this|them|those|"
                           r"these|my|your|[a-z]+\s+(?:one|block|cube|mug|can|bottle|bowl|ball|duck|teddy|lego|box)\b))"),
      " behind "),
     # "whichever tower is closest to you" -> "the tower closest to you"
@@ -228,7 +244,8 @@ def _its(text: str, np_: str) -> str:
 
 
 _PARTITIVE = re.compile(r"^\s*(?:of|out\s+of|among|amongst|from|between)\s+(?:all\s+)?(?:the|these|those)\s+"
-                        r"(?:(?:two|three|four|five|six|both|several|\d+)\s+)?(?P<np>[a-z' ]+?)\s*[,;:\-\u2014]+\s*(?P<cmd>.+)$")
+                        r"(?:(?:same|very|other)\s+)?(?:(?:two|three|four|five|six|both|several|\d+)\s+)?(?P<np>[a-z' ]+?)\s*[,;:\-\u2014]+\s*(?P<cmd>.+)$")
+_CLAUSE_BREAK = re.compile(r"(?:\s*(?:[,;:\u2014]|(?<![a-z])-+)\s*)+")
 _ONE = re.compile(r"\b(?P<det>the|that|this)\s+(?P<mods>(?:[a-z]+\s+){0,2}?)one\b(?!\s+of\b)")
 # "of the blocks that aren't red, the leftmost", "..., the second from the left": a rank with its noun left out
 _BARE_RANK = re.compile(r"\b(?P<det>the)\s+(?P<mods>(?:[a-z]+(?:most|est)|first|second|third|fourth|fifth|last|middle"
@@ -241,9 +258,13 @@ def partitive(text: str) -> str:
     first and 'the one' after it; the grammar reads the noun in its place."""
     m = _PARTITIVE.match(text)
     if not m:
-        return text
+        # "on your left, robot - of the two red blocks, the one ...": the set named after an opening clause
+        at = next((b.end() for b in _CLAUSE_BREAK.finditer(text) if _PARTITIVE.match(text[b.end():])), None)
+        return text if at is None else text[:at] + partitive(text[at:])
     words = m["np"].split()
     k = next((i for i, w in enumerate(words) if (w in lx.KIND_WORDS or w in lx.CONTAINER_WORDS) and w in lx.PLURAL_NOUNS), None)
+    if k is None:  # "of the two red ones, the one nearer you": 'the red one'
+        k = next((i for i, w in enumerate(words) if w == "ones" and i > 0), None)
     if k is None:
         return text
     noun = _SINGULAR.get(words[k], words[k][:-1])
@@ -340,7 +361,7 @@ def _antecedent(text: str) -> str:
 
 
 _COMPARATIVES = {p for kind, p, _ in _RULES if kind == "extremes" and re.search(r"closer|farther", p.pattern)
-                 and "left|right" not in p.pattern}
+                 and "left|right" not in p.pattern} | {p for kind, p, _ in _RULES if kind == "toward"}
 
 
 # "the leftmost mug from your point of view", "as you see it, the block on the right": the robot's view

@@ -70,6 +70,9 @@ PREDICATES = (
                             r"(?:(?:that|which)\s+)?(?:(?:is|are|sit|sits|stand|stands|lie|lies|sitting|standing|lying|placed|set|sat|put)\s+)?"
                             r"side\s+by\s+side(?:\s+(?:ones?|blocks?|cubes?|pair|two))?"
                             r"(?:\s+with\s+(?:another|any|each\s+other|the\s+other|one)(?:\s+[a-z]+)?)?$")),
+    # "not labelled", "the one that isn't numbered", "except the ones with a number"
+    ("labelled", re.compile(r"^(?:labell?ed|numbered|lettered|marked|branded|(?:with|having)\s+(?:a\s+|any\s+|the\s+)?"
+                            r"(?:labels?|numbers?|letters?|logos?|stickers?|writing|print|markings?))\b")),
     ("beside", re.compile(r"^(?:next_to|next\s+to|beside|by|near)\s+(?:another|anything|something|any\s+others?|others|"
                           r"the\s+others|any\s+other\s+\w+|other\s+\w+)")),
 )
@@ -119,7 +122,7 @@ class Exclusion:
     sizes: tuple[str, ...] = ()
     kinds: tuple[str, ...] = ()
     phrase: str = ""  # for a phrase: the noun phrase ADCG grounds ("the mug next to the duck")
-    predicate: str = ""  # for a predicate: covered / resting / touching
+    predicate: str = ""  # for a predicate: covered / resting / touching / beside / labelled
     containers: tuple[str, ...] = ()  # for a membership: the container types ("row", "tower") it is part of
     ids: tuple[int, ...] = ()  # for labels: the objects the labels name
     names: tuple[str, ...] = ()  # for labels: letters said as names ("not A or I"), matched to the scene's labels
@@ -285,12 +288,18 @@ def split(text: str) -> Negated | None:
     """The instruction's negation as a `Negated`, or None when nothing is negated."""
     text = _non(text)
     text = _BUT_ONE.sub(lambda m: m[0].replace(" ", "_").replace("-", "_"), text)
+    plain = _PLAIN.search(text) is not None  # before "with nothing on it": "with no number on it" is no label
+    if plain:
+        text = " ".join(_PLAIN.sub(" ", text).split())
     text = _NOTHING_ON.sub(" that is not under anything", text)
-    alone = _ALONE.search(text) is not None and not re.search(r"\bleave\b", text) and not _of_named(text)
+    alone = ((_ALONE.search(text) is not None or _loner(text))
+             and not re.search(r"\bleave\b", text) and not _of_named(text))
     if alone:
-        text = " ".join(_ALONE.sub(" ", text).split())
+        text = " ".join(_LONER.sub(lambda m: " " if _loner(text, m) else m[0], _ALONE.sub(" ", text)).split())
     if not _TRIGGERS & set(text.split()):
-        return Negated(text, "the ones in a row, column, group or tower", False, (_ALONE_PART,)) if alone else None
+        own = ((_ALONE_PART,) if alone else ()) + ((_LABELLED_PART,) if plain else ())
+        said = " or ".join(("the ones in a row, column, group or tower",) * alone + ("the labelled ones",) * plain)
+        return Negated(text, said, False, own) if own else None
     place = bool(text.split()) and lx.ACTION_WORDS.get(text.split()[0]) == "place"
     m = _MARK.search(text)
     if m is None:
@@ -386,6 +395,8 @@ def split(text: str) -> Negated | None:
                 found[-1] = bare
     if alone:
         found.append(_ALONE_PART)
+    if plain:
+        found.append(_LABELLED_PART)
     if not found:
         return None
     positive = " ".join(pre_words) + tail + also + rest
@@ -421,6 +432,17 @@ _HEDGES = {"though", "although", "well", "actually", "only", "just"}  # "pick a 
 # "the block on its own", "the loner", "so the odd one out": in no row, column, group or tower
 _ALONE = re.compile(r"\s*\b(?:(?:that|which)\s+is\s+|(?:standing|sitting|lying)\s+|so\s+|,\s*)?(?:the\s+)?"
                     r"(?:odd\s+one\s+out|loner|lone\s+one|one\s+on\s+its\s+own|on\s+(?:its|the|their)\s+own|by\s+itself|all\s+alone|alone)\b")
+# "the lone green block", "the stray one", "the loose red cube": an adjective saying the same (lexicon.LONER_WORDS)
+_LONER = re.compile(rf"\b(?:{'|'.join(sorted(lx.LONER_WORDS))})\s+(?=[a-z])")
+
+
+def _loner(text: str, m: re.Match | None = None) -> bool:
+    """Whether a loner adjective is said of the object meant, before any place ("put the cube in front of
+    the lonely red block": the landmark's, read there as APART_WORDS)."""
+    m = m or _LONER.search(text)
+    return m is not None and not any(w in lx.RELATION_WORDS for w in text[:m.start()].split()[1:])
+
+
 _DENIALS = {"not", "except", "excluding", "besides", "neither", "nor", "but", "isn't", "aren't"}
 
 
@@ -433,6 +455,11 @@ def _of_named(text: str) -> bool:
 
 
 _ALONE_PART = Exclusion("member", "on its own", containers=("row", "column", "group", "tower"))
+# "the plain red block", "the unlabelled one", "the red block with no number on it": not a labelled one
+_PLAIN = re.compile(rf"\b(?:{'|'.join(sorted(lx.UNLABELLED_WORDS))})\s+(?=[a-z])|"
+                    r"\s*,?\s*\b(?:(?:that|which)\s+(?:has|have)\s+no|with\s+no|without\s+(?:a|any))\s+"
+                    r"(?:labels?|numbers?|letters?|logos?|stickers?|writing|print|markings?)(?:\s+on\s+(?:it|them))?\b")
+_LABELLED_PART = Exclusion("predicate", "labelled", predicate="labelled")
 # "which is not in a tower and is on my right": after the excluded part, more of what is meant
 _ALSO = re.compile(r"\s+(?:and|but)\s+(?:also\s+)?(?:is|are|it\s+is|that\s+is|which\s+is)\s+(?!not\b|neither\b|n't\b)(.+)$")
 
