@@ -309,10 +309,17 @@ _HEADLESS = re.compile(rf"^(?P<verb>(?:{_TAKING})\s+(?:up\s+)?)?(?=(?:just\s+|ri
                        r"(?:the|that|this|a|an|\d+|[a-z])\b)")
 
 
+# A noun group after the landmark that no relation word introduces is the object, said after its place
+# ("next to the mug, the red block"): that description has a head.
+_SECOND_HEAD = re.compile(r"(?<!\bof)(?<!\bto)(?<!\bfrom)(?<!\bthan)(?<!\bbehind)(?<!\bbeside)(?<!\bnear)(?<!\bon)"
+                          r"(?<!\bin)(?<!\bat)(?<!\bunder)(?<!\bwith)(?<!\bbetween)(?<!\band)(?<!\bor)"
+                          r"[\s,]+(?:the|a|an)\s+\w")
+
+
 def headless(text: str, notes: list[str]) -> str:
     """'left of the one behind B' -> 'the one left of the one behind B' (see _HEADLESS)."""
     m = _HEADLESS.match(text)
-    if m is None:
+    if m is None or _SECOND_HEAD.search(text[m.end():]):
         return text
     notes.append("read the relation said first as 'the one' standing there")
     return f"{m['verb'] or ''}the one {text[m.end():]}"
