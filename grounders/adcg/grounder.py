@@ -27,6 +27,7 @@ from grounders.adcg import (
     ell_words,
     exclusions,
     framing,
+    gap_words,
     landmark_ends,
     lead,
     moves,
@@ -36,6 +37,7 @@ from grounders.adcg import (
     ranked,
     redundant,
     relative,
+    rivals,
     scope,
     shorthand,
     structure_words,
@@ -105,7 +107,7 @@ class AdcgGrounder:
         """
         start = time.perf_counter()
         try:
-            return self._ground(text, scene, start)
+            return rivals.reported(self._ground(text, scene, start))
         except Exception as exc:
             raise failed(self.name, text, exc) from exc
 
@@ -121,6 +123,10 @@ class AdcgGrounder:
         plain, believed = framing.hedged(plain)  # "- the blue one, if I'm right": checked against the answer below
         label_words = {w for o in scene.objects if o.label for w in o.label.lower().split()}
         said, short = abbreviations.line(shorthand.arrow(plain).lower(), label_words, self._known)  # "middle blk"
+        gap = gap_words.read(said, scene, lambda p: self._ground(p, scene, start).referents,
+                             lambda t, sub: self._ground(t, sub, start))  # "the two past the gap"
+        if gap is not None:
+            return replace(gap, text=text[:400], notes=tuple(shaped + short) + gap.notes, seconds=time.perf_counter() - start)
         said, formed = tidy_move(said, keep_asides=True)  # a move's wording, before the structure rewrites
         said, chained = antecedents.said_in_steps(stance(pair_words.restate(said))[0])  # "there's a block ...; take the one left of it"
         framed = partitive(framing.reframe(partitive(structure_words.said_of(said))))
@@ -502,6 +508,9 @@ class AdcgGrounder:
         probs = _probabilities(patient)
         referents = tuple(answer.referents)
         ambiguous, share, fit = _ambiguity(patient, probs, referents)
+        other = None if ambiguous else rivals.rival(result.hyps, best, patient, _patient, AMBIGUITY_RATIO, scene)
+        if other is not None:  # two rows and "the row": noted; only the finished answer asks (rivals.py)
+            notes.append(rivals.note(referents, patient.phrase.text(), other, patient))
         if ambiguous and patient is not None and patient.g.kind == "obj" and share > 0:
             tied = sorted(i for i, p in probs.items() if p >= AMBIGUITY_RATIO * share)
             said = [t.word for t in patient.phrase.all_tokens()]

@@ -102,6 +102,7 @@ class Geometry:
         self.ground_mask = sum(self.bit[i] for i in self.ids if self.on_table[i])
         # Neighbour bitmasks per container type: who could stand next to whom in one container.
         self.links = _link_masks(self)
+        self.breaks: list[tuple[str, int, int]] = []  # (type, a, b): a line's link cut at a wide gap (line_gaps.py)
         _break_claimed(self)
         self.corners: list[tuple[int, tuple[int, ...], tuple[int, ...]]] = []  # (corner, row, column) of each L
         _cut_corners(self)
@@ -425,6 +426,7 @@ def _break_claimed(geo: Geometry) -> None:
             for j, k in enumerate(wide):
                 a, b = members[k], members[k + 1]
                 if _stands(geo, runs[j], a, claims) and _stands(geo, runs[j + 1], b, claims):
+                    geo.breaks.append((ctype, a, b))
                     geo.links[ctype][a] &= ~geo.bit[b]
                     geo.links[ctype][b] &= ~geo.bit[a]
 
