@@ -106,7 +106,8 @@ def gapped_lines(geo: Geometry) -> list[GappedLine]:
         base = {c for c in base if line_fit(geo, ctype, c)}
         parts = {i: c for c in sorted(base, key=len) for i in (c[0], c[-1])}
         for members in sorted(base, key=len):
-            inside = any(set(members) < set(other) for other in base)  # a run of a longer line: that line's gap
+            # a run of a longer line that has its gap: that line's gap, not one past this run's end
+            inside = any(set(members) < set(other) and gap_index(geo, other) is not None for other in base)
             for line in [members] + ([] if inside else _across(geo, ctype, members, parts, free)):
                 k = gap_index(geo, line) if len(line) >= 3 else None
                 if k is None:
