@@ -21,6 +21,7 @@ from grounders.adcg import (
     board,
     calibrate,
     checks,
+    contact_words,
     counting,
     destinations,
     diagonals,
@@ -125,6 +126,8 @@ class AdcgGrounder:
         said, short = abbreviations.line(shorthand.arrow(plain).lower(), label_words, self._known)  # "middle blk"
         gap = gap_words.read(said, scene, lambda p: self._ground(p, scene, start).referents,
                              lambda t, sub: self._ground(t, sub, start))  # "the two past the gap"
+        gap = gap or contact_words.read(said, scene, lambda p: self._candidates(p, scene),
+                                        lambda t, out: self._ground(t, scene, start, out | exclude))  # "jammed up against"
         if gap is not None:
             return replace(gap, text=text[:400], notes=tuple(shaped + short) + gap.notes, seconds=time.perf_counter() - start)
         said, formed = tidy_move(said, keep_asides=True)  # a move's wording, before the structure rewrites
@@ -462,6 +465,11 @@ class AdcgGrounder:
             text = " ".join(w for w in words if w not in spare)
             notes = list(notes) + ["left out " + ", ".join(repr(w) for w in dict.fromkeys(spare))]
         return text, notes
+
+    def _candidates(self, text: str, scene: Scene) -> list[int]:
+        """The ids the noun phrase of `text`, read as people write it, compares (exclusions.candidates)."""
+        norm = normalize(text, self._known, [o.label for o in scene.objects if o.label])
+        return exclusions.candidates(_patient(self._best(mark_labels(norm.text, scene).text, scene)), scene)
 
     def _best(self, text: str, scene: Scene) -> Hyp | None:
         """The search's best hypothesis for `text` (the negation reads its candidates from it)."""

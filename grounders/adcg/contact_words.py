@@ -1,0 +1,116 @@
+"""Blocks named by what they touch, as people set them by hand (issue 13): "the orange cube that's
+jammed right up against the purple one", "which red block is pushed up against a white?", "the yellow
+one kind of touching the red", "the block which touches its neighbour at the right", "the two in the
+far row who are touching each other".
+
+`split(text)` finds the contact phrase and returns the description (`head`) and what it touches
+(`landmark`: a noun phrase, "its neighbour" with the side it is on, or each other). `read` keeps, of
+the candidates the head's noun phrase compares (exclusions.candidates), those whose faces meet one of
+the landmark's candidates within space.TOUCH_GAP (side by side, not one on the other), and grounds the
+head with the others excluded, so that superlatives and places rank among the touching ones. None
+when no contact phrase is said, a place verb makes it a destination ("push it up against the mug"),
+or no candidate touches: the plain reading goes on.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, replace
+from typing import Callable
+
+from grounders import lexicon as lx
+from grounders.adcg.symbols import Geometry
+from grounders.base import Grounding
+from world import space
+from world.scene import Scene
+
+_CONTACT = re.compile(
+    r"(?<!\bnot)(?<!n't)\s*,?\s*(?:\b(?:that\s+is|that's|thats|which\s+is|who\s+is|who\s+are|that\s+are|which\s+are|"
+    r"which|that|who|is|are)\s+)?(?:(?:kind|sort)\s+of\s+|kinda\s+|sorta\s+)?(?:(?:is|are)\s+)?"
+    r"(?:(?:pushed|jammed|snug|snugly|snuggled|pressed|butted|squeezed|shoved|packed|tucked|sitting|set|placed|sat|"
+    r"lying|standing)\s+)?(?:(?:right|hard|flush|tight|tightly|up|close|directly|snug)\s+)*"
+    r"\b(?P<verb>(?:up\s+)?against|touching|touches|touch|in\s+contact\s+with|butting\s+up\s+to|abutting)"
+    r"(?:\s+(?:to|with))?\s+"
+    r"(?P<lm>each\s+others?|one\s+another|(?:the|a|an|its|their|one|another|some|any)\b[^,;:!?()\u2014]*?)"
+    r"(?=\s*(?:[,;:!?()\u2014]|\.(?:\s|$)|\s-+\s|$)|\s+(?:not|but|except|rather|please|pls|thanks)\b)")
+_NEIGHBOUR = re.compile(r"^(?:its|their|the|a)\s+neighbou?rs?\b(?:\s+(?:on|at|to)\s+(?:the\s+|its\s+|my\s+)?"
+                        r"(?P<side>left|right)(?:[\s-]hand)?(?:\s+side)?)?(?:\s+side)?$")
+_CONTRAST = re.compile(r"\s*(?:[,;\u2014]|\s-+)\s*(?:but\s+)?not\b.*$")
+_EACH_OTHER = re.compile(r"^(?:each\s+others?|one\s+another)$")
+
+
+@dataclass(frozen=True)
+class Contact:
+    """`head` the description of what touches; `landmark` what it touches (None: a neighbour in its line,
+    or each other); `side` the neighbour's side ("left" / "right") where said; `mutual` for each other."""
+
+    head: str
+    landmark: str | None
+    side: str | None = None
+    mutual: bool = False
+    phrase: str = ""
+
+
+def split(text: str) -> Contact | None:
+    """The contact phrase in `text`, or None."""
+    m = _CONTACT.search(text)
+    if m is None:
+        return None
+    head = (text[:m.start()] + " " + text[m.end():]).strip(" ,")
+    words = text.split()
+    if not re.search(r"[a-z]", text[:m.start()]) or (
+            m["verb"].endswith("against") and any(lx.ACTION_WORDS.get(w) == "place" for w in words)):
+        return None
+    lm = " ".join(m["lm"].split())
+    if _EACH_OTHER.match(lm):
+        return Contact(head, None, mutual=True, phrase=m[0].strip(" ,"))
+    n = _NEIGHBOUR.match(lm)
+    if n is not None:
+        return Contact(head, None, side=n["side"], phrase=m[0].strip(" ,"))
+    if re.match(r"^(?:another|one)$", lm):
+        return Contact(head, None, mutual=True, phrase=m[0].strip(" ,"))
+    return Contact(head, lm, phrase=m[0].strip(" ,"))
+
+
+def touches(geo: Geometry, a: int, b: int) -> bool:
+    """Side by side with their faces within space.TOUCH_GAP (not one on the other)."""
+    return a != b and not geo.stacked(a, b) and geo.face_gap(a, b) <= space.TOUCH_GAP
+
+
+def read(text: str, scene: Scene, pool_of: Callable[[str], list[int]],
+         ground: Callable[[str, frozenset[int]], Grounding]) -> Grounding | None:
+    """The head grounded among its candidates that touch the landmark (`pool_of(phrase)`: the ids a
+    noun phrase compares; `ground(text, exclude)`: a grounding with those ids excluded), or None."""
+    said = split(text)
+    if said is None:
+        return None
+    geo = Geometry(scene)
+    pool = pool_of(said.head)
+    if said.mutual:
+        touching = [i for i in pool if any(touches(geo, i, j) for j in pool)]
+    elif said.landmark is None:  # "touches its neighbour at the right": the one beside it on that side
+        def beside(i: int, j: int) -> bool:
+            lead = geo.coord(j, said.side, "user") - geo.coord(i, said.side, "user") if said.side else 1.0
+            return lead > 0
+        touching = [i for i in pool if any(touches(geo, i, j) and beside(i, j) for j in geo.ids)]
+    else:
+        marks = set(pool_of(said.landmark)) - set(pool) or set(pool_of(said.landmark))
+        touching = [i for i in pool if any(touches(geo, i, j) for j in marks if j != i)]
+    if not touching:
+        return None
+    g = ground(said.head, frozenset(pool) - set(touching))
+    if (not g.referents or g.reason) and _CONTRAST.search(said.head):
+        # "the orange one up against the purple one - not the one further down": the contrast restates it
+        contrast = _CONTRAST.search(said.head)[0].strip(" ,;-\u2014")
+        g = ground(_CONTRAST.sub("", said.head), frozenset(pool) - set(touching))
+        g = replace(g, notes=g.notes + (f"left out {contrast!r}: the contact already says which",))
+    if not g.referents or not set(g.referents) <= set(touching):
+        return None
+    note = f"read {said.phrase!r}: of {', '.join(map(str, pool))}, only {', '.join(map(str, touching))} touch(es) it"
+    survivors = [i for i in g.probabilities if i in touching]
+    if g.ambiguous and not g.reason and len(touching) == 1 and survivors == touching:
+        g = replace(g, ambiguous=False, confidence=max(g.confidence, 0.5))
+    return replace(g, notes=g.notes + (note,))
+
+
+__all__ = ["Contact", "split", "touches", "read"]
