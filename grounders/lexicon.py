@@ -226,7 +226,7 @@ SETTING_NOUNS = frozenset("table tabletop board layout scene surface workspace d
 # "is", nothing more.
 POSTURE_VERBS = frozenset("sit sits sitting sat stand stands standing stood lie lies lying rest rests resting "
                           "located situated positioned placed parked kept stuck perched nestled wedged "
-                          "sandwiched".split())  # "stuck" is no typo of "stack" or "stick"
+                          "sandwiched stay stays staying stayed".split())  # "stuck" is no typo of "stack" or "stick"
 # Verbs of the person's or the hand's going somewhere ("go to the longer row and take ...", "the
 # one that comes first"): what follows says where; the verb never says which object.
 MOTION_VERBS = frozenset("go goes going went come comes coming came".split())

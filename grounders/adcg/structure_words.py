@@ -288,7 +288,7 @@ def said_of(text: str) -> str:
 def statement(text: str) -> str:
     """A sentence about a structure followed by what to take from it, as one description
     ('the red stack, 2nd block from bottom'; 'get the one in the middle of the blue line')."""
-    text = _partitive(_apposition(graded(_ONE_DIGIT.sub(r"\1one", _side_of_it(shapes(text))))))
+    text = _partitive(_apposition(graded(_ONE_DIGIT.sub(r"\1one", _side_of_it(shapes(restated_end(text)))))))
     text = _FROM_THEN_VERB.sub(r"\1 , \2", text)
     parts = [p for p in _SEPARATOR.split(text.strip()) if p]
     if len(parts) == 1 and _GO_TO.match(parts[0]):  # "go to the longer line and take its middle block"
@@ -400,10 +400,30 @@ _GAP_ONE = re.compile(r"(?:\b(the|that)\s+((?:[\w-]+\s+){0,2}?)(one|block|cube)\
                       r"(?:big|bigger|biggest|wide|wider|widest|large|larger)\s+gap\s+(?:before|after|beside|next\s+to)\s+it\b")
 
 
+# how a block stands where it is ("the block which stays on the top of the tower"): nothing more
+_STANDS = r"(?:sits|sitting|sat|stays|staying|stands|standing|rests|resting|lies|lying|is\s+sitting|is\s+standing)"
+# "the bottom block, underneath all the others", "the very bottom of it, sort of the base": the end said again
+_RESTATED = re.compile(
+    r"\s*(?:,|\s-+|\u2014)\s*(?:(?:kind|sort)\s+of\s+|kinda\s+|sorta\s+|like\s+)?(?:right\s+|just\s+|the\s+one\s+)?"
+    r"(?:(?:underneath|under|below|beneath|on\s+top\s+of|above|over)\s+(?:all\s+)?(?:of\s+)?(?:the\s+)?"
+    r"(?:others|rest|other\s+(?:ones|blocks|two|three|four))|the\s+(?:base|foundation|cap|bottom\s+one|top\s+one))"
+    r"(?:\s+of\s+(?:it|them|the\s+(?:tower|stack|pile)))?(?=\s*(?:[,;.!?]|\s-+\s|$))")
+_END_SAID = re.compile(r"\b(?:top|bottom|topmost|bottommost|highest|lowest|uppermost|lowermost)\b")
+
+
+def restated_end(text: str) -> str:
+    """A tower's end said again after its top or bottom member is named ("the bottom block, underneath
+    all the others"; "the top one, the cap") left out: it names the same member; otherwise unchanged."""
+    m = _RESTATED.search(text)
+    if m is None or not _END_SAID.search(text[:m.start()]):
+        return text
+    return text[:m.start()] + text[m.end():]
+
+
 # "the block at the very top of the tall tower", "the one right at the bottom of it": a thing said, then
 # where in the structure it sits, is that member (a place after a verb of placing is a destination)
 _MEMBER_AT = re.compile(
-    rf"\bthe\s+((?:[\w-]+\s+){{0,2}}?)({_KIND}|one)\s+(?:(?:that|which)\s+(?:is|'s)\s+|that's\s+|sitting\s+)?"
+    rf"\bthe\s+((?:[\w-]+\s+){{0,2}}?)({_KIND}|one)\s+(?:(?:that|which|who)\s+(?:is\s+|'s\s+)?(?:{_STANDS}\s+)?|that's\s+(?:{_STANDS}\s+)?|(?:{_STANDS})\s+)?"
     rf"(?:right\s+|up\s+|down\s+)?(?:at|on)\s+(?:the\s+)?(?:(?:very|tippy|tip|way)[\s-]+)*(?:({_WORDS(_END_SIDE)})\s+)?"
     rf"(end|top|bottom|middle|centre|center)(?:\s+one)?\s+(of|in|on)\s+(?=(?:{_DET}\s+)?(?:[\w-]+\s+){{0,4}}?(?:{_CONTAINER})\b)")
 
@@ -474,4 +494,4 @@ def _part(m: re.Match) -> str:
     return f"{before}{whose or 'the'} {word} one {m[5]} " + ("" if m[6] else "the ")
 
 
-__all__ = ["plain", "statement", "touching", "graded"]
+__all__ = ["plain", "statement", "touching", "graded", "restated_end"]
