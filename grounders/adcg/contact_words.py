@@ -72,6 +72,23 @@ def split(text: str) -> Contact | None:
     return Contact(head, lm, phrase=m[0].strip(" ,"))
 
 
+_CLAUSES = re.compile(r"\s*(?:[,;:\u2014]|\s-+\s|\.\s)\s*")
+_OF_PAIR = re.compile(r"^(?:(?:and|so|now|then)\s+)?(?:of|from|out\s+of)\s+(?:that|this|the|those|these)\s+(?:touching\s+)?"
+                      r"(?:pair|two|2|couple)(?:\s+of\s+(?:them|blocks))?\s*")
+
+
+def _pick_clause(head: str) -> str | None:
+    """The last clause of a statement about a touching pair when it picks one ("take the one further
+    from me"), without "of that pair"; None when the head is one clause."""
+    clauses = [c for c in _CLAUSES.split(head) if c.strip()]
+    if len(clauses) < 2:
+        return None
+    last = _OF_PAIR.sub("", clauses[-1].strip())
+    if not last and len(clauses) >= 2:
+        return None
+    return last if any(w in lx.ACTION_WORDS or w in lx.DIRECTION_WORDS for w in last.split()) else None
+
+
 def touches(geo: Geometry, a: int, b: int) -> bool:
     """Side by side with their faces within space.TOUCH_GAP (not one on the other)."""
     return a != b and not geo.stacked(a, b) and geo.face_gap(a, b) <= space.TOUCH_GAP
@@ -99,6 +116,10 @@ def read(text: str, scene: Scene, pool_of: Callable[[str], list[int]],
     if not touching:
         return None
     g = ground(said.head, frozenset(pool) - set(touching))
+    pick = _pick_clause(said.head) if said.mutual else None
+    if pick is not None and (g.ambiguous or not set(g.referents) <= set(touching)):
+        # "two of them touch each other - of that pair, take the one further from me": the pick alone
+        g = ground(pick, frozenset(scene.ids) - set(touching))
     if (not g.referents or g.reason) and _CONTRAST.search(said.head):
         # "the orange one up against the purple one - not the one further down": the contrast restates it
         contrast = _CONTRAST.search(said.head)[0].strip(" ,;-\u2014")

@@ -126,12 +126,15 @@ class AdcgGrounder:
         said, short = abbreviations.line(shorthand.arrow(plain).lower(), label_words, self._known)  # "middle blk"
         gap = gap_words.read(said, scene, lambda p: self._ground(p, scene, start).referents,
                              lambda t, sub: self._ground(t, sub, start))  # "the two past the gap"
-        gap = gap or contact_words.read(said, scene, lambda p: self._candidates(p, scene),
-                                        lambda t, out: self._ground(t, scene, start, out | exclude))  # "jammed up against"
         if gap is not None:
             return replace(gap, text=text[:400], notes=tuple(shaped + short) + gap.notes, seconds=time.perf_counter() - start)
         said, formed = tidy_move(said, keep_asides=True)  # a move's wording, before the structure rewrites
         said, chained = antecedents.said_in_steps(stance(pair_words.restate(said))[0])  # "there's a block ...; take the one left of it"
+        touched = contact_words.read(said, scene, lambda p: self._candidates(p, scene),
+                                     lambda t, out: self._ground(t, scene, start, out | exclude))  # "jammed up against"
+        if touched is not None:
+            return replace(touched, text=text[:400], notes=tuple(shaped + short) + touched.notes,
+                           seconds=time.perf_counter() - start)
         framed = partitive(framing.reframe(partitive(structure_words.said_of(said))))
         within = self._scoped(framed, scene, start)
         if within is not None:

@@ -99,3 +99,13 @@ def test_a_block_named_by_what_it_touches(adcg, user, skew, text, want):
 ])
 def test_a_destination_or_a_negation_is_not_a_contact(text):
     assert split(text) is None
+
+
+@pytest.mark.parametrize("user, skew", CASES[::2])
+@pytest.mark.parametrize("text, want", [
+    ("two blocks in the column are pushed up against each other - of that pair, take the one further from me", 7),
+    ("in the column two blocks are touching each other; grab the one closer to me", 6),
+])
+def test_a_touching_pair_stated_then_picked_from(adcg, user, skew, text, want):
+    g = adcg.ground(text, table(user, skew))
+    assert g.referents == (want,) and not g.ambiguous, (text, user, g.referents, g.notes)
