@@ -15,8 +15,8 @@ or no candidate touches: the plain reading goes on.
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 from dataclasses import dataclass, replace
-from typing import Callable
 
 from grounders import lexicon as lx
 from grounders.adcg.symbols import Geometry

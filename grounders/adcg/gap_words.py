@@ -21,13 +21,13 @@ None when no gap phrase is said or no line with a gap fits: the plain reading go
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 from dataclasses import dataclass, replace
-from typing import Callable
 
 from grounders import lexicon as lx
-from grounders.adcg.scope import sub_scene
 from grounders.adcg.line_gaps import GappedLine, gapped_lines
 from grounders.adcg.pair_units import as_members
+from grounders.adcg.scope import sub_scene
 from grounders.adcg.symbols import Geometry
 from grounders.base import Grounding
 from world.scene import Scene

@@ -12,8 +12,8 @@ note still speaks of its referents.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import replace
-from typing import Callable
 
 from grounders import lexicon as lx
 from grounders.adcg.search import Hyp
