@@ -236,7 +236,7 @@ HAND_SHAPE_VERBS = frozenset("bend bends bending bent curve curves curving curl 
                              "slant slants veer veers veering drift drifts drifting sag sags sagging kink kinks "
                              "wobble wobbles wobbling wander wanders wandering slanting slope slopes sloping tilt "
                              "tilts tilting zigzag zigzags zigzagging snakes snaking arcs arcing curved lean leans leaning "
-                             "straight lined".split())
+                             "straight lined hangs hanging overhangs overhanging juts jutting".split())
 # What is left of a contraction once its apostrophe is gone ("it's", "I've" -> "it s", "i ve"), and the
 # speaker's hedges ("the yellow one, I believe", "unless I've miscounted").
 CLITICS = frozenset("s ve ll re m d t".split())

@@ -38,6 +38,8 @@ SAID = [
     ("the top one of the purple tower, kind of above the others", 4),
     ("the block resting at the bottom of the tower, the foundation", 1),
     ("the cube standing on top of the stack", 4),
+    ("the top block of the tower, which kinda hangs off the one below a bit", 4),
+    ("the block at the top of the purple pile that juts out a little", 4),
 ]
 
 
