@@ -208,7 +208,7 @@ _MANY = {w for w, n in lx.NUMBER_WORDS.items() if n > 1} | set(lx.PLURAL_NOUNS) 
 
 
 def read(text: str, scene: Scene, structure_of: Callable[[str], tuple[int, ...]],
-         ground: Callable[[str, Scene], Grounding]) -> Grounding | None:
+         ground: Callable[[str, Scene, frozenset[int]], Grounding]) -> Grounding | None:
     """The grounding of a member named from a gap: the rest of the words grounded by `ground` among
     the members the gap phrase leaves (scope.sub_scene); None when `split` finds none. A rest that
     picks nothing out ("the one", "the block") leaves them all: the one by the gap for a singular
@@ -218,7 +218,7 @@ def read(text: str, scene: Scene, structure_of: Callable[[str], tuple[int, ...]]
         return None
     if said.border:
         return _by_the_gap(said, scene, ground)
-    g = ground(said.rest or "the block", sub_scene(scene, frozenset(said.members)))
+    g = _among(said.rest or "the block", scene, said.members, ground)
     note = (said.note,)
     words = set(re.findall(r"[a-z0-9_]+", said.rest))
     picks = bool(words & _PICKING) or any(w.startswith("label_") for w in words)
@@ -237,13 +237,22 @@ def read(text: str, scene: Scene, structure_of: Callable[[str], tuple[int, ...]]
                    probabilities={i: 1.0 / len(among) for i in among}, notes=g.notes + note)
 
 
-def _by_the_gap(said: GapMembers, scene: Scene, ground: Callable[[str, Scene], Grounding]) -> Grounding:
+def _among(rest: str, scene: Scene, members: tuple[int, ...],
+           ground: Callable[[str, Scene, frozenset[int]], Grounding]) -> Grounding:
+    """The member's words grounded among `members` alone (scope.sub_scene); a move keeps the whole
+    table, with every other object excluded as its referent, so that its destination's landmark stays."""
+    if any(lx.ACTION_WORDS.get(w) == "place" for w in rest.split()):
+        return ground(rest, scene, frozenset(scene.ids) - set(members))
+    return ground(rest, sub_scene(scene, frozenset(members)), frozenset())
+
+
+def _by_the_gap(said: GapMembers, scene: Scene, ground: Callable[[str, Scene, frozenset[int]], Grounding]) -> Grounding:
     """'the red one just past the gap', 'the one right by the gap': of the members of the colour said,
     the one nearest the gap on the side said; with no side, a question between the two by it."""
     words = set(re.findall(r"[a-z]+", said.rest))
     colours = {lx.COLOR_WORDS[w] for w in words if w in lx.COLOR_WORDS}
     pool = [i for i in said.nearest_first if i in said.members and (not colours or scene.by_id(i).color in colours)]
-    g = ground(said.rest or "the block", sub_scene(scene, frozenset(pool or said.members)))
+    g = _among(said.rest or "the block", scene, tuple(pool or said.members), ground)
     note = g.notes + (said.note, "the one nearest the gap")
     if not pool:
         return replace(g, referents=(), ambiguous=True, confidence=0.0, notes=note,

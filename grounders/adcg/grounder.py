@@ -125,7 +125,7 @@ class AdcgGrounder:
         label_words = {w for o in scene.objects if o.label for w in o.label.lower().split()}
         said, short = abbreviations.line(shorthand.arrow(plain).lower(), label_words, self._known)  # "middle blk"
         gap = gap_words.read(said, scene, lambda p: self._ground(p, scene, start).referents,
-                             lambda t, sub: self._ground(t, sub, start))  # "the two past the gap"
+                             lambda t, sub, out: self._ground(t, sub, start, out))  # "the two past the gap"
         if gap is not None:
             return replace(gap, text=text[:400], notes=tuple(shaped + short) + gap.notes, seconds=time.perf_counter() - start)
         said, formed = tidy_move(said, keep_asides=True)  # a move's wording, before the structure rewrites

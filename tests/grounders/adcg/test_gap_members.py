@@ -128,3 +128,9 @@ def test_no_member_is_read_from_a_place_or_without_a_gap(text):
 def test_a_gap_said_where_no_line_has_one_is_not_read():
     objs = tuple(SceneObject(i, "block", "red", (0.5, -0.12 + 0.06 * i, 0.025)) for i in range(5))
     assert split("the block past the gap in the row", Scene(objects=objs, user="front"), lambda phrase: ()) is None
+
+
+@pytest.mark.parametrize("user", ("front", "right"))
+def test_a_member_moved_from_past_the_gap_keeps_its_destination(adcg, user):
+    g = adcg.ground("move the green block past the gap in the row next to the tower", table(user))
+    assert g.referents == (6,) and g.action == "place" and g.destination is not None, (g.referents, g.destination, g.notes)
