@@ -29,10 +29,13 @@ _CONTACT = re.compile(
     r"which|that|who|is|are)\s+)?(?:(?:kind|sort)\s+of\s+|kinda\s+|sorta\s+)?(?:(?:is|are)\s+)?"
     r"(?:(?:pushed|jammed|snug|snugly|snuggled|pressed|butted|squeezed|shoved|packed|tucked|sitting|set|placed|sat|"
     r"lying|standing)\s+)?(?:(?:right|hard|flush|tight|tightly|up|close|directly|snug)\s+)*"
-    r"\b(?P<verb>(?:up\s+)?against|touching|touches|touch|in\s+contact\s+with|butting\s+up\s+to|abutting)"
+    r"(?:\b(?P<verb>(?:up\s+)?against|touching|touches|touch|in\s+contact\s+with|butting\s+up\s+to|abutting)"
     r"(?:\s+(?:to|with))?\s+"
     r"(?P<lm>each\s+others?|one\s+another|(?:the|a|an|its|their|one|another|some|any)\b[^,;:!?()\u2014]*?)"
-    r"(?=\s*(?:[,;:!?()\u2014]|\.(?:\s|$)|\s-+\s|$)|\s+(?:not|but|except|rather|please|pls|thanks)\b)")
+    r"|\b(?P<together>(?:(?:pushed|jammed|butted|pressed|squeezed|packed|shoved|set|placed|snuggled|huddled)\s+)?"
+    r"(?:(?:up|right|flush|tight|tightly|close|closer|snug)\s+)*together|touching|touch)(?:\s+(?:each\s+other|one\s+another))?)"
+    r"(?=\s*(?:[,;:!?()\u2014]|\.(?:\s|$)|\s-+\s|$)|\s+(?:not|but|except|rather|please|pls|thanks)\b"
+    rf"|\s+(?:(?:now|then|and|so)\s+)?(?:{lx.verb_alternation()})\b)")
 _NEIGHBOUR = re.compile(r"^(?:its|their|the|a)\s+neighbou?rs?\b(?:\s+(?:on|at|to)\s+(?:the\s+|its\s+|my\s+)?"
                         r"(?P<side>left|right)(?:[\s-]hand)?(?:\s+side)?)?(?:\s+side)?$")
 _CONTRAST = re.compile(r"\s*(?:[,;\u2014]|\s-+)\s*(?:but\s+)?not\b.*$")
@@ -56,11 +59,15 @@ def split(text: str) -> Contact | None:
     m = _CONTACT.search(text)
     if m is None:
         return None
-    head = (text[:m.start()] + " " + text[m.end():]).strip(" ,")
+    head = (text[:m.start()] + " , " + text[m.end():]).strip(" ,")
     words = text.split()
     if not re.search(r"[a-z]", text[:m.start()]) or (
-            m["verb"].endswith("against") and any(lx.ACTION_WORDS.get(w) == "place" for w in words)):
+            (m["verb"] or "").endswith("against") and any(lx.ACTION_WORDS.get(w) == "place" for w in words)):
         return None
+    if m["together"]:  # "the two pushed up tight together", "the blocks that are touching": each other
+        if not re.search(r"\b(?:two|2|pair|both|couple|blocks|ones|cubes)\b", text[:m.start()]):
+            return None
+        return Contact(head, None, mutual=True, phrase=m[0].strip(" ,"))
     lm = " ".join(m["lm"].split())
     if _EACH_OTHER.match(lm):
         return Contact(head, None, mutual=True, phrase=m[0].strip(" ,"))
@@ -102,7 +109,9 @@ def read(text: str, scene: Scene, pool_of: Callable[[str], list[int]],
     if said is None:
         return None
     geo = Geometry(scene)
-    pool = pool_of(said.head)
+    pick = _pick_clause(said.head) if said.mutual else None
+    # "the two in the column that are touching, pick the near one": the pair is the statement's
+    pool = pool_of(said.head[:said.head.rfind(pick)].strip(" ,") if pick else said.head)
     if said.mutual:
         touching = [i for i in pool if any(touches(geo, i, j) for j in pool)]
     elif said.landmark is None:  # "touches its neighbour at the right": the one beside it on that side
@@ -116,7 +125,6 @@ def read(text: str, scene: Scene, pool_of: Callable[[str], list[int]],
     if not touching:
         return None
     g = ground(said.head, frozenset(pool) - set(touching))
-    pick = _pick_clause(said.head) if said.mutual else None
     if pick is not None and (g.ambiguous or not set(g.referents) <= set(touching)):
         # "two of them touch each other - of that pair, take the one further from me": the pick alone
         g = ground(pick, frozenset(scene.ids) - set(touching))

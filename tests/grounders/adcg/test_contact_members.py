@@ -109,3 +109,15 @@ def test_a_destination_or_a_negation_is_not_a_contact(text):
 def test_a_touching_pair_stated_then_picked_from(adcg, user, skew, text, want):
     g = adcg.ground(text, table(user, skew))
     assert g.referents == (want,) and not g.ambiguous, (text, user, g.referents, g.notes)
+
+
+@pytest.mark.parametrize("user, skew", CASES[::2])
+@pytest.mark.parametrize("text, want", [
+    ("of the two blocks in the column butted flush together, I want the nearer one", 6),
+    ("the two in the column pushed up tight together: grab the far one of the pair", 7),
+    ("the two blocks in the column that are touching pick the one closer to me", 6),
+    ("in the back row, the two squeezed together - take the purple one", 3),
+])
+def test_a_pair_said_to_be_together_then_picked_from(adcg, user, skew, text, want):
+    g = adcg.ground(text, table(user, skew))
+    assert g.referents == (want,) and not g.ambiguous, (text, user, g.referents, g.notes)
