@@ -39,6 +39,7 @@ _CONTACT = re.compile(
 _NEIGHBOUR = re.compile(r"^(?:its|their|the|a)\s+neighbou?rs?\b(?:\s+(?:on|at|to)\s+(?:the\s+|its\s+|my\s+)?"
                         r"(?P<side>left|right)(?:[\s-]hand)?(?:\s+side)?)?(?:\s+side)?$")
 _CONTRAST = re.compile(r"\s*(?:[,;\u2014]|\s-+)\s*(?:but\s+)?not\b.*$")
+_NEGATED = re.compile(r"(?:\bnot|n't|\bnever|\bno|\bisnt|\barent|\bnt)\s*(?:(?:that|which|is|are|really|quite|actually)\s+)*$")
 _EACH_OTHER = re.compile(r"^(?:each\s+others?|one\s+another)$")
 
 
@@ -59,6 +60,8 @@ def split(text: str) -> Contact | None:
     m = _CONTACT.search(text)
     if m is None:
         return None
+    if _NEGATED.search(text[:m.start() + len(m[0]) - len(m[0].lstrip(" ,"))]):
+        return None  # "the one that isn't touching another": negation.py's
     head = (text[:m.start()] + " , " + text[m.end():]).strip(" ,")
     words = text.split()
     if not re.search(r"[a-z]", text[:m.start()]) or (
@@ -122,8 +125,8 @@ def read(text: str, scene: Scene, pool_of: Callable[[str], list[int]],
     else:
         marks = set(pool_of(said.landmark)) - set(pool) or set(pool_of(said.landmark))
         touching = [i for i in pool if any(touches(geo, i, j) for j in marks if j != i)]
-    if not touching:
-        return None
+    if not touching or (said.mutual and len(touching) == len(pool)):
+        return None  # all of them touch: "each other" picks none out, the plain reading goes on
     g = ground(said.head, frozenset(pool) - set(touching))
     if pick is not None and (g.ambiguous or not set(g.referents) <= set(touching)):
         # "two of them touch each other - of that pair, take the one further from me": the pick alone

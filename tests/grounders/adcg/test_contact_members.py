@@ -121,3 +121,9 @@ def test_a_touching_pair_stated_then_picked_from(adcg, user, skew, text, want):
 def test_a_pair_said_to_be_together_then_picked_from(adcg, user, skew, text, want):
     g = adcg.ground(text, table(user, skew))
     assert g.referents == (want,) and not g.ambiguous, (text, user, g.referents, g.notes)
+
+
+@pytest.mark.parametrize("text", ["the orange block that isn't touching another", "the block not touching the purple one",
+                                  "the orange block which is not up against anything"])
+def test_a_negated_contact_is_the_negation_readers(text):
+    assert split(text) is None
