@@ -40,6 +40,8 @@ _NEIGHBOUR = re.compile(r"^(?:its|their|the|a)\s+neighbou?rs?\b(?:\s+(?:on|at|to
                         r"(?P<side>left|right)(?:[\s-]hand)?(?:\s+side)?)?(?:\s+side)?$")
 _CONTRAST = re.compile(r"\s*(?:[,;\u2014]|\s-+)\s*(?:but\s+)?not\b.*$")
 _NEGATED = re.compile(r"(?:\bnot|n't|\bnever|\bno|\bisnt|\barent|\bnt)\s*(?:(?:that|which|is|are|really|quite|actually)\s+)*$")
+_STRUCTURE_OF = re.compile(r"\b(?:" + "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True)) + r")\s+of\s+(?:[\w-]+\s+)?"
+                           r"(?:blocks|cubes|ones|boxes)\s*(?:that|which|who)?\s*(?:are|is)?\s*$")
 _EACH_OTHER = re.compile(r"^(?:each\s+others?|one\s+another)$")
 
 
@@ -68,8 +70,9 @@ def split(text: str) -> Contact | None:
             (m["verb"] or "").endswith("against") and any(lx.ACTION_WORDS.get(w) == "place" for w in words)):
         return None
     if m["together"]:  # "the two pushed up tight together", "the blocks that are touching": each other
-        if not re.search(r"\b(?:two|2|pair|both|couple|blocks|ones|cubes)\b", text[:m.start()]):
-            return None
+        before = text[:m.start()]
+        if not re.search(r"\b(?:two|2|pair|both|couple|blocks|ones|cubes)\b", before) or _STRUCTURE_OF.search(before):
+            return None  # "the row of blocks that are touching": the touching row, structure_words.py's
         return Contact(head, None, mutual=True, phrase=m[0].strip(" ,"))
     lm = " ".join(m["lm"].split())
     if _EACH_OTHER.match(lm):
