@@ -254,7 +254,7 @@ SETTING_NOUNS = frozenset("table tabletop board layout scene surface workspace d
 # "is", nothing more.
 POSTURE_VERBS = frozenset("sit sits sitting sat stand stands standing stood lie lies lying rest rests resting "
                           "located situated positioned placed parked kept stuck perched nestled wedged "
-                          "sandwiched".split())  # "stuck" is no typo of "stack" or "stick"
+                          "sandwiched stay stays staying stayed".split())  # "stuck" is no typo of "stack" or "stick"
 # Verbs of the person's or the hand's going somewhere ("go to the longer row and take ...", "the
 # one that comes first"): what follows says where; the verb never says which object.
 MOTION_VERBS = frozenset("go goes going went come comes coming came".split())
@@ -264,7 +264,7 @@ HAND_SHAPE_VERBS = frozenset("bend bends bending bent curve curves curving curl 
                              "slant slants veer veers veering drift drifts drifting sag sags sagging kink kinks "
                              "wobble wobbles wobbling wander wanders wandering slanting slope slopes sloping tilt "
                              "tilts tilting zigzag zigzags zigzagging snakes snaking arcs arcing curved lean leans leaning "
-                             "straight lined".split())
+                             "straight lined hangs hanging overhangs overhanging juts jutting".split())
 # How a line runs, said with where it runs to ("the column that comes toward me", "the row running away from
 # you"): every column runs toward the person and every row across, so the clause picks nothing out (grounders/asides.py).
 LINE_RUN_VERBS = frozenset("run runs running come comes coming go goes going head heads heading lead leads leading "

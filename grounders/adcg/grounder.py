@@ -23,6 +23,7 @@ from grounders.adcg import (
     calibrate,
     checks,
     colour_structures,
+    contact_words,
     counting,
     destinations,
     diagonals,
@@ -30,6 +31,7 @@ from grounders.adcg import (
     ell_words,
     exclusions,
     framing,
+    gap_words,
     landmark_ends,
     lead,
     moves,
@@ -39,6 +41,7 @@ from grounders.adcg import (
     ranked,
     redundant,
     relative,
+    rivals,
     scope,
     shorthand,
     structure_words,
@@ -110,7 +113,7 @@ class AdcgGrounder:
         """
         start = time.perf_counter()
         try:
-            return self._ground(text, scene, start)
+            return rivals.reported(self._ground(text, scene, start))
         except Exception as exc:
             raise failed(self.name, text, exc) from exc
 
@@ -126,8 +129,17 @@ class AdcgGrounder:
         plain, believed = framing.hedged(plain)  # "- the blue one, if I'm right": checked against the answer below
         label_words = {w for o in scene.objects if o.label for w in o.label.lower().split()}
         said, short = abbreviations.line(shorthand.arrow(plain).lower(), label_words, self._known)  # "middle blk"
+        gap = gap_words.read(said, scene, lambda p: self._ground(p, scene, start).referents,
+                             lambda t, sub, out: self._ground(t, sub, start, out))  # "the two past the gap"
+        if gap is not None:
+            return replace(gap, text=text[:400], notes=tuple(shaped + short) + gap.notes, seconds=time.perf_counter() - start)
         said, formed = tidy_move(said, keep_asides=True)  # a move's wording, before the structure rewrites
         said, chained = antecedents.said_in_steps(stance(pair_words.restate(said))[0])  # "there's a block ...; take the one left of it"
+        touched = contact_words.read(said, scene, lambda p: self._candidates(p, scene),
+                                     lambda t, out: self._ground(t, scene, start, out | exclude))  # "jammed up against"
+        if touched is not None:
+            return replace(touched, text=text[:400], notes=tuple(shaped + short) + touched.notes,
+                           seconds=time.perf_counter() - start)
         framed = partitive(framing.reframe(partitive(structure_words.said_of(said))))
         within = self._scoped(framed, scene, start)
         if within is not None:
@@ -533,6 +545,11 @@ class AdcgGrounder:
             notes = list(notes) + ["left out " + ", ".join(repr(w) for w in dict.fromkeys(spare))]
         return text, notes
 
+    def _candidates(self, text: str, scene: Scene) -> list[int]:
+        """The ids the noun phrase of `text`, read as people write it, compares (exclusions.candidates)."""
+        norm = normalize(text, self._known, [o.label for o in scene.objects if o.label])
+        return exclusions.candidates(_patient(self._best(mark_labels(norm.text, scene).text, scene)), scene)
+
     def _best(self, text: str, scene: Scene) -> Hyp | None:
         """The search's best hypothesis for `text` (the negation reads its candidates from it)."""
         an = self.model.analyze(self._plain(text, [])[0])
@@ -578,6 +595,9 @@ class AdcgGrounder:
         probs = _probabilities(patient)
         referents = tuple(answer.referents)
         ambiguous, share, fit = _ambiguity(patient, probs, referents)
+        other = None if ambiguous else rivals.rival(result.hyps, best, patient, _patient, AMBIGUITY_RATIO, scene)
+        if other is not None:  # two rows and "the row": noted; only the finished answer asks (rivals.py)
+            notes.append(rivals.note(referents, patient.phrase.text(), other, patient))
         if ambiguous and patient is not None and patient.g.kind == "obj" and share > 0:
             tied = sorted(i for i, p in probs.items() if p >= AMBIGUITY_RATIO * share)
             said = [t.word for t in patient.phrase.all_tokens()]
