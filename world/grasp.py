@@ -22,6 +22,7 @@ generators and the benchmark's counts.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from world.arm_clearance import arm_gap
@@ -68,9 +69,15 @@ class HandModel:
     # When the fingers opened OPEN_MARGIN wider than the object have no room (a ball in a bowl beside
     # another, a block between close neighbours), try them opened only SNUG_MARGIN wider.
     snug_opening: bool = True
+    # Links 2-6 judged by world/arm_clearance.py's survey, the least underside over every hand yaw and
+    # both sides of the arm. Off (`UNSURVEYED_HAND`), they are left to a caller that poses the real arm
+    # for the one grasp (world/arm_cast.py): the survey is that much lower than any one pose.
+    surveyed_arm: bool = True
 
 
 HAND = HandModel()
+# The measured hand without the survey of links 2-6: world/picking.py checks those on the posed arm.
+UNSURVEYED_HAND = HandModel(surveyed_arm=False)
 # The model the scene generators were tuned with (world/generators/pickable.py): seeded scenes, which
 # transcripts replay, stay the ones generated before the wrist measured neighbours at its height.
 SCENE_HAND = HandModel(high_parts_exact=False, measured_arm=False, snug_opening=False)
@@ -183,14 +190,14 @@ def _rect_distance(px: float, py: float, cx: float, cy: float, yaw: float, x0: f
     return math.hypot(du, dv)
 
 
-def _arm_gaps(point, z: float, yaw: float, other: SceneObject, pos, top: float, foot: float):
+def _arm_gaps(point, z: float, yaw: float, other: SceneObject, pos, top: float, foot: float, surveyed: bool = True):
     """Gaps from the measured wrist flange and forearm (HandModel.measured_arm) to one neighbour."""
     if top > z + WRIST_ABOVE:  # the flange passes high: only what the neighbour has up there counts
         high = reach_above(other, pos[2], z + WRIST_ABOVE)
         yield _rect_distance(pos[0], pos[1], point[0], point[1], yaw, -WRIST_HALF[0], WRIST_HALF[0],
                              WRIST_HALF[1]) - high
-    gap = arm_gap(point, z, pos, top, lambda level: reach_above(other, pos[2], level))  # links 2-6 where lower
-    if gap is not None:
+    gap = arm_gap(point, z, pos, top, lambda level: reach_above(other, pos[2], level)) if surveyed else None
+    if gap is not None:  # links 2-6 where lower
         yield gap
 
 
@@ -239,7 +246,8 @@ def _gaps(point, z: float, yaw: float, opening: float, neighbours, hand: HandMod
                 yield other.id, min(gaps)
             continue
         if hand.measured_arm and math.dist(point, pos[:2]) - foot > HAND_REACH:
-            gap = arm_gap(point, z, pos, top, lambda level, o=other, p=pos: reach_above(o, p[2], level))
+            gap = arm_gap(point, z, pos, top, lambda level, o=other, p=pos: reach_above(o, p[2], level)) \
+                if hand.surveyed_arm else None
             if gap is not None:  # too far for the hand's own parts: only the arm can meet it
                 yield other.id, gap
             continue
@@ -266,7 +274,7 @@ def _gaps(point, z: float, yaw: float, opening: float, neighbours, hand: HandMod
                 gaps.append(_rect_distance(pos[0], pos[1], point[0], point[1], yaw, -PALM_HALF[0], PALM_HALF[0],
                                            PALM_HALF[1]) - foot)
         if hand.measured_arm:
-            gaps.extend(_arm_gaps(point, z, yaw, other, pos, top, foot))
+            gaps.extend(_arm_gaps(point, z, yaw, other, pos, top, foot, hand.surveyed_arm))
         else:
             gaps.extend(_old_arm_gaps(point, z, yaw, other, pos, top, foot, hand))
         if gaps:
@@ -313,19 +321,23 @@ def can_grasp(obj: SceneObject, position, yaw: float, neighbours, hand: HandMode
     return False
 
 
-def plan_grasp(obj: SceneObject, position, yaw: float, neighbours, hand: HandModel = HAND) -> Grasp | NoGrasp:
+def plan_grasp(obj: SceneObject, position, yaw: float, neighbours, hand: HandModel = HAND,
+               accept: Callable[[Grasp], bool] | None = None) -> Grasp | NoGrasp:
     """The grasp of `obj` (now at `position`, turned `yaw`) that keeps farthest from `neighbours`.
+
+    `accept`, when given, is asked about each grasp with room, best first (the posed arm's check of
+    world/arm_cast.py); the first it accepts wins.
 
     Returns:
         A Grasp, or NoGrasp('too_wide') when the object is wider than the open gripper along every
         axis, or NoGrasp('blocked') when every axis that fits would hit a neighbour.
     """
     z = position[2] - obj.height / 2 + grasp_height(obj)
-    found = _best_grasp(obj, candidates(obj, position, yaw), z, neighbours, hand)
+    found = _best_grasp(obj, candidates(obj, position, yaw), z, neighbours, hand, accept)
     if isinstance(found, NoGrasp) and hand.extra_yaws and obj.kind in ("mug", "duck", "teddy", "lego"):
         n = hand.extra_yaws
         turns = tuple(k * math.pi / n for k in range(n) if k * 2 % n)
-        more = _best_grasp(obj, candidates(obj, position, yaw, turns), z, neighbours, hand)
+        more = _best_grasp(obj, candidates(obj, position, yaw, turns), z, neighbours, hand, accept)
         if isinstance(more, Grasp):
             return more
     return found
@@ -335,8 +347,9 @@ def _airs(hand: HandModel) -> tuple[float, ...]:
     return (OPEN_MARGIN, SNUG_MARGIN) if hand.snug_opening else (OPEN_MARGIN,)
 
 
-def _best_grasp(obj: SceneObject, options, z: float, neighbours, hand: HandModel) -> Grasp | NoGrasp:
-    best, narrowest, blockers = None, math.inf, set()
+def _best_grasp(obj: SceneObject, options, z: float, neighbours, hand: HandModel,
+                accept: Callable[[Grasp], bool] | None = None) -> Grasp | NoGrasp:
+    found, narrowest, blockers = [], math.inf, set()
     for point, cyaw, width in options:
         narrowest = min(narrowest, width)
         if width + 2 * MIN_MARGIN > MAX_OPENING or math.hypot(*point) > REACH_RADIUS + REACH_SLACK:
@@ -352,14 +365,15 @@ def _best_grasp(obj: SceneObject, options, z: float, neighbours, hand: HandModel
         # The fingers wide open first; past 3 cm of air prefer the narrower axis, then the point
         # nearer the base (a bowl's rim).
         score = (air == OPEN_MARGIN, round(min(gap, 0.03), 3), -round(width, 3), -math.hypot(*point))
-        if best is None or score > best[0]:
-            best = (score, Grasp((float(point[0]), float(point[1])), float(z), float(cyaw), float(width),
-                                 float(opening), float(gap)))
-    if best is not None:
-        return best[1]
+        found.append((score, len(found), Grasp((float(point[0]), float(point[1])), float(z), float(cyaw),
+                                               float(width), float(opening), float(gap))))
+    found.sort(key=lambda f: (f[0], -f[1]), reverse=True)  # best first; of equals, the first tried
+    for _, _, g in found:
+        if accept is None or accept(g):
+            return g
     if narrowest + 2 * MIN_MARGIN > MAX_OPENING:
         return NoGrasp("too_wide", narrowest)
     return NoGrasp("blocked", narrowest, tuple(sorted(blockers)))
 
 
-__all__ = ["HandModel", "HAND", "SCENE_HAND", "DISC_HAND", "PREVIOUS_HAND", "reach_toward", "reach_above", "Grasp", "NoGrasp", "plan_grasp", "can_grasp", "is_clear", "grasp_height", "footprint_radius", "clearance", "MAX_OPENING"]
+__all__ = ["HandModel", "HAND", "UNSURVEYED_HAND", "SCENE_HAND", "DISC_HAND", "PREVIOUS_HAND", "reach_toward", "reach_above", "Grasp", "NoGrasp", "plan_grasp", "can_grasp", "is_clear", "grasp_height", "footprint_radius", "clearance", "MAX_OPENING"]

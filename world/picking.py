@@ -13,7 +13,9 @@ import math
 
 from world import checks
 from world.arm import WRIST_MARGIN, wrap_yaw
-from world.grasp import FINGER_REACH, NoGrasp, plan_grasp
+from world.arm_cast import arm_blockers
+from world.arm_clearance import LOWEST
+from world.grasp import FINGER_REACH, UNSURVEYED_HAND, Grasp, NoGrasp, plan_grasp
 from world.handles import Handles, disturbance, neighbours, rise, travel_z
 from world.outcome import ActionResult, Reason, fail, name
 from world.scene import REACH_RADIUS, SceneObject
@@ -43,7 +45,7 @@ def refusal(h: Handles, obj: SceneObject) -> ActionResult | None:
     if checks.upright_tilt(obj.kind, tilt) > h.config.tilt_tolerance:
         return fail("pick", obj.id, Reason.NOT_GRASPABLE, f"{name(obj)} is lying tilted by "
                     f"{math.degrees(tilt):.0f} degrees; I can only grasp upright objects")
-    plan = plan_grasp(obj, pos, yaw, neighbours(h, obj.id, h.held))
+    plan = grasp_for(h, obj, pos, yaw)
     if isinstance(plan, NoGrasp):
         if plan.why == "too_wide":
             return fail("pick", obj.id, Reason.NOT_GRASPABLE, f"{name(obj)} is {plan.width * 100:.1f} cm "
@@ -52,6 +54,22 @@ def refusal(h: Handles, obj: SceneObject) -> ActionResult | None:
         return fail("pick", obj.id, Reason.TOO_CLOSE, f"no room for my hand beside {name(obj)}: "
                     f"{who} {'is' if len(plan.by) == 1 else 'are'} too close on every side")
     return None
+
+
+def grasp_for(h: Handles, obj: SceneObject, pos, yaw: float) -> Grasp | NoGrasp:
+    """The grasp of `obj` (at `pos`, turned `yaw`; the hand empty): world/grasp.py's, or, where only the
+    surveyed arm (links 2-6, the least over every yaw) is in the way, the best grasp whose posed arm
+    misses every neighbour (world/arm_cast.py). The refusal is the surveyed one when none does."""
+    near = neighbours(h, obj.id, h.held)
+    plan = plan_grasp(obj, pos, yaw, near)
+    if not isinstance(plan, NoGrasp) or plan.why != "blocked" or h.held is not None:
+        return plan
+
+    def arm_misses(g: Grasp) -> bool:
+        return arm_blockers(h.arm, g, near, LOWEST) == []
+
+    other = plan_grasp(obj, pos, yaw, near, UNSURVEYED_HAND, accept=arm_misses)
+    return other if isinstance(other, Grasp) else plan
 
 
 def descent_speed(speed: float, point) -> float:
@@ -69,7 +87,7 @@ def do_pick(h: Handles, obj: SceneObject, pos) -> ActionResult:
     moves with the hand. On success the hand holds `obj` (the caller records it); on failure the
     world is as physics left it and the caller restores it."""
     cfg, arm = h.config, h.arm
-    plan = plan_grasp(obj, pos, h.pose(obj.id)[1], neighbours(h, obj.id, h.held))
+    plan = grasp_for(h, obj, pos, h.pose(obj.id)[1])
     before = h.positions()
     travel = travel_z(h, FINGER_REACH, h.held)
     rise(arm, travel)
@@ -114,4 +132,4 @@ def do_pick(h: Handles, obj: SceneObject, pos) -> ActionResult:
                         summary=f"picked {name(obj)} from {pos[0]:.2f}, {pos[1]:.2f}")
 
 
-__all__ = ["refusal", "do_pick", "descent_speed"]
+__all__ = ["refusal", "do_pick", "descent_speed", "grasp_for"]

@@ -77,7 +77,8 @@ def _dispatch(ctx: TurnContext, cmd: Command, text: str, prefix: str) -> Reply:
     if plan and len(plan) == 1 and cmd.kind == "place" and not plan[0].each_on and plan[0].kind not in ("stack", "row") \
             and (placement.grounded_move(text) is not None or placement.plain_words(text) != _plain(text)):
         plan = None  # one move to a place only the grounder reads ("one block toward me"): finding.find_place
-    if plan and (st.mode != "clarifying" or len(plan) > 1 or plan[0].plural or plan[0].kind not in ("move", "pick")):
+    if plan and (st.mode != "clarifying" or len(plan) > 1 or plan[0].plural or plan[0].kind not in ("move", "pick")
+                 or _new_move(plan[0], cmd)):
         if st.mode == "clarifying":
             prefix += "OK, forget my question. "
             st.clear_question()
@@ -108,6 +109,14 @@ def _say(ctx: TurnContext, handler: Handler, cmd: Command, prefix: str) -> tuple
 
 def _plain(text: str) -> str:
     return " ".join(re.sub(r"[,;.!?]", " ", text.lower()).split())
+
+
+def _new_move(step: steps.Step, cmd: Command) -> bool:
+    """During a question, a move whose place the plan reader rewords ("on the far side of the mug" is
+    behind it) is a new command read as the plan reader reads it, not the words' plain reading."""
+    return step.kind == "move" and step.command.relation is not None and cmd.kind == "place" \
+        and _replaces_question(cmd) and (step.command.relation, step.command.destination) != (cmd.relation,
+                                                                                             cmd.destination)
 
 
 def _replaces_question(cmd: Command) -> bool:

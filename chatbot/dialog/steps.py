@@ -81,6 +81,9 @@ _GIVE = re.compile(r"^(?:(?:can|could|would|will)\s+you\s+)?(?:hand|pass|give|br
                    re.I)
 _NEAR_ME = re.compile(r"^(?P<head>.+?)\s+(?:(?:down\s+)?(?:near|close\s+to|next\s+to|by|toward|towards|over\s+to|in\s+front\s+of)\s+me"
                       r"|(?:down\s+)?on\s+my\s+side)$", re.I)
+# how several are to stand where they go ("both teddies side by side, close to me"): a note on the place
+_TOGETHER = re.compile(r"[\s,]+(?:(?:all\s+|both\s+)?(?:side\s+by\s+side|together|next\s+to\s+(?:each\s+other|one\s+another)|"
+                       r"beside\s+(?:each\s+other|one\s+another)))$", re.I)
 _TAKE_OFF = re.compile(r"^(?:take|lift|get|pick)\s+(?P<obj>.+?)\s+off(?:(?:\s+of)?\s+(?P<from>.+))?$", re.I)
 _WHERE_WAS = re.compile(r"^(?:put|place|move|set|drop|lay|stand|slide|shift|stick|pop)\s+(?P<obj>.+?)\s+(?:back\s+)?(?:(?:in|into|to|at)\s+the\s+(?:same\s+)?(?:spot|place|position|space)\s+|to\s+)?where\s+(?P<other>.+?)\s+"
                         r"(?:was|were|used\s+to\s+be|stood|had\s+been)(?P<start>\s+at\s+the\s+(?:start|beginning))?"
@@ -264,9 +267,11 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
     m = _NEAR_ME.match(c)
     if m and re.match(r"^(?:put|place|set|move|lay|bring|drop)\b", m.group("head")):
         head = re.sub(r"^(?:put|place|set|move|lay|bring|drop)\s+", "", m.group("head"))
+        head = _TOGETHER.sub("", re.sub(r"\s+(?:down|over)$", "", head.strip(" ,"))).strip(" ,")
         head = re.sub(r"\s+(?:down|over)$", "", head).strip()
         target, pronoun = (None, head) if head in PRONOUNS else (head or None, None)
-        return Step("give", Command("place", c), target=target, pronoun=pronoun)
+        body, plural, count, rest = quantified(target) if target else (None, head in ("them", "both"), None, False)
+        return Step("give", Command("place", c), target=body, pronoun=pronoun, plural=plural, count=count, rest=rest)
     m = _BACK.match(c)
     if m:
         obj = (m.group("obj") or m.group("obj2") or "").strip()
@@ -452,10 +457,12 @@ def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
         return None
     for clause in split:
         got = _clause_steps(clause, steps[-1] if steps else None)
-        if got is None and len(split) > 1 and _ARTICLE.match(_tidy(clause)):
+        if got is None and (len(split) > 1 or _GOES_ON.match(text.strip())) and _ARTICLE.match(_tidy(clause)):
+            # "and the green ball in the black bowl" after a command: a verbless place goes on with a move
             # "the duck on the mug, then ...": in a sequence a verbless clause with a destination is a move
             placed = _clause_steps(f"put {_tidy(clause)}", steps[-1] if steps else None)
-            if placed and all(s.kind == "move" and s.command.relation for s in placed):
+            if placed and all(s.kind == "move" and s.command.relation and (len(split) > 1 or s.command.destination)
+                              for s in placed):
                 got = placed
         if got is None and steps and steps[-1].kind == "stack" and steps[-1].order and re.match(r"^the\s", _tidy(clause)):
             steps[-1] = replace(steps[-1], order=steps[-1].order + (re.sub(r"\s+(?:on\s+top|at\s+the\s+top)$", "",
@@ -496,6 +503,7 @@ def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
     return steps
 
 
+_GOES_ON = re.compile(r"^(?:and|now|then|next|also)\b", re.I)  # said as the continuation of the command before
 _LISTED = re.compile(r",|\sand\s")
 _BY_MANY = ("on", "in", "next to", "left of", "right of", "in front of", "behind")
 
