@@ -273,7 +273,7 @@ INFORMAL_WORDS = {"w": "with", "k": "ok", "lil": "little", "ta": "thanks", "n": 
                   "gimme": "give me", "lemme": "let me", "u": "you", "ur": "your", "da": "the", "teh": "the",
                   "isnt": "is not", "isn't": "is not", "aint": "is not", "arent": "are not", "aren't": "are not",
                   "dont": "do not", "don't": "do not", "thats": "that is", "that's": "that is",
-                  "whats": "what is", "wanna": "want to", "gotta": "have to", "pls": "please", "plz": "please"}
+                  "whats": "what is", "rn": "now", "wanna": "want to", "gotta": "have to", "pls": "please", "plz": "please"}
 # Shorthand that always means one word (grounders/abbreviations.py reads "blk", "L"/"R" and "w/o" in context).
 ABBREVIATIONS = {"blks": "blocks",
                  "col": "column", "cols": "columns", "clmn": "column", "stk": "stack", "twr": "tower",
@@ -300,7 +300,7 @@ NOT_TYPOS = frozenset(
     "sort sorts part parts side sides edge edges corner corners spot spots space spaces step steps "
     "bend bends leg legs arm arms elbow "
     "mind kind find bind wind slide slides shift push pull nudge drag same else also both "
-    "alone loner own itself odd".split())
+    "alone loner own itself odd tidy tidying messy mess".split())
 # Negation: what follows these names the objects NOT meant (grounders/adcg/negation.py), longest first.
 EXCEPT_PHRASES = ("but not", "except for", "other than", "apart from", "and not", "but", "except", "excluding",
                   "besides", "not")

@@ -15,7 +15,7 @@ from dataclasses import dataclass, replace
 
 from world import checks, picking
 from world.arm import WRIST_MARGIN, wrap_yaw
-from world.bodies import BOWL_WALL
+from world.bodies import BOWL_SEGMENTS, BOWL_WALL
 from world.grasp import (
     FINGER_DEPTH,
     FINGER_REACH,
@@ -120,8 +120,9 @@ def plan_place_on(h: Handles, obj: SceneObject, other: SceneObject) -> Put | Act
     else:
         surface, word = pos[2] + other.height / 2, "on"
     xy, problem = (pos[0], pos[1]), None
-    empty = other.kind == "bowl" and not [i for i in checks.contents(h.scene_now(), other.id) if i != obj.id]
-    for spot in _bowl_spots(obj, other, pos, empty) if other.kind == "bowl" else [xy]:
+    inside_now = [(o, p) for o, p in h.scene_now() if o.id in checks.contents(h.scene_now(), other.id)
+                  and o.id != obj.id] if other.kind == "bowl" else []
+    for spot in _bowl_spots(obj, other, pos, not inside_now, inside_now) if other.kind == "bowl" else [xy]:
         problem = (_beside_problem(h, obj, other, (*spot, pos[2]), surface)
                    or _room_problem(h, "place_on", obj, spot, surface, other.id, h.held))
         if problem is None:
@@ -138,24 +139,34 @@ def plan_place_on(h: Handles, obj: SceneObject, other: SceneObject) -> Put | Act
                f"placed {name(obj)} {word} {name(other)}")
 
 
-def _bowl_spots(obj: SceneObject, bowl: SceneObject, pos, empty: bool = False) -> list[tuple[float, float]]:
+def _bowl_spots(obj: SceneObject, bowl: SceneObject, pos, empty: bool = False, inside=()) -> list[tuple[float, float]]:
     """Where in a bowl `obj` may go: its centre, then round it as far as the floor leaves room
-    (a second and third object beside the first). Into an empty bowl that would have room for two
-    like it side by side but not for a second beside one in the middle (small balls), it goes to one
-    side first, starting on the side toward the base."""
+    (a second and third object beside the first), the side across from one already in it first.
+    Into an empty bowl that would have room for two like it side by side but not for a second
+    beside one in the middle (balls that half fill it), it goes to one side first, starting on the
+    side toward the base, as far out as the wall's flat inner faces let it lie."""
     spots = [(pos[0], pos[1])]
     inner = bowl.radius - BOWL_WALL - 0.001
     room = inner - obj.radius
-    if empty and 2 * obj.radius + BOWL_GAP > room and 4 * obj.radius + 2 * BOWL_GAP <= 2 * inner:
-        side = obj.radius + BOWL_GAP
+    face = bowl.radius * math.cos(math.pi / BOWL_SEGMENTS) - BOWL_WALL - 0.0005  # nearer than a segment's corners
+    if empty and 2 * obj.radius + BOWL_GAP > room and 4 * obj.radius + BOWL_GAP <= 2 * face:
+        side = min(obj.radius + BOWL_GAP, face - obj.radius)
         toward = math.atan2(-pos[1], -pos[0])
         spots = [(pos[0] + side * math.cos(toward + a), pos[1] + side * math.sin(toward + a))
                  for a in (k * math.pi / 4 for k in range(8))] + spots
+    for o, p in inside if len(inside) == 1 else ():  # across from the one in it, as far as the faces let it lie
+        away = math.atan2(pos[1] - p[1], pos[0] - p[0])
+        spots.insert(1, (pos[0] + (face - obj.radius) * math.cos(away), pos[1] + (face - obj.radius) * math.sin(away)))
     for r in (room, room * 0.75):
         if r <= 0.01:
             continue
         spots.extend((pos[0] + r * math.cos(a), pos[1] + r * math.sin(a))
                      for a in (k * math.pi / 4 for k in range(8)))
+    # then the sixteenths between, out to the faces: a third beside two that lie across from each other
+    for r in (face - obj.radius, room * 0.75):
+        if r > 0.01:
+            spots.extend((pos[0] + r * math.cos(a), pos[1] + r * math.sin(a))
+                         for a in ((2 * k + 1) * math.pi / 8 for k in range(8)))
     return spots
 
 

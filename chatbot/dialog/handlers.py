@@ -28,6 +28,7 @@ from chatbot.dialog.reply import Reply
 from chatbot.dialog.state import Pending
 from grounders.base import GroundingFailed
 from world import space
+from world.checks import standing_on
 
 LANDMARK_RELATIONS = ("on", "in", "next to", "left of", "right of", "in front of", "behind")
 DESTINATION_PRONOUNS = ("it", "that", "this", "that one", "this one")
@@ -205,7 +206,7 @@ def proceed(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
     if cmd.kind == "pick":
         return _do_pick(ctx, p.target, prefix)
     if cmd.kind == "point":
-        return _do_point(ctx, p.target, prefix)
+        return _do_point(ctx, p.target, prefix, where=p.command.text.startswith("where "))
     if held is not None and held != p.target:
         return ctx.reply(f"{prefix}I'm holding {actions.name(ctx.scene.by_id(held))}; I'll need to put it "
                            "down before I can move another object. Say 'put it down' or where to put it.",
@@ -278,8 +279,16 @@ def _do_pick(ctx: TurnContext, obj_id: int, prefix: str) -> Reply:
     return _finish(ctx, done, prefix)
 
 
-def _do_point(ctx: TurnContext, obj_id: int, prefix: str) -> Reply:
-    done = actions.point(ctx.sim, ctx.scene, obj_id)
+def _do_point(ctx: TurnContext, obj_id: int, prefix: str, where: bool = False) -> Reply:
+    """Point at `obj_id`; asked where it is ("where has the ball got to?"), also say what it stands in or on."""
+    scene = ctx.scene
+    support = next((o for o in scene.objects if o.id != obj_id and obj_id in standing_on(scene, o.id)), None)
+    text = None
+    if where and support is not None:
+        text = (f"{actions.name(scene.by_id(obj_id))} is {'in' if support.kind == 'bowl' else 'on'} "
+                f"{actions.name(support)}: I'm pointing at it.")
+        text = text[0].upper() + text[1:]
+    done = actions.point(ctx.sim, scene, obj_id, text=text)
     ctx.changed()
     return _finish(ctx, done, prefix)
 

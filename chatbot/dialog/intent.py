@@ -19,14 +19,23 @@ from grounders.lexicon import REGION_WORDS, RELATION_PATTERNS
 KINDS = ("pick", "place", "put_down", "put_back", "point", "undo", "reset", "look", "help", "what", "unknown")
 
 _POLITE = re.compile(
-    r"^(?:(?:ok(?:ay)?|(?:hey|hi|hiya|hello)(?:\s+there)?|good\s+(?:morning|afternoon|evening)|robot|so|now|then|and|also|next|alright|right|well|um+|uh+|"
+    r"^(?:(?:ok(?:ay)?|(?:hey|hi|hiya|hello|yo)(?:\s+there)?|good\s+(?:morning|afternoon|evening)|robot|so|now|then|and|also|next|alright|right|well|um+|uh+|"
     r"please|pls|plz|kindly|just|go\s+ahead\s+and|i\s+(?:want|need)\s+you\s+to|i(?:'?d|\s+would)\s+(?:like|love)\s+(?:you|u)\s+to|"
     r"(?:could|can|would|will)\s+(?:you|u|ya)(?:\s+please)?(?:\s+(?:kindly|maybe|perhaps))?|would\s+you\s+mind|"
     r"(?:would|could)\s+you\s+be\s+so\s+kind\s+as\s+to|actually|oops|whoops|wait|"
     r"oh\s+no)\b[\s,]*)+",
     re.I,
 )
-_TRAILING = re.compile(r"[\s,]*\b(?:please|pls|plz|thanks|thank\s+you|now|for\s+me|cheers|ta)\s*[.!?]*$|[\s.!?]+$", re.I)
+# punctuation a dictating speaker says as words, at the end of the line
+_DICTATED = re.compile(r"[\s,]+(?:period|full\s+stop|question\s+mark|exclamation\s+(?:mark|point)|end\s+of\s+sentence)\s*$",
+                       re.I)
+# "where has the yellow ball got to", "where did the duck go", "where's the cup gone", "where did it end up"
+_WHERE_GONE = re.compile(r"^where(?:'s|\s+has|\s+have|\s+did|\s+is)\s+(?P<obj>.+?)\s+(?:got\s+to|gone(?:\s+to)?|go|went|"
+                         r"ended\s+up|end\s+up|got\s+to\s+now)$", re.I)
+_TRAILING = re.compile(r"[\s,]*\b(?:please|pls|plz|thanks|thank\s+you|now|for\s+me|cheers|ta)\s*[.!?]*$|[\s.!?]+$"
+                       # a request tagged at the end: "..., would you", "..., if you don't mind", "..., won't you?"
+                       r"|,\s*(?:(?:would|could|will|can|won'?t)\s+(?:you|ya|u)(?:\s+please)?|if\s+you\s+(?:would|could|can|"
+                       r"don'?t\s+mind|please)|when\s+you\s+(?:can|get\s+a\s+(?:chance|moment)))\s*[.!?]*$", re.I)
 
 # "nope, undo", "sorry, I think that was a mistake. Please undo that": a remark before the undo itself
 _SORRY = (r"[\s,.!?;]*(?:(?:no|nope|nah|oops|whoops|sorry|oh\s+no|argh|ugh|hmm|actually|wait|wrong|my\s+bad|that'?s\s+wrong)\b"
@@ -52,7 +61,9 @@ _PATTERNS: list[tuple[str, re.Pattern]] = [
     ("what", re.compile(r"^(?:what(?:'s|s|\s+is|\s+are)|which\s+(?P<kind>\w+)\s+(?:is|are))\s+(?:(?:sitting|standing|lying|"
                         r"stacked|left|directly|right|just|immediately|now)\s+){0,2}(?P<obj>(?:on|in|under|underneath|beneath|below|above|on\s+top\s+of|inside|"
                         r"to\s+the\s+(?:left|right)\s+of|left\s+of|right\s+of|in\s+front\s+of|behind|next\s+to|"
-                        r"beside|near|closest\s+to|nearest\s+to|nearest|closest|farthest\s+from|furthest\s+from)\b.*)$",
+                        r"beside|near|closest\s+to|nearest\s+to|nearest|closest|farthest\s+from|furthest\s+from)\b.*)$"
+                        # "which bowl has more balls in it?": scene_questions.py compares what each holds
+                        r"|^which\s+\w+\s+(?:has|holds|contains|has\s+got)\s+(?:the\s+)?(?:more|most|fewer|fewest|less|least)\b.*$",
                         re.I)),
     ("put_back", re.compile(r"^(?:put|place|set)\s+(?P<obj>.*?)\s*\bback(?:\s+where\s+it\s+was)?$|^return\s+(?P<obj2>.+)$", re.I)),
     ("put_down", re.compile(r"^(?:(?:put|place|set|lay)\s+(?P<obj>.*?)\s*\bdown|drop\s+(?P<obj2>.+)|let\s+(?:it\s+)?go|release(?:\s+it)?)$",
@@ -118,6 +129,11 @@ def normalise(text: str) -> str:
     text = _POLITE.sub("", text)
     text = _TRAILING.sub("", text)
     text = re.sub(r"\bover\s+(?=to\s+the\s+(?:left|right|front|back)\b)", "", text)  # "over to the right of X"
+    text = re.sub(r"(?<=\w)\s+'?em\b(?!')", " them", text)  # "pile em on the white one", "put 'em back"
+    text = _DICTATED.sub("", text)  # "... right of the tower period", "... full stop"
+    text = _WHERE_GONE.sub(lambda m: f"where is {m.group('obj')}", text)  # "where has the ball got to?"
+    text = re.sub(r"\bat\s+the\s+(?:very\s+)?top\s+of\b", "on top of", text)  # "what's at the very top of the pile"
+    text = re.sub(r"^(which\s+\w+)'s\s+", r"\1 is ", text)  # "which mug's closest to me"
     return text.strip(" ,")
 
 

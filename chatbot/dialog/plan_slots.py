@@ -17,8 +17,8 @@ from chatbot.dialog.plan_state import PlanRun, recently_moved
 from chatbot.dialog.reply import Reply
 from chatbot.dialog.scene_questions import matching
 from chatbot.dialog.state import Pending
-from chatbot.dialog.steps import Step
-from chatbot.dialog.towers import structure_top, tower_of
+from chatbot.dialog.steps import EACH_TOWER, Step
+from chatbot.dialog.towers import structure_top, tower_of, towers_on
 from grounders.router import words_of
 from world import space
 from world.scene import SIZE_RANK, Scene
@@ -182,7 +182,26 @@ def ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, p
         got = _other_of(ctx, run, i, other.group("rest"), moving=p.target)
         if got is not None:
             return got
-    return _find_one(ctx, dest, p, "destination", prefix, _prior(run, i))
+    return _find_one(ctx, _noun_said_before(ctx, run, i, dest), p, "destination", prefix, _prior(run, i))
+
+
+# "the white one", "the other big one": a destination named by its looks, its noun left out
+_ONE_DEST = re.compile(r"^(?P<head>(?:the|that)\s+(?:[a-z]+\s+){1,2})one$")
+
+
+def _noun_said_before(ctx: TurnContext, run: PlanRun, i: int, dest: str) -> str:
+    """'the white one' after a step that went 'in the blue bowl' is the white bowl, where the table
+    has one ("the red ball in the blue bowl and the rest in the white one": not the white mug); else
+    the words as said."""
+    m = _ONE_DEST.match(dest)
+    before = run.steps[i - 1] if i else None
+    if not m or before is None or before.kind != "move" or before.command.relation != run.steps[i].command.relation:
+        return dest
+    said = (before.command.destination or "").split()
+    if not said or said[-1] in ("one", "ones", "it", "them") or not said[-1].isalpha():
+        return dest
+    named = f"{m.group('head').strip()} {said[-1]}"
+    return named if ground_words(ctx, named) else dest
 
 
 _PLURAL_HEAD = re.compile(r"^(?:(?:the|those|these|all\s+the|both(?:\s+of)?\s+the|the\s+(?:two|three|four|2|3|4))\s+)?"
@@ -369,6 +388,12 @@ def _ground_set(ctx: TurnContext, run: PlanRun, i: int, step: Step, prefix: str)
     """The objects a plural names ("all the red blocks", "the two mugs", "the tower on the right", "them")."""
     scene = ctx.scene
     phrase = step.target
+    if step.top_n and phrase == EACH_TOWER:  # "the top block off each tower": every stack's top, tower by tower
+        stacks = [t for t in towers_on(scene, set()) if scene.by_id(t[0]).kind != "bowl" and len(t) > step.top_n]
+        if not stacks:
+            return ctx.reply(f"{prefix}I can't find a tower with more than {step.top_n} "
+                             f"{'block' if step.top_n == 1 else 'blocks'} here. Nothing moved.", Refused("nothing fits"))
+        return [k for t in stacks for k in t[::-1][:step.top_n]]
     if step.top_n:  # "the top two off the left tower" (off the tower just built when none is named)
         top = structure_top(ctx, phrase or "the tower", set())
         tower = tower_of(scene, top) if top is not None else []

@@ -9,6 +9,7 @@ and parts of the table ("how many cans are on the right side?").
 
 from __future__ import annotations
 
+import math
 import re
 from collections.abc import Callable
 
@@ -19,6 +20,7 @@ from grounders.labels import mark_labels
 from grounders.lexicon import PLACE_REGIONS
 from world import space
 from world.checks import reach_problem, standing_on
+from world.frames import user_coords
 from world.scene import Scene, SceneObject
 
 KINDS = ("count", "exists", "holding", "what")
@@ -117,11 +119,35 @@ def answer(cmd: Command, scene: Scene, held: int | None,
         return _said(cmd.kind, found, f"any {obj_words} on the table itself")
     if rel and rel.group("landmark").strip() not in ("the table", "table"):
         return _relational(cmd, scene, held, ground, rel, shown)
+    stacks = _TOWERS.match(phrase) if cmd.kind in ("count", "exists") else None
+    if stacks:  # "how many towers are there now?": the stacks of two or more on the table
+        return _towers_said(cmd.kind, scene, held)
     found = matching(scene, phrase)
     if found is None:
         return (f"I can tell you about objects by kind, colour and size, e.g. 'how many red blocks are there?'; "
                 f"'{phrase}' names none of those.")
     return _said(cmd.kind, found, f"any {phrase} on the table")
+
+
+_TOWERS = re.compile(r"^(?:the\s+|any\s+|some\s+|separate\s+)?(?:towers?|stacks?|piles?)(?:\s+of\s+(?:blocks|things|objects))?"
+                     r"(?:\s+(?:are|is|there|now|still|left|standing|on\s+the\s+table|altogether|in\s+total|at\s+the\s+moment))*$",
+                     re.I)
+
+
+def _towers_said(kind: str, scene: Scene, held: int | None) -> str:
+    """How many stacks of two or more stand on the table (a bowl with things in it is no tower), each
+    named by its bottom and top."""
+    from chatbot.dialog.towers import towers_on
+
+    stacks = [t for t in towers_on(scene, {held} if held is not None else set()) if scene.by_id(t[0]).kind != "bowl"]
+    if not stacks:
+        return "None: nothing on the table is stacked." if kind == "count" else "No, nothing on the table is stacked."
+    named = "; ".join(f"{len(t)} high, {actions.name(scene.by_id(t[0]))} at the bottom and {actions.name(scene.by_id(t[-1]))} "
+                      "on top" for t in stacks)
+    if kind == "exists":
+        return f"Yes: {named}."
+    count = _NUMBERS[len(stacks)] if len(stacks) < len(_NUMBERS) else str(len(stacks))
+    return f"{count.capitalize()}: {named}. That's {len(stacks)}."
 
 
 def _said(kind: str, found: list[SceneObject], none: str) -> str:
@@ -228,7 +254,21 @@ def _what(cmd: Command, scene: Scene, held: int | None, ground: Callable[[str], 
     """'what's under the red block?', 'which mug is closest to the duck?', 'what's in the back row?'."""
     text = cmd.target or ""
     which = re.match(r"^which\s+(\w+)\s+(?:is|are)\b", cmd.text)
+    most = _MOST.match(cmd.text)
+    if most:  # "which bowl has more balls in it?"
+        return _most(scene, most, held, shown)
     rel = _REL.match(text)
+    people = re.match(r"^(?P<rel>closest|nearest|farthest|furthest)(?:\s+(?:to|from))?\s+(?P<who>me|you|us)$", text)
+    if which and people:  # "which mug's closest to me?": by the distance from the person's (or the robot's) side
+        among = [o for o in (matching(scene, which.group(1)) or []) if o.id != held]
+        if not among:
+            return f"I don't see any {which.group(1)} here."
+        def near(o):
+            return user_coords(o.position, scene.user)[1] if people.group("who") != "you" else -math.hypot(*o.position[:2])
+        best = (max if people.group("rel") in ("closest", "nearest") else min)(among, key=near)
+        shown.append(best.id)
+        return f"{actions.name(best)[:1].upper()}{actions.name(best)[1:]} is {people.group('rel')} to {'you' if people.group('who') != 'you' else 'me'}."
+
     if rel is None or ground is None:
         return look(scene, held)
     land_words = rel.group("landmark").strip()
@@ -252,6 +292,28 @@ def _what(cmd: Command, scene: Scene, held: int | None, ground: Callable[[str], 
     verb = "is" if len(found) == 1 else "are"
     names = _listed(found)
     return f"{names[0].upper()}{names[1:]} {verb} {rel_words} {actions.name(mark)}."
+
+
+# "which bowl has more balls in it?", "which tower has the most blocks?", "which bowl holds fewer things?"
+_MOST = re.compile(r"^which\s+(?P<kind>\w+)\s+(?:has|holds|contains|has\s+got|'s\s+got)\s+(?:the\s+)?"
+                   r"(?P<how>more|most|fewer|fewest|less|least)\s+(?P<obj>.+?)(?:\s+(?:in|on)(?:\s+(?:it|them))?)?$", re.I)
+
+
+def _most(scene: Scene, m: re.Match, held: int | None, shown: list[int]) -> str:
+    """Which of the containers (or towers' bases) named holds the most (fewest) of the objects named."""
+    holders = [o for o in (matching(scene, m.group("kind")) or []) if o.id != held]
+    things = {o.id for o in (matching(scene, m.group("obj")) or [])} - {held}
+    if len(holders) < 2 or not things:
+        return f"I need at least two {m.group('kind')} and some {m.group('obj')} to compare."
+    held_in = {o.id: [k for k in _above(scene, o.id) if k in things] for o in holders}
+    counts = sorted({len(v) for v in held_in.values()})
+    want = counts[-1] if m.group("how") in ("more", "most") else counts[0]
+    best = [o for o in holders if len(held_in[o.id]) == want]
+    shown.extend(o.id for o in best)
+    said = "; ".join(f"{actions.name(o)} has {len(held_in[o.id])}" for o in holders)
+    if len(best) > 1:
+        return f"They have as many: {said}."
+    return f"{actions.name(best[0])[:1].upper()}{actions.name(best[0])[1:]}: {said}."
 
 
 def _listed(objects: list[SceneObject]) -> str:

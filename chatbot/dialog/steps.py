@@ -43,7 +43,7 @@ NUMBER_WORDS = {"two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "2": 2, "3
 _THEN = re.compile(r"\s*(?:[,;.]\s*|\s)(?:and\s+)?(?:then|after\s+that|afterwards|finally)\b[\s,]*|\s*;\s*|\.\s+", re.I)
 _VERB = r"(?:pick\s+up|pick|grab|take|get|lift|put|place|move|set|stack|lay|drop|stick|pop|swap|switch|give|hand|pass|" \
         r"bring|line\s+up|make|build|return|point|show|pile)"
-_AND_VERB = re.compile(rf"\s*,?\s+and\s+(?=(?:also\s+)?{_VERB}\b)|\s*,\s+(?={_VERB}\b)", re.I)
+_AND_VERB = re.compile(rf"\s*,?\s+and\s+(?=(?:(?:also|just|simply|then)\s+)?{_VERB}\b)|\s*,\s+(?={_VERB}\b)", re.I)
 _QUANT = re.compile(r"^(?:(?P<all>all(?:\s+of)?|every|each(?:\s+of)?|both(?:\s+of)?)\s+(?:the\s+|my\s+)?"
                     r"|the\s+(?P<n>two|three|four|five|six)\s+|(?:the\s+)?(?:other\s+)?(?P<d>[2-6])\s+"
                     r"|the\s+rest(?:\s+of)?\s*(?:the\s+)?|the\s+other\s+(?P<o>two|three|four|2|3|4)\s+)", re.I)
@@ -84,7 +84,7 @@ _NEAR_ME = re.compile(r"^(?P<head>.+?)\s+(?:(?:down\s+)?(?:near|close\s+to|next\
 # how several are to stand where they go ("both teddies side by side, close to me"): a note on the place
 _TOGETHER = re.compile(r"[\s,]+(?:(?:all\s+|both\s+)?(?:side\s+by\s+side|together|next\s+to\s+(?:each\s+other|one\s+another)|"
                        r"beside\s+(?:each\s+other|one\s+another)))$", re.I)
-_TAKE_OFF = re.compile(r"^(?:take|lift|get|pick)\s+(?P<obj>.+?)\s+off(?:(?:\s+of)?\s+(?P<from>.+))?$", re.I)
+_TAKE_OFF = re.compile(r"^(?:take|lift|get|pick|grab|remove)\s+(?P<obj>.+?)\s+off(?:(?:\s+of)?\s+(?P<from>.+))?$", re.I)
 _WHERE_WAS = re.compile(r"^(?:put|place|move|set|drop|lay|stand|slide|shift|stick|pop)\s+(?P<obj>.+?)\s+(?:back\s+)?(?:(?:in|into|to|at)\s+the\s+(?:same\s+)?(?:spot|place|position|space)\s+|to\s+)?where\s+(?P<other>.+?)\s+"
                         r"(?:was|were|used\s+to\s+be|stood|had\s+been)(?P<start>\s+at\s+the\s+(?:start|beginning))?"
                         r"(?:\s+before)?$", re.I)
@@ -92,7 +92,7 @@ _END_OF = re.compile(r"^(?:put|place|move|set|add)\s+(?P<obj>.+?)\s+(?:at|on|to|
                      r"back|other)\s+)?end\s+of\s+(?P<row>.+)$", re.I)
 _ON_TOP = re.compile(r"\s+on\s+(?:the\s+(?:very\s+)?)?top(?:\s+of\s+(?:the\s+)?(?:tower|stack|pile|them))?$", re.I)
 _COURTESY = re.compile(r"^(?:(?:thanks|thank\s+you|cheers|lovely|great|cool|perfect|nice|good|ok(?:ay)?|(?:hi|hey|hello)(?:\s+there)?|now|"
-                       r"so|and|also|alright|finally|lastly|sorry|oops|my\s+(?:mistake|bad)|actually|nope|hmm+|wait|please|pls|"
+                       r"so|and|also|alright|finally|lastly|sorry|oops|my\s+(?:mistake|bad)|actually|nope|hmm+|wait|please|pls|yo|"
                        r"first(?:ly|\s+of\s+all)?|secondly|to\s+(?:start|begin)(?:\s+with)?|"
                        # a change of mind or a laugh before the command: "hmm no, ...", "lol jk ...", "oh no, I've
                        # changed my mind, ...", "on second thought ..."
@@ -348,6 +348,10 @@ _ORDER_NOTE = re.compile(r",?\s+with\s+the\s+(?:\w+\s+){1,3}?(?:(?:ending|ended|
                          r"at\s+the\s+(?:bottom|top)|on\s+(?:the\s+)?top|underneath|(?:above|below|over|under)\s+.+)$")
 _TOP_N = re.compile(r"^the\s+top\s+(?P<n>two|three|four|five|2|3|4|5)(?:\s+(?:blocks|ones|cubes|objects|things))?$")
 _TOWER_WORDS = re.compile(r"\b(?:tower|stack|pile)\b")
+EACH_TOWER = "each tower"  # Step.target of "the top block off each tower": every tower's top (plan_slots.py)
+_EACH_TOWER = re.compile(r"^(?:each|every|all(?:\s+of)?(?:\s+the)?|both(?:\s+of)?(?:\s+the)?|the\s+(?:two|three|four))\s+"
+                         r"(?:towers?|stacks?|piles?)$")
+_TOP_ONE = re.compile(r"^the\s+(?:very\s+)?top(?:\s+(?:block|one|cube|piece|thing))?$|^the\s+(?:block|one)\s+on\s+top$")
 
 
 def _taken_off(c: str, obj: str, from_: str | None) -> Step:
@@ -355,6 +359,9 @@ def _taken_off(c: str, obj: str, from_: str | None) -> Step:
     is named); 'take the green block off the red one': `other` is the landmark, which tells the green
     block meant when several are (chatbot/dialog/plan_slots.py)."""
     top = _TOP_N.match(obj)
+    if from_ and _EACH_TOWER.match(from_) and (top or _TOP_ONE.match(obj)):  # "the top block off each tower"
+        n = NUMBER_WORDS[top.group("n")] if top else 1
+        return Step("pick", Command("pick", c, target=obj), target=EACH_TOWER, plural=True, top_n=n)
     tower = from_ if from_ and _TOWER_WORDS.search(from_) else None
     if top and (tower or not from_):
         n = NUMBER_WORDS[top.group("n")]
@@ -386,6 +393,16 @@ def _joins_line(cmd: Command) -> bool:
     return said is not None
 
 
+def _remark(clause: str) -> bool:
+    """A clause before the command that asks nothing of the robot: no verb the plan reader knows, no
+    place ("ok Mia, tidy-up time", "right, here we go"), so no step, even as a verbless move."""
+    c = _tidy(clause)
+    if not c or re.search(rf"\b{_VERB}\b", c) or _step_of(c, None) is not None:
+        return False
+    put = parse_command(f"put {c}")
+    return put.kind != "place" or put.relation is None
+
+
 def _names_only(phrase: str) -> bool:
     """The words are object names alone ("the fanta", "the red one and the duck"): no verb, no destination."""
     c = normalise(phrase)
@@ -412,8 +429,9 @@ def _tidy(clause: str) -> str:
     return step_forms.clause_form(c.strip(" ,"))
 
 
-_WANT = re.compile(r"^(?:i\s+(?:want|need|would\s+like|'d\s+like)|let'?s\s+(?:have|put))\s+(?P<obj>.+)$", re.I)
-_GOES = re.compile(r"^(?P<obj>.+?)\s+(?:goes|should\s+go|needs\s+to\s+go|has\s+to\s+go|can\s+go|must\s+go|belongs)"
+_WANT = re.compile(r"^(?:i\s*(?:want|need|would\s+like|'d\s+like|'d\s+love|would\s+love)|let'?s\s+(?:have|put|get))\s+(?P<obj>.+)$",
+                   re.I)
+_GOES = re.compile(r"^(?P<obj>.+?)\s+(?:goes|go|should\s+go|needs\s+to\s+go|has\s+to\s+go|can\s+go|must\s+go|belongs)"
                    r"\s+(?P<rest>(?:on|in|into|onto|next|beside|near|by|behind|left|right|to|at|between|in\s+front)\b.*)$",
                    re.I)
 
@@ -441,7 +459,11 @@ def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
     if also and not also.group("obj").startswith("the same") and _names_only(also.group("obj")):
         obj = _TRAILING_TOO.sub("", normalise(also.group("obj")))
         return _split_objects(Step("same", Command("place", f"the same with {obj}"), target=obj))
-    norm = step_forms.reword(normalise(re.sub(r"(?<=\w)[!?]+(?=\s)", ",", text)))
+    norm = normalise(re.sub(r"(?<=\w)[!?]+(?=\s)", ",", text))
+    lead = _LEAD.match(norm)  # "let's tidy up - both red blocks go in the bowl", "and the two legos: stack ..."
+    if lead and _remark(lead.group("head")) and not re.search(r"\b(?:it|them|him|her|its|their)\b", lead.group("rest")):
+        norm = step_forms.where_it_goes(lead.group("rest"))
+    norm = step_forms.reword(norm)
     if not norm:
         return None
     stacked = _ordered_stack(norm)
@@ -453,6 +475,8 @@ def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
         split.extend(s for s in _AND_VERB.split(c) if s.strip(" ,"))
     steps: list[Step] = []
     split = [c for c in split if _tidy(c)]
+    while len(split) > 1 and _remark(split[0]) and not _NP_START.match(_tidy(split[0])):  # names are no remark  # "ok Mia, tidy-up time. robot, put every ball in the bowl"
+        split = split[1:]
     if not split:
         return None
     for clause in split:
@@ -503,6 +527,7 @@ def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
     return steps
 
 
+_LEAD = re.compile(r"^(?P<head>.+?)(?:\s+[-\u2013\u2014]+\s+|:\s+)(?P<rest>\S.*)$")  # words, then a dash or a colon
 _GOES_ON = re.compile(r"^(?:and|now|then|next|also)\b", re.I)  # said as the continuation of the command before
 _LISTED = re.compile(r",|\sand\s")
 _BY_MANY = ("on", "in", "next to", "left of", "right of", "in front of", "behind")
@@ -520,10 +545,26 @@ def _ordered_stack(norm: str) -> Step | None:
     if not (plural or listed) or (base and base.strip() in PRONOUNS):
         return None
     if listed:  # "a, b and c, a at the bottom": the levels said, then the members not yet said
-        named = tuple(step_forms.named(p) for p in re.split(r"\s*,\s*(?:and\s+)?|\s+and\s+", members) if p.strip())
-        levels = levels + tuple(p for p in named if p not in levels)
+        named = tuple(_one_of(step_forms.named(p)) for p in re.split(r"\s*,\s*(?:and\s+)?|\s+and\s+", members) if p.strip())
+        said = {_level_key(p) for p in levels}
+        unsaid = tuple(p for p in named if _level_key(p) not in said)
+        # "..., black at the bottom, pink on top": the ones not said go between the bottom and the top
+        on_top = len(levels) > 1 and re.search(r"\b(?:on\s+(?:the\s+)?top|at\s+the\s+top|last)\s*$", tidy)
+        levels = levels[:-1] + unsaid + levels[-1:] if on_top else levels + unsaid
     return Step("stack", Command("place", tidy), target=None if listed else body, plural=True,
                 count=None if listed else count, rest=rest, order=levels, other=base)
+
+
+def _level_key(level: str) -> str:
+    """The word a stack level is told by ("the white one", "the white", "the white blocks": "white")."""
+    words = re.sub(r"^(?:the|a|an)\s+", "", level).split()
+    return words[0] if words else level
+
+
+def _one_of(member: str) -> str:
+    """One member of a listed set ("the pink ones" -> "the pink", "the green blocks" -> "the green block")."""
+    member = re.sub(r"(?<=\w)\s+ones$", "", member)
+    return re.sub(r"^(the\s+\w+\s+\w{2,}?[^s])s$", r"\1", member)
 
 
 _AND_TOO = re.compile(r"^(?P<left>.+?),?\s+and\s+(?P<right>(?:the|a|an|both|all)\s+.+?)\s+(?:as\s+well|too|also)$")
@@ -571,4 +612,4 @@ def _relation_words(cmd: Command) -> str:
             "in front of": "in front of", "behind": "behind"}.get(cmd.relation or "", cmd.relation or "")
 
 
-__all__ = ["STEP_KINDS", "Step", "parse_plan", "quantified"]
+__all__ = ["EACH_TOWER", "STEP_KINDS", "Step", "parse_plan", "quantified"]

@@ -37,7 +37,8 @@ HESITATIONS = frozenset({"um", "umm", "uh", "uhh", "uhm", "erm", "er", "hmm", "h
 # colour or a grid word ("gold", "col"); the plan reader drops them as courtesies.
 ACKNOWLEDGEMENTS = frozenset("good cool great nice fine super lovely perfect awesome brilliant excellent sweet neat "
                              "right wonderful fab ace done".split())
-_SPELT = {w: s for w, s in lx.INFORMAL_WORDS.items() if "'" not in w and " " not in s}  # "teh" -> "the"
+# "teh" -> "the", "gimme" -> "give me", "whats" -> "what is" (a negation, "dont", is the grounders' to read)
+_SPELT = {w: s for w, s in lx.INFORMAL_WORDS.items() if "'" not in w and "not" not in s.split()}
 _WORD = re.compile(r"[A-Za-z0-9#]+(?:'[A-Za-z]+)?")
 _PROTECTED = lx.NOT_TYPOS | lx.FUNCTION_WORDS | ACKNOWLEDGEMENTS | {w for phrase in lx.FILLER_PHRASES for w in phrase}
 
