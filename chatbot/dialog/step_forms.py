@@ -45,6 +45,10 @@ _WORD_FIXES = (
     (re.compile(r"\b(?:on|to|at|over)\s+the\s+(?:far|back|farther|further)\s+side\s+of\b"), "behind"),
     (re.compile(r"\b(?:on|to|at)\s+the\s+(?:near|nearer|front|close|closer)\s+side\s+of\b"), "in front of"),
     (re.compile(r"\bnext\s+of\b"), "next to"),
+    (re.compile(r"\b(?:near|close|closer)\s+of\b"), "near"),
+    # the robot told what it does, as a learner says it: "you take the mug and you put him near the duck"
+    (re.compile(r"(?:^|(?<=\band\s)|(?<=\bthen\s)|(?<=[,.;]\s))you\s+(?=(?:take|put|place|move|give|bring|grab|pick|set|stack|lift|"
+                r"swap|drop)\b)"), ""),
     (re.compile(r"\bbehind\s+of\b"), "behind"),
     (re.compile(r"\bin\s+front\s+(?!of\b)(?=the\b|a\b)"), "in front of "),
     (re.compile(r"\bon\s+(left|right)\s+side\b"), r"on the \1 side"),

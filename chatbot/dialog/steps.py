@@ -397,7 +397,9 @@ def _remark(clause: str) -> bool:
     """A clause before the command that asks nothing of the robot: no verb the plan reader knows, no
     place ("ok Mia, tidy-up time", "right, here we go"), so no step, even as a verbless move."""
     c = _tidy(clause)
-    if not c or re.search(rf"\b{_VERB}\b", c) or _step_of(c, None) is not None:
+    if not c:
+        return bool(clause.strip(" ,.;"))  # courtesies alone ("hmm okay.")
+    if re.search(rf"\b{_VERB}\b", c) or _step_of(c, None) is not None:
         return False
     put = parse_command(f"put {c}")
     return put.kind != "place" or put.relation is None
@@ -463,6 +465,10 @@ def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
     lead = _LEAD.match(norm)  # "let's tidy up - both red blocks go in the bowl", "and the two legos: stack ..."
     if lead and _remark(lead.group("head")) and not re.search(r"\b(?:it|them|him|her|its|their)\b", lead.group("rest")):
         norm = step_forms.where_it_goes(lead.group("rest"))
+    cut = _THEN.search(norm)
+    while cut and norm[cut.end():].strip() and _remark(norm[:cut.start()]) and not _NP_START.match(_tidy(norm[:cut.start()])):
+        norm = step_forms.where_it_goes(norm[cut.end():])  # "ok Mia, tidy-up time. robot, put ...": names are no remark
+        cut = _THEN.search(norm)
     norm = step_forms.reword(norm)
     if not norm:
         return None
@@ -475,8 +481,6 @@ def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
         split.extend(s for s in _AND_VERB.split(c) if s.strip(" ,"))
     steps: list[Step] = []
     split = [c for c in split if _tidy(c)]
-    while len(split) > 1 and _remark(split[0]) and not _NP_START.match(_tidy(split[0])):  # names are no remark  # "ok Mia, tidy-up time. robot, put every ball in the bowl"
-        split = split[1:]
     if not split:
         return None
     for clause in split:

@@ -82,3 +82,18 @@ def test_a_side_of_an_object_said_during_a_question_is_that_side(shared, side, r
     assert "forget my question" in got.text
     problems = check_after({relation: [[3, 4]], "on_table": [3]}, shared.scene, None, {})
     assert not problems, (got.text, problems)
+
+
+@pytest.mark.parametrize("text, got", [
+    ("please you take the green cup and you put him near of the box", [("pick", "the green cup", None, None),
+                                                                      ("move", None, "next to", "the box")]),
+    ("you put the cup close of the bowl", [("move", "the cup", "next to", "the bowl")]),
+    ("take the can, then you put it on the tray", [("pick", "the can", None, None), ("move", None, "on", "the tray")]),
+    ("is good. the blue mug, put back in his place", [("put_back", "the blue mug", None, None)]),
+    ("fine. the duck, put it in the bowl", [("move", "the duck", "in", "the bowl")]),
+    ("ok Leo, bath time. robot, put every duck in the bowl", [("move", "the duck", "in", "the bowl")]),
+    ("you move the ball near of the mug", [("move", "the ball", "next to", "the mug")]),
+    ("hmm okay. you stack the red blocks", [("stack", "the red blocks", None, None)]),
+])
+def test_a_learner_telling_the_robot_what_it_does(text, got):
+    assert read(text) == got
