@@ -101,8 +101,10 @@ def _run(ctx: TurnContext, run: PlanRun, prefix: str) -> Reply:
         plural = _kinds_word(ctx.scene, objs)
         said.append(f"I'll make {len(moves)} moves with {len(objs)} {plural}: {_listed(names)}.")
     total, done_texts, moved = 0, [], []
+    # "take it off again and put it back": back where it was before this command, not where it was just taken from
+    going_back = {m.obj for m in moves if m.how[0] == "back"}
     for n, move in enumerate(moves):
-        got = do_move(ctx, move, first=move.obj not in moved)
+        got = do_move(ctx, move, first=move.obj not in moved and not (move.how[0] == "hold" and move.obj in going_back))
         if isinstance(got, str):  # failed: this move is taken back; the finished ones stay
             if total:
                 st.remember(total, False)

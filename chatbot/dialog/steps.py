@@ -418,6 +418,7 @@ def _tidy(clause: str) -> str:
     like command), and with 'pop' / 'plonk' read as 'put'."""
     c = normalise(_TRAILING_COURTESY.sub("", _COURTESY.sub("", normalise(clause))))
     c = _FOR_ME.sub("", c)
+    c = re.sub(r"\b(it|them|him|her|that\s+one)(\s+(?:up|off|out))?\s+(?:again|once\s+more)\b", r"\1\2", c)  # "pick it up again"
     c = _VERB_SYNONYMS.sub("put ", c)
     c = re.sub(r"^pile\s+(?!up\b)", "stack ", c)  # "pile them on the white one": stack them on it
     if re.match(r"^(?:stack|pile)\s", c) and _SWEEP.search(c):

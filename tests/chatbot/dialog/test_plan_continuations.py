@@ -97,3 +97,14 @@ def test_a_side_of_an_object_said_during_a_question_is_that_side(shared, side, r
 ])
 def test_a_learner_telling_the_robot_what_it_does(text, got):
     assert read(text) == got
+
+
+@pytest.mark.parametrize("again", ["take it off again and put it back", "pick it up again and put it back",
+                                   "lift it again, then put it back where it was"])
+def test_taken_again_and_put_back_is_back_where_it_was_before(shared, again):
+    shared.new_scene(TABLE)
+    start = {o.id: o.position for o in shared.scene.objects}
+    first = shared.handle("put the red ball in front of the blue mug")
+    assert "I put" in first.text, first.text
+    got = shared.handle(again)
+    assert not check_after({"unmoved": [3], "on_table": [3]}, shared.scene, None, start), got.text
