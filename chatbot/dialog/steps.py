@@ -562,8 +562,8 @@ def _ordered_stack(norm: str) -> Step | None:
 
 def _level_key(level: str) -> str:
     """The word a stack level is told by ("the white one", "the white", "the white blocks": "white")."""
-    words = re.sub(r"^(?:the|a|an)\s+", "", level).split()
-    return words[0] if words else level
+    key = re.sub(r"^(?:the|a|an)\s+", "", level.strip())
+    return re.sub(r"(?<=\w)\s+(?:ones?|blocks?|cubes?|boxes|box)$", "", key)
 
 
 def _one_of(member: str) -> str:

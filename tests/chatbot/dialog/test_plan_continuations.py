@@ -108,3 +108,15 @@ def test_taken_again_and_put_back_is_back_where_it_was_before(shared, again):
     assert "I put" in first.text, first.text
     got = shared.handle(again)
     assert not check_after({"unmoved": [3], "on_table": [3]}, shared.scene, None, start), got.text
+
+
+@pytest.mark.parametrize("text, labels, order", [
+    ("put 2, 4 and 7 in a pile on 9, with 2 at the bottom", ["2", "4", "7", "9"], 3),
+    ("build a tower of the grey, brown and white ones, grey at the bottom, white on top", [], 3),
+    ("stack the cup, the can and the box, the box at the bottom and the cup on top", [], 3),
+])
+def test_every_listed_level_stays_in_a_stack_said_in_order(text, labels, order):
+    (step,) = parse_plan(text, labels)
+    assert step.kind == "stack" and len(step.order) == order, step.order
+    if "on top" in text:
+        assert step.order[-1].endswith(text.split(" on top")[0].split()[-1])
