@@ -28,6 +28,7 @@ from chatbot.dialog.reply import Reply
 from chatbot.dialog.state import Pending
 from grounders.base import GroundingFailed
 from world import space
+from world.checks import standing_on
 
 LANDMARK_RELATIONS = ("on", "in", "next to", "left of", "right of", "in front of", "behind")
 DESTINATION_PRONOUNS = ("it", "that", "this", "that one", "this one")
@@ -77,7 +78,8 @@ def _dispatch(ctx: TurnContext, cmd: Command, text: str, prefix: str) -> Reply:
     if plan and len(plan) == 1 and cmd.kind == "place" and not plan[0].each_on and plan[0].kind not in ("stack", "row") \
             and (placement.grounded_move(text) is not None or placement.plain_words(text) != _plain(text)):
         plan = None  # one move to a place only the grounder reads ("one block toward me"): finding.find_place
-    if plan and (st.mode != "clarifying" or len(plan) > 1 or plan[0].plural or plan[0].kind not in ("move", "pick")):
+    if plan and (st.mode != "clarifying" or len(plan) > 1 or plan[0].plural or plan[0].kind not in ("move", "pick")
+                 or _new_move(plan[0], cmd)):
         if st.mode == "clarifying":
             prefix += "OK, forget my question. "
             st.clear_question()
@@ -108,6 +110,14 @@ def _say(ctx: TurnContext, handler: Handler, cmd: Command, prefix: str) -> tuple
 
 def _plain(text: str) -> str:
     return " ".join(re.sub(r"[,;.!?]", " ", text.lower()).split())
+
+
+def _new_move(step: steps.Step, cmd: Command) -> bool:
+    """During a question, a move whose place the plan reader rewords ("on the far side of the mug" is
+    behind it) is a new command read as the plan reader reads it, not the words' plain reading."""
+    return step.kind == "move" and step.command.relation is not None and cmd.kind == "place" \
+        and _replaces_question(cmd) and (step.command.relation, step.command.destination) != (cmd.relation,
+                                                                                             cmd.destination)
 
 
 def _replaces_question(cmd: Command) -> bool:
@@ -196,7 +206,7 @@ def proceed(ctx: TurnContext, p: Pending, prefix: str) -> Reply:
     if cmd.kind == "pick":
         return _do_pick(ctx, p.target, prefix)
     if cmd.kind == "point":
-        return _do_point(ctx, p.target, prefix)
+        return _do_point(ctx, p.target, prefix, where=p.command.text.startswith("where "))
     if held is not None and held != p.target:
         return ctx.reply(f"{prefix}I'm holding {actions.name(ctx.scene.by_id(held))}; I'll need to put it "
                            "down before I can move another object. Say 'put it down' or where to put it.",
@@ -269,8 +279,16 @@ def _do_pick(ctx: TurnContext, obj_id: int, prefix: str) -> Reply:
     return _finish(ctx, done, prefix)
 
 
-def _do_point(ctx: TurnContext, obj_id: int, prefix: str) -> Reply:
-    done = actions.point(ctx.sim, ctx.scene, obj_id)
+def _do_point(ctx: TurnContext, obj_id: int, prefix: str, where: bool = False) -> Reply:
+    """Point at `obj_id`; asked where it is ("where has the ball got to?"), also say what it stands in or on."""
+    scene = ctx.scene
+    support = next((o for o in scene.objects if o.id != obj_id and obj_id in standing_on(scene, o.id)), None)
+    text = None
+    if where and support is not None:
+        text = (f"{actions.name(scene.by_id(obj_id))} is {'in' if support.kind == 'bowl' else 'on'} "
+                f"{actions.name(support)}: I'm pointing at it.")
+        text = text[0].upper() + text[1:]
+    done = actions.point(ctx.sim, scene, obj_id, text=text)
     ctx.changed()
     return _finish(ctx, done, prefix)
 
