@@ -42,6 +42,9 @@ _CONTRAST = re.compile(r"\s*(?:[,;\u2014]|\s-+)\s*(?:but\s+)?not\b.*$")
 _NEGATED = re.compile(r"(?:\bnot|n't|\bnever|\bno|\bisnt|\barent|\bnt)\s*(?:(?:that|which|is|are|really|quite|actually)\s+)*$")
 _STRUCTURE_OF = re.compile(r"\b(?:" + "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True)) + r")\s+of\s+(?:[\w-]+\s+)?"
                            r"(?:blocks|cubes|ones|boxes)\s*(?:that|which|who)?\s*(?:are|is)?\s*$")
+# The contact phrase said of a landmark: after a relation word and the landmark's noun group
+_LANDMARK_BEFORE = re.compile(r"\b(?:of|behind|beside|near|next\s+to|in\s+front\s+of|above|below|under|beneath|on|from|than|by)"
+                              r"\s+(?:the|a|an|that|this)\s+(?:[\w-]+\s+){0,2}?(?:one|block|cube|box|thing)\s*$")
 _EACH_OTHER = re.compile(r"^(?:each\s+others?|one\s+another)$")
 
 
@@ -64,6 +67,8 @@ def split(text: str) -> Contact | None:
         return None
     if _NEGATED.search(text[:m.start() + len(m[0]) - len(m[0].lstrip(" ,"))]):
         return None  # "the one that isn't touching another": negation.py's
+    if _LANDMARK_BEFORE.search(text[:m.start()]):
+        return None  # "the block right of the one that touches the can": the landmark's, a chain's
     head = (text[:m.start()] + " , " + text[m.end():]).strip(" ,")
     words = text.split()
     if not re.search(r"[a-z]", text[:m.start()]) or (

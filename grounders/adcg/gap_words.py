@@ -53,7 +53,7 @@ _GAP = re.compile(
     rf"|\b(?P<side2>left|right)\s+of\s+"
     rf"|\b(?P<close>{_CLOSE})?(?:(?P<past>{_PAST})|(?P<before>{_BEFORE})|(?P<border>{_BORDER}))\s+"
     rf"|\b(?:right\s+)?(?:next\s+to\s+|by\s+|at\s+)?where\s+)"
-    rf"(?:{_ART})?{_WIDE}(?P<noun>{_NOUN})\b(?!\s+(?:right|left)\s+of)(?P<where>\s+(?:starts|begins|is|opens|comes))?"
+    rf"(?:{_ART})?{_WIDE}(?P<noun>{_NOUN})\b(?!\s+(?:(?:right|left)\s+of|from)\b)(?P<where>\s+(?:starts|begins|is|opens|comes))?"
     rf"(?P<after>\s*,?\s*(?:-+\s*|—\s*)?(?:i\s+mean\s+)?(?:on\s+)?(?:the\s+|my\s+)?(?P<side3>{_SIDE})(?:[\s-]hand)?\s+side"
     rf"(?:\s+of\s+(?:it|the\s+gap|that))?(?:\s*,?\s*i\s+mean)?)?")
 # "..., on the near side": a side said apart from the gap phrase
