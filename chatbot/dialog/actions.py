@@ -8,6 +8,7 @@ action says why, and the sim has already left the world as it was.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from typing import Any
 
@@ -36,9 +37,14 @@ def name(obj: SceneObject) -> str:
     return f"the {obj.describe()}{label} ({obj.id})"
 
 
+# The world's own restatement of the act ("cannot put 3 (red block) in 7 (green bowl): ..."): the reply has
+# said what it tried, so only the reason after it is kept.
+_RESTATED = re.compile(r"^(?:cannot|can't|could not)\s+(?:pick|put|place|stack|point)\b[^:]*:\s*(?=\S)")
+
+
 def _failed(what: str, obj: SceneObject, result: ActionResult) -> Done:
     """`what` is the whole attempted act: 'pick up the red block (3)'."""
-    why = (result.message or result.reason or "the simulator gave no reason").rstrip(".")
+    why = _RESTATED.sub("", (result.message or result.reason or "the simulator gave no reason").rstrip("."))
     return Done(f"I couldn't {what}: {why}. Nothing changed.",
                 (Failed(result.action, obj.id, result.reason or why),),
                 ok=False, highlight=obj.id, summary=result.summary)
@@ -57,7 +63,8 @@ def place_on(sim: Any, scene: Scene, obj_id: int, landmark_id: int) -> Done:
     obj, landmark = scene.by_id(obj_id), scene.by_id(landmark_id)
     result = sim.place_on(obj_id, landmark_id)
     if not result.ok:
-        return _failed(f"put {name(obj)} on {name(landmark)}", obj, result)
+        into = "in" if landmark.kind == "bowl" else "on"
+        return _failed(f"put {name(obj)} {into} {name(landmark)}", obj, result)
     return Done(f"I put {name(obj)} on {name(landmark)}.",
                 (Placed(obj_id, landmark_id, _pos(result)),), 1,
                 highlight=obj_id, summary=result.summary)
