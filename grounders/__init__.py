@@ -9,7 +9,17 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from grounders.base import ADCG, ASKS_DESTINATION, ASKS_REFERENT, NEURAL, Grounder, GrounderError, Grounding, GroundingFailed, PhraseGrounding
+from grounders.base import (
+    ADCG,
+    ASKS_DESTINATION,
+    ASKS_REFERENT,
+    NEURAL,
+    Grounder,
+    GrounderError,
+    Grounding,
+    GroundingFailed,
+    PhraseGrounding,
+)
 from grounders.router import MODES, Route, Router
 
 

@@ -29,7 +29,7 @@ from grounders import abbreviations, asides, homophones, viewpoint
 from grounders import lexicon as lx
 from grounders.antecedents import said_in_steps
 from grounders.discourse import command_only, repair
-from grounders.phrasing import comparisons, compared_sides, heights_as_sizes, rephrase
+from grounders.phrasing import compared_sides, comparisons, heights_as_sizes, rephrase
 from grounders.wordforms import base_form
 
 _TOKEN = re.compile(r"[a-z0-9#]+(?:'[a-z]+)?")

@@ -20,7 +20,11 @@ from pathlib import Path
 import pybullet
 import pybullet_data
 
-from world.body_sizes import BOTTLE_PARTS, BOWL_BASE, BOWL_WALL  # pybullet-free, so grasp.py needs no pybullet
+from world.body_sizes import (  # pybullet-free, so grasp.py needs no pybullet
+    BOTTLE_PARTS,
+    BOWL_BASE,
+    BOWL_WALL,
+)
 from world.scene import COLOR_RGBA, TABLE_X, TABLE_Y, Scene, SceneObject
 
 DATA = Path(pybullet_data.getDataPath())

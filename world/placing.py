@@ -154,7 +154,7 @@ def _bowl_spots(obj: SceneObject, bowl: SceneObject, pos, empty: bool = False, i
         toward = math.atan2(-pos[1], -pos[0])
         spots = [(pos[0] + side * math.cos(toward + a), pos[1] + side * math.sin(toward + a))
                  for a in (k * math.pi / 4 for k in range(8))] + spots
-    for o, p in inside if len(inside) == 1 else ():  # across from the one in it, as far as the faces let it lie
+    for _o, p in inside if len(inside) == 1 else ():  # across from the one in it, as far as the faces let it lie
         away = math.atan2(pos[1] - p[1], pos[0] - p[0])
         spots.insert(1, (pos[0] + (face - obj.radius) * math.cos(away), pos[1] + (face - obj.radius) * math.sin(away)))
     for r in (room, room * 0.75):

@@ -96,7 +96,7 @@ _FROM_END = (r"from (?:the |my |your )?(?:very )?(?:left|right|top|bottom|near|f
              r"(?: side| end)?")
 
 _PLURAL = "|".join(sorted(lx.PLURAL_NOUNS, key=len, reverse=True))
-_COUNT_WORD = r"(?:{o}|next to last|second to last|third to last|penultimate|last|first|middle)".format(o=_ORD)
+_COUNT_WORD = rf"(?:{_ORD}|next to last|second to last|third to last|penultimate|last|first|middle)"
 
 
 def _single(plural: str) -> str:

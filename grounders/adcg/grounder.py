@@ -75,7 +75,8 @@ from grounders.lexicon import (
     number_of,
     symbol_vocabulary,
 )
-from grounders.move_words import one_for_kind, tidy as tidy_move
+from grounders.move_words import one_for_kind
+from grounders.move_words import tidy as tidy_move
 from grounders.normalize import normalize
 from grounders.viewpoint import member_superlative, partitive, stance
 from world import landmark_points, space

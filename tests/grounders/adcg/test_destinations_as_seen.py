@@ -18,21 +18,16 @@ import pytest
 
 from grounders.adcg import moves
 from grounders.base import ASKS_DESTINATION, ASKS_REFERENT
+from tests.grounders.adcg.as_seen import at as _at
+from tests.grounders.adcg.as_seen import obj as _obj
 from world import landmark_points, space
-from world.frames import user_coords, user_to_robot
+from world.frames import user_coords
 from world.scene import Scene, SceneObject
 
 USERS = ("front", "behind", "left", "right")
 TOL = 0.025
 
 
-def _at(leftness, nearness, user):
-    dx, dy = user_to_robot(leftness, nearness, user)
-    return round(space.TABLE_CENTRE[0] + dx, 3), round(space.TABLE_CENTRE[1] + dy, 3)
-
-
-def _obj(i, kind, color, leftness, nearness, user, z=0.025):
-    return SceneObject(i, kind, color, (*_at(leftness, nearness, user), z))
 
 
 def gap_table(user):

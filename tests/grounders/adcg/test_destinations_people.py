@@ -11,21 +11,15 @@ import math
 import pytest
 
 from grounders.move_forms import command
+from tests.grounders.adcg.as_seen import obj as _obj
 from world import space
-from world.frames import user_coords, user_to_robot
-from world.scene import Scene, SceneObject
+from world.frames import user_coords
+from world.scene import Scene
 
 USERS = ("front", "behind", "left", "right")
 TOL = 0.025  # metres: the spot the grounder reports, in the user's frame
 
 
-def _at(leftness, nearness, user):
-    dx, dy = user_to_robot(leftness, nearness, user)
-    return round(space.TABLE_CENTRE[0] + dx, 3), round(space.TABLE_CENTRE[1] + dy, 3)
-
-
-def _obj(i, kind, color, leftness, nearness, user, z=0.025):
-    return SceneObject(i, kind, color, (*_at(leftness, nearness, user), z))
 
 
 def open_table(user):
