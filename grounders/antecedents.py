@@ -35,7 +35,7 @@ from grounders import lexicon as lx
 _NOUNS = sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | {"something", "thing", "toy", "toys", "cup"},
                 key=len, reverse=True)
 _NOUN = "|".join(_NOUNS)
-_CONTAINER = re.compile(r"\b(?:" + "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True)) + r")\b")
+_CONTAINER = re.compile(r"\b(?:" + lx.alternation(lx.CONTAINER_WORDS) + r")\b")
 # a relation said before its landmark, with the words people put in front of it ("just", "right")
 _REL = (r"(?:(?:just|right|directly|straight|immediately|sitting|standing|placed|set)\s+)*"
         r"(?:to\s+the\s+(?:left|right)\s+of|on\s+the\s+(?:left|right)\s+of|(?:left|right)\s+of|in\s+front\s+of|"
@@ -153,7 +153,7 @@ def _refer(clause: str, antecedent: str) -> str | None:
 # antecedent names its object in ("the block in the top row"): "it" is then the structure
 _MEMBER_PLACES = {"middle", "centre", "center", "end", "ends", "top", "bottom", "left", "right", "front", "back", "start"}
 _HOLDER = re.compile(r"\b(?:in|of|on|from|at)\s+(?P<np>(?:the|that|this|my|your)\s+(?:[a-z'-]+\s+){0,3}?(?:"
-                     + "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True)) + r")\b.*)$")  # with its own place words
+                     + lx.alternation(lx.CONTAINER_WORDS) + r")\b.*)$")  # with its own place words
 # what a back-reference that names an object follows: a relation or a command's verb ("left of it",
 # "into it", "take that one", "fetch me that can"), not "unless I've got it wrong"
 _GOVERNORS = {"of", "to", "behind", "near", "beside", "besides", "by", "in", "into", "on", "onto", "at", "past", "beyond",

@@ -17,6 +17,8 @@ Everything here is data, no logic beyond small look-ups.
 
 from __future__ import annotations
 
+from collections.abc import Iterable
+
 from world.scene import COLORS
 
 KIND_WORDS = {
@@ -429,10 +431,15 @@ VOCABULARY_TABLES = (KIND_WORDS, GENERIC_NOUNS, CONTAINER_WORDS, COLOR_WORDS, SI
                      YOU_WORDS, RELATION_WORDS, CLOSED_TAGS)
 
 
+def alternation(words: Iterable[str]) -> str:
+    """`words` as a regex alternation, longest first, so that "blocks" is tried before "block"."""
+    return "|".join(sorted(words, key=len, reverse=True))
+
+
 def verb_alternation(exclude: frozenset[str] | set[str] = frozenset()) -> str:
     """The one-word command verbs of ACTION_WORDS ("grab", "put", ...), longest first, as a regex
     alternation, leaving out `exclude` (CONTAINER_WORDS where "stack" must stay a noun)."""
-    return "|".join(sorted((w for w in ACTION_WORDS if w.isalpha() and w not in exclude), key=len, reverse=True))
+    return alternation(w for w in ACTION_WORDS if w.isalpha() and w not in exclude)
 
 
 def symbol_vocabulary() -> frozenset[str]:
@@ -535,7 +542,7 @@ __all__ = ["KIND_WORDS", "GENERIC_NOUNS", "PLURAL_NOUNS", "CONTAINER_WORDS", "CO
            "SIZE_SUPERLATIVES", "DIRECTION_WORDS", "SUPERLATIVE_DIRECTIONS", "OPPOSITE", "NUMBER_WORDS",
            "ORDINAL_WORDS", "BUT_ONE_WORDS", "ORIENTATION_WORDS", "EXTENT_WORDS", "TOUCH_WORDS", "APART_WORDS", "LINE_WORDS", "TOWER_ONLY_EXTENT", "SHAPE_WORDS", "PLACE_NOUNS", "LAYOUT_NOUNS", "LEVEL_NOUNS", "COUNTING_WORDS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "COMPARED_SIDES", "EITHER_SIDES", "RELATION_WORDS", "RELATIONS", "LONER_WORDS", "LINE_RUN_VERBS", "UNLABELLED_WORDS", "UNIQUENESS_WORDS", "INTENSIFIERS",
            "FILLER_PHRASES", "HOMOPHONES", "NUMBER_HOMOPHONES", "FUNCTION_WORDS", "CLOSED_TAGS", "CONJUNCTIONS", "TAGSET", "stem", "number_of", "ordinal_of",
-           "VOCABULARY_TABLES", "symbol_vocabulary", "SYMBOL_RELATIONS", "SIDE_SYMBOLS", "POSITION_WORDS",
+           "VOCABULARY_TABLES", "alternation", "symbol_vocabulary", "SYMBOL_RELATIONS", "SIDE_SYMBOLS", "POSITION_WORDS",
            "POSITION_PHRASES", "DESCRIBED_RELATIONS", "NEXT_TO_SYNONYMS", "SIDE_WORDING", "EXTREME_PHRASES", "POSITION_SYNONYMS",
            "KIND_SYNONYMS", "SIZE_SYNONYMS", "RELATION_PHRASES", "RELATION_PATTERNS", "SIDE_RELATIONS",
            "REGION_WORDS", "PLACE_REGIONS", "NEURAL_DIRECTION_WORDS", "DESTINATION_PHRASES", "ON_PHRASES",

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import re
 
+from grounders import lexicon as lx
 from grounders.lexicon import ACTION_WORDS
 
 # Gerunds of the place verbs people use in "would you mind moving ..."
@@ -62,7 +63,7 @@ _HEDGE_CLOSE = re.compile(r"[\s,.]+(?:(?:if\s+(?:that's|that\s+is|it's|it\s+is)\
 _TOPIC = re.compile(rf"^(?:(?:ok|okay|so|now|right|well|um+|uh+|er+m?|hmm+)[\s,]+)*(?P<obj>(?:the|that|this)\s+.+?)\s*,?\s+(?:{_WANT}|i\s+want|"
                     rf"(?:could|can|would)\s+you\s+(?:put|move|set|place|get|have))\s+(?:it|that\s+one|this\s+one)\s+"
                     rf"(?:{_PARTICIPLE}\s+)?(?P<place>{_PLACE}.*?)(?:{_HEDGE_CLOSE.pattern})?$")
-_VERBS = "|".join(sorted((w for w, a in ACTION_WORDS.items() if a == "place" and w.isalpha()), key=len, reverse=True))
+_VERBS = lx.alternation((w for w, a in ACTION_WORDS.items() if a == "place" and w.isalpha()))
 # "at the far end of the row, put the orange block"; "two spaces left of the mug, set the red one down"
 _FRONTED = re.compile(rf"^(?!(?:on\s+second|by\s+the\s+way|in\s+that\s+case|at\s+(?:last|once|least)|in\s+fact|on\s+reflection|"
                       rf"to\s+the\s+(?:best|robot)|in\s+(?:the\s+)?(?:meantime|end))\b)(?P<place>{_PLACE}.+?)\s*,\s*(?:(?:please|pls|can\s+you|could\s+you)\s+)?(?P<verb>{_VERBS})\s+"

@@ -321,8 +321,8 @@ _ONE_FOR_STRUCTURE = re.compile(
     r"lower|high|higher|other)\s+)one$")
 
 
-_KINDS = "|".join(sorted((w for w, k in lx.KIND_WORDS.items() if k != "block"), key=len, reverse=True))
-_SAYS = "|".join(sorted({*lx.COLOR_WORDS, *lx.SIZE_WORDS}, key=len, reverse=True))
+_KINDS = lx.alternation((w for w, k in lx.KIND_WORDS.items() if k != "block"))
+_SAYS = lx.alternation({*lx.COLOR_WORDS, *lx.SIZE_WORDS})
 # "set the orange duck in front of the yellow one": 'one' in the place is the moved object's kind, the yellow duck
 _ONE_FOR_KIND = re.compile(rf"^(?P<verb>\w+)\s+(?:the|that|this|a|an|my)\s+(?:\w+\s+){{0,3}}?(?P<kind>{_KINDS})\b(?P<mid>.*\b"
                            rf"(?:on|onto|on\s+top\s+of|next\s+to|beside|by|behind|in\s+front\s+of|left\s+of|right\s+of|near|"

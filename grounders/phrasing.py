@@ -21,8 +21,7 @@ from grounders.wordforms import base_form
 
 # "take X and put it on Y" -> "put X on Y"; "move X so it sits on Y" -> "move X on Y" (a distance
 # after "so it sits" is grounders/adcg/moves.py's to read).
-_PLACE_VERBS = "|".join(sorted((w for w, a in lx.ACTION_WORDS.items() if a == "place" and "_" not in w), key=len,
-                                reverse=True))  # "pop it in the bowl", "scoot it over" too
+_PLACE_VERBS = lx.alternation((w for w, a in lx.ACTION_WORDS.items() if a == "place" and "_" not in w))  # "pop it in the bowl", "scoot it over" too
 _TAKE_AND_PUT = re.compile(r"^(?:take|grab|pick\s+up|get|lift)\s+(?P<obj>.+?)\s+and\s+(?:then\s+)?"
                            rf"(?P<verb>{_PLACE_VERBS})\s+(?:it|them)\s+(?:down\s+)?(?P<dest>.+)$")
 _SO_IT_SITS = re.compile(r"^(?P<head>(?:move|put|place|set|slide|shift)\s+.+?)\s+so\s+(?:that\s+)?(?:it|they)\s+"
@@ -37,7 +36,7 @@ _SETTING_PART = re.compile(rf"\b(?:the|this|that)\s+(?:{_SETTING})(?:'s)?\s+({_P
 _SETTING_PP = re.compile(rf"\s*\b(?:on|of|in|at|across|from|onto|upon)\s+(?:the|this|that|my|your|our)\s+"
                          rf"(?:{_SETTING})\b(?!\s+(?:{_PARTS})\b)")
 _POSTURE_CLAUSE = re.compile(rf"\b(that|which|who)\s+(?:is\s+|are\s+)?(?:{_POSTURE})\b")
-_NOUNS = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | set(lx.CONTAINER_WORDS), key=len, reverse=True))
+_NOUNS = lx.alternation(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | set(lx.CONTAINER_WORDS))
 _POSTURE_AFTER_NOUN = re.compile(rf"\b({_NOUNS})\s+(?:{_POSTURE})\b")
 _PLACE_VERBS = tuple(w for w, a in lx.ACTION_WORDS.items() if a == "place")
 _SIDES = "left|right|far|near|back|front|top|bottom|upper|lower"
@@ -149,8 +148,8 @@ def comparisons(words: list[str], vocab: frozenset[str], notes: list[str]) -> li
     return out
 
 
-_PLURALS = "|".join(sorted(lx.PLURAL_NOUNS, key=len, reverse=True))
-_MODIFIERS = "|".join(sorted(set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS), key=len, reverse=True))
+_PLURALS = lx.alternation(lx.PLURAL_NOUNS)
+_MODIFIERS = lx.alternation(set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS))
 # "of the two ducks, take the one on my left" -> "take the duck on my left"
 _PARTITIVE = re.compile(rf"^(?:of|from|out\s+of)\s+(?:the|these|those|all\s+the)\s+(?:(?:two|three|four|five|both|\d+)\s+)?"
                         rf"((?:(?:{_MODIFIERS})\s+)*)({_PLURALS})\s+(.*?)\bthe\s+((?:\w+\s+)?)one\b")
@@ -190,7 +189,7 @@ def _singular(plural: str) -> str:
     return plural
 
 
-_CONTAINERS = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
+_CONTAINERS = lx.alternation(lx.CONTAINER_WORDS)
 _PARTS_OF = "top|bottom|middle|centre|center|left|right|far|near|front|back|base"
 # "top of the tall stack" (no noun before 'of') -> "the top one in the tall stack"
 _BARE_PART = re.compile(rf"(?:^|(?<=\s))(?<!on\s)(?<!onto\s)(?:the\s+)?(?<!on\sthe\s)({_PARTS_OF})\s+of\s+"
@@ -278,8 +277,8 @@ def _split_keeping(text: str, keep: re.Match | None) -> list[str]:
 
 # "the red mug small", "the green ball little": a size or colour said after its noun, as several languages
 # put it, at the end of the description (the text's end, or a preposition or clause after it)
-_ADJECTIVES = "|".join(sorted((re.escape(w) for w in {*lx.SIZE_WORDS, *lx.COLOR_WORDS} if " " not in w), key=len, reverse=True))
-_KINDS = "|".join(sorted((re.escape(w) for w in lx.KIND_WORDS if " " not in w), key=len, reverse=True))
+_ADJECTIVES = lx.alternation(re.escape(w) for w in {*lx.SIZE_WORDS, *lx.COLOR_WORDS} if " " not in w)
+_KINDS = lx.alternation(re.escape(w) for w in lx.KIND_WORDS if " " not in w)
 _POSTPOSED = re.compile(rf"\b(the|a|an)\s+((?:[\w-]+\s+){{0,2}}?)({_KINDS})\s+({_ADJECTIVES})(?:\s+one)?"
                         rf"(?=\s*$|\s*,|\s+(?:on|in|near|at|of|from|to|by|beside|behind|which|that|who|please)\b)")
 
@@ -301,8 +300,7 @@ def _postposed(text: str, notes: list[str]) -> str:
 
 # A description that opens on its relation names no head ("left of the one behind B", "grab behind the mug"):
 # the one standing there is meant. Only after a verb that takes an object, so "put it left of B" stays a move.
-_TAKING = "|".join(sorted((w.replace("_", r"\s+") for w, a in lx.ACTION_WORDS.items() if a in ("pick", "point")),
-                          key=len, reverse=True))
+_TAKING = lx.alternation((w.replace("_", r"\s+") for w, a in lx.ACTION_WORDS.items() if a in ("pick", "point")))
 _HEADLESS = re.compile(rf"^(?P<verb>(?:{_TAKING})\s+(?:up\s+)?)?(?=(?:just\s+|right\s+|directly\s+|immediately\s+)?"
                        r"(?:(?:to\s+the\s+)?(?:left|right)\s+of|in\s+front\s+of|behind|next\s+to|beside|on\s+top\s+of|"
                        r"on|above|under|underneath|below|beneath|across\s+from|opposite|level\s+with)\s+"

@@ -35,8 +35,8 @@ from grounders import lexicon as lx
 _PERSON = r"(?:me|you|u|myself|yourself|the\s+robot|robot|us|the\s+user)"
 _STANCE_VERB = r"(?:standing|stood|sitting|sat|positioned|located|placed|stand|sit|am|'m|m)"
 _PLACE = r"(?:behind|in\s+front\s+of|across|opposite|facing|at|on|to|beside|next\s+to|by|over|around|near)"
-_HEAD_NOUNS = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.CONTAINER_WORDS) | set(lx.GENERIC_NOUNS), key=len, reverse=True))
-_RUN = "|".join(sorted(lx.LINE_RUN_VERBS | {"out"}, key=len, reverse=True))  # "sticks out toward me": off its line
+_HEAD_NOUNS = lx.alternation(set(lx.KIND_WORDS) | set(lx.CONTAINER_WORDS) | set(lx.GENERIC_NOUNS))
+_RUN = lx.alternation(lx.LINE_RUN_VERBS | {"out"})  # "sticks out toward me": off its line
 _RULES: list[tuple[str, re.Pattern[str], str]] = [
     # "i'm standing behind you, so ...", "i am at your left side.", "i'm opposite you"
     ("stance", re.compile(rf"(?:^|(?<=[.;,!?]))\s*(?:(?:ok|okay|so|now|note|fyi)\s*,?\s*)?(?:from\s+where\s+)?i\s*(?:'m|am|m)?\s*"
@@ -314,7 +314,7 @@ def _bare_attributes(text: str) -> str:
         out.append(w)
         k += 1
     return " ".join(out)
-_CONTAINERS = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
+_CONTAINERS = lx.alternation(lx.CONTAINER_WORDS)
 # "find the white block, and then take the red block nearest to it": 'it' is the block found first
 _FIND_THEN = re.compile(r"^\s*(?:first\s+)?(?:find|locate|spot|look\s+at|see|there\s+is|there's|there\s+are)\s+(?P<np>[^,;.]+?)"
                         r"(?:\s+first)?\s*(?:[,;.]+\s*|\s+)(?:and\s+)?(?:then\s+|now\s+)?(?P<cmd>(?:i\s+want|take|pick|grab|get|"
@@ -334,7 +334,7 @@ _STRUCTURE_NEAREST = re.compile(rf"\b({_CONTAINERS})\s+(?:(?:that|which)\s+(?:is
 _TOP_OF = re.compile(r"(?<!\bon )(?<!\bon the )(?<!\bonto )(?<!\bfrom )(?<!\bfrom the )\b(?:the\s+)?(top|bottom)\s+(?=of\s+(?:the|that|this|whichever)\b)")
 
 
-_MEMBER_NOUN = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS), key=len, reverse=True))
+_MEMBER_NOUN = lx.alternation(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS))
 _MEMBER_OF = re.compile(
     rf"\b(the\s+(?:[a-z]+\s+){{0,3}}?(?:{_MEMBER_NOUN}))\s+(of|in|from|on)\s+((?:the\s+)?(?:[a-z]+\s+){{0,2}}?(?:{_CONTAINERS}))"
     r"\s+(?:(?:that|which)\s+(?:is|are|'s|s)\s+|that's\s+)?(?:the\s+)?((?:most\s+|more\s+)?(?:closest|nearest|farthest|"

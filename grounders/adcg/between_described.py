@@ -30,8 +30,7 @@ class Split:
     second: str
 
 
-_TAKING = re.compile(r"^(?:" + "|".join(sorted((w.replace("_", r"\s+") for w, a in lx.ACTION_WORDS.items() if a in ("pick", "point")),
-                                                key=len, reverse=True)) + r")\s+(?:me\s+)?(?:up\s+)?")
+_TAKING = re.compile(r"^(?:" + lx.alternation((w.replace("_", r"\s+") for w, a in lx.ACTION_WORDS.items() if a in ("pick", "point"))) + r")\s+(?:me\s+)?(?:up\s+)?")
 
 
 def split(text: str) -> Split | None:

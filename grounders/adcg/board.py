@@ -17,16 +17,16 @@ import re
 from grounders import lexicon as lx
 from grounders import rewrite_rules
 
-_NOUN = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS), key=len, reverse=True))
+_NOUN = lx.alternation(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS))
 _DEPTH = r"top|upper|bottom|lower|back|far|front|near|rear"
 _SIDE = r"left|right"
 _S = r"[\s-]+"
 # a noun's own modifiers ("the small red"), never a phrase of its own ("the one in the row")
 _MODS = r"(?:(?!(?:the|a|an|in|of|on|at|from|to|and|that|which|is)\b)\w+ )*?"
-_CONTAINER = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
+_CONTAINER = lx.alternation(lx.CONTAINER_WORDS)
 _GRID = "grids?"
-_LAYOUT = "|".join(sorted(set(lx.LAYOUT_NOUNS) - {"grid"}, key=len, reverse=True))
-_LEVEL = "|".join(sorted(lx.LEVEL_NOUNS, key=len, reverse=True))
+_LAYOUT = lx.alternation(set(lx.LAYOUT_NOUNS) - {"grid"})
+_LEVEL = lx.alternation(lx.LEVEL_NOUNS)
 # "upper left", "top-right", "left top", "bottom right hand": depth and side in either order
 _CORNER = rf"(?:very{_S}|far{_S})?(?:(?P<d1>{_DEPTH}){_S}(?P<s1>{_SIDE})|(?P<s2>{_SIDE}){_S}(?P<d2>{_DEPTH}))(?:{_S}hand)?"
 

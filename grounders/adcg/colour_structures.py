@@ -20,9 +20,8 @@ from grounders import lexicon as lx
 from grounders.adcg.symbols import Geometry
 from world.scene import Scene
 
-_CONTAINER = "|".join(sorted((w for w in lx.CONTAINER_WORDS if w not in lx.PLURAL_NOUNS and not w.endswith("s")),
-                             key=len, reverse=True))
-_COLOUR = "|".join(sorted(lx.COLOR_WORDS, key=len, reverse=True))
+_CONTAINER = lx.alternation(w for w in lx.CONTAINER_WORDS if w not in lx.PLURAL_NOUNS and not w.endswith("s"))
+_COLOUR = lx.alternation(lx.COLOR_WORDS)
 _SIZE = r"(?:short|shorter|shortest|tall|taller|tallest|small|smaller|smallest|little|big|bigger|biggest|long|longer|longest|low|high)"
 _AND = r"(?:\s+one)?(?:\s*[-/&+]\s*|\s+(?:and|n|with)\s+)"
 # "the (short) red and blue tower", "the red-blue stack"

@@ -40,7 +40,7 @@ _NEIGHBOUR = re.compile(r"^(?:its|their|the|a)\s+neighbou?rs?\b(?:\s+(?:on|at|to
                         r"(?P<side>left|right)(?:[\s-]hand)?(?:\s+side)?)?(?:\s+side)?$")
 _CONTRAST = re.compile(r"\s*(?:[,;\u2014]|\s-+)\s*(?:but\s+)?not\b.*$")
 _NEGATED = re.compile(r"(?:\bnot|n't|\bnever|\bno|\bisnt|\barent|\bnt)\s*(?:(?:that|which|is|are|really|quite|actually)\s+)*$")
-_STRUCTURE_OF = re.compile(r"\b(?:" + "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True)) + r")\s+of\s+(?:[\w-]+\s+)?"
+_STRUCTURE_OF = re.compile(r"\b(?:" + lx.alternation(lx.CONTAINER_WORDS) + r")\s+of\s+(?:[\w-]+\s+)?"
                            r"(?:blocks|cubes|ones|boxes)\s*(?:that|which|who)?\s*(?:are|is)?\s*$")
 # The contact phrase said of a landmark: after a relation word and the landmark's noun group
 _LANDMARK_BEFORE = re.compile(r"\b(?:of|behind|beside|near|next\s+to|in\s+front\s+of|above|below|under|beneath|on|from|than|by)"

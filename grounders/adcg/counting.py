@@ -17,17 +17,16 @@ from grounders import rewrite_rules
 
 _ORD_BY_K = {k: w for w, k in lx.ORDINAL_WORDS.items() if 0 < k <= 12 and not w[0].isdigit()}
 _FROM_LAST = {2: "next to last", 3: "third to last", 4: "fourth to last"}
-_ORD = "|".join(sorted((w for w, k in lx.ORDINAL_WORDS.items() if 0 < k <= 12), key=len, reverse=True))
-_NUM = "|".join(sorted([w for w in lx.NUMBER_WORDS if w not in ("both", "pair")] + [str(k) for k in range(1, 13)],
-                       key=len, reverse=True))
-_NOUN = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS), key=len, reverse=True))
+_ORD = lx.alternation((w for w, k in lx.ORDINAL_WORDS.items() if 0 < k <= 12))
+_NUM = lx.alternation([w for w in lx.NUMBER_WORDS if w not in ("both", "pair")] + [str(k) for k in range(1, 13)])
+_NOUN = lx.alternation(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS))
 _S = r"[\s-]+"  # people join these words with spaces or hyphens
 # a noun's own modifiers ("the small red"), never a phrase of its own ("the one in the row")
 _MODS = r"(?:(?!(?:the|a|an|in|of|on|at|from|to|and|that|which|is)\b)\w+ )*?"
-_ATTR = "|".join(sorted(set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS), key=len, reverse=True))
-_DIR = "|".join(sorted(lx.DIRECTION_WORDS, key=len, reverse=True))
-_CONTAINERS = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
-_VERB = "|".join(sorted(lx.ACTION_WORDS, key=len, reverse=True))
+_ATTR = lx.alternation(set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS))
+_DIR = lx.alternation(lx.DIRECTION_WORDS)
+_CONTAINERS = lx.alternation(lx.CONTAINER_WORDS)
+_VERB = lx.alternation(lx.ACTION_WORDS)
 
 
 # "4th from the top of the tall one", "fourth from my left in the long bent one": a structure said by its size, its
@@ -79,7 +78,7 @@ _SUPERLATIVE_END = {"nearest": "near end", "closest": "near end", "farthest": "f
 _BUT_ONE_OF = {"nearest": "nearest", "closest": "closest", "farthest": "farthest", "furthest": "furthest",
                "leftmost": "leftmost", "rightmost": "rightmost", "highest": "highest", "topmost": "top",
                "uppermost": "top", "lowest": "lowest", "bottommost": "lowest"}
-_SUP = "|".join(sorted(_SUPERLATIVE_END, key=len, reverse=True))
+_SUP = lx.alternation(_SUPERLATIVE_END)
 
 
 def _ordinal_superlative(m: re.Match) -> str:
@@ -95,7 +94,7 @@ _HEDGE = r"(?:like|um+|uh+|er+|erm|sort of|kind of|kinda|sorta|maybe|probably|pe
 _FROM_END = (r"from (?:the |my |your )?(?:very )?(?:left|right|top|bottom|near|far|front|back|end)(?:[\s-]+hand)?"
              r"(?: side| end)?")
 
-_PLURAL = "|".join(sorted(lx.PLURAL_NOUNS, key=len, reverse=True))
+_PLURAL = lx.alternation(lx.PLURAL_NOUNS)
 _COUNT_WORD = rf"(?:{_ORD}|next to last|second to last|third to last|penultimate|last|first|middle)"
 
 

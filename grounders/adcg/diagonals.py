@@ -29,7 +29,7 @@ DIAG_MAX_ANGLE = 60.0  # degrees: more is a skewed column
 DIAG_MAX_STEP = 0.14  # metres between centres: blocks laid corner to corner, a hand's width at most
 DIAG_STEP_TOLERANCE = 0.35  # the next block within this many steps of where the line's step puts it
 
-_COLORS = "|".join(sorted(lx.COLOR_WORDS, key=len, reverse=True))
+_COLORS = lx.alternation(lx.COLOR_WORDS)
 _NAMED = re.compile(
     rf"(?:\b(?:of|in|from|on|along|at)\s+)?(?:\b(?:the|that|this|a)\s+)?(?:(?P<colour>{_COLORS})\s+)?"
     r"(?:(?:diagonal|slanted|slanting|sloping|sloped|skewed|tilted|angled|slanty)\s+(?:line|row|column)|diagonal|staircase)"

@@ -26,15 +26,13 @@ import re
 from grounders import lexicon as lx
 from grounders.adcg import spoken_counts
 
-_CONTAINER = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
-_NOUN = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | {"item", "items", "stuff"}, key=len,
-                        reverse=True))
-_ORD = "|".join(sorted({w for w, k in lx.ORDINAL_WORDS.items() if k > 0}, key=len, reverse=True))
-_VERBS = "|".join(sorted(lx.ACTION_WORDS, key=len, reverse=True))
+_CONTAINER = lx.alternation(lx.CONTAINER_WORDS)
+_NOUN = lx.alternation(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | {"item", "items", "stuff"})
+_ORD = lx.alternation({w for w, k in lx.ORDINAL_WORDS.items() if k > 0})
+_VERBS = lx.alternation(lx.ACTION_WORDS)
 _PLAIN_VERBS = lx.verb_alternation(exclude=lx.CONTAINER_WORDS)
 # an ordinal as people write it ("next-to-last", "second to last"), and a correction that is only one
-_ORD_SAID = "|".join(sorted({w.replace("_", "[ -]") for w in lx.ORDINAL_WORDS if not w[0].isdigit()}, key=len,
-                            reverse=True))
+_ORD_SAID = lx.alternation({w.replace("_", "[ -]") for w in lx.ORDINAL_WORDS if not w[0].isdigit()})
 _BARE_ORDINAL = re.compile(rf"^(?:just\s+|only\s+)?(?:the\s+)?({_ORD_SAID})(?:\s+(?:one|ones))?$")
 _DASH = re.compile(r"\s*(?:—|–|--|\s-\s)\s*")
 _MARKER = re.compile(r"(?:^|[,;]\s*)(?:(?:well|um|uh|erm)[\s,]+)?(?:(?:no|nope|sorry|wait|oops|actually|rather|or rather|i mean|i meant)"
@@ -306,7 +304,7 @@ def _terse(parts: list[str]) -> list[str]:
     return fixed
 
 
-_PLURAL_KIND = "|".join(sorted((w for w in lx.KIND_WORDS if w in lx.PLURAL_NOUNS), key=len, reverse=True))
+_PLURAL_KIND = lx.alternation(w for w in lx.KIND_WORDS if w in lx.PLURAL_NOUNS)
 _SET = re.compile(rf"^(?:the\s+|all\s+the\s+)?((?:\w+\s+)*?)({_PLURAL_KIND})((?:\s+(?:in|at|on)\s+the\s+\w+)?)$")
 
 
@@ -365,7 +363,7 @@ _THERE_IS = re.compile(r"^(?:(?:down|up|over|out|right|way)\s+)*(?P<place>(?:in|
                        r"(?:the\s+one|what|it)\b[^,]*)?")
 
 
-_COLOUR = "|".join(sorted(lx.COLOR_WORDS, key=len, reverse=True))
+_COLOUR = lx.alternation(lx.COLOR_WORDS)
 _HEDGE = (r"(?:i\s+think|i\s+believe|i\s+guess|i\s+reckon|i\s+suppose|probably|maybe|unless\s+i'?m\s+wrong|"
           r"unless\s+i'?(?:ve|\s+have)?\s+(?:miscounted|counted\s+wrong|got\s+it\s+wrong|mixed\s+(?:it|them)\s+up)|"
           r"if\s+i'?(?:m|\s+am)\s+(?:right|not\s+wrong|seeing\s+(?:it|this)\s+right)|"
@@ -421,8 +419,8 @@ _VERB_ON_STRUCTURE = re.compile(
     rf"(?:{_CONTAINER}))(?P<member>\s*,\s*(?:the|that|this)\s+(?:[\w-]+\s+){{0,2}}?(?:{_NOUN}|one)\b)")
 
 
-_EXTENT_SAID = "|".join(sorted(lx.EXTENT_WORDS, key=len, reverse=True))
-_PLURAL_CONTAINER = "|".join(sorted((w for w in lx.CONTAINER_WORDS if w.endswith("s")), key=len, reverse=True))
+_EXTENT_SAID = lx.alternation(lx.EXTENT_WORDS)
+_PLURAL_CONTAINER = lx.alternation(w for w in lx.CONTAINER_WORDS if w.endswith("s"))
 # "two green stacks", "there are two lines of red blocks": structures introduced, to be picked from by size
 _INTRODUCED = re.compile(rf"^(?:(?:there|here)\s*(?:'re|'s|\s+are|\s+is)\s+|i\s+see\s+|you'?ve\s+got\s+|we\s+have\s+)?"
                          rf"(?:two|three|2|3|a\s+couple\s+of|a\s+pair\s+of)\s+(?P<mods>(?:[\w-]+\s+){{0,2}}?)"

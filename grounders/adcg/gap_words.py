@@ -38,7 +38,7 @@ _ART = r"(?:the|that|this|a|its|their)\s+"
 _SIDES = {"left": "left", "left-hand": "left", "right": "right", "right-hand": "right",
           "near": "near", "nearer": "near", "close": "near", "closer": "near", "front": "near", "my": "near",
           "far": "far", "farther": "far", "further": "far", "back": "far", "other": "past", "this": "before"}
-_SIDE = "|".join(sorted(_SIDES, key=len, reverse=True))
+_SIDE = lx.alternation(_SIDES)
 _PAST = r"past|beyond|after|across|over|behind|following"
 _BEFORE = r"before|up\s+to|ahead\s+of|preceding"
 _BORDER = r"(?:nearest|closest|nearer|closer)(?:\s+to)?|next\s+to|beside|besides|alongside|by|near|against|bordering|at|flanking|on\s+(?:either|each|both)\s+sides?\s+of|(?:either|each)\s+side\s+of"
@@ -61,7 +61,7 @@ _SIDE_LATER = re.compile(rf"\s*,?\s*\b(?:i\s+mean\s+)?(?:on\s+)?(?:the\s+|my\s+)
                          r"(?!\s+of\s+(?!it\b|that\b))(?:\s+of\s+(?:it|that))?")
 # "the first block after the gap", "the next one past the break": the one by the gap
 _FIRST = re.compile(r"\b(?:first|next|1st|closest|nearest)\s+(?=(?:[\w-]+\s+){0,2}?(?:one|block|cube|box|piece)s?\s*$)")
-_CONTAINER = "|".join(sorted((w for w, t in lx.CONTAINER_WORDS.items() if t in ("row", "column")), key=len, reverse=True))
+_CONTAINER = lx.alternation((w for w, t in lx.CONTAINER_WORDS.items() if t in ("row", "column")))
 _STRUCTURE = re.compile(
     rf"(?:\b(?:in|of|from|on|along|at|within|inside)\s+)?(?:\b(?:the|that|this|my|your)\s+)?"
     rf"(?P<words>(?:(?!(?:in|of|from|on|the|and|but|one|block|blocks|cube|cubes)\b)[\w'-]+\s+){{0,3}}?)"
@@ -145,7 +145,7 @@ def _counted(rest: str, n: int) -> str:
     """The rest without the count the gap phrase's run was said with ("the middle one of the 3", "there's
     2, the left one of those"): inside the run, it says nothing more."""
     words = {w for w, v in lx.NUMBER_WORDS.items() if v == n} | {str(n)}
-    alt = "|".join(sorted(map(re.escape, words), key=len, reverse=True))
+    alt = lx.alternation(map(re.escape, words))
     rest = re.sub(rf"\b(?:of|from|among)\s+(?:the|those|these)\s+(?:{alt})(?:\s+(?:blocks|ones|cubes))?\b", " ", rest)
     rest = re.sub(rf"\b(?:there\s+(?:is|are)|there's|theres)\s+(?:{alt})(?:\s+(?:blocks|ones|cubes))?\b", " ", rest)
     rest = re.sub(r"\b(?:way\s+|far\s+)?out\s+(?=(?:at|on|by|there)\b)", " ", rest)  # "way out at the far end"

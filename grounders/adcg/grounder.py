@@ -702,8 +702,8 @@ def _one(g: Grounding, scene: Scene) -> SceneObject | None:
 _SIDE_OF_DIRECTION = {"left": "left_of", "right": "right_of", "front": "front_of", "back": "behind"}
 
 
-_ATTRIBUTE = "|".join(sorted(set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS), key=len, reverse=True))
-_KIND = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS), key=len, reverse=True))
+_ATTRIBUTE = lx.alternation(set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS))
+_KIND = lx.alternation(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS))
 # "the block that is red" -> "the red block"; "the mug which is on the left" -> "the mug on the left"
 _ATTRIBUTE_CLAUSE = re.compile(rf"\b({_KIND})\s+(?:that|which)\s+(?:is|are|'s)\s+((?:(?:{_ATTRIBUTE})\s*)+)(?=$|\s+(?:and|then|,))")
 # "the mug that is the closest to you": the superlative's own "the" goes with the clause
@@ -712,7 +712,7 @@ _CLAUSE = re.compile(r"\b(?:that|which|who)\s+(?:is|are|'s)\s+(?!not\b|n't\b)(?:
 _FAR_SIDE = re.compile(r"\b(?:far|very|extreme)\s+(left|right)\b(?!\s*(?:-\s*)?(?:hand\s+)?corner)")
 
 
-_CONTAINER_WORDS = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
+_CONTAINER_WORDS = lx.alternation(lx.CONTAINER_WORDS)
 _CONTAINER = re.compile(rf"\b(?:{_CONTAINER_WORDS})\b")
 _LEADING_PREPOSITION = re.compile(r"^(?:in|from|of|on|along|at|for|within)\s+")
 _BACK_REFERENCE = re.compile(r"\s+(?:there|of it|in it|from it|of that|in that|on it|of them)\b")

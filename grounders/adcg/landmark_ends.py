@@ -20,8 +20,8 @@ from grounders.base import Grounding
 from world.scene import Scene
 
 # what stands at an end: a kind ("the teddy", "the red mug", "the bottle's"), never a side or a structure
-_KIND = "|".join(sorted(lx.KIND_WORDS, key=len, reverse=True))
-_ATTR = "|".join(sorted(set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS), key=len, reverse=True))
+_KIND = lx.alternation(lx.KIND_WORDS)
+_ATTR = lx.alternation(set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS))
 
 
 def _landmark(name: str) -> str:
@@ -41,8 +41,7 @@ _COUNT_FROM = re.compile(rf"\b(?:counting|counted|starting|beginning|going) (?:f
 # the ends the grammar counts from, in the words counting.py leaves for them; "at the teddy end" is the end member
 ENDS = ("from the left", "from the right", "from the near end", "from the far end")
 _AT_ENDS = ("at the left end", "at the right end", "at the near end", "at the far end")
-_ORDINAL = re.compile(r"\b(?:" + "|".join(sorted((w.replace("_", " ") for w, k in lx.ORDINAL_WORDS.items() if k > 1),
-                                                   key=len, reverse=True)) + r"|next to last|second to last)\b")
+_ORDINAL = re.compile(r"\b(?:" + lx.alternation((w.replace("_", " ") for w, k in lx.ORDINAL_WORDS.items() if k > 1)) + r"|next to last|second to last)\b")
 
 
 @dataclass(frozen=True)

@@ -23,23 +23,23 @@ from dataclasses import dataclass
 from grounders import lexicon as lx
 
 _COUNT = {**{w: float(n) for w, n in lx.NUMBER_WORDS.items() if w not in ("both", "pair")}, **lx.DISTANCE_COUNTS}
-_COUNTS = "|".join(sorted((c.replace(" ", r"\s+") for c in _COUNT), key=len, reverse=True))
+_COUNTS = lx.alternation(c.replace(" ", r"\s+") for c in _COUNT)
 _UNIT_WORDS = {**{u: ("steps", v) for u, v in lx.DISTANCE_UNITS.items()},
                **{u: ("metres", v) for u, v in lx.DISTANCE_METRES.items()}}
-_UNITS = "|".join(sorted((re.escape(u).replace(r"\ ", r"\s+") for u in _UNIT_WORDS), key=len, reverse=True))
+_UNITS = lx.alternation(re.escape(u).replace(r"\ ", r"\s+") for u in _UNIT_WORDS)
 # Beside the lexicon's: the forms the normalizer leaves of "more to the left" ("on the left"), and learners' "at right".
 _DIRECTIONS = {**lx.DISTANCE_DIRECTIONS, "on the left": "left", "on the right": "right", "at left": "left",
                "at right": "right", "at the left": "left", "at the right": "right", "to left": "left", "to right": "right",
                "close to me": "front", "near me": "front", "nearer to me": "front"}
-_DIRS = "|".join(sorted((re.escape(d).replace(r"\ ", r"\s+") for d in _DIRECTIONS), key=len, reverse=True))
+_DIRS = lx.alternation(re.escape(d).replace(r"\ ", r"\s+") for d in _DIRECTIONS)
 _HEDGE = r"(?:(?:about|around|roughly|approximately|maybe|exactly|just|only)\s+)?"
 # "2 block widths right of where it is now", "of its current spot": from the moved object itself
 _HERE = r"(?:where\s+(?:it|they)(?:'s|\s+is|\s+are|\s+stands|\s+sits)(?:\s+now)?|(?:its|it's)\s+(?:current|present)\s+(?:spot|place|position))"
 _SO_IT = r"(?:so\s+(?:that\s+)?(?:it|they)(?:'s|\s+sits|\s+is|\s+lies|\s+ends\s+up|\s+stands|\s+goes)\s+)?"
 # "two spaces", "5 cm", "5cm", "a block's width", "a couple of blocks"
 _AMOUNT = rf"(?:(?P<n>\d+(?:\.\d+)?)\s*|(?P<w>{_COUNTS})\s+)(?P<unit>{_UNITS})"
-_NOUN = "|".join(sorted({*lx.KIND_WORDS, *lx.GENERIC_NOUNS, *lx.CONTAINER_WORDS}, key=len, reverse=True))
-_COLOUR = "|".join(sorted(lx.COLOR_WORDS, key=len, reverse=True))
+_NOUN = lx.alternation({*lx.KIND_WORDS, *lx.GENERIC_NOUNS, *lx.CONTAINER_WORDS})
+_COLOUR = lx.alternation(lx.COLOR_WORDS)
 # A landmark with its article, or said bare as people type it ("right of red block", "left of blue")
 _LANDMARK = (rf"(?P<landmark>(?:the|a|an|that|this|it|my|your|box|block|number|label_\w+)\b.*|"
              rf"(?:(?:\w+\s+){{0,2}}(?:{_NOUN})|(?:{_COLOUR}))(?:\s+(?:one|{_NOUN}))?)")

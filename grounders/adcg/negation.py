@@ -51,7 +51,7 @@ _PARTS = re.compile(r"\s+(?:(?:and|or|but|n|nor)\s+)?(?:(?:that|which|it)\s+)?(?
                     r"\s+(?:and|or|n)\s+(?:also\s+)?(?:except(?:\s+for)?|excluding|besides|apart\s+from|other\s+than|but)\s+|"
                     # "except the ends and the ones next to them": a second set named by its own "the ones"
                     r"\s+(?:and|or|n)\s+(?=(?:the\s+|any\s+)?ones?\s+(?:next|beside|by|at|on|in|near|touching)\b)|\s+(?:or|nor)\s+|\s+(?:and|n)\s+(?=(?:the|a|an)?\s*"
-                    r"(?:" + "|".join(sorted(_ATTRIBUTES | set(lx.KIND_WORDS), key=len, reverse=True)) + r")\b)")
+                    r"(?:" + lx.alternation(_ATTRIBUTES | set(lx.KIND_WORDS)) + r")\b)")
 # A place's destination after the negated words ends their scope: "put the block that is not blue on the mug".
 _DESTINATION = re.compile(r"\s+(?=(?:on|onto|into|in|next|beside|near|by|to|left|right|behind|in front)\b)")
 _ENDS = re.compile(r"\b(?:ends?|extremes?|edges?)\b")
@@ -86,9 +86,9 @@ _NOTHING_ON = re.compile(r"\b(?:(?:that|which)\s+)?(?:has|have|with)\s+(?:nothin
                          r"resting\s+|standing\s+)?(?:on_top_of|on\s+top\s+of|on|above)(?:\s+(?:of\s+)?(?:it|them|top))?\b")
 _NAMED_STRUCTURE = re.compile(r"^(?:(?:part|one|any)\s+of\s+|inside\s+|within\s+|in\s+|from\s+|of\s+|on\s+)"
                               r"(?P<np>(?:the|that|this)\s+(?:[a-z]+\s+){0,3}(?:"
-                              + "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True)) + r"))$")
+                              + lx.alternation(lx.CONTAINER_WORDS) + r"))$")
 _CONTAINER_PP = re.compile(r"\s+(?P<pp>(?:in|of|from|on)\s+(?:the|that|this)\s+(?:[a-z]+\s+){0,2}(?:"
-                           + "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True)) + r")"
+                           + lx.alternation(lx.CONTAINER_WORDS) + r")"
                            # "in the column on my left", "of the row nearest me": the structure with its place
                            r"(?:\s+(?:on|at|to)\s+(?:my|your|the)\s+[a-z]+|\s+(?:nearest|closest)\s+(?:to\s+)?me)?)$")
 # "and isn't on the end either", "not touching one too": said of the exclusion, not a part of it
@@ -105,8 +105,8 @@ _RELATIONS = {"near": "next to", "next to": "next to", "beside": "next to", "by"
               "left of": "left of", "to the left of": "left of", "right of": "right of", "to the right of": "right of",
               "behind": "behind", "in front of": "in front of", "on": "on", "on top of": "on", "under": "under"}
 _RELATED = re.compile(
-    r"^(?:(?:the|any|those|these|all\s+the|all)\s+)?(?P<attrs>(?:(?:" + "|".join(sorted(_ATTRIBUTES, key=len, reverse=True))
-    + r")\s+)*)(?:ones|" + "|".join(sorted(lx.PLURAL_NOUNS, key=len, reverse=True)) + r")\s+(?:(?:that|which)\s+(?:are|is|s)\s+)?"
+    r"^(?:(?:the|any|those|these|all\s+the|all)\s+)?(?P<attrs>(?:(?:" + lx.alternation(_ATTRIBUTES)
+    + r")\s+)*)(?:ones|" + lx.alternation(lx.PLURAL_NOUNS) + r")\s+(?:(?:that|which)\s+(?:are|is|s)\s+)?"
     r"(?:(?:standing|sitting|lying)\s+)?(?:(?:right|just|directly)\s+)?(?P<rel>" + "|".join(
         sorted((k.replace(" ", r"[\s_]+") for k in _RELATIONS), key=len, reverse=True))
     + r")\s+(?P<lm>(?:the|that|this)\s+.+)$")
@@ -262,8 +262,8 @@ def exclusion(part: str, head: str) -> Exclusion | None:
     return Exclusion("phrase", part, phrase=phrase)
 
 
-_NOUN_WORDS = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS), key=len, reverse=True))
-_ATTRIBUTE_WORDS = "|".join(sorted(_ATTRIBUTES, key=len, reverse=True))
+_NOUN_WORDS = lx.alternation(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS))
+_ATTRIBUTE_WORDS = lx.alternation(_ATTRIBUTES)
 # "the leftmost non-red block", "a non blue or green cube": the attributes negated before the noun
 _NON_ATTRIBUTE = re.compile(rf"\bnon[\s-]?((?:{_ATTRIBUTE_WORDS})(?:(?:\s+or\s+|\s+|-)(?:{_ATTRIBUTE_WORDS}))*)"
                             rf"\s+((?:(?:{_ATTRIBUTE_WORDS})\s+)*(?:{_NOUN_WORDS}))\b")

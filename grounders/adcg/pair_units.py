@@ -34,8 +34,8 @@ _SIDE = {"left": "left", "leftmost": "left", "left-hand": "left", "lefthand": "l
          "far": "back", "farther": "back", "farthest": "back", "further": "back", "furthest": "back",
          "back": "back", "rear": "back", "top": "back", "upper": "back",
          "middle": "middle", "centre": "middle", "center": "middle", "central": "middle"}
-_SIDES = "|".join(sorted(_SIDE, key=len, reverse=True))
-_COLORS = "|".join(sorted(lx.COLOR_WORDS, key=len, reverse=True))
+_SIDES = lx.alternation(_SIDE)
+_COLORS = lx.alternation(lx.COLOR_WORDS)
 _OWNER = r"(?:(?:my|your|the\s+robot's|the)\s+)"
 # "the left pair", "that right-hand touching pair", "the pair on my right", "the pair nearest me", "left pair's"
 _PAIR = re.compile(
@@ -50,7 +50,7 @@ _PAIR = re.compile(
 CLAUSE_BREAK = re.compile(r"\s*(?:[,;:!?()]|\.+(?:\s|$)|\s-+\s|\s*—\s*)\s*")
 ITS = re.compile(r"\b(?:its|their)\b|\b(?:of|in|from)\s+(?:it|that|them|those)\b")
 _LINE_COLOUR = re.compile(rf"\b({_COLORS})\s+(?:ones?\s+)?(?:row|line|column|blocks|cubes|ones)\b")
-_CONTAINERS = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
+_CONTAINERS = lx.alternation(lx.CONTAINER_WORDS)
 # the line the pair is in, said beside the member's words ("in the yellow row"): the pair says it all
 _IN_LINE = re.compile(rf"(?:\b(?:in|of|from|on|at|within)\s+)?\b(?:the\s+|that\s+)?(?:[\w-]+\s+){{0,2}}?"
                       rf"(?:{_CONTAINERS})(?:'s|s')?\b")

@@ -22,14 +22,13 @@ from grounders import lexicon as lx
 from grounders.adcg.symbols import Geometry
 from world.scene import Scene
 
-_CONTAINER = "|".join(sorted((w for w in lx.CONTAINER_WORDS if w not in lx.PLURAL_NOUNS and not w.endswith("s")),
-                             key=len, reverse=True))
-_NOUN = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS), key=len, reverse=True))
+_CONTAINER = lx.alternation(w for w in lx.CONTAINER_WORDS if w not in lx.PLURAL_NOUNS and not w.endswith("s"))
+_NOUN = lx.alternation(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS))
 _BIG = {w for w, e in lx.EXTENT_WORDS.items() if e == "long" and w.endswith("est")}
 _SMALL = {w for w, e in lx.EXTENT_WORDS.items() if e == "short" and w.endswith("est")} | {"littlest"}
-_SUPERLATIVE = "|".join(sorted(_BIG | _SMALL, key=len, reverse=True))
+_SUPERLATIVE = lx.alternation(_BIG | _SMALL)
 _RANK = {"second": 2, "2nd": 2, "next": 2, "third": 3, "3rd": 3, "fourth": 4, "4th": 4}
-_RANK_WORD = "|".join(sorted(_RANK, key=len, reverse=True))
+_RANK_WORD = lx.alternation(_RANK)
 _S = r"[\s-]+"
 _MID = r"(?:medium|middle|mid|middling|average|intermediate|in[\s-]between)"
 _MEASURE = r"(?:sized?|height|high|tall|length|long)"

@@ -14,10 +14,9 @@ import re
 
 from grounders import lexicon as lx
 
-_COLOR = "|".join(sorted(lx.COLOR_WORDS, key=len, reverse=True))
-_ORD = "|".join(sorted({w for w, k in lx.ORDINAL_WORDS.items() if k > 0}
-                       | {"next to last", "second to last", "third to last", "middle", "centre", "center"},
-                       key=len, reverse=True))
+_COLOR = lx.alternation(lx.COLOR_WORDS)
+_ORD = lx.alternation({w for w, k in lx.ORDINAL_WORDS.items() if k > 0}
+                       | {"next to last", "second to last", "third to last", "middle", "centre", "center"})
 # the colour right after the count ("2nd red block", "the middle blue one"), with its noun or 'one'
 _COUNTED_COLOR = re.compile(rf"\b({_ORD})\s+({_COLOR})\s+(?=\w)")
 

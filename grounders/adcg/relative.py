@@ -61,7 +61,7 @@ _FRONTED = re.compile(rf"^(?P<place>(?:{_SIDE_PHRASES})\s+(?:the|that|this|a)\s+
 # "on the mug's left", "to the red block's right hand side": the landmark before the side
 _POSSESSIVE = re.compile(r"\b(?:on|to|at)\s+(?P<lm>(?:the|that|this)\s+(?:\w+\s+){0,3}?\w+)'s\s+(?P<side>left|right|front|near|back|far)"
                          + _SIDE_NOUN + r"(?=\s|$)")
-_NOUN_WORDS = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | set(lx.CONTAINER_WORDS), key=len, reverse=True))
+_NOUN_WORDS = lx.alternation(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | set(lx.CONTAINER_WORDS))
 # "on the green block right side" (a learner's possessive), "on green block right" (the normalizer drops 'side')
 _BARE_SIDE = re.compile(rf"\b(?:on|to|at)\s+(?P<lm>(?:(?:the|that|this)\s+)?(?:\w+\s+){{0,2}}?(?:{_NOUN_WORDS}))\s+"
                         r"(?P<side>left|right|front|near|back|far)(?:(?:[\s-]*hand)?\s+side(?=\s|$)|$)")

@@ -34,9 +34,9 @@ _BREAK = re.compile(rf"\s*(?:[,;:\u2014\u2013]|\s-\s)\s*|\s+(?=(?:(?:please|pls|
 # "in it", "of them", "from that one": the scope said again inside the rest
 _BACK = re.compile(r"\s+(?:in|of|from|among|inside|within)\s+(?:it|them|that(?:\s+one)?|there|those)\b")
 _NOT_A_SCOPE = re.compile(r"\b(?:not|except|but|then|and|it|its)\b")
-_NUMBERS = "|".join(sorted((w for w in lx.NUMBER_WORDS if w.isalpha() and w != "one"), key=len, reverse=True))
+_NUMBERS = lx.alternation(w for w in lx.NUMBER_WORDS if w.isalpha() and w != "one")
 _COUNTED = re.compile(rf"^the\s+(?P<n>{_NUMBERS}|\d+)\s+(?:(?:blocks|ones|cubes|things|objects)\s+)?(?:in|of|from)\s+"
-                      r"(?:the|that|this)\s+(?P<rest>(?:[a-z]+\s+){0,2}?(?:" + "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
+                      r"(?:the|that|this)\s+(?P<rest>(?:[a-z]+\s+){0,2}?(?:" + lx.alternation(lx.CONTAINER_WORDS)
                       + r"))$")
 _NEXT = re.compile(r"^(?:then|and|after|before|next|but|though|although|except|not)\b")
 
@@ -88,8 +88,8 @@ def split(text: str) -> Scoped | None:
     return Scoped(scope, rest.strip(" ,.;:"))
 
 
-_ORDINALS = "|".join(sorted((w for w in lx.ORDINAL_WORDS if " " not in w), key=len, reverse=True))
-_CONTAINER_RE = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
+_ORDINALS = lx.alternation(w for w in lx.ORDINAL_WORDS if " " not in w)
+_CONTAINER_RE = lx.alternation(lx.CONTAINER_WORDS)
 _PLAIN = r"(?:(?!(?:in|of|from|on|at|the|that|this|and|but|not)\b)[a-z-]+\s+)"  # a structure's own words ("crooked")
 _MEMBER_THEN_PLACED = re.compile(
     rf"^(?P<verb>(?:(?:please|pls|could\s+you|can\s+you)\s+)?(?:(?:{_ACTIONS})\s+(?:up\s+)?)?)"

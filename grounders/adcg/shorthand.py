@@ -17,7 +17,7 @@ import re
 
 from grounders import lexicon as lx
 
-_COLOURS = "|".join(sorted(lx.COLOR_WORDS, key=len, reverse=True))
+_COLOURS = lx.alternation(lx.COLOR_WORDS)
 _LINES = r"row|column|line|tower|stack|pile"
 _NOUNS = set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | set(lx.CONTAINER_WORDS) | set(lx.COLOR_WORDS) \
     | set(lx.SIZE_WORDS) | {"one", "ones"}

@@ -14,9 +14,8 @@ import re
 
 from grounders import lexicon as lx
 
-_CONTAINER = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
-_NOUN = "|".join(sorted(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | {"item", "items", "stuff"}, key=len,
-                        reverse=True))
+_CONTAINER = lx.alternation(lx.CONTAINER_WORDS)
+_NOUN = lx.alternation(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | {"item", "items", "stuff"})
 
 # "count from my end: one, two - that second one": the counting said aloud. Its last number is the
 # ordinal where no ordinal is said after it ("one, two, three - that one", "..., and stop there")
@@ -47,8 +46,7 @@ _COUNT_LEAD = re.compile(r"\b(?:(?:now\s+)?let'?s|let\s+us|we(?:'ll|\s+will)?)\s
                          r"(?<=\bcount)(?:\s+(?:them|it|these|those|together|along|off|with\s+me))+(?=[\s,.:;!]|$)")
 _START_AT = re.compile(r"\b(?:start|begin)(?:ning)?\s+(?:at|from)\s+(?P<end>(?:the|my|your)\s+[^,.:;]*?)"
                        r"\s+and\s+count(?:\s+(?:in|along|up|down))?\b")
-_CHANT_ORD = "|".join(sorted({w for w, k in lx.ORDINAL_WORDS.items() if k > 0} | {"last", "penultimate"}, key=len,
-                             reverse=True))
+_CHANT_ORD = lx.alternation({w for w, k in lx.ORDINAL_WORDS.items() if k > 0} | {"last", "penultimate"})
 
 
 def _chant(text: str) -> str:

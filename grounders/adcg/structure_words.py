@@ -17,7 +17,7 @@ import re
 
 from grounders import lexicon as lx
 
-_WORDS = lambda table: "|".join(sorted(table, key=len, reverse=True))  # noqa: E731 (a regex alternation)
+_WORDS = lambda table: lx.alternation(table)  # noqa: E731 (a regex alternation)
 _CONTAINER = _WORDS(lx.CONTAINER_WORDS)
 _CONTAINER_RE = re.compile(rf"\b(?:{_CONTAINER})\b")
 _PLURALS = {w for w in lx.CONTAINER_WORDS if w in lx.PLURAL_NOUNS or (w.endswith("s") and w[:-1] in lx.CONTAINER_WORDS)}

@@ -15,6 +15,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
+from grounders import lexicon as lx
 from grounders.lexicon import DESTINATION_PHRASES, NEURAL_DIRECTION_WORDS, ON_PHRASES, RELATION_MARKS
 
 ACTION_PATTERNS = (
@@ -27,7 +28,7 @@ FILLERS = {"no", "nope", "not", "yes", "yeah", "ok", "okay", "please", "can", "c
            "want", "mean", "meant", "actually", "oh", "um", "uh", "now", "then", "and", "so", "well", "robot",
            "instead", "rather", "sorry"}
 # Where a place instruction's destination starts, longest first (grounders/lexicon.py).
-DESTINATION = re.compile(r"\s(" + "|".join(sorted(DESTINATION_PHRASES, key=len, reverse=True)) + r")\s(?!the (?:left|right)\b|your\b|my\b)")
+DESTINATION = re.compile(r"\s(" + lx.alternation(DESTINATION_PHRASES) + r")\s(?!the (?:left|right)\b|your\b|my\b)")
 RELATION_MARK = re.compile(r"\s(?:" + "|".join(RELATION_MARKS) + r")\b")
 DIRECTION_WORDS = NEURAL_DIRECTION_WORDS
 MAX_CHARS = 1000
