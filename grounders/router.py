@@ -50,7 +50,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
 
 from grounders import lexicon
-from grounders.adcg import relative
+from grounders.adcg import checks, relative
 from grounders.base import ADCG, NEURAL, Grounder, GrounderError, Grounding, GroundingFailed, failed
 from grounders.labels import mark_labels
 from grounders.normalize import normalize
@@ -338,6 +338,12 @@ class Router:
             # a caption scorer reads "the mug that is not red" as "the red mug": it chose an object
             # ADCG's negation reading excluded (grounders/adcg/negation.py)
             reason = f"both asked: neural {conf[NEURAL]:.2f} chose what the negation excludes; adcg {conf[ADCG]:.2f}"
+            return Route(ADCG, reason, got[ADCG], conf)
+        if (best == NEURAL and got[ADCG].ambiguous and checks.contradicts_words(got[ADCG].reason)
+                and set(got[NEURAL].referents) <= set(got[ADCG].referents)):
+            # ADCG found that this object lacks a colour, kind, size or side the words state (never act
+            # on it, DESIGN rule 5); a caption scorer's certainty about the same object does not answer that
+            reason = f"both asked: neural {conf[NEURAL]:.2f} chose the object adcg found the words contradict"
             return Route(ADCG, reason, got[ADCG], conf)
         alike = _alike(got[ADCG])
         if best == NEURAL and len(alike) > 1 and set(got[NEURAL].referents) <= alike:

@@ -23,7 +23,7 @@ from chatbot.dialog.intent import parse_command
 from chatbot.dialog.reply import Reply
 from chatbot.dialog.scene_questions import inventory, matching
 from chatbot.dialog.state import Pending
-from grounders.adcg import destinations, moves
+from grounders.adcg import checks, destinations, moves
 from grounders.base import ADCG, ASKS_DESTINATION
 from grounders.normalize import normalize
 from grounders.router import (
@@ -221,6 +221,8 @@ def _use_route(ctx: TurnContext, route: Route, phrase: str, p: Pending, role: st
         names = ", ".join(actions.name(ctx.scene.by_id(i)) for i in referents)
         said = f"{prefix}'{phrase}' means {len(referents)} objects ({names}); I can handle one at a time. "
         return clarify(ctx, route, {i: 1.0 / len(referents) for i in referents}, p, role, said)
+    if ambiguous and len(referents) == 1 and checks.contradicts_words(g.reason):
+        return _contradicted(ctx, route, referents[0], exclude, p, role, prefix)
     if ambiguous or len(referents) != 1:
         if g.ambiguous and g.reason:  # what the grounder could not read (a word, a typo tie, a colour): said first
             prefix = f"{prefix}{g.reason.rstrip('.?')}{'?' if g.reason.endswith('?') else '.'} "
@@ -231,6 +233,19 @@ def _use_route(ctx: TurnContext, route: Route, phrase: str, p: Pending, role: st
         ctx.st.last_candidates = tuple(sorted(alike, key=lambda i: (-probs.get(i, 0.0), i)))
         ctx.st.last_belief = probs
     return referents[0]
+
+def _contradicted(ctx: TurnContext, route: Route, referent: int, exclude: set[int], p: Pending, role: str,
+                  prefix: str) -> int | Reply:
+    """The one object the other words fit lacks a side, colour or size the words state ("the red block on
+    the left" where the only red block stands on the right): ask among it and the rest of its kind, the
+    words' object first (the slip may be the side or the colour); the only one of its kind, say so."""
+    obj = ctx.scene.by_id(referent)
+    said = route.grounding.reason.rsplit(";", 1)[0]
+    alike = [o.id for o in ctx.scene.objects if o.kind == obj.kind and o.id not in exclude and o.id != referent]
+    if not alike:
+        return ctx.reply(f"{prefix}{said}. Say 'the {obj.color} {obj.kind}' if you mean it.", Refused("contradicted"))
+    return clarify(ctx, route, {referent: 0.5, **{i: 0.5 / len(alike) for i in alike}}, p, role, f"{prefix}{said}. ")
+
 
 def _pronoun(ctx: TurnContext, pronoun: str, p: Pending, role: str, prefix: str) -> int | Reply:
     st, held = ctx.st, ctx.held

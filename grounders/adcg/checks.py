@@ -17,6 +17,7 @@ from __future__ import annotations
 from grounders import lexicon as lx
 from grounders.adcg.search import Hyp
 from grounders.labels import TOKEN as LABEL_TOKEN
+from world import space
 from world.scene import SIZE_RANK, Scene
 
 _ASK = "I don't know the word"
@@ -134,6 +135,15 @@ def unread_words(best: Hyp, unknown: list[str], notes: list[str]) -> str | None:
     return f"{_ASK}{'s' * (len(words) > 1)} {said}; say it another way (a colour, a kind, a size or a place)"
 
 
+_CONTRADICTED = "but the best fit"
+
+
+def contradicts_words(reason: str | None) -> bool:
+    """Whether `reason` is `overridden`'s or `contradicted_side`'s question: the object the other
+    words fit best lacks a stated colour, kind, size or side."""
+    return bool(reason) and _CONTRADICTED in reason
+
+
 def asks_about_a_word(reason: str | None) -> bool:
     """Whether `reason` is unread_words' question (an excluded part's words must be read too)."""
     return bool(reason) and reason.startswith(_ASK)
@@ -193,8 +203,51 @@ def overridden(best: Hyp, scene: Scene) -> str | None:
                 wrong.append(next(iter(sizes)))
             if wrong:
                 return (f"'{h.phrase.text()}' says {' '.join(wrong)}, but the best fit there, object {oid} "
-                        f"({obj.describe()}), is not; which one do you mean?")
+                        f"({obj.describe()}), is not; which one do you mean?")  # _CONTRADICTED
     return None
 
 
-__all__ = ["unread_words", "asks_about_a_word", "overridden", "command_verb", "structure_words_off_structure", "UNSURE_CONFIDENCE"]
+_SIDES = ("left", "right", "front", "back")
+_SIDE_SAID = {"front": "at the front", "back": "at the back", "left": "on the left", "right": "on the right"}
+_OPPOSITE = {"left": "right", "right": "left", "front": "back", "back": "front"}
+
+
+def _clearly_opposite(obj, direction: str, frame: str, scene: Scene) -> bool:
+    """Whether `obj` stands plainly on the other side from `direction`: past the table's centre
+    line and past the middle of what is on the table, each by more than the describer's margin.
+    Either alone is not enough: "the red block on the left" of a table whose objects all stand
+    on its right names the left-hand one among them."""
+    if space.region_margin(obj, direction, scene.user, frame) >= -space.REGION_SAY_MARGIN:
+        return False
+    dl, dn = space.REGION_DIRECTIONS[direction]
+    values = [dl * c[0] + dn * c[1] for c in (space.coords(o, scene.user, frame) for o in scene.objects)]
+    mine = (dl * space.coords(obj, scene.user, frame)[0] + dn * space.coords(obj, scene.user, frame)[1])
+    return mine < (max(values) + min(values)) / 2 - space.REGION_SAY_MARGIN
+
+
+def contradicted_side(best: Hyp, scene: Scene) -> str | None:
+    """Why an object a noun phrase grounded to stands on the other side of the table from the side
+    its words state ("the red block on the left" where the only red block stands on the right),
+    else None: the side was outweighed by the colour, and acting would ignore it (rule 5)."""
+    for h in best.walk():
+        if h.phrase.label != "NP" or h.g.kind != "obj":
+            continue
+        for pp in h.children:
+            if pp.phrase.label != "PP" or pp.g.kind != "rel" or pp.g.value not in ("at", "on", "in") or not pp.children:
+                continue
+            place = pp.children[-1].g
+            if place.kind != "dir" or place.value[0] not in _SIDES:
+                continue
+            direction, frame = place.value
+            obj = scene.by_id(h.g.value)
+            if _clearly_opposite(obj, direction, frame, scene):
+                whose = "my" if frame == "robot" else "your"
+                return (f"'{pp.phrase.text()}', but the best fit, object {obj.id} ({obj.describe()}), stands on "
+                        f"{whose} {_OPPOSITE[direction]}; which one do you mean?"
+                        if direction in ("left", "right") else
+                        f"'{pp.phrase.text()}', but the best fit, object {obj.id} ({obj.describe()}), stands "
+                        f"{_SIDE_SAID[_OPPOSITE[direction]]}; which one do you mean?")
+    return None
+
+
+__all__ = ["unread_words", "asks_about_a_word", "contradicts_words", "overridden", "contradicted_side", "command_verb", "structure_words_off_structure", "UNSURE_CONFIDENCE"]

@@ -641,7 +641,7 @@ class AdcgGrounder:
             ambiguous = True
         if best is not None:
             said = (checks.unread_words(best, unknown, notes) or checks.structure_words_off_structure(best)
-                    or checks.overridden(best, scene))
+                    or checks.overridden(best, scene) or checks.contradicted_side(best, scene))
             if said and not reason:
                 reason, ambiguous, confidence = said, True, min(confidence, checks.UNSURE_CONFIDENCE)
         about_place = reason in place_reasons and len(referents) == 1 and not object_unclear
