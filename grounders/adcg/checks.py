@@ -225,28 +225,41 @@ def _clearly_opposite(obj, direction: str, frame: str, scene: Scene) -> bool:
     return mine < (max(values) + min(values)) / 2 - space.REGION_SAY_MARGIN
 
 
+_SIDE_PHRASE_WORDS = frozenset("on in at to over the my your left right front back hand side - left-hand right-hand".split())
+
+
 def contradicted_side(best: Hyp, scene: Scene) -> str | None:
-    """Why an object a noun phrase grounded to stands on the other side of the table from the side
-    its words state ("the red block on the left" where the only red block stands on the right),
-    else None: the side was outweighed by the colour, and acting would ignore it (rule 5)."""
+    """Why the one object a noun phrase's colour and kind (or either) fit stands on the other side of the table from
+    the side its words state ("the red block on the left" where the only red block stands on the right),
+    else None: the side was outweighed, and acting would ignore it (rule 5). Where several objects fit
+    the colour and kind, or the words name a structure or a set to choose within ("in that group", "of
+    the two ducks, the one on your right"), or the side is a landmark's ("on its left"), the side ranks
+    among those, and nothing is contradicted."""
+    if any(h.g.kind in ("objs", "container") for h in best.walk()):
+        return None
     for h in best.walk():
         if h.phrase.label != "NP" or h.g.kind != "obj":
+            continue
+        colors, kinds, sizes = _stated(h)
+        if len(kinds) > 1 or len(colors) > 1 or not (kinds or colors):
+            continue
+        fits = [o for o in scene.objects if (not kinds or o.kind in kinds) and (not colors or o.color in colors)]
+        if len(fits) != 1:
             continue
         for pp in h.children:
             if pp.phrase.label != "PP" or pp.g.kind != "rel" or pp.g.value not in ("at", "on", "in") or not pp.children:
                 continue
             place = pp.children[-1].g
-            if place.kind != "dir" or place.value[0] not in _SIDES:
+            if (place.kind != "dir" or place.value[0] not in _SIDES
+                    or not set(pp.phrase.text().split()) <= _SIDE_PHRASE_WORDS):
                 continue
             direction, frame = place.value
             obj = scene.by_id(h.g.value)
             if _clearly_opposite(obj, direction, frame, scene):
-                whose = "my" if frame == "robot" else "your"
-                return (f"'{pp.phrase.text()}', but the best fit, object {obj.id} ({obj.describe()}), stands on "
-                        f"{whose} {_OPPOSITE[direction]}; which one do you mean?"
-                        if direction in ("left", "right") else
-                        f"'{pp.phrase.text()}', but the best fit, object {obj.id} ({obj.describe()}), stands "
-                        f"{_SIDE_SAID[_OPPOSITE[direction]]}; which one do you mean?")
+                where = (f"on {'my' if frame == 'robot' else 'your'} {_OPPOSITE[direction]}"
+                         if direction in ("left", "right") else _SIDE_SAID[_OPPOSITE[direction]])
+                return (f"'{pp.phrase.text()}', but the best fit, object {obj.id} ({obj.describe()}), stands "
+                        f"{where}; which one do you mean?")
     return None
 
 

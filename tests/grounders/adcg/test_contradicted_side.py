@@ -71,3 +71,28 @@ def test_the_side_user_sees_their_own_left(grounder):
     assert grounder.ground("the red block on my left", scene).referents == (1,)
     assert not grounder.ground("the red block on my left", scene).ambiguous
     assert grounder.ground("the red block on the right", scene).ambiguous
+
+
+@pytest.fixture(scope="module")
+def ducks_right() -> Scene:
+    """User in front: two ducks on the robot's right half (-y), a purple block in a group of three on the
+    person's right, a lone red can beside a bottle on the person's right."""
+    duck = lambda i, y: SceneObject(id=i, kind="duck", color="yellow", position=(0.45, y, 0.035))  # noqa: E731
+    return Scene(objects=(duck(1, -0.10), duck(2, -0.25),
+                          block(3, "purple", 0.60, 0.18), block(4, "green", 0.60, 0.23), block(5, "orange", 0.65, 0.205),
+                          SceneObject(id=6, kind="bottle", color="white", position=(0.40, 0.20, 0.1)),
+                          SceneObject(id=7, kind="can", color="red", position=(0.40, 0.27, 0.055)),
+                          block(8, "blue", 0.55, -0.20)), user="front")
+
+
+@pytest.mark.parametrize("text, gold", [
+    ("of the two ducks, the one on your left", 1),  # the side ranks within the set said first
+    ("the duck on your left", 1),  # two ducks: the side ranks among them
+    ("the purple cube on my left in that group of three", 3),  # a side within a structure
+    ("the purple block on my left in the group on the right", 3),
+    ("the red can next to the bottle, on its right", 7),  # a landmark's side, not the table's
+])
+def test_a_side_said_within_a_set_or_of_a_landmark_acts(grounder, ducks_right, text, gold):
+    g = grounder.ground(text, ducks_right)
+    assert not (g.ambiguous and contradicts_words(g.reason)), (text, g.reason)
+    assert g.referents == (gold,), (text, g.referents, g.reason)
