@@ -8,8 +8,10 @@ description the grammar knows:
     in that row, two touch and one stands apart - the one standing apart
                                             -> take the apart block in that row
 
-The statement names the pair ("two ... touching", "a pair", "the 2 touching ones") and, anywhere
-before the pick, the structure it sits in; the pick says a side ("the right one", "whichever is
+The statement names the pair ("two ... touching", "a pair", "the 2 touching ones", "the green blocks
+that are touching") and, anywhere before the pick, the structure it sits in or a place on the table
+("in front"; neither said, the touching pair anywhere); said without a break, the pick starts at the last
+command verb after the pair ("the two ... touching pick the left one"); the pick says a side ("the right one", "whichever is
 further from me", "the nearer one of that pair") or that it stands apart. The pair's colour and
 kind words carry over; words the lexicon does not know (the look of a hand-laid line) do not.
 """
@@ -62,6 +64,11 @@ def _attributes(said: str) -> list[str]:
     return list(dict.fromkeys(w for w in said.split() if w in lx.COLOR_WORDS or w in lx.SIZE_WORDS))
 
 
+# several things said touching, with no number: "the green blocks that are touching"
+_PLURAL = re.compile(rf"\b(?:{'|'.join(sorted(lx.PLURAL_NOUNS, key=len, reverse=True))})\b")
+# where a pair named with no structure stands: "the two blue blocks in front that are touching"
+_PLACE = re.compile(r"\b(?:in|at|on)\s+(?:the\s+)?(?:front|back|far|near)(?:\s+(?:left|right))?\b"
+                    r"(?:\s+(?:side|end|edge|corner))?|\b(?:on|at|to)\s+(?:the|my|your)\s+(?:left|right)\b")
 _BARE_TOUCH = re.compile(r"\b((?:two|2|pair|couple)\s+(?:[\w-]+\s+){0,2}?)(?:touch|touches)\b")  # "two blocks touch"
 
 
@@ -71,7 +78,7 @@ def restate(text: str) -> str:
     if pair_units.names_pair(text.lower()):
         return text  # "the left block of the pair on the right": a pair as a unit, pair_units.py
     said = _BARE_TOUCH.sub(r"\1touching", structure_words.touching(text))
-    clauses = [c for c in _SEPARATOR.split(said) if c]
+    clauses = _clauses(said)
     if len(clauses) < 2:
         return text
     pick_at = next((k for k in range(len(clauses) - 1, 0, -1) if _PICK.search(clauses[k])), None)
@@ -81,11 +88,12 @@ def restate(text: str) -> str:
     if any(lx.ACTION_WORDS.get(w) == "place" for w in said.split()):
         return text  # a move: where it goes is the move reader's (moves.py)
     before = clauses[:pick_at]
-    if not any("touching" in c.split() and _PAIR.search(c) for c in before):
+    if not any("touching" in c.split() and (_PAIR.search(c) or _PLURAL.search(c)) for c in before):
         return text
     structure = _structure(before + [pick])
-    if structure is None:
-        return text
+    if structure is None:  # no structure named: the pair stands where the statement puts it, or anywhere
+        place = _PLACE.search(" ".join(before))
+        structure = place[0] if place else ""
     act = _ACTION.search(said)
     verb = act[1] if act else "take"
     plain_pick = structure_words.plain(pick)
@@ -94,7 +102,22 @@ def restate(text: str) -> str:
     side = next((word for pattern, word in _SIDES if pattern.search(_OF_PAIR.sub(" ", pick))), None)
     if side is None:
         return text
-    return " ".join([verb, "the", side, "touching", *_attributes(" ".join(before)), "block", structure])
+    return " ".join([verb, "the", side, "touching", *_attributes(" ".join(before)), "block", structure]).strip()
+
+
+def _clauses(said: str) -> list[str]:
+    """The statement and the pick: the clauses between separators or, where the line has none (as
+    dictated: "the two blocks in the back row that are touching pick the left one"), the words before
+    and from the last command verb said after the pair."""
+    clauses = [c for c in _SEPARATOR.split(said) if c]
+    if len(clauses) >= 2:
+        return clauses
+    touch = said.find("touching")
+    verbs = [m for m in _ACTION.finditer(said) if touch >= 0 and m.start() > touch]
+    if not verbs:
+        return clauses
+    cut = verbs[-1].start()
+    return [said[:cut].strip(), said[cut:].strip()]
 
 
 __all__ = ["restate"]

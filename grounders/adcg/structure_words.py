@@ -348,9 +348,15 @@ def _member_of_plural(m: re.Match) -> str:
     return f"the {m[1]}{' '.join(attrs)} {noun}".replace("  ", " ")
 
 
-# "pushed together", "squished up against each other", "that touch" -> "touching"
+# "pushed together", "squished up against each other", "butted flush together", "in contact", "that touch" -> "touching"
 _TOUCH = re.compile(r"\b(?:(?:that|which|who)\s+(?:are\s+|is\s+)?(?:all\s+)?)?(?:(?:pushed|squished|squashed|packed|jammed|crammed|"
-                    r"bunched|shoved|butted)\s+(?:right\s+)?(?:up\s+)?(?:together|against\s+each\s+other|against\s+one\s+another)"
+                    r"bunched|shoved|butted|snuggled|nestled|squeezed|huddled)\s+(?:right\s+)?(?:up\s+)?"
+                    r"(?:flush\s+|snug\s+|tight\s+|tightly\s+)?"
+                    r"(?:together|against\s+each\s+other|against\s+one\s+another|up\s+against\s+each\s+other)"
+                    r"|(?:(?:sat|set|placed|sitting|standing|lying|laid|stuck)\s+)?(?:flush|snug|tight)\s+(?:up\s+)?"
+                    r"(?:together|against\s+each\s+other|against\s+one\s+another)"
+                    r"|(?:butting|abutting|kissing)\s+(?:up\s+)?(?:against\s+)?(?:each\s+other|one\s+another)"
+                    r"|in\s+contact(?:\s+with\s+(?:each\s+other|one\s+another))?"
                     r"|touching\s+(?:each\s+others?|one\s+another)"
                     r"|(?<=that\s)(?:are|is)\s+(?:all\s+)?touching|(?<=which\s)(?:are|is)\s+(?:all\s+)?touching"
                     r"|(?<=who\s)(?:are|is)\s+(?:all\s+)?touching"
