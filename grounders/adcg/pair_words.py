@@ -34,7 +34,7 @@ _SIDES = (
     (re.compile(r"\b(?:top|upper|higher|highest)\b"), "top"),
     (re.compile(r"\b(?:bottom|lower|lowest)\b"), "bottom"),
 )
-_PICK = re.compile(r"\b(?:one|block|cube|whichever|which)\b")
+_PICK = re.compile(r"\b(?:one|block|cube|whichever|which|leftmost|rightmost|nearest|closest|farthest|furthest)\b")  # "take the leftmost"
 _OF_PAIR = re.compile(r"\b(?:of|from)\s+(?:them|those|these|that|the)(?:\s+(?:two|2|touching|pair))*\b")
 _ACTION = re.compile(r"\b(take|grab|get|pick\s+up|pick|lift|give\s+me|hand\s+me|point\s+at|point\s+to|show\s+me|touch)\b")
 _STRUCTURE = re.compile(rf"\b((?:[\w'-]+\s+){{0,3}}?)({'|'.join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))})\b")
@@ -60,8 +60,10 @@ def _structure(clauses: list[str]) -> str | None:
 
 
 def _attributes(said: str) -> list[str]:
-    """The colour and size words said before the pick ('two white blocks are touching'), once each."""
-    return list(dict.fromkeys(w for w in said.split() if w in lx.COLOR_WORDS or w in lx.SIZE_WORDS))
+    """The colour and size words said before the pick ('two white blocks are touching', 'the pair of
+    reds'), once each."""
+    words = [w[:-1] if w.endswith("s") and w[:-1] in lx.COLOR_WORDS else w for w in said.split()]
+    return list(dict.fromkeys(w for w in words if w in lx.COLOR_WORDS or w in lx.SIZE_WORDS))
 
 
 # several things said touching, with no number: "the green blocks that are touching"

@@ -353,7 +353,7 @@ _TOUCH = re.compile(r"\b(?:(?:that|which|who)\s+(?:are\s+|is\s+)?(?:all\s+)?)?(?
                     r"bunched|shoved|butted|snuggled|nestled|squeezed|huddled)\s+(?:right\s+)?(?:up\s+)?"
                     r"(?:flush\s+|snug\s+|tight\s+|tightly\s+)?"
                     r"(?:together|against\s+each\s+other|against\s+one\s+another|up\s+against\s+each\s+other)"
-                    r"|(?:(?:sat|set|placed|sitting|standing|lying|laid|stuck)\s+)?(?:flush|snug|tight)\s+(?:up\s+)?"
+                    r"|(?:(?:sat|set|placed|sit|sits|sitting|stand|stands|standing|lying|laid|stuck)\s+)?(?:flush|snug|tight)\s+(?:up\s+)?"
                     r"(?:together|against\s+each\s+other|against\s+one\s+another)"
                     r"|(?:butting|abutting|kissing)\s+(?:up\s+)?(?:against\s+)?(?:each\s+other|one\s+another)"
                     r"|in\s+contact(?:\s+with\s+(?:each\s+other|one\s+another))?"

@@ -76,10 +76,11 @@ def test_a_pair_stated_then_picked_from(adcg, user, text, want):
 
 def test_a_statement_without_a_pick_or_a_structure_is_left_alone():
     from grounders.adcg.pair_words import restate
-    for said in ("the two touching blocks", "two blocks are touching, take the left one",
-                 "in the row two blocks are touching, put the red one on them",
+    for said in ("the two touching blocks", "in the row two blocks are touching, put the red one on them",
                  "in the row two blocks are touching, put the left one on the tower"):
         assert restate(said) == said
+    # with no structure named the pick is read over the touching blocks anywhere (test_touching_pair_picks.py)
+    assert restate("two blocks are touching, take the left one") == "take the leftmost touching block"
 
 
 def shapes_table(user: str) -> Scene:
