@@ -3,7 +3,8 @@
 `Router(mode, grounders)`: mode "adcg" or "neural" forces one grounder for the whole
 conversation; "auto" decides per utterance and records the reason:
 
-1. words for structures (row, column, tower, group, ...), counts ("two", "3") or
+1. words for structures (row, column, tower, group, ...; and what only a structure has: its levels,
+   a gap in it, blocks touching, a loner apart from it), counts ("two", "3") or
    ordinals ("second", "last", "middle ... of") -> ADCG, the grounder with abstract
    symbols for containers, numbers and indices (ADCG paper section 4); a negation
    ("not the red one", "any mug but the blue ones", "neither ... nor") -> ADCG, which
@@ -68,13 +69,19 @@ CONFIDENCE_TIE = 0.01  # calibrated confidences this close are a tie, which goes
 _STRUCTURE, _COUNT, _ORDINAL, _NEGATION = "structure word", "count word", "ordinal word", "negation"
 _ADCG_ONLY_RULES = (_STRUCTURE, _COUNT, _ORDINAL, _NEGATION)
 
+# Besides the structure nouns, the lexicon's words for what only a structure has, which ADCG reads with
+# symbols and a caption scorer cannot: its levels ("the second tier"), its gaps, blocks touching in it, a
+# loner apart from it (gap_words.py, contact_words.py, structure_words.py): "the block after the gap" on
+# a table with mugs is no open vocabulary.
 STRUCTURE_WORDS = frozenset(
     "row rows line lines column columns col tower towers stack stacks pile piles group groups cluster clusters "
-    "bunch bunches heap heaps set sets pair pairs clump clumps".split())
+    "bunch bunches heap heaps set sets pair pairs clump clumps grid gap gaps touch touches stacked".split()
+    + list(lexicon.CONTAINER_WORDS) + list(lexicon.LINE_WORDS) + list(lexicon.LEVEL_NOUNS) + list(lexicon.TOUCH_WORDS)
+    + list(lexicon.APART_WORDS) + [w for w in lexicon.LONER_WORDS if w not in ("loose", "separate")])
 COUNT_WORDS = frozenset("two three four five six seven eight nine ten eleven twelve both couple".split())
 ORDINAL_WORDS = frozenset(
     "first second third fourth fifth sixth seventh eighth ninth tenth eleventh twelfth last middle "
-    "1st 2nd 3rd 4th 5th 6th 7th 8th 9th 10th 11th 12th".split())
+    "1st 2nd 3rd 4th 5th 6th 7th 8th 9th 10th 11th 12th".split()) | frozenset(lexicon.ORDINAL_WORDS)
 # The words a symbolic world model can ground without a learned caption model: kinds,
 # colours, sizes, directions, and the function words of a command.
 SYMBOLIC_WORDS = frozenset(
@@ -156,7 +163,7 @@ class Route:
 def open_vocabulary(words: list[str], scene: Scene) -> list[str]:
     """The words outside ADCG's lexicon (a printed label counts as one: the neural grounder reads it)."""
     labels = {o.label.lower() for o in scene.objects if o.label}
-    known = symbolic_words()
+    known = symbolic_words() | STRUCTURE_WORDS  # "gap", "stray": a structure's, read by rule 1 (not typo targets)
     return [w for w in words if not _names_nothing_new(w, known) and w not in labels] + [w for w in words if w in labels]
 
 

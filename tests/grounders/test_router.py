@@ -24,6 +24,22 @@ def test_auto_rules(text, scene, want, why):
     assert rule_for(text, scene) == (want, why)
 
 
+@pytest.mark.parametrize("text", [
+    "the block just after the gap",
+    "grab the stray cube beside the mug",
+    "the lone block, the one off to the side",
+    "the two that are touching - take the left one",
+    "take the block on the second tier",
+    "the penultimate cube",
+    "the top level of the blocks",
+    "the solitary block by the mug",
+    "the cubes stacked up, the highest",
+])
+def test_what_only_a_structure_has_goes_to_adcg_on_a_mixed_table(text):
+    # a gap, a loner, touching blocks, a level: ADCG's symbols, never a caption scorer's open vocabulary
+    assert rule_for(text, SCENE)[0] == "adcg", rule_for(text, SCENE)
+
+
 def test_rules_match_words_not_substrings():
     # "rowing" holds "row", "metal" holds "me": neither is a structure word here.
     assert rule_for("the rowing duck", SCENE)[0] == "neural"
