@@ -78,6 +78,10 @@ _LANDMARK_BEFORE = {w for w in lx.RELATION_WORDS if "_" not in w} | {"front", "l
                                                                      "underneath", "from", "past", "beyond"}
 
 
+# A number said before these counts: "the four high stack", "the three-long row", "the two of them"
+_COUNTED_AS = frozenset("high tall long wide deep across storeys stories levels tiers layers".split())
+
+
 def _needs_cue(label: tuple[str, ...]) -> bool:
     """A digit, a number word or a two-letter label could be a count or a word: only with a cue."""
     if len(label) == 1 and len(label[0]) == 1 and label[0].isalpha():
@@ -147,7 +151,8 @@ def mark_labels(text: str, scene: Scene) -> Marked:
                         and all(w in lx.COLOR_WORDS or w in lx.SIZE_WORDS for w in out[-j:])), None)
         if said_of is not None and after not in lx.NUMBER_WORDS and not (after or "").isdigit():
             cued = True
-        plural_after = after in lx.PLURAL_NOUNS
+        plural_after = after in lx.PLURAL_NOUNS or after in _COUNTED_AS or (
+            after == "of" and end + 1 < len(words) and words[end + 1].strip(",.;:!?") in ("them", "those", "these", "us"))
         if after in lx.KIND_WORDS and not plural_after and label[0].isdigit():
             cued = True  # "grab 7 block": a count would take a plural, so the 7 names it
         distance = (label[0].isdigit() and after in lx.DISTANCE_UNITS and not said_determiner

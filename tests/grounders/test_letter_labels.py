@@ -34,3 +34,23 @@ def test_on_the_side_follows_a_label():
     for text in ("the mug that says dad on the side", "the one marked mum on its side"):
         marked = mark_labels(text, scene).text
         assert "label_" in marked and "side" not in marked.split()
+
+
+def _numbered() -> Scene:
+    return Scene(objects=tuple(SceneObject(i, "block", "black", (0.4 + 0.06 * (i % 4), -0.15 + 0.1 * (i // 4), 0.025),
+                                           label=str(i)) for i in range(1, 9)), user="front")
+
+
+@pytest.mark.parametrize("text", [
+    "the top one of the four high stack", "second from the top in the four-high black tower",
+    "the end block of the three long row", "the tall one, the tower that is five high", "of the two of them, the left one",
+    "in the 3 tall stack the bottom block", "the row that's four wide, its left end", "the stack two storeys tall",
+])
+def test_a_number_before_a_height_or_length_is_a_count(text):
+    # numbered blocks: "four high" counts the tower's blocks, it names no block 4
+    assert not mark_labels(text, _numbered()).named, mark_labels(text, _numbered())
+
+
+@pytest.mark.parametrize("text, oid", [("the 4 in the tower", 4), ("put the 3 on the 5", 3), ("the four on the left", 4)])
+def test_a_number_before_other_words_still_names_its_label(text, oid):
+    assert oid in mark_labels(text, _numbered()).named
