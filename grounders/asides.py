@@ -54,7 +54,8 @@ _RUNNING = "|".join(sorted(w for w in lx.HAND_SHAPE_VERBS | lx.HAND_SHAPE_WORDS 
 _SHAPE_PIECE = re.compile(rf"(?:(?<=[,;(\u2014\u2013])|(?<=\s-)){_HEDGED}\s*(?:{_RUNNING})\b{_NOT_A_RELATION}{_CLAUSE_END}",
                           re.IGNORECASE)
 _NOT_STRAIGHT = re.compile(r"[\s,]*\b(?:not|isn't|is\s+not|aren't|are\s+not)\s+(?:quite\s+|all\s+|really\s+|very\s+)?"
-                           r"(?:lined\s+up|in\s+line)(?:\s+(?:quite|very|perfectly|really|exactly))?(?:\s+straight)?" + _BREAK,
+                           r"(?:lined\s+up|in\s+line|(?:dead|dead-|perfectly|exactly|totally|completely|that)?\s*straight)"
+                           r"(?:\s+(?:quite|very|perfectly|really|exactly))?(?:\s+straight)?" + _BREAK,
                            re.IGNORECASE)
 _PIECES = re.compile(r"(\s*(?:[,;.!?\u2014\u2013]+|\s-+)\s*)")
 _OWN_SUBJECT = re.compile(r"^(?:my|his|her|our|their|he|she|we|they|he'd|she'd|we'd|they'd|he's|she's|it's|it\s+is|"

@@ -38,6 +38,7 @@ from grounders.adcg import (
     negation,
     pair_units,
     pair_words,
+    standing_out,
     ranked,
     redundant,
     relative,
@@ -134,6 +135,12 @@ class AdcgGrounder:
                              lambda t, sub, out: self._ground(t, sub, start, out))  # "the two past the gap"
         if gap is not None:
             return replace(gap, text=text[:400], notes=tuple(shaped + short) + gap.notes, seconds=time.perf_counter() - start)
+        if structure_words.standing_out(text.lower()):  # "the one sticking out toward me": read before the
+            whole = abbreviations.line(shorthand.arrow(text).lower(), label_words, self._known)[0]  # asides' shapes
+            out = standing_out.read(whole, scene, lambda p: self._ground(p, scene, start).referents,
+                                    lambda t, sub, ex: self._ground(t, sub, start, ex))
+            if out is not None:
+                return replace(out, text=text[:400], notes=tuple(short) + out.notes, seconds=time.perf_counter() - start)
         said, formed = tidy_move(said, keep_asides=True)  # a move's wording, before the structure rewrites
         said, chained = antecedents.said_in_steps(stance(pair_words.restate(said))[0])  # "there's a block ...; take the one left of it"
         touched = contact_words.read(said, scene, lambda p: self._candidates(p, scene),

@@ -458,8 +458,63 @@ _STRUCTURE_MODIFIER = re.compile(
     rf"((?:(?:{_WORDS(set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS))})\s+){{0,2}})(block|cube|one|box)\b(?!\s+(?:of|in)\b)")
 
 
+# A member that stands out of its line or group toward a side: "the one sticking out toward me", "the block
+# that's set back further than the rest", "the one that sits out in front of the other two", "the cube poking
+# out to my left" -> the member furthest that way ("the nearest one"), which the structure's words then scope.
+_HEDGE = r"(?:(?:a\s+)?(?:bit|little|tad|touch|slightly|somewhat|just|way|more|kind\s+of|sort\s+of)\s+)*"
+_OTHERS = r"(?:(?:the\s+)?other\s+(?:two|three|four|ones|blocks)|the\s+others?|the\s+rest(?:\s+of\s+(?:them|the\s+\w+))?)"
+_TOWARD = {
+    "nearest": r"toward(?:s)?\s+(?:me|us|my\s+side|the\s+front|my\s+end)|forward(?:s)?|(?:to|at)\s+the\s+front|in\s+front"
+               r"|(?:nearer|closer)(?:\s+to\s+me)?",
+    "farthest": r"(?:toward(?:s)?\s+|to\s+)the\s+back|away\s+from\s+me|backward(?:s)?|(?:further|farther|far)\s+back"
+                r"|back(?:\s+(?:further|farther|far))?|behind|(?:further|farther|far)(?:\s+from\s+me|\s+away)?",
+    "leftmost": r"(?:toward(?:s)?|to|on)\s+(?:the|my)\s+left|leftward(?:s)?",
+    "rightmost": r"(?:toward(?:s)?|to|on)\s+(?:the|my)\s+right|rightward(?:s)?",
+}
+_SIDE_GROUPS = "|".join(f"(?P<{side}>{words})" for side, words in _TOWARD.items())
+_STANDS_OUT = re.compile(
+    r"\b(?P<noun>one|block|cube|box|piece)\s+(?:(?:that|which)(?:\s+is|'s|\s+s)?\s+|is\s+)?" + _HEDGE
+    + r"(?P<verb>(?:sticking|sticks|stick|jutting|juts|poking|pokes|standing|stands|sitting|sits|set|pushed|pulled|placed"
+      r"|moved|shifted|nudged|is)\s+)?" + _HEDGE
+    + r"(?P<out>(?:out|proud|off)\s+(?:(?:of|from)\s+(?:the\s+)?(?:line|row|column|group|others|rest)\s+)?)?" + _HEDGE
+    + r"(?:,\s*)?"
+    + rf"(?:{_SIDE_GROUPS})\b(?:\s+(?:than\s+|of\s+|from\s+)?{_OTHERS}\b)?(?:\s+(?:a\s+)?(?:bit|little|tad|touch)\b)?")
+# standing out said with no side ("the one sitting proud of the row"), where the line says the side too
+_OUT_BARE = re.compile(r"\s+(?:that\s+is\s+|that's\s+|which\s+is\s+)?(?:(?:(?:sitting|standing|sticking|poking|jutting|set|is)\s+)?proud"
+                       r"|(?:sitting|standing|sticking|poking|jutting|set|is)\s+out)"
+                       r"(?:\s+(?:of|from)\s+(?:the\s+)?(?:line|row|column|group|others|rest))?\b")
+
+
+def _stands_out(m: re.Match) -> str:
+    side = next(k for k in _TOWARD if m[k])
+    compared = re.search(rf"\b{_OTHERS}\b", m[0]) is not None
+    set_back = side == "farthest" and m["verb"] in ("set ", "pushed ", "moved ", "shifted ", "nudged ", "placed ")
+    jut = m["verb"] is not None and m["verb"].startswith(("stick", "jut", "pok"))
+    if not (m["out"] or compared or set_back or jut):
+        return m[0]  # "the one toward me" is the grammar's; only standing out of the others is read here
+    return f"{side} {m['noun']} "
+
+
+def standing_out(text: str) -> tuple[str, tuple[int, int]] | None:
+    """(side, span) of the first member said to stand out of its line or group toward a side ("the one
+    sticking out toward me": "nearest"), else None (standing_out.py measures it off the line)."""
+    for m in _STANDS_OUT.finditer(text):
+        if _stands_out(m) != m[0]:
+            return next(k for k in _TOWARD if m[k]), m.span()
+    return None
+
+
+def _standing_out(text: str) -> str:
+    """`_STANDS_OUT` read; a bare "sitting proud of the row" left out where a side is said too."""
+    said = _STANDS_OUT.sub(_stands_out, text)
+    if said != text:
+        said = _OUT_BARE.sub("", said)
+    return re.sub(r"\s{2,}", " ", said).strip() if said != text else text
+
+
 def plain(text: str) -> str:
     """The text with structure phrases rewritten to their plain forms (unchanged when none applies)."""
+    text = _standing_out(text)
     text = _STRUCTURE_MODIFIER.sub(lambda m: f"{m[1]} {m[2]}{m[5]}{m[6]} in the {m[3]}{m[4]}", text)
     text = _member_at(text)
     text = _GAP_ONE.sub(lambda m: f"{m[1]} {m[2]}{m[3]} apart" if m[1] else "", _GAP_REMARK.sub("", _GAP_IN.sub(r"\1", text)))
@@ -510,4 +565,4 @@ def _part(m: re.Match) -> str:
     return f"{before}{whose or 'the'} {word} one {m[5]} " + ("" if m[6] else "the ")
 
 
-__all__ = ["plain", "statement", "touching", "graded", "restated_end"]
+__all__ = ["standing_out", "plain", "statement", "touching", "graded", "restated_end"]
