@@ -850,7 +850,9 @@ def _missing_structure(best: Hyp | None) -> str | None:
         if turned and named[-1] in ("row", "column"):
             named[-1] = turned[-1]  # "the vertical line" names a column
         either = not turned and any(w in lx.LINE_WORDS for w in h.phrase.words)  # "the line": a row or a column
-        if h.g.kind != "container" or (h.g.value.type != named[-1] and not (either and h.g.value.type == "column")):
+        heap = named[-1] == "tower" and any(w in ("pile", "piles") for w in h.phrase.words)  # a heap on the table too
+        if h.g.kind != "container" or (h.g.value.type != named[-1] and not (either and h.g.value.type == "column")
+                                       and not (heap and h.g.value.type == "group")):
             return h.phrase.text()
         stated = [n for c in h.walk() if c.phrase.label == "NP" for n in map(number_of, c.phrase.words) if n]
         if stated and len(h.g.value.members) != stated[-1]:

@@ -21,6 +21,7 @@ import math
 import time
 from dataclasses import dataclass, field, replace
 
+from grounders import lexicon as lx
 from grounders.adcg.factors import Factors
 from grounders.adcg.features import (
     Child,
@@ -209,6 +210,10 @@ class _Run:
             if wording.either_line and not any(c.type == "row" for c in space):
                 # "the blue line" where the blue blocks run toward the person: no row to prefer, the column is the line
                 wording = replace(wording, container="column", either_line=False)
+            if wording.container == "tower" and set(desc.stems) & _HEAP_STEMS and not any(
+                    c.type == "tower" and (not number or len(c.members) == number) for c in space):
+                # "the blue pile of four" where four blue blocks lie together on the table: a pile is a heap there
+                wording = replace(wording, container="group")
             space = iter(space)
         scored = []
         for k, c in enumerate(space):
@@ -222,6 +227,9 @@ class _Run:
         self.n_symbols += len(scored)
         scored.sort(key=lambda t: -t[0])
         return scored
+
+
+_HEAP_STEMS = frozenset(lx.stem(w) for w in ("pile", "piles"))  # a tower's word that a heap on the table is called too
 
 
 def as_child(h: Hyp) -> Child:
