@@ -512,9 +512,17 @@ def _standing_out(text: str) -> str:
     return re.sub(r"\s{2,}", " ", said).strip() if said != text else text
 
 
+# "the group of three purple ones", "the pile of 4 purple": the colour said of the members is the structure's
+# -> "the purple group of three"
+_OF_COUNT_COLOUR = re.compile(
+    rf"\b(the|that|this)\s+({_CONTAINER})\s+of\s+({_WORDS(w for w, n in lx.NUMBER_WORDS.items() if n > 1)}|[2-9])\s+"
+    rf"((?:{_WORDS(lx.COLOR_WORDS)})(?:\s+and\s+(?:{_WORDS(lx.COLOR_WORDS)}))?)"
+    rf"(?:\s+(?:{_WORDS(lx.PLURAL_NOUNS)}))?(?=\s|$|[,;.!?])")
+
+
 def plain(text: str) -> str:
     """The text with structure phrases rewritten to their plain forms (unchanged when none applies)."""
-    text = _standing_out(text)
+    text = _OF_COUNT_COLOUR.sub(lambda m: f"{m[1]} {m[4]} {m[2]} of {m[3]}", _standing_out(text))
     text = _STRUCTURE_MODIFIER.sub(lambda m: f"{m[1]} {m[2]}{m[5]}{m[6]} in the {m[3]}{m[4]}", text)
     text = _member_at(text)
     text = _GAP_ONE.sub(lambda m: f"{m[1]} {m[2]}{m[3]} apart" if m[1] else "", _GAP_REMARK.sub("", _GAP_IN.sub(r"\1", text)))

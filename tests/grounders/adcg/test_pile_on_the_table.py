@@ -61,3 +61,22 @@ PHRASES = (
 def test_a_pile_is_the_heap_where_no_tower_stands(adcg, user, text, gold):
     g = adcg.ground(text, table(user))
     assert tuple(sorted(g.referents)) == gold and not g.ambiguous, (user, text, g.referents, g.reason)
+
+
+COUNTED_COLOUR = (  # the colour said of the members after the count: "the group of three purple ones"
+    ("in the pile of four blue blocks, the back left one", (3,)),
+    ("the group of 4 blue ones - take the front right", (2,)),
+    ("from the heap of four blue, the one at the front on the left", (1,)),
+    ("the top block of the pile of three red ones", (7,)),
+    ("the bottom of the stack of 3 red cubes", (5,)),
+    ("the cluster of four blues, back right one", (4,)),
+    ("in the clump of four blue cubes the block at the front left", (1,)),
+    ("the back left block in the group of four blue blocks", (3,)),
+)
+
+
+@pytest.mark.parametrize("user", USERS)
+@pytest.mark.parametrize("text,gold", COUNTED_COLOUR)
+def test_a_structure_counted_then_coloured(adcg, user, text, gold):
+    g = adcg.ground(text, table(user))
+    assert tuple(sorted(g.referents)) == gold and not g.ambiguous, (user, text, g.referents, g.reason)
