@@ -4,7 +4,7 @@ me", "the block that's set back further than the rest", "the one that sits out i
 
 A person means the member that is off the line the others make, that way: in a skewed row the end that
 happens to stand nearest is not the one sticking out toward them. `read` grounds the structure said with
-it, fits a line through the other members
+it (or a set said with its count, "the three little red ones"), fits a line through the other members
 for each one and keeps the member whose offset from that line runs furthest toward the side (in the
 person's view; the robot's where the line says so), when it leads the next by OUT_LEAD. None where no
 structure is said, it has fewer than three members, or no member stands out clearly: the plain reading
@@ -58,6 +58,20 @@ def structure_phrase(text: str) -> str | None:
     return None if m is None or m["noun"] in lx.PLURAL_NOUNS else f"the {m['words']}{m['noun']}"
 
 
+_COUNTED = re.compile(rf"\b(?:the|those|these)\s+(?:{lx.alternation(w for w, n in lx.NUMBER_WORDS.items() if 3 <= n <= 6)}|[3-6])"
+                      r"(?:\s+(?!(?:one|that|which|take|grab|pick|get)\b)[\w-]+){0,3}")
+
+
+def _counted_set(text: str) -> str | None:
+    """'from the three little red, take the one ...': the set said with its count, as a plural the grammar
+    reads ("the three little red ones")."""
+    m = _COUNTED.search(text)
+    if m is None:
+        return None
+    words = m[0].split()
+    return " ".join(words if words[-1] in lx.PLURAL_NOUNS else [*words, "ones"])
+
+
 def _line_said_in(text: str, span: tuple[int, int]) -> str | None:
     """'the yellow block which pokes out of the line': the line said inside the phrase, with the colour said
     of the block ("the yellow line")."""
@@ -76,7 +90,8 @@ def read(text: str, scene: Scene, structure_of: Callable[[str], tuple[int, ...]]
     if said is None:
         return None
     side, span = said
-    phrase = structure_phrase(text[:span[0]] + " " + text[span[1]:]) or _line_said_in(text, span)
+    rest = text[:span[0]] + " " + text[span[1]:]
+    phrase = structure_phrase(rest) or _line_said_in(text, span) or _counted_set(rest)
     if phrase is None:
         return None
     members = tuple(i for i in structure_of(f"point at {phrase}") if scene.by_id(i) is not None)
