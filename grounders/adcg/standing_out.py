@@ -91,7 +91,9 @@ def read(text: str, scene: Scene, structure_of: Callable[[str], tuple[int, ...]]
         return None
     side, span = said
     rest = text[:span[0]] + " " + text[span[1]:]
-    phrase = structure_phrase(rest) or _line_said_in(text, span) or _counted_set(rest)
+    inner = structure_phrase(text[span[0]:span[1]].split(" ", 1)[-1])  # "one block in the blue line sticks out"
+    described = inner if inner is not None and len(inner.split()) > 2 else None
+    phrase = structure_phrase(rest) or described or _line_said_in(text, span) or inner or _counted_set(rest)
     if phrase is None:
         return None
     members = tuple(i for i in structure_of(f"point at {phrase}") if scene.by_id(i) is not None)

@@ -473,11 +473,13 @@ _TOWARD = {
 }
 _SIDE_GROUPS = "|".join(f"(?P<{side}>{words})" for side, words in _TOWARD.items())
 _STANDS_OUT = re.compile(
-    r"\b(?P<noun>one|block|cube|box|piece)\s+(?:(?:that|which)(?:\s+is|'s|\s+s)?\s+|is\s+)?" + _HEDGE
+    r"\b(?P<noun>one|block|cube|box|piece)\s+"
+    rf"(?P<within>(?:in|of|from)\s+(?:the|that|this)\s+(?:[\w-]+\s+){{0,2}}?(?:{_CONTAINER})\s+)?"  # "one block in the blue line sticks out"
+    r"(?:(?:that|which)(?:\s+is|'s|\s+s)?\s+|is\s+)?" + _HEDGE
     + r"(?P<verb>(?:sticking|sticks|stick|jutting|juts|poking|pokes|standing|stands|sitting|sits|set|pushed|pulled|placed"
       r"|moved|shifted|nudged|is)\s+)?" + _HEDGE
     + r"(?P<out>(?:out|proud|off)\s+(?:(?:of|from)\s+(?:the\s+)?(?:line|row|column|group|others|rest)\s+)?)?" + _HEDGE
-    + r"(?:,\s*)?"
+    + r"(?:(?:(?:a\s+)?(?:bit|little|tad|touch)\s*)?,\s*)?"
     + rf"(?:{_SIDE_GROUPS})\b(?:\s+(?:than\s+|of\s+|from\s+)?{_OTHERS}\b)?(?:\s+(?:a\s+)?(?:bit|little|tad|touch)\b)?")
 # standing out said with no side ("the one sitting proud of the row"), where the line says the side too
 _OUT_BARE = re.compile(r"\s+(?:that\s+is\s+|that's\s+|which\s+is\s+)?(?:(?:(?:sitting|standing|sticking|poking|jutting|set|is)\s+)?proud"
@@ -492,7 +494,7 @@ def _stands_out(m: re.Match) -> str:
     jut = m["verb"] is not None and m["verb"].startswith(("stick", "jut", "pok"))
     if not (m["out"] or compared or set_back or jut):
         return m[0]  # "the one toward me" is the grammar's; only standing out of the others is read here
-    return f"{side} {m['noun']} "
+    return f"{side} {m['noun']} {m['within'] or ''}"
 
 
 def standing_out(text: str) -> tuple[str, tuple[int, int]] | None:

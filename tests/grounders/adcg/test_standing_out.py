@@ -56,6 +56,9 @@ PHRASES = (
     ("red group - the block set back further than the rest", 12),
     ("in the red cluster the cube that is further back than the others", 12),
     ("take the one sitting proud of the green row, the one that sticks out toward me", 2),
+    # said as a statement first, then picked
+    ("one block in the yellow column sticks out a bit, to my right - take that one", 8),
+    ("a cube in the green row pokes out toward me. grab it", 2),
     # the set said with its count, no structure word
     ("of the three red blocks, the one that sits behind the other two", 12),
     ("from those three reds grab the cube set back further than the rest", 12),
