@@ -32,7 +32,9 @@ A rule's grounder that finds nothing, or is unsure (confidence below LOW_CONFIDE
 is checked against the other, and the higher confidence wins (but an answer that would ask
 never overrules one that would ask too: the rule's grounder asks), except that ADCG's reasoned
 "nothing" under rule 1 stands ("I don't see a row of five here": the neural grounder has no
-rows, counts or ordinals to know better); a grounder that cannot load (missing weights) is
+rows, counts or ordinals to know better), and under rule 1 the other grounder may overrule an unsure
+ADCG only with an object ADCG's reading left possible (never one outside the row the words name); a
+grounder that cannot load (missing weights) is
 skipped with the reason said.
 
 A grounder that raises `GrounderError` while grounding has failed: the router logs it and
@@ -293,9 +295,12 @@ class Router:
                 return first  # "no row of five here" is the answer: the neural grounder has no rows or counts
             other = NEURAL if choice == ADCG else ADCG
             second = self._ask(other, text, scene, "")
-            if (choice == ADCG and first.grounding.probabilities and negation_word(words_of(normalize(
-                    text, symbolic_words()).text)) and not set(second.grounding.referents) <= set(first.grounding.probabilities)):
-                return first  # the other grounder chose an object ADCG's negation reading excluded
+            if (choice == ADCG and first.grounding.probabilities and (reason.startswith(_ADCG_ONLY_RULES) or negation_word(
+                    words_of(normalize(text, symbolic_words()).text))) and not set(second.grounding.referents) <= set(
+                    first.grounding.probabilities)):
+                # the other grounder chose an object ADCG's reading left out: one its negation excluded, or one
+                # outside the structure, count or place in it the words name (a caption scorer has none of those)
+                return first
             if not first.grounding.referents:
                 why = f"{choice} found nothing ({reason}), so {other} was asked"
                 return replace(second, reason=why) if second.grounding.referents else first

@@ -253,3 +253,37 @@ def test_an_answer_that_would_ask_never_overrules_one_that_would_ask_too(neural_
     route = _fixed_router({"referents": (1,), "ambiguous": True, "confidence": 0.2},
                           {"referents": (2,), "ambiguous": neural_ambiguous, "confidence": 0.4})
     assert route.grounder == winner, route.reason
+
+
+class _Answers:
+    """A grounder that always answers `ids` with `confidence`, its candidates `probabilities`."""
+
+    def __init__(self, name, ids, confidence, probabilities=None, ambiguous=False):
+        self.name, self.ids, self.confidence = name, tuple(ids), confidence
+        self.probabilities = probabilities if probabilities is not None else {i: 1.0 for i in ids}
+        self.ambiguous = ambiguous
+
+    def ground(self, text, scene):
+        return Grounding(text, self.name, referents=self.ids, probabilities=self.probabilities,
+                         confidence=self.confidence, ambiguous=self.ambiguous)
+
+    def vocabulary(self):
+        return frozenset()
+
+    def describe(self, obj, scene):
+        return "the block"
+
+    def describe_relation(self, obj, other, scene):
+        return "the block"
+
+
+@pytest.mark.parametrize("text", ["the middle block of the crooked row", "the second one from the top of the stack",
+                                  "the block after the gap", "the one of the three that sticks out"])
+def test_an_unsure_structure_reading_is_overruled_only_from_inside_it(text):
+    # ADCG unsure of its member of the row (1, 2, 3 its candidates): a caption scorer, which has no rows,
+    # may not take block 4 outside it; it may still pick another candidate
+    adcg = _Answers("adcg", [2], 0.3, {1: 0.2, 2: 0.5, 3: 0.3})
+    outside = Router("auto", {"adcg": adcg, "neural": _Answers("neural", [4], 0.9)}).route(text, BLOCKS)
+    assert outside.grounder == "adcg" and outside.grounding.referents == (2,)
+    inside = Router("auto", {"adcg": adcg, "neural": _Answers("neural", [3], 0.9)}).route(text, BLOCKS)
+    assert inside.grounder == "neural" and inside.grounding.referents == (3,)
