@@ -3,7 +3,8 @@
 `Router(mode, grounders)`: mode "adcg" or "neural" forces one grounder for the whole
 conversation; "auto" decides per utterance and records the reason:
 
-1. words for structures (row, column, tower, group, ...), counts ("two", "3") or
+1. words for structures (row, column, tower, group, ...; and what only a structure has: its levels,
+   a gap in it, blocks touching, a loner apart from it), counts ("two", "3") or
    ordinals ("second", "last", "middle ... of") -> ADCG, the grounder with abstract
    symbols for containers, numbers and indices (ADCG paper section 4); a negation
    ("not the red one", "any mug but the blue ones", "neither ... nor") -> ADCG, which
@@ -31,7 +32,9 @@ A rule's grounder that finds nothing, or is unsure (confidence below LOW_CONFIDE
 is checked against the other, and the higher confidence wins (but an answer that would ask
 never overrules one that would ask too: the rule's grounder asks), except that ADCG's reasoned
 "nothing" under rule 1 stands ("I don't see a row of five here": the neural grounder has no
-rows, counts or ordinals to know better); a grounder that cannot load (missing weights) is
+rows, counts or ordinals to know better), and under rule 1 the other grounder may overrule an unsure
+ADCG only with an object ADCG's reading left possible (never one outside the row the words name); a
+grounder that cannot load (missing weights) is
 skipped with the reason said.
 
 A grounder that raises `GrounderError` while grounding has failed: the router logs it and
@@ -68,13 +71,19 @@ CONFIDENCE_TIE = 0.01  # calibrated confidences this close are a tie, which goes
 _STRUCTURE, _COUNT, _ORDINAL, _NEGATION = "structure word", "count word", "ordinal word", "negation"
 _ADCG_ONLY_RULES = (_STRUCTURE, _COUNT, _ORDINAL, _NEGATION)
 
+# Besides the structure nouns, the lexicon's words for what only a structure has, which ADCG reads with
+# symbols and a caption scorer cannot: its levels ("the second tier"), its gaps, blocks touching in it, a
+# loner apart from it (gap_words.py, contact_words.py, structure_words.py): "the block after the gap" on
+# a table with mugs is no open vocabulary.
 STRUCTURE_WORDS = frozenset(
     "row rows line lines column columns col tower towers stack stacks pile piles group groups cluster clusters "
-    "bunch bunches heap heaps set sets pair pairs clump clumps".split())
+    "bunch bunches heap heaps set sets pair pairs clump clumps grid gap gaps touch touches stacked".split()
+    + list(lexicon.CONTAINER_WORDS) + list(lexicon.LINE_WORDS) + list(lexicon.LEVEL_NOUNS) + list(lexicon.TOUCH_WORDS)
+    + list(lexicon.APART_WORDS) + [w for w in lexicon.LONER_WORDS if w not in ("loose", "separate")])
 COUNT_WORDS = frozenset("two three four five six seven eight nine ten eleven twelve both couple".split())
 ORDINAL_WORDS = frozenset(
     "first second third fourth fifth sixth seventh eighth ninth tenth eleventh twelfth last middle "
-    "1st 2nd 3rd 4th 5th 6th 7th 8th 9th 10th 11th 12th".split())
+    "1st 2nd 3rd 4th 5th 6th 7th 8th 9th 10th 11th 12th".split()) | frozenset(lexicon.ORDINAL_WORDS)
 # The words a symbolic world model can ground without a learned caption model: kinds,
 # colours, sizes, directions, and the function words of a command.
 SYMBOLIC_WORDS = frozenset(
@@ -156,7 +165,7 @@ class Route:
 def open_vocabulary(words: list[str], scene: Scene) -> list[str]:
     """The words outside ADCG's lexicon (a printed label counts as one: the neural grounder reads it)."""
     labels = {o.label.lower() for o in scene.objects if o.label}
-    known = symbolic_words()
+    known = symbolic_words() | STRUCTURE_WORDS  # "gap", "stray": a structure's, read by rule 1 (not typo targets)
     return [w for w in words if not _names_nothing_new(w, known) and w not in labels] + [w for w in words if w in labels]
 
 
@@ -286,9 +295,12 @@ class Router:
                 return first  # "no row of five here" is the answer: the neural grounder has no rows or counts
             other = NEURAL if choice == ADCG else ADCG
             second = self._ask(other, text, scene, "")
-            if (choice == ADCG and first.grounding.probabilities and negation_word(words_of(normalize(
-                    text, symbolic_words()).text)) and not set(second.grounding.referents) <= set(first.grounding.probabilities)):
-                return first  # the other grounder chose an object ADCG's negation reading excluded
+            if (choice == ADCG and first.grounding.probabilities and (reason.startswith(_ADCG_ONLY_RULES) or negation_word(
+                    words_of(normalize(text, symbolic_words()).text))) and not set(second.grounding.referents) <= set(
+                    first.grounding.probabilities)):
+                # the other grounder chose an object ADCG's reading left out: one its negation excluded, or one
+                # outside the structure, count or place in it the words name (a caption scorer has none of those)
+                return first
             if not first.grounding.referents:
                 why = f"{choice} found nothing ({reason}), so {other} was asked"
                 return replace(second, reason=why) if second.grounding.referents else first

@@ -38,6 +38,7 @@ from grounders.adcg import (
     negation,
     pair_units,
     pair_words,
+    standing_out,
     ranked,
     redundant,
     relative,
@@ -134,6 +135,12 @@ class AdcgGrounder:
                              lambda t, sub, out: self._ground(t, sub, start, out))  # "the two past the gap"
         if gap is not None:
             return replace(gap, text=text[:400], notes=tuple(shaped + short) + gap.notes, seconds=time.perf_counter() - start)
+        if structure_words.standing_out(text.lower()):  # "the one sticking out toward me": read before the
+            whole = abbreviations.line(shorthand.arrow(text).lower(), label_words, self._known)[0]  # asides' shapes
+            out = standing_out.read(whole, scene, lambda p: self._ground(p, scene, start).referents,
+                                    lambda t, sub, ex: self._ground(t, sub, start, ex))
+            if out is not None:
+                return replace(out, text=text[:400], notes=tuple(short) + out.notes, seconds=time.perf_counter() - start)
         said, formed = tidy_move(said, keep_asides=True)  # a move's wording, before the structure rewrites
         said, chained = antecedents.said_in_steps(stance(pair_words.restate(said))[0])  # "there's a block ...; take the one left of it"
         touched = contact_words.read(said, scene, lambda p: self._candidates(p, scene),
@@ -843,7 +850,9 @@ def _missing_structure(best: Hyp | None) -> str | None:
         if turned and named[-1] in ("row", "column"):
             named[-1] = turned[-1]  # "the vertical line" names a column
         either = not turned and any(w in lx.LINE_WORDS for w in h.phrase.words)  # "the line": a row or a column
-        if h.g.kind != "container" or (h.g.value.type != named[-1] and not (either and h.g.value.type == "column")):
+        heap = named[-1] == "tower" and any(w in ("pile", "piles") for w in h.phrase.words)  # a heap on the table too
+        if h.g.kind != "container" or (h.g.value.type != named[-1] and not (either and h.g.value.type == "column")
+                                       and not (heap and h.g.value.type == "group")):
             return h.phrase.text()
         stated = [n for c in h.walk() if c.phrase.label == "NP" for n in map(number_of, c.phrase.words) if n]
         if stated and len(h.g.value.members) != stated[-1]:
