@@ -41,7 +41,12 @@ _REL = (r"(?:(?:just|right|directly|straight|immediately|sitting|standing|placed
         r"(?:to\s+the\s+(?:left|right)\s+of|on\s+the\s+(?:left|right)\s+of|(?:left|right)\s+of|in\s+front\s+of|"
         r"in\s+back\s+of|behind|beyond|past|next\s+to|beside|besides|by|near|close\s+to|on\s+top\s+of|on|under|"
         r"beneath|below|underneath|above|between)")
-_BREAK = re.compile(r"\s*(?:[.?!;:]+|\s-+\s|[\u2014\u2013]+|,\s*(?:and\s+)?then\b|,\s*and\b|,|\band\s+then\b|\bthen\b)\s*")
+# "the mug that's not white put it in the bowl": a command on "it" said straight after its object, no comma
+_PLACE_VERBS = lx.alternation(w for w, a in lx.ACTION_WORDS.items() if a == "place" and "_" not in w)
+_VERB_ON_IT = (r"(?<!\band)(?<!\bto)(?<!\bthen)(?<!\byou)(?<!\bplease)(?<!\bjust)(?<!\bi)(?<!\bno)(?<=\w)\s+"
+               rf"(?=(?:{_PLACE_VERBS})\s+(?:it|that|them|this)\b)")
+_BREAK = re.compile(r"\s*(?:[.?!;:]+|\s-+\s|[\u2014\u2013]+|,\s*(?:and\s+)?then\b|,\s*and\b|,|\band\s+then\b|\bthen\b|"
+                    + _VERB_ON_IT + r")\s*")
 _HESITATION = re.compile(r"^(?:um+|uh+|er+|erm+|hmm+|ah+)$")
 _FILLER = re.compile(r"^(?:(?:ok|okay|so|now|well|right|alright|and|oh|um|umm|uh|er|erm|hmm|first(?:\s+of\s+all)?)\b[\s,]*)+")
 _INTRO = re.compile(r"^(?:there(?:'s|\s+is|\s+are|re)|you(?:'ll|\s+will|\s+can)?\s+see|i\s+(?:can\s+)?see|see|find|locate|"

@@ -280,7 +280,8 @@ def _terse(parts: list[str]) -> list[str]:
     out: list[str] = []
     for part in parts:
         m = re.match(rf"^((?:\w+\s+)*?(?:{_CONTAINER})(?:\s+of\s+(?:{_NOUN}))?)\s+(?!(?:of|in|on|at|from|to|with|that|"
-                     rf"which|nearest|closest|farthest|furthest|and|is|are)\b)(\S.*)$", part)
+                     rf"which|nearest|closest|farthest|furthest|and|is|are|behind|beside|next|near|under|(?:left|right)\s+of)\b)"
+                     rf"(\S.*)$", part)  # "the tower right of the bowl": a relation to a landmark, no member
         member = re.sub(r"^the\s+", "", m[2]) if m else ""
         if m and not re.match(rf"^(?:{_VERBS})\b", m[1]) and (_POSITION.match(member) or (
                 member != m[2] and re.match(rf"^(?:(?:{_COLOUR}|big|small|little|large)\s+)*(?:one|{_NOUN})\b", member))) \

@@ -187,7 +187,7 @@ def _picks_member(np_: Phrase) -> bool:
     head says which member (an ordinal or a superlative), so a relation right after the structure
     says which structure (attach_regions), as for a region."""
     return any(t.tag in ("OD", "ORD", "JJS") or t.word in ORDINAL_WORDS or t.word in ("middle", "last", "first")
-               or t.word.endswith("most") for t in np_.tokens)
+               or t.word.endswith("most") or DIRECTION_WORDS.get(t.word) in ("top", "bottom") for t in np_.tokens)
 
 
 def _nearest_structure(np_: Phrase) -> Phrase:
