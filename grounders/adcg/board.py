@@ -31,6 +31,10 @@ _LEVEL = lx.alternation(lx.LEVEL_NOUNS)
 _CORNER = rf"(?:very{_S}|far{_S})?(?:(?P<d1>{_DEPTH}){_S}(?P<s1>{_SIDE})|(?P<s2>{_SIDE}){_S}(?P<d2>{_DEPTH}))(?:{_S}hand)?"
 
 
+# "the green one in the far right stack": a side said of a structure, no corner of the table
+_NO_STRUCTURE = rf"(?!{_S}(?:{_CONTAINER})\b)"
+
+
 def _corner_words(m: re.Match) -> str:
     return f"{m['d1'] or m['d2']} {m['s1'] or m['s2']}"
 
@@ -64,10 +68,10 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     # "the red block in the upper-left corner (of the table)" -> "the upper left red block"
     (re.compile(rf"\b(?:the|which|what|a|any) (?P<pre>{_MODS})(?P<noun>{_NOUN}) (?:(?:that is|that's|which is|is) )?"
                 rf"(?:(?:sitting|standing|lying|placed|located) )?(?:in|at|on|near|by|nearest to|closest to|nearest|closest|next to) "
-                rf"(?:the )?{_CORNER}(?:{_S}corner)?(?: of the table)?\b"), _corner_np, "a corner"),
+                rf"(?:the )?{_CORNER}(?:{_S}corner)?(?: of the table)?\b{_NO_STRUCTURE}"), _corner_np, "a corner"),
     # "give me block in upper left corner", "block at top right": the article left out
     (re.compile(rf"(?:^|(?<=\bme )|(?<=\bgrab )|(?<=\btake )|(?<=\bpick )|(?<=\bget ))(?P<pre>(?:(?:{'|'.join(sorted(lx.COLOR_WORDS, key=len, reverse=True))}) )?)(?P<noun>{_NOUN}) "
-                rf"(?:in|at|on) (?:the )?{_CORNER}(?:{_S}corner)?\b"), _corner_np, "a corner"),
+                rf"(?:in|at|on) (?:the )?{_CORNER}(?:{_S}corner)?\b{_NO_STRUCTURE}"), _corner_np, "a corner"),
     (re.compile(rf"\b(?:whatever|whichever|anything|something|what)(?: is)?(?: (?:sitting|standing|lying|placed))? "
                 rf"(?:in|at|on|near|by|nearest to|closest to) the {_CORNER}(?:{_S}corner)?(?: of the table)?\b"),
      lambda m: f"the {_corner_words(m)} one", "a corner"),

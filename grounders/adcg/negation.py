@@ -326,7 +326,7 @@ def split(text: str) -> Negated | None:
     elif not _has_noun(pre_words) and not commanded:
         # "not the red one", "pick up not the red one": what is meant is the excluded phrase's noun
         excluded_words = (_OTHER_ONE.sub("", _restated(neg)).strip() or neg).split()  # "not the red mug, the other one"
-        again = [w for w in neg[len(_restated(neg)):].split() if w in lx.KIND_WORDS]  # "not the red one, the green mug"
+        again = [w for w in _head_of(neg[len(_restated(neg)):].split()) if w in lx.KIND_WORDS]  # "not the red one, the green mug"
         noun = again[-1] if again else _head_noun(excluded_words)
         pre_words = [w for w in pre_words if w not in ("the", "a")] + ["the", noun]
         head = noun
@@ -355,6 +355,9 @@ def split(text: str) -> Negated | None:
     said_again = [w for w in restated if w in _ATTRIBUTES] if "other" not in restated else []
     at = next((k for k in range(len(pre_words) - 1, -1, -1) if pre_words[k] in lx.KIND_WORDS
                or pre_words[k] in lx.GENERIC_NOUNS), None)
+    joined = _restatement_joined(pre_words, restated, at)
+    if joined is not pre_words:
+        pre_words, said_again = joined, []
     if said_again and at is not None and not any(w in _ATTRIBUTES for w in pre_words):
         # "a block in the back row, not an end block, the red one": what is meant, said again with its colour
         pre_words = pre_words[:at] + said_again + pre_words[at:]
@@ -464,6 +467,40 @@ _LABELLED_PART = Exclusion("predicate", "labelled", predicate="labelled")
 _ALSO = re.compile(r"\s+(?:and|but)\s+(?:also\s+)?(?:is|are|it\s+is|that\s+is|which\s+is)\s+(?!not\b|neither\b|n't\b)(.+)$")
 
 
+_PLACE_NOUNS = frozenset({"top", "bottom", "middle", "centre", "center", "left", "right", "front", "back"})
+_PREPOSITIONS = frozenset({"in", "of", "from", "on", "at", "along", "among", "within", "inside"})
+
+
+def _restatement_joined(pre_words: list[str], restated: list[str], at: int | None) -> list[str]:
+    """What is meant with the place or clause said again after the excluded part: "not the 7, the other
+    block down at the front" -> "the block down at the front"; "the tower, not the blue ones and not the
+    bottom, the orange one higher up" -> "the orange one higher up in the tower". Only a restatement that
+    says more than its colour, size or kind changes anything here (those are read apart below)."""
+    words = [w for w in restated if w != "other"]
+    while words and words[0] in ("the", "a", "an", "that", "this", "so", "just"):
+        words = words[1:]
+    n_attr = next((k for k, w in enumerate(words) if w not in _ATTRIBUTES), len(words))
+    attrs, rest = words[:n_attr], words[n_attr:]
+    noun = rest[0] if rest and (rest[0] in lx.KIND_WORDS or rest[0] in lx.GENERIC_NOUNS) else None
+    rest = rest[1:] if noun else rest
+    if not rest or rest[0] in lx.NEGATION_WORDS or not any(w in lx.RELATION_WORDS or w in lx.DIRECTION_WORDS
+                                                          or w in _PREPOSITIONS or w in lx.SUPERLATIVE_DIRECTIONS
+                                                          or w in lx.EXTENT_WORDS for w in rest):
+        return pre_words  # "..., the other one", "..., the green mug": nothing more is said of it
+    if at is not None:
+        return pre_words + rest
+    if _has_noun(pre_words):  # only a structure: "the tower, not ..., the orange one higher up"
+        where = pre_words if pre_words[0] in _PREPOSITIONS else ["in", *pre_words]
+        return ["the", *attrs, noun or "one", *rest, *where]
+    return ["the", *attrs, noun or "one", *rest]
+
+
+def _head_of(words: list[str]) -> list[str]:
+    """A noun phrase's words before its first relation or preposition ("the other one near the bowl" -> "the other one")."""
+    cut = next((k for k, w in enumerate(words) if k and (w in lx.RELATION_WORDS or w in _PREPOSITIONS)), len(words))
+    return words[:cut]
+
+
 def _restated(neg: str) -> str:
     """'the big one the little one' (said "not the big one, the little one") -> 'the big one': a
     second noun phrase right after the excluded one restates what is meant, so it is not excluded."""
@@ -473,7 +510,9 @@ def _restated(neg: str) -> str:
         plural_named = (words[k] == "ones" or words[k] in lx.PLURAL_NOUNS) and _LABEL.match(words[k + 2] if k + 2 < len(
             words) else "")  # "the ones [with] the 7 or the 9": labels saying which ones, no restatement
         end = words[k] in ("end", "ends") and words[k + 1] == "the"  # "not the one next to the left end, the red one"
-        if (words[k] in lx.KIND_WORDS or words[k] in lx.GENERIC_NOUNS or container or end) and not plural_named \
+        # "not the 7, the other block", "not the bottom, the orange one": a label or a place said as a noun ends it too
+        named = (_LABEL.match(words[k]) is not None or words[k] in _PLACE_NOUNS) and words[k - 1] in ("the", "a", "an")
+        if (words[k] in lx.KIND_WORDS or words[k] in lx.GENERIC_NOUNS or container or end or named) and not plural_named \
                 and words[k + 1] in ("the", "a", "an", "this"):
             return " ".join(words[:k + 1])
     return neg
