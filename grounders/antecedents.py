@@ -102,6 +102,10 @@ def _structure_first(np_: str) -> bool:
     return container is not None and (head is None or container.start() < head.start())
 
 
+# "yellow duck, move it ...", "mug on the left set it down ...": a description said without its article
+_BARE_NP = re.compile(r"^(?:" + lx.alternation(set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS) | set(lx.KIND_WORDS)) + r")\b")
+
+
 def _introduced(clause: str, structures: bool = False) -> str | None:
     """The description a clause sets up, or None when it sets none up (or commands); a structure
     ("find the taller tower first") only with `structures`, for a command that names it as a landmark."""
@@ -132,7 +136,7 @@ def _introduced(clause: str, structures: bool = False) -> str | None:
         if _head(np_) is None or _structure_first(np_):
             return None
         return _definite(np_)
-    if _POINTER.match(clause) is None and _head(clause) and re.match(r"^(?:the|a|an)\s", clause) and \
+    if _POINTER.match(clause) is None and _head(clause) and (re.match(r"^(?:the|a|an)\s", clause) or _BARE_NP.match(clause)) and \
             not re.search(r"\b(?:it|its|that\s+one|this\s+one)\b", clause):
         return _definite(clause)  # "first the block behind the mug, then ...": a description alone
     return None

@@ -23,7 +23,7 @@ _UNDER = re.compile(r"^(?P<head>.*?\S)\s+(?:(?:that|which)\s+(?:is|are)\s+)?(?:d
 # under the object said inside the clause (the clause's subject stands on it)
 _HEAD_NOUNS = lx.alternation(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS))
 _CARRIES = re.compile(rf"^(?P<head>.*?\b(?:{_HEAD_NOUNS}))\s+(?:that\s+|which\s+)?(?P<landmark>(?:the|a|an|that|this)\s+.+?)"
-                      r"(?:'s|\s+(?:is|s|'s|are|was))?(?:\s+(?:sitting|sits|sat|resting|rests|standing|stands|stacked|lying|lies|"
+                      r"(?:'s|\s+(?:is|s|'s|are|was))?(?:\s+(?:sitting|sits|sat|resting|rests|standing|stands|stacked|stack|lying|lies|"
                       r"perched|placed|set|put|balanced))?\s+(?:on|on_top_of|on\s+top\s+of|upon|atop|on\s+top)$")
 
 

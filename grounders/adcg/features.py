@@ -22,6 +22,7 @@ from world.space import DIR_TIE, LINE_TOLERANCE, MIDDLE_TIE
 
 OF_SIDE_SPAN = 0.5  # metres: a structure this far past an object's side scores as one not there (half a table)
 SIDE_DIRECTION = {"left_of": "left", "right_of": "right", "front_of": "front", "behind": "back"}
+_ACROSS = {"left": "front", "right": "front", "front": "left", "back": "left"}  # the axis across each side
 
 
 @dataclass(frozen=True)
@@ -420,7 +421,8 @@ class Wording:
     kinds: tuple[str, ...]
     colors: tuple[str, ...]
     number: int | None
-    directions: tuple[tuple[str, str, float, float], ...]  # direction, frame, scene mean and half-spread
+    directions: tuple[tuple[str, str, float, float], ...]  # direction, frame, scene mean and half-spread ("of:" a side
+    # of a landmark: its edge on that side and where its centre lies across that side)
     conjuncts: frozenset[int] | None = None  # a conjunction's: the objects its conjuncts grounded to
     extent: str | None = None  # "long" / "short" / "tight" / "loose": the extreme container on that scale
     either_line: bool = False  # "line": a row or a column
@@ -461,9 +463,10 @@ def container_wording(desc: Description, children: list[Child], geo: Geometry) -
                 placed.append(("middle", fr, 0.5 * (max(vals) + min(vals)),
                                max(space.SPREAD_FLOOR, (max(vals) - min(vals)) / 2)))
     for ch in children:  # "the row behind the mug": on that side of an object (container_features scores it)
-        if ch.landmark is not None and ch.landmark.kind in ("obj", "objs") and ch.relation in SIDE_DIRECTION:
-            d = SIDE_DIRECTION[ch.relation]
-            placed.append((f"of:{d}", "user", max(geo.coord(i, d) for i in ch.landmark.objects()), 0.0))
+        if ch.landmark is not None and ch.landmark.kind in ("obj", "objs", "container") and ch.relation in SIDE_DIRECTION:
+            d, ids = SIDE_DIRECTION[ch.relation], ch.landmark.objects()
+            across = sum(geo.coord(i, _ACROSS[d]) for i in ids) / len(ids)  # where straight behind it runs
+            placed.append((f"of:{d}", "user", max(geo.coord(i, d) for i in ids), across))
     conjuncts = frozenset(i for ch in children if not ch.relation and ch.landmark is not None
                           for i in ch.landmark.objects()) if desc.conjunction else None
     return Wording(desc.container, tuple(k for d in member_desc for k in d.kinds),
@@ -501,8 +504,11 @@ def container_features(w: Wording, c: Container, geo: Geometry, shape: dict[str,
         f["c:extent_best" if geo.extreme(w.extent, c, lines) else "c:extent_other"] = 1.0
     for direction, frame, mean, half in w.directions:
         if direction.startswith("of:"):  # beyond the landmark's edge on that side, the nearest best; else -1
+            # "the tower behind the mug": the one straight behind it, so the sideways offset of the member
+            # nearest that line counts as lead (as world/space.py scores an object's side)
             lead = sum(geo.coord(i, direction[3:], frame) for i in c.members) / n - mean
-            score = 1.0 - min(1.0, lead / OF_SIDE_SPAN) if lead > space.SIDE_MIN_LEAD else -1.0
+            off = min(abs(geo.coord(i, _ACROSS[direction[3:]], frame) - half) for i in c.members)
+            score = 1.0 - min(1.0, (lead + off) / OF_SIDE_SPAN) if lead > space.SIDE_MIN_LEAD else -1.0
             f["c:dir_score"] = f.get("c:dir_score", 0.0) + score
             continue
         if direction == "middle":  # 1 across the layout's middle, -1 at its edge (a row's place is near-far)

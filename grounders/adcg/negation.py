@@ -477,7 +477,7 @@ def _restatement_joined(pre_words: list[str], restated: list[str], at: int | Non
     bottom, the orange one higher up" -> "the orange one higher up in the tower". Only a restatement that
     says more than its colour, size or kind changes anything here (those are read apart below)."""
     words = [w for w in restated if w != "other"]
-    while words and words[0] in ("the", "a", "an", "that", "this", "so", "just"):
+    while words and words[0] in ("the", "a", "an", "that", "this", "so", "just", "either", "too", "also"):
         words = words[1:]
     n_attr = next((k for k, w in enumerate(words) if w not in _ATTRIBUTES), len(words))
     attrs, rest = words[:n_attr], words[n_attr:]
@@ -487,8 +487,9 @@ def _restatement_joined(pre_words: list[str], restated: list[str], at: int | Non
                                                           or w in _PREPOSITIONS or w in lx.SUPERLATIVE_DIRECTIONS
                                                           or w in lx.EXTENT_WORDS for w in rest):
         return pre_words  # "..., the other one", "..., the green mug": nothing more is said of it
-    if at is not None:
-        return pre_words + rest
+    if at is not None:  # its colour or size said again joins the noun: "not the top one, the orange block lower down"
+        said = [a for a in attrs if a not in pre_words] if not any(w in _ATTRIBUTES for w in pre_words) else []
+        return pre_words[:at] + said + pre_words[at:] + rest
     if _has_noun(pre_words):  # only a structure: "the tower, not ..., the orange one higher up"
         where = pre_words if pre_words[0] in _PREPOSITIONS else ["in", *pre_words]
         return ["the", *attrs, noun or "one", *rest, *where]
@@ -505,7 +506,9 @@ def _restated(neg: str) -> str:
     """'the big one the little one' (said "not the big one, the little one") -> 'the big one': a
     second noun phrase right after the excluded one restates what is meant, so it is not excluded."""
     words = neg.split()
-    for k in range(1, len(words) - 1):
+    said = [k for k, w in enumerate(words) if w not in ("either", "too", "also")]  # "not the bottom either, the orange one"
+    for j in range(1, len(said) - 1):
+        k = said[j]
         container = words[k] in lx.CONTAINER_WORDS and not any(w in lx.CONTAINER_WORDS for w in words[k + 1:k + 4])
         plural_named = (words[k] == "ones" or words[k] in lx.PLURAL_NOUNS) and _LABEL.match(words[k + 2] if k + 2 < len(
             words) else "")  # "the ones [with] the 7 or the 9": labels saying which ones, no restatement
@@ -513,7 +516,7 @@ def _restated(neg: str) -> str:
         # "not the 7, the other block", "not the bottom, the orange one": a label or a place said as a noun ends it too
         named = (_LABEL.match(words[k]) is not None or words[k] in _PLACE_NOUNS) and words[k - 1] in ("the", "a", "an")
         if (words[k] in lx.KIND_WORDS or words[k] in lx.GENERIC_NOUNS or container or end or named) and not plural_named \
-                and words[k + 1] in ("the", "a", "an", "this"):
+                and words[said[j + 1]] in ("the", "a", "an", "this"):
             return " ".join(words[:k + 1])
     return neg
 

@@ -169,8 +169,8 @@ def attach_regions(phrase: Phrase) -> Phrase:
     for kid in kids:
         prev = out[-1] if out else None
         inner = [c for c in prev.children if _is_container(c)] if prev is not None and prev.label == "PP" else []
-        if phrase.label == "NP" and inner and (_is_region(kid) or _picks_member(phrase) and _chain_link(kid)
-                                               and not inner[0].children and _membership(prev)):
+        if phrase.label == "NP" and inner and (_is_region(kid) or _picks_member(phrase) and (
+                _chain_link(kid) or _beside_structure(kid)) and not inner[0].children and _membership(prev)):
             cont = inner[0]
             new_cont = replace(cont, children=cont.children + (kid,))
             out[-1] = replace(prev, children=tuple(new_cont if c is cont else c for c in prev.children))
@@ -179,6 +179,15 @@ def attach_regions(phrase: Phrase) -> Phrase:
     return _nearest_structure(replace(phrase, children=tuple(out)))
 
 
+def _beside_structure(pp: Phrase) -> bool:
+    """'right of the shortest tower', 'behind the long row': a side of another structure (a structure's place)."""
+    inner = pp.children[0] if pp.label == "PP" and len(pp.children) == 1 else None
+    relations = {RELATION_WORDS.get(w) for w in pp.words}
+    return (inner is not None and _is_container(inner) and not inner.children and bool(relations & _SIDES)
+            and not relations & {"in", "of", "from", "to", "between"})
+
+
+_SIDES = {"left_of", "right_of", "front_of", "behind"}
 _NEAREST = {"closest", "nearest", "farthest", "furthest"}
 
 

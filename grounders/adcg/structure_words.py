@@ -119,6 +119,8 @@ def _member_first(text: str) -> str:
         return text
     if words[0] in _COMPARED and len(words) > 1 and words[1] in _COMPLEMENT:
         return text  # "the tower closest to you", "the row nearest me": which structure, not a member of it
+    if len(words) > 2 and words[0] in ("left", "right") and words[1] == "of":
+        return text  # "the tower left of the mug": which structure, by its side of a landmark
     head = structure.split()[-1]
     if head in _SINGULAR:  # "towers top block": "tower's"
         structure = structure[: -len(head)] + _SINGULAR[head]
