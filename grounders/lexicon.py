@@ -165,7 +165,7 @@ MWES = [
     ("to", "the", "left", "of"), ("to", "the", "right", "of"), ("in", "front", "of"), ("on", "top", "of"),
     ("next", "to"), ("left", "of"), ("right", "of"), ("close", "to"), ("on", "the", "left", "of"),
     ("on", "the", "right", "of"), ("point", "at"), ("point", "to"), ("show", "me"), ("in", "back", "of"),
-    ("away", "from"), ("give", "me"), ("hand", "me"), ("bring", "me"), ("pass", "me"), ("in", "between"),
+    ("away", "from"), ("behind", "of"), ("give", "me"), ("hand", "me"), ("bring", "me"), ("pass", "me"), ("in", "between"),
     *(tuple(p.split("_")) for p in ("up_against", "right_up_against", "flush_against", "pressed_against",
                                     "pushed_against", "butting_up_against", "snug_against")),
     ("next", "to", "last"), ("second", "to", "last"), ("third", "to", "last"), ("fourth", "to", "last"), ("last", "but", "one"),
@@ -177,7 +177,8 @@ RELATION_WORDS = {
     "next_to": "next_to", "beside": "next_to", "by": "next_to", "near": "next_to", "close_to": "next_to",
     "left_of": "left_of", "to_the_left_of": "left_of", "on_the_left_of": "left_of",
     "right_of": "right_of", "to_the_right_of": "right_of", "on_the_right_of": "right_of",
-    "in_front_of": "front_of", "behind": "behind", "in_back_of": "behind", "away_from": "from",
+    "in_front_of": "front_of", "behind": "behind", "in_back_of": "behind", "behind_of": "behind",  # "behind of the 1"
+    "away_from": "from",
     "among": "in", "along": "in", "off": "from", "above": "on", "over": "on",
     "between": "between", "in_between": "between", "betwixt": "between",
     # touching a landmark is being next to it ("the block up against the can")
@@ -356,12 +357,12 @@ NOT_TYPOS = frozenset(
 UNLABELLED_WORDS = frozenset("plain unlabelled unlabeled unmarked unnumbered unlettered blank unbranded".split())
 NOT_TYPOS = NOT_TYPOS | UNLABELLED_WORDS
 # Negation: what follows these names the objects NOT meant (grounders/adcg/negation.py), longest first.
-EXCEPT_PHRASES = ("but not", "except for", "other than", "apart from", "and not", "but", "except", "excluding",
-                  "besides", "not")
+EXCEPT_PHRASES = ("but not", "except for", "other than", "apart from", "aside from", "and not", "not counting",
+                  "not including", "leaving out", "but", "except", "excluding", "besides", "not")
 # Words that negate part of a description; the router sends them to ADCG, whose negation reading
 # removes the excluded objects (the neural grounder's captions have no "not"). "but one" is an ordinal.
 NEGATION_WORDS = frozenset({"not", "except", "excluding", "neither", "nor", "besides", "but", "non"})  # "non-red"
-NEGATION_PHRASES = (("other", "than"), ("apart", "from"), ("rather", "than"))
+NEGATION_PHRASES = (("other", "than"), ("apart", "from"), ("rather", "than"), ("aside", "from"), ("leaving", "out"))
 # A label is named after these words ("box 6", "block number twelve", "the block labelled A",
 # "the one with the bmw logo"), and may be followed by the others (grounders/labels.py).
 LABEL_NUMBER_NOUNS = ("number", "no", "num", "#", "nr", "letter")
