@@ -350,7 +350,7 @@ NOT_TYPOS = frozenset(
     "sort sorts part parts side sides edge edges corner corners spot spots space spaces step steps "
     "bend bends leg legs arm arms elbow "
     "mind kind find bind wind slide slides shift push pull nudge drag same else also both "
-    "alone loner own itself odd read write tidy tidying messy mess".split())
+    "alone loner own itself odd read write tidy tidying messy mess leaving including aside".split())
 # Words for an object with nothing printed on it ("the plain red block", "the unlabelled one", "the blank
 # cube"): among labelled look-alikes they name the ones without a label (grounders/adcg/negation.py);
 # never typos of "labelled".

@@ -159,7 +159,7 @@ def _cut_destination(neg: str, place: bool) -> tuple[str, str]:
 # "the nearest but one", "last but one": an ordinal, not an exception (lexicon.BUT_ONE_WORDS).
 _BUT_ONE_HEADS = "|".join(sorted({w.split("_")[0] for w in lx.BUT_ONE_WORDS} | {"last"}))
 _BUT_ONE = re.compile(rf"\b(?:{_BUT_ONE_HEADS})[\s-]+but[\s-]+one\b")
-_TRIGGERS = {"not", "but", "except", "excluding", "other", "apart", "besides", "neither", "nor", "rather"}
+_TRIGGERS = {"not", "but", "except", "excluding", "other", "apart", "aside", "leaving", "besides", "neither", "nor", "rather"}
 
 
 # Words that may stand around labels in an exclusion of names only ("the ones with an A or a B on them").

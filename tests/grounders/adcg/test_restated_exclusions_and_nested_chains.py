@@ -172,3 +172,53 @@ def test_a_command_on_it_after_its_object_without_a_comma(grounder, kitchen, tex
         assert g.destination == {"object": dest}, g
     else:
         assert g.destination is not None, g
+
+
+@pytest.fixture(scope="module")
+def back_line() -> Scene:
+    """User in front. Along the back, from the user's left: a red block, a blue tower of two, a red block,
+    a green block; a red block alone at the front."""
+    objs = (block(1, "red", 0.36, -0.2), *tower(2, ("blue", "blue"), 0.36, -0.08), block(4, "red", 0.36, 0.04),
+            block(5, "green", 0.36, 0.16), block(6, "red", 0.64, 0.0))
+    return Scene(objects=objs, user="front")
+
+
+@pytest.mark.parametrize("text, gold", [
+    ("the rightmost block along the back, not counting the green one", 4),
+    ("rightmost block at the back not counting the green block", 4),
+    ("the block furthest right at the back, aside from the green one", 4),
+    ("leaving out the green block, the rightmost one at the back", 4),
+    ("the rightmost block at the back not including the green one", 4),
+    ("grab the red block at the back, not counting the one on the left", 4),
+    ("any red block aside from the ones at the back", 6),
+    ("the rightmost red block, not counting the one at the front", 4),
+])
+def test_exclusions_said_as_not_counting_aside_from_leaving_out(grounder, back_line, text, gold):
+    g = grounder.ground(text, back_line)
+    assert g.referents == (gold,) and not g.ambiguous, g
+
+
+@pytest.fixture(scope="module")
+def numbered() -> Scene:
+    """User behind the robot (their view is the robot's: far is +x). Two rows of white numbered blocks,
+    the far row 4 2 9 and the near row 6 1 3 from the user's left (+y)."""
+    far = [SceneObject(i, "block", "white", (0.62, y, 0.025), label=lab) for i, y, lab in
+           ((1, 0.15, "4"), (2, 0.07, "2"), (3, -0.01, "9"))]
+    near = [SceneObject(i, "block", "white", (0.42, y, 0.025), label=lab) for i, y, lab in
+            ((4, 0.15, "6"), (5, 0.07, "1"), (6, -0.01, "3"))]
+    return Scene(objects=(*far, *near), user="behind")
+
+
+@pytest.mark.parametrize("text, gold", [
+    ("the block which is behind of the number 1", 2),
+    ("block behind of the 1", 2),
+    ("take the one that stands behind of block 3", 3),
+    ("give me the block behind of the block number 6", 1),
+    ("the cube right behind of the 1 please", 2),
+    ("which block is behind of the 3", 3),
+    ("the block in front of the one behind of the 1", 5),
+    ("pick the block which is left of the block behind of the 1", 1),
+])
+def test_behind_of_is_behind(grounder, numbered, text, gold):
+    g = grounder.ground(text, numbered)
+    assert g.referents == (gold,) and not g.ambiguous, g
