@@ -25,6 +25,9 @@ The grounder (grounders/adcg/grounder.py) works out the candidates, the objects 
 removes, and grounds the positive part with those objects out of its noun phrase's comparison
 set (SearchConfig.exclude), so "the top yellow block that isn't on the tall tower" is the top
 one of the rest. The factor graph needs no negation factor: "not X" composes groundings it makes.
+What is meant, said again after the excluded part, is not excluded: its colour joins the noun ("not the
+big one, the red one"), and a place or a clause said with it joins what is meant ("not the 7, the other
+block down at the front"; "the tower, not the blue ones, the orange one higher up" is that one in the tower).
 Input is normalized text (grounders/normalize.py: "isn't" is already "is not").
 """
 
