@@ -152,10 +152,12 @@ _GLOSS = re.compile(
     rf"(?:(?:away\s+)?(?:from|to)\s+)?{_ME}(?:\s*,?\s*that\s+is)?\s*\)?(?=\s*(?:[-\u2014\u2013,;.!?]|$))")
 
 
-# "closest to you - to you, robot, I mean, not closest to me", "your left, not mine": whose view, said twice
+# "closest to you - to you, robot, I mean, not closest to me", "your left, not mine", "on my left, not yours":
+# whose view, said twice
 _NOT_MINE = re.compile(r"(?:\s*[-\u2014\u2013,;(]+\s*)(?:(?:to|from)\s+(?:you|u)\s*,?\s*(?:(?:robot|i\s+mean)\s*,?\s*)*)?"
                        r"not\s+(?:(?:the\s+)?(?:closest|nearest|farthest|furthest|closer|nearer|farther|further)\s+)?"
-                       r"(?:(?:to|from)\s+)?(?:me|mine|my\s+(?:left|right))\b\s*\)?(?=\s*(?:[-\u2014\u2013,;:.!?]|$))")
+                       r"(?:(?:to|from)\s+)?(?:me|mine|my\s+(?:left|right)|you|u|yours|the\s+robot(?:\s*'?s)?|your\s+(?:left|right))(?![a-z'])\s*\)?"
+                       r"(?=\s*(?:[-\u2014\u2013,;:.!?]|$))")
 
 
 # "- since i'm standing behind you that's my right too, i think -", "- that's my left, since i'm facing you -",
@@ -200,8 +202,51 @@ def _redefined(text: str) -> str:
     return re.sub(rf"\b{m['word']}\b", side, text[:m.start()]) + text[m.end():]
 
 
+# "the green one on the left - your left, not mine", "the tower on your left, robot's left, I mean", "(my left, not
+# yours)", "- the robot's left": whose side, said again after the description. The piece goes and its owner is
+# given to the last side word said before it ("the left" -> "your left"); a piece whose side the description never
+# said, or one naming only whose end ("- your end, not mine"), goes where the description already says whose.
+_OWNER = r"(?P<owner>your|ur|my|(?:the\s+)?robot\s*'?s)"
+_NOT_OWNER = r"not\s+(?:mine|yours|the\s+robot\s*'?s|me|you|(?:my|your|ur)\s+(?:left|right|end|side|view))"
+_AGAIN = r"(?:i\s+mean|mind|please|pls|robot|though|ok|okay)"
+_OWNED_AGAIN = re.compile(
+    rf"(?:\s*[-\u2014\u2013,;(]+\s*)(?:(?:i\s+mean|as\s+in)\s*,?\s*)?(?:on\s+|to\s+)?{_OWNER}\s+"
+    rf"(?P<side>left|right|end|side)\b(?:\s*,?\s*(?:{_AGAIN}|{_NOT_OWNER}))*\s*\)?(?=\s*(?:[-\u2014\u2013,;:.!?]|$))")
+_SIDE_SAID = re.compile(r"(?:\b(?P<own>the|your|ur|my)\s+)?(?P<mod>(?:far|very|extreme)\s+)?\b(?P<side>left|right)(?P<most>most)?\b"
+                        r"(?!\s*-?\s*hand\b)")
+# "your left, robot, not mine: the tower on that side - ...": the side said first, then named as "that side"
+_OWNED_FIRST = re.compile(rf"^\s*{_OWNER}\s+(?P<side>left|right)\b(?:\s*,?\s*(?:{_AGAIN}|{_NOT_OWNER}))*\s*[:;,\-\u2014\u2013]+\s*"
+                          r"(?P<rest>.*\b(?:on|at|to|from)\s+that\s+side\b.*)$")
+
+
+def _owned(owner: str) -> str:
+    return "my" if owner == "my" else "your"
+
+
+def _owned_again(text: str) -> str:
+    """'the green one on the left - your left, not mine' -> 'the green one on your left' (see _OWNED_AGAIN)."""
+    first = _OWNED_FIRST.match(text)
+    if first:
+        side = f"{_owned(first['owner'])} {first['side']}"
+        return re.sub(r"\bthat\s+side\b", side, first["rest"], count=1)
+    for m in reversed(list(_OWNED_AGAIN.finditer(text))):
+        before, after = text[:m.start()], text[m.end():]
+        said = [s for s in _SIDE_SAID.finditer(before) if m["side"] in ("end", "side") or s["side"] == m["side"]]
+        if m["side"] in ("left", "right") and said:
+            s, owner = said[-1], _owned(m["owner"])
+            own = "the" if owner == "my" and s["own"] in (None, "the", "your", "ur") else owner
+            if s["own"] is None and owner == "my":
+                own = ""
+            word = f"{own} {s['mod'] or ''}{s['side']}{s['most'] or ''}".strip()
+            before = before[:s.start()] + word + before[s.end():]
+        elif m["side"] in ("left", "right"):
+            continue  # a side the description never said ("your right mug (that is my left ...)"): not this
+        text = before + (" " if after.strip() else "") + after
+    return text
+
+
 def _glosses(text: str) -> str:
-    text = _asides(_NOT_MINE.sub(" ", _redefined(text)))
+    text = _asides(_NOT_MINE.sub(" ", _owned_again(_redefined(text))))
     return _GLOSS.sub(lambda m: " " if re.search(r"meaning|means|as\s+in|i\s+mean|that\s+is|being|from\s+where|[-\u2014(]",
                                                  m[0]) else m[0], text)  # "nearer to me" alone is a description
 

@@ -218,7 +218,8 @@ def _appositives(parts: list[str]) -> list[str]:
             if _NEGATED.search(part):  # "the red block, which is not in the row": an exclusion, never an aside
                 out[-1] = f"{prev} {part}"
                 continue
-            if _has(_CONTAINER, prev) and k == len(parts) - 1 and part.startswith("the one"):
+            # "the one" after a pair is one of its two, never the pair said again
+            if (_has(_CONTAINER, prev) and k == len(parts) - 1 or _has(r"pair", prev)) and part.startswith("the one"):
                 out.append(part)
                 continue
             if _has(_CONTAINER, prev) or _has(_CONTAINER, part) or " and " in part or _has(

@@ -169,11 +169,45 @@ def names_pair(text: str) -> bool:
     return "pair" in text and any(m["side1"] or m["side2"] or m["side3"] for m in _PAIR.finditer(text))
 
 
+# "the pair", "the yellow pair's": the pair named by no side (what follows it names the member)
+_NAMED_PAIR = re.compile(rf"(?:\b(?:of|in|from|within|out\s+of)\s+)?\b(?:the|that|this)\s+(?:(?:{_COLORS})\s+)?(?:touching\s+)?"
+                         r"pair(?:'s)?\b(?:\s+of\s+(?:blocks|cubes|boxes|ones))?")
+_MEMBER_NOUNS = frozenset(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | set(lx.ORDINAL_WORDS)
+
+
+def _the_only_pair(text: str, scene: Scene, m: re.Match) -> PairSaid | None:
+    """'of the green pair, the one on your left', 'the cube on the left end of the pair': a pair named by no side
+    of its own, where the scene (its colour said) has just one, and a member's noun said outside it; else None."""
+    if m["side1"]:
+        return None
+    bare = _NAMED_PAIR.match(text, m.start())
+    if bare is None or bare.start() != m.start():
+        return None
+    left = (text[:bare.start()] + " " + text[bare.end():]).split()
+    if not any(w in _MEMBER_NOUNS for w in left):
+        return None
+    pairs = scene_pairs(scene, _line_type(text))
+    colours = _colours(text, m)
+    if colours:
+        pairs = [p for p in pairs if all(scene.by_id(i).color in colours for i in p)]
+    if len(pairs) != 1:
+        return None
+    rest = _rest(text, bare)
+    if rest is None:
+        return None
+    chosen = pairs[0]
+    return PairSaid(pair=chosen, rest=rest, note=f"read {bare[0].strip()!r} as the pair {chosen[0]}, {chosen[1]}, the only "
+                                                 f"one; its member by {rest!r}")
+
+
 def split(text: str, scene: Scene) -> PairSaid | None:
     """The pair `text` names as a unit and the words left for its member, or None (read it plainly)."""
     if "pair" not in text:
         return None
     for m in _PAIR.finditer(text):
+        alone = _the_only_pair(text, scene, m)
+        if alone is not None:
+            return alone
         side_word = m["side1"] or m["side2"] or m["side3"]
         if side_word is None:
             continue
