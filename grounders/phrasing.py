@@ -71,7 +71,7 @@ def _superlative(comparative: str, vocab: frozenset[str]) -> str | None:
 
 
 _COMPARED = [(re.compile(rf"\b(?:(?:a\s+)?(?:bit|little|tad|touch)\s+|slightly\s+|much\s+|just\s+)?(?:{said})\s+than\s+"
-                         r"(?!(?:me|you|us|that|this|it|them|the\s+others?|any|all)\b)"), relation + " ")
+                         r"(?!(?:me|you|us|that|this|it|them|the\s+others?|the\s+rest|the\s+other\s+ones?|every|each|any|all)\b)"), relation + " ")
              for said, relation in lx.COMPARED_SIDES]
 
 

@@ -97,6 +97,9 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
     # "the closest tower to you" -> "the tower closest to you": the superlative with its complement
     ("extremes", re.compile(rf"\b(closest|nearest|farthest|furthest)\s+((?:[a-z]+\s+){{0,2}}?(?:{_HEAD_NOUNS}))\s+(to|from)\s+"
                             rf"(?={_PERSON}\b|my\b|your\b)"), r" \2 \1 \3 "),
+    # "closer to you than the others", "further from me than all the rest": the comparison with every other one
+    ("extremes", re.compile(rf"\b((?:closer|nearer|farther|further)\s+(?:away\s+)?(?:to|from)\s+{_PERSON})\s+than\s+(?:all\s+)?"
+                            r"(?:the\s+|of\s+the\s+)?(?:others?|rest|other\s+ones?|(?:other\s+)?[a-z]+s)(?:\s+(?:are|do|is))?\b"), r" \1 "),
     ("extremes", re.compile(rf"\b(?:closer|nearer)\s+(?=(?:to\s+)?{_PERSON}\b)"), " nearest "),
     ("extremes", re.compile(rf"\b(?:farther|further|farthest|furthest)\s+(?:away\s+)?from\s+(?={_PERSON}\b)"),
      " farthest from "),
@@ -298,9 +301,20 @@ _BARE_RANK = re.compile(r"\b(?P<det>the)\s+(?P<mods>(?:[a-z]+(?:most|est)|first|
 _SINGULAR = {"boxes": "box", "teddies": "teddy", "legos": "lego", "bricks": "brick"}
 
 
+# "the one closest to you, uh, of the yellow ones": the set said after the one picked from it, at the end
+_SET_LAST = re.compile(r"^(?P<cmd>.*\bthe\s+(?:[a-z]+\s+){0,2}?one\b.*?)\s*[,;\-\u2014]+\s*(?:(?:uh|um|er|i\s+mean)\s*,?\s*)*"
+                       r"(?P<set>(?:of|out\s+of|among|amongst)\s+(?:all\s+)?(?:the|these|those)\s+[a-z' ]+?(?:s|ones))\s*[.!?]*\s*$")
+
+
 def partitive(text: str) -> str:
     """'of the two ducks, take the one on my left' -> 'take the duck on my left': the set named
-    first and 'the one' after it; the grammar reads the noun in its place."""
+    first and 'the one' after it; the grammar reads the noun in its place. The set said last
+    ('the one on my left, of the ducks') is read as said first."""
+    last = _SET_LAST.match(text)
+    if last and not _PARTITIVE.match(text):
+        turned = partitive(f"{last['set']}, {last['cmd']}")
+        if turned != f"{last['set']}, {last['cmd']}":
+            return turned
     m = _PARTITIVE.match(text)
     if not m:
         # "on your left, robot - of the two red blocks, the one ...": the set named after an opening clause

@@ -145,3 +145,37 @@ def test_a_pair_named_by_no_side_then_its_member(grounder, user, text, side):
     scene = _green_pair(user)
     g = grounder.ground(text, scene)
     assert g.referents == (side(_greens(scene), user),) and not g.ambiguous, g
+
+
+def _yellow_slant(user: str) -> Scene:
+    """Four yellow blocks on a slant (1 nearest the robot base, 4 farthest), so each place the person
+    stands sees them at four nearnesses; a purple mug nearer the robot than any, a red and a blue block."""
+    objs = [_b(1 + k, "yellow", 0.38 + 0.09 * k, 0.20 - 0.09 * k) for k in range(4)]
+    objs += [SceneObject(5, "mug", "purple", (0.33, -0.12, 0.045)), _b(6, "red", 0.62, -0.22), _b(7, "blue", 0.5, 0.3)]
+    return Scene(objects=tuple(objs), user=user)
+
+
+def _nearest_me(scene: Scene, user: str) -> int:
+    return max((o for o in scene.objects if o.color == "yellow"), key=lambda o: user_coords(o.position, user)[1]).id
+
+
+def _farthest_me(scene: Scene, user: str) -> int:
+    return min((o for o in scene.objects if o.color == "yellow"), key=lambda o: user_coords(o.position, user)[1]).id
+
+
+@pytest.mark.parametrize("user", USERS)
+@pytest.mark.parametrize("text, which", [
+    ("the one closest to you, of the yellow ones", lambda s, u: 1),
+    ("grab the one farthest from you, uh, of the yellow ones", lambda s, u: 4),
+    ("the one nearest to me - of the yellow blocks", _nearest_me),
+    ("pick up the one furthest from me, out of the yellow cubes", _farthest_me),
+    ("the yellow block further from me than the rest", _farthest_me),
+    ("the yellow one closer to you than the other ones", lambda s, u: 1),
+    ("the yellow block that is nearer to me than all the others", _nearest_me),
+    ("the yellow cube farther from the robot than the rest are", lambda s, u: 4),
+    ("take the one that's nearest you, among the yellow ones", lambda s, u: 1),
+])
+def test_the_set_said_last_and_a_comparison_with_the_rest(grounder, user, text, which):
+    scene = _yellow_slant(user)
+    g = grounder.ground(text, scene)
+    assert g.referents == (which(scene, user),) and not g.ambiguous, g
