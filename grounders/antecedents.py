@@ -47,7 +47,7 @@ _FILLER = re.compile(r"^(?:(?:ok|okay|so|now|well|right|alright|and|oh|um|umm|uh
 _INTRO = re.compile(r"^(?:there(?:'s|\s+is|\s+are|re)|you(?:'ll|\s+will|\s+can)?\s+see|i\s+(?:can\s+)?see|see|find|locate|"
                     r"spot|notice|look\s+at|look\s+for|check\s+out|start\s+(?:at|with|from)|begin\s+(?:at|with)|"
                     r"go\s+(?:over\s+)?to|we\s+have|you\s+have|you've\s+got|there's\s+got\s+to\s+be)\s+(?P<np>.+)$")
-_PLACE_FIRST = re.compile(rf"^(?:look\s+)?(?P<place>(?:{_REL}|at|over|in|on)\s+.+?)\s*,?\s+(?:there(?:'s|\s+is|\s+are)|is|are|sits|stands|lies|"
+_PLACE_FIRST = re.compile(rf"^(?:look\s+)?(?P<place>(?:{_REL}|(?:just\s+)?(?:to\s+)?(?:my|your)\s+(?:left|right)\s+of|at|over|in|on)\s+.+?)\s*,?\s+(?:there(?:'s|\s+is|\s+are)|is|are|sits|stands|lies|"
                           r"you(?:'ll|\s+will|\s+can)?\s+see|i\s+(?:can\s+)?see|you\s+have|we\s+have)\s+(?P<np>.+)$")
 _NP_PLACE = re.compile(rf"^(?P<np>(?:the|a|an|one|some)\s+.+?)\s+(?:is|'s|are|sits|stands|lies|rests)\s+(?P<place>{_REL}\s+.+)$")
 _HAS = re.compile(r"^(?P<owner>(?:the|a|an)\s+.+?)\s+(?:has|have|has\s+got|'s\s+got)\s+(?P<np>(?:the|a|an|one|some)\s+.+?)\s+"

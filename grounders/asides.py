@@ -49,6 +49,15 @@ _RUN_CLAUSE = re.compile(rf"[\s,]*\b(?:that|which|it)(?:'s|\s+is)?{_HEDGED}\s+(?
                          r"\s+(?:(?:toward|towards|away\s+from|out\s+toward|out\s+towards)\s+(?:me|you|the\s+robot)|"
                          r"(?:from\s+)?(?:left\s+to\s+right|right\s+to\s+left|front\s+to\s+back|back\s+to\s+front))"
                          + _BREAK, re.IGNORECASE)
+# "a column of yellow ones going away from me", "the row running from left to right": the same, said with the -ing
+# form straight after the line it is said of
+_LINE_NOUNS = "|".join(sorted(lx.CONTAINER_WORDS, key=len, reverse=True))
+_RUNNING_LINE = re.compile(
+    rf"\b(?P<line>(?:{_LINE_NOUNS})(?:\s+of\s+(?:[a-z]+\s+){{0,3}}?[a-z]+s)?)\s*,?{_HEDGED}\s+"
+    rf"(?:{'|'.join(sorted(w for w in lx.LINE_RUN_VERBS if w.endswith('ing')))})\s+"
+    r"(?:(?:straight|directly|right)\s+)?(?:(?:toward|towards|away\s+from|out\s+toward|out\s+towards)\s+(?:me|you|us|the\s+robot)|"
+    r"(?:from\s+)?(?:left\s+to\s+right|right\s+to\s+left|front\s+to\s+back|back\s+to\s+front)|"
+    r"(?:across|along)\s+(?:the\s+(?:table|back|front)|my\s+view))" + _BREAK, re.IGNORECASE)
 # ... or a piece that opens with the -ing form ("the five blocks - kind of curving off to my right at the far end -")
 _RUNNING = "|".join(sorted(w for w in lx.HAND_SHAPE_VERBS | lx.HAND_SHAPE_WORDS if w.endswith("ing")))
 _SHAPE_PIECE = re.compile(rf"(?:(?<=[,;(\u2014\u2013])|(?<=\s-)){_HEDGED}\s*(?:{_RUNNING})\b{_NOT_A_RELATION}{_CLAUSE_END}",
@@ -133,7 +142,11 @@ def shapes(text: str) -> tuple[str, list[str]]:
     def shape(m: re.Match) -> str:
         notes.append(f"left out '{m[0].strip(' ,')}': how a hand-laid line runs, it picks out no object")
         return ""
-    text = _NOT_STRAIGHT.sub(shape, _SHAPE_PIECE.sub(shape, _SHAPE_CLAUSE.sub(shape, _RUN_CLAUSE.sub(shape, text))))
+    def running(m: re.Match) -> str:
+        notes.append(f"left out '{m[0][len(m['line']):].strip(' ,')}': how a hand-laid line runs, it picks out no object")
+        return m["line"]
+    text = _RUNNING_LINE.sub(running, _RUN_CLAUSE.sub(shape, text))
+    text = _NOT_STRAIGHT.sub(shape, _SHAPE_PIECE.sub(shape, _SHAPE_CLAUSE.sub(shape, text)))
     parts = _PIECES.split(text)
     kept = [parts[0]]
     for k in range(1, len(parts) - 1, 2):

@@ -78,6 +78,9 @@ BUT_ONE_WORDS = {"nearest_but_one": "front", "closest_but_one": "front", "farthe
                  "top_but_one": "top", "highest_but_one": "top", "lowest_but_one": "bottom"}
 # "line" runs either way: across the person's view (a row) or toward them (a column).
 LINE_WORDS = {"line", "lines"}
+# Nouns people (a bricklayer, a typesetter) use for a line of blocks: read as "line" where said as a noun
+# ("the six-block run", "the back course of red blocks"), never as a verb or "of course" (grounders/phrasing.py).
+LINE_NOUN_SYNONYMS = {"run": "line", "runs": "lines", "course": "line", "courses": "lines"}
 # Words that name a container's orientation in the person's view: a row runs across it.
 ORIENTATION_WORDS = {"horizontal": "row", "vertical": "column"}
 # A structure's size or spacing, read only on a container noun ("the long line", "the short tower",
@@ -540,7 +543,7 @@ def ordinal_of(word: str) -> int | None:
 
 __all__ = ["KIND_WORDS", "GENERIC_NOUNS", "PLURAL_NOUNS", "CONTAINER_WORDS", "COLOR_WORDS", "SIZE_WORDS",
            "SIZE_SUPERLATIVES", "DIRECTION_WORDS", "SUPERLATIVE_DIRECTIONS", "OPPOSITE", "NUMBER_WORDS",
-           "ORDINAL_WORDS", "BUT_ONE_WORDS", "ORIENTATION_WORDS", "EXTENT_WORDS", "TOUCH_WORDS", "APART_WORDS", "LINE_WORDS", "TOWER_ONLY_EXTENT", "SHAPE_WORDS", "PLACE_NOUNS", "LAYOUT_NOUNS", "LEVEL_NOUNS", "COUNTING_WORDS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "COMPARED_SIDES", "EITHER_SIDES", "RELATION_WORDS", "RELATIONS", "LONER_WORDS", "LINE_RUN_VERBS", "UNLABELLED_WORDS", "UNIQUENESS_WORDS", "INTENSIFIERS",
+           "ORDINAL_WORDS", "BUT_ONE_WORDS", "LINE_NOUN_SYNONYMS", "ORIENTATION_WORDS", "EXTENT_WORDS", "TOUCH_WORDS", "APART_WORDS", "LINE_WORDS", "TOWER_ONLY_EXTENT", "SHAPE_WORDS", "PLACE_NOUNS", "LAYOUT_NOUNS", "LEVEL_NOUNS", "COUNTING_WORDS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "COMPARED_SIDES", "EITHER_SIDES", "RELATION_WORDS", "RELATIONS", "LONER_WORDS", "LINE_RUN_VERBS", "UNLABELLED_WORDS", "UNIQUENESS_WORDS", "INTENSIFIERS",
            "FILLER_PHRASES", "HOMOPHONES", "NUMBER_HOMOPHONES", "FUNCTION_WORDS", "CLOSED_TAGS", "CONJUNCTIONS", "TAGSET", "stem", "number_of", "ordinal_of",
            "VOCABULARY_TABLES", "alternation", "symbol_vocabulary", "SYMBOL_RELATIONS", "SIDE_SYMBOLS", "POSITION_WORDS",
            "POSITION_PHRASES", "DESCRIBED_RELATIONS", "NEXT_TO_SYNONYMS", "SIDE_WORDING", "EXTREME_PHRASES", "POSITION_SYNONYMS",

@@ -29,7 +29,7 @@ from grounders import abbreviations, asides, homophones, viewpoint
 from grounders import lexicon as lx
 from grounders.antecedents import said_in_steps
 from grounders.discourse import command_only, repair
-from grounders.phrasing import compared_sides, comparisons, heights_as_sizes, rephrase
+from grounders.phrasing import compared_sides, comparisons, heights_as_sizes, line_nouns, rephrase
 from grounders.wordforms import base_form
 
 _TOKEN = re.compile(r"[a-z0-9#]+(?:'[a-z]+)?")
@@ -170,7 +170,8 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
     text, repaired = repair(text)  # before viewpoint, which drops an "i mean" of whose view
     text, chained = said_in_steps(text)  # "there's a bowl near the duck; drop the ball into it" (grounders/antecedents.py)
     text, compared = compared_sides(text)  # "further back than the duck": before "further" reads as "far"
-    chained = [*chained, *compared]
+    text, lines = line_nouns(text)  # "the six-block run": a line
+    chained = [*chained, *compared, *lines]
     # A move's destination words are grounders/adcg/moves.py's to read ("on the far side of it",
     # "corners touching"): the viewpoint rewrites are for descriptions.
     text, seen = (text, ()) if _is_move(text) else viewpoint.rephrase(text)

@@ -79,6 +79,37 @@ _COMPARED = [(re.compile(rf"\b(?:(?:a\s+)?(?:bit|little|tad|touch)\s+|slightly\s
 _TOUCHING_LANDMARK = re.compile(r"\b(?:touching|touches|abutting)\s+(?=(?:the|that|this|a|an|label_\d+)\b)")
 
 
+_LINE_NOUN = re.compile(rf"\b(?:{lx.alternation(lx.LINE_NOUN_SYNONYMS)})\b(?!\s+(?:from|toward|towards|away|along|across|into|"
+                        r"up|down|off|out|straight|left|right)\b)")
+_LINE_DETERMINERS = {"the", "that", "this", "a", "each", "whole", "same", "other"}
+_NOT_MODIFIERS = set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | set(lx.CONTAINER_WORDS) | set(lx.RELATION_WORDS) | {
+    "it", "they", "them", "which", "who", "and", "or", "to", "not", "also", "all", "both", "of", "course"}
+
+
+def _said_as_noun(before: str) -> bool:
+    """Whether the words before a line noun open a noun phrase: a determiner, then at most three modifiers."""
+    words = before.split()[-4:]
+    for k in range(len(words) - 1, -1, -1):
+        if words[k] in _LINE_DETERMINERS:
+            return not any(w in _NOT_MODIFIERS or w in _LINE_DETERMINERS for w in words[k + 1:])
+    return False
+
+
+def line_nouns(text: str) -> tuple[str, list[str]]:
+    """'the six-block run', 'that run at the back', 'the back course of red blocks' -> '... line ...'
+    (lexicon.LINE_NOUN_SYNONYMS): a line named by a determiner and its modifiers; a verb follows a noun or a
+    pronoun ("the blocks run left to right"), and "of course" has no determiner."""
+    out, at, said = [], 0, []
+    for m in _LINE_NOUN.finditer(text):
+        if _said_as_noun(text[:m.start()]):
+            out += [text[at:m.start()], lx.LINE_NOUN_SYNONYMS[m[0]]]
+            at = m.end()
+            said.append(m[0])
+    if not said:
+        return text, []
+    return "".join(out) + text[at:], [f"read {', '.join(repr(w) for w in dict.fromkeys(said))} as 'line'"]
+
+
 def compared_sides(text: str) -> tuple[str, list[str]]:
     """'further back than the duck' -> 'behind the duck', 'closer to me than the mug' -> 'in front of the mug'
     (lexicon.COMPARED_SIDES): a comparison with a landmark is that side of it, in the person's view; and
@@ -350,4 +381,4 @@ def rephrase(joined: str, vocab: frozenset[str], notes: list[str]) -> str:
     return headless(_postposed(moved, notes), notes)
 
 
-__all__ = ["compared_sides", "heights_as_sizes", "comparisons", "rephrase"]
+__all__ = ["compared_sides", "line_nouns", "heights_as_sizes", "comparisons", "rephrase"]

@@ -211,7 +211,8 @@ def _redefined(text: str) -> str:
 # said, or one naming only whose end ("- your end, not mine"), goes where the description already says whose.
 _OWNER = r"(?P<owner>your|ur|my|(?:the\s+)?robot\s*'?s)"
 _NOT_OWNER = r"not\s+(?:mine|yours|the\s+robot\s*'?s|me|you|(?:my|your|ur)\s+(?:left|right|end|side|view))"
-_AGAIN = r"(?:i\s+mean|mind|please|pls|robot|though|ok|okay)"
+_AGAIN = (r"(?:i\s+mean|mind|please|pls|robot|though|ok|okay|"
+          r"(?:where|since|as|because|cos)\s+i\s*(?:'m|am|m)\b[^.;:!?\u2014\u2013()-]*)")  # "- my left, where i'm standing"
 _OWNED_AGAIN = re.compile(
     rf"(?:\s*[-\u2014\u2013,;(]+\s*)(?:(?:i\s+mean|as\s+in)\s*,?\s*)?(?:on\s+|to\s+)?{_OWNER}\s+"
     rf"(?P<side>left|right|end|side)\b(?:\s*,?\s*(?:{_AGAIN}|{_NOT_OWNER}))*\s*\)?(?=\s*(?:[-\u2014\u2013,;:.!?]|$))")

@@ -122,6 +122,11 @@ _SET_FIRST = re.compile(rf"^(?:of|from|among|out of) (?:the|those|these) {_SET}"
 
 
 _RULES: list[tuple[re.Pattern, object, str]] = [
+    # "next to last from the right", "the second-to-last block from my left": the one next to that end's last, the
+    # second counted from it; first, before the rules below say a count's end after it ("the block before the last
+    # when i count from left", "counting from my left, the next to last" are the last but one of that count)
+    (re.compile(r"\b(?:next to last|second to last|penultimate)( one| block| cube)? (from (?:the|my|your) (?:left|right|top|bottom|"
+                r"near end|far end|front|back))\b"), r"second\1 \2", "counted from the last"),
     # "the third of the red ones", "the second of the reds", "the last of the blue blocks": counted among that set
     (re.compile(rf"\bthe (?P<k>{_COUNT_WORD}) (?:one )?of (?:the|those|these) {_SET}"),
      lambda m: f"the {m['k']} {_set_noun(m['set'])}", "an ordinal of a set"),
@@ -195,6 +200,13 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
                 r"(?: one| block| cube)?\b"), r"\1 second from the top", "counted from the top or bottom"),
     (re.compile(r"\b(the (?:one|block|cube)) (?:just |right |directly )?(?:above|over|on top of) the (?:very )?bottom"
                 r"(?: one| block| cube)?\b"), r"\1 second from the bottom", "counted from the top or bottom"),
+    # "the second one down from the top", "third up from the bottom", "the 2nd block along from the left": the way the
+    # count runs said between the ordinal and its end
+    (re.compile(rf"\b({_ORD})((?: (?:{_MODS})(?:{_NOUN}))?) (?:down|up|along|over|across|back) (?=from\b)"),
+     r"\1\2 ", "the way the count runs"),
+    # "counting up three from the table": a tower counted from its bottom
+    (re.compile(rf"\b((?:{_ORD}|{_NUM})\b(?: [\w-]+){{0,3}}? )from the (?:table|ground|floor|base)\b"
+                r"(?! (?:edge|top|centre|center|middle|surface|of)\b)"), r"\1from the bottom", "counted from the table"),
     # "two down from the top", "one up from the bottom": that many steps from the end, so one more counted
     (re.compile(rf"\b({_NUM}) (?:down|below) from the (?:very )?top\b"),
      lambda m: f"{_ordinal(_k(m[1]) + 1)} from the top", "steps from the top or bottom"),
@@ -203,6 +215,11 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     # "no. 2 from the left", "number two from the right", "#3 from the top" (a label would have been read already)
     (re.compile(rf"\b(?:the )?(?:({_NOUN}) )?(?:no\.?|number|nr\.?|num\.?|#)\s*({_NUM})(?= (?:from|counting)\b)"),
      lambda m: f"the {_ordinal(_k(m[2]))} {m[1] or 'one'}", "a number counted from an end"),
+    # "count two from the right", "count in three from the left end", "counting down two from the top": the one the
+    # count stops at, the second / third from that end
+    (re.compile(rf"\b(?:count|counting)(?: (?:them|it|along|over|across|in|down|up|back|off))* ({_NUM}|{_ORD})"
+                rf"(?: (?:{_NOUN}))?(?: (?:in|down|up|along|over|across|back|off))? (?=from\b)"),
+     lambda m: f"the {_ordinal(_k(m[1]))} one ", "a count that stops"),
     # "two in from the far end", "the block two in from the left" -> "the second (block) from ..."
     (re.compile(rf"\b(?:the )?(?:({_NOUN}) )?({_NUM}|{_ORD}) in from\b"),
      lambda m: f"the {_ordinal(_k(m[2]))} {m[1] + ' ' if m[1] else ''}from", "counted in from an end"),
@@ -216,6 +233,9 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
      r"the \1\2 one", "an ordinal without its noun"),
     # "3rd from the left", "grab 2nd in the row": an ordinal with no noun and no article -> "the 3rd one"
     (re.compile(rf"(^|\b(?:{_VERB}) )({_ORD})(?= (?:from|in|on|of|at)\b)"), r"\1the \2 one", "an ordinal without its noun"),
+    # "next to last from the right on the near row", "grab second to last in the row": no article either
+    (re.compile(rf"(^|\b(?:{_VERB}) |, )(next to last|second to last|third to last|penultimate)(?= (?:from|in|on|of|at)\b)"),
+     r"\1the \2 one", "an ordinal without its noun"),
     (re.compile(rf"\bthe ({_ORD}) (?=(?:from|in|on|of|at)\b)"), r"the \1 one ", "an ordinal without its noun"),
     # "from left" -> "from the left"; "in back row" -> "in the back row"
     (re.compile(r"\bfrom (?=(?:left|right|front|back|top|bottom|far|near)\b)"), "from the ", "a missing article"),

@@ -78,6 +78,7 @@ from grounders.lexicon import (
 from grounders.move_words import one_for_kind
 from grounders.move_words import tidy as tidy_move
 from grounders.normalize import normalize
+from grounders.phrasing import line_nouns
 from grounders.viewpoint import member_superlative, partitive, stance
 from world import landmark_points, space
 from world.scene import Scene, SceneObject
@@ -130,6 +131,8 @@ class AdcgGrounder:
         plain, believed = framing.hedged(plain)  # "- the blue one, if I'm right": checked against the answer below
         label_words = {w for o in scene.objects if o.label for w in o.label.lower().split()}
         said, short = abbreviations.line(shorthand.arrow(plain).lower(), label_words, self._known)  # "middle blk"
+        said, lines = line_nouns(said)  # "the six-block run": a line, before the structure readers
+        short = [*short, *lines]
         gap = gap_words.read(said, scene, lambda p: self._ground(p, scene, start).referents,
                              lambda t, sub, out: self._ground(t, sub, start, out))  # "the two past the gap"
         if gap is not None:

@@ -178,8 +178,10 @@ _MEMBER_NOUNS = frozenset(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | set(lx.ORDINA
 def _the_only_pair(text: str, scene: Scene, m: re.Match) -> PairSaid | None:
     """'of the green pair, the one on your left', 'the cube on the left end of the pair': a pair named by no side
     of its own, where the scene (its colour said) has just one, and a member's noun said outside it; else None."""
-    if m["side1"] or re.search(r"\b(?:not|isn't|except|but|besides|other\s+than|apart\s+from)\b|n't\b", text[:m.start()]):
-        return None  # "not one of the touching pair": an exclusion, negation.py's
+    if m["side1"] or re.search(r"\b(?:not|isn't|except|but|besides|other\s+than|apart\s+from)\b|n't\b", text):
+        return None  # "not one of the touching pair", "the pair, not the one on the left": an exclusion, negation.py's
+    if any(lx.ACTION_WORDS.get(w) == "place" for w in text.split()):
+        return None  # a move's place is read on the whole table
     bare = _NAMED_PAIR.match(text, m.start())
     if bare is None or bare.start() != m.start():
         return None
