@@ -441,8 +441,24 @@ def robot_view(text: str) -> tuple[str, bool]:
     return _BARE_SIDE.sub(lambda m: f"your {m[1]}", said), True
 
 
+# "closest to me the green one", "nearest you, robot: take the red block": the person's (or robot's) superlative
+# said before the noun phrase it ranks -> "the green one closest to me"
+_EXTREME_FIRST = re.compile(rf"^\s*(?P<sup>(?:the\s+)?(?:closest|nearest|farthest|furthest)\s+(?:(?:away\s+)?(?:to|from)\s+)?"
+                            rf"{_PERSON})\s*[,:;\-\u2014]*\s*(?P<verb>(?:(?:please\s+)?(?:{lx.verb_alternation()})(?:\s+me|\s+up)?\s+)?)"
+                            r"(?P<np>(?:the|a|that)\s+[^,;:.!?]+?)\s*(?P<end>[.!?]*)\s*$")
+
+
+def _extreme_first(text: str) -> str:
+    m = _EXTREME_FIRST.match(text)
+    if m is None or re.search(r"\b(?:closest|nearest|farthest|furthest)\b", m["np"]):
+        return text
+    sup = re.sub(r"^the\s+", "", m["sup"])
+    return f"{m['verb']}{m['np']} {sup}{m['end']}"
+
+
 def rephrase(text: str) -> tuple[str, tuple[str, ...]]:
     """`text` with the rewrites above and one note per kind of change; never raises."""
+    text = _extreme_first(text)
     text, robots = robot_view(text)
     text, stood = stance(text)
     notes = (["stance"] if stood else []) + (["robot's view"] if robots else [])

@@ -484,6 +484,11 @@ _WHERE_FIRST = re.compile(rf"^((?:in|from|of|along)\s+(?:the|that|this)\s+(?:[\w
                           r"(?:\s+(?:of|with)\s+(?:[\w-]+\s+)?(?:length|height|size|two|three|four|five|six|[2-9])\b)?)"
                           rf"\s+(?=(?:a|an|any|{_PLAIN_VERBS})\s)")
 
+# "the stack closest to me get the top one", "the row at the back grab its middle block": a structure said first and
+# the command after it with no break (said aloud, or typed without commas): the break goes in
+_STRUCTURE_THEN_VERB = re.compile(rf"^((?:the|that|this)\s+(?:[\w-]+\s+){{0,3}}?(?:{_CONTAINER})\b[^,;:.!?]*?)"
+                                  rf"\s+(?=(?:{_PLAIN_VERBS})(?:\s+(?:me|up))?\s+(?:the|that|its|this)\s)")
+
 
 def _rejoin(parts: list[str]) -> list[str]:
     """'the block that's, like, two down from the top': a clause a filler cut off goes on where it stopped."""
@@ -507,6 +512,7 @@ def reframe(text: str) -> str:
     # "take hold of the tallest tower, the block at its top": the verb is the member's
     text = _VERB_ON_STRUCTURE.sub(lambda m: f"{m['where']}, {m['verb']} {m['member'].strip(' ,')}", text)
     text = _WHERE_FIRST.sub(r"\1, ", text)
+    text = _STRUCTURE_THEN_VERB.sub(r"\1, ", text)
     text = _THERE_IS.sub(lambda m: f"the {m['np']} {m['place']}", text)
     # "2nd from the end in the far row, right side end": which end, said last
     text = _WHICH_END.sub(r"from the \2 end\1", text)

@@ -109,3 +109,19 @@ def test_run_and_course_said_otherwise_stay(text):
 def test_of_course_is_no_line(grounder):
     g = grounder.ground("of course, the white block in the back row", _row_column_tower("front"))
     assert g.referents == (4,) and not g.ambiguous, g
+
+
+@pytest.mark.parametrize("user", USERS)
+@pytest.mark.parametrize("text, gold", [
+    ("the tower on my left get the top one", 14),
+    ("the stack near me take its bottom block", 10),
+    ("the back row grab the one on the right end", 5),
+    ("the yellow column pick up the far end one", 9),
+    ("the row at the back give me the second from the left", 2),
+    ("that tall stack take the one second from the top", 13),
+    ("the yellow column on my right hand me the nearest one", 6),
+    ("the long row at the back please take the middle block", 3),
+])
+def test_a_structure_then_its_member_with_no_break(grounder, user, text, gold):
+    g = grounder.ground(text, _row_column_tower(user))
+    assert g.referents == (gold,) and not g.ambiguous, g

@@ -179,3 +179,28 @@ def test_the_set_said_last_and_a_comparison_with_the_rest(grounder, user, text, 
     scene = _yellow_slant(user)
     g = grounder.ground(text, scene)
     assert g.referents == (which(scene, user),) and not g.ambiguous, g
+
+
+def _near_me(objs, user: str) -> int:
+    return max(objs, key=lambda o: user_coords(o.position, user)[1]).id
+
+
+def _far_me(objs, user: str) -> int:
+    return min(objs, key=lambda o: user_coords(o.position, user)[1]).id
+
+
+@pytest.mark.parametrize("user", USERS)
+@pytest.mark.parametrize("text, which", [
+    ("closest to me the green one", _near_me),
+    ("nearest me, the green block", _near_me),
+    ("furthest from you: the green cube", lambda objs, u: 2),
+    ("closest to you, robot - take the green one", lambda objs, u: 1),
+    ("the nearest to me, the green block please", _near_me),
+    ("nearest to the robot grab the green one", lambda objs, u: 1),
+    ("farthest away from me the green one", _far_me),
+    ("furthest from me - pick up the green cube", _far_me),
+])
+def test_the_superlative_said_before_its_noun(grounder, user, text, which):
+    scene = _two_green(user)
+    g = grounder.ground(text, scene)
+    assert g.referents == (which(_greens(scene), user),) and not g.ambiguous, g
