@@ -122,11 +122,6 @@ _SET_FIRST = re.compile(rf"^(?:of|from|among|out of) (?:the|those|these) {_SET}"
 
 
 _RULES: list[tuple[re.Pattern, object, str]] = [
-    # "next to last from the right", "the second-to-last block from my left": the one next to that end's last, the
-    # second counted from it; first, before the rules below say a count's end after it ("the block before the last
-    # when i count from left", "counting from my left, the next to last" are the last but one of that count)
-    (re.compile(r"\b(?:next to last|second to last|penultimate)( one| block| cube)? (from (?:the|my|your) (?:left|right|top|bottom|"
-                r"near end|far end|front|back))\b"), r"second\1 \2", "counted from the last"),
     # "the third of the red ones", "the second of the reds", "the last of the blue blocks": counted among that set
     (re.compile(rf"\bthe (?P<k>{_COUNT_WORD}) (?:one )?of (?:the|those|these) {_SET}"),
      lambda m: f"the {m['k']} {_set_noun(m['set'])}", "an ordinal of a set"),
@@ -341,6 +336,20 @@ def _sequence(text: str) -> tuple[str, list[str]]:
     return " ".join(_COUNTED_FROM.sub("", text).split()).replace(" ,", ","), ["the one after another"]
 
 
+# "next to last from the right", "the second-to-last block from my left": the one next to that end's last, the second
+# counted from it. Read on the words as said (grounders/adcg/grounder.py), before the rewriters move a count's end
+# next to its ordinal: "the next-to-last one in the front row, counting from my left" and "the block before the last
+# when i count from left" are the last but one of that count.
+_NEXT_TO_LAST_FROM = re.compile(rf"\b(?:next{_S}to{_S}last|second{_S}to{_S}last|penultimate)( one| block| cube)? (from (?:the|my|your) "
+                                r"(?:left|right|top|bottom|near end|far end|front|back))\b")
+
+
+def next_to_last_from(text: str) -> tuple[str, list[str]]:
+    """'next to last from the right' -> 'second from the right' (see _NEXT_TO_LAST_FROM), with a note."""
+    said = _NEXT_TO_LAST_FROM.sub(r"second\1 \2", text)
+    return said, (["read 'next to last from' an end as the second from it"] if said != text else [])
+
+
 def rewrite(text: str) -> tuple[str, list[str]]:
     """(text in the forms the grammar reads, a note per kind of rewrite applied)."""
     text, sized = _sized_one(text)
@@ -351,4 +360,4 @@ def rewrite(text: str) -> tuple[str, list[str]]:
     return text, ([f"read counting words ({', '.join(fired)}) as: {text!r}"] if fired else [])
 
 
-__all__ = ["rewrite"]
+__all__ = ["rewrite", "next_to_last_from"]

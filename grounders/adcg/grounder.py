@@ -132,7 +132,8 @@ class AdcgGrounder:
         label_words = {w for o in scene.objects if o.label for w in o.label.lower().split()}
         said, short = abbreviations.line(shorthand.arrow(plain).lower(), label_words, self._known)  # "middle blk"
         said, lines = line_nouns(said)  # "the six-block run": a line, before the structure readers
-        short = [*short, *lines]
+        said, ends = counting.next_to_last_from(said)  # "next to last from the right", as said
+        short = [*short, *lines, *ends]
         gap = gap_words.read(said, scene, lambda p: self._ground(p, scene, start).referents,
                              lambda t, sub, out: self._ground(t, sub, start, out))  # "the two past the gap"
         if gap is not None:

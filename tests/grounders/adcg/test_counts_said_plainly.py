@@ -56,6 +56,9 @@ def test_a_count_that_stops_and_the_way_it_runs(grounder, user, text, gold):
     ("in the yellow column, next to last from the far end", 8),
     ("the next to last block from the top of the tower", 13),
     ("pick next to last from the left in the back row", 2),
+    # the end said apart from it: the last but one of that count
+    ("take the next-to-last one in the back row, counting from my left", 4),
+    ("the block before the last in the back row when i count from the right", 2),
 ])
 def test_next_to_last_from_an_end(grounder, user, text, gold):
     g = grounder.ground(text, _row_column_tower(user))
