@@ -97,6 +97,9 @@ _RULES: list[tuple[str, re.Pattern[str], str]] = [
     # "the closest tower to you" -> "the tower closest to you": the superlative with its complement
     ("extremes", re.compile(rf"\b(closest|nearest|farthest|furthest)\s+((?:[a-z]+\s+){{0,2}}?(?:{_HEAD_NOUNS}))\s+(to|from)\s+"
                             rf"(?={_PERSON}\b|my\b|your\b)"), r" \2 \1 \3 "),
+    # "closer to you than the others", "further from me than all the rest": the comparison with every other one
+    ("extremes", re.compile(rf"\b((?:closer|nearer|farther|further)\s+(?:away\s+)?(?:to|from)\s+{_PERSON})\s+than\s+(?:all\s+)?"
+                            r"(?:the\s+|of\s+the\s+)?(?:others?|rest|other\s+ones?|(?:other\s+)?[a-z]+s)(?:\s+(?:are|do|is))?\b"), r" \1 "),
     ("extremes", re.compile(rf"\b(?:closer|nearer)\s+(?=(?:to\s+)?{_PERSON}\b)"), " nearest "),
     ("extremes", re.compile(rf"\b(?:farther|further|farthest|furthest)\s+(?:away\s+)?from\s+(?={_PERSON}\b)"),
      " farthest from "),
@@ -152,10 +155,12 @@ _GLOSS = re.compile(
     rf"(?:(?:away\s+)?(?:from|to)\s+)?{_ME}(?:\s*,?\s*that\s+is)?\s*\)?(?=\s*(?:[-\u2014\u2013,;.!?]|$))")
 
 
-# "closest to you - to you, robot, I mean, not closest to me", "your left, not mine": whose view, said twice
+# "closest to you - to you, robot, I mean, not closest to me", "your left, not mine", "on my left, not yours":
+# whose view, said twice
 _NOT_MINE = re.compile(r"(?:\s*[-\u2014\u2013,;(]+\s*)(?:(?:to|from)\s+(?:you|u)\s*,?\s*(?:(?:robot|i\s+mean)\s*,?\s*)*)?"
                        r"not\s+(?:(?:the\s+)?(?:closest|nearest|farthest|furthest|closer|nearer|farther|further)\s+)?"
-                       r"(?:(?:to|from)\s+)?(?:me|mine|my\s+(?:left|right))\b\s*\)?(?=\s*(?:[-\u2014\u2013,;:.!?]|$))")
+                       r"(?:(?:to|from)\s+)?(?:me|mine|my\s+(?:left|right)|you|u|yours|the\s+robot(?:\s*'?s)?|your\s+(?:left|right))(?![a-z'])\s*\)?"
+                       r"(?=\s*(?:[-\u2014\u2013,;:.!?]|$))")
 
 
 # "- since i'm standing behind you that's my right too, i think -", "- that's my left, since i'm facing you -",
@@ -200,8 +205,52 @@ def _redefined(text: str) -> str:
     return re.sub(rf"\b{m['word']}\b", side, text[:m.start()]) + text[m.end():]
 
 
+# "the green one on the left - your left, not mine", "the tower on your left, robot's left, I mean", "(my left, not
+# yours)", "- the robot's left": whose side, said again after the description. The piece goes and its owner is
+# given to the last side word said before it ("the left" -> "your left"); a piece whose side the description never
+# said, or one naming only whose end ("- your end, not mine"), goes where the description already says whose.
+_OWNER = r"(?P<owner>your|ur|my|(?:the\s+)?robot\s*'?s)"
+_NOT_OWNER = r"not\s+(?:mine|yours|the\s+robot\s*'?s|me|you|(?:my|your|ur)\s+(?:left|right|end|side|view))"
+_AGAIN = (r"(?:i\s+mean|mind|please|pls|robot|though|ok|okay|"
+          r"(?:where|since|as|because|cos)\s+i\s*(?:'m|am|m)\b[^.;:!?\u2014\u2013()-]*)")  # "- my left, where i'm standing"
+_OWNED_AGAIN = re.compile(
+    rf"(?:\s*[-\u2014\u2013,;(]+\s*)(?:(?:i\s+mean|as\s+in)\s*,?\s*)?(?:on\s+|to\s+)?{_OWNER}\s+"
+    rf"(?P<side>left|right|end|side)\b(?:\s*,?\s*(?:{_AGAIN}|{_NOT_OWNER}))*\s*\)?(?=\s*(?:[-\u2014\u2013,;:.!?]|$))")
+_SIDE_SAID = re.compile(r"(?:\b(?P<own>the|your|ur|my)\s+)?(?P<mod>(?:far|very|extreme)\s+)?\b(?P<side>left|right)(?P<most>most)?\b"
+                        r"(?!\s*-?\s*hand\b)")
+# "your left, robot, not mine: the tower on that side - ...": the side said first, then named as "that side"
+_OWNED_FIRST = re.compile(rf"^\s*{_OWNER}\s+(?P<side>left|right)\b(?:\s*,?\s*(?:{_AGAIN}|{_NOT_OWNER}))*\s*[:;,\-\u2014\u2013]+\s*"
+                          r"(?P<rest>.*\b(?:on|at|to|from)\s+that\s+side\b.*)$")
+
+
+def _owned(owner: str) -> str:
+    return "my" if owner == "my" else "your"
+
+
+def _owned_again(text: str) -> str:
+    """'the green one on the left - your left, not mine' -> 'the green one on your left' (see _OWNED_AGAIN)."""
+    first = _OWNED_FIRST.match(text)
+    if first:
+        side = f"{_owned(first['owner'])} {first['side']}"
+        return re.sub(r"\bthat\s+side\b", side, first["rest"], count=1)
+    for m in reversed(list(_OWNED_AGAIN.finditer(text))):
+        before, after = text[:m.start()], text[m.end():]
+        said = [s for s in _SIDE_SAID.finditer(before) if m["side"] in ("end", "side") or s["side"] == m["side"]]
+        if m["side"] in ("left", "right") and said:
+            s, owner = said[-1], _owned(m["owner"])
+            own = "the" if owner == "my" and s["own"] in (None, "the", "your", "ur") else owner
+            if s["own"] is None and owner == "my":
+                own = ""
+            word = f"{own} {s['mod'] or ''}{s['side']}{s['most'] or ''}".strip()
+            before = before[:s.start()] + word + before[s.end():]
+        elif m["side"] in ("left", "right"):
+            continue  # a side the description never said ("your right mug (that is my left ...)"): not this
+        text = before + (" " if after.strip() else "") + after
+    return text
+
+
 def _glosses(text: str) -> str:
-    text = _asides(_NOT_MINE.sub(" ", _redefined(text)))
+    text = _asides(_NOT_MINE.sub(" ", _owned_again(_redefined(text))))
     return _GLOSS.sub(lambda m: " " if re.search(r"meaning|means|as\s+in|i\s+mean|that\s+is|being|from\s+where|[-\u2014(]",
                                                  m[0]) else m[0], text)  # "nearer to me" alone is a description
 
@@ -253,9 +302,20 @@ _BARE_RANK = re.compile(r"\b(?P<det>the)\s+(?P<mods>(?:[a-z]+(?:most|est)|first|
 _SINGULAR = {"boxes": "box", "teddies": "teddy", "legos": "lego", "bricks": "brick"}
 
 
+# "the one closest to you, uh, of the yellow ones": the set said after the one picked from it, at the end
+_SET_LAST = re.compile(r"^(?P<cmd>.*\bthe\s+(?:[a-z]+\s+){0,2}?one\b.*?)\s*[,;\-\u2014]+\s*(?:(?:uh|um|er|i\s+mean)\s*,?\s*)*"
+                       r"(?P<set>(?:of|out\s+of|among|amongst)\s+(?:all\s+)?(?:the|these|those)\s+[a-z' ]+?(?:s|ones))\s*[.!?]*\s*$")
+
+
 def partitive(text: str) -> str:
     """'of the two ducks, take the one on my left' -> 'take the duck on my left': the set named
-    first and 'the one' after it; the grammar reads the noun in its place."""
+    first and 'the one' after it; the grammar reads the noun in its place. The set said last
+    ('the one on my left, of the ducks') is read as said first."""
+    last = _SET_LAST.match(text)
+    if last and not _PARTITIVE.match(text):
+        turned = partitive(f"{last['set']}, {last['cmd']}")
+        if turned != f"{last['set']}, {last['cmd']}":
+            return turned
     m = _PARTITIVE.match(text)
     if not m:
         # "on your left, robot - of the two red blocks, the one ...": the set named after an opening clause
@@ -381,8 +441,24 @@ def robot_view(text: str) -> tuple[str, bool]:
     return _BARE_SIDE.sub(lambda m: f"your {m[1]}", said), True
 
 
+# "closest to me the green one", "nearest you, robot: take the red block": the person's (or robot's) superlative
+# said before the noun phrase it ranks -> "the green one closest to me"
+_EXTREME_FIRST = re.compile(rf"^\s*(?P<sup>(?:the\s+)?(?:closest|nearest|farthest|furthest)\s+(?:(?:away\s+)?(?:to|from)\s+)?"
+                            rf"{_PERSON})\s*[,:;\-\u2014]*\s*(?P<verb>(?:(?:please\s+)?(?:{lx.verb_alternation()})(?:\s+me|\s+up)?\s+)?)"
+                            r"(?P<np>(?:the|a|that)\s+[^,;:.!?]+?)\s*(?P<end>[.!?]*)\s*$")
+
+
+def _extreme_first(text: str) -> str:
+    m = _EXTREME_FIRST.match(text)
+    if m is None or re.search(r"\b(?:closest|nearest|farthest|furthest)\b", m["np"]):
+        return text
+    sup = re.sub(r"^the\s+", "", m["sup"])
+    return f"{m['verb']}{m['np']} {sup}{m['end']}"
+
+
 def rephrase(text: str) -> tuple[str, tuple[str, ...]]:
     """`text` with the rewrites above and one note per kind of change; never raises."""
+    text = _extreme_first(text)
     text, robots = robot_view(text)
     text, stood = stance(text)
     notes = (["stance"] if stood else []) + (["robot's view"] if robots else [])
