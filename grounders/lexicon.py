@@ -115,6 +115,10 @@ SHAPE_WORDS = {"leaning", "crooked", "wobbly", "wonky", "skewed", "slanted", "sl
                "irregular", "rough", "shaky", "unsteady", "off-centre", "off-center"}
 # Nouns for a part of a structure or of the table that name a place, not an object ("the right end").
 PLACE_NOUNS = {"end", "ends", "corner", "corners", "side", "edge"}
+# The room a line leaves where one member is missing, as a move's destination ("put X in the gap in the row",
+# "fill the empty spot with X"): grounders/adcg/moves.py reads them (split_gap).
+GAP_WORDS = {"gap": "NN", "gaps": "NNS", "hole": "NN", "holes": "NNS", "opening": "NN", "empty": "JJ", "missing": "JJ",
+             "vacant": "JJ", "fill": "VB", "plug": "VB"}
 # Words for the whole layout ("the top left block of the grid"): every object, so they add nothing
 # (grounders/adcg/board.py); a tower's "level" is one of its blocks ("the second level of the stack").
 LAYOUT_NOUNS = {"grid": "NN", "board": "NN", "layout": "NN", "arrangement": "NN", "setup": "NN", "formation": "NN"}
@@ -134,7 +138,8 @@ ACTION_WORDS = {
     "lay": "place", "leave": "place", "position": "place", "slide": "place", "shift": "place", "push": "place",
     "nudge": "place", "drag": "place", "pop": "place", "scoot": "place", "shove": "place", "plonk": "place",
     "add": "place", "tuck": "place", "park": "place", "stick": "place", "relocate": "place", "reposition": "place",
-    "transfer": "place", "stash": "place",
+    "transfer": "place", "stash": "place", "toss": "place", "throw": "place", "lob": "place",
+    "pile": "place", "dump": "place",
     "point": "point", "point_at": "point", "point_to": "point", "show": "point", "show_me": "point",
     "indicate": "point", "touch": "point", "tap": "point",
     "give_me": "pick", "hand_me": "pick", "bring_me": "pick", "pass_me": "pick",
@@ -310,6 +315,7 @@ INFORMAL_WORDS = {"w": "with", "k": "ok", "lil": "little", "ta": "thanks", "n": 
                   "guy": "one", "guys": "ones", "fellow": "one", "fella": "one", "chap": "one", "something": "thing",  # "the green guy", "a small yellow something"
                   "pop": "put", "plonk": "put", "scoot": "slide",  # "pop it in the bowl", "scoot it over"
                   "chuck": "put", "bung": "put", "plop": "put",  # "chuck it in the bowl"
+                  "ontop": "on top", "infront": "in front", "nextto": "next to", "inbetween": "in between",  # run together
                   "gimme": "give me", "lemme": "let me", "u": "you", "ur": "your", "da": "the", "teh": "the",
                   "isnt": "is not", "isn't": "is not", "aint": "is not", "arent": "are not", "aren't": "are not",
                   "dont": "do not", "don't": "do not", "thats": "that is", "that's": "that is",
@@ -401,7 +407,10 @@ DISTANCE_DIRECTIONS.update({"to my left": "left", "to my right": "right", "over 
                             "over to the right": "right", "nearer to me": "front", "nearer me": "front",
                             "toward the robot": "back", "towards the robot": "back", "up": "back", "down": "front",
                             "further from me": "back", "farther from me": "back", "further back": "back",
-                            "farther back": "back", "forward toward me": "front"})
+                            "farther back": "back", "forward toward me": "front",
+                            # normalize.py reads "further" as "far": "one block further from me" arrives so
+                            "far from me": "back", "far away": "back", "in my direction": "front",
+                            "toward myself": "front", "towards myself": "front"})
 DISTANCE_COUNTS = {"a": 1.0, "an": 1.0, "half": 0.5, "a couple of": 2.0, "couple": 2.0, "few": 2.0, "a few": 2.0}
 # Which end of a line a word picks ("the far end of the row"): a direction in the user's frame,
 # or "other" (the end away from the moved object). Far / top = away from the person.
@@ -425,7 +434,7 @@ TAGSET = ("DT", "JJ", "JJS", "NN", "NNS", "CD", "IN", "TO", "VB", "RP", "PRP", "
 
 # --- ADCG's vocabulary, as the router and the Grounder protocol read it -------------------------
 VOCABULARY_TABLES = (KIND_WORDS, GENERIC_NOUNS, CONTAINER_WORDS, COLOR_WORDS, SIZE_WORDS, SIZE_SUPERLATIVES,
-                     BUT_ONE_WORDS, ORIENTATION_WORDS, EXTENT_WORDS, APART_WORDS, SHAPE_WORDS, PLACE_NOUNS, LAYOUT_NOUNS, LEVEL_NOUNS,
+                     BUT_ONE_WORDS, ORIENTATION_WORDS, EXTENT_WORDS, APART_WORDS, SHAPE_WORDS, PLACE_NOUNS, GAP_WORDS, LAYOUT_NOUNS, LEVEL_NOUNS,
                      COUNTING_WORDS,
                      DIRECTION_WORDS, SUPERLATIVE_DIRECTIONS, NUMBER_WORDS, ORDINAL_WORDS, ACTION_WORDS, ME_WORDS,
                      YOU_WORDS, RELATION_WORDS, CLOSED_TAGS)
@@ -538,7 +547,7 @@ def ordinal_of(word: str) -> int | None:
     return ORDINAL_WORDS.get(word)
 
 
-__all__ = ["KIND_WORDS", "GENERIC_NOUNS", "PLURAL_NOUNS", "CONTAINER_WORDS", "COLOR_WORDS", "SIZE_WORDS",
+__all__ = ["KIND_WORDS", "GENERIC_NOUNS", "PLURAL_NOUNS", "GAP_WORDS", "CONTAINER_WORDS", "COLOR_WORDS", "SIZE_WORDS",
            "SIZE_SUPERLATIVES", "DIRECTION_WORDS", "SUPERLATIVE_DIRECTIONS", "OPPOSITE", "NUMBER_WORDS",
            "ORDINAL_WORDS", "BUT_ONE_WORDS", "ORIENTATION_WORDS", "EXTENT_WORDS", "TOUCH_WORDS", "APART_WORDS", "LINE_WORDS", "TOWER_ONLY_EXTENT", "SHAPE_WORDS", "PLACE_NOUNS", "LAYOUT_NOUNS", "LEVEL_NOUNS", "COUNTING_WORDS", "ACTION_WORDS", "ME_WORDS", "YOU_WORDS", "MWES", "COMPARED_SIDES", "EITHER_SIDES", "RELATION_WORDS", "RELATIONS", "LONER_WORDS", "LINE_RUN_VERBS", "UNLABELLED_WORDS", "UNIQUENESS_WORDS", "INTENSIFIERS",
            "FILLER_PHRASES", "HOMOPHONES", "NUMBER_HOMOPHONES", "FUNCTION_WORDS", "CLOSED_TAGS", "CONJUNCTIONS", "TAGSET", "stem", "number_of", "ordinal_of",

@@ -92,19 +92,24 @@ SMALL_STEP = "3 cm"  # "a little to the left": about a finger's width or two, le
 _LENGTHEN = (r"(?:extend|extends|extending|continue|continues|continuing|lengthen|lengthens|lengthening|grow|grows|growing|"
              r"finish|finishes|finishing|complete|completes|completing|carry\s+on|carries\s+on|carrying\s+on|add\s+to|adds\s+to|"
              r"adding\s+to)")
-_LINE = r"(?P<line>(?:the|that|this|its)\s+(?:[\w-]+\s+){0,3}?(?:row|line|column|file|ones|others|blocks|cubes))"
+_LINE = (r"(?P<line>(?:the|that|this|its)\s+(?:[\w-]+\s+){0,3}?(?:row|line|column|file|ones|others|blocks|cubes)"
+         r"(?:\s+of\s+(?:[\w-]+\s+){0,2}?(?:blocks|cubes|boxes|ones))?)")
+# the end said before "with": "extend the row on the left with X", "... toward me with X", "make the row one longer on the right with X"
+_PRE_END = (r"(?:\s*,?\s+(?:(?:on|at|to|off)\s+(?:the|its|my)\s+(?P<pre>left|right|near|far|front|back)(?:[\s-]+hand)?(?:\s+(?:end|side))?"
+            r"|(?P<way>towards?\s+me|closer\s+to\s+me|away\s+from\s+me|further\s+from\s+me|farther\s+from\s+me)))?")
 _OBJ = r"(?P<obj>(?:the|that|this|a|an)\s+.+?)"
 _SIDE_END = (r"(?:\s*,?\s+(?:on|at|to|off)\s+(?:the|its)\s+(?P<side>left|right|near|far|front|back)(?:[\s-]+hand)?(?:\s+(?:end|side))?"
              r"(?:\s+of\s+(?:it|the\s+\w+))?)?")
 _ONE_MORE = r"(?:\s+(?:by\s+)?(?:one|a|another)\s+(?:more\s+)?(?:block|space|cube|slot|place)s?)?"
 _EXTEND_FORMS = (
-    re.compile(rf"^{_LENGTHEN}\s+{_LINE}\s+(?:on\s+)?(?:with|by\s+adding|using|by)\s+{_OBJ}{_SIDE_END}$"),
-    re.compile(rf"^carry\s+{_LINE}\s+on\s+(?:with|using|by\s+adding)\s+{_OBJ}{_SIDE_END}$"),
-    re.compile(rf"^make\s+{_LINE}\s+(?:one|a\s+block|a\s+bit|one\s+block)?\s*longer\s+(?:with|using|by\s+adding)\s+{_OBJ}{_SIDE_END}$"),
+    re.compile(rf"^{_LENGTHEN}\s+{_LINE}(?:\s+on)?{_PRE_END}\s+(?:with|by\s+adding|using|by)\s+{_OBJ}{_SIDE_END}$"),
+    re.compile(rf"^carry\s+{_LINE}\s+on{_PRE_END}\s+(?:with|using|by\s+adding)\s+{_OBJ}{_SIDE_END}$"),
+    re.compile(rf"^make\s+{_LINE}\s+(?:one|a\s+block|a\s+bit|one\s+block)?\s*longer{_PRE_END}\s+(?:with|using|by\s+adding)\s+{_OBJ}{_SIDE_END}$"),
     re.compile(rf"^use\s+{_OBJ}\s+to\s+{_LENGTHEN}\s+{_LINE}{_ONE_MORE}{_SIDE_END}$"),
     re.compile(rf"^(?:\w+)\s+{_OBJ}\s*,?\s+(?:down\s*,?\s+)?(?:so\s+(?:that\s+)?it\s+|to\s+|and\s+)?{_LENGTHEN}\s+{_LINE}(?:\s+on)?{_ONE_MORE}{_SIDE_END}$"),
     re.compile(rf"^(?:\w+)\s+{_OBJ}\s+(?:down\s+)?(?:right\s+)?in\s+line\s+with\s+{_LINE}{_SIDE_END}$"),
     re.compile(rf"^line\s+{_OBJ}\s+up\s+(?:with|alongside)\s+{_LINE}{_SIDE_END}$"),
+    re.compile(rf"^(?:add|attach|append|join)\s+{_OBJ}\s+(?:on\s*)?to\s+{_LINE}{_SIDE_END}$"),  # "add X to the row, on the right end"
     re.compile(rf"^(?:\w+)\s+{_OBJ}\s*,?\s+(?:down\s*,?\s+)?(?:so\s+(?:that\s+)?it\s+|to\s+|and\s+)?carr(?:y|ies|ying)\s+{_LINE}\s+on"
                rf"{_ONE_MORE}{_SIDE_END}$"),
 )
@@ -118,9 +123,21 @@ def _extended(text: str) -> str | None:
         m = form.match(text)
         if m is None or (k in (4, 5, 7) and ACTION_WORDS.get(text.split()[0]) != "place"):  # "put X ...", not "see X ..."
             continue
-        end = f"the {m['side']} end" if m["side"] else "the end"
+        said = m.groupdict()
+        way = said.get("way")
+        side = m["side"] or said.get("pre") or (way and ("far" if "from" in way else "near"))
+        end = f"the {side} end" if side else "the end"
         return f"put {m['obj'].strip(' ,')} at {end} of {m['line']}"
+    m = _TALLER.match(text)
+    if m:
+        return f"put {m['obj'].strip(' ,')} on top of {m['tower']}"
     return None
+
+
+# A tower grown by the move: "make the yellow tower taller with X", "build the stack up with X", "top the tower off with X"
+_TALLER = re.compile(r"^(?:make|build|grow|top)\s+(?P<tower>(?:the|that|this)\s+(?:[\w-]+\s+){0,3}?(?:tower|stack|pile))\s+"
+                     r"(?:(?:one|a\s+block|one\s+block|a\s+bit|a\s+level|one\s+level)\s+)?(?:taller|higher|bigger|up|off)\s+"
+                     r"(?:with|using|by\s+adding)\s+(?P<obj>(?:the|that|this|a|an)\s+.+?)(?:\s+on\s+top)?$")
 
 
 # "the red block goes behind the mug", "X should go on top of the tower", "X needs to go two spaces left"
@@ -128,6 +145,31 @@ _GOES = re.compile(rf"^(?:(?:ok|okay|so|now|right|well)[\s,]+)*(?P<obj>(?:the|th
                    rf"has\s+to\s+go|must\s+go|is\s+to\s+go|will\s+go|belongs|wants\s+to\s+go|ought\s+to\s+go)\s+(?P<place>{_PLACE}.*)$")
 # "one closer to me", "two further left": a count of spaces said without the unit
 _BARE_COUNT = re.compile(r"\b(?P<n>one|two|three)\s+(?=(?:further|farther|closer|nearer|more)\s)")
+
+
+# A carrying verb with the goal it carries to: "bring the red block to the front", "take X into the bowl", "pull X
+# toward me", "get X onto the tower". Said with a place it is a move; "take the block next to the mug" (no goal
+# word after the object) and "take the block to the left of the mug" (where it stands) still pick.
+_GOAL = (r"(?P<place>(?:(?:over|back|across|down|up|right|just|all\s+the\s+way)\s+)*(?:(?:to|into|onto)\s+(?!(?:me|you)\b)|towards?\s+)"
+         r"(?!(?:the\s+|my\s+|your\s+)?(?:far\s+|very\s+)?(?:left|right|front|back|rear|near|side)(?:\s+(?:of\b(?!\s+the\s+table)|side\b)|$))"
+         r"(?!the\s+(?:one|ones)\b).+)")
+_CARRY = re.compile(rf"^(?:bring|take|carry|get|pull|haul|ferry)\s+(?P<obj>(?:the|that|this|a|an|label_\w+)\s+[^,]+?)\s+{_GOAL}$")
+# The same said with no verb at all: "yellow block to the middle", "the red one into the bowl", "orange cube onto
+# the tower" (a description would say "in" or "on", and "the block to the left" keeps its words).
+_NOUN = lx.alternation(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS))
+_VERBLESS = re.compile(rf"^(?P<obj>(?:(?:the|that|this|a|an)\s+)?(?:[\w-]+\s+){{0,3}}?(?:{_NOUN}))\s+{_GOAL}$")
+# words that close a description of where the object is: "the block next to ...", "the cube closest to ..."
+_DESCRIBING_END = {"next", "close", "closer", "closest", "near", "nearer", "nearest", "due", "and", "then"}
+
+
+def _carried(text: str) -> str | None:
+    """'put X <goal>' for a move said with a carrying verb or with no verb, else None."""
+    m = _CARRY.match(text)
+    if m is None and text.split()[0] not in ACTION_WORDS:
+        m = _VERBLESS.match(text)
+    if m is None or m["obj"].split()[-1] in _DESCRIBING_END or " and " in m["obj"]:
+        return None
+    return f"put {m['obj']} {m['place']}"
 
 
 def _unhedged(text: str) -> str:
@@ -155,6 +197,7 @@ def command(text: str) -> tuple[str, tuple[str, ...]]:
     if m:
         text = f"put {m['obj']} {m['place']}"
     text = _extended(text) or _TO_EXTEND.sub(r"\1", text)
+    text = _carried(text) or text
     if text != said:
         notes.append("read the request as the move it asks for")
     m = _FRONTED.match(text)

@@ -111,8 +111,13 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     (re.compile(r"\binside(?:\s+of)?\b"), "in", ""),
     (re.compile(r"\bat\s+(?:the\s+)?(left|right)\s+of\b"), r"\1 of", ""),
     (re.compile(r"\b(?:to|on)\s+the\s+top\s+of\b|\bto\s+top\s+of\b"), "on top of", ""),
-    # "one space backward, away from me": the direction said twice
+    # "one space backward, away from me", "forward one block, toward me": the direction said twice
     (re.compile(r"\b(?:backwards?|back|forwards?)\s+(?=(?:away\s+from|towards?|closer\s+to)\s+me$)"), "", ""),
+    (re.compile(r"\b(?:backwards?|forwards?)\s+(?=(?:by\s+)?(?:\d+|one|two|three|a|half\s+a)\s+(?:spaces?|blocks?|cm|steps?|spots?)\s+"
+                r"(?:away\s+from|towards?|closer\s+to)\s+me$)"), "", ""),
+    # "toward the front edge of the table", "towards the back left corner": to that part of the table
+    (re.compile(r"\btowards?\s+(?=the\s+(?:(?:far|near|front|back|rear|top|bottom|left|right)[\s-]+){1,2}(?:hand\s+)?(?:edge|side|corner)\b)"),
+     "to ", ""),
     # a stacking place said again: "on the short tower, on top of the blue block there" is the tower's top
     (re.compile(r"(?P<first>\b(?:on\s+top\s+of|onto|on)\s+(?:the|that)\s+(?:\w+\s+){0,3}?(?:tower|stack|pile))\s+"
                 r"(?:(?:like\s+|i\s+mean\s+)?(?:right|just)\s+(?:on\s+top\s+of|onto|on)\s+.+|(?:on\s+top\s+of|onto|on)\s+(?:the|that)\s+.+\s+there)$"),

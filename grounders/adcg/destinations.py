@@ -14,6 +14,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
+from grounders.adcg.line_gaps import GAP_FACTOR, GAP_LEAD, GAP_MIN
 from grounders.adcg.moves import Diagonal, Region, Stepped
 from world import space
 from world.frames import frame_coords
@@ -95,4 +96,23 @@ def line_end(end: SceneObject, before: SceneObject, spacing: float | None = None
     return space.clamp_to_reach(*space.past_end(end.position, before.position, step / space.MOVE_STEP))
 
 
-__all__ = ["DEFAULT_RADIUS", "stepped", "diagonal", "region", "line_end"]
+def gap_point(scene: Scene, members: Sequence[int]) -> list[float] | None:
+    """The middle of the one clear gap along a line (its widest face gap, as grounders/adcg/line_gaps.py
+    tells a gap from a line spread unevenly), between the centres either side of it; None when it has none."""
+    objs = [scene.by_id(i) for i in members]
+    if len(objs) < 3:
+        return None
+    a, b = max(((p, q) for k, p in enumerate(objs) for q in objs[k + 1:]),
+               key=lambda pq: math.dist(pq[0].position[:2], pq[1].position[:2]))
+    ax, ay = b.position[0] - a.position[0], b.position[1] - a.position[1]
+    ordered = sorted(objs, key=lambda o: (o.position[0] - a.position[0]) * ax + (o.position[1] - a.position[1]) * ay)
+    gaps = [math.dist(p.position[:2], q.position[:2]) - p.radius - q.radius for p, q in zip(ordered, ordered[1:])]
+    k = max(range(len(gaps)), key=gaps.__getitem__)
+    rest = max(gaps[:k] + gaps[k + 1:], default=0.0)
+    if gaps[k] < GAP_MIN or gaps[k] < GAP_FACTOR * rest or gaps[k] - rest < GAP_LEAD:
+        return None
+    p, q = ordered[k], ordered[k + 1]
+    return space.clamp_to_reach((p.position[0] + q.position[0]) / 2, (p.position[1] + q.position[1]) / 2)
+
+
+__all__ = ["DEFAULT_RADIUS", "stepped", "diagonal", "region", "line_end", "gap_point"]

@@ -34,6 +34,7 @@ from grounders.adcg import (
     gap_words,
     landmark_ends,
     lead,
+    line_gaps,
     moves,
     negation,
     pair_units,
@@ -51,6 +52,7 @@ from grounders.adcg.describe import describe, describe_relation
 from grounders.adcg.model import FLAT_PARSE, Model
 from grounders.adcg.scoring import answer_of
 from grounders.adcg.search import Hyp, SearchConfig
+from grounders.adcg.symbols import Geometry
 from grounders.adcg.tagger import lexicon_tags
 from grounders.base import ADCG, ASKS_DESTINATION, ASKS_REFERENT, Grounding, PhraseGrounding, failed
 from grounders.discourse import restated
@@ -369,6 +371,9 @@ class AdcgGrounder:
         diagonal = moves.split_diagonal(said)
         if diagonal is not None:
             return self._diagonal(diagonal, scene, start, notes)
+        gap = moves.split_gap(said)
+        if gap is not None:
+            return self._in_gap(gap, scene, start, notes)
         end = moves.split_end(said)
         if end is not None:
             return self._at_end(end, scene, start, notes)
@@ -515,6 +520,23 @@ class AdcgGrounder:
         point = destinations.line_end(chosen, before, _spacing(members))
         return replace(head, action="place", destination={"position": point}, relation="next to",
                        notes=head.notes + (f"the end of {end.line!r} is object {chosen.id}",))
+
+    def _in_gap(self, gap: moves.InGap, scene: Scene, start: float, notes: list[str]) -> Grounding:
+        """'put X in the gap in the row': the middle of that line's one clear gap; with no line named, of
+        the one line on the table that has a gap (grounders/adcg/line_gaps.py)."""
+        head = self._object_of(gap.head, scene, start, notes + [f"read the gap in {gap.line or 'a line'!r}"])
+        moved = {head.referents[0]} if len(head.referents) == 1 else set()
+        if gap.line is None:  # a line of like objects over one whose far part is another colour or kind
+            lines = [g.members for g in line_gaps.gapped_lines(Geometry(scene))]
+            alike = [m for m in lines if len({(scene.by_id(i).kind, scene.by_id(i).color) for i in m}) == 1]
+            lines = alike or lines
+        else:
+            line = self._read(gap.line, scene, start, [])
+            lines = [_line_as_seen(scene, _coloured(scene, gap.line.split(), line.referents))] if line.referents else []
+        points = [p for p in (destinations.gap_point(scene, [i for i in m if i not in moved]) for m in lines) if p]
+        if len(points) != 1:
+            return _ask_where(head, f"I see no gap in '{gap.line}'" if gap.line and not points else "which gap do you mean?")
+        return replace(head, action="place", destination={"position": points[0]}, relation="in")
 
     def _stepped(self, step: moves.Stepped, scene: Scene, start: float, notes: list[str]) -> Grounding:
         """A move by a distance: the object from the instruction, the spot that far from the landmark (or itself)."""

@@ -192,13 +192,49 @@ class Diagonal:
     touching: bool  # "corners touching": no gap at the corner
 
 
+# The corner named as one word pair ("front right", "back-left", "right and behind") and a landmark's corner
+# said as a place: "at the front right corner of the red block", "diagonal to X, front right", "so it touches X's
+# back left corner", "diagonally front-right of X", "in front of X and to the right, diagonally".
+_PAIR = (r"(?:(?P<d>front|back|near|far|rear)[\s-]*(?:and\s+)?(?:to\s+the\s+)?(?P<s>left|right)"
+         r"|(?P<s2>left|right)[\s-]*(?:and\s+)?(?P<d2>front|back|near|far|rear|behind|in\s+front))")
+_TOUCH = r"(?P<touch>\s*,?\s*(?:with\s+(?:the|their|its)\s+)?corners?\s+(?:touching|to\s+corner)|\s*,?\s*touching(?:\s+(?:at\s+)?(?:the|a)\s+corners?)?)?"
+_AT = r"(?:(?:right|just|up)\s+)?(?:at|to|on|by|against|off|onto|next\s+to|touching)\s+"
+_NOT_TABLE = rf"(?!(?:the\s+)?(?:table|workspace|{lx.alternation(lx.LAYOUT_NOUNS)})\b)"  # those corners are the table's
+_CORNER_FORMS = (
+    re.compile(rf"^(?P<head>.+?)\s+{_SO_IT}{_AT}the\s+{_PAIR}\s+corner\s+of\s+{_NOT_TABLE}(?P<landmark>(?:the|that|this|label_\w+)\s+.+?){_TOUCH}$"),
+    re.compile(rf"^(?P<head>.+?)\s+(?:so\s+(?:that\s+)?it\s+(?:touches|sits\s+(?:at|against|off))\s+|{_AT})"
+               rf"(?P<landmark>(?:the|that|this|label_\w+)\s+.+?)'s\s+{_PAIR}\s+corner{_TOUCH}$"),
+    re.compile(rf"^(?P<head>.+?)\s+{_SO_IT}diagonal(?:ly)?\s+(?:to|from|of|with|off)\s+(?P<landmark>.+?)\s*,?\s+"
+               rf"(?:(?:on|at|to|off)\s+(?:the|its)\s+)?{_PAIR}(?:\s+(?:corner|side|of\s+it))?{_TOUCH}$"),
+    re.compile(rf"^(?P<head>.+?)\s+{_SO_IT}diagonally\s+(?:to\s+the\s+)?{_PAIR}\s+(?:of|from)\s+(?P<landmark>.+?){_TOUCH}$"),
+)
+_THEN_DIAGONALLY = re.compile(r"^(?P<head>.+?)\s+(?P<rel>in\s+front\s+of|behind|in\s+back\s+of)\s+(?P<landmark>.+?)\s+and\s+"
+                              r"(?:to\s+the\s+|on\s+the\s+|to\s+its\s+)?(?P<s>left|right)(?:\s+of\s+it)?\s*,?\s+diagonally" + _TOUCH + "$")
+_DEPTH_OF = {"front": "front", "near": "front", "in front": "front", "back": "back", "far": "back", "rear": "back", "behind": "back"}
+
+
+def _corner_form(text: str) -> Diagonal | None:
+    """A landmark's corner said as a place (`_CORNER_FORMS`, `_THEN_DIAGONALLY`) as a `Diagonal`, or None."""
+    m = _THEN_DIAGONALLY.match(text)
+    if m:
+        depth = "front" if m["rel"].startswith("in front") else "back"
+        return Diagonal(m["head"], depth, m["s"], m["landmark"].strip(), m["touch"] is not None)
+    for k, form in enumerate(_CORNER_FORMS):
+        m = form.match(text)
+        if m:
+            depth = _DEPTH_OF[" ".join((m["d"] or m["d2"]).split())]
+            touching = m["touch"] is not None or k < 2  # set at its corner: corner to corner
+            return Diagonal(m["head"], depth, m["s"] or m["s2"], m["landmark"].strip(), touching)
+    return None
+
+
 def split_diagonal(text: str) -> Diagonal | None:
     """'place it diagonally behind the tower, corners touching' as a `Diagonal`, or None."""
     if not _is_place(text):
         return None
     m = _DIAGONAL.match(text)
     if not m:
-        return None
+        return _corner_form(text)
     depth_word = m["d1"] or m["d2"]
     depth = None if depth_word is None else "back" if depth_word.split()[-1] in ("behind", "back") else "front"
     return Diagonal(m["head"], depth, m["s1"] or m["s2"], m["landmark"].strip(), m["touch"] is not None)
@@ -213,13 +249,15 @@ _CORNER_AFTER = re.compile(rf"^corner\s+(?:at|in|on)\s+the\s+(?P<d>{_DEPTH_WORD}
                            r"(?:\s+side)?(?:\s+of\s+the\s+(?:table|workspace))?$")
 _OF_TABLE = re.compile(rf"^(?:(?:very|far)\s+)?(?P<r>left|right|{_DEPTH_WORD}|middle|centre|center)(?:[\s-]*hand)?"
                        r"(?:\s+(?:side|edge|end|half|part|area))?\s+of\s+the\s+(?:table|workspace)$")
+# "toward the front edge", "over to the left side" (the table's words left out before this reads it)
+_EDGE = re.compile(rf"^(?P<r>left|right|{_DEPTH_WORD})(?:[\s-]*hand)?\s+(?:edge|side)$")
 _MIDDLE = re.compile(r"^(?:very\s+|exact\s+)?(?:middle|centre|center)(?:\s+of\s+(?:the\s+)?(?:table|workspace|everything))?$")
 _TOWARD_USER = re.compile(r"^(?:(?:near|close\s+to|closer\s+to|next\s+to|by|toward|towards|in\s+front\s+of)\s+me|my\s+side"
                           r"|the\s+(?:side|edge)\s+(?:nearest|closest)\s+(?:to\s+)?me|(?:near|my)\s+(?:side|edge))"
                           r"(?:\s+of\s+the\s+table)?$")
 _AWAY = re.compile(r"^(?:(?:away\s+from|far\s+from|farther\s+from|further\s+from)\s+me|(?:toward|towards|near|close\s+to)"
                    r"\s+(?:you|the\s+robot)|your\s+side|the\s+(?:far|robot's)\s+(?:side|edge))(?:\s+of\s+the\s+table)?$")
-_PREPOSITION = re.compile(r"^(?:all\s+the\s+way\s+)?(?:over\s+)?(?:in|on|to|at|into|onto|up\s+to|down\s+to|over)\s+(?:the\s+)?")
+_PREPOSITION = re.compile(r"^(?:all\s+the\s+way\s+)?(?:over\s+)?(?:in|on|to|at|into|onto|up\s+to|down\s+to|over|toward|towards)\s+(?:the\s+)?")
 # A head that already names a destination ("put it on the block in the corner"): the region is the landmark's.
 _HEAD_DESTINATION = re.compile(r"\b(?:on|onto|upon|atop|next\s+to|beside|between|behind|near|by|left\s+of|right\s+of|"
                                r"in\s+front\s+of|close\s+to|under|into|inside)\b")
@@ -247,6 +285,10 @@ def _region_of(place: str) -> tuple[str | None, str | None, bool] | None:
     if m:
         r = m["r"]
         return (_DEPTHS[r], None, False) if r in _DEPTHS else (None, r, False) if r in ("left", "right") else (None, None, False)
+    m = _EDGE.match(place)
+    if m:
+        r = m["r"]
+        return (_DEPTHS[r], None, False) if r in _DEPTHS else (None, r, False)
     if _MIDDLE.match(place) and "of" in place.split():
         return None, None, False
     if _TOWARD_USER.match(place):
@@ -299,6 +341,41 @@ def split_onto(text: str) -> Onto | None:
     return Onto(m["head"], m["landmark"])
 
 
+# "put X in the gap in the row", "into the empty spot of the blue line", "in the row's gap", "fill the hole in the
+# row with X", "put X where the row has a gap": the room between the two members either side of the line's gap.
+# A spot or space needs its adjective ("the empty spot"): "the space between X and Y" is between's.
+_HOLE = r"(?:(?:empty|open|free|missing|vacant|blank)\s+(?:gap|hole|spot|space|slot|place|position)|gap|hole|opening|break)"
+_GAP_LINE = r"(?P<line>(?:the|that|this)\s+(?:(?!\bbetween\b)[\w-]+\s+){0,4}?(?:row|line|column|file)(?:\s+of\s+[\w\s-]+?)?)"
+_GAP_FORMS = (
+    re.compile(rf"^(?P<head>\w+\s+.+?)\s+(?:right\s+|back\s+|down\s+)?(?:in|into|inside|in\s+to|to|at)\s+(?:the|that)\s+{_HOLE}"
+               rf"(?:\s+(?:in|of|along|within|on)\s+{_GAP_LINE})?$"),
+    re.compile(rf"^(?P<head>\w+\s+.+?)\s+(?:right\s+)?(?:in|into|to)\s+{_GAP_LINE}'s\s+{_HOLE}$"),
+    re.compile(rf"^(?P<head>\w+\s+.+?)\s+where\s+{_GAP_LINE}\s+has\s+(?:a|an|its|the)\s+{_HOLE}$"),
+)
+_FILL = re.compile(rf"^(?:fill|plug|fill\s+in|plug\s+up|fill\s+up)\s+(?:the|that)\s+{_HOLE}(?:\s+(?:in|of|along)\s+{_GAP_LINE})?"
+                   rf"\s+(?:with|using)\s+(?P<obj>(?:the|that|this|a|an)\s+.+)$")
+
+
+@dataclass(frozen=True)
+class InGap:
+    head: str  # the instruction without the destination ("put the yellow block")
+    line: str | None  # the line's words ("the blue row"), or None: the one gap the table has
+
+
+def split_gap(text: str) -> InGap | None:
+    """'put X in the gap in the row' (or 'fill the gap in the row with X') as an `InGap`, or None."""
+    m = _FILL.match(text)
+    if m:
+        return InGap(f"put {m['obj']}", m["line"])
+    if not _is_place(text):
+        return None
+    for form in _GAP_FORMS:
+        m = form.match(text)
+        if m:
+            return InGap(m["head"], m.groupdict().get("line"))
+    return None
+
+
 _UNDER = re.compile(r"^(?P<head>.+?)\s+(?:under|underneath|beneath|below)\s+(?P<landmark>.+)$")
 
 
@@ -309,4 +386,4 @@ def split_under(text: str) -> str | None:
 
 
 __all__ = ["Onto", "split_onto", "Stepped", "split", "AtEnd", "split_end", "Diagonal", "split_diagonal", "Region", "split_region",
-           "split_under", "take_and"]
+           "split_under", "take_and", "InGap", "split_gap"]

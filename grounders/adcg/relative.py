@@ -75,7 +75,7 @@ _WHERE = re.compile(r"^(?P<head>.+?)\s+(?:(?:over\s+)?(?:to|in|into|at)\s+)?(?:(
 # Verbs of a move the lexicon reads as something else or not at all; "bring X to Y" is a move, "bring me X" a pick.
 _PICK_VERBS = {"take", "bring", "carry", "get"}  # a move only with "to": "take X next to Y" picks the X there
 _MOVE_VERBS = {"tuck", "stick", "park", "transfer", "relocate", "reposition", "carry", "bring", "take", "rest", "stand",
-               "sit", "settle", "return", "get", "add", "lower", "deposit", "stash", "plant", "send"}
+               "sit", "settle", "return", "get", "add", "lower", "deposit", "stash", "plant", "send", "pull", "haul"}
 _GOES = re.compile(r"^(?P<obj>.+?)\s+(?:goes|go|should\s+go|needs\s+to\s+go|has\s+to\s+go|must\s+go|belongs|moves|to\s+go)\s+")
 _PARTICLE = re.compile(r"\s+(?:down|over|in|back|up|away|across|along|instead|again|too)$")
 _FILLER = re.compile(r"\s+(?:please|pls|plz|thanks|thank\s+you|thx|now|then|too|as\s+well|for\s+me)$")
@@ -266,7 +266,8 @@ def kept(g: Grounding | None, put: Put, scene: Scene) -> Grounding | None:
     if math.dist(obj.position[:2], g.destination["position"][:2]) < MOVED_AWAY:
         return None
     region = split_region(put.text) if g.relation == "in" else None
-    if region is not None and all(space.in_region(obj, r, scene.user) for r in (region.depth, region.side) if r) \
+    # "in" a region by more than a near tie: a block on the centre line stands in neither half
+    if region is not None and all(space.region_margin(obj, r, scene.user) > space.DIR_TIE for r in (region.depth, region.side) if r) \
             and (region.depth or region.side or space.in_region(obj, "middle", scene.user)):
         return None  # "the mug in the front left corner": it stands in that part of the table
     return replace(g, notes=g.notes + ("no verb, and it is not there now: a move",))

@@ -52,7 +52,7 @@ def lexicon_tags() -> dict[str, str]:
     for word in (*lx.EXTENT_WORDS, *lx.SHAPE_WORDS, *lx.APART_WORDS):  # "the longer row", "the touching row", "the leaning tower"
         tags.setdefault(word, "JJ")
     tags.update(lx.CLOSED_TAGS)
-    for table in (lx.LAYOUT_NOUNS, lx.LEVEL_NOUNS, lx.COUNTING_WORDS):  # read by board.py, counting.py
+    for table in (lx.LAYOUT_NOUNS, lx.LEVEL_NOUNS, lx.COUNTING_WORDS, lx.GAP_WORDS):  # read by board.py, counting.py, moves.py
         tags.update({w: t for w, t in table.items() if w not in tags})
     return tags
 
