@@ -167,9 +167,14 @@ def _carried(text: str) -> str | None:
     m = _CARRY.match(text)
     if m is None and text.split()[0] not in ACTION_WORDS:
         m = _VERBLESS.match(text)
-    if m is None or m["obj"].split()[-1] in _DESCRIBING_END or " and " in m["obj"]:
+    if m is None or m["obj"].split()[-1] in _DESCRIBING_END or " and " in m["obj"] or _TO_THING.match(m["place"]):
         return None
     return f"put {m['obj']} {m['place']}"
+
+
+# "carry X to the tower" is onto it, "bring X to the bowl" into it: grounders/adcg/relative.py reads a thing as the goal
+_THING = lx.alternation(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | set(lx.CONTAINER_WORDS))
+_TO_THING = re.compile(rf"^(?:(?:over|back|across|down|up|right|just)\s+)*to\s+(?:the|that|this|a|an|my)\s+(?:[\w-]+\s+){{0,3}}?(?:{_THING})$")
 
 
 def _unhedged(text: str) -> str:

@@ -302,8 +302,8 @@ class AdcgGrounder:
                            exclude=outside | exclude)
             return g if diagonal.rest is not None else pair_units.as_members(g, diagonal.members)
         neg = negation.split(text)
-        if neg is not None:
-            return self._negated(neg, scene, start, notes)
+        if neg is not None:  # a move the destination readers take keeps its place; its object's words are read whole
+            return self._moved(plain, scene, start, notes) or self._negated(neg, scene, start, notes)
         under = beneath.split(text)
         if under is not None:
             return self._under(under, scene, start, notes)
@@ -404,10 +404,9 @@ class AdcgGrounder:
         if len(words) > 2 and words[-1] in ("down", "over", "back"):  # "put the red block down"
             words = words[:-1]
         np_text = " ".join(words[1:]) if len(words) > 1 and ACTION_WORDS.get(words[0]) == "place" else " ".join(words)
-        # the counting and board words a pick's description gets ("second from the left", "the far right end of the row")
-        said, read = counting.rewrite(np_text)
-        said, board_read = board.rewrite(said)
-        return self._core(said, scene, start, notes + list(read) + list(board_read))
+        # the whole reader a pick's description gets ("second from the left", "the far right end of the row",
+        # "the lone green block", "the block that isn't red"): without a place verb no destination reader takes it
+        return self._read(np_text, scene, start, notes)
 
     def _landmark(self, words: str, scene: Scene, start: float, direction: str | None,
                   moved: SceneObject | None) -> SceneObject | str:

@@ -261,6 +261,8 @@ _PREPOSITION = re.compile(r"^(?:all\s+the\s+way\s+)?(?:over\s+)?(?:in|on|to|at|i
 # A head that already names a destination ("put it on the block in the corner"): the region is the landmark's.
 _HEAD_DESTINATION = re.compile(r"\b(?:on|onto|upon|atop|next\s+to|beside|between|behind|near|by|left\s+of|right\s+of|"
                                r"in\s+front\s+of|close\s+to|under|into|inside)\b")
+# where the object stands, said in its description ("the end block on the right of the row"): no destination
+_SIDE_SAID = re.compile(r"\b(?:on|at|in)\s+the\s+(?:(?:far|very|extreme)\s+)?(?:left|right|front|back)(?:[\s-]+hand)?(?:\s+(?:end|side))?\b")
 _DEPTHS = {"far": "back", "back": "back", "top": "back", "upper": "back", "rear": "back",
            "near": "front", "front": "front", "bottom": "front", "lower": "front"}
 
@@ -311,7 +313,7 @@ def split_region(text: str) -> Region | None:
             got = _region_of(candidate)
             if got is None:
                 continue
-            if _HEAD_DESTINATION.search(" ".join(words[1:cut])):
+            if _HEAD_DESTINATION.search(_SIDE_SAID.sub(" ", " ".join(words[1:cut]))):
                 return None
             depth, side, keep = got
             return Region(re.sub(r"\s+(?:down|over)$", "", head), depth, side, tail, keep)
