@@ -228,6 +228,7 @@ FILLER_PHRASES = [
     ("dear",), ("my", "dear"), ("be", "a", "dear", "and"), ("hon",), ("honey",), ("sweetheart",), ("sweetie",),
     ("darling",), ("luv",), ("petal",), ("ducky",), ("bless", "it"), ("bless", "you"), ("bless", "him"),
     ("bless", "her"), ("bless",), ("ha",), ("hah",), ("heh",), ("hehe",),
+    ("there's", "a", "love"), ("there's", "a", "dear"), ("there's", "a", "good", "robot"), ("that's", "a", "love"),
     ("gently", "now"), ("careful", "now"), ("easy", "now"), ("steady", "now"), ("be", "careful"), ("careful",),
     ("take", "care"), ("hold", "of"),  # a lone "gently", "carefully" is noted by grounders/adcg/checks.py
     ("a", "tiny", "bit"), ("a", "wee", "bit"), ("a", "teeny", "bit"), ("a", "little", "bit"), ("tiny", "bit"),

@@ -162,6 +162,28 @@ _VERBLESS = re.compile(rf"^(?P<obj>(?:(?:the|that|this|a|an)\s+)?(?:[\w-]+\s+){{
 _DESCRIBING_END = {"next", "close", "closer", "closest", "near", "nearer", "nearest", "due", "and", "then"}
 
 
+# The object said first and the command after it with no comma, as dictation writes it: "the mug that's not white
+# put it in the bowl", "number 4 from the left stack it on the tower" -> "put the mug that's not white in the bowl"
+_SAID_FIRST = re.compile(rf"^(?P<obj>(?:(?:the|that|this|a|an|number|no|box|block|label_\w+)\s+|(?=(?:{lx.alternation(set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS))})\s))"
+                         rf"[^,;:.?!]+?)\s+(?P<verb>{_VERBS})\s+"
+                         r"(?P<pro>it|that|this|that\s+one|this\s+one)\s+(?:down\s+|over\s+|back\s+)?(?P<place>\S.*)$")
+
+
+_BEFORE_A_NOUN = {"the", "a", "an", "that", "this", "its", "my", *lx.COLOR_WORDS, *lx.SIZE_WORDS, *lx.EXTENT_WORDS}
+_SETS_UP = re.compile(r"\b(?:has|have|had|got|it|its)\b")  # "the mug has a block behind it put it ...": antecedents.py's
+
+
+def _said_first(text: str) -> str | None:
+    """'VERB X PLACE' for 'X VERB it PLACE' (no verb in X, which a clause before the command would have), else None."""
+    m = _SAID_FIRST.match(text)
+    if m is not None and m["verb"] in lx.CONTAINER_WORDS and (m["pro"] != "it" or m["obj"].split()[-1] in _BEFORE_A_NOUN):
+        return None  # "the block in the stack that is ...", "the tall stack it sits on": "stack" is the noun there
+    if m is None or any(ACTION_WORDS.get(w) for w in m["obj"].split()) or _SETS_UP.search(m["obj"]) \
+            or m["obj"].split()[-1] in ("and", "then", "so", "or") or m["place"].strip() in ("there", "here", "down"):
+        return None
+    return f"{m['verb']} {m['obj']} {m['place']}"
+
+
 def _carried(text: str) -> str | None:
     """'put X <goal>' for a move said with a carrying verb or with no verb, else None."""
     m = _CARRY.match(text)
@@ -202,7 +224,7 @@ def command(text: str) -> tuple[str, tuple[str, ...]]:
     if m:
         text = f"put {m['obj']} {m['place']}"
     text = _extended(text) or _TO_EXTEND.sub(r"\1", text)
-    text = _carried(text) or text
+    text = _carried(text) or _said_first(text) or text
     if text != said:
         notes.append("read the request as the move it asks for")
     m = _FRONTED.match(text)

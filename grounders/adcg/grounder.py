@@ -311,6 +311,7 @@ class AdcgGrounder:
         g = self._moved(plain, scene, start, notes) or (put and relative.kept(self._moved(put.text, scene, start, notes), put, scene)) \
             or relative.resolve(plain, self._core(text, scene, start, notes, exclude), scene,
                                 lambda w: self._core(w, scene, start, notes))
+        g = self._onto_apart(g, plain, scene, start, notes)
         return self._between_described(self._shared_colour(g, text, scene, start, notes), text, scene, start, notes)
 
     def _between_described(self, g: Grounding, text: str, scene: Scene, start: float, notes: list[str]) -> Grounding:
@@ -385,17 +386,29 @@ class AdcgGrounder:
         onto = moves.split_onto(said)
         return self._onto(onto, scene, start, notes) if onto is not None else None
 
-    def _onto(self, onto: moves.Onto, scene: Scene, start: float, notes: list[str]) -> Grounding | None:
+    def _onto(self, onto: moves.Onto, scene: Scene, start: float, notes: list[str], whole: bool = False) -> Grounding | None:
         """'put the block at the end of the row on top of the red one': the object and the landmark apart;
-        None (the plain parse reads it) unless the object is found; a landmark not found asks where."""
+        None (the plain parse reads it) unless the object is found; a landmark not found asks where.
+        `whole`: the landmark read with the whole reader (a loner word, a count), not one parse."""
         head = self._object_of(onto.head, scene, start, notes + [f"read the place 'on top of {onto.landmark}'"])
         if len(head.referents) != 1 or head.ambiguous:
             return None
-        lm = self._core(onto.landmark, scene, start, [])
+        lm = (self._read if whole else self._core)(onto.landmark, scene, start, [])
         if not lm.referents or lm.ambiguous or set(lm.referents) & set(head.referents):
             return _ask_where(head, f"which one is '{onto.landmark}', to put it on?", relation="on")
         top = max((scene.by_id(i) for i in lm.referents), key=lambda o: o.position[2])
         return replace(head, action="place", destination={"object": top.id}, relation="on")
+
+    def _onto_apart(self, g: Grounding, text: str, scene: Scene, start: float, notes: list[str]) -> Grounding:
+        """'put X on the lone block on the left' read as one parse that puts X on itself or cannot tell the place
+        (words only a reader knows, in the landmark's description): X and the landmark read apart, each whole."""
+        on = g.destination.get("object") if g.destination else None
+        unclear = g.ambiguous and g.asks != ASKS_REFERENT and len(g.referents) == 1
+        if g.action != "place" or not (on is not None and on in g.referents or unclear):
+            return g
+        onto = moves.split_onto_any(text)
+        alt = self._onto(onto, scene, start, notes, whole=True) if onto is not None else None
+        return alt if alt is not None and not alt.ambiguous else g
 
     def _object_of(self, head: str, scene: Scene, start: float, notes: list[str]) -> Grounding:
         """The moved object's grounding from a move's words without the destination; its verb goes, since a

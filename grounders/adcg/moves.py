@@ -260,7 +260,7 @@ _AWAY = re.compile(r"^(?:(?:away\s+from|far\s+from|farther\s+from|further\s+from
 _PREPOSITION = re.compile(r"^(?:all\s+the\s+way\s+)?(?:over\s+)?(?:in|on|to|at|into|onto|up\s+to|down\s+to|over|toward|towards)\s+(?:the\s+)?")
 # A head that already names a destination ("put it on the block in the corner"): the region is the landmark's.
 _HEAD_DESTINATION = re.compile(r"\b(?:on|onto|upon|atop|next\s+to|beside|between|behind|near|by|left\s+of|right\s+of|"
-                               r"in\s+front\s+of|close\s+to|under|into|inside)\b")
+                               r"in\s+front\s+of|close\s+to|under|into|inside|in\s+(?:the|that|this|a)\s+(?:[\w-]+\s+){0,3}?bowls?)\b")
 # where the object stands, said in its description ("the end block on the right of the row"): no destination
 _SIDE_SAID = re.compile(r"\b(?:on|at|in)\s+the\s+(?:(?:far|very|extreme)\s+)?(?:left|right|front|back)(?:[\s-]+hand)?(?:\s+(?:end|side))?\b")
 _DEPTHS = {"far": "back", "back": "back", "top": "back", "upper": "back", "rear": "back",
@@ -378,6 +378,18 @@ def split_gap(text: str) -> InGap | None:
     return None
 
 
+def split_onto_any(text: str) -> Onto | None:
+    """'put X on top of Y' (or onto / on Y) as an `Onto` whatever X's words: the grounder reads X and Y apart
+    when the plain parse cannot tell the place (a loner or counting word in Y's description), or None."""
+    if not _is_place(text):
+        return None
+    m = _ONTO.match(text) or _ON.match(text)
+    return Onto(m["head"], m["landmark"]) if m else None
+
+
+_ON = re.compile(r"^(?P<head>\w+\s+(?:the|that|this|a|an|label_\w+)\s+(?:(?!\bon\b).)+?)\s+on\s+(?P<landmark>(?:the|a|that|this|label_\w+)\s+.+)$")
+
+
 _UNDER = re.compile(r"^(?P<head>.+?)\s+(?:under|underneath|beneath|below)\s+(?P<landmark>.+)$")
 
 
@@ -388,4 +400,4 @@ def split_under(text: str) -> str | None:
 
 
 __all__ = ["Onto", "split_onto", "Stepped", "split", "AtEnd", "split_end", "Diagonal", "split_diagonal", "Region", "split_region",
-           "split_under", "take_and", "InGap", "split_gap"]
+           "split_under", "take_and", "InGap", "split_gap", "split_onto_any"]

@@ -335,6 +335,37 @@ _add("region", "open", 5, ("at", (0.0, 0.17)),
      "bring the yellow block to the front of the table",
      "yellow block to the front of the table")
 
+# --- into / onto a landmark described by where it stands (the place words are the landmark's) ------------
+_add("into_described_bowl", "kitchen", 10, ("on", 8),
+     "put the yellow block in the bowl on the right",
+     "drop the yellow block into the white bowl at the front",
+     "put yellow block in the bowl near me",
+     "place the yellow one inside the bowl on my right",
+     "toss the yellow block in the bowl in the front right corner",
+     "the yellow block goes in the bowl on the right side",
+     "put the yellow block into the bowl that's near me",
+     "set the yellow block in the bowl over on the right")
+_add("onto_described_block", "blocks", 9, ("on", 10),
+     "put the orange block on the white block on the left",
+     "stack the orange block on top of the white block at the back left",
+     "move the orange one onto the lone block on the left",
+     "place the orange cube on the white one on my left",
+     "set the orange block on top of the block by itself on the left side",
+     "the orange block goes on the white block on the left",
+     "put orange onto the white block over on the left",
+     "pile the orange block on the single white block at the left")
+
+# --- the object said first, the command after it with no comma (as dictation writes it) ---------------
+_add("said_first", "blocks", 9, ("at", (NEXT, 0.0)),
+     "the orange block put it to the left of the red block",
+     "the orange one move it left of the red one",
+     "orange block that is not green put it on the left of the red block",
+     "the block in front that isn't green or yellow put it left of the red one",
+     "the orange cube on my right set it down to the left of the red cube",
+     "that orange block slide it over to the left of the red block",
+     "the one that is orange place it just left of red",
+     "the orange block near me shift it so its left of the red block")
+
 
 def cases():
     """(meaning, table, text, moved, gold) for every written phrasing."""
