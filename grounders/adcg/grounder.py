@@ -34,6 +34,7 @@ from grounders.adcg import (
     gap_words,
     landmark_ends,
     lead,
+    line_gaps,
     moves,
     negation,
     pair_units,
@@ -52,6 +53,7 @@ from grounders.adcg.describe import describe, describe_relation
 from grounders.adcg.model import FLAT_PARSE, Model
 from grounders.adcg.scoring import answer_of
 from grounders.adcg.search import Hyp, SearchConfig
+from grounders.adcg.symbols import Geometry
 from grounders.adcg.tagger import lexicon_tags
 from grounders.base import ADCG, ASKS_DESTINATION, ASKS_REFERENT, Grounding, PhraseGrounding, failed
 from grounders.discourse import restated
@@ -311,8 +313,8 @@ class AdcgGrounder:
                            exclude=outside | exclude)
             return g if diagonal.rest is not None else pair_units.as_members(g, diagonal.members)
         neg = negation.split(text)
-        if neg is not None:
-            return self._negated(neg, scene, start, notes)
+        if neg is not None:  # a move the destination readers take keeps its place; its object's words are read whole
+            return self._moved(plain, scene, start, notes) or self._negated(neg, scene, start, notes)
         under = beneath.split(text)
         if under is not None:
             return self._under(under, scene, start, notes)
@@ -320,6 +322,7 @@ class AdcgGrounder:
         g = self._moved(plain, scene, start, notes) or (put and relative.kept(self._moved(put.text, scene, start, notes), put, scene)) \
             or relative.resolve(plain, self._core(text, scene, start, notes, exclude), scene,
                                 lambda w: self._core(w, scene, start, notes))
+        g = self._onto_apart(g, plain, scene, start, notes)
         return self._between_described(self._shared_colour(g, text, scene, start, notes), text, scene, start, notes)
 
     def _between_described(self, g: Grounding, text: str, scene: Scene, start: float, notes: list[str]) -> Grounding:
@@ -380,6 +383,9 @@ class AdcgGrounder:
         diagonal = moves.split_diagonal(said)
         if diagonal is not None:
             return self._diagonal(diagonal, scene, start, notes)
+        gap = moves.split_gap(said)
+        if gap is not None:
+            return self._in_gap(gap, scene, start, notes)
         end = moves.split_end(said)
         if end is not None:
             return self._at_end(end, scene, start, notes)
@@ -391,17 +397,29 @@ class AdcgGrounder:
         onto = moves.split_onto(said)
         return self._onto(onto, scene, start, notes) if onto is not None else None
 
-    def _onto(self, onto: moves.Onto, scene: Scene, start: float, notes: list[str]) -> Grounding | None:
+    def _onto(self, onto: moves.Onto, scene: Scene, start: float, notes: list[str], whole: bool = False) -> Grounding | None:
         """'put the block at the end of the row on top of the red one': the object and the landmark apart;
-        None (the plain parse reads it) unless the object is found; a landmark not found asks where."""
+        None (the plain parse reads it) unless the object is found; a landmark not found asks where.
+        `whole`: the landmark read with the whole reader (a loner word, a count), not one parse."""
         head = self._object_of(onto.head, scene, start, notes + [f"read the place 'on top of {onto.landmark}'"])
         if len(head.referents) != 1 or head.ambiguous:
             return None
-        lm = self._core(onto.landmark, scene, start, [])
+        lm = (self._read if whole else self._core)(onto.landmark, scene, start, [])
         if not lm.referents or lm.ambiguous or set(lm.referents) & set(head.referents):
             return _ask_where(head, f"which one is '{onto.landmark}', to put it on?", relation="on")
         top = max((scene.by_id(i) for i in lm.referents), key=lambda o: o.position[2])
         return replace(head, action="place", destination={"object": top.id}, relation="on")
+
+    def _onto_apart(self, g: Grounding, text: str, scene: Scene, start: float, notes: list[str]) -> Grounding:
+        """'put X on the lone block on the left' read as one parse that puts X on itself or cannot tell the place
+        (words only a reader knows, in the landmark's description): X and the landmark read apart, each whole."""
+        on = g.destination.get("object") if g.destination else None
+        unclear = g.ambiguous and g.asks != ASKS_REFERENT and len(g.referents) == 1
+        if g.action != "place" or not (on is not None and on in g.referents or unclear):
+            return g
+        onto = moves.split_onto_any(text)
+        alt = self._onto(onto, scene, start, notes, whole=True) if onto is not None else None
+        return alt if alt is not None and not alt.ambiguous else g
 
     def _object_of(self, head: str, scene: Scene, start: float, notes: list[str]) -> Grounding:
         """The moved object's grounding from a move's words without the destination; its verb goes, since a
@@ -410,10 +428,9 @@ class AdcgGrounder:
         if len(words) > 2 and words[-1] in ("down", "over", "back"):  # "put the red block down"
             words = words[:-1]
         np_text = " ".join(words[1:]) if len(words) > 1 and ACTION_WORDS.get(words[0]) == "place" else " ".join(words)
-        # the counting and board words a pick's description gets ("second from the left", "the far right end of the row")
-        said, read = counting.rewrite(np_text)
-        said, board_read = board.rewrite(said)
-        return self._core(said, scene, start, notes + list(read) + list(board_read))
+        # the whole reader a pick's description gets ("second from the left", "the far right end of the row",
+        # "the lone green block", "the block that isn't red"): without a place verb no destination reader takes it
+        return self._read(np_text, scene, start, notes)
 
     def _landmark(self, words: str, scene: Scene, start: float, direction: str | None,
                   moved: SceneObject | None) -> SceneObject | str:
@@ -526,6 +543,23 @@ class AdcgGrounder:
         point = destinations.line_end(chosen, before, _spacing(members))
         return replace(head, action="place", destination={"position": point}, relation="next to",
                        notes=head.notes + (f"the end of {end.line!r} is object {chosen.id}",))
+
+    def _in_gap(self, gap: moves.InGap, scene: Scene, start: float, notes: list[str]) -> Grounding:
+        """'put X in the gap in the row': the middle of that line's one clear gap; with no line named, of
+        the one line on the table that has a gap (grounders/adcg/line_gaps.py)."""
+        head = self._object_of(gap.head, scene, start, notes + [f"read the gap in {gap.line or 'a line'!r}"])
+        moved = {head.referents[0]} if len(head.referents) == 1 else set()
+        if gap.line is None:  # a line of like objects over one whose far part is another colour or kind
+            lines = [g.members for g in line_gaps.gapped_lines(Geometry(scene))]
+            alike = [m for m in lines if len({(scene.by_id(i).kind, scene.by_id(i).color) for i in m}) == 1]
+            lines = alike or lines
+        else:
+            line = self._read(gap.line, scene, start, [])
+            lines = [_line_as_seen(scene, _coloured(scene, gap.line.split(), line.referents))] if line.referents else []
+        points = [p for p in (destinations.gap_point(scene, [i for i in m if i not in moved]) for m in lines) if p]
+        if len(points) != 1:
+            return _ask_where(head, f"I see no gap in '{gap.line}'" if gap.line and not points else "which gap do you mean?")
+        return replace(head, action="place", destination={"position": points[0]}, relation="in")
 
     def _stepped(self, step: moves.Stepped, scene: Scene, start: float, notes: list[str]) -> Grounding:
         """A move by a distance: the object from the instruction, the spot that far from the landmark (or itself)."""
