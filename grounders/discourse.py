@@ -4,7 +4,7 @@ Self-repairs: "take the third block — no, sorry, second" means "take the secon
 People correct themselves mid-instruction: "... the white block — no, wait, the black one",
 "in the top row — sorry, I mean the bottom row — grab ...", "two spaces right — no, just one".
 `repair(text)` finds the repair marker (a break in the text, then "no", "nope", "oops" or
-"sorry", optionally "wait", "I mean", "actually"; or, without punctuation, "i mean", "no wait",
+"sorry" or "wait", optionally "wait", "I mean", "actually"; or, without punctuation, "i mean", "no wait", "wait no",
 "sorry" before the correction), takes the correction up to the next break, and
 puts it in place of the last word in what came before that is of the same class as the
 correction's first content word (a colour for a colour, an ordinal for an ordinal, a direction,
@@ -31,13 +31,14 @@ import re
 from grounders import lexicon as lx
 
 _BREAK = r"(?:\s*[\u2014\u2013;,.!]+\s*|\s+-+\s+)"
-_MARKER = re.compile(_BREAK + r"(?:(?:hmm|um|uh|oh)[\s,]+)?(?:no|nope|oops|sorry)\b[\s,!.]*"
+_MARKER = re.compile(_BREAK + r"(?:(?:hmm|um|uh|oh)[\s,]+)?(?:no|nope|oops|sorry|wait)\b[\s,!.]*"
                      r"(?:(?:wait|sorry|i\s+mean|i\s+meant|actually|rather|make\s+that|scratch\s+that)\b[\s,!.]*)*",
                      re.IGNORECASE)
 # Said without punctuation (dictated, or typed in a hurry): "the can on my right i mean my left",
-# "the third one no wait the second", "the red one sorry the blue one".
+# "the third one no wait the second", "the 3rd wait no the 4th", "the red one sorry the blue one".
 _SPOKEN_MARKER = re.compile(r"\s+(?:(?:no\s+)?(?:wait\s+|sorry\s+)*(?:i\s+mean|i\s+meant|or\s+rather|make\s+that)"
-                            r"|no\s+(?:wait|sorry)|sorry|oops)\s+(?=(?:the|my|your|a|an)\b|\w+\s*$)", re.IGNORECASE)
+                            r"|no\s+(?:wait|sorry)|wait(?:\s+(?:no|nope|sorry))*|sorry|oops)\s+(?=(?:the|my|your|a|an)\b|\w+\s*$)",
+                            re.IGNORECASE)
 _NEXT_BREAK = re.compile(r"\s*[\u2014\u2013;]+\s*|\s+-+\s+")
 _WORD = re.compile(r"[a-z0-9]+(?:-[a-z0-9]+)*(?:'[a-z]+)?")
 _DETERMINERS = {"the", "a", "an", "that", "this"}

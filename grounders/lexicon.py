@@ -37,7 +37,9 @@ PLURAL_NOUNS = {w for w in KIND_WORDS if w.endswith("s") and w not in {"box"}} |
     "ones", "things", "objects", "items", "pieces", "rows", "lines", "columns", "groups", "towers", "stacks"}
 CONTAINER_WORDS = {
     "row": "row", "line": "row", "rows": "row", "lines": "row",
-    "column": "column", "columns": "column", "file": "column",
+    "column": "column", "columns": "column", "file": "column", "files": "column",
+    # a row and a file as a drill sergeant or a chess player says them; a lane is a line either way
+    "rank": "row", "ranks": "row", "lane": "row", "lanes": "row",
     "group": "group", "cluster": "group", "bunch": "group", "heap": "group", "groups": "group", "clusters": "group",
     "clump": "group", "clumps": "group",
     "tower": "tower", "stack": "tower", "pile": "tower", "towers": "tower", "stacks": "tower", "piles": "tower",
@@ -77,7 +79,7 @@ BUT_ONE_WORDS = {"nearest_but_one": "front", "closest_but_one": "front", "farthe
                  "furthest_but_one": "back", "leftmost_but_one": "left", "rightmost_but_one": "right",
                  "top_but_one": "top", "highest_but_one": "top", "lowest_but_one": "bottom"}
 # "line" runs either way: across the person's view (a row) or toward them (a column).
-LINE_WORDS = {"line", "lines"}
+LINE_WORDS = {"line", "lines", "lane", "lanes"}
 # Words that name a container's orientation in the person's view: a row runs across it.
 ORIENTATION_WORDS = {"horizontal": "row", "vertical": "column"}
 # A structure's size or spacing, read only on a container noun ("the long line", "the short tower",
@@ -134,7 +136,7 @@ ACTION_WORDS = {
     "lay": "place", "leave": "place", "position": "place", "slide": "place", "shift": "place", "push": "place",
     "nudge": "place", "drag": "place", "pop": "place", "scoot": "place", "shove": "place", "plonk": "place",
     "add": "place", "tuck": "place", "park": "place", "stick": "place", "relocate": "place", "reposition": "place",
-    "transfer": "place", "stash": "place",
+    "transfer": "place", "stash": "place", "spawn": "place",  # a gamer's "spawn it at the end of the line"
     "point": "point", "point_at": "point", "point_to": "point", "show": "point", "show_me": "point",
     "indicate": "point", "touch": "point", "tap": "point",
     "give_me": "pick", "hand_me": "pick", "bring_me": "pick", "pass_me": "pick",
@@ -238,6 +240,12 @@ FILLER_PHRASES = [
     ("let", "us", "have"), ("i", "think"), ("i", "guess"), ("i", "reckon"), ("i", "suppose"), ("i", "believe"),
     ("i'd", "say"), ("i", "would", "say"), ("goodness", "me"), ("oh", "my"), ("gosh",), ("goodness",), ("golly",),
     ("blimey",), ("crikey",), ("jeez",), ("heavens",), ("wow",), ("oops",), ("whoops",),
+    # chat slang for how sure or how keen the speaker is ("ngl", "lowkey", "gg", "tbh"), and the polite
+    # "be good enough to", "be so kind as to": never which object
+    ("ngl",), ("lowkey",), ("highkey",), ("gg",), ("tbh",), ("imo",), ("fr",), ("btw",), ("lmao",), ("lmfao",),
+    ("rofl",), ("bruh",), ("fam",), ("smh",), ("omg",), ("pog",), ("ez",), ("for", "real"),
+    ("be", "good", "enough", "to"), ("be", "so", "good", "as", "to"), ("good", "enough", "to"),
+    ("be", "so", "kind", "as", "to"), ("be", "kind", "enough", "to"), ("would", "you", "be", "so", "kind", "as", "to"),
 ]
 # A cleft's opening ("it's the green bottle I'm after", "that's the one: the red mug"), dropped only at the start.
 CLEFT_OPENERS = (("it's",), ("it", "is"), ("that's",), ("that", "is"))
@@ -313,7 +321,7 @@ INFORMAL_WORDS = {"w": "with", "k": "ok", "lil": "little", "ta": "thanks", "n": 
                   "gimme": "give me", "lemme": "let me", "u": "you", "ur": "your", "da": "the", "teh": "the",
                   "isnt": "is not", "isn't": "is not", "aint": "is not", "arent": "are not", "aren't": "are not",
                   "dont": "do not", "don't": "do not", "thats": "that is", "that's": "that is",
-                  "whats": "what is", "outta": "out of", "rn": "now", "offa": "off of", "wanna": "want to", "gotta": "have to", "pls": "please", "plz": "please"}
+                  "whats": "what is", "theres": "there is", "wheres": "where is", "tho": "though", "outta": "out of", "rn": "now", "offa": "off of", "wanna": "want to", "gotta": "have to", "pls": "please", "plz": "please"}
 # What speech-to-text writes for a word said to the robot (grounders/homophones.py): never a word a
 # command needs in that place ("the read mug", "on the write end", "blew blocks", "the forth one").
 # "read" and "write" stay verbs where a verb stands (the first word, after "and" / "then").
@@ -349,7 +357,7 @@ NOT_TYPOS = frozenset(
     "sort sorts part parts side sides edge edges corner corners spot spots space spaces step steps "
     "bend bends leg legs arm arms elbow "
     "mind kind find bind wind slide slides shift push pull nudge drag same else also both "
-    "alone loner own itself odd read write tidy tidying messy mess".split())
+    "alone loner own itself odd read write tidy tidying messy mess good".split())  # "be good enough": not "gold"
 # Words for an object with nothing printed on it ("the plain red block", "the unlabelled one", "the blank
 # cube"): among labelled look-alikes they name the ones without a label (grounders/adcg/negation.py);
 # never typos of "labelled".

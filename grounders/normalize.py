@@ -49,7 +49,8 @@ _PROTECTED = lx.NOT_TYPOS | lx.NO_REFERENT_WORDS | _LABEL_WORDS | _DISTANCE_WORD
 # after correction), of "which", of a label word ("numbr", "lable"), or of a loner or uniqueness word ("singel",
 # "solitery"; lexicon.LONER_WORDS, UNIQUENESS_WORDS).
 _EXTRA_TARGETS = frozenset({w for p in lx.FILLER_PHRASES if len(p) == 1 for w in p if len(w) >= 4}
-                           | {w for w in _LABEL_WORDS if len(w) >= 4} | {"which", "thanks", "please"}
+                           | {w for w in _LABEL_WORDS if len(w) >= 4}
+                           | {"which", "thanks", "please", "would", "could", "should", "there", "where"}
                            | {w for w in lx.LONER_WORDS | lx.UNIQUENESS_WORDS if len(w) >= 5}) \
     - {"careful"}  # "carefully" is a word of its own (a manner, noted by grounders/adcg/checks.py)
 
@@ -133,6 +134,15 @@ def _transposed(typed: str, known: str) -> bool:
     return len(diff) == 2 and diff[1] == diff[0] + 1 and typed[diff[0]] == known[diff[1]] and typed[diff[1]] == known[diff[0]]
 
 
+def _g_dropped(word: str, vocabulary: frozenset[str]) -> str | None:
+    """"sittin" -> "sitting", "touchin" -> "touching": an -in' spoken for -ing, where the -ing word is one
+    the grounders know or one that changes nothing (lexicon.NO_REFERENT_WORDS); else None."""
+    if len(word) < 5 or not word.endswith("in"):
+        return None
+    full = word + "g"
+    return full if full in vocabulary or full in _PROTECTED or base_form(full, vocabulary) else None
+
+
 def correct(word: str, vocabulary: frozenset[str], verb_here: bool = True) -> tuple[str | None, tuple[str, ...]]:
     """(correction or None, tied candidates): the nearest known word(s) with `word`'s first letter.
 
@@ -213,6 +223,11 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
         if base:
             notes.append(f"read '{w}' as '{base}'")
             out.append(base)
+            continue
+        dropped_g = _g_dropped(w, vocab)
+        if dropped_g:
+            notes.append(f"read '{w}' as '{dropped_g}'")
+            out.append(dropped_g)
             continue
         fixed, tied = correct(w, vocab | _EXTRA_TARGETS, verb_here=not out or out[-1] in ("and", "then"))
         if fixed:
