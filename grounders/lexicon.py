@@ -372,7 +372,7 @@ NEGATION_WORDS = frozenset({"not", "except", "excluding", "neither", "nor", "bes
 NEGATION_PHRASES = (("other", "than"), ("apart", "from"), ("rather", "than"))
 # A label is named after these words ("box 6", "block number twelve", "the block labelled A",
 # "the one with the bmw logo"), and may be followed by the others (grounders/labels.py).
-LABEL_NUMBER_NOUNS = ("number", "no", "num", "#", "nr", "letter")
+LABEL_NUMBER_NOUNS = ("number", "no", "num", "#", "nr", "letter", "numeral")
 # Number words past twelve, for labels ("the block numbered thirty", "number twenty one").
 LABEL_NUMBER_WORDS = {"thirteen": 13, "fourteen": 14, "fifteen": 15, "sixteen": 16, "seventeen": 17,
                       "eighteen": 18, "nineteen": 19, "twenty": 20, "thirty": 30, "forty": 40, "fifty": 50,

@@ -37,14 +37,14 @@ _BARE_ORDINAL = re.compile(rf"^(?:just\s+|only\s+)?(?:the\s+)?({_ORD_SAID})(?:\s
 _DASH = re.compile(r"\s*(?:—|–|--|\s-\s)\s*")
 _MARKER = re.compile(r"(?:^|[,;]\s*)(?:(?:well|um|uh|erm)[\s,]+)?(?:(?:no|nope|sorry|wait|oops|actually|rather|or rather|i mean|i meant)"
                      r"(?:[\s,]+|$))+(?![0-9])")
-_COUNTING = re.compile(r"^(?:(?:and|but|now|so)\s+)?(?:(?:if|when|as)\s+(?:i|you|we)\s+)?(?:counting|count|counted|starting|start|going|beginning)(?:\s+in)?\s+"
+_COUNTING = re.compile(r"^(?:(?:and|but|now|so)\s+)?(?:(?:if|when|as)\s+(?:i|you|we)\s+)?(?:counting|count|counted|starting|start|going|beginning)(?:\s+(?:in|inwards?))?\s+"
                        r"((?:from|at)\s+.+?)(?:\s+and\s+(.+))?$")
 # "the long row, from the right end, the second block": the end counted from said as a clause of its own
 _FROM_END_PART = re.compile(r"^(?:(?:and|but|now|so)\s+)?(from\s+(?:the|my|your)\s+(?:[a-z-]+\s+){0,2}?"
                             r"(?:left|right|end|top|bottom|side))()"
                             rf"(?:\s+(?P<where>(?:in|of|on|along|up|down)\s+(?:the|that|this)\s+(?:[\w-]+\s+){{0,2}}?"
                             rf"(?:{_CONTAINER})))?$")
-_LEAD_IN = re.compile(r"^(?:please\s+)?(?:look(?:ing)?\s+at|see|consider|there(?:'s|\s+is|\s+are|'re))\s+")
+_LEAD_IN = re.compile(r"^(?:please\s+)?(?:look(?:ing)?\s+(?:at|along)|see|consider|taking|there(?:'s|\s+is|\s+are|'re))\s+")
 _ASIDE = re.compile(r"^(?:as i see|as you see|from where i|from here|from my (?:view|point of view)|as seen from|in my view"
                     r"|where |running )")
 # "the middle column" right after "the vertical line of blocks in the middle": the same structure again
