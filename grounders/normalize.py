@@ -137,7 +137,7 @@ def _transposed(typed: str, known: str) -> bool:
 def _g_dropped(word: str, vocabulary: frozenset[str]) -> str | None:
     """"sittin" -> "sitting", "touchin" -> "touching": an -in' spoken for -ing, where the -ing word is one
     the grounders know or one that changes nothing (lexicon.NO_REFERENT_WORDS); else None."""
-    if len(word) < 5 or not word.endswith("in"):
+    if len(word) < 4 or not word.endswith("in"):
         return None
     full = word + "g"
     return full if full in vocabulary or full in _PROTECTED or base_form(full, vocabulary) else None

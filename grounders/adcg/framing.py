@@ -94,8 +94,10 @@ def _correct(text: str) -> str:
             return joined
         before, said, rest = joined[:m.start()], joined[m.end():], ""
     before, said = before.rstrip(" ,"), said.strip(" ,.")
+    if not said and rest:  # "the yellow mug - wait - the green block": the marker alone between dashes
+        said, rest = rest.strip(" ,."), ""
     if not said:
-        return before + (", " + rest if rest else "")
+        return before
     negated = _NEGATED_FIX.match(said)
     if negated and negated["then"] and not negated["then"].startswith(("the other", "that other", "another")):
         said = negated["then"]  # "no, sorry, not the red one, the green one": the green one replaces it
