@@ -182,6 +182,7 @@ RELATION_WORDS = {
     "in_front_of": "front_of", "behind": "behind", "in_back_of": "behind", "away_from": "from",
     "among": "in", "along": "in", "off": "from", "above": "on", "over": "on",
     "between": "between", "in_between": "between", "betwixt": "between",
+    "around": "next_to", "round": "next_to",  # "the blocks around the mug": about it, so near it
     # touching a landmark is being next to it ("the block up against the can")
     "against": "next_to", "up_against": "next_to", "right_up_against": "next_to", "flush_against": "next_to",
     "pressed_against": "next_to", "pushed_against": "next_to", "butting_up_against": "next_to",
@@ -357,7 +358,7 @@ NOT_TYPOS = frozenset(
     "sort sorts part parts side sides edge edges corner corners spot spots space spaces step steps "
     "bend bends leg legs arm arms elbow "
     "mind kind find bind wind slide slides shift push pull nudge drag same else also both "
-    "alone loner own itself odd read write tidy tidying messy mess good".split())  # "be good enough": not "gold"
+    "alone loner own itself odd read write tidy tidying messy mess good spacing spaced gap gaps".split())  # "be good enough": not "gold"
 # Words for an object with nothing printed on it ("the plain red block", "the unlabelled one", "the blank
 # cube"): among labelled look-alikes they name the ones without a label (grounders/adcg/negation.py);
 # never typos of "labelled".

@@ -199,3 +199,50 @@ def test_a_scene_setting_lead_in_is_a_part_of_its_own(grounder, table, text, gol
 
 def test_a_lead_in_to_several_still_asks(grounder, table):
     _asks(grounder, "Taking the far rank, a red one.", table)
+
+
+# --- "around" and "round": about a landmark, so near it -----------------------------------------------
+
+@pytest.fixture(scope="module", params=USERS)
+def about_a_mug(request) -> Scene:
+    """A red mug (1) with a blue (2), a green (3) and a yellow (4) block close round it; a blue block (5), a
+    white mug (6) and a green block (7) well away."""
+    user = request.param
+    return Scene(objects=(obj(1, "mug", "red", 0.0, 0.0, user, z=0.045), obj(2, "block", "blue", 0.07, 0.0, user),
+                          obj(3, "block", "green", -0.065, 0.02, user), obj(4, "block", "yellow", 0.01, -0.075, user),
+                          obj(5, "block", "blue", 0.3, 0.12, user), obj(6, "mug", "white", -0.3, -0.1, user, z=0.045),
+                          obj(7, "block", "green", -0.26, 0.13, user)), user=user)
+
+
+@pytest.mark.parametrize("text, gold", [
+    ("the blue block around the red mug", (2,)), ("of the blocks around the mug, the green one", (3,)),
+    ("the green block round the red mug", (3,)), ("grab the yellow one around the red mug", (4,)),
+    ("from the blocks round the red mug, take the blue one", (2,)), ("the green cube that sits around the red mug", (3,)),
+    ("blue block around red mug pls", (2,)), ("Of the blocks gathered around the mug, the green one.", (3,)),
+])
+def test_around_a_landmark_is_near_it(grounder, about_a_mug, text, gold):
+    _acts(grounder, text, about_a_mug, gold)
+
+
+@pytest.mark.parametrize("text", ["the block around the red mug", "a green one around the white mug",
+                                  "the blue block around the mug", "the blocks round the red mug"])
+def test_around_reads_as_next_to(grounder, about_a_mug, text):
+    g, near = grounder.ground(text, about_a_mug), grounder.ground(text.replace(" around ", " next to ")
+                                                                  .replace(" round ", " next to "), about_a_mug)
+    assert (g.referents, g.ambiguous) == (near.referents, near.ambiguous), (g, near)
+
+
+@pytest.mark.parametrize("text", ["the blue block around the striped mug", "the block round the shiny one"])
+def test_around_a_landmark_that_is_not_clear_still_asks(grounder, about_a_mug, text):
+    _asks(grounder, text, about_a_mug)
+
+
+def test_round_to_a_side_is_the_move_s_side(grounder, about_a_mug):
+    g = grounder.ground("move the yellow block round to the left of the white mug", about_a_mug)
+    assert g.referents == (4,) and not g.ambiguous and g.relation == "left of" and g.destination, g
+
+
+@pytest.mark.parametrize("said", ["at the usual spacing", "the same spacing as the others", "leave the gap", "spaced out"])
+def test_words_of_spacing_are_no_typos(said):
+    n = normalize(said, symbol_vocabulary())
+    assert not any("(typo)" in note for note in n.notes), n
