@@ -50,9 +50,12 @@ _PROTECTED = lx.NOT_TYPOS | lx.NO_REFERENT_WORDS | _LABEL_WORDS | _DISTANCE_WORD
 # "solitery"; lexicon.LONER_WORDS, UNIQUENESS_WORDS).
 _EXTRA_TARGETS = frozenset({w for p in lx.FILLER_PHRASES if len(p) == 1 for w in p if len(w) >= 4}
                            | {w for w in _LABEL_WORDS if len(w) >= 4}
-                           | {"which", "thanks", "please", "would", "could", "should", "there", "where"}
+                           | {"which", "thanks", "please"}
                            | {w for w in lx.LONER_WORDS | lx.UNIQUENESS_WORDS if len(w) >= 5}) \
     - {"careful"}  # "carefully" is a word of its own (a manner, noted by grounders/adcg/checks.py)
+# Function words a slip of two swapped letters makes unknown ("wuold", "coudl", "shuold", "tehre"): only that
+# slip is read as one, so "cold" stays a word of its own and never becomes "could".
+_SWAPPED_ONLY = frozenset(w for w in lx.FUNCTION_WORDS if len(w) >= 5 and w.isalpha())
 
 
 def _is_move(text: str) -> bool:
@@ -230,6 +233,8 @@ def normalize(text: str, vocabulary: Iterable[str], labels: Iterable[str] = ()) 
             out.append(dropped_g)
             continue
         fixed, tied = correct(w, vocab | _EXTRA_TARGETS, verb_here=not out or out[-1] in ("and", "then"))
+        if fixed is None and not tied:
+            fixed = next((f for f in sorted(_SWAPPED_ONLY) if _transposed(w, f)), None)
         if fixed:
             notes.append(f"read '{w}' as '{fixed}' (typo)")
             out.append(fixed)

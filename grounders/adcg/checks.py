@@ -2,7 +2,9 @@
 
 After the search, `unread_words` looks at every word ADCG does not know: a content word inside
 a noun phrase (the referent's or a landmark's: "the striped block", "left of the shiny mug")
-could change which object is meant, so the grounding asks ("I don't know the word 'striped'");
+could change which object is meant, so the grounding asks ("I don't know the word 'striped'"),
+unless the rest of its phrase already names every object of that colour and kind ("the fluffy teddy"
+with one teddy on the table: whatever "fluffy" means, the teddy is the one);
 one elsewhere ("carefully"), or of a class that never picks an object out (closed-class and
 discourse words, the table itself, "sits", "labelled", the verb that opens a command: "use the
 red block", the speaker's hedges: "the yellow one, I believe", a contraction's leftover "s", "the
@@ -15,6 +17,7 @@ a structure or a direction can never turn "the purple block" into a yellow one.
 from __future__ import annotations
 
 from grounders import lexicon as lx
+from grounders.adcg.model import FLAT_PARSE
 from grounders.adcg.search import Hyp
 from grounders.labels import TOKEN as LABEL_TOKEN
 from world.scene import SIZE_RANK, Scene
@@ -103,16 +106,40 @@ def _harmless(tok, following: str | None, before: str | None = None, moving: boo
             or _hedge(tok, following, before))
 
 
-def unread_words(best: Hyp, unknown: list[str], notes: list[str]) -> str | None:
-    """The question for an unknown word inside a noun phrase, else None (noting harmless ones)."""
+def _only_ones_said(h: Hyp, tok, scene: Scene | None) -> bool:
+    """Whether an unknown modifier `tok` of noun phrase `h` cannot change which object is meant: the
+    phrase's head is a known noun ("the teddy", "the red one"; an unknown head may name another kind) and
+    its objects are every object of the colour and kind it states ("the fluffy teddy" with one teddy on
+    the table, "the shiny red mug" with one red mug). A restrictive word can only narrow that set, so
+    whatever it means the object is the same. A stated size is relative, so a phrase that states one is
+    not so judged; nor is a flat parse's (its phrases are guesses)."""
+    if scene is None or h.g.kind not in ("obj", "objs"):
+        return False
+    nouns = [t for t in h.phrase.tokens if t.tag.startswith("NN")]
+    if not nouns or nouns[-1] is tok or nouns[-1].word == tok.word \
+            or not (nouns[-1].word in lx.KIND_WORDS or nouns[-1].word in lx.GENERIC_NOUNS):
+        return False
+    colors, kinds, sizes = _stated(h)
+    if sizes or any(w in lx.SIZE_SUPERLATIVES for w in h.phrase.words):
+        return False
+    pool = {o.id for o in scene.objects if (not kinds or o.kind in kinds) and (not colors or o.color in colors)}
+    return bool(pool) and set(h.g.objects()) == pool
+
+
+def unread_words(best: Hyp, unknown: list[str], notes: list[str], scene: Scene | None = None) -> str | None:
+    """The question for an unknown word inside a noun phrase, else None (noting harmless ones, and
+    ones that cannot change the object: `_only_ones_said`)."""
     if not unknown:
         return None
     in_np: list[str] = []
     elsewhere: list[str] = []
+    moot: list[str] = []
     placed = set()
     words = {t.index: t.word for t in best.phrase.all_tokens()}
     moving = any(lx.ACTION_WORDS.get(w) == "place" for w in words.values())
     clause = _clause_start(words, frozenset(unknown))
+    if any(FLAT_PARSE in n for n in notes):  # a flat parse's phrases are guesses: no word of them is moot
+        scene = None
     for h in best.walk():
         for tok in h.phrase.tokens:
             if tok.word not in unknown:
@@ -120,13 +147,17 @@ def unread_words(best: Hyp, unknown: list[str], notes: list[str]) -> str | None:
             placed.add(tok.word)
             if h.phrase.label == "NP" and not (clause is not None and tok.index >= clause) \
                     and not _harmless(tok, words.get(tok.index + 1), words.get(tok.index - 1), moving):
-                in_np.append(tok.word)
+                (moot if _only_ones_said(h, tok, scene) else in_np).append(tok.word)
             else:
                 elsewhere.append(tok.word)
     elsewhere += [w for w in unknown if w not in placed]  # words the parse left out of every phrase
     if elsewhere:
         notes.append("ignored " + ", ".join(repr(w) for w in dict.fromkeys(elsewhere))
                      + ": outside every description, it changes nothing")
+    moot = [w for w in dict.fromkeys(moot) if w not in in_np]
+    if moot:
+        notes.append("ignored " + ", ".join(repr(w) for w in moot)
+                     + ": the rest of its description already names every object it could narrow to")
     if not in_np:
         return None
     words = list(dict.fromkeys(in_np))

@@ -640,7 +640,7 @@ class AdcgGrounder:
             reason = "I could not tell which object you mean; name it, e.g. 'the red block'"
             ambiguous = True
         if best is not None:
-            said = (checks.unread_words(best, unknown, notes) or checks.structure_words_off_structure(best)
+            said = (checks.unread_words(best, unknown, notes, scene) or checks.structure_words_off_structure(best)
                     or checks.overridden(best, scene))
             if said and not reason:
                 reason, ambiguous, confidence = said, True, min(confidence, checks.UNSURE_CONFIDENCE)

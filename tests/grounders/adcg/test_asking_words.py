@@ -246,3 +246,28 @@ def test_round_to_a_side_is_the_move_s_side(grounder, about_a_mug):
 def test_words_of_spacing_are_no_typos(said):
     n = normalize(said, symbol_vocabulary())
     assert not any("(typo)" in note for note in n.notes), n
+
+
+# --- an unknown modifier of the one object its other words name ------------------------------------------
+
+@pytest.mark.parametrize("text, gold", [
+    ("the fluffy white mug", (6,)), ("grab the shiny yellow block", (4,)), ("the yellow glossy cube please", (4,)),
+    ("could you pick up the chipped white mug", (6,)), ("the battered white mug, please", (6,)),
+    ("take the wooden yellow one", (4,)), ("the faded white cup", (6,)), ("fetch me the polished yellow block", (4,)),
+])
+def test_an_unknown_modifier_of_the_only_one_changes_nothing(grounder, about_a_mug, text, gold):
+    g = grounder.ground(text, about_a_mug)
+    assert g.referents == gold and not g.ambiguous, g
+    assert any("already names every object" in n for n in g.notes), g.notes
+
+
+@pytest.mark.parametrize("text", [
+    "the shiny mug",  # two mugs: 'shiny' may be what tells them apart
+    "the striped blue block",  # two blue blocks
+    "the fluffy block",  # many blocks
+    "the green thingamajig",  # an unknown head may name another kind
+    "the white mug's handle",  # ... or a part of it
+    "the big fluffy white mug",  # a stated size is relative: not so judged
+])
+def test_an_unknown_word_that_could_pick_another_still_asks(grounder, about_a_mug, text):
+    _asks(grounder, text, about_a_mug)
