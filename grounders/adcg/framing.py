@@ -342,6 +342,27 @@ def _near_structure(part: str) -> str:
     return f"{m[1] or ''}the {'front' if m[4] else 'back'} {m[2]}{m[3]}"
 
 
+# "the 2nd block from the left in the row closest to me": the member is picked by its place in the line, so
+# the nearness names the line (the front row), not the member ("the block in the column closest to me" is)
+_PICKED = re.compile(rf"\b(?:{_ORD}|last|next[ -]to[ -]last|penultimate|middle|centre|center|leftmost|rightmost|"
+                     rf"(?:left|right|far|near)[ -]hand\s+end|(?:left|right|far|near)\s+end|"
+                     rf"from\s+(?:the|my|your)\s+(?:left|right))\b")
+_ROWS = lx.alternation(w for w, t in lx.CONTAINER_WORDS.items() if t == "row")  # a column is never nearest
+_IN_NEAR = re.compile(rf"\b((?:in|of|on|from|along|at)\s+)the\s+((?:[\w-]+\s+){{0,2}}?)({_ROWS})\s+"
+                      r"(?:(?:that is|which is|that's|thats)\s+)?(?:(nearest|closest|nearer|closer)(?:\s+to)?|"
+                      r"(farthest|furthest|farther|further)(?:\s+away)?\s+from)\s+(me|us|you|the\s+robot)$")
+
+
+def _picked_in_near_structure(part: str) -> str:
+    """'the 2nd one from the left in the row closest to me' -> '... in the front row' (see _PICKED)."""
+    m = _IN_NEAR.search(part)
+    if m is None or not _PICKED.search(part[:m.start()]) or re.search(r"\b(?:front|back|near|far)\b", m[2]):
+        return part
+    mine = m[6] in ("me", "us")
+    side = "front" if bool(m[4]) == mine else "back"
+    return f"{part[:m.start()]}{m[1]}the {side} {m[2]}{m[3]}"
+
+
 def _member(part: str) -> str:
     """'middle' -> 'the middle one'; 'right end' -> 'the one at the right end'; '2nd from my right' -> 'the 2nd one ...'."""
     if not _POSITION.match(part):
@@ -516,7 +537,7 @@ def reframe(text: str) -> str:
     parts = _set_first(_terse(_appositives(_counting(_end_that(_size_again(parts))))))
     if len(parts) > 1:
         parts = [_near_structure(p) for p in parts]
-    return ", ".join(parts)
+    return ", ".join(_picked_in_near_structure(p) for p in parts)
 
 
 __all__ = ["reframe", "hedged"]

@@ -702,7 +702,7 @@ def _one(g: Grounding, scene: Scene) -> SceneObject | None:
 _SIDE_OF_DIRECTION = {"left": "left_of", "right": "right_of", "front": "front_of", "back": "behind"}
 
 
-_ATTRIBUTE = lx.alternation(set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS))
+_ATTRIBUTE = lx.alternation(set(lx.COLOR_WORDS) | set(lx.SIZE_WORDS) | set(lx.SIZE_SUPERLATIVES))  # "the cup that is smaller"
 _KIND = lx.alternation(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS))
 # "the block that is red" -> "the red block"; "the mug which is on the left" -> "the mug on the left"
 _ATTRIBUTE_CLAUSE = re.compile(rf"\b({_KIND})\s+(?:that|which)\s+(?:is|are|'s)\s+((?:(?:{_ATTRIBUTE})\s*)+)(?=$|\s+(?:and|then|,))")

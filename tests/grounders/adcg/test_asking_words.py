@@ -1,8 +1,12 @@
 """Over-asking from words that pick nothing out (issue 13): chat slang and polite frames, a self-repair
 opened by "wait", a row or column named "rank", "file" or "lane", a dropped g ("sittin'"), a slip in
-"would", a scene-setting "taking X, ...". Each class is said in several ways of the test's own, on tables
+"would", a scene-setting "taking X, ...", "around" a landmark, an unknown modifier of the only object of its
+colour and kind, a member picked by its place in "the row closest to me", a size said in a relative
+clause ("the cup that's smaller"). Each class is said in several ways of the test's own, on tables
 laid here as the person sees them (from the front, their left side and behind, rows not quite even);
 the versions where the words fit more than one object, or hold a word no reader knows, still ask."""
+
+from dataclasses import replace
 
 import pytest
 
@@ -271,3 +275,45 @@ def test_an_unknown_modifier_of_the_only_one_changes_nothing(grounder, about_a_m
 ])
 def test_an_unknown_word_that_could_pick_another_still_asks(grounder, about_a_mug, text):
     _asks(grounder, text, about_a_mug)
+
+
+# --- a member picked by its place, in "the row closest to me": the row is the near one ------------------
+
+@pytest.mark.parametrize("text, gold", [
+    ("2nd one from the left in the row closest to me", (6,)), ("the second block from the left in the row nearest me", (6,)),
+    ("the rightmost block in the row farthest from me", (4,)), ("leftmost one of the line that's closest to me", (5,)),
+    ("the middle block of the rank nearest to me", (6,)), ("third from the left in the row furthest from me", (3,)),
+    ("the block at the left end of the row closest to you, robot", (1,)), ("last one on the right in the row nearest us", (7,)),
+])
+def test_a_place_in_the_row_nearest_me_names_the_front_row(grounder, table, text, gold):
+    _acts(grounder, text, table, gold)
+
+
+@pytest.mark.parametrize("text", ["the red block in the row closest to me", "a block in the row farthest from me"])
+def test_a_member_not_picked_by_its_place_still_asks(grounder, table, text):
+    _asks(grounder, text, table)
+
+
+# --- a size said in a relative clause -----------------------------------------------------------------
+
+@pytest.fixture(scope="module", params=USERS)
+def two_sizes(request) -> Scene:
+    """Two red mugs, a large (1) and a small (2); a large blue bowl (3) and a small and a large green block (4, 5)."""
+    user = request.param
+    mug = lambda i, size, right: replace(obj(i, "mug", "red", right, 0.0, user, z=0.045), size=size)  # noqa: E731
+    return Scene(objects=(mug(1, "large", -0.2), mug(2, "small", 0.0), replace(obj(3, "bowl", "blue", 0.2, 0.05, user), size="large"),
+                          replace(obj(4, "block", "green", -0.1, -0.15, user), size="small"),
+                          replace(obj(5, "block", "green", 0.1, -0.15, user), size="large")), user=user)
+
+
+@pytest.mark.parametrize("text, gold", [
+    ("the red cup thats smaller", (2,)), ("the red mug that is bigger", (1,)), ("the green block which is smaller", (4,)),
+    ("grab the mug that's the smaller one", (2,)), ("the red cup which is smallest", (2,)),
+    ("the green block that is larger", (5,)), ("pick up the cube that's bigger", (5,)), ("the mug which is larger", (1,)),
+])
+def test_a_size_in_a_relative_clause_is_the_size(grounder, two_sizes, text, gold):
+    _acts(grounder, text, two_sizes, gold)
+
+
+def test_a_size_in_a_clause_of_a_kind_with_one_size_still_asks(grounder, two_sizes):
+    _asks(grounder, "the red mug that is green", two_sizes)
