@@ -37,7 +37,9 @@ PLURAL_NOUNS = {w for w in KIND_WORDS if w.endswith("s") and w not in {"box"}} |
     "ones", "things", "objects", "items", "pieces", "rows", "lines", "columns", "groups", "towers", "stacks"}
 CONTAINER_WORDS = {
     "row": "row", "line": "row", "rows": "row", "lines": "row",
-    "column": "column", "columns": "column", "file": "column",
+    "column": "column", "columns": "column", "file": "column", "files": "column",
+    # a row and a file as a drill sergeant or a chess player says them; a lane is a line either way
+    "rank": "row", "ranks": "row", "lane": "row", "lanes": "row",
     "group": "group", "cluster": "group", "bunch": "group", "heap": "group", "groups": "group", "clusters": "group",
     "clump": "group", "clumps": "group",
     "tower": "tower", "stack": "tower", "pile": "tower", "towers": "tower", "stacks": "tower", "piles": "tower",
@@ -77,7 +79,7 @@ BUT_ONE_WORDS = {"nearest_but_one": "front", "closest_but_one": "front", "farthe
                  "furthest_but_one": "back", "leftmost_but_one": "left", "rightmost_but_one": "right",
                  "top_but_one": "top", "highest_but_one": "top", "lowest_but_one": "bottom"}
 # "line" runs either way: across the person's view (a row) or toward them (a column).
-LINE_WORDS = {"line", "lines"}
+LINE_WORDS = {"line", "lines", "lane", "lanes"}
 # Nouns people (a bricklayer, a typesetter) use for a line of blocks: read as "line" where said as a noun
 # ("the six-block run", "the back course of red blocks"), never as a verb or "of course" (grounders/phrasing.py).
 LINE_NOUN_SYNONYMS = {"run": "line", "runs": "lines", "course": "line", "courses": "lines"}
@@ -142,7 +144,7 @@ ACTION_WORDS = {
     "nudge": "place", "drag": "place", "pop": "place", "scoot": "place", "shove": "place", "plonk": "place",
     "add": "place", "tuck": "place", "park": "place", "stick": "place", "relocate": "place", "reposition": "place",
     "transfer": "place", "stash": "place", "toss": "place", "throw": "place", "lob": "place",
-    "pile": "place", "dump": "place",
+    "pile": "place", "dump": "place", "spawn": "place",  # a gamer's "spawn it at the end of the line"
     "point": "point", "point_at": "point", "point_to": "point", "show": "point", "show_me": "point",
     "indicate": "point", "touch": "point", "tap": "point",
     "give_me": "pick", "hand_me": "pick", "bring_me": "pick", "pass_me": "pick",
@@ -189,6 +191,7 @@ RELATION_WORDS = {
     "away_from": "from",
     "among": "in", "along": "in", "off": "from", "above": "on", "over": "on",
     "between": "between", "in_between": "between", "betwixt": "between",
+    "around": "next_to", "round": "next_to",  # "the blocks around the mug": about it, so near it
     # touching a landmark is being next to it ("the block up against the can")
     "against": "next_to", "up_against": "next_to", "right_up_against": "next_to", "flush_against": "next_to",
     "pressed_against": "next_to", "pushed_against": "next_to", "butting_up_against": "next_to",
@@ -248,6 +251,12 @@ FILLER_PHRASES = [
     ("let", "us", "have"), ("i", "think"), ("i", "guess"), ("i", "reckon"), ("i", "suppose"), ("i", "believe"),
     ("i'd", "say"), ("i", "would", "say"), ("goodness", "me"), ("oh", "my"), ("gosh",), ("goodness",), ("golly",),
     ("blimey",), ("crikey",), ("jeez",), ("heavens",), ("wow",), ("oops",), ("whoops",),
+    # chat slang for how sure or how keen the speaker is ("ngl", "lowkey", "gg", "tbh"), and the polite
+    # "be good enough to", "be so kind as to": never which object
+    ("ngl",), ("lowkey",), ("highkey",), ("gg",), ("tbh",), ("imo",), ("fr",), ("btw",), ("lmao",), ("lmfao",),
+    ("rofl",), ("bruh",), ("fam",), ("smh",), ("omg",), ("pog",), ("ez",), ("for", "real"),
+    ("be", "good", "enough", "to"), ("be", "so", "good", "as", "to"), ("good", "enough", "to"),
+    ("be", "so", "kind", "as", "to"), ("be", "kind", "enough", "to"), ("would", "you", "be", "so", "kind", "as", "to"),
 ]
 # A cleft's opening ("it's the green bottle I'm after", "that's the one: the red mug"), dropped only at the start.
 CLEFT_OPENERS = (("it's",), ("it", "is"), ("that's",), ("that", "is"))
@@ -324,7 +333,7 @@ INFORMAL_WORDS = {"w": "with", "k": "ok", "lil": "little", "ta": "thanks", "n": 
                   "gimme": "give me", "lemme": "let me", "u": "you", "ur": "your", "da": "the", "teh": "the",
                   "isnt": "is not", "isn't": "is not", "aint": "is not", "arent": "are not", "aren't": "are not",
                   "dont": "do not", "don't": "do not", "thats": "that is", "that's": "that is",
-                  "whats": "what is", "outta": "out of", "rn": "now", "offa": "off of", "wanna": "want to", "gotta": "have to", "pls": "please", "plz": "please"}
+                  "whats": "what is", "theres": "there is", "wheres": "where is", "tho": "though", "outta": "out of", "rn": "now", "offa": "off of", "wanna": "want to", "gotta": "have to", "pls": "please", "plz": "please"}
 # What speech-to-text writes for a word said to the robot (grounders/homophones.py): never a word a
 # command needs in that place ("the read mug", "on the write end", "blew blocks", "the forth one").
 # "read" and "write" stay verbs where a verb stands (the first word, after "and" / "then").
@@ -360,7 +369,8 @@ NOT_TYPOS = frozenset(
     "sort sorts part parts side sides edge edges corner corners spot spots space spaces step steps "
     "bend bends leg legs arm arms elbow "
     "mind kind find bind wind slide slides shift push pull nudge drag same else also both "
-    "alone loner own itself odd read write tidy tidying messy mess leaving including aside".split())
+    "alone loner own itself odd read write tidy tidying messy mess leaving including aside "
+    "good spacing spaced gap gaps".split())  # "be good enough": not "gold"
 # Words for an object with nothing printed on it ("the plain red block", "the unlabelled one", "the blank
 # cube"): among labelled look-alikes they name the ones without a label (grounders/adcg/negation.py);
 # never typos of "labelled".
@@ -375,7 +385,7 @@ NEGATION_WORDS = frozenset({"not", "except", "excluding", "neither", "nor", "bes
 NEGATION_PHRASES = (("other", "than"), ("apart", "from"), ("rather", "than"), ("aside", "from"), ("leaving", "out"))
 # A label is named after these words ("box 6", "block number twelve", "the block labelled A",
 # "the one with the bmw logo"), and may be followed by the others (grounders/labels.py).
-LABEL_NUMBER_NOUNS = ("number", "no", "num", "#", "nr", "letter")
+LABEL_NUMBER_NOUNS = ("number", "no", "num", "#", "nr", "letter", "numeral")
 # Number words past twelve, for labels ("the block numbered thirty", "number twenty one").
 LABEL_NUMBER_WORDS = {"thirteen": 13, "fourteen": 14, "fifteen": 15, "sixteen": 16, "seventeen": 17,
                       "eighteen": 18, "nineteen": 19, "twenty": 20, "thirty": 30, "forty": 40, "fifty": 50,

@@ -37,14 +37,14 @@ _BARE_ORDINAL = re.compile(rf"^(?:just\s+|only\s+)?(?:the\s+)?({_ORD_SAID})(?:\s
 _DASH = re.compile(r"\s*(?:—|–|--|\s-\s)\s*")
 _MARKER = re.compile(r"(?:^|[,;]\s*)(?:(?:well|um|uh|erm)[\s,]+)?(?:(?:no|nope|sorry|wait|oops|actually|rather|or rather|i mean|i meant)"
                      r"(?:[\s,]+|$))+(?![0-9])")
-_COUNTING = re.compile(r"^(?:(?:and|but|now|so)\s+)?(?:(?:if|when|as)\s+(?:i|you|we)\s+)?(?:counting|count|counted|starting|start|going|beginning)(?:\s+in)?\s+"
+_COUNTING = re.compile(r"^(?:(?:and|but|now|so)\s+)?(?:(?:if|when|as)\s+(?:i|you|we)\s+)?(?:counting|count|counted|starting|start|going|beginning)(?:\s+(?:in|inwards?))?\s+"
                        r"((?:from|at)\s+.+?)(?:\s+and\s+(.+))?$")
 # "the long row, from the right end, the second block": the end counted from said as a clause of its own
 _FROM_END_PART = re.compile(r"^(?:(?:and|but|now|so)\s+)?(from\s+(?:the|my|your)\s+(?:[a-z-]+\s+){0,2}?"
                             r"(?:left|right|end|top|bottom|side))()"
                             rf"(?:\s+(?P<where>(?:in|of|on|along|up|down)\s+(?:the|that|this)\s+(?:[\w-]+\s+){{0,2}}?"
                             rf"(?:{_CONTAINER})))?$")
-_LEAD_IN = re.compile(r"^(?:please\s+)?(?:look(?:ing)?\s+at|see|consider|there(?:'s|\s+is|\s+are|'re))\s+")
+_LEAD_IN = re.compile(r"^(?:please\s+)?(?:look(?:ing)?\s+(?:at|along)|see|consider|taking|there(?:'s|\s+is|\s+are|'re))\s+")
 _ASIDE = re.compile(r"^(?:as i see|as you see|from where i|from here|from my (?:view|point of view)|as seen from|in my view"
                     r"|where |running )")
 # "the middle column" right after "the vertical line of blocks in the middle": the same structure again
@@ -94,8 +94,10 @@ def _correct(text: str) -> str:
             return joined
         before, said, rest = joined[:m.start()], joined[m.end():], ""
     before, said = before.rstrip(" ,"), said.strip(" ,.")
+    if not said and rest:  # "the yellow mug - wait - the green block": the marker alone between dashes
+        said, rest = rest.strip(" ,."), ""
     if not said:
-        return before + (", " + rest if rest else "")
+        return before
     negated = _NEGATED_FIX.match(said)
     if negated and negated["then"] and not negated["then"].startswith(("the other", "that other", "another")):
         said = negated["then"]  # "no, sorry, not the red one, the green one": the green one replaces it
@@ -342,6 +344,27 @@ def _near_structure(part: str) -> str:
     return f"{m[1] or ''}the {'front' if m[4] else 'back'} {m[2]}{m[3]}"
 
 
+# "the 2nd block from the left in the row closest to me": the member is picked by its place in the line, so
+# the nearness names the line (the front row), not the member ("the block in the column closest to me" is)
+_PICKED = re.compile(rf"\b(?:{_ORD}|last|next[ -]to[ -]last|penultimate|middle|centre|center|leftmost|rightmost|"
+                     rf"(?:left|right|far|near)[ -]hand\s+end|(?:left|right|far|near)\s+end|"
+                     rf"from\s+(?:the|my|your)\s+(?:left|right))\b")
+_ROWS = lx.alternation(w for w, t in lx.CONTAINER_WORDS.items() if t == "row")  # a column is never nearest
+_IN_NEAR = re.compile(rf"\b((?:in|of|on|from|along|at)\s+)the\s+((?:[\w-]+\s+){{0,2}}?)({_ROWS})\s+"
+                      r"(?:(?:that is|which is|that's|thats)\s+)?(?:(nearest|closest|nearer|closer)(?:\s+to)?|"
+                      r"(farthest|furthest|farther|further)(?:\s+away)?\s+from)\s+(me|us|you|the\s+robot)$")
+
+
+def _picked_in_near_structure(part: str) -> str:
+    """'the 2nd one from the left in the row closest to me' -> '... in the front row' (see _PICKED)."""
+    m = _IN_NEAR.search(part)
+    if m is None or not _PICKED.search(part[:m.start()]) or re.search(r"\b(?:front|back|near|far)\b", m[2]):
+        return part
+    mine = m[6] in ("me", "us")
+    side = "front" if bool(m[4]) == mine else "back"
+    return f"{part[:m.start()]}{m[1]}the {side} {m[2]}{m[3]}"
+
+
 def _member(part: str) -> str:
     """'middle' -> 'the middle one'; 'right end' -> 'the one at the right end'; '2nd from my right' -> 'the 2nd one ...'."""
     if not _POSITION.match(part):
@@ -522,7 +545,7 @@ def reframe(text: str) -> str:
     parts = _set_first(_terse(_appositives(_counting(_end_that(_size_again(parts))))))
     if len(parts) > 1:
         parts = [_near_structure(p) for p in parts]
-    return ", ".join(parts)
+    return ", ".join(_picked_in_near_structure(p) for p in parts)
 
 
 __all__ = ["reframe", "hedged"]
