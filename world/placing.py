@@ -15,6 +15,8 @@ from dataclasses import dataclass, replace
 
 from world import checks, picking
 from world.arm import WRIST_MARGIN, wrap_yaw
+from world.arm_cast import arm_blockers
+from world.arm_clearance import LOWEST
 from world.bodies import BOWL_SEGMENTS
 from world.body_sizes import BOWL_BASE, BOWL_WALL
 from world.grasp import (
@@ -23,6 +25,8 @@ from world.grasp import (
     MAX_OPENING,
     OPEN_MARGIN,
     PALM_ABOVE,
+    UNSURVEYED_HAND,
+    Grasp,
     NoGrasp,
     clearance,
     footprint_radius,
@@ -239,11 +243,23 @@ def _release_pose(h: Handles, obj: SceneObject, xy, surface: float, support, car
         c, s = math.cos(yaw - yaw0), math.sin(yaw - yaw0)
         hand = (xy[0] + c * off[0] - s * off[1], xy[1] + s * off[0] + c * off[1])
         # over a bowl the hand lets go higher (put), where the arm clears more
-        gap, by = clearance(hand, _release_height(h, support, hand, release_z, opening), yaw, opening, others)
-        if not by:
+        height = _release_height(h, support, hand, release_z, opening)
+        gap, by = clearance(hand, height, yaw, opening, others)
+        if not by or _posed_arm_clears(h, hand, height, yaw, opening, others):
             return hand, yaw, hang, opening
         best = best or by
     return None, best, hang, opening
+
+
+def _posed_arm_clears(h: Handles, hand, height: float, yaw: float, opening: float, others) -> bool:
+    """Where the surveyed arm table (links 2-6, the least over every yaw) refuses a release beside a
+    tall neighbour, whether the hand's own parts have room and the arm posed for this release misses
+    every neighbour (world/arm_cast.py, as world/picking.py asks for a pick): a block put back 14 cm
+    from a four-block tower was set down elsewhere for the survey's sake."""
+    if clearance(hand, height, yaw, opening, others, UNSURVEYED_HAND)[1]:
+        return False
+    release = Grasp((float(hand[0]), float(hand[1])), float(height), float(yaw), opening, opening, 0.0)
+    return arm_blockers(h.arm, release, others, LOWEST) == []
 
 
 def release_turns(obj: SceneObject) -> tuple[float, ...]:

@@ -445,6 +445,35 @@ def spots_near(scene: Scene, obj: SceneObject, xy: tuple[float, float], max_trie
     return spots
 
 
+BACK_NUDGE = 0.006  # metres: how far "put it back" shifts a spot a hand-set scene had closer than the arm sets one
+
+
+def nudged_clear(scene: Scene, obj: SceneObject, xy: tuple[float, float], gap: float,
+                 max_shift: float = BACK_NUDGE) -> tuple[float, float] | None:
+    """`xy` pushed straight away from each neighbour closer than `gap` between footprints (a mug a
+    person stood 3 mm from a bottle, where the arm leaves 5 mm), by what each lacks; None when no
+    spot within `max_shift` of `xy` is that clear (or it leaves the reach)."""
+    x, y = xy
+    for _ in range(12):
+        push = [0.0, 0.0]
+        for other in scene.objects:
+            if other.id == obj.id or other.position[2] - other.height / 2 > ON_TABLE_Z:
+                continue
+            dx, dy = x - other.position[0], y - other.position[1]
+            d = math.hypot(dx, dy)
+            lack = obj.radius + other.radius + gap - d
+            if lack > 0 and d > 1e-6:
+                push[0] += dx / d * (lack + 0.0005)
+                push[1] += dy / d * (lack + 0.0005)
+        if push == [0.0, 0.0]:
+            inside = is_free(scene.with_objects(()), obj, (x, y))
+            return (x, y) if inside and math.dist((x, y), xy) <= max_shift else None
+        x, y = x + push[0], y + push[1]
+        if math.dist((x, y), xy) > max_shift:
+            return None
+    return None
+
+
 def spots_between(scene: Scene, obj: SceneObject, first: SceneObject, second: SceneObject,
                   max_tries: int, fits: Fits | Sequence[Fits] | None = None) -> list[tuple[float, float]]:
     """Free spots between two objects: their midpoint first, then the nearest around it, no
@@ -475,7 +504,7 @@ __all__ = [
     "LINE_RESIDUAL", "LINE_PAIR_GAP", "PAIR_UNIT_MARGIN", "PAIR_UNIT_SPREAD", "SPACING_TIE", "TOUCH_GAP", "TOWER_OFFSET", "BOARD_FLAT_Z", "SPREAD_FLOOR",
     "BETWEEN_INSIDE", "BETWEEN_SCALE", "BETWEEN_TIE", "BETWEEN_NEAR", "BETWEEN_MAX_RATIO", "BETWEEN_MIN_SPACING",
     "BETWEEN_PLACE_SPACING", "BETWEEN_RADIUS_DIVISOR", "BETWEEN_MIN_RADIUS",
-    "CLEARANCE", "TIGHT_CLEARANCE", "Fits", "BESIDE_SCALES", "FAN_DEGREES", "NEAR_MAX_RADIUS", "RING_STEP", "MOVED_TOLERANCE", "PLACE_CHECK_TOLERANCE",
+    "CLEARANCE", "TIGHT_CLEARANCE", "Fits", "BESIDE_SCALES", "FAN_DEGREES", "NEAR_MAX_RADIUS", "RING_STEP", "MOVED_TOLERANCE", "PLACE_CHECK_TOLERANCE", "BACK_NUDGE", "nudged_clear",
     "MOVE_STEP", "stepped_point", "past_end", "BESIDE_GAP", "CORNER_POINT_OFFSET", "beside_distance", "toward",
     "corner_point",
     "coords", "axis_value", "table_centre", "offset", "distance", "closeness", "side_lead", "in_side_cone", "on_top", "relation_score",

@@ -92,10 +92,12 @@ def place_at(sim: Any, scene: Scene, obj_id: int, spots: list[tuple[float, float
 
 
 def place_by(sim: Any, scene: Scene, obj_id: int, relation: str, landmark_id: int, user: str,
-             frame: str | None) -> Done:
-    """Place the object `relation` ("left of", "next to", ...) the landmark, on a free spot."""
+             frame: str | None, later: tuple[int, ...] = ()) -> Done:
+    """Place the object `relation` ("left of", "next to", ...) the landmark, on a free spot (one that
+    leaves room there for `later`, the objects the plan puts there next, where one does)."""
     obj, landmark = scene.by_id(obj_id), scene.by_id(landmark_id)
-    spots = placement.beside(scene, obj, landmark, relation, user, frame)
+    spots = placement.beside_leaving_room(scene, obj, landmark, relation, user, frame,
+                                          [scene.by_id(k) for k in later if k in scene.ids], placement.BESIDE_TRIES)
     words = {"next to": "next to", "left of": "to the left of", "right of": "to the right of",
              "in front of": "in front of", "behind": "behind"}.get(relation, relation)
     if frame == "robot" and relation in ("left of", "right of"):

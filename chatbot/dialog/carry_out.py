@@ -13,15 +13,16 @@ from chatbot.dialog.events import Placed, Refused, Undone
 from chatbot.dialog.plan_state import Move, note_origin, origin_of
 from world import room, space
 from world.checks import standing_on as resting_ids
-from world.scene import Scene
+from world.scene import MIN_GAP, Scene
 
 GROUP_TOUCH = 0.03  # metres of air at most between a spot "in the group" and its nearest member
 
 
-def do_move(ctx: TurnContext, move: Move, first: bool = True) -> tuple[int, str] | str:
+def do_move(ctx: TurnContext, move: Move, first: bool = True, later: tuple[int, ...] = ()) -> tuple[int, str] | str:
     """Pick `move.obj` (unless held) and place it; (sim steps, sentence) or the failure's sentence
     (with the world as it was before this move). `first`: the plan has not moved it yet, so where
-    it stands now is where "put it back" returns it (a swap's stop aside is no place to go back to)."""
+    it stands now is where "put it back" returns it (a swap's stop aside is no place to go back to).
+    `later`: the objects the plan's next moves put where this one goes ("by" a landmark)."""
     sim, st = ctx.sim, ctx.st
     scene = ctx.scene
     obj = scene.by_id(move.obj)
@@ -42,7 +43,7 @@ def do_move(ctx: TurnContext, move: Move, first: bool = True) -> tuple[int, str]
     if kind == "hold":
         st.last_pick_turn = st.turn + 1
         return picked, f"I picked up {actions.name(obj)}."
-    done = _place(ctx, scene, move)
+    done = _place(ctx, scene, move, later)
     ctx.changed()
     if not done.ok:
         if picked:
@@ -55,14 +56,14 @@ def do_move(ctx: TurnContext, move: Move, first: bool = True) -> tuple[int, str]
     return picked + done.n_actions, done.text
 
 
-def _place(ctx: TurnContext, scene: Scene, move: Move) -> actions.Done:
+def _place(ctx: TurnContext, scene: Scene, move: Move, later: tuple[int, ...] = ()) -> actions.Done:
     sim, obj_id, how = ctx.sim, move.obj, move.how
     obj = scene.by_id(obj_id)
     kind = how[0]
     if kind == "on":
         return actions.place_on(sim, scene, obj_id, how[1])
     if kind == "by":
-        return actions.place_by(sim, scene, obj_id, how[1], how[2], scene.user, ctx.frame)
+        return actions.place_by(sim, scene, obj_id, how[1], how[2], scene.user, ctx.frame, later)
     if kind == "between":
         a, b = scene.by_id(how[1]), scene.by_id(how[2])
         return actions.place_at(sim, scene, obj_id, placement.between(scene, obj, a, b),
@@ -171,7 +172,11 @@ def _to_pose(sim: Any, scene: Scene, obj_id: int, origin: tuple, words: str) -> 
                                     True, done.highlight, done.summary)
             return done
     obj = scene.by_id(obj_id)
-    done = actions.place_at(sim, scene, obj_id, placement.near(scene, obj, xyz[:2], exact_first=True), words)
+    spots = placement.near(scene, obj, xyz[:2], exact_first=True)
+    nudged = space.nudged_clear(scene, obj, tuple(xyz[:2]), MIN_GAP + 0.001)  # a hand-set spot closer than the arm sets
+    if nudged is not None and nudged not in spots:
+        spots.insert(1, nudged)
+    done = actions.place_at(sim, scene, obj_id, spots, words)
     pos = next((e.position for e in done.events if isinstance(e, Placed)), None) if done.ok else None
     if pos and math.dist(pos[:2], xyz[:2]) > space.MOVED_TOLERANCE:
         done = actions.Done(done.text.replace(words, f"down near {words.removeprefix('back ')} (that spot is taken)"),

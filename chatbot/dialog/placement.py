@@ -21,6 +21,10 @@ from world.scene import Scene, SceneObject
 from world.space import CLEARANCE, FAN_DEGREES, NEAR_MAX_RADIUS
 
 MAX_TRIES = 6  # spots offered to the sim, nearest first; it checks the fingers' room itself
+# spots offered beside a landmark: the hand's room to let go depends on the grasp it carries the object by,
+# which the spot search does not know, so a bowl held by its rim may find all six nearest a tall bottle
+# refused and the seventh fine (each refusal comes before anything moves)
+BESIDE_TRIES = 3 * MAX_TRIES
 DIRECTION_OF = {rel: space.SIDE_OF[rel] for rel in SIDE_RELATIONS}
 REGION_OF = {word: space.REGION_DIRECTIONS[region] for word, region in PLACE_REGIONS.items()}
 
@@ -38,9 +42,35 @@ def is_free(scene: Scene, obj: SceneObject, xy: tuple[float, float]) -> bool:
 
 
 def beside(scene: Scene, obj: SceneObject, landmark: SceneObject, relation: str, user: str,
-           frame: str | None) -> list[tuple[float, float]]:
+           frame: str | None, tries: int = MAX_TRIES) -> list[tuple[float, float]]:
     """Free spots `relation` ("left of", "next to", ...) `landmark`, nearest first (maybe none)."""
-    return space.spots_beside(scene, obj, landmark, relation, user, frame, MAX_TRIES, room.fits_tiers(scene, obj))
+    return space.spots_beside(scene, obj, landmark, relation, user, frame, tries, room.fits_tiers(scene, obj))
+
+
+def beside_leaving_room(scene: Scene, obj: SceneObject, landmark: SceneObject, relation: str, user: str,
+                        frame: str | None, later: list[SceneObject], tries: int = MAX_TRIES) -> list[tuple[float, float]]:
+    """`beside`'s spots, those first that still leave each of `later` (the plan's next objects going
+    `relation` the same landmark: "put both mugs next to the teddy") a spot of its own there, each
+    set on the first spot it would get. The first object taking the one spot the second would need,
+    where another spot suited it as well, stopped "every X next to Y" half done."""
+    spots = beside(scene, obj, landmark, relation, user, frame, tries)
+    if not later or len(spots) < 2:
+        return spots
+    gone = {o.id for o in later}
+
+    def room_left(xy: tuple[float, float]) -> bool:
+        table = tuple(o.moved((xy[0], xy[1], obj.position[2])) if o.id == obj.id else o
+                      for o in scene.objects if o.id not in gone)
+        for other in later:
+            here = scene.with_objects(table)
+            got = beside(here, other, landmark, relation, user, frame)
+            if not got:
+                return False
+            table = table + (other.moved((got[0][0], got[0][1], other.position[2])),)
+        return True
+
+    good = next((xy for xy in spots if room_left(xy)), None)
+    return spots if good is None else [good] + [xy for xy in spots if xy != good]
 
 
 def near(scene: Scene, obj: SceneObject, xy: tuple[float, float], max_radius: float = NEAR_MAX_RADIUS,
@@ -109,4 +139,4 @@ def spoken_place(found: moves.Stepped | moves.Diagonal | moves.Region) -> str:
 
 
 __all__ = ["AT_POINT_RADIUS", "at_point", "plain_words", "grounded_move", "spoken_place", "CLEARANCE", "FAN_DEGREES", "MAX_TRIES", "DIRECTION_OF", "REGION_OF", "frame_axes", "is_free", "beside",
-           "near", "between", "region"]
+           "near", "between", "region", "beside_leaving_room"]

@@ -21,7 +21,7 @@ from chatbot.dialog.context import TurnContext
 from chatbot.dialog.events import Failed, Refused
 from chatbot.dialog.intent import Command
 from chatbot.dialog.plan_moves import moves_of
-from chatbot.dialog.plan_order import blockers_first
+from chatbot.dialog.plan_order import blockers_first, room_first
 from chatbot.dialog.plan_slots import ground_slot, roles, unknown_words
 from chatbot.dialog.plan_state import Move, PlanRun
 from chatbot.dialog.reply import Reply
@@ -83,7 +83,7 @@ def _run(ctx: TurnContext, run: PlanRun, prefix: str) -> Reply:
     if not moves:
         return ctx.reply(f"{prefix}There's nothing to do.", Refused("empty plan"))
     if ctx.held is None:
-        moves = blockers_first(ctx.scene, moves)
+        moves = room_first(ctx.scene, blockers_first(ctx.scene, moves), ctx.frame)
     if ctx.held is not None and moves[0].obj != ctx.held:
         return ctx.reply(f"{prefix}I'm holding {actions.name(ctx.scene.by_id(ctx.held))}; I'll need to put it down "
                          "before I can move another object. Say 'put it down' or where to put it.", Refused("hand full"))
@@ -104,7 +104,9 @@ def _run(ctx: TurnContext, run: PlanRun, prefix: str) -> Reply:
     # "take it off again and put it back": back where it was before this command, not where it was just taken from
     going_back = {m.obj for m in moves if m.how[0] == "back"}
     for n, move in enumerate(moves):
-        got = do_move(ctx, move, first=move.obj not in moved and not (move.how[0] == "hold" and move.obj in going_back))
+        later = tuple(m.obj for m in moves[n + 1:] if m.how == move.how) if move.how[0] == "by" else ()
+        got = do_move(ctx, move, first=move.obj not in moved and not (move.how[0] == "hold" and move.obj in going_back),
+                      later=later)
         if isinstance(got, str):  # failed: this move is taken back; the finished ones stay
             if total:
                 st.remember(total, False)
