@@ -73,6 +73,10 @@ class HandModel:
     # both sides of the arm. Off (`UNSURVEYED_HAND`), they are left to a caller that poses the real arm
     # for the one grasp (world/arm_cast.py): the survey is that much lower than any one pose.
     surveyed_arm: bool = True
+    # A block that no centred grasp has room for (the wrist flange over a tower 2 cm beside it) is
+    # tried with the pads slid along its faces, away from the centre by OFFSET_GRIPS (the pads stay
+    # on the face). Only `plan_grasp` tries them: spot searches (`can_grasp`) stay with centred grasps.
+    offset_grips: bool = True
 
 
 HAND = HandModel()
@@ -80,14 +84,14 @@ HAND = HandModel()
 UNSURVEYED_HAND = HandModel(surveyed_arm=False)
 # The model the scene generators were tuned with (world/generators/pickable.py): seeded scenes, which
 # transcripts replay, stay the ones generated before the wrist measured neighbours at its height.
-SCENE_HAND = HandModel(high_parts_exact=False, measured_arm=False, snug_opening=False)
+SCENE_HAND = HandModel(high_parts_exact=False, measured_arm=False, snug_opening=False, offset_grips=False)
 # The model before hands turned with their yaw: a fixed 11 cm wrist disc and two axes only.
 # Kept so that world.bench can count, in one run, the refusals the turning hand removed.
 DISC_HAND = HandModel(wrist_radius=0.11, wrist_offset=0.0, extra_yaws=0, high_parts_exact=False, measured_arm=False,
-                      snug_opening=False)
+                      snug_opening=False, offset_grips=False)
 # The turning hand before the arm was measured (a wrist disc, a flat forearm box, footprint circles):
 # world.bench counts the refusals the measured hand removed against it too.
-PREVIOUS_HAND = HandModel(measured_arm=False, snug_opening=False)
+PREVIOUS_HAND = HandModel(measured_arm=False, snug_opening=False, offset_grips=False)
 FOREARM_ABOVE, FOREARM_HALF, FOREARM_LENGTH = 0.13, 0.08, 0.3  # links 4-5 run from the wrist toward the base
 # The measured arm (HandModel.measured_arm): ray casts under the arm at 40 grasps over the reach
 # found the wrist flange (link 7) no lower than 10.8 cm above the grasp point and within 9 x 5 cm of
@@ -106,6 +110,8 @@ SNUG_MARGIN = 0.005  # per side, where OPEN_MARGIN has no room (HandModel.snug_o
 MIN_MARGIN = 0.003  # the least air per side that still counts as graspable
 CLEARANCE = 0.002  # fingers and palm must miss neighbours by at least this
 TOP_BELOW_PALM = 0.03  # grasp this far below the top so the palm never lands on the object
+OFFSET_GRIPS = (0.008, 0.014)  # metres the pads slide along a block's faces (HandModel.offset_grips)
+PAD_ON_FACE = 0.006  # ...and never so far that less than this much of the face lies past the pad's middle
 
 
 @dataclass(frozen=True)
@@ -340,7 +346,24 @@ def plan_grasp(obj: SceneObject, position, yaw: float, neighbours, hand: HandMod
         more = _best_grasp(obj, candidates(obj, position, yaw, turns), z, neighbours, hand, accept)
         if isinstance(more, Grasp):
             return more
+    if isinstance(found, NoGrasp) and found.why == "blocked" and hand.offset_grips and obj.kind == "block":
+        slid = _best_grasp(obj, offset_candidates(obj, position, yaw), z, neighbours, hand, accept)
+        if isinstance(slid, Grasp):
+            return slid
     return found
+
+
+def offset_candidates(obj: SceneObject, position, yaw: float) -> list[tuple[tuple[float, float], float, float]]:
+    """A block's grasps with the pads slid along its faces (across the closing axis), each way, by
+    OFFSET_GRIPS: the hand and wrist move that much away from a neighbour on one side."""
+    out = []
+    for (x, y), cyaw, width in candidates(obj, position, yaw):
+        for shift in OFFSET_GRIPS:
+            if shift > obj.radius - PAD_ON_FACE:
+                continue
+            for sign in (1, -1):
+                out.append(((x - sign * shift * math.sin(cyaw), y + sign * shift * math.cos(cyaw)), cyaw, width))
+    return out
 
 
 def _airs(hand: HandModel) -> tuple[float, ...]:
@@ -376,4 +399,4 @@ def _best_grasp(obj: SceneObject, options, z: float, neighbours, hand: HandModel
     return NoGrasp("blocked", narrowest, tuple(sorted(blockers)))
 
 
-__all__ = ["HandModel", "HAND", "UNSURVEYED_HAND", "SCENE_HAND", "DISC_HAND", "PREVIOUS_HAND", "reach_toward", "reach_above", "Grasp", "NoGrasp", "plan_grasp", "can_grasp", "is_clear", "grasp_height", "footprint_radius", "clearance", "MAX_OPENING"]
+__all__ = ["HandModel", "HAND", "UNSURVEYED_HAND", "SCENE_HAND", "DISC_HAND", "PREVIOUS_HAND", "reach_toward", "reach_above", "Grasp", "NoGrasp", "plan_grasp", "can_grasp", "is_clear", "grasp_height", "footprint_radius", "clearance", "MAX_OPENING", "OFFSET_GRIPS", "offset_candidates"]
