@@ -455,17 +455,21 @@ def nudged_clear(scene: Scene, obj: SceneObject, xy: tuple[float, float], gap: f
     spot within `max_shift` of `xy` is that clear (or it leaves the reach)."""
     x, y = xy
     for _ in range(12):
-        push = [0.0, 0.0]
+        push, lacking = [0.0, 0.0], False
         for other in scene.objects:
             if other.id == obj.id or other.position[2] - other.height / 2 > ON_TABLE_Z:
                 continue
             dx, dy = x - other.position[0], y - other.position[1]
             d = math.hypot(dx, dy)
             lack = obj.radius + other.radius + gap - d
-            if lack > 0 and d > 1e-6:
-                push[0] += dx / d * (lack + 0.0005)
-                push[1] += dy / d * (lack + 0.0005)
-        if push == [0.0, 0.0]:
+            if lack > 0:
+                lacking = True
+                if d > 1e-6:
+                    push[0] += dx / d * (lack + 0.0005)
+                    push[1] += dy / d * (lack + 0.0005)
+        if lacking and math.hypot(*push) < 1e-4:  # pinched between neighbours on opposite sides
+            return None
+        if not lacking:
             inside = is_free(scene.with_objects(()), obj, (x, y))
             return (x, y) if inside and math.dist((x, y), xy) <= max_shift else None
         x, y = x + push[0], y + push[1]
