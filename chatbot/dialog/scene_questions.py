@@ -25,7 +25,7 @@ from world.scene import Scene, SceneObject
 
 KINDS = ("count", "exists", "holding", "what")
 # "how many blocks are left of the blue block": the object words, a relation, the landmark words
-_REL = re.compile(r"^(?P<obj>.*?)\s*\b(?:(?:are|is)\s+)?(?:(?:still|now|sitting|standing|lying|stacked|left)\s+)*"
+_REL = re.compile(r"^(?P<obj>.*?)\s*\b(?:(?:are|is)\s+)?(?:(?:still|now|sitting|standing|lying|stacked|left|stay|stays|remain|remaining|sit|sits|kept)\s+)*"
                   r"(?P<rel>on\s+top\s+of|on\s+the\s+left\s+of|on\s+the\s+right\s+of|in\s+front\s+of|on|in|inside|under|underneath|beneath|below|above|to\s+the\s+left\s+of|"
                   r"left\s+of|on\s+the\s+left\s+of|to\s+the\s+right\s+of|right\s+of|on\s+the\s+right\s+of|"
                   r"in\s+front\s+of|behind|next\s+to|beside|near|closest\s+to|nearest\s+to|nearest|closest|"
@@ -110,6 +110,12 @@ def answer(cmd: Command, scene: Scene, held: int | None,
     if tall and _STRUCTURE_WORDS.search(tall.group("landmark")):  # "how many blocks tall is that tower?"
         members = _landmark(scene, tall.group("landmark"), ground)
         return _said("count", members, f"any {tall.group('obj')} in {tall.group('landmark')}")
+    outside = _OUTSIDE.search(phrase) if ground is not None and cmd.kind in ("count", "exists") \
+        and not _ON_TABLE_ITSELF.search(cmd.text) else None
+    if outside:  # "how many balls are outside the bowl?": those of them that are not in it
+        rel = _REL.match(phrase[:outside.start()] + " in " + phrase[outside.end():])
+        if rel and rel.group("landmark").strip() not in ("the table", "table"):
+            return _relational(cmd, scene, held, ground, rel, shown, outside=True)
     rel = _REL.match(phrase) if ground is not None else None
     on_table = _ON_TABLE_ITSELF.search(cmd.text) if cmd.kind in ("count", "exists") else None
     if on_table:  # "how many blocks are still on the table?": the ones standing on nothing else
@@ -129,6 +135,9 @@ def answer(cmd: Command, scene: Scene, held: int | None,
     return _said(cmd.kind, found, f"any {phrase} on the table")
 
 
+# a containment denied: "outside (of) the bowl", "out of the bowl", "not in the tower", "aren't on the pile"
+_OUTSIDE = re.compile(r"\s*\b(?:(?:(?:are|is)\s+not|aren'?t|isn'?t|not)\s+(?:in(?:side)?|on|within|part\s+of)|outside(?:\s+of)?|"
+                      r"out\s+of|apart\s+from|away\s+from)\s+(?=\S)", re.I)
 _TOWERS = re.compile(r"^(?:the\s+|any\s+|some\s+|separate\s+)?(?:towers?|stacks?|piles?)(?:\s+of\s+(?:blocks|things|objects))?"
                      r"(?:\s+(?:are|is|there|now|still|left|standing|on\s+the\s+table|altogether|in\s+total|at\s+the\s+moment))*$",
                      re.I)
@@ -196,8 +205,12 @@ def _landmark(scene: Scene, phrase: str, ground: Callable[[str], list[int]]) -> 
 
 
 def _relational(cmd: Command, scene: Scene, held: int | None, ground: Callable[[str], list[int]], rel,
-                shown: list[int]) -> str:
+                shown: list[int], outside: bool = False) -> str:
+    """The answer to a question over a relation; `outside`: over those of the objects named that are
+    NOT in (on, part of) the landmark ("how many balls are still outside the bowl?")."""
     obj_words, rel_words, land_words = rel.group("obj").strip(), rel.group("rel").lower(), rel.group("landmark").strip()
+    if outside:
+        return _outside(cmd, scene, held, ground, obj_words, land_words, shown)
     relation = _REL_NAMES.get(re.sub(r"\s+", " ", rel_words), "next to")
     among = matching(scene, obj_words) if obj_words else list(scene.objects)
     if among is None:
@@ -230,6 +243,22 @@ def _relational(cmd: Command, scene: Scene, held: int | None, ground: Callable[[
         found = related(scene, relation, mark, among, held)
     shown.extend(o.id for o in found)
     return _said(cmd.kind, found, f"any {obj_words or 'objects'} {rel_words} {actions.name(mark)}")
+
+
+def _outside(cmd: Command, scene: Scene, held: int | None, ground: Callable[[str], list[int]], obj_words: str,
+             land_words: str, shown: list[int]) -> str:
+    among = (matching(scene, obj_words) if obj_words else None) or list(scene.objects)
+    marks = _landmark(scene, land_words, ground)
+    if _names_structure(land_words):
+        inside = {m.id for m in marks}  # "not in the front row": the row's own members are in it
+    elif len(marks) == 1:
+        inside = {marks[0].id} | _above(scene, marks[0].id)
+    else:
+        what = "nothing" if not marks else f"{len(marks)} objects"
+        return f"I can't tell which object '{land_words}' is (it fits {what}), so I can't answer that."
+    found = [o for o in among if o.id not in inside and o.id != held]
+    shown.extend(o.id for o in found)
+    return _said(cmd.kind, found, f"any {obj_words or 'objects'} outside {land_words}")
 
 
 _SIDES = ("left of", "right of", "in front of", "behind", "next to")
