@@ -34,6 +34,7 @@ from grounders.router import (
     symbolic_words,
     words_of,
 )
+from world.checks import standing_on
 
 _PLURAL = ("them", "those", "these", "both", "all")
 # Where a noun phrase's head ends: "the cup [next to the bear]", "the block [on the left]".
@@ -185,10 +186,23 @@ def _demonstrative(ctx: TurnContext, phrase: str) -> int | None:
         return None  # one fits (or none): the grounder says so as for any description
     ids = {o.id for o in fits}
     st = ctx.st
-    for k in (st.last_shown, st.last_referent, *reversed(st.last_plan_objects)):
+    for k in (st.last_shown, st.last_referent, *reversed(st.last_plan_objects), *_said_landmarks(ctx)):
         if k in ids:
             return k
     return None
+
+
+def _said_landmarks(ctx: TurnContext) -> list[int]:
+    """The objects the last moves and answers named as a place: what the last object named stands in
+    or on ("where's the ball?" - "in the black mug"; "then move that mug"), then the last move's landmark."""
+    st, scene = ctx.st, ctx.scene
+    out = []
+    for k in (st.last_shown, st.last_referent):
+        if k in scene.ids:
+            out.extend(o.id for o in scene.objects if o.id != k and k in standing_on(scene, o.id))
+    how = (st.last_move or {}).get("how") or ()
+    out.extend(v for v in how[1:] if isinstance(v, int) and v in scene.ids)
+    return out
 
 
 def _use_route(ctx: TurnContext, route: Route, phrase: str, p: Pending, role: str, prefix: str) -> int | Reply:
