@@ -310,6 +310,7 @@ INFORMAL_WORDS = {"w": "with", "k": "ok", "lil": "little", "ta": "thanks", "n": 
                   "guy": "one", "guys": "ones", "fellow": "one", "fella": "one", "chap": "one", "something": "thing",  # "the green guy", "a small yellow something"
                   "pop": "put", "plonk": "put", "scoot": "slide",  # "pop it in the bowl", "scoot it over"
                   "chuck": "put", "bung": "put", "plop": "put",  # "chuck it in the bowl"
+                  "slap": "put", "plunk": "put", "dump": "put", "whack": "put",  # "slap it on top"
                   "gimme": "give me", "lemme": "let me", "u": "you", "ur": "your", "da": "the", "teh": "the",
                   "isnt": "is not", "isn't": "is not", "aint": "is not", "arent": "are not", "aren't": "are not",
                   "dont": "do not", "don't": "do not", "thats": "that is", "that's": "that is",

@@ -76,6 +76,7 @@ def _dispatch(ctx: TurnContext, cmd: Command, text: str, prefix: str) -> Reply:
     plan = steps.parse_plan(text, labels) if cmd.kind not in _NOT_PLANS and not scene_questions.is_question(text) \
         else None
     if plan and len(plan) == 1 and cmd.kind == "place" and not plan[0].each_on and plan[0].kind not in ("stack", "row") \
+            and not plan[0].plural \
             and (placement.grounded_move(text) is not None or placement.plain_words(text) != _plain(text)):
         plan = None  # one move to a place only the grounder reads ("one block toward me"): finding.find_place
     if plan and (st.mode != "clarifying" or len(plan) > 1 or plan[0].plural or plan[0].kind not in ("move", "pick")

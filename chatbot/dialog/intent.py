@@ -38,7 +38,8 @@ _TRAILING = re.compile(r"[\s,]*\b(?:please|pls|plz|thanks|thank\s+you|now|for\s+
                        r"don'?t\s+mind|please)|when\s+you\s+(?:can|get\s+a\s+(?:chance|moment)))\s*[.!?]*$", re.I)
 
 # "nope, undo", "sorry, I think that was a mistake. Please undo that": a remark before the undo itself
-_SORRY = (r"[\s,.!?;]*(?:(?:no|nope|nah|oops|whoops|sorry|oh\s+no|argh|ugh|hmm|actually|wait|wrong|my\s+bad|that'?s\s+wrong)\b"
+_SORRY = (r"[\s,.!?;]*(?:(?:no|nope|nah|oops|whoops|sorry|oh\s+no|oh\s+dear|dear\s+me|oh|drat|darn|dang|damn|blast|argh|ugh|hmm|"
+          r"actually|wait|wrong|my\s+bad|that'?s\s+wrong|hang\s+on|hold\s+on)\b"
           r"(?:[^.!?;]*[.!?;]|[\s,]+)\s*)*")
 _PATTERNS: list[tuple[str, re.Pattern]] = [
     ("help", re.compile(r"^(?:help|\?+|what\s+can\s+you\s+do|how\s+does\s+this\s+work|commands?|what\s+do\s+i\s+say)\b", re.I)),
@@ -58,7 +59,7 @@ _PATTERNS: list[tuple[str, re.Pattern]] = [
     ("look", re.compile(r"^(?:what\s+(?:do\s+you\s+see|can\s+you\s+see|is\s+on\s+the\s+table|'?s\s+on\s+the\s+table|is\s+there)"
                         r"|describe\s+the\s+(?:scene|table)|look(?:\s+around)?|list\s+(?:the\s+)?objects)\b", re.I)),
     # "what's under the red block?", "which mug is closest to the duck?", "what is left of the mug?"
-    ("what", re.compile(r"^(?:what(?:'s|s|\s+is|\s+are)|which\s+(?P<kind>\w+)\s+(?:is|are))\s+(?:(?:sitting|standing|lying|"
+    ("what", re.compile(r"^(?:what(?:'s|s|\s+is|\s+are)|which\s+(?P<kind>(?:\w+\s+){0,2}?\w+)\s+(?:is|are))\s+(?:(?:sitting|standing|lying|"
                         r"stacked|left|directly|right|just|immediately|now)\s+){0,2}(?P<obj>(?:on|in|under|underneath|beneath|below|above|on\s+top\s+of|inside|"
                         r"to\s+the\s+(?:left|right)\s+of|left\s+of|right\s+of|in\s+front\s+of|behind|next\s+to|"
                         r"beside|near|closest\s+to|nearest\s+to|nearest|closest|farthest\s+from|furthest\s+from)\b.*)$"
@@ -134,6 +135,9 @@ def normalise(text: str) -> str:
     text = _WHERE_GONE.sub(lambda m: f"where is {m.group('obj')}", text)  # "where has the ball got to?"
     text = re.sub(r"\bat\s+the\s+(?:very\s+)?top\s+of\b", "on top of", text)  # "what's at the very top of the pile"
     text = re.sub(r"^(which\s+\w+)'s\s+", r"\1 is ", text)  # "which mug's closest to me"
+    text = re.sub(r"^what\s+(?!is\b|are\b|do\b|does\b|can\b|should\b|was\b)((?:\w+\s+){0,2}?\w+)\s+(is|are)\s+(?=(?:on|in|under|"
+                  r"underneath|beneath|below|above|behind|next|beside|near|closest|nearest|farthest|furthest|to|left|right|"
+                  r"directly|just|right|sitting|standing|stacked)\b)", r"which \1 \2 ", text)  # "what block is on top of the red one"
     return text.strip(" ,")
 
 

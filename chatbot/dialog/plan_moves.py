@@ -15,10 +15,18 @@ from chatbot.dialog.plan_slots import fill_kind, singular
 from chatbot.dialog.plan_state import Move, PlanRun
 from chatbot.dialog.reply import Reply
 from chatbot.dialog.steps import Step
+from chatbot.dialog.towers import tower_of
 from grounders.router import words_of
 from world import space
 from world.frames import user_coords
 from world.scene import SIZE_RANK
+
+
+def _stack_top(scene, base: int, moving: set[int]) -> int:
+    """The top of the stack `base` stands in, leaving out the objects about to move."""
+    stack = [k for k in tower_of(scene, base) if k not in moving]
+    above = stack[stack.index(base) + 1:] if base in stack else []
+    return above[-1] if above and all(scene.by_id(k).kind == "block" for k in above) else base
 
 
 def moves_of(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
@@ -97,6 +105,15 @@ def moves_of(ctx: TurnContext, run: PlanRun) -> list[Move] | Reply:
             how = last["how"]
             if how[0] == "hold" and step.region == "there":  # "put it over there" with no place said yet
                 return ctx.reply("Where is 'there'? Say where, e.g. 'put it next to the mug'.", Refused("no destination"))
+            if how[0] == "on" and len(how) == 2 and isinstance(how[1], int) and how[1] in scene.ids \
+                    and scene.by_id(how[1]).kind == "block":
+                # "put it on the tower" then "do the same with X": X goes on what now tops that stack
+                below = tops.get(how[1], _stack_top(scene, how[1], set(objs)))
+                for o in objs:
+                    out.append(Move(o, ("on", below)))
+                    below = o
+                tops[how[1]] = below
+                continue
             out.extend(Move(o, how) for o in objs)
         else:  # move
             dest = f.get((i, "destination"))

@@ -16,6 +16,7 @@ from chatbot.dialog.events import Refused, UserMoved
 from chatbot.dialog.finding import known_words
 from chatbot.dialog.intent import Command, clean_input, parse_command
 from chatbot.dialog.perspective import resolve
+from chatbot.dialog.remarks import question_part
 from chatbot.dialog.reply import Reply
 from chatbot.dialog.wording import tidy
 
@@ -51,7 +52,9 @@ def read(ctx: TurnContext, text: str) -> Reading | Reply:
         again = f" {ctx.st.question}" if ctx.st.mode == "clarifying" else ""
         return ctx.reply((prefix.strip() or "OK.") + again)
     ctx.frame = view.frame
-    return Reading(parse_command(view.text), view.text, prefix)
+    asked = question_part(view.text)  # "ok first q, how many ...", "excuse me, could you tell me what ..."
+    text = asked if asked is not None else view.text
+    return Reading(parse_command(text), text, prefix)
 
 
 __all__ = ["WHERE_WORDS", "Reading", "read"]

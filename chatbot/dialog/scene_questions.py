@@ -253,7 +253,7 @@ def _what(cmd: Command, scene: Scene, held: int | None, ground: Callable[[str], 
           shown: list[int]) -> str:
     """'what's under the red block?', 'which mug is closest to the duck?', 'what's in the back row?'."""
     text = cmd.target or ""
-    which = re.match(r"^which\s+(\w+)\s+(?:is|are)\b", cmd.text)
+    which = re.match(r"^which\s+((?:\w+\s+){0,2}?\w+)\s+(?:is|are)\b", cmd.text)
     most = _MOST.match(cmd.text)
     if most:  # "which bowl has more balls in it?"
         return _most(scene, most, held, shown)
@@ -276,10 +276,12 @@ def _what(cmd: Command, scene: Scene, held: int | None, ground: Callable[[str], 
         return look(scene, held)
     rel_words = re.sub(r"\s+", " ", rel.group("rel").lower())
     relation = _REL_NAMES.get(rel_words, "next to")
-    among = (matching(scene, which.group(1)) if which else None) or list(scene.objects)
+    among = (_which(scene, which.group(1)) if which else None) or list(scene.objects)
     marks = _landmark(scene, land_words, ground)
     if _names_structure(land_words):  # "what's in the back row?", not "what's on the block in the back row?"
         found = [m for m in marks if m in among and m.id != held]
+        if found and rel_words == "on top of" and re.search(r"\b(?:tower|stack|pile)s?\b", land_words):
+            found = [max(found, key=lambda o: o.position[2])]  # "what's on top of the tower?": its top block
         shown.extend(o.id for o in found)
         return f"{_listed(found)[:1].upper()}{_listed(found)[1:]}." if found else f"Nothing is {rel_words} {land_words}."
     if len(marks) != 1:
@@ -314,6 +316,14 @@ def _most(scene: Scene, m: re.Match, held: int | None, shown: list[int]) -> str:
     if len(best) > 1:
         return f"They have as many: {said}."
     return f"{actions.name(best[0])[:1].upper()}{actions.name(best[0])[1:]}: {said}."
+
+
+def _which(scene: Scene, words: str) -> list[SceneObject] | None:
+    """The objects 'which numbered block', 'which red mug' asks among: a label word keeps the labelled ones."""
+    found = matching(scene, words) or matching(scene, words.split()[-1])
+    if found and re.search(r"\b(?:numbered|labell?ed|lettered|marked)\b", words):
+        found = [o for o in found if o.label]
+    return found
 
 
 def _listed(objects: list[SceneObject]) -> str:

@@ -33,7 +33,7 @@ import re
 from collections.abc import Iterable
 from dataclasses import dataclass, replace
 
-from chatbot.dialog import step_forms
+from chatbot.dialog import remarks, step_forms
 from chatbot.dialog.intent import PRONOUNS, Command, normalise, parse_command
 from chatbot.dialog.step_labels import PLURAL_NOUN, label_numbers
 
@@ -89,7 +89,7 @@ _WHERE_WAS = re.compile(r"^(?:put|place|move|set|drop|lay|stand|slide|shift|stic
                         r"(?:was|were|used\s+to\s+be|stood|had\s+been)(?P<start>\s+at\s+the\s+(?:start|beginning))?"
                         r"(?:\s+before)?$", re.I)
 _END_OF = re.compile(r"^(?:put|place|move|set|add)\s+(?P<obj>.+?)\s+(?:at|on|to|onto)\s+the\s+(?:(?P<side>left|right|near|far|front|"
-                     r"back|other)\s+)?end\s+of\s+(?P<row>.+)$", re.I)
+                     r"back|other)\s+)?end\s+of\s+(?P<row>(?:(?!\s(?:on|onto|into|in|next\s+to|beside|behind)\s).)+)$", re.I)
 _ON_TOP = re.compile(r"\s+on\s+(?:the\s+(?:very\s+)?)?top(?:\s+of\s+(?:the\s+)?(?:tower|stack|pile|them))?$", re.I)
 _COURTESY = re.compile(r"^(?:(?:thanks|thank\s+you|cheers|lovely|great|cool|perfect|nice|good|ok(?:ay)?|(?:hi|hey|hello)(?:\s+there)?|now|"
                        r"so|and|also|alright|finally|lastly|sorry|oops|my\s+(?:mistake|bad)|actually|nope|hmm+|wait|please|pls|yo|"
@@ -165,6 +165,8 @@ def quantified(phrase: str | None) -> tuple[str | None, bool, int | None, bool]:
             return None, True, 2 if m.group(0).lower().startswith("both") else None, False
         rest_word = re.sub(r"^(?:the|that|this|those|these|my)\s+", "", rest_word)  # "the rest of that group"
         body = ("the " + rest_word) if rest_word else "the objects"
+        if re.match(r"(?:each|every)\b", m.group(0), re.I) and not PLURAL_NOUN.search(_head(body)):
+            body = _plural_head(body)  # "each green block next to it": the green blocks, each one moved
         if m.group("all") and m.group("all").startswith("all") and not PLURAL_NOUN.search(rest_word) \
                 and rest_word.split()[:1] != ["them"]:
             return phrase, False, None, False  # "each lego on ..." names a plural, "all right" does not
@@ -174,6 +176,21 @@ def quantified(phrase: str | None) -> tuple[str | None, bool, int | None, bool]:
                                                             phrase):
         return phrase, True, None, False
     return phrase, False, None, False
+
+
+_SINGULAR_HEAD = re.compile(r"\b(block|cube|mug|cup|can|bottle|ball|duck|lego|brick|bowl|one|thing|object|item|box|teddy)\b")
+
+
+def _plural_head(body: str) -> str:
+    """'the green block in the row' -> 'the green blocks in the row': the head noun made plural."""
+    head = _head(body)
+    m = None
+    for m in _SINGULAR_HEAD.finditer(head):
+        pass
+    if m is None:
+        return body
+    noun = {"box": "boxes", "teddy": "teddies"}.get(m.group(1), m.group(1) + "s")
+    return body[:m.start()] + noun + body[m.end():]
 
 
 _BREAKS = frozenset("of on in at by to from with near next beside behind left right front between under over above "
@@ -240,10 +257,13 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
     if m and not re.search(r"\s(?:on|onto)\s+(?!top\s+of\s+(?:each|one))", m.group("obj") or m.group("obj3") or " "):
         obj = m.group("obj") or m.group("obj2") or m.group("obj3")
         order = m.group("order") or m.group("order2") or m.group("order3") or ""
+        base = _STACK_BASE.match(obj) if m.group("obj2") else None
+        if base:  # "make a tower out of the three red blocks on (top of) the big blue one": built on that one
+            obj = base.group("members")
         body, _, count, rest = quantified(obj)
         first = re.sub(r"\s+(?:goes\s+|should\s+be\s+|is\s+)?at\s+(?:the\s+)?bottom.*$", "", order.strip(" ,:;"))
         return Step("stack", Command("place", c), target=body, plural=True, count=count, rest=rest,
-                    largest_on_top=bool(_ORDER_TOP.search(order)),
+                    other=base.group("base") if base else None, largest_on_top=bool(_ORDER_TOP.search(order)),
                     order=(first,) if first and re.match(r"^the\s", first) and "bottom" in order else ())
     m = _ROW_BY.match(c)
     if m:  # "line the mugs up behind the two cans": a row beside the landmarks, across their side
@@ -334,6 +354,10 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
     return None
 
 
+# "the three red blocks, on top of the big blue one": the members, then the one the tower stands on
+# (not "the blocks on the left" / "on the table": a side or the table says where the members are)
+_STACK_BASE = re.compile(r"^(?P<members>.+?),?\s+(?:on|onto)\s+(?:(?:the\s+)?top\s+of\s+)?"
+                         r"(?P<base>(?:the|a|that|this)\s+(?!(?:left|right|table|front|back|middle|far|near)\b).+)$")
 _EACH_ON = re.compile(r"^(?:put|place|set|move|stack)\s+(?P<obj>(?:each|every|all(?:\s+of)?)\s+.+?)\s+(?:on(?:\s+top\s+of)?|onto)"
                       r"\s+(?:the|a)\s+(?P<kind>\w+)\s+(?:(?:right|just|directly|immediately|that'?s|that\s+is|which\s+is)\s+)?"
                       r"(?P<where>behind|in\s+front\s+of|(?:to\s+the\s+)?(?:left|right)\s+of|beside|next\s+to)\s+(?:it|them)$")
@@ -417,6 +441,7 @@ def _tidy(clause: str) -> str:
     """A clause without courtesies, 'for me', a trailing 'too' ('the little duck in the bowl too' after a
     like command), and with 'pop' / 'plonk' read as 'put'."""
     c = normalise(_TRAILING_COURTESY.sub("", _COURTESY.sub("", normalise(clause))))
+    c = re.sub(r",\s*(?:please|pls|thanks)\s*,", ",", c)  # "make a tower of the reds, please, on the blue one"
     c = _FOR_ME.sub("", c)
     c = re.sub(r"\b(it|them|him|her|that\s+one)(\s+(?:up|off|out))?\s+(?:again|once\s+more)\b", r"\1\2", c)  # "pick it up again"
     c = _VERB_SYNONYMS.sub("put ", c)
@@ -462,7 +487,7 @@ def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
     if also and not also.group("obj").startswith("the same") and _names_only(also.group("obj")):
         obj = _TRAILING_TOO.sub("", normalise(also.group("obj")))
         return _split_objects(Step("same", Command("place", f"the same with {obj}"), target=obj))
-    norm = normalise(re.sub(r"(?<=\w)[!?]+(?=\s)", ",", text))
+    norm = normalise(re.sub(r"(?<=\w)[!?]+(?=\s)", ",", remarks.exclamation_lead(text)))
     lead = _LEAD.match(norm)  # "let's tidy up - both red blocks go in the bowl", "and the two legos: stack ..."
     if lead and _remark(lead.group("head")) and not re.search(r"\b(?:it|them|him|her|its|their)\b", lead.group("rest")):
         norm = step_forms.where_it_goes(lead.group("rest"))
@@ -481,18 +506,24 @@ def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
     for c in clauses:
         split.extend(s for s in _AND_VERB.split(c) if s.strip(" ,"))
     steps: list[Step] = []
-    split = [c for c in split if _tidy(c)]
+    split = _joined_places([c for c in split if _tidy(c)])
+    while len(split) > 1 and remarks.is_remark(split[-1]):
+        split.pop()  # "..., then the yellow one on top. basically a 3-high tower", "... MOVE IT!", "thank you"
     if not split:
         return None
     for clause in split:
         got = _clause_steps(clause, steps[-1] if steps else None)
-        if got is None and (len(split) > 1 or _GOES_ON.match(text.strip())) and _ARTICLE.match(_tidy(clause)):
+        if got is None and (len(split) > 1 or _GOES_ON.match(text.strip()) or _NP_COMMA_PLACE.match(_tidy(clause))) \
+                and _ARTICLE.match(_tidy(clause)):
             # "and the green ball in the black bowl" after a command: a verbless place goes on with a move
             # "the duck on the mug, then ...": in a sequence a verbless clause with a destination is a move
             placed = _clause_steps(f"put {_tidy(clause)}", steps[-1] if steps else None)
             if placed and all(s.kind == "move" and s.command.relation and (len(split) > 1 or s.command.destination)
                               for s in placed):
                 got = placed
+        if got is None and steps and steps[-1].kind == "swap" and _ARTICLE.match(_tidy(clause)):
+            again = _clause_steps(f"swap {_tidy(clause)}", steps[-1])  # "swap A and B, then C and D"
+            got = again if again and all(s.kind == "swap" and s.other for s in again) else None
         if got is None and steps and steps[-1].kind == "stack" and steps[-1].order and re.match(r"^the\s", _tidy(clause)):
             steps[-1] = replace(steps[-1], order=steps[-1].order + (re.sub(r"\s+(?:on\s+top|at\s+the\s+top)$", "",
                                                                           _tidy(clause)),))
@@ -533,9 +564,25 @@ def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
 
 
 _LEAD = re.compile(r"^(?P<head>.+?)(?:\s+[-\u2013\u2014]+\s+|:\s+)(?P<rest>\S.*)$")  # words, then a dash or a colon
-_GOES_ON = re.compile(r"^(?:and|now|then|next|also)\b", re.I)  # said as the continuation of the command before
+_GOES_ON = re.compile(r"^(?:and|now|then|next|also|finally|lastly)\b", re.I)  # said as the continuation of the command before
+# "the orange block, right behind the yellow one": an object, a comma, then where it goes
+_NP_COMMA_PLACE = re.compile(r"^(?:the|a|an)\s[^,]+,\s*(?:(?:right|just|directly|immediately)\s+)?(?:on|onto|into|in|next\s+to|"
+                             r"beside|behind|in\s+front\s+of|to\s+the\s+(?:left|right)\s+of|left\s+of|right\s+of|near|by|"
+                             r"between)\s", re.I)
 _LISTED = re.compile(r",|\sand\s")
 _BY_MANY = ("on", "in", "next to", "left of", "right of", "in front of", "behind")
+
+
+def _joined_places(clauses: list[str]) -> list[str]:
+    """'the red block at the right end of the back row. on the tower.': an object said alone, then where
+    it goes said alone, are one verbless move."""
+    out: list[str] = []
+    for c in clauses:
+        if out and _RELATION_START.match(_tidy(c) + " ") and _ARTICLE.match(_tidy(out[-1])) and _names_only(out[-1]):
+            out[-1] = f"put {_tidy(out[-1])} {_tidy(c)}"
+            continue
+        out.append(c)
+    return out
 
 
 def _ordered_stack(norm: str) -> Step | None:
@@ -588,6 +635,10 @@ def _clause_steps(clause: str, previous: Step | None) -> list[Step] | None:
             return first + [replace(first[-1], command=again, target=body, pronoun=None, plural=plural, count=count,
                                     rest=rest)]
     swap = re.match(r"^(?:swap|switch|exchange)\s", _tidy(clause))  # "swap A and B": the "and" is the pair's
+    if swap:  # "swap 1 with 4, and 2 with 3": a second pair after a comma is a second swap
+        pairs = _swap_pairs(clause, previous)
+        if pairs:
+            return pairs
     # "orange on the blue one, black on the orange": a comma between two whole places splits as "and" does
     for m in re.finditer(r"\s*,\s*(?:and\s+)?|\s+and\s+", clause if not swap else ""):
         left, right = clause[:m.start()], clause[m.end():]
@@ -610,6 +661,19 @@ def _clause_steps(clause: str, previous: Step | None) -> list[Step] | None:
             return _split_objects(first) + rest
     step = _step_of(clause, previous)
     return None if step is None else _split_objects(step)
+
+
+def _swap_pairs(clause: str, previous: Step | None) -> list[Step] | None:
+    """'swap A with B, and C with D' / 'swap A and B, C and D': one swap per pair, the verb borrowed."""
+    for m in re.finditer(r"\s*,\s*(?:and\s+)?(?:then\s+)?|\s+and\s+then\s+", clause):
+        first = _step_of(clause[:m.start()], previous)
+        right = clause[m.end():].strip()
+        if first is None or first.kind != "swap" or first.other is None or not right:
+            continue
+        second = _clause_steps(right if re.match(r"^(?:swap|switch|exchange)\s", right) else f"swap {right}", first)
+        if second and all(s.kind == "swap" for s in second):
+            return [first, *second]
+    return None
 
 
 def _relation_words(cmd: Command) -> str:

@@ -1,0 +1,114 @@
+"""Plan forms people use (chatbot/dialog/steps.py, plan_moves.py): several swaps in one line, "each / every"
+with a singular noun, an object and its place said apart ("the orange block, right behind the yellow
+one", "the red block at the end of the row. on the tower."), a tower made "of X on Y", and "do the same"
+onto a block that is now covered (the top of its stack). Our own phrasings on our own scenes."""
+
+from __future__ import annotations
+
+import pytest
+
+from chatbot.dialog.events import Placed
+from chatbot.dialog.steps import parse_plan
+from chatbot.transcripts.replay import resting_ids
+
+
+def steps_of(text, labels=()):
+    steps = parse_plan(text, labels)
+    return None if steps is None else [(s.kind, s.target, s.other) for s in steps]
+
+
+@pytest.mark.parametrize("text, labels, pairs", [
+    ("swap block 1 with block 4, and block 2 with block 3", ("1", "2", "3", "4"),
+     [("block 1", "block 4"), ("block 2", "block 3")]),
+    ("swap the mug and the duck, and the can and the bottle", (), [("the mug", "the duck"), ("the can", "the bottle")]),
+    ("switch the red block with the blue one, then the green one with the white one", (),
+     [("the red block", "the blue one"), ("the green one", "the white one")]),
+    ("exchange the mug and the can; then the duck and the ball", (), [("the mug", "the can"), ("the duck", "the ball")]),
+    ("swap the red and the blue blocks, then swap the two mugs", (), None),
+    ("please swap the yellow ball with the pink teddy, and the red can with the green bottle", (),
+     [("the yellow ball", "the pink teddy"), ("the red can", "the green bottle")]),
+    ("swap the 1 and the 2, and the 3 and the 4", ("1", "2", "3", "4"), None),
+    ("swap the white mug for the black mug, and then the red ball for the blue ball", (),
+     [("the white mug", "the black mug"), ("the red ball", "the blue ball")]),
+    ("swap the duck with the teddy. then the mug with the bowl", (), [("the duck", "the teddy"), ("the mug", "the bowl")]),
+])
+def test_several_swaps_in_one_line_are_each_done(text, labels, pairs):
+    got = parse_plan(text, labels)
+    assert got is not None and len(got) == 2 and all(s.kind == "swap" for s in got), got
+    if pairs is not None:
+        assert [(s.target, s.other) for s in got] == pairs
+
+
+@pytest.mark.parametrize("text, body", [
+    ("put each green block right next to the yellow one", "the green blocks"),
+    ("every ball goes in the bowl", "the balls"),
+    ("put each mug next to the bowl, please", "the mugs"),
+    ("move every red cube behind the can", "the red cubes"),
+    ("place each small box on the big block", "the small boxes"),
+    ("put every teddy next to the duck", "the teddies"),
+    ("stick each blue one in the bowl", "the blue ones"),
+    ("set every block in the back row in front of the mug", "the blocks in the back row"),
+])
+def test_each_and_every_with_a_singular_noun_name_the_set(text, body):
+    got = parse_plan(text)
+    assert got is not None and got[-1].plural and got[-1].target == body, got
+
+
+@pytest.mark.parametrize("text, obj, rel, dest", [
+    ("Finally, the orange block, right behind the yellow one.", "the orange block", "behind", "the yellow one"),
+    ("the duck, in the bowl", "the duck", "in", "the bowl"),
+    ("the red block, just left of the mug", "the red block", "left of", "the mug"),
+    ("lastly the blue ball in the bowl", "the blue ball", "in", "the bowl"),
+    ("the red block at the right end of the back row. on the tower.", "the red block at the right end of the back row",
+     "on", "the tower"),
+    ("the duck. in the bowl.", "the duck", "in", "the bowl"),
+    ("the blue mug. next to the duck, please.", "the blue mug", "next to", "the duck"),
+    ("NOW THE SMALL GREEN BLOCK. ON TOP OF THE RED ONE. GO!", "the small green block", "on", "the red one"),
+    ("the small can, beside the bottle", "the small can", "next to", "the bottle"),
+])
+def test_an_object_and_its_place_said_apart_are_one_move(text, obj, rel, dest):
+    got = parse_plan(text)
+    assert got is not None and len(got) == 1, got
+    s = got[0]
+    assert (s.kind, s.target, s.command.relation, s.command.destination) == ("move", obj, rel, dest)
+
+
+@pytest.mark.parametrize("text, members, base", [
+    ("Could you make a tower out of the three red blocks, please, on top of the big blue one?", "the red blocks",
+     "the big blue one"),
+    ("make a tower out of the red blocks on the white one", "the red blocks", "the white one"),
+    ("build a stack of the green cubes on top of the black block", "the green cubes", "the black block"),
+    ("make a pile from the small blocks onto the large red block", "the small blocks", "the large red block"),
+    ("build a tower with the yellow blocks, on the orange one", "the yellow blocks", "the orange one"),
+    ("make a stack of the blue blocks on that big one", "the blue blocks", "that big one"),
+    ("build me a tower of the three mugs on the bowl", "the mugs", "the bowl"),
+    ("make a tower of the two white blocks on top of the tall one", "the white blocks", "the tall one"),
+])
+def test_a_tower_made_of_a_set_on_a_named_base(text, members, base):
+    (step,) = parse_plan(text.replace("build me", "build"))
+    assert (step.kind, step.target, step.other) == ("stack", members, base)
+
+
+@pytest.mark.parametrize("text", ["make a tower of the green blocks on the left", "build a stack from the mugs on the table",
+                                  "make a tower out of the blocks on the right side"])
+def test_a_side_or_the_table_is_where_the_members_are(text):
+    (step,) = parse_plan(text)
+    assert step.kind == "stack" and step.other is None
+
+
+def placed(reply):
+    return [(e.object, e.onto) for e in reply.events if isinstance(e, Placed)]
+
+
+@pytest.mark.parametrize("again", [
+    "do the same with the green block", "now do the same with the green block", "same with the green block",
+    "repeat that with the green block", "do that again with the green block", "same thing for the green block",
+    "and the green block too", "the green block as well",
+])
+def test_the_same_onto_a_covered_block_goes_on_top_of_its_stack(dm, again):
+    # test scene: 1 red block, 2 blue block, 3 small red block, 4 green mug, 5 duck, 6 green block
+    r = dm.handle("put the blue block on the small red block")
+    assert placed(r) == [(2, 3)], r.text
+    r = dm.handle(again)
+    assert placed(r) == [(6, 2)], r.text
+    assert 6 in resting_ids(dm.scene, 2) and dm.state["held"] is None
