@@ -209,6 +209,11 @@ def _pronoun_place(rest: str) -> Place | None:
         if not rest.startswith(pronoun + " "):
             continue
         tail = rest[len(pronoun) + 1:].strip()
+        # "set it down right next to the bottle", "put it over just behind the mug": the particle and the
+        # intensifier before the relation say nothing of where
+        tail = re.sub(r"^(?:(?:down|over)\s+)?(?:(?:right|just|directly|immediately)\s+)?(?=(?:next|beside|behind|near|"
+                      r"between|by|in\s+front|on|onto|into|in|to\s+the)\b)", "", tail) if re.match(
+                          r"^(?:down|over)\s", tail) else tail
         region = _REGION.match(tail)
         if region:
             return _region_place(pronoun, region)

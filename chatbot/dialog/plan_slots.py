@@ -93,6 +93,8 @@ def ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, p
                 return before[-1]
             if step.kind in ("move", "give", "put_back", "same") and ctx.held is not None:
                 return ctx.held
+            if step.pronoun in ("that one", "that", "this one", "this") and st.last_shown in scene.ids:
+                return st.last_shown  # "which ball is closest to the teddy?" ... "pop that one in the bowl"
             if st.last_referent is not None and st.last_referent in scene.ids:
                 return st.last_referent
             return ctx.reply(f"{prefix}I don't know what '{step.pronoun}' is yet; name the object.",

@@ -5,7 +5,7 @@ blocks are in the row", "Excuse me, could you tell me how many mugs ...", "Good.
 and without an address word after it ("..., soldier?"), so that it is answered, never read as a move.
 `is_remark(clause)` says a clause of a command names nothing to do: an exclamation or an urging said
 with it ("RECRUIT!", "GO!", "move it!", "chop chop"), a summary of what the steps make ("basically a
-3-high tower") or thanks ("thank you ever so much"); `chatbot/dialog/steps.py` leaves such clauses out.
+3-high tower"), how a set spreads round its landmark ("one each side": next to it already says where) or thanks ("thank you ever so much"); `chatbot/dialog/steps.py` leaves such clauses out.
 """
 
 from __future__ import annotations
@@ -81,11 +81,16 @@ def question_part(text: str) -> str | None:
     return rest.strip() if cut else None
 
 
+# how several are spread round one landmark, said after the move ("one each side", "one on either side")
+_SPREAD = re.compile(r"^(?:(?:with\s+)?one\s+(?:on\s+)?(?:each|either|both)\s+sides?|(?:on\s+)?(?:each|either|both)\s+sides?"
+                     r"(?:\s+of\s+it)?|one\s+(?:to\s+the\s+)?left\s+(?:and\s+)?one\s+(?:to\s+the\s+)?right)$", re.I)
+
+
 def is_remark(clause: str) -> bool:
     """The clause asks nothing of the robot: an urging, thanks, or a summary of what the steps make."""
     c = re.sub(r"\s+", " ", clause.strip(" ,.;:!?")).strip()
     thanks = _THANKS.match(c) and not any(w in _CONTENT - {"that", "this", "all"} for w in _words(c))
-    return bool(c) and bool(_URGING.match(c) or thanks or _SUMMARY.match(c))
+    return bool(c) and bool(_URGING.match(c) or thanks or _SUMMARY.match(c) or _SPREAD.match(c))
 
 
 def exclamation_lead(text: str) -> str:

@@ -77,8 +77,8 @@ _ROW_BY = re.compile(r"^(?:line\s+(?P<obj>.+?)\s+up|line\s+up\s+(?P<obj2>.+?)|(?
 _BACK = re.compile(r"^(?:put|place|set|move)\s+(?P<obj>.*?)\s*\bback(?:\s+(?:where|were)\s+(?:it|they)\s+(?:was|were|came\s+from)"
                    r"|\s+in\s+(?:its|their)\s+(?:old\s+)?(?:place|spot))?$|^return\s+(?P<obj2>.+?)(?:\s+to\s+where\s+it\s+was)?$",
                    re.I)
-_GIVE = re.compile(r"^(?:(?:can|could|would|will)\s+you\s+)?(?:hand|pass|give|bring)\s+me\s+(?P<obj>.+)$|^(?:give|hand|pass|bring)\s+(?P<obj2>.+?)\s+(?:to|over\s+to)\s+me$",
-                   re.I)
+_GIVE = re.compile(r"^(?:(?:can|could|would|will)\s+you\s+)?(?:hand|pass|give|bring)\s+me\s+(?P<obj>.+)$|^(?:give|hand|pass|bring)\s+(?P<obj2>.+?)\s+(?:to|over\s+to)\s+me$"
+                   r"|^(?:bring|fetch|carry)\s+(?P<obj3>.+?)\s+(?:over(?:\s+here)?|here|this\s+way)$", re.I)
 _NEAR_ME = re.compile(r"^(?P<head>.+?)\s+(?:(?:down\s+)?(?:near|close\s+to|next\s+to|by|toward|towards|over\s+to|in\s+front\s+of)\s+me"
                       r"|(?:down\s+)?on\s+my\s+side)$", re.I)
 # how several are to stand where they go ("both teddies side by side, close to me"): a note on the place
@@ -156,6 +156,11 @@ def quantified(phrase: str | None) -> tuple[str | None, bool, int | None, bool]:
         return phrase, False, None, False
     if phrase in _PLURAL_PRONOUNS:  # "put both on the mug": the ones just named
         return None, True, 2 if "both" in phrase else None, False
+    both = _APPOSED_COUNT.search(phrase)
+    if both:  # "the rest of the red blocks, both of them": the count said after the set
+        body, _, _, rest = quantified(phrase[:both.start()])
+        n = (both.group("n") or both.group("n2")).lower()
+        return body, True, 2 if n == "both" else NUMBER_WORDS.get(n), rest
     m = _QUANT.match(phrase + " ")
     if m:
         rest_word = phrase[m.end():].strip() if m.end() <= len(phrase) else ""
@@ -193,6 +198,8 @@ def _plural_head(body: str) -> str:
     return body[:m.start()] + noun + body[m.end():]
 
 
+_APPOSED_COUNT = re.compile(r",\s*(?:(?:all\s+(?=(?:two|three|four|five|six)\b))?(?P<n>both|all|two|three|four|five|six)(?:\s+of\s+(?:them|those|these))?"
+                            r"|the\s+(?P<n2>two|three|four)\s+of\s+(?:them|those))\s*,?$", re.I)
 _BREAKS = frozenset("of on in at by to from with near next beside behind left right front between under over above "
                     "below closest nearest farthest that which".split())
 
@@ -280,7 +287,7 @@ def _step_of(clause: str, previous: Step | None) -> Step | None:
                     region=re.sub(r"\s+", " ", region))
     m = _GIVE.match(c)
     if m:
-        obj = (m.group("obj") or m.group("obj2")).strip()
+        obj = (m.group("obj") or m.group("obj2") or m.group("obj3")).strip()
         target, pronoun = (None, obj) if obj in PRONOUNS else (obj, None)
         body, plural, count, rest = quantified(target) if target else (None, obj in ("them", "both"), None, False)
         return Step("give", Command("place", c), target=body, pronoun=pronoun, plural=plural, count=count, rest=rest)
@@ -445,6 +452,11 @@ def _tidy(clause: str) -> str:
     c = _FOR_ME.sub("", c)
     c = re.sub(r"\b(it|them|him|her|that\s+one)(\s+(?:up|off|out))?\s+(?:again|once\s+more)\b", r"\1\2", c)  # "pick it up again"
     c = _VERB_SYNONYMS.sub("put ", c)
+    c = re.sub(rf"^you\s+(?={_VERB}\b)", "", c)  # "and you put it on the tower": the learner's subject
+    c = re.sub(r"^(put|place|set)\s+(?=(?:on|onto|in|into|next\s+to|beside|behind|in\s+front\s+of)\s)", r"\1 it ", c)
+    trade = _TRADE_PLACES.match(c)
+    if trade:  # "the orange one and the purple one, you change their places": swap them
+        c = f"swap {trade.group('pair')}"
     c = re.sub(r"^pile\s+(?!up\b)", "stack ", c)  # "pile them on the white one": stack them on it
     if re.match(r"^(?:stack|pile)\s", c) and _SWEEP.search(c):
         return c.strip(" ,")  # "..., from left to right - the leftmost goes on first": read by _step_of
@@ -457,6 +469,8 @@ def _tidy(clause: str) -> str:
     return step_forms.clause_form(c.strip(" ,"))
 
 
+_TRADE_PLACES = re.compile(r"^(?P<pair>(?:the|a|an|block|box|number)\s[^,;.]*?\s+and\s+[^,;.:]+?)\s*[,:]?\s*-*\s*(?:(?:you|please|can\s+you|could\s+you)\s+)?(?:change|swap|switch|"
+                           r"exchange|trade)\s+(?:(?:their|the)\s+)?(?:places|place|spots|positions|sides)(?:\s+(?:round|over|around))?$")
 _WANT = re.compile(r"^(?:i\s*(?:want|need|would\s+like|'d\s+like|'d\s+love|would\s+love)|let'?s\s+(?:have|put|get))\s+(?P<obj>.+)$",
                    re.I)
 _GOES = re.compile(r"^(?P<obj>.+?)\s+(?:goes|go|should\s+go|needs\s+to\s+go|has\s+to\s+go|can\s+go|must\s+go|belongs)"
@@ -495,9 +509,12 @@ def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
     while cut and norm[cut.end():].strip() and _remark(norm[:cut.start()]) and not _NP_START.match(_tidy(norm[:cut.start()])):
         norm = step_forms.where_it_goes(norm[cut.end():])  # "ok Mia, tidy-up time. robot, put ...": names are no remark
         cut = _THEN.search(norm)
-    norm = step_forms.reword(norm)
+    norm = step_forms.reword(_dislocated(norm))
     if not norm:
         return None
+    tidied = _tidy(norm)
+    if tidied.startswith("swap ") and not re.match(r"^(?:swap|switch|exchange)\s", norm):
+        norm = tidied  # "the mug and the duck, swap their places": read whole, before the comma splits it
     stacked = _ordered_stack(norm)
     if stacked is not None:
         return [stacked]
@@ -539,6 +556,11 @@ def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
             again = replace(before.command, target=s.target, pronoun=s.pronoun)
             steps[i] = replace(before, command=again, target=s.target, pronoun=s.pronoun, plural=s.plural,
                                count=s.count, rest=s.rest)
+    # "bring the ball over and put it down near me": carried first, the place said next is where it goes
+    for i in range(len(steps) - 1):
+        if steps[i].kind == "give" and not steps[i].plural and steps[i + 1].pronoun in ("it", "that", "that one") \
+                and steps[i + 1].kind in ("give", "move", "put_down"):
+            steps[i] = replace(steps[i], kind="pick", command=replace(steps[i].command, kind="pick"))
     # "put the purple one and then the orange one on the other tower": the last destination serves all
     for i in range(len(steps) - 2, -1, -1):
         s, nxt = steps[i], steps[i + 1]
@@ -566,11 +588,27 @@ def parse_plan(text: str, labels: Iterable[str] = ()) -> list[Step] | None:
 _LEAD = re.compile(r"^(?P<head>.+?)(?:\s+[-\u2013\u2014]+\s+|:\s+)(?P<rest>\S.*)$")  # words, then a dash or a colon
 _GOES_ON = re.compile(r"^(?:and|now|then|next|also|finally|lastly)\b", re.I)  # said as the continuation of the command before
 # "the orange block, right behind the yellow one": an object, a comma, then where it goes
-_NP_COMMA_PLACE = re.compile(r"^(?:the|a|an)\s[^,]+,\s*(?:(?:right|just|directly|immediately)\s+)?(?:on|onto|into|in|next\s+to|"
+_NP_COMMA_PLACE = re.compile(r"^(?:the|a|an)\s.+,\s*(?:(?:right|just|directly|immediately)\s+)?(?:on|onto|into|in|next\s+to|"
                              r"beside|behind|in\s+front\s+of|to\s+the\s+(?:left|right)\s+of|left\s+of|right\s+of|near|by|"
                              r"between)\s", re.I)
 _LISTED = re.compile(r",|\sand\s")
 _BY_MANY = ("on", "in", "next to", "left of", "right of", "in front of", "behind")
+
+
+_DISLOCATED = re.compile(r"^(?:(?:and|now|then|next|also|ok(?:ay)?)\s+)*(?P<np>(?:the|a|an|that|this|those|these)\s[^,;:]+?)"
+                         r"\s*(?:,|\s-+)\s*(?P<rest>[^,].*\b(?:it|them)\b.*)$")
+
+
+def _dislocated(norm: str) -> str:
+    """'the green ball, would you bring it over and put it down near me' -> 'bring the green ball over and put
+    it down near me': an object named first, then the command about it with a pronoun for it."""
+    m = _DISLOCATED.match(norm)
+    if not m or not _names_only(m.group("np")):
+        return norm
+    rest = normalise(m.group("rest"))
+    if not re.match(rf"^(?:{_VERB}|line)\b", rest):
+        return norm
+    return re.sub(r"\b(?:it|them)\b", m.group("np").strip(), rest, count=1)
 
 
 def _joined_places(clauses: list[str]) -> list[str]:

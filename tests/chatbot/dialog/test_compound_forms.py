@@ -112,3 +112,85 @@ def test_the_same_onto_a_covered_block_goes_on_top_of_its_stack(dm, again):
     r = dm.handle(again)
     assert placed(r) == [(6, 2)], r.text
     assert 6 in resting_ids(dm.scene, 2) and dm.state["held"] is None
+
+
+@pytest.mark.parametrize("text, first, rest", [
+    ("And the green ball, would you bring it over and put it down near me?", ("pick", "the green ball"), ["give"]),
+    ("the red block - put it on the mug", ("move", "the red block"), []),
+    ("the two mugs, line them up along the front", ("row", "the mugs"), []),
+    ("the duck, could you put it in the bowl please", ("move", "the duck"), []),
+    ("that blue cube, pick it up and give it to me", ("pick", "that blue cube"), ["give"]),
+    ("the teddy, hand it to me", ("give", "the teddy"), []),
+    ("now the little ball, can you drop it in the bowl", ("move", "the little ball"), []),
+    ("the yellow block, grab it and stack it on the red one", ("pick", "the yellow block"), ["move"]),
+])
+def test_an_object_named_first_then_the_command_with_a_pronoun(text, first, rest):
+    got = parse_plan(text)
+    assert got is not None and (got[0].kind, got[0].target) == first, got
+    assert [s.kind for s in got[1:]] == rest and all(s.pronoun == "it" for s in got[1:])
+
+
+@pytest.mark.parametrize("text", [
+    "bring the duck over", "fetch the duck over here", "could you bring the duck over", "bring the duck here",
+    "hand me the duck", "pass the duck to me", "give the duck over to me", "carry the duck this way",
+])
+def test_bring_it_over_is_a_hand_over(text):
+    (step,) = parse_plan(text)
+    assert (step.kind, step.target) == ("give", "the duck")
+
+
+@pytest.mark.parametrize("text", [
+    "bring the duck over and put it down near me", "fetch the duck over here, then set it down close to me",
+    "bring the duck over and put it next to the mug", "give me the duck and put it on the mug",
+])
+def test_a_hand_over_followed_by_where_it_goes_carries_it_there(text):
+    got = parse_plan(text)
+    assert [s.kind for s in got][0] == "pick" and got[0].target == "the duck" and got[1].pronoun == "it", got
+
+
+@pytest.mark.parametrize("text, a, b", [
+    ("ok. the orange one and the purple one in the row, you change their places", "the orange one in the row",
+     "the purple one in the row"),
+    ("the mug and the duck, swap their places", "the mug", "the duck"),
+    ("the red block and the blue block - switch their positions please", "the red block", "the blue block"),
+    ("block 1 and block 2, trade places", "block 1", "block 2"),
+    ("the white mug and the black mug, could you swap the places round", "the white mug", "the black mug"),
+    ("the can and the bottle, change their spots", "the can", "the bottle"),
+    ("the teddy and the duck: exchange their places", "the teddy", "the duck"),
+    ("the red ball and the blue ball, swap places please", "the red ball", "the blue ball"),
+])
+def test_two_objects_then_trading_places_is_a_swap(text, a, b):
+    (step,) = parse_plan(text, ("1", "2"))
+    assert (step.kind, step.target, step.other) == ("swap", a, b)
+
+
+@pytest.mark.parametrize("text, kinds", [
+    ("please, you take the blue block from left tower and you put on top of the other tower", ["pick", "move"]),
+    ("you pick the red one and you put on the mug", ["pick", "move"]),
+    ("you take the duck, then you put in the bowl", ["pick", "move"]),
+    ("take the green block and put on the white one", ["pick", "move"]),
+    ("grab the can and you place next to the bottle", ["pick", "move"]),
+    ("you lift the ball and then put into the bowl", ["pick", "move"]),
+    ("take the mug and set behind the duck", ["pick", "move"]),
+    ("you grab the teddy and you put beside the bowl", ["pick", "move"]),
+])
+def test_a_learners_subject_and_a_left_out_it(text, kinds):
+    got = parse_plan(text)
+    assert [s.kind for s in got] == kinds, got
+    assert got[1].pronoun == "it" and got[1].command.relation is not None
+
+
+@pytest.mark.parametrize("text, body, count", [
+    ("THE REST OF THE RED BLOCKS, BOTH OF 'EM, RIGHT NEXT TO THE YELLOW ONE. ONE EACH SIDE.", "the red blocks", 2),
+    ("put the blue blocks, all three of them, in the bowl", "the blue blocks", 3),
+    ("the mugs, both of them, next to the can", "the mugs", 2),
+    ("put the red blocks, the two of them, behind the duck", "the red blocks", 2),
+    ("move the balls, all of them, into the bowl", "the balls", None),
+    ("set the cans, both of those, beside the bottle", "the cans", 2),
+    ("put the green ones, all four, on the table's left", "the green ones", 4),
+    ("the white blocks, both, next to the mug, one either side", "the white blocks", 2),
+])
+def test_a_count_said_after_the_set(text, body, count):
+    got = parse_plan(text)
+    assert got is not None and len(got) == 1, got
+    assert (got[0].target, got[0].plural, got[0].count) == (body, True, count)

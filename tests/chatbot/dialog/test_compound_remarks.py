@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import pytest
 
+from chatbot.dialog.events import Placed
 from chatbot.dialog.intent import parse_command
 from chatbot.dialog.remarks import is_remark, question_part
 from chatbot.dialog.scene_questions import answer
@@ -144,3 +145,23 @@ def test_which_numbered_block_counts_only_labelled_ones():
                    SceneObject(4, "mug", "brown", (0.4, 0.3, 0.045))), user="front", name="numbered")
     got = answer(parse_command("which numbered block is closest to the brown mug"), scene, None, ground=lambda p: [4])
     assert "labelled '1'" in got and "(3)" not in got, got
+
+
+@pytest.mark.parametrize("text, rel", [
+    ("Now set it down right next to the green bottle.", "next to"), ("put it down just behind the mug", "behind"),
+    ("lay it down in front of the duck", "in front of"), ("put it over next to the can", "next to"),
+    ("set it down right in the bowl", "in"), ("place it down right by the mug", "next to"),
+    ("set it down directly on the red block", "on"), ("put it down immediately to the left of the can", "left of"),
+])
+def test_set_it_down_right_by_a_landmark_is_a_place(text, rel):
+    got = parse_command(text)
+    assert (got.kind, got.pronoun, got.relation) == ("place", "it", rel), got
+
+
+def test_that_one_after_a_question_is_the_one_the_answer_named(dm):
+    # test scene: 1 red block, 2 blue block, 3 small red block, 4 green mug, 5 duck, 6 green block
+    dm.handle("which block is closest to the duck")
+    assert dm.state.get("mode") == "idle"
+    shown = dm._turn.st.last_shown
+    r = dm.handle("lovely. now pop that one on the green block, and the blue block too")
+    assert shown is not None and [e.object for e in r.events if isinstance(e, Placed)][:1] == [shown], r.text
