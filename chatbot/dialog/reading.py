@@ -16,7 +16,7 @@ from chatbot.dialog.events import Refused, UserMoved
 from chatbot.dialog.finding import known_words
 from chatbot.dialog.intent import Command, clean_input, parse_command
 from chatbot.dialog.perspective import resolve
-from chatbot.dialog.remarks import question_part
+from chatbot.dialog.remarks import exclamation_lead, question_part
 from chatbot.dialog.reply import Reply
 from chatbot.dialog.wording import tidy
 
@@ -54,7 +54,11 @@ def read(ctx: TurnContext, text: str) -> Reading | Reply:
     ctx.frame = view.frame
     asked = question_part(view.text)  # "ok first q, how many ...", "excuse me, could you tell me what ..."
     text = asked if asked is not None else view.text
-    return Reading(parse_command(text), text, prefix)
+    cmd = parse_command(text)
+    called = exclamation_lead(text)  # "AS YOU WERE! PUT THE TOP BLOCK BACK ...": the call asks nothing
+    if cmd.kind == "unknown" and called != text and parse_command(called).kind != "unknown":
+        text, cmd = called, parse_command(called)
+    return Reading(cmd, text, prefix)
 
 
 __all__ = ["WHERE_WORDS", "Reading", "read"]

@@ -88,7 +88,8 @@ _TAKE_OFF = re.compile(r"^(?:take|lift|get|pick|grab|remove)\s+(?P<obj>.+?)\s+of
 _WHERE_WAS = re.compile(r"^(?:put|place|move|set|drop|lay|stand|slide|shift|stick|pop)\s+(?P<obj>.+?)\s+(?:back\s+)?(?:(?:in|into|to|at)\s+the\s+(?:same\s+)?(?:spot|place|position|space)\s+|to\s+)?where\s+(?P<other>.+?)\s+"
                         r"(?:was|were|used\s+to\s+be|stood|had\s+been)(?P<start>\s+at\s+the\s+(?:start|beginning))?"
                         r"(?:\s+before)?$", re.I)
-_END_OF = re.compile(r"^(?:put|place|move|set|add)\s+(?P<obj>.+?)\s+(?:at|on|to|onto)\s+the\s+(?:(?P<side>left|right|near|far|front|"
+_END_OF = re.compile(r"^(?:put|place|move|set|add)\s+(?P<obj>(?:(?!\s(?:on|onto)\s+(?:top\s+of\s+)?(?:the|a|that|this)\s+"
+                     r"(?!left\b|right\b|table\b)).)+?)\s+(?:at|on|to|onto)\s+the\s+(?:(?P<side>left|right|near|far|front|"
                      r"back|other)\s+)?end\s+of\s+(?P<row>(?:(?!\s(?:on|onto|into|in|next\s+to|beside|behind)\s).)+)$", re.I)
 _ON_TOP = re.compile(r"\s+on\s+(?:the\s+(?:very\s+)?)?top(?:\s+of\s+(?:the\s+)?(?:tower|stack|pile|them))?$", re.I)
 _COURTESY = re.compile(r"^(?:(?:thanks|thank\s+you|cheers|lovely|great|cool|perfect|nice|good|ok(?:ay)?|(?:hi|hey|hello)(?:\s+there)?|now|"

@@ -56,6 +56,8 @@ def structure_top(ctx: TurnContext, phrase: str, exclude: set[int]) -> int | Non
             return fits[0][-1]
     if re.search(r"\bother\b", phrase):
         used = set(ctx.st.last_plan_objects) | {ctx.st.last_referent}
+        # "take the blue block from the left tower and put it on the other tower": not the one it comes from
+        used |= {k for e in exclude if e in scene.ids for k in tower_of(scene, e)}
         others = [t for t in towers if not used & set(t)]
         if len(others) == 1:
             return others[0][-1]

@@ -194,3 +194,53 @@ def test_a_count_said_after_the_set(text, body, count):
     got = parse_plan(text)
     assert got is not None and len(got) == 1, got
     assert (got[0].target, got[0].plural, got[0].count) == (body, True, count)
+
+
+@pytest.mark.parametrize("text, dest", [
+    ("put it on the red block at the left end of the row", "the red block at the left end of the row"),
+    ("and put it onto the blue block at the far end of the back row", "the blue block at the far end of the back row"),
+    ("put it on top of the white one at the right end of the row", "the white one at the right end of the row"),
+    ("place it on the green block at the end of the line", "the green block at the end of the line"),
+    ("set it on the block at the near end of the column", "the block at the near end of the column"),
+    ("put it on that block at the end of the row", "that block at the end of the row"),
+    ("move it onto the yellow block at the other end of the row", "the yellow block at the other end of the row"),
+    ("put it on a block at the right end of the front row", "a block at the right end of the front row"),
+])
+def test_on_a_block_at_the_end_of_a_row_is_on_that_block(text, dest):
+    got = parse_plan(f"take the mug, then {text}")
+    assert (got[1].kind, got[1].pronoun, got[1].command.relation, got[1].command.destination) == ("move", "it", "on", dest)
+
+
+@pytest.mark.parametrize("text", [
+    "put the black block at the right end of the row", "put the block on the left at the end of the row",
+    "move it to the far end of the back row", "set the duck on the end of the row",
+])
+def test_at_the_end_of_a_row_is_still_the_rows_end(text):
+    got = parse_plan(f"take the mug, then {text}")
+    assert got[-1].command.relation == "end", got
+
+
+def two_towers():
+    from world.scene import Scene, SceneObject
+    b = lambda i, c, x, y, z: SceneObject(i, "block", c, (x, y, z))  # noqa: E731
+    return Scene((b(1, "red", 0.45, -0.2, 0.025), b(2, "green", 0.45, -0.2, 0.075), b(3, "blue", 0.45, -0.2, 0.125),
+                  b(4, "yellow", 0.6, 0.15, 0.025), b(5, "white", 0.6, 0.15, 0.075),
+                  SceneObject(6, "mug", "black", (0.38, 0.1, 0.045))), user="front", name="two-towers")
+
+
+@pytest.mark.parametrize("text", [
+    "take the blue block and put it on the other tower", "take the blue block and put it on top of the other tower",
+    "grab the blue block, then stack it on the other stack", "take the blue block off and put it onto the other pile",
+    "lift the blue block and put it on the other tower", "pick up the blue block and place it on the other stack",
+    "take the blue block and set it on top of the other pile", "get the blue block and put it on the other tower",
+])
+def test_the_other_tower_is_not_the_one_the_block_comes_from(dm, text):
+    dm.new_scene(two_towers())
+    r = dm.handle(text)
+    assert placed(r) == [(3, 5)], r.text
+
+
+@pytest.mark.parametrize("call", ["RECRUIT!", "Oi!", "Robot!", "Hey!", "Attention!", "Listen up!", "Alright!", "Oh!"])
+def test_a_call_before_the_command_asks_nothing(dm, call):
+    r = dm.handle(f"{call} pick up the duck")
+    assert dm.state["held"] == 5, r.text
