@@ -172,7 +172,7 @@ def ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, p
             return ("group", tuple(ids))
     if built is not None and re.fullmatch(r"(?:the|that|this|my|your|our|its)\s+(?:new\s+)?(?:tower|stack|pile)", dest):
         return ("built", built)  # "stack the red blocks, then put the blue one on top": the tower step j builds
-    if _STRUCTURE.search(dest):
+    if _STRUCTURE.search(_head_words(dest)) or re.match(r"(?:the\s+)?(?:very\s+)?top\b", dest):  # not "the red block at the left end of the row": a block in one
         top = structure_top(ctx, dest, exclude={p.target} if p.target is not None else set())
         if top is not None:
             return top
@@ -185,6 +185,17 @@ def ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, p
         if got is not None:
             return got
     return _find_one(ctx, _noun_said_before(ctx, run, i, dest), p, "destination", prefix, _prior(run, i))
+
+
+_HEAD_END = re.compile(r"\s(?:at|in|on|of|from|near|next|by|beside|behind|between|under|over|above|below|"
+                       r"that|which|closest|nearest|farthest|furthest)\s")
+
+
+def _head_words(phrase: str) -> str:
+    """The words before the first relation: "the red block" of "the red block at the end of the row"."""
+    said = f" {phrase} "
+    cut = _HEAD_END.search(said, 1)
+    return said[:cut.start()] if cut else phrase
 
 
 # "the white one", "the other big one": a destination named by its looks, its noun left out

@@ -94,9 +94,9 @@ def is_remark(clause: str) -> bool:
 
 
 def exclamation_lead(text: str) -> str:
-    """`text` without one leading exclaimed word or two that name nothing ("RECRUIT! FRONT ROW ...",
-    "Right! ..."): the exclamation mark says it is a call, not the start of a description."""
-    m = re.match(r"^\s*(?P<call>[A-Za-z']+(?:\s+[A-Za-z']+)?)\s*!+\s+(?P<rest>\S.*)$", text)
+    """`text` without a leading exclamation of up to three words that name nothing ("RECRUIT! FRONT ROW ...",
+    "AS YOU WERE! PUT ..."): the exclamation mark says it is a call, not the start of a description."""
+    m = re.match(r"^\s*(?P<call>[A-Za-z']+(?:\s+[A-Za-z']+){0,2})\s*!+\s+(?P<rest>\S.*)$", text)
     if m and names_nothing(m.group("call")) and not _URGING.match(m.group("call")):
         return m.group("rest")
     return text

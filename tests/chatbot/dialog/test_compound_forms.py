@@ -244,3 +244,22 @@ def test_the_other_tower_is_not_the_one_the_block_comes_from(dm, text):
 def test_a_call_before_the_command_asks_nothing(dm, call):
     r = dm.handle(f"{call} pick up the duck")
     assert dm.state["held"] == 5, r.text
+
+
+@pytest.mark.parametrize("call", ["AS YOU WERE!", "Listen up now!", "Oh my goodness!", "Okay okay okay!",
+                                  "Oh my word!", "Good grief!", "Righto chief!", "Whoa whoa!"])
+def test_a_longer_call_before_the_command_asks_nothing(dm, call):
+    r = dm.handle(f"{call} pick up the duck")
+    assert dm.state["held"] == 5, r.text
+
+
+@pytest.mark.parametrize("dest", [
+    "the red block at the left end of the row", "the red block at the end of the row", "the red block in the row",
+    "the blue block at the right end of the line", "the red block next to the row", "the blue block by the stack",
+    "the red block near the tower", "the blue block beside the pile",
+])
+def test_a_block_named_by_a_structure_is_that_block_not_the_structures_top(dm, dest):
+    # two towers (red, green, blue on the left; yellow, white); the black mug alone
+    dm.new_scene(two_towers())
+    r = dm.handle(f"take the black mug and put it on {dest}")
+    assert not placed(r) or placed(r)[-1][1] in (1, 3), r.text  # a red or blue block, never a tower's top (5)
