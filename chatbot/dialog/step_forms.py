@@ -103,7 +103,23 @@ def reword(text: str) -> str:
                  lambda m: f"where {m.group(1)} {'was' if m.group(1) == 'it' else 'were'}", out)
     out = re.sub(r"\breturn\s+(.+?)\s+back\b", r"put \1 back", out)
     out = _OBJECT_FIRST.sub(_object_after_verb, out)
+    out = _REBUILD.sub(_rebuilt, out)
     return re.sub(r"\b(take|get|lift|pick)\s+(.+?)\s+out\s+(?:of|from)\b", r"\1 \2 off", out)
+
+
+# "take the whole row and rebuild it as one tower on the brown block: black at the bottom, ...": stack its members
+_REBUILD = re.compile(r"^(?:(?:take|use|grab)\s+(?P<set>.+?)\s+and\s+(?:re)?(?:build|make|turn|stack|pile|put)\s+(?:it|them)"
+                      r"(?:\s+up)?\s+(?:as|into|in)\s+(?:one|a|a\s+single|the\s+one)\s+(?:tower|stack|pile)"
+                      r"|(?:re)?(?:build|stack|turn|make)\s+(?P<set2>.+?)\s+(?:as|into)\s+(?:one|a|a\s+single)\s+(?:tower|stack|pile))"
+                      r"(?P<base>\s+on(?:\s+top\s+of)?\s+.+?)?(?P<levels>\s*[:,]\s*.*)?$")
+
+
+def _rebuilt(m: re.Match) -> str:
+    members = re.sub(r"^the\s+(?:whole|entire)\s+", "the ", (m.group("set") or m.group("set2")).strip())
+    if re.fullmatch(r"(?:the|that|this)\s+(?:\w+\s+)?(?:row|line|column|group|cluster)", members):
+        members = f"the blocks in {members}"  # "the whole row": its members
+    levels = re.sub(r"^\s*:\s*", ", ", m.group("levels") or "")
+    return f"stack {members}{m.group('base') or ''}{levels}"
 
 
 def where_it_goes(text: str) -> str:

@@ -25,7 +25,7 @@ def structure_top(ctx: TurnContext, phrase: str, exclude: set[int]) -> int | Non
     towers = towers_on(scene, exclude)
     if not towers:
         return None
-    bare = re.fullmatch(r"(?:the|that|this|my)\s+(?:tower|stack|pile)", phrase.strip())
+    bare = re.fullmatch(r"(?:the|that|this|my)\s+(?:(?:new|newly\s+buil[dt]|latest|last)\s+)?(?:tower|stack|pile)", phrase.strip())
     if bare:
         built = [k for k in ctx.st.last_plan_objects if k in scene.ids and k not in exclude]
         for tower in towers:

@@ -100,6 +100,20 @@ def placed(reply):
     return [(e.object, e.onto) for e in reply.events if isinstance(e, Placed)]
 
 
+@pytest.mark.parametrize("text", [
+    "now the white block goes on top of the new tower", "put the white block on the new tower",
+    "set the white block on top of the new stack", "now put the white block on the newly built tower",
+    "put the white block on the latest tower", "stack the white block on the new pile",
+    "and the white block on top of that new tower", "place the white block onto the new stack",
+])
+def test_the_new_tower_is_the_one_just_built(dm, text):
+    dm.new_scene(two_towers())
+    r = dm.handle("take the blue block and put it on the white block")
+    assert placed(r) == [(3, 5)], r.text
+    r = dm.handle(text.replace("the white block", "the green block"))
+    assert placed(r)[-1:] == [(2, 3)], r.text
+
+
 @pytest.mark.parametrize("again", [
     "do the same with the green block", "now do the same with the green block", "same with the green block",
     "repeat that with the green block", "do that again with the green block", "same thing for the green block",
@@ -263,3 +277,23 @@ def test_a_block_named_by_a_structure_is_that_block_not_the_structures_top(dm, d
     dm.new_scene(two_towers())
     r = dm.handle(f"take the black mug and put it on {dest}")
     assert not placed(r) or placed(r)[-1][1] in (1, 3), r.text  # a red or blue block, never a tower's top (5)
+
+
+@pytest.mark.parametrize("text, members, base, levels", [
+    ("Take the whole row and rebuild it as one tower on the brown block: black at the bottom, then orange, then "
+     "purple, pink on top.", "the blocks in the row", "the brown block", ("the black", "the orange", "the purple", "the pink")),
+    ("take the red blocks and make them into one tower", "the red blocks", None, ()),
+    ("take the whole group and build it into a single tower", "the blocks in the group", None, ()),
+    ("turn the front row into a tower", "the blocks in the front row", None, ()),
+    ("take the column and turn it into one stack, the red one at the bottom", "the blocks in the column", None,
+     ("the red one",)),
+    ("use the back row and rebuild it as a tower on the white block, white at the bottom, then grey, then red on top",
+     "the blocks in the back row", "the white block", None),
+    ("grab the entire line and make it into one pile", "the blocks in the line", None, ()),
+    ("rebuild the left column as one tower", "the blocks in the left column", None, ()),
+])
+def test_a_set_rebuilt_as_one_tower_is_a_stack(text, members, base, levels):
+    (step,) = parse_plan(text)
+    assert (step.kind, step.target, step.other) == ("stack", members, base), step
+    if levels is not None:
+        assert step.order == levels
