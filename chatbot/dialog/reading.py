@@ -16,6 +16,7 @@ from chatbot.dialog.events import Refused, UserMoved
 from chatbot.dialog.finding import known_words
 from chatbot.dialog.intent import Command, clean_input, parse_command
 from chatbot.dialog.perspective import resolve
+from chatbot.dialog.remarks import exclamation_lead, question_part
 from chatbot.dialog.reply import Reply
 from chatbot.dialog.wording import tidy
 
@@ -51,7 +52,13 @@ def read(ctx: TurnContext, text: str) -> Reading | Reply:
         again = f" {ctx.st.question}" if ctx.st.mode == "clarifying" else ""
         return ctx.reply((prefix.strip() or "OK.") + again)
     ctx.frame = view.frame
-    return Reading(parse_command(view.text), view.text, prefix)
+    asked = question_part(view.text)  # "ok first q, how many ...", "excuse me, could you tell me what ..."
+    text = asked if asked is not None else view.text
+    cmd = parse_command(text)
+    called = exclamation_lead(text)  # "AS YOU WERE! PUT THE TOP BLOCK BACK ...": the call asks nothing
+    if cmd.kind == "unknown" and called != text and parse_command(called).kind != "unknown":
+        text, cmd = called, parse_command(called)
+    return Reading(cmd, text, prefix)
 
 
 __all__ = ["WHERE_WORDS", "Reading", "read"]
