@@ -186,8 +186,8 @@ def _said_first(text: str) -> str | None:
 
 def _carried(text: str) -> str | None:
     """'put X <goal>' for a move said with a carrying verb or with no verb, else None."""
-    m = _CARRY.match(text)
-    if m is None and text.split()[0] not in ACTION_WORDS:
+    m, words = _CARRY.match(text), text.split()
+    if m is None and words and words[0] not in ACTION_WORDS:  # an empty line has no verb to look at
         m = _VERBLESS.match(text)
     if m is None or m["obj"].split()[-1] in _DESCRIBING_END or " and " in m["obj"] or _TO_THING.match(m["place"]):
         return None
