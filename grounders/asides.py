@@ -76,6 +76,11 @@ _CONTENT = (set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | set(lx.CONTAINER_WORDS)
 # which the description already says
 _ONLY_ONE = re.compile(r"^(?:(?:well|so|and|oh)\s+)*(?:(?:just|only)\s+(?:the\s+)?one|there(?:'s|\s+is|\s+s)\s+(?:only|just)\s+"
                        r"(?:the\s+)?one(?:\s+(?:left|of\s+(?:those|them|that\s+kind)))?)(?:\s+i\s+(?:think|believe|guess))?$")
+# ", wouldn't you say?", "- don't you think", ", you reckon?", "if you ask me": a tag question asking the robot to
+# agree; its "you" is no landmark and its "n't" no exclusion, so the piece goes before either is read
+_TAG_QUESTION = re.compile(r"^(?:(?:would|wouldn't|wouldnt|wouldn\s+t|don't|dont|don\s+t|do|didn't|didnt|can't|cant)\s+you\s+"
+                           r"(?:say|agree|think|reckon|see)|(?:you\s+)?reckon|if\s+you\s+ask\s+me|you\s+see|you\s+think)"
+                           r"(?:\s+so)?\s*\??$")
 _WAY_UP = re.compile(r"\ba\s+long\s+way\s+(?:up|down|off|over)\b")  # "it's a long way up": no structure's length
 
 
@@ -150,7 +155,7 @@ def shapes(text: str) -> tuple[str, list[str]]:
     parts = _PIECES.split(text)
     kept = [parts[0]]
     for k in range(1, len(parts) - 1, 2):
-        if _ONLY_ONE.match(parts[k + 1].strip().lower()):
+        if _ONLY_ONE.match(parts[k + 1].strip().lower()) or _TAG_QUESTION.match(parts[k + 1].strip(" ?").lower()):
             notes.append(f"left out '{parts[k + 1].strip()}': a remark, it names no object")
             continue
         kept += [parts[k], parts[k + 1]]

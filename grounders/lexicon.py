@@ -217,7 +217,12 @@ FILLER_PHRASES = [
     # discourse markers and hedges: they say how the person feels, never which object
     ("i", "mean"), ("no", "worries"), ("no", "problem"), ("you", "know"), ("kind", "of"), ("sort", "of"),
     ("if", "possible"), ("if", "you", "would"), ("when", "you", "can"), ("um",), ("umm",), ("uh",), ("erm",),
-    ("hmm",), ("kinda",), ("sorta",), ("go", "on", "then"), ("go", "on", "and"), ("go", "on"), ("go", "and"),
+    ("hmm",), ("kinda",), ("sorta",),
+    # a tag question asking the robot to agree ("the one closest to you, wouldn't you say?"): its "you" is no landmark
+    ("would", "you", "say"), ("wouldn't", "you", "say"), ("wouldnt", "you", "say"), ("would", "you", "agree"),
+    ("wouldn't", "you", "agree"), ("don't", "you", "agree"), ("do", "you", "agree"), ("don't", "you", "think"),
+    ("dont", "you", "think"), ("do", "you", "think"), ("you", "reckon"), ("don't", "you", "reckon"),
+    ("if", "you", "ask", "me"), ("wouldn't", "you"), ("go", "on", "then"), ("go", "on", "and"), ("go", "on"), ("go", "and"),
     ("come", "and"), ("come", "on"), ("a", "little", "bit"), ("a", "bit"), ("for", "me"), ("be", "a", "pal", "and"),
     ("while", "you're", "at", "it"), ("yeah",), ("lol",), ("righto",), ("right", "then"), ("oh", "and"),
     # vocatives and requests that name no object ("can i get the red one" is a bare description)

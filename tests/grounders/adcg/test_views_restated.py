@@ -204,3 +204,20 @@ def test_the_superlative_said_before_its_noun(grounder, user, text, which):
     scene = _two_green(user)
     g = grounder.ground(text, scene)
     assert g.referents == (which(_greens(scene), user),) and not g.ambiguous, g
+
+
+@pytest.mark.parametrize("user", USERS)
+@pytest.mark.parametrize("text, which", [
+    ("which yellow block is closest to you, would you say?", lambda s, u: 1),
+    ("the yellow block nearest you, wouldn't you say", lambda s, u: 1),
+    ("the yellow one nearest you, don't you think?", lambda s, u: 1),
+    ("the yellow block closest to you, you reckon?", lambda s, u: 1),
+    ("which yellow block is nearest to you, would you agree", lambda s, u: 1),
+    ("the yellow block farthest from you, if you ask me", lambda s, u: 4),
+    ("the yellow cube nearest to me - don't you agree?", _nearest_me),
+    ("the yellow block farthest from me, do you think?", _farthest_me),
+])
+def test_a_tag_question_asking_the_robot_to_agree(grounder, user, text, which):
+    scene = _yellow_slant(user)
+    g = grounder.ground(text, scene)
+    assert g.referents == (which(scene, user),) and not g.ambiguous, g
