@@ -7,6 +7,7 @@ expected object is worked out from the frames, not written in."""
 
 import pytest
 
+from tests.grounders.adcg.as_seen import at
 from world.frames import ROBOT_LEFT, user_coords
 from world.scene import Scene, SceneObject
 
@@ -124,7 +125,6 @@ def test_a_tower_on_the_robots_side_said_again(grounder, user, text):
 def _green_pair(user: str) -> Scene:
     """Two green blocks touching along the person's left-right axis (and off the robot's axis), the only
     pair on the table; single blocks of other colours around."""
-    from tests.grounders.adcg.as_seen import at
     a, b = at(0.03, 0.0, user), at(-0.025, 0.0, user)
     return Scene(objects=(_b(1, "green", *a), _b(2, "green", *b), _b(3, "red", *at(0.22, 0.15, user)),
                           _b(4, "blue", *at(-0.2, -0.16, user)), _b(5, "yellow", *at(0.2, -0.18, user))), user=user)
