@@ -238,7 +238,7 @@ FILLER_PHRASES = [
     ("mate",), ("buddy",), ("pal",), ("dude",), ("bro",), ("haha",), ("asap",), ("rn",), ("kk",),
     # endearments and asides about how to do it ("gently now", "careful", "take hold of"): never which object
     ("dear",), ("my", "dear"), ("be", "a", "dear", "and"), ("hon",), ("honey",), ("sweetheart",), ("sweetie",),
-    ("darling",), ("luv",), ("petal",), ("ducky",), ("bless", "it"), ("bless", "you"), ("bless", "him"),
+    ("darling",), ("luv",), ("love",), ("petal",), ("ducky",), ("bless", "it"), ("bless", "you"), ("bless", "him"),
     ("bless", "her"), ("bless",), ("ha",), ("hah",), ("heh",), ("hehe",),
     ("there's", "a", "love"), ("there's", "a", "dear"), ("there's", "a", "good", "robot"), ("that's", "a", "love"),
     ("gently", "now"), ("careful", "now"), ("easy", "now"), ("steady", "now"), ("be", "careful"), ("careful",),
@@ -375,7 +375,7 @@ NOT_TYPOS = frozenset(
     "sort sorts part parts side sides edge edges corner corners spot spots space spaces step steps "
     "bend bends leg legs arm arms elbow "
     "mind kind find bind wind slide slides shift push pull nudge drag same else also both "
-    "alone loner own itself odd read write tidy tidying messy mess leaving including aside "
+    "alone loner own itself odd read write tidy tidying messy mess leaving including aside love "
     "good spacing spaced gap gaps".split())  # "be good enough": not "gold"
 # Words for an object with nothing printed on it ("the plain red block", "the unlabelled one", "the blank
 # cube"): among labelled look-alikes they name the ones without a label (grounders/adcg/negation.py);

@@ -279,3 +279,22 @@ def test_a_conjunct_is_never_read_as_a_restatement():
     assert ["the", "small", "red", "one"] in [t.leaves() for t in conj.subtrees(lambda t: t.label() == "NP")]
     again = fallback_tree("the mug the small one".split(), "DT NN DT JJ NN".split())
     assert again[0].leaves() == ["the", "small", "mug"], again
+
+
+# --- an endearment is no typo: "love" was corrected to "lone" ("the left one of those, love" then meant
+# a block standing alone) -------------------------------------------------------------------------
+
+@pytest.mark.parametrize("text, gold", [
+    ("hand me the yellow duck, love", 4),
+    ("the red mug, love", 1),
+    ("love, could you grab the green bottle", 3),
+    ("pass the white can over, there's a love", 5),
+    ("the blue mug please love", 2),
+    ("and now the duck, love, the yellow one", 4),
+    ("thanks love, now the red mug", 1),
+    ("get the bottle for me love", 3),
+])
+def test_love_said_to_the_robot_changes_nothing(grounder, table, text, gold):
+    assert "lone" not in normalize(text, symbolic_words()).text.split()
+    g = grounder.ground(text, table)
+    assert g.referents == (gold,) and not g.ambiguous, (text, g.referents, g.reason)
