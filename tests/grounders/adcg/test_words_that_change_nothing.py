@@ -2,7 +2,7 @@
 alike by ADCG's unread-word check, the router and the typo matcher. Each class below is said in many
 ways on scenes written here; beside each, a word that could change the referent still asks (rule 5).
 
-Scenes: the person stands at the robot's left in `table` (toward them is -y, their left is -x), in
+Scenes: the person stands at the robot's left in `table` (toward them is +y, their left is +x), in
 front in `hand_laid` (toward them is +x, their left is -y)."""
 
 import pytest
@@ -164,7 +164,7 @@ def test_the_typo_matcher_never_corrects_a_word_of_the_table(typed):
     ("the one, the blue mug", 2),
     ("that's the one I want, the blue mug", 2),
     ("the one I mean - the yellow duck", 4),
-    ("the one on the left, the red mug", 1),
+    ("the one on the right, the red mug", 1),  # x 0.45: right of the table's centre line as they see it
     ("the one near me, the white can", 5),
     ("that one by the duck - the red mug", 1),
     ("this one here, green bottle", 3),
