@@ -517,7 +517,9 @@ def _restated(neg: str) -> str:
             words) else "")  # "the ones [with] the 7 or the 9": labels saying which ones, no restatement
         end = words[k] in ("end", "ends") and words[k + 1] == "the"  # "not the one next to the left end, the red one"
         # "not the 7, the other block", "not the bottom, the orange one": a label or a place said as a noun ends it too
-        named = (_LABEL.match(words[k]) is not None or words[k] in _PLACE_NOUNS) and words[k - 1] in ("the", "a", "an")
+        after = words[said[j + 1] + 1] if said[j + 1] + 1 < len(words) else ""
+        named = ((_LABEL.match(words[k]) is not None or words[k] in _PLACE_NOUNS) and words[k - 1] in ("the", "a", "an")
+                 and not _LABEL.match(after) and len(after) > 1)  # "not the 3, the 4 or the 5": a list of names
         if (words[k] in lx.KIND_WORDS or words[k] in lx.GENERIC_NOUNS or container or end or named) and not plural_named \
                 and words[said[j + 1]] in ("the", "a", "an", "this"):
             return " ".join(words[:k + 1])
