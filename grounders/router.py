@@ -181,9 +181,9 @@ def rule_for(text: str, scene: Scene) -> tuple[str | None, str]:
     ordinals = [w for w in words if w in ORDINAL_WORDS]
     if ordinals:
         return ADCG, f"{_ORDINAL} '{ordinals[0]}'"
-    if negation.split(text) is not None:  # only ADCG removes what is excluded: a caption scorer reads "not red" as red
-        said = negation_word(words)
-        return ADCG, f"{_NEGATION} '{said}'" if said else f"{_NEGATION} (a loner or an unlabelled one)"
+    said = negation_word(words)
+    if said and negation.split(text) is not None:  # only ADCG removes what is excluded: a caption scorer reads "not red" as red
+        return ADCG, f"{_NEGATION} '{said}'"
     chain = CHAIN.findall(" ".join(words))
     if len(chain) >= 2 and not open_vocabulary(words, scene):
         return ADCG, f"a chain of relations ('{chain[0]}' ... '{chain[1]}')"

@@ -474,6 +474,8 @@ class AdcgGrounder:
         """Among what the noun phrase fits, the object the landmark stands on (the highest below it)."""
         head = self._core(under.head, scene, start, notes + [f"read 'under {under.landmark}'"])
         landmark = self._read(under.landmark, scene, start, [])  # itself "under" another, or negated: read whole
+        if len(landmark.referents) != 1 or landmark.ambiguous:  # "the white one, the white one on top": the plain parse
+            landmark = self._core(under.landmark, scene, start, [])
         if len(landmark.referents) != 1 or landmark.ambiguous:
             return replace(head, referents=(), probabilities={}, ambiguous=True, confidence=0.0,
                            reason=f"which one is '{under.landmark}'?")
