@@ -153,7 +153,10 @@ _BARE_COUNT = re.compile(r"\b(?P<n>one|two|three)\s+(?=(?:further|farther|closer
 _GOAL = (r"(?P<place>(?:(?:over|back|across|down|up|right|just|all\s+the\s+way)\s+)*(?:(?:to|into|onto)\s+(?!(?:me|you)\b)|towards?\s+)"
          r"(?!(?:the\s+|my\s+|your\s+)?(?:far\s+|very\s+)?(?:left|right|front|back|rear|near|side)(?:\s+(?:of\b(?!\s+the\s+table)|side\b)|$))"
          r"(?!the\s+(?:one|ones)\b).+)")
-_CARRY = re.compile(rf"^(?:bring|take|carry|get|pull|haul|ferry)\s+(?P<obj>(?:the|that|this|a|an|label_\w+)\s+[^,]+?)\s+{_GOAL}$")
+_CARRY = re.compile(rf"^(?P<verb>bring|take|carry|get|pull|haul|ferry)\s+(?P<obj>(?:the|that|this|a|an|label_\w+)\s+[^,]+?)\s+{_GOAL}$")
+# "take the cup towards you" and "the one toward me" say where it stands: only a verb that carries says where it goes
+_TOWARD = re.compile(r"^(?:(?:over|back|across|down|up|right|just|all\s+the\s+way)\s+)*towards?\b")
+_CARRIES = {"bring", "carry", "pull", "haul", "ferry"}
 # The same said with no verb at all: "yellow block to the middle", "the red one into the bowl", "orange cube onto
 # the tower" (a description would say "in" or "on", and "the block to the left" keeps its words).
 _NOUN = lx.alternation(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS))
@@ -189,11 +192,17 @@ def _carried(text: str) -> str | None:
     m = _CARRY.match(text)
     if m is None and text.split()[0] not in ACTION_WORDS:
         m = _VERBLESS.match(text)
-    if m is None or m["obj"].split()[-1] in _DESCRIBING_END or " and " in m["obj"] or _TO_THING.match(m["place"]):
+    if m is not None and _TOWARD.match(m["place"]) and m.groupdict().get("verb") not in _CARRIES:
+        return None
+    if m is None or m["obj"].split()[-1] in _DESCRIBING_END or " and " in m["obj"] or _TO_THING.match(m["place"]) \
+            or _RANKS.search(m["obj"]) or _TO_SOMEONE.match(m["place"]):
         return None
     return f"put {m['obj']} {m['place']}"
 
 
+# "take the can that is farthest to your left", "the block closest to you - to the robot": where it stands
+_RANKS = re.compile(r"\b(?:\w+est|\w+most|next|close|closer|near|nearer|far|farther|further)$|\b(?:\w+est|next|close)\s+to\b")
+_TO_SOMEONE = re.compile(r"^(?:(?:over|back|across|down|up|right|just)\s+)*to\s+(?:the\s+)?(?:robot|you|u|me|your|my)\b")
 # "carry X to the tower" is onto it, "bring X to the bowl" into it: grounders/adcg/relative.py reads a thing as the goal
 _THING = lx.alternation(set(lx.KIND_WORDS) | set(lx.GENERIC_NOUNS) | set(lx.CONTAINER_WORDS))
 _TO_THING = re.compile(rf"^(?:(?:over|back|across|down|up|right|just)\s+)*to\s+(?:the|that|this|a|an|my)\s+(?:[\w-]+\s+){{0,3}}?(?:{_THING})$")
