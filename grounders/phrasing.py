@@ -42,6 +42,8 @@ _PLACE_VERBS = tuple(w for w, a in lx.ACTION_WORDS.items() if a == "place")
 _SIDES = "left|right|far|near|back|front|top|bottom|upper|lower"
 _BENEFICIARY = re.compile(r"^(" + "|".join(w for w, a in lx.ACTION_WORDS.items() if a == "pick" and "_" not in w
                                            and f"{w}_me" not in lx.ACTION_WORDS) + r")\s+me\s+(?=(?:the|a|an|that|this)\b)")
+# "toss me the duck", "throw me the ball": a thing handed over, as "give me" is (a toss is a place verb otherwise)
+_HAND_OVER = re.compile(r"^(?:toss|throw|lob|chuck|pass|slide|flick)\s+me\s+(?=(?:the|a|an|that|this|one|any)\b)")
 _ME_UP = re.compile(r"^(pick|lift)\s+me\s+up\s+(?=(?:the|a|an|that|this|one|any)\b)")
 # "take the yellow one out of the row" is "... in the row"; "lift out the bottom block" is "lift the bottom block";
 # "straight behind" / "straight in front of" is "behind" / "in front of" (as "directly" is)
@@ -345,7 +347,7 @@ def rephrase(joined: str, vocab: frozenset[str], notes: list[str]) -> str:
     moved = _partitive(moved, notes)
     moved = _one_of(moved, notes)
     moved = _parts_of(moved, notes)
-    moved = _BENEFICIARY.sub(r"\1 ", moved)  # "grab me the cube": the grammar has "give me", not "grab me"
+    moved = _BENEFICIARY.sub(r"\1 ", _HAND_OVER.sub("give me ", moved))  # "grab me the cube": the grammar has "give me", not "grab me"
     moved = _ME_UP.sub(r"\1 up ", moved)  # "pick me up the cube"
     return headless(_postposed(moved, notes), notes)
 
