@@ -256,7 +256,7 @@ DISCOURSE_OPENERS = frozenset("so well alright oh ah anyway actually basically".
 # How a hand-laid line looks ("the bendy row", "the slanted line", "the wonky stack"): every line people
 # lay is a little so, and a structure is recognised whatever its wobble, so these pick nothing out
 HAND_SHAPE_WORDS = frozenset("bendy wavy wobbly wonky crooked curvy curved wiggly slanted slanting skewed "
-                             "leaning tilted uneven messy again".split())
+                             "leaning tilted uneven messy again askew aslant skew lopsided".split())
 # Nouns for the table or the whole scene ("on the table", "of the board", "in the layout"): every
 # object is there, so a phrase with one as its landmark changes no referent (grounders/normalize.py).
 SETTING_NOUNS = frozenset("table tabletop board layout scene surface workspace desk setup arrangement "
