@@ -347,7 +347,8 @@ def _near_structure(part: str) -> str:
 _PICKED = re.compile(rf"\b(?:{_ORD}|last|next[ -]to[ -]last|penultimate|middle|centre|center|leftmost|rightmost|"
                      rf"(?:left|right|far|near)[ -]hand\s+end|(?:left|right|far|near)\s+end|"
                      rf"from\s+(?:the|my|your)\s+(?:left|right))\b")
-_ROWS = lx.alternation(w for w, t in lx.CONTAINER_WORDS.items() if t == "row")  # a column is never nearest
+# a column is never the nearest, and a line may be one ("the end of the blue line nearest to me" is its near end)
+_ROWS = lx.alternation(w for w, t in lx.CONTAINER_WORDS.items() if t == "row" and w not in lx.LINE_WORDS)
 _IN_NEAR = re.compile(rf"\b((?:in|of|on|from|along|at)\s+)the\s+((?:[\w-]+\s+){{0,2}}?)({_ROWS})\s+"
                       r"(?:(?:that is|which is|that's|thats)\s+)?(?:(nearest|closest|nearer|closer)(?:\s+to)?|"
                       r"(farthest|furthest|farther|further)(?:\s+away)?\s+from)\s+(me|us|you|the\s+robot)$")
@@ -356,7 +357,8 @@ _IN_NEAR = re.compile(rf"\b((?:in|of|on|from|along|at)\s+)the\s+((?:[\w-]+\s+){{
 def _picked_in_near_structure(part: str) -> str:
     """'the 2nd one from the left in the row closest to me' -> '... in the front row' (see _PICKED)."""
     m = _IN_NEAR.search(part)
-    if m is None or not _PICKED.search(part[:m.start()]) or re.search(r"\b(?:front|back|near|far)\b", m[2]):
+    if m is None or not _PICKED.search(part[:m.start()]) or re.search(r"\b(?:front|back|near|far)\b", m[2]) \
+            or re.search(r"\b(?:the|an?|either|one|other)\s+(?:end|ends|side)\s+$", part[:m.start()]):  # "the end of the row nearest me"
         return part
     mine = m[6] in ("me", "us")
     side = "front" if bool(m[4]) == mine else "back"

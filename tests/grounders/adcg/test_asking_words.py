@@ -281,7 +281,7 @@ def test_an_unknown_word_that_could_pick_another_still_asks(grounder, about_a_mu
 
 @pytest.mark.parametrize("text, gold", [
     ("2nd one from the left in the row closest to me", (6,)), ("the second block from the left in the row nearest me", (6,)),
-    ("the rightmost block in the row farthest from me", (4,)), ("leftmost one of the line that's closest to me", (5,)),
+    ("the rightmost block in the row farthest from me", (4,)), ("leftmost one of the rank that's closest to me", (5,)),
     ("the middle block of the rank nearest to me", (6,)), ("third from the left in the row furthest from me", (3,)),
     ("the block at the left end of the row closest to you, robot", (1,)), ("last one on the right in the row nearest us", (7,)),
 ])
