@@ -129,6 +129,10 @@ _RULES: list[tuple[re.Pattern, object, str]] = [
     # the line's own spacing is how a line's next slot is measured
     (re.compile(r"\s+(?:keeping|with|at|using|in)\s+(?:(?:roughly|about|approximately|more\s+or\s+less)\s+)?the\s+same\s+(?:spacing|gaps?|distance)(?:\s+as\s+(?:the\s+)?others?)?"
                 r"(?:\s+(?:blocks|ones))?(?=\s|$)"), "", "the line's spacing"),
+    # "keeping the spacing", "at the usual spacing", "at its spacing", "at the same sort of spacing"
+    (re.compile(r",?\s+(?:and\s+)?(?:keeping|with|at|using|to)\s+(?:(?:roughly|about|approximately|more\s+or\s+less)\s+)?"
+                r"(?:the|its|their)\s+(?:same\s+(?:sort\s+of\s+|kind\s+of\s+)?|usual\s+|normal\s+|regular\s+|own\s+|even\s+)?"
+                r"spacing(?:\s+as\s+(?:the\s+)?others?)?(?=\s|$|[,.;])"), "", "the line's spacing"),
     (re.compile(r"\s+(?:so\s+(?:that\s+)?it\s+)?continu(?:ing|es)\s+the\s+(?:row|line|column|stack)"
                 r"(?:\s+with\s+the\s+same\s+spacing)?(?=\s|$)"), "", "the line's spacing"),
     # the user's frame, said out loud

@@ -317,3 +317,24 @@ def test_a_size_in_a_relative_clause_is_the_size(grounder, two_sizes, text, gold
 
 def test_a_size_in_a_clause_of_a_kind_with_one_size_still_asks(grounder, two_sizes):
     _asks(grounder, "the red mug that is green", two_sizes)
+
+
+# --- the line's spacing said in a move: how to set it down, not a place --------------------------------
+
+@pytest.mark.parametrize("text", [
+    "move the green block to the left end of the near rank, keeping the spacing",
+    "put the green block at the left end of the front row at the usual spacing",
+    "Set the green cube at the left end of the near row, at its spacing.",
+    "move the green block to the left end of the front row keeping the same spacing",
+    "put the green one at the left end of the near rank at the same sort of spacing",
+    "slide the green block to the left end of the front row, at their normal spacing",
+    "place the green block at the left end of the near row with the same spacing as the others",
+    "move the green block to the left end of the front rank using the regular spacing",
+])
+def test_a_spacing_remark_in_a_move_is_no_place(grounder, table, text):
+    g = grounder.ground(text, table)
+    assert g.referents == (8,) and not g.ambiguous and g.action == "place" and g.destination, g
+
+
+def test_a_spacing_remark_with_an_unclear_object_still_asks(grounder, table):
+    _asks(grounder, "move the blue block to the left end of the far rank, keeping the spacing", table)
