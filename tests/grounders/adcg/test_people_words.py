@@ -100,10 +100,16 @@ def test_chains(grounder, mixed, text):
 
 # --- never act on a word it ignored; never override a stated colour, kind or size ---------------
 @pytest.mark.parametrize("text, word", [("pick up the striped block", "striped"),
-                                        ("put the blue block left of the shiny mug", "shiny")])
+                                        ("pick up the shiny red block left of the mug", "shiny")])
 def test_unknown_modifier_asks(grounder, mixed, text, word):
     g = grounder.ground(text, mixed)
     assert g.ambiguous and f"'{word}'" in g.reason and "don't know" in g.reason
+
+
+def test_unknown_modifier_of_the_only_one_is_noted(grounder, mixed):
+    """The table's only mug: whatever 'shiny' means, it is that mug (grounders/adcg/checks.py)."""
+    g = grounder.ground("put the blue block left of the shiny mug", mixed)
+    assert not g.ambiguous and any("'shiny'" in n and "already names every object" in n for n in g.notes), g
 
 
 def test_unknown_word_outside_a_description_is_noted(grounder, mixed):
