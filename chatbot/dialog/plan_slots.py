@@ -162,6 +162,9 @@ def ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, p
     built = next((j for j in range(i - 1, -1, -1) if run.steps[j].kind == "stack"), None)
     if dest in ("them", "it", "that") and built == i - 1:
         return ("built", built)  # "stack the red blocks and put the ball on top of it"
+    facing = _opposite_landmark(run, i, dest)
+    if facing is not None:  # "the can on the left of the bottle, the duck on the right of it": of the bottle
+        return facing
     if dest in ("them", "it", "that", "those", "these", "that one", "each other"):
         before = _previous_targets(run, i)
         if before:
@@ -185,6 +188,20 @@ def ground_slot(ctx: TurnContext, run: PlanRun, i: int, step: Step, role: str, p
         if got is not None:
             return got
     return _find_one(ctx, _noun_said_before(ctx, run, i, dest), p, "destination", prefix, _prior(run, i))
+
+
+_OPPOSITE_SIDES = {("left of", "right of"), ("right of", "left of"), ("in front of", "behind"), ("behind", "in front of")}
+
+
+def _opposite_landmark(run: PlanRun, i: int, dest: str) -> int | None:
+    """'it' said as the landmark of the side opposite the one the step before used: that step's landmark."""
+    if dest not in ("it", "that", "that one") or i == 0:
+        return None
+    before, now = run.steps[i - 1], run.steps[i]
+    if (before.command.relation, now.command.relation) not in _OPPOSITE_SIDES:
+        return None
+    got = run.found.get((i - 1, "destination"))
+    return got if isinstance(got, int) else None
 
 
 _HEAD_END = re.compile(r"\s(?:at|in|on|of|from|near|next|by|beside|behind|between|under|over|above|below|"

@@ -104,6 +104,9 @@ def reword(text: str) -> str:
     out = re.sub(r"\breturn\s+(.+?)\s+back\b", r"put \1 back", out)
     out = _OBJECT_FIRST.sub(_object_after_verb, out)
     out = _REBUILD.sub(_rebuilt, out)
+    # "the duck on the bottle's left", "the mug on its right": the side of that landmark
+    out = re.sub(r"\bon\s+(?:the\s+)?(\w+(?:\s+\w+)?)'s\s+(left|right)(?:\s+(?:hand\s+)?side)?\b", r"to the \2 of the \1", out)
+    out = re.sub(r"\bon\s+its\s+(left|right)(?:\s+(?:hand\s+)?side)?\b", r"to the \1 of it", out)
     return re.sub(r"\b(take|get|lift|pick)\s+(.+?)\s+out\s+(?:of|from)\b", r"\1 \2 off", out)
 
 
