@@ -604,8 +604,8 @@ def _dislocated(norm: str) -> str:
     """'the green ball, would you bring it over and put it down near me' -> 'bring the green ball over and put
     it down near me': an object named first, then the command about it with a pronoun for it."""
     m = _DISLOCATED.match(norm)
-    if not m or not _names_only(m.group("np")):
-        return norm
+    if not m or not _names_only(m.group("np")) or re.match(r"(?:and|then|after|so|but)\b", m.group("rest")):
+        return norm  # "the one at the back, and then put the yellow block on it": an answer, then a command
     rest = normalise(m.group("rest"))
     if not re.match(rf"^(?:{_VERB}|line)\b", rest):
         return norm
