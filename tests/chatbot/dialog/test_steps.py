@@ -42,7 +42,7 @@ def test_quantifiers():
     (step,) = parse_plan("hi! could you put both balls in the blue bowl?")
     assert step.plural and step.count == 2 and step.command.destination == "the blue bowl"
     (step,) = parse_plan("put every ball in the bowl")
-    assert step.plural and step.target == "the ball"
+    assert step.plural and step.target == "the balls"  # "every ball": the set, named as a plural for the grounder
     (step,) = parse_plan("other 2 reds on top of each other, large at bottom")
     assert (step.kind, step.count, step.rest) == ("stack", 2, True)
 
