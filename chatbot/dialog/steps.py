@@ -95,6 +95,7 @@ _ON_TOP = re.compile(r"\s+on\s+(?:the\s+(?:very\s+)?)?top(?:\s+of\s+(?:the\s+)?(
 _COURTESY = re.compile(r"^(?:(?:thanks|thank\s+you|cheers|lovely|great|cool|perfect|nice|good|ok(?:ay)?|(?:hi|hey|hello)(?:\s+there)?|now|"
                        r"so|and|also|alright|finally|lastly|sorry|oops|my\s+(?:mistake|bad)|actually|nope|hmm+|wait|please|pls|yo|"
                        r"first(?:ly|\s+of\s+all)?|secondly|to\s+(?:start|begin)(?:\s+with)?|"
+                       r"(?:(?:one|the)\s+)?(?:last|final|next)\s+(?:thing|bit|job|step)|one\s+more\s+thing|"
                        # a change of mind or a laugh before the command: "hmm no, ...", "lol jk ...", "oh no, I've
                        # changed my mind, ...", "on second thought ..."
                        r"no|nah|lol|haha+|jk|just\s+kidding|oh(?:\s+no)?|scratch\s+that|on\s+second\s+thoughts?|"

@@ -165,3 +165,19 @@ def test_that_one_after_a_question_is_the_one_the_answer_named(dm):
     shown = dm._turn.st.last_shown
     r = dm.handle("lovely. now pop that one on the green block, and the blue block too")
     assert shown is not None and [e.object for e in r.events if isinstance(e, Placed)][:1] == [shown], r.text
+
+
+@pytest.mark.parametrize("text", [
+    "Lovely. Last thing, pop the blue ball and the yellow ball into the bowl.",
+    "one more thing, put the blue ball and the yellow ball in the bowl",
+    "final step: put the blue ball and the yellow ball in the bowl",
+    "ok, last job - put the blue ball and the yellow ball in the bowl",
+    "the final thing: put the blue ball and the yellow ball in the bowl please",
+    "the last bit: pop the blue ball and the yellow ball in the bowl",
+    "and one last thing, put the blue ball and the yellow ball into the bowl",
+    "right, final thing, put the blue ball and the yellow ball in the bowl",
+])
+def test_a_last_thing_opening_is_no_object(text):
+    got = parse_plan(text)
+    assert got is not None and [(s.target, s.command.destination) for s in got] == [
+        ("the blue ball", "the bowl"), ("the yellow ball", "the bowl")], got
