@@ -103,7 +103,7 @@ def test_the_reader_drops_tags_and_dictated_punctuation(text, plain):
 
 
 @pytest.mark.parametrize("text, target, landmark", [
-    ("ok Sam, clean-up time. robot, put every ball in the bowl", "the ball", "the bowl"),
+    ("ok Sam, clean-up time. robot, put every ball in the bowl", "the balls", "the bowl"),
     ("right, here we go - the cups go on the tray", "the cups", "the tray"),
     ("one more thing: put the duck in the bowl", "the duck", "the bowl"),
     ("and the two mugs: put the red one on the box", "the red one", "the box"),
