@@ -50,9 +50,18 @@ _QUESTION = re.compile(r"^(?:what|what's|whats|which|where|how|who|is|are|(?:do|
                        re.I)
 
 
+# a remark that opens on "is" but asks nothing ("is ok, put it back", "it's fine. the mug back"): the rest decides
+_REMARK_OPENING = re.compile(r"^(?:(?:it|that)(?:'?s|\s+is)|is)\s+(?:(?:all\s+)?(?:ok|okay|fine|alright|all\s+right|good|"
+                             r"cool|no\s+problem|no\s+worries)\b)(?:\s+(?:now|then|thanks|thank\s+you))*\s*[.,;:!-]+\s*|"
+                             r"^(?:(?:it|that)(?:'?s|\s+is)|is)\s+(?:ok|okay|fine|alright|all\s+right|good)\s+(?=(?:now\s+|so\s+|then\s+)?"
+                             r"(?:put|place|move|take|set|bring|give|pick|stack|swap|the)\b)", re.I)
+
+
 def is_question(text: str) -> bool:
     """The words ask something rather than tell the robot to act ("what's on the red block?")."""
-    return bool(_QUESTION.match(text.strip())) and not re.match(r"^(?:can|could)\s+you\s+(?!tell)", text.strip(), re.I)
+    said = text.strip()
+    said = _REMARK_OPENING.sub("", said, count=1) or said
+    return bool(_QUESTION.match(said)) and not re.match(r"^(?:can|could)\s+you\s+(?!tell)", said, re.I)
 
 
 def inventory(scene: Scene, held: int | None) -> str:

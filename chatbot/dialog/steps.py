@@ -92,6 +92,8 @@ _END_OF = re.compile(r"^(?:put|place|move|set|add)\s+(?P<obj>.+?)\s+(?:at|on|to|
                      r"back|other)\s+)?end\s+of\s+(?P<row>.+)$", re.I)
 _ON_TOP = re.compile(r"\s+on\s+(?:the\s+(?:very\s+)?)?top(?:\s+of\s+(?:the\s+)?(?:tower|stack|pile|them))?$", re.I)
 _COURTESY = re.compile(r"^(?:(?:thanks|thank\s+you|cheers|lovely|great|cool|perfect|nice|good|ok(?:ay)?|(?:hi|hey|hello)(?:\s+there)?|now|"
+                       # an all-clear said as a sentence: "it's ok, ...", "that's fine.", "is alright then -"
+                       r"(?:(?:it|that)(?:'?s|\s+is)|is)\s+(?:all\s+)?(?:ok(?:ay)?|fine|alright|all\s+right|good)(?:\s+then)?|"
                        r"so|and|also|alright|finally|lastly|sorry|oops|my\s+(?:mistake|bad)|actually|nope|hmm+|wait|please|pls|yo|"
                        r"first(?:ly|\s+of\s+all)?|secondly|to\s+(?:start|begin)(?:\s+with)?|"
                        # a change of mind or a laugh before the command: "hmm no, ...", "lol jk ...", "oh no, I've
