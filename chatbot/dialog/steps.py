@@ -93,6 +93,8 @@ _END_OF = re.compile(r"^(?:put|place|move|set|add)\s+(?P<obj>(?:(?!\s(?:on|onto)
                      r"back|other)\s+)?end\s+of\s+(?P<row>(?:(?!\s(?:on|onto|into|in|next\s+to|beside|behind)\s).)+)$", re.I)
 _ON_TOP = re.compile(r"\s+on\s+(?:the\s+(?:very\s+)?)?top(?:\s+of\s+(?:the\s+)?(?:tower|stack|pile|them))?$", re.I)
 _COURTESY = re.compile(r"^(?:(?:thanks|thank\s+you|cheers|lovely|great|cool|perfect|nice|good|ok(?:ay)?|(?:hi|hey|hello)(?:\s+there)?|now|"
+                       # an all-clear said as a sentence: "it's ok, ...", "that's fine.", "is alright then -"
+                       r"(?:(?:it|that)(?:'?s|\s+is)|is)\s+(?:all\s+)?(?:ok(?:ay)?|fine|alright|all\s+right|good)(?:\s+then)?|"
                        r"so|and|also|alright|finally|lastly|sorry|oops|my\s+(?:mistake|bad)|actually|nope|hmm+|wait|please|pls|yo|"
                        r"first(?:ly|\s+of\s+all)?|secondly|to\s+(?:start|begin)(?:\s+with)?|"
                        r"(?:(?:one|the)\s+)?(?:last|final|next)\s+(?:thing|bit|job|step)|one\s+more\s+thing|"
