@@ -10,9 +10,10 @@ where the grown tower leaves the hand room (`clear_spots`), and joins the tower 
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 from world import room, space
-from world.grasp import Grasp, can_grasp, plan_grasp
+from world.grasp import HAND, Grasp, can_grasp, plan_grasp
 from world.scene import Scene, SceneObject
 
 CLEAR_SEARCH = 80  # free spots round the member's own spot looked at (the nearest that stay clear are kept)
@@ -21,11 +22,16 @@ CLEAR_RADIUS = 0.25  # metres round it
 # within 5 mm); beside a tall tower the room for the hand can end within a few millimetres, so a spot
 # counts only when the hand still has room wherever round it the member lands
 LANDING_JITTER = 0.008
+# The hand these look-aheads judge by: centred grasps only. A pad slid along the face (HandModel.offset_grips)
+# is the pick's last resort beside a tall neighbour, with millimetres to spare; a member left with only
+# that by its turn is boxed in, as clear_spots (can_grasp, centred) already judges where it goes aside.
+CENTRED_HAND = replace(HAND, offset_grips=False)
 
 
 def _grasp(scene: Scene, obj: SceneObject) -> Grasp | None:
-    """The grasp a pick of `obj` where it stands in `scene` would use, or None when it cannot be picked."""
-    got = plan_grasp(obj, obj.position, obj.yaw, [(o, o.position) for o in scene.objects if o.id != obj.id])
+    """The centred grasp a pick of `obj` where it stands in `scene` would use, or None when it has none."""
+    got = plan_grasp(obj, obj.position, obj.yaw, [(o, o.position) for o in scene.objects if o.id != obj.id],
+                     CENTRED_HAND)
     return got if isinstance(got, Grasp) else None
 
 
