@@ -44,7 +44,7 @@ def test_a_bare_name_after_a_command_is_not_made_a_move_to_a_landmark(text):
     ("move all the ducks next to each other, toward me", "the ducks", None),
     ("set both cans down side by side near me", "the cans", 2),
     ("put the three blocks beside one another close to me", "the blocks", 3),
-    ("bring every ball over to me", "the ball", None),
+    ("bring every ball over to me", "the balls", None),  # "every ball": the set, named as a plural (dlg10)
     ("put both cups down by me", "the cups", 2),
     ("place all the legos together on my side", "the legos", None),
 ])
@@ -91,7 +91,7 @@ def test_a_side_of_an_object_said_during_a_question_is_that_side(shared, side, r
     ("take the can, then you put it on the tray", [("pick", "the can", None, None), ("move", None, "on", "the tray")]),
     ("is good. the blue mug, put back in his place", [("put_back", "the blue mug", None, None)]),
     ("fine. the duck, put it in the bowl", [("move", "the duck", "in", "the bowl")]),
-    ("ok Leo, bath time. robot, put every duck in the bowl", [("move", "the duck", "in", "the bowl")]),
+    ("ok Leo, bath time. robot, put every duck in the bowl", [("move", "the ducks", "in", "the bowl")]),
     ("you move the ball near of the mug", [("move", "the ball", "next to", "the mug")]),
     ("hmm okay. you stack the red blocks", [("stack", "the red blocks", None, None)]),
 ])
