@@ -62,10 +62,10 @@ def pick(sim: Any, scene: Scene, obj_id: int, prefix: str = "") -> Done:
 def place_on(sim: Any, scene: Scene, obj_id: int, landmark_id: int) -> Done:
     obj, landmark = scene.by_id(obj_id), scene.by_id(landmark_id)
     result = sim.place_on(obj_id, landmark_id)
+    into = "in" if landmark.kind == "bowl" else "on"
     if not result.ok:
-        into = "in" if landmark.kind == "bowl" else "on"
         return _failed(f"put {name(obj)} {into} {name(landmark)}", obj, result)
-    return Done(f"I put {name(obj)} on {name(landmark)}.",
+    return Done(f"I put {name(obj)} {into} {name(landmark)}.",
                 (Placed(obj_id, landmark_id, _pos(result)),), 1,
                 highlight=obj_id, summary=result.summary)
 
