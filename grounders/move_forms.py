@@ -149,9 +149,12 @@ _BARE_COUNT = re.compile(r"\b(?P<n>one|two|three)\s+(?=(?:further|farther|closer
 
 # A carrying verb with the goal it carries to: "bring the red block to the front", "take X into the bowl", "pull X
 # toward me", "get X onto the tower". Said with a place it is a move; "take the block next to the mug" (no goal
-# word after the object) and "take the block to the left of the mug" (where it stands) still pick.
+# word after the object) and "take the block to the left of the mug" (where it stands) still pick, as does a bare
+# side with a break or the line it stands in after it ("the second one to the right in the back row", "the green
+# cube to the left; i mean your left"): that side says which one, as "the block to the left" does.
 _GOAL = (r"(?P<place>(?:(?:over|back|across|down|up|right|just|all\s+the\s+way)\s+)*(?:(?:to|into|onto)\s+(?!(?:me|you)\b)|towards?\s+)"
-         r"(?!(?:the\s+|my\s+|your\s+)?(?:far\s+|very\s+)?(?:left|right|front|back|rear|near|side)(?:\s+(?:of\b(?!\s+the\s+table)|side\b)|$))"
+         r"(?!(?:the\s+|my\s+|your\s+)?(?:far\s+|very\s+)?(?:left|right|front|back|rear|near|side)(?:\s+(?:of\b(?!\s+the\s+table)|side\b)|"
+         r"\s*[;:,.!?(]|\s+-|\s+(?:in|on|at|among|within)\s+(?:the|my|your|this|that)\b|$))"
          r"(?!the\s+(?:one|ones)\b).+)")
 _CARRY = re.compile(rf"^(?P<verb>bring|take|carry|get|pull|haul|ferry)\s+(?P<obj>(?:the|that|this|a|an|label_\w+)\s+[^,]+?)\s+{_GOAL}$")
 # "take the cup towards you" and "the one toward me" say where it stands: only a verb that carries says where it goes
