@@ -373,7 +373,8 @@ class AdcgGrounder:
         said = moves.take_and(text)
         under = moves.split_under(said)
         if under is not None:
-            head = self._object_of(said[:said.rfind(" under")] if " under" in said else said, scene, start, notes)
+            # the head without its 'below ...': read whole, a verbless line ("the block just below the top") comes back here
+            head = self._object_of(moves.under_head(said), scene, start, notes)
             return replace(head, action="place", destination=None, relation="under", ambiguous=True, confidence=0.0,
                            reason=f"I can't put things under {under}: I'd have to lift it first. Say another place, "
                                   "e.g. next to it or on it")

@@ -399,5 +399,11 @@ def split_under(text: str) -> str | None:
     return m["landmark"] if m else None
 
 
+def under_head(text: str) -> str:
+    """The words before the 'under' (or 'below', 'beneath') of a move `split_under` reads; `text` otherwise."""
+    m = _UNDER.match(text) if _is_place(text) else None
+    return m["head"] if m else text
+
+
 __all__ = ["Onto", "split_onto", "Stepped", "split", "AtEnd", "split_end", "Diagonal", "split_diagonal", "Region", "split_region",
-           "split_under", "take_and", "InGap", "split_gap", "split_onto_any"]
+           "split_under", "under_head", "take_and", "InGap", "split_gap", "split_onto_any"]
