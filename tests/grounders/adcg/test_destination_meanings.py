@@ -13,7 +13,6 @@ from tests.grounders.adcg.destination_meanings import TABLES, USERS, cases, chec
 
 NOT_YET = {
     "yellow block next to the mug, on its right": "a verbless 'next to X, on its side' is read as a place in front",
-    "slide the orange block round to the far side of the red block": "'round' before the place is not read",
     "move the yellow block to the end of the column closest to me": "a bowl, a ball and a block link into a rival column",
     "add the yellow block to the column of green blocks, at my end": "'at my end' after the line is not read",
     "yellow block at the near end of the column": "a bowl, a ball and a block link into a rival column",
