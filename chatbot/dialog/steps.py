@@ -192,12 +192,10 @@ _SINGULAR_HEAD = re.compile(r"\b(block|cube|mug|cup|can|bottle|ball|duck|lego|br
 
 def _plural_head(body: str) -> str:
     """'the green block in the row' -> 'the green blocks in the row': the head noun made plural."""
-    head = _head(body)
-    m = None
-    for m in _SINGULAR_HEAD.finditer(head):
-        pass
-    if m is None:
+    nouns = list(_SINGULAR_HEAD.finditer(_head(body)))
+    if not nouns:
         return body
+    m = nouns[-1]  # the last noun of the head is the head noun
     noun = {"box": "boxes", "teddy": "teddies"}.get(m.group(1), m.group(1) + "s")
     return body[:m.start()] + noun + body[m.end():]
 

@@ -53,9 +53,9 @@ def test_a_bowl_goes_next_to_a_bottle_in_a_corner(mirror, bowl_yaw, user):
 def test_the_six_nearest_spots_alone_were_all_refused(tries, posed, ok, monkeypatch):
     """With the surveyed arm table alone judging releases (`posed` off; world/placing.py now also asks
     the posed arm, which clears the nearest spot here), six spots were all refused, eighteen are not."""
-    from world import placing
     from chatbot.dialog import DialogManager
     from chatbot.evaluation.tasks import episodes
+    from world import placing
     scene = episodes(56)[55].scene  # the seeded table of chatbot.tasks the layout above was read from
     assert scene.by_id(1).kind == "bowl" and scene.by_id(3).kind == "bottle"
     if tries is not None:
