@@ -119,7 +119,7 @@ def _run(ctx: TurnContext, run: PlanRun, prefix: str) -> Reply:
             if len(moves) == 1:
                 what = f"{got} Nothing changed."
             else:
-                what = (f"{kept}Then I stopped: {got} I did {n} of {len(moves)} moves; the {left} left are not done"
+                what = (f"{kept}Then I stopped: {got} I did {n} of {len(moves)} moves; {'the one left is' if left == 1 else f'the {left} left are'} not done"
                         f"{' and the finished ones stay' if n else ''}.")
             return ctx.reply(prefix + " ".join(said + [what]), Failed("plan", move.obj, "step failed"),
                              highlight=move.obj)

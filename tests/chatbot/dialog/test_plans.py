@@ -41,6 +41,7 @@ def test_undo_takes_back_the_whole_command_and_says_so(dm):
 def test_a_failed_step_stops_and_keeps_the_finished_ones(dm):
     r = dm.handle("put the blue block on the small red block, then put the green block on the duck")
     assert "Then I stopped" in r.text and "1 of 2 moves" in r.text
+    assert "the one left is not done" in r.text  # one move left: said in the singular
     assert any(isinstance(e, Failed) for e in r.events)
     assert 2 in resting_ids(dm.scene, 3) and dm.state["held"] is None
 
