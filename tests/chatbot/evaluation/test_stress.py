@@ -91,7 +91,8 @@ def test_full_stress_run(capsys):
     assert summary["utterances"] >= 10_000 and summary["malformed_files"] >= 500
     assert summary["replays"] >= 100 and summary["conversation_turns"] == 1000
     assert summary["crashes"] == 0 and summary["unclear_errors"] == 0, summary["examples"]
-    assert summary["replays_identical"] == summary["replays"] and summary["memory_growth_mb"] <= 50
+    assert summary["replays_identical"] == summary["replays"], summary["examples"]  # names the transcript that differed
+    assert summary["memory_growth_mb"] <= 50
     assert summary["autosaves"] > 0 and summary["autosaves_replayed"] == summary["autosaves"]
     assert summary["escape_leaks"] == summary["hangs"] == summary["disk_full_turns_lost"] == 0
     assert summary["peak_rss_mb"] <= 1000
